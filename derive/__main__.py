@@ -1,0 +1,37 @@
+"""python -m derive [--check]: derive, audit and write generated/ (or check that it is fresh)."""
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__)
+    ap.add_argument("--check", action="store_true", help="regenerate in memory; exit 1 with a diff if generated/ is stale")
+    args = ap.parse_args(argv)
+
+    from derive import emit
+    from derive.audit import run_audit
+
+    records = run_audit()
+    files = emit.render(records)
+    if args.check:
+        diffs = emit.stale(files)
+        if diffs:
+            sys.stdout.write("".join(diffs))
+            print(f"generated/ is stale: {len(diffs)} file(s) differ; run `make derive`", file=sys.stderr)
+            return 1
+        print(f"generated/ is fresh ({len(files)} files)")
+        return 0
+    emit.write(files)
+    bad = [r for r in records if r["verdict"] == "undetermined"]
+    for r in records:
+        print(f"({r['number']}) {r['verdict']}")
+    print(f"wrote {len(files)} files to generated/")
+    if bad:
+        print(f"undetermined: {[r['number'] for r in bad]}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

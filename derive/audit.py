@@ -1,0 +1,124 @@
+"""The audit: every printed equation against its derivation, with evidence.
+
+For each record: parse every printed form after all OCR fixes and compare it
+with the derived form for u = +1 and u = -1 (DESIGN §4.5); show that each
+fix is necessary by leaving it out; then give the verdict.
+"""
+from __future__ import annotations
+
+import sympy
+
+from derive import checks
+from derive.compare import compare, passed
+from derive.equations import derivations
+from derive.model.sides import u
+from derive.paper import FixError, all_records
+from derive.paper.latex import LatexError, parse
+from derive.symbols import SYMBOLS, sym
+
+VERDICTS = ("verified", "verified-after-ocr-fix", "erratum", "definition", "reconstructed", "undetermined")
+
+
+def canonical_names() -> dict[str, sympy.Symbol]:
+    """Canonical LaTeX spellings only: OCR spellings must be repaired by a named fix."""
+    return {s.latex: sym(s.name) for s in SYMBOLS}
+
+
+def latex_of(expr) -> str:
+    names = {sym(s.name): s.latex for s in SYMBOLS}
+    return sympy.latex(expr, symbol_names=names, mat_delim="[")
+
+
+def _free(*exprs):
+    out = set()
+    for e in exprs:
+        if isinstance(e, dict):
+            for k, v in e.items():
+                out |= {k} | v.free_symbols
+        else:
+            out |= sympy.sympify(e).free_symbols
+    return out - {u}
+
+
+def _compare_form(number, form, printed, derived, domains):
+    """Evidence for one printed form against its derived counterpart."""
+    if form == "relation":
+        if not isinstance(printed, sympy.Equality):
+            raise LatexError(f"({number}) relation form did not parse to an equation")
+        residual = printed.lhs - printed.rhs
+        return compare(f"({number}) printed relation holds on the derived solution",
+                       residual.subs(derived), 0, _free(residual, derived), domains, seed=number)
+    return compare(f"({number}) printed {form} = derived", printed, derived,
+                   _free(printed, derived), domains, seed=number)
+
+
+def _derived_latex(form, derived):
+    if form == "relation":
+        return ", ".join(latex_of(sympy.Eq(k, v)) for k, v in derived.items())
+    return latex_of(derived)
+
+
+def _check_record(record, derivation, names, skip=None):
+    """Parse and compare every form; returns (forms_latex, parsed, evidence)."""
+    latex = record.form_latex(skip)
+    parsed = {k: parse(v, names) for k, v in latex.items()}
+    evidence = []
+    for form, printed in parsed.items():
+        evidence += _compare_form(record.number, form, printed, derivation.forms[form], derivation.domains)
+    return latex, parsed, evidence
+
+
+def audit_record(record, derivation, names, cross_evidence):
+    entry = {
+        "number": record.number,
+        "title": record.title,
+        "name": derivation.name,
+        "kernels": list(derivation.kernels),
+        "how_derived": derivation.how,
+        "printed_verbatim": record.verbatim,
+        "note": record.note,
+        "approximations": [],
+    }
+    latex, parsed, evidence = _check_record(record, derivation, names)
+    if "factors" in parsed and "expanded" in parsed:
+        evidence += compare(f"({record.number}) printed factors = printed expanded", parsed["factors"],
+                            parsed["expanded"], _free(parsed["factors"], parsed["expanded"]), seed=record.number)
+    entry["printed_latex"] = latex
+    entry["derived_latex"] = {form: _derived_latex(form, d) for form, d in derivation.forms.items()}
+    fixes = []
+    for fix in record.fixes:
+        try:
+            _, _, ev = _check_record(record, derivation, names, skip=fix.name)
+            why = "comparison fails: " + "; ".join(
+                f"{e['check']} u={e['u']} max|diff|={e.get('max_abs_diff', e.get('detail'))}" for e in ev if e["result"] != "pass")
+            necessary = not passed(ev)
+        except (LatexError, FixError, ValueError) as exc:
+            necessary, why = True, f"{type(exc).__name__}: {str(exc).splitlines()[0]}"
+        fixes.append({"name": fix.name, "category": fix.category, "count": fix.count, "change": fix.summary(),
+                      "reason": fix.reason, "necessary": necessary, "without_it": why if necessary else "still matches"})
+    entry["ocr_fixes"] = fixes
+    evidence += cross_evidence.get(record.number, [])
+    entry["evidence"] = evidence
+    entry["errata"] = [{"form": e.form, "corrected_latex": e.corrected_latex, "explanation": e.explanation}
+                       for e in record.errata]
+    printed_ok = passed([e for e in evidence if "printed" in e["check"] and "= printed" not in e["check"]])
+    if printed_ok and passed(evidence):
+        entry["verdict"] = "verified-after-ocr-fix" if record.fixes else "verified"
+    elif record.errata:
+        entry["verdict"] = "erratum"
+    else:
+        entry["verdict"] = "undetermined"
+        entry["why_undetermined"] = "printed form disagrees with the derivation and no erratum is recorded"
+    return entry
+
+
+def run_audit():
+    names = canonical_names()
+    derived = derivations()
+    records = all_records()
+    missing = sorted(set(derived) - {r.number for r in records})
+    if missing:
+        raise ValueError(f"derived equations without a printed record: {missing}")
+    printed = {r.number: {k: parse(v, names) for k, v in r.form_latex().items()} for r in records}
+    cross = checks.cross_checks(derived, printed)
+    return [audit_record(r, derived[r.number], names, cross) for r in records]

@@ -1,0 +1,62 @@
+"""Cross-checks: properties the equations must have among themselves.
+
+Each returns evidence records in the format of :mod:`derive.compare`, keyed
+by equation number; the audit attaches them to the equation and the tests
+assert they pass.
+"""
+from __future__ import annotations
+
+import sympy
+
+from derive.compare import Domain, compare
+from derive.model import frames
+from derive.model.sides import u
+from derive.symbols import BY_NAME, SYMBOLS, sym
+
+MATRIX_EQUATIONS = (1, 2, 3, 4, 6, 7)
+
+
+def odd_symbols():
+    """Symbols whose value flips sign on the mirrored side (symbol table parity)."""
+    return {sym(s.name) for s in SYMBOLS if s.parity == "odd"}
+
+
+def mirror(expr):
+    """The same quantity for the mirror-image state: odd quantities negated and u -> -u."""
+    swap = {s: -s for s in odd_symbols() & sympy.sympify(expr).free_symbols}
+    swap[u] = -u
+    return expr.xreplace(swap)
+
+
+def frame_checks(number, m):
+    free = m.free_symbols - {u}
+    ev = []
+    ev += compare(f"({number}) rows orthonormal: M M^T = I", m * m.T, sympy.eye(3), free, seed=number)
+    ev += compare(f"({number}) inverse = transpose: M^T M = I", m.T * m, sympy.eye(3), free, seed=number)
+    ev += compare(f"({number}) det M = +1", m.det(), 1, free, seed=number)
+    ev += compare(f"({number}) mirror rule: M(mirrored state, -u) = M(state, u)", mirror(m), m, free, seed=number)
+    return ev
+
+
+def cross_checks(derived, printed):
+    """All cross-checks, as {equation number: [evidence, ...]}."""
+    out = {n: [] for n in derived}
+    for n in MATRIX_EQUATIONS:
+        out[n] += frame_checks(n, derived[n].forms["expanded"])
+        if "expanded" in printed.get(n, {}):
+            out[n] += compare(f"({n}) mirror rule holds for the printed matrix",
+                              mirror(printed[n]["expanded"]), printed[n]["expanded"],
+                              printed[n]["expanded"].free_symbols - {u}, seed=n)
+    # (5) from the geometry of Fig. 4: the solved θ_K gives back γ and λ.
+    tk = frames.kingpin_theta_K()
+    dom = {frames.gamma: Domain(-1.2, 1.2), frames.lam: Domain(-1.2, 1.2)}
+    out[5] += compare("(5) caster of the kingpin axis (Fig. 4, side view) = γ",
+                      frames.caster_of(tk, frames.lam), frames.gamma, {frames.gamma, frames.lam}, dom, seed=5)
+    out[5] += compare("(5) front-view inclination of the kingpin axis = λ",
+                      frames.kpi_of(tk, frames.lam), frames.lam, {frames.gamma, frames.lam}, dom, seed=5)
+    # (7) against the product of the printed (4) and the transpose of the printed (1).
+    if 7 in printed and 4 in printed and 1 in printed:
+        prod = printed[4]["expanded"] * printed[1]["expanded"].T
+        out[7] += compare("(7) printed = printed (4) times transpose of printed (1)", printed[7]["expanded"],
+                          prod, prod.free_symbols - {u}, seed=7)
+    return out

@@ -1,0 +1,119 @@
+"""Printed vs derived: a symbolic zero test where cheap, and always 30-digit sampling.
+
+Evidence records are plain dicts so they go straight into ``audit.json``.
+Sampling is deterministic (a seeded ``random.Random``), so the report is
+byte-identical between runs.
+"""
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+
+import mpmath
+import sympy
+
+from derive.model.sides import SIDES, reduce_side, u
+
+DIGITS = 30
+POINTS = 200
+TOLERANCE = mpmath.mpf(10) ** -25
+SYMBOLIC_OPS_LIMIT = 60  # larger non-polynomial differences go straight to sampling
+
+
+@dataclass(frozen=True)
+class Domain:
+    """Where a variable is sampled: a closed interval (radians or metres)."""
+
+    lo: float
+    hi: float
+
+
+ANGLE = Domain(-1.4, 1.4)
+
+
+def _as_matrix(e):
+    return e if isinstance(e, sympy.MatrixBase) else sympy.Matrix([[e]])
+
+
+def _symbolic_zero(diff) -> bool:
+    """Exact zero test, cheap: expand; a polynomial in sin/cos of symbols is reduced
+    modulo sin^2 + cos^2 = 1 (those relations, one per angle, are a Groebner basis);
+    anything else is simplified only when it is small."""
+    d = sympy.expand(diff)
+    if d == 0:
+        return True
+    funcs = d.atoms(sympy.Function)
+    if all(isinstance(f, (sympy.sin, sympy.cos)) and f.args[0].is_Symbol for f in funcs):
+        angles = sorted({f.args[0] for f in funcs}, key=lambda x: x.name)
+        cs = {a: (sympy.Dummy(f"c_{a.name}"), sympy.Dummy(f"s_{a.name}")) for a in angles}
+        p = d.xreplace({sympy.cos(a): c for a, (c, _) in cs.items()} | {sympy.sin(a): s for a, (_, s) in cs.items()})
+        gens = [c for c, _ in cs.values()] + [s for _, s in cs.values()]
+        others = sorted(p.free_symbols - set(gens), key=lambda x: x.name)
+        if gens and p.is_polynomial(*gens, *others):
+            _, r = sympy.reduced(p, [c**2 + s**2 - 1 for c, s in cs.values()], *gens, *others)
+            return sympy.expand(r) == 0
+    if sympy.count_ops(d) <= SYMBOLIC_OPS_LIMIT:
+        return sympy.simplify(d) == 0
+    return False
+
+
+def _points(variables, domains, count, seed):
+    rng = random.Random(seed)
+    pts = []
+    for _ in range(count):
+        pts.append({v: rng.uniform(domains.get(v, ANGLE).lo, domains.get(v, ANGLE).hi) for v in variables})
+    return pts
+
+
+def _fmt(x) -> str:
+    return mpmath.nstr(x, 3) if x != 0 else "0"
+
+
+def compare(check, a, b, variables, domains=None, seed=0, sides=SIDES):
+    """Evidence that expressions (or matrices) ``a`` and ``b`` agree, for each side."""
+    domains = domains or {}
+    a, b = _as_matrix(a), _as_matrix(b)
+    if a.shape != b.shape:
+        return [{"check": check, "u": None, "method": "shape", "result": "fail",
+                 "detail": f"shapes differ: {a.shape} vs {b.shape}"}]
+    variables = sorted(variables, key=lambda s: s.name)
+    evidence = []
+    for side in sides:
+        diff = (a - b).subs(u, side).applyfunc(reduce_side)
+        sym_ok = all(_symbolic_zero(e) for e in diff)
+        f = sympy.lambdify(variables, diff, modules="mpmath")
+        worst, where = mpmath.mpf(0), None
+        with mpmath.workdps(DIGITS):
+            for k, p in enumerate(_points(variables, domains, POINTS, hash_seed(seed, side, check))):
+                vals = f(*[mpmath.mpf(p[v]) for v in variables])
+                m = max(abs(x) for x in vals)
+                if m > worst or (where is None and m == worst):
+                    worst, where = m, p
+        ok = worst <= TOLERANCE
+        ev = {
+            "check": check,
+            "u": side,
+            "method": ("symbolic+numeric" if sym_ok else "numeric"),
+            "symbolic_zero": sym_ok,
+            "points": POINTS,
+            "digits": DIGITS,
+            "max_abs_diff": _fmt(worst),
+            "result": "pass" if ok else "fail",
+        }
+        if not ok:
+            ev["counterexample"] = {v.name: repr(where[v]) for v in variables}
+        evidence.append(ev)
+    return evidence
+
+
+def hash_seed(seed, side, check) -> int:
+    """A seed that depends on its parts but not on PYTHONHASHSEED."""
+    text = f"{seed}|{side}|{check}"
+    h = 0
+    for ch in text:
+        h = (h * 131 + ord(ch)) % (2**61 - 1)
+    return h
+
+
+def passed(evidence) -> bool:
+    return bool(evidence) and all(e["result"] == "pass" for e in evidence)

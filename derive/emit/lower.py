@@ -1,0 +1,74 @@
+"""Lower a kernel spec to what the templates print: trig inputs, CSE lines, outputs.
+
+Every sin/cos of a bare input goes to the trig pass (computed once per
+input, block-wise); the remaining expression is common-subexpression
+eliminated.  Each printed piece is one line; the templates own the layout.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy
+from sympy.printing.c import C99CodePrinter
+from sympy.printing.numpy import NumPyPrinter
+
+
+class CPrinter(C99CodePrinter):
+    """C99 with small integer powers as products and exact hex-free double literals."""
+
+    def _print_Pow(self, expr):
+        b, e = expr.base, expr.exp
+        if e.is_Integer and 2 <= int(e) <= 4:
+            return "(" + "*".join([self.parenthesize(b, 100)] * int(e)) + ")"
+        if e == -1:
+            return f"(1.0/{self.parenthesize(b, 100)})"
+        return super()._print_Pow(expr)
+
+    def _print_Rational(self, expr):
+        return f"({float(expr.p)!r}/{float(expr.q)!r})"
+
+    def _print_Integer(self, expr):
+        return f"{float(expr)!r}"
+
+
+class NPrinter(NumPyPrinter):
+    def _print_Integer(self, expr):
+        return f"{float(expr)!r}"
+
+    def _print_Rational(self, expr):
+        return f"({float(expr.p)!r}/{float(expr.q)!r})"
+
+
+@dataclass(frozen=True)
+class Lowered:
+    trig: tuple[str, ...]  # inputs whose sin and cos the trig pass computes
+    direct: tuple[str, ...]  # inputs read directly in the algebra pass
+    c_lines: tuple[tuple[str, str], ...]  # (name, C expression) CSE temporaries
+    c_outputs: tuple[str, ...]
+    np_lines: tuple[tuple[str, str], ...]
+    np_outputs: tuple[str, ...]
+
+
+def lower(spec) -> Lowered:
+    syms = spec.symbols
+    trig_map, trig = {}, []
+    for s in syms:
+        sn, cs = sympy.Symbol(f"sin_{s.name}", real=True), sympy.Symbol(f"cos_{s.name}", real=True)
+        trig_map[sympy.sin(s)] = sn
+        trig_map[sympy.cos(s)] = cs
+    outs = [sympy.sympify(e).xreplace(trig_map) for e in spec.outputs]
+    used = set().union(*(e.free_symbols for e in outs))
+    trig = tuple(s.name for s in syms if {trig_map[sympy.sin(s)], trig_map[sympy.cos(s)]} & used)
+    direct = tuple(s.name for s in syms if s in used)
+    temps, reduced = sympy.cse(outs, symbols=sympy.numbered_symbols("t"), order="canonical")
+    cp, npp = CPrinter(), NPrinter({"fully_qualified_modules": True})
+    # In C the direct inputs are pointers; their per-sample values are named `<input>_`.
+    rename = {s: sympy.Symbol(f"{s.name}_", real=True) for s in syms}
+    return Lowered(
+        trig=trig,
+        direct=direct,
+        c_lines=tuple((str(t), cp.doprint(e.xreplace(rename))) for t, e in temps),
+        c_outputs=tuple(cp.doprint(e.xreplace(rename)) for e in reduced),
+        np_lines=tuple((str(t), npp.doprint(e)) for t, e in temps),
+        np_outputs=tuple(npp.doprint(e) for e in reduced),
+    )

@@ -1,0 +1,55 @@
+"""What the model derives for each equation number, and which kernels implement it.
+
+The audit compares each printed form (``derive/paper``) with the derived
+form of the same name here.  A ``relation`` form is checked by substituting
+the derived solution into the printed relation.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy
+
+from derive.model import frames
+
+
+@dataclass(frozen=True)
+class Derivation:
+    number: int
+    name: str  # physical name, as in the API
+    how: str  # one sentence: what it is derived from
+    forms: dict  # form name -> SymPy Matrix/Expr, or for "relation" a {symbol: solution} dict
+    kernels: tuple[str, ...] = ()
+    domains: dict = field(default_factory=dict)
+
+
+def _frame(number, name, how, matrix, kernel):
+    return Derivation(number, name, how, {"factors": matrix, "expanded": matrix}, (kernel,))
+
+
+def derivations() -> dict[int, Derivation]:
+    items = [
+        _frame(1, "road_frame", "pitch φ about y, then roll ψ about x_R, senses as §2 states them",
+               frames.road_frame(), "road_frame"),
+        _frame(2, "lower_arm_frame", "θ_L about z, φ_L about y'_L, θ_oa about x_L, senses as §2 states them",
+               frames.lower_arm_frame(), "lower_arm_frame"),
+        Derivation(3, "upper_arm_frame", "the rotations of (2) for the upper arm: θ_U, φ_U, θ_bc",
+                   {"expanded": frames.upper_arm_frame()}, ("upper_arm_frame",)),
+        _frame(4, "wheel_frame", "steer α about z (same sense both wheels), camber σ about x_r",
+               frames.wheel_frame(), "wheel_frame"),
+        Derivation(5, "kingpin_theta_K",
+                   "caster γ is the side-view inclination of the kingpin axis (third row of (6)); solved for θ_K",
+                   {"relation": {frames.theta_K: frames.kingpin_theta_K()}}, ("kingpin_theta_K",),
+                   {frames.gamma: _physical(1.2), frames.lam: _physical(1.2)}),
+        _frame(6, "kingpin_frame", "λ about x, then θ_K about y_K, senses as §2 states them",
+               frames.kingpin_frame(), "kingpin_frame"),
+        Derivation(7, "wheel_from_road", "the product (4)(1)^{-1} with the inverse of (1) its transpose",
+                   {"expanded": frames.wheel_from_road()}, ("wheel_from_road",)),
+    ]
+    return {d.number: d for d in items}
+
+
+def _physical(limit):
+    from derive.compare import Domain
+
+    return Domain(-limit, limit)

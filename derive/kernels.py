@@ -1,0 +1,85 @@
+"""Kernel specs: data, not code.  One spec per kernel; the templates turn them into files.
+
+A spec names the kernel, its ordered inputs (code names from the symbol
+table, so each carries its meaning and unit), its output shape and unit, the
+equation numbers it implements, and the SymPy expression it evaluates.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy
+
+from derive.model import frames
+from derive.symbols import BY_NAME, sym
+
+
+@dataclass(frozen=True)
+class KernelSpec:
+    name: str
+    equations: tuple[int, ...]
+    summary: str
+    inputs: tuple[str, ...]  # symbol-table code names, in call order
+    expr: object  # sympy.Matrix of out_shape, or a scalar Expr
+    out_shape: tuple[int, ...]
+    out_unit: str
+    out_doc: str
+
+    @property
+    def symbols(self):
+        return tuple(sym(n) for n in self.inputs)
+
+    @property
+    def has_side(self) -> bool:
+        return "u" in self.inputs
+
+    @property
+    def outputs(self) -> list:
+        """The output expressions, row-major."""
+        if self.out_shape == ():
+            return [self.expr]
+        return list(sympy.Matrix(self.expr))
+
+    @property
+    def n_out(self) -> int:
+        return len(self.outputs)
+
+    def input_doc(self, name: str) -> str:
+        s = BY_NAME[name]
+        return f"{name}: {s.meaning} [{s.unit}]"
+
+    def check(self):
+        free = set().union(*(sympy.sympify(e).free_symbols for e in self.outputs))
+        extra = free - set(self.symbols)
+        if extra:
+            raise ValueError(f"kernel {self.name}: expression uses symbols not among its inputs: {sorted(map(str, extra))}")
+        if self.out_shape not in ((), (3,), (3, 3)):
+            raise ValueError(f"kernel {self.name}: unsupported output shape {self.out_shape}")
+        return self
+
+
+_MATRIX_DOC = "(...,3,3) matrix mapping body coordinates (x, y, z) to the frame's coordinates"
+
+SPECS = tuple(
+    k.check()
+    for k in (
+        KernelSpec("road_frame", (1,), "Body -> road frame (m_R): pitch φ about y, then roll ψ about x_R.",
+                   ("psi", "phi", "u"), frames.road_frame(), (3, 3), "1", _MATRIX_DOC + " x_R y_R z_R"),
+        KernelSpec("lower_arm_frame", (2,), "Body -> lower-arm frame (m_L): θ_L about z, φ_L about y'_L, θ_oa about x_L.",
+                   ("theta_L", "phi_L", "theta_oa"), frames.lower_arm_frame(), (3, 3), "1",
+                   _MATRIX_DOC + " x_L y_L z_L"),
+        KernelSpec("upper_arm_frame", (3,), "Body -> upper-arm frame (m_U): θ_U about z, φ_U about y'_U, θ_bc about x_U.",
+                   ("theta_U", "phi_U", "theta_bc"), frames.upper_arm_frame(), (3, 3), "1",
+                   _MATRIX_DOC + " x_U y_U z_U"),
+        KernelSpec("wheel_frame", (4,), "Body -> wheel frame (m_r): steer α about z, then camber σ about x_r.",
+                   ("alpha", "sigma", "u"), frames.wheel_frame(), (3, 3), "1", _MATRIX_DOC + " x_r y_r z_r"),
+        KernelSpec("kingpin_theta_K", (5,), "Kingpin angle θ_K about y_K from caster γ and inclination λ: tan θ_K = tan γ cos λ.",
+                   ("gamma", "lam"), frames.kingpin_theta_K(), (), "rad",
+                   "θ_K in radians, atan2(sin γ cos λ, cos γ) (the two-argument form of (5), |γ| < 90°)"),
+        KernelSpec("kingpin_frame", (6,), "Body -> kingpin frame (m_K): λ about x, then θ_K about y_K.",
+                   ("lam", "theta_K"), frames.kingpin_frame(), (3, 3), "1", _MATRIX_DOC + " x_K y_K z_K"),
+        KernelSpec("wheel_from_road", (7,), "Road -> wheel frame, (m_r)(m_R)^-1 = (m_r)(m_R)^T.",
+                   ("alpha", "sigma", "psi", "phi", "u"), frames.wheel_from_road(), (3, 3), "1",
+                   "(...,3,3) matrix mapping road coordinates (x_R, y_R, z_R) to wheel coordinates (x_r, y_r, z_r)"),
+    )
+)

@@ -1,0 +1,1 @@
+"""The SymPy model of the paper, one module per section, built from the text's definitions."""

@@ -1,0 +1,170 @@
+"""Section 2: the six coordinate frames and equations (1)-(7), from the text.
+
+Every frame is a sequence of elementary rotations of the body frame xyz,
+exactly as §2 describes it: the axis, the angle and its direction for the
+left and for the right wheel.  Nothing here is copied from a printed matrix.
+
+Convention (DESIGN §3): each side's body frame has x forward, y outward,
+z up; the right side's frame is the mirror image of the left's, so it is
+left-handed in the vehicle.  A frame matrix maps body coordinates to the
+frame's coordinates, (x_F, y_F, z_F)^T = (m_F) (x, y, z)^T, so its rows are
+the frame's unit vectors in body coordinates.
+
+Directions of rotation.  The text states each rotation's sense per side
+("positive for the left wheel, negative for the right").  We read that sense
+physically, by the right-hand rule about the frame axis as a vector in
+space.  In the right side's mirrored (left-handed) coordinates a physical
+rotation by x about an own axis has the coordinate matrix of a rotation by
+-x; so the own-frame angle is u times the physical one.  Hence:
+
+* a rotation stated with opposite senses for the two wheels (camber σ,
+  pitch φ, kingpin inclination λ, θ_K, every arm angle) has the *same*
+  own-frame angle on both sides: no u;
+* a rotation stated with the same sense for both wheels (steer α, roll ψ)
+  has own-frame angle u times the angle: it carries u.
+
+This reading is a derivation, not an assumption taken from the printed
+matrices: the audit then compares it with what is printed.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy
+
+from derive.symbols import sym
+from derive.model.sides import reduce_side_matrix, u
+
+psi, phi = sym("psi"), sym("phi")
+theta_L, phi_L, theta_oa = sym("theta_L"), sym("phi_L"), sym("theta_oa")
+theta_U, phi_U, theta_bc = sym("theta_U"), sym("phi_U"), sym("theta_bc")
+alpha, sigma = sym("alpha"), sym("sigma")
+gamma, lam, theta_K = sym("gamma"), sym("lam"), sym("theta_K")
+
+
+def frame_rotation(axis: str, angle) -> sympy.Matrix:
+    """Coordinates in a frame turned by ``angle`` (right-hand rule) about ``axis``.
+
+    This is the passive (frame) rotation: the transpose of the matrix that
+    turns a vector by ``angle``.
+    """
+    c, s = sympy.cos(angle), sympy.sin(angle)
+    if axis == "x":
+        return sympy.Matrix([[1, 0, 0], [0, c, s], [0, -s, c]])
+    if axis == "y":
+        return sympy.Matrix([[c, 0, -s], [0, 1, 0], [s, 0, c]])
+    if axis == "z":
+        return sympy.Matrix([[c, s, 0], [-s, c, 0], [0, 0, 1]])
+    raise ValueError(f"axis must be 'x', 'y' or 'z', not {axis!r}")
+
+
+@dataclass(frozen=True)
+class Rotation:
+    """One elementary rotation as the text states it."""
+
+    axis: str  # the frame axis it turns about ("x", "y", "z")
+    angle: sympy.Expr
+    left: int  # sense for the left wheel: +1 positive, -1 negative
+    right: int  # sense for the right wheel
+    text: str  # the paper's words, for the report
+
+    def own_angle(self):
+        """Angle in the side's own coordinates: u times the physical angle."""
+        if self.left == -self.right:
+            return self.left * self.angle
+        if self.left == self.right:
+            return self.left * u * self.angle
+        raise ValueError("senses must be +1 or -1")
+
+    def matrix(self) -> sympy.Matrix:
+        return frame_rotation(self.axis, self.own_angle())
+
+
+def compose(rotations) -> sympy.Matrix:
+    """Body -> frame matrix of rotations applied in the order given (later ones about the new axes)."""
+    m = sympy.eye(3)
+    for r in rotations:
+        m = r.matrix() * m
+    return m
+
+
+# The text of §2, rotation by rotation.
+ROAD = (
+    Rotation("y", phi, -1, +1, "about y by the pitch angle φ, negative for the left wheel, positive for the right"),
+    Rotation("x", psi, -1, -1, "then about x_R by the roll angle ψ, in the negative sense"),
+)
+LOWER_ARM = (
+    Rotation("z", theta_L, +1, -1, "about z by θ_L, positive for the left wheel, negative for the right"),
+    Rotation("y", phi_L, -1, +1, "about y'_L by φ_L, negative for the left wheel, positive for the right"),
+    Rotation("x", theta_oa, -1, +1, "about x_L by θ_oa (arm to the x_L y'_L plane), negative left, positive right"),
+)
+UPPER_ARM = (
+    Rotation("z", theta_U, +1, -1, "the same rotations for the upper arm: about z by θ_U"),
+    Rotation("y", phi_U, -1, +1, "about y'_U by φ_U"),
+    Rotation("x", theta_bc, -1, +1, "about x_U by θ_bc"),
+)
+WHEEL = (
+    Rotation("z", alpha, +1, +1, "about z by the steer angle α, positive (left steer positive for both wheels)"),
+    Rotation("x", sigma, -1, +1, "about x_r by the camber angle σ (top outward positive), negative left, positive right"),
+)
+KINGPIN = (
+    Rotation("x", lam, +1, -1, "about x by the kingpin inclination λ, positive left, negative right"),
+    Rotation("y", theta_K, -1, +1, "about y_K by θ_K, negative left, positive right, giving the caster γ"),
+)
+
+
+def road_frame():
+    """(1) body -> road frame x_R y_R z_R."""
+    return reduce_side_matrix(compose(ROAD))
+
+
+def lower_arm_frame():
+    """(2) body -> lower-arm frame x_L y_L z_L."""
+    return reduce_side_matrix(compose(LOWER_ARM))
+
+
+def upper_arm_frame():
+    """(3) body -> upper-arm frame x_U y_U z_U."""
+    return reduce_side_matrix(compose(UPPER_ARM))
+
+
+def wheel_frame():
+    """(4) body -> wheel frame x_r y_r z_r."""
+    return reduce_side_matrix(compose(WHEEL))
+
+
+def kingpin_frame():
+    """(6) body -> kingpin frame x_K y_K z_K, in terms of λ and θ_K."""
+    return reduce_side_matrix(compose(KINGPIN))
+
+
+def kingpin_axis():
+    """Unit vector of the kingpin (z_K) in body coordinates: the third row of (6)."""
+    return kingpin_frame()[2, :].T
+
+
+def caster_of(theta_K_, lam_):
+    """Caster γ of Fig. 4: the kingpin's inclination from z seen in side view (xz plane), top rearward positive."""
+    k = kingpin_axis().subs({theta_K: theta_K_, lam: lam_})
+    return sympy.atan2(-k[0], k[2])
+
+
+def kpi_of(theta_K_, lam_):
+    """Kingpin inclination seen in front view (yz plane), top inward positive."""
+    k = kingpin_axis().subs({theta_K: theta_K_, lam: lam_})
+    return sympy.atan2(-k[1], k[2])
+
+
+def kingpin_theta_K():
+    """(5) θ_K from caster γ and inclination λ: solve caster_of(θ_K, λ) = γ.
+
+    With the kingpin axis (-sin θ_K, -sin λ cos θ_K, cos λ cos θ_K),
+    tan γ = sin θ_K / (cos λ cos θ_K), so tan θ_K = tan γ cos λ; written
+    in two-argument form, valid for |γ| < 90° and |λ| < 90°.
+    """
+    return sympy.atan2(sympy.sin(gamma) * sympy.cos(lam), sympy.cos(gamma))
+
+
+def wheel_from_road():
+    """(7) road -> wheel frame, (m_r)(m_R)^{-1}, using the inverse = transpose of (1)."""
+    return reduce_side_matrix(wheel_frame() * road_frame().T)

@@ -1,0 +1,1681 @@
+"""Every symbol of Irie & Ueda (1967), once.
+
+Irie, T. and Ueda, Y., "On the Motion of the Body-Wheel System of the
+Automobile (I): Mechanics of the Front Wheel System", Hokkaido Univ. Fac. Eng.
+Bulletin 43, 1-28 (1967), hdl 2115/40826.  This table covers sections 2-4.5:
+equations (1)-(67) and the definitions in the text around them.  Section 5
+(block-diagram labels such as [S], [K], [M_a], [R_c]) is out of scope.
+
+What one row is
+---------------
+``PaperSymbol`` holds one quantity of the paper:
+
+* ``name``: the code name, a valid Python identifier, used as the SymPy symbol
+  name (``sym(name)``) and as the kernel argument name.  Names are
+  case-sensitive, as the paper's notation is: ``x_L`` (lower-arm axis
+  coordinate) and ``X_L`` (lower-arm force component) are different rows.
+  A trailing ``_p`` is a prime (``X_L_p`` = X'_L, ``J_W_p`` = J'_W,
+  ``x_e_p`` = x'_e), ``_r`` a wheel-frame (x_r y_r z_r) component, ``_K`` a
+  king-pin-frame component, ``_dot`` / ``_dd`` a first / second time
+  derivative.
+* ``latex``: the canonical LaTeX, i.e. what the paper means after the OCR
+  damage is repaired.  It need not occur verbatim in the OCR file.
+* ``ocr_spellings``: the other LaTeX spellings the OCR text really uses for the
+  same quantity (each one is a verbatim substring of
+  ``shared/paper/irie-ueda-1967.txt``).  A spelling belongs to one row only;
+  where the OCR uses one spelling for two quantities the row it most often
+  means gets it and ``note`` says where it means the other.
+  ``latex_names()`` maps every canonical and OCR spelling to its symbol and
+  raises if two rows claim the same spelling.  A parser must match the
+  longest spelling first (``\\theta`` is a prefix of ``\\theta_K``,
+  ``d''`` of ``d'''``, ``x'_e`` of ``x'_e(T)``).
+* ``unit``: SI, angles in rad ("1" = dimensionless).  Weights are forces (N).
+* ``section``: the paper section where the quantity is defined.
+* ``equations``: the equation numbers whose display contains the symbol under
+  any of its spellings (including displays where the OCR prints it with
+  another row's spelling, e.g. l_U for l_GH in (52), (53)), plus the equation
+  a sentence right before sets up (x_{k(r)}, x'_{e(r)} before (37); x_k
+  before (47)).  An empty tuple means the symbol appears only in the running
+  text or a figure (intermediate axes, ξ η ζ axes, α_P, ...).  Unnumbered
+  display lines are counted with the equation they belong to: the matrices
+  after (1)-(4), (6), (7) and the definition of u with that equation; the
+  plane equations after (10), Γ_K and κ_K with (11); the magnitude line of
+  M_α with (41) and its component lines with (42); the wheel-plane lines
+  before (43) with (43); the magnitude line of M_ψ with (44); Γ with (48).
+* ``parity``: the mirror parity, below.
+* ``note``: OCR confusions, ambiguities and conventions a later reader needs.
+
+Frames and the side sign
+------------------------
+Each side has its own body frame xyz: origin at that side's lower-arm pivot
+O, x forward, y OUTWARD, z up; the right side's frame is the mirror image of
+the left side's.  u(l, r) = +1 for the left wheel and -1 for the right wheel.
+The other frames (road x_R y_R z_R, lower arm x_L y_L z_L, upper arm
+x_U y_U z_U, wheel x_r y_r z_r, king-pin x_K y_K z_K) are built from xyz by the
+elementary rotations the text of section 2 describes, per side.
+
+Mirror parity
+-------------
+Take a state and its mirror image (reflection in the vehicle's longitudinal
+centre plane, which swaps the left and the right front-wheel systems).  A
+quantity is
+
+* ``"even"`` if it takes the same value on the mirrored side, expressed in
+  that side's own frame: per-side geometry (camber sigma, top outward positive
+  on both sides; king-pin inclination lam; caster gamma; theta_K; the arm
+  angles theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc; eps; all lengths;
+  own-frame coordinates of points; pitch phi, the rotation about the lateral
+  axis, which is the mirror normal); the own-frame components of a polar
+  vector (displacement, acceleration, force) are even too;
+* ``"odd"`` if it changes sign: body-common quantities described the same way
+  for both wheels about a forward or vertical axis (steer angle alpha, left
+  turn positive on both wheels; roll psi; yaw angle and yaw rate; body side
+  slip beta; ...), and the quantities the paper measures with one physical
+  sense on both sides (alpha_R, alpha_K, theta_W, beta_F, the cornering force
+  C and the camber thrust S_C, both positive towards the vehicle's left; the
+  wheel rotation angles phi*_x, phi*_y, phi*_z of (40));
+* ``"sign"`` for u itself (u -> -u);
+* ``"unknown"`` where the paper does not settle it yet (reaction forces and
+  moments, which are unknowns of the balance equations, and the quantities of
+  the lost equations (45)-(46)); ``note`` then says which parity the printed
+  equations suggest and why, for later tests to confirm.
+
+A rule that follows from the text and that the classification here obeys: an
+angle whose rotation the text gives with a side-dependent direction ("左輪系で
+負、右輪系で正" and the like) enters the printed matrices without u and is
+even; an angle rotated "in the same direction for both wheels" enters with u
+(u sin alpha, u sin psi) and is odd.  Every printed transformation matrix is
+therefore even.  A mirror check replaces u by -u and every odd symbol x by -x
+and expects each printed formula to come back with its left-hand side's
+parity.
+
+Known OCR damage (details in the rows' notes)
+---------------------------------------------
+* wheel-frame subscript (r) printed (T) or (x); upper-arm subscript U printed V;
+* \\chi for the king-pin inclination \\lambda (134 times);
+* \\phi for the roll angle \\psi (in (23), and M_\\phi for M_\\psi), while the
+  pitch is \\varphi; in (12), (14) the bare \\phi is ambiguous (see ``psi``);
+  conversely \\psi is printed where \\varphi is meant in (33), (34);
+* \\mathcal{A} (and "\\Delta u") for the tyre deformations \\Delta_u,
+  \\Delta_v; k_{T_u}, k_{rw}, k_{rv} for the tyre stiffnesses;
+* r_c for r_e; x'_c, y'_c for x'_e, y'_e; l_s for l_S; l_p / l_r for
+  l_P / l_L; F_L for F_I; \\theta_{bo} for \\theta_{bc}; \\theta_B for
+  \\theta_L;
+* l_U is printed both for the upper-arm length BC and for the knuckle-arm
+  length GH, which (54) prints l_H; the knuckle-arm length is the one row
+  ``l_GH`` (there is no separate ``l_H`` row);
+* the ξ/ζ components of (41) are both printed "z"; the LHS angle subscripts of
+  (37)-(39) are damaged; (45), (46) and part of the text around (44) are lost.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import sympy
+
+
+@dataclass(frozen=True)
+class PaperSymbol:
+    name: str
+    latex: str
+    meaning: str
+    unit: str
+    parity: str
+    section: str
+    equations: tuple[int, ...]
+    ocr_spellings: tuple[str, ...] = ()
+    real: bool = True
+    note: str = ""
+
+
+_PARITIES = ("even", "odd", "sign", "unknown")
+_SECTIONS = ("2", "3", "4.1", "4.2", "4.3", "4.4", "4.5")
+
+# Notes reused by several rows.
+_R_SUBSCRIPT = ("OCR prints the wheel-frame subscript (r) as (T) (and sometimes (x)) "
+                "in (24)-(26), (33)-(39), (43), (48)-(54).")
+_V_FOR_U = "OCR prints the upper-arm subscript U as V in (3), (49)-(51) and the text after (3)."
+_REACTION_EVEN = ("Reaction (unknown of the balance equations), so the text does not fix its "
+                  "parity; own-frame component of a force, and every printed term of "
+                  "{eqs} is even when it is even, so expected 'even'.")
+
+SYMBOLS: tuple[PaperSymbol, ...] = (
+    # ------------------------------------------------------------------
+    # Section 2: coordinate systems and their transformations, (1)-(7)
+    # ------------------------------------------------------------------
+    PaperSymbol(
+        "u", r"u(l, r)",
+        "Side sign: +1 for the left-wheel system, -1 for the right-wheel system "
+        "(definition after (1)).",
+        "1", "sign", "2",
+        (1, 4, 7, 8, 9, 10, 11, 12, 14, 23, 24, 25, 26, 27, 28, 30, 31, 32, 33, 35, 36,
+         37, 38, 39, 40, 41, 42, 43, 44, 47, 48, 49, 50, 51, 52, 53, 54, 65),
+        ocr_spellings=(r"u(l,r)",),
+        note="Printed 'u(l, r)' (once 'u(l,r)' in (12), (14)); '-2u(l, r)' in Gamma_K of (11). "
+             "A parser must not read 'u (...)' after a symbol as a function call.",
+    ),
+    PaperSymbol(
+        "x", "x",
+        "Body frame coordinate along x (forward); frame fixed in the body, origin at the "
+        "lower-arm pivot O of each side (section 2, 車体座標系).",
+        "m", "even", "2", (1, 2, 3, 4, 6, 11),
+    ),
+    PaperSymbol(
+        "y", "y",
+        "Body frame coordinate along y (outward on both sides).",
+        "m", "even", "2", (1, 2, 3, 4, 6, 11),
+    ),
+    PaperSymbol(
+        "z", "z",
+        "Body frame coordinate along z (up).",
+        "m", "even", "2", (1, 2, 3, 4, 6, 11),
+    ),
+    PaperSymbol(
+        "x_R", "x_R",
+        "Road frame coordinate x_R (路面座標系): xyz turned about y by the pitch phi, then "
+        "about x_R by the roll psi (1).",
+        "m", "even", "2", (1, 7),
+    ),
+    PaperSymbol(
+        "y_R", "y_R", "Road frame coordinate y_R (1).", "m", "even", "2", (1, 7),
+    ),
+    PaperSymbol(
+        "z_R", "z_R",
+        "Road frame coordinate z_R, normal to the road (1); the road reaction N acts along it.",
+        "m", "even", "2", (1, 7),
+    ),
+    PaperSymbol(
+        "z_R_p", "z'_R",
+        "Intermediate axis z'_R of the frame x_R y_R z'_R obtained from xyz by the pitch "
+        "rotation alone (text before (1)).",
+        "m", "even", "2", (),
+    ),
+    PaperSymbol(
+        "phi", r"\varphi",
+        "Pitch angle of the body: rotation of xyz about y (negative for the left, positive for "
+        "the right wheel system as the text describes it) that starts the road frame (1).",
+        "rad", "even", "2",
+        (1, 7, 8, 9, 12, 14, 23, 24, 25, 26, 27, 28, 31, 32, 33, 34, 35, 36, 37, 38, 39),
+        note="The OCR prints pitch as \\varphi almost everywhere.  The bare \\phi is given to "
+             "psi (it means roll in (23)); in (12), (14) the bare \\phi may be pitch: the text "
+             "before (12) has the longitudinal yaw-velocity term u(c+y'_e)θ̇ cos φ (cos ψ on "
+             "the lateral term), so the denominator of (12) and (14) would be cos φ; "
+             "physically one may expect the reverse (x-distance foreshortened by pitch).  "
+             "Conversely \\psi is printed for \\varphi in 'cos α cos ψ' of (33) and (34) "
+             "(compare (24), (25), (31)).  Mirror 'even': the matrix (m_R) carries no u on φ.",
+    ),
+    PaperSymbol(
+        "psi", r"\psi",
+        "Roll angle of the body: rotation about x_R in the negative direction for both wheel "
+        "systems, completing the road frame (1).",
+        "rad", "odd", "2",
+        (1, 7, 8, 9, 12, 14, 23, 24, 25, 26, 27, 28, 31, 32, 33, 34, 35, 36, 37, 38, 39, 67),
+        ocr_spellings=(r"\phi",),
+        note="Bare \\phi means roll ψ in (23) (8 times; compare the third column of (7)). "
+             "In (12) and (14) the bare \\phi (3 times) is ambiguous: the text before (12) "
+             "writes (a+x'_e)θ̇ cos ψ for the lateral and u(c+y'_e)θ̇ cos φ for the "
+             "longitudinal yaw-velocity component, so the numerator of (12) would carry ψ and "
+             "the denominators of (12), (14) the pitch φ; a parser mapping \\phi to ψ must "
+             "treat (12), (14) by hand.  Note that \\psi is also printed where pitch \\varphi "
+             "is meant in (33), (34) ('cos α cos ψ').",
+    ),
+    PaperSymbol(
+        "m_R", "m_R",
+        "3x3 transformation matrix (m_R) from xyz to the road frame x_R y_R z_R (1).",
+        "1", "even", "2", (1, 7),
+        note="A matrix, not a scalar: the model builds it as sympy.Matrix; sym('m_R') is only "
+             "a name placeholder.  Even: its entries use u only in u sin ψ (ψ odd).",
+    ),
+    PaperSymbol(
+        "x_L", "x_L",
+        "Lower-arm frame coordinate along x_L, the lower-arm rotation axis L (2).",
+        "m", "even", "2", (2,),
+        note="The text also names the directions (x_L), (y_L), (z_L) in the headings of "
+             "(55)-(59).",
+    ),
+    PaperSymbol(
+        "y_L", "y_L",
+        "Lower-arm frame coordinate along y_L, the direction of the lower arm OA (2).",
+        "m", "even", "2", (2,),
+    ),
+    PaperSymbol(
+        "z_L", "z_L",
+        "Lower-arm frame coordinate along z_L, normal to the arm and to its rotation axis (2).",
+        "m", "even", "2", (2,),
+    ),
+    PaperSymbol(
+        "x_L_p", "x'_L",
+        "Intermediate axis x'_L of x'_L y'_L z, obtained from xyz by the rotation θ_L about z "
+        "(text before (2)).",
+        "m", "even", "2", (),
+    ),
+    PaperSymbol(
+        "y_L_p", "y'_L",
+        "Intermediate axis y'_L (after the θ_L rotation; the φ_L rotation is about it); the "
+        "x_L y'_L plane is the reference plane of θ_oa (text before (2), (16)).",
+        "m", "even", "2", (),
+    ),
+    PaperSymbol(
+        "z_L_p", "z'_L",
+        "Intermediate axis z'_L of x_L y'_L z'_L, after the φ_L rotation (text before (2)).",
+        "m", "even", "2", (),
+    ),
+    PaperSymbol(
+        "theta_L", r"\theta_L",
+        "First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the "
+        "left, negative for the right wheel system) giving x'_L y'_L z; the angle between the "
+        "projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2).",
+        "rad", "even", "2", (2, 16, 49, 50, 51, 55, 56, 57, 58, 59),
+        ocr_spellings=(r"\theta_B",),
+        note="The relation after (2) is printed tan φ_L = tan φ'_L cos θ_B; by the upper-arm "
+             "analogue tan φ_U = tan φ'_U cos θ_U (text after (3)) and by the geometry of the "
+             "side view (tan φ' = tan φ / cos θ) θ_B is θ_L (OCR damage, not a new angle).  "
+             "The paper states the geometric meaning only for θ_U; it is carried over to θ_L.",
+    ),
+    PaperSymbol(
+        "phi_L", r"\phi_L",
+        "Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, "
+        "positive for the right wheel system) that brings x'_L onto the lower-arm rotation "
+        "axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text "
+        "after (2), Fig. 3).",
+        "rad", "even", "2", (2, 16, 49, 50, 51, 55, 56, 57, 58, 59),
+        note="The paper spells the arm angles with \\phi (ϕ), distinct from the pitch \\varphi.",
+    ),
+    PaperSymbol(
+        "phi_L_p", r"\phi'_L",
+        "Side-view angle of the lower-arm rotation axis L (Fig. 3): inclination of the "
+        "projection of L on the xz plane; tan φ_L = tan φ'_L cos θ_L (text after (2)).",
+        "rad", "even", "2", (),
+    ),
+    PaperSymbol(
+        "theta_oa", r"\theta_{oa}",
+        "Third Euler angle of the lower-arm frame: the angle between the lower arm OA and the "
+        "x_L y'_L plane, a rotation about x_L (negative for the left, positive for the right "
+        "wheel system) (2); computed by (16).",
+        "rad", "even", "2", (2, 16, 49, 50, 51, 56, 57, 58),
+    ),
+    PaperSymbol(
+        "m_L", "m_L",
+        "3x3 transformation matrix (m_L) from xyz to the lower-arm frame (2).",
+        "1", "even", "2", (2,),
+        note="A matrix, not a scalar (see m_R).",
+    ),
+    PaperSymbol(
+        "x_U", "x_U",
+        "Upper-arm frame coordinate along x_U, the upper-arm rotation axis U (3).",
+        "m", "even", "2", (3,),
+        ocr_spellings=("x_V",),
+        note=_V_FOR_U,
+    ),
+    PaperSymbol(
+        "y_U", "y_U",
+        "Upper-arm frame coordinate along y_U, the direction of the upper arm CB (3).",
+        "m", "even", "2", (3,),
+        ocr_spellings=("y_V",),
+        note=_V_FOR_U,
+    ),
+    PaperSymbol(
+        "z_U", "z_U",
+        "Upper-arm frame coordinate along z_U, normal to the upper arm and its axis (3).",
+        "m", "even", "2", (3,),
+        ocr_spellings=("z_V",),
+        note=_V_FOR_U,
+    ),
+    PaperSymbol(
+        "y_U_p", "y'_U",
+        "Intermediate axis y'_U of the upper-arm frame (analogue of y'_L); the x_U y'_U plane is "
+        "the reference plane of θ_bc (text after (3), heading of (17)).",
+        "m", "even", "2", (),
+        ocr_spellings=("y'_V",),
+        note=_V_FOR_U,
+    ),
+    PaperSymbol(
+        "theta_U", r"\theta_U",
+        "Angle between the projection of the upper-arm rotation axis U on the xy plane and the "
+        "x axis (Fig. 2); first Euler angle of the upper-arm frame (3).",
+        "rad", "even", "2", (3, 17, 49, 50, 51, 52, 53),
+        ocr_spellings=(r"\theta_V",),
+        note=_V_FOR_U + "  (17), (52), (53) print θ_U correctly.",
+    ),
+    PaperSymbol(
+        "phi_U", r"\phi_U",
+        "Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm "
+        "frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U "
+        "(text after (3)).",
+        "rad", "even", "2", (3, 17, 49, 50, 51, 52, 53),
+        ocr_spellings=(r"\phi_V",),
+        note=_V_FOR_U,
+    ),
+    PaperSymbol(
+        "phi_U_p", r"\phi'_U",
+        "Side-view angle of the upper-arm rotation axis U (Fig. 3); tan φ_U = tan φ'_U cos θ_U "
+        "(text after (3)).",
+        "rad", "even", "2", (),
+        ocr_spellings=(r"\phi'_V",),
+        note=_V_FOR_U,
+    ),
+    PaperSymbol(
+        "theta_bc", r"\theta_{bc}",
+        "Angle between the upper arm BC and the x_U y'_U plane (analogue of θ_oa): third Euler "
+        "angle of the upper-arm frame (3); computed by (17).",
+        "rad", "even", "2", (3, 17, 49, 50, 51, 52, 53),
+        ocr_spellings=(r"\theta_{bo}",),
+        note="(17) prints its left-hand side as \\theta_{bo}.",
+    ),
+    PaperSymbol(
+        "m_U", "m_U",
+        "3x3 transformation matrix (m_U) from xyz to the upper-arm frame (3).",
+        "1", "even", "2", (3,),
+        ocr_spellings=("m_V",),
+        note="A matrix, not a scalar (see m_R).  " + _V_FOR_U,
+    ),
+    PaperSymbol(
+        "x_r", "x_r",
+        "Wheel frame coordinate along x_r (車輪座標系): xyz turned about z by the steer angle "
+        "α, then about x_r by the camber σ (4).",
+        "m", "even", "2", (4, 7),
+        ocr_spellings=("x_T",),
+        note="Printed x_T in 'x_T y_T z_T 座標系' before (43) and (48).",
+    ),
+    PaperSymbol(
+        "y_r", "y_r",
+        "Wheel frame coordinate along y_r, the wheel spin axis (wheel plane y_r = const., text "
+        "before (8)).",
+        "m", "even", "2", (4, 7),
+        ocr_spellings=("y_T",),
+        note="Printed y_T before (43) and (48).",
+    ),
+    PaperSymbol(
+        "z_r", "z_r",
+        "Wheel frame coordinate along z_r, in the wheel plane (4).",
+        "m", "even", "2", (4, 7),
+        ocr_spellings=("z_T",),
+        note="Printed z_T before (43), (48) and in the heading of (39).",
+    ),
+    PaperSymbol(
+        "alpha", r"\alpha",
+        "Steering angle seen from the body frame: rotation of xyz about z in the positive "
+        "direction, left steer positive for both wheels (text before (4)).",
+        "rad", "odd", "2",
+        (4, 7, 8, 9, 11, 23, 24, 25, 26, 27, 28, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40,
+         43, 48, 49, 50, 51, 52, 53, 54),
+        note="Enters the matrices as u sin α.  Fig. 6 plots α against the Pitman-arm angle α_P.",
+    ),
+    PaperSymbol(
+        "sigma", r"\sigma",
+        "Camber angle: rotation about x_r (negative for the left, positive for the right wheel "
+        "system), positive when the top of the wheel leans outward on both sides (4).",
+        "rad", "even", "2",
+        (4, 7, 8, 9, 23, 24, 25, 26, 27, 28, 30, 31, 32, 33, 35, 36, 37, 38, 39, 40, 43, 48,
+         49, 50, 51, 52, 53, 54),
+        note="Camber against the body vertical; σ_R (9) is the camber against the road.",
+    ),
+    PaperSymbol(
+        "m_r", "m_r",
+        "3x3 transformation matrix (m_r) from xyz to the wheel frame (4); (m_r)(m_R)^{-1} "
+        "transforms road to wheel frame (7).",
+        "1", "even", "2", (4, 7),
+        note="A matrix, not a scalar (see m_R).  Case-distinct from m_R.",
+    ),
+    PaperSymbol(
+        "x_K", "x_K",
+        "King-pin frame coordinate along x_K (キングピン座標系) (6).",
+        "m", "even", "2", (6, 11, 43),
+        ocr_spellings=("x_{(K)}",),
+        note="x_{(K)} (subscript (K) = 'in the king-pin frame') is the running x_K coordinate in "
+             "the wheel-plane equations after (10) and before (43).",
+    ),
+    PaperSymbol(
+        "y_K", "y_K",
+        "King-pin frame coordinate along y_K (6).",
+        "m", "even", "2", (6, 11, 43),
+        ocr_spellings=("y_{(K)}",),
+    ),
+    PaperSymbol(
+        "z_K", "z_K",
+        "King-pin frame coordinate along z_K, the king-pin direction AB (6).",
+        "m", "even", "2", (6, 11, 43),
+        ocr_spellings=("z_{(K)}",),
+    ),
+    PaperSymbol(
+        "z_K_p", "z'_K",
+        "Intermediate axis z'_K of x y_K z'_K, obtained from xyz by the λ rotation about x "
+        "(text before (5)).",
+        "m", "even", "2", (),
+    ),
+    PaperSymbol(
+        "lam", r"\lambda",
+        "King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, "
+        "negative for the right wheel system) giving x y_K z'_K (text before (5)).",
+        "rad", "even", "2", (5, 6, 11, 43, 47, 48, 49, 50, 51, 52, 53, 54),
+        ocr_spellings=(r"\chi",),
+        note="OCR prints \\chi for λ 134 times (the plane equations before (11), (43), (47), "
+             "(48), (49)-(54)); λ itself appears in (5), (6), Γ_K and κ_K of (11) and the "
+             "last line of (54).  \\chi is used for nothing else.",
+    ),
+    PaperSymbol(
+        "gamma", r"\gamma",
+        "Caster angle (キャスタ角) of the king-pin; tan θ_K = tan γ cos λ (5), Fig. 4.",
+        "rad", "even", "2", (5,),
+        note="The text before (5) also writes キャスト角 (caster) for the angle produced by the "
+             "θ_K rotation.",
+    ),
+    PaperSymbol(
+        "theta_K", r"\theta_K",
+        "Rotation angle about y_K (negative for the left, positive for the right wheel system) "
+        "that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4.",
+        "rad", "even", "2", (5, 6, 11, 43, 47, 48, 49, 51, 52, 53, 54),
+    ),
+    PaperSymbol(
+        "m_K", "m_K",
+        "3x3 transformation matrix (m_K) from xyz to the king-pin frame (6).",
+        "1", "even", "2", (6,),
+        note="A matrix, not a scalar (see m_R).",
+    ),
+    # ------------------------------------------------------------------
+    # Section 3: geometric relations of the front-wheel system, (8)-(22)
+    # ------------------------------------------------------------------
+    PaperSymbol(
+        "alpha_R", r"\alpha_R",
+        "Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, "
+        "in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road "
+        "(z_R = const.) (8).",
+        "rad", "odd", "3", (8, 15, 26, 27, 28, 33, 34, 35, 36, 37, 38, 39),
+        note="Odd: numerator of (8) odd, denominator even under the mirror.",
+    ),
+    PaperSymbol(
+        "alpha_P", r"\alpha_P",
+        "Pitman-arm rotation angle, the abscissa of Fig. 6 (steer angle α of the left wheel "
+        "against α_P) (text after (8)).",
+        "rad", "odd", "3", (),
+        note="Text/figure only (printed as Unicode α_P in the prose).  Parity: the text says "
+             "the right wheel's curve is Fig. 6 turned 180° about the origin, "
+             "α_right(α_P) = -α_left(-α_P), which is what an odd α_P (one steering input, "
+             "same sign convention as α) gives; the paper states no sign convention.",
+    ),
+    PaperSymbol(
+        "Delta_z_a", r"\Delta z_a",
+        "Vertical displacement of the lower end A of the king-pin (キングピン下端の上下変位), "
+        "the parameter of Figs. 6-10 (text after (8)).",
+        "m", "even", "3", (),
+        note="Text/figure only (printed as Unicode Δz_a).",
+    ),
+    PaperSymbol(
+        "Delta_alpha", r"\Delta\alpha",
+        "Increment of the steering angle (舵角の変化量), Fig. 8 (text after (8)).",
+        "rad", "odd", "3", (),
+        note="Text/figure only.",
+    ),
+    PaperSymbol(
+        "sigma_R", r"\sigma_R",
+        "Ground camber angle (対地キャンバ角): its sine is the projection on z_R of a unit length "
+        "on the wheel spindle (9).",
+        "rad", "even", "3", (9, 40, 65),
+        note="Even: (9) is even under the mirror.",
+    ),
+    PaperSymbol(
+        "lambda_W_K", r"\lambda_{W(K)}",
+        "x_K direction cosine of the wheel spindle, positive direction JK (10), Fig. 11.",
+        "1", "even", "3", (10,),
+    ),
+    PaperSymbol(
+        "mu_W_K", r"\mu_{W(K)}",
+        "y_K direction cosine of the wheel spindle JK (10).",
+        "1", "even", "3", (10,),
+    ),
+    PaperSymbol(
+        "nu_W_K", r"\nu_{W(K)}",
+        "z_K direction cosine of the wheel spindle JK (10).",
+        "1", "even", "3", (10,),
+    ),
+    PaperSymbol(
+        "eps", r"\varepsilon",
+        "Angle between the king-pin and the wheel spindle (10), Fig. 11.",
+        "rad", "even", "3", (10, 11, 42, 43, 47, 48, 52, 53, 54),
+    ),
+    PaperSymbol(
+        "alpha_K", r"\alpha_K",
+        "King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin "
+        "(10), (11), Fig. 13.",
+        "rad", "odd", "3", (10, 11, 43, 47, 48, 52, 53, 54),
+        note="Odd: (11) is odd (numerator and κ_K odd, Γ_K even); α_K is close to α (Fig. 13).  "
+             "(11) prints sqrt(Γ_K tan ε); probably sqrt(Γ_K) tan ε is meant (audit).",
+    ),
+    PaperSymbol(
+        "x_k_K", r"x_{k(K)}",
+        "x_K coordinate of the wheel centre K (end of the spindle JK) in the king-pin frame "
+        "(wheel-plane equation after (10) and before (43)).",
+        "m", "even", "3", (11, 43),
+    ),
+    PaperSymbol(
+        "y_k_K", r"y_{k(K)}",
+        "y_K coordinate of the wheel centre K in the king-pin frame (after (10), before (43)).",
+        "m", "even", "3", (11, 43),
+    ),
+    PaperSymbol(
+        "z_k_K", r"z_{k(K)}",
+        "z_K coordinate of the wheel centre K in the king-pin frame (after (10), before (43)).",
+        "m", "even", "3", (11, 43),
+    ),
+    PaperSymbol(
+        "Gamma_K", r"\Gamma_K",
+        "Auxiliary quantity of the king-pin rotation angle (11).",
+        "1", "even", "3", (11,),
+        note="Printed with a factor cos ε in its first term; to be checked by the audit.",
+    ),
+    PaperSymbol(
+        "kappa_K", r"\kappa_K",
+        "Auxiliary phase angle of the king-pin rotation angle (11).",
+        "rad", "odd", "3", (11,),
+    ),
+    PaperSymbol(
+        "V", "V",
+        "Travelling speed of the body centre of gravity (Fig. 14, text before (12)).",
+        "m/s", "even", "3", (12, 14),
+    ),
+    PaperSymbol(
+        "beta", r"\beta",
+        "Side-slip angle of the body at its centre of gravity (Fig. 14, text before (12)).",
+        "rad", "odd", "3", (12, 14),
+    ),
+    PaperSymbol(
+        "yaw_rate", r"\dot{\theta}",
+        "Yawing angular velocity of the body (車体ヨーイング θ̇), Fig. 14, (12), (14).",
+        "rad/s", "odd", "3", (12, 14),
+    ),
+    PaperSymbol(
+        "a", "a",
+        "Fore-and-aft distance between the body centre of gravity and the front-wheel-system "
+        "origin (lower-arm pivot O) (text before (12)).",
+        "m", "even", "3", (12,),
+    ),
+    PaperSymbol(
+        "c", "c",
+        "Lateral distance between the body centre of gravity and the front-wheel-system origin "
+        "O (text before (12)).",
+        "m", "even", "3", (12, 14, 67),
+    ),
+    PaperSymbol(
+        "x_e_p", "x'_e",
+        "x coordinate, in the wheel system's xyz frame, of the tyre contact centre E' after "
+        "tyre deformation (text before (12); (30)).",
+        "m", "even", "3", (12, 30),
+        ocr_spellings=("x'_c",),
+        note="(12) and the text before it print x'_c (c for e).",
+    ),
+    PaperSymbol(
+        "y_e_p", "y'_e",
+        "y coordinate (xyz) of the deformed tyre contact centre E' (text before (12); (30)).",
+        "m", "even", "3", (12, 14, 30),
+        ocr_spellings=("y'_c",),
+        note="(12), (14) and the text before (12) print y'_c.",
+    ),
+    PaperSymbol(
+        "z_e_p", "z'_e",
+        "z coordinate (xyz) of the deformed tyre contact centre E' (30).",
+        "m", "even", "4.1", (30,),
+    ),
+    PaperSymbol(
+        "theta_W", r"\theta_W",
+        "Angle between the body's fore-and-aft direction and the direction of travel of the "
+        "tyre contact centre (12), Fig. 14.",
+        "rad", "odd", "3", (12, 14, 15, 24, 25, 27, 28, 31, 32, 34, 35, 36, 37, 38, 39),
+    ),
+    PaperSymbol(
+        "omega", r"\omega",
+        "Wheel rotation angular velocity (車輪回転角速度) (13).",
+        "rad/s", "even", "3", (13, 40, 42),
+        note="Positive for forward rolling on both wheels (V_F = ω r_e cos β_F > 0).  The paper's "
+             "wheel angle rate about y is φ̇*_y = u ω (40).",
+    ),
+    PaperSymbol(
+        "V_F", "V_F",
+        "Speed at the tyre contact centre (13), given by (14).",
+        "m/s", "even", "3", (13, 14, 34, 35, 36),
+    ),
+    PaperSymbol(
+        "r_e", "r_e",
+        "Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29).",
+        "m", "even", "4.1", (13, 29, 37, 38),
+        ocr_spellings=("r_c",),
+        note="(13) and the text after it print r_c; defined in (29) ('後述').",
+    ),
+    PaperSymbol(
+        "beta_F", r"\beta_F",
+        "Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14.",
+        "rad", "odd", "3", (13, 15, 63, 64),
+        note="(64) raises β_F to the power n: R even needs |β_F|^n or an even n.",
+    ),
+    PaperSymbol(
+        "x_a", "x_a",
+        "x coordinate of the outer end A of the lower arm (ball joint, lower end of the "
+        "king-pin) (16).",
+        "m", "even", "3", (16, 22),
+    ),
+    PaperSymbol(
+        "y_a", "y_a", "y coordinate of the lower ball joint A (16).", "m", "even", "3", (16, 22),
+    ),
+    PaperSymbol(
+        "z_a", "z_a", "z coordinate of the lower ball joint A (16).", "m", "even", "3", (16, 22),
+    ),
+    PaperSymbol(
+        "l_L", "l_L",
+        "Length of the lower arm OA (16).",
+        "m", "even", "3", (16, 22, 58, 59),
+        ocr_spellings=("l_r",),
+        note="(22) prints l_p / l_r; the text says 'the ratio of OP to the arm length', so l_r "
+             "is l_L.",
+    ),
+    PaperSymbol(
+        "x_b", "x_b",
+        "x coordinate of the outer end B of the upper arm (upper ball joint, upper end of the "
+        "king-pin) (17).",
+        "m", "even", "3", (17,),
+    ),
+    PaperSymbol(
+        "y_b", "y_b", "y coordinate of the upper ball joint B (17).", "m", "even", "3", (17,),
+    ),
+    PaperSymbol(
+        "z_b", "z_b", "z coordinate of the upper ball joint B (17).", "m", "even", "3", (17,),
+    ),
+    PaperSymbol(
+        "x_c", "x_c",
+        "x coordinate of the rotation centre C (pivot) of the upper arm (17).",
+        "m", "even", "3", (17,),
+        note="Not the OCR's x'_c of (12), which is x'_e.",
+    ),
+    PaperSymbol(
+        "y_c", "y_c", "y coordinate of the upper-arm pivot C (17).", "m", "even", "3", (17,),
+        note="Not the OCR's y'_c of (12), (14), which is y'_e.",
+    ),
+    PaperSymbol(
+        "z_c", "z_c", "z coordinate of the upper-arm pivot C (17).", "m", "even", "3", (17,),
+    ),
+    PaperSymbol(
+        "l_U", "l_U",
+        "Length of the upper arm BC (17), (62).",
+        "m", "even", "3", (17, 62),
+        note="The OCR (or the paper) also prints l_U for the knuckle-arm length GH in (52), "
+             "(53) and in the list after (54) ('l_J, l_K, l_U, l_G, l_B はそれぞれ AJ, JK, GH, "
+             "AG, AB の長さ'); that quantity is the row l_GH (l_H in (54)).  A parser must "
+             "map l_U to l_GH in (52), (53).",
+    ),
+    PaperSymbol(
+        "lambda_I", r"\lambda_I",
+        "x direction cosine of the tie rod, positive direction HI (18).",
+        "1", "even", "3", (18, 49, 51, 52, 53, 54),
+    ),
+    PaperSymbol(
+        "mu_I", r"\mu_I", "y direction cosine of the tie rod HI (18).",
+        "1", "even", "3", (18, 49, 50, 51, 52, 53, 54),
+    ),
+    PaperSymbol(
+        "nu_I", r"\nu_I", "z direction cosine of the tie rod HI (18).",
+        "1", "even", "3", (18, 49, 50, 51, 52, 53, 54),
+    ),
+    PaperSymbol(
+        "x_h", "x_h",
+        "x coordinate of the tie-rod end H on the knuckle arm GH (18).",
+        "m", "even", "3", (18,),
+    ),
+    PaperSymbol("y_h", "y_h", "y coordinate of the tie-rod end H (18).", "m", "even", "3", (18,)),
+    PaperSymbol("z_h", "z_h", "z coordinate of the tie-rod end H (18).", "m", "even", "3", (18,)),
+    PaperSymbol(
+        "x_i", "x_i",
+        "x coordinate of the inner tie-rod end I, driven by the steering linkage along a path "
+        "constrained in the body (text of section 2, (18)).",
+        "m", "even", "3", (18,),
+        note="Moves with the steering input; even (the mirrored state has the mirrored "
+             "steering input, so the own-frame coordinates agree).",
+    ),
+    PaperSymbol("y_i", "y_i", "y coordinate of the inner tie-rod end I (18).", "m", "even", "3",
+                (18,)),
+    PaperSymbol("z_i", "z_i", "z coordinate of the inner tie-rod end I (18).", "m", "even", "3",
+                (18,)),
+    PaperSymbol(
+        "l_I", "l_I", "Length of the tie rod HI (18).", "m", "even", "3", (18,),
+    ),
+    PaperSymbol(
+        "lambda_S", r"\lambda_S",
+        "x direction cosine of the shock absorber / suspension spring PQ, positive direction PQ "
+        "(19).",
+        "1", "even", "3", (19, 55, 56, 57, 58, 59),
+    ),
+    PaperSymbol(
+        "mu_S", r"\mu_S", "y direction cosine of the shock absorber PQ (19).",
+        "1", "even", "3", (19, 55, 56, 57, 58, 59),
+    ),
+    PaperSymbol(
+        "nu_S", r"\nu_S", "z direction cosine of the shock absorber PQ (19).",
+        "1", "even", "3", (19, 55, 56, 57, 58, 59),
+    ),
+    PaperSymbol(
+        "x_p", "x_p",
+        "x coordinate of the lower end P of the shock absorber (spring seat on the lower arm, "
+        "moves with the arm) (19).",
+        "m", "even", "3", (19, 20, 22),
+    ),
+    PaperSymbol("y_p", "y_p", "y coordinate of the spring seat P on the lower arm (19).",
+                "m", "even", "3", (19, 20, 22)),
+    PaperSymbol("z_p", "z_p", "z coordinate of the spring seat P on the lower arm (19).",
+                "m", "even", "3", (19, 20, 22)),
+    PaperSymbol(
+        "x_q", "x_q",
+        "x coordinate of the upper end Q of the shock absorber, fixed in the body (19).",
+        "m", "even", "3", (19, 20),
+    ),
+    PaperSymbol("y_q", "y_q", "y coordinate of the body-side end Q of the shock absorber (19).",
+                "m", "even", "3", (19, 20)),
+    PaperSymbol("z_q", "z_q", "z coordinate of the body-side end Q of the shock absorber (19).",
+                "m", "even", "3", (19, 20)),
+    PaperSymbol(
+        "l_s", "l_S",
+        "Length of the shock absorber PQ (suspension spring length, 懸架ばね長) (19), (20).",
+        "m", "even", "3", (19, 20, 21),
+        ocr_spellings=("l_s",),
+        note="(19) and the text print l_S, (20) and (21) print l_s; one quantity.",
+    ),
+    PaperSymbol(
+        "l_s0", r"l_{S(0)}",
+        "Free (natural) length of the suspension spring (自然長 l_{s(0)}) (21).",
+        "m", "even", "3", (21,),
+        ocr_spellings=(r"l_{s(0)}",),
+        note="Printed l_{s(0)}; canonical spelled with S to match l_S.",
+    ),
+    PaperSymbol(
+        "delta", r"\delta",
+        "Deflection of the suspension spring, δ = l_{S(0)} - l_S, positive in compression (21).",
+        "m", "even", "3", (21, 66),
+    ),
+    PaperSymbol(
+        "l_P", "l_P",
+        "Length OP from the lower-arm pivot O to the spring seat P; x_p/x_a = l_P/l_L (22).",
+        "m", "even", "3", (22, 58, 59),
+        ocr_spellings=("l_p",),
+        note="(22) prints l_p / l_r (= l_P / l_L); (58), (59) print l_P.",
+    ),
+    # ------------------------------------------------------------------
+    # Section 4.1: equations of motion of the wheel, (23)-(40)
+    # ------------------------------------------------------------------
+    PaperSymbol(
+        "N", "N",
+        "Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)).",
+        "N", "even", "4.1", (23, 27, 28, 34, 35, 36, 37, 38, 39, 64),
+    ),
+    PaperSymbol(
+        "C_force", "C",
+        "Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F "
+        "(63).",
+        "N", "odd", "4.1", (24, 27, 28, 34, 35, 36, 37, 38, 39, 63),
+        note="By (24) its road-frame direction is (-sin θ_W, u cos θ_W, 0): in the road plane, "
+             "normal to the contact centre's travel, positive towards the vehicle's left on "
+             "both wheels; odd, as C = K_F β_F (63) confirms.  (24), (25) are printed '(at E'')' "
+             "but (37)-(39) put C and R at distance d''' (E''').  Code name avoids the point C "
+             "(x_c, y_c, z_c).",
+    ),
+    PaperSymbol(
+        "R_force", "R",
+        "Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64).",
+        "N", "even", "4.1", (25, 27, 28, 34, 35, 36, 37, 38, 39, 64),
+        note="By (25) its road-frame direction is -(cos θ_W, u sin θ_W, 0), against the travel "
+             "of the contact centre; even.  (64) is even only with |β_F|^n or an even n.",
+    ),
+    PaperSymbol(
+        "S_C", "S_C",
+        "Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R "
+        "(65).",
+        "N", "odd", "4.1", (26, 27, 28, 34, 35, 36, 37, 38, 39, 65),
+        note="By (26) its road-frame direction is (-sin α_R, u cos α_R, 0), normal to the wheel "
+             "heading, positive towards the vehicle's left; odd, as (65) confirms.",
+    ),
+    PaperSymbol(
+        "X_r", "X_r",
+        "x_r component of the force acting on the wheel centre from the wheel spindle (text "
+        "before (23); (34)).",
+        "N", "unknown", "4.1", (34, 49, 50, 51, 52, 53, 54),
+        ocr_spellings=("X_T",),
+        note=_REACTION_EVEN.format(eqs="(34), (49)-(51)") + "  Printed X_T in (49)-(54), where "
+             "the king-pin part receives -X_r.",
+    ),
+    PaperSymbol(
+        "Y_r", "Y_r",
+        "y_r component of the force acting on the wheel centre from the wheel spindle (35).",
+        "N", "unknown", "4.1", (35, 49, 50, 51, 52, 53),
+        ocr_spellings=("Y_T",),
+        note=_REACTION_EVEN.format(eqs="(35), (49)-(51)") + "  Printed Y_T in (49)-(53).",
+    ),
+    PaperSymbol(
+        "Z_r", "Z_r",
+        "z_r component of the force acting on the wheel centre from the wheel spindle (36).",
+        "N", "unknown", "4.1", (36, 49, 50, 51, 52, 53, 54),
+        ocr_spellings=("Z_T",),
+        note=_REACTION_EVEN.format(eqs="(36), (49)-(51)") + "  Printed Z_T in (49)-(54).",
+    ),
+    PaperSymbol(
+        "N_x_r", r"N_{x(r)}", "x_r component of the road reaction N (23).",
+        "N", "even", "4.1", (23,),
+    ),
+    PaperSymbol(
+        "N_y_r", r"N_{y(r)}", "y_r component of the road reaction N (23).",
+        "N", "even", "4.1", (23,),
+    ),
+    PaperSymbol(
+        "N_z_r", r"N_{z(r)}", "z_r component of the road reaction N (23).",
+        "N", "even", "4.1", (23,),
+    ),
+    PaperSymbol(
+        "C_x_r", r"C_{x(r)}", "x_r component of the cornering force C (24).",
+        "N", "even", "4.1", (24,), ocr_spellings=(r"C_{x(T)}",), note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "C_y_r", r"C_{y(r)}", "y_r component of the cornering force C (24).",
+        "N", "even", "4.1", (24,), ocr_spellings=(r"C_{y(T)}",), note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "C_z_r", r"C_{z(r)}", "z_r component of the cornering force C (24).",
+        "N", "even", "4.1", (24,), ocr_spellings=(r"C_{z(T)}",), note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "R_x_r", r"R_{x(r)}", "x_r component of the road resistance R (25).",
+        "N", "even", "4.1", (25,), ocr_spellings=(r"R_{x(T)}",), note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "R_y_r", r"R_{y(r)}", "y_r component of the road resistance R (25).",
+        "N", "even", "4.1", (25,), ocr_spellings=(r"R_{y(T)}",), note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "R_z_r", r"R_{z(r)}", "z_r component of the road resistance R (25).",
+        "N", "even", "4.1", (25,), ocr_spellings=(r"R_{z(T)}",), note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "S_C_x_r", r"S_{Cx(r)}", "x_r component of the camber thrust S_C (26).",
+        "N", "even", "4.1", (26,), ocr_spellings=(r"S_{C_x(T)}",), note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "S_C_y_r", r"S_{Cy(r)}", "y_r component of the camber thrust S_C (26).",
+        "N", "even", "4.1", (26,), ocr_spellings=(r"S_{C_y(T)}",), note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "S_C_z_r", r"S_{Cz(r)}", "z_r component of the camber thrust S_C (26).",
+        "N", "even", "4.1", (26,), ocr_spellings=(r"S_{C_z(T)}",), note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "Delta_u", r"\Delta_u",
+        "Lateral deformation of the tyre (タイヤの横変形量), along y_r: the y_r force components "
+        "over k_Tu (27).",
+        "m", "even", "4.1", (27, 30, 37, 39),
+        ocr_spellings=(r"\mathcal{A}_u", r"\Delta u"),
+        note="(27) prints \\Delta_u, (30) \\mathcal{A}_u, (37)-(39) '\\Delta u' (which a parser "
+             "could read as Δ·u with u the side sign).",
+    ),
+    PaperSymbol(
+        "Delta_v", r"\Delta_v",
+        "Vertical deformation of the tyre (縦変形量), along z_r: the z_r force components over "
+        "k_Tv (28).",
+        "m", "even", "4.1", (28, 29, 30),
+        ocr_spellings=(r"\mathcal{A}_v",),
+        note="Always printed \\mathcal{A}_v.",
+    ),
+    PaperSymbol(
+        "k_Tu", r"k_{Tu}",
+        "Lateral stiffness of the tyre (タイヤの横剛性) (27).",
+        "N/m", "even", "4.1", (27,),
+        ocr_spellings=(r"k_{T_u}", r"k_{rw}"),
+        note="(27) prints k_{T_u}; the definition after (28) prints k_{rw}.",
+    ),
+    PaperSymbol(
+        "k_Tv", r"k_{Tv}",
+        "Vertical stiffness of the tyre (縦剛性) (28).",
+        "N/m", "even", "4.1", (28,),
+        ocr_spellings=(r"k_{rv}",),
+        note="Printed k_{rv} in (28) and in the definition after it.",
+    ),
+    PaperSymbol(
+        "r", "r",
+        "Unloaded radius of the wheel (無荷重時の半径) (29).",
+        "m", "even", "4.1", (29,),
+        note="Not the r of u(l, r) or of the subscript (r).",
+    ),
+    PaperSymbol(
+        "x_e", "x_e",
+        "x coordinate (xyz) of the lowest point E of the wheel, tyre deformation ignored (30).",
+        "m", "even", "4.1", (30,),
+    ),
+    PaperSymbol("y_e", "y_e", "y coordinate (xyz) of the lowest point E of the wheel (30).",
+                "m", "even", "4.1", (30,)),
+    PaperSymbol("z_e", "z_e", "z coordinate (xyz) of the lowest point E of the wheel (30).",
+                "m", "even", "4.1", (30,)),
+    PaperSymbol(
+        "x_e_p_r", r"x'_{e(r)}",
+        "x_r coordinate of the deformed contact centre E' in the wheel frame ((31)-(33), text "
+        "before (37)).",
+        "m", "even", "4.1", (31, 32, 33, 37),
+        ocr_spellings=(r"x'_{e''(r)}", r"x_e'(r)", r"x'_e(T)"),
+        note="Right-hand side of (31) printed x'_{e''(r)}, of (32) x'_{e'''}(r) (that spelling "
+             "is given to x_e3_r, its left-hand side), of (33) x_e'(r); x'_e(T) before (37).",
+    ),
+    PaperSymbol(
+        "y_e_p_r", r"y'_{e(r)}",
+        "y_r coordinate of the deformed contact centre E' in the wheel frame ((31)-(33), text "
+        "before (37)).",
+        "m", "even", "4.1", (31, 32, 33, 37),
+        ocr_spellings=(r"y'_{e''(r)}", r"y_e'(r)", r"y'_e(T)"),
+        note="As x_e_p_r.",
+    ),
+    PaperSymbol(
+        "z_e_p_r", r"z'_{e(r)}",
+        "z_r coordinate of the deformed contact centre E' in the wheel frame ((31)-(33), text "
+        "before (37)).",
+        "m", "even", "4.1", (31, 32, 33, 37),
+        ocr_spellings=(r"z'_{e''(r)}", r"z_e'(r)", r"z'_e(T)"),
+        note="As x_e_p_r.",
+    ),
+    PaperSymbol(
+        "x_e2_r", r"x_{e''(r)}",
+        "x_r coordinate of E'', the point of action of the road reaction N (31), Fig. 16.",
+        "m", "even", "4.1", (31,),
+        ocr_spellings=(r"x'_{e''}(r)",),
+        note="Left-hand side of (31) printed x'_{e''}(r) (extra prime).",
+    ),
+    PaperSymbol(
+        "y_e2_r", r"y_{e''(r)}", "y_r coordinate of E'' (31).", "m", "even", "4.1", (31,),
+        ocr_spellings=(r"y'_{e''}(r)",),
+    ),
+    PaperSymbol(
+        "z_e2_r", r"z_{e''(r)}", "z_r coordinate of E'' (31).", "m", "even", "4.1", (31,),
+        ocr_spellings=(r"z'_{e''}(r)",),
+    ),
+    PaperSymbol(
+        "x_e3_r", r"x_{e'''(r)}",
+        "x_r coordinate of E''', the point of action of the cornering force C and the road "
+        "resistance R (32), Fig. 16.",
+        "m", "even", "4.1", (32,),
+        ocr_spellings=(r"x'_{e'''}(r)",),
+        note="(32) prints x'_{e'''}(r) on BOTH sides; on the right-hand side it means x'_{e(r)} "
+             "(x_e_p_r), which a parser must substitute by hand.",
+    ),
+    PaperSymbol(
+        "y_e3_r", r"y_{e'''(r)}", "y_r coordinate of E''' (32).", "m", "even", "4.1", (32,),
+        ocr_spellings=(r"y'_{e'''}(r)",), note="As x_e3_r.",
+    ),
+    PaperSymbol(
+        "z_e3_r", r"z_{e'''(r)}", "z_r coordinate of E''' (32).", "m", "even", "4.1", (32,),
+        ocr_spellings=(r"z'_{e'''}(r)",), note="As x_e3_r.",
+    ),
+    PaperSymbol(
+        "x_estar_r", r"x_{e^*(r)}",
+        "x_r coordinate of E*, the point of action of the camber thrust S_C (33), Fig. 16.",
+        "m", "even", "4.1", (33,),
+        ocr_spellings=(r"x_e^*(r)",),
+    ),
+    PaperSymbol(
+        "y_estar_r", r"y_{e^*(r)}", "y_r coordinate of E* (33).", "m", "even", "4.1", (33,),
+        ocr_spellings=(r"y_e^*(r)",),
+    ),
+    PaperSymbol(
+        "z_estar_r", r"z_{e^*(r)}", "z_r coordinate of E* (33).", "m", "even", "4.1", (33,),
+        ocr_spellings=(r"z_e^*(r)",),
+    ),
+    PaperSymbol(
+        "d_2", "d''",
+        "Distance on the road from the contact point to E'' (point of action of N) (text after "
+        "(33)); (31) adds it along the contact centre's travel direction.",
+        "m", "even", "4.1", (31, 37, 38, 39),
+        note="The text says 'from the point E', while (31)-(33) add d'', d''', d* to the "
+             "coordinates of E'.  A parser must match d''' before d''.",
+    ),
+    PaperSymbol(
+        "d_3", "d'''",
+        "Distance on the road from the contact point to E''' (point of action of C and R), "
+        "measured backwards along the travel direction (text after (33), (32)).",
+        "m", "even", "4.1", (32, 37, 38, 39),
+    ),
+    PaperSymbol(
+        "d_star", "d^*",
+        "Distance on the road from the contact point to E* (point of action of S_C), along "
+        "the wheel heading α_R (text after (33), (33)).",
+        "m", "even", "4.1", (33, 37, 38, 39),
+    ),
+    PaperSymbol(
+        "W_W", "W_W",
+        "Weight of the wheel (車輪の重量) (34)-(36).",
+        "N", "even", "4.1", (34, 35, 36),
+    ),
+    PaperSymbol(
+        "g", "g", "Acceleration of gravity (34)-(36).", "m/s^2", "even", "4.1", (34, 35, 36),
+    ),
+    PaperSymbol(
+        "rho", r"\rho",
+        "Turning radius at the body centre of gravity (車体重心における旋回半径), taken for the "
+        "wheel centre too (text before (34)).",
+        "m", "odd", "4.1", (34, 35, 36),
+        note="The paper gives no sign convention.  In (34)-(36) the centripetal term "
+             "V_F^2/ρ multiplies the (odd) direction of C while every other term is even, so ρ "
+             "must be signed, positive for a left turn: odd.  |ρ| is the radius.",
+    ),
+    PaperSymbol(
+        "x_k_r_dd", r"\ddot{x}^*_{k(r)}",
+        "Acceleration of the wheel centre of gravity K along the x_r-parallel axis of a "
+        "stationary frame, gravity component included (text after (36); (34)).",
+        "m/s^2", "even", "4.1", (34,),
+        ocr_spellings=(r"\ddot{x}_k^*(r)", r"\ddot{x}_{k(T)}^*"),
+    ),
+    PaperSymbol(
+        "y_k_r_dd", r"\ddot{y}^*_{k(r)}",
+        "Acceleration of the wheel centre of gravity along y_r (stationary frame, gravity "
+        "included) (35).",
+        "m/s^2", "even", "4.1", (35,),
+        ocr_spellings=(r"\ddot{y}_k^*(r)", r"\ddot{y}_{k(T)}^*"),
+    ),
+    PaperSymbol(
+        "z_k_r_dd", r"\ddot{z}^*_{k(r)}",
+        "Acceleration of the wheel centre of gravity along z_r (stationary frame, gravity "
+        "included) (36).",
+        "m/s^2", "even", "4.1", (36,),
+        ocr_spellings=(r"\ddot{z}_k^*(r)", r"\ddot{z}_{k(T)}^*"),
+    ),
+    PaperSymbol(
+        "x_k_r", r"x_{k(r)}",
+        "x_r coordinate of the wheel centre (of gravity) K; x_{k(r)} = x'_{e(r)} (text before "
+        "(37)).",
+        "m", "even", "4.1", (37,),
+        ocr_spellings=(r"x_{k(T)}",),
+        note="Used to write the lever arms of (37)-(39).",
+    ),
+    PaperSymbol(
+        "y_k_r", r"y_{k(r)}", "y_r coordinate of K; y_{k(r)} = y'_{e(r)} (text before (37)).",
+        "m", "even", "4.1", (37,), ocr_spellings=(r"y_{k(T)}",),
+    ),
+    PaperSymbol(
+        "z_k_r", r"z_{k(r)}",
+        "z_r coordinate of K; z_{k(r)} = z'_{e(r)} + r_e (text before (37)).",
+        "m", "even", "4.1", (37,), ocr_spellings=(r"z_{k(T)}",),
+    ),
+    PaperSymbol(
+        "J_W", "J_W",
+        "Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)).",
+        "kg m^2", "even", "4.1", (37, 38, 42),
+        note="(37), about the x_r-parallel axis (perpendicular to the spin axis), prints J_W; "
+             "by the definition J'_W would be expected there, as in (39) (audit).",
+    ),
+    PaperSymbol(
+        "J_W_p", "J'_W",
+        "Moment of inertia of the wheel about an axis through its centre of gravity "
+        "perpendicular to the symmetry axis (text after (39)).",
+        "kg m^2", "even", "4.1", (39, 42),
+    ),
+    PaperSymbol(
+        "phi_star_x", r"\varphi^*_{x(r)}",
+        "Rotation angle of the wheel about the stationary axis through its centre of gravity "
+        "parallel to x_r (text after (39)); φ*_x = -u σ_R (40).",
+        "rad", "odd", "4.1", (40,),
+        ocr_spellings=(r"\varphi_{x(x)}^*",),
+        note="Odd by (40) (σ_R even).  The text after (39) says 'x, y, z axes' with the wheel "
+             "subscript (r) printed (x).  The wheel angles are measured with one physical "
+             "(right-hand, own-axis) sense on both sides, hence odd.",
+    ),
+    PaperSymbol(
+        "phi_star_y", r"\varphi^*_{y(r)}",
+        "Rotation angle of the wheel about the stationary axis through its centre of gravity "
+        "parallel to y_r (the spin axis) (text after (39)); its rate is u ω (40).",
+        "rad", "odd", "4.1", (),
+        ocr_spellings=(r"\varphi_{y(x)}^*",),
+        note="Appears only in the text after (39); (40) gives its rate.",
+    ),
+    PaperSymbol(
+        "phi_star_z", r"\varphi^*_{z(r)}",
+        "Rotation angle of the wheel about the stationary axis through its centre of gravity "
+        "parallel to z_r; φ*_z = tan^{-1}{tan(α + θ)/cos σ} (40).",
+        "rad", "odd", "4.1", (40,),
+        ocr_spellings=(r"\varphi_{z(x)}^*",),
+    ),
+    PaperSymbol(
+        "phi_star_y_dot", r"\dot{\varphi}^*_{y(r)}",
+        "Rate of the wheel rotation angle about the y_r-parallel axis; = u ω (40).",
+        "rad/s", "odd", "4.1", (40,),
+        ocr_spellings=(r"\dot{\varphi}_{y(x)}^*",),
+    ),
+    PaperSymbol(
+        "phi_star_x_dd", r"\ddot{\varphi}^*_{x(r)}",
+        "Angular acceleration of the wheel about the x_r-parallel axis: left-hand side of (37).",
+        "rad/s^2", "odd", "4.1", (37,),
+        note="(37) prints its left-hand side as J_W \\ddot{\\psi}_{z(T)}^* - the same spelling "
+             "as (39)'s, which is given to phi_star_z_dd; a parser must map it here in (37).",
+    ),
+    PaperSymbol(
+        "phi_star_y_dd", r"\ddot{\varphi}^*_{y(r)}",
+        "Angular acceleration of the wheel about the y_r-parallel (spin) axis: left-hand side "
+        "of (38).",
+        "rad/s^2", "odd", "4.1", (38,),
+        ocr_spellings=(r"\ddot{\psi}_{\mathcal{D}}^*(T)",),
+    ),
+    PaperSymbol(
+        "phi_star_z_dd", r"\ddot{\varphi}^*_{z(r)}",
+        "Angular acceleration of the wheel about the z_r-parallel axis: left-hand side of (39).",
+        "rad/s^2", "odd", "4.1", (39,),
+        ocr_spellings=(r"\ddot{\psi}_{z(T)}^*",),
+        note="The same damaged spelling is the left-hand side of (37), where it means "
+             "phi_star_x_dd.",
+    ),
+    PaperSymbol(
+        "theta", r"\theta",
+        "Yaw angle of the body (its rate is the yaw rate θ̇), in φ*_z of (40).",
+        "rad", "odd", "4.1", (40,),
+        note="Not defined in the text; read from (40), where the wheel's heading about the "
+             "vertical is α + θ.",
+    ),
+    PaperSymbol(
+        "M_Wx_r", r"M_{Wx(r)}",
+        "x_r component of the moment acting on the wheel from the wheel spindle (text after "
+        "(40); (37), (52)-(54)).",
+        "N m", "unknown", "4.1", (37, 52, 53, 54),
+        ocr_spellings=(r"M_{Wx(T)}",),
+        note="Reaction, parity not fixed by the text.  It enters (37) as u M_Wx(r) while (37) "
+             "is odd, and (52)-(54) with odd coefficients: expected 'even' (an own-frame "
+             "moment that u turns into the paper's physical sense).  The text after (40) lists "
+             "it as M_{Wz(x)} (the spelling given to M_Wz_r).  Friction and braking torques are "
+             "omitted (text after (40)).",
+    ),
+    PaperSymbol(
+        "M_Wz_r", r"M_{Wz(r)}",
+        "z_r component of the moment acting on the wheel from the wheel spindle (text after "
+        "(40); (39), (52)-(54)).",
+        "N m", "unknown", "4.1", (39, 52, 53, 54),
+        ocr_spellings=(r"M_{Wz(x)}", r"M_{Wz(z)}"),
+        note="Reaction; expected 'even' as M_Wx_r (enters (39) as u M_Wz(r)).  Spelling "
+             "M_{Wz(x)} means this z component in (39) but the x component in the text after "
+             "(40) ('M_{Wz(x)}, M_{Wz(z)} ... の x, z 成分'); the text's M_{Wz(z)} is this one.",
+    ),
+    # ------------------------------------------------------------------
+    # Section 4.2: gyroscopic moments on the front wheel, (41)-(48)
+    # ------------------------------------------------------------------
+    PaperSymbol(
+        "M_a", r"M_\alpha",
+        "Gyroscopic moment due to steering (転舵によるジャイロモーメント), M_α = -u (α̇_K × H_α) "
+        "(41), magnitude (42); positive forward, along η (text after (41)).",
+        "N m", "odd", "4.2", (37, 38, 39, 41, 42),
+        ocr_spellings=("M_a",),
+        note="Printed M_a throughout.  Odd by (42) (α̇_K odd, ω even).  The vector \\vec{M}_a "
+             "of (41) is the same quantity as a vector; not a separate row.",
+    ),
+    PaperSymbol(
+        "alpha_K_dot", r"\dot{\alpha}_K",
+        "Steering angular velocity (転舵速度): rate of the king-pin rotation angle, the vector "
+        "along the king-pin (41), (42).",
+        "rad/s", "odd", "4.2", (41, 42),
+        note="(41) and the text print the vector as \\vec{\\alpha}_K (dot lost); not listed as "
+             "a spelling because it is a vector.",
+    ),
+    PaperSymbol(
+        "alpha_K_dot_xi", r"\dot{\alpha}_{K\xi}",
+        "Component of the steering angular velocity along ξ (in the plane of king-pin and "
+        "spindle, normal to the spindle): α̇_K sin ε (text before (42), Fig. 17).",
+        "rad/s", "odd", "4.2", (41, 42),
+        note="In the magnitude line after (41) both components are printed \\dot{\\alpha}_{Kz}; "
+             "that spelling is given to alpha_K_dot_zeta.",
+    ),
+    PaperSymbol(
+        "alpha_K_dot_zeta", r"\dot{\alpha}_{K\zeta}",
+        "Component of the steering angular velocity along ζ (the spindle direction): "
+        "-α̇_K cos ε (text before (42), Fig. 17).",
+        "rad/s", "odd", "4.2", (41, 42),
+        ocr_spellings=(r"\dot{\alpha}_{Kz}",),
+        note="\\dot{\\alpha}_{Kz} is printed for both the ξ and the ζ component in the magnitude "
+             "line after (41) and the sentence after it; assigned here (z ~ ζ), and it means "
+             "alpha_K_dot_xi in its first occurrence of M_a = u(α̇_Kξ H_αζ - α̇_Kζ H_αξ).",
+    ),
+    PaperSymbol(
+        "H_a_xi", r"H_{\alpha\xi}",
+        "ξ component of the wheel's angular momentum H_α: J'_W α̇_K sin ε (text before (42)).",
+        "N m s", "odd", "4.2", (41, 42),
+        ocr_spellings=(r"H_{a\xi}",),
+        note="See H_a_zeta for the H_{az} spelling.",
+    ),
+    PaperSymbol(
+        "H_a_zeta", r"H_{\alpha\zeta}",
+        "ζ (spindle) component of the wheel's angular momentum H_α: J_W (u ω - α̇_K cos ε) "
+        "(text before (42)).",
+        "N m s", "odd", "4.2", (41, 42),
+        ocr_spellings=(r"H_{a\zeta}", r"H_{az}"),
+        note="H_{az} is printed for both the ξ and the ζ components in the magnitude line after "
+             "(41); assigned here.",
+    ),
+    PaperSymbol(
+        "xi", r"\xi",
+        "Axis ξ: in the plane containing the king-pin and the wheel spindle, normal to the "
+        "spindle (text after (41), Fig. 17).",
+        "m", "even", "4.2", (),
+    ),
+    PaperSymbol(
+        "eta", r"\eta",
+        "Axis η: normal to the ξζ plane, forward; the positive direction of M_α (text after "
+        "(41)).",
+        "m", "even", "4.2", (),
+        note="Only in the text (Unicode η).",
+    ),
+    PaperSymbol(
+        "zeta", r"\zeta",
+        "Axis ζ: along the wheel spindle (text after (41), Fig. 17).",
+        "m", "even", "4.2", (),
+    ),
+    PaperSymbol(
+        "lambda_Ma_r", r"\lambda_{M\alpha(r)}",
+        "x_r direction cosine of the steering gyro moment M_α: that of the line where the "
+        "wheel plane meets the plane through K normal to the king-pin (43).",
+        "1", "even", "4.2", (37, 43),
+        ocr_spellings=(r"\lambda_{Ma(T)}", r"\lambda_{M_a(T)}"),
+        note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "mu_Ma_r", r"\mu_{M\alpha(r)}",
+        "y_r direction cosine of M_α; = 0 (43).",
+        "1", "even", "4.2", (38, 43),
+        ocr_spellings=(r"\mu_{M\alpha(T)}", r"\mu_{M_a(T)}"),
+        note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "nu_Ma_r", r"\nu_{M\alpha(r)}",
+        "z_r direction cosine of M_α (43).",
+        "1", "even", "4.2", (39, 43),
+        ocr_spellings=(r"\nu_{M\alpha(x)}", r"\nu_{M_a(T)}"),
+        note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "M_psi", r"M_\psi",
+        "Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), "
+        "M_ψ = -u (ψ̇ × H_ψ) (44).",
+        "N m", "unknown", "4.2", (37, 38, 39, 44),
+        ocr_spellings=(r"M_\phi",),
+        note="Printed M_\\phi in (37), (39) and the text after (40).  Its magnitude formula "
+             "(45), (46) is lost, so parity is not settled; (37)-(39) (λ_Mψ(r) even) need it "
+             "odd, and a roll-rate × spin product u(ψ̇ H) is odd: expected 'odd'.",
+    ),
+    PaperSymbol(
+        "psi_dot", r"\dot{\psi}",
+        "Rolling angular velocity of the body (ローリング速度), the vector along x of (44).",
+        "rad/s", "odd", "4.2", (44,),
+        note="(44) and the text print the vector as \\vec{\\psi} (dot lost); not listed as a "
+             "spelling because it is a vector.",
+    ),
+    PaperSymbol(
+        "xi_p", r"\xi'",
+        "Axis ξ': in the plane containing the x axis and ζ', normal to ζ', pointing forward "
+        "(text after (44)).",
+        "m", "even", "4.2", (),
+        note="The Unicode prose prints ξ' also where ζ' (spindle direction) is meant: "
+             "'ξ' はホイール・スピンドル方向' should read ζ'.",
+    ),
+    PaperSymbol(
+        "eta_p", r"\eta'",
+        "Axis η': normal to ξ' and ζ', pointing downward (text after (44)).",
+        "m", "even", "4.2", (),
+        note="Only in the text; presumably the positive direction of M_ψ (text lost).",
+    ),
+    PaperSymbol(
+        "zeta_p", r"\zeta'",
+        "Axis ζ': along the wheel spindle (text after (44)).",
+        "m", "even", "4.2", (),
+    ),
+    PaperSymbol(
+        "psi_dot_xi_p", r"\dot{\psi}_{\xi'}",
+        "ξ' component of the roll angular velocity (magnitude line after (44)).",
+        "rad/s", "odd", "4.2", (44,),
+    ),
+    PaperSymbol(
+        "psi_dot_zeta_p", r"\dot{\psi}_{\zeta'}",
+        "ζ' component of the roll angular velocity (magnitude line after (44)).",
+        "rad/s", "odd", "4.2", (44,),
+    ),
+    PaperSymbol(
+        "H_psi_xi_p", r"H_{\psi\xi'}",
+        "ξ' component of the wheel's angular momentum H_ψ (magnitude line after (44)).",
+        "N m s", "unknown", "4.2", (44,),
+        ocr_spellings=(r"H_{\psi_{\xi'}}",),
+        note="Its formula, (45) or (46), is lost; an angular-momentum component in the paper's "
+             "physical sense (like H_αξ) is expected 'odd'.",
+    ),
+    PaperSymbol(
+        "H_psi_zeta_p", r"H_{\psi\zeta'}",
+        "ζ' (spindle) component of the wheel's angular momentum H_ψ (magnitude line after "
+        "(44)).",
+        "N m s", "unknown", "4.2", (44,),
+        ocr_spellings=(r"H_{\psi_{\zeta'}}",),
+        note="Formula lost; presumably J_W (u ω ...) like H_αζ; expected 'odd'.",
+    ),
+    PaperSymbol(
+        "x_k", "x_k",
+        "x coordinate (xyz) of the wheel centre K (text fragment before (47)).",
+        "m", "even", "4.2", (47,),
+        note="Appears in the surviving fragment 'K(x_k, y_k, z_k), U(o, y_k, z_k) を含む平面' "
+             "before (47); U there is a point (0, y_k, z_k), not the upper-arm axis.  The lost "
+             "(45), (46) presumably used these coordinates.",
+    ),
+    PaperSymbol("y_k", "y_k", "y coordinate (xyz) of the wheel centre K (before (47)).",
+                "m", "even", "4.2", (47,)),
+    PaperSymbol("z_k", "z_k", "z coordinate (xyz) of the wheel centre K (before (47)).",
+                "m", "even", "4.2", (47,)),
+    PaperSymbol(
+        "lambda_Mpsi", r"\lambda_{M\psi}",
+        "x direction cosine of the roll gyro moment M_ψ, normal to the plane containing the "
+        "spindle, K and U(0, y_k, z_k); = 0 (47).",
+        "1", "even", "4.2", (47,),
+        ocr_spellings=(r"\lambda_{M\phi}",),
+    ),
+    PaperSymbol(
+        "mu_Mpsi", r"\mu_{M\psi}", "y direction cosine of M_ψ (47).", "1", "even", "4.2", (47,),
+        ocr_spellings=(r"\mu_{M\phi}",),
+    ),
+    PaperSymbol(
+        "nu_Mpsi", r"\nu_{M\psi}", "z direction cosine of M_ψ (47).", "1", "even", "4.2", (47,),
+        ocr_spellings=(r"\nu_{M\phi}",),
+    ),
+    PaperSymbol(
+        "lambda_Mpsi_r", r"\lambda_{M\psi(r)}",
+        "x_r direction cosine of the roll gyro moment M_ψ (48).",
+        "1", "even", "4.2", (37, 48),
+        ocr_spellings=(r"\lambda_{M\phi(T)}",),
+        note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "mu_Mpsi_r", r"\mu_{M\psi(r)}",
+        "y_r direction cosine of M_ψ; = 0 (48).",
+        "1", "even", "4.2", (38, 48),
+        ocr_spellings=(r"\mu_{M\psi(T)}", r"\mu_{M\phi(T)}"),
+        note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "nu_Mpsi_r", r"\nu_{M\psi(r)}",
+        "z_r direction cosine of M_ψ (48).",
+        "1", "even", "4.2", (39, 48),
+        ocr_spellings=(r"\nu_{M\phi(x)}", r"\nu_{M\phi(T)}"),
+        note=_R_SUBSCRIPT,
+    ),
+    PaperSymbol(
+        "Gamma", r"\Gamma",
+        "Normalising quantity of (47), (48): Γ = {sin θ_K sin ε sin α_K + u cos θ_K cos ε}^2 "
+        "+ sin^2 ε cos^2 α_K (after (48)).",
+        "1", "even", "4.2", (47, 48),
+    ),
+    # ------------------------------------------------------------------
+    # Section 4.3: force and moment balance of the king-pin part, (49)-(54)
+    # ------------------------------------------------------------------
+    PaperSymbol(
+        "X_L", "X_L",
+        "x_L component of the force acting on the king-pin part from the lower arm (at A) "
+        "(text after (54)).",
+        "N", "unknown", "4.3", (49, 50, 51, 55, 59),
+        note=_REACTION_EVEN.format(eqs="(49)-(51), (55), (59)"),
+    ),
+    PaperSymbol(
+        "Y_L", "Y_L",
+        "y_L component of the force acting on the king-pin part from the lower arm (text after "
+        "(54)).",
+        "N", "unknown", "4.3", (49, 50, 51, 56),
+        note=_REACTION_EVEN.format(eqs="(49)-(51), (56)"),
+    ),
+    PaperSymbol(
+        "Z_L", "Z_L",
+        "z_L component of the force acting on the king-pin part from the lower arm (text after "
+        "(54)).",
+        "N", "unknown", "4.3", (49, 50, 51, 57, 58),
+        note=_REACTION_EVEN.format(eqs="(49)-(51), (57), (58)"),
+    ),
+    PaperSymbol(
+        "X_U", "X_U",
+        "x_U component of the force acting on the king-pin part from the upper arm (at B) "
+        "(text after (54)).",
+        "N", "unknown", "4.3", (49, 50, 51, 52, 53, 60, 62),
+        ocr_spellings=("X_V",),
+        note=_REACTION_EVEN.format(eqs="(49)-(51), (60), (62)") + "  " + _V_FOR_U
+        + "  No z_U component appears.",
+    ),
+    PaperSymbol(
+        "Y_U", "Y_U",
+        "y_U component of the force acting on the king-pin part from the upper arm (text after "
+        "(54)).",
+        "N", "unknown", "4.3", (49, 50, 51, 52, 53, 61),
+        ocr_spellings=("Y_V",),
+        note=_REACTION_EVEN.format(eqs="(49)-(51), (61)") + "  " + _V_FOR_U,
+    ),
+    PaperSymbol(
+        "F_I", "F_I",
+        "Steering force transmitted through the tie rod to the knuckle arm (at H) (text after "
+        "(54)); enters (49)-(54) along +HI (λ_I, μ_I, ν_I), i.e. positive in tension.",
+        "N", "unknown", "4.3", (49, 50, 51, 52, 53, 54),
+        ocr_spellings=("F_L",),
+        note="The definition after (54) prints F_L.  " + _REACTION_EVEN.format(eqs="(49)-(51)"),
+    ),
+    PaperSymbol(
+        "l_J", "l_J",
+        "Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text "
+        "after (54), Fig. 15).",
+        "m", "even", "4.3", (52, 53),
+    ),
+    PaperSymbol(
+        "l_K", "l_K",
+        "Length JK of the wheel spindle (text after (54), Fig. 15).",
+        "m", "even", "4.3", (52, 53, 54),
+        note="The surviving fragment before (47) ends in '...ピンドル長)', probably '(l_K: "
+             "ホイール・スピンドル長)'.",
+    ),
+    PaperSymbol(
+        "l_GH", "l_H",
+        "Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) "
+        "(text after (54), Fig. 15).",
+        "m", "even", "4.3", (52, 53, 54),
+        note="Printed l_H in (54) but l_U in (52), (53) and in the definition list after (54) "
+             "(l_J, l_K, l_U, l_G, l_B = AJ, JK, GH, AG, AB); l_U is also the upper-arm length "
+             "BC of (17), (62), so l_U is not listed here: a parser must map l_U to l_GH in "
+             "(52), (53).  Whether the paper itself reused l_U or the OCR turned l_H into l_U "
+             "is not decidable from the text; the lever arms of (52)-(54) are the same length. "
+             "There is no separate l_H row: l_H (54) is this quantity.",
+    ),
+    PaperSymbol(
+        "l_G", "l_G",
+        "Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)).",
+        "m", "even", "4.3", (52, 53),
+    ),
+    PaperSymbol(
+        "l_B", "l_B",
+        "Length AB of the king-pin (text after (54)).",
+        "m", "even", "4.3", (52, 53),
+    ),
+    PaperSymbol(
+        "phi_kh", r"\phi_{kh}",
+        "Angle between JK and GH projected on the x_K y_K plane (text after (54)).",
+        "rad", "even", "4.3", (52, 53, 54),
+        note="Enters as u α_K + φ_kh (even, since α_K is odd).",
+    ),
+    # ------------------------------------------------------------------
+    # Section 4.4: force and moment balance of the arms, (55)-(62)
+    # ------------------------------------------------------------------
+    PaperSymbol(
+        "X_L_p", "X'_L",
+        "x_L component of the force acting on the lower arm from the body through its rotation "
+        "axis (text after (59)).",
+        "N", "unknown", "4.4", (55,),
+        note=_REACTION_EVEN.format(eqs="(55)") + "  Case-distinct from the axis x_L_p (x'_L).",
+    ),
+    PaperSymbol(
+        "Y_L_p", "Y'_L",
+        "y_L component of the force on the lower arm from the body through its axis (after "
+        "(59)).",
+        "N", "unknown", "4.4", (56,),
+        note=_REACTION_EVEN.format(eqs="(56)"),
+    ),
+    PaperSymbol(
+        "Z_L_p", "Z'_L",
+        "z_L component of the force on the lower arm from the body through its axis (after "
+        "(59)).",
+        "N", "unknown", "4.4", (57,),
+        note=_REACTION_EVEN.format(eqs="(57)"),
+    ),
+    PaperSymbol(
+        "M_L_p", "M'_L",
+        "Constraint moment on the lower arm in the x_L y_L plane (about z_L) (after (59)).",
+        "N m", "unknown", "4.4", (59,),
+        note="Reaction; (59) X_L l_L - F_S l_P(...) + M'_L = 0 has no u and even terms, so "
+             "expected 'even' (own-frame moment, unlike the odd-sense moments of (52)-(54)).",
+    ),
+    PaperSymbol(
+        "F_S", "F_S",
+        "Force transmitted from the body to the lower arm through the suspension spring "
+        "(66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S).",
+        "N", "even", "4.4", (55, 56, 57, 58, 59, 66),
+        note="Even by (66) (δ even).  Sign to audit: with F_S = k_S δ + c_S δ̇ > 0 in "
+             "compression, a compressed spring pushes P away from Q (along -PQ), while "
+             "(55)-(59) apply +F_S along +PQ.",
+    ),
+    PaperSymbol(
+        "X_U_p", "X'_U",
+        "x_U component of the force acting on the upper arm from the body through its axis "
+        "(text after (62)).",
+        "N", "unknown", "4.4", (60,),
+        note=_REACTION_EVEN.format(eqs="(60)"),
+    ),
+    PaperSymbol(
+        "Y_U_p", "Y'_U",
+        "y_U component of the force on the upper arm from the body through its axis (after "
+        "(62)).",
+        "N", "unknown", "4.4", (61,),
+        note=_REACTION_EVEN.format(eqs="(61)"),
+    ),
+    PaperSymbol(
+        "M_U", "M_U",
+        "Constraint moment on the upper arm in the x_U y_U plane (about the axis through C "
+        "normal to the arm and its rotation axis) (62).",
+        "N m", "unknown", "4.4", (62,),
+        note="Reaction; X_U l_U + M_U = 0 (62): expected 'even' like X_U.",
+    ),
+    # ------------------------------------------------------------------
+    # Section 4.5: other mechanical relations, (63)-(67)
+    # ------------------------------------------------------------------
+    PaperSymbol(
+        "K_F", "K_F",
+        "Cornering power (コーナリング・パワー), set by the vertical load, inflation pressure "
+        "and other conditions; C = K_F β_F (63).",
+        "N/rad", "even", "4.5", (63,),
+    ),
+    PaperSymbol(
+        "mu_r0", r"\mu_{r0}",
+        "Rolling friction coefficient without side slip (64).",
+        "1", "even", "4.5", (64,),
+    ),
+    PaperSymbol(
+        "m_R_exp", "m",
+        "Constant m expressing the effect of the side-slip angle on the road resistance (64).",
+        "1", "even", "4.5", (64,),
+        note="Dimensionless with β_F in rad (strictly rad^-n).  Code name avoids the matrices "
+             "m_R, m_r.",
+    ),
+    PaperSymbol(
+        "n_R_exp", "n",
+        "Exponent n expressing the effect of the side-slip angle on the road resistance (64).",
+        "1", "even", "4.5", (64,),
+        note="β_F^n is even in β_F only for even n (or |β_F|^n), as an even R requires.",
+    ),
+    PaperSymbol(
+        "C_C", "C_C",
+        "Camber-thrust coefficient, set by the vertical load and other conditions; "
+        "S_C = u C_C σ_R (65).",
+        "N/rad", "even", "4.5", (65,),
+    ),
+    PaperSymbol(
+        "k_S", "k_S", "Spring constant of the suspension spring (66).",
+        "N/m", "even", "4.5", (66,),
+    ),
+    PaperSymbol(
+        "c_S", "c_S", "Damping coefficient of the suspension (66).",
+        "N s/m", "even", "4.5", (66,),
+    ),
+    PaperSymbol(
+        "delta_dot", r"\dot{\delta}", "Rate of the suspension-spring deflection (66).",
+        "m/s", "even", "4.5", (66,),
+    ),
+    PaperSymbol(
+        "y_e_p_left", "y'_{el}",
+        "y'_e of the LEFT wheel (deformed contact centre, left side's own frame) in the flat-road "
+        "roll relation (67).",
+        "m", "unknown", "4.5", (67,),
+        note="Side-specific, not a per-side quantity: mirroring exchanges it with y_e_p_right "
+             "(the y'_e of each side is even).  Subscripts l, r = left, right wheel (text "
+             "after (67)).",
+    ),
+    PaperSymbol(
+        "y_e_p_right", "y'_{er}",
+        "y'_e of the RIGHT wheel (right side's own frame) in (67).",
+        "m", "unknown", "4.5", (67,),
+        note="Exchanged with y_e_p_left under mirroring.",
+    ),
+    PaperSymbol(
+        "z_e_p_left", "z'_{el}",
+        "z'_e of the LEFT wheel (left side's own frame) in (67).",
+        "m", "unknown", "4.5", (67,),
+        note="Exchanged with z_e_p_right under mirroring; tan ψ changes sign with the "
+             "exchange, consistent with ψ odd.",
+    ),
+    PaperSymbol(
+        "z_e_p_right", "z'_{er}",
+        "z'_e of the RIGHT wheel (right side's own frame) in (67).",
+        "m", "unknown", "4.5", (67,),
+        note="Exchanged with z_e_p_left under mirroring.",
+    ),
+)
+
+
+def _index(symbols: tuple[PaperSymbol, ...]) -> dict[str, PaperSymbol]:
+    by_name: dict[str, PaperSymbol] = {}
+    latex_seen: dict[str, str] = {}
+    for s in symbols:
+        if not s.name.isidentifier():
+            raise ValueError(f"{s.name!r} is not a valid Python identifier")
+        if s.name in by_name:
+            raise ValueError(f"duplicate symbol name {s.name!r}")
+        if s.latex in latex_seen:
+            raise ValueError(f"duplicate latex {s.latex!r}: {latex_seen[s.latex]} and {s.name}")
+        if s.parity not in _PARITIES:
+            raise ValueError(f"{s.name}: parity {s.parity!r} not in {_PARITIES}")
+        if s.section not in _SECTIONS:
+            raise ValueError(f"{s.name}: section {s.section!r} not in {_SECTIONS}")
+        if any(not 1 <= n <= 67 for n in s.equations):
+            raise ValueError(f"{s.name}: equation number outside 1..67")
+        by_name[s.name] = s
+        latex_seen[s.latex] = s.name
+    return by_name
+
+
+BY_NAME: dict[str, PaperSymbol] = _index(SYMBOLS)
+
+
+@lru_cache(maxsize=None)
+def sym(name: str) -> sympy.Symbol:
+    """The real SymPy symbol of table entry ``name`` (the same object on every call)."""
+    try:
+        entry = BY_NAME[name]
+    except KeyError:
+        raise KeyError(f"{name!r} is not in derive.symbols.SYMBOLS") from None
+    return sympy.Symbol(entry.name, real=entry.real)
+
+
+def latex_names() -> dict[str, sympy.Symbol]:
+    """Map every LaTeX spelling (canonical and OCR) to its symbol.
+
+    Raises ValueError if two entries claim the same spelling.  Match the longest
+    spelling first when tokenising.
+    """
+    out: dict[str, sympy.Symbol] = {}
+    owner: dict[str, str] = {}
+    for s in SYMBOLS:
+        for spelling in (s.latex, *s.ocr_spellings):
+            if spelling in owner:
+                if owner[spelling] == s.name:
+                    continue
+                raise ValueError(
+                    f"LaTeX spelling {spelling!r} claimed by both {owner[spelling]} and {s.name}")
+            owner[spelling] = s.name
+            out[spelling] = sym(s.name)
+    return out
+
+
+latex_names()  # fail at import if two entries claim one spelling

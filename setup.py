@@ -1,0 +1,35 @@
+"""C extensions: the generated kernels and their ufunc glue, built twice.
+
+``frontwheel._ufuncs`` is the default, strict IEEE build; ``frontwheel._ufuncs_fast``
+is the opt-in fast build (``frontwheel.fast``): shorter sin/cos polynomials and FMA
+contraction, with an error budget the tests check.  Flags are for GCC/Clang; MSVC
+gets its precise floating-point model.
+"""
+import os
+import sys
+
+import numpy
+from setuptools import Extension, setup
+
+SOURCES = ["generated/frontwheel_ufuncs.c", "generated/frontwheel_kernels.c"]
+# Separate files so that the two builds never share an object file.
+FAST_SOURCES = ["src/frontwheel/csrc/fast_ufuncs.c", "src/frontwheel/csrc/fast_kernels.c"]
+INCLUDES = ["generated", numpy.get_include()]
+
+if sys.platform == "win32":
+    STRICT = ["/O2", "/fp:precise"]
+    FAST = ["/O2", "/fp:fast"]
+else:
+    STRICT = ["-O3", "-std=c99", "-ffp-contract=off", "-fno-math-errno"]
+    FAST = ["-O3", "-std=c99", "-ffp-contract=fast", "-fno-math-errno", "-fno-trapping-math"]
+EXTRA = os.environ.get("FRONTWHEEL_CFLAGS", "").split()
+LIBS = [] if sys.platform == "win32" else ["m"]
+
+setup(
+    ext_modules=[
+        Extension("frontwheel._ufuncs", SOURCES, include_dirs=INCLUDES, extra_compile_args=STRICT + EXTRA,
+                  libraries=LIBS),
+        Extension("frontwheel._ufuncs_fast", FAST_SOURCES, include_dirs=INCLUDES, extra_compile_args=FAST + EXTRA,
+                  libraries=LIBS),
+    ]
+)

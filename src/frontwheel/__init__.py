@@ -1,0 +1,21 @@
+"""frontwheel: the mechanics of a double-wishbone front suspension after Irie & Ueda (1967).
+
+Every kernel is a NumPy ufunc compiled from C that ``make derive`` generates
+from a SymPy model of the paper; ``frontwheel.numpy`` has the same names in
+pure NumPy and ``frontwheel.fast`` the opt-in fast build.  Conventions:
+SI units and radians; each side's body frame has its origin at the lower-arm
+pivot O, x forward, y outward, z up; ``u`` is +1 for the left wheel and -1
+for the right; a frame matrix maps body coordinates to the frame's, shaped
+(..., 3, 3).  ``frontwheel.equations[n]`` is the audit record of equation n.
+"""
+from frontwheel import _ufuncs
+from frontwheel._equations import Equation, equations
+from frontwheel._generated.numpy_kernels import __all__ as KERNELS
+
+__version__ = "0.1.0"
+
+for _name in KERNELS:
+    globals()[_name] = getattr(_ufuncs, _name)
+del _name
+
+__all__ = ["KERNELS", "Equation", "equations", *KERNELS]

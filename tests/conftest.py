@@ -1,0 +1,34 @@
+"""Shared fixtures.
+
+The paper's OCR text is not part of the project: tests that read it find it
+through FRONTWHEEL_PAPER (default: ../shared/paper/irie-ueda-1967.txt beside
+the repository).  Where it is absent they skip with the reason, except under
+CI=true, where they fail.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PAPER_DEFAULT = ROOT.parent / "shared" / "paper" / "irie-ueda-1967.txt"
+
+
+@pytest.fixture(scope="session")
+def paper_text() -> str:
+    path = Path(os.environ.get("FRONTWHEEL_PAPER", PAPER_DEFAULT))
+    if not path.is_file():
+        msg = f"paper OCR text not found at {path} (set FRONTWHEEL_PAPER to its path)"
+        if os.environ.get("CI") == "true":
+            pytest.fail(msg)
+        pytest.skip(msg)
+    return path.read_text(encoding="utf-8")
+
+
+@pytest.fixture(scope="session")
+def audit_records():
+    from derive.audit import run_audit
+
+    return run_audit()

@@ -1,0 +1,50 @@
+"""The audit: one verdict per equation with evidence, in the format of generated/audit.json."""
+import json
+
+import pytest
+
+from derive.compare import passed
+
+EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verified", 5: "verified",
+            6: "verified", 7: "verified-after-ocr-fix"}
+FIELDS = {"number", "verdict", "ocr_fixes", "printed_latex", "derived_latex", "evidence"}
+
+
+def test_verdicts(audit_records):
+    assert {r["number"]: r["verdict"] for r in audit_records} == EXPECTED
+
+
+@pytest.mark.parametrize("number", sorted(EXPECTED))
+def test_record_has_evidence_for_both_sides(audit_records, number):
+    r = next(r for r in audit_records if r["number"] == number)
+    assert FIELDS <= set(r)
+    assert passed(r["evidence"])
+    printed = [e for e in r["evidence"] if e["check"].startswith(f"({number}) printed")]
+    assert {e["u"] for e in printed} == {1, -1}
+    assert all(e["points"] >= 200 and e["digits"] >= 30 for e in printed)
+
+
+def test_a_wrong_printed_form_is_caught():
+    """Change one sign of a printed record: the audit must no longer verify it."""
+    from dataclasses import replace
+
+    from derive.audit import audit_record, canonical_names
+    from derive.equations import derivations
+    from derive.paper import OcrFix, all_records
+
+    rec = next(r for r in all_records() if r.number == 4)
+    sabotage = OcrFix(name="sabotage", category="glyph", old=r"-\sin \sigma \\ 0 & \sin \sigma",
+                      new=r"\sin \sigma \\ 0 & \sin \sigma", count=1, reason="test")
+    entry = audit_record(replace(rec, fixes=(sabotage,)), derivations()[4], canonical_names(), {})
+    assert entry["verdict"] == "undetermined"
+    bad = [e for e in entry["evidence"] if e["result"] == "fail"]
+    assert bad and all("counterexample" in e for e in bad)
+
+
+def test_generated_audit_json_matches(audit_records):
+    from derive.emit import GENERATED
+
+    on_disk = json.loads((GENERATED / "audit.json").read_text(encoding="utf-8"))
+    assert [r["number"] for r in on_disk] == sorted(EXPECTED)
+    for r in on_disk:
+        assert FIELDS <= set(r)

@@ -1,0 +1,98 @@
+"""The frames (1)-(7) of the model: signs, conventions, the mirror rule, and (5) from Fig. 4."""
+import math
+
+import pytest
+import sympy
+
+from derive.checks import cross_checks, mirror, odd_symbols
+from derive.compare import passed
+from derive.equations import derivations
+from derive.model import frames
+from derive.model.sides import reduce_side, u
+from derive.symbols import sym
+
+x = sympy.Symbol("x", real=True)
+
+
+@pytest.mark.parametrize("side", [1, -1])
+def test_side_rules_are_identities_at_both_sides(side):
+    for e in [sympy.sin(u * x), sympy.cos(u * x), sympy.sin(-2 * u * x), u**2, u**3 * sympy.cos(x)]:
+        assert sympy.simplify(reduce_side(e).subs(u, side) - e.subs(u, side)) == 0
+
+
+def num(m, **vals):
+    subs = {sym(k): v for k, v in vals.items()}
+    return [[float(m[i, j].subs(subs)) for j in range(3)] for i in range(3)]
+
+
+@pytest.mark.parametrize("side", [1, -1])
+def test_positive_camber_tilts_the_wheel_top_outward(side):
+    # z_r (third row of m_r) in body coordinates: y is outward on both sides.
+    m = num(frames.wheel_frame(), alpha=0.0, sigma=0.1, u=side)
+    assert m[2][1] > 0
+
+
+def test_positive_steer_turns_both_wheels_left():
+    # x_r (first row) in body coordinates; body y is outward: left for u=+1, right for u=-1.
+    left = num(frames.wheel_frame(), alpha=0.1, sigma=0.0, u=1)
+    right = num(frames.wheel_frame(), alpha=0.1, sigma=0.0, u=-1)
+    assert left[0][1] > 0  # heading gains +y_left: to the left
+    assert right[0][1] < 0  # heading gains -y_right: to the left
+
+
+def test_roll_tilts_the_road_normal_the_same_way_in_the_vehicle():
+    # Road normal z_R in each side's body frame; a body-common roll must tilt it towards
+    # the same vehicle side: +y on the left frame is -y on the right frame.
+    left = num(frames.road_frame(), psi=0.05, phi=0.0, u=1)
+    right = num(frames.road_frame(), psi=0.05, phi=0.0, u=-1)
+    assert left[2][1] == pytest.approx(-right[2][1]) and left[2][1] != 0
+
+
+def test_pitch_is_the_same_on_both_sides():
+    assert num(frames.road_frame(), psi=0.0, phi=0.07, u=1) == num(frames.road_frame(), psi=0.0, phi=0.07, u=-1)
+
+
+def test_kingpin_axis_leans_back_and_in_for_positive_caster_and_inclination():
+    k = frames.kingpin_axis().subs({frames.theta_K: 0.1, frames.lam: 0.15})
+    assert float(k[0]) < 0 and float(k[1]) < 0 and float(k[2]) > 0
+
+
+def test_parity_of_the_frame_angles():
+    odd = {s.name for s in odd_symbols()}
+    assert {"alpha", "psi"} <= odd
+    assert not odd & {"phi", "sigma", "lam", "gamma", "theta_K", "theta_L", "phi_L", "theta_oa",
+                      "theta_U", "phi_U", "theta_bc"}
+
+
+@pytest.mark.parametrize("number", [1, 2, 3, 4, 6, 7])
+def test_mirror_rule_symbolically(number):
+    m = derivations()[number].forms["expanded"]
+    d = (mirror(m) - m).applyfunc(lambda e: sympy.expand(reduce_side(e)))
+    assert d == sympy.zeros(3, 3)
+
+
+def test_mirror_rule_detects_a_wrong_parity():
+    # If pitch were odd, the road frame would break the rule: the check can fail.
+    m = frames.road_frame()
+    wrong = m.xreplace({frames.phi: -frames.phi, frames.psi: -frames.psi, u: -u})
+    d = (wrong - m).applyfunc(lambda e: sympy.expand(reduce_side(e)))
+    assert d != sympy.zeros(3, 3)
+
+
+def test_all_cross_checks_pass():
+    from derive.audit import canonical_names
+    from derive.paper import all_records
+    from derive.paper.latex import parse
+
+    printed = {r.number: {k: parse(v, canonical_names()) for k, v in r.form_latex().items()} for r in all_records()}
+    out = cross_checks(derivations(), printed)
+    for n, ev in out.items():
+        assert ev, f"({n}) has no cross-check"
+        assert passed(ev), [e for e in ev if e["result"] != "pass"]
+
+
+def test_theta_K_numbers():
+    # tan θ_K = tan γ cos λ at a hand-checked point.
+    g, l = math.radians(5.0), math.radians(9.0)
+    tk = float(frames.kingpin_theta_K().subs({frames.gamma: g, frames.lam: l}))
+    assert math.tan(tk) == pytest.approx(math.tan(g) * math.cos(l), rel=1e-15)

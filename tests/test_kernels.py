@@ -1,0 +1,204 @@
+"""Every kernel, compiled and NumPy, against its SymPy expression at 30 digits, both sides."""
+import math
+
+import mpmath
+import numpy as np
+import pytest
+import sympy
+
+import frontwheel
+import frontwheel.fast
+import frontwheel.numpy
+from derive.kernels import SPECS
+
+EPS = np.finfo(np.float64).eps
+ULPS = 4  # "a few ulp" of the output's scale (matrix entries are bounded by 1)
+N_POINTS = 1000
+BACKENDS = {"compiled": frontwheel, "numpy": frontwheel.numpy}
+SPEC_IDS = [s.name for s in SPECS]
+
+# Physical sampling range per input: angles well inside ±90°; u is set per side.
+RANGE = {"gamma": 1.2, "lam": 1.2}
+
+
+def inputs(spec, side, n=N_POINTS, seed=0, limit=1.5):
+    rng = np.random.default_rng([seed, side + 2, len(spec.name)])
+    vals = []
+    for name in spec.inputs:
+        if name == "u":
+            vals.append(np.full(n, float(side)))
+        else:
+            lim = RANGE.get(name, limit)
+            vals.append(rng.uniform(-lim, lim, n))
+    return vals
+
+
+_REF = {}
+
+
+def reference(spec, args):
+    """The spec's expression at 30 digits, rounded to float64 at the end."""
+    if spec.name not in _REF:
+        _REF[spec.name] = sympy.lambdify(spec.symbols, spec.expr, modules="mpmath")
+    f = _REF[spec.name]
+    out = []
+    with mpmath.workdps(30):
+        for row in zip(*args):
+            v = f(*[mpmath.mpf(float(a)) for a in row])
+            if isinstance(v, mpmath.matrix) or hasattr(v, "tolist"):
+                v = [[float(x) for x in r] for r in v.tolist()]
+            else:
+                v = float(v)
+            out.append(v)
+    return np.array(out).reshape((len(out),) + spec.out_shape)
+
+
+def scale(spec, ref):
+    return np.maximum(1.0, np.abs(ref)) if spec.out_shape == () else 1.0
+
+
+@pytest.mark.parametrize("backend", list(BACKENDS))
+@pytest.mark.parametrize("side", [1, -1])
+@pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
+def test_against_30_digit_reference(spec, side, backend):
+    args = inputs(spec, side)
+    ref = reference(spec, args)
+    got = getattr(BACKENDS[backend], spec.name)(*args)
+    assert got.shape == ref.shape
+    err = np.abs(got - ref) / scale(spec, ref)
+    assert err.max() <= ULPS * EPS, f"{spec.name} {backend} u={side}: max error {err.max() / EPS:.1f} ulp"
+
+
+@pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
+def test_compiled_matches_numpy(spec):
+    args = inputs(spec, 1, n=5000, seed=1, limit=3.0)
+    args = [np.where(np.arange(5000) % 2 == 0, a, -a) if n == "u" else a for a, n in zip(args, spec.inputs)]
+    a = getattr(frontwheel, spec.name)(*args)
+    b = getattr(frontwheel.numpy, spec.name)(*args)
+    np.testing.assert_allclose(a, b, rtol=0, atol=2 * ULPS * EPS * (np.abs(b).max() if spec.out_shape == () else 1))
+
+
+@pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
+def test_large_arguments_use_the_full_reduction(spec):
+    # Beyond the polynomial range the kernels fall back to libm: still equal to NumPy.
+    args = [np.full(7, 1.0) if n == "u" else np.array([0.0, 0.77, 0.79, 3.0, -40.0, 1e4, 2e5]) for n in spec.inputs]
+    np.testing.assert_allclose(getattr(frontwheel, spec.name)(*args), getattr(frontwheel.numpy, spec.name)(*args),
+                               rtol=0, atol=1e-13)
+
+
+@pytest.mark.parametrize("backend", list(BACKENDS))
+@pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
+def test_strided_broadcast_empty_and_float32(spec, backend):
+    f = getattr(BACKENDS[backend], spec.name)
+    args = inputs(spec, -1, n=600, seed=2)
+    ref = f(*args)
+    # non-contiguous inputs
+    strided = [np.repeat(a, 2)[::2] if n != "u" else a for a, n in zip(args, spec.inputs)]
+    wide = [np.stack([a, a], axis=1)[:, 0] for a in args]
+    assert not wide[0].flags.c_contiguous
+    np.testing.assert_array_equal(f(*wide), ref)
+    np.testing.assert_array_equal(f(*strided), ref)
+    # broadcasting: a column against a row
+    col = [a[:5, None] for a in args]
+    row = [a[None, :4] for a in args]
+    mixed = [col[0]] + row[1:]
+    got = f(*mixed)
+    assert got.shape == (5, 4) + spec.out_shape
+    assert np.array_equal(got[2, 3], f(*([args[0][2]] + [a[3] for a in args[1:]])))
+    # zero-length
+    assert f(*[a[:0] for a in args]).shape == (0,) + spec.out_shape
+    # float32 in: computed in float64 from the float32 values
+    a32 = [a.astype(np.float32) for a in args]
+    got32 = f(*a32)
+    assert got32.dtype == np.float64
+    np.testing.assert_array_equal(got32, f(*[a.astype(np.float64) for a in a32]))
+    # non-contiguous output
+    if spec.out_shape:
+        buf = np.zeros((600,) + spec.out_shape[::-1]).swapaxes(-1, -2) if len(spec.out_shape) == 2 else None
+        if buf is not None:
+            assert not buf.flags.c_contiguous
+            res = f(*args, out=buf)
+            np.testing.assert_array_equal(buf, ref)
+
+
+@pytest.mark.parametrize("backend", list(BACKENDS))
+@pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
+def test_out_argument(spec, backend):
+    f = getattr(BACKENDS[backend], spec.name)
+    args = inputs(spec, 1, n=10)
+    out = np.empty((10,) + spec.out_shape)
+    res = f(*args, out=out)
+    assert res is out or np.shares_memory(res, out)
+    np.testing.assert_array_equal(out, f(*args))
+    with pytest.raises(ValueError):
+        f(*args, out=np.empty((11,) + spec.out_shape))
+
+
+@pytest.mark.parametrize("backend", list(BACKENDS))
+@pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
+def test_nan_in_nan_out(spec, backend):
+    """A NaN input gives NaN in every output entry that depends on it, the others stay finite,
+    the other samples are untouched, and (as for NumPy's own sin) no warning is raised."""
+    import warnings
+
+    f = getattr(BACKENDS[backend], spec.name)
+    flat = spec.outputs
+    for k, name in enumerate(spec.inputs):
+        args = [np.array([1.0, 1.0]) if n == "u" else np.array([0.1, 0.2]) for n in spec.inputs]
+        args[k] = np.array([np.nan, args[k][1]])
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            res = f(*args)
+        first = np.asarray(res[0]).reshape(-1)
+        depends = np.array([spec.symbols[k] in sympy.sympify(e).free_symbols for e in flat])
+        if name == "u":
+            depends[:] = True  # an invalid side sign makes the whole sample NaN
+        assert np.isnan(first[depends]).all(), f"{spec.name}: NaN in {name} did not reach its outputs"
+        assert np.isfinite(first[~depends]).all()
+        assert np.isfinite(res[1]).all()
+
+
+@pytest.mark.parametrize("backend", list(BACKENDS))
+@pytest.mark.parametrize("spec", [s for s in SPECS if s.has_side], ids=[s.name for s in SPECS if s.has_side])
+def test_side_sign_must_be_plus_or_minus_one(spec, backend):
+    f = getattr(BACKENDS[backend], spec.name)
+    args = [np.array([1.0, -1.0, 0.0, 0.5, 2.0]) if n == "u" else np.full(5, 0.1) for n in spec.inputs]
+    res = f(*args)
+    assert np.isfinite(res[:2]).all() and np.isnan(res[2:]).all()
+
+
+@pytest.mark.parametrize("backend", list(BACKENDS))
+def test_bad_calls_raise_clear_errors(backend):
+    mod = BACKENDS[backend]
+    with pytest.raises(TypeError):
+        mod.road_frame(0.1, 0.2)
+    with pytest.raises((TypeError, ValueError)):
+        mod.road_frame("a", 0.2, 1.0)
+    with pytest.raises(ValueError):
+        mod.road_frame(np.zeros(3), np.zeros(4), 1.0)
+
+
+def test_scalar_in_scalar_out():
+    assert frontwheel.road_frame(0.0, 0.0, 1.0).shape == (3, 3)
+    assert np.ndim(frontwheel.kingpin_theta_K(0.1, 0.2)) == 0
+    assert np.ndim(frontwheel.numpy.kingpin_theta_K(0.1, 0.2)) == 0
+
+
+def test_kernels_are_ufuncs_with_docs():
+    for spec in SPECS:
+        f = getattr(frontwheel, spec.name)
+        assert isinstance(f, np.ufunc)
+        assert f.nin == len(spec.inputs) and f.nout == 1
+        assert f"({spec.equations[0]})" in f.__doc__
+        if spec.out_shape:
+            assert f.signature.endswith("->(3,3)")
+
+
+@pytest.mark.parametrize("side", [1, -1])
+@pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
+def test_fast_build_within_its_error_budget(spec, side):
+    args = inputs(spec, side, limit=math.pi / 4)
+    ref = reference(spec, args)
+    got = getattr(frontwheel.fast, spec.name)(*args)
+    err = np.abs(got - ref) / scale(spec, ref)
+    assert err.max() <= frontwheel.fast.ERROR_BUDGET
