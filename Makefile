@@ -25,6 +25,7 @@ $(VENV)/.derive-deps: $(VENV)/.created pyproject.toml
 
 # The package itself, with the C kernels compiled.
 $(VENV)/.installed: $(VENV)/.derive-deps $(PKG_INPUTS)
+	rm -rf build
 	$(PIP) install --no-build-isolation --no-deps --force-reinstall .
 	@touch $@
 

@@ -15,6 +15,8 @@ SOURCES = ["generated/frontwheel_ufuncs.c", "generated/frontwheel_kernels.c"]
 # Separate files so that the two builds never share an object file.
 FAST_SOURCES = ["src/frontwheel/csrc/fast_ufuncs.c", "src/frontwheel/csrc/fast_kernels.c"]
 INCLUDES = ["generated", numpy.get_include()]
+# The fast sources #include the generated ones: rebuild both whenever any generated C changes.
+DEPENDS = ["generated/frontwheel_kernels.c", "generated/frontwheel_kernels.h", "generated/frontwheel_ufuncs.c"]
 
 if sys.platform == "win32":
     STRICT = ["/O2", "/fp:precise"]
@@ -28,8 +30,8 @@ LIBS = [] if sys.platform == "win32" else ["m"]
 setup(
     ext_modules=[
         Extension("frontwheel._ufuncs", SOURCES, include_dirs=INCLUDES, extra_compile_args=STRICT + EXTRA,
-                  libraries=LIBS),
+                  libraries=LIBS, depends=DEPENDS),
         Extension("frontwheel._ufuncs_fast", FAST_SOURCES, include_dirs=INCLUDES, extra_compile_args=FAST + EXTRA,
-                  libraries=LIBS),
+                  libraries=LIBS, depends=DEPENDS),
     ]
 )

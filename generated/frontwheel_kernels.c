@@ -16,8 +16,13 @@
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #define FW_BLOCK 256
+#define FW_MAX_OUT 9
+#define FW_STREAM_BYTES (1u << 19) /* results this large (per call) bypass the cache */
 
 #ifdef FW_FAST
 static const double FW_SIN[5] = { -0x1.555555555516bp-3, 0x1.1111110fd3d43p-7, -0x1.a019fd9b35ee5p-13, 0x1.71d9a9f41c5a9p-19, -0x1.aa285788aaa42p-26 };
@@ -37,6 +42,7 @@ static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 
 #define FW_PIO2_3 0x1.3198a2e037073p-69
 #define FW_TWO_OVER_PI 0x1.45f306dc9c883p-1
 #define FW_ROUND_SHIFT 0x1.8p52
+#define FW_QNAN_BITS 0x7ff8000000000000u
 #define FW_NO_REDUCTION 0.78
 #define FW_REDUCTION_LIMIT 100000.0
 
@@ -51,7 +57,7 @@ static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 
 #if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) && !defined(FW_NO_CLONES) && defined(__has_attribute)
 #if __has_attribute(target_clones)
 #ifdef FW_FAST
-#define FW_CLONES __attribute__((target_clones("arch=haswell", "default")))
+#define FW_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
 #define FW_CLONES __attribute__((target_clones("avx2", "default")))
 #endif
@@ -108,34 +114,79 @@ FW_INLINE void fw_sincos_block(size_t m, const double *restrict x, double *restr
         }
     }
 }
+/* Write a block of m samples of nout outputs, held output by output (ob[k * FW_BLOCK + j]), to
+ * dst sample by sample.  Large results go out with non-temporal stores where SSE2 has them: the
+ * output is not read again soon, and streaming saves the read-for-ownership of every line. */
+FW_INLINE void fw_store_block(double *restrict dst, const double *restrict ob, size_t nout, size_t m, int stream)
+{
+#if defined(__SSE2__)
+    if (stream) {
+        double aos[FW_MAX_OUT * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j)
+            for (size_t k = 0; k < nout; ++k)
+                aos[nout * j + k] = ob[k * FW_BLOCK + j];
+        const size_t count = nout * m;
+        size_t q = 0;
+        for (; q + 2 <= count; q += 2)
+            _mm_stream_pd(dst + q, _mm_loadu_pd(aos + q));
+        for (; q < count; ++q)
+            dst[q] = aos[q];
+        return;
+    }
+#else
+    (void)stream;
+#endif
+    for (size_t j = 0; j < m; ++j)
+        for (size_t k = 0; k < nout; ++k)
+            dst[nout * j + k] = ob[k * FW_BLOCK + j];
+}
+
+FW_INLINE int fw_streaming(const double *out, size_t n, size_t nout)
+{
+    return n * nout * sizeof(double) >= FW_STREAM_BYTES && ((uintptr_t)out & 15u) == 0;
+}
+
+FW_INLINE void fw_store_fence(int stream)
+{
+#if defined(__SSE2__)
+    if (stream)
+        _mm_sfence();
+#else
+    (void)stream;
+#endif
+}
 
 /* road_frame: eq. 1. */
 FW_CLONES void fw_road_frame(size_t n, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out)
 {
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
         fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
-        double *restrict o = out + 9 * i0;
+        double ob[9 * FW_BLOCK];
         for (size_t j = 0; j < m; ++j) {
             const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
             const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
             const double u_ = u[i0 + j];
             const double t0 = sin_psi*u_;
-            const int ok = (u_ == 1.0) | (u_ == -1.0);
-            o[9 * j + 0] = ok ? cos_phi : NAN;
-            o[9 * j + 1] = ok ? 0.0 : NAN;
-            o[9 * j + 2] = ok ? sin_phi : NAN;
-            o[9 * j + 3] = ok ? sin_phi*t0 : NAN;
-            o[9 * j + 4] = ok ? cos_psi : NAN;
-            o[9 * j + 5] = ok ? -cos_phi*t0 : NAN;
-            o[9 * j + 6] = ok ? -cos_psi*sin_phi : NAN;
-            o[9 * j + 7] = ok ? t0 : NAN;
-            o[9 * j + 8] = ok ? cos_phi*cos_psi : NAN;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const uint64_t bad = ((uint64_t)0 - (uint64_t)((u_ != 1.0) & (u_ != -1.0))) & FW_QNAN_BITS;
+            ob[0 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_phi) | bad);
+            ob[1 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(0.0) | bad);
+            ob[2 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(sin_phi) | bad);
+            ob[3 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(sin_phi*t0) | bad);
+            ob[4 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_psi) | bad);
+            ob[5 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(-cos_phi*t0) | bad);
+            ob[6 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(-cos_psi*sin_phi) | bad);
+            ob[7 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(t0) | bad);
+            ob[8 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_phi*cos_psi) | bad);
         }
+        fw_store_block(out + 9 * i0, ob, 9, m, stream);
     }
+    fw_store_fence(stream);
 }
 
 /* lower_arm_frame: eq. 2. */
@@ -144,12 +195,13 @@ FW_CLONES void fw_lower_arm_frame(size_t n, const double *restrict theta_L, cons
     double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
     double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
     double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
         fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
         fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-        double *restrict o = out + 9 * i0;
+        double ob[9 * FW_BLOCK];
         for (size_t j = 0; j < m; ++j) {
             const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
             const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
@@ -158,17 +210,19 @@ FW_CLONES void fw_lower_arm_frame(size_t n, const double *restrict theta_L, cons
             const double t1 = cos_theta_L*sin_theta_oa;
             const double t2 = cos_theta_L*cos_theta_oa;
             const double t3 = sin_theta_L*sin_theta_oa;
-            o[9 * j + 0] = cos_phi_L*cos_theta_L;
-            o[9 * j + 1] = cos_phi_L*sin_theta_L;
-            o[9 * j + 2] = sin_phi_L;
-            o[9 * j + 3] = sin_phi_L*t1 - t0;
-            o[9 * j + 4] = sin_phi_L*t3 + t2;
-            o[9 * j + 5] = -cos_phi_L*sin_theta_oa;
-            o[9 * j + 6] = -sin_phi_L*t2 - t3;
-            o[9 * j + 7] = -sin_phi_L*t0 + t1;
-            o[9 * j + 8] = cos_phi_L*cos_theta_oa;
+            ob[0 * FW_BLOCK + j] = cos_phi_L*cos_theta_L;
+            ob[1 * FW_BLOCK + j] = cos_phi_L*sin_theta_L;
+            ob[2 * FW_BLOCK + j] = sin_phi_L;
+            ob[3 * FW_BLOCK + j] = sin_phi_L*t1 - t0;
+            ob[4 * FW_BLOCK + j] = sin_phi_L*t3 + t2;
+            ob[5 * FW_BLOCK + j] = -cos_phi_L*sin_theta_oa;
+            ob[6 * FW_BLOCK + j] = -sin_phi_L*t2 - t3;
+            ob[7 * FW_BLOCK + j] = -sin_phi_L*t0 + t1;
+            ob[8 * FW_BLOCK + j] = cos_phi_L*cos_theta_oa;
         }
+        fw_store_block(out + 9 * i0, ob, 9, m, stream);
     }
+    fw_store_fence(stream);
 }
 
 /* upper_arm_frame: eq. 3. */
@@ -177,12 +231,13 @@ FW_CLONES void fw_upper_arm_frame(size_t n, const double *restrict theta_U, cons
     double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
         fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
         fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-        double *restrict o = out + 9 * i0;
+        double ob[9 * FW_BLOCK];
         for (size_t j = 0; j < m; ++j) {
             const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
             const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
@@ -191,17 +246,19 @@ FW_CLONES void fw_upper_arm_frame(size_t n, const double *restrict theta_U, cons
             const double t1 = cos_theta_U*sin_theta_bc;
             const double t2 = cos_theta_U*cos_theta_bc;
             const double t3 = sin_theta_U*sin_theta_bc;
-            o[9 * j + 0] = cos_phi_U*cos_theta_U;
-            o[9 * j + 1] = cos_phi_U*sin_theta_U;
-            o[9 * j + 2] = sin_phi_U;
-            o[9 * j + 3] = sin_phi_U*t1 - t0;
-            o[9 * j + 4] = sin_phi_U*t3 + t2;
-            o[9 * j + 5] = -cos_phi_U*sin_theta_bc;
-            o[9 * j + 6] = -sin_phi_U*t2 - t3;
-            o[9 * j + 7] = -sin_phi_U*t0 + t1;
-            o[9 * j + 8] = cos_phi_U*cos_theta_bc;
+            ob[0 * FW_BLOCK + j] = cos_phi_U*cos_theta_U;
+            ob[1 * FW_BLOCK + j] = cos_phi_U*sin_theta_U;
+            ob[2 * FW_BLOCK + j] = sin_phi_U;
+            ob[3 * FW_BLOCK + j] = sin_phi_U*t1 - t0;
+            ob[4 * FW_BLOCK + j] = sin_phi_U*t3 + t2;
+            ob[5 * FW_BLOCK + j] = -cos_phi_U*sin_theta_bc;
+            ob[6 * FW_BLOCK + j] = -sin_phi_U*t2 - t3;
+            ob[7 * FW_BLOCK + j] = -sin_phi_U*t0 + t1;
+            ob[8 * FW_BLOCK + j] = cos_phi_U*cos_theta_bc;
         }
+        fw_store_block(out + 9 * i0, ob, 9, m, stream);
     }
+    fw_store_fence(stream);
 }
 
 /* wheel_frame: eq. 4. */
@@ -209,28 +266,32 @@ FW_CLONES void fw_wheel_frame(size_t n, const double *restrict alpha, const doub
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
         fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-        double *restrict o = out + 9 * i0;
+        double ob[9 * FW_BLOCK];
         for (size_t j = 0; j < m; ++j) {
             const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
             const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
             const double u_ = u[i0 + j];
             const double t0 = sin_alpha*u_;
-            const int ok = (u_ == 1.0) | (u_ == -1.0);
-            o[9 * j + 0] = ok ? cos_alpha : NAN;
-            o[9 * j + 1] = ok ? t0 : NAN;
-            o[9 * j + 2] = ok ? 0.0 : NAN;
-            o[9 * j + 3] = ok ? -cos_sigma*t0 : NAN;
-            o[9 * j + 4] = ok ? cos_alpha*cos_sigma : NAN;
-            o[9 * j + 5] = ok ? -sin_sigma : NAN;
-            o[9 * j + 6] = ok ? -sin_sigma*t0 : NAN;
-            o[9 * j + 7] = ok ? cos_alpha*sin_sigma : NAN;
-            o[9 * j + 8] = ok ? cos_sigma : NAN;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const uint64_t bad = ((uint64_t)0 - (uint64_t)((u_ != 1.0) & (u_ != -1.0))) & FW_QNAN_BITS;
+            ob[0 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_alpha) | bad);
+            ob[1 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(t0) | bad);
+            ob[2 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(0.0) | bad);
+            ob[3 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(-cos_sigma*t0) | bad);
+            ob[4 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_alpha*cos_sigma) | bad);
+            ob[5 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(-sin_sigma) | bad);
+            ob[6 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(-sin_sigma*t0) | bad);
+            ob[7 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_alpha*sin_sigma) | bad);
+            ob[8 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_sigma) | bad);
         }
+        fw_store_block(out + 9 * i0, ob, 9, m, stream);
     }
+    fw_store_fence(stream);
 }
 
 /* kingpin_theta_K: eq. 5. */
@@ -242,11 +303,11 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_sincos_block(m, gamma + i0, sin_gamma_b, cos_gamma_b);
         fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
-        double *restrict o = out + 1 * i0;
+        double *restrict ob = out + i0;
         for (size_t j = 0; j < m; ++j) {
             const double sin_gamma = sin_gamma_b[j], cos_gamma = cos_gamma_b[j];
             const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
-            o[1 * j + 0] = atan2(cos_lam*sin_gamma, cos_gamma);
+            ob[0 * FW_BLOCK + j] = atan2(cos_lam*sin_gamma, cos_gamma);
         }
     }
 }
@@ -256,25 +317,28 @@ FW_CLONES void fw_kingpin_frame(size_t n, const double *restrict lam, const doub
 {
     double sin_lam_b[FW_BLOCK], cos_lam_b[FW_BLOCK];
     double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
         fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
-        double *restrict o = out + 9 * i0;
+        double ob[9 * FW_BLOCK];
         for (size_t j = 0; j < m; ++j) {
             const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
             const double sin_theta_K = sin_theta_K_b[j], cos_theta_K = cos_theta_K_b[j];
-            o[9 * j + 0] = cos_theta_K;
-            o[9 * j + 1] = -sin_lam*sin_theta_K;
-            o[9 * j + 2] = cos_lam*sin_theta_K;
-            o[9 * j + 3] = 0.0;
-            o[9 * j + 4] = cos_lam;
-            o[9 * j + 5] = sin_lam;
-            o[9 * j + 6] = -sin_theta_K;
-            o[9 * j + 7] = -cos_theta_K*sin_lam;
-            o[9 * j + 8] = cos_lam*cos_theta_K;
+            ob[0 * FW_BLOCK + j] = cos_theta_K;
+            ob[1 * FW_BLOCK + j] = -sin_lam*sin_theta_K;
+            ob[2 * FW_BLOCK + j] = cos_lam*sin_theta_K;
+            ob[3 * FW_BLOCK + j] = 0.0;
+            ob[4 * FW_BLOCK + j] = cos_lam;
+            ob[5 * FW_BLOCK + j] = sin_lam;
+            ob[6 * FW_BLOCK + j] = -sin_theta_K;
+            ob[7 * FW_BLOCK + j] = -cos_theta_K*sin_lam;
+            ob[8 * FW_BLOCK + j] = cos_lam*cos_theta_K;
         }
+        fw_store_block(out + 9 * i0, ob, 9, m, stream);
     }
+    fw_store_fence(stream);
 }
 
 /* wheel_from_road: eq. 7. */
@@ -284,13 +348,14 @@ FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const 
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
         fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
         fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
         fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
-        double *restrict o = out + 9 * i0;
+        double ob[9 * FW_BLOCK];
         for (size_t j = 0; j < m; ++j) {
             const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
             const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -308,16 +373,19 @@ FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const 
             const double t8 = sin_alpha*sin_psi;
             const double t9 = cos_sigma*sin_phi;
             const double t10 = cos_phi*cos_psi;
-            const int ok = (u_ == 1.0) | (u_ == -1.0);
-            o[9 * j + 0] = ok ? cos_alpha*cos_phi : NAN;
-            o[9 * j + 1] = ok ? sin_phi*t3 + t1 : NAN;
-            o[9 * j + 2] = ok ? sin_alpha*sin_psi - sin_phi*t4 : NAN;
-            o[9 * j + 3] = ok ? -cos_sigma*t6 - t5 : NAN;
-            o[9 * j + 4] = ok ? cos_sigma*t4 + sin_sigma*t7 - t8*t9 : NAN;
-            o[9 * j + 5] = ok ? cos_sigma*t3 - sin_sigma*t10 + t1*t9 : NAN;
-            o[9 * j + 6] = ok ? cos_sigma*sin_phi - sin_sigma*t6 : NAN;
-            o[9 * j + 7] = ok ? cos_alpha*cos_psi*sin_sigma - cos_sigma*t7 - t5*t8 : NAN;
-            o[9 * j + 8] = ok ? cos_sigma*t10 + sin_sigma*t3 + t1*t5 : NAN;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const uint64_t bad = ((uint64_t)0 - (uint64_t)((u_ != 1.0) & (u_ != -1.0))) & FW_QNAN_BITS;
+            ob[0 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_alpha*cos_phi) | bad);
+            ob[1 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(sin_phi*t3 + t1) | bad);
+            ob[2 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(sin_alpha*sin_psi - sin_phi*t4) | bad);
+            ob[3 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(-cos_sigma*t6 - t5) | bad);
+            ob[4 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_sigma*t4 + sin_sigma*t7 - t8*t9) | bad);
+            ob[5 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_sigma*t3 - sin_sigma*t10 + t1*t9) | bad);
+            ob[6 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_sigma*sin_phi - sin_sigma*t6) | bad);
+            ob[7 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_alpha*cos_psi*sin_sigma - cos_sigma*t7 - t5*t8) | bad);
+            ob[8 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_sigma*t10 + sin_sigma*t3 + t1*t5) | bad);
         }
+        fw_store_block(out + 9 * i0, ob, 9, m, stream);
     }
+    fw_store_fence(stream);
 }

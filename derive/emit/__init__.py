@@ -105,7 +105,8 @@ def render(records) -> dict[str, str]:
 
     env = _environment()
     verdicts = {r["number"]: r["verdict"] for r in records}
-    ctx = {"kernels": kernels(verdicts), "records": records, "trig": trig.context(),
+    ks = kernels(verdicts)
+    ctx = {"kernels": ks, "max_out": max(k.n_out for k in ks), "records": records, "trig": trig.context(),
            "points": POINTS, "digits": DIGITS}
     files = {}
     for path, template in ARTEFACTS.items():

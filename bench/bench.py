@@ -1,0 +1,160 @@
+"""`make bench`: one run, samples/s and ratios (never absolute claims alone).
+
+For each row: the compiled ufunc (strict, default), the opt-in fast build,
+the generated NumPy, ``sympy.lambdify(cse=True)`` and SymEngine's
+``Lambdify`` (LLVM backend where built, else its interpreter) on the same
+SymPy expressions, and the memory-bandwidth floor: bytes in + out per
+sample at the ``np.copyto`` bandwidth measured in this run.  Each time is
+the best of several repeats on one thread; the machine is shared and noisy,
+so read the ratios.  The compiled builds' largest error against the
+30-digit reference is measured on a subset.  Exit status 1 if a target of
+the foundation issue is missed.
+"""
+from __future__ import annotations
+
+import os
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+import mpmath  # noqa: E402
+import numpy as np  # noqa: E402
+import sympy  # noqa: E402
+
+import frontwheel  # noqa: E402
+import frontwheel.fast  # noqa: E402
+import frontwheel.numpy  # noqa: E402
+from derive.kernels import SPECS  # noqa: E402
+
+N = 10**6
+REPEATS = 7
+ERROR_SAMPLES = 2000
+BY_NAME = {s.name: s for s in SPECS}
+
+# Physical ranges of the inputs (radians): steer to ±40°, camber ±11°, roll ±9°, pitch ±6°.
+RANGES = {"alpha": 0.7, "sigma": 0.2, "psi": 0.15, "phi": 0.1}
+
+
+@dataclass
+class Row:
+    title: str
+    kernels: tuple[str, ...]  # measured together, as one call each
+
+
+ROWS = [Row("wheel_from_road (7)", ("wheel_from_road",))]
+
+
+def best_time(f, repeats=REPEATS):
+    f()
+    best = float("inf")
+    for _ in range(repeats):
+        t = time.perf_counter()
+        f()
+        best = min(best, time.perf_counter() - t)
+    return best
+
+
+def copy_bandwidth():
+    """Bytes moved (read + written) per second by np.copyto on arrays far larger than the caches."""
+    src = np.random.default_rng(0).random(16 * 2**20)
+    dst = np.empty_like(src)
+    t = best_time(lambda: np.copyto(dst, src), repeats=10)
+    return 2 * src.nbytes / t
+
+
+def sample(spec, n, rng):
+    return [rng.choice([-1.0, 1.0], n) if name == "u" else rng.uniform(-RANGES.get(name, 0.7), RANGES.get(name, 0.7), n)
+            for name in spec.inputs]
+
+
+def reference(spec, args, count):
+    f = sympy.lambdify(spec.symbols, spec.expr, modules="mpmath")
+    out = []
+    with mpmath.workdps(30):
+        for row in zip(*(a[:count] for a in args)):
+            v = f(*[mpmath.mpf(float(x)) for x in row])
+            out.append([float(x) for x in (v if isinstance(v, mpmath.matrix) else [v])])
+    return np.array(out).reshape((count,) + spec.out_shape)
+
+
+def rel_error(got, ref, shape):
+    """Largest normwise relative error per sample: max |got - ref| / max |ref| over the sample's entries."""
+    axes = tuple(range(1, 1 + len(shape)))
+    if not axes:
+        return float(np.max(np.abs(got - ref) / np.maximum(np.abs(ref), np.finfo(float).tiny)))
+    return float(np.max(np.max(np.abs(got - ref), axis=axes) / np.max(np.abs(ref), axis=axes)))
+
+
+def peers(spec, args):
+    """The alternatives a user would pick, each on the same expression, ready to call."""
+    out = {}
+    outs = np.empty((N,) + spec.out_shape)
+    out["frontwheel (compiled, strict)"] = lambda: getattr(frontwheel, spec.name)(*args, out=outs)
+    out["frontwheel.fast (opt-in)"] = lambda: getattr(frontwheel.fast, spec.name)(*args, out=outs)
+    out["frontwheel.numpy (generated)"] = lambda: getattr(frontwheel.numpy, spec.name)(*args, out=outs)
+    lam = sympy.lambdify(spec.symbols, spec.expr, modules="numpy", cse=True)
+    out["sympy.lambdify(cse=True)"] = lambda: lam(*args)
+    try:
+        import symengine as se
+
+        syms = [se.Symbol(s.name) for s in spec.symbols]
+        exprs = [se.sympify(e) for e in spec.outputs]
+        stacked = np.column_stack(args)
+        for backend in ("llvm", "lambda"):
+            try:
+                f = se.Lambdify(syms, exprs, cse=True, backend=backend)
+                f(stacked[:4])
+                out[f"symengine.Lambdify({backend}, cse=True)"] = lambda f=f: f(stacked)
+                break
+            except Exception:  # this SymEngine was built without that backend
+                continue
+    except ImportError:
+        print("  (symengine not installed: `pip install symengine` to include it)")
+    return out
+
+
+def main() -> int:
+    bw = copy_bandwidth()
+    print(f"np.copyto bandwidth (bytes read + written per second): {bw / 1e9:.1f} GB/s")
+    ok = True
+    for row in ROWS:
+        spec = BY_NAME[row.kernels[0]]
+        rng = np.random.default_rng(1)
+        args = sample(spec, N, rng)
+        nbytes = 8 * (len(spec.inputs) + spec.n_out)
+        floor = nbytes / bw
+        print(f"\n{row.title}: {N:.0e} samples, {nbytes} bytes in + out per sample; floor {1 / floor / 1e6:.0f} M samples/s")
+        ref = reference(spec, args, ERROR_SAMPLES)
+        print(f"  {'implementation':40s} {'M samples/s':>12s} {'time/floor':>11s} {'max rel. error':>15s}")
+        times = {}
+        for name, f in peers(spec, args).items():
+            t = best_time(f) / N
+            times[name] = t
+            err = ""
+            if name.startswith("frontwheel (") or name.startswith("frontwheel.fast"):
+                mod = frontwheel if name.startswith("frontwheel (") else frontwheel.fast
+                got = getattr(mod, spec.name)(*[a[:ERROR_SAMPLES] for a in args])
+                err = f"{rel_error(got, ref, spec.out_shape):.1e}"
+            print(f"  {name:40s} {1 / t / 1e6:12.1f} {t / floor:10.2f}x {err:>15s}")
+        strict = times["frontwheel (compiled, strict)"]
+        fast = times["frontwheel.fast (opt-in)"]
+        others = {k: v for k, v in times.items() if not k.startswith("frontwheel (") and not k.startswith("frontwheel.fast")}
+        best_other = min(others, key=others.get)
+        checks = [
+            (f"strict >= 2x faster than the fastest other ({best_other})", others[best_other] / strict >= 2,
+             f"{others[best_other] / strict:.1f}x"),
+            ("strict within 4x of the floor", strict / floor <= 4, f"{strict / floor:.2f}x"),
+            ("fast within 2x of the floor", fast / floor <= 2, f"{fast / floor:.2f}x"),
+        ]
+        for text, passed, value in checks:
+            print(f"  target: {text}: {value} {'met' if passed else 'MISSED'}")
+            ok &= passed
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
