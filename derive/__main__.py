@@ -3,11 +3,13 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__)
     ap.add_argument("--check", action="store_true", help="regenerate in memory; exit 1 with a diff if generated/ is stale")
+    ap.add_argument("--out", type=Path, default=None, help="directory to write or check (default: generated/)")
     args = ap.parse_args(argv)
 
     from derive import emit
@@ -15,19 +17,20 @@ def main(argv=None) -> int:
 
     records = run_audit()
     files = emit.render(records)
+    root = args.out or emit.GENERATED
     if args.check:
-        diffs = emit.stale(files)
+        diffs = emit.stale(files, root)
         if diffs:
             sys.stdout.write("".join(diffs))
-            print(f"generated/ is stale: {len(diffs)} file(s) differ; run `make derive`", file=sys.stderr)
+            print(f"{root} is stale: {len(diffs)} file(s) differ; run `make derive`", file=sys.stderr)
             return 1
-        print(f"generated/ is fresh ({len(files)} files)")
+        print(f"{root} is fresh ({len(files)} files)")
         return 0
-    emit.write(files)
+    emit.write(files, root)
     bad = [r for r in records if r["verdict"] == "undetermined"]
     for r in records:
         print(f"({r['number']}) {r['verdict']}")
-    print(f"wrote {len(files)} files to generated/")
+    print(f"wrote {len(files)} files to {root}")
     if bad:
         print(f"undetermined: {[r['number'] for r in bad]}", file=sys.stderr)
     return 0

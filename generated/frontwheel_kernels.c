@@ -24,16 +24,29 @@
 #define FW_MAX_OUT 9
 #define FW_STREAM_BYTES (1u << 19) /* results this large (per call) bypass the cache */
 
-#ifdef FW_FAST
-static const double FW_SIN[5] = { -0x1.555555555516bp-3, 0x1.1111110fd3d43p-7, -0x1.a019fd9b35ee5p-13, 0x1.71d9a9f41c5a9p-19, -0x1.aa285788aaa42p-26 };
-static const double FW_COS[5] = { 0x1.5555555555437p-5, -0x1.6c16c16b614fcp-10, 0x1.a019ff53a6a1cp-16, -0x1.27e25f4bb4e6fp-22, 0x1.1c81c3531fff2p-29 };
-#define FW_SIN_POLY(z, z2) (FW_SIN[0] + (z) * FW_SIN[1] + (z2) * (FW_SIN[2] + (z) * FW_SIN[3]) + (z2) * (z2) * FW_SIN[4])
-#define FW_COS_POLY(z, z2) (FW_COS[0] + (z) * FW_COS[1] + (z2) * (FW_COS[2] + (z) * FW_COS[3]) + (z2) * (z2) * FW_COS[4])
-#else
 static const double FW_SIN[6] = { -0x1.5555555555555p-3, 0x1.1111111110bb2p-7, -0x1.a01a019e83aaep-13, 0x1.71de37968a100p-19, -0x1.ae600b02b6262p-26, 0x1.5e0b19f8b1451p-33 };
 static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 0x1.a01a019f4eb01p-16, -0x1.27e4fa17da09ep-22, 0x1.1eeb68e93b64cp-29, -0x1.907da367a37cbp-37 };
 #define FW_SIN_POLY(z, z2) ((FW_SIN[0] + (z) * FW_SIN[1]) + (z2) * (FW_SIN[2] + (z) * FW_SIN[3]) + (z2) * (z2) * (FW_SIN[4] + (z) * FW_SIN[5]))
 #define FW_COS_POLY(z, z2) ((FW_COS[0] + (z) * FW_COS[1]) + (z2) * (FW_COS[2] + (z) * FW_COS[3]) + (z2) * (z2) * (FW_COS[4] + (z) * FW_COS[5]))
+
+/* sin and cos of |x| <= FW_NO_REDUCTION, no reduction needed (k = 0).  Strict: the double
+ * polynomials above, bit for bit what fw_sincos_block gives.  Fast: single precision (and the
+ * algebra of that path too), degree
+ * 2 in x^2 (fit error 1.4e-08), within the build's error budget. */
+#ifdef FW_FAST
+#define FW_SMALL_T float /* the small-angle path of the fast build computes in single precision */
+#define FW_SINCOS_SMALL(x, s, c) do { \
+        const float r_ = (float)(x), z_ = r_ * r_, w_ = z_ * z_; \
+        (s) = (r_ + (r_ * z_) * (-0x1.5555520000000p-3f + z_ * 0x1.110c280000000p-7f + w_ * -0x1.9ac9b00000000p-13f)); \
+        (c) = ((1.0f - 0.5f * z_) + w_ * (0x1.5555540000000p-5f + z_ * -0x1.6c12d20000000p-10f + w_ * 0x1.9bd89c0000000p-16f)); \
+    } while (0)
+#else
+#define FW_SMALL_T double
+#define FW_SINCOS_SMALL(x, s, c) do { \
+        const double r_ = (x), z_ = r_ * r_, w_ = z_ * z_; \
+        (s) = r_ + (r_ * z_) * FW_SIN_POLY(z_, w_); \
+        (c) = (1.0 - 0.5 * z_) + w_ * FW_COS_POLY(z_, w_); \
+    } while (0)
 #endif
 
 /* pi/2 = FW_PIO2_1 + FW_PIO2_2 + FW_PIO2_3; k * FW_PIO2_1 and k * FW_PIO2_2 are exact for |k| < 2^20. */
@@ -42,8 +55,8 @@ static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 
 #define FW_PIO2_3 0x1.3198a2e037073p-69
 #define FW_TWO_OVER_PI 0x1.45f306dc9c883p-1
 #define FW_ROUND_SHIFT 0x1.8p52
-#define FW_QNAN_BITS 0x7ff8000000000000u
 #define FW_NO_REDUCTION 0.78
+#define FW_NO_REDUCTION_BITS 0x3fe8f5c28f5c28f6u /* bit pattern of FW_NO_REDUCTION */
 #define FW_REDUCTION_LIMIT 100000.0
 
 #if defined(__GNUC__)
@@ -70,6 +83,26 @@ static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 
 FW_INLINE double fw_from_bits(uint64_t b) { double d; memcpy(&d, &b, sizeof d); return d; }
 FW_INLINE uint64_t fw_to_bits(double d) { uint64_t b; memcpy(&b, &d, sizeof b); return b; }
 
+/* 1 unless u is exactly +1 or -1 (compared by bit pattern: |u| has the bits of 1.0). */
+FW_INLINE int fw_not_unit(double u) { return (fw_to_bits(u) & 0x7fffffffffffffffu) != 0x3ff0000000000000u; }
+
+/* A block's results wait in fw_out_t before they are interleaved into out: double in the strict
+ * build, float in the fast one (half the traffic; within its error budget).  A bad side sign ors
+ * quiet-NaN bits into a result. */
+#ifdef FW_FAST
+typedef float fw_out_t;
+typedef uint32_t fw_bits_t;
+#define FW_OUT_QNAN 0x7fc00000u
+FW_INLINE fw_out_t fw_or_nan(fw_out_t x, fw_bits_t bad) { uint32_t b; memcpy(&b, &x, sizeof b); b |= bad; memcpy(&x, &b, sizeof x); return x; }
+#define FW_LOAD_PAIR(p) _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64((const __m128i *)(p))))
+#else
+typedef double fw_out_t;
+typedef uint64_t fw_bits_t;
+#define FW_OUT_QNAN 0x7ff8000000000000u
+FW_INLINE fw_out_t fw_or_nan(fw_out_t x, fw_bits_t bad) { return fw_from_bits(fw_to_bits(x) | bad); }
+#define FW_LOAD_PAIR(p) _mm_loadu_pd(p)
+#endif
+
 /* 1 if |x| > limit or x is NaN, else 0, from the bit patterns: no floating-point comparison,
  * so a NaN input raises no invalid-operation flag (NumPy would turn that into a warning). */
 FW_INLINE uint64_t fw_beyond(double x, uint64_t limit_bits)
@@ -77,22 +110,11 @@ FW_INLINE uint64_t fw_beyond(double x, uint64_t limit_bits)
     return (limit_bits - (fw_to_bits(x) & 0x7fffffffffffffffu)) >> 63;
 }
 
-/* sin and cos of m values.  Blocks whose |x| are all <= FW_NO_REDUCTION skip the reduction
- * (k = 0 there, so the result is the same bit for bit).  NaN gives NaN, +-Inf gives NaN. */
+/* sin and cos of m values of any size: Cody-Waite reduction by pi/2, the polynomials above, and
+ * libm for |x| > FW_REDUCTION_LIMIT.  NaN gives NaN, +-Inf gives NaN. */
 FW_INLINE void fw_sincos_block(size_t m, const double *restrict x, double *restrict s, double *restrict c)
 {
-    const uint64_t no_reduction = fw_to_bits(FW_NO_REDUCTION), reduction = fw_to_bits(FW_REDUCTION_LIMIT);
-    uint64_t any_beyond = 0;
-    for (size_t j = 0; j < m; ++j)
-        any_beyond |= fw_beyond(x[j], no_reduction);
-    if (!any_beyond) {
-        for (size_t j = 0; j < m; ++j) {
-            const double r = x[j], z = r * r, z2 = z * z;
-            s[j] = r + (r * z) * FW_SIN_POLY(z, z2);
-            c[j] = (1.0 - 0.5 * z) + z2 * FW_COS_POLY(z, z2);
-        }
-        return;
-    }
+    const uint64_t reduction = fw_to_bits(FW_REDUCTION_LIMIT);
     for (size_t j = 0; j < m; ++j) {
         const double xj = x[j];
         const double t = xj * FW_TWO_OVER_PI + FW_ROUND_SHIFT;
@@ -114,32 +136,11 @@ FW_INLINE void fw_sincos_block(size_t m, const double *restrict x, double *restr
         }
     }
 }
-/* Write a block of m samples of nout outputs, held output by output (ob[k * FW_BLOCK + j]), to
- * dst sample by sample.  Large results go out with non-temporal stores where SSE2 has them: the
- * output is not read again soon, and streaming saves the read-for-ownership of every line. */
-FW_INLINE void fw_store_block(double *restrict dst, const double *restrict ob, size_t nout, size_t m, int stream)
-{
+/* Large results go out with non-temporal stores (where SSE2 has them): the output is not read
+ * again soon, and streaming saves the read-for-ownership of every cache line. */
 #if defined(__SSE2__)
-    if (stream) {
-        double aos[FW_MAX_OUT * FW_BLOCK];
-        for (size_t j = 0; j < m; ++j)
-            for (size_t k = 0; k < nout; ++k)
-                aos[nout * j + k] = ob[k * FW_BLOCK + j];
-        const size_t count = nout * m;
-        size_t q = 0;
-        for (; q + 2 <= count; q += 2)
-            _mm_stream_pd(dst + q, _mm_loadu_pd(aos + q));
-        for (; q < count; ++q)
-            dst[q] = aos[q];
-        return;
-    }
-#else
-    (void)stream;
+#define FW_PUT(stream, p, v) ((stream) ? _mm_stream_pd((p), (v)) : _mm_storeu_pd((p), (v)))
 #endif
-    for (size_t j = 0; j < m; ++j)
-        for (size_t k = 0; k < nout; ++k)
-            dst[nout * j + k] = ob[k * FW_BLOCK + j];
-}
 
 FW_INLINE int fw_streaming(const double *out, size_t n, size_t nout)
 {
@@ -164,27 +165,79 @@ FW_CLONES void fw_road_frame(size_t n, const double *restrict psi, const double 
     const int stream = fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-        fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
-        double ob[9 * FW_BLOCK];
+        fw_out_t ob[9 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
         for (size_t j = 0; j < m; ++j) {
-            const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
-            const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
-            const double u_ = u[i0 + j];
-            const double t0 = sin_psi*u_;
+            beyond |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_psi, cos_psi;
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = sin_psi*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
-            const uint64_t bad = ((uint64_t)0 - (uint64_t)((u_ != 1.0) & (u_ != -1.0))) & FW_QNAN_BITS;
-            ob[0 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_phi) | bad);
-            ob[1 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(0.0) | bad);
-            ob[2 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(sin_phi) | bad);
-            ob[3 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(sin_phi*t0) | bad);
-            ob[4 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_psi) | bad);
-            ob[5 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(-cos_phi*t0) | bad);
-            ob[6 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(-cos_psi*sin_phi) | bad);
-            ob[7 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(t0) | bad);
-            ob[8 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_phi*cos_psi) | bad);
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(0.0), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_phi), bad);
+            ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_phi*t0), bad);
+            ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_psi), bad);
+            ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_phi*t0), bad);
+            ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_psi*sin_phi), bad);
+            ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t0), bad);
+            ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi*cos_psi), bad);
         }
-        fw_store_block(out + 9 * i0, ob, 9, m, stream);
+        if (beyond) {
+            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = sin_psi*u_;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(0.0), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_phi), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_phi*t0), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_psi), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_phi*t0), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_psi*sin_phi), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t0), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi*cos_psi), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
+        double *restrict d = out + 9 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 18) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            const __m128d v6 = FW_LOAD_PAIR(ob + 6 * FW_BLOCK + j);
+            const __m128d v7 = FW_LOAD_PAIR(ob + 7 * FW_BLOCK + j);
+            const __m128d v8 = FW_LOAD_PAIR(ob + 8 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v6, v7, 0));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v0, 2));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v1, v2, 3));
+            FW_PUT(stream, d + 12, _mm_shuffle_pd(v3, v4, 3));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v5, v6, 3));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v7, v8, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 9)
+            for (size_t q = 0; q < 9; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
 }
@@ -198,29 +251,83 @@ FW_CLONES void fw_lower_arm_frame(size_t n, const double *restrict theta_L, cons
     const int stream = fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-        fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-        fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-        double ob[9 * FW_BLOCK];
+        fw_out_t ob[9 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
         for (size_t j = 0; j < m; ++j) {
-            const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
-            const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
-            const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
-            const double t0 = cos_theta_oa*sin_theta_L;
-            const double t1 = cos_theta_L*sin_theta_oa;
-            const double t2 = cos_theta_L*cos_theta_oa;
-            const double t3 = sin_theta_L*sin_theta_oa;
-            ob[0 * FW_BLOCK + j] = cos_phi_L*cos_theta_L;
-            ob[1 * FW_BLOCK + j] = cos_phi_L*sin_theta_L;
-            ob[2 * FW_BLOCK + j] = sin_phi_L;
-            ob[3 * FW_BLOCK + j] = sin_phi_L*t1 - t0;
-            ob[4 * FW_BLOCK + j] = sin_phi_L*t3 + t2;
-            ob[5 * FW_BLOCK + j] = -cos_phi_L*sin_theta_oa;
-            ob[6 * FW_BLOCK + j] = -sin_phi_L*t2 - t3;
-            ob[7 * FW_BLOCK + j] = -sin_phi_L*t0 + t1;
-            ob[8 * FW_BLOCK + j] = cos_phi_L*cos_theta_oa;
+            beyond |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_theta_L, cos_theta_L;
+            FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+            FW_SMALL_T sin_phi_L, cos_phi_L;
+            FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+            FW_SMALL_T sin_theta_oa, cos_theta_oa;
+            FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+            const FW_SMALL_T t0 = cos_theta_oa*sin_theta_L;
+            const FW_SMALL_T t1 = cos_theta_L*sin_theta_oa;
+            const FW_SMALL_T t2 = cos_theta_L*cos_theta_oa;
+            const FW_SMALL_T t3 = sin_theta_L*sin_theta_oa;
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_phi_L*cos_theta_L);
+            ob[1 * FW_BLOCK + j] = (fw_out_t)(cos_phi_L*sin_theta_L);
+            ob[2 * FW_BLOCK + j] = (fw_out_t)(sin_phi_L);
+            ob[3 * FW_BLOCK + j] = (fw_out_t)(sin_phi_L*t1 - t0);
+            ob[4 * FW_BLOCK + j] = (fw_out_t)(sin_phi_L*t3 + t2);
+            ob[5 * FW_BLOCK + j] = (fw_out_t)(-cos_phi_L*sin_theta_oa);
+            ob[6 * FW_BLOCK + j] = (fw_out_t)(-sin_phi_L*t2 - t3);
+            ob[7 * FW_BLOCK + j] = (fw_out_t)(-sin_phi_L*t0 + t1);
+            ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_phi_L*cos_theta_oa);
         }
-        fw_store_block(out + 9 * i0, ob, 9, m, stream);
+        if (beyond) {
+            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
+                const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
+                const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
+                const double t0 = cos_theta_oa*sin_theta_L;
+                const double t1 = cos_theta_L*sin_theta_oa;
+                const double t2 = cos_theta_L*cos_theta_oa;
+                const double t3 = sin_theta_L*sin_theta_oa;
+                ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_phi_L*cos_theta_L);
+                ob[1 * FW_BLOCK + j] = (fw_out_t)(cos_phi_L*sin_theta_L);
+                ob[2 * FW_BLOCK + j] = (fw_out_t)(sin_phi_L);
+                ob[3 * FW_BLOCK + j] = (fw_out_t)(sin_phi_L*t1 - t0);
+                ob[4 * FW_BLOCK + j] = (fw_out_t)(sin_phi_L*t3 + t2);
+                ob[5 * FW_BLOCK + j] = (fw_out_t)(-cos_phi_L*sin_theta_oa);
+                ob[6 * FW_BLOCK + j] = (fw_out_t)(-sin_phi_L*t2 - t3);
+                ob[7 * FW_BLOCK + j] = (fw_out_t)(-sin_phi_L*t0 + t1);
+                ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_phi_L*cos_theta_oa);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
+        double *restrict d = out + 9 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 18) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            const __m128d v6 = FW_LOAD_PAIR(ob + 6 * FW_BLOCK + j);
+            const __m128d v7 = FW_LOAD_PAIR(ob + 7 * FW_BLOCK + j);
+            const __m128d v8 = FW_LOAD_PAIR(ob + 8 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v6, v7, 0));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v0, 2));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v1, v2, 3));
+            FW_PUT(stream, d + 12, _mm_shuffle_pd(v3, v4, 3));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v5, v6, 3));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v7, v8, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 9)
+            for (size_t q = 0; q < 9; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
 }
@@ -234,29 +341,83 @@ FW_CLONES void fw_upper_arm_frame(size_t n, const double *restrict theta_U, cons
     const int stream = fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-        fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-        fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-        double ob[9 * FW_BLOCK];
+        fw_out_t ob[9 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
         for (size_t j = 0; j < m; ++j) {
-            const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
-            const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
-            const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
-            const double t0 = cos_theta_bc*sin_theta_U;
-            const double t1 = cos_theta_U*sin_theta_bc;
-            const double t2 = cos_theta_U*cos_theta_bc;
-            const double t3 = sin_theta_U*sin_theta_bc;
-            ob[0 * FW_BLOCK + j] = cos_phi_U*cos_theta_U;
-            ob[1 * FW_BLOCK + j] = cos_phi_U*sin_theta_U;
-            ob[2 * FW_BLOCK + j] = sin_phi_U;
-            ob[3 * FW_BLOCK + j] = sin_phi_U*t1 - t0;
-            ob[4 * FW_BLOCK + j] = sin_phi_U*t3 + t2;
-            ob[5 * FW_BLOCK + j] = -cos_phi_U*sin_theta_bc;
-            ob[6 * FW_BLOCK + j] = -sin_phi_U*t2 - t3;
-            ob[7 * FW_BLOCK + j] = -sin_phi_U*t0 + t1;
-            ob[8 * FW_BLOCK + j] = cos_phi_U*cos_theta_bc;
+            beyond |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_theta_U, cos_theta_U;
+            FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+            FW_SMALL_T sin_phi_U, cos_phi_U;
+            FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+            FW_SMALL_T sin_theta_bc, cos_theta_bc;
+            FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+            const FW_SMALL_T t0 = cos_theta_bc*sin_theta_U;
+            const FW_SMALL_T t1 = cos_theta_U*sin_theta_bc;
+            const FW_SMALL_T t2 = cos_theta_U*cos_theta_bc;
+            const FW_SMALL_T t3 = sin_theta_U*sin_theta_bc;
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_phi_U*cos_theta_U);
+            ob[1 * FW_BLOCK + j] = (fw_out_t)(cos_phi_U*sin_theta_U);
+            ob[2 * FW_BLOCK + j] = (fw_out_t)(sin_phi_U);
+            ob[3 * FW_BLOCK + j] = (fw_out_t)(sin_phi_U*t1 - t0);
+            ob[4 * FW_BLOCK + j] = (fw_out_t)(sin_phi_U*t3 + t2);
+            ob[5 * FW_BLOCK + j] = (fw_out_t)(-cos_phi_U*sin_theta_bc);
+            ob[6 * FW_BLOCK + j] = (fw_out_t)(-sin_phi_U*t2 - t3);
+            ob[7 * FW_BLOCK + j] = (fw_out_t)(-sin_phi_U*t0 + t1);
+            ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_phi_U*cos_theta_bc);
         }
-        fw_store_block(out + 9 * i0, ob, 9, m, stream);
+        if (beyond) {
+            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
+                const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
+                const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
+                const double t0 = cos_theta_bc*sin_theta_U;
+                const double t1 = cos_theta_U*sin_theta_bc;
+                const double t2 = cos_theta_U*cos_theta_bc;
+                const double t3 = sin_theta_U*sin_theta_bc;
+                ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_phi_U*cos_theta_U);
+                ob[1 * FW_BLOCK + j] = (fw_out_t)(cos_phi_U*sin_theta_U);
+                ob[2 * FW_BLOCK + j] = (fw_out_t)(sin_phi_U);
+                ob[3 * FW_BLOCK + j] = (fw_out_t)(sin_phi_U*t1 - t0);
+                ob[4 * FW_BLOCK + j] = (fw_out_t)(sin_phi_U*t3 + t2);
+                ob[5 * FW_BLOCK + j] = (fw_out_t)(-cos_phi_U*sin_theta_bc);
+                ob[6 * FW_BLOCK + j] = (fw_out_t)(-sin_phi_U*t2 - t3);
+                ob[7 * FW_BLOCK + j] = (fw_out_t)(-sin_phi_U*t0 + t1);
+                ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_phi_U*cos_theta_bc);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
+        double *restrict d = out + 9 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 18) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            const __m128d v6 = FW_LOAD_PAIR(ob + 6 * FW_BLOCK + j);
+            const __m128d v7 = FW_LOAD_PAIR(ob + 7 * FW_BLOCK + j);
+            const __m128d v8 = FW_LOAD_PAIR(ob + 8 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v6, v7, 0));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v0, 2));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v1, v2, 3));
+            FW_PUT(stream, d + 12, _mm_shuffle_pd(v3, v4, 3));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v5, v6, 3));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v7, v8, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 9)
+            for (size_t q = 0; q < 9; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
 }
@@ -269,27 +430,79 @@ FW_CLONES void fw_wheel_frame(size_t n, const double *restrict alpha, const doub
     const int stream = fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-        fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-        double ob[9 * FW_BLOCK];
+        fw_out_t ob[9 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
         for (size_t j = 0; j < m; ++j) {
-            const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
-            const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
-            const double u_ = u[i0 + j];
-            const double t0 = sin_alpha*u_;
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = sin_alpha*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
-            const uint64_t bad = ((uint64_t)0 - (uint64_t)((u_ != 1.0) & (u_ != -1.0))) & FW_QNAN_BITS;
-            ob[0 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_alpha) | bad);
-            ob[1 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(t0) | bad);
-            ob[2 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(0.0) | bad);
-            ob[3 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(-cos_sigma*t0) | bad);
-            ob[4 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_alpha*cos_sigma) | bad);
-            ob[5 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(-sin_sigma) | bad);
-            ob[6 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(-sin_sigma*t0) | bad);
-            ob[7 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_alpha*sin_sigma) | bad);
-            ob[8 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_sigma) | bad);
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t0), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(0.0), bad);
+            ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t0), bad);
+            ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_sigma), bad);
+            ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_sigma), bad);
+            ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_sigma*t0), bad);
+            ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*sin_sigma), bad);
+            ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma), bad);
         }
-        fw_store_block(out + 9 * i0, ob, 9, m, stream);
+        if (beyond) {
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = sin_alpha*u_;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t0), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(0.0), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t0), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_sigma), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_sigma), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_sigma*t0), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*sin_sigma), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
+        double *restrict d = out + 9 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 18) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            const __m128d v6 = FW_LOAD_PAIR(ob + 6 * FW_BLOCK + j);
+            const __m128d v7 = FW_LOAD_PAIR(ob + 7 * FW_BLOCK + j);
+            const __m128d v8 = FW_LOAD_PAIR(ob + 8 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v6, v7, 0));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v0, 2));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v1, v2, 3));
+            FW_PUT(stream, d + 12, _mm_shuffle_pd(v3, v4, 3));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v5, v6, 3));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v7, v8, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 9)
+            for (size_t q = 0; q < 9; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
 }
@@ -301,14 +514,29 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
     double sin_lam_b[FW_BLOCK], cos_lam_b[FW_BLOCK];
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        fw_sincos_block(m, gamma + i0, sin_gamma_b, cos_gamma_b);
-        fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
-        double *restrict ob = out + i0;
+        fw_out_t ob[1 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
         for (size_t j = 0; j < m; ++j) {
-            const double sin_gamma = sin_gamma_b[j], cos_gamma = cos_gamma_b[j];
-            const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
-            ob[0 * FW_BLOCK + j] = atan2(cos_lam*sin_gamma, cos_gamma);
+            beyond |= fw_beyond(gamma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_gamma, cos_gamma;
+            FW_SINCOS_SMALL(gamma[i0 + j], sin_gamma, cos_gamma);
+            FW_SMALL_T sin_lam, cos_lam;
+            FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(atan2(cos_lam*sin_gamma, cos_gamma));
         }
+        if (beyond) {
+            fw_sincos_block(m, gamma + i0, sin_gamma_b, cos_gamma_b);
+            fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_gamma = sin_gamma_b[j], cos_gamma = cos_gamma_b[j];
+                const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
+                ob[0 * FW_BLOCK + j] = (fw_out_t)(atan2(cos_lam*sin_gamma, cos_gamma));
+            }
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
     }
 }
 
@@ -320,23 +548,71 @@ FW_CLONES void fw_kingpin_frame(size_t n, const double *restrict lam, const doub
     const int stream = fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
-        fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
-        double ob[9 * FW_BLOCK];
+        fw_out_t ob[9 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
         for (size_t j = 0; j < m; ++j) {
-            const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
-            const double sin_theta_K = sin_theta_K_b[j], cos_theta_K = cos_theta_K_b[j];
-            ob[0 * FW_BLOCK + j] = cos_theta_K;
-            ob[1 * FW_BLOCK + j] = -sin_lam*sin_theta_K;
-            ob[2 * FW_BLOCK + j] = cos_lam*sin_theta_K;
-            ob[3 * FW_BLOCK + j] = 0.0;
-            ob[4 * FW_BLOCK + j] = cos_lam;
-            ob[5 * FW_BLOCK + j] = sin_lam;
-            ob[6 * FW_BLOCK + j] = -sin_theta_K;
-            ob[7 * FW_BLOCK + j] = -cos_theta_K*sin_lam;
-            ob[8 * FW_BLOCK + j] = cos_lam*cos_theta_K;
+            beyond |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_lam, cos_lam;
+            FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
+            FW_SMALL_T sin_theta_K, cos_theta_K;
+            FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_theta_K);
+            ob[1 * FW_BLOCK + j] = (fw_out_t)(-sin_lam*sin_theta_K);
+            ob[2 * FW_BLOCK + j] = (fw_out_t)(cos_lam*sin_theta_K);
+            ob[3 * FW_BLOCK + j] = (fw_out_t)(0.0);
+            ob[4 * FW_BLOCK + j] = (fw_out_t)(cos_lam);
+            ob[5 * FW_BLOCK + j] = (fw_out_t)(sin_lam);
+            ob[6 * FW_BLOCK + j] = (fw_out_t)(-sin_theta_K);
+            ob[7 * FW_BLOCK + j] = (fw_out_t)(-cos_theta_K*sin_lam);
+            ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_lam*cos_theta_K);
         }
-        fw_store_block(out + 9 * i0, ob, 9, m, stream);
+        if (beyond) {
+            fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
+                const double sin_theta_K = sin_theta_K_b[j], cos_theta_K = cos_theta_K_b[j];
+                ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_theta_K);
+                ob[1 * FW_BLOCK + j] = (fw_out_t)(-sin_lam*sin_theta_K);
+                ob[2 * FW_BLOCK + j] = (fw_out_t)(cos_lam*sin_theta_K);
+                ob[3 * FW_BLOCK + j] = (fw_out_t)(0.0);
+                ob[4 * FW_BLOCK + j] = (fw_out_t)(cos_lam);
+                ob[5 * FW_BLOCK + j] = (fw_out_t)(sin_lam);
+                ob[6 * FW_BLOCK + j] = (fw_out_t)(-sin_theta_K);
+                ob[7 * FW_BLOCK + j] = (fw_out_t)(-cos_theta_K*sin_lam);
+                ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_lam*cos_theta_K);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
+        double *restrict d = out + 9 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 18) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            const __m128d v6 = FW_LOAD_PAIR(ob + 6 * FW_BLOCK + j);
+            const __m128d v7 = FW_LOAD_PAIR(ob + 7 * FW_BLOCK + j);
+            const __m128d v8 = FW_LOAD_PAIR(ob + 8 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v6, v7, 0));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v0, 2));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v1, v2, 3));
+            FW_PUT(stream, d + 12, _mm_shuffle_pd(v3, v4, 3));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v5, v6, 3));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v7, v8, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 9)
+            for (size_t q = 0; q < 9; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
 }
@@ -351,41 +627,107 @@ FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const 
     const int stream = fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-        fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-        fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-        fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
-        double ob[9 * FW_BLOCK];
+        fw_out_t ob[9 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
         for (size_t j = 0; j < m; ++j) {
-            const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
-            const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
-            const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
-            const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
-            const double u_ = u[i0 + j];
-            const double t0 = sin_alpha*u_;
-            const double t1 = cos_psi*t0;
-            const double t2 = sin_psi*u_;
-            const double t3 = cos_alpha*t2;
-            const double t4 = cos_alpha*cos_psi;
-            const double t5 = sin_phi*sin_sigma;
-            const double t6 = cos_phi*t0;
-            const double t7 = cos_phi*t2;
-            const double t8 = sin_alpha*sin_psi;
-            const double t9 = cos_sigma*sin_phi;
-            const double t10 = cos_phi*cos_psi;
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SMALL_T sin_psi, cos_psi;
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = sin_alpha*u_;
+            const FW_SMALL_T t1 = cos_psi*t0;
+            const FW_SMALL_T t2 = sin_psi*u_;
+            const FW_SMALL_T t3 = cos_alpha*t2;
+            const FW_SMALL_T t4 = cos_alpha*cos_psi;
+            const FW_SMALL_T t5 = sin_phi*sin_sigma;
+            const FW_SMALL_T t6 = cos_phi*t0;
+            const FW_SMALL_T t7 = cos_phi*t2;
+            const FW_SMALL_T t8 = sin_alpha*sin_psi;
+            const FW_SMALL_T t9 = cos_sigma*sin_phi;
+            const FW_SMALL_T t10 = cos_phi*cos_psi;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
-            const uint64_t bad = ((uint64_t)0 - (uint64_t)((u_ != 1.0) & (u_ != -1.0))) & FW_QNAN_BITS;
-            ob[0 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_alpha*cos_phi) | bad);
-            ob[1 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(sin_phi*t3 + t1) | bad);
-            ob[2 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(sin_alpha*sin_psi - sin_phi*t4) | bad);
-            ob[3 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(-cos_sigma*t6 - t5) | bad);
-            ob[4 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_sigma*t4 + sin_sigma*t7 - t8*t9) | bad);
-            ob[5 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_sigma*t3 - sin_sigma*t10 + t1*t9) | bad);
-            ob[6 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_sigma*sin_phi - sin_sigma*t6) | bad);
-            ob[7 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_alpha*cos_psi*sin_sigma - cos_sigma*t7 - t5*t8) | bad);
-            ob[8 * FW_BLOCK + j] = fw_from_bits(fw_to_bits(cos_sigma*t10 + sin_sigma*t3 + t1*t5) | bad);
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_phi), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_phi*t3 + t1), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_alpha*sin_psi - sin_phi*t4), bad);
+            ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t6 - t5), bad);
+            ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t4 + sin_sigma*t7 - t8*t9), bad);
+            ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t3 - sin_sigma*t10 + t1*t9), bad);
+            ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*sin_phi - sin_sigma*t6), bad);
+            ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_psi*sin_sigma - cos_sigma*t7 - t5*t8), bad);
+            ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t10 + sin_sigma*t3 + t1*t5), bad);
         }
-        fw_store_block(out + 9 * i0, ob, 9, m, stream);
+        if (beyond) {
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = sin_alpha*u_;
+                const double t1 = cos_psi*t0;
+                const double t2 = sin_psi*u_;
+                const double t3 = cos_alpha*t2;
+                const double t4 = cos_alpha*cos_psi;
+                const double t5 = sin_phi*sin_sigma;
+                const double t6 = cos_phi*t0;
+                const double t7 = cos_phi*t2;
+                const double t8 = sin_alpha*sin_psi;
+                const double t9 = cos_sigma*sin_phi;
+                const double t10 = cos_phi*cos_psi;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_phi), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_phi*t3 + t1), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_alpha*sin_psi - sin_phi*t4), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t6 - t5), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t4 + sin_sigma*t7 - t8*t9), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t3 - sin_sigma*t10 + t1*t9), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*sin_phi - sin_sigma*t6), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_psi*sin_sigma - cos_sigma*t7 - t5*t8), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t10 + sin_sigma*t3 + t1*t5), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
+        double *restrict d = out + 9 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 18) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            const __m128d v6 = FW_LOAD_PAIR(ob + 6 * FW_BLOCK + j);
+            const __m128d v7 = FW_LOAD_PAIR(ob + 7 * FW_BLOCK + j);
+            const __m128d v8 = FW_LOAD_PAIR(ob + 8 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v6, v7, 0));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v0, 2));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v1, v2, 3));
+            FW_PUT(stream, d + 12, _mm_shuffle_pd(v3, v4, 3));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v5, v6, 3));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v7, v8, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 9)
+            for (size_t q = 0; q < 9; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
 }

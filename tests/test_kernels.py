@@ -202,3 +202,19 @@ def test_fast_build_within_its_error_budget(spec, side):
     got = getattr(frontwheel.fast, spec.name)(*args)
     err = np.abs(got - ref) / scale(spec, ref)
     assert err.max() <= frontwheel.fast.ERROR_BUDGET
+
+
+@pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K"], ids=lambda s: s.name)
+def test_small_angle_path_is_bit_identical_to_the_reduction_path(spec):
+    """Strict build: a block whose angles are all small is computed inline; one large angle sends
+    the whole block through the Cody-Waite reduction.  For the small samples both give the same bits."""
+    rng = np.random.default_rng(7)
+    args = [np.full(300, 1.0) if n == "u" else rng.uniform(-0.78, 0.78, 300) for n in spec.inputs]
+    f = getattr(frontwheel, spec.name)
+    small = f(*args)
+    mixed = [a.copy() for a in args]
+    angle = next(k for k, n in enumerate(spec.inputs) if n != "u")
+    mixed[angle][0] = 2.5  # forces the reduction path for the first block
+    full = f(*mixed)
+    np.testing.assert_array_equal(full[1:], small[1:])
+    assert not np.array_equal(full[0], small[0])

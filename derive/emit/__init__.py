@@ -52,6 +52,17 @@ class Kernel:
         core = "(" + ",".join(str(d) for d in shape) + ")"
         return ",".join("()" for _ in self.spec.inputs) + "->" + core
 
+    @property
+    def pairs(self):
+        """Interleaving two samples of n outputs (held output by output, a pair of samples per
+        vector v_k) into 2n doubles: for each output pair, (v_a, v_b, lanes) for _mm_shuffle_pd."""
+        n = self.n_out
+        out = []
+        for p in range(n):
+            (s1, k1), (s2, k2) = divmod(2 * p, n), divmod(2 * p + 1, n)
+            out.append((k1, k2, s1 | (s2 << 1)))
+        return out
+
     def index(self, flat: int) -> str:
         """NumPy index of the flat (row-major) output number ``flat``."""
         shape = self.spec.out_shape

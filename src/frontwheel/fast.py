@@ -1,14 +1,20 @@
 """The opt-in fast build of the compiled kernels: same names and signatures as ``frontwheel``.
 
-Compiled with shorter sin/cos polynomials, FMA contraction and an AVX2/FMA
-clone where the CPU has one.  Its error budget (``ERROR_BUDGET``, largest
-absolute error of any output against the 30-digit reference, for angles
-within ±π/4 and all outputs bounded by 1) is checked by the tests.
+Where every angle of a block of samples is within ±0.78 rad (±44.7°, the
+physical range), the fast build computes in single precision: a degree-2
+sin/cos polynomial and the equation's algebra in float, FMA contraction, and
+an AVX2/FMA clone where the CPU has one; inputs and outputs stay float64.
+Larger angles take the strict build's double-precision reduction.  So its
+results carry single-precision error: ``ERROR_BUDGET`` is the largest
+absolute error of any output against the 30-digit reference, for outputs
+bounded by 1 (the frame matrices), and is checked by the tests.  Use it for
+sweeps, plots and Monte-Carlo where 1e-6 is ample; use ``frontwheel`` where
+the last digits matter.
 """
 from frontwheel import _ufuncs_fast
 from frontwheel._generated.numpy_kernels import __all__
 
-ERROR_BUDGET = 1e-13
+ERROR_BUDGET = 1e-6
 
 for _name in __all__:
     globals()[_name] = getattr(_ufuncs_fast, _name)

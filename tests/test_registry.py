@@ -1,0 +1,36 @@
+"""frontwheel.equations: the audit record of each equation, for users."""
+import numpy as np
+import pytest
+
+import frontwheel
+
+
+def test_every_equation_of_the_foundation_is_registered():
+    assert list(frontwheel.equations) == [1, 2, 3, 4, 5, 6, 7]
+
+
+def test_record_fields():
+    eq = frontwheel.equations[7]
+    assert eq.name == "wheel_from_road"
+    assert eq.verdict == "verified-after-ocr-fix"
+    assert eq.kernel is frontwheel.wheel_from_road
+    assert "one-column-matrix" in eq.ocr_fixes
+    assert r"\cos" in eq.latex and eq.printed_latex["expanded"]
+
+
+def test_kernel_of_each_equation_runs():
+    for n, eq in frontwheel.equations.items():
+        assert np.all(np.isfinite(eq.kernel(*[1.0] * eq.kernel.nin))), n
+
+
+def test_unknown_equation_is_a_clear_key_error():
+    with pytest.raises(KeyError, match="not in the registry"):
+        frontwheel.equations[99]
+
+
+def test_numpy_backend_has_the_same_names():
+    import frontwheel.numpy as fnp
+
+    assert set(fnp.__all__) == set(frontwheel.KERNELS)
+    for name in frontwheel.KERNELS:
+        assert callable(getattr(fnp, name))
