@@ -80,6 +80,7 @@ def audit_record(record, derivation, names, cross_evidence):
         "approximations": [],
     }
     latex, parsed, evidence = _check_record(record, derivation, names)
+    printed_ok = passed(evidence)
     if "factors" in parsed and "expanded" in parsed:
         evidence += compare(f"({record.number}) printed factors = printed expanded", parsed["factors"],
                             parsed["expanded"], _free(parsed["factors"], parsed["expanded"]), seed=record.number)
@@ -97,18 +98,26 @@ def audit_record(record, derivation, names, cross_evidence):
         fixes.append({"name": fix.name, "category": fix.category, "count": fix.count, "change": fix.summary(),
                       "reason": fix.reason, "necessary": necessary, "without_it": why if necessary else "still matches"})
     entry["ocr_fixes"] = fixes
-    evidence += cross_evidence.get(record.number, [])
-    entry["evidence"] = evidence
-    entry["errata"] = [{"form": e.form, "corrected_latex": e.corrected_latex, "explanation": e.explanation}
-                       for e in record.errata]
-    printed_ok = passed([e for e in evidence if "printed" in e["check"] and "= printed" not in e["check"]])
-    if printed_ok and passed(evidence):
+    cross = cross_evidence.get(record.number, [])
+    errata, corrected = [], []
+    for e in record.errata:
+        corrected += _compare_form(record.number, e.form, parse(e.corrected_latex, names),
+                                   derivation.forms[e.form], derivation.domains)
+        errata.append({"form": e.form, "corrected_latex": e.corrected_latex, "explanation": e.explanation})
+    for ev in corrected:
+        ev["check"] = ev["check"].replace("printed", "corrected", 1)
+    entry["evidence"] = evidence + corrected + cross
+    entry["errata"] = errata
+    if cross and not passed(cross):
+        entry["verdict"], entry["why_undetermined"] = "undetermined", "a cross-check of the derived form fails"
+    elif printed_ok and passed(evidence):
         entry["verdict"] = "verified-after-ocr-fix" if record.fixes else "verified"
-    elif record.errata:
+    elif record.errata and passed(corrected):
         entry["verdict"] = "erratum"
     else:
         entry["verdict"] = "undetermined"
-        entry["why_undetermined"] = "printed form disagrees with the derivation and no erratum is recorded"
+        entry["why_undetermined"] = ("the corrected form does not match the derivation either" if record.errata
+                                     else "printed form disagrees with the derivation and no erratum is recorded")
     return entry
 
 

@@ -524,6 +524,7 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
             FW_SINCOS_SMALL(gamma[i0 + j], sin_gamma, cos_gamma);
             FW_SMALL_T sin_lam, cos_lam;
             FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
+            (void)sin_lam;
             ob[0 * FW_BLOCK + j] = (fw_out_t)(atan2(cos_lam*sin_gamma, cos_gamma));
         }
         if (beyond) {
@@ -532,6 +533,7 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
             for (size_t j = 0; j < m; ++j) {
                 const double sin_gamma = sin_gamma_b[j], cos_gamma = cos_gamma_b[j];
                 const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
+                (void)sin_lam;
                 ob[0 * FW_BLOCK + j] = (fw_out_t)(atan2(cos_lam*sin_gamma, cos_gamma));
             }
         }

@@ -48,3 +48,24 @@ def test_generated_audit_json_matches(audit_records):
     assert [r["number"] for r in on_disk] == sorted(EXPECTED)
     for r in on_disk:
         assert FIELDS <= set(r)
+
+
+def test_an_erratum_needs_a_corrected_form_that_matches():
+    """A printed error is never 'fixed': an Erratum with the right corrected form gives the verdict
+    erratum; a wrong corrected form leaves it undetermined."""
+    from dataclasses import replace
+
+    from derive.audit import audit_record, canonical_names
+    from derive.equations import derivations
+    from derive.paper import Erratum, OcrFix, all_records
+
+    rec = next(r for r in all_records() if r.number == 5)
+    wrong_sign = OcrFix(name="pretend-print", category="glyph", old=r"\tan \gamma \cos", new=r"-\tan \gamma \cos",
+                        count=1, reason="test: simulate a printed sign error")
+    good = Erratum("relation", r"\tan \theta_K = \tan \gamma \cos \lambda", "sign")
+    bad = Erratum("relation", r"\tan \theta_K = \tan \gamma", "wrong correction")
+    for erratum, verdict in ((good, "erratum"), (bad, "undetermined")):
+        entry = audit_record(replace(rec, fixes=(wrong_sign,), errata=(erratum,)), derivations()[5],
+                             canonical_names(), {})
+        assert entry["verdict"] == verdict
+        assert any(e["check"].startswith("(5) corrected") for e in entry["evidence"])

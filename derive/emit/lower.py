@@ -42,6 +42,7 @@ class NPrinter(NumPyPrinter):
 @dataclass(frozen=True)
 class Lowered:
     trig: tuple[str, ...]  # inputs whose sin and cos the trig pass computes
+    unused: tuple[str, ...]  # of those sin_/cos_ values, the ones the algebra does not use
     direct: tuple[str, ...]  # inputs read directly in the algebra pass
     c_lines: tuple[tuple[str, str], ...]  # (name, C expression) CSE temporaries
     c_outputs: tuple[str, ...]
@@ -64,8 +65,11 @@ def lower(spec) -> Lowered:
     cp, npp = CPrinter(), NPrinter({"fully_qualified_modules": True})
     # In C the direct inputs are pointers; their per-sample values are named `<input>_`.
     rename = {s: sympy.Symbol(f"{s.name}_", real=True) for s in syms}
+    unused = tuple(v for name in trig for v in (f"sin_{name}", f"cos_{name}")
+                   if sympy.Symbol(v, real=True) not in used)
     return Lowered(
         trig=trig,
+        unused=unused,
         direct=direct,
         c_lines=tuple((str(t), cp.doprint(e.xreplace(rename))) for t, e in temps),
         c_outputs=tuple(cp.doprint(e.xreplace(rename)) for e in reduced),

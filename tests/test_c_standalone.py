@@ -1,0 +1,66 @@
+"""The generated C stands alone: it compiles as strict C99 without Python or NumPy, and a
+program linked against it gets the same numbers as the ufuncs."""
+import os
+import shutil
+import subprocess
+import sysconfig
+
+import numpy as np
+import pytest
+
+import frontwheel
+from derive.emit import GENERATED
+from derive.kernels import SPECS
+
+CC = os.environ.get("CC") or (sysconfig.get_config_var("CC") or "cc").split()[0]
+FLAGS = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2", "-ffp-contract=off"]
+
+
+def have_cc():
+    return shutil.which(CC) is not None
+
+
+@pytest.fixture(scope="module")
+def program(tmp_path_factory):
+    if not have_cc():
+        pytest.fail(f"no C compiler ({CC}); the project needs one")
+    d = tmp_path_factory.mktemp("c")
+    n = 5
+    lines = ['#include <stdio.h>', '#include "frontwheel_kernels.h"', "int main(void) {"]
+    for spec in SPECS:
+        lines.append("  {")
+        for k, name in enumerate(spec.inputs):
+            vals = ["1.0", "-1.0", "1.0", "-1.0", "1.0"] if name == "u" else [repr(0.1 * (k + 1) * (i - 2) + 0.05) for i in range(n)]
+            lines.append(f"    const double {name}[{n}] = {{{', '.join(vals)}}};")
+        lines.append(f"    double out[{n * spec.n_out}];")
+        lines.append(f"    fw_{spec.name}({n}, {', '.join(spec.inputs)}, out);")
+        lines.append(f'    for (int i = 0; i < {n * spec.n_out}; ++i) printf("%a\\n", out[i]);')
+        lines.append("  }")
+    lines += ["  return 0;", "}"]
+    (d / "main.c").write_text("\n".join(lines) + "\n")
+    exe = d / "main"
+    cmd = [CC, *FLAGS, f"-I{GENERATED}", str(d / "main.c"), str(GENERATED / "frontwheel_kernels.c"), "-o", str(exe), "-lm"]
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    assert res.returncode == 0, f"{' '.join(cmd)}\n{res.stderr}"
+    out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.split()
+    return n, [float.fromhex(x) for x in out]
+
+
+def test_c_program_matches_the_ufuncs(program):
+    n, values = program
+    pos = 0
+    for spec in SPECS:
+        args = [np.array([1.0, -1.0, 1.0, -1.0, 1.0]) if name == "u" else np.array([0.1 * (k + 1) * (i - 2) + 0.05 for i in range(n)])
+                for k, name in enumerate(spec.inputs)]
+        expect = getattr(frontwheel, spec.name)(*args).reshape(-1)
+        got = np.array(values[pos:pos + expect.size])
+        pos += expect.size
+        np.testing.assert_array_equal(got, expect, err_msg=spec.name)
+    assert pos == len(values)
+
+
+def test_header_declares_every_kernel():
+    text = (GENERATED / "frontwheel_kernels.h").read_text()
+    for spec in SPECS:
+        assert f"void fw_{spec.name}(size_t n, " in text
+    assert "Python.h" not in text and "numpy" not in (GENERATED / "frontwheel_kernels.c").read_text()
