@@ -53,7 +53,7 @@ EQ3 = Printed(
         # line 121
         r"""$$(m_V) = \begin{bmatrix} \cos \phi_V \cos \theta_V & \cos \phi_V \sin \theta_V & \sin \phi_V \\ \sin \theta_{bc} \sin \phi_V \cos \theta_V - \cos \theta_{bc} \sin \theta_V & \sin \theta_{bc} \sin \phi_V \sin \theta_V + \cos \theta_{bc} \cos \theta_V & -\sin \theta_{bc} \cos \phi_V \\ -\cos \theta_{bc} \sin \phi_V \cos \theta_V - \sin \theta_{bc} \sin \theta_V & -\cos \theta_{bc} \sin \phi_V \sin \theta_V + \sin \theta_{bc} \cos \theta_V & \cos \theta_{bc} \cos \phi_V \end{bmatrix}$$""",
     ),
-    forms=(("expanded", r"\(m_U\) =(.*?)\$\$\Z"),),
+    forms=(("expanded", r"\(m_\w\) =(.*?)\$\$\Z"),),
     fixes=(
         OcrFix(
             name="upper-arm-subscript-V",
