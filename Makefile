@@ -6,7 +6,7 @@ PIP    := $(VPY) -m pip --disable-pip-version-check -q
 
 # What the installed package is built from: reinstall when any of it changes.
 PKG_INPUTS := pyproject.toml setup.py $(wildcard generated/*) $(wildcard src/frontwheel/*.py) \
-              $(wildcard src/frontwheel/csrc/*.c)
+              $(wildcard csrc/*.c)
 
 .PHONY: all derive check test bench clean
 

@@ -13,17 +13,19 @@ from setuptools import Extension, setup
 
 SOURCES = ["generated/frontwheel_ufuncs.c", "generated/frontwheel_kernels.c"]
 # Separate files so that the two builds never share an object file.
-FAST_SOURCES = ["src/frontwheel/csrc/fast_ufuncs.c", "src/frontwheel/csrc/fast_kernels.c"]
+FAST_SOURCES = ["csrc/fast_ufuncs.c", "csrc/fast_kernels.c"]
 INCLUDES = ["generated", numpy.get_include()]
 # The fast sources #include the generated ones: rebuild both whenever any generated C changes.
 DEPENDS = ["generated/frontwheel_kernels.c", "generated/frontwheel_kernels.h", "generated/frontwheel_ufuncs.c"]
 
 if sys.platform == "win32":
-    STRICT = ["/O2", "/fp:precise"]
-    FAST = ["/O2", "/fp:fast"]
+    STRICT = ["/O2", "/std:c11", "/fp:precise"]
+    FAST = ["/O2", "/std:c11", "/fp:fast"]
 else:
-    STRICT = ["-O3", "-std=c99", "-ffp-contract=off", "-fno-math-errno"]
-    FAST = ["-O3", "-std=c99", "-ffp-contract=fast", "-fno-math-errno", "-fno-trapping-math"]
+    # Hidden visibility: the two modules define the same fw_* kernels, and only PyInit_* need exporting
+    # (with RTLD_GLOBAL the fast module would otherwise bind to the strict kernels).
+    STRICT = ["-O3", "-std=c99", "-ffp-contract=off", "-fno-math-errno", "-fvisibility=hidden"]
+    FAST = ["-O3", "-std=c99", "-ffp-contract=fast", "-fno-math-errno", "-fno-trapping-math", "-fvisibility=hidden"]
 EXTRA = os.environ.get("FRONTWHEEL_CFLAGS", "").split()
 LIBS = [] if sys.platform == "win32" else ["m"]
 

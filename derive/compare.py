@@ -87,7 +87,9 @@ def compare(check, a, b, variables, domains=None, seed=0, sides=SIDES):
             for k, p in enumerate(_points(variables, domains, POINTS, hash_seed(seed, side, check))):
                 vals = f(*[mpmath.mpf(p[v]) for v in variables])
                 m = max(abs(x) for x in vals)
-                if m > worst or (where is None and m == worst):
+                if not mpmath.isfinite(m):
+                    m = mpmath.inf  # NaN or infinity: a failure, never skipped
+                if m > worst or where is None:
                     worst, where = m, p
         ok = worst <= TOLERANCE
         ev = {

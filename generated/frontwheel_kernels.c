@@ -8,8 +8,8 @@
  *
  * Default build: strict IEEE-754 arithmetic (compile with -ffp-contract=off,
  * no -ffast-math); sin/cos within about 1 ulp on |x| <= 1e5 and libm's
- * beyond.  -DFW_FAST selects shorter polynomials (error budget in the
- * tests) and allows FMA contraction.
+ * beyond.  -DFW_FAST (with -ffp-contract=fast, as setup.py builds it) is the opt-in fast
+ * build: single precision where all angles of a block are small (error budget in the tests).
  */
 #include "frontwheel_kernels.h"
 
@@ -67,13 +67,11 @@ static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 
 
 /* Run-time dispatch to an AVX2 build of each kernel where the compiler and loader support it.
  * The clones compute bit-identical results in the strict build (no FMA contraction). */
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__) && !defined(FW_NO_CLONES) && defined(__has_attribute)
-#if __has_attribute(target_clones)
-#ifdef FW_FAST
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__GLIBC__) && !defined(FW_NO_CLONES)
+#if defined(FW_FAST) && __GNUC__ >= 11
 #define FW_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
+#elif !defined(FW_FAST) && __GNUC__ >= 6
 #define FW_CLONES __attribute__((target_clones("avx2", "default")))
-#endif
 #endif
 #endif
 #ifndef FW_CLONES
@@ -110,13 +108,22 @@ FW_INLINE uint64_t fw_beyond(double x, uint64_t limit_bits)
     return (limit_bits - (fw_to_bits(x) & 0x7fffffffffffffffu)) >> 63;
 }
 
+/* x where |x| <= the limit, else 0 (bit mask, no branch): a polynomial then never sees a huge
+ * argument whose square would raise a spurious overflow; those samples are recomputed anyway
+ * (a block with a large angle goes through the reduction, beyond FW_REDUCTION_LIMIT libm). */
+FW_INLINE double fw_within(double x, uint64_t limit_bits)
+{
+    const uint64_t keep = fw_beyond(x, limit_bits) - 1u; /* all ones if |x| <= limit */
+    return fw_from_bits(fw_to_bits(x) & keep);
+}
+
 /* sin and cos of m values of any size: Cody-Waite reduction by pi/2, the polynomials above, and
  * libm for |x| > FW_REDUCTION_LIMIT.  NaN gives NaN, +-Inf gives NaN. */
 FW_INLINE void fw_sincos_block(size_t m, const double *restrict x, double *restrict s, double *restrict c)
 {
     const uint64_t reduction = fw_to_bits(FW_REDUCTION_LIMIT);
     for (size_t j = 0; j < m; ++j) {
-        const double xj = x[j];
+        const double xj = fw_within(x[j], reduction);
         const double t = xj * FW_TWO_OVER_PI + FW_ROUND_SHIFT;
         const double k = t - FW_ROUND_SHIFT;
         const uint64_t q = fw_to_bits(t);
@@ -172,9 +179,9 @@ FW_CLONES void fw_road_frame(size_t n, const double *restrict psi, const double 
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_psi, cos_psi;
-            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SINCOS_SMALL(fw_within(psi[i0 + j], FW_NO_REDUCTION_BITS), sin_psi, cos_psi);
             FW_SMALL_T sin_phi, cos_phi;
-            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            FW_SINCOS_SMALL(fw_within(phi[i0 + j], FW_NO_REDUCTION_BITS), sin_phi, cos_phi);
             const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
             const FW_SMALL_T t0 = sin_psi*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
@@ -258,11 +265,11 @@ FW_CLONES void fw_lower_arm_frame(size_t n, const double *restrict theta_L, cons
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_theta_L, cos_theta_L;
-            FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+            FW_SINCOS_SMALL(fw_within(theta_L[i0 + j], FW_NO_REDUCTION_BITS), sin_theta_L, cos_theta_L);
             FW_SMALL_T sin_phi_L, cos_phi_L;
-            FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+            FW_SINCOS_SMALL(fw_within(phi_L[i0 + j], FW_NO_REDUCTION_BITS), sin_phi_L, cos_phi_L);
             FW_SMALL_T sin_theta_oa, cos_theta_oa;
-            FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+            FW_SINCOS_SMALL(fw_within(theta_oa[i0 + j], FW_NO_REDUCTION_BITS), sin_theta_oa, cos_theta_oa);
             const FW_SMALL_T t0 = cos_theta_oa*sin_theta_L;
             const FW_SMALL_T t1 = cos_theta_L*sin_theta_oa;
             const FW_SMALL_T t2 = cos_theta_L*cos_theta_oa;
@@ -348,11 +355,11 @@ FW_CLONES void fw_upper_arm_frame(size_t n, const double *restrict theta_U, cons
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_theta_U, cos_theta_U;
-            FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+            FW_SINCOS_SMALL(fw_within(theta_U[i0 + j], FW_NO_REDUCTION_BITS), sin_theta_U, cos_theta_U);
             FW_SMALL_T sin_phi_U, cos_phi_U;
-            FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+            FW_SINCOS_SMALL(fw_within(phi_U[i0 + j], FW_NO_REDUCTION_BITS), sin_phi_U, cos_phi_U);
             FW_SMALL_T sin_theta_bc, cos_theta_bc;
-            FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+            FW_SINCOS_SMALL(fw_within(theta_bc[i0 + j], FW_NO_REDUCTION_BITS), sin_theta_bc, cos_theta_bc);
             const FW_SMALL_T t0 = cos_theta_bc*sin_theta_U;
             const FW_SMALL_T t1 = cos_theta_U*sin_theta_bc;
             const FW_SMALL_T t2 = cos_theta_U*cos_theta_bc;
@@ -437,9 +444,9 @@ FW_CLONES void fw_wheel_frame(size_t n, const double *restrict alpha, const doub
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
-            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SINCOS_SMALL(fw_within(alpha[i0 + j], FW_NO_REDUCTION_BITS), sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
-            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SINCOS_SMALL(fw_within(sigma[i0 + j], FW_NO_REDUCTION_BITS), sin_sigma, cos_sigma);
             const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
             const FW_SMALL_T t0 = sin_alpha*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
@@ -521,9 +528,9 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(gamma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_gamma, cos_gamma;
-            FW_SINCOS_SMALL(gamma[i0 + j], sin_gamma, cos_gamma);
+            FW_SINCOS_SMALL(fw_within(gamma[i0 + j], FW_NO_REDUCTION_BITS), sin_gamma, cos_gamma);
             FW_SMALL_T sin_lam, cos_lam;
-            FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
+            FW_SINCOS_SMALL(fw_within(lam[i0 + j], FW_NO_REDUCTION_BITS), sin_lam, cos_lam);
             (void)sin_lam;
             ob[0 * FW_BLOCK + j] = (fw_out_t)(atan2(cos_lam*sin_gamma, cos_gamma));
         }
@@ -557,9 +564,9 @@ FW_CLONES void fw_kingpin_frame(size_t n, const double *restrict lam, const doub
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_lam, cos_lam;
-            FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
+            FW_SINCOS_SMALL(fw_within(lam[i0 + j], FW_NO_REDUCTION_BITS), sin_lam, cos_lam);
             FW_SMALL_T sin_theta_K, cos_theta_K;
-            FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
+            FW_SINCOS_SMALL(fw_within(theta_K[i0 + j], FW_NO_REDUCTION_BITS), sin_theta_K, cos_theta_K);
             ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_theta_K);
             ob[1 * FW_BLOCK + j] = (fw_out_t)(-sin_lam*sin_theta_K);
             ob[2 * FW_BLOCK + j] = (fw_out_t)(cos_lam*sin_theta_K);
@@ -636,13 +643,13 @@ FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const 
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
-            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SINCOS_SMALL(fw_within(alpha[i0 + j], FW_NO_REDUCTION_BITS), sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
-            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SINCOS_SMALL(fw_within(sigma[i0 + j], FW_NO_REDUCTION_BITS), sin_sigma, cos_sigma);
             FW_SMALL_T sin_psi, cos_psi;
-            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SINCOS_SMALL(fw_within(psi[i0 + j], FW_NO_REDUCTION_BITS), sin_psi, cos_psi);
             FW_SMALL_T sin_phi, cos_phi;
-            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            FW_SINCOS_SMALL(fw_within(phi[i0 + j], FW_NO_REDUCTION_BITS), sin_phi, cos_phi);
             const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
             const FW_SMALL_T t0 = sin_alpha*u_;
             const FW_SMALL_T t1 = cos_psi*t0;

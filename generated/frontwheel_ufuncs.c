@@ -32,7 +32,8 @@ static void fwu_road_frame(char **args, npy_intp const *dimensions, npy_intp con
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    if (out_contiguous && steps[0] == (npy_intp)FWU_D && steps[1] == (npy_intp)FWU_D && steps[2] == (npy_intp)FWU_D) {
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[3] && steps[1] == (npy_intp)FWU_D && args[1] != args[3] && steps[2] == (npy_intp)FWU_D && args[2] != args[3]) {
         fw_road_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -67,7 +68,8 @@ static void fwu_lower_arm_frame(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    if (out_contiguous && steps[0] == (npy_intp)FWU_D && steps[1] == (npy_intp)FWU_D && steps[2] == (npy_intp)FWU_D) {
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[3] && steps[1] == (npy_intp)FWU_D && args[1] != args[3] && steps[2] == (npy_intp)FWU_D && args[2] != args[3]) {
         fw_lower_arm_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -102,7 +104,8 @@ static void fwu_upper_arm_frame(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    if (out_contiguous && steps[0] == (npy_intp)FWU_D && steps[1] == (npy_intp)FWU_D && steps[2] == (npy_intp)FWU_D) {
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[3] && steps[1] == (npy_intp)FWU_D && args[1] != args[3] && steps[2] == (npy_intp)FWU_D && args[2] != args[3]) {
         fw_upper_arm_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -137,7 +140,8 @@ static void fwu_wheel_frame(char **args, npy_intp const *dimensions, npy_intp co
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    if (out_contiguous && steps[0] == (npy_intp)FWU_D && steps[1] == (npy_intp)FWU_D && steps[2] == (npy_intp)FWU_D) {
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[3] && steps[1] == (npy_intp)FWU_D && args[1] != args[3] && steps[2] == (npy_intp)FWU_D && args[2] != args[3]) {
         fw_wheel_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -171,7 +175,8 @@ static void fwu_kingpin_theta_K(char **args, npy_intp const *dimensions, npy_int
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[2] == (npy_intp)FWU_D;
-    if (out_contiguous && steps[0] == (npy_intp)FWU_D && steps[1] == (npy_intp)FWU_D) {
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[2] && steps[1] == (npy_intp)FWU_D && args[1] != args[2]) {
         fw_kingpin_theta_K((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -203,7 +208,8 @@ static void fwu_kingpin_frame(char **args, npy_intp const *dimensions, npy_intp 
     (void)data;
     const npy_intp s_row = steps[3], s_col = steps[4];
     const int out_contiguous = steps[2] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    if (out_contiguous && steps[0] == (npy_intp)FWU_D && steps[1] == (npy_intp)FWU_D) {
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[2] && steps[1] == (npy_intp)FWU_D && args[1] != args[2]) {
         fw_kingpin_frame((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -237,7 +243,8 @@ static void fwu_wheel_from_road(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_row = steps[6], s_col = steps[7];
     const int out_contiguous = steps[5] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    if (out_contiguous && steps[0] == (npy_intp)FWU_D && steps[1] == (npy_intp)FWU_D && steps[2] == (npy_intp)FWU_D && steps[3] == (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D) {
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[5] && steps[1] == (npy_intp)FWU_D && args[1] != args[5] && steps[2] == (npy_intp)FWU_D && args[2] != args[5] && steps[3] == (npy_intp)FWU_D && args[3] != args[5] && steps[4] == (npy_intp)FWU_D && args[4] != args[5]) {
         fw_wheel_from_road((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5]);
         return;
     }

@@ -69,3 +69,15 @@ def test_an_erratum_needs_a_corrected_form_that_matches():
                              canonical_names(), {})
         assert entry["verdict"] == verdict
         assert any(e["check"].startswith("(5) corrected") for e in entry["evidence"])
+
+
+def test_compare_fails_on_nan_and_infinity():
+    import sympy
+
+    from derive.compare import compare
+    from derive.symbols import sym
+
+    a = sym("alpha")
+    for bad in (sympy.nan, sympy.oo, sympy.asin(a + 3)):
+        ev = compare("x", bad, 0, {a})
+        assert all(e["result"] == "fail" and "counterexample" in e for e in ev)

@@ -71,12 +71,17 @@ def test_mirror_rule_symbolically(number):
     assert d == sympy.zeros(3, 3)
 
 
-def test_mirror_rule_detects_a_wrong_parity():
-    # If pitch were odd, the road frame would break the rule: the check can fail.
+def test_mirror_rule_detects_a_wrong_parity(monkeypatch):
+    # With pitch wrongly declared odd in the symbol table, the rule must fail for the road frame.
+    import derive.checks as checks
+
+    wrong = checks.odd_symbols() | {frames.phi}
+    monkeypatch.setattr(checks, "odd_symbols", lambda: wrong)
     m = frames.road_frame()
-    wrong = m.xreplace({frames.phi: -frames.phi, frames.psi: -frames.psi, u: -u})
-    d = (wrong - m).applyfunc(lambda e: sympy.expand(reduce_side(e)))
+    d = (checks.mirror(m) - m).applyfunc(lambda e: sympy.expand(reduce_side(e)))
     assert d != sympy.zeros(3, 3)
+    ev = checks.frame_checks(1, m)
+    assert any(e["result"] == "fail" and "mirror" in e["check"] for e in ev)
 
 
 def test_all_cross_checks_pass():

@@ -75,3 +75,14 @@ def test_sympy_is_pinned_exactly():
     text = (ROOT / "pyproject.toml").read_text()
     assert '"sympy==1.14.0"' in text
     assert sympy.__version__ == "1.14.0"
+
+
+def test_installed_package_was_built_from_this_generated():
+    """pytest imports the installed frontwheel: it must be built from the generated/ under test
+    (`make test` reinstalls when generated/ changes)."""
+    import frontwheel._generated as g
+
+    installed = Path(g.__file__).parent
+    for name in ("frontwheel_kernels.c", "frontwheel_ufuncs.c", "numpy_kernels.py", "registry.py"):
+        assert (installed / name).read_bytes() == (emit.GENERATED / name).read_bytes(), (
+            f"the installed {name} is not generated/{name}: reinstall (make test does)")

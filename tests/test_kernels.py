@@ -15,6 +15,7 @@ EPS = np.finfo(np.float64).eps
 ULPS = 4  # "a few ulp" of the output's scale (matrix entries are bounded by 1)
 N_POINTS = 1000
 BACKENDS = {"compiled": frontwheel, "numpy": frontwheel.numpy}
+ALL_BACKENDS = dict(BACKENDS, fast=frontwheel.fast)
 SPEC_IDS = [s.name for s in SPECS]
 
 # Physical sampling range per input: angles well inside ±90°; u is set per side.
@@ -78,47 +79,96 @@ def test_compiled_matches_numpy(spec):
     np.testing.assert_allclose(a, b, rtol=0, atol=2 * ULPS * EPS * (np.abs(b).max() if spec.out_shape == () else 1))
 
 
-@pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
-def test_large_arguments_use_the_full_reduction(spec):
-    # Beyond the polynomial range the kernels fall back to libm: still equal to NumPy.
-    args = [np.full(7, 1.0) if n == "u" else np.array([0.0, 0.77, 0.79, 3.0, -40.0, 1e4, 2e5]) for n in spec.inputs]
-    np.testing.assert_allclose(getattr(frontwheel, spec.name)(*args), getattr(frontwheel.numpy, spec.name)(*args),
-                               rtol=0, atol=1e-13)
+@pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K"], ids=lambda s: s.name)
+def test_large_arguments_through_the_reduction_within_a_few_ulp(spec):
+    """Angles from 0.78 to 1e5 rad go through the Cody-Waite reduction; beyond, libm."""
+    rng = np.random.default_rng(11)
+    n = 600
+    mag = 10 ** rng.uniform(np.log10(0.78), 5.0, n)
+    args = [np.full(n, 1.0) if name == "u" else rng.choice([-1, 1], n) * rng.permutation(mag) for name in spec.inputs]
+    ref = reference(spec, args)
+    err = np.abs(getattr(frontwheel, spec.name)(*args) - ref)
+    assert err.max() <= ULPS * EPS, f"{err.max() / EPS:.1f} ulp"
+    huge = [np.full(3, 1.0) if name == "u" else np.array([2e5, -3.5e7, 1e300]) for name in spec.inputs]
+    np.testing.assert_allclose(getattr(frontwheel, spec.name)(*huge), getattr(frontwheel.numpy, spec.name)(*huge),
+                               rtol=0, atol=1e-15)
 
 
-@pytest.mark.parametrize("backend", list(BACKENDS))
+@pytest.mark.parametrize("module", ["compiled", "fast"])
+def test_huge_finite_angles_raise_no_floating_point_error(module):
+    f = ALL_BACKENDS[module].wheel_from_road
+    x = np.array([0.1, 1e200, -1e160, 0.2])
+    with np.errstate(all="raise"):
+        got = f(x, 0.1, 0.05, 0.02, 1.0)
+    np.testing.assert_allclose(got, frontwheel.numpy.wheel_from_road(x, 0.1, 0.05, 0.02, 1.0), rtol=0, atol=1e-6)
+
+
+@pytest.mark.parametrize("module", ["compiled", "fast"])
+@pytest.mark.parametrize("offset", [0, 1])
+def test_large_calls_stream_their_results_correctly(module, offset):
+    """Results of >= 512 KiB per call are written with non-temporal stores when the output is
+    16-byte aligned; an output offset by one double takes the ordinary stores.  Both must be right,
+    odd lengths included."""
+    n = 20001
+    rng = np.random.default_rng(5)
+    args = [rng.uniform(-0.7, 0.7, n), rng.uniform(-0.2, 0.2, n), rng.uniform(-0.1, 0.1, n),
+            rng.uniform(-0.1, 0.1, n), rng.choice([-1.0, 1.0], n)]
+    raw = np.empty(9 * n + 1)
+    out = raw[offset:offset + 9 * n].reshape(n, 3, 3)
+    assert (out.ctypes.data % 16 == 0) == (offset == 0)
+    ALL_BACKENDS[module].wheel_from_road(*args, out=out)
+    tol = 4 * EPS if module == "compiled" else frontwheel.fast.ERROR_BUDGET
+    np.testing.assert_allclose(out, frontwheel.numpy.wheel_from_road(*args), rtol=0, atol=tol)
+
+
+def test_in_place_call():
+    g = np.linspace(-1.0, 1.0, 1000)
+    l = np.full(1000, 0.2)
+    expect = frontwheel.numpy.kingpin_theta_K(g, l)
+    frontwheel.kingpin_theta_K(g, l, out=g)
+    np.testing.assert_allclose(g, expect, rtol=0, atol=4 * EPS)
+
+
+@pytest.mark.parametrize("backend", list(ALL_BACKENDS))
 @pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
 def test_strided_broadcast_empty_and_float32(spec, backend):
-    f = getattr(BACKENDS[backend], spec.name)
+    f = getattr(ALL_BACKENDS[backend], spec.name)
     args = inputs(spec, -1, n=600, seed=2)
     ref = f(*args)
+    if backend == "fast":
+        # which path (single or double precision) a sample takes depends on the other samples of
+        # its block, so the fast build agrees with itself only within its budget
+        def same(a, b):
+            np.testing.assert_allclose(a, b, rtol=0, atol=frontwheel.fast.ERROR_BUDGET)
+    else:
+        same = np.testing.assert_array_equal
     # non-contiguous inputs
     strided = [np.repeat(a, 2)[::2] if n != "u" else a for a, n in zip(args, spec.inputs)]
     wide = [np.stack([a, a], axis=1)[:, 0] for a in args]
     assert not wide[0].flags.c_contiguous
-    np.testing.assert_array_equal(f(*wide), ref)
-    np.testing.assert_array_equal(f(*strided), ref)
+    same(f(*wide), ref)
+    same(f(*strided), ref)
     # broadcasting: a column against a row
     col = [a[:5, None] for a in args]
     row = [a[None, :4] for a in args]
     mixed = [col[0]] + row[1:]
     got = f(*mixed)
     assert got.shape == (5, 4) + spec.out_shape
-    assert np.array_equal(got[2, 3], f(*([args[0][2]] + [a[3] for a in args[1:]])))
+    same(got[2, 3], f(*([args[0][2]] + [a[3] for a in args[1:]])))
     # zero-length
     assert f(*[a[:0] for a in args]).shape == (0,) + spec.out_shape
     # float32 in: computed in float64 from the float32 values
     a32 = [a.astype(np.float32) for a in args]
     got32 = f(*a32)
     assert got32.dtype == np.float64
-    np.testing.assert_array_equal(got32, f(*[a.astype(np.float64) for a in a32]))
+    same(got32, f(*[a.astype(np.float64) for a in a32]))
     # non-contiguous output
     if spec.out_shape:
         buf = np.zeros((600,) + spec.out_shape[::-1]).swapaxes(-1, -2) if len(spec.out_shape) == 2 else None
         if buf is not None:
             assert not buf.flags.c_contiguous
             res = f(*args, out=buf)
-            np.testing.assert_array_equal(buf, ref)
+            same(buf, ref)
 
 
 @pytest.mark.parametrize("backend", list(BACKENDS))
@@ -134,14 +184,14 @@ def test_out_argument(spec, backend):
         f(*args, out=np.empty((11,) + spec.out_shape))
 
 
-@pytest.mark.parametrize("backend", list(BACKENDS))
+@pytest.mark.parametrize("backend", list(ALL_BACKENDS))
 @pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
 def test_nan_in_nan_out(spec, backend):
     """A NaN input gives NaN in every output entry that depends on it, the others stay finite,
     the other samples are untouched, and (as for NumPy's own sin) no warning is raised."""
     import warnings
 
-    f = getattr(BACKENDS[backend], spec.name)
+    f = getattr(ALL_BACKENDS[backend], spec.name)
     flat = spec.outputs
     for k, name in enumerate(spec.inputs):
         args = [np.array([1.0, 1.0]) if n == "u" else np.array([0.1, 0.2]) for n in spec.inputs]
@@ -158,10 +208,10 @@ def test_nan_in_nan_out(spec, backend):
         assert np.isfinite(res[1]).all()
 
 
-@pytest.mark.parametrize("backend", list(BACKENDS))
+@pytest.mark.parametrize("backend", list(ALL_BACKENDS))
 @pytest.mark.parametrize("spec", [s for s in SPECS if s.has_side], ids=[s.name for s in SPECS if s.has_side])
 def test_side_sign_must_be_plus_or_minus_one(spec, backend):
-    f = getattr(BACKENDS[backend], spec.name)
+    f = getattr(ALL_BACKENDS[backend], spec.name)
     args = [np.array([1.0, -1.0, 0.0, 0.5, 2.0]) if n == "u" else np.full(5, 0.1) for n in spec.inputs]
     res = f(*args)
     assert np.isfinite(res[:2]).all() and np.isnan(res[2:]).all()
@@ -194,14 +244,38 @@ def test_kernels_are_ufuncs_with_docs():
             assert f.signature.endswith("->(3,3)")
 
 
+def fast_inputs(spec, side, lo, hi, seed):
+    rng = np.random.default_rng([seed, side + 2])
+    return [np.full(N_POINTS, float(side)) if n == "u" else rng.choice([-1, 1], N_POINTS) * rng.uniform(lo, hi, N_POINTS)
+            for n in spec.inputs]
+
+
+@pytest.mark.parametrize("path", ["single-precision", "reduction"])
 @pytest.mark.parametrize("side", [1, -1])
 @pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
-def test_fast_build_within_its_error_budget(spec, side):
-    args = inputs(spec, side, limit=math.pi / 4)
+def test_fast_build_within_its_error_budget(spec, side, path):
+    # All angles within ±0.7 rad: every block takes the single-precision path; within 0.8..1.4 rad
+    # every block takes the double-precision reduction path.
+    lo, hi = (0.0, 0.7) if path == "single-precision" else (0.8, 1.4)
+    args = fast_inputs(spec, side, lo, hi, seed=3)
     ref = reference(spec, args)
     got = getattr(frontwheel.fast, spec.name)(*args)
     err = np.abs(got - ref) / scale(spec, ref)
     assert err.max() <= frontwheel.fast.ERROR_BUDGET
+    strict_err = np.abs(getattr(frontwheel, spec.name)(*args) - ref) / scale(spec, ref)
+    if path == "single-precision":
+        # it really is the single-precision path: its error is float-sized, far above the strict build's
+        assert err.max() > 1e4 * max(strict_err.max(), EPS)
+
+
+def test_fast_single_precision_path_is_taken_only_for_small_blocks():
+    x = np.full(256, 0.5)
+    small = frontwheel.fast.wheel_frame(x, x, 1.0)
+    x2 = x.copy()
+    x2[0] = 0.9
+    mixed = frontwheel.fast.wheel_frame(x2, x, 1.0)
+    assert not np.array_equal(small[1:], mixed[1:])  # the block went through the double-precision path
+    np.testing.assert_allclose(mixed[1:], frontwheel.wheel_frame(x, x, 1.0)[1:], rtol=0, atol=1e-7)
 
 
 @pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K"], ids=lambda s: s.name)
