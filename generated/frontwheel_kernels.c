@@ -13,6 +13,7 @@
  */
 #include "frontwheel_kernels.h"
 
+#include <fenv.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -108,9 +109,9 @@ FW_INLINE uint64_t fw_beyond(double x, uint64_t limit_bits)
     return (limit_bits - (fw_to_bits(x) & 0x7fffffffffffffffu)) >> 63;
 }
 
-/* x where |x| <= the limit, else 0 (bit mask, no branch): a polynomial then never sees a huge
- * argument whose square would raise a spurious overflow; those samples are recomputed anyway
- * (a block with a large angle goes through the reduction, beyond FW_REDUCTION_LIMIT libm). */
+/* x where |x| <= the limit, else 0 (bit mask, no branch): the reduction's polynomial then never
+ * sees a huge argument whose square would raise a spurious overflow; such samples get libm's
+ * sin/cos afterwards. */
 FW_INLINE double fw_within(double x, uint64_t limit_bits)
 {
     const uint64_t keep = fw_beyond(x, limit_bits) - 1u; /* all ones if |x| <= limit */
@@ -176,12 +177,14 @@ FW_CLONES void fw_road_frame(size_t n, const double *restrict psi, const double 
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
          * where any angle is larger is computed again with the full reduction. */
         uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_psi, cos_psi;
-            FW_SINCOS_SMALL(fw_within(psi[i0 + j], FW_NO_REDUCTION_BITS), sin_psi, cos_psi);
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
             FW_SMALL_T sin_phi, cos_phi;
-            FW_SINCOS_SMALL(fw_within(phi[i0 + j], FW_NO_REDUCTION_BITS), sin_phi, cos_phi);
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
             const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
             const FW_SMALL_T t0 = sin_psi*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
@@ -197,6 +200,9 @@ FW_CLONES void fw_road_frame(size_t n, const double *restrict psi, const double 
             ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi*cos_psi), bad);
         }
         if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
             fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
             fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
             for (size_t j = 0; j < m; ++j) {
@@ -262,14 +268,16 @@ FW_CLONES void fw_lower_arm_frame(size_t n, const double *restrict theta_L, cons
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
          * where any angle is larger is computed again with the full reduction. */
         uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_theta_L, cos_theta_L;
-            FW_SINCOS_SMALL(fw_within(theta_L[i0 + j], FW_NO_REDUCTION_BITS), sin_theta_L, cos_theta_L);
+            FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
             FW_SMALL_T sin_phi_L, cos_phi_L;
-            FW_SINCOS_SMALL(fw_within(phi_L[i0 + j], FW_NO_REDUCTION_BITS), sin_phi_L, cos_phi_L);
+            FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
             FW_SMALL_T sin_theta_oa, cos_theta_oa;
-            FW_SINCOS_SMALL(fw_within(theta_oa[i0 + j], FW_NO_REDUCTION_BITS), sin_theta_oa, cos_theta_oa);
+            FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
             const FW_SMALL_T t0 = cos_theta_oa*sin_theta_L;
             const FW_SMALL_T t1 = cos_theta_L*sin_theta_oa;
             const FW_SMALL_T t2 = cos_theta_L*cos_theta_oa;
@@ -285,6 +293,9 @@ FW_CLONES void fw_lower_arm_frame(size_t n, const double *restrict theta_L, cons
             ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_phi_L*cos_theta_oa);
         }
         if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
             fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
@@ -352,14 +363,16 @@ FW_CLONES void fw_upper_arm_frame(size_t n, const double *restrict theta_U, cons
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
          * where any angle is larger is computed again with the full reduction. */
         uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_theta_U, cos_theta_U;
-            FW_SINCOS_SMALL(fw_within(theta_U[i0 + j], FW_NO_REDUCTION_BITS), sin_theta_U, cos_theta_U);
+            FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
             FW_SMALL_T sin_phi_U, cos_phi_U;
-            FW_SINCOS_SMALL(fw_within(phi_U[i0 + j], FW_NO_REDUCTION_BITS), sin_phi_U, cos_phi_U);
+            FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
             FW_SMALL_T sin_theta_bc, cos_theta_bc;
-            FW_SINCOS_SMALL(fw_within(theta_bc[i0 + j], FW_NO_REDUCTION_BITS), sin_theta_bc, cos_theta_bc);
+            FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
             const FW_SMALL_T t0 = cos_theta_bc*sin_theta_U;
             const FW_SMALL_T t1 = cos_theta_U*sin_theta_bc;
             const FW_SMALL_T t2 = cos_theta_U*cos_theta_bc;
@@ -375,6 +388,9 @@ FW_CLONES void fw_upper_arm_frame(size_t n, const double *restrict theta_U, cons
             ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_phi_U*cos_theta_bc);
         }
         if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
             fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
@@ -441,12 +457,14 @@ FW_CLONES void fw_wheel_frame(size_t n, const double *restrict alpha, const doub
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
          * where any angle is larger is computed again with the full reduction. */
         uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
-            FW_SINCOS_SMALL(fw_within(alpha[i0 + j], FW_NO_REDUCTION_BITS), sin_alpha, cos_alpha);
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
-            FW_SINCOS_SMALL(fw_within(sigma[i0 + j], FW_NO_REDUCTION_BITS), sin_sigma, cos_sigma);
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
             const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
             const FW_SMALL_T t0 = sin_alpha*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
@@ -462,6 +480,9 @@ FW_CLONES void fw_wheel_frame(size_t n, const double *restrict alpha, const doub
             ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma), bad);
         }
         if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
             fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             for (size_t j = 0; j < m; ++j) {
@@ -525,16 +546,21 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
          * where any angle is larger is computed again with the full reduction. */
         uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(gamma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_gamma, cos_gamma;
-            FW_SINCOS_SMALL(fw_within(gamma[i0 + j], FW_NO_REDUCTION_BITS), sin_gamma, cos_gamma);
+            FW_SINCOS_SMALL(gamma[i0 + j], sin_gamma, cos_gamma);
             FW_SMALL_T sin_lam, cos_lam;
-            FW_SINCOS_SMALL(fw_within(lam[i0 + j], FW_NO_REDUCTION_BITS), sin_lam, cos_lam);
+            FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
             (void)sin_lam;
             ob[0 * FW_BLOCK + j] = (fw_out_t)(atan2(cos_lam*sin_gamma, cos_gamma));
         }
         if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
             fw_sincos_block(m, gamma + i0, sin_gamma_b, cos_gamma_b);
             fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
             for (size_t j = 0; j < m; ++j) {
@@ -561,12 +587,14 @@ FW_CLONES void fw_kingpin_frame(size_t n, const double *restrict lam, const doub
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
          * where any angle is larger is computed again with the full reduction. */
         uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_lam, cos_lam;
-            FW_SINCOS_SMALL(fw_within(lam[i0 + j], FW_NO_REDUCTION_BITS), sin_lam, cos_lam);
+            FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
             FW_SMALL_T sin_theta_K, cos_theta_K;
-            FW_SINCOS_SMALL(fw_within(theta_K[i0 + j], FW_NO_REDUCTION_BITS), sin_theta_K, cos_theta_K);
+            FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
             ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_theta_K);
             ob[1 * FW_BLOCK + j] = (fw_out_t)(-sin_lam*sin_theta_K);
             ob[2 * FW_BLOCK + j] = (fw_out_t)(cos_lam*sin_theta_K);
@@ -578,6 +606,9 @@ FW_CLONES void fw_kingpin_frame(size_t n, const double *restrict lam, const doub
             ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_lam*cos_theta_K);
         }
         if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
             fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
             fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
             for (size_t j = 0; j < m; ++j) {
@@ -640,16 +671,18 @@ FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const 
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
          * where any angle is larger is computed again with the full reduction. */
         uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
             beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
-            FW_SINCOS_SMALL(fw_within(alpha[i0 + j], FW_NO_REDUCTION_BITS), sin_alpha, cos_alpha);
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
-            FW_SINCOS_SMALL(fw_within(sigma[i0 + j], FW_NO_REDUCTION_BITS), sin_sigma, cos_sigma);
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
             FW_SMALL_T sin_psi, cos_psi;
-            FW_SINCOS_SMALL(fw_within(psi[i0 + j], FW_NO_REDUCTION_BITS), sin_psi, cos_psi);
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
             FW_SMALL_T sin_phi, cos_phi;
-            FW_SINCOS_SMALL(fw_within(phi[i0 + j], FW_NO_REDUCTION_BITS), sin_phi, cos_phi);
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
             const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
             const FW_SMALL_T t0 = sin_alpha*u_;
             const FW_SMALL_T t1 = cos_psi*t0;
@@ -675,6 +708,9 @@ FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const 
             ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t10 + sin_sigma*t3 + t1*t5), bad);
         }
         if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
             fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
