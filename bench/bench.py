@@ -42,10 +42,14 @@ RANGES = {"alpha": 0.7, "sigma": 0.2, "psi": 0.15, "phi": 0.1}
 @dataclass
 class Row:
     title: str
-    kernels: tuple[str, ...]  # measured together, as one call each
+    kernels: tuple[str, ...]  # measured together, one call each, on the same inputs
+    targets: bool = False  # the foundation issue's targets apply to this row
 
 
-ROWS = [Row("wheel_from_road (7)", ("wheel_from_road",))]
+ROWS = [
+    Row("wheel_from_road (7)", ("wheel_from_road",), targets=True),
+    Row("ground_steer_angle (8) + ground_camber (9)", ("ground_steer_angle", "ground_camber")),
+]
 
 
 def best_time(f, repeats=REPEATS):
@@ -82,31 +86,39 @@ def reference(spec, args, count):
 
 
 def rel_error(got, ref, shape):
-    """Largest normwise relative error per sample: max |got - ref| / max |ref| over the sample's entries."""
+    """Largest normwise relative error per sample: max |got - ref| / max |ref| over the sample's entries
+    (for a scalar angle: relative to max(1 rad, |ref|), as the tests measure it)."""
     axes = tuple(range(1, 1 + len(shape)))
     if not axes:
-        return float(np.max(np.abs(got - ref) / np.maximum(np.abs(ref), np.finfo(float).tiny)))
+        return float(np.max(np.abs(got - ref) / np.maximum(np.abs(ref), 1.0)))
     return float(np.max(np.max(np.abs(got - ref), axis=axes) / np.max(np.abs(ref), axis=axes)))
 
 
-def peers(spec, args):
-    """The alternatives a user would pick, each on the same expression, ready to call."""
+def peers(specs, args):
+    """The alternatives a user would pick, each on the same expressions, ready to call."""
     out = {}
-    outs = np.empty((N,) + spec.out_shape)
-    out["frontwheel (compiled, strict)"] = lambda: getattr(frontwheel, spec.name)(*args, out=outs)
-    out["frontwheel.fast (opt-in)"] = lambda: getattr(frontwheel.fast, spec.name)(*args, out=outs)
-    out["frontwheel.numpy (generated)"] = lambda: getattr(frontwheel.numpy, spec.name)(*args, out=outs)
-    lam = sympy.lambdify(spec.symbols, spec.expr, modules="numpy", cse=True)
+    outs = [np.empty((N,) + s.out_shape) for s in specs]
+
+    def each(module):
+        fs = [getattr(module, s.name) for s in specs]
+        return lambda: [f(*args, out=o) for f, o in zip(fs, outs)]
+
+    out["frontwheel (compiled, strict)"] = each(frontwheel)
+    out["frontwheel.fast (opt-in)"] = each(frontwheel.fast)
+    out["frontwheel.numpy (generated)"] = each(frontwheel.numpy)
+    symbols = specs[0].symbols
+    exprs = [s.expr for s in specs]
+    lam = sympy.lambdify(symbols, exprs if len(exprs) > 1 else exprs[0], modules="numpy", cse=True)
     out["sympy.lambdify(cse=True)"] = lambda: lam(*args)
     try:
         import symengine as se
 
-        syms = [se.Symbol(s.name) for s in spec.symbols]
-        exprs = [se.sympify(e) for e in spec.outputs]
+        syms = [se.Symbol(s.name) for s in symbols]
+        flat = [se.sympify(e) for s in specs for e in s.outputs]
         stacked = np.column_stack(args)
         for backend in ("llvm", "lambda"):
             try:
-                f = se.Lambdify(syms, exprs, cse=True, backend=backend)
+                f = se.Lambdify(syms, flat, cse=True, backend=backend)
                 f(stacked[:4])
                 out[f"symengine.Lambdify({backend}, cse=True)"] = lambda f=f: f(stacked)
                 break
@@ -122,28 +134,34 @@ def main() -> int:
     print(f"np.copyto bandwidth (bytes read + written per second): {bw / 1e9:.1f} GB/s")
     ok = True
     for row in ROWS:
-        spec = BY_NAME[row.kernels[0]]
+        specs = [BY_NAME[k] for k in row.kernels]
+        if any(s.inputs != specs[0].inputs for s in specs):
+            raise ValueError(f"row {row.title}: kernels measured together must share their inputs")
         rng = np.random.default_rng(1)
-        args = sample(spec, N, rng)
-        nbytes = 8 * (len(spec.inputs) + spec.n_out)
+        args = sample(specs[0], N, rng)
+        nbytes = 8 * (len(specs[0].inputs) + sum(s.n_out for s in specs))
         floor = nbytes / bw
         print(f"\n{row.title}: {N:.0e} samples, {nbytes} bytes in + out per sample; floor {1 / floor / 1e6:.0f} M samples/s")
-        ref = reference(spec, args, ERROR_SAMPLES)
+        refs = [reference(s, args, ERROR_SAMPLES) for s in specs]
         print(f"  {'implementation':40s} {'M samples/s':>12s} {'time/floor':>11s} {'max rel. error':>15s}")
         times = {}
-        for name, f in peers(spec, args).items():
+        for name, f in peers(specs, args).items():
             t = best_time(f) / N
             times[name] = t
             err = ""
             if name.startswith("frontwheel (") or name.startswith("frontwheel.fast"):
                 mod = frontwheel if name.startswith("frontwheel (") else frontwheel.fast
-                got = getattr(mod, spec.name)(*[a[:ERROR_SAMPLES] for a in args])
-                err = f"{rel_error(got, ref, spec.out_shape):.1e}"
+                e = max(rel_error(getattr(mod, s.name)(*[a[:ERROR_SAMPLES] for a in args]), r, s.out_shape)
+                        for s, r in zip(specs, refs))
+                err = f"{e:.1e}"
             print(f"  {name:40s} {1 / t / 1e6:12.1f} {t / floor:10.2f}x {err:>15s}")
         strict = times["frontwheel (compiled, strict)"]
         fast = times["frontwheel.fast (opt-in)"]
         others = {k: v for k, v in times.items() if not k.startswith("frontwheel (") and not k.startswith("frontwheel.fast")}
         best_other = min(others, key=others.get)
+        print(f"  strict is {others[best_other] / strict:.1f}x faster than the fastest other ({best_other})")
+        if not row.targets:
+            continue
         checks = [
             (f"strict >= 2x faster than the fastest other ({best_other})", others[best_other] / strict >= 2,
              f"{others[best_other] / strict:.1f}x"),

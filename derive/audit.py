@@ -111,7 +111,10 @@ def audit_record(record, derivation, names, cross_evidence):
     if cross and not passed(cross):
         entry["verdict"], entry["why_undetermined"] = "undetermined", "a cross-check of the derived form fails"
     elif printed_ok and passed(evidence):
-        entry["verdict"] = "verified-after-ocr-fix" if record.fixes else "verified"
+        if derivation.definition:
+            entry["verdict"] = "definition"
+        else:
+            entry["verdict"] = "verified-after-ocr-fix" if record.fixes else "verified"
     elif record.errata and passed(corrected):
         entry["verdict"] = "erratum"
     else:

@@ -54,6 +54,20 @@ def cross_checks(derived, printed):
                       frames.caster_of(tk, frames.lam), frames.gamma, {frames.gamma, frames.lam}, dom, seed=5)
     out[5] += compare("(5) front-view inclination of the kingpin axis = λ",
                       frames.kpi_of(tk, frames.lam), frames.lam, {frames.gamma, frames.lam}, dom, seed=5)
+    # Scalars: even or odd under the mirror, as the symbol table says.
+    for n, name in ((8, "alpha_R"), (9, "sigma_R"), (15, "beta_F")):
+        f = derived[n].forms["value"]
+        sign = -1 if BY_NAME[name].parity == "odd" else 1
+        out[n] += compare(f"({n}) mirror rule: {name} is {BY_NAME[name].parity}", mirror(f), sign * f,
+                          f.free_symbols - {u}, derived[n].domains, seed=n)
+    # (8) and (9) against the entries of the printed (7).
+    if 7 in printed:
+        m = printed[7]["expanded"]
+        dom = derived[8].domains
+        out[8] += compare("(8) printed = atan of (7)'s entries: tan α_R = -u m21 / m22", printed[8]["value"],
+                          sympy.atan(-u * m[1, 0] / m[1, 1]), m.free_symbols - {u}, dom, seed=8)
+        out[9] += compare("(9) printed = asin of (7)'s entry: sin σ_R = -m23", printed[9]["value"],
+                          sympy.asin(-m[1, 2]), m.free_symbols - {u}, dom, seed=9)
     # (7) against the product of the printed (4) and the transpose of the printed (1).
     if 7 in printed and 4 in printed and 1 in printed:
         prod = printed[4]["expanded"] * printed[1]["expanded"].T

@@ -10,7 +10,8 @@ from dataclasses import dataclass, field
 
 import sympy
 
-from derive.model import frames
+from derive.compare import Domain
+from derive.model import frames, geometry
 
 
 @dataclass(frozen=True)
@@ -21,6 +22,7 @@ class Derivation:
     forms: dict  # form name -> SymPy Matrix/Expr, or for "relation" a {symbol: solution} dict
     kernels: tuple[str, ...] = ()
     domains: dict = field(default_factory=dict)
+    definition: bool = False  # a law or definition: nothing to derive (verdict "definition")
 
 
 def _frame(number, name, how, matrix, kernel):
@@ -45,11 +47,22 @@ def derivations() -> dict[int, Derivation]:
                frames.kingpin_frame(), "kingpin_frame"),
         Derivation(7, "wheel_from_road", "the product (4)(1)^{-1} with the inverse of (1) its transpose",
                    {"expanded": frames.wheel_from_road()}, ("wheel_from_road",)),
+        Derivation(8, "ground_steer_angle",
+                   "the heading of the line where the wheel plane meets the road plane, from the spindle row of (7)",
+                   {"value": geometry.ground_steer_angle()}, ("ground_steer_angle",), _ROAD_DOMAIN),
+        Derivation(9, "ground_camber", "the inclination of the spindle (second row of (7)) to the road plane",
+                   {"value": geometry.ground_camber()}, ("ground_camber",), _ROAD_DOMAIN),
+        Derivation(15, "front_slip_angle", "heading on the road minus direction of travel of the contact centre",
+                   {"value": geometry.front_slip_angle()}, ("front_slip_angle",), definition=True),
     ]
     return {d.number: d for d in items}
 
 
 def _physical(limit):
-    from derive.compare import Domain
-
     return Domain(-limit, limit)
+
+
+# Where the printed single-argument forms of (8) are valid (the wheel heading within ±90° of x_R):
+# steer to ±57°, camber, roll and pitch to ±17°.
+_ROAD_DOMAIN = {frames.alpha: Domain(-1.0, 1.0), frames.sigma: Domain(-0.3, 0.3),
+                frames.psi: Domain(-0.3, 0.3), frames.phi: Domain(-0.3, 0.3)}

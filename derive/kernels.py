@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from derive.model import frames
+from derive.model import frames, geometry
 from derive.symbols import BY_NAME, sym
 
 
@@ -81,5 +81,14 @@ SPECS = tuple(
         KernelSpec("wheel_from_road", (7,), "Road -> wheel frame, (m_r)(m_R)^-1 = (m_r)(m_R)^T.",
                    ("alpha", "sigma", "psi", "phi", "u"), frames.wheel_from_road(), (3, 3), "1",
                    "(...,3,3) matrix mapping road coordinates (x_R, y_R, z_R) to wheel coordinates (x_r, y_r, z_r)"),
+        KernelSpec("ground_steer_angle", (8,), "Ground steer angle α_R: the wheel's heading on the road, left positive on both wheels.",
+                   ("alpha", "sigma", "psi", "phi", "u"), geometry.ground_steer_angle(), (), "rad",
+                   "α_R in radians, the heading of the wheel plane's trace on the road plane from x_R, left positive (like α)"),
+        KernelSpec("ground_camber", (9,), "Ground camber σ_R: the spindle's inclination to the road plane, top outward positive.",
+                   ("alpha", "sigma", "psi", "phi", "u"), geometry.ground_camber(), (), "rad",
+                   "σ_R in radians, against the road plane (σ is against the body); top outward positive on both wheels"),
+        KernelSpec("front_slip_angle", (15,), "Front-wheel slip angle β_F = α_R - θ_W.",
+                   ("alpha_R", "theta_W"), geometry.front_slip_angle(), (), "rad",
+                   "β_F in radians: heading on the road minus the contact centre's direction of travel"),
     )
 )

@@ -776,3 +776,139 @@ FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const 
     }
     fw_store_fence(stream);
 }
+
+/* ground_steer_angle: eq. 8. */
+FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out)
+{
+    double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
+    double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
+    double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
+    double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SMALL_T sin_psi, cos_psi;
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = cos_phi*u_;
+            const FW_SMALL_T t1 = cos_sigma*sin_alpha;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(sin_phi*sin_sigma + t0*t1, cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0)), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_phi*u_;
+                const double t1 = cos_sigma*sin_alpha;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(sin_phi*sin_sigma + t0*t1, cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0)), bad);
+            }
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* ground_camber: eq. 9. */
+FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out)
+{
+    double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
+    double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
+    double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
+    double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SMALL_T sin_psi, cos_psi;
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = cos_alpha*cos_sigma;
+            const FW_SMALL_T t1 = sin_psi*u_;
+            const FW_SMALL_T t2 = cos_sigma*sin_alpha;
+            const FW_SMALL_T t3 = t2*u_;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2))))), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_alpha*cos_sigma;
+                const double t1 = sin_psi*u_;
+                const double t2 = cos_sigma*sin_alpha;
+                const double t3 = t2*u_;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2))))), bad);
+            }
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* front_slip_angle: eq. 15. */
+FW_CLONES void fw_front_slip_angle(size_t n, const double *restrict alpha_R, const double *restrict theta_W, double *restrict out)
+{
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double alpha_R_ = (double)alpha_R[i0 + j];
+            const double theta_W_ = (double)theta_W[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(alpha_R_ - theta_W_);
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}

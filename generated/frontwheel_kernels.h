@@ -73,6 +73,33 @@ void fw_kingpin_frame(size_t n, const double *restrict lam, const double *restri
  */
 void fw_wheel_from_road(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out);
 
+/* ground_steer_angle: eq. 8.  Ground steer angle α_R: the wheel's heading on the road, left positive on both wheels.
+ *   alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ *   sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ *   psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+ *   phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+ *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *   out: α_R in radians, the heading of the wheel plane's trace on the road plane from x_R, left positive (like α) (1 per sample) [rad]
+ */
+void fw_ground_steer_angle(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out);
+
+/* ground_camber: eq. 9.  Ground camber σ_R: the spindle's inclination to the road plane, top outward positive.
+ *   alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ *   sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ *   psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+ *   phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+ *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *   out: σ_R in radians, against the road plane (σ is against the body); top outward positive on both wheels (1 per sample) [rad]
+ */
+void fw_ground_camber(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out);
+
+/* front_slip_angle: eq. 15.  Front-wheel slip angle β_F = α_R - θ_W.
+ *   alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+ *   theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+ *   out: β_F in radians: heading on the road minus the contact centre's direction of travel (1 per sample) [rad]
+ */
+void fw_front_slip_angle(size_t n, const double *restrict alpha_R, const double *restrict theta_W, double *restrict out);
+
 #ifdef __cplusplus
 }
 #endif

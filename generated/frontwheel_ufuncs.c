@@ -274,6 +274,108 @@ static void *fwu_wheel_from_road_data[1] = { NULL };
 static char fwu_wheel_from_road_types[6] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
 static const char fwu_wheel_from_road_doc[] = "Road -> wheel frame, (m_r)(m_R)^-1 = (m_r)(m_R)^T.\n\nIrie & Ueda (1967), equation (7); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nsigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3,3) matrix mapping road coordinates (x_R, y_R, z_R) to wheel coordinates (x_r, y_r, z_r) [1]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
 
+/* ground_steer_angle: 5 inputs, 1 output value(s) per sample. */
+static void fwu_ground_steer_angle(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[5] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[5] && steps[1] == (npy_intp)FWU_D && args[1] != args[5] && steps[2] == (npy_intp)FWU_D && args[2] != args[5] && steps[3] == (npy_intp)FWU_D && args[3] != args[5] && steps[4] == (npy_intp)FWU_D && args[4] != args[5]) {
+        fw_ground_steer_angle((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5]);
+        return;
+    }
+    double in_b[5][FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (npy_intp j = 0; j < m; ++j) {
+            in_b[0][j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+            in_b[1][j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+            in_b[2][j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+            in_b[3][j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+            in_b[4][j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        }
+        fw_ground_steer_angle((size_t)m, in_b[0], in_b[1], in_b[2], in_b[3], in_b[4], out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[5] + (i0 + j) * steps[5];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_ground_steer_angle_funcs[1] = { fwu_ground_steer_angle };
+static void *fwu_ground_steer_angle_data[1] = { NULL };
+static char fwu_ground_steer_angle_types[6] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_ground_steer_angle_doc[] = "Ground steer angle α_R: the wheel's heading on the road, left positive on both wheels.\n\nIrie & Ueda (1967), equation (8); audit verdict: verified.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nsigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nα_R in radians, the heading of the wheel plane's trace on the road plane from x_R, left positive (like α) [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
+
+/* ground_camber: 5 inputs, 1 output value(s) per sample. */
+static void fwu_ground_camber(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[5] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[5] && steps[1] == (npy_intp)FWU_D && args[1] != args[5] && steps[2] == (npy_intp)FWU_D && args[2] != args[5] && steps[3] == (npy_intp)FWU_D && args[3] != args[5] && steps[4] == (npy_intp)FWU_D && args[4] != args[5]) {
+        fw_ground_camber((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5]);
+        return;
+    }
+    double in_b[5][FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (npy_intp j = 0; j < m; ++j) {
+            in_b[0][j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+            in_b[1][j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+            in_b[2][j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+            in_b[3][j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+            in_b[4][j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        }
+        fw_ground_camber((size_t)m, in_b[0], in_b[1], in_b[2], in_b[3], in_b[4], out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[5] + (i0 + j) * steps[5];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_ground_camber_funcs[1] = { fwu_ground_camber };
+static void *fwu_ground_camber_data[1] = { NULL };
+static char fwu_ground_camber_types[6] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_ground_camber_doc[] = "Ground camber σ_R: the spindle's inclination to the road plane, top outward positive.\n\nIrie & Ueda (1967), equation (9); audit verdict: verified.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nsigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nσ_R in radians, against the road plane (σ is against the body); top outward positive on both wheels [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
+
+/* front_slip_angle: 2 inputs, 1 output value(s) per sample. */
+static void fwu_front_slip_angle(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[2] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[2] && steps[1] == (npy_intp)FWU_D && args[1] != args[2]) {
+        fw_front_slip_angle((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
+        return;
+    }
+    double in_b[2][FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (npy_intp j = 0; j < m; ++j) {
+            in_b[0][j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+            in_b[1][j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        }
+        fw_front_slip_angle((size_t)m, in_b[0], in_b[1], out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[2] + (i0 + j) * steps[2];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_front_slip_angle_funcs[1] = { fwu_front_slip_angle };
+static void *fwu_front_slip_angle_data[1] = { NULL };
+static char fwu_front_slip_angle_types[3] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_front_slip_angle_doc[] = "Front-wheel slip angle β_F = α_R - θ_W.\n\nIrie & Ueda (1967), equation (15); audit verdict: definition.\n\nParameters\n----------\nalpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]\ntheta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]\n\nReturns\n-------\nβ_F in radians: heading on the road minus the contact centre's direction of travel [rad]\nNaN in gives NaN out.  Angles in radians.";
+
 static struct PyModuleDef fwu_module = { PyModuleDef_HEAD_INIT, FWU_MODULE, "frontwheel compiled kernels (generated).", -1, NULL };
 
 static int fwu_add(PyObject *module, PyObject *ufunc, const char *name)
@@ -321,6 +423,18 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_wheel_from_road_funcs, fwu_wheel_from_road_data,
             fwu_wheel_from_road_types, 1, 5, 1, PyUFunc_None, "wheel_from_road", fwu_wheel_from_road_doc, 0,
             "(),(),(),(),()->(3,3)"), "wheel_from_road") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_ground_steer_angle_funcs, fwu_ground_steer_angle_data,
+            fwu_ground_steer_angle_types, 1, 5, 1, PyUFunc_None, "ground_steer_angle", fwu_ground_steer_angle_doc, 0,
+            NULL), "ground_steer_angle") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_ground_camber_funcs, fwu_ground_camber_data,
+            fwu_ground_camber_types, 1, 5, 1, PyUFunc_None, "ground_camber", fwu_ground_camber_doc, 0,
+            NULL), "ground_camber") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_front_slip_angle_funcs, fwu_front_slip_angle_data,
+            fwu_front_slip_angle_types, 1, 2, 1, PyUFunc_None, "front_slip_angle", fwu_front_slip_angle_doc, 0,
+            NULL), "front_slip_angle") < 0)
         goto fail;
     return module;
 fail:

@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road"]
+__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "front_slip_angle"]
 
 
 def road_frame(psi, phi, u, out=None):
@@ -180,3 +180,57 @@ def wheel_from_road(alpha, sigma, psi, phi, u, out=None):
     out[..., 2, 2] = cos_sigma*t10 + sin_sigma*t3 + t1*t5
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
+
+
+def ground_steer_angle(alpha, sigma, psi, phi, u, out=None):
+    "Ground steer angle α_R: the wheel's heading on the road, left positive on both wheels.\n\nIrie & Ueda (1967), equation (8); audit verdict: verified.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nsigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nα_R in radians, the heading of the wheel plane's trace on the road plane from x_R, left positive (like α) [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians."
+    alpha, sigma, psi, phi, u = (numpy.asarray(a, dtype=numpy.float64) for a in (alpha, sigma, psi, phi, u))
+    shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, u.shape, )
+    if out is None:
+        out = numpy.empty(shape + ())
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
+        raise ValueError(f"ground_steer_angle: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
+    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
+    t0 = cos_phi*u
+    t1 = cos_sigma*sin_alpha
+    bad = (u != 1.0) & (u != -1.0)
+    out[...] = u*numpy.arctan2(sin_phi*sin_sigma + t0*t1, cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0)
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out[()]
+
+
+def ground_camber(alpha, sigma, psi, phi, u, out=None):
+    "Ground camber σ_R: the spindle's inclination to the road plane, top outward positive.\n\nIrie & Ueda (1967), equation (9); audit verdict: verified.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nsigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nσ_R in radians, against the road plane (σ is against the body); top outward positive on both wheels [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians."
+    alpha, sigma, psi, phi, u = (numpy.asarray(a, dtype=numpy.float64) for a in (alpha, sigma, psi, phi, u))
+    shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, u.shape, )
+    if out is None:
+        out = numpy.empty(shape + ())
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
+        raise ValueError(f"ground_camber: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
+    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
+    t0 = cos_alpha*cos_sigma
+    t1 = sin_psi*u
+    t2 = cos_sigma*sin_alpha
+    t3 = t2*u
+    bad = (u != 1.0) & (u != -1.0)
+    out[...] = numpy.arctan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, numpy.sqrt((-cos_phi*t3 - sin_phi*sin_sigma)**2.0 + (cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)**2.0))
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out[()]
+
+
+def front_slip_angle(alpha_R, theta_W, out=None):
+    "Front-wheel slip angle β_F = α_R - θ_W.\n\nIrie & Ueda (1967), equation (15); audit verdict: definition.\n\nParameters\n----------\nalpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]\ntheta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]\n\nReturns\n-------\nβ_F in radians: heading on the road minus the contact centre's direction of travel [rad]\nNaN in gives NaN out.  Angles in radians."
+    alpha_R, theta_W = (numpy.asarray(a, dtype=numpy.float64) for a in (alpha_R, theta_W))
+    shape = numpy.broadcast_shapes(alpha_R.shape, theta_W.shape, )
+    if out is None:
+        out = numpy.empty(shape + ())
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
+        raise ValueError(f"front_slip_angle: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out[...] = alpha_R - theta_W
+    return out[()]

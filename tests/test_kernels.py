@@ -18,8 +18,12 @@ BACKENDS = {"compiled": frontwheel, "numpy": frontwheel.numpy}
 ALL_BACKENDS = dict(BACKENDS, fast=frontwheel.fast)
 SPEC_IDS = [s.name for s in SPECS]
 
-# Physical sampling range per input: angles well inside ±90°; u is set per side.
+# Physical sampling range per input: angles well inside ±90°; u is set per side.  The ground angles
+# (8), (9) are atan2 of a spindle's components: ill-conditioned as the spindle nears the road normal,
+# so they are held to a few ulp where the wheel is a wheel (camber, roll and pitch within ±30°).
 RANGE = {"gamma": 1.2, "lam": 1.2}
+KERNEL_RANGE = {"ground_steer_angle": {"sigma": 0.5, "psi": 0.5, "phi": 0.5},
+                "ground_camber": {"sigma": 0.5, "psi": 0.5, "phi": 0.5}}
 
 
 def inputs(spec, side, n=N_POINTS, seed=0, limit=1.5):
@@ -29,7 +33,7 @@ def inputs(spec, side, n=N_POINTS, seed=0, limit=1.5):
         if name == "u":
             vals.append(np.full(n, float(side)))
         else:
-            lim = RANGE.get(name, limit)
+            lim = KERNEL_RANGE.get(spec.name, {}).get(name, RANGE.get(name, limit))
             vals.append(rng.uniform(-lim, lim, n))
     return vals
 

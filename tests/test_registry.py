@@ -5,8 +5,11 @@ import pytest
 import frontwheel
 
 
-def test_every_equation_of_the_foundation_is_registered():
-    assert list(frontwheel.equations) == [1, 2, 3, 4, 5, 6, 7]
+def test_every_audited_equation_is_registered():
+    from derive.paper import all_records
+
+    assert list(frontwheel.equations) == [r.number for r in all_records()]
+    assert {1, 2, 3, 4, 5, 6, 7} <= set(frontwheel.equations)
 
 
 def test_record_fields():

@@ -139,9 +139,9 @@ def regroup_column(rows_per_column: int, columns: int):
 
 
 def all_records() -> tuple[Printed, ...]:
-    from derive.paper import frames
+    from derive.paper import frames, geometry
 
-    records = frames.RECORDS
+    records = frames.RECORDS + geometry.RECORDS
     numbers = [r.number for r in records]
     if len(set(numbers)) != len(numbers):
         raise ValueError("duplicate equation numbers in derive/paper")

@@ -1,0 +1,50 @@
+"""Section 3 quantities: signs and conventions of (8), (9), (15) on cases worked by hand."""
+import numpy as np
+import pytest
+
+import frontwheel as fw
+
+DEG = np.pi / 180
+
+
+@pytest.mark.parametrize("u", [1.0, -1.0])
+def test_level_road_gives_back_steer_and_camber(u):
+    a, s = 12 * DEG, 2 * DEG
+    assert fw.ground_camber(a, s, 0.0, 0.0, u) == pytest.approx(s, abs=1e-15)
+    # camber tilts the wheel plane about x_r: its trace on a level road is still at α
+    assert fw.ground_steer_angle(a, s, 0.0, 0.0, u) == pytest.approx(a, abs=1e-15)
+
+
+def test_body_roll_changes_ground_camber_opposite_on_the_two_sides():
+    # ψ > 0 tilts the road normal towards the vehicle's left in both body frames (see test_frames):
+    # the body is rolled to the right, as in a left turn.  A wheel upright in the body leans with it:
+    # the right (outer) wheel's top goes outward, the left one's inward, so σ_R = -u ψ.
+    psi = 3 * DEG
+    left = fw.ground_camber(0.0, 0.0, psi, 0.0, 1.0)
+    right = fw.ground_camber(0.0, 0.0, psi, 0.0, -1.0)
+    assert left == pytest.approx(-psi, abs=1e-15) and right == pytest.approx(psi, abs=1e-15)
+
+
+def test_mirror_parity_of_the_ground_angles():
+    a, s, psi, phi = 0.3, 0.05, 0.04, 0.02
+    assert fw.ground_steer_angle(-a, s, -psi, phi, -1.0) == pytest.approx(-fw.ground_steer_angle(a, s, psi, phi, 1.0), abs=1e-15)
+    assert fw.ground_camber(-a, s, -psi, phi, -1.0) == pytest.approx(fw.ground_camber(a, s, psi, phi, 1.0), abs=1e-15)
+
+
+def test_ground_steer_is_close_to_steer_for_small_roll_and_pitch():
+    # the paper's Fig. 9 remark: the two are very close in practice
+    a = np.linspace(-35, 35, 71) * DEG
+    aR = fw.ground_steer_angle(a, 1 * DEG, 3 * DEG, 1 * DEG, 1.0)
+    assert np.max(np.abs(aR - a)) < 0.5 * DEG
+
+
+def test_ground_camber_is_two_argument_near_ninety_degrees():
+    # asin of a rounded value past 1 would give NaN; the atan2 form stays finite and exact
+    s = np.array([89.999999, 90.0, 90.000001]) * DEG
+    got = fw.ground_camber(0.0, s, 0.0, 0.0, 1.0)
+    assert np.all(np.isfinite(got))
+    np.testing.assert_allclose(got, np.minimum(s, np.pi - s), atol=1e-15)
+
+
+def test_front_slip_angle_is_heading_minus_travel():
+    assert fw.front_slip_angle(0.10, 0.04) == pytest.approx(0.06, abs=1e-17)
