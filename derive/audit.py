@@ -9,7 +9,7 @@ from __future__ import annotations
 import sympy
 
 from derive import checks
-from derive.compare import compare, passed
+from derive.compare import compare, measure, passed
 from derive.equations import derivations
 from derive.model.sides import u
 from derive.paper import FixError, all_records
@@ -52,6 +52,18 @@ def _compare_form(number, form, printed, derived, domains):
                    _free(printed, derived), domains, seed=number)
 
 
+def _compare_approximate(number, form, printed, derivation):
+    """The paper's deliberate approximation: the printed form must equal the derived form with the
+    named term dropped; the size of what is dropped is measured on the physical domain."""
+    approx, what = derivation.approximations[form]
+    exact = derivation.forms[form]
+    ev = compare(f"({number}) printed {form} = derived without {what}", printed, approx,
+                 _free(printed, approx), derivation.domains, seed=number)
+    ev += measure(f"({number}) size of the approximation: exact - printed", exact, approx,
+                  _free(exact, approx), derivation.domains, seed=number)
+    return ev
+
+
 def _derived_latex(form, derived):
     if form == "relation":
         return ", ".join(latex_of(sympy.Eq(k, v)) for k, v in derived.items())
@@ -64,7 +76,10 @@ def _check_record(record, derivation, names, skip=None):
     parsed = {k: parse(v, names) for k, v in latex.items()}
     evidence = []
     for form, printed in parsed.items():
-        evidence += _compare_form(record.number, form, printed, derivation.forms[form], derivation.domains)
+        if form in derivation.approximations:
+            evidence += _compare_approximate(record.number, form, printed, derivation)
+        else:
+            evidence += _compare_form(record.number, form, printed, derivation.forms[form], derivation.domains)
     return latex, parsed, evidence
 
 
@@ -77,7 +92,6 @@ def audit_record(record, derivation, names, cross_evidence):
         "how_derived": derivation.how,
         "printed_verbatim": record.verbatim,
         "note": record.note,
-        "approximations": [],
     }
     latex, parsed, evidence = _check_record(record, derivation, names)
     printed_ok = passed(evidence)
@@ -85,6 +99,11 @@ def audit_record(record, derivation, names, cross_evidence):
         evidence += compare(f"({record.number}) printed factors = printed expanded", parsed["factors"],
                             parsed["expanded"], _free(parsed["factors"], parsed["expanded"]), seed=record.number)
     entry["printed_latex"] = latex
+    entry["approximations"] = [
+        {"form": form, "dropped": what, "derived_latex": latex_of(approx),
+         "max_abs_size": max((e["max_abs_diff"] for e in evidence if e["result"] == "measured"), key=float, default="0")}
+        for form, (approx, what) in derivation.approximations.items()
+    ]
     entry["derived_latex"] = {form: _derived_latex(form, d) for form, d in derivation.forms.items()}
     fixes = []
     for fix in record.fixes:

@@ -55,7 +55,7 @@ def cross_checks(derived, printed):
     out[5] += compare("(5) front-view inclination of the kingpin axis = λ",
                       frames.kpi_of(tk, frames.lam), frames.lam, {frames.gamma, frames.lam}, dom, seed=5)
     # Scalars: even or odd under the mirror, as the symbol table says.
-    for n, name in ((8, "alpha_R"), (9, "sigma_R"), (15, "beta_F")):
+    for n, name in ((8, "alpha_R"), (9, "sigma_R"), (12, "theta_W"), (14, "V_F"), (15, "beta_F")):
         f = derived[n].forms["value"]
         sign = -1 if BY_NAME[name].parity == "odd" else 1
         out[n] += compare(f"({n}) mirror rule: {name} is {BY_NAME[name].parity}", mirror(f), sign * f,
@@ -68,6 +68,18 @@ def cross_checks(derived, printed):
                           sympy.atan(-u * m[1, 0] / m[1, 1]), m.free_symbols - {u}, dom, seed=8)
         out[9] += compare("(9) printed = asin of (7)'s entry: sin σ_R = -m23", printed[9]["value"],
                           sympy.asin(-m[1, 2]), m.free_symbols - {u}, dom, seed=9)
+    # (13)-(15) against (12): the contact speed times cos θ_W and sin θ_W gives back the velocity.
+    from derive.model import geometry
+
+    vx, vy = geometry.contact_velocity(True)
+    tw = derived[12].forms["value"]
+    vf = derived[14].forms["value"].xreplace({geometry.theta_W: tw})
+    dom = derived[12].domains
+    out[14] += compare("(14) with (12)'s θ_W: V_F = |velocity of the contact centre|", vf,
+                       sympy.sqrt(vx**2 + vy**2), (vx**2 + vy**2).free_symbols - {u}, dom, seed=14)
+    out[13] += compare("(13) with (14), (15): at β_F = 0 the wheel rolls at V_F / r_e",
+                       derived[13].forms["relation"][geometry.omega].xreplace({geometry.beta_F: 0}),
+                       geometry.V_F / geometry.r_e, {geometry.V_F, geometry.r_e}, dom, seed=13)
     # (7) against the product of the printed (4) and the transpose of the printed (1).
     if 7 in printed and 4 in printed and 1 in printed:
         prod = printed[4]["expanded"] * printed[1]["expanded"].T

@@ -117,5 +117,16 @@ def hash_seed(seed, side, check) -> int:
     return h
 
 
+def measure(check, a, b, variables, domains=None, seed=0, sides=SIDES):
+    """The size of a - b over the domain (for an approximation the paper makes on purpose): the
+    same sampling as compare(), recorded as 'measured' rather than judged."""
+    evidence = compare(check, a, b, variables, domains, seed, sides)
+    for e in evidence:
+        e["result"] = "measured"
+        e.pop("counterexample", None)
+        e["method"] = "numeric"
+    return evidence
+
+
 def passed(evidence) -> bool:
-    return bool(evidence) and all(e["result"] == "pass" for e in evidence)
+    return bool(evidence) and all(e["result"] in ("pass", "measured") for e in evidence)

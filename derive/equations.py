@@ -23,6 +23,8 @@ class Derivation:
     kernels: tuple[str, ...] = ()
     domains: dict = field(default_factory=dict)
     definition: bool = False  # a law or definition: nothing to derive (verdict "definition")
+    # form -> (the derived form with the paper's deliberate approximation, what is dropped)
+    approximations: dict = field(default_factory=dict)
 
 
 def _frame(number, name, how, matrix, kernel):
@@ -52,6 +54,16 @@ def derivations() -> dict[int, Derivation]:
                    {"value": geometry.ground_steer_angle()}, ("ground_steer_angle",), _ROAD_DOMAIN),
         Derivation(9, "ground_camber", "the inclination of the spindle (second row of (7)) to the road plane",
                    {"value": geometry.ground_camber()}, ("ground_camber",), _ROAD_DOMAIN),
+        Derivation(12, "contact_travel_angle",
+                   "the rigid-body velocity of the contact centre under body yaw plus the centre of gravity's velocity, in road axes",
+                   {"value": geometry.contact_travel_angle(exact=True)}, ("contact_travel_angle",), _MOTION_DOMAIN,
+                   approximations={"value": (geometry.contact_travel_angle(exact=False),
+                                             "the yaw term -u θ̇ (c + y'_e) sin ψ sin φ of the lateral velocity "
+                                             "(second order in roll and pitch)")}),
+        Derivation(13, "wheel_spin_rate", "rolling without slip along the wheel's heading",
+                   {"relation": {geometry.omega: geometry.wheel_spin_rate()}}, ("wheel_spin_rate",), _MOTION_DOMAIN),
+        Derivation(14, "contact_speed", "the contact centre's speed from its longitudinal velocity and θ_W",
+                   {"value": geometry.contact_speed()}, ("contact_speed",), _MOTION_DOMAIN),
         Derivation(15, "front_slip_angle", "heading on the road minus direction of travel of the contact centre",
                    {"value": geometry.front_slip_angle()}, ("front_slip_angle",), definition=True),
     ]
@@ -66,3 +78,14 @@ def _physical(limit):
 # steer to ±57°, camber, roll and pitch to ±17°.
 _ROAD_DOMAIN = {frames.alpha: Domain(-1.0, 1.0), frames.sigma: Domain(-0.3, 0.3),
                 frames.psi: Domain(-0.3, 0.3), frames.phi: Domain(-0.3, 0.3)}
+
+
+# Vehicle motion where the paper's formulas are meant: speed 5-40 m/s, body slip and the body angles
+# within about ±9°, yaw rate to ±0.6 rad/s, a front track half-width 0.3-0.9 m.
+_MOTION_DOMAIN = {
+    geometry.V: Domain(5.0, 40.0), geometry.beta: Domain(-0.15, 0.15), geometry.yaw_rate: Domain(-0.6, 0.6),
+    geometry.a: Domain(0.8, 2.0), geometry.c: Domain(0.3, 0.9), geometry.x_e_p: Domain(-0.2, 0.2),
+    geometry.y_e_p: Domain(0.05, 0.35), frames.psi: Domain(-0.15, 0.15), frames.phi: Domain(-0.15, 0.15),
+    geometry.V_F: Domain(5.0, 40.0), geometry.beta_F: Domain(-0.2, 0.2), geometry.r_e: Domain(0.25, 0.45),
+    geometry.theta_W: Domain(-0.3, 0.3),
+}

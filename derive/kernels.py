@@ -24,6 +24,7 @@ class KernelSpec:
     out_shape: tuple[int, ...]
     out_unit: str
     out_doc: str
+    input_notes: dict = None  # input name -> meaning, where the kernel's reading differs from the table's
 
     @property
     def symbols(self):
@@ -46,7 +47,8 @@ class KernelSpec:
 
     def input_doc(self, name: str) -> str:
         s = BY_NAME[name]
-        return f"{name}: {s.meaning} [{s.unit}]"
+        meaning = (self.input_notes or {}).get(name, s.meaning)
+        return f"{name}: {meaning} [{s.unit}]"
 
     def check(self):
         free = set().union(*(sympy.sympify(e).free_symbols for e in self.outputs))
@@ -56,6 +58,16 @@ class KernelSpec:
         if self.out_shape not in ((), (3,), (3, 3)):
             raise ValueError(f"kernel {self.name}: unsupported output shape {self.out_shape}")
         return self
+
+
+_CONTACT_X = ("x coordinate (xyz frame of the wheel system) of the tyre contact centre: E' of (30) "
+              "with the tyre deformed, E without")
+_CONTACT_Y = "y coordinate (xyz frame, outward) of the tyre contact centre: E' of (30), or E"
+
+
+def _contact(expr):
+    """The kernels take the contact centre as x_e, y_e (E' or E, the caller's choice)."""
+    return expr.xreplace({geometry.x_e_p: sym("x_e"), geometry.y_e_p: sym("y_e")})
 
 
 _MATRIX_DOC = "(...,3,3) matrix mapping body coordinates (x, y, z) to the frame's coordinates"
@@ -87,6 +99,18 @@ SPECS = tuple(
         KernelSpec("ground_camber", (9,), "Ground camber σ_R: the spindle's inclination to the road plane, top outward positive.",
                    ("alpha", "sigma", "psi", "phi", "u"), geometry.ground_camber(), (), "rad",
                    "σ_R in radians, against the road plane (σ is against the body); top outward positive on both wheels"),
+        KernelSpec("contact_travel_angle", (12,),
+                   "Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.",
+                   ("V", "beta", "yaw_rate", "a", "c", "x_e", "y_e", "psi", "phi", "u"),
+                   _contact(geometry.contact_travel_angle(exact=True)), (), "rad",
+                   "θ_W in radians (exact: with the second-order yaw term (12) drops)",
+                   {"x_e": _CONTACT_X, "y_e": _CONTACT_Y}),
+        KernelSpec("wheel_spin_rate", (13,), "Wheel spin rate ω for rolling without slip: ω r_e = V_F cos β_F (corrected (13)).",
+                   ("V_F", "beta_F", "r_e"), geometry.wheel_spin_rate(), (), "rad/s",
+                   "ω in rad/s; the printed (13), ω r_e cos β_F = V_F, is an erratum (see the audit)"),
+        KernelSpec("contact_speed", (14,), "Speed V_F of the contact centre: its longitudinal velocity times sec θ_W.",
+                   ("V", "beta", "yaw_rate", "c", "y_e", "phi", "theta_W", "u"), _contact(geometry.contact_speed()), (),
+                   "m/s", "V_F in m/s", {"y_e": _CONTACT_Y}),
         KernelSpec("front_slip_angle", (15,), "Front-wheel slip angle β_F = α_R - θ_W.",
                    ("alpha_R", "theta_W"), geometry.front_slip_angle(), (), "rad",
                    "β_F in radians: heading on the road minus the contact centre's direction of travel"),

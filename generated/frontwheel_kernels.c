@@ -897,6 +897,175 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
     }
 }
 
+/* contact_travel_angle: eq. 12. */
+FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const double *restrict beta, const double *restrict yaw_rate, const double *restrict a, const double *restrict c, const double *restrict x_e, const double *restrict y_e, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out)
+{
+    double sin_beta_b[FW_BLOCK], cos_beta_b[FW_BLOCK];
+    double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
+    double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(beta[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_beta, cos_beta;
+            FW_SINCOS_SMALL(beta[i0 + j], sin_beta, cos_beta);
+            FW_SMALL_T sin_psi, cos_psi;
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            const FW_SMALL_T V_ = (FW_SMALL_T)V[i0 + j];
+            const FW_SMALL_T yaw_rate_ = (FW_SMALL_T)yaw_rate[i0 + j];
+            const FW_SMALL_T a_ = (FW_SMALL_T)a[i0 + j];
+            const FW_SMALL_T c_ = (FW_SMALL_T)c[i0 + j];
+            const FW_SMALL_T x_e_ = (FW_SMALL_T)x_e[i0 + j];
+            const FW_SMALL_T y_e_ = (FW_SMALL_T)y_e[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = sin_phi*sin_psi*yaw_rate_;
+            const FW_SMALL_T t1 = cos_phi*u_*yaw_rate_;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(-V_*sin_beta*u_ + a_*cos_psi*u_*yaw_rate_ - c_*t0 + cos_psi*u_*x_e_*yaw_rate_ - t0*y_e_, V_*cos_beta - c_*t1 - t1*y_e_)), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, beta + i0, sin_beta_b, cos_beta_b);
+            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_beta = sin_beta_b[j], cos_beta = cos_beta_b[j];
+                const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double V_ = (double)V[i0 + j];
+                const double yaw_rate_ = (double)yaw_rate[i0 + j];
+                const double a_ = (double)a[i0 + j];
+                const double c_ = (double)c[i0 + j];
+                const double x_e_ = (double)x_e[i0 + j];
+                const double y_e_ = (double)y_e[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = sin_phi*sin_psi*yaw_rate_;
+                const double t1 = cos_phi*u_*yaw_rate_;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(-V_*sin_beta*u_ + a_*cos_psi*u_*yaw_rate_ - c_*t0 + cos_psi*u_*x_e_*yaw_rate_ - t0*y_e_, V_*cos_beta - c_*t1 - t1*y_e_)), bad);
+            }
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* wheel_spin_rate: eq. 13. */
+FW_CLONES void fw_wheel_spin_rate(size_t n, const double *restrict V_F, const double *restrict beta_F, const double *restrict r_e, double *restrict out)
+{
+    double sin_beta_F_b[FW_BLOCK], cos_beta_F_b[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(beta_F[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_beta_F, cos_beta_F;
+            FW_SINCOS_SMALL(beta_F[i0 + j], sin_beta_F, cos_beta_F);
+            (void)sin_beta_F;
+            const FW_SMALL_T V_F_ = (FW_SMALL_T)V_F[i0 + j];
+            const FW_SMALL_T r_e_ = (FW_SMALL_T)r_e[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(V_F_*cos_beta_F/r_e_);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, beta_F + i0, sin_beta_F_b, cos_beta_F_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_beta_F = sin_beta_F_b[j], cos_beta_F = cos_beta_F_b[j];
+                (void)sin_beta_F;
+                const double V_F_ = (double)V_F[i0 + j];
+                const double r_e_ = (double)r_e[i0 + j];
+                ob[0 * FW_BLOCK + j] = (fw_out_t)(V_F_*cos_beta_F/r_e_);
+            }
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* contact_speed: eq. 14. */
+FW_CLONES void fw_contact_speed(size_t n, const double *restrict V, const double *restrict beta, const double *restrict yaw_rate, const double *restrict c, const double *restrict y_e, const double *restrict phi, const double *restrict theta_W, const double *restrict u, double *restrict out)
+{
+    double sin_beta_b[FW_BLOCK], cos_beta_b[FW_BLOCK];
+    double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(beta[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_beta, cos_beta;
+            FW_SINCOS_SMALL(beta[i0 + j], sin_beta, cos_beta);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            FW_SMALL_T sin_theta_W, cos_theta_W;
+            FW_SINCOS_SMALL(theta_W[i0 + j], sin_theta_W, cos_theta_W);
+            (void)sin_beta;
+            (void)sin_phi;
+            (void)sin_theta_W;
+            const FW_SMALL_T V_ = (FW_SMALL_T)V[i0 + j];
+            const FW_SMALL_T yaw_rate_ = (FW_SMALL_T)yaw_rate[i0 + j];
+            const FW_SMALL_T c_ = (FW_SMALL_T)c[i0 + j];
+            const FW_SMALL_T y_e_ = (FW_SMALL_T)y_e[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = cos_phi*u_*yaw_rate_;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((V_*cos_beta - c_*t0 - t0*y_e_)/cos_theta_W), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, beta + i0, sin_beta_b, cos_beta_b);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_beta = sin_beta_b[j], cos_beta = cos_beta_b[j];
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double sin_theta_W = sin_theta_W_b[j], cos_theta_W = cos_theta_W_b[j];
+                (void)sin_beta;
+                (void)sin_phi;
+                (void)sin_theta_W;
+                const double V_ = (double)V[i0 + j];
+                const double yaw_rate_ = (double)yaw_rate[i0 + j];
+                const double c_ = (double)c[i0 + j];
+                const double y_e_ = (double)y_e[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_phi*u_*yaw_rate_;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((V_*cos_beta - c_*t0 - t0*y_e_)/cos_theta_W), bad);
+            }
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
 /* front_slip_angle: eq. 15. */
 FW_CLONES void fw_front_slip_angle(size_t n, const double *restrict alpha_R, const double *restrict theta_W, double *restrict out)
 {

@@ -93,6 +93,42 @@ void fw_ground_steer_angle(size_t n, const double *restrict alpha, const double 
  */
 void fw_ground_camber(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out);
 
+/* contact_travel_angle: eq. 12.  Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.
+ *   V: Travelling speed of the body centre of gravity (Fig. 14, text before (12)). [m/s]
+ *   beta: Side-slip angle of the body at its centre of gravity (Fig. 14, text before (12)). [rad]
+ *   yaw_rate: Yawing angular velocity of the body (車体ヨーイング θ̇), Fig. 14, (12), (14). [rad/s]
+ *   a: Fore-and-aft distance between the body centre of gravity and the front-wheel-system origin (lower-arm pivot O) (text before (12)). [m]
+ *   c: Lateral distance between the body centre of gravity and the front-wheel-system origin O (text before (12)). [m]
+ *   x_e: x coordinate (xyz frame of the wheel system) of the tyre contact centre: E' of (30) with the tyre deformed, E without [m]
+ *   y_e: y coordinate (xyz frame, outward) of the tyre contact centre: E' of (30), or E [m]
+ *   psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+ *   phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+ *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *   out: θ_W in radians (exact: with the second-order yaw term (12) drops) (1 per sample) [rad]
+ */
+void fw_contact_travel_angle(size_t n, const double *restrict V, const double *restrict beta, const double *restrict yaw_rate, const double *restrict a, const double *restrict c, const double *restrict x_e, const double *restrict y_e, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out);
+
+/* wheel_spin_rate: eq. 13.  Wheel spin rate ω for rolling without slip: ω r_e = V_F cos β_F (corrected (13)).
+ *   V_F: Speed at the tyre contact centre (13), given by (14). [m/s]
+ *   beta_F: Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]
+ *   r_e: Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29). [m]
+ *   out: ω in rad/s; the printed (13), ω r_e cos β_F = V_F, is an erratum (see the audit) (1 per sample) [rad/s]
+ */
+void fw_wheel_spin_rate(size_t n, const double *restrict V_F, const double *restrict beta_F, const double *restrict r_e, double *restrict out);
+
+/* contact_speed: eq. 14.  Speed V_F of the contact centre: its longitudinal velocity times sec θ_W.
+ *   V: Travelling speed of the body centre of gravity (Fig. 14, text before (12)). [m/s]
+ *   beta: Side-slip angle of the body at its centre of gravity (Fig. 14, text before (12)). [rad]
+ *   yaw_rate: Yawing angular velocity of the body (車体ヨーイング θ̇), Fig. 14, (12), (14). [rad/s]
+ *   c: Lateral distance between the body centre of gravity and the front-wheel-system origin O (text before (12)). [m]
+ *   y_e: y coordinate (xyz frame, outward) of the tyre contact centre: E' of (30), or E [m]
+ *   phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+ *   theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+ *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *   out: V_F in m/s (1 per sample) [m/s]
+ */
+void fw_contact_speed(size_t n, const double *restrict V, const double *restrict beta, const double *restrict yaw_rate, const double *restrict c, const double *restrict y_e, const double *restrict phi, const double *restrict theta_W, const double *restrict u, double *restrict out);
+
 /* front_slip_angle: eq. 15.  Front-wheel slip angle β_F = α_R - θ_W.
  *   alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
  *   theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]

@@ -344,6 +344,117 @@ static void *fwu_ground_camber_data[1] = { NULL };
 static char fwu_ground_camber_types[6] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
 static const char fwu_ground_camber_doc[] = "Ground camber σ_R: the spindle's inclination to the road plane, top outward positive.\n\nIrie & Ueda (1967), equation (9); audit verdict: verified.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nsigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nσ_R in radians, against the road plane (σ is against the body); top outward positive on both wheels [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
 
+/* contact_travel_angle: 10 inputs, 1 output value(s) per sample. */
+static void fwu_contact_travel_angle(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[10] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[10] && steps[1] == (npy_intp)FWU_D && args[1] != args[10] && steps[2] == (npy_intp)FWU_D && args[2] != args[10] && steps[3] == (npy_intp)FWU_D && args[3] != args[10] && steps[4] == (npy_intp)FWU_D && args[4] != args[10] && steps[5] == (npy_intp)FWU_D && args[5] != args[10] && steps[6] == (npy_intp)FWU_D && args[6] != args[10] && steps[7] == (npy_intp)FWU_D && args[7] != args[10] && steps[8] == (npy_intp)FWU_D && args[8] != args[10] && steps[9] == (npy_intp)FWU_D && args[9] != args[10]) {
+        fw_contact_travel_angle((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (double *)args[10]);
+        return;
+    }
+    double in_b[10][FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (npy_intp j = 0; j < m; ++j) {
+            in_b[0][j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+            in_b[1][j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+            in_b[2][j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+            in_b[3][j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+            in_b[4][j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+            in_b[5][j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+            in_b[6][j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+            in_b[7][j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+            in_b[8][j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+            in_b[9][j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        }
+        fw_contact_travel_angle((size_t)m, in_b[0], in_b[1], in_b[2], in_b[3], in_b[4], in_b[5], in_b[6], in_b[7], in_b[8], in_b[9], out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[10] + (i0 + j) * steps[10];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_contact_travel_angle_funcs[1] = { fwu_contact_travel_angle };
+static void *fwu_contact_travel_angle_data[1] = { NULL };
+static char fwu_contact_travel_angle_types[11] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_contact_travel_angle_doc[] = "Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.\n\nIrie & Ueda (1967), equation (12); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\nV: Travelling speed of the body centre of gravity (Fig. 14, text before (12)). [m/s]\nbeta: Side-slip angle of the body at its centre of gravity (Fig. 14, text before (12)). [rad]\nyaw_rate: Yawing angular velocity of the body (車体ヨーイング θ̇), Fig. 14, (12), (14). [rad/s]\na: Fore-and-aft distance between the body centre of gravity and the front-wheel-system origin (lower-arm pivot O) (text before (12)). [m]\nc: Lateral distance between the body centre of gravity and the front-wheel-system origin O (text before (12)). [m]\nx_e: x coordinate (xyz frame of the wheel system) of the tyre contact centre: E' of (30) with the tyre deformed, E without [m]\ny_e: y coordinate (xyz frame, outward) of the tyre contact centre: E' of (30), or E [m]\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nθ_W in radians (exact: with the second-order yaw term (12) drops) [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
+
+/* wheel_spin_rate: 3 inputs, 1 output value(s) per sample. */
+static void fwu_wheel_spin_rate(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[3] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[3] && steps[1] == (npy_intp)FWU_D && args[1] != args[3] && steps[2] == (npy_intp)FWU_D && args[2] != args[3]) {
+        fw_wheel_spin_rate((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    double in_b[3][FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (npy_intp j = 0; j < m; ++j) {
+            in_b[0][j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+            in_b[1][j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+            in_b[2][j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        }
+        fw_wheel_spin_rate((size_t)m, in_b[0], in_b[1], in_b[2], out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[3] + (i0 + j) * steps[3];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_wheel_spin_rate_funcs[1] = { fwu_wheel_spin_rate };
+static void *fwu_wheel_spin_rate_data[1] = { NULL };
+static char fwu_wheel_spin_rate_types[4] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_wheel_spin_rate_doc[] = "Wheel spin rate ω for rolling without slip: ω r_e = V_F cos β_F (corrected (13)).\n\nIrie & Ueda (1967), equation (13); audit verdict: erratum.\n\nParameters\n----------\nV_F: Speed at the tyre contact centre (13), given by (14). [m/s]\nbeta_F: Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]\nr_e: Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29). [m]\n\nReturns\n-------\nω in rad/s; the printed (13), ω r_e cos β_F = V_F, is an erratum (see the audit) [rad/s]\nNaN in gives NaN out.  Angles in radians.";
+
+/* contact_speed: 8 inputs, 1 output value(s) per sample. */
+static void fwu_contact_speed(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[8] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[8] && steps[1] == (npy_intp)FWU_D && args[1] != args[8] && steps[2] == (npy_intp)FWU_D && args[2] != args[8] && steps[3] == (npy_intp)FWU_D && args[3] != args[8] && steps[4] == (npy_intp)FWU_D && args[4] != args[8] && steps[5] == (npy_intp)FWU_D && args[5] != args[8] && steps[6] == (npy_intp)FWU_D && args[6] != args[8] && steps[7] == (npy_intp)FWU_D && args[7] != args[8]) {
+        fw_contact_speed((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (double *)args[8]);
+        return;
+    }
+    double in_b[8][FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (npy_intp j = 0; j < m; ++j) {
+            in_b[0][j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+            in_b[1][j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+            in_b[2][j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+            in_b[3][j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+            in_b[4][j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+            in_b[5][j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+            in_b[6][j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+            in_b[7][j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        }
+        fw_contact_speed((size_t)m, in_b[0], in_b[1], in_b[2], in_b[3], in_b[4], in_b[5], in_b[6], in_b[7], out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[8] + (i0 + j) * steps[8];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_contact_speed_funcs[1] = { fwu_contact_speed };
+static void *fwu_contact_speed_data[1] = { NULL };
+static char fwu_contact_speed_types[9] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_contact_speed_doc[] = "Speed V_F of the contact centre: its longitudinal velocity times sec θ_W.\n\nIrie & Ueda (1967), equation (14); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\nV: Travelling speed of the body centre of gravity (Fig. 14, text before (12)). [m/s]\nbeta: Side-slip angle of the body at its centre of gravity (Fig. 14, text before (12)). [rad]\nyaw_rate: Yawing angular velocity of the body (車体ヨーイング θ̇), Fig. 14, (12), (14). [rad/s]\nc: Lateral distance between the body centre of gravity and the front-wheel-system origin O (text before (12)). [m]\ny_e: y coordinate (xyz frame, outward) of the tyre contact centre: E' of (30), or E [m]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\ntheta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nV_F in m/s [m/s]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
+
 /* front_slip_angle: 2 inputs, 1 output value(s) per sample. */
 static void fwu_front_slip_angle(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
 {
@@ -431,6 +542,18 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_ground_camber_funcs, fwu_ground_camber_data,
             fwu_ground_camber_types, 1, 5, 1, PyUFunc_None, "ground_camber", fwu_ground_camber_doc, 0,
             NULL), "ground_camber") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_contact_travel_angle_funcs, fwu_contact_travel_angle_data,
+            fwu_contact_travel_angle_types, 1, 10, 1, PyUFunc_None, "contact_travel_angle", fwu_contact_travel_angle_doc, 0,
+            NULL), "contact_travel_angle") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_wheel_spin_rate_funcs, fwu_wheel_spin_rate_data,
+            fwu_wheel_spin_rate_types, 1, 3, 1, PyUFunc_None, "wheel_spin_rate", fwu_wheel_spin_rate_doc, 0,
+            NULL), "wheel_spin_rate") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_contact_speed_funcs, fwu_contact_speed_data,
+            fwu_contact_speed_types, 1, 8, 1, PyUFunc_None, "contact_speed", fwu_contact_speed_doc, 0,
+            NULL), "contact_speed") < 0)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_front_slip_angle_funcs, fwu_front_slip_angle_data,
             fwu_front_slip_angle_types, 1, 2, 1, PyUFunc_None, "front_slip_angle", fwu_front_slip_angle_doc, 0,

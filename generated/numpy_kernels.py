@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "front_slip_angle"]
+__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle"]
 
 
 def road_frame(psi, phi, u, out=None):
@@ -220,6 +220,56 @@ def ground_camber(alpha, sigma, psi, phi, u, out=None):
     t3 = t2*u
     bad = (u != 1.0) & (u != -1.0)
     out[...] = numpy.arctan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, numpy.sqrt((-cos_phi*t3 - sin_phi*sin_sigma)**2.0 + (cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)**2.0))
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out[()]
+
+
+def contact_travel_angle(V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u, out=None):
+    "Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.\n\nIrie & Ueda (1967), equation (12); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\nV: Travelling speed of the body centre of gravity (Fig. 14, text before (12)). [m/s]\nbeta: Side-slip angle of the body at its centre of gravity (Fig. 14, text before (12)). [rad]\nyaw_rate: Yawing angular velocity of the body (車体ヨーイング θ̇), Fig. 14, (12), (14). [rad/s]\na: Fore-and-aft distance between the body centre of gravity and the front-wheel-system origin (lower-arm pivot O) (text before (12)). [m]\nc: Lateral distance between the body centre of gravity and the front-wheel-system origin O (text before (12)). [m]\nx_e: x coordinate (xyz frame of the wheel system) of the tyre contact centre: E' of (30) with the tyre deformed, E without [m]\ny_e: y coordinate (xyz frame, outward) of the tyre contact centre: E' of (30), or E [m]\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nθ_W in radians (exact: with the second-order yaw term (12) drops) [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians."
+    V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u = (numpy.asarray(a, dtype=numpy.float64) for a in (V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u))
+    shape = numpy.broadcast_shapes(V.shape, beta.shape, yaw_rate.shape, a.shape, c.shape, x_e.shape, y_e.shape, psi.shape, phi.shape, u.shape, )
+    if out is None:
+        out = numpy.empty(shape + ())
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
+        raise ValueError(f"contact_travel_angle: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    sin_beta, cos_beta = numpy.sin(beta), numpy.cos(beta)
+    sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
+    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
+    t0 = sin_phi*sin_psi*yaw_rate
+    t1 = cos_phi*u*yaw_rate
+    bad = (u != 1.0) & (u != -1.0)
+    out[...] = u*numpy.arctan2(-V*sin_beta*u + a*cos_psi*u*yaw_rate - c*t0 + cos_psi*u*x_e*yaw_rate - t0*y_e, V*cos_beta - c*t1 - t1*y_e)
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out[()]
+
+
+def wheel_spin_rate(V_F, beta_F, r_e, out=None):
+    'Wheel spin rate ω for rolling without slip: ω r_e = V_F cos β_F (corrected (13)).\n\nIrie & Ueda (1967), equation (13); audit verdict: erratum.\n\nParameters\n----------\nV_F: Speed at the tyre contact centre (13), given by (14). [m/s]\nbeta_F: Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]\nr_e: Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29). [m]\n\nReturns\n-------\nω in rad/s; the printed (13), ω r_e cos β_F = V_F, is an erratum (see the audit) [rad/s]\nNaN in gives NaN out.  Angles in radians.'
+    V_F, beta_F, r_e = (numpy.asarray(a, dtype=numpy.float64) for a in (V_F, beta_F, r_e))
+    shape = numpy.broadcast_shapes(V_F.shape, beta_F.shape, r_e.shape, )
+    if out is None:
+        out = numpy.empty(shape + ())
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
+        raise ValueError(f"wheel_spin_rate: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    sin_beta_F, cos_beta_F = numpy.sin(beta_F), numpy.cos(beta_F)
+    out[...] = V_F*cos_beta_F/r_e
+    return out[()]
+
+
+def contact_speed(V, beta, yaw_rate, c, y_e, phi, theta_W, u, out=None):
+    "Speed V_F of the contact centre: its longitudinal velocity times sec θ_W.\n\nIrie & Ueda (1967), equation (14); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\nV: Travelling speed of the body centre of gravity (Fig. 14, text before (12)). [m/s]\nbeta: Side-slip angle of the body at its centre of gravity (Fig. 14, text before (12)). [rad]\nyaw_rate: Yawing angular velocity of the body (車体ヨーイング θ̇), Fig. 14, (12), (14). [rad/s]\nc: Lateral distance between the body centre of gravity and the front-wheel-system origin O (text before (12)). [m]\ny_e: y coordinate (xyz frame, outward) of the tyre contact centre: E' of (30), or E [m]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\ntheta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nV_F in m/s [m/s]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians."
+    V, beta, yaw_rate, c, y_e, phi, theta_W, u = (numpy.asarray(a, dtype=numpy.float64) for a in (V, beta, yaw_rate, c, y_e, phi, theta_W, u))
+    shape = numpy.broadcast_shapes(V.shape, beta.shape, yaw_rate.shape, c.shape, y_e.shape, phi.shape, theta_W.shape, u.shape, )
+    if out is None:
+        out = numpy.empty(shape + ())
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
+        raise ValueError(f"contact_speed: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    sin_beta, cos_beta = numpy.sin(beta), numpy.cos(beta)
+    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
+    sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
+    t0 = cos_phi*u*yaw_rate
+    bad = (u != 1.0) & (u != -1.0)
+    out[...] = (V*cos_beta - c*t0 - t0*y_e)/cos_theta_W
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
 

@@ -6,7 +6,8 @@ import pytest
 from derive.compare import passed
 
 EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verified", 5: "verified",
-            6: "verified", 7: "verified-after-ocr-fix", 8: "verified", 9: "verified", 15: "definition"}
+            6: "verified", 7: "verified-after-ocr-fix", 8: "verified", 9: "verified",
+            12: "verified-after-ocr-fix", 13: "erratum", 14: "verified-after-ocr-fix", 15: "definition"}
 FIELDS = {"number", "verdict", "ocr_fixes", "printed_latex", "derived_latex", "evidence"}
 
 
@@ -18,9 +19,15 @@ def test_verdicts(audit_records):
 def test_record_has_evidence_for_both_sides(audit_records, number):
     r = next(r for r in audit_records if r["number"] == number)
     assert FIELDS <= set(r)
-    assert passed(r["evidence"])
+    if r["verdict"] != "erratum":
+        assert passed(r["evidence"])
+    else:
+        assert passed([e for e in r["evidence"] if not e["check"].startswith(f"({number}) printed")])
     printed = [e for e in r["evidence"] if e["check"].startswith(f"({number}) printed")]
     assert {e["u"] for e in printed} == {1, -1}
+    if r["verdict"] == "erratum":
+        assert r["errata"] and any(e["check"].startswith(f"({number}) corrected") for e in r["evidence"])
+        printed = [e for e in r["evidence"] if e["check"].startswith(f"({number}) corrected")]
     assert all(e["points"] >= 200 and e["digits"] >= 30 for e in printed)
 
 
@@ -81,3 +88,21 @@ def test_compare_fails_on_nan_and_infinity():
     for bad in (sympy.nan, sympy.oo, sympy.asin(a + 3)):
         ev = compare("x", bad, 0, {a})
         assert all(e["result"] == "fail" and "counterexample" in e for e in ev)
+
+
+def test_the_deliberate_approximation_of_12_is_recorded_with_its_size(audit_records):
+    r = next(r for r in audit_records if r["number"] == 12)
+    (approx,) = r["approximations"]
+    assert "sin ψ sin φ" in approx["dropped"]
+    size = float(approx["max_abs_size"])
+    assert 1e-5 < size < 1e-2  # radians, over the physical domain
+    measured = [e for e in r["evidence"] if e["result"] == "measured"]
+    assert {e["u"] for e in measured} == {1, -1}
+
+
+def test_13_is_an_erratum_not_ocr_damage(audit_records):
+    r = next(r for r in audit_records if r["number"] == 13)
+    assert [f["name"] for f in r["ocr_fixes"]] == ["effective-radius"]
+    assert r["errata"][0]["corrected_latex"] == r"\omega r_e = V_F \cos \beta_F"
+    failing = [e for e in r["evidence"] if e["result"] == "fail"]
+    assert failing and all(e["check"].startswith("(13) printed") for e in failing)

@@ -48,3 +48,31 @@ def test_ground_camber_is_two_argument_near_ninety_degrees():
 
 def test_front_slip_angle_is_heading_minus_travel():
     assert fw.front_slip_angle(0.10, 0.04) == pytest.approx(0.06, abs=1e-17)
+
+
+def test_contact_travel_straight_ahead_and_in_a_turn():
+    # straight running: the contact centre travels along the body, θ_W = -β (β is heading minus travel)
+    assert fw.contact_travel_angle(20.0, 0.02, 0.0, 1.2, 0.6, 0.0, 0.15, 0.0, 0.0, 1.0) == pytest.approx(-0.02, abs=1e-15)
+    # a left turn (yaw rate > 0) swings the front contact points to the left on both sides
+    for u in (1.0, -1.0):
+        assert fw.contact_travel_angle(20.0, 0.0, 0.3, 1.2, 0.6, 0.0, 0.15, 0.0, 0.0, u) > 0
+    # the inner (left) wheel's contact centre is nearer the turn centre: it travels slower
+    left = fw.contact_speed(20.0, 0.0, 0.3, 0.6, 0.15, 0.0, 0.0, 1.0)
+    right = fw.contact_speed(20.0, 0.0, 0.3, 0.6, 0.15, 0.0, 0.0, -1.0)
+    assert left < 20.0 < right
+
+
+def test_wheel_spin_rate_is_the_corrected_13():
+    # ω r_e = V_F cos β_F: a wheel sliding sideways (β_F -> 90°) stops spinning
+    assert fw.wheel_spin_rate(20.0, 0.0, 0.3) == pytest.approx(20.0 / 0.3, rel=1e-15)
+    assert fw.wheel_spin_rate(20.0, np.pi / 2, 0.3) == pytest.approx(0.0, abs=1e-12)
+    assert fw.wheel_spin_rate(20.0, 0.1, 0.3) == pytest.approx(20.0 * np.cos(0.1) / 0.3, rel=1e-15)
+
+
+def test_contact_speed_times_cos_theta_W_is_the_longitudinal_velocity():
+    args = (25.0, 0.03, 0.4, 1.3, 0.7, 0.05, 0.2, 0.04, 0.02, 1.0)
+    tw = fw.contact_travel_angle(*args)
+    V, beta, r, a, c, xe, ye, psi, phi, u = args
+    vf = fw.contact_speed(V, beta, r, c, ye, phi, tw, u)
+    vx = V * np.cos(beta) - u * r * (c + ye) * np.cos(phi)
+    assert vf * np.cos(tw) == pytest.approx(vx, rel=1e-14)

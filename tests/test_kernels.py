@@ -23,15 +23,36 @@ SPEC_IDS = [s.name for s in SPECS]
 # so they are held to a few ulp where the wheel is a wheel (camber, roll and pitch within ±30°).
 RANGE = {"gamma": 1.2, "lam": 1.2}
 KERNEL_RANGE = {"ground_steer_angle": {"sigma": 0.5, "psi": 0.5, "phi": 0.5},
-                "ground_camber": {"sigma": 0.5, "psi": 0.5, "phi": 0.5}}
+                "ground_camber": {"sigma": 0.5, "psi": 0.5, "phi": 0.5},
+                "contact_travel_angle": {"beta": 0.3, "psi": 0.5, "phi": 0.5},
+                "contact_speed": {"beta": 0.3, "phi": 0.5, "theta_W": 0.5}}
+
+
+def physical_domains(spec):
+    """Where the audit samples the kernel's equation (speeds, lengths: their physical ranges)."""
+    from derive.equations import derivations
+
+    doms = {}
+    for n in spec.equations:
+        doms.update({sym.name: d for sym, d in derivations()[n].domains.items()})
+    for kernel_name, model_name in (("x_e", "x_e_p"), ("y_e", "y_e_p")):
+        if model_name in doms:
+            doms.setdefault(kernel_name, doms[model_name])
+    return doms
 
 
 def inputs(spec, side, n=N_POINTS, seed=0, limit=1.5):
+    """Angles (rad) over ±limit unless the kernel narrows them; other quantities in their physical range."""
+    from derive.symbols import BY_NAME
+
     rng = np.random.default_rng([seed, side + 2, len(spec.name)])
+    doms = physical_domains(spec)
     vals = []
     for name in spec.inputs:
         if name == "u":
             vals.append(np.full(n, float(side)))
+        elif BY_NAME[name].unit != "rad" and name in doms:
+            vals.append(rng.uniform(doms[name].lo, doms[name].hi, n))
         else:
             lim = KERNEL_RANGE.get(spec.name, {}).get(name, RANGE.get(name, limit))
             vals.append(rng.uniform(-lim, lim, n))
@@ -83,17 +104,28 @@ def test_compiled_matches_numpy(spec):
     np.testing.assert_allclose(a, b, rtol=0, atol=2 * ULPS * EPS * (np.abs(b).max() if spec.out_shape == () else 1))
 
 
-@pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K"], ids=lambda s: s.name)
+def _has_angle(spec):
+    from derive.symbols import BY_NAME
+
+    return any(BY_NAME[n].unit == "rad" for n in spec.inputs)
+
+
+@pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K" and _has_angle(s)], ids=lambda s: s.name)
 def test_large_arguments_through_the_reduction_within_a_few_ulp(spec):
     """Angles from 0.78 to 1e5 rad go through the Cody-Waite reduction; beyond, libm."""
+    from derive.symbols import BY_NAME
+
     rng = np.random.default_rng(11)
     n = 600
     mag = 10 ** rng.uniform(np.log10(0.78), 5.0, n)
-    args = [np.full(n, 1.0) if name == "u" else rng.choice([-1, 1], n) * rng.permutation(mag) for name in spec.inputs]
+    base = inputs(spec, 1, n=n, seed=11)
+    args = [rng.choice([-1, 1], n) * rng.permutation(mag) if BY_NAME[name].unit == "rad" and name != "u" else b
+            for name, b in zip(spec.inputs, base)]
     ref = reference(spec, args)
-    err = np.abs(getattr(frontwheel, spec.name)(*args) - ref)
+    err = np.abs(getattr(frontwheel, spec.name)(*args) - ref) / scale(spec, ref)
     assert err.max() <= ULPS * EPS, f"{err.max() / EPS:.1f} ulp"
-    huge = [np.full(3, 1.0) if name == "u" else np.array([2e5, -3.5e7, 1e300]) for name in spec.inputs]
+    huge = [np.array([2e5, -3.5e7, 1e300]) if BY_NAME[name].unit == "rad" and name != "u" else b[:3]
+            for name, b in zip(spec.inputs, base)]
     np.testing.assert_allclose(getattr(frontwheel, spec.name)(*huge), getattr(frontwheel.numpy, spec.name)(*huge),
                                rtol=0, atol=1e-15)
 

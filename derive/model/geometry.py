@@ -49,3 +49,55 @@ def front_slip_angle():
     """(15) β_F: the wheel's heading on the road, α_R, less the direction of travel of its contact
     centre, θ_W; both in the road plane and left-positive, so β_F = α_R - θ_W (a definition)."""
     return alpha_R - theta_W
+
+
+# --- (12)-(14): the contact centre's velocity under body yaw, and rolling -----------------------
+
+V, beta, yaw_rate = sym("V"), sym("beta"), sym("yaw_rate")
+a, c = sym("a"), sym("c")
+x_e_p, y_e_p = sym("x_e_p"), sym("y_e_p")
+V_F, omega, r_e = sym("V_F"), sym("omega"), sym("r_e")
+
+
+def contact_velocity(exact: bool = True):
+    """Velocity of the contact centre E' on the road, (longitudinal, lateral) in the side's own
+    road axes x_R, y_R (y outward).
+
+    The body's centre of gravity moves at V in the road plane, at the side-slip angle β from the
+    body's heading (β like β_F: heading minus direction of travel, so its velocity is
+    (V cos β, -V sin β) left-positive, (V cos β, -u V sin β) in own axes).  Body yaw θ̇ about the
+    body z axis (odd: u θ̇ in own axes) moves E', at (a + x'_e, c + y'_e) from the centre of
+    gravity, by θ̇ × r; the road axes see that through (1).  The exact lateral part has a term
+    -u θ̇ (c + y'_e) sin ψ sin φ (from the (2,1) entry of (1)), second order in the body angles;
+    ``exact=False`` drops it, as the text before (12) does.
+    """
+    r = sympy.Matrix([a + x_e_p, c + y_e_p, 0])
+    w = sympy.Matrix([0, 0, u * yaw_rate])
+    m = frames.road_frame()
+    if not exact:
+        m = m.copy()
+        m[1, 0] = 0  # u sin ψ sin φ: the second-order term the paper drops
+    v_yaw = m * w.cross(r)
+    vx = V * sympy.cos(beta) + v_yaw[0]
+    vy = -u * V * sympy.sin(beta) + v_yaw[1]
+    return reduce_side(sympy.expand(vx)), reduce_side(sympy.expand(vy))
+
+
+def contact_travel_angle(exact: bool = True):
+    """(12) θ_W: the direction of travel of the contact centre from the body's heading, in the
+    road plane, left positive on both wheels (like α): u times the own-axes angle."""
+    vx, vy = contact_velocity(exact)
+    return reduce_side(u * sympy.atan2(vy, vx))
+
+
+def contact_speed():
+    """(14) V_F: the contact centre's speed; its longitudinal component is V_F cos θ_W, and that
+    component has no dropped term, so V_F = v_x sec θ_W holds exactly for the exact θ_W."""
+    vx, _ = contact_velocity(True)
+    return vx / sympy.cos(theta_W)
+
+
+def wheel_spin_rate():
+    """(13) ω: rolling without slip in the wheel's plane: the circumferential speed ω r_e equals the
+    contact centre's velocity along the wheel's heading, V_F cos β_F (β_F of (15))."""
+    return V_F * sympy.cos(beta_F) / r_e

@@ -1,11 +1,11 @@
-"""Printed records of §3: the geometry of the front wheel system, (8)-(22) (so far (8), (9), (15)).
+"""Printed records of §3: the geometry of the front wheel system, (8)-(22) (so far (8), (9), (12)-(15)).
 
 Each block is the OCR text verbatim (line numbers of ``irie-ueda-1967.txt``
 in the comments).
 """
 from __future__ import annotations
 
-from derive.paper import Printed
+from derive.paper import Erratum, OcrFix, Printed
 
 EQ8 = Printed(
     number=8,
@@ -29,6 +29,72 @@ EQ9 = Printed(
     note="The projection on z_R of a unit length on the wheel spindle is sin σ_R.",
 )
 
+# The contact centre E' is x'_e, y'_e (text before (12): 接地中心 E' の座標); the OCR read e as c.
+E_PRIME_X = OcrFix(name="contact-centre-x", category="subscript", old="x'_c", new="x'_e", count=1,
+                   reason="x'_c, y'_c are defined in the text before (12) as the coordinates of the contact "
+                   "centre E' (x'_e, y'_e of (30)); c is the OCR's reading of e, and x_c is the upper-arm pivot.")
+E_PRIME_Y = OcrFix(name="contact-centre-y", category="subscript", old="y'_c", new="y'_e", count=1,
+                   reason="as for x'_c: the y coordinate of the contact centre E'.")
+
+EQ12 = Printed(
+    number=12,
+    title="direction of travel θ_W of the contact centre",
+    blocks=(
+        # line 262
+        r"""$$\theta_W = \tan^{-1} \frac{(a+x'_c)\dot{\theta} \cos \phi - V \sin \beta}{V \cos \beta - u(l,r)(c+y'_c)\dot{\theta} \cos \phi} \quad (12)$$""",
+    ),
+    forms=(("value", r"\\theta_W = (.*?) \\quad \(12\)"),),
+    fixes=(
+        OcrFix(name="yaw-lateral-cos-psi", category="glyph", old=r"\cos \phi - V", new=r"\cos \psi - V", count=1,
+               reason="The text before (12) names the lateral yaw term (a+x'_c) θ̇ cos ψ; the OCR prints ϕ. "
+               "The derivation agrees: the lateral road axis sees the yaw velocity through cos ψ of (1)."),
+        OcrFix(name="yaw-longitudinal-cos-varphi", category="glyph", old=r"\dot{\theta} \cos \phi}", new=r"\dot{\theta} \cos \varphi}",
+               count=1, reason="The text before (12) names the longitudinal yaw term u(c+y'_c) θ̇ cos φ (pitch); "
+               "the OCR prints ϕ. The longitudinal road axis sees it through cos φ of (1)."),
+        E_PRIME_X,
+        E_PRIME_Y,
+    ),
+    note="Body yaw θ̇ about the body z axis and the centre of gravity's velocity (V, β) in the road plane.",
+)
+
+EQ13 = Printed(
+    number=13,
+    title="wheel spin rate ω and contact speed V_F",
+    blocks=(
+        # line 266
+        r"""$$\omega r_c \cos \beta_F = V_F \quad (13)$$""",
+    ),
+    forms=(("relation", r"\$\$(.*?) \\quad \(13\)"),),
+    fixes=(
+        OcrFix(name="effective-radius", category="subscript", old="r_c", new="r_e", count=1,
+               reason="The text after (13) calls r_c the effective radius of the wheel, defined later as "
+               "r_e = r - Δ_v (29); c is the OCR's reading of e."),
+    ),
+    errata=(
+        Erratum(form="relation", corrected_latex=r"\omega r_e = V_F \cos \beta_F",
+                explanation="Rolling without slip makes the circumferential speed ω r_e equal to the contact "
+                "centre's velocity along the wheel's heading, V_F cos β_F; the printed ω r_e cos β_F = V_F puts "
+                "the cosine on the wrong side (it would make ω grow without bound as the wheel slides sideways, "
+                "β_F → 90°, where it must stop).  Not OCR damage: the line is cleanly set, and the text says "
+                "only that there is no slip; the kernel implements the corrected form."),
+    ),
+)
+
+EQ14 = Printed(
+    number=14,
+    title="contact speed V_F",
+    blocks=(
+        # line 270
+        r"""$$V_F = \left\{ V \cos \beta - u(l,r)(c+y'_c)\dot{\theta} \cos \phi \right\} \sec \theta_W \quad (14)$$""",
+    ),
+    forms=(("value", r"V_F = (.*?) \\quad \(14\)"),),
+    fixes=(
+        OcrFix(name="yaw-longitudinal-cos-varphi", category="glyph", old=r"\dot{\theta} \cos \phi", new=r"\dot{\theta} \cos \varphi",
+               count=1, reason="as in (12): the longitudinal yaw term carries cos φ (pitch), printed ϕ."),
+        E_PRIME_Y,
+    ),
+)
+
 EQ15 = Printed(
     number=15,
     title="front slip angle β_F",
@@ -39,4 +105,4 @@ EQ15 = Printed(
     forms=(("value", r"\\beta_F = (.*?) \\quad \(15\)"),),
 )
 
-RECORDS = (EQ8, EQ9, EQ15)
+RECORDS = (EQ8, EQ9, EQ12, EQ13, EQ14, EQ15)
