@@ -9,7 +9,7 @@ from __future__ import annotations
 import sympy
 
 from derive.compare import Domain, compare
-from derive.model import frames
+from derive.model import frames, geometry
 from derive.model.sides import u
 from derive.symbols import BY_NAME, SYMBOLS, sym
 
@@ -68,8 +68,13 @@ def cross_checks(derived, printed):
                           sympy.atan(-u * m[1, 0] / m[1, 1]), m.free_symbols - {u}, dom, seed=8)
         out[9] += compare("(9) printed = asin of (7)'s entry: sin σ_R = -m23", printed[9]["value"],
                           sympy.asin(-m[1, 2]), m.free_symbols - {u}, dom, seed=9)
+    # (10): a unit vector at ε from the kingpin's downward direction, whatever α_K.
+    sK = sympy.Matrix([derived[10].forms[k] for k in ("lambda", "mu", "nu")])
+    free10 = sK.free_symbols - {u}
+    out[10] += compare("(10) the spindle is a unit vector", (sK.T * sK)[0], 1, free10, seed=10)
+    out[10] += compare("(10) its angle to -z_K is ε: -ν = cos ε", -sK[2], sympy.cos(geometry.eps), free10, seed=10)
+    out[10] += compare("(10) mirror rule: the spindle's own-frame components are even", mirror(sK), sK, free10, seed=10)
     # (13)-(15) against (12): the contact speed times cos θ_W and sin θ_W gives back the velocity.
-    from derive.model import geometry
 
     vx, vy = geometry.contact_velocity(True)
     tw = derived[12].forms["value"]

@@ -897,6 +897,70 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
     }
 }
 
+/* spindle_direction_kingpin: eq. 10. */
+FW_CLONES void fw_spindle_direction_kingpin(size_t n, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out)
+{
+    double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 3);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[3 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_eps, cos_eps;
+            FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+            FW_SMALL_T sin_alpha_K, cos_alpha_K;
+            FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_alpha_K*sin_eps*u_), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha_K*sin_eps), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_eps), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double u_ = (double)u[i0 + j];
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_alpha_K*sin_eps*u_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha_K*sin_eps), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_eps), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
+        double *restrict d = out + 3 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 6) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v0, 2));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v1, v2, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 3)
+            for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
 /* contact_travel_angle: eq. 12. */
 FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const double *restrict beta, const double *restrict yaw_rate, const double *restrict a, const double *restrict c, const double *restrict x_e, const double *restrict y_e, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out)
 {

@@ -93,6 +93,14 @@ void fw_ground_steer_angle(size_t n, const double *restrict alpha, const double 
  */
 void fw_ground_camber(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out);
 
+/* spindle_direction_kingpin: eq. 10.  Unit wheel spindle J→K in the kingpin frame: (-u sin ε sin α_K, sin ε cos α_K, -cos ε).
+ *   eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+ *   alpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]
+ *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *   out: (...,3) direction cosines (λ, μ, ν) of the spindle in x_K y_K z_K (3 per sample) [1]
+ */
+void fw_spindle_direction_kingpin(size_t n, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out);
+
 /* contact_travel_angle: eq. 12.  Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.
  *   V: Travelling speed of the body centre of gravity (Fig. 14, text before (12)). [m/s]
  *   beta: Side-slip angle of the body at its centre of gravity (Fig. 14, text before (12)). [rad]

@@ -344,6 +344,41 @@ static void *fwu_ground_camber_data[1] = { NULL };
 static char fwu_ground_camber_types[6] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
 static const char fwu_ground_camber_doc[] = "Ground camber σ_R: the spindle's inclination to the road plane, top outward positive.\n\nIrie & Ueda (1967), equation (9); audit verdict: verified.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nsigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nσ_R in radians, against the road plane (σ is against the body); top outward positive on both wheels [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
 
+/* spindle_direction_kingpin: 3 inputs, 3 output value(s) per sample. */
+static void fwu_spindle_direction_kingpin(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[4];
+    const int out_contiguous = steps[3] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[3] && steps[1] == (npy_intp)FWU_D && args[1] != args[3] && steps[2] == (npy_intp)FWU_D && args[2] != args[3]) {
+        fw_spindle_direction_kingpin((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    double in_b[3][FWU_BLOCK];
+    double out_b[3 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (npy_intp j = 0; j < m; ++j) {
+            in_b[0][j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+            in_b[1][j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+            in_b[2][j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        }
+        fw_spindle_direction_kingpin((size_t)m, in_b[0], in_b[1], in_b[2], out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[3] + (i0 + j) * steps[3];
+            for (int c = 0; c < 3; ++c)
+                *(double *)(o + c * s_col) = out_b[3 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_spindle_direction_kingpin_funcs[1] = { fwu_spindle_direction_kingpin };
+static void *fwu_spindle_direction_kingpin_data[1] = { NULL };
+static char fwu_spindle_direction_kingpin_types[4] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_spindle_direction_kingpin_doc[] = "Unit wheel spindle J→K in the kingpin frame: (-u sin ε sin α_K, sin ε cos α_K, -cos ε).\n\nIrie & Ueda (1967), equation (10); audit verdict: verified.\n\nParameters\n----------\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\nalpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3) direction cosines (λ, μ, ν) of the spindle in x_K y_K z_K [1]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
+
 /* contact_travel_angle: 10 inputs, 1 output value(s) per sample. */
 static void fwu_contact_travel_angle(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
 {
@@ -542,6 +577,10 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_ground_camber_funcs, fwu_ground_camber_data,
             fwu_ground_camber_types, 1, 5, 1, PyUFunc_None, "ground_camber", fwu_ground_camber_doc, 0,
             NULL), "ground_camber") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_spindle_direction_kingpin_funcs, fwu_spindle_direction_kingpin_data,
+            fwu_spindle_direction_kingpin_types, 1, 3, 1, PyUFunc_None, "spindle_direction_kingpin", fwu_spindle_direction_kingpin_doc, 0,
+            "(),(),()->(3)"), "spindle_direction_kingpin") < 0)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_contact_travel_angle_funcs, fwu_contact_travel_angle_data,
             fwu_contact_travel_angle_types, 1, 10, 1, PyUFunc_None, "contact_travel_angle", fwu_contact_travel_angle_doc, 0,

@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle"]
+__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle"]
 
 
 def road_frame(psi, phi, u, out=None):
@@ -222,6 +222,24 @@ def ground_camber(alpha, sigma, psi, phi, u, out=None):
     out[...] = numpy.arctan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, numpy.sqrt((-cos_phi*t3 - sin_phi*sin_sigma)**2.0 + (cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)**2.0))
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
+
+
+def spindle_direction_kingpin(eps, alpha_K, u, out=None):
+    'Unit wheel spindle J→K in the kingpin frame: (-u sin ε sin α_K, sin ε cos α_K, -cos ε).\n\nIrie & Ueda (1967), equation (10); audit verdict: verified.\n\nParameters\n----------\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\nalpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3) direction cosines (λ, μ, ν) of the spindle in x_K y_K z_K [1]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.'
+    eps, alpha_K, u = (numpy.asarray(a, dtype=numpy.float64) for a in (eps, alpha_K, u))
+    shape = numpy.broadcast_shapes(eps.shape, alpha_K.shape, u.shape, )
+    if out is None:
+        out = numpy.empty(shape + (3,))
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
+        raise ValueError(f"spindle_direction_kingpin: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    sin_eps, cos_eps = numpy.sin(eps), numpy.cos(eps)
+    sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
+    bad = (u != 1.0) & (u != -1.0)
+    out[..., 0] = -sin_alpha_K*sin_eps*u
+    out[..., 1] = cos_alpha_K*sin_eps
+    out[..., 2] = -cos_eps
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out
 
 
 def contact_travel_angle(V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u, out=None):

@@ -93,6 +93,16 @@ EQUATIONS = (
         "ocr_fixes": [],
     },
     {
+        "number": 10,
+        "title": 'wheel spindle direction in the kingpin frame',
+        "name": 'spindle_direction_kingpin',
+        "kernels": ['spindle_direction_kingpin'],
+        "verdict": 'verified',
+        "printed_latex": {'lambda': '-u(l, r) \\sin \\varepsilon \\sin \\alpha_K', 'mu': '\\sin \\varepsilon \\cos \\alpha_K', 'nu': '-\\cos \\varepsilon'},
+        "derived_latex": {'lambda': '- u(l, r) \\sin{\\left(\\alpha_K \\right)} \\sin{\\left(\\varepsilon \\right)}', 'mu': '\\sin{\\left(\\varepsilon \\right)} \\cos{\\left(\\alpha_K \\right)}', 'nu': '- \\cos{\\left(\\varepsilon \\right)}'},
+        "ocr_fixes": [],
+    },
+    {
         "number": 12,
         "title": 'direction of travel θ_W of the contact centre',
         "name": 'contact_travel_angle',

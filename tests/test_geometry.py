@@ -76,3 +76,14 @@ def test_contact_speed_times_cos_theta_W_is_the_longitudinal_velocity():
     vf = fw.contact_speed(V, beta, r, c, ye, phi, tw, u)
     vx = V * np.cos(beta) - u * r * (c + ye) * np.cos(phi)
     assert vf * np.cos(tw) == pytest.approx(vx, rel=1e-14)
+
+
+@pytest.mark.parametrize("u", [1.0, -1.0])
+def test_spindle_points_outward_and_swings_back_on_a_left_steer(u):
+    eps = 80 * DEG
+    s0 = fw.spindle_direction_kingpin(eps, 0.0, u)
+    np.testing.assert_allclose(s0, [0.0, np.sin(eps), -np.cos(eps)], atol=1e-16)
+    s = fw.spindle_direction_kingpin(eps, 10 * DEG, u)
+    # a left steer turns the left spindle's outer end rearward (-x) and the right one's forward
+    assert np.sign(s[0]) == -u
+    assert np.linalg.norm(s) == pytest.approx(1.0, abs=1e-15)

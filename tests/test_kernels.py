@@ -277,7 +277,9 @@ def test_kernels_are_ufuncs_with_docs():
         assert f.nin == len(spec.inputs) and f.nout == 1
         assert f"({spec.equations[0]})" in f.__doc__
         if spec.out_shape:
-            assert f.signature.endswith("->(3,3)")
+            assert f.signature.endswith("->(" + ",".join(map(str, spec.out_shape)) + ")")
+        else:
+            assert f.signature is None
 
 
 def fast_inputs(spec, side, lo, hi, seed):

@@ -101,3 +101,21 @@ def wheel_spin_rate():
     """(13) ω: rolling without slip in the wheel's plane: the circumferential speed ω r_e equals the
     contact centre's velocity along the wheel's heading, V_F cos β_F (β_F of (15))."""
     return V_F * sympy.cos(beta_F) / r_e
+
+
+# --- (10): the wheel spindle in the kingpin frame ----------------------------------------------
+
+eps, alpha_K = sym("eps"), sym("alpha_K")
+
+
+def spindle_direction_kingpin():
+    """(10) The unit spindle J→K (outward) in the kingpin frame x_K y_K z_K.
+
+    ε is the angle between the spindle and the kingpin (Fig. 11), measured from the kingpin's
+    downward direction -z_K, so at α_K = 0 the spindle is (0, sin ε, -cos ε): outward along y_K,
+    tilted down by 90° - ε.  Steering turns it about the kingpin by the rotation angle α_K, left
+    positive on both wheels like α, which is the own-frame rotation u α_K about z_K (§2).
+    """
+    s0 = sympy.Matrix([0, sympy.sin(eps), -sympy.cos(eps)])
+    turn = frames.frame_rotation("z", u * alpha_K).T  # turns a vector by u α_K about z_K
+    return (turn * s0).applyfunc(lambda e: reduce_side(sympy.expand(e)))

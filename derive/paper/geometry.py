@@ -29,6 +29,21 @@ EQ9 = Printed(
     note="The projection on z_R of a unit length on the wheel spindle is sin σ_R.",
 )
 
+EQ10 = Printed(
+    number=10,
+    title="wheel spindle direction in the kingpin frame",
+    blocks=(
+        # line 208
+        r"""$$\begin{aligned} \lambda_{W(K)} &= -u(l, r) \sin \varepsilon \sin \alpha_K, \\ \mu_{W(K)} &= \sin \varepsilon \cos \alpha_K, \quad \nu_{W(K)} = -\cos \varepsilon \end{aligned} \quad (10)$$""",
+    ),
+    forms=(
+        ("lambda", r"\\lambda_\{W\(K\)\} &= (.*?), \\\\"),
+        ("mu", r"\\mu_\{W\(K\)\} &= (.*?), \\quad"),
+        ("nu", r"\\nu_\{W\(K\)\} = (.*?) \\end\{aligned\}"),
+    ),
+    note="Direction cosines of the spindle J→K in x_K y_K z_K; ε is the kingpin-spindle angle, α_K the kingpin rotation angle.",
+)
+
 # The contact centre E' is x'_e, y'_e (text before (12): 接地中心 E' の座標); the OCR read e as c.
 E_PRIME_X = OcrFix(name="contact-centre-x", category="subscript", old="x'_c", new="x'_e", count=1,
                    reason="x'_c, y'_c are defined in the text before (12) as the coordinates of the contact "
@@ -105,4 +120,4 @@ EQ15 = Printed(
     forms=(("value", r"\\beta_F = (.*?) \\quad \(15\)"),),
 )
 
-RECORDS = (EQ8, EQ9, EQ12, EQ13, EQ14, EQ15)
+RECORDS = (EQ8, EQ9, EQ10, EQ12, EQ13, EQ14, EQ15)
