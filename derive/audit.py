@@ -14,7 +14,7 @@ from derive.equations import derivations
 from derive.model.sides import u
 from derive.paper import FixError, all_records
 from derive.paper.latex import LatexError, parse
-from derive.symbols import SYMBOLS, sym
+from derive.symbols import BY_NAME, SYMBOLS, sym
 
 VERDICTS = ("verified", "verified-after-ocr-fix", "erratum", "definition", "reconstructed", "undetermined")
 
@@ -70,16 +70,29 @@ def _derived_latex(form, derived):
     return latex_of(derived)
 
 
-def _check_record(record, derivation, names, skip=None):
-    """Parse and compare every form; returns (forms_latex, parsed, evidence)."""
+def _substitute_helpers(parsed):
+    """Forms named after a symbol (Γ_K, κ_K of (11)) define it for the record's other forms."""
+    helpers = {sym(k): v for k, v in parsed.items() if k in BY_NAME and not isinstance(v, sympy.Equality)}
+    return {k: (v if k in BY_NAME else v.xreplace(helpers)) for k, v in parsed.items()}
+
+
+def _check_record(record, derivation, names, skip=None, corrected=None):
+    """Parse and compare every form (with the errata's corrected forms if given);
+    returns (forms_latex, parsed, evidence)."""
     latex = record.form_latex(skip)
-    parsed = {k: parse(v, names) for k, v in latex.items()}
+    raw = {k: parse(v, names) for k, v in latex.items()}
+    if corrected:
+        raw.update({k: parse(v, names) for k, v in corrected.items()})
+    parsed = _substitute_helpers(raw)
     evidence = []
     for form, printed in parsed.items():
         if form in derivation.approximations:
             evidence += _compare_approximate(record.number, form, printed, derivation)
         else:
             evidence += _compare_form(record.number, form, printed, derivation.forms[form], derivation.domains)
+    if corrected:
+        for ev in evidence:
+            ev["check"] = ev["check"].replace("printed", "corrected", 1)
     return latex, parsed, evidence
 
 
@@ -106,9 +119,11 @@ def audit_record(record, derivation, names, cross_evidence):
     ]
     entry["derived_latex"] = {form: _derived_latex(form, d) for form, d in derivation.forms.items()}
     fixes = []
+    # A fix is necessary if leaving it out breaks the match; with errata, the match of the corrected forms.
+    corrected_forms = {e.form: e.corrected_latex for e in record.errata} or None
     for fix in record.fixes:
         try:
-            _, _, ev = _check_record(record, derivation, names, skip=fix.name)
+            _, _, ev = _check_record(record, derivation, names, skip=fix.name, corrected=corrected_forms)
             why = "comparison fails: " + "; ".join(
                 f"{e['check']} u={e['u']} max|diff|={e.get('max_abs_diff', e.get('detail'))}" for e in ev if e["result"] != "pass")
             necessary = not passed(ev)
@@ -118,13 +133,12 @@ def audit_record(record, derivation, names, cross_evidence):
                       "reason": fix.reason, "necessary": necessary, "without_it": why if necessary else "still matches"})
     entry["ocr_fixes"] = fixes
     cross = cross_evidence.get(record.number, [])
-    errata, corrected = [], []
-    for e in record.errata:
-        corrected += _compare_form(record.number, e.form, parse(e.corrected_latex, names),
-                                   derivation.forms[e.form], derivation.domains)
-        errata.append({"form": e.form, "corrected_latex": e.corrected_latex, "explanation": e.explanation})
-    for ev in corrected:
-        ev["check"] = ev["check"].replace("printed", "corrected", 1)
+    errata = [{"form": e.form, "corrected_latex": e.corrected_latex, "explanation": e.explanation}
+              for e in record.errata]
+    corrected = []
+    if record.errata:
+        _, _, corrected = _check_record(record, derivation, names,
+                                        corrected={e.form: e.corrected_latex for e in record.errata})
     entry["evidence"] = evidence + corrected + cross
     entry["errata"] = errata
     if cross and not passed(cross):

@@ -74,6 +74,15 @@ def cross_checks(derived, printed):
     out[10] += compare("(10) the spindle is a unit vector", (sK.T * sK)[0], 1, free10, seed=10)
     out[10] += compare("(10) its angle to -z_K is ε: -ν = cos ε", -sK[2], sympy.cos(geometry.eps), free10, seed=10)
     out[10] += compare("(10) mirror rule: the spindle's own-frame components are even", mirror(sK), sK, free10, seed=10)
+    # (11) against (10) with (4) and (6): the spindle that α_K gives is perpendicular to the wheel's heading.
+    ak = derived[11].forms["value"]
+    spindle = frames.kingpin_frame().T * geometry.spindle_direction_kingpin().xreplace({geometry.alpha_K: ak})
+    heading = frames.wheel_frame()[0, :]
+    out[11] += compare("(11) with (10), (6): the spindle is perpendicular to the heading x_r of (4)",
+                       (heading * spindle)[0], 0, (heading * spindle)[0].free_symbols - {u},
+                       derived[11].domains, seed=11)
+    out[11] += compare("(11) mirror rule: alpha_K is odd", mirror(ak), -ak, ak.free_symbols - {u},
+                       derived[11].domains, seed=11)
     # (13)-(15) against (12): the contact speed times cos θ_W and sin θ_W gives back the velocity.
 
     vx, vy = geometry.contact_velocity(True)

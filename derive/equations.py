@@ -58,6 +58,10 @@ def derivations() -> dict[int, Derivation]:
                    "the spindle at ε from the kingpin's downward direction, turned about the kingpin by α_K",
                    dict(zip(("lambda", "mu", "nu"), geometry.spindle_direction_kingpin())),
                    ("spindle_direction_kingpin",)),
+        Derivation(11, "kingpin_rotation_angle",
+                   "the wheel plane normal to the spindle (10) in body axes through (6), its horizontal trace at u tan α",
+                   {"value": geometry.kingpin_rotation_angle(), **geometry.kingpin_rotation_helpers()},
+                   ("kingpin_rotation_angle",), _KINGPIN_DOMAIN),
         Derivation(12, "contact_travel_angle",
                    "the rigid-body velocity of the contact centre under body yaw plus the centre of gravity's velocity, in road axes",
                    {"value": geometry.contact_travel_angle(exact=True)}, ("contact_travel_angle",), _MOTION_DOMAIN,
@@ -93,3 +97,7 @@ _MOTION_DOMAIN = {
     geometry.V_F: Domain(5.0, 40.0), geometry.beta_F: Domain(-0.2, 0.2), geometry.r_e: Domain(0.25, 0.45),
     geometry.theta_W: Domain(-0.3, 0.3),
 }
+
+# Steering to ±46°, kingpin inclination and θ_K to ±17°, the spindle at 60-90° to the kingpin.
+_KINGPIN_DOMAIN = {frames.alpha: Domain(-0.8, 0.8), frames.lam: Domain(-0.3, 0.3), frames.theta_K: Domain(-0.3, 0.3),
+                   geometry.eps: Domain(1.05, 1.55)}

@@ -961,6 +961,66 @@ FW_CLONES void fw_spindle_direction_kingpin(size_t n, const double *restrict eps
     fw_store_fence(stream);
 }
 
+/* kingpin_rotation_angle: eq. 11. */
+FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha, const double *restrict lam, const double *restrict theta_K, const double *restrict eps, const double *restrict u, double *restrict out)
+{
+    double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
+    double sin_lam_b[FW_BLOCK], cos_lam_b[FW_BLOCK];
+    double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
+    double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_lam, cos_lam;
+            FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
+            FW_SMALL_T sin_theta_K, cos_theta_K;
+            FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
+            FW_SMALL_T sin_eps, cos_eps;
+            FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = sin_alpha*sin_eps;
+            const FW_SMALL_T t1 = sin_theta_K*u_;
+            const FW_SMALL_T t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2))) - atan2(-cos_lam*t0, t2)), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
+                const double sin_theta_K = sin_theta_K_b[j], cos_theta_K = cos_theta_K_b[j];
+                const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = sin_alpha*sin_eps;
+                const double t1 = sin_theta_K*u_;
+                const double t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2))) - atan2(-cos_lam*t0, t2)), bad);
+            }
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
 /* contact_travel_angle: eq. 12. */
 FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const double *restrict beta, const double *restrict yaw_rate, const double *restrict a, const double *restrict c, const double *restrict x_e, const double *restrict y_e, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out)
 {

@@ -101,6 +101,16 @@ void fw_ground_camber(size_t n, const double *restrict alpha, const double *rest
  */
 void fw_spindle_direction_kingpin(size_t n, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out);
 
+/* kingpin_rotation_angle: eq. 11.  Kingpin rotation angle α_K that gives the steer angle α (wheel plane normal to the spindle (10)).
+ *   alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ *   lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]
+ *   theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
+ *   eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+ *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *   out: α_K in radians, left positive like α; NaN where no rotation about the kingpin reaches α (1 per sample) [rad]
+ */
+void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha, const double *restrict lam, const double *restrict theta_K, const double *restrict eps, const double *restrict u, double *restrict out);
+
 /* contact_travel_angle: eq. 12.  Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.
  *   V: Travelling speed of the body centre of gravity (Fig. 14, text before (12)). [m/s]
  *   beta: Side-slip angle of the body at its centre of gravity (Fig. 14, text before (12)). [rad]

@@ -379,6 +379,41 @@ static void *fwu_spindle_direction_kingpin_data[1] = { NULL };
 static char fwu_spindle_direction_kingpin_types[4] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
 static const char fwu_spindle_direction_kingpin_doc[] = "Unit wheel spindle J→K in the kingpin frame: (-u sin ε sin α_K, sin ε cos α_K, -cos ε).\n\nIrie & Ueda (1967), equation (10); audit verdict: verified.\n\nParameters\n----------\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\nalpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3) direction cosines (λ, μ, ν) of the spindle in x_K y_K z_K [1]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
 
+/* kingpin_rotation_angle: 5 inputs, 1 output value(s) per sample. */
+static void fwu_kingpin_rotation_angle(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[5] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[5] && steps[1] == (npy_intp)FWU_D && args[1] != args[5] && steps[2] == (npy_intp)FWU_D && args[2] != args[5] && steps[3] == (npy_intp)FWU_D && args[3] != args[5] && steps[4] == (npy_intp)FWU_D && args[4] != args[5]) {
+        fw_kingpin_rotation_angle((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5]);
+        return;
+    }
+    double in_b[5][FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (npy_intp j = 0; j < m; ++j) {
+            in_b[0][j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+            in_b[1][j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+            in_b[2][j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+            in_b[3][j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+            in_b[4][j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        }
+        fw_kingpin_rotation_angle((size_t)m, in_b[0], in_b[1], in_b[2], in_b[3], in_b[4], out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[5] + (i0 + j) * steps[5];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_kingpin_rotation_angle_funcs[1] = { fwu_kingpin_rotation_angle };
+static void *fwu_kingpin_rotation_angle_data[1] = { NULL };
+static char fwu_kingpin_rotation_angle_types[6] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_kingpin_rotation_angle_doc[] = "Kingpin rotation angle α_K that gives the steer angle α (wheel plane normal to the spindle (10)).\n\nIrie & Ueda (1967), equation (11); audit verdict: erratum.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nlam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]\ntheta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nα_K in radians, left positive like α; NaN where no rotation about the kingpin reaches α [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
+
 /* contact_travel_angle: 10 inputs, 1 output value(s) per sample. */
 static void fwu_contact_travel_angle(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
 {
@@ -581,6 +616,10 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_spindle_direction_kingpin_funcs, fwu_spindle_direction_kingpin_data,
             fwu_spindle_direction_kingpin_types, 1, 3, 1, PyUFunc_None, "spindle_direction_kingpin", fwu_spindle_direction_kingpin_doc, 0,
             "(),(),()->(3)"), "spindle_direction_kingpin") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_kingpin_rotation_angle_funcs, fwu_kingpin_rotation_angle_data,
+            fwu_kingpin_rotation_angle_types, 1, 5, 1, PyUFunc_None, "kingpin_rotation_angle", fwu_kingpin_rotation_angle_doc, 0,
+            NULL), "kingpin_rotation_angle") < 0)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_contact_travel_angle_funcs, fwu_contact_travel_angle_data,
             fwu_contact_travel_angle_types, 1, 10, 1, PyUFunc_None, "contact_travel_angle", fwu_contact_travel_angle_doc, 0,

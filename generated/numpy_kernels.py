@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle"]
+__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle"]
 
 
 def road_frame(psi, phi, u, out=None):
@@ -240,6 +240,27 @@ def spindle_direction_kingpin(eps, alpha_K, u, out=None):
     out[..., 2] = -cos_eps
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
+
+
+def kingpin_rotation_angle(alpha, lam, theta_K, eps, u, out=None):
+    "Kingpin rotation angle α_K that gives the steer angle α (wheel plane normal to the spindle (10)).\n\nIrie & Ueda (1967), equation (11); audit verdict: erratum.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nlam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]\ntheta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nα_K in radians, left positive like α; NaN where no rotation about the kingpin reaches α [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians."
+    alpha, lam, theta_K, eps, u = (numpy.asarray(a, dtype=numpy.float64) for a in (alpha, lam, theta_K, eps, u))
+    shape = numpy.broadcast_shapes(alpha.shape, lam.shape, theta_K.shape, eps.shape, u.shape, )
+    if out is None:
+        out = numpy.empty(shape + ())
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
+        raise ValueError(f"kingpin_rotation_angle: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_lam, cos_lam = numpy.sin(lam), numpy.cos(lam)
+    sin_theta_K, cos_theta_K = numpy.sin(theta_K), numpy.cos(theta_K)
+    sin_eps, cos_eps = numpy.sin(eps), numpy.cos(eps)
+    t0 = sin_alpha*sin_eps
+    t1 = sin_theta_K*u
+    t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1
+    bad = (u != 1.0) & (u != -1.0)
+    out[...] = numpy.arcsin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/numpy.sqrt(cos_lam**2.0*sin_alpha**2.0*sin_eps**2.0 + t2**2.0)) - numpy.arctan2(-cos_lam*t0, t2)
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out[()]
 
 
 def contact_travel_angle(V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u, out=None):

@@ -103,6 +103,16 @@ EQUATIONS = (
         "ocr_fixes": [],
     },
     {
+        "number": 11,
+        "title": 'kingpin rotation angle α_K',
+        "name": 'kingpin_rotation_angle',
+        "kernels": ['kingpin_rotation_angle'],
+        "verdict": 'erratum',
+        "printed_latex": {'value': '\\sin^{-1} \\frac{u(l, r) \\sin \\theta_K + \\tan \\alpha \\sin \\lambda \\cos \\theta_K}{\\sqrt{\\Gamma_K} \\tan \\varepsilon} + \\kappa_K', 'Gamma_K': '-2u(l, r) \\tan \\alpha \\sin \\lambda \\sin \\theta_K \\cos \\theta_K \\cos \\varepsilon + \\tan^2 \\alpha + (1 - \\tan^2 \\alpha \\sin^2 \\lambda) \\cos^2 \\theta_K', 'kappa_K': '\\tan^{-1} \\frac{\\tan \\alpha \\cos \\lambda}{-u(l, r) \\tan \\alpha \\sin \\lambda \\sin \\theta_K + \\cos \\theta_K}'},
+        "derived_latex": {'value': '\\operatorname{asin}{\\left(\\frac{u(l, r) \\sin{\\left(\\theta_K \\right)} \\cos{\\left(\\alpha \\right)} \\cos{\\left(\\varepsilon \\right)} + \\sin{\\left(\\alpha \\right)} \\sin{\\left(\\lambda \\right)} \\cos{\\left(\\varepsilon \\right)} \\cos{\\left(\\theta_K \\right)}}{\\sqrt{\\left(- u(l, r) \\sin{\\left(\\alpha \\right)} \\sin{\\left(\\varepsilon \\right)} \\sin{\\left(\\lambda \\right)} \\sin{\\left(\\theta_K \\right)} + \\sin{\\left(\\varepsilon \\right)} \\cos{\\left(\\alpha \\right)} \\cos{\\left(\\theta_K \\right)}\\right)^{2} + \\sin^{2}{\\left(\\alpha \\right)} \\sin^{2}{\\left(\\varepsilon \\right)} \\cos^{2}{\\left(\\lambda \\right)}}} \\right)} - \\operatorname{atan}_{2}{\\left(- \\sin{\\left(\\alpha \\right)} \\sin{\\left(\\varepsilon \\right)} \\cos{\\left(\\lambda \\right)},- u(l, r) \\sin{\\left(\\alpha \\right)} \\sin{\\left(\\varepsilon \\right)} \\sin{\\left(\\lambda \\right)} \\sin{\\left(\\theta_K \\right)} + \\sin{\\left(\\varepsilon \\right)} \\cos{\\left(\\alpha \\right)} \\cos{\\left(\\theta_K \\right)} \\right)}', 'Gamma_K': '- \\frac{2 u(l, r) \\sin{\\left(\\alpha \\right)} \\sin{\\left(\\lambda \\right)} \\sin{\\left(\\theta_K \\right)} \\cos{\\left(\\theta_K \\right)}}{\\cos{\\left(\\alpha \\right)}} + \\frac{\\sin^{2}{\\left(\\alpha \\right)} \\sin^{2}{\\left(\\lambda \\right)} \\sin^{2}{\\left(\\theta_K \\right)}}{\\cos^{2}{\\left(\\alpha \\right)}} + \\frac{\\sin^{2}{\\left(\\alpha \\right)} \\cos^{2}{\\left(\\lambda \\right)}}{\\cos^{2}{\\left(\\alpha \\right)}} + \\cos^{2}{\\left(\\theta_K \\right)}', 'kappa_K': '\\operatorname{atan}{\\left(\\frac{\\sin{\\left(\\alpha \\right)} \\sin{\\left(\\varepsilon \\right)} \\cos{\\left(\\lambda \\right)}}{- u(l, r) \\sin{\\left(\\alpha \\right)} \\sin{\\left(\\varepsilon \\right)} \\sin{\\left(\\lambda \\right)} \\sin{\\left(\\theta_K \\right)} + \\sin{\\left(\\varepsilon \\right)} \\cos{\\left(\\alpha \\right)} \\cos{\\left(\\theta_K \\right)}} \\right)}'},
+        "ocr_fixes": ['radical-over-Gamma-only'],
+    },
+    {
         "number": 12,
         "title": 'direction of travel θ_W of the contact centre',
         "name": 'contact_travel_angle',

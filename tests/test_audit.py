@@ -6,7 +6,7 @@ import pytest
 from derive.compare import passed
 
 EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verified", 5: "verified",
-            6: "verified", 7: "verified-after-ocr-fix", 8: "verified", 9: "verified", 10: "verified",
+            6: "verified", 7: "verified-after-ocr-fix", 8: "verified", 9: "verified", 10: "verified", 11: "erratum",
             12: "verified-after-ocr-fix", 13: "erratum", 14: "verified-after-ocr-fix", 15: "definition"}
 FIELDS = {"number", "verdict", "ocr_fixes", "printed_latex", "derived_latex", "evidence"}
 
@@ -106,3 +106,13 @@ def test_13_is_an_erratum_not_ocr_damage(audit_records):
     assert r["errata"][0]["corrected_latex"] == r"\omega r_e = V_F \cos \beta_F"
     failing = [e for e in r["evidence"] if e["result"] == "fail"]
     assert failing and all(e["check"].startswith("(13) printed") for e in failing)
+
+
+def test_11_gamma_K_is_an_erratum_and_the_radical_an_ocr_fix(audit_records):
+    r = next(r for r in audit_records if r["number"] == 11)
+    assert [e["form"] for e in r["errata"]] == ["Gamma_K"]
+    (fix,) = r["ocr_fixes"]
+    assert fix["category"] == "bracket" and fix["necessary"]
+    assert "corrected" in fix["without_it"]  # necessary for the corrected forms to match, not only the printed
+    fails = {e["check"] for e in r["evidence"] if e["result"] == "fail"}
+    assert fails == {"(11) printed value = derived", "(11) printed Gamma_K = derived"}

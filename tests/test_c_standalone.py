@@ -52,7 +52,8 @@ def test_c_program_matches_the_ufuncs(program):
     for spec in SPECS:
         args = [np.array([1.0, -1.0, 1.0, -1.0, 1.0]) if name == "u" else np.array([0.1 * (k + 1) * (i - 2) + 0.05 for i in range(n)])
                 for k, name in enumerate(spec.inputs)]
-        expect = getattr(frontwheel, spec.name)(*args).reshape(-1)
+        with np.errstate(invalid="ignore", divide="ignore"):  # out-of-domain samples are NaN in both
+            expect = getattr(frontwheel, spec.name)(*args).reshape(-1)
         got = np.array(values[pos:pos + expect.size])
         pos += expect.size
         np.testing.assert_array_equal(got, expect, err_msg=spec.name)

@@ -87,3 +87,21 @@ def test_spindle_points_outward_and_swings_back_on_a_left_steer(u):
     # a left steer turns the left spindle's outer end rearward (-x) and the right one's forward
     assert np.sign(s[0]) == -u
     assert np.linalg.norm(s) == pytest.approx(1.0, abs=1e-15)
+
+
+def test_kingpin_rotation_angle_reproduces_the_steer_angle():
+    """α_K from (11), put back into (10) and (6): the wheel plane's horizontal trace is at α."""
+    lam, tk, eps = 9 * DEG, 3 * DEG, 80 * DEG
+    for u in (1.0, -1.0):
+        for alpha in np.array([-35.0, -10.0, 0.0, 5.0, 30.0]) * DEG:
+            ak = fw.kingpin_rotation_angle(alpha, lam, tk, eps, u)
+            s = fw.kingpin_frame(lam, tk).T @ fw.spindle_direction_kingpin(eps, ak, u)
+            heading = u * np.arctan2(-s[0], s[1])  # own-frame angle of s x z, times u
+            assert heading == pytest.approx(alpha, abs=1e-14)
+            assert abs(ak - alpha) < 3 * DEG  # the branch of a steering wheel (Fig. 13: close to α)
+
+
+def test_kingpin_rotation_angle_is_nan_where_no_rotation_reaches_alpha():
+    # a spindle along the kingpin (ε = 0) cannot steer the wheel at all: NaN, with NumPy's warning
+    with pytest.warns(RuntimeWarning):
+        assert np.isnan(fw.kingpin_rotation_angle(0.3, 0.1, 0.05, 0.0, 1.0))

@@ -22,6 +22,9 @@ SPEC_IDS = [s.name for s in SPECS]
 # (8), (9) are atan2 of a spindle's components: ill-conditioned as the spindle nears the road normal,
 # so they are held to a few ulp where the wheel is a wheel (camber, roll and pitch within ±30°).
 RANGE = {"gamma": 1.2, "lam": 1.2}
+# Kernels whose angles only make sense in the audit's physical domain (α_K has no solution for most
+# other geometries: NaN, tested separately).
+PHYSICAL_ONLY = {"kingpin_rotation_angle"}
 KERNEL_RANGE = {"ground_steer_angle": {"sigma": 0.5, "psi": 0.5, "phi": 0.5},
                 "ground_camber": {"sigma": 0.5, "psi": 0.5, "phi": 0.5},
                 "contact_travel_angle": {"beta": 0.3, "psi": 0.5, "phi": 0.5},
@@ -51,15 +54,38 @@ def inputs(spec, side, n=N_POINTS, seed=0, limit=1.5):
     for name in spec.inputs:
         if name == "u":
             vals.append(np.full(n, float(side)))
-        elif BY_NAME[name].unit != "rad" and name in doms:
+        elif name in KERNEL_RANGE.get(spec.name, {}):
+            lim = KERNEL_RANGE[spec.name][name]
+            vals.append(rng.uniform(-lim, lim, n))
+        elif name in doms and (BY_NAME[name].unit != "rad" or spec.name in PHYSICAL_ONLY):
             vals.append(rng.uniform(doms[name].lo, doms[name].hi, n))
         else:
-            lim = KERNEL_RANGE.get(spec.name, {}).get(name, RANGE.get(name, limit))
+            lim = RANGE.get(name, limit)
             vals.append(rng.uniform(-lim, lim, n))
     return vals
 
 
 _REF = {}
+
+
+def _real(x):
+    """A 30-digit value as float; complex (an asin past ±1: no solution) is NaN, as in the kernels."""
+    return float("nan") if isinstance(x, mpmath.mpc) and x.imag != 0 else float(mpmath.re(x))
+
+
+def typical(spec, k=None, value=None):
+    """Two samples of inputs where the kernel is defined (the audit's domain where it has one)."""
+    doms = physical_domains(spec)
+    args = []
+    for name in spec.inputs:
+        if name == "u":
+            args.append(np.array([1.0, 1.0]))
+        elif name in doms:
+            d = doms[name]
+            args.append(np.array([d.lo + 0.3 * (d.hi - d.lo), d.lo + 0.6 * (d.hi - d.lo)]))
+        else:
+            args.append(np.array([0.1, 0.2]))
+    return args
 
 
 def reference(spec, args):
@@ -72,9 +98,9 @@ def reference(spec, args):
         for row in zip(*args):
             v = f(*[mpmath.mpf(float(a)) for a in row])
             if isinstance(v, mpmath.matrix) or hasattr(v, "tolist"):
-                v = [[float(x) for x in r] for r in v.tolist()]
+                v = [[_real(x) for x in r] for r in v.tolist()]
             else:
-                v = float(v)
+                v = _real(v)
             out.append(v)
     return np.array(out).reshape((len(out),) + spec.out_shape)
 
@@ -110,7 +136,8 @@ def _has_angle(spec):
     return any(BY_NAME[n].unit == "rad" for n in spec.inputs)
 
 
-@pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K" and _has_angle(s)], ids=lambda s: s.name)
+@pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K" and s.name not in PHYSICAL_ONLY
+                                  and _has_angle(s)], ids=lambda s: s.name)
 def test_large_arguments_through_the_reduction_within_a_few_ulp(spec):
     """Angles from 0.78 to 1e5 rad go through the Cody-Waite reduction; beyond, libm."""
     from derive.symbols import BY_NAME
@@ -230,7 +257,7 @@ def test_nan_in_nan_out(spec, backend):
     f = getattr(ALL_BACKENDS[backend], spec.name)
     flat = spec.outputs
     for k, name in enumerate(spec.inputs):
-        args = [np.array([1.0, 1.0]) if n == "u" else np.array([0.1, 0.2]) for n in spec.inputs]
+        args = typical(spec)
         args[k] = np.array([np.nan, args[k][1]])
         with warnings.catch_warnings():
             warnings.simplefilter("error")
@@ -248,7 +275,7 @@ def test_nan_in_nan_out(spec, backend):
 @pytest.mark.parametrize("spec", [s for s in SPECS if s.has_side], ids=[s.name for s in SPECS if s.has_side])
 def test_side_sign_must_be_plus_or_minus_one(spec, backend):
     f = getattr(ALL_BACKENDS[backend], spec.name)
-    args = [np.array([1.0, -1.0, 0.0, 0.5, 2.0]) if n == "u" else np.full(5, 0.1) for n in spec.inputs]
+    args = [np.array([1.0, -1.0, 0.0, 0.5, 2.0]) if n == "u" else np.full(5, t[0]) for n, t in zip(spec.inputs, typical(spec))]
     res = f(*args)
     assert np.isfinite(res[:2]).all() and np.isnan(res[2:]).all()
 
@@ -283,14 +310,19 @@ def test_kernels_are_ufuncs_with_docs():
 
 
 def fast_inputs(spec, side, lo, hi, seed):
+    if spec.name in PHYSICAL_ONLY:  # only its own domain makes sense
+        return inputs(spec, side, seed=seed)
     rng = np.random.default_rng([seed, side + 2])
     return [np.full(N_POINTS, float(side)) if n == "u" else rng.choice([-1, 1], N_POINTS) * rng.uniform(lo, hi, N_POINTS)
             for n in spec.inputs]
 
 
-@pytest.mark.parametrize("path", ["single-precision", "reduction"])
+FAST_CASES = [(s, p) for s in SPECS for p in ("single-precision", "reduction")
+              if s.name not in PHYSICAL_ONLY or p == "reduction"]
+
+
 @pytest.mark.parametrize("side", [1, -1])
-@pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
+@pytest.mark.parametrize("spec,path", FAST_CASES, ids=[f"{s.name}-{p}" for s, p in FAST_CASES])
 def test_fast_build_within_its_error_budget(spec, side, path):
     # All angles within ±0.7 rad: every block takes the single-precision path; within 0.8..1.4 rad
     # every block takes the double-precision reduction path.
@@ -316,7 +348,8 @@ def test_fast_single_precision_path_is_taken_only_for_small_blocks():
     np.testing.assert_allclose(mixed[1:], frontwheel.wheel_frame(x, x, 1.0)[1:], rtol=0, atol=1e-7)
 
 
-@pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K"], ids=lambda s: s.name)
+@pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K" and s.name not in PHYSICAL_ONLY],
+                         ids=lambda s: s.name)
 def test_small_angle_path_is_bit_identical_to_the_reduction_path(spec):
     """Strict build: a block whose angles are all small is computed inline; one large angle sends
     the whole block through the Cody-Waite reduction.  For the small samples both give the same bits."""

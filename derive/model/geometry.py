@@ -119,3 +119,40 @@ def spindle_direction_kingpin():
     s0 = sympy.Matrix([0, sympy.sin(eps), -sympy.cos(eps)])
     turn = frames.frame_rotation("z", u * alpha_K).T  # turns a vector by u α_K about z_K
     return (turn * s0).applyfunc(lambda e: reduce_side(sympy.expand(e)))
+
+
+# --- (11): the kingpin rotation angle --------------------------------------------------------
+
+theta_K, lam = frames.theta_K, frames.lam
+Gamma_K, kappa_K = sym("Gamma_K"), sym("kappa_K")
+
+
+def _heading_condition():
+    """The condition that fixes α_K, as G_s sin α_K + G_c cos α_K + G_0 = 0.
+
+    The wheel plane is normal to the spindle s = (m_K)^T s_K (s_K of (10)); its trace on a plane
+    parallel to xy has the direction s × z = (s_y, -s_x, 0), whose own-frame angle is u α (the
+    text: its slope is u tan α).  So cos α s_x + u sin α s_y = 0 (the text's condition times
+    cos α: no tan α, and valid through α = ±90°), multiplied by -u so that G_s > 0 for a wheel
+    near straight ahead, where the branch through α_K ≈ α is the principal one.
+    """
+    s = frames.kingpin_frame().T * spindle_direction_kingpin()
+    g = sympy.expand(reduce_side(sympy.expand(-u * sympy.cos(frames.alpha) * s[0] - sympy.sin(frames.alpha) * s[1])))
+    gs, gc = g.coeff(sympy.sin(alpha_K)), g.coeff(sympy.cos(alpha_K))
+    g0 = sympy.expand(g - gs * sympy.sin(alpha_K) - gc * sympy.cos(alpha_K))
+    return gs, gc, g0
+
+
+def kingpin_rotation_angle():
+    """(11) α_K: G_s sin α_K + G_c cos α_K = R sin(α_K + atan2(G_c, G_s)) = -G_0, so
+    α_K = asin(-G_0 / R) - atan2(G_c, G_s), R = sqrt(G_s^2 + G_c^2): the branch through α_K ≈ α of
+    a wheel that steers.  No solution (|G_0| > R: the heading α is out of reach) gives NaN."""
+    gs, gc, g0 = _heading_condition()
+    return sympy.asin(-g0 / sympy.sqrt(gs**2 + gc**2)) - sympy.atan2(gc, gs)
+
+
+def kingpin_rotation_helpers():
+    """Γ_K and κ_K of (11) in the paper's normalisation: the condition divided by -cos ε cos α."""
+    gs, gc, g0 = _heading_condition()
+    norm = sympy.sin(eps) * sympy.cos(frames.alpha)  # (cos ε cos α) tan ε
+    return {"Gamma_K": reduce_side(sympy.expand((gs**2 + gc**2) / norm**2)), "kappa_K": sympy.atan(-gc / gs)}

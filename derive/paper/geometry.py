@@ -44,6 +44,42 @@ EQ10 = Printed(
     note="Direction cosines of the spindle J→K in x_K y_K z_K; ε is the kingpin-spindle angle, α_K the kingpin rotation angle.",
 )
 
+EQ11 = Printed(
+    number=11,
+    title="kingpin rotation angle α_K",
+    blocks=(
+        # line 231
+        r"""$$\alpha_K = \sin^{-1} \frac{u(l, r) \sin \theta_K + \tan \alpha \sin \lambda \cos \theta_K}{\sqrt{\Gamma_K \tan \varepsilon}} + \kappa_K \quad (11)$$""",
+        # line 235
+        r"""$$\Gamma_K = -2u(l, r) \tan \alpha \sin \lambda \sin \theta_K \cos \theta_K \cos \varepsilon + \tan^2 \alpha + (1 - \tan^2 \alpha \sin^2 \lambda) \cos^2 \theta_K$$""",
+        # line 237
+        r"""$$\kappa_K = \tan^{-1} \frac{\tan \alpha \cos \lambda}{-u(l, r) \tan \alpha \sin \lambda \sin \theta_K + \cos \theta_K}$$""",
+    ),
+    forms=(
+        ("value", r"\\alpha_K = (.*?) \\quad \(11\)"),
+        ("Gamma_K", r"\\Gamma_K = (.*?)\$\$"),
+        ("kappa_K", r"\\kappa_K = (.*?)\$\$"),
+    ),
+    fixes=(
+        OcrFix(name="radical-over-Gamma-only", category="bracket", old=r"\sqrt{\Gamma_K \tan \varepsilon}",
+               new=r"\sqrt{\Gamma_K} \tan \varepsilon", count=1,
+               reason="The radical covers Γ_K alone: the amplitude of the condition before (11) is "
+               "tan ε times the square root of Γ_K (tan ε multiplies both of its trigonometric terms); the OCR "
+               "closed the radical's brace after tan ε."),
+    ),
+    errata=(
+        Erratum(form="Gamma_K",
+                corrected_latex=r"-2u(l, r) \tan \alpha \sin \lambda \sin \theta_K \cos \theta_K + \tan^2 \alpha "
+                r"+ (1 - \tan^2 \alpha \sin^2 \lambda) \cos^2 \theta_K",
+                explanation="Γ_K is the sum of the squares of the coefficients of tan ε sin α_K and tan ε cos α_K in "
+                "the condition printed before (11): (u tan α sin λ sin θ_K - cos θ_K)^2 + tan^2 α cos^2 λ.  Its "
+                "cross term is -2u tan α sin λ sin θ_K cos θ_K; the printed factor cos ε there does not belong "
+                "(ε appears in the condition only through tan ε, which is outside Γ_K).  An extra factor, not a "
+                "misread glyph: an error of the paper.  The kernel computes α_K from the derivation."),
+    ),
+    note="The wheel plane is normal to the spindle (10); its trace on a horizontal plane has the slope u tan α.",
+)
+
 # The contact centre E' is x'_e, y'_e (text before (12): 接地中心 E' の座標); the OCR read e as c.
 E_PRIME_X = OcrFix(name="contact-centre-x", category="subscript", old="x'_c", new="x'_e", count=1,
                    reason="x'_c, y'_c are defined in the text before (12) as the coordinates of the contact "
@@ -120,4 +156,4 @@ EQ15 = Printed(
     forms=(("value", r"\\beta_F = (.*?) \\quad \(15\)"),),
 )
 
-RECORDS = (EQ8, EQ9, EQ10, EQ12, EQ13, EQ14, EQ15)
+RECORDS = (EQ8, EQ9, EQ10, EQ11, EQ12, EQ13, EQ14, EQ15)
