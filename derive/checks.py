@@ -55,7 +55,8 @@ def cross_checks(derived, printed):
     out[5] += compare("(5) front-view inclination of the kingpin axis = λ",
                       frames.kpi_of(tk, frames.lam), frames.lam, {frames.gamma, frames.lam}, dom, seed=5)
     # Scalars: even or odd under the mirror, as the symbol table says.
-    for n, name in ((8, "alpha_R"), (9, "sigma_R"), (12, "theta_W"), (14, "V_F"), (15, "beta_F")):
+    for n, name in ((8, "alpha_R"), (9, "sigma_R"), (12, "theta_W"), (14, "V_F"), (15, "beta_F"),
+                    (16, "theta_oa"), (17, "theta_bc")):
         f = derived[n].forms["value"]
         sign = -1 if BY_NAME[name].parity == "odd" else 1
         out[n] += compare(f"({n}) mirror rule: {name} is {BY_NAME[name].parity}", mirror(f), sign * f,
@@ -83,6 +84,17 @@ def cross_checks(derived, printed):
                        derived[11].domains, seed=11)
     out[11] += compare("(11) mirror rule: alpha_K is odd", mirror(ak), -ak, ak.free_symbols - {u},
                        derived[11].domains, seed=11)
+    # (16), (17) against (2), (3): a tip placed at (0, l, 0) in the arm frame gives back the frame's angle.
+    for n, rot, names, tip_offset in ((16, frames.LOWER_ARM, ("x_a", "y_a", "z_a"), None),
+                                      (17, frames.UPPER_ARM, ("x_b", "y_b", "z_b"), ("x_c", "y_c", "z_c"))):
+        length = sym("l_L" if n == 16 else "l_U")
+        tip = frames.compose(rot).T * sympy.Matrix([0, length, 0])
+        subs = {sym(nm): tip[k] + (sym(tip_offset[k]) if tip_offset else 0) for k, nm in enumerate(names)}
+        got = derived[n].forms["value"].xreplace(subs)
+        third = rot[2].angle
+        dom = {third: Domain(-0.5, 0.5)} | dict(derived[n].domains)
+        out[n] += compare(f"({n}) with ({n - 14}): the tip of an arm at angle {third} gives back {third}", got, third,
+                          got.free_symbols - {u}, dom, seed=n)
     # (13)-(15) against (12): the contact speed times cos θ_W and sin θ_W gives back the velocity.
 
     vx, vy = geometry.contact_velocity(True)

@@ -12,6 +12,7 @@ import sympy
 
 from derive.compare import Domain
 from derive.model import frames, geometry
+from derive.symbols import sym
 
 
 @dataclass(frozen=True)
@@ -74,6 +75,10 @@ def derivations() -> dict[int, Derivation]:
                    {"value": geometry.contact_speed()}, ("contact_speed",), _MOTION_DOMAIN),
         Derivation(15, "front_slip_angle", "heading on the road minus direction of travel of the contact centre",
                    {"value": geometry.front_slip_angle()}, ("front_slip_angle",), definition=True),
+        Derivation(16, "lower_arm_angle", "the tip A in the frame of (2) before its last rotation: sin θ_oa = -z'/l_L",
+                   {"value": geometry.lower_arm_angle()}, ("lower_arm_angle",), _ARM_DOMAIN),
+        Derivation(17, "upper_arm_angle", "the tip B, from the pivot C, in the frame of (3) before its last rotation",
+                   {"value": geometry.upper_arm_angle()}, ("upper_arm_angle",), _ARM_DOMAIN),
     ]
     return {d.number: d for d in items}
 
@@ -101,3 +106,13 @@ _MOTION_DOMAIN = {
 # Steering to ±46°, kingpin inclination and θ_K to ±17°, the spindle at 60-90° to the kingpin.
 _KINGPIN_DOMAIN = {frames.alpha: Domain(-0.8, 0.8), frames.lam: Domain(-0.3, 0.3), frames.theta_K: Domain(-0.3, 0.3),
                    geometry.eps: Domain(1.05, 1.55)}
+
+# Arms of 0.25-0.45 m whose tips lie within 0.15 m of their x y' planes; axes within ±17°.
+_ARM_DOMAIN = {sym_: dom for sym_, dom in {
+    frames.theta_L: Domain(-0.3, 0.3), frames.phi_L: Domain(-0.3, 0.3), frames.theta_U: Domain(-0.3, 0.3),
+    frames.phi_U: Domain(-0.3, 0.3),
+}.items()}
+for _name, _dom in (("x_a", (-0.1, 0.1)), ("y_a", (0.25, 0.4)), ("z_a", (-0.1, 0.1)), ("l_L", (0.45, 0.6)),
+                    ("x_b", (-0.1, 0.1)), ("y_b", (0.3, 0.5)), ("z_b", (0.2, 0.4)), ("x_c", (-0.05, 0.05)),
+                    ("y_c", (0.05, 0.15)), ("z_c", (0.25, 0.35)), ("l_U", (0.35, 0.5))):
+    _ARM_DOMAIN[sym(_name)] = Domain(*_dom)

@@ -1190,6 +1190,104 @@ FW_CLONES void fw_contact_speed(size_t n, const double *restrict V, const double
     }
 }
 
+/* lower_arm_angle: eq. 16. */
+FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict z_a, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, double *restrict out)
+{
+    double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
+    double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_theta_L, cos_theta_L;
+            FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+            FW_SMALL_T sin_phi_L, cos_phi_L;
+            FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+            const FW_SMALL_T x_a_ = (FW_SMALL_T)x_a[i0 + j];
+            const FW_SMALL_T y_a_ = (FW_SMALL_T)y_a[i0 + j];
+            const FW_SMALL_T z_a_ = (FW_SMALL_T)z_a[i0 + j];
+            const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(asin((-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_));
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
+                const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
+                const double x_a_ = (double)x_a[i0 + j];
+                const double y_a_ = (double)y_a[i0 + j];
+                const double z_a_ = (double)z_a[i0 + j];
+                const double l_L_ = (double)l_L[i0 + j];
+                ob[0 * FW_BLOCK + j] = (fw_out_t)(asin((-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_));
+            }
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* upper_arm_angle: eq. 17. */
+FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const double *restrict y_b, const double *restrict z_b, const double *restrict x_c, const double *restrict y_c, const double *restrict z_c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, double *restrict out)
+{
+    double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
+    double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_theta_U, cos_theta_U;
+            FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+            FW_SMALL_T sin_phi_U, cos_phi_U;
+            FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+            const FW_SMALL_T x_b_ = (FW_SMALL_T)x_b[i0 + j];
+            const FW_SMALL_T y_b_ = (FW_SMALL_T)y_b[i0 + j];
+            const FW_SMALL_T z_b_ = (FW_SMALL_T)z_b[i0 + j];
+            const FW_SMALL_T x_c_ = (FW_SMALL_T)x_c[i0 + j];
+            const FW_SMALL_T y_c_ = (FW_SMALL_T)y_c[i0 + j];
+            const FW_SMALL_T z_c_ = (FW_SMALL_T)z_c[i0 + j];
+            const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(asin((-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_));
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
+                const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
+                const double x_b_ = (double)x_b[i0 + j];
+                const double y_b_ = (double)y_b[i0 + j];
+                const double z_b_ = (double)z_b[i0 + j];
+                const double x_c_ = (double)x_c[i0 + j];
+                const double y_c_ = (double)y_c[i0 + j];
+                const double z_c_ = (double)z_c[i0 + j];
+                const double l_U_ = (double)l_U[i0 + j];
+                ob[0 * FW_BLOCK + j] = (fw_out_t)(asin((-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_));
+            }
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
 /* front_slip_angle: eq. 15. */
 FW_CLONES void fw_front_slip_angle(size_t n, const double *restrict alpha_R, const double *restrict theta_W, double *restrict out)
 {

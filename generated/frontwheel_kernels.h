@@ -147,6 +147,31 @@ void fw_wheel_spin_rate(size_t n, const double *restrict V_F, const double *rest
  */
 void fw_contact_speed(size_t n, const double *restrict V, const double *restrict beta, const double *restrict yaw_rate, const double *restrict c, const double *restrict y_e, const double *restrict phi, const double *restrict theta_W, const double *restrict u, double *restrict out);
 
+/* lower_arm_angle: eq. 16.  Lower arm's angle θ_oa to the x_L y'_L plane, from its ball joint A.
+ *   x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]
+ *   y_a: y coordinate of the lower ball joint A (16). [m]
+ *   z_a: z coordinate of the lower ball joint A (16). [m]
+ *   theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+ *   phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+ *   l_L: Length of the lower arm OA (16). [m]
+ *   out: θ_oa in radians (the third angle of (2)); NaN where |A's offset| exceeds l_L (1 per sample) [rad]
+ */
+void fw_lower_arm_angle(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict z_a, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, double *restrict out);
+
+/* upper_arm_angle: eq. 17.  Upper arm's angle θ_bc to the x_U y'_U plane, from its ball joint B and pivot C.
+ *   x_b: x coordinate of the outer end B of the upper arm (upper ball joint, upper end of the king-pin) (17). [m]
+ *   y_b: y coordinate of the upper ball joint B (17). [m]
+ *   z_b: z coordinate of the upper ball joint B (17). [m]
+ *   x_c: x coordinate of the rotation centre C (pivot) of the upper arm (17). [m]
+ *   y_c: y coordinate of the upper-arm pivot C (17). [m]
+ *   z_c: z coordinate of the upper-arm pivot C (17). [m]
+ *   theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+ *   phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+ *   l_U: Length of the upper arm BC (17), (62). [m]
+ *   out: θ_bc in radians (the third angle of (3)); NaN where the offset exceeds l_U (1 per sample) [rad]
+ */
+void fw_upper_arm_angle(size_t n, const double *restrict x_b, const double *restrict y_b, const double *restrict z_b, const double *restrict x_c, const double *restrict y_c, const double *restrict z_c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, double *restrict out);
+
 /* front_slip_angle: eq. 15.  Front-wheel slip angle β_F = α_R - θ_W.
  *   alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
  *   theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]

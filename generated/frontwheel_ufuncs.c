@@ -525,6 +525,81 @@ static void *fwu_contact_speed_data[1] = { NULL };
 static char fwu_contact_speed_types[9] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
 static const char fwu_contact_speed_doc[] = "Speed V_F of the contact centre: its longitudinal velocity times sec θ_W.\n\nIrie & Ueda (1967), equation (14); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\nV: Travelling speed of the body centre of gravity (Fig. 14, text before (12)). [m/s]\nbeta: Side-slip angle of the body at its centre of gravity (Fig. 14, text before (12)). [rad]\nyaw_rate: Yawing angular velocity of the body (車体ヨーイング θ̇), Fig. 14, (12), (14). [rad/s]\nc: Lateral distance between the body centre of gravity and the front-wheel-system origin O (text before (12)). [m]\ny_e: y coordinate (xyz frame, outward) of the tyre contact centre: E' of (30), or E [m]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\ntheta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nV_F in m/s [m/s]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
 
+/* lower_arm_angle: 6 inputs, 1 output value(s) per sample. */
+static void fwu_lower_arm_angle(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[6] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[6] && steps[1] == (npy_intp)FWU_D && args[1] != args[6] && steps[2] == (npy_intp)FWU_D && args[2] != args[6] && steps[3] == (npy_intp)FWU_D && args[3] != args[6] && steps[4] == (npy_intp)FWU_D && args[4] != args[6] && steps[5] == (npy_intp)FWU_D && args[5] != args[6]) {
+        fw_lower_arm_angle((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
+        return;
+    }
+    double in_b[6][FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (npy_intp j = 0; j < m; ++j) {
+            in_b[0][j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+            in_b[1][j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+            in_b[2][j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+            in_b[3][j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+            in_b[4][j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+            in_b[5][j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        }
+        fw_lower_arm_angle((size_t)m, in_b[0], in_b[1], in_b[2], in_b[3], in_b[4], in_b[5], out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[6] + (i0 + j) * steps[6];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_lower_arm_angle_funcs[1] = { fwu_lower_arm_angle };
+static void *fwu_lower_arm_angle_data[1] = { NULL };
+static char fwu_lower_arm_angle_types[7] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_lower_arm_angle_doc[] = "Lower arm's angle θ_oa to the x_L y'_L plane, from its ball joint A.\n\nIrie & Ueda (1967), equation (16); audit verdict: verified.\n\nParameters\n----------\nx_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]\ny_a: y coordinate of the lower ball joint A (16). [m]\nz_a: z coordinate of the lower ball joint A (16). [m]\ntheta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\nphi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\nl_L: Length of the lower arm OA (16). [m]\n\nReturns\n-------\nθ_oa in radians (the third angle of (2)); NaN where |A's offset| exceeds l_L [rad]\nNaN in gives NaN out.  Angles in radians.";
+
+/* upper_arm_angle: 9 inputs, 1 output value(s) per sample. */
+static void fwu_upper_arm_angle(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[9] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == (npy_intp)FWU_D && args[0] != args[9] && steps[1] == (npy_intp)FWU_D && args[1] != args[9] && steps[2] == (npy_intp)FWU_D && args[2] != args[9] && steps[3] == (npy_intp)FWU_D && args[3] != args[9] && steps[4] == (npy_intp)FWU_D && args[4] != args[9] && steps[5] == (npy_intp)FWU_D && args[5] != args[9] && steps[6] == (npy_intp)FWU_D && args[6] != args[9] && steps[7] == (npy_intp)FWU_D && args[7] != args[9] && steps[8] == (npy_intp)FWU_D && args[8] != args[9]) {
+        fw_upper_arm_angle((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (double *)args[9]);
+        return;
+    }
+    double in_b[9][FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (npy_intp j = 0; j < m; ++j) {
+            in_b[0][j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+            in_b[1][j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+            in_b[2][j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+            in_b[3][j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+            in_b[4][j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+            in_b[5][j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+            in_b[6][j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+            in_b[7][j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+            in_b[8][j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        }
+        fw_upper_arm_angle((size_t)m, in_b[0], in_b[1], in_b[2], in_b[3], in_b[4], in_b[5], in_b[6], in_b[7], in_b[8], out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[9] + (i0 + j) * steps[9];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_upper_arm_angle_funcs[1] = { fwu_upper_arm_angle };
+static void *fwu_upper_arm_angle_data[1] = { NULL };
+static char fwu_upper_arm_angle_types[10] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_upper_arm_angle_doc[] = "Upper arm's angle θ_bc to the x_U y'_U plane, from its ball joint B and pivot C.\n\nIrie & Ueda (1967), equation (17); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\nx_b: x coordinate of the outer end B of the upper arm (upper ball joint, upper end of the king-pin) (17). [m]\ny_b: y coordinate of the upper ball joint B (17). [m]\nz_b: z coordinate of the upper ball joint B (17). [m]\nx_c: x coordinate of the rotation centre C (pivot) of the upper arm (17). [m]\ny_c: y coordinate of the upper-arm pivot C (17). [m]\nz_c: z coordinate of the upper-arm pivot C (17). [m]\ntheta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\nphi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\nl_U: Length of the upper arm BC (17), (62). [m]\n\nReturns\n-------\nθ_bc in radians (the third angle of (3)); NaN where the offset exceeds l_U [rad]\nNaN in gives NaN out.  Angles in radians.";
+
 /* front_slip_angle: 2 inputs, 1 output value(s) per sample. */
 static void fwu_front_slip_angle(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
 {
@@ -632,6 +707,14 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_contact_speed_funcs, fwu_contact_speed_data,
             fwu_contact_speed_types, 1, 8, 1, PyUFunc_None, "contact_speed", fwu_contact_speed_doc, 0,
             NULL), "contact_speed") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_lower_arm_angle_funcs, fwu_lower_arm_angle_data,
+            fwu_lower_arm_angle_types, 1, 6, 1, PyUFunc_None, "lower_arm_angle", fwu_lower_arm_angle_doc, 0,
+            NULL), "lower_arm_angle") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_upper_arm_angle_funcs, fwu_upper_arm_angle_data,
+            fwu_upper_arm_angle_types, 1, 9, 1, PyUFunc_None, "upper_arm_angle", fwu_upper_arm_angle_doc, 0,
+            NULL), "upper_arm_angle") < 0)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_front_slip_angle_funcs, fwu_front_slip_angle_data,
             fwu_front_slip_angle_types, 1, 2, 1, PyUFunc_None, "front_slip_angle", fwu_front_slip_angle_doc, 0,

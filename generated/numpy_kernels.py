@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle"]
+__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "lower_arm_angle", "upper_arm_angle", "front_slip_angle"]
 
 
 def road_frame(psi, phi, u, out=None):
@@ -310,6 +310,34 @@ def contact_speed(V, beta, yaw_rate, c, y_e, phi, theta_W, u, out=None):
     bad = (u != 1.0) & (u != -1.0)
     out[...] = (V*cos_beta - c*t0 - t0*y_e)/cos_theta_W
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out[()]
+
+
+def lower_arm_angle(x_a, y_a, z_a, theta_L, phi_L, l_L, out=None):
+    "Lower arm's angle θ_oa to the x_L y'_L plane, from its ball joint A.\n\nIrie & Ueda (1967), equation (16); audit verdict: verified.\n\nParameters\n----------\nx_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]\ny_a: y coordinate of the lower ball joint A (16). [m]\nz_a: z coordinate of the lower ball joint A (16). [m]\ntheta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\nphi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\nl_L: Length of the lower arm OA (16). [m]\n\nReturns\n-------\nθ_oa in radians (the third angle of (2)); NaN where |A's offset| exceeds l_L [rad]\nNaN in gives NaN out.  Angles in radians."
+    x_a, y_a, z_a, theta_L, phi_L, l_L = (numpy.asarray(a, dtype=numpy.float64) for a in (x_a, y_a, z_a, theta_L, phi_L, l_L))
+    shape = numpy.broadcast_shapes(x_a.shape, y_a.shape, z_a.shape, theta_L.shape, phi_L.shape, l_L.shape, )
+    if out is None:
+        out = numpy.empty(shape + ())
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
+        raise ValueError(f"lower_arm_angle: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    sin_theta_L, cos_theta_L = numpy.sin(theta_L), numpy.cos(theta_L)
+    sin_phi_L, cos_phi_L = numpy.sin(phi_L), numpy.cos(phi_L)
+    out[...] = numpy.arcsin((-cos_phi_L*z_a + cos_theta_L*sin_phi_L*x_a + sin_phi_L*sin_theta_L*y_a)/l_L)
+    return out[()]
+
+
+def upper_arm_angle(x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U, out=None):
+    "Upper arm's angle θ_bc to the x_U y'_U plane, from its ball joint B and pivot C.\n\nIrie & Ueda (1967), equation (17); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\nx_b: x coordinate of the outer end B of the upper arm (upper ball joint, upper end of the king-pin) (17). [m]\ny_b: y coordinate of the upper ball joint B (17). [m]\nz_b: z coordinate of the upper ball joint B (17). [m]\nx_c: x coordinate of the rotation centre C (pivot) of the upper arm (17). [m]\ny_c: y coordinate of the upper-arm pivot C (17). [m]\nz_c: z coordinate of the upper-arm pivot C (17). [m]\ntheta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\nphi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\nl_U: Length of the upper arm BC (17), (62). [m]\n\nReturns\n-------\nθ_bc in radians (the third angle of (3)); NaN where the offset exceeds l_U [rad]\nNaN in gives NaN out.  Angles in radians."
+    x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U = (numpy.asarray(a, dtype=numpy.float64) for a in (x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U))
+    shape = numpy.broadcast_shapes(x_b.shape, y_b.shape, z_b.shape, x_c.shape, y_c.shape, z_c.shape, theta_U.shape, phi_U.shape, l_U.shape, )
+    if out is None:
+        out = numpy.empty(shape + ())
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
+        raise ValueError(f"upper_arm_angle: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    sin_theta_U, cos_theta_U = numpy.sin(theta_U), numpy.cos(theta_U)
+    sin_phi_U, cos_phi_U = numpy.sin(phi_U), numpy.cos(phi_U)
+    out[...] = numpy.arcsin((-cos_phi_U*z_b + cos_phi_U*z_c + cos_theta_U*sin_phi_U*x_b - cos_theta_U*sin_phi_U*x_c + sin_phi_U*sin_theta_U*y_b - sin_phi_U*sin_theta_U*y_c)/l_U)
     return out[()]
 
 

@@ -105,3 +105,16 @@ def test_kingpin_rotation_angle_is_nan_where_no_rotation_reaches_alpha():
     # a spindle along the kingpin (ε = 0) cannot steer the wheel at all: NaN, with NumPy's warning
     with pytest.warns(RuntimeWarning):
         assert np.isnan(fw.kingpin_rotation_angle(0.3, 0.1, 0.05, 0.0, 1.0))
+
+
+def test_arm_angles_give_back_the_frame_angle():
+    # a lower arm of 0.4 m at θ_L = 5°, φ_L = 3°, θ_oa = -12°: its tip A, then (16)
+    tL, pL, toa, l = 5 * DEG, 3 * DEG, -12 * DEG, 0.4
+    A = fw.lower_arm_frame(tL, pL, toa).T @ np.array([0.0, l, 0.0])
+    assert fw.lower_arm_angle(*A, tL, pL, l) == pytest.approx(toa, abs=1e-15)
+    C = np.array([0.02, 0.1, 0.3])
+    B = C + fw.upper_arm_frame(tL, pL, 0.2).T @ np.array([0.0, 0.3, 0.0])
+    assert fw.upper_arm_angle(*B, *C, tL, pL, 0.3) == pytest.approx(0.2, abs=1e-15)
+    # a tip farther from the x y' plane than the arm is long has no angle: NaN
+    with pytest.warns(RuntimeWarning):
+        assert np.isnan(fw.lower_arm_angle(0.0, 0.1, -0.5, 0.0, 0.0, 0.4))

@@ -24,7 +24,7 @@ SPEC_IDS = [s.name for s in SPECS]
 RANGE = {"gamma": 1.2, "lam": 1.2}
 # Kernels whose angles only make sense in the audit's physical domain (α_K has no solution for most
 # other geometries: NaN, tested separately).
-PHYSICAL_ONLY = {"kingpin_rotation_angle"}
+PHYSICAL_ONLY = {"kingpin_rotation_angle", "lower_arm_angle", "upper_arm_angle"}
 KERNEL_RANGE = {"ground_steer_angle": {"sigma": 0.5, "psi": 0.5, "phi": 0.5},
                 "ground_camber": {"sigma": 0.5, "psi": 0.5, "phi": 0.5},
                 "contact_travel_angle": {"beta": 0.3, "psi": 0.5, "phi": 0.5},

@@ -156,3 +156,28 @@ def kingpin_rotation_helpers():
     gs, gc, g0 = _heading_condition()
     norm = sympy.sin(eps) * sympy.cos(frames.alpha)  # (cos ε cos α) tan ε
     return {"Gamma_K": reduce_side(sympy.expand((gs**2 + gc**2) / norm**2)), "kappa_K": sympy.atan(-gc / gs)}
+
+
+# --- (16), (17): the arms' angles to their x y' planes -------------------------------------------
+
+
+def _arm_angle(point, rotations, length):
+    """The third Euler angle of an arm frame from the arm's tip.
+
+    The arm frame (2)/(3) turns the body frame by the first two rotations (about z, then y'), then
+    about x by the arm's angle to the x y' plane, so that y is along the arm: in the intermediate
+    frame the tip is C_x(θ)^T (0, l, 0) = (0, l cos θ, -l sin θ).  So sin θ = -z'/l.
+    """
+    p = frames.compose(rotations[:2]) * sympy.Matrix(point)
+    return sympy.asin(reduce_side(sympy.expand(-p[2])) / length)
+
+
+def lower_arm_angle():
+    """(16) θ_oa from the ball joint A = (x_a, y_a, z_a) (the arm runs from O, the origin) and l_L."""
+    return _arm_angle([sym("x_a"), sym("y_a"), sym("z_a")], frames.LOWER_ARM, sym("l_L"))
+
+
+def upper_arm_angle():
+    """(17) θ_bc from the ball joint B and the arm's pivot C (the arm runs from C) and l_U."""
+    b = [sym("x_b") - sym("x_c"), sym("y_b") - sym("y_c"), sym("z_b") - sym("z_c")]
+    return _arm_angle(b, frames.UPPER_ARM, sym("l_U"))

@@ -146,6 +146,31 @@ EQ14 = Printed(
     ),
 )
 
+EQ16 = Printed(
+    number=16,
+    title="lower arm's angle θ_oa to the x_L y'_L plane",
+    blocks=(
+        # line 278
+        r"""$$\theta_{oa} = \sin^{-1} \frac{x_a \sin \phi_L \cos \theta_L + y_a \sin \phi_L \sin \theta_L - z_a \cos \phi_L}{l_L} \quad (16)$$""",
+    ),
+    forms=(("value", r"\\theta_\{oa\} = (.*?) \\quad \(16\)"),),
+)
+
+EQ17 = Printed(
+    number=17,
+    title="upper arm's angle θ_bc to the x_U y'_U plane",
+    blocks=(
+        # line 284
+        r"""$$\theta_{bo} = \sin^{-1} \frac{(x_b - x_c) \sin \phi_U \cos \theta_U + (y_b - y_c) \sin \phi_U \sin \theta_U - (z_b - z_c) \cos \phi_U}{l_U} \quad (17)$$""",
+    ),
+    forms=(("value", r"\\theta_\{bc\} = (.*?) \\quad \(17\)"),),
+    fixes=(
+        OcrFix(name="upper-arm-angle-bc", category="subscript", old=r"\theta_{bo}", new=r"\theta_{bc}", count=1,
+               reason="The heading (アッパ・アームと x_U y'_U 面のなす角) and (3) name this angle θ_bc, the angle of the "
+               "arm BC; the OCR read c as o."),
+    ),
+)
+
 EQ15 = Printed(
     number=15,
     title="front slip angle β_F",
@@ -156,4 +181,4 @@ EQ15 = Printed(
     forms=(("value", r"\\beta_F = (.*?) \\quad \(15\)"),),
 )
 
-RECORDS = (EQ8, EQ9, EQ10, EQ11, EQ12, EQ13, EQ14, EQ15)
+RECORDS = (EQ8, EQ9, EQ10, EQ11, EQ12, EQ13, EQ14, EQ15, EQ16, EQ17)
