@@ -17,7 +17,7 @@ from derive.model.sides import SIDES, reduce_side, u
 DIGITS = 30
 POINTS = 200
 TOLERANCE = mpmath.mpf(10) ** -25
-SYMBOLIC_OPS_LIMIT = 60  # larger non-polynomial differences go straight to sampling
+SYMBOLIC_OPS_LIMIT = 24  # larger non-polynomial differences go straight to sampling (simplify is slow)
 
 
 @dataclass(frozen=True)
