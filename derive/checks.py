@@ -55,9 +55,10 @@ def cross_checks(derived, printed):
     out[5] += compare("(5) front-view inclination of the kingpin axis = λ",
                       frames.kpi_of(tk, frames.lam), frames.lam, {frames.gamma, frames.lam}, dom, seed=5)
     # Scalars: even or odd under the mirror, as the symbol table says.
-    for n, name in ((8, "alpha_R"), (9, "sigma_R"), (12, "theta_W"), (14, "V_F"), (15, "beta_F"),
-                    (16, "theta_oa"), (17, "theta_bc")):
-        f = derived[n].forms["value"]
+    for n, d in derived.items():
+        if not d.quantity:
+            continue
+        name, f = d.quantity, d.forms["value"]
         sign = -1 if BY_NAME[name].parity == "odd" else 1
         out[n] += compare(f"({n}) mirror rule: {name} is {BY_NAME[name].parity}", mirror(f), sign * f,
                           f.free_symbols - {u}, derived[n].domains, seed=n)
@@ -81,8 +82,6 @@ def cross_checks(derived, printed):
     heading = frames.wheel_frame()[0, :]
     out[11] += compare("(11) with (10), (6): the spindle is perpendicular to the heading x_r of (4)",
                        (heading * spindle)[0], 0, (heading * spindle)[0].free_symbols - {u},
-                       derived[11].domains, seed=11)
-    out[11] += compare("(11) mirror rule: alpha_K is odd", mirror(ak), -ak, ak.free_symbols - {u},
                        derived[11].domains, seed=11)
     # (16), (17) against (2), (3): a tip placed at (0, l, 0) in the arm frame gives back the frame's angle.
     for n, rot, names, tip_offset in ((16, frames.LOWER_ARM, ("x_a", "y_a", "z_a"), None),

@@ -24,6 +24,7 @@ class Derivation:
     kernels: tuple[str, ...] = ()
     domains: dict = field(default_factory=dict)
     definition: bool = False  # a law or definition: nothing to derive (verdict "definition")
+    quantity: str = ""  # symbol-table name of the scalar its "value" form computes (for the mirror rule)
     # form -> (the derived form with the paper's deliberate approximation, what is dropped)
     approximations: dict = field(default_factory=dict)
 
@@ -52,9 +53,9 @@ def derivations() -> dict[int, Derivation]:
                    {"expanded": frames.wheel_from_road()}, ("wheel_from_road",)),
         Derivation(8, "ground_steer_angle",
                    "the heading of the line where the wheel plane meets the road plane, from the spindle row of (7)",
-                   {"value": geometry.ground_steer_angle()}, ("ground_steer_angle",), _ROAD_DOMAIN),
+                   {"value": geometry.ground_steer_angle()}, ("ground_steer_angle",), _ROAD_DOMAIN, quantity="alpha_R"),
         Derivation(9, "ground_camber", "the inclination of the spindle (second row of (7)) to the road plane",
-                   {"value": geometry.ground_camber()}, ("ground_camber",), _ROAD_DOMAIN),
+                   {"value": geometry.ground_camber()}, ("ground_camber",), _ROAD_DOMAIN, quantity="sigma_R"),
         Derivation(10, "spindle_direction_kingpin",
                    "the spindle at ε from the kingpin's downward direction, turned about the kingpin by α_K",
                    dict(zip(("lambda", "mu", "nu"), geometry.spindle_direction_kingpin())),
@@ -62,23 +63,24 @@ def derivations() -> dict[int, Derivation]:
         Derivation(11, "kingpin_rotation_angle",
                    "the wheel plane normal to the spindle (10) in body axes through (6), its horizontal trace at u tan α",
                    {"value": geometry.kingpin_rotation_angle(), **geometry.kingpin_rotation_helpers()},
-                   ("kingpin_rotation_angle",), _KINGPIN_DOMAIN),
+                   ("kingpin_rotation_angle",), _KINGPIN_DOMAIN, quantity="alpha_K"),
         Derivation(12, "contact_travel_angle",
                    "the rigid-body velocity of the contact centre under body yaw plus the centre of gravity's velocity, in road axes",
                    {"value": geometry.contact_travel_angle(exact=True)}, ("contact_travel_angle",), _MOTION_DOMAIN,
                    approximations={"value": (geometry.contact_travel_angle(exact=False),
                                              "the yaw term -u θ̇ (c + y'_e) sin ψ sin φ of the lateral velocity "
-                                             "(second order in roll and pitch)")}),
+                                             "(second order in roll and pitch)")}, quantity="theta_W"),
         Derivation(13, "wheel_spin_rate", "rolling without slip along the wheel's heading",
                    {"relation": {geometry.omega: geometry.wheel_spin_rate()}}, ("wheel_spin_rate",), _MOTION_DOMAIN),
         Derivation(14, "contact_speed", "the contact centre's speed from its longitudinal velocity and θ_W",
-                   {"value": geometry.contact_speed()}, ("contact_speed",), _MOTION_DOMAIN),
+                   {"value": geometry.contact_speed()}, ("contact_speed",), _MOTION_DOMAIN, quantity="V_F"),
         Derivation(15, "front_slip_angle", "heading on the road minus direction of travel of the contact centre",
-                   {"value": geometry.front_slip_angle()}, ("front_slip_angle",), definition=True),
+                   {"value": geometry.front_slip_angle()}, ("front_slip_angle",), definition=True,
+                   quantity="beta_F"),
         Derivation(16, "lower_arm_angle", "the tip A in the frame of (2) before its last rotation: sin θ_oa = -z'/l_L",
-                   {"value": geometry.lower_arm_angle()}, ("lower_arm_angle",), _ARM_DOMAIN),
+                   {"value": geometry.lower_arm_angle()}, ("lower_arm_angle",), _ARM_DOMAIN, quantity="theta_oa"),
         Derivation(17, "upper_arm_angle", "the tip B, from the pivot C, in the frame of (3) before its last rotation",
-                   {"value": geometry.upper_arm_angle()}, ("upper_arm_angle",), _ARM_DOMAIN),
+                   {"value": geometry.upper_arm_angle()}, ("upper_arm_angle",), _ARM_DOMAIN, quantity="theta_bc"),
     ]
     return {d.number: d for d in items}
 
@@ -108,11 +110,9 @@ _KINGPIN_DOMAIN = {frames.alpha: Domain(-0.8, 0.8), frames.lam: Domain(-0.3, 0.3
                    geometry.eps: Domain(1.05, 1.55)}
 
 # Arms of 0.25-0.45 m whose tips lie within 0.15 m of their x y' planes; axes within ±17°.
-_ARM_DOMAIN = {sym_: dom for sym_, dom in {
-    frames.theta_L: Domain(-0.3, 0.3), frames.phi_L: Domain(-0.3, 0.3), frames.theta_U: Domain(-0.3, 0.3),
-    frames.phi_U: Domain(-0.3, 0.3),
+_ARM_DOMAIN = {sym(name): Domain(lo, hi) for name, (lo, hi) in {
+    "theta_L": (-0.3, 0.3), "phi_L": (-0.3, 0.3), "theta_U": (-0.3, 0.3), "phi_U": (-0.3, 0.3),
+    "x_a": (-0.1, 0.1), "y_a": (0.25, 0.4), "z_a": (-0.1, 0.1), "l_L": (0.45, 0.6),
+    "x_b": (-0.1, 0.1), "y_b": (0.3, 0.5), "z_b": (0.2, 0.4), "x_c": (-0.05, 0.05),
+    "y_c": (0.05, 0.15), "z_c": (0.25, 0.35), "l_U": (0.35, 0.5),
 }.items()}
-for _name, _dom in (("x_a", (-0.1, 0.1)), ("y_a", (0.25, 0.4)), ("z_a", (-0.1, 0.1)), ("l_L", (0.45, 0.6)),
-                    ("x_b", (-0.1, 0.1)), ("y_b", (0.3, 0.5)), ("z_b", (0.2, 0.4)), ("x_c", (-0.05, 0.05)),
-                    ("y_c", (0.05, 0.15)), ("z_c", (0.25, 0.35)), ("l_U", (0.35, 0.5))):
-    _ARM_DOMAIN[sym(_name)] = Domain(*_dom)
