@@ -42,11 +42,11 @@ def _free(*exprs):
 
 def _compare_form(number, form, printed, derived, domains):
     """Evidence for one printed form against its derived counterpart."""
-    if form == "relation":
+    if form.startswith("relation"):
         if not isinstance(printed, sympy.Equality):
             raise LatexError(f"({number}) relation form did not parse to an equation")
         residual = printed.lhs - printed.rhs
-        return compare(f"({number}) printed relation holds on the derived solution",
+        return compare(f"({number}) printed {form} holds on the derived solution",
                        residual.subs(derived), 0, _free(residual, derived), domains, seed=number)
     return compare(f"({number}) printed {form} = derived", printed, derived,
                    _free(printed, derived), domains, seed=number)
@@ -65,7 +65,7 @@ def _compare_approximate(number, form, printed, derivation):
 
 
 def _derived_latex(form, derived):
-    if form == "relation":
+    if form.startswith("relation"):
         return ", ".join(latex_of(sympy.Eq(k, v)) for k, v in derived.items())
     return latex_of(derived)
 
@@ -83,7 +83,8 @@ def _check_record(record, derivation, names, skip=None, corrected=None):
     raw = {k: parse(v, names) for k, v in latex.items()}
     if corrected:
         raw.update({k: parse(v, names) for k, v in corrected.items()})
-    parsed = _substitute_helpers(raw)
+    given = {k: v for k, (v, _) in derivation.given.items()}
+    parsed = {k: v.xreplace(given) for k, v in _substitute_helpers(raw).items()}
     evidence = []
     for form, printed in parsed.items():
         if form in derivation.approximations:
@@ -118,6 +119,8 @@ def audit_record(record, derivation, names, cross_evidence):
         for form, (approx, what) in derivation.approximations.items()
     ]
     entry["derived_latex"] = {form: _derived_latex(form, d) for form, d in derivation.forms.items()}
+    entry["given"] = [{"symbol": latex_of(k), "value_latex": latex_of(v), "where": where}
+                      for k, (v, where) in derivation.given.items()]
     fixes = []
     # A fix is necessary if leaving it out breaks the match; with errata, the match of the corrected forms.
     corrected_forms = {e.form: e.corrected_latex for e in record.errata} or None

@@ -105,6 +105,41 @@ def cross_checks(derived, printed):
     out[13] += compare("(13) with (14), (15): at β_F = 0 the wheel rolls at V_F / r_e",
                        derived[13].forms["relation"][geometry.omega].xreplace({geometry.beta_F: 0}),
                        geometry.V_F / geometry.r_e, {geometry.V_F, geometry.r_e}, dom, seed=13)
+    # (18)-(22) as unit vectors and lengths.
+    h, i, p, q, a = (geometry.point(n) for n in "hipqa")
+    for n, (start, end), what in ((18, (h, i), "HI"), (19, (p, q), "PQ")):
+        d = sympy.Matrix([derived[n].forms[k] for k in ("lambda", "mu", "nu")])
+        free = d.free_symbols
+        out[n] += compare(f"({n}) the direction cosines of {what} are a unit vector", (d.T * d)[0], 1, free,
+                          derived[n].domains, seed=n)
+        out[n] += compare(f"({n}) reversed ends give the opposite direction",
+                          geometry.direction(end, start), -d, free, derived[n].domains, seed=n)
+        out[n] += compare(f"({n}) mirror rule: the own-frame direction cosines are even", mirror(d), d, free,
+                          derived[n].domains, seed=n)
+    ls = derived[20].forms["value"]
+    d19 = sympy.Matrix([derived[19].forms[k] for k in ("lambda", "mu", "nu")])
+    out[20] += compare("(20) with (19): Q = P + l_S (λ_S, μ_S, ν_S)", p + ls * d19, q, ls.free_symbols,
+                       derived[20].domains, seed=20)
+    out[20] += compare("(20) l_S does not depend on which end is first", geometry.distance(q, p), ls,
+                       ls.free_symbols, derived[20].domains, seed=20)
+    dl = derived[21].forms["value"]
+    out[21] += compare("(21) with (20): δ = 0 at the free length", dl.xreplace({geometry.l_s: geometry.l_s0}), 0,
+                       {geometry.l_s0}, derived[21].domains, seed=21)
+    out[21] += compare("(21) shortening the spring by 1 mm deflects it by 1 mm",
+                       dl.xreplace({geometry.l_s: geometry.l_s - sympy.Rational(1, 1000)}) - dl, sympy.Rational(1, 1000),
+                       dl.free_symbols, derived[21].domains, seed=21)
+    seat = sympy.Matrix([derived[22].forms["relation_x"][s] for s in p])
+    out[22] += compare("(22) |OP| = l_P", geometry.distance(sympy.zeros(3, 1), seat), sym("l_P"),
+                       seat.free_symbols, derived[22].domains, seed=22)
+    out[22] += compare("(22) P is on the line OA: OP × OA = 0", seat.cross(a), sympy.zeros(3, 1), seat.free_symbols,
+                       derived[22].domains, seed=22)
+    out[22] += compare("(22) at l_P = |OA| the seat is the ball joint A", seat.xreplace(
+        {sym("l_P"): geometry.distance(sympy.zeros(3, 1), a)}), a, seat.free_symbols, derived[22].domains, seed=22)
+    arm = frames.compose(frames.LOWER_ARM).T * sympy.Matrix([0, sym("l_L"), 0])
+    kernel_seat = geometry.spring_seat().xreplace(dict(zip(a, arm)))
+    out[22] += compare("(22) with (2): on an arm of length l_L along y_L, the seat is at l_P along y_L",
+                       frames.lower_arm_frame() * kernel_seat, sympy.Matrix([0, sym("l_P"), 0]),
+                       kernel_seat.free_symbols, {**derived[16].domains, **derived[22].domains}, seed=22)
     # (7) against the product of the printed (4) and the transpose of the printed (1).
     if 7 in printed and 4 in printed and 1 in printed:
         prod = printed[4]["expanded"] * printed[1]["expanded"].T

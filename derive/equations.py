@@ -27,6 +27,9 @@ class Derivation:
     quantity: str = ""  # symbol-table name of the scalar its "value" form computes (for the mirror rule)
     # form -> (the derived form with the paper's deliberate approximation, what is dropped)
     approximations: dict = field(default_factory=dict)
+    # symbol -> (its value, where the text defines it): substituted into the printed forms before they
+    # are compared (l_I of (18) is "the length of the tie rod", |HI|)
+    given: dict = field(default_factory=dict)
 
 
 def _frame(number, name, how, matrix, kernel):
@@ -81,6 +84,24 @@ def derivations() -> dict[int, Derivation]:
                    {"value": geometry.lower_arm_angle()}, ("lower_arm_angle",), _ARM_DOMAIN, quantity="theta_oa"),
         Derivation(17, "upper_arm_angle", "the tip B, from the pivot C, in the frame of (3) before its last rotation",
                    {"value": geometry.upper_arm_angle()}, ("upper_arm_angle",), _ARM_DOMAIN, quantity="theta_bc"),
+        Derivation(18, "tie_rod_direction", "the unit vector from H to I in the orthonormal xyz frame",
+                   dict(zip(("lambda", "mu", "nu"), geometry.tie_rod_direction())), ("tie_rod_direction",),
+                   _POINT_DOMAIN, given={sym("l_I"): (geometry.distance(geometry.point("h"), geometry.point("i")),
+                                                      "the text after (18): l_I is the length of the tie rod HI")}),
+        Derivation(19, "spring_direction", "the unit vector from P to Q in the orthonormal xyz frame",
+                   dict(zip(("lambda", "mu", "nu"), geometry.spring_direction())), ("spring_direction",),
+                   _POINT_DOMAIN, given={geometry.l_s: (geometry.spring_length(),
+                                                        "the text after (19) and (20): l_S is the length of PQ")}),
+        Derivation(20, "spring_length", "the Euclidean distance of P and Q in the orthonormal xyz frame",
+                   {"value": geometry.spring_length()}, ("spring_length",), _POINT_DOMAIN, quantity="l_s"),
+        Derivation(21, "spring_deflection", "free length minus length: compression positive",
+                   {"value": geometry.spring_deflection()}, ("spring_deflection",), _POINT_DOMAIN, definition=True,
+                   quantity="delta"),
+        Derivation(22, "spring_seat", "the point of the segment OA (O the origin) at the distance l_P from O",
+                   {f"relation_{c}": dict(zip(geometry.point("p"), geometry.spring_seat(_OA))) for c in "xyz"},
+                   ("spring_seat",), _POINT_DOMAIN,
+                   given={sym("l_L"): (_OA, "the text after (16): l_L is the length of the lower arm OA, "
+                                            "O the origin of xyz")}),
     ]
     return {d.number: d for d in items}
 
@@ -88,6 +109,18 @@ def derivations() -> dict[int, Derivation]:
 def _physical(limit):
     return Domain(-limit, limit)
 
+
+# Points of a front suspension in its own side's xyz frame (origin O, x forward, y outward, z up), metres:
+# tie-rod ends, spring ends, the lower ball joint; the spring 0.2-0.5 m long.
+_POINT_DOMAIN = {sym(name): Domain(lo, hi) for name, (lo, hi) in {
+    "x_h": (-0.2, -0.05), "y_h": (0.25, 0.4), "z_h": (-0.05, 0.15),
+    "x_i": (-0.25, -0.1), "y_i": (-0.1, 0.1), "z_i": (-0.05, 0.15),
+    "x_p": (-0.05, 0.05), "y_p": (0.1, 0.25), "z_p": (-0.05, 0.05),
+    "x_q": (-0.05, 0.05), "y_q": (0.0, 0.15), "z_q": (0.25, 0.45),
+    "x_a": (-0.05, 0.05), "y_a": (0.3, 0.45), "z_a": (-0.1, 0.1),
+    "l_P": (0.1, 0.3), "l_L": (0.3, 0.45), "l_s": (0.2, 0.5), "l_s0": (0.25, 0.6),
+}.items()}
+_OA = geometry.distance(sympy.zeros(3, 1), geometry.point("a"))
 
 # Where the printed single-argument forms of (8) are valid (the wheel heading within ±90° of x_R):
 # steer to ±57°, camber, roll and pitch to ±17°.

@@ -14,6 +14,18 @@ from derive.model import frames, geometry
 from derive.symbols import BY_NAME, sym
 
 
+# Point inputs: a kernel argument that is a point of the paper, passed as a (..., 3) array of its
+# xyz coordinates (own side's body frame, metres).  name -> (its three symbol-table components, what it is)
+# (A point's name may also be a scalar of the table: a of (12) is a length, a of spring_seat the point A.)
+POINTS = {
+    "a": (("x_a", "y_a", "z_a"), "lower ball joint A (outer end of the lower arm)"),
+    "h": (("x_h", "y_h", "z_h"), "tie-rod end H on the knuckle arm"),
+    "i": (("x_i", "y_i", "z_i"), "inner tie-rod end I (on the steering linkage)"),
+    "p": (("x_p", "y_p", "z_p"), "spring seat P on the lower arm (lower end of the shock absorber)"),
+    "q": (("x_q", "y_q", "z_q"), "upper end Q of the shock absorber, fixed in the body"),
+}
+
+
 @dataclass(frozen=True)
 class KernelSpec:
     name: str
@@ -25,10 +37,33 @@ class KernelSpec:
     out_unit: str
     out_doc: str
     input_notes: dict = None  # input name -> meaning, where the kernel's reading differs from the table's
+    points: tuple[str, ...] = ()  # the inputs that are points (POINTS), passed as (..., 3) arrays
+
+    @property
+    def components(self) -> tuple[str, ...]:
+        """The inputs with every point spelled out as its three coordinates: the scalars the
+        expression is a function of, in call order."""
+        return tuple(c for n in self.inputs for c in (POINTS[n][0] if n in self.points else (n,)))
 
     @property
     def symbols(self):
-        return tuple(sym(n) for n in self.inputs)
+        return tuple(sym(n) for n in self.components)
+
+    def width(self, name: str) -> int:
+        """Doubles per sample of input ``name``: 3 for a point, 1 for a scalar."""
+        return 3 if name in self.points else 1
+
+    def pack(self, values):
+        """Call arguments from one array per component (``components`` order): points stacked
+        along a last axis of length 3."""
+        import numpy
+
+        values, out = list(values), []
+        for n in self.inputs:
+            k = self.width(n)
+            out.append(numpy.stack(numpy.broadcast_arrays(*values[:k]), axis=-1) if k == 3 else values[0])
+            values = values[k:]
+        return out
 
     @property
     def has_side(self) -> bool:
@@ -46,6 +81,9 @@ class KernelSpec:
         return len(self.outputs)
 
     def input_doc(self, name: str) -> str:
+        if name in self.points:
+            comps, what = POINTS[name]
+            return f"{name}: (..., 3) {what}, ({', '.join(comps)}) in the xyz frame of its side [m]"
         s = BY_NAME[name]
         meaning = (self.input_notes or {}).get(name, s.meaning)
         return f"{name}: {meaning} [{s.unit}]"
@@ -55,6 +93,10 @@ class KernelSpec:
         extra = free - set(self.symbols)
         if extra:
             raise ValueError(f"kernel {self.name}: expression uses symbols not among its inputs: {sorted(map(str, extra))}")
+        unknown = [n for n in self.inputs if n not in (POINTS if n in self.points else BY_NAME)]
+        if unknown or not set(self.points) <= set(self.inputs):
+            raise ValueError(f"kernel {self.name}: inputs neither in the symbol table nor declared points: "
+                             f"{unknown or sorted(set(self.points) - set(self.inputs))}")
         if self.out_shape not in ((), (3,), (3, 3)):
             raise ValueError(f"kernel {self.name}: unsupported output shape {self.out_shape}")
         return self
@@ -128,5 +170,18 @@ SPECS = tuple(
         KernelSpec("front_slip_angle", (15,), "Front-wheel slip angle β_F = α_R - θ_W.",
                    ("alpha_R", "theta_W"), geometry.front_slip_angle(), (), "rad",
                    "β_F in radians: heading on the road minus the contact centre's direction of travel"),
+        KernelSpec("tie_rod_direction", (18,), "Direction cosines (λ_I, μ_I, ν_I) of the tie rod, positive from H to I.",
+                   ("h", "i"), geometry.tie_rod_direction(), (3,), "1",
+                   "(...,3) unit vector (I - H) / |I - H| in xyz; NaN where H and I coincide", points=("h", "i")),
+        KernelSpec("spring_direction", (19,), "Direction cosines (λ_S, μ_S, ν_S) of the shock absorber, positive from P to Q.",
+                   ("p", "q"), geometry.spring_direction(), (3,), "1",
+                   "(...,3) unit vector (Q - P) / |Q - P| in xyz; NaN where P and Q coincide", points=("p", "q")),
+        KernelSpec("spring_length", (20,), "Length l_S of the shock absorber (suspension spring) PQ.",
+                   ("p", "q"), geometry.spring_length(), (), "m", "l_S = |Q - P| in metres", points=("p", "q")),
+        KernelSpec("spring_deflection", (21,), "Deflection δ = l_S(0) - l_S of the suspension spring, compression positive.",
+                   ("l_s0", "l_s"), geometry.spring_deflection(), (), "m", "δ in metres, positive when compressed"),
+        KernelSpec("spring_seat", (22,), "Spring seat P on the lower arm: on OA at l_P from the pivot O, P = (l_P / l_L) A.",
+                   ("a", "l_P", "l_L"), geometry.spring_seat(), (3,), "m",
+                   "(...,3) coordinates of P in xyz (O is the origin; l_L = |OA|, the lower arm's length)", points=("a",)),
     )
 )

@@ -1303,3 +1303,161 @@ FW_CLONES void fw_front_slip_angle(size_t n, const double *restrict alpha_R, con
             out[i0 + j] = (double)ob[j];
     }
 }
+
+/* tie_rod_direction: eq. 18. */
+FW_CLONES void fw_tie_rod_direction(size_t n, const double *restrict h, const double *restrict i, double *restrict out)
+{
+    const int stream = fw_streaming(out, n, 3);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[3 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double x_h_ = (double)h[3 * (i0 + j) + 0];
+            const double y_h_ = (double)h[3 * (i0 + j) + 1];
+            const double z_h_ = (double)h[3 * (i0 + j) + 2];
+            const double x_i_ = (double)i[3 * (i0 + j) + 0];
+            const double y_i_ = (double)i[3 * (i0 + j) + 1];
+            const double z_i_ = (double)i[3 * (i0 + j) + 2];
+            const double t0 = -x_h_ + x_i_;
+            const double t1 = -y_h_ + y_i_;
+            const double t2 = -z_h_ + z_i_;
+            const double t3 = pow((t0*t0) + (t1*t1) + (t2*t2), (-1.0/2.0));
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(t0*t3);
+            ob[1 * FW_BLOCK + j] = (fw_out_t)(t1*t3);
+            ob[2 * FW_BLOCK + j] = (fw_out_t)(t2*t3);
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
+        double *restrict d = out + 3 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 6) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v0, 2));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v1, v2, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 3)
+            for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* spring_direction: eq. 19. */
+FW_CLONES void fw_spring_direction(size_t n, const double *restrict p, const double *restrict q, double *restrict out)
+{
+    const int stream = fw_streaming(out, n, 3);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[3 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double x_p_ = (double)p[3 * (i0 + j) + 0];
+            const double y_p_ = (double)p[3 * (i0 + j) + 1];
+            const double z_p_ = (double)p[3 * (i0 + j) + 2];
+            const double x_q_ = (double)q[3 * (i0 + j) + 0];
+            const double y_q_ = (double)q[3 * (i0 + j) + 1];
+            const double z_q_ = (double)q[3 * (i0 + j) + 2];
+            const double t0 = -x_p_ + x_q_;
+            const double t1 = -y_p_ + y_q_;
+            const double t2 = -z_p_ + z_q_;
+            const double t3 = pow((t0*t0) + (t1*t1) + (t2*t2), (-1.0/2.0));
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(t0*t3);
+            ob[1 * FW_BLOCK + j] = (fw_out_t)(t1*t3);
+            ob[2 * FW_BLOCK + j] = (fw_out_t)(t2*t3);
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
+        double *restrict d = out + 3 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 6) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v0, 2));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v1, v2, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 3)
+            for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* spring_length: eq. 20. */
+FW_CLONES void fw_spring_length(size_t n, const double *restrict p, const double *restrict q, double *restrict out)
+{
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double x_p_ = (double)p[3 * (i0 + j) + 0];
+            const double y_p_ = (double)p[3 * (i0 + j) + 1];
+            const double z_p_ = (double)p[3 * (i0 + j) + 2];
+            const double x_q_ = (double)q[3 * (i0 + j) + 0];
+            const double y_q_ = (double)q[3 * (i0 + j) + 1];
+            const double z_q_ = (double)q[3 * (i0 + j) + 2];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(sqrt(((-x_p_ + x_q_)*(-x_p_ + x_q_)) + ((-y_p_ + y_q_)*(-y_p_ + y_q_)) + ((-z_p_ + z_q_)*(-z_p_ + z_q_))));
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* spring_deflection: eq. 21. */
+FW_CLONES void fw_spring_deflection(size_t n, const double *restrict l_s0, const double *restrict l_s, double *restrict out)
+{
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double l_s0_ = (double)l_s0[i0 + j];
+            const double l_s_ = (double)l_s[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(l_s0_ - l_s_);
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* spring_seat: eq. 22. */
+FW_CLONES void fw_spring_seat(size_t n, const double *restrict a, const double *restrict l_P, const double *restrict l_L, double *restrict out)
+{
+    const int stream = fw_streaming(out, n, 3);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[3 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double x_a_ = (double)a[3 * (i0 + j) + 0];
+            const double y_a_ = (double)a[3 * (i0 + j) + 1];
+            const double z_a_ = (double)a[3 * (i0 + j) + 2];
+            const double l_P_ = (double)l_P[i0 + j];
+            const double l_L_ = (double)l_L[i0 + j];
+            const double t0 = l_P_/l_L_;
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(t0*x_a_);
+            ob[1 * FW_BLOCK + j] = (fw_out_t)(t0*y_a_);
+            ob[2 * FW_BLOCK + j] = (fw_out_t)(t0*z_a_);
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
+        double *restrict d = out + 3 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 6) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v0, 2));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v1, v2, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 3)
+            for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}

@@ -3,8 +3,9 @@
  * frontwheel kernels: standalone C99, no Python.  Irie & Ueda (1967).
  *
  * Every kernel evaluates n samples: inputs are n doubles each (SI units,
- * radians), the output n values of its shape stored one sample after the
- * other (a 3x3 matrix row-major, 9 doubles per sample).  Pointers must not
+ * radians), a point 3n (x, y, z of each sample in turn), the output n values
+ * of its shape stored one sample after the other (a 3x3 matrix row-major,
+ * 9 doubles per sample).  Pointers must not
  * overlap.  u is the side sign u(l, r): +1 left wheel, -1 right wheel; any
  * other value gives NaN.  NaN in gives NaN out.
  */
@@ -178,6 +179,42 @@ void fw_upper_arm_angle(size_t n, const double *restrict x_b, const double *rest
  *   out: β_F in radians: heading on the road minus the contact centre's direction of travel (1 per sample) [rad]
  */
 void fw_front_slip_angle(size_t n, const double *restrict alpha_R, const double *restrict theta_W, double *restrict out);
+
+/* tie_rod_direction: eq. 18.  Direction cosines (λ_I, μ_I, ν_I) of the tie rod, positive from H to I.
+ *   h: (..., 3) tie-rod end H on the knuckle arm, (x_h, y_h, z_h) in the xyz frame of its side [m]
+ *   i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+ *   out: (...,3) unit vector (I - H) / |I - H| in xyz; NaN where H and I coincide (3 per sample) [1]
+ */
+void fw_tie_rod_direction(size_t n, const double *restrict h, const double *restrict i, double *restrict out);
+
+/* spring_direction: eq. 19.  Direction cosines (λ_S, μ_S, ν_S) of the shock absorber, positive from P to Q.
+ *   p: (..., 3) spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side [m]
+ *   q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
+ *   out: (...,3) unit vector (Q - P) / |Q - P| in xyz; NaN where P and Q coincide (3 per sample) [1]
+ */
+void fw_spring_direction(size_t n, const double *restrict p, const double *restrict q, double *restrict out);
+
+/* spring_length: eq. 20.  Length l_S of the shock absorber (suspension spring) PQ.
+ *   p: (..., 3) spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side [m]
+ *   q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
+ *   out: l_S = |Q - P| in metres (1 per sample) [m]
+ */
+void fw_spring_length(size_t n, const double *restrict p, const double *restrict q, double *restrict out);
+
+/* spring_deflection: eq. 21.  Deflection δ = l_S(0) - l_S of the suspension spring, compression positive.
+ *   l_s0: Free (natural) length of the suspension spring (自然長 l_{s(0)}) (21). [m]
+ *   l_s: Length of the shock absorber PQ (suspension spring length, 懸架ばね長) (19), (20). [m]
+ *   out: δ in metres, positive when compressed (1 per sample) [m]
+ */
+void fw_spring_deflection(size_t n, const double *restrict l_s0, const double *restrict l_s, double *restrict out);
+
+/* spring_seat: eq. 22.  Spring seat P on the lower arm: on OA at l_P from the pivot O, P = (l_P / l_L) A.
+ *   a: (..., 3) lower ball joint A (outer end of the lower arm), (x_a, y_a, z_a) in the xyz frame of its side [m]
+ *   l_P: Length OP from the lower-arm pivot O to the spring seat P; x_p/x_a = l_P/l_L (22). [m]
+ *   l_L: Length of the lower arm OA (16). [m]
+ *   out: (...,3) coordinates of P in xyz (O is the origin; l_L = |OA|, the lower arm's length) (3 per sample) [m]
+ */
+void fw_spring_seat(size_t n, const double *restrict a, const double *restrict l_P, const double *restrict l_L, double *restrict out);
 
 #ifdef __cplusplus
 }

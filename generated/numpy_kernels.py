@@ -2,12 +2,12 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "lower_arm_angle", "upper_arm_angle", "front_slip_angle"]
+__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "lower_arm_angle", "upper_arm_angle", "front_slip_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat"]
 
 
 def road_frame(psi, phi, u, out=None):
     "Body -> road frame (m_R): pitch φ about y, then roll ψ about x_R.\n\nIrie & Ueda (1967), equation (1); audit verdict: verified.\n\nParameters\n----------\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3,3) matrix mapping body coordinates (x, y, z) to the frame's coordinates x_R y_R z_R [1]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians."
-    psi, phi, u = (numpy.asarray(a, dtype=numpy.float64) for a in (psi, phi, u))
+    psi, phi, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (psi, phi, u))
     shape = numpy.broadcast_shapes(psi.shape, phi.shape, u.shape, )
     if out is None:
         out = numpy.empty(shape + (3, 3))
@@ -32,7 +32,7 @@ def road_frame(psi, phi, u, out=None):
 
 def lower_arm_frame(theta_L, phi_L, theta_oa, out=None):
     "Body -> lower-arm frame (m_L): θ_L about z, φ_L about y'_L, θ_oa about x_L.\n\nIrie & Ueda (1967), equation (2); audit verdict: verified.\n\nParameters\n----------\ntheta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\nphi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\ntheta_oa: Third Euler angle of the lower-arm frame: the angle between the lower arm OA and the x_L y'_L plane, a rotation about x_L (negative for the left, positive for the right wheel system) (2); computed by (16). [rad]\n\nReturns\n-------\n(...,3,3) matrix mapping body coordinates (x, y, z) to the frame's coordinates x_L y_L z_L [1]\nNaN in gives NaN out.  Angles in radians."
-    theta_L, phi_L, theta_oa = (numpy.asarray(a, dtype=numpy.float64) for a in (theta_L, phi_L, theta_oa))
+    theta_L, phi_L, theta_oa = (numpy.asarray(_x, dtype=numpy.float64) for _x in (theta_L, phi_L, theta_oa))
     shape = numpy.broadcast_shapes(theta_L.shape, phi_L.shape, theta_oa.shape, )
     if out is None:
         out = numpy.empty(shape + (3, 3))
@@ -59,7 +59,7 @@ def lower_arm_frame(theta_L, phi_L, theta_oa, out=None):
 
 def upper_arm_frame(theta_U, phi_U, theta_bc, out=None):
     "Body -> upper-arm frame (m_U): θ_U about z, φ_U about y'_U, θ_bc about x_U.\n\nIrie & Ueda (1967), equation (3); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\ntheta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\nphi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\ntheta_bc: Angle between the upper arm BC and the x_U y'_U plane (analogue of θ_oa): third Euler angle of the upper-arm frame (3); computed by (17). [rad]\n\nReturns\n-------\n(...,3,3) matrix mapping body coordinates (x, y, z) to the frame's coordinates x_U y_U z_U [1]\nNaN in gives NaN out.  Angles in radians."
-    theta_U, phi_U, theta_bc = (numpy.asarray(a, dtype=numpy.float64) for a in (theta_U, phi_U, theta_bc))
+    theta_U, phi_U, theta_bc = (numpy.asarray(_x, dtype=numpy.float64) for _x in (theta_U, phi_U, theta_bc))
     shape = numpy.broadcast_shapes(theta_U.shape, phi_U.shape, theta_bc.shape, )
     if out is None:
         out = numpy.empty(shape + (3, 3))
@@ -86,7 +86,7 @@ def upper_arm_frame(theta_U, phi_U, theta_bc, out=None):
 
 def wheel_frame(alpha, sigma, u, out=None):
     "Body -> wheel frame (m_r): steer α about z, then camber σ about x_r.\n\nIrie & Ueda (1967), equation (4); audit verdict: verified.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nsigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3,3) matrix mapping body coordinates (x, y, z) to the frame's coordinates x_r y_r z_r [1]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians."
-    alpha, sigma, u = (numpy.asarray(a, dtype=numpy.float64) for a in (alpha, sigma, u))
+    alpha, sigma, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (alpha, sigma, u))
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, u.shape, )
     if out is None:
         out = numpy.empty(shape + (3, 3))
@@ -111,7 +111,7 @@ def wheel_frame(alpha, sigma, u, out=None):
 
 def kingpin_theta_K(gamma, lam, out=None):
     "Kingpin angle θ_K about y_K from caster γ and inclination λ: tan θ_K = tan γ cos λ.\n\nIrie & Ueda (1967), equation (5); audit verdict: verified.\n\nParameters\n----------\ngamma: Caster angle (キャスタ角) of the king-pin; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]\nlam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]\n\nReturns\n-------\nθ_K in radians, atan2(sin γ cos λ, cos γ) (the two-argument form of (5), |γ| < 90°) [rad]\nNaN in gives NaN out.  Angles in radians."
-    gamma, lam = (numpy.asarray(a, dtype=numpy.float64) for a in (gamma, lam))
+    gamma, lam = (numpy.asarray(_x, dtype=numpy.float64) for _x in (gamma, lam))
     shape = numpy.broadcast_shapes(gamma.shape, lam.shape, )
     if out is None:
         out = numpy.empty(shape + ())
@@ -125,7 +125,7 @@ def kingpin_theta_K(gamma, lam, out=None):
 
 def kingpin_frame(lam, theta_K, out=None):
     "Body -> kingpin frame (m_K): λ about x, then θ_K about y_K.\n\nIrie & Ueda (1967), equation (6); audit verdict: verified.\n\nParameters\n----------\nlam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]\ntheta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]\n\nReturns\n-------\n(...,3,3) matrix mapping body coordinates (x, y, z) to the frame's coordinates x_K y_K z_K [1]\nNaN in gives NaN out.  Angles in radians."
-    lam, theta_K = (numpy.asarray(a, dtype=numpy.float64) for a in (lam, theta_K))
+    lam, theta_K = (numpy.asarray(_x, dtype=numpy.float64) for _x in (lam, theta_K))
     shape = numpy.broadcast_shapes(lam.shape, theta_K.shape, )
     if out is None:
         out = numpy.empty(shape + (3, 3))
@@ -147,7 +147,7 @@ def kingpin_frame(lam, theta_K, out=None):
 
 def wheel_from_road(alpha, sigma, psi, phi, u, out=None):
     'Road -> wheel frame, (m_r)(m_R)^-1 = (m_r)(m_R)^T.\n\nIrie & Ueda (1967), equation (7); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nsigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3,3) matrix mapping road coordinates (x_R, y_R, z_R) to wheel coordinates (x_r, y_r, z_r) [1]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.'
-    alpha, sigma, psi, phi, u = (numpy.asarray(a, dtype=numpy.float64) for a in (alpha, sigma, psi, phi, u))
+    alpha, sigma, psi, phi, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (alpha, sigma, psi, phi, u))
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, u.shape, )
     if out is None:
         out = numpy.empty(shape + (3, 3))
@@ -184,7 +184,7 @@ def wheel_from_road(alpha, sigma, psi, phi, u, out=None):
 
 def ground_steer_angle(alpha, sigma, psi, phi, u, out=None):
     "Ground steer angle α_R: the wheel's heading on the road, left positive on both wheels.\n\nIrie & Ueda (1967), equation (8); audit verdict: verified.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nsigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nα_R in radians, the heading of the wheel plane's trace on the road plane from x_R, left positive (like α) [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians."
-    alpha, sigma, psi, phi, u = (numpy.asarray(a, dtype=numpy.float64) for a in (alpha, sigma, psi, phi, u))
+    alpha, sigma, psi, phi, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (alpha, sigma, psi, phi, u))
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, u.shape, )
     if out is None:
         out = numpy.empty(shape + ())
@@ -204,7 +204,7 @@ def ground_steer_angle(alpha, sigma, psi, phi, u, out=None):
 
 def ground_camber(alpha, sigma, psi, phi, u, out=None):
     "Ground camber σ_R: the spindle's inclination to the road plane, top outward positive.\n\nIrie & Ueda (1967), equation (9); audit verdict: verified.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nsigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nσ_R in radians, against the road plane (σ is against the body); top outward positive on both wheels [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians."
-    alpha, sigma, psi, phi, u = (numpy.asarray(a, dtype=numpy.float64) for a in (alpha, sigma, psi, phi, u))
+    alpha, sigma, psi, phi, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (alpha, sigma, psi, phi, u))
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, u.shape, )
     if out is None:
         out = numpy.empty(shape + ())
@@ -226,7 +226,7 @@ def ground_camber(alpha, sigma, psi, phi, u, out=None):
 
 def spindle_direction_kingpin(eps, alpha_K, u, out=None):
     'Unit wheel spindle J→K in the kingpin frame: (-u sin ε sin α_K, sin ε cos α_K, -cos ε).\n\nIrie & Ueda (1967), equation (10); audit verdict: verified.\n\nParameters\n----------\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\nalpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3) direction cosines (λ, μ, ν) of the spindle in x_K y_K z_K [1]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.'
-    eps, alpha_K, u = (numpy.asarray(a, dtype=numpy.float64) for a in (eps, alpha_K, u))
+    eps, alpha_K, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (eps, alpha_K, u))
     shape = numpy.broadcast_shapes(eps.shape, alpha_K.shape, u.shape, )
     if out is None:
         out = numpy.empty(shape + (3,))
@@ -244,7 +244,7 @@ def spindle_direction_kingpin(eps, alpha_K, u, out=None):
 
 def kingpin_rotation_angle(alpha, lam, theta_K, eps, u, out=None):
     "Kingpin rotation angle α_K that gives the steer angle α (wheel plane normal to the spindle (10)).\n\nIrie & Ueda (1967), equation (11); audit verdict: erratum.\n\nParameters\n----------\nalpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\nlam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]\ntheta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nα_K in radians, left positive like α; NaN where no rotation about the kingpin reaches α [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians."
-    alpha, lam, theta_K, eps, u = (numpy.asarray(a, dtype=numpy.float64) for a in (alpha, lam, theta_K, eps, u))
+    alpha, lam, theta_K, eps, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (alpha, lam, theta_K, eps, u))
     shape = numpy.broadcast_shapes(alpha.shape, lam.shape, theta_K.shape, eps.shape, u.shape, )
     if out is None:
         out = numpy.empty(shape + ())
@@ -265,7 +265,7 @@ def kingpin_rotation_angle(alpha, lam, theta_K, eps, u, out=None):
 
 def contact_travel_angle(V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u, out=None):
     "Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.\n\nIrie & Ueda (1967), equation (12); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\nV: Travelling speed of the body centre of gravity (Fig. 14, text before (12)). [m/s]\nbeta: Side-slip angle of the body at its centre of gravity (Fig. 14, text before (12)). [rad]\nyaw_rate: Yawing angular velocity of the body (車体ヨーイング θ̇), Fig. 14, (12), (14). [rad/s]\na: Fore-and-aft distance between the body centre of gravity and the front-wheel-system origin (lower-arm pivot O) (text before (12)). [m]\nc: Lateral distance between the body centre of gravity and the front-wheel-system origin O (text before (12)). [m]\nx_e: x coordinate (xyz frame of the wheel system) of the tyre contact centre: E' of (30) with the tyre deformed, E without [m]\ny_e: y coordinate (xyz frame, outward) of the tyre contact centre: E' of (30), or E [m]\npsi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nθ_W in radians (exact: with the second-order yaw term (12) drops) [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians."
-    V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u = (numpy.asarray(a, dtype=numpy.float64) for a in (V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u))
+    V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u))
     shape = numpy.broadcast_shapes(V.shape, beta.shape, yaw_rate.shape, a.shape, c.shape, x_e.shape, y_e.shape, psi.shape, phi.shape, u.shape, )
     if out is None:
         out = numpy.empty(shape + ())
@@ -284,7 +284,7 @@ def contact_travel_angle(V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u, out=Non
 
 def wheel_spin_rate(V_F, beta_F, r_e, out=None):
     'Wheel spin rate ω for rolling without slip: ω r_e = V_F cos β_F (corrected (13)).\n\nIrie & Ueda (1967), equation (13); audit verdict: erratum.\n\nParameters\n----------\nV_F: Speed at the tyre contact centre (13), given by (14). [m/s]\nbeta_F: Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]\nr_e: Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29). [m]\n\nReturns\n-------\nω in rad/s; the printed (13), ω r_e cos β_F = V_F, is an erratum (see the audit) [rad/s]\nNaN in gives NaN out.  Angles in radians.'
-    V_F, beta_F, r_e = (numpy.asarray(a, dtype=numpy.float64) for a in (V_F, beta_F, r_e))
+    V_F, beta_F, r_e = (numpy.asarray(_x, dtype=numpy.float64) for _x in (V_F, beta_F, r_e))
     shape = numpy.broadcast_shapes(V_F.shape, beta_F.shape, r_e.shape, )
     if out is None:
         out = numpy.empty(shape + ())
@@ -297,7 +297,7 @@ def wheel_spin_rate(V_F, beta_F, r_e, out=None):
 
 def contact_speed(V, beta, yaw_rate, c, y_e, phi, theta_W, u, out=None):
     "Speed V_F of the contact centre: its longitudinal velocity times sec θ_W.\n\nIrie & Ueda (1967), equation (14); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\nV: Travelling speed of the body centre of gravity (Fig. 14, text before (12)). [m/s]\nbeta: Side-slip angle of the body at its centre of gravity (Fig. 14, text before (12)). [rad]\nyaw_rate: Yawing angular velocity of the body (車体ヨーイング θ̇), Fig. 14, (12), (14). [rad/s]\nc: Lateral distance between the body centre of gravity and the front-wheel-system origin O (text before (12)). [m]\ny_e: y coordinate (xyz frame, outward) of the tyre contact centre: E' of (30), or E [m]\nphi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\ntheta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\nV_F in m/s [m/s]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians."
-    V, beta, yaw_rate, c, y_e, phi, theta_W, u = (numpy.asarray(a, dtype=numpy.float64) for a in (V, beta, yaw_rate, c, y_e, phi, theta_W, u))
+    V, beta, yaw_rate, c, y_e, phi, theta_W, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (V, beta, yaw_rate, c, y_e, phi, theta_W, u))
     shape = numpy.broadcast_shapes(V.shape, beta.shape, yaw_rate.shape, c.shape, y_e.shape, phi.shape, theta_W.shape, u.shape, )
     if out is None:
         out = numpy.empty(shape + ())
@@ -315,7 +315,7 @@ def contact_speed(V, beta, yaw_rate, c, y_e, phi, theta_W, u, out=None):
 
 def lower_arm_angle(x_a, y_a, z_a, theta_L, phi_L, l_L, out=None):
     "Lower arm's angle θ_oa to the x_L y'_L plane, from its ball joint A.\n\nIrie & Ueda (1967), equation (16); audit verdict: verified.\n\nParameters\n----------\nx_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]\ny_a: y coordinate of the lower ball joint A (16). [m]\nz_a: z coordinate of the lower ball joint A (16). [m]\ntheta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\nphi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\nl_L: Length of the lower arm OA (16). [m]\n\nReturns\n-------\nθ_oa in radians (the third angle of (2)); NaN where |A's offset| exceeds l_L [rad]\nNaN in gives NaN out.  Angles in radians."
-    x_a, y_a, z_a, theta_L, phi_L, l_L = (numpy.asarray(a, dtype=numpy.float64) for a in (x_a, y_a, z_a, theta_L, phi_L, l_L))
+    x_a, y_a, z_a, theta_L, phi_L, l_L = (numpy.asarray(_x, dtype=numpy.float64) for _x in (x_a, y_a, z_a, theta_L, phi_L, l_L))
     shape = numpy.broadcast_shapes(x_a.shape, y_a.shape, z_a.shape, theta_L.shape, phi_L.shape, l_L.shape, )
     if out is None:
         out = numpy.empty(shape + ())
@@ -329,7 +329,7 @@ def lower_arm_angle(x_a, y_a, z_a, theta_L, phi_L, l_L, out=None):
 
 def upper_arm_angle(x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U, out=None):
     "Upper arm's angle θ_bc to the x_U y'_U plane, from its ball joint B and pivot C.\n\nIrie & Ueda (1967), equation (17); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\nx_b: x coordinate of the outer end B of the upper arm (upper ball joint, upper end of the king-pin) (17). [m]\ny_b: y coordinate of the upper ball joint B (17). [m]\nz_b: z coordinate of the upper ball joint B (17). [m]\nx_c: x coordinate of the rotation centre C (pivot) of the upper arm (17). [m]\ny_c: y coordinate of the upper-arm pivot C (17). [m]\nz_c: z coordinate of the upper-arm pivot C (17). [m]\ntheta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\nphi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\nl_U: Length of the upper arm BC (17), (62). [m]\n\nReturns\n-------\nθ_bc in radians (the third angle of (3)); NaN where the offset exceeds l_U [rad]\nNaN in gives NaN out.  Angles in radians."
-    x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U = (numpy.asarray(a, dtype=numpy.float64) for a in (x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U))
+    x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U = (numpy.asarray(_x, dtype=numpy.float64) for _x in (x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U))
     shape = numpy.broadcast_shapes(x_b.shape, y_b.shape, z_b.shape, x_c.shape, y_c.shape, z_c.shape, theta_U.shape, phi_U.shape, l_U.shape, )
     if out is None:
         out = numpy.empty(shape + ())
@@ -343,7 +343,7 @@ def upper_arm_angle(x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U, out=None)
 
 def front_slip_angle(alpha_R, theta_W, out=None):
     "Front-wheel slip angle β_F = α_R - θ_W.\n\nIrie & Ueda (1967), equation (15); audit verdict: definition.\n\nParameters\n----------\nalpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]\ntheta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]\n\nReturns\n-------\nβ_F in radians: heading on the road minus the contact centre's direction of travel [rad]\nNaN in gives NaN out.  Angles in radians."
-    alpha_R, theta_W = (numpy.asarray(a, dtype=numpy.float64) for a in (alpha_R, theta_W))
+    alpha_R, theta_W = (numpy.asarray(_x, dtype=numpy.float64) for _x in (alpha_R, theta_W))
     shape = numpy.broadcast_shapes(alpha_R.shape, theta_W.shape, )
     if out is None:
         out = numpy.empty(shape + ())
@@ -351,3 +351,113 @@ def front_slip_angle(alpha_R, theta_W, out=None):
         raise ValueError(f"front_slip_angle: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
     out[...] = alpha_R - theta_W
     return out[()]
+
+
+def tie_rod_direction(h, i, out=None):
+    'Direction cosines (λ_I, μ_I, ν_I) of the tie rod, positive from H to I.\n\nIrie & Ueda (1967), equation (18); audit verdict: verified.\n\nParameters\n----------\nh: (..., 3) tie-rod end H on the knuckle arm, (x_h, y_h, z_h) in the xyz frame of its side [m]\ni: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n\nReturns\n-------\n(...,3) unit vector (I - H) / |I - H| in xyz; NaN where H and I coincide [1]\nNaN in gives NaN out.  Angles in radians.'
+    h, i = (numpy.asarray(_x, dtype=numpy.float64) for _x in (h, i))
+    if h.shape[-1:] != (3,):
+        raise ValueError(f"tie_rod_direction: h must be a point, an array of shape (..., 3), got shape {h.shape}")
+    if i.shape[-1:] != (3,):
+        raise ValueError(f"tie_rod_direction: i must be a point, an array of shape (..., 3), got shape {i.shape}")
+    shape = numpy.broadcast_shapes(h.shape[:-1], i.shape[:-1], )
+    if out is None:
+        out = numpy.empty(shape + (3,))
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
+        raise ValueError(f"tie_rod_direction: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    x_h = h[..., 0]
+    y_h = h[..., 1]
+    z_h = h[..., 2]
+    x_i = i[..., 0]
+    y_i = i[..., 1]
+    z_i = i[..., 2]
+    t0 = -x_h + x_i
+    t1 = -y_h + y_i
+    t2 = -z_h + z_i
+    t3 = 1.0/numpy.sqrt(t0**2.0 + t1**2.0 + t2**2.0)
+    out[..., 0] = t0*t3
+    out[..., 1] = t1*t3
+    out[..., 2] = t2*t3
+    return out
+
+
+def spring_direction(p, q, out=None):
+    'Direction cosines (λ_S, μ_S, ν_S) of the shock absorber, positive from P to Q.\n\nIrie & Ueda (1967), equation (19); audit verdict: verified.\n\nParameters\n----------\np: (..., 3) spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side [m]\nq: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]\n\nReturns\n-------\n(...,3) unit vector (Q - P) / |Q - P| in xyz; NaN where P and Q coincide [1]\nNaN in gives NaN out.  Angles in radians.'
+    p, q = (numpy.asarray(_x, dtype=numpy.float64) for _x in (p, q))
+    if p.shape[-1:] != (3,):
+        raise ValueError(f"spring_direction: p must be a point, an array of shape (..., 3), got shape {p.shape}")
+    if q.shape[-1:] != (3,):
+        raise ValueError(f"spring_direction: q must be a point, an array of shape (..., 3), got shape {q.shape}")
+    shape = numpy.broadcast_shapes(p.shape[:-1], q.shape[:-1], )
+    if out is None:
+        out = numpy.empty(shape + (3,))
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
+        raise ValueError(f"spring_direction: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    x_p = p[..., 0]
+    y_p = p[..., 1]
+    z_p = p[..., 2]
+    x_q = q[..., 0]
+    y_q = q[..., 1]
+    z_q = q[..., 2]
+    t0 = -x_p + x_q
+    t1 = -y_p + y_q
+    t2 = -z_p + z_q
+    t3 = 1.0/numpy.sqrt(t0**2.0 + t1**2.0 + t2**2.0)
+    out[..., 0] = t0*t3
+    out[..., 1] = t1*t3
+    out[..., 2] = t2*t3
+    return out
+
+
+def spring_length(p, q, out=None):
+    'Length l_S of the shock absorber (suspension spring) PQ.\n\nIrie & Ueda (1967), equation (20); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\np: (..., 3) spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side [m]\nq: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]\n\nReturns\n-------\nl_S = |Q - P| in metres [m]\nNaN in gives NaN out.  Angles in radians.'
+    p, q = (numpy.asarray(_x, dtype=numpy.float64) for _x in (p, q))
+    if p.shape[-1:] != (3,):
+        raise ValueError(f"spring_length: p must be a point, an array of shape (..., 3), got shape {p.shape}")
+    if q.shape[-1:] != (3,):
+        raise ValueError(f"spring_length: q must be a point, an array of shape (..., 3), got shape {q.shape}")
+    shape = numpy.broadcast_shapes(p.shape[:-1], q.shape[:-1], )
+    if out is None:
+        out = numpy.empty(shape + ())
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
+        raise ValueError(f"spring_length: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    x_p = p[..., 0]
+    y_p = p[..., 1]
+    z_p = p[..., 2]
+    x_q = q[..., 0]
+    y_q = q[..., 1]
+    z_q = q[..., 2]
+    out[...] = numpy.sqrt((-x_p + x_q)**2.0 + (-y_p + y_q)**2.0 + (-z_p + z_q)**2.0)
+    return out[()]
+
+
+def spring_deflection(l_s0, l_s, out=None):
+    'Deflection δ = l_S(0) - l_S of the suspension spring, compression positive.\n\nIrie & Ueda (1967), equation (21); audit verdict: definition.\n\nParameters\n----------\nl_s0: Free (natural) length of the suspension spring (自然長 l_{s(0)}) (21). [m]\nl_s: Length of the shock absorber PQ (suspension spring length, 懸架ばね長) (19), (20). [m]\n\nReturns\n-------\nδ in metres, positive when compressed [m]\nNaN in gives NaN out.  Angles in radians.'
+    l_s0, l_s = (numpy.asarray(_x, dtype=numpy.float64) for _x in (l_s0, l_s))
+    shape = numpy.broadcast_shapes(l_s0.shape, l_s.shape, )
+    if out is None:
+        out = numpy.empty(shape + ())
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
+        raise ValueError(f"spring_deflection: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out[...] = -l_s + l_s0
+    return out[()]
+
+
+def spring_seat(a, l_P, l_L, out=None):
+    "Spring seat P on the lower arm: on OA at l_P from the pivot O, P = (l_P / l_L) A.\n\nIrie & Ueda (1967), equation (22); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\na: (..., 3) lower ball joint A (outer end of the lower arm), (x_a, y_a, z_a) in the xyz frame of its side [m]\nl_P: Length OP from the lower-arm pivot O to the spring seat P; x_p/x_a = l_P/l_L (22). [m]\nl_L: Length of the lower arm OA (16). [m]\n\nReturns\n-------\n(...,3) coordinates of P in xyz (O is the origin; l_L = |OA|, the lower arm's length) [m]\nNaN in gives NaN out.  Angles in radians."
+    a, l_P, l_L = (numpy.asarray(_x, dtype=numpy.float64) for _x in (a, l_P, l_L))
+    if a.shape[-1:] != (3,):
+        raise ValueError(f"spring_seat: a must be a point, an array of shape (..., 3), got shape {a.shape}")
+    shape = numpy.broadcast_shapes(a.shape[:-1], l_P.shape, l_L.shape, )
+    if out is None:
+        out = numpy.empty(shape + (3,))
+    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
+        raise ValueError(f"spring_seat: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    x_a = a[..., 0]
+    y_a = a[..., 1]
+    z_a = a[..., 2]
+    t0 = l_P/l_L
+    out[..., 0] = t0*x_a
+    out[..., 1] = t0*y_a
+    out[..., 2] = t0*z_a
+    return out

@@ -8,7 +8,8 @@ from derive.compare import passed
 EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verified", 5: "verified",
             6: "verified", 7: "verified-after-ocr-fix", 8: "verified", 9: "verified", 10: "verified", 11: "erratum",
             12: "verified-after-ocr-fix", 13: "erratum", 14: "verified-after-ocr-fix", 15: "definition",
-            16: "verified", 17: "verified-after-ocr-fix"}
+            16: "verified", 17: "verified-after-ocr-fix", 18: "verified", 19: "verified", 20: "verified-after-ocr-fix",
+            21: "definition", 22: "verified-after-ocr-fix"}
 FIELDS = {"number", "verdict", "ocr_fixes", "printed_latex", "derived_latex", "evidence"}
 
 
@@ -117,3 +118,51 @@ def test_11_gamma_K_is_an_erratum_and_the_radical_an_ocr_fix(audit_records):
     assert "corrected" in fix["without_it"]  # necessary for the corrected forms to match, not only the printed
     fails = {e["check"] for e in r["evidence"] if e["result"] == "fail"}
     assert fails == {"(11) printed value = derived", "(11) printed Gamma_K = derived"}
+
+
+def test_a_reversed_tie_rod_is_caught():
+    """(18) with H and I swapped in one direction cosine is no longer verified."""
+    from dataclasses import replace
+
+    from derive.audit import audit_record, canonical_names
+    from derive.equations import derivations
+    from derive.paper import OcrFix, all_records
+
+    rec = next(r for r in all_records() if r.number == 18)
+    sabotage = OcrFix(name="sabotage", category="glyph", old="y_i - y_h", new="y_h - y_i", count=1, reason="test")
+    entry = audit_record(replace(rec, fixes=(sabotage,)), derivations()[18], canonical_names(), {})
+    assert entry["verdict"] == "undetermined"
+    assert {e["check"] for e in entry["evidence"] if e["result"] == "fail"} == {"(18) printed mu = derived"}
+
+
+@pytest.mark.parametrize("number", [18, 19, 22])
+def test_what_the_text_gives_is_needed_and_shown(audit_records, number):
+    """The lengths l_I, l_S, l_L the printed forms divide by are given by the text; without them
+    the printed forms cannot be compared with the points' coordinates."""
+    from dataclasses import replace
+
+    from derive.audit import audit_record, canonical_names
+    from derive.equations import derivations
+    from derive.paper import all_records
+
+    r = next(r for r in audit_records if r["number"] == number)
+    assert r["given"] and all(g["where"].startswith("the text") for g in r["given"])
+    d = derivations()[number]
+    rec = next(r for r in all_records() if r.number == number)
+    assert audit_record(rec, replace(d, given={}), canonical_names(), {})["verdict"] == "undetermined"
+
+
+def test_22_is_three_relations_from_one_chained_equality(audit_records):
+    r = next(r for r in audit_records if r["number"] == 22)
+    assert r["printed_latex"] == {f"relation_{c}": rf"\frac{{{c}_p}}{{{c}_a}} = \frac{{l_P}}{{l_L}}" for c in "xyz"}
+    assert {f["name"] for f in r["ocr_fixes"]} == {"seat-distance-l_P", "arm-length-l_L"}
+
+
+def test_audit_md_shows_errata_approximations_and_givens():
+    from derive.emit import GENERATED
+
+    text = (GENERATED / "AUDIT.md").read_text(encoding="utf-8")
+    assert text.count("Erratum in the printed") == 2  # (11) Γ_K and (13)
+    assert r"\omega r_e = V_F \cos \beta_F" in text
+    assert text.count("Deliberate approximation in the printed") == 1  # (12)
+    assert text.count("Given by the text") == 3  # (18), (19), (22)

@@ -20,6 +20,13 @@ def have_cc():
     return shutil.which(CC) is not None
 
 
+def call_args(spec, n):
+    """The same n samples for the C program and the ufunc: one array per input, a point (n, 3)."""
+    comps = [np.array([1.0, -1.0, 1.0, -1.0, 1.0][:n]) if name == "u" else np.array([0.1 * (k + 1) * (i - 2) + 0.05 for i in range(n)])
+             for k, name in enumerate(spec.components)]
+    return spec.pack(comps)
+
+
 @pytest.fixture(scope="module")
 def program(tmp_path_factory):
     if not have_cc():
@@ -29,9 +36,9 @@ def program(tmp_path_factory):
     lines = ['#include <stdio.h>', '#include "frontwheel_kernels.h"', "int main(void) {"]
     for spec in SPECS:
         lines.append("  {")
-        for k, name in enumerate(spec.inputs):
-            vals = ["1.0", "-1.0", "1.0", "-1.0", "1.0"] if name == "u" else [repr(0.1 * (k + 1) * (i - 2) + 0.05) for i in range(n)]
-            lines.append(f"    const double {name}[{n}] = {{{', '.join(vals)}}};")
+        for name, arr in zip(spec.inputs, call_args(spec, n)):
+            vals = [repr(float(v)) for v in arr.reshape(-1)]
+            lines.append(f"    const double {name}[{arr.size}] = {{{', '.join(vals)}}};")
         lines.append(f"    double out[{n * spec.n_out}];")
         lines.append(f"    fw_{spec.name}({n}, {', '.join(spec.inputs)}, out);")
         lines.append(f'    for (int i = 0; i < {n * spec.n_out}; ++i) printf("%a\\n", out[i]);')
@@ -50,8 +57,7 @@ def test_c_program_matches_the_ufuncs(program):
     n, values = program
     pos = 0
     for spec in SPECS:
-        args = [np.array([1.0, -1.0, 1.0, -1.0, 1.0]) if name == "u" else np.array([0.1 * (k + 1) * (i - 2) + 0.05 for i in range(n)])
-                for k, name in enumerate(spec.inputs)]
+        args = call_args(spec, n)
         with np.errstate(invalid="ignore", divide="ignore"):  # out-of-domain samples are NaN in both
             expect = getattr(frontwheel, spec.name)(*args).reshape(-1)
         got = np.array(values[pos:pos + expect.size])

@@ -118,3 +118,66 @@ def test_arm_angles_give_back_the_frame_angle():
     # a tip farther from the x y' plane than the arm is long has no angle: NaN
     with pytest.warns(RuntimeWarning):
         assert np.isnan(fw.lower_arm_angle(0.0, 0.1, -0.5, 0.0, 0.0, 0.4))
+
+
+# --- (18)-(22): tie rod and spring -------------------------------------------------------------
+
+import frontwheel.numpy as fwn  # noqa: E402
+
+BOTH = pytest.mark.parametrize("mod", [fw, fwn], ids=["compiled", "numpy"])
+
+
+@BOTH
+def test_direction_cosines_point_from_the_first_end_to_the_second(mod):
+    h, i = np.array([0.1, 0.3, 0.0]), np.array([0.1 + 0.03, 0.3 - 0.04, 0.0])  # I is 5 cm from H
+    np.testing.assert_allclose(mod.tie_rod_direction(h, i), [0.6, -0.8, 0.0], rtol=0, atol=1e-15)
+    p, q = np.array([0.0, 0.2, 0.0]), np.array([0.0, 0.2, 0.35])  # Q straight above P
+    np.testing.assert_allclose(mod.spring_direction(p, q), [0.0, 0.0, 1.0], rtol=0, atol=1e-15)
+    assert mod.spring_length(p, q) == pytest.approx(0.35, abs=1e-16)
+    assert mod.spring_length(q, p) == mod.spring_length(p, q)
+
+
+@BOTH
+def test_spring_deflection_is_positive_in_compression(mod):
+    assert mod.spring_deflection(0.40, 0.35) == pytest.approx(0.05, abs=1e-16)
+    assert mod.spring_deflection(0.40, 0.45) == pytest.approx(-0.05, abs=1e-16)
+    assert mod.spring_deflection(0.40, 0.40) == 0.0
+
+
+@BOTH
+def test_spring_seat_is_on_OA_at_l_P(mod):
+    a = np.array([0.02, 0.36, -0.15])
+    l_L = np.linalg.norm(a)
+    p = mod.spring_seat(a, 0.5 * l_L, l_L)
+    np.testing.assert_allclose(p, a / 2, rtol=0, atol=1e-16)
+    np.testing.assert_allclose(mod.spring_seat(a, l_L, l_L), a, rtol=0, atol=1e-16)
+    assert np.linalg.norm(mod.spring_seat(a, 0.2, l_L)) == pytest.approx(0.2, rel=1e-15)
+
+
+@BOTH
+def test_one_point_broadcasts_against_many(mod):
+    q = np.array([0.0, 0.1, 0.4])  # the body-side end, fixed
+    p = np.stack([np.zeros(7), np.full(7, 0.2), np.linspace(-0.05, 0.05, 7)], axis=-1)  # the seat moves
+    got = mod.spring_length(p, q)
+    assert got.shape == (7,)
+    np.testing.assert_allclose(got, np.linalg.norm(q - p, axis=-1), rtol=2e-16)
+    d = mod.spring_direction(p[:, None, :], q[None, None, :])
+    assert d.shape == (7, 1, 3)
+
+
+@BOTH
+def test_a_point_must_have_three_coordinates(mod):
+    with pytest.raises(ValueError):
+        mod.spring_length(np.zeros(2), np.zeros(3))
+    with pytest.raises(ValueError):
+        mod.tie_rod_direction(np.zeros((4, 3)), np.zeros((4, 4)))
+    with pytest.raises(ValueError):
+        mod.spring_seat(0.3, 0.1, 0.3)  # a is the point A, not a number
+
+
+@BOTH
+def test_coincident_ends_give_nan_direction(mod):
+    with np.errstate(invalid="ignore", divide="ignore"):
+        d = mod.tie_rod_direction(np.array([[0.1, 0.3, 0.0], [0.1, 0.3, 0.0]]), np.array([[0.1, 0.3, 0.0], [0.2, 0.3, 0.0]]))
+    assert np.isnan(d[0]).all()
+    np.testing.assert_allclose(d[1], [1.0, 0.0, 0.0], rtol=0, atol=2.3e-16)

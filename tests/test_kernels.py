@@ -44,14 +44,20 @@ def physical_domains(spec):
     return doms
 
 
+def call(f, spec, args, **kw):
+    """Call a kernel on one array per component: its points are packed as (..., 3) arrays."""
+    return f(*spec.pack(args), **kw)
+
+
 def inputs(spec, side, n=N_POINTS, seed=0, limit=1.5):
-    """Angles (rad) over ±limit unless the kernel narrows them; other quantities in their physical range."""
+    """One array per component (``spec.components``; ``call`` packs the points): angles (rad) over
+    ±limit unless the kernel narrows them; other quantities in their physical range."""
     from derive.symbols import BY_NAME
 
     rng = np.random.default_rng([seed, side + 2, len(spec.name)])
     doms = physical_domains(spec)
     vals = []
-    for name in spec.inputs:
+    for name in spec.components:
         if name == "u":
             vals.append(np.full(n, float(side)))
         elif name in KERNEL_RANGE.get(spec.name, {}):
@@ -77,7 +83,7 @@ def typical(spec, k=None, value=None):
     """Two samples of inputs where the kernel is defined (the audit's domain where it has one)."""
     doms = physical_domains(spec)
     args = []
-    for name in spec.inputs:
+    for name in spec.components:
         if name == "u":
             args.append(np.array([1.0, 1.0]))
         elif name in doms:
@@ -115,7 +121,7 @@ def scale(spec, ref):
 def test_against_30_digit_reference(spec, side, backend):
     args = inputs(spec, side)
     ref = reference(spec, args)
-    got = getattr(BACKENDS[backend], spec.name)(*args)
+    got = call(getattr(BACKENDS[backend], spec.name), spec, args)
     assert got.shape == ref.shape
     err = np.abs(got - ref) / scale(spec, ref)
     assert err.max() <= ULPS * EPS, f"{spec.name} {backend} u={side}: max error {err.max() / EPS:.1f} ulp"
@@ -124,16 +130,16 @@ def test_against_30_digit_reference(spec, side, backend):
 @pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
 def test_compiled_matches_numpy(spec):
     args = inputs(spec, 1, n=5000, seed=1, limit=3.0)
-    args = [np.where(np.arange(5000) % 2 == 0, a, -a) if n == "u" else a for a, n in zip(args, spec.inputs)]
-    a = getattr(frontwheel, spec.name)(*args)
-    b = getattr(frontwheel.numpy, spec.name)(*args)
+    args = [np.where(np.arange(5000) % 2 == 0, a, -a) if n == "u" else a for a, n in zip(args, spec.components)]
+    a = call(getattr(frontwheel, spec.name), spec, args)
+    b = call(getattr(frontwheel.numpy, spec.name), spec, args)
     np.testing.assert_allclose(a, b, rtol=0, atol=2 * ULPS * EPS * (np.abs(b).max() if spec.out_shape == () else 1))
 
 
 def _has_angle(spec):
     from derive.symbols import BY_NAME
 
-    return any(BY_NAME[n].unit == "rad" for n in spec.inputs)
+    return any(BY_NAME[n].unit == "rad" for n in spec.components)
 
 
 @pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K" and s.name not in PHYSICAL_ONLY
@@ -147,13 +153,13 @@ def test_large_arguments_through_the_reduction_within_a_few_ulp(spec):
     mag = 10 ** rng.uniform(np.log10(0.78), 5.0, n)
     base = inputs(spec, 1, n=n, seed=11)
     args = [rng.choice([-1, 1], n) * rng.permutation(mag) if BY_NAME[name].unit == "rad" and name != "u" else b
-            for name, b in zip(spec.inputs, base)]
+            for name, b in zip(spec.components, base)]
     ref = reference(spec, args)
-    err = np.abs(getattr(frontwheel, spec.name)(*args) - ref) / scale(spec, ref)
+    err = np.abs(call(getattr(frontwheel, spec.name), spec, args) - ref) / scale(spec, ref)
     assert err.max() <= ULPS * EPS, f"{err.max() / EPS:.1f} ulp"
     huge = [np.array([2e5, -3.5e7, 1e300]) if BY_NAME[name].unit == "rad" and name != "u" else b[:3]
-            for name, b in zip(spec.inputs, base)]
-    np.testing.assert_allclose(getattr(frontwheel, spec.name)(*huge), getattr(frontwheel.numpy, spec.name)(*huge),
+            for name, b in zip(spec.components, base)]
+    np.testing.assert_allclose(call(getattr(frontwheel, spec.name), spec, huge), call(getattr(frontwheel.numpy, spec.name), spec, huge),
                                rtol=0, atol=1e-15)
 
 
@@ -195,7 +201,11 @@ def test_in_place_call():
 @pytest.mark.parametrize("backend", list(ALL_BACKENDS))
 @pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
 def test_strided_broadcast_empty_and_float32(spec, backend):
-    f = getattr(ALL_BACKENDS[backend], spec.name)
+    kernel = getattr(ALL_BACKENDS[backend], spec.name)
+
+    def f(*args, **kw):
+        return call(kernel, spec, args, **kw)
+
     args = inputs(spec, -1, n=600, seed=2)
     ref = f(*args)
     if backend == "fast":
@@ -206,7 +216,7 @@ def test_strided_broadcast_empty_and_float32(spec, backend):
     else:
         same = np.testing.assert_array_equal
     # non-contiguous inputs
-    strided = [np.repeat(a, 2)[::2] if n != "u" else a for a, n in zip(args, spec.inputs)]
+    strided = [np.repeat(a, 2)[::2] if n != "u" else a for a, n in zip(args, spec.components)]
     wide = [np.stack([a, a], axis=1)[:, 0] for a in args]
     assert not wide[0].flags.c_contiguous
     same(f(*wide), ref)
@@ -237,7 +247,11 @@ def test_strided_broadcast_empty_and_float32(spec, backend):
 @pytest.mark.parametrize("backend", list(BACKENDS))
 @pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
 def test_out_argument(spec, backend):
-    f = getattr(BACKENDS[backend], spec.name)
+    kernel = getattr(BACKENDS[backend], spec.name)
+
+    def f(*args, **kw):
+        return call(kernel, spec, args, **kw)
+
     args = inputs(spec, 1, n=10)
     out = np.empty((10,) + spec.out_shape)
     res = f(*args, out=out)
@@ -256,12 +270,12 @@ def test_nan_in_nan_out(spec, backend):
 
     f = getattr(ALL_BACKENDS[backend], spec.name)
     flat = spec.outputs
-    for k, name in enumerate(spec.inputs):
+    for k, name in enumerate(spec.components):
         args = typical(spec)
         args[k] = np.array([np.nan, args[k][1]])
         with warnings.catch_warnings():
             warnings.simplefilter("error")
-            res = f(*args)
+            res = call(f, spec, args)
         first = np.asarray(res[0]).reshape(-1)
         depends = np.array([spec.symbols[k] in sympy.sympify(e).free_symbols for e in flat])
         if name == "u":
@@ -275,8 +289,8 @@ def test_nan_in_nan_out(spec, backend):
 @pytest.mark.parametrize("spec", [s for s in SPECS if s.has_side], ids=[s.name for s in SPECS if s.has_side])
 def test_side_sign_must_be_plus_or_minus_one(spec, backend):
     f = getattr(ALL_BACKENDS[backend], spec.name)
-    args = [np.array([1.0, -1.0, 0.0, 0.5, 2.0]) if n == "u" else np.full(5, t[0]) for n, t in zip(spec.inputs, typical(spec))]
-    res = f(*args)
+    args = [np.array([1.0, -1.0, 0.0, 0.5, 2.0]) if n == "u" else np.full(5, t[0]) for n, t in zip(spec.components, typical(spec))]
+    res = call(f, spec, args)
     assert np.isfinite(res[:2]).all() and np.isnan(res[2:]).all()
 
 
@@ -303,8 +317,9 @@ def test_kernels_are_ufuncs_with_docs():
         assert isinstance(f, np.ufunc)
         assert f.nin == len(spec.inputs) and f.nout == 1
         assert f"({spec.equations[0]})" in f.__doc__
-        if spec.out_shape:
-            assert f.signature.endswith("->(" + ",".join(map(str, spec.out_shape)) + ")")
+        cores = ",".join("(3)" if n in spec.points else "()" for n in spec.inputs)
+        if spec.out_shape or spec.points:
+            assert f.signature == cores + "->(" + ",".join(map(str, spec.out_shape)) + ")"
         else:
             assert f.signature is None
 
@@ -314,11 +329,13 @@ def fast_inputs(spec, side, lo, hi, seed):
         return inputs(spec, side, seed=seed)
     rng = np.random.default_rng([seed, side + 2])
     return [np.full(N_POINTS, float(side)) if n == "u" else rng.choice([-1, 1], N_POINTS) * rng.uniform(lo, hi, N_POINTS)
-            for n in spec.inputs]
+            for n in spec.components]
 
 
-FAST_CASES = [(s, p) for s in SPECS for p in ("single-precision", "reduction")
-              if s.name not in PHYSICAL_ONLY or p == "reduction"]
+# Kernels with angles take the single-precision path (small angles) or the reduction; the others only
+# store their results in single precision.
+FAST_CASES = [(s, p) for s in SPECS for p in ("single-precision", "reduction", "no-angles")
+              if (p == "no-angles") == (not _has_angle(s)) and (s.name not in PHYSICAL_ONLY or p != "single-precision")]
 
 
 @pytest.mark.parametrize("side", [1, -1])
@@ -327,12 +344,12 @@ def test_fast_build_within_its_error_budget(spec, side, path):
     # All angles within ±0.7 rad: every block takes the single-precision path; within 0.8..1.4 rad
     # every block takes the double-precision reduction path.
     lo, hi = (0.0, 0.7) if path == "single-precision" else (0.8, 1.4)
-    args = fast_inputs(spec, side, lo, hi, seed=3)
+    args = inputs(spec, side, seed=3) if path == "no-angles" else fast_inputs(spec, side, lo, hi, seed=3)
     ref = reference(spec, args)
-    got = getattr(frontwheel.fast, spec.name)(*args)
+    got = call(getattr(frontwheel.fast, spec.name), spec, args)
     err = np.abs(got - ref) / scale(spec, ref)
     assert err.max() <= frontwheel.fast.ERROR_BUDGET
-    strict_err = np.abs(getattr(frontwheel, spec.name)(*args) - ref) / scale(spec, ref)
+    strict_err = np.abs(call(getattr(frontwheel, spec.name), spec, args) - ref) / scale(spec, ref)
     if path == "single-precision":
         # it really is the single-precision path: its error is float-sized, far above the strict build's
         assert err.max() > 1e4 * max(strict_err.max(), EPS)
@@ -348,18 +365,45 @@ def test_fast_single_precision_path_is_taken_only_for_small_blocks():
     np.testing.assert_allclose(mixed[1:], frontwheel.wheel_frame(x, x, 1.0)[1:], rtol=0, atol=1e-7)
 
 
-@pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K" and s.name not in PHYSICAL_ONLY],
-                         ids=lambda s: s.name)
+@pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K" and s.name not in PHYSICAL_ONLY
+                                  and _has_angle(s)], ids=lambda s: s.name)
 def test_small_angle_path_is_bit_identical_to_the_reduction_path(spec):
     """Strict build: a block whose angles are all small is computed inline; one large angle sends
     the whole block through the Cody-Waite reduction.  For the small samples both give the same bits."""
     rng = np.random.default_rng(7)
-    args = [np.full(300, 1.0) if n == "u" else rng.uniform(-0.78, 0.78, 300) for n in spec.inputs]
+    args = [np.full(300, 1.0) if n == "u" else rng.uniform(-0.78, 0.78, 300) for n in spec.components]
     f = getattr(frontwheel, spec.name)
-    small = f(*args)
+    small = call(f, spec, args)
     mixed = [a.copy() for a in args]
-    angle = next(k for k, n in enumerate(spec.inputs) if n != "u")
+    angle = next(k for k, n in enumerate(spec.components) if n != "u")
     mixed[angle][0] = 2.5  # forces the reduction path for the first block
-    full = f(*mixed)
+    full = call(f, spec, mixed)
     np.testing.assert_array_equal(full[1:], small[1:])
     assert not np.array_equal(full[0], small[0])
+
+
+POINT_SPECS = [s for s in SPECS if s.points]
+
+
+@pytest.mark.parametrize("backend", list(ALL_BACKENDS))
+@pytest.mark.parametrize("spec", POINT_SPECS, ids=[s.name for s in POINT_SPECS])
+def test_points_in_any_memory_layout(spec, backend):
+    """A point's coordinates may be strided (a Fortran-ordered (n, 3) array, every other row of a
+    larger one): the gufunc gathers them through its core stride."""
+    f = getattr(ALL_BACKENDS[backend], spec.name)
+    args = spec.pack(inputs(spec, 1, n=700, seed=4))
+    ref = f(*args)
+    fortran = [np.asfortranarray(a) if n in spec.points else a for a, n in zip(args, spec.inputs)]
+    assert all(not a.flags.c_contiguous for a, n in zip(fortran, spec.inputs) if n in spec.points)
+    np.testing.assert_array_equal(f(*fortran), ref)
+    rows = [np.repeat(a, 2, axis=0)[::2] for a in args]
+    np.testing.assert_array_equal(f(*rows), ref)
+
+
+@pytest.mark.parametrize("backend", list(BACKENDS))
+def test_point_kernel_in_place(backend):
+    f = BACKENDS[backend].spring_seat
+    a = np.random.default_rng(9).uniform(0.1, 0.4, (600, 3))
+    expect = f(a, 0.1, 0.4)
+    f(a, 0.1, 0.4, out=a)
+    np.testing.assert_array_equal(a, expect)

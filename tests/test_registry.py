@@ -22,8 +22,11 @@ def test_record_fields():
 
 
 def test_kernel_of_each_equation_runs():
+    """Scalars at 1.0; points (a (3) core dimension) at distinct places."""
     for n, eq in frontwheel.equations.items():
-        assert np.all(np.isfinite(eq.kernel(*[1.0] * eq.kernel.nin))), n
+        cores = eq.kernel.signature.split("->")[0].split(",") if eq.kernel.signature else ["()"] * eq.kernel.nin
+        args = [np.array([0.1, 0.2, 0.3]) * (k + 1) if c == "(3)" else 1.0 for k, c in enumerate(cores)]
+        assert np.all(np.isfinite(eq.kernel(*args))), n
 
 
 def test_unknown_equation_is_a_clear_key_error():

@@ -45,12 +45,34 @@ class Kernel:
         return self.spec.n_out
 
     @property
+    def points(self) -> tuple[str, ...]:
+        """The inputs that are points: (..., 3) arrays, a core dimension of 3 in the ufunc."""
+        return tuple(n for n in self.spec.inputs if self.spec.width(n) == 3)
+
+    @property
+    def widths(self) -> tuple[int, ...]:
+        return tuple(self.spec.width(n) for n in self.spec.inputs)
+
+    @property
     def signature(self):
+        """The generalized-ufunc signature, or "" for an element-wise ufunc."""
         shape = self.spec.out_shape
-        if not shape:
+        if not shape and not self.points:
             return ""
         core = "(" + ",".join(str(d) for d in shape) + ")"
-        return ",".join("()" for _ in self.spec.inputs) + "->" + core
+        return ",".join("(3)" if w == 3 else "()" for w in self.widths) + "->" + core
+
+    @property
+    def core_steps(self) -> tuple[int, ...]:
+        """Index into the ufunc loop's steps of each point input's core stride (0 for a scalar),
+        then of the output's core strides: NumPy lists the outer strides of all operands first,
+        then the core strides operand by operand."""
+        nargs = len(self.spec.inputs) + 1
+        idx, out = nargs, []
+        for w in self.widths:
+            out.append(idx if w == 3 else 0)
+            idx += 1 if w == 3 else 0
+        return tuple(out) + tuple(range(idx, idx + len(self.spec.out_shape)))
 
     @property
     def pairs(self):

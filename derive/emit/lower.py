@@ -43,7 +43,9 @@ class NPrinter(NumPyPrinter):
 class Lowered:
     trig: tuple[str, ...]  # inputs whose sin and cos the trig pass computes
     unused: tuple[str, ...]  # of those sin_/cos_ values, the ones the algebra does not use
-    direct: tuple[str, ...]  # inputs read directly in the algebra pass
+    direct: tuple[str, ...]  # scalars (inputs, or coordinates of point inputs) read directly in the algebra pass
+    c_reads: tuple[str, ...]  # for each of direct, where the C kernel reads sample i0 + j
+    np_reads: tuple[str, ...]  # for each of direct, its NumPy array (a point's coordinate: a view)
     c_lines: tuple[tuple[str, str], ...]  # (name, C expression) CSE temporaries
     c_outputs: tuple[str, ...]
     np_lines: tuple[tuple[str, str], ...]
@@ -61,6 +63,15 @@ def lower(spec) -> Lowered:
     used = set().union(*(e.free_symbols for e in outs))
     trig = tuple(s.name for s in syms if {trig_map[sympy.sin(s)], trig_map[sympy.cos(s)]} & used)
     direct = tuple(s.name for s in syms if s in used)
+    from derive.kernels import POINTS
+
+    where = {n: (n, None) for n in spec.inputs if n not in spec.points}
+    where.update({c: (n, k) for n in spec.points for k, c in enumerate(POINTS[n][0])})
+    if any(where[t][1] is not None for t in trig):
+        raise ValueError(f"kernel {spec.name}: a point's coordinate inside sin/cos (the trig pass reads scalars)")
+    c_reads = tuple(f"{where[d][0]}[i0 + j]" if where[d][1] is None else f"{where[d][0]}[3 * (i0 + j) + {where[d][1]}]"
+                    for d in direct)
+    np_reads = tuple(where[d][0] if where[d][1] is None else f"{where[d][0]}[..., {where[d][1]}]" for d in direct)
     temps, reduced = sympy.cse(outs, symbols=sympy.numbered_symbols("t"), order="canonical")
     cp, npp = CPrinter(), NPrinter({"fully_qualified_modules": True})
     # In C the direct inputs are pointers; their per-sample values are named `<input>_`.
@@ -71,6 +82,8 @@ def lower(spec) -> Lowered:
         trig=trig,
         unused=unused,
         direct=direct,
+        c_reads=c_reads,
+        np_reads=np_reads,
         c_lines=tuple((str(t), cp.doprint(e.xreplace(rename))) for t, e in temps),
         c_outputs=tuple(cp.doprint(e.xreplace(rename)) for e in reduced),
         np_lines=tuple((str(t), npp.doprint(e)) for t, e in temps),

@@ -181,3 +181,60 @@ def upper_arm_angle():
     """(17) θ_bc from the ball joint B and the arm's pivot C (the arm runs from C) and l_U."""
     b = [sym("x_b") - sym("x_c"), sym("y_b") - sym("y_c"), sym("z_b") - sym("z_c")]
     return _arm_angle(b, frames.UPPER_ARM, sym("l_U"))
+
+
+# --- (18)-(22): tie rod and spring, from the points' coordinates ---------------------------------
+
+
+def point(name):
+    """The xyz coordinates (x_n, y_n, z_n) of the paper's point ``name`` (a, h, i, p, q, ...)."""
+    return sympy.Matrix([sym(f"{c}_{name}") for c in "xyz"])
+
+
+def distance(p, q):
+    """|q - p| in the orthonormal xyz frame."""
+    d = q - p
+    return sympy.sqrt((d.T * d)[0])
+
+
+def direction(p, q):
+    """The direction cosines of the line p -> q in xyz: (q - p) / |q - p|."""
+    return (q - p) / distance(p, q)
+
+
+def tie_rod_direction():
+    """(18) (λ_I, μ_I, ν_I): the tie rod's direction cosines in xyz, positive from H (knuckle arm)
+    to I (steering linkage)."""
+    return direction(point("h"), point("i"))
+
+
+def spring_direction():
+    """(19) (λ_S, μ_S, ν_S): the shock absorber's direction cosines, positive from P (spring seat
+    on the lower arm) to Q (fixed in the body)."""
+    return direction(point("p"), point("q"))
+
+
+def spring_length():
+    """(20) l_S = |PQ|, the suspension spring's length."""
+    return distance(point("p"), point("q"))
+
+
+l_s, l_s0, delta = sym("l_s"), sym("l_s0"), sym("delta")
+
+
+def spring_deflection():
+    """(21) δ = l_S(0) - l_S: free length minus length, positive when the spring is compressed."""
+    return l_s0 - l_s
+
+
+def spring_seat(arm_length=None):
+    """(22) P: the spring seat on the line OA at the distance l_P from the lower-arm pivot O (the
+    origin of xyz), P = l_P A / |OA|.
+
+    |OA| is the lower arm's length l_L (the arm runs from O to A, the text after (16)).  By default
+    that is how the kernel takes it; ``arm_length`` replaces it (the audit gives |OA| itself, to
+    derive the point from its definition alone).
+    """
+    a = point("a")
+    length = sym("l_L") if arm_length is None else arm_length
+    return sym("l_P") * a / length

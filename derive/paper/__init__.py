@@ -82,7 +82,7 @@ class Printed:
     number: int
     title: str
     blocks: tuple[str, ...]  # verbatim OCR text, each a substring of the paper file
-    forms: tuple[tuple[str, str], ...]  # (form name, regex with one group over the fixed text)
+    forms: tuple[tuple[str, str], ...]  # (form name, regex over the fixed text: one group, or one per side)
     fixes: tuple[OcrFix, ...] = ()
     errata: tuple[Erratum, ...] = ()
     note: str = ""
@@ -107,7 +107,8 @@ class Printed:
             m = re.search(pattern, text, flags=re.S)
             if m is None:
                 raise ValueError(f"({self.number}): form {name!r} not found by {pattern!r}")
-            out[name] = m.group(1).strip()
+            # a form of a chained equality a = b = c is pieced together from its parts: one group per side
+            out[name] = " = ".join(g.strip() for g in m.groups())
         return out
 
 

@@ -1,4 +1,4 @@
-"""Printed records of §3: the geometry of the front wheel system, (8)-(22) (so far (8), (9), (12)-(15)).
+"""Printed records of §3: the geometry of the front wheel system, (8)-(22).
 
 Each block is the OCR text verbatim (line numbers of ``irie-ueda-1967.txt``
 in the comments).
@@ -181,4 +181,90 @@ EQ15 = Printed(
     forms=(("value", r"\\beta_F = (.*?) \\quad \(15\)"),),
 )
 
-RECORDS = (EQ8, EQ9, EQ10, EQ11, EQ12, EQ13, EQ14, EQ15, EQ16, EQ17)
+EQ18 = Printed(
+    number=18,
+    title="tie rod direction cosines",
+    blocks=(
+        # line 290
+        r"""$$\lambda_I = \frac{x_i - x_h}{l_I}, \quad \mu_I = \frac{y_i - y_h}{l_I}, \quad \nu_I = \frac{z_i - z_h}{l_I} \quad (18)$$""",
+    ),
+    forms=(
+        ("lambda", r"\\lambda_I = (.*?), \\quad \\mu_I"),
+        ("mu", r"\\mu_I = (.*?), \\quad \\nu_I"),
+        ("nu", r"\\nu_I = (.*?) \\quad \(18\)"),
+    ),
+    note="Positive direction H → I (the text: HI is the positive direction); l_I is the tie rod's length.",
+)
+
+EQ19 = Printed(
+    number=19,
+    title="shock absorber (spring) direction cosines",
+    blocks=(
+        # line 296
+        r"""$$\lambda_S = \frac{x_q - x_p}{l_S}, \quad \mu_S = \frac{y_q - y_p}{l_S}, \quad \nu_S = \frac{z_q - z_p}{l_S} \quad (19)$$""",
+    ),
+    forms=(
+        ("lambda", r"\\lambda_S = (.*?), \\quad \\mu_S"),
+        ("mu", r"\\mu_S = (.*?), \\quad \\nu_S"),
+        ("nu", r"\\nu_S = (.*?) \\quad \(19\)"),
+    ),
+    note="Positive direction P → Q: P (spring seat) moves with the lower arm, Q is fixed in the body.",
+)
+
+_SPRING_LENGTH_CASE = ("The text before (20) and (19) print the spring length as l_S, (20) and (21) as l_s: one "
+                       "quantity (the text names it 緩衝器の長さ l_S), the case of the subscript is not mathematics.")
+
+EQ20 = Printed(
+    number=20,
+    title="spring length l_S",
+    blocks=(
+        # line 300
+        r"""$$l_s = \sqrt{(x_p - x_q)^2 + (y_p - y_q)^2 + (z_p - z_q)^2} \quad (20)$$""",
+    ),
+    forms=(("value", r"l_S = (.*?) \\quad \(20\)"),),
+    fixes=(OcrFix(name="spring-length-l_S", category="subscript", old="l_s", new="l_S", count=1,
+                  reason=_SPRING_LENGTH_CASE),),
+)
+
+EQ21 = Printed(
+    number=21,
+    title="spring deflection δ",
+    blocks=(
+        # line 304
+        r"""$$\delta = l_{s(0)} - l_s \quad (21)$$""",
+    ),
+    forms=(("value", r"\\delta = (.*?) \\quad \(21\)"),),
+    fixes=(
+        OcrFix(name="free-length-l_S(0)", category="subscript", old="l_{s(0)}", new="l_{S(0)}", count=1,
+               reason="the free length of the spring l_S: " + _SPRING_LENGTH_CASE),
+        OcrFix(name="spring-length-l_S", category="subscript", old="l_s ", new="l_S ", count=1,
+               reason=_SPRING_LENGTH_CASE),
+    ),
+    note="Deflection positive in compression (the spring shorter than its free length).",
+)
+
+EQ22 = Printed(
+    number=22,
+    title="spring seat P on the lower arm",
+    blocks=(
+        # line 308
+        r"""$$\frac{x_p}{x_a} = \frac{y_p}{y_a} = \frac{z_p}{z_a} = \frac{l_p}{l_r} \quad (22)$$""",
+    ),
+    # the chained equality x_p/x_a = y_p/y_a = z_p/z_a = l_P/l_L, one relation per coordinate
+    forms=(
+        ("relation_x", r"(\\frac\{x_p\}\{x_a\}) = .*? = .*? = (\\frac\{l_P\}\{l_L\})"),
+        ("relation_y", r"= (\\frac\{y_p\}\{y_a\}) = .*? = (\\frac\{l_P\}\{l_L\})"),
+        ("relation_z", r"= (\\frac\{z_p\}\{z_a\}) = (\\frac\{l_P\}\{l_L\})"),
+    ),
+    fixes=(
+        OcrFix(name="seat-distance-l_P", category="subscript", old="l_p", new="l_P", count=1,
+               reason="The text before (22) uses the ratio of OP to the arm's length; (58), (59) print that "
+               "length OP as l_P."),
+        OcrFix(name="arm-length-l_L", category="subscript", old="l_r", new="l_L", count=1,
+               reason="The ratio's denominator is the arm's length (アーム長), the lower arm's l_L of (16); "
+               "the OCR read L as r."),
+    ),
+    note="P is taken on the line OA from the lower-arm pivot O (the origin of xyz) to the ball joint A.",
+)
+
+RECORDS = (EQ8, EQ9, EQ10, EQ11, EQ12, EQ13, EQ14, EQ15, EQ16, EQ17, EQ18, EQ19, EQ20, EQ21, EQ22)
