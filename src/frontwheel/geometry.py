@@ -1,0 +1,600 @@
+"""Double-wishbone geometry: hardpoints in, the paper's description out.
+
+A :class:`DoubleWishbone` holds the hardpoints of one front corner, the LEFT
+one, as Project Chrono gives them: metres, in the suspension's frame with
+x forward, y to the left (outward for the left wheel), z up.  The right
+corner is its mirror image (y -> -y).  That is exactly the paper's
+convention for each side's own frame (x forward, y outward, z up), so the
+hardpoints in the paper's xyz frame are the same numbers for both sides,
+shifted to the origin O (the foot of the lower ball joint A on the
+lower arm's axis); the side enters only through u.
+
+Sources: :func:`from_chrono` reads Chrono's ``DoubleWishbone`` suspension
+JSON as it is (and its ``PitmanArm`` steering JSON); :func:`read_toml` and
+:func:`write_toml` the project's own format, which holds the same
+information and round-trips exactly; :func:`example` the shipped Chrono
+data sets.  :func:`load` picks by file suffix.  :func:`describe` converts
+to the paper's description (O, θ_L, φ_L, l_L, ...).
+
+Every problem with the input raises :class:`GeometryError` naming the point
+(a missing field, a non-finite value, coincident pivots, a zero-length
+link, a ball joint on its arm's axis).
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field, fields, replace
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["GeometryError", "DoubleWishbone", "RackSteering", "PitmanSteering", "PaperGeometry",
+           "from_chrono", "read_toml", "write_toml", "load", "example", "EXAMPLES", "describe"]
+
+TOLERANCE = 1e-9  # m: points closer than this coincide; a ball joint this close to its arm's axis is on it
+
+
+class GeometryError(ValueError):
+    """The geometry cannot be used as given; the message names the point or field."""
+
+
+def _point(value, what: str) -> np.ndarray:
+    try:
+        p = np.array(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise GeometryError(f"{what}: expected three numbers (x, y, z) in metres, got {value!r}") from None
+    if p.shape != (3,):
+        raise GeometryError(f"{what}: expected three numbers (x, y, z) in metres, got {value!r}")
+    if not np.all(np.isfinite(p)):
+        raise GeometryError(f"{what}: every coordinate must be finite, got {value!r}")
+    p.setflags(write=False)
+    return p
+
+
+def _number(value, what: str, positive=False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise GeometryError(f"{what}: expected a number, got {value!r}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise GeometryError(f"{what}: must be finite, got {value!r}")
+    if positive and v <= 0:
+        raise GeometryError(f"{what}: must be positive, got {value!r}")
+    return v
+
+
+@dataclass(frozen=True)
+class RackSteering:
+    """Rack and pinion: the inner tie-rod joint I moves along the body's y axis by the rack travel,
+    positive towards the vehicle's left (outward for the left wheel, inward for the right)."""
+
+    kind = "rack"
+
+
+@dataclass(frozen=True)
+class PitmanSteering:
+    """A Pitman arm and an idler arm of equal length and parallel axes carrying the steering link
+    (a parallelogram, as the HMMWV's): turning the Pitman arm by α_P about its axis (right-hand
+    rule) translates the link, and with it both inner tie-rod joints.  Points and axes are in the
+    suspension's frame (left corner); the link's translation is mirrored for the right corner."""
+
+    pitman_pivot: np.ndarray  # revolute joint, Pitman arm to body
+    pitman_axis: np.ndarray  # its unit direction
+    pitman_end: np.ndarray  # universal joint, Pitman arm to link
+    idler_pivot: np.ndarray  # revolute joint, idler arm to body
+    idler_axis: np.ndarray
+    idler_end: np.ndarray  # spherical joint, idler arm to link
+    max_angle_deg: float  # Chrono's steering limit: |α_P| at full input
+
+    kind = "pitman"
+
+    def __post_init__(self):
+        for f in fields(self):
+            if f.name == "max_angle_deg":
+                object.__setattr__(self, f.name, _number(self.max_angle_deg, "steering.max_angle_deg", positive=True))
+                continue
+            p = _point(getattr(self, f.name), f"steering.{f.name}")
+            if f.name.endswith("axis"):
+                n = np.linalg.norm(p)
+                if n < TOLERANCE:
+                    raise GeometryError(f"steering.{f.name}: the axis direction has zero length")
+                p = p / n
+                p.setflags(write=False)
+            object.__setattr__(self, f.name, p)
+        arm, idler = self.pitman_end - self.pitman_pivot, self.idler_end - self.idler_pivot
+        if np.linalg.norm(arm) < TOLERANCE:
+            raise GeometryError("steering.pitman_end: coincides with steering.pitman_pivot (zero-length Pitman arm)")
+        if np.linalg.norm(np.cross(self.pitman_axis, self.idler_axis)) > 1e-9 or np.linalg.norm(arm - idler) > 1e-6:
+            raise GeometryError(
+                "steering: the Pitman arm (pitman_pivot -> pitman_end) and the idler arm (idler_pivot -> idler_end) "
+                "must be equal and parallel, with parallel axes (a parallelogram linkage); other Pitman linkages are "
+                "not supported")
+        if np.linalg.norm(np.cross(arm, self.pitman_axis)) < TOLERANCE:
+            raise GeometryError("steering.pitman_end: lies on the Pitman arm's axis")
+
+    def link_translation(self, alpha_P):
+        """(..., 3) translation of the steering link when the Pitman arm turns by alpha_P [rad]."""
+        a = np.asarray(alpha_P, dtype=np.float64)[..., None]
+        k, r = self.pitman_axis, self.pitman_end - self.pitman_pivot
+        turned = r * np.cos(a) + np.cross(k, r) * np.sin(a) + k * (k @ r) * (1 - np.cos(a))
+        return turned - r
+
+    def link_rate(self, alpha_P):
+        """(..., 3) derivative of :meth:`link_translation` with respect to alpha_P."""
+        a = np.asarray(alpha_P, dtype=np.float64)[..., None]
+        k, r = self.pitman_axis, self.pitman_end - self.pitman_pivot
+        return -r * np.sin(a) + np.cross(k, r) * np.cos(a) + k * (k @ r) * np.sin(a)
+
+
+# The hardpoints of a corner: field name -> (Chrono's JSON path, the paper's letter and meaning).
+POINTS = {
+    "lower_front": (("Lower Control Arm", "Location Chassis Front"), "lower arm's front body pivot"),
+    "lower_back": (("Lower Control Arm", "Location Chassis Back"), "lower arm's rear body pivot"),
+    "lower_ball": (("Lower Control Arm", "Location Upright"), "lower ball joint A"),
+    "upper_front": (("Upper Control Arm", "Location Chassis Front"), "upper arm's front body pivot"),
+    "upper_back": (("Upper Control Arm", "Location Chassis Back"), "upper arm's rear body pivot"),
+    "upper_ball": (("Upper Control Arm", "Location Upright"), "upper ball joint B"),
+    "tierod_inner": (("Tierod", "Location Chassis"), "inner tie-rod joint I"),
+    "tierod_outer": (("Tierod", "Location Upright"), "outer tie-rod joint H on the knuckle arm"),
+    "spring_body": (("Spring", "Location Chassis"), "spring's body end Q"),
+    "spring_arm": (("Spring", "Location Arm"), "spring seat P on the lower arm"),
+    "wheel_centre": (("Spindle", "COM"), "wheel centre K"),
+}
+
+
+@dataclass(frozen=True)
+class DoubleWishbone:
+    """The hardpoints of the left front corner (metres, x forward, y left = outward, z up) and
+    what the closure needs besides: the tyre radius, the wheel's design camber and toe, the
+    spring's free length and the steering linkage."""
+
+    name: str
+    lower_front: np.ndarray
+    lower_back: np.ndarray
+    lower_ball: np.ndarray
+    upper_front: np.ndarray
+    upper_back: np.ndarray
+    upper_ball: np.ndarray
+    tierod_inner: np.ndarray
+    tierod_outer: np.ndarray
+    spring_body: np.ndarray
+    spring_arm: np.ndarray
+    wheel_centre: np.ndarray
+    wheel_radius: float
+    camber_deg: float = 0.0  # design camber, top outward positive (Chrono's "Camber Angle (deg)")
+    toe_deg: float = 0.0  # design toe, toe-in positive (Chrono's "Toe Angle (deg)")
+    spring_free_length: float | None = None
+    steering: RackSteering | PitmanSteering = field(default_factory=RackSteering)
+    source: str = ""  # provenance, free text
+
+    def __post_init__(self):
+        if not isinstance(self.name, str):
+            raise GeometryError(f"name: expected a string, got {self.name!r}")
+        for name, (_, what) in POINTS.items():
+            object.__setattr__(self, name, _point(getattr(self, name), f"{name} ({what})"))
+        object.__setattr__(self, "wheel_radius", _number(self.wheel_radius, "wheel_radius", positive=True))
+        object.__setattr__(self, "camber_deg", _number(self.camber_deg, "camber_deg"))
+        object.__setattr__(self, "toe_deg", _number(self.toe_deg, "toe_deg"))
+        if self.spring_free_length is not None:
+            object.__setattr__(self, "spring_free_length",
+                               _number(self.spring_free_length, "spring_free_length", positive=True))
+        if not isinstance(self.steering, (RackSteering, PitmanSteering)):
+            raise GeometryError(f"steering: expected RackSteering or PitmanSteering, got {self.steering!r}")
+        self._check_links()
+
+    def _check_links(self):
+        def apart(a, b, what):
+            if np.linalg.norm(getattr(self, a) - getattr(self, b)) < TOLERANCE:
+                raise GeometryError(f"{a} and {b} coincide: {what}")
+
+        apart("lower_front", "lower_back", "the lower arm's two body pivots must differ (they define its axis)")
+        apart("upper_front", "upper_back", "the upper arm's two body pivots must differ (they define its axis)")
+        apart("lower_ball", "upper_ball", "zero-length kingpin A-B")
+        apart("tierod_inner", "tierod_outer", "zero-length tie rod H-I")
+        apart("spring_body", "spring_arm", "zero-length spring P-Q")
+        for arm, ball, letter in (("lower", "lower_ball", "A"), ("upper", "upper_ball", "B")):
+            f, b, p = getattr(self, f"{arm}_front"), getattr(self, f"{arm}_back"), getattr(self, ball)
+            axis = (f - b) / np.linalg.norm(f - b)
+            off = (p - b) - axis * (axis @ (p - b))
+            if np.linalg.norm(off) < TOLERANCE:
+                raise GeometryError(f"{ball} (ball joint {letter}) lies on the {arm} arm's axis "
+                                    f"({arm}_front-{arm}_back): the arm has zero length")
+        k = self.upper_ball - self.lower_ball
+        s = self.spindle_axis
+        if np.linalg.norm(np.cross(k, s)) < TOLERANCE * np.linalg.norm(k):
+            raise GeometryError("wheel spindle is parallel to the kingpin A-B: the wheel cannot steer")
+
+    @property
+    def spindle_axis(self) -> np.ndarray:
+        """Unit spin axis at the design pose, outward: +y turned by the toe (about z, toe-in
+        positive) and then the camber (about the new x, top outward positive), as Chrono does."""
+        t, c = math.radians(self.toe_deg), math.radians(self.camber_deg)
+        return np.array([math.sin(t), math.cos(t) * math.cos(c), -math.cos(t) * math.sin(c)])
+
+    def with_radius(self, radius) -> "DoubleWishbone":
+        return replace(self, wheel_radius=radius)
+
+
+# --- Chrono JSON ------------------------------------------------------------------------------------
+
+
+def _get(d, path, where):
+    node = d
+    for key in path:
+        if not isinstance(node, dict) or key not in node:
+            raise GeometryError(f"{where}: missing field {' / '.join(repr(k) for k in path)}")
+        node = node[key]
+    return node
+
+
+def _read_json(path) -> dict:
+    path = Path(path)
+    try:
+        d = json.loads(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise GeometryError(f"{path}: cannot read ({exc.strerror})") from None
+    except json.JSONDecodeError as exc:
+        raise GeometryError(f"{path}: not valid JSON ({exc})") from None
+    if not isinstance(d, dict):
+        raise GeometryError(f"{path}: expected a JSON object")
+    return d
+
+
+def _rotate(q, v):
+    """Rotate v by the unit quaternion q = (w, x, y, z) (Chrono's order; active rotation)."""
+    w, x, y, z = q
+    r = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                  [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                  [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+    return r @ np.asarray(v, dtype=np.float64)
+
+
+def pitman_from_chrono(path, steering_location=(0.0, 0.0, 0.0), steering_orientation=(1.0, 0.0, 0.0, 0.0),
+                       suspension_location=(0.0, 0.0, 0.0)) -> PitmanSteering:
+    """Chrono's ``PitmanArm`` steering JSON, placed in the vehicle as its vehicle JSON places it
+    (location and unit quaternion (w, x, y, z)), expressed in the suspension's frame (the
+    suspension sits at ``suspension_location`` in the vehicle, unrotated, as in Chrono)."""
+    d = _read_json(path)
+    where = str(path)
+    if d.get("Template") != "PitmanArm":
+        raise GeometryError(f"{where}: expected a Chrono PitmanArm steering file (Template 'PitmanArm'), "
+                            f"got Template {d.get('Template')!r}")
+    try:
+        quat = np.asarray(steering_orientation, dtype=np.float64)
+    except (TypeError, ValueError):
+        quat = np.full(1, np.nan)
+    if quat.shape != (4,) or not np.all(np.isfinite(quat)) or abs(np.linalg.norm(quat) - 1) > 1e-6:
+        raise GeometryError(f"steering_orientation: expected a unit quaternion (w, x, y, z), got {steering_orientation!r}")
+    quat = quat / np.linalg.norm(quat)  # files round the components (the HMMWV's to 8 digits)
+    shift = _point(steering_location, "steering_location") - _point(suspension_location, "suspension_location")
+
+    def place(p, what):
+        return _rotate(quat, _point(p, f"{where}: {what}")) + shift
+
+    def turn(v, what):
+        return _rotate(quat, _point(v, f"{where}: {what}"))
+
+    rev = _get(d, ("Revolute Joint",), where)
+    univ = _get(d, ("Universal Joint",), where)
+    idler = _get(d, ("Revolute-Spherical Joint",), where)
+    max_angle = d["Revolute Joint"].get("Maximum Angle (deg)", d["Revolute Joint"].get("Maximum Angle"))
+    if max_angle is None:
+        raise GeometryError(f"{where}: missing field 'Revolute Joint' / 'Maximum Angle (deg)'")
+    return PitmanSteering(
+        pitman_pivot=place(_get(rev, ("Location",), where), "Revolute Joint / Location"),
+        pitman_axis=turn(_get(rev, ("Direction",), where), "Revolute Joint / Direction"),
+        pitman_end=place(_get(univ, ("Location",), where), "Universal Joint / Location"),
+        idler_pivot=place(_get(idler, ("Location Chassis",), where), "Revolute-Spherical Joint / Location Chassis"),
+        idler_axis=turn(_get(idler, ("Direction",), where), "Revolute-Spherical Joint / Direction"),
+        idler_end=place(_get(idler, ("Location Link",), where), "Revolute-Spherical Joint / Location Link"),
+        max_angle_deg=max_angle,
+    )
+
+
+def from_chrono(path, radius, steering=None, name=None, source=None) -> DoubleWishbone:
+    """Chrono's ``DoubleWishbone`` suspension JSON, as it is, plus the tyre radius [m] (not in the
+    file).  ``steering`` is a :class:`PitmanSteering` (see :func:`pitman_from_chrono`) or None for
+    a rack.  The spring's free length is read if the file has one; "Camber Angle (deg)" and
+    "Toe Angle (deg)" default to 0 as in Chrono."""
+    d = _read_json(path)
+    where = str(path)
+    if d.get("Template") != "DoubleWishbone":
+        raise GeometryError(f"{where}: expected a Chrono DoubleWishbone suspension file (Template 'DoubleWishbone'), "
+                            f"got Template {d.get('Template')!r}")
+    if radius is None:
+        raise GeometryError(f"{where}: the tyre radius is not in a Chrono suspension file; give radius= (metres)")
+    pts = {name_: _point(_get(d, jpath, where), f"{where}: {' / '.join(jpath)} ({what})")
+           for name_, (jpath, what) in POINTS.items()}
+    free = d.get("Spring", {}).get("Free Length")
+    try:
+        return DoubleWishbone(
+            name=name or d.get("Name", Path(path).stem), **pts, wheel_radius=radius,
+            camber_deg=d.get("Camber Angle (deg)", 0.0), toe_deg=d.get("Toe Angle (deg)", 0.0),
+            spring_free_length=free, steering=steering or RackSteering(),
+            source=source or f"Project Chrono DoubleWishbone JSON {Path(path).name}")
+    except GeometryError as exc:
+        raise GeometryError(f"{where}: {exc}") from None
+
+
+# --- the project's TOML -----------------------------------------------------------------------------
+
+FORMAT = "frontwheel double-wishbone 1"
+_PITMAN_FIELDS = ("pitman_pivot", "pitman_axis", "pitman_end", "idler_pivot", "idler_axis", "idler_end")
+
+
+def _toml_value(v) -> str:
+    if isinstance(v, str):
+        return json.dumps(v, ensure_ascii=False)  # a JSON string is a TOML basic string
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return "[" + ", ".join(_toml_value(float(x)) for x in v) + "]"
+    return repr(float(v))  # shortest repr: reads back to the same double
+
+
+def to_toml(g: DoubleWishbone) -> str:
+    """The geometry as TOML text (see :func:`write_toml`)."""
+    lines = [
+        f"# {FORMAT}: one front corner (the LEFT one; the right is its mirror image, y -> -y).",
+        "# Metres and degrees; axes x forward, y to the left (outward), z up, as in Project Chrono.",
+        f"format = {_toml_value(FORMAT)}",
+        f"name = {_toml_value(g.name)}",
+        f"source = {_toml_value(g.source)}",
+        f"wheel_radius = {_toml_value(g.wheel_radius)}",
+        f"camber_deg = {_toml_value(g.camber_deg)}  # design camber, top outward positive",
+        f"toe_deg = {_toml_value(g.toe_deg)}  # design toe, toe-in positive",
+    ]
+    if g.spring_free_length is not None:
+        lines.append(f"spring_free_length = {_toml_value(g.spring_free_length)}")
+    lines += ["", "[points]"]
+    for name, (_, what) in POINTS.items():
+        lines.append(f"{name} = {_toml_value(getattr(g, name))}  # {what}")
+    lines += ["", "[steering]", f"type = {_toml_value(g.steering.kind)}"]
+    if isinstance(g.steering, PitmanSteering):
+        for name in _PITMAN_FIELDS:
+            lines.append(f"{name} = {_toml_value(getattr(g.steering, name))}")
+        lines.append(f"max_angle_deg = {_toml_value(g.steering.max_angle_deg)}")
+    return "\n".join(lines) + "\n"
+
+
+def write_toml(g: DoubleWishbone, path) -> None:
+    """Write the geometry in the project's TOML format; :func:`read_toml` reads it back exactly."""
+    Path(path).write_text(to_toml(g), encoding="utf-8")
+
+
+def _parse_toml(text: str, where: str) -> dict:
+    """TOML: the standard library's parser where there is one (Python >= 3.11); on 3.10, a reader
+    for the subset this format uses (tables; string, number and number-array values; comments)."""
+    try:
+        import tomllib
+    except ImportError:  # Python 3.10
+        return _parse_toml_subset(text, where)
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise GeometryError(f"{where}: not valid TOML ({exc})") from None
+
+
+def _parse_toml_subset(text: str, where: str) -> dict:
+    out: dict = {}
+    table = out
+    for n, raw in enumerate(text.splitlines(), 1):
+        line = _strip_comment(raw).strip()
+        if not line:
+            continue
+        if line.startswith("[") and line.endswith("]"):
+            table = out.setdefault(line[1:-1].strip(), {})
+            continue
+        key, sep, value = line.partition("=")
+        if not sep:
+            raise GeometryError(f"{where}, line {n}: expected 'key = value', got {raw!r}")
+        table[key.strip()] = _subset_value(value.strip(), f"{where}, line {n}")
+    return out
+
+
+def _strip_comment(line: str) -> str:
+    in_string = False
+    for i, ch in enumerate(line):
+        if ch == '"' and (i == 0 or line[i - 1] != "\\"):
+            in_string = not in_string
+        elif ch == "#" and not in_string:
+            return line[:i]
+    return line
+
+
+def _subset_value(v: str, where: str):
+    try:
+        if v.startswith('"'):
+            return json.loads(v)
+        if v.startswith("["):
+            return [float(x) for x in v[1:-1].split(",") if x.strip()]
+        return float(v)
+    except ValueError:
+        raise GeometryError(f"{where}: cannot read the value {v!r}") from None
+
+
+def read_toml(path) -> DoubleWishbone:
+    """A geometry written by :func:`write_toml` (or by hand in the same format)."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise GeometryError(f"{path}: cannot read ({exc.strerror})") from None
+    d = _parse_toml(text, str(path))
+    where = str(path)
+    if d.get("format") != FORMAT:
+        raise GeometryError(f"{where}: format must be {FORMAT!r}, got {d.get('format')!r}")
+    pts = d.get("points")
+    if not isinstance(pts, dict):
+        raise GeometryError(f"{where}: missing table [points]")
+    for name in POINTS:
+        if name not in pts:
+            raise GeometryError(f"{where}: missing field points.{name} ({POINTS[name][1]})")
+    extra = set(pts) - set(POINTS)
+    if extra:
+        raise GeometryError(f"{where}: unknown field(s) in [points]: {sorted(extra)}")
+    st = d.get("steering", {"type": "rack"})
+    kind = st.get("type")
+    try:
+        if kind == "rack":
+            steering = RackSteering()
+        elif kind == "pitman":
+            missing = [f for f in (*_PITMAN_FIELDS, "max_angle_deg") if f not in st]
+            if missing:
+                raise GeometryError(f"missing field(s) steering.{', steering.'.join(missing)}")
+            steering = PitmanSteering(**{f: st[f] for f in (*_PITMAN_FIELDS, "max_angle_deg")})
+        else:
+            raise GeometryError(f"steering.type must be 'rack' or 'pitman', got {kind!r}")
+        if "wheel_radius" not in d:
+            raise GeometryError("missing field wheel_radius")
+        return DoubleWishbone(name=d.get("name", path.stem), **{k: pts[k] for k in POINTS},
+                              wheel_radius=d["wheel_radius"], camber_deg=d.get("camber_deg", 0.0),
+                              toe_deg=d.get("toe_deg", 0.0), spring_free_length=d.get("spring_free_length"),
+                              steering=steering, source=d.get("source", ""))
+    except GeometryError as exc:
+        raise GeometryError(f"{where}: {exc}") from None
+
+
+# --- examples and load ------------------------------------------------------------------------------
+
+HMMWV_PLACEMENT = {  # HMMWV_Vehicle.json: where the front suspension and the steering sit in the vehicle
+    "suspension_location": (1.688965, 0.0, 0.0),
+    "steering_location": (1.24498, 0.0, 0.101322),
+    "steering_orientation": (0.98699637, 0.0, 0.16074256, 0.0),
+}
+
+# name -> (suspension file, tyre radius or None, steering file or None); see data/chrono/README.md
+EXAMPLES = {
+    "sedan": ("Sedan_DoubleWishbone.json", 0.3266, None),
+    "generic": ("Generic_DoubleWishbone.json", None, None),
+    "hmmwv": ("HMMWV_DoubleWishboneFront.json", 0.467, "HMMWV_PitmanArm.json"),
+}
+
+
+def _data(name: str):
+    return resources.files("frontwheel") / "data" / "chrono" / name
+
+
+def example(name: str, radius=None) -> DoubleWishbone:
+    """A shipped Project Chrono data set: 'sedan', 'generic' (give ``radius``: the data set has
+    none) or 'hmmwv' (with its Pitman-arm steering).  ``radius`` overrides the tyre radius."""
+    if name not in EXAMPLES:
+        raise GeometryError(f"no example {name!r}; the examples are {sorted(EXAMPLES)}")
+    file, r, steering_file = EXAMPLES[name]
+    if radius is None and r is None:
+        raise GeometryError(f"example {name!r}: the data set gives no tyre radius; pass radius= (metres)")
+    steering = None
+    with resources.as_file(_data(file)) as p:
+        if steering_file:
+            with resources.as_file(_data(steering_file)) as s:
+                steering = pitman_from_chrono(s, **HMMWV_PLACEMENT)
+        return from_chrono(p, radius if radius is not None else r, steering,
+                           source=f"Project Chrono {file} (BSD-3-Clause), shipped as frontwheel example {name!r}")
+
+
+def load(path_or_name, radius=None) -> DoubleWishbone:
+    """A geometry from a ``.toml`` file (the project's format), a Chrono ``.json`` suspension file
+    (give ``radius``), or the name of a shipped example."""
+    s = str(path_or_name)
+    if s in EXAMPLES:
+        return example(s, radius)
+    p = Path(s)
+    if p.suffix == ".toml":
+        g = read_toml(p)
+        return g if radius is None else g.with_radius(radius)
+    if p.suffix == ".json":
+        return from_chrono(p, radius)
+    raise GeometryError(f"{s}: expected a .toml or Chrono .json file, or one of the examples {sorted(EXAMPLES)}")
+
+
+# --- the paper's description ------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class PaperGeometry:
+    """The design pose in the paper's terms, in the xyz frame of a side (origin O, x forward,
+    y outward, z up; the same numbers for both sides).  Angles in radians, lengths in metres."""
+
+    origin: np.ndarray  # O in the suspension frame: the foot of A on the lower arm's axis
+    theta_L: float
+    phi_L: float  # lower arm's axis: azimuth from x towards y, elevation (frame (2))
+    l_L: float  # |OA|
+    theta_oa: float  # (16)
+    c: np.ndarray  # C, the foot of B on the upper arm's axis
+    theta_U: float
+    phi_U: float
+    l_U: float  # |CB|
+    theta_bc: float  # (17)
+    lam: float  # kingpin inclination λ (front view, top inward positive)
+    gamma: float  # caster γ (side view, top rearward positive)
+    theta_K: float  # (5)
+    l_B: float  # kingpin length |AB|
+    eps: float  # angle between the spindle and the kingpin's downward direction
+    alpha_K: float  # kingpin rotation angle of the design pose ((10): the spindle's turn about the kingpin)
+    l_J: float  # AJ: J, the point of the kingpin nearest the spindle's axis
+    l_K: float  # JK: from J to the wheel centre, along the spindle
+    spindle_offset: float  # the distance between the spindle's axis and the kingpin (the paper takes 0)
+    l_G: float  # AG: G, the foot of H on the kingpin
+    l_GH: float  # the knuckle arm GH
+    phi_kh: float  # angle from JK to GH about the kingpin, both projected on x_K y_K
+    l_I: float  # tie rod |HI|
+    points: dict  # name -> point in xyz: a, b, c, h, i, p, q, k (wheel centre), j, g, e (contact centre)
+
+
+def _unit(v):
+    return v / np.linalg.norm(v)
+
+
+def _axis_angles(front, back):
+    d = _unit(front - back)
+    return math.atan2(d[1], d[0]), math.atan2(d[2], math.hypot(d[0], d[1]))
+
+
+def _foot(p, a, b):
+    d = _unit(a - b)
+    return b + d * (d @ (p - b))
+
+
+def describe(g: DoubleWishbone) -> PaperGeometry:
+    """The paper's description of the design pose (§2, §3), computed with the kernels of (5), (6),
+    (10), (16), (17) where the paper defines the quantity."""
+    import frontwheel as fw
+
+    o = _foot(g.lower_ball, g.lower_front, g.lower_back)
+    P = {k: getattr(g, n) - o for k, n in (("a", "lower_ball"), ("b", "upper_ball"), ("h", "tierod_outer"),
+                                           ("i", "tierod_inner"), ("p", "spring_arm"), ("q", "spring_body"),
+                                           ("k", "wheel_centre"))}
+    theta_L, phi_L = _axis_angles(g.lower_front, g.lower_back)
+    theta_U, phi_U = _axis_angles(g.upper_front, g.upper_back)
+    c = _foot(g.upper_ball, g.upper_front, g.upper_back) - o
+    l_L, l_U = float(np.linalg.norm(P["a"])), float(np.linalg.norm(P["b"] - c))
+    a, b = P["a"], P["b"]
+    kp = _unit(b - a)
+    lam, gamma = math.atan2(-kp[1], kp[2]), math.atan2(-kp[0], kp[2])
+    theta_K = float(fw.kingpin_theta_K(gamma, lam))
+    m_K = fw.kingpin_frame(lam, theta_K)
+    s = g.spindle_axis
+    s_K = m_K @ s
+    eps = math.acos(max(-1.0, min(1.0, -s_K[2])))
+    alpha_K = math.atan2(-s_K[0], s_K[1])  # (10) with u = +1: the own-frame angle is the left wheel's
+    # J: the point of the kingpin line nearest the spindle's axis through K
+    w = a - P["k"]
+    bb, dd, ee = kp @ s, kp @ w, s @ w
+    t = (bb * ee - dd) / (1 - bb * bb)  # parameter along the kingpin from A
+    j = a + t * kp
+    k_on = P["k"] + s * (s @ (j - P["k"]))  # foot of J on the spindle axis
+    g_pt = a + kp * (kp @ (P["h"] - a))
+    gh_K = m_K @ (P["h"] - g_pt)
+    phi_kh = math.atan2(-gh_K[0], gh_K[1]) - alpha_K  # from the spindle JK's projection, as (10) turns it
+    phi_kh = math.atan2(math.sin(phi_kh), math.cos(phi_kh))
+    down = _unit(np.array([0.0, 0.0, -1.0]) + s * s[2])  # in the wheel plane, towards the road
+    e = P["k"] + g.wheel_radius * down
+    pts = dict(P, c=c, j=j, g=g_pt, e=e)
+    return PaperGeometry(
+        origin=o, theta_L=theta_L, phi_L=phi_L, l_L=l_L,
+        theta_oa=float(fw.lower_arm_angle(*a, theta_L, phi_L, l_L)),
+        c=c, theta_U=theta_U, phi_U=phi_U, l_U=l_U,
+        theta_bc=float(fw.upper_arm_angle(*b, *c, theta_U, phi_U, l_U)),
+        lam=lam, gamma=gamma, theta_K=theta_K, l_B=float(np.linalg.norm(b - a)), eps=eps, alpha_K=alpha_K,
+        l_J=float(t), l_K=float(s @ (P["k"] - j)), spindle_offset=float(np.linalg.norm(k_on - j)),
+        l_G=float(kp @ (P["h"] - a)), l_GH=float(np.linalg.norm(P["h"] - g_pt)), phi_kh=phi_kh,
+        l_I=float(np.linalg.norm(P["h"] - P["i"])), points=pts)
