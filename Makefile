@@ -6,21 +6,23 @@ PIP    := $(VPY) -m pip --disable-pip-version-check -q
 
 # What the installed package is built from: reinstall when any of it changes.
 PKG_INPUTS := pyproject.toml setup.py $(wildcard generated/*) $(wildcard src/frontwheel/*.py) \
+              $(wildcard src/frontwheel/data/chrono/*) \
               $(wildcard csrc/*.c)
 
-.PHONY: all derive check test bench clean
+.PHONY: all derive figures check test bench clean
 
-all: derive
-	@echo "audit report: generated/AUDIT.md (machine-readable: generated/audit.json)"
+all: derive figures
+	@echo "audit report: generated/AUDIT.md (machine-readable: generated/audit.json); figures: docs/*.png"
 
 $(VENV)/.created:
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install --upgrade "pip>=23" "setuptools>=64" wheel "numpy>=1.23"
 	@touch $@
 
-# Build-time tools only (SymPy pinned exactly, jinja2, mpmath).
+# Build-time tools only (SymPy pinned exactly, jinja2, mpmath; matplotlib pinned exactly for the figures,
+# so that docs/*.png are byte-identical between runs and machines).
 $(VENV)/.derive-deps: $(VENV)/.created pyproject.toml
-	$(PIP) install "sympy==1.14.0" "jinja2>=3.1" "mpmath>=1.3" "pytest>=7"
+	$(PIP) install "sympy==1.14.0" "jinja2>=3.1" "mpmath>=1.3" "pytest>=7" "matplotlib==3.10.8"
 	@touch $@
 
 # The package itself, with the C kernels compiled.
@@ -32,6 +34,10 @@ $(VENV)/.installed: $(VENV)/.derive-deps $(PKG_INPUTS)
 derive: $(VENV)/.derive-deps
 	$(VPY) -m derive
 
+# The paper's Figs. 6-10, 12, 13 redrawn on the Chrono Sedan, from the installed kernels.
+figures: $(VENV)/.installed
+	$(VPY) docs/figures.py
+
 check: $(VENV)/.derive-deps
 	$(VPY) -m derive --check
 
@@ -40,7 +46,7 @@ test: $(VENV)/.installed
 	$(VPY) -m pytest
 
 bench: $(VENV)/.installed
-	$(PIP) install "symengine>=0.11"
+	$(PIP) install "symengine>=0.11" "scipy>=1.9"
 	$(VPY) bench/bench.py
 
 clean:

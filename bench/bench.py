@@ -20,6 +20,7 @@ from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import mpmath  # noqa: E402
 import numpy as np  # noqa: E402
@@ -171,7 +172,45 @@ def main() -> int:
         for text, passed, value in checks:
             print(f"  target: {text}: {value} {'met' if passed else 'MISSED'}")
             ok &= passed
+    ok &= closure_row()
     return 0 if ok else 1
+
+
+def closure_row(n=1000, baseline_states=200) -> bool:
+    """The linkage closure: states/s for an n x n grid of (wheel travel, rack travel) in one call,
+    against scipy.optimize.fsolve state by state on the same constraints (bench/closure_baseline.py),
+    at the same accuracy (every constraint within 1e-12 m).  Target: >= 1000x faster per state."""
+    from frontwheel import closure, geometry
+
+    import closure_baseline
+
+    g = geometry.example("sedan")
+    travel = np.linspace(-0.08, 0.08, n)[:, None]
+    rack = np.linspace(-0.04, 0.04, n)[None, :]
+    print(f"\nlinkage closure, Chrono Sedan: {n} x {n} grid of (wheel travel ±80 mm, rack ±40 mm), one call")
+    t = best_time(lambda: closure.solve(g, travel, rack, 1.0, rates=False), repeats=3) / n**2
+    c = closure.solve(g, travel, rack, 1.0, rates=False)
+    d = geometry.describe(g)
+    worst = max(np.abs(c.kingpin_length - d.l_B).max(), np.abs(c.tie_rod_length - d.l_I).max())
+    print(f"  frontwheel.closure.solve: {1 / t:12.0f} states/s ({t * 1e6:.2f} us/state), all assembled: "
+          f"{bool(c.ok.all())}, worst link-length error {worst:.1e} m")
+    try:
+        import scipy  # noqa: F401
+    except ImportError:
+        print("  (scipy not installed: `pip install scipy` for the fsolve baseline)")
+        return False
+    rng = np.random.default_rng(2)
+    tb, rb = rng.uniform(-0.08, 0.08, baseline_states), rng.uniform(-0.04, 0.04, baseline_states)
+    start = time.perf_counter()
+    k, h, worst_f = closure_baseline.solve_each(g, tb, rb)
+    tf = (time.perf_counter() - start) / baseline_states
+    ours = closure.solve(g, tb, rb, 1.0, rates=False)
+    agree = max(np.abs(ours.K + d.origin - k).max(), np.abs(ours.H + d.origin - h).max())
+    print(f"  scipy.optimize.fsolve per state ({baseline_states} states): {1 / tf:12.0f} states/s "
+          f"({tf * 1e6:.0f} us/state), worst constraint {worst_f:.1e} m; its solutions agree with ours to {agree:.1e} m")
+    ratio = tf / t
+    print(f"  target: >= 1000x faster per state than fsolve: {ratio:.0f}x {'met' if ratio >= 1000 else 'MISSED'}")
+    return ratio >= 1000
 
 
 if __name__ == "__main__":

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from derive.model import frames, geometry
+from derive.model import closure, frames, geometry
 from derive.symbols import BY_NAME, sym
 
 
@@ -23,6 +23,7 @@ POINTS = {
     "i": (("x_i", "y_i", "z_i"), "inner tie-rod end I (on the steering linkage)"),
     "p": (("x_p", "y_p", "z_p"), "spring seat P on the lower arm (lower end of the shock absorber)"),
     "q": (("x_q", "y_q", "z_q"), "upper end Q of the shock absorber, fixed in the body"),
+    "c": (("x_c", "y_c", "z_c"), "upper arm's pivot C, the foot of B on the upper arm's axis"),
 }
 
 
@@ -38,6 +39,9 @@ class KernelSpec:
     out_doc: str
     input_notes: dict = None  # input name -> meaning, where the kernel's reading differs from the table's
     points: tuple[str, ...] = ()  # the inputs that are points (POINTS), passed as (..., 3) arrays
+    # Where the tests sample it, for kernels whose inputs are only meaningful together (the closure's
+    # geometry, near a real corner): input component -> (lo, hi).  Others use the audit's domains.
+    sample: dict = None
 
     @property
     def components(self) -> tuple[str, ...]:
@@ -112,6 +116,64 @@ def _contact(expr):
     return expr.xreplace({geometry.x_e_p: sym("x_e"), geometry.y_e_p: sym("y_e")})
 
 
+# The closure's inputs: its unknowns, the design geometry in the paper's terms (frontwheel.geometry.describe)
+# and the travel / steering inputs.
+_CLOSURE_GEOMETRY = ("theta_L", "phi_L", "l_L", "c", "theta_U", "phi_U", "l_U", "l_B", "l_J", "l_K", "eps", "d_JK",
+                     "l_G", "l_GH", "phi_kh", "i", "l_I")
+_CLOSURE_NOTES = {"i": "inner tie-rod joint I of the state (moved by the steering input), xyz [m]",
+                  "z_k": "the wheel centre's height z_K that the travel input asks for [m]",
+                  "z_a": "the lower ball joint's height z_A that the travel input asks for [m]",
+                  "alpha_K": "kingpin rotation angle of the current iterate (left positive, like α) [rad]",
+                  "theta_oa": "lower arm's angle (2) of the current iterate [rad]",
+                  "theta_bc": "upper arm's angle (3) of the current iterate [rad]",
+                  "r": "tyre radius [m]"}
+# Near the shipped corners: arms 0.2-0.5 m, the kingpin 0.3-0.55 m, tie rod 0.3-0.45 m.
+_CLOSURE_SAMPLE = {
+    "theta_oa": (-0.1, 0.35), "theta_bc": (-0.2, 0.2), "alpha_K": (-0.5, 0.5),
+    "theta_L": (-0.2, 0.05), "phi_L": (-0.05, 0.05), "l_L": (0.32, 0.5), "x_c": (-0.1, 0.0), "y_c": (0.05, 0.15),
+    "z_c": (0.3, 0.4), "theta_U": (-0.3, -0.1), "phi_U": (-0.05, 0.2), "l_U": (0.22, 0.3), "l_B": (0.33, 0.52),
+    "l_J": (0.1, 0.25), "l_K": (0.06, 0.25), "eps": (1.35, 1.4), "d_JK": (-0.02, 0.02), "l_G": (0.1, 0.25),
+    "l_GH": (0.13, 0.16), "phi_kh": (1.2, 1.6), "x_i": (-0.25, -0.2), "y_i": (0.1, 0.15), "z_i": (0.1, 0.2),
+    "l_I": (0.35, 0.42), "z_k": (-0.15, 0.15), "z_a": (-0.15, 0.05), "r": (0.3, 0.47), "u": (1.0, 1.0),
+}
+
+
+def _closure_specs():
+    q = ("theta_oa", "theta_bc", "alpha_K")
+    step_doc = "(...,3) Newton step (Δθ_oa, Δθ_bc, Δα_K) solving J Δ = -r (Cramer's rule); NaN where J is singular"
+    for mode, target, what in (("wheel", "z_k", "the wheel centre's height"), ("ball", "z_a", "the lower ball joint's height")):
+        ins = q + _CLOSURE_GEOMETRY + (target, "u")
+        yield KernelSpec(f"closure_residual_{mode}", (2, 3, 6, 10),
+                         f"Linkage closure, travel given as {what}: residuals of the three constraints.",
+                         ins, closure.residual(mode), (3,), "m",
+                         f"(...,3) residuals: {what} minus its target, |AB| - l_B, |HI| - l_I",
+                         _CLOSURE_NOTES, points=("c", "i"), sample=_CLOSURE_SAMPLE)
+        yield KernelSpec(f"closure_step_{mode}", (2, 3, 6, 10),
+                         f"Linkage closure, travel given as {what}: one Newton step of the three constraints.",
+                         ins, closure.newton_step(mode), (3,), "rad", step_doc,
+                         _CLOSURE_NOTES, points=("c", "i"), sample=_CLOSURE_SAMPLE)
+    ins = q + _CLOSURE_GEOMETRY + ("z_k", "u")
+    yield KernelSpec("closure_jacobian", (2, 3, 6, 10),
+                     "Linkage closure (travel as the wheel centre's height): Jacobian of the residuals.",
+                     ins, closure.jacobian("wheel"), (3, 3), "m/rad",
+                     "(...,3,3) ∂(residual_i)/∂(θ_oa, θ_bc, α_K)_j", _CLOSURE_NOTES, points=("c", "i"),
+                     sample=_CLOSURE_SAMPLE)
+    up = q + ("theta_L", "phi_L", "l_L", "c", "theta_U", "phi_U", "l_U", "l_J", "l_K", "eps", "d_JK", "u")
+    yield KernelSpec("closure_wheel", (2, 3, 6, 10),
+                     "A state's wheel: the wheel centre K, the contact centre E and the spindle's direction.",
+                     up + ("r",), closure.wheel_points(), (3, 3), "m",
+                     "(...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1]",
+                     _CLOSURE_NOTES, points=("c",), sample=_CLOSURE_SAMPLE)
+    yield KernelSpec("closure_spindle_rates", (2, 3, 6, 10),
+                     "A state's spindle direction, differentiated: ∂s/∂(θ_oa, θ_bc, α_K).",
+                     up, closure.spindle_rates(), (3, 3), "1/rad", "(...,3,3) ∂s_i/∂q_j",
+                     _CLOSURE_NOTES, points=("c",), sample=_CLOSURE_SAMPLE)
+    yield KernelSpec("closure_joints", (2, 3, 6, 10), "A state's ball joints A, B and tie-rod end H.",
+                     q + ("theta_L", "phi_L", "l_L", "c", "theta_U", "phi_U", "l_U", "l_G", "l_GH", "phi_kh", "u"),
+                     closure.joints(), (3, 3), "m", "(...,3,3) rows: A, B, H in xyz [m]", _CLOSURE_NOTES,
+                     points=("c",), sample=_CLOSURE_SAMPLE)
+
+
 _MATRIX_DOC = "(...,3,3) matrix mapping body coordinates (x, y, z) to the frame's coordinates"
 
 SPECS = tuple(
@@ -184,4 +246,5 @@ SPECS = tuple(
                    ("a", "l_P", "l_L"), geometry.spring_seat(), (3,), "m",
                    "(...,3) coordinates of P in xyz (O is the origin; l_L = |OA|, the lower arm's length)", points=("a",)),
     )
+    + tuple(_closure_specs())
 )

@@ -130,7 +130,7 @@ class PaperSymbol:
 
 
 _PARITIES = ("even", "odd", "sign", "unknown")
-_SECTIONS = ("2", "3", "4.1", "4.2", "4.3", "4.4", "4.5")
+_SECTIONS = ("2", "3", "4.1", "4.2", "4.3", "4.4", "4.5", "project")  # "project": not in the paper
 
 # Notes reused by several rows.
 _R_SUBSCRIPT = ("OCR prints the wheel-frame subscript (r) as (T) (and sometimes (x)) "
@@ -1620,6 +1620,17 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "z'_e of the RIGHT wheel (right side's own frame) in (67).",
         "m", "unknown", "4.5", (67,),
         note="Exchanged with z_e_p_left under mirroring.",
+    ),
+    # ------------------------------------------------------------------
+    # Not in the paper: what the project adds to close the linkage from real hardpoints
+    # (section "project"; derive/model/closure.py)
+    # ------------------------------------------------------------------
+    PaperSymbol(
+        "d_JK", "d_{JK}",
+        "Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two "
+        "lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 "
+        "(its spindle JK starts on the king-pin at J).",
+        "m", "even", "project", (),
     ),
 )
 

@@ -867,7 +867,7 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
             const FW_SMALL_T t3 = t2*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2))))), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, (sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)))))), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -889,7 +889,7 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
                 const double t3 = t2*u_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2))))), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, (sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)))))), bad);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -992,7 +992,7 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
             const FW_SMALL_T t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2))) - atan2(-cos_lam*t0, t2)), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)))) - atan2(-cos_lam*t0, t2)), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1013,7 +1013,7 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
                 const double t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2))) - atan2(-cos_lam*t0, t2)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)))) - atan2(-cos_lam*t0, t2)), bad);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -1321,7 +1321,7 @@ FW_CLONES void fw_tie_rod_direction(size_t n, const double *restrict h, const do
             const double t0 = -x_h_ + x_i_;
             const double t1 = -y_h_ + y_i_;
             const double t2 = -z_h_ + z_i_;
-            const double t3 = pow((t0*t0) + (t1*t1) + (t2*t2), (-1.0/2.0));
+            const double t3 = (1.0/(sqrt((t0*t0) + (t1*t1) + (t2*t2))));
             ob[0 * FW_BLOCK + j] = (fw_out_t)(t0*t3);
             ob[1 * FW_BLOCK + j] = (fw_out_t)(t1*t3);
             ob[2 * FW_BLOCK + j] = (fw_out_t)(t2*t3);
@@ -1363,7 +1363,7 @@ FW_CLONES void fw_spring_direction(size_t n, const double *restrict p, const dou
             const double t0 = -x_p_ + x_q_;
             const double t1 = -y_p_ + y_q_;
             const double t2 = -z_p_ + z_q_;
-            const double t3 = pow((t0*t0) + (t1*t1) + (t2*t2), (-1.0/2.0));
+            const double t3 = (1.0/(sqrt((t0*t0) + (t1*t1) + (t2*t2))));
             ob[0 * FW_BLOCK + j] = (fw_out_t)(t0*t3);
             ob[1 * FW_BLOCK + j] = (fw_out_t)(t1*t3);
             ob[2 * FW_BLOCK + j] = (fw_out_t)(t2*t3);
@@ -1401,7 +1401,7 @@ FW_CLONES void fw_spring_length(size_t n, const double *restrict p, const double
             const double x_q_ = (double)q[3 * (i0 + j) + 0];
             const double y_q_ = (double)q[3 * (i0 + j) + 1];
             const double z_q_ = (double)q[3 * (i0 + j) + 2];
-            ob[0 * FW_BLOCK + j] = (fw_out_t)(sqrt(((-x_p_ + x_q_)*(-x_p_ + x_q_)) + ((-y_p_ + y_q_)*(-y_p_ + y_q_)) + ((-z_p_ + z_q_)*(-z_p_ + z_q_))));
+            ob[0 * FW_BLOCK + j] = (fw_out_t)((sqrt(((-x_p_ + x_q_)*(-x_p_ + x_q_)) + ((-y_p_ + y_q_)*(-y_p_ + y_q_)) + ((-z_p_ + z_q_)*(-z_p_ + z_q_)))));
         }
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
@@ -1457,6 +1457,2193 @@ FW_CLONES void fw_spring_seat(size_t n, const double *restrict a, const double *
 #endif
         for (; j < m; ++j, d += 3)
             for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* closure_residual_wheel: eq. 2, 3, 6, 10. */
+FW_CLONES void fw_closure_residual_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
+{
+    double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
+    double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
+    double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
+    double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
+    double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
+    double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 3);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[3 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond = 0;
+        for (size_t j = 0; j < m; ++j)
+            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                FW_SMALL_T sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                FW_SMALL_T sin_theta_L, cos_theta_L;
+                FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                FW_SMALL_T sin_phi_L, cos_phi_L;
+                FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                FW_SMALL_T sin_theta_U, cos_theta_U;
+                FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                FW_SMALL_T sin_phi_U, cos_phi_U;
+                FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                FW_SMALL_T sin_eps, cos_eps;
+                FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+                FW_SMALL_T sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_SMALL(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
+                const FW_SMALL_T x_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
+                const FW_SMALL_T l_B_ = (FW_SMALL_T)l_B[i0 + j];
+                const FW_SMALL_T l_J_ = (FW_SMALL_T)l_J[i0 + j];
+                const FW_SMALL_T l_K_ = (FW_SMALL_T)l_K[i0 + j];
+                const FW_SMALL_T d_JK_ = (FW_SMALL_T)d_JK[i0 + j];
+                const FW_SMALL_T l_G_ = (FW_SMALL_T)l_G[i0 + j];
+                const FW_SMALL_T l_GH_ = (FW_SMALL_T)l_GH[i0 + j];
+                const FW_SMALL_T x_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_I_ = (FW_SMALL_T)l_I[i0 + j];
+                const FW_SMALL_T z_k_ = (FW_SMALL_T)z_k[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T t0 = cos_phi_L*l_L_*sin_theta_oa;
+                const FW_SMALL_T t1 = -cos_phi_U*l_U_*sin_theta_bc + t0 + z_c_;
+                const FW_SMALL_T t2 = (t1*t1);
+                const FW_SMALL_T t3 = sin_phi_U*sin_theta_bc;
+                const FW_SMALL_T t4 = sin_phi_L*sin_theta_oa;
+                const FW_SMALL_T t5 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t4);
+                const FW_SMALL_T t6 = l_U_*(cos_theta_U*cos_theta_bc + sin_theta_U*t3) - t5 + y_c_;
+                const FW_SMALL_T t7 = (t6*t6);
+                const FW_SMALL_T t8 = -l_L_*(cos_theta_L*t4 - cos_theta_oa*sin_theta_L);
+                const FW_SMALL_T t9 = l_U_*(cos_theta_U*t3 - cos_theta_bc*sin_theta_U) + t8 + x_c_;
+                const FW_SMALL_T t10 = t2 + t7 + (t9*t9);
+                const FW_SMALL_T t11 = (sqrt(t10));
+                const FW_SMALL_T t12 = (1.0/(t11));
+                const FW_SMALL_T t13 = t1*t12;
+                const FW_SMALL_T t14 = t12*t6;
+                const FW_SMALL_T t15 = (1.0/(t10));
+                const FW_SMALL_T t16 = (sqrt(t15*t2 + t15*t7));
+                const FW_SMALL_T t17 = (1.0/(t16));
+                const FW_SMALL_T t18 = sin_alpha_K*u_;
+                const FW_SMALL_T t19 = t17*t18;
+                const FW_SMALL_T t20 = cos_alpha_K*t17;
+                const FW_SMALL_T t21 = t15*t9;
+                const FW_SMALL_T t22 = t20*t21;
+                const FW_SMALL_T t23 = -t1*t22 - t14*t19;
+                const FW_SMALL_T t24 = sin_alpha_K*t1*t15*t17*t9*u_ - t14*t20;
+                const FW_SMALL_T t25 = l_GH_*sin_phi_kh;
+                const FW_SMALL_T t26 = cos_phi_kh*l_GH_;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(d_JK_*t23 + l_K_*sin_eps*t24 - t0 + t13*(-cos_eps*l_K_ + l_J_) - z_k_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_B_ + t11), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_I_ + (sqrt(((-cos_alpha_K*t16*t25 + l_G_*t12*t9 - t16*t18*t26 - t8 - x_i_)*(-cos_alpha_K*t16*t25 + l_G_*t12*t9 - t16*t18*t26 - t8 - x_i_)) + ((cos_phi_kh*l_GH_*t24 + l_G_*t1*t12 - t0 - t23*t25 - z_i_)*(cos_phi_kh*l_GH_*t24 + l_G_*t1*t12 - t0 - t23*t25 - z_i_)) + ((l_G_*t12*t6 - t25*(sin_alpha_K*t1*t12*t17*u_ - t22*t6) + t26*(t13*t20 + t19*t21*t6) + t5 - y_i_)*(l_G_*t12*t6 - t25*(sin_alpha_K*t1*t12*t17*u_ - t22*t6) + t26*(t13*t20 + t19*t21*t6) + t5 - y_i_))))), bad);
+            }
+        } else {
+            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
+                const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
+                const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
+                const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
+                const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
+                const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
+                const double sin_phi_kh = sin_phi_kh_b[j], cos_phi_kh = cos_phi_kh_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_J_ = (double)l_J[i0 + j];
+                const double l_K_ = (double)l_K[i0 + j];
+                const double d_JK_ = (double)d_JK[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_k_ = (double)z_k[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_phi_L*l_L_*sin_theta_oa;
+                const double t1 = -cos_phi_U*l_U_*sin_theta_bc + t0 + z_c_;
+                const double t2 = (t1*t1);
+                const double t3 = sin_phi_U*sin_theta_bc;
+                const double t4 = sin_phi_L*sin_theta_oa;
+                const double t5 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t4);
+                const double t6 = l_U_*(cos_theta_U*cos_theta_bc + sin_theta_U*t3) - t5 + y_c_;
+                const double t7 = (t6*t6);
+                const double t8 = -l_L_*(cos_theta_L*t4 - cos_theta_oa*sin_theta_L);
+                const double t9 = l_U_*(cos_theta_U*t3 - cos_theta_bc*sin_theta_U) + t8 + x_c_;
+                const double t10 = t2 + t7 + (t9*t9);
+                const double t11 = (sqrt(t10));
+                const double t12 = (1.0/(t11));
+                const double t13 = t1*t12;
+                const double t14 = t12*t6;
+                const double t15 = (1.0/(t10));
+                const double t16 = (sqrt(t15*t2 + t15*t7));
+                const double t17 = (1.0/(t16));
+                const double t18 = sin_alpha_K*u_;
+                const double t19 = t17*t18;
+                const double t20 = cos_alpha_K*t17;
+                const double t21 = t15*t9;
+                const double t22 = t20*t21;
+                const double t23 = -t1*t22 - t14*t19;
+                const double t24 = sin_alpha_K*t1*t15*t17*t9*u_ - t14*t20;
+                const double t25 = l_GH_*sin_phi_kh;
+                const double t26 = cos_phi_kh*l_GH_;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(d_JK_*t23 + l_K_*sin_eps*t24 - t0 + t13*(-cos_eps*l_K_ + l_J_) - z_k_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_B_ + t11), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_I_ + (sqrt(((-cos_alpha_K*t16*t25 + l_G_*t12*t9 - t16*t18*t26 - t8 - x_i_)*(-cos_alpha_K*t16*t25 + l_G_*t12*t9 - t16*t18*t26 - t8 - x_i_)) + ((cos_phi_kh*l_GH_*t24 + l_G_*t1*t12 - t0 - t23*t25 - z_i_)*(cos_phi_kh*l_GH_*t24 + l_G_*t1*t12 - t0 - t23*t25 - z_i_)) + ((l_G_*t12*t6 - t25*(sin_alpha_K*t1*t12*t17*u_ - t22*t6) + t26*(t13*t20 + t19*t21*t6) + t5 - y_i_)*(l_G_*t12*t6 - t25*(sin_alpha_K*t1*t12*t17*u_ - t22*t6) + t26*(t13*t20 + t19*t21*t6) + t5 - y_i_))))), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
+        double *restrict d = out + 3 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 6) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v0, 2));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v1, v2, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 3)
+            for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* closure_step_wheel: eq. 2, 3, 6, 10. */
+FW_CLONES void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
+{
+    double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
+    double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
+    double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
+    double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
+    double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
+    double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 3);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[3 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond = 0;
+        for (size_t j = 0; j < m; ++j)
+            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                FW_SMALL_T sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                FW_SMALL_T sin_theta_L, cos_theta_L;
+                FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                FW_SMALL_T sin_phi_L, cos_phi_L;
+                FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                FW_SMALL_T sin_theta_U, cos_theta_U;
+                FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                FW_SMALL_T sin_phi_U, cos_phi_U;
+                FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                FW_SMALL_T sin_eps, cos_eps;
+                FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+                FW_SMALL_T sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_SMALL(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
+                const FW_SMALL_T x_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
+                const FW_SMALL_T l_B_ = (FW_SMALL_T)l_B[i0 + j];
+                const FW_SMALL_T l_J_ = (FW_SMALL_T)l_J[i0 + j];
+                const FW_SMALL_T l_K_ = (FW_SMALL_T)l_K[i0 + j];
+                const FW_SMALL_T d_JK_ = (FW_SMALL_T)d_JK[i0 + j];
+                const FW_SMALL_T l_G_ = (FW_SMALL_T)l_G[i0 + j];
+                const FW_SMALL_T l_GH_ = (FW_SMALL_T)l_GH[i0 + j];
+                const FW_SMALL_T x_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_I_ = (FW_SMALL_T)l_I[i0 + j];
+                const FW_SMALL_T z_k_ = (FW_SMALL_T)z_k[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T t0 = cos_phi_L*l_L_;
+                const FW_SMALL_T t1 = sin_theta_oa*t0;
+                const FW_SMALL_T t2 = cos_phi_U*l_U_;
+                const FW_SMALL_T t3 = -sin_theta_bc*t2 + t1 + z_c_;
+                const FW_SMALL_T t4 = (t3*t3);
+                const FW_SMALL_T t5 = cos_theta_U*cos_theta_bc;
+                const FW_SMALL_T t6 = sin_theta_U*sin_theta_bc;
+                const FW_SMALL_T t7 = cos_theta_L*cos_theta_oa;
+                const FW_SMALL_T t8 = sin_theta_L*sin_theta_oa;
+                const FW_SMALL_T t9 = l_L_*(sin_phi_L*t8 + t7);
+                const FW_SMALL_T t10 = l_U_*(sin_phi_U*t6 + t5) - t9 + y_c_;
+                const FW_SMALL_T t11 = (t10*t10);
+                const FW_SMALL_T t12 = cos_theta_U*sin_theta_bc;
+                const FW_SMALL_T t13 = cos_theta_L*sin_theta_oa;
+                const FW_SMALL_T t14 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t13);
+                const FW_SMALL_T t15 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t12) + t14 + x_c_;
+                const FW_SMALL_T t16 = t11 + (t15*t15) + t4;
+                const FW_SMALL_T t17 = (sqrt(t16));
+                const FW_SMALL_T t18 = (1.0/(t17));
+                const FW_SMALL_T t19 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t12);
+                const FW_SMALL_T t20 = t10*t19;
+                const FW_SMALL_T t21 = sin_phi_U*t5 + t6;
+                const FW_SMALL_T t22 = l_U_*t21;
+                const FW_SMALL_T t23 = t15*t22;
+                const FW_SMALL_T t24 = -cos_phi_U*cos_theta_bc*l_U_*t3 + t20 + t23;
+                const FW_SMALL_T t25 = (1.0/(t16));
+                const FW_SMALL_T t26 = t11*t25 + t25*t4;
+                const FW_SMALL_T t27 = (sqrt(t26));
+                const FW_SMALL_T t28 = (1.0/(t27));
+                const FW_SMALL_T t29 = cos_alpha_K*t28;
+                const FW_SMALL_T t30 = t10*t18;
+                const FW_SMALL_T t31 = t29*t30;
+                const FW_SMALL_T t32 = sin_alpha_K*t15*t25*t28*t3 - t31*u_;
+                const FW_SMALL_T t33 = sin_alpha_K*t28;
+                const FW_SMALL_T t34 = t30*t33;
+                const FW_SMALL_T t35 = t15*t25;
+                const FW_SMALL_T t36 = t3*t35;
+                const FW_SMALL_T t37 = t29*t36;
+                const FW_SMALL_T t38 = t34 + t37*u_;
+                const FW_SMALL_T t39 = l_K_*sin_eps;
+                const FW_SMALL_T t40 = d_JK_*t32 + t38*t39;
+                const FW_SMALL_T t41 = l_GH_*sin_phi_kh;
+                const FW_SMALL_T t42 = cos_phi_kh*l_GH_;
+                const FW_SMALL_T t43 = sin_alpha_K*u_;
+                const FW_SMALL_T t44 = -cos_alpha_K*t27*t41 + l_G_*t15*t18 - t14 - t27*t42*t43 - x_i_;
+                const FW_SMALL_T t45 = sin_alpha_K*t15*t25*t28*t3*u_ - t31;
+                const FW_SMALL_T t46 = -t34*u_ - t37;
+                const FW_SMALL_T t47 = cos_phi_kh*l_GH_*t45 + l_G_*t18*t3 - t1 - t41*t46 - z_i_;
+                const FW_SMALL_T t48 = l_G_*t18;
+                const FW_SMALL_T t49 = t18*t3;
+                const FW_SMALL_T t50 = t29*t49;
+                const FW_SMALL_T t51 = t10*t35;
+                const FW_SMALL_T t52 = t33*t51;
+                const FW_SMALL_T t53 = t10*t29;
+                const FW_SMALL_T t54 = t35*t53;
+                const FW_SMALL_T t55 = t10*t48 - t41*(sin_alpha_K*t18*t28*t3*u_ - t54) + t42*(t50 + t52*u_) + t9 - y_i_;
+                const FW_SMALL_T t56 = (sqrt((t44*t44) + (t47*t47) + (t55*t55)));
+                const FW_SMALL_T t57 = -l_I_ + t56;
+                const FW_SMALL_T t58 = t18*t24;
+                const FW_SMALL_T t59 = -cos_eps*l_K_ + l_J_;
+                const FW_SMALL_T t60 = d_JK_*t46 - t1 + t39*t45 + t49*t59 - z_k_;
+                const FW_SMALL_T t61 = (1.0/(t56));
+                const FW_SMALL_T t62 = 2.0*t42;
+                const FW_SMALL_T t63 = ((1.0/2.0))*t44;
+                const FW_SMALL_T t64 = 2.0*t41;
+                const FW_SMALL_T t65 = ((1.0/2.0))*t47;
+                const FW_SMALL_T t66 = ((1.0/2.0))*t55;
+                const FW_SMALL_T t67 = t63*(-cos_alpha_K*t27*t62*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t27) + t65*(-t32*t64 + t38*t62) + t66*(t62*(-t33*t49 + t54*u_) - t64*(t50*u_ + t52));
+                const FW_SMALL_T t68 = t61*t67;
+                const FW_SMALL_T t69 = -l_B_ + t17;
+                const FW_SMALL_T t70 = cos_theta_bc*t2;
+                const FW_SMALL_T t71 = t18*t59;
+                const FW_SMALL_T t72 = -t24;
+                const FW_SMALL_T t73 = (1.0/(t16*sqrt(t16)));
+                const FW_SMALL_T t74 = t3*t73;
+                const FW_SMALL_T t75 = t59*t74;
+                const FW_SMALL_T t76 = t33*u_;
+                const FW_SMALL_T t77 = t18*t76;
+                const FW_SMALL_T t78 = t22*t25;
+                const FW_SMALL_T t79 = t29*t3;
+                const FW_SMALL_T t80 = t72*t73;
+                const FW_SMALL_T t81 = t10*t80;
+                const FW_SMALL_T t82 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t3 - 2.0*t20 - 2.0*t23;
+                const FW_SMALL_T t83 = (1.0/(t16*t16));
+                const FW_SMALL_T t84 = t15*t83;
+                const FW_SMALL_T t85 = t82*t84;
+                const FW_SMALL_T t86 = ((1.0/2.0))*t83;
+                const FW_SMALL_T t87 = t82*t86;
+                const FW_SMALL_T t88 = -cos_phi_U*cos_theta_bc*l_U_*t25*t3 + t11*t87 + t20*t25 + t4*t87;
+                const FW_SMALL_T t89 = -t88;
+                const FW_SMALL_T t90 = (1.0/(t26*sqrt(t26)));
+                const FW_SMALL_T t91 = t43*t90;
+                const FW_SMALL_T t92 = t89*t91;
+                const FW_SMALL_T t93 = cos_alpha_K*t90;
+                const FW_SMALL_T t94 = t89*t93;
+                const FW_SMALL_T t95 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t15*t25*t28 - t19*t77 - t30*t92 - t36*t94 - t76*t81 - t78*t79 - t79*t85;
+                const FW_SMALL_T t96 = t18*t29;
+                const FW_SMALL_T t97 = t35*t76;
+                const FW_SMALL_T t98 = l_U_*sin_alpha_K*t21*t25*t28*t3*u_ + sin_alpha_K*t15*t25*t3*t89*t90*u_ + sin_alpha_K*t15*t28*t3*t82*t83*u_ - t19*t96 - t30*t94 - t53*t80 - t70*t97;
+                const FW_SMALL_T t99 = d_JK_*t95 + t39*t98 - t70*t71 + t72*t75;
+                const FW_SMALL_T t100 = t68*t99;
+                const FW_SMALL_T t101 = t29*t64;
+                const FW_SMALL_T t102 = t62*t76;
+                const FW_SMALL_T t103 = 2.0*t48;
+                const FW_SMALL_T t104 = 2.0*l_G_;
+                const FW_SMALL_T t105 = t10*t76;
+                const FW_SMALL_T t106 = t29*t35;
+                const FW_SMALL_T t107 = t63*(2.0*l_G_*l_U_*t18*t21 + 2.0*l_G_*t15*t72*t73 - t101*t88 - t102*t88) + t65*(2.0*cos_phi_kh*l_GH_*t98 + 2.0*l_G_*t3*t72*t73 - t103*t70 - t64*t95) + t66*(t103*t19 + t104*t81 + t62*(t105*t78 + t105*t85 + t19*t97 + t29*t72*t74 + t49*t94 + t51*t92 - t70*t96) - t64*(sin_alpha_K*t18*t3*t89*t90*u_ + sin_alpha_K*t28*t3*t72*t73*u_ - t106*t19 - t51*t94 - t53*t78 - t53*t85 - t70*t77));
+                const FW_SMALL_T t108 = t40*t61;
+                const FW_SMALL_T t109 = t107*t108;
+                const FW_SMALL_T t110 = cos_theta_oa*t0;
+                const FW_SMALL_T t111 = cos_theta_oa*sin_phi_L*sin_theta_L - t13;
+                const FW_SMALL_T t112 = l_L_*t111;
+                const FW_SMALL_T t113 = t10*t112;
+                const FW_SMALL_T t114 = sin_phi_L*t7 + t8;
+                const FW_SMALL_T t115 = l_L_*t114;
+                const FW_SMALL_T t116 = t115*t15;
+                const FW_SMALL_T t117 = -cos_phi_L*cos_theta_oa*l_L_*t3 + t113 + t116;
+                const FW_SMALL_T t118 = t117*t73;
+                const FW_SMALL_T t119 = t10*t118;
+                const FW_SMALL_T t120 = t110*t3;
+                const FW_SMALL_T t121 = 2.0*t113 + 2.0*t116 - 2.0*t120;
+                const FW_SMALL_T t122 = t121*t84;
+                const FW_SMALL_T t123 = t121*t86;
+                const FW_SMALL_T t124 = -l_L_*t10*t111*t25 + t11*t123 + t120*t25 + t123*t4;
+                const FW_SMALL_T t125 = -t124;
+                const FW_SMALL_T t126 = t125*t91;
+                const FW_SMALL_T t127 = t125*t93;
+                const FW_SMALL_T t128 = cos_alpha_K*l_L_*t114*t25*t28*t3 + l_L_*sin_alpha_K*t111*t18*t28*u_ - t106*t110 - t119*t76 - t122*t79 - t126*t30 - t127*t36;
+                const FW_SMALL_T t129 = t115*t25;
+                const FW_SMALL_T t130 = t3*t76;
+                const FW_SMALL_T t131 = t110*t97 + t112*t96 - t118*t53 + t122*t130 + t126*t36 - t127*t30 - t129*t130;
+                const FW_SMALL_T t132 = d_JK_*t128 + t110*t71 - t110 + t117*t75 + t131*t39;
+                const FW_SMALL_T t133 = -t117;
+                const FW_SMALL_T t134 = t133*t18;
+                const FW_SMALL_T t135 = 2.0*t110;
+                const FW_SMALL_T t136 = t117*t74;
+                const FW_SMALL_T t137 = 2.0*t112;
+                const FW_SMALL_T t138 = t63*(2.0*l_G_*t117*t15*t73 + 2.0*l_L_*t114 - t101*t124 - t102*t124 - 2.0*t115*t48) + t65*(t104*t136 - t128*t64 + t131*t62 + t135*t48 - t135) + t66*(t104*t119 - t137*t48 + t137 + t62*(t105*t122 - t105*t129 + t110*t96 - t112*t97 + t126*t51 + t127*t49 + t136*t29) - t64*(t106*t112 + t110*t77 - t122*t53 + t126*t49 - t127*t51 + t129*t53 + t136*t76));
+                const FW_SMALL_T t139 = t108*t138;
+                const FW_SMALL_T t140 = (1.0/((-t100*t134 + t109*t134 + t132*t58*t68 - t139*t58)));
+                const FW_SMALL_T t141 = t107*t61;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t140*(t18*t24*t40*t57 - t58*t60*t68 - t69*(-t100 + t109))), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t140*(t133*t18*t60*t61*t67 - t134*t40*t57 - t69*(t132*t61*t67 - t139))), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t140*(-t57*(t132*t18*t24 - t134*t99) - t60*(t134*t141 - t138*t58*t61) - t69*(-t132*t141 + t138*t61*t99))), bad);
+            }
+        } else {
+            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
+                const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
+                const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
+                const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
+                const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
+                const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
+                const double sin_phi_kh = sin_phi_kh_b[j], cos_phi_kh = cos_phi_kh_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_J_ = (double)l_J[i0 + j];
+                const double l_K_ = (double)l_K[i0 + j];
+                const double d_JK_ = (double)d_JK[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_k_ = (double)z_k[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_phi_L*l_L_;
+                const double t1 = sin_theta_oa*t0;
+                const double t2 = cos_phi_U*l_U_;
+                const double t3 = -sin_theta_bc*t2 + t1 + z_c_;
+                const double t4 = (t3*t3);
+                const double t5 = cos_theta_U*cos_theta_bc;
+                const double t6 = sin_theta_U*sin_theta_bc;
+                const double t7 = cos_theta_L*cos_theta_oa;
+                const double t8 = sin_theta_L*sin_theta_oa;
+                const double t9 = l_L_*(sin_phi_L*t8 + t7);
+                const double t10 = l_U_*(sin_phi_U*t6 + t5) - t9 + y_c_;
+                const double t11 = (t10*t10);
+                const double t12 = cos_theta_U*sin_theta_bc;
+                const double t13 = cos_theta_L*sin_theta_oa;
+                const double t14 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t13);
+                const double t15 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t12) + t14 + x_c_;
+                const double t16 = t11 + (t15*t15) + t4;
+                const double t17 = (sqrt(t16));
+                const double t18 = (1.0/(t17));
+                const double t19 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t12);
+                const double t20 = t10*t19;
+                const double t21 = sin_phi_U*t5 + t6;
+                const double t22 = l_U_*t21;
+                const double t23 = t15*t22;
+                const double t24 = -cos_phi_U*cos_theta_bc*l_U_*t3 + t20 + t23;
+                const double t25 = (1.0/(t16));
+                const double t26 = t11*t25 + t25*t4;
+                const double t27 = (sqrt(t26));
+                const double t28 = (1.0/(t27));
+                const double t29 = cos_alpha_K*t28;
+                const double t30 = t10*t18;
+                const double t31 = t29*t30;
+                const double t32 = sin_alpha_K*t15*t25*t28*t3 - t31*u_;
+                const double t33 = sin_alpha_K*t28;
+                const double t34 = t30*t33;
+                const double t35 = t15*t25;
+                const double t36 = t3*t35;
+                const double t37 = t29*t36;
+                const double t38 = t34 + t37*u_;
+                const double t39 = l_K_*sin_eps;
+                const double t40 = d_JK_*t32 + t38*t39;
+                const double t41 = l_GH_*sin_phi_kh;
+                const double t42 = cos_phi_kh*l_GH_;
+                const double t43 = sin_alpha_K*u_;
+                const double t44 = -cos_alpha_K*t27*t41 + l_G_*t15*t18 - t14 - t27*t42*t43 - x_i_;
+                const double t45 = sin_alpha_K*t15*t25*t28*t3*u_ - t31;
+                const double t46 = -t34*u_ - t37;
+                const double t47 = cos_phi_kh*l_GH_*t45 + l_G_*t18*t3 - t1 - t41*t46 - z_i_;
+                const double t48 = l_G_*t18;
+                const double t49 = t18*t3;
+                const double t50 = t29*t49;
+                const double t51 = t10*t35;
+                const double t52 = t33*t51;
+                const double t53 = t10*t29;
+                const double t54 = t35*t53;
+                const double t55 = t10*t48 - t41*(sin_alpha_K*t18*t28*t3*u_ - t54) + t42*(t50 + t52*u_) + t9 - y_i_;
+                const double t56 = (sqrt((t44*t44) + (t47*t47) + (t55*t55)));
+                const double t57 = -l_I_ + t56;
+                const double t58 = t18*t24;
+                const double t59 = -cos_eps*l_K_ + l_J_;
+                const double t60 = d_JK_*t46 - t1 + t39*t45 + t49*t59 - z_k_;
+                const double t61 = (1.0/(t56));
+                const double t62 = 2.0*t42;
+                const double t63 = ((1.0/2.0))*t44;
+                const double t64 = 2.0*t41;
+                const double t65 = ((1.0/2.0))*t47;
+                const double t66 = ((1.0/2.0))*t55;
+                const double t67 = t63*(-cos_alpha_K*t27*t62*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t27) + t65*(-t32*t64 + t38*t62) + t66*(t62*(-t33*t49 + t54*u_) - t64*(t50*u_ + t52));
+                const double t68 = t61*t67;
+                const double t69 = -l_B_ + t17;
+                const double t70 = cos_theta_bc*t2;
+                const double t71 = t18*t59;
+                const double t72 = -t24;
+                const double t73 = (1.0/(t16*sqrt(t16)));
+                const double t74 = t3*t73;
+                const double t75 = t59*t74;
+                const double t76 = t33*u_;
+                const double t77 = t18*t76;
+                const double t78 = t22*t25;
+                const double t79 = t29*t3;
+                const double t80 = t72*t73;
+                const double t81 = t10*t80;
+                const double t82 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t3 - 2.0*t20 - 2.0*t23;
+                const double t83 = (1.0/(t16*t16));
+                const double t84 = t15*t83;
+                const double t85 = t82*t84;
+                const double t86 = ((1.0/2.0))*t83;
+                const double t87 = t82*t86;
+                const double t88 = -cos_phi_U*cos_theta_bc*l_U_*t25*t3 + t11*t87 + t20*t25 + t4*t87;
+                const double t89 = -t88;
+                const double t90 = (1.0/(t26*sqrt(t26)));
+                const double t91 = t43*t90;
+                const double t92 = t89*t91;
+                const double t93 = cos_alpha_K*t90;
+                const double t94 = t89*t93;
+                const double t95 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t15*t25*t28 - t19*t77 - t30*t92 - t36*t94 - t76*t81 - t78*t79 - t79*t85;
+                const double t96 = t18*t29;
+                const double t97 = t35*t76;
+                const double t98 = l_U_*sin_alpha_K*t21*t25*t28*t3*u_ + sin_alpha_K*t15*t25*t3*t89*t90*u_ + sin_alpha_K*t15*t28*t3*t82*t83*u_ - t19*t96 - t30*t94 - t53*t80 - t70*t97;
+                const double t99 = d_JK_*t95 + t39*t98 - t70*t71 + t72*t75;
+                const double t100 = t68*t99;
+                const double t101 = t29*t64;
+                const double t102 = t62*t76;
+                const double t103 = 2.0*t48;
+                const double t104 = 2.0*l_G_;
+                const double t105 = t10*t76;
+                const double t106 = t29*t35;
+                const double t107 = t63*(2.0*l_G_*l_U_*t18*t21 + 2.0*l_G_*t15*t72*t73 - t101*t88 - t102*t88) + t65*(2.0*cos_phi_kh*l_GH_*t98 + 2.0*l_G_*t3*t72*t73 - t103*t70 - t64*t95) + t66*(t103*t19 + t104*t81 + t62*(t105*t78 + t105*t85 + t19*t97 + t29*t72*t74 + t49*t94 + t51*t92 - t70*t96) - t64*(sin_alpha_K*t18*t3*t89*t90*u_ + sin_alpha_K*t28*t3*t72*t73*u_ - t106*t19 - t51*t94 - t53*t78 - t53*t85 - t70*t77));
+                const double t108 = t40*t61;
+                const double t109 = t107*t108;
+                const double t110 = cos_theta_oa*t0;
+                const double t111 = cos_theta_oa*sin_phi_L*sin_theta_L - t13;
+                const double t112 = l_L_*t111;
+                const double t113 = t10*t112;
+                const double t114 = sin_phi_L*t7 + t8;
+                const double t115 = l_L_*t114;
+                const double t116 = t115*t15;
+                const double t117 = -cos_phi_L*cos_theta_oa*l_L_*t3 + t113 + t116;
+                const double t118 = t117*t73;
+                const double t119 = t10*t118;
+                const double t120 = t110*t3;
+                const double t121 = 2.0*t113 + 2.0*t116 - 2.0*t120;
+                const double t122 = t121*t84;
+                const double t123 = t121*t86;
+                const double t124 = -l_L_*t10*t111*t25 + t11*t123 + t120*t25 + t123*t4;
+                const double t125 = -t124;
+                const double t126 = t125*t91;
+                const double t127 = t125*t93;
+                const double t128 = cos_alpha_K*l_L_*t114*t25*t28*t3 + l_L_*sin_alpha_K*t111*t18*t28*u_ - t106*t110 - t119*t76 - t122*t79 - t126*t30 - t127*t36;
+                const double t129 = t115*t25;
+                const double t130 = t3*t76;
+                const double t131 = t110*t97 + t112*t96 - t118*t53 + t122*t130 + t126*t36 - t127*t30 - t129*t130;
+                const double t132 = d_JK_*t128 + t110*t71 - t110 + t117*t75 + t131*t39;
+                const double t133 = -t117;
+                const double t134 = t133*t18;
+                const double t135 = 2.0*t110;
+                const double t136 = t117*t74;
+                const double t137 = 2.0*t112;
+                const double t138 = t63*(2.0*l_G_*t117*t15*t73 + 2.0*l_L_*t114 - t101*t124 - t102*t124 - 2.0*t115*t48) + t65*(t104*t136 - t128*t64 + t131*t62 + t135*t48 - t135) + t66*(t104*t119 - t137*t48 + t137 + t62*(t105*t122 - t105*t129 + t110*t96 - t112*t97 + t126*t51 + t127*t49 + t136*t29) - t64*(t106*t112 + t110*t77 - t122*t53 + t126*t49 - t127*t51 + t129*t53 + t136*t76));
+                const double t139 = t108*t138;
+                const double t140 = (1.0/((-t100*t134 + t109*t134 + t132*t58*t68 - t139*t58)));
+                const double t141 = t107*t61;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t140*(t18*t24*t40*t57 - t58*t60*t68 - t69*(-t100 + t109))), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t140*(t133*t18*t60*t61*t67 - t134*t40*t57 - t69*(t132*t61*t67 - t139))), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t140*(-t57*(t132*t18*t24 - t134*t99) - t60*(t134*t141 - t138*t58*t61) - t69*(-t132*t141 + t138*t61*t99))), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
+        double *restrict d = out + 3 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 6) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v0, 2));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v1, v2, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 3)
+            for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* closure_residual_ball: eq. 2, 3, 6, 10. */
+FW_CLONES void fw_closure_residual_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out)
+{
+    (void)l_J; /* not needed by this kernel: its family shares one argument list */
+    (void)l_K; /* not needed by this kernel: its family shares one argument list */
+    (void)eps; /* not needed by this kernel: its family shares one argument list */
+    (void)d_JK; /* not needed by this kernel: its family shares one argument list */
+    double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
+    double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
+    double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
+    double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
+    double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
+    double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 3);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[3 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond = 0;
+        for (size_t j = 0; j < m; ++j)
+            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                FW_SMALL_T sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                FW_SMALL_T sin_theta_L, cos_theta_L;
+                FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                FW_SMALL_T sin_phi_L, cos_phi_L;
+                FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                FW_SMALL_T sin_theta_U, cos_theta_U;
+                FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                FW_SMALL_T sin_phi_U, cos_phi_U;
+                FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                FW_SMALL_T sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_SMALL(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
+                const FW_SMALL_T x_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
+                const FW_SMALL_T l_B_ = (FW_SMALL_T)l_B[i0 + j];
+                const FW_SMALL_T l_G_ = (FW_SMALL_T)l_G[i0 + j];
+                const FW_SMALL_T l_GH_ = (FW_SMALL_T)l_GH[i0 + j];
+                const FW_SMALL_T x_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_I_ = (FW_SMALL_T)l_I[i0 + j];
+                const FW_SMALL_T z_a_ = (FW_SMALL_T)z_a[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T t0 = cos_phi_L*l_L_*sin_theta_oa;
+                const FW_SMALL_T t1 = -cos_phi_U*l_U_*sin_theta_bc + t0 + z_c_;
+                const FW_SMALL_T t2 = (t1*t1);
+                const FW_SMALL_T t3 = sin_phi_U*sin_theta_bc;
+                const FW_SMALL_T t4 = sin_phi_L*sin_theta_oa;
+                const FW_SMALL_T t5 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t4);
+                const FW_SMALL_T t6 = l_U_*(cos_theta_U*cos_theta_bc + sin_theta_U*t3) - t5 + y_c_;
+                const FW_SMALL_T t7 = (t6*t6);
+                const FW_SMALL_T t8 = -l_L_*(cos_theta_L*t4 - cos_theta_oa*sin_theta_L);
+                const FW_SMALL_T t9 = l_U_*(cos_theta_U*t3 - cos_theta_bc*sin_theta_U) + t8 + x_c_;
+                const FW_SMALL_T t10 = t2 + t7 + (t9*t9);
+                const FW_SMALL_T t11 = (sqrt(t10));
+                const FW_SMALL_T t12 = (1.0/(t11));
+                const FW_SMALL_T t13 = (1.0/(t10));
+                const FW_SMALL_T t14 = (sqrt(t13*t2 + t13*t7));
+                const FW_SMALL_T t15 = l_GH_*sin_phi_kh;
+                const FW_SMALL_T t16 = cos_phi_kh*l_GH_;
+                const FW_SMALL_T t17 = sin_alpha_K*u_;
+                const FW_SMALL_T t18 = (1.0/(t14));
+                const FW_SMALL_T t19 = cos_alpha_K*t18;
+                const FW_SMALL_T t20 = t12*t19;
+                const FW_SMALL_T t21 = t17*t18;
+                const FW_SMALL_T t22 = t13*t9;
+                const FW_SMALL_T t23 = t19*t22;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t0 - z_a_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_B_ + t11), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_I_ + (sqrt(((-cos_alpha_K*t14*t15 + l_G_*t12*t9 - t14*t16*t17 - t8 - x_i_)*(-cos_alpha_K*t14*t15 + l_G_*t12*t9 - t14*t16*t17 - t8 - x_i_)) + ((cos_phi_kh*l_GH_*(sin_alpha_K*t1*t13*t18*t9*u_ - t20*t6) + l_G_*t1*t12 - t0 - t15*(-t1*t23 - t12*t21*t6) - z_i_)*(cos_phi_kh*l_GH_*(sin_alpha_K*t1*t13*t18*t9*u_ - t20*t6) + l_G_*t1*t12 - t0 - t15*(-t1*t23 - t12*t21*t6) - z_i_)) + ((l_G_*t12*t6 - t15*(sin_alpha_K*t1*t12*t18*u_ - t23*t6) + t16*(t1*t20 + t21*t22*t6) + t5 - y_i_)*(l_G_*t12*t6 - t15*(sin_alpha_K*t1*t12*t18*u_ - t23*t6) + t16*(t1*t20 + t21*t22*t6) + t5 - y_i_))))), bad);
+            }
+        } else {
+            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
+                const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
+                const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
+                const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
+                const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
+                const double sin_phi_kh = sin_phi_kh_b[j], cos_phi_kh = cos_phi_kh_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_a_ = (double)z_a[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_phi_L*l_L_*sin_theta_oa;
+                const double t1 = -cos_phi_U*l_U_*sin_theta_bc + t0 + z_c_;
+                const double t2 = (t1*t1);
+                const double t3 = sin_phi_U*sin_theta_bc;
+                const double t4 = sin_phi_L*sin_theta_oa;
+                const double t5 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t4);
+                const double t6 = l_U_*(cos_theta_U*cos_theta_bc + sin_theta_U*t3) - t5 + y_c_;
+                const double t7 = (t6*t6);
+                const double t8 = -l_L_*(cos_theta_L*t4 - cos_theta_oa*sin_theta_L);
+                const double t9 = l_U_*(cos_theta_U*t3 - cos_theta_bc*sin_theta_U) + t8 + x_c_;
+                const double t10 = t2 + t7 + (t9*t9);
+                const double t11 = (sqrt(t10));
+                const double t12 = (1.0/(t11));
+                const double t13 = (1.0/(t10));
+                const double t14 = (sqrt(t13*t2 + t13*t7));
+                const double t15 = l_GH_*sin_phi_kh;
+                const double t16 = cos_phi_kh*l_GH_;
+                const double t17 = sin_alpha_K*u_;
+                const double t18 = (1.0/(t14));
+                const double t19 = cos_alpha_K*t18;
+                const double t20 = t12*t19;
+                const double t21 = t17*t18;
+                const double t22 = t13*t9;
+                const double t23 = t19*t22;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t0 - z_a_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_B_ + t11), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_I_ + (sqrt(((-cos_alpha_K*t14*t15 + l_G_*t12*t9 - t14*t16*t17 - t8 - x_i_)*(-cos_alpha_K*t14*t15 + l_G_*t12*t9 - t14*t16*t17 - t8 - x_i_)) + ((cos_phi_kh*l_GH_*(sin_alpha_K*t1*t13*t18*t9*u_ - t20*t6) + l_G_*t1*t12 - t0 - t15*(-t1*t23 - t12*t21*t6) - z_i_)*(cos_phi_kh*l_GH_*(sin_alpha_K*t1*t13*t18*t9*u_ - t20*t6) + l_G_*t1*t12 - t0 - t15*(-t1*t23 - t12*t21*t6) - z_i_)) + ((l_G_*t12*t6 - t15*(sin_alpha_K*t1*t12*t18*u_ - t23*t6) + t16*(t1*t20 + t21*t22*t6) + t5 - y_i_)*(l_G_*t12*t6 - t15*(sin_alpha_K*t1*t12*t18*u_ - t23*t6) + t16*(t1*t20 + t21*t22*t6) + t5 - y_i_))))), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
+        double *restrict d = out + 3 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 6) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v0, 2));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v1, v2, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 3)
+            for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* closure_step_ball: eq. 2, 3, 6, 10. */
+FW_CLONES void fw_closure_step_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out)
+{
+    (void)l_J; /* not needed by this kernel: its family shares one argument list */
+    (void)l_K; /* not needed by this kernel: its family shares one argument list */
+    (void)eps; /* not needed by this kernel: its family shares one argument list */
+    (void)d_JK; /* not needed by this kernel: its family shares one argument list */
+    double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
+    double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
+    double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
+    double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
+    double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
+    double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 3);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[3 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond = 0;
+        for (size_t j = 0; j < m; ++j)
+            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                FW_SMALL_T sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                FW_SMALL_T sin_theta_L, cos_theta_L;
+                FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                FW_SMALL_T sin_phi_L, cos_phi_L;
+                FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                FW_SMALL_T sin_theta_U, cos_theta_U;
+                FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                FW_SMALL_T sin_phi_U, cos_phi_U;
+                FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                FW_SMALL_T sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_SMALL(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
+                const FW_SMALL_T x_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
+                const FW_SMALL_T l_B_ = (FW_SMALL_T)l_B[i0 + j];
+                const FW_SMALL_T l_G_ = (FW_SMALL_T)l_G[i0 + j];
+                const FW_SMALL_T l_GH_ = (FW_SMALL_T)l_GH[i0 + j];
+                const FW_SMALL_T x_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_I_ = (FW_SMALL_T)l_I[i0 + j];
+                const FW_SMALL_T z_a_ = (FW_SMALL_T)z_a[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T t0 = cos_phi_L*l_L_;
+                const FW_SMALL_T t1 = sin_theta_oa*t0;
+                const FW_SMALL_T t2 = -t1 - z_a_;
+                const FW_SMALL_T t3 = 1.0/(cos_phi_L*cos_theta_oa*l_L_);
+                const FW_SMALL_T t4 = cos_phi_U*l_U_;
+                const FW_SMALL_T t5 = -sin_theta_bc*t4 + t1 + z_c_;
+                const FW_SMALL_T t6 = (t5*t5);
+                const FW_SMALL_T t7 = cos_theta_U*cos_theta_bc;
+                const FW_SMALL_T t8 = sin_theta_U*sin_theta_bc;
+                const FW_SMALL_T t9 = cos_theta_L*cos_theta_oa;
+                const FW_SMALL_T t10 = sin_theta_L*sin_theta_oa;
+                const FW_SMALL_T t11 = l_L_*(sin_phi_L*t10 + t9);
+                const FW_SMALL_T t12 = l_U_*(sin_phi_U*t8 + t7) - t11 + y_c_;
+                const FW_SMALL_T t13 = (t12*t12);
+                const FW_SMALL_T t14 = cos_theta_U*sin_theta_bc;
+                const FW_SMALL_T t15 = cos_theta_L*sin_theta_oa;
+                const FW_SMALL_T t16 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t15);
+                const FW_SMALL_T t17 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t14) + t16 + x_c_;
+                const FW_SMALL_T t18 = t13 + (t17*t17) + t6;
+                const FW_SMALL_T t19 = (1.0/(t18));
+                const FW_SMALL_T t20 = t13*t19 + t19*t6;
+                const FW_SMALL_T t21 = (sqrt(t20));
+                const FW_SMALL_T t22 = cos_phi_kh*l_GH_;
+                const FW_SMALL_T t23 = 2.0*t22;
+                const FW_SMALL_T t24 = (sqrt(t18));
+                const FW_SMALL_T t25 = (1.0/(t24));
+                const FW_SMALL_T t26 = l_GH_*sin_phi_kh;
+                const FW_SMALL_T t27 = sin_alpha_K*u_;
+                const FW_SMALL_T t28 = -cos_alpha_K*t21*t26 + l_G_*t17*t25 - t16 - t21*t22*t27 - x_i_;
+                const FW_SMALL_T t29 = ((1.0/2.0))*t28;
+                const FW_SMALL_T t30 = (1.0/(t21));
+                const FW_SMALL_T t31 = t25*t30;
+                const FW_SMALL_T t32 = t12*t31;
+                const FW_SMALL_T t33 = sin_alpha_K*t32;
+                const FW_SMALL_T t34 = cos_alpha_K*t5;
+                const FW_SMALL_T t35 = t19*t30;
+                const FW_SMALL_T t36 = t17*t35;
+                const FW_SMALL_T t37 = t34*t36;
+                const FW_SMALL_T t38 = cos_alpha_K*t32;
+                const FW_SMALL_T t39 = 2.0*t26;
+                const FW_SMALL_T t40 = cos_phi_kh*l_GH_*(sin_alpha_K*t17*t19*t30*t5*u_ - t38) + l_G_*t25*t5 - t1 - t26*(-t33*u_ - t37) - z_i_;
+                const FW_SMALL_T t41 = ((1.0/2.0))*t40;
+                const FW_SMALL_T t42 = t31*t34;
+                const FW_SMALL_T t43 = t12*t36;
+                const FW_SMALL_T t44 = sin_alpha_K*t5;
+                const FW_SMALL_T t45 = cos_alpha_K*t12;
+                const FW_SMALL_T t46 = t36*t45;
+                const FW_SMALL_T t47 = l_G_*t25;
+                const FW_SMALL_T t48 = t11 + t12*t47 + t22*(t27*t43 + t42) - t26*(sin_alpha_K*t25*t30*t5*u_ - t46) - y_i_;
+                const FW_SMALL_T t49 = ((1.0/2.0))*t48;
+                const FW_SMALL_T t50 = t29*(-cos_alpha_K*t21*t23*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t21) + t41*(t23*(t33 + t37*u_) - t39*(sin_alpha_K*t17*t19*t30*t5 - t38*u_)) + t49*(t23*(-t31*t44 + t46*u_) - t39*(sin_alpha_K*t43 + t42*u_));
+                const FW_SMALL_T t51 = (sqrt((t28*t28) + (t40*t40) + (t48*t48)));
+                const FW_SMALL_T t52 = (1.0/(t51));
+                const FW_SMALL_T t53 = cos_theta_oa*t0;
+                const FW_SMALL_T t54 = t52*t53*(-l_B_ + t24);
+                const FW_SMALL_T t55 = cos_theta_oa*sin_phi_L*sin_theta_L - t15;
+                const FW_SMALL_T t56 = l_L_*t55;
+                const FW_SMALL_T t57 = t12*t56;
+                const FW_SMALL_T t58 = sin_phi_L*t9 + t10;
+                const FW_SMALL_T t59 = l_L_*t58;
+                const FW_SMALL_T t60 = t17*t59;
+                const FW_SMALL_T t61 = -cos_phi_L*cos_theta_oa*l_L_*t5 + t57 + t60;
+                const FW_SMALL_T t62 = t25*t52;
+                const FW_SMALL_T t63 = -t61*t62;
+                const FW_SMALL_T t64 = cos_theta_bc*t4;
+                const FW_SMALL_T t65 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t14);
+                const FW_SMALL_T t66 = t12*t65;
+                const FW_SMALL_T t67 = sin_phi_U*t7 + t8;
+                const FW_SMALL_T t68 = l_U_*t67;
+                const FW_SMALL_T t69 = t17*t68;
+                const FW_SMALL_T t70 = -t5*t64 + t66 + t69;
+                const FW_SMALL_T t71 = t24*t3*t51/(t50*t70);
+                const FW_SMALL_T t72 = (1.0/(t18*sqrt(t18)));
+                const FW_SMALL_T t73 = -t70;
+                const FW_SMALL_T t74 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t5 - 2.0*t66 - 2.0*t69;
+                const FW_SMALL_T t75 = (1.0/(t18*t18));
+                const FW_SMALL_T t76 = ((1.0/2.0))*t75;
+                const FW_SMALL_T t77 = t74*t76;
+                const FW_SMALL_T t78 = -cos_phi_U*cos_theta_bc*l_U_*t19*t5 + t13*t77 + t19*t66 + t6*t77;
+                const FW_SMALL_T t79 = cos_alpha_K*t30*t39;
+                const FW_SMALL_T t80 = t27*t30;
+                const FW_SMALL_T t81 = t23*t80;
+                const FW_SMALL_T t82 = 2.0*t47;
+                const FW_SMALL_T t83 = cos_alpha_K*t31;
+                const FW_SMALL_T t84 = t27*t36;
+                const FW_SMALL_T t85 = t72*t73;
+                const FW_SMALL_T t86 = t30*t45;
+                const FW_SMALL_T t87 = -t78;
+                const FW_SMALL_T t88 = (1.0/(t20*sqrt(t20)));
+                const FW_SMALL_T t89 = t25*t88;
+                const FW_SMALL_T t90 = t87*t89;
+                const FW_SMALL_T t91 = t27*t31;
+                const FW_SMALL_T t92 = t35*t68;
+                const FW_SMALL_T t93 = t12*t85;
+                const FW_SMALL_T t94 = t30*t34;
+                const FW_SMALL_T t95 = t17*t75;
+                const FW_SMALL_T t96 = t74*t95;
+                const FW_SMALL_T t97 = t12*t27;
+                const FW_SMALL_T t98 = t17*t19*t88;
+                const FW_SMALL_T t99 = t87*t98;
+                const FW_SMALL_T t100 = 2.0*l_G_;
+                const FW_SMALL_T t101 = t30*t97;
+                const FW_SMALL_T t102 = cos_alpha_K*t36;
+                const FW_SMALL_T t103 = t29*(2.0*l_G_*l_U_*t25*t67 + 2.0*l_G_*t17*t72*t73 - t78*t79 - t78*t81) + t41*(2.0*cos_phi_kh*l_GH_*(l_U_*sin_alpha_K*t19*t30*t5*t67*u_ + sin_alpha_K*t17*t19*t5*t87*t88*u_ + sin_alpha_K*t17*t30*t5*t74*t75*u_ - t45*t90 - t64*t84 - t65*t83 - t85*t86) + 2.0*l_G_*t5*t72*t73 - t39*(cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t17*t19*t30 - t34*t92 - t34*t99 - t65*t91 - t80*t93 - t90*t97 - t94*t96) - t64*t82) + t49*(t100*t93 + t23*(t101*t96 + t34*t90 - t64*t83 + t65*t84 + t85*t94 + t92*t97 + t97*t99) - t39*(sin_alpha_K*t25*t5*t87*t88*u_ + sin_alpha_K*t30*t5*t72*t73*u_ - t102*t65 - t45*t92 - t45*t99 - t64*t91 - t86*t96) + t65*t82);
+                const FW_SMALL_T t104 = t5*t53;
+                const FW_SMALL_T t105 = -2.0*t104 + 2.0*t57 + 2.0*t60;
+                const FW_SMALL_T t106 = t105*t76;
+                const FW_SMALL_T t107 = t104*t19 + t106*t13 + t106*t6 - t19*t57;
+                const FW_SMALL_T t108 = 2.0*t53;
+                const FW_SMALL_T t109 = t61*t72;
+                const FW_SMALL_T t110 = t100*t109;
+                const FW_SMALL_T t111 = t44*u_;
+                const FW_SMALL_T t112 = t35*t59;
+                const FW_SMALL_T t113 = t111*t30;
+                const FW_SMALL_T t114 = t105*t95;
+                const FW_SMALL_T t115 = -t107;
+                const FW_SMALL_T t116 = t115*t89;
+                const FW_SMALL_T t117 = t115*t98;
+                const FW_SMALL_T t118 = 2.0*t56;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t2*t3), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t71*(t2*t50*t63 + t50*t54)), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t71*(cos_phi_L*cos_theta_oa*l_L_*t25*t70*(-l_I_ + t51) - t103*t54 - t2*(t103*t63 - t62*t70*(t29*(2.0*l_G_*t17*t61*t72 + 2.0*l_L_*t58 - t107*t79 - t107*t81 - 2.0*t47*t59) + t41*(t108*t47 - t108 + t110*t5 + t23*(-t109*t86 - t111*t112 + t111*t117 + t113*t114 - t116*t45 + t53*t84 + t56*t83) - t39*(cos_alpha_K*l_L_*t19*t30*t5*t58 + l_L_*sin_alpha_K*t25*t30*t55*u_ - t101*t109 - t102*t53 - t114*t94 - t116*t97 - t117*t34)) + t49*(t110*t12 - t118*t47 + t118 + t23*(t101*t114 + t109*t94 - t112*t97 + t116*t34 + t117*t97 + t53*t83 - t56*t84) - t39*(t102*t56 + t109*t113 + t111*t116 + t112*t45 - t114*t86 - t117*t45 + t53*t91)))))), bad);
+            }
+        } else {
+            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
+                const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
+                const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
+                const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
+                const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
+                const double sin_phi_kh = sin_phi_kh_b[j], cos_phi_kh = cos_phi_kh_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_a_ = (double)z_a[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_phi_L*l_L_;
+                const double t1 = sin_theta_oa*t0;
+                const double t2 = -t1 - z_a_;
+                const double t3 = 1.0/(cos_phi_L*cos_theta_oa*l_L_);
+                const double t4 = cos_phi_U*l_U_;
+                const double t5 = -sin_theta_bc*t4 + t1 + z_c_;
+                const double t6 = (t5*t5);
+                const double t7 = cos_theta_U*cos_theta_bc;
+                const double t8 = sin_theta_U*sin_theta_bc;
+                const double t9 = cos_theta_L*cos_theta_oa;
+                const double t10 = sin_theta_L*sin_theta_oa;
+                const double t11 = l_L_*(sin_phi_L*t10 + t9);
+                const double t12 = l_U_*(sin_phi_U*t8 + t7) - t11 + y_c_;
+                const double t13 = (t12*t12);
+                const double t14 = cos_theta_U*sin_theta_bc;
+                const double t15 = cos_theta_L*sin_theta_oa;
+                const double t16 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t15);
+                const double t17 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t14) + t16 + x_c_;
+                const double t18 = t13 + (t17*t17) + t6;
+                const double t19 = (1.0/(t18));
+                const double t20 = t13*t19 + t19*t6;
+                const double t21 = (sqrt(t20));
+                const double t22 = cos_phi_kh*l_GH_;
+                const double t23 = 2.0*t22;
+                const double t24 = (sqrt(t18));
+                const double t25 = (1.0/(t24));
+                const double t26 = l_GH_*sin_phi_kh;
+                const double t27 = sin_alpha_K*u_;
+                const double t28 = -cos_alpha_K*t21*t26 + l_G_*t17*t25 - t16 - t21*t22*t27 - x_i_;
+                const double t29 = ((1.0/2.0))*t28;
+                const double t30 = (1.0/(t21));
+                const double t31 = t25*t30;
+                const double t32 = t12*t31;
+                const double t33 = sin_alpha_K*t32;
+                const double t34 = cos_alpha_K*t5;
+                const double t35 = t19*t30;
+                const double t36 = t17*t35;
+                const double t37 = t34*t36;
+                const double t38 = cos_alpha_K*t32;
+                const double t39 = 2.0*t26;
+                const double t40 = cos_phi_kh*l_GH_*(sin_alpha_K*t17*t19*t30*t5*u_ - t38) + l_G_*t25*t5 - t1 - t26*(-t33*u_ - t37) - z_i_;
+                const double t41 = ((1.0/2.0))*t40;
+                const double t42 = t31*t34;
+                const double t43 = t12*t36;
+                const double t44 = sin_alpha_K*t5;
+                const double t45 = cos_alpha_K*t12;
+                const double t46 = t36*t45;
+                const double t47 = l_G_*t25;
+                const double t48 = t11 + t12*t47 + t22*(t27*t43 + t42) - t26*(sin_alpha_K*t25*t30*t5*u_ - t46) - y_i_;
+                const double t49 = ((1.0/2.0))*t48;
+                const double t50 = t29*(-cos_alpha_K*t21*t23*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t21) + t41*(t23*(t33 + t37*u_) - t39*(sin_alpha_K*t17*t19*t30*t5 - t38*u_)) + t49*(t23*(-t31*t44 + t46*u_) - t39*(sin_alpha_K*t43 + t42*u_));
+                const double t51 = (sqrt((t28*t28) + (t40*t40) + (t48*t48)));
+                const double t52 = (1.0/(t51));
+                const double t53 = cos_theta_oa*t0;
+                const double t54 = t52*t53*(-l_B_ + t24);
+                const double t55 = cos_theta_oa*sin_phi_L*sin_theta_L - t15;
+                const double t56 = l_L_*t55;
+                const double t57 = t12*t56;
+                const double t58 = sin_phi_L*t9 + t10;
+                const double t59 = l_L_*t58;
+                const double t60 = t17*t59;
+                const double t61 = -cos_phi_L*cos_theta_oa*l_L_*t5 + t57 + t60;
+                const double t62 = t25*t52;
+                const double t63 = -t61*t62;
+                const double t64 = cos_theta_bc*t4;
+                const double t65 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t14);
+                const double t66 = t12*t65;
+                const double t67 = sin_phi_U*t7 + t8;
+                const double t68 = l_U_*t67;
+                const double t69 = t17*t68;
+                const double t70 = -t5*t64 + t66 + t69;
+                const double t71 = t24*t3*t51/(t50*t70);
+                const double t72 = (1.0/(t18*sqrt(t18)));
+                const double t73 = -t70;
+                const double t74 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t5 - 2.0*t66 - 2.0*t69;
+                const double t75 = (1.0/(t18*t18));
+                const double t76 = ((1.0/2.0))*t75;
+                const double t77 = t74*t76;
+                const double t78 = -cos_phi_U*cos_theta_bc*l_U_*t19*t5 + t13*t77 + t19*t66 + t6*t77;
+                const double t79 = cos_alpha_K*t30*t39;
+                const double t80 = t27*t30;
+                const double t81 = t23*t80;
+                const double t82 = 2.0*t47;
+                const double t83 = cos_alpha_K*t31;
+                const double t84 = t27*t36;
+                const double t85 = t72*t73;
+                const double t86 = t30*t45;
+                const double t87 = -t78;
+                const double t88 = (1.0/(t20*sqrt(t20)));
+                const double t89 = t25*t88;
+                const double t90 = t87*t89;
+                const double t91 = t27*t31;
+                const double t92 = t35*t68;
+                const double t93 = t12*t85;
+                const double t94 = t30*t34;
+                const double t95 = t17*t75;
+                const double t96 = t74*t95;
+                const double t97 = t12*t27;
+                const double t98 = t17*t19*t88;
+                const double t99 = t87*t98;
+                const double t100 = 2.0*l_G_;
+                const double t101 = t30*t97;
+                const double t102 = cos_alpha_K*t36;
+                const double t103 = t29*(2.0*l_G_*l_U_*t25*t67 + 2.0*l_G_*t17*t72*t73 - t78*t79 - t78*t81) + t41*(2.0*cos_phi_kh*l_GH_*(l_U_*sin_alpha_K*t19*t30*t5*t67*u_ + sin_alpha_K*t17*t19*t5*t87*t88*u_ + sin_alpha_K*t17*t30*t5*t74*t75*u_ - t45*t90 - t64*t84 - t65*t83 - t85*t86) + 2.0*l_G_*t5*t72*t73 - t39*(cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t17*t19*t30 - t34*t92 - t34*t99 - t65*t91 - t80*t93 - t90*t97 - t94*t96) - t64*t82) + t49*(t100*t93 + t23*(t101*t96 + t34*t90 - t64*t83 + t65*t84 + t85*t94 + t92*t97 + t97*t99) - t39*(sin_alpha_K*t25*t5*t87*t88*u_ + sin_alpha_K*t30*t5*t72*t73*u_ - t102*t65 - t45*t92 - t45*t99 - t64*t91 - t86*t96) + t65*t82);
+                const double t104 = t5*t53;
+                const double t105 = -2.0*t104 + 2.0*t57 + 2.0*t60;
+                const double t106 = t105*t76;
+                const double t107 = t104*t19 + t106*t13 + t106*t6 - t19*t57;
+                const double t108 = 2.0*t53;
+                const double t109 = t61*t72;
+                const double t110 = t100*t109;
+                const double t111 = t44*u_;
+                const double t112 = t35*t59;
+                const double t113 = t111*t30;
+                const double t114 = t105*t95;
+                const double t115 = -t107;
+                const double t116 = t115*t89;
+                const double t117 = t115*t98;
+                const double t118 = 2.0*t56;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t2*t3), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t71*(t2*t50*t63 + t50*t54)), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t71*(cos_phi_L*cos_theta_oa*l_L_*t25*t70*(-l_I_ + t51) - t103*t54 - t2*(t103*t63 - t62*t70*(t29*(2.0*l_G_*t17*t61*t72 + 2.0*l_L_*t58 - t107*t79 - t107*t81 - 2.0*t47*t59) + t41*(t108*t47 - t108 + t110*t5 + t23*(-t109*t86 - t111*t112 + t111*t117 + t113*t114 - t116*t45 + t53*t84 + t56*t83) - t39*(cos_alpha_K*l_L_*t19*t30*t5*t58 + l_L_*sin_alpha_K*t25*t30*t55*u_ - t101*t109 - t102*t53 - t114*t94 - t116*t97 - t117*t34)) + t49*(t110*t12 - t118*t47 + t118 + t23*(t101*t114 + t109*t94 - t112*t97 + t116*t34 + t117*t97 + t53*t83 - t56*t84) - t39*(t102*t56 + t109*t113 + t111*t116 + t112*t45 - t114*t86 - t117*t45 + t53*t91)))))), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
+        double *restrict d = out + 3 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 6) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v0, 2));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v1, v2, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 3)
+            for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* closure_jacobian: eq. 2, 3, 6, 10. */
+FW_CLONES void fw_closure_jacobian(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
+{
+    (void)l_B; /* not needed by this kernel: its family shares one argument list */
+    (void)l_I; /* not needed by this kernel: its family shares one argument list */
+    (void)z_k; /* not needed by this kernel: its family shares one argument list */
+    double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
+    double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
+    double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
+    double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
+    double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
+    double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 9);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[9 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond = 0;
+        for (size_t j = 0; j < m; ++j)
+            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                FW_SMALL_T sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                FW_SMALL_T sin_theta_L, cos_theta_L;
+                FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                FW_SMALL_T sin_phi_L, cos_phi_L;
+                FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                FW_SMALL_T sin_theta_U, cos_theta_U;
+                FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                FW_SMALL_T sin_phi_U, cos_phi_U;
+                FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                FW_SMALL_T sin_eps, cos_eps;
+                FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+                FW_SMALL_T sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_SMALL(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
+                const FW_SMALL_T x_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
+                const FW_SMALL_T l_J_ = (FW_SMALL_T)l_J[i0 + j];
+                const FW_SMALL_T l_K_ = (FW_SMALL_T)l_K[i0 + j];
+                const FW_SMALL_T d_JK_ = (FW_SMALL_T)d_JK[i0 + j];
+                const FW_SMALL_T l_G_ = (FW_SMALL_T)l_G[i0 + j];
+                const FW_SMALL_T l_GH_ = (FW_SMALL_T)l_GH[i0 + j];
+                const FW_SMALL_T x_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 2];
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T t0 = cos_phi_L*l_L_;
+                const FW_SMALL_T t1 = cos_theta_oa*t0;
+                const FW_SMALL_T t2 = sin_theta_oa*t0;
+                const FW_SMALL_T t3 = cos_phi_U*l_U_;
+                const FW_SMALL_T t4 = -sin_theta_bc*t3 + t2 + z_c_;
+                const FW_SMALL_T t5 = (t4*t4);
+                const FW_SMALL_T t6 = cos_theta_U*cos_theta_bc;
+                const FW_SMALL_T t7 = sin_theta_U*sin_theta_bc;
+                const FW_SMALL_T t8 = cos_theta_L*cos_theta_oa;
+                const FW_SMALL_T t9 = sin_theta_L*sin_theta_oa;
+                const FW_SMALL_T t10 = l_L_*(sin_phi_L*t9 + t8);
+                const FW_SMALL_T t11 = l_U_*(sin_phi_U*t7 + t6) - t10 + y_c_;
+                const FW_SMALL_T t12 = (t11*t11);
+                const FW_SMALL_T t13 = cos_theta_U*sin_theta_bc;
+                const FW_SMALL_T t14 = cos_theta_L*sin_theta_oa;
+                const FW_SMALL_T t15 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t14);
+                const FW_SMALL_T t16 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t13) + t15 + x_c_;
+                const FW_SMALL_T t17 = t12 + (t16*t16) + t5;
+                const FW_SMALL_T t18 = (1.0/(sqrt(t17)));
+                const FW_SMALL_T t19 = -cos_eps*l_K_ + l_J_;
+                const FW_SMALL_T t20 = t18*t19;
+                const FW_SMALL_T t21 = (1.0/(t17*sqrt(t17)));
+                const FW_SMALL_T t22 = t1*t4;
+                const FW_SMALL_T t23 = cos_theta_oa*sin_phi_L*sin_theta_L - t14;
+                const FW_SMALL_T t24 = l_L_*t23;
+                const FW_SMALL_T t25 = t11*t24;
+                const FW_SMALL_T t26 = sin_phi_L*t8 + t9;
+                const FW_SMALL_T t27 = l_L_*t26;
+                const FW_SMALL_T t28 = t16*t27;
+                const FW_SMALL_T t29 = -t22 + t25 + t28;
+                const FW_SMALL_T t30 = t21*t29;
+                const FW_SMALL_T t31 = t19*t4;
+                const FW_SMALL_T t32 = (1.0/(t17));
+                const FW_SMALL_T t33 = t12*t32 + t32*t5;
+                const FW_SMALL_T t34 = (sqrt(t33));
+                const FW_SMALL_T t35 = (1.0/(t34));
+                const FW_SMALL_T t36 = t16*t32;
+                const FW_SMALL_T t37 = t35*t36;
+                const FW_SMALL_T t38 = cos_alpha_K*t37;
+                const FW_SMALL_T t39 = sin_alpha_K*t11;
+                const FW_SMALL_T t40 = t39*u_;
+                const FW_SMALL_T t41 = t35*t40;
+                const FW_SMALL_T t42 = -2.0*t22 + 2.0*t25 + 2.0*t28;
+                const FW_SMALL_T t43 = cos_alpha_K*t4;
+                const FW_SMALL_T t44 = t35*t43;
+                const FW_SMALL_T t45 = (1.0/(t17*t17));
+                const FW_SMALL_T t46 = t16*t45;
+                const FW_SMALL_T t47 = t44*t46;
+                const FW_SMALL_T t48 = ((1.0/2.0))*t45;
+                const FW_SMALL_T t49 = t42*t48;
+                const FW_SMALL_T t50 = -l_L_*t11*t23*t32 + t12*t49 + t22*t32 + t49*t5;
+                const FW_SMALL_T t51 = -t50;
+                const FW_SMALL_T t52 = (1.0/(t33*sqrt(t33)));
+                const FW_SMALL_T t53 = t18*t52;
+                const FW_SMALL_T t54 = t51*t53;
+                const FW_SMALL_T t55 = t36*t52;
+                const FW_SMALL_T t56 = t43*t55;
+                const FW_SMALL_T t57 = cos_alpha_K*l_L_*t26*t32*t35*t4 + l_L_*sin_alpha_K*t18*t23*t35*u_ - t1*t38 - t30*t41 - t40*t54 - t42*t47 - t51*t56;
+                const FW_SMALL_T t58 = t18*t35;
+                const FW_SMALL_T t59 = cos_alpha_K*t58;
+                const FW_SMALL_T t60 = sin_alpha_K*t4;
+                const FW_SMALL_T t61 = t35*t60*u_;
+                const FW_SMALL_T t62 = sin_alpha_K*u_;
+                const FW_SMALL_T t63 = t37*t62;
+                const FW_SMALL_T t64 = cos_alpha_K*t11;
+                const FW_SMALL_T t65 = t35*t64;
+                const FW_SMALL_T t66 = t60*u_;
+                const FW_SMALL_T t67 = t1*t63 + t24*t59 - t27*t32*t61 - t30*t65 + t42*t46*t61 + t51*t55*t66 - t54*t64;
+                const FW_SMALL_T t68 = l_K_*sin_eps;
+                const FW_SMALL_T t69 = cos_theta_bc*t3;
+                const FW_SMALL_T t70 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t13);
+                const FW_SMALL_T t71 = t11*t70;
+                const FW_SMALL_T t72 = sin_phi_U*t6 + t7;
+                const FW_SMALL_T t73 = l_U_*t72;
+                const FW_SMALL_T t74 = t16*t73;
+                const FW_SMALL_T t75 = -cos_phi_U*cos_theta_bc*l_U_*t4 + t71 + t74;
+                const FW_SMALL_T t76 = -t75;
+                const FW_SMALL_T t77 = t21*t76;
+                const FW_SMALL_T t78 = t58*t62;
+                const FW_SMALL_T t79 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t4 - 2.0*t71 - 2.0*t74;
+                const FW_SMALL_T t80 = t48*t79;
+                const FW_SMALL_T t81 = -cos_phi_U*cos_theta_bc*l_U_*t32*t4 + t12*t80 + t32*t71 + t5*t80;
+                const FW_SMALL_T t82 = -t81;
+                const FW_SMALL_T t83 = t53*t82;
+                const FW_SMALL_T t84 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t16*t32*t35 - t32*t44*t73 - t40*t83 - t41*t77 - t47*t79 - t56*t82 - t70*t78;
+                const FW_SMALL_T t85 = l_U_*sin_alpha_K*t32*t35*t4*t72*u_ + sin_alpha_K*t16*t32*t4*t52*t82*u_ + sin_alpha_K*t16*t35*t4*t45*t79*u_ - t59*t70 - t63*t69 - t64*t83 - t65*t77;
+                const FW_SMALL_T t86 = t11*t59;
+                const FW_SMALL_T t87 = sin_alpha_K*t16*t32*t35*t4 - t86*u_;
+                const FW_SMALL_T t88 = t39*t58;
+                const FW_SMALL_T t89 = t37*t43;
+                const FW_SMALL_T t90 = t88 + t89*u_;
+                const FW_SMALL_T t91 = l_GH_*sin_phi_kh;
+                const FW_SMALL_T t92 = cos_phi_kh*l_GH_;
+                const FW_SMALL_T t93 = -cos_alpha_K*t34*t91 + l_G_*t16*t18 - t15 - t34*t62*t92 - x_i_;
+                const FW_SMALL_T t94 = cos_phi_kh*l_GH_*(sin_alpha_K*t16*t32*t35*t4*u_ - t86) + l_G_*t18*t4 - t2 - t91*(-t88*u_ - t89) - z_i_;
+                const FW_SMALL_T t95 = l_G_*t18;
+                const FW_SMALL_T t96 = t4*t59;
+                const FW_SMALL_T t97 = t37*t39;
+                const FW_SMALL_T t98 = t36*t65;
+                const FW_SMALL_T t99 = t10 + t11*t95 - t91*(sin_alpha_K*t18*t35*t4*u_ - t98) + t92*(t96 + t97*u_) - y_i_;
+                const FW_SMALL_T t100 = (1.0/(sqrt((t93*t93) + (t94*t94) + (t99*t99))));
+                const FW_SMALL_T t101 = t35*t50;
+                const FW_SMALL_T t102 = 2.0*t91;
+                const FW_SMALL_T t103 = cos_alpha_K*t102;
+                const FW_SMALL_T t104 = 2.0*t92;
+                const FW_SMALL_T t105 = t104*t62;
+                const FW_SMALL_T t106 = ((1.0/2.0))*t93;
+                const FW_SMALL_T t107 = 2.0*t1;
+                const FW_SMALL_T t108 = 2.0*l_G_;
+                const FW_SMALL_T t109 = t108*t30;
+                const FW_SMALL_T t110 = ((1.0/2.0))*t94;
+                const FW_SMALL_T t111 = 2.0*t24;
+                const FW_SMALL_T t112 = t32*t65;
+                const FW_SMALL_T t113 = t46*t65;
+                const FW_SMALL_T t114 = t55*t64;
+                const FW_SMALL_T t115 = t32*t41;
+                const FW_SMALL_T t116 = t41*t46;
+                const FW_SMALL_T t117 = t40*t55;
+                const FW_SMALL_T t118 = ((1.0/2.0))*t99;
+                const FW_SMALL_T t119 = t35*t81;
+                const FW_SMALL_T t120 = 2.0*t95;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(d_JK_*t57 + t1*t20 - t1 + t30*t31 + t67*t68), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(d_JK_*t84 - t20*t69 + t31*t77 + t68*t85), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(d_JK_*t87 + t68*t90), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t18*t29), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t18*t75), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(0.0), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t100*(t106*(2.0*l_G_*t16*t21*t29 + 2.0*l_L_*t26 - t101*t103 - t101*t105 - 2.0*t27*t95) + t110*(-t102*t57 + t104*t67 + t107*t95 - t107 + t109*t4) + t118*(-t102*(t1*t78 + t112*t27 - t113*t42 - t114*t51 + t24*t38 + t30*t61 + t54*t66) + t104*(t1*t59 - t115*t27 + t116*t42 + t117*t51 - t24*t63 + t30*t44 + t43*t54) + t109*t11 - t111*t95 + t111))), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t100*(t106*(2.0*l_G_*l_U_*t18*t72 + 2.0*l_G_*t16*t21*t76 - t103*t119 - t105*t119) + t110*(2.0*cos_phi_kh*l_GH_*t85 + 2.0*l_G_*t21*t4*t76 - t102*t84 - t120*t69) + t118*(-t102*(sin_alpha_K*t18*t4*t52*t82*u_ + sin_alpha_K*t21*t35*t4*t76*u_ - t112*t73 - t113*t79 - t114*t82 - t38*t70 - t69*t78) + t104*(t115*t73 + t116*t79 + t117*t82 + t43*t83 + t44*t77 - t59*t69 + t63*t70) + t108*t11*t77 + t120*t70))), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t100*(t106*(-cos_alpha_K*t104*t34*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t34) + t110*(-t102*t87 + t104*t90) + t118*(-t102*(t96*u_ + t97) + t104*(-t58*t60 + t98*u_)))), bad);
+            }
+        } else {
+            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
+                const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
+                const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
+                const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
+                const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
+                const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
+                const double sin_phi_kh = sin_phi_kh_b[j], cos_phi_kh = cos_phi_kh_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_J_ = (double)l_J[i0 + j];
+                const double l_K_ = (double)l_K[i0 + j];
+                const double d_JK_ = (double)d_JK[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_phi_L*l_L_;
+                const double t1 = cos_theta_oa*t0;
+                const double t2 = sin_theta_oa*t0;
+                const double t3 = cos_phi_U*l_U_;
+                const double t4 = -sin_theta_bc*t3 + t2 + z_c_;
+                const double t5 = (t4*t4);
+                const double t6 = cos_theta_U*cos_theta_bc;
+                const double t7 = sin_theta_U*sin_theta_bc;
+                const double t8 = cos_theta_L*cos_theta_oa;
+                const double t9 = sin_theta_L*sin_theta_oa;
+                const double t10 = l_L_*(sin_phi_L*t9 + t8);
+                const double t11 = l_U_*(sin_phi_U*t7 + t6) - t10 + y_c_;
+                const double t12 = (t11*t11);
+                const double t13 = cos_theta_U*sin_theta_bc;
+                const double t14 = cos_theta_L*sin_theta_oa;
+                const double t15 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t14);
+                const double t16 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t13) + t15 + x_c_;
+                const double t17 = t12 + (t16*t16) + t5;
+                const double t18 = (1.0/(sqrt(t17)));
+                const double t19 = -cos_eps*l_K_ + l_J_;
+                const double t20 = t18*t19;
+                const double t21 = (1.0/(t17*sqrt(t17)));
+                const double t22 = t1*t4;
+                const double t23 = cos_theta_oa*sin_phi_L*sin_theta_L - t14;
+                const double t24 = l_L_*t23;
+                const double t25 = t11*t24;
+                const double t26 = sin_phi_L*t8 + t9;
+                const double t27 = l_L_*t26;
+                const double t28 = t16*t27;
+                const double t29 = -t22 + t25 + t28;
+                const double t30 = t21*t29;
+                const double t31 = t19*t4;
+                const double t32 = (1.0/(t17));
+                const double t33 = t12*t32 + t32*t5;
+                const double t34 = (sqrt(t33));
+                const double t35 = (1.0/(t34));
+                const double t36 = t16*t32;
+                const double t37 = t35*t36;
+                const double t38 = cos_alpha_K*t37;
+                const double t39 = sin_alpha_K*t11;
+                const double t40 = t39*u_;
+                const double t41 = t35*t40;
+                const double t42 = -2.0*t22 + 2.0*t25 + 2.0*t28;
+                const double t43 = cos_alpha_K*t4;
+                const double t44 = t35*t43;
+                const double t45 = (1.0/(t17*t17));
+                const double t46 = t16*t45;
+                const double t47 = t44*t46;
+                const double t48 = ((1.0/2.0))*t45;
+                const double t49 = t42*t48;
+                const double t50 = -l_L_*t11*t23*t32 + t12*t49 + t22*t32 + t49*t5;
+                const double t51 = -t50;
+                const double t52 = (1.0/(t33*sqrt(t33)));
+                const double t53 = t18*t52;
+                const double t54 = t51*t53;
+                const double t55 = t36*t52;
+                const double t56 = t43*t55;
+                const double t57 = cos_alpha_K*l_L_*t26*t32*t35*t4 + l_L_*sin_alpha_K*t18*t23*t35*u_ - t1*t38 - t30*t41 - t40*t54 - t42*t47 - t51*t56;
+                const double t58 = t18*t35;
+                const double t59 = cos_alpha_K*t58;
+                const double t60 = sin_alpha_K*t4;
+                const double t61 = t35*t60*u_;
+                const double t62 = sin_alpha_K*u_;
+                const double t63 = t37*t62;
+                const double t64 = cos_alpha_K*t11;
+                const double t65 = t35*t64;
+                const double t66 = t60*u_;
+                const double t67 = t1*t63 + t24*t59 - t27*t32*t61 - t30*t65 + t42*t46*t61 + t51*t55*t66 - t54*t64;
+                const double t68 = l_K_*sin_eps;
+                const double t69 = cos_theta_bc*t3;
+                const double t70 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t13);
+                const double t71 = t11*t70;
+                const double t72 = sin_phi_U*t6 + t7;
+                const double t73 = l_U_*t72;
+                const double t74 = t16*t73;
+                const double t75 = -cos_phi_U*cos_theta_bc*l_U_*t4 + t71 + t74;
+                const double t76 = -t75;
+                const double t77 = t21*t76;
+                const double t78 = t58*t62;
+                const double t79 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t4 - 2.0*t71 - 2.0*t74;
+                const double t80 = t48*t79;
+                const double t81 = -cos_phi_U*cos_theta_bc*l_U_*t32*t4 + t12*t80 + t32*t71 + t5*t80;
+                const double t82 = -t81;
+                const double t83 = t53*t82;
+                const double t84 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t16*t32*t35 - t32*t44*t73 - t40*t83 - t41*t77 - t47*t79 - t56*t82 - t70*t78;
+                const double t85 = l_U_*sin_alpha_K*t32*t35*t4*t72*u_ + sin_alpha_K*t16*t32*t4*t52*t82*u_ + sin_alpha_K*t16*t35*t4*t45*t79*u_ - t59*t70 - t63*t69 - t64*t83 - t65*t77;
+                const double t86 = t11*t59;
+                const double t87 = sin_alpha_K*t16*t32*t35*t4 - t86*u_;
+                const double t88 = t39*t58;
+                const double t89 = t37*t43;
+                const double t90 = t88 + t89*u_;
+                const double t91 = l_GH_*sin_phi_kh;
+                const double t92 = cos_phi_kh*l_GH_;
+                const double t93 = -cos_alpha_K*t34*t91 + l_G_*t16*t18 - t15 - t34*t62*t92 - x_i_;
+                const double t94 = cos_phi_kh*l_GH_*(sin_alpha_K*t16*t32*t35*t4*u_ - t86) + l_G_*t18*t4 - t2 - t91*(-t88*u_ - t89) - z_i_;
+                const double t95 = l_G_*t18;
+                const double t96 = t4*t59;
+                const double t97 = t37*t39;
+                const double t98 = t36*t65;
+                const double t99 = t10 + t11*t95 - t91*(sin_alpha_K*t18*t35*t4*u_ - t98) + t92*(t96 + t97*u_) - y_i_;
+                const double t100 = (1.0/(sqrt((t93*t93) + (t94*t94) + (t99*t99))));
+                const double t101 = t35*t50;
+                const double t102 = 2.0*t91;
+                const double t103 = cos_alpha_K*t102;
+                const double t104 = 2.0*t92;
+                const double t105 = t104*t62;
+                const double t106 = ((1.0/2.0))*t93;
+                const double t107 = 2.0*t1;
+                const double t108 = 2.0*l_G_;
+                const double t109 = t108*t30;
+                const double t110 = ((1.0/2.0))*t94;
+                const double t111 = 2.0*t24;
+                const double t112 = t32*t65;
+                const double t113 = t46*t65;
+                const double t114 = t55*t64;
+                const double t115 = t32*t41;
+                const double t116 = t41*t46;
+                const double t117 = t40*t55;
+                const double t118 = ((1.0/2.0))*t99;
+                const double t119 = t35*t81;
+                const double t120 = 2.0*t95;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(d_JK_*t57 + t1*t20 - t1 + t30*t31 + t67*t68), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(d_JK_*t84 - t20*t69 + t31*t77 + t68*t85), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(d_JK_*t87 + t68*t90), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t18*t29), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t18*t75), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(0.0), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t100*(t106*(2.0*l_G_*t16*t21*t29 + 2.0*l_L_*t26 - t101*t103 - t101*t105 - 2.0*t27*t95) + t110*(-t102*t57 + t104*t67 + t107*t95 - t107 + t109*t4) + t118*(-t102*(t1*t78 + t112*t27 - t113*t42 - t114*t51 + t24*t38 + t30*t61 + t54*t66) + t104*(t1*t59 - t115*t27 + t116*t42 + t117*t51 - t24*t63 + t30*t44 + t43*t54) + t109*t11 - t111*t95 + t111))), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t100*(t106*(2.0*l_G_*l_U_*t18*t72 + 2.0*l_G_*t16*t21*t76 - t103*t119 - t105*t119) + t110*(2.0*cos_phi_kh*l_GH_*t85 + 2.0*l_G_*t21*t4*t76 - t102*t84 - t120*t69) + t118*(-t102*(sin_alpha_K*t18*t4*t52*t82*u_ + sin_alpha_K*t21*t35*t4*t76*u_ - t112*t73 - t113*t79 - t114*t82 - t38*t70 - t69*t78) + t104*(t115*t73 + t116*t79 + t117*t82 + t43*t83 + t44*t77 - t59*t69 + t63*t70) + t108*t11*t77 + t120*t70))), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t100*(t106*(-cos_alpha_K*t104*t34*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t34) + t110*(-t102*t87 + t104*t90) + t118*(-t102*(t96*u_ + t97) + t104*(-t58*t60 + t98*u_)))), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
+        double *restrict d = out + 9 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 18) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            const __m128d v6 = FW_LOAD_PAIR(ob + 6 * FW_BLOCK + j);
+            const __m128d v7 = FW_LOAD_PAIR(ob + 7 * FW_BLOCK + j);
+            const __m128d v8 = FW_LOAD_PAIR(ob + 8 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v6, v7, 0));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v0, 2));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v1, v2, 3));
+            FW_PUT(stream, d + 12, _mm_shuffle_pd(v3, v4, 3));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v5, v6, 3));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v7, v8, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 9)
+            for (size_t q = 0; q < 9; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* closure_wheel: eq. 2, 3, 6, 10. */
+FW_CLONES void fw_closure_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict r, double *restrict out)
+{
+    double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
+    double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
+    double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
+    double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
+    double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
+    double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 9);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[9 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond = 0;
+        for (size_t j = 0; j < m; ++j)
+            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                FW_SMALL_T sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                FW_SMALL_T sin_theta_L, cos_theta_L;
+                FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                FW_SMALL_T sin_phi_L, cos_phi_L;
+                FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                FW_SMALL_T sin_theta_U, cos_theta_U;
+                FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                FW_SMALL_T sin_phi_U, cos_phi_U;
+                FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                FW_SMALL_T sin_eps, cos_eps;
+                FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+                const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
+                const FW_SMALL_T x_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
+                const FW_SMALL_T l_J_ = (FW_SMALL_T)l_J[i0 + j];
+                const FW_SMALL_T l_K_ = (FW_SMALL_T)l_K[i0 + j];
+                const FW_SMALL_T d_JK_ = (FW_SMALL_T)d_JK[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T r_ = (FW_SMALL_T)r[i0 + j];
+                const FW_SMALL_T t0 = sin_phi_L*sin_theta_oa;
+                const FW_SMALL_T t1 = l_L_*(cos_theta_L*t0 - cos_theta_oa*sin_theta_L);
+                const FW_SMALL_T t2 = sin_phi_U*sin_theta_bc;
+                const FW_SMALL_T t3 = l_U_*(cos_theta_U*t2 - cos_theta_bc*sin_theta_U) - t1 + x_c_;
+                const FW_SMALL_T t4 = cos_phi_L*l_L_*sin_theta_oa;
+                const FW_SMALL_T t5 = -cos_phi_U*l_U_*sin_theta_bc + t4 + z_c_;
+                const FW_SMALL_T t6 = (t5*t5);
+                const FW_SMALL_T t7 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t0);
+                const FW_SMALL_T t8 = l_U_*(cos_theta_U*cos_theta_bc + sin_theta_U*t2) - t7 + y_c_;
+                const FW_SMALL_T t9 = (t8*t8);
+                const FW_SMALL_T t10 = (t3*t3) + t6 + t9;
+                const FW_SMALL_T t11 = (1.0/(sqrt(t10)));
+                const FW_SMALL_T t12 = t11*(-cos_eps*l_K_ + l_J_);
+                const FW_SMALL_T t13 = (1.0/(t10));
+                const FW_SMALL_T t14 = (sqrt(t13*t6 + t13*t9));
+                const FW_SMALL_T t15 = sin_alpha_K*u_;
+                const FW_SMALL_T t16 = sin_eps*t14*t15;
+                const FW_SMALL_T t17 = cos_alpha_K*d_JK_*t14 - l_K_*t16 + t1 + t12*t3;
+                const FW_SMALL_T t18 = (1.0/(t14));
+                const FW_SMALL_T t19 = cos_alpha_K*t18;
+                const FW_SMALL_T t20 = t13*t3;
+                const FW_SMALL_T t21 = t19*t20;
+                const FW_SMALL_T t22 = t11*t19;
+                const FW_SMALL_T t23 = t15*t18;
+                const FW_SMALL_T t24 = t20*t23*t8 + t22*t5;
+                const FW_SMALL_T t25 = d_JK_*(sin_alpha_K*t11*t18*t5*u_ - t21*t8) + l_K_*sin_eps*t24 + t12*t8 + t7;
+                const FW_SMALL_T t26 = sin_alpha_K*t13*t18*t3*t5*u_ - t22*t8;
+                const FW_SMALL_T t27 = d_JK_*(-t11*t23*t8 - t21*t5) + l_K_*sin_eps*t26 + t12*t5 - t4;
+                const FW_SMALL_T t28 = cos_eps*t11;
+                const FW_SMALL_T t29 = -t16 - t28*t3;
+                const FW_SMALL_T t30 = sin_eps*t26 - t28*t5;
+                const FW_SMALL_T t31 = (t30*t30) - 1.0;
+                const FW_SMALL_T t32 = r_/(sqrt(-t31));
+                const FW_SMALL_T t33 = t30*t32;
+                const FW_SMALL_T t34 = sin_eps*t24 - t28*t8;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t17), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t25), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t27), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t17 + t29*t33), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t25 + t33*t34), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t27 + t31*t32), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t29), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t34), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t30), bad);
+            }
+        } else {
+            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
+                const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
+                const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
+                const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
+                const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
+                const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_J_ = (double)l_J[i0 + j];
+                const double l_K_ = (double)l_K[i0 + j];
+                const double d_JK_ = (double)d_JK[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double r_ = (double)r[i0 + j];
+                const double t0 = sin_phi_L*sin_theta_oa;
+                const double t1 = l_L_*(cos_theta_L*t0 - cos_theta_oa*sin_theta_L);
+                const double t2 = sin_phi_U*sin_theta_bc;
+                const double t3 = l_U_*(cos_theta_U*t2 - cos_theta_bc*sin_theta_U) - t1 + x_c_;
+                const double t4 = cos_phi_L*l_L_*sin_theta_oa;
+                const double t5 = -cos_phi_U*l_U_*sin_theta_bc + t4 + z_c_;
+                const double t6 = (t5*t5);
+                const double t7 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t0);
+                const double t8 = l_U_*(cos_theta_U*cos_theta_bc + sin_theta_U*t2) - t7 + y_c_;
+                const double t9 = (t8*t8);
+                const double t10 = (t3*t3) + t6 + t9;
+                const double t11 = (1.0/(sqrt(t10)));
+                const double t12 = t11*(-cos_eps*l_K_ + l_J_);
+                const double t13 = (1.0/(t10));
+                const double t14 = (sqrt(t13*t6 + t13*t9));
+                const double t15 = sin_alpha_K*u_;
+                const double t16 = sin_eps*t14*t15;
+                const double t17 = cos_alpha_K*d_JK_*t14 - l_K_*t16 + t1 + t12*t3;
+                const double t18 = (1.0/(t14));
+                const double t19 = cos_alpha_K*t18;
+                const double t20 = t13*t3;
+                const double t21 = t19*t20;
+                const double t22 = t11*t19;
+                const double t23 = t15*t18;
+                const double t24 = t20*t23*t8 + t22*t5;
+                const double t25 = d_JK_*(sin_alpha_K*t11*t18*t5*u_ - t21*t8) + l_K_*sin_eps*t24 + t12*t8 + t7;
+                const double t26 = sin_alpha_K*t13*t18*t3*t5*u_ - t22*t8;
+                const double t27 = d_JK_*(-t11*t23*t8 - t21*t5) + l_K_*sin_eps*t26 + t12*t5 - t4;
+                const double t28 = cos_eps*t11;
+                const double t29 = -t16 - t28*t3;
+                const double t30 = sin_eps*t26 - t28*t5;
+                const double t31 = (t30*t30) - 1.0;
+                const double t32 = r_/(sqrt(-t31));
+                const double t33 = t30*t32;
+                const double t34 = sin_eps*t24 - t28*t8;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t17), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t25), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t27), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t17 + t29*t33), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t25 + t33*t34), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t27 + t31*t32), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t29), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t34), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t30), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
+        double *restrict d = out + 9 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 18) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            const __m128d v6 = FW_LOAD_PAIR(ob + 6 * FW_BLOCK + j);
+            const __m128d v7 = FW_LOAD_PAIR(ob + 7 * FW_BLOCK + j);
+            const __m128d v8 = FW_LOAD_PAIR(ob + 8 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v6, v7, 0));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v0, 2));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v1, v2, 3));
+            FW_PUT(stream, d + 12, _mm_shuffle_pd(v3, v4, 3));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v5, v6, 3));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v7, v8, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 9)
+            for (size_t q = 0; q < 9; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* closure_spindle_rates: eq. 2, 3, 6, 10. */
+FW_CLONES void fw_closure_spindle_rates(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, double *restrict out)
+{
+    (void)l_J; /* not needed by this kernel: its family shares one argument list */
+    (void)l_K; /* not needed by this kernel: its family shares one argument list */
+    (void)d_JK; /* not needed by this kernel: its family shares one argument list */
+    double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
+    double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
+    double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
+    double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
+    double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
+    double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 9);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[9 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond = 0;
+        for (size_t j = 0; j < m; ++j)
+            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                FW_SMALL_T sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                FW_SMALL_T sin_theta_L, cos_theta_L;
+                FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                FW_SMALL_T sin_phi_L, cos_phi_L;
+                FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                FW_SMALL_T sin_theta_U, cos_theta_U;
+                FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                FW_SMALL_T sin_phi_U, cos_phi_U;
+                FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                FW_SMALL_T sin_eps, cos_eps;
+                FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+                const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
+                const FW_SMALL_T x_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T t0 = sin_theta_L*sin_theta_oa;
+                const FW_SMALL_T t1 = cos_theta_L*cos_theta_oa;
+                const FW_SMALL_T t2 = sin_phi_L*t1 + t0;
+                const FW_SMALL_T t3 = cos_phi_L*l_L_;
+                const FW_SMALL_T t4 = cos_phi_U*l_U_;
+                const FW_SMALL_T t5 = -sin_theta_bc*t4 + sin_theta_oa*t3 + z_c_;
+                const FW_SMALL_T t6 = (t5*t5);
+                const FW_SMALL_T t7 = cos_theta_U*cos_theta_bc;
+                const FW_SMALL_T t8 = sin_theta_U*sin_theta_bc;
+                const FW_SMALL_T t9 = -l_L_*(sin_phi_L*t0 + t1) + l_U_*(sin_phi_U*t8 + t7) + y_c_;
+                const FW_SMALL_T t10 = (t9*t9);
+                const FW_SMALL_T t11 = cos_theta_U*sin_theta_bc;
+                const FW_SMALL_T t12 = cos_theta_L*sin_theta_oa;
+                const FW_SMALL_T t13 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t12) + l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t11) + x_c_;
+                const FW_SMALL_T t14 = t10 + (t13*t13) + t6;
+                const FW_SMALL_T t15 = (1.0/(sqrt(t14)));
+                const FW_SMALL_T t16 = cos_theta_oa*t3;
+                const FW_SMALL_T t17 = t16*t5;
+                const FW_SMALL_T t18 = l_L_*(cos_theta_oa*sin_phi_L*sin_theta_L - t12);
+                const FW_SMALL_T t19 = t18*t9;
+                const FW_SMALL_T t20 = l_L_*t2;
+                const FW_SMALL_T t21 = t13*t20;
+                const FW_SMALL_T t22 = -t17 + t19 + t21;
+                const FW_SMALL_T t23 = (1.0/(t14*sqrt(t14)));
+                const FW_SMALL_T t24 = cos_eps*t23;
+                const FW_SMALL_T t25 = t13*t24;
+                const FW_SMALL_T t26 = (1.0/(t14));
+                const FW_SMALL_T t27 = -2.0*t17 + 2.0*t19 + 2.0*t21;
+                const FW_SMALL_T t28 = (1.0/(t14*t14));
+                const FW_SMALL_T t29 = ((1.0/2.0))*t28;
+                const FW_SMALL_T t30 = t27*t29;
+                const FW_SMALL_T t31 = t10*t30 + t17*t26 - t19*t26 + t30*t6;
+                const FW_SMALL_T t32 = sin_eps*u_;
+                const FW_SMALL_T t33 = t10*t26 + t26*t6;
+                const FW_SMALL_T t34 = (sqrt(t33));
+                const FW_SMALL_T t35 = (1.0/(t34));
+                const FW_SMALL_T t36 = sin_alpha_K*t35;
+                const FW_SMALL_T t37 = t32*t36;
+                const FW_SMALL_T t38 = sin_phi_U*t7 + t8;
+                const FW_SMALL_T t39 = l_U_*t38;
+                const FW_SMALL_T t40 = cos_eps*t15;
+                const FW_SMALL_T t41 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t11);
+                const FW_SMALL_T t42 = t41*t9;
+                const FW_SMALL_T t43 = t13*t39;
+                const FW_SMALL_T t44 = cos_phi_U*cos_theta_bc*l_U_*t5 - t42 - t43;
+                const FW_SMALL_T t45 = cos_theta_bc*t4;
+                const FW_SMALL_T t46 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t5 - 2.0*t42 - 2.0*t43;
+                const FW_SMALL_T t47 = t29*t46;
+                const FW_SMALL_T t48 = t10*t47 + t26*t42 - t26*t45*t5 + t47*t6;
+                const FW_SMALL_T t49 = t24*t9;
+                const FW_SMALL_T t50 = cos_alpha_K*t35;
+                const FW_SMALL_T t51 = t15*t50;
+                const FW_SMALL_T t52 = t26*t36;
+                const FW_SMALL_T t53 = t52*u_;
+                const FW_SMALL_T t54 = t53*t9;
+                const FW_SMALL_T t55 = t13*u_;
+                const FW_SMALL_T t56 = t52*t55;
+                const FW_SMALL_T t57 = t23*t50;
+                const FW_SMALL_T t58 = t5*t57;
+                const FW_SMALL_T t59 = t55*t9;
+                const FW_SMALL_T t60 = t28*t36;
+                const FW_SMALL_T t61 = t59*t60;
+                const FW_SMALL_T t62 = -t31;
+                const FW_SMALL_T t63 = t15*t5;
+                const FW_SMALL_T t64 = (1.0/(t33*sqrt(t33)));
+                const FW_SMALL_T t65 = cos_alpha_K*t64;
+                const FW_SMALL_T t66 = t63*t65;
+                const FW_SMALL_T t67 = sin_alpha_K*t26*t64;
+                const FW_SMALL_T t68 = t59*t67;
+                const FW_SMALL_T t69 = -t48;
+                const FW_SMALL_T t70 = t26*t50;
+                const FW_SMALL_T t71 = t24*t5;
+                const FW_SMALL_T t72 = t57*t9;
+                const FW_SMALL_T t73 = t5*t55;
+                const FW_SMALL_T t74 = t15*t9;
+                const FW_SMALL_T t75 = t65*t74;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_eps*l_L_*t15*t2 - t22*t25 - t31*t37), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t25*t44 - t37*t48 - t39*t40), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_alpha_K*t32*t34), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(t16*t51 - t18*t56 - t20*t54 + t22*t58 + t27*t61 + t62*t66 + t62*t68) + t18*t40 - t22*t49), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(t39*t54 + t41*t56 + t44*t58 - t45*t51 + t46*t61 + t66*t69 + t68*t69) - t40*t41 - t44*t49), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(-t36*t63 + t59*t70)), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(t16*t56 + t18*t51 - t20*t5*t53 - t22*t72 + t27*t60*t73 + t62*t67*t73 - t62*t75) - t16*t40 - t22*t71), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(l_U_*sin_alpha_K*t26*t35*t38*t5*u_ + sin_alpha_K*t13*t26*t5*t64*t69*u_ + sin_alpha_K*t13*t28*t35*t46*t5*u_ - t41*t51 - t44*t72 - t45*t56 - t69*t75) + t40*t45 - t44*t71), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(t36*t74 + t70*t73)), bad);
+            }
+        } else {
+            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
+                const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
+                const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
+                const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
+                const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
+                const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = sin_theta_L*sin_theta_oa;
+                const double t1 = cos_theta_L*cos_theta_oa;
+                const double t2 = sin_phi_L*t1 + t0;
+                const double t3 = cos_phi_L*l_L_;
+                const double t4 = cos_phi_U*l_U_;
+                const double t5 = -sin_theta_bc*t4 + sin_theta_oa*t3 + z_c_;
+                const double t6 = (t5*t5);
+                const double t7 = cos_theta_U*cos_theta_bc;
+                const double t8 = sin_theta_U*sin_theta_bc;
+                const double t9 = -l_L_*(sin_phi_L*t0 + t1) + l_U_*(sin_phi_U*t8 + t7) + y_c_;
+                const double t10 = (t9*t9);
+                const double t11 = cos_theta_U*sin_theta_bc;
+                const double t12 = cos_theta_L*sin_theta_oa;
+                const double t13 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t12) + l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t11) + x_c_;
+                const double t14 = t10 + (t13*t13) + t6;
+                const double t15 = (1.0/(sqrt(t14)));
+                const double t16 = cos_theta_oa*t3;
+                const double t17 = t16*t5;
+                const double t18 = l_L_*(cos_theta_oa*sin_phi_L*sin_theta_L - t12);
+                const double t19 = t18*t9;
+                const double t20 = l_L_*t2;
+                const double t21 = t13*t20;
+                const double t22 = -t17 + t19 + t21;
+                const double t23 = (1.0/(t14*sqrt(t14)));
+                const double t24 = cos_eps*t23;
+                const double t25 = t13*t24;
+                const double t26 = (1.0/(t14));
+                const double t27 = -2.0*t17 + 2.0*t19 + 2.0*t21;
+                const double t28 = (1.0/(t14*t14));
+                const double t29 = ((1.0/2.0))*t28;
+                const double t30 = t27*t29;
+                const double t31 = t10*t30 + t17*t26 - t19*t26 + t30*t6;
+                const double t32 = sin_eps*u_;
+                const double t33 = t10*t26 + t26*t6;
+                const double t34 = (sqrt(t33));
+                const double t35 = (1.0/(t34));
+                const double t36 = sin_alpha_K*t35;
+                const double t37 = t32*t36;
+                const double t38 = sin_phi_U*t7 + t8;
+                const double t39 = l_U_*t38;
+                const double t40 = cos_eps*t15;
+                const double t41 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t11);
+                const double t42 = t41*t9;
+                const double t43 = t13*t39;
+                const double t44 = cos_phi_U*cos_theta_bc*l_U_*t5 - t42 - t43;
+                const double t45 = cos_theta_bc*t4;
+                const double t46 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t5 - 2.0*t42 - 2.0*t43;
+                const double t47 = t29*t46;
+                const double t48 = t10*t47 + t26*t42 - t26*t45*t5 + t47*t6;
+                const double t49 = t24*t9;
+                const double t50 = cos_alpha_K*t35;
+                const double t51 = t15*t50;
+                const double t52 = t26*t36;
+                const double t53 = t52*u_;
+                const double t54 = t53*t9;
+                const double t55 = t13*u_;
+                const double t56 = t52*t55;
+                const double t57 = t23*t50;
+                const double t58 = t5*t57;
+                const double t59 = t55*t9;
+                const double t60 = t28*t36;
+                const double t61 = t59*t60;
+                const double t62 = -t31;
+                const double t63 = t15*t5;
+                const double t64 = (1.0/(t33*sqrt(t33)));
+                const double t65 = cos_alpha_K*t64;
+                const double t66 = t63*t65;
+                const double t67 = sin_alpha_K*t26*t64;
+                const double t68 = t59*t67;
+                const double t69 = -t48;
+                const double t70 = t26*t50;
+                const double t71 = t24*t5;
+                const double t72 = t57*t9;
+                const double t73 = t5*t55;
+                const double t74 = t15*t9;
+                const double t75 = t65*t74;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_eps*l_L_*t15*t2 - t22*t25 - t31*t37), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t25*t44 - t37*t48 - t39*t40), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_alpha_K*t32*t34), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(t16*t51 - t18*t56 - t20*t54 + t22*t58 + t27*t61 + t62*t66 + t62*t68) + t18*t40 - t22*t49), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(t39*t54 + t41*t56 + t44*t58 - t45*t51 + t46*t61 + t66*t69 + t68*t69) - t40*t41 - t44*t49), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(-t36*t63 + t59*t70)), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(t16*t56 + t18*t51 - t20*t5*t53 - t22*t72 + t27*t60*t73 + t62*t67*t73 - t62*t75) - t16*t40 - t22*t71), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(l_U_*sin_alpha_K*t26*t35*t38*t5*u_ + sin_alpha_K*t13*t26*t5*t64*t69*u_ + sin_alpha_K*t13*t28*t35*t46*t5*u_ - t41*t51 - t44*t72 - t45*t56 - t69*t75) + t40*t45 - t44*t71), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(t36*t74 + t70*t73)), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
+        double *restrict d = out + 9 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 18) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            const __m128d v6 = FW_LOAD_PAIR(ob + 6 * FW_BLOCK + j);
+            const __m128d v7 = FW_LOAD_PAIR(ob + 7 * FW_BLOCK + j);
+            const __m128d v8 = FW_LOAD_PAIR(ob + 8 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v6, v7, 0));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v0, 2));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v1, v2, 3));
+            FW_PUT(stream, d + 12, _mm_shuffle_pd(v3, v4, 3));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v5, v6, 3));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v7, v8, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 9)
+            for (size_t q = 0; q < 9; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* closure_joints: eq. 2, 3, 6, 10. */
+FW_CLONES void fw_closure_joints(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict u, double *restrict out)
+{
+    double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
+    double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
+    double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
+    double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
+    double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
+    double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 9);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[9 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond = 0;
+        for (size_t j = 0; j < m; ++j)
+            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                FW_SMALL_T sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                FW_SMALL_T sin_theta_L, cos_theta_L;
+                FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                FW_SMALL_T sin_phi_L, cos_phi_L;
+                FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                FW_SMALL_T sin_theta_U, cos_theta_U;
+                FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                FW_SMALL_T sin_phi_U, cos_phi_U;
+                FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                FW_SMALL_T sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_SMALL(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
+                const FW_SMALL_T x_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
+                const FW_SMALL_T l_G_ = (FW_SMALL_T)l_G[i0 + j];
+                const FW_SMALL_T l_GH_ = (FW_SMALL_T)l_GH[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T t0 = sin_phi_L*sin_theta_oa;
+                const FW_SMALL_T t1 = l_L_*(cos_theta_L*t0 - cos_theta_oa*sin_theta_L);
+                const FW_SMALL_T t2 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t0);
+                const FW_SMALL_T t3 = cos_phi_L*l_L_*sin_theta_oa;
+                const FW_SMALL_T t4 = sin_phi_U*sin_theta_bc;
+                const FW_SMALL_T t5 = l_U_*(cos_theta_U*t4 - cos_theta_bc*sin_theta_U) + x_c_;
+                const FW_SMALL_T t6 = l_U_*(cos_theta_U*cos_theta_bc + sin_theta_U*t4) + y_c_;
+                const FW_SMALL_T t7 = cos_phi_U*l_U_*sin_theta_bc;
+                const FW_SMALL_T t8 = -t1;
+                const FW_SMALL_T t9 = t5 + t8;
+                const FW_SMALL_T t10 = t3 - t7 + z_c_;
+                const FW_SMALL_T t11 = (t10*t10);
+                const FW_SMALL_T t12 = -t2 + t6;
+                const FW_SMALL_T t13 = (t12*t12);
+                const FW_SMALL_T t14 = t11 + t13 + (t9*t9);
+                const FW_SMALL_T t15 = (1.0/(sqrt(t14)));
+                const FW_SMALL_T t16 = (1.0/(t14));
+                const FW_SMALL_T t17 = (sqrt(t11*t16 + t13*t16));
+                const FW_SMALL_T t18 = l_GH_*sin_phi_kh;
+                const FW_SMALL_T t19 = cos_phi_kh*l_GH_;
+                const FW_SMALL_T t20 = sin_alpha_K*u_;
+                const FW_SMALL_T t21 = (1.0/(t17));
+                const FW_SMALL_T t22 = cos_alpha_K*t21;
+                const FW_SMALL_T t23 = t15*t22;
+                const FW_SMALL_T t24 = t20*t21;
+                const FW_SMALL_T t25 = t16*t9;
+                const FW_SMALL_T t26 = t22*t25;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t1), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t2), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t3), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t5), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t6), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t7 + z_c_), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_alpha_K*t17*t18 + l_G_*t15*t9 - t17*t19*t20 - t8), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(l_G_*t12*t15 - t18*(sin_alpha_K*t10*t15*t21*u_ - t12*t26) + t19*(t10*t23 + t12*t24*t25) + t2), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi_kh*l_GH_*(sin_alpha_K*t10*t16*t21*t9*u_ - t12*t23) + l_G_*t10*t15 - t18*(-t10*t26 - t12*t15*t24) - t3), bad);
+            }
+        } else {
+            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
+                const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
+                const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
+                const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
+                const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
+                const double sin_phi_kh = sin_phi_kh_b[j], cos_phi_kh = cos_phi_kh_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = sin_phi_L*sin_theta_oa;
+                const double t1 = l_L_*(cos_theta_L*t0 - cos_theta_oa*sin_theta_L);
+                const double t2 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t0);
+                const double t3 = cos_phi_L*l_L_*sin_theta_oa;
+                const double t4 = sin_phi_U*sin_theta_bc;
+                const double t5 = l_U_*(cos_theta_U*t4 - cos_theta_bc*sin_theta_U) + x_c_;
+                const double t6 = l_U_*(cos_theta_U*cos_theta_bc + sin_theta_U*t4) + y_c_;
+                const double t7 = cos_phi_U*l_U_*sin_theta_bc;
+                const double t8 = -t1;
+                const double t9 = t5 + t8;
+                const double t10 = t3 - t7 + z_c_;
+                const double t11 = (t10*t10);
+                const double t12 = -t2 + t6;
+                const double t13 = (t12*t12);
+                const double t14 = t11 + t13 + (t9*t9);
+                const double t15 = (1.0/(sqrt(t14)));
+                const double t16 = (1.0/(t14));
+                const double t17 = (sqrt(t11*t16 + t13*t16));
+                const double t18 = l_GH_*sin_phi_kh;
+                const double t19 = cos_phi_kh*l_GH_;
+                const double t20 = sin_alpha_K*u_;
+                const double t21 = (1.0/(t17));
+                const double t22 = cos_alpha_K*t21;
+                const double t23 = t15*t22;
+                const double t24 = t20*t21;
+                const double t25 = t16*t9;
+                const double t26 = t22*t25;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t1), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t2), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t3), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t5), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t6), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t7 + z_c_), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_alpha_K*t17*t18 + l_G_*t15*t9 - t17*t19*t20 - t8), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(l_G_*t12*t15 - t18*(sin_alpha_K*t10*t15*t21*u_ - t12*t26) + t19*(t10*t23 + t12*t24*t25) + t2), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi_kh*l_GH_*(sin_alpha_K*t10*t16*t21*t9*u_ - t12*t23) + l_G_*t10*t15 - t18*(-t10*t26 - t12*t15*t24) - t3), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
+        double *restrict d = out + 9 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 18) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            const __m128d v6 = FW_LOAD_PAIR(ob + 6 * FW_BLOCK + j);
+            const __m128d v7 = FW_LOAD_PAIR(ob + 7 * FW_BLOCK + j);
+            const __m128d v8 = FW_LOAD_PAIR(ob + 8 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v6, v7, 0));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v0, 2));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v1, v2, 3));
+            FW_PUT(stream, d + 12, _mm_shuffle_pd(v3, v4, 3));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v5, v6, 3));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v7, v8, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 9)
+            for (size_t q = 0; q < 9; ++q)
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);

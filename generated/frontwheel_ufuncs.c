@@ -44,11 +44,16 @@ static void fwu_road_frame(char **args, npy_intp const *dimensions, npy_intp con
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
         fw_road_frame((size_t)m, in_0, in_1, in_2, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
@@ -82,11 +87,16 @@ static void fwu_lower_arm_frame(char **args, npy_intp const *dimensions, npy_int
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
         fw_lower_arm_frame((size_t)m, in_0, in_1, in_2, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
@@ -120,11 +130,16 @@ static void fwu_upper_arm_frame(char **args, npy_intp const *dimensions, npy_int
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
         fw_upper_arm_frame((size_t)m, in_0, in_1, in_2, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
@@ -158,11 +173,16 @@ static void fwu_wheel_frame(char **args, npy_intp const *dimensions, npy_intp co
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
         fw_wheel_frame((size_t)m, in_0, in_1, in_2, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
@@ -194,10 +214,13 @@ static void fwu_kingpin_theta_K(char **args, npy_intp const *dimensions, npy_int
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
         fw_kingpin_theta_K((size_t)m, in_0, in_1, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
@@ -228,10 +251,13 @@ static void fwu_kingpin_frame(char **args, npy_intp const *dimensions, npy_intp 
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
         fw_kingpin_frame((size_t)m, in_0, in_1, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
@@ -267,13 +293,22 @@ static void fwu_wheel_from_road(char **args, npy_intp const *dimensions, npy_int
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-            in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-            in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
         fw_wheel_from_road((size_t)m, in_0, in_1, in_2, in_3, in_4, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[5] + (i0 + j) * steps[5];
@@ -308,13 +343,22 @@ static void fwu_ground_steer_angle(char **args, npy_intp const *dimensions, npy_
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-            in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-            in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
         fw_ground_steer_angle((size_t)m, in_0, in_1, in_2, in_3, in_4, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[5] + (i0 + j) * steps[5];
@@ -347,13 +391,22 @@ static void fwu_ground_camber(char **args, npy_intp const *dimensions, npy_intp 
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-            in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-            in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
         fw_ground_camber((size_t)m, in_0, in_1, in_2, in_3, in_4, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[5] + (i0 + j) * steps[5];
@@ -385,11 +438,16 @@ static void fwu_spindle_direction_kingpin(char **args, npy_intp const *dimension
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
         fw_spindle_direction_kingpin((size_t)m, in_0, in_1, in_2, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
@@ -423,13 +481,22 @@ static void fwu_kingpin_rotation_angle(char **args, npy_intp const *dimensions, 
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-            in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-            in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
         fw_kingpin_rotation_angle((size_t)m, in_0, in_1, in_2, in_3, in_4, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[5] + (i0 + j) * steps[5];
@@ -467,18 +534,37 @@ static void fwu_contact_travel_angle(char **args, npy_intp const *dimensions, np
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-            in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-            in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-            in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-            in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-            in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-            in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-            in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
         fw_contact_travel_angle((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[10] + (i0 + j) * steps[10];
@@ -509,11 +595,16 @@ static void fwu_wheel_spin_rate(char **args, npy_intp const *dimensions, npy_int
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
         fw_wheel_spin_rate((size_t)m, in_0, in_1, in_2, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
@@ -549,16 +640,31 @@ static void fwu_contact_speed(char **args, npy_intp const *dimensions, npy_intp 
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-            in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-            in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-            in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-            in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-            in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
         fw_contact_speed((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[8] + (i0 + j) * steps[8];
@@ -592,14 +698,25 @@ static void fwu_lower_arm_angle(char **args, npy_intp const *dimensions, npy_int
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-            in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-            in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-            in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
         fw_lower_arm_angle((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[6] + (i0 + j) * steps[6];
@@ -636,17 +753,34 @@ static void fwu_upper_arm_angle(char **args, npy_intp const *dimensions, npy_int
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-            in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-            in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-            in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-            in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-            in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-            in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
         fw_upper_arm_angle((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[9] + (i0 + j) * steps[9];
@@ -676,10 +810,13 @@ static void fwu_front_slip_angle(char **args, npy_intp const *dimensions, npy_in
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
         fw_front_slip_angle((size_t)m, in_0, in_1, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
@@ -710,12 +847,15 @@ static void fwu_tie_rod_direction(char **args, npy_intp const *dimensions, npy_i
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            for (int c = 0; c < 3; ++c)
-                in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[3]);
-            for (int c = 0; c < 3; ++c)
-                in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[3]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
         fw_tie_rod_direction((size_t)m, in_0, in_1, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
@@ -747,12 +887,15 @@ static void fwu_spring_direction(char **args, npy_intp const *dimensions, npy_in
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            for (int c = 0; c < 3; ++c)
-                in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[3]);
-            for (int c = 0; c < 3; ++c)
-                in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[3]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
         fw_spring_direction((size_t)m, in_0, in_1, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
@@ -783,12 +926,15 @@ static void fwu_spring_length(char **args, npy_intp const *dimensions, npy_intp 
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            for (int c = 0; c < 3; ++c)
-                in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[3]);
-            for (int c = 0; c < 3; ++c)
-                in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[3]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
         fw_spring_length((size_t)m, in_0, in_1, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
@@ -818,10 +964,13 @@ static void fwu_spring_deflection(char **args, npy_intp const *dimensions, npy_i
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
         fw_spring_deflection((size_t)m, in_0, in_1, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
@@ -853,12 +1002,17 @@ static void fwu_spring_seat(char **args, npy_intp const *dimensions, npy_intp co
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        for (npy_intp j = 0; j < m; ++j) {
-            for (int c = 0; c < 3; ++c)
-                in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[4]);
-            in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-            in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        }
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[4]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
         fw_spring_seat((size_t)m, in_0, in_1, in_2, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
@@ -872,6 +1026,883 @@ static PyUFuncGenericFunction fwu_spring_seat_funcs[1] = { fwu_spring_seat };
 static void *fwu_spring_seat_data[1] = { NULL };
 static char fwu_spring_seat_types[4] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
 static const char fwu_spring_seat_doc[] = "Spring seat P on the lower arm: on OA at l_P from the pivot O, P = (l_P / l_L) A.\n\nIrie & Ueda (1967), equation (22); audit verdict: verified-after-ocr-fix.\n\nParameters\n----------\na: (..., 3) lower ball joint A (outer end of the lower arm), (x_a, y_a, z_a) in the xyz frame of its side [m]\nl_P: Length OP from the lower-arm pivot O to the spring seat P; x_p/x_a = l_P/l_L (22). [m]\nl_L: Length of the lower arm OA (16). [m]\n\nReturns\n-------\n(...,3) coordinates of P in xyz (O is the origin; l_L = |OA|, the lower arm's length) [m]\nNaN in gives NaN out.  Angles in radians.";
+
+/* closure_residual_wheel: 22 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1 doubles per sample), 3 output value(s) per sample. */
+static void fwu_closure_residual_wheel(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[25];
+    const int out_contiguous = steps[22] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22] && steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22] && steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22]) {
+        fw_closure_residual_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[3 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double in_18[3 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double out_b[3 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[23]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (i0 == 0 || steps[13] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (i0 == 0 || steps[14] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (i0 == 0 || steps[15] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (i0 == 0 || steps[16] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (i0 == 0 || steps[17] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (i0 == 0 || steps[18] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_18[3 * j + c] = *(const double *)(args[18] + (i0 + j) * steps[18] + c * steps[24]);
+        if (i0 == 0 || steps[19] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (i0 == 0 || steps[20] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (i0 == 0 || steps[21] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        fw_closure_residual_wheel((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[22] + (i0 + j) * steps[22];
+            for (int c = 0; c < 3; ++c)
+                *(double *)(o + c * s_col) = out_b[3 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_closure_residual_wheel_funcs[1] = { fwu_closure_residual_wheel };
+static void *fwu_closure_residual_wheel_data[1] = { NULL };
+static char fwu_closure_residual_wheel_types[23] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_closure_residual_wheel_doc[] = "Linkage closure, travel given as the wheel centre's height: residuals of the three constraints.\n\nIrie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, verified.\n\nParameters\n----------\ntheta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\ntheta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\nalpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\ntheta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\nphi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\nl_L: Length of the lower arm OA (16). [m]\nc: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\ntheta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\nphi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\nl_U: Length of the upper arm BC (17), (62). [m]\nl_B: Length AB of the king-pin (text after (54)). [m]\nl_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]\nl_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\nd_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]\nl_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]\nl_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]\nphi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\ni: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\nl_I: Length of the tie rod HI (18). [m]\nz_k: the wheel centre's height z_K that the travel input asks for [m] [m]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3) residuals: the wheel centre's height minus its target, |AB| - l_B, |HI| - l_I [m]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
+
+/* closure_step_wheel: 22 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1 doubles per sample), 3 output value(s) per sample. */
+static void fwu_closure_step_wheel(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[25];
+    const int out_contiguous = steps[22] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22] && steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22] && steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22]) {
+        fw_closure_step_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[3 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double in_18[3 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double out_b[3 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[23]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (i0 == 0 || steps[13] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (i0 == 0 || steps[14] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (i0 == 0 || steps[15] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (i0 == 0 || steps[16] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (i0 == 0 || steps[17] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (i0 == 0 || steps[18] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_18[3 * j + c] = *(const double *)(args[18] + (i0 + j) * steps[18] + c * steps[24]);
+        if (i0 == 0 || steps[19] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (i0 == 0 || steps[20] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (i0 == 0 || steps[21] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        fw_closure_step_wheel((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[22] + (i0 + j) * steps[22];
+            for (int c = 0; c < 3; ++c)
+                *(double *)(o + c * s_col) = out_b[3 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_closure_step_wheel_funcs[1] = { fwu_closure_step_wheel };
+static void *fwu_closure_step_wheel_data[1] = { NULL };
+static char fwu_closure_step_wheel_types[23] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_closure_step_wheel_doc[] = "Linkage closure, travel given as the wheel centre's height: one Newton step of the three constraints.\n\nIrie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, verified.\n\nParameters\n----------\ntheta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\ntheta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\nalpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\ntheta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\nphi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\nl_L: Length of the lower arm OA (16). [m]\nc: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\ntheta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\nphi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\nl_U: Length of the upper arm BC (17), (62). [m]\nl_B: Length AB of the king-pin (text after (54)). [m]\nl_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]\nl_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\nd_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]\nl_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]\nl_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]\nphi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\ni: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\nl_I: Length of the tie rod HI (18). [m]\nz_k: the wheel centre's height z_K that the travel input asks for [m] [m]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3) Newton step (Δθ_oa, Δθ_bc, Δα_K) solving J Δ = -r (Cramer's rule); NaN where J is singular [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
+
+/* closure_residual_ball: 22 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1 doubles per sample), 3 output value(s) per sample. */
+static void fwu_closure_residual_ball(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[25];
+    const int out_contiguous = steps[22] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22] && steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22] && steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22]) {
+        fw_closure_residual_ball((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[3 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double in_18[3 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double out_b[3 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[23]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (i0 == 0 || steps[13] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (i0 == 0 || steps[14] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (i0 == 0 || steps[15] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (i0 == 0 || steps[16] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (i0 == 0 || steps[17] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (i0 == 0 || steps[18] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_18[3 * j + c] = *(const double *)(args[18] + (i0 + j) * steps[18] + c * steps[24]);
+        if (i0 == 0 || steps[19] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (i0 == 0 || steps[20] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (i0 == 0 || steps[21] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        fw_closure_residual_ball((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[22] + (i0 + j) * steps[22];
+            for (int c = 0; c < 3; ++c)
+                *(double *)(o + c * s_col) = out_b[3 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_closure_residual_ball_funcs[1] = { fwu_closure_residual_ball };
+static void *fwu_closure_residual_ball_data[1] = { NULL };
+static char fwu_closure_residual_ball_types[23] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_closure_residual_ball_doc[] = "Linkage closure, travel given as the lower ball joint's height: residuals of the three constraints.\n\nIrie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, verified.\n\nParameters\n----------\ntheta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\ntheta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\nalpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\ntheta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\nphi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\nl_L: Length of the lower arm OA (16). [m]\nc: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\ntheta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\nphi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\nl_U: Length of the upper arm BC (17), (62). [m]\nl_B: Length AB of the king-pin (text after (54)). [m]\nl_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m] (not used by this kernel: its family shares one argument list)\nl_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m] (not used by this kernel: its family shares one argument list)\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad] (not used by this kernel: its family shares one argument list)\nd_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m] (not used by this kernel: its family shares one argument list)\nl_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]\nl_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]\nphi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\ni: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\nl_I: Length of the tie rod HI (18). [m]\nz_a: the lower ball joint's height z_A that the travel input asks for [m] [m]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3) residuals: the lower ball joint's height minus its target, |AB| - l_B, |HI| - l_I [m]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
+
+/* closure_step_ball: 22 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1 doubles per sample), 3 output value(s) per sample. */
+static void fwu_closure_step_ball(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[25];
+    const int out_contiguous = steps[22] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22] && steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22] && steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22]) {
+        fw_closure_step_ball((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[3 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double in_18[3 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double out_b[3 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[23]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (i0 == 0 || steps[13] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (i0 == 0 || steps[14] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (i0 == 0 || steps[15] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (i0 == 0 || steps[16] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (i0 == 0 || steps[17] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (i0 == 0 || steps[18] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_18[3 * j + c] = *(const double *)(args[18] + (i0 + j) * steps[18] + c * steps[24]);
+        if (i0 == 0 || steps[19] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (i0 == 0 || steps[20] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (i0 == 0 || steps[21] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        fw_closure_step_ball((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[22] + (i0 + j) * steps[22];
+            for (int c = 0; c < 3; ++c)
+                *(double *)(o + c * s_col) = out_b[3 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_closure_step_ball_funcs[1] = { fwu_closure_step_ball };
+static void *fwu_closure_step_ball_data[1] = { NULL };
+static char fwu_closure_step_ball_types[23] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_closure_step_ball_doc[] = "Linkage closure, travel given as the lower ball joint's height: one Newton step of the three constraints.\n\nIrie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, verified.\n\nParameters\n----------\ntheta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\ntheta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\nalpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\ntheta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\nphi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\nl_L: Length of the lower arm OA (16). [m]\nc: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\ntheta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\nphi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\nl_U: Length of the upper arm BC (17), (62). [m]\nl_B: Length AB of the king-pin (text after (54)). [m]\nl_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m] (not used by this kernel: its family shares one argument list)\nl_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m] (not used by this kernel: its family shares one argument list)\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad] (not used by this kernel: its family shares one argument list)\nd_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m] (not used by this kernel: its family shares one argument list)\nl_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]\nl_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]\nphi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\ni: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\nl_I: Length of the tie rod HI (18). [m]\nz_a: the lower ball joint's height z_A that the travel input asks for [m] [m]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3) Newton step (Δθ_oa, Δθ_bc, Δα_K) solving J Δ = -r (Cramer's rule); NaN where J is singular [rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
+
+/* closure_jacobian: 22 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1 doubles per sample), 9 output value(s) per sample. */
+static void fwu_closure_jacobian(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_row = steps[25], s_col = steps[26];
+    const int out_contiguous = steps[22] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22] && steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22] && steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22]) {
+        fw_closure_jacobian((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[3 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double in_18[3 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double out_b[9 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[23]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (i0 == 0 || steps[13] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (i0 == 0 || steps[14] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (i0 == 0 || steps[15] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (i0 == 0 || steps[16] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (i0 == 0 || steps[17] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (i0 == 0 || steps[18] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_18[3 * j + c] = *(const double *)(args[18] + (i0 + j) * steps[18] + c * steps[24]);
+        if (i0 == 0 || steps[19] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (i0 == 0 || steps[20] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (i0 == 0 || steps[21] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        fw_closure_jacobian((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[22] + (i0 + j) * steps[22];
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c)
+                    *(double *)(o + r * s_row + c * s_col) = out_b[9 * j + 3 * r + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_closure_jacobian_funcs[1] = { fwu_closure_jacobian };
+static void *fwu_closure_jacobian_data[1] = { NULL };
+static char fwu_closure_jacobian_types[23] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_closure_jacobian_doc[] = "Linkage closure (travel as the wheel centre's height): Jacobian of the residuals.\n\nIrie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, verified.\n\nParameters\n----------\ntheta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\ntheta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\nalpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\ntheta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\nphi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\nl_L: Length of the lower arm OA (16). [m]\nc: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\ntheta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\nphi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\nl_U: Length of the upper arm BC (17), (62). [m]\nl_B: Length AB of the king-pin (text after (54)). [m] (not used by this kernel: its family shares one argument list)\nl_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]\nl_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\nd_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]\nl_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]\nl_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]\nphi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\ni: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\nl_I: Length of the tie rod HI (18). [m] (not used by this kernel: its family shares one argument list)\nz_k: the wheel centre's height z_K that the travel input asks for [m] [m] (not used by this kernel: its family shares one argument list)\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3,3) ∂(residual_i)/∂(θ_oa, θ_bc, α_K)_j [m/rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
+
+/* closure_wheel: 16 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 9 output value(s) per sample. */
+static void fwu_closure_wheel(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_row = steps[18], s_col = steps[19];
+    const int out_contiguous = steps[16] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[16] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[16] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[16] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[16] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[16] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[16] && steps[6] == 3 * (npy_intp)FWU_D && steps[17] == (npy_intp)FWU_D && args[6] != args[16] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[16] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[16] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[16] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[16] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[16] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[16] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[16] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[16] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[16]) {
+        fw_closure_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (double *)args[16]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[3 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double out_b[9 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[17]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (i0 == 0 || steps[13] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (i0 == 0 || steps[14] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (i0 == 0 || steps[15] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        fw_closure_wheel((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[16] + (i0 + j) * steps[16];
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c)
+                    *(double *)(o + r * s_row + c * s_col) = out_b[9 * j + 3 * r + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_closure_wheel_funcs[1] = { fwu_closure_wheel };
+static void *fwu_closure_wheel_data[1] = { NULL };
+static char fwu_closure_wheel_types[17] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_closure_wheel_doc[] = "A state's wheel: the wheel centre K, the contact centre E and the spindle's direction.\n\nIrie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, verified.\n\nParameters\n----------\ntheta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\ntheta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\nalpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\ntheta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\nphi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\nl_L: Length of the lower arm OA (16). [m]\nc: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\ntheta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\nphi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\nl_U: Length of the upper arm BC (17), (62). [m]\nl_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]\nl_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\nd_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\nr: tyre radius [m] [m]\n\nReturns\n-------\n(...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1] [m]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
+
+/* closure_spindle_rates: 15 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 9 output value(s) per sample. */
+static void fwu_closure_spindle_rates(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_row = steps[17], s_col = steps[18];
+    const int out_contiguous = steps[15] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[15] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[15] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[15] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[15] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[15] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[15] && steps[6] == 3 * (npy_intp)FWU_D && steps[16] == (npy_intp)FWU_D && args[6] != args[15] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[15] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[15] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[15] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[15] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[15] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[15] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[15] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[15]) {
+        fw_closure_spindle_rates((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (double *)args[15]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[3 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double out_b[9 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[16]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (i0 == 0 || steps[13] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (i0 == 0 || steps[14] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        fw_closure_spindle_rates((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[15] + (i0 + j) * steps[15];
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c)
+                    *(double *)(o + r * s_row + c * s_col) = out_b[9 * j + 3 * r + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_closure_spindle_rates_funcs[1] = { fwu_closure_spindle_rates };
+static void *fwu_closure_spindle_rates_data[1] = { NULL };
+static char fwu_closure_spindle_rates_types[16] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_closure_spindle_rates_doc[] = "A state's spindle direction, differentiated: ∂s/∂(θ_oa, θ_bc, α_K).\n\nIrie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, verified.\n\nParameters\n----------\ntheta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\ntheta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\nalpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\ntheta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\nphi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\nl_L: Length of the lower arm OA (16). [m]\nc: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\ntheta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\nphi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\nl_U: Length of the upper arm BC (17), (62). [m]\nl_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m] (not used by this kernel: its family shares one argument list)\nl_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m] (not used by this kernel: its family shares one argument list)\neps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\nd_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m] (not used by this kernel: its family shares one argument list)\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3,3) ∂s_i/∂q_j [1/rad]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
+
+/* closure_joints: 14 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 9 output value(s) per sample. */
+static void fwu_closure_joints(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_row = steps[16], s_col = steps[17];
+    const int out_contiguous = steps[14] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[14] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[14] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[14] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[14] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[14] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[14] && steps[6] == 3 * (npy_intp)FWU_D && steps[15] == (npy_intp)FWU_D && args[6] != args[14] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[14] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[14] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[14] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[14] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[14] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[14] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[14]) {
+        fw_closure_joints((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (double *)args[14]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[3 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double out_b[9 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[15]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (i0 == 0 || steps[13] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        fw_closure_joints((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[14] + (i0 + j) * steps[14];
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c)
+                    *(double *)(o + r * s_row + c * s_col) = out_b[9 * j + 3 * r + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_closure_joints_funcs[1] = { fwu_closure_joints };
+static void *fwu_closure_joints_data[1] = { NULL };
+static char fwu_closure_joints_types[15] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_closure_joints_doc[] = "A state's ball joints A, B and tie-rod end H.\n\nIrie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, verified.\n\nParameters\n----------\ntheta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\ntheta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\nalpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\ntheta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\nphi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\nl_L: Length of the lower arm OA (16). [m]\nc: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\ntheta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\nphi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\nl_U: Length of the upper arm BC (17), (62). [m]\nl_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]\nl_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]\nphi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\nu: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n\nReturns\n-------\n(...,3,3) rows: A, B, H in xyz [m] [m]\n\nu must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\nNaN in gives NaN out.  Angles in radians.";
 
 static struct PyModuleDef fwu_module = { PyModuleDef_HEAD_INIT, FWU_MODULE, "frontwheel compiled kernels (generated).", -1, NULL };
 
@@ -980,6 +2011,38 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_spring_seat_funcs, fwu_spring_seat_data,
             fwu_spring_seat_types, 1, 3, 1, PyUFunc_None, "spring_seat", fwu_spring_seat_doc, 0,
             "(3),(),()->(3)"), "spring_seat") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_residual_wheel_funcs, fwu_closure_residual_wheel_data,
+            fwu_closure_residual_wheel_types, 1, 22, 1, PyUFunc_None, "closure_residual_wheel", fwu_closure_residual_wheel_doc, 0,
+            "(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),(),(),(),(3),(),(),()->(3)"), "closure_residual_wheel") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_step_wheel_funcs, fwu_closure_step_wheel_data,
+            fwu_closure_step_wheel_types, 1, 22, 1, PyUFunc_None, "closure_step_wheel", fwu_closure_step_wheel_doc, 0,
+            "(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),(),(),(),(3),(),(),()->(3)"), "closure_step_wheel") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_residual_ball_funcs, fwu_closure_residual_ball_data,
+            fwu_closure_residual_ball_types, 1, 22, 1, PyUFunc_None, "closure_residual_ball", fwu_closure_residual_ball_doc, 0,
+            "(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),(),(),(),(3),(),(),()->(3)"), "closure_residual_ball") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_step_ball_funcs, fwu_closure_step_ball_data,
+            fwu_closure_step_ball_types, 1, 22, 1, PyUFunc_None, "closure_step_ball", fwu_closure_step_ball_doc, 0,
+            "(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),(),(),(),(3),(),(),()->(3)"), "closure_step_ball") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_jacobian_funcs, fwu_closure_jacobian_data,
+            fwu_closure_jacobian_types, 1, 22, 1, PyUFunc_None, "closure_jacobian", fwu_closure_jacobian_doc, 0,
+            "(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),(),(),(),(3),(),(),()->(3,3)"), "closure_jacobian") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_wheel_funcs, fwu_closure_wheel_data,
+            fwu_closure_wheel_types, 1, 16, 1, PyUFunc_None, "closure_wheel", fwu_closure_wheel_doc, 0,
+            "(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),()->(3,3)"), "closure_wheel") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_spindle_rates_funcs, fwu_closure_spindle_rates_data,
+            fwu_closure_spindle_rates_types, 1, 15, 1, PyUFunc_None, "closure_spindle_rates", fwu_closure_spindle_rates_doc, 0,
+            "(),(),(),(),(),(),(3),(),(),(),(),(),(),(),()->(3,3)"), "closure_spindle_rates") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_joints_funcs, fwu_closure_joints_data,
+            fwu_closure_joints_types, 1, 14, 1, PyUFunc_None, "closure_joints", fwu_closure_joints_doc, 0,
+            "(),(),(),(),(),(),(3),(),(),(),(),(),(),()->(3,3)"), "closure_joints") < 0)
         goto fail;
     return module;
 fail:

@@ -23,8 +23,8 @@ SPEC_IDS = [s.name for s in SPECS]
 # so they are held to a few ulp where the wheel is a wheel (camber, roll and pitch within ±30°).
 RANGE = {"gamma": 1.2, "lam": 1.2}
 # Kernels whose angles only make sense in the audit's physical domain (α_K has no solution for most
-# other geometries: NaN, tested separately).
-PHYSICAL_ONLY = {"kingpin_rotation_angle", "lower_arm_angle", "upper_arm_angle"}
+# other geometries: NaN, tested separately), and the closure's, whose inputs describe one corner together.
+PHYSICAL_ONLY = {"kingpin_rotation_angle", "lower_arm_angle", "upper_arm_angle"} | {s.name for s in SPECS if s.sample}
 KERNEL_RANGE = {"ground_steer_angle": {"sigma": 0.5, "psi": 0.5, "phi": 0.5},
                 "ground_camber": {"sigma": 0.5, "psi": 0.5, "phi": 0.5},
                 "contact_travel_angle": {"beta": 0.3, "psi": 0.5, "phi": 0.5},
@@ -33,8 +33,11 @@ KERNEL_RANGE = {"ground_steer_angle": {"sigma": 0.5, "psi": 0.5, "phi": 0.5},
 
 def physical_domains(spec):
     """Where the audit samples the kernel's equation (speeds, lengths: their physical ranges)."""
+    from derive.compare import Domain
     from derive.equations import derivations
 
+    if spec.sample:  # kernels whose inputs only make sense together (the closure's geometry)
+        return {name: Domain(lo, hi) for name, (lo, hi) in spec.sample.items()}
     doms = {}
     for n in spec.equations:
         doms.update({sym.name: d for sym, d in derivations()[n].domains.items()})
@@ -72,6 +75,7 @@ def inputs(spec, side, n=N_POINTS, seed=0, limit=1.5):
 
 
 _REF = {}
+_SIDE_REF = {}
 
 
 def _real(x):
@@ -97,7 +101,7 @@ def typical(spec, k=None, value=None):
 def reference(spec, args):
     """The spec's expression at 30 digits, rounded to float64 at the end."""
     if spec.name not in _REF:
-        _REF[spec.name] = sympy.lambdify(spec.symbols, spec.expr, modules="mpmath")
+        _REF[spec.name] = sympy.lambdify(spec.symbols, spec.expr, modules="mpmath", cse=True)
     f = _REF[spec.name]
     out = []
     with mpmath.workdps(30):
@@ -111,7 +115,25 @@ def reference(spec, args):
     return np.array(out).reshape((len(out),) + spec.out_shape)
 
 
-def scale(spec, ref):
+_JAC = {}
+
+
+def scale(spec, ref, args=None):
+    """What an error is measured against: max(1, |value|) for a scalar, 1 for unit-bounded vectors
+    and matrices.  The closure's Newton step is a linear solve: its error is that of its inputs times
+    the condition number of the Jacobian (a solve cannot do better), so it is measured against
+    κ(J) max(1, |Δ|), κ from the SymPy Jacobian at each sample."""
+    if spec.name.startswith("closure_step_"):
+        from derive.model import closure
+
+        mode = spec.name.rsplit("_", 1)[1]
+        if mode not in _JAC:
+            _JAC[mode] = sympy.lambdify(spec.symbols, list(closure.jacobian(mode)), modules="numpy", cse=True)
+        n = len(ref)
+        entries = [np.broadcast_to(np.asarray(e, dtype=float), (n,)) for e in _JAC[mode](*args)]
+        jac = np.stack(entries, axis=-1).reshape(n, 3, 3)
+        kappa = np.linalg.cond(jac)
+        return (kappa * np.maximum(1.0, np.abs(ref).max(axis=-1)))[:, None]
     return np.maximum(1.0, np.abs(ref)) if spec.out_shape == () else 1.0
 
 
@@ -120,10 +142,12 @@ def scale(spec, ref):
 @pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
 def test_against_30_digit_reference(spec, side, backend):
     args = inputs(spec, side)
-    ref = reference(spec, args)
+    if (spec.name, side) not in _SIDE_REF:  # one 30-digit reference for both backends
+        _SIDE_REF[spec.name, side] = reference(spec, args)
+    ref = _SIDE_REF[spec.name, side]
     got = call(getattr(BACKENDS[backend], spec.name), spec, args)
     assert got.shape == ref.shape
-    err = np.abs(got - ref) / scale(spec, ref)
+    err = np.abs(got - ref) / scale(spec, ref, args)
     assert err.max() <= ULPS * EPS, f"{spec.name} {backend} u={side}: max error {err.max() / EPS:.1f} ulp"
 
 
@@ -133,7 +157,10 @@ def test_compiled_matches_numpy(spec):
     args = [np.where(np.arange(5000) % 2 == 0, a, -a) if n == "u" else a for a, n in zip(args, spec.components)]
     a = call(getattr(frontwheel, spec.name), spec, args)
     b = call(getattr(frontwheel.numpy, spec.name), spec, args)
-    np.testing.assert_allclose(a, b, rtol=0, atol=2 * ULPS * EPS * (np.abs(b).max() if spec.out_shape == () else 1))
+    if spec.name.startswith("closure_step_"):
+        assert np.all(np.abs(a - b) <= 2 * ULPS * EPS * scale(spec, b, args))
+    else:
+        np.testing.assert_allclose(a, b, rtol=0, atol=2 * ULPS * EPS * (np.abs(b).max() if spec.out_shape == () else 1))
 
 
 def _has_angle(spec):
@@ -155,7 +182,7 @@ def test_large_arguments_through_the_reduction_within_a_few_ulp(spec):
     args = [rng.choice([-1, 1], n) * rng.permutation(mag) if BY_NAME[name].unit == "rad" and name != "u" else b
             for name, b in zip(spec.components, base)]
     ref = reference(spec, args)
-    err = np.abs(call(getattr(frontwheel, spec.name), spec, args) - ref) / scale(spec, ref)
+    err = np.abs(call(getattr(frontwheel, spec.name), spec, args) - ref) / scale(spec, ref, args)
     assert err.max() <= ULPS * EPS, f"{err.max() / EPS:.1f} ulp"
     huge = [np.array([2e5, -3.5e7, 1e300]) if BY_NAME[name].unit == "rad" and name != "u" else b[:3]
             for name, b in zip(spec.components, base)]
@@ -347,9 +374,9 @@ def test_fast_build_within_its_error_budget(spec, side, path):
     args = inputs(spec, side, seed=3) if path == "no-angles" else fast_inputs(spec, side, lo, hi, seed=3)
     ref = reference(spec, args)
     got = call(getattr(frontwheel.fast, spec.name), spec, args)
-    err = np.abs(got - ref) / scale(spec, ref)
+    err = np.abs(got - ref) / scale(spec, ref, args)
     assert err.max() <= frontwheel.fast.ERROR_BUDGET
-    strict_err = np.abs(call(getattr(frontwheel, spec.name), spec, args) - ref) / scale(spec, ref)
+    strict_err = np.abs(call(getattr(frontwheel, spec.name), spec, args) - ref) / scale(spec, ref, args)
     if path == "single-precision":
         # it really is the single-precision path: its error is float-sized, far above the strict build's
         assert err.max() > 1e4 * max(strict_err.max(), EPS)

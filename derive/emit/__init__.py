@@ -45,6 +45,16 @@ class Kernel:
         return self.spec.n_out
 
     @property
+    def prepass(self) -> bool:
+        """Decide a block's trig path before its algebra (rather than computing the inline path and
+        redoing the block if an angle was large): for kernels whose angles are routinely beyond the
+        inline range, such as the closure's ε and φ_kh near 90°, where the inline attempt would
+        always be wasted.  From the spec's sampling ranges; the others keep the fused single pass."""
+        limit = trig.NO_REDUCTION_LIMIT
+        sample = self.spec.sample or {}
+        return any(max(abs(v) for v in sample[n]) > float(limit) for n in self.low.trig if n in sample)
+
+    @property
     def points(self) -> tuple[str, ...]:
         """The inputs that are points: (..., 3) arrays, a core dimension of 3 in the ufunc."""
         return tuple(n for n in self.spec.inputs if self.spec.width(n) == 3)
@@ -95,13 +105,14 @@ class Kernel:
         return f"..., {flat // shape[1]}, {flat % shape[1]}"
 
 
-def docstring(spec, verdicts) -> str:
+def docstring(spec, verdicts, unused=()) -> str:
     eqs = ", ".join(f"({n})" for n in spec.equations)
     lines = [spec.summary, "", f"Irie & Ueda (1967), equation {eqs}; audit verdict: "
              + ", ".join(verdicts.get(n, "not audited") for n in spec.equations) + ".", "",
              "Parameters", "----------"]
     for name in spec.inputs:
-        lines.append(spec.input_doc(name))
+        lines.append(spec.input_doc(name) + (" (not used by this kernel: its family shares one argument list)"
+                                              if name in unused else ""))
     lines += ["", "Returns", "-------", f"{spec.out_doc} [{spec.out_unit}]"]
     if spec.has_side:
         lines += ["", "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN."]
@@ -128,8 +139,9 @@ def kernels(verdicts):
 
     out = []
     for spec in SPECS:
-        doc = docstring(spec, verdicts)
-        out.append(Kernel(spec, lower(spec), repr(doc), json.dumps(doc, ensure_ascii=False)))
+        low = lower(spec)
+        doc = docstring(spec, verdicts, low.unused_inputs)
+        out.append(Kernel(spec, low, repr(doc), json.dumps(doc, ensure_ascii=False)))
     return out
 
 

@@ -17,11 +17,17 @@ class CPrinter(C99CodePrinter):
     """C99 with small integer powers as products and exact hex-free double literals."""
 
     def _print_Pow(self, expr):
+        """Small integer and half-integer powers as products, sqrt and one division: no libm pow,
+        which would keep the loop from vectorising (x^(-3/2) is 1/(x sqrt(x)))."""
         b, e = expr.base, expr.exp
-        if e.is_Integer and 2 <= int(e) <= 4:
-            return "(" + "*".join([self.parenthesize(b, 100)] * int(e)) + ")"
-        if e == -1:
-            return f"(1.0/{self.parenthesize(b, 100)})"
+        base = self.parenthesize(b, 100)
+        if e.is_Integer and 2 <= abs(int(e)) <= 4 or e == -1:
+            prod = "(" + "*".join([base] * abs(int(e))) + ")"
+            return prod if e > 0 else f"(1.0/{prod})"
+        if e.is_Rational and e.q == 2 and abs(e.p) <= 7:
+            k = (abs(int(e.p)) - 1) // 2
+            prod = "*".join([base] * k + [f"sqrt({self._print(b)})"])
+            return f"({prod})" if e > 0 else f"(1.0/({prod}))"
         return super()._print_Pow(expr)
 
     def _print_Rational(self, expr):
@@ -45,6 +51,7 @@ class Lowered:
     unused: tuple[str, ...]  # of those sin_/cos_ values, the ones the algebra does not use
     direct: tuple[str, ...]  # scalars (inputs, or coordinates of point inputs) read directly in the algebra pass
     c_reads: tuple[str, ...]  # for each of direct, where the C kernel reads sample i0 + j
+    unused_inputs: tuple[str, ...]  # arguments the expression does not depend on (kept for a uniform signature)
     np_reads: tuple[str, ...]  # for each of direct, its NumPy array (a point's coordinate: a view)
     c_lines: tuple[tuple[str, str], ...]  # (name, C expression) CSE temporaries
     c_outputs: tuple[str, ...]
@@ -83,6 +90,7 @@ def lower(spec) -> Lowered:
         unused=unused,
         direct=direct,
         c_reads=c_reads,
+        unused_inputs=tuple(n for n in spec.inputs if n not in {where[d][0] for d in direct + trig}),
         np_reads=np_reads,
         c_lines=tuple((str(t), cp.doprint(e.xreplace(rename))) for t, e in temps),
         c_outputs=tuple(cp.doprint(e.xreplace(rename)) for e in reduced),

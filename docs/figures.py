@@ -1,0 +1,136 @@
+"""`make figures`: the counterparts of Irie & Ueda's Figs. 6-10, 12 and 13 on the Chrono Sedan.
+
+Every curve comes from ``frontwheel.closure.solve`` (the generated closure kernels) and the paper's
+kernels (8), (9); nothing is computed here but the axes.  The paper's Figs. 6-8 and 12 vary the lower
+ball joint's vertical displacement Δz_a (the paper's stroke parameter), so these do too
+(``travel_of="ball"``); the Sedan steers with a rack, so the steering input is the rack travel where
+the paper has the Pitman arm angle α_P.  Conventions: the paper's, left wheel (u = +1): steer α left
+positive, camber σ top outward positive, caster γ top rearward, kingpin inclination λ top inward.
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+import frontwheel as fw  # noqa: E402
+from frontwheel import closure, geometry  # noqa: E402
+
+OUT = Path(__file__).resolve().parent
+GEOMETRY = "sedan"
+DZ = np.array([-0.06, -0.03, 0.0, 0.03, 0.06])  # Δz_a, m (+ = up)
+RACK = np.linspace(-0.045, 0.045, 91)  # m
+DEG = 180 / np.pi
+META = {"Software": None}  # no version string in the PNG: the files are byte-identical between runs
+
+
+def _style():
+    plt.rcParams.update({"figure.figsize": (6.4, 4.6), "figure.dpi": 100, "font.size": 9, "axes.grid": True,
+                         "grid.alpha": 0.3, "savefig.bbox": "tight", "path.simplify": False})
+
+
+def _note(ax, text):
+    ax.text(0.01, -0.16, text, transform=ax.transAxes, fontsize=7, va="top", color="0.3", wrap=True)
+
+
+def _save(fig, name):
+    path = OUT / name
+    fig.savefig(path, metadata=META)
+    plt.close(fig)
+    return path
+
+
+def draw(out_dir: Path = OUT) -> list[Path]:
+    global OUT
+    OUT = Path(out_dir)
+    _style()
+    g = geometry.example(GEOMETRY)
+    where = (f"Chrono Sedan double wishbone (left wheel, rack steering), Δz_a = lower ball joint's "
+             f"vertical displacement from the design pose; frontwheel.closure.solve")
+    c = closure.solve(g, DZ[:, None], RACK[None, :], 1.0, travel_of="ball")
+    if not c.ok.all():
+        raise RuntimeError(f"some states of the figures did not assemble: {set(c.reason[~c.ok])}")
+    paths = []
+
+    fig, ax = plt.subplots()
+    for k, dz in enumerate(DZ):
+        ax.plot(RACK * 1e3, c.alpha[k] * DEG, label=f"Δz_a = {dz * 1e3:+.0f} mm")
+    ax.set(xlabel="rack travel [mm] (+ = to the vehicle's left)", ylabel="steer angle α [deg] (+ = left)",
+           title="Fig. 6 counterpart: steer angle against steering input")
+    ax.legend()
+    _note(ax, where)
+    paths.append(_save(fig, "fig06_steer_angle.png"))
+
+    fig, ax = plt.subplots()
+    for k, dz in enumerate(DZ):
+        ax.plot(c.alpha[k] * DEG, c.camber[k] * DEG, label=f"Δz_a = {dz * 1e3:+.0f} mm")
+    ax.set(xlabel="steer angle α [deg] (+ = left; left wheel: + is the inner wheel of a left turn)",
+           ylabel="camber σ [deg] (+ = top outward)", title="Fig. 7 counterpart: camber through the stroke")
+    ax.legend()
+    _note(ax, where)
+    paths.append(_save(fig, "fig07_camber.png"))
+
+    fig, ax = plt.subplots()
+    base = list(DZ).index(0.0)
+    for k, dz in enumerate(DZ):
+        if k != base:
+            ax.plot(c.alpha[base] * DEG, (c.alpha[k] - c.alpha[base]) * DEG, label=f"Δz_a = {dz * 1e3:+.0f} mm")
+    ax.set(xlabel="steer angle α at Δz_a = 0 [deg]", ylabel="steer increment Δα [deg] (same rack travel)",
+           title="Fig. 8 counterpart: increment of steering angle through the stroke")
+    ax.legend()
+    _note(ax, where)
+    paths.append(_save(fig, "fig08_steer_increment.png"))
+
+    # (8) and (9) on the design stroke, at roll and pitch
+    a0, s0 = c.alpha[base], c.camber[base]
+    fig, ax = plt.subplots()
+    for psi, phi in ((0.0, 0.0), (3.0, 0.0), (-3.0, 0.0), (0.0, 2.0)):
+        aR = fw.ground_steer_angle(a0, s0, np.radians(psi), np.radians(phi), 1.0)
+        ax.plot(a0 * DEG, (aR - a0) * DEG, label=f"ψ = {psi:+.0f}°, φ = {phi:+.0f}°")
+    ax.set(xlabel="steer angle α [deg]", ylabel="ground steer angle α_R − α [deg]  (8)",
+           title="Fig. 9 counterpart: ground steer angle against steer at roll and pitch")
+    ax.legend()
+    _note(ax, where + "; ψ roll (+ rolls the body to the right), φ pitch (+ nose down)")
+    paths.append(_save(fig, "fig09_ground_steer.png"))
+
+    fig, ax = plt.subplots()
+    psi = np.radians(np.linspace(-6, 6, 61))
+    for rack in (-0.03, 0.0, 0.03):
+        cs = closure.solve(g, 0.0, rack, 1.0, travel_of="ball")
+        sR = fw.ground_camber(cs.alpha, cs.camber, psi, 0.0, 1.0)
+        ax.plot(psi * DEG, sR * DEG, label=f"α = {cs.alpha * DEG:+.1f}° (rack {rack * 1e3:+.0f} mm)")
+    ax.set(xlabel="roll angle ψ [deg]", ylabel="ground camber σ_R [deg]  (9)",
+           title="Fig. 10 counterpart: ground camber against roll")
+    ax.legend()
+    _note(ax, where + "; pitch φ = 0")
+    paths.append(_save(fig, "fig10_ground_camber.png"))
+
+    dz = np.linspace(-0.07, 0.07, 57)
+    cz = closure.solve(g, dz, 0.0, 1.0, travel_of="ball")
+    fig, ax = plt.subplots()
+    ax.plot(dz * 1e3, cz.caster * DEG, label="caster γ (+ = top rearward)")
+    ax.plot(dz * 1e3, cz.kpi * DEG, label="kingpin inclination λ (+ = top inward)")
+    ax.set(xlabel="Δz_a [mm] (+ = up)", ylabel="[deg]", title="Fig. 12 counterpart: caster and kingpin inclination")
+    ax.legend()
+    _note(ax, where + "; straight ahead (rack 0)")
+    paths.append(_save(fig, "fig12_caster_kpi.png"))
+
+    fig, ax = plt.subplots()
+    for k, d in enumerate(DZ):
+        ax.plot(c.alpha[k] * DEG, (c.alpha_K[k] - c.alpha[k]) * DEG, label=f"Δz_a = {d * 1e3:+.0f} mm")
+    ax.set(xlabel="steer angle α [deg]", ylabel="kingpin rotation angle α_K − α [deg]  (10), (11)",
+           title="Fig. 13 counterpart: rotation about the kingpin against steer")
+    ax.legend()
+    _note(ax, where + "; α_K as (10) defines it (the spindle's turn about the kingpin)")
+    paths.append(_save(fig, "fig13_kingpin_rotation.png"))
+    return paths
+
+
+if __name__ == "__main__":
+    for p in draw(Path(sys.argv[1]) if len(sys.argv) > 1 else OUT):
+        print(f"wrote {p}")

@@ -1,0 +1,174 @@
+"""The linkage closure on the shipped Chrono geometries: constraints held, mirror, design pose,
+derivatives, the paper's definitions, failures reported per state."""
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import frontwheel as fw
+from frontwheel import closure, geometry as geo
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "bench"))
+import closure_baseline  # noqa: E402  (an independent formulation of the same constraints)
+
+RADIUS = {"generic": 0.35}
+NAMES = sorted(geo.EXAMPLES)
+# wheel travel ±80 mm; rack ±40 mm, Pitman arm ±25°
+STEER = {"sedan": 0.04, "generic": 0.04, "hmmwv": math.radians(25)}
+
+
+def corner(name):
+    return geo.example(name, RADIUS.get(name))
+
+
+def grid(name, n=9, m=7):
+    return np.linspace(-0.08, 0.08, n)[:, None], np.linspace(-STEER[name], STEER[name], m)[None, :]
+
+
+@pytest.mark.parametrize("travel_of", ["wheel", "ball"])
+@pytest.mark.parametrize("side", [1.0, -1.0])
+@pytest.mark.parametrize("name", NAMES)
+def test_constraints_hold_at_every_state(name, side, travel_of):
+    g = corner(name)
+    d = geo.describe(g)
+    t, s = grid(name)
+    c = closure.solve(g, t, s, side, travel_of=travel_of)
+    assert c.ok.all(), set(c.reason.ravel())
+    assert c.ok.shape == (9, 7)
+    assert np.abs(c.kingpin_length - d.l_B).max() <= 1e-12
+    assert np.abs(c.tie_rod_length - d.l_I).max() <= 1e-12
+    # the arms keep their lengths: the ball joints stay on their circles about the pivots
+    assert np.abs(np.linalg.norm(c.A - d.points["a"] * 0, axis=-1) - d.l_L).max() <= 1e-12  # |OA|, O the origin
+    assert np.abs(np.linalg.norm(c.B - d.c, axis=-1) - d.l_U).max() <= 1e-12
+    if travel_of == "wheel":
+        assert np.abs(c.K[..., 2] - d.points["k"][2] - t).max() <= 1e-12
+    else:
+        assert np.abs(c.A[..., 2] - d.points["a"][2] - t).max() <= 1e-12
+    assert (c.constraint == 0).all() and (c.reason == "").all()
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+@pytest.mark.parametrize("name", NAMES)
+def test_design_pose_gives_back_the_hardpoints(name, side):
+    g = corner(name)
+    c = closure.solve(g, 0.0, 0.0, side)
+    o = geo.describe(g).origin
+    for letter, field in (("A", "lower_ball"), ("B", "upper_ball"), ("H", "tierod_outer"), ("I", "tierod_inner"),
+                          ("K", "wheel_centre"), ("P", "spring_arm")):
+        np.testing.assert_allclose(c[letter] + o, getattr(g, field), rtol=0, atol=1e-14, err_msg=letter)
+    np.testing.assert_allclose(c.spindle, g.spindle_axis, rtol=0, atol=1e-15)
+    assert abs(c.toe_in) < 1e-13 and abs(c.camber) < 1e-13  # the data sets' design camber and toe are 0
+    assert abs(c.alpha_K_from_design) < 1e-15
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_the_right_wheel_is_the_mirror_of_the_left(name):
+    """The mirror state of (left, travel, steering) is (right, travel, -steering): the rack (or the
+    Pitman linkage) moves the other way in the mirrored vehicle.  Own-frame points are equal; the odd
+    angles α, α_K change sign, the even ones do not."""
+    g = corner(name)
+    t, s = grid(name)
+    left = closure.solve(g, t, s, 1.0)
+    right = closure.solve(g, t, -s, -1.0)
+    for key in ("A", "B", "H", "I", "K", "E", "P", "spindle"):
+        np.testing.assert_allclose(right[key], left[key], rtol=0, atol=1e-13, err_msg=key)
+    for key in ("alpha", "alpha_K", "bump_steer", "camber_per_steer"):  # odd (an odd over an even, or the reverse)
+        np.testing.assert_allclose(right[key], -left[key], rtol=0, atol=1e-12, err_msg=key)
+    for key in ("sigma", "lam", "gamma", "theta_oa", "theta_bc", "scrub_radius", "trail", "spring_length",
+                "camber_gain", "toe_in", "toe_in_gain", "steer_rate", "motion_ratio"):
+        np.testing.assert_allclose(right[key], left[key], rtol=0, atol=1e-12, err_msg=key)
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_derivatives_agree_with_finite_differences(name):
+    g = corner(name)
+    t, s = np.array([-0.05, 0.0, 0.04]), np.array([0.3, -0.5, 0.8]) * STEER[name]
+    c = closure.solve(g, t, s, 1.0)
+    h_t, h_s = 1e-6, 1e-6 * STEER[name] / 0.04
+    up, dn = closure.solve(g, t + h_t, s, 1.0), closure.solve(g, t - h_t, s, 1.0)
+    for rate, key in (("camber_gain", "sigma"), ("bump_steer", "alpha"), ("spring_rate", "spring_length")):
+        np.testing.assert_allclose(c[rate], (up[key] - dn[key]) / (2 * h_t), rtol=1e-6, atol=1e-9, err_msg=rate)
+    up, dn = closure.solve(g, t, s + h_s, 1.0), closure.solve(g, t, s - h_s, 1.0)
+    for rate, key in (("steer_rate", "alpha"), ("camber_per_steer", "sigma")):
+        np.testing.assert_allclose(c[rate], (up[key] - dn[key]) / (2 * h_s), rtol=1e-6, atol=1e-9, err_msg=rate)
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+@pytest.mark.parametrize("name", NAMES)
+def test_closure_angles_are_the_papers_definitions(name, side):
+    """Caster and kingpin inclination of every state give back its kingpin axis through (5), (6);
+    its spindle is (10) at (ε, α_K); and (11) gives back its α_K from its steer angle."""
+    g = corner(name)
+    t, s = grid(name, 5, 5)
+    c = closure.solve(g, t, s, side)
+    kp = (c.B - c.A) / np.linalg.norm(c.B - c.A, axis=-1, keepdims=True)
+    m_K = fw.kingpin_frame(c.lam, fw.kingpin_theta_K(c.gamma, c.lam))
+    np.testing.assert_allclose(m_K[..., 2, :], kp, rtol=0, atol=1e-15)
+    s_K = np.einsum("...ij,...j->...i", m_K, c.spindle)
+    np.testing.assert_allclose(s_K, fw.spindle_direction_kingpin(c.eps, c.alpha_K, side), rtol=0, atol=1e-14)
+    np.testing.assert_allclose(fw.kingpin_rotation_angle(c.alpha, c.lam, c.theta_K, c.eps, side), c.alpha_K,
+                               rtol=0, atol=1e-12)
+    # the wheel frame (4) at (α, σ) has the spindle as its y_r
+    np.testing.assert_allclose(fw.wheel_frame(c.alpha, c.sigma, side)[..., 1, :], c.spindle, rtol=0, atol=1e-15)
+    # (16), (17) give back the arms' angles from the ball joints
+    d = geo.describe(g)
+    np.testing.assert_allclose(fw.lower_arm_angle(*np.moveaxis(c.A, -1, 0), d.theta_L, d.phi_L, d.l_L), c.theta_oa,
+                               rtol=0, atol=1e-13)
+    np.testing.assert_allclose(fw.upper_arm_angle(*np.moveaxis(c.B, -1, 0), *d.c, d.theta_U, d.phi_U, d.l_U), c.theta_bc,
+                               rtol=0, atol=1e-13)
+
+
+@pytest.mark.parametrize("name", ["sedan", "generic"])
+def test_an_independent_formulation_agrees(name):
+    """The same constraints written independently (bench/closure_baseline.py: hardpoints rotated about
+    the arms' axes, the upright moved rigidly), solved by a plain Newton method with a finite-difference
+    Jacobian: the same wheel centre and tie-rod end."""
+    g = corner(name)
+    corner_ = closure_baseline.Corner(g)
+    o = geo.describe(g).origin
+    for travel, rack in ((0.05, -0.02), (-0.07, 0.03), (0.0, 0.01)):
+        x = np.zeros(3)
+        for _ in range(30):
+            r = np.array(corner_.residual(x, travel, rack))
+            jac = np.column_stack([(np.array(corner_.residual(x + 1e-7 * e, travel, rack)) - r) / 1e-7 for e in np.eye(3)])
+            x = x - np.linalg.solve(jac, r)
+        _, _, h, k = corner_.points(x)
+        c = closure.solve(g, travel, rack, 1.0)
+        np.testing.assert_allclose(c.K + o, k, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(c.H + o, h, rtol=0, atol=1e-12)
+
+
+def test_states_that_cannot_be_assembled_are_reported_and_the_others_kept():
+    g = corner("sedan")
+    rack = np.array([0.0, 0.02, 1.5, -1.5, 0.03])  # 1.5 m of rack travel: the tie rod cannot reach
+    c = closure.solve(g, 0.0, rack, 1.0)
+    assert c.ok.tolist() == [True, True, False, False, True]
+    assert all(r.startswith("the tie rod cannot reach") and "|HI| - l_I = " in r for r in c.reason[2:4]), c.reason
+    assert np.all(np.abs(c.constraint[2:4]) > 0.1) and np.all(c.constraint[[0, 1, 4]] == 0)
+    assert np.isnan(c.alpha[2:4]).all() and np.isfinite(c.alpha[[0, 1, 4]]).all()
+    # half a metre: the constraints can be met, but only with the upright turned right round
+    half = closure.solve(g, 0.0, 0.5, 1.0)
+    assert not half.ok and half.reason.startswith("over centre: the upright") and half.constraint == 0
+    far = closure.solve(g, np.array([0.05, 1.5]), 0.0, 1.0)  # 1.5 m of bump
+    assert far.ok.tolist() == [True, False] and far.reason[1] and far.constraint[1] != 0
+
+
+def test_bad_arguments():
+    g = corner("sedan")
+    with pytest.raises(ValueError, match="side"):
+        closure.solve(g, 0.0, 0.0, 0.5)
+    with pytest.raises(ValueError, match="travel_of"):
+        closure.solve(g, 0.0, 0.0, 1.0, travel_of="spring")
+    with pytest.raises(AttributeError, match="no closure output"):
+        closure.solve(g, 0.0, 0.0, 1.0).toe
+
+
+def test_sedan_sweep_signs():
+    """Bump gives negative camber (the short upper arm pulls the top in); rack travel to the left
+    pushes the left wheel's tie-rod end (behind the axle) outward: it steers right."""
+    c = closure.solve(corner("sedan"), np.array([-0.05, 0.0, 0.05]), 0.0, 1.0)
+    assert c.camber[0] > 0 > c.camber[2]
+    s = closure.solve(corner("sedan"), 0.0, np.array([-0.01, 0.01]), 1.0)
+    assert s.alpha[0] > 0 > s.alpha[1]
