@@ -1,5 +1,8 @@
 """Every symbol of Irie & Ueda (1967), once.
 
+(The rows of section "project", at the end, are not the paper's: quantities the project adds to
+close the linkage from real hardpoints, such as d_JK.)
+
 Irie, T. and Ueda, Y., "On the Motion of the Body-Wheel System of the
 Automobile (I): Mechanics of the Front Wheel System", Hokkaido Univ. Fac. Eng.
 Bulletin 43, 1-28 (1967), hdl 2115/40826.  This table covers sections 2-4.5:

@@ -172,3 +172,11 @@ def test_sedan_sweep_signs():
     assert c.camber[0] > 0 > c.camber[2]
     s = closure.solve(corner("sedan"), 0.0, np.array([-0.01, 0.01]), 1.0)
     assert s.alpha[0] > 0 > s.alpha[1]
+
+
+def test_every_output_says_what_it_is():
+    for rates in (True, False):
+        c = closure.solve(corner("sedan"), 0.01, 0.0, 1.0, rates=rates)
+        assert set(c.keys()) <= set(closure.OUTPUTS), set(c.keys()) - set(closure.OUTPUTS)
+    assert set(closure.solve(corner("sedan"), 0.0, 0.0, 1.0).keys()) == set(closure.OUTPUTS)
+    assert "top outward" in closure.Closure.describe("camber")

@@ -7,6 +7,10 @@ SI units and radians; each side's body frame has its origin at the lower-arm
 pivot O, x forward, y outward, z up; ``u`` is +1 for the left wheel and -1
 for the right; a frame matrix maps body coordinates to the frame's, shaped
 (..., 3, 3).  ``frontwheel.equations[n]`` is the audit record of equation n.
+
+On top of the kernels: ``frontwheel.geometry`` (hardpoints from Chrono JSON or the project's TOML,
+the paper's description of a corner), ``frontwheel.closure`` (the linkage solved for whole grids of
+states) and the command line ``frontwheel sweep`` (``frontwheel.cli``).
 """
 from frontwheel import _ufuncs
 from frontwheel._equations import Equation, equations

@@ -29,7 +29,7 @@ import numpy as np
 import frontwheel as fw
 from frontwheel.geometry import DoubleWishbone, PitmanSteering, describe
 
-__all__ = ["solve", "Closure", "TOLERANCE", "MAX_ITERATIONS"]
+__all__ = ["solve", "Closure", "OUTPUTS", "TOLERANCE", "MAX_ITERATIONS"]
 
 TOLERANCE = 1e-12  # m: every constraint (kingpin length, tie-rod length, travel) within this
 MAX_ITERATIONS = 25
@@ -40,11 +40,68 @@ _REASONS = ("the travel cannot be reached (an arm would pass over centre)",
             "the tie rod cannot reach the knuckle arm (too short or too long for this travel and steering)")
 
 
+# Every output of solve(): what it is, its unit and its sign convention.  Points are (..., 3) in the
+# paper's xyz frame of the side (origin O; add describe(g).origin for the suspension's frame).
+OUTPUTS = {
+    "ok": "bool: the state assembled (every constraint within the tolerance, nothing over centre)",
+    "reason": "str: why a state did not assemble, with the offending constraint's value; '' if ok",
+    "constraint": "m: the largest constraint residual of a state that did not converge (0 otherwise)",
+    "wheel_travel": "m: the travel input as given (wheel centre's, or with travel_of='ball' the ball joint's Δz_a)",
+    "steering": "m or rad: the steering input as given (rack travel, + = to the vehicle's left; or α_P)",
+    "side": "u: +1 left, -1 right",
+    "target": "m: the height (z) the travel input asks of the wheel centre or the ball joint",
+    "theta_oa": "rad: lower arm's angle θ_oa of (2), (16)",
+    "theta_bc": "rad: upper arm's angle θ_bc of (3), (17)",
+    "alpha_K": "rad: kingpin rotation angle α_K of (10), left positive on both wheels",
+    "alpha_K_from_design": "rad: α_K minus its design value",
+    "alpha": "rad: steer angle α of (4), left positive on both wheels",
+    "sigma": "rad: camber σ of (4) against the body, top outward positive",
+    "lam": "rad: kingpin inclination λ (front view), top inward positive",
+    "gamma": "rad: caster γ (side view), top rearward positive",
+    "theta_K": "rad: θ_K of (5), (6)",
+    "eps": "rad: ε, the spindle's angle to the kingpin's downward direction (10)",
+    "theta_L": "rad: θ_L of the lower arm's axis (2) (fixed in the body)",
+    "phi_L": "rad: φ_L of the lower arm's axis (2)",
+    "theta_U": "rad: θ_U of the upper arm's axis (3)",
+    "phi_U": "rad: φ_U of the upper arm's axis (3)",
+    "phi_kh": "rad: φ_kh, the knuckle arm GH from the spindle JK about the kingpin (fixed in the upright)",
+    "A": "m: lower ball joint", "B": "m: upper ball joint", "G": "m: foot of H on the kingpin",
+    "H": "m: outer tie-rod joint", "I": "m: inner tie-rod joint", "J": "m: the kingpin's point nearest the spindle",
+    "K": "m: wheel centre", "E": "m: contact centre, one tyre radius below K in the wheel plane",
+    "P": "m: spring seat on the lower arm", "spindle": "1: unit spin axis, outward",
+    "toe_in": "rad: toe-in of this wheel, front of the wheel inward positive (= -u α)",
+    "camber": "rad: camber = σ, top outward positive",
+    "caster": "rad: caster = γ", "kpi": "rad: kingpin inclination = λ",
+    "scrub_radius": "m: contact centre outboard of the kingpin axis where the axis meets the ground "
+                    "(the horizontal plane through E): + = positive scrub",
+    "trail": "m: mechanical trail, the kingpin axis at the ground ahead of the contact centre: + = positive trail",
+    "kingpin_offset": "m: wheel centre outboard of the kingpin axis at the wheel centre's height",
+    "spring_length": "m: spring length l_S = |PQ| (20)",
+    "spring_deflection": "m: δ = l_S(0) - l_S (21), compression positive (where the geometry has a free length)",
+    "kingpin_length": "m: |AB| (held at its design value l_B)",
+    "tie_rod_length": "m: |HI| (held at its design value l_I)",
+    "camber_gain": "rad/m: dσ/d(wheel travel)",
+    "bump_steer": "rad/m: dα/d(wheel travel), left positive",
+    "toe_in_gain": "rad/m: d(toe-in)/d(wheel travel)",
+    "steer_rate": "rad per steering unit: dα/d(steering input)",
+    "camber_per_steer": "rad per steering unit: dσ/d(steering input)",
+    "spring_rate": "1: dl_S/d(wheel travel) (negative: the spring shortens in bump)",
+    "motion_ratio": "1: spring compression per wheel travel, -dl_S/d(wheel travel)",
+    "dq_dtravel": "(..., 3): d(θ_oa, θ_bc, α_K)/d(wheel travel) [rad/m]",
+    "dq_dsteering": "(..., 3): d(θ_oa, θ_bc, α_K)/d(steering input)",
+}
+
+
 @dataclass
 class Closure:
     """Solved states: every field is an array over the broadcast shape of the inputs ((..., 3)
     for points).  ``ok`` marks the states that assembled; elsewhere the values are NaN and
-    ``reason`` says why."""
+    ``reason`` says why.  ``OUTPUTS[name]`` (or ``Closure.describe(name)``) gives each field's
+    unit and convention."""
+
+    @staticmethod
+    def describe(name: str) -> str:
+        return OUTPUTS[name]
 
     fields: dict
 
