@@ -49,6 +49,25 @@ def test_csv_values_are_the_closure_in_the_stated_units(tmp_path):
     assert row["side"] == "L"
 
 
+def test_one_rack_travel_steers_both_wheels_the_same_way(tmp_path):
+    left, right = tmp_path / "l.csv", tmp_path / "r.csv"
+    assert run("sedan", "--rack", "10", "--csv", left) == 0 and run("sedan", "--rack", "10", "--side", "right",
+                                                                   "--csv", right) == 0
+    (l,), (r,) = read(left), read(right)
+    assert float(l["steer_deg"]) < 0 and float(r["steer_deg"]) < 0  # rack to the left: both wheels steer right
+    assert float(l["toe_in_deg"]) > 0 > float(r["toe_in_deg"])  # the left wheel toes in, the right out
+
+
+def test_ball_joint_travel_as_in_the_paper(tmp_path):
+    out = tmp_path / "b.csv"
+    assert run("sedan", "--ball-joint", "--travel", "-30:30:30", "--csv", out) == 0
+    rows = read(out)
+    assert [float(r["dz_a_mm"]) for r in rows] == [-30.0, 0.0, 30.0]
+    c = closure.solve(geo.example("sedan"), np.array([-0.03, 0.0, 0.03]), 0.0, 1.0, travel_of="ball")
+    np.testing.assert_allclose([float(r["wheel_travel_mm"]) for r in rows], 1e3 * c.wheel_travel, atol=1e-8)
+    assert abs(float(rows[2]["wheel_travel_mm"])) > 30  # the wheel centre moves more than the ball joint
+
+
 def test_right_wheel_mirrors_the_left(tmp_path):
     left, right = tmp_path / "l.csv", tmp_path / "r.csv"
     assert run("sedan", "--travel", "20", "--rack", "10", "--csv", left) == 0
@@ -83,10 +102,13 @@ def test_bad_input_is_a_clear_message_and_status_2(args, message, capsys, tmp_pa
     assert message in capsys.readouterr().err
 
 
-def test_bad_range_is_a_usage_error(capsys):
+@pytest.mark.parametrize("args,message", [(["--travel", "1:2"], "A:B:STEP"), (["--travel", "nan"], "finite"),
+                                          (["--rack", "0:10:0"], "STEP must be positive"),
+                                          (["--trav", "-50:50:10"], "unrecognized arguments")])
+def test_bad_range_is_a_usage_error(args, message, capsys):
     with pytest.raises(SystemExit) as exc:
-        run("sedan", "--travel", "1:2", "--csv", "x.csv")
-    assert exc.value.code == 2 and "A:B:STEP" in capsys.readouterr().err
+        run("sedan", *args, "--csv", "x.csv")
+    assert exc.value.code == 2 and message in capsys.readouterr().err
 
 
 def test_progress_bar_and_console_script(tmp_path):

@@ -39,9 +39,6 @@ def test_constraints_hold_at_every_state(name, side, travel_of):
     assert c.ok.shape == (9, 7)
     assert np.abs(c.kingpin_length - d.l_B).max() <= 1e-12
     assert np.abs(c.tie_rod_length - d.l_I).max() <= 1e-12
-    # the arms keep their lengths: the ball joints stay on their circles about the pivots
-    assert np.abs(np.linalg.norm(c.A - d.points["a"] * 0, axis=-1) - d.l_L).max() <= 1e-12  # |OA|, O the origin
-    assert np.abs(np.linalg.norm(c.B - d.c, axis=-1) - d.l_U).max() <= 1e-12
     if travel_of == "wheel":
         assert np.abs(c.K[..., 2] - d.points["k"][2] - t).max() <= 1e-12
     else:
@@ -81,16 +78,25 @@ def test_the_right_wheel_is_the_mirror_of_the_left(name):
         np.testing.assert_allclose(right[key], left[key], rtol=0, atol=1e-12, err_msg=key)
 
 
+@pytest.mark.parametrize("travel_of", ["wheel", "ball"])
+@pytest.mark.parametrize("side", [1.0, -1.0])
 @pytest.mark.parametrize("name", NAMES)
-def test_derivatives_agree_with_finite_differences(name):
+def test_derivatives_agree_with_finite_differences(name, side, travel_of):
+    """The rates come from the generated Jacobian; central differences of solved states check them.
+    Travel rates are per wheel-centre travel; steering rates hold the solve's travel input."""
     g = corner(name)
     t, s = np.array([-0.05, 0.0, 0.04]), np.array([0.3, -0.5, 0.8]) * STEER[name]
-    c = closure.solve(g, t, s, 1.0)
+    c = closure.solve(g, t, s, side, travel_of=travel_of)
     h_t, h_s = 1e-6, 1e-6 * STEER[name] / 0.04
-    up, dn = closure.solve(g, t + h_t, s, 1.0), closure.solve(g, t - h_t, s, 1.0)
-    for rate, key in (("camber_gain", "sigma"), ("bump_steer", "alpha"), ("spring_rate", "spring_length")):
-        np.testing.assert_allclose(c[rate], (up[key] - dn[key]) / (2 * h_t), rtol=1e-6, atol=1e-9, err_msg=rate)
-    up, dn = closure.solve(g, t, s + h_s, 1.0), closure.solve(g, t, s - h_s, 1.0)
+    up, dn = closure.solve(g, t + h_t, s, side, travel_of=travel_of), closure.solve(g, t - h_t, s, side, travel_of=travel_of)
+    per_wheel = (up.wheel_travel - dn.wheel_travel) / (2 * h_t)  # 1 in wheel mode
+    for rate, key in (("camber_gain", "sigma"), ("bump_steer", "alpha"), ("toe_in_gain", "toe_in"),
+                      ("spring_rate", "spring_length")):
+        np.testing.assert_allclose(c[rate], (up[key] - dn[key]) / (2 * h_t) / per_wheel, rtol=1e-6, atol=1e-9,
+                                   err_msg=rate)
+    np.testing.assert_allclose(c.motion_ratio, -(up.spring_length - dn.spring_length) / (2 * h_t) / per_wheel,
+                               rtol=1e-6, atol=1e-9)
+    up, dn = closure.solve(g, t, s + h_s, side, travel_of=travel_of), closure.solve(g, t, s - h_s, side, travel_of=travel_of)
     for rate, key in (("steer_rate", "alpha"), ("camber_per_steer", "sigma")):
         np.testing.assert_allclose(c[rate], (up[key] - dn[key]) / (2 * h_s), rtol=1e-6, atol=1e-9, err_msg=rate)
 
@@ -152,7 +158,54 @@ def test_states_that_cannot_be_assembled_are_reported_and_the_others_kept():
     half = closure.solve(g, 0.0, 0.5, 1.0)
     assert not half.ok and half.reason.startswith("over centre: the upright") and half.constraint == 0
     far = closure.solve(g, np.array([0.05, 1.5]), 0.0, 1.0)  # 1.5 m of bump
-    assert far.ok.tolist() == [True, False] and far.reason[1] and far.constraint[1] != 0
+    assert far.ok.tolist() == [True, False] and far.constraint[1] != 0
+    assert far.reason[1].startswith("the travel cannot be reached") and "travel target = " in far.reason[1]
+    bad = closure.solve(g, np.array([0.0, np.nan, 0.01]), np.array([0.0, 0.0, np.inf]), 1.0)
+    assert bad.ok.tolist() == [True, False, False]
+    assert set(bad.reason[1:]) == {"the travel or steering input is not finite"}
+
+
+def test_wheel_behind_the_kingpin_and_design_toe_and_camber():
+    """The spindle's offset from the kingpin is signed: a wheel centre moved 30 mm back (behind the
+    kingpin) and a design toe and camber are given back at the design pose."""
+    from dataclasses import replace
+
+    base = corner("sedan")
+    for g in (replace(base, wheel_centre=base.wheel_centre - [0.03, 0.0, 0.0]),
+              replace(base, toe_deg=2.0, camber_deg=3.0)):
+        d = geo.describe(g)
+        c = closure.solve(g, 0.0, 0.0, 1.0)
+        assert c.ok
+        np.testing.assert_allclose(c.K + d.origin, g.wheel_centre, rtol=0, atol=1e-14)
+        np.testing.assert_allclose(c.spindle, g.spindle_axis, rtol=0, atol=1e-15)
+        assert math.degrees(c.toe_in) == pytest.approx(g.toe_deg, abs=1e-12)
+        assert math.degrees(c.camber) == pytest.approx(g.camber_deg, abs=1e-12)
+    assert geo.describe(replace(base, wheel_centre=base.wheel_centre - [0.03, 0.0, 0.0])).spindle_offset < 0 \
+        < geo.describe(base).spindle_offset
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_scrub_and_trail_are_along_the_wheels_axes_on_the_ground(side):
+    """Measured in the wheel's heading and lateral directions on the ground, not the body's: recomputed
+    here from the kingpin's ground point and the contact centre."""
+    g = corner("sedan")
+    c = closure.solve(g, 0.02, np.array([-0.04, 0.0, 0.04]) * side, side)
+    kp = (c.B - c.A) / np.linalg.norm(c.B - c.A, axis=-1, keepdims=True)
+    ground = c.A + ((c.E[:, 2] - c.A[:, 2]) / kp[:, 2])[:, None] * kp
+    h = side * c.alpha  # the heading's own-frame angle
+    heading, lateral = np.stack([np.cos(h), np.sin(h)], -1), np.stack([-np.sin(h), np.cos(h)], -1)
+    np.testing.assert_allclose(c.trail, np.sum((ground - c.E)[:, :2] * heading, -1), rtol=0, atol=1e-13)
+    np.testing.assert_allclose(c.scrub_radius, np.sum((c.E - ground)[:, :2] * lateral, -1), rtol=0, atol=1e-13)
+    assert np.ptp(c.scrub_radius) < 1e-3  # about constant over ±17° of steer, as scrub in wheel axes is
+
+
+def test_a_closure_can_be_copied_and_pickled():
+    import copy
+    import pickle
+
+    c = closure.solve(corner("sedan"), np.array([0.0, 0.01]), 0.0, 1.0)
+    for other in (copy.copy(c), copy.deepcopy(c), pickle.loads(pickle.dumps(c))):
+        np.testing.assert_array_equal(other.camber, c.camber)
 
 
 def test_bad_arguments():

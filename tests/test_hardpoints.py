@@ -52,10 +52,14 @@ def test_hmmwv_pitman_linkage_is_placed_in_the_suspension_frame():
     # the Pitman arm's end 0.129 m from its pivot; the idler arm the same, 0.574 m across
     assert np.linalg.norm(st.pitman_end - st.pitman_pivot) == pytest.approx(0.129, abs=1e-12)
     assert st.pitman_end[1] - st.idler_end[1] == pytest.approx(0.574, abs=1e-12)
-    # a parallelogram: the link translates on a circle of the arm's radius, perpendicular to the axis
-    d = st.link_translation(np.linspace(-0.5, 0.5, 11))
-    assert np.abs(d @ st.pitman_axis).max() < 1e-15
-    np.testing.assert_allclose(np.linalg.norm(d + (st.pitman_end - st.pitman_pivot), axis=-1), 0.129, atol=1e-15)
+    # placed by hand: the steering frame at (1.24498, 0, 0.101322) in the vehicle, pitched 18.5° about +y
+    # (x' = x cos + z sin, z' = -x sin + z cos), the suspension at x = 1.688965
+    c, sn = math.cos(math.radians(18.5)), math.sin(math.radians(18.5))
+    np.testing.assert_allclose(st.pitman_end, [1.24498 + 0.129 * c - 1.688965, 0.249, 0.101322 - 0.129 * sn], atol=2e-8)
+    np.testing.assert_allclose(st.idler_pivot, [1.24498 - 1.688965, -0.325, 0.101322], atol=1e-12)
+    # a quarter turn takes the Pitman arm's end round to the axis × arm direction
+    r = st.pitman_end - st.pitman_pivot
+    np.testing.assert_allclose(st.link_translation(math.pi / 2), np.cross(st.pitman_axis, r) - r, atol=1e-15)
     h = 1e-6
     np.testing.assert_allclose(st.link_rate(0.2), (st.link_translation(0.2 + h) - st.link_translation(0.2 - h)) / (2 * h),
                                atol=1e-9)
@@ -178,3 +182,27 @@ def test_sedan_design_pose_in_the_paper_terms():
     assert math.degrees(d.gamma) == pytest.approx(math.degrees(math.atan2(0.04, 0.425)), abs=1e-12)
     assert d.l_B == pytest.approx(math.sqrt(0.04**2 + 0.075**2 + 0.425**2), rel=1e-15)
     assert 0 < d.theta_oa < math.radians(15)  # the arm slopes down to A
+
+
+def test_design_toe_and_camber_turn_the_spindle_as_chrono_does():
+    """Chrono (DoubleWishbone.cpp): spindle rotation Rz(-toe) Rx(-camber) for the left corner, spin axis
+    its local +y."""
+    from dataclasses import replace
+
+    g = replace(geo.example("sedan"), toe_deg=2.0, camber_deg=3.0)
+    t, c = math.radians(2.0), math.radians(3.0)
+    rz = np.array([[math.cos(-t), -math.sin(-t), 0], [math.sin(-t), math.cos(-t), 0], [0, 0, 1]])
+    rx = np.array([[1, 0, 0], [0, math.cos(-c), -math.sin(-c)], [0, math.sin(-c), math.cos(-c)]])
+    np.testing.assert_allclose(g.spindle_axis, rz @ rx @ [0.0, 1.0, 0.0], rtol=0, atol=1e-16)
+
+
+def test_unknown_toml_fields_are_errors(tmp_path):
+    p = tmp_path / "g.toml"
+    geo.write_toml(geo.example("sedan"), p)
+    text = p.read_text()
+    p.write_text(text.replace("camber_deg = 0.0", "camber_dge = 2.0"))
+    with pytest.raises(geo.GeometryError, match="unknown field.*camber_dge"):
+        geo.read_toml(p)
+    p.write_text(text.replace('type = "rack"', 'type = "rack"\nratio = 3.0'))
+    with pytest.raises(geo.GeometryError, match=r"unknown field.*\[steering\].*ratio"):
+        geo.read_toml(p)

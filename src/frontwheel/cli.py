@@ -24,6 +24,7 @@ from frontwheel.geometry import GeometryError, PitmanSteering, load
 COLUMNS = {
     "side": (None, None, "L or R"),
     "wheel_travel_mm": ("wheel_travel", 1e3, "wheel centre's vertical travel from the design pose, + = bump"),
+    "dz_a_mm": ("ball_joint_dz", 1e3, "lower ball joint's vertical displacement Δz_a (the paper's stroke), + = up"),
     "rack_mm": (None, None, "inner tie-rod joint's travel along body y, + = to the vehicle's left "
                 "(for a Pitman linkage: the steering link's)"),
     "pitman_deg": (None, None, "Pitman arm angle α_P (Pitman linkages only)"),
@@ -56,13 +57,15 @@ def parse_range(text: str, what: str) -> np.ndarray:
         values = [float(p) for p in parts]
     except ValueError:
         raise argparse.ArgumentTypeError(f"{what}: expected A:B:STEP or a number, got {text!r}") from None
+    if len(values) not in (1, 3):
+        raise argparse.ArgumentTypeError(f"{what}: expected A:B:STEP or a number, got {text!r}")
+    if not all(map(math.isfinite, values)):
+        raise argparse.ArgumentTypeError(f"{what}: the values must be finite, got {text!r}")
     if len(values) == 1:
         return np.array(values)
-    if len(values) != 3:
-        raise argparse.ArgumentTypeError(f"{what}: expected A:B:STEP or a number, got {text!r}")
     a, b, step = values
-    if step <= 0 or not all(map(math.isfinite, values)):
-        raise argparse.ArgumentTypeError(f"{what}: STEP must be positive and the values finite, got {text!r}")
+    if step <= 0:
+        raise argparse.ArgumentTypeError(f"{what}: STEP must be positive, got {text!r}")
     n = math.floor((abs(b - a) + 1e-9 * step) / step)
     out = a + math.copysign(step, b - a) * np.arange(n + 1)
     if abs(out[-1] - b) > 1e-9 * step:
@@ -127,7 +130,8 @@ def sweep(args) -> int:
                 key, factor, _ = COLUMNS[col]
                 if key is not None:
                     table[col] = np.asarray(c[key]) * factor
-            table["wheel_travel_mm"] = t[sl]
+            # the travel input as given (the closure meets it within 1e-9 mm); the other travel as solved
+            table["dz_a_mm" if args.ball_joint else "wheel_travel_mm"] = t[sl]
             table["rack_mm"] = rack_mm
             if pitman:
                 table["pitman_deg"] = s[sl]
@@ -153,13 +157,15 @@ def sweep(args) -> int:
 
 
 def build_parser():
-    p = argparse.ArgumentParser(prog="frontwheel", description="Irie & Ueda (1967) front-suspension kinematics.")
+    p = argparse.ArgumentParser(prog="frontwheel", description="Irie & Ueda (1967) front-suspension kinematics.",
+                                allow_abbrev=False)
     sub = p.add_subparsers(dest="command", required=True)
     sw = sub.add_parser("sweep", help="sweep a geometry through wheel travel and steering, write a CSV",
-                        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+                        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter, allow_abbrev=False)
     sw.add_argument("geometry", help="a .toml or Chrono .json geometry, or an example: sedan, generic, hmmwv")
     sw.add_argument("--travel", type=lambda x: parse_range(x, "--travel"), metavar="A:B:STEP",
-                    help="wheel travel, mm, + = bump (default 0)")
+                    help="wheel travel, mm, + = bump (default 0); A to B inclusive (a last, shorter step "
+                    "reaches B if STEP does not divide B - A)")
     sw.add_argument("--rack", type=lambda x: parse_range(x, "--rack"), metavar="A:B:STEP",
                     help="rack travel, mm, + = towards the vehicle's left (default 0)")
     sw.add_argument("--pitman", type=lambda x: parse_range(x, "--pitman"), metavar="A:B:STEP",
@@ -167,7 +173,8 @@ def build_parser():
     sw.add_argument("--radius", type=float, metavar="R", help="tyre radius, mm (overrides the geometry's)")
     sw.add_argument("--side", choices=("left", "right"), default="left", help="which wheel (default left)")
     sw.add_argument("--ball-joint", action="store_true",
-                    help="travel is the lower ball joint's Δz_a, as in the paper, not the wheel centre's")
+                    help="--travel is the lower ball joint's Δz_a, as in the paper, not the wheel centre's "
+                    "(the CSV then has the wheel centre's travel as solved)")
     sw.add_argument("--csv", required=True, metavar="OUT", help="the CSV file to write")
     sw.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                     help="show a progress bar (default: on a terminal, for sweeps over 200000 states)")

@@ -19,6 +19,11 @@ towards the vehicle's left.  α_P turns the Pitman arm about its axis
 A state that cannot be assembled is reported (``ok`` False, ``reason`` and
 ``constraint``: the value of the offending constraint in metres); the other
 states are kept.  There is no least-squares fallback.
+
+Each state is solved independently, from the design pose moved to first
+order in its inputs.  Far outside the usual stroke (beyond about ±200 mm of
+wheel travel on the shipped corners) Newton may then not find a state that
+exists; it is reported as not assembled, never as a wrong solution.
 """
 from __future__ import annotations
 
@@ -46,8 +51,10 @@ OUTPUTS = {
     "ok": "bool: the state assembled (every constraint within the tolerance, nothing over centre)",
     "reason": "str: why a state did not assemble, with the offending constraint's value; '' if ok",
     "constraint": "m: the largest constraint residual of a state that did not converge (0 otherwise)",
-    "wheel_travel": "m: the travel input as given (wheel centre's, or with travel_of='ball' the ball joint's Δz_a)",
-    "steering": "m or rad: the steering input as given (rack travel, + = to the vehicle's left; or α_P)",
+    "wheel_travel": "m: the wheel centre's vertical travel from the design pose, + = bump",
+    "ball_joint_dz": "m: the lower ball joint's vertical displacement Δz_a from the design pose (the paper's stroke)",
+    "steering": "m or rad: the steering input as given (rack travel, + = to the vehicle's left; or α_P, right-hand "
+                "about the Pitman arm's axis: + steers right, as a negative Chrono steering input does)",
     "side": "u: +1 left, -1 right",
     "target": "m: the height (z) the travel input asks of the wheel centre or the ball joint",
     "theta_oa": "rad: lower arm's angle θ_oa of (2), (16)",
@@ -73,9 +80,11 @@ OUTPUTS = {
     "camber": "rad: camber = σ, top outward positive",
     "caster": "rad: caster = γ", "kpi": "rad: kingpin inclination = λ",
     "scrub_radius": "m: contact centre outboard of the kingpin axis where the axis meets the ground "
-                    "(the horizontal plane through E): + = positive scrub",
-    "trail": "m: mechanical trail, the kingpin axis at the ground ahead of the contact centre: + = positive trail",
-    "kingpin_offset": "m: wheel centre outboard of the kingpin axis at the wheel centre's height",
+                    "(the horizontal plane through E), along the wheel's lateral axis on the ground: + = positive scrub",
+    "trail": "m: mechanical trail, the kingpin axis at the ground ahead of the contact centre along the wheel's "
+             "heading: + = positive trail",
+    "kingpin_offset": "m: wheel centre outboard of the kingpin axis at the wheel centre's height, along the wheel's "
+                      "lateral axis",
     "spring_length": "m: spring length l_S = |PQ| (20)",
     "spring_deflection": "m: δ = l_S(0) - l_S (21), compression positive (where the geometry has a free length)",
     "kingpin_length": "m: |AB| (held at its design value l_B)",
@@ -83,8 +92,8 @@ OUTPUTS = {
     "camber_gain": "rad/m: dσ/d(wheel travel)",
     "bump_steer": "rad/m: dα/d(wheel travel), left positive",
     "toe_in_gain": "rad/m: d(toe-in)/d(wheel travel)",
-    "steer_rate": "rad per steering unit: dα/d(steering input)",
-    "camber_per_steer": "rad per steering unit: dσ/d(steering input)",
+    "steer_rate": "rad per steering unit: dα/d(steering input), the travel input of the solve held",
+    "camber_per_steer": "rad per steering unit: dσ/d(steering input), the travel input of the solve held",
     "spring_rate": "1: dl_S/d(wheel travel) (negative: the spring shortens in bump)",
     "motion_ratio": "1: spring compression per wheel travel, -dl_S/d(wheel travel)",
     "dq_dtravel": "(..., 3): d(θ_oa, θ_bc, α_K)/d(wheel travel) [rad/m]",
@@ -106,10 +115,13 @@ class Closure:
     fields: dict
 
     def __getattr__(self, name):
+        fields_ = self.__dict__.get("fields")
+        if fields_ is None or name.startswith("__"):  # (copy and pickle look up dunders before fields exist)
+            raise AttributeError(name)
         try:
-            return self.__dict__["fields"][name]
+            return fields_[name]
         except KeyError:
-            raise AttributeError(f"no closure output {name!r}; have {sorted(self.__dict__['fields'])}") from None
+            raise AttributeError(f"no closure output {name!r}; have {sorted(fields_)}") from None
 
     def __getitem__(self, name):
         return self.fields[name]
@@ -170,6 +182,9 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
         raise ValueError("side must be +1 (left) or -1 (right)")
     travel, steering, u = np.broadcast_arrays(np.asarray(travel, dtype=np.float64),
                                               np.asarray(steering, dtype=np.float64), side_arr)
+    bad_input = ~(np.isfinite(travel) & np.isfinite(steering))
+    if np.any(bad_input):  # solved at the design pose, reported as not assembled
+        travel, steering = np.where(bad_input, 0.0, travel), np.where(bad_input, 0.0, steering)
     d = describe(g)
     geo = _geometry_args(d)
     i, i_rate = inner_joint(g, steering, u)
@@ -206,12 +221,14 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
     q = design + np.remainder(q - design + np.pi, 2 * np.pi) - np.pi  # the turn nearest the design pose
     turned = np.abs(q - design)
     over = met & (turned.max(axis=-1) > np.pi / 2)
-    ok = met & ~over
+    ok = met & ~over & ~bad_input
     reason = np.full(shape, "", dtype=object)
     names = ("the lower arm", "the upper arm", "the upright about the kingpin")
     for n in np.flatnonzero(~ok):
         idx = np.unravel_index(n, shape)
-        if over[idx]:
+        if bad_input[idx]:
+            reason[idx] = "the travel or steering input is not finite"
+        elif over[idx]:
             k = int(np.argmax(turned[idx]))
             reason[idx] = (f"over centre: {names[k]} turned {np.degrees(turned[idx][k]):.1f}° from the design pose "
                            f"(more than 90°)")
@@ -221,10 +238,12 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
                 why += "; the Jacobian became singular (a dead point)"
             reason[idx] = f"{why}: {_CONSTRAINTS[worst[idx]]} = {err[idx]:.3g} m"
     q[~ok] = np.nan
-    out = _outputs(g, d, q, i, target, u, travel, steering)
-    out.update(ok=ok, reason=reason, constraint=np.where(met, 0.0, err))
-    if rates:
-        out.update(_rates(d, q, i, i_rate, u, out))
+    with np.errstate(invalid="ignore", divide="ignore"):  # the states that did not assemble are NaN throughout
+        out = _outputs(g, d, q, i, target, u, travel, steering)
+        out.update(ok=ok, reason=reason, constraint=np.where(met | bad_input, 0.0, err))
+        if rates:
+            out.update(_rates(d, q, i, i_rate, u, out, travel_of))
+    out["steering"] = np.where(bad_input, np.nan, steering) if np.any(bad_input) else steering
     if shape == ():  # scalar inputs, scalar outputs (points stay (3,))
         out = {k: (v[()] if isinstance(v, np.ndarray) else v) for k, v in out.items()}
     return Closure(out)
@@ -275,12 +294,17 @@ def _outputs(g, d, q, i, target, u, travel, steering):
     sigma = np.arcsin(np.clip(-s[..., 2], -1.0, 1.0))
     # the kingpin axis meets the ground plane through E (horizontal in the body) at g_pt
     t = (e[..., 2] - a[..., 2]) / kp[..., 2]
-    ground = a + t[..., None] * kp
+    ground = a + t[..., None] * kp  # where the kingpin axis meets the ground plane (horizontal, through E)
     tc = (k[..., 2] - a[..., 2]) / kp[..., 2]
     at_centre = a + tc[..., None] * kp
+    # the wheel's own axes on the ground (SAE/ISO): heading f = spindle × z, lateral l = z × f (outward)
+    f = np.stack([s[..., 1], -s[..., 0], np.zeros_like(s[..., 0])], axis=-1)
+    f /= np.hypot(s[..., 0], s[..., 1])[..., None]
+    lat = np.stack([-f[..., 1], f[..., 0]], axis=-1)
     spring = fw.spring_length(p, d.points["q"])
     out = dict(
-        wheel_travel=travel, steering=steering, side=u, target=target,
+        wheel_travel=k[..., 2] - d.points["k"][2], ball_joint_dz=a[..., 2] - d.points["a"][2],
+        steering=steering, side=u, target=target,
         theta_oa=th_oa, theta_bc=th_bc, alpha_K=a_K, alpha_K_from_design=a_K - u * d.alpha_K,
         alpha=alpha, sigma=sigma, lam=lam, gamma=gamma, theta_K=fw.kingpin_theta_K(gamma, lam),
         eps=np.arccos(np.clip(-np.sum(s * kp, axis=-1), -1.0, 1.0)),
@@ -289,8 +313,8 @@ def _outputs(g, d, q, i, target, u, travel, steering):
         phi_kh=np.full_like(th_oa, d.phi_kh),
         A=a, B=b, G=gpt, H=h, I=i, J=j, K=k, E=e, P=p, spindle=s,
         toe_in=-u * alpha, camber=sigma, caster=gamma, kpi=lam,
-        scrub_radius=e[..., 1] - ground[..., 1], trail=ground[..., 0] - e[..., 0],
-        kingpin_offset=k[..., 1] - at_centre[..., 1], spring_length=spring,
+        scrub_radius=np.sum((e - ground)[..., :2] * lat, axis=-1), trail=np.sum((ground - e)[..., :2] * f[..., :2], axis=-1),
+        kingpin_offset=np.sum((k - at_centre)[..., :2] * lat, axis=-1), spring_length=spring,
         kingpin_length=fw.spring_length(a, b), tie_rod_length=fw.spring_length(h, i),  # (20): |PQ| of any two points
     )
     if g.spring_free_length is not None:
@@ -298,9 +322,11 @@ def _outputs(g, d, q, i, target, u, travel, steering):
     return out
 
 
-def _rates(d, q, i, i_rate, u, out):
+def _rates(d, q, i, i_rate, u, out, travel_of="wheel"):
     """Derivatives with respect to the wheel travel and the steering input: dq = J^-1 (-∂r/∂input)
-    with the generated Jacobian of the wheel-travel residuals (implicit function theorem)."""
+    with the generated Jacobian of the wheel-travel residuals (implicit function theorem).  The
+    steering rates hold the travel input of the solve fixed: the wheel centre's height, or with
+    travel_of="ball" the ball joint's (Δz_a)."""
     th_oa, th_bc, a_K = q[..., 0], q[..., 1], q[..., 2]
     jac = fw.closure_jacobian(th_oa, th_bc, a_K, *_geometry_args(d), i, d.l_I, out["target"], u)
     hi = out["H"] - i
@@ -312,6 +338,8 @@ def _rates(d, q, i, i_rate, u, out):
     jac = np.where(bad[..., None, None], np.eye(3), jac)
     dq = np.linalg.solve(jac, rhs)
     dq[bad] = np.nan
+    if travel_of == "ball":  # hold the ball joint's height, i.e. θ_oa (z_A depends on θ_oa alone)
+        dq[..., :, 1] -= dq[..., :, 0] * (dq[..., 0, 1] / dq[..., 0, 0])[..., None]
     ds = np.einsum("...ij,...jk->...ik", fw.closure_spindle_rates(th_oa, th_bc, a_K, *_wheel_args(d), u), dq)
     s = out["spindle"]
     dsigma = -ds[..., 2, :] / np.cos(out["sigma"])[..., None]

@@ -207,10 +207,11 @@ class DoubleWishbone:
 
     @property
     def spindle_axis(self) -> np.ndarray:
-        """Unit spin axis at the design pose, outward: +y turned by the toe (about z, toe-in
-        positive) and then the camber (about the new x, top outward positive), as Chrono does."""
+        """Unit spin axis at the design pose, outward, as Chrono sets it (left corner):
+        Rz(-toe) Rx(-camber) applied to +y, i.e. the camber tilt about the body's x, then the toe
+        turn about z; toe-in and top outward positive."""
         t, c = math.radians(self.toe_deg), math.radians(self.camber_deg)
-        return np.array([math.sin(t), math.cos(t) * math.cos(c), -math.cos(t) * math.sin(c)])
+        return np.array([math.sin(t) * math.cos(c), math.cos(t) * math.cos(c), -math.sin(c)])
 
     def with_radius(self, radius) -> "DoubleWishbone":
         return replace(self, wheel_radius=radius)
@@ -320,6 +321,8 @@ def from_chrono(path, radius, steering=None, name=None, source=None) -> DoubleWi
 # --- the project's TOML -----------------------------------------------------------------------------
 
 FORMAT = "frontwheel double-wishbone 1"
+_TOP_FIELDS = {"format", "name", "source", "wheel_radius", "camber_deg", "toe_deg", "spring_free_length", "points",
+               "steering"}
 _PITMAN_FIELDS = ("pitman_pivot", "pitman_axis", "pitman_end", "idler_pivot", "idler_axis", "idler_end")
 
 
@@ -432,8 +435,14 @@ def read_toml(path) -> DoubleWishbone:
     extra = set(pts) - set(POINTS)
     if extra:
         raise GeometryError(f"{where}: unknown field(s) in [points]: {sorted(extra)}")
+    extra = set(d) - _TOP_FIELDS
+    if extra:
+        raise GeometryError(f"{where}: unknown field(s): {sorted(extra)} (expected some of {sorted(_TOP_FIELDS)})")
     st = d.get("steering", {"type": "rack"})
     kind = st.get("type")
+    allowed = {"type"} | (set(_PITMAN_FIELDS) | {"max_angle_deg"} if kind == "pitman" else set())
+    if set(st) - allowed:
+        raise GeometryError(f"{where}: unknown field(s) in [steering]: {sorted(set(st) - allowed)}")
     try:
         if kind == "rack":
             steering = RackSteering()
@@ -532,7 +541,8 @@ class PaperGeometry:
     alpha_K: float  # kingpin rotation angle of the design pose ((10): the spindle's turn about the kingpin)
     l_J: float  # AJ: J, the point of the kingpin nearest the spindle's axis
     l_K: float  # JK: from J to the wheel centre, along the spindle
-    spindle_offset: float  # the distance between the spindle's axis and the kingpin (the paper takes 0)
+    spindle_offset: float  # d_JK: the spindle axis's offset from the kingpin, signed along the upright frame's x
+    # (forward of the kingpin positive for a wheel straight ahead; the paper takes 0)
     l_G: float  # AG: G, the foot of H on the kingpin
     l_GH: float  # the knuckle arm GH
     phi_kh: float  # angle from JK to GH about the kingpin, both projected on x_K y_K
@@ -581,7 +591,10 @@ def describe(g: DoubleWishbone) -> PaperGeometry:
     bb, dd, ee = kp @ s, kp @ w, s @ w
     t = (bb * ee - dd) / (1 - bb * bb)  # parameter along the kingpin from A
     j = a + t * kp
-    k_on = P["k"] + s * (s @ (j - P["k"]))  # foot of J on the spindle axis
+    # the wheel centre in the upright frame (the kingpin frame turned by α_K) is (d_JK, l_K sin ε,
+    # l_J - l_K cos ε): d_JK, signed along that frame's x, is the spindle's offset from the kingpin
+    upright = np.array([[math.cos(alpha_K), math.sin(alpha_K), 0.0], [-math.sin(alpha_K), math.cos(alpha_K), 0.0],
+                        [0.0, 0.0, 1.0]]) @ m_K
     g_pt = a + kp * (kp @ (P["h"] - a))
     gh_K = m_K @ (P["h"] - g_pt)
     phi_kh = math.atan2(-gh_K[0], gh_K[1]) - alpha_K  # from the spindle JK's projection, as (10) turns it
@@ -595,6 +608,6 @@ def describe(g: DoubleWishbone) -> PaperGeometry:
         c=c, theta_U=theta_U, phi_U=phi_U, l_U=l_U,
         theta_bc=float(fw.upper_arm_angle(*b, *c, theta_U, phi_U, l_U)),
         lam=lam, gamma=gamma, theta_K=theta_K, l_B=float(np.linalg.norm(b - a)), eps=eps, alpha_K=alpha_K,
-        l_J=float(t), l_K=float(s @ (P["k"] - j)), spindle_offset=float(np.linalg.norm(k_on - j)),
+        l_J=float(t), l_K=float(s @ (P["k"] - j)), spindle_offset=float((upright @ (P["k"] - a))[0]),
         l_G=float(kp @ (P["h"] - a)), l_GH=float(np.linalg.norm(P["h"] - g_pt)), phi_kh=phi_kh,
         l_I=float(np.linalg.norm(P["h"] - P["i"])), points=pts)
