@@ -171,6 +171,8 @@ def test_paper_description_gives_back_the_hardpoints(name):
     e = p["e"] - p["k"]
     assert np.linalg.norm(e) == pytest.approx(g.wheel_radius, rel=1e-15) and abs(e @ g.spindle_axis) < 1e-15
     assert d.l_I == pytest.approx(np.linalg.norm(g.tierod_outer - g.tierod_inner), rel=1e-15)
+    assert d.l_S == pytest.approx(np.linalg.norm(g.spring_body - g.spring_arm), rel=1e-15)
+    assert d.l_P == pytest.approx(np.linalg.norm(g.spring_arm - d.origin), rel=1e-15)
 
 
 def test_sedan_design_pose_in_the_paper_terms():

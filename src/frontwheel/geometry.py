@@ -547,6 +547,8 @@ class PaperGeometry:
     l_GH: float  # the knuckle arm GH
     phi_kh: float  # angle from JK to GH about the kingpin, both projected on x_K y_K
     l_I: float  # tie rod |HI|
+    l_P: float  # |OP|, O to the spring seat (22)
+    l_S: float  # spring length |PQ| (20)
     points: dict  # name -> point in xyz: a, b, c, h, i, p, q, k (wheel centre), j, g, e (contact centre)
 
 
@@ -610,4 +612,5 @@ def describe(g: DoubleWishbone) -> PaperGeometry:
         lam=lam, gamma=gamma, theta_K=theta_K, l_B=float(np.linalg.norm(b - a)), eps=eps, alpha_K=alpha_K,
         l_J=float(t), l_K=float(s @ (P["k"] - j)), spindle_offset=float((upright @ (P["k"] - a))[0]),
         l_G=float(kp @ (P["h"] - a)), l_GH=float(np.linalg.norm(P["h"] - g_pt)), phi_kh=phi_kh,
-        l_I=float(np.linalg.norm(P["h"] - P["i"])), points=pts)
+        l_I=float(np.linalg.norm(P["h"] - P["i"])), l_P=float(np.linalg.norm(P["p"])),
+        l_S=float(fw.spring_length(P["p"], P["q"])), points=pts)
