@@ -233,3 +233,21 @@ def test_every_output_says_what_it_is():
         assert set(c.keys()) <= set(closure.OUTPUTS), set(c.keys()) - set(closure.OUTPUTS)
     assert set(closure.solve(corner("sedan"), 0.0, 0.0, 1.0).keys()) == set(closure.OUTPUTS)
     assert "top outward" in closure.Closure.describe("camber")
+
+
+def test_continuation_reaches_states_the_first_order_start_misses():
+    """HMMWV, 200 mm of rebound with the Pitman arm at -24°: Newton from the first-order start ends
+    over centre; solve() walks there from the design pose in steps and finds the assembled state."""
+    g = corner("hmmwv")
+    d = geo.describe(g)
+    travel, steering, u = np.array([-0.2]), np.array([-0.418879020478639]), np.array([1.0])
+    q0 = closure._first_guess(g, d, travel, steering, u, "wheel")
+    i, _ = closure.inner_joint(g, steering, u)
+    q, r, _ = closure._newton(fw.closure_step_wheel, fw.closure_residual_wheel, q0,
+                              (*closure._geometry_args(d), i, d.l_I, d.points["k"][2] + travel, u),
+                              closure.TOLERANCE, closure.MAX_ITERATIONS)
+    turned = np.abs(np.remainder(q[0] - [d.theta_oa, d.theta_bc, d.alpha_K] + np.pi, 2 * np.pi) - np.pi)
+    assert np.all(np.abs(r) <= 1e-12) and turned.max() > np.pi / 2  # the first attempt: over centre
+    c = closure.solve(g, travel, steering, 1.0)
+    assert c.ok[0], c.reason[0]
+    assert abs(c.kingpin_length[0] - d.l_B) <= 1e-12 and abs(c.tie_rod_length[0] - d.l_I) <= 1e-12

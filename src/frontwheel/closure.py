@@ -21,9 +21,10 @@ A state that cannot be assembled is reported (``ok`` False, ``reason`` and
 states are kept.  There is no least-squares fallback.
 
 Each state is solved independently, from the design pose moved to first
-order in its inputs.  Far outside the usual stroke (beyond about ±200 mm of
-wheel travel on the shipped corners) Newton may then not find a state that
-exists; it is reported as not assembled, never as a wrong solution.
+order in its inputs; a state Newton does not reach from there is solved
+again by continuation (its inputs in eight steps from the design pose).  A
+state that still does not converge is reported as not assembled, never
+given as a wrong solution.
 """
 from __future__ import annotations
 
@@ -38,6 +39,7 @@ __all__ = ["solve", "Closure", "OUTPUTS", "TOLERANCE", "MAX_ITERATIONS"]
 
 TOLERANCE = 1e-12  # m: every constraint (kingpin length, tie-rod length, travel) within this
 MAX_ITERATIONS = 25
+CONTINUATION_STEPS = 8  # for the states the first-order start does not reach
 STEP_SMALL = 1e-6  # rad: once no state's Newton step is larger, check whether the constraints are met
 _CONSTRAINTS = ("travel target", "kingpin length |AB| - l_B", "tie-rod length |HI| - l_I")
 _REASONS = ("the travel cannot be reached (an arm would pass over centre)",
@@ -194,30 +196,33 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
         target, step_k, res_k = d.points["a"][2] + travel, fw.closure_step_ball, fw.closure_residual_ball
     shape = travel.shape
     q = _first_guess(g, d, travel, steering, u, travel_of)
-    args = lambda q: (q[..., 0], q[..., 1], q[..., 2], *geo, i, d.l_I, target, u)  # noqa: E731
-    step = np.empty_like(q)
-    singular = np.zeros(shape, dtype=bool)
-    r = None
-    with np.errstate(all="ignore"):
-        for _ in range(max_iterations):
-            step_k(*args(q), out=step)
-            finite = np.isfinite(step)
-            singular |= ~finite.all(axis=-1)
-            np.add(q, step, out=q, where=finite)  # a state whose Jacobian is singular keeps its last iterate
-            # Newton converges quadratically: after steps this small the constraints are usually met
-            # to rounding; check them, and go on only if some state is not there yet
-            if not np.any(np.abs(step) > STEP_SMALL):  # (NaN steps do not keep the loop going)
-                r = res_k(*args(q))
-                if not np.any(np.abs(r) > tolerance):
-                    break
-                r = None
-        if r is None:
-            r = res_k(*args(q))
+    newton = lambda q, i, target, u: _newton(step_k, res_k, q, (*geo, i, d.l_I, target, u),  # noqa: E731
+                                             tolerance, max_iterations)
+    q, r, singular = newton(q, i, target, u)
+    design = np.stack([np.full(shape, d.theta_oa), np.full(shape, d.theta_bc), u * d.alpha_K], axis=-1)
+
+    def assembled(q, r, design):
+        turned = np.abs(np.remainder(q - design + np.pi, 2 * np.pi) - np.pi)
+        return np.all(np.abs(r) <= tolerance, axis=-1) & (turned.max(axis=-1) <= np.pi / 2)
+
+    # States the first-order start did not reach (or reached only over centre): walk to them from the
+    # design pose in steps of the inputs (continuation), each step's solution starting the next.
+    retry = ~assembled(q, r, design) & ~bad_input
+    if np.any(retry):
+        base = d.points["k"][2] if travel_of == "wheel" else d.points["a"][2]
+        qs = np.stack([np.full(retry.sum(), d.theta_oa), np.full(retry.sum(), d.theta_bc),
+                       u[retry] * d.alpha_K], axis=-1)
+        for frac in np.linspace(0.0, 1.0, CONTINUATION_STEPS + 1)[1:]:
+            i_s, _ = inner_joint(g, frac * steering[retry], u[retry])
+            qs, rs, sing_s = newton(qs, i_s, base + frac * travel[retry], u[retry])
+        better = assembled(qs, rs, design[retry])
+        idx = np.flatnonzero(retry.ravel())[better]
+        q.reshape(-1, 3)[idx], r.reshape(-1, 3)[idx] = qs[better], rs[better]
+        singular.reshape(-1)[idx] = False
     r = np.where(np.isfinite(r), r, np.inf)
     worst = np.argmax(np.abs(r), axis=-1)
     err = np.take_along_axis(r, worst[..., None], axis=-1)[..., 0]
     met = np.all(np.abs(r) <= tolerance, axis=-1)
-    design = np.stack([np.full(shape, d.theta_oa), np.full(shape, d.theta_bc), u * d.alpha_K], axis=-1)
     q = design + np.remainder(q - design + np.pi, 2 * np.pi) - np.pi  # the turn nearest the design pose
     turned = np.abs(q - design)
     over = met & (turned.max(axis=-1) > np.pi / 2)
@@ -247,6 +252,32 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
     if shape == ():  # scalar inputs, scalar outputs (points stay (3,))
         out = {k: (v[()] if isinstance(v, np.ndarray) else v) for k, v in out.items()}
     return Closure(out)
+
+
+def _newton(step_k, res_k, q, params, tolerance, max_iterations):
+    """Newton's method on every state at once: q (..., 3) the start; returns the solution, the
+    residuals and which states met a singular Jacobian on the way."""
+    q = np.array(q, dtype=np.float64)
+    args = lambda q: (q[..., 0], q[..., 1], q[..., 2], *params)  # noqa: E731
+    step = np.empty_like(q)
+    singular = np.zeros(q.shape[:-1], dtype=bool)
+    r = None
+    with np.errstate(all="ignore"):
+        for _ in range(max_iterations):
+            step_k(*args(q), out=step)
+            finite = np.isfinite(step)
+            singular |= ~finite.all(axis=-1)
+            np.add(q, step, out=q, where=finite)  # a state whose Jacobian is singular keeps its last iterate
+            # Newton converges quadratically: after steps this small the constraints are usually met
+            # to rounding; check them, and go on only if some state is not there yet
+            if not np.any(np.abs(step) > STEP_SMALL):  # (NaN steps do not keep the loop going)
+                r = res_k(*args(q))
+                if not np.any(np.abs(r) > tolerance):
+                    break
+                r = None
+        if r is None:
+            r = res_k(*args(q))
+    return q, r, singular
 
 
 def _first_guess(g, d, travel, steering, u, travel_of):
