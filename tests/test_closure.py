@@ -251,3 +251,9 @@ def test_continuation_reaches_states_the_first_order_start_misses():
     c = closure.solve(g, travel, steering, 1.0)
     assert c.ok[0], c.reason[0]
     assert abs(c.kingpin_length[0] - d.l_B) <= 1e-12 and abs(c.tie_rod_length[0] - d.l_I) <= 1e-12
+    one = closure.solve(g, travel[0], steering[0], 1.0)  # the same for a single state (scalar inputs)
+    assert one.ok and one.camber == pytest.approx(c.camber[0], abs=1e-12)
+    # a state whose first attempt does not converge at all (-18°), also as a single state
+    both = closure.solve(g, -0.2, np.array([-0.418879020478639, -0.3141592653589793]), 1.0)
+    one = closure.solve(g, -0.2, -0.3141592653589793, 1.0)
+    assert both.ok.all() and one.ok and one.camber == pytest.approx(both.camber[1], abs=1e-12)

@@ -201,31 +201,31 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
     q, r, singular = newton(q, i, target, u)
     design = np.stack([np.full(shape, d.theta_oa), np.full(shape, d.theta_bc), u * d.alpha_K], axis=-1)
 
-    def assembled(q, r, design):
-        turned = np.abs(np.remainder(q - design + np.pi, 2 * np.pi) - np.pi)
-        return np.all(np.abs(r) <= tolerance, axis=-1) & (turned.max(axis=-1) <= np.pi / 2)
+    def judge(q, r, design):
+        """The turn nearest the design pose, the residuals, whether met, and whether over centre."""
+        q = design + np.remainder(q - design + np.pi, 2 * np.pi) - np.pi
+        turned = np.abs(q - design)
+        r = np.where(np.isfinite(r), r, np.inf)
+        met = np.asarray(np.all(np.abs(r) <= tolerance, axis=-1))  # (an array even for one state)
+        return q, r, turned, met, np.asarray(met & (turned.max(axis=-1) > np.pi / 2))
 
+    q, r, turned, met, over = judge(q, r, design)
     # States the first-order start did not reach (or reached only over centre): walk to them from the
     # design pose in steps of the inputs (continuation), each step's solution starting the next.
-    retry = ~assembled(q, r, design) & ~bad_input
+    retry = ~(met & ~over) & ~bad_input
     if np.any(retry):
         base = d.points["k"][2] if travel_of == "wheel" else d.points["a"][2]
-        qs = np.stack([np.full(retry.sum(), d.theta_oa), np.full(retry.sum(), d.theta_bc),
-                       u[retry] * d.alpha_K], axis=-1)
+        qs = design[retry]
         for frac in np.linspace(0.0, 1.0, CONTINUATION_STEPS + 1)[1:]:
             i_s, _ = inner_joint(g, frac * steering[retry], u[retry])
-            qs, rs, sing_s = newton(qs, i_s, base + frac * travel[retry], u[retry])
-        better = assembled(qs, rs, design[retry])
-        idx = np.flatnonzero(retry.ravel())[better]
-        q.reshape(-1, 3)[idx], r.reshape(-1, 3)[idx] = qs[better], rs[better]
-        singular.reshape(-1)[idx] = False
-    r = np.where(np.isfinite(r), r, np.inf)
+            qs, rs, _ = newton(qs, i_s, base + frac * travel[retry], u[retry])
+        qs, rs, ts, ms, os_ = judge(qs, rs, design[retry])
+        better = ms & ~os_
+        idx = np.flatnonzero(retry)[better]  # (the arrays are fresh and contiguous: reshape(-1) is a view)
+        q.reshape(-1, 3)[idx], r.reshape(-1, 3)[idx], turned.reshape(-1, 3)[idx] = qs[better], rs[better], ts[better]
+        met.reshape(-1)[idx], over.reshape(-1)[idx], singular.reshape(-1)[idx] = True, False, False
     worst = np.argmax(np.abs(r), axis=-1)
     err = np.take_along_axis(r, worst[..., None], axis=-1)[..., 0]
-    met = np.all(np.abs(r) <= tolerance, axis=-1)
-    q = design + np.remainder(q - design + np.pi, 2 * np.pi) - np.pi  # the turn nearest the design pose
-    turned = np.abs(q - design)
-    over = met & (turned.max(axis=-1) > np.pi / 2)
     ok = met & ~over & ~bad_input
     reason = np.full(shape, "", dtype=object)
     names = ("the lower arm", "the upper arm", "the upright about the kingpin")
