@@ -92,8 +92,10 @@ def test_ranges_include_both_ends(text, expect):
 
 @pytest.mark.parametrize("args,message", [
     (["nowhere.toml", "--csv", "x.csv"], "cannot read"),
-    (["generic", "--csv", "x.csv"], "no tyre radius"),
+    (["generic", "--csv", "x.csv"], "no tyre radius; pass radius= (metres), or --radius (millimetres)"),
     (["hmmwv", "--rack", "10", "--csv", "x.csv"], "give --pitman"),
+    ([str(geo.resources.files("frontwheel") / "data" / "chrono" / "Sedan_DoubleWishbone.json"), "--csv", "x.csv"],
+     "the tyre radius is not in a Chrono suspension file"),
     (["sedan", "--pitman", "10", "--csv", "x.csv"], "give --rack"),
 ])
 def test_bad_input_is_a_clear_message_and_status_2(args, message, capsys, tmp_path, monkeypatch):

@@ -304,7 +304,8 @@ def from_chrono(path, radius, steering=None, name=None, source=None) -> DoubleWi
         raise GeometryError(f"{where}: expected a Chrono DoubleWishbone suspension file (Template 'DoubleWishbone'), "
                             f"got Template {d.get('Template')!r}")
     if radius is None:
-        raise GeometryError(f"{where}: the tyre radius is not in a Chrono suspension file; give radius= (metres)")
+        raise GeometryError(f"{where}: the tyre radius is not in a Chrono suspension file; give radius= (metres), "
+                            f"or --radius (millimetres) on the command line")
     pts = {name_: _point(_get(d, jpath, where), f"{where}: {' / '.join(jpath)} ({what})")
            for name_, (jpath, what) in POINTS.items()}
     free = d.get("Spring", {}).get("Free Length")
@@ -490,7 +491,8 @@ def example(name: str, radius=None) -> DoubleWishbone:
         raise GeometryError(f"no example {name!r}; the examples are {sorted(EXAMPLES)}")
     file, r, steering_file = EXAMPLES[name]
     if radius is None and r is None:
-        raise GeometryError(f"example {name!r}: the data set gives no tyre radius; pass radius= (metres)")
+        raise GeometryError(f"example {name!r}: the data set gives no tyre radius; pass radius= (metres), "
+                            f"or --radius (millimetres) on the command line")
     steering = None
     with resources.as_file(_data(file)) as p:
         if steering_file:
