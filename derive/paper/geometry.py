@@ -251,10 +251,11 @@ EQ22 = Printed(
         r"""$$\frac{x_p}{x_a} = \frac{y_p}{y_a} = \frac{z_p}{z_a} = \frac{l_p}{l_r} \quad (22)$$""",
     ),
     # the chained equality x_p/x_a = y_p/y_a = z_p/z_a = l_P/l_L, one relation per coordinate
+    # (its last member matched whatever its letters: leaving out a fix then shows as a parse failure)
     forms=(
-        ("relation_x", r"(\\frac\{x_p\}\{x_a\}) = .*? = .*? = (\\frac\{l_P\}\{l_L\})"),
-        ("relation_y", r"= (\\frac\{y_p\}\{y_a\}) = .*? = (\\frac\{l_P\}\{l_L\})"),
-        ("relation_z", r"= (\\frac\{z_p\}\{z_a\}) = (\\frac\{l_P\}\{l_L\})"),
+        ("relation_x", r"(\\frac\{x_p\}\{x_a\}) = .*? = .*? = (\\frac\{[^{}]*\}\{[^{}]*\}) \\quad"),
+        ("relation_y", r"= (\\frac\{y_p\}\{y_a\}) = .*? = (\\frac\{[^{}]*\}\{[^{}]*\}) \\quad"),
+        ("relation_z", r"= (\\frac\{z_p\}\{z_a\}) = (\\frac\{[^{}]*\}\{[^{}]*\}) \\quad"),
     ),
     fixes=(
         OcrFix(name="seat-distance-l_P", category="subscript", old="l_p", new="l_P", count=1,
