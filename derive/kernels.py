@@ -42,6 +42,9 @@ class KernelSpec:
     # Where the tests sample it, for kernels whose inputs are only meaningful together (the closure's
     # geometry, near a real corner): input component -> (lo, hi).  Others use the audit's domains.
     sample: dict = None
+    # For a kernel that solves a linear system J x = b: J (SymPy, in the kernel's inputs).  Its accuracy is
+    # bounded by J's condition number, not by a few ulp, and the tests measure it so.
+    solves: object = None
 
     @property
     def components(self) -> tuple[str, ...]:
@@ -151,7 +154,7 @@ def _closure_specs():
         yield KernelSpec(f"closure_step_{mode}", (2, 3, 6, 10),
                          f"Linkage closure, travel given as {what}: one Newton step of the three constraints.",
                          ins, closure.newton_step(mode), (3,), "rad", step_doc,
-                         _CLOSURE_NOTES, points=("c", "i"), sample=_CLOSURE_SAMPLE)
+                         _CLOSURE_NOTES, points=("c", "i"), sample=_CLOSURE_SAMPLE, solves=closure.jacobian(mode))
     ins = q + _CLOSURE_GEOMETRY + ("z_k", "u")
     yield KernelSpec("closure_jacobian", (2, 3, 6, 10),
                      "Linkage closure (travel as the wheel centre's height): Jacobian of the residuals.",

@@ -38,16 +38,14 @@ def _note(ax, text):
     ax.text(0.01, -0.16, text, transform=ax.transAxes, fontsize=7, va="top", color="0.3", wrap=True)
 
 
-def _save(fig, name):
-    path = OUT / name
+def _save(fig, out_dir, name):
+    path = Path(out_dir) / name
     fig.savefig(path, metadata=META)
     plt.close(fig)
     return path
 
 
 def draw(out_dir: Path = OUT) -> list[Path]:
-    global OUT
-    OUT = Path(out_dir)
     _style()
     g = geometry.example(GEOMETRY)
     where = (f"Chrono Sedan double wishbone (left wheel, rack steering), Δz_a = lower ball joint's "
@@ -64,7 +62,7 @@ def draw(out_dir: Path = OUT) -> list[Path]:
            title="Fig. 6 counterpart: steer angle against steering input")
     ax.legend()
     _note(ax, where)
-    paths.append(_save(fig, "fig06_steer_angle.png"))
+    paths.append(_save(fig, out_dir, "fig06_steer_angle.png"))
 
     fig, ax = plt.subplots()
     for k, dz in enumerate(DZ):
@@ -73,7 +71,7 @@ def draw(out_dir: Path = OUT) -> list[Path]:
            ylabel="camber σ [deg] (+ = top outward)", title="Fig. 7 counterpart: camber through the stroke")
     ax.legend()
     _note(ax, where)
-    paths.append(_save(fig, "fig07_camber.png"))
+    paths.append(_save(fig, out_dir, "fig07_camber.png"))
 
     fig, ax = plt.subplots()
     base = list(DZ).index(0.0)
@@ -84,7 +82,7 @@ def draw(out_dir: Path = OUT) -> list[Path]:
            title="Fig. 8 counterpart: increment of steering angle through the stroke")
     ax.legend()
     _note(ax, where)
-    paths.append(_save(fig, "fig08_steer_increment.png"))
+    paths.append(_save(fig, out_dir, "fig08_steer_increment.png"))
 
     # (8) and (9) on the design stroke, at roll and pitch
     a0, s0 = c.alpha[base], c.camber[base]
@@ -96,7 +94,7 @@ def draw(out_dir: Path = OUT) -> list[Path]:
            title="Fig. 9 counterpart: ground steer angle against steer at roll and pitch")
     ax.legend()
     _note(ax, where + "; ψ roll (+ rolls the body to the right), φ pitch (+ nose down)")
-    paths.append(_save(fig, "fig09_ground_steer.png"))
+    paths.append(_save(fig, out_dir, "fig09_ground_steer.png"))
 
     fig, ax = plt.subplots()
     psi = np.radians(np.linspace(-6, 6, 61))
@@ -108,7 +106,7 @@ def draw(out_dir: Path = OUT) -> list[Path]:
            title="Fig. 10 counterpart: ground camber against roll")
     ax.legend()
     _note(ax, where + "; pitch φ = 0")
-    paths.append(_save(fig, "fig10_ground_camber.png"))
+    paths.append(_save(fig, out_dir, "fig10_ground_camber.png"))
 
     dz = np.linspace(-0.07, 0.07, 57)
     cz = closure.solve(g, dz, 0.0, 1.0, travel_of="ball")
@@ -118,7 +116,7 @@ def draw(out_dir: Path = OUT) -> list[Path]:
     ax.set(xlabel="Δz_a [mm] (+ = up)", ylabel="[deg]", title="Fig. 12 counterpart: caster and kingpin inclination")
     ax.legend()
     _note(ax, where + "; straight ahead (rack 0)")
-    paths.append(_save(fig, "fig12_caster_kpi.png"))
+    paths.append(_save(fig, out_dir, "fig12_caster_kpi.png"))
 
     fig, ax = plt.subplots()
     for k, d in enumerate(DZ):
@@ -127,7 +125,7 @@ def draw(out_dir: Path = OUT) -> list[Path]:
            title="Fig. 13 counterpart: rotation about the kingpin against steer")
     ax.legend()
     _note(ax, where + "; α_K as (10) defines it (the spindle's turn about the kingpin)")
-    paths.append(_save(fig, "fig13_kingpin_rotation.png"))
+    paths.append(_save(fig, out_dir, "fig13_kingpin_rotation.png"))
     return paths
 
 

@@ -120,17 +120,14 @@ _JAC = {}
 
 def scale(spec, ref, args=None):
     """What an error is measured against: max(1, |value|) for a scalar, 1 for unit-bounded vectors
-    and matrices.  The closure's Newton step is a linear solve: its error is that of its inputs times
-    the condition number of the Jacobian (a solve cannot do better), so it is measured against
-    κ(J) max(1, |Δ|), κ from the SymPy Jacobian at each sample."""
-    if spec.name.startswith("closure_step_"):
-        from derive.model import closure
-
-        mode = spec.name.rsplit("_", 1)[1]
-        if mode not in _JAC:
-            _JAC[mode] = sympy.lambdify(spec.symbols, list(closure.jacobian(mode)), modules="numpy", cse=True)
+    and matrices.  A kernel that solves a linear system (``spec.solves``: the closure's Newton step)
+    has the error of its inputs times the condition number of the system (a solve cannot do
+    better), so it is measured against κ(J) max(1, |Δ|), κ from the SymPy J at each sample."""
+    if spec.solves is not None:
+        if spec.name not in _JAC:
+            _JAC[spec.name] = sympy.lambdify(spec.symbols, list(spec.solves), modules="numpy", cse=True)
         n = len(ref)
-        entries = [np.broadcast_to(np.asarray(e, dtype=float), (n,)) for e in _JAC[mode](*args)]
+        entries = [np.broadcast_to(np.asarray(e, dtype=float), (n,)) for e in _JAC[spec.name](*args)]
         jac = np.stack(entries, axis=-1).reshape(n, 3, 3)
         kappa = np.linalg.cond(jac)
         return (kappa * np.maximum(1.0, np.abs(ref).max(axis=-1)))[:, None]
@@ -157,7 +154,7 @@ def test_compiled_matches_numpy(spec):
     args = [np.where(np.arange(5000) % 2 == 0, a, -a) if n == "u" else a for a, n in zip(args, spec.components)]
     a = call(getattr(frontwheel, spec.name), spec, args)
     b = call(getattr(frontwheel.numpy, spec.name), spec, args)
-    if spec.name.startswith("closure_step_"):
+    if spec.solves is not None:
         assert np.all(np.abs(a - b) <= 2 * ULPS * EPS * scale(spec, b, args))
     else:
         np.testing.assert_allclose(a, b, rtol=0, atol=2 * ULPS * EPS * (np.abs(b).max() if spec.out_shape == () else 1))

@@ -25,19 +25,12 @@ from __future__ import annotations
 import sympy
 
 from derive.model import frames
+from derive.model.geometry import distance, point
 from derive.model.sides import reduce_side, u
 from derive.symbols import sym
 
 theta_oa, theta_bc, alpha_K = frames.theta_oa, frames.theta_bc, sym("alpha_K")
 UNKNOWNS = (theta_oa, theta_bc, alpha_K)
-
-
-def point(name):
-    return sympy.Matrix([sym(f"{c}_{name}") for c in "xyz"])
-
-
-def _norm(v):
-    return sympy.sqrt((v.T * v)[0])
 
 
 def ball_joints():
@@ -50,8 +43,7 @@ def ball_joints():
 def upright_frame(a, b):
     """Body -> upright frame: the kingpin frame (6) of the axis A -> B (λ, θ_K from its direction
     cosines, without inverse trigonometry), turned about z_K by the own-frame angle u α_K."""
-    d = b - a
-    k = d / _norm(d)
+    k = (b - a) / distance(a, b)
     rho = sympy.sqrt(k[1] ** 2 + k[2] ** 2)
     # k = (-sin θ_K, -sin λ cos θ_K, cos λ cos θ_K), the third row of (6)
     trig = {sympy.sin(frames.lam): -k[1] / rho, sympy.cos(frames.lam): k[2] / rho,
@@ -82,7 +74,7 @@ def residual(mode: str) -> sympy.Matrix:
         first = a[2] - sym("z_a")
     else:
         raise ValueError(f"mode must be 'wheel' or 'ball', not {mode!r}")
-    return sympy.Matrix([first, _norm(b - a) - sym("l_B"), _norm(h - point("i")) - sym("l_I")])
+    return sympy.Matrix([first, distance(a, b) - sym("l_B"), distance(point("i"), h) - sym("l_I")])
 
 
 def jacobian(mode: str) -> sympy.Matrix:
@@ -124,7 +116,3 @@ def joints() -> sympy.Matrix:
     a, b = ball_joints()
     h = upright_points()[2]
     return sympy.Matrix([list(a), list(b), list(h)])
-
-
-def side_reduced(m):
-    return m.applyfunc(lambda e: reduce_side(e))

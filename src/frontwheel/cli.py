@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import csv
 import math
+import re
 import sys
 
 import numpy as np
@@ -191,7 +192,7 @@ def _join_negative_values(argv):
     for token in it:
         if token in _RANGE_OPTIONS:
             value = next(it, None)
-            if value is not None and value[:1] == "-" and value[1:2].isdigit() or value is not None and value[:2] == "-.":
+            if value is not None and re.match(r"-\.?\d", value):
                 out.append(f"{token}={value}")
                 continue
             out.append(token)

@@ -148,11 +148,10 @@ def _own(v, u):
     return out
 
 
-def inner_joint(g: DoubleWishbone, steering, u):
+def inner_joint(g: DoubleWishbone, steering, u, d=None):
     """The inner tie-rod joint I of each state (paper xyz of the side) and its rate with respect to the
-    steering input."""
-    d = describe(g)
-    i0 = d.points["i"]
+    steering input (``d``: ``describe(g)``, if already at hand)."""
+    i0 = (describe(g) if d is None else d).points["i"]
     steering = np.asarray(steering, dtype=np.float64)
     u = np.asarray(u, dtype=np.float64)
     if isinstance(g.steering, PitmanSteering):
@@ -189,7 +188,7 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
         travel, steering = np.where(bad_input, 0.0, travel), np.where(bad_input, 0.0, steering)
     d = describe(g)
     geo = _geometry_args(d)
-    i, i_rate = inner_joint(g, steering, u)
+    i, i_rate = inner_joint(g, steering, u, d)
     if travel_of == "wheel":
         target, step_k, res_k = d.points["k"][2] + travel, fw.closure_step_wheel, fw.closure_residual_wheel
     else:
@@ -217,7 +216,7 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
         base = d.points["k"][2] if travel_of == "wheel" else d.points["a"][2]
         qs = design[retry]
         for frac in np.linspace(0.0, 1.0, CONTINUATION_STEPS + 1)[1:]:
-            i_s, _ = inner_joint(g, frac * steering[retry], u[retry])
+            i_s, _ = inner_joint(g, frac * steering[retry], u[retry], d)
             qs, rs, _ = newton(qs, i_s, base + frac * travel[retry], u[retry])
         qs, rs, ts, ms, os_ = judge(qs, rs, design[retry])
         better = ms & ~os_
@@ -289,7 +288,7 @@ def _first_guess(g, d, travel, steering, u, travel_of):
         if not np.any(sel):
             continue
         base = np.array([d.theta_oa, d.theta_bc, side * d.alpha_K])
-        i, i_rate = inner_joint(g, 0.0, np.array(side))
+        i, i_rate = inner_joint(g, 0.0, np.array(side), d)
         out = _outputs(g, d, base, i, np.array(d.points["k"][2]), np.array(side), np.array(0.0), np.array(0.0))
         r = _rates(d, base, i, i_rate, np.array(side), out)
         dq_t, dq_s = r["dq_dtravel"], r["dq_dsteering"]
