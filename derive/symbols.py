@@ -112,7 +112,7 @@ Known OCR damage (details in the rows' notes)
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import sympy
@@ -130,6 +130,10 @@ class PaperSymbol:
     ocr_spellings: tuple[str, ...] = ()
     real: bool = True
     note: str = ""
+    # Where the quantity lives on a real car: the one range in which the audit, the tests and the
+    # benchmark sample it (``DOMAINS`` below; a derivation or kernel widens or narrows it only where it
+    # says so and why).  None: not sampled as an input.
+    domain: tuple[float, float] | None = None
 
 
 _PARITIES = ("even", "odd", "sign", "unknown")
@@ -469,6 +473,13 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "Rotation angle about y_K (negative for the left, positive for the right wheel system) "
         "that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4.",
         "rad", "even", "2", (5, 6, 11, 43, 47, 48, 49, 51, 52, 53, 54),
+    ),
+    PaperSymbol(
+        "m_rR", r"(m_r)(m_R)^{-1}",
+        "3x3 transformation matrix (m_r)(m_R)^{-1} from the road frame x_R y_R z_R to the wheel frame "
+        "x_r y_r z_r (7).",
+        "1", "even", "2", (7,),
+        note="The product of (4) and the inverse (= transpose) of (1); a matrix, like m_R.",
     ),
     PaperSymbol(
         "m_K", "m_K",
@@ -1638,6 +1649,69 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
 )
 
 
+# The physical domain of every quantity that is sampled as an input, SI units and radians: a passenger
+# car's or light truck's front corner, in its own side's xyz frame (origin O, x forward, y outward,
+# z up).  One range per quantity; a derivation (derive/equations.py) or a kernel (derive/kernels.py)
+# states where it samples wider or narrower, and why.
+DOMAINS: dict[str, tuple[float, float]] = {
+    # body and wheel angles: steer to ±40°, camber ±11°, roll ±9°, pitch ±6°
+    "alpha": (-0.7, 0.7), "sigma": (-0.2, 0.2), "psi": (-0.15, 0.15), "phi": (-0.1, 0.1),
+    # kingpin: inclination and θ_K to ±17°, caster to ±17°; the spindle at 60-89° to the kingpin
+    "lam": (-0.3, 0.3), "theta_K": (-0.3, 0.3), "gamma": (-0.3, 0.3), "eps": (1.05, 1.55),
+    "alpha_K": (-0.8, 0.8),
+    # arms: axes within ±17°, arms 0.3-0.6 m, their tips within 0.1 m of their x y' planes
+    "theta_L": (-0.3, 0.3), "phi_L": (-0.3, 0.3), "theta_oa": (-0.3, 0.3), "l_L": (0.3, 0.6),
+    "theta_U": (-0.3, 0.3), "phi_U": (-0.3, 0.3), "theta_bc": (-0.3, 0.3), "l_U": (0.3, 0.5),
+    # vehicle motion: speed 5-40 m/s, body slip ±9°, yaw rate to ±0.6 rad/s; the centre of gravity
+    # 0.8-2 m behind and 0.3-0.9 m inboard of O
+    "V": (5.0, 40.0), "beta": (-0.15, 0.15), "yaw_rate": (-0.6, 0.6), "a": (0.8, 2.0), "c": (0.3, 0.9),
+    "V_F": (5.0, 40.0), "beta_F": (-0.2, 0.2), "theta_W": (-0.3, 0.3), "alpha_R": (-0.7, 0.7),
+    "r_e": (0.25, 0.45), "r": (0.25, 0.47),
+    # the tyre contact centre E' (or E) in xyz
+    "x_e_p": (-0.2, 0.2), "y_e_p": (0.05, 0.35), "x_e": (-0.2, 0.2), "y_e": (0.05, 0.35),
+    # points: ball joints A, B, upper pivot C, tie-rod ends H, I, spring ends P, Q
+    "x_a": (-0.1, 0.1), "y_a": (0.25, 0.45), "z_a": (-0.1, 0.1),
+    "x_b": (-0.1, 0.1), "y_b": (0.3, 0.5), "z_b": (0.2, 0.4),
+    "x_c": (-0.05, 0.05), "y_c": (0.05, 0.15), "z_c": (0.25, 0.35),
+    "x_h": (-0.2, -0.05), "y_h": (0.25, 0.4), "z_h": (-0.05, 0.15),
+    "x_i": (-0.25, -0.1), "y_i": (-0.1, 0.1), "z_i": (-0.05, 0.15),
+    "x_p": (-0.05, 0.05), "y_p": (0.1, 0.25), "z_p": (-0.05, 0.05),
+    "x_q": (-0.05, 0.05), "y_q": (0.0, 0.15), "z_q": (0.25, 0.45),
+    # lengths: the spring seat 0.1-0.3 m along the arm, the spring 0.2-0.5 m (free 0.25-0.6 m)
+    "l_P": (0.1, 0.3), "l_s": (0.2, 0.5), "l_s0": (0.25, 0.6), "l_I": (0.3, 0.45),
+    # the upright and the knuckle arm (the closure): kingpin 0.3-0.55 m, spindle and arm lengths
+    "l_B": (0.3, 0.55), "l_J": (0.1, 0.25), "l_K": (0.06, 0.25), "d_JK": (-0.02, 0.02),
+    "l_G": (0.1, 0.25), "l_GH": (0.1, 0.2), "phi_kh": (1.2, 1.6),
+    # the travel targets of the closure: wheel centre and ball joint heights
+    "z_k": (-0.15, 0.15),
+}
+
+
+@dataclass(frozen=True)
+class Point:
+    """A point of the paper given by its xyz coordinates: as a kernel argument a (..., 3) array.
+    A model function's parameter annotated ``Point`` receives the column (x_n, y_n, z_n)."""
+
+    name: str
+    meaning: str
+
+    @property
+    def components(self) -> tuple[str, str, str]:
+        return tuple(f"{c}_{self.name}" for c in "xyz")
+
+
+# The points that kernels take or give.  (A point's name may also be a scalar of the table: a of (12)
+# is a length, a of spring_seat the point A; a parameter's annotation says which.)
+POINTS: dict[str, Point] = {p.name: p for p in (
+    Point("a", "lower ball joint A (outer end of the lower arm)"),
+    Point("c", "upper arm's pivot C, the foot of B on the upper arm's axis"),
+    Point("h", "tie-rod end H on the knuckle arm"),
+    Point("i", "inner tie-rod end I (on the steering linkage)"),
+    Point("p", "spring seat P on the lower arm (lower end of the shock absorber)"),
+    Point("q", "upper end Q of the shock absorber, fixed in the body"),
+)}
+
+
 def _index(symbols: tuple[PaperSymbol, ...]) -> dict[str, PaperSymbol]:
     by_name: dict[str, PaperSymbol] = {}
     latex_seen: dict[str, str] = {}
@@ -1659,6 +1733,17 @@ def _index(symbols: tuple[PaperSymbol, ...]) -> dict[str, PaperSymbol]:
     return by_name
 
 
+def _with_domains(symbols):
+    unknown = sorted(set(DOMAINS) - {s.name for s in symbols})
+    if unknown:
+        raise ValueError(f"DOMAINS names quantities that are not in the table: {unknown}")
+    for name, (lo, hi) in DOMAINS.items():
+        if not lo < hi:
+            raise ValueError(f"{name}: empty domain ({lo}, {hi})")
+    return tuple(replace(s, domain=DOMAINS.get(s.name)) for s in symbols)
+
+
+SYMBOLS = _with_domains(SYMBOLS)
 BY_NAME: dict[str, PaperSymbol] = _index(SYMBOLS)
 
 
