@@ -36,8 +36,6 @@ REPEATS = 7
 ERROR_SAMPLES = 2000
 BY_NAME = {s.name: s for s in SPECS}
 
-# Physical ranges of the inputs (radians): steer to ±40°, camber ±11°, roll ±9°, pitch ±6°.
-RANGES = {"alpha": 0.7, "sigma": 0.2, "psi": 0.15, "phi": 0.1}
 
 
 @dataclass
@@ -72,8 +70,9 @@ def copy_bandwidth():
 
 
 def sample(spec, n, rng):
-    return [rng.choice([-1.0, 1.0], n) if name == "u" else rng.uniform(-RANGES.get(name, 0.7), RANGES.get(name, 0.7), n)
-            for name in spec.inputs]
+    """n samples of each input over its physical domain (the symbol table's, as the audit and the
+    tests use it: steer ±40°, camber ±11°, roll ±9°, pitch ±6°), both sides at random."""
+    return [rng.choice([-1.0, 1.0], n) if name == "u" else rng.uniform(*spec.domain(name), n) for name in spec.inputs]
 
 
 def reference(spec, args, count):

@@ -1190,6 +1190,22 @@ FW_CLONES void fw_contact_speed(size_t n, const double *restrict V, const double
     }
 }
 
+/* front_slip_angle: eq. 15. */
+FW_CLONES void fw_front_slip_angle(size_t n, const double *restrict alpha_R, const double *restrict theta_W, double *restrict out)
+{
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double alpha_R_ = (double)alpha_R[i0 + j];
+            const double theta_W_ = (double)theta_W[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(alpha_R_ - theta_W_);
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
 /* lower_arm_angle: eq. 16. */
 FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict z_a, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, double *restrict out)
 {
@@ -1282,22 +1298,6 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
                 const double l_U_ = (double)l_U[i0 + j];
                 ob[0 * FW_BLOCK + j] = (fw_out_t)(asin((-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_));
             }
-        }
-        for (size_t j = 0; j < m; ++j)
-            out[i0 + j] = (double)ob[j];
-    }
-}
-
-/* front_slip_angle: eq. 15. */
-FW_CLONES void fw_front_slip_angle(size_t n, const double *restrict alpha_R, const double *restrict theta_W, double *restrict out)
-{
-    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
-        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        fw_out_t ob[1 * FW_BLOCK];
-        for (size_t j = 0; j < m; ++j) {
-            const double alpha_R_ = (double)alpha_R[i0 + j];
-            const double theta_W_ = (double)theta_W[i0 + j];
-            ob[0 * FW_BLOCK + j] = (fw_out_t)(alpha_R_ - theta_W_);
         }
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];

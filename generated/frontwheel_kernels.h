@@ -22,7 +22,7 @@ extern "C" {
  *   psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
  *   phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
  *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
- *   out: (...,3,3) matrix mapping body coordinates (x, y, z) to the frame's coordinates x_R y_R z_R (9 per sample) [1]
+ *   out: (...,3,3) 3x3 transformation matrix (m_R) from xyz to the road frame x_R y_R z_R (1). (9 per sample) [1]
  */
 void fw_road_frame(size_t n, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out);
 
@@ -30,7 +30,7 @@ void fw_road_frame(size_t n, const double *restrict psi, const double *restrict 
  *   theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
  *   phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
  *   theta_oa: Third Euler angle of the lower-arm frame: the angle between the lower arm OA and the x_L y'_L plane, a rotation about x_L (negative for the left, positive for the right wheel system) (2); computed by (16). [rad]
- *   out: (...,3,3) matrix mapping body coordinates (x, y, z) to the frame's coordinates x_L y_L z_L (9 per sample) [1]
+ *   out: (...,3,3) 3x3 transformation matrix (m_L) from xyz to the lower-arm frame (2). (9 per sample) [1]
  */
 void fw_lower_arm_frame(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, double *restrict out);
 
@@ -38,7 +38,7 @@ void fw_lower_arm_frame(size_t n, const double *restrict theta_L, const double *
  *   theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
  *   phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
  *   theta_bc: Angle between the upper arm BC and the x_U y'_U plane (analogue of θ_oa): third Euler angle of the upper-arm frame (3); computed by (17). [rad]
- *   out: (...,3,3) matrix mapping body coordinates (x, y, z) to the frame's coordinates x_U y_U z_U (9 per sample) [1]
+ *   out: (...,3,3) 3x3 transformation matrix (m_U) from xyz to the upper-arm frame (3). (9 per sample) [1]
  */
 void fw_upper_arm_frame(size_t n, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, double *restrict out);
 
@@ -46,21 +46,21 @@ void fw_upper_arm_frame(size_t n, const double *restrict theta_U, const double *
  *   alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
  *   sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
  *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
- *   out: (...,3,3) matrix mapping body coordinates (x, y, z) to the frame's coordinates x_r y_r z_r (9 per sample) [1]
+ *   out: (...,3,3) 3x3 transformation matrix (m_r) from xyz to the wheel frame (4); (m_r)(m_R)^{-1} transforms road to wheel frame (7). (9 per sample) [1]
  */
 void fw_wheel_frame(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out);
 
 /* kingpin_theta_K: eq. 5.  Kingpin angle θ_K about y_K from caster γ and inclination λ: tan θ_K = tan γ cos λ.
  *   gamma: Caster angle (キャスタ角) of the king-pin; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
  *   lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]
- *   out: θ_K in radians, atan2(sin γ cos λ, cos γ) (the two-argument form of (5), |γ| < 90°) (1 per sample) [rad]
+ *   out: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4; atan2(sin γ cos λ, cos γ), the two-argument form of (5) (|γ| < 90°) (1 per sample) [rad]
  */
 void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const double *restrict lam, double *restrict out);
 
 /* kingpin_frame: eq. 6.  Body -> kingpin frame (m_K): λ about x, then θ_K about y_K.
  *   lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]
  *   theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
- *   out: (...,3,3) matrix mapping body coordinates (x, y, z) to the frame's coordinates x_K y_K z_K (9 per sample) [1]
+ *   out: (...,3,3) 3x3 transformation matrix (m_K) from xyz to the king-pin frame (6). (9 per sample) [1]
  */
 void fw_kingpin_frame(size_t n, const double *restrict lam, const double *restrict theta_K, double *restrict out);
 
@@ -70,7 +70,7 @@ void fw_kingpin_frame(size_t n, const double *restrict lam, const double *restri
  *   psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
  *   phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
  *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
- *   out: (...,3,3) matrix mapping road coordinates (x_R, y_R, z_R) to wheel coordinates (x_r, y_r, z_r) (9 per sample) [1]
+ *   out: (...,3,3) 3x3 transformation matrix (m_r)(m_R)^{-1} from the road frame x_R y_R z_R to the wheel frame x_r y_r z_r (7). (9 per sample) [1]
  */
 void fw_wheel_from_road(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out);
 
@@ -80,7 +80,7 @@ void fw_wheel_from_road(size_t n, const double *restrict alpha, const double *re
  *   psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
  *   phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
  *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
- *   out: α_R in radians, the heading of the wheel plane's trace on the road plane from x_R, left positive (like α) (1 per sample) [rad]
+ *   out: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8); left positive on both wheels, like α (1 per sample) [rad]
  */
 void fw_ground_steer_angle(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out);
 
@@ -90,7 +90,7 @@ void fw_ground_steer_angle(size_t n, const double *restrict alpha, const double 
  *   psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
  *   phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
  *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
- *   out: σ_R in radians, against the road plane (σ is against the body); top outward positive on both wheels (1 per sample) [rad]
+ *   out: Ground camber angle (対地キャンバ角): its sine is the projection on z_R of a unit length on the wheel spindle (9); against the road plane (σ is against the body); top outward positive (1 per sample) [rad]
  */
 void fw_ground_camber(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out);
 
@@ -98,7 +98,7 @@ void fw_ground_camber(size_t n, const double *restrict alpha, const double *rest
  *   eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
  *   alpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]
  *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
- *   out: (...,3) direction cosines (λ, μ, ν) of the spindle in x_K y_K z_K (3 per sample) [1]
+ *   out: (...,3) x_K direction cosine of the wheel spindle, positive direction JK (10), Fig. 11.; y_K direction cosine of the wheel spindle JK (10).; z_K direction cosine of the wheel spindle JK (10). (3 per sample) [1]
  */
 void fw_spindle_direction_kingpin(size_t n, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out);
 
@@ -108,7 +108,7 @@ void fw_spindle_direction_kingpin(size_t n, const double *restrict eps, const do
  *   theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
  *   eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
  *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
- *   out: α_K in radians, left positive like α; NaN where no rotation about the kingpin reaches α (1 per sample) [rad]
+ *   out: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13; left positive like α; NaN where no rotation about the kingpin reaches α (1 per sample) [rad]
  */
 void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha, const double *restrict lam, const double *restrict theta_K, const double *restrict eps, const double *restrict u, double *restrict out);
 
@@ -123,7 +123,7 @@ void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha, const dou
  *   psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
  *   phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
  *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
- *   out: θ_W in radians (exact: with the second-order yaw term (12) drops) (1 per sample) [rad]
+ *   out: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14; exact: with the second-order yaw term (12) drops (1 per sample) [rad]
  */
 void fw_contact_travel_angle(size_t n, const double *restrict V, const double *restrict beta, const double *restrict yaw_rate, const double *restrict a, const double *restrict c, const double *restrict x_e, const double *restrict y_e, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out);
 
@@ -131,7 +131,7 @@ void fw_contact_travel_angle(size_t n, const double *restrict V, const double *r
  *   V_F: Speed at the tyre contact centre (13), given by (14). [m/s]
  *   beta_F: Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]
  *   r_e: Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29). [m]
- *   out: ω in rad/s; the printed (13), ω r_e cos β_F = V_F, is an erratum (see the audit) (1 per sample) [rad/s]
+ *   out: Wheel rotation angular velocity (車輪回転角速度) (13); the printed (13), ω r_e cos β_F = V_F, is an erratum (see the audit) (1 per sample) [rad/s]
  */
 void fw_wheel_spin_rate(size_t n, const double *restrict V_F, const double *restrict beta_F, const double *restrict r_e, double *restrict out);
 
@@ -144,9 +144,16 @@ void fw_wheel_spin_rate(size_t n, const double *restrict V_F, const double *rest
  *   phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
  *   theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
  *   u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
- *   out: V_F in m/s (1 per sample) [m/s]
+ *   out: Speed at the tyre contact centre (13), given by (14). (1 per sample) [m/s]
  */
 void fw_contact_speed(size_t n, const double *restrict V, const double *restrict beta, const double *restrict yaw_rate, const double *restrict c, const double *restrict y_e, const double *restrict phi, const double *restrict theta_W, const double *restrict u, double *restrict out);
+
+/* front_slip_angle: eq. 15.  Front-wheel slip angle β_F = α_R - θ_W.
+ *   alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+ *   theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+ *   out: Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. (1 per sample) [rad]
+ */
+void fw_front_slip_angle(size_t n, const double *restrict alpha_R, const double *restrict theta_W, double *restrict out);
 
 /* lower_arm_angle: eq. 16.  Lower arm's angle θ_oa to the x_L y'_L plane, from its ball joint A.
  *   x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]
@@ -155,7 +162,7 @@ void fw_contact_speed(size_t n, const double *restrict V, const double *restrict
  *   theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
  *   phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
  *   l_L: Length of the lower arm OA (16). [m]
- *   out: θ_oa in radians (the third angle of (2)); NaN where |A's offset| exceeds l_L (1 per sample) [rad]
+ *   out: Third Euler angle of the lower-arm frame: the angle between the lower arm OA and the x_L y'_L plane, a rotation about x_L (negative for the left, positive for the right wheel system) (2); computed by (16); NaN where A's offset from the x_L y'_L plane exceeds l_L (1 per sample) [rad]
  */
 void fw_lower_arm_angle(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict z_a, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, double *restrict out);
 
@@ -169,42 +176,35 @@ void fw_lower_arm_angle(size_t n, const double *restrict x_a, const double *rest
  *   theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
  *   phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
  *   l_U: Length of the upper arm BC (17), (62). [m]
- *   out: θ_bc in radians (the third angle of (3)); NaN where the offset exceeds l_U (1 per sample) [rad]
+ *   out: Angle between the upper arm BC and the x_U y'_U plane (analogue of θ_oa): third Euler angle of the upper-arm frame (3); computed by (17); NaN where B's offset from the x_U y'_U plane exceeds l_U (1 per sample) [rad]
  */
 void fw_upper_arm_angle(size_t n, const double *restrict x_b, const double *restrict y_b, const double *restrict z_b, const double *restrict x_c, const double *restrict y_c, const double *restrict z_c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, double *restrict out);
-
-/* front_slip_angle: eq. 15.  Front-wheel slip angle β_F = α_R - θ_W.
- *   alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
- *   theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
- *   out: β_F in radians: heading on the road minus the contact centre's direction of travel (1 per sample) [rad]
- */
-void fw_front_slip_angle(size_t n, const double *restrict alpha_R, const double *restrict theta_W, double *restrict out);
 
 /* tie_rod_direction: eq. 18.  Direction cosines (λ_I, μ_I, ν_I) of the tie rod, positive from H to I.
  *   h: (..., 3) tie-rod end H on the knuckle arm, (x_h, y_h, z_h) in the xyz frame of its side [m]
  *   i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
- *   out: (...,3) unit vector (I - H) / |I - H| in xyz; NaN where H and I coincide (3 per sample) [1]
+ *   out: (...,3) x direction cosine of the tie rod, positive direction HI (18).; y direction cosine of the tie rod HI (18).; z direction cosine of the tie rod HI (18); NaN where H and I coincide (3 per sample) [1]
  */
 void fw_tie_rod_direction(size_t n, const double *restrict h, const double *restrict i, double *restrict out);
 
 /* spring_direction: eq. 19.  Direction cosines (λ_S, μ_S, ν_S) of the shock absorber, positive from P to Q.
  *   p: (..., 3) spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side [m]
  *   q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
- *   out: (...,3) unit vector (Q - P) / |Q - P| in xyz; NaN where P and Q coincide (3 per sample) [1]
+ *   out: (...,3) x direction cosine of the shock absorber / suspension spring PQ, positive direction PQ (19).; y direction cosine of the shock absorber PQ (19).; z direction cosine of the shock absorber PQ (19); NaN where P and Q coincide (3 per sample) [1]
  */
 void fw_spring_direction(size_t n, const double *restrict p, const double *restrict q, double *restrict out);
 
 /* spring_length: eq. 20.  Length l_S of the shock absorber (suspension spring) PQ.
  *   p: (..., 3) spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side [m]
  *   q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
- *   out: l_S = |Q - P| in metres (1 per sample) [m]
+ *   out: Length of the shock absorber PQ (suspension spring length, 懸架ばね長) (19), (20). (1 per sample) [m]
  */
 void fw_spring_length(size_t n, const double *restrict p, const double *restrict q, double *restrict out);
 
 /* spring_deflection: eq. 21.  Deflection δ = l_S(0) - l_S of the suspension spring, compression positive.
  *   l_s0: Free (natural) length of the suspension spring (自然長 l_{s(0)}) (21). [m]
  *   l_s: Length of the shock absorber PQ (suspension spring length, 懸架ばね長) (19), (20). [m]
- *   out: δ in metres, positive when compressed (1 per sample) [m]
+ *   out: Deflection of the suspension spring, δ = l_{S(0)} - l_S, positive in compression (21); positive when compressed (1 per sample) [m]
  */
 void fw_spring_deflection(size_t n, const double *restrict l_s0, const double *restrict l_s, double *restrict out);
 
@@ -212,7 +212,7 @@ void fw_spring_deflection(size_t n, const double *restrict l_s0, const double *r
  *   a: (..., 3) lower ball joint A (outer end of the lower arm), (x_a, y_a, z_a) in the xyz frame of its side [m]
  *   l_P: Length OP from the lower-arm pivot O to the spring seat P; x_p/x_a = l_P/l_L (22). [m]
  *   l_L: Length of the lower arm OA (16). [m]
- *   out: (...,3) coordinates of P in xyz (O is the origin; l_L = |OA|, the lower arm's length) (3 per sample) [m]
+ *   out: (...,3) the spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in xyz; O is the origin; l_L = |OA|, the lower arm's length (3 per sample) [m]
  */
 void fw_spring_seat(size_t n, const double *restrict a, const double *restrict l_P, const double *restrict l_L, double *restrict out);
 

@@ -4,7 +4,7 @@ import math
 import pytest
 import sympy
 
-from derive.checks import cross_checks, mirror, odd_symbols
+from derive.checks import mirror, odd_symbols, registered, run_check
 from derive.compare import passed
 from derive.equations import derivations
 from derive.model import frames
@@ -80,20 +80,66 @@ def test_mirror_rule_detects_a_wrong_parity(monkeypatch):
     m = frames.road_frame()
     d = (checks.mirror(m) - m).applyfunc(lambda e: sympy.expand(reduce_side(e)))
     assert d != sympy.zeros(3, 3)
-    ev = checks.frame_checks(1, m)
+    from derive.checks.frames import frame_checks
+
+    ev = frame_checks(1, m)
     assert any(e["result"] == "fail" and "mirror" in e["check"] for e in ev)
 
 
-def test_all_cross_checks_pass():
+@pytest.fixture(scope="module")
+def printed_forms():
     from derive.audit import canonical_names
     from derive.paper import all_records
     from derive.paper.latex import parse
 
-    printed = {r.number: {k: parse(v, canonical_names()) for k, v in r.form_latex().items()} for r in all_records()}
-    out = cross_checks(derivations(), printed)
-    for n, ev in out.items():
-        assert ev, f"({n}) has no cross-check"
-        assert passed(ev), [e for e in ev if e["result"] != "pass"]
+    return {r.number: {k: parse(v, canonical_names()) for k, v in r.form_latex().items()} for r in all_records()}
+
+
+@pytest.mark.parametrize("check", registered(), ids=lambda c: c.name)
+def test_cross_check_passes(check, printed_forms):
+    """Each registered cross-check, on its own (a failure names it and gives the counterexample)."""
+    derived = derivations()
+    targets = [d for d in derived.values() if check.applies(d)]
+    assert targets, f"{check.name} applies to no equation"
+    for d in targets:
+        ev = run_check(check, d, derived, printed_forms)
+        assert passed(ev), [(e["check"], e["u"], e.get("counterexample")) for e in ev if e["result"] != "pass"]
+        assert all(e["cross_check"] == check.name for e in ev)
+
+
+def test_every_equation_has_a_cross_check():
+    derived = derivations()
+    for n, d in derived.items():
+        assert any(c.applies(d) for c in registered()), f"({n}) has no cross-check"
+
+
+def test_a_failing_cross_check_names_itself_with_a_counterexample(printed_forms):
+    """A check registered to (4) that claims a false property fails with its own name."""
+    import derive.checks as checks
+    from derive.compare import compare
+
+    def camber_is_zero(d, derived, printed):
+        return compare("(4) σ does not enter (4)", d.forms["expanded"], frames.wheel_frame(sigma=0),
+                       d.forms["expanded"].free_symbols - {u}, seed=4)
+
+    check = checks.CrossCheck("camber_is_zero", (4,), None, camber_is_zero)
+    ev = run_check(check, derivations()[4], derivations(), printed_forms)
+    bad = [e for e in ev if e["result"] == "fail"]
+    assert bad and all(e["cross_check"] == "camber_is_zero" and "counterexample" in e for e in bad)
+
+
+def test_cross_check_registration_is_refused_twice_or_without_target():
+    import derive.checks as checks
+
+    registered()
+
+    def frame_is_a_rotation_obeying_the_mirror_rule(d, derived, printed):
+        return []
+
+    with pytest.raises(ValueError, match="two cross-checks"):
+        checks.cross_check(4)(frame_is_a_rotation_obeying_the_mirror_rule)
+    with pytest.raises(ValueError, match="numbers or when"):
+        checks.cross_check()
 
 
 def test_theta_K_numbers():

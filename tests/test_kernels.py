@@ -18,33 +18,12 @@ BACKENDS = {"compiled": frontwheel, "numpy": frontwheel.numpy}
 ALL_BACKENDS = dict(BACKENDS, fast=frontwheel.fast)
 SPEC_IDS = [s.name for s in SPECS]
 
-# Physical sampling range per input: angles well inside ±90°; u is set per side.  The ground angles
-# (8), (9) are atan2 of a spindle's components: ill-conditioned as the spindle nears the road normal,
-# so they are held to a few ulp where the wheel is a wheel (camber, roll and pitch within ±30°).
-RANGE = {"gamma": 1.2, "lam": 1.2}
-# Kernels whose angles only make sense in the audit's physical domain (α_K has no solution for most
-# other geometries: NaN, tested separately), and the closure's, whose inputs describe one corner together.
-PHYSICAL_ONLY = {"kingpin_rotation_angle", "lower_arm_angle", "upper_arm_angle"} | {s.name for s in SPECS if s.sample}
-KERNEL_RANGE = {"ground_steer_angle": {"sigma": 0.5, "psi": 0.5, "phi": 0.5},
-                "ground_camber": {"sigma": 0.5, "psi": 0.5, "phi": 0.5},
-                "contact_travel_angle": {"beta": 0.3, "psi": 0.5, "phi": 0.5},
-                "contact_speed": {"beta": 0.3, "phi": 0.5, "theta_W": 0.5}}
-
-
-def physical_domains(spec):
-    """Where the audit samples the kernel's equation (speeds, lengths: their physical ranges)."""
-    from derive.compare import Domain
-    from derive.equations import derivations
-
-    if spec.sample:  # kernels whose inputs only make sense together (the closure's geometry)
-        return {name: Domain(lo, hi) for name, (lo, hi) in spec.sample.items()}
-    doms = {}
-    for n in spec.equations:
-        doms.update({sym.name: d for sym, d in derivations()[n].domains.items()})
-    for kernel_name, model_name in (("x_e", "x_e_p"), ("y_e", "y_e_p")):
-        if model_name in doms:
-            doms.setdefault(kernel_name, doms[model_name])
-    return doms
+# Where each input is sampled: its physical domain (derive.symbols.DOMAINS), or as the kernel's spec
+# widens it (``KernelSpec.test_range``: a kernel valid at any angle is sampled over ±1.5 rad).  Kernels
+# with no stated widening are meaningful only in their physical domain (α_K has no solution for most
+# other geometries: NaN, tested separately; the closure's inputs describe one corner together).
+def physical_only(spec):
+    return not (spec.any_angle or spec.widen)
 
 
 def call(f, spec, args, **kw):
@@ -52,25 +31,21 @@ def call(f, spec, args, **kw):
     return f(*spec.pack(args), **kw)
 
 
-def inputs(spec, side, n=N_POINTS, seed=0, limit=1.5):
-    """One array per component (``spec.components``; ``call`` packs the points): angles (rad) over
-    ±limit unless the kernel narrows them; other quantities in their physical range."""
+def inputs(spec, side, n=N_POINTS, seed=0, angles=None):
+    """One array per component (``spec.components``; ``call`` packs the points), each over its
+    test range; ``angles`` replaces the range of every angle of a kernel valid at any angle."""
     from derive.symbols import BY_NAME
 
     rng = np.random.default_rng([seed, side + 2, len(spec.name)])
-    doms = physical_domains(spec)
     vals = []
     for name in spec.components:
         if name == "u":
             vals.append(np.full(n, float(side)))
-        elif name in KERNEL_RANGE.get(spec.name, {}):
-            lim = KERNEL_RANGE[spec.name][name]
-            vals.append(rng.uniform(-lim, lim, n))
-        elif name in doms and (BY_NAME[name].unit != "rad" or spec.name in PHYSICAL_ONLY):
-            vals.append(rng.uniform(doms[name].lo, doms[name].hi, n))
-        else:
-            lim = RANGE.get(name, limit)
-            vals.append(rng.uniform(-lim, lim, n))
+            continue
+        lo, hi = spec.test_range(name)
+        if angles and spec.any_angle and BY_NAME[name].unit == "rad" and not (spec.widen and name in spec.widen):
+            lo, hi = angles
+        vals.append(rng.uniform(lo, hi, n))
     return vals
 
 
@@ -83,18 +58,15 @@ def _real(x):
     return float("nan") if isinstance(x, mpmath.mpc) and x.imag != 0 else float(mpmath.re(x))
 
 
-def typical(spec, k=None, value=None):
-    """Two samples of inputs where the kernel is defined (the audit's domain where it has one)."""
-    doms = physical_domains(spec)
+def typical(spec):
+    """Two samples of inputs inside the kernel's physical domain."""
     args = []
     for name in spec.components:
         if name == "u":
             args.append(np.array([1.0, 1.0]))
-        elif name in doms:
-            d = doms[name]
-            args.append(np.array([d.lo + 0.3 * (d.hi - d.lo), d.lo + 0.6 * (d.hi - d.lo)]))
         else:
-            args.append(np.array([0.1, 0.2]))
+            lo, hi = spec.domain(name)
+            args.append(np.array([lo + 0.3 * (hi - lo), lo + 0.6 * (hi - lo)]))
     return args
 
 
@@ -150,7 +122,7 @@ def test_against_30_digit_reference(spec, side, backend):
 
 @pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
 def test_compiled_matches_numpy(spec):
-    args = inputs(spec, 1, n=5000, seed=1, limit=3.0)
+    args = inputs(spec, 1, n=5000, seed=1, angles=(-3.0, 3.0))
     args = [np.where(np.arange(5000) % 2 == 0, a, -a) if n == "u" else a for a, n in zip(args, spec.components)]
     a = call(getattr(frontwheel, spec.name), spec, args)
     b = call(getattr(frontwheel.numpy, spec.name), spec, args)
@@ -166,8 +138,10 @@ def _has_angle(spec):
     return any(BY_NAME[n].unit == "rad" for n in spec.components)
 
 
-@pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K" and s.name not in PHYSICAL_ONLY
-                                  and _has_angle(s)], ids=lambda s: s.name)
+ANY_ANGLE_SPECS = [s for s in SPECS if s.any_angle and _has_angle(s)]
+
+
+@pytest.mark.parametrize("spec", ANY_ANGLE_SPECS, ids=lambda s: s.name)
 def test_large_arguments_through_the_reduction_within_a_few_ulp(spec):
     """Angles from 0.78 to 1e5 rad go through the Cody-Waite reduction; beyond, libm."""
     from derive.symbols import BY_NAME
@@ -349,7 +323,7 @@ def test_kernels_are_ufuncs_with_docs():
 
 
 def fast_inputs(spec, side, lo, hi, seed):
-    if spec.name in PHYSICAL_ONLY:  # only its own domain makes sense
+    if physical_only(spec):  # only its own domain makes sense
         return inputs(spec, side, seed=seed)
     rng = np.random.default_rng([seed, side + 2])
     return [np.full(N_POINTS, float(side)) if n == "u" else rng.choice([-1, 1], N_POINTS) * rng.uniform(lo, hi, N_POINTS)
@@ -359,7 +333,7 @@ def fast_inputs(spec, side, lo, hi, seed):
 # Kernels with angles take the single-precision path (small angles) or the reduction; the others only
 # store their results in single precision.
 FAST_CASES = [(s, p) for s in SPECS for p in ("single-precision", "reduction", "no-angles")
-              if (p == "no-angles") == (not _has_angle(s)) and (s.name not in PHYSICAL_ONLY or p != "single-precision")]
+              if (p == "no-angles") == (not _has_angle(s)) and (not physical_only(s) or p != "single-precision")]
 
 
 @pytest.mark.parametrize("side", [1, -1])
@@ -389,8 +363,7 @@ def test_fast_single_precision_path_is_taken_only_for_small_blocks():
     np.testing.assert_allclose(mixed[1:], frontwheel.wheel_frame(x, x, 1.0)[1:], rtol=0, atol=1e-7)
 
 
-@pytest.mark.parametrize("spec", [s for s in SPECS if s.name != "kingpin_theta_K" and s.name not in PHYSICAL_ONLY
-                                  and _has_angle(s)], ids=lambda s: s.name)
+@pytest.mark.parametrize("spec", ANY_ANGLE_SPECS, ids=lambda s: s.name)
 def test_small_angle_path_is_bit_identical_to_the_reduction_path(spec):
     """Strict build: a block whose angles are all small is computed inline; one large angle sends
     the whole block through the Cody-Waite reduction.  For the small samples both give the same bits."""

@@ -40,3 +40,13 @@ def test_numpy_backend_has_the_same_names():
     assert set(fnp.__all__) == set(frontwheel.KERNELS)
     for name in frontwheel.KERNELS:
         assert callable(getattr(fnp, name))
+
+
+def test_each_equation_lists_every_kernel_that_implements_it():
+    """The registry's kernels per equation come from the kernel specs: every spec citing (n)."""
+    from derive.kernels import SPECS
+
+    for n, eq in frontwheel.equations.items():
+        assert eq.kernel_names == tuple(s.name for s in SPECS if n in s.equations), n
+    assert "closure_jacobian" in frontwheel.equations[2].kernel_names
+    assert frontwheel.equations[2].kernel is frontwheel.lower_arm_frame

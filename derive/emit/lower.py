@@ -73,7 +73,7 @@ def lower(spec) -> Lowered:
     from derive.kernels import POINTS
 
     where = {n: (n, None) for n in spec.inputs if n not in spec.points}
-    where.update({c: (n, k) for n in spec.points for k, c in enumerate(POINTS[n][0])})
+    where.update({c: (n, k) for n in spec.points for k, c in enumerate(POINTS[n].components)})
     if any(where[t][1] is not None for t in trig):
         raise ValueError(f"kernel {spec.name}: a point's coordinate inside sin/cos (the trig pass reads scalars)")
     c_reads = tuple(f"{where[d][0]}[i0 + j]" if where[d][1] is None else f"{where[d][0]}[3 * (i0 + j) + {where[d][1]}]"

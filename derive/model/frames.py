@@ -32,8 +32,9 @@ from dataclasses import dataclass
 
 import sympy
 
-from derive.symbols import sym
+from derive.model import at, symbolic
 from derive.model.sides import reduce_side_matrix, u
+from derive.symbols import sym
 
 psi, phi = sym("psi"), sym("phi")
 theta_L, phi_L, theta_oa = sym("theta_L"), sym("phi_L"), sym("theta_oa")
@@ -113,29 +114,44 @@ KINGPIN = (
 )
 
 
-def road_frame():
-    """(1) body -> road frame x_R y_R z_R."""
-    return reduce_side_matrix(compose(ROAD))
+@symbolic
+def road_frame(psi, phi, u) -> "m_R":
+    """Body -> road frame (m_R): pitch φ about y, then roll ψ about x_R.
+
+    (1), composed from the rotations ``ROAD`` as §2 states them."""
+    return at(reduce_side_matrix(compose(ROAD)), psi=psi, phi=phi, u=u)
 
 
-def lower_arm_frame():
-    """(2) body -> lower-arm frame x_L y_L z_L."""
-    return reduce_side_matrix(compose(LOWER_ARM))
+@symbolic
+def lower_arm_frame(theta_L, phi_L, theta_oa) -> "m_L":
+    """Body -> lower-arm frame (m_L): θ_L about z, φ_L about y'_L, θ_oa about x_L.
+
+    (2), composed from the rotations ``LOWER_ARM``."""
+    return at(reduce_side_matrix(compose(LOWER_ARM)), theta_L=theta_L, phi_L=phi_L, theta_oa=theta_oa)
 
 
-def upper_arm_frame():
-    """(3) body -> upper-arm frame x_U y_U z_U."""
-    return reduce_side_matrix(compose(UPPER_ARM))
+@symbolic
+def upper_arm_frame(theta_U, phi_U, theta_bc) -> "m_U":
+    """Body -> upper-arm frame (m_U): θ_U about z, φ_U about y'_U, θ_bc about x_U.
+
+    (3), composed from the rotations ``UPPER_ARM`` (those of (2) for the upper arm)."""
+    return at(reduce_side_matrix(compose(UPPER_ARM)), theta_U=theta_U, phi_U=phi_U, theta_bc=theta_bc)
 
 
-def wheel_frame():
-    """(4) body -> wheel frame x_r y_r z_r."""
-    return reduce_side_matrix(compose(WHEEL))
+@symbolic
+def wheel_frame(alpha, sigma, u) -> "m_r":
+    """Body -> wheel frame (m_r): steer α about z, then camber σ about x_r.
+
+    (4), composed from the rotations ``WHEEL``."""
+    return at(reduce_side_matrix(compose(WHEEL)), alpha=alpha, sigma=sigma, u=u)
 
 
-def kingpin_frame():
-    """(6) body -> kingpin frame x_K y_K z_K, in terms of λ and θ_K."""
-    return reduce_side_matrix(compose(KINGPIN))
+@symbolic
+def kingpin_frame(lam, theta_K) -> "m_K":
+    """Body -> kingpin frame (m_K): λ about x, then θ_K about y_K.
+
+    (6), composed from the rotations ``KINGPIN``, in terms of λ and θ_K."""
+    return at(reduce_side_matrix(compose(KINGPIN)), lam=lam, theta_K=theta_K)
 
 
 def kingpin_axis():
@@ -155,16 +171,20 @@ def kpi_of(theta_K_, lam_):
     return sympy.atan2(-k[1], k[2])
 
 
-def kingpin_theta_K():
-    """(5) θ_K from caster γ and inclination λ: solve caster_of(θ_K, λ) = γ.
+@symbolic
+def kingpin_theta_K(gamma, lam) -> "theta_K":
+    """Kingpin angle θ_K about y_K from caster γ and inclination λ: tan θ_K = tan γ cos λ.
 
-    With the kingpin axis (-sin θ_K, -sin λ cos θ_K, cos λ cos θ_K),
-    tan γ = sin θ_K / (cos λ cos θ_K), so tan θ_K = tan γ cos λ; written
-    in two-argument form, valid for |γ| < 90° and |λ| < 90°.
+    (5): solve caster_of(θ_K, λ) = γ.  With the kingpin axis (-sin θ_K, -sin λ cos θ_K,
+    cos λ cos θ_K), tan γ = sin θ_K / (cos λ cos θ_K), so tan θ_K = tan γ cos λ; written in
+    two-argument form, atan2(sin γ cos λ, cos γ), valid for |γ| < 90° and |λ| < 90°.
     """
     return sympy.atan2(sympy.sin(gamma) * sympy.cos(lam), sympy.cos(gamma))
 
 
-def wheel_from_road():
-    """(7) road -> wheel frame, (m_r)(m_R)^{-1}, using the inverse = transpose of (1)."""
-    return reduce_side_matrix(wheel_frame() * road_frame().T)
+@symbolic
+def wheel_from_road(alpha, sigma, psi, phi, u) -> "m_rR":
+    """Road -> wheel frame, (m_r)(m_R)^-1 = (m_r)(m_R)^T.
+
+    (7): the product of (4) and the inverse of (1), which is its transpose."""
+    return reduce_side_matrix(wheel_frame(alpha, sigma, u) * road_frame(psi, phi, u).T)

@@ -1,15 +1,15 @@
 """Section 3: the geometry of the front wheel system, (8)-(22), from the text's definitions.
 
-So far: the ground steer angle (8), the ground camber (9) and the front
-slip angle (15).  Each is built from what the text says the quantity is,
-through the frames of :mod:`derive.model.frames`, never by retyping the
-printed formula.
+Each quantity is built from what the text says it is, through the frames of
+:mod:`derive.model.frames`, never by retyping the printed formula.  Every
+public function is a model function (``derive.model.symbolic``): its
+parameters are the symbol table's names, in the order its kernel takes them.
 """
 from __future__ import annotations
 
 import sympy
 
-from derive.model import frames
+from derive.model import Point, at, frames, point, symbolic
 from derive.model.sides import reduce_side, u
 from derive.symbols import sym
 
@@ -17,37 +17,44 @@ alpha_R, sigma_R = sym("alpha_R"), sym("sigma_R")
 theta_W, beta_F = sym("theta_W"), sym("beta_F")
 
 
-def wheel_axis_in_road():
+def wheel_axis_in_road(alpha=frames.alpha, sigma=frames.sigma, psi=frames.psi, phi=frames.phi, u=u):
     """The spindle direction y_r (outward) in road coordinates: the second row of (7)."""
-    return frames.wheel_from_road()[1, :]
+    return frames.wheel_from_road(alpha, sigma, psi, phi, u)[1, :]
 
 
-def ground_steer_angle():
-    """(8) α_R: the heading of the line where the wheel plane (y_r = const) meets the road plane
-    (z_R = const), in road coordinates.
+@symbolic
+def ground_steer_angle(alpha, sigma, psi, phi, u) -> "alpha_R":
+    """Ground steer angle α_R: the wheel's heading on the road, left positive on both wheels.
 
-    With n = y_r in road coordinates, the line's direction is n × z_R = (n_y, -n_x, 0), forward
+    (8): the heading of the line where the wheel plane (y_r = const) meets the road plane
+    (z_R = const), in road coordinates.  With n = y_r in road coordinates, the line's direction is n × z_R = (n_y, -n_x, 0), forward
     for a straight wheel.  Its own-frame angle atan2(-n_x, n_y) is turned into the physical,
     left-positive sense of α (§2: the own-frame angle is u times the physical one): α_R = u atan2(-n_x, n_y).
     """
-    n = wheel_axis_in_road()
+    n = wheel_axis_in_road(alpha, sigma, psi, phi, u)
     return reduce_side(u * sympy.atan2(-n[0], n[1]))
 
 
-def ground_camber():
-    """(9) σ_R: the spindle's inclination to the road plane; sin σ_R is the projection of the unit
-    spindle on z_R, top outward positive (the outward spindle then points down: -n_z).
+@symbolic
+def ground_camber(alpha, sigma, psi, phi, u) -> "sigma_R":
+    """Ground camber σ_R: the spindle's inclination to the road plane, top outward positive.
+
+    (9): sin σ_R is the projection of the unit spindle on z_R, top outward positive (the outward
+    spindle then points down: -n_z).
 
     Written as atan2(-n_z, |n_xy|), which is asin(-n_z) for a unit n without asin's loss of
     accuracy (and NaN from rounding) near ±90°.
     """
-    n = wheel_axis_in_road()
+    n = wheel_axis_in_road(alpha, sigma, psi, phi, u)
     return sympy.atan2(-n[2], sympy.sqrt(n[0] ** 2 + n[1] ** 2))
 
 
-def front_slip_angle():
-    """(15) β_F: the wheel's heading on the road, α_R, less the direction of travel of its contact
-    centre, θ_W; both in the road plane and left-positive, so β_F = α_R - θ_W (a definition)."""
+@symbolic
+def front_slip_angle(alpha_R, theta_W) -> "beta_F":
+    """Front-wheel slip angle β_F = α_R - θ_W.
+
+    (15): the wheel's heading on the road, α_R, less the direction of travel of its contact
+    centre, θ_W; both in the road plane and left-positive (a definition)."""
     return alpha_R - theta_W
 
 
@@ -83,23 +90,34 @@ def contact_velocity(exact: bool = True):
     return reduce_side(sympy.expand(vx)), reduce_side(sympy.expand(vy))
 
 
-def contact_travel_angle(exact: bool = True):
-    """(12) θ_W: the direction of travel of the contact centre from the body's heading, in the
-    road plane, left positive on both wheels (like α): u times the own-axes angle."""
+@symbolic
+def contact_travel_angle(V, beta, yaw_rate, a, c, x_e_p, y_e_p, psi, phi, u, *, exact: bool = True) -> "theta_W":
+    """Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.
+
+    (12): u times the own-axes angle of the contact centre's velocity (left positive on both wheels,
+    like α).  ``exact=False`` drops the second-order yaw term, as the paper does."""
     vx, vy = contact_velocity(exact)
-    return reduce_side(u * sympy.atan2(vy, vx))
+    return at(reduce_side(u * sympy.atan2(vy, vx)), V=V, beta=beta, yaw_rate=yaw_rate, a=a, c=c, x_e_p=x_e_p,
+              y_e_p=y_e_p, psi=psi, phi=phi, u=u)
 
 
-def contact_speed():
-    """(14) V_F: the contact centre's speed; its longitudinal component is V_F cos θ_W, and that
+@symbolic
+def contact_speed(V, beta, yaw_rate, c, y_e_p, phi, theta_W, u) -> "V_F":
+    """Speed V_F of the contact centre: its longitudinal velocity times sec θ_W.
+
+    (14): the longitudinal component of the contact centre's velocity is V_F cos θ_W, and that
     component has no dropped term, so V_F = v_x sec θ_W holds exactly for the exact θ_W."""
     vx, _ = contact_velocity(True)
-    return vx / sympy.cos(theta_W)
+    return at(vx / sympy.cos(sym("theta_W")), V=V, beta=beta, yaw_rate=yaw_rate, c=c, y_e_p=y_e_p, phi=phi,
+              theta_W=theta_W, u=u)
 
 
-def wheel_spin_rate():
-    """(13) ω: rolling without slip in the wheel's plane: the circumferential speed ω r_e equals the
-    contact centre's velocity along the wheel's heading, V_F cos β_F (β_F of (15))."""
+@symbolic
+def wheel_spin_rate(V_F, beta_F, r_e) -> "omega":
+    """Wheel spin rate ω for rolling without slip: ω r_e = V_F cos β_F (corrected (13)).
+
+    (13): the circumferential speed ω r_e equals the contact centre's velocity along the wheel's
+    heading, V_F cos β_F (β_F of (15))."""
     return V_F * sympy.cos(beta_F) / r_e
 
 
@@ -108,10 +126,11 @@ def wheel_spin_rate():
 eps, alpha_K = sym("eps"), sym("alpha_K")
 
 
-def spindle_direction_kingpin():
-    """(10) The unit spindle J→K (outward) in the kingpin frame x_K y_K z_K.
+@symbolic
+def spindle_direction_kingpin(eps, alpha_K, u) -> "lambda_W_K, mu_W_K, nu_W_K":
+    """Unit wheel spindle J→K in the kingpin frame: (-u sin ε sin α_K, sin ε cos α_K, -cos ε).
 
-    ε is the angle between the spindle and the kingpin (Fig. 11), measured from the kingpin's
+    (10): ε is the angle between the spindle and the kingpin (Fig. 11), measured from the kingpin's
     downward direction -z_K, so at α_K = 0 the spindle is (0, sin ε, -cos ε): outward along y_K,
     tilted down by 90° - ε.  Steering turns it about the kingpin by the rotation angle α_K, left
     positive on both wheels like α, which is the own-frame rotation u α_K about z_K (§2).
@@ -143,12 +162,16 @@ def _heading_condition():
     return gs, gc, g0
 
 
-def kingpin_rotation_angle():
-    """(11) α_K: G_s sin α_K + G_c cos α_K = R sin(α_K + atan2(G_c, G_s)) = -G_0, so
+@symbolic
+def kingpin_rotation_angle(alpha, lam, theta_K, eps, u) -> "alpha_K":
+    """Kingpin rotation angle α_K that gives the steer angle α (wheel plane normal to the spindle (10)).
+
+    (11): G_s sin α_K + G_c cos α_K = R sin(α_K + atan2(G_c, G_s)) = -G_0, so
     α_K = asin(-G_0 / R) - atan2(G_c, G_s), R = sqrt(G_s^2 + G_c^2): the branch through α_K ≈ α of
     a wheel that steers.  No solution (|G_0| > R: the heading α is out of reach) gives NaN."""
     gs, gc, g0 = _heading_condition()
-    return sympy.asin(-g0 / sympy.sqrt(gs**2 + gc**2)) - sympy.atan2(gc, gs)
+    return at(sympy.asin(-g0 / sympy.sqrt(gs**2 + gc**2)) - sympy.atan2(gc, gs), alpha=alpha, lam=lam,
+              theta_K=theta_K, eps=eps, u=u)
 
 
 def kingpin_rotation_helpers():
@@ -172,23 +195,23 @@ def _arm_angle(point, rotations, length):
     return sympy.asin(reduce_side(sympy.expand(-p[2])) / length)
 
 
-def lower_arm_angle():
-    """(16) θ_oa from the ball joint A = (x_a, y_a, z_a) (the arm runs from O, the origin) and l_L."""
-    return _arm_angle([sym("x_a"), sym("y_a"), sym("z_a")], frames.LOWER_ARM, sym("l_L"))
+@symbolic
+def lower_arm_angle(x_a, y_a, z_a, theta_L, phi_L, l_L) -> "theta_oa":
+    """Lower arm's angle θ_oa to the x_L y'_L plane, from its ball joint A.
+
+    (16): from A = (x_a, y_a, z_a) (the arm runs from O, the origin) and the arm's length l_L."""
+    return at(_arm_angle([x_a, y_a, z_a], frames.LOWER_ARM, l_L), theta_L=theta_L, phi_L=phi_L)
 
 
-def upper_arm_angle():
-    """(17) θ_bc from the ball joint B and the arm's pivot C (the arm runs from C) and l_U."""
-    b = [sym("x_b") - sym("x_c"), sym("y_b") - sym("y_c"), sym("z_b") - sym("z_c")]
-    return _arm_angle(b, frames.UPPER_ARM, sym("l_U"))
+@symbolic
+def upper_arm_angle(x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U) -> "theta_bc":
+    """Upper arm's angle θ_bc to the x_U y'_U plane, from its ball joint B and pivot C.
+
+    (17): the arm runs from C to B; l_U is its length."""
+    return at(_arm_angle([x_b - x_c, y_b - y_c, z_b - z_c], frames.UPPER_ARM, l_U), theta_U=theta_U, phi_U=phi_U)
 
 
 # --- (18)-(22): tie rod and spring, from the points' coordinates ---------------------------------
-
-
-def point(name):
-    """The xyz coordinates (x_n, y_n, z_n) of the paper's point ``name`` (a, h, i, p, q, ...)."""
-    return sympy.Matrix([sym(f"{c}_{name}") for c in "xyz"])
 
 
 def distance(p, q):
@@ -202,39 +225,47 @@ def direction(p, q):
     return (q - p) / distance(p, q)
 
 
-def tie_rod_direction():
-    """(18) (λ_I, μ_I, ν_I): the tie rod's direction cosines in xyz, positive from H (knuckle arm)
-    to I (steering linkage)."""
-    return direction(point("h"), point("i"))
+@symbolic
+def tie_rod_direction(h: Point, i: Point) -> "lambda_I, mu_I, nu_I":
+    """Direction cosines (λ_I, μ_I, ν_I) of the tie rod, positive from H to I.
+
+    (18): in xyz, from H (knuckle arm) to I (steering linkage)."""
+    return direction(h, i)
 
 
-def spring_direction():
-    """(19) (λ_S, μ_S, ν_S): the shock absorber's direction cosines, positive from P (spring seat
-    on the lower arm) to Q (fixed in the body)."""
-    return direction(point("p"), point("q"))
+@symbolic
+def spring_direction(p: Point, q: Point) -> "lambda_S, mu_S, nu_S":
+    """Direction cosines (λ_S, μ_S, ν_S) of the shock absorber, positive from P to Q.
+
+    (19): from P (spring seat on the lower arm) to Q (fixed in the body)."""
+    return direction(p, q)
 
 
-def spring_length():
-    """(20) l_S = |PQ|, the suspension spring's length."""
-    return distance(point("p"), point("q"))
+@symbolic
+def spring_length(p: Point, q: Point) -> "l_s":
+    """Length l_S of the shock absorber (suspension spring) PQ.
+
+    (20): the Euclidean distance of P and Q in the orthonormal xyz frame."""
+    return distance(p, q)
 
 
 l_s, l_s0, delta = sym("l_s"), sym("l_s0"), sym("delta")
 
 
-def spring_deflection():
-    """(21) δ = l_S(0) - l_S: free length minus length, positive when the spring is compressed."""
+@symbolic
+def spring_deflection(l_s0, l_s) -> "delta":
+    """Deflection δ = l_S(0) - l_S of the suspension spring, compression positive.
+
+    (21): free length minus length."""
     return l_s0 - l_s
 
 
-def spring_seat(arm_length=None):
-    """(22) P: the spring seat on the line OA at the distance l_P from the lower-arm pivot O (the
-    origin of xyz), P = l_P A / |OA|.
+@symbolic
+def spring_seat(a: Point, l_P, l_L) -> "p":
+    """Spring seat P on the lower arm: on OA at l_P from the pivot O, P = (l_P / l_L) A.
 
-    |OA| is the lower arm's length l_L (the arm runs from O to A, the text after (16)).  By default
-    that is how the kernel takes it; ``arm_length`` replaces it (the audit gives |OA| itself, to
-    derive the point from its definition alone).
-    """
-    a = point("a")
-    length = sym("l_L") if arm_length is None else arm_length
-    return sym("l_P") * a / length
+    (22): the point of the line OA at the distance l_P from the lower-arm pivot O (the origin of
+    xyz), P = l_P A / |OA|.  |OA| is the lower arm's length l_L (the arm runs from O to A, the text
+    after (16)); the audit passes |OA| itself as ``l_L``, to derive the point from its definition
+    alone."""
+    return l_P * a / l_L
