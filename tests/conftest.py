@@ -28,7 +28,17 @@ def paper_text() -> str:
 
 
 @pytest.fixture(scope="session")
-def audit_records():
+def derive_run():
+    """One derivation for the whole session, in this process: the audit records and the files
+    ``python -m derive`` would write from them ({name: text}).  The freshness, audit and registry
+    tests all read this one run."""
+    from derive import emit
     from derive.audit import run_audit
 
-    return run_audit()
+    records = run_audit()
+    return records, emit.render(records)
+
+
+@pytest.fixture(scope="session")
+def audit_records(derive_run):
+    return derive_run[0]

@@ -17,45 +17,60 @@ def run_derive(*args, env_extra=None):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
+def _other_seed():
+    """A hash seed other than this process's (so the subprocess really hashes differently)."""
+    return "4242" if os.environ.get("PYTHONHASHSEED") != "4242" else "1"
+
+
 @pytest.fixture(scope="module")
-def two_runs(tmp_path_factory):
-    """`python -m derive` twice, concurrently, under different hash seeds."""
-    dirs = [tmp_path_factory.mktemp(f"seed{s}") for s in (1, 4242)]
-    procs = [run_derive("--out", str(d), env_extra={"PYTHONHASHSEED": str(s)}) for d, s in zip(dirs, (1, 4242))]
-    for p in procs:
-        out, err = p.communicate(timeout=600)
-        assert p.returncode == 0, err
-    return dirs
+def subprocess_runs(tmp_path_factory, derive_run):
+    """The two derivations this module needs besides the session's in-process one, started together
+    (two cores): `python -m derive --out DIR` under another hash seed, and `--check` against a copy
+    of generated/ with one edit.  Returns (the seed run's directory, the check's result)."""
+    fresh, stale = tmp_path_factory.mktemp("seed"), tmp_path_factory.mktemp("stale")
+    for name, text in derive_run[1].items():
+        (stale / name).write_text(text, encoding="utf-8")
+    target = stale / "frontwheel_kernels.h"
+    target.write_text(target.read_text(encoding="utf-8").replace("road_frame", "road_frame_edited", 1), encoding="utf-8")
+    procs = [run_derive("--out", str(fresh), env_extra={"PYTHONHASHSEED": _other_seed()}),
+             run_derive("--check", "--out", str(stale))]
+    outs = [p.communicate(timeout=600) for p in procs]
+    results = [(p.returncode, out, err) for p, (out, err) in zip(procs, outs)]
+    assert results[0][0] == 0, results[0][2]
+    return fresh, results[1]
 
 
-def test_byte_identical_across_hash_seeds(two_runs):
-    a, b = two_runs
-    names = sorted(p.name for p in a.iterdir())
-    assert names == sorted(p.name for p in b.iterdir())
-    assert names == sorted([*emit.ARTEFACTS, "audit.json"])
+def test_checked_in_generated_is_what_derive_writes(derive_run):
+    files = derive_run[1]
+    assert sorted(files) == sorted([*emit.ARTEFACTS, "audit.json"])
+    for name, text in sorted(files.items()):
+        assert (emit.GENERATED / name).read_text(encoding="utf-8") == text, f"generated/{name} is stale: run `make derive`"
+    extra = [p.name for p in emit.GENERATED.iterdir() if p.is_file() and p.name not in files]
+    assert not extra, f"generated/ holds files derive does not write: {extra}"
+
+
+def test_byte_identical_across_hash_seeds(subprocess_runs, derive_run):
+    fresh, _ = subprocess_runs
+    names = sorted(p.name for p in fresh.iterdir())
+    assert names == sorted(derive_run[1])
     for name in names:
-        assert (a / name).read_bytes() == (b / name).read_bytes(), f"{name} differs between hash seeds"
+        assert (fresh / name).read_bytes() == derive_run[1][name].encode("utf-8"), f"{name} differs between hash seeds"
 
 
-def test_checked_in_generated_is_what_derive_writes(two_runs):
-    fresh = two_runs[0]
-    for p in sorted(fresh.iterdir()):
-        assert (emit.GENERATED / p.name).read_bytes() == p.read_bytes(), (
-            f"generated/{p.name} is stale: run `make derive`")
-
-
-def test_check_fails_with_a_diff_when_stale(two_runs, tmp_path):
-    for p in two_runs[0].iterdir():
-        (tmp_path / p.name).write_bytes(p.read_bytes())
-    ok = run_derive("--check", "--out", str(tmp_path))
-    out, err = ok.communicate(timeout=600)
-    assert ok.returncode == 0, err
-    target = tmp_path / "frontwheel_kernels.h"
-    target.write_text(target.read_text().replace("road_frame", "road_frame_edited", 1))
-    stale = run_derive("--check", "--out", str(tmp_path))
-    out, err = stale.communicate(timeout=600)
-    assert stale.returncode == 1
+def test_check_fails_with_a_diff_when_stale(subprocess_runs):
+    code, out, err = subprocess_runs[1]
+    assert code == 1, err
     assert "road_frame_edited" in out and "---" in out and "stale" in err
+    assert "1 file(s) differ" in err
+
+
+def test_check_passes_on_what_derive_writes(derive_run, tmp_path):
+    """`--check` itself, in process, on a directory holding exactly what derive writes."""
+    for name, text in derive_run[1].items():
+        (tmp_path / name).write_text(text, encoding="utf-8")
+    assert emit.stale(derive_run[1], tmp_path) == []
+    (tmp_path / "extra.txt").write_text("x")
+    assert emit.stale(derive_run[1], tmp_path) == ["generated/extra.txt: not written by derive (remove it)\n"]
 
 
 def test_generated_files_carry_a_banner_without_version_or_date():
