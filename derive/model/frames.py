@@ -114,12 +114,17 @@ KINGPIN = (
 )
 
 
+def _frame(rotations, **angles):
+    """The body -> frame matrix of ``rotations``, at the given angles (and side sign)."""
+    return at(reduce_side_matrix(compose(rotations)), **angles)
+
+
 @symbolic
 def road_frame(psi, phi, u) -> "m_R":
     """Body -> road frame (m_R): pitch φ about y, then roll ψ about x_R.
 
     (1), composed from the rotations ``ROAD`` as §2 states them."""
-    return at(reduce_side_matrix(compose(ROAD)), psi=psi, phi=phi, u=u)
+    return _frame(ROAD, psi=psi, phi=phi, u=u)
 
 
 @symbolic
@@ -127,7 +132,7 @@ def lower_arm_frame(theta_L, phi_L, theta_oa) -> "m_L":
     """Body -> lower-arm frame (m_L): θ_L about z, φ_L about y'_L, θ_oa about x_L.
 
     (2), composed from the rotations ``LOWER_ARM``."""
-    return at(reduce_side_matrix(compose(LOWER_ARM)), theta_L=theta_L, phi_L=phi_L, theta_oa=theta_oa)
+    return _frame(LOWER_ARM, theta_L=theta_L, phi_L=phi_L, theta_oa=theta_oa)
 
 
 @symbolic
@@ -135,7 +140,7 @@ def upper_arm_frame(theta_U, phi_U, theta_bc) -> "m_U":
     """Body -> upper-arm frame (m_U): θ_U about z, φ_U about y'_U, θ_bc about x_U.
 
     (3), composed from the rotations ``UPPER_ARM`` (those of (2) for the upper arm)."""
-    return at(reduce_side_matrix(compose(UPPER_ARM)), theta_U=theta_U, phi_U=phi_U, theta_bc=theta_bc)
+    return _frame(UPPER_ARM, theta_U=theta_U, phi_U=phi_U, theta_bc=theta_bc)
 
 
 @symbolic
@@ -143,7 +148,7 @@ def wheel_frame(alpha, sigma, u) -> "m_r":
     """Body -> wheel frame (m_r): steer α about z, then camber σ about x_r.
 
     (4), composed from the rotations ``WHEEL``."""
-    return at(reduce_side_matrix(compose(WHEEL)), alpha=alpha, sigma=sigma, u=u)
+    return _frame(WHEEL, alpha=alpha, sigma=sigma, u=u)
 
 
 @symbolic
@@ -151,7 +156,7 @@ def kingpin_frame(lam, theta_K) -> "m_K":
     """Body -> kingpin frame (m_K): λ about x, then θ_K about y_K.
 
     (6), composed from the rotations ``KINGPIN``, in terms of λ and θ_K."""
-    return at(reduce_side_matrix(compose(KINGPIN)), lam=lam, theta_K=theta_K)
+    return _frame(KINGPIN, lam=lam, theta_K=theta_K)
 
 
 def kingpin_axis():

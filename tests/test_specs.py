@@ -1,0 +1,82 @@
+"""Kernel specs come from their model functions, and every input has one physical domain."""
+import pytest
+import sympy
+
+from derive.kernels import SPECS, kernel
+from derive.model import frames, geometry, symbolic
+from derive.symbols import BY_NAME, DOMAINS, sym
+
+MODELS = {name: f for m in (frames, geometry) for name, f in vars(m).items() if hasattr(f, "inputs")}
+RENAMED = {"x_e_p": "x_e", "y_e_p": "y_e"}
+
+
+@pytest.mark.parametrize("spec", [s for s in SPECS if not s.name.startswith("closure_")], ids=lambda s: s.name)
+def test_spec_is_its_model_functions_interface(spec):
+    model = MODELS[spec.name]
+    assert spec.inputs == tuple(RENAMED.get(n, n) for n in model.inputs)
+    assert spec.summary == model.__doc__.strip().splitlines()[0]
+    assert spec.points == model.points
+    assert spec.out_unit == BY_NAME[model.outputs[0]].unit if model.outputs[0] in BY_NAME else spec.out_unit == "m"
+    assert BY_NAME[model.outputs[0]].meaning.rstrip(".") in spec.out_doc if model.outputs[0] in BY_NAME else True
+
+
+def test_every_kernel_input_has_a_physical_domain():
+    for spec in SPECS:
+        for c in spec.components:
+            if c != "u":
+                lo, hi = spec.domain(c)
+                assert lo < hi, (spec.name, c)
+
+
+def test_every_domain_is_used():
+    from derive.equations import derivations
+
+    used = {c for s in SPECS for c in s.components}
+    used |= {v.name for d in derivations().values() for v in d.domains}
+    assert set(DOMAINS) <= used, sorted(set(DOMAINS) - used)
+
+
+def test_test_ranges_widen_only_where_stated():
+    by = {s.name: s for s in SPECS}
+    assert by["kingpin_rotation_angle"].test_range("alpha") == DOMAINS["alpha"]  # physical only
+    assert by["wheel_frame"].test_range("alpha") == (-1.5, 1.5)  # any angle
+    assert by["ground_camber"].test_range("sigma") == (-0.5, 0.5)  # widened, and said so
+    assert by["closure_joints"].test_range("theta_L") == by["closure_joints"].sample["theta_L"]
+
+
+def test_model_function_with_an_input_replaced():
+    e = geometry.spindle_direction_kingpin(alpha_K=sympy.Integer(0))
+    assert e == geometry.spindle_direction_kingpin().xreplace({sym("alpha_K"): 0})
+    assert frames.wheel_frame(sigma=0) == frames.wheel_frame().xreplace({sym("sigma"): 0})
+
+
+def test_symbolic_refuses_what_is_not_the_papers():
+    with pytest.raises(ValueError, match="not in the symbol table"):
+        @symbolic
+        def f(alpha, not_a_symbol) -> "alpha_R":
+            """x"""
+            return alpha
+    with pytest.raises(ValueError, match="return annotation"):
+        @symbolic
+        def g(alpha):
+            """x"""
+            return alpha
+    with pytest.raises(ValueError, match="neither a symbol nor a point"):
+        @symbolic
+        def h(alpha) -> "no_such_output":
+            """x"""
+            return alpha
+    with pytest.raises(ValueError, match="docstring"):
+        @symbolic
+        def k(alpha) -> "alpha_R":
+            return alpha
+
+
+def test_a_kernel_whose_expression_uses_a_symbol_it_does_not_take_is_refused():
+    @symbolic
+    def leaky(alpha) -> "alpha_R":
+        """Uses σ without taking it."""
+        return alpha + sym("sigma")
+
+    with pytest.raises(ValueError, match="not among its inputs"):
+        kernel(leaky, 8)
