@@ -178,15 +178,18 @@ _CLOSURE_NOTES = {"i": "inner tie-rod joint I of the state (moved by the steerin
                   "theta_oa": "lower arm's angle (2) of the current iterate [rad]",
                   "theta_bc": "upper arm's angle (3) of the current iterate [rad]",
                   "r": "tyre radius [m]"}
-# Near the shipped corners: arms 0.2-0.5 m, the kingpin 0.3-0.55 m, tie rod 0.3-0.45 m.
-_CLOSURE_SAMPLE = {
+# Near the shipped corners, where the closure's inputs make a corner together: the symbol table's
+# domains, narrowed where one corner's geometry ties them (arms 0.2-0.5 m, the kingpin 0.33-0.52 m, the
+# tie rod 0.35-0.42 m, the upper pivot above and behind O).
+_CLOSURE_NARROW = {
     "theta_oa": (-0.1, 0.35), "theta_bc": (-0.2, 0.2), "alpha_K": (-0.5, 0.5),
-    "theta_L": (-0.2, 0.05), "phi_L": (-0.05, 0.05), "l_L": (0.32, 0.5), "x_c": (-0.1, 0.0), "y_c": (0.05, 0.15),
+    "theta_L": (-0.2, 0.05), "phi_L": (-0.05, 0.05), "l_L": (0.32, 0.5), "x_c": (-0.1, 0.0),
     "z_c": (0.3, 0.4), "theta_U": (-0.3, -0.1), "phi_U": (-0.05, 0.2), "l_U": (0.22, 0.3), "l_B": (0.33, 0.52),
-    "l_J": (0.1, 0.25), "l_K": (0.06, 0.25), "eps": (1.35, 1.4), "d_JK": (-0.02, 0.02), "l_G": (0.1, 0.25),
-    "l_GH": (0.13, 0.16), "phi_kh": (1.2, 1.6), "x_i": (-0.25, -0.2), "y_i": (0.1, 0.15), "z_i": (0.1, 0.2),
-    "l_I": (0.35, 0.42), "z_k": (-0.15, 0.15), "z_a": (-0.15, 0.05), "r": (0.3, 0.47), "u": (1.0, 1.0),
+    "eps": (1.35, 1.4), "l_GH": (0.13, 0.16), "x_i": (-0.25, -0.2), "y_i": (0.1, 0.15), "z_i": (0.1, 0.2),
+    "l_I": (0.35, 0.42), "z_a": (-0.15, 0.05), "r": (0.3, 0.47), "u": (1.0, 1.0),
 }
+_CLOSURE_SAMPLE = {**{c: BY_NAME[c].domain for n in ("theta_oa", "theta_bc", "alpha_K") + _CLOSURE_GEOMETRY + ("z_k", "r")
+                      for c in (POINTS[n].components if n in ("c", "i") else (n,))}, **_CLOSURE_NARROW}
 
 
 def _closure_kernel(name, summary, expr, inputs, unit, doc, points=("c", "i"), solves=None):
