@@ -1,5 +1,13 @@
 """Kernel specs and audit records -> the files under generated/, through jinja2 templates.
 
+Emission is a set of backends (``derive.emit.backend.Backend``): the C backend
+(``c_backend``: kernels, header, ufunc glue; templates in derive/templates/c/)
+and the NumPy backend (``numpy_backend``; derive/templates/numpy/).  Each
+kernel is lowered once (trig pass, CSE: ``lower``) and printed by every
+backend with its own printer; the package's own files (``__init__.py``, the
+registry, AUDIT.md) come from the top-level templates.  Per-kernel pieces the
+templates share, such as the docstring, are macros in derive/templates/macros.j2.
+
 ``render()`` returns {relative path: text}; ``write()`` puts them on disk and
 ``stale()`` lists the differences from what is on disk.  Nothing here
 depends on the hash seed: templates iterate over tuples and sorted data.
@@ -13,32 +21,32 @@ from pathlib import Path
 import jinja2
 
 from derive.emit import trig
+from derive.emit.backend import Backend, Printed
+from derive.emit.c_backend import C
 from derive.emit.lower import Lowered, lower
+from derive.emit.numpy_backend import NUMPY
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATES = ROOT / "derive" / "templates"
 GENERATED = ROOT / "generated"
 
-# generated file -> template that writes it
-ARTEFACTS = {
-    "__init__.py": "package_init.py.j2",
-    "numpy_kernels.py": "numpy_kernels.py.j2",
-    "registry.py": "registry.py.j2",
-    "frontwheel_kernels.h": "kernels.h.j2",
-    "frontwheel_kernels.c": "kernels.c.j2",
-    "frontwheel_ufuncs.c": "ufuncs.c.j2",
-    "AUDIT.md": "AUDIT.md.j2",
-}
+BACKENDS: tuple[Backend, ...] = (C, NUMPY)
+# The package's files, one template each at the top of derive/templates/.
+PACKAGE = (("__init__.py", "package_init.py.j2"), ("registry.py", "registry.py.j2"), ("AUDIT.md", "AUDIT.md.j2"))
+
+# generated file -> template (relative to derive/templates/) that writes it
+ARTEFACTS = dict(PACKAGE) | {path: b.template(t) for b in BACKENDS for path, t in b.artefacts}
 
 
 @dataclass(frozen=True)
 class Kernel:
-    """A spec with what the templates need."""
+    """A spec with what one backend's templates need: its lowering, that lowering in the backend's
+    language, and the audit's verdict on each of its equations (None: not audited)."""
 
     spec: object
     low: Lowered
-    py_doc: str
-    c_doc: str
+    code: Printed
+    verdicts: tuple
 
     @property
     def n_out(self):
@@ -95,34 +103,30 @@ class Kernel:
             out.append((k1, k2, s1 | (s2 << 1)))
         return out
 
-    def index(self, flat: int) -> str:
-        """NumPy index of the flat (row-major) output number ``flat``."""
+    def out_index(self, flat: int) -> tuple[int, ...]:
+        """Index into one sample's output of the flat (row-major) output number ``flat``."""
         shape = self.spec.out_shape
-        if not shape:
-            return "..."
-        if len(shape) == 1:
-            return f"..., {flat}"
-        return f"..., {flat // shape[1]}, {flat % shape[1]}"
+        if len(shape) == 2:
+            return divmod(flat, shape[1])
+        return (flat,) if shape else ()
 
 
-def docstring(spec, verdicts, unused=()) -> str:
-    eqs = ", ".join(f"({n})" for n in spec.equations)
-    lines = [spec.summary, "", f"Irie & Ueda (1967), equation {eqs}; audit verdict: "
-             + ", ".join(verdicts.get(n, "not audited") for n in spec.equations) + ".", "",
-             "Parameters", "----------"]
-    for name in spec.inputs:
-        lines.append(spec.input_doc(name) + (" (not used by this kernel: its family shares one argument list)"
-                                              if name in unused else ""))
-    lines += ["", "Returns", "-------", f"{spec.out_doc} [{spec.out_unit}]"]
-    if spec.has_side:
-        lines += ["", "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN."]
-    lines += ["NaN in gives NaN out.  Angles in radians."]
-    return "\n".join(lines)
+def c_string(s: str) -> str:
+    """``s`` as a C99 string literal: backslash, quote, newline and control characters escaped, "??"
+    broken (no trigraph); other characters, non-ASCII included, stay as they are (UTF-8 source)."""
+    esc = {"\\": "\\\\", '"': '\\"', "\n": "\\n", "\t": "\\t"}
+    body = "".join(esc.get(ch) or (f"\\{ord(ch):03o}" if ord(ch) < 0x20 or ord(ch) == 0x7F else ch) for ch in s)
+    return '"' + body.replace("??", "?\\?") + '"'
 
 
-def _environment():
+def py_docstring(s: str) -> str:
+    """``s`` safe inside a (non-raw) triple-double-quoted Python string."""
+    return s.replace("\\", "\\\\").replace('"""', '\\"\\"\\"')
+
+
+def environment(templates=TEMPLATES):
     env = jinja2.Environment(
-        loader=jinja2.FileSystemLoader(str(TEMPLATES)),
+        loader=jinja2.FileSystemLoader(str(templates)),
         undefined=jinja2.StrictUndefined,
         trim_blocks=True,
         lstrip_blocks=True,
@@ -131,32 +135,40 @@ def _environment():
     )
     env.filters["pyrepr"] = repr
     env.filters["code"] = lambda s: f"`{s}`"
+    env.filters["c_string"] = c_string
+    env.filters["py_docstring"] = py_docstring
     return env
 
 
-def kernels(verdicts):
-    from derive.kernels import SPECS
+def _banner(template: str, backend: Backend | None = None) -> str:
+    by = f"derive/emit ({backend.name} backend)" if backend else "derive/emit"
+    return f"Generated by {by} from derive/templates/{template} (make derive); do not edit."
 
-    out = []
-    for spec in SPECS:
-        low = lower(spec)
-        doc = docstring(spec, verdicts, low.unused_inputs)
-        out.append(Kernel(spec, low, repr(doc), json.dumps(doc, ensure_ascii=False)))
-    return out
+
+def render_kernels(specs, verdicts=None, env=None) -> dict[str, str]:
+    """Every backend's files for ``specs`` ({equation: verdict} for their docstrings): {path: text}."""
+    env = env or environment()
+    verdicts = verdicts or {}
+    lowered = [(spec, lower(spec)) for spec in specs]
+    ctx = {"max_out": max(s.n_out for s in specs), "trig": trig.context()}
+    files = {}
+    for b in BACKENDS:
+        ks = [Kernel(spec, low, b.code(low), tuple(verdicts.get(n) for n in spec.equations)) for spec, low in lowered]
+        for path, name in b.artefacts:
+            files[path] = env.get_template(b.template(name)).render(banner=_banner(b.template(name), b), backend=b,
+                                                                    kernels=ks, **ctx)
+    return files
 
 
 def render(records) -> dict[str, str]:
     from derive.compare import DIGITS, POINTS
+    from derive.kernels import SPECS
 
-    env = _environment()
-    verdicts = {r["number"]: r["verdict"] for r in records}
-    ks = kernels(verdicts)
-    ctx = {"kernels": ks, "max_out": max(k.n_out for k in ks), "records": records, "trig": trig.context(),
-           "points": POINTS, "digits": DIGITS}
-    files = {}
-    for path, template in ARTEFACTS.items():
-        banner = f"Generated by derive/emit from derive/templates/{template} (make derive); do not edit."
-        files[path] = env.get_template(template).render(banner=banner, **ctx)
+    env = environment()
+    files = render_kernels(SPECS, {r["number"]: r["verdict"] for r in records}, env)
+    ctx = {"records": records, "points": POINTS, "digits": DIGITS}
+    for path, template in PACKAGE:
+        files[path] = env.get_template(template).render(banner=_banner(template), **ctx)
     files["audit.json"] = json.dumps(records, indent=2, sort_keys=True, ensure_ascii=False) + "\n"
     return files
 

@@ -1,48 +1,16 @@
-"""Lower a kernel spec to what the templates print: trig inputs, CSE lines, outputs.
+"""Lower a kernel spec to what every backend prints: trig inputs, direct reads, CSE, operation count.
 
 Every sin/cos of a bare input goes to the trig pass (computed once per
 input, block-wise); the remaining expression is common-subexpression
-eliminated.  Each printed piece is one line; the templates own the layout.
+eliminated, once, for all backends.  The result is SymPy and data, no code:
+each backend prints it with its own printer (``derive.emit.backend``).
 """
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass
 
 import sympy
-from sympy.printing.c import C99CodePrinter
-from sympy.printing.numpy import NumPyPrinter
-
-
-class CPrinter(C99CodePrinter):
-    """C99 with small integer powers as products and exact hex-free double literals."""
-
-    def _print_Pow(self, expr):
-        """Small integer and half-integer powers as products, sqrt and one division: no libm pow,
-        which would keep the loop from vectorising (x^(-3/2) is 1/(x sqrt(x)))."""
-        b, e = expr.base, expr.exp
-        base = self.parenthesize(b, 100)
-        if e.is_Integer and 2 <= abs(int(e)) <= 4 or e == -1:
-            prod = "(" + "*".join([base] * abs(int(e))) + ")"
-            return prod if e > 0 else f"(1.0/{prod})"
-        if e.is_Rational and e.q == 2 and abs(e.p) <= 7:
-            k = (abs(int(e.p)) - 1) // 2
-            prod = "*".join([base] * k + [f"sqrt({self._print(b)})"])
-            return f"({prod})" if e > 0 else f"(1.0/({prod}))"
-        return super()._print_Pow(expr)
-
-    def _print_Rational(self, expr):
-        return f"({float(expr.p)!r}/{float(expr.q)!r})"
-
-    def _print_Integer(self, expr):
-        return f"{float(expr)!r}"
-
-
-class NPrinter(NumPyPrinter):
-    def _print_Integer(self, expr):
-        return f"{float(expr)!r}"
-
-    def _print_Rational(self, expr):
-        return f"({float(expr.p)!r}/{float(expr.q)!r})"
 
 
 @dataclass(frozen=True)
@@ -50,13 +18,26 @@ class Lowered:
     trig: tuple[str, ...]  # inputs whose sin and cos the trig pass computes
     unused: tuple[str, ...]  # of those sin_/cos_ values, the ones the algebra does not use
     direct: tuple[str, ...]  # scalars (inputs, or coordinates of point inputs) read directly in the algebra pass
-    c_reads: tuple[str, ...]  # for each of direct, where the C kernel reads sample i0 + j
+    reads: tuple[tuple[str, int | None], ...]  # for each of direct: (its input, its coordinate in a point or None)
     unused_inputs: tuple[str, ...]  # arguments the expression does not depend on (kept for a uniform signature)
-    np_reads: tuple[str, ...]  # for each of direct, its NumPy array (a point's coordinate: a view)
-    c_lines: tuple[tuple[str, str], ...]  # (name, C expression) CSE temporaries
-    c_outputs: tuple[str, ...]
-    np_lines: tuple[tuple[str, str], ...]
-    np_outputs: tuple[str, ...]
+    inputs: tuple[object, ...]  # the spec's symbols (backends that rename the inputs' per-sample values rename these)
+    temps: tuple[tuple[object, object], ...]  # (symbol, SymPy expression) CSE temporaries, in evaluation order
+    reduced: tuple[object, ...]  # the outputs in terms of the temporaries, row-major
+    ops: tuple[tuple[str, int], ...]  # sympy.count_ops over temps and outputs: (operation, count), most first
+
+    @property
+    def n_ops(self) -> int:
+        return sum(n for _, n in self.ops)
+
+
+def count_ops(exprs) -> tuple[tuple[str, int], ...]:
+    """Operations of the algebra pass (sin/cos of inputs are symbols here), by kind, most frequent first."""
+    total = Counter()
+    for e in exprs:
+        for op, n in sympy.sympify(sympy.count_ops(e, visual=True)).as_coefficients_dict().items():
+            if op != 1:
+                total[str(op).lower()] += int(n)
+    return tuple(sorted(total.items(), key=lambda kv: (-kv[1], kv[0])))
 
 
 def lower(spec) -> Lowered:
@@ -76,24 +57,17 @@ def lower(spec) -> Lowered:
     where.update({c: (n, k) for n in spec.points for k, c in enumerate(POINTS[n][0])})
     if any(where[t][1] is not None for t in trig):
         raise ValueError(f"kernel {spec.name}: a point's coordinate inside sin/cos (the trig pass reads scalars)")
-    c_reads = tuple(f"{where[d][0]}[i0 + j]" if where[d][1] is None else f"{where[d][0]}[3 * (i0 + j) + {where[d][1]}]"
-                    for d in direct)
-    np_reads = tuple(where[d][0] if where[d][1] is None else f"{where[d][0]}[..., {where[d][1]}]" for d in direct)
     temps, reduced = sympy.cse(outs, symbols=sympy.numbered_symbols("t"), order="canonical")
-    cp, npp = CPrinter(), NPrinter({"fully_qualified_modules": True})
-    # In C the direct inputs are pointers; their per-sample values are named `<input>_`.
-    rename = {s: sympy.Symbol(f"{s.name}_", real=True) for s in syms}
     unused = tuple(v for name in trig for v in (f"sin_{name}", f"cos_{name}")
                    if sympy.Symbol(v, real=True) not in used)
     return Lowered(
         trig=trig,
         unused=unused,
         direct=direct,
-        c_reads=c_reads,
+        reads=tuple(where[d] for d in direct),
         unused_inputs=tuple(n for n in spec.inputs if n not in {where[d][0] for d in direct + trig}),
-        np_reads=np_reads,
-        c_lines=tuple((str(t), cp.doprint(e.xreplace(rename))) for t, e in temps),
-        c_outputs=tuple(cp.doprint(e.xreplace(rename)) for e in reduced),
-        np_lines=tuple((str(t), npp.doprint(e)) for t, e in temps),
-        np_outputs=tuple(npp.doprint(e) for e in reduced),
+        inputs=tuple(syms),
+        temps=tuple(temps),
+        reduced=tuple(reduced),
+        ops=count_ops([e for _, e in temps] + list(reduced)),
     )

@@ -1,0 +1,44 @@
+"""A backend: how one target language is emitted, as a small config (SymForce's CodegenConfig).
+
+A backend names its printer (SymPy -> one expression of its language), its
+templates folder under derive/templates/ and the files it writes there.
+``Backend.code`` prints a lowered kernel's CSE temporaries and outputs with
+that printer; the lowering itself (trig pass, CSE, operation count) is shared
+by all backends, so every backend evaluates the same expressions in the same
+order.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import sympy
+
+
+@dataclass(frozen=True)
+class Printed:
+    """A lowered kernel in one backend's language: one expression a line; the templates lay them out."""
+
+    lines: tuple[tuple[str, str], ...]  # (temporary, expression) after CSE, in evaluation order
+    outputs: tuple[str, ...]  # the outputs, row-major
+
+
+@dataclass(frozen=True)
+class Backend:
+    name: str
+    printer: Callable[[], object]  # a fresh SymPy code printer, one per kernel
+    templates: str  # folder under derive/templates
+    artefacts: tuple[tuple[str, str], ...]  # (file under generated/, its template inside the folder)
+    # Appended to every input symbol in the printed algebra (C: the per-sample value of pointer x is x_).
+    input_suffix: str = ""
+
+    def template(self, name: str) -> str:
+        return f"{self.templates}/{name}"
+
+    def code(self, low) -> Printed:
+        p = self.printer()
+        if self.input_suffix:
+            rename = {s: sympy.Symbol(f"{s.name}{self.input_suffix}", real=True) for s in low.inputs}
+            lines = tuple((str(t), p.doprint(e.xreplace(rename))) for t, e in low.temps)
+            return Printed(lines, tuple(p.doprint(e.xreplace(rename)) for e in low.reduced))
+        return Printed(tuple((str(t), p.doprint(e)) for t, e in low.temps), tuple(p.doprint(e) for e in low.reduced))

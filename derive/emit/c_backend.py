@@ -1,0 +1,45 @@
+"""The C backend: standalone C99 kernels, their header, and the NumPy ufunc glue (templates in derive/templates/c/).
+
+kernels.c.j2 holds the per-kernel loop; the fixed runtime it includes (sin/cos
+polynomials, argument reduction, target clones, streaming stores, NaN
+helpers) is c/runtime.c.j2.
+"""
+from __future__ import annotations
+
+from sympy.printing.c import C99CodePrinter
+
+from derive.emit.backend import Backend
+
+
+class CPrinter(C99CodePrinter):
+    """C99 with small integer powers as products and exact hex-free double literals."""
+
+    def _print_Pow(self, expr):
+        """Small integer and half-integer powers as products, sqrt and one division: no libm pow,
+        which would keep the loop from vectorising (x^(-3/2) is 1/(x sqrt(x)))."""
+        b, e = expr.base, expr.exp
+        base = self.parenthesize(b, 100)
+        if e.is_Integer and 2 <= abs(int(e)) <= 4 or e == -1:
+            prod = "(" + "*".join([base] * abs(int(e))) + ")"
+            return prod if e > 0 else f"(1.0/{prod})"
+        if e.is_Rational and e.q == 2 and abs(e.p) <= 7:
+            k = (abs(int(e.p)) - 1) // 2
+            prod = "*".join([base] * k + [f"sqrt({self._print(b)})"])
+            return f"({prod})" if e > 0 else f"(1.0/({prod}))"
+        return super()._print_Pow(expr)
+
+    def _print_Rational(self, expr):
+        return f"({float(expr.p)!r}/{float(expr.q)!r})"
+
+    def _print_Integer(self, expr):
+        return f"{float(expr)!r}"
+
+
+C = Backend(
+    name="c",
+    printer=CPrinter,
+    templates="c",
+    artefacts=(("frontwheel_kernels.h", "kernels.h.j2"), ("frontwheel_kernels.c", "kernels.c.j2"),
+               ("frontwheel_ufuncs.c", "ufuncs.c.j2")),
+    input_suffix="_",  # the inputs are pointers; x_ is x[i0 + j]
+)
