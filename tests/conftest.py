@@ -32,3 +32,13 @@ def audit_records():
     from derive.audit import run_audit
 
     return run_audit()
+
+
+def pytest_addoption(parser):
+    parser.addoption("--update-golden", action="store_true", default=False,
+                     help="rewrite tests/golden/ from the toy kernel specs (tests/test_emit_golden.py)")
+
+
+@pytest.fixture(scope="session")
+def update_golden(request) -> bool:
+    return request.config.getoption("--update-golden")

@@ -1,0 +1,231 @@
+"""Golden tests of the generator: toy kernel specs rendered through every kernel template.
+
+The toys cover a scalar kernel, point inputs, a 3x3 gufunc, a side sign (u), a trig kernel on the
+fused path and one on the pre-pass path, and a kernel with an unused input.  Their rendering is
+compared byte for byte with tests/golden/; a template or lowering change shows here as a small
+diff of toy kernels rather than of the real ones.  After an intended change, regenerate and
+review the golden files with
+
+    .venv/bin/python -m pytest tests/test_emit_golden.py --update-golden
+    git diff tests/golden/
+
+The other tests check what a golden file cannot: StrictUndefined, determinism across hash seeds,
+that the toy C compiles as strict C99 (and computes the toy expressions, through ctypes) and that
+the toy NumPy module computes them (against sympy.lambdify).
+"""
+from __future__ import annotations
+
+import ctypes
+import os
+import shutil
+import subprocess
+import sys
+import sysconfig
+from pathlib import Path
+
+import jinja2
+import numpy as np
+import pytest
+import sympy
+
+from derive import emit
+from derive.kernels import KernelSpec
+from derive.symbols import sym
+
+ROOT = Path(__file__).resolve().parents[1]
+GOLDEN = Path(__file__).resolve().parent / "golden"
+CC = os.environ.get("CC") or (sysconfig.get_config_var("CC") or "cc").split()[0]
+STRICT_C99 = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2", "-ffp-contract=off"]
+
+V, l_L, l_P, u, psi, phi, eps, phi_kh = (sym(n) for n in ("V", "l_L", "l_P", "u", "psi", "phi", "eps", "phi_kh"))
+x_a, y_a, z_a = sym("x_a"), sym("y_a"), sym("z_a")
+P, Q = sympy.Matrix([sym(f"{c}_p") for c in "xyz"]), sympy.Matrix([sym(f"{c}_q") for c in "xyz"])
+
+
+def toy(name, inputs, expr, out_shape=(), **kw):
+    return KernelSpec(name=name, equations=kw.pop("equations", (1,)), summary=f"Toy {name.replace('_', ' ')}.",
+                      inputs=inputs, expr=expr, out_shape=out_shape, out_unit=kw.pop("out_unit", "1"),
+                      out_doc=kw.pop("out_doc", f"the toy {name}"), input_notes=kw.pop("input_notes", None),
+                      points=kw.pop("points", ()), sample=kw.pop("sample", None), solves=None).check()
+
+
+TOYS = (
+    toy("scalar", ("V", "l_L"), V**2 / l_L + sympy.sqrt(l_L) + sympy.Rational(1, 3) * V, out_unit="m/s^2",
+        equations=(98,)),  # not audited: the docstring says so
+    toy("points", ("p", "q"), (Q - P) / sympy.sqrt((Q - P).dot(Q - P)), (3,), points=("p", "q"),
+        out_doc="(...,3) unit vector from P to Q (quote \" and backslash \\ escaped; */ inside a comment)"),
+    toy("matrix", ("x_a", "y_a", "z_a", "l_L"), sympy.Matrix([x_a, y_a, z_a]) * sympy.Matrix([[x_a, y_a, z_a]]) / l_L**2,
+        (3, 3), out_doc="(...,3,3) outer product A A^T / l_L² (non-ASCII stays UTF-8)??!"),
+    toy("side", ("l_L", "l_P", "u"), u * l_P / l_L - 1, out_unit="1"),
+    toy("trig_fused", ("psi", "phi"), sympy.Matrix([sympy.cos(psi) * sympy.cos(phi), sympy.sin(psi) * sympy.cos(phi),
+                                                    sympy.sin(phi)]), (3,), input_notes={"psi": "toy roll angle"}),
+    toy("trig_prepass", ("eps", "phi_kh", "l_L"), l_L * sympy.sin(eps) * sympy.cos(phi_kh) + sympy.sin(phi_kh), (),
+        sample={"eps": (1.35, 1.4), "phi_kh": (1.2, 1.6), "l_L": (0.3, 0.5)}, out_unit="m"),
+    toy("unused", ("V", "psi", "l_L"), V * l_L + 2),
+)
+VERDICTS = {1: "verified"}
+
+
+def render():
+    return emit.render_kernels(TOYS, VERDICTS)
+
+
+@pytest.fixture(scope="module")
+def rendered(update_golden):
+    files = render()
+    if update_golden:
+        GOLDEN.mkdir(exist_ok=True)
+        for stale in GOLDEN.iterdir():
+            if stale.name not in files:
+                stale.unlink()
+        emit.write(files, GOLDEN)
+    return files
+
+
+def test_toys_cover_what_they_claim():
+    lowered = {s.name: emit.lower(s) for s in TOYS}
+    kernels = {s.name: emit.Kernel(s, lowered[s.name], None, ()) for s in TOYS}
+    assert kernels["points"].points == ("p", "q") and kernels["matrix"].spec.out_shape == (3, 3)
+    assert kernels["side"].spec.has_side
+    assert lowered["trig_fused"].trig and not kernels["trig_fused"].prepass
+    assert lowered["trig_prepass"].trig and kernels["trig_prepass"].prepass
+    assert lowered["trig_prepass"].unused == ("cos_eps",)
+    assert lowered["unused"].unused_inputs == ("psi",)
+
+
+def test_every_kernel_template_is_rendered():
+    assert set(render()) == {path for b in emit.BACKENDS for path, _ in b.artefacts}
+
+
+@pytest.mark.parametrize("name", sorted(path for b in emit.BACKENDS for path, _ in b.artefacts))
+def test_golden(rendered, name):
+    golden = GOLDEN / name
+    assert golden.exists(), f"{golden} missing: run pytest {__file__} --update-golden"
+    assert rendered[name] == golden.read_text(encoding="utf-8"), (
+        f"tests/golden/{name} differs from the rendering of the toy specs; if intended, run "
+        f"`pytest tests/test_emit_golden.py --update-golden` and review `git diff tests/golden/`")
+
+
+def test_templates_are_strict():
+    env = emit.environment()
+    assert env.undefined is jinja2.StrictUndefined
+    assert env.trim_blocks and env.lstrip_blocks and env.keep_trailing_newline
+    with pytest.raises(jinja2.UndefinedError):  # a missing context variable
+        env.get_template("c/kernels.c.j2").render(banner="b", backend=emit.C, kernels=[], max_out=1)
+    spec = TOYS[0]
+    low = emit.lower(spec)
+    k = emit.Kernel(spec, low, emit.NUMPY.code(low), ())
+    with pytest.raises(jinja2.UndefinedError):  # a missing attribute of a kernel
+        env.from_string('{% import "macros.j2" as m %}{{ m.docstring(k) }}{{ k.spec.no_such_field }}').render(k=k)
+
+
+def test_rendering_is_deterministic_across_hash_seeds(rendered):
+    assert render() == rendered
+    code = ("import sys; sys.path.insert(0, 'tests'); from test_emit_golden import render; "
+            "import json; print(json.dumps(render()))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=dict(os.environ, PYTHONHASHSEED="4242"),
+                         capture_output=True, text=True, check=True).stdout
+    import json
+
+    assert json.loads(out) == rendered
+
+
+def lambdified(spec):
+    f = sympy.lambdify(spec.symbols, sympy.Matrix(spec.outputs), "mpmath")
+    return lambda *comps: np.array([[float(v) for v in f(*[float(c[i]) for c in comps])] for i in range(len(comps[0]))])
+
+
+def samples(spec, n, seed=0):
+    """One array per component: u alternating ±1, the prepass toy in its sampling range, angles
+    within ±1.2 (small ones take the inline path, large ones the reduction), lengths 0.2-0.5."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for c in spec.components:
+        lo, hi = (spec.sample or {}).get(c, (-1.2, 1.2) if c in ("psi", "phi") else (0.2, 0.5))
+        out.append(np.where(np.arange(n) % 2, 1.0, -1.0) if c == "u" else rng.uniform(lo, hi, n))
+    return out
+
+
+@pytest.fixture(scope="module")
+def toy_library(rendered, tmp_path_factory):
+    if shutil.which(CC) is None:
+        pytest.fail(f"no C compiler ({CC}); the project needs one")
+    d = tmp_path_factory.mktemp("toy_c")
+    emit.write(rendered, d)
+    lib = d / "toy_kernels.so"
+    cmd = [CC, *STRICT_C99, "-fPIC", "-shared", f"-I{d}", str(d / "frontwheel_kernels.c"), "-o", str(lib), "-lm"]
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    assert res.returncode == 0, f"{' '.join(cmd)}\n{res.stderr}"
+    return d, ctypes.CDLL(str(lib))
+
+
+def test_toy_c_compiles_as_strict_c99_also_fast(toy_library):
+    d, _ = toy_library
+    cmd = [CC, *STRICT_C99, "-DFW_FAST", "-c", f"-I{d}", str(d / "frontwheel_kernels.c"), "-o", str(d / "fast.o")]
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    assert res.returncode == 0, f"{' '.join(cmd)}\n{res.stderr}"
+
+
+def test_toy_ufunc_glue_compiles(toy_library):
+    d, _ = toy_library
+    inc = [f"-I{sysconfig.get_paths()['include']}", f"-I{np.get_include()}", f"-I{d}"]
+    # -Wno-missing-field-initializers: the module's PyModuleDef names its leading fields only (the CPython idiom).
+    cmd = [CC, "-std=c99", "-Wall", "-Wextra", "-Werror", "-Wno-missing-field-initializers", "-fsyntax-only", *inc,
+           str(d / "frontwheel_ufuncs.c")]
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    assert res.returncode == 0, f"{' '.join(cmd)}\n{res.stderr}"
+
+
+@pytest.mark.parametrize("spec", TOYS, ids=[s.name for s in TOYS])
+def test_toy_c_computes_the_expression(toy_library, spec):
+    _, lib = toy_library
+    n = 300  # more than one block of FW_BLOCK = 256
+    comps = samples(spec, n)
+    args = [np.ascontiguousarray(a, dtype=np.float64) for a in spec.pack(comps)]
+    out = np.empty(n * spec.n_out)
+    f = getattr(lib, f"fw_{spec.name}")
+    f.restype = None
+    f(ctypes.c_size_t(n), *[a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)) for a in args],
+      out.ctypes.data_as(ctypes.POINTER(ctypes.c_double)))
+    np.testing.assert_allclose(out.reshape(n, spec.n_out), lambdified(spec)(*comps), rtol=1e-14, atol=1e-15)
+    if spec.has_side:
+        bad = [np.full(1, 0.5) if c == "u" else np.full(1, 0.3) for c in spec.components]
+        f(ctypes.c_size_t(1), *[np.ascontiguousarray(a).ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+                                for a in spec.pack(bad)], out.ctypes.data_as(ctypes.POINTER(ctypes.c_double)))
+        assert np.isnan(out[0])
+
+
+@pytest.fixture(scope="module")
+def toy_numpy(rendered):
+    ns = {"__name__": "toy_numpy_kernels"}
+    exec(compile(rendered["numpy_kernels.py"], "numpy_kernels.py", "exec"), ns)
+    return ns
+
+
+@pytest.mark.parametrize("spec", TOYS, ids=[s.name for s in TOYS])
+def test_toy_numpy_computes_the_expression(toy_numpy, spec):
+    comps = samples(spec, 7)
+    got = toy_numpy[spec.name](*spec.pack(comps))
+    assert got.shape == (7,) + spec.out_shape
+    np.testing.assert_allclose(got.reshape(7, spec.n_out), lambdified(spec)(*comps), rtol=1e-14, atol=1e-15)
+    doc = toy_numpy[spec.name].__doc__
+    assert doc.startswith(spec.summary + "\n") and "\n    Returns\n    -------\n" in doc
+    if spec.has_side:
+        assert np.isnan(toy_numpy[spec.name](*spec.pack([np.full(1, 0.5) for _ in spec.components]))).all()
+
+
+def test_docstrings_escape_for_c_and_python(rendered, toy_numpy):
+    """The same text in the NumPy docstring, the header comment and the ufunc's C string."""
+    out_doc = TOYS[1].out_doc
+    assert out_doc in toy_numpy["points"].__doc__
+    assert out_doc.replace("*/", "* /") in rendered["frontwheel_kernels.h"]
+    assert emit.c_string(out_doc)[1:-1] in rendered["frontwheel_ufuncs.c"].replace('\\n"\n    "', "\\n")
+    assert emit.c_string("l_L² ??!") == '"l_L² ?\\?!"'
+
+
+def test_operation_counts_are_stated():
+    low = emit.lower(TOYS[3])  # u * l_P / l_L - 1
+    assert dict(low.ops) == {"mul": 1, "div": 1, "sub": 1} and low.n_ops == 3
+    files = render()
+    assert "/* side: eq. 1.  3 operations after CSE: 1 div, 1 mul, 1 sub. */" in files["frontwheel_kernels.c"]
+    assert "    # 3 operations after CSE: 1 div, 1 mul, 1 sub.\n" in files["numpy_kernels.py"]
