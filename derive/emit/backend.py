@@ -15,6 +15,17 @@ from typing import Callable
 import sympy
 
 
+class FloatLiterals:
+    """A printer mixin: integers and rationals as double literals (2 -> 2.0, 1/3 -> (1.0/3.0)), alike in
+    every backend, so that no integer division and no hex-float literal reaches the generated code."""
+
+    def _print_Integer(self, expr):
+        return f"{float(expr)!r}"
+
+    def _print_Rational(self, expr):
+        return f"({float(expr.p)!r}/{float(expr.q)!r})"
+
+
 @dataclass(frozen=True)
 class Printed:
     """A lowered kernel in one backend's language: one expression a line; the templates lay them out."""

@@ -8,10 +8,10 @@ from __future__ import annotations
 
 from sympy.printing.c import C99CodePrinter
 
-from derive.emit.backend import Backend
+from derive.emit.backend import Backend, FloatLiterals
 
 
-class CPrinter(C99CodePrinter):
+class CPrinter(FloatLiterals, C99CodePrinter):
     """C99 with small integer powers as products and exact hex-free double literals."""
 
     def _print_Pow(self, expr):
@@ -27,12 +27,6 @@ class CPrinter(C99CodePrinter):
             prod = "*".join([base] * k + [f"sqrt({self._print(b)})"])
             return f"({prod})" if e > 0 else f"(1.0/({prod}))"
         return super()._print_Pow(expr)
-
-    def _print_Rational(self, expr):
-        return f"({float(expr.p)!r}/{float(expr.q)!r})"
-
-    def _print_Integer(self, expr):
-        return f"{float(expr)!r}"
 
 
 C = Backend(

@@ -3,15 +3,11 @@ from __future__ import annotations
 
 from sympy.printing.numpy import NumPyPrinter
 
-from derive.emit.backend import Backend
+from derive.emit.backend import Backend, FloatLiterals
 
 
-class NPrinter(NumPyPrinter):
-    def _print_Integer(self, expr):
-        return f"{float(expr)!r}"
-
-    def _print_Rational(self, expr):
-        return f"({float(expr.p)!r}/{float(expr.q)!r})"
+class NPrinter(FloatLiterals, NumPyPrinter):
+    """NumPy with fully qualified names (numpy.sin) and the same double literals as the C backend."""
 
 
 NUMPY = Backend(
