@@ -16,6 +16,7 @@ the toy NumPy module computes them (against sympy.lambdify).
 from __future__ import annotations
 
 import ctypes
+import json
 import os
 import shutil
 import subprocess
@@ -119,15 +120,18 @@ def test_templates_are_strict():
         env.from_string('{% import "macros.j2" as m %}{{ m.docstring(k) }}{{ k.spec.no_such_field }}').render(k=k)
 
 
-def test_rendering_is_deterministic_across_hash_seeds(rendered):
-    assert render() == rendered
-    code = ("import sys; sys.path.insert(0, 'tests'); from test_emit_golden import render; "
-            "import json; print(json.dumps(render()))")
-    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=dict(os.environ, PYTHONHASHSEED="4242"),
-                         capture_output=True, text=True, check=True).stdout
-    import json
-
-    assert json.loads(out) == rendered
+@pytest.fixture(scope="module", autouse=True)
+def other_seed():
+    """The toys rendered by a second interpreter under another hash seed: started before the first
+    test, so that it runs beside the others, and read by the determinism test."""
+    code = ("import sys, json; sys.path.insert(0, 'tests'); from test_emit_golden import render; "
+            "print(json.dumps(render()))")
+    proc = subprocess.Popen([sys.executable, "-c", code], cwd=ROOT, env=dict(os.environ, PYTHONHASHSEED="4242"),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    yield proc
+    if proc.poll() is None:
+        proc.kill()
+        proc.communicate()
 
 
 def lambdified(spec):
@@ -229,3 +233,11 @@ def test_operation_counts_are_stated():
     files = render()
     assert "/* side: eq. 1.  3 operations after CSE: 1 div, 1 mul, 1 sub. */" in files["frontwheel_kernels.c"]
     assert "    # 3 operations after CSE: 1 div, 1 mul, 1 sub.\n" in files["numpy_kernels.py"]
+
+
+# Last, so that the other interpreter (started with the module) has had the other tests' time.
+def test_rendering_is_deterministic_across_hash_seeds(rendered, other_seed):
+    assert render() == rendered
+    out, err = other_seed.communicate(timeout=300)
+    assert other_seed.returncode == 0, err
+    assert json.loads(out) == rendered
