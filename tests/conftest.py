@@ -42,3 +42,13 @@ def derive_run():
 @pytest.fixture(scope="session")
 def audit_records(derive_run):
     return derive_run[0]
+
+
+def pytest_addoption(parser):
+    parser.addoption("--update-golden", action="store_true", default=False,
+                     help="rewrite tests/golden/ from the toy kernel specs (tests/test_emit_golden.py)")
+
+
+@pytest.fixture(scope="session")
+def update_golden(request) -> bool:
+    return request.config.getoption("--update-golden")
