@@ -9,13 +9,24 @@ side of a relation) out of the repaired text.  The LaTeX of each form is
 then converted to SymPy by :mod:`derive.paper.latex`, so what the audit
 report shows is exactly what was compared.
 
+Each fix also says how else the damaged glyph could be read (``OcrFix.alternative``:
+the symbol it looks like, or the other layout): the audit substitutes that reading
+and shows the comparison then fails.  Where no symbol of the table is spelled like
+the glyph, the fix says so (``alternative_reading``) and its only evidence is that
+the text does not parse without it.
+
 A disagreement that is not OCR damage is never "fixed" here: it is an
 erratum, recorded with its corrected form (``Printed.errata``).
+
+Record modules are discovered: every module of this package with a ``RECORDS``
+tuple contributes its records (:func:`all_records`).
 """
 from __future__ import annotations
 
+import importlib
+import pkgutil
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, replace
 from typing import Callable
 
 CATEGORIES = ("glyph", "subscript", "bracket", "layout", "lost-text")
@@ -33,6 +44,12 @@ class OcrFix:
     occurrence; the number of occurrences must equal ``count``), or a
     ``transform(text) -> (text, n)`` for a layout repair that is not a
     string substitution (``n`` must equal ``count``).
+
+    The alternative reading of the damaged text: ``alternative`` (literal
+    fixes: what ``old`` reads as if its glyph is taken for the other symbol
+    it looks like) or ``alternative_transform`` (layout fixes: the other way
+    to read the layout).  ``alternative_reading`` says in words what that
+    reading is, or, with neither given, why the table has no such symbol.
     """
 
     name: str
@@ -43,12 +60,29 @@ class OcrFix:
     new: str = ""
     transform: Callable[[str], tuple[str, int]] | None = None
     describe: str = ""  # for transforms: what the rewrite does, for the report
+    alternative: str = ""
+    alternative_transform: Callable[[str], tuple[str, int]] | None = None
+    alternative_reading: str = ""
 
     def __post_init__(self):
         if self.category not in CATEGORIES:
             raise ValueError(f"fix {self.name!r}: category {self.category!r} is not one of {CATEGORIES}")
         if (self.transform is None) == (not self.old):
             raise ValueError(f"fix {self.name!r}: give either old/new or a transform")
+        if self.alternative and self.transform is not None or self.alternative_transform and self.old:
+            raise ValueError(f"fix {self.name!r}: a literal fix has a literal alternative, a transform a transform")
+
+    @property
+    def has_alternative(self) -> bool:
+        return bool(self.alternative) or self.alternative_transform is not None
+
+    def as_alternative(self) -> "OcrFix":
+        """The same repair site read the other way (same ``old``, same count)."""
+        if not self.has_alternative:
+            raise ValueError(f"fix {self.name!r} has no alternative reading: {self.alternative_reading}")
+        if self.transform is not None:
+            return replace(self, transform=self.alternative_transform, describe=self.alternative_reading)
+        return replace(self, new=self.alternative)
 
     def apply(self, text: str) -> str:
         if self.transform is not None:
@@ -64,6 +98,24 @@ class OcrFix:
         if self.transform is not None:
             return self.describe
         return f"{self.old!r} -> {self.new!r}"
+
+    def alternative_summary(self) -> str:
+        if self.alternative_transform is not None:
+            return self.alternative_reading
+        return f"{self.old!r} -> {self.alternative!r}" if self.alternative else ""
+
+
+def _changed_span(old: str, new: str) -> tuple[str, str, str, str]:
+    """(common head, old core, new core, common tail) of a replacement, cut at LaTeX tokens
+    (a control word or one character), so a mark shows just the glyphs that change."""
+    a, b = re.findall(r"\\[A-Za-z]+|.", old, flags=re.S), re.findall(r"\\[A-Za-z]+|.", new, flags=re.S)
+    i = 0
+    while i < min(len(a), len(b)) and a[i] == b[i]:
+        i += 1
+    j = 0
+    while j < min(len(a), len(b)) - i and a[len(a) - 1 - j] == b[len(b) - 1 - j]:
+        j += 1
+    return ("".join(a[:i]), "".join(a[i:len(a) - j]), "".join(b[i:len(b) - j]), "".join(a[len(a) - j:]))
 
 
 @dataclass(frozen=True)
@@ -81,27 +133,53 @@ class Printed:
 
     number: int
     title: str
-    blocks: tuple[str, ...]  # verbatim OCR text, each a substring of the paper file
+    blocks: tuple[str, ...]  # verbatim OCR text, each one whole line of the paper file
+    lines: tuple[int, ...]  # the line of irie-ueda-1967.txt (1-based) each block is, one per block
     forms: tuple[tuple[str, str], ...]  # (form name, regex over the fixed text: one group, or one per side)
     fixes: tuple[OcrFix, ...] = ()
     errata: tuple[Erratum, ...] = ()
     note: str = ""
 
+    def __post_init__(self):
+        if len(self.lines) != len(self.blocks):
+            raise ValueError(f"({self.number}): {len(self.blocks)} blocks but {len(self.lines)} line numbers")
+
     @property
     def verbatim(self) -> str:
         return "\n".join(self.blocks)
 
-    def fixed_text(self, skip: str | None = None) -> str:
-        """The blocks with every fix applied (or every fix but ``skip``)."""
+    def fixed_text(self, skip: str | None = None, alternative: str | None = None) -> str:
+        """The blocks with every fix applied (or every fix but ``skip``; with the fix named
+        ``alternative`` replaced by its alternative reading)."""
         text = self.verbatim
         for fix in self.fixes:
-            if fix.name != skip:
+            if fix.name == alternative:
+                text = fix.as_alternative().apply(text)
+            elif fix.name != skip:
                 text = fix.apply(text)
         return text
 
-    def form_latex(self, skip: str | None = None) -> dict[str, str]:
+    def marked_blocks(self) -> tuple[str, ...]:
+        """The fixed text of each block with every literal fix marked ``⟦k: old → new⟧`` (k its
+        1-based position in ``fixes``); a layout fix is not marked inline (it rewrites the display)."""
+        text, spans = self.verbatim, {}
+        for k, fix in enumerate(self.fixes, 1):
+            if fix.transform is not None:
+                text = fix.apply(text)
+                continue
+            token = f"\ue000{k}\ue001"
+            head, old, new, tail = _changed_span(fix.old, fix.new)
+            spans[token] = f"⟦{k}: {old} → {new}⟧"
+            if text.count(fix.old) != fix.count:
+                return tuple(self.fixed_text().split("\n"))  # fixes overlap: no marks
+            text = text.replace(fix.old, head + token + tail)
+        for token, mark in spans.items():
+            text = text.replace(token, mark)
+        return tuple(text.split("\n"))
+
+    def form_latex(self, skip: str | None = None, alternative: str | None = None) -> dict[str, str]:
         """LaTeX of each printed form, after the fixes."""
-        text = self.fixed_text(skip)
+        text = self.fixed_text(skip, alternative)
         out = {}
         for name, pattern in self.forms:
             m = re.search(pattern, text, flags=re.S)
@@ -114,13 +192,10 @@ class Printed:
 
 # --- helpers shared by the records -------------------------------------------------
 
-def regroup_column(rows_per_column: int, columns: int):
-    """Layout fix: a matrix printed as one column, listed column by column.
-
-    Returns a transform that rewrites the first ``bmatrix`` holding
-    ``rows_per_column * columns`` one-entry rows into a
-    ``rows_per_column x columns`` matrix; its count is the number of entries moved.
-    """
+def _regroup(rows_per_column: int, columns: int, entry):
+    """A transform that rewrites the first ``bmatrix`` holding ``rows_per_column * columns`` one-entry
+    rows into a ``rows_per_column x columns`` matrix, entry (r, c) taken from ``entry(r, c)`` of the
+    list; its count is the number of entries moved."""
 
     def transform(text: str) -> tuple[str, int]:
         m = re.search(r"\\begin\{bmatrix\}(.*?)\\end\{bmatrix\}", text, flags=re.S)
@@ -129,21 +204,39 @@ def regroup_column(rows_per_column: int, columns: int):
         entries = [e.strip() for e in m.group(1).split(r"\\")]
         if len(entries) != rows_per_column * columns or any("&" in e for e in entries):
             return text, 0
-        rows = [
-            " & ".join(entries[c * rows_per_column + r] for c in range(columns))
-            for r in range(rows_per_column)
-        ]
-        body = r" \begin{bmatrix} " + r" \\ ".join(rows) + r" \end{bmatrix}"
-        return text[: m.start()] + body.strip() + text[m.end():], len(entries)
+        rows = [" & ".join(entries[entry(r, c)] for c in range(columns)) for r in range(rows_per_column)]
+        body = r"\begin{bmatrix} " + r" \\ ".join(rows) + r" \end{bmatrix}"
+        return text[: m.start()] + body + text[m.end():], len(entries)
 
     return transform
 
 
-def all_records() -> tuple[Printed, ...]:
-    from derive.paper import frames, geometry
+def regroup_column(rows_per_column: int, columns: int):
+    """Layout fix: a matrix printed as one column, listed column by column."""
+    return _regroup(rows_per_column, columns, lambda r, c: c * rows_per_column + r)
 
-    records = frames.RECORDS + geometry.RECORDS
-    numbers = [r.number for r in records]
-    if len(set(numbers)) != len(numbers):
-        raise ValueError("duplicate equation numbers in derive/paper")
+
+def regroup_rows(rows_per_column: int, columns: int):
+    """The other reading of a one-column matrix: its entries listed row by row (row-major)."""
+    return _regroup(rows_per_column, columns, lambda r, c: r * columns + c)
+
+
+def record_modules() -> tuple[str, ...]:
+    """The modules of this package, in name order (the record files are found, not listed)."""
+    return tuple(sorted(m.name for m in pkgutil.iter_modules(__path__) if not m.ispkg))
+
+
+def all_records() -> tuple[Printed, ...]:
+    """Every record of every module of derive.paper with a RECORDS tuple, by equation number;
+    an equation number claimed twice is refused, naming both places."""
+    where: dict[int, str] = {}
+    records = []
+    for name in record_modules():
+        module = importlib.import_module(f"{__name__}.{name}")
+        for r in getattr(module, "RECORDS", ()):
+            if r.number in where:
+                raise ValueError(f"duplicate equation number ({r.number}) in derive/paper: "
+                                 f"{where[r.number]} and {name}")
+            where[r.number] = name
+            records.append(r)
     return tuple(sorted(records, key=lambda r: r.number))
