@@ -2,19 +2,26 @@
 
 For each record: parse every printed form after all OCR fixes and compare it
 with the derived form for u = +1 and u = -1 (DESIGN §4.5); show that each
-fix is necessary by leaving it out; then give the verdict.
+fix is necessary (DESIGN §4.2): by leaving it out, and, where the damaged glyph
+can be read as another symbol of the table (or the layout another way), by
+substituting that alternative reading, which must then fail the comparison
+(the size of the mismatch is recorded); then give the verdict.  Errata and
+approximations get their difference in closed form, every form one worked
+example at a typical point of its domain.
 """
 from __future__ import annotations
 
+import mpmath
 import sympy
 
 from derive import checks
-from derive.compare import compare, measure, passed
+from derive.compare import TYPICAL, compare, compare_numeric, evaluate, measure, passed, typical_point
 from derive.equations import derivations
 from derive.model.sides import u
 from derive.paper import FixError, all_records
 from derive.paper.latex import LatexError, parse
 from derive.symbols import BY_NAME, SYMBOLS, sym
+from derive.units import unit_of_text
 
 VERDICTS = ("verified", "verified-after-ocr-fix", "erratum", "definition", "reconstructed", "undetermined")
 
@@ -40,25 +47,27 @@ def _free(*exprs):
     return out - {u}
 
 
-def _compare_form(number, form, printed, derived, domains):
+def _compare_form(number, form, printed, derived, domains, cmp=compare):
     """Evidence for one printed form against its derived counterpart."""
     if form.startswith("relation"):
         if not isinstance(printed, sympy.Equality):
             raise LatexError(f"({number}) relation form did not parse to an equation")
-        residual = printed.lhs - printed.rhs
-        return compare(f"({number}) printed {form} holds on the derived solution",
-                       residual.subs(derived), 0, _free(residual, derived), domains, seed=number)
-    return compare(f"({number}) printed {form} = derived", printed, derived,
-                   _free(printed, derived), domains, seed=number)
+        residual = (printed.lhs - printed.rhs).subs(derived)  # the solved-for symbols are gone: not sampled
+        return cmp(f"({number}) printed {form} holds on the derived solution",
+                   residual, 0, _free(residual), domains, seed=number)
+    return cmp(f"({number}) printed {form} = derived", printed, derived,
+               _free(printed, derived), domains, seed=number)
 
 
-def _compare_approximate(number, form, printed, derivation):
+def _compare_approximate(number, form, printed, derivation, domains, cmp=compare, size=True):
     """The paper's deliberate approximation: the printed form must equal the derived form with the
     named term dropped; the size of what is dropped is measured on the physical domain."""
     approx, what = derivation.approximations[form]
     exact = derivation.forms[form]
-    ev = compare(f"({number}) printed {form} = derived without {what}", printed, approx,
-                 _free(printed, approx), derivation.domains, seed=number)
+    ev = cmp(f"({number}) printed {form} = derived without {what}", printed, approx,
+             _free(printed, approx), domains, seed=number)
+    if not size:
+        return ev
     ev += measure(f"({number}) size of the approximation: exact - printed", exact, approx,
                   _free(exact, approx), derivation.domains, seed=number)
     return ev
@@ -76,25 +85,82 @@ def _substitute_helpers(parsed):
     return {k: (v if k in BY_NAME else v.xreplace(helpers)) for k, v in parsed.items()}
 
 
-def _check_record(record, derivation, names, skip=None, corrected=None):
-    """Parse and compare every form (with the errata's corrected forms if given);
-    returns (forms_latex, parsed, evidence)."""
-    latex = record.form_latex(skip)
+def _parse_record(record, derivation, names, skip=None, corrected=None, alternative=None):
+    """Every form parsed (with the errata's corrected forms if given; with one fix left out, or read
+    the alternative way); returns (forms_latex, parsed)."""
+    latex = record.form_latex(skip, alternative)
     raw = {k: parse(v, names) for k, v in latex.items()}
     if corrected:
         raw.update({k: parse(v, names) for k, v in corrected.items()})
     given = {k: v for k, (v, _) in derivation.given.items()}
-    parsed = {k: v.xreplace(given) for k, v in _substitute_helpers(raw).items()}
+    return latex, {k: v.xreplace(given) for k, v in _substitute_helpers(raw).items()}
+
+
+def _compare_parsed(record, derivation, parsed, corrected=False, domains=None, only=None):
+    """Evidence for every parsed form (or the forms in ``only``: an alternative reading compares
+    just the forms it changes, by sampling, without measuring the approximation again)."""
+    domains = derivation.domains if domains is None else domains
+    cmp = compare if only is None else compare_numeric
     evidence = []
     for form, printed in parsed.items():
+        if only is not None and form not in only:
+            continue
         if form in derivation.approximations:
-            evidence += _compare_approximate(record.number, form, printed, derivation)
+            evidence += _compare_approximate(record.number, form, printed, derivation, domains, cmp, only is None)
         else:
-            evidence += _compare_form(record.number, form, printed, derivation.forms[form], derivation.domains)
+            evidence += _compare_form(record.number, form, printed, derivation.forms[form], domains, cmp)
     if corrected:
         for ev in evidence:
             ev["check"] = ev["check"].replace("printed", "corrected", 1)
-    return latex, parsed, evidence
+    return evidence
+
+
+def _check_record(record, derivation, names, skip=None, corrected=None):
+    """Parse and compare every form (with the errata's corrected forms if given);
+    returns (forms_latex, parsed, evidence)."""
+    latex, parsed = _parse_record(record, derivation, names, skip, corrected)
+    return latex, parsed, _compare_parsed(record, derivation, parsed, bool(corrected))
+
+
+def _free_of(parsed):
+    return _free(*[(v.lhs - v.rhs) if isinstance(v, sympy.Equality) else v for v in parsed.values()])
+
+
+def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed):
+    """Substitute the fix's alternative reading of the damaged text for the fix: the comparison must
+    fail.  A symbol the reading brings in that has no domain of its own is sampled on the domain of
+    the symbol it displaces (a like-for-like quantity), and the record says so."""
+    out = {"reading": fix.alternative_reading, "change": fix.alternative_summary()}
+    if not fix.has_alternative:
+        out["kind"] = "unreadable"
+        return out
+    corrected = None
+    if corrected_forms:  # the corrected form is the printed one corrected: the glyph is read the same way there
+        corrected = {k: (v.replace(fix.new, fix.alternative) if fix.alternative else v) for k, v in corrected_forms.items()}
+    try:
+        _, parsed = _parse_record(record, derivation, names, corrected=corrected, alternative=fix.name)
+    except (LatexError, FixError, ValueError) as exc:
+        out.update(kind="unreadable", detail=f"{type(exc).__name__}: {str(exc).splitlines()[0]}")
+        return out
+    domains = dict(derivation.domains)
+    fixed, alt = _free_of(fixed_parsed), _free_of(parsed)
+    introduced = sorted(alt - fixed - set(domains), key=lambda s: s.name)
+    removed = sorted(fixed - alt, key=lambda s: s.name)
+    if introduced and len(removed) == 1 and removed[0] in domains:
+        domains.update({s: domains[removed[0]] for s in introduced})
+        out["sampled"] = (", ".join(s.name for s in introduced) + f" sampled on the domain of {removed[0].name}, "
+                          "the symbol it displaces")
+    changed = {k for k, v in parsed.items() if k not in fixed_parsed or v != fixed_parsed[k]}
+    evidence = _compare_parsed(record, derivation, parsed, bool(corrected), domains, only=changed)
+    failing = [e for e in evidence if e["result"] == "fail"]
+    if not failing:
+        out.update(kind="alternative-matches", evidence=evidence)
+        return out
+    worst = max(failing, key=lambda e: float(e.get("max_abs_diff", "inf")))
+    out.update(kind="alternative-fails", check=worst["check"], u=worst["u"],
+               max_abs_diff=worst.get("max_abs_diff", worst.get("detail")), unit=worst.get("unit", "?"),
+               counterexample=worst.get("counterexample", {}), domain=worst.get("domain", {}), evidence=evidence)
+    return out
 
 
 def audit_record(record, derivation, names, cross_evidence):
@@ -109,6 +175,9 @@ def audit_record(record, derivation, names, cross_evidence):
     }
     latex, parsed, evidence = _check_record(record, derivation, names)
     printed_ok = passed(evidence)
+    entry["lines"] = list(record.lines)
+    entry["blocks"] = [{"line": n, "verbatim": b, "after_fixes": m}
+                       for n, b, m in zip(record.lines, record.blocks, record.marked_blocks())]
     if "factors" in parsed and "expanded" in parsed:
         evidence += compare(f"({record.number}) printed factors = printed expanded", parsed["factors"],
                             parsed["expanded"], _free(parsed["factors"], parsed["expanded"]), seed=record.number)
@@ -124,6 +193,7 @@ def audit_record(record, derivation, names, cross_evidence):
     fixes = []
     # A fix is necessary if leaving it out breaks the match; with errata, the match of the corrected forms.
     corrected_forms = {e.form: e.corrected_latex for e in record.errata} or None
+    fixed_parsed = _parse_record(record, derivation, names, corrected=corrected_forms)[1] if record.fixes else {}
     for fix in record.fixes:
         try:
             _, _, ev = _check_record(record, derivation, names, skip=fix.name, corrected=corrected_forms)
@@ -132,18 +202,28 @@ def audit_record(record, derivation, names, cross_evidence):
             necessary = not passed(ev)
         except (LatexError, FixError, ValueError) as exc:
             necessary, why = True, f"{type(exc).__name__}: {str(exc).splitlines()[0]}"
-        fixes.append({"name": fix.name, "category": fix.category, "count": fix.count, "change": fix.summary(),
-                      "reason": fix.reason, "necessary": necessary, "without_it": why if necessary else "still matches"})
+        alternative = _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed)
+        necessary = necessary and alternative["kind"] != "alternative-matches"
+        fixes.append({"index": len(fixes) + 1, "name": fix.name, "category": fix.category, "count": fix.count,
+                      "change": fix.summary(), "reason": fix.reason, "necessary": necessary,
+                      "without_it": why if necessary else "still matches", "alternative": alternative})
     entry["ocr_fixes"] = fixes
     cross = cross_evidence.get(record.number, [])
-    errata = [{"form": e.form, "corrected_latex": e.corrected_latex, "explanation": e.explanation}
-              for e in record.errata]
-    corrected = []
+    corrected, corrected_parsed = [], {}
     if record.errata:
-        _, _, corrected = _check_record(record, derivation, names,
-                                        corrected={e.form: e.corrected_latex for e in record.errata})
+        _, corrected_parsed, corrected = _check_record(record, derivation, names, corrected=corrected_forms)
+    errata = [{"form": e.form, "corrected_latex": e.corrected_latex, "explanation": e.explanation,
+               "difference": _erratum_difference(parsed[e.form], corrected_parsed[e.form], derivation.forms[e.form])}
+              for e in record.errata]
+    for a in entry["approximations"]:
+        a["difference"] = closed_difference(derivation.forms[a["form"]], derivation.approximations[a["form"]][0])
+        a["unit"] = next((e["unit"] for e in evidence if e["result"] == "measured"), "?")
     entry["evidence"] = evidence + corrected + cross
+    _label_domains(entry)
     entry["errata"] = errata
+    entry["examples"] = [_example(form, p, derivation, "printed") for form, p in parsed.items()]
+    entry["examples"] += [_example(form, corrected_parsed[form], derivation, "corrected")
+                          for form in corrected_forms or {}]
     if cross and not passed(cross):
         entry["verdict"], entry["why_undetermined"] = "undetermined", "a cross-check of the derived form fails"
     elif printed_ok and passed(evidence):
@@ -170,3 +250,103 @@ def run_audit():
     printed = {r.number: {k: parse(v, names) for k, v in r.form_latex().items()} for r in records}
     cross = checks.cross_checks(derived, printed)
     return [audit_record(r, derived[r.number], names, cross) for r in records]
+
+
+# --- closed forms, worked examples, domains: what the report shows beside the verdicts ----------
+
+CLOSED_FORM_OPS_LIMIT = 80  # only small differences are put in closed form (never simplify a large expression)
+
+
+def _narrow(a, b):
+    """Descend through both expressions while they have the same head and differ in one argument
+    only (a sum is not entered: its terms cancel in the difference); returns the differing parts and
+    the heads passed through, outermost first."""
+    path = []
+    while (a != b and not a.is_Add and type(a) is type(b) and a.args and len(a.args) == len(b.args)):
+        differ = [i for i, (x, y) in enumerate(zip(a.args, b.args)) if x != y]
+        if len(differ) != 1:
+            break
+        path.append((type(a).__name__, differ[0]))
+        a, b = a.args[differ[0]], b.args[differ[0]]
+    return a, b, path
+
+
+def closed_difference(a, b) -> dict:
+    """a - b in closed form: the smallest of the expanded, factored and trigonometrically simplified
+    difference of the innermost parts where a and b differ (``where`` names that place)."""
+    a, b, path = _narrow(sympy.sympify(a), sympy.sympify(b))
+    functions = [(f, i) for f, i in path if f not in ("Mul", "Add")]
+    where = (f"argument {functions[-1][1] + 1} of {functions[-1][0]}" if functions else "the whole form")
+    d = sympy.expand(a - b)
+    if sympy.count_ops(d) > CLOSED_FORM_OPS_LIMIT:
+        return {"where": where, "latex": "", "expression": "",
+                "why": f"not shown: {sympy.count_ops(d)} operations, too large for a closed form"}
+    candidates = [d, sympy.factor(d), sympy.trigsimp(d), sympy.factor(sympy.trigsimp(d))]
+    best = min(candidates, key=lambda e: (sympy.count_ops(e), len(sympy.Add.make_args(e)), sympy.srepr(e)))
+    return {"where": where, "latex": latex_of(best), "expression": sympy.sstr(best), "unit": unit_of_text(d)}
+
+
+def _erratum_difference(printed, corrected, derived) -> dict:
+    if isinstance(printed, sympy.Equality):
+        out = closed_difference((printed.lhs - printed.rhs).subs(derived), 0)
+        out["what"] = "left side minus right side of the printed relation on the derived solution (0 for the corrected one)"
+    else:
+        out = closed_difference(printed, corrected)
+        out["what"] = "printed minus corrected"
+    return out
+
+
+def _number(x, digits=6) -> str:
+    return mpmath.nstr(mpmath.mpf(x), digits) if x != 0 else "0"
+
+
+def _value(rows) -> str | list:
+    """A scalar as its digits, a matrix as rows of digits."""
+    if len(rows) == 1 and len(rows[0]) == 1:
+        return _number(rows[0][0])
+    return [[_number(x, 5) for x in row] for row in rows]
+
+
+def _input(s, x) -> dict:
+    row = BY_NAME.get(s.name)
+    unit = row.unit if row else "?"
+    out = {"name": s.name, "latex": row.latex if row else s.name, "value": _number(x, 4), "unit": unit}
+    if unit == "rad":
+        out["degrees"] = _number(mpmath.degrees(x), 4)
+    return out
+
+
+def _example(form, printed, derivation, kind) -> dict:
+    """The printed (or corrected) and derived values at one typical point of the domain, u = +1."""
+    derived = derivation.forms[form]
+    if isinstance(printed, sympy.Equality):
+        unit = unit_of_text(printed.lhs)
+        pairs = [("left side", "", printed.lhs.subs(derived), unit), ("right side", "", printed.rhs.subs(derived), unit)]
+        pairs += [("derived", latex_of(k), v, unit_of_text(k)) for k, v in derived.items()]
+    else:
+        unit = unit_of_text(derived)
+        pairs = [(kind, "", printed, unit), ("derived", "", derived, unit)]
+        if form in derivation.approximations:
+            pairs.append(("derived without the dropped term", "", derivation.approximations[form][0], unit))
+    point = typical_point(_free(*[v for _, _, v, _ in pairs]), derivation.domains)
+    values = [{"what": what, "latex": tex, "value": _value(evaluate(v, point, 1)), "unit": un}
+              for what, tex, v, un in pairs]
+    return {"form": form, "kind": kind, "u": 1, "values": values, "at_fraction_of_range": TYPICAL,
+            "inputs": [_input(s, x) for s, x in point.items()]}
+
+
+def _label_domains(entry):
+    """Name each distinct sampling domain of the record's evidence D1, D2, ... (first use first), so the
+    report can list each once; every evidence record (and alternative reading) gets its label."""
+    seen = {}
+    records = list(entry["evidence"]) + [f["alternative"] for f in entry["ocr_fixes"] if "domain" in f["alternative"]]
+    for ev in records:
+        if "domain" not in ev:
+            continue
+        key = tuple((k, tuple(v)) for k, v in ev["domain"].items())
+        if key not in seen:
+            seen[key] = f"D{len(seen) + 1}"
+        ev["domain_label"] = seen[key]
+    entry["domains"] = [{"label": label, "ranges": [
+        {"name": k, "latex": BY_NAME[k].latex if k in BY_NAME else k, "lo": lo, "hi": hi,
+         "unit": BY_NAME[k].unit if k in BY_NAME else "?"} for k, (lo, hi) in key]} for key, label in seen.items()]

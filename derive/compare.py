@@ -1,8 +1,10 @@
 """Printed vs derived: a symbolic zero test where cheap, and always 30-digit sampling.
 
-Evidence records are plain dicts so they go straight into ``audit.json``.
-Sampling is deterministic (a seeded ``random.Random``), so the report is
-byte-identical between runs.
+Evidence records are plain dicts so they go straight into ``audit.json``;
+each says where it sampled (``domain``: variable -> [lo, hi], the caller's
+domains, ``ANGLE`` for the others) and the unit of the compared difference
+(``unit``, from the symbol table).  Sampling is deterministic (a seeded
+``random.Random``), so the report is byte-identical between runs.
 """
 from __future__ import annotations
 
@@ -13,6 +15,7 @@ import mpmath
 import sympy
 
 from derive.model.sides import SIDES, reduce_side, u
+from derive.units import unit_of_text
 
 DIGITS = 30
 POINTS = 200
@@ -65,22 +68,55 @@ def _points(variables, domains, count, seed):
     return pts
 
 
+def domain_record(variables, domains) -> dict[str, list[float]]:
+    """The interval each variable was sampled on, by name, as recorded in the evidence."""
+    return {v.name: [domains.get(v, ANGLE).lo, domains.get(v, ANGLE).hi] for v in sorted(variables, key=lambda s: s.name)}
+
+
+TYPICAL = 0.7  # the typical point of a domain: 70% of the way from lo to hi (off the symmetric zero)
+
+
+def typical_point(variables, domains) -> dict:
+    return {v: domains.get(v, ANGLE).lo + TYPICAL * (domains.get(v, ANGLE).hi - domains.get(v, ANGLE).lo)
+            for v in sorted(variables, key=lambda s: s.name)}
+
+
+def evaluate(expr, point, side):
+    """``expr`` (expression or matrix) at ``point`` for the side u = ``side``, at DIGITS digits."""
+    m = _as_matrix(expr).subs(u, side).applyfunc(reduce_side)
+    variables = sorted(point, key=lambda s: s.name)
+    with mpmath.workdps(DIGITS):
+        vals = sympy.lambdify(variables, m, modules="mpmath")(*[mpmath.mpf(point[v]) for v in variables])
+        return [[mpmath.mpf(x) for x in row] for row in vals.tolist()]
+
+
 def _fmt(x) -> str:
     return mpmath.nstr(x, 3) if x != 0 else "0"
 
 
 def compare(check, a, b, variables, domains=None, seed=0, sides=SIDES):
     """Evidence that expressions (or matrices) ``a`` and ``b`` agree, for each side."""
+    return _compare(check, a, b, variables, domains, seed, sides, symbolic=True)
+
+
+def compare_numeric(check, a, b, variables, domains=None, seed=0, sides=SIDES):
+    """compare() by sampling only, for a comparison that is meant to fail (an alternative reading
+    of OCR damage): where the sampled difference is not zero, no symbolic test could make it so."""
+    return _compare(check, a, b, variables, domains, seed, sides, symbolic=False)
+
+
+def _compare(check, a, b, variables, domains, seed, sides, symbolic):
     domains = domains or {}
     a, b = _as_matrix(a), _as_matrix(b)
     if a.shape != b.shape:
         return [{"check": check, "u": None, "method": "shape", "result": "fail",
                  "detail": f"shapes differ: {a.shape} vs {b.shape}"}]
     variables = sorted(variables, key=lambda s: s.name)
+    unit, domain = unit_of_text(a - b), domain_record(variables, domains)
     evidence = []
     for side in sides:
         diff = (a - b).subs(u, side).applyfunc(reduce_side)
-        sym_ok = all(_symbolic_zero(e) for e in diff)
+        sym_ok = symbolic and all(_symbolic_zero(e) for e in diff)
         f = sympy.lambdify(variables, diff, modules="mpmath")
         worst, where = mpmath.mpf(0), None
         with mpmath.workdps(DIGITS):
@@ -100,6 +136,8 @@ def compare(check, a, b, variables, domains=None, seed=0, sides=SIDES):
             "points": POINTS,
             "digits": DIGITS,
             "max_abs_diff": _fmt(worst),
+            "unit": unit,
+            "domain": domain,
             "result": "pass" if ok else "fail",
         }
         if not ok:
@@ -120,7 +158,7 @@ def hash_seed(seed, side, check) -> int:
 def measure(check, a, b, variables, domains=None, seed=0, sides=SIDES):
     """The size of a - b over the domain (for an approximation the paper makes on purpose): the
     same sampling as compare(), recorded as 'measured' rather than judged."""
-    evidence = compare(check, a, b, variables, domains, seed, sides)
+    evidence = compare_numeric(check, a, b, variables, domains, seed, sides)
     for e in evidence:
         e["result"] = "measured"
         e.pop("counterexample", None)
