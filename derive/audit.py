@@ -53,8 +53,11 @@ def _compare_form(number, form, printed, derived, domains, cmp=compare):
         if not isinstance(printed, sympy.Equality):
             raise LatexError(f"({number}) relation form did not parse to an equation")
         residual = (printed.lhs - printed.rhs).subs(derived)  # the solved-for symbols are gone: not sampled
-        return cmp(f"({number}) printed {form} holds on the derived solution",
-                   residual, 0, _free(residual), domains, seed=number)
+        evidence = cmp(f"({number}) printed {form} holds on the derived solution",
+                       residual, 0, _free(residual), domains, seed=number)
+        for ev in evidence:  # the residual may cancel identically: its unit is the relation's
+            ev["unit"] = unit_of_text(printed.lhs, printed.rhs)
+        return evidence
     return cmp(f"({number}) printed {form} = derived", printed, derived,
                _free(printed, derived), domains, seed=number)
 

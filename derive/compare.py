@@ -112,7 +112,7 @@ def _compare(check, a, b, variables, domains, seed, sides, symbolic):
         return [{"check": check, "u": None, "method": "shape", "result": "fail",
                  "detail": f"shapes differ: {a.shape} vs {b.shape}"}]
     variables = sorted(variables, key=lambda s: s.name)
-    unit, domain = unit_of_text(a - b), domain_record(variables, domains)
+    unit, domain = unit_of_text(a, b), domain_record(variables, domains)
     evidence = []
     for side in sides:
         diff = (a - b).subs(u, side).applyfunc(reduce_side)

@@ -107,6 +107,16 @@ def unit_text(unit) -> str:
     return (n or "1") + (f"/{d}" if d else "")
 
 
-def unit_of_text(expr) -> str:
-    return unit_text(unit_of(expr))
+def unit_of_text(*exprs) -> str:
+    """The unit of one expression, or the common unit of several (a comparison's two sides, so
+    that an identically cancelling difference still has its quantity's unit)."""
+    memo = {}
+    units = [unit_of(e, memo) for e in exprs if not _is_constant(e)]
+    return unit_text(_common(units))
+
+
+def _is_constant(e) -> bool:
+    if isinstance(e, sympy.MatrixBase):
+        return all(x.is_Number for x in e)
+    return sympy.sympify(e).is_Number
 

@@ -166,3 +166,161 @@ def test_audit_md_shows_errata_approximations_and_givens():
     assert r"\omega r_e = V_F \cos \beta_F" in text
     assert text.count("Deliberate approximation in the printed") == 1  # (12)
     assert text.count("Given by the text") == 3  # (18), (19), (22)
+
+
+def _audit_md():
+    from derive.emit import GENERATED
+
+    return (GENERATED / "AUDIT.md").read_text(encoding="utf-8")
+
+
+def test_audit_md_has_the_summary_and_conventions_tables():
+    from collections import Counter
+
+    text = _audit_md()
+    head = text.split("## Equations")[0]
+    assert "| verdict | count | equations |" in head
+    for verdict, n in Counter(EXPECTED.values()).items():
+        numbers = ", ".join(f"({k})" for k in sorted(EXPECTED) if EXPECTED[k] == verdict)
+        assert f"| `{verdict}` | {n} | {numbers} |" in head
+    assert r"| (11) | Gamma_K |" in head and r"| (13) | relation |" in head  # the errata, with corrected forms
+    assert r"$\omega r_e = V_F \cos \beta_F$" in head
+    assert "| (12) | value |" in head  # the approximation, with its size
+    conventions = head.split("## Sign conventions")[1]
+    for row in ("$u(l, r)$ | +1 for the left wheel", "| steer | $\\alpha$ | left turn positive on **both**",
+                "| camber | $\\sigma$ | top outward", "| roll | $\\psi$", "| pitch | $\\varphi$",
+                "| kingpin inclination | $\\lambda$", "| caster | $\\gamma$", "y **outward**"):
+        assert row in conventions, row
+
+
+def test_audit_md_shows_each_verbatim_block_at_its_line():
+    from derive.paper import all_records
+
+    text = _audit_md()
+    for r in all_records():
+        section = text.split(f"\n## ({r.number}) ")[1].split("\n## (")[0]
+        for n, block in zip(r.lines, r.blocks):
+            assert f"Line {n} of `irie-ueda-1967.txt`, verbatim:\n\n```text\n{block}\n```" in section, r.number
+        if any(f.transform is None for f in r.fixes):
+            assert "⟦1: " in section  # the changes are marked
+
+
+def _closed_form(expression):
+    import sympy
+
+    from derive.symbols import SYMBOLS, sym
+
+    return sympy.parse_expr(expression, local_dict={s.name: sym(s.name) for s in SYMBOLS})
+
+
+def test_closed_form_of_the_11_erratum_is_the_cross_term_times_1_minus_cos_eps(audit_records):
+    """Printed minus corrected Γ_K is the short product 2u(1 - cos ε) tan α sin λ sin θ_K cos θ_K,
+    checked against the two LaTeX forms numerically and against the expected product exactly."""
+    import random
+
+    import sympy
+
+    from derive.audit import canonical_names
+    from derive.paper import all_records
+    from derive.paper.latex import parse
+    from derive.symbols import sym
+
+    r = next(r for r in audit_records if r["number"] == 11)
+    (e,) = r["errata"]
+    got = _closed_form(e["difference"]["expression"])
+    assert got.is_Mul
+    a, lam, th, eps, u = (sym(n) for n in ("alpha", "lam", "theta_K", "eps", "u"))
+    expected = 2 * u * (1 - sympy.cos(eps)) * sympy.tan(a) * sympy.sin(lam) * sympy.sin(th) * sympy.cos(th)
+    assert sympy.expand(got - expected) == 0
+    rec = next(x for x in all_records() if x.number == 11)
+    names = canonical_names()
+    diff = parse(rec.form_latex()["Gamma_K"], names) - parse(e["corrected_latex"], names)
+    rng = random.Random(11)
+    for _ in range(20):
+        point = {s: rng.uniform(-1.2, 1.2) for s in diff.free_symbols}
+        point[u] = rng.choice((1, -1))
+        assert abs(float(diff.subs(point)) - float(got.subs(point))) < 1e-12
+
+
+def test_closed_form_of_the_13_erratum_is_one_term(audit_records):
+    """On the derived solution ω = V_F cos β_F / r_e the printed relation is off by -V_F sin² β_F."""
+    import sympy
+
+    from derive.symbols import sym
+
+    r = next(r for r in audit_records if r["number"] == 13)
+    (e,) = r["errata"]
+    got = _closed_form(e["difference"]["expression"])
+    v, b, re_, w = sym("V_F"), sym("beta_F"), sym("r_e"), sym("omega")
+    assert got == -v * sympy.sin(b) ** 2 and e["difference"]["unit"] == "m/s"
+    printed = (w * re_ * sympy.cos(b) - v).subs(w, v * sympy.cos(b) / re_)
+    for vv, bb, rr in ((30.0, 0.1, 0.3), (5.0, -0.2, 0.45)):
+        assert abs(float(printed.subs({v: vv, b: bb, re_: rr})) + vv * float(sympy.sin(bb)) ** 2) < 1e-12
+
+
+def test_closed_form_of_the_12_approximation_is_the_dropped_term(audit_records):
+    import sympy
+
+    from derive.symbols import sym
+
+    (a,) = next(r for r in audit_records if r["number"] == 12)["approximations"]
+    got = _closed_form(a["difference"]["expression"])
+    expected = -sym("yaw_rate") * (sym("c") + sym("y_e_p")) * sympy.sin(sym("phi")) * sympy.sin(sym("psi"))
+    assert sympy.expand(got - expected) == 0 and a["difference"]["where"] == "argument 1 of atan2"
+
+
+def test_evidence_records_carry_domains_and_units(audit_records):
+    from derive.compare import ANGLE
+    from derive.equations import derivations
+
+    derived = derivations()
+    for r in audit_records:
+        for e in r["evidence"]:
+            if e["method"] == "shape":
+                continue
+            assert "unit" in e and e["unit"] != "?", (r["number"], e["check"])
+            assert "domain" in e and all(lo <= hi for lo, hi in e["domain"].values()), (r["number"], e["check"])
+            if not e["domain"]:  # nothing left to sample: the difference is a constant
+                assert e["symbolic_zero"] or e["result"] == "fail", (r["number"], e["check"])
+        printed = [e for e in r["evidence"] if e["check"].startswith(f"({r['number']}) printed")]
+        for name, domain in ((s.name, d) for s, d in derived[r["number"]].domains.items()):
+            for e in printed:
+                if name in e["domain"]:
+                    assert e["domain"][name] == [domain.lo, domain.hi]
+        for e in printed:  # a variable the derivation gives no domain is sampled as an angle
+            for name, interval in e["domain"].items():
+                if all(s.name != name for s in derived[r["number"]].domains):
+                    assert interval == [ANGLE.lo, ANGLE.hi]
+    units = {n: {e["unit"] for e in r["evidence"] if e["check"].startswith(f"({n}) printed")}
+             for r in audit_records for n in [r["number"]]}
+    assert units[7] == {"1"} and units[12] == {"rad"} and units[13] == {"m/s"} and units[14] == {"m/s"}
+    assert units[20] == {"m"} and units[16] == {"rad"}
+
+
+def test_units_of_expressions():
+    import sympy
+
+    from derive.symbols import sym
+    from derive.units import unit_of_text
+
+    assert unit_of_text(sym("omega") * sym("r_e")) == "m/s"
+    assert unit_of_text(sympy.asin(sym("x_a") / sym("l_L"))) == "rad"
+    assert unit_of_text(sym("V") + sym("l_L")) == "?"  # unlike terms
+    assert unit_of_text(sym("yaw_rate")) == "rad/s"
+
+
+def test_worked_examples(audit_records):
+    """One typical point per form: inputs with units; where verified, printed = derived there."""
+    for r in audit_records:
+        assert r["examples"], r["number"]
+        for x in r["examples"]:
+            assert x["inputs"] and all(i["unit"] for i in x["inputs"])
+            vals = {v["what"]: v["value"] for v in x["values"]}
+            if "derived without the dropped term" in vals:  # (12): exact to the approximation, not beyond
+                assert vals["printed"] == vals["derived without the dropped term"] != vals["derived"]
+            elif r["verdict"] in ("verified", "verified-after-ocr-fix", "definition"):
+                pair = ("left side", "right side") if "left side" in vals else ("printed", "derived")
+                assert vals[pair[0]] == vals[pair[1]], (r["number"], x["form"])
+            elif x["kind"] == "printed" and x["form"] in {e["form"] for e in r["errata"]}:
+                pair = ("left side", "right side") if "left side" in vals else ("printed", "derived")
+                assert vals[pair[0]] != vals[pair[1]], (r["number"], x["form"])  # the erratum shows

@@ -52,3 +52,109 @@ def test_forms_use_only_canonical_spellings():
     raw = re.search(r"\(m_V\) =(.*?)\$\$", rec.verbatim, flags=re.S).group(1)
     with pytest.raises(LatexError):
         parse(raw, canonical_names())
+
+
+@pytest.mark.parametrize("record", RECORDS, ids=lambda r: f"eq{r.number}")
+def test_blocks_are_at_their_paper_lines(record, paper_text):
+    """Printed.lines is data: each block is exactly the paper file's line of that number."""
+    lines = paper_text.splitlines()
+    assert len(record.lines) == len(record.blocks)
+    for n, block in zip(record.lines, record.blocks):
+        assert lines[n - 1] == block, f"({record.number}) block is not line {n} of the paper: {block[:80]!r}"
+
+
+def test_a_wrong_line_number_is_caught(paper_text):
+    rec = next(r for r in RECORDS if r.number == 12)
+    assert paper_text.splitlines()[rec.lines[0]] != rec.blocks[0]  # the next line is not the block
+
+
+def test_every_fix_says_how_else_its_text_reads():
+    """An alternative reading, or in words why the symbol table has none."""
+    for record in RECORDS:
+        for fix in record.fixes:
+            assert fix.alternative_reading, f"({record.number}) {fix.name}"
+            assert fix.has_alternative != fix.alternative_reading.startswith("none:"), (record.number, fix.name)
+            if fix.has_alternative:  # the reading is applied where the fix is, as often
+                record.fixed_text(alternative=fix.name)
+
+
+def test_alternative_readings_fail_with_a_recorded_size(audit_records):
+    """Substituting each fix's alternative reading makes the comparison fail, by a recorded size, with
+    a counterexample, unit and domain; a fix without one says so and is unreadable without it."""
+    by_number = {r.number: r for r in RECORDS}
+    for r in audit_records:
+        fixes = {f.name: f for f in by_number[r["number"]].fixes}
+        for f in r["ocr_fixes"]:
+            alt = f["alternative"]
+            if fixes[f["name"]].has_alternative:
+                assert alt["kind"] == "alternative-fails", (r["number"], f["name"], alt)
+                assert float(alt["max_abs_diff"]) > 1e-12
+                assert alt["counterexample"] and alt["unit"] != "?" and alt["domain"]
+                assert any(e["result"] == "fail" for e in alt["evidence"])
+            else:
+                assert alt["kind"] == "unreadable", (r["number"], f["name"])
+                assert f["without_it"].startswith(("LatexError", "ValueError")), f["without_it"]
+
+
+def test_7_row_major_fails_numerically_not_by_shape(audit_records):
+    r = next(r for r in audit_records if r["number"] == 7)
+    (fix,) = r["ocr_fixes"]
+    alt = fix["alternative"]
+    assert alt["kind"] == "alternative-fails"
+    assert all(e["method"] == "numeric" for e in alt["evidence"])  # a 3x3 compared, not a shape error
+    assert float(alt["max_abs_diff"]) > 0.1
+
+
+def test_an_alternative_that_matches_makes_the_fix_unproven():
+    """If the alternative reading were what the fix writes, the fix would not be shown necessary."""
+    from dataclasses import replace
+
+    from derive.audit import audit_record
+    from derive.equations import derivations
+
+    rec = next(r for r in RECORDS if r.number == 14)
+    same = replace(rec.fixes[0], alternative=rec.fixes[0].new)
+    entry = audit_record(replace(rec, fixes=(same,) + rec.fixes[1:]), derivations()[14], canonical_names(), {})
+    first = entry["ocr_fixes"][0]
+    assert first["alternative"]["kind"] == "alternative-matches" and not first["necessary"]
+
+
+def test_12_phi_readings_are_the_two_angles():
+    """The bare ϕ of (12), (14) is read as the other of ψ / φ: the table maps \\phi to roll ψ."""
+    from derive.symbols import BY_NAME
+
+    assert r"\phi" in BY_NAME["psi"].ocr_spellings
+    rec = next(r for r in RECORDS if r.number == 12)
+    alts = {f.name: f.alternative for f in rec.fixes}
+    assert r"\psi" in alts["yaw-longitudinal-cos-varphi"] and r"\varphi" in alts["yaw-lateral-cos-psi"]
+
+
+def test_record_modules_are_discovered(tmp_path, monkeypatch):
+    """A new module with RECORDS in derive/paper is found without an edit elsewhere; a number
+    claimed twice is refused."""
+    import sys
+
+    import derive.paper as paper
+
+    assert {"frames", "geometry"} <= set(paper.record_modules())
+    (tmp_path / "zz_extra.py").write_text(
+        "from derive.paper import Printed\n"
+        "RECORDS = (Printed(number=999, title='t', blocks=('x (999)',), lines=(1,), forms=()),)\n",
+        encoding="utf-8")
+    monkeypatch.setattr(paper, "__path__", list(paper.__path__) + [str(tmp_path)])
+    try:
+        assert [r.number for r in paper.all_records()][-1] == 999
+        (tmp_path / "zz_extra.py").write_text(
+            "from derive.paper.frames import EQ1\nRECORDS = (EQ1,)\n", encoding="utf-8")
+        sys.modules.pop("derive.paper.zz_extra", None)
+        with pytest.raises(ValueError, match=r"duplicate equation number \(1\).*frames and zz_extra"):
+            paper.all_records()
+    finally:
+        sys.modules.pop("derive.paper.zz_extra", None)
+
+
+def test_lines_must_match_blocks():
+    from derive.paper import Printed
+
+    with pytest.raises(ValueError, match="line numbers"):
+        Printed(number=1, title="t", blocks=("a", "b"), lines=(1,), forms=())
