@@ -225,8 +225,8 @@ def audit_record(record, derivation, names, cross_evidence):
     _label_domains(entry)
     entry["errata"] = errata
     entry["examples"] = [_example(form, p, derivation, "printed") for form, p in parsed.items()]
-    entry["examples"] += [_example(form, corrected_parsed[form], derivation, "corrected")
-                          for form in corrected_forms or {}]
+    entry["examples"] += [_example(form, p, derivation, "corrected")  # the corrected forms and what uses them
+                          for form, p in corrected_parsed.items() if p != parsed[form]]
     if cross and not passed(cross):
         entry["verdict"], entry["why_undetermined"] = "undetermined", "a cross-check of the derived form fails"
     elif printed_ok and passed(evidence):

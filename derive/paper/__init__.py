@@ -1,8 +1,9 @@
 """The printed equations as data: verbatim OCR blocks plus named OCR fixes.
 
 A record never holds a retyped equation.  It holds the OCR text exactly as
-it stands in ``irie-ueda-1967.txt`` (tests prove every block is a substring
-of the paper file), the list of named fixes that repair OCR damage, each
+it stands in ``irie-ueda-1967.txt``, with the line number of each block
+(``Printed.lines``: data, so that derive never needs the paper; tests prove
+each block is exactly that line of the paper file), the list of named fixes that repair OCR damage, each
 with a category, an asserted count and a reason, and regular expressions
 that pull each printed *form* (a factor product, an expanded matrix, one
 side of a relation) out of the repaired text.  The LaTeX of each form is
@@ -102,6 +103,8 @@ class OcrFix:
     def alternative_summary(self) -> str:
         if self.alternative_transform is not None:
             return self.alternative_reading
+        if self.alternative == self.old:
+            return f"{self.old!r}, as printed"
         return f"{self.old!r} -> {self.alternative!r}" if self.alternative else ""
 
 

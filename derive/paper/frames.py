@@ -62,7 +62,7 @@ EQ3 = Printed(
             "subscript U as V throughout (3): x_V, (m_V), θ_V, φ_V.",
             alternative_reading="none: no row of the symbol table is spelled with the subscript V (x_V, θ_V, "
             "φ_V, m_V are recorded there as OCR spellings of the upper-arm rows themselves; V alone is the "
-            "vehicle's speed), so the only evidence is that (3) does not parse without the fix.",
+            "vehicle's speed), so the only evidence is that (3) does not parse without the fix",
         ),
     ),
     note='Only the expanded matrix is printed; the text says the rotations are those of (2) for the upper arm.',
