@@ -221,6 +221,10 @@ def audit_record(record, derivation, names, cross_evidence):
     for a in entry["approximations"]:
         a["difference"] = closed_difference(derivation.forms[a["form"]], derivation.approximations[a["form"]][0])
         a["unit"] = next((e["unit"] for e in evidence if e["result"] == "measured"), "?")
+        for f in fixes:  # a reading off by less than the paper's own approximation is excluded only algebraically
+            alt = f["alternative"]
+            if alt["kind"] == "alternative-fails" and float(alt["max_abs_diff"]) < float(a["max_abs_size"]):
+                alt["below_approximation"] = {"form": a["form"], "size": a["max_abs_size"], "unit": a["unit"]}
     entry["evidence"] = evidence + corrected + cross
     _label_domains(entry)
     entry["errata"] = errata

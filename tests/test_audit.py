@@ -324,3 +324,16 @@ def test_worked_examples(audit_records):
             elif x["kind"] == "printed" and x["form"] in {e["form"] for e in r["errata"]}:
                 pair = ("left side", "right side") if "left side" in vals else ("printed", "derived")
                 assert vals[pair[0]] != vals[pair[1]], (r["number"], x["form"])  # the erratum shows
+
+
+def test_a_reading_within_the_papers_own_approximation_is_flagged(audit_records):
+    """(12)'s two ϕ readings miss the approximate form by less than the term the paper drops: the
+    report must say they are excluded by exact agreement, not by their physical size."""
+    r = next(r for r in audit_records if r["number"] == 12)
+    size = float(r["approximations"][0]["max_abs_size"])
+    for f in r["ocr_fixes"]:
+        alt = f["alternative"]
+        assert ("below_approximation" in alt) == (float(alt["max_abs_diff"]) < size), f["name"]
+    assert {f["name"] for f in r["ocr_fixes"] if "below_approximation" in f["alternative"]} == {
+        "yaw-lateral-cos-psi", "yaw-longitudinal-cos-varphi"}
+    assert "excluded algebraically, not physically" in _audit_md()
