@@ -196,7 +196,8 @@ def audit_record(record, derivation, names, cross_evidence):
     fixes = []
     # A fix is necessary if leaving it out breaks the match; with errata, the match of the corrected forms.
     corrected_forms = {e.form: e.corrected_latex for e in record.errata} or None
-    fixed_parsed = _parse_record(record, derivation, names, corrected=corrected_forms)[1] if record.fixes else {}
+    # the forms after all fixes, with the errata's corrected forms: what an alternative reading is set against
+    fixed_parsed = _parse_record(record, derivation, names, corrected=corrected_forms)[1] if corrected_forms else parsed
     for fix in record.fixes:
         try:
             _, _, ev = _check_record(record, derivation, names, skip=fix.name, corrected=corrected_forms)
@@ -214,7 +215,8 @@ def audit_record(record, derivation, names, cross_evidence):
     cross = cross_evidence.get(record.number, [])
     corrected, corrected_parsed = [], {}
     if record.errata:
-        _, corrected_parsed, corrected = _check_record(record, derivation, names, corrected=corrected_forms)
+        corrected_parsed = fixed_parsed
+        corrected = _compare_parsed(record, derivation, corrected_parsed, corrected=True)
     errata = [{"form": e.form, "corrected_latex": e.corrected_latex, "explanation": e.explanation,
                "difference": _erratum_difference(parsed[e.form], corrected_parsed[e.form], derivation.forms[e.form])}
               for e in record.errata]

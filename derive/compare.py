@@ -62,10 +62,8 @@ def _symbolic_zero(diff) -> bool:
 
 def _points(variables, domains, count, seed):
     rng = random.Random(seed)
-    pts = []
-    for _ in range(count):
-        pts.append({v: rng.uniform(domains.get(v, ANGLE).lo, domains.get(v, ANGLE).hi) for v in variables})
-    return pts
+    bounds = [(v, domains.get(v, ANGLE)) for v in variables]
+    return [{v: rng.uniform(d.lo, d.hi) for v, d in bounds} for _ in range(count)]
 
 
 def domain_record(variables, domains) -> dict[str, list[float]]:
