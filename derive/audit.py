@@ -234,7 +234,9 @@ def audit_record(record, derivation, names, cross_evidence):
     entry["examples"] += [_example(form, p, derivation, "corrected")  # the corrected forms and what uses them
                           for form, p in corrected_parsed.items() if p != parsed[form]]
     if cross and not passed(cross):
-        entry["verdict"], entry["why_undetermined"] = "undetermined", "a cross-check of the derived form fails"
+        failing = sorted({e.get("cross_check", e["check"]) for e in cross if e["result"] == "fail"})
+        entry["verdict"] = "undetermined"
+        entry["why_undetermined"] = "a cross-check of the derived form fails: " + ", ".join(failing)
     elif printed_ok and passed(evidence):
         if derivation.definition:
             entry["verdict"] = "definition"

@@ -338,3 +338,14 @@ def test_a_reading_within_the_papers_own_approximation_is_flagged(audit_records)
     assert {f["name"] for f in r["ocr_fixes"] if "below_approximation" in f["alternative"]} == {
         "yaw-longitudinal-cos-varphi"}
     assert "excluded algebraically, not physically" in _audit_md()
+
+
+def test_a_failing_cross_check_leaves_the_equation_undetermined_and_is_named():
+    from derive.audit import audit_record, canonical_names
+    from derive.equations import derivations
+    from derive.paper import all_records
+
+    rec = next(r for r in all_records() if r.number == 4)
+    bad = {"check": "(4) something", "u": 1, "result": "fail", "cross_check": "wheel_is_square"}
+    entry = audit_record(rec, derivations()[4], canonical_names(), {4: [bad]})
+    assert entry["verdict"] == "undetermined" and "wheel_is_square" in entry["why_undetermined"]
