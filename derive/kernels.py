@@ -137,7 +137,7 @@ def _output(model, shape):
     if len(units) != 1:
         raise ValueError(f"{model.__name__}: its outputs {outs} have different units {sorted(units)}")
     prefix = "(...," + ",".join(map(str, shape)) + ") " if shape else ""
-    return units.pop(), prefix + "; ".join(BY_NAME[n].meaning for n in outs)
+    return units.pop(), prefix + "; ".join(BY_NAME[n].meaning.rstrip(".") for n in outs)
 
 
 def kernel(model, *equations, name=None, note="", rename=None, notes=None, any_angle=False, widen=None, **options):
@@ -257,6 +257,6 @@ SPECS = (
     kernel(geometry.tie_rod_direction, 18, note="NaN where H and I coincide"),
     kernel(geometry.spring_direction, 19, note="NaN where P and Q coincide"),
     kernel(geometry.spring_length, 20),
-    kernel(geometry.spring_deflection, 21, note="positive when compressed"),
+    kernel(geometry.spring_deflection, 21),
     kernel(geometry.spring_seat, 22, note="O is the origin; l_L = |OA|, the lower arm's length"),
 ) + tuple(_closure_specs())

@@ -31,7 +31,7 @@ extern "C" {
  *
  * Returns
  * -------
- * (...,3,3) 3x3 transformation matrix (m_R) from xyz to the road frame x_R y_R z_R (1). [1]
+ * (...,3,3) 3x3 transformation matrix (m_R) from xyz to the road frame x_R y_R z_R (1) [1]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -51,7 +51,7 @@ void fw_road_frame(size_t n, const double *restrict psi, const double *restrict 
  *
  * Returns
  * -------
- * (...,3,3) 3x3 transformation matrix (m_L) from xyz to the lower-arm frame (2). [1]
+ * (...,3,3) 3x3 transformation matrix (m_L) from xyz to the lower-arm frame (2) [1]
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_lower_arm_frame(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, double *restrict out);
@@ -69,7 +69,7 @@ void fw_lower_arm_frame(size_t n, const double *restrict theta_L, const double *
  *
  * Returns
  * -------
- * (...,3,3) 3x3 transformation matrix (m_U) from xyz to the upper-arm frame (3). [1]
+ * (...,3,3) 3x3 transformation matrix (m_U) from xyz to the upper-arm frame (3) [1]
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_upper_arm_frame(size_t n, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, double *restrict out);
@@ -87,7 +87,7 @@ void fw_upper_arm_frame(size_t n, const double *restrict theta_U, const double *
  *
  * Returns
  * -------
- * (...,3,3) 3x3 transformation matrix (m_r) from xyz to the wheel frame (4); (m_r)(m_R)^{-1} transforms road to wheel frame (7). [1]
+ * (...,3,3) 3x3 transformation matrix (m_r) from xyz to the wheel frame (4); (m_r)(m_R)^{-1} transforms road to wheel frame (7) [1]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -123,7 +123,7 @@ void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const double *re
  *
  * Returns
  * -------
- * (...,3,3) 3x3 transformation matrix (m_K) from xyz to the king-pin frame (6). [1]
+ * (...,3,3) 3x3 transformation matrix (m_K) from xyz to the king-pin frame (6) [1]
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_kingpin_frame(size_t n, const double *restrict lam, const double *restrict theta_K, double *restrict out);
@@ -143,7 +143,7 @@ void fw_kingpin_frame(size_t n, const double *restrict lam, const double *restri
  *
  * Returns
  * -------
- * (...,3,3) 3x3 transformation matrix (m_r)(m_R)^{-1} from the road frame x_R y_R z_R to the wheel frame x_r y_r z_r (7). [1]
+ * (...,3,3) 3x3 transformation matrix (m_r)(m_R)^{-1} from the road frame x_R y_R z_R to the wheel frame x_r y_r z_r (7) [1]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -207,7 +207,7 @@ void fw_ground_camber(size_t n, const double *restrict alpha, const double *rest
  *
  * Returns
  * -------
- * (...,3) x_K direction cosine of the wheel spindle, positive direction JK (10), Fig. 11.; y_K direction cosine of the wheel spindle JK (10).; z_K direction cosine of the wheel spindle JK (10). [1]
+ * (...,3) x_K direction cosine of the wheel spindle, positive direction JK (10), Fig. 11; y_K direction cosine of the wheel spindle JK (10); z_K direction cosine of the wheel spindle JK (10) [1]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -299,7 +299,7 @@ void fw_wheel_spin_rate(size_t n, const double *restrict V_F, const double *rest
  *
  * Returns
  * -------
- * Speed at the tyre contact centre (13), given by (14). [m/s]
+ * Speed at the tyre contact centre (13), given by (14) [m/s]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -318,7 +318,7 @@ void fw_contact_speed(size_t n, const double *restrict V, const double *restrict
  *
  * Returns
  * -------
- * Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]
+ * Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14 [rad]
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_front_slip_angle(size_t n, const double *restrict alpha_R, const double *restrict theta_W, double *restrict out);
@@ -380,7 +380,7 @@ void fw_upper_arm_angle(size_t n, const double *restrict x_b, const double *rest
  *
  * Returns
  * -------
- * (...,3) x direction cosine of the tie rod, positive direction HI (18).; y direction cosine of the tie rod HI (18).; z direction cosine of the tie rod HI (18); NaN where H and I coincide [1]
+ * (...,3) x direction cosine of the tie rod, positive direction HI (18); y direction cosine of the tie rod HI (18); z direction cosine of the tie rod HI (18); NaN where H and I coincide [1]
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_tie_rod_direction(size_t n, const double *restrict h, const double *restrict i, double *restrict out);
@@ -397,7 +397,7 @@ void fw_tie_rod_direction(size_t n, const double *restrict h, const double *rest
  *
  * Returns
  * -------
- * (...,3) x direction cosine of the shock absorber / suspension spring PQ, positive direction PQ (19).; y direction cosine of the shock absorber PQ (19).; z direction cosine of the shock absorber PQ (19); NaN where P and Q coincide [1]
+ * (...,3) x direction cosine of the shock absorber / suspension spring PQ, positive direction PQ (19); y direction cosine of the shock absorber PQ (19); z direction cosine of the shock absorber PQ (19); NaN where P and Q coincide [1]
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_spring_direction(size_t n, const double *restrict p, const double *restrict q, double *restrict out);
@@ -414,7 +414,7 @@ void fw_spring_direction(size_t n, const double *restrict p, const double *restr
  *
  * Returns
  * -------
- * Length of the shock absorber PQ (suspension spring length, 懸架ばね長) (19), (20). [m]
+ * Length of the shock absorber PQ (suspension spring length, 懸架ばね長) (19), (20) [m]
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_spring_length(size_t n, const double *restrict p, const double *restrict q, double *restrict out);
@@ -431,7 +431,7 @@ void fw_spring_length(size_t n, const double *restrict p, const double *restrict
  *
  * Returns
  * -------
- * Deflection of the suspension spring, δ = l_{S(0)} - l_S, positive in compression (21); positive when compressed [m]
+ * Deflection of the suspension spring, δ = l_{S(0)} - l_S, positive in compression (21) [m]
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_spring_deflection(size_t n, const double *restrict l_s0, const double *restrict l_s, double *restrict out);

@@ -80,7 +80,7 @@ static const char fwu_road_frame_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3,3) 3x3 transformation matrix (m_R) from xyz to the road frame x_R y_R z_R (1). [1]\n"
+    "(...,3,3) 3x3 transformation matrix (m_R) from xyz to the road frame x_R y_R z_R (1) [1]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -139,7 +139,7 @@ static const char fwu_lower_arm_frame_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3,3) 3x3 transformation matrix (m_L) from xyz to the lower-arm frame (2). [1]\n"
+    "(...,3,3) 3x3 transformation matrix (m_L) from xyz to the lower-arm frame (2) [1]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
 /* upper_arm_frame: 3 inputs (1, 1, 1 doubles per sample), 9 output value(s) per sample. */
@@ -196,7 +196,7 @@ static const char fwu_upper_arm_frame_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3,3) 3x3 transformation matrix (m_U) from xyz to the upper-arm frame (3). [1]\n"
+    "(...,3,3) 3x3 transformation matrix (m_U) from xyz to the upper-arm frame (3) [1]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
 /* wheel_frame: 3 inputs (1, 1, 1 doubles per sample), 9 output value(s) per sample. */
@@ -253,7 +253,7 @@ static const char fwu_wheel_frame_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3,3) 3x3 transformation matrix (m_r) from xyz to the wheel frame (4); (m_r)(m_R)^{-1} transforms road to wheel frame (7). [1]\n"
+    "(...,3,3) 3x3 transformation matrix (m_r) from xyz to the wheel frame (4); (m_r)(m_R)^{-1} transforms road to wheel frame (7) [1]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -356,7 +356,7 @@ static const char fwu_kingpin_frame_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3,3) 3x3 transformation matrix (m_K) from xyz to the king-pin frame (6). [1]\n"
+    "(...,3,3) 3x3 transformation matrix (m_K) from xyz to the king-pin frame (6) [1]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
 /* wheel_from_road: 5 inputs (1, 1, 1, 1, 1 doubles per sample), 9 output value(s) per sample. */
@@ -423,7 +423,7 @@ static const char fwu_wheel_from_road_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3,3) 3x3 transformation matrix (m_r)(m_R)^{-1} from the road frame x_R y_R z_R to the wheel frame x_r y_r z_r (7). [1]\n"
+    "(...,3,3) 3x3 transformation matrix (m_r)(m_R)^{-1} from the road frame x_R y_R z_R to the wheel frame x_r y_r z_r (7) [1]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -613,7 +613,7 @@ static const char fwu_spindle_direction_kingpin_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3) x_K direction cosine of the wheel spindle, positive direction JK (10), Fig. 11.; y_K direction cosine of the wheel spindle JK (10).; z_K direction cosine of the wheel spindle JK (10). [1]\n"
+    "(...,3) x_K direction cosine of the wheel spindle, positive direction JK (10), Fig. 11; y_K direction cosine of the wheel spindle JK (10); z_K direction cosine of the wheel spindle JK (10) [1]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -905,7 +905,7 @@ static const char fwu_contact_speed_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "Speed at the tyre contact centre (13), given by (14). [m/s]\n"
+    "Speed at the tyre contact centre (13), given by (14) [m/s]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -956,7 +956,7 @@ static const char fwu_front_slip_angle_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]\n"
+    "Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14 [rad]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
 /* lower_arm_angle: 6 inputs (1, 1, 1, 1, 1, 1 doubles per sample), 1 output value(s) per sample. */
@@ -1162,7 +1162,7 @@ static const char fwu_tie_rod_direction_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3) x direction cosine of the tie rod, positive direction HI (18).; y direction cosine of the tie rod HI (18).; z direction cosine of the tie rod HI (18); NaN where H and I coincide [1]\n"
+    "(...,3) x direction cosine of the tie rod, positive direction HI (18); y direction cosine of the tie rod HI (18); z direction cosine of the tie rod HI (18); NaN where H and I coincide [1]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
 /* spring_direction: 2 inputs (3, 3 doubles per sample), 3 output value(s) per sample. */
@@ -1215,7 +1215,7 @@ static const char fwu_spring_direction_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3) x direction cosine of the shock absorber / suspension spring PQ, positive direction PQ (19).; y direction cosine of the shock absorber PQ (19).; z direction cosine of the shock absorber PQ (19); NaN where P and Q coincide [1]\n"
+    "(...,3) x direction cosine of the shock absorber / suspension spring PQ, positive direction PQ (19); y direction cosine of the shock absorber PQ (19); z direction cosine of the shock absorber PQ (19); NaN where P and Q coincide [1]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
 /* spring_length: 2 inputs (3, 3 doubles per sample), 1 output value(s) per sample. */
@@ -1266,7 +1266,7 @@ static const char fwu_spring_length_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "Length of the shock absorber PQ (suspension spring length, 懸架ばね長) (19), (20). [m]\n"
+    "Length of the shock absorber PQ (suspension spring length, 懸架ばね長) (19), (20) [m]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
 /* spring_deflection: 2 inputs (1, 1 doubles per sample), 1 output value(s) per sample. */
@@ -1315,7 +1315,7 @@ static const char fwu_spring_deflection_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "Deflection of the suspension spring, δ = l_{S(0)} - l_S, positive in compression (21); positive when compressed [m]\n"
+    "Deflection of the suspension spring, δ = l_{S(0)} - l_S, positive in compression (21) [m]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
 /* spring_seat: 3 inputs (3, 1, 1 doubles per sample), 3 output value(s) per sample. */

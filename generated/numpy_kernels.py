@@ -18,7 +18,7 @@ def road_frame(psi, phi, u, out=None):
 
     Returns
     -------
-    (...,3,3) 3x3 transformation matrix (m_R) from xyz to the road frame x_R y_R z_R (1). [1]
+    (...,3,3) 3x3 transformation matrix (m_R) from xyz to the road frame x_R y_R z_R (1) [1]
 
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
@@ -60,7 +60,7 @@ def lower_arm_frame(theta_L, phi_L, theta_oa, out=None):
 
     Returns
     -------
-    (...,3,3) 3x3 transformation matrix (m_L) from xyz to the lower-arm frame (2). [1]
+    (...,3,3) 3x3 transformation matrix (m_L) from xyz to the lower-arm frame (2) [1]
     NaN in gives NaN out.  Angles in radians.
     """
     # 18 operations after CSE: 12 mul, 3 sub, 2 neg, 1 add; and sin, cos of theta_L, phi_L, theta_oa.
@@ -102,7 +102,7 @@ def upper_arm_frame(theta_U, phi_U, theta_bc, out=None):
 
     Returns
     -------
-    (...,3,3) 3x3 transformation matrix (m_U) from xyz to the upper-arm frame (3). [1]
+    (...,3,3) 3x3 transformation matrix (m_U) from xyz to the upper-arm frame (3) [1]
     NaN in gives NaN out.  Angles in radians.
     """
     # 18 operations after CSE: 12 mul, 3 sub, 2 neg, 1 add; and sin, cos of theta_U, phi_U, theta_bc.
@@ -144,7 +144,7 @@ def wheel_frame(alpha, sigma, u, out=None):
 
     Returns
     -------
-    (...,3,3) 3x3 transformation matrix (m_r) from xyz to the wheel frame (4); (m_r)(m_R)^{-1} transforms road to wheel frame (7). [1]
+    (...,3,3) 3x3 transformation matrix (m_r) from xyz to the wheel frame (4); (m_r)(m_R)^{-1} transforms road to wheel frame (7) [1]
 
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
@@ -213,7 +213,7 @@ def kingpin_frame(lam, theta_K, out=None):
 
     Returns
     -------
-    (...,3,3) 3x3 transformation matrix (m_K) from xyz to the king-pin frame (6). [1]
+    (...,3,3) 3x3 transformation matrix (m_K) from xyz to the king-pin frame (6) [1]
     NaN in gives NaN out.  Angles in radians.
     """
     # 7 operations after CSE: 4 mul, 3 neg; and sin, cos of lam, theta_K.
@@ -252,7 +252,7 @@ def wheel_from_road(alpha, sigma, psi, phi, u, out=None):
 
     Returns
     -------
-    (...,3,3) 3x3 transformation matrix (m_r)(m_R)^{-1} from the road frame x_R y_R z_R to the wheel frame x_r y_r z_r (7). [1]
+    (...,3,3) 3x3 transformation matrix (m_r)(m_R)^{-1} from the road frame x_R y_R z_R to the wheel frame x_r y_r z_r (7) [1]
 
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
@@ -386,7 +386,7 @@ def spindle_direction_kingpin(eps, alpha_K, u, out=None):
 
     Returns
     -------
-    (...,3) x_K direction cosine of the wheel spindle, positive direction JK (10), Fig. 11.; y_K direction cosine of the wheel spindle JK (10).; z_K direction cosine of the wheel spindle JK (10). [1]
+    (...,3) x_K direction cosine of the wheel spindle, positive direction JK (10), Fig. 11; y_K direction cosine of the wheel spindle JK (10); z_K direction cosine of the wheel spindle JK (10) [1]
 
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
@@ -537,7 +537,7 @@ def contact_speed(V, beta, yaw_rate, c, y_e, phi, theta_W, u, out=None):
 
     Returns
     -------
-    Speed at the tyre contact centre (13), given by (14). [m/s]
+    Speed at the tyre contact centre (13), given by (14) [m/s]
 
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
@@ -571,7 +571,7 @@ def front_slip_angle(alpha_R, theta_W, out=None):
 
     Returns
     -------
-    Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]
+    Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14 [rad]
     NaN in gives NaN out.  Angles in radians.
     """
     # 1 operation after CSE: 1 sub.
@@ -664,7 +664,7 @@ def tie_rod_direction(h, i, out=None):
 
     Returns
     -------
-    (...,3) x direction cosine of the tie rod, positive direction HI (18).; y direction cosine of the tie rod HI (18).; z direction cosine of the tie rod HI (18); NaN where H and I coincide [1]
+    (...,3) x direction cosine of the tie rod, positive direction HI (18); y direction cosine of the tie rod HI (18); z direction cosine of the tie rod HI (18); NaN where H and I coincide [1]
     NaN in gives NaN out.  Angles in radians.
     """
     # 14 operations after CSE: 4 pow, 3 mul, 3 sub, 2 add, 1 div, 1 neg.
@@ -706,7 +706,7 @@ def spring_direction(p, q, out=None):
 
     Returns
     -------
-    (...,3) x direction cosine of the shock absorber / suspension spring PQ, positive direction PQ (19).; y direction cosine of the shock absorber PQ (19).; z direction cosine of the shock absorber PQ (19); NaN where P and Q coincide [1]
+    (...,3) x direction cosine of the shock absorber / suspension spring PQ, positive direction PQ (19); y direction cosine of the shock absorber PQ (19); z direction cosine of the shock absorber PQ (19); NaN where P and Q coincide [1]
     NaN in gives NaN out.  Angles in radians.
     """
     # 14 operations after CSE: 4 pow, 3 mul, 3 sub, 2 add, 1 div, 1 neg.
@@ -748,7 +748,7 @@ def spring_length(p, q, out=None):
 
     Returns
     -------
-    Length of the shock absorber PQ (suspension spring length, 懸架ばね長) (19), (20). [m]
+    Length of the shock absorber PQ (suspension spring length, 懸架ばね長) (19), (20) [m]
     NaN in gives NaN out.  Angles in radians.
     """
     # 10 operations after CSE: 4 pow, 3 sub, 2 add, 1 div.
@@ -784,7 +784,7 @@ def spring_deflection(l_s0, l_s, out=None):
 
     Returns
     -------
-    Deflection of the suspension spring, δ = l_{S(0)} - l_S, positive in compression (21); positive when compressed [m]
+    Deflection of the suspension spring, δ = l_{S(0)} - l_S, positive in compression (21) [m]
     NaN in gives NaN out.  Angles in radians.
     """
     # 1 operation after CSE: 1 sub.
