@@ -26,11 +26,11 @@ def main(argv=None) -> int:
             return 1
         print(f"{root} is fresh ({len(files)} files)")
         return 0
-    emit.write(files, root)
+    written = emit.write(files, root)
     bad = [r for r in records if r["verdict"] == "undetermined"]
     for r in records:
         print(f"({r['number']}) {r['verdict']}")
-    print(f"wrote {len(files)} files to {root}")
+    print(f"wrote {len(written)} of {len(files)} files to {root} (the others were unchanged)")
     if bad:
         print(f"undetermined: {[r['number'] for r in bad]}", file=sys.stderr)
     return 0

@@ -101,3 +101,15 @@ def test_installed_package_was_built_from_this_generated():
     for name in ("frontwheel_kernels.c", "frontwheel_ufuncs.c", "numpy_kernels.py", "registry.py"):
         assert (installed / name).read_bytes() == (emit.GENERATED / name).read_bytes(), (
             f"the installed {name} is not generated/{name}: reinstall (make test does)")
+
+
+def test_write_leaves_unchanged_files_alone(derive_run, tmp_path):
+    """`make derive` rewrites only what changed, so the package is not rebuilt after a no-op derive."""
+    files = derive_run[1]
+    assert sorted(emit.write(files, tmp_path)) == sorted(files)
+    stamp = {n: (tmp_path / n).stat().st_mtime_ns for n in files}
+    (tmp_path / "registry.py").write_text("edited", encoding="utf-8")
+    os.utime(tmp_path / "registry.py", ns=(1, 1))
+    assert emit.write(files, tmp_path) == ["registry.py"]
+    assert all((tmp_path / n).stat().st_mtime_ns == stamp[n] for n in files if n != "registry.py")
+    assert (tmp_path / "registry.py").read_text(encoding="utf-8") == files["registry.py"]

@@ -173,10 +173,17 @@ def render(records) -> dict[str, str]:
     return files
 
 
-def write(files, root=GENERATED):
+def write(files, root=GENERATED) -> list[str]:
+    """Write the files that differ from what is on disk (an unchanged file keeps its time stamp, so
+    make does not rebuild the package after a derive that changed nothing); returns their names."""
     root.mkdir(parents=True, exist_ok=True)
+    written = []
     for path, text in files.items():
-        (root / path).write_text(text, encoding="utf-8")
+        target = root / path
+        if not target.exists() or target.read_text(encoding="utf-8") != text:
+            target.write_text(text, encoding="utf-8")
+            written.append(path)
+    return written
 
 
 def stale(files, root=GENERATED) -> list[str]:
