@@ -45,12 +45,17 @@ class Derivation:
         with this derivation's stated ``sample`` over it."""
         free = set()
         for f in self.forms.values():
-            free |= set().union(*(k.free_symbols | v.free_symbols for k, v in f.items())) if isinstance(f, dict) \
-                else f.free_symbols
+            # a relation's solved symbols are substituted, not sampled
+            free |= set().union(*(v.free_symbols for v in f.values())) if isinstance(f, dict) else f.free_symbols
         for approx, _ in self.approximations.values():
             free |= approx.free_symbols
         out = {s: Domain(*BY_NAME[s.name].domain) for s in free if BY_NAME[s.name].domain}
-        return dict(sorted({**out, **self.sample}.items(), key=lambda kv: kv[0].name))
+        out.update(self.sample)
+        missing = sorted(s.name for s in free - set(out) - {sym("u")} if s not in self.given)
+        if missing:
+            raise ValueError(f"({self.number}): no physical domain for {missing}: add it to derive.symbols.DOMAINS "
+                             "(or state where this derivation samples it)")
+        return dict(sorted(out.items(), key=lambda kv: kv[0].name))
 
 
 def derivation(number, model, how, forms=None, **kw):

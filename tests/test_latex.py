@@ -423,3 +423,10 @@ def test_matrix_relations_and_shape_errors():
         p(r"\begin{pmatrix} x \\ y \end{pmatrix} \begin{pmatrix} x \\ y \end{pmatrix}")
     with pytest.raises(LatexError, match=r"'\\times' between two matrices"):
         p(r"\begin{pmatrix} x \\ y \\ z \end{pmatrix} \times \begin{pmatrix} x \\ y \\ z \end{pmatrix}")
+
+
+def test_an_ocr_spelling_is_refused_with_the_row_it_belongs_to():
+    from derive.audit import canonical_names
+
+    with pytest.raises(LatexError, match="recorded OCR spelling of Delta_v: repair it with a named OcrFix"):
+        parse(r"r - \mathcal{A}_v", canonical_names())

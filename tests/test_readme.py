@@ -22,3 +22,25 @@ def test_adding_an_equation_shows_real_code():
             chunk = _normalise(chunk).strip(" ,)")
             if len(chunk) > 12:
                 assert chunk in source or chunk.replace("\\\\", "\\") in source, chunk
+
+
+def test_kernel_table_lists_every_kernel_with_its_equation_and_arguments():
+    """The README's kernel table is written by hand: it must list every kernel, with the equation
+    it implements and its arguments in order, as the specs have them."""
+    from derive.kernels import SPECS
+
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    rows = {}
+    for line in readme.splitlines():
+        m = re.match(r"\| `(\w+)` \| \((\d+)\) \| ([^|]*) \|", line)
+        if m:  # arguments as "`h, i` (points)" or "`a` (point), `l_P, l_L`"
+            args = re.sub(r" \(points?\)", "", m.group(3)).replace("`", "")
+            rows[m.group(1)] = (int(m.group(2)), args)
+    closure = readme[readme.index("| `closure_residual_wheel`"):].split("\n## ", 1)[0]
+    for spec in SPECS:
+        if spec.name.startswith("closure_"):
+            short = "_" + spec.name.rsplit("_", 1)[1]
+            assert f"`{spec.name}`" in closure or f"`{short}`" in closure, spec.name
+            continue
+        assert spec.name in rows, f"README's kernel table lacks {spec.name}"
+        assert rows[spec.name] == (spec.equations[0], ", ".join(spec.inputs)), spec.name

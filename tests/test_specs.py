@@ -6,12 +6,24 @@ from derive.kernels import SPECS, kernel
 from derive.model import frames, geometry, symbolic
 from derive.symbols import BY_NAME, DOMAINS, sym
 
-MODELS = {name: f for m in (frames, geometry) for name, f in vars(m).items() if hasattr(f, "inputs")}
+def _model_functions():
+    """Every model function of every module of derive/model (discovered, as the kernels' are)."""
+    import importlib
+    import pkgutil
+
+    import derive.model
+
+    modules = [importlib.import_module(f"derive.model.{m.name}") for m in pkgutil.iter_modules(derive.model.__path__)]
+    return {name: f for m in modules for name, f in vars(m).items() if hasattr(f, "inputs") and hasattr(f, "outputs")}
+
+
+MODELS = _model_functions()
 RENAMED = {"x_e_p": "x_e", "y_e_p": "y_e"}
 
 
 @pytest.mark.parametrize("spec", [s for s in SPECS if not s.name.startswith("closure_")], ids=lambda s: s.name)
 def test_spec_is_its_model_functions_interface(spec):
+    assert spec.name in MODELS, f"no model function named {spec.name} in derive/model"
     model = MODELS[spec.name]
     assert spec.inputs == tuple(RENAMED.get(n, n) for n in model.inputs)
     assert spec.summary == model.__doc__.strip().splitlines()[0]
@@ -80,3 +92,13 @@ def test_a_kernel_whose_expression_uses_a_symbol_it_does_not_take_is_refused():
 
     with pytest.raises(ValueError, match="not among its inputs"):
         kernel(leaky, 8)
+
+
+def test_a_derivation_sampling_a_quantity_without_a_domain_is_refused():
+    """The audit never samples a length as if it were an angle: a variable needs a physical domain."""
+    from derive.equations import Derivation
+
+    assert BY_NAME["Delta_v"].domain is None
+    d = Derivation(99, "test", "a quantity with no domain", {"value": sym("r") - sym("Delta_v")})
+    with pytest.raises(ValueError, match="no physical domain for \\['Delta_v'\\]"):
+        d.domains

@@ -504,6 +504,11 @@ class _Parser:
         spelling = self.src[toks[j].pos:toks[k - 1].end]
         similar = [s for s in self.names.starting_with(toks[j].text)][:8]
         msg = f"unknown symbol '{spelling}': no entry of names matches"
+        from derive.symbols import SYMBOLS
+
+        owners = [s.name for s in SYMBOLS if spelling in s.ocr_spellings]
+        if owners:
+            msg += f" (it is a recorded OCR spelling of {', '.join(owners)}: repair it with a named OcrFix)"
         if hint:
             msg += " " + hint
         if similar:
