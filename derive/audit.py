@@ -15,7 +15,7 @@ import mpmath
 import sympy
 
 from derive import checks
-from derive.compare import TYPICAL, compare, compare_numeric, evaluate, measure, passed, typical_point
+from derive.compare import TYPICAL, Domain, compare, compare_numeric, evaluate, measure, passed, typical_point
 from derive.equations import derivations
 from derive.model.sides import u
 from derive.paper import FixError, all_records
@@ -328,7 +328,8 @@ def _input(s, x) -> dict:
 
 
 def _example(form, printed, derivation, kind) -> dict:
-    """The printed (or corrected) and derived values at one typical point of the domain, u = +1."""
+    """The printed (or corrected) and derived values at one typical point of the physical domain (the
+    symbol table's, even where the comparison samples wider), u = +1."""
     derived = derivation.forms[form]
     if isinstance(printed, sympy.Equality):
         unit = unit_of_text(printed.lhs)
@@ -339,7 +340,9 @@ def _example(form, printed, derivation, kind) -> dict:
         pairs = [(kind, "", printed, unit), ("derived", "", derived, unit)]
         if form in derivation.approximations:
             pairs.append(("derived without the dropped term", "", derivation.approximations[form][0], unit))
-    point = typical_point(_free(*[v for _, _, v, _ in pairs]), derivation.domains)
+    variables = _free(*[v for _, _, v, _ in pairs])
+    physical = {v: Domain(*BY_NAME[v.name].domain) for v in variables if v.name in BY_NAME and BY_NAME[v.name].domain}
+    point = typical_point(variables, {**derivation.domains, **physical})
     values = [{"what": what, "latex": tex, "value": _value(evaluate(v, point, 1)), "unit": un}
               for what, tex, v, un in pairs]
     return {"form": form, "kind": kind, "u": 1, "values": values, "at_fraction_of_range": TYPICAL,
