@@ -72,7 +72,8 @@ def copy_bandwidth():
 def sample(spec, n, rng):
     """n samples of each input over its physical domain (the symbol table's, as the audit and the
     tests use it: steer ±40°, camber ±11°, roll ±9°, pitch ±6°), both sides at random."""
-    return [rng.choice([-1.0, 1.0], n) if name == "u" else rng.uniform(*spec.domain(name), n) for name in spec.inputs]
+    return spec.pack([rng.choice([-1.0, 1.0], n) if name == "u" else rng.uniform(*spec.domain(name), n)
+                      for name in spec.components])
 
 
 def reference(spec, args, count):

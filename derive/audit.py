@@ -131,8 +131,9 @@ def _free_of(parsed):
 
 def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed):
     """Substitute the fix's alternative reading of the damaged text for the fix: the comparison must
-    fail.  A symbol the reading brings in that has no domain of its own is sampled on the domain of
-    the symbol it displaces (a like-for-like quantity), and the record says so."""
+    fail.  A symbol the reading brings in that the derivation does not sample is sampled on the domain
+    of the symbol it displaces, like for like (so the mismatch measures the reading, not the sizes of
+    two different quantities), and the record says so."""
     out = {"reading": fix.alternative_reading, "change": fix.alternative_summary()}
     if not fix.has_alternative:
         out["kind"] = "unreadable"

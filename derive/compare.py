@@ -15,6 +15,7 @@ import mpmath
 import sympy
 
 from derive.model.sides import SIDES, reduce_side, u
+from derive.symbols import ANY_ANGLE, BY_NAME
 from derive.units import unit_of_text
 
 DIGITS = 30
@@ -31,7 +32,7 @@ class Domain:
     hi: float
 
 
-ANGLE = Domain(-1.4, 1.4)
+ANGLE = Domain(*ANY_ANGLE)  # an angle with no stated domain: the range of an angle at any size
 
 
 def _as_matrix(e):
@@ -60,22 +61,37 @@ def _symbolic_zero(diff) -> bool:
     return False
 
 
+def domain_of(v, domains) -> Domain:
+    """Where ``v`` is sampled: as the caller states; else an angle over ANGLE (the checks that state no
+    domain are identities of rotations, true at any angle); else the symbol table's physical domain.
+    A quantity with none of these is refused, never sampled as if it were an angle."""
+    if v in domains:
+        return domains[v]
+    entry = BY_NAME.get(v.name)
+    if entry is None or entry.unit == "rad":
+        return ANGLE
+    if entry.domain is None:
+        raise ValueError(f"{v.name} [{entry.unit}] has no sampling domain: state one, or give it a physical "
+                         "domain in derive.symbols.DOMAINS")
+    return Domain(*entry.domain)
+
+
 def _points(variables, domains, count, seed):
     rng = random.Random(seed)
-    bounds = [(v, domains.get(v, ANGLE)) for v in variables]
+    bounds = [(v, domain_of(v, domains)) for v in variables]
     return [{v: rng.uniform(d.lo, d.hi) for v, d in bounds} for _ in range(count)]
 
 
 def domain_record(variables, domains) -> dict[str, list[float]]:
     """The interval each variable was sampled on, by name, as recorded in the evidence."""
-    return {v.name: [domains.get(v, ANGLE).lo, domains.get(v, ANGLE).hi] for v in sorted(variables, key=lambda s: s.name)}
+    return {v.name: [domain_of(v, domains).lo, domain_of(v, domains).hi] for v in sorted(variables, key=lambda s: s.name)}
 
 
 TYPICAL = 0.7  # the typical point of a domain: 70% of the way from lo to hi (off the symmetric zero)
 
 
 def typical_point(variables, domains) -> dict:
-    return {v: domains.get(v, ANGLE).lo + TYPICAL * (domains.get(v, ANGLE).hi - domains.get(v, ANGLE).lo)
+    return {v: domain_of(v, domains).lo + TYPICAL * (domain_of(v, domains).hi - domain_of(v, domains).lo)
             for v in sorted(variables, key=lambda s: s.name)}
 
 

@@ -12,6 +12,7 @@ import sympy
 
 from derive.compare import Domain
 from derive.model import frames, geometry, point
+from derive import symbols
 from derive.symbols import BY_NAME, sym
 
 
@@ -100,12 +101,12 @@ def derivations() -> dict[int, Derivation]:
         derivation(10, geometry.spindle_direction_kingpin,
                "the spindle at ε from the kingpin's downward direction, turned about the kingpin by α_K",
                _components(geometry.spindle_direction_kingpin()), definition=True,
-               # a unit vector turned about z_K: it holds at any angle
+               # a unit vector turned about z_K: it holds at any angle (ε's physical range, to 1.55, included)
                sample={geometry.eps: ANY_ANGLE, geometry.alpha_K: ANY_ANGLE}),
         derivation(11, geometry.kingpin_rotation_angle,
                "the wheel plane normal to the spindle (10) in body axes through (6), its horizontal trace at u tan α",
                {"value": geometry.kingpin_rotation_angle(), **geometry.kingpin_rotation_helpers()},
-               quantity="alpha_K"),
+               quantity="alpha_K", sample={frames.alpha: Domain(*symbols.FULL_LOCK)}),
         derivation(12, geometry.contact_travel_angle,
                "the rigid-body velocity of the contact centre under body yaw plus the centre of gravity's velocity, in road axes",
                approximations={"value": (geometry.contact_travel_angle(exact=False),
@@ -136,8 +137,8 @@ def derivations() -> dict[int, Derivation]:
     return {d.number: d for d in items}
 
 
-# Frames and unit vectors are compared over ±1.4 rad: they hold at every angle.
-ANY_ANGLE = Domain(-1.4, 1.4)
+# Frames and unit vectors are compared past ±90°: they hold at every angle.
+ANY_ANGLE = Domain(*symbols.ANY_ANGLE)
 _OA = geometry.distance(sympy.zeros(3, 1), point("a"))
 
 # Where the printed single-argument forms of (8) are valid (the wheel heading within ±90° of x_R):

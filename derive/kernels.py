@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import sympy
 
 from derive.model import closure, frames, geometry
-from derive.symbols import BY_NAME, POINTS, sym
+from derive.symbols import ANY_ANGLE, BY_NAME, FULL_LOCK, POINTS, sym
 
 
 @dataclass(frozen=True)
@@ -122,9 +122,8 @@ class KernelSpec:
         return self
 
 
-# Valid at any angle (rotation matrices): the tests sample such a kernel's angles over this range,
-# past the inline polynomial's ±0.78 rad, rather than over the physical domain.
-ANY_ANGLE = (-1.5, 1.5)
+# Valid at any angle (rotation matrices): the tests sample such a kernel's angles over ANY_ANGLE
+# (derive.symbols), past the inline polynomial's ±0.78 rad, rather than over the physical domain.
 
 
 def _output(model, shape):
@@ -243,7 +242,7 @@ SPECS = (
            any_angle=True, widen=_WHEEL_ON_ROAD),
     kernel(geometry.spindle_direction_kingpin, 10, any_angle=True),
     kernel(geometry.kingpin_rotation_angle, 11, note="left positive like α; NaN where no rotation about the "
-           "kingpin reaches α"),
+           "kingpin reaches α", widen={"alpha": FULL_LOCK}),
     kernel(geometry.contact_travel_angle, 12, note="exact: with the second-order yaw term (12) drops",
            rename=_RENAME_CONTACT, notes=_CONTACT, any_angle=True,
            widen={"beta": (-0.3, 0.3), "psi": (-0.5, 0.5), "phi": (-0.5, 0.5)}),

@@ -1654,7 +1654,8 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
 # z up).  One range per quantity; a derivation (derive/equations.py) or a kernel (derive/kernels.py)
 # states where it samples wider or narrower, and why.
 DOMAINS: dict[str, tuple[float, float]] = {
-    # body and wheel angles: steer to ±40°, camber ±11°, roll ±9°, pitch ±6°
+    # body and wheel angles: steer to ±40°, camber ±11°, roll ±9°, pitch ±6° (a car pitches less than it
+    # rolls: the motion domain of (12)-(14) once took ±9° for both)
     "alpha": (-0.7, 0.7), "sigma": (-0.2, 0.2), "psi": (-0.15, 0.15), "phi": (-0.1, 0.1),
     # kingpin: inclination and θ_K to ±17°, caster to ±17°; the spindle at 60-89° to the kingpin
     "lam": (-0.3, 0.3), "theta_K": (-0.3, 0.3), "gamma": (-0.3, 0.3), "eps": (1.05, 1.55),
@@ -1685,6 +1686,13 @@ DOMAINS: dict[str, tuple[float, float]] = {
     # the travel targets of the closure: wheel centre and ball joint heights
     "z_k": (-0.15, 0.15),
 }
+
+
+# Where an angle is sampled that a relation holds for at any size (a rotation matrix, a unit vector turned
+# about an axis): past ±90°, whatever its physical range.  The audit and the tests use this one range.
+ANY_ANGLE: tuple[float, float] = (-1.6, 1.6)
+# Steer to the inner wheel's full lock, ±46°: where the kingpin rotation angle (11) must still be found.
+FULL_LOCK: tuple[float, float] = (-0.8, 0.8)
 
 
 @dataclass(frozen=True)

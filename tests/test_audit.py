@@ -270,8 +270,9 @@ def test_closed_form_of_the_12_approximation_is_the_dropped_term(audit_records):
 
 
 def test_evidence_records_carry_domains_and_units(audit_records):
-    from derive.compare import ANGLE
+    from derive.compare import ANGLE, domain_of
     from derive.equations import derivations
+    from derive.symbols import BY_NAME, sym
 
     derived = derivations()
     for r in audit_records:
@@ -287,10 +288,12 @@ def test_evidence_records_carry_domains_and_units(audit_records):
             for e in printed:
                 if name in e["domain"]:
                     assert e["domain"][name] == [domain.lo, domain.hi]
-        for e in printed:  # a variable the derivation gives no domain is sampled as an angle
+        for e in printed:  # a variable the derivation gives no domain: an angle at any size, else the table's
             for name, interval in e["domain"].items():
                 if all(s.name != name for s in derived[r["number"]].domains):
-                    assert interval == [ANGLE.lo, ANGLE.hi]
+                    d = domain_of(sym(name), {})
+                    assert interval == [d.lo, d.hi]
+                    assert d == ANGLE or BY_NAME[name].unit != "rad"
     units = {n: {e["unit"] for e in r["evidence"] if e["check"].startswith(f"({n}) printed")}
              for r in audit_records for n in [r["number"]]}
     assert units[7] == {"1"} and units[12] == {"rad"} and units[13] == {"m/s"} and units[14] == {"m/s"}

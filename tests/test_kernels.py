@@ -19,11 +19,14 @@ ALL_BACKENDS = dict(BACKENDS, fast=frontwheel.fast)
 SPEC_IDS = [s.name for s in SPECS]
 
 # Where each input is sampled: its physical domain (derive.symbols.DOMAINS), or as the kernel's spec
-# widens it (``KernelSpec.test_range``: a kernel valid at any angle is sampled over ±1.5 rad).  Kernels
+# widens it (``KernelSpec.test_range``: a kernel valid at any angle is sampled over derive.symbols.ANY_ANGLE).  Kernels
 # with no stated widening are meaningful only in their physical domain (α_K has no solution for most
 # other geometries: NaN, tested separately; the closure's inputs describe one corner together).
 def physical_only(spec):
-    return not (spec.any_angle or spec.widen)
+    from derive.symbols import BY_NAME
+
+    angles = [c for c in spec.components if c != "u" and BY_NAME[c].unit == "rad"]
+    return not (spec.any_angle or (spec.widen and angles and all(a in spec.widen for a in angles)))
 
 
 def call(f, spec, args, **kw):

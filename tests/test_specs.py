@@ -4,7 +4,7 @@ import sympy
 
 from derive.kernels import SPECS, kernel
 from derive.model import frames, geometry, symbolic
-from derive.symbols import BY_NAME, DOMAINS, sym
+from derive.symbols import ANY_ANGLE, BY_NAME, DOMAINS, FULL_LOCK, sym
 
 def _model_functions():
     """Every model function of every module of derive/model (discovered, as the kernels' are)."""
@@ -50,8 +50,9 @@ def test_every_domain_is_used():
 
 def test_test_ranges_widen_only_where_stated():
     by = {s.name: s for s in SPECS}
-    assert by["kingpin_rotation_angle"].test_range("alpha") == DOMAINS["alpha"]  # physical only
-    assert by["wheel_frame"].test_range("alpha") == (-1.5, 1.5)  # any angle
+    assert by["lower_arm_angle"].test_range("theta_L") == DOMAINS["theta_L"]  # physical only
+    assert by["wheel_frame"].test_range("alpha") == ANY_ANGLE  # any angle
+    assert by["kingpin_rotation_angle"].test_range("alpha") == FULL_LOCK  # widened, and said so
     assert by["ground_camber"].test_range("sigma") == (-0.5, 0.5)  # widened, and said so
     assert by["closure_joints"].test_range("theta_L") == by["closure_joints"].sample["theta_L"]
 
@@ -102,3 +103,44 @@ def test_a_derivation_sampling_a_quantity_without_a_domain_is_refused():
     d = Derivation(99, "test", "a quantity with no domain", {"value": sym("r") - sym("Delta_v")})
     with pytest.raises(ValueError, match="no physical domain for \\['Delta_v'\\]"):
         d.domains
+
+
+def test_a_quoted_or_misspelt_point_annotation_is_not_read_as_a_scalar():
+    @symbolic
+    def quoted(a: "Point", l_P) -> "p":  # noqa: F821 - the string form of the annotation
+        """A point annotated with a string."""
+        return l_P * a
+
+    assert quoted.points == ("a",)
+    with pytest.raises(ValueError, match="only annotation"):
+        @symbolic
+        def misspelt(a: "Pt", l_P) -> "p":  # noqa: F821
+            """A misspelt annotation."""
+            return l_P * a
+
+
+def test_cross_checks_come_in_the_same_order_whatever_imported_them_first():
+    import importlib
+    import sys
+
+    import derive.checks as checks
+
+    before = [c.name for c in checks.registered()]
+    saved = {n: m for n, m in sys.modules.items() if n.startswith("derive.checks")}
+    try:
+        for n in list(saved):
+            del sys.modules[n]
+        fresh = importlib.import_module("derive.checks")
+        importlib.import_module("derive.checks.parity")  # the last module by name, imported first
+        assert [c.name for c in fresh.registered()] == before
+    finally:
+        for n in [n for n in sys.modules if n.startswith("derive.checks")]:
+            del sys.modules[n]
+        sys.modules.update(saved)
+
+
+def test_compare_refuses_a_quantity_without_a_domain():
+    from derive.compare import compare
+
+    with pytest.raises(ValueError, match="Delta_v \\[m\\] has no sampling domain"):
+        compare("x", sym("Delta_v"), 0, {sym("Delta_v")})

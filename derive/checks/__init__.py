@@ -71,10 +71,11 @@ def free(expr):
 
 
 def registered():
-    """Every cross-check, the modules of this package imported once, in a fixed order."""
+    """Every cross-check, the modules of this package imported once; in the order of their modules'
+    names and their place in the module, whatever order the modules happened to be imported in."""
     for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
         importlib.import_module(f"{__name__}.{info.name}")
-    return tuple(CHECKS)
+    return tuple(sorted(CHECKS, key=lambda c: (c.run.__module__, c.run.__code__.co_firstlineno)))
 
 
 def run_check(check, d, derived, printed):

@@ -50,7 +50,15 @@ def _literal(annotation):
 
 
 def _is_point(param) -> bool:
-    return param.annotation in ("Point", Point)
+    """A parameter annotated Point (or "Point"); any other annotation is refused, so that a misspelt
+    one never turns a point into the scalar of the same name."""
+    annotation = _literal(param.annotation)
+    if annotation in ("Point", Point):
+        return True
+    if annotation is not param.empty:
+        raise ValueError(f"parameter {param.name!r}: the only annotation a model function's input takes is "
+                         f"Point, not {annotation!r}")
+    return False
 
 
 def symbolic(fn):
