@@ -11,6 +11,9 @@ example at a typical point of its domain.
 """
 from __future__ import annotations
 
+import multiprocessing
+import os
+
 import mpmath
 import sympy
 
@@ -252,7 +255,31 @@ def audit_record(record, derivation, names, cross_evidence):
     return entry
 
 
-def run_audit():
+_TASK = None  # what the worker processes of run_audit read (inherited by fork)
+
+
+def _audit_one(number):
+    """One equation's cross-checks and audit record (a task of run_audit)."""
+    names, derived, records, printed = _TASK
+    d = derived[number]
+    return audit_record(records[number], d, names, {number: checks.cross_checks_of(d, derived, printed)})
+
+
+def audit_jobs(jobs=None, tasks=1) -> int:
+    """How many processes run_audit uses: ``jobs``, else FRONTWHEEL_DERIVE_JOBS, else the machine's cores;
+    never more than the tasks, and 1 where processes cannot be forked (the work is then done here)."""
+    if jobs is None:
+        jobs = int(os.environ.get("FRONTWHEEL_DERIVE_JOBS", 0)) or os.cpu_count() or 1
+    if "fork" not in multiprocessing.get_all_start_methods():
+        return 1
+    return max(1, min(jobs, tasks))
+
+
+def run_audit(jobs=None):
+    """Every record audited, in equation order.  Each equation (its cross-checks and its audit) is one
+    task; the tasks run on ``audit_jobs(jobs)`` processes.  The records are the same whatever the
+    number of processes: every sample is seeded from the check's name, never from the process."""
+    global _TASK
     names = canonical_names()
     derived = derivations()
     records = all_records()
@@ -260,8 +287,19 @@ def run_audit():
     if missing:
         raise ValueError(f"derived equations without a printed record: {missing}")
     printed = {r.number: {k: parse(v, names) for k, v in r.form_latex().items()} for r in records}
-    cross = checks.cross_checks(derived, printed)
-    return [audit_record(r, derived[r.number], names, cross) for r in records]
+    checks.registered()  # import what every task needs once, before the processes fork
+    for d in derived.values():
+        d.kernels
+    _TASK = (names, derived, {r.number: r for r in records}, printed)
+    numbers = [r.number for r in records]
+    try:
+        jobs = audit_jobs(jobs, len(numbers))
+        if jobs == 1:
+            return [_audit_one(n) for n in numbers]
+        with multiprocessing.get_context("fork").Pool(jobs) as pool:
+            return pool.map(_audit_one, numbers, chunksize=1)
+    finally:
+        _TASK = None
 
 
 # --- closed forms, worked examples, domains: what the report shows beside the verdicts ----------

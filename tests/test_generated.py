@@ -25,15 +25,16 @@ def _other_seed():
 @pytest.fixture(scope="module")
 def subprocess_runs(tmp_path_factory, derive_run):
     """The two derivations this module needs besides the session's in-process one, started together
-    (two cores): `python -m derive --out DIR` under another hash seed, and `--check` against a copy
-    of generated/ with one edit.  Returns (the seed run's directory, the check's result)."""
+    (two cores): `python -m derive --out DIR` under another hash seed and in one process (the
+    session's run audits on several: the output must not depend on either), and `--check` against a
+    copy of generated/ with one edit.  Returns (the seed run's directory, the check's result)."""
     fresh, stale = tmp_path_factory.mktemp("seed"), tmp_path_factory.mktemp("stale")
     for name, text in derive_run[1].items():
         (stale / name).write_text(text, encoding="utf-8")
     target = stale / "frontwheel_kernels.h"
     target.write_text(target.read_text(encoding="utf-8").replace("road_frame", "road_frame_edited", 1), encoding="utf-8")
-    procs = [run_derive("--out", str(fresh), env_extra={"PYTHONHASHSEED": _other_seed()}),
-             run_derive("--check", "--out", str(stale))]
+    procs = [run_derive("--out", str(fresh), env_extra={"PYTHONHASHSEED": _other_seed(), "FRONTWHEEL_DERIVE_JOBS": "1"}),
+             run_derive("--check", "--out", str(stale), env_extra={"FRONTWHEEL_DERIVE_JOBS": "1"})]
     outs = [p.communicate(timeout=600) for p in procs]
     results = [(p.returncode, out, err) for p, (out, err) in zip(procs, outs)]
     assert results[0][0] == 0, results[0][2]
@@ -49,7 +50,17 @@ def test_checked_in_generated_is_what_derive_writes(derive_run):
     assert not extra, f"generated/ holds files derive does not write: {extra}"
 
 
-def test_byte_identical_across_hash_seeds(subprocess_runs, derive_run):
+def test_audit_uses_the_cores_unless_told(monkeypatch):
+    from derive.audit import audit_jobs
+
+    monkeypatch.delenv("FRONTWHEEL_DERIVE_JOBS", raising=False)
+    assert audit_jobs(None, 22) == min(22, os.cpu_count() or 1)
+    assert audit_jobs(5, 2) == 2 and audit_jobs(0, 22) == 1
+    monkeypatch.setenv("FRONTWHEEL_DERIVE_JOBS", "1")
+    assert audit_jobs(None, 22) == 1
+
+
+def test_byte_identical_across_hash_seeds_and_process_counts(subprocess_runs, derive_run):
     fresh, _ = subprocess_runs
     names = sorted(p.name for p in fresh.iterdir())
     assert names == sorted(derive_run[1])

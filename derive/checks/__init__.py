@@ -85,11 +85,11 @@ def run_check(check, d, derived, printed):
     return [dict(e, cross_check=check.name) for e in evidence]
 
 
+def cross_checks_of(d, derived, printed):
+    """The evidence of every cross-check of derivation ``d``, in the registry's order."""
+    return [e for check in registered() if check.applies(d) for e in run_check(check, d, derived, printed)]
+
+
 def cross_checks(derived, printed):
     """All cross-checks, as {equation number: [evidence, ...]}."""
-    out = {n: [] for n in derived}
-    for check in registered():
-        for n, d in derived.items():
-            if check.applies(d):
-                out[n] += run_check(check, d, derived, printed)
-    return out
+    return {n: cross_checks_of(d, derived, printed) for n, d in derived.items()}
