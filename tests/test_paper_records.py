@@ -158,3 +158,12 @@ def test_lines_must_match_blocks():
 
     with pytest.raises(ValueError, match="line numbers"):
         Printed(number=1, title="t", blocks=("a", "b"), lines=(1,), forms=())
+
+
+def test_a_record_left_out_of_its_modules_RECORDS_is_refused(monkeypatch):
+    import derive.paper.geometry as geometry_records
+    from derive.paper import all_records as discover
+
+    monkeypatch.setattr(geometry_records, "RECORDS", geometry_records.RECORDS[:-1])
+    with pytest.raises(ValueError, match=r"defines records of \[22\] that its RECORDS does not list"):
+        discover()

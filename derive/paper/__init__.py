@@ -236,7 +236,11 @@ def all_records() -> tuple[Printed, ...]:
     records = []
     for name in record_modules():
         module = importlib.import_module(f"{__name__}.{name}")
-        for r in getattr(module, "RECORDS", ()):
+        listed = getattr(module, "RECORDS", ())
+        left_out = sorted(v.number for v in vars(module).values() if isinstance(v, Printed) and v not in listed)
+        if left_out:
+            raise ValueError(f"derive/paper/{name}.py defines records of {left_out} that its RECORDS does not list")
+        for r in listed:
             if r.number in where:
                 raise ValueError(f"duplicate equation number ({r.number}) in derive/paper: "
                                  f"{where[r.number]} and {name}")
