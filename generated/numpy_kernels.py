@@ -5,6 +5,37 @@ import numpy
 __all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "closure_residual_wheel", "closure_step_wheel", "closure_residual_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints"]
 
 
+# What the ufuncs do for their arguments, done the same way here: inputs cast to float64 only where
+# that is safe (bool, integers, floats; complex, strings and objects are refused), the result cast to
+# out's dtype by the 'same_kind' rule, and an out= that overlaps an input read from a copy of it.
+
+
+def _inputs(kernel, *args):
+    arrays = []
+    for x in args:
+        a = numpy.asarray(x)
+        if not numpy.can_cast(a.dtype, numpy.float64, casting="safe"):
+            raise TypeError(f"{kernel}: no loop for an input of dtype {a.dtype}: the kernels compute in float64, "
+                            "from inputs that cast to it safely (bool, integer, floating)")
+        arrays.append(a.astype(numpy.float64, copy=False))
+    return arrays
+
+
+def _output(kernel, out, shape):
+    if out is None:
+        return numpy.empty(shape)
+    if not isinstance(out, numpy.ndarray) or out.shape != shape:
+        raise ValueError(f"{kernel}: out must be an ndarray of shape {shape}, got {getattr(out, 'shape', type(out).__name__)}")
+    if not numpy.can_cast(numpy.float64, out.dtype, casting="same_kind"):
+        raise TypeError(f"{kernel}: cannot cast the output from dtype('float64') to {out.dtype!r} with casting rule "
+                        "'same_kind'")
+    return out
+
+
+def _unaliased(out, *args):
+    return [a.copy() if numpy.may_share_memory(a, out) else a for a in args]
+
+
 def road_frame(psi, phi, u, out=None):
     """Body -> road frame (m_R): pitch φ about y, then roll ψ about x_R.
 
@@ -24,12 +55,10 @@ def road_frame(psi, phi, u, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 7 operations after CSE: 5 mul, 2 neg; and sin, cos of psi, phi.
-    psi, phi, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (psi, phi, u))
+    psi, phi, u = _inputs("road_frame", psi, phi, u)
     shape = numpy.broadcast_shapes(psi.shape, phi.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3, 3))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3, 3):
-        raise ValueError(f"road_frame: out must be an ndarray of shape {shape + (3, 3)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("road_frame", out, shape + (3, 3))
+    psi, phi, u = _unaliased(out, psi, phi, u)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
     sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     t0 = sin_psi*u
@@ -64,12 +93,10 @@ def lower_arm_frame(theta_L, phi_L, theta_oa, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 18 operations after CSE: 12 mul, 3 sub, 2 neg, 1 add; and sin, cos of theta_L, phi_L, theta_oa.
-    theta_L, phi_L, theta_oa = (numpy.asarray(_x, dtype=numpy.float64) for _x in (theta_L, phi_L, theta_oa))
+    theta_L, phi_L, theta_oa = _inputs("lower_arm_frame", theta_L, phi_L, theta_oa)
     shape = numpy.broadcast_shapes(theta_L.shape, phi_L.shape, theta_oa.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3, 3))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3, 3):
-        raise ValueError(f"lower_arm_frame: out must be an ndarray of shape {shape + (3, 3)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("lower_arm_frame", out, shape + (3, 3))
+    theta_L, phi_L, theta_oa = _unaliased(out, theta_L, phi_L, theta_oa)
     sin_theta_L, cos_theta_L = numpy.sin(theta_L), numpy.cos(theta_L)
     sin_phi_L, cos_phi_L = numpy.sin(phi_L), numpy.cos(phi_L)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
@@ -106,12 +133,10 @@ def upper_arm_frame(theta_U, phi_U, theta_bc, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 18 operations after CSE: 12 mul, 3 sub, 2 neg, 1 add; and sin, cos of theta_U, phi_U, theta_bc.
-    theta_U, phi_U, theta_bc = (numpy.asarray(_x, dtype=numpy.float64) for _x in (theta_U, phi_U, theta_bc))
+    theta_U, phi_U, theta_bc = _inputs("upper_arm_frame", theta_U, phi_U, theta_bc)
     shape = numpy.broadcast_shapes(theta_U.shape, phi_U.shape, theta_bc.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3, 3))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3, 3):
-        raise ValueError(f"upper_arm_frame: out must be an ndarray of shape {shape + (3, 3)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("upper_arm_frame", out, shape + (3, 3))
+    theta_U, phi_U, theta_bc = _unaliased(out, theta_U, phi_U, theta_bc)
     sin_theta_U, cos_theta_U = numpy.sin(theta_U), numpy.cos(theta_U)
     sin_phi_U, cos_phi_U = numpy.sin(phi_U), numpy.cos(phi_U)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
@@ -150,12 +175,10 @@ def wheel_frame(alpha, sigma, u, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 8 operations after CSE: 5 mul, 3 neg; and sin, cos of alpha, sigma.
-    alpha, sigma, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (alpha, sigma, u))
+    alpha, sigma, u = _inputs("wheel_frame", alpha, sigma, u)
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3, 3))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3, 3):
-        raise ValueError(f"wheel_frame: out must be an ndarray of shape {shape + (3, 3)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("wheel_frame", out, shape + (3, 3))
+    alpha, sigma, u = _unaliased(out, alpha, sigma, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     t0 = sin_alpha*u
@@ -189,12 +212,10 @@ def kingpin_theta_K(gamma, lam, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 2 operations after CSE: 1 atan2, 1 mul; and sin, cos of gamma, lam.
-    gamma, lam = (numpy.asarray(_x, dtype=numpy.float64) for _x in (gamma, lam))
+    gamma, lam = _inputs("kingpin_theta_K", gamma, lam)
     shape = numpy.broadcast_shapes(gamma.shape, lam.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"kingpin_theta_K: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("kingpin_theta_K", out, shape + ())
+    gamma, lam = _unaliased(out, gamma, lam)
     sin_gamma, cos_gamma = numpy.sin(gamma), numpy.cos(gamma)
     sin_lam, cos_lam = numpy.sin(lam), numpy.cos(lam)
     out[...] = numpy.arctan2(cos_lam*sin_gamma, cos_gamma)
@@ -217,12 +238,10 @@ def kingpin_frame(lam, theta_K, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 7 operations after CSE: 4 mul, 3 neg; and sin, cos of lam, theta_K.
-    lam, theta_K = (numpy.asarray(_x, dtype=numpy.float64) for _x in (lam, theta_K))
+    lam, theta_K = _inputs("kingpin_frame", lam, theta_K)
     shape = numpy.broadcast_shapes(lam.shape, theta_K.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3, 3))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3, 3):
-        raise ValueError(f"kingpin_frame: out must be an ndarray of shape {shape + (3, 3)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("kingpin_frame", out, shape + (3, 3))
+    lam, theta_K = _unaliased(out, lam, theta_K)
     sin_lam, cos_lam = numpy.sin(lam), numpy.cos(lam)
     sin_theta_K, cos_theta_K = numpy.sin(theta_K), numpy.cos(theta_K)
     out[..., 0, 0] = cos_theta_K
@@ -258,12 +277,10 @@ def wheel_from_road(alpha, sigma, psi, phi, u, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 44 operations after CSE: 31 mul, 7 sub, 5 add, 1 neg; and sin, cos of alpha, sigma, psi, phi.
-    alpha, sigma, psi, phi, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (alpha, sigma, psi, phi, u))
+    alpha, sigma, psi, phi, u = _inputs("wheel_from_road", alpha, sigma, psi, phi, u)
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3, 3))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3, 3):
-        raise ValueError(f"wheel_from_road: out must be an ndarray of shape {shape + (3, 3)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("wheel_from_road", out, shape + (3, 3))
+    alpha, sigma, psi, phi, u = _unaliased(out, alpha, sigma, psi, phi, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
@@ -314,12 +331,10 @@ def ground_steer_angle(alpha, sigma, psi, phi, u, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 15 operations after CSE: 11 mul, 2 add, 1 atan2, 1 sub; and sin, cos of alpha, sigma, psi, phi.
-    alpha, sigma, psi, phi, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (alpha, sigma, psi, phi, u))
+    alpha, sigma, psi, phi, u = _inputs("ground_steer_angle", alpha, sigma, psi, phi, u)
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"ground_steer_angle: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("ground_steer_angle", out, shape + ())
+    alpha, sigma, psi, phi, u = _unaliased(out, alpha, sigma, psi, phi, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
@@ -353,12 +368,10 @@ def ground_camber(alpha, sigma, psi, phi, u, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 28 operations after CSE: 16 mul, 4 sub, 3 pow, 2 add, 1 atan2, 1 div, 1 neg; and sin, cos of alpha, sigma, psi, phi.
-    alpha, sigma, psi, phi, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (alpha, sigma, psi, phi, u))
+    alpha, sigma, psi, phi, u = _inputs("ground_camber", alpha, sigma, psi, phi, u)
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"ground_camber: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("ground_camber", out, shape + ())
+    alpha, sigma, psi, phi, u = _unaliased(out, alpha, sigma, psi, phi, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
@@ -392,12 +405,10 @@ def spindle_direction_kingpin(eps, alpha_K, u, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 5 operations after CSE: 3 mul, 2 neg; and sin, cos of eps, alpha_K.
-    eps, alpha_K, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (eps, alpha_K, u))
+    eps, alpha_K, u = _inputs("spindle_direction_kingpin", eps, alpha_K, u)
     shape = numpy.broadcast_shapes(eps.shape, alpha_K.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3,))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
-        raise ValueError(f"spindle_direction_kingpin: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("spindle_direction_kingpin", out, shape + (3,))
+    eps, alpha_K, u = _unaliased(out, eps, alpha_K, u)
     sin_eps, cos_eps = numpy.sin(eps), numpy.cos(eps)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
     bad = (u != 1.0) & (u != -1.0)
@@ -429,12 +440,10 @@ def kingpin_rotation_angle(alpha, lam, theta_K, eps, u, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 28 operations after CSE: 14 mul, 5 pow, 2 add, 2 div, 2 sub, 1 asin, 1 atan2, 1 neg; and sin, cos of alpha, lam, theta_K, eps.
-    alpha, lam, theta_K, eps, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (alpha, lam, theta_K, eps, u))
+    alpha, lam, theta_K, eps, u = _inputs("kingpin_rotation_angle", alpha, lam, theta_K, eps, u)
     shape = numpy.broadcast_shapes(alpha.shape, lam.shape, theta_K.shape, eps.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"kingpin_rotation_angle: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("kingpin_rotation_angle", out, shape + ())
+    alpha, lam, theta_K, eps, u = _unaliased(out, alpha, lam, theta_K, eps, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_lam, cos_lam = numpy.sin(lam), numpy.cos(lam)
     sin_theta_K, cos_theta_K = numpy.sin(theta_K), numpy.cos(theta_K)
@@ -474,12 +483,10 @@ def contact_travel_angle(V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u, out=Non
     NaN in gives NaN out.  Angles in radians.
     """
     # 25 operations after CSE: 18 mul, 5 sub, 1 add, 1 atan2; and sin, cos of beta, psi, phi.
-    V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u))
+    V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u = _inputs("contact_travel_angle", V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u)
     shape = numpy.broadcast_shapes(V.shape, beta.shape, yaw_rate.shape, a.shape, c.shape, x_e.shape, y_e.shape, psi.shape, phi.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"contact_travel_angle: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("contact_travel_angle", out, shape + ())
+    V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u = _unaliased(out, V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u)
     sin_beta, cos_beta = numpy.sin(beta), numpy.cos(beta)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
     sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
@@ -508,12 +515,10 @@ def wheel_spin_rate(V_F, beta_F, r_e, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 2 operations after CSE: 1 div, 1 mul; and sin, cos of beta_F.
-    V_F, beta_F, r_e = (numpy.asarray(_x, dtype=numpy.float64) for _x in (V_F, beta_F, r_e))
+    V_F, beta_F, r_e = _inputs("wheel_spin_rate", V_F, beta_F, r_e)
     shape = numpy.broadcast_shapes(V_F.shape, beta_F.shape, r_e.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"wheel_spin_rate: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("wheel_spin_rate", out, shape + ())
+    V_F, beta_F, r_e = _unaliased(out, V_F, beta_F, r_e)
     sin_beta_F, cos_beta_F = numpy.sin(beta_F), numpy.cos(beta_F)
     out[...] = V_F*cos_beta_F/r_e
     return out[()]
@@ -543,12 +548,10 @@ def contact_speed(V, beta, yaw_rate, c, y_e, phi, theta_W, u, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 8 operations after CSE: 5 mul, 2 sub, 1 div; and sin, cos of beta, phi, theta_W.
-    V, beta, yaw_rate, c, y_e, phi, theta_W, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (V, beta, yaw_rate, c, y_e, phi, theta_W, u))
+    V, beta, yaw_rate, c, y_e, phi, theta_W, u = _inputs("contact_speed", V, beta, yaw_rate, c, y_e, phi, theta_W, u)
     shape = numpy.broadcast_shapes(V.shape, beta.shape, yaw_rate.shape, c.shape, y_e.shape, phi.shape, theta_W.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"contact_speed: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("contact_speed", out, shape + ())
+    V, beta, yaw_rate, c, y_e, phi, theta_W, u = _unaliased(out, V, beta, yaw_rate, c, y_e, phi, theta_W, u)
     sin_beta, cos_beta = numpy.sin(beta), numpy.cos(beta)
     sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
@@ -575,12 +578,10 @@ def front_slip_angle(alpha_R, theta_W, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 1 operation after CSE: 1 sub.
-    alpha_R, theta_W = (numpy.asarray(_x, dtype=numpy.float64) for _x in (alpha_R, theta_W))
+    alpha_R, theta_W = _inputs("front_slip_angle", alpha_R, theta_W)
     shape = numpy.broadcast_shapes(alpha_R.shape, theta_W.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"front_slip_angle: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("front_slip_angle", out, shape + ())
+    alpha_R, theta_W = _unaliased(out, alpha_R, theta_W)
     out[...] = alpha_R - theta_W
     return out[()]
 
@@ -605,12 +606,10 @@ def lower_arm_angle(x_a, y_a, z_a, theta_L, phi_L, l_L, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 9 operations after CSE: 5 mul, 1 add, 1 asin, 1 div, 1 sub; and sin, cos of theta_L, phi_L.
-    x_a, y_a, z_a, theta_L, phi_L, l_L = (numpy.asarray(_x, dtype=numpy.float64) for _x in (x_a, y_a, z_a, theta_L, phi_L, l_L))
+    x_a, y_a, z_a, theta_L, phi_L, l_L = _inputs("lower_arm_angle", x_a, y_a, z_a, theta_L, phi_L, l_L)
     shape = numpy.broadcast_shapes(x_a.shape, y_a.shape, z_a.shape, theta_L.shape, phi_L.shape, l_L.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"lower_arm_angle: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("lower_arm_angle", out, shape + ())
+    x_a, y_a, z_a, theta_L, phi_L, l_L = _unaliased(out, x_a, y_a, z_a, theta_L, phi_L, l_L)
     sin_theta_L, cos_theta_L = numpy.sin(theta_L), numpy.cos(theta_L)
     sin_phi_L, cos_phi_L = numpy.sin(phi_L), numpy.cos(phi_L)
     out[...] = numpy.arcsin((-cos_phi_L*z_a + cos_theta_L*sin_phi_L*x_a + sin_phi_L*sin_theta_L*y_a)/l_L)
@@ -640,12 +639,10 @@ def upper_arm_angle(x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U, out=None)
     NaN in gives NaN out.  Angles in radians.
     """
     # 17 operations after CSE: 10 mul, 3 sub, 2 add, 1 asin, 1 div; and sin, cos of theta_U, phi_U.
-    x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U = (numpy.asarray(_x, dtype=numpy.float64) for _x in (x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U))
+    x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U = _inputs("upper_arm_angle", x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U)
     shape = numpy.broadcast_shapes(x_b.shape, y_b.shape, z_b.shape, x_c.shape, y_c.shape, z_c.shape, theta_U.shape, phi_U.shape, l_U.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"upper_arm_angle: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("upper_arm_angle", out, shape + ())
+    x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U = _unaliased(out, x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U)
     sin_theta_U, cos_theta_U = numpy.sin(theta_U), numpy.cos(theta_U)
     sin_phi_U, cos_phi_U = numpy.sin(phi_U), numpy.cos(phi_U)
     out[...] = numpy.arcsin((-cos_phi_U*z_b + cos_phi_U*z_c + cos_theta_U*sin_phi_U*x_b - cos_theta_U*sin_phi_U*x_c + sin_phi_U*sin_theta_U*y_b - sin_phi_U*sin_theta_U*y_c)/l_U)
@@ -668,16 +665,14 @@ def tie_rod_direction(h, i, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 14 operations after CSE: 4 pow, 3 mul, 3 sub, 2 add, 1 div, 1 neg.
-    h, i = (numpy.asarray(_x, dtype=numpy.float64) for _x in (h, i))
+    h, i = _inputs("tie_rod_direction", h, i)
     if h.shape[-1:] != (3,):
         raise ValueError(f"tie_rod_direction: h must be a point, an array of shape (..., 3), got shape {h.shape}")
     if i.shape[-1:] != (3,):
         raise ValueError(f"tie_rod_direction: i must be a point, an array of shape (..., 3), got shape {i.shape}")
     shape = numpy.broadcast_shapes(h.shape[:-1], i.shape[:-1], )
-    if out is None:
-        out = numpy.empty(shape + (3,))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
-        raise ValueError(f"tie_rod_direction: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("tie_rod_direction", out, shape + (3,))
+    h, i = _unaliased(out, h, i)
     x_h = h[..., 0]
     y_h = h[..., 1]
     z_h = h[..., 2]
@@ -710,16 +705,14 @@ def spring_direction(p, q, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 14 operations after CSE: 4 pow, 3 mul, 3 sub, 2 add, 1 div, 1 neg.
-    p, q = (numpy.asarray(_x, dtype=numpy.float64) for _x in (p, q))
+    p, q = _inputs("spring_direction", p, q)
     if p.shape[-1:] != (3,):
         raise ValueError(f"spring_direction: p must be a point, an array of shape (..., 3), got shape {p.shape}")
     if q.shape[-1:] != (3,):
         raise ValueError(f"spring_direction: q must be a point, an array of shape (..., 3), got shape {q.shape}")
     shape = numpy.broadcast_shapes(p.shape[:-1], q.shape[:-1], )
-    if out is None:
-        out = numpy.empty(shape + (3,))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
-        raise ValueError(f"spring_direction: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("spring_direction", out, shape + (3,))
+    p, q = _unaliased(out, p, q)
     x_p = p[..., 0]
     y_p = p[..., 1]
     z_p = p[..., 2]
@@ -752,16 +745,14 @@ def spring_length(p, q, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 10 operations after CSE: 4 pow, 3 sub, 2 add, 1 div.
-    p, q = (numpy.asarray(_x, dtype=numpy.float64) for _x in (p, q))
+    p, q = _inputs("spring_length", p, q)
     if p.shape[-1:] != (3,):
         raise ValueError(f"spring_length: p must be a point, an array of shape (..., 3), got shape {p.shape}")
     if q.shape[-1:] != (3,):
         raise ValueError(f"spring_length: q must be a point, an array of shape (..., 3), got shape {q.shape}")
     shape = numpy.broadcast_shapes(p.shape[:-1], q.shape[:-1], )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"spring_length: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("spring_length", out, shape + ())
+    p, q = _unaliased(out, p, q)
     x_p = p[..., 0]
     y_p = p[..., 1]
     z_p = p[..., 2]
@@ -788,12 +779,10 @@ def spring_deflection(l_s0, l_s, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 1 operation after CSE: 1 sub.
-    l_s0, l_s = (numpy.asarray(_x, dtype=numpy.float64) for _x in (l_s0, l_s))
+    l_s0, l_s = _inputs("spring_deflection", l_s0, l_s)
     shape = numpy.broadcast_shapes(l_s0.shape, l_s.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"spring_deflection: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("spring_deflection", out, shape + ())
+    l_s0, l_s = _unaliased(out, l_s0, l_s)
     out[...] = -l_s + l_s0
     return out[()]
 
@@ -815,14 +804,12 @@ def spring_seat(a, l_P, l_L, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 4 operations after CSE: 3 mul, 1 div.
-    a, l_P, l_L = (numpy.asarray(_x, dtype=numpy.float64) for _x in (a, l_P, l_L))
+    a, l_P, l_L = _inputs("spring_seat", a, l_P, l_L)
     if a.shape[-1:] != (3,):
         raise ValueError(f"spring_seat: a must be a point, an array of shape (..., 3), got shape {a.shape}")
     shape = numpy.broadcast_shapes(a.shape[:-1], l_P.shape, l_L.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3,))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
-        raise ValueError(f"spring_seat: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("spring_seat", out, shape + (3,))
+    a, l_P, l_L = _unaliased(out, a, l_P, l_L)
     x_a = a[..., 0]
     y_a = a[..., 1]
     z_a = a[..., 2]
@@ -871,16 +858,14 @@ def closure_residual_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, 
     NaN in gives NaN out.  Angles in radians.
     """
     # 120 operations after CSE: 65 mul, 21 sub, 17 add, 9 pow, 6 div, 2 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh.
-    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = _inputs("closure_residual_wheel", theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u)
     if c.shape[-1:] != (3,):
         raise ValueError(f"closure_residual_wheel: c must be a point, an array of shape (..., 3), got shape {c.shape}")
     if i.shape[-1:] != (3,):
         raise ValueError(f"closure_residual_wheel: i must be a point, an array of shape (..., 3), got shape {i.shape}")
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_k.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3,))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
-        raise ValueError(f"closure_residual_wheel: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("closure_residual_wheel", out, shape + (3,))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -969,16 +954,14 @@ def closure_step_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, thet
     NaN in gives NaN out.  Angles in radians.
     """
     # 564 operations after CSE: 368 mul, 90 sub, 70 add, 14 div, 12 pow, 10 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh.
-    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = _inputs("closure_step_wheel", theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u)
     if c.shape[-1:] != (3,):
         raise ValueError(f"closure_step_wheel: c must be a point, an array of shape (..., 3), got shape {c.shape}")
     if i.shape[-1:] != (3,):
         raise ValueError(f"closure_step_wheel: i must be a point, an array of shape (..., 3), got shape {i.shape}")
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_k.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3,))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
-        raise ValueError(f"closure_step_wheel: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("closure_step_wheel", out, shape + (3,))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -1182,16 +1165,14 @@ def closure_residual_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, t
     NaN in gives NaN out.  Angles in radians.
     """
     # 112 operations after CSE: 60 mul, 19 sub, 15 add, 9 pow, 6 div, 3 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, phi_kh.
-    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u = _inputs("closure_residual_ball", theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u)
     if c.shape[-1:] != (3,):
         raise ValueError(f"closure_residual_ball: c must be a point, an array of shape (..., 3), got shape {c.shape}")
     if i.shape[-1:] != (3,):
         raise ValueError(f"closure_residual_ball: i must be a point, an array of shape (..., 3), got shape {i.shape}")
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_a.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3,))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
-        raise ValueError(f"closure_residual_ball: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("closure_residual_ball", out, shape + (3,))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -1276,16 +1257,14 @@ def closure_step_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta
     NaN in gives NaN out.  Angles in radians.
     """
     # 508 operations after CSE: 331 mul, 76 sub, 62 add, 15 div, 12 neg, 12 pow; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, phi_kh.
-    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u = _inputs("closure_step_ball", theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u)
     if c.shape[-1:] != (3,):
         raise ValueError(f"closure_step_ball: c must be a point, an array of shape (..., 3), got shape {c.shape}")
     if i.shape[-1:] != (3,):
         raise ValueError(f"closure_step_ball: i must be a point, an array of shape (..., 3), got shape {i.shape}")
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_a.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3,))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
-        raise ValueError(f"closure_step_ball: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("closure_step_ball", out, shape + (3,))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -1465,16 +1444,14 @@ def closure_jacobian(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_
     NaN in gives NaN out.  Angles in radians.
     """
     # 505 operations after CSE: 331 mul, 73 sub, 67 add, 12 pow, 11 div, 11 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh.
-    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = _inputs("closure_jacobian", theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u)
     if c.shape[-1:] != (3,):
         raise ValueError(f"closure_jacobian: c must be a point, an array of shape (..., 3), got shape {c.shape}")
     if i.shape[-1:] != (3,):
         raise ValueError(f"closure_jacobian: i must be a point, an array of shape (..., 3), got shape {i.shape}")
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_k.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3, 3))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3, 3):
-        raise ValueError(f"closure_jacobian: out must be an ndarray of shape {shape + (3, 3)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("closure_jacobian", out, shape + (3, 3))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -1657,14 +1634,12 @@ def closure_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, 
     NaN in gives NaN out.  Angles in radians.
     """
     # 120 operations after CSE: 69 mul, 19 add, 15 sub, 7 pow, 6 div, 4 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps.
-    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, r = (numpy.asarray(_x, dtype=numpy.float64) for _x in (theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, r))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, r = _inputs("closure_wheel", theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, r)
     if c.shape[-1:] != (3,):
         raise ValueError(f"closure_wheel: c must be a point, an array of shape (..., 3), got shape {c.shape}")
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, u.shape, r.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3, 3))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3, 3):
-        raise ValueError(f"closure_wheel: out must be an ndarray of shape {shape + (3, 3)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("closure_wheel", out, shape + (3, 3))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, r = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, r)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -1756,14 +1731,12 @@ def closure_spindle_rates(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, t
     NaN in gives NaN out.  Angles in radians.
     """
     # 259 operations after CSE: 167 mul, 36 sub, 33 add, 8 neg, 8 pow, 7 div; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps.
-    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u = _inputs("closure_spindle_rates", theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u)
     if c.shape[-1:] != (3,):
         raise ValueError(f"closure_spindle_rates: c must be a point, an array of shape (..., 3), got shape {c.shape}")
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3, 3))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3, 3):
-        raise ValueError(f"closure_spindle_rates: out must be an ndarray of shape {shape + (3, 3)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("closure_spindle_rates", out, shape + (3, 3))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -1895,14 +1868,12 @@ def closure_joints(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U,
     NaN in gives NaN out.  Angles in radians.
     """
     # 100 operations after CSE: 60 mul, 14 sub, 13 add, 5 pow, 4 div, 4 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, phi_kh.
-    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_G, l_GH, phi_kh, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_G, l_GH, phi_kh, u))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_G, l_GH, phi_kh, u = _inputs("closure_joints", theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_G, l_GH, phi_kh, u)
     if c.shape[-1:] != (3,):
         raise ValueError(f"closure_joints: c must be a point, an array of shape (..., 3), got shape {c.shape}")
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_G.shape, l_GH.shape, phi_kh.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3, 3))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3, 3):
-        raise ValueError(f"closure_joints: out must be an ndarray of shape {shape + (3, 3)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("closure_joints", out, shape + (3, 3))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_G, l_GH, phi_kh, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_G, l_GH, phi_kh, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)

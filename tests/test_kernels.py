@@ -407,3 +407,47 @@ def test_point_kernel_in_place(backend):
     expect = f(a, 0.1, 0.4)
     f(a, 0.1, 0.4, out=a)
     np.testing.assert_array_equal(a, expect)
+
+
+def _aliasable(spec):
+    """The inputs an out= of the kernel can be: those with a sample's shape equal to the output's."""
+    return [k for k, n in enumerate(spec.inputs) if (spec.width(n) == 3 and spec.out_shape == (3,))
+            or (spec.width(n) == 1 and spec.out_shape == ())]
+
+
+ALIAS_CASES = [(s, k) for s in SPECS for k in _aliasable(s)]
+
+
+@pytest.mark.parametrize("backend", list(ALL_BACKENDS))
+@pytest.mark.parametrize("spec,k", ALIAS_CASES, ids=[f"{s.name}-{s.inputs[k]}" for s, k in ALIAS_CASES])
+def test_out_aliasing_an_input(spec, k, backend):
+    """out= the very array of an input gives what a separate out gives (the twin once read an input it
+    had already overwritten: the closure residuals with out= the tie-rod end I)."""
+    f = getattr(ALL_BACKENDS[backend], spec.name)
+    args = spec.pack(inputs(spec, 1, n=300, seed=12))
+    expect = f(*args)
+    aliased = [np.array(a, dtype=float) for a in args]
+    res = f(*aliased, out=aliased[k])
+    assert res is aliased[k] or np.shares_memory(res, aliased[k])
+    np.testing.assert_array_equal(aliased[k], expect)
+
+
+@pytest.mark.parametrize("backend", list(ALL_BACKENDS))
+@pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
+def test_casting_as_the_ufuncs_cast(spec, backend):
+    """Inputs that cast to float64 safely (bool, integers) are taken; complex, strings and objects are
+    refused; the result goes into out by the 'same_kind' rule (float32 yes, int64 no): the compiled
+    ufuncs' rules, and the NumPy twin's the same."""
+    f = getattr(ALL_BACKENDS[backend], spec.name)
+    args = spec.pack(typical(spec))
+    ref = f(*args)
+    with pytest.raises(TypeError):
+        f(*args, out=np.empty(ref.shape, dtype=np.int64))
+    f32 = np.empty(ref.shape, dtype=np.float32)
+    f(*args, out=f32)
+    np.testing.assert_array_equal(f32, ref.astype(np.float32))
+    for bad in (lambda a: a.astype(complex), lambda a: a.astype(str), lambda a: a.astype(object)):
+        with pytest.raises(TypeError):
+            f(*[bad(np.asarray(a)) if k == 0 else a for k, a in enumerate(args)])
+    ints = [np.ones_like(a, dtype=np.int64) if n == "u" else a for a, n in zip(args, spec.inputs)]
+    np.testing.assert_array_equal(f(*ints), f(*[np.asarray(a, dtype=float) for a in ints]))

@@ -5,6 +5,37 @@ import numpy
 __all__ = ["scalar", "points", "matrix", "side", "trig_fused", "trig_prepass", "unused"]
 
 
+# What the ufuncs do for their arguments, done the same way here: inputs cast to float64 only where
+# that is safe (bool, integers, floats; complex, strings and objects are refused), the result cast to
+# out's dtype by the 'same_kind' rule, and an out= that overlaps an input read from a copy of it.
+
+
+def _inputs(kernel, *args):
+    arrays = []
+    for x in args:
+        a = numpy.asarray(x)
+        if not numpy.can_cast(a.dtype, numpy.float64, casting="safe"):
+            raise TypeError(f"{kernel}: no loop for an input of dtype {a.dtype}: the kernels compute in float64, "
+                            "from inputs that cast to it safely (bool, integer, floating)")
+        arrays.append(a.astype(numpy.float64, copy=False))
+    return arrays
+
+
+def _output(kernel, out, shape):
+    if out is None:
+        return numpy.empty(shape)
+    if not isinstance(out, numpy.ndarray) or out.shape != shape:
+        raise ValueError(f"{kernel}: out must be an ndarray of shape {shape}, got {getattr(out, 'shape', type(out).__name__)}")
+    if not numpy.can_cast(numpy.float64, out.dtype, casting="same_kind"):
+        raise TypeError(f"{kernel}: cannot cast the output from dtype('float64') to {out.dtype!r} with casting rule "
+                        "'same_kind'")
+    return out
+
+
+def _unaliased(out, *args):
+    return [a.copy() if numpy.may_share_memory(a, out) else a for a in args]
+
+
 def scalar(V, l_L, out=None):
     """Toy scalar.
 
@@ -21,12 +52,10 @@ def scalar(V, l_L, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 7 operations after CSE: 3 div, 2 add, 2 pow.
-    V, l_L = (numpy.asarray(_x, dtype=numpy.float64) for _x in (V, l_L))
+    V, l_L = _inputs("scalar", V, l_L)
     shape = numpy.broadcast_shapes(V.shape, l_L.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"scalar: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("scalar", out, shape + ())
+    V, l_L = _unaliased(out, V, l_L)
     out[...] = V**2.0/l_L + ((1.0/3.0))*V + numpy.sqrt(l_L)
     return out[()]
 
@@ -47,16 +76,14 @@ def points(p, q, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 14 operations after CSE: 4 pow, 3 mul, 3 sub, 2 add, 1 div, 1 neg.
-    p, q = (numpy.asarray(_x, dtype=numpy.float64) for _x in (p, q))
+    p, q = _inputs("points", p, q)
     if p.shape[-1:] != (3,):
         raise ValueError(f"points: p must be a point, an array of shape (..., 3), got shape {p.shape}")
     if q.shape[-1:] != (3,):
         raise ValueError(f"points: q must be a point, an array of shape (..., 3), got shape {q.shape}")
     shape = numpy.broadcast_shapes(p.shape[:-1], q.shape[:-1], )
-    if out is None:
-        out = numpy.empty(shape + (3,))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
-        raise ValueError(f"points: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("points", out, shape + (3,))
+    p, q = _unaliased(out, p, q)
     x_p = p[..., 0]
     y_p = p[..., 1]
     z_p = p[..., 2]
@@ -91,12 +118,10 @@ def matrix(x_a, y_a, z_a, l_L, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 13 operations after CSE: 8 mul, 4 pow, 1 neg.
-    x_a, y_a, z_a, l_L = (numpy.asarray(_x, dtype=numpy.float64) for _x in (x_a, y_a, z_a, l_L))
+    x_a, y_a, z_a, l_L = _inputs("matrix", x_a, y_a, z_a, l_L)
     shape = numpy.broadcast_shapes(x_a.shape, y_a.shape, z_a.shape, l_L.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3, 3))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3, 3):
-        raise ValueError(f"matrix: out must be an ndarray of shape {shape + (3, 3)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("matrix", out, shape + (3, 3))
+    x_a, y_a, z_a, l_L = _unaliased(out, x_a, y_a, z_a, l_L)
     t0 = l_L**(-2.0)
     t1 = t0*x_a
     t2 = t1*y_a
@@ -133,12 +158,10 @@ def side(l_L, l_P, u, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 3 operations after CSE: 1 div, 1 mul, 1 sub.
-    l_L, l_P, u = (numpy.asarray(_x, dtype=numpy.float64) for _x in (l_L, l_P, u))
+    l_L, l_P, u = _inputs("side", l_L, l_P, u)
     shape = numpy.broadcast_shapes(l_L.shape, l_P.shape, u.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"side: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("side", out, shape + ())
+    l_L, l_P, u = _unaliased(out, l_L, l_P, u)
     bad = (u != 1.0) & (u != -1.0)
     out[...] = -1.0 + l_P*u/l_L
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
@@ -161,12 +184,10 @@ def trig_fused(psi, phi, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 2 operations after CSE: 2 mul; and sin, cos of psi, phi.
-    psi, phi = (numpy.asarray(_x, dtype=numpy.float64) for _x in (psi, phi))
+    psi, phi = _inputs("trig_fused", psi, phi)
     shape = numpy.broadcast_shapes(psi.shape, phi.shape, )
-    if out is None:
-        out = numpy.empty(shape + (3,))
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + (3,):
-        raise ValueError(f"trig_fused: out must be an ndarray of shape {shape + (3,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("trig_fused", out, shape + (3,))
+    psi, phi = _unaliased(out, psi, phi)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
     sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     out[..., 0] = cos_phi*cos_psi
@@ -192,12 +213,10 @@ def trig_prepass(eps, phi_kh, l_L, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 3 operations after CSE: 2 mul, 1 add; and sin, cos of eps, phi_kh.
-    eps, phi_kh, l_L = (numpy.asarray(_x, dtype=numpy.float64) for _x in (eps, phi_kh, l_L))
+    eps, phi_kh, l_L = _inputs("trig_prepass", eps, phi_kh, l_L)
     shape = numpy.broadcast_shapes(eps.shape, phi_kh.shape, l_L.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"trig_prepass: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("trig_prepass", out, shape + ())
+    eps, phi_kh, l_L = _unaliased(out, eps, phi_kh, l_L)
     sin_eps, cos_eps = numpy.sin(eps), numpy.cos(eps)
     sin_phi_kh, cos_phi_kh = numpy.sin(phi_kh), numpy.cos(phi_kh)
     out[...] = cos_phi_kh*l_L*sin_eps + sin_phi_kh
@@ -221,11 +240,9 @@ def unused(V, psi, l_L, out=None):
     NaN in gives NaN out.  Angles in radians.
     """
     # 2 operations after CSE: 1 add, 1 mul.
-    V, psi, l_L = (numpy.asarray(_x, dtype=numpy.float64) for _x in (V, psi, l_L))
+    V, psi, l_L = _inputs("unused", V, psi, l_L)
     shape = numpy.broadcast_shapes(V.shape, psi.shape, l_L.shape, )
-    if out is None:
-        out = numpy.empty(shape + ())
-    elif not isinstance(out, numpy.ndarray) or out.shape != shape + ():
-        raise ValueError(f"unused: out must be an ndarray of shape {shape + ()}, got {getattr(out, 'shape', type(out).__name__)}")
+    out = _output("unused", out, shape + ())
+    V, psi, l_L = _unaliased(out, V, psi, l_L)
     out[...] = V*l_L + 2.0
     return out[()]
