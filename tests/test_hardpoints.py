@@ -105,7 +105,8 @@ def _chrono(tmp_path, edit, name="Sedan_DoubleWishbone.json"):
 
 @pytest.mark.parametrize("edit,message", [
     (lambda d: d["Lower Control Arm"].pop("Location Upright"), "missing field 'Lower Control Arm' / 'Location Upright'"),
-    (lambda d: d["Tierod"].__setitem__("Location Upright", [0.1, float("nan"), 0.0]), "Tierod / Location Upright.*must be finite"),
+    # json.dumps writes NaN, which Chrono's reader (RapidJSON without kParseNanAndInfFlag) rejects
+    (lambda d: d["Tierod"].__setitem__("Location Upright", [0.1, float("nan"), 0.0]), "NaN is not a JSON number"),
     (lambda d: d["Tierod"].__setitem__("Location Upright", [0.1, 0.2]), "Tierod / Location Upright.*expected three numbers"),
     (lambda d: d["Lower Control Arm"].__setitem__("Location Chassis Back", [0.2, 0.42, -0.27]),
      "lower_front and lower_back coincide"),
@@ -208,3 +209,150 @@ def test_unknown_toml_fields_are_errors(tmp_path):
     p.write_text(text.replace('type = "rack"', 'type = "rack"\nratio = 3.0'))
     with pytest.raises(geo.GeometryError, match=r"unknown field.*\[steering\].*ratio"):
         geo.read_toml(p)
+
+
+# --- files as Chrono reads them, and nothing looser ------------------------------------------------
+
+CHRONO_FILES = ["Sedan_DoubleWishbone.json", "Generic_DoubleWishbone.json", "HMMWV_DoubleWishboneFront.json",
+                "audi_DoubleWishbone.json", "van_DoubleWishboneFront.json", "Polaris_Front_DoubleWishbone.json"]
+
+
+def _shared(name):
+    if not (SHARED / name).is_file():
+        pytest.skip(f"{name} is not in {SHARED}; set FRONTWHEEL_DATA")
+    return SHARED / name
+
+
+@pytest.mark.parametrize("name", CHRONO_FILES)
+def test_real_chrono_corners_load_and_solve(name):
+    from frontwheel import closure
+    g = geo.from_chrono(_shared(name), 0.35)
+    c = closure.solve(g, np.linspace(-0.05, 0.05, 5), 0.0, 1.0)
+    assert np.all(c.ok)
+
+
+def test_polaris_with_line_comments_reads_as_chrono_reads_it():
+    p = _shared("Polaris_Front_DoubleWishbone.json")
+    assert "//" in p.read_text()
+    g = geo.from_chrono(p, 0.33)
+    assert g.spring_free_length == 0.475653  # "Free Length": 0.475653, //0.33655,
+
+
+SEDAN_TEXT = (DATA / "Sedan_DoubleWishbone.json").read_text()
+
+
+def _sedan_variant(tmp_path, text, name="v.json"):
+    p = tmp_path / name
+    p.write_text(text, encoding="utf-8")
+    return p
+
+
+def test_line_and_block_comments_are_whitespace(tmp_path):
+    text = ("// a line comment\n/* a block\n comment */" + SEDAN_TEXT.replace('"Name"', '/* here */ "Name" // and here\n', 1)
+            .replace('"Template"', '"Template" /* between key and colon */', 1))
+    g = geo.from_chrono(_sedan_variant(tmp_path, text), 0.3)
+    ref = geo.from_chrono(DATA / "Sedan_DoubleWishbone.json", 0.3)
+    np.testing.assert_array_equal(g.lower_ball, ref.lower_ball)
+    assert g.name == ref.name
+    # comment markers inside strings are text
+    g = geo.from_chrono(_sedan_variant(tmp_path, SEDAN_TEXT.replace('"Sedan DoubleWishbone"', '"a // b /* c */"', 1)), 0.3)
+    assert g.name == "a // b /* c */"
+
+
+@pytest.mark.parametrize("edit,message", [
+    (lambda t: t.replace('"Name"', '/* never closed "Name"', 1), "never closed"),
+    (lambda t: t.replace('"Name"', '# hash "Name"', 1), "not valid JSON"),
+    (lambda t: t.replace("]", ", ]", 1), "not valid JSON"),  # trailing comma: kParseTrailingCommasFlag not set
+    (lambda t: t.rstrip()[:-1].rstrip() + ",\n}", "not valid JSON"),
+    (lambda t: t.replace("0.51", "Infinity", 1), "Infinity is not a JSON number"),
+    (lambda t: t.replace('"Name"', '"Type": 1, "Name"', 1), "appears twice"),
+    (lambda t: t.replace("0.51", "1" * 400, 1), "too big for a double"),
+    (lambda t: t.replace("0.51", "1e400", 1), "too big for a double"),
+    (lambda t: t.replace('"Name"', '"Deep": ' + "[" * 100000 + "]" * 100000 + ', "Name"', 1), "nested too deeply"),
+])
+def test_what_chrono_rejects_is_rejected(tmp_path, edit, message):
+    with pytest.raises(geo.GeometryError, match=message):
+        geo.from_chrono(_sedan_variant(tmp_path, edit(SEDAN_TEXT)), 0.3)
+
+
+@pytest.mark.parametrize("suffix", [".json", ".toml"])
+@pytest.mark.parametrize("encode,message", [
+    (lambda t: t.replace("Sedan", "Séd\xe0n").encode("latin-1"), "not a UTF-8 text"),
+    (lambda t: t.encode("utf-16"), "UTF-16 or Latin-1 file must be converted"),
+    (lambda t: bytes(range(256)) * 4, "not a UTF-8 text"),
+    (lambda t: b"\x00" * 64, "not valid"),
+])
+def test_files_that_are_not_utf8_text_are_a_geometry_error(tmp_path, suffix, encode, message):
+    text = SEDAN_TEXT if suffix == ".json" else geo.to_toml(geo.example("sedan"))
+    p = tmp_path / f"g{suffix}"
+    p.write_bytes(encode(text))
+    with pytest.raises(geo.GeometryError, match=message) as exc:
+        geo.load(p, 0.3)
+    assert str(p) in str(exc.value)
+
+
+@pytest.mark.parametrize("edit,message", [
+    (lambda t: t.replace('[steering]\ntype = "rack"', "").replace("[points]", "steering = 5\n[points]"),
+     "steering: expected a table"),
+    (lambda t: t.replace("wheel_radius = 0.3266", "wheel_radius = " + "1" * 400), "wheel_radius.*too large"),
+    (lambda t: t.replace('source = ', 'source = 5 #'), "source: expected a string"),
+    (lambda t: t.replace("lower_ball = [0.0, 0.77, -0.32]", "lower_ball = [0.0, 0.77, " + "[" * 3000 + "]" * 3000 + "]"),
+     "not valid"),
+])
+def test_hostile_toml_is_a_geometry_error(tmp_path, edit, message):
+    p = tmp_path / "g.toml"
+    text = geo.to_toml(geo.example("sedan"))
+    new = edit(text)
+    assert new != text
+    p.write_text(new)
+    with pytest.raises(geo.GeometryError, match=message):
+        geo.read_toml(p)
+
+
+def _with_point(d, section, key, value):
+    d[section][key] = value
+
+
+@pytest.mark.parametrize("edit,message", [
+    (lambda d: _with_point(d, "Lower Control Arm", "Location Upright", [False, True, True]), "expected three numbers"),
+    (lambda d: _with_point(d, "Lower Control Arm", "Location Upright", ["0", "0.77", "-0.32"]), "expected three numbers"),
+    (lambda d: _with_point(d, "Lower Control Arm", "Location Upright", [0.0, 0.77, -0.32, 0.0]), "expected three numbers"),
+    (lambda d: d.__setitem__("Camber Angle (deg)", 90), r"camber_deg: 90° is beyond ±15°"),
+    (lambda d: d.__setitem__("Camber Angle (deg)", 1e300), r"beyond ±15°"),
+    (lambda d: d.__setitem__("Camber Angle (deg)", True), r"camber_deg.*expected a number"),
+    (lambda d: d.__setitem__("Toe Angle (deg)", 180), r"toe_deg: 180° is beyond ±10°"),
+    # pivots 10 nm apart: the lower arm's body pivots, the tie rod
+    (lambda d: _with_point(d, "Lower Control Arm", "Location Chassis Back",
+                           [v + 1e-8 for v in d["Lower Control Arm"]["Location Chassis Front"]]),
+     r"lower arm's body pivots .* is 1.73205e-05 mm long: shorter than 10 mm"),
+    (lambda d: _with_point(d, "Tierod", "Location Chassis", [v + 1e-8 for v in d["Tierod"]["Location Upright"]]),
+     r"tie rod H-I .* shorter than 10 mm"),
+    # a 10^6 m arm: a hardpoint that far out
+    (lambda d: _with_point(d, "Lower Control Arm", "Location Upright", [0.0, 1e6, -0.32]), r"more than 10 m"),
+    (lambda d: _with_point(d, "Lower Control Arm", "Location Upright", [0.0, 4.0, -0.32]), r"longer than 3 m"),
+])
+def test_what_no_real_corner_has_is_rejected_with_the_bound(tmp_path, edit, message):
+    with pytest.raises(geo.GeometryError, match=message):
+        geo.from_chrono(_chrono(tmp_path, edit), 0.3)
+
+
+@pytest.mark.parametrize("radius,message", [(1e-300, "outside 0.1 m to 2 m"), (1e300, "outside 0.1 m to 2 m"),
+                                            (0.05, "outside 0.1 m to 2 m"), (True, "expected a number")])
+def test_tyre_radius_outside_the_stated_range_is_rejected(radius, message):
+    with pytest.raises(geo.GeometryError, match=message):
+        geo.example("sedan", radius)
+
+
+def test_numpy_points_keep_working_but_not_bool_or_string_arrays():
+    g = geo.example("sedan")
+    geo.DoubleWishbone(**{**{f.name: getattr(g, f.name) for f in geo.fields(g)}, "lower_ball": np.array([0, 0.77, -0.32])})
+    for bad in (np.array([False, True, True]), np.array(["0", "0.77", "-0.32"])):
+        with pytest.raises(geo.GeometryError, match="expected three numbers"):
+            geo.DoubleWishbone(**{**{f.name: getattr(g, f.name) for f in geo.fields(g)}, "lower_ball": bad})
+
+
+def test_missing_radius_is_its_own_error():
+    with pytest.raises(geo.MissingRadius):
+        geo.example("generic")
+    with pytest.raises(geo.MissingRadius):
+        geo.from_chrono(DATA / "Sedan_DoubleWishbone.json", None)

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from dataclasses import dataclass, field, fields, replace
 from importlib import resources
 from pathlib import Path
@@ -40,28 +41,90 @@ class GeometryError(ValueError):
     """The geometry cannot be used as given; the message names the point or field."""
 
 
-def _point(value, what: str) -> np.ndarray:
+class MissingRadius(GeometryError):
+    """The geometry gives no tyre radius and none was passed (``args[1]`` names the file or example)."""
+
+
+# What no real front corner has, in one place.  The bounds are far outside any car's or truck's
+# (the shipped Sedan, Generic and HMMWV and Chrono's audi, van and Polaris corners are well inside
+# them: their links are 0.1-0.6 m, their hardpoints within 1.2 m of the suspension's origin, design
+# camber and toe 0°), and close enough to reject what would only give every state "not assembled"
+# or a result from rounding noise.
+LIMITS = {
+    "coordinate": 10.0,  # m: |x|, |y|, |z| of a hardpoint in the suspension's frame
+    "min_link": 0.01,  # m: pivots closer than this, or a link shorter (arm, kingpin, tie rod, spring, knuckle arm)
+    "max_link": 3.0,  # m: no link longer
+    "camber_deg": 15.0,  # deg: |design camber|
+    "toe_deg": 10.0,  # deg: |design toe|
+    "wheel_radius": (0.1, 2.0),  # m: tyre radius, a kart's to a mining truck's
+    "max_angle_deg": 180.0,  # deg: a Pitman arm's steering limit
+}
+MAX_FILE_BYTES = 16 << 20  # a geometry file larger than this is not one
+
+
+def _show(value, limit=80) -> str:
+    """repr(value), cut short: a hostile value must not make a screenful of error."""
     try:
-        p = np.array(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise GeometryError(f"{what}: expected three numbers (x, y, z) in metres, got {value!r}") from None
-    if p.shape != (3,):
-        raise GeometryError(f"{what}: expected three numbers (x, y, z) in metres, got {value!r}")
+        text = repr(value)
+    except ValueError:  # an int too long for repr
+        text = f"<{type(value).__name__}>"
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+def _is_number(x) -> bool:
+    return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, (bool, np.bool_))
+
+
+def _point(value, what: str, bound=True) -> np.ndarray:
+    bad = GeometryError(f"{what}: expected three numbers (x, y, z) in metres, got {_show(value)}")
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind not in "iuf":
+            raise bad
+        value = value.tolist()
+    # booleans and numeric strings are not coordinates, though NumPy would convert them
+    if not isinstance(value, (list, tuple)) or len(value) != 3 or not all(map(_is_number, value)):
+        raise bad
+    try:
+        p = np.array([float(x) for x in value], dtype=np.float64)
+    except OverflowError:
+        raise GeometryError(f"{what}: a coordinate is too large for a double, got {_show(value)}") from None
     if not np.all(np.isfinite(p)):
-        raise GeometryError(f"{what}: every coordinate must be finite, got {value!r}")
+        raise GeometryError(f"{what}: every coordinate must be finite, got {_show(value)}")
+    if bound and np.max(np.abs(p)) > LIMITS["coordinate"]:
+        raise GeometryError(f"{what}: {_show(value)} is more than {LIMITS['coordinate']:g} m from the suspension's "
+                            f"origin along an axis; no real corner's hardpoint is")
     p.setflags(write=False)
     return p
 
 
-def _number(value, what: str, positive=False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise GeometryError(f"{what}: expected a number, got {value!r}")
-    v = float(value)
+def _number(value, what: str, positive=False, bound=None, unit="") -> float:
+    if not _is_number(value):
+        raise GeometryError(f"{what}: expected a number, got {_show(value)}")
+    try:
+        v = float(value)
+    except OverflowError:
+        raise GeometryError(f"{what}: too large for a double, got {_show(value)}") from None
     if not math.isfinite(v):
-        raise GeometryError(f"{what}: must be finite, got {value!r}")
+        raise GeometryError(f"{what}: must be finite, got {_show(value)}")
     if positive and v <= 0:
-        raise GeometryError(f"{what}: must be positive, got {value!r}")
+        raise GeometryError(f"{what}: must be positive, got {_show(value)}")
+    if isinstance(bound, tuple) and not bound[0] <= v <= bound[1]:
+        raise GeometryError(f"{what}: {v:g}{unit} is outside {bound[0]:g}{unit} to {bound[1]:g}{unit}; "
+                            f"no real corner's is")
+    if isinstance(bound, float) and abs(v) > bound:
+        raise GeometryError(f"{what}: {v:g}{unit} is beyond ±{bound:g}{unit}; no real corner's is")
     return v
+
+
+def _length(a, b, what: str) -> None:
+    """A link (or the separation of two pivots) a real corner can have."""
+    d = float(np.linalg.norm(np.asarray(a) - np.asarray(b)))
+    if d < LIMITS["min_link"]:
+        raise GeometryError(f"{what} is {1e3 * d:.6g} mm long: shorter than {1e3 * LIMITS['min_link']:g} mm, "
+                            f"which no real corner's is")
+    if d > LIMITS["max_link"]:
+        raise GeometryError(f"{what} is {d:.6g} m long: longer than {LIMITS['max_link']:g} m, "
+                            f"which no real corner's is")
 
 
 @dataclass(frozen=True)
@@ -85,14 +148,16 @@ class PitmanSteering:
     idler_pivot: np.ndarray  # revolute joint, idler arm to body
     idler_axis: np.ndarray
     idler_end: np.ndarray  # spherical joint, idler arm to link
-    max_angle_deg: float  # Chrono's steering limit: |α_P| at full input
+    max_angle_deg: float | None = None  # Chrono's steering limit: |α_P| at full input (None: not given)
 
     kind = "pitman"
 
     def __post_init__(self):
         for f in fields(self):
             if f.name == "max_angle_deg":
-                object.__setattr__(self, f.name, _number(self.max_angle_deg, "steering.max_angle_deg", positive=True))
+                if self.max_angle_deg is not None:
+                    object.__setattr__(self, f.name, _number(self.max_angle_deg, "steering.max_angle_deg", positive=True,
+                                                             bound=(0.0, LIMITS["max_angle_deg"]), unit="°"))
                 continue
             p = _point(getattr(self, f.name), f"steering.{f.name}")
             if f.name.endswith("axis"):
@@ -112,6 +177,8 @@ class PitmanSteering:
                 "not supported")
         if np.linalg.norm(np.cross(arm, self.pitman_axis)) < TOLERANCE:
             raise GeometryError("steering.pitman_end: lies on the Pitman arm's axis")
+        _length(self.pitman_end, self.pitman_pivot, "steering: the Pitman arm (pitman_pivot -> pitman_end)")
+        _length(self.pitman_end, self.idler_end, "steering: the steering link (pitman_end -> idler_end)")
 
     def link_translation(self, alpha_P):
         """(..., 3) translation of the steering link when the Pitman arm turns by alpha_P [rad]."""
@@ -170,17 +237,23 @@ class DoubleWishbone:
 
     def __post_init__(self):
         if not isinstance(self.name, str):
-            raise GeometryError(f"name: expected a string, got {self.name!r}")
+            raise GeometryError(f"name: expected a string, got {_show(self.name)}")
         for name, (_, what) in POINTS.items():
             object.__setattr__(self, name, _point(getattr(self, name), f"{name} ({what})"))
-        object.__setattr__(self, "wheel_radius", _number(self.wheel_radius, "wheel_radius", positive=True))
-        object.__setattr__(self, "camber_deg", _number(self.camber_deg, "camber_deg"))
-        object.__setattr__(self, "toe_deg", _number(self.toe_deg, "toe_deg"))
+        if not isinstance(self.source, str):
+            raise GeometryError(f"source: expected a string, got {_show(self.source)}")
+        object.__setattr__(self, "wheel_radius", _number(self.wheel_radius, "wheel_radius", positive=True,
+                                                         bound=LIMITS["wheel_radius"], unit=" m"))
+        object.__setattr__(self, "camber_deg", _number(self.camber_deg, "camber_deg",
+                                                       bound=LIMITS["camber_deg"], unit="°"))
+        object.__setattr__(self, "toe_deg", _number(self.toe_deg, "toe_deg", bound=LIMITS["toe_deg"],
+                                                    unit="°"))
         if self.spring_free_length is not None:
             object.__setattr__(self, "spring_free_length",
-                               _number(self.spring_free_length, "spring_free_length", positive=True))
+                               _number(self.spring_free_length, "spring_free_length", positive=True,
+                                       bound=(LIMITS["min_link"], LIMITS["max_link"]), unit=" m"))
         if not isinstance(self.steering, (RackSteering, PitmanSteering)):
-            raise GeometryError(f"steering: expected RackSteering or PitmanSteering, got {self.steering!r}")
+            raise GeometryError(f"steering: expected RackSteering or PitmanSteering, got {_show(self.steering)}")
         self._check_links()
 
     def _check_links(self):
@@ -204,6 +277,19 @@ class DoubleWishbone:
         s = self.spindle_axis
         if np.linalg.norm(np.cross(k, s)) < TOLERANCE * np.linalg.norm(k):
             raise GeometryError("wheel spindle is parallel to the kingpin A-B: the wheel cannot steer")
+        for a, b, what in (("lower_front", "lower_back", "the lower arm's body pivots lower_front-lower_back"),
+                           ("upper_front", "upper_back", "the upper arm's body pivots upper_front-upper_back"),
+                           ("lower_ball", "upper_ball", "the kingpin A-B (lower_ball-upper_ball)"),
+                           ("tierod_inner", "tierod_outer", "the tie rod H-I (tierod_outer-tierod_inner)"),
+                           ("spring_body", "spring_arm", "the spring P-Q (spring_arm-spring_body)")):
+            _length(getattr(self, a), getattr(self, b), what)
+        for arm, ball, letter in (("lower", "lower_ball", "A"), ("upper", "upper_ball", "B")):
+            f, b, p = getattr(self, f"{arm}_front"), getattr(self, f"{arm}_back"), getattr(self, ball)
+            foot = b + (f - b) * (((f - b) @ (p - b)) / ((f - b) @ (f - b)))
+            _length(p, foot, f"the {arm} arm (ball joint {letter}, {ball}, from its axis {arm}_front-{arm}_back)")
+        kp = (self.upper_ball - self.lower_ball) / np.linalg.norm(self.upper_ball - self.lower_ball)
+        foot = self.lower_ball + kp * (kp @ (self.tierod_outer - self.lower_ball))
+        _length(self.tierod_outer, foot, "the knuckle arm G-H (tierod_outer from the kingpin A-B)")
 
     @property
     def spindle_axis(self) -> np.ndarray:
@@ -229,14 +315,80 @@ def _get(d, path, where):
     return node
 
 
+def _read_text(path: Path, kind: str) -> str:
+    """A geometry file's text: UTF-8, at most MAX_FILE_BYTES; every failure a GeometryError."""
+    try:
+        with open(path, "rb") as f:
+            data = f.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise GeometryError(f"{path}: cannot read ({exc.strerror or exc})") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise GeometryError(f"{path}: larger than {MAX_FILE_BYTES >> 20} MiB, which no {kind} file is")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise GeometryError(f"{path}: not a UTF-8 text {kind} file (byte 0x{data[exc.start]:02x} at offset "
+                            f"{exc.start}; a UTF-16 or Latin-1 file must be converted to UTF-8)") from None
+
+
+# What Chrono's reader accepts: chrono_vehicle's ReadFileJSON (src/chrono_vehicle/utils/ChUtilsJSON.cpp)
+# parses with RapidJSON's ``d.ParseStream<ParseFlag::kParseCommentsFlag>(isw)`` and no other flag.
+# kParseCommentsFlag is "Allow one-line (//) and multi-line (/**/) comments" (rapidjson/reader.h):
+# SkipWhitespaceAndComments skips them wherever whitespace may stand, a // comment running to the
+# end of the line, a /* comment to the first */ (unterminated: a syntax error; no nesting).  Not
+# set, so not accepted: kParseTrailingCommasFlag (trailing commas) and kParseNanAndInfFlag (NaN,
+# Inf, Infinity).  A number too big for a double is RapidJSON's kParseErrorNumberTooBig.
+_JSON_TOKENS = re.compile(r'"(?:[^"\\]|\\.)*"|//[^\n]*|/\*.*?\*/|/\*|[^"/]+|.', re.S)
+
+
+def _strip_json_comments(text: str, where: str) -> str:
+    out = []
+    for m in _JSON_TOKENS.finditer(text):
+        tok = m.group()
+        if tok == "/*":
+            line = text.count("\n", 0, m.start()) + 1
+            raise GeometryError(f"{where}: not valid JSON (a /* comment opened on line {line} is never closed)")
+        if tok.startswith("//"):
+            out.append(" ")
+        elif tok.startswith("/*"):
+            out.append(" " + "\n" * tok.count("\n"))  # keep the line numbers of later errors
+        else:
+            out.append(tok)
+    return "".join(out)
+
+
+def _json_number(text: str) -> float:
+    v = float(text)
+    if not math.isfinite(v):
+        raise GeometryError(f"not valid JSON (the number {_show(text, 40)} is too big for a double)")
+    return v
+
+
+def _json_constant(text: str):
+    raise GeometryError(f"not valid JSON ({text} is not a JSON number; Chrono's reader does not accept it)")
+
+
+def _json_object(pairs):
+    d = {}
+    for k, v in pairs:
+        if k in d:  # RapidJSON keeps both and Chrono reads the first; Python would keep the last
+            raise GeometryError(f"not valid here: the key {_show(k, 40)} appears twice in one object")
+        d[k] = v
+    return d
+
+
 def _read_json(path) -> dict:
     path = Path(path)
+    text = _strip_json_comments(_read_text(path, "JSON"), str(path))
     try:
-        d = json.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise GeometryError(f"{path}: cannot read ({exc.strerror})") from None
+        d = json.loads(text, parse_float=_json_number, parse_int=_json_number, parse_constant=_json_constant,
+                       object_pairs_hook=_json_object)
+    except GeometryError as exc:
+        raise GeometryError(f"{path}: {exc}") from None
     except json.JSONDecodeError as exc:
         raise GeometryError(f"{path}: not valid JSON ({exc})") from None
+    except RecursionError:
+        raise GeometryError(f"{path}: not valid here: JSON nested too deeply") from None
     if not isinstance(d, dict):
         raise GeometryError(f"{path}: expected a JSON object")
     return d
@@ -260,15 +412,16 @@ def pitman_from_chrono(path, steering_location=(0.0, 0.0, 0.0), steering_orienta
     where = str(path)
     if d.get("Template") != "PitmanArm":
         raise GeometryError(f"{where}: expected a Chrono PitmanArm steering file (Template 'PitmanArm'), "
-                            f"got Template {d.get('Template')!r}")
+                            f"got Template {_show(d.get('Template'))}")
     try:
         quat = np.asarray(steering_orientation, dtype=np.float64)
     except (TypeError, ValueError):
         quat = np.full(1, np.nan)
     if quat.shape != (4,) or not np.all(np.isfinite(quat)) or abs(np.linalg.norm(quat) - 1) > 1e-6:
-        raise GeometryError(f"steering_orientation: expected a unit quaternion (w, x, y, z), got {steering_orientation!r}")
+        raise GeometryError(f"steering_orientation: expected a unit quaternion (w, x, y, z), got {_show(steering_orientation)}")
     quat = quat / np.linalg.norm(quat)  # files round the components (the HMMWV's to 8 digits)
-    shift = _point(steering_location, "steering_location") - _point(suspension_location, "suspension_location")
+    shift = (_point(steering_location, "steering_location", bound=False)
+             - _point(suspension_location, "suspension_location", bound=False))
 
     def place(p, what):
         return _rotate(quat, _point(p, f"{where}: {what}")) + shift
@@ -279,9 +432,18 @@ def pitman_from_chrono(path, steering_location=(0.0, 0.0, 0.0), steering_orienta
     rev = _get(d, ("Revolute Joint",), where)
     univ = _get(d, ("Universal Joint",), where)
     idler = _get(d, ("Revolute-Spherical Joint",), where)
-    max_angle = d["Revolute Joint"].get("Maximum Angle (deg)", d["Revolute Joint"].get("Maximum Angle"))
-    if max_angle is None:
-        raise GeometryError(f"{where}: missing field 'Revolute Joint' / 'Maximum Angle (deg)'")
+    for section, node in (("Revolute Joint", rev), ("Universal Joint", univ), ("Revolute-Spherical Joint", idler)):
+        if not isinstance(node, dict):
+            raise GeometryError(f"{where}: {section!r}: expected a JSON object, got {_show(node)}")
+    # Chrono's PitmanArm reads "Maximum Angle" in degrees; some files spell it "Maximum Angle (deg)"
+    max_angle = rev.get("Maximum Angle (deg)", rev.get("Maximum Angle"))
+    try:
+        return _pitman(place, turn, rev, univ, idler, max_angle, where)
+    except GeometryError as exc:
+        raise GeometryError(exc if str(exc).startswith(where) else f"{where}: {exc}") from None
+
+
+def _pitman(place, turn, rev, univ, idler, max_angle, where) -> PitmanSteering:
     return PitmanSteering(
         pitman_pivot=place(_get(rev, ("Location",), where), "Revolute Joint / Location"),
         pitman_axis=turn(_get(rev, ("Direction",), where), "Revolute Joint / Direction"),
@@ -302,10 +464,10 @@ def from_chrono(path, radius, steering=None, name=None, source=None) -> DoubleWi
     where = str(path)
     if d.get("Template") != "DoubleWishbone":
         raise GeometryError(f"{where}: expected a Chrono DoubleWishbone suspension file (Template 'DoubleWishbone'), "
-                            f"got Template {d.get('Template')!r}")
+                            f"got Template {_show(d.get('Template'))}")
     if radius is None:
-        raise GeometryError(f"{where}: the tyre radius is not in a Chrono suspension file; give radius= (metres), "
-                            f"or --radius (millimetres) on the command line")
+        raise MissingRadius(f"{where}: the tyre radius is not in a Chrono suspension file; give radius= (metres)",
+                            where)
     pts = {name_: _point(_get(d, jpath, where), f"{where}: {' / '.join(jpath)} ({what})")
            for name_, (jpath, what) in POINTS.items()}
     free = d.get("Spring", {}).get("Free Length")
@@ -356,7 +518,8 @@ def to_toml(g: DoubleWishbone) -> str:
     if isinstance(g.steering, PitmanSteering):
         for name in _PITMAN_FIELDS:
             lines.append(f"{name} = {_toml_value(getattr(g.steering, name))}")
-        lines.append(f"max_angle_deg = {_toml_value(g.steering.max_angle_deg)}")
+        if g.steering.max_angle_deg is not None:
+            lines.append(f"max_angle_deg = {_toml_value(g.steering.max_angle_deg)}")
     return "\n".join(lines) + "\n"
 
 
@@ -376,6 +539,8 @@ def _parse_toml(text: str, where: str) -> dict:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise GeometryError(f"{where}: not valid TOML ({exc})") from None
+    except RecursionError:
+        raise GeometryError(f"{where}: not valid here: TOML nested too deeply") from None
 
 
 def _parse_toml_subset(text: str, where: str) -> dict:
@@ -390,7 +555,7 @@ def _parse_toml_subset(text: str, where: str) -> dict:
             continue
         key, sep, value = line.partition("=")
         if not sep:
-            raise GeometryError(f"{where}, line {n}: expected 'key = value', got {raw!r}")
+            raise GeometryError(f"{where}, line {n}: expected 'key = value', got {_show(raw)}")
         table[key.strip()] = _subset_value(value.strip(), f"{where}, line {n}")
     return out
 
@@ -419,14 +584,10 @@ def _subset_value(v: str, where: str):
 def read_toml(path) -> DoubleWishbone:
     """A geometry written by :func:`write_toml` (or by hand in the same format)."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise GeometryError(f"{path}: cannot read ({exc.strerror})") from None
-    d = _parse_toml(text, str(path))
+    d = _parse_toml(_read_text(path, "TOML"), str(path))
     where = str(path)
     if d.get("format") != FORMAT:
-        raise GeometryError(f"{where}: format must be {FORMAT!r}, got {d.get('format')!r}")
+        raise GeometryError(f"{where}: format must be {FORMAT!r}, got {_show(d.get('format'))}")
     pts = d.get("points")
     if not isinstance(pts, dict):
         raise GeometryError(f"{where}: missing table [points]")
@@ -440,6 +601,9 @@ def read_toml(path) -> DoubleWishbone:
     if extra:
         raise GeometryError(f"{where}: unknown field(s): {sorted(extra)} (expected some of {sorted(_TOP_FIELDS)})")
     st = d.get("steering", {"type": "rack"})
+    if not isinstance(st, dict):
+        raise GeometryError(f"{where}: steering: expected a table [steering] (type = \"rack\" or \"pitman\"), "
+                            f"got {_show(st)}")
     kind = st.get("type")
     allowed = {"type"} | (set(_PITMAN_FIELDS) | {"max_angle_deg"} if kind == "pitman" else set())
     if set(st) - allowed:
@@ -448,12 +612,12 @@ def read_toml(path) -> DoubleWishbone:
         if kind == "rack":
             steering = RackSteering()
         elif kind == "pitman":
-            missing = [f for f in (*_PITMAN_FIELDS, "max_angle_deg") if f not in st]
+            missing = [f for f in _PITMAN_FIELDS if f not in st]
             if missing:
                 raise GeometryError(f"missing field(s) steering.{', steering.'.join(missing)}")
-            steering = PitmanSteering(**{f: st[f] for f in (*_PITMAN_FIELDS, "max_angle_deg")})
+            steering = PitmanSteering(**{f: st[f] for f in _PITMAN_FIELDS}, max_angle_deg=st.get("max_angle_deg"))
         else:
-            raise GeometryError(f"steering.type must be 'rack' or 'pitman', got {kind!r}")
+            raise GeometryError(f"steering.type must be 'rack' or 'pitman', got {_show(kind)}")
         if "wheel_radius" not in d:
             raise GeometryError("missing field wheel_radius")
         return DoubleWishbone(name=d.get("name", path.stem), **{k: pts[k] for k in POINTS},
@@ -491,8 +655,8 @@ def example(name: str, radius=None) -> DoubleWishbone:
         raise GeometryError(f"no example {name!r}; the examples are {sorted(EXAMPLES)}")
     file, r, steering_file = EXAMPLES[name]
     if radius is None and r is None:
-        raise GeometryError(f"example {name!r}: the data set gives no tyre radius; pass radius= (metres), "
-                            f"or --radius (millimetres) on the command line")
+        raise MissingRadius(f"example {name!r}: the data set gives no tyre radius; pass radius= (metres)",
+                            f"example {name!r}")
     steering = None
     with resources.as_file(_data(file)) as p:
         if steering_file:
