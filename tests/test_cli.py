@@ -1,6 +1,7 @@
 """`frontwheel sweep`: every shipped data set, the CSV's columns and units, ranges, errors."""
 import csv
 import math
+import re
 import subprocess
 import sys
 
@@ -92,16 +93,17 @@ def test_ranges_include_both_ends(text, expect):
 
 @pytest.mark.parametrize("args,message", [
     (["nowhere.toml", "--csv", "x.csv"], "cannot read"),
-    (["generic", "--csv", "x.csv"], "no tyre radius; pass radius= (metres), or --radius (millimetres)"),
+    (["generic", "--csv", "x.csv"], "example 'generic': the tyre radius is not in this data set; give --radius (mm)"),
     (["hmmwv", "--rack", "10", "--csv", "x.csv"], "give --pitman"),
     ([str(geo.resources.files("frontwheel") / "data" / "chrono" / "Sedan_DoubleWishbone.json"), "--csv", "x.csv"],
-     "the tyre radius is not in a Chrono suspension file"),
+     "Sedan_DoubleWishbone.json: the tyre radius is not in this data set; give --radius (mm)"),
     (["sedan", "--pitman", "10", "--csv", "x.csv"], "give --rack"),
 ])
 def test_bad_input_is_a_clear_message_and_status_2(args, message, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     assert run(*args) == 2
-    assert message in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert message in err and "radius=" not in err
 
 
 @pytest.mark.parametrize("args,message", [(["--travel", "1:2"], "A:B:STEP"), (["--travel", "nan"], "finite"),
@@ -127,3 +129,195 @@ def test_toml_geometry_on_the_command_line(tmp_path):
     a, b = tmp_path / "a.csv", tmp_path / "b.csv"
     assert run(p, "--travel", "15", "--csv", a) == 0 and run("sedan", "--travel", "15", "--csv", b) == 0
     assert a.read_text() == b.read_text()
+
+
+# --- the columns, standard output, a Pitman arm from a file -----------------------------------------
+
+def test_help_lists_every_column_with_its_unit_and_sign(capsys):
+    with pytest.raises(SystemExit) as exc:
+        run("--help")
+    assert exc.value.code == 0
+    text = " ".join(capsys.readouterr().out.split())
+    for name, (_, _, unit, doc) in cli.COLUMNS.items():
+        assert f"{name} [{unit}]" in text if unit else name in text
+        assert " ".join(doc.split()) in text
+    assert "minus the usual toe-in gain" in text and "flips between the wheels" in text
+    assert "kingpin offset at wheel-centre height, not on the ground" in text
+    assert "metres (not mm)" in text  # the steering placement, as in Chrono's vehicle JSON
+
+
+def test_toe_in_gain_is_toe_in_positive_on_both_wheels(tmp_path):
+    left, right = tmp_path / "l.csv", tmp_path / "r.csv"
+    assert run("sedan", "--travel", "-20:20:20", "--csv", left) == 0
+    assert run("sedan", "--travel", "-20:20:20", "--side", "right", "--csv", right) == 0
+    for rows, u in ((read(left), 1), (read(right), -1)):
+        for r in rows:
+            assert float(r["toe_in_gain_deg_per_m"]) == pytest.approx(-u * float(r["bump_steer_deg_per_m"]), abs=1e-9)
+    # a symmetric car: the same toe-in gain on both wheels, bump steer of opposite signs
+    for l, r in zip(read(left), read(right)):
+        assert float(l["toe_in_gain_deg_per_m"]) == pytest.approx(float(r["toe_in_gain_deg_per_m"]), abs=1e-9)
+
+
+def test_csv_dash_is_standard_output(tmp_path, capsys):
+    f = tmp_path / "f.csv"
+    assert run("sedan", "--travel", "-10:10:10", "--csv", f) == 0
+    capsys.readouterr()
+    assert run("sedan", "--travel", "-10:10:10", "--csv", "-") == 0
+    out = capsys.readouterr()
+    assert out.out == f.read_bytes().decode() and "to standard output" in out.err
+    assert not (tmp_path / "-").exists()
+
+
+def test_csv_naming_the_input_geometry_is_refused(tmp_path, capsys):
+    p = tmp_path / "g.toml"
+    geo.write_toml(geo.example("sedan"), p)
+    before = p.read_bytes()
+    for target in (p, tmp_path / "." / "g.toml"):
+        assert run(p, "--csv", target) == 2
+        assert "is the input file" in capsys.readouterr().err
+    assert p.read_bytes() == before
+
+
+CHRONO = geo.resources.files("frontwheel") / "data" / "chrono"
+HMMWV_PLACE = ["--steering-location", "1.24498,0,0.101322", "--steering-orientation", "0.98699637,0,0.16074256,0",
+               "--suspension-location", "1.688965,0,0"]
+
+
+def test_steering_file_attaches_a_pitman_arm_placed_as_the_vehicle_json_places_it(tmp_path, capsys):
+    a, b = tmp_path / "a.csv", tmp_path / "b.csv"
+    assert run(CHRONO / "HMMWV_DoubleWishboneFront.json", "--radius", "467", "--steering", CHRONO / "HMMWV_PitmanArm.json",
+               *HMMWV_PLACE, "--travel", "-20:20:20", "--pitman", "-10:10:10", "--csv", a) == 0
+    assert run("hmmwv", "--travel", "-20:20:20", "--pitman", "-10:10:10", "--csv", b) == 0
+    assert a.read_text() == b.read_text()
+    # a rack geometry steered by the file instead
+    assert run("sedan", "--steering", CHRONO / "HMMWV_PitmanArm.json", "--pitman", "5", "--csv", a) == 0
+    assert "pitman_deg" in read(a)[0]
+    capsys.readouterr()
+    # beyond the file's own "Maximum Angle" (50°): a warning, and the sweep
+    assert run("hmmwv", "--pitman", "-60:60:60", "--csv", a) == 0
+    err = capsys.readouterr().err
+    assert "warning: --pitman reaches 60°, beyond the steering's own limit of ±50°" in err and len(read(a)) == 3
+    assert run("hmmwv", "--pitman", "-50:50:50", "--csv", a) == 0
+    assert "warning" not in capsys.readouterr().err
+
+
+# --- hostile input: one line, status 2, no traceback, nothing written --------------------------------
+
+def _files(tmp):
+    sedan = (CHRONO / "Sedan_DoubleWishbone.json").read_text()
+    assert "[0.0, 0.7700, -0.3200]" in sedan
+    (tmp / "latin1.json").write_bytes(sedan.replace("Sedan", "Séd\xe0n").encode("latin-1"))
+    (tmp / "utf16.json").write_bytes(sedan.encode("utf-16"))
+    (tmp / "binary.json").write_bytes(bytes(range(256)) * 8)
+    (tmp / "nested.json").write_text("[" * 200000 + "]" * 200000)
+    (tmp / "bignum.json").write_text(re.sub(r'"Free Length":\s*0.51', '"Free Length": ' + "9" * 400, sedan))
+    (tmp / "bools.json").write_text(sedan.replace("[0.0, 0.7700, -0.3200]", "[false, true, true]", 1))
+    (tmp / "strings.json").write_text(sedan.replace("[0.0, 0.7700, -0.3200]", '["0", "0.77", "-0.32"]', 1))
+    (tmp / "camber.json").write_text(re.sub(r'"Camber Angle \(deg\)":\s*0', '"Camber Angle (deg)": 90', sedan))
+    (tmp / "commas.json").write_text(sedan.replace("]", ",]", 1))
+    toml = geo.to_toml(geo.example("sedan"))
+    (tmp / "steering5.toml").write_text(toml.replace('[steering]\ntype = "rack"', "").replace("[points]",
+                                                                                            "steering = 5\n[points]"))
+    (tmp / "ro.csv").write_text("old\n")
+    (tmp / "ro.csv").chmod(0o444)
+    (tmp / "rodir").mkdir()
+    (tmp / "rodir").chmod(0o555)
+    (tmp / "adir").mkdir()
+    (tmp / "g.toml").write_text(toml)
+
+
+HOSTILE = [
+    # output
+    (["sedan", "--csv", "nodir/x.csv"], "does not exist"),
+    (["sedan", "--csv", "adir"], "is a directory"),
+    (["sedan", "--csv", ""], "name is empty"),
+    (["sedan", "--travel", "-50:50:1", "--csv", "/dev/full"], "No space left on device"),
+    (["sedan", "--csv", "ro.csv"], "read-only"),
+    (["sedan", "--csv", "rodir/x.csv"], "read-only"),
+    (["sedan", "--csv", "x" * 300 + ".csv"], "File name too long"),
+    (["g.toml", "--csv", "g.toml"], "is the input file"),
+    # ranges
+    (["sedan", "--travel", "0:1:1e-320", "--csv", "o.csv"], "limit of 10,000,000 states"),
+    (["sedan", "--travel", "-1e308:1e308:1e307", "--csv", "o.csv"], "limit of 10,000,000 states"),
+    (["sedan", "--travel", "0:1e9:1", "--csv", "o.csv"], "limit of 10,000,000 states"),
+    (["sedan", "--travel", "0:1e20:1", "--csv", "o.csv"], "limit of 10,000,000 states"),
+    (["sedan", "--travel", "0:1e5:1", "--rack", "0:1e5:1", "--csv", "o.csv"], "limit of 10,000,000 states"),
+    (["sedan", "--travel", "1:2", "--csv", "o.csv"], "A:B:STEP"),
+    (["sedan", "--radius", "1e-297", "--csv", "o.csv"], "outside 0.1 m to 2 m"),
+    (["sedan", "--radius", "1e300", "--csv", "o.csv"], "outside 0.1 m to 2 m"),
+    # geometry files
+    (["latin1.json", "--radius", "300", "--csv", "o.csv"], "latin1.json: not a UTF-8 text"),
+    (["utf16.json", "--radius", "300", "--csv", "o.csv"], "utf16.json: not a UTF-8 text"),
+    (["binary.json", "--radius", "300", "--csv", "o.csv"], "binary.json: not a UTF-8 text"),
+    (["nested.json", "--radius", "300", "--csv", "o.csv"], "nested.json: not valid here: JSON nested too deeply"),
+    (["bignum.json", "--radius", "300", "--csv", "o.csv"], "bignum.json: not valid JSON (the number '999"),
+    (["bools.json", "--radius", "300", "--csv", "o.csv"], "Location Upright (lower ball joint A): expected three"),
+    (["strings.json", "--radius", "300", "--csv", "o.csv"], "Location Upright (lower ball joint A): expected three"),
+    (["camber.json", "--radius", "300", "--csv", "o.csv"], "camber_deg: 90° is beyond ±15°"),
+    (["commas.json", "--radius", "300", "--csv", "o.csv"], "commas.json: not valid JSON"),
+    (["steering5.toml", "--csv", "o.csv"], "steering5.toml: steering: expected a table"),
+    # the command line
+    (["generic", "--csv", "o.csv"], "give --radius (mm)"),
+    (["sedan", "--steering-location", "1,0,0", "--csv", "o.csv"], "give --steering PITMAN.json"),
+    (["sedan", "--steering", str(CHRONO / "Sedan_DoubleWishbone.json"), "--csv", "o.csv"], "expected a Chrono PitmanArm"),
+    (["hmmwv", "--steering", str(CHRONO / "HMMWV_PitmanArm.json"), "--steering-orientation", "1,1,0,0", "--csv", "o.csv"],
+     "unit quaternion"),
+    (["sedan", "--steering-location", "1,0", "--csv", "o.csv"], "expected 3 finite numbers"),
+    (["sedan"], "the following arguments are required: --csv"),
+    (["sedan", "--csv", "o.csv", "--wobble"], "unrecognized arguments"),
+]
+
+
+@pytest.mark.parametrize("args,message", HOSTILE, ids=[" ".join(a)[:60] for a, _ in HOSTILE])
+def test_hostile_input_is_one_line_status_2_and_nothing_written(args, message, tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    _files(tmp_path)
+    before = set(tmp_path.rglob("*"))
+    try:
+        code = cli.main(["sweep", *args])
+    except SystemExit as exc:
+        code = exc.code
+    err = capsys.readouterr().err
+    assert code == 2, err
+    assert err.count("\n") == 1 and err.endswith("\n"), err
+    assert "Traceback" not in err and message in err, err
+    assert set(tmp_path.rglob("*")) == before  # no output, no temporary left behind
+    assert (tmp_path / "ro.csv").read_text() == "old\n"
+
+
+def _cli(*args, **kw):
+    return subprocess.Popen([sys.executable, "-m", "frontwheel", "sweep", *map(str, args)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, **kw)
+
+
+def test_file_size_limit_is_one_line_and_leaves_nothing(tmp_path):
+    import resource
+    import signal
+
+    def limit():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (20000, 20000))
+
+    out = tmp_path / "big.csv"
+    p = _cli("sedan", "--travel", "-50:50:0.5", "--csv", out, preexec_fn=limit)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 2 and err.count("\n") == 1 and "File too large" in err and "Traceback" not in err, err
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM"])
+def test_interrupted_sweep_exits_130_and_leaves_nothing(sig, tmp_path):
+    import signal
+    import time
+
+    out = tmp_path / "big.csv"
+    p = _cli("sedan", "--travel", "-100:100:0.001", "--rack", "-50:50:5", "--csv", out)
+    deadline = time.monotonic() + 30
+    while not list(tmp_path.glob(".frontwheel-*")) and time.monotonic() < deadline and p.poll() is None:
+        time.sleep(0.02)
+    time.sleep(0.1)
+    p.send_signal(getattr(signal, sig))
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    assert err.count("\n") == 1 and "Traceback" not in err and "no output written" in err, err
+    assert list(tmp_path.iterdir()) == []

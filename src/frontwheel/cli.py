@@ -1,58 +1,106 @@
 """``frontwheel sweep``: a geometry swept through wheel travel and steering, one CSV row per state.
 
     frontwheel sweep GEOMETRY [--travel A:B:STEP] [--rack A:B:STEP | --pitman A:B:STEP]
-                     [--radius R] [--side left|right] [--ball-joint] --csv OUT
+                     [--radius R] [--side left|right] [--ball-joint]
+                     [--steering PITMAN.json [--steering-location X,Y,Z] [--steering-orientation W,X,Y,Z]
+                      [--suspension-location X,Y,Z]] --csv OUT
 
 GEOMETRY is a ``.toml`` file (the project's format), a Chrono ``DoubleWishbone`` ``.json`` file, or
-a shipped example (sedan, generic, hmmwv).  Lengths on the command line are millimetres, the Pitman
-arm's angle degrees; ``A:B:STEP`` runs from A to B inclusive, a single value is allowed, and two
-ranges make a grid (travel varies slowest).
+a shipped example (sedan, generic, hmmwv).  Lengths on the command line are millimetres (except the
+steering placement, in metres as in Chrono's vehicle JSON), the Pitman arm's angle degrees;
+``A:B:STEP`` runs from A to B inclusive, a single value is allowed, and two ranges make a grid
+(travel varies slowest).  A sweep has at most 10,000,000 states (MAX_STATES).
+
+Bad input (a geometry, a range, an output it cannot write) is one line on standard error and exit
+status 2; an interrupted sweep (Ctrl-C, SIGTERM) exits 130.  Either way nothing is left at OUT: the
+CSV is written to a temporary file beside it and renamed only when complete.
 """
 from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
+import errno
 import math
+import os
 import re
+import signal
 import sys
+import tempfile
+import textwrap
 
 import numpy as np
 
 from frontwheel import closure
-from frontwheel.geometry import GeometryError, PitmanSteering, load
+from frontwheel.geometry import EXAMPLES, GeometryError, MissingRadius, PitmanSteering, load, pitman_from_chrono
 
-# column -> (closure output, factor, what it is)
+PROG = "frontwheel sweep"
+MAX_STATES = 10_000_000  # states in one sweep: beyond this a sweep is a mistake, not a question
+DEG = 180 / math.pi
+
+# column -> (closure output, factor, unit, what it is and its sign)
 COLUMNS = {
-    "side": (None, None, "L or R"),
-    "wheel_travel_mm": ("wheel_travel", 1e3, "wheel centre's vertical travel from the design pose, + = bump"),
-    "dz_a_mm": ("ball_joint_dz", 1e3, "lower ball joint's vertical displacement Δz_a (the paper's stroke), + = up"),
-    "rack_mm": (None, None, "inner tie-rod joint's travel along body y, + = to the vehicle's left "
+    "side": (None, None, "", "L or R: the wheel (--side)"),
+    "wheel_travel_mm": ("wheel_travel", 1e3, "mm", "wheel centre's vertical travel from the design pose, + = bump (up)"),
+    "dz_a_mm": ("ball_joint_dz", 1e3, "mm", "lower ball joint's vertical displacement Δz_a (the paper's stroke), "
+                "+ = up"),
+    "rack_mm": (None, None, "mm", "inner tie-rod joint's travel along body y, + = to the vehicle's left "
                 "(for a Pitman linkage: the steering link's)"),
-    "pitman_deg": (None, None, "Pitman arm angle α_P (Pitman linkages only)"),
-    "steer_deg": ("alpha", 180 / math.pi, "steer angle α of the paper, + = left, on both wheels"),
-    "toe_in_deg": ("toe_in", 180 / math.pi, "toe-in of this wheel, + = front of the wheel inward"),
-    "camber_deg": ("camber", 180 / math.pi, "camber σ of the paper, + = top outward, against the body"),
-    "caster_deg": ("caster", 180 / math.pi, "caster γ, + = kingpin top rearward"),
-    "kpi_deg": ("kpi", 180 / math.pi, "kingpin inclination λ, + = kingpin top inward"),
-    "kingpin_rotation_deg": ("alpha_K_from_design", 180 / math.pi,
+    "pitman_deg": (None, None, "deg", "Pitman arm angle α_P about its axis, right-hand rule (Pitman linkages only)"),
+    "steer_deg": ("alpha", DEG, "deg", "steer angle α of the paper, + = front of the wheel to the vehicle's left, "
+                  "on both wheels"),
+    "toe_in_deg": ("toe_in", DEG, "deg", "toe-in of this wheel, + = front of the wheel inward "
+                   "(= -steer_deg on the left wheel, +steer_deg on the right)"),
+    "camber_deg": ("camber", DEG, "deg", "camber σ of the paper, + = top of the wheel outward, against the body"),
+    "caster_deg": ("caster", DEG, "deg", "caster γ, + = kingpin top rearward"),
+    "kpi_deg": ("kpi", DEG, "deg", "kingpin inclination λ, + = kingpin top inward"),
+    "kingpin_rotation_deg": ("alpha_K_from_design", DEG, "deg",
                              "kingpin rotation angle α_K of the paper (10), from its design value, + = left"),
-    "scrub_mm": ("scrub_radius", 1e3, "scrub radius: contact centre outboard of the kingpin axis at the ground"),
-    "trail_mm": ("trail", 1e3, "mechanical trail: kingpin axis at the ground ahead of the contact centre"),
-    "kingpin_offset_mm": ("kingpin_offset", 1e3, "wheel centre outboard of the kingpin axis at its height"),
-    "spring_length_mm": ("spring_length", 1e3, "spring length l_S = |PQ| (20)"),
-    "motion_ratio": ("motion_ratio", 1.0, "spring compression per wheel travel, -dl_S/d(travel)"),
-    "camber_gain_deg_per_m": ("camber_gain", 180 / math.pi, "dσ/d(travel)"),
-    "bump_steer_deg_per_m": ("bump_steer", 180 / math.pi, "dα/d(travel)"),
-    "theta_oa_deg": ("theta_oa", 180 / math.pi, "lower arm angle θ_oa (2), (16)"),
-    "theta_bc_deg": ("theta_bc", 180 / math.pi, "upper arm angle θ_bc (3), (17)"),
-    "ok": (None, None, "1 if the state assembled"),
-    "reason": (None, None, "why not, with the offending constraint's value"),
+    "scrub_mm": ("scrub_radius", 1e3, "mm", "scrub radius, on the ground: contact centre outboard of where the "
+                 "kingpin axis meets the ground, along the wheel's lateral axis; + = positive scrub"),
+    "trail_mm": ("trail", 1e3, "mm", "mechanical trail, on the ground: kingpin axis at the ground ahead of the "
+                 "contact centre along the wheel's heading; + = positive trail"),
+    "kingpin_offset_mm": ("kingpin_offset", 1e3, "mm",
+                          "kingpin offset at wheel-centre height, not on the ground (that is scrub_mm): the wheel "
+                          "centre's horizontal distance outboard of the kingpin axis, where the axis passes the "
+                          "wheel centre's height, along the wheel's lateral axis; + = wheel centre outboard"),
+    "spring_length_mm": ("spring_length", 1e3, "mm", "spring length l_S = |PQ| (20)"),
+    "motion_ratio": ("motion_ratio", 1.0, "1", "spring compression per wheel travel, -dl_S/d(travel)"),
+    "camber_gain_deg_per_m": ("camber_gain", DEG, "deg/m", "dσ/d(travel), + = top outward with bump"),
+    "bump_steer_deg_per_m": ("bump_steer", DEG, "deg/m",
+                             "dα/d(travel): the steer angle's change with bump, + = to the vehicle's left on both "
+                             "wheels.  On the left wheel this is minus the usual toe-in gain, on the right wheel "
+                             "plus it, so for a symmetric car its sign flips between the wheels; for the toe-in "
+                             "form see toe_in_gain_deg_per_m"),
+    "toe_in_gain_deg_per_m": ("toe_in_gain", DEG, "deg/m", "d(toe-in)/d(travel), + = the wheel toes in with bump, "
+                              "on both wheels (= -bump_steer on the left wheel, +bump_steer on the right)"),
+    "theta_oa_deg": ("theta_oa", DEG, "deg", "lower arm angle θ_oa (2), (16)"),
+    "theta_bc_deg": ("theta_bc", DEG, "deg", "upper arm angle θ_bc (3), (17)"),
+    "ok": (None, None, "", "1 if the state assembled, 0 if not (its other values are then empty)"),
+    "reason": (None, None, "", "why not, with the offending constraint's value; empty if ok"),
 }
 CHUNK = 1 << 16
 
 
+def columns_help() -> str:
+    """The --help epilog: every column, its unit and sign convention."""
+    lines = ["output columns, one row per state (units in brackets):"]
+    for name, (_, _, unit, doc) in COLUMNS.items():
+        lines.append(f"  {name}" + (f" [{unit}]" if unit else ""))
+        lines.append(textwrap.fill(doc, 96, initial_indent=" " * 6, subsequent_indent=" " * 6))
+    return "\n".join(lines)
+
+
+class UsageError(Exception):
+    """Bad input to the command: one line on standard error, exit status 2."""
+
+
+class Interrupted(BaseException):
+    """SIGTERM, raised where the sweep is, so that it cleans up as for Ctrl-C."""
+
+
 def parse_range(text: str, what: str) -> np.ndarray:
-    """``A:B:STEP`` (A to B inclusive) or a single value."""
+    """``A:B:STEP`` (A to B inclusive) or a single value; at most MAX_STATES values."""
     parts = text.split(":")
     try:
         values = [float(p) for p in parts]
@@ -67,11 +115,28 @@ def parse_range(text: str, what: str) -> np.ndarray:
     a, b, step = values
     if step <= 0:
         raise argparse.ArgumentTypeError(f"{what}: STEP must be positive, got {text!r}")
-    n = math.floor((abs(b - a) + 1e-9 * step) / step)
+    span = abs(b - a)
+    count = span / step  # inf for a span or a STEP beyond what a double holds
+    if not math.isfinite(count) or count + 1 > MAX_STATES:
+        size = f"{count + 1:.3g}" if math.isfinite(count) else "more"
+        raise argparse.ArgumentTypeError(f"{what}: {text} gives {size} values, more than the limit of "
+                                         f"{MAX_STATES:,} states in one sweep")
+    n = math.floor((span + 1e-9 * step) / step)
     out = a + math.copysign(step, b - a) * np.arange(n + 1)
     if abs(out[-1] - b) > 1e-9 * step:
         out = np.append(out, b)  # B is always included
     return out
+
+
+def parse_vector(text: str, what: str, n: int) -> tuple:
+    """``X,Y,Z`` (n numbers, comma-separated)."""
+    try:
+        values = tuple(float(p) for p in text.split(","))
+    except ValueError:
+        values = ()
+    if len(values) != n or not all(map(math.isfinite, values)):
+        raise argparse.ArgumentTypeError(f"{what}: expected {n} finite numbers separated by commas, got {text!r}")
+    return values
 
 
 class Progress:
@@ -91,23 +156,151 @@ class Progress:
             self.stream.write("\n")
 
 
+# --- the output file ---------------------------------------------------------------------------------
+
+
+class Output:
+    """``--csv OUT``: ``-`` is standard output; a regular file is written to a temporary file in its
+    directory and renamed over OUT only by :meth:`commit`, so that an interrupted or failed sweep
+    leaves nothing at OUT (and no temporary); a device or pipe (``/dev/null``) is written directly."""
+
+    def __init__(self, target: str, inputs=()):
+        self.target, self.tmp, self.file = target, None, None
+        if target == "-":
+            self.file, self.name = sys.stdout, "standard output"
+            return
+        self.name = target
+        if target == "":
+            raise UsageError("--csv: the output file name is empty (give a file, or - for standard output)")
+        try:
+            st = os.stat(target)
+        except FileNotFoundError:
+            st = None
+        except OSError as exc:  # a name too long, a file where a directory should be, ...
+            raise UsageError(f"cannot write {target}: {exc.strerror}") from None
+        for given in inputs:
+            try:
+                if st is not None and os.path.samefile(target, given):
+                    raise UsageError(f"--csv {target} is the input file {given}: refusing to overwrite it")
+            except OSError:
+                pass
+        if st is not None and os.path.stat.S_ISDIR(st.st_mode):
+            raise UsageError(f"cannot write {target}: it is a directory")
+        if st is not None and not os.path.stat.S_ISREG(st.st_mode):
+            try:  # a device or a pipe: nothing to rename over
+                self.file = open(target, "w", newline="", encoding="utf-8")
+            except OSError as exc:
+                raise UsageError(f"cannot write {target}: {exc.strerror}") from None
+            return
+        directory = os.path.dirname(target) or "."
+        if not os.path.isdir(directory):
+            raise UsageError(f"cannot write {target}: the directory {directory} does not exist")
+        # read-only by its permission bits, honoured even for root (who may write it anyway)
+        if st is not None and (not os.access(target, os.W_OK) or not st.st_mode & 0o222):
+            raise UsageError(f"cannot write {target}: the file is read-only")
+        if not os.access(directory, os.W_OK) or not os.stat(directory).st_mode & 0o222:
+            raise UsageError(f"cannot write {target}: the directory {directory} is read-only")
+        try:
+            fd, self.tmp = tempfile.mkstemp(prefix=".frontwheel-", suffix=".csv.tmp", dir=directory)
+        except OSError as exc:
+            raise UsageError(f"cannot write {target}: {exc.strerror}") from None
+        umask = os.umask(0o022)
+        os.umask(umask)
+        os.fchmod(fd, st.st_mode & 0o7777 if st is not None else 0o666 & ~umask)
+        self.file = os.fdopen(fd, "w", newline="", encoding="utf-8")
+
+    def commit(self):
+        self.file.flush()
+        if self.tmp is None:
+            if self.file is not sys.stdout:
+                self.file.close()
+            return
+        os.fsync(self.file.fileno())
+        self.file.close()
+        os.replace(self.tmp, self.target)
+        self.tmp = None
+
+    def discard(self):
+        """Leave nothing behind: close and remove the temporary (standard output cannot be unwritten)."""
+        if self.file is not None and self.file is not sys.stdout:
+            try:
+                self.file.close()
+            except OSError:
+                pass
+        if self.tmp is not None:
+            try:
+                os.unlink(self.tmp)
+            except OSError:
+                pass
+            self.tmp = None
+
+
+def _geometry(args):
+    g = load(args.geometry, None if args.radius is None else args.radius / 1e3)
+    placement = (args.steering_location, args.steering_orientation, args.suspension_location)
+    if args.steering is None:
+        if any(v is not None for v in placement):
+            raise UsageError("--steering-location, --steering-orientation and --suspension-location place a "
+                             "--steering file: give --steering PITMAN.json")
+        return g
+    st = pitman_from_chrono(args.steering, steering_location=args.steering_location or (0.0, 0.0, 0.0),
+                            steering_orientation=args.steering_orientation or (1.0, 0.0, 0.0, 0.0),
+                            suspension_location=args.suspension_location or (0.0, 0.0, 0.0))
+    try:
+        return dataclasses.replace(g, steering=st)
+    except GeometryError as exc:
+        raise GeometryError(f"{args.geometry} with --steering {args.steering}: {exc}") from None
+
+
 def sweep(args) -> int:
     try:
-        g = load(args.geometry, None if args.radius is None else args.radius / 1e3)
-    except GeometryError as exc:
-        print(f"frontwheel sweep: {exc}", file=sys.stderr)
-        return 2
+        g = _geometry(args)
+    except MissingRadius as exc:
+        raise UsageError(f"{exc.args[1]}: the tyre radius is not in this data set; give --radius (mm)") from None
     pitman = isinstance(g.steering, PitmanSteering)
     if pitman and args.rack is not None:
-        print("frontwheel sweep: this geometry steers with a Pitman arm: give --pitman (degrees), not --rack",
-              file=sys.stderr)
-        return 2
+        raise UsageError("this geometry steers with a Pitman arm: give --pitman (degrees), not --rack")
     if not pitman and args.pitman is not None:
-        print("frontwheel sweep: this geometry has rack steering: give --rack (mm), not --pitman", file=sys.stderr)
-        return 2
+        raise UsageError("this geometry has rack steering: give --rack (mm), not --pitman "
+                         "(or attach a Pitman arm with --steering)")
     travel = args.travel if args.travel is not None else np.array([0.0])
     steer = (args.pitman if pitman else args.rack)
     steer = steer if steer is not None else np.array([0.0])
+    if travel.size * steer.size > MAX_STATES:
+        raise UsageError(f"the grid has {travel.size:,} x {steer.size:,} = {travel.size * steer.size:,} states, "
+                         f"more than the limit of {MAX_STATES:,} states in one sweep")
+    if pitman and g.steering.max_angle_deg is not None and np.max(np.abs(steer)) > g.steering.max_angle_deg:
+        print(f"{PROG}: warning: --pitman reaches {np.max(np.abs(steer)):g}°, beyond the steering's own limit of "
+              f"±{g.steering.max_angle_deg:g}° (its 'Maximum Angle'); sweeping anyway", file=sys.stderr)
+    inputs = [x for x in (args.geometry, args.steering) if x is not None and x not in EXAMPLES]
+    out = Output(args.csv, inputs)
+    try:
+        failed, total = _write(g, args, pitman, travel, steer, out.file)
+        out.commit()
+    except OSError as exc:
+        out.discard()
+        if isinstance(exc, BrokenPipeError) or exc.errno == errno.EPIPE:
+            _silence_stdout()
+        raise UsageError(f"cannot write {out.name}: {exc.strerror or exc}; nothing written"
+                         + ("" if out.tmp is None and out.file is sys.stdout else f" to {out.name}")) from None
+    except BaseException:
+        out.discard()
+        raise
+    print(f"{PROG}: wrote {total} states of {g.name!r} to {out.name}"
+          + (f"; {failed} did not assemble (see the reason column)" if failed else ""), file=sys.stderr)
+    return 0
+
+
+def _silence_stdout():
+    """After a broken pipe, stop Python's final flush of standard output from complaining."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
+
+
+def _write(g, args, pitman, travel, steer, f):
     t, s = (a.ravel() for a in np.meshgrid(travel, steer, indexing="ij"))
     side = 1.0 if args.side == "left" else -1.0
     steering = np.radians(s) if pitman else s / 1e3
@@ -116,53 +309,55 @@ def sweep(args) -> int:
                         else (total > 200_000 and sys.stderr.isatty()))
     cols = [c for c in COLUMNS if c != "pitman_deg" or pitman]
     failed = 0
-    with open(args.csv, "w", newline="", encoding="utf-8") as f:
-        w = csv.writer(f)
-        w.writerow(cols)
-        for start in range(0, total, CHUNK):
-            sl = slice(start, min(start + CHUNK, total))
+    w = csv.writer(f)
+    w.writerow(cols)
+    for start in range(0, total, CHUNK):
+        sl = slice(start, min(start + CHUNK, total))
+        with np.errstate(all="ignore"):  # a state far out of range is a row with a reason, not a warning
             c = closure.solve(g, t[sl] / 1e3, steering[sl], side, travel_of="ball" if args.ball_joint else "wheel")
-            if pitman:
-                rack_mm = 1e3 * g.steering.link_translation(steering[sl])[..., 1]
-            else:
-                rack_mm = s[sl]
+            rack_mm = 1e3 * g.steering.link_translation(steering[sl])[..., 1] if pitman else s[sl]
             table = {}
             for col in cols:
-                key, factor, _ = COLUMNS[col]
+                key, factor, _, _ = COLUMNS[col]
                 if key is not None:
                     table[col] = np.asarray(c[key]) * factor
-            # the travel input as given (the closure meets it within 1e-9 mm); the other travel as solved
-            table["dz_a_mm" if args.ball_joint else "wheel_travel_mm"] = t[sl]
-            table["rack_mm"] = rack_mm
-            if pitman:
-                table["pitman_deg"] = s[sl]
-            for k in range(sl.stop - sl.start):
-                row = []
-                for col in cols:
-                    if col == "side":
-                        row.append("L" if side > 0 else "R")
-                    elif col == "ok":
-                        row.append(int(c.ok[k]))
-                    elif col == "reason":
-                        row.append(c.reason[k])
-                    else:
-                        v = table[col][k]
-                        row.append("" if not np.isfinite(v) else f"{v:.10g}")
-                w.writerow(row)
-            failed += int(np.count_nonzero(~np.asarray(c.ok)))
-            progress.update(sl.stop - sl.start)
+        # the travel input as given (the closure meets it within 1e-9 mm); the other travel as solved
+        table["dz_a_mm" if args.ball_joint else "wheel_travel_mm"] = t[sl]
+        table["rack_mm"] = rack_mm
+        if pitman:
+            table["pitman_deg"] = s[sl]
+        for k in range(sl.stop - sl.start):
+            row = []
+            for col in cols:
+                if col == "side":
+                    row.append("L" if side > 0 else "R")
+                elif col == "ok":
+                    row.append(int(c.ok[k]))
+                elif col == "reason":
+                    row.append(c.reason[k])
+                else:
+                    v = table[col][k]
+                    row.append("" if not np.isfinite(v) else f"{v:.10g}")
+            w.writerow(row)
+        failed += int(np.count_nonzero(~np.asarray(c.ok)))
+        progress.update(sl.stop - sl.start)
     progress.close()
-    print(f"frontwheel sweep: wrote {total} states of {g.name!r} to {args.csv}"
-          + (f"; {failed} did not assemble (see the reason column)" if failed else ""), file=sys.stderr)
-    return 0
+    return failed, total
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse, with a usage error as one line (the usage is in --help)."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
 def build_parser():
-    p = argparse.ArgumentParser(prog="frontwheel", description="Irie & Ueda (1967) front-suspension kinematics.",
-                                allow_abbrev=False)
+    p = Parser(prog="frontwheel", description="Irie & Ueda (1967) front-suspension kinematics.", allow_abbrev=False)
     sub = p.add_subparsers(dest="command", required=True)
     sw = sub.add_parser("sweep", help="sweep a geometry through wheel travel and steering, write a CSV",
-                        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter, allow_abbrev=False)
+                        description=__doc__, epilog=columns_help(), formatter_class=argparse.RawDescriptionHelpFormatter,
+                        allow_abbrev=False)
     sw.add_argument("geometry", help="a .toml or Chrono .json geometry, or an example: sedan, generic, hmmwv")
     sw.add_argument("--travel", type=lambda x: parse_range(x, "--travel"), metavar="A:B:STEP",
                     help="wheel travel, mm, + = bump (default 0); A to B inclusive (a last, shorter step "
@@ -170,19 +365,36 @@ def build_parser():
     sw.add_argument("--rack", type=lambda x: parse_range(x, "--rack"), metavar="A:B:STEP",
                     help="rack travel, mm, + = towards the vehicle's left (default 0)")
     sw.add_argument("--pitman", type=lambda x: parse_range(x, "--pitman"), metavar="A:B:STEP",
-                    help="Pitman arm angle α_P, degrees (Pitman-arm geometries; default 0)")
+                    help="Pitman arm angle α_P, degrees (Pitman-arm geometries; default 0); beyond the steering's "
+                    "own limit, if it gives one, is a warning")
     sw.add_argument("--radius", type=float, metavar="R", help="tyre radius, mm (overrides the geometry's)")
     sw.add_argument("--side", choices=("left", "right"), default="left", help="which wheel (default left)")
     sw.add_argument("--ball-joint", action="store_true",
                     help="--travel is the lower ball joint's Δz_a, as in the paper, not the wheel centre's "
                     "(the CSV then has the wheel centre's travel as solved)")
-    sw.add_argument("--csv", required=True, metavar="OUT", help="the CSV file to write")
+    sw.add_argument("--steering", metavar="PITMAN.json",
+                    help="a Chrono PitmanArm steering JSON to steer the geometry with (replacing its own steering); "
+                    "the inner tie-rod joints stay the suspension's own 'Tierod' 'Location Chassis' points, "
+                    "carried by the steering link, as in Chrono")
+    sw.add_argument("--steering-location", type=lambda x: parse_vector(x, "--steering-location", 3),
+                    metavar="X,Y,Z", help="where the steering sits in the vehicle: its \"Location\" in the vehicle "
+                    "JSON's \"Steering Subsystems\", metres (not mm), vehicle frame (default 0,0,0)")
+    sw.add_argument("--steering-orientation", type=lambda x: parse_vector(x, "--steering-orientation", 4),
+                    metavar="W,X,Y,Z", help="its \"Orientation\" there: a unit quaternion (w, x, y, z), Chrono's "
+                    "order (default 1,0,0,0)")
+    sw.add_argument("--suspension-location", type=lambda x: parse_vector(x, "--suspension-location", 3),
+                    metavar="X,Y,Z", help="where the suspension sits in the vehicle: its axle's \"Suspension "
+                    "Location\" in the vehicle JSON, metres (not mm) (default 0,0,0)")
+    sw.add_argument("--csv", required=True, metavar="OUT",
+                    help="the CSV file to write (- for standard output); written only when complete, never over "
+                    "the input geometry")
     sw.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                     help="show a progress bar (default: on a terminal, for sweeps over 200000 states)")
     return p
 
 
-_RANGE_OPTIONS = ("--travel", "--rack", "--pitman", "--radius")
+_RANGE_OPTIONS = ("--travel", "--rack", "--pitman", "--radius", "--steering-location", "--steering-orientation",
+                  "--suspension-location")
 
 
 def _join_negative_values(argv):
@@ -203,12 +415,39 @@ def _join_negative_values(argv):
     return out
 
 
+def _terminate(signum, frame):
+    raise Interrupted(signum)
+
+
 def main(argv=None) -> int:
-    args = build_parser().parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv)))
-    if args.command == "sweep":
-        return sweep(args)
-    return 2  # pragma: no cover
+    """The command line.  Bad input: one line on standard error, status 2; Ctrl-C or SIGTERM: status 130."""
+    handlers = {}
+    try:
+        # SIGTERM cleans up as Ctrl-C does; past the file-size limit (RLIMIT_FSIZE) a write fails with
+        # EFBIG, a one-line error, instead of SIGXFSZ killing the process with a core dump
+        handlers[signal.SIGTERM] = signal.signal(signal.SIGTERM, _terminate)
+        handlers[signal.SIGXFSZ] = signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    except (ValueError, AttributeError, OSError):  # not the main thread, or no such signal here
+        pass
+    try:
+        args = build_parser().parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv)))
+        if args.command == "sweep":
+            return sweep(args)
+        return 2  # pragma: no cover
+    except (GeometryError, UsageError) as exc:
+        print(f"{PROG}: {_one_line(exc)}", file=sys.stderr)
+        return 2
+    except (KeyboardInterrupt, Interrupted) as exc:
+        what = "SIGTERM" if isinstance(exc, Interrupted) else "interrupted (SIGINT)"
+        print(f"{PROG}: {what}: stopped; no output written", file=sys.stderr)
+        return 130
+    except MemoryError:
+        print(f"{PROG}: out of memory: make the sweep smaller", file=sys.stderr)
+        return 2
+    finally:
+        for sig, old in handlers.items():
+            signal.signal(sig, old)
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+def _one_line(exc) -> str:
+    return " ".join(str(exc).split()) or type(exc).__name__
