@@ -321,3 +321,10 @@ def test_interrupted_sweep_exits_130_and_leaves_nothing(sig, tmp_path):
     assert p.returncode == 130, err
     assert err.count("\n") == 1 and "Traceback" not in err and "no output written" in err, err
     assert list(tmp_path.iterdir()) == []
+
+
+def test_standard_output_that_cannot_be_written_is_one_line():
+    with open("/dev/full", "w") as full:
+        p = subprocess.run([sys.executable, "-m", "frontwheel", "sweep", "sedan", "--csv", "-"], stdout=full,
+                           stderr=subprocess.PIPE, text=True, timeout=60)
+    assert p.returncode == 2 and p.stderr.count("\n") == 1 and "No space left on device" in p.stderr, p.stderr

@@ -279,10 +279,12 @@ def sweep(args) -> int:
         out.commit()
     except OSError as exc:
         out.discard()
-        if isinstance(exc, BrokenPipeError) or exc.errno == errno.EPIPE:
-            _silence_stdout()
-        raise UsageError(f"cannot write {out.name}: {exc.strerror or exc}; nothing written"
-                         + ("" if out.tmp is None and out.file is sys.stdout else f" to {out.name}")) from None
+        if out.file is sys.stdout:
+            if isinstance(exc, BrokenPipeError) or exc.errno == errno.EPIPE:
+                _silence_stdout()
+            raise UsageError(f"cannot write standard output: {exc.strerror or exc}; the CSV there is incomplete"
+                             ) from None
+        raise UsageError(f"cannot write {out.name}: {exc.strerror or exc}; nothing written to {out.name}") from None
     except BaseException:
         out.discard()
         raise
