@@ -237,24 +237,19 @@ HOSTILE = [
     (["sedan", "--csv", "x" * 300 + ".csv"], "File name too long"),
     (["g.toml", "--csv", "g.toml"], "is the input file"),
     # ranges
-    (["sedan", "--travel", "0:1:1e-320", "--csv", "o.csv"], "limit of 10,000,000 states"),
-    (["sedan", "--travel", "-1e308:1e308:1e307", "--csv", "o.csv"], "limit of 10,000,000 states"),
-    (["sedan", "--travel", "0:1e9:1", "--csv", "o.csv"], "limit of 10,000,000 states"),
-    (["sedan", "--travel", "0:1e20:1", "--csv", "o.csv"], "limit of 10,000,000 states"),
-    (["sedan", "--travel", "0:1e5:1", "--rack", "0:1e5:1", "--csv", "o.csv"], "limit of 10,000,000 states"),
+    *((["sedan", *rng, "--csv", "o.csv"], "limit of 10,000,000 states") for rng in (
+        ["--travel", "0:1:1e-320"], ["--travel", "-1e308:1e308:1e307"], ["--travel", "0:1e9:1"],
+        ["--travel", "0:1e20:1"], ["--travel", "0:1e5:1", "--rack", "0:1e5:1"])),
     (["sedan", "--travel", "1:2", "--csv", "o.csv"], "A:B:STEP"),
     (["sedan", "--radius", "1e-297", "--csv", "o.csv"], "outside 0.1 m to 2 m"),
     (["sedan", "--radius", "1e300", "--csv", "o.csv"], "outside 0.1 m to 2 m"),
     # geometry files
-    (["latin1.json", "--radius", "300", "--csv", "o.csv"], "latin1.json: not a UTF-8 text"),
-    (["utf16.json", "--radius", "300", "--csv", "o.csv"], "utf16.json: not a UTF-8 text"),
-    (["binary.json", "--radius", "300", "--csv", "o.csv"], "binary.json: not a UTF-8 text"),
-    (["nested.json", "--radius", "300", "--csv", "o.csv"], "nested.json: not valid here: JSON nested too deeply"),
-    (["bignum.json", "--radius", "300", "--csv", "o.csv"], "bignum.json: not valid JSON (the number '999"),
-    (["bools.json", "--radius", "300", "--csv", "o.csv"], "Location Upright (lower ball joint A): expected three"),
-    (["strings.json", "--radius", "300", "--csv", "o.csv"], "Location Upright (lower ball joint A): expected three"),
-    (["camber.json", "--radius", "300", "--csv", "o.csv"], "camber_deg: 90° is beyond ±15°"),
-    (["commas.json", "--radius", "300", "--csv", "o.csv"], "commas.json: not valid JSON"),
+    *(([f"{name}.json", "--radius", "300", "--csv", "o.csv"], f"{name}.json{message}") for name, message in (
+        ("latin1", ": not a UTF-8 text"), ("utf16", ": not a UTF-8 text"), ("binary", ": not a UTF-8 text"),
+        ("nested", ": not valid here: JSON nested too deeply"), ("bignum", ": not valid JSON (the number '999"),
+        ("bools", ": Lower Control Arm / Location Upright (lower ball joint A): expected three"),
+        ("strings", ": Lower Control Arm / Location Upright (lower ball joint A): expected three"),
+        ("camber", ": camber_deg: 90° is beyond ±15°"), ("commas", ": not valid JSON"))),
     (["steering5.toml", "--csv", "o.csv"], "steering5.toml: steering: expected a table"),
     # the command line
     (["generic", "--csv", "o.csv"], "give --radius (mm)"),

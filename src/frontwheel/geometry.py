@@ -18,7 +18,9 @@ to the paper's description (O, θ_L, φ_L, l_L, ...).
 
 Every problem with the input raises :class:`GeometryError` naming the point
 (a missing field, a non-finite value, coincident pivots, a zero-length
-link, a ball joint on its arm's axis).
+link, a ball joint on its arm's axis), the file (not UTF-8 text, not JSON
+as Chrono reads it, nested too deeply), or the bound in :data:`LIMITS` that
+no real corner exceeds (camber, toe, tyre radius, link lengths).
 """
 from __future__ import annotations
 
