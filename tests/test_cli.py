@@ -158,7 +158,8 @@ def test_toe_in_gain_is_toe_in_positive_on_both_wheels(tmp_path):
         assert float(l["toe_in_gain_deg_per_m"]) == pytest.approx(float(r["toe_in_gain_deg_per_m"]), abs=1e-9)
 
 
-def test_csv_dash_is_standard_output(tmp_path, capsys):
+def test_csv_dash_is_standard_output(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # the old code made a file named '-' here
     f = tmp_path / "f.csv"
     assert run("sedan", "--travel", "-10:10:10", "--csv", f) == 0
     capsys.readouterr()
