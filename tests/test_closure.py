@@ -236,24 +236,22 @@ def test_every_output_says_what_it_is():
 
 
 def test_continuation_reaches_states_the_first_order_start_misses():
-    """HMMWV, 200 mm of rebound with the Pitman arm at -24°: Newton from the first-order start ends
-    over centre; solve() walks there from the design pose in steps and finds the assembled state."""
-    g = corner("hmmwv")
+    """Generic, 260 mm of rebound with 20-30 mm of rack: Newton from the first-order start ends with the
+    upright turned over centre (160°); solve() walks there from the design pose and finds the state the
+    design pose's branch reaches, the upright turned 87° and 84°."""
+    g = corner("generic")
     d = geo.describe(g)
-    travel, steering, u = np.array([-0.2]), np.array([-0.418879020478639]), np.array([1.0])
+    travel, steering, u = np.array([-0.26, -0.26]), np.array([0.02, 0.03]), np.array([1.0, 1.0])
     q0 = closure._first_guess(g, d, travel, steering, u, "wheel")
     i, _ = closure.inner_joint(g, steering, u)
-    q, r, _ = closure._newton(fw.closure_step_wheel, fw.closure_residual_wheel, q0,
-                              (*closure._geometry_args(d), i, d.l_I, d.points["k"][2] + travel, u),
-                              closure.TOLERANCE, closure.MAX_ITERATIONS)
-    turned = np.abs(np.remainder(q[0] - [d.theta_oa, d.theta_bc, d.alpha_K] + np.pi, 2 * np.pi) - np.pi)
-    assert np.all(np.abs(r) <= 1e-12) and turned.max() > np.pi / 2  # the first attempt: over centre
+    solver = closure._Solver(fw.closure_step_wheel, fw.closure_residual_wheel, closure._geometry_args(d), d.l_I,
+                             closure.TOLERANCE, closure.MAX_ITERATIONS)
+    q, r, _ = solver.newton(q0, i, d.points["k"][2] + travel, u)
+    turned = np.abs(np.remainder(q - [d.theta_oa, d.theta_bc, d.alpha_K] + np.pi, 2 * np.pi) - np.pi)
+    assert np.all(np.abs(r) <= 1e-12) and np.all(turned.max(axis=-1) > np.pi / 2)  # the first attempt: over centre
     c = closure.solve(g, travel, steering, 1.0)
-    assert c.ok[0], c.reason[0]
-    assert abs(c.kingpin_length[0] - d.l_B) <= 1e-12 and abs(c.tie_rod_length[0] - d.l_I) <= 1e-12
-    one = closure.solve(g, travel[0], steering[0], 1.0)  # the same for a single state (scalar inputs)
-    assert one.ok and one.camber == pytest.approx(c.camber[0], abs=1e-12)
-    # a state whose first attempt does not converge at all (-18°), also as a single state
-    both = closure.solve(g, -0.2, np.array([-0.418879020478639, -0.3141592653589793]), 1.0)
-    one = closure.solve(g, -0.2, -0.3141592653589793, 1.0)
-    assert both.ok.all() and one.ok and one.camber == pytest.approx(both.camber[1], abs=1e-12)
+    assert c.ok.all(), c.reason
+    np.testing.assert_allclose(np.degrees(c.alpha_K_from_design), [-87.26, -83.87], atol=0.01)
+    assert np.all(np.abs(c.kingpin_length - d.l_B) <= 1e-12) and np.all(np.abs(c.tie_rod_length - d.l_I) <= 1e-12)
+    one = closure.solve(g, travel[1], steering[1], 1.0)  # the same for a single state (scalar inputs)
+    assert one.ok and one.camber == c.camber[1]

@@ -20,11 +20,23 @@ A state that cannot be assembled is reported (``ok`` False, ``reason`` and
 ``constraint``: the value of the offending constraint in metres); the other
 states are kept.  There is no least-squares fallback.
 
-Each state is solved independently, from the design pose moved to first
-order in its inputs; a state Newton does not reach from there is solved
-again by continuation (its inputs in eight steps from the design pose).  A
-state that still does not converge is reported as not assembled, never
-given as a wrong solution.
+Each state is solved on its own, and its result (every output, ``ok``,
+``reason``, ``constraint``) is the same, bit for bit, whatever else is in the
+call: Newton's method stops state by state, and every choice is the state's
+own.  The first attempt starts from the design pose moved to first order in
+the state's inputs and is kept if it converges near that start on the design
+pose's assembly branch (the closure Jacobian's determinant, and the arms' and
+the upright's own terms of it, of the design pose's sign) without turning
+over centre.  Any other state is solved by continuation: from the design pose
+along the straight line to its inputs, in steps it chooses for itself (halved
+where Newton does not converge, jumps or changes the determinant's sign).  An
+``ok`` state is therefore on the design pose's branch, reached from it
+without passing a dead point.  A state the branch does not reach is reported:
+"other assembly branch" (the closure is met there only with the
+determinant's sign reversed), "beyond a dead point" (met, but not on a path
+from the design pose without one), or the constraint that cannot be met; a
+state reached with an arm or the upright turned more than 90° is "over
+centre".  No state is given as a wrong solution.
 """
 from __future__ import annotations
 
@@ -39,7 +51,13 @@ __all__ = ["solve", "Closure", "OUTPUTS", "TOLERANCE", "MAX_ITERATIONS"]
 
 TOLERANCE = 1e-12  # m: every constraint (kingpin length, tie-rod length, travel) within this
 MAX_ITERATIONS = 25
-CONTINUATION_STEPS = 8  # for the states the first-order start does not reach
+FIRST_ORDER_TRUST = 0.15  # rad: a first attempt kept only if no unknown ends farther than this from its start
+# the continuation, for the states the first-order start does not reach: fractions of the way from the
+# design pose to the state's inputs
+CONTINUATION_MAX = 1 / 8  # the largest step
+CONTINUATION_MIN = 1 / 2**14  # a step halved below this: the branch of the design pose ends (a dead point)
+CONTINUATION_ITERATIONS = 8  # Newton iterations per step
+CONTINUATION_JUMP = 0.25  # rad: the most any unknown may move in one step (so as not to jump branches)
 STEP_SMALL = 1e-6  # rad: once no state's Newton step is larger, check whether the constraints are met
 _CONSTRAINTS = ("travel target", "kingpin length |AB| - l_B", "tie-rod length |HI| - l_I")
 _REASONS = ("the travel cannot be reached (an arm would pass over centre)",
@@ -50,7 +68,8 @@ _REASONS = ("the travel cannot be reached (an arm would pass over centre)",
 # Every output of solve(): what it is, its unit and its sign convention.  Points are (..., 3) in the
 # paper's xyz frame of the side (origin O; add describe(g).origin for the suspension's frame).
 OUTPUTS = {
-    "ok": "bool: the state assembled (every constraint within the tolerance, nothing over centre)",
+    "ok": "bool: the state assembled (every constraint within the tolerance, on the design pose's assembly branch "
+          "reached from it without a dead point, nothing over centre)",
     "reason": "str: why a state did not assemble, with the offending constraint's value; '' if ok",
     "constraint": "m: the largest constraint residual of a state that did not converge (0 otherwise)",
     "wheel_travel": "m: the wheel centre's vertical travel from the design pose, + = bump",
@@ -194,89 +213,209 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
     else:
         target, step_k, res_k = d.points["a"][2] + travel, fw.closure_step_ball, fw.closure_residual_ball
     shape = travel.shape
-    q = _first_guess(g, d, travel, steering, u, travel_of)
-    newton = lambda q, i, target, u: _newton(step_k, res_k, q, (*geo, i, d.l_I, target, u),  # noqa: E731
-                                             tolerance, max_iterations)
-    q, r, singular = newton(q, i, target, u)
-    design = np.stack([np.full(shape, d.theta_oa), np.full(shape, d.theta_bc), u * d.alpha_K], axis=-1)
-
-    def judge(q, r, design):
-        """The turn nearest the design pose, the residuals, whether met, and whether over centre."""
-        q = design + np.remainder(q - design + np.pi, 2 * np.pi) - np.pi
-        turned = np.abs(q - design)
-        r = np.where(np.isfinite(r), r, np.inf)
-        met = np.asarray(np.all(np.abs(r) <= tolerance, axis=-1))  # (an array even for one state)
-        return q, r, turned, met, np.asarray(met & (turned.max(axis=-1) > np.pi / 2))
-
-    q, r, turned, met, over = judge(q, r, design)
-    # States the first-order start did not reach (or reached only over centre): walk to them from the
-    # design pose in steps of the inputs (continuation), each step's solution starting the next.
-    retry = ~(met & ~over) & ~bad_input
-    if np.any(retry):
-        base = d.points["k"][2] if travel_of == "wheel" else d.points["a"][2]
-        qs = design[retry]
-        for frac in np.linspace(0.0, 1.0, CONTINUATION_STEPS + 1)[1:]:
-            i_s, _ = inner_joint(g, frac * steering[retry], u[retry], d)
-            qs, rs, _ = newton(qs, i_s, base + frac * travel[retry], u[retry])
-        qs, rs, ts, ms, os_ = judge(qs, rs, design[retry])
-        better = ms & ~os_
-        idx = np.flatnonzero(retry)[better]  # (the arrays are fresh and contiguous: reshape(-1) is a view)
-        q.reshape(-1, 3)[idx], r.reshape(-1, 3)[idx], turned.reshape(-1, 3)[idx] = qs[better], rs[better], ts[better]
-        met.reshape(-1)[idx], over.reshape(-1)[idx], singular.reshape(-1)[idx] = True, False, False
+    n = travel.size
+    flat = lambda a: np.ascontiguousarray(a).reshape(n, *a.shape[len(shape):])  # noqa: E731
+    tr, st, uu, tg, ii = flat(travel), flat(steering), flat(u), flat(target), flat(i)
+    base = d.points["k"][2] if travel_of == "wheel" else d.points["a"][2]
+    design = np.stack([np.full(n, d.theta_oa), np.full(n, d.theta_bc), uu * d.alpha_K], axis=-1)
+    # the design pose's assembly branch, per side: the sign of the determinant, and of the arms' and the
+    # upright's own terms ∂|AB|/∂θ_bc, ∂|HI|/∂α_K (the Jacobian is lower triangular but for its first row)
+    poses = [(np.array([d.theta_oa, d.theta_bc, side * d.alpha_K]), inner_joint(g, 0.0, np.array(side), d)[0],
+              np.array(base), np.array(side)) for side in (1.0, -1.0)]
+    jac0 = [_jacobian(d, *pose) for pose in poses]
+    sign0 = np.where(uu > 0, *(np.sign(_det(g, d, *pose, travel_of, j)) for pose, j in zip(poses, jac0)))
+    terms0 = np.where(uu[:, None] > 0, *(np.sign(j[[1, 2], [1, 2]]) for j in jac0))
+    solver = _Solver(step_k, res_k, geo, d.l_I, tolerance, max_iterations)
+    # 1. Newton from the design pose moved to first order in the inputs: kept if it converges on the design
+    #    pose's assembly branch (the same sign of the Jacobian's determinant) without turning over centre
+    q_guess = flat(_first_guess(g, d, travel, steering, u, travel_of))
+    q, r, singular = solver.newton(q_guess, ii, tg, uu)
+    met = _met(r, tolerance)
+    q = _nearest_turn(q, design)
+    jac = _jacobian(d, q, ii, tg, uu)
+    det = _det(g, d, q, ii, tg, uu, travel_of, jac)
+    # (far from the first-order start, or with the arms or the upright alone on another branch, a solution may
+    # be on a part of the closure that does not connect with the design pose even with the determinant's sign
+    # kept, as past two dead points: the continuation decides)
+    good = (met & (np.sign(det) == sign0) & np.all(np.sign(jac[:, [1, 2], [1, 2]]) == terms0, axis=-1)
+            & (np.abs(q - q_guess).max(axis=-1) <= FIRST_ORDER_TRUST)
+            & (np.abs(q - design).max(axis=-1) <= np.pi / 2) & ~flat(bad_input))
+    # 2. Every other state: continuation from the design pose along the straight line to its inputs, in
+    #    steps each state chooses for itself, staying on the design pose's branch
+    retry = np.flatnonzero(~good & ~flat(bad_input))
+    status = np.zeros(n, dtype=np.int8)  # 0 ok, 1 not converged, 2 other branch, 3 over centre, 4 beyond a dead point
+    reached = np.ones(n)  # how far along the path from the design pose the branch was followed
+    if retry.size:
+        qc, sc, rc, singc, stc, jc = _continue(g, d, solver, design[retry], sign0[retry], tr[retry], st[retry],
+                                               uu[retry], base, travel_of, q[retry], met[retry],
+                                               np.sign(det[retry]))
+        q[retry], r[retry], singular[retry], status[retry], reached[retry] = qc, rc, singc, stc, sc
+        jac[retry] = jc
+    status[flat(bad_input)] = 1
+    turned = np.abs(q - design)
+    met = _met(r, tolerance)
     worst = np.argmax(np.abs(r), axis=-1)
     err = np.take_along_axis(r, worst[..., None], axis=-1)[..., 0]
-    ok = met & ~over & ~bad_input
-    reason = np.full(shape, "", dtype=object)
+    ok = status == 0
+    reason = np.full(n, "", dtype=object)
     names = ("the lower arm", "the upper arm", "the upright about the kingpin")
-    for n in np.flatnonzero(~ok):
-        idx = np.unravel_index(n, shape)
-        if bad_input[idx]:
-            reason[idx] = "the travel or steering input is not finite"
-        elif over[idx]:
-            k = int(np.argmax(turned[idx]))
-            reason[idx] = (f"over centre: {names[k]} turned {np.degrees(turned[idx][k]):.1f}° from the design pose "
-                           f"(more than 90°)")
+    for k in np.flatnonzero(~ok):
+        where = f"{100 * reached[k]:.0f}% of the way from the design pose"
+        if flat(bad_input)[k]:
+            reason[k] = "the travel or steering input is not finite"
+        elif status[k] == 3 or (status[k] == 4 and turned[k].max() > np.pi / 2):
+            j = int(np.argmax(turned[k]))
+            reason[k] = (f"over centre: {names[j]} turned {np.degrees(turned[k][j]):.1f}° from the design pose "
+                         f"(more than 90°)" + (f", past a dead point {where}" if status[k] == 4 else ""))
+        elif status[k] == 2:
+            reason[k] = (f"other assembly branch: the closure is met only with the Jacobian's determinant of the "
+                         f"opposite sign to the design pose's, past a dead point {where}")
+        elif status[k] == 4:
+            reason[k] = (f"beyond a dead point {where}: the closure is met there, but not on a path from the "
+                         f"design pose without one")
         else:
-            why = _REASONS[worst[idx]]
-            if singular[idx]:
+            why = _REASONS[worst[k]]
+            if singular[k]:
                 why += "; the Jacobian became singular (a dead point)"
-            reason[idx] = f"{why}: {_CONSTRAINTS[worst[idx]]} = {err[idx]:.3g} m"
+            if reached[k] < 1:
+                why += f"; the branch of the design pose ends {where}"
+            reason[k] = f"{why}: {_CONSTRAINTS[worst[k]]} = {err[k]:.3g} m"
     q[~ok] = np.nan
+    jac[~ok] = np.nan
+    unflat = lambda a: a.reshape(shape + a.shape[1:])  # noqa: E731
+    q, ok, met, err, jac = unflat(q), unflat(ok), unflat(met), unflat(err), unflat(jac)
+    reason = unflat(reason)
     with np.errstate(invalid="ignore", divide="ignore"):  # the states that did not assemble are NaN throughout
         out = _outputs(g, d, q, i, target, u, travel, steering)
         out.update(ok=ok, reason=reason, constraint=np.where(met | bad_input, 0.0, err))
         if rates:
-            out.update(_rates(d, q, i, i_rate, u, out, travel_of))
+            out.update(_rates(d, q, i, i_rate, u, out, travel_of, jac))
     out["steering"] = np.where(bad_input, np.nan, steering) if np.any(bad_input) else steering
     if shape == ():  # scalar inputs, scalar outputs (points stay (3,))
         out = {k: (v[()] if isinstance(v, np.ndarray) else v) for k, v in out.items()}
     return Closure(out)
 
 
-def _newton(step_k, res_k, q, params, tolerance, max_iterations):
-    """Newton's method on every state at once: q (..., 3) the start; returns the solution, the
-    residuals and which states met a singular Jacobian on the way."""
-    q = np.array(q, dtype=np.float64)
-    args = lambda q: (q[..., 0], q[..., 1], q[..., 2], *params)  # noqa: E731
-    step = np.empty_like(q)
-    singular = np.zeros(q.shape[:-1], dtype=bool)
-    r = None
+class _Solver:
+    """Newton's method on every state at once, each state stopping on its own: a state's iterates, and
+    so its result, do not depend on the other states of the call."""
+
+    def __init__(self, step_k, res_k, geo, l_I, tolerance, max_iterations):
+        self.step_k, self.res_k, self.geo, self.l_I = step_k, res_k, geo, l_I
+        self.tolerance, self.max_iterations = tolerance, max_iterations
+
+    def _args(self, q, i, target, u):
+        return (q[..., 0], q[..., 1], q[..., 2], *self.geo, i, self.l_I, target, u)
+
+    def newton(self, q, i, target, u, max_iterations=None):
+        """q (n, 3) the starts, i (n, 3), target and u (n,): the iterates, the residuals and which
+        states met a singular Jacobian.  A state stops once its step is below STEP_SMALL and its
+        constraints are met, or when its step is not finite (a dead point: it would not move again)."""
+        q = np.array(q, dtype=np.float64)
+        n = q.shape[0]
+        r = np.empty((n, 3))
+        singular = np.zeros(n, dtype=bool)
+        act, qa, ia, ta, ua = np.arange(n), q, i, target, u
+        with np.errstate(all="ignore"):
+            for _ in range(self.max_iterations if max_iterations is None else max_iterations):
+                step = self.step_k(*self._args(qa, ia, ta, ua))
+                finite = np.isfinite(step)
+                stuck = ~finite.all(axis=-1)
+                qa = np.where(finite, qa + step, qa)  # a state whose Jacobian is singular keeps its last iterate
+                # Newton converges quadratically: after a step this small the constraints are usually met
+                # to rounding; check them, and go on only if they are not
+                check = np.flatnonzero(stuck | ~np.any(np.abs(step) > STEP_SMALL, axis=-1))
+                done = stuck.copy()
+                if check.size:
+                    rr = self.res_k(*self._args(qa[check], ia[check], ta[check], ua[check]))
+                    done[check] |= np.all(np.abs(rr) <= self.tolerance, axis=-1)
+                if np.any(done):
+                    fin = act[done]
+                    q[fin], singular[fin] = qa[done], stuck[done]
+                    r[fin] = self.res_k(*self._args(qa[done], ia[done], ta[done], ua[done]))
+                    keep = ~done
+                    act, qa, ia, ta, ua = act[keep], qa[keep], ia[keep], ta[keep], ua[keep]
+                    if act.size == 0:
+                        break
+            if act.size:
+                q[act] = qa
+                r[act] = self.res_k(*self._args(qa, ia, ta, ua))
+        return q, r, singular
+
+
+def _met(r, tolerance):
+    return np.all(np.abs(np.where(np.isfinite(r), r, np.inf)) <= tolerance, axis=-1)
+
+
+def _nearest_turn(q, design):
+    """The turn of each angle nearest the design pose."""
+    return design + np.remainder(q - design + np.pi, 2 * np.pi) - np.pi
+
+
+def _jacobian(d, q, i, target, u):
+    return fw.closure_jacobian(q[..., 0], q[..., 1], q[..., 2], *_geometry_args(d), i, d.l_I, target, u)
+
+
+def _det(g, d, q, i, target, u, travel_of, jac=None):
+    """The determinant of the closure's Jacobian in the solve's own unknowns and constraints: its sign
+    tells the assembly branch (it changes only through a dead point).  With travel_of="ball" the first
+    constraint is z_A, which depends on θ_oa alone (dz_A/dθ_oa = (-x_L × A)_z)."""
+    j = _jacobian(d, q, i, target, u) if jac is None else jac
+    minor = j[..., 1, 1] * j[..., 2, 2] - j[..., 1, 2] * j[..., 2, 1]
+    if travel_of == "ball":
+        a = fw.closure_joints(q[..., 0], q[..., 1], q[..., 2], d.theta_L, d.phi_L, d.l_L, d.c, d.theta_U, d.phi_U,
+                              d.l_U, d.l_G, d.l_GH, d.phi_kh, u)[..., 0, :]
+        return -np.cross(_arm_axis(d), a)[..., 2] * minor
+    return (j[..., 0, 0] * minor - j[..., 0, 1] * (j[..., 1, 0] * j[..., 2, 2] - j[..., 1, 2] * j[..., 2, 0])
+            + j[..., 0, 2] * (j[..., 1, 0] * j[..., 2, 1] - j[..., 1, 1] * j[..., 2, 0]))
+
+
+def _continue(g, d, solver, design, sign0, travel, steering, u, base, travel_of, q1, met1, sign1):
+    """Continuation along the straight line from the design pose (fraction 0) to each state's inputs
+    (fraction 1), each state choosing its own steps: a step is kept if Newton converges on the design
+    pose's branch without a jump, and halved otherwise; a state whose step falls below CONTINUATION_MIN
+    has met a dead point.  q1, met1, sign1: the first attempt's result, for the reason of such a state.
+    Returns the solution, the fraction reached, the residuals, singular, the status and the Jacobian."""
+    m = design.shape[0]
+    q, q_prev = design.copy(), design.copy()
+    s, h_prev, h = np.zeros(m), np.zeros(m), np.full(m, CONTINUATION_MAX)
+    r = np.zeros((m, 3))
+    active, blocked = np.ones(m, dtype=bool), np.zeros(m, dtype=bool)
     with np.errstate(all="ignore"):
-        for _ in range(max_iterations):
-            step_k(*args(q), out=step)
-            finite = np.isfinite(step)
-            singular |= ~finite.all(axis=-1)
-            np.add(q, step, out=q, where=finite)  # a state whose Jacobian is singular keeps its last iterate
-            # Newton converges quadratically: after steps this small the constraints are usually met
-            # to rounding; check them, and go on only if some state is not there yet
-            if not np.any(np.abs(step) > STEP_SMALL):  # (NaN steps do not keep the loop going)
-                r = res_k(*args(q))
-                if not np.any(np.abs(r) > tolerance):
-                    break
-                r = None
-        if r is None:
-            r = res_k(*args(q))
-    return q, r, singular
+        while np.any(active):
+            a = np.flatnonzero(active)
+            s_new = np.minimum(s[a] + h[a], 1.0)
+            hh = s_new - s[a]
+            slope = np.where(h_prev[a] > 0, hh / np.where(h_prev[a] > 0, h_prev[a], 1.0), 0.0)
+            pred = q[a] + (q[a] - q_prev[a]) * slope[:, None]  # the secant through the last two points
+            i_s, _ = inner_joint(g, s_new * steering[a], u[a], d)
+            tgt = base + s_new * travel[a]
+            qn, rn, _ = solver.newton(pred, i_s, tgt, u[a], CONTINUATION_ITERATIONS)
+            acc = (_met(rn, solver.tolerance) & (np.sign(_det(g, d, qn, i_s, tgt, u[a], travel_of)) == sign0[a])
+                   & (np.abs(qn - q[a]).max(axis=-1) <= CONTINUATION_JUMP))
+            k = a[acc]
+            q_prev[k], q[k], r[k], h_prev[k], s[k] = q[k], qn[acc], rn[acc], hh[acc], s_new[acc]
+            h[k] = np.minimum(2 * h[k], CONTINUATION_MAX)
+            active[k[s[k] >= 1.0]] = False
+            k = a[~acc]
+            h[k] /= 2
+            stop = k[h[k] < CONTINUATION_MIN]
+            active[stop], blocked[stop] = False, True
+    status = np.where(np.abs(q - design).max(axis=-1) > np.pi / 2, 3, 0).astype(np.int8)
+    singular = np.zeros(m, dtype=bool)
+    b = np.flatnonzero(blocked)
+    if b.size:  # where the closure can still be met: Newton from the end of the branch, or the first attempt
+        i_b, _ = inner_joint(g, steering[b], u[b], d)
+        tgt = base + travel[b]
+        qb, rb, singular[b] = solver.newton(q[b], i_b, tgt, u[b])
+        metb = _met(rb, solver.tolerance)
+        sb = np.sign(_det(g, d, qb, i_b, tgt, u[b], travel_of))
+        use1 = ~metb & met1[b]
+        qb[use1], rb[use1], sb[use1], metb[use1] = q1[b][use1], 0.0, sign1[b][use1], True
+        q[b], r[b] = _nearest_turn(qb, design[b]), rb
+        status[b] = np.where(metb, np.where(sb == sign0[b], 4, 2), 1)
+    i_f, _ = inner_joint(g, steering, u, d)
+    return q, s, r, singular, status, _jacobian(d, q, i_f, base + travel, u)
 
 
 def _first_guess(g, d, travel, steering, u, travel_of):
@@ -352,13 +491,14 @@ def _outputs(g, d, q, i, target, u, travel, steering):
     return out
 
 
-def _rates(d, q, i, i_rate, u, out, travel_of="wheel"):
+def _rates(d, q, i, i_rate, u, out, travel_of="wheel", jac=None):
     """Derivatives with respect to the wheel travel and the steering input: dq = J^-1 (-∂r/∂input)
     with the generated Jacobian of the wheel-travel residuals (implicit function theorem).  The
     steering rates hold the travel input of the solve fixed: the wheel centre's height, or with
     travel_of="ball" the ball joint's (Δz_a)."""
     th_oa, th_bc, a_K = q[..., 0], q[..., 1], q[..., 2]
-    jac = fw.closure_jacobian(th_oa, th_bc, a_K, *_geometry_args(d), i, d.l_I, out["target"], u)
+    if jac is None:
+        jac = fw.closure_jacobian(th_oa, th_bc, a_K, *_geometry_args(d), i, d.l_I, out["target"], u)
     hi = out["H"] - i
     dr3 = -np.sum(hi / np.linalg.norm(hi, axis=-1, keepdims=True) * i_rate, axis=-1)  # ∂r3/∂(steering)
     rhs = np.zeros(q.shape + (2,))
