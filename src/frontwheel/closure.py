@@ -57,7 +57,8 @@ FIRST_ORDER_TRUST = 0.15  # rad: a first attempt kept only if no unknown ends fa
 CONTINUATION_MAX = 1 / 8  # the largest step
 CONTINUATION_MIN = 1 / 2**14  # a step halved below this: the branch of the design pose ends (a dead point)
 CONTINUATION_ITERATIONS = 8  # Newton iterations per step
-CONTINUATION_JUMP = 0.25  # rad: the most any unknown may move in one step (so as not to jump branches)
+CONTINUATION_JUMP = 0.25  # rad: the most any unknown may move in one step (so as not to jump branches) ...
+CONTINUATION_CORRECTION = 0.02  # rad: ... and the most Newton may move it from the step's prediction
 STEP_SMALL = 1e-6  # rad: once no state's Newton step is larger, check whether the constraints are met
 _CONSTRAINTS = ("travel target", "kingpin length |AB| - l_B", "tie-rod length |HI| - l_I")
 _REASONS = ("the travel cannot be reached (an arm would pass over centre)",
@@ -248,7 +249,7 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
     if retry.size:
         qc, sc, rc, singc, stc, jc = _continue(g, d, solver, design[retry], sign0[retry], tr[retry], st[retry],
                                                uu[retry], base, travel_of, q[retry], met[retry],
-                                               np.sign(det[retry]))
+                                               np.sign(det[retry]), q_guess[retry])
         q[retry], r[retry], singular[retry], status[retry], reached[retry] = qc, rc, singc, stc, sc
         jac[retry] = jc
     status[flat(bad_input)] = 1
@@ -370,15 +371,16 @@ def _det(g, d, q, i, target, u, travel_of, jac=None):
             + j[..., 0, 2] * (j[..., 1, 0] * j[..., 2, 1] - j[..., 1, 1] * j[..., 2, 0]))
 
 
-def _continue(g, d, solver, design, sign0, travel, steering, u, base, travel_of, q1, met1, sign1):
+def _continue(g, d, solver, design, sign0, travel, steering, u, base, travel_of, q1, met1, sign1, q_guess):
     """Continuation along the straight line from the design pose (fraction 0) to each state's inputs
-    (fraction 1), each state choosing its own steps: a step is kept if Newton converges on the design
-    pose's branch without a jump, and halved otherwise; a state whose step falls below CONTINUATION_MIN
+    (fraction 1), each state choosing its own steps: each step predicted along the path's tangent (at
+    first the first-order start's q_guess, then the secant of the last step) and kept if Newton converges
+    on the design pose's branch close to the prediction, and halved otherwise; a state whose step falls below CONTINUATION_MIN
     has met a dead point.  q1, met1, sign1: the first attempt's result, for the reason of such a state.
     Returns the solution, the fraction reached, the residuals, singular, the status and the Jacobian."""
     m = design.shape[0]
-    q, q_prev = design.copy(), design.copy()
-    s, h_prev, h = np.zeros(m), np.zeros(m), np.full(m, CONTINUATION_MAX)
+    q, v = design.copy(), q_guess - design  # v: dq per unit of the way
+    s, h = np.zeros(m), np.full(m, CONTINUATION_MAX)
     r = np.zeros((m, 3))
     active, blocked = np.ones(m, dtype=bool), np.zeros(m, dtype=bool)
     with np.errstate(all="ignore"):
@@ -386,15 +388,16 @@ def _continue(g, d, solver, design, sign0, travel, steering, u, base, travel_of,
             a = np.flatnonzero(active)
             s_new = np.minimum(s[a] + h[a], 1.0)
             hh = s_new - s[a]
-            slope = np.where(h_prev[a] > 0, hh / np.where(h_prev[a] > 0, h_prev[a], 1.0), 0.0)
-            pred = q[a] + (q[a] - q_prev[a]) * slope[:, None]  # the secant through the last two points
+            pred = q[a] + v[a] * hh[:, None]
             i_s, _ = inner_joint(g, s_new * steering[a], u[a], d)
             tgt = base + s_new * travel[a]
             qn, rn, _ = solver.newton(pred, i_s, tgt, u[a], CONTINUATION_ITERATIONS)
             acc = (_met(rn, solver.tolerance) & (np.sign(_det(g, d, qn, i_s, tgt, u[a], travel_of)) == sign0[a])
-                   & (np.abs(qn - q[a]).max(axis=-1) <= CONTINUATION_JUMP))
+                   & (np.abs(qn - q[a]).max(axis=-1) <= CONTINUATION_JUMP)
+                   & (np.abs(qn - pred).max(axis=-1) <= CONTINUATION_CORRECTION))
             k = a[acc]
-            q_prev[k], q[k], r[k], h_prev[k], s[k] = q[k], qn[acc], rn[acc], hh[acc], s_new[acc]
+            v[k] = (qn[acc] - q[k]) / hh[acc][:, None]
+            q[k], r[k], s[k] = qn[acc], rn[acc], s_new[acc]
             h[k] = np.minimum(2 * h[k], CONTINUATION_MAX)
             active[k[s[k] >= 1.0]] = False
             k = a[~acc]
