@@ -316,7 +316,10 @@ class _Solver:
         n = q.shape[0]
         r = np.empty((n, 3))
         singular = np.zeros(n, dtype=bool)
+        # the states still iterating are act[live]; a state that stops is recorded then and its later iterates
+        # (computed with the others until the arrays are next compacted) are discarded
         act, qa, ia, ta, ua = np.arange(n), q, i, target, u
+        live = np.ones(n, dtype=bool)
         with np.errstate(all="ignore"):
             for _ in range(self.max_iterations if max_iterations is None else max_iterations):
                 step = self.step_k(*self._args(qa, ia, ta, ua))
@@ -325,22 +328,23 @@ class _Solver:
                 qa = np.where(finite, qa + step, qa)  # a state whose Jacobian is singular keeps its last iterate
                 # Newton converges quadratically: after a step this small the constraints are usually met
                 # to rounding; check them, and go on only if they are not
-                check = np.flatnonzero(stuck | ~np.any(np.abs(step) > STEP_SMALL, axis=-1))
-                done = stuck.copy()
+                check = np.flatnonzero(live & (stuck | ~np.any(np.abs(step) > STEP_SMALL, axis=-1)))
                 if check.size:
                     rr = self.res_k(*self._args(qa[check], ia[check], ta[check], ua[check]))
-                    done[check] |= np.all(np.abs(rr) <= self.tolerance, axis=-1)
-                if np.any(done):
-                    fin = act[done]
-                    q[fin], singular[fin] = qa[done], stuck[done]
-                    r[fin] = self.res_k(*self._args(qa[done], ia[done], ta[done], ua[done]))
-                    keep = ~done
-                    act, qa, ia, ta, ua = act[keep], qa[keep], ia[keep], ta[keep], ua[keep]
-                    if act.size == 0:
+                    stop = stuck[check] | np.all(np.abs(rr) <= self.tolerance, axis=-1)
+                    k = check[stop]
+                    q[act[k]], r[act[k]], singular[act[k]] = qa[k], rr[stop], stuck[k]
+                    live[k] = False
+                    remaining = np.count_nonzero(live)
+                    if remaining == 0:
                         break
-            if act.size:
-                q[act] = qa
-                r[act] = self.res_k(*self._args(qa, ia, ta, ua))
+                    if remaining < 0.75 * live.size:
+                        act, qa, ia, ta, ua = act[live], qa[live], ia[live], ta[live], ua[live]
+                        live = np.ones(remaining, dtype=bool)
+            rest = np.flatnonzero(live)
+            if rest.size:
+                q[act[rest]] = qa[rest]
+                r[act[rest]] = self.res_k(*self._args(qa[rest], ia[rest], ta[rest], ua[rest]))
         return q, r, singular
 
 
