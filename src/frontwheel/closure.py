@@ -279,7 +279,7 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
             if singular[k]:
                 why += "; the Jacobian became singular (a dead point)"
             if reached[k] < 1:
-                why += f"; the branch of the design pose ends {where}"
+                why += f"; the branch of the design pose ends at a dead point {where}"
             reason[k] = f"{why}: {_CONSTRAINTS[worst[k]]} = {err[k]:.3g} m"
     q[~ok] = np.nan
     jac[~ok] = np.nan
