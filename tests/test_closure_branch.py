@@ -42,8 +42,11 @@ def test_a_state_is_the_same_whatever_else_is_in_the_call(name, travel_of):
 
 def test_a_degenerate_state_is_the_same_alone_and_in_a_batch():
     """Design camber 90° (the spindle vertical): the design pose's steer was -137.1° alone and -166.0°
-    beside other states, whose iterations it then shared."""
-    g = replace(corner("sedan"), camber_deg=90.0)
+    beside other states, whose iterations it then shared.  frontwheel.geometry refuses such a corner
+    now (no real one has it); it is set past the check here, since the closure's results must not
+    depend on the batch even for a geometry it is not meant for."""
+    g = corner("sedan")
+    object.__setattr__(g, "camber_deg", 90.0)
     t, s = np.array([0.0, 0.05, -0.05, 0.3]), np.array([0.0, 0.02, -0.03, 0.1])
     with np.errstate(all="ignore"):
         whole = closure.solve(g, t, s, 1.0)
