@@ -122,8 +122,11 @@ class KernelSpec:
         return self
 
 
-# Valid at any angle (rotation matrices): the tests sample such a kernel's angles over ANY_ANGLE
-# (derive.symbols), past the inline polynomial's ±0.78 rad, rather than over the physical domain.
+def _shape(expr) -> tuple[int, ...]:
+    """A kernel's output shape: () for a scalar, (3,) for a column, (3, 3) for a matrix."""
+    if not isinstance(expr, sympy.MatrixBase):
+        return ()
+    return expr.shape[:1] if expr.shape[1:] == (1,) else expr.shape
 
 
 def _output(model, shape):
@@ -149,8 +152,7 @@ def kernel(model, *equations, name=None, note="", rename=None, notes=None, any_a
     rename = rename or {}
     expr = model(**options)
     expr = expr.xreplace({sym(a): sym(b) for a, b in rename.items()})
-    shape = tuple(expr.shape) if isinstance(expr, sympy.MatrixBase) else ()
-    shape = shape[:1] if shape[1:] == (1,) else shape
+    shape = _shape(expr)
     unit, doc = _output(model, shape)
     return KernelSpec(name or model.__name__, tuple(equations), model.summary,
                       tuple(rename.get(n, n) for n in model.inputs), expr, shape, unit,
@@ -193,8 +195,7 @@ _CLOSURE_SAMPLE = {**{c: BY_NAME[c].domain for n in ("theta_oa", "theta_bc", "al
 
 def _closure_kernel(name, summary, expr, inputs, unit, doc, points=("c", "i"), solves=None):
     """A kernel of the closure's family: the argument list and the sampling are the family's."""
-    shape = expr.shape[:1] if expr.shape[1:] == (1,) else expr.shape
-    return KernelSpec(name, (2, 3, 6, 10), summary, inputs, expr, shape, unit, doc, _CLOSURE_NOTES, points,
+    return KernelSpec(name, (2, 3, 6, 10), summary, inputs, expr, _shape(expr), unit, doc, _CLOSURE_NOTES, points,
                       _CLOSURE_SAMPLE, solves).check()
 
 
