@@ -114,8 +114,9 @@ class KernelSpec:
         if unknown or not set(self.points) <= set(self.inputs):
             raise ValueError(f"kernel {self.name}: inputs neither in the symbol table nor declared points: "
                              f"{unknown or sorted(set(self.points) - set(self.inputs))}")
-        if self.out_shape not in ((), (3,), (3, 3)):
-            raise ValueError(f"kernel {self.name}: unsupported output shape {self.out_shape}")
+        if len(self.out_shape) > 2 or 0 in self.out_shape or len(self.outputs) != max(1, sympy.prod(self.out_shape)):
+            raise ValueError(f"kernel {self.name}: unsupported output shape {self.out_shape} (a scalar, a vector "
+                             "or a matrix, none of its dimensions empty)")
         undefined = [c for c in self.components if c != "u" and self.domain(c) is None]
         if undefined:
             raise ValueError(f"kernel {self.name}: no physical domain for {undefined} (derive.symbols.DOMAINS)")
@@ -123,7 +124,7 @@ class KernelSpec:
 
 
 def _shape(expr) -> tuple[int, ...]:
-    """A kernel's output shape: () for a scalar, (3,) for a column, (3, 3) for a matrix."""
+    """A kernel's output shape: () for a scalar, (n,) for a column, (m, n) for a matrix."""
     if not isinstance(expr, sympy.MatrixBase):
         return ()
     return expr.shape[:1] if expr.shape[1:] == (1,) else expr.shape

@@ -1685,6 +1685,32 @@ DOMAINS: dict[str, tuple[float, float]] = {
     "l_G": (0.1, 0.25), "l_GH": (0.1, 0.2), "phi_kh": (1.2, 1.6),
     # the travel targets of the closure: wheel centre and ball joint heights
     "z_k": (-0.15, 0.15),
+    # §4.1 the road forces on one front wheel (a 1-2.5 t car, to 0.8 g lateral), their points of action
+    # and the tyre: road reaction 1-8 kN, cornering force and camber thrust either way, rolling
+    # resistance against the travel; tyre stiffnesses 80-300 kN/m laterally, 150-400 kN/m vertically
+    "N": (1000.0, 8000.0), "C_force": (-5000.0, 5000.0), "R_force": (0.0, 500.0), "S_C": (-1500.0, 1500.0),
+    "k_Tu": (8.0e4, 3.0e5), "k_Tv": (1.5e5, 4.0e5), "Delta_u": (-0.03, 0.03), "Delta_v": (0.0, 0.04),
+    "z_e": (-0.5, -0.15), "sigma_R": (-0.25, 0.25),
+    # E' in the wheel frame; the distances on the road to E'', E''', E* (rolling-resistance offset,
+    # pneumatic trail, camber-thrust offset)
+    "x_e_p_r": (-0.2, 0.2), "y_e_p_r": (0.05, 0.4), "z_e_p_r": (-0.5, -0.1),
+    "d_2": (0.0, 0.02), "d_3": (0.0, 0.06), "d_star": (0.0, 0.05),
+    # the wheel: weight 100-400 N, inertias about the spin axis and a diameter, spin rate to 150 rad/s
+    # (40 m/s on a 0.27 m radius); the spindle's force and moments on it
+    "W_W": (100.0, 400.0), "g": (9.78, 9.83), "J_W": (0.4, 1.6), "J_W_p": (0.25, 1.0), "omega": (5.0, 150.0),
+    "X_r": (-8000.0, 8000.0), "Y_r": (-8000.0, 8000.0), "Z_r": (-8000.0, 8000.0),
+    "M_Wx_r": (-2000.0, 2000.0), "M_Wz_r": (-2000.0, 2000.0),
+    # motion of the wheel's centre of gravity: accelerations with gravity's components (z about +g);
+    # the turning radius of a left turn (positive; a right turn is the mirror image, rho odd)
+    "x_k_r_dd": (-10.0, 10.0), "y_k_r_dd": (-10.0, 10.0), "z_k_r_dd": (0.0, 20.0), "rho": (15.0, 500.0),
+    "phi_star_x_dd": (-50.0, 50.0), "phi_star_y_dd": (-100.0, 100.0), "phi_star_z_dd": (-50.0, 50.0),
+    "theta": (-1.0, 1.0),
+    # §4.2 the gyroscopic moments: steering rate to ±5 rad/s, roll rate to ±1 rad/s; the moments and the
+    # direction cosines they enter (37)-(39) with
+    "alpha_K_dot": (-5.0, 5.0), "psi_dot": (-1.0, 1.0), "M_a": (-300.0, 300.0), "M_psi": (-100.0, 100.0),
+    "lambda_Ma_r": (-1.0, 1.0), "mu_Ma_r": (-1.0, 1.0), "nu_Ma_r": (-1.0, 1.0),
+    "lambda_Mpsi_r": (-1.0, 1.0), "mu_Mpsi_r": (-1.0, 1.0), "nu_Mpsi_r": (-1.0, 1.0),
+    "x_k": (-0.1, 0.1), "y_k": (0.15, 0.45),
 }
 
 
@@ -1717,6 +1743,9 @@ POINTS: dict[str, Point] = {p.name: p for p in (
     Point("i", "inner tie-rod end I (on the steering linkage)"),
     Point("p", "spring seat P on the lower arm (lower end of the shock absorber)"),
     Point("q", "upper end Q of the shock absorber, fixed in the body"),
+    Point("e", "lowest point E of the wheel, tyre deformation ignored (30)"),
+    Point("e_p", "tyre contact centre E' after the tyre's deformation (30)"),
+    Point("e_p_r", "tyre contact centre E' in the wheel frame x_r y_r z_r (31)-(33)"),
 )}
 
 
