@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import sympy
 
 from derive.compare import Domain
-from derive.model import frames, geometry, point
+from derive.model import frames, geometry, gyro, motion, point, wheel
 from derive import symbols
 from derive.symbols import BY_NAME, sym
 
@@ -133,6 +133,12 @@ def derivations() -> dict[int, Derivation]:
                {f"relation_{c}": dict(zip(point("p"), geometry.spring_seat(l_L=_OA))) for c in "xyz"},
                given={sym("l_L"): (_OA, "the text after (16): l_L is the length of the lower arm OA, "
                                         "O the origin of xyz")}),
+        # §4.1 the road forces, the tyre and the points of action, (23)-(36) (derive/model/wheel.py)
+
+        # §4.1 the wheel's rotation, (37)-(40) (derive/model/motion.py)
+
+        # §4.2 the gyroscopic moments, (41)-(48) (derive/model/gyro.py)
+
     ]
     return {d.number: d for d in items}
 

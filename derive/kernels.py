@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from derive.model import closure, frames, geometry
+from derive.model import closure, frames, geometry, gyro, motion, wheel
 from derive.symbols import ANY_ANGLE, BY_NAME, FULL_LOCK, POINTS, sym
 
 
@@ -260,4 +260,10 @@ SPECS = (
     kernel(geometry.spring_length, 20),
     kernel(geometry.spring_deflection, 21),
     kernel(geometry.spring_seat, 22, note="O is the origin; l_L = |OA|, the lower arm's length"),
+    # §4.1 the road forces, the tyre and the points of action, (23)-(36)
+
+    # §4.1 the wheel's rotation, (37)-(40)
+
+    # §4.2 the gyroscopic moments, (41)-(48)
+
 ) + tuple(_closure_specs())

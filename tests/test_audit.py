@@ -9,7 +9,14 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
             6: "verified", 7: "verified-after-ocr-fix", 8: "verified", 9: "verified", 10: "definition", 11: "erratum",
             12: "verified-after-ocr-fix", 13: "erratum", 14: "verified-after-ocr-fix", 15: "definition",
             16: "verified", 17: "verified-after-ocr-fix", 18: "definition", 19: "definition", 20: "definition",
-            21: "definition", 22: "verified-after-ocr-fix"}
+            21: "definition", 22: "verified-after-ocr-fix",
+            # §4.1 (23)-(36)
+
+            # §4.1 (37)-(40)
+
+            # §4.2 (41)-(48)
+
+            }
 FIELDS = {"number", "verdict", "ocr_fixes", "printed_latex", "derived_latex", "evidence"}
 
 
