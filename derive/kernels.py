@@ -41,6 +41,9 @@ class KernelSpec:
     any_angle: bool = False
     # Where the tests sample an input wider (or narrower) than its domain, for this kernel: name -> (lo, hi).
     widen: dict = None
+    # What the output is, in the symbol table: one name per output value (each with its mirror parity),
+    # one point's name, or one matrix's name (a frame); empty where the table has no row for it.
+    returns: tuple[str, ...] = ()
 
     @property
     def components(self) -> tuple[str, ...]:
@@ -158,7 +161,7 @@ def kernel(model, *equations, name=None, note="", rename=None, notes=None, any_a
     return KernelSpec(name or model.__name__, tuple(equations), model.summary,
                       tuple(rename.get(n, n) for n in model.inputs), expr, shape, unit,
                       (doc.rstrip(".") + f"; {note}" if note else doc), notes, model.points,
-                      any_angle=any_angle, widen=widen).check()
+                      any_angle=any_angle, widen=widen, returns=model.outputs).check()
 
 
 _CONTACT = {"x_e": "x coordinate (xyz frame of the wheel system) of the tyre contact centre: E' of (30) "
