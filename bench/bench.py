@@ -30,6 +30,7 @@ import frontwheel  # noqa: E402
 import frontwheel.fast  # noqa: E402
 import frontwheel.numpy  # noqa: E402
 from derive.kernels import SPECS  # noqa: E402
+from derive.symbols import sym  # noqa: E402
 
 N = 10**6
 REPEATS = 7
@@ -172,8 +173,83 @@ def main() -> int:
         for text, passed, value in checks:
             print(f"  target: {text}: {value} {'met' if passed else 'MISSED'}")
             ok &= passed
+    ok &= chain_row()
     ok &= closure_row()
     return 0 if ok else 1
+
+
+# The wheel's chain (23)-(39): each step a kernel, fed the state's inputs and what earlier steps gave
+# ({input: (step, output index)}; index None for a scalar output).
+CHAIN = (
+    ("road_forces_wheel_frame", {}),
+    ("tyre_deflection", {}),
+    ("effective_radius", {"Delta_v": ("tyre_deflection", 1)}),
+    ("force_application_points", {}),
+    ("spindle_force", {}),
+    ("spindle_moments", {"Delta_u": ("tyre_deflection", 0), "r_e": ("effective_radius", None)}),
+    ("wheel_spin_acceleration", {"Delta_u": ("tyre_deflection", 0), "r_e": ("effective_radius", None)}),
+)
+
+
+def chain_row(n=N) -> bool:
+    """(23)-(39) as a user chains them at 10^6 states: the compiled kernels one after another (each
+    result passed on), against the generated NumPy doing the same, and against sympy.lambdify(cse=True)
+    and SymEngine on the whole chain as one set of expressions (the intermediate results substituted).
+    Target: the compiled chain >= 3x faster than the fastest other."""
+    specs = [BY_NAME[k] for k, _ in CHAIN]
+    fed = {k: v for _, feeds in CHAIN for k, v in feeds.items()}
+    base = [c for s in specs for c in s.components if c not in fed]
+    base = list(dict.fromkeys(base))
+    rng = np.random.default_rng(4)
+    values = {c: rng.choice([-1.0, 1.0], n) if c == "u" else rng.uniform(*BY_NAME[c].domain, n) for c in base}
+
+    def run(module, outs):
+        got = {}
+        for (name, feeds), spec, out in zip(CHAIN, specs, outs):
+            vals = [got[feeds[c][0]][..., feeds[c][1]] if c in feeds and feeds[c][1] is not None
+                    else got[feeds[c][0]] if c in feeds else values[c] for c in spec.components]
+            got[name] = getattr(module, name)(*spec.pack(vals), out=out)
+        return got
+
+    outs = [np.empty((n,) + s.out_shape) for s in specs]
+    # the whole chain in SymPy: each step's expression with the earlier steps' substituted
+    exprs, done = {}, {}
+    for (name, feeds), spec in zip(CHAIN, specs):
+        exprs[name] = sympy.Matrix(spec.outputs).xreplace({sym(c): done[f] for c, f in feeds.items()})
+        done.update({(name, k): x for k, x in enumerate(exprs[name])})
+        done[(name, None)] = exprs[name][0]
+    flat = [x for e in exprs.values() for x in e]
+    symbols = [sym(c) for c in base]
+    args = [values[c] for c in base]
+    print(f"\nthe wheel's chain (23)-(39): {len(CHAIN)} kernels, {len(base)} inputs, {len(flat)} outputs per state, "
+          f"{n:.0e} states")
+    times = {"frontwheel (compiled, strict)": best_time(lambda: run(frontwheel, outs), repeats=3) / n,
+             "frontwheel.numpy (generated)": best_time(lambda: run(frontwheel.numpy, outs), repeats=3) / n}
+    lam = sympy.lambdify(symbols, flat, modules="numpy", cse=True)
+    times["sympy.lambdify(cse=True)"] = best_time(lambda: lam(*args), repeats=3) / n
+    try:
+        import symengine as se
+
+        f = se.Lambdify([se.Symbol(s.name) for s in symbols], [se.sympify(x) for x in flat], cse=True, backend="llvm")
+        stacked = np.column_stack(args)
+        times["symengine.Lambdify(llvm, cse=True)"] = best_time(lambda: f(stacked), repeats=3) / n
+    except Exception as exc:  # not installed, or built without LLVM
+        print(f"  (SymEngine LLVM not available: {type(exc).__name__})")
+    # the compiled chain agrees with the one-expression peer
+    got = run(frontwheel, [np.empty((n,) + s.out_shape) for s in specs])
+    mine = np.concatenate([np.reshape(got[k], (n, -1)) for k, _ in CHAIN], axis=1)
+    ref = np.column_stack([np.broadcast_to(np.asarray(v, dtype=float), (n,)) for v in lam(*args)])
+    err = np.max(np.abs(mine - ref) / np.maximum(np.abs(ref).max(axis=0), 1e-300))
+    strict = times["frontwheel (compiled, strict)"]
+    for name, t in times.items():
+        print(f"  {name:40s} {1 / t / 1e6:8.2f} M states/s {t / strict:8.1f}x the compiled chain's time")
+    others = {k: v for k, v in times.items() if not k.startswith("frontwheel (")}
+    best = min(others, key=others.get)
+    ratio = others[best] / strict
+    print(f"  compiled vs lambdify: largest difference {err:.1e} of each output's scale")
+    print(f"  target: compiled chain >= 3x faster than the fastest other ({best}): {ratio:.1f}x "
+          f"{'met' if ratio >= 3 else 'MISSED'}")
+    return ratio >= 3
 
 
 def closure_row(n=1000, baseline_states=200) -> bool:

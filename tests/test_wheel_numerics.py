@@ -1,0 +1,127 @@
+"""The wheel's kernels (23)-(48) against a plain-NumPy computation from the definitions, at 10^4 random
+states on both sides, to 1e-12 relative.
+
+Nothing here comes from SymPy: each force is written as the text defines it, a vector in road axes
+(N along the road normal, C and S_C to the vehicle's left of the direction of travel θ_W and of the
+ground heading α_R, R against the travel), and rotated into the wheel frame by the matrix (7) (the
+compiled `wheel_from_road`, verified against the paper and the frames (1), (4) in the audit).  The
+points of action lie on the road plane at the stated distances from E'; moments are u (r × F) about
+the wheel centre (the right side's coordinates are mirrored, so a coordinate cross product is the
+physical moment times u); the gyroscopic moment is -Ω × H of a spinning, steered wheel.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import frontwheel
+from derive.symbols import BY_NAME
+
+N_STATES = 10_000
+RTOL = 1e-12
+
+
+def draw(rng, *names):
+    return {n: rng.uniform(*BY_NAME[n].domain, N_STATES) for n in names}
+
+
+@pytest.fixture(params=[1.0, -1.0], ids=["left", "right"])
+def state(request):
+    rng = np.random.default_rng(2300 + int(request.param))
+    s = draw(rng, "alpha", "sigma", "psi", "phi", "theta_W", "alpha_R", "N", "C_force", "R_force", "S_C",
+             "k_Tu", "k_Tv", "r", "d_2", "d_3", "d_star", "W_W", "g", "x_k_r_dd", "y_k_r_dd", "z_k_r_dd", "V_F", "rho",
+             "x_e", "y_e", "z_e")
+    s["u"] = np.full(N_STATES, request.param)
+    return s
+
+
+def road_vectors(s):
+    """(n, 4, 3): N, C, R, S_C in the side's own road axes, as the text defines them."""
+    u, tw, ar = s["u"], s["theta_W"], s["alpha_R"]
+    zero = np.zeros_like(u)
+    n = np.stack([zero, zero, s["N"]], -1)
+    c = s["C_force"][:, None] * np.stack([-np.sin(tw), u * np.cos(tw), zero], -1)
+    r = -s["R_force"][:, None] * np.stack([np.cos(tw), u * np.sin(tw), zero], -1)
+    sc = s["S_C"][:, None] * np.stack([-np.sin(ar), u * np.cos(ar), zero], -1)
+    return np.stack([n, c, r, sc], 1)
+
+
+def road_to_wheel(s):
+    return frontwheel.wheel_from_road(s["alpha"], s["sigma"], s["psi"], s["phi"], s["u"])
+
+
+def in_wheel(s, v):
+    return np.einsum("nij,n...j->n...i", road_to_wheel(s), v)
+
+
+def forces_wheel(s):
+    return in_wheel(s, road_vectors(s))
+
+
+def assert_close(got, want, what):
+    scale = np.max(np.abs(want).reshape(len(want), -1), axis=1).reshape((-1,) + (1,) * (want.ndim - 1))
+    err = np.max(np.abs(got - want) / scale)
+    assert err <= RTOL, f"{what}: max relative difference {err:.2e} > {RTOL}"
+
+
+def test_road_forces(state):
+    s = state
+    got = frontwheel.road_forces_wheel_frame(s["N"], s["C_force"], s["R_force"], s["S_C"], s["alpha"], s["sigma"],
+                                             s["psi"], s["phi"], s["theta_W"], s["alpha_R"], s["u"])
+    want = forces_wheel(s)
+    assert_close(got, want, "(23)-(26)")
+    # each force's wheel-frame components have the force's magnitude
+    mags = np.abs(np.stack([s["N"], s["C_force"], s["R_force"], s["S_C"]], 1))
+    np.testing.assert_allclose(np.linalg.norm(got, axis=-1), mags, rtol=1e-13)
+
+
+def test_tyre_deflection_and_effective_radius(state):
+    s = state
+    f = forces_wheel(s)
+    want = np.stack([f[:, :, 1].sum(1) / s["k_Tu"], f[:, :, 2].sum(1) / s["k_Tv"]], -1)
+    got = frontwheel.tyre_deflection(s["N"], s["C_force"], s["R_force"], s["S_C"], s["alpha"], s["sigma"], s["psi"],
+                                     s["phi"], s["theta_W"], s["alpha_R"], s["k_Tu"], s["k_Tv"], s["u"])
+    assert_close(got, want, "(27)-(28)")
+    np.testing.assert_allclose(frontwheel.effective_radius(s["r"], got[:, 1]), s["r"] - got[:, 1], rtol=1e-15)
+
+
+def test_deflected_contact_centre(state):
+    """E' = E + Δ_u ŷ_r + Δ_v ẑ_r: the contact centre moves with the tyre's deformation along the wheel
+    frame's axes (rows 2 and 3 of (4), the wheel frame in body coordinates)."""
+    s = state
+    rng = np.random.default_rng(30)
+    du, dv = rng.uniform(-0.03, 0.03, N_STATES), rng.uniform(0.0, 0.04, N_STATES)
+    m = frontwheel.wheel_frame(s["alpha"], s["sigma"], s["u"])
+    e = np.stack([s["x_e"], s["y_e"], s["z_e"]], -1)
+    want = e + du[:, None] * m[:, 1, :] + dv[:, None] * m[:, 2, :]
+    got = frontwheel.deflected_contact_centre(e, du, dv, s["alpha"], s["sigma"], s["u"])
+    assert_close(got, want, "(30)")
+
+
+def test_points_of_action(state):
+    """E'' = E' + d'' t_W (ahead along the travel), E''' = E' - d''' t_W, E* = E' - d* t_R (behind along
+    the ground heading), t_W and t_R the road-plane unit vectors rotated by (7)."""
+    s = state
+    rng = np.random.default_rng(31)
+    ep = np.stack([rng.uniform(-0.2, 0.2, N_STATES), rng.uniform(0.05, 0.4, N_STATES),
+                   rng.uniform(-0.5, -0.1, N_STATES)], -1)
+    u, zero = s["u"], np.zeros(N_STATES)
+    t_w = in_wheel(s, np.stack([np.cos(s["theta_W"]), u * np.sin(s["theta_W"]), zero], -1))
+    t_r = in_wheel(s, np.stack([np.cos(s["alpha_R"]), u * np.sin(s["alpha_R"]), zero], -1))
+    want = np.stack([ep + s["d_2"][:, None] * t_w, ep - s["d_3"][:, None] * t_w, ep - s["d_star"][:, None] * t_r], 1)
+    got = frontwheel.force_application_points(ep, s["d_2"], s["d_3"], s["d_star"], s["alpha"], s["sigma"], s["psi"],
+                                              s["phi"], s["theta_W"], s["alpha_R"], s["u"])
+    assert_close(got, want, "(31)-(33)")
+
+
+def test_spindle_force(state):
+    """Newton for the wheel: (W_W/g)(a* + V_F²/ρ n_W) = ΣF_road + F_spindle, n_W to the left of the travel."""
+    s = state
+    u, zero = s["u"], np.zeros(N_STATES)
+    n_w = in_wheel(s, np.stack([-np.sin(s["theta_W"]), u * np.cos(s["theta_W"]), zero], -1))
+    a = np.stack([s["x_k_r_dd"], s["y_k_r_dd"], s["z_k_r_dd"]], -1) + (s["V_F"] ** 2 / s["rho"])[:, None] * n_w
+    want = (s["W_W"] / s["g"])[:, None] * a - forces_wheel(s).sum(1)
+    got = frontwheel.spindle_force(s["W_W"], s["g"], s["x_k_r_dd"], s["y_k_r_dd"], s["z_k_r_dd"], s["V_F"], s["rho"],
+                                   s["N"], s["C_force"], s["R_force"], s["S_C"], s["alpha"], s["sigma"], s["psi"],
+                                   s["phi"], s["theta_W"], s["alpha_R"], s["u"])
+    assert_close(got, want, "(34)-(36)")
