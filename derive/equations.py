@@ -134,6 +134,39 @@ def derivations() -> dict[int, Derivation]:
                given={sym("l_L"): (_OA, "the text after (16): l_L is the length of the lower arm OA, "
                                         "O the origin of xyz")}),
         # §4.1 the road forces, the tyre and the points of action, (23)-(36) (derive/model/wheel.py)
+        # (23)-(26): one row of road_forces_wheel_frame each, by its three components.  The forces, points and
+        # directions of (23)-(36) are made of rotations alone, so their angles are compared past ±90° (a misread
+        # angle shows at its full size there).
+        *[derivation(n, wheel.road_forces_wheel_frame, how, dict(zip("xyz", wheel.road_forces_wheel_frame()[k, :])),
+                     sample=dict.fromkeys(wheel.ROTATION_ANGLES, ANY_ANGLE))
+          for k, (n, how) in enumerate((
+              (23, "N along the road normal z_R, (0, 0, N) in road axes, carried into the wheel frame by (7)"),
+              (24, "C to the vehicle's left of the travel θ_W in the road plane, carried by (7)"),
+              (25, "R against the travel θ_W in the road plane, carried by (7)"),
+              (26, "S_C to the vehicle's left of the ground heading α_R in the road plane, carried by (7)")))],
+        *[derivation(n, wheel.tyre_deflection, how, {"value": wheel.tyre_deflection()[k]}, quantity=q,
+                     sample=dict.fromkeys(wheel.ROTATION_ANGLES, ANY_ANGLE))
+          for k, (n, q, how) in enumerate((
+              (27, "Delta_u", "the y_r components of N, C, R, S_C (7) summed, over the lateral stiffness"),
+              (28, "Delta_v", "the z_r components of N, C, R, S_C (7) summed, over the vertical stiffness")))],
+        derivation(29, wheel.effective_radius, "the unloaded radius less the vertical deformation", definition=True),
+        derivation(30, wheel.deflected_contact_centre, "E moved by Δ_u along y_r and Δ_v along z_r, the rows of (4)",
+                   dict(zip("xyz", wheel.deflected_contact_centre())),
+                   sample=dict.fromkeys(wheel.ROTATION_ANGLES[:2], ANY_ANGLE)),
+        *[derivation(n, wheel.force_application_points, how, dict(zip("xyz", wheel.force_application_points()[k, :])),
+                     sample=dict.fromkeys(wheel.ROTATION_ANGLES, ANY_ANGLE))
+          for k, (n, how) in enumerate((
+              (31, "E' plus d'' along the travel t_W (θ_W in the road plane, carried by (7))"),
+              (32, "E' minus d''' along the travel t_W"),
+              (33, "E' minus d* along the ground heading t_R (α_R in the road plane, carried by (7))")))],
+        # (34)-(36): each printed relation holds on the derived spindle force
+        *[derivation(n, wheel.spindle_force, "(W_W/g)(a* + V_F²/ρ n_W) = N + C + R + S_C + the spindle's force, in "
+                     f"wheel axes, n_W to the vehicle's left of θ_W, ρ > 0 for a left turn: the {c} component",
+                     {"relation": {sym(s): wheel.spindle_force()[k]}},
+                     # the relation's unknown is substituted; its domain is where the cross-check of the right-hand
+                     # side (derive/checks/wheel.py) samples it
+                     sample={**dict.fromkeys(wheel.ROTATION_ANGLES, ANY_ANGLE), sym(s): Domain(*BY_NAME[s].domain)})
+          for k, (n, c, s) in enumerate(((34, "x_r", "X_r"), (35, "y_r", "Y_r"), (36, "z_r", "Z_r")))],
 
         # §4.1 the wheel's rotation, (37)-(40) (derive/model/motion.py)
 

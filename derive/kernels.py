@@ -261,6 +261,17 @@ SPECS = (
     kernel(geometry.spring_deflection, 21),
     kernel(geometry.spring_seat, 22, note="O is the origin; l_L = |OA|, the lower arm's length"),
     # §4.1 the road forces, the tyre and the points of action, (23)-(36)
+    kernel(wheel.road_forces_wheel_frame, 23, 24, 25, 26, any_angle=True,
+           note="rows N, C, R, S_C; C and S_C positive to the vehicle's left on both wheels, R against the travel"),
+    # sampled on the physical domain only: a force sum over a stiffness, meaningless for a stiffness near zero
+    kernel(wheel.tyre_deflection, 27, 28, note="Δ_u along +y_r (outward), Δ_v along +z_r (up: the tyre compressed)"),
+    kernel(wheel.effective_radius, 29),
+    kernel(wheel.deflected_contact_centre, 30, any_angle=True),
+    kernel(wheel.force_application_points, 31, 32, 33, any_angle=True,
+           note="in the wheel frame x_r y_r z_r; E'' ahead of E' along the travel, E''' and E* behind"),
+    kernel(wheel.spindle_force, 34, 35, 36, any_angle=True,
+           note="ρ signed, positive for a left turn; a* includes gravity's components (+g along the road normal "
+           "at rest)"),
 
     # §4.1 the wheel's rotation, (37)-(40)
 

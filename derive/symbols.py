@@ -143,6 +143,11 @@ _SECTIONS = ("2", "3", "4.1", "4.2", "4.3", "4.4", "4.5", "project")  # "project
 _R_SUBSCRIPT = ("OCR prints the wheel-frame subscript (r) as (T) (and sometimes (x)) "
                 "in (24)-(26), (33)-(39), (43), (48)-(54).")
 _V_FOR_U = "OCR prints the upper-arm subscript U as V in (3), (49)-(51) and the text after (3)."
+# X_r, Y_r, Z_r (34)-(36)
+_SPINDLE_FORCE_EVEN = ("Own-frame (wheel-frame) component of a polar vector, the spindle's force on the wheel: "
+                       "even, like the components of N, C, R, S_C (23)-(26).  (34)-(36) solved for it give it "
+                       "from even terms only (the odd C, S_C and rho each times an odd direction), and the "
+                       "cross-check spindle_force_obeys_the_mirror_rule of (34)-(36) confirms it.")
 _REACTION_EVEN = ("Reaction (unknown of the balance equations), so the text does not fix its "
                   "parity; own-frame component of a force, and every printed term of "
                   "{eqs} is even when it is even, so expected 'even'.")
@@ -847,24 +852,23 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "X_r", "X_r",
         "x_r component of the force acting on the wheel centre from the wheel spindle (text "
         "before (23); (34)).",
-        "N", "unknown", "4.1", (34, 49, 50, 51, 52, 53, 54),
+        "N", "even", "4.1", (34, 49, 50, 51, 52, 53, 54),
         ocr_spellings=("X_T",),
-        note=_REACTION_EVEN.format(eqs="(34), (49)-(51)") + "  Printed X_T in (49)-(54), where "
-             "the king-pin part receives -X_r.",
+        note=_SPINDLE_FORCE_EVEN + "  Printed X_T in (49)-(54), where the king-pin part receives -X_r.",
     ),
     PaperSymbol(
         "Y_r", "Y_r",
         "y_r component of the force acting on the wheel centre from the wheel spindle (35).",
-        "N", "unknown", "4.1", (35, 49, 50, 51, 52, 53),
+        "N", "even", "4.1", (35, 49, 50, 51, 52, 53),
         ocr_spellings=("Y_T",),
-        note=_REACTION_EVEN.format(eqs="(35), (49)-(51)") + "  Printed Y_T in (49)-(53).",
+        note=_SPINDLE_FORCE_EVEN + "  Printed Y_T in (49)-(53).",
     ),
     PaperSymbol(
         "Z_r", "Z_r",
         "z_r component of the force acting on the wheel centre from the wheel spindle (36).",
-        "N", "unknown", "4.1", (36, 49, 50, 51, 52, 53, 54),
+        "N", "even", "4.1", (36, 49, 50, 51, 52, 53, 54),
         ocr_spellings=("Z_T",),
-        note=_REACTION_EVEN.format(eqs="(36), (49)-(51)") + "  Printed Z_T in (49)-(54).",
+        note=_SPINDLE_FORCE_EVEN + "  Printed Z_T in (49)-(54).",
     ),
     PaperSymbol(
         "N_x_r", r"N_{x(r)}", "x_r component of the road reaction N (23).",

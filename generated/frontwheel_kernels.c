@@ -22,7 +22,7 @@
 #endif
 
 #define FW_BLOCK 256
-#define FW_MAX_OUT 9
+#define FW_MAX_OUT 12
 #define FW_STREAM_BYTES (1u << 19) /* results this large (per call) bypass the cache */
 
 static const double FW_SIN[6] = { -0x1.5555555555555p-3, 0x1.1111111110bb2p-7, -0x1.a01a019e83aaep-13, 0x1.71de37968a100p-19, -0x1.ae600b02b6262p-26, 0x1.5e0b19f8b1451p-33 };
@@ -1441,6 +1441,806 @@ FW_CLONES void fw_spring_seat(size_t n, const double *restrict a, const double *
             ob[0 * FW_BLOCK + j] = (fw_out_t)(t0*x_a_);
             ob[1 * FW_BLOCK + j] = (fw_out_t)(t0*y_a_);
             ob[2 * FW_BLOCK + j] = (fw_out_t)(t0*z_a_);
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
+        double *restrict d = out + 3 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 6) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v0, 2));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v1, v2, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 3)
+            for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* road_forces_wheel_frame: eq. 23, 24, 25, 26.  137 operations after CSE: 101 mul, 18 sub, 17 add, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
+FW_CLONES void fw_road_forces_wheel_frame(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out)
+{
+    double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
+    double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
+    double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
+    double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
+    double sin_alpha_R_b[FW_BLOCK], cos_alpha_R_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 12);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[12 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SMALL_T sin_psi, cos_psi;
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            FW_SMALL_T sin_theta_W, cos_theta_W;
+            FW_SINCOS_SMALL(theta_W[i0 + j], sin_theta_W, cos_theta_W);
+            FW_SMALL_T sin_alpha_R, cos_alpha_R;
+            FW_SINCOS_SMALL(alpha_R[i0 + j], sin_alpha_R, cos_alpha_R);
+            const FW_SMALL_T N_ = (FW_SMALL_T)N[i0 + j];
+            const FW_SMALL_T C_force_ = (FW_SMALL_T)C_force[i0 + j];
+            const FW_SMALL_T R_force_ = (FW_SMALL_T)R_force[i0 + j];
+            const FW_SMALL_T S_C_ = (FW_SMALL_T)S_C[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = N_*cos_psi;
+            const FW_SMALL_T t1 = cos_alpha*sin_phi;
+            const FW_SMALL_T t2 = cos_phi*t0;
+            const FW_SMALL_T t3 = cos_sigma*u_;
+            const FW_SMALL_T t4 = N_*cos_alpha*sin_psi;
+            const FW_SMALL_T t5 = sin_alpha*t3;
+            const FW_SMALL_T t6 = sin_phi*t0;
+            const FW_SMALL_T t7 = sin_sigma*u_;
+            const FW_SMALL_T t8 = sin_alpha*t7;
+            const FW_SMALL_T t9 = cos_psi*sin_alpha;
+            const FW_SMALL_T t10 = C_force_*cos_theta_W;
+            const FW_SMALL_T t11 = C_force_*sin_theta_W;
+            const FW_SMALL_T t12 = cos_alpha*cos_phi;
+            const FW_SMALL_T t13 = sin_psi*t10;
+            const FW_SMALL_T t14 = sin_phi*t11;
+            const FW_SMALL_T t15 = cos_phi*t13;
+            const FW_SMALL_T t16 = cos_alpha*cos_psi;
+            const FW_SMALL_T t17 = sin_phi*t13;
+            const FW_SMALL_T t18 = R_force_*cos_theta_W;
+            const FW_SMALL_T t19 = R_force_*sin_theta_W;
+            const FW_SMALL_T t20 = sin_psi*t19;
+            const FW_SMALL_T t21 = sin_phi*t18;
+            const FW_SMALL_T t22 = cos_phi*t20;
+            const FW_SMALL_T t23 = cos_phi*t18;
+            const FW_SMALL_T t24 = t16*t19;
+            const FW_SMALL_T t25 = sin_phi*t20;
+            const FW_SMALL_T t26 = S_C_*cos_alpha_R;
+            const FW_SMALL_T t27 = S_C_*sin_alpha_R;
+            const FW_SMALL_T t28 = sin_psi*t26;
+            const FW_SMALL_T t29 = sin_phi*t27;
+            const FW_SMALL_T t30 = cos_phi*t28;
+            const FW_SMALL_T t31 = sin_phi*t28;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(N_*sin_alpha*sin_psi - t0*t1), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_sigma*t2 + t3*t4 + t5*t6), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t2 + t4*t7 + t6*t8), bad);
+            ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t1*t13 + t10*t9 - t11*t12), bad);
+            ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi*t11*t5 + sin_sigma*t14 + sin_sigma*t15 + t10*t16*t3 - t17*t5), bad);
+            ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u_ + C_force_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u_ - cos_sigma*t14 - cos_sigma*t15 - t17*t8), bad);
+            ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t20 - t12*t18 - t19*t9), bad);
+            ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t21 - sin_sigma*t22 + t23*t5 - t24*t3 + t25*t5), bad);
+            ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t21 + cos_sigma*t22 + t23*t8 - t24*t7 + t25*t8), bad);
+            ob[9 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t1*t28 - t12*t27 + t26*t9), bad);
+            ob[10 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi*t27*t5 + sin_sigma*t29 + sin_sigma*t30 + t16*t26*t3 - t31*t5), bad);
+            ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(S_C_*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u_ + S_C_*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u_ - cos_sigma*t29 - cos_sigma*t30 - t31*t8), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double sin_theta_W = sin_theta_W_b[j], cos_theta_W = cos_theta_W_b[j];
+                const double sin_alpha_R = sin_alpha_R_b[j], cos_alpha_R = cos_alpha_R_b[j];
+                const double N_ = (double)N[i0 + j];
+                const double C_force_ = (double)C_force[i0 + j];
+                const double R_force_ = (double)R_force[i0 + j];
+                const double S_C_ = (double)S_C[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = N_*cos_psi;
+                const double t1 = cos_alpha*sin_phi;
+                const double t2 = cos_phi*t0;
+                const double t3 = cos_sigma*u_;
+                const double t4 = N_*cos_alpha*sin_psi;
+                const double t5 = sin_alpha*t3;
+                const double t6 = sin_phi*t0;
+                const double t7 = sin_sigma*u_;
+                const double t8 = sin_alpha*t7;
+                const double t9 = cos_psi*sin_alpha;
+                const double t10 = C_force_*cos_theta_W;
+                const double t11 = C_force_*sin_theta_W;
+                const double t12 = cos_alpha*cos_phi;
+                const double t13 = sin_psi*t10;
+                const double t14 = sin_phi*t11;
+                const double t15 = cos_phi*t13;
+                const double t16 = cos_alpha*cos_psi;
+                const double t17 = sin_phi*t13;
+                const double t18 = R_force_*cos_theta_W;
+                const double t19 = R_force_*sin_theta_W;
+                const double t20 = sin_psi*t19;
+                const double t21 = sin_phi*t18;
+                const double t22 = cos_phi*t20;
+                const double t23 = cos_phi*t18;
+                const double t24 = t16*t19;
+                const double t25 = sin_phi*t20;
+                const double t26 = S_C_*cos_alpha_R;
+                const double t27 = S_C_*sin_alpha_R;
+                const double t28 = sin_psi*t26;
+                const double t29 = sin_phi*t27;
+                const double t30 = cos_phi*t28;
+                const double t31 = sin_phi*t28;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(N_*sin_alpha*sin_psi - t0*t1), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_sigma*t2 + t3*t4 + t5*t6), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t2 + t4*t7 + t6*t8), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t1*t13 + t10*t9 - t11*t12), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi*t11*t5 + sin_sigma*t14 + sin_sigma*t15 + t10*t16*t3 - t17*t5), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u_ + C_force_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u_ - cos_sigma*t14 - cos_sigma*t15 - t17*t8), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t20 - t12*t18 - t19*t9), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t21 - sin_sigma*t22 + t23*t5 - t24*t3 + t25*t5), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t21 + cos_sigma*t22 + t23*t8 - t24*t7 + t25*t8), bad);
+                ob[9 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t1*t28 - t12*t27 + t26*t9), bad);
+                ob[10 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi*t27*t5 + sin_sigma*t29 + sin_sigma*t30 + t16*t26*t3 - t31*t5), bad);
+                ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(S_C_*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u_ + S_C_*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u_ - cos_sigma*t29 - cos_sigma*t30 - t31*t8), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 12 pairs. */
+        double *restrict d = out + 12 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 24) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            const __m128d v6 = FW_LOAD_PAIR(ob + 6 * FW_BLOCK + j);
+            const __m128d v7 = FW_LOAD_PAIR(ob + 7 * FW_BLOCK + j);
+            const __m128d v8 = FW_LOAD_PAIR(ob + 8 * FW_BLOCK + j);
+            const __m128d v9 = FW_LOAD_PAIR(ob + 9 * FW_BLOCK + j);
+            const __m128d v10 = FW_LOAD_PAIR(ob + 10 * FW_BLOCK + j);
+            const __m128d v11 = FW_LOAD_PAIR(ob + 11 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v6, v7, 0));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v9, 0));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v10, v11, 0));
+            FW_PUT(stream, d + 12, _mm_shuffle_pd(v0, v1, 3));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v2, v3, 3));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v4, v5, 3));
+            FW_PUT(stream, d + 18, _mm_shuffle_pd(v6, v7, 3));
+            FW_PUT(stream, d + 20, _mm_shuffle_pd(v8, v9, 3));
+            FW_PUT(stream, d + 22, _mm_shuffle_pd(v10, v11, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 12)
+            for (size_t q = 0; q < 12; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* tyre_deflection: eq. 27, 28.  98 operations after CSE: 62 mul, 21 add, 13 sub, 2 div; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
+FW_CLONES void fw_tyre_deflection(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict k_Tu, const double *restrict k_Tv, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out)
+{
+    double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
+    double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
+    double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
+    double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
+    double sin_alpha_R_b[FW_BLOCK], cos_alpha_R_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 2);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[2 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SMALL_T sin_psi, cos_psi;
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            FW_SMALL_T sin_theta_W, cos_theta_W;
+            FW_SINCOS_SMALL(theta_W[i0 + j], sin_theta_W, cos_theta_W);
+            FW_SMALL_T sin_alpha_R, cos_alpha_R;
+            FW_SINCOS_SMALL(alpha_R[i0 + j], sin_alpha_R, cos_alpha_R);
+            const FW_SMALL_T N_ = (FW_SMALL_T)N[i0 + j];
+            const FW_SMALL_T C_force_ = (FW_SMALL_T)C_force[i0 + j];
+            const FW_SMALL_T R_force_ = (FW_SMALL_T)R_force[i0 + j];
+            const FW_SMALL_T S_C_ = (FW_SMALL_T)S_C[i0 + j];
+            const FW_SMALL_T k_Tu_ = (FW_SMALL_T)k_Tu[i0 + j];
+            const FW_SMALL_T k_Tv_ = (FW_SMALL_T)k_Tv[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = sin_phi*sin_sigma;
+            const FW_SMALL_T t1 = C_force_*sin_theta_W;
+            const FW_SMALL_T t2 = R_force_*cos_theta_W;
+            const FW_SMALL_T t3 = S_C_*sin_alpha_R;
+            const FW_SMALL_T t4 = cos_phi*sin_sigma;
+            const FW_SMALL_T t5 = N_*cos_psi;
+            const FW_SMALL_T t6 = sin_psi*t4;
+            const FW_SMALL_T t7 = C_force_*cos_theta_W;
+            const FW_SMALL_T t8 = cos_alpha*u_;
+            const FW_SMALL_T t9 = cos_sigma*t8;
+            const FW_SMALL_T t10 = N_*sin_psi;
+            const FW_SMALL_T t11 = S_C_*cos_alpha_R;
+            const FW_SMALL_T t12 = R_force_*sin_theta_W;
+            const FW_SMALL_T t13 = cos_psi*t9;
+            const FW_SMALL_T t14 = cos_phi*cos_sigma;
+            const FW_SMALL_T t15 = sin_alpha*u_;
+            const FW_SMALL_T t16 = t14*t15;
+            const FW_SMALL_T t17 = cos_sigma*sin_phi;
+            const FW_SMALL_T t18 = t15*t5;
+            const FW_SMALL_T t19 = sin_psi*t15;
+            const FW_SMALL_T t20 = t17*t19;
+            const FW_SMALL_T t21 = sin_sigma*t8;
+            const FW_SMALL_T t22 = sin_psi*t14;
+            const FW_SMALL_T t23 = cos_psi*t21;
+            const FW_SMALL_T t24 = t15*t4;
+            const FW_SMALL_T t25 = t0*t19;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t0*t1 + t0*t2 + t0*t3 + t1*t16 + t10*t9 + t11*t13 - t11*t20 + t11*t6 - t12*t13 + t12*t20 - t12*t6 + t13*t7 + t16*t2 + t16*t3 + t17*t18 - t20*t7 - t4*t5 + t6*t7)/k_Tu_), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t0*t18 - t1*t17 + t1*t24 + t10*t21 - t11*t22 + t11*t23 - t11*t25 + t12*t22 - t12*t23 + t12*t25 + t14*t5 - t17*t2 - t17*t3 + t2*t24 - t22*t7 + t23*t7 + t24*t3 - t25*t7)/k_Tv_), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double sin_theta_W = sin_theta_W_b[j], cos_theta_W = cos_theta_W_b[j];
+                const double sin_alpha_R = sin_alpha_R_b[j], cos_alpha_R = cos_alpha_R_b[j];
+                const double N_ = (double)N[i0 + j];
+                const double C_force_ = (double)C_force[i0 + j];
+                const double R_force_ = (double)R_force[i0 + j];
+                const double S_C_ = (double)S_C[i0 + j];
+                const double k_Tu_ = (double)k_Tu[i0 + j];
+                const double k_Tv_ = (double)k_Tv[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = sin_phi*sin_sigma;
+                const double t1 = C_force_*sin_theta_W;
+                const double t2 = R_force_*cos_theta_W;
+                const double t3 = S_C_*sin_alpha_R;
+                const double t4 = cos_phi*sin_sigma;
+                const double t5 = N_*cos_psi;
+                const double t6 = sin_psi*t4;
+                const double t7 = C_force_*cos_theta_W;
+                const double t8 = cos_alpha*u_;
+                const double t9 = cos_sigma*t8;
+                const double t10 = N_*sin_psi;
+                const double t11 = S_C_*cos_alpha_R;
+                const double t12 = R_force_*sin_theta_W;
+                const double t13 = cos_psi*t9;
+                const double t14 = cos_phi*cos_sigma;
+                const double t15 = sin_alpha*u_;
+                const double t16 = t14*t15;
+                const double t17 = cos_sigma*sin_phi;
+                const double t18 = t15*t5;
+                const double t19 = sin_psi*t15;
+                const double t20 = t17*t19;
+                const double t21 = sin_sigma*t8;
+                const double t22 = sin_psi*t14;
+                const double t23 = cos_psi*t21;
+                const double t24 = t15*t4;
+                const double t25 = t0*t19;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t0*t1 + t0*t2 + t0*t3 + t1*t16 + t10*t9 + t11*t13 - t11*t20 + t11*t6 - t12*t13 + t12*t20 - t12*t6 + t13*t7 + t16*t2 + t16*t3 + t17*t18 - t20*t7 - t4*t5 + t6*t7)/k_Tu_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t0*t18 - t1*t17 + t1*t24 + t10*t21 - t11*t22 + t11*t23 - t11*t25 + t12*t22 - t12*t23 + t12*t25 + t14*t5 - t17*t2 - t17*t3 + t2*t24 - t22*t7 + t23*t7 + t24*t3 - t25*t7)/k_Tv_), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */
+        double *restrict d = out + 2 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 4) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v0, v1, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 2)
+            for (size_t q = 0; q < 2; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* effective_radius: eq. 29.  1 operation after CSE: 1 sub. */
+FW_CLONES void fw_effective_radius(size_t n, const double *restrict r, const double *restrict Delta_v, double *restrict out)
+{
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double r_ = (double)r[i0 + j];
+            const double Delta_v_ = (double)Delta_v[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(-Delta_v_ + r_);
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* deflected_contact_centre: eq. 30.  15 operations after CSE: 9 mul, 3 add, 3 sub; and sin, cos of alpha, sigma. */
+FW_CLONES void fw_deflected_contact_centre(size_t n, const double *restrict e, const double *restrict Delta_u, const double *restrict Delta_v, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out)
+{
+    double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
+    double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 3);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[3 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            const FW_SMALL_T x_e_ = (FW_SMALL_T)e[3 * (i0 + j) + 0];
+            const FW_SMALL_T y_e_ = (FW_SMALL_T)e[3 * (i0 + j) + 1];
+            const FW_SMALL_T z_e_ = (FW_SMALL_T)e[3 * (i0 + j) + 2];
+            const FW_SMALL_T Delta_u_ = (FW_SMALL_T)Delta_u[i0 + j];
+            const FW_SMALL_T Delta_v_ = (FW_SMALL_T)Delta_v[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = Delta_u_*cos_sigma;
+            const FW_SMALL_T t1 = sin_alpha*u_;
+            const FW_SMALL_T t2 = Delta_v_*sin_sigma;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t0*t1 - t1*t2 + x_e_), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*t0 + cos_alpha*t2 + y_e_), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-Delta_u_*sin_sigma + Delta_v_*cos_sigma + z_e_), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double x_e_ = (double)e[3 * (i0 + j) + 0];
+                const double y_e_ = (double)e[3 * (i0 + j) + 1];
+                const double z_e_ = (double)e[3 * (i0 + j) + 2];
+                const double Delta_u_ = (double)Delta_u[i0 + j];
+                const double Delta_v_ = (double)Delta_v[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = Delta_u_*cos_sigma;
+                const double t1 = sin_alpha*u_;
+                const double t2 = Delta_v_*sin_sigma;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t0*t1 - t1*t2 + x_e_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*t0 + cos_alpha*t2 + y_e_), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-Delta_u_*sin_sigma + Delta_v_*cos_sigma + z_e_), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
+        double *restrict d = out + 3 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 6) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v0, 2));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v1, v2, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 3)
+            for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* force_application_points: eq. 31, 32, 33.  113 operations after CSE: 71 mul, 20 sub, 19 add, 3 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
+FW_CLONES void fw_force_application_points(size_t n, const double *restrict e_p_r, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out)
+{
+    double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
+    double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
+    double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
+    double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
+    double sin_alpha_R_b[FW_BLOCK], cos_alpha_R_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 9);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[9 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SMALL_T sin_psi, cos_psi;
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            FW_SMALL_T sin_theta_W, cos_theta_W;
+            FW_SINCOS_SMALL(theta_W[i0 + j], sin_theta_W, cos_theta_W);
+            FW_SMALL_T sin_alpha_R, cos_alpha_R;
+            FW_SINCOS_SMALL(alpha_R[i0 + j], sin_alpha_R, cos_alpha_R);
+            const FW_SMALL_T x_e_p_r_ = (FW_SMALL_T)e_p_r[3 * (i0 + j) + 0];
+            const FW_SMALL_T y_e_p_r_ = (FW_SMALL_T)e_p_r[3 * (i0 + j) + 1];
+            const FW_SMALL_T z_e_p_r_ = (FW_SMALL_T)e_p_r[3 * (i0 + j) + 2];
+            const FW_SMALL_T d_2_ = (FW_SMALL_T)d_2[i0 + j];
+            const FW_SMALL_T d_3_ = (FW_SMALL_T)d_3[i0 + j];
+            const FW_SMALL_T d_star_ = (FW_SMALL_T)d_star[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = cos_theta_W*d_2_;
+            const FW_SMALL_T t1 = cos_alpha*cos_phi;
+            const FW_SMALL_T t2 = cos_psi*sin_alpha;
+            const FW_SMALL_T t3 = d_2_*sin_theta_W;
+            const FW_SMALL_T t4 = sin_psi*t3;
+            const FW_SMALL_T t5 = cos_alpha*sin_phi;
+            const FW_SMALL_T t6 = sin_phi*t0;
+            const FW_SMALL_T t7 = cos_phi*t4;
+            const FW_SMALL_T t8 = cos_sigma*u_;
+            const FW_SMALL_T t9 = cos_alpha*cos_psi;
+            const FW_SMALL_T t10 = t3*t9;
+            const FW_SMALL_T t11 = cos_phi*sin_alpha;
+            const FW_SMALL_T t12 = t0*t11;
+            const FW_SMALL_T t13 = sin_alpha*sin_phi;
+            const FW_SMALL_T t14 = t13*t4;
+            const FW_SMALL_T t15 = sin_sigma*u_;
+            const FW_SMALL_T t16 = -x_e_p_r_;
+            const FW_SMALL_T t17 = cos_theta_W*d_3_;
+            const FW_SMALL_T t18 = d_3_*sin_theta_W;
+            const FW_SMALL_T t19 = sin_psi*t18;
+            const FW_SMALL_T t20 = sin_phi*t17;
+            const FW_SMALL_T t21 = cos_phi*t19;
+            const FW_SMALL_T t22 = t11*t17;
+            const FW_SMALL_T t23 = t18*t9;
+            const FW_SMALL_T t24 = t13*t19;
+            const FW_SMALL_T t25 = cos_alpha_R*d_star_;
+            const FW_SMALL_T t26 = d_star_*sin_alpha_R;
+            const FW_SMALL_T t27 = sin_psi*t26;
+            const FW_SMALL_T t28 = sin_phi*t25;
+            const FW_SMALL_T t29 = cos_phi*t27;
+            const FW_SMALL_T t30 = t11*t25;
+            const FW_SMALL_T t31 = t26*t9;
+            const FW_SMALL_T t32 = t13*t27;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t0*t1 + t2*t3 + t4*t5 + x_e_p_r_), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_sigma*t6 + sin_sigma*t7 + t10*t8 - t12*t8 - t14*t8 + y_e_p_r_), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t6 - cos_sigma*t7 + t10*t15 - t12*t15 - t14*t15 + z_e_p_r_), bad);
+            ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t17 - t16 - t18*t2 - t19*t5), bad);
+            ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t20 - sin_sigma*t21 + t22*t8 - t23*t8 + t24*t8 + y_e_p_r_), bad);
+            ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t20 + cos_sigma*t21 + t15*t22 - t15*t23 + t15*t24 + z_e_p_r_), bad);
+            ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t25 - t16 - t2*t26 - t27*t5), bad);
+            ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t28 - sin_sigma*t29 + t30*t8 - t31*t8 + t32*t8 + y_e_p_r_), bad);
+            ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t28 + cos_sigma*t29 + t15*t30 - t15*t31 + t15*t32 + z_e_p_r_), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double sin_theta_W = sin_theta_W_b[j], cos_theta_W = cos_theta_W_b[j];
+                const double sin_alpha_R = sin_alpha_R_b[j], cos_alpha_R = cos_alpha_R_b[j];
+                const double x_e_p_r_ = (double)e_p_r[3 * (i0 + j) + 0];
+                const double y_e_p_r_ = (double)e_p_r[3 * (i0 + j) + 1];
+                const double z_e_p_r_ = (double)e_p_r[3 * (i0 + j) + 2];
+                const double d_2_ = (double)d_2[i0 + j];
+                const double d_3_ = (double)d_3[i0 + j];
+                const double d_star_ = (double)d_star[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_theta_W*d_2_;
+                const double t1 = cos_alpha*cos_phi;
+                const double t2 = cos_psi*sin_alpha;
+                const double t3 = d_2_*sin_theta_W;
+                const double t4 = sin_psi*t3;
+                const double t5 = cos_alpha*sin_phi;
+                const double t6 = sin_phi*t0;
+                const double t7 = cos_phi*t4;
+                const double t8 = cos_sigma*u_;
+                const double t9 = cos_alpha*cos_psi;
+                const double t10 = t3*t9;
+                const double t11 = cos_phi*sin_alpha;
+                const double t12 = t0*t11;
+                const double t13 = sin_alpha*sin_phi;
+                const double t14 = t13*t4;
+                const double t15 = sin_sigma*u_;
+                const double t16 = -x_e_p_r_;
+                const double t17 = cos_theta_W*d_3_;
+                const double t18 = d_3_*sin_theta_W;
+                const double t19 = sin_psi*t18;
+                const double t20 = sin_phi*t17;
+                const double t21 = cos_phi*t19;
+                const double t22 = t11*t17;
+                const double t23 = t18*t9;
+                const double t24 = t13*t19;
+                const double t25 = cos_alpha_R*d_star_;
+                const double t26 = d_star_*sin_alpha_R;
+                const double t27 = sin_psi*t26;
+                const double t28 = sin_phi*t25;
+                const double t29 = cos_phi*t27;
+                const double t30 = t11*t25;
+                const double t31 = t26*t9;
+                const double t32 = t13*t27;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t0*t1 + t2*t3 + t4*t5 + x_e_p_r_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_sigma*t6 + sin_sigma*t7 + t10*t8 - t12*t8 - t14*t8 + y_e_p_r_), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t6 - cos_sigma*t7 + t10*t15 - t12*t15 - t14*t15 + z_e_p_r_), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t17 - t16 - t18*t2 - t19*t5), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t20 - sin_sigma*t21 + t22*t8 - t23*t8 + t24*t8 + y_e_p_r_), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t20 + cos_sigma*t21 + t15*t22 - t15*t23 + t15*t24 + z_e_p_r_), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t25 - t16 - t2*t26 - t27*t5), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t28 - sin_sigma*t29 + t30*t8 - t31*t8 + t32*t8 + y_e_p_r_), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t28 + cos_sigma*t29 + t15*t30 - t15*t31 + t15*t32 + z_e_p_r_), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
+        double *restrict d = out + 9 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 18) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            const __m128d v6 = FW_LOAD_PAIR(ob + 6 * FW_BLOCK + j);
+            const __m128d v7 = FW_LOAD_PAIR(ob + 7 * FW_BLOCK + j);
+            const __m128d v8 = FW_LOAD_PAIR(ob + 8 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v6, v7, 0));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v0, 2));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v1, v2, 3));
+            FW_PUT(stream, d + 12, _mm_shuffle_pd(v3, v4, 3));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v5, v6, 3));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v7, v8, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 9)
+            for (size_t q = 0; q < 9; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* spindle_force: eq. 34, 35, 36.  249 operations after CSE: 186 mul, 33 sub, 27 add, 2 div, 1 pow; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
+FW_CLONES void fw_spindle_force(size_t n, const double *restrict W_W, const double *restrict g, const double *restrict x_k_r_dd, const double *restrict y_k_r_dd, const double *restrict z_k_r_dd, const double *restrict V_F, const double *restrict rho, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out)
+{
+    double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
+    double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
+    double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
+    double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
+    double sin_alpha_R_b[FW_BLOCK], cos_alpha_R_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 3);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[3 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SMALL_T sin_psi, cos_psi;
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            FW_SMALL_T sin_theta_W, cos_theta_W;
+            FW_SINCOS_SMALL(theta_W[i0 + j], sin_theta_W, cos_theta_W);
+            FW_SMALL_T sin_alpha_R, cos_alpha_R;
+            FW_SINCOS_SMALL(alpha_R[i0 + j], sin_alpha_R, cos_alpha_R);
+            const FW_SMALL_T W_W_ = (FW_SMALL_T)W_W[i0 + j];
+            const FW_SMALL_T g_ = (FW_SMALL_T)g[i0 + j];
+            const FW_SMALL_T x_k_r_dd_ = (FW_SMALL_T)x_k_r_dd[i0 + j];
+            const FW_SMALL_T y_k_r_dd_ = (FW_SMALL_T)y_k_r_dd[i0 + j];
+            const FW_SMALL_T z_k_r_dd_ = (FW_SMALL_T)z_k_r_dd[i0 + j];
+            const FW_SMALL_T V_F_ = (FW_SMALL_T)V_F[i0 + j];
+            const FW_SMALL_T rho_ = (FW_SMALL_T)rho[i0 + j];
+            const FW_SMALL_T N_ = (FW_SMALL_T)N[i0 + j];
+            const FW_SMALL_T C_force_ = (FW_SMALL_T)C_force[i0 + j];
+            const FW_SMALL_T R_force_ = (FW_SMALL_T)R_force[i0 + j];
+            const FW_SMALL_T S_C_ = (FW_SMALL_T)S_C[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = N_*sin_psi;
+            const FW_SMALL_T t1 = cos_alpha*cos_phi;
+            const FW_SMALL_T t2 = C_force_*sin_theta_W;
+            const FW_SMALL_T t3 = N_*cos_psi;
+            const FW_SMALL_T t4 = cos_alpha*sin_phi;
+            const FW_SMALL_T t5 = R_force_*cos_theta_W;
+            const FW_SMALL_T t6 = cos_psi*sin_alpha;
+            const FW_SMALL_T t7 = R_force_*sin_theta_W;
+            const FW_SMALL_T t8 = S_C_*sin_alpha_R;
+            const FW_SMALL_T t9 = (1.0/(g_));
+            const FW_SMALL_T t10 = W_W_*t9;
+            const FW_SMALL_T t11 = C_force_*cos_theta_W;
+            const FW_SMALL_T t12 = S_C_*cos_alpha_R;
+            const FW_SMALL_T t13 = sin_psi*t4;
+            const FW_SMALL_T t14 = (V_F_*V_F_);
+            const FW_SMALL_T t15 = (1.0/(rho_));
+            const FW_SMALL_T t16 = t10*t14*t15;
+            const FW_SMALL_T t17 = cos_theta_W*t16;
+            const FW_SMALL_T t18 = sin_theta_W*t16;
+            const FW_SMALL_T t19 = sin_phi*sin_sigma;
+            const FW_SMALL_T t20 = cos_phi*sin_psi;
+            const FW_SMALL_T t21 = sin_sigma*t20;
+            const FW_SMALL_T t22 = cos_sigma*u_;
+            const FW_SMALL_T t23 = cos_alpha*t0;
+            const FW_SMALL_T t24 = cos_alpha*cos_psi;
+            const FW_SMALL_T t25 = t22*t24;
+            const FW_SMALL_T t26 = cos_phi*sin_alpha;
+            const FW_SMALL_T t27 = t22*t26;
+            const FW_SMALL_T t28 = cos_sigma*sin_phi;
+            const FW_SMALL_T t29 = sin_alpha*u_;
+            const FW_SMALL_T t30 = t29*t3;
+            const FW_SMALL_T t31 = sin_psi*t29;
+            const FW_SMALL_T t32 = t28*t31;
+            const FW_SMALL_T t33 = sin_sigma*u_;
+            const FW_SMALL_T t34 = cos_sigma*t20;
+            const FW_SMALL_T t35 = t24*t33;
+            const FW_SMALL_T t36 = t26*t33;
+            const FW_SMALL_T t37 = t19*t31;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_alpha*t0 - t1*t18 + t1*t2 + t1*t5 + t1*t8 + t10*x_k_r_dd_ - t11*t13 - t11*t6 - t12*t13 - t12*t6 + t13*t17 + t13*t7 + t17*t6 + t3*t4 + t6*t7), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_sigma*cos_theta_W*sin_alpha*sin_phi*sin_psi*u_ + N_*cos_phi*cos_psi*sin_sigma + R_force_*cos_alpha*cos_psi*cos_sigma*sin_theta_W*u_ + R_force_*cos_phi*sin_psi*sin_sigma*sin_theta_W + S_C_*cos_alpha_R*cos_sigma*sin_alpha*sin_phi*sin_psi*u_ + W_W_*cos_alpha*cos_psi*cos_sigma*cos_theta_W*t14*t15*t9*u_ + W_W_*cos_phi*cos_sigma*sin_alpha*sin_theta_W*t14*t15*t9*u_ + W_W_*cos_phi*cos_theta_W*sin_psi*sin_sigma*t14*t15*t9 + W_W_*sin_phi*sin_sigma*sin_theta_W*t14*t15*t9 + W_W_*t9*y_k_r_dd_ - t11*t21 - t11*t25 - t12*t21 - t12*t25 - t17*t32 - t19*t2 - t19*t5 - t19*t8 - t2*t27 - t22*t23 - t27*t5 - t27*t8 - t28*t30 - t32*t7), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_phi*cos_sigma*cos_theta_W*sin_psi + C_force_*cos_sigma*sin_phi*sin_theta_W + C_force_*cos_theta_W*sin_alpha*sin_phi*sin_psi*sin_sigma*u_ + R_force_*cos_alpha*cos_psi*sin_sigma*sin_theta_W*u_ + R_force_*cos_sigma*cos_theta_W*sin_phi + S_C_*cos_alpha_R*cos_phi*cos_sigma*sin_psi + S_C_*cos_alpha_R*sin_alpha*sin_phi*sin_psi*sin_sigma*u_ + S_C_*cos_sigma*sin_alpha_R*sin_phi + W_W_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*t14*t15*t9*u_ + W_W_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*t14*t15*t9*u_ + W_W_*t9*z_k_r_dd_ - cos_phi*cos_sigma*t3 - t11*t35 - t12*t35 - t17*t34 - t17*t37 - t18*t28 - t19*t30 - t2*t36 - t23*t33 - t34*t7 - t36*t5 - t36*t8 - t37*t7), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double sin_theta_W = sin_theta_W_b[j], cos_theta_W = cos_theta_W_b[j];
+                const double sin_alpha_R = sin_alpha_R_b[j], cos_alpha_R = cos_alpha_R_b[j];
+                const double W_W_ = (double)W_W[i0 + j];
+                const double g_ = (double)g[i0 + j];
+                const double x_k_r_dd_ = (double)x_k_r_dd[i0 + j];
+                const double y_k_r_dd_ = (double)y_k_r_dd[i0 + j];
+                const double z_k_r_dd_ = (double)z_k_r_dd[i0 + j];
+                const double V_F_ = (double)V_F[i0 + j];
+                const double rho_ = (double)rho[i0 + j];
+                const double N_ = (double)N[i0 + j];
+                const double C_force_ = (double)C_force[i0 + j];
+                const double R_force_ = (double)R_force[i0 + j];
+                const double S_C_ = (double)S_C[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = N_*sin_psi;
+                const double t1 = cos_alpha*cos_phi;
+                const double t2 = C_force_*sin_theta_W;
+                const double t3 = N_*cos_psi;
+                const double t4 = cos_alpha*sin_phi;
+                const double t5 = R_force_*cos_theta_W;
+                const double t6 = cos_psi*sin_alpha;
+                const double t7 = R_force_*sin_theta_W;
+                const double t8 = S_C_*sin_alpha_R;
+                const double t9 = (1.0/(g_));
+                const double t10 = W_W_*t9;
+                const double t11 = C_force_*cos_theta_W;
+                const double t12 = S_C_*cos_alpha_R;
+                const double t13 = sin_psi*t4;
+                const double t14 = (V_F_*V_F_);
+                const double t15 = (1.0/(rho_));
+                const double t16 = t10*t14*t15;
+                const double t17 = cos_theta_W*t16;
+                const double t18 = sin_theta_W*t16;
+                const double t19 = sin_phi*sin_sigma;
+                const double t20 = cos_phi*sin_psi;
+                const double t21 = sin_sigma*t20;
+                const double t22 = cos_sigma*u_;
+                const double t23 = cos_alpha*t0;
+                const double t24 = cos_alpha*cos_psi;
+                const double t25 = t22*t24;
+                const double t26 = cos_phi*sin_alpha;
+                const double t27 = t22*t26;
+                const double t28 = cos_sigma*sin_phi;
+                const double t29 = sin_alpha*u_;
+                const double t30 = t29*t3;
+                const double t31 = sin_psi*t29;
+                const double t32 = t28*t31;
+                const double t33 = sin_sigma*u_;
+                const double t34 = cos_sigma*t20;
+                const double t35 = t24*t33;
+                const double t36 = t26*t33;
+                const double t37 = t19*t31;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_alpha*t0 - t1*t18 + t1*t2 + t1*t5 + t1*t8 + t10*x_k_r_dd_ - t11*t13 - t11*t6 - t12*t13 - t12*t6 + t13*t17 + t13*t7 + t17*t6 + t3*t4 + t6*t7), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_sigma*cos_theta_W*sin_alpha*sin_phi*sin_psi*u_ + N_*cos_phi*cos_psi*sin_sigma + R_force_*cos_alpha*cos_psi*cos_sigma*sin_theta_W*u_ + R_force_*cos_phi*sin_psi*sin_sigma*sin_theta_W + S_C_*cos_alpha_R*cos_sigma*sin_alpha*sin_phi*sin_psi*u_ + W_W_*cos_alpha*cos_psi*cos_sigma*cos_theta_W*t14*t15*t9*u_ + W_W_*cos_phi*cos_sigma*sin_alpha*sin_theta_W*t14*t15*t9*u_ + W_W_*cos_phi*cos_theta_W*sin_psi*sin_sigma*t14*t15*t9 + W_W_*sin_phi*sin_sigma*sin_theta_W*t14*t15*t9 + W_W_*t9*y_k_r_dd_ - t11*t21 - t11*t25 - t12*t21 - t12*t25 - t17*t32 - t19*t2 - t19*t5 - t19*t8 - t2*t27 - t22*t23 - t27*t5 - t27*t8 - t28*t30 - t32*t7), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_phi*cos_sigma*cos_theta_W*sin_psi + C_force_*cos_sigma*sin_phi*sin_theta_W + C_force_*cos_theta_W*sin_alpha*sin_phi*sin_psi*sin_sigma*u_ + R_force_*cos_alpha*cos_psi*sin_sigma*sin_theta_W*u_ + R_force_*cos_sigma*cos_theta_W*sin_phi + S_C_*cos_alpha_R*cos_phi*cos_sigma*sin_psi + S_C_*cos_alpha_R*sin_alpha*sin_phi*sin_psi*sin_sigma*u_ + S_C_*cos_sigma*sin_alpha_R*sin_phi + W_W_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*t14*t15*t9*u_ + W_W_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*t14*t15*t9*u_ + W_W_*t9*z_k_r_dd_ - cos_phi*cos_sigma*t3 - t11*t35 - t12*t35 - t17*t34 - t17*t37 - t18*t28 - t19*t30 - t2*t36 - t23*t33 - t34*t7 - t36*t5 - t36*t8 - t37*t7), bad);
+            }
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;

@@ -454,6 +454,167 @@ void fw_spring_deflection(size_t n, const double *restrict l_s0, const double *r
  */
 void fw_spring_seat(size_t n, const double *restrict a, const double *restrict l_P, const double *restrict l_L, double *restrict out);
 
+/* fw_road_forces_wheel_frame: 12 double(s) out per sample.
+ * The road forces N, C, R, S_C in the wheel frame, one row each.
+ *
+ * Irie & Ueda (1967), equation (23), (24), (25), (26); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.
+ *
+ * Parameters
+ * ----------
+ * N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]
+ * C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]
+ * R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]
+ * S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]
+ * alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ * sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ * psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+ * phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+ * theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+ * alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,4,3) x_r component of the road reaction N (23); y_r component of the road reaction N (23); z_r component of the road reaction N (23); x_r component of the cornering force C (24); y_r component of the cornering force C (24); z_r component of the cornering force C (24); x_r component of the road resistance R (25); y_r component of the road resistance R (25); z_r component of the road resistance R (25); x_r component of the camber thrust S_C (26); y_r component of the camber thrust S_C (26); z_r component of the camber thrust S_C (26); rows N, C, R, S_C; C and S_C positive to the vehicle's left on both wheels, R against the travel [N]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_road_forces_wheel_frame(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out);
+
+/* fw_tyre_deflection: 2 double(s) out per sample.
+ * The tyre's lateral and vertical deformations Δ_u, Δ_v: the road forces' y_r and z_r sums over the stiffnesses.
+ *
+ * Irie & Ueda (1967), equation (27), (28); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix.
+ *
+ * Parameters
+ * ----------
+ * N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]
+ * C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]
+ * R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]
+ * S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]
+ * k_Tu: Lateral stiffness of the tyre (タイヤの横剛性) (27). [N/m]
+ * k_Tv: Vertical stiffness of the tyre (縦剛性) (28). [N/m]
+ * alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ * sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ * psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+ * phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+ * theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+ * alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,2) Lateral deformation of the tyre (タイヤの横変形量), along y_r: the y_r force components over k_Tu (27); Vertical deformation of the tyre (縦変形量), along z_r: the z_r force components over k_Tv (28); Δ_u along +y_r (outward), Δ_v along +z_r (up: the tyre compressed) [m]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_tyre_deflection(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict k_Tu, const double *restrict k_Tv, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out);
+
+/* fw_effective_radius: 1 double(s) out per sample.
+ * The wheel's effective (rolling) radius r_e = r - Δ_v.
+ *
+ * Irie & Ueda (1967), equation (29); audit verdict: definition.
+ *
+ * Parameters
+ * ----------
+ * r: Unloaded radius of the wheel (無荷重時の半径) (29). [m]
+ * Delta_v: Vertical deformation of the tyre (縦変形量), along z_r: the z_r force components over k_Tv (28). [m]
+ *
+ * Returns
+ * -------
+ * Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29) [m]
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_effective_radius(size_t n, const double *restrict r, const double *restrict Delta_v, double *restrict out);
+
+/* fw_deflected_contact_centre: 3 double(s) out per sample.
+ * The contact centre E' of the deformed tyre: E moved by Δ_u along y_r and Δ_v along z_r.
+ *
+ * Irie & Ueda (1967), equation (30); audit verdict: verified-after-ocr-fix.
+ *
+ * Parameters
+ * ----------
+ * e: (..., 3) lowest point E of the wheel, tyre deformation ignored (30), (x_e, y_e, z_e) in the xyz frame of its side [m]
+ * Delta_u: Lateral deformation of the tyre (タイヤの横変形量), along y_r: the y_r force components over k_Tu (27). [m]
+ * Delta_v: Vertical deformation of the tyre (縦変形量), along z_r: the z_r force components over k_Tv (28). [m]
+ * alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ * sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,3) the tyre contact centre E' after the tyre's deformation (30), (x_e_p, y_e_p, z_e_p) in xyz [m]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_deflected_contact_centre(size_t n, const double *restrict e, const double *restrict Delta_u, const double *restrict Delta_v, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out);
+
+/* fw_force_application_points: 9 double(s) out per sample.
+ * The points of action E'' (of N), E''' (of C and R) and E* (of S_C) in the wheel frame, one row each.
+ *
+ * Irie & Ueda (1967), equation (31), (32), (33); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.
+ *
+ * Parameters
+ * ----------
+ * e_p_r: (..., 3) tyre contact centre E' in the wheel frame x_r y_r z_r (31)-(33), (x_e_p_r, y_e_p_r, z_e_p_r) in the xyz frame of its side [m]
+ * d_2: Distance on the road from the contact point to E'' (point of action of N) (text after (33)); (31) adds it along the contact centre's travel direction. [m]
+ * d_3: Distance on the road from the contact point to E''' (point of action of C and R), measured backwards along the travel direction (text after (33), (32)). [m]
+ * d_star: Distance on the road from the contact point to E* (point of action of S_C), along the wheel heading α_R (text after (33), (33)). [m]
+ * alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ * sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ * psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+ * phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+ * theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+ * alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,3,3) x_r coordinate of E'', the point of action of the road reaction N (31), Fig. 16; y_r coordinate of E'' (31); z_r coordinate of E'' (31); x_r coordinate of E''', the point of action of the cornering force C and the road resistance R (32), Fig. 16; y_r coordinate of E''' (32); z_r coordinate of E''' (32); x_r coordinate of E*, the point of action of the camber thrust S_C (33), Fig. 16; y_r coordinate of E* (33); z_r coordinate of E* (33); in the wheel frame x_r y_r z_r; E'' ahead of E' along the travel, E''' and E* behind [m]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_force_application_points(size_t n, const double *restrict e_p_r, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out);
+
+/* fw_spindle_force: 3 double(s) out per sample.
+ * The spindle's force (X_r, Y_r, Z_r) on the wheel centre, from Newton's law for the wheel in wheel axes.
+ *
+ * Irie & Ueda (1967), equation (34), (35), (36); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.
+ *
+ * Parameters
+ * ----------
+ * W_W: Weight of the wheel (車輪の重量) (34)-(36). [N]
+ * g: Acceleration of gravity (34)-(36). [m/s^2]
+ * x_k_r_dd: Acceleration of the wheel centre of gravity K along the x_r-parallel axis of a stationary frame, gravity component included (text after (36); (34)). [m/s^2]
+ * y_k_r_dd: Acceleration of the wheel centre of gravity along y_r (stationary frame, gravity included) (35). [m/s^2]
+ * z_k_r_dd: Acceleration of the wheel centre of gravity along z_r (stationary frame, gravity included) (36). [m/s^2]
+ * V_F: Speed at the tyre contact centre (13), given by (14). [m/s]
+ * rho: Turning radius at the body centre of gravity (車体重心における旋回半径), taken for the wheel centre too (text before (34)). [m]
+ * N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]
+ * C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]
+ * R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]
+ * S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]
+ * alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ * sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ * psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+ * phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+ * theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+ * alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,3) x_r component of the force acting on the wheel centre from the wheel spindle (text before (23); (34)); y_r component of the force acting on the wheel centre from the wheel spindle (35); z_r component of the force acting on the wheel centre from the wheel spindle (36); ρ signed, positive for a left turn; a* includes gravity's components (+g along the road normal at rest) [N]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_spindle_force(size_t n, const double *restrict W_W, const double *restrict g, const double *restrict x_k_r_dd, const double *restrict y_k_r_dd, const double *restrict z_k_r_dd, const double *restrict V_F, const double *restrict rho, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out);
+
 /* fw_closure_residual_wheel: 3 double(s) out per sample.
  * Linkage closure, travel given as the wheel centre's height: residuals of the three constraints.
  *

@@ -1375,6 +1375,569 @@ static const char fwu_spring_seat_doc[] =
     "(...,3) the spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in xyz; O is the origin; l_L = |OA|, the lower arm's length [m]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
+/* road_forces_wheel_frame: 11 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 12 output value(s) per sample. */
+static void fwu_road_forces_wheel_frame(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_row = steps[12], s_col = steps[13];
+    const int out_contiguous = steps[11] == 12 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[11] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[11] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[11] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[11] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[11] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[11] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[11] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[11] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[11] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[11] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[11]) {
+        fw_road_forces_wheel_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (double *)args[11]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double out_b[12 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        fw_road_forces_wheel_frame((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[11] + (i0 + j) * steps[11];
+            for (int r = 0; r < 4; ++r)
+                for (int c = 0; c < 3; ++c)
+                    *(double *)(o + r * s_row + c * s_col) = out_b[12 * j + 3 * r + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_road_forces_wheel_frame_funcs[1] = { fwu_road_forces_wheel_frame };
+static void *fwu_road_forces_wheel_frame_data[1] = { NULL };
+static char fwu_road_forces_wheel_frame_types[12] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_road_forces_wheel_frame_doc[] =
+    "The road forces N, C, R, S_C in the wheel frame, one row each.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (23), (24), (25), (26); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]\n"
+    "C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]\n"
+    "R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]\n"
+    "S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]\n"
+    "alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\n"
+    "sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\n"
+    "psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\n"
+    "phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\n"
+    "theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]\n"
+    "alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,4,3) x_r component of the road reaction N (23); y_r component of the road reaction N (23); z_r component of the road reaction N (23); x_r component of the cornering force C (24); y_r component of the cornering force C (24); z_r component of the cornering force C (24); x_r component of the road resistance R (25); y_r component of the road resistance R (25); z_r component of the road resistance R (25); x_r component of the camber thrust S_C (26); y_r component of the camber thrust S_C (26); z_r component of the camber thrust S_C (26); rows N, C, R, S_C; C and S_C positive to the vehicle's left on both wheels, R against the travel [N]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* tyre_deflection: 13 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 2 output value(s) per sample. */
+static void fwu_tyre_deflection(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[14];
+    const int out_contiguous = steps[13] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[13] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[13] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[13] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[13] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[13] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[13] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[13] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[13] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[13] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[13] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[13] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[13] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[13]) {
+        fw_tyre_deflection((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (double *)args[13]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double out_b[2 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        fw_tyre_deflection((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[13] + (i0 + j) * steps[13];
+            for (int c = 0; c < 2; ++c)
+                *(double *)(o + c * s_col) = out_b[2 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_tyre_deflection_funcs[1] = { fwu_tyre_deflection };
+static void *fwu_tyre_deflection_data[1] = { NULL };
+static char fwu_tyre_deflection_types[14] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_tyre_deflection_doc[] =
+    "The tyre's lateral and vertical deformations Δ_u, Δ_v: the road forces' y_r and z_r sums over the stiffnesses.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (27), (28); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]\n"
+    "C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]\n"
+    "R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]\n"
+    "S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]\n"
+    "k_Tu: Lateral stiffness of the tyre (タイヤの横剛性) (27). [N/m]\n"
+    "k_Tv: Vertical stiffness of the tyre (縦剛性) (28). [N/m]\n"
+    "alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\n"
+    "sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\n"
+    "psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\n"
+    "phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\n"
+    "theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]\n"
+    "alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,2) Lateral deformation of the tyre (タイヤの横変形量), along y_r: the y_r force components over k_Tu (27); Vertical deformation of the tyre (縦変形量), along z_r: the z_r force components over k_Tv (28); Δ_u along +y_r (outward), Δ_v along +z_r (up: the tyre compressed) [m]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* effective_radius: 2 inputs (1, 1 doubles per sample), 1 output value(s) per sample. */
+static void fwu_effective_radius(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[2] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2]) {
+        fw_effective_radius((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        fw_effective_radius((size_t)m, in_0, in_1, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[2] + (i0 + j) * steps[2];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_effective_radius_funcs[1] = { fwu_effective_radius };
+static void *fwu_effective_radius_data[1] = { NULL };
+static char fwu_effective_radius_types[3] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_effective_radius_doc[] =
+    "The wheel's effective (rolling) radius r_e = r - Δ_v.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (29); audit verdict: definition.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "r: Unloaded radius of the wheel (無荷重時の半径) (29). [m]\n"
+    "Delta_v: Vertical deformation of the tyre (縦変形量), along z_r: the z_r force components over k_Tv (28). [m]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29) [m]\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* deflected_contact_centre: 6 inputs (3, 1, 1, 1, 1, 1 doubles per sample), 3 output value(s) per sample. */
+static void fwu_deflected_contact_centre(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[8];
+    const int out_contiguous = steps[6] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 3 * (npy_intp)FWU_D && steps[7] == (npy_intp)FWU_D && args[0] != args[6] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6]) {
+        fw_deflected_contact_centre((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
+        return;
+    }
+    double in_0[3 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double out_b[3 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[7]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        fw_deflected_contact_centre((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[6] + (i0 + j) * steps[6];
+            for (int c = 0; c < 3; ++c)
+                *(double *)(o + c * s_col) = out_b[3 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_deflected_contact_centre_funcs[1] = { fwu_deflected_contact_centre };
+static void *fwu_deflected_contact_centre_data[1] = { NULL };
+static char fwu_deflected_contact_centre_types[7] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_deflected_contact_centre_doc[] =
+    "The contact centre E' of the deformed tyre: E moved by Δ_u along y_r and Δ_v along z_r.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (30); audit verdict: verified-after-ocr-fix.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "e: (..., 3) lowest point E of the wheel, tyre deformation ignored (30), (x_e, y_e, z_e) in the xyz frame of its side [m]\n"
+    "Delta_u: Lateral deformation of the tyre (タイヤの横変形量), along y_r: the y_r force components over k_Tu (27). [m]\n"
+    "Delta_v: Vertical deformation of the tyre (縦変形量), along z_r: the z_r force components over k_Tv (28). [m]\n"
+    "alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\n"
+    "sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,3) the tyre contact centre E' after the tyre's deformation (30), (x_e_p, y_e_p, z_e_p) in xyz [m]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* force_application_points: 11 inputs (3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 9 output value(s) per sample. */
+static void fwu_force_application_points(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_row = steps[13], s_col = steps[14];
+    const int out_contiguous = steps[11] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 3 * (npy_intp)FWU_D && steps[12] == (npy_intp)FWU_D && args[0] != args[11] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[11] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[11] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[11] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[11] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[11] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[11] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[11] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[11] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[11] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[11]) {
+        fw_force_application_points((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (double *)args[11]);
+        return;
+    }
+    double in_0[3 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double out_b[9 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[12]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        fw_force_application_points((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[11] + (i0 + j) * steps[11];
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c)
+                    *(double *)(o + r * s_row + c * s_col) = out_b[9 * j + 3 * r + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_force_application_points_funcs[1] = { fwu_force_application_points };
+static void *fwu_force_application_points_data[1] = { NULL };
+static char fwu_force_application_points_types[12] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_force_application_points_doc[] =
+    "The points of action E'' (of N), E''' (of C and R) and E* (of S_C) in the wheel frame, one row each.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (31), (32), (33); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "e_p_r: (..., 3) tyre contact centre E' in the wheel frame x_r y_r z_r (31)-(33), (x_e_p_r, y_e_p_r, z_e_p_r) in the xyz frame of its side [m]\n"
+    "d_2: Distance on the road from the contact point to E'' (point of action of N) (text after (33)); (31) adds it along the contact centre's travel direction. [m]\n"
+    "d_3: Distance on the road from the contact point to E''' (point of action of C and R), measured backwards along the travel direction (text after (33), (32)). [m]\n"
+    "d_star: Distance on the road from the contact point to E* (point of action of S_C), along the wheel heading α_R (text after (33), (33)). [m]\n"
+    "alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\n"
+    "sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\n"
+    "psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\n"
+    "phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\n"
+    "theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]\n"
+    "alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,3,3) x_r coordinate of E'', the point of action of the road reaction N (31), Fig. 16; y_r coordinate of E'' (31); z_r coordinate of E'' (31); x_r coordinate of E''', the point of action of the cornering force C and the road resistance R (32), Fig. 16; y_r coordinate of E''' (32); z_r coordinate of E''' (32); x_r coordinate of E*, the point of action of the camber thrust S_C (33), Fig. 16; y_r coordinate of E* (33); z_r coordinate of E* (33); in the wheel frame x_r y_r z_r; E'' ahead of E' along the travel, E''' and E* behind [m]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* spindle_force: 18 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 3 output value(s) per sample. */
+static void fwu_spindle_force(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[19];
+    const int out_contiguous = steps[18] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[18] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[18] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[18] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[18] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[18] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[18] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[18] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[18] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[18] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[18] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[18] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[18] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[18] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[18] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[18] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[18] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[18] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[18]) {
+        fw_spindle_force((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (double *)args[18]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double out_b[3 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (i0 == 0 || steps[13] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (i0 == 0 || steps[14] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (i0 == 0 || steps[15] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (i0 == 0 || steps[16] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (i0 == 0 || steps[17] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        fw_spindle_force((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[18] + (i0 + j) * steps[18];
+            for (int c = 0; c < 3; ++c)
+                *(double *)(o + c * s_col) = out_b[3 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_spindle_force_funcs[1] = { fwu_spindle_force };
+static void *fwu_spindle_force_data[1] = { NULL };
+static char fwu_spindle_force_types[19] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_spindle_force_doc[] =
+    "The spindle's force (X_r, Y_r, Z_r) on the wheel centre, from Newton's law for the wheel in wheel axes.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (34), (35), (36); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "W_W: Weight of the wheel (車輪の重量) (34)-(36). [N]\n"
+    "g: Acceleration of gravity (34)-(36). [m/s^2]\n"
+    "x_k_r_dd: Acceleration of the wheel centre of gravity K along the x_r-parallel axis of a stationary frame, gravity component included (text after (36); (34)). [m/s^2]\n"
+    "y_k_r_dd: Acceleration of the wheel centre of gravity along y_r (stationary frame, gravity included) (35). [m/s^2]\n"
+    "z_k_r_dd: Acceleration of the wheel centre of gravity along z_r (stationary frame, gravity included) (36). [m/s^2]\n"
+    "V_F: Speed at the tyre contact centre (13), given by (14). [m/s]\n"
+    "rho: Turning radius at the body centre of gravity (車体重心における旋回半径), taken for the wheel centre too (text before (34)). [m]\n"
+    "N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]\n"
+    "C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]\n"
+    "R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]\n"
+    "S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]\n"
+    "alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\n"
+    "sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\n"
+    "psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\n"
+    "phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\n"
+    "theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]\n"
+    "alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,3) x_r component of the force acting on the wheel centre from the wheel spindle (text before (23); (34)); y_r component of the force acting on the wheel centre from the wheel spindle (35); z_r component of the force acting on the wheel centre from the wheel spindle (36); ρ signed, positive for a left turn; a* includes gravity's components (+g along the road normal at rest) [N]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
 /* closure_residual_wheel: 22 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1 doubles per sample), 3 output value(s) per sample. */
 static void fwu_closure_residual_wheel(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
 {
@@ -2618,6 +3181,30 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_spring_seat_funcs, fwu_spring_seat_data,
             fwu_spring_seat_types, 1, 3, 1, PyUFunc_None, "spring_seat", fwu_spring_seat_doc, 0,
             "(3),(),()->(3)"), "spring_seat") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_road_forces_wheel_frame_funcs, fwu_road_forces_wheel_frame_data,
+            fwu_road_forces_wheel_frame_types, 1, 11, 1, PyUFunc_None, "road_forces_wheel_frame", fwu_road_forces_wheel_frame_doc, 0,
+            "(),(),(),(),(),(),(),(),(),(),()->(4,3)"), "road_forces_wheel_frame") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_tyre_deflection_funcs, fwu_tyre_deflection_data,
+            fwu_tyre_deflection_types, 1, 13, 1, PyUFunc_None, "tyre_deflection", fwu_tyre_deflection_doc, 0,
+            "(),(),(),(),(),(),(),(),(),(),(),(),()->(2)"), "tyre_deflection") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_effective_radius_funcs, fwu_effective_radius_data,
+            fwu_effective_radius_types, 1, 2, 1, PyUFunc_None, "effective_radius", fwu_effective_radius_doc, 0,
+            NULL), "effective_radius") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_deflected_contact_centre_funcs, fwu_deflected_contact_centre_data,
+            fwu_deflected_contact_centre_types, 1, 6, 1, PyUFunc_None, "deflected_contact_centre", fwu_deflected_contact_centre_doc, 0,
+            "(3),(),(),(),(),()->(3)"), "deflected_contact_centre") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_force_application_points_funcs, fwu_force_application_points_data,
+            fwu_force_application_points_types, 1, 11, 1, PyUFunc_None, "force_application_points", fwu_force_application_points_doc, 0,
+            "(3),(),(),(),(),(),(),(),(),(),()->(3,3)"), "force_application_points") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_spindle_force_funcs, fwu_spindle_force_data,
+            fwu_spindle_force_types, 1, 18, 1, PyUFunc_None, "spindle_force", fwu_spindle_force_doc, 0,
+            "(),(),(),(),(),(),(),(),(),(),(),(),(),(),(),(),(),()->(3)"), "spindle_force") < 0)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_residual_wheel_funcs, fwu_closure_residual_wheel_data,
             fwu_closure_residual_wheel_types, 1, 22, 1, PyUFunc_None, "closure_residual_wheel", fwu_closure_residual_wheel_doc, 0,

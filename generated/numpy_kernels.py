@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "closure_residual_wheel", "closure_step_wheel", "closure_residual_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints"]
+__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "road_forces_wheel_frame", "tyre_deflection", "effective_radius", "deflected_contact_centre", "force_application_points", "spindle_force", "closure_residual_wheel", "closure_step_wheel", "closure_residual_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints"]
 
 
 # What the ufuncs do for their arguments, done the same way here: inputs cast to float64 only where
@@ -817,6 +817,411 @@ def spring_seat(a, l_P, l_L, out=None):
     out[..., 0] = t0*x_a
     out[..., 1] = t0*y_a
     out[..., 2] = t0*z_a
+    return out
+
+
+def road_forces_wheel_frame(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u, out=None):
+    """The road forces N, C, R, S_C in the wheel frame, one row each.
+
+    Irie & Ueda (1967), equation (23), (24), (25), (26); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.
+
+    Parameters
+    ----------
+    N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]
+    C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]
+    R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]
+    S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]
+    alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+    sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+    psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+    phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+    theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+    alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    (...,4,3) x_r component of the road reaction N (23); y_r component of the road reaction N (23); z_r component of the road reaction N (23); x_r component of the cornering force C (24); y_r component of the cornering force C (24); z_r component of the cornering force C (24); x_r component of the road resistance R (25); y_r component of the road resistance R (25); z_r component of the road resistance R (25); x_r component of the camber thrust S_C (26); y_r component of the camber thrust S_C (26); z_r component of the camber thrust S_C (26); rows N, C, R, S_C; C and S_C positive to the vehicle's left on both wheels, R against the travel [N]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 137 operations after CSE: 101 mul, 18 sub, 17 add, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
+    N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u = _inputs("road_forces_wheel_frame", N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    shape = numpy.broadcast_shapes(N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, u.shape, )
+    out = _output("road_forces_wheel_frame", out, shape + (4, 3))
+    N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u = _unaliased(out, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
+    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
+    sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
+    sin_alpha_R, cos_alpha_R = numpy.sin(alpha_R), numpy.cos(alpha_R)
+    t0 = N*cos_psi
+    t1 = cos_alpha*sin_phi
+    t2 = cos_phi*t0
+    t3 = cos_sigma*u
+    t4 = N*cos_alpha*sin_psi
+    t5 = sin_alpha*t3
+    t6 = sin_phi*t0
+    t7 = sin_sigma*u
+    t8 = sin_alpha*t7
+    t9 = cos_psi*sin_alpha
+    t10 = C_force*cos_theta_W
+    t11 = C_force*sin_theta_W
+    t12 = cos_alpha*cos_phi
+    t13 = sin_psi*t10
+    t14 = sin_phi*t11
+    t15 = cos_phi*t13
+    t16 = cos_alpha*cos_psi
+    t17 = sin_phi*t13
+    t18 = R_force*cos_theta_W
+    t19 = R_force*sin_theta_W
+    t20 = sin_psi*t19
+    t21 = sin_phi*t18
+    t22 = cos_phi*t20
+    t23 = cos_phi*t18
+    t24 = t16*t19
+    t25 = sin_phi*t20
+    t26 = S_C*cos_alpha_R
+    t27 = S_C*sin_alpha_R
+    t28 = sin_psi*t26
+    t29 = sin_phi*t27
+    t30 = cos_phi*t28
+    t31 = sin_phi*t28
+    bad = (u != 1.0) & (u != -1.0)
+    out[..., 0, 0] = N*sin_alpha*sin_psi - t0*t1
+    out[..., 0, 1] = -sin_sigma*t2 + t3*t4 + t5*t6
+    out[..., 0, 2] = cos_sigma*t2 + t4*t7 + t6*t8
+    out[..., 1, 0] = t1*t13 + t10*t9 - t11*t12
+    out[..., 1, 1] = cos_phi*t11*t5 + sin_sigma*t14 + sin_sigma*t15 + t10*t16*t3 - t17*t5
+    out[..., 1, 2] = C_force*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u + C_force*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u - cos_sigma*t14 - cos_sigma*t15 - t17*t8
+    out[..., 2, 0] = -t1*t20 - t12*t18 - t19*t9
+    out[..., 2, 1] = sin_sigma*t21 - sin_sigma*t22 + t23*t5 - t24*t3 + t25*t5
+    out[..., 2, 2] = -cos_sigma*t21 + cos_sigma*t22 + t23*t8 - t24*t7 + t25*t8
+    out[..., 3, 0] = t1*t28 - t12*t27 + t26*t9
+    out[..., 3, 1] = cos_phi*t27*t5 + sin_sigma*t29 + sin_sigma*t30 + t16*t26*t3 - t31*t5
+    out[..., 3, 2] = S_C*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u + S_C*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u - cos_sigma*t29 - cos_sigma*t30 - t31*t8
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out
+
+
+def tyre_deflection(N, C_force, R_force, S_C, k_Tu, k_Tv, alpha, sigma, psi, phi, theta_W, alpha_R, u, out=None):
+    """The tyre's lateral and vertical deformations Δ_u, Δ_v: the road forces' y_r and z_r sums over the stiffnesses.
+
+    Irie & Ueda (1967), equation (27), (28); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix.
+
+    Parameters
+    ----------
+    N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]
+    C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]
+    R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]
+    S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]
+    k_Tu: Lateral stiffness of the tyre (タイヤの横剛性) (27). [N/m]
+    k_Tv: Vertical stiffness of the tyre (縦剛性) (28). [N/m]
+    alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+    sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+    psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+    phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+    theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+    alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    (...,2) Lateral deformation of the tyre (タイヤの横変形量), along y_r: the y_r force components over k_Tu (27); Vertical deformation of the tyre (縦変形量), along z_r: the z_r force components over k_Tv (28); Δ_u along +y_r (outward), Δ_v along +z_r (up: the tyre compressed) [m]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 98 operations after CSE: 62 mul, 21 add, 13 sub, 2 div; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
+    N, C_force, R_force, S_C, k_Tu, k_Tv, alpha, sigma, psi, phi, theta_W, alpha_R, u = _inputs("tyre_deflection", N, C_force, R_force, S_C, k_Tu, k_Tv, alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    shape = numpy.broadcast_shapes(N.shape, C_force.shape, R_force.shape, S_C.shape, k_Tu.shape, k_Tv.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, u.shape, )
+    out = _output("tyre_deflection", out, shape + (2,))
+    N, C_force, R_force, S_C, k_Tu, k_Tv, alpha, sigma, psi, phi, theta_W, alpha_R, u = _unaliased(out, N, C_force, R_force, S_C, k_Tu, k_Tv, alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
+    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
+    sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
+    sin_alpha_R, cos_alpha_R = numpy.sin(alpha_R), numpy.cos(alpha_R)
+    t0 = sin_phi*sin_sigma
+    t1 = C_force*sin_theta_W
+    t2 = R_force*cos_theta_W
+    t3 = S_C*sin_alpha_R
+    t4 = cos_phi*sin_sigma
+    t5 = N*cos_psi
+    t6 = sin_psi*t4
+    t7 = C_force*cos_theta_W
+    t8 = cos_alpha*u
+    t9 = cos_sigma*t8
+    t10 = N*sin_psi
+    t11 = S_C*cos_alpha_R
+    t12 = R_force*sin_theta_W
+    t13 = cos_psi*t9
+    t14 = cos_phi*cos_sigma
+    t15 = sin_alpha*u
+    t16 = t14*t15
+    t17 = cos_sigma*sin_phi
+    t18 = t15*t5
+    t19 = sin_psi*t15
+    t20 = t17*t19
+    t21 = sin_sigma*t8
+    t22 = sin_psi*t14
+    t23 = cos_psi*t21
+    t24 = t15*t4
+    t25 = t0*t19
+    bad = (u != 1.0) & (u != -1.0)
+    out[..., 0] = (t0*t1 + t0*t2 + t0*t3 + t1*t16 + t10*t9 + t11*t13 - t11*t20 + t11*t6 - t12*t13 + t12*t20 - t12*t6 + t13*t7 + t16*t2 + t16*t3 + t17*t18 - t20*t7 - t4*t5 + t6*t7)/k_Tu
+    out[..., 1] = (t0*t18 - t1*t17 + t1*t24 + t10*t21 - t11*t22 + t11*t23 - t11*t25 + t12*t22 - t12*t23 + t12*t25 + t14*t5 - t17*t2 - t17*t3 + t2*t24 - t22*t7 + t23*t7 + t24*t3 - t25*t7)/k_Tv
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out
+
+
+def effective_radius(r, Delta_v, out=None):
+    """The wheel's effective (rolling) radius r_e = r - Δ_v.
+
+    Irie & Ueda (1967), equation (29); audit verdict: definition.
+
+    Parameters
+    ----------
+    r: Unloaded radius of the wheel (無荷重時の半径) (29). [m]
+    Delta_v: Vertical deformation of the tyre (縦変形量), along z_r: the z_r force components over k_Tv (28). [m]
+
+    Returns
+    -------
+    Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29) [m]
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 1 operation after CSE: 1 sub.
+    r, Delta_v = _inputs("effective_radius", r, Delta_v)
+    shape = numpy.broadcast_shapes(r.shape, Delta_v.shape, )
+    out = _output("effective_radius", out, shape + ())
+    r, Delta_v = _unaliased(out, r, Delta_v)
+    out[...] = -Delta_v + r
+    return out[()]
+
+
+def deflected_contact_centre(e, Delta_u, Delta_v, alpha, sigma, u, out=None):
+    """The contact centre E' of the deformed tyre: E moved by Δ_u along y_r and Δ_v along z_r.
+
+    Irie & Ueda (1967), equation (30); audit verdict: verified-after-ocr-fix.
+
+    Parameters
+    ----------
+    e: (..., 3) lowest point E of the wheel, tyre deformation ignored (30), (x_e, y_e, z_e) in the xyz frame of its side [m]
+    Delta_u: Lateral deformation of the tyre (タイヤの横変形量), along y_r: the y_r force components over k_Tu (27). [m]
+    Delta_v: Vertical deformation of the tyre (縦変形量), along z_r: the z_r force components over k_Tv (28). [m]
+    alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+    sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    (...,3) the tyre contact centre E' after the tyre's deformation (30), (x_e_p, y_e_p, z_e_p) in xyz [m]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 15 operations after CSE: 9 mul, 3 add, 3 sub; and sin, cos of alpha, sigma.
+    e, Delta_u, Delta_v, alpha, sigma, u = _inputs("deflected_contact_centre", e, Delta_u, Delta_v, alpha, sigma, u)
+    if e.shape[-1:] != (3,):
+        raise ValueError(f"deflected_contact_centre: e must be a point, an array of shape (..., 3), got shape {e.shape}")
+    shape = numpy.broadcast_shapes(e.shape[:-1], Delta_u.shape, Delta_v.shape, alpha.shape, sigma.shape, u.shape, )
+    out = _output("deflected_contact_centre", out, shape + (3,))
+    e, Delta_u, Delta_v, alpha, sigma, u = _unaliased(out, e, Delta_u, Delta_v, alpha, sigma, u)
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    x_e = e[..., 0]
+    y_e = e[..., 1]
+    z_e = e[..., 2]
+    t0 = Delta_u*cos_sigma
+    t1 = sin_alpha*u
+    t2 = Delta_v*sin_sigma
+    bad = (u != 1.0) & (u != -1.0)
+    out[..., 0] = -t0*t1 - t1*t2 + x_e
+    out[..., 1] = cos_alpha*t0 + cos_alpha*t2 + y_e
+    out[..., 2] = -Delta_u*sin_sigma + Delta_v*cos_sigma + z_e
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out
+
+
+def force_application_points(e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u, out=None):
+    """The points of action E'' (of N), E''' (of C and R) and E* (of S_C) in the wheel frame, one row each.
+
+    Irie & Ueda (1967), equation (31), (32), (33); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.
+
+    Parameters
+    ----------
+    e_p_r: (..., 3) tyre contact centre E' in the wheel frame x_r y_r z_r (31)-(33), (x_e_p_r, y_e_p_r, z_e_p_r) in the xyz frame of its side [m]
+    d_2: Distance on the road from the contact point to E'' (point of action of N) (text after (33)); (31) adds it along the contact centre's travel direction. [m]
+    d_3: Distance on the road from the contact point to E''' (point of action of C and R), measured backwards along the travel direction (text after (33), (32)). [m]
+    d_star: Distance on the road from the contact point to E* (point of action of S_C), along the wheel heading α_R (text after (33), (33)). [m]
+    alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+    sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+    psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+    phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+    theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+    alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    (...,3,3) x_r coordinate of E'', the point of action of the road reaction N (31), Fig. 16; y_r coordinate of E'' (31); z_r coordinate of E'' (31); x_r coordinate of E''', the point of action of the cornering force C and the road resistance R (32), Fig. 16; y_r coordinate of E''' (32); z_r coordinate of E''' (32); x_r coordinate of E*, the point of action of the camber thrust S_C (33), Fig. 16; y_r coordinate of E* (33); z_r coordinate of E* (33); in the wheel frame x_r y_r z_r; E'' ahead of E' along the travel, E''' and E* behind [m]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 113 operations after CSE: 71 mul, 20 sub, 19 add, 3 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
+    e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u = _inputs("force_application_points", e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    if e_p_r.shape[-1:] != (3,):
+        raise ValueError(f"force_application_points: e_p_r must be a point, an array of shape (..., 3), got shape {e_p_r.shape}")
+    shape = numpy.broadcast_shapes(e_p_r.shape[:-1], d_2.shape, d_3.shape, d_star.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, u.shape, )
+    out = _output("force_application_points", out, shape + (3, 3))
+    e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u = _unaliased(out, e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
+    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
+    sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
+    sin_alpha_R, cos_alpha_R = numpy.sin(alpha_R), numpy.cos(alpha_R)
+    x_e_p_r = e_p_r[..., 0]
+    y_e_p_r = e_p_r[..., 1]
+    z_e_p_r = e_p_r[..., 2]
+    t0 = cos_theta_W*d_2
+    t1 = cos_alpha*cos_phi
+    t2 = cos_psi*sin_alpha
+    t3 = d_2*sin_theta_W
+    t4 = sin_psi*t3
+    t5 = cos_alpha*sin_phi
+    t6 = sin_phi*t0
+    t7 = cos_phi*t4
+    t8 = cos_sigma*u
+    t9 = cos_alpha*cos_psi
+    t10 = t3*t9
+    t11 = cos_phi*sin_alpha
+    t12 = t0*t11
+    t13 = sin_alpha*sin_phi
+    t14 = t13*t4
+    t15 = sin_sigma*u
+    t16 = -x_e_p_r
+    t17 = cos_theta_W*d_3
+    t18 = d_3*sin_theta_W
+    t19 = sin_psi*t18
+    t20 = sin_phi*t17
+    t21 = cos_phi*t19
+    t22 = t11*t17
+    t23 = t18*t9
+    t24 = t13*t19
+    t25 = cos_alpha_R*d_star
+    t26 = d_star*sin_alpha_R
+    t27 = sin_psi*t26
+    t28 = sin_phi*t25
+    t29 = cos_phi*t27
+    t30 = t11*t25
+    t31 = t26*t9
+    t32 = t13*t27
+    bad = (u != 1.0) & (u != -1.0)
+    out[..., 0, 0] = t0*t1 + t2*t3 + t4*t5 + x_e_p_r
+    out[..., 0, 1] = -sin_sigma*t6 + sin_sigma*t7 + t10*t8 - t12*t8 - t14*t8 + y_e_p_r
+    out[..., 0, 2] = cos_sigma*t6 - cos_sigma*t7 + t10*t15 - t12*t15 - t14*t15 + z_e_p_r
+    out[..., 1, 0] = -t1*t17 - t16 - t18*t2 - t19*t5
+    out[..., 1, 1] = sin_sigma*t20 - sin_sigma*t21 + t22*t8 - t23*t8 + t24*t8 + y_e_p_r
+    out[..., 1, 2] = -cos_sigma*t20 + cos_sigma*t21 + t15*t22 - t15*t23 + t15*t24 + z_e_p_r
+    out[..., 2, 0] = -t1*t25 - t16 - t2*t26 - t27*t5
+    out[..., 2, 1] = sin_sigma*t28 - sin_sigma*t29 + t30*t8 - t31*t8 + t32*t8 + y_e_p_r
+    out[..., 2, 2] = -cos_sigma*t28 + cos_sigma*t29 + t15*t30 - t15*t31 + t15*t32 + z_e_p_r
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out
+
+
+def spindle_force(W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u, out=None):
+    """The spindle's force (X_r, Y_r, Z_r) on the wheel centre, from Newton's law for the wheel in wheel axes.
+
+    Irie & Ueda (1967), equation (34), (35), (36); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.
+
+    Parameters
+    ----------
+    W_W: Weight of the wheel (車輪の重量) (34)-(36). [N]
+    g: Acceleration of gravity (34)-(36). [m/s^2]
+    x_k_r_dd: Acceleration of the wheel centre of gravity K along the x_r-parallel axis of a stationary frame, gravity component included (text after (36); (34)). [m/s^2]
+    y_k_r_dd: Acceleration of the wheel centre of gravity along y_r (stationary frame, gravity included) (35). [m/s^2]
+    z_k_r_dd: Acceleration of the wheel centre of gravity along z_r (stationary frame, gravity included) (36). [m/s^2]
+    V_F: Speed at the tyre contact centre (13), given by (14). [m/s]
+    rho: Turning radius at the body centre of gravity (車体重心における旋回半径), taken for the wheel centre too (text before (34)). [m]
+    N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]
+    C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]
+    R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]
+    S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]
+    alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+    sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+    psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+    phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+    theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+    alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    (...,3) x_r component of the force acting on the wheel centre from the wheel spindle (text before (23); (34)); y_r component of the force acting on the wheel centre from the wheel spindle (35); z_r component of the force acting on the wheel centre from the wheel spindle (36); ρ signed, positive for a left turn; a* includes gravity's components (+g along the road normal at rest) [N]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 249 operations after CSE: 186 mul, 33 sub, 27 add, 2 div, 1 pow; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
+    W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u = _inputs("spindle_force", W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    shape = numpy.broadcast_shapes(W_W.shape, g.shape, x_k_r_dd.shape, y_k_r_dd.shape, z_k_r_dd.shape, V_F.shape, rho.shape, N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, u.shape, )
+    out = _output("spindle_force", out, shape + (3,))
+    W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u = _unaliased(out, W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
+    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
+    sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
+    sin_alpha_R, cos_alpha_R = numpy.sin(alpha_R), numpy.cos(alpha_R)
+    t0 = N*sin_psi
+    t1 = cos_alpha*cos_phi
+    t2 = C_force*sin_theta_W
+    t3 = N*cos_psi
+    t4 = cos_alpha*sin_phi
+    t5 = R_force*cos_theta_W
+    t6 = cos_psi*sin_alpha
+    t7 = R_force*sin_theta_W
+    t8 = S_C*sin_alpha_R
+    t9 = g**(-1.0)
+    t10 = W_W*t9
+    t11 = C_force*cos_theta_W
+    t12 = S_C*cos_alpha_R
+    t13 = sin_psi*t4
+    t14 = V_F**2.0
+    t15 = rho**(-1.0)
+    t16 = t10*t14*t15
+    t17 = cos_theta_W*t16
+    t18 = sin_theta_W*t16
+    t19 = sin_phi*sin_sigma
+    t20 = cos_phi*sin_psi
+    t21 = sin_sigma*t20
+    t22 = cos_sigma*u
+    t23 = cos_alpha*t0
+    t24 = cos_alpha*cos_psi
+    t25 = t22*t24
+    t26 = cos_phi*sin_alpha
+    t27 = t22*t26
+    t28 = cos_sigma*sin_phi
+    t29 = sin_alpha*u
+    t30 = t29*t3
+    t31 = sin_psi*t29
+    t32 = t28*t31
+    t33 = sin_sigma*u
+    t34 = cos_sigma*t20
+    t35 = t24*t33
+    t36 = t26*t33
+    t37 = t19*t31
+    bad = (u != 1.0) & (u != -1.0)
+    out[..., 0] = -sin_alpha*t0 - t1*t18 + t1*t2 + t1*t5 + t1*t8 + t10*x_k_r_dd - t11*t13 - t11*t6 - t12*t13 - t12*t6 + t13*t17 + t13*t7 + t17*t6 + t3*t4 + t6*t7
+    out[..., 1] = C_force*cos_sigma*cos_theta_W*sin_alpha*sin_phi*sin_psi*u + N*cos_phi*cos_psi*sin_sigma + R_force*cos_alpha*cos_psi*cos_sigma*sin_theta_W*u + R_force*cos_phi*sin_psi*sin_sigma*sin_theta_W + S_C*cos_alpha_R*cos_sigma*sin_alpha*sin_phi*sin_psi*u + W_W*cos_alpha*cos_psi*cos_sigma*cos_theta_W*t14*t15*t9*u + W_W*cos_phi*cos_sigma*sin_alpha*sin_theta_W*t14*t15*t9*u + W_W*cos_phi*cos_theta_W*sin_psi*sin_sigma*t14*t15*t9 + W_W*sin_phi*sin_sigma*sin_theta_W*t14*t15*t9 + W_W*t9*y_k_r_dd - t11*t21 - t11*t25 - t12*t21 - t12*t25 - t17*t32 - t19*t2 - t19*t5 - t19*t8 - t2*t27 - t22*t23 - t27*t5 - t27*t8 - t28*t30 - t32*t7
+    out[..., 2] = C_force*cos_phi*cos_sigma*cos_theta_W*sin_psi + C_force*cos_sigma*sin_phi*sin_theta_W + C_force*cos_theta_W*sin_alpha*sin_phi*sin_psi*sin_sigma*u + R_force*cos_alpha*cos_psi*sin_sigma*sin_theta_W*u + R_force*cos_sigma*cos_theta_W*sin_phi + S_C*cos_alpha_R*cos_phi*cos_sigma*sin_psi + S_C*cos_alpha_R*sin_alpha*sin_phi*sin_psi*sin_sigma*u + S_C*cos_sigma*sin_alpha_R*sin_phi + W_W*cos_alpha*cos_psi*cos_theta_W*sin_sigma*t14*t15*t9*u + W_W*cos_phi*sin_alpha*sin_sigma*sin_theta_W*t14*t15*t9*u + W_W*t9*z_k_r_dd - cos_phi*cos_sigma*t3 - t11*t35 - t12*t35 - t17*t34 - t17*t37 - t18*t28 - t19*t30 - t2*t36 - t23*t33 - t34*t7 - t36*t5 - t36*t8 - t37*t7
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
 
 

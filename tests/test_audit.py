@@ -11,6 +11,11 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
             16: "verified", 17: "verified-after-ocr-fix", 18: "definition", 19: "definition", 20: "definition",
             21: "definition", 22: "verified-after-ocr-fix",
             # §4.1 (23)-(36)
+            23: "verified-after-ocr-fix", 24: "verified-after-ocr-fix", 25: "verified-after-ocr-fix",
+            26: "verified-after-ocr-fix", 27: "verified-after-ocr-fix", 28: "verified-after-ocr-fix", 29: "definition",
+            30: "verified-after-ocr-fix", 31: "verified-after-ocr-fix", 32: "verified-after-ocr-fix",
+            33: "verified-after-ocr-fix", 34: "verified-after-ocr-fix", 35: "verified-after-ocr-fix",
+            36: "verified-after-ocr-fix",
 
             # §4.1 (37)-(40)
 

@@ -1,4 +1,4 @@
-"""§4.1: the road's forces on a front wheel, the tyre's deformation and the points of action, (23)-(33).
+"""§4.1: the road's forces on a front wheel, the tyre's deformation, the points of action and Newton's law for the wheel, (23)-(36).
 
 Each force is a vector stated in road axes (x_R forward, y_R outward, z_R the road normal, up; the
 right side's road frame is the mirror image of the left's, DESIGN §3) and carried into the wheel
@@ -28,6 +28,8 @@ from derive.symbols import sym
 theta_W, alpha_R = sym("theta_W"), sym("alpha_R")
 N, C, R, S_C = sym("N"), sym("C_force"), sym("R_force"), sym("S_C")
 Delta_u, Delta_v = sym("Delta_u"), sym("Delta_v")
+# The angles the vectors of (23)-(36) are made of: rotations (7) and road-plane headings alone.
+ROTATION_ANGLES = (frames.alpha, frames.sigma, frames.psi, frames.phi, theta_W, alpha_R)
 
 
 def heading(angle, u=u) -> sympy.Matrix:
@@ -75,3 +77,96 @@ def road_forces_wheel_frame(N, C_force, R_force, S_C, alpha, sigma, psi, phi, th
     travel θ_W and of the ground heading α_R, R against the travel, each carried by (7)."""
     f = road_forces_wheel(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u)
     return sympy.Matrix([list(f[k]) for k in ("N", "C", "R", "S_C")])
+
+
+# --- (27)-(30): the tyre's deformation, the effective radius and the deformed contact centre ---------
+
+k_Tu, k_Tv = sym("k_Tu"), sym("k_Tv")
+r, r_e = sym("r"), sym("r_e")
+d_2, d_3, d_star = sym("d_2"), sym("d_3"), sym("d_star")
+W_W, g, rho, V_F = sym("W_W"), sym("g"), sym("rho"), sym("V_F")
+X_r, Y_r, Z_r = sym("X_r"), sym("Y_r"), sym("Z_r")
+
+
+def total_road_force(N=N, C=C, R=R, S_C=S_C, alpha=frames.alpha, sigma=frames.sigma, psi=frames.psi,
+                     phi=frames.phi, theta_W=theta_W, alpha_R=alpha_R, u=u) -> sympy.Matrix:
+    """N + C + R + S_C in the wheel frame: the road's whole force on the tyre."""
+    f = road_forces_wheel(N, C, R, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    return f["N"] + f["C"] + f["R"] + f["S_C"]
+
+
+@symbolic
+def tyre_deflection(N, C_force, R_force, S_C, k_Tu, k_Tv, alpha, sigma, psi, phi, theta_W, alpha_R, u) -> (
+        "Delta_u, Delta_v"):
+    """The tyre's lateral and vertical deformations Δ_u, Δ_v: the road forces' y_r and z_r sums over the stiffnesses.
+
+    (27), (28): the tyre is a spring between the rim and the contact patch, k_Tu along the spindle
+    y_r, k_Tv along z_r; the road's force on the patch moves it along the force relative to the rim,
+    so Δ_u > 0 is outward (along +y_r) and Δ_v > 0 is up (the tyre compressed by N)."""
+    f = total_road_force(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    return sympy.Matrix([f[1] / k_Tu, f[2] / k_Tv])
+
+
+@symbolic
+def effective_radius(r, Delta_v) -> "r_e":
+    """The wheel's effective (rolling) radius r_e = r - Δ_v.
+
+    (29): the unloaded radius less the vertical deformation of the tyre."""
+    return r - Delta_v
+
+
+@symbolic
+def deflected_contact_centre(e: Point, Delta_u, Delta_v, alpha, sigma, u) -> "e_p":
+    """The contact centre E' of the deformed tyre: E moved by Δ_u along y_r and Δ_v along z_r.
+
+    (30): E' = E + Δ_u ŷ_r + Δ_v ẑ_r, with ŷ_r, ẑ_r the wheel frame's axes in xyz, the second and
+    third rows of (4)."""
+    m = frames.wheel_frame(alpha, sigma, u)
+    return (e + Delta_u * m[1, :].T + Delta_v * m[2, :].T).applyfunc(sympy.expand)
+
+
+# --- (31)-(33): the points of action E'', E''', E* -------------------------------------------------
+
+@symbolic
+def force_application_points(e_p_r: Point, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u) -> (
+        "x_e2_r, y_e2_r, z_e2_r, x_e3_r, y_e3_r, z_e3_r, x_estar_r, y_estar_r, z_estar_r"):
+    """The points of action E'' (of N), E''' (of C and R) and E* (of S_C) in the wheel frame, one row each.
+
+    (31)-(33): from the contact centre E' along the road: E'' = E' + d'' t_W ahead along the
+    direction of travel θ_W, E''' = E' - d''' t_W behind it (the pneumatic trail), E* = E' - d* t_R
+    behind along the wheel's ground heading α_R; t_W, t_R road-plane unit vectors carried by (7)."""
+    t_W, t_R = road_directions_wheel(alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    rows = (e_p_r + d_2 * t_W, e_p_r - d_3 * t_W, e_p_r - d_star * t_R)
+    return sympy.Matrix([list(p.applyfunc(sympy.expand)) for p in rows])
+
+
+# --- (34)-(36): Newton's law for the wheel's centre of gravity ---------------------------------------
+
+def centripetal_direction(alpha=frames.alpha, sigma=frames.sigma, psi=frames.psi, phi=frames.phi, theta_W=theta_W,
+                          u=u) -> sympy.Matrix:
+    """n_W: the road-plane unit vector a quarter turn to the vehicle's left of the travel θ_W, in the
+    wheel frame.  With ρ > 0 for a left turn (ρ odd), V_F²/ρ n_W is the centripetal acceleration on
+    both sides: towards the turn's centre, on the left of a left turn, on the right of a right one."""
+    return in_wheel_axes(to_the_left(theta_W, u), alpha, sigma, psi, phi, u)
+
+
+def wheel_inertia_force(W_W=W_W, g=g, x_k_r_dd=sym("x_k_r_dd"), y_k_r_dd=sym("y_k_r_dd"), z_k_r_dd=sym("z_k_r_dd"),
+                        V_F=V_F, rho=rho, alpha=frames.alpha, sigma=frames.sigma, psi=frames.psi, phi=frames.phi,
+                        theta_W=theta_W, u=u) -> sympy.Matrix:
+    """(W_W/g)(a* + V_F²/ρ n_W): the wheel's mass times its acceleration, gravity's components included
+    in a* (the text after (36): a* = a - g⃗, so at rest a* = +g along the road normal)."""
+    a = sympy.Matrix([x_k_r_dd, y_k_r_dd, z_k_r_dd])
+    return (W_W / g * (a + V_F**2 / rho * centripetal_direction(alpha, sigma, psi, phi, theta_W, u))).applyfunc(
+        sympy.expand)
+
+
+@symbolic
+def spindle_force(W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi,
+                  theta_W, alpha_R, u) -> "X_r, Y_r, Z_r":
+    """The spindle's force (X_r, Y_r, Z_r) on the wheel centre, from Newton's law for the wheel in wheel axes.
+
+    (34)-(36): (W_W/g)(a* + (V_F²/ρ) n_W) = N + C + R + S_C + (X_r, Y_r, Z_r), a* the centre of
+    gravity's acceleration with gravity's components included, n_W the road-plane unit vector to the
+    left of the travel θ_W, ρ the turning radius, positive for a left turn."""
+    inertia = wheel_inertia_force(W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, alpha, sigma, psi, phi, theta_W, u)
+    return inertia - total_road_force(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u)
