@@ -106,7 +106,12 @@ def scale(spec, ref, args=None):
         jac = np.stack(entries, axis=-1).reshape(n, 3, 3)
         kappa = np.linalg.cond(jac)
         return (kappa * np.maximum(1.0, np.abs(ref).max(axis=-1)))[:, None]
-    return np.maximum(1.0, np.abs(ref)) if spec.out_shape == () else 1.0
+    if spec.out_shape == ():
+        return np.maximum(1.0, np.abs(ref))
+    # a vector or matrix: against its largest entry in the sample, at least 1 (frames and unit vectors are
+    # bounded by 1, so for them this is 1; the road forces (23)-(26), (34)-(36) are kilonewtons)
+    core = tuple(range(-len(spec.out_shape), 0))
+    return np.maximum(1.0, np.abs(ref).max(axis=core, keepdims=True))
 
 
 @pytest.mark.parametrize("backend", list(BACKENDS))
@@ -132,7 +137,7 @@ def test_compiled_matches_numpy(spec):
     if spec.solves is not None:
         assert np.all(np.abs(a - b) <= 2 * ULPS * EPS * scale(spec, b, args))
     else:
-        np.testing.assert_allclose(a, b, rtol=0, atol=2 * ULPS * EPS * (np.abs(b).max() if spec.out_shape == () else 1))
+        np.testing.assert_allclose(a, b, rtol=0, atol=2 * ULPS * EPS * max(1.0, np.abs(b).max()))
 
 
 def _has_angle(spec):

@@ -15,7 +15,7 @@ def test_blocks_are_verbatim_paper_text(record, paper_text):
 
 @pytest.mark.parametrize("record", RECORDS, ids=lambda r: f"eq{r.number}")
 def test_block_carries_its_equation_number(record):
-    assert f"({record.number})" in record.verbatim
+    assert f"({record.number})" in record.verbatim or f"\\tag{{{record.number}}}" in record.verbatim
 
 
 @pytest.mark.parametrize("record", RECORDS, ids=lambda r: f"eq{r.number}")

@@ -99,9 +99,9 @@ def test_a_derivation_sampling_a_quantity_without_a_domain_is_refused():
     """The audit never samples a length as if it were an angle: a variable needs a physical domain."""
     from derive.equations import Derivation
 
-    assert BY_NAME["Delta_v"].domain is None
-    d = Derivation(99, "test", "a quantity with no domain", {"value": sym("r") - sym("Delta_v")})
-    with pytest.raises(ValueError, match="no physical domain for \\['Delta_v'\\]"):
+    assert BY_NAME["x_R"].domain is None  # a road-frame coordinate: never sampled as an input
+    d = Derivation(99, "test", "a quantity with no domain", {"value": sym("r") - sym("x_R")})
+    with pytest.raises(ValueError, match="no physical domain for \\['x_R'\\]"):
         d.domains
 
 
@@ -142,5 +142,5 @@ def test_cross_checks_come_in_the_same_order_whatever_imported_them_first():
 def test_compare_refuses_a_quantity_without_a_domain():
     from derive.compare import compare
 
-    with pytest.raises(ValueError, match="Delta_v \\[m\\] has no sampling domain"):
-        compare("x", sym("Delta_v"), 0, {sym("Delta_v")})
+    with pytest.raises(ValueError, match="x_R \\[m\\] has no sampling domain"):
+        compare("x", sym("x_R"), 0, {sym("x_R")})
