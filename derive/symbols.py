@@ -1691,9 +1691,10 @@ DOMAINS: dict[str, tuple[float, float]] = {
     "z_k": (-0.15, 0.15),
     # §4.1 the road forces on one front wheel (a 1-2.5 t car, to 0.8 g lateral), their points of action
     # and the tyre: road reaction 1-8 kN, cornering force and camber thrust either way, rolling
-    # resistance against the travel; tyre stiffnesses 80-300 kN/m laterally, 150-400 kN/m vertically
+    # resistance against the travel; tyre stiffnesses 80-300 kN/m laterally, 150-450 kN/m vertically
+    # (the Chrono Sedan's TMeasy tyre: 164 and 411 kN/m)
     "N": (1000.0, 8000.0), "C_force": (-5000.0, 5000.0), "R_force": (0.0, 500.0), "S_C": (-1500.0, 1500.0),
-    "k_Tu": (8.0e4, 3.0e5), "k_Tv": (1.5e5, 4.0e5), "Delta_u": (-0.03, 0.03), "Delta_v": (0.0, 0.04),
+    "k_Tu": (8.0e4, 3.0e5), "k_Tv": (1.5e5, 4.5e5), "Delta_u": (-0.03, 0.03), "Delta_v": (0.0, 0.04),
     "z_e": (-0.5, -0.15), "sigma_R": (-0.25, 0.25),
     # E' in the wheel frame; the distances on the road to E'', E''', E* (rolling-resistance offset,
     # pneumatic trail, camber-thrust offset)

@@ -66,8 +66,8 @@ def test_the_right_wheel_is_the_mirror_image_of_the_left():
 
 def deflection(N=0.0, C=0.0, R=0.0, S_C=0.0, u=1.0, k_Tu=1.5e5, k_Tv=2.5e5, **angles):
     a = {**STRAIGHT, **angles}
-    return frontwheel.tyre_deflection(N, C, R, S_C, k_Tu, k_Tv, a["alpha"], a["sigma"], a["psi"], a["phi"],
-                                      a["theta_W"], a["alpha_R"], u)
+    return frontwheel.tyre_deflection(N, C, R, S_C, a["alpha"], a["sigma"], a["psi"], a["phi"],
+                                      a["theta_W"], a["alpha_R"], k_Tu, k_Tv, u)
 
 
 @pytest.mark.parametrize("u", SIDES)

@@ -96,7 +96,7 @@ def total_road_force(N=N, C=C, R=R, S_C=S_C, alpha=frames.alpha, sigma=frames.si
 
 
 @symbolic
-def tyre_deflection(N, C_force, R_force, S_C, k_Tu, k_Tv, alpha, sigma, psi, phi, theta_W, alpha_R, u) -> (
+def tyre_deflection(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, k_Tu, k_Tv, u) -> (
         "Delta_u, Delta_v"):
     """The tyre's lateral and vertical deformations Δ_u, Δ_v: the road forces' y_r and z_r sums over the stiffnesses.
 
