@@ -136,6 +136,27 @@ def derivations() -> dict[int, Derivation]:
         # §4.1 the road forces, the tyre and the points of action, (23)-(36) (derive/model/wheel.py)
 
         # §4.1 the wheel's rotation, (37)-(40) (derive/model/motion.py)
+        derivation(37, motion.spindle_moments,
+               "about the x_r-parallel axis through K: J'_W φ̈*_x = the physical moments u (arm × F)_x of N at E'', "
+               "C and R at E''', S_C at E* (arms from K = E' - Δ_u y_r + r_e z_r) + u M_Wx(r) + the gyro moments",
+               motion.moment_terms("x")),
+        derivation(38, motion.wheel_spin_acceleration,
+               "about the spin axis y_r: J_W φ̈*_y = u (Σ arm × F)_y + the gyro moments; no spindle moment",
+               motion.moment_terms("y")),
+        derivation(39, motion.spindle_moments,
+               "about the z_r-parallel axis through K: J'_W φ̈*_z = u (Σ arm × F)_z + u M_Wz(r) + the gyro moments",
+               motion.moment_terms("z")),
+        derivation(40, motion.wheel_rotation_angles,
+               "the rotations about stationary axes ∥ x_r, y_r, z_r in the physical sense: the spindle's tilt out of "
+               "the road plane, rolling without slip, and the heading about z_r from the stationary vertical plane",
+               {"phi_star_x": motion.camber_rotation(), "phi_star_y_dot": motion.spin_rate(),
+                "phi_star_z": motion.heading_rotation()}, definition=True,
+               given={sym("sigma_R"): (geometry.ground_camber(), "(9): σ_R, the ground camber")},
+               approximations={"phi_star_z": (motion.heading_rotation(exact=False),
+                                              "the body's roll ψ and pitch φ (the print measures steer α and camber σ "
+                                              "against the body, which is the road only with no roll or pitch)")},
+               # the printed tan⁻¹ holds while the heading α + θ is within ±90°
+               sample={sym("theta"): Domain(-0.8, 0.8)}),
 
         # §4.2 the gyroscopic moments, (41)-(48) (derive/model/gyro.py)
 

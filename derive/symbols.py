@@ -1110,8 +1110,9 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "J_W", "J_W",
         "Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)).",
         "kg m^2", "even", "4.1", (37, 38, 42),
-        note="(37), about the x_r-parallel axis (perpendicular to the spin axis), prints J_W; "
-             "by the definition J'_W would be expected there, as in (39) (audit).",
+        note="(37), about the x_r-parallel axis (perpendicular to the spin axis), prints J_W: an "
+             "erratum, the definition gives J'_W there, as in (39) (audit; the OCR reads J'_W "
+             "correctly everywhere else).",
     ),
     PaperSymbol(
         "J_W_p", "J'_W",
@@ -1181,25 +1182,25 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
     ),
     PaperSymbol(
         "M_Wx_r", r"M_{Wx(r)}",
-        "x_r component of the moment acting on the wheel from the wheel spindle (text after "
-        "(40); (37), (52)-(54)).",
-        "N m", "unknown", "4.1", (37, 52, 53, 54),
+        "x_r component of the moment acting on the wheel from the wheel spindle, in the side's own "
+        "coordinate sense (text after (40); (37), (52)-(54)).",
+        "N m", "even", "4.1", (37, 52, 53, 54),
         ocr_spellings=(r"M_{Wx(T)}",),
-        note="Reaction, parity not fixed by the text.  It enters (37) as u M_Wx(r) while (37) "
-             "is odd, and (52)-(54) with odd coefficients: expected 'even' (an own-frame "
-             "moment that u turns into the paper's physical sense).  The text after (40) lists "
-             "it as M_{Wz(x)} (the spelling given to M_Wz_r).  Friction and braking torques are "
-             "omitted (text after (40)).",
+        note="(37) adds it as u M_Wx(r) to physical-sense moments (derive/model/motion.py): so it is the "
+             "component a cross product in the side's own (for the right wheel left-handed) coordinates "
+             "gives, even under the mirror, and u M_Wx(r) the physical moment about the own axis x_r "
+             "(checked: kernel spindle_moments).  The text after (40) lists it as M_{Wz(x)} (the "
+             "spelling given to M_Wz_r).  Friction and braking torques are omitted (text after (40)).",
     ),
     PaperSymbol(
         "M_Wz_r", r"M_{Wz(r)}",
-        "z_r component of the moment acting on the wheel from the wheel spindle (text after "
-        "(40); (39), (52)-(54)).",
-        "N m", "unknown", "4.1", (39, 52, 53, 54),
+        "z_r component of the moment acting on the wheel from the wheel spindle, in the side's own "
+        "coordinate sense (text after (40); (39), (52)-(54)).",
+        "N m", "even", "4.1", (39, 52, 53, 54),
         ocr_spellings=(r"M_{Wz(x)}", r"M_{Wz(z)}"),
-        note="Reaction; expected 'even' as M_Wx_r (enters (39) as u M_Wz(r)).  Spelling "
-             "M_{Wz(x)} means this z component in (39) but the x component in the text after "
-             "(40) ('M_{Wz(x)}, M_{Wz(z)} ... の x, z 成分'); the text's M_{Wz(z)} is this one.",
+        note="Even like M_Wx_r: (39) adds it as u M_Wz(r).  Spelling M_{Wz(x)} means this z component "
+             "in (39) but the x component in the text after (40) ('M_{Wz(x)}, M_{Wz(z)} ... の x, z 成分'); "
+             "the text's M_{Wz(z)} is this one.",
     ),
     # ------------------------------------------------------------------
     # Section 4.2: gyroscopic moments on the front wheel, (41)-(48)

@@ -1462,6 +1462,476 @@ FW_CLONES void fw_spring_seat(size_t n, const double *restrict a, const double *
     fw_store_fence(stream);
 }
 
+/* spindle_moments: eq. 37, 39.  281 operations after CSE: 194 mul, 55 sub, 26 add, 6 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
+FW_CLONES void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd, const double *restrict phi_star_z_dd, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict Delta_u, const double *restrict r_e, const double *restrict J_W_p, const double *restrict M_a, const double *restrict lambda_Ma_r, const double *restrict nu_Ma_r, const double *restrict M_psi, const double *restrict lambda_Mpsi_r, const double *restrict nu_Mpsi_r, const double *restrict u, double *restrict out)
+{
+    double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
+    double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
+    double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
+    double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
+    double sin_alpha_R_b[FW_BLOCK], cos_alpha_R_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 2);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[2 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SMALL_T sin_psi, cos_psi;
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            FW_SMALL_T sin_theta_W, cos_theta_W;
+            FW_SINCOS_SMALL(theta_W[i0 + j], sin_theta_W, cos_theta_W);
+            FW_SMALL_T sin_alpha_R, cos_alpha_R;
+            FW_SINCOS_SMALL(alpha_R[i0 + j], sin_alpha_R, cos_alpha_R);
+            const FW_SMALL_T phi_star_x_dd_ = (FW_SMALL_T)phi_star_x_dd[i0 + j];
+            const FW_SMALL_T phi_star_z_dd_ = (FW_SMALL_T)phi_star_z_dd[i0 + j];
+            const FW_SMALL_T N_ = (FW_SMALL_T)N[i0 + j];
+            const FW_SMALL_T C_force_ = (FW_SMALL_T)C_force[i0 + j];
+            const FW_SMALL_T R_force_ = (FW_SMALL_T)R_force[i0 + j];
+            const FW_SMALL_T S_C_ = (FW_SMALL_T)S_C[i0 + j];
+            const FW_SMALL_T d_2_ = (FW_SMALL_T)d_2[i0 + j];
+            const FW_SMALL_T d_3_ = (FW_SMALL_T)d_3[i0 + j];
+            const FW_SMALL_T d_star_ = (FW_SMALL_T)d_star[i0 + j];
+            const FW_SMALL_T Delta_u_ = (FW_SMALL_T)Delta_u[i0 + j];
+            const FW_SMALL_T r_e_ = (FW_SMALL_T)r_e[i0 + j];
+            const FW_SMALL_T J_W_p_ = (FW_SMALL_T)J_W_p[i0 + j];
+            const FW_SMALL_T M_a_ = (FW_SMALL_T)M_a[i0 + j];
+            const FW_SMALL_T lambda_Ma_r_ = (FW_SMALL_T)lambda_Ma_r[i0 + j];
+            const FW_SMALL_T nu_Ma_r_ = (FW_SMALL_T)nu_Ma_r[i0 + j];
+            const FW_SMALL_T M_psi_ = (FW_SMALL_T)M_psi[i0 + j];
+            const FW_SMALL_T lambda_Mpsi_r_ = (FW_SMALL_T)lambda_Mpsi_r[i0 + j];
+            const FW_SMALL_T nu_Mpsi_r_ = (FW_SMALL_T)nu_Mpsi_r[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = cos_phi*cos_sigma;
+            const FW_SMALL_T t1 = N_*cos_psi;
+            const FW_SMALL_T t2 = N_*sin_psi;
+            const FW_SMALL_T t3 = cos_alpha*u_;
+            const FW_SMALL_T t4 = sin_sigma*t3;
+            const FW_SMALL_T t5 = sin_phi*sin_sigma;
+            const FW_SMALL_T t6 = cos_psi*sin_alpha;
+            const FW_SMALL_T t7 = N_*t6*u_;
+            const FW_SMALL_T t8 = cos_theta_W*sin_phi;
+            const FW_SMALL_T t9 = sin_sigma*t8;
+            const FW_SMALL_T t10 = sin_alpha*u_;
+            const FW_SMALL_T t11 = cos_theta_W*t10;
+            const FW_SMALL_T t12 = t0*t11;
+            const FW_SMALL_T t13 = cos_sigma*sin_phi;
+            const FW_SMALL_T t14 = sin_psi*sin_theta_W;
+            const FW_SMALL_T t15 = t10*t14;
+            const FW_SMALL_T t16 = t13*t15;
+            const FW_SMALL_T t17 = cos_alpha*cos_psi*cos_sigma*sin_theta_W*u_ + cos_phi*sin_psi*sin_sigma*sin_theta_W - t12 - t16 - t9;
+            const FW_SMALL_T t18 = Delta_u_ + d_2_*t17;
+            const FW_SMALL_T t19 = cos_phi*sin_sigma;
+            const FW_SMALL_T t20 = cos_sigma*t3;
+            const FW_SMALL_T t21 = -t1*t19 + t13*t7 + t2*t20;
+            const FW_SMALL_T t22 = t0*t14;
+            const FW_SMALL_T t23 = t11*t19;
+            const FW_SMALL_T t24 = t15*t5;
+            const FW_SMALL_T t25 = cos_alpha*cos_psi*sin_sigma*sin_theta_W*u_ + cos_sigma*cos_theta_W*sin_phi - t22 - t23 - t24;
+            const FW_SMALL_T t26 = Delta_u_ - d_3_*t17;
+            const FW_SMALL_T t27 = C_force_*sin_theta_W;
+            const FW_SMALL_T t28 = C_force_*cos_theta_W;
+            const FW_SMALL_T t29 = sin_psi*t28;
+            const FW_SMALL_T t30 = sin_psi*t10;
+            const FW_SMALL_T t31 = C_force_*t30;
+            const FW_SMALL_T t32 = cos_sigma*t8;
+            const FW_SMALL_T t33 = cos_psi*t20*t28 + t0*t10*t27 + t19*t29 + t27*t5 - t31*t32;
+            const FW_SMALL_T t34 = -d_3_*t25 - r_e_;
+            const FW_SMALL_T t35 = cos_psi*sin_theta_W;
+            const FW_SMALL_T t36 = R_force_*t12 - R_force_*t14*t19 + R_force_*t16 - R_force_*t20*t35 + R_force_*t9;
+            const FW_SMALL_T t37 = cos_alpha_R*sin_phi;
+            const FW_SMALL_T t38 = sin_sigma*t37;
+            const FW_SMALL_T t39 = cos_alpha_R*t10;
+            const FW_SMALL_T t40 = sin_alpha_R*sin_psi;
+            const FW_SMALL_T t41 = t10*t40;
+            const FW_SMALL_T t42 = Delta_u_ - d_star_*(cos_alpha*cos_psi*cos_sigma*sin_alpha_R*u_ + cos_phi*sin_alpha_R*sin_psi*sin_sigma - t0*t39 - t13*t41 - t38);
+            const FW_SMALL_T t43 = S_C_*sin_alpha_R;
+            const FW_SMALL_T t44 = S_C_*cos_alpha_R;
+            const FW_SMALL_T t45 = sin_psi*t44;
+            const FW_SMALL_T t46 = S_C_*t30;
+            const FW_SMALL_T t47 = cos_psi*t20*t44 - cos_sigma*t37*t46 + t0*t10*t43 + t19*t45 + t43*t5;
+            const FW_SMALL_T t48 = cos_alpha*cos_phi;
+            const FW_SMALL_T t49 = cos_theta_W*t48;
+            const FW_SMALL_T t50 = sin_theta_W*t6;
+            const FW_SMALL_T t51 = cos_alpha*sin_phi;
+            const FW_SMALL_T t52 = t14*t51;
+            const FW_SMALL_T t53 = t49 + t50 + t52;
+            const FW_SMALL_T t54 = d_3_*t53;
+            const FW_SMALL_T t55 = cos_alpha*sin_psi;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_x_dd_ - M_a_*lambda_Ma_r_ - M_psi_*lambda_Mpsi_r_ - u_*(t18*(t0*t1 + t2*t4 + t5*t7) - t21*(d_2_*t25 - r_e_)) - u_*(t26*(R_force_*t22 + R_force_*t23 + R_force_*t24 - R_force_*t32 - R_force_*t35*t4) - t34*t36) - u_*(t26*(C_force_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u_ + C_force_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u_ - t0*t29 - t13*t27 - t31*t9) - t33*t34) - u_*(t42*(S_C_*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u_ + S_C_*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u_ - t0*t45 - t13*t43 - t38*t46) - t47*(-d_star_*(cos_alpha*cos_psi*sin_alpha_R*sin_sigma*u_ + cos_alpha_R*cos_sigma*sin_phi - t0*t40 - t19*t39 - t41*t5) - r_e_)))), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_z_dd_ - M_a_*nu_Ma_r_ - M_psi_*nu_Mpsi_r_ - u_*(-t26*(-R_force_*t49 - R_force_*t50 - R_force_*t52) - t36*t54) - u_*(-t26*(C_force_*t55*t8 - t27*t48 + t28*t6) - t33*t54) - u_*(d_2_*t21*t53 - t18*(N_*sin_alpha*sin_psi - t1*t51)) - u_*(-d_star_*t47*(cos_alpha_R*t48 + sin_alpha_R*t6 + t40*t51) - t42*(S_C_*t37*t55 - t43*t48 + t44*t6)))), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double sin_theta_W = sin_theta_W_b[j], cos_theta_W = cos_theta_W_b[j];
+                const double sin_alpha_R = sin_alpha_R_b[j], cos_alpha_R = cos_alpha_R_b[j];
+                const double phi_star_x_dd_ = (double)phi_star_x_dd[i0 + j];
+                const double phi_star_z_dd_ = (double)phi_star_z_dd[i0 + j];
+                const double N_ = (double)N[i0 + j];
+                const double C_force_ = (double)C_force[i0 + j];
+                const double R_force_ = (double)R_force[i0 + j];
+                const double S_C_ = (double)S_C[i0 + j];
+                const double d_2_ = (double)d_2[i0 + j];
+                const double d_3_ = (double)d_3[i0 + j];
+                const double d_star_ = (double)d_star[i0 + j];
+                const double Delta_u_ = (double)Delta_u[i0 + j];
+                const double r_e_ = (double)r_e[i0 + j];
+                const double J_W_p_ = (double)J_W_p[i0 + j];
+                const double M_a_ = (double)M_a[i0 + j];
+                const double lambda_Ma_r_ = (double)lambda_Ma_r[i0 + j];
+                const double nu_Ma_r_ = (double)nu_Ma_r[i0 + j];
+                const double M_psi_ = (double)M_psi[i0 + j];
+                const double lambda_Mpsi_r_ = (double)lambda_Mpsi_r[i0 + j];
+                const double nu_Mpsi_r_ = (double)nu_Mpsi_r[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_phi*cos_sigma;
+                const double t1 = N_*cos_psi;
+                const double t2 = N_*sin_psi;
+                const double t3 = cos_alpha*u_;
+                const double t4 = sin_sigma*t3;
+                const double t5 = sin_phi*sin_sigma;
+                const double t6 = cos_psi*sin_alpha;
+                const double t7 = N_*t6*u_;
+                const double t8 = cos_theta_W*sin_phi;
+                const double t9 = sin_sigma*t8;
+                const double t10 = sin_alpha*u_;
+                const double t11 = cos_theta_W*t10;
+                const double t12 = t0*t11;
+                const double t13 = cos_sigma*sin_phi;
+                const double t14 = sin_psi*sin_theta_W;
+                const double t15 = t10*t14;
+                const double t16 = t13*t15;
+                const double t17 = cos_alpha*cos_psi*cos_sigma*sin_theta_W*u_ + cos_phi*sin_psi*sin_sigma*sin_theta_W - t12 - t16 - t9;
+                const double t18 = Delta_u_ + d_2_*t17;
+                const double t19 = cos_phi*sin_sigma;
+                const double t20 = cos_sigma*t3;
+                const double t21 = -t1*t19 + t13*t7 + t2*t20;
+                const double t22 = t0*t14;
+                const double t23 = t11*t19;
+                const double t24 = t15*t5;
+                const double t25 = cos_alpha*cos_psi*sin_sigma*sin_theta_W*u_ + cos_sigma*cos_theta_W*sin_phi - t22 - t23 - t24;
+                const double t26 = Delta_u_ - d_3_*t17;
+                const double t27 = C_force_*sin_theta_W;
+                const double t28 = C_force_*cos_theta_W;
+                const double t29 = sin_psi*t28;
+                const double t30 = sin_psi*t10;
+                const double t31 = C_force_*t30;
+                const double t32 = cos_sigma*t8;
+                const double t33 = cos_psi*t20*t28 + t0*t10*t27 + t19*t29 + t27*t5 - t31*t32;
+                const double t34 = -d_3_*t25 - r_e_;
+                const double t35 = cos_psi*sin_theta_W;
+                const double t36 = R_force_*t12 - R_force_*t14*t19 + R_force_*t16 - R_force_*t20*t35 + R_force_*t9;
+                const double t37 = cos_alpha_R*sin_phi;
+                const double t38 = sin_sigma*t37;
+                const double t39 = cos_alpha_R*t10;
+                const double t40 = sin_alpha_R*sin_psi;
+                const double t41 = t10*t40;
+                const double t42 = Delta_u_ - d_star_*(cos_alpha*cos_psi*cos_sigma*sin_alpha_R*u_ + cos_phi*sin_alpha_R*sin_psi*sin_sigma - t0*t39 - t13*t41 - t38);
+                const double t43 = S_C_*sin_alpha_R;
+                const double t44 = S_C_*cos_alpha_R;
+                const double t45 = sin_psi*t44;
+                const double t46 = S_C_*t30;
+                const double t47 = cos_psi*t20*t44 - cos_sigma*t37*t46 + t0*t10*t43 + t19*t45 + t43*t5;
+                const double t48 = cos_alpha*cos_phi;
+                const double t49 = cos_theta_W*t48;
+                const double t50 = sin_theta_W*t6;
+                const double t51 = cos_alpha*sin_phi;
+                const double t52 = t14*t51;
+                const double t53 = t49 + t50 + t52;
+                const double t54 = d_3_*t53;
+                const double t55 = cos_alpha*sin_psi;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_x_dd_ - M_a_*lambda_Ma_r_ - M_psi_*lambda_Mpsi_r_ - u_*(t18*(t0*t1 + t2*t4 + t5*t7) - t21*(d_2_*t25 - r_e_)) - u_*(t26*(R_force_*t22 + R_force_*t23 + R_force_*t24 - R_force_*t32 - R_force_*t35*t4) - t34*t36) - u_*(t26*(C_force_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u_ + C_force_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u_ - t0*t29 - t13*t27 - t31*t9) - t33*t34) - u_*(t42*(S_C_*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u_ + S_C_*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u_ - t0*t45 - t13*t43 - t38*t46) - t47*(-d_star_*(cos_alpha*cos_psi*sin_alpha_R*sin_sigma*u_ + cos_alpha_R*cos_sigma*sin_phi - t0*t40 - t19*t39 - t41*t5) - r_e_)))), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_z_dd_ - M_a_*nu_Ma_r_ - M_psi_*nu_Mpsi_r_ - u_*(-t26*(-R_force_*t49 - R_force_*t50 - R_force_*t52) - t36*t54) - u_*(-t26*(C_force_*t55*t8 - t27*t48 + t28*t6) - t33*t54) - u_*(d_2_*t21*t53 - t18*(N_*sin_alpha*sin_psi - t1*t51)) - u_*(-d_star_*t47*(cos_alpha_R*t48 + sin_alpha_R*t6 + t40*t51) - t42*(S_C_*t37*t55 - t43*t48 + t44*t6)))), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */
+        double *restrict d = out + 2 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 4) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v0, v1, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 2)
+            for (size_t q = 0; q < 2; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* wheel_spin_acceleration: eq. 38.  164 operations after CSE: 115 mul, 23 sub, 22 add, 3 neg, 1 div; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
+FW_CLONES void fw_wheel_spin_acceleration(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict Delta_u, const double *restrict r_e, const double *restrict J_W, const double *restrict M_a, const double *restrict mu_Ma_r, const double *restrict M_psi, const double *restrict mu_Mpsi_r, const double *restrict u, double *restrict out)
+{
+    (void)Delta_u; /* not needed by this kernel: its family shares one argument list */
+    double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
+    double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
+    double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
+    double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
+    double sin_alpha_R_b[FW_BLOCK], cos_alpha_R_b[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SMALL_T sin_psi, cos_psi;
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            FW_SMALL_T sin_theta_W, cos_theta_W;
+            FW_SINCOS_SMALL(theta_W[i0 + j], sin_theta_W, cos_theta_W);
+            FW_SMALL_T sin_alpha_R, cos_alpha_R;
+            FW_SINCOS_SMALL(alpha_R[i0 + j], sin_alpha_R, cos_alpha_R);
+            const FW_SMALL_T N_ = (FW_SMALL_T)N[i0 + j];
+            const FW_SMALL_T C_force_ = (FW_SMALL_T)C_force[i0 + j];
+            const FW_SMALL_T R_force_ = (FW_SMALL_T)R_force[i0 + j];
+            const FW_SMALL_T S_C_ = (FW_SMALL_T)S_C[i0 + j];
+            const FW_SMALL_T d_2_ = (FW_SMALL_T)d_2[i0 + j];
+            const FW_SMALL_T d_3_ = (FW_SMALL_T)d_3[i0 + j];
+            const FW_SMALL_T d_star_ = (FW_SMALL_T)d_star[i0 + j];
+            const FW_SMALL_T r_e_ = (FW_SMALL_T)r_e[i0 + j];
+            const FW_SMALL_T J_W_ = (FW_SMALL_T)J_W[i0 + j];
+            const FW_SMALL_T M_a_ = (FW_SMALL_T)M_a[i0 + j];
+            const FW_SMALL_T mu_Ma_r_ = (FW_SMALL_T)mu_Ma_r[i0 + j];
+            const FW_SMALL_T M_psi_ = (FW_SMALL_T)M_psi[i0 + j];
+            const FW_SMALL_T mu_Mpsi_r_ = (FW_SMALL_T)mu_Mpsi_r[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = cos_alpha*cos_phi;
+            const FW_SMALL_T t1 = cos_theta_W*t0;
+            const FW_SMALL_T t2 = cos_psi*sin_alpha;
+            const FW_SMALL_T t3 = sin_theta_W*t2;
+            const FW_SMALL_T t4 = sin_psi*sin_theta_W;
+            const FW_SMALL_T t5 = cos_alpha*sin_phi;
+            const FW_SMALL_T t6 = t4*t5;
+            const FW_SMALL_T t7 = t1 + t3 + t6;
+            const FW_SMALL_T t8 = cos_phi*cos_sigma;
+            const FW_SMALL_T t9 = N_*cos_psi;
+            const FW_SMALL_T t10 = sin_sigma*u_;
+            const FW_SMALL_T t11 = cos_alpha*t10;
+            const FW_SMALL_T t12 = t4*t8;
+            const FW_SMALL_T t13 = sin_alpha*t10;
+            const FW_SMALL_T t14 = cos_phi*t13;
+            const FW_SMALL_T t15 = cos_theta_W*t14;
+            const FW_SMALL_T t16 = sin_phi*t13;
+            const FW_SMALL_T t17 = t16*t4;
+            const FW_SMALL_T t18 = cos_alpha*cos_psi*sin_sigma*sin_theta_W*u_ + cos_sigma*cos_theta_W*sin_phi - t12 - t15 - t17;
+            const FW_SMALL_T t19 = cos_sigma*sin_phi;
+            const FW_SMALL_T t20 = C_force_*sin_theta_W;
+            const FW_SMALL_T t21 = C_force_*cos_theta_W;
+            const FW_SMALL_T t22 = sin_psi*t21;
+            const FW_SMALL_T t23 = d_3_*t7;
+            const FW_SMALL_T t24 = -d_3_*t18 - r_e_;
+            const FW_SMALL_T t25 = sin_alpha_R*sin_psi;
+            const FW_SMALL_T t26 = S_C_*sin_alpha_R;
+            const FW_SMALL_T t27 = S_C_*cos_alpha_R;
+            const FW_SMALL_T t28 = sin_psi*t27;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((M_a_*mu_Ma_r_ + M_psi_*mu_Mpsi_r_ + u_*(t23*(-R_force_*cos_psi*sin_theta_W*t11 - R_force_*cos_theta_W*t19 + R_force_*t12 + R_force_*t15 + R_force_*t17) + t24*(-R_force_*t1 - R_force_*t3 - R_force_*t6)) + u_*(t23*(C_force_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u_ + C_force_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u_ - t16*t22 - t19*t20 - t22*t8) + t24*(-t0*t20 + t2*t21 + t22*t5)) + u_*(-d_2_*t7*(N_*sin_phi*t10*t2 + N_*sin_psi*t11 + t8*t9) + (d_2_*t18 - r_e_)*(N_*sin_alpha*sin_psi - t5*t9)) + u_*(d_star_*(cos_alpha_R*t0 + sin_alpha_R*t2 + t25*t5)*(S_C_*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u_ + S_C_*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u_ - t16*t28 - t19*t26 - t28*t8) + (-d_star_*(cos_alpha*cos_psi*sin_alpha_R*sin_sigma*u_ + cos_alpha_R*cos_sigma*sin_phi - cos_alpha_R*t14 - t16*t25 - t25*t8) - r_e_)*(-t0*t26 + t2*t27 + t28*t5)))/J_W_), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double sin_theta_W = sin_theta_W_b[j], cos_theta_W = cos_theta_W_b[j];
+                const double sin_alpha_R = sin_alpha_R_b[j], cos_alpha_R = cos_alpha_R_b[j];
+                const double N_ = (double)N[i0 + j];
+                const double C_force_ = (double)C_force[i0 + j];
+                const double R_force_ = (double)R_force[i0 + j];
+                const double S_C_ = (double)S_C[i0 + j];
+                const double d_2_ = (double)d_2[i0 + j];
+                const double d_3_ = (double)d_3[i0 + j];
+                const double d_star_ = (double)d_star[i0 + j];
+                const double r_e_ = (double)r_e[i0 + j];
+                const double J_W_ = (double)J_W[i0 + j];
+                const double M_a_ = (double)M_a[i0 + j];
+                const double mu_Ma_r_ = (double)mu_Ma_r[i0 + j];
+                const double M_psi_ = (double)M_psi[i0 + j];
+                const double mu_Mpsi_r_ = (double)mu_Mpsi_r[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_alpha*cos_phi;
+                const double t1 = cos_theta_W*t0;
+                const double t2 = cos_psi*sin_alpha;
+                const double t3 = sin_theta_W*t2;
+                const double t4 = sin_psi*sin_theta_W;
+                const double t5 = cos_alpha*sin_phi;
+                const double t6 = t4*t5;
+                const double t7 = t1 + t3 + t6;
+                const double t8 = cos_phi*cos_sigma;
+                const double t9 = N_*cos_psi;
+                const double t10 = sin_sigma*u_;
+                const double t11 = cos_alpha*t10;
+                const double t12 = t4*t8;
+                const double t13 = sin_alpha*t10;
+                const double t14 = cos_phi*t13;
+                const double t15 = cos_theta_W*t14;
+                const double t16 = sin_phi*t13;
+                const double t17 = t16*t4;
+                const double t18 = cos_alpha*cos_psi*sin_sigma*sin_theta_W*u_ + cos_sigma*cos_theta_W*sin_phi - t12 - t15 - t17;
+                const double t19 = cos_sigma*sin_phi;
+                const double t20 = C_force_*sin_theta_W;
+                const double t21 = C_force_*cos_theta_W;
+                const double t22 = sin_psi*t21;
+                const double t23 = d_3_*t7;
+                const double t24 = -d_3_*t18 - r_e_;
+                const double t25 = sin_alpha_R*sin_psi;
+                const double t26 = S_C_*sin_alpha_R;
+                const double t27 = S_C_*cos_alpha_R;
+                const double t28 = sin_psi*t27;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((M_a_*mu_Ma_r_ + M_psi_*mu_Mpsi_r_ + u_*(t23*(-R_force_*cos_psi*sin_theta_W*t11 - R_force_*cos_theta_W*t19 + R_force_*t12 + R_force_*t15 + R_force_*t17) + t24*(-R_force_*t1 - R_force_*t3 - R_force_*t6)) + u_*(t23*(C_force_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u_ + C_force_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u_ - t16*t22 - t19*t20 - t22*t8) + t24*(-t0*t20 + t2*t21 + t22*t5)) + u_*(-d_2_*t7*(N_*sin_phi*t10*t2 + N_*sin_psi*t11 + t8*t9) + (d_2_*t18 - r_e_)*(N_*sin_alpha*sin_psi - t5*t9)) + u_*(d_star_*(cos_alpha_R*t0 + sin_alpha_R*t2 + t25*t5)*(S_C_*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u_ + S_C_*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u_ - t16*t28 - t19*t26 - t28*t8) + (-d_star_*(cos_alpha*cos_psi*sin_alpha_R*sin_sigma*u_ + cos_alpha_R*cos_sigma*sin_phi - cos_alpha_R*t14 - t16*t25 - t25*t8) - r_e_)*(-t0*t26 + t2*t27 + t28*t5)))/J_W_), bad);
+            }
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* wheel_rotation_angles: eq. 40.  55 operations after CSE: 36 mul, 6 add, 6 sub, 3 pow, 2 atan2, 1 div, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta. */
+FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta, const double *restrict u, double *restrict out)
+{
+    double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
+    double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
+    double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
+    double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    double sin_theta_b[FW_BLOCK], cos_theta_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 2);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[2 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SMALL_T sin_psi, cos_psi;
+            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            FW_SMALL_T sin_theta, cos_theta;
+            FW_SINCOS_SMALL(theta[i0 + j], sin_theta, cos_theta);
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = cos_phi*sin_sigma;
+            const FW_SMALL_T t1 = cos_alpha*cos_sigma;
+            const FW_SMALL_T t2 = sin_psi*u_;
+            const FW_SMALL_T t3 = cos_sigma*sin_alpha;
+            const FW_SMALL_T t4 = sin_phi*t3;
+            const FW_SMALL_T t5 = cos_psi*u_;
+            const FW_SMALL_T t6 = sin_phi*sin_sigma;
+            const FW_SMALL_T t7 = cos_phi*u_;
+            const FW_SMALL_T t8 = sin_psi*t4;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt(((-t3*t7 - t6)*(-t3*t7 - t6)) + ((cos_psi*t1 + t0*t2 - t8)*(cos_psi*t1 + t0*t2 - t8)))))), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(cos_alpha*cos_theta*sin_phi*t2 + cos_alpha*sin_theta*t7 + cos_theta*sin_alpha*t5, cos_alpha*cos_psi*cos_sigma*cos_theta + cos_phi*cos_theta*sin_psi*sin_sigma*u_ - cos_phi*sin_theta*t3 - cos_theta*t8 - sin_theta*t6*u_)), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            fw_sincos_block(m, theta + i0, sin_theta_b, cos_theta_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double sin_theta = sin_theta_b[j], cos_theta = cos_theta_b[j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_phi*sin_sigma;
+                const double t1 = cos_alpha*cos_sigma;
+                const double t2 = sin_psi*u_;
+                const double t3 = cos_sigma*sin_alpha;
+                const double t4 = sin_phi*t3;
+                const double t5 = cos_psi*u_;
+                const double t6 = sin_phi*sin_sigma;
+                const double t7 = cos_phi*u_;
+                const double t8 = sin_psi*t4;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt(((-t3*t7 - t6)*(-t3*t7 - t6)) + ((cos_psi*t1 + t0*t2 - t8)*(cos_psi*t1 + t0*t2 - t8)))))), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(cos_alpha*cos_theta*sin_phi*t2 + cos_alpha*sin_theta*t7 + cos_theta*sin_alpha*t5, cos_alpha*cos_psi*cos_sigma*cos_theta + cos_phi*cos_theta*sin_psi*sin_sigma*u_ - cos_phi*sin_theta*t3 - cos_theta*t8 - sin_theta*t6*u_)), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */
+        double *restrict d = out + 2 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 4) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v0, v1, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 2)
+            for (size_t q = 0; q < 2; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
 /* closure_residual_wheel: eq. 2, 3, 6, 10.  120 operations after CSE: 65 mul, 21 sub, 17 add, 9 pow, 6 div, 2 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh. */
 FW_CLONES void fw_closure_residual_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
 {

@@ -454,6 +454,109 @@ void fw_spring_deflection(size_t n, const double *restrict l_s0, const double *r
  */
 void fw_spring_seat(size_t n, const double *restrict a, const double *restrict l_P, const double *restrict l_L, double *restrict out);
 
+/* fw_spindle_moments: 2 double(s) out per sample.
+ * The wheel spindle's moment on the wheel, x_r and z_r components, from the wheel's angular accelerations.
+ *
+ * Irie & Ueda (1967), equation (37), (39); audit verdict: erratum, verified-after-ocr-fix.
+ *
+ * Parameters
+ * ----------
+ * phi_star_x_dd: Angular acceleration of the wheel about the x_r-parallel axis: left-hand side of (37). [rad/s^2]
+ * phi_star_z_dd: Angular acceleration of the wheel about the z_r-parallel axis: left-hand side of (39). [rad/s^2]
+ * N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]
+ * C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]
+ * R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]
+ * S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]
+ * alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ * sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ * psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+ * phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+ * theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+ * alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+ * d_2: Distance on the road from the contact point to E'' (point of action of N) (text after (33)); (31) adds it along the contact centre's travel direction. [m]
+ * d_3: Distance on the road from the contact point to E''' (point of action of C and R), measured backwards along the travel direction (text after (33), (32)). [m]
+ * d_star: Distance on the road from the contact point to E* (point of action of S_C), along the wheel heading α_R (text after (33), (33)). [m]
+ * Delta_u: Lateral deformation of the tyre (タイヤの横変形量), along y_r: the y_r force components over k_Tu (27). [m]
+ * r_e: Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29). [m]
+ * J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]
+ * M_a: Gyroscopic moment due to steering (転舵によるジャイロモーメント), M_α = -u (α̇_K × H_α) (41), magnitude (42); positive forward, along η (text after (41)). [N m]
+ * lambda_Ma_r: x_r direction cosine of the steering gyro moment M_α: that of the line where the wheel plane meets the plane through K normal to the king-pin (43). [1]
+ * nu_Ma_r: z_r direction cosine of M_α (43). [1]
+ * M_psi: Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44). [N m]
+ * lambda_Mpsi_r: x_r direction cosine of the roll gyro moment M_ψ (48). [1]
+ * nu_Mpsi_r: z_r direction cosine of M_ψ (48). [1]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,2) x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)); z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)); in the side's own coordinate sense (u M_W is the physical moment about the own axis); J'_W, not the J_W (37) prints (an erratum) [N m]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd, const double *restrict phi_star_z_dd, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict Delta_u, const double *restrict r_e, const double *restrict J_W_p, const double *restrict M_a, const double *restrict lambda_Ma_r, const double *restrict nu_Ma_r, const double *restrict M_psi, const double *restrict lambda_Mpsi_r, const double *restrict nu_Mpsi_r, const double *restrict u, double *restrict out);
+
+/* fw_wheel_spin_acceleration: 1 double(s) out per sample.
+ * The wheel's angular acceleration φ̈*_y about its spin axis (= u ω̇: ω̇ > 0 speeds up forward rolling).
+ *
+ * Irie & Ueda (1967), equation (38); audit verdict: verified-after-ocr-fix.
+ *
+ * Parameters
+ * ----------
+ * N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]
+ * C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]
+ * R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]
+ * S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]
+ * alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ * sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ * psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+ * phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+ * theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+ * alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+ * d_2: Distance on the road from the contact point to E'' (point of action of N) (text after (33)); (31) adds it along the contact centre's travel direction. [m]
+ * d_3: Distance on the road from the contact point to E''' (point of action of C and R), measured backwards along the travel direction (text after (33), (32)). [m]
+ * d_star: Distance on the road from the contact point to E* (point of action of S_C), along the wheel heading α_R (text after (33), (33)). [m]
+ * Delta_u: Lateral deformation of the tyre (タイヤの横変形量), along y_r: the y_r force components over k_Tu (27). [m] (not used by this kernel: its family shares one argument list)
+ * r_e: Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29). [m]
+ * J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]
+ * M_a: Gyroscopic moment due to steering (転舵によるジャイロモーメント), M_α = -u (α̇_K × H_α) (41), magnitude (42); positive forward, along η (text after (41)). [N m]
+ * mu_Ma_r: y_r direction cosine of M_α; = 0 (43). [1]
+ * M_psi: Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44). [N m]
+ * mu_Mpsi_r: y_r direction cosine of M_ψ; = 0 (48). [1]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * Angular acceleration of the wheel about the y_r-parallel (spin) axis: left-hand side of (38); physical sense about the own spin axis y_r: = u ω̇ [rad/s^2]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_wheel_spin_acceleration(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict Delta_u, const double *restrict r_e, const double *restrict J_W, const double *restrict M_a, const double *restrict mu_Ma_r, const double *restrict M_psi, const double *restrict mu_Mpsi_r, const double *restrict u, double *restrict out);
+
+/* fw_wheel_rotation_angles: 2 double(s) out per sample.
+ * The wheel's rotation angles φ*_x (camber, = -u σ_R) and φ*_z (heading) about stationary axes ∥ x_r, z_r.
+ *
+ * Irie & Ueda (1967), equation (40); audit verdict: definition.
+ *
+ * Parameters
+ * ----------
+ * alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ * sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ * psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+ * phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+ * theta: Yaw angle of the body (its rate is the yaw rate θ̇), in φ*_z of (40). [rad]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,2) Rotation angle of the wheel about the stationary axis through its centre of gravity parallel to x_r (text after (39)); φ*_x = -u σ_R (40); Rotation angle of the wheel about the stationary axis through its centre of gravity parallel to z_r; φ*_z = tan^{-1}{tan(α + θ)/cos σ} (40); physical sense, odd; φ*_z exact with roll and pitch (the print's tan⁻¹{tan(α + θ)/cos σ} neglects them), as atan2: valid past ±90° [rad]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta, const double *restrict u, double *restrict out);
+
 /* fw_closure_residual_wheel: 3 double(s) out per sample.
  * Linkage closure, travel given as the wheel centre's height: residuals of the three constraints.
  *

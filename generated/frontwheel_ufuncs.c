@@ -1375,6 +1375,393 @@ static const char fwu_spring_seat_doc[] =
     "(...,3) the spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in xyz; O is the origin; l_L = |OA|, the lower arm's length [m]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
+/* spindle_moments: 25 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 2 output value(s) per sample. */
+static void fwu_spindle_moments(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[26];
+    const int out_contiguous = steps[25] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[25] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[25] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[25] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[25] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[25] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[25] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[25] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[25] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[25] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[25] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[25] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[25] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[25] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[25] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[25] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[25] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[25] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[25] && steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[25] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[25] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[25] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[25] && steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[25] && steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[25] && steps[24] == 1 * (npy_intp)FWU_D && args[24] != args[25]) {
+        fw_spindle_moments((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (const double *)args[24], (double *)args[25]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double in_18[1 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double in_22[1 * FWU_BLOCK];
+    double in_23[1 * FWU_BLOCK];
+    double in_24[1 * FWU_BLOCK];
+    double out_b[2 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (i0 == 0 || steps[13] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (i0 == 0 || steps[14] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (i0 == 0 || steps[15] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (i0 == 0 || steps[16] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (i0 == 0 || steps[17] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (i0 == 0 || steps[18] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_18[j] = *(const double *)(args[18] + (i0 + j) * steps[18]);
+        if (i0 == 0 || steps[19] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (i0 == 0 || steps[20] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (i0 == 0 || steps[21] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (i0 == 0 || steps[22] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_22[j] = *(const double *)(args[22] + (i0 + j) * steps[22]);
+        if (i0 == 0 || steps[23] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
+        if (i0 == 0 || steps[24] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_24[j] = *(const double *)(args[24] + (i0 + j) * steps[24]);
+        fw_spindle_moments((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, in_22, in_23, in_24, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[25] + (i0 + j) * steps[25];
+            for (int c = 0; c < 2; ++c)
+                *(double *)(o + c * s_col) = out_b[2 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_spindle_moments_funcs[1] = { fwu_spindle_moments };
+static void *fwu_spindle_moments_data[1] = { NULL };
+static char fwu_spindle_moments_types[26] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_spindle_moments_doc[] =
+    "The wheel spindle's moment on the wheel, x_r and z_r components, from the wheel's angular accelerations.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (37), (39); audit verdict: erratum, verified-after-ocr-fix.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "phi_star_x_dd: Angular acceleration of the wheel about the x_r-parallel axis: left-hand side of (37). [rad/s^2]\n"
+    "phi_star_z_dd: Angular acceleration of the wheel about the z_r-parallel axis: left-hand side of (39). [rad/s^2]\n"
+    "N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]\n"
+    "C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]\n"
+    "R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]\n"
+    "S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]\n"
+    "alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\n"
+    "sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\n"
+    "psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\n"
+    "phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\n"
+    "theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]\n"
+    "alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]\n"
+    "d_2: Distance on the road from the contact point to E'' (point of action of N) (text after (33)); (31) adds it along the contact centre's travel direction. [m]\n"
+    "d_3: Distance on the road from the contact point to E''' (point of action of C and R), measured backwards along the travel direction (text after (33), (32)). [m]\n"
+    "d_star: Distance on the road from the contact point to E* (point of action of S_C), along the wheel heading α_R (text after (33), (33)). [m]\n"
+    "Delta_u: Lateral deformation of the tyre (タイヤの横変形量), along y_r: the y_r force components over k_Tu (27). [m]\n"
+    "r_e: Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29). [m]\n"
+    "J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]\n"
+    "M_a: Gyroscopic moment due to steering (転舵によるジャイロモーメント), M_α = -u (α̇_K × H_α) (41), magnitude (42); positive forward, along η (text after (41)). [N m]\n"
+    "lambda_Ma_r: x_r direction cosine of the steering gyro moment M_α: that of the line where the wheel plane meets the plane through K normal to the king-pin (43). [1]\n"
+    "nu_Ma_r: z_r direction cosine of M_α (43). [1]\n"
+    "M_psi: Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44). [N m]\n"
+    "lambda_Mpsi_r: x_r direction cosine of the roll gyro moment M_ψ (48). [1]\n"
+    "nu_Mpsi_r: z_r direction cosine of M_ψ (48). [1]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,2) x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)); z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)); in the side's own coordinate sense (u M_W is the physical moment about the own axis); J'_W, not the J_W (37) prints (an erratum) [N m]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* wheel_spin_acceleration: 21 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 1 output value(s) per sample. */
+static void fwu_wheel_spin_acceleration(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[21] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[21] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[21] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[21] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[21] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[21] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[21] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[21] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[21] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[21] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[21] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[21] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[21] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[21] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[21] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[21] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[21] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[21] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[21] && steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[21] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[21] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[21]) {
+        fw_wheel_spin_acceleration((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (double *)args[21]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double in_18[1 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (i0 == 0 || steps[13] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (i0 == 0 || steps[14] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (i0 == 0 || steps[15] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (i0 == 0 || steps[16] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (i0 == 0 || steps[17] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (i0 == 0 || steps[18] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_18[j] = *(const double *)(args[18] + (i0 + j) * steps[18]);
+        if (i0 == 0 || steps[19] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (i0 == 0 || steps[20] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        fw_wheel_spin_acceleration((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[21] + (i0 + j) * steps[21];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_wheel_spin_acceleration_funcs[1] = { fwu_wheel_spin_acceleration };
+static void *fwu_wheel_spin_acceleration_data[1] = { NULL };
+static char fwu_wheel_spin_acceleration_types[22] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_wheel_spin_acceleration_doc[] =
+    "The wheel's angular acceleration φ̈*_y about its spin axis (= u ω̇: ω̇ > 0 speeds up forward rolling).\n"
+    "\n"
+    "Irie & Ueda (1967), equation (38); audit verdict: verified-after-ocr-fix.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]\n"
+    "C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]\n"
+    "R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]\n"
+    "S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]\n"
+    "alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\n"
+    "sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\n"
+    "psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\n"
+    "phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\n"
+    "theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]\n"
+    "alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]\n"
+    "d_2: Distance on the road from the contact point to E'' (point of action of N) (text after (33)); (31) adds it along the contact centre's travel direction. [m]\n"
+    "d_3: Distance on the road from the contact point to E''' (point of action of C and R), measured backwards along the travel direction (text after (33), (32)). [m]\n"
+    "d_star: Distance on the road from the contact point to E* (point of action of S_C), along the wheel heading α_R (text after (33), (33)). [m]\n"
+    "Delta_u: Lateral deformation of the tyre (タイヤの横変形量), along y_r: the y_r force components over k_Tu (27). [m] (not used by this kernel: its family shares one argument list)\n"
+    "r_e: Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29). [m]\n"
+    "J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]\n"
+    "M_a: Gyroscopic moment due to steering (転舵によるジャイロモーメント), M_α = -u (α̇_K × H_α) (41), magnitude (42); positive forward, along η (text after (41)). [N m]\n"
+    "mu_Ma_r: y_r direction cosine of M_α; = 0 (43). [1]\n"
+    "M_psi: Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44). [N m]\n"
+    "mu_Mpsi_r: y_r direction cosine of M_ψ; = 0 (48). [1]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "Angular acceleration of the wheel about the y_r-parallel (spin) axis: left-hand side of (38); physical sense about the own spin axis y_r: = u ω̇ [rad/s^2]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* wheel_rotation_angles: 6 inputs (1, 1, 1, 1, 1, 1 doubles per sample), 2 output value(s) per sample. */
+static void fwu_wheel_rotation_angles(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[7];
+    const int out_contiguous = steps[6] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[6] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6]) {
+        fw_wheel_rotation_angles((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double out_b[2 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        fw_wheel_rotation_angles((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[6] + (i0 + j) * steps[6];
+            for (int c = 0; c < 2; ++c)
+                *(double *)(o + c * s_col) = out_b[2 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_wheel_rotation_angles_funcs[1] = { fwu_wheel_rotation_angles };
+static void *fwu_wheel_rotation_angles_data[1] = { NULL };
+static char fwu_wheel_rotation_angles_types[7] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_wheel_rotation_angles_doc[] =
+    "The wheel's rotation angles φ*_x (camber, = -u σ_R) and φ*_z (heading) about stationary axes ∥ x_r, z_r.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (40); audit verdict: definition.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\n"
+    "sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\n"
+    "psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]\n"
+    "phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\n"
+    "theta: Yaw angle of the body (its rate is the yaw rate θ̇), in φ*_z of (40). [rad]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,2) Rotation angle of the wheel about the stationary axis through its centre of gravity parallel to x_r (text after (39)); φ*_x = -u σ_R (40); Rotation angle of the wheel about the stationary axis through its centre of gravity parallel to z_r; φ*_z = tan^{-1}{tan(α + θ)/cos σ} (40); physical sense, odd; φ*_z exact with roll and pitch (the print's tan⁻¹{tan(α + θ)/cos σ} neglects them), as atan2: valid past ±90° [rad]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
 /* closure_residual_wheel: 22 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1 doubles per sample), 3 output value(s) per sample. */
 static void fwu_closure_residual_wheel(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
 {
@@ -2618,6 +3005,18 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_spring_seat_funcs, fwu_spring_seat_data,
             fwu_spring_seat_types, 1, 3, 1, PyUFunc_None, "spring_seat", fwu_spring_seat_doc, 0,
             "(3),(),()->(3)"), "spring_seat") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_spindle_moments_funcs, fwu_spindle_moments_data,
+            fwu_spindle_moments_types, 1, 25, 1, PyUFunc_None, "spindle_moments", fwu_spindle_moments_doc, 0,
+            "(),(),(),(),(),(),(),(),(),(),(),(),(),(),(),(),(),(),(),(),(),(),(),(),()->(2)"), "spindle_moments") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_wheel_spin_acceleration_funcs, fwu_wheel_spin_acceleration_data,
+            fwu_wheel_spin_acceleration_types, 1, 21, 1, PyUFunc_None, "wheel_spin_acceleration", fwu_wheel_spin_acceleration_doc, 0,
+            NULL), "wheel_spin_acceleration") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_wheel_rotation_angles_funcs, fwu_wheel_rotation_angles_data,
+            fwu_wheel_rotation_angles_types, 1, 6, 1, PyUFunc_None, "wheel_rotation_angles", fwu_wheel_rotation_angles_doc, 0,
+            "(),(),(),(),(),()->(2)"), "wheel_rotation_angles") < 0)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_residual_wheel_funcs, fwu_closure_residual_wheel_data,
             fwu_closure_residual_wheel_types, 1, 22, 1, PyUFunc_None, "closure_residual_wheel", fwu_closure_residual_wheel_doc, 0,

@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "closure_residual_wheel", "closure_step_wheel", "closure_residual_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints"]
+__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "spindle_moments", "wheel_spin_acceleration", "wheel_rotation_angles", "closure_residual_wheel", "closure_step_wheel", "closure_residual_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints"]
 
 
 # What the ufuncs do for their arguments, done the same way here: inputs cast to float64 only where
@@ -817,6 +817,249 @@ def spring_seat(a, l_P, l_L, out=None):
     out[..., 0] = t0*x_a
     out[..., 1] = t0*y_a
     out[..., 2] = t0*z_a
+    return out
+
+
+def spindle_moments(phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W_p, M_a, lambda_Ma_r, nu_Ma_r, M_psi, lambda_Mpsi_r, nu_Mpsi_r, u, out=None):
+    """The wheel spindle's moment on the wheel, x_r and z_r components, from the wheel's angular accelerations.
+
+    Irie & Ueda (1967), equation (37), (39); audit verdict: erratum, verified-after-ocr-fix.
+
+    Parameters
+    ----------
+    phi_star_x_dd: Angular acceleration of the wheel about the x_r-parallel axis: left-hand side of (37). [rad/s^2]
+    phi_star_z_dd: Angular acceleration of the wheel about the z_r-parallel axis: left-hand side of (39). [rad/s^2]
+    N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]
+    C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]
+    R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]
+    S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]
+    alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+    sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+    psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+    phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+    theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+    alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+    d_2: Distance on the road from the contact point to E'' (point of action of N) (text after (33)); (31) adds it along the contact centre's travel direction. [m]
+    d_3: Distance on the road from the contact point to E''' (point of action of C and R), measured backwards along the travel direction (text after (33), (32)). [m]
+    d_star: Distance on the road from the contact point to E* (point of action of S_C), along the wheel heading α_R (text after (33), (33)). [m]
+    Delta_u: Lateral deformation of the tyre (タイヤの横変形量), along y_r: the y_r force components over k_Tu (27). [m]
+    r_e: Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29). [m]
+    J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]
+    M_a: Gyroscopic moment due to steering (転舵によるジャイロモーメント), M_α = -u (α̇_K × H_α) (41), magnitude (42); positive forward, along η (text after (41)). [N m]
+    lambda_Ma_r: x_r direction cosine of the steering gyro moment M_α: that of the line where the wheel plane meets the plane through K normal to the king-pin (43). [1]
+    nu_Ma_r: z_r direction cosine of M_α (43). [1]
+    M_psi: Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44). [N m]
+    lambda_Mpsi_r: x_r direction cosine of the roll gyro moment M_ψ (48). [1]
+    nu_Mpsi_r: z_r direction cosine of M_ψ (48). [1]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    (...,2) x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)); z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)); in the side's own coordinate sense (u M_W is the physical moment about the own axis); J'_W, not the J_W (37) prints (an erratum) [N m]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 281 operations after CSE: 194 mul, 55 sub, 26 add, 6 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
+    phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W_p, M_a, lambda_Ma_r, nu_Ma_r, M_psi, lambda_Mpsi_r, nu_Mpsi_r, u = _inputs("spindle_moments", phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W_p, M_a, lambda_Ma_r, nu_Ma_r, M_psi, lambda_Mpsi_r, nu_Mpsi_r, u)
+    shape = numpy.broadcast_shapes(phi_star_x_dd.shape, phi_star_z_dd.shape, N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, d_2.shape, d_3.shape, d_star.shape, Delta_u.shape, r_e.shape, J_W_p.shape, M_a.shape, lambda_Ma_r.shape, nu_Ma_r.shape, M_psi.shape, lambda_Mpsi_r.shape, nu_Mpsi_r.shape, u.shape, )
+    out = _output("spindle_moments", out, shape + (2,))
+    phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W_p, M_a, lambda_Ma_r, nu_Ma_r, M_psi, lambda_Mpsi_r, nu_Mpsi_r, u = _unaliased(out, phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W_p, M_a, lambda_Ma_r, nu_Ma_r, M_psi, lambda_Mpsi_r, nu_Mpsi_r, u)
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
+    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
+    sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
+    sin_alpha_R, cos_alpha_R = numpy.sin(alpha_R), numpy.cos(alpha_R)
+    t0 = cos_phi*cos_sigma
+    t1 = N*cos_psi
+    t2 = N*sin_psi
+    t3 = cos_alpha*u
+    t4 = sin_sigma*t3
+    t5 = sin_phi*sin_sigma
+    t6 = cos_psi*sin_alpha
+    t7 = N*t6*u
+    t8 = cos_theta_W*sin_phi
+    t9 = sin_sigma*t8
+    t10 = sin_alpha*u
+    t11 = cos_theta_W*t10
+    t12 = t0*t11
+    t13 = cos_sigma*sin_phi
+    t14 = sin_psi*sin_theta_W
+    t15 = t10*t14
+    t16 = t13*t15
+    t17 = cos_alpha*cos_psi*cos_sigma*sin_theta_W*u + cos_phi*sin_psi*sin_sigma*sin_theta_W - t12 - t16 - t9
+    t18 = Delta_u + d_2*t17
+    t19 = cos_phi*sin_sigma
+    t20 = cos_sigma*t3
+    t21 = -t1*t19 + t13*t7 + t2*t20
+    t22 = t0*t14
+    t23 = t11*t19
+    t24 = t15*t5
+    t25 = cos_alpha*cos_psi*sin_sigma*sin_theta_W*u + cos_sigma*cos_theta_W*sin_phi - t22 - t23 - t24
+    t26 = Delta_u - d_3*t17
+    t27 = C_force*sin_theta_W
+    t28 = C_force*cos_theta_W
+    t29 = sin_psi*t28
+    t30 = sin_psi*t10
+    t31 = C_force*t30
+    t32 = cos_sigma*t8
+    t33 = cos_psi*t20*t28 + t0*t10*t27 + t19*t29 + t27*t5 - t31*t32
+    t34 = -d_3*t25 - r_e
+    t35 = cos_psi*sin_theta_W
+    t36 = R_force*t12 - R_force*t14*t19 + R_force*t16 - R_force*t20*t35 + R_force*t9
+    t37 = cos_alpha_R*sin_phi
+    t38 = sin_sigma*t37
+    t39 = cos_alpha_R*t10
+    t40 = sin_alpha_R*sin_psi
+    t41 = t10*t40
+    t42 = Delta_u - d_star*(cos_alpha*cos_psi*cos_sigma*sin_alpha_R*u + cos_phi*sin_alpha_R*sin_psi*sin_sigma - t0*t39 - t13*t41 - t38)
+    t43 = S_C*sin_alpha_R
+    t44 = S_C*cos_alpha_R
+    t45 = sin_psi*t44
+    t46 = S_C*t30
+    t47 = cos_psi*t20*t44 - cos_sigma*t37*t46 + t0*t10*t43 + t19*t45 + t43*t5
+    t48 = cos_alpha*cos_phi
+    t49 = cos_theta_W*t48
+    t50 = sin_theta_W*t6
+    t51 = cos_alpha*sin_phi
+    t52 = t14*t51
+    t53 = t49 + t50 + t52
+    t54 = d_3*t53
+    t55 = cos_alpha*sin_psi
+    bad = (u != 1.0) & (u != -1.0)
+    out[..., 0] = u*(J_W_p*phi_star_x_dd - M_a*lambda_Ma_r - M_psi*lambda_Mpsi_r - u*(t18*(t0*t1 + t2*t4 + t5*t7) - t21*(d_2*t25 - r_e)) - u*(t26*(R_force*t22 + R_force*t23 + R_force*t24 - R_force*t32 - R_force*t35*t4) - t34*t36) - u*(t26*(C_force*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u + C_force*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u - t0*t29 - t13*t27 - t31*t9) - t33*t34) - u*(t42*(S_C*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u + S_C*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u - t0*t45 - t13*t43 - t38*t46) - t47*(-d_star*(cos_alpha*cos_psi*sin_alpha_R*sin_sigma*u + cos_alpha_R*cos_sigma*sin_phi - t0*t40 - t19*t39 - t41*t5) - r_e)))
+    out[..., 1] = u*(J_W_p*phi_star_z_dd - M_a*nu_Ma_r - M_psi*nu_Mpsi_r - u*(-t26*(-R_force*t49 - R_force*t50 - R_force*t52) - t36*t54) - u*(-t26*(C_force*t55*t8 - t27*t48 + t28*t6) - t33*t54) - u*(d_2*t21*t53 - t18*(N*sin_alpha*sin_psi - t1*t51)) - u*(-d_star*t47*(cos_alpha_R*t48 + sin_alpha_R*t6 + t40*t51) - t42*(S_C*t37*t55 - t43*t48 + t44*t6)))
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out
+
+
+def wheel_spin_acceleration(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W, M_a, mu_Ma_r, M_psi, mu_Mpsi_r, u, out=None):
+    """The wheel's angular acceleration φ̈*_y about its spin axis (= u ω̇: ω̇ > 0 speeds up forward rolling).
+
+    Irie & Ueda (1967), equation (38); audit verdict: verified-after-ocr-fix.
+
+    Parameters
+    ----------
+    N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]
+    C_force: Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63). [N]
+    R_force: Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64). [N]
+    S_C: Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65). [N]
+    alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+    sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+    psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+    phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+    theta_W: Angle between the body's fore-and-aft direction and the direction of travel of the tyre contact centre (12), Fig. 14. [rad]
+    alpha_R: Ground steering angle (対地舵角): steer angle against the road; its tangent is the slope, in x_R y_R z_R, of the line where the wheel plane (y_r = const.) meets the road (z_R = const.) (8). [rad]
+    d_2: Distance on the road from the contact point to E'' (point of action of N) (text after (33)); (31) adds it along the contact centre's travel direction. [m]
+    d_3: Distance on the road from the contact point to E''' (point of action of C and R), measured backwards along the travel direction (text after (33), (32)). [m]
+    d_star: Distance on the road from the contact point to E* (point of action of S_C), along the wheel heading α_R (text after (33), (33)). [m]
+    Delta_u: Lateral deformation of the tyre (タイヤの横変形量), along y_r: the y_r force components over k_Tu (27). [m] (not used by this kernel: its family shares one argument list)
+    r_e: Effective radius of the wheel (有効半径) (13); r_e = r - Δ_v (29). [m]
+    J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]
+    M_a: Gyroscopic moment due to steering (転舵によるジャイロモーメント), M_α = -u (α̇_K × H_α) (41), magnitude (42); positive forward, along η (text after (41)). [N m]
+    mu_Ma_r: y_r direction cosine of M_α; = 0 (43). [1]
+    M_psi: Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44). [N m]
+    mu_Mpsi_r: y_r direction cosine of M_ψ; = 0 (48). [1]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    Angular acceleration of the wheel about the y_r-parallel (spin) axis: left-hand side of (38); physical sense about the own spin axis y_r: = u ω̇ [rad/s^2]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 164 operations after CSE: 115 mul, 23 sub, 22 add, 3 neg, 1 div; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
+    N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W, M_a, mu_Ma_r, M_psi, mu_Mpsi_r, u = _inputs("wheel_spin_acceleration", N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W, M_a, mu_Ma_r, M_psi, mu_Mpsi_r, u)
+    shape = numpy.broadcast_shapes(N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, d_2.shape, d_3.shape, d_star.shape, Delta_u.shape, r_e.shape, J_W.shape, M_a.shape, mu_Ma_r.shape, M_psi.shape, mu_Mpsi_r.shape, u.shape, )
+    out = _output("wheel_spin_acceleration", out, shape + ())
+    N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W, M_a, mu_Ma_r, M_psi, mu_Mpsi_r, u = _unaliased(out, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W, M_a, mu_Ma_r, M_psi, mu_Mpsi_r, u)
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
+    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
+    sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
+    sin_alpha_R, cos_alpha_R = numpy.sin(alpha_R), numpy.cos(alpha_R)
+    t0 = cos_alpha*cos_phi
+    t1 = cos_theta_W*t0
+    t2 = cos_psi*sin_alpha
+    t3 = sin_theta_W*t2
+    t4 = sin_psi*sin_theta_W
+    t5 = cos_alpha*sin_phi
+    t6 = t4*t5
+    t7 = t1 + t3 + t6
+    t8 = cos_phi*cos_sigma
+    t9 = N*cos_psi
+    t10 = sin_sigma*u
+    t11 = cos_alpha*t10
+    t12 = t4*t8
+    t13 = sin_alpha*t10
+    t14 = cos_phi*t13
+    t15 = cos_theta_W*t14
+    t16 = sin_phi*t13
+    t17 = t16*t4
+    t18 = cos_alpha*cos_psi*sin_sigma*sin_theta_W*u + cos_sigma*cos_theta_W*sin_phi - t12 - t15 - t17
+    t19 = cos_sigma*sin_phi
+    t20 = C_force*sin_theta_W
+    t21 = C_force*cos_theta_W
+    t22 = sin_psi*t21
+    t23 = d_3*t7
+    t24 = -d_3*t18 - r_e
+    t25 = sin_alpha_R*sin_psi
+    t26 = S_C*sin_alpha_R
+    t27 = S_C*cos_alpha_R
+    t28 = sin_psi*t27
+    bad = (u != 1.0) & (u != -1.0)
+    out[...] = (M_a*mu_Ma_r + M_psi*mu_Mpsi_r + u*(t23*(-R_force*cos_psi*sin_theta_W*t11 - R_force*cos_theta_W*t19 + R_force*t12 + R_force*t15 + R_force*t17) + t24*(-R_force*t1 - R_force*t3 - R_force*t6)) + u*(t23*(C_force*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u + C_force*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u - t16*t22 - t19*t20 - t22*t8) + t24*(-t0*t20 + t2*t21 + t22*t5)) + u*(-d_2*t7*(N*sin_phi*t10*t2 + N*sin_psi*t11 + t8*t9) + (d_2*t18 - r_e)*(N*sin_alpha*sin_psi - t5*t9)) + u*(d_star*(cos_alpha_R*t0 + sin_alpha_R*t2 + t25*t5)*(S_C*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u + S_C*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u - t16*t28 - t19*t26 - t28*t8) + (-d_star*(cos_alpha*cos_psi*sin_alpha_R*sin_sigma*u + cos_alpha_R*cos_sigma*sin_phi - cos_alpha_R*t14 - t16*t25 - t25*t8) - r_e)*(-t0*t26 + t2*t27 + t28*t5)))/J_W
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out[()]
+
+
+def wheel_rotation_angles(alpha, sigma, psi, phi, theta, u, out=None):
+    """The wheel's rotation angles φ*_x (camber, = -u σ_R) and φ*_z (heading) about stationary axes ∥ x_r, z_r.
+
+    Irie & Ueda (1967), equation (40); audit verdict: definition.
+
+    Parameters
+    ----------
+    alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+    sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+    psi: Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1). [rad]
+    phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+    theta: Yaw angle of the body (its rate is the yaw rate θ̇), in φ*_z of (40). [rad]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    (...,2) Rotation angle of the wheel about the stationary axis through its centre of gravity parallel to x_r (text after (39)); φ*_x = -u σ_R (40); Rotation angle of the wheel about the stationary axis through its centre of gravity parallel to z_r; φ*_z = tan^{-1}{tan(α + θ)/cos σ} (40); physical sense, odd; φ*_z exact with roll and pitch (the print's tan⁻¹{tan(α + θ)/cos σ} neglects them), as atan2: valid past ±90° [rad]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 55 operations after CSE: 36 mul, 6 add, 6 sub, 3 pow, 2 atan2, 1 div, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta.
+    alpha, sigma, psi, phi, theta, u = _inputs("wheel_rotation_angles", alpha, sigma, psi, phi, theta, u)
+    shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, theta.shape, u.shape, )
+    out = _output("wheel_rotation_angles", out, shape + (2,))
+    alpha, sigma, psi, phi, theta, u = _unaliased(out, alpha, sigma, psi, phi, theta, u)
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
+    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
+    sin_theta, cos_theta = numpy.sin(theta), numpy.cos(theta)
+    t0 = cos_phi*sin_sigma
+    t1 = cos_alpha*cos_sigma
+    t2 = sin_psi*u
+    t3 = cos_sigma*sin_alpha
+    t4 = sin_phi*t3
+    t5 = cos_psi*u
+    t6 = sin_phi*sin_sigma
+    t7 = cos_phi*u
+    t8 = sin_psi*t4
+    bad = (u != 1.0) & (u != -1.0)
+    out[..., 0] = u*numpy.arctan2(-cos_psi*t0 + t1*t2 + t4*t5, numpy.sqrt((-t3*t7 - t6)**2.0 + (cos_psi*t1 + t0*t2 - t8)**2.0))
+    out[..., 1] = u*numpy.arctan2(cos_alpha*cos_theta*sin_phi*t2 + cos_alpha*sin_theta*t7 + cos_theta*sin_alpha*t5, cos_alpha*cos_psi*cos_sigma*cos_theta + cos_phi*cos_theta*sin_psi*sin_sigma*u - cos_phi*sin_theta*t3 - cos_theta*t8 - sin_theta*t6*u)
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
 
 

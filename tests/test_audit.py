@@ -13,6 +13,7 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
             # §4.1 (23)-(36)
 
             # §4.1 (37)-(40)
+            37: "erratum", 38: "verified-after-ocr-fix", 39: "verified-after-ocr-fix", 40: "definition",
 
             # §4.2 (41)-(48)
 

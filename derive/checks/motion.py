@@ -1,0 +1,100 @@
+"""Cross-checks of §4.1's rotational equations (37)-(40): each printed term against an independent route,
+the mirror rule of every term and kernel, and the physical sense of the spin equation."""
+from __future__ import annotations
+
+import sympy
+
+from derive.checks import cross_check, free, mirror
+from derive.compare import compare
+from derive.model import frames, motion, wheel
+from derive.model.sides import reduce_side, u
+from derive.symbols import sym
+
+_AXES = {37: "x", 38: "y", 39: "z"}
+M_psi = sym("M_psi")
+
+
+def _mirror(expr):
+    """The mirror state; M_ψ taken odd, as (37)-(39) need it (its formulas (45), (46) are lost, so the symbol
+    table leaves its parity open)."""
+    return mirror(expr).xreplace({M_psi: -M_psi})
+
+
+def _road_axes_moments():
+    """{force: the physical moment about K in wheel coordinates}, by another route: arm and force in ROAD axes
+    (the forces as the text states them, the points E'', E''', E* along the road-plane directions t_W, t_R), the
+    cross product taken there (the road frame has the wheel frame's handedness on each side), times u, then
+    carried into the wheel frame by (7)."""
+    m = frames.wheel_from_road()
+    k_to_e = m.T * sympy.Matrix([0, motion.Delta_u, -motion.r_e])  # E' - K in road axes
+    t_w, t_r = wheel.heading(motion.theta_W), wheel.heading(motion.alpha_R)
+    lever = {"N": k_to_e + motion.d_2 * t_w, "C": k_to_e - motion.d_3 * t_w, "R": k_to_e - motion.d_3 * t_w,
+             "S_C": k_to_e - motion.d_star * t_r}
+    forces = wheel.road_forces_in_road_axes()
+    return {k: m * (u * lever[k].cross(forces[k])) for k in motion.FORCES}
+
+
+@cross_check(37, 38, 39)
+def printed_road_moments_are_u_arm_cross_force_in_road_axes(d, derived, printed):
+    """The four printed road-force terms together (each is compared with the derivation term by term in the
+    audit) against the same moments computed by the other route, in road axes."""
+    i = motion.AXES[_AXES[d.number]]
+    other = _road_axes_moments()
+    got, want = sum(printed[d.number][k] for k in motion.FORCES), sum(other[k][i] for k in motion.FORCES)
+    return compare(f"({d.number}) printed N + C + R + S_C terms = u Σ (arm × F) computed in road axes, carried by (7)",
+                   got, want, free(want), d.domains, seed=d.number)
+
+
+@cross_check(37, 38, 39)
+def road_resistance_lever_d3_cancels(d, derived, printed):
+    """R acts along -t_W at E''' = E' - d''' t_W: the d''' part of its arm is parallel to it and has no moment,
+    so the printed R term, whose d''' products are written out, must not depend on d''' at all."""
+    r = printed[d.number]["R"]
+    dr = r.diff(motion.d_3)
+    return compare(f"({d.number}) printed R term: ∂/∂d''' = 0 (R's lever d''' t_W is along R)", dr, 0, free(r),
+                   d.domains, seed=d.number)
+
+
+_KERNEL_PARITY = {37: (motion.spindle_moments, 1, "M_Wx(r), M_Wz(r) are even (own coordinate sense)"),
+                  38: (motion.wheel_spin_acceleration, -1, "φ̈*_y is odd (physical sense)"),
+                  40: (motion.wheel_rotation_angles, -1, "φ*_x, φ*_z are odd (physical sense)")}
+
+
+@cross_check(37, 38, 40)
+def kernel_outputs_have_their_parity(d, derived, printed):
+    model, sign, what = _KERNEL_PARITY[d.number]
+    f = model()
+    f = f if isinstance(f, sympy.MatrixBase) else sympy.Matrix([f])
+    domains = {**derived[37].domains, **d.domains} if d.number == 40 else {**derived[37].domains,
+                                                                           **derived[38].domains, **derived[39].domains}
+    evidence = compare(f"({d.number}) mirror rule of {model.__name__}: {what}", _mirror(f), sign * f, free(f),
+                       domains, seed=d.number)
+    for ev in evidence:  # the unit of the kernel's output (the sum's terms mix J φ̈ and N m for the unit parser)
+        ev["unit"] = {37: "N m", 38: "rad/s^2", 40: "rad"}[d.number]
+    return evidence
+
+
+@cross_check(38)
+def road_drives_and_rolling_offset_brakes_the_spin(d, derived, printed):
+    """An upright wheel running straight (no steer, camber, roll, pitch, slip; C through the contact centre):
+    u φ̈*_y = ω̇ = (R r_e - N d'') / J_W on both wheels.  A rearward R at the contact, below K, spins the wheel
+    UP (as the road drives a free wheel); N acting d'' ahead of the contact centre retards it; a free wheel rolls
+    steadily at R r_e = N d''."""
+    zero = {s: 0 for s in (frames.alpha, frames.sigma, frames.psi, frames.phi, motion.theta_W, motion.alpha_R,
+                           motion.Delta_u, motion.d_3, motion.d_star, motion.M_a, M_psi)}
+    got = reduce_side(sympy.expand(u * motion.wheel_spin_acceleration().xreplace(zero)))
+    want = (motion.R * motion.r_e - motion.N * motion.d_2) / motion.J_W
+    return compare("(38) upright and straight: ω̇ = u φ̈*_y = (R r_e - N d'') / J_W, both wheels", got, want,
+                   free(got) | free(want), d.domains, seed=38)
+
+
+@cross_check(40)
+def upright_wheel_heading_is_steer_plus_yaw(d, derived, printed):
+    """No camber, roll or pitch: φ*_z is the heading α + θ, left positive, on both wheels; and φ*_x of a wheel
+    whose top leans outward by σ on a level body is -u σ (a left wheel leaning left turns negatively about the
+    forward axis)."""
+    z = d.forms["phi_star_z"].xreplace({frames.sigma: 0, frames.psi: 0, frames.phi: 0})
+    x = d.forms["phi_star_x"].xreplace({frames.alpha: 0, frames.psi: 0, frames.phi: 0})
+    return (compare("(40) φ*_z = α + θ for an upright wheel", z, frames.alpha + motion.theta, free(z), d.domains, seed=40)
+            + compare("(40) φ*_x = -u σ on a level body, straight ahead", x, -u * frames.sigma, free(x), d.domains,
+                      seed=40))

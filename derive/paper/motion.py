@@ -1,0 +1,321 @@
+"""Printed records of §4.1, the wheel's rotation about its centre of gravity, (37)-(40).
+
+Each block is one line of ``irie-ueda-1967.txt`` verbatim (``lines``).  The page-long displays (37)-(39)
+are compared term by term: the left side (``inertia``), the moment of each road force (``N``, ``C``,
+``R``, ``S_C``) and the spindle's and gyroscopic moments, each cut out of the repaired text by its own
+regular expression, so an error is localised to one term.  The display's line and page breaks and its
+invisible delimiters (``\\left.``, ``\\right.``, which LaTeX needs at each break) are joined by one layout
+fix, applied after the named literal fixes.
+"""
+from __future__ import annotations
+
+import re
+
+from derive.paper import Erratum, OcrFix, Printed
+
+_EQ37_LINES = (
+    (475, r"""$$\begin{aligned}"""),
+    (476, r"""J_W \ddot{\psi}_{z(T)}^* = & N \left\{ \left(r_e + d'' \left[\left\{ u(l, r) \sin \alpha \sin \sigma \cos \varphi - \cos \sigma \sin \varphi \right\} \cos \theta_W \right. \right. \right. \\"""),
+    (477, r"""& \quad \left. \left. + \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma + \cos \sigma \sin \psi \cos \varphi \right\} \sin \theta_W \right] \right) \\"""),
+    (478, r"""& \quad \times \left\{ -u(l, r) \sin \sigma \cos \psi \cos \varphi + (\sin \alpha \cos \psi \sin \varphi + \cos \alpha \sin \psi) \cos \sigma \right\} \\"""),
+    (479, r"""& \quad + \left(\Delta u - d'' \left[\left\{ u(l, r) \sin \alpha \cos \sigma \cos \varphi + \sin \sigma \sin \varphi \right\} \cos \theta_W \right. \right. \\"""),
+    (480, r"""& \quad \left. \left. + \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma - \sin \sigma \sin \psi \cos \varphi \right\} \sin \theta_W \right] \right) \\"""),
+    (481, r"""& \quad \times \left\{ u(l, r) \cos \sigma \cos \psi \cos \varphi + (\sin \alpha \cos \psi \sin \varphi + \cos \alpha \sin \psi) \sin \sigma \right\} \\"""),
+    (482, r"""& \quad + C \left\{ \left(r_e - d''' \left[\left\{ u(l, r) \sin \alpha \sin \sigma \cos \varphi - \cos \sigma \sin \varphi \right\} \cos \theta_W \right. \right. \right. \\"""),
+    (483, r"""& \quad \left. \left. + \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma + \cos \sigma \sin \psi \cos \varphi \right\} \sin \theta_W \right] \right) \\"""),
+    (484, r"""& \quad \times \left[\left\{ u(l, r) \sin \sigma \sin \varphi + \sin \alpha \cos \sigma \cos \varphi \right\} \sin \theta_W \right. \\"""),
+    (485, r"""& \quad \left. + \left\{ u(l, r) \sin \sigma \sin \psi \cos \varphi - (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma \right\} \cos \theta_W \right] \\"""),
+    (486, r"""& \quad + \left(\Delta u + d''' \left[\left\{ u(l, r) \sin \alpha \cos \sigma \cos \varphi + \sin \sigma \sin \varphi \right\} \cos \theta_W \right. \right. \\"""),
+    (487, r"""& \quad \left. \left. + \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma - \sin \sigma \sin \psi \cos \varphi \right\} \sin \theta_W \right] \right) \\"""),
+    (488, r"""& \quad \times \left[- \left\{ u(l, r) \cos \sigma \sin \varphi - \sin \alpha \sin \sigma \cos \varphi \right\} \sin \theta_W \right. \\"""),
+    (489, r"""& \quad \left. - \left\{ u(l, r) \cos \sigma \sin \psi \cos \varphi + (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma \right\} \cos \theta_W \right] \Big\}"""),
+    (490, r"""\end{aligned}$$"""),
+    (492, r"""$$\begin{aligned}"""),
+    (493, r"""& + R \left\{ \left(r_e - d''' \left[\left\{ u(l, r) \sin \alpha \sin \sigma \cos \varphi - \cos \sigma \sin \varphi \right\} \cos \theta_W \right. \right. \right. \\"""),
+    (494, r"""& \quad + \left. \left. \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma + \cos \sigma \sin \psi \cos \varphi \right\} \sin \theta_W \right] \right) \\"""),
+    (495, r"""& \quad \times \left[\left\{ u(l, r) \sin \sigma \sin \varphi + \sin \alpha \cos \sigma \cos \varphi \right\} \cos \theta_W \right. \\"""),
+    (496, r"""& \quad - \left. \left\{ u(l, r) \sin \sigma \sin \psi \cos \varphi - (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma \right\} \sin \theta_W \right] \\"""),
+    (497, r"""& \quad + \left(\Delta u + d''' \left[\left\{ u(l, r) \sin \alpha \cos \sigma \cos \varphi + \sin \sigma \sin \varphi \right\} \cos \theta_W \right. \right. \\"""),
+    (498, r"""& \quad + \left. \left. \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma - \sin \sigma \sin \psi \cos \varphi \right\} \sin \theta_W \right] \right) \\"""),
+    (499, r"""& \quad \times \left[- \left\{ u(l, r) \cos \sigma \sin \varphi - \sin \alpha \sin \sigma \cos \varphi \right\} \cos \theta_W \right. \\"""),
+    (500, r"""& \quad + \left. \left. \left\{ u(l, r) \cos \sigma \sin \psi \cos \varphi + (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma \right\} \sin \theta_W \right] \right\} \\"""),
+    (501, r"""& + S_C \left\{ \left(r_e - d^* \left[\left\{ u(l, r) \sin \alpha \sin \sigma \cos \varphi - \cos \sigma \sin \varphi \right\} \cos \alpha_R \right. \right. \right. \\"""),
+    (502, r"""& \quad + \left. \left. \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma + \cos \sigma \sin \psi \cos \varphi \right\} \sin \alpha_R \right] \right) \\"""),
+    (503, r"""& \quad \times \left[\left\{ u(l, r) \sin \sigma \sin \varphi + \sin \alpha \cos \sigma \cos \varphi \right\} \sin \alpha_R \right. \\"""),
+    (504, r"""& \quad + \left. \left\{ u(l, r) \sin \sigma \sin \psi \cos \varphi - (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma \right\} \cos \alpha_R \right] \\"""),
+    (505, r"""& \quad + \left(\Delta u + d^* \left[\left\{ u(l, r) \sin \alpha \cos \sigma \cos \varphi + \sin \sigma \sin \varphi \right\} \cos \alpha_R \right. \right. \\"""),
+    (506, r"""& \quad + \left. \left. \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma - \sin \sigma \sin \psi \cos \varphi \right\} \sin \alpha_R \right] \right) \\"""),
+    (507, r"""& \quad \times \left[- \left\{ u(l, r) \cos \sigma \sin \varphi - \sin \alpha \sin \sigma \cos \varphi \right\} \sin \alpha_R \right. \\"""),
+    (508, r"""& \quad - \left. \left. \left\{ u(l, r) \cos \sigma \sin \psi \cos \varphi + (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma \right\} \cos \alpha_R \right] \right\} \\"""),
+    (509, r"""& + u(l, r) M_{Wx(T)} + M_a \lambda_{Ma(T)} + M_\phi \lambda_{M\phi(T)} \tag{37}"""),
+    (510, r"""\end{aligned}$$"""),
+)
+
+_EQ38_LINES = (
+    (514, r"""$$\begin{aligned}"""),
+    (515, r"""J_W \ddot{\psi}_{\mathcal{D}}^*(T) & = N \left\{ -d'' \left\{ \cos \alpha \cos \varphi \cos \theta_W + (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \sin \theta_W \right\} \right. \\"""),
+    (516, r"""& \quad \times \left\{ u(l, r) \cos \sigma \cos \psi \cos \varphi + (\sin \alpha \cos \psi \sin \varphi + \cos \alpha \sin \psi) \sin \sigma \right\} \\"""),
+    (517, r"""& \quad + \left(r_e + d'' \left[\left\{ u(l, r) \sin \alpha \sin \sigma \cos \varphi - \cos \sigma \sin \varphi \right\} \cos \theta_W \right. \right. \\"""),
+    (518, r"""& \quad + \left. \left. \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma + \cos \sigma \sin \psi \cos \varphi \right\} \sin \theta_W \right] \right) \\"""),
+    (519, r"""& \quad \times u(l, r) (\cos \alpha \cos \psi \sin \varphi - \sin \alpha \sin \psi) \left. \right\} \\"""),
+    (520, r"""& + C \left\{ d''' \left\{ \cos \alpha \cos \varphi \cos \theta_W + (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \sin \theta_W \right\} \right. \\"""),
+    (521, r"""& \quad \times \left[- \left\{ u(l, r) \cos \sigma \sin \varphi - \sin \alpha \sin \sigma \cos \varphi \right\} \sin \theta_W \right. \\"""),
+    (522, r"""& \quad - \left. \left. \left\{ u(l, r) \cos \sigma \sin \psi \cos \varphi + (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma \right\} \cos \theta_W \right] \right\}"""),
+    (523, r"""\end{aligned}$$"""),
+    (525, r"""$$\begin{aligned}"""),
+    (526, r"""& + \left(r_e - d''' \left[\left\{ u(l, r) \sin \alpha \sin \sigma \cos \varphi - \cos \sigma \sin \varphi \right\} \cos \theta_W \right. \right. \\"""),
+    (527, r"""& \left. \left. + \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma + \cos \sigma \sin \psi \cos \varphi \right\} \sin \theta_W \right] \right) \\"""),
+    (528, r"""& \times u(l, r) \left\{ \cos \alpha \cos \varphi \sin \theta_W - \cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi \right\} \cos \theta_W \left. \right\} \\"""),
+    (529, r"""& + R \left\{ d''' \left\{ \cos \alpha \cos \varphi \cos \theta_W + (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \sin \theta_W \right\} \right. \\"""),
+    (530, r"""& \times \left[- \left\{ u(l, r) \cos \sigma \sin \varphi - \sin \alpha \sin \sigma \cos \varphi \right\} \cos \theta_W \right. \\"""),
+    (531, r"""& \left. + \left\{ u(l, r) \cos \sigma \sin \psi \cos \varphi + (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma \right\} \sin \theta_W \right] \\"""),
+    (532, r"""& \left. + \left(r_e - d''' \left[\left\{ u(l, r) \sin \alpha \sin \sigma \cos \varphi - \cos \sigma \sin \varphi \right\} \cos \theta_W \right. \right. \right. \\"""),
+    (533, r"""& \left. \left. + \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma + \cos \sigma \sin \psi \cos \varphi \right\} \sin \theta_W \right] \right) \\"""),
+    (534, r"""& \times u(l, r) \left\{ \cos \alpha \cos \varphi \cos \theta_W + (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \sin \theta_W \right\} \left. \right\} \\"""),
+    (535, r"""& + S_C \left\{ d^* \left\{ \cos \alpha \cos \varphi \cos \alpha_R + (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \sin \alpha_R \right\} \right. \\"""),
+    (536, r"""& \times \left[- \left\{ u(l, r) \cos \sigma \sin \varphi - \sin \alpha \sin \sigma \cos \varphi \right\} \sin \alpha_R \right. \\"""),
+    (537, r"""& \left. - \left\{ u(l, r) \cos \sigma \sin \psi \cos \varphi + (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma \right\} \cos \alpha_R \right] \\"""),
+    (538, r"""& \left. + \left(r_e - d^* \left[\left\{ u(l, r) \sin \alpha \sin \sigma \cos \varphi - \cos \sigma \sin \varphi \right\} \cos \alpha_R \right. \right. \right. \\"""),
+    (539, r"""& \left. \left. + \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \sin \sigma + \cos \sigma \sin \psi \cos \varphi \right\} \sin \alpha_R \right] \right) \\"""),
+    (540, r"""& \times u(l, r) \left\{ \cos \alpha \cos \varphi \sin \alpha_R - (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \cos \alpha_R \right\} \left. \right\} \\"""),
+    (541, r"""& + M_a \mu_{M\alpha(T)} + M_\psi \mu_{M\psi(T)} \tag{38}"""),
+    (542, r"""\end{aligned}$$"""),
+)
+
+_EQ39_LINES = (
+    (546, r"""$$\begin{aligned}"""),
+    (547, r"""J'_W \ddot{\psi}_{z(T)}^* & = N \left\{ \left(\Delta u - d'' \left[\left\{ u(l, r) \sin \alpha \cos \sigma \cos \varphi + \sin \sigma \sin \varphi \right\} \cos \theta_W \right. \right. \right. \\"""),
+    (548, r"""& \left. \left. + \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma - \sin \sigma \sin \psi \cos \varphi \right\} \sin \theta_W \right] \right) \\"""),
+    (549, r"""& \times u(l, r) (\cos \alpha \cos \psi \sin \varphi - \sin \alpha \sin \psi) \\"""),
+    (550, r"""& - d'' \left\{ \cos \alpha \cos \varphi \cos \theta_W + (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \sin \theta_W \right\} \\"""),
+    (551, r"""& \times \left\{ u(l, r) \sin \sigma \cos \psi \cos \varphi - (\sin \alpha \cos \psi \sin \varphi + \cos \alpha \sin \psi) \cos \sigma \right\} \left. \right\} \\"""),
+    (552, r"""& + C \left\{ \left(\Delta u + d''' \left[\left\{ u(l, r) \sin \alpha \cos \sigma \cos \varphi + \sin \sigma \sin \varphi \right\} \cos \theta_W \right. \right. \right. \\"""),
+    (553, r"""& \left. \left. + \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma - \sin \sigma \sin \psi \cos \varphi \right\} \sin \theta_W \right] \right) \\"""),
+    (554, r"""& \times u(l, r) \left\{ \cos \alpha \cos \varphi \sin \theta_W - (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \cos \theta_W \right\} \\"""),
+    (555, r"""& - d''' \left\{ \cos \alpha \cos \varphi \cos \theta_W + (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \sin \theta_W \right\} \\"""),
+    (556, r"""& \times \left[\left\{ u(l, r) \sin \sigma \sin \varphi + \sin \alpha \cos \sigma \cos \varphi \right\} \sin \theta_W \right. \left. \right\}"""),
+    (557, r"""\end{aligned}$$"""),
+    (559, r"""$$\begin{aligned}"""),
+    (560, r"""& + \left\{ u(l, r) \sin \sigma \sin \psi \cos \varphi - (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma \right\} \cos \theta_W \Big\} \\"""),
+    (561, r"""+ R & \left\{ \left(\Delta u + d''' \left[\left\{ u(l, r) \sin \alpha \cos \sigma \cos \varphi + \sin \sigma \sin \varphi \right\} \cos \theta_W \right. \right. \right. \\"""),
+    (562, r"""& + \left. \left. \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma - \sin \sigma \sin \psi \cos \varphi \right\} \sin \theta_W \right] \right) \\"""),
+    (563, r"""& \times u(l, r) \left\{ \cos \alpha \cos \varphi \cos \theta_W + (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \sin \theta_W \right\} \\"""),
+    (564, r"""& - d''' \left\{ \cos \alpha \cos \varphi \cos \theta_W + (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \sin \theta_W \right\} \\"""),
+    (565, r"""& \times \left[\left\{ u(l, r) \sin \sigma \sin \varphi + \sin \alpha \cos \sigma \cos \varphi \right\} \cos \theta_W \right. \\"""),
+    (566, r"""& \left. - \left\{ u(l, r) \sin \sigma \sin \psi \cos \varphi - (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma \right\} \sin \theta_W \right] \\"""),
+    (567, r"""+ S_C & \left\{ \left(\Delta u + d^* \left[\left\{ u(l, r) \sin \alpha \cos \sigma \cos \varphi + \sin \sigma \sin \varphi \right\} \cos \alpha_R \right. \right. \right. \\"""),
+    (568, r"""& + \left. \left. \left\{ u(l, r) (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma - \sin \sigma \sin \psi \cos \varphi \right\} \sin \alpha_R \right] \right) \\"""),
+    (569, r"""& \times u(l, r) \left\{ \cos \alpha \cos \varphi \sin \alpha_R - (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \cos \alpha_R \right\} \\"""),
+    (570, r"""& - d^* \left\{ \cos \alpha \cos \varphi \cos \alpha_R + (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \sin \alpha_R \right\} \\"""),
+    (571, r"""& \times \left[\left\{ u(l, r) \sin \sigma \sin \varphi + \sin \alpha \cos \sigma \cos \varphi \right\} \sin \alpha_R \right. \\"""),
+    (572, r"""& \left. + \left\{ u(l, r) \sin \sigma \sin \psi \cos \varphi - (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma \right\} \cos \alpha_R \right] \\"""),
+    (573, r"""& + u(l, r) M_{Wz(x)} + M_a \nu_{M\alpha(x)} + M_\phi \nu_{M\phi(x)} \tag{39}"""),
+    (574, r"""\end{aligned}$$"""),
+)
+
+_EQ40_LINES = (
+    (578, r"""$$\varphi_{x(x)}^* = -u(l, r) \sigma_R, \quad \dot{\varphi}_{y(x)}^* = u(l, r) \omega, \quad \varphi_{z(x)}^* = \tan^{-1} \left\{ \tan(\alpha + \theta) / \cos \sigma \right\} \tag{40}$$"""),
+)
+
+
+def _blocks(rows):
+    return tuple(b for _, b in rows), tuple(n for n, _ in rows)
+
+
+def _join_display(text: str) -> tuple[str, int]:
+    """One line of text from an aligned display: page breaks (``\\end{aligned}$$`` then ``$$\\begin{aligned}``)
+    and line breaks (``\\\\``) become spaces, the invisible delimiters ``\\left.``, ``\\right.`` go."""
+    text, pages = re.subn(r"\\end\{aligned\}\$\$\n\$\$\\begin\{aligned\}", " ", text)
+    text, lines = re.subn(r" ?\\\\\n", " ", text)
+    text, dots = re.subn(r"\\(?:left|right)\.", "", text)
+    return text, pages + lines + dots
+
+
+def _join(count):
+    return OcrFix(name="join-display", category="layout", transform=_join_display, count=count,
+                  describe="page breaks, line breaks \\\\ and the invisible \\left. \\right. of the display removed",
+                  reason="The display is one equation set over many lines (and a page break): LaTeX needs an "
+                  "invisible \\left. or \\right. at each break inside a group; joined, they carry nothing.",
+                  alternative_reading="none: these are the display's breaks and the invisible delimiters LaTeX "
+                  "needs at them; without the join the text does not parse")
+
+
+_DELTA_U = ("Δ_u, the tyre's lateral deformation (27), is printed '\\Delta u' (the subscript's underscore lost; "
+            "the symbol table records the spelling): the arms Δ_u y_r - r_e z_r + ... of the forces about K.")
+_DELTA_AS_V = ("'\\Delta u' read as \\Delta_v, the tyre's vertical deformation (28), the other Δ of §4.1 "
+               "(u and v are one stroke apart)")
+_R_SUB = ("the wheel-frame subscript (r) printed (T) (symbol table: (T) and (x) for (r) in (24)-(26), "
+          "(33)-(39)); it is part of the spelling of M_Wx(r), λ_Mα(r), ...")
+_R_SUB_ALT = "none: no row is spelled with a (T) or (x) subscript but the wheel-frame rows' recorded OCR spellings"
+_M_ALPHA = ("M_α, the steering gyro moment of (41), (42), printed M_a throughout (symbol table).")
+_M_ALPHA_ALT = "none: no row is spelled M_a but M_α's recorded OCR spelling (a for α)"
+_M_PSI = ("M_ψ, the rolling gyro moment of (44), printed M_\\phi (ϕ for ψ, as in (23)); its direction cosines "
+          "λ, ν_Mψ(r) of (48) likewise.")
+_M_PSI_ALT = ("none: no row is spelled M_\\phi, M_\\varphi or λ_{M\\varphi} (no gyro moment of pitching exists "
+              "in §4.2); read as printed it does not parse")
+
+
+def _delta_u(count):
+    return OcrFix(name="tyre-lateral-deformation", category="subscript", old=r"\Delta u", new=r"\Delta_u", count=count,
+                  reason=_DELTA_U, alternative=r"\Delta_v", alternative_reading=_DELTA_AS_V)
+
+
+def _term_forms(number, spindle):
+    """(form, regex) of each term of (37)-(39) in the joined text: the left side, the four road forces
+    (each from its force symbol to the next), and the spindle's and gyroscopic moments."""
+    tail = r"\s*\+ u\(l, r\) M_\{W" if spindle else r"\s*\+ M_\\alpha"
+    rest = "spindle_and_gyro" if spindle else "gyro"
+    return (("inertia", r"\\begin\{aligned\}\s*(J'?_W \\ddot\{\\varphi\}\^\*_\{[xyz]\(r\)\})"),
+            ("N", r"=\s*&?\s*(N \\left\\\{.*?)\s*\+ C \\left\\\{"),
+            ("C", r"(C \\left\\\{.*?)\s*\+ R\s*&? \\left\\\{"),
+            ("R", r"(R\s*&? \\left\\\{.*?)\s*\+ S_C\s*&? \\left\\\{"),
+            ("S_C", r"(S_C\s*&? \\left\\\{.*?)" + tail),
+            (rest, r"\+ ((?:u\(l, r\) M|M_\\alpha \\mu).*?) \\tag\{" + str(number) + r"\}"))
+
+
+_B37, _L37 = _blocks(_EQ37_LINES)
+_B38, _L38 = _blocks(_EQ38_LINES)
+_B39, _L39 = _blocks(_EQ39_LINES)
+_B40, _L40 = _blocks(_EQ40_LINES)
+
+_ANGLE = ("The left side's angular acceleration about the stationary axis through K parallel to {axis}: φ̈*_{a} "
+          "(the text after (39) names the angles φ*_x, φ*_y, φ*_z); the OCR printed ψ for φ and damaged its "
+          "subscript ({printed}).")
+_INERTIA_37 = Erratum(
+    form="inertia", corrected_latex=r"J'_W \ddot{\varphi}^*_{x(r)}",
+    explanation="(37) is the rotation about the x_r-parallel axis, a diameter of the wheel: its moment of inertia is "
+    "J'_W by the text after (39) ('J_W, J'_W: about the wheel's symmetry axis, and about an axis through its centre "
+    "of gravity perpendicular to it'), as (39) has it about z_r; J_W is the spin axis's, (38).  Not an OCR fix: the "
+    "OCR reads J'_W correctly in (39), (42) and the text before (42), and no glyph here is damaged; the printed "
+    "J_W is a different quantity (DESIGN §4: a change of the mathematics is an erratum).  Whether the prime was "
+    "lost in print or in the scan only the original page can tell; the kernel uses J'_W.")
+
+EQ37 = Printed(
+    number=37,
+    title="rotation of the wheel about the x_r-parallel axis through K",
+    blocks=_B37, lines=_L37,
+    forms=_term_forms(37, spindle=True),
+    fixes=(
+        OcrFix(name="left-side-angle-x", category="glyph", old=r"\ddot{\psi}_{z(T)}^*", new=r"\ddot{\varphi}^*_{x(r)}",
+               count=1, reason=_ANGLE.format(axis="x_r", a="x", printed=r"\ddot{\psi}_{z(T)}^*, the spelling of (39)'s "
+               "left side; (37) is the equation about x_r (its heading, line 473)"),
+               alternative=r"\ddot{\varphi}^*_{z(r)}",
+               alternative_reading="the spelling read as it stands, z: φ̈*_z, the angular acceleration about z_r of (39)"),
+        OcrFix(name="gyro-steering-cosine-x", category="subscript", old=r"\lambda_{Ma(T)}", new=r"\lambda_{M\alpha(r)}",
+               count=1, reason="λ_Mα(r), the x_r direction cosine of M_α (43): a for α and (T) for (r).",
+               alternative_reading="none: no row is spelled λ_{Ma(T)} but λ_Mα(r)'s recorded OCR spelling"),
+        OcrFix(name="gyro-rolling-cosine-x", category="glyph", old=r"\lambda_{M\phi(T)}", new=r"\lambda_{M\psi(r)}",
+               count=1, reason=_M_PSI, alternative_reading=_M_PSI_ALT),
+        OcrFix(name="gyro-steering-moment", category="glyph", old="M_a", new=r"M_\alpha", count=1, reason=_M_ALPHA,
+               alternative_reading=_M_ALPHA_ALT),
+        OcrFix(name="gyro-rolling-moment", category="glyph", old=r"M_\phi", new=r"M_\psi", count=1, reason=_M_PSI,
+               alternative_reading=_M_PSI_ALT),
+        _delta_u(4),
+        OcrFix(name="spindle-moment-x", category="subscript", old=r"M_{Wx(T)}", new=r"M_{Wx(r)}", count=1,
+               reason="M_Wx(r), the spindle's moment about x_r (text after (40)): " + _R_SUB,
+               alternative_reading=_R_SUB_ALT),
+        OcrFix(name="N-term-closing-brace", category="bracket",
+               old="\\sin \\sigma \\right\\} \\\\\n& \\quad + C", new="\\sin \\sigma \\right\\} \\right\\} \\\\\n& \\quad + C",
+               count=1, reason="The N term opens N \\left\\{ (line 476) and never closes it before + C: the brace "
+               "closing it at the end of line 481 was lost.",
+               alternative_reading="none: without a closing brace the N term does not parse"),
+        _join(80),
+    ),
+    errata=(_INERTIA_37,),
+    note="About the x_r-parallel axis through K: each force's moment is u (arm × F)_x, the arm from K to its point of "
+         "action (N at E'', C and R at E''', S_C at E*), plus the spindle's u M_Wx(r) and the gyro moments.",
+)
+
+EQ38 = Printed(
+    number=38,
+    title="rotation of the wheel about its spin axis y_r",
+    blocks=_B38, lines=_L38,
+    forms=_term_forms(38, spindle=False),
+    fixes=(
+        OcrFix(name="left-side-angle-y", category="glyph", old=r"\ddot{\psi}_{\mathcal{D}}^*(T)", new=r"\ddot{\varphi}^*_{y(r)}",
+               count=1, reason=_ANGLE.format(axis="y_r (the spin axis)", a="y", printed=r"\ddot{\psi}_{\mathcal{D}}^*(T)"),
+               alternative_reading="none: no row is spelled like it but φ̈*_y's recorded OCR spelling"),
+        OcrFix(name="gyro-steering-moment", category="glyph", old="M_a", new=r"M_\alpha", count=1, reason=_M_ALPHA,
+               alternative_reading=_M_ALPHA_ALT),
+        OcrFix(name="gyro-steering-cosine-y", category="subscript", old=r"\mu_{M\alpha(T)}", new=r"\mu_{M\alpha(r)}",
+               count=1, reason="μ_Mα(r), the y_r direction cosine of M_α (43): " + _R_SUB, alternative_reading=_R_SUB_ALT),
+        OcrFix(name="gyro-rolling-cosine-y", category="subscript", old=r"\mu_{M\psi(T)}", new=r"\mu_{M\psi(r)}",
+               count=1, reason="μ_Mψ(r), the y_r direction cosine of M_ψ (48): " + _R_SUB, alternative_reading=_R_SUB_ALT),
+        OcrFix(name="C-term-early-brace", category="bracket", old="\\cos \\theta_W \\right] \\right\\}\n\\end{aligned}$$",
+               new="\\cos \\theta_W \\right]\n\\end{aligned}$$", count=1,
+               reason="The C term's brace is closed at the page break (line 522) after its first product, so its "
+               "second product (lines 526-528) would stand outside the factor C; the term ends at line 528, where "
+               "the brace closes again.",
+               alternative_reading="none: with both closing braces the C term does not parse"),
+        OcrFix(name="C-term-heading-parentheses", category="bracket",
+               old=r"\left\{ \cos \alpha \cos \varphi \sin \theta_W - \cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi \right\} \cos \theta_W \left. \right\}",
+               new=r"\left\{ \cos \alpha \cos \varphi \sin \theta_W - (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \cos \theta_W \right\} \left. \right\}",
+               count=1, reason="The x_r component of C's direction is u{cos α cos φ sin θ_W - (cos α sin ψ sin φ + sin α "
+               "cos ψ) cos θ_W}, as in (24) and in the same term of (39): the parentheses were lost and the brace "
+               "closed before cos θ_W.",
+               alternative=r"\left\{ \cos \alpha \cos \varphi \sin \theta_W - \cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi \right\} \cos \theta_W \left. \right\}",
+               alternative_reading="as printed: no parentheses, the brace closed before cos θ_W"),
+        _join(58),
+    ),
+    note="About the spin axis y_r: no spindle moment (the bearing turns freely; friction and brake torques are "
+         "omitted, text after (40)); the gyro moments' y_r cosines are 0 by (43), (48).",
+)
+
+EQ39 = Printed(
+    number=39,
+    title="rotation of the wheel about the z_r-parallel axis through K",
+    blocks=_B39, lines=_L39,
+    forms=_term_forms(39, spindle=True),
+    fixes=(
+        OcrFix(name="left-side-angle-z", category="glyph", old=r"\ddot{\psi}_{z(T)}^*", new=r"\ddot{\varphi}^*_{z(r)}",
+               count=1, reason=_ANGLE.format(axis="z_r", a="z", printed=r"\ddot{\psi}_{z(T)}^*"),
+               alternative_reading="none: no row is spelled like it but φ̈*_z's recorded OCR spelling"),
+        OcrFix(name="gyro-steering-cosine-z", category="subscript", old=r"\nu_{M\alpha(x)}", new=r"\nu_{M\alpha(r)}",
+               count=1, reason="ν_Mα(r), the z_r direction cosine of M_α (43), its (r) printed (x).",
+               alternative_reading="none: no row is spelled ν_{Mα(x)} but ν_Mα(r)'s recorded OCR spelling"),
+        OcrFix(name="gyro-rolling-cosine-z", category="glyph", old=r"\nu_{M\phi(x)}", new=r"\nu_{M\psi(r)}",
+               count=1, reason=_M_PSI, alternative_reading=_M_PSI_ALT),
+        OcrFix(name="gyro-steering-moment", category="glyph", old="M_a", new=r"M_\alpha", count=1, reason=_M_ALPHA,
+               alternative_reading=_M_ALPHA_ALT),
+        OcrFix(name="gyro-rolling-moment", category="glyph", old=r"M_\phi", new=r"M_\psi", count=1, reason=_M_PSI,
+               alternative_reading=_M_PSI_ALT),
+        OcrFix(name="spindle-moment-z", category="subscript", old=r"M_{Wz(x)}", new=r"M_{Wz(r)}", count=1,
+               reason="M_Wz(r), the spindle's moment about z_r (text after (40)), its (r) printed (x).",
+               alternative_reading="none: no row is spelled M_{Wz(x)} but M_Wz(r)'s recorded OCR spelling"),
+        _delta_u(4),
+        OcrFix(name="C-term-bracket-across-the-page", category="bracket",
+               old=r"\sin \theta_W \right. \left. \right\}", new=r"\sin \theta_W \right. \left.",
+               count=1, reason="C's second direction factor [{...} sin θ_W + {...} cos θ_W] runs across the page "
+               "break (lines 556, 560): the brace at line 556 closes the term in mid-bracket; the bracket and the term "
+               "close at line 560.",
+               alternative_reading="none: with the brace at line 556 the C term does not parse"),
+        OcrFix(name="C-term-closing-bracket", category="bracket", old=r"\cos \theta_W \Big\} \\",
+               new=r"\cos \theta_W \right] \right\} \\", count=1,
+               reason="Line 560 closes C's direction bracket and the C term: the OCR kept one \\Big\\} of the two "
+               "delimiters ], }.",
+               alternative_reading="none: with one delimiter the C term does not parse"),
+        OcrFix(name="R-term-closing-brace", category="bracket",
+               old="\\sin \\theta_W \\right] \\\\\n+ S_C &", new="\\sin \\theta_W \\right] \\right\\} \\\\\n+ S_C &",
+               count=1, reason="The R term opens R \\left\\{ (line 561) and the brace closing it before + S_C "
+               "(line 566) was lost.", alternative_reading="none: without it the R term does not parse"),
+        OcrFix(name="S_C-term-closing-brace", category="bracket",
+               old="\\cos \\alpha_R \\right] \\\\\n& + u(l, r) M", new="\\cos \\alpha_R \\right] \\right\\} \\\\\n& + u(l, r) M",
+               count=1, reason="The S_C term opens S_C \\left\\{ (line 567) and the brace closing it before the "
+               "spindle moment (line 572) was lost.", alternative_reading="none: without it the S_C term does not parse"),
+        _join(50),
+    ),
+    note="About the z_r-parallel axis through K, with J'_W (a diameter's inertia) as the text after (39) defines it.",
+)
+
+EQ40 = Printed(
+    number=40,
+    title="the wheel's rotation angles φ*_x, φ̇*_y, φ*_z",
+    blocks=_B40, lines=_L40,
+    forms=(("phi_star_x", r"\\varphi_\{x\(x\)\}\^\* = (.*?), \\quad"),
+           ("phi_star_y_dot", r"\\dot\{\\varphi\}_\{y\(x\)\}\^\* = (.*?), \\quad"),
+           ("phi_star_z", r"\\varphi_\{z\(x\)\}\^\* = (.*?) \\tag\{40\}")),
+    note="Rotation angles about stationary axes through K parallel to x_r, y_r, z_r (text after (39)), in one "
+         "physical sense on both wheels (right-hand about the own axis in space): the camber, the spin and the heading.",
+)
+
+RECORDS = (EQ37, EQ38, EQ39, EQ40)

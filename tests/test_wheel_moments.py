@@ -1,0 +1,102 @@
+"""The wheel's rotation (37)-(40) through the compiled kernels: each sign tested physically on both wheels.
+
+Physical sense (derive/model/motion.py): φ̈*_i, φ*_i and u M_W are right-hand rotations / moments about the
+wheel's own axes as vectors in space (x_r forward, y_r outward, z_r up), so for the right wheel, whose y_r
+points to the right, a left-positive physical rotation about the forward axis reads with the opposite sign."""
+import numpy as np
+import pytest
+
+import frontwheel as fw
+from derive.kernels import SPECS
+
+SPEC = {s.name: s for s in SPECS}
+QUIET = dict(N=4000.0, C_force=0.0, R_force=0.0, S_C=0.0, alpha=0.0, sigma=0.0, psi=0.0, phi=0.0, theta_W=0.0,
+             alpha_R=0.0, d_2=0.0, d_3=0.0, d_star=0.0, Delta_u=0.0, r_e=0.3, J_W=1.0, J_W_p=0.6, M_a=0.0,
+             lambda_Ma_r=0.0, mu_Ma_r=0.0, nu_Ma_r=0.0, M_psi=0.0, lambda_Mpsi_r=0.0, mu_Mpsi_r=0.0, nu_Mpsi_r=0.0,
+             phi_star_x_dd=0.0, phi_star_z_dd=0.0, theta=0.0)
+
+
+def call(name, u, **state):
+    values = {**QUIET, **state, "u": float(u)}
+    return getattr(fw, name)(*[np.float64(values[n]) for n in SPEC[name].inputs])
+
+
+@pytest.mark.parametrize("u", [1, -1])
+def test_rearward_force_at_the_contact_spins_the_wheel_up(u):
+    """R pulls the contact patch, below K, backwards: that turns a forward-rolling wheel faster (the road drives
+    a free wheel); ω̇ = u φ̈*_y = R r_e / J_W on both wheels."""
+    acc = call("wheel_spin_acceleration", u, N=0.0, R_force=200.0)
+    assert u * acc == pytest.approx(200.0 * 0.3 / 1.0)
+
+
+@pytest.mark.parametrize("u", [1, -1])
+def test_road_reaction_ahead_of_the_contact_retards_the_spin(u):
+    """N acts d'' ahead of the contact centre: it brakes the rolling (ω̇ < 0); at R r_e = N d'' a free wheel rolls
+    steadily."""
+    assert u * call("wheel_spin_acceleration", u, d_2=0.01) == pytest.approx(-4000.0 * 0.01)
+    assert call("wheel_spin_acceleration", u, d_2=0.01, R_force=4000.0 * 0.01 / 0.3) == pytest.approx(0.0, abs=1e-12)
+
+
+@pytest.mark.parametrize("u", [1, -1])
+def test_cornering_force_through_the_contact_centre_does_not_spin_the_wheel(u):
+    assert call("wheel_spin_acceleration", u, C_force=3000.0) == pytest.approx(0.0, abs=1e-12)
+
+
+@pytest.mark.parametrize("u", [1, -1])
+def test_spindle_holds_the_wheel_against_a_leftward_push_at_the_contact(u):
+    """A leftward C at the contact, r_e below K, tips the wheel's top to the right: +r_e C about the forward axis
+    (right-hand rule).  With no angular acceleration the spindle holds it: its physical moment u M_Wx = -r_e C."""
+    m_x, m_z = call("spindle_moments", u, C_force=3000.0)
+    assert u * m_x == pytest.approx(-0.3 * 3000.0)
+    assert m_z == pytest.approx(0.0, abs=1e-9)
+
+
+@pytest.mark.parametrize("u", [1, -1])
+def test_drag_outboard_of_the_centre_turns_the_wheel_outward(u):
+    """R at a contact displaced outward by Δ_u: drag on the outer side turns the wheel towards that side, left for
+    the left wheel (+ about up), right for the right one; the spindle's physical moment u M_Wz holds it."""
+    _, m_z = call("spindle_moments", u, N=0.0, R_force=300.0, Delta_u=0.01)
+    assert u * m_z == pytest.approx(-u * 0.01 * 300.0)
+
+
+@pytest.mark.parametrize("u", [1, -1])
+def test_spindle_moment_provides_the_angular_acceleration(u):
+    """No road moment: the spindle alone turns the wheel, u M_W = J'_W φ̈*."""
+    m_x, m_z = call("spindle_moments", u, N=0.0, phi_star_x_dd=2.0, phi_star_z_dd=-3.0)
+    assert (u * m_x, u * m_z) == (pytest.approx(0.6 * 2.0), pytest.approx(0.6 * -3.0))
+
+
+@pytest.mark.parametrize("u", [1, -1])
+def test_gyro_moment_enters_without_u(u):
+    """M_α is a physical-sense magnitude along its own-frame direction: it adds M_α λ to the physical moment."""
+    m_x, _ = call("spindle_moments", u, N=0.0, M_a=50.0, lambda_Ma_r=1.0)
+    assert u * m_x == pytest.approx(-50.0)
+
+
+def test_mirror_images_give_even_spindle_moments():
+    """The mirror state (odd inputs negated, u -> -u): the own-coordinate moments are the same."""
+    state = dict(C_force=2500.0, S_C=400.0, R_force=150.0, alpha=0.2, sigma=0.05, psi=0.04, phi=0.03, theta_W=0.1,
+                 alpha_R=0.15, d_2=0.01, d_3=0.03, d_star=0.02, Delta_u=0.005, M_a=30.0, lambda_Ma_r=0.9, nu_Ma_r=0.2,
+                 M_psi=10.0, lambda_Mpsi_r=0.1, nu_Mpsi_r=0.95, phi_star_x_dd=3.0, phi_star_z_dd=-2.0)
+    odd = {"C_force", "S_C", "alpha", "psi", "theta_W", "alpha_R", "M_a", "M_psi", "phi_star_x_dd", "phi_star_z_dd"}
+    mirrored = {k: (-v if k in odd else v) for k, v in state.items()}
+    np.testing.assert_allclose(call("spindle_moments", 1, **state), call("spindle_moments", -1, **mirrored), rtol=1e-12)
+    assert call("wheel_spin_acceleration", 1, **state) == pytest.approx(-call("wheel_spin_acceleration", -1, **mirrored))
+
+
+@pytest.mark.parametrize("u", [1, -1])
+def test_camber_angle_of_a_wheel_leaning_outward(u):
+    """Top outward by σ on a level body: the left wheel leans left, a negative rotation about the forward axis; the
+    right wheel leans right, a positive one: φ*_x = -u σ."""
+    x, z = call("wheel_rotation_angles", u, sigma=0.05)
+    assert x == pytest.approx(-u * 0.05)
+    assert z == pytest.approx(0.0, abs=1e-15)
+
+
+@pytest.mark.parametrize("u", [1, -1])
+def test_heading_angle_of_a_wheel_steered_left(u):
+    """Steer left (α > 0) on a body yawed left (θ > 0): both wheels turn anticlockwise seen from above, φ*_z = α + θ;
+    with camber it is tan⁻¹{tan(α + θ)/cos σ} (the print's (40), no roll or pitch)."""
+    assert call("wheel_rotation_angles", u, alpha=0.2, theta=0.3)[1] == pytest.approx(0.5)
+    got = call("wheel_rotation_angles", u, alpha=0.2, theta=0.3, sigma=0.1)[1]
+    assert got == pytest.approx(np.arctan(np.tan(0.5) / np.cos(0.1)))
