@@ -95,12 +95,26 @@ def typical_point(variables, domains) -> dict:
             for v in sorted(variables, key=lambda s: s.name)}
 
 
+def mp_function(variables, expr):
+    """``expr`` as a function of ``variables`` for mpmath, each sine and cosine of the expression computed
+    once per call: the printed forms repeat sin α, cos σ, ... hundreds of times, and at 30 digits a
+    sine costs far more than a product."""
+    trig = sorted({a for a in expr.atoms(sympy.sin, sympy.cos) if not a.args[0].atoms(sympy.sin, sympy.cos)},
+                  key=sympy.default_sort_key)
+    if not trig:
+        return sympy.lambdify(variables, expr, modules="mpmath")
+    names = [sympy.Dummy(f"t{k}") for k in range(len(trig))]
+    body = sympy.lambdify(list(variables) + names, expr.xreplace(dict(zip(trig, names))), modules="mpmath")
+    angles = sympy.lambdify(variables, trig, modules="mpmath")
+    return lambda *values: body(*values, *angles(*values))
+
+
 def evaluate(expr, point, side):
     """``expr`` (expression or matrix) at ``point`` for the side u = ``side``, at DIGITS digits."""
     m = _as_matrix(expr).subs(u, side).applyfunc(reduce_side)
     variables = sorted(point, key=lambda s: s.name)
     with mpmath.workdps(DIGITS):
-        vals = sympy.lambdify(variables, m, modules="mpmath")(*[mpmath.mpf(point[v]) for v in variables])
+        vals = mp_function(variables, m)(*[mpmath.mpf(point[v]) for v in variables])
         return [[mpmath.mpf(x) for x in row] for row in vals.tolist()]
 
 
@@ -131,7 +145,7 @@ def _compare(check, a, b, variables, domains, seed, sides, symbolic):
     for side in sides:
         diff = (a - b).subs(u, side).applyfunc(reduce_side)
         sym_ok = symbolic and all(_symbolic_zero(e) for e in diff)
-        f = sympy.lambdify(variables, diff, modules="mpmath")
+        f = mp_function(variables, diff)
         worst, where = mpmath.mpf(0), None
         with mpmath.workdps(DIGITS):
             for k, p in enumerate(_points(variables, domains, POINTS, hash_seed(seed, side, check))):

@@ -18,6 +18,7 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
             36: "verified-after-ocr-fix",
 
             # §4.1 (37)-(40)
+            37: "erratum", 38: "verified-after-ocr-fix", 39: "verified-after-ocr-fix", 40: "definition",
 
             # §4.2 (41)-(48)
 
@@ -170,14 +171,16 @@ def test_22_is_three_relations_from_one_chained_equality(audit_records):
     assert {f["name"] for f in r["ocr_fixes"]} == {"seat-distance-l_P", "arm-length-l_L"}
 
 
-def test_audit_md_shows_errata_approximations_and_givens():
+def test_audit_md_shows_errata_approximations_and_givens(audit_records):
     from derive.emit import GENERATED
 
     text = (GENERATED / "AUDIT.md").read_text(encoding="utf-8")
-    assert text.count("Erratum in the printed") == 2  # (11) Γ_K and (13)
+    # one paragraph per erratum, approximation and given of the records ((11) Γ_K, (13), (37), ...)
+    assert text.count("Erratum in the printed") == sum(len(r["errata"]) for r in audit_records) >= 3
     assert r"\omega r_e = V_F \cos \beta_F" in text
-    assert text.count("Deliberate approximation in the printed") == 1  # (12)
-    assert text.count("Given by the text") == 3  # (18), (19), (22)
+    assert text.count("Deliberate approximation in the printed") == sum(
+        len(r["approximations"]) for r in audit_records) >= 2  # (12), (40)
+    assert text.count("Given by the text") == sum(bool(r["given"]) for r in audit_records) >= 3  # (18), (19), (22)
 
 
 def _audit_md():

@@ -107,11 +107,35 @@ def scale(spec, ref, args=None):
         kappa = np.linalg.cond(jac)
         return (kappa * np.maximum(1.0, np.abs(ref).max(axis=-1)))[:, None]
     if spec.out_shape == ():
-        return np.maximum(1.0, np.abs(ref))
-    # a vector or matrix: against its largest entry in the sample, at least 1 (frames and unit vectors are
-    # bounded by 1, so for them this is 1; the road forces (23)-(26), (34)-(36) are kilonewtons)
-    core = tuple(range(-len(spec.out_shape), 0))
-    return np.maximum(1.0, np.abs(ref).max(axis=core, keepdims=True))
+        out = np.maximum(1.0, np.abs(ref))
+    else:
+        # a vector or matrix: against its largest entry in the sample, at least 1 (frames and unit vectors
+        # are bounded by 1, so for them this is 1; the road forces (23)-(26), (34)-(36) are kilonewtons)
+        core = tuple(range(-len(spec.out_shape), 0))
+        out = np.maximum(1.0, np.abs(ref).max(axis=core, keepdims=True))
+    if min(spec.equations) >= 23 and args is not None:
+        # The mechanics' balances sum forces and moments of either sign, which can cancel to (near) zero:
+        # in floating point such a sum is accurate to a few ulp of its terms' sizes, not of its value.
+        # Measured against the expression with every sum taken over its terms' absolute values.
+        out = np.maximum(out, term_sizes(spec, args).reshape(out.shape if spec.out_shape == () else ref.shape))
+    return out
+
+
+_TERMS = {}
+
+
+def term_sizes(spec, args):
+    """The spec's expression with every sum replaced by the sum of its terms' absolute values, per sample
+    (vector and matrix outputs: the largest over the sample's entries, broadcast over them)."""
+    if spec.name not in _TERMS:
+        outs = [sympy.sympify(e).replace(lambda x: x.is_Add, lambda x: sympy.Add(*map(sympy.Abs, x.args)))
+                for e in spec.outputs]
+        _TERMS[spec.name] = sympy.lambdify(spec.symbols, outs, modules="numpy")
+    n = len(np.broadcast_arrays(*args)[0])
+    vals = np.abs(np.stack([np.broadcast_to(np.asarray(v, dtype=float), (n,)) for v in _TERMS[spec.name](*args)], -1))
+    if spec.out_shape == ():
+        return vals[:, 0]
+    return np.broadcast_to(vals.max(axis=-1).reshape((n,) + (1,) * len(spec.out_shape)), (n,) + spec.out_shape)
 
 
 @pytest.mark.parametrize("backend", list(BACKENDS))
