@@ -125,3 +125,58 @@ def test_spindle_force(state):
                                    s["N"], s["C_force"], s["R_force"], s["S_C"], s["alpha"], s["sigma"], s["psi"],
                                    s["phi"], s["theta_W"], s["alpha_R"], s["u"])
     assert_close(got, want, "(34)-(36)")
+
+
+@pytest.fixture
+def wheel_state(state):
+    """The state with what the rotational equations (37)-(39) take besides the forces."""
+    s = dict(state)
+    rng = np.random.default_rng(37 + int(s["u"][0]))
+    s.update(draw(rng, "Delta_u", "r_e", "J_W", "J_W_p", "phi_star_x_dd", "phi_star_z_dd", "M_a", "M_psi",
+                  "lambda_Ma_r", "mu_Ma_r", "nu_Ma_r", "lambda_Mpsi_r", "mu_Mpsi_r", "nu_Mpsi_r"))
+    return s
+
+
+def road_moments(s):
+    """(n, 3): the physical moment about the wheel centre K of the four road forces at their points of
+    action, components about the own axes x_r, y_r, z_r: u Σ (P - K) × F with P - K = E' - K + the offset
+    on the road (K = E' - Δ_u ŷ_r + r_e ẑ_r)."""
+    u, zero = s["u"], np.zeros(N_STATES)
+    t_w = in_wheel(s, np.stack([np.cos(s["theta_W"]), u * np.sin(s["theta_W"]), zero], -1))
+    t_r = in_wheel(s, np.stack([np.cos(s["alpha_R"]), u * np.sin(s["alpha_R"]), zero], -1))
+    e_from_k = np.stack([zero, s["Delta_u"], -s["r_e"]], -1)
+    arms = np.stack([e_from_k + s["d_2"][:, None] * t_w, e_from_k - s["d_3"][:, None] * t_w,
+                     e_from_k - s["d_3"][:, None] * t_w, e_from_k - s["d_star"][:, None] * t_r], 1)
+    return u[:, None] * np.cross(arms, forces_wheel(s)).sum(1)
+
+
+def forces_args(s):
+    return (s["N"], s["C_force"], s["R_force"], s["S_C"], s["alpha"], s["sigma"], s["psi"], s["phi"], s["theta_W"],
+            s["alpha_R"], s["d_2"], s["d_3"], s["d_star"], s["Delta_u"], s["r_e"])
+
+
+def test_spindle_moments(wheel_state):
+    """J'_W φ̈*_i = (road moments)_i + u M_Wi + M_α λ_i + M_ψ λψ_i (i = x, z), solved for M_Wx, M_Wz."""
+    s = wheel_state
+    m = road_moments(s)
+    want = np.stack([s["u"] * (s["J_W_p"] * s["phi_star_x_dd"] - m[:, 0] - s["M_a"] * s["lambda_Ma_r"]
+                               - s["M_psi"] * s["lambda_Mpsi_r"]),
+                     s["u"] * (s["J_W_p"] * s["phi_star_z_dd"] - m[:, 2] - s["M_a"] * s["nu_Ma_r"]
+                               - s["M_psi"] * s["nu_Mpsi_r"])], -1)
+    got = frontwheel.spindle_moments(s["phi_star_x_dd"], s["phi_star_z_dd"], *forces_args(s), s["J_W_p"], s["M_a"],
+                                     s["lambda_Ma_r"], s["nu_Ma_r"], s["M_psi"], s["lambda_Mpsi_r"], s["nu_Mpsi_r"],
+                                     s["u"])
+    # a balance: measured against the sizes of its terms (it can cancel), as the kernel tests do
+    size = np.abs(s["J_W_p"] * s["phi_star_x_dd"]) + np.abs(m).max(1) * 8 + np.abs(s["M_a"]) + np.abs(s["M_psi"])
+    assert np.max(np.abs(got - want) / size[:, None]) <= RTOL
+
+
+def test_wheel_spin_acceleration(wheel_state):
+    """J_W φ̈*_y = (road moments)_y + M_α μ + M_ψ μψ: no spindle moment about the spin axis."""
+    s = wheel_state
+    m = road_moments(s)
+    want = (m[:, 1] + s["M_a"] * s["mu_Ma_r"] + s["M_psi"] * s["mu_Mpsi_r"]) / s["J_W"]
+    got = frontwheel.wheel_spin_acceleration(*forces_args(s), s["J_W"], s["M_a"], s["mu_Ma_r"], s["M_psi"],
+                                             s["mu_Mpsi_r"], s["u"])
+    size = (np.abs(m).max(1) * 8 + np.abs(s["M_a"]) + np.abs(s["M_psi"])) / s["J_W"]
+    assert np.max(np.abs(got - want) / size) <= RTOL
