@@ -44,3 +44,22 @@ def test_kernel_table_lists_every_kernel_with_its_equation_and_arguments():
             continue
         assert spec.name in rows, f"README's kernel table lacks {spec.name}"
         assert rows[spec.name] == (spec.equations[0], ", ".join(spec.inputs)), spec.name
+
+
+def test_worked_example_runs_and_prints_what_the_readme_says(capsys):
+    """The README's worked example (the Sedan in a steady left turn) is run as it stands; its output must be
+    the one the README shows, and it must make physical sense."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    section = readme.split("## Worked example:", 1)[1].split("\n## ", 1)[0]
+    code = re.search(r"```python\n(.*?)```", section, flags=re.S).group(1)
+    shown = re.search(r"```text\n(.*?)```", section, flags=re.S).group(1)
+    scope = {}
+    exec(compile(code, "README worked example", "exec"), scope)
+    assert capsys.readouterr().out == shown
+    N, C, D, X, omega_dot = (scope[k] for k in ("N", "C", "D", "X", "omega_dot"))
+    assert N[1] > N[0] and (C > 0).all()  # the outer (right) wheel carries more; C to the left on both
+    assert D[0, 0] > 0 > D[1, 0]  # the inner tyre deforms outward, the outer inward in its own axes
+    assert abs(omega_dot).max() < 1e-5 and scope["s"].ok.all()  # one linear step in R (r_e moves with it slightly)
+    # the spindle holds each wheel against the road: inward against C (own -y_r on the left, +y_r on the
+    # mirrored right), down against N
+    assert X[0, 1] < 0 < X[1, 1] and (X[:, 2] < 0).all()
