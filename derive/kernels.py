@@ -103,7 +103,7 @@ class KernelSpec:
     def input_doc(self, name: str) -> str:
         if name in self.points:
             p = POINTS[name]
-            return f"{name}: (..., 3) {p.meaning}, ({', '.join(p.components)}) in the xyz frame of its side [m]"
+            return f"{name}: (..., 3) {p.meaning}, ({', '.join(p.components)}) in {p.frame} [m]"
         s = BY_NAME[name]
         meaning = (self.input_notes or {}).get(name, s.meaning)
         return f"{name}: {meaning} [{s.unit}]"
@@ -138,7 +138,7 @@ def _output(model, shape):
     outs = model.outputs
     if len(outs) == 1 and outs[0] in POINTS:
         p = POINTS[outs[0]]
-        return "m", f"(...,3) the {p.meaning}, ({', '.join(p.components)}) in xyz"
+        return "m", f"(...,3) the {p.meaning}, ({', '.join(p.components)}) in {p.frame}"
     units = {BY_NAME[n].unit for n in outs}
     if len(units) != 1:
         raise ValueError(f"{model.__name__}: its outputs {outs} have different units {sorted(units)}")

@@ -1102,7 +1102,8 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         note="Used to write the lever arms of (37)-(39).",
     ),
     PaperSymbol(
-        "y_k_r", r"y_{k(r)}", "y_r coordinate of K; y_{k(r)} = y'_{e(r)} (text before (37)).",
+        "y_k_r", r"y_{k(r)}", "y_r coordinate of K; the text before (37) says y_{k(r)} = y'_{e(r)}, but the arms of "
+        "(37)-(39) put K at y'_{e(r)} - Δ_u (K on the rim's axis; see the record of (37)).",
         "m", "even", "4.1", (37,), ocr_spellings=(r"y_{k(T)}",),
     ),
     PaperSymbol(
@@ -1734,6 +1735,7 @@ class Point:
 
     name: str
     meaning: str
+    frame: str = "the xyz frame of its side"  # the axes its coordinates are given in
 
     @property
     def components(self) -> tuple[str, str, str]:
@@ -1751,7 +1753,7 @@ POINTS: dict[str, Point] = {p.name: p for p in (
     Point("q", "upper end Q of the shock absorber, fixed in the body"),
     Point("e", "lowest point E of the wheel, tyre deformation ignored (30)"),
     Point("e_p", "tyre contact centre E' after the tyre's deformation (30)"),
-    Point("e_p_r", "tyre contact centre E' in the wheel frame x_r y_r z_r (31)-(33)"),
+    Point("e_p_r", "tyre contact centre E' (31)-(33)", "the wheel frame x_r y_r z_r"),
 )}
 
 

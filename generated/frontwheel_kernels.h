@@ -449,7 +449,7 @@ void fw_spring_deflection(size_t n, const double *restrict l_s0, const double *r
  *
  * Returns
  * -------
- * (...,3) the spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in xyz; O is the origin; l_L = |OA|, the lower arm's length [m]
+ * (...,3) the spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side; O is the origin; l_L = |OA|, the lower arm's length [m]
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_spring_seat(size_t n, const double *restrict a, const double *restrict l_P, const double *restrict l_L, double *restrict out);
@@ -545,7 +545,7 @@ void fw_effective_radius(size_t n, const double *restrict r, const double *restr
  *
  * Returns
  * -------
- * (...,3) the tyre contact centre E' after the tyre's deformation (30), (x_e_p, y_e_p, z_e_p) in xyz [m]
+ * (...,3) the tyre contact centre E' after the tyre's deformation (30), (x_e_p, y_e_p, z_e_p) in the xyz frame of its side [m]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -559,7 +559,7 @@ void fw_deflected_contact_centre(size_t n, const double *restrict e, const doubl
  *
  * Parameters
  * ----------
- * e_p_r: (..., 3) tyre contact centre E' in the wheel frame x_r y_r z_r (31)-(33), (x_e_p_r, y_e_p_r, z_e_p_r) in the xyz frame of its side [m]
+ * e_p_r: (..., 3) tyre contact centre E' (31)-(33), (x_e_p_r, y_e_p_r, z_e_p_r) in the wheel frame x_r y_r z_r [m]
  * d_2: Distance on the road from the contact point to E'' (point of action of N) (text after (33)); (31) adds it along the contact centre's travel direction. [m]
  * d_3: Distance on the road from the contact point to E''' (point of action of C and R), measured backwards along the travel direction (text after (33), (32)). [m]
  * d_star: Distance on the road from the contact point to E* (point of action of S_C), along the wheel heading α_R (text after (33), (33)). [m]

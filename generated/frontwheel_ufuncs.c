@@ -1372,7 +1372,7 @@ static const char fwu_spring_seat_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3) the spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in xyz; O is the origin; l_L = |OA|, the lower arm's length [m]\n"
+    "(...,3) the spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side; O is the origin; l_L = |OA|, the lower arm's length [m]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
 /* road_forces_wheel_frame: 11 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 12 output value(s) per sample. */
@@ -1700,7 +1700,7 @@ static const char fwu_deflected_contact_centre_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3) the tyre contact centre E' after the tyre's deformation (30), (x_e_p, y_e_p, z_e_p) in xyz [m]\n"
+    "(...,3) the tyre contact centre E' after the tyre's deformation (30), (x_e_p, y_e_p, z_e_p) in the xyz frame of its side [m]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -1786,7 +1786,7 @@ static const char fwu_force_application_points_doc[] =
     "\n"
     "Parameters\n"
     "----------\n"
-    "e_p_r: (..., 3) tyre contact centre E' in the wheel frame x_r y_r z_r (31)-(33), (x_e_p_r, y_e_p_r, z_e_p_r) in the xyz frame of its side [m]\n"
+    "e_p_r: (..., 3) tyre contact centre E' (31)-(33), (x_e_p_r, y_e_p_r, z_e_p_r) in the wheel frame x_r y_r z_r [m]\n"
     "d_2: Distance on the road from the contact point to E'' (point of action of N) (text after (33)); (31) adds it along the contact centre's travel direction. [m]\n"
     "d_3: Distance on the road from the contact point to E''' (point of action of C and R), measured backwards along the travel direction (text after (33), (32)). [m]\n"
     "d_star: Distance on the road from the contact point to E* (point of action of S_C), along the wheel heading α_R (text after (33), (33)). [m]\n"

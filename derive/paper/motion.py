@@ -224,7 +224,11 @@ EQ37 = Printed(
     ),
     errata=(_INERTIA_37,),
     note="About the x_r-parallel axis through K: each force's moment is u (arm × F)_x, the arm from K to its point of "
-         "action (N at E'', C and R at E''', S_C at E*), plus the spindle's u M_Wx(r) and the gyro moments.",
+         "action (N at E'', C and R at E''', S_C at E*), plus the spindle's u M_Wx(r) and the gyro moments.  "
+         "The arms put K at E' - Δ_u y_r + r_e z_r: K's y_r coordinate is y'_e(r) - Δ_u, where the sentence "
+         "before (37) says y_k(r) = y'_e(r).  The printed (37)-(39) use the arm Δ_u throughout, and K on the "
+         "rim's axis needs it (E' is E moved by Δ_u along y_r, (30)); the sentence's y_k(r) = y'_e(r) holds only "
+         "with the tyre's lateral deformation left out.",
 )
 
 EQ38 = Printed(
@@ -253,7 +257,10 @@ EQ38 = Printed(
                new=r"\left\{ \cos \alpha \cos \varphi \sin \theta_W - (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \cos \theta_W \right\} \left. \right\}",
                count=1, reason="The x_r component of C's direction is u{cos α cos φ sin θ_W - (cos α sin ψ sin φ + sin α "
                "cos ψ) cos θ_W}, as in (24) and in the same term of (39): the parentheses were lost and the brace "
-               "closed before cos θ_W.",
+               "closed before cos θ_W.  The loss changes the sign of the sin α cos ψ term (at ψ = φ = θ_W = 0 the "
+               "factor is +sin α as printed, -sin α repaired); it is filed as bracket damage, not an erratum, "
+               "because restoring the two lost parentheses and moving one brace, nothing else, gives the form "
+               "(24) and (39) print for the same direction; only the scan could tell a misprint from the OCR.",
                alternative=r"\left\{ \cos \alpha \cos \varphi \sin \theta_W - \cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi \right\} \cos \theta_W \left. \right\}",
                alternative_reading="as printed: no parentheses, the brace closed before cos θ_W"),
         _join(58),
