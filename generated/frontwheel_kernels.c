@@ -1462,7 +1462,7 @@ FW_CLONES void fw_spring_seat(size_t n, const double *restrict a, const double *
     fw_store_fence(stream);
 }
 
-/* road_forces_wheel_frame: eq. 23, 24, 25, 26.  137 operations after CSE: 101 mul, 18 sub, 17 add, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
+/* road_forces_wheel_frame: eq. 23, 24, 25, 26.  91 operations after CSE: 66 mul, 16 sub, 5 add, 4 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
 FW_CLONES void fw_road_forces_wheel_frame(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
@@ -1499,52 +1499,44 @@ FW_CLONES void fw_road_forces_wheel_frame(size_t n, const double *restrict N, co
             const FW_SMALL_T R_force_ = (FW_SMALL_T)R_force[i0 + j];
             const FW_SMALL_T S_C_ = (FW_SMALL_T)S_C[i0 + j];
             const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
-            const FW_SMALL_T t0 = N_*cos_psi;
-            const FW_SMALL_T t1 = cos_alpha*sin_phi;
-            const FW_SMALL_T t2 = cos_phi*t0;
-            const FW_SMALL_T t3 = cos_sigma*u_;
-            const FW_SMALL_T t4 = N_*cos_alpha*sin_psi;
-            const FW_SMALL_T t5 = sin_alpha*t3;
-            const FW_SMALL_T t6 = sin_phi*t0;
-            const FW_SMALL_T t7 = sin_sigma*u_;
-            const FW_SMALL_T t8 = sin_alpha*t7;
-            const FW_SMALL_T t9 = cos_psi*sin_alpha;
-            const FW_SMALL_T t10 = C_force_*cos_theta_W;
-            const FW_SMALL_T t11 = C_force_*sin_theta_W;
-            const FW_SMALL_T t12 = cos_alpha*cos_phi;
-            const FW_SMALL_T t13 = sin_psi*t10;
-            const FW_SMALL_T t14 = sin_phi*t11;
-            const FW_SMALL_T t15 = cos_phi*t13;
-            const FW_SMALL_T t16 = cos_alpha*cos_psi;
-            const FW_SMALL_T t17 = sin_phi*t13;
-            const FW_SMALL_T t18 = R_force_*cos_theta_W;
-            const FW_SMALL_T t19 = R_force_*sin_theta_W;
-            const FW_SMALL_T t20 = sin_psi*t19;
-            const FW_SMALL_T t21 = sin_phi*t18;
-            const FW_SMALL_T t22 = cos_phi*t20;
-            const FW_SMALL_T t23 = cos_phi*t18;
-            const FW_SMALL_T t24 = t16*t19;
-            const FW_SMALL_T t25 = sin_phi*t20;
-            const FW_SMALL_T t26 = S_C_*cos_alpha_R;
-            const FW_SMALL_T t27 = S_C_*sin_alpha_R;
-            const FW_SMALL_T t28 = sin_psi*t26;
-            const FW_SMALL_T t29 = sin_phi*t27;
-            const FW_SMALL_T t30 = cos_phi*t28;
-            const FW_SMALL_T t31 = sin_phi*t28;
+            const FW_SMALL_T t0 = cos_alpha*cos_psi;
+            const FW_SMALL_T t1 = cos_phi*cos_psi;
+            const FW_SMALL_T t2 = sin_psi*u_;
+            const FW_SMALL_T t3 = cos_alpha*t2;
+            const FW_SMALL_T t4 = cos_sigma*sin_phi;
+            const FW_SMALL_T t5 = sin_alpha*u_;
+            const FW_SMALL_T t6 = cos_psi*t5;
+            const FW_SMALL_T t7 = sin_phi*sin_sigma;
+            const FW_SMALL_T t8 = C_force_*sin_theta_W;
+            const FW_SMALL_T t9 = cos_alpha*cos_phi;
+            const FW_SMALL_T t10 = sin_phi*t3 + t6;
+            const FW_SMALL_T t11 = cos_phi*t5;
+            const FW_SMALL_T t12 = -cos_sigma*t11 - t7;
+            const FW_SMALL_T t13 = cos_phi*t2;
+            const FW_SMALL_T t14 = sin_alpha*sin_psi;
+            const FW_SMALL_T t15 = cos_sigma*t0 + sin_sigma*t13 - t14*t4;
+            const FW_SMALL_T t16 = C_force_*cos_theta_W*u_;
+            const FW_SMALL_T t17 = cos_sigma*sin_phi - sin_sigma*t11;
+            const FW_SMALL_T t18 = cos_alpha*cos_psi*sin_sigma - cos_sigma*t13 - t14*t7;
+            const FW_SMALL_T t19 = R_force_*cos_theta_W;
+            const FW_SMALL_T t20 = R_force_*sin_theta_W;
+            const FW_SMALL_T t21 = t20*u_;
+            const FW_SMALL_T t22 = S_C_*sin_alpha_R;
+            const FW_SMALL_T t23 = S_C_*cos_alpha_R*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(N_*sin_alpha*sin_psi - t0*t1), bad);
-            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_sigma*t2 + t3*t4 + t5*t6), bad);
-            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t2 + t4*t7 + t6*t8), bad);
-            ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t1*t13 + t10*t9 - t11*t12), bad);
-            ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi*t11*t5 + sin_sigma*t14 + sin_sigma*t15 + t10*t16*t3 - t17*t5), bad);
-            ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u_ + C_force_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u_ - cos_sigma*t14 - cos_sigma*t15 - t17*t8), bad);
-            ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t20 - t12*t18 - t19*t9), bad);
-            ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t21 - sin_sigma*t22 + t23*t5 - t24*t3 + t25*t5), bad);
-            ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t21 + cos_sigma*t22 + t23*t8 - t24*t7 + t25*t8), bad);
-            ob[9 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t1*t28 - t12*t27 + t26*t9), bad);
-            ob[10 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi*t27*t5 + sin_sigma*t29 + sin_sigma*t30 + t16*t26*t3 - t31*t5), bad);
-            ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(S_C_*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u_ + S_C_*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u_ - cos_sigma*t29 - cos_sigma*t30 - t31*t8), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(N_*(sin_alpha*sin_psi - sin_phi*t0)), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(N_*(cos_sigma*t3 - sin_sigma*t1 + t4*t6)), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(N_*(cos_sigma*t1 + sin_sigma*t3 + t6*t7)), bad);
+            ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_theta_W*t10*u_ - t8*t9), bad);
+            ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t12*t8 + t15*t16), bad);
+            ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t16*t18 - t17*t8), bad);
+            ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t10*t20*u_ - t19*t9), bad);
+            ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t12*t19 - t15*t21), bad);
+            ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t17*t19 - t18*t21), bad);
+            ob[9 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(S_C_*cos_alpha_R*t10*u_ - t22*t9), bad);
+            ob[10 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t12*t22 + t15*t23), bad);
+            ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t17*t22 + t18*t23), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1568,52 +1560,44 @@ FW_CLONES void fw_road_forces_wheel_frame(size_t n, const double *restrict N, co
                 const double R_force_ = (double)R_force[i0 + j];
                 const double S_C_ = (double)S_C[i0 + j];
                 const double u_ = (double)u[i0 + j];
-                const double t0 = N_*cos_psi;
-                const double t1 = cos_alpha*sin_phi;
-                const double t2 = cos_phi*t0;
-                const double t3 = cos_sigma*u_;
-                const double t4 = N_*cos_alpha*sin_psi;
-                const double t5 = sin_alpha*t3;
-                const double t6 = sin_phi*t0;
-                const double t7 = sin_sigma*u_;
-                const double t8 = sin_alpha*t7;
-                const double t9 = cos_psi*sin_alpha;
-                const double t10 = C_force_*cos_theta_W;
-                const double t11 = C_force_*sin_theta_W;
-                const double t12 = cos_alpha*cos_phi;
-                const double t13 = sin_psi*t10;
-                const double t14 = sin_phi*t11;
-                const double t15 = cos_phi*t13;
-                const double t16 = cos_alpha*cos_psi;
-                const double t17 = sin_phi*t13;
-                const double t18 = R_force_*cos_theta_W;
-                const double t19 = R_force_*sin_theta_W;
-                const double t20 = sin_psi*t19;
-                const double t21 = sin_phi*t18;
-                const double t22 = cos_phi*t20;
-                const double t23 = cos_phi*t18;
-                const double t24 = t16*t19;
-                const double t25 = sin_phi*t20;
-                const double t26 = S_C_*cos_alpha_R;
-                const double t27 = S_C_*sin_alpha_R;
-                const double t28 = sin_psi*t26;
-                const double t29 = sin_phi*t27;
-                const double t30 = cos_phi*t28;
-                const double t31 = sin_phi*t28;
+                const double t0 = cos_alpha*cos_psi;
+                const double t1 = cos_phi*cos_psi;
+                const double t2 = sin_psi*u_;
+                const double t3 = cos_alpha*t2;
+                const double t4 = cos_sigma*sin_phi;
+                const double t5 = sin_alpha*u_;
+                const double t6 = cos_psi*t5;
+                const double t7 = sin_phi*sin_sigma;
+                const double t8 = C_force_*sin_theta_W;
+                const double t9 = cos_alpha*cos_phi;
+                const double t10 = sin_phi*t3 + t6;
+                const double t11 = cos_phi*t5;
+                const double t12 = -cos_sigma*t11 - t7;
+                const double t13 = cos_phi*t2;
+                const double t14 = sin_alpha*sin_psi;
+                const double t15 = cos_sigma*t0 + sin_sigma*t13 - t14*t4;
+                const double t16 = C_force_*cos_theta_W*u_;
+                const double t17 = cos_sigma*sin_phi - sin_sigma*t11;
+                const double t18 = cos_alpha*cos_psi*sin_sigma - cos_sigma*t13 - t14*t7;
+                const double t19 = R_force_*cos_theta_W;
+                const double t20 = R_force_*sin_theta_W;
+                const double t21 = t20*u_;
+                const double t22 = S_C_*sin_alpha_R;
+                const double t23 = S_C_*cos_alpha_R*u_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(N_*sin_alpha*sin_psi - t0*t1), bad);
-                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_sigma*t2 + t3*t4 + t5*t6), bad);
-                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t2 + t4*t7 + t6*t8), bad);
-                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t1*t13 + t10*t9 - t11*t12), bad);
-                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi*t11*t5 + sin_sigma*t14 + sin_sigma*t15 + t10*t16*t3 - t17*t5), bad);
-                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u_ + C_force_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u_ - cos_sigma*t14 - cos_sigma*t15 - t17*t8), bad);
-                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t20 - t12*t18 - t19*t9), bad);
-                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t21 - sin_sigma*t22 + t23*t5 - t24*t3 + t25*t5), bad);
-                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t21 + cos_sigma*t22 + t23*t8 - t24*t7 + t25*t8), bad);
-                ob[9 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t1*t28 - t12*t27 + t26*t9), bad);
-                ob[10 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi*t27*t5 + sin_sigma*t29 + sin_sigma*t30 + t16*t26*t3 - t31*t5), bad);
-                ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(S_C_*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u_ + S_C_*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u_ - cos_sigma*t29 - cos_sigma*t30 - t31*t8), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(N_*(sin_alpha*sin_psi - sin_phi*t0)), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(N_*(cos_sigma*t3 - sin_sigma*t1 + t4*t6)), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(N_*(cos_sigma*t1 + sin_sigma*t3 + t6*t7)), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_theta_W*t10*u_ - t8*t9), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t12*t8 + t15*t16), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t16*t18 - t17*t8), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t10*t20*u_ - t19*t9), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t12*t19 - t15*t21), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t17*t19 - t18*t21), bad);
+                ob[9 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(S_C_*cos_alpha_R*t10*u_ - t22*t9), bad);
+                ob[10 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t12*t22 + t15*t23), bad);
+                ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t17*t22 + t18*t23), bad);
             }
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 12 pairs. */
@@ -1654,7 +1638,7 @@ FW_CLONES void fw_road_forces_wheel_frame(size_t n, const double *restrict N, co
     fw_store_fence(stream);
 }
 
-/* tyre_deflection: eq. 27, 28.  98 operations after CSE: 62 mul, 21 add, 13 sub, 2 div; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
+/* tyre_deflection: eq. 27, 28.  81 operations after CSE: 56 mul, 14 sub, 8 add, 2 div, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
 FW_CLONES void fw_tyre_deflection(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict k_Tu, const double *restrict k_Tv, const double *restrict u, double *restrict out)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
@@ -1694,35 +1678,27 @@ FW_CLONES void fw_tyre_deflection(size_t n, const double *restrict N, const doub
             const FW_SMALL_T k_Tv_ = (FW_SMALL_T)k_Tv[i0 + j];
             const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
             const FW_SMALL_T t0 = sin_phi*sin_sigma;
-            const FW_SMALL_T t1 = C_force_*sin_theta_W;
-            const FW_SMALL_T t2 = R_force_*cos_theta_W;
-            const FW_SMALL_T t3 = S_C_*sin_alpha_R;
-            const FW_SMALL_T t4 = cos_phi*sin_sigma;
-            const FW_SMALL_T t5 = N_*cos_psi;
-            const FW_SMALL_T t6 = sin_psi*t4;
-            const FW_SMALL_T t7 = C_force_*cos_theta_W;
-            const FW_SMALL_T t8 = cos_alpha*u_;
-            const FW_SMALL_T t9 = cos_sigma*t8;
-            const FW_SMALL_T t10 = N_*sin_psi;
-            const FW_SMALL_T t11 = S_C_*cos_alpha_R;
-            const FW_SMALL_T t12 = R_force_*sin_theta_W;
-            const FW_SMALL_T t13 = cos_psi*t9;
-            const FW_SMALL_T t14 = cos_phi*cos_sigma;
-            const FW_SMALL_T t15 = sin_alpha*u_;
-            const FW_SMALL_T t16 = t14*t15;
-            const FW_SMALL_T t17 = cos_sigma*sin_phi;
-            const FW_SMALL_T t18 = t15*t5;
-            const FW_SMALL_T t19 = sin_psi*t15;
-            const FW_SMALL_T t20 = t17*t19;
-            const FW_SMALL_T t21 = sin_sigma*t8;
-            const FW_SMALL_T t22 = sin_psi*t14;
-            const FW_SMALL_T t23 = cos_psi*t21;
-            const FW_SMALL_T t24 = t15*t4;
-            const FW_SMALL_T t25 = t0*t19;
+            const FW_SMALL_T t1 = cos_sigma*u_;
+            const FW_SMALL_T t2 = cos_phi*sin_alpha;
+            const FW_SMALL_T t3 = -t0 - t1*t2;
+            const FW_SMALL_T t4 = C_force_*sin_theta_W;
+            const FW_SMALL_T t5 = R_force_*cos_theta_W;
+            const FW_SMALL_T t6 = S_C_*sin_alpha_R;
+            const FW_SMALL_T t7 = cos_phi*cos_psi;
+            const FW_SMALL_T t8 = cos_alpha*sin_psi;
+            const FW_SMALL_T t9 = cos_sigma*sin_phi;
+            const FW_SMALL_T t10 = cos_psi*sin_alpha*u_;
+            const FW_SMALL_T t11 = sin_sigma*u_;
+            const FW_SMALL_T t12 = cos_phi*sin_psi;
+            const FW_SMALL_T t13 = sin_alpha*sin_psi;
+            const FW_SMALL_T t14 = cos_alpha*cos_psi*cos_sigma + t11*t12 - t13*t9;
+            const FW_SMALL_T t15 = R_force_*sin_theta_W;
+            const FW_SMALL_T t16 = cos_sigma*sin_phi - t11*t2;
+            const FW_SMALL_T t17 = cos_alpha*cos_psi*sin_sigma - t0*t13 - t1*t12;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t0*t1 + t0*t2 + t0*t3 + t1*t16 + t10*t9 + t11*t13 - t11*t20 + t11*t6 - t12*t13 + t12*t20 - t12*t6 + t13*t7 + t16*t2 + t16*t3 + t17*t18 - t20*t7 - t4*t5 + t6*t7)/k_Tu_), bad);
-            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t0*t18 - t1*t17 + t1*t24 + t10*t21 - t11*t22 + t11*t23 - t11*t25 + t12*t22 - t12*t23 + t12*t25 + t14*t5 - t17*t2 - t17*t3 + t2*t24 - t22*t7 + t23*t7 + t24*t3 - t25*t7)/k_Tv_), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((C_force_*cos_theta_W*t14*u_ + N_*(-sin_sigma*t7 + t1*t8 + t10*t9) + S_C_*cos_alpha_R*t14*u_ - t14*t15*u_ - t3*t4 - t3*t5 - t3*t6)/k_Tu_), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((C_force_*cos_theta_W*t17*u_ + N_*(cos_sigma*t7 + t0*t10 + t11*t8) + S_C_*cos_alpha_R*t17*u_ - t15*t17*u_ - t16*t4 - t16*t5 - t16*t6)/k_Tv_), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1749,35 +1725,27 @@ FW_CLONES void fw_tyre_deflection(size_t n, const double *restrict N, const doub
                 const double k_Tv_ = (double)k_Tv[i0 + j];
                 const double u_ = (double)u[i0 + j];
                 const double t0 = sin_phi*sin_sigma;
-                const double t1 = C_force_*sin_theta_W;
-                const double t2 = R_force_*cos_theta_W;
-                const double t3 = S_C_*sin_alpha_R;
-                const double t4 = cos_phi*sin_sigma;
-                const double t5 = N_*cos_psi;
-                const double t6 = sin_psi*t4;
-                const double t7 = C_force_*cos_theta_W;
-                const double t8 = cos_alpha*u_;
-                const double t9 = cos_sigma*t8;
-                const double t10 = N_*sin_psi;
-                const double t11 = S_C_*cos_alpha_R;
-                const double t12 = R_force_*sin_theta_W;
-                const double t13 = cos_psi*t9;
-                const double t14 = cos_phi*cos_sigma;
-                const double t15 = sin_alpha*u_;
-                const double t16 = t14*t15;
-                const double t17 = cos_sigma*sin_phi;
-                const double t18 = t15*t5;
-                const double t19 = sin_psi*t15;
-                const double t20 = t17*t19;
-                const double t21 = sin_sigma*t8;
-                const double t22 = sin_psi*t14;
-                const double t23 = cos_psi*t21;
-                const double t24 = t15*t4;
-                const double t25 = t0*t19;
+                const double t1 = cos_sigma*u_;
+                const double t2 = cos_phi*sin_alpha;
+                const double t3 = -t0 - t1*t2;
+                const double t4 = C_force_*sin_theta_W;
+                const double t5 = R_force_*cos_theta_W;
+                const double t6 = S_C_*sin_alpha_R;
+                const double t7 = cos_phi*cos_psi;
+                const double t8 = cos_alpha*sin_psi;
+                const double t9 = cos_sigma*sin_phi;
+                const double t10 = cos_psi*sin_alpha*u_;
+                const double t11 = sin_sigma*u_;
+                const double t12 = cos_phi*sin_psi;
+                const double t13 = sin_alpha*sin_psi;
+                const double t14 = cos_alpha*cos_psi*cos_sigma + t11*t12 - t13*t9;
+                const double t15 = R_force_*sin_theta_W;
+                const double t16 = cos_sigma*sin_phi - t11*t2;
+                const double t17 = cos_alpha*cos_psi*sin_sigma - t0*t13 - t1*t12;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t0*t1 + t0*t2 + t0*t3 + t1*t16 + t10*t9 + t11*t13 - t11*t20 + t11*t6 - t12*t13 + t12*t20 - t12*t6 + t13*t7 + t16*t2 + t16*t3 + t17*t18 - t20*t7 - t4*t5 + t6*t7)/k_Tu_), bad);
-                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t0*t18 - t1*t17 + t1*t24 + t10*t21 - t11*t22 + t11*t23 - t11*t25 + t12*t22 - t12*t23 + t12*t25 + t14*t5 - t17*t2 - t17*t3 + t2*t24 - t22*t7 + t23*t7 + t24*t3 - t25*t7)/k_Tv_), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((C_force_*cos_theta_W*t14*u_ + N_*(-sin_sigma*t7 + t1*t8 + t10*t9) + S_C_*cos_alpha_R*t14*u_ - t14*t15*u_ - t3*t4 - t3*t5 - t3*t6)/k_Tu_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((C_force_*cos_theta_W*t17*u_ + N_*(cos_sigma*t7 + t0*t10 + t11*t8) + S_C_*cos_alpha_R*t17*u_ - t15*t17*u_ - t16*t4 - t16*t5 - t16*t6)/k_Tv_), bad);
             }
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */
@@ -1894,7 +1862,7 @@ FW_CLONES void fw_deflected_contact_centre(size_t n, const double *restrict e, c
     fw_store_fence(stream);
 }
 
-/* force_application_points: eq. 31, 32, 33.  113 operations after CSE: 71 mul, 20 sub, 19 add, 3 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
+/* force_application_points: eq. 31, 32, 33.  118 operations after CSE: 75 mul, 20 sub, 19 add, 3 neg, 1 pow; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
 FW_CLONES void fw_force_application_points(size_t n, const double *restrict e_p_r, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
@@ -1936,47 +1904,51 @@ FW_CLONES void fw_force_application_points(size_t n, const double *restrict e_p_
             const FW_SMALL_T t0 = cos_theta_W*d_2_;
             const FW_SMALL_T t1 = cos_alpha*cos_phi;
             const FW_SMALL_T t2 = cos_psi*sin_alpha;
-            const FW_SMALL_T t3 = d_2_*sin_theta_W;
-            const FW_SMALL_T t4 = sin_psi*t3;
-            const FW_SMALL_T t5 = cos_alpha*sin_phi;
-            const FW_SMALL_T t6 = sin_phi*t0;
-            const FW_SMALL_T t7 = cos_phi*t4;
-            const FW_SMALL_T t8 = cos_sigma*u_;
-            const FW_SMALL_T t9 = cos_alpha*cos_psi;
-            const FW_SMALL_T t10 = t3*t9;
-            const FW_SMALL_T t11 = cos_phi*sin_alpha;
-            const FW_SMALL_T t12 = t0*t11;
-            const FW_SMALL_T t13 = sin_alpha*sin_phi;
-            const FW_SMALL_T t14 = t13*t4;
-            const FW_SMALL_T t15 = sin_sigma*u_;
-            const FW_SMALL_T t16 = -x_e_p_r_;
-            const FW_SMALL_T t17 = cos_theta_W*d_3_;
-            const FW_SMALL_T t18 = d_3_*sin_theta_W;
-            const FW_SMALL_T t19 = sin_psi*t18;
-            const FW_SMALL_T t20 = sin_phi*t17;
-            const FW_SMALL_T t21 = cos_phi*t19;
-            const FW_SMALL_T t22 = t11*t17;
-            const FW_SMALL_T t23 = t18*t9;
-            const FW_SMALL_T t24 = t13*t19;
-            const FW_SMALL_T t25 = cos_alpha_R*d_star_;
-            const FW_SMALL_T t26 = d_star_*sin_alpha_R;
-            const FW_SMALL_T t27 = sin_psi*t26;
-            const FW_SMALL_T t28 = sin_phi*t25;
-            const FW_SMALL_T t29 = cos_phi*t27;
-            const FW_SMALL_T t30 = t11*t25;
-            const FW_SMALL_T t31 = t26*t9;
-            const FW_SMALL_T t32 = t13*t27;
+            const FW_SMALL_T t3 = (u_*u_);
+            const FW_SMALL_T t4 = sin_theta_W*t3;
+            const FW_SMALL_T t5 = d_2_*t4;
+            const FW_SMALL_T t6 = sin_psi*t5;
+            const FW_SMALL_T t7 = cos_alpha*sin_phi;
+            const FW_SMALL_T t8 = sin_phi*t0;
+            const FW_SMALL_T t9 = d_2_*sin_theta_W;
+            const FW_SMALL_T t10 = cos_sigma*u_;
+            const FW_SMALL_T t11 = cos_alpha*cos_psi;
+            const FW_SMALL_T t12 = t10*t11;
+            const FW_SMALL_T t13 = cos_phi*sin_alpha;
+            const FW_SMALL_T t14 = t0*t13;
+            const FW_SMALL_T t15 = cos_phi*t6;
+            const FW_SMALL_T t16 = sin_alpha*sin_phi*sin_psi;
+            const FW_SMALL_T t17 = t16*t9;
+            const FW_SMALL_T t18 = sin_sigma*u_;
+            const FW_SMALL_T t19 = t11*t18;
+            const FW_SMALL_T t20 = -x_e_p_r_;
+            const FW_SMALL_T t21 = cos_theta_W*d_3_;
+            const FW_SMALL_T t22 = d_3_*t4;
+            const FW_SMALL_T t23 = sin_psi*t22;
+            const FW_SMALL_T t24 = sin_phi*t21;
+            const FW_SMALL_T t25 = t13*t21;
+            const FW_SMALL_T t26 = d_3_*sin_theta_W;
+            const FW_SMALL_T t27 = t16*t26;
+            const FW_SMALL_T t28 = cos_phi*t23;
+            const FW_SMALL_T t29 = cos_alpha_R*d_star_;
+            const FW_SMALL_T t30 = d_star_*sin_alpha_R;
+            const FW_SMALL_T t31 = t3*t30;
+            const FW_SMALL_T t32 = sin_psi*t31;
+            const FW_SMALL_T t33 = sin_phi*t29;
+            const FW_SMALL_T t34 = t13*t29;
+            const FW_SMALL_T t35 = t16*t30;
+            const FW_SMALL_T t36 = cos_phi*t32;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t0*t1 + t2*t3 + t4*t5 + x_e_p_r_), bad);
-            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_sigma*t6 + sin_sigma*t7 + t10*t8 - t12*t8 - t14*t8 + y_e_p_r_), bad);
-            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t6 - cos_sigma*t7 + t10*t15 - t12*t15 - t14*t15 + z_e_p_r_), bad);
-            ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t17 - t16 - t18*t2 - t19*t5), bad);
-            ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t20 - sin_sigma*t21 + t22*t8 - t23*t8 + t24*t8 + y_e_p_r_), bad);
-            ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t20 + cos_sigma*t21 + t15*t22 - t15*t23 + t15*t24 + z_e_p_r_), bad);
-            ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t25 - t16 - t2*t26 - t27*t5), bad);
-            ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t28 - sin_sigma*t29 + t30*t8 - t31*t8 + t32*t8 + y_e_p_r_), bad);
-            ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t28 + cos_sigma*t29 + t15*t30 - t15*t31 + t15*t32 + z_e_p_r_), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t0*t1 + t2*t5 + t6*t7 + x_e_p_r_), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t15 - sin_sigma*t8 - t10*t14 - t10*t17 + t12*t9 + y_e_p_r_), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t15 + cos_sigma*t8 - t14*t18 - t17*t18 + t19*t9 + z_e_p_r_), bad);
+            ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t21 - t2*t22 - t20 - t23*t7), bad);
+            ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t24 - sin_sigma*t28 + t10*t25 + t10*t27 - t12*t26 + y_e_p_r_), bad);
+            ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t24 + cos_sigma*t28 + t18*t25 + t18*t27 - t19*t26 + z_e_p_r_), bad);
+            ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t29 - t2*t31 - t20 - t32*t7), bad);
+            ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t33 - sin_sigma*t36 + t10*t34 + t10*t35 - t12*t30 + y_e_p_r_), bad);
+            ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t33 + cos_sigma*t36 + t18*t34 + t18*t35 - t19*t30 + z_e_p_r_), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -2005,47 +1977,51 @@ FW_CLONES void fw_force_application_points(size_t n, const double *restrict e_p_
                 const double t0 = cos_theta_W*d_2_;
                 const double t1 = cos_alpha*cos_phi;
                 const double t2 = cos_psi*sin_alpha;
-                const double t3 = d_2_*sin_theta_W;
-                const double t4 = sin_psi*t3;
-                const double t5 = cos_alpha*sin_phi;
-                const double t6 = sin_phi*t0;
-                const double t7 = cos_phi*t4;
-                const double t8 = cos_sigma*u_;
-                const double t9 = cos_alpha*cos_psi;
-                const double t10 = t3*t9;
-                const double t11 = cos_phi*sin_alpha;
-                const double t12 = t0*t11;
-                const double t13 = sin_alpha*sin_phi;
-                const double t14 = t13*t4;
-                const double t15 = sin_sigma*u_;
-                const double t16 = -x_e_p_r_;
-                const double t17 = cos_theta_W*d_3_;
-                const double t18 = d_3_*sin_theta_W;
-                const double t19 = sin_psi*t18;
-                const double t20 = sin_phi*t17;
-                const double t21 = cos_phi*t19;
-                const double t22 = t11*t17;
-                const double t23 = t18*t9;
-                const double t24 = t13*t19;
-                const double t25 = cos_alpha_R*d_star_;
-                const double t26 = d_star_*sin_alpha_R;
-                const double t27 = sin_psi*t26;
-                const double t28 = sin_phi*t25;
-                const double t29 = cos_phi*t27;
-                const double t30 = t11*t25;
-                const double t31 = t26*t9;
-                const double t32 = t13*t27;
+                const double t3 = (u_*u_);
+                const double t4 = sin_theta_W*t3;
+                const double t5 = d_2_*t4;
+                const double t6 = sin_psi*t5;
+                const double t7 = cos_alpha*sin_phi;
+                const double t8 = sin_phi*t0;
+                const double t9 = d_2_*sin_theta_W;
+                const double t10 = cos_sigma*u_;
+                const double t11 = cos_alpha*cos_psi;
+                const double t12 = t10*t11;
+                const double t13 = cos_phi*sin_alpha;
+                const double t14 = t0*t13;
+                const double t15 = cos_phi*t6;
+                const double t16 = sin_alpha*sin_phi*sin_psi;
+                const double t17 = t16*t9;
+                const double t18 = sin_sigma*u_;
+                const double t19 = t11*t18;
+                const double t20 = -x_e_p_r_;
+                const double t21 = cos_theta_W*d_3_;
+                const double t22 = d_3_*t4;
+                const double t23 = sin_psi*t22;
+                const double t24 = sin_phi*t21;
+                const double t25 = t13*t21;
+                const double t26 = d_3_*sin_theta_W;
+                const double t27 = t16*t26;
+                const double t28 = cos_phi*t23;
+                const double t29 = cos_alpha_R*d_star_;
+                const double t30 = d_star_*sin_alpha_R;
+                const double t31 = t3*t30;
+                const double t32 = sin_psi*t31;
+                const double t33 = sin_phi*t29;
+                const double t34 = t13*t29;
+                const double t35 = t16*t30;
+                const double t36 = cos_phi*t32;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t0*t1 + t2*t3 + t4*t5 + x_e_p_r_), bad);
-                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_sigma*t6 + sin_sigma*t7 + t10*t8 - t12*t8 - t14*t8 + y_e_p_r_), bad);
-                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t6 - cos_sigma*t7 + t10*t15 - t12*t15 - t14*t15 + z_e_p_r_), bad);
-                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t17 - t16 - t18*t2 - t19*t5), bad);
-                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t20 - sin_sigma*t21 + t22*t8 - t23*t8 + t24*t8 + y_e_p_r_), bad);
-                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t20 + cos_sigma*t21 + t15*t22 - t15*t23 + t15*t24 + z_e_p_r_), bad);
-                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t25 - t16 - t2*t26 - t27*t5), bad);
-                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t28 - sin_sigma*t29 + t30*t8 - t31*t8 + t32*t8 + y_e_p_r_), bad);
-                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t28 + cos_sigma*t29 + t15*t30 - t15*t31 + t15*t32 + z_e_p_r_), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t0*t1 + t2*t5 + t6*t7 + x_e_p_r_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t15 - sin_sigma*t8 - t10*t14 - t10*t17 + t12*t9 + y_e_p_r_), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t15 + cos_sigma*t8 - t14*t18 - t17*t18 + t19*t9 + z_e_p_r_), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t21 - t2*t22 - t20 - t23*t7), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t24 - sin_sigma*t28 + t10*t25 + t10*t27 - t12*t26 + y_e_p_r_), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t24 + cos_sigma*t28 + t18*t25 + t18*t27 - t19*t26 + z_e_p_r_), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1*t29 - t2*t31 - t20 - t32*t7), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t33 - sin_sigma*t36 + t10*t34 + t10*t35 - t12*t30 + y_e_p_r_), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t33 + cos_sigma*t36 + t18*t34 + t18*t35 - t19*t30 + z_e_p_r_), bad);
             }
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
@@ -2080,7 +2056,7 @@ FW_CLONES void fw_force_application_points(size_t n, const double *restrict e_p_
     fw_store_fence(stream);
 }
 
-/* spindle_force: eq. 34, 35, 36.  249 operations after CSE: 186 mul, 33 sub, 27 add, 2 div, 1 pow; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
+/* spindle_force: eq. 34, 35, 36.  138 operations after CSE: 87 mul, 25 add, 21 sub, 2 div, 2 pow, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
 FW_CLONES void fw_spindle_force(size_t n, const double *restrict W_W, const double *restrict g, const double *restrict x_k_r_dd, const double *restrict y_k_r_dd, const double *restrict z_k_r_dd, const double *restrict V_F, const double *restrict rho, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
@@ -2124,49 +2100,47 @@ FW_CLONES void fw_spindle_force(size_t n, const double *restrict W_W, const doub
             const FW_SMALL_T R_force_ = (FW_SMALL_T)R_force[i0 + j];
             const FW_SMALL_T S_C_ = (FW_SMALL_T)S_C[i0 + j];
             const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
-            const FW_SMALL_T t0 = N_*sin_psi;
+            const FW_SMALL_T t0 = C_force_*sin_theta_W;
             const FW_SMALL_T t1 = cos_alpha*cos_phi;
-            const FW_SMALL_T t2 = C_force_*sin_theta_W;
-            const FW_SMALL_T t3 = N_*cos_psi;
-            const FW_SMALL_T t4 = cos_alpha*sin_phi;
-            const FW_SMALL_T t5 = R_force_*cos_theta_W;
-            const FW_SMALL_T t6 = cos_psi*sin_alpha;
-            const FW_SMALL_T t7 = R_force_*sin_theta_W;
-            const FW_SMALL_T t8 = S_C_*sin_alpha_R;
-            const FW_SMALL_T t9 = (1.0/(g_));
-            const FW_SMALL_T t10 = W_W_*t9;
-            const FW_SMALL_T t11 = C_force_*cos_theta_W;
-            const FW_SMALL_T t12 = S_C_*cos_alpha_R;
-            const FW_SMALL_T t13 = sin_psi*t4;
-            const FW_SMALL_T t14 = (V_F_*V_F_);
-            const FW_SMALL_T t15 = (1.0/(rho_));
-            const FW_SMALL_T t16 = t10*t14*t15;
-            const FW_SMALL_T t17 = cos_theta_W*t16;
-            const FW_SMALL_T t18 = sin_theta_W*t16;
+            const FW_SMALL_T t2 = R_force_*cos_theta_W;
+            const FW_SMALL_T t3 = S_C_*sin_alpha_R;
+            const FW_SMALL_T t4 = W_W_/g_;
+            const FW_SMALL_T t5 = cos_alpha*cos_psi;
+            const FW_SMALL_T t6 = sin_alpha*u_;
+            const FW_SMALL_T t7 = cos_psi*t6;
+            const FW_SMALL_T t8 = sin_psi*u_;
+            const FW_SMALL_T t9 = cos_alpha*t8;
+            const FW_SMALL_T t10 = u_*(sin_phi*t9 + t7);
+            const FW_SMALL_T t11 = R_force_*sin_theta_W;
+            const FW_SMALL_T t12 = C_force_*cos_theta_W;
+            const FW_SMALL_T t13 = S_C_*cos_alpha_R;
+            const FW_SMALL_T t14 = (V_F_*V_F_)*t4/rho_;
+            const FW_SMALL_T t15 = sin_theta_W*t14;
+            const FW_SMALL_T t16 = cos_theta_W*t14;
+            const FW_SMALL_T t17 = t16*(u_*u_);
+            const FW_SMALL_T t18 = sin_psi*t17;
             const FW_SMALL_T t19 = sin_phi*sin_sigma;
-            const FW_SMALL_T t20 = cos_phi*sin_psi;
-            const FW_SMALL_T t21 = sin_sigma*t20;
-            const FW_SMALL_T t22 = cos_sigma*u_;
-            const FW_SMALL_T t23 = cos_alpha*t0;
-            const FW_SMALL_T t24 = cos_alpha*cos_psi;
-            const FW_SMALL_T t25 = t22*t24;
-            const FW_SMALL_T t26 = cos_phi*sin_alpha;
-            const FW_SMALL_T t27 = t22*t26;
-            const FW_SMALL_T t28 = cos_sigma*sin_phi;
-            const FW_SMALL_T t29 = sin_alpha*u_;
-            const FW_SMALL_T t30 = t29*t3;
-            const FW_SMALL_T t31 = sin_psi*t29;
-            const FW_SMALL_T t32 = t28*t31;
-            const FW_SMALL_T t33 = sin_sigma*u_;
-            const FW_SMALL_T t34 = cos_sigma*t20;
-            const FW_SMALL_T t35 = t24*t33;
-            const FW_SMALL_T t36 = t26*t33;
-            const FW_SMALL_T t37 = t19*t31;
+            const FW_SMALL_T t20 = cos_phi*t6;
+            const FW_SMALL_T t21 = cos_sigma*t20;
+            const FW_SMALL_T t22 = -t19 - t21;
+            const FW_SMALL_T t23 = cos_sigma*t5;
+            const FW_SMALL_T t24 = t16*u_;
+            const FW_SMALL_T t25 = cos_phi*t18;
+            const FW_SMALL_T t26 = sin_alpha*sin_psi;
+            const FW_SMALL_T t27 = cos_sigma*sin_phi;
+            const FW_SMALL_T t28 = t26*t27;
+            const FW_SMALL_T t29 = cos_phi*cos_psi;
+            const FW_SMALL_T t30 = cos_phi*t8;
+            const FW_SMALL_T t31 = u_*(sin_sigma*t30 + t23 - t28);
+            const FW_SMALL_T t32 = sin_sigma*t20;
+            const FW_SMALL_T t33 = cos_sigma*sin_phi - t32;
+            const FW_SMALL_T t34 = t19*t26;
+            const FW_SMALL_T t35 = u_*(cos_alpha*cos_psi*sin_sigma - cos_sigma*t30 - t34);
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_alpha*t0 - t1*t18 + t1*t2 + t1*t5 + t1*t8 + t10*x_k_r_dd_ - t11*t13 - t11*t6 - t12*t13 - t12*t6 + t13*t17 + t13*t7 + t17*t6 + t3*t4 + t6*t7), bad);
-            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_sigma*cos_theta_W*sin_alpha*sin_phi*sin_psi*u_ + N_*cos_phi*cos_psi*sin_sigma + R_force_*cos_alpha*cos_psi*cos_sigma*sin_theta_W*u_ + R_force_*cos_phi*sin_psi*sin_sigma*sin_theta_W + S_C_*cos_alpha_R*cos_sigma*sin_alpha*sin_phi*sin_psi*u_ + W_W_*cos_alpha*cos_psi*cos_sigma*cos_theta_W*t14*t15*t9*u_ + W_W_*cos_phi*cos_sigma*sin_alpha*sin_theta_W*t14*t15*t9*u_ + W_W_*cos_phi*cos_theta_W*sin_psi*sin_sigma*t14*t15*t9 + W_W_*sin_phi*sin_sigma*sin_theta_W*t14*t15*t9 + W_W_*t9*y_k_r_dd_ - t11*t21 - t11*t25 - t12*t21 - t12*t25 - t17*t32 - t19*t2 - t19*t5 - t19*t8 - t2*t27 - t22*t23 - t27*t5 - t27*t8 - t28*t30 - t32*t7), bad);
-            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_phi*cos_sigma*cos_theta_W*sin_psi + C_force_*cos_sigma*sin_phi*sin_theta_W + C_force_*cos_theta_W*sin_alpha*sin_phi*sin_psi*sin_sigma*u_ + R_force_*cos_alpha*cos_psi*sin_sigma*sin_theta_W*u_ + R_force_*cos_sigma*cos_theta_W*sin_phi + S_C_*cos_alpha_R*cos_phi*cos_sigma*sin_psi + S_C_*cos_alpha_R*sin_alpha*sin_phi*sin_psi*sin_sigma*u_ + S_C_*cos_sigma*sin_alpha_R*sin_phi + W_W_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*t14*t15*t9*u_ + W_W_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*t14*t15*t9*u_ + W_W_*t9*z_k_r_dd_ - cos_phi*cos_sigma*t3 - t11*t35 - t12*t35 - t17*t34 - t17*t37 - t18*t28 - t19*t30 - t2*t36 - t23*t33 - t34*t7 - t36*t5 - t36*t8 - t37*t7), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-N_*(sin_alpha*sin_psi - sin_phi*t5) + cos_alpha*sin_phi*t18 + cos_psi*sin_alpha*t17 + t0*t1 - t1*t15 + t1*t2 + t1*t3 + t10*t11 - t10*t12 - t10*t13 + t4*x_k_r_dd_), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-N_*(cos_sigma*t9 - sin_sigma*t29 + t27*t7) + sin_sigma*t25 + t0*t22 + t11*t31 - t12*t31 - t13*t31 + t15*t19 + t15*t21 + t2*t22 + t22*t3 + t23*t24 - t24*t28 + t4*y_k_r_dd_), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-N_*(cos_sigma*t29 + sin_sigma*t9 + t19*t7) - cos_sigma*t25 + sin_sigma*t24*t5 + t0*t33 + t11*t35 - t12*t35 - t13*t35 - t15*t27 + t15*t32 + t2*t33 - t24*t34 + t3*t33 + t4*z_k_r_dd_), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -2197,49 +2171,47 @@ FW_CLONES void fw_spindle_force(size_t n, const double *restrict W_W, const doub
                 const double R_force_ = (double)R_force[i0 + j];
                 const double S_C_ = (double)S_C[i0 + j];
                 const double u_ = (double)u[i0 + j];
-                const double t0 = N_*sin_psi;
+                const double t0 = C_force_*sin_theta_W;
                 const double t1 = cos_alpha*cos_phi;
-                const double t2 = C_force_*sin_theta_W;
-                const double t3 = N_*cos_psi;
-                const double t4 = cos_alpha*sin_phi;
-                const double t5 = R_force_*cos_theta_W;
-                const double t6 = cos_psi*sin_alpha;
-                const double t7 = R_force_*sin_theta_W;
-                const double t8 = S_C_*sin_alpha_R;
-                const double t9 = (1.0/(g_));
-                const double t10 = W_W_*t9;
-                const double t11 = C_force_*cos_theta_W;
-                const double t12 = S_C_*cos_alpha_R;
-                const double t13 = sin_psi*t4;
-                const double t14 = (V_F_*V_F_);
-                const double t15 = (1.0/(rho_));
-                const double t16 = t10*t14*t15;
-                const double t17 = cos_theta_W*t16;
-                const double t18 = sin_theta_W*t16;
+                const double t2 = R_force_*cos_theta_W;
+                const double t3 = S_C_*sin_alpha_R;
+                const double t4 = W_W_/g_;
+                const double t5 = cos_alpha*cos_psi;
+                const double t6 = sin_alpha*u_;
+                const double t7 = cos_psi*t6;
+                const double t8 = sin_psi*u_;
+                const double t9 = cos_alpha*t8;
+                const double t10 = u_*(sin_phi*t9 + t7);
+                const double t11 = R_force_*sin_theta_W;
+                const double t12 = C_force_*cos_theta_W;
+                const double t13 = S_C_*cos_alpha_R;
+                const double t14 = (V_F_*V_F_)*t4/rho_;
+                const double t15 = sin_theta_W*t14;
+                const double t16 = cos_theta_W*t14;
+                const double t17 = t16*(u_*u_);
+                const double t18 = sin_psi*t17;
                 const double t19 = sin_phi*sin_sigma;
-                const double t20 = cos_phi*sin_psi;
-                const double t21 = sin_sigma*t20;
-                const double t22 = cos_sigma*u_;
-                const double t23 = cos_alpha*t0;
-                const double t24 = cos_alpha*cos_psi;
-                const double t25 = t22*t24;
-                const double t26 = cos_phi*sin_alpha;
-                const double t27 = t22*t26;
-                const double t28 = cos_sigma*sin_phi;
-                const double t29 = sin_alpha*u_;
-                const double t30 = t29*t3;
-                const double t31 = sin_psi*t29;
-                const double t32 = t28*t31;
-                const double t33 = sin_sigma*u_;
-                const double t34 = cos_sigma*t20;
-                const double t35 = t24*t33;
-                const double t36 = t26*t33;
-                const double t37 = t19*t31;
+                const double t20 = cos_phi*t6;
+                const double t21 = cos_sigma*t20;
+                const double t22 = -t19 - t21;
+                const double t23 = cos_sigma*t5;
+                const double t24 = t16*u_;
+                const double t25 = cos_phi*t18;
+                const double t26 = sin_alpha*sin_psi;
+                const double t27 = cos_sigma*sin_phi;
+                const double t28 = t26*t27;
+                const double t29 = cos_phi*cos_psi;
+                const double t30 = cos_phi*t8;
+                const double t31 = u_*(sin_sigma*t30 + t23 - t28);
+                const double t32 = sin_sigma*t20;
+                const double t33 = cos_sigma*sin_phi - t32;
+                const double t34 = t19*t26;
+                const double t35 = u_*(cos_alpha*cos_psi*sin_sigma - cos_sigma*t30 - t34);
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_alpha*t0 - t1*t18 + t1*t2 + t1*t5 + t1*t8 + t10*x_k_r_dd_ - t11*t13 - t11*t6 - t12*t13 - t12*t6 + t13*t17 + t13*t7 + t17*t6 + t3*t4 + t6*t7), bad);
-                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_sigma*cos_theta_W*sin_alpha*sin_phi*sin_psi*u_ + N_*cos_phi*cos_psi*sin_sigma + R_force_*cos_alpha*cos_psi*cos_sigma*sin_theta_W*u_ + R_force_*cos_phi*sin_psi*sin_sigma*sin_theta_W + S_C_*cos_alpha_R*cos_sigma*sin_alpha*sin_phi*sin_psi*u_ + W_W_*cos_alpha*cos_psi*cos_sigma*cos_theta_W*t14*t15*t9*u_ + W_W_*cos_phi*cos_sigma*sin_alpha*sin_theta_W*t14*t15*t9*u_ + W_W_*cos_phi*cos_theta_W*sin_psi*sin_sigma*t14*t15*t9 + W_W_*sin_phi*sin_sigma*sin_theta_W*t14*t15*t9 + W_W_*t9*y_k_r_dd_ - t11*t21 - t11*t25 - t12*t21 - t12*t25 - t17*t32 - t19*t2 - t19*t5 - t19*t8 - t2*t27 - t22*t23 - t27*t5 - t27*t8 - t28*t30 - t32*t7), bad);
-                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_force_*cos_phi*cos_sigma*cos_theta_W*sin_psi + C_force_*cos_sigma*sin_phi*sin_theta_W + C_force_*cos_theta_W*sin_alpha*sin_phi*sin_psi*sin_sigma*u_ + R_force_*cos_alpha*cos_psi*sin_sigma*sin_theta_W*u_ + R_force_*cos_sigma*cos_theta_W*sin_phi + S_C_*cos_alpha_R*cos_phi*cos_sigma*sin_psi + S_C_*cos_alpha_R*sin_alpha*sin_phi*sin_psi*sin_sigma*u_ + S_C_*cos_sigma*sin_alpha_R*sin_phi + W_W_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*t14*t15*t9*u_ + W_W_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*t14*t15*t9*u_ + W_W_*t9*z_k_r_dd_ - cos_phi*cos_sigma*t3 - t11*t35 - t12*t35 - t17*t34 - t17*t37 - t18*t28 - t19*t30 - t2*t36 - t23*t33 - t34*t7 - t36*t5 - t36*t8 - t37*t7), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-N_*(sin_alpha*sin_psi - sin_phi*t5) + cos_alpha*sin_phi*t18 + cos_psi*sin_alpha*t17 + t0*t1 - t1*t15 + t1*t2 + t1*t3 + t10*t11 - t10*t12 - t10*t13 + t4*x_k_r_dd_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-N_*(cos_sigma*t9 - sin_sigma*t29 + t27*t7) + sin_sigma*t25 + t0*t22 + t11*t31 - t12*t31 - t13*t31 + t15*t19 + t15*t21 + t2*t22 + t22*t3 + t23*t24 - t24*t28 + t4*y_k_r_dd_), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-N_*(cos_sigma*t29 + sin_sigma*t9 + t19*t7) - cos_sigma*t25 + sin_sigma*t24*t5 + t0*t33 + t11*t35 - t12*t35 - t13*t35 - t15*t27 + t15*t32 + t2*t33 - t24*t34 + t3*t33 + t4*z_k_r_dd_), bad);
             }
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
@@ -2262,7 +2234,7 @@ FW_CLONES void fw_spindle_force(size_t n, const double *restrict W_W, const doub
     fw_store_fence(stream);
 }
 
-/* spindle_moments: eq. 37, 39.  281 operations after CSE: 194 mul, 55 sub, 26 add, 6 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
+/* spindle_moments: eq. 37, 39.  178 operations after CSE: 116 mul, 41 sub, 12 add, 9 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
 FW_CLONES void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd, const double *restrict phi_star_z_dd, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict Delta_u, const double *restrict r_e, const double *restrict J_W_p, const double *restrict M_a, const double *restrict lambda_Ma_r, const double *restrict nu_Ma_r, const double *restrict M_psi, const double *restrict lambda_Mpsi_r, const double *restrict nu_Mpsi_r, const double *restrict u, double *restrict out)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
@@ -2313,66 +2285,53 @@ FW_CLONES void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd
             const FW_SMALL_T lambda_Mpsi_r_ = (FW_SMALL_T)lambda_Mpsi_r[i0 + j];
             const FW_SMALL_T nu_Mpsi_r_ = (FW_SMALL_T)nu_Mpsi_r[i0 + j];
             const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
-            const FW_SMALL_T t0 = cos_phi*cos_sigma;
-            const FW_SMALL_T t1 = N_*cos_psi;
-            const FW_SMALL_T t2 = N_*sin_psi;
-            const FW_SMALL_T t3 = cos_alpha*u_;
-            const FW_SMALL_T t4 = sin_sigma*t3;
-            const FW_SMALL_T t5 = sin_phi*sin_sigma;
-            const FW_SMALL_T t6 = cos_psi*sin_alpha;
-            const FW_SMALL_T t7 = N_*t6*u_;
-            const FW_SMALL_T t8 = cos_theta_W*sin_phi;
-            const FW_SMALL_T t9 = sin_sigma*t8;
-            const FW_SMALL_T t10 = sin_alpha*u_;
-            const FW_SMALL_T t11 = cos_theta_W*t10;
-            const FW_SMALL_T t12 = t0*t11;
-            const FW_SMALL_T t13 = cos_sigma*sin_phi;
-            const FW_SMALL_T t14 = sin_psi*sin_theta_W;
-            const FW_SMALL_T t15 = t10*t14;
-            const FW_SMALL_T t16 = t13*t15;
-            const FW_SMALL_T t17 = cos_alpha*cos_psi*cos_sigma*sin_theta_W*u_ + cos_phi*sin_psi*sin_sigma*sin_theta_W - t12 - t16 - t9;
-            const FW_SMALL_T t18 = Delta_u_ + d_2_*t17;
-            const FW_SMALL_T t19 = cos_phi*sin_sigma;
-            const FW_SMALL_T t20 = cos_sigma*t3;
-            const FW_SMALL_T t21 = -t1*t19 + t13*t7 + t2*t20;
-            const FW_SMALL_T t22 = t0*t14;
-            const FW_SMALL_T t23 = t11*t19;
-            const FW_SMALL_T t24 = t15*t5;
-            const FW_SMALL_T t25 = cos_alpha*cos_psi*sin_sigma*sin_theta_W*u_ + cos_sigma*cos_theta_W*sin_phi - t22 - t23 - t24;
-            const FW_SMALL_T t26 = Delta_u_ - d_3_*t17;
-            const FW_SMALL_T t27 = C_force_*sin_theta_W;
-            const FW_SMALL_T t28 = C_force_*cos_theta_W;
-            const FW_SMALL_T t29 = sin_psi*t28;
-            const FW_SMALL_T t30 = sin_psi*t10;
-            const FW_SMALL_T t31 = C_force_*t30;
-            const FW_SMALL_T t32 = cos_sigma*t8;
-            const FW_SMALL_T t33 = cos_psi*t20*t28 + t0*t10*t27 + t19*t29 + t27*t5 - t31*t32;
-            const FW_SMALL_T t34 = -d_3_*t25 - r_e_;
-            const FW_SMALL_T t35 = cos_psi*sin_theta_W;
-            const FW_SMALL_T t36 = R_force_*t12 - R_force_*t14*t19 + R_force_*t16 - R_force_*t20*t35 + R_force_*t9;
-            const FW_SMALL_T t37 = cos_alpha_R*sin_phi;
-            const FW_SMALL_T t38 = sin_sigma*t37;
-            const FW_SMALL_T t39 = cos_alpha_R*t10;
-            const FW_SMALL_T t40 = sin_alpha_R*sin_psi;
-            const FW_SMALL_T t41 = t10*t40;
-            const FW_SMALL_T t42 = Delta_u_ - d_star_*(cos_alpha*cos_psi*cos_sigma*sin_alpha_R*u_ + cos_phi*sin_alpha_R*sin_psi*sin_sigma - t0*t39 - t13*t41 - t38);
-            const FW_SMALL_T t43 = S_C_*sin_alpha_R;
-            const FW_SMALL_T t44 = S_C_*cos_alpha_R;
-            const FW_SMALL_T t45 = sin_psi*t44;
-            const FW_SMALL_T t46 = S_C_*t30;
-            const FW_SMALL_T t47 = cos_psi*t20*t44 - cos_sigma*t37*t46 + t0*t10*t43 + t19*t45 + t43*t5;
-            const FW_SMALL_T t48 = cos_alpha*cos_phi;
-            const FW_SMALL_T t49 = cos_theta_W*t48;
-            const FW_SMALL_T t50 = sin_theta_W*t6;
-            const FW_SMALL_T t51 = cos_alpha*sin_phi;
-            const FW_SMALL_T t52 = t14*t51;
-            const FW_SMALL_T t53 = t49 + t50 + t52;
-            const FW_SMALL_T t54 = d_3_*t53;
-            const FW_SMALL_T t55 = cos_alpha*sin_psi;
+            const FW_SMALL_T t0 = cos_phi*cos_psi;
+            const FW_SMALL_T t1 = sin_psi*u_;
+            const FW_SMALL_T t2 = cos_alpha*t1;
+            const FW_SMALL_T t3 = sin_phi*sin_sigma;
+            const FW_SMALL_T t4 = sin_alpha*u_;
+            const FW_SMALL_T t5 = cos_psi*t4;
+            const FW_SMALL_T t6 = cos_phi*t4;
+            const FW_SMALL_T t7 = -cos_sigma*t6 - t3;
+            const FW_SMALL_T t8 = cos_theta_W*t7;
+            const FW_SMALL_T t9 = cos_alpha*cos_psi;
+            const FW_SMALL_T t10 = cos_phi*t1;
+            const FW_SMALL_T t11 = cos_sigma*sin_phi;
+            const FW_SMALL_T t12 = sin_alpha*sin_psi;
+            const FW_SMALL_T t13 = cos_sigma*t9 + sin_sigma*t10 - t11*t12;
+            const FW_SMALL_T t14 = sin_theta_W*u_;
+            const FW_SMALL_T t15 = t13*t14;
+            const FW_SMALL_T t16 = t15 + t8;
+            const FW_SMALL_T t17 = N_*(Delta_u_ + d_2_*t16);
+            const FW_SMALL_T t18 = cos_sigma*sin_phi - sin_sigma*t6;
+            const FW_SMALL_T t19 = cos_theta_W*t18;
+            const FW_SMALL_T t20 = cos_alpha*cos_psi*sin_sigma - cos_sigma*t10 - t12*t3;
+            const FW_SMALL_T t21 = t14*t20;
+            const FW_SMALL_T t22 = t19 + t21;
+            const FW_SMALL_T t23 = N_*(cos_sigma*t2 - sin_sigma*t0 + t11*t5);
+            const FW_SMALL_T t24 = C_force_*sin_theta_W;
+            const FW_SMALL_T t25 = t20*u_;
+            const FW_SMALL_T t26 = C_force_*cos_theta_W;
+            const FW_SMALL_T t27 = Delta_u_ - d_3_*t16;
+            const FW_SMALL_T t28 = t13*u_;
+            const FW_SMALL_T t29 = -t24*t7 + t26*t28;
+            const FW_SMALL_T t30 = -d_3_*t22 - r_e_;
+            const FW_SMALL_T t31 = S_C_*sin_alpha_R;
+            const FW_SMALL_T t32 = S_C_*cos_alpha_R;
+            const FW_SMALL_T t33 = sin_alpha_R*u_;
+            const FW_SMALL_T t34 = Delta_u_ - d_star_*(cos_alpha_R*t7 + t13*t33);
+            const FW_SMALL_T t35 = t28*t32 - t31*t7;
+            const FW_SMALL_T t36 = -R_force_*t15 - R_force_*t8;
+            const FW_SMALL_T t37 = cos_alpha*cos_phi;
+            const FW_SMALL_T t38 = cos_theta_W*t37;
+            const FW_SMALL_T t39 = sin_phi*t2 + t5;
+            const FW_SMALL_T t40 = t14*t39;
+            const FW_SMALL_T t41 = t38 + t40;
+            const FW_SMALL_T t42 = d_3_*t41;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_x_dd_ - M_a_*lambda_Ma_r_ - M_psi_*lambda_Mpsi_r_ - u_*(t18*(t0*t1 + t2*t4 + t5*t7) - t21*(d_2_*t25 - r_e_)) - u_*(t26*(R_force_*t22 + R_force_*t23 + R_force_*t24 - R_force_*t32 - R_force_*t35*t4) - t34*t36) - u_*(t26*(C_force_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u_ + C_force_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u_ - t0*t29 - t13*t27 - t31*t9) - t33*t34) - u_*(t42*(S_C_*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u_ + S_C_*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u_ - t0*t45 - t13*t43 - t38*t46) - t47*(-d_star_*(cos_alpha*cos_psi*sin_alpha_R*sin_sigma*u_ + cos_alpha_R*cos_sigma*sin_phi - t0*t40 - t19*t39 - t41*t5) - r_e_)))), bad);
-            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_z_dd_ - M_a_*nu_Ma_r_ - M_psi_*nu_Mpsi_r_ - u_*(-t26*(-R_force_*t49 - R_force_*t50 - R_force_*t52) - t36*t54) - u_*(-t26*(C_force_*t55*t8 - t27*t48 + t28*t6) - t33*t54) - u_*(d_2_*t21*t53 - t18*(N_*sin_alpha*sin_psi - t1*t51)) - u_*(-d_star_*t47*(cos_alpha_R*t48 + sin_alpha_R*t6 + t40*t51) - t42*(S_C_*t37*t55 - t43*t48 + t44*t6)))), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_x_dd_ - M_a_*lambda_Ma_r_ - M_psi_*lambda_Mpsi_r_ - u_*(t17*(cos_sigma*t0 + sin_sigma*t2 + t3*t5) - t23*(d_2_*t22 - r_e_)) - u_*(t27*(-R_force_*t19 - R_force_*t21) - t30*t36) - u_*(t27*(-t18*t24 + t25*t26) - t29*t30) - u_*(t34*(-t18*t31 + t25*t32) - t35*(-d_star_*(cos_alpha_R*t18 + t20*t33) - r_e_)))), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_z_dd_ - M_a_*nu_Ma_r_ - M_psi_*nu_Mpsi_r_ - u_*(-t27*(-R_force_*t38 - R_force_*t40) - t36*t42) - u_*(-t27*(C_force_*cos_theta_W*t39*u_ - t24*t37) - t29*t42) - u_*(d_2_*t23*t41 - t17*(sin_alpha*sin_psi - sin_phi*t9)) - u_*(-d_star_*t35*(cos_alpha_R*t37 + t33*t39) - t34*(S_C_*cos_alpha_R*t39*u_ - t31*t37)))), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -2410,66 +2369,53 @@ FW_CLONES void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd
                 const double lambda_Mpsi_r_ = (double)lambda_Mpsi_r[i0 + j];
                 const double nu_Mpsi_r_ = (double)nu_Mpsi_r[i0 + j];
                 const double u_ = (double)u[i0 + j];
-                const double t0 = cos_phi*cos_sigma;
-                const double t1 = N_*cos_psi;
-                const double t2 = N_*sin_psi;
-                const double t3 = cos_alpha*u_;
-                const double t4 = sin_sigma*t3;
-                const double t5 = sin_phi*sin_sigma;
-                const double t6 = cos_psi*sin_alpha;
-                const double t7 = N_*t6*u_;
-                const double t8 = cos_theta_W*sin_phi;
-                const double t9 = sin_sigma*t8;
-                const double t10 = sin_alpha*u_;
-                const double t11 = cos_theta_W*t10;
-                const double t12 = t0*t11;
-                const double t13 = cos_sigma*sin_phi;
-                const double t14 = sin_psi*sin_theta_W;
-                const double t15 = t10*t14;
-                const double t16 = t13*t15;
-                const double t17 = cos_alpha*cos_psi*cos_sigma*sin_theta_W*u_ + cos_phi*sin_psi*sin_sigma*sin_theta_W - t12 - t16 - t9;
-                const double t18 = Delta_u_ + d_2_*t17;
-                const double t19 = cos_phi*sin_sigma;
-                const double t20 = cos_sigma*t3;
-                const double t21 = -t1*t19 + t13*t7 + t2*t20;
-                const double t22 = t0*t14;
-                const double t23 = t11*t19;
-                const double t24 = t15*t5;
-                const double t25 = cos_alpha*cos_psi*sin_sigma*sin_theta_W*u_ + cos_sigma*cos_theta_W*sin_phi - t22 - t23 - t24;
-                const double t26 = Delta_u_ - d_3_*t17;
-                const double t27 = C_force_*sin_theta_W;
-                const double t28 = C_force_*cos_theta_W;
-                const double t29 = sin_psi*t28;
-                const double t30 = sin_psi*t10;
-                const double t31 = C_force_*t30;
-                const double t32 = cos_sigma*t8;
-                const double t33 = cos_psi*t20*t28 + t0*t10*t27 + t19*t29 + t27*t5 - t31*t32;
-                const double t34 = -d_3_*t25 - r_e_;
-                const double t35 = cos_psi*sin_theta_W;
-                const double t36 = R_force_*t12 - R_force_*t14*t19 + R_force_*t16 - R_force_*t20*t35 + R_force_*t9;
-                const double t37 = cos_alpha_R*sin_phi;
-                const double t38 = sin_sigma*t37;
-                const double t39 = cos_alpha_R*t10;
-                const double t40 = sin_alpha_R*sin_psi;
-                const double t41 = t10*t40;
-                const double t42 = Delta_u_ - d_star_*(cos_alpha*cos_psi*cos_sigma*sin_alpha_R*u_ + cos_phi*sin_alpha_R*sin_psi*sin_sigma - t0*t39 - t13*t41 - t38);
-                const double t43 = S_C_*sin_alpha_R;
-                const double t44 = S_C_*cos_alpha_R;
-                const double t45 = sin_psi*t44;
-                const double t46 = S_C_*t30;
-                const double t47 = cos_psi*t20*t44 - cos_sigma*t37*t46 + t0*t10*t43 + t19*t45 + t43*t5;
-                const double t48 = cos_alpha*cos_phi;
-                const double t49 = cos_theta_W*t48;
-                const double t50 = sin_theta_W*t6;
-                const double t51 = cos_alpha*sin_phi;
-                const double t52 = t14*t51;
-                const double t53 = t49 + t50 + t52;
-                const double t54 = d_3_*t53;
-                const double t55 = cos_alpha*sin_psi;
+                const double t0 = cos_phi*cos_psi;
+                const double t1 = sin_psi*u_;
+                const double t2 = cos_alpha*t1;
+                const double t3 = sin_phi*sin_sigma;
+                const double t4 = sin_alpha*u_;
+                const double t5 = cos_psi*t4;
+                const double t6 = cos_phi*t4;
+                const double t7 = -cos_sigma*t6 - t3;
+                const double t8 = cos_theta_W*t7;
+                const double t9 = cos_alpha*cos_psi;
+                const double t10 = cos_phi*t1;
+                const double t11 = cos_sigma*sin_phi;
+                const double t12 = sin_alpha*sin_psi;
+                const double t13 = cos_sigma*t9 + sin_sigma*t10 - t11*t12;
+                const double t14 = sin_theta_W*u_;
+                const double t15 = t13*t14;
+                const double t16 = t15 + t8;
+                const double t17 = N_*(Delta_u_ + d_2_*t16);
+                const double t18 = cos_sigma*sin_phi - sin_sigma*t6;
+                const double t19 = cos_theta_W*t18;
+                const double t20 = cos_alpha*cos_psi*sin_sigma - cos_sigma*t10 - t12*t3;
+                const double t21 = t14*t20;
+                const double t22 = t19 + t21;
+                const double t23 = N_*(cos_sigma*t2 - sin_sigma*t0 + t11*t5);
+                const double t24 = C_force_*sin_theta_W;
+                const double t25 = t20*u_;
+                const double t26 = C_force_*cos_theta_W;
+                const double t27 = Delta_u_ - d_3_*t16;
+                const double t28 = t13*u_;
+                const double t29 = -t24*t7 + t26*t28;
+                const double t30 = -d_3_*t22 - r_e_;
+                const double t31 = S_C_*sin_alpha_R;
+                const double t32 = S_C_*cos_alpha_R;
+                const double t33 = sin_alpha_R*u_;
+                const double t34 = Delta_u_ - d_star_*(cos_alpha_R*t7 + t13*t33);
+                const double t35 = t28*t32 - t31*t7;
+                const double t36 = -R_force_*t15 - R_force_*t8;
+                const double t37 = cos_alpha*cos_phi;
+                const double t38 = cos_theta_W*t37;
+                const double t39 = sin_phi*t2 + t5;
+                const double t40 = t14*t39;
+                const double t41 = t38 + t40;
+                const double t42 = d_3_*t41;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_x_dd_ - M_a_*lambda_Ma_r_ - M_psi_*lambda_Mpsi_r_ - u_*(t18*(t0*t1 + t2*t4 + t5*t7) - t21*(d_2_*t25 - r_e_)) - u_*(t26*(R_force_*t22 + R_force_*t23 + R_force_*t24 - R_force_*t32 - R_force_*t35*t4) - t34*t36) - u_*(t26*(C_force_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u_ + C_force_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u_ - t0*t29 - t13*t27 - t31*t9) - t33*t34) - u_*(t42*(S_C_*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u_ + S_C_*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u_ - t0*t45 - t13*t43 - t38*t46) - t47*(-d_star_*(cos_alpha*cos_psi*sin_alpha_R*sin_sigma*u_ + cos_alpha_R*cos_sigma*sin_phi - t0*t40 - t19*t39 - t41*t5) - r_e_)))), bad);
-                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_z_dd_ - M_a_*nu_Ma_r_ - M_psi_*nu_Mpsi_r_ - u_*(-t26*(-R_force_*t49 - R_force_*t50 - R_force_*t52) - t36*t54) - u_*(-t26*(C_force_*t55*t8 - t27*t48 + t28*t6) - t33*t54) - u_*(d_2_*t21*t53 - t18*(N_*sin_alpha*sin_psi - t1*t51)) - u_*(-d_star_*t47*(cos_alpha_R*t48 + sin_alpha_R*t6 + t40*t51) - t42*(S_C_*t37*t55 - t43*t48 + t44*t6)))), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_x_dd_ - M_a_*lambda_Ma_r_ - M_psi_*lambda_Mpsi_r_ - u_*(t17*(cos_sigma*t0 + sin_sigma*t2 + t3*t5) - t23*(d_2_*t22 - r_e_)) - u_*(t27*(-R_force_*t19 - R_force_*t21) - t30*t36) - u_*(t27*(-t18*t24 + t25*t26) - t29*t30) - u_*(t34*(-t18*t31 + t25*t32) - t35*(-d_star_*(cos_alpha_R*t18 + t20*t33) - r_e_)))), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_z_dd_ - M_a_*nu_Ma_r_ - M_psi_*nu_Mpsi_r_ - u_*(-t27*(-R_force_*t38 - R_force_*t40) - t36*t42) - u_*(-t27*(C_force_*cos_theta_W*t39*u_ - t24*t37) - t29*t42) - u_*(d_2_*t23*t41 - t17*(sin_alpha*sin_psi - sin_phi*t9)) - u_*(-d_star_*t35*(cos_alpha_R*t37 + t33*t39) - t34*(S_C_*cos_alpha_R*t39*u_ - t31*t37)))), bad);
             }
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */
@@ -2490,7 +2436,7 @@ FW_CLONES void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd
     fw_store_fence(stream);
 }
 
-/* wheel_spin_acceleration: eq. 38.  164 operations after CSE: 115 mul, 23 sub, 22 add, 3 neg, 1 div; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
+/* wheel_spin_acceleration: eq. 38.  109 operations after CSE: 75 mul, 15 add, 14 sub, 4 neg, 1 div; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
 FW_CLONES void fw_wheel_spin_acceleration(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict Delta_u, const double *restrict r_e, const double *restrict J_W, const double *restrict M_a, const double *restrict mu_Ma_r, const double *restrict M_psi, const double *restrict mu_Mpsi_r, const double *restrict u, double *restrict out)
 {
     (void)Delta_u; /* not needed by this kernel: its family shares one argument list */
@@ -2536,38 +2482,32 @@ FW_CLONES void fw_wheel_spin_acceleration(size_t n, const double *restrict N, co
             const FW_SMALL_T M_psi_ = (FW_SMALL_T)M_psi[i0 + j];
             const FW_SMALL_T mu_Mpsi_r_ = (FW_SMALL_T)mu_Mpsi_r[i0 + j];
             const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
-            const FW_SMALL_T t0 = cos_alpha*cos_phi;
-            const FW_SMALL_T t1 = cos_theta_W*t0;
-            const FW_SMALL_T t2 = cos_psi*sin_alpha;
-            const FW_SMALL_T t3 = sin_theta_W*t2;
-            const FW_SMALL_T t4 = sin_psi*sin_theta_W;
-            const FW_SMALL_T t5 = cos_alpha*sin_phi;
-            const FW_SMALL_T t6 = t4*t5;
-            const FW_SMALL_T t7 = t1 + t3 + t6;
-            const FW_SMALL_T t8 = cos_phi*cos_sigma;
-            const FW_SMALL_T t9 = N_*cos_psi;
-            const FW_SMALL_T t10 = sin_sigma*u_;
-            const FW_SMALL_T t11 = cos_alpha*t10;
-            const FW_SMALL_T t12 = t4*t8;
-            const FW_SMALL_T t13 = sin_alpha*t10;
-            const FW_SMALL_T t14 = cos_phi*t13;
-            const FW_SMALL_T t15 = cos_theta_W*t14;
-            const FW_SMALL_T t16 = sin_phi*t13;
-            const FW_SMALL_T t17 = t16*t4;
-            const FW_SMALL_T t18 = cos_alpha*cos_psi*sin_sigma*sin_theta_W*u_ + cos_sigma*cos_theta_W*sin_phi - t12 - t15 - t17;
-            const FW_SMALL_T t19 = cos_sigma*sin_phi;
-            const FW_SMALL_T t20 = C_force_*sin_theta_W;
-            const FW_SMALL_T t21 = C_force_*cos_theta_W;
-            const FW_SMALL_T t22 = sin_psi*t21;
-            const FW_SMALL_T t23 = d_3_*t7;
-            const FW_SMALL_T t24 = -d_3_*t18 - r_e_;
-            const FW_SMALL_T t25 = sin_alpha_R*sin_psi;
-            const FW_SMALL_T t26 = S_C_*sin_alpha_R;
-            const FW_SMALL_T t27 = S_C_*cos_alpha_R;
-            const FW_SMALL_T t28 = sin_psi*t27;
+            const FW_SMALL_T t0 = cos_phi*cos_sigma;
+            const FW_SMALL_T t1 = sin_psi*u_;
+            const FW_SMALL_T t2 = cos_alpha*t1;
+            const FW_SMALL_T t3 = sin_alpha*u_;
+            const FW_SMALL_T t4 = cos_psi*t3;
+            const FW_SMALL_T t5 = sin_phi*sin_sigma;
+            const FW_SMALL_T t6 = cos_alpha*cos_phi;
+            const FW_SMALL_T t7 = cos_theta_W*t6;
+            const FW_SMALL_T t8 = sin_phi*t2 + t4;
+            const FW_SMALL_T t9 = sin_theta_W*u_;
+            const FW_SMALL_T t10 = t8*t9;
+            const FW_SMALL_T t11 = t10 + t7;
+            const FW_SMALL_T t12 = -cos_phi*sin_sigma*t3 + cos_sigma*sin_phi;
+            const FW_SMALL_T t13 = cos_theta_W*t12;
+            const FW_SMALL_T t14 = cos_alpha*cos_psi*sin_sigma - sin_alpha*sin_psi*t5 - t0*t1;
+            const FW_SMALL_T t15 = t14*t9;
+            const FW_SMALL_T t16 = t13 + t15;
+            const FW_SMALL_T t17 = C_force_*sin_theta_W;
+            const FW_SMALL_T t18 = t14*u_;
+            const FW_SMALL_T t19 = d_3_*t11;
+            const FW_SMALL_T t20 = -d_3_*t16 - r_e_;
+            const FW_SMALL_T t21 = sin_alpha_R*u_;
+            const FW_SMALL_T t22 = S_C_*sin_alpha_R;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((M_a_*mu_Ma_r_ + M_psi_*mu_Mpsi_r_ + u_*(t23*(-R_force_*cos_psi*sin_theta_W*t11 - R_force_*cos_theta_W*t19 + R_force_*t12 + R_force_*t15 + R_force_*t17) + t24*(-R_force_*t1 - R_force_*t3 - R_force_*t6)) + u_*(t23*(C_force_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u_ + C_force_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u_ - t16*t22 - t19*t20 - t22*t8) + t24*(-t0*t20 + t2*t21 + t22*t5)) + u_*(-d_2_*t7*(N_*sin_phi*t10*t2 + N_*sin_psi*t11 + t8*t9) + (d_2_*t18 - r_e_)*(N_*sin_alpha*sin_psi - t5*t9)) + u_*(d_star_*(cos_alpha_R*t0 + sin_alpha_R*t2 + t25*t5)*(S_C_*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u_ + S_C_*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u_ - t16*t28 - t19*t26 - t28*t8) + (-d_star_*(cos_alpha*cos_psi*sin_alpha_R*sin_sigma*u_ + cos_alpha_R*cos_sigma*sin_phi - cos_alpha_R*t14 - t16*t25 - t25*t8) - r_e_)*(-t0*t26 + t2*t27 + t28*t5)))/J_W_), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((M_a_*mu_Ma_r_ + M_psi_*mu_Mpsi_r_ + u_*(t19*(-R_force_*t13 - R_force_*t15) + t20*(-R_force_*t10 - R_force_*t7)) + u_*(t19*(C_force_*cos_theta_W*t18 - t12*t17) + t20*(C_force_*cos_theta_W*t8*u_ - t17*t6)) + u_*(d_star_*(cos_alpha_R*t6 + t21*t8)*(S_C_*cos_alpha_R*t18 - t12*t22) + (-d_star_*(cos_alpha_R*t12 + t14*t21) - r_e_)*(S_C_*cos_alpha_R*t8*u_ - t22*t6)) + u_*(-N_*d_2_*t11*(cos_psi*t0 + sin_sigma*t2 + t4*t5) + N_*(d_2_*t16 - r_e_)*(-cos_alpha*cos_psi*sin_phi + sin_alpha*sin_psi)))/J_W_), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -2600,38 +2540,32 @@ FW_CLONES void fw_wheel_spin_acceleration(size_t n, const double *restrict N, co
                 const double M_psi_ = (double)M_psi[i0 + j];
                 const double mu_Mpsi_r_ = (double)mu_Mpsi_r[i0 + j];
                 const double u_ = (double)u[i0 + j];
-                const double t0 = cos_alpha*cos_phi;
-                const double t1 = cos_theta_W*t0;
-                const double t2 = cos_psi*sin_alpha;
-                const double t3 = sin_theta_W*t2;
-                const double t4 = sin_psi*sin_theta_W;
-                const double t5 = cos_alpha*sin_phi;
-                const double t6 = t4*t5;
-                const double t7 = t1 + t3 + t6;
-                const double t8 = cos_phi*cos_sigma;
-                const double t9 = N_*cos_psi;
-                const double t10 = sin_sigma*u_;
-                const double t11 = cos_alpha*t10;
-                const double t12 = t4*t8;
-                const double t13 = sin_alpha*t10;
-                const double t14 = cos_phi*t13;
-                const double t15 = cos_theta_W*t14;
-                const double t16 = sin_phi*t13;
-                const double t17 = t16*t4;
-                const double t18 = cos_alpha*cos_psi*sin_sigma*sin_theta_W*u_ + cos_sigma*cos_theta_W*sin_phi - t12 - t15 - t17;
-                const double t19 = cos_sigma*sin_phi;
-                const double t20 = C_force_*sin_theta_W;
-                const double t21 = C_force_*cos_theta_W;
-                const double t22 = sin_psi*t21;
-                const double t23 = d_3_*t7;
-                const double t24 = -d_3_*t18 - r_e_;
-                const double t25 = sin_alpha_R*sin_psi;
-                const double t26 = S_C_*sin_alpha_R;
-                const double t27 = S_C_*cos_alpha_R;
-                const double t28 = sin_psi*t27;
+                const double t0 = cos_phi*cos_sigma;
+                const double t1 = sin_psi*u_;
+                const double t2 = cos_alpha*t1;
+                const double t3 = sin_alpha*u_;
+                const double t4 = cos_psi*t3;
+                const double t5 = sin_phi*sin_sigma;
+                const double t6 = cos_alpha*cos_phi;
+                const double t7 = cos_theta_W*t6;
+                const double t8 = sin_phi*t2 + t4;
+                const double t9 = sin_theta_W*u_;
+                const double t10 = t8*t9;
+                const double t11 = t10 + t7;
+                const double t12 = -cos_phi*sin_sigma*t3 + cos_sigma*sin_phi;
+                const double t13 = cos_theta_W*t12;
+                const double t14 = cos_alpha*cos_psi*sin_sigma - sin_alpha*sin_psi*t5 - t0*t1;
+                const double t15 = t14*t9;
+                const double t16 = t13 + t15;
+                const double t17 = C_force_*sin_theta_W;
+                const double t18 = t14*u_;
+                const double t19 = d_3_*t11;
+                const double t20 = -d_3_*t16 - r_e_;
+                const double t21 = sin_alpha_R*u_;
+                const double t22 = S_C_*sin_alpha_R;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((M_a_*mu_Ma_r_ + M_psi_*mu_Mpsi_r_ + u_*(t23*(-R_force_*cos_psi*sin_theta_W*t11 - R_force_*cos_theta_W*t19 + R_force_*t12 + R_force_*t15 + R_force_*t17) + t24*(-R_force_*t1 - R_force_*t3 - R_force_*t6)) + u_*(t23*(C_force_*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u_ + C_force_*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u_ - t16*t22 - t19*t20 - t22*t8) + t24*(-t0*t20 + t2*t21 + t22*t5)) + u_*(-d_2_*t7*(N_*sin_phi*t10*t2 + N_*sin_psi*t11 + t8*t9) + (d_2_*t18 - r_e_)*(N_*sin_alpha*sin_psi - t5*t9)) + u_*(d_star_*(cos_alpha_R*t0 + sin_alpha_R*t2 + t25*t5)*(S_C_*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u_ + S_C_*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u_ - t16*t28 - t19*t26 - t28*t8) + (-d_star_*(cos_alpha*cos_psi*sin_alpha_R*sin_sigma*u_ + cos_alpha_R*cos_sigma*sin_phi - cos_alpha_R*t14 - t16*t25 - t25*t8) - r_e_)*(-t0*t26 + t2*t27 + t28*t5)))/J_W_), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((M_a_*mu_Ma_r_ + M_psi_*mu_Mpsi_r_ + u_*(t19*(-R_force_*t13 - R_force_*t15) + t20*(-R_force_*t10 - R_force_*t7)) + u_*(t19*(C_force_*cos_theta_W*t18 - t12*t17) + t20*(C_force_*cos_theta_W*t8*u_ - t17*t6)) + u_*(d_star_*(cos_alpha_R*t6 + t21*t8)*(S_C_*cos_alpha_R*t18 - t12*t22) + (-d_star_*(cos_alpha_R*t12 + t14*t21) - r_e_)*(S_C_*cos_alpha_R*t8*u_ - t22*t6)) + u_*(-N_*d_2_*t11*(cos_psi*t0 + sin_sigma*t2 + t4*t5) + N_*(d_2_*t16 - r_e_)*(-cos_alpha*cos_psi*sin_phi + sin_alpha*sin_psi)))/J_W_), bad);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -2639,7 +2573,7 @@ FW_CLONES void fw_wheel_spin_acceleration(size_t n, const double *restrict N, co
     }
 }
 
-/* wheel_rotation_angles: eq. 40.  55 operations after CSE: 36 mul, 6 add, 6 sub, 3 pow, 2 atan2, 1 div, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta. */
+/* wheel_rotation_angles: eq. 40.  42 operations after CSE: 26 mul, 6 add, 3 pow, 3 sub, 2 atan2, 1 div, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta. */
 FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta, const double *restrict u, double *restrict out)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
@@ -2672,16 +2606,16 @@ FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, 
             const FW_SMALL_T t0 = cos_phi*sin_sigma;
             const FW_SMALL_T t1 = cos_alpha*cos_sigma;
             const FW_SMALL_T t2 = sin_psi*u_;
-            const FW_SMALL_T t3 = cos_sigma*sin_alpha;
-            const FW_SMALL_T t4 = sin_phi*t3;
-            const FW_SMALL_T t5 = cos_psi*u_;
-            const FW_SMALL_T t6 = sin_phi*sin_sigma;
-            const FW_SMALL_T t7 = cos_phi*u_;
-            const FW_SMALL_T t8 = sin_psi*t4;
+            const FW_SMALL_T t3 = sin_alpha*u_;
+            const FW_SMALL_T t4 = cos_psi*t3;
+            const FW_SMALL_T t5 = cos_sigma*sin_phi;
+            const FW_SMALL_T t6 = -cos_phi*cos_sigma*t3 - sin_phi*sin_sigma;
+            const FW_SMALL_T t7 = cos_psi*t1 - sin_alpha*sin_psi*t5 + t0*t2;
+            const FW_SMALL_T t8 = sin_theta*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt(((-t3*t7 - t6)*(-t3*t7 - t6)) + ((cos_psi*t1 + t0*t2 - t8)*(cos_psi*t1 + t0*t2 - t8)))))), bad);
-            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(cos_alpha*cos_theta*sin_phi*t2 + cos_alpha*sin_theta*t7 + cos_theta*sin_alpha*t5, cos_alpha*cos_psi*cos_sigma*cos_theta + cos_phi*cos_theta*sin_psi*sin_sigma*u_ - cos_phi*sin_theta*t3 - cos_theta*t8 - sin_theta*t6*u_)), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt((t6*t6) + (t7*t7))))), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -2702,16 +2636,16 @@ FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, 
                 const double t0 = cos_phi*sin_sigma;
                 const double t1 = cos_alpha*cos_sigma;
                 const double t2 = sin_psi*u_;
-                const double t3 = cos_sigma*sin_alpha;
-                const double t4 = sin_phi*t3;
-                const double t5 = cos_psi*u_;
-                const double t6 = sin_phi*sin_sigma;
-                const double t7 = cos_phi*u_;
-                const double t8 = sin_psi*t4;
+                const double t3 = sin_alpha*u_;
+                const double t4 = cos_psi*t3;
+                const double t5 = cos_sigma*sin_phi;
+                const double t6 = -cos_phi*cos_sigma*t3 - sin_phi*sin_sigma;
+                const double t7 = cos_psi*t1 - sin_alpha*sin_psi*t5 + t0*t2;
+                const double t8 = sin_theta*u_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt(((-t3*t7 - t6)*(-t3*t7 - t6)) + ((cos_psi*t1 + t0*t2 - t8)*(cos_psi*t1 + t0*t2 - t8)))))), bad);
-                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(cos_alpha*cos_theta*sin_phi*t2 + cos_alpha*sin_theta*t7 + cos_theta*sin_alpha*t5, cos_alpha*cos_psi*cos_sigma*cos_theta + cos_phi*cos_theta*sin_psi*sin_sigma*u_ - cos_phi*sin_theta*t3 - cos_theta*t8 - sin_theta*t6*u_)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt((t6*t6) + (t7*t7))))), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
             }
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */

@@ -846,7 +846,7 @@ def road_forces_wheel_frame(N, C_force, R_force, S_C, alpha, sigma, psi, phi, th
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
     """
-    # 137 operations after CSE: 101 mul, 18 sub, 17 add, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
+    # 91 operations after CSE: 66 mul, 16 sub, 5 add, 4 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
     N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u = _inputs("road_forces_wheel_frame", N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u)
     shape = numpy.broadcast_shapes(N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, u.shape, )
     out = _output("road_forces_wheel_frame", out, shape + (4, 3))
@@ -857,51 +857,43 @@ def road_forces_wheel_frame(N, C_force, R_force, S_C, alpha, sigma, psi, phi, th
     sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
     sin_alpha_R, cos_alpha_R = numpy.sin(alpha_R), numpy.cos(alpha_R)
-    t0 = N*cos_psi
-    t1 = cos_alpha*sin_phi
-    t2 = cos_phi*t0
-    t3 = cos_sigma*u
-    t4 = N*cos_alpha*sin_psi
-    t5 = sin_alpha*t3
-    t6 = sin_phi*t0
-    t7 = sin_sigma*u
-    t8 = sin_alpha*t7
-    t9 = cos_psi*sin_alpha
-    t10 = C_force*cos_theta_W
-    t11 = C_force*sin_theta_W
-    t12 = cos_alpha*cos_phi
-    t13 = sin_psi*t10
-    t14 = sin_phi*t11
-    t15 = cos_phi*t13
-    t16 = cos_alpha*cos_psi
-    t17 = sin_phi*t13
-    t18 = R_force*cos_theta_W
-    t19 = R_force*sin_theta_W
-    t20 = sin_psi*t19
-    t21 = sin_phi*t18
-    t22 = cos_phi*t20
-    t23 = cos_phi*t18
-    t24 = t16*t19
-    t25 = sin_phi*t20
-    t26 = S_C*cos_alpha_R
-    t27 = S_C*sin_alpha_R
-    t28 = sin_psi*t26
-    t29 = sin_phi*t27
-    t30 = cos_phi*t28
-    t31 = sin_phi*t28
+    t0 = cos_alpha*cos_psi
+    t1 = cos_phi*cos_psi
+    t2 = sin_psi*u
+    t3 = cos_alpha*t2
+    t4 = cos_sigma*sin_phi
+    t5 = sin_alpha*u
+    t6 = cos_psi*t5
+    t7 = sin_phi*sin_sigma
+    t8 = C_force*sin_theta_W
+    t9 = cos_alpha*cos_phi
+    t10 = sin_phi*t3 + t6
+    t11 = cos_phi*t5
+    t12 = -cos_sigma*t11 - t7
+    t13 = cos_phi*t2
+    t14 = sin_alpha*sin_psi
+    t15 = cos_sigma*t0 + sin_sigma*t13 - t14*t4
+    t16 = C_force*cos_theta_W*u
+    t17 = cos_sigma*sin_phi - sin_sigma*t11
+    t18 = cos_alpha*cos_psi*sin_sigma - cos_sigma*t13 - t14*t7
+    t19 = R_force*cos_theta_W
+    t20 = R_force*sin_theta_W
+    t21 = t20*u
+    t22 = S_C*sin_alpha_R
+    t23 = S_C*cos_alpha_R*u
     bad = (u != 1.0) & (u != -1.0)
-    out[..., 0, 0] = N*sin_alpha*sin_psi - t0*t1
-    out[..., 0, 1] = -sin_sigma*t2 + t3*t4 + t5*t6
-    out[..., 0, 2] = cos_sigma*t2 + t4*t7 + t6*t8
-    out[..., 1, 0] = t1*t13 + t10*t9 - t11*t12
-    out[..., 1, 1] = cos_phi*t11*t5 + sin_sigma*t14 + sin_sigma*t15 + t10*t16*t3 - t17*t5
-    out[..., 1, 2] = C_force*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u + C_force*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u - cos_sigma*t14 - cos_sigma*t15 - t17*t8
-    out[..., 2, 0] = -t1*t20 - t12*t18 - t19*t9
-    out[..., 2, 1] = sin_sigma*t21 - sin_sigma*t22 + t23*t5 - t24*t3 + t25*t5
-    out[..., 2, 2] = -cos_sigma*t21 + cos_sigma*t22 + t23*t8 - t24*t7 + t25*t8
-    out[..., 3, 0] = t1*t28 - t12*t27 + t26*t9
-    out[..., 3, 1] = cos_phi*t27*t5 + sin_sigma*t29 + sin_sigma*t30 + t16*t26*t3 - t31*t5
-    out[..., 3, 2] = S_C*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u + S_C*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u - cos_sigma*t29 - cos_sigma*t30 - t31*t8
+    out[..., 0, 0] = N*(sin_alpha*sin_psi - sin_phi*t0)
+    out[..., 0, 1] = N*(cos_sigma*t3 - sin_sigma*t1 + t4*t6)
+    out[..., 0, 2] = N*(cos_sigma*t1 + sin_sigma*t3 + t6*t7)
+    out[..., 1, 0] = C_force*cos_theta_W*t10*u - t8*t9
+    out[..., 1, 1] = -t12*t8 + t15*t16
+    out[..., 1, 2] = t16*t18 - t17*t8
+    out[..., 2, 0] = -t10*t20*u - t19*t9
+    out[..., 2, 1] = -t12*t19 - t15*t21
+    out[..., 2, 2] = -t17*t19 - t18*t21
+    out[..., 3, 0] = S_C*cos_alpha_R*t10*u - t22*t9
+    out[..., 3, 1] = -t12*t22 + t15*t23
+    out[..., 3, 2] = -t17*t22 + t18*t23
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
 
@@ -934,7 +926,7 @@ def tyre_deflection(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, a
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
     """
-    # 98 operations after CSE: 62 mul, 21 add, 13 sub, 2 div; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
+    # 81 operations after CSE: 56 mul, 14 sub, 8 add, 2 div, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
     N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, k_Tu, k_Tv, u = _inputs("tyre_deflection", N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, k_Tu, k_Tv, u)
     shape = numpy.broadcast_shapes(N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, k_Tu.shape, k_Tv.shape, u.shape, )
     out = _output("tyre_deflection", out, shape + (2,))
@@ -946,34 +938,26 @@ def tyre_deflection(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, a
     sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
     sin_alpha_R, cos_alpha_R = numpy.sin(alpha_R), numpy.cos(alpha_R)
     t0 = sin_phi*sin_sigma
-    t1 = C_force*sin_theta_W
-    t2 = R_force*cos_theta_W
-    t3 = S_C*sin_alpha_R
-    t4 = cos_phi*sin_sigma
-    t5 = N*cos_psi
-    t6 = sin_psi*t4
-    t7 = C_force*cos_theta_W
-    t8 = cos_alpha*u
-    t9 = cos_sigma*t8
-    t10 = N*sin_psi
-    t11 = S_C*cos_alpha_R
-    t12 = R_force*sin_theta_W
-    t13 = cos_psi*t9
-    t14 = cos_phi*cos_sigma
-    t15 = sin_alpha*u
-    t16 = t14*t15
-    t17 = cos_sigma*sin_phi
-    t18 = t15*t5
-    t19 = sin_psi*t15
-    t20 = t17*t19
-    t21 = sin_sigma*t8
-    t22 = sin_psi*t14
-    t23 = cos_psi*t21
-    t24 = t15*t4
-    t25 = t0*t19
+    t1 = cos_sigma*u
+    t2 = cos_phi*sin_alpha
+    t3 = -t0 - t1*t2
+    t4 = C_force*sin_theta_W
+    t5 = R_force*cos_theta_W
+    t6 = S_C*sin_alpha_R
+    t7 = cos_phi*cos_psi
+    t8 = cos_alpha*sin_psi
+    t9 = cos_sigma*sin_phi
+    t10 = cos_psi*sin_alpha*u
+    t11 = sin_sigma*u
+    t12 = cos_phi*sin_psi
+    t13 = sin_alpha*sin_psi
+    t14 = cos_alpha*cos_psi*cos_sigma + t11*t12 - t13*t9
+    t15 = R_force*sin_theta_W
+    t16 = cos_sigma*sin_phi - t11*t2
+    t17 = cos_alpha*cos_psi*sin_sigma - t0*t13 - t1*t12
     bad = (u != 1.0) & (u != -1.0)
-    out[..., 0] = (t0*t1 + t0*t2 + t0*t3 + t1*t16 + t10*t9 + t11*t13 - t11*t20 + t11*t6 - t12*t13 + t12*t20 - t12*t6 + t13*t7 + t16*t2 + t16*t3 + t17*t18 - t20*t7 - t4*t5 + t6*t7)/k_Tu
-    out[..., 1] = (t0*t18 - t1*t17 + t1*t24 + t10*t21 - t11*t22 + t11*t23 - t11*t25 + t12*t22 - t12*t23 + t12*t25 + t14*t5 - t17*t2 - t17*t3 + t2*t24 - t22*t7 + t23*t7 + t24*t3 - t25*t7)/k_Tv
+    out[..., 0] = (C_force*cos_theta_W*t14*u + N*(-sin_sigma*t7 + t1*t8 + t10*t9) + S_C*cos_alpha_R*t14*u - t14*t15*u - t3*t4 - t3*t5 - t3*t6)/k_Tu
+    out[..., 1] = (C_force*cos_theta_W*t17*u + N*(cos_sigma*t7 + t0*t10 + t11*t8) + S_C*cos_alpha_R*t17*u - t15*t17*u - t16*t4 - t16*t5 - t16*t6)/k_Tv
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
 
@@ -1072,7 +1056,7 @@ def force_application_points(e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, th
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
     """
-    # 113 operations after CSE: 71 mul, 20 sub, 19 add, 3 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
+    # 118 operations after CSE: 75 mul, 20 sub, 19 add, 3 neg, 1 pow; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
     e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u = _inputs("force_application_points", e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u)
     if e_p_r.shape[-1:] != (3,):
         raise ValueError(f"force_application_points: e_p_r must be a point, an array of shape (..., 3), got shape {e_p_r.shape}")
@@ -1091,46 +1075,50 @@ def force_application_points(e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, th
     t0 = cos_theta_W*d_2
     t1 = cos_alpha*cos_phi
     t2 = cos_psi*sin_alpha
-    t3 = d_2*sin_theta_W
-    t4 = sin_psi*t3
-    t5 = cos_alpha*sin_phi
-    t6 = sin_phi*t0
-    t7 = cos_phi*t4
-    t8 = cos_sigma*u
-    t9 = cos_alpha*cos_psi
-    t10 = t3*t9
-    t11 = cos_phi*sin_alpha
-    t12 = t0*t11
-    t13 = sin_alpha*sin_phi
-    t14 = t13*t4
-    t15 = sin_sigma*u
-    t16 = -x_e_p_r
-    t17 = cos_theta_W*d_3
-    t18 = d_3*sin_theta_W
-    t19 = sin_psi*t18
-    t20 = sin_phi*t17
-    t21 = cos_phi*t19
-    t22 = t11*t17
-    t23 = t18*t9
-    t24 = t13*t19
-    t25 = cos_alpha_R*d_star
-    t26 = d_star*sin_alpha_R
-    t27 = sin_psi*t26
-    t28 = sin_phi*t25
-    t29 = cos_phi*t27
-    t30 = t11*t25
-    t31 = t26*t9
-    t32 = t13*t27
+    t3 = u**2.0
+    t4 = sin_theta_W*t3
+    t5 = d_2*t4
+    t6 = sin_psi*t5
+    t7 = cos_alpha*sin_phi
+    t8 = sin_phi*t0
+    t9 = d_2*sin_theta_W
+    t10 = cos_sigma*u
+    t11 = cos_alpha*cos_psi
+    t12 = t10*t11
+    t13 = cos_phi*sin_alpha
+    t14 = t0*t13
+    t15 = cos_phi*t6
+    t16 = sin_alpha*sin_phi*sin_psi
+    t17 = t16*t9
+    t18 = sin_sigma*u
+    t19 = t11*t18
+    t20 = -x_e_p_r
+    t21 = cos_theta_W*d_3
+    t22 = d_3*t4
+    t23 = sin_psi*t22
+    t24 = sin_phi*t21
+    t25 = t13*t21
+    t26 = d_3*sin_theta_W
+    t27 = t16*t26
+    t28 = cos_phi*t23
+    t29 = cos_alpha_R*d_star
+    t30 = d_star*sin_alpha_R
+    t31 = t3*t30
+    t32 = sin_psi*t31
+    t33 = sin_phi*t29
+    t34 = t13*t29
+    t35 = t16*t30
+    t36 = cos_phi*t32
     bad = (u != 1.0) & (u != -1.0)
-    out[..., 0, 0] = t0*t1 + t2*t3 + t4*t5 + x_e_p_r
-    out[..., 0, 1] = -sin_sigma*t6 + sin_sigma*t7 + t10*t8 - t12*t8 - t14*t8 + y_e_p_r
-    out[..., 0, 2] = cos_sigma*t6 - cos_sigma*t7 + t10*t15 - t12*t15 - t14*t15 + z_e_p_r
-    out[..., 1, 0] = -t1*t17 - t16 - t18*t2 - t19*t5
-    out[..., 1, 1] = sin_sigma*t20 - sin_sigma*t21 + t22*t8 - t23*t8 + t24*t8 + y_e_p_r
-    out[..., 1, 2] = -cos_sigma*t20 + cos_sigma*t21 + t15*t22 - t15*t23 + t15*t24 + z_e_p_r
-    out[..., 2, 0] = -t1*t25 - t16 - t2*t26 - t27*t5
-    out[..., 2, 1] = sin_sigma*t28 - sin_sigma*t29 + t30*t8 - t31*t8 + t32*t8 + y_e_p_r
-    out[..., 2, 2] = -cos_sigma*t28 + cos_sigma*t29 + t15*t30 - t15*t31 + t15*t32 + z_e_p_r
+    out[..., 0, 0] = t0*t1 + t2*t5 + t6*t7 + x_e_p_r
+    out[..., 0, 1] = sin_sigma*t15 - sin_sigma*t8 - t10*t14 - t10*t17 + t12*t9 + y_e_p_r
+    out[..., 0, 2] = -cos_sigma*t15 + cos_sigma*t8 - t14*t18 - t17*t18 + t19*t9 + z_e_p_r
+    out[..., 1, 0] = -t1*t21 - t2*t22 - t20 - t23*t7
+    out[..., 1, 1] = sin_sigma*t24 - sin_sigma*t28 + t10*t25 + t10*t27 - t12*t26 + y_e_p_r
+    out[..., 1, 2] = -cos_sigma*t24 + cos_sigma*t28 + t18*t25 + t18*t27 - t19*t26 + z_e_p_r
+    out[..., 2, 0] = -t1*t29 - t2*t31 - t20 - t32*t7
+    out[..., 2, 1] = sin_sigma*t33 - sin_sigma*t36 + t10*t34 + t10*t35 - t12*t30 + y_e_p_r
+    out[..., 2, 2] = -cos_sigma*t33 + cos_sigma*t36 + t18*t34 + t18*t35 - t19*t30 + z_e_p_r
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
 
@@ -1168,7 +1156,7 @@ def spindle_force(W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
     """
-    # 249 operations after CSE: 186 mul, 33 sub, 27 add, 2 div, 1 pow; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
+    # 138 operations after CSE: 87 mul, 25 add, 21 sub, 2 div, 2 pow, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
     W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u = _inputs("spindle_force", W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u)
     shape = numpy.broadcast_shapes(W_W.shape, g.shape, x_k_r_dd.shape, y_k_r_dd.shape, z_k_r_dd.shape, V_F.shape, rho.shape, N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, u.shape, )
     out = _output("spindle_force", out, shape + (3,))
@@ -1179,48 +1167,46 @@ def spindle_force(W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_
     sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
     sin_alpha_R, cos_alpha_R = numpy.sin(alpha_R), numpy.cos(alpha_R)
-    t0 = N*sin_psi
+    t0 = C_force*sin_theta_W
     t1 = cos_alpha*cos_phi
-    t2 = C_force*sin_theta_W
-    t3 = N*cos_psi
-    t4 = cos_alpha*sin_phi
-    t5 = R_force*cos_theta_W
-    t6 = cos_psi*sin_alpha
-    t7 = R_force*sin_theta_W
-    t8 = S_C*sin_alpha_R
-    t9 = g**(-1.0)
-    t10 = W_W*t9
-    t11 = C_force*cos_theta_W
-    t12 = S_C*cos_alpha_R
-    t13 = sin_psi*t4
-    t14 = V_F**2.0
-    t15 = rho**(-1.0)
-    t16 = t10*t14*t15
-    t17 = cos_theta_W*t16
-    t18 = sin_theta_W*t16
+    t2 = R_force*cos_theta_W
+    t3 = S_C*sin_alpha_R
+    t4 = W_W/g
+    t5 = cos_alpha*cos_psi
+    t6 = sin_alpha*u
+    t7 = cos_psi*t6
+    t8 = sin_psi*u
+    t9 = cos_alpha*t8
+    t10 = u*(sin_phi*t9 + t7)
+    t11 = R_force*sin_theta_W
+    t12 = C_force*cos_theta_W
+    t13 = S_C*cos_alpha_R
+    t14 = V_F**2.0*t4/rho
+    t15 = sin_theta_W*t14
+    t16 = cos_theta_W*t14
+    t17 = t16*u**2.0
+    t18 = sin_psi*t17
     t19 = sin_phi*sin_sigma
-    t20 = cos_phi*sin_psi
-    t21 = sin_sigma*t20
-    t22 = cos_sigma*u
-    t23 = cos_alpha*t0
-    t24 = cos_alpha*cos_psi
-    t25 = t22*t24
-    t26 = cos_phi*sin_alpha
-    t27 = t22*t26
-    t28 = cos_sigma*sin_phi
-    t29 = sin_alpha*u
-    t30 = t29*t3
-    t31 = sin_psi*t29
-    t32 = t28*t31
-    t33 = sin_sigma*u
-    t34 = cos_sigma*t20
-    t35 = t24*t33
-    t36 = t26*t33
-    t37 = t19*t31
+    t20 = cos_phi*t6
+    t21 = cos_sigma*t20
+    t22 = -t19 - t21
+    t23 = cos_sigma*t5
+    t24 = t16*u
+    t25 = cos_phi*t18
+    t26 = sin_alpha*sin_psi
+    t27 = cos_sigma*sin_phi
+    t28 = t26*t27
+    t29 = cos_phi*cos_psi
+    t30 = cos_phi*t8
+    t31 = u*(sin_sigma*t30 + t23 - t28)
+    t32 = sin_sigma*t20
+    t33 = cos_sigma*sin_phi - t32
+    t34 = t19*t26
+    t35 = u*(cos_alpha*cos_psi*sin_sigma - cos_sigma*t30 - t34)
     bad = (u != 1.0) & (u != -1.0)
-    out[..., 0] = -sin_alpha*t0 - t1*t18 + t1*t2 + t1*t5 + t1*t8 + t10*x_k_r_dd - t11*t13 - t11*t6 - t12*t13 - t12*t6 + t13*t17 + t13*t7 + t17*t6 + t3*t4 + t6*t7
-    out[..., 1] = C_force*cos_sigma*cos_theta_W*sin_alpha*sin_phi*sin_psi*u + N*cos_phi*cos_psi*sin_sigma + R_force*cos_alpha*cos_psi*cos_sigma*sin_theta_W*u + R_force*cos_phi*sin_psi*sin_sigma*sin_theta_W + S_C*cos_alpha_R*cos_sigma*sin_alpha*sin_phi*sin_psi*u + W_W*cos_alpha*cos_psi*cos_sigma*cos_theta_W*t14*t15*t9*u + W_W*cos_phi*cos_sigma*sin_alpha*sin_theta_W*t14*t15*t9*u + W_W*cos_phi*cos_theta_W*sin_psi*sin_sigma*t14*t15*t9 + W_W*sin_phi*sin_sigma*sin_theta_W*t14*t15*t9 + W_W*t9*y_k_r_dd - t11*t21 - t11*t25 - t12*t21 - t12*t25 - t17*t32 - t19*t2 - t19*t5 - t19*t8 - t2*t27 - t22*t23 - t27*t5 - t27*t8 - t28*t30 - t32*t7
-    out[..., 2] = C_force*cos_phi*cos_sigma*cos_theta_W*sin_psi + C_force*cos_sigma*sin_phi*sin_theta_W + C_force*cos_theta_W*sin_alpha*sin_phi*sin_psi*sin_sigma*u + R_force*cos_alpha*cos_psi*sin_sigma*sin_theta_W*u + R_force*cos_sigma*cos_theta_W*sin_phi + S_C*cos_alpha_R*cos_phi*cos_sigma*sin_psi + S_C*cos_alpha_R*sin_alpha*sin_phi*sin_psi*sin_sigma*u + S_C*cos_sigma*sin_alpha_R*sin_phi + W_W*cos_alpha*cos_psi*cos_theta_W*sin_sigma*t14*t15*t9*u + W_W*cos_phi*sin_alpha*sin_sigma*sin_theta_W*t14*t15*t9*u + W_W*t9*z_k_r_dd - cos_phi*cos_sigma*t3 - t11*t35 - t12*t35 - t17*t34 - t17*t37 - t18*t28 - t19*t30 - t2*t36 - t23*t33 - t34*t7 - t36*t5 - t36*t8 - t37*t7
+    out[..., 0] = -N*(sin_alpha*sin_psi - sin_phi*t5) + cos_alpha*sin_phi*t18 + cos_psi*sin_alpha*t17 + t0*t1 - t1*t15 + t1*t2 + t1*t3 + t10*t11 - t10*t12 - t10*t13 + t4*x_k_r_dd
+    out[..., 1] = -N*(cos_sigma*t9 - sin_sigma*t29 + t27*t7) + sin_sigma*t25 + t0*t22 + t11*t31 - t12*t31 - t13*t31 + t15*t19 + t15*t21 + t2*t22 + t22*t3 + t23*t24 - t24*t28 + t4*y_k_r_dd
+    out[..., 2] = -N*(cos_sigma*t29 + sin_sigma*t9 + t19*t7) - cos_sigma*t25 + sin_sigma*t24*t5 + t0*t33 + t11*t35 - t12*t35 - t13*t35 - t15*t27 + t15*t32 + t2*t33 - t24*t34 + t3*t33 + t4*z_k_r_dd
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
 
@@ -1265,7 +1251,7 @@ def spindle_moments(phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alph
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
     """
-    # 281 operations after CSE: 194 mul, 55 sub, 26 add, 6 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
+    # 178 operations after CSE: 116 mul, 41 sub, 12 add, 9 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
     phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W_p, M_a, lambda_Ma_r, nu_Ma_r, M_psi, lambda_Mpsi_r, nu_Mpsi_r, u = _inputs("spindle_moments", phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W_p, M_a, lambda_Ma_r, nu_Ma_r, M_psi, lambda_Mpsi_r, nu_Mpsi_r, u)
     shape = numpy.broadcast_shapes(phi_star_x_dd.shape, phi_star_z_dd.shape, N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, d_2.shape, d_3.shape, d_star.shape, Delta_u.shape, r_e.shape, J_W_p.shape, M_a.shape, lambda_Ma_r.shape, nu_Ma_r.shape, M_psi.shape, lambda_Mpsi_r.shape, nu_Mpsi_r.shape, u.shape, )
     out = _output("spindle_moments", out, shape + (2,))
@@ -1276,65 +1262,52 @@ def spindle_moments(phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alph
     sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
     sin_alpha_R, cos_alpha_R = numpy.sin(alpha_R), numpy.cos(alpha_R)
-    t0 = cos_phi*cos_sigma
-    t1 = N*cos_psi
-    t2 = N*sin_psi
-    t3 = cos_alpha*u
-    t4 = sin_sigma*t3
-    t5 = sin_phi*sin_sigma
-    t6 = cos_psi*sin_alpha
-    t7 = N*t6*u
-    t8 = cos_theta_W*sin_phi
-    t9 = sin_sigma*t8
-    t10 = sin_alpha*u
-    t11 = cos_theta_W*t10
-    t12 = t0*t11
-    t13 = cos_sigma*sin_phi
-    t14 = sin_psi*sin_theta_W
-    t15 = t10*t14
-    t16 = t13*t15
-    t17 = cos_alpha*cos_psi*cos_sigma*sin_theta_W*u + cos_phi*sin_psi*sin_sigma*sin_theta_W - t12 - t16 - t9
-    t18 = Delta_u + d_2*t17
-    t19 = cos_phi*sin_sigma
-    t20 = cos_sigma*t3
-    t21 = -t1*t19 + t13*t7 + t2*t20
-    t22 = t0*t14
-    t23 = t11*t19
-    t24 = t15*t5
-    t25 = cos_alpha*cos_psi*sin_sigma*sin_theta_W*u + cos_sigma*cos_theta_W*sin_phi - t22 - t23 - t24
-    t26 = Delta_u - d_3*t17
-    t27 = C_force*sin_theta_W
-    t28 = C_force*cos_theta_W
-    t29 = sin_psi*t28
-    t30 = sin_psi*t10
-    t31 = C_force*t30
-    t32 = cos_sigma*t8
-    t33 = cos_psi*t20*t28 + t0*t10*t27 + t19*t29 + t27*t5 - t31*t32
-    t34 = -d_3*t25 - r_e
-    t35 = cos_psi*sin_theta_W
-    t36 = R_force*t12 - R_force*t14*t19 + R_force*t16 - R_force*t20*t35 + R_force*t9
-    t37 = cos_alpha_R*sin_phi
-    t38 = sin_sigma*t37
-    t39 = cos_alpha_R*t10
-    t40 = sin_alpha_R*sin_psi
-    t41 = t10*t40
-    t42 = Delta_u - d_star*(cos_alpha*cos_psi*cos_sigma*sin_alpha_R*u + cos_phi*sin_alpha_R*sin_psi*sin_sigma - t0*t39 - t13*t41 - t38)
-    t43 = S_C*sin_alpha_R
-    t44 = S_C*cos_alpha_R
-    t45 = sin_psi*t44
-    t46 = S_C*t30
-    t47 = cos_psi*t20*t44 - cos_sigma*t37*t46 + t0*t10*t43 + t19*t45 + t43*t5
-    t48 = cos_alpha*cos_phi
-    t49 = cos_theta_W*t48
-    t50 = sin_theta_W*t6
-    t51 = cos_alpha*sin_phi
-    t52 = t14*t51
-    t53 = t49 + t50 + t52
-    t54 = d_3*t53
-    t55 = cos_alpha*sin_psi
+    t0 = cos_phi*cos_psi
+    t1 = sin_psi*u
+    t2 = cos_alpha*t1
+    t3 = sin_phi*sin_sigma
+    t4 = sin_alpha*u
+    t5 = cos_psi*t4
+    t6 = cos_phi*t4
+    t7 = -cos_sigma*t6 - t3
+    t8 = cos_theta_W*t7
+    t9 = cos_alpha*cos_psi
+    t10 = cos_phi*t1
+    t11 = cos_sigma*sin_phi
+    t12 = sin_alpha*sin_psi
+    t13 = cos_sigma*t9 + sin_sigma*t10 - t11*t12
+    t14 = sin_theta_W*u
+    t15 = t13*t14
+    t16 = t15 + t8
+    t17 = N*(Delta_u + d_2*t16)
+    t18 = cos_sigma*sin_phi - sin_sigma*t6
+    t19 = cos_theta_W*t18
+    t20 = cos_alpha*cos_psi*sin_sigma - cos_sigma*t10 - t12*t3
+    t21 = t14*t20
+    t22 = t19 + t21
+    t23 = N*(cos_sigma*t2 - sin_sigma*t0 + t11*t5)
+    t24 = C_force*sin_theta_W
+    t25 = t20*u
+    t26 = C_force*cos_theta_W
+    t27 = Delta_u - d_3*t16
+    t28 = t13*u
+    t29 = -t24*t7 + t26*t28
+    t30 = -d_3*t22 - r_e
+    t31 = S_C*sin_alpha_R
+    t32 = S_C*cos_alpha_R
+    t33 = sin_alpha_R*u
+    t34 = Delta_u - d_star*(cos_alpha_R*t7 + t13*t33)
+    t35 = t28*t32 - t31*t7
+    t36 = -R_force*t15 - R_force*t8
+    t37 = cos_alpha*cos_phi
+    t38 = cos_theta_W*t37
+    t39 = sin_phi*t2 + t5
+    t40 = t14*t39
+    t41 = t38 + t40
+    t42 = d_3*t41
     bad = (u != 1.0) & (u != -1.0)
-    out[..., 0] = u*(J_W_p*phi_star_x_dd - M_a*lambda_Ma_r - M_psi*lambda_Mpsi_r - u*(t18*(t0*t1 + t2*t4 + t5*t7) - t21*(d_2*t25 - r_e)) - u*(t26*(R_force*t22 + R_force*t23 + R_force*t24 - R_force*t32 - R_force*t35*t4) - t34*t36) - u*(t26*(C_force*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u + C_force*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u - t0*t29 - t13*t27 - t31*t9) - t33*t34) - u*(t42*(S_C*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u + S_C*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u - t0*t45 - t13*t43 - t38*t46) - t47*(-d_star*(cos_alpha*cos_psi*sin_alpha_R*sin_sigma*u + cos_alpha_R*cos_sigma*sin_phi - t0*t40 - t19*t39 - t41*t5) - r_e)))
-    out[..., 1] = u*(J_W_p*phi_star_z_dd - M_a*nu_Ma_r - M_psi*nu_Mpsi_r - u*(-t26*(-R_force*t49 - R_force*t50 - R_force*t52) - t36*t54) - u*(-t26*(C_force*t55*t8 - t27*t48 + t28*t6) - t33*t54) - u*(d_2*t21*t53 - t18*(N*sin_alpha*sin_psi - t1*t51)) - u*(-d_star*t47*(cos_alpha_R*t48 + sin_alpha_R*t6 + t40*t51) - t42*(S_C*t37*t55 - t43*t48 + t44*t6)))
+    out[..., 0] = u*(J_W_p*phi_star_x_dd - M_a*lambda_Ma_r - M_psi*lambda_Mpsi_r - u*(t17*(cos_sigma*t0 + sin_sigma*t2 + t3*t5) - t23*(d_2*t22 - r_e)) - u*(t27*(-R_force*t19 - R_force*t21) - t30*t36) - u*(t27*(-t18*t24 + t25*t26) - t29*t30) - u*(t34*(-t18*t31 + t25*t32) - t35*(-d_star*(cos_alpha_R*t18 + t20*t33) - r_e)))
+    out[..., 1] = u*(J_W_p*phi_star_z_dd - M_a*nu_Ma_r - M_psi*nu_Mpsi_r - u*(-t27*(-R_force*t38 - R_force*t40) - t36*t42) - u*(-t27*(C_force*cos_theta_W*t39*u - t24*t37) - t29*t42) - u*(d_2*t23*t41 - t17*(sin_alpha*sin_psi - sin_phi*t9)) - u*(-d_star*t35*(cos_alpha_R*t37 + t33*t39) - t34*(S_C*cos_alpha_R*t39*u - t31*t37)))
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
 
@@ -1375,7 +1348,7 @@ def wheel_spin_acceleration(N, C_force, R_force, S_C, alpha, sigma, psi, phi, th
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
     """
-    # 164 operations after CSE: 115 mul, 23 sub, 22 add, 3 neg, 1 div; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
+    # 109 operations after CSE: 75 mul, 15 add, 14 sub, 4 neg, 1 div; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R.
     N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W, M_a, mu_Ma_r, M_psi, mu_Mpsi_r, u = _inputs("wheel_spin_acceleration", N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W, M_a, mu_Ma_r, M_psi, mu_Mpsi_r, u)
     shape = numpy.broadcast_shapes(N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, d_2.shape, d_3.shape, d_star.shape, Delta_u.shape, r_e.shape, J_W.shape, M_a.shape, mu_Ma_r.shape, M_psi.shape, mu_Mpsi_r.shape, u.shape, )
     out = _output("wheel_spin_acceleration", out, shape + ())
@@ -1386,37 +1359,31 @@ def wheel_spin_acceleration(N, C_force, R_force, S_C, alpha, sigma, psi, phi, th
     sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
     sin_alpha_R, cos_alpha_R = numpy.sin(alpha_R), numpy.cos(alpha_R)
-    t0 = cos_alpha*cos_phi
-    t1 = cos_theta_W*t0
-    t2 = cos_psi*sin_alpha
-    t3 = sin_theta_W*t2
-    t4 = sin_psi*sin_theta_W
-    t5 = cos_alpha*sin_phi
-    t6 = t4*t5
-    t7 = t1 + t3 + t6
-    t8 = cos_phi*cos_sigma
-    t9 = N*cos_psi
-    t10 = sin_sigma*u
-    t11 = cos_alpha*t10
-    t12 = t4*t8
-    t13 = sin_alpha*t10
-    t14 = cos_phi*t13
-    t15 = cos_theta_W*t14
-    t16 = sin_phi*t13
-    t17 = t16*t4
-    t18 = cos_alpha*cos_psi*sin_sigma*sin_theta_W*u + cos_sigma*cos_theta_W*sin_phi - t12 - t15 - t17
-    t19 = cos_sigma*sin_phi
-    t20 = C_force*sin_theta_W
-    t21 = C_force*cos_theta_W
-    t22 = sin_psi*t21
-    t23 = d_3*t7
-    t24 = -d_3*t18 - r_e
-    t25 = sin_alpha_R*sin_psi
-    t26 = S_C*sin_alpha_R
-    t27 = S_C*cos_alpha_R
-    t28 = sin_psi*t27
+    t0 = cos_phi*cos_sigma
+    t1 = sin_psi*u
+    t2 = cos_alpha*t1
+    t3 = sin_alpha*u
+    t4 = cos_psi*t3
+    t5 = sin_phi*sin_sigma
+    t6 = cos_alpha*cos_phi
+    t7 = cos_theta_W*t6
+    t8 = sin_phi*t2 + t4
+    t9 = sin_theta_W*u
+    t10 = t8*t9
+    t11 = t10 + t7
+    t12 = -cos_phi*sin_sigma*t3 + cos_sigma*sin_phi
+    t13 = cos_theta_W*t12
+    t14 = cos_alpha*cos_psi*sin_sigma - sin_alpha*sin_psi*t5 - t0*t1
+    t15 = t14*t9
+    t16 = t13 + t15
+    t17 = C_force*sin_theta_W
+    t18 = t14*u
+    t19 = d_3*t11
+    t20 = -d_3*t16 - r_e
+    t21 = sin_alpha_R*u
+    t22 = S_C*sin_alpha_R
     bad = (u != 1.0) & (u != -1.0)
-    out[...] = (M_a*mu_Ma_r + M_psi*mu_Mpsi_r + u*(t23*(-R_force*cos_psi*sin_theta_W*t11 - R_force*cos_theta_W*t19 + R_force*t12 + R_force*t15 + R_force*t17) + t24*(-R_force*t1 - R_force*t3 - R_force*t6)) + u*(t23*(C_force*cos_alpha*cos_psi*cos_theta_W*sin_sigma*u + C_force*cos_phi*sin_alpha*sin_sigma*sin_theta_W*u - t16*t22 - t19*t20 - t22*t8) + t24*(-t0*t20 + t2*t21 + t22*t5)) + u*(-d_2*t7*(N*sin_phi*t10*t2 + N*sin_psi*t11 + t8*t9) + (d_2*t18 - r_e)*(N*sin_alpha*sin_psi - t5*t9)) + u*(d_star*(cos_alpha_R*t0 + sin_alpha_R*t2 + t25*t5)*(S_C*cos_alpha*cos_alpha_R*cos_psi*sin_sigma*u + S_C*cos_phi*sin_alpha*sin_alpha_R*sin_sigma*u - t16*t28 - t19*t26 - t28*t8) + (-d_star*(cos_alpha*cos_psi*sin_alpha_R*sin_sigma*u + cos_alpha_R*cos_sigma*sin_phi - cos_alpha_R*t14 - t16*t25 - t25*t8) - r_e)*(-t0*t26 + t2*t27 + t28*t5)))/J_W
+    out[...] = (M_a*mu_Ma_r + M_psi*mu_Mpsi_r + u*(t19*(-R_force*t13 - R_force*t15) + t20*(-R_force*t10 - R_force*t7)) + u*(t19*(C_force*cos_theta_W*t18 - t12*t17) + t20*(C_force*cos_theta_W*t8*u - t17*t6)) + u*(d_star*(cos_alpha_R*t6 + t21*t8)*(S_C*cos_alpha_R*t18 - t12*t22) + (-d_star*(cos_alpha_R*t12 + t14*t21) - r_e)*(S_C*cos_alpha_R*t8*u - t22*t6)) + u*(-N*d_2*t11*(cos_psi*t0 + sin_sigma*t2 + t4*t5) + N*(d_2*t16 - r_e)*(-cos_alpha*cos_psi*sin_phi + sin_alpha*sin_psi)))/J_W
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
 
@@ -1442,7 +1409,7 @@ def wheel_rotation_angles(alpha, sigma, psi, phi, theta, u, out=None):
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
     """
-    # 55 operations after CSE: 36 mul, 6 add, 6 sub, 3 pow, 2 atan2, 1 div, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta.
+    # 42 operations after CSE: 26 mul, 6 add, 3 pow, 3 sub, 2 atan2, 1 div, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta.
     alpha, sigma, psi, phi, theta, u = _inputs("wheel_rotation_angles", alpha, sigma, psi, phi, theta, u)
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, theta.shape, u.shape, )
     out = _output("wheel_rotation_angles", out, shape + (2,))
@@ -1455,15 +1422,15 @@ def wheel_rotation_angles(alpha, sigma, psi, phi, theta, u, out=None):
     t0 = cos_phi*sin_sigma
     t1 = cos_alpha*cos_sigma
     t2 = sin_psi*u
-    t3 = cos_sigma*sin_alpha
-    t4 = sin_phi*t3
-    t5 = cos_psi*u
-    t6 = sin_phi*sin_sigma
-    t7 = cos_phi*u
-    t8 = sin_psi*t4
+    t3 = sin_alpha*u
+    t4 = cos_psi*t3
+    t5 = cos_sigma*sin_phi
+    t6 = -cos_phi*cos_sigma*t3 - sin_phi*sin_sigma
+    t7 = cos_psi*t1 - sin_alpha*sin_psi*t5 + t0*t2
+    t8 = sin_theta*u
     bad = (u != 1.0) & (u != -1.0)
-    out[..., 0] = u*numpy.arctan2(-cos_psi*t0 + t1*t2 + t4*t5, numpy.sqrt((-t3*t7 - t6)**2.0 + (cos_psi*t1 + t0*t2 - t8)**2.0))
-    out[..., 1] = u*numpy.arctan2(cos_alpha*cos_theta*sin_phi*t2 + cos_alpha*sin_theta*t7 + cos_theta*sin_alpha*t5, cos_alpha*cos_psi*cos_sigma*cos_theta + cos_phi*cos_theta*sin_psi*sin_sigma*u - cos_phi*sin_theta*t3 - cos_theta*t8 - sin_theta*t6*u)
+    out[..., 0] = u*numpy.arctan2(-cos_psi*t0 + t1*t2 + t4*t5, numpy.sqrt(t6**2.0 + t7**2.0))
+    out[..., 1] = u*numpy.arctan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
 

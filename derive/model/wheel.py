@@ -49,8 +49,13 @@ def road_forces_in_road_axes(N=N, C=C, R=R, S_C=S_C, theta_W=theta_W, alpha_R=al
 
 
 def in_wheel_axes(v, alpha=frames.alpha, sigma=frames.sigma, psi=frames.psi, phi=frames.phi, u=u):
-    """A road-axes vector in the wheel frame x_r y_r z_r: (7) applied to it."""
-    return (frames.wheel_from_road(alpha, sigma, psi, phi, u) * v).applyfunc(lambda e: reduce_side(sympy.expand(e)))
+    """A road-axes vector in the wheel frame x_r y_r z_r: (7) applied to it.
+
+    Left as the product of (7)'s entries and the vector's components (u² = 1 applied, nothing expanded):
+    the kernels then compute each entry of (7) once and each component as three products, the operation
+    count the structure implies."""
+    m = frames.wheel_from_road(alpha, sigma, psi, phi, u)
+    return sympy.Matrix([sum((m[i, j] * v[j] for j in range(3)), sympy.S.Zero) for i in range(3)]).applyfunc(reduce_side)
 
 
 def road_forces_wheel(N=N, C=C, R=R, S_C=S_C, alpha=frames.alpha, sigma=frames.sigma, psi=frames.psi,
