@@ -21,7 +21,7 @@ from derive import checks
 from derive.compare import TYPICAL, Domain, compare, compare_numeric, evaluate, measure, passed, typical_point
 from derive.equations import derivations
 from derive.model.sides import u
-from derive.paper import FixError, all_records
+from derive.paper import FixError, Lost, all_lost, all_records
 from derive.paper.latex import LatexError, parse
 from derive.symbols import BY_NAME, SYMBOLS, sym
 from derive.units import unit_of_text
@@ -255,14 +255,57 @@ def audit_record(record, derivation, names, cross_evidence):
     return entry
 
 
+def audit_lost(record, derivation, names, cross_evidence):
+    """A lost equation (``derive.paper.Lost``): its reconstructed forms against the derivation, and its
+    cross-checks (which tie it to the printed text that survives).  Verdict ``reconstructed`` when
+    every comparison passes; ``undetermined`` when it cannot be rebuilt or a comparison fails."""
+    reconstructed = record.form_latex()
+    given = {k: v for k, (v, _) in derivation.given.items()}
+    raw = {k: parse(v, names) for k, v in reconstructed.items()}
+    # a form named after a symbol (Γ) defines it for every other form, those named after symbols too
+    helpers = {sym(k): v for k, v in raw.items() if k in BY_NAME}
+    parsed = {k: v.xreplace({h: e for h, e in helpers.items() if h.name != k}).xreplace(given) for k, v in raw.items()}
+    evidence = []
+    for form, p in parsed.items():
+        evidence += [dict(e, check=e["check"].replace("printed", "reconstructed", 1))
+                     for e in _compare_form(record.number, form, p, derivation.forms[form], derivation.domains)]
+    evidence += cross_evidence.get(record.number, [])
+    assumed = " ".join(f"({k}) {a}" for k, a in enumerate(record.assumed, 1))
+    shown = "\n\n".join(f"Reconstructed ({form}):\n\n$$\n{tex}\n$$" for form, tex in reconstructed.items())
+    entry = {
+        "number": record.number, "title": record.title, "name": derivation.name, "kernels": list(derivation.kernels),
+        "how_derived": derivation.how, "printed_verbatim": record.verbatim, "lost": True,
+        "note": "\n\n".join(x for x in (record.note, "Lost from the OCR text; what survives around it is quoted "
+                                           "below.  The reconstruction assumes: " + assumed, shown) if x),
+        "assumed": list(record.assumed), "lines": list(record.lines),
+        "blocks": [{"line": n, "verbatim": b, "after_fixes": b} for n, b in zip(record.lines, record.blocks)],
+        "printed_latex": {}, "reconstructed_latex": reconstructed,
+        "derived_latex": {form: _derived_latex(form, d) for form, d in derivation.forms.items()},
+        "given": [{"symbol": latex_of(k), "value_latex": latex_of(v), "where": where}
+                  for k, (v, where) in derivation.given.items()],
+        "approximations": [], "ocr_fixes": [], "errata": [], "evidence": evidence,
+        "examples": [_example(form, p, derivation, "reconstructed") for form, p in parsed.items()],
+    }
+    _label_domains(entry)
+    if not reconstructed:
+        entry["verdict"], entry["why_undetermined"] = "undetermined", "lost and not rebuilt: " + record.why_not
+    elif passed(evidence):
+        entry["verdict"] = "reconstructed"
+    else:
+        failing = sorted({e.get("cross_check", e["check"]) for e in evidence if e["result"] == "fail"})
+        entry["verdict"], entry["why_undetermined"] = "undetermined", "the reconstruction fails: " + ", ".join(failing)
+    return entry
+
+
 _TASK = None  # what the worker processes of run_audit read (inherited by fork)
 
 
 def _audit_one(number):
     """One equation's cross-checks and audit record (a task of run_audit)."""
     names, derived, records, printed = _TASK
-    d = derived[number]
-    return audit_record(records[number], d, names, {number: checks.cross_checks_of(d, derived, printed)})
+    d, record = derived[number], records[number]
+    audit = audit_lost if isinstance(record, Lost) else audit_record
+    return audit(record, d, names, {number: checks.cross_checks_of(d, derived, printed)})
 
 
 def audit_jobs(jobs=None, tasks=1) -> int:
@@ -282,10 +325,11 @@ def run_audit(jobs=None):
     global _TASK
     names = canonical_names()
     derived = derivations()
-    records = all_records()
+    records = tuple(sorted(all_records() + all_lost(), key=lambda r: r.number))
     missing = sorted(set(derived) - {r.number for r in records})
     if missing:
         raise ValueError(f"derived equations without a printed record: {missing}")
+    # the printed forms by number (for a lost equation: its reconstructed forms), for the cross-checks
     printed = {r.number: {k: parse(v, names) for k, v in r.form_latex().items()} for r in records}
     checks.registered()  # import what every task needs once, before the processes fork
     for d in derived.values():

@@ -138,10 +138,40 @@ def derivations() -> dict[int, Derivation]:
         # §4.1 the wheel's rotation, (37)-(40) (derive/model/motion.py)
 
         # §4.2 the gyroscopic moments, (41)-(48) (derive/model/gyro.py)
+        derivation(41, gyro.steer_gyro_magnitude,
+               "the η component of -u (α̇_K × H_α) for two vectors of the ξζ plane, in the triad ξ, η = ζ × ξ, ζ",
+               definition=True),
+        derivation(42, gyro.steer_gyro_moment,
+               "-u (α̇_K × H_α) on η, α̇_K along the kingpin, the spin u ω along the spindle at ε, H_α from J_W, J'_W",
+               {"value": gyro.steer_gyro_moment(), **gyro.steer_components()}, quantity="M_a"),
+        derivation(43, gyro.steer_gyro_direction,
+               "η (the wheel plane's trace on the plane through K normal to the kingpin) through (6) and (4); "
+               "μ where α, σ are those α_K gives",
+               {"relation_plane": gyro.wheel_plane_points(), "relation_line": gyro.intersection_points(),
+                "lambda": _STEER_DIRECTION[0], "nu": _STEER_DIRECTION[2]}),
+        derivation(44, gyro.roll_gyro_magnitude,
+               "the η' component of -u (ψ̇ × H_ψ) for two vectors of the ξ'ζ' plane, in the triad ξ', η' = ζ' × ξ', ζ'",
+               definition=True),
+        derivation(45, gyro.roll_gyro_moment,
+               "the roll rate ψ̇ along x and H_ψ (J_W, J'_W, the spin u ω along the spindle of (10), (6)) projected "
+               "on ξ', ζ'", {**gyro.roll_components(), "Gamma": gyro.roll_gamma()}),
+        derivation(46, gyro.roll_gyro_moment, "-u (ψ̇ × H_ψ) projected on η', ψ̇ along x, H_ψ as in (45)",
+               {"value": gyro.roll_gyro_moment(), "Gamma": gyro.roll_gamma()}, quantity="M_psi"),
+        derivation(47, gyro.roll_gyro_direction_body, "η' = ζ' × x / |ζ' × x|, the downward normal of the plane "
+               "of the spindle and x, with the spindle of (10) through (6)",
+               {"mu": _ROLL_DIRECTION_BODY[1], "nu": _ROLL_DIRECTION_BODY[2], "Gamma": gyro.roll_gamma()}),
+        derivation(48, gyro.roll_gyro_direction, "η' of (47) through (4); μ where α, σ are those α_K gives; "
+               "Γ = |ζ' × x|^2", {"lambda": _ROLL_DIRECTION[0], "nu": _ROLL_DIRECTION[2],
+                                  "Gamma": gyro.roll_gamma()}),
 
     ]
     return {d.number: d for d in items}
 
+
+# §4.2: the gyroscopic moments' directions (all inputs free) and Γ of (48), which (45)-(47) use
+_STEER_DIRECTION = gyro.steer_gyro_direction()
+_ROLL_DIRECTION = gyro.roll_gyro_direction()
+_ROLL_DIRECTION_BODY = gyro.roll_gyro_direction_body()
 
 # Frames and unit vectors are compared past ±90°: they hold at every angle.
 ANY_ANGLE = Domain(*symbols.ANY_ANGLE)

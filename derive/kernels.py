@@ -265,5 +265,11 @@ SPECS = (
     # §4.1 the wheel's rotation, (37)-(40)
 
     # §4.2 the gyroscopic moments, (41)-(48)
+    kernel(gyro.steer_gyro_moment, 42, 41, note="positive forward along η; ≈ J_W ω α̇_K sin ε for α̇_K ≪ ω"),
+    kernel(gyro.steer_gyro_direction, 43, note="unit; μ = 0 where α, σ are the steer and camber α_K gives",
+           any_angle=True),
+    kernel(gyro.roll_gyro_moment, 46, 44, 45, note="(45), (46) are lost from the paper: reconstructed (see the "
+           "audit); positive downward along η'; roll rate about x"),
+    kernel(gyro.roll_gyro_direction, 48, 47, note="unit; μ = 0 where α, σ are the steer and camber α_K gives"),
 
 ) + tuple(_closure_specs())

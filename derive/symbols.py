@@ -1299,11 +1299,11 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "M_psi", r"M_\psi",
         "Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), "
         "M_ψ = -u (ψ̇ × H_ψ) (44).",
-        "N m", "unknown", "4.2", (37, 38, 39, 44),
+        "N m", "odd", "4.2", (37, 38, 39, 44),
         ocr_spellings=(r"M_\phi",),
-        note="Printed M_\\phi in (37), (39) and the text after (40).  Its magnitude formula "
-             "(45), (46) is lost, so parity is not settled; (37)-(39) (λ_Mψ(r) even) need it "
-             "odd, and a roll-rate × spin product u(ψ̇ H) is odd: expected 'odd'.",
+        note="Printed M_\\phi in (37), (39) and the text after (40).  Odd: its magnitude (46), lost "
+             "and reconstructed, is ψ̇ √Γ {J_W ω + u (J_W - J'_W) ψ̇ ζ'_x} with ψ̇ odd and the braces "
+             "even (the audit's mirror rule of (46) checks it), as (37)-(39) need (λ_Mψ(r) even).",
     ),
     PaperSymbol(
         "psi_dot", r"\dot{\psi}",
@@ -1344,18 +1344,19 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
     PaperSymbol(
         "H_psi_xi_p", r"H_{\psi\xi'}",
         "ξ' component of the wheel's angular momentum H_ψ (magnitude line after (44)).",
-        "N m s", "unknown", "4.2", (44,),
+        "N m s", "odd", "4.2", (44,),
         ocr_spellings=(r"H_{\psi_{\xi'}}",),
-        note="Its formula, (45) or (46), is lost; an angular-momentum component in the paper's "
-             "physical sense (like H_αξ) is expected 'odd'.",
+        note="Its formula (45) is lost; reconstructed as J'_W ψ̇ √Γ: odd, like H_αξ (ψ̇ odd, Γ even; the "
+             "audit's mirror check of (45) confirms it).",
     ),
     PaperSymbol(
         "H_psi_zeta_p", r"H_{\psi\zeta'}",
         "ζ' (spindle) component of the wheel's angular momentum H_ψ (magnitude line after "
         "(44)).",
-        "N m s", "unknown", "4.2", (44,),
+        "N m s", "odd", "4.2", (44,),
         ocr_spellings=(r"H_{\psi_{\zeta'}}",),
-        note="Formula lost; presumably J_W (u ω ...) like H_αζ; expected 'odd'.",
+        note="Formula (45) lost; reconstructed as J_W (u ω + ψ̇ ζ'_x), like H_αζ: odd (u ω odd, ψ̇ odd, ζ'_x "
+             "even; the audit's mirror check of (45) confirms it).",
     ),
     PaperSymbol(
         "x_k", "x_k",
@@ -1711,6 +1712,12 @@ DOMAINS: dict[str, tuple[float, float]] = {
     "lambda_Ma_r": (-1.0, 1.0), "mu_Ma_r": (-1.0, 1.0), "nu_Ma_r": (-1.0, 1.0),
     "lambda_Mpsi_r": (-1.0, 1.0), "mu_Mpsi_r": (-1.0, 1.0), "nu_Mpsi_r": (-1.0, 1.0),
     "x_k": (-0.1, 0.1), "y_k": (0.15, 0.45),
+    # the ξ, ζ (ξ', ζ') components of the rates and of the wheel's angular momentum (J_W ω to 240 N m s);
+    # points of the wheel plane (kingpin frame), of its line normal to the kingpin at η from K, and K (the plane equations before (43))
+    "alpha_K_dot_xi": (-5.0, 5.0), "alpha_K_dot_zeta": (-5.0, 5.0), "H_a_xi": (-5.0, 5.0),
+    "H_a_zeta": (-250.0, 250.0), "psi_dot_xi_p": (-1.0, 1.0), "psi_dot_zeta_p": (-1.0, 1.0),
+    "H_psi_xi_p": (-1.0, 1.0), "H_psi_zeta_p": (-250.0, 250.0),
+    "x_K": (-0.4, 0.4), "y_K": (-0.2, 0.6), "eta": (-0.4, 0.4), "x_k_K": (-0.1, 0.1), "y_k_K": (0.05, 0.25), "z_k_K": (-0.3, 0.0),
 }
 
 

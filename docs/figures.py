@@ -1,4 +1,4 @@
-"""`make figures`: the counterparts of Irie & Ueda's Figs. 6-10, 12 and 13 on the Chrono Sedan.
+"""`make figures`: the counterparts of Irie & Ueda's Figs. 6-10, 12, 13 and 18 on the Chrono Sedan.
 
 Every curve comes from ``frontwheel.closure.solve`` (the generated closure kernels) and the paper's
 kernels (8), (9); nothing is computed here but the axes.  The paper's Figs. 6-8 and 12 vary the lower
@@ -126,7 +126,32 @@ def draw(out_dir: Path = OUT) -> list[Path]:
     ax.legend()
     _note(ax, where + "; α_K as (10) defines it (the spindle's turn about the kingpin)")
     paths.append(_save(fig, out_dir, "fig13_kingpin_rotation.png"))
+    paths.append(_fig18_steer_gyro(g, out_dir))
     return paths
+
+
+# The Sedan's wheel (Project Chrono, data/vehicle/sedan): rim Sedan_Wheel.json "Inertia" [0.100, 0.100, 0.100]
+# and tyre Sedan_TMeasyTire.json "Inertia [kg.m2]" [0.156, 0.679, 0.156] (y: the spin axis), unloaded radius
+# 0.3266 m.  The spindle body's own inertia (Sedan_DoubleWishbone.json, 0.0005 kg m^2) is left out.
+SEDAN_J_W, SEDAN_J_W_P, SEDAN_RADIUS = 0.100 + 0.679, 0.100 + 0.156, 0.3266
+
+
+def _fig18_steer_gyro(g, out_dir):
+    """Fig. 18 counterpart: the steering gyroscopic moment M_α (42) against the steering rate."""
+    eps = geometry.describe(g).eps
+    rate = np.linspace(-3.0, 3.0, 121)  # α̇_K, rad/s
+    fig, ax = plt.subplots()
+    for v in (10.0, 20.0, 30.0, 40.0):
+        omega = v / SEDAN_RADIUS
+        ax.plot(rate, fw.steer_gyro_moment(SEDAN_J_W, SEDAN_J_W_P, omega, rate, eps, 1.0),
+                label=f"V = {v:.0f} m/s (ω = {omega:.0f} rad/s)")
+    ax.set(xlabel="steering rate α̇_K [rad/s] (+ = to the left)", ylabel="M_α [N m] (+ = forward, along η)  (42)",
+           title="Fig. 18 counterpart: gyroscopic moment from steering")
+    ax.legend()
+    _note(ax, f"Chrono Sedan, left wheel: ε = {eps * DEG:.1f}° (design pose, frontwheel.geometry.describe); "
+              f"J_W = {SEDAN_J_W:.3f} kg m², J'_W = {SEDAN_J_W_P:.3f} kg m² (Sedan_Wheel.json + Sedan_TMeasyTire.json "
+              f"inertias), ω = V / r, r = {SEDAN_RADIUS} m; frontwheel.steer_gyro_moment")
+    return _save(fig, out_dir, "fig18_steer_gyro.png")
 
 
 if __name__ == "__main__":

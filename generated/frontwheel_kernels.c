@@ -1462,6 +1462,339 @@ FW_CLONES void fw_spring_seat(size_t n, const double *restrict a, const double *
     fw_store_fence(stream);
 }
 
+/* steer_gyro_moment: eq. 42, 41.  10 operations after CSE: 7 mul, 2 sub, 1 neg; and sin, cos of eps. */
+FW_CLONES void fw_steer_gyro_moment(size_t n, const double *restrict J_W, const double *restrict J_W_p, const double *restrict omega, const double *restrict alpha_K_dot, const double *restrict eps, const double *restrict u, double *restrict out)
+{
+    double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_eps, cos_eps;
+            FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+            const FW_SMALL_T J_W_ = (FW_SMALL_T)J_W[i0 + j];
+            const FW_SMALL_T J_W_p_ = (FW_SMALL_T)J_W_p[i0 + j];
+            const FW_SMALL_T omega_ = (FW_SMALL_T)omega[i0 + j];
+            const FW_SMALL_T alpha_K_dot_ = (FW_SMALL_T)alpha_K_dot[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = cos_eps*u_;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-alpha_K_dot_*sin_eps*(-J_W_*omega_ + alpha_K_dot_*(J_W_*t0 - J_W_p_*t0))), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
+                const double J_W_ = (double)J_W[i0 + j];
+                const double J_W_p_ = (double)J_W_p[i0 + j];
+                const double omega_ = (double)omega[i0 + j];
+                const double alpha_K_dot_ = (double)alpha_K_dot[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_eps*u_;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-alpha_K_dot_*sin_eps*(-J_W_*omega_ + alpha_K_dot_*(J_W_*t0 - J_W_p_*t0))), bad);
+            }
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* steer_gyro_direction: eq. 43.  40 operations after CSE: 30 mul, 7 sub, 3 add; and sin, cos of alpha, sigma, lam, theta_K, alpha_K. */
+FW_CLONES void fw_steer_gyro_direction(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha_K, const double *restrict u, double *restrict out)
+{
+    double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
+    double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
+    double sin_lam_b[FW_BLOCK], cos_lam_b[FW_BLOCK];
+    double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 3);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[3 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SMALL_T sin_lam, cos_lam;
+            FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
+            FW_SMALL_T sin_theta_K, cos_theta_K;
+            FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
+            FW_SMALL_T sin_alpha_K, cos_alpha_K;
+            FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = cos_alpha*cos_alpha_K;
+            const FW_SMALL_T t1 = cos_lam*sin_alpha_K;
+            const FW_SMALL_T t2 = cos_alpha_K*sin_theta_K;
+            const FW_SMALL_T t3 = sin_lam*u_;
+            const FW_SMALL_T t4 = cos_lam*t2;
+            const FW_SMALL_T t5 = sin_alpha_K*t3;
+            const FW_SMALL_T t6 = sin_lam*sin_theta_K*t0;
+            const FW_SMALL_T t7 = cos_alpha_K*cos_theta_K*sin_alpha;
+            const FW_SMALL_T t8 = sin_sigma*u_;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_theta_K*t0 + sin_alpha*t1 - sin_alpha*t2*t3), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_lam*cos_sigma*sin_alpha_K*u_ - cos_sigma*t6 - cos_sigma*t7*u_ - sin_sigma*t4 - sin_sigma*t5), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*t1*t8 + cos_sigma*t4 + cos_sigma*t5 - sin_sigma*t6 - t7*t8), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
+                const double sin_theta_K = sin_theta_K_b[j], cos_theta_K = cos_theta_K_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = cos_alpha*cos_alpha_K;
+                const double t1 = cos_lam*sin_alpha_K;
+                const double t2 = cos_alpha_K*sin_theta_K;
+                const double t3 = sin_lam*u_;
+                const double t4 = cos_lam*t2;
+                const double t5 = sin_alpha_K*t3;
+                const double t6 = sin_lam*sin_theta_K*t0;
+                const double t7 = cos_alpha_K*cos_theta_K*sin_alpha;
+                const double t8 = sin_sigma*u_;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_theta_K*t0 + sin_alpha*t1 - sin_alpha*t2*t3), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_lam*cos_sigma*sin_alpha_K*u_ - cos_sigma*t6 - cos_sigma*t7*u_ - sin_sigma*t4 - sin_sigma*t5), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*t1*t8 + cos_sigma*t4 + cos_sigma*t5 - sin_sigma*t6 - t7*t8), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
+        double *restrict d = out + 3 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 6) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v0, 2));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v1, v2, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 3)
+            for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* roll_gyro_moment: eq. 46, 44, 45.  45 operations after CSE: 26 mul, 6 add, 5 pow, 5 sub, 2 div, 1 neg; and sin, cos of theta_K, eps, alpha_K. */
+FW_CLONES void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const double *restrict J_W_p, const double *restrict omega, const double *restrict psi_dot, const double *restrict theta_K, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out)
+{
+    double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
+    double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_theta_K, cos_theta_K;
+            FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
+            FW_SMALL_T sin_eps, cos_eps;
+            FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+            FW_SMALL_T sin_alpha_K, cos_alpha_K;
+            FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+            const FW_SMALL_T J_W_ = (FW_SMALL_T)J_W[i0 + j];
+            const FW_SMALL_T J_W_p_ = (FW_SMALL_T)J_W_p[i0 + j];
+            const FW_SMALL_T omega_ = (FW_SMALL_T)omega[i0 + j];
+            const FW_SMALL_T psi_dot_ = (FW_SMALL_T)psi_dot[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = omega_*u_;
+            const FW_SMALL_T t1 = sin_alpha_K*sin_eps*u_;
+            const FW_SMALL_T t2 = -cos_eps*cos_theta_K - sin_theta_K*t1;
+            const FW_SMALL_T t3 = cos_eps*sin_theta_K - cos_theta_K*t1;
+            const FW_SMALL_T t4 = (cos_alpha_K*cos_alpha_K)*(sin_eps*sin_eps)*t0 + t0*(t2*t2) + t3*(psi_dot_ + t0*t3);
+            const FW_SMALL_T t5 = cos_alpha_K*sin_eps;
+            const FW_SMALL_T t6 = t4*t5;
+            const FW_SMALL_T t7 = psi_dot_*u_/(sqrt(1.0 - (t3*t3)));
+            const FW_SMALL_T t8 = t2*t4;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t2*t7*(J_W_*t8 + J_W_p_*(t0*t2 - t8)) + t5*t7*(J_W_*t6 + J_W_p_*(t0*t5 - t6))), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_K = sin_theta_K_b[j], cos_theta_K = cos_theta_K_b[j];
+                const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double J_W_ = (double)J_W[i0 + j];
+                const double J_W_p_ = (double)J_W_p[i0 + j];
+                const double omega_ = (double)omega[i0 + j];
+                const double psi_dot_ = (double)psi_dot[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = omega_*u_;
+                const double t1 = sin_alpha_K*sin_eps*u_;
+                const double t2 = -cos_eps*cos_theta_K - sin_theta_K*t1;
+                const double t3 = cos_eps*sin_theta_K - cos_theta_K*t1;
+                const double t4 = (cos_alpha_K*cos_alpha_K)*(sin_eps*sin_eps)*t0 + t0*(t2*t2) + t3*(psi_dot_ + t0*t3);
+                const double t5 = cos_alpha_K*sin_eps;
+                const double t6 = t4*t5;
+                const double t7 = psi_dot_*u_/(sqrt(1.0 - (t3*t3)));
+                const double t8 = t2*t4;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t2*t7*(J_W_*t8 + J_W_p_*(t0*t2 - t8)) + t5*t7*(J_W_*t6 + J_W_p_*(t0*t5 - t6))), bad);
+            }
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* roll_gyro_direction: eq. 48, 47.  75 operations after CSE: 52 mul, 11 sub, 6 pow, 4 add, 1 div, 1 neg; and sin, cos of alpha, sigma, lam, theta_K, eps, alpha_K. */
+FW_CLONES void fw_roll_gyro_direction(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out)
+{
+    double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
+    double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
+    double sin_lam_b[FW_BLOCK], cos_lam_b[FW_BLOCK];
+    double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
+    double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 3);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[3 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_alpha, cos_alpha;
+            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+            FW_SMALL_T sin_sigma, cos_sigma;
+            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+            FW_SMALL_T sin_lam, cos_lam;
+            FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
+            FW_SMALL_T sin_theta_K, cos_theta_K;
+            FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
+            FW_SMALL_T sin_eps, cos_eps;
+            FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+            FW_SMALL_T sin_alpha_K, cos_alpha_K;
+            FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T t0 = (1.0/(sqrt(-(cos_eps*cos_eps)*(sin_theta_K*sin_theta_K) + 2.0*cos_eps*cos_theta_K*sin_alpha_K*sin_eps*sin_theta_K*u_ - (cos_theta_K*cos_theta_K)*(sin_alpha_K*sin_alpha_K)*(sin_eps*sin_eps) + 1.0)));
+            const FW_SMALL_T t1 = cos_lam*sin_alpha*t0;
+            const FW_SMALL_T t2 = cos_eps*cos_theta_K;
+            const FW_SMALL_T t3 = sin_alpha_K*sin_eps*sin_theta_K;
+            const FW_SMALL_T t4 = cos_alpha_K*sin_eps;
+            const FW_SMALL_T t5 = sin_sigma*t0;
+            const FW_SMALL_T t6 = cos_lam*t5;
+            const FW_SMALL_T t7 = sin_lam*t5;
+            const FW_SMALL_T t8 = cos_sigma*t0;
+            const FW_SMALL_T t9 = t4*t8;
+            const FW_SMALL_T t10 = t2*t8;
+            const FW_SMALL_T t11 = cos_alpha*cos_lam;
+            const FW_SMALL_T t12 = t3*u_;
+            const FW_SMALL_T t13 = cos_alpha*t6;
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha_K*sin_alpha*sin_eps*sin_lam*t0*u_ - t1*t2*u_ - t1*t3), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*sin_lam*t9 - t10*t11 - t11*t12*t8 + t12*t7 + t2*t7 + t4*t6), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_alpha_K*sin_eps*sin_lam*sin_sigma*t0 - cos_lam*t9 - sin_lam*t10 - sin_lam*t3*t8*u_ - t12*t13 - t13*t2), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
+                const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
+                const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
+                const double sin_theta_K = sin_theta_K_b[j], cos_theta_K = cos_theta_K_b[j];
+                const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double u_ = (double)u[i0 + j];
+                const double t0 = (1.0/(sqrt(-(cos_eps*cos_eps)*(sin_theta_K*sin_theta_K) + 2.0*cos_eps*cos_theta_K*sin_alpha_K*sin_eps*sin_theta_K*u_ - (cos_theta_K*cos_theta_K)*(sin_alpha_K*sin_alpha_K)*(sin_eps*sin_eps) + 1.0)));
+                const double t1 = cos_lam*sin_alpha*t0;
+                const double t2 = cos_eps*cos_theta_K;
+                const double t3 = sin_alpha_K*sin_eps*sin_theta_K;
+                const double t4 = cos_alpha_K*sin_eps;
+                const double t5 = sin_sigma*t0;
+                const double t6 = cos_lam*t5;
+                const double t7 = sin_lam*t5;
+                const double t8 = cos_sigma*t0;
+                const double t9 = t4*t8;
+                const double t10 = t2*t8;
+                const double t11 = cos_alpha*cos_lam;
+                const double t12 = t3*u_;
+                const double t13 = cos_alpha*t6;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha_K*sin_alpha*sin_eps*sin_lam*t0*u_ - t1*t2*u_ - t1*t3), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*sin_lam*t9 - t10*t11 - t11*t12*t8 + t12*t7 + t2*t7 + t4*t6), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_alpha_K*sin_eps*sin_lam*sin_sigma*t0 - cos_lam*t9 - sin_lam*t10 - sin_lam*t3*t8*u_ - t12*t13 - t13*t2), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
+        double *restrict d = out + 3 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 6) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v0, 2));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v1, v2, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 3)
+            for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
 /* closure_residual_wheel: eq. 2, 3, 6, 10.  120 operations after CSE: 65 mul, 21 sub, 17 add, 9 pow, 6 div, 2 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh. */
 FW_CLONES void fw_closure_residual_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
 {

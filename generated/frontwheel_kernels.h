@@ -454,6 +454,101 @@ void fw_spring_deflection(size_t n, const double *restrict l_s0, const double *r
  */
 void fw_spring_seat(size_t n, const double *restrict a, const double *restrict l_P, const double *restrict l_L, double *restrict out);
 
+/* fw_steer_gyro_moment: 1 double(s) out per sample.
+ * Gyroscopic moment M_α of the front wheel from steering, positive along η (forward).
+ *
+ * Irie & Ueda (1967), equation (42), (41); audit verdict: verified, definition.
+ *
+ * Parameters
+ * ----------
+ * J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]
+ * J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]
+ * omega: Wheel rotation angular velocity (車輪回転角速度) (13). [rad/s]
+ * alpha_K_dot: Steering angular velocity (転舵速度): rate of the king-pin rotation angle, the vector along the king-pin (41), (42). [rad/s]
+ * eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * Gyroscopic moment due to steering (転舵によるジャイロモーメント), M_α = -u (α̇_K × H_α) (41), magnitude (42); positive forward, along η (text after (41)); positive forward along η; ≈ J_W ω α̇_K sin ε for α̇_K ≪ ω [N m]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_steer_gyro_moment(size_t n, const double *restrict J_W, const double *restrict J_W_p, const double *restrict omega, const double *restrict alpha_K_dot, const double *restrict eps, const double *restrict u, double *restrict out);
+
+/* fw_steer_gyro_direction: 3 double(s) out per sample.
+ * Direction cosines of the steering gyroscopic moment M_α in the wheel frame x_r y_r z_r.
+ *
+ * Irie & Ueda (1967), equation (43); audit verdict: verified-after-ocr-fix.
+ *
+ * Parameters
+ * ----------
+ * alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ * sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ * lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]
+ * theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
+ * alpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,3) x_r direction cosine of the steering gyro moment M_α: that of the line where the wheel plane meets the plane through K normal to the king-pin (43); y_r direction cosine of M_α; = 0 (43); z_r direction cosine of M_α (43); unit; μ = 0 where α, σ are the steer and camber α_K gives [1]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_steer_gyro_direction(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha_K, const double *restrict u, double *restrict out);
+
+/* fw_roll_gyro_moment: 1 double(s) out per sample.
+ * Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).
+ *
+ * Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, definition, reconstructed.
+ *
+ * Parameters
+ * ----------
+ * J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]
+ * J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]
+ * omega: Wheel rotation angular velocity (車輪回転角速度) (13). [rad/s]
+ * psi_dot: Rolling angular velocity of the body (ローリング速度), the vector along x of (44). [rad/s]
+ * theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
+ * eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+ * alpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); (45), (46) are lost from the paper: reconstructed (see the audit); positive downward along η'; roll rate about x [N m]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const double *restrict J_W_p, const double *restrict omega, const double *restrict psi_dot, const double *restrict theta_K, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out);
+
+/* fw_roll_gyro_direction: 3 double(s) out per sample.
+ * Direction cosines of the roll gyroscopic moment M_ψ in the wheel frame x_r y_r z_r.
+ *
+ * Irie & Ueda (1967), equation (48), (47); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix.
+ *
+ * Parameters
+ * ----------
+ * alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ * sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ * lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]
+ * theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
+ * eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+ * alpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,3) x_r direction cosine of the roll gyro moment M_ψ (48); y_r direction cosine of M_ψ; = 0 (48); z_r direction cosine of M_ψ (48); unit; μ = 0 where α, σ are the steer and camber α_K gives [1]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_roll_gyro_direction(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out);
+
 /* fw_closure_residual_wheel: 3 double(s) out per sample.
  * Linkage closure, travel given as the wheel centre's height: residuals of the three constraints.
  *

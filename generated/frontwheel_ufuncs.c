@@ -1375,6 +1375,309 @@ static const char fwu_spring_seat_doc[] =
     "(...,3) the spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in xyz; O is the origin; l_L = |OA|, the lower arm's length [m]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
+/* steer_gyro_moment: 6 inputs (1, 1, 1, 1, 1, 1 doubles per sample), 1 output value(s) per sample. */
+static void fwu_steer_gyro_moment(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[6] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[6] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6]) {
+        fw_steer_gyro_moment((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        fw_steer_gyro_moment((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[6] + (i0 + j) * steps[6];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_steer_gyro_moment_funcs[1] = { fwu_steer_gyro_moment };
+static void *fwu_steer_gyro_moment_data[1] = { NULL };
+static char fwu_steer_gyro_moment_types[7] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_steer_gyro_moment_doc[] =
+    "Gyroscopic moment M_α of the front wheel from steering, positive along η (forward).\n"
+    "\n"
+    "Irie & Ueda (1967), equation (42), (41); audit verdict: verified, definition.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]\n"
+    "J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]\n"
+    "omega: Wheel rotation angular velocity (車輪回転角速度) (13). [rad/s]\n"
+    "alpha_K_dot: Steering angular velocity (転舵速度): rate of the king-pin rotation angle, the vector along the king-pin (41), (42). [rad/s]\n"
+    "eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "Gyroscopic moment due to steering (転舵によるジャイロモーメント), M_α = -u (α̇_K × H_α) (41), magnitude (42); positive forward, along η (text after (41)); positive forward along η; ≈ J_W ω α̇_K sin ε for α̇_K ≪ ω [N m]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* steer_gyro_direction: 6 inputs (1, 1, 1, 1, 1, 1 doubles per sample), 3 output value(s) per sample. */
+static void fwu_steer_gyro_direction(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[7];
+    const int out_contiguous = steps[6] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[6] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6]) {
+        fw_steer_gyro_direction((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double out_b[3 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        fw_steer_gyro_direction((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[6] + (i0 + j) * steps[6];
+            for (int c = 0; c < 3; ++c)
+                *(double *)(o + c * s_col) = out_b[3 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_steer_gyro_direction_funcs[1] = { fwu_steer_gyro_direction };
+static void *fwu_steer_gyro_direction_data[1] = { NULL };
+static char fwu_steer_gyro_direction_types[7] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_steer_gyro_direction_doc[] =
+    "Direction cosines of the steering gyroscopic moment M_α in the wheel frame x_r y_r z_r.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (43); audit verdict: verified-after-ocr-fix.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\n"
+    "sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\n"
+    "lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]\n"
+    "theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]\n"
+    "alpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,3) x_r direction cosine of the steering gyro moment M_α: that of the line where the wheel plane meets the plane through K normal to the king-pin (43); y_r direction cosine of M_α; = 0 (43); z_r direction cosine of M_α (43); unit; μ = 0 where α, σ are the steer and camber α_K gives [1]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* roll_gyro_moment: 8 inputs (1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 1 output value(s) per sample. */
+static void fwu_roll_gyro_moment(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[8] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[8] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[8] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[8] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[8] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[8] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[8] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[8] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[8]) {
+        fw_roll_gyro_moment((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (double *)args[8]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        fw_roll_gyro_moment((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[8] + (i0 + j) * steps[8];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_roll_gyro_moment_funcs[1] = { fwu_roll_gyro_moment };
+static void *fwu_roll_gyro_moment_data[1] = { NULL };
+static char fwu_roll_gyro_moment_types[9] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_roll_gyro_moment_doc[] =
+    "Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).\n"
+    "\n"
+    "Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, definition, reconstructed.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]\n"
+    "J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]\n"
+    "omega: Wheel rotation angular velocity (車輪回転角速度) (13). [rad/s]\n"
+    "psi_dot: Rolling angular velocity of the body (ローリング速度), the vector along x of (44). [rad/s]\n"
+    "theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]\n"
+    "eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\n"
+    "alpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); (45), (46) are lost from the paper: reconstructed (see the audit); positive downward along η'; roll rate about x [N m]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* roll_gyro_direction: 7 inputs (1, 1, 1, 1, 1, 1, 1 doubles per sample), 3 output value(s) per sample. */
+static void fwu_roll_gyro_direction(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[8];
+    const int out_contiguous = steps[7] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[7] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[7] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[7] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[7] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[7] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[7] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[7]) {
+        fw_roll_gyro_direction((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (double *)args[7]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double out_b[3 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        fw_roll_gyro_direction((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[7] + (i0 + j) * steps[7];
+            for (int c = 0; c < 3; ++c)
+                *(double *)(o + c * s_col) = out_b[3 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_roll_gyro_direction_funcs[1] = { fwu_roll_gyro_direction };
+static void *fwu_roll_gyro_direction_data[1] = { NULL };
+static char fwu_roll_gyro_direction_types[8] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_roll_gyro_direction_doc[] =
+    "Direction cosines of the roll gyroscopic moment M_ψ in the wheel frame x_r y_r z_r.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (48), (47); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\n"
+    "sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\n"
+    "lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]\n"
+    "theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]\n"
+    "eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\n"
+    "alpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,3) x_r direction cosine of the roll gyro moment M_ψ (48); y_r direction cosine of M_ψ; = 0 (48); z_r direction cosine of M_ψ (48); unit; μ = 0 where α, σ are the steer and camber α_K gives [1]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
 /* closure_residual_wheel: 22 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1 doubles per sample), 3 output value(s) per sample. */
 static void fwu_closure_residual_wheel(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
 {
@@ -2618,6 +2921,22 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_spring_seat_funcs, fwu_spring_seat_data,
             fwu_spring_seat_types, 1, 3, 1, PyUFunc_None, "spring_seat", fwu_spring_seat_doc, 0,
             "(3),(),()->(3)"), "spring_seat") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_steer_gyro_moment_funcs, fwu_steer_gyro_moment_data,
+            fwu_steer_gyro_moment_types, 1, 6, 1, PyUFunc_None, "steer_gyro_moment", fwu_steer_gyro_moment_doc, 0,
+            NULL), "steer_gyro_moment") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_steer_gyro_direction_funcs, fwu_steer_gyro_direction_data,
+            fwu_steer_gyro_direction_types, 1, 6, 1, PyUFunc_None, "steer_gyro_direction", fwu_steer_gyro_direction_doc, 0,
+            "(),(),(),(),(),()->(3)"), "steer_gyro_direction") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_roll_gyro_moment_funcs, fwu_roll_gyro_moment_data,
+            fwu_roll_gyro_moment_types, 1, 8, 1, PyUFunc_None, "roll_gyro_moment", fwu_roll_gyro_moment_doc, 0,
+            NULL), "roll_gyro_moment") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_roll_gyro_direction_funcs, fwu_roll_gyro_direction_data,
+            fwu_roll_gyro_direction_types, 1, 7, 1, PyUFunc_None, "roll_gyro_direction", fwu_roll_gyro_direction_doc, 0,
+            "(),(),(),(),(),(),()->(3)"), "roll_gyro_direction") < 0)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_residual_wheel_funcs, fwu_closure_residual_wheel_data,
             fwu_closure_residual_wheel_types, 1, 22, 1, PyUFunc_None, "closure_residual_wheel", fwu_closure_residual_wheel_doc, 0,

@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "closure_residual_wheel", "closure_step_wheel", "closure_residual_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints"]
+__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "steer_gyro_moment", "steer_gyro_direction", "roll_gyro_moment", "roll_gyro_direction", "closure_residual_wheel", "closure_step_wheel", "closure_residual_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints"]
 
 
 # What the ufuncs do for their arguments, done the same way here: inputs cast to float64 only where
@@ -817,6 +817,189 @@ def spring_seat(a, l_P, l_L, out=None):
     out[..., 0] = t0*x_a
     out[..., 1] = t0*y_a
     out[..., 2] = t0*z_a
+    return out
+
+
+def steer_gyro_moment(J_W, J_W_p, omega, alpha_K_dot, eps, u, out=None):
+    """Gyroscopic moment M_α of the front wheel from steering, positive along η (forward).
+
+    Irie & Ueda (1967), equation (42), (41); audit verdict: verified, definition.
+
+    Parameters
+    ----------
+    J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]
+    J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]
+    omega: Wheel rotation angular velocity (車輪回転角速度) (13). [rad/s]
+    alpha_K_dot: Steering angular velocity (転舵速度): rate of the king-pin rotation angle, the vector along the king-pin (41), (42). [rad/s]
+    eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    Gyroscopic moment due to steering (転舵によるジャイロモーメント), M_α = -u (α̇_K × H_α) (41), magnitude (42); positive forward, along η (text after (41)); positive forward along η; ≈ J_W ω α̇_K sin ε for α̇_K ≪ ω [N m]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 10 operations after CSE: 7 mul, 2 sub, 1 neg; and sin, cos of eps.
+    J_W, J_W_p, omega, alpha_K_dot, eps, u = _inputs("steer_gyro_moment", J_W, J_W_p, omega, alpha_K_dot, eps, u)
+    shape = numpy.broadcast_shapes(J_W.shape, J_W_p.shape, omega.shape, alpha_K_dot.shape, eps.shape, u.shape, )
+    out = _output("steer_gyro_moment", out, shape + ())
+    J_W, J_W_p, omega, alpha_K_dot, eps, u = _unaliased(out, J_W, J_W_p, omega, alpha_K_dot, eps, u)
+    sin_eps, cos_eps = numpy.sin(eps), numpy.cos(eps)
+    t0 = cos_eps*u
+    bad = (u != 1.0) & (u != -1.0)
+    out[...] = -alpha_K_dot*sin_eps*(-J_W*omega + alpha_K_dot*(J_W*t0 - J_W_p*t0))
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out[()]
+
+
+def steer_gyro_direction(alpha, sigma, lam, theta_K, alpha_K, u, out=None):
+    """Direction cosines of the steering gyroscopic moment M_α in the wheel frame x_r y_r z_r.
+
+    Irie & Ueda (1967), equation (43); audit verdict: verified-after-ocr-fix.
+
+    Parameters
+    ----------
+    alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+    sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+    lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]
+    theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
+    alpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    (...,3) x_r direction cosine of the steering gyro moment M_α: that of the line where the wheel plane meets the plane through K normal to the king-pin (43); y_r direction cosine of M_α; = 0 (43); z_r direction cosine of M_α (43); unit; μ = 0 where α, σ are the steer and camber α_K gives [1]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 40 operations after CSE: 30 mul, 7 sub, 3 add; and sin, cos of alpha, sigma, lam, theta_K, alpha_K.
+    alpha, sigma, lam, theta_K, alpha_K, u = _inputs("steer_gyro_direction", alpha, sigma, lam, theta_K, alpha_K, u)
+    shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, lam.shape, theta_K.shape, alpha_K.shape, u.shape, )
+    out = _output("steer_gyro_direction", out, shape + (3,))
+    alpha, sigma, lam, theta_K, alpha_K, u = _unaliased(out, alpha, sigma, lam, theta_K, alpha_K, u)
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    sin_lam, cos_lam = numpy.sin(lam), numpy.cos(lam)
+    sin_theta_K, cos_theta_K = numpy.sin(theta_K), numpy.cos(theta_K)
+    sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
+    t0 = cos_alpha*cos_alpha_K
+    t1 = cos_lam*sin_alpha_K
+    t2 = cos_alpha_K*sin_theta_K
+    t3 = sin_lam*u
+    t4 = cos_lam*t2
+    t5 = sin_alpha_K*t3
+    t6 = sin_lam*sin_theta_K*t0
+    t7 = cos_alpha_K*cos_theta_K*sin_alpha
+    t8 = sin_sigma*u
+    bad = (u != 1.0) & (u != -1.0)
+    out[..., 0] = cos_theta_K*t0 + sin_alpha*t1 - sin_alpha*t2*t3
+    out[..., 1] = cos_alpha*cos_lam*cos_sigma*sin_alpha_K*u - cos_sigma*t6 - cos_sigma*t7*u - sin_sigma*t4 - sin_sigma*t5
+    out[..., 2] = cos_alpha*t1*t8 + cos_sigma*t4 + cos_sigma*t5 - sin_sigma*t6 - t7*t8
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out
+
+
+def roll_gyro_moment(J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u, out=None):
+    """Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).
+
+    Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, definition, reconstructed.
+
+    Parameters
+    ----------
+    J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]
+    J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]
+    omega: Wheel rotation angular velocity (車輪回転角速度) (13). [rad/s]
+    psi_dot: Rolling angular velocity of the body (ローリング速度), the vector along x of (44). [rad/s]
+    theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
+    eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+    alpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); (45), (46) are lost from the paper: reconstructed (see the audit); positive downward along η'; roll rate about x [N m]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 45 operations after CSE: 26 mul, 6 add, 5 pow, 5 sub, 2 div, 1 neg; and sin, cos of theta_K, eps, alpha_K.
+    J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u = _inputs("roll_gyro_moment", J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u)
+    shape = numpy.broadcast_shapes(J_W.shape, J_W_p.shape, omega.shape, psi_dot.shape, theta_K.shape, eps.shape, alpha_K.shape, u.shape, )
+    out = _output("roll_gyro_moment", out, shape + ())
+    J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u = _unaliased(out, J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u)
+    sin_theta_K, cos_theta_K = numpy.sin(theta_K), numpy.cos(theta_K)
+    sin_eps, cos_eps = numpy.sin(eps), numpy.cos(eps)
+    sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
+    t0 = omega*u
+    t1 = sin_alpha_K*sin_eps*u
+    t2 = -cos_eps*cos_theta_K - sin_theta_K*t1
+    t3 = cos_eps*sin_theta_K - cos_theta_K*t1
+    t4 = cos_alpha_K**2.0*sin_eps**2.0*t0 + t0*t2**2.0 + t3*(psi_dot + t0*t3)
+    t5 = cos_alpha_K*sin_eps
+    t6 = t4*t5
+    t7 = psi_dot*u/numpy.sqrt(1.0 - t3**2.0)
+    t8 = t2*t4
+    bad = (u != 1.0) & (u != -1.0)
+    out[...] = t2*t7*(J_W*t8 + J_W_p*(t0*t2 - t8)) + t5*t7*(J_W*t6 + J_W_p*(t0*t5 - t6))
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out[()]
+
+
+def roll_gyro_direction(alpha, sigma, lam, theta_K, eps, alpha_K, u, out=None):
+    """Direction cosines of the roll gyroscopic moment M_ψ in the wheel frame x_r y_r z_r.
+
+    Irie & Ueda (1967), equation (48), (47); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix.
+
+    Parameters
+    ----------
+    alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+    sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+    lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]
+    theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
+    eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+    alpha_K: King-pin rotation angle (キングピン回転角): rotation of the spindle about the king-pin (10), (11), Fig. 13. [rad]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    (...,3) x_r direction cosine of the roll gyro moment M_ψ (48); y_r direction cosine of M_ψ; = 0 (48); z_r direction cosine of M_ψ (48); unit; μ = 0 where α, σ are the steer and camber α_K gives [1]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 75 operations after CSE: 52 mul, 11 sub, 6 pow, 4 add, 1 div, 1 neg; and sin, cos of alpha, sigma, lam, theta_K, eps, alpha_K.
+    alpha, sigma, lam, theta_K, eps, alpha_K, u = _inputs("roll_gyro_direction", alpha, sigma, lam, theta_K, eps, alpha_K, u)
+    shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, lam.shape, theta_K.shape, eps.shape, alpha_K.shape, u.shape, )
+    out = _output("roll_gyro_direction", out, shape + (3,))
+    alpha, sigma, lam, theta_K, eps, alpha_K, u = _unaliased(out, alpha, sigma, lam, theta_K, eps, alpha_K, u)
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    sin_lam, cos_lam = numpy.sin(lam), numpy.cos(lam)
+    sin_theta_K, cos_theta_K = numpy.sin(theta_K), numpy.cos(theta_K)
+    sin_eps, cos_eps = numpy.sin(eps), numpy.cos(eps)
+    sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
+    t0 = 1.0/numpy.sqrt(-cos_eps**2.0*sin_theta_K**2.0 + 2.0*cos_eps*cos_theta_K*sin_alpha_K*sin_eps*sin_theta_K*u - cos_theta_K**2.0*sin_alpha_K**2.0*sin_eps**2.0 + 1.0)
+    t1 = cos_lam*sin_alpha*t0
+    t2 = cos_eps*cos_theta_K
+    t3 = sin_alpha_K*sin_eps*sin_theta_K
+    t4 = cos_alpha_K*sin_eps
+    t5 = sin_sigma*t0
+    t6 = cos_lam*t5
+    t7 = sin_lam*t5
+    t8 = cos_sigma*t0
+    t9 = t4*t8
+    t10 = t2*t8
+    t11 = cos_alpha*cos_lam
+    t12 = t3*u
+    t13 = cos_alpha*t6
+    bad = (u != 1.0) & (u != -1.0)
+    out[..., 0] = cos_alpha_K*sin_alpha*sin_eps*sin_lam*t0*u - t1*t2*u - t1*t3
+    out[..., 1] = cos_alpha*sin_lam*t9 - t10*t11 - t11*t12*t8 + t12*t7 + t2*t7 + t4*t6
+    out[..., 2] = cos_alpha*cos_alpha_K*sin_eps*sin_lam*sin_sigma*t0 - cos_lam*t9 - sin_lam*t10 - sin_lam*t3*t8*u - t12*t13 - t13*t2
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
 
 

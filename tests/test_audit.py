@@ -15,6 +15,8 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
             # §4.1 (37)-(40)
 
             # §4.2 (41)-(48)
+            41: "definition", 42: "verified", 43: "verified-after-ocr-fix", 44: "definition", 45: "reconstructed",
+            46: "reconstructed", 47: "verified-after-ocr-fix", 48: "verified-after-ocr-fix",
 
             }
 FIELDS = {"number", "verdict", "ocr_fixes", "printed_latex", "derived_latex", "evidence"}

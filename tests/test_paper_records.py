@@ -15,7 +15,7 @@ def test_blocks_are_verbatim_paper_text(record, paper_text):
 
 @pytest.mark.parametrize("record", RECORDS, ids=lambda r: f"eq{r.number}")
 def test_block_carries_its_equation_number(record):
-    assert f"({record.number})" in record.verbatim
+    assert f"({record.number})" in record.verbatim or f"\\tag{{{record.number}}}" in record.verbatim
 
 
 @pytest.mark.parametrize("record", RECORDS, ids=lambda r: f"eq{r.number}")
@@ -83,6 +83,8 @@ def test_alternative_readings_fail_with_a_recorded_size(audit_records):
     a counterexample, unit and domain; a fix without one says so and is unreadable without it."""
     by_number = {r.number: r for r in RECORDS}
     for r in audit_records:
+        if r.get("lost"):  # a lost equation (derive.paper.Lost) has no printed text to fix
+            continue
         fixes = {f.name: f for f in by_number[r["number"]].fixes}
         for f in r["ocr_fixes"]:
             alt = f["alternative"]

@@ -6,9 +6,9 @@ import frontwheel
 
 
 def test_every_audited_equation_is_registered():
-    from derive.paper import all_records
+    from derive.paper import all_lost, all_records
 
-    assert list(frontwheel.equations) == [r.number for r in all_records()]
+    assert list(frontwheel.equations) == sorted(r.number for r in all_records() + all_lost())
     assert {1, 2, 3, 4, 5, 6, 7} <= set(frontwheel.equations)
 
 

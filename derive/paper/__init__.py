@@ -224,6 +224,41 @@ def regroup_rows(rows_per_column: int, columns: int):
     return _regroup(rows_per_column, columns, lambda r, c: r * columns + c)
 
 
+@dataclass(frozen=True)
+class Lost:
+    """An equation lost from the OCR text, with part of the text around it.
+
+    It holds what survives (``blocks``: verbatim lines of the paper, with their line numbers, as in
+    ``Printed``), what the reconstruction assumes (``assumed``: one statement each) and the
+    reconstructed forms (``forms``: form name -> LaTeX, the equation as the paper would have printed
+    it, in the canonical spellings).  The audit compares them with the derivation and gives the
+    verdict ``reconstructed``; a lost equation that cannot be rebuilt has no forms and says why
+    (``why_not``): its verdict is ``undetermined``.  Listed in a module's ``LOST`` tuple.
+    """
+
+    number: int
+    title: str
+    blocks: tuple[str, ...]
+    lines: tuple[int, ...]
+    assumed: tuple[str, ...]
+    forms: tuple[tuple[str, str], ...] = ()
+    why_not: str = ""
+    note: str = ""
+
+    def __post_init__(self):
+        if len(self.lines) != len(self.blocks):
+            raise ValueError(f"({self.number}): {len(self.blocks)} blocks but {len(self.lines)} line numbers")
+        if bool(self.forms) == bool(self.why_not):
+            raise ValueError(f"({self.number}): a lost equation has reconstructed forms or says why it has none")
+
+    @property
+    def verbatim(self) -> str:
+        return "\n".join(self.blocks)
+
+    def form_latex(self) -> dict[str, str]:
+        return dict(self.forms)
+
+
 def record_modules() -> tuple[str, ...]:
     """The modules of this package, in name order (the record files are found, not listed)."""
     return tuple(sorted(m.name for m in pkgutil.iter_modules(__path__) if not m.ispkg))
@@ -247,3 +282,18 @@ def all_records() -> tuple[Printed, ...]:
             where[r.number] = name
             records.append(r)
     return tuple(sorted(records, key=lambda r: r.number))
+
+
+def all_lost() -> tuple[Lost, ...]:
+    """Every lost equation of every module of derive.paper with a LOST tuple, by equation number; a
+    number that is also a printed record, or lost twice, is refused."""
+    printed = {r.number for r in all_records()}
+    where: dict[int, str] = {}
+    out = []
+    for name in record_modules():
+        for r in getattr(importlib.import_module(f"{__name__}.{name}"), "LOST", ()):
+            if r.number in where or r.number in printed:
+                raise ValueError(f"equation ({r.number}) is lost in derive/paper/{name}.py and recorded elsewhere too")
+            where[r.number] = name
+            out.append(r)
+    return tuple(sorted(out, key=lambda r: r.number))

@@ -1,0 +1,232 @@
+"""Printed records of §4.2: the gyroscopic moments of a front wheel, (41)-(48).
+
+Each block is the OCR text verbatim (``lines``: where each block stands in ``irie-ueda-1967.txt``).
+(45) and (46) are lost from the OCR text with part of the text around them (between lines 632 and
+639): ``LOST`` holds what survives and their reconstruction.
+"""
+from __future__ import annotations
+
+from derive.paper import Lost, OcrFix, Printed
+
+_CHI = ("The OCR prints χ for the kingpin inclination λ throughout §4 (the symbol table's note on lam); "
+        "the kingpin frame (6) is built from λ and θ_K alone.")
+_CHI_NONE = "none: χ is used for nothing else in the paper, and no row of the table is spelled \\chi but λ's"
+
+
+def _chi(count):
+    return OcrFix(name="chi-for-lambda", category="glyph", old=r"\chi", new=r"\lambda", count=count, reason=_CHI,
+                  alternative_reading=_CHI_NONE)
+
+
+def _join(count, old=r" \\ &\quad "):
+    return OcrFix(name="join-continued-lines", category="layout", old=old, new=" ", count=count,
+                  reason="A row of the aligned display is continued on the next line (the continuation starts "
+                  "with an operator or closes the group opened on the line before); the lines are one "
+                  "expression.",
+                  alternative_reading="none: a continuation line that starts with an operator cannot be read as "
+                  "a row of its own")
+
+
+EQ41 = Printed(
+    number=41,
+    title="gyroscopic moment M_α from steering: the law and its η component",
+    blocks=(
+        r"""$$\vec{M}_a = -u(l, r) (\vec{\alpha}_K \times \vec{H}_a) \tag{41}$$""",
+        r"""$$M_a = u(l, r) (\dot{\alpha}_{Kz} H_{az} - \dot{\alpha}_{Kz} H_{az})$$""",
+    ),
+    lines=(587, 591),
+    forms=(("value", r"M_a = (u\(l, r\) \(.*?\))\$\$"),),
+    fixes=(
+        OcrFix(name="first-product-xi-zeta", category="subscript", old=r"(\dot{\alpha}_{Kz} H_{az}",
+               new=r"(\dot{\alpha}_{K\xi} H_{\alpha\zeta}", count=1,
+               reason="The text after the line defines the components along ξ (normal to the spindle) and ζ (along "
+               "it) and Fig. 17 and (42) pair them: the first product is α̇_Kξ H_αζ.  The OCR prints every "
+               "subscript ξ and ζ as z (the sentence after it lists 'α̇_Kz, α̇_Kz; H_az, H_az'), and a for α.",
+               alternative=r"(\dot{\alpha}_{K\zeta} H_{\alpha\zeta}",
+               alternative_reading="the glyph z taken at its face value, ζ, in both factors of the first product"),
+        OcrFix(name="second-product-zeta-xi", category="subscript", old=r"- \dot{\alpha}_{Kz} H_{az})",
+               new=r"- \dot{\alpha}_{K\zeta} H_{\alpha\xi})", count=1,
+               reason="as for the first product: the second is α̇_Kζ H_αξ (the η component of a cross product of "
+               "two vectors of the ξζ plane).",
+               alternative=r"- \dot{\alpha}_{K\zeta} H_{\alpha\zeta})",
+               alternative_reading="the glyph z taken at its face value, ζ, in both factors of the second product"),
+    ),
+    note="The vector law (line 587, \\vec arrows, not parsed) is the definition of the gyroscopic moment; the "
+         "magnitude line after it is its η component, compared here.  -u turns the coordinate formula of the "
+         "cross product into the physical product on the right wheel, whose own axes are left-handed.",
+)
+
+EQ42 = Printed(
+    number=42,
+    title="gyroscopic moment M_α from steering: components and magnitude",
+    blocks=(
+        r"""$$\begin{aligned} \dot{\alpha}_{K\xi} &= \dot{\alpha}_K \sin \varepsilon, & \dot{\alpha}_{K\zeta} &= -\dot{\alpha}_K \cos \varepsilon; \\ H_{a\xi} &= J'_W \dot{\alpha}_K \sin \varepsilon, & H_{a\zeta} &= J_W \{u(l, r) \omega - \dot{\alpha}_K \cos \varepsilon\} \end{aligned}$$""",
+        r"""$$M_a = \left\{ J_W \omega - u(l, r) (J_W - J'_W) \dot{\alpha}_K \cos \varepsilon \right\} \dot{\alpha}_K \sin \varepsilon \quad (42)$$""",
+    ),
+    lines=(604, 608),
+    forms=(
+        ("alpha_K_dot_xi", r"\\dot\{\\alpha\}_\{K\\xi\} &= (.*?), &"),
+        ("alpha_K_dot_zeta", r"\\dot\{\\alpha\}_\{K\\zeta\} &= (.*?); \\\\"),
+        ("H_a_xi", r"H_\{a\\xi\} &= (.*?), &"),
+        ("H_a_zeta", r"H_\{a\\zeta\} &= (.*?) \\end\{aligned\}"),
+        ("value", r"M_a = (.*?) \\quad \(42\)"),
+    ),
+    note="The components (line 604, before (42)) are those of the steering rate along the kingpin and of the "
+         "wheel's angular momentum along ξ and ζ (Fig. 17); the text after (42) says the second term in the "
+         "braces is very small (α̇_K ≪ ω, ε near 90°), so M_α ≈ J_W ω α̇_K sin ε (Fig. 18).",
+)
+
+EQ43 = Printed(
+    number=43,
+    title="direction cosines of M_α in the wheel frame",
+    blocks=(
+        r"""$$-u(l, r) (x_{(K)} - x_{k(K)}) \sin \varepsilon \sin \alpha_K + (y_{(K)} - y_{k(K)}) \sin \varepsilon \cos \alpha_K - (z_{(K)} - z_{k(K)}) \cos \varepsilon = 0$$""",
+        r"""$$y_{(K)} = y_{k(K)} + u(l, r) (x_{(K)} - x_{k(K)}) \tan \alpha_K$$""",
+        r"""$$\left. \begin{aligned} \lambda_{M_a(T)} &= \left\{ -u(l, r) \sin \alpha \sin \chi \sin \theta_K + \cos \alpha \cos \theta_K \right\} \cos \alpha_K + \sin \alpha \cos \chi \sin \alpha_K \\ \mu_{M_a(T)} &= 0 \\ \nu_{M_a(T)} &= \left\{ -u(l, r) \sin \alpha \sin \sigma \cos \theta_K - (\cos \alpha \sin \sigma \sin \chi - \cos \sigma \cos \chi) \sin \theta_K \right\} \cos \alpha_K \\ &\quad + u(l, r) (\cos \alpha \sin \sigma \cos \chi + \cos \sigma \sin \chi) \sin \alpha_K \end{aligned} \right\} \quad (43)$$""",
+    ),
+    lines=(614, 618, 622),
+    forms=(
+        ("relation_plane", r"\$\$(-u\(l, r\) \(x_K .*?) = (0)\$\$"),
+        ("relation_line", r"\$\$(y_K) = (y_\{k\(K\)\} \+ u\(l, r\) \(x_K .*?)\$\$"),
+        ("lambda", r"\\lambda_\{M_a\(T\)\} &= (.*?) \\\\ \\mu"),
+        ("nu", r"\\nu_\{M_a\(T\)\} &= (.*?) \\end\{aligned\}"),
+    ),
+    fixes=(
+        OcrFix(name="running-x_K", category="subscript", old="x_{(K)}", new="x_K", count=2,
+               reason="x_{(K)} is the running coordinate x_K of the kingpin frame (the subscript (K): 'in x_K y_K "
+               "z_K'), as in the plane equations after (10).",
+               alternative_reading="none: x_{(K)} is recorded as x_K's OCR spelling and no other row is spelled "
+               "like it"),
+        OcrFix(name="running-y_K", category="subscript", old="y_{(K)}", new="y_K", count=2,
+               reason="as x_{(K)}: the running coordinate y_K.",
+               alternative_reading="none: y_{(K)} is recorded as y_K's OCR spelling and no other row is spelled "
+               "like it"),
+        OcrFix(name="running-z_K", category="subscript", old="z_{(K)}", new="z_K", count=1,
+               reason="as x_{(K)}: the running coordinate z_K.",
+               alternative_reading="none: z_{(K)} is recorded as z_K's OCR spelling and no other row is spelled "
+               "like it"),
+        _chi(6),
+        _join(1),
+    ),
+    note="The wheel plane through K in x_K y_K z_K (from (10)), its intersection with the plane through K normal "
+         "to the kingpin, and that line's direction cosines in the wheel frame (printed (T)), which are M_α's.  "
+         "μ = 0 holds where the wheel frame's y_r is the spindle, i.e. α and σ are the steer and camber the "
+         "kingpin rotation α_K gives (not a form: a cross-check shows it there, as the printed form has no variable to compare at); λ and ν hold for any α, σ (they are rows of (4)(6)^T applied to the line).",
+)
+
+EQ44 = Printed(
+    number=44,
+    title="gyroscopic moment M_ψ from roll: the law and its η' component",
+    blocks=(
+        r"""$$\vec{M}_\psi = -u(l, r) (\vec{\psi} \times \vec{H}_\psi) \quad (44)$$""",
+        r"""$$M_\psi = u(l, r) (\dot{\psi}_{\xi'} H_{\psi_{\zeta'}} - \dot{\psi}_{\zeta'} H_{\psi_{\xi'}})$$""",
+    ),
+    lines=(626, 630),
+    forms=(("value", r"M_\\psi = (u\(l, r\) \(.*?\))\$\$"),),
+    fixes=(
+        OcrFix(name="H-psi-zeta-subscript", category="subscript", old=r"H_{\psi_{\zeta'}}", new=r"H_{\psi\zeta'}",
+               count=1, reason="The ζ' component of H_ψ (text after the line): the subscript ζ' is set as a "
+               "subscript of the subscript ψ.",
+               alternative_reading="none: H_{\\psi_{\\zeta'}} is recorded as H_ψζ''s OCR spelling and no other row "
+               "is spelled like it"),
+        OcrFix(name="H-psi-xi-subscript", category="subscript", old=r"H_{\psi_{\xi'}}", new=r"H_{\psi\xi'}",
+               count=1, reason="as for the ζ' component: the ξ' component of H_ψ.",
+               alternative_reading="none: H_{\\psi_{\\xi'}} is recorded as H_ψξ''s OCR spelling and no other row "
+               "is spelled like it"),
+    ),
+    note="The text after the line defines ζ' along the spindle, ξ' in the plane of x and ζ' normal to ζ', "
+         "forward, η' normal to both, downward (its prose prints ξ' where ζ', the spindle direction, is meant: "
+         "'ξ' はホイール・スピンドル方向').  The roll rate is printed \\vec{\\psi} (dot lost).",
+)
+
+EQ47 = Printed(
+    number=47,
+    title="direction cosines of M_ψ in xyz",
+    blocks=(
+        r"""$$\left. \begin{aligned} \lambda_{M\phi} &= 0 \\ \mu_{M\phi} &= - \left\{ u(l, r) \cos \chi \sin \theta_K \sin \varepsilon \sin \alpha_K - \sin \chi \sin \varepsilon \cos \alpha_K + \cos \chi \cos \theta_K \cos \varepsilon \right\} / \sqrt{\Gamma} \\ \nu_{M\phi} &= - \left\{ u(l, r) \sin \chi \sin \theta_K \sin \varepsilon \sin \alpha_K + \cos \chi \sin \varepsilon \cos \alpha_K + \sin \chi \cos \theta_K \cos \varepsilon \right\} / \sqrt{\Gamma} \end{aligned} \right\} \quad (47)$$""",
+        r"""$$\Gamma = \left\{ \sin \theta_K \sin \varepsilon \sin \alpha_K + u(l, r) \cos \theta_K \cos \varepsilon \right\}^2 + \sin^2 \varepsilon \cos^2 \alpha_K$$""",
+    ),
+    lines=(641, 649),
+    forms=(
+        ("mu", r"\\mu_\{M\\phi\} &= (.*?) \\\\ \\nu"),
+        ("nu", r"\\nu_\{M\\phi\} &= (.*?) \\end\{aligned\}"),
+        ("Gamma", r"\\Gamma = (.*?)\$\$"),
+    ),
+    fixes=(_chi(6),),
+    note="The surviving text before (47): M_ψ has the direction of the normal to the plane that holds the "
+         "spindle line (its end J given with the spindle length l_K, lost but for '...ピンドル長)'), "
+         "K(x_k, y_k, z_k) and U(0, y_k, z_k); KU is parallel to x.  M_ψ is printed M_ϕ.  The printed λ = 0 has "
+         "no variable to compare at: a cross-check shows the normal has no x component.",
+)
+
+EQ48 = Printed(
+    number=48,
+    title="direction cosines of M_ψ in the wheel frame, and Γ",
+    blocks=(
+        r"""$$\left. \begin{aligned} \lambda_{M\phi(T)} &= \left\{ u(l, r) (\sin \chi \sin \varepsilon \cos \alpha_K - \cos \chi \cos \theta_K \cos \varepsilon) \right. \\ &\quad \left. - \cos \chi \sin \theta_K \sin \varepsilon \sin \alpha_K \right\} \sin \alpha / \sqrt{\Gamma} \\ \mu_{M\phi(T)} &= 0 \\ \nu_{M\phi(T)} &= \left\{ -u(l, r) (\cos \alpha \sin \sigma \cos \chi + \cos \sigma \sin \chi) \sin \theta_K \sin \varepsilon \sin \alpha_K \right. \\ &\quad \left. + (\cos \alpha \sin \sigma \sin \chi - \cos \sigma \cos \chi) \sin \varepsilon \cos \alpha_K \right. \\ &\quad \left. - (\cos \alpha \sin \sigma \cos \chi + \cos \sigma \sin \chi) \cos \theta_K \cos \varepsilon \right\} / \sqrt{\Gamma} \end{aligned} \right\} \quad (48)$$""",
+        r"""$$\Gamma = \left\{ \sin \theta_K \sin \varepsilon \sin \alpha_K + u(l, r) \cos \theta_K \cos \varepsilon \right\}^2 + \sin^2 \varepsilon \cos^2 \alpha_K$$""",
+    ),
+    lines=(645, 649),
+    forms=(
+        ("lambda", r"\\lambda_\{M\\phi\(T\)\} &= (.*?) \\\\ \\mu"),
+        ("nu", r"\\nu_\{M\\phi\(T\)\} &= (.*?) \\end\{aligned\}"),
+        ("Gamma", r"\\Gamma = (.*?)\$\$"),
+    ),
+    fixes=(_chi(9), _join(3, r" \right. \\ &\quad \left. ")),
+    note="(47) carried into the wheel frame (printed (T)) by (4); Γ (the line after (48)) is |ζ' × x|^2, the "
+         "square of the sine of the spindle's angle to x.  μ = 0 holds where y_r is the spindle, as in (43) (a cross-check).",
+)
+
+_GAP = (
+    r"""ξ' はホイール・スピンドル方向、 ξ' は x 軸と ξ' 軸を含む平面内において ξ' 軸に垂直に車体前方にとった軸、 η' はこれらに垂直下方にとった軸である。 $\dot{\psi}_{\xi'}, \dot{\psi}_{\zeta'}; H_{\psi_{\xi'}}, H_{\psi_{\zeta'}}$ は $\vec{\psi}, \vec{H}_\psi$ の各""",
+    r"""ピンドル長), $K(x_k, y_k, z_k)$, $U(o, y_k, z_k)$ を含む平面に垂直な直線の方角と等しいことから, その xyz 座標系における方向余弦は""",
+)
+_ROLL_AXIS = ("the roll rate ψ̇ is along the body's x axis: the text after (44) builds ξ' in the plane of x and ζ', "
+              "and the plane of (47) holds K and U(0, y_k, z_k), which differ in x alone (where the roll axis "
+              "passes does not enter: the gyroscopic moment is a couple); pitch is neglected (the roll of (1) is "
+              "about x_R, which is x at φ = 0).")
+_H_PSI = ("H_ψ is the angular momentum of the wheel spinning at u ω about the spindle (φ̇*_y of (40)) and carried "
+          "round at ψ̇: J_W times the spindle component of the angular velocity, J'_W times the rest, as H_α of "
+          "(42) is with α̇_K; the steering rate is left out of H_ψ (M_α holds it), so the products of α̇_K and "
+          "ψ̇ are neglected, as the paper splits the two moments.")
+# Γ as the line after (48) prints it (the reconstructed forms use it as (47), (48) do)
+_GAMMA_AS_PRINTED = r"\left\{ \sin \theta_K \sin \varepsilon \sin \alpha_K + u(l, r) \cos \theta_K \cos \varepsilon \right\}^2 + \sin^2 \varepsilon \cos^2 \alpha_K"
+_SPINDLE_X = r"(\cos \varepsilon \sin \theta_K - u(l, r) \sin \varepsilon \sin \alpha_K \cos \theta_K)"
+
+EQ45 = Lost(
+    number=45,
+    title="components of the roll rate and of H_ψ along ξ', ζ' (lost)",
+    blocks=_GAP,
+    lines=(632, 639),
+    assumed=(_ROLL_AXIS, _H_PSI,
+             "the components are written as the paper writes those of (42): projections on ξ' and ζ' of ψ̇ "
+             "along x and of H_ψ, with ζ'·x the spindle's x component from (10) and (6), and the component of "
+             "x normal to ζ' √Γ (Γ of (48)).",
+             "the gap held (45) and (46) in this order (components, then magnitude), as (42) follows its "
+             "components."),
+    forms=(
+        ("psi_dot_xi_p", r"\dot{\psi} \sqrt{\Gamma}"),
+        ("psi_dot_zeta_p", r"\dot{\psi} " + _SPINDLE_X),
+        ("H_psi_xi_p", r"J'_W \dot{\psi} \sqrt{\Gamma}"),
+        ("H_psi_zeta_p", r"J_W \left\{ u(l, r) \omega + \dot{\psi} " + _SPINDLE_X + r" \right\}"),
+        ("Gamma", _GAMMA_AS_PRINTED),
+    ),
+    note="The lost text between lines 632 and 639 (and the end of the sentence at 632) held the components of "
+         "ψ̇ and H_ψ, the magnitude M_ψ and the start of the sentence on its direction.",
+)
+
+EQ46 = Lost(
+    number=46,
+    title="gyroscopic moment M_ψ from roll: magnitude (lost)",
+    blocks=_GAP,
+    lines=(632, 639),
+    assumed=(_ROLL_AXIS, _H_PSI,
+             "(46) is (44)'s magnitude line with (45) put in, gathered as (42) is: "
+             "ψ̇ √Γ {J_W ω + u (J_W - J'_W) ψ̇ ζ'_x}."),
+    forms=(("value", r"\dot{\psi} \sqrt{\Gamma} \left\{ J_W \omega + u(l, r) (J_W - J'_W) \dot{\psi} " + _SPINDLE_X
+            + r" \right\}"), ("Gamma", _GAMMA_AS_PRINTED)),
+    note="As in (42), the second term in the braces is small beside the first (ψ̇ ≪ ω): M_ψ ≈ J_W ω ψ̇ √Γ.",
+)
+
+RECORDS = (EQ41, EQ42, EQ43, EQ44, EQ47, EQ48)
+LOST = (EQ45, EQ46)
