@@ -83,6 +83,8 @@ def test_alternative_readings_fail_with_a_recorded_size(audit_records):
     a counterexample, unit and domain; a fix without one says so and is unreadable without it."""
     by_number = {r.number: r for r in RECORDS}
     for r in audit_records:
+        if r.get("lost"):  # a lost equation (derive.paper.Lost) has no printed text to fix
+            continue
         fixes = {f.name: f for f in by_number[r["number"]].fixes}
         for f in r["ocr_fixes"]:
             alt = f["alternative"]

@@ -14,12 +14,6 @@ _AXES = {37: "x", 38: "y", 39: "z"}
 M_psi = sym("M_psi")
 
 
-def _mirror(expr):
-    """The mirror state; M_ψ taken odd, as (37)-(39) need it (its formulas (45), (46) are lost, so the symbol
-    table leaves its parity open)."""
-    return mirror(expr).xreplace({M_psi: -M_psi})
-
-
 def _road_axes_moments():
     """{force: the physical moment about K in wheel coordinates}, by another route: arm and force in ROAD axes
     (the forces as the text states them, the points E'', E''', E* along the road-plane directions t_W, t_R), the
@@ -67,7 +61,7 @@ def kernel_outputs_have_their_parity(d, derived, printed):
     f = f if isinstance(f, sympy.MatrixBase) else sympy.Matrix([f])
     domains = {**derived[37].domains, **d.domains} if d.number == 40 else {**derived[37].domains,
                                                                            **derived[38].domains, **derived[39].domains}
-    evidence = compare(f"({d.number}) mirror rule of {model.__name__}: {what}", _mirror(f), sign * f, free(f),
+    evidence = compare(f"({d.number}) mirror rule of {model.__name__}: {what}", mirror(f), sign * f, free(f),
                        domains, seed=d.number)
     for ev in evidence:  # the unit of the kernel's output (the sum's terms mix J φ̈ and N m for the unit parser)
         ev["unit"] = {37: "N m", 38: "rad/s^2", 40: "rad"}[d.number]
