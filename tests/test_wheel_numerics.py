@@ -180,3 +180,75 @@ def test_wheel_spin_acceleration(wheel_state):
                                              s["mu_Mpsi_r"], s["u"])
     size = (np.abs(m).max(1) * 8 + np.abs(s["M_a"]) + np.abs(s["M_psi"])) / s["J_W"]
     assert np.max(np.abs(got - want) / size) <= RTOL
+
+
+# --- (41)-(48): the gyroscopic moments, as -Ω × H of the spinning wheel in right-handed vehicle axes ----------
+
+MIRROR = np.diag([1.0, -1.0, 1.0])  # a side's own axes from right-handed vehicle axes (x forward, y left, z up)
+
+
+@pytest.fixture
+def gyro_state(state):
+    s = dict(state)
+    rng = np.random.default_rng(41 + int(s["u"][0]))
+    s.update(draw(rng, "lam", "theta_K", "eps", "alpha_K", "J_W", "J_W_p", "omega", "alpha_K_dot", "psi_dot"))
+    return s
+
+
+def own(s, v):
+    """Vectors (polar or axial, as right-hand components) in right-handed vehicle axes -> the side's own axes."""
+    return np.where((s["u"] > 0)[:, None], v, v @ MIRROR)
+
+
+def spinning_wheel(s, rate):
+    """(spindle in vehicle axes, H of the wheel spinning forward at ω and turning at ``rate`` (vehicle axes))."""
+    m_k = frontwheel.kingpin_frame(s["lam"], s["theta_K"])
+    spindle = own(s, np.einsum("nji,nj->ni", m_k, frontwheel.spindle_direction_kingpin(s["eps"], s["alpha_K"], s["u"])))
+    to_left = s["u"][:, None] * spindle  # the spin axis pointing to the vehicle's left, both wheels
+    omega = s["omega"][:, None] * to_left + rate  # rolling forward: the angular velocity points left
+    along = np.sum(omega * spindle, -1)[:, None] * spindle
+    return spindle, s["J_W"][:, None] * along + s["J_W_p"][:, None] * (omega - along)
+
+
+def in_body(s, cosines):
+    """A direction given in the wheel frame, in the side's body axes: (4) transposed."""
+    return np.einsum("nji,nj->ni", frontwheel.wheel_frame(s["alpha"], s["sigma"], s["u"]), cosines)
+
+
+def test_steering_gyroscopic_moment_is_minus_the_steer_rate_cross_H(gyro_state):
+    """(41)-(43): M_α along (43) is -α̇_K k × H, k the kingpin (up, left steer positive on both wheels),
+    H the angular momentum of the wheel spinning forward at ω and steered at α̇_K."""
+    s = gyro_state
+    k = own(s, frontwheel.kingpin_frame(s["lam"], s["theta_K"])[:, 2, :])
+    rate = s["alpha_K_dot"][:, None] * k
+    _, h = spinning_wheel(s, rate)
+    want = own(s, -np.cross(rate, h))
+    m = frontwheel.steer_gyro_moment(s["J_W"], s["J_W_p"], s["omega"], s["alpha_K_dot"], s["eps"], s["u"])
+    d = frontwheel.steer_gyro_direction(s["alpha"], s["sigma"], s["lam"], s["theta_K"], s["alpha_K"], s["u"])
+    assert_close(m[:, None] * in_body(s, d), want, "(42) along (43)")
+    np.testing.assert_allclose(np.linalg.norm(d, axis=-1), 1.0, rtol=1e-14)
+
+
+def test_roll_gyroscopic_moment_is_minus_the_roll_rate_cross_H(gyro_state):
+    """(44)-(48): M_ψ along (48) is -ψ̇ x × H, the body rolling at ψ̇ about the forward axis (ψ positive for both
+    wheels in the sense (1) gives it: the body turned by +ψ about x relative to the road)."""
+    s = gyro_state
+    rate = s["psi_dot"][:, None] * np.array([1.0, 0.0, 0.0])
+    _, h = spinning_wheel(s, rate)
+    want = own(s, -np.cross(rate, h))
+    m = frontwheel.roll_gyro_moment(s["J_W"], s["J_W_p"], s["omega"], s["psi_dot"], s["theta_K"], s["eps"],
+                                    s["alpha_K"], s["u"])
+    d = frontwheel.roll_gyro_direction(s["alpha"], s["sigma"], s["lam"], s["theta_K"], s["eps"], s["alpha_K"], s["u"])
+    assert_close(m[:, None] * in_body(s, d), want, "(46) along (48)")
+
+
+def test_the_roll_rate_sense_is_the_one_of_the_road_frame():
+    """The body's angular velocity relative to the road, from (1) by finite differences, is +ψ̇ along the
+    forward axis in right-handed vehicle axes on both wheels (the sense the roll test above assumes)."""
+    for u in (1.0, -1.0):
+        h = 1e-6
+        # body axes in road coordinates are the columns of (1); in vehicle axes through the side's mirror
+        r = [MIRROR @ frontwheel.road_frame(p, 0.0, u) @ MIRROR if u < 0 else frontwheel.road_frame(p, 0.0, u)
+             for p in (-h, h)]
+        w = (r[1] - r[0]) / (2 * h)  # d/dψ of the body's orientation at ψ = 0: the skew matrix of its axis
+        np.testing.assert_allclose([w[2, 1], w[0, 2], w[1, 0]], [1.0, 0.0, 0.0], atol=1e-8)
