@@ -55,16 +55,22 @@ def _angular_momentum_rate(spindle_of, t, rate, J_W=gyro.J_W, J_W_p=gyro.J_W_p, 
     return h.diff(t).subs(t, 0)
 
 
-@cross_check(42)
-def steer_moment_is_minus_the_rate_of_change_of_the_wheels_angular_momentum(d, derived, printed):
-    """(42) = -dH/dt on η, the wheel steered at α̇_K about the kingpin, at any λ, θ_K, α_K."""
+def _steered_wheel_moment():
+    """-dH/dt of the wheel steered at α̇_K about the kingpin, in right-handed vehicle axes (H differentiated
+    along the steering, no cross product)."""
     t = sympy.Symbol("t", real=True)
     k = _TO_VEHICLE * frames.kingpin_axis()
 
     def spindle(t):
         return _TO_VEHICLE * gyro.spindle_body(alpha_K=gyro.alpha_K + gyro.alpha_K_dot * t)
 
-    m = -_angular_momentum_rate(spindle, t, gyro.alpha_K_dot * k)
+    return -_angular_momentum_rate(spindle, t, gyro.alpha_K_dot * k)
+
+
+@cross_check(42)
+def steer_moment_is_minus_the_rate_of_change_of_the_wheels_angular_momentum(d, derived, printed):
+    """(42) = -dH/dt on η, the wheel steered at α̇_K about the kingpin, at any λ, θ_K, α_K."""
+    m = _steered_wheel_moment()
     eta = _TO_VEHICLE * frames.kingpin_frame().T * gyro.steer_direction_kingpin()
     got = (m.T * eta)[0]
     return compare_numeric("(42) = -dH/dt of the steered wheel on η, right-handed vehicle axes", d.forms["value"], got,
@@ -74,13 +80,7 @@ def steer_moment_is_minus_the_rate_of_change_of_the_wheels_angular_momentum(d, d
 @cross_check(43)
 def steer_moment_vector_is_42_along_43(d, derived, printed):
     """(42)'s magnitude along (43)'s direction (wheel frame, at the α, σ that α_K gives) = -dH/dt."""
-    t = sympy.Symbol("t", real=True)
-    k = _TO_VEHICLE * frames.kingpin_axis()
-
-    def spindle(t):
-        return _TO_VEHICLE * gyro.spindle_body(alpha_K=gyro.alpha_K + gyro.alpha_K_dot * t)
-
-    m = -_angular_momentum_rate(spindle, t, gyro.alpha_K_dot * k)
+    m = _steered_wheel_moment()
     angles = gyro.consistent_wheel_trig()
     direction = gyro.steer_gyro_direction().xreplace(angles)
     paper = derived[42].forms["value"] * _TO_VEHICLE * frames.wheel_frame().T.xreplace(angles) * direction

@@ -6,8 +6,10 @@ sin/cos polynomial and the equation's algebra in float, FMA contraction, and
 an AVX2/FMA clone where the CPU has one; inputs and outputs stay float64.
 Larger angles take the strict build's double-precision reduction.  So its
 results carry single-precision error: ``ERROR_BUDGET`` is the largest
-absolute error of any output against the 30-digit reference, for outputs
-bounded by 1 (the frame matrices), and is checked by the tests.  The path is
+error of any output against the 30-digit reference, measured against
+max(1, the output's size) (absolute for the frame matrices, bounded by 1;
+relative for forces and moments; for the balances of (23) on, against the
+sizes of the terms they sum), and is checked by the tests.  The path is
 chosen per block of 256 samples, so a sample's result may differ (within the
 budget) with the other samples it is computed with.  Use it for
 sweeps, plots and Monte-Carlo where 1e-6 is ample; use ``frontwheel`` where
