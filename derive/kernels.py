@@ -284,11 +284,13 @@ SPECS = (
            "tan⁻¹{tan(α + θ)/cos σ} neglects them), as atan2: valid past ±90°", any_angle=False),
 
     # §4.2 the gyroscopic moments, (41)-(48)
-    kernel(gyro.steer_gyro_moment, 42, 41, note="positive forward along η; ≈ J_W ω α̇_K sin ε for α̇_K ≪ ω"),
+    kernel(gyro.steer_gyro_moment, 42, 41, note="the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it "
+           "(the spindle supplies its negative), positive forward along η (43); ≈ J_W ω α̇_K sin ε for α̇_K ≪ ω"),
     kernel(gyro.steer_gyro_direction, 43, note="unit; μ = 0 where α, σ are the steer and camber α_K gives",
            any_angle=True),
     kernel(gyro.roll_gyro_moment, 46, 44, 45, note="(45), (46) are lost from the paper: reconstructed (see the "
-           "audit); positive downward along η'; roll rate about x"),
+           "audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' "
+           "(48); the body's roll rate about x"),
     kernel(gyro.roll_gyro_direction, 48, 47, note="unit; μ = 0 where α, σ are the steer and camber α_K gives"),
 
 ) + tuple(_closure_specs())

@@ -734,7 +734,7 @@ void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, const doub
  *
  * Returns
  * -------
- * Gyroscopic moment due to steering (転舵によるジャイロモーメント), M_α = -u (α̇_K × H_α) (41), magnitude (42); positive forward, along η (text after (41)); positive forward along η; ≈ J_W ω α̇_K sin ε for α̇_K ≪ ω [N m]
+ * Gyroscopic moment due to steering (転舵によるジャイロモーメント), M_α = -u (α̇_K × H_α) (41), magnitude (42); positive forward, along η (text after (41)); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it (the spindle supplies its negative), positive forward along η (43); ≈ J_W ω α̇_K sin ε for α̇_K ≪ ω [N m]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -782,7 +782,7 @@ void fw_steer_gyro_direction(size_t n, const double *restrict alpha, const doubl
  *
  * Returns
  * -------
- * Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); (45), (46) are lost from the paper: reconstructed (see the audit); positive downward along η'; roll rate about x [N m]
+ * Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); (45), (46) are lost from the paper: reconstructed (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' (48); the body's roll rate about x [N m]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
