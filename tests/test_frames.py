@@ -96,15 +96,17 @@ def printed_forms():
 
 
 @pytest.mark.parametrize("check", registered(), ids=lambda c: c.name)
-def test_cross_check_passes(check, printed_forms):
-    """Each registered cross-check, on its own (a failure names it and gives the counterexample)."""
-    derived = derivations()
-    targets = [d for d in derived.values() if check.applies(d)]
+def test_cross_check_passes(check, audit_records):
+    """Each registered cross-check, on its own, as the audit ran it (the session's one derive run; a failure
+    names the check and gives the counterexample)."""
+    targets = {d.number for d in derivations().values() if check.applies(d)}
     assert targets, f"{check.name} applies to no equation"
-    for d in targets:
-        ev = run_check(check, d, derived, printed_forms)
+    for r in audit_records:
+        if r["number"] not in targets:
+            continue
+        ev = [e for e in r["evidence"] if e.get("cross_check") == check.name]
+        assert ev, f"({r['number']}): the audit has no evidence of {check.name}"
         assert passed(ev), [(e["check"], e["u"], e.get("counterexample")) for e in ev if e["result"] != "pass"]
-        assert all(e["cross_check"] == check.name for e in ev)
 
 
 def test_every_equation_has_a_cross_check():
