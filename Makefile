@@ -41,8 +41,9 @@ figures: $(VENV)/.installed
 check: $(VENV)/.derive-deps
 	$(VPY) -m derive --check
 
+# Freshness is one of the tests (tests/test_generated.py, on the session's one derivation): a stale
+# generated/ fails it with "run `make derive`".
 test: $(VENV)/.installed
-	$(VPY) -m derive --check
 	$(VPY) -m pytest
 
 bench: $(VENV)/.installed

@@ -6,7 +6,9 @@ import sys
 from pathlib import Path
 
 
-def main(argv=None) -> int:
+def main(argv=None, *, records=None) -> int:
+    """The command line.  ``records``: the audit's records if already at hand (the tests pass the session's
+    one run), else they are derived here."""
     ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__)
     ap.add_argument("--check", action="store_true", help="regenerate in memory; exit 1 with a diff if generated/ is stale")
     ap.add_argument("--out", type=Path, default=None, help="directory to write or check (default: generated/)")
@@ -15,7 +17,8 @@ def main(argv=None) -> int:
     from derive import emit
     from derive.audit import run_audit
 
-    records = run_audit()
+    if records is None:
+        records = run_audit()
     files = emit.render(records)
     root = args.out or emit.GENERATED
     if args.check:

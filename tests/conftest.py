@@ -8,6 +8,10 @@ CI=true, where they fail.
 from __future__ import annotations
 
 import os
+import shutil
+import subprocess
+import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -52,3 +56,33 @@ def pytest_addoption(parser):
 @pytest.fixture(scope="session")
 def update_golden(request) -> bool:
     return request.config.getoption("--update-golden")
+
+
+# The background derivation of tests/test_generated.py (its fixture ``seed_run``): (process, output directory).
+SEED_RUN = pytest.StashKey[tuple]()
+
+
+def _other_seed():
+    """A hash seed other than this process's (so the subprocess really hashes differently)."""
+    return "4242" if os.environ.get("PYTHONHASHSEED") != "4242" else "1"
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """Where the determinism test is selected, start its derivation now, in the background: one process
+    (FRONTWHEEL_DERIVE_JOBS=1) under another hash seed, on the core the test session leaves free."""
+    if not any("test_generated.py::test_byte_identical" in item.nodeid for item in items):
+        return
+    out_dir = Path(tempfile.mkdtemp(prefix="frontwheel-seed-"))
+    env = dict(os.environ, PYTHONHASHSEED=_other_seed(), FRONTWHEEL_DERIVE_JOBS="1")
+    proc = subprocess.Popen([sys.executable, "-m", "derive", "--out", str(out_dir)], cwd=ROOT, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    config.stash[SEED_RUN] = (proc, out_dir)
+
+
+def pytest_unconfigure(config):
+    run = config.stash.get(SEED_RUN, None)
+    if run is not None:
+        if run[0].poll() is None:
+            run[0].kill()
+            run[0].communicate()
+        shutil.rmtree(run[1], ignore_errors=True)

@@ -1,44 +1,25 @@
 """generated/ is fresh, `python -m derive --check` catches staleness, and derivation is deterministic."""
 import os
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
+import conftest
 from derive import emit
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def run_derive(*args, env_extra=None):
-    env = dict(os.environ, **(env_extra or {}))
-    return subprocess.Popen([sys.executable, "-m", "derive", *args], cwd=ROOT, env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-
-
-def _other_seed():
-    """A hash seed other than this process's (so the subprocess really hashes differently)."""
-    return "4242" if os.environ.get("PYTHONHASHSEED") != "4242" else "1"
-
-
 @pytest.fixture(scope="module")
-def subprocess_runs(tmp_path_factory, derive_run):
-    """The two derivations this module needs besides the session's in-process one, started together
-    (two cores): `python -m derive --out DIR` under another hash seed and in one process (the
-    session's run audits on several: the output must not depend on either), and `--check` against a
-    copy of generated/ with one edit.  Returns (the seed run's directory, the check's result)."""
-    fresh, stale = tmp_path_factory.mktemp("seed"), tmp_path_factory.mktemp("stale")
-    for name, text in derive_run[1].items():
-        (stale / name).write_text(text, encoding="utf-8")
-    target = stale / "frontwheel_kernels.h"
-    target.write_text(target.read_text(encoding="utf-8").replace("road_frame", "road_frame_edited", 1), encoding="utf-8")
-    procs = [run_derive("--out", str(fresh), env_extra={"PYTHONHASHSEED": _other_seed(), "FRONTWHEEL_DERIVE_JOBS": "1"}),
-             run_derive("--check", "--out", str(stale), env_extra={"FRONTWHEEL_DERIVE_JOBS": "1"})]
-    outs = [p.communicate(timeout=600) for p in procs]
-    results = [(p.returncode, out, err) for p, (out, err) in zip(procs, outs)]
-    assert results[0][0] == 0, results[0][2]
-    return fresh, results[1]
+def seed_run(request):
+    """`python -m derive --out DIR` under another hash seed and in one process (the session's run audits on
+    several: the output must depend on neither).  Started in the background when the session collected this
+    module's tests (conftest.py), so that it runs on the second core while the other tests run; here it is
+    waited for.  Returns the directory it wrote."""
+    proc, out_dir = request.config.stash[conftest.SEED_RUN]
+    out, err = proc.communicate(timeout=900)
+    assert proc.returncode == 0, err
+    return out_dir
 
 
 def test_checked_in_generated_is_what_derive_writes(derive_run):
@@ -60,19 +41,31 @@ def test_audit_uses_the_cores_unless_told(monkeypatch):
     assert audit_jobs(None, 22) == 1
 
 
-def test_byte_identical_across_hash_seeds_and_process_counts(subprocess_runs, derive_run):
-    fresh, _ = subprocess_runs
+def test_byte_identical_across_hash_seeds_and_process_counts(seed_run, derive_run):
+    fresh = seed_run
     names = sorted(p.name for p in fresh.iterdir())
     assert names == sorted(derive_run[1])
     for name in names:
         assert (fresh / name).read_bytes() == derive_run[1][name].encode("utf-8"), f"{name} differs between hash seeds"
 
 
-def test_check_fails_with_a_diff_when_stale(subprocess_runs):
-    code, out, err = subprocess_runs[1]
+def test_check_fails_with_a_diff_when_stale(derive_run, tmp_path, capsys):
+    """`python -m derive --check` against a copy of generated/ with one edit: exit 1 with the diff (the command
+    line in process, given the session's records rather than deriving them a second time)."""
+    from derive.__main__ import main
+
+    for name, text in derive_run[1].items():
+        (tmp_path / name).write_text(text, encoding="utf-8")
+    target = tmp_path / "frontwheel_kernels.h"
+    target.write_text(target.read_text(encoding="utf-8").replace("road_frame", "road_frame_edited", 1), encoding="utf-8")
+    code = main(["--check", "--out", str(tmp_path)], records=derive_run[0])
+    out, err = capsys.readouterr()
     assert code == 1, err
     assert "road_frame_edited" in out and "---" in out and "stale" in err
     assert "1 file(s) differ" in err
+    target.write_text(derive_run[1]["frontwheel_kernels.h"], encoding="utf-8")
+    assert main(["--check", "--out", str(tmp_path)], records=derive_run[0]) == 0
+    assert "is fresh" in capsys.readouterr().out
 
 
 def test_check_passes_on_what_derive_writes(derive_run, tmp_path):
