@@ -63,6 +63,9 @@ TOYS = (
     toy("trig_prepass", ("eps", "phi_kh", "l_L"), l_L * sympy.sin(eps) * sympy.cos(phi_kh) + sympy.sin(phi_kh), (),
         sample={"eps": (1.35, 1.4), "phi_kh": (1.2, 1.6), "l_L": (0.3, 0.5)}, out_unit="m"),
     toy("unused", ("V", "psi", "l_L"), V * l_L + 2),
+    toy("rows", ("x_a", "y_a", "l_L"), sympy.Matrix([[x_a, y_a, l_L], [y_a * l_L, x_a - y_a, 1]]), (2, 3),
+        out_doc="(...,2,3) a matrix that is neither 3 by 3 nor square (the road forces' (4,3) layout)"),
+    toy("pair", ("x_a", "l_L"), sympy.Matrix([x_a / l_L, x_a * l_L]), (2,), out_doc="(...,2) a vector of two"),
 )
 VERDICTS = {1: "verified"}
 
@@ -88,6 +91,7 @@ def test_toys_cover_what_they_claim():
     kernels = {s.name: emit.Kernel(s, lowered[s.name], None, ()) for s in TOYS}
     assert kernels["points"].points == ("p", "q") and kernels["matrix"].spec.out_shape == (3, 3)
     assert kernels["side"].spec.has_side
+    assert kernels["rows"].spec.out_shape == (2, 3) and kernels["pair"].spec.out_shape == (2,)
     assert lowered["trig_fused"].trig and not kernels["trig_fused"].prepass
     assert lowered["trig_prepass"].trig and kernels["trig_prepass"].prepass
     assert lowered["trig_prepass"].unused == ("cos_eps",)

@@ -415,3 +415,78 @@ FW_CLONES void fw_unused(size_t n, const double *restrict V, const double *restr
             out[i0 + j] = (double)ob[j];
     }
 }
+
+/* rows: eq. 1.  2 operations after CSE: 1 mul, 1 sub. */
+FW_CLONES void fw_rows(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out)
+{
+    const int stream = fw_streaming(out, n, 6);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[6 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double x_a_ = (double)x_a[i0 + j];
+            const double y_a_ = (double)y_a[i0 + j];
+            const double l_L_ = (double)l_L[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(x_a_);
+            ob[1 * FW_BLOCK + j] = (fw_out_t)(y_a_);
+            ob[2 * FW_BLOCK + j] = (fw_out_t)(l_L_);
+            ob[3 * FW_BLOCK + j] = (fw_out_t)(l_L_*y_a_);
+            ob[4 * FW_BLOCK + j] = (fw_out_t)(x_a_ - y_a_);
+            ob[5 * FW_BLOCK + j] = (fw_out_t)(1.0);
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 6 pairs. */
+        double *restrict d = out + 6 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 12) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v0, v1, 3));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v2, v3, 3));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v4, v5, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 6)
+            for (size_t q = 0; q < 6; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* pair: eq. 1.  2 operations after CSE: 1 div, 1 mul. */
+FW_CLONES void fw_pair(size_t n, const double *restrict x_a, const double *restrict l_L, double *restrict out)
+{
+    const int stream = fw_streaming(out, n, 2);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[2 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double x_a_ = (double)x_a[i0 + j];
+            const double l_L_ = (double)l_L[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(x_a_/l_L_);
+            ob[1 * FW_BLOCK + j] = (fw_out_t)(l_L_*x_a_);
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */
+        double *restrict d = out + 2 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 4) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v0, v1, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 2)
+            for (size_t q = 0; q < 2; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}

@@ -144,6 +144,41 @@ void fw_trig_prepass(size_t n, const double *restrict eps, const double *restric
  */
 void fw_unused(size_t n, const double *restrict V, const double *restrict psi, const double *restrict l_L, double *restrict out);
 
+/* fw_rows: 6 double(s) out per sample.
+ * Toy rows.
+ *
+ * Irie & Ueda (1967), equation (1); audit verdict: verified.
+ *
+ * Parameters
+ * ----------
+ * x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]
+ * y_a: y coordinate of the lower ball joint A (16). [m]
+ * l_L: Length of the lower arm OA (16). [m]
+ *
+ * Returns
+ * -------
+ * (...,2,3) a matrix that is neither 3 by 3 nor square (the road forces' (4,3) layout) [1]
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_rows(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out);
+
+/* fw_pair: 2 double(s) out per sample.
+ * Toy pair.
+ *
+ * Irie & Ueda (1967), equation (1); audit verdict: verified.
+ *
+ * Parameters
+ * ----------
+ * x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]
+ * l_L: Length of the lower arm OA (16). [m]
+ *
+ * Returns
+ * -------
+ * (...,2) a vector of two [1]
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_pair(size_t n, const double *restrict x_a, const double *restrict l_L, double *restrict out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -405,6 +405,114 @@ static const char fwu_unused_doc[] =
     "the toy unused [1]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
+/* rows: 3 inputs (1, 1, 1 doubles per sample), 6 output value(s) per sample. */
+static void fwu_rows(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_row = steps[4], s_col = steps[5];
+    const int out_contiguous = steps[3] == 6 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+        fw_rows((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double out_b[6 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        fw_rows((size_t)m, in_0, in_1, in_2, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[3] + (i0 + j) * steps[3];
+            for (int r = 0; r < 2; ++r)
+                for (int c = 0; c < 3; ++c)
+                    *(double *)(o + r * s_row + c * s_col) = out_b[6 * j + 3 * r + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_rows_funcs[1] = { fwu_rows };
+static void *fwu_rows_data[1] = { NULL };
+static char fwu_rows_types[4] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_rows_doc[] =
+    "Toy rows.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (1); audit verdict: verified.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]\n"
+    "y_a: y coordinate of the lower ball joint A (16). [m]\n"
+    "l_L: Length of the lower arm OA (16). [m]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,2,3) a matrix that is neither 3 by 3 nor square (the road forces' (4,3) layout) [1]\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* pair: 2 inputs (1, 1 doubles per sample), 2 output value(s) per sample. */
+static void fwu_pair(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[3];
+    const int out_contiguous = steps[2] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2]) {
+        fw_pair((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double out_b[2 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        fw_pair((size_t)m, in_0, in_1, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[2] + (i0 + j) * steps[2];
+            for (int c = 0; c < 2; ++c)
+                *(double *)(o + c * s_col) = out_b[2 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_pair_funcs[1] = { fwu_pair };
+static void *fwu_pair_data[1] = { NULL };
+static char fwu_pair_types[3] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_pair_doc[] =
+    "Toy pair.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (1); audit verdict: verified.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]\n"
+    "l_L: Length of the lower arm OA (16). [m]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,2) a vector of two [1]\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
 static struct PyModuleDef fwu_module = { PyModuleDef_HEAD_INIT, FWU_MODULE, "frontwheel compiled kernels (generated).", -1, NULL };
 
 static int fwu_add(PyObject *module, PyObject *ufunc, const char *name)
@@ -452,6 +560,14 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_unused_funcs, fwu_unused_data,
             fwu_unused_types, 1, 3, 1, PyUFunc_None, "unused", fwu_unused_doc, 0,
             NULL), "unused") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_rows_funcs, fwu_rows_data,
+            fwu_rows_types, 1, 3, 1, PyUFunc_None, "rows", fwu_rows_doc, 0,
+            "(),(),()->(2,3)"), "rows") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_pair_funcs, fwu_pair_data,
+            fwu_pair_types, 1, 2, 1, PyUFunc_None, "pair", fwu_pair_doc, 0,
+            "(),()->(2)"), "pair") < 0)
         goto fail;
     return module;
 fail:

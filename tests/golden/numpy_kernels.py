@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["scalar", "points", "matrix", "side", "trig_fused", "trig_prepass", "unused"]
+__all__ = ["scalar", "points", "matrix", "side", "trig_fused", "trig_prepass", "unused", "rows", "pair"]
 
 
 # What the ufuncs do for their arguments, done the same way here: inputs cast to float64 only where
@@ -246,3 +246,58 @@ def unused(V, psi, l_L, out=None):
     V, psi, l_L = _unaliased(out, V, psi, l_L)
     out[...] = V*l_L + 2.0
     return out[()]
+
+
+def rows(x_a, y_a, l_L, out=None):
+    """Toy rows.
+
+    Irie & Ueda (1967), equation (1); audit verdict: verified.
+
+    Parameters
+    ----------
+    x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]
+    y_a: y coordinate of the lower ball joint A (16). [m]
+    l_L: Length of the lower arm OA (16). [m]
+
+    Returns
+    -------
+    (...,2,3) a matrix that is neither 3 by 3 nor square (the road forces' (4,3) layout) [1]
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 2 operations after CSE: 1 mul, 1 sub.
+    x_a, y_a, l_L = _inputs("rows", x_a, y_a, l_L)
+    shape = numpy.broadcast_shapes(x_a.shape, y_a.shape, l_L.shape, )
+    out = _output("rows", out, shape + (2, 3))
+    x_a, y_a, l_L = _unaliased(out, x_a, y_a, l_L)
+    out[..., 0, 0] = x_a
+    out[..., 0, 1] = y_a
+    out[..., 0, 2] = l_L
+    out[..., 1, 0] = l_L*y_a
+    out[..., 1, 1] = x_a - y_a
+    out[..., 1, 2] = 1.0
+    return out
+
+
+def pair(x_a, l_L, out=None):
+    """Toy pair.
+
+    Irie & Ueda (1967), equation (1); audit verdict: verified.
+
+    Parameters
+    ----------
+    x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]
+    l_L: Length of the lower arm OA (16). [m]
+
+    Returns
+    -------
+    (...,2) a vector of two [1]
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 2 operations after CSE: 1 div, 1 mul.
+    x_a, l_L = _inputs("pair", x_a, l_L)
+    shape = numpy.broadcast_shapes(x_a.shape, l_L.shape, )
+    out = _output("pair", out, shape + (2,))
+    x_a, l_L = _unaliased(out, x_a, l_L)
+    out[..., 0] = x_a/l_L
+    out[..., 1] = l_L*x_a
+    return out
