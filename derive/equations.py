@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import sympy
 
 from derive.compare import Domain
-from derive.model import frames, geometry, gyro, motion, point, wheel
+from derive.model import frames, geometry, gyro, laws, motion, point, wheel
 from derive import symbols
 from derive.symbols import BY_NAME, sym
 
@@ -218,6 +218,24 @@ def derivations() -> dict[int, Derivation]:
                "Γ = |ζ' × x|^2", {"lambda": _ROLL_DIRECTION[0], "nu": _ROLL_DIRECTION[2],
                                   "Gamma": gyro.roll_gamma()}),
 
+        # §4.5 the laws, (63)-(67) (derive/model/laws.py)
+        derivation(63, laws.cornering_force, "a law: the cornering power times the slip angle, C and β_F left "
+                   "positive on both wheels", definition=True),
+        derivation(64, laws.road_resistance, "a law: μ_r0 (1 + m |β_F|^n) N, read with |β_F|^n (R even and ≥ 0 "
+                   "for a slip either way; β_F^n is not real for β_F < 0 and a non-integer n)", definition=True,
+                   # compared where the printed β_F^n and the reading |β_F|^n are one: β_F ≥ 0
+                   sample={sym("beta_F"): Domain(0.0, 0.2)}),
+        derivation(65, laws.camber_thrust, "a law: C_C σ_R towards the side the top leans to, σ_R top outward "
+                   "positive and S_C left positive: the factor u", definition=True),
+        derivation(66, laws.spring_force, "a law: spring and damper in parallel, δ (21) compression positive",
+                   definition=True),
+        derivation(67, laws.body_roll_angle,
+                   "both contact centres E' on the one road plane, its normal the third row of (1) for each side, "
+                   "the sides' origins 2c apart: n · (E'_l - E'_r) = 0 in vehicle axes, solved for tan ψ",
+                   {"tan_psi": laws.roll_tangent()},
+                   approximations={"tan_psi": (laws.roll_tangent(exact=False),
+                                               "the pitch φ (the print takes φ = 0: its terms sin φ (x'_el - x'_er) "
+                                               "and the factor cos φ of z'_er - z'_el)")}),
     ]
     return {d.number: d for d in items}
 

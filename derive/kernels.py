@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from derive.model import closure, frames, geometry, gyro, motion, wheel
+from derive.model import closure, frames, geometry, gyro, laws, motion, wheel
 from derive.symbols import ANY_ANGLE, BY_NAME, FULL_LOCK, POINTS, sym
 
 
@@ -292,5 +292,11 @@ SPECS = (
            "audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' "
            "(48); the body's roll rate about x"),
     kernel(gyro.roll_gyro_direction, 48, 47, note="unit; μ = 0 where α, σ are the steer and camber α_K gives"),
+    kernel(laws.cornering_force, 63, note="left positive on both wheels, like β_F"),
+    kernel(laws.road_resistance, 64, note="against the travel, ≥ 0; |β_F|^n for the printed β_F^n (even in the "
+           "slip angle, real for any n)"),
+    kernel(laws.camber_thrust, 65, note="left positive on both wheels: towards the side the wheel's top leans to"),
+    kernel(laws.spring_force, 66, note="positive in compression: a push, on the lower arm along Q → P"),
+    kernel(laws.body_roll_angle, 67, note="exact with the pitch (the printed (67) is φ = 0); ψ in the sense of (1)"),
 
 ) + tuple(_closure_specs())

@@ -1615,6 +1615,56 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "m/s", "even", "4.5", (66,),
     ),
     PaperSymbol(
+        "x_e_p_left", "x'_{el}",
+        "x'_e of the LEFT wheel (deformed contact centre, left side's own frame): the pitch term of the "
+        "exact roll relation (67) (body_roll_angle), which the printed (67) (pitch zero) leaves out.",
+        "m", "unknown", "4.5", (),
+        note="Not in the printed display (the derivation's own, the paper's x'_e of one side, the naming of "
+             "(67)).  Exchanged with x_e_p_right under mirroring.",
+    ),
+    PaperSymbol(
+        "x_e_p_right", "x'_{er}",
+        "x'_e of the RIGHT wheel (right side's own frame) in the exact roll relation (67).",
+        "m", "unknown", "4.5", (),
+        note="Not in the printed display; exchanged with x_e_p_left under mirroring.",
+    ),
+    PaperSymbol(
+        "x_e_p_this", "x'_{e(t)}",
+        "x'_e of THIS front wheel's deformed contact centre E', in its own frame: body_roll_angle (67) takes this "
+        "side's E' (u says which side it is) and the other side's.",
+        "m", "even", "4.5", (),
+        note="Not the paper's notation (its (67) names the sides l, r): x'_e (30) of the side u names, a per-side "
+             "input of one parity, so that one kernel call does either side.",
+    ),
+    PaperSymbol(
+        "y_e_p_this", "y'_{e(t)}",
+        "y'_e (outward) of this front wheel's contact centre E', in its own frame (67).",
+        "m", "even", "4.5", (),
+    ),
+    PaperSymbol(
+        "z_e_p_this", "z'_{e(t)}",
+        "z'_e of this front wheel's contact centre E', in its own frame (67).",
+        "m", "even", "4.5", (),
+    ),
+    PaperSymbol(
+        "x_e_p_other", "x'_{e(o)}",
+        "x'_e of the OTHER front wheel's deformed contact centre, in that wheel's own frame: body_roll_angle "
+        "(67) takes this side's E' (x_e_p, ...) and the other's.",
+        "m", "even", "4.5", (),
+        note="Not the paper's notation (its (67) names the sides l, r): a per-side input of one parity, so "
+             "that one kernel call does either side.  Own-frame coordinate of a point: even.",
+    ),
+    PaperSymbol(
+        "y_e_p_other", "y'_{e(o)}",
+        "y'_e (outward) of the other front wheel's contact centre E', in that wheel's own frame (67).",
+        "m", "even", "4.5", (),
+    ),
+    PaperSymbol(
+        "z_e_p_other", "z'_{e(o)}",
+        "z'_e of the other front wheel's contact centre E', in that wheel's own frame (67).",
+        "m", "even", "4.5", (),
+    ),
+    PaperSymbol(
         "y_e_p_left", "y'_{el}",
         "y'_e of the LEFT wheel (deformed contact centre, left side's own frame) in the flat-road "
         "roll relation (67).",
@@ -1724,6 +1774,20 @@ DOMAINS: dict[str, tuple[float, float]] = {
     "H_a_zeta": (-250.0, 250.0), "psi_dot_xi_p": (-1.0, 1.0), "psi_dot_zeta_p": (-1.0, 1.0),
     "H_psi_xi_p": (-1.0, 1.0), "H_psi_zeta_p": (-250.0, 250.0),
     "x_K": (-0.4, 0.4), "y_K": (-0.2, 0.6), "eta": (-0.4, 0.4), "x_k_K": (-0.1, 0.1), "y_k_K": (0.05, 0.25), "z_k_K": (-0.3, 0.0),
+    # §4.5 the laws (63)-(66): a passenger tyre's cornering power 30-120 kN/rad and camber-thrust coefficient
+    # 1-8 kN/rad per wheel, rolling friction 0.005-0.03, the slip's effect m |β_F|^n up to a few times μ_r0
+    # at 0.2 rad (n 1-3); ground camber ±11° like σ; the spring 15-150 kN/m and the damper 0.5-8 kN s/m along
+    # their own axis, deflection -5 cm (extended past free length: a negative push) to 20 cm (preloaded and
+    # compressed), its rate to ±1.5 m/s
+    "K_F": (3.0e4, 1.2e5), "C_C": (1.0e3, 8.0e3), "mu_r0": (0.005, 0.03), "m_R_exp": (0.0, 50.0),
+    "n_R_exp": (1.0, 3.0), "sigma_R": (-0.2, 0.2),
+    "k_S": (1.5e4, 1.5e5), "c_S": (500.0, 8000.0), "delta": (-0.05, 0.2), "delta_dot": (-1.5, 1.5),
+    # (67): the two contact centres E', each in its own side's frame (y outward, z below O); the right one's x and z
+    # ranges offset from the left's (within the same physical range) only so that the report's typical point (70% of
+    # each range) is a rolled body whose contact centres are not abreast, where the print's dropped pitch term shows
+    "x_e_p_left": (-0.2, 0.2), "y_e_p_left": (0.05, 0.35), "z_e_p_left": (-0.5, -0.15),
+    "x_e_p_right": (-0.2, 0.1), "y_e_p_right": (0.05, 0.35), "z_e_p_right": (-0.45, -0.15),
+    "x_e_p_this": (-0.2, 0.2), "y_e_p_this": (0.05, 0.35), "z_e_p_this": (-0.5, -0.15), "x_e_p_other": (-0.2, 0.2), "y_e_p_other": (0.05, 0.35), "z_e_p_other": (-0.5, -0.15),
 }
 
 

@@ -56,7 +56,7 @@ def unit_of(expr, memo=None):
     elif expr.is_Pow:
         ub = unit_of(expr.base, memo)
         out = None if ub is None else (sympy.Integer(1) if ub == 1 else
-                                       (ub ** expr.exp if expr.exp.is_Number else None))
+                                       (ub ** expr.exp if expr.exp.is_Number or ub == _RAD else None))
     elif isinstance(expr, _TRIG):
         out = sympy.Integer(1)
     elif isinstance(expr, _INVERSE):

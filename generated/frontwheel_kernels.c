@@ -2999,6 +2999,131 @@ FW_CLONES void fw_roll_gyro_direction(size_t n, const double *restrict alpha, co
     fw_store_fence(stream);
 }
 
+/* cornering_force: eq. 63.  1 operation after CSE: 1 mul. */
+FW_CLONES void fw_cornering_force(size_t n, const double *restrict K_F, const double *restrict beta_F, double *restrict out)
+{
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double K_F_ = (double)K_F[i0 + j];
+            const double beta_F_ = (double)beta_F[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(K_F_*beta_F_);
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* road_resistance: eq. 64.  6 operations after CSE: 3 mul, 1 abs, 1 add, 1 pow. */
+FW_CLONES void fw_road_resistance(size_t n, const double *restrict mu_r0, const double *restrict m_R_exp, const double *restrict n_R_exp, const double *restrict beta_F, const double *restrict N, double *restrict out)
+{
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double mu_r0_ = (double)mu_r0[i0 + j];
+            const double m_R_exp_ = (double)m_R_exp[i0 + j];
+            const double n_R_exp_ = (double)n_R_exp[i0 + j];
+            const double beta_F_ = (double)beta_F[i0 + j];
+            const double N_ = (double)N[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(N_*mu_r0_*(m_R_exp_*pow(fabs(beta_F_), n_R_exp_) + 1.0));
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* camber_thrust: eq. 65.  2 operations after CSE: 2 mul. */
+FW_CLONES void fw_camber_thrust(size_t n, const double *restrict C_C, const double *restrict sigma_R, const double *restrict u, double *restrict out)
+{
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double C_C_ = (double)C_C[i0 + j];
+            const double sigma_R_ = (double)sigma_R[i0 + j];
+            const double u_ = (double)u[i0 + j];
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_C_*sigma_R_*u_), bad);
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* spring_force: eq. 66.  3 operations after CSE: 2 mul, 1 add. */
+FW_CLONES void fw_spring_force(size_t n, const double *restrict k_S, const double *restrict delta, const double *restrict c_S, const double *restrict delta_dot, double *restrict out)
+{
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double k_S_ = (double)k_S[i0 + j];
+            const double delta_ = (double)delta[i0 + j];
+            const double c_S_ = (double)c_S[i0 + j];
+            const double delta_dot_ = (double)delta_dot[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(c_S_*delta_dot_ + delta_*k_S_);
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
+/* body_roll_angle: eq. 67.  12 operations after CSE: 6 mul, 3 add, 2 sub, 1 atan2; and sin, cos of phi. */
+FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, const double *restrict y_e_p_this, const double *restrict z_e_p_this, const double *restrict x_e_p_other, const double *restrict y_e_p_other, const double *restrict z_e_p_other, const double *restrict c, const double *restrict phi, const double *restrict u, double *restrict out)
+{
+    double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[1 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger is computed again with the full reduction. */
+        uint64_t beyond = 0;
+        fexcept_t flags;
+        fegetexceptflag(&flags, FE_ALL_EXCEPT);
+        for (size_t j = 0; j < m; ++j) {
+            beyond |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            FW_SMALL_T sin_phi, cos_phi;
+            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            const FW_SMALL_T x_e_p_this_ = (FW_SMALL_T)x_e_p_this[i0 + j];
+            const FW_SMALL_T y_e_p_this_ = (FW_SMALL_T)y_e_p_this[i0 + j];
+            const FW_SMALL_T z_e_p_this_ = (FW_SMALL_T)z_e_p_this[i0 + j];
+            const FW_SMALL_T x_e_p_other_ = (FW_SMALL_T)x_e_p_other[i0 + j];
+            const FW_SMALL_T y_e_p_other_ = (FW_SMALL_T)y_e_p_other[i0 + j];
+            const FW_SMALL_T z_e_p_other_ = (FW_SMALL_T)z_e_p_other[i0 + j];
+            const FW_SMALL_T c_ = (FW_SMALL_T)c[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_, 2.0*c_ + y_e_p_other_ + y_e_p_this_)), bad);
+        }
+        if (beyond) {
+            /* The inline results of this block are discarded: so are the flags they raised (a huge
+             * angle squared overflows), leaving only those of the reduction below. */
+            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const double x_e_p_this_ = (double)x_e_p_this[i0 + j];
+                const double y_e_p_this_ = (double)y_e_p_this[i0 + j];
+                const double z_e_p_this_ = (double)z_e_p_this[i0 + j];
+                const double x_e_p_other_ = (double)x_e_p_other[i0 + j];
+                const double y_e_p_other_ = (double)y_e_p_other[i0 + j];
+                const double z_e_p_other_ = (double)z_e_p_other[i0 + j];
+                const double c_ = (double)c[i0 + j];
+                const double u_ = (double)u[i0 + j];
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_, 2.0*c_ + y_e_p_other_ + y_e_p_this_)), bad);
+            }
+        }
+        for (size_t j = 0; j < m; ++j)
+            out[i0 + j] = (double)ob[j];
+    }
+}
+
 /* closure_residual_wheel: eq. 2, 3, 6, 10.  120 operations after CSE: 65 mul, 21 sub, 17 add, 9 pow, 6 div, 2 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh. */
 FW_CLONES void fw_closure_residual_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
 {

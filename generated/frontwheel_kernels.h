@@ -813,6 +813,108 @@ void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const double *res
  */
 void fw_roll_gyro_direction(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out);
 
+/* fw_cornering_force: 1 double(s) out per sample.
+ * The cornering force C = K_F β_F: the cornering power times the slip angle, positive to the left.
+ *
+ * Irie & Ueda (1967), equation (63); audit verdict: definition.
+ *
+ * Parameters
+ * ----------
+ * K_F: Cornering power (コーナリング・パワー), set by the vertical load, inflation pressure and other conditions; C = K_F β_F (63). [N/rad]
+ * beta_F: Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]
+ *
+ * Returns
+ * -------
+ * Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63); left positive on both wheels, like β_F [N]
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_cornering_force(size_t n, const double *restrict K_F, const double *restrict beta_F, double *restrict out);
+
+/* fw_road_resistance: 1 double(s) out per sample.
+ * The road resistance R = μ_r0 (1 + m |β_F|^n) N, against the travel.
+ *
+ * Irie & Ueda (1967), equation (64); audit verdict: definition.
+ *
+ * Parameters
+ * ----------
+ * mu_r0: Rolling friction coefficient without side slip (64). [1]
+ * m_R_exp: Constant m expressing the effect of the side-slip angle on the road resistance (64). [1]
+ * n_R_exp: Exponent n expressing the effect of the side-slip angle on the road resistance (64). [1]
+ * beta_F: Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]
+ * N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]
+ *
+ * Returns
+ * -------
+ * Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64); against the travel, ≥ 0; |β_F|^n for the printed β_F^n (even in the slip angle, real for any n) [N]
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_road_resistance(size_t n, const double *restrict mu_r0, const double *restrict m_R_exp, const double *restrict n_R_exp, const double *restrict beta_F, const double *restrict N, double *restrict out);
+
+/* fw_camber_thrust: 1 double(s) out per sample.
+ * The camber thrust S_C = u C_C σ_R, positive to the left: towards the side the wheel's top leans to.
+ *
+ * Irie & Ueda (1967), equation (65); audit verdict: definition.
+ *
+ * Parameters
+ * ----------
+ * C_C: Camber-thrust coefficient, set by the vertical load and other conditions; S_C = u C_C σ_R (65). [N/rad]
+ * sigma_R: Ground camber angle (対地キャンバ角): its sine is the projection on z_R of a unit length on the wheel spindle (9). [rad]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65); left positive on both wheels: towards the side the wheel's top leans to [N]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_camber_thrust(size_t n, const double *restrict C_C, const double *restrict sigma_R, const double *restrict u, double *restrict out);
+
+/* fw_spring_force: 1 double(s) out per sample.
+ * The suspension's spring and damper force F_S = k_S δ + c_S δ̇, positive in compression.
+ *
+ * Irie & Ueda (1967), equation (66); audit verdict: definition.
+ *
+ * Parameters
+ * ----------
+ * k_S: Spring constant of the suspension spring (66). [N/m]
+ * delta: Deflection of the suspension spring, δ = l_{S(0)} - l_S, positive in compression (21). [m]
+ * c_S: Damping coefficient of the suspension (66). [N s/m]
+ * delta_dot: Rate of the suspension-spring deflection (66). [m/s]
+ *
+ * Returns
+ * -------
+ * Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); positive in compression: a push, on the lower arm along Q → P [N]
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_spring_force(size_t n, const double *restrict k_S, const double *restrict delta, const double *restrict c_S, const double *restrict delta_dot, double *restrict out);
+
+/* fw_body_roll_angle: 1 double(s) out per sample.
+ * The body's roll angle ψ from the two tyre contact centres E' on a flat road, at pitch φ.
+ *
+ * Irie & Ueda (1967), equation (67); audit verdict: verified.
+ *
+ * Parameters
+ * ----------
+ * x_e_p_this: x'_e of THIS front wheel's deformed contact centre E', in its own frame: body_roll_angle (67) takes this side's E' (u says which side it is) and the other side's. [m]
+ * y_e_p_this: y'_e (outward) of this front wheel's contact centre E', in its own frame (67). [m]
+ * z_e_p_this: z'_e of this front wheel's contact centre E', in its own frame (67). [m]
+ * x_e_p_other: x'_e of the OTHER front wheel's deformed contact centre, in that wheel's own frame: body_roll_angle (67) takes this side's E' (x_e_p, ...) and the other's. [m]
+ * y_e_p_other: y'_e (outward) of the other front wheel's contact centre E', in that wheel's own frame (67). [m]
+ * z_e_p_other: z'_e of the other front wheel's contact centre E', in that wheel's own frame (67). [m]
+ * c: Lateral distance between the body centre of gravity and the front-wheel-system origin O (text before (12)). [m]
+ * phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1); exact with the pitch (the printed (67) is φ = 0); ψ in the sense of (1) [rad]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, const double *restrict y_e_p_this, const double *restrict z_e_p_this, const double *restrict x_e_p_other, const double *restrict y_e_p_other, const double *restrict z_e_p_other, const double *restrict c, const double *restrict phi, const double *restrict u, double *restrict out);
+
 /* fw_closure_residual_wheel: 3 double(s) out per sample.
  * Linkage closure, travel given as the wheel centre's height: residuals of the three constraints.
  *

@@ -2628,6 +2628,320 @@ static const char fwu_roll_gyro_direction_doc[] =
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
 
+/* cornering_force: 2 inputs (1, 1 doubles per sample), 1 output value(s) per sample. */
+static void fwu_cornering_force(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[2] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2]) {
+        fw_cornering_force((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        fw_cornering_force((size_t)m, in_0, in_1, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[2] + (i0 + j) * steps[2];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_cornering_force_funcs[1] = { fwu_cornering_force };
+static void *fwu_cornering_force_data[1] = { NULL };
+static char fwu_cornering_force_types[3] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_cornering_force_doc[] =
+    "The cornering force C = K_F β_F: the cornering power times the slip angle, positive to the left.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (63); audit verdict: definition.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "K_F: Cornering power (コーナリング・パワー), set by the vertical load, inflation pressure and other conditions; C = K_F β_F (63). [N/rad]\n"
+    "beta_F: Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63); left positive on both wheels, like β_F [N]\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* road_resistance: 5 inputs (1, 1, 1, 1, 1 doubles per sample), 1 output value(s) per sample. */
+static void fwu_road_resistance(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[5] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[5] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[5] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[5] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[5] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[5]) {
+        fw_road_resistance((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        fw_road_resistance((size_t)m, in_0, in_1, in_2, in_3, in_4, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[5] + (i0 + j) * steps[5];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_road_resistance_funcs[1] = { fwu_road_resistance };
+static void *fwu_road_resistance_data[1] = { NULL };
+static char fwu_road_resistance_types[6] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_road_resistance_doc[] =
+    "The road resistance R = μ_r0 (1 + m |β_F|^n) N, against the travel.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (64); audit verdict: definition.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "mu_r0: Rolling friction coefficient without side slip (64). [1]\n"
+    "m_R_exp: Constant m expressing the effect of the side-slip angle on the road resistance (64). [1]\n"
+    "n_R_exp: Exponent n expressing the effect of the side-slip angle on the road resistance (64). [1]\n"
+    "beta_F: Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]\n"
+    "N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64); against the travel, ≥ 0; |β_F|^n for the printed β_F^n (even in the slip angle, real for any n) [N]\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* camber_thrust: 3 inputs (1, 1, 1 doubles per sample), 1 output value(s) per sample. */
+static void fwu_camber_thrust(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[3] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+        fw_camber_thrust((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        fw_camber_thrust((size_t)m, in_0, in_1, in_2, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[3] + (i0 + j) * steps[3];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_camber_thrust_funcs[1] = { fwu_camber_thrust };
+static void *fwu_camber_thrust_data[1] = { NULL };
+static char fwu_camber_thrust_types[4] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_camber_thrust_doc[] =
+    "The camber thrust S_C = u C_C σ_R, positive to the left: towards the side the wheel's top leans to.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (65); audit verdict: definition.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "C_C: Camber-thrust coefficient, set by the vertical load and other conditions; S_C = u C_C σ_R (65). [N/rad]\n"
+    "sigma_R: Ground camber angle (対地キャンバ角): its sine is the projection on z_R of a unit length on the wheel spindle (9). [rad]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65); left positive on both wheels: towards the side the wheel's top leans to [N]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* spring_force: 4 inputs (1, 1, 1, 1 doubles per sample), 1 output value(s) per sample. */
+static void fwu_spring_force(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[4] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[4] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[4] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[4] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[4]) {
+        fw_spring_force((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (double *)args[4]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        fw_spring_force((size_t)m, in_0, in_1, in_2, in_3, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[4] + (i0 + j) * steps[4];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_spring_force_funcs[1] = { fwu_spring_force };
+static void *fwu_spring_force_data[1] = { NULL };
+static char fwu_spring_force_types[5] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_spring_force_doc[] =
+    "The suspension's spring and damper force F_S = k_S δ + c_S δ̇, positive in compression.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (66); audit verdict: definition.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "k_S: Spring constant of the suspension spring (66). [N/m]\n"
+    "delta: Deflection of the suspension spring, δ = l_{S(0)} - l_S, positive in compression (21). [m]\n"
+    "c_S: Damping coefficient of the suspension (66). [N s/m]\n"
+    "delta_dot: Rate of the suspension-spring deflection (66). [m/s]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); positive in compression: a push, on the lower arm along Q → P [N]\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* body_roll_angle: 9 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 1 output value(s) per sample. */
+static void fwu_body_roll_angle(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const int out_contiguous = steps[9] == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[9] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[9] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[9] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[9] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[9] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[9] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[9] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[9] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[9]) {
+        fw_body_roll_angle((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (double *)args[9]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double out_b[1 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        fw_body_roll_angle((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[9] + (i0 + j) * steps[9];
+            *(double *)o = out_b[j];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_body_roll_angle_funcs[1] = { fwu_body_roll_angle };
+static void *fwu_body_roll_angle_data[1] = { NULL };
+static char fwu_body_roll_angle_types[10] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_body_roll_angle_doc[] =
+    "The body's roll angle ψ from the two tyre contact centres E' on a flat road, at pitch φ.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (67); audit verdict: verified.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "x_e_p_this: x'_e of THIS front wheel's deformed contact centre E', in its own frame: body_roll_angle (67) takes this side's E' (u says which side it is) and the other side's. [m]\n"
+    "y_e_p_this: y'_e (outward) of this front wheel's contact centre E', in its own frame (67). [m]\n"
+    "z_e_p_this: z'_e of this front wheel's contact centre E', in its own frame (67). [m]\n"
+    "x_e_p_other: x'_e of the OTHER front wheel's deformed contact centre, in that wheel's own frame: body_roll_angle (67) takes this side's E' (x_e_p, ...) and the other's. [m]\n"
+    "y_e_p_other: y'_e (outward) of the other front wheel's contact centre E', in that wheel's own frame (67). [m]\n"
+    "z_e_p_other: z'_e of the other front wheel's contact centre E', in that wheel's own frame (67). [m]\n"
+    "c: Lateral distance between the body centre of gravity and the front-wheel-system origin O (text before (12)). [m]\n"
+    "phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1); exact with the pitch (the printed (67) is φ = 0); ψ in the sense of (1) [rad]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
 /* closure_residual_wheel: 22 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1 doubles per sample), 3 output value(s) per sample. */
 static void fwu_closure_residual_wheel(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
 {
@@ -3923,6 +4237,26 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_roll_gyro_direction_funcs, fwu_roll_gyro_direction_data,
             fwu_roll_gyro_direction_types, 1, 7, 1, PyUFunc_None, "roll_gyro_direction", fwu_roll_gyro_direction_doc, 0,
             "(),(),(),(),(),(),()->(3)"), "roll_gyro_direction") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_cornering_force_funcs, fwu_cornering_force_data,
+            fwu_cornering_force_types, 1, 2, 1, PyUFunc_None, "cornering_force", fwu_cornering_force_doc, 0,
+            NULL), "cornering_force") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_road_resistance_funcs, fwu_road_resistance_data,
+            fwu_road_resistance_types, 1, 5, 1, PyUFunc_None, "road_resistance", fwu_road_resistance_doc, 0,
+            NULL), "road_resistance") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_camber_thrust_funcs, fwu_camber_thrust_data,
+            fwu_camber_thrust_types, 1, 3, 1, PyUFunc_None, "camber_thrust", fwu_camber_thrust_doc, 0,
+            NULL), "camber_thrust") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_spring_force_funcs, fwu_spring_force_data,
+            fwu_spring_force_types, 1, 4, 1, PyUFunc_None, "spring_force", fwu_spring_force_doc, 0,
+            NULL), "spring_force") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_body_roll_angle_funcs, fwu_body_roll_angle_data,
+            fwu_body_roll_angle_types, 1, 9, 1, PyUFunc_None, "body_roll_angle", fwu_body_roll_angle_doc, 0,
+            NULL), "body_roll_angle") < 0)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_residual_wheel_funcs, fwu_closure_residual_wheel_data,
             fwu_closure_residual_wheel_types, 1, 22, 1, PyUFunc_None, "closure_residual_wheel", fwu_closure_residual_wheel_doc, 0,

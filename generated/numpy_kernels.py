@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "road_forces_wheel_frame", "tyre_deflection", "effective_radius", "deflected_contact_centre", "force_application_points", "spindle_force", "spindle_moments", "wheel_spin_acceleration", "wheel_rotation_angles", "steer_gyro_moment", "steer_gyro_direction", "roll_gyro_moment", "roll_gyro_direction", "closure_residual_wheel", "closure_step_wheel", "closure_residual_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints"]
+__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "road_forces_wheel_frame", "tyre_deflection", "effective_radius", "deflected_contact_centre", "force_application_points", "spindle_force", "spindle_moments", "wheel_spin_acceleration", "wheel_rotation_angles", "steer_gyro_moment", "steer_gyro_direction", "roll_gyro_moment", "roll_gyro_direction", "cornering_force", "road_resistance", "camber_thrust", "spring_force", "body_roll_angle", "closure_residual_wheel", "closure_step_wheel", "closure_residual_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints"]
 
 
 # What the ufuncs do for their arguments, done the same way here: inputs cast to float64 only where
@@ -1616,6 +1616,148 @@ def roll_gyro_direction(alpha, sigma, lam, theta_K, eps, alpha_K, u, out=None):
     out[..., 2] = cos_alpha*cos_alpha_K*sin_eps*sin_lam*sin_sigma*t0 - cos_lam*t9 - sin_lam*t10 - sin_lam*t3*t8*u - t12*t13 - t13*t2
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
+
+
+def cornering_force(K_F, beta_F, out=None):
+    """The cornering force C = K_F β_F: the cornering power times the slip angle, positive to the left.
+
+    Irie & Ueda (1967), equation (63); audit verdict: definition.
+
+    Parameters
+    ----------
+    K_F: Cornering power (コーナリング・パワー), set by the vertical load, inflation pressure and other conditions; C = K_F β_F (63). [N/rad]
+    beta_F: Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]
+
+    Returns
+    -------
+    Cornering force (コーナリング・フォース), acting at E''' (Figs. 15, 16; (24)); C = K_F β_F (63); left positive on both wheels, like β_F [N]
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 1 operation after CSE: 1 mul.
+    K_F, beta_F = _inputs("cornering_force", K_F, beta_F)
+    shape = numpy.broadcast_shapes(K_F.shape, beta_F.shape, )
+    out = _output("cornering_force", out, shape + ())
+    K_F, beta_F = _unaliased(out, K_F, beta_F)
+    out[...] = K_F*beta_F
+    return out[()]
+
+
+def road_resistance(mu_r0, m_R_exp, n_R_exp, beta_F, N, out=None):
+    """The road resistance R = μ_r0 (1 + m |β_F|^n) N, against the travel.
+
+    Irie & Ueda (1967), equation (64); audit verdict: definition.
+
+    Parameters
+    ----------
+    mu_r0: Rolling friction coefficient without side slip (64). [1]
+    m_R_exp: Constant m expressing the effect of the side-slip angle on the road resistance (64). [1]
+    n_R_exp: Exponent n expressing the effect of the side-slip angle on the road resistance (64). [1]
+    beta_F: Side-slip angle of the front wheel (前輪横すべり角), β_F = α_R - θ_W (15), Fig. 14. [rad]
+    N: Road reaction (路面反力), normal to the road along z_R, acting at E'' (Figs. 15, 16; (23)). [N]
+
+    Returns
+    -------
+    Road (rolling) resistance (路面抵抗), acting at E''' (Figs. 15, 16; (25)); (64); against the travel, ≥ 0; |β_F|^n for the printed β_F^n (even in the slip angle, real for any n) [N]
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 6 operations after CSE: 3 mul, 1 abs, 1 add, 1 pow.
+    mu_r0, m_R_exp, n_R_exp, beta_F, N = _inputs("road_resistance", mu_r0, m_R_exp, n_R_exp, beta_F, N)
+    shape = numpy.broadcast_shapes(mu_r0.shape, m_R_exp.shape, n_R_exp.shape, beta_F.shape, N.shape, )
+    out = _output("road_resistance", out, shape + ())
+    mu_r0, m_R_exp, n_R_exp, beta_F, N = _unaliased(out, mu_r0, m_R_exp, n_R_exp, beta_F, N)
+    out[...] = N*mu_r0*(m_R_exp*abs(beta_F)**n_R_exp + 1.0)
+    return out[()]
+
+
+def camber_thrust(C_C, sigma_R, u, out=None):
+    """The camber thrust S_C = u C_C σ_R, positive to the left: towards the side the wheel's top leans to.
+
+    Irie & Ueda (1967), equation (65); audit verdict: definition.
+
+    Parameters
+    ----------
+    C_C: Camber-thrust coefficient, set by the vertical load and other conditions; S_C = u C_C σ_R (65). [N/rad]
+    sigma_R: Ground camber angle (対地キャンバ角): its sine is the projection on z_R of a unit length on the wheel spindle (9). [rad]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    Camber thrust (キャンバ・スラスト), acting at E* (Figs. 15, 16; (26)); S_C = u C_C σ_R (65); left positive on both wheels: towards the side the wheel's top leans to [N]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 2 operations after CSE: 2 mul.
+    C_C, sigma_R, u = _inputs("camber_thrust", C_C, sigma_R, u)
+    shape = numpy.broadcast_shapes(C_C.shape, sigma_R.shape, u.shape, )
+    out = _output("camber_thrust", out, shape + ())
+    C_C, sigma_R, u = _unaliased(out, C_C, sigma_R, u)
+    bad = (u != 1.0) & (u != -1.0)
+    out[...] = C_C*sigma_R*u
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out[()]
+
+
+def spring_force(k_S, delta, c_S, delta_dot, out=None):
+    """The suspension's spring and damper force F_S = k_S δ + c_S δ̇, positive in compression.
+
+    Irie & Ueda (1967), equation (66); audit verdict: definition.
+
+    Parameters
+    ----------
+    k_S: Spring constant of the suspension spring (66). [N/m]
+    delta: Deflection of the suspension spring, δ = l_{S(0)} - l_S, positive in compression (21). [m]
+    c_S: Damping coefficient of the suspension (66). [N s/m]
+    delta_dot: Rate of the suspension-spring deflection (66). [m/s]
+
+    Returns
+    -------
+    Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); positive in compression: a push, on the lower arm along Q → P [N]
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 3 operations after CSE: 2 mul, 1 add.
+    k_S, delta, c_S, delta_dot = _inputs("spring_force", k_S, delta, c_S, delta_dot)
+    shape = numpy.broadcast_shapes(k_S.shape, delta.shape, c_S.shape, delta_dot.shape, )
+    out = _output("spring_force", out, shape + ())
+    k_S, delta, c_S, delta_dot = _unaliased(out, k_S, delta, c_S, delta_dot)
+    out[...] = c_S*delta_dot + delta*k_S
+    return out[()]
+
+
+def body_roll_angle(x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other, z_e_p_other, c, phi, u, out=None):
+    """The body's roll angle ψ from the two tyre contact centres E' on a flat road, at pitch φ.
+
+    Irie & Ueda (1967), equation (67); audit verdict: verified.
+
+    Parameters
+    ----------
+    x_e_p_this: x'_e of THIS front wheel's deformed contact centre E', in its own frame: body_roll_angle (67) takes this side's E' (u says which side it is) and the other side's. [m]
+    y_e_p_this: y'_e (outward) of this front wheel's contact centre E', in its own frame (67). [m]
+    z_e_p_this: z'_e of this front wheel's contact centre E', in its own frame (67). [m]
+    x_e_p_other: x'_e of the OTHER front wheel's deformed contact centre, in that wheel's own frame: body_roll_angle (67) takes this side's E' (x_e_p, ...) and the other's. [m]
+    y_e_p_other: y'_e (outward) of the other front wheel's contact centre E', in that wheel's own frame (67). [m]
+    z_e_p_other: z'_e of the other front wheel's contact centre E', in that wheel's own frame (67). [m]
+    c: Lateral distance between the body centre of gravity and the front-wheel-system origin O (text before (12)). [m]
+    phi: Pitch angle of the body: rotation of xyz about y (negative for the left, positive for the right wheel system as the text describes it) that starts the road frame (1). [rad]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    Roll angle of the body: rotation about x_R in the negative direction for both wheel systems, completing the road frame (1); exact with the pitch (the printed (67) is φ = 0); ψ in the sense of (1) [rad]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 12 operations after CSE: 6 mul, 3 add, 2 sub, 1 atan2; and sin, cos of phi.
+    x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other, z_e_p_other, c, phi, u = _inputs("body_roll_angle", x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other, z_e_p_other, c, phi, u)
+    shape = numpy.broadcast_shapes(x_e_p_this.shape, y_e_p_this.shape, z_e_p_this.shape, x_e_p_other.shape, y_e_p_other.shape, z_e_p_other.shape, c.shape, phi.shape, u.shape, )
+    out = _output("body_roll_angle", out, shape + ())
+    x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other, z_e_p_other, c, phi, u = _unaliased(out, x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other, z_e_p_other, c, phi, u)
+    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
+    bad = (u != 1.0) & (u != -1.0)
+    out[...] = u*numpy.arctan2(cos_phi*z_e_p_other - cos_phi*z_e_p_this - sin_phi*x_e_p_other + sin_phi*x_e_p_this, 2.0*c + y_e_p_other + y_e_p_this)
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out[()]
 
 
 def closure_residual_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, out=None):
