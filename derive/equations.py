@@ -218,6 +218,10 @@ def derivations() -> dict[int, Derivation]:
                "Γ = |ζ' × x|^2", {"lambda": _ROLL_DIRECTION[0], "nu": _ROLL_DIRECTION[2],
                                   "Gamma": gyro.roll_gamma()}),
 
+        # §4.3 the kingpin part, (49)-(54) (derive/model/kingpin.py)
+
+        # §4.4 the arms, (55)-(62) (derive/model/arms.py)
+
         # §4.5 the laws, (63)-(67) (derive/model/laws.py)
         derivation(63, laws.cornering_force, "a law: the cornering power times the slip angle, C and β_F left "
                    "positive on both wheels", definition=True),

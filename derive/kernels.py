@@ -292,6 +292,11 @@ SPECS = (
            "audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' "
            "(48); the body's roll rate about x"),
     kernel(gyro.roll_gyro_direction, 48, 47, note="unit; μ = 0 where α, σ are the steer and camber α_K gives"),
+    # §4.3 the kingpin part, (49)-(54)
+
+    # §4.4 the arms, (55)-(62)
+
+    # §4.5 the laws, (63)-(67)
     kernel(laws.cornering_force, 63, note="left positive on both wheels, like β_F"),
     kernel(laws.road_resistance, 64, note="against the travel, ≥ 0; |β_F|^n for the printed β_F^n (even in the "
            "slip angle, real for any n)"),

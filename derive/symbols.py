@@ -1703,6 +1703,14 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "(its spindle JK starts on the king-pin at J).",
         "m", "even", "project", (),
     ),
+    PaperSymbol(
+        "M_Ly_p", "M'_{Ly}",
+        "Constraint moment on the lower arm from the body about its arm axis y_L (through O): the "
+        "balance the paper leaves out, 0 when the spring seat P lies on OA as (22) has it; a real "
+        "corner's seat off the line OA needs it (derive/model/loads.py).",
+        "N m", "unknown", "project", (),
+        note=_REACTION_EVEN.format(eqs="the lower arm's moment balance about y_L"),
+    ),
 )
 
 

@@ -24,6 +24,10 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
             41: "definition", 42: "verified", 43: "verified-after-ocr-fix", 44: "definition", 45: "reconstructed",
             46: "reconstructed", 47: "verified-after-ocr-fix", 48: "verified-after-ocr-fix",
 
+            # §4.3 (49)-(54)
+
+            # §4.4 (55)-(62)
+
             # §4.5 (63)-(67)
             63: "definition", 64: "definition", 65: "definition", 66: "definition", 67: "verified",
 
