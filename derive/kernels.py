@@ -10,11 +10,11 @@ it (``_closure_specs``).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import sympy
 
-from derive.model import closure, frames, geometry, gyro, laws, motion, wheel
+from derive.model import closure, frames, geometry, gyro, laws, loads, motion, wheel
 from derive.symbols import ANY_ANGLE, BY_NAME, FULL_LOCK, POINTS, sym
 
 
@@ -134,16 +134,18 @@ def _shape(expr) -> tuple[int, ...]:
 
 
 def _output(model, shape):
-    """(unit, doc) of a model function's result, from the symbol table."""
+    """(unit, doc) of a model function's result, from the symbol table.  Outputs of several units (the
+    member loads: forces and moments) have each its unit in the doc, and the unit lists them in order."""
     outs = model.outputs
     if len(outs) == 1 and outs[0] in POINTS:
         p = POINTS[outs[0]]
         return "m", f"(...,3) the {p.meaning}, ({', '.join(p.components)}) in {p.frame}"
-    units = {BY_NAME[n].unit for n in outs}
-    if len(units) != 1:
-        raise ValueError(f"{model.__name__}: its outputs {outs} have different units {sorted(units)}")
+    units = [BY_NAME[n].unit for n in outs]
     prefix = "(...," + ",".join(map(str, shape)) + ") " if shape else ""
-    return units.pop(), prefix + "; ".join(BY_NAME[n].meaning.rstrip(".") for n in outs)
+    if len(set(units)) == 1:
+        return units[0], prefix + "; ".join(BY_NAME[n].meaning.rstrip(".") for n in outs)
+    return (", ".join(dict.fromkeys(units)),
+            prefix + "; ".join(f"{n} [{BY_NAME[n].unit}]: {BY_NAME[n].meaning.rstrip('.')}" for n in outs))
 
 
 def kernel(model, *equations, name=None, note="", rename=None, notes=None, any_angle=False, widen=None, **options):
@@ -232,6 +234,23 @@ def _closure_specs():
                           "m", "(...,3,3) rows: A, B, H in xyz [m]", points=("c",))
 
 
+_LOADS = tuple(range(49, 63))
+
+
+def _loads_specs():
+    """The member loads (49)-(62): the solution, and the linear system it solves (for a state's rank)."""
+    solution = kernel(loads.member_loads, *_LOADS, note="forces [N] on the kingpin part (X_L ... F_I), on the arms from "
+                      "the body (X'_L ...), moments [N m]; F_I tension positive, F_S compression positive; NaN where "
+                      "the system is singular")
+    A, _ = loads.linear_system()
+    yield replace(solution, solves=A)
+    yield replace(solution, name="loads_system", summary="The linear system of (49)-(62) in the member forces at a "
+                  "state: [A | rhs], one row per balance.", expr=loads.loads_system(), out_shape=(15, 16),
+                  out_unit="1, m | N, N m", out_doc="(...,15,16) rows: the balances (49)-(62) and the lower arm's "
+                  "moment about y_L; columns: the coefficients of X_L, Y_L, Z_L, X_U, Y_U, F_I, X'_L, Y'_L, Z'_L, M'_L, "
+                  "M'_Ly, X'_U, Y'_U, M_U, F_S, then the right-hand side", returns=()).check()
+
+
 SPECS = (
     kernel(frames.road_frame, 1, any_angle=True),
     kernel(frames.lower_arm_frame, 2, any_angle=True),
@@ -303,5 +322,8 @@ SPECS = (
     kernel(laws.camber_thrust, 65, note="left positive on both wheels: towards the side the wheel's top leans to"),
     kernel(laws.spring_force, 66, note="positive in compression: a push, on the lower arm along Q → P"),
     kernel(laws.body_roll_angle, 67, note="exact with the pitch (the printed (67) is φ = 0); ψ in the sense of (1)"),
+
+    # the loads in every member, (49)-(62) (derive/model/loads.py)
+    *_loads_specs(),
 
 ) + tuple(_closure_specs())

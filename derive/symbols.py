@@ -1708,8 +1708,8 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "Constraint moment on the lower arm from the body about its arm axis y_L (through O): the "
         "balance the paper leaves out, 0 when the spring seat P lies on OA as (22) has it; a real "
         "corner's seat off the line OA needs it (derive/model/loads.py).",
-        "N m", "unknown", "project", (),
-        note=_REACTION_EVEN.format(eqs="the lower arm's moment balance about y_L"),
+        "N m", "even", "project", (),
+        note="Reaction; an own-frame component of a moment in the own coordinate sense, like M'_L: even.",
     ),
 )
 
@@ -1750,6 +1750,8 @@ DOMAINS: dict[str, tuple[float, float]] = {
     "l_G": (0.1, 0.25), "l_GH": (0.1, 0.2), "phi_kh": (1.2, 1.6),
     # the travel targets of the closure: wheel centre and ball joint heights
     "z_k": (-0.15, 0.15),
+    # the wheel centre K in xyz (the loads' kernels): ahead of or behind O by up to 0.1 m, 0.3-0.6 m outboard
+    "x_k": (-0.1, 0.1), "y_k": (0.3, 0.6),
     # §4.1 the road forces on one front wheel (a 1-2.5 t car, to 0.8 g lateral), their points of action
     # and the tyre: road reaction 1-8 kN, cornering force and camber thrust either way, rolling
     # resistance against the travel; tyre stiffnesses 80-300 kN/m laterally, 150-450 kN/m vertically
@@ -1824,6 +1826,8 @@ class Point:
 # is a length, a of spring_seat the point A; a parameter's annotation says which.)
 POINTS: dict[str, Point] = {p.name: p for p in (
     Point("a", "lower ball joint A (outer end of the lower arm)"),
+    Point("b", "upper ball joint B (outer end of the upper arm)"),
+    Point("k", "wheel centre K (the spindle's end, where the spindle's force acts)"),
     Point("c", "upper arm's pivot C, the foot of B on the upper arm's axis"),
     Point("h", "tie-rod end H on the knuckle arm"),
     Point("i", "inner tie-rod end I (on the steering linkage)"),

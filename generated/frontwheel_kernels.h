@@ -915,6 +915,88 @@ void fw_spring_force(size_t n, const double *restrict k_S, const double *restric
  */
 void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, const double *restrict y_e_p_this, const double *restrict z_e_p_this, const double *restrict x_e_p_other, const double *restrict y_e_p_other, const double *restrict z_e_p_other, const double *restrict c, const double *restrict phi, const double *restrict u, double *restrict out);
 
+/* fw_member_loads: 15 double(s) out per sample.
+ * The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns.
+ *
+ * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited.
+ *
+ * Parameters
+ * ----------
+ * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+ * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+ * theta_oa: Third Euler angle of the lower-arm frame: the angle between the lower arm OA and the x_L y'_L plane, a rotation about x_L (negative for the left, positive for the right wheel system) (2); computed by (16). [rad]
+ * theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+ * phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+ * theta_bc: Angle between the upper arm BC and the x_U y'_U plane (analogue of θ_oa): third Euler angle of the upper-arm frame (3); computed by (17). [rad]
+ * lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]
+ * theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
+ * alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ * sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ * a: (..., 3) lower ball joint A (outer end of the lower arm), (x_a, y_a, z_a) in the xyz frame of its side [m]
+ * b: (..., 3) upper ball joint B (outer end of the upper arm), (x_b, y_b, z_b) in the xyz frame of its side [m]
+ * c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+ * h: (..., 3) tie-rod end H on the knuckle arm, (x_h, y_h, z_h) in the xyz frame of its side [m]
+ * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+ * k: (..., 3) wheel centre K (the spindle's end, where the spindle's force acts), (x_k, y_k, z_k) in the xyz frame of its side [m]
+ * p: (..., 3) spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side [m]
+ * q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
+ * X_r: x_r component of the force acting on the wheel centre from the wheel spindle (text before (23); (34)). [N]
+ * Y_r: y_r component of the force acting on the wheel centre from the wheel spindle (35). [N]
+ * Z_r: z_r component of the force acting on the wheel centre from the wheel spindle (36). [N]
+ * M_Wx_r: x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)). [N m]
+ * M_Wz_r: z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)). [N m]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,15) X_L [N]: x_L component of the force acting on the king-pin part from the lower arm (at A) (text after (54)); Y_L [N]: y_L component of the force acting on the king-pin part from the lower arm (text after (54)); Z_L [N]: z_L component of the force acting on the king-pin part from the lower arm (text after (54)); X_U [N]: x_U component of the force acting on the king-pin part from the upper arm (at B) (text after (54)); Y_U [N]: y_U component of the force acting on the king-pin part from the upper arm (text after (54)); F_I [N]: Steering force transmitted through the tie rod to the knuckle arm (at H) (text after (54)); enters (49)-(54) along +HI (λ_I, μ_I, ν_I), i.e. positive in tension; X_L_p [N]: x_L component of the force acting on the lower arm from the body through its rotation axis (text after (59)); Y_L_p [N]: y_L component of the force on the lower arm from the body through its axis (after (59)); Z_L_p [N]: z_L component of the force on the lower arm from the body through its axis (after (59)); M_L_p [N m]: Constraint moment on the lower arm in the x_L y_L plane (about z_L) (after (59)); M_Ly_p [N m]: Constraint moment on the lower arm from the body about its arm axis y_L (through O): the balance the paper leaves out, 0 when the spring seat P lies on OA as (22) has it; a real corner's seat off the line OA needs it (derive/model/loads.py); X_U_p [N]: x_U component of the force acting on the upper arm from the body through its axis (text after (62)); Y_U_p [N]: y_U component of the force on the upper arm from the body through its axis (after (62)); M_U [N m]: Constraint moment on the upper arm in the x_U y_U plane (about the axis through C normal to the arm and its rotation axis) (62); F_S [N]: Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); forces [N] on the kingpin part (X_L ... F_I), on the arms from the body (X'_L ...), moments [N m]; F_I tension positive, F_S compression positive; NaN where the system is singular [N, N m]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_member_loads(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out);
+
+/* fw_loads_system: 240 double(s) out per sample.
+ * The linear system of (49)-(62) in the member forces at a state: [A | rhs], one row per balance.
+ *
+ * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited.
+ *
+ * Parameters
+ * ----------
+ * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+ * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+ * theta_oa: Third Euler angle of the lower-arm frame: the angle between the lower arm OA and the x_L y'_L plane, a rotation about x_L (negative for the left, positive for the right wheel system) (2); computed by (16). [rad]
+ * theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+ * phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+ * theta_bc: Angle between the upper arm BC and the x_U y'_U plane (analogue of θ_oa): third Euler angle of the upper-arm frame (3); computed by (17). [rad]
+ * lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]
+ * theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
+ * alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+ * sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+ * a: (..., 3) lower ball joint A (outer end of the lower arm), (x_a, y_a, z_a) in the xyz frame of its side [m]
+ * b: (..., 3) upper ball joint B (outer end of the upper arm), (x_b, y_b, z_b) in the xyz frame of its side [m]
+ * c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+ * h: (..., 3) tie-rod end H on the knuckle arm, (x_h, y_h, z_h) in the xyz frame of its side [m]
+ * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+ * k: (..., 3) wheel centre K (the spindle's end, where the spindle's force acts), (x_k, y_k, z_k) in the xyz frame of its side [m]
+ * p: (..., 3) spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side [m]
+ * q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
+ * X_r: x_r component of the force acting on the wheel centre from the wheel spindle (text before (23); (34)). [N]
+ * Y_r: y_r component of the force acting on the wheel centre from the wheel spindle (35). [N]
+ * Z_r: z_r component of the force acting on the wheel centre from the wheel spindle (36). [N]
+ * M_Wx_r: x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)). [N m]
+ * M_Wz_r: z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)). [N m]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,15,16) rows: the balances (49)-(62) and the lower arm's moment about y_L; columns: the coefficients of X_L, Y_L, Z_L, X_U, Y_U, F_I, X'_L, Y'_L, Z'_L, M'_L, M'_Ly, X'_U, Y'_U, M_U, F_S, then the right-hand side [1, m | N, N m]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_loads_system(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out);
+
 /* fw_closure_residual_wheel: 3 double(s) out per sample.
  * Linkage closure, travel given as the wheel centre's height: residuals of the three constraints.
  *

@@ -2942,6 +2942,349 @@ static const char fwu_body_roll_angle_doc[] =
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
 
+/* member_loads: 24 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 3, 3, 3, 3, 3, 3, 3, 1, 1, 1, 1, 1, 1 doubles per sample), 15 output value(s) per sample. */
+static void fwu_member_loads(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[33];
+    const int out_contiguous = steps[24] == 15 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[24] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[24] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[24] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[24] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[24] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[24] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[24] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[24] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[24] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[24] && steps[10] == 3 * (npy_intp)FWU_D && steps[25] == (npy_intp)FWU_D && args[10] != args[24] && steps[11] == 3 * (npy_intp)FWU_D && steps[26] == (npy_intp)FWU_D && args[11] != args[24] && steps[12] == 3 * (npy_intp)FWU_D && steps[27] == (npy_intp)FWU_D && args[12] != args[24] && steps[13] == 3 * (npy_intp)FWU_D && steps[28] == (npy_intp)FWU_D && args[13] != args[24] && steps[14] == 3 * (npy_intp)FWU_D && steps[29] == (npy_intp)FWU_D && args[14] != args[24] && steps[15] == 3 * (npy_intp)FWU_D && steps[30] == (npy_intp)FWU_D && args[15] != args[24] && steps[16] == 3 * (npy_intp)FWU_D && steps[31] == (npy_intp)FWU_D && args[16] != args[24] && steps[17] == 3 * (npy_intp)FWU_D && steps[32] == (npy_intp)FWU_D && args[17] != args[24] && steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[24] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[24] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[24] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[24] && steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[24] && steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[24]) {
+        fw_member_loads((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (double *)args[24]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[3 * FWU_BLOCK];
+    double in_11[3 * FWU_BLOCK];
+    double in_12[3 * FWU_BLOCK];
+    double in_13[3 * FWU_BLOCK];
+    double in_14[3 * FWU_BLOCK];
+    double in_15[3 * FWU_BLOCK];
+    double in_16[3 * FWU_BLOCK];
+    double in_17[3 * FWU_BLOCK];
+    double in_18[1 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double in_22[1 * FWU_BLOCK];
+    double in_23[1 * FWU_BLOCK];
+    double out_b[15 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_10[3 * j + c] = *(const double *)(args[10] + (i0 + j) * steps[10] + c * steps[25]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_11[3 * j + c] = *(const double *)(args[11] + (i0 + j) * steps[11] + c * steps[26]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_12[3 * j + c] = *(const double *)(args[12] + (i0 + j) * steps[12] + c * steps[27]);
+        if (i0 == 0 || steps[13] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_13[3 * j + c] = *(const double *)(args[13] + (i0 + j) * steps[13] + c * steps[28]);
+        if (i0 == 0 || steps[14] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_14[3 * j + c] = *(const double *)(args[14] + (i0 + j) * steps[14] + c * steps[29]);
+        if (i0 == 0 || steps[15] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_15[3 * j + c] = *(const double *)(args[15] + (i0 + j) * steps[15] + c * steps[30]);
+        if (i0 == 0 || steps[16] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_16[3 * j + c] = *(const double *)(args[16] + (i0 + j) * steps[16] + c * steps[31]);
+        if (i0 == 0 || steps[17] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_17[3 * j + c] = *(const double *)(args[17] + (i0 + j) * steps[17] + c * steps[32]);
+        if (i0 == 0 || steps[18] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_18[j] = *(const double *)(args[18] + (i0 + j) * steps[18]);
+        if (i0 == 0 || steps[19] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (i0 == 0 || steps[20] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (i0 == 0 || steps[21] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (i0 == 0 || steps[22] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_22[j] = *(const double *)(args[22] + (i0 + j) * steps[22]);
+        if (i0 == 0 || steps[23] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
+        fw_member_loads((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, in_22, in_23, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[24] + (i0 + j) * steps[24];
+            for (int c = 0; c < 15; ++c)
+                *(double *)(o + c * s_col) = out_b[15 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_member_loads_funcs[1] = { fwu_member_loads };
+static void *fwu_member_loads_data[1] = { NULL };
+static char fwu_member_loads_types[25] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_member_loads_doc[] =
+    "The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
+    "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
+    "theta_oa: Third Euler angle of the lower-arm frame: the angle between the lower arm OA and the x_L y'_L plane, a rotation about x_L (negative for the left, positive for the right wheel system) (2); computed by (16). [rad]\n"
+    "theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\n"
+    "phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\n"
+    "theta_bc: Angle between the upper arm BC and the x_U y'_U plane (analogue of θ_oa): third Euler angle of the upper-arm frame (3); computed by (17). [rad]\n"
+    "lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]\n"
+    "theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]\n"
+    "alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\n"
+    "sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\n"
+    "a: (..., 3) lower ball joint A (outer end of the lower arm), (x_a, y_a, z_a) in the xyz frame of its side [m]\n"
+    "b: (..., 3) upper ball joint B (outer end of the upper arm), (x_b, y_b, z_b) in the xyz frame of its side [m]\n"
+    "c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\n"
+    "h: (..., 3) tie-rod end H on the knuckle arm, (x_h, y_h, z_h) in the xyz frame of its side [m]\n"
+    "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
+    "k: (..., 3) wheel centre K (the spindle's end, where the spindle's force acts), (x_k, y_k, z_k) in the xyz frame of its side [m]\n"
+    "p: (..., 3) spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side [m]\n"
+    "q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]\n"
+    "X_r: x_r component of the force acting on the wheel centre from the wheel spindle (text before (23); (34)). [N]\n"
+    "Y_r: y_r component of the force acting on the wheel centre from the wheel spindle (35). [N]\n"
+    "Z_r: z_r component of the force acting on the wheel centre from the wheel spindle (36). [N]\n"
+    "M_Wx_r: x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)). [N m]\n"
+    "M_Wz_r: z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)). [N m]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,15) X_L [N]: x_L component of the force acting on the king-pin part from the lower arm (at A) (text after (54)); Y_L [N]: y_L component of the force acting on the king-pin part from the lower arm (text after (54)); Z_L [N]: z_L component of the force acting on the king-pin part from the lower arm (text after (54)); X_U [N]: x_U component of the force acting on the king-pin part from the upper arm (at B) (text after (54)); Y_U [N]: y_U component of the force acting on the king-pin part from the upper arm (text after (54)); F_I [N]: Steering force transmitted through the tie rod to the knuckle arm (at H) (text after (54)); enters (49)-(54) along +HI (λ_I, μ_I, ν_I), i.e. positive in tension; X_L_p [N]: x_L component of the force acting on the lower arm from the body through its rotation axis (text after (59)); Y_L_p [N]: y_L component of the force on the lower arm from the body through its axis (after (59)); Z_L_p [N]: z_L component of the force on the lower arm from the body through its axis (after (59)); M_L_p [N m]: Constraint moment on the lower arm in the x_L y_L plane (about z_L) (after (59)); M_Ly_p [N m]: Constraint moment on the lower arm from the body about its arm axis y_L (through O): the balance the paper leaves out, 0 when the spring seat P lies on OA as (22) has it; a real corner's seat off the line OA needs it (derive/model/loads.py); X_U_p [N]: x_U component of the force acting on the upper arm from the body through its axis (text after (62)); Y_U_p [N]: y_U component of the force on the upper arm from the body through its axis (after (62)); M_U [N m]: Constraint moment on the upper arm in the x_U y_U plane (about the axis through C normal to the arm and its rotation axis) (62); F_S [N]: Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); forces [N] on the kingpin part (X_L ... F_I), on the arms from the body (X'_L ...), moments [N m]; F_I tension positive, F_S compression positive; NaN where the system is singular [N, N m]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* loads_system: 24 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 3, 3, 3, 3, 3, 3, 3, 1, 1, 1, 1, 1, 1 doubles per sample), 240 output value(s) per sample. */
+static void fwu_loads_system(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_row = steps[33], s_col = steps[34];
+    const int out_contiguous = steps[24] == 240 * (npy_intp)FWU_D && s_row == 16 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
+    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[24] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[24] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[24] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[24] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[24] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[24] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[24] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[24] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[24] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[24] && steps[10] == 3 * (npy_intp)FWU_D && steps[25] == (npy_intp)FWU_D && args[10] != args[24] && steps[11] == 3 * (npy_intp)FWU_D && steps[26] == (npy_intp)FWU_D && args[11] != args[24] && steps[12] == 3 * (npy_intp)FWU_D && steps[27] == (npy_intp)FWU_D && args[12] != args[24] && steps[13] == 3 * (npy_intp)FWU_D && steps[28] == (npy_intp)FWU_D && args[13] != args[24] && steps[14] == 3 * (npy_intp)FWU_D && steps[29] == (npy_intp)FWU_D && args[14] != args[24] && steps[15] == 3 * (npy_intp)FWU_D && steps[30] == (npy_intp)FWU_D && args[15] != args[24] && steps[16] == 3 * (npy_intp)FWU_D && steps[31] == (npy_intp)FWU_D && args[16] != args[24] && steps[17] == 3 * (npy_intp)FWU_D && steps[32] == (npy_intp)FWU_D && args[17] != args[24] && steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[24] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[24] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[24] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[24] && steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[24] && steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[24]) {
+        fw_loads_system((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (double *)args[24]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[3 * FWU_BLOCK];
+    double in_11[3 * FWU_BLOCK];
+    double in_12[3 * FWU_BLOCK];
+    double in_13[3 * FWU_BLOCK];
+    double in_14[3 * FWU_BLOCK];
+    double in_15[3 * FWU_BLOCK];
+    double in_16[3 * FWU_BLOCK];
+    double in_17[3 * FWU_BLOCK];
+    double in_18[1 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double in_22[1 * FWU_BLOCK];
+    double in_23[1 * FWU_BLOCK];
+    double out_b[240 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
+        if (i0 == 0 || steps[0] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (i0 == 0 || steps[1] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (i0 == 0 || steps[2] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (i0 == 0 || steps[3] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (i0 == 0 || steps[4] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (i0 == 0 || steps[5] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (i0 == 0 || steps[6] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (i0 == 0 || steps[7] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (i0 == 0 || steps[8] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (i0 == 0 || steps[9] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (i0 == 0 || steps[10] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_10[3 * j + c] = *(const double *)(args[10] + (i0 + j) * steps[10] + c * steps[25]);
+        if (i0 == 0 || steps[11] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_11[3 * j + c] = *(const double *)(args[11] + (i0 + j) * steps[11] + c * steps[26]);
+        if (i0 == 0 || steps[12] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_12[3 * j + c] = *(const double *)(args[12] + (i0 + j) * steps[12] + c * steps[27]);
+        if (i0 == 0 || steps[13] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_13[3 * j + c] = *(const double *)(args[13] + (i0 + j) * steps[13] + c * steps[28]);
+        if (i0 == 0 || steps[14] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_14[3 * j + c] = *(const double *)(args[14] + (i0 + j) * steps[14] + c * steps[29]);
+        if (i0 == 0 || steps[15] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_15[3 * j + c] = *(const double *)(args[15] + (i0 + j) * steps[15] + c * steps[30]);
+        if (i0 == 0 || steps[16] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_16[3 * j + c] = *(const double *)(args[16] + (i0 + j) * steps[16] + c * steps[31]);
+        if (i0 == 0 || steps[17] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_17[3 * j + c] = *(const double *)(args[17] + (i0 + j) * steps[17] + c * steps[32]);
+        if (i0 == 0 || steps[18] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_18[j] = *(const double *)(args[18] + (i0 + j) * steps[18]);
+        if (i0 == 0 || steps[19] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (i0 == 0 || steps[20] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (i0 == 0 || steps[21] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (i0 == 0 || steps[22] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_22[j] = *(const double *)(args[22] + (i0 + j) * steps[22]);
+        if (i0 == 0 || steps[23] != 0)
+            for (npy_intp j = 0; j < m; ++j)
+                in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
+        fw_loads_system((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, in_22, in_23, out_b);
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[24] + (i0 + j) * steps[24];
+            for (int r = 0; r < 15; ++r)
+                for (int c = 0; c < 16; ++c)
+                    *(double *)(o + r * s_row + c * s_col) = out_b[240 * j + 16 * r + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_loads_system_funcs[1] = { fwu_loads_system };
+static void *fwu_loads_system_data[1] = { NULL };
+static char fwu_loads_system_types[25] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_loads_system_doc[] =
+    "The linear system of (49)-(62) in the member forces at a state: [A | rhs], one row per balance.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
+    "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
+    "theta_oa: Third Euler angle of the lower-arm frame: the angle between the lower arm OA and the x_L y'_L plane, a rotation about x_L (negative for the left, positive for the right wheel system) (2); computed by (16). [rad]\n"
+    "theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\n"
+    "phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\n"
+    "theta_bc: Angle between the upper arm BC and the x_U y'_U plane (analogue of θ_oa): third Euler angle of the upper-arm frame (3); computed by (17). [rad]\n"
+    "lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]\n"
+    "theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]\n"
+    "alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]\n"
+    "sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]\n"
+    "a: (..., 3) lower ball joint A (outer end of the lower arm), (x_a, y_a, z_a) in the xyz frame of its side [m]\n"
+    "b: (..., 3) upper ball joint B (outer end of the upper arm), (x_b, y_b, z_b) in the xyz frame of its side [m]\n"
+    "c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\n"
+    "h: (..., 3) tie-rod end H on the knuckle arm, (x_h, y_h, z_h) in the xyz frame of its side [m]\n"
+    "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
+    "k: (..., 3) wheel centre K (the spindle's end, where the spindle's force acts), (x_k, y_k, z_k) in the xyz frame of its side [m]\n"
+    "p: (..., 3) spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side [m]\n"
+    "q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]\n"
+    "X_r: x_r component of the force acting on the wheel centre from the wheel spindle (text before (23); (34)). [N]\n"
+    "Y_r: y_r component of the force acting on the wheel centre from the wheel spindle (35). [N]\n"
+    "Z_r: z_r component of the force acting on the wheel centre from the wheel spindle (36). [N]\n"
+    "M_Wx_r: x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)). [N m]\n"
+    "M_Wz_r: z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)). [N m]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,15,16) rows: the balances (49)-(62) and the lower arm's moment about y_L; columns: the coefficients of X_L, Y_L, Z_L, X_U, Y_U, F_I, X'_L, Y'_L, Z'_L, M'_L, M'_Ly, X'_U, Y'_U, M_U, F_S, then the right-hand side [1, m | N, N m]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
 /* closure_residual_wheel: 22 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1 doubles per sample), 3 output value(s) per sample. */
 static void fwu_closure_residual_wheel(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
 {
@@ -4257,6 +4600,14 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_body_roll_angle_funcs, fwu_body_roll_angle_data,
             fwu_body_roll_angle_types, 1, 9, 1, PyUFunc_None, "body_roll_angle", fwu_body_roll_angle_doc, 0,
             NULL), "body_roll_angle") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_member_loads_funcs, fwu_member_loads_data,
+            fwu_member_loads_types, 1, 24, 1, PyUFunc_None, "member_loads", fwu_member_loads_doc, 0,
+            "(),(),(),(),(),(),(),(),(),(),(3),(3),(3),(3),(3),(3),(3),(3),(),(),(),(),(),()->(15)"), "member_loads") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_loads_system_funcs, fwu_loads_system_data,
+            fwu_loads_system_types, 1, 24, 1, PyUFunc_None, "loads_system", fwu_loads_system_doc, 0,
+            "(),(),(),(),(),(),(),(),(),(),(3),(3),(3),(3),(3),(3),(3),(3),(),(),(),(),(),()->(15,16)"), "loads_system") < 0)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_residual_wheel_funcs, fwu_closure_residual_wheel_data,
             fwu_closure_residual_wheel_types, 1, 22, 1, PyUFunc_None, "closure_residual_wheel", fwu_closure_residual_wheel_doc, 0,

@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "road_forces_wheel_frame", "tyre_deflection", "effective_radius", "deflected_contact_centre", "force_application_points", "spindle_force", "spindle_moments", "wheel_spin_acceleration", "wheel_rotation_angles", "steer_gyro_moment", "steer_gyro_direction", "roll_gyro_moment", "roll_gyro_direction", "cornering_force", "road_resistance", "camber_thrust", "spring_force", "body_roll_angle", "closure_residual_wheel", "closure_step_wheel", "closure_residual_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints"]
+__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "road_forces_wheel_frame", "tyre_deflection", "effective_radius", "deflected_contact_centre", "force_application_points", "spindle_force", "spindle_moments", "wheel_spin_acceleration", "wheel_rotation_angles", "steer_gyro_moment", "steer_gyro_direction", "roll_gyro_moment", "roll_gyro_direction", "cornering_force", "road_resistance", "camber_thrust", "spring_force", "body_roll_angle", "member_loads", "loads_system", "closure_residual_wheel", "closure_step_wheel", "closure_residual_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints"]
 
 
 # What the ufuncs do for their arguments, done the same way here: inputs cast to float64 only where
@@ -1758,6 +1758,697 @@ def body_roll_angle(x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other
     out[...] = u*numpy.arctan2(cos_phi*z_e_p_other - cos_phi*z_e_p_this - sin_phi*x_e_p_other + sin_phi*x_e_p_this, 2.0*c + y_e_p_other + y_e_p_this)
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
+
+
+def member_loads(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u, out=None):
+    """The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns.
+
+    Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited.
+
+    Parameters
+    ----------
+    theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+    phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+    theta_oa: Third Euler angle of the lower-arm frame: the angle between the lower arm OA and the x_L y'_L plane, a rotation about x_L (negative for the left, positive for the right wheel system) (2); computed by (16). [rad]
+    theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+    phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+    theta_bc: Angle between the upper arm BC and the x_U y'_U plane (analogue of θ_oa): third Euler angle of the upper-arm frame (3); computed by (17). [rad]
+    lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]
+    theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
+    alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+    sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+    a: (..., 3) lower ball joint A (outer end of the lower arm), (x_a, y_a, z_a) in the xyz frame of its side [m]
+    b: (..., 3) upper ball joint B (outer end of the upper arm), (x_b, y_b, z_b) in the xyz frame of its side [m]
+    c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+    h: (..., 3) tie-rod end H on the knuckle arm, (x_h, y_h, z_h) in the xyz frame of its side [m]
+    i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+    k: (..., 3) wheel centre K (the spindle's end, where the spindle's force acts), (x_k, y_k, z_k) in the xyz frame of its side [m]
+    p: (..., 3) spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side [m]
+    q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
+    X_r: x_r component of the force acting on the wheel centre from the wheel spindle (text before (23); (34)). [N]
+    Y_r: y_r component of the force acting on the wheel centre from the wheel spindle (35). [N]
+    Z_r: z_r component of the force acting on the wheel centre from the wheel spindle (36). [N]
+    M_Wx_r: x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)). [N m]
+    M_Wz_r: z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)). [N m]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    (...,15) X_L [N]: x_L component of the force acting on the king-pin part from the lower arm (at A) (text after (54)); Y_L [N]: y_L component of the force acting on the king-pin part from the lower arm (text after (54)); Z_L [N]: z_L component of the force acting on the king-pin part from the lower arm (text after (54)); X_U [N]: x_U component of the force acting on the king-pin part from the upper arm (at B) (text after (54)); Y_U [N]: y_U component of the force acting on the king-pin part from the upper arm (text after (54)); F_I [N]: Steering force transmitted through the tie rod to the knuckle arm (at H) (text after (54)); enters (49)-(54) along +HI (λ_I, μ_I, ν_I), i.e. positive in tension; X_L_p [N]: x_L component of the force acting on the lower arm from the body through its rotation axis (text after (59)); Y_L_p [N]: y_L component of the force on the lower arm from the body through its axis (after (59)); Z_L_p [N]: z_L component of the force on the lower arm from the body through its axis (after (59)); M_L_p [N m]: Constraint moment on the lower arm in the x_L y_L plane (about z_L) (after (59)); M_Ly_p [N m]: Constraint moment on the lower arm from the body about its arm axis y_L (through O): the balance the paper leaves out, 0 when the spring seat P lies on OA as (22) has it; a real corner's seat off the line OA needs it (derive/model/loads.py); X_U_p [N]: x_U component of the force acting on the upper arm from the body through its axis (text after (62)); Y_U_p [N]: y_U component of the force on the upper arm from the body through its axis (after (62)); M_U [N m]: Constraint moment on the upper arm in the x_U y_U plane (about the axis through C normal to the arm and its rotation axis) (62); F_S [N]: Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); forces [N] on the kingpin part (X_L ... F_I), on the arms from the body (X'_L ...), moments [N m]; F_I tension positive, F_S compression positive; NaN where the system is singular [N, N m]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 569 operations after CSE: 350 mul, 126 sub, 66 add, 12 neg, 10 pow, 5 div; and sin, cos of theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma.
+    theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u = _inputs("member_loads", theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u)
+    if a.shape[-1:] != (3,):
+        raise ValueError(f"member_loads: a must be a point, an array of shape (..., 3), got shape {a.shape}")
+    if b.shape[-1:] != (3,):
+        raise ValueError(f"member_loads: b must be a point, an array of shape (..., 3), got shape {b.shape}")
+    if c.shape[-1:] != (3,):
+        raise ValueError(f"member_loads: c must be a point, an array of shape (..., 3), got shape {c.shape}")
+    if h.shape[-1:] != (3,):
+        raise ValueError(f"member_loads: h must be a point, an array of shape (..., 3), got shape {h.shape}")
+    if i.shape[-1:] != (3,):
+        raise ValueError(f"member_loads: i must be a point, an array of shape (..., 3), got shape {i.shape}")
+    if k.shape[-1:] != (3,):
+        raise ValueError(f"member_loads: k must be a point, an array of shape (..., 3), got shape {k.shape}")
+    if p.shape[-1:] != (3,):
+        raise ValueError(f"member_loads: p must be a point, an array of shape (..., 3), got shape {p.shape}")
+    if q.shape[-1:] != (3,):
+        raise ValueError(f"member_loads: q must be a point, an array of shape (..., 3), got shape {q.shape}")
+    shape = numpy.broadcast_shapes(theta_L.shape, phi_L.shape, theta_oa.shape, theta_U.shape, phi_U.shape, theta_bc.shape, lam.shape, theta_K.shape, alpha.shape, sigma.shape, a.shape[:-1], b.shape[:-1], c.shape[:-1], h.shape[:-1], i.shape[:-1], k.shape[:-1], p.shape[:-1], q.shape[:-1], X_r.shape, Y_r.shape, Z_r.shape, M_Wx_r.shape, M_Wz_r.shape, u.shape, )
+    out = _output("member_loads", out, shape + (15,))
+    theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u = _unaliased(out, theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u)
+    sin_theta_L, cos_theta_L = numpy.sin(theta_L), numpy.cos(theta_L)
+    sin_phi_L, cos_phi_L = numpy.sin(phi_L), numpy.cos(phi_L)
+    sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
+    sin_theta_U, cos_theta_U = numpy.sin(theta_U), numpy.cos(theta_U)
+    sin_phi_U, cos_phi_U = numpy.sin(phi_U), numpy.cos(phi_U)
+    sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
+    sin_lam, cos_lam = numpy.sin(lam), numpy.cos(lam)
+    sin_theta_K, cos_theta_K = numpy.sin(theta_K), numpy.cos(theta_K)
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    x_a = a[..., 0]
+    y_a = a[..., 1]
+    z_a = a[..., 2]
+    x_b = b[..., 0]
+    y_b = b[..., 1]
+    z_b = b[..., 2]
+    x_c = c[..., 0]
+    y_c = c[..., 1]
+    z_c = c[..., 2]
+    x_h = h[..., 0]
+    y_h = h[..., 1]
+    z_h = h[..., 2]
+    x_i = i[..., 0]
+    y_i = i[..., 1]
+    z_i = i[..., 2]
+    x_k = k[..., 0]
+    y_k = k[..., 1]
+    z_k = k[..., 2]
+    x_p = p[..., 0]
+    y_p = p[..., 1]
+    z_p = p[..., 2]
+    x_q = q[..., 0]
+    y_q = q[..., 1]
+    z_q = q[..., 2]
+    t0 = cos_phi_L*cos_theta_L
+    t1 = cos_phi_L*sin_lam
+    t2 = sin_theta_L*t1
+    t3 = cos_lam*sin_phi_L*sin_theta_K + cos_theta_K*t0 - sin_theta_K*t2
+    t4 = cos_theta_L*sin_theta_oa
+    t5 = cos_theta_oa*sin_theta_L
+    t6 = -sin_phi_L*t5 + t4
+    t7 = cos_lam*t6 + cos_theta_oa*t1
+    t8 = cos_lam*cos_theta_K
+    t9 = cos_phi_L*sin_theta_oa
+    t10 = sin_phi_L*t4 - t5
+    t11 = cos_theta_L*cos_theta_oa
+    t12 = sin_theta_L*sin_theta_oa
+    t13 = sin_phi_L*t12 + t11
+    t14 = sin_lam*t13
+    t15 = -cos_theta_K*t14 - sin_theta_K*t10 - t8*t9
+    t16 = t15*t7
+    t17 = cos_lam*cos_theta_K*sin_phi_L - cos_theta_K*t2 - sin_theta_K*t0
+    t18 = cos_lam*t13 - sin_theta_oa*t1
+    t19 = cos_lam*sin_theta_K
+    t20 = cos_phi_L*cos_theta_oa
+    t21 = -sin_phi_L*t11 - t12
+    t22 = sin_lam*t6
+    t23 = cos_theta_K*t21 - sin_theta_K*t22 + t19*t20
+    t24 = t18*t23
+    t25 = cos_theta_K*t10 - sin_theta_K*t14 - t19*t9
+    t26 = cos_lam*cos_phi_L*cos_theta_K*cos_theta_oa - cos_theta_K*t22 - sin_theta_K*t21
+    t27 = cos_phi_L*sin_theta_L
+    t28 = cos_lam*t27 + sin_lam*sin_phi_L
+    t29 = t25*t26
+    t30 = (t15*t23*t28 - t16*t3 - t17*t24 + t17*t25*t7 + t18*t26*t3 - t28*t29)**(-1.0)
+    t31 = cos_phi_U*sin_theta_bc
+    t32 = sin_phi_U*sin_theta_bc
+    t33 = cos_theta_U*cos_theta_bc + sin_theta_U*t32
+    t34 = cos_lam*t33 - sin_lam*t31
+    t35 = u**3.0
+    t36 = sin_alpha*u
+    t37 = cos_lam*t36
+    t38 = cos_sigma*sin_lam
+    t39 = cos_alpha*cos_lam
+    t40 = sin_sigma*t39 + t38
+    t41 = -x_a + x_k
+    t42 = -z_a + z_k
+    t43 = -y_a + y_k
+    t44 = sin_lam*sin_theta_K
+    t45 = cos_theta_K*t41 + t19*t42 - t43*t44
+    t46 = cos_alpha*sin_theta_K
+    t47 = cos_theta_K*sin_lam
+    t48 = -t36*t47 - t46
+    t49 = cos_alpha*cos_theta_K
+    t50 = sin_lam*sin_sigma
+    t51 = cos_sigma*t8 + sin_sigma*sin_theta_K*t36 - t49*t50
+    t52 = X_r*t48 + Y_r*(cos_sigma*sin_alpha*sin_theta_K*u - sin_sigma*t8 - t38*t49) + Z_r*t51
+    t53 = -t52
+    t54 = cos_lam*cos_theta_K*t42 - sin_theta_K*t41 - t43*t47
+    t55 = -t36*t44 + t49
+    t56 = cos_theta_K*t36
+    t57 = cos_lam*cos_sigma*sin_theta_K - sin_sigma*t56 - t46*t50
+    t58 = X_r*t55 + Y_r*(-cos_sigma*t56 - sin_sigma*t19 - t38*t46) + Z_r*t57
+    t59 = -t58
+    t60 = t35*(M_Wx_r*t37 + M_Wz_r*t40) - u*(-t45*t53 + t54*t59)
+    t61 = -x_a + x_h
+    t62 = -z_a + z_h
+    t63 = -y_a + y_h
+    t64 = cos_theta_K*t61 + t19*t62 - t44*t63
+    t65 = -x_h + x_i
+    t66 = -y_h + y_i
+    t67 = -z_h + z_i
+    t68 = 1.0/numpy.sqrt(t65**2.0 + t66**2.0 + t67**2.0)
+    t69 = t66*t68
+    t70 = t67*t68
+    t71 = cos_lam*t69 + sin_lam*t70
+    t72 = cos_lam*t63 + sin_lam*t62
+    t73 = t65*t68
+    t74 = cos_theta_K*t73 + t19*t70 - t44*t69
+    t75 = t64*t71 - t72*t74
+    t76 = u**2.0
+    t77 = -y_a + y_b
+    t78 = -z_a + z_b
+    t79 = cos_lam*t77 + sin_lam*t78
+    t80 = cos_phi_U*cos_theta_U
+    t81 = cos_phi_U*sin_theta_U
+    t82 = cos_lam*cos_theta_K*sin_phi_U - sin_theta_K*t80 - t47*t81
+    t83 = cos_lam*t81 + sin_lam*sin_phi_U
+    t84 = -x_a + x_b
+    t85 = cos_lam*cos_theta_K*t78 - sin_theta_K*t84 - t47*t77
+    t86 = t79*t82 - t83*t85
+    t87 = t76*t86
+    t88 = cos_lam*cos_theta_K*t62 - sin_theta_K*t61 - t47*t63
+    t89 = cos_lam*cos_theta_K*t67*t68 - sin_theta_K*t73 - t47*t69
+    t90 = -t71*t88 + t72*t89
+    t91 = cos_theta_K*t80 + sin_phi_U*t19 - t44*t81
+    t92 = cos_theta_K*t84 + t19*t78 - t44*t77
+    t93 = -t79*t91 + t83*t92
+    t94 = t76*t93
+    t95 = X_r*t37 + Y_r*(cos_sigma*t39 - t50) + Z_r*t40
+    t96 = -t95
+    t97 = cos_lam*t43 + sin_lam*t42
+    t98 = t35*(M_Wx_r*t55 + M_Wz_r*t57) - u*(t53*t97 - t54*t96)
+    t99 = -t82*t92 + t85*t91
+    t100 = t76*t99
+    t101 = -t64*t89 + t74*t88
+    t102 = t101*t76
+    t103 = t35*(M_Wx_r*t48 + M_Wz_r*t51) - u*(t45*t96 - t59*t97)
+    t104 = cos_theta_U*t32 - cos_theta_bc*sin_theta_U
+    t105 = -sin_theta_K*t104 - t31*t8 - t33*t47
+    t106 = t105*t79 - t34*t85
+    t107 = t106*t75
+    t108 = cos_theta_K*t104 - t19*t31 - t33*t44
+    t109 = -t108*t79 + t34*t92
+    t110 = -t105*t92 + t108*t85
+    t111 = (t101*t106*t35*t93 - t101*t109*t35*t86 - t107*t35*t99 + t109*t35*t90*t99 + t110*t35*t75*t86 - t110*t35*t90*t93)**(-1.0)
+    t112 = t111*(t103*(-t102*t86 + t76*t90*t99) + t60*(t75*t87 - t90*t94) + t98*(-t100*t75 + t102*t93))
+    t113 = t111*(t103*(t102*t106 - t110*t76*t90) + t60*(-t107*t76 + t109*t76*t90) + t98*(-t102*t109 + t110*t75*t76))
+    t114 = t111*(t103*(-t100*t106 + t110*t87) + t60*(t106*t76*t93 - t109*t87) + t98*(t109*t76*t99 - t110*t94))
+    t115 = -t112*t34 - t113*t83 - t114*t71 + t95
+    t116 = -t108*t112 - t113*t91 - t114*t74 + t58
+    t117 = -t105*t112 - t113*t82 - t114*t89 + t52
+    t118 = t30*(t115*(t15*t23 - t29) + t116*(-t16 + t18*t26) + t117*(-t24 + t25*t7))
+    t119 = t30*(t115*(-t17*t23 + t26*t3) + t116*(t17*t7 - t26*t28) + t117*(t23*t28 - t3*t7))
+    t120 = t30*(t115*(-t15*t3 + t17*t25) + t116*(t15*t28 - t17*t18) + t117*(t18*t3 - t25*t28))
+    t121 = -x_p + x_q
+    t122 = -y_p + y_q
+    t123 = -z_p + z_q
+    t124 = 1.0/numpy.sqrt(t121**2.0 + t122**2.0 + t123**2.0)
+    t125 = t123*t124
+    t126 = t121*t124
+    t127 = t122*t124
+    t128 = sin_phi_L*t125 + t0*t126 + t127*t27
+    t129 = cos_phi_L*z_p
+    t130 = cos_theta_oa*t129 + t21*x_p + t6*y_p
+    t131 = t10*t126 - t125*t9 + t127*t13
+    t132 = -sin_theta_oa*t129 + t10*x_p + t13*y_p
+    t133 = t125*t20 + t126*t21 + t127*t6
+    t134 = -cos_phi_L*sin_theta_oa*z_a + t10*x_a + t13*y_a
+    t135 = cos_phi_L*cos_theta_oa*z_a + t21*x_a + t6*y_a
+    t136 = (-t119*t135 + t120*t134)/(t130*t131 - t132*t133)
+    t137 = sin_phi_L*z_a + t0*x_a + t27*y_a
+    t138 = sin_phi_L*z_p + t0*x_p + t27*y_p
+    t139 = z_b - z_c
+    t140 = x_b - x_c
+    t141 = y_b - y_c
+    bad = (u != 1.0) & (u != -1.0)
+    out[..., 0] = t118
+    out[..., 1] = t119
+    out[..., 2] = t120
+    out[..., 3] = t113
+    out[..., 4] = t112
+    out[..., 5] = t114
+    out[..., 6] = t118 + t128*t136
+    out[..., 7] = t119 + t131*t136
+    out[..., 8] = t120 + t133*t136
+    out[..., 9] = -t118*t134 + t119*t137 - t136*(t128*t132 - t131*t138)
+    out[..., 10] = t118*t135 - t120*t137 - t136*(-t128*t130 + t133*t138)
+    out[..., 11] = t113
+    out[..., 12] = t112
+    out[..., 13] = -t112*(-sin_phi_U*t139 - t140*t80 - t141*t81) - t113*(t104*t140 - t139*t31 + t141*t33)
+    out[..., 14] = t136
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out
+
+
+def loads_system(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u, out=None):
+    """The linear system of (49)-(62) in the member forces at a state: [A | rhs], one row per balance.
+
+    Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited.
+
+    Parameters
+    ----------
+    theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+    phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+    theta_oa: Third Euler angle of the lower-arm frame: the angle between the lower arm OA and the x_L y'_L plane, a rotation about x_L (negative for the left, positive for the right wheel system) (2); computed by (16). [rad]
+    theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+    phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+    theta_bc: Angle between the upper arm BC and the x_U y'_U plane (analogue of θ_oa): third Euler angle of the upper-arm frame (3); computed by (17). [rad]
+    lam: King-pin inclination (キングピン傾角): rotation of xyz about x (positive for the left, negative for the right wheel system) giving x y_K z'_K (text before (5)). [rad]
+    theta_K: Rotation angle about y_K (negative for the left, positive for the right wheel system) that completes the king-pin frame; tan θ_K = tan γ cos λ (5), Fig. 4. [rad]
+    alpha: Steering angle seen from the body frame: rotation of xyz about z in the positive direction, left steer positive for both wheels (text before (4)). [rad]
+    sigma: Camber angle: rotation about x_r (negative for the left, positive for the right wheel system), positive when the top of the wheel leans outward on both sides (4). [rad]
+    a: (..., 3) lower ball joint A (outer end of the lower arm), (x_a, y_a, z_a) in the xyz frame of its side [m]
+    b: (..., 3) upper ball joint B (outer end of the upper arm), (x_b, y_b, z_b) in the xyz frame of its side [m]
+    c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+    h: (..., 3) tie-rod end H on the knuckle arm, (x_h, y_h, z_h) in the xyz frame of its side [m]
+    i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+    k: (..., 3) wheel centre K (the spindle's end, where the spindle's force acts), (x_k, y_k, z_k) in the xyz frame of its side [m]
+    p: (..., 3) spring seat P on the lower arm (lower end of the shock absorber), (x_p, y_p, z_p) in the xyz frame of its side [m]
+    q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
+    X_r: x_r component of the force acting on the wheel centre from the wheel spindle (text before (23); (34)). [N]
+    Y_r: y_r component of the force acting on the wheel centre from the wheel spindle (35). [N]
+    Z_r: z_r component of the force acting on the wheel centre from the wheel spindle (36). [N]
+    M_Wx_r: x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)). [N m]
+    M_Wz_r: z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)). [N m]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    (...,15,16) rows: the balances (49)-(62) and the lower arm's moment about y_L; columns: the coefficients of X_L, Y_L, Z_L, X_U, Y_U, F_I, X'_L, Y'_L, Z'_L, M'_L, M'_Ly, X'_U, Y'_U, M_U, F_S, then the right-hand side [1, m | N, N m]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 406 operations after CSE: 239 mul, 87 sub, 47 add, 22 neg, 9 pow, 2 div; and sin, cos of theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma.
+    theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u = _inputs("loads_system", theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u)
+    if a.shape[-1:] != (3,):
+        raise ValueError(f"loads_system: a must be a point, an array of shape (..., 3), got shape {a.shape}")
+    if b.shape[-1:] != (3,):
+        raise ValueError(f"loads_system: b must be a point, an array of shape (..., 3), got shape {b.shape}")
+    if c.shape[-1:] != (3,):
+        raise ValueError(f"loads_system: c must be a point, an array of shape (..., 3), got shape {c.shape}")
+    if h.shape[-1:] != (3,):
+        raise ValueError(f"loads_system: h must be a point, an array of shape (..., 3), got shape {h.shape}")
+    if i.shape[-1:] != (3,):
+        raise ValueError(f"loads_system: i must be a point, an array of shape (..., 3), got shape {i.shape}")
+    if k.shape[-1:] != (3,):
+        raise ValueError(f"loads_system: k must be a point, an array of shape (..., 3), got shape {k.shape}")
+    if p.shape[-1:] != (3,):
+        raise ValueError(f"loads_system: p must be a point, an array of shape (..., 3), got shape {p.shape}")
+    if q.shape[-1:] != (3,):
+        raise ValueError(f"loads_system: q must be a point, an array of shape (..., 3), got shape {q.shape}")
+    shape = numpy.broadcast_shapes(theta_L.shape, phi_L.shape, theta_oa.shape, theta_U.shape, phi_U.shape, theta_bc.shape, lam.shape, theta_K.shape, alpha.shape, sigma.shape, a.shape[:-1], b.shape[:-1], c.shape[:-1], h.shape[:-1], i.shape[:-1], k.shape[:-1], p.shape[:-1], q.shape[:-1], X_r.shape, Y_r.shape, Z_r.shape, M_Wx_r.shape, M_Wz_r.shape, u.shape, )
+    out = _output("loads_system", out, shape + (15, 16))
+    theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u = _unaliased(out, theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u)
+    sin_theta_L, cos_theta_L = numpy.sin(theta_L), numpy.cos(theta_L)
+    sin_phi_L, cos_phi_L = numpy.sin(phi_L), numpy.cos(phi_L)
+    sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
+    sin_theta_U, cos_theta_U = numpy.sin(theta_U), numpy.cos(theta_U)
+    sin_phi_U, cos_phi_U = numpy.sin(phi_U), numpy.cos(phi_U)
+    sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
+    sin_lam, cos_lam = numpy.sin(lam), numpy.cos(lam)
+    sin_theta_K, cos_theta_K = numpy.sin(theta_K), numpy.cos(theta_K)
+    sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
+    sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
+    x_a = a[..., 0]
+    y_a = a[..., 1]
+    z_a = a[..., 2]
+    x_b = b[..., 0]
+    y_b = b[..., 1]
+    z_b = b[..., 2]
+    x_c = c[..., 0]
+    y_c = c[..., 1]
+    z_c = c[..., 2]
+    x_h = h[..., 0]
+    y_h = h[..., 1]
+    z_h = h[..., 2]
+    x_i = i[..., 0]
+    y_i = i[..., 1]
+    z_i = i[..., 2]
+    x_k = k[..., 0]
+    y_k = k[..., 1]
+    z_k = k[..., 2]
+    x_p = p[..., 0]
+    y_p = p[..., 1]
+    z_p = p[..., 2]
+    x_q = q[..., 0]
+    y_q = q[..., 1]
+    z_q = q[..., 2]
+    t0 = cos_lam*sin_theta_K
+    t1 = cos_phi_L*cos_theta_L
+    t2 = sin_lam*sin_theta_K
+    t3 = cos_phi_L*sin_theta_L
+    t4 = cos_phi_L*t0
+    t5 = cos_theta_L*cos_theta_oa
+    t6 = sin_theta_L*sin_theta_oa
+    t7 = sin_phi_L*t6 + t5
+    t8 = cos_theta_oa*sin_theta_L
+    t9 = cos_theta_L*sin_theta_oa
+    t10 = sin_phi_L*t9 - t8
+    t11 = -sin_phi_L*t5 - t6
+    t12 = -sin_phi_L*t8 + t9
+    t13 = cos_phi_U*cos_theta_U
+    t14 = cos_phi_U*sin_theta_U
+    t15 = cos_theta_K*t13 + sin_phi_U*t0 - t14*t2
+    t16 = cos_phi_U*sin_theta_bc
+    t17 = sin_phi_U*sin_theta_bc
+    t18 = cos_theta_U*cos_theta_bc + sin_theta_U*t17
+    t19 = cos_theta_U*t17 - cos_theta_bc*sin_theta_U
+    t20 = cos_theta_K*t19 - t0*t16 - t18*t2
+    t21 = -x_h + x_i
+    t22 = -y_h + y_i
+    t23 = -z_h + z_i
+    t24 = 1.0/numpy.sqrt(t21**2.0 + t22**2.0 + t23**2.0)
+    t25 = t21*t24
+    t26 = t23*t24
+    t27 = t22*t24
+    t28 = cos_theta_K*t25 + t0*t26 - t2*t27
+    t29 = cos_alpha*cos_theta_K
+    t30 = sin_alpha*u
+    t31 = -t2*t30 + t29
+    t32 = sin_lam*sin_sigma
+    t33 = cos_alpha*sin_theta_K
+    t34 = cos_theta_K*t30
+    t35 = cos_lam*cos_sigma*sin_theta_K - sin_sigma*t34 - t32*t33
+    t36 = cos_sigma*sin_lam
+    t37 = X_r*t31 + Y_r*(-cos_sigma*t34 - sin_sigma*t0 - t33*t36) + Z_r*t35
+    t38 = cos_phi_L*sin_lam
+    t39 = cos_lam*t14 + sin_lam*sin_phi_U
+    t40 = cos_lam*t18 - sin_lam*t16
+    t41 = cos_lam*t27 + sin_lam*t26
+    t42 = cos_lam*t30
+    t43 = cos_alpha*cos_lam
+    t44 = sin_sigma*t43 + t36
+    t45 = X_r*t42 + Y_r*(cos_sigma*t43 - t32) + Z_r*t44
+    t46 = cos_theta_K*sin_lam
+    t47 = cos_lam*cos_theta_K
+    t48 = cos_lam*cos_theta_K*sin_phi_U - sin_theta_K*t13 - t14*t46
+    t49 = -sin_theta_K*t19 - t16*t47 - t18*t46
+    t50 = cos_lam*cos_theta_K*t23*t24 - sin_theta_K*t25 - t27*t46
+    t51 = -t30*t46 - t33
+    t52 = cos_sigma*t47 + sin_sigma*sin_theta_K*t30 - t29*t32
+    t53 = X_r*t51 + Y_r*(cos_sigma*sin_alpha*sin_theta_K*u - sin_sigma*t47 - t29*t36) + Z_r*t52
+    t54 = -y_a + y_b
+    t55 = -z_a + z_b
+    t56 = cos_lam*t54 + sin_lam*t55
+    t57 = -x_a + x_b
+    t58 = cos_lam*cos_theta_K*t55 - sin_theta_K*t57 - t46*t54
+    t59 = -x_a + x_h
+    t60 = -y_a + y_h
+    t61 = -z_a + z_h
+    t62 = cos_lam*cos_theta_K*t61 - sin_theta_K*t59 - t46*t60
+    t63 = cos_lam*t60 + sin_lam*t61
+    t64 = u**3.0
+    t65 = -x_a + x_k
+    t66 = -y_a + y_k
+    t67 = -z_a + z_k
+    t68 = cos_lam*cos_theta_K*t67 - sin_theta_K*t65 - t46*t66
+    t69 = -t45
+    t70 = cos_lam*t66 + sin_lam*t67
+    t71 = -t53
+    t72 = cos_theta_K*t57 + t0*t55 - t2*t54
+    t73 = cos_theta_K*t59 + t0*t61 - t2*t60
+    t74 = cos_theta_K*t65 + t0*t67 - t2*t66
+    t75 = -t37
+    t76 = -x_p + x_q
+    t77 = -y_p + y_q
+    t78 = -z_p + z_q
+    t79 = 1.0/numpy.sqrt(t76**2.0 + t77**2.0 + t78**2.0)
+    t80 = t78*t79
+    t81 = t76*t79
+    t82 = t77*t79
+    t83 = sin_phi_L*t80 + t1*t81 + t3*t82
+    t84 = -cos_phi_L*sin_theta_oa*t78*t79 + t10*t81 + t7*t82
+    t85 = cos_phi_L*cos_theta_oa*t80 + t11*t81 + t12*t82
+    t86 = cos_phi_L*cos_theta_oa*z_a + t11*x_a + t12*y_a
+    t87 = -cos_phi_L*sin_theta_oa*z_a + t10*x_a + t7*y_a
+    t88 = cos_phi_L*z_p
+    t89 = cos_theta_oa*t88 + t11*x_p + t12*y_p
+    t90 = -sin_theta_oa*t88 + t10*x_p + t7*y_p
+    t91 = sin_phi_L*z_a + t1*x_a + t3*y_a
+    t92 = sin_phi_L*z_p + t1*x_p + t3*y_p
+    t93 = z_b - z_c
+    t94 = y_b - y_c
+    t95 = x_b - x_c
+    bad = (u != 1.0) & (u != -1.0)
+    out[..., 0, 0] = cos_theta_K*t1 + sin_phi_L*t0 - t2*t3
+    out[..., 0, 1] = cos_theta_K*t10 - sin_theta_oa*t4 - t2*t7
+    out[..., 0, 2] = cos_theta_K*t11 + cos_theta_oa*t4 - t12*t2
+    out[..., 0, 3] = t15
+    out[..., 0, 4] = t20
+    out[..., 0, 5] = t28
+    out[..., 0, 6] = 0.0
+    out[..., 0, 7] = 0.0
+    out[..., 0, 8] = 0.0
+    out[..., 0, 9] = 0.0
+    out[..., 0, 10] = 0.0
+    out[..., 0, 11] = 0.0
+    out[..., 0, 12] = 0.0
+    out[..., 0, 13] = 0.0
+    out[..., 0, 14] = 0.0
+    out[..., 0, 15] = t37
+    out[..., 1, 0] = cos_lam*t3 + sin_lam*sin_phi_L
+    out[..., 1, 1] = cos_lam*t7 - sin_theta_oa*t38
+    out[..., 1, 2] = cos_lam*t12 + cos_theta_oa*t38
+    out[..., 1, 3] = t39
+    out[..., 1, 4] = t40
+    out[..., 1, 5] = t41
+    out[..., 1, 6] = 0.0
+    out[..., 1, 7] = 0.0
+    out[..., 1, 8] = 0.0
+    out[..., 1, 9] = 0.0
+    out[..., 1, 10] = 0.0
+    out[..., 1, 11] = 0.0
+    out[..., 1, 12] = 0.0
+    out[..., 1, 13] = 0.0
+    out[..., 1, 14] = 0.0
+    out[..., 1, 15] = t45
+    out[..., 2, 0] = cos_lam*cos_theta_K*sin_phi_L - sin_theta_K*t1 - t3*t46
+    out[..., 2, 1] = -cos_phi_L*sin_theta_oa*t47 - sin_theta_K*t10 - t46*t7
+    out[..., 2, 2] = cos_lam*cos_phi_L*cos_theta_K*cos_theta_oa - sin_theta_K*t11 - t12*t46
+    out[..., 2, 3] = t48
+    out[..., 2, 4] = t49
+    out[..., 2, 5] = t50
+    out[..., 2, 6] = 0.0
+    out[..., 2, 7] = 0.0
+    out[..., 2, 8] = 0.0
+    out[..., 2, 9] = 0.0
+    out[..., 2, 10] = 0.0
+    out[..., 2, 11] = 0.0
+    out[..., 2, 12] = 0.0
+    out[..., 2, 13] = 0.0
+    out[..., 2, 14] = 0.0
+    out[..., 2, 15] = t53
+    out[..., 3, 0] = 0.0
+    out[..., 3, 1] = 0.0
+    out[..., 3, 2] = 0.0
+    out[..., 3, 3] = u*(-t39*t58 + t48*t56)
+    out[..., 3, 4] = u*(-t40*t58 + t49*t56)
+    out[..., 3, 5] = u*(-t41*t62 + t50*t63)
+    out[..., 3, 6] = 0.0
+    out[..., 3, 7] = 0.0
+    out[..., 3, 8] = 0.0
+    out[..., 3, 9] = 0.0
+    out[..., 3, 10] = 0.0
+    out[..., 3, 11] = 0.0
+    out[..., 3, 12] = 0.0
+    out[..., 3, 13] = 0.0
+    out[..., 3, 14] = 0.0
+    out[..., 3, 15] = t64*(M_Wx_r*t31 + M_Wz_r*t35) - u*(-t68*t69 + t70*t71)
+    out[..., 4, 0] = 0.0
+    out[..., 4, 1] = 0.0
+    out[..., 4, 2] = 0.0
+    out[..., 4, 3] = u*(t15*t58 - t48*t72)
+    out[..., 4, 4] = u*(t20*t58 - t49*t72)
+    out[..., 4, 5] = u*(t28*t62 - t50*t73)
+    out[..., 4, 6] = 0.0
+    out[..., 4, 7] = 0.0
+    out[..., 4, 8] = 0.0
+    out[..., 4, 9] = 0.0
+    out[..., 4, 10] = 0.0
+    out[..., 4, 11] = 0.0
+    out[..., 4, 12] = 0.0
+    out[..., 4, 13] = 0.0
+    out[..., 4, 14] = 0.0
+    out[..., 4, 15] = t64*(M_Wx_r*t42 + M_Wz_r*t44) - u*(t68*t75 - t71*t74)
+    out[..., 5, 0] = 0.0
+    out[..., 5, 1] = 0.0
+    out[..., 5, 2] = 0.0
+    out[..., 5, 3] = u*(-t15*t56 + t39*t72)
+    out[..., 5, 4] = u*(-t20*t56 + t40*t72)
+    out[..., 5, 5] = u*(-t28*t63 + t41*t73)
+    out[..., 5, 6] = 0.0
+    out[..., 5, 7] = 0.0
+    out[..., 5, 8] = 0.0
+    out[..., 5, 9] = 0.0
+    out[..., 5, 10] = 0.0
+    out[..., 5, 11] = 0.0
+    out[..., 5, 12] = 0.0
+    out[..., 5, 13] = 0.0
+    out[..., 5, 14] = 0.0
+    out[..., 5, 15] = t64*(M_Wx_r*t51 + M_Wz_r*t52) - u*(t69*t74 - t70*t75)
+    out[..., 6, 0] = -1.0
+    out[..., 6, 1] = 0.0
+    out[..., 6, 2] = 0.0
+    out[..., 6, 3] = 0.0
+    out[..., 6, 4] = 0.0
+    out[..., 6, 5] = 0.0
+    out[..., 6, 6] = 1.0
+    out[..., 6, 7] = 0.0
+    out[..., 6, 8] = 0.0
+    out[..., 6, 9] = 0.0
+    out[..., 6, 10] = 0.0
+    out[..., 6, 11] = 0.0
+    out[..., 6, 12] = 0.0
+    out[..., 6, 13] = 0.0
+    out[..., 6, 14] = -t83
+    out[..., 6, 15] = 0.0
+    out[..., 7, 0] = 0.0
+    out[..., 7, 1] = -1.0
+    out[..., 7, 2] = 0.0
+    out[..., 7, 3] = 0.0
+    out[..., 7, 4] = 0.0
+    out[..., 7, 5] = 0.0
+    out[..., 7, 6] = 0.0
+    out[..., 7, 7] = 1.0
+    out[..., 7, 8] = 0.0
+    out[..., 7, 9] = 0.0
+    out[..., 7, 10] = 0.0
+    out[..., 7, 11] = 0.0
+    out[..., 7, 12] = 0.0
+    out[..., 7, 13] = 0.0
+    out[..., 7, 14] = -t84
+    out[..., 7, 15] = 0.0
+    out[..., 8, 0] = 0.0
+    out[..., 8, 1] = 0.0
+    out[..., 8, 2] = -1.0
+    out[..., 8, 3] = 0.0
+    out[..., 8, 4] = 0.0
+    out[..., 8, 5] = 0.0
+    out[..., 8, 6] = 0.0
+    out[..., 8, 7] = 0.0
+    out[..., 8, 8] = 1.0
+    out[..., 8, 9] = 0.0
+    out[..., 8, 10] = 0.0
+    out[..., 8, 11] = 0.0
+    out[..., 8, 12] = 0.0
+    out[..., 8, 13] = 0.0
+    out[..., 8, 14] = -t85
+    out[..., 8, 15] = 0.0
+    out[..., 9, 0] = 0.0
+    out[..., 9, 1] = t86
+    out[..., 9, 2] = -t87
+    out[..., 9, 3] = 0.0
+    out[..., 9, 4] = 0.0
+    out[..., 9, 5] = 0.0
+    out[..., 9, 6] = 0.0
+    out[..., 9, 7] = 0.0
+    out[..., 9, 8] = 0.0
+    out[..., 9, 9] = 0.0
+    out[..., 9, 10] = 0.0
+    out[..., 9, 11] = 0.0
+    out[..., 9, 12] = 0.0
+    out[..., 9, 13] = 0.0
+    out[..., 9, 14] = t84*t89 - t85*t90
+    out[..., 9, 15] = 0.0
+    out[..., 10, 0] = t87
+    out[..., 10, 1] = -t91
+    out[..., 10, 2] = 0.0
+    out[..., 10, 3] = 0.0
+    out[..., 10, 4] = 0.0
+    out[..., 10, 5] = 0.0
+    out[..., 10, 6] = 0.0
+    out[..., 10, 7] = 0.0
+    out[..., 10, 8] = 0.0
+    out[..., 10, 9] = 1.0
+    out[..., 10, 10] = 0.0
+    out[..., 10, 11] = 0.0
+    out[..., 10, 12] = 0.0
+    out[..., 10, 13] = 0.0
+    out[..., 10, 14] = t83*t90 - t84*t92
+    out[..., 10, 15] = 0.0
+    out[..., 11, 0] = -t86
+    out[..., 11, 1] = 0.0
+    out[..., 11, 2] = t91
+    out[..., 11, 3] = 0.0
+    out[..., 11, 4] = 0.0
+    out[..., 11, 5] = 0.0
+    out[..., 11, 6] = 0.0
+    out[..., 11, 7] = 0.0
+    out[..., 11, 8] = 0.0
+    out[..., 11, 9] = 0.0
+    out[..., 11, 10] = 1.0
+    out[..., 11, 11] = 0.0
+    out[..., 11, 12] = 0.0
+    out[..., 11, 13] = 0.0
+    out[..., 11, 14] = -t83*t89 + t85*t92
+    out[..., 11, 15] = 0.0
+    out[..., 12, 0] = 0.0
+    out[..., 12, 1] = 0.0
+    out[..., 12, 2] = 0.0
+    out[..., 12, 3] = -1.0
+    out[..., 12, 4] = 0.0
+    out[..., 12, 5] = 0.0
+    out[..., 12, 6] = 0.0
+    out[..., 12, 7] = 0.0
+    out[..., 12, 8] = 0.0
+    out[..., 12, 9] = 0.0
+    out[..., 12, 10] = 0.0
+    out[..., 12, 11] = 1.0
+    out[..., 12, 12] = 0.0
+    out[..., 12, 13] = 0.0
+    out[..., 12, 14] = 0.0
+    out[..., 12, 15] = 0.0
+    out[..., 13, 0] = 0.0
+    out[..., 13, 1] = 0.0
+    out[..., 13, 2] = 0.0
+    out[..., 13, 3] = 0.0
+    out[..., 13, 4] = -1.0
+    out[..., 13, 5] = 0.0
+    out[..., 13, 6] = 0.0
+    out[..., 13, 7] = 0.0
+    out[..., 13, 8] = 0.0
+    out[..., 13, 9] = 0.0
+    out[..., 13, 10] = 0.0
+    out[..., 13, 11] = 0.0
+    out[..., 13, 12] = 1.0
+    out[..., 13, 13] = 0.0
+    out[..., 13, 14] = 0.0
+    out[..., 13, 15] = 0.0
+    out[..., 14, 0] = 0.0
+    out[..., 14, 1] = 0.0
+    out[..., 14, 2] = 0.0
+    out[..., 14, 3] = -t16*t93 + t18*t94 + t19*t95
+    out[..., 14, 4] = -sin_phi_U*t93 - t13*t95 - t14*t94
+    out[..., 14, 5] = 0.0
+    out[..., 14, 6] = 0.0
+    out[..., 14, 7] = 0.0
+    out[..., 14, 8] = 0.0
+    out[..., 14, 9] = 0.0
+    out[..., 14, 10] = 0.0
+    out[..., 14, 11] = 0.0
+    out[..., 14, 12] = 0.0
+    out[..., 14, 13] = 1.0
+    out[..., 14, 14] = 0.0
+    out[..., 14, 15] = 0.0
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out
 
 
 def closure_residual_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, out=None):

@@ -60,6 +60,7 @@ LIMITS = {
     "toe_deg": 10.0,  # deg: |design toe|
     "wheel_radius": (0.1, 2.0),  # m: tyre radius, a kart's to a mining truck's
     "max_angle_deg": 180.0,  # deg: a Pitman arm's steering limit
+    "spring_rate": (1.0e2, 1.0e8),  # N/m: a spring's rate, softer than any suspension's to stiffer than a bump stop's
 }
 MAX_FILE_BYTES = 16 << 20  # a geometry file larger than this is not one
 
@@ -216,7 +217,7 @@ POINTS = {
 class DoubleWishbone:
     """The hardpoints of the left front corner (metres, x forward, y left = outward, z up) and
     what the closure needs besides: the tyre radius, the wheel's design camber and toe, the
-    spring's free length and the steering linkage."""
+    spring's free length and rate (for the loads, :mod:`frontwheel.loads`) and the steering linkage."""
 
     name: str
     lower_front: np.ndarray
@@ -234,6 +235,7 @@ class DoubleWishbone:
     camber_deg: float = 0.0  # design camber, top outward positive (Chrono's "Camber Angle (deg)")
     toe_deg: float = 0.0  # design toe, toe-in positive (Chrono's "Toe Angle (deg)")
     spring_free_length: float | None = None
+    spring_rate: float | None = None  # N/m, the spring's k_S of (66) (Chrono's "Spring Coefficient")
     steering: RackSteering | PitmanSteering = field(default_factory=RackSteering)
     source: str = ""  # provenance, free text
 
@@ -254,6 +256,9 @@ class DoubleWishbone:
             object.__setattr__(self, "spring_free_length",
                                _number(self.spring_free_length, "spring_free_length", positive=True,
                                        bound=(LIMITS["min_link"], LIMITS["max_link"]), unit=" m"))
+        if self.spring_rate is not None:
+            object.__setattr__(self, "spring_rate", _number(self.spring_rate, "spring_rate", positive=True,
+                                                            bound=LIMITS["spring_rate"], unit=" N/m"))
         if not isinstance(self.steering, (RackSteering, PitmanSteering)):
             raise GeometryError(f"steering: expected RackSteering or PitmanSteering, got {_show(self.steering)}")
         self._check_links()
@@ -460,7 +465,7 @@ def _pitman(place, turn, rev, univ, idler, max_angle, where) -> PitmanSteering:
 def from_chrono(path, radius, steering=None, name=None, source=None) -> DoubleWishbone:
     """Chrono's ``DoubleWishbone`` suspension JSON, as it is, plus the tyre radius [m] (not in the
     file).  ``steering`` is a :class:`PitmanSteering` (see :func:`pitman_from_chrono`) or None for
-    a rack.  The spring's free length is read if the file has one; "Camber Angle (deg)" and
+    a rack.  The spring's free length and rate ("Spring Coefficient") are read if the file has them; "Camber Angle (deg)" and
     "Toe Angle (deg)" default to 0 as in Chrono."""
     d = _read_json(path)
     where = str(path)
@@ -473,11 +478,12 @@ def from_chrono(path, radius, steering=None, name=None, source=None) -> DoubleWi
     pts = {name_: _point(_get(d, jpath, where), f"{where}: {' / '.join(jpath)} ({what})")
            for name_, (jpath, what) in POINTS.items()}
     free = d.get("Spring", {}).get("Free Length")
+    rate = d.get("Spring", {}).get("Spring Coefficient")  # a linear spring; a curve ("Spring Curve Data") is not read
     try:
         return DoubleWishbone(
             name=name or d.get("Name", Path(path).stem), **pts, wheel_radius=radius,
             camber_deg=d.get("Camber Angle (deg)", 0.0), toe_deg=d.get("Toe Angle (deg)", 0.0),
-            spring_free_length=free, steering=steering or RackSteering(),
+            spring_free_length=free, spring_rate=rate, steering=steering or RackSteering(),
             source=source or f"Project Chrono DoubleWishbone JSON {Path(path).name}")
     except GeometryError as exc:
         raise GeometryError(f"{where}: {exc}") from None
@@ -486,7 +492,7 @@ def from_chrono(path, radius, steering=None, name=None, source=None) -> DoubleWi
 # --- the project's TOML -----------------------------------------------------------------------------
 
 FORMAT = "frontwheel double-wishbone 1"
-_TOP_FIELDS = {"format", "name", "source", "wheel_radius", "camber_deg", "toe_deg", "spring_free_length", "points",
+_TOP_FIELDS = {"format", "name", "source", "wheel_radius", "camber_deg", "toe_deg", "spring_free_length", "spring_rate", "points",
                "steering"}
 _PITMAN_FIELDS = ("pitman_pivot", "pitman_axis", "pitman_end", "idler_pivot", "idler_axis", "idler_end")
 
@@ -513,6 +519,8 @@ def to_toml(g: DoubleWishbone) -> str:
     ]
     if g.spring_free_length is not None:
         lines.append(f"spring_free_length = {_toml_value(g.spring_free_length)}")
+    if g.spring_rate is not None:
+        lines.append(f"spring_rate = {_toml_value(g.spring_rate)}  # N/m")
     lines += ["", "[points]"]
     for name, (_, what) in POINTS.items():
         lines.append(f"{name} = {_toml_value(getattr(g, name))}  # {what}")
@@ -625,7 +633,7 @@ def read_toml(path) -> DoubleWishbone:
         return DoubleWishbone(name=d.get("name", path.stem), **{k: pts[k] for k in POINTS},
                               wheel_radius=d["wheel_radius"], camber_deg=d.get("camber_deg", 0.0),
                               toe_deg=d.get("toe_deg", 0.0), spring_free_length=d.get("spring_free_length"),
-                              steering=steering, source=d.get("source", ""))
+                              spring_rate=d.get("spring_rate"), steering=steering, source=d.get("source", ""))
     except GeometryError as exc:
         raise GeometryError(f"{where}: {exc}") from None
 

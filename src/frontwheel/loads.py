@@ -1,0 +1,271 @@
+"""The load in every member of a corner: the balances (49)-(62) solved for the member forces.
+
+:func:`solve` takes a geometry, states from :func:`frontwheel.closure.solve` and the spindle's force
+and moments on the wheel ((34)-(39); :func:`spindle_loads` makes them from the road's forces on a
+wheel at rest), and returns the force in each ball joint, the tie rod, the spring and the arms'
+pivots, batched over any number of states by the generated kernel ``member_loads``.  :func:`corner`
+finds, for a given tyre load, the wheel travel at which the spring law (66) carries it, with every
+member force there.
+
+The unknowns and their conventions (``OUTPUTS`` has each with its unit):
+
+* ``X_L, Y_L, Z_L``: the lower arm's force ON THE KINGPIN PART at the lower ball joint A, in the
+  lower arm's axes (2) (x_L along its pivot axis, y_L along the arm O -> A, z_L normal to both);
+* ``X_U, Y_U``: the upper arm's force on the kingpin part at B, in the upper arm's axes (3) (no z_U
+  component: the upper arm turns freely about its axis and carries no spring, so its moment about the
+  axis makes it zero);
+* ``F_I``: the tie rod's force on the knuckle arm at H along H -> I: tension positive;
+* ``X_L_p, Y_L_p, Z_L_p`` (X'_L, Y'_L, Z'_L), ``M_L_p``, ``M_Ly_p`` (M'_L about z_L, M'_Ly about y_L): the
+  body's force and constraint moments on the lower arm at its pivot axis, lower-arm axes; the moments in
+  the side's own coordinate sense (u times them is the physical moment: the right side's axes are a
+  mirror image);
+* ``X_U_p, Y_U_p, M_U``: the same for the upper arm (M_U about z_U through C);
+* ``F_S``: the spring's force of (66), compression positive (it pushes the arm at P away from Q).
+
+The body-axes forces (``lower_ball_joint``, ``upper_ball_joint``, ``tie_rod``, ``spring``,
+``lower_pivot``, ``upper_pivot``, each (..., 3) in the side's xyz, the body named in ``OUTPUTS``) are
+the same forces as vectors.
+
+A state where the balances do not determine every member force (a tie rod whose line meets the
+kingpin axis, a spring without a lever about the lower arm's axis) has ``rank`` < 15: the member
+forces that the equations leave free are NaN (``determined`` False), the others are given if the
+balances can hold at all, and ``reason`` says which.  The paper's equations never determine more than
+the 15 unknowns: its own 14 and the lower arm's constraint moment about y_L (``M_Ly_p``), which it
+leaves out because it vanishes with the spring seat on the line OA (22).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+import frontwheel as fw
+from frontwheel.closure import Closure
+from frontwheel.geometry import DoubleWishbone, describe
+
+__all__ = ["solve", "spindle_loads", "corner", "Loads", "OUTPUTS", "UNKNOWNS", "RANK_TOLERANCE"]
+
+UNKNOWNS = ("X_L", "Y_L", "Z_L", "X_U", "Y_U", "F_I", "X_L_p", "Y_L_p", "Z_L_p", "M_L_p", "M_Ly_p",
+            "X_U_p", "Y_U_p", "M_U", "F_S")
+# A pivot of the system (a block's determinant over the product of its columns' lengths, between 0
+# and 1) below this: the state is singular, and its rank is found from the system's singular values.
+RANK_TOLERANCE = 1e-9
+G = 9.80665  # m/s^2, standard gravity
+
+OUTPUTS = {
+    "X_L": "N: lower arm's force on the kingpin part at the lower ball joint A, along x_L (the lower arm's pivot axis)",
+    "Y_L": "N: the same along y_L (the arm, O -> A)",
+    "Z_L": "N: the same along z_L (normal to the arm and its axis; up for an arm near horizontal)",
+    "X_U": "N: upper arm's force on the kingpin part at the upper ball joint B, along x_U (its pivot axis)",
+    "Y_U": "N: the same along y_U (the arm, C -> B); there is no z_U component",
+    "F_I": "N: tie-rod force, tension positive (the tie rod pulls the knuckle arm at H towards I)",
+    "X_L_p": "N: body's force on the lower arm at its pivot axis, along x_L (X'_L)",
+    "Y_L_p": "N: the same along y_L (Y'_L)", "Z_L_p": "N: the same along z_L (Z'_L)",
+    "M_L_p": "N m: body's constraint moment on the lower arm about z_L (M'_L), in the side's own coordinate sense",
+    "M_Ly_p": "N m: body's constraint moment on the lower arm about y_L (not in the paper; 0 with P on OA), own sense",
+    "X_U_p": "N: body's force on the upper arm at its pivot axis, along x_U (X'_U)",
+    "Y_U_p": "N: the same along y_U (Y'_U)",
+    "M_U": "N m: body's constraint moment on the upper arm about z_U through C, in the side's own coordinate sense",
+    "F_S": "N: spring force (66), compression positive (pushes the lower arm at P away from Q)",
+    "lower_ball_joint": "N (..., 3): the lower arm's force on the kingpin part at A, xyz of the side",
+    "upper_ball_joint": "N (..., 3): the upper arm's force on the kingpin part at B, xyz",
+    "tie_rod": "N (..., 3): the tie rod's force on the knuckle arm at H, xyz",
+    "spring": "N (..., 3): the spring's force on the lower arm at P, xyz",
+    "lower_pivot": "N (..., 3): the body's force on the lower arm at its pivot axis, xyz",
+    "upper_pivot": "N (..., 3): the body's force on the upper arm at its pivot axis, xyz",
+    "rank": "int: the rank of the 15 x 15 system at the state (15: every member force determined)",
+    "determined": "bool (..., 15): which of UNKNOWNS the balances determine at the state",
+    "pivot_upright": "1: the kingpin part's moment block (X_U, Y_U, F_I about A), det over its columns' lengths",
+    "pivot_spring": "1: the spring's lever about the lower arm's axis over |OP|",
+    "ok": "bool: every member force determined and finite (the closure assembled, the system has full rank)",
+    "reason": "str: why not; '' if ok",
+}
+
+
+class Loads(Closure):
+    """Member loads: every field an array over the states ((..., 3) for vectors).  ``OUTPUTS[name]``
+    (or ``Loads.describe(name)``) gives each field's unit, body and sign convention."""
+
+    @staticmethod
+    def describe(name: str) -> str:
+        return OUTPUTS[name]
+
+
+def _state_arrays(g: DoubleWishbone, state):
+    d = describe(g)
+    f = state.fields if isinstance(state, Closure) else state
+    need = ("theta_L", "phi_L", "theta_oa", "theta_U", "phi_U", "theta_bc", "lam", "theta_K", "alpha", "sigma", "A",
+            "B", "H", "I", "K", "P", "side")
+    missing = [n for n in need if n not in f]
+    if missing:
+        raise ValueError(f"state: missing {missing}; pass the result of frontwheel.closure.solve")
+    return d, {n: np.asarray(f[n], dtype=np.float64) for n in need} | {"ok": np.asarray(f.get("ok", True))}
+
+
+def spindle_loads(g: DoubleWishbone, state, fz, fy=0.0, *, rolling=0.0, camber_thrust=0.0, wheel_weight=0.0):
+    """The spindle's force (X_r, Y_r, Z_r) and moments (M_Wx_r, M_Wz_r) on a wheel at rest, from the road's
+    forces at the contact centre E (the closure's, one tyre radius below K in the wheel plane), by (34)-(39).
+
+    fz: the road's vertical reaction N [N] (the tyre load, ≥ 0); fy: the cornering force C [N], along the road
+    normal to the wheel's travel, positive to the vehicle's LEFT on either wheel (a left turn loads both wheels
+    with fy > 0); rolling: the rolling resistance R [N], against the travel (forward motion), ≥ 0;
+    camber_thrust: S_C [N], left positive; wheel_weight: W_W [N] of the wheel (acting at K).  The road is the
+    body's xy plane (no roll, no pitch), the travel straight ahead (θ_W = 0), the tyre rigid (Δ = 0, r_e = r)
+    and the forces act at E itself (d'' = d''' = d* = 0); no accelerations, no gyroscopic moment.  Returns
+    {name: array}: X_r, Y_r, Z_r [N] and M_Wx_r, M_Wz_r [N m], wheel axes (4), the moments in the side's
+    own coordinate sense, as ``member_loads`` takes them."""
+    _, s = _state_arrays(g, state)
+    u, alpha, sigma = s["side"], s["alpha"], s["sigma"]
+    zero = np.zeros_like(alpha)
+    m = fw.wheel_from_road(alpha, sigma, zero, zero, u)
+    gravity = G * m[..., :, 2]  # a* of (34)-(36) at rest: +g along the road normal, in wheel axes
+    alpha_R = fw.ground_steer_angle(alpha, sigma, zero, zero, u)
+    N, C, R, S = (np.broadcast_to(np.asarray(v, dtype=np.float64), alpha.shape) for v in (fz, fy, rolling, camber_thrust))
+    force = fw.spindle_force(wheel_weight, G, gravity[..., 0], gravity[..., 1], gravity[..., 2], 0.0, 1.0, N, C, R, S,
+                             alpha, sigma, zero, zero, zero, alpha_R, u)
+    moment = fw.spindle_moments(zero, zero, N, C, R, S, alpha, sigma, zero, zero, zero, alpha_R, zero, zero, zero,
+                                zero, g.wheel_radius, 1.0, zero, zero, zero, zero, zero, zero, u)
+    return {"X_r": force[..., 0], "Y_r": force[..., 1], "Z_r": force[..., 2], "M_Wx_r": moment[..., 0],
+            "M_Wz_r": moment[..., 1]}
+
+
+def _unit(v):
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def _pivots(s, q):
+    """The two pivots of the block-triangular system, scale-free (0 singular, 1 best)."""
+    m_L = fw.lower_arm_frame(s["theta_L"], s["phi_L"], s["theta_oa"])
+    m_U = fw.upper_arm_frame(s["theta_U"], s["phi_U"], s["theta_bc"])
+    a, b, h, i, p = s["A"], s["B"], s["H"], s["I"], s["P"]
+    cols = [np.cross(b - a, m_U[..., 0, :]), np.cross(b - a, m_U[..., 1, :]), np.cross(h - a, _unit(i - h))]
+    det = np.abs(np.sum(np.cross(cols[0], cols[1]) * cols[2], axis=-1))
+    upright = det / np.prod([np.linalg.norm(c, axis=-1) for c in cols], axis=0)
+    spring = np.abs(np.sum(m_L[..., 0, :] * np.cross(p, _unit(q - p)), axis=-1)) / np.linalg.norm(p, axis=-1)
+    return upright, spring, m_L, m_U
+
+
+def solve(g: DoubleWishbone, state, forces) -> Loads:
+    """The member loads at every state.
+
+    g: the geometry the states were solved for; state: the result of :func:`frontwheel.closure.solve`;
+    forces: {X_r, Y_r, Z_r, M_Wx_r, M_Wz_r} the spindle's force [N] and moments [N m] on the wheel in wheel
+    axes (the moments in the side's own coordinate sense), arrays broadcasting with the states (from
+    :func:`spindle_loads`, or from (34)-(39) of a manoeuvre)."""
+    d, s = _state_arrays(g, state)
+    missing = [n for n in ("X_r", "Y_r", "Z_r", "M_Wx_r", "M_Wz_r") if n not in forces]
+    if missing:
+        raise ValueError(f"forces: missing {missing} (the spindle's force and moments on the wheel)")
+    given = np.broadcast_shapes(s["alpha"].shape, *(np.shape(forces[n]) for n in ("X_r", "Y_r", "Z_r", "M_Wx_r",
+                                                                                      "M_Wz_r")))
+    shape = given or (1,)  # a single state is solved as one of one
+    q = np.broadcast_to(d.points["q"], shape + (3,))
+    c = np.broadcast_to(d.c, shape + (3,))
+    points = {"A", "B", "H", "I", "K", "P"}
+    s = {k: np.broadcast_to(v, shape + ((3,) if k in points else ())) for k, v in s.items()}
+    args = (s["theta_L"], s["phi_L"], s["theta_oa"], s["theta_U"], s["phi_U"], s["theta_bc"], s["lam"], s["theta_K"],
+            s["alpha"], s["sigma"], s["A"], s["B"], c, s["H"], s["I"], s["K"], s["P"], q,
+            *(np.broadcast_to(np.asarray(forces[n], dtype=np.float64), shape)
+              for n in ("X_r", "Y_r", "Z_r", "M_Wx_r", "M_Wz_r")), s["side"])
+    with np.errstate(all="ignore"):
+        x = np.array(fw.member_loads(*args), dtype=np.float64)
+        x = np.broadcast_to(x, shape + (15,)).copy()
+        up, sp, m_L, m_U = _pivots(s, q)
+    rank = np.full(shape, 15, dtype=np.int64)
+    determined = np.ones(shape + (15,), dtype=bool)
+    reason = np.full(shape, "", dtype=object)
+    singular = (up < RANK_TOLERANCE) | (sp < RANK_TOLERANCE)
+    for idx in zip(*np.nonzero(singular & np.isfinite(up) & np.isfinite(sp))):
+        _singular_state(args, idx, x, rank, determined, reason)
+    bad = ~s["ok"] | ~np.isfinite(up) | ~np.isfinite(sp)
+    x[bad] = np.nan
+    determined[bad] = False
+    rank[bad] = 0
+    for idx in zip(*np.nonzero(bad)):
+        reason[idx] = "the state did not assemble (see the closure's reason)"
+    ok = (rank == 15) & np.all(np.isfinite(x), axis=-1)
+    out = {n: x[..., j] for j, n in enumerate(UNKNOWNS)}
+    t_I, t_S = _unit(s["I"] - s["H"]), _unit(q - s["P"])
+    out.update(
+        lower_ball_joint=np.einsum("...ji,...j->...i", m_L, x[..., 0:3]),
+        upper_ball_joint=np.einsum("...ji,...j->...i", m_U[..., :2, :], x[..., 3:5]),
+        tie_rod=x[..., 5, None] * t_I, spring=-x[..., 14, None] * t_S,
+        lower_pivot=np.einsum("...ji,...j->...i", m_L, x[..., 6:9]),
+        upper_pivot=np.einsum("...ji,...j->...i", m_U[..., :2, :], x[..., 11:13]),
+        rank=rank, determined=determined, pivot_upright=up, pivot_spring=sp, ok=ok, reason=reason)
+    if given == ():
+        out = {k: v[0] for k, v in out.items()}
+    return Loads(out)
+
+
+def _singular_state(args, idx, x, rank, determined, reason):
+    """One singular state: its rank from the system's singular values, NaN for every member force the
+    balances leave free, and for all of them if the balances cannot hold (the loads move the linkage)."""
+    pick = [a[idx] for a in args]
+    system = np.asarray(fw.loads_system(*pick), dtype=np.float64)
+    A, rhs = system[:, :15], system[:, 15]
+    scale = np.linalg.norm(A, axis=0)
+    scale[scale == 0] = 1.0
+    As = A / scale
+    _, sv, vt = np.linalg.svd(As)
+    r = int(np.sum(sv > RANK_TOLERANCE * sv[0]))
+    null = vt[r:]
+    free = np.any(np.abs(null) > 1e-6, axis=0) if null.size else np.zeros(15, dtype=bool)
+    sol, *_ = np.linalg.lstsq(As, rhs, rcond=RANK_TOLERANCE)
+    residual = np.linalg.norm(As @ sol - rhs)
+    rank[idx] = r
+    if residual > 1e-9 * max(1.0, np.linalg.norm(rhs)):
+        x[idx] = np.nan
+        determined[idx] = False
+        reason[idx] = (f"no static equilibrium: the system has rank {r} and the loads are not in its range "
+                       f"(they would move the linkage); free: {', '.join(n for n, f in zip(UNKNOWNS, free) if f)}")
+        return
+    value = sol / scale
+    value[free] = np.nan
+    x[idx] = value
+    determined[idx] = ~free
+    reason[idx] = f"rank {r}: the balances leave {', '.join(n for n, f in zip(UNKNOWNS, free) if f)} undetermined"
+
+
+def corner(g: DoubleWishbone, fz, fy=0.0, steering=0.0, side=1.0, *, spring_rate=None, free_length=None,
+           rolling=0.0, camber_thrust=0.0, wheel_weight=0.0, tolerance=1e-9, max_iterations=50):
+    """The quasi-static corner: the wheel travel at which the spring law (66), F_S = k_S δ (at rest,
+    δ̇ = 0), carries the tyre load fz [N] with the lateral force fy [N] (left positive), and every member
+    force there.
+
+    spring_rate: k_S [N/m] (default: the geometry's, from its file); free_length: l_S(0) [m] (default the
+    geometry's).  Returns (closure state, Loads) at the travel found; each state's ``travel`` is in the
+    state's ``wheel_travel``.  A state whose load the spring cannot carry within the linkage's travel is
+    not ok and its reason says so.  Newton's method on the travel, the derivative from the closure's
+    generated Jacobian (dl_S/d travel) with the spring rate; converged when the spring's force and the
+    force the balances ask of it agree to ``tolerance`` relative."""
+    from frontwheel import closure
+
+    k = g.spring_rate if spring_rate is None else spring_rate
+    l0 = g.spring_free_length if free_length is None else free_length
+    if k is None or l0 is None:
+        raise ValueError("the spring law needs a spring rate and a free length: give spring_rate= (N/m) and "
+                         "free_length= (m), the geometry has " + ("neither" if k is None and l0 is None else
+                                                                   "no rate" if k is None else "no free length"))
+    if not (np.isfinite(k) and k > 0 and np.isfinite(l0) and l0 > 0):
+        raise ValueError(f"spring_rate and free_length must be positive and finite, not {k!r}, {l0!r}")
+    fz, fy, steering, side = np.broadcast_arrays(*(np.asarray(v, dtype=np.float64) for v in (fz, fy, steering, side)))
+    travel = np.zeros(fz.shape)
+    done = np.zeros(fz.shape, dtype=bool)
+    for _ in range(max_iterations):
+        st = closure.solve(g, travel, steering, side)
+        ld = solve(g, st, spindle_loads(g, st, fz, fy, rolling=rolling, camber_thrust=camber_thrust,
+                                        wheel_weight=wheel_weight))
+        push = k * (l0 - np.asarray(st.spring_length))
+        need = np.asarray(ld.F_S)
+        err = need - push
+        done = np.abs(err) <= tolerance * np.maximum(np.abs(need), 1.0)
+        if np.all(done | ~np.isfinite(err)):
+            break
+        # d(err)/d(travel) ≈ -d(push)/d(travel) = k dl_S/d(travel): the balances' own change with travel is
+        # small beside the spring's
+        step = err / (k * np.asarray(st.spring_rate))
+        travel = np.where(done, travel, travel - step)
+    ok = np.asarray(ld.ok) & done
+    reason = np.where(ok, "", np.where(np.asarray(ld.ok), "the spring cannot carry the load within the linkage's "
+                                       "travel (Newton did not converge)", ld.reason))
+    ld.fields["ok"], ld.fields["reason"] = ok, reason
+    return st, ld
