@@ -1,15 +1,23 @@
-"""``frontwheel sweep``: a geometry swept through wheel travel and steering, one CSV row per state.
+"""``frontwheel sweep`` and ``frontwheel loads``: a geometry swept through wheel travel and steering (and, for
+the loads, the tyre's vertical and lateral force), one CSV row per state.
 
     frontwheel sweep GEOMETRY [--travel A:B:STEP] [--rack A:B:STEP | --pitman A:B:STEP]
                      [--radius R] [--side left|right] [--ball-joint]
                      [--steering PITMAN.json [--steering-location X,Y,Z] [--steering-orientation W,X,Y,Z]
                       [--suspension-location X,Y,Z]] --csv OUT
+    frontwheel loads GEOMETRY [the same options] [--fz A:B:STEP] [--fy A:B:STEP] [--rolling N]
+                     [--wheel-weight N] --csv OUT
 
 GEOMETRY is a ``.toml`` file (the project's format), a Chrono ``DoubleWishbone`` ``.json`` file, or
 a shipped example (sedan, generic, hmmwv).  Lengths on the command line are millimetres (except the
 steering placement, in metres as in Chrono's vehicle JSON), the Pitman arm's angle degrees;
-``A:B:STEP`` runs from A to B inclusive, a single value is allowed, and two ranges make a grid
-(travel varies slowest).  A sweep has at most 10,000,000 states (MAX_STATES).
+forces are newtons; ``A:B:STEP`` runs from A to B inclusive, a single value is allowed, and several ranges
+make a grid (travel varies slowest, then steering, fz, fy).  A sweep has at most 10,000,000 states
+(MAX_STATES).
+
+``loads`` solves each state's linkage (as ``sweep``) and then the balances (49)-(62) for the force in every
+member (``frontwheel.loads``), the wheel at rest with the road's forces at its contact centre: fz the
+vertical load, fy the cornering force (left positive on either wheel), --rolling the rolling resistance.
 
 Bad input (a geometry, a range, an output it cannot write) is one line on standard error and exit
 status 2; an interrupted sweep (Ctrl-C, SIGTERM) exits 130.  Either way nothing is left at OUT: the
@@ -34,7 +42,7 @@ import numpy as np
 from frontwheel import closure
 from frontwheel.geometry import EXAMPLES, GeometryError, MissingRadius, PitmanSteering, load, pitman_from_chrono
 
-PROG = "frontwheel sweep"
+PROG = "frontwheel sweep"  # the command's name in its messages (main sets it to the subcommand's)
 MAX_STATES = 10_000_000  # states in one sweep: beyond this a sweep is a mistake, not a question
 DEG = 180 / math.pi
 
@@ -81,11 +89,47 @@ COLUMNS = {
 }
 CHUNK = 1 << 16
 
+# ``frontwheel loads``: column -> (loads output, unit, what it is and its sign); the state's inputs first
+_LOAD_INPUTS = ("side", "wheel_travel_mm", "dz_a_mm", "rack_mm", "pitman_deg")
+LOAD_COLUMNS = {
+    **{c: (None, COLUMNS[c][2], COLUMNS[c][3]) for c in _LOAD_INPUTS},
+    "fz_N": (None, "N", "the road's vertical force on the tyre (the tyre load), at the contact centre"),
+    "fy_N": (None, "N", "the cornering force at the contact centre, along the road across the travel, + = to the "
+             "vehicle's left on either wheel"),
+    "X_L_N": ("X_L", "N", "lower ball joint A: the lower arm's force on the upright along x_L (the arm's pivot axis, "
+              "forward)"),
+    "Y_L_N": ("Y_L", "N", "the same along y_L (along the arm, pivot -> A: + pushes the upright outward)"),
+    "Z_L_N": ("Z_L", "N", "the same along z_L (normal to the arm and its axis, up for a level arm)"),
+    "X_U_N": ("X_U", "N", "upper ball joint B: the upper arm's force on the upright along x_U (its pivot axis)"),
+    "Y_U_N": ("Y_U", "N", "the same along y_U (along the arm, pivot -> B); the upper arm carries no z_U force"),
+    "tie_rod_N": ("F_I", "N", "tie-rod force, + = tension (pulls the knuckle arm towards the inner joint)"),
+    "spring_N": ("F_S", "N", "spring force (66), + = compression (pushes the lower arm away from the body)"),
+    "lower_pivot_x_N": ("X_L_p", "N", "the body's force on the lower arm at its pivot axis, along x_L"),
+    "lower_pivot_y_N": ("Y_L_p", "N", "the same along y_L"),
+    "lower_pivot_z_N": ("Z_L_p", "N", "the same along z_L"),
+    "lower_pivot_Mz_Nm": ("M_L_p", "N m", "the body's constraint moment on the lower arm about z_L (the paper's "
+                          "M'_L), in the side's own axes (x forward, y outward, z up)"),
+    "lower_pivot_My_Nm": ("M_Ly_p", "N m", "the same about y_L (not in the paper: zero with the spring seat on the "
+                          "line from the pivot to A)"),
+    "upper_pivot_x_N": ("X_U_p", "N", "the body's force on the upper arm at its pivot axis, along x_U"),
+    "upper_pivot_y_N": ("Y_U_p", "N", "the same along y_U"),
+    "upper_pivot_Mz_Nm": ("M_U", "N m", "the body's constraint moment on the upper arm about z_U, own axes"),
+    "lower_ball_joint_N": ("|lower_ball_joint|", "N", "magnitude of the force in the lower ball joint"),
+    "upper_ball_joint_N": ("|upper_ball_joint|", "N", "magnitude of the force in the upper ball joint"),
+    "lower_pivot_N": ("|lower_pivot|", "N", "magnitude of the force at the lower arm's pivot axis"),
+    "upper_pivot_N": ("|upper_pivot|", "N", "magnitude of the force at the upper arm's pivot axis"),
+    "rank": ("rank", "", "rank of the 15 x 15 system of (49)-(62) at the state (15: every member force determined)"),
+    "ok": (None, "", "1 if the state assembled and every member force is determined, 0 if not (the undetermined "
+           "values are then empty)"),
+    "reason": (None, "", "why not; empty if ok"),
+}
 
-def columns_help() -> str:
+
+def columns_help(columns=None) -> str:
     """The --help epilog: every column, its unit and sign convention."""
     lines = ["output columns, one row per state (units in brackets):"]
-    for name, (_, _, unit, doc) in COLUMNS.items():
+    columns = {n: (c[2], c[3]) for n, c in COLUMNS.items()} if columns is None else columns
+    for name, (unit, doc) in columns.items():
         lines.append(f"  {name}" + (f" [{unit}]" if unit else ""))
         lines.append(textwrap.fill(doc, 96, initial_indent=" " * 6, subsequent_indent=" " * 6))
     return "\n".join(lines)
@@ -252,7 +296,8 @@ def _geometry(args):
         raise GeometryError(f"{args.geometry} with --steering {args.steering}: {exc}") from None
 
 
-def sweep(args) -> int:
+def _prepare(args):
+    """The geometry, whether it steers with a Pitman arm, and the travel and steering ranges."""
     try:
         g = _geometry(args)
     except MissingRadius as exc:
@@ -266,16 +311,39 @@ def sweep(args) -> int:
     travel = args.travel if args.travel is not None else np.array([0.0])
     steer = (args.pitman if pitman else args.rack)
     steer = steer if steer is not None else np.array([0.0])
-    if travel.size * steer.size > MAX_STATES:
-        raise UsageError(f"the grid has {travel.size:,} x {steer.size:,} = {travel.size * steer.size:,} states, "
+    ranges = [travel, steer] + [getattr(args, n) for n in ("fz", "fy") if getattr(args, n, None) is not None]
+    size = math.prod(r.size for r in ranges)
+    if size > MAX_STATES:
+        raise UsageError(f"the grid has {' x '.join(f'{r.size:,}' for r in ranges)} = {size:,} states, "
                          f"more than the limit of {MAX_STATES:,} states in one sweep")
     if pitman and g.steering.max_angle_deg is not None and np.max(np.abs(steer)) > g.steering.max_angle_deg:
         print(f"{PROG}: warning: --pitman reaches {np.max(np.abs(steer)):g}°, beyond the steering's own limit of "
               f"±{g.steering.max_angle_deg:g}° (its 'Maximum Angle'); sweeping anyway", file=sys.stderr)
+    return g, pitman, travel, steer
+
+
+def sweep(args) -> int:
+    g, pitman, travel, steer = _prepare(args)
+    return _run(args, g, lambda f: _write(g, args, pitman, travel, steer, f))
+
+
+def loads_command(args) -> int:
+    g, pitman, travel, steer = _prepare(args)
+    for name in ("rolling", "wheel_weight"):
+        v = getattr(args, name)
+        if not (math.isfinite(v) and v >= 0):
+            raise UsageError(f"--{name.replace('_', '-')}: must be a finite force ≥ 0 N, got {v:g}")
+    if np.any(args.fz < 0):
+        raise UsageError(f"--fz: the tyre's vertical load must be ≥ 0 N (the road pushes, never pulls), got "
+                         f"{args.fz.min():g}")
+    return _run(args, g, lambda f: _write_loads(g, args, pitman, travel, steer, f))
+
+
+def _run(args, g, write) -> int:
     inputs = [x for x in (args.geometry, args.steering) if x is not None and x not in EXAMPLES]
     out = Output(args.csv, inputs)
     try:
-        failed, total = _write(g, args, pitman, travel, steer, out.file)
+        failed, total = write(out.file)
         out.commit()
     except OSError as exc:
         out.discard()
@@ -289,7 +357,8 @@ def sweep(args) -> int:
         out.discard()
         raise
     print(f"{PROG}: wrote {total} states of {g.name!r} to {out.name}"
-          + (f"; {failed} did not assemble (see the reason column)" if failed else ""), file=sys.stderr)
+          + (f"; {failed} {'did not assemble' if args.command == 'sweep' else 'have no (or not every) member force'}"
+             " (see the reason column)" if failed else ""), file=sys.stderr)
     return 0
 
 
@@ -347,6 +416,57 @@ def _write(g, args, pitman, travel, steer, f):
     return failed, total
 
 
+def _write_loads(g, args, pitman, travel, steer, f):
+    from frontwheel import loads
+
+    t, s, fz, fy = (a.ravel() for a in np.meshgrid(travel, steer, args.fz, args.fy, indexing="ij"))
+    side = 1.0 if args.side == "left" else -1.0
+    steering = np.radians(s) if pitman else s / 1e3
+    total = t.size
+    progress = Progress(total, sys.stderr, args.progress if args.progress is not None
+                        else (total > 200_000 and sys.stderr.isatty()))
+    skip = {"pitman_deg"} if not pitman else set()
+    skip |= {"wheel_travel_mm"} if args.ball_joint else {"dz_a_mm"}
+    cols = [c for c in LOAD_COLUMNS if c not in skip]
+    failed = 0
+    w = csv.writer(f)
+    w.writerow(cols)
+    for start in range(0, total, CHUNK):
+        sl = slice(start, min(start + CHUNK, total))
+        with np.errstate(all="ignore"):
+            c = closure.solve(g, t[sl] / 1e3, steering[sl], side, travel_of="ball" if args.ball_joint else "wheel",
+                              rates=False)
+            ld = loads.solve(g, c, loads.spindle_loads(g, c, fz[sl], fy[sl], rolling=args.rolling,
+                                                       wheel_weight=args.wheel_weight))
+            table = {"wheel_travel_mm": t[sl], "dz_a_mm": t[sl], "fz_N": fz[sl], "fy_N": fy[sl],
+                     "rack_mm": 1e3 * g.steering.link_translation(steering[sl])[..., 1] if pitman else s[sl],
+                     "pitman_deg": s[sl]}
+            for col in cols:
+                key = LOAD_COLUMNS[col][0]
+                if key is not None and col not in table:
+                    table[col] = (np.linalg.norm(ld[key[1:-1]], axis=-1) if key.startswith("|")
+                                  else np.asarray(ld[key], dtype=np.float64))
+        for k in range(sl.stop - sl.start):
+            row = []
+            for col in cols:
+                if col == "side":
+                    row.append("L" if side > 0 else "R")
+                elif col == "ok":
+                    row.append(int(ld.ok[k]))
+                elif col == "reason":
+                    row.append(c.reason[k] if not c.ok[k] else ld.reason[k])
+                elif col == "rank":
+                    row.append(int(ld.rank[k]))
+                else:
+                    v = table[col][k]
+                    row.append("" if not np.isfinite(v) else f"{v:.10g}")
+            w.writerow(row)
+        failed += int(np.count_nonzero(~np.asarray(ld.ok)))
+        progress.update(sl.stop - sl.start)
+    progress.close()
+    return failed, total
+
+
 class Parser(argparse.ArgumentParser):
     """argparse, with a usage error as one line (the usage is in --help)."""
 
@@ -360,6 +480,26 @@ def build_parser():
     sw = sub.add_parser("sweep", help="sweep a geometry through wheel travel and steering, write a CSV",
                         description=__doc__, epilog=columns_help(), formatter_class=argparse.RawDescriptionHelpFormatter,
                         allow_abbrev=False)
+    _state_options(sw)
+    ld = sub.add_parser("loads", help="the force in every member over travel, steering and the tyre's forces, "
+                        "write a CSV", description=__doc__,
+                        epilog=columns_help({n: c[1:] for n, c in LOAD_COLUMNS.items()}),
+                        formatter_class=argparse.RawDescriptionHelpFormatter, allow_abbrev=False)
+    _state_options(ld)
+    ld.add_argument("--fz", type=lambda x: parse_range(x, "--fz"), default=np.array([0.0]), metavar="A:B:STEP",
+                    help="the tyre's vertical load, N, ≥ 0 (default 0)")
+    ld.add_argument("--fy", type=lambda x: parse_range(x, "--fy"), default=np.array([0.0]), metavar="A:B:STEP",
+                    help="the cornering force at the contact centre, N, + = to the vehicle's left on either wheel "
+                    "(default 0)")
+    ld.add_argument("--rolling", type=float, default=0.0, metavar="N",
+                    help="rolling resistance, N, against the travel (default 0)")
+    ld.add_argument("--wheel-weight", type=float, default=0.0, metavar="N",
+                    help="the wheel's and tyre's weight, N, at the wheel centre (default 0)")
+    return p
+
+
+def _state_options(sw):
+    """The options that give a geometry and its states, shared by sweep and loads."""
     sw.add_argument("geometry", help="a .toml or Chrono .json geometry, or an example: sedan, generic, hmmwv")
     sw.add_argument("--travel", type=lambda x: parse_range(x, "--travel"), metavar="A:B:STEP",
                     help="wheel travel, mm, + = bump (default 0); A to B inclusive (a last, shorter step "
@@ -392,10 +532,9 @@ def build_parser():
                     "the input geometry")
     sw.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                     help="show a progress bar (default: on a terminal, for sweeps over 200000 states)")
-    return p
 
 
-_RANGE_OPTIONS = ("--travel", "--rack", "--pitman", "--radius", "--steering-location", "--steering-orientation",
+_RANGE_OPTIONS = ("--travel", "--rack", "--pitman", "--fz", "--fy", "--rolling", "--wheel-weight", "--radius", "--steering-location", "--steering-orientation",
                   "--suspension-location")
 
 
@@ -433,8 +572,12 @@ def main(argv=None) -> int:
         pass
     try:
         args = build_parser().parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv)))
+        global PROG
+        PROG = f"frontwheel {args.command}"
         if args.command == "sweep":
             return sweep(args)
+        if args.command == "loads":
+            return loads_command(args)
         return 2  # pragma: no cover
     except (GeometryError, UsageError) as exc:
         print(f"{PROG}: {_one_line(exc)}", file=sys.stderr)
