@@ -175,6 +175,7 @@ def main() -> int:
             ok &= passed
     ok &= chain_row()
     ok &= closure_row()
+    ok &= loads_row()
     return 0 if ok else 1
 
 
@@ -316,6 +317,61 @@ def closure_row(n=1000, baseline_states=200) -> bool:
     ratio = tf / t
     print(f"  target: >= 1000x faster per state than fsolve: {ratio:.0f}x {'met' if ratio >= 1000 else 'MISSED'}")
     return ratio >= 1000
+
+
+def loads_row(n=1000, baseline_states=20000) -> bool:
+    """The member loads (49)-(62): states/s of the generated block-by-block solution (the kernel member_loads)
+    and of frontwheel.loads.solve (with the pivots and the vectors in body axes) on an n x n grid of (wheel
+    travel, rack travel) with a lateral force varying along it, against numpy.linalg.solve of the same 15 x 15
+    system (the generated loads_system) state by state, on baseline_states of them.  Target (issue 11): >= 50x
+    faster per state on 10^6 states."""
+    from frontwheel import closure, geometry, loads
+
+    g = geometry.example("sedan")
+    travel = np.linspace(-0.08, 0.08, n)[:, None]
+    rack = np.linspace(-0.04, 0.04, n)[None, :]
+    st = closure.solve(g, travel, rack, 1.0, rates=False)
+    fy = np.broadcast_to(np.linspace(-4000.0, 4000.0, n)[None, :], st.alpha.shape)
+    forces = loads.spindle_loads(g, st, 3300.0, fy, wheel_weight=242.0)
+    d = geometry.describe(g)
+    flat = {k: np.ascontiguousarray(np.asarray(v).reshape(n * n, *np.shape(v)[2:])) for k, v in st.fields.items()
+            if k in ("theta_L", "phi_L", "theta_oa", "theta_U", "phi_U", "theta_bc", "lam", "theta_K", "alpha", "sigma",
+                     "A", "B", "H", "I", "K", "P", "side")}
+    f = {k: np.ascontiguousarray(v.reshape(-1)) for k, v in forces.items()}
+    args = (flat["theta_L"], flat["phi_L"], flat["theta_oa"], flat["theta_U"], flat["phi_U"], flat["theta_bc"],
+            flat["lam"], flat["theta_K"], flat["alpha"], flat["sigma"], flat["A"], flat["B"],
+            np.broadcast_to(d.c, (n * n, 3)), flat["H"], flat["I"], flat["K"], flat["P"],
+            np.broadcast_to(d.points["q"], (n * n, 3)), f["X_r"], f["Y_r"], f["Z_r"], f["M_Wx_r"], f["M_Wz_r"],
+            flat["side"])
+    print(f"\nmember loads (49)-(62), Chrono Sedan: {n} x {n} grid of (wheel travel ±80 mm, rack ±40 mm), "
+          f"lateral force ±4 kN, one call")
+    t_kernel = best_time(lambda: frontwheel.member_loads(*args), repeats=3) / n**2
+    t_solve = best_time(lambda: loads.solve(g, st, forces), repeats=3) / n**2
+    x = frontwheel.member_loads(*args)
+    print(f"  frontwheel.member_loads (generated, block by block): {1 / t_kernel:12.0f} states/s ({t_kernel * 1e9:.0f} "
+          f"ns/state)")
+    print(f"  frontwheel.loads.solve (with the pivots, body-axes vectors): {1 / t_solve:12.0f} states/s "
+          f"({t_solve * 1e9:.0f} ns/state)")
+    pick = np.random.default_rng(3).choice(n * n, baseline_states, replace=False)
+    system = frontwheel.loads_system(*[a[pick] for a in args])
+    A, b = np.ascontiguousarray(system[:, :, :15]), np.ascontiguousarray(system[:, :, 15])
+    start = time.perf_counter()
+    ref = np.empty((baseline_states, 15))
+    for k in range(baseline_states):
+        ref[k] = np.linalg.solve(A[k], b[k])
+    t_each = (time.perf_counter() - start) / baseline_states
+    t_batched = best_time(lambda: np.linalg.solve(A, b[..., None]), repeats=3) / baseline_states
+    scale = np.abs(ref).max(axis=-1, keepdims=True)
+    agree = (np.abs(x[pick] - ref) / scale).max()
+    print(f"  numpy.linalg.solve per state on the generated system ({baseline_states} states): {1 / t_each:12.0f} "
+          f"states/s ({t_each * 1e6:.1f} us/state); batched in one call: {1 / t_batched:12.0f} states/s")
+    print(f"  the solutions agree to {agree:.1e} of each state's largest member force")
+    ratio = t_each / t_solve
+    print(f"  frontwheel.loads.solve is {ratio:.0f}x faster per state than the per-state solve, "
+          f"{t_batched / t_solve:.1f}x than the batched one; the kernel alone {t_each / t_kernel:.0f}x")
+    print(f"  target: >= 50x faster per state than numpy.linalg.solve per state: {ratio:.0f}x "
+          f"{'met' if ratio >= 50 else 'MISSED'}")
+    return ratio >= 50 and agree <= 1e-9
 
 
 if __name__ == "__main__":

@@ -240,15 +240,15 @@ _LOADS = tuple(range(49, 63))
 def _loads_specs():
     """The member loads (49)-(62): the solution, and the linear system it solves (for a state's rank)."""
     solution = kernel(loads.member_loads, *_LOADS, note="forces [N] on the kingpin part (X_L ... F_I), on the arms from "
-                      "the body (X'_L ...), moments [N m]; F_I tension positive, F_S compression positive; NaN where "
-                      "the system is singular")
+                      "the body (X'_L ...), moments [N m]; F_I tension positive, F_S compression positive; then the two "
+                      "pivots (0 where the system is singular: the forces are then NaN or meaningless)")
     A, _ = loads.linear_system()
     yield replace(solution, solves=A)
-    yield replace(solution, name="loads_system", summary="The linear system of (49)-(62) in the member forces at a "
+    yield replace(solution, name="loads_system", returns=(), solves=None, summary="The linear system of (49)-(62) in the member forces at a "
                   "state: [A | rhs], one row per balance.", expr=loads.loads_system(), out_shape=(15, 16),
                   out_unit="1, m | N, N m", out_doc="(...,15,16) rows: the balances (49)-(62) and the lower arm's "
                   "moment about y_L; columns: the coefficients of X_L, Y_L, Z_L, X_U, Y_U, F_I, X'_L, Y'_L, Z'_L, M'_L, "
-                  "M'_Ly, X'_U, Y'_U, M_U, F_S, then the right-hand side", returns=()).check()
+                  "M'_Ly, X'_U, Y'_U, M_U, F_S, then the right-hand side").check()
 
 
 SPECS = (

@@ -1711,6 +1711,19 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "N m", "even", "project", (),
         note="Reaction; an own-frame component of a moment in the own coordinate sense, like M'_L: even.",
     ),
+    PaperSymbol(
+        "pivot_upright", r"\pi_{U}",
+        "Pivot of the member-load system's kingpin-part moment block (the moments about A of X_U, Y_U, F_I): "
+        "det^2 over the product of its columns' squared lengths, 1 for three orthogonal levers, 0 where the "
+        "balances cannot determine them (the tie rod's line meeting the kingpin axis) (derive/model/loads.py).",
+        "1", "even", "project", (),
+    ),
+    PaperSymbol(
+        "pivot_spring", r"\pi_{S}",
+        "Pivot of the member-load system's spring row: the spring's lever about the lower arm's axis x_L over "
+        "|OP|, squared; 0 where the spring's line meets that axis (derive/model/loads.py).",
+        "1", "even", "project", (),
+    ),
 )
 
 

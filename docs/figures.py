@@ -1,4 +1,5 @@
-"""`make figures`: the counterparts of Irie & Ueda's Figs. 6-10, 12, 13 and 18 on the Chrono Sedan.
+"""`make figures`: the counterparts of Irie & Ueda's Figs. 6-10, 12, 13 and 18 on the Chrono Sedan, and the
+loads in its members against the lateral force (``frontwheel.loads``, (49)-(66)).
 
 Every curve comes from ``frontwheel.closure.solve`` (the generated closure kernels) and the paper's
 kernels (8), (9); nothing is computed here but the axes.  The paper's Figs. 6-8 and 12 vary the lower
@@ -19,7 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import frontwheel as fw  # noqa: E402
-from frontwheel import closure, geometry  # noqa: E402
+from frontwheel import closure, geometry, loads  # noqa: E402
 
 OUT = Path(__file__).resolve().parent
 GEOMETRY = "sedan"
@@ -127,6 +128,7 @@ def draw(out_dir: Path = OUT) -> list[Path]:
     _note(ax, where + "; α_K as (10) defines it (the spindle's turn about the kingpin)")
     paths.append(_save(fig, out_dir, "fig13_kingpin_rotation.png"))
     paths.append(_fig18_steer_gyro(g, out_dir))
+    paths.append(_member_loads(g, out_dir))
     return paths
 
 
@@ -152,6 +154,37 @@ def _fig18_steer_gyro(g, out_dir):
               f"J_W = {SEDAN_J_W:.3f} kg m², J'_W = {SEDAN_J_W_P:.3f} kg m² (Sedan_Wheel.json + Sedan_TMeasyTire.json "
               f"inertias), ω = V / r, r = {SEDAN_RADIUS} m; frontwheel.steer_gyro_moment")
     return _save(fig, out_dir, "fig18_steer_gyro.png")
+
+
+# The Sedan's corner load at rest: a quarter of the chassis's 1250 kg (Sedan_Chassis.json), and its wheel and tyre
+# (Sedan_Wheel.json 13.2 kg, Sedan_TMeasyTire.json 11.5 kg) at the wheel centre.
+SEDAN_FZ, SEDAN_WHEEL_WEIGHT = 1250.0 * loads.G / 4 + 24.7 * loads.G, 24.7 * loads.G
+
+
+def _member_loads(g, out_dir):
+    """The force in every member against the lateral force, the corner settled where its spring carries it."""
+    fy = np.linspace(-4000.0, 4000.0, 81)  # N, + = to the vehicle's left
+    st, ld = loads.corner(g, SEDAN_FZ, fy, 0.0, 1.0, wheel_weight=SEDAN_WHEEL_WEIGHT)
+    if not np.all(ld.ok):
+        raise RuntimeError(f"some states of the loads figure did not settle: {set(ld.reason[~ld.ok])}")
+    fig, (ax, bx) = plt.subplots(2, 1, figsize=(6.4, 6.6), sharex=True, height_ratios=(3, 1))
+    # (the upper arm carries no spring: its pivot's force is its ball joint's, one curve)
+    for key, label in (("lower_ball_joint", "lower ball joint A, |force|"), ("lower_pivot", "lower arm's pivot, |force|"),
+                       ("upper_ball_joint", "upper ball joint B = upper arm's pivot, |force|")):
+        ax.plot(fy / 1e3, np.linalg.norm(ld[key], axis=-1) / 1e3, label=label)
+    ax.plot(fy / 1e3, ld.F_S / 1e3, "k", label="spring F_S (66), + = compression")
+    ax.plot(fy / 1e3, ld.F_I / 1e3, "k--", label="tie rod F_I, + = tension")
+    ax.set(ylabel="force [kN]", title="Member loads of the Sedan's left front corner against the lateral force")
+    ax.legend(fontsize=7, ncol=2)
+    bx.plot(fy / 1e3, st.wheel_travel * 1e3, "C5")
+    bx.set(xlabel="lateral force at the contact centre [kN] (+ = to the vehicle's left: outward on this wheel)",
+           ylabel="wheel travel [mm]\n(+ = bump)")
+    bx.text(0.0, -0.62, f"Chrono Sedan, left wheel, straight ahead; tyre load {SEDAN_FZ:.0f} N (a quarter of the 1250 kg chassis "
+              f"and the 24.7 kg wheel, weight {SEDAN_WHEEL_WEIGHT:.0f} N at its centre); the corner settled where the "
+              f"spring (k_S = {g.spring_rate / 1e3:.0f} kN/m, free length {g.spring_free_length * 1e3:.0f} mm, from the "
+              f"file) carries it; frontwheel.loads.corner", transform=bx.transAxes, fontsize=7, va="top", color="0.3",
+            wrap=True)
+    return _save(fig, out_dir, "fig_member_loads.png")
 
 
 if __name__ == "__main__":

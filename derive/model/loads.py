@@ -120,15 +120,35 @@ def loads_system():
     return A.row_join(rhs)
 
 
+def pivots(A):
+    """The two pivots of ``BLOCKS`` that can vanish, scale-free and squared (no absolute value or root to
+    evaluate): the kingpin part's moment block's det^2 over the product of its columns' squared lengths (a
+    column is a moment vector, so its length is that of the lever whatever the row's axes and signs), and
+    the spring row's coefficient^2 over |OP|^2; each between 0 (singular) and 1.  The force block is a
+    rotation (m_K m_L^T) and every other pivot ±1.  Written in placeholders for the block's entries (then
+    substituted), as ``block_solution`` is."""
+    (rows, names), spring = BLOCKS[0], UNKNOWNS.index("F_S")
+    entries = A.extract(list(rows), [UNKNOWNS.index(n) for n in names])
+    ph = sympy.Matrix(3, 3, lambda r, j: sympy.Symbol(f"M{r}{j}", real=True) if entries[r, j] != 0 else 0)
+    lengths = [sum(ph[r, j] ** 2 for r in range(3)) for j in range(3)]
+    upright = ph.det(method="berkowitz") ** 2 / (lengths[0] * lengths[1] * lengths[2])
+    upright = upright.xreplace({ph[r, j]: entries[r, j] for r in range(3) for j in range(3) if entries[r, j] != 0})
+    p = point("p")
+    return upright, A[BLOCKS[2][0][0], spring] ** 2 / (p.T * p)[0]
+
+
 @symbolic
 def member_loads(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a: Point, b: Point,
                  c: Point, h: Point, i: Point, k: Point, p: Point, q: Point, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u) -> (
-        "X_L, Y_L, Z_L, X_U, Y_U, F_I, X_L_p, Y_L_p, Z_L_p, M_L_p, M_Ly_p, X_U_p, Y_U_p, M_U, F_S"):
-    """The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns.
+        "X_L, Y_L, Z_L, X_U, Y_U, F_I, X_L_p, Y_L_p, Z_L_p, M_L_p, M_Ly_p, X_U_p, Y_U_p, M_U, F_S, pivot_upright, "
+        "pivot_spring"):
+    """The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns, and the pivots.
 
     Block by block (``BLOCKS``): the kingpin part's moments about A for X_U, Y_U, F_I, its forces for
-    X_L, Y_L, Z_L, the lower arm's moment about its axis for F_S, then one unknown per row."""
+    X_L, Y_L, Z_L, the lower arm's moment about its axis for F_S, then one unknown per row; then the two
+    pivots that can vanish (``pivots``), by which a caller tells a singular state."""
     A, rhs = linear_system()
-    return at(block_solution(A, rhs), theta_L=theta_L, phi_L=phi_L, theta_oa=theta_oa, theta_U=theta_U,
-              phi_U=phi_U, theta_bc=theta_bc, lam=lam, theta_K=theta_K, alpha=alpha, sigma=sigma, a=a, b=b, c=c,
-              h=h, i=i, k=k, p=p, q=q, X_r=X_r, Y_r=Y_r, Z_r=Z_r, M_Wx_r=M_Wx_r, M_Wz_r=M_Wz_r, u=u)
+    out = block_solution(A, rhs).col_join(sympy.Matrix(pivots(A)))
+    return at(out, theta_L=theta_L, phi_L=phi_L, theta_oa=theta_oa, theta_U=theta_U, phi_U=phi_U, theta_bc=theta_bc,
+              lam=lam, theta_K=theta_K, alpha=alpha, sigma=sigma, a=a, b=b, c=c, h=h, i=i, k=k, p=p, q=q, X_r=X_r,
+              Y_r=Y_r, Z_r=Z_r, M_Wx_r=M_Wx_r, M_Wz_r=M_Wz_r, u=u)

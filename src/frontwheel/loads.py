@@ -47,6 +47,7 @@ UNKNOWNS = ("X_L", "Y_L", "Z_L", "X_U", "Y_U", "F_I", "X_L_p", "Y_L_p", "Z_L_p",
             "X_U_p", "Y_U_p", "M_U", "F_S")
 # A pivot of the system (a block's determinant over the product of its columns' lengths, between 0
 # and 1) below this: the state is singular, and its rank is found from the system's singular values.
+# (The kernel gives the pivots squared.)
 RANK_TOLERANCE = 1e-9
 G = 9.80665  # m/s^2, standard gravity
 
@@ -82,11 +83,34 @@ OUTPUTS = {
 
 class Loads(Closure):
     """Member loads: every field an array over the states ((..., 3) for vectors).  ``OUTPUTS[name]``
-    (or ``Loads.describe(name)``) gives each field's unit, body and sign convention."""
+    (or ``Loads.describe(name)``) gives each field's unit, body and sign convention.  The body-axes vectors
+    are computed when first asked for."""
 
     @staticmethod
     def describe(name: str) -> str:
         return OUTPUTS[name]
+
+    def __init__(self, fields, lazy=None):
+        self.fields, self._lazy = fields, dict(lazy or {})
+
+    def _field(self, name):
+        if name not in self.fields and name in self.__dict__.get("_lazy", {}):
+            self.fields[name] = self._lazy.pop(name)()
+        return self.fields[name]
+
+    def __getattr__(self, name):
+        if name.startswith("__") or "fields" not in self.__dict__:
+            raise AttributeError(name)
+        try:
+            return self._field(name)
+        except KeyError:
+            raise AttributeError(f"no loads output {name!r}; have {sorted(self.keys())}") from None
+
+    def __getitem__(self, name):
+        return self._field(name)
+
+    def keys(self):
+        return (self.fields.keys() | self._lazy.keys())
 
 
 def _state_arrays(g: DoubleWishbone, state):
@@ -131,18 +155,6 @@ def _unit(v):
     return v / np.linalg.norm(v, axis=-1, keepdims=True)
 
 
-def _pivots(s, q):
-    """The two pivots of the block-triangular system, scale-free (0 singular, 1 best)."""
-    m_L = fw.lower_arm_frame(s["theta_L"], s["phi_L"], s["theta_oa"])
-    m_U = fw.upper_arm_frame(s["theta_U"], s["phi_U"], s["theta_bc"])
-    a, b, h, i, p = s["A"], s["B"], s["H"], s["I"], s["P"]
-    cols = [np.cross(b - a, m_U[..., 0, :]), np.cross(b - a, m_U[..., 1, :]), np.cross(h - a, _unit(i - h))]
-    det = np.abs(np.sum(np.cross(cols[0], cols[1]) * cols[2], axis=-1))
-    upright = det / np.prod([np.linalg.norm(c, axis=-1) for c in cols], axis=0)
-    spring = np.abs(np.sum(m_L[..., 0, :] * np.cross(p, _unit(q - p)), axis=-1)) / np.linalg.norm(p, axis=-1)
-    return upright, spring, m_L, m_U
-
-
 def solve(g: DoubleWishbone, state, forces) -> Loads:
     """The member loads at every state.
 
@@ -166,9 +178,8 @@ def solve(g: DoubleWishbone, state, forces) -> Loads:
             *(np.broadcast_to(np.asarray(forces[n], dtype=np.float64), shape)
               for n in ("X_r", "Y_r", "Z_r", "M_Wx_r", "M_Wz_r")), s["side"])
     with np.errstate(all="ignore"):
-        x = np.array(fw.member_loads(*args), dtype=np.float64)
-        x = np.broadcast_to(x, shape + (15,)).copy()
-        up, sp, m_L, m_U = _pivots(s, q)
+        solved = fw.member_loads(*args)
+    x, up, sp = solved[..., :15], np.sqrt(solved[..., 15]), np.sqrt(solved[..., 16])
     rank = np.full(shape, 15, dtype=np.int64)
     determined = np.ones(shape + (15,), dtype=bool)
     reason = np.full(shape, "", dtype=object)
@@ -183,17 +194,21 @@ def solve(g: DoubleWishbone, state, forces) -> Loads:
         reason[idx] = "the state did not assemble (see the closure's reason)"
     ok = (rank == 15) & np.all(np.isfinite(x), axis=-1)
     out = {n: x[..., j] for j, n in enumerate(UNKNOWNS)}
-    t_I, t_S = _unit(s["I"] - s["H"]), _unit(q - s["P"])
-    out.update(
-        lower_ball_joint=np.einsum("...ji,...j->...i", m_L, x[..., 0:3]),
-        upper_ball_joint=np.einsum("...ji,...j->...i", m_U[..., :2, :], x[..., 3:5]),
-        tie_rod=x[..., 5, None] * t_I, spring=-x[..., 14, None] * t_S,
-        lower_pivot=np.einsum("...ji,...j->...i", m_L, x[..., 6:9]),
-        upper_pivot=np.einsum("...ji,...j->...i", m_U[..., :2, :], x[..., 11:13]),
-        rank=rank, determined=determined, pivot_upright=up, pivot_spring=sp, ok=ok, reason=reason)
-    if given == ():
-        out = {k: v[0] for k, v in out.items()}
-    return Loads(out)
+    out.update(rank=rank, determined=determined, pivot_upright=up, pivot_spring=sp, ok=ok, reason=reason)
+    one = (lambda v: v[0]) if given == () else (lambda v: v)  # noqa: E731
+
+    def frame(which):
+        return lambda: (fw.lower_arm_frame(s["theta_L"], s["phi_L"], s["theta_oa"]) if which == "L"
+                        else fw.upper_arm_frame(s["theta_U"], s["phi_U"], s["theta_bc"]))
+
+    def in_body(which, cols):
+        return lambda: one(np.einsum("...ji,...j->...i", frame(which)()[..., :len(cols), :], x[..., cols]))
+
+    lazy = dict(lower_ball_joint=in_body("L", [0, 1, 2]), upper_ball_joint=in_body("U", [3, 4]),
+                tie_rod=lambda: one(x[..., 5, None] * _unit(s["I"] - s["H"])),
+                spring=lambda: one(-x[..., 14, None] * _unit(q - s["P"])),
+                lower_pivot=in_body("L", [6, 7, 8]), upper_pivot=in_body("U", [11, 12]))
+    return Loads({k: one(v) for k, v in out.items()}, lazy)
 
 
 def _singular_state(args, idx, x, rank, determined, reason):
