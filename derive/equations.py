@@ -12,6 +12,7 @@ import sympy
 
 from derive.compare import Domain
 from derive.model import frames, geometry, gyro, laws, motion, point, wheel
+from derive.model import arms  # §4.4
 from derive import symbols
 from derive.symbols import BY_NAME, sym
 
@@ -221,6 +222,27 @@ def derivations() -> dict[int, Derivation]:
         # §4.3 the kingpin part, (49)-(54) (derive/model/kingpin.py)
 
         # §4.4 the arms, (55)-(62) (derive/model/arms.py)
+        # each a balance "... = 0", compared as its left-hand side: the forces on the arm in arm components, the
+        # moments in the own-coordinate sense (u times the physical moment: a common factor, left out as the print does);
+        # the given forces, the arms' forces on the kingpin part (§4.3's rows, no physical domain in the table yet),
+        # sampled as a front corner's, to 15 kN either way
+        *[derivation(n, arms.lower_arm_equilibrium, how, {"lhs": arms.paper_lower_arm()[k]},
+                     sample={sym(f): Domain(-15000.0, 15000.0) for f in ("X_L", "Y_L", "Z_L")})
+          for k, (n, how) in enumerate((
+              (55, "the lower arm's forces along x_L: -X_L at A from the kingpin part, the spring's -F_S (λ_S, μ_S, "
+                   "ν_S) at P (compression positive, (66)) in lower-arm components through (2), and X'_L from the body"),
+              (56, "the lower arm's forces along y_L, as (55)"),
+              (57, "the lower arm's forces along z_L, as (55)"),
+              (58, "the lower arm's moments about x_L through O, (r × F)_x with A = (0, l_L, 0), P = (0, l_P, 0) in "
+                   "lower-arm components ((16), (22)); a revolute axis: no reaction moment about it"),
+              (59, "the lower arm's moments about z_L through O, (r × F)_z, with the constraint moment M'_L")))],
+        *[derivation(n, arms.upper_arm_equilibrium, how, {"lhs": arms.paper_upper_arm_in_arm_axes()[k]},
+                     sample={sym(f): Domain(-15000.0, 15000.0) for f in ("X_U", "Y_U")})
+          for k, (n, how) in enumerate((
+              (60, "the upper arm's forces along x_U: -X_U at B from the kingpin part, X'_U from the body"),
+              (61, "the upper arm's forces along y_U, as (60)"),
+              (62, "the upper arm's moments about z_U through C, (r × F)_z with B - C = (0, l_U, 0) in upper-arm "
+                   "components (17), and the constraint moment M_U; Z_U = 0 by its moment about x_U")))],
 
         # §4.5 the laws, (63)-(67) (derive/model/laws.py)
         derivation(63, laws.cornering_force, "a law: the cornering power times the slip angle, C and β_F left "

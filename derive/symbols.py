@@ -1515,59 +1515,82 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "X_L_p", "X'_L",
         "x_L component of the force acting on the lower arm from the body through its rotation "
         "axis (text after (59)).",
-        "N", "unknown", "4.4", (55,),
-        note=_REACTION_EVEN.format(eqs="(55)") + "  Case-distinct from the axis x_L_p (x'_L).",
+        "N", "even", "4.4", (55,),
+        note=("Reaction (an unknown of the lower arm's balance (55)-(59)), own-frame component of the body's force or "
+             "moment on the arm through its axis.  Even: the balances solved for it have no u and even terms "
+             "only (cross-check arm_reactions_obey_the_mirror_rule), and tests/test_arms.py finds it the same "
+             "on the mirrored right corner, solved in the vehicle's right-handed axes.") + "  Case-distinct from the axis x_L_p (x'_L).",
     ),
     PaperSymbol(
         "Y_L_p", "Y'_L",
         "y_L component of the force on the lower arm from the body through its axis (after "
         "(59)).",
-        "N", "unknown", "4.4", (56,),
-        note=_REACTION_EVEN.format(eqs="(56)"),
+        "N", "even", "4.4", (56,),
+        note=("Reaction (an unknown of the lower arm's balance (55)-(59)), own-frame component of the body's force or "
+             "moment on the arm through its axis.  Even: the balances solved for it have no u and even terms "
+             "only (cross-check arm_reactions_obey_the_mirror_rule), and tests/test_arms.py finds it the same "
+             "on the mirrored right corner, solved in the vehicle's right-handed axes."),
     ),
     PaperSymbol(
         "Z_L_p", "Z'_L",
         "z_L component of the force on the lower arm from the body through its axis (after "
         "(59)).",
-        "N", "unknown", "4.4", (57,),
-        note=_REACTION_EVEN.format(eqs="(57)"),
+        "N", "even", "4.4", (57,),
+        note=("Reaction (an unknown of the lower arm's balance (55)-(59)), own-frame component of the body's force or "
+             "moment on the arm through its axis.  Even: the balances solved for it have no u and even terms "
+             "only (cross-check arm_reactions_obey_the_mirror_rule), and tests/test_arms.py finds it the same "
+             "on the mirrored right corner, solved in the vehicle's right-handed axes."),
     ),
     PaperSymbol(
         "M_L_p", "M'_L",
-        "Constraint moment on the lower arm in the x_L y_L plane (about z_L) (after (59)).",
-        "N m", "unknown", "4.4", (59,),
-        note="Reaction; (59) X_L l_L - F_S l_P(...) + M'_L = 0 has no u and even terms, so "
-             "expected 'even' (own-frame moment, unlike the odd-sense moments of (52)-(54)).",
+        "Constraint moment on the lower arm from the body, in the x_L y_L plane (about z_L through O) "
+        "(after (59)), in the own-coordinate sense (the physical moment is u M'_L).",
+        "N m", "even", "4.4", (59,),
+        note=("Reaction (an unknown of the lower arm's balance (55)-(59)), own-frame component of the body's force or "
+             "moment on the arm through its axis.  Even: the balances solved for it have no u and even terms "
+             "only (cross-check arm_reactions_obey_the_mirror_rule), and tests/test_arms.py finds it the same "
+             "on the mirrored right corner, solved in the vehicle's right-handed axes.") + "  An own-coordinate moment like M_Wx(r) "
+             "(the rows of (58), (59) are (r × F) in the side's own coordinates, u times the physical moment, a "
+             "common factor of the balance), unlike the physical-sense moments of (52)-(54).",
     ),
     PaperSymbol(
         "F_S", "F_S",
-        "Force transmitted from the body to the lower arm through the suspension spring "
-        "(66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S).",
+        "Force transmitted from the body to the lower arm through the suspension spring (66).",
         "N", "even", "4.4", (55, 56, 57, 58, 59, 66),
-        note="Even by (66) (δ even).  Sign to audit: with F_S = k_S δ + c_S δ̇ > 0 in "
-             "compression, a compressed spring pushes P away from Q (along -PQ), while "
-             "(55)-(59) apply +F_S along +PQ.",
+        note="Even by (66) (δ even).  Compression positive: on the arm at P along Q -> P, -(λ_S, μ_S, ν_S) "
+             "of (19).  The printed (55)-(59) apply +F_S along +PQ (a pull towards Q): an "
+             "erratum of sense in all five, corrected to -F_S (derive/paper/arms.py; a car at rest would "
+             "otherwise hang on a spring in tension).",
     ),
     PaperSymbol(
         "X_U_p", "X'_U",
         "x_U component of the force acting on the upper arm from the body through its axis "
         "(text after (62)).",
-        "N", "unknown", "4.4", (60,),
-        note=_REACTION_EVEN.format(eqs="(60)"),
+        "N", "even", "4.4", (60,),
+        note=("Reaction (an unknown of the upper arm's balance (60)-(62)), own-frame component of the body's force or "
+             "moment on the arm through its axis.  Even: the balances solved for it have no u and even terms "
+             "only (cross-check arm_reactions_obey_the_mirror_rule), and tests/test_arms.py finds it the same "
+             "on the mirrored right corner, solved in the vehicle's right-handed axes."),
     ),
     PaperSymbol(
         "Y_U_p", "Y'_U",
         "y_U component of the force on the upper arm from the body through its axis (after "
         "(62)).",
-        "N", "unknown", "4.4", (61,),
-        note=_REACTION_EVEN.format(eqs="(61)"),
+        "N", "even", "4.4", (61,),
+        note=("Reaction (an unknown of the upper arm's balance (60)-(62)), own-frame component of the body's force or "
+             "moment on the arm through its axis.  Even: the balances solved for it have no u and even terms "
+             "only (cross-check arm_reactions_obey_the_mirror_rule), and tests/test_arms.py finds it the same "
+             "on the mirrored right corner, solved in the vehicle's right-handed axes."),
     ),
     PaperSymbol(
         "M_U", "M_U",
-        "Constraint moment on the upper arm in the x_U y_U plane (about the axis through C "
-        "normal to the arm and its rotation axis) (62).",
-        "N m", "unknown", "4.4", (62,),
-        note="Reaction; X_U l_U + M_U = 0 (62): expected 'even' like X_U.",
+        "Constraint moment on the upper arm from the body in the x_U y_U plane (about the axis z_U through C "
+        "normal to the arm and its rotation axis) (62), own-coordinate sense (the physical moment is u M_U).",
+        "N m", "even", "4.4", (62,),
+        note=("Reaction (an unknown of the upper arm's balance (60)-(62)), own-frame component of the body's force or "
+             "moment on the arm through its axis.  Even: the balances solved for it have no u and even terms "
+             "only (cross-check arm_reactions_obey_the_mirror_rule), and tests/test_arms.py finds it the same "
+             "on the mirrored right corner, solved in the vehicle's right-handed axes.") + "  X_U l_U + M_U = 0 (62).",
     ),
     # ------------------------------------------------------------------
     # Section 4.5: other mechanical relations, (63)-(67)
@@ -1708,8 +1731,12 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "Constraint moment on the lower arm from the body about its arm axis y_L (through O): the "
         "balance the paper leaves out, 0 when the spring seat P lies on OA as (22) has it; a real "
         "corner's seat off the line OA needs it (derive/model/loads.py).",
-        "N m", "unknown", "project", (),
-        note=_REACTION_EVEN.format(eqs="the lower arm's moment balance about y_L"),
+        "N m", "even", "project", (),
+        note=("Reaction (an unknown of the lower arm's balance (55)-(59) and the moment about y_L), own-frame component of the body's force or "
+             "moment on the arm through its axis.  Even: the balances solved for it have no u and even terms "
+             "only (cross-check arm_reactions_obey_the_mirror_rule), and tests/test_arms.py finds it the same "
+             "on the mirrored right corner, solved in the vehicle's right-handed axes.") + "  Own-coordinate "
+             "sense, like M'_L (derive/model/arms.py lower_arm_equilibrium, its sixth row).",
     ),
 )
 
@@ -1743,6 +1770,12 @@ DOMAINS: dict[str, tuple[float, float]] = {
     "x_i": (-0.25, -0.1), "y_i": (-0.1, 0.1), "z_i": (-0.05, 0.15),
     "x_p": (-0.05, 0.05), "y_p": (0.1, 0.25), "z_p": (-0.05, 0.05),
     "x_q": (-0.05, 0.05), "y_q": (0.0, 0.15), "z_q": (0.25, 0.45),
+    # §4.4: the spring's direction cosines P -> Q (19), within 30° of upright (a coil over the lower arm); the
+    # body's reactions on the arms and the spring force (66) of a front corner
+    "lambda_S": (-0.3, 0.3), "mu_S": (-0.5, 0.2), "nu_S": (0.85, 1.0),
+    "X_L_p": (-20000.0, 20000.0), "Y_L_p": (-20000.0, 20000.0), "Z_L_p": (-20000.0, 20000.0),
+    "M_L_p": (-3000.0, 3000.0), "F_S": (-5000.0, 30000.0),
+    "X_U_p": (-15000.0, 15000.0), "Y_U_p": (-15000.0, 15000.0), "M_U": (-3000.0, 3000.0),
     # lengths: the spring seat 0.1-0.3 m along the arm, the spring 0.2-0.5 m (free 0.25-0.6 m)
     "l_P": (0.1, 0.3), "l_s": (0.2, 0.5), "l_s0": (0.25, 0.6), "l_I": (0.3, 0.45),
     # the upright and the knuckle arm (the closure): kingpin 0.3-0.55 m, spindle and arm lengths

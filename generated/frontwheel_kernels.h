@@ -884,7 +884,7 @@ void fw_camber_thrust(size_t n, const double *restrict C_C, const double *restri
  *
  * Returns
  * -------
- * Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); positive in compression: a push, on the lower arm along Q → P [N]
+ * Force transmitted from the body to the lower arm through the suspension spring (66); positive in compression: a push, on the lower arm along Q → P [N]
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_spring_force(size_t n, const double *restrict k_S, const double *restrict delta, const double *restrict c_S, const double *restrict delta_dot, double *restrict out);

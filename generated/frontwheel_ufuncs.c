@@ -2853,7 +2853,7 @@ static const char fwu_spring_force_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); positive in compression: a push, on the lower arm along Q → P [N]\n"
+    "Force transmitted from the body to the lower arm through the suspension spring (66); positive in compression: a push, on the lower arm along Q → P [N]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
 /* body_roll_angle: 9 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 1 output value(s) per sample. */

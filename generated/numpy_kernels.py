@@ -1712,7 +1712,7 @@ def spring_force(k_S, delta, c_S, delta_dot, out=None):
 
     Returns
     -------
-    Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); positive in compression: a push, on the lower arm along Q → P [N]
+    Force transmitted from the body to the lower arm through the suspension spring (66); positive in compression: a push, on the lower arm along Q → P [N]
     NaN in gives NaN out.  Angles in radians.
     """
     # 3 operations after CSE: 2 mul, 1 add.

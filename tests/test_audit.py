@@ -27,6 +27,8 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
             # §4.3 (49)-(54)
 
             # §4.4 (55)-(62)
+            55: "erratum", 56: "erratum", 57: "erratum", 58: "erratum", 59: "erratum", 60: "verified", 61: "verified",
+            62: "verified",
 
             # §4.5 (63)-(67)
             63: "definition", 64: "definition", 65: "definition", 66: "definition", 67: "verified",
