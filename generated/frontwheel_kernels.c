@@ -3124,7 +3124,7 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
     }
 }
 
-/* member_loads: eq. 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62.  569 operations after CSE: 350 mul, 126 sub, 66 add, 12 neg, 10 pow, 5 div; and sin, cos of theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma. */
+/* member_loads: eq. 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62.  604 operations after CSE: 361 mul, 126 sub, 74 add, 24 pow, 12 neg, 7 div; and sin, cos of theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma. */
 FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out)
 {
     double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
@@ -3137,10 +3137,10 @@ FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const d
     double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 15);
+    const int stream = fw_streaming(out, n, 17);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        fw_out_t ob[15 * FW_BLOCK];
+        fw_out_t ob[17 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
          * where any angle is larger is computed again with the full reduction. */
         uint64_t beyond = 0;
@@ -3309,54 +3309,58 @@ FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const d
             const FW_SMALL_T t108 = cos_theta_K*t104 - t19*t31 - t33*t44;
             const FW_SMALL_T t109 = -t108*t79 + t34*t92;
             const FW_SMALL_T t110 = -t105*t92 + t108*t85;
-            const FW_SMALL_T t111 = (1.0/((t101*t106*t35*t93 - t101*t109*t35*t86 - t107*t35*t99 + t109*t35*t90*t99 + t110*t35*t75*t86 - t110*t35*t90*t93)));
-            const FW_SMALL_T t112 = t111*(t103*(-t102*t86 + t76*t90*t99) + t60*(t75*t87 - t90*t94) + t98*(-t100*t75 + t102*t93));
-            const FW_SMALL_T t113 = t111*(t103*(t102*t106 - t110*t76*t90) + t60*(-t107*t76 + t109*t76*t90) + t98*(-t102*t109 + t110*t75*t76));
-            const FW_SMALL_T t114 = t111*(t103*(-t100*t106 + t110*t87) + t60*(t106*t76*t93 - t109*t87) + t98*(t109*t76*t99 - t110*t94));
-            const FW_SMALL_T t115 = -t112*t34 - t113*t83 - t114*t71 + t95;
-            const FW_SMALL_T t116 = -t108*t112 - t113*t91 - t114*t74 + t58;
-            const FW_SMALL_T t117 = -t105*t112 - t113*t82 - t114*t89 + t52;
-            const FW_SMALL_T t118 = t30*(t115*(t15*t23 - t29) + t116*(-t16 + t18*t26) + t117*(-t24 + t25*t7));
-            const FW_SMALL_T t119 = t30*(t115*(-t17*t23 + t26*t3) + t116*(t17*t7 - t26*t28) + t117*(t23*t28 - t3*t7));
-            const FW_SMALL_T t120 = t30*(t115*(-t15*t3 + t17*t25) + t116*(t15*t28 - t17*t18) + t117*(t18*t3 - t25*t28));
-            const FW_SMALL_T t121 = -x_p_ + x_q_;
-            const FW_SMALL_T t122 = -y_p_ + y_q_;
-            const FW_SMALL_T t123 = -z_p_ + z_q_;
-            const FW_SMALL_T t124 = (1.0/(sqrt((t121*t121) + (t122*t122) + (t123*t123))));
-            const FW_SMALL_T t125 = t123*t124;
-            const FW_SMALL_T t126 = t121*t124;
-            const FW_SMALL_T t127 = t122*t124;
-            const FW_SMALL_T t128 = sin_phi_L*t125 + t0*t126 + t127*t27;
-            const FW_SMALL_T t129 = cos_phi_L*z_p_;
-            const FW_SMALL_T t130 = cos_theta_oa*t129 + t21*x_p_ + t6*y_p_;
-            const FW_SMALL_T t131 = t10*t126 - t125*t9 + t127*t13;
-            const FW_SMALL_T t132 = -sin_theta_oa*t129 + t10*x_p_ + t13*y_p_;
-            const FW_SMALL_T t133 = t125*t20 + t126*t21 + t127*t6;
-            const FW_SMALL_T t134 = -cos_phi_L*sin_theta_oa*z_a_ + t10*x_a_ + t13*y_a_;
-            const FW_SMALL_T t135 = cos_phi_L*cos_theta_oa*z_a_ + t21*x_a_ + t6*y_a_;
-            const FW_SMALL_T t136 = (-t119*t135 + t120*t134)/(t130*t131 - t132*t133);
-            const FW_SMALL_T t137 = sin_phi_L*z_a_ + t0*x_a_ + t27*y_a_;
-            const FW_SMALL_T t138 = sin_phi_L*z_p_ + t0*x_p_ + t27*y_p_;
-            const FW_SMALL_T t139 = z_b_ - z_c_;
-            const FW_SMALL_T t140 = x_b_ - x_c_;
-            const FW_SMALL_T t141 = y_b_ - y_c_;
+            const FW_SMALL_T t111 = t101*t106*t35*t93 - t101*t109*t35*t86 - t107*t35*t99 + t109*t35*t90*t99 + t110*t35*t75*t86 - t110*t35*t90*t93;
+            const FW_SMALL_T t112 = (1.0/(t111));
+            const FW_SMALL_T t113 = t112*(t103*(-t102*t86 + t76*t90*t99) + t60*(t75*t87 - t90*t94) + t98*(-t100*t75 + t102*t93));
+            const FW_SMALL_T t114 = t112*(t103*(t102*t106 - t110*t76*t90) + t60*(-t107*t76 + t109*t76*t90) + t98*(-t102*t109 + t110*t75*t76));
+            const FW_SMALL_T t115 = t112*(t103*(-t100*t106 + t110*t87) + t60*(t106*t76*t93 - t109*t87) + t98*(t109*t76*t99 - t110*t94));
+            const FW_SMALL_T t116 = -t113*t34 - t114*t83 - t115*t71 + t95;
+            const FW_SMALL_T t117 = -t108*t113 - t114*t91 - t115*t74 + t58;
+            const FW_SMALL_T t118 = -t105*t113 - t114*t82 - t115*t89 + t52;
+            const FW_SMALL_T t119 = t30*(t116*(t15*t23 - t29) + t117*(-t16 + t18*t26) + t118*(-t24 + t25*t7));
+            const FW_SMALL_T t120 = t30*(t116*(-t17*t23 + t26*t3) + t117*(t17*t7 - t26*t28) + t118*(t23*t28 - t3*t7));
+            const FW_SMALL_T t121 = t30*(t116*(-t15*t3 + t17*t25) + t117*(t15*t28 - t17*t18) + t118*(t18*t3 - t25*t28));
+            const FW_SMALL_T t122 = -x_p_ + x_q_;
+            const FW_SMALL_T t123 = -y_p_ + y_q_;
+            const FW_SMALL_T t124 = -z_p_ + z_q_;
+            const FW_SMALL_T t125 = (1.0/(sqrt((t122*t122) + (t123*t123) + (t124*t124))));
+            const FW_SMALL_T t126 = t124*t125;
+            const FW_SMALL_T t127 = t122*t125;
+            const FW_SMALL_T t128 = t123*t125;
+            const FW_SMALL_T t129 = sin_phi_L*t126 + t0*t127 + t128*t27;
+            const FW_SMALL_T t130 = cos_phi_L*z_p_;
+            const FW_SMALL_T t131 = cos_theta_oa*t130 + t21*x_p_ + t6*y_p_;
+            const FW_SMALL_T t132 = t10*t127 - t126*t9 + t128*t13;
+            const FW_SMALL_T t133 = -sin_theta_oa*t130 + t10*x_p_ + t13*y_p_;
+            const FW_SMALL_T t134 = t126*t20 + t127*t21 + t128*t6;
+            const FW_SMALL_T t135 = t131*t132 - t133*t134;
+            const FW_SMALL_T t136 = -cos_phi_L*sin_theta_oa*z_a_ + t10*x_a_ + t13*y_a_;
+            const FW_SMALL_T t137 = cos_phi_L*cos_theta_oa*z_a_ + t21*x_a_ + t6*y_a_;
+            const FW_SMALL_T t138 = (-t120*t137 + t121*t136)/t135;
+            const FW_SMALL_T t139 = sin_phi_L*z_a_ + t0*x_a_ + t27*y_a_;
+            const FW_SMALL_T t140 = sin_phi_L*z_p_ + t0*x_p_ + t27*y_p_;
+            const FW_SMALL_T t141 = z_b_ - z_c_;
+            const FW_SMALL_T t142 = x_b_ - x_c_;
+            const FW_SMALL_T t143 = y_b_ - y_c_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t118), bad);
-            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t119), bad);
-            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t120), bad);
-            ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t113), bad);
-            ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t112), bad);
-            ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t114), bad);
-            ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t118 + t128*t136), bad);
-            ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t119 + t131*t136), bad);
-            ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t120 + t133*t136), bad);
-            ob[9 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t118*t134 + t119*t137 - t136*(t128*t132 - t131*t138)), bad);
-            ob[10 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t118*t135 - t120*t137 - t136*(-t128*t130 + t133*t138)), bad);
-            ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t113), bad);
-            ob[12 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t112), bad);
-            ob[13 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t112*(-sin_phi_U*t139 - t140*t80 - t141*t81) - t113*(t104*t140 - t139*t31 + t141*t33)), bad);
-            ob[14 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t136), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t119), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t120), bad);
+            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t121), bad);
+            ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t114), bad);
+            ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t113), bad);
+            ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t115), bad);
+            ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t119 + t129*t138), bad);
+            ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t120 + t132*t138), bad);
+            ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t121 + t134*t138), bad);
+            ob[9 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t119*t136 + t120*t139 - t138*(t129*t133 - t132*t140)), bad);
+            ob[10 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t119*t137 - t121*t139 - t138*(-t129*t131 + t134*t140)), bad);
+            ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t114), bad);
+            ob[12 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t113), bad);
+            ob[13 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t113*(-sin_phi_U*t141 - t142*t80 - t143*t81) - t114*(t104*t142 - t141*t31 + t143*t33)), bad);
+            ob[14 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t138), bad);
+            ob[15 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t111*t111)/(((t101*t101)*t76 + (t75*t75)*t76 + t76*(t90*t90))*((t106*t106)*t76 + (t109*t109)*t76 + (t110*t110)*t76)*(t76*(t86*t86) + t76*(t93*t93) + t76*(t99*t99)))), bad);
+            ob[16 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t135*t135)/((x_p_*x_p_) + (y_p_*y_p_) + (z_p_*z_p_))), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -3524,61 +3528,65 @@ FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const d
                 const double t108 = cos_theta_K*t104 - t19*t31 - t33*t44;
                 const double t109 = -t108*t79 + t34*t92;
                 const double t110 = -t105*t92 + t108*t85;
-                const double t111 = (1.0/((t101*t106*t35*t93 - t101*t109*t35*t86 - t107*t35*t99 + t109*t35*t90*t99 + t110*t35*t75*t86 - t110*t35*t90*t93)));
-                const double t112 = t111*(t103*(-t102*t86 + t76*t90*t99) + t60*(t75*t87 - t90*t94) + t98*(-t100*t75 + t102*t93));
-                const double t113 = t111*(t103*(t102*t106 - t110*t76*t90) + t60*(-t107*t76 + t109*t76*t90) + t98*(-t102*t109 + t110*t75*t76));
-                const double t114 = t111*(t103*(-t100*t106 + t110*t87) + t60*(t106*t76*t93 - t109*t87) + t98*(t109*t76*t99 - t110*t94));
-                const double t115 = -t112*t34 - t113*t83 - t114*t71 + t95;
-                const double t116 = -t108*t112 - t113*t91 - t114*t74 + t58;
-                const double t117 = -t105*t112 - t113*t82 - t114*t89 + t52;
-                const double t118 = t30*(t115*(t15*t23 - t29) + t116*(-t16 + t18*t26) + t117*(-t24 + t25*t7));
-                const double t119 = t30*(t115*(-t17*t23 + t26*t3) + t116*(t17*t7 - t26*t28) + t117*(t23*t28 - t3*t7));
-                const double t120 = t30*(t115*(-t15*t3 + t17*t25) + t116*(t15*t28 - t17*t18) + t117*(t18*t3 - t25*t28));
-                const double t121 = -x_p_ + x_q_;
-                const double t122 = -y_p_ + y_q_;
-                const double t123 = -z_p_ + z_q_;
-                const double t124 = (1.0/(sqrt((t121*t121) + (t122*t122) + (t123*t123))));
-                const double t125 = t123*t124;
-                const double t126 = t121*t124;
-                const double t127 = t122*t124;
-                const double t128 = sin_phi_L*t125 + t0*t126 + t127*t27;
-                const double t129 = cos_phi_L*z_p_;
-                const double t130 = cos_theta_oa*t129 + t21*x_p_ + t6*y_p_;
-                const double t131 = t10*t126 - t125*t9 + t127*t13;
-                const double t132 = -sin_theta_oa*t129 + t10*x_p_ + t13*y_p_;
-                const double t133 = t125*t20 + t126*t21 + t127*t6;
-                const double t134 = -cos_phi_L*sin_theta_oa*z_a_ + t10*x_a_ + t13*y_a_;
-                const double t135 = cos_phi_L*cos_theta_oa*z_a_ + t21*x_a_ + t6*y_a_;
-                const double t136 = (-t119*t135 + t120*t134)/(t130*t131 - t132*t133);
-                const double t137 = sin_phi_L*z_a_ + t0*x_a_ + t27*y_a_;
-                const double t138 = sin_phi_L*z_p_ + t0*x_p_ + t27*y_p_;
-                const double t139 = z_b_ - z_c_;
-                const double t140 = x_b_ - x_c_;
-                const double t141 = y_b_ - y_c_;
+                const double t111 = t101*t106*t35*t93 - t101*t109*t35*t86 - t107*t35*t99 + t109*t35*t90*t99 + t110*t35*t75*t86 - t110*t35*t90*t93;
+                const double t112 = (1.0/(t111));
+                const double t113 = t112*(t103*(-t102*t86 + t76*t90*t99) + t60*(t75*t87 - t90*t94) + t98*(-t100*t75 + t102*t93));
+                const double t114 = t112*(t103*(t102*t106 - t110*t76*t90) + t60*(-t107*t76 + t109*t76*t90) + t98*(-t102*t109 + t110*t75*t76));
+                const double t115 = t112*(t103*(-t100*t106 + t110*t87) + t60*(t106*t76*t93 - t109*t87) + t98*(t109*t76*t99 - t110*t94));
+                const double t116 = -t113*t34 - t114*t83 - t115*t71 + t95;
+                const double t117 = -t108*t113 - t114*t91 - t115*t74 + t58;
+                const double t118 = -t105*t113 - t114*t82 - t115*t89 + t52;
+                const double t119 = t30*(t116*(t15*t23 - t29) + t117*(-t16 + t18*t26) + t118*(-t24 + t25*t7));
+                const double t120 = t30*(t116*(-t17*t23 + t26*t3) + t117*(t17*t7 - t26*t28) + t118*(t23*t28 - t3*t7));
+                const double t121 = t30*(t116*(-t15*t3 + t17*t25) + t117*(t15*t28 - t17*t18) + t118*(t18*t3 - t25*t28));
+                const double t122 = -x_p_ + x_q_;
+                const double t123 = -y_p_ + y_q_;
+                const double t124 = -z_p_ + z_q_;
+                const double t125 = (1.0/(sqrt((t122*t122) + (t123*t123) + (t124*t124))));
+                const double t126 = t124*t125;
+                const double t127 = t122*t125;
+                const double t128 = t123*t125;
+                const double t129 = sin_phi_L*t126 + t0*t127 + t128*t27;
+                const double t130 = cos_phi_L*z_p_;
+                const double t131 = cos_theta_oa*t130 + t21*x_p_ + t6*y_p_;
+                const double t132 = t10*t127 - t126*t9 + t128*t13;
+                const double t133 = -sin_theta_oa*t130 + t10*x_p_ + t13*y_p_;
+                const double t134 = t126*t20 + t127*t21 + t128*t6;
+                const double t135 = t131*t132 - t133*t134;
+                const double t136 = -cos_phi_L*sin_theta_oa*z_a_ + t10*x_a_ + t13*y_a_;
+                const double t137 = cos_phi_L*cos_theta_oa*z_a_ + t21*x_a_ + t6*y_a_;
+                const double t138 = (-t120*t137 + t121*t136)/t135;
+                const double t139 = sin_phi_L*z_a_ + t0*x_a_ + t27*y_a_;
+                const double t140 = sin_phi_L*z_p_ + t0*x_p_ + t27*y_p_;
+                const double t141 = z_b_ - z_c_;
+                const double t142 = x_b_ - x_c_;
+                const double t143 = y_b_ - y_c_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t118), bad);
-                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t119), bad);
-                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t120), bad);
-                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t113), bad);
-                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t112), bad);
-                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t114), bad);
-                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t118 + t128*t136), bad);
-                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t119 + t131*t136), bad);
-                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t120 + t133*t136), bad);
-                ob[9 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t118*t134 + t119*t137 - t136*(t128*t132 - t131*t138)), bad);
-                ob[10 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t118*t135 - t120*t137 - t136*(-t128*t130 + t133*t138)), bad);
-                ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t113), bad);
-                ob[12 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t112), bad);
-                ob[13 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t112*(-sin_phi_U*t139 - t140*t80 - t141*t81) - t113*(t104*t140 - t139*t31 + t141*t33)), bad);
-                ob[14 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t136), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t119), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t120), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t121), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t114), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t113), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t115), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t119 + t129*t138), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t120 + t132*t138), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t121 + t134*t138), bad);
+                ob[9 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t119*t136 + t120*t139 - t138*(t129*t133 - t132*t140)), bad);
+                ob[10 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t119*t137 - t121*t139 - t138*(-t129*t131 + t134*t140)), bad);
+                ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t114), bad);
+                ob[12 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t113), bad);
+                ob[13 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t113*(-sin_phi_U*t141 - t142*t80 - t143*t81) - t114*(t104*t142 - t141*t31 + t143*t33)), bad);
+                ob[14 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t138), bad);
+                ob[15 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t111*t111)/(((t101*t101)*t76 + (t75*t75)*t76 + t76*(t90*t90))*((t106*t106)*t76 + (t109*t109)*t76 + (t110*t110)*t76)*(t76*(t86*t86) + t76*(t93*t93) + t76*(t99*t99)))), bad);
+                ob[16 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t135*t135)/((x_p_*x_p_) + (y_p_*y_p_) + (z_p_*z_p_))), bad);
             }
         }
-        /* Interleave the block into out, sample by sample: two samples at a time as 15 pairs. */
-        double *restrict d = out + 15 * i0;
+        /* Interleave the block into out, sample by sample: two samples at a time as 17 pairs. */
+        double *restrict d = out + 17 * i0;
         size_t j = 0;
 #if defined(__SSE2__)
-        for (; j + 2 <= m; j += 2, d += 30) {
+        for (; j + 2 <= m; j += 2, d += 34) {
             const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
             const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
             const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
@@ -3594,6 +3602,8 @@ FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const d
             const __m128d v12 = FW_LOAD_PAIR(ob + 12 * FW_BLOCK + j);
             const __m128d v13 = FW_LOAD_PAIR(ob + 13 * FW_BLOCK + j);
             const __m128d v14 = FW_LOAD_PAIR(ob + 14 * FW_BLOCK + j);
+            const __m128d v15 = FW_LOAD_PAIR(ob + 15 * FW_BLOCK + j);
+            const __m128d v16 = FW_LOAD_PAIR(ob + 16 * FW_BLOCK + j);
             FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
             FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
             FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
@@ -3601,18 +3611,20 @@ FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const d
             FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v9, 0));
             FW_PUT(stream, d + 10, _mm_shuffle_pd(v10, v11, 0));
             FW_PUT(stream, d + 12, _mm_shuffle_pd(v12, v13, 0));
-            FW_PUT(stream, d + 14, _mm_shuffle_pd(v14, v0, 2));
-            FW_PUT(stream, d + 16, _mm_shuffle_pd(v1, v2, 3));
-            FW_PUT(stream, d + 18, _mm_shuffle_pd(v3, v4, 3));
-            FW_PUT(stream, d + 20, _mm_shuffle_pd(v5, v6, 3));
-            FW_PUT(stream, d + 22, _mm_shuffle_pd(v7, v8, 3));
-            FW_PUT(stream, d + 24, _mm_shuffle_pd(v9, v10, 3));
-            FW_PUT(stream, d + 26, _mm_shuffle_pd(v11, v12, 3));
-            FW_PUT(stream, d + 28, _mm_shuffle_pd(v13, v14, 3));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v14, v15, 0));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v16, v0, 2));
+            FW_PUT(stream, d + 18, _mm_shuffle_pd(v1, v2, 3));
+            FW_PUT(stream, d + 20, _mm_shuffle_pd(v3, v4, 3));
+            FW_PUT(stream, d + 22, _mm_shuffle_pd(v5, v6, 3));
+            FW_PUT(stream, d + 24, _mm_shuffle_pd(v7, v8, 3));
+            FW_PUT(stream, d + 26, _mm_shuffle_pd(v9, v10, 3));
+            FW_PUT(stream, d + 28, _mm_shuffle_pd(v11, v12, 3));
+            FW_PUT(stream, d + 30, _mm_shuffle_pd(v13, v14, 3));
+            FW_PUT(stream, d + 32, _mm_shuffle_pd(v15, v16, 3));
         }
 #endif
-        for (; j < m; ++j, d += 15)
-            for (size_t q = 0; q < 15; ++q)
+        for (; j < m; ++j, d += 17)
+            for (size_t q = 0; q < 17; ++q)
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);

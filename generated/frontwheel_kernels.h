@@ -884,7 +884,7 @@ void fw_camber_thrust(size_t n, const double *restrict C_C, const double *restri
  *
  * Returns
  * -------
- * Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); positive in compression: a push, on the lower arm along Q → P [N]
+ * Force transmitted from the body to the lower arm through the suspension spring (66); positive in compression: a push, on the lower arm along Q → P [N]
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_spring_force(size_t n, const double *restrict k_S, const double *restrict delta, const double *restrict c_S, const double *restrict delta_dot, double *restrict out);
@@ -915,10 +915,10 @@ void fw_spring_force(size_t n, const double *restrict k_S, const double *restric
  */
 void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, const double *restrict y_e_p_this, const double *restrict z_e_p_this, const double *restrict x_e_p_other, const double *restrict y_e_p_other, const double *restrict z_e_p_other, const double *restrict c, const double *restrict phi, const double *restrict u, double *restrict out);
 
-/* fw_member_loads: 15 double(s) out per sample.
- * The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns.
+/* fw_member_loads: 17 double(s) out per sample.
+ * The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns, and the pivots.
  *
- * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited.
+ * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
  *
  * Parameters
  * ----------
@@ -949,7 +949,7 @@ void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, const doubl
  *
  * Returns
  * -------
- * (...,15) X_L [N]: x_L component of the force acting on the king-pin part from the lower arm (at A) (text after (54)); Y_L [N]: y_L component of the force acting on the king-pin part from the lower arm (text after (54)); Z_L [N]: z_L component of the force acting on the king-pin part from the lower arm (text after (54)); X_U [N]: x_U component of the force acting on the king-pin part from the upper arm (at B) (text after (54)); Y_U [N]: y_U component of the force acting on the king-pin part from the upper arm (text after (54)); F_I [N]: Steering force transmitted through the tie rod to the knuckle arm (at H) (text after (54)); enters (49)-(54) along +HI (λ_I, μ_I, ν_I), i.e. positive in tension; X_L_p [N]: x_L component of the force acting on the lower arm from the body through its rotation axis (text after (59)); Y_L_p [N]: y_L component of the force on the lower arm from the body through its axis (after (59)); Z_L_p [N]: z_L component of the force on the lower arm from the body through its axis (after (59)); M_L_p [N m]: Constraint moment on the lower arm in the x_L y_L plane (about z_L) (after (59)); M_Ly_p [N m]: Constraint moment on the lower arm from the body about its arm axis y_L (through O): the balance the paper leaves out, 0 when the spring seat P lies on OA as (22) has it; a real corner's seat off the line OA needs it (derive/model/loads.py); X_U_p [N]: x_U component of the force acting on the upper arm from the body through its axis (text after (62)); Y_U_p [N]: y_U component of the force on the upper arm from the body through its axis (after (62)); M_U [N m]: Constraint moment on the upper arm in the x_U y_U plane (about the axis through C normal to the arm and its rotation axis) (62); F_S [N]: Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); forces [N] on the kingpin part (X_L ... F_I), on the arms from the body (X'_L ...), moments [N m]; F_I tension positive, F_S compression positive; NaN where the system is singular [N, N m]
+ * (...,17) X_L [N]: x_L component of the force acting on the king-pin part from the lower arm (at A) (text after (54)); Y_L [N]: y_L component of the force acting on the king-pin part from the lower arm (text after (54)); Z_L [N]: z_L component of the force acting on the king-pin part from the lower arm (text after (54)); X_U [N]: x_U component of the force acting on the king-pin part from the upper arm (at B) (text after (54)); Y_U [N]: y_U component of the force acting on the king-pin part from the upper arm (text after (54)); F_I [N]: Steering force transmitted through the tie rod to the knuckle arm (at H) (text after (54)); enters (49)-(54) along +HI (λ_I, μ_I, ν_I), i.e. positive in tension; X_L_p [N]: x_L component of the force acting on the lower arm from the body through its rotation axis (text after (59)); Y_L_p [N]: y_L component of the force on the lower arm from the body through its axis (after (59)); Z_L_p [N]: z_L component of the force on the lower arm from the body through its axis (after (59)); M_L_p [N m]: Constraint moment on the lower arm from the body, in the x_L y_L plane (about z_L through O) (after (59)), in the own-coordinate sense (the physical moment is u M'_L); M_Ly_p [N m]: Constraint moment on the lower arm from the body about its arm axis y_L (through O): the balance the paper leaves out, 0 when the spring seat P lies on OA as (22) has it; a real corner's seat off the line OA needs it (derive/model/loads.py); X_U_p [N]: x_U component of the force acting on the upper arm from the body through its axis (text after (62)); Y_U_p [N]: y_U component of the force on the upper arm from the body through its axis (after (62)); M_U [N m]: Constraint moment on the upper arm from the body in the x_U y_U plane (about the axis z_U through C normal to the arm and its rotation axis) (62), own-coordinate sense (the physical moment is u M_U); F_S [N]: Force transmitted from the body to the lower arm through the suspension spring (66); pivot_upright [1]: Pivot of the member-load system's kingpin-part moment block (the moments about A of X_U, Y_U, F_I): det^2 over the product of its columns' squared lengths, 1 for three orthogonal levers, 0 where the balances cannot determine them (the tie rod's line meeting the kingpin axis) (derive/model/loads.py); pivot_spring [1]: Pivot of the member-load system's spring row: the spring's lever about the lower arm's axis x_L over |OP|, squared; 0 where the spring's line meets that axis (derive/model/loads.py); forces [N] on the kingpin part (X_L ... F_I), on the arms from the body (X'_L ...), moments [N m]; F_I tension positive, F_S compression positive; then the two pivots (0 where the system is singular: the forces are then NaN or meaningless) [N, N m, 1]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -959,7 +959,7 @@ void fw_member_loads(size_t n, const double *restrict theta_L, const double *res
 /* fw_loads_system: 240 double(s) out per sample.
  * The linear system of (49)-(62) in the member forces at a state: [A | rhs], one row per balance.
  *
- * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited.
+ * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
  *
  * Parameters
  * ----------

@@ -2853,7 +2853,7 @@ static const char fwu_spring_force_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); positive in compression: a push, on the lower arm along Q → P [N]\n"
+    "Force transmitted from the body to the lower arm through the suspension spring (66); positive in compression: a push, on the lower arm along Q → P [N]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
 /* body_roll_angle: 9 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 1 output value(s) per sample. */
@@ -2942,13 +2942,13 @@ static const char fwu_body_roll_angle_doc[] =
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
 
-/* member_loads: 24 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 3, 3, 3, 3, 3, 3, 3, 1, 1, 1, 1, 1, 1 doubles per sample), 15 output value(s) per sample. */
+/* member_loads: 24 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 3, 3, 3, 3, 3, 3, 3, 1, 1, 1, 1, 1, 1 doubles per sample), 17 output value(s) per sample. */
 static void fwu_member_loads(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
 {
     const npy_intp n = dimensions[0];
     (void)data;
     const npy_intp s_col = steps[33];
-    const int out_contiguous = steps[24] == 15 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    const int out_contiguous = steps[24] == 17 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
     /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
     if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[24] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[24] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[24] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[24] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[24] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[24] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[24] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[24] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[24] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[24] && steps[10] == 3 * (npy_intp)FWU_D && steps[25] == (npy_intp)FWU_D && args[10] != args[24] && steps[11] == 3 * (npy_intp)FWU_D && steps[26] == (npy_intp)FWU_D && args[11] != args[24] && steps[12] == 3 * (npy_intp)FWU_D && steps[27] == (npy_intp)FWU_D && args[12] != args[24] && steps[13] == 3 * (npy_intp)FWU_D && steps[28] == (npy_intp)FWU_D && args[13] != args[24] && steps[14] == 3 * (npy_intp)FWU_D && steps[29] == (npy_intp)FWU_D && args[14] != args[24] && steps[15] == 3 * (npy_intp)FWU_D && steps[30] == (npy_intp)FWU_D && args[15] != args[24] && steps[16] == 3 * (npy_intp)FWU_D && steps[31] == (npy_intp)FWU_D && args[16] != args[24] && steps[17] == 3 * (npy_intp)FWU_D && steps[32] == (npy_intp)FWU_D && args[17] != args[24] && steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[24] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[24] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[24] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[24] && steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[24] && steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[24]) {
         fw_member_loads((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (double *)args[24]);
@@ -2978,7 +2978,7 @@ static void fwu_member_loads(char **args, npy_intp const *dimensions, npy_intp c
     double in_21[1 * FWU_BLOCK];
     double in_22[1 * FWU_BLOCK];
     double in_23[1 * FWU_BLOCK];
-    double out_b[15 * FWU_BLOCK];
+    double out_b[17 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
         /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
@@ -3065,8 +3065,8 @@ static void fwu_member_loads(char **args, npy_intp const *dimensions, npy_intp c
         fw_member_loads((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, in_22, in_23, out_b);
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[24] + (i0 + j) * steps[24];
-            for (int c = 0; c < 15; ++c)
-                *(double *)(o + c * s_col) = out_b[15 * j + c];
+            for (int c = 0; c < 17; ++c)
+                *(double *)(o + c * s_col) = out_b[17 * j + c];
         }
     }
 }
@@ -3075,9 +3075,9 @@ static PyUFuncGenericFunction fwu_member_loads_funcs[1] = { fwu_member_loads };
 static void *fwu_member_loads_data[1] = { NULL };
 static char fwu_member_loads_types[25] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
 static const char fwu_member_loads_doc[] =
-    "The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns.\n"
+    "The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns, and the pivots.\n"
     "\n"
-    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited.\n"
+    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -3108,7 +3108,7 @@ static const char fwu_member_loads_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,15) X_L [N]: x_L component of the force acting on the king-pin part from the lower arm (at A) (text after (54)); Y_L [N]: y_L component of the force acting on the king-pin part from the lower arm (text after (54)); Z_L [N]: z_L component of the force acting on the king-pin part from the lower arm (text after (54)); X_U [N]: x_U component of the force acting on the king-pin part from the upper arm (at B) (text after (54)); Y_U [N]: y_U component of the force acting on the king-pin part from the upper arm (text after (54)); F_I [N]: Steering force transmitted through the tie rod to the knuckle arm (at H) (text after (54)); enters (49)-(54) along +HI (λ_I, μ_I, ν_I), i.e. positive in tension; X_L_p [N]: x_L component of the force acting on the lower arm from the body through its rotation axis (text after (59)); Y_L_p [N]: y_L component of the force on the lower arm from the body through its axis (after (59)); Z_L_p [N]: z_L component of the force on the lower arm from the body through its axis (after (59)); M_L_p [N m]: Constraint moment on the lower arm in the x_L y_L plane (about z_L) (after (59)); M_Ly_p [N m]: Constraint moment on the lower arm from the body about its arm axis y_L (through O): the balance the paper leaves out, 0 when the spring seat P lies on OA as (22) has it; a real corner's seat off the line OA needs it (derive/model/loads.py); X_U_p [N]: x_U component of the force acting on the upper arm from the body through its axis (text after (62)); Y_U_p [N]: y_U component of the force on the upper arm from the body through its axis (after (62)); M_U [N m]: Constraint moment on the upper arm in the x_U y_U plane (about the axis through C normal to the arm and its rotation axis) (62); F_S [N]: Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); forces [N] on the kingpin part (X_L ... F_I), on the arms from the body (X'_L ...), moments [N m]; F_I tension positive, F_S compression positive; NaN where the system is singular [N, N m]\n"
+    "(...,17) X_L [N]: x_L component of the force acting on the king-pin part from the lower arm (at A) (text after (54)); Y_L [N]: y_L component of the force acting on the king-pin part from the lower arm (text after (54)); Z_L [N]: z_L component of the force acting on the king-pin part from the lower arm (text after (54)); X_U [N]: x_U component of the force acting on the king-pin part from the upper arm (at B) (text after (54)); Y_U [N]: y_U component of the force acting on the king-pin part from the upper arm (text after (54)); F_I [N]: Steering force transmitted through the tie rod to the knuckle arm (at H) (text after (54)); enters (49)-(54) along +HI (λ_I, μ_I, ν_I), i.e. positive in tension; X_L_p [N]: x_L component of the force acting on the lower arm from the body through its rotation axis (text after (59)); Y_L_p [N]: y_L component of the force on the lower arm from the body through its axis (after (59)); Z_L_p [N]: z_L component of the force on the lower arm from the body through its axis (after (59)); M_L_p [N m]: Constraint moment on the lower arm from the body, in the x_L y_L plane (about z_L through O) (after (59)), in the own-coordinate sense (the physical moment is u M'_L); M_Ly_p [N m]: Constraint moment on the lower arm from the body about its arm axis y_L (through O): the balance the paper leaves out, 0 when the spring seat P lies on OA as (22) has it; a real corner's seat off the line OA needs it (derive/model/loads.py); X_U_p [N]: x_U component of the force acting on the upper arm from the body through its axis (text after (62)); Y_U_p [N]: y_U component of the force on the upper arm from the body through its axis (after (62)); M_U [N m]: Constraint moment on the upper arm from the body in the x_U y_U plane (about the axis z_U through C normal to the arm and its rotation axis) (62), own-coordinate sense (the physical moment is u M_U); F_S [N]: Force transmitted from the body to the lower arm through the suspension spring (66); pivot_upright [1]: Pivot of the member-load system's kingpin-part moment block (the moments about A of X_U, Y_U, F_I): det^2 over the product of its columns' squared lengths, 1 for three orthogonal levers, 0 where the balances cannot determine them (the tie rod's line meeting the kingpin axis) (derive/model/loads.py); pivot_spring [1]: Pivot of the member-load system's spring row: the spring's lever about the lower arm's axis x_L over |OP|, squared; 0 where the spring's line meets that axis (derive/model/loads.py); forces [N] on the kingpin part (X_L ... F_I), on the arms from the body (X'_L ...), moments [N m]; F_I tension positive, F_S compression positive; then the two pivots (0 where the system is singular: the forces are then NaN or meaningless) [N, N m, 1]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -3249,7 +3249,7 @@ static char fwu_loads_system_types[25] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, N
 static const char fwu_loads_system_doc[] =
     "The linear system of (49)-(62) in the member forces at a state: [A | rhs], one row per balance.\n"
     "\n"
-    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited.\n"
+    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -4603,7 +4603,7 @@ PyMODINIT_FUNC FWU_INIT(void)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_member_loads_funcs, fwu_member_loads_data,
             fwu_member_loads_types, 1, 24, 1, PyUFunc_None, "member_loads", fwu_member_loads_doc, 0,
-            "(),(),(),(),(),(),(),(),(),(),(3),(3),(3),(3),(3),(3),(3),(3),(),(),(),(),(),()->(15)"), "member_loads") < 0)
+            "(),(),(),(),(),(),(),(),(),(),(3),(3),(3),(3),(3),(3),(3),(3),(),(),(),(),(),()->(17)"), "member_loads") < 0)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_loads_system_funcs, fwu_loads_system_data,
             fwu_loads_system_types, 1, 24, 1, PyUFunc_None, "loads_system", fwu_loads_system_doc, 0,

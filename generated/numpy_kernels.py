@@ -1712,7 +1712,7 @@ def spring_force(k_S, delta, c_S, delta_dot, out=None):
 
     Returns
     -------
-    Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); positive in compression: a push, on the lower arm along Q → P [N]
+    Force transmitted from the body to the lower arm through the suspension spring (66); positive in compression: a push, on the lower arm along Q → P [N]
     NaN in gives NaN out.  Angles in radians.
     """
     # 3 operations after CSE: 2 mul, 1 add.
@@ -1761,9 +1761,9 @@ def body_roll_angle(x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other
 
 
 def member_loads(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u, out=None):
-    """The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns.
+    """The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns, and the pivots.
 
-    Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited.
+    Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
 
     Parameters
     ----------
@@ -1794,12 +1794,12 @@ def member_loads(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_
 
     Returns
     -------
-    (...,15) X_L [N]: x_L component of the force acting on the king-pin part from the lower arm (at A) (text after (54)); Y_L [N]: y_L component of the force acting on the king-pin part from the lower arm (text after (54)); Z_L [N]: z_L component of the force acting on the king-pin part from the lower arm (text after (54)); X_U [N]: x_U component of the force acting on the king-pin part from the upper arm (at B) (text after (54)); Y_U [N]: y_U component of the force acting on the king-pin part from the upper arm (text after (54)); F_I [N]: Steering force transmitted through the tie rod to the knuckle arm (at H) (text after (54)); enters (49)-(54) along +HI (λ_I, μ_I, ν_I), i.e. positive in tension; X_L_p [N]: x_L component of the force acting on the lower arm from the body through its rotation axis (text after (59)); Y_L_p [N]: y_L component of the force on the lower arm from the body through its axis (after (59)); Z_L_p [N]: z_L component of the force on the lower arm from the body through its axis (after (59)); M_L_p [N m]: Constraint moment on the lower arm in the x_L y_L plane (about z_L) (after (59)); M_Ly_p [N m]: Constraint moment on the lower arm from the body about its arm axis y_L (through O): the balance the paper leaves out, 0 when the spring seat P lies on OA as (22) has it; a real corner's seat off the line OA needs it (derive/model/loads.py); X_U_p [N]: x_U component of the force acting on the upper arm from the body through its axis (text after (62)); Y_U_p [N]: y_U component of the force on the upper arm from the body through its axis (after (62)); M_U [N m]: Constraint moment on the upper arm in the x_U y_U plane (about the axis through C normal to the arm and its rotation axis) (62); F_S [N]: Force transmitted from the body to the lower arm through the suspension spring (66); enters (55)-(59) along +PQ (λ_S, μ_S, ν_S); forces [N] on the kingpin part (X_L ... F_I), on the arms from the body (X'_L ...), moments [N m]; F_I tension positive, F_S compression positive; NaN where the system is singular [N, N m]
+    (...,17) X_L [N]: x_L component of the force acting on the king-pin part from the lower arm (at A) (text after (54)); Y_L [N]: y_L component of the force acting on the king-pin part from the lower arm (text after (54)); Z_L [N]: z_L component of the force acting on the king-pin part from the lower arm (text after (54)); X_U [N]: x_U component of the force acting on the king-pin part from the upper arm (at B) (text after (54)); Y_U [N]: y_U component of the force acting on the king-pin part from the upper arm (text after (54)); F_I [N]: Steering force transmitted through the tie rod to the knuckle arm (at H) (text after (54)); enters (49)-(54) along +HI (λ_I, μ_I, ν_I), i.e. positive in tension; X_L_p [N]: x_L component of the force acting on the lower arm from the body through its rotation axis (text after (59)); Y_L_p [N]: y_L component of the force on the lower arm from the body through its axis (after (59)); Z_L_p [N]: z_L component of the force on the lower arm from the body through its axis (after (59)); M_L_p [N m]: Constraint moment on the lower arm from the body, in the x_L y_L plane (about z_L through O) (after (59)), in the own-coordinate sense (the physical moment is u M'_L); M_Ly_p [N m]: Constraint moment on the lower arm from the body about its arm axis y_L (through O): the balance the paper leaves out, 0 when the spring seat P lies on OA as (22) has it; a real corner's seat off the line OA needs it (derive/model/loads.py); X_U_p [N]: x_U component of the force acting on the upper arm from the body through its axis (text after (62)); Y_U_p [N]: y_U component of the force on the upper arm from the body through its axis (after (62)); M_U [N m]: Constraint moment on the upper arm from the body in the x_U y_U plane (about the axis z_U through C normal to the arm and its rotation axis) (62), own-coordinate sense (the physical moment is u M_U); F_S [N]: Force transmitted from the body to the lower arm through the suspension spring (66); pivot_upright [1]: Pivot of the member-load system's kingpin-part moment block (the moments about A of X_U, Y_U, F_I): det^2 over the product of its columns' squared lengths, 1 for three orthogonal levers, 0 where the balances cannot determine them (the tie rod's line meeting the kingpin axis) (derive/model/loads.py); pivot_spring [1]: Pivot of the member-load system's spring row: the spring's lever about the lower arm's axis x_L over |OP|, squared; 0 where the spring's line meets that axis (derive/model/loads.py); forces [N] on the kingpin part (X_L ... F_I), on the arms from the body (X'_L ...), moments [N m]; F_I tension positive, F_S compression positive; then the two pivots (0 where the system is singular: the forces are then NaN or meaningless) [N, N m, 1]
 
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
     """
-    # 569 operations after CSE: 350 mul, 126 sub, 66 add, 12 neg, 10 pow, 5 div; and sin, cos of theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma.
+    # 604 operations after CSE: 361 mul, 126 sub, 74 add, 24 pow, 12 neg, 7 div; and sin, cos of theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma.
     theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u = _inputs("member_loads", theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u)
     if a.shape[-1:] != (3,):
         raise ValueError(f"member_loads: a must be a point, an array of shape (..., 3), got shape {a.shape}")
@@ -1818,7 +1818,7 @@ def member_loads(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_
     if q.shape[-1:] != (3,):
         raise ValueError(f"member_loads: q must be a point, an array of shape (..., 3), got shape {q.shape}")
     shape = numpy.broadcast_shapes(theta_L.shape, phi_L.shape, theta_oa.shape, theta_U.shape, phi_U.shape, theta_bc.shape, lam.shape, theta_K.shape, alpha.shape, sigma.shape, a.shape[:-1], b.shape[:-1], c.shape[:-1], h.shape[:-1], i.shape[:-1], k.shape[:-1], p.shape[:-1], q.shape[:-1], X_r.shape, Y_r.shape, Z_r.shape, M_Wx_r.shape, M_Wz_r.shape, u.shape, )
-    out = _output("member_loads", out, shape + (15,))
+    out = _output("member_loads", out, shape + (17,))
     theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u = _unaliased(out, theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u)
     sin_theta_L, cos_theta_L = numpy.sin(theta_L), numpy.cos(theta_L)
     sin_phi_L, cos_phi_L = numpy.sin(phi_L), numpy.cos(phi_L)
@@ -1965,53 +1965,57 @@ def member_loads(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_
     t108 = cos_theta_K*t104 - t19*t31 - t33*t44
     t109 = -t108*t79 + t34*t92
     t110 = -t105*t92 + t108*t85
-    t111 = (t101*t106*t35*t93 - t101*t109*t35*t86 - t107*t35*t99 + t109*t35*t90*t99 + t110*t35*t75*t86 - t110*t35*t90*t93)**(-1.0)
-    t112 = t111*(t103*(-t102*t86 + t76*t90*t99) + t60*(t75*t87 - t90*t94) + t98*(-t100*t75 + t102*t93))
-    t113 = t111*(t103*(t102*t106 - t110*t76*t90) + t60*(-t107*t76 + t109*t76*t90) + t98*(-t102*t109 + t110*t75*t76))
-    t114 = t111*(t103*(-t100*t106 + t110*t87) + t60*(t106*t76*t93 - t109*t87) + t98*(t109*t76*t99 - t110*t94))
-    t115 = -t112*t34 - t113*t83 - t114*t71 + t95
-    t116 = -t108*t112 - t113*t91 - t114*t74 + t58
-    t117 = -t105*t112 - t113*t82 - t114*t89 + t52
-    t118 = t30*(t115*(t15*t23 - t29) + t116*(-t16 + t18*t26) + t117*(-t24 + t25*t7))
-    t119 = t30*(t115*(-t17*t23 + t26*t3) + t116*(t17*t7 - t26*t28) + t117*(t23*t28 - t3*t7))
-    t120 = t30*(t115*(-t15*t3 + t17*t25) + t116*(t15*t28 - t17*t18) + t117*(t18*t3 - t25*t28))
-    t121 = -x_p + x_q
-    t122 = -y_p + y_q
-    t123 = -z_p + z_q
-    t124 = 1.0/numpy.sqrt(t121**2.0 + t122**2.0 + t123**2.0)
-    t125 = t123*t124
-    t126 = t121*t124
-    t127 = t122*t124
-    t128 = sin_phi_L*t125 + t0*t126 + t127*t27
-    t129 = cos_phi_L*z_p
-    t130 = cos_theta_oa*t129 + t21*x_p + t6*y_p
-    t131 = t10*t126 - t125*t9 + t127*t13
-    t132 = -sin_theta_oa*t129 + t10*x_p + t13*y_p
-    t133 = t125*t20 + t126*t21 + t127*t6
-    t134 = -cos_phi_L*sin_theta_oa*z_a + t10*x_a + t13*y_a
-    t135 = cos_phi_L*cos_theta_oa*z_a + t21*x_a + t6*y_a
-    t136 = (-t119*t135 + t120*t134)/(t130*t131 - t132*t133)
-    t137 = sin_phi_L*z_a + t0*x_a + t27*y_a
-    t138 = sin_phi_L*z_p + t0*x_p + t27*y_p
-    t139 = z_b - z_c
-    t140 = x_b - x_c
-    t141 = y_b - y_c
+    t111 = t101*t106*t35*t93 - t101*t109*t35*t86 - t107*t35*t99 + t109*t35*t90*t99 + t110*t35*t75*t86 - t110*t35*t90*t93
+    t112 = t111**(-1.0)
+    t113 = t112*(t103*(-t102*t86 + t76*t90*t99) + t60*(t75*t87 - t90*t94) + t98*(-t100*t75 + t102*t93))
+    t114 = t112*(t103*(t102*t106 - t110*t76*t90) + t60*(-t107*t76 + t109*t76*t90) + t98*(-t102*t109 + t110*t75*t76))
+    t115 = t112*(t103*(-t100*t106 + t110*t87) + t60*(t106*t76*t93 - t109*t87) + t98*(t109*t76*t99 - t110*t94))
+    t116 = -t113*t34 - t114*t83 - t115*t71 + t95
+    t117 = -t108*t113 - t114*t91 - t115*t74 + t58
+    t118 = -t105*t113 - t114*t82 - t115*t89 + t52
+    t119 = t30*(t116*(t15*t23 - t29) + t117*(-t16 + t18*t26) + t118*(-t24 + t25*t7))
+    t120 = t30*(t116*(-t17*t23 + t26*t3) + t117*(t17*t7 - t26*t28) + t118*(t23*t28 - t3*t7))
+    t121 = t30*(t116*(-t15*t3 + t17*t25) + t117*(t15*t28 - t17*t18) + t118*(t18*t3 - t25*t28))
+    t122 = -x_p + x_q
+    t123 = -y_p + y_q
+    t124 = -z_p + z_q
+    t125 = 1.0/numpy.sqrt(t122**2.0 + t123**2.0 + t124**2.0)
+    t126 = t124*t125
+    t127 = t122*t125
+    t128 = t123*t125
+    t129 = sin_phi_L*t126 + t0*t127 + t128*t27
+    t130 = cos_phi_L*z_p
+    t131 = cos_theta_oa*t130 + t21*x_p + t6*y_p
+    t132 = t10*t127 - t126*t9 + t128*t13
+    t133 = -sin_theta_oa*t130 + t10*x_p + t13*y_p
+    t134 = t126*t20 + t127*t21 + t128*t6
+    t135 = t131*t132 - t133*t134
+    t136 = -cos_phi_L*sin_theta_oa*z_a + t10*x_a + t13*y_a
+    t137 = cos_phi_L*cos_theta_oa*z_a + t21*x_a + t6*y_a
+    t138 = (-t120*t137 + t121*t136)/t135
+    t139 = sin_phi_L*z_a + t0*x_a + t27*y_a
+    t140 = sin_phi_L*z_p + t0*x_p + t27*y_p
+    t141 = z_b - z_c
+    t142 = x_b - x_c
+    t143 = y_b - y_c
     bad = (u != 1.0) & (u != -1.0)
-    out[..., 0] = t118
-    out[..., 1] = t119
-    out[..., 2] = t120
-    out[..., 3] = t113
-    out[..., 4] = t112
-    out[..., 5] = t114
-    out[..., 6] = t118 + t128*t136
-    out[..., 7] = t119 + t131*t136
-    out[..., 8] = t120 + t133*t136
-    out[..., 9] = -t118*t134 + t119*t137 - t136*(t128*t132 - t131*t138)
-    out[..., 10] = t118*t135 - t120*t137 - t136*(-t128*t130 + t133*t138)
-    out[..., 11] = t113
-    out[..., 12] = t112
-    out[..., 13] = -t112*(-sin_phi_U*t139 - t140*t80 - t141*t81) - t113*(t104*t140 - t139*t31 + t141*t33)
-    out[..., 14] = t136
+    out[..., 0] = t119
+    out[..., 1] = t120
+    out[..., 2] = t121
+    out[..., 3] = t114
+    out[..., 4] = t113
+    out[..., 5] = t115
+    out[..., 6] = t119 + t129*t138
+    out[..., 7] = t120 + t132*t138
+    out[..., 8] = t121 + t134*t138
+    out[..., 9] = -t119*t136 + t120*t139 - t138*(t129*t133 - t132*t140)
+    out[..., 10] = t119*t137 - t121*t139 - t138*(-t129*t131 + t134*t140)
+    out[..., 11] = t114
+    out[..., 12] = t113
+    out[..., 13] = -t113*(-sin_phi_U*t141 - t142*t80 - t143*t81) - t114*(t104*t142 - t141*t31 + t143*t33)
+    out[..., 14] = t138
+    out[..., 15] = t111**2.0/((t101**2.0*t76 + t75**2.0*t76 + t76*t90**2.0)*(t106**2.0*t76 + t109**2.0*t76 + t110**2.0*t76)*(t76*t86**2.0 + t76*t93**2.0 + t76*t99**2.0))
+    out[..., 16] = t135**2.0/(x_p**2.0 + y_p**2.0 + z_p**2.0)
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
 
@@ -2019,7 +2023,7 @@ def member_loads(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_
 def loads_system(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u, out=None):
     """The linear system of (49)-(62) in the member forces at a state: [A | rhs], one row per balance.
 
-    Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited, not audited.
+    Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
 
     Parameters
     ----------
