@@ -32,7 +32,8 @@ GENERATED = ROOT / "generated"
 
 BACKENDS: tuple[Backend, ...] = (C, NUMPY)
 # The package's files, one template each at the top of derive/templates/.
-PACKAGE = (("__init__.py", "package_init.py.j2"), ("registry.py", "registry.py.j2"), ("AUDIT.md", "AUDIT.md.j2"))
+PACKAGE = (("__init__.py", "package_init.py.j2"), ("registry.py", "registry.py.j2"), ("AUDIT.md", "AUDIT.md.j2"),
+           ("FIG22.md", "FIG22.md.j2"))
 
 # generated file -> template (relative to derive/templates/) that writes it
 ARTEFACTS = dict(PACKAGE) | {path: b.template(t) for b in BACKENDS for path, t in b.artefacts}
@@ -167,6 +168,9 @@ def render(records) -> dict[str, str]:
     env = environment()
     files = render_kernels(SPECS, {r["number"]: r["verdict"] for r in records}, env)
     ctx = {"records": records, "points": POINTS, "digits": DIGITS}
+    from derive import graph
+
+    ctx |= graph.context(records)  # FIG22.md.j2: Fig. 22 from the model's dependency graph
     for path, template in PACKAGE:
         files[path] = env.get_template(template).render(banner=_banner(template), **ctx)
     files["audit.json"] = json.dumps(records, indent=2, sort_keys=True, ensure_ascii=False) + "\n"

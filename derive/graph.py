@@ -1,0 +1,383 @@
+"""The front wheel system as a whole: Fig. 22 of the paper, from the model's own dependency graph.
+
+§5 of Irie & Ueda (1967) draws the front wheel system as an input-output block diagram (Fig. 22):
+the steering mechanism [S], [K], [R], the tyre's deformation [T], [R_c], the speed conditions [B],
+[Q], [V], the gyroscopic moments [M_a], [M_p], the points of action [E'], [E''], [E'''], [E*], the
+spring [L_s], [A], [F_s], and the links' equations of motion, which pass the loads to the body through
+the two arms' axes; the body's motion is fed back.  This module rebuilds that diagram from what each
+audited equation consumes and produces, not by hand; ``generated/FIG22.md`` (template FIG22.md.j2)
+draws it as a Mermaid flowchart.
+
+What is data here, stated once: ``BLOCKS``, the paper's block labels and the equations each groups,
+with the reason; ``ALIASES``, one quantity under two names; ``EXTERNAL``, what the inputs that no
+equation produces are (steering, body motion, road, the links' own motion, vehicle data).
+Everything else comes from the audit's records and the model:
+
+* An equation consumes its model function's inputs (``derive.model.symbolic``: the signature every
+  derivation's forms are built from, so its forms' free symbols; points as their three coordinates;
+  the side sign u is no quantity) and produces the function's outputs, plus every symbol one of its
+  forms is named after (the audit's convention: a form named after a symbol defines it, e.g. H_α's
+  components in (42)), except forms that are components of a vector (x, y, z; λ, μ, ν) and names the
+  function takes as inputs (the terms N, S_C of (37)-(39)).  The signature, not the forms, is read
+  because building the derivations costs seconds and the graph must cost well under one; an equation
+  whose model function has no signature falls back to its derivation's forms (``_from_forms``).
+* A block produces what its equations produce and consumes what they consume that it does not
+  produce itself; an edge A -> B carries every quantity A produces and B consumes.
+* The graph is the instantaneous one.  The state of the front wheel system (the links' positions and
+  velocities, the accelerations the equations of motion balance) is given at an instant: the
+  input node "link motion".  The links' equations of motion determine it only through time
+  integration, drawn as a dashed edge that is not a dependency: an integrator breaks the loop, so
+  the cycles that remain are the algebraic couplings of one instant.
+* Balance equations' unknowns.  A balance equation is drawn as producing what its model function
+  solves it for and consuming everything else it contains.  Where two blocks produce one quantity
+  (an unknown that a balance equation and a law both determine, such as the spring force F_S of the
+  arms' balance and of the spring law (66)), the two determine it together: each is drawn as also
+  consuming it from the other, a two-way edge, and the pair is one strongly connected component.
+  The same holds inside a block (M_α by (41) and (42)), where it is no edge.
+* The forces and moments (unit N, N m) an equation-of-motion block produces and no block consumes
+  are the loads passed on (to the body through the arms' axes): the output node.  Other products
+  that nothing consumes (the frames' matrices, the points of action of (31)-(33), whose distances
+  (37)-(39) take directly, the wheel's rotation angles (40)) are listed, not drawn.
+
+``cycles()`` returns the strongly connected components of more than one block; tests/test_graph.py
+asserts they are exactly the paper's couplings.
+"""
+from __future__ import annotations
+
+import functools
+import importlib
+import pkgutil
+import re
+import unicodedata
+from dataclasses import dataclass, field
+
+from derive.symbols import BY_NAME, POINTS
+
+
+@dataclass(frozen=True)
+class Block:
+    id: str  # Mermaid node id
+    labels: tuple[str, ...]  # Fig. 22's labels for it ("" where §5 names none)
+    title: str
+    equations: tuple[int, ...]
+    reason: str  # why these equations are this block of Fig. 22
+    motion: bool = False  # the links' equations of motion: their unconsumed products are loads passed on
+
+
+# Fig. 22's blocks (§5, lines ~805-830 of irie-ueda-1967.txt), each equation in exactly one.
+BLOCKS: tuple[Block, ...] = (
+    Block("frames", (), "coordinate frames", (1, 2, 3, 4, 5, 6, 7),
+          "§2's transformations, the language every block is written in; Fig. 22 draws no block for them"),
+    Block("S", ("[S]",), "ground steer angle", (8,), "§5: the steering mechanism [S] gives the ground steer angle"),
+    Block("K", ("[K]",), "ground camber", (9,), "§5: the steering mechanism [K] gives the ground camber"),
+    Block("R", ("[R]",), "kingpin rotation angle", (10, 11, 18),
+          "§5: the steering mechanism [R] gives the kingpin rotation angle; the spindle about the kingpin (10) and "
+          "the tie rod H→I (18), the link through which steering turns the kingpin, are that mechanism"),
+    Block("V", ("[V]",), "front wheel speed", (12, 14),
+          "§5: the speed condition [V], the front wheel's speed: the contact centre's velocity, its direction (12) "
+          "and magnitude (14)"),
+    Block("B", ("[B]",), "front slip angle", (15,), "§5: the speed condition [B], the front slip angle"),
+    Block("Q", ("[Q]",), "wheel spin rate", (13,), "§5: the speed condition [Q], the wheel's spin rate"),
+    Block("tyre_forces", (), "road forces on the tyre", (23, 24, 25, 26, 63, 64, 65),
+          "the four forces of §4.1 and their laws (§4.5), which §5's text names no block for: they enter Fig. 22's "
+          "tyre deformation and equations of motion"),
+    Block("T", ("[T]",), "tyre deformation", (27, 28), "§5: the tyre deformation mechanism [T], the deformations"),
+    Block("R_c", ("[R_c]",), "effective radius", (29,),
+          "§5: the tyre deformation mechanism [R_c], the effective radius r_e (r_c is the OCR's r_e)"),
+    Block("E1", ("[E']",), "contact centre", (30,), "§5: the contact-point formula [E'], the deformed contact centre"),
+    Block("E2", ("[E'']", "[E''']", "[E*]"), "points of action", (31, 32, 33),
+          "§5: the contact-point formulas [E''], [E'''], [E*], where N, C and R, S_C act; one model function "
+          "computes the three, so they are one block"),
+    Block("road_plane", (), "body roll from the road", (67,),
+          "the relation of §4.5 between the body's roll and both contact centres on a flat road, through which "
+          "Fig. 22's body motion meets the road"),
+    Block("M_a", ("[M_a]",), "steering gyroscopic moment", (41, 42, 43), "§5: the gyroscopic moment [M_a]"),
+    Block("M_p", ("[M_p]",), "roll gyroscopic moment", (44, 45, 46, 47, 48),
+          "§5: the gyroscopic moment [M_p] (M_ψ; p the OCR's ψ)"),
+    Block("A", ("[A]",), "arms' angles and spring seat", (16, 17, 22),
+          "§5: [A], the arms, between the links' motion and the spring length: their angles and the seat P on OA"),
+    Block("L_s", ("[L_s]",), "spring length", (19, 20, 21), "§5: [L_s], the spring's direction, length and deflection"),
+    Block("F_s", ("[F_s]",), "spring force", (66,), "§5: [F_s], the suspension spring's force"),
+    Block("wheel", ("equations of motion",), "wheel", (34, 35, 36, 37, 38, 39, 40),
+          "§5: the links' equations of motion, the wheel's: its translation (34)-(36), rotation (37)-(39) and "
+          "the rotation angles they balance (40)", motion=True),
+    Block("kingpin", ("equations of motion",), "kingpin part", (49, 50, 51, 52, 53, 54),
+          "§5: the links' equations of motion, the kingpin part's (§4.3)", motion=True),
+    Block("arms", ("equations of motion",), "arms", (55, 56, 57, 58, 59, 60, 61, 62),
+          "§5: the links' equations of motion, the arms' (§4.4), whose axes pass the loads to the body", motion=True),
+)
+
+# One quantity under two names: {name: (the name it is drawn as, why)}.
+ALIASES = {
+    **{f"{c}_e_p_r": (f"{c}_e_p", "E' in the wheel frame: the point of (30) carried by (4)") for c in "xyz"},
+    **{f"{c}_e_p_{s}": (f"{c}_e_p", f"E' of {s} side's wheel (67): each side's [E'] block, the two front wheel "
+                                    "systems being the one diagram mirrored") for c in "xyz" for s in ("this", "other")},
+}
+
+# Forms named after a symbol that are a vector's components, not that symbol's definition.
+COMPONENT_FORMS = ("x", "y", "z", "lambda", "mu", "nu")
+
+
+@dataclass(frozen=True)
+class External:
+    id: str
+    title: str
+    names: tuple[str, ...]
+    why: str
+    drawn: bool = True
+
+
+# What the quantities no equation produces are.  The first match wins; "data" takes the rest.
+EXTERNAL: tuple[External, ...] = (
+    External("steering", "steering", ("alpha", "alpha_K_dot", "x_i", "y_i", "z_i"),
+             "the driver's input: the steer angle, its rate, and the inner tie-rod end the steering gear moves"),
+    External("body", "body motion", ("V", "beta", "yaw_rate", "theta", "phi", "psi", "psi_dot", "rho"),
+             "§5: the body's motion fed back: speed, slip angle, yaw, pitch, roll and the turning radius"),
+    External("road", "road", ("N",), "the road's normal reaction on the tyre (flat road: (67))"),
+    External("link_motion", "link motion (state)",
+             ("sigma", "x_a", "y_a", "z_a", "x_b", "y_b", "z_b", "x_h", "y_h", "z_h", "x_e", "y_e", "z_e", "delta_dot",
+              "x_k_r_dd", "y_k_r_dd", "z_k_r_dd", "phi_star_x_dd", "phi_star_y_dd", "phi_star_z_dd"),
+             "the front wheel system's own state at the instant: positions, rates and the accelerations its "
+             "equations of motion balance, determined by integrating them (the dashed edge)"),
+    External("data", "vehicle data", (), "constants of the car: geometry, stiffnesses, inertias, tyre and road "
+             "coefficients (listed, not drawn: every block has some)", drawn=False),
+)
+OUTPUT_ID = "loads"
+LOAD_UNITS = ("N", "N m")  # a force or a moment: what an equation-of-motion block passes on as a load
+OUTPUT_TITLE = "loads to the body (through the arms' axes)"
+
+
+@dataclass
+class Graph:
+    blocks: tuple[Block, ...]
+    consumes: dict  # block id -> sorted names it takes from outside itself
+    produces: dict  # block id -> sorted names
+    edges: dict  # (src id, dst id) -> tuple of names; src/dst are block or external ids
+    externals: dict  # external id -> sorted names
+    outputs: tuple[str, ...]  # what the output node receives
+    unconsumed: dict  # block id -> products no block consumes, not drawn
+    anchors: dict  # equation number -> AUDIT.md anchor
+    dashed: tuple = ()  # (src, dst): not dependencies (integration)
+    records: dict = field(default_factory=dict)  # equation number -> title
+
+    def dependency_edges(self):
+        """The block -> block edges (the ones a cycle can run through), sorted."""
+        ids = {b.id for b in self.blocks}
+        return sorted(e for e in self.edges if e[0] in ids and e[1] in ids)
+
+
+def github_anchor(heading: str) -> str:
+    """GitHub's anchor of a Markdown heading (github-slugger): lower case, everything but letters,
+    marks, digits, connector punctuation, '-' and ' ' removed, spaces as '-'."""
+    keep = (ch for ch in heading.strip().lower()
+            if ch in "- " or unicodedata.category(ch)[0] in "LMN" or unicodedata.category(ch) == "Pc")
+    return "".join(keep).replace(" ", "-")
+
+
+def section_heading(record) -> str:
+    """The heading AUDIT.md.j2 gives an equation's section (kept in step with that template)."""
+    return f"({record['number']}) {record['title']}: `{record['verdict']}`"
+
+
+def _model_functions() -> dict:
+    """{name: model function} over derive.model's modules (the ones with a signature interface)."""
+    import derive.model as model
+
+    found = {}
+    for m in sorted(pkgutil.iter_modules(model.__path__), key=lambda m: m.name):
+        mod = importlib.import_module(f"derive.model.{m.name}")
+        for name, fn in sorted(vars(mod).items()):
+            if callable(fn) and hasattr(fn, "inputs") and hasattr(fn, "outputs") and getattr(fn, "__module__", "") == mod.__name__:
+                found.setdefault(name, fn)
+    return found
+
+
+def _coordinates(names, points=()):
+    out = []
+    for n in names:
+        out += POINTS[n].components if (n in points or n not in BY_NAME) and n in POINTS else [n]
+    return out
+
+
+@functools.lru_cache(maxsize=None)
+def _derivations():
+    from derive.equations import derivations
+
+    return derivations()
+
+
+def _from_forms(number):
+    """(consumed, produced) of equation ``number`` from its derivation's forms: slow (every derivation
+    is built), for an equation whose model function has no signature interface.  Consumed: the forms'
+    free symbols; produced: a relation's solved symbols, the ``quantity``, its kernels' ``returns``."""
+    from derive.kernels import SPECS
+
+    d = _derivations()[number]
+    free, solved = set(), set()
+    for f in d.forms.values():
+        if isinstance(f, dict):
+            solved |= set(f)
+            free |= set().union(*(v.free_symbols for v in f.values()))
+        else:
+            free |= f.free_symbols
+    produced = {s.name for s in solved} | ({d.quantity} if d.quantity else set())
+    produced |= {c for s in SPECS if s.name in d.kernels for c in _coordinates(s.returns)}
+    return sorted({s.name for s in free} - produced), sorted(produced)
+
+
+def equation_interface(record, functions) -> tuple[list, list]:
+    """(consumed, produced) names of one audited equation, aliases applied, u left out."""
+    fn = functions.get(record["name"])
+    if fn is None:
+        consumed, produced = _from_forms(record["number"])
+    else:
+        consumed = _coordinates(fn.inputs, fn.points)
+        produced = _coordinates(fn.outputs)
+        produced += [f for f in record.get("derived_latex", {}) if f in BY_NAME and f not in COMPONENT_FORMS
+                     and f not in fn.inputs]
+    alias = lambda n: ALIASES.get(n, (n,))[0]  # noqa: E731
+    return (sorted({alias(n) for n in consumed} - {"u"}), sorted({alias(n) for n in produced} - {"u"}))
+
+
+def check_blocks(records, blocks=BLOCKS):
+    """Every audited equation in exactly one block, every block id valid and unique."""
+    numbers = [r["number"] for r in records]
+    owners = {}
+    for b in blocks:
+        if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", b.id):
+            raise ValueError(f"block {b.id!r}: not a valid Mermaid id")
+        for n in b.equations:
+            owners.setdefault(n, []).append(b.id)
+    bad = {n: owners.get(n, []) for n in numbers if len(owners.get(n, [])) != 1}
+    if bad:
+        raise ValueError(f"equations not in exactly one block of derive.graph.BLOCKS: {bad}")
+    if len({b.id for b in blocks}) != len(blocks):
+        raise ValueError("duplicate block ids")
+
+
+def build(records, blocks=BLOCKS) -> Graph:
+    """The block graph of the audited equations ``records`` (the audit's records, in order)."""
+    check_blocks(records, blocks)
+    functions = _model_functions()
+    present = {r["number"]: r for r in records}
+    owner = {n: b.id for b in blocks for n in b.equations if n in present}
+    cons, prod = {b.id: set() for b in blocks}, {b.id: set() for b in blocks}
+    for r in records:
+        c, p = equation_interface(r, functions)
+        cons[owner[r["number"]]] |= set(c)
+        prod[owner[r["number"]]] |= set(p)
+    consumed_anywhere = set().union(*cons.values())  # inside a block too
+    for b in blocks:
+        cons[b.id] -= prod[b.id]
+    producers = {}
+    for b in blocks:
+        for n in prod[b.id]:
+            producers.setdefault(n, []).append(b.id)
+    edges = {}
+    for b in blocks:
+        for n in cons[b.id]:
+            for src in producers.get(n, []):
+                edges.setdefault((src, b.id), set()).add(n)
+    for n, who in producers.items():  # one quantity, several producers: they determine it together
+        for a in who:
+            for b2 in who:
+                if a != b2:
+                    edges.setdefault((a, b2), set()).add(n)
+    external_of = {n: e.id for e in reversed(EXTERNAL) for n in e.names}
+    externals = {e.id: set() for e in EXTERNAL}
+    for b in blocks:
+        for n in sorted(cons[b.id] - set(producers)):
+            x = external_of.get(n, "data")
+            externals[x].add(n)
+            if next(e for e in EXTERNAL if e.id == x).drawn:
+                edges.setdefault((x, b.id), set()).add(n)
+    outputs, unconsumed = set(), {}
+    for b in blocks:
+        left = prod[b.id] - consumed_anywhere - {n for n, w in producers.items() if len(w) > 1}
+        loads = {n for n in left if BY_NAME[n].unit in LOAD_UNITS} if b.motion else set()
+        outputs |= loads
+        if loads:
+            edges.setdefault((b.id, OUTPUT_ID), set()).update(loads)
+        if left - loads:
+            unconsumed[b.id] = tuple(sorted(left - loads))
+    dashed = tuple((b.id, "link_motion") for b in blocks if b.motion and any(n in owner for n in b.equations))
+    anchors = {r["number"]: github_anchor(section_heading(r)) for r in records}
+    return Graph(tuple(blocks), {k: tuple(sorted(v)) for k, v in cons.items()},
+                 {k: tuple(sorted(v)) for k, v in prod.items()}, {k: tuple(sorted(v)) for k, v in sorted(edges.items())},
+                 {k: tuple(sorted(v)) for k, v in externals.items()}, tuple(sorted(outputs)), unconsumed, anchors,
+                 dashed, {r["number"]: r["title"] for r in records})
+
+
+def strongly_connected(nodes, edges) -> list[tuple[str, ...]]:
+    """Tarjan's strongly connected components of the directed graph (nodes, edges), each sorted, in
+    sorted order; deterministic."""
+    succ = {n: sorted({b for a, b in edges if a == n}) for n in nodes}
+    index, low, stack, on, out = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in succ[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            out.append(tuple(sorted(comp)))
+
+    for n in sorted(nodes):
+        if n not in index:
+            visit(n)
+    return sorted(out)
+
+
+def cycles(graph: Graph, extra_edges=()) -> list[tuple[str, ...]]:
+    """The strongly connected components of more than one block (the loops of one instant), with
+    ``extra_edges`` (src, dst) added (a test's deliberate back-edge)."""
+    ids = [b.id for b in graph.blocks]
+    edges = set(graph.dependency_edges()) | set(extra_edges)
+    return [c for c in strongly_connected(ids, edges) if len(c) > 1]
+
+
+# --- what the template draws ------------------------------------------------------------------
+
+def short(names) -> str:
+    """Names on an edge, concisely: a point's three coordinates as the point (E' for x_e_p, y_e_p, z_e_p)."""
+    names, out = set(names), []
+    for p, pt in sorted(POINTS.items()):
+        if set(pt.components) <= names:
+            names -= set(pt.components)
+            out.append(p.upper().replace("_P", "'"))  # the point as the paper names it: A, E'
+    return ", ".join(sorted(out + sorted(names)))
+
+
+def context(records) -> dict:
+    """The FIG22.md.j2 template's context."""
+    g = build(records)
+    present = set(g.records)
+    blocks = []
+    for b in g.blocks:
+        eqs = tuple(n for n in b.equations if n in present)
+        label = " ".join(b.labels) if b.labels and b.labels[0].startswith("[") else ""
+        span = ", ".join(f"({n})" for n in eqs) or "(not yet audited)"
+        blocks.append({"id": b.id, "label": (label + " " if label else "") + b.title, "equations": eqs, "span": span,
+                       "labels": b.labels, "reason": b.reason, "present": bool(eqs),
+                       "links": [{"number": n, "anchor": g.anchors[n], "title": g.records[n]} for n in eqs],
+                       "consumes": short(g.consumes[b.id]), "produces": short(g.produces[b.id]),
+                       "unconsumed": short(g.unconsumed.get(b.id, ()))})
+    externals = [{"id": e.id, "title": e.title, "why": e.why, "drawn": e.drawn, "names": short(g.externals[e.id])}
+                 for e in EXTERNAL if g.externals[e.id] or e.id == "link_motion"]
+    edges = [{"src": a, "dst": b, "label": short(ns)} for (a, b), ns in g.edges.items()]
+    return {"graph_blocks": blocks, "graph_externals": externals, "graph_edges": edges, "graph_dashed": g.dashed,
+            "graph_output": {"id": OUTPUT_ID, "title": OUTPUT_TITLE, "names": short(g.outputs)},
+            "graph_cycles": [{"blocks": c} for c in cycles(g)],
+            "graph_aliases": [{"name": k, "as": v, "why": w} for k, (v, w) in sorted(ALIASES.items())]}

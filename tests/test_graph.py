@@ -1,0 +1,178 @@
+"""Fig. 22 from the model's dependency graph (derive/graph.py, generated/FIG22.md): every audited
+equation in one block, exactly the paper's loops, a well-formed Mermaid diagram, links that resolve."""
+import dataclasses
+import re
+import time
+
+import pytest
+
+from derive import emit, graph
+
+FIG22 = emit.GENERATED / "FIG22.md"
+AUDIT = emit.GENERATED / "AUDIT.md"
+
+# The strongly connected components the paper's coupling implies: {name: (blocks, why, blocks that must
+# hold audited equations for it to exist)}.
+PAPERS_LOOPS = {
+    "tyre": (("B", "E1", "K", "S", "T", "V", "road_plane", "tyre_forces"),
+             "The road forces deform the tyre (27), (28); the deformation moves the contact centre E' (30); E' "
+             "sets the body's roll on the road (67), hence the ground steer angle and camber (8), (9), and the "
+             "contact centre's direction of travel (12); these give the slip angle (15) and the camber thrust's "
+             "camber, hence the road forces (63)-(65) again: §4.5's closing remark (the points of action and the "
+             "forces depend on the tyre's deformation) and §5's 'these deformations, forces and moments are "
+             "related to one another'.",
+             ("tyre_forces", "T", "E1", "road_plane")),
+    "spring": (("F_s", "arms"),
+               "The spring force F_S is an unknown of the lower arm's balance (§4.4) that the spring law (66) also "
+               "gives: the two determine it together ([L_s], [A], [F_s] -> the links' equations of motion).",
+               ("arms", "F_s")),
+}
+
+
+@pytest.fixture(scope="module")
+def fig(audit_records):
+    return graph.build(audit_records)
+
+
+def expected_loops(g):
+    audited = {b.id for b in g.blocks if any(n in g.records for n in b.equations)}
+    return sorted(blocks for blocks, _, needs in PAPERS_LOOPS.values() if set(needs) <= audited)
+
+
+def assert_papers_loops(g, extra_edges=()):
+    assert graph.cycles(g, extra_edges) == expected_loops(g), "a loop the paper's coupling does not imply (or one missing)"
+
+
+def test_every_audited_equation_is_in_exactly_one_block(audit_records):
+    for r in audit_records:
+        owners = [b.id for b in graph.BLOCKS if r["number"] in b.equations]
+        assert len(owners) == 1, f"({r['number']}) is in {owners}"
+    numbers = [n for b in graph.BLOCKS for n in b.equations]
+    assert len(numbers) == len(set(numbers)) and set(numbers) <= set(range(1, 68))
+    # the link equations, still being added, are named already
+    by_id = {b.id: b for b in graph.BLOCKS}
+    assert by_id["kingpin"].equations == tuple(range(49, 55)) and by_id["arms"].equations == tuple(range(55, 63))
+    assert all(b.reason for b in graph.BLOCKS)
+    # a mapping that leaves one out, or names one twice, is refused
+    short = tuple(dataclasses.replace(b, equations=b.equations[1:]) if b.id == "S" else b for b in graph.BLOCKS)
+    with pytest.raises(ValueError, match=r"\b8\b"):
+        graph.check_blocks(audit_records, short)
+    twice = graph.BLOCKS + (graph.Block("extra", (), "again", (8,), "test"),)
+    with pytest.raises(ValueError, match=r"\b8\b"):
+        graph.check_blocks(audit_records, twice)
+
+
+def test_the_loops_are_exactly_the_papers_couplings(fig):
+    assert_papers_loops(fig)
+    assert expected_loops(fig), "the tyre's loop is there with (63)-(67)"
+
+
+def test_a_back_edge_is_caught(fig):
+    """The spring force fed back into the arms' angles (their angles are the state, not the spring's
+    product): a loop A -> L_s -> F_s -> A the paper does not have."""
+    back = ("F_s", "A")
+    assert back not in fig.dependency_edges()
+    with pytest.raises(AssertionError, match="a loop the paper"):
+        assert_papers_loops(fig, [back])
+    assert ("A", "F_s", "L_s") in graph.cycles(fig, [back])
+    # and on a copy of the graph itself
+    copy = dataclasses.replace(fig, edges={**fig.edges, back: ("F_S",)})
+    with pytest.raises(AssertionError):
+        assert_papers_loops(copy)
+
+
+def test_two_producers_of_one_unknown_are_one_component(audit_records):
+    """The rule for a balance equation's unknown that a law also gives: both produce it, and are drawn as
+    determining it together (an edge both ways).  A stand-in balance producing F_S, as the spring law does."""
+    balance = {"number": 999, "name": "spring_force", "title": "stand-in balance", "verdict": "definition"}
+    blocks = graph.BLOCKS + (graph.Block("balance", (), "stand-in", (999,), "test", motion=True),)
+    g = graph.build([*audit_records, balance], blocks)
+    assert g.edges[("F_s", "balance")] == g.edges[("balance", "F_s")] == ("F_S",)
+    assert ("F_s", "balance") in graph.cycles(g)
+    assert "F_S" not in g.outputs
+
+
+def test_strongly_connected_components():
+    nodes = "abcde"
+    edges = {("a", "b"), ("b", "c"), ("c", "a"), ("c", "d"), ("d", "e"), ("e", "d")}
+    assert graph.strongly_connected(nodes, edges) == [("a", "b", "c"), ("d", "e")]
+    assert graph.strongly_connected(nodes, set()) == [(n,) for n in nodes]
+
+
+def test_the_graph_is_fast_and_reads_the_signatures(audit_records):
+    graph.context(audit_records)  # warm: the model's modules imported
+    start = time.perf_counter()
+    graph.context(audit_records)
+    assert time.perf_counter() - start < 1.0
+    functions = graph._model_functions()
+    slow = [r["number"] for r in audit_records if r["name"] not in functions]
+    assert not slow, f"equations without a model function's signature fall back to the slow forms: {slow}"
+
+
+def test_the_forms_agree_with_the_signatures_where_both_read(audit_records):
+    functions = graph._model_functions()
+    for r in audit_records:
+        if r["number"] in (8, 13, 15, 20, 21, 63, 66):
+            assert graph.equation_interface(r, {}) == graph.equation_interface(r, functions), r["number"]
+
+
+def test_inputs_and_outputs_are_nodes(fig):
+    assert "psi" not in fig.externals["body"], "(67) gives the roll: the body's roll is produced, not an input"
+    assert fig.externals["steering"] and fig.externals["body"] and fig.externals["road"]
+    assert fig.outputs and all(n in ("X_r", "Y_r", "Z_r", "M_Wx_r", "M_Wz_r") or not n.startswith("phi_star")
+                               for n in fig.outputs)
+
+
+# --- the generated file -------------------------------------------------------------------------
+
+def mermaid_lines():
+    text = FIG22.read_text(encoding="utf-8")
+    blocks = re.findall(r"^```mermaid\n(.*?)^```$", text, re.S | re.M)
+    assert len(blocks) == 1
+    return blocks[0].splitlines()
+
+
+ID = r"[A-Za-z][A-Za-z0-9_]*"
+LABEL = r'"[^"]*"'
+RESERVED = {"end", "graph", "flowchart", "subgraph", "click", "style", "class", "classDef", "linkStyle", "direction"}
+
+
+def test_mermaid_is_well_formed():
+    lines = mermaid_lines()
+    assert lines[0] == "flowchart LR"
+    declared, edges, clicks = [], [], []
+    for line in lines[1:]:
+        if m := re.fullmatch(rf"    ({ID})(\[{LABEL}\]|\(\[{LABEL}\]\))", line):
+            declared.append(m[1])
+        elif m := re.fullmatch(rf"    ({ID}) (-->|-\.->)\|{LABEL}\| ({ID})", line):
+            edges.append((m[1], m[3]))
+        elif m := re.fullmatch(rf'    click ({ID}) "AUDIT\.md#[^"\s]+" {LABEL}', line):
+            clicks.append(m[1])
+        else:
+            pytest.fail(f"not a node, edge or click line: {line!r}")
+    assert len(declared) == len(set(declared)) and not RESERVED & set(declared)
+    assert all(a in declared and b in declared for a, b in edges), "an edge to an undeclared node"
+    assert set(clicks) <= set(declared) and len(clicks) == len(set(clicks))
+    assert {b.id for b in graph.BLOCKS} <= set(declared)
+    assert len(edges) == len(set(edges))
+
+
+def test_every_audit_link_resolves():
+    audit = AUDIT.read_text(encoding="utf-8")
+    anchors = {graph.github_anchor(h) for h in re.findall(r"^#{1,6} (.+)$", audit, re.M)}
+    targets = re.findall(r"AUDIT\.md#([^\s\")]+)", FIG22.read_text(encoding="utf-8"))
+    assert targets
+    missing = sorted(set(targets) - anchors)
+    assert not missing, f"links to sections AUDIT.md does not have: {missing}"
+    # every audited equation is linked
+    numbers = {int(n) for n in re.findall(r"^## \((\d+)\)", audit, re.M)}
+    linked = {int(n) for n in re.findall(r"\[\((\d+)\)\]\(AUDIT\.md#", FIG22.read_text(encoding="utf-8"))}
+    assert linked == numbers
+
+
+def test_github_anchor():
+    assert graph.github_anchor("(8) ground steer angle α_R: `verified`") == "8-ground-steer-angle-α_r-verified"
+    assert graph.github_anchor("(30) contact centre E' (x, y, z)") == "30-contact-centre-e-x-y-z"
+    # the heading derive/graph.py links is the one AUDIT.md.j2 writes
+    heading = graph.section_heading({"number": 8, "title": "ground steer angle α_R", "verdict": "verified"})
+    assert f"## {heading}" in AUDIT.read_text(encoding="utf-8")
