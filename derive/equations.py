@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import sympy
 
 from derive.compare import Domain
-from derive.model import frames, geometry, gyro, laws, motion, point, wheel
+from derive.model import frames, geometry, gyro, kingpin, laws, motion, point, wheel
 from derive import symbols
 from derive.symbols import BY_NAME, sym
 
@@ -219,6 +219,20 @@ def derivations() -> dict[int, Derivation]:
                                   "Gamma": gyro.roll_gamma()}),
 
         # §4.3 the kingpin part, (49)-(54) (derive/model/kingpin.py)
+        *[derivation(n, kingpin.upright_equilibrium, how, {"lhs": _KINGPIN[k]}, sample=_KINGPIN_SAMPLE,
+                     given=_SPINDLE_ON_WHEEL_AXIS if n == 54 else {})
+          for k, (n, how) in enumerate((
+              (49, "the forces on the kingpin part along x_K: -(X_r, Y_r, Z_r) at K through m_K m_r^T, the lower arm's "
+                   "(X_L, Y_L, Z_L) through m_K m_L^T, the upper arm's (X_U, Y_U, 0) through m_K m_U^T, F_I along +HI "
+                   "through m_K"),
+              (50, "the same forces along y_K"),
+              (51, "the same forces along z_K"),
+              (52, "the moments about the axis through A parallel to x_K, physical sense: u (r × F) in own kingpin "
+                   "coordinates for each force (K = (0, 0, l_J) + l_K s, B = (0, 0, l_B), H = G + l_GH (-sin, cos, 0)"
+                   "(u α_K + φ_kh)) and the reacted spindle moment -u m_K m_r^T (M_Wx(r), 0, M_Wz(r))"),
+              (53, "the same moments about the axis through A parallel to y_K"),
+              (54, "the same moments about the axis through A parallel to z_K, with the wheel's axis y_r the spindle "
+                   "JK (10): Y_r then has no moment about it")))],
 
         # §4.4 the arms, (55)-(62) (derive/model/arms.py)
 
@@ -249,6 +263,15 @@ _STEER_DIRECTION = gyro.steer_gyro_direction()
 _ROLL_DIRECTION = gyro.roll_gyro_direction()
 _ROLL_DIRECTION_BODY = gyro.roll_gyro_direction_body()
 
+# §4.3: the kingpin part's six balances at the paper's points.  They are identities of the rotations, so the
+# angles are compared past ±90°; the tie rod's direction cosines over [-1, 1] (they enter linearly).  (54) is
+# compared with the wheel on the spindle: ε and α_K from the wheel frame's y_r in kingpin axes.
+_SPINDLE_ON_WHEEL_AXIS = {s: (v, "(4), (6), (10): the wheel turns on the spindle JK, so the wheel frame's y_r in "
+                              "kingpin axes, (m_K)(m_r)^T e_y, is the spindle (10); ε and α_K follow from it")
+                          for s, v in kingpin.spindle_angles_from_wheel_frame().items()}
+_KINGPIN = [e.xreplace({s: v for s, (v, _) in _SPINDLE_ON_WHEEL_AXIS.items()}) if n == 54 else e
+            for n, e in zip(kingpin.ROWS, kingpin.paper_equilibrium())]
+
 # Frames and unit vectors are compared past ±90°: they hold at every angle.
 ANY_ANGLE = Domain(*symbols.ANY_ANGLE)
 _OA = geometry.distance(sympy.zeros(3, 1), point("a"))
@@ -257,3 +280,6 @@ _OA = geometry.distance(sympy.zeros(3, 1), point("a"))
 # compared wider than the physical domain, steer to ±57°, camber, roll and pitch to ±17°.
 _ROAD_DOMAIN = {frames.alpha: Domain(-1.0, 1.0), frames.sigma: Domain(-0.3, 0.3),
                 frames.psi: Domain(-0.3, 0.3), frames.phi: Domain(-0.3, 0.3)}
+_KINGPIN_SAMPLE = {**{sym(n): ANY_ANGLE for n in ("alpha", "sigma", "lam", "theta_K", "theta_L", "phi_L", "theta_oa",
+                                                    "theta_U", "phi_U", "theta_bc", "eps", "alpha_K", "phi_kh")},
+                   **{sym(n): Domain(-1.0, 1.0) for n in ("lambda_I", "mu_I", "nu_I")}}

@@ -148,6 +148,9 @@ _SPINDLE_FORCE_EVEN = ("Own-frame (wheel-frame) component of a polar vector, the
                        "even, like the components of N, C, R, S_C (23)-(26).  (34)-(36) solved for it give it "
                        "from even terms only (the odd C, S_C and rho each times an odd direction), and the "
                        "cross-check spindle_force_obeys_the_mirror_rule of (34)-(36) confirms it.")
+_KINGPIN_EVEN = ("  Even: the cross-check printed_terms_obey_the_mirror_rule of (49)-(54) finds every force "
+                 "row even and every moment row odd term by term, so the mirrored corner's own-frame "
+                 "solution is the same (tests/test_kingpin.py solves both wheels).")
 _REACTION_EVEN = ("Reaction (unknown of the balance equations), so the text does not fix its "
                   "parity; own-frame component of a force, and every printed term of "
                   "{eqs} is even when it is even, so expected 'even'.")
@@ -1425,47 +1428,50 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "X_L", "X_L",
         "x_L component of the force acting on the king-pin part from the lower arm (at A) "
         "(text after (54)).",
-        "N", "unknown", "4.3", (49, 50, 51, 55, 59),
-        note=_REACTION_EVEN.format(eqs="(49)-(51), (55), (59)"),
+        "N", "even", "4.3", (49, 50, 51, 55, 59),
+        note=_REACTION_EVEN.format(eqs="(49)-(51), (55), (59)") + _KINGPIN_EVEN,
     ),
     PaperSymbol(
         "Y_L", "Y_L",
         "y_L component of the force acting on the king-pin part from the lower arm (text after "
         "(54)).",
-        "N", "unknown", "4.3", (49, 50, 51, 56),
-        note=_REACTION_EVEN.format(eqs="(49)-(51), (56)"),
+        "N", "even", "4.3", (49, 50, 51, 56),
+        note=_REACTION_EVEN.format(eqs="(49)-(51), (56)") + _KINGPIN_EVEN,
     ),
     PaperSymbol(
         "Z_L", "Z_L",
         "z_L component of the force acting on the king-pin part from the lower arm (text after "
         "(54)).",
-        "N", "unknown", "4.3", (49, 50, 51, 57, 58),
-        note=_REACTION_EVEN.format(eqs="(49)-(51), (57), (58)"),
+        "N", "even", "4.3", (49, 50, 51, 57, 58),
+        note=_REACTION_EVEN.format(eqs="(49)-(51), (57), (58)") + _KINGPIN_EVEN,
     ),
     PaperSymbol(
         "X_U", "X_U",
         "x_U component of the force acting on the king-pin part from the upper arm (at B) "
         "(text after (54)).",
-        "N", "unknown", "4.3", (49, 50, 51, 52, 53, 60, 62),
+        "N", "even", "4.3", (49, 50, 51, 52, 53, 60, 62),
         ocr_spellings=("X_V",),
-        note=_REACTION_EVEN.format(eqs="(49)-(51), (60), (62)") + "  " + _V_FOR_U
-        + "  No z_U component appears.",
+        note=_REACTION_EVEN.format(eqs="(49)-(51), (60), (62)") + _KINGPIN_EVEN + "  " + _V_FOR_U
+        + "  No z_U component appears: the upper arm has no spring and its inertia is neglected, so its "
+          "moment balance about its own axis x_U (B at l_U along y_U) leaves B no force along z_U.",
     ),
     PaperSymbol(
         "Y_U", "Y_U",
         "y_U component of the force acting on the king-pin part from the upper arm (text after "
         "(54)).",
-        "N", "unknown", "4.3", (49, 50, 51, 52, 53, 61),
+        "N", "even", "4.3", (49, 50, 51, 52, 53, 61),
         ocr_spellings=("Y_V",),
-        note=_REACTION_EVEN.format(eqs="(49)-(51), (61)") + "  " + _V_FOR_U,
+        note=_REACTION_EVEN.format(eqs="(49)-(51), (61)") + _KINGPIN_EVEN + "  " + _V_FOR_U
+        + "  Positive pushes B outward along the arm C -> B (the arm in compression).",
     ),
     PaperSymbol(
         "F_I", "F_I",
         "Steering force transmitted through the tie rod to the knuckle arm (at H) (text after "
         "(54)); enters (49)-(54) along +HI (λ_I, μ_I, ν_I), i.e. positive in tension.",
-        "N", "unknown", "4.3", (49, 50, 51, 52, 53, 54),
+        "N", "even", "4.3", (49, 50, 51, 52, 53, 54),
         ocr_spellings=("F_L",),
-        note="The definition after (54) prints F_L.  " + _REACTION_EVEN.format(eqs="(49)-(51)"),
+        note="The definition after (54) prints F_L.  " + _REACTION_EVEN.format(eqs="(49)-(54)")
+        + _KINGPIN_EVEN,
     ),
     PaperSymbol(
         "l_J", "l_J",
@@ -1766,6 +1772,10 @@ DOMAINS: dict[str, tuple[float, float]] = {
     "W_W": (100.0, 400.0), "g": (9.78, 9.83), "J_W": (0.4, 1.6), "J_W_p": (0.25, 1.0), "omega": (5.0, 150.0),
     "X_r": (-8000.0, 8000.0), "Y_r": (-8000.0, 8000.0), "Z_r": (-8000.0, 8000.0),
     "M_Wx_r": (-2000.0, 2000.0), "M_Wz_r": (-2000.0, 2000.0),
+    # §4.3 the kingpin part's reactions: the lower ball joint carries the spring's load (to 20 kN with a
+    # motion ratio near 0.5), the upper ball joint and the tie rod the moments (to 15 and 10 kN)
+    "X_L": (-20000.0, 20000.0), "Y_L": (-20000.0, 20000.0), "Z_L": (-20000.0, 20000.0),
+    "X_U": (-15000.0, 15000.0), "Y_U": (-15000.0, 15000.0), "F_I": (-10000.0, 10000.0),
     # motion of the wheel's centre of gravity: accelerations with gravity's components (z about +g);
     # the turning radius of a left turn (positive; a right turn is the mirror image, rho odd)
     "x_k_r_dd": (-10.0, 10.0), "y_k_r_dd": (-10.0, 10.0), "z_k_r_dd": (0.0, 20.0), "rho": (15.0, 500.0),

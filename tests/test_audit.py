@@ -25,6 +25,8 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
             46: "reconstructed", 47: "verified-after-ocr-fix", 48: "verified-after-ocr-fix",
 
             # §4.3 (49)-(54)
+            49: "verified-after-ocr-fix", 50: "verified-after-ocr-fix", 51: "verified-after-ocr-fix",
+            52: "verified-after-ocr-fix", 53: "verified-after-ocr-fix", 54: "verified-after-ocr-fix",
 
             # §4.4 (55)-(62)
 
