@@ -219,8 +219,7 @@ def derivations() -> dict[int, Derivation]:
                                   "Gamma": gyro.roll_gamma()}),
 
         # §4.3 the kingpin part, (49)-(54) (derive/model/kingpin.py)
-        *[derivation(n, kingpin.upright_equilibrium, how, {"lhs": _KINGPIN[k]}, sample=_KINGPIN_SAMPLE,
-                     given=_SPINDLE_ON_WHEEL_AXIS if n == 54 else {})
+        *[derivation(n, kingpin.upright_equilibrium, how, {"lhs": _KINGPIN[k]}, sample=_KINGPIN_SAMPLE)
           for k, (n, how) in enumerate((
               (49, "the forces on the kingpin part along x_K: -(X_r, Y_r, Z_r) at K through m_K m_r^T, the lower arm's "
                    "(X_L, Y_L, Z_L) through m_K m_L^T, the upper arm's (X_U, Y_U, 0) through m_K m_U^T, F_I along +HI "
@@ -231,8 +230,9 @@ def derivations() -> dict[int, Derivation]:
                    "coordinates for each force (K = (0, 0, l_J) + l_K s, B = (0, 0, l_B), H = G + l_GH (-sin, cos, 0)"
                    "(u α_K + φ_kh)) and the reacted spindle moment -u m_K m_r^T (M_Wx(r), 0, M_Wz(r))"),
               (53, "the same moments about the axis through A parallel to y_K"),
-              (54, "the same moments about the axis through A parallel to z_K, with the wheel's axis y_r the spindle "
-                   "JK (10): Y_r then has no moment about it")))],
+              (54, "the same moments about the axis through A parallel to z_K, the wheel's axis y_r the spindle JK "
+                   "(10) through (6) (the wheel turns on it): Y_r, along it through K and J, has no moment about the "
+                   "kingpin")))],
 
         # §4.4 the arms, (55)-(62) (derive/model/arms.py)
 
@@ -264,13 +264,9 @@ _ROLL_DIRECTION = gyro.roll_gyro_direction()
 _ROLL_DIRECTION_BODY = gyro.roll_gyro_direction_body()
 
 # §4.3: the kingpin part's six balances at the paper's points.  They are identities of the rotations, so the
-# angles are compared past ±90°; the tie rod's direction cosines over [-1, 1] (they enter linearly).  (54) is
-# compared with the wheel on the spindle: ε and α_K from the wheel frame's y_r in kingpin axes.
-_SPINDLE_ON_WHEEL_AXIS = {s: (v, "(4), (6), (10): the wheel turns on the spindle JK, so the wheel frame's y_r in "
-                              "kingpin axes, (m_K)(m_r)^T e_y, is the spindle (10); ε and α_K follow from it")
-                          for s, v in kingpin.spindle_angles_from_wheel_frame().items()}
-_KINGPIN = [e.xreplace({s: v for s, (v, _) in _SPINDLE_ON_WHEEL_AXIS.items()}) if n == 54 else e
-            for n, e in zip(kingpin.ROWS, kingpin.paper_equilibrium())]
+# angles are compared past ±90°; the tie rod's direction cosines over [-1, 1] (they enter linearly).  (54) with
+# the wheel's axis y_r the spindle (10), as the print has it (its other terms hold at any α, σ, ε, α_K).
+_KINGPIN = [*kingpin.paper_equilibrium()[:5], kingpin.paper_equilibrium(wheel_on_spindle=True)[5]]
 
 # Frames and unit vectors are compared past ±90°: they hold at every angle.
 ANY_ANGLE = Domain(*symbols.ANY_ANGLE)

@@ -14,10 +14,6 @@ _ROW = {n: k for k, n in enumerate(kingpin.ROWS)}
 _SYMBOLS = kingpin.UNKNOWNS + kingpin.GIVEN
 
 
-def _given(d):
-    return {s: v for s, (v, _) in d.given.items()}
-
-
 def _coefficients(expr):
     """The row of coefficients of ``expr`` in the 11 forces and moments (X_L, Y_L, Z_L, X_U, Y_U, F_I, X_r, Y_r,
     Z_r, M_Wx(r), M_Wz(r)), and what is left (0 for a balance linear in them)."""
@@ -44,11 +40,11 @@ def printed_force_coefficients_are_frame_product_entries(d, derived, printed):
                    got, want, free(got) | free(want), d.domains, seed=d.number)
 
 
-def _body_axes_moments():
+def _body_axes_moments(m_r):
     """The kingpin part's moments about A by another route: the points and the forces in BODY axes (the points
     (m_K)^T k, b, h; each force by its own frame's transpose), u (r × F) summed there with the reacted spindle
     moment -u (m_r)^T M_W, then carried into the kingpin frame by m_K."""
-    m_K, m_r = frames.kingpin_frame(), frames.wheel_frame()
+    m_K = frames.kingpin_frame()
     k, b, h = kingpin.paper_points()
     forces = [(m_K.T * k, m_r.T * sympy.Matrix([-kingpin.X_r, -kingpin.Y_r, -kingpin.Z_r])),
               (sympy.zeros(3, 1), frames.lower_arm_frame().T * sympy.Matrix([kingpin.X_L, kingpin.Y_L, kingpin.Z_L])),
@@ -62,10 +58,10 @@ def _body_axes_moments():
 @cross_check(52, 53, 54)
 def printed_moments_are_r_cross_force_in_body_axes(d, derived, printed):
     """The printed moment balance against the plain free-body sum u Σ (r × F) - u m_r^T M_W about A computed in
-    body axes and carried into the kingpin frame ((54) with the wheel on the spindle, as it is compared)."""
-    given = _given(d)
-    want = _body_axes_moments()[_ROW[d.number] - 3].xreplace(given)
-    got = printed[d.number]["lhs"].xreplace(given)
+    body axes and carried into the kingpin frame ((54) with the wheel's axis y_r on the spindle, as printed)."""
+    m_r = kingpin.wheel_on_spindle_frame() if d.number == 54 else frames.wheel_frame()
+    want = _body_axes_moments(m_r)[_ROW[d.number] - 3]
+    got = printed[d.number]["lhs"]
     return compare(f"({d.number}) printed moments about A = u Σ (r × F) - u m_r^T M_W in body axes, carried by m_K",
                    got, want, free(got) | free(want), d.domains, seed=d.number)
 
@@ -92,13 +88,12 @@ def spindle_thrust_has_no_moment_about_the_kingpin(d, derived, printed):
     """Y_r acts along the wheel's axis y_r through K.  With the wheel on the spindle JK (y_r = s of (10)) its line
     passes through J on the kingpin, so its moment about z_K vanishes and (54) rightly has no Y_r term; with the
     wheel frame free of the spindle the derived coefficient is not zero (its size is recorded, not judged)."""
-    coeff = sympy.expand(kingpin.paper_equilibrium()[5]).coeff(kingpin.Y_r)
-    on = coeff.xreplace(_given(d))
-    domains = {**d.domains, **derived[52].domains}
+    on = sympy.expand(kingpin.paper_equilibrium(wheel_on_spindle=True)[5]).coeff(kingpin.Y_r)
+    off = sympy.expand(kingpin.paper_equilibrium()[5]).coeff(kingpin.Y_r)
     return (compare("(54) Y_r's moment about z_K = 0 with the wheel on the spindle", on, 0, free(on), d.domains,
                     seed=54)
-            + measure("(54) Y_r's moment coefficient about z_K with y_r not along the spindle (size)", coeff, 0,
-                      free(coeff), domains, seed=54))
+            + measure("(54) Y_r's moment coefficient about z_K with y_r not along the spindle (size)", off, 0,
+                      free(off), d.domains, seed=54))
 
 
 @cross_check(49, 50, 51, 52, 53, 54)
@@ -107,7 +102,7 @@ def printed_terms_obey_the_mirror_rule(d, derived, printed):
     forces' components in their own frames are even, so a force row (49)-(51) is even term by term; a moment in
     the physical sense is odd (u times an even coordinate cross product; u M_W with M_W even), so (52)-(54) are
     odd term by term.  Then the mirrored corner's own-frame unknowns are those of the original: even."""
-    got = _coefficients(printed[d.number]["lhs"].xreplace(_given(d)))
+    got = _coefficients(printed[d.number]["lhs"])
     sign = 1 if d.number <= 51 else -1
     what = "even" if sign == 1 else "odd"
     return compare(f"({d.number}) mirror rule: every printed term is {what}", mirror(got), sign * got, free(got),

@@ -110,25 +110,23 @@ def tie_rod():
     return sympy.Matrix([sym("lambda_I"), sym("mu_I"), sym("nu_I")])
 
 
-def paper_equilibrium():
-    """``upright_equilibrium`` at the paper's points, in the paper's frames (6), (4), (2), (3)."""
+def wheel_on_spindle_frame():
+    """The wheel frame (4) with its spin axis y_r (second row) set to the spindle (10) carried into body axes by
+    (6), (m_K)^T s: the text's wheel turns on the spindle JK, so the two are one line.  x_r and z_r (rows 1, 3)
+    stay (4)'s, in α and σ, as the print writes them."""
+    m = frames.wheel_frame().copy()
+    m[1, :] = (frames.kingpin_frame().T * geometry.spindle_direction_kingpin()).T
+    return m
+
+
+def paper_equilibrium(wheel_on_spindle: bool = False):
+    """``upright_equilibrium`` at the paper's points, in the paper's frames (6), (4), (2), (3); with
+    ``wheel_on_spindle`` the wheel's axis y_r is the spindle (10) (``wheel_on_spindle_frame``): then Y_r, acting
+    along the spindle through K and J, has no moment about the kingpin, which is how (54) is printed."""
     k, b, h = paper_points()
-    return upright_equilibrium(k, b, h, tie_rod(), frames.kingpin_frame(), frames.wheel_frame(),
-                               frames.lower_arm_frame(), frames.upper_arm_frame())
-
-
-def wheel_axis_kingpin():
-    """The wheel frame's spin axis y_r in kingpin coordinates, (m_K m_r^T) e_y, in α, σ, λ, θ_K."""
-    return (frames.kingpin_frame() * frames.wheel_frame().T)[:, 1]
-
-
-def spindle_angles_from_wheel_frame():
-    """{ε: ..., α_K: ...} that make the spindle (10) the wheel frame's axis y_r: the text's wheel is mounted
-    on the spindle JK, so (m_K m_r^T) e_y = (-u sin ε sin α_K, sin ε cos α_K, -cos ε).  With ε in (0, π):
-    ε = atan2(√(y_x² + y_y²), -y_z) and u α_K = atan2(-y_x, y_y) (α_K = u times that, u² = 1)."""
-    y = wheel_axis_kingpin()
-    return {eps: sympy.atan2(sympy.sqrt(y[0] ** 2 + y[1] ** 2), -y[2]),
-            alpha_K: reduce_side(sympy.expand(u * sympy.atan2(-y[0], y[1])))}
+    m_r = wheel_on_spindle_frame() if wheel_on_spindle else frames.wheel_frame()
+    return upright_equilibrium(k, b, h, tie_rod(), frames.kingpin_frame(), m_r, frames.lower_arm_frame(),
+                               frames.upper_arm_frame())
 
 
 def terms(row, equation=None):
