@@ -102,7 +102,8 @@ def printed_terms_obey_the_mirror_rule(d, derived, printed):
     forces' components in their own frames are even, so a force row (49)-(51) is even term by term; a moment in
     the physical sense is odd (u times an even coordinate cross product; u M_W with M_W even), so (52)-(54) are
     odd term by term.  Then the mirrored corner's own-frame unknowns are those of the original: even."""
-    got = _coefficients(printed[d.number]["lhs"])
+    coeffs = _coefficients(printed[d.number]["lhs"])
+    got = sympy.Matrix([[c * s for c, s in zip(coeffs, _SYMBOLS + (1,))]])  # the terms: N, or N m
     sign = 1 if d.number <= 51 else -1
     what = "even" if sign == 1 else "odd"
     return compare(f"({d.number}) mirror rule: every printed term is {what}", mirror(got), sign * got, free(got),

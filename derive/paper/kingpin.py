@@ -105,7 +105,7 @@ def _join_display(text: str) -> tuple[str, int]:
     """One expression from a display split over blocks: the page breaks (``\\end{aligned}$$`` then
     ``$$\\begin{aligned}`` or a bare ``$$``), the line breaks ``\\\\`` (at line ends and inside the one-line
     block of (49)) and the invisible delimiters ``\\left.``, ``\\right.`` go; the line ends are kept."""
-    text, pages = re.subn(r"\s*\\end\{aligned\}\$\$\n\$\$(?:\\begin\{aligned\})?", " \n ", text)
+    text, pages = re.subn(r" ?\\end\{aligned\}\$\$\n\$\$(?:\\begin\{aligned\})?", " \n ", text)
     text, lines = re.subn(r" \\\\(?=\s)", "", text)
     text, dots = re.subn(r"\\(?:left|right)\.", "", text)
     return text, pages + lines + dots
