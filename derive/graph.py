@@ -20,7 +20,10 @@ Everything else comes from the audit's records and the model:
   components in (42)), except forms that are components of a vector (x, y, z; λ, μ, ν) and names the
   function takes as inputs (the terms N, S_C of (37)-(39)).  The signature, not the forms, is read
   because building the derivations costs seconds and the graph must cost well under one; an equation
-  whose model function has no signature falls back to its derivation's forms (``_from_forms``).
+  whose model function has no signature falls back to its derivation's forms (``_from_forms``).  The
+  link equations (49)-(62) are balances of free bodies whose model functions take any frames and points:
+  each is read as the loads' solution reads it (``derive.model.loads.interface``): it determines the
+  unknowns of its block of the block-triangular system and takes the state and the earlier blocks'.
 * A block produces what its equations produce and consumes what they consume that it does not
   produce itself; an edge A -> B carries every quantity A produces and B consumes.
 * The graph is the instantaneous one.  The state of the front wheel system (the links' positions and
@@ -228,7 +231,12 @@ def _from_forms(number):
 def equation_interface(record, functions) -> tuple[list, list]:
     """(consumed, produced) names of one audited equation, aliases applied, u left out."""
     fn = functions.get(record["name"])
-    if fn is None:
+    if fn is None and 49 <= record["number"] <= 62:  # the link equations: as the loads' solution reads them
+        from derive.model import loads
+
+        ins, produced = loads.interface(record["number"])
+        consumed = _coordinates(ins, loads.member_loads.points)
+    elif fn is None:
         consumed, produced = _from_forms(record["number"])
     else:
         consumed = _coordinates(fn.inputs, fn.points)

@@ -251,6 +251,12 @@ def _loads_specs():
                   "M'_Ly, X'_U, Y'_U, M_U, F_S, then the right-hand side").check()
 
 
+# Kernels that are no model function's and whose output has no row of the symbol table: internals of another
+# kernel, each with what checks it instead.
+INTERNAL = {"loads_system": "the linear system member_loads solves, [A | rhs] of (49)-(62): its entries are "
+                            "compared at 30 digits like every kernel's; the mirror rule on member_loads' solution "
+                            "(tests/test_mirror.py), and tests/test_loads.py solves it state by state"}
+
 SPECS = (
     kernel(frames.road_frame, 1, any_angle=True),
     kernel(frames.lower_arm_frame, 2, any_angle=True),

@@ -918,7 +918,7 @@ void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, const doubl
 /* fw_member_loads: 17 double(s) out per sample.
  * The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns, and the pivots.
  *
- * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
+ * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
  *
  * Parameters
  * ----------
@@ -959,7 +959,7 @@ void fw_member_loads(size_t n, const double *restrict theta_L, const double *res
 /* fw_loads_system: 240 double(s) out per sample.
  * The linear system of (49)-(62) in the member forces at a state: [A | rhs], one row per balance.
  *
- * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
+ * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
  *
  * Parameters
  * ----------

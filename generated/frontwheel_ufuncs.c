@@ -3077,7 +3077,7 @@ static char fwu_member_loads_types[25] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, N
 static const char fwu_member_loads_doc[] =
     "The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns, and the pivots.\n"
     "\n"
-    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.\n"
+    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -3249,7 +3249,7 @@ static char fwu_loads_system_types[25] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, N
 static const char fwu_loads_system_doc[] =
     "The linear system of (49)-(62) in the member forces at a state: [A | rhs], one row per balance.\n"
     "\n"
-    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: not audited, not audited, not audited, not audited, not audited, not audited, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.\n"
+    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.\n"
     "\n"
     "Parameters\n"
     "----------\n"

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import frontwheel
-from derive.kernels import SPECS
+from derive.kernels import INTERNAL, SPECS
 from derive.symbols import BY_NAME, POINTS
 
 PARITY = {"even": 1.0, "odd": -1.0}
@@ -34,7 +34,7 @@ TESTED = [s for s in SPECS if output_parities(s) is not None]
 
 def test_every_kernel_of_the_mechanics_states_its_outputs_parities():
     """From (23) on, every kernel's outputs have a parity each in the symbol table (none unknown)."""
-    missing = [s.name for s in SPECS if min(s.equations) >= 23 and s not in TESTED]
+    missing = [s.name for s in SPECS if min(s.equations) >= 23 and s not in TESTED and s.name not in INTERNAL]
     assert not missing, f"kernels whose outputs have no stated parity: {missing}"
     unknown = [(s.name, c) for s in TESTED for c, p in input_parities(s).items() if p is None]
     assert not unknown, f"inputs of unknown parity: {unknown}"

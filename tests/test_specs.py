@@ -2,7 +2,7 @@
 import pytest
 import sympy
 
-from derive.kernels import SPECS, kernel
+from derive.kernels import INTERNAL, SPECS, kernel
 from derive.model import frames, geometry, symbolic
 from derive.symbols import ANY_ANGLE, BY_NAME, DOMAINS, FULL_LOCK, sym
 
@@ -21,15 +21,24 @@ MODELS = _model_functions()
 RENAMED = {"x_e_p": "x_e", "y_e_p": "y_e"}
 
 
-@pytest.mark.parametrize("spec", [s for s in SPECS if not s.name.startswith("closure_")], ids=lambda s: s.name)
+@pytest.mark.parametrize("spec", [s for s in SPECS if not s.name.startswith("closure_") and s.name not in INTERNAL],
+                         ids=lambda s: s.name)
 def test_spec_is_its_model_functions_interface(spec):
     assert spec.name in MODELS, f"no model function named {spec.name} in derive/model"
     model = MODELS[spec.name]
     assert spec.inputs == tuple(RENAMED.get(n, n) for n in model.inputs)
     assert spec.summary == model.__doc__.strip().splitlines()[0]
     assert spec.points == model.points
-    assert spec.out_unit == BY_NAME[model.outputs[0]].unit if model.outputs[0] in BY_NAME else spec.out_unit == "m"
+    # one unit, or (the member loads: forces and moments) each of the outputs' units once, in order
+    units = ", ".join(dict.fromkeys(BY_NAME[n].unit for n in model.outputs)) if model.outputs[0] in BY_NAME else "m"
+    assert spec.out_unit == units
     assert BY_NAME[model.outputs[0]].meaning.rstrip(".") in spec.out_doc if model.outputs[0] in BY_NAME else True
+
+
+def test_every_internal_kernel_exists_and_says_what_checks_it():
+    names = {s.name for s in SPECS}
+    assert set(INTERNAL) <= names and all(len(why) > 40 for why in INTERNAL.values())
+    assert all(s.returns == () for s in SPECS if s.name in INTERNAL)
 
 
 def test_every_kernel_input_has_a_physical_domain():

@@ -43,6 +43,8 @@ BLOCKS = (
     ((6,), ("X_L_p",)), ((7,), ("Y_L_p",)), ((8,), ("Z_L_p",)), ((10,), ("M_L_p",)), ((11,), ("M_Ly_p",)),
     ((12,), ("X_U_p",)), ((13,), ("Y_U_p",)), ((14,), ("M_U",)),
 )
+# The equation of each row of ``equations()`` (None: the lower arm's moment about y_L, not in the paper).
+ROW_EQUATIONS = (49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, None, 60, 61, 62)
 ROWS = ("(49) kingpin part, force along x_K", "(50) kingpin part, force along y_K",
         "(51) kingpin part, force along z_K", "(52) kingpin part, moment about A parallel to x_K",
         "(53) kingpin part, moment about A parallel to y_K", "(54) kingpin part, moment about the kingpin z_K",
@@ -51,6 +53,16 @@ ROWS = ("(49) kingpin part, force along x_K", "(50) kingpin part, force along y_
         "lower arm, moment about its arm axis y_L through O (not in the paper)",
         "(60) upper arm, force along x_U", "(61) upper arm, force along y_U",
         "(62) upper arm, moment about z_U through C")
+
+
+def interface(number):
+    """(consumed, produced) of balance equation ``number`` as the solution reads it: it determines the
+    unknowns of its block of ``BLOCKS`` and takes the state (``member_loads``'s inputs) and the unknowns
+    the blocks before it determine."""
+    row = ROW_EQUATIONS.index(number)
+    order = [names for _, names in BLOCKS]
+    k = next(j for j, (rows, _) in enumerate(BLOCKS) if row in rows)
+    return (tuple(member_loads.inputs) + tuple(n for names in order[:k] for n in names), order[k])
 
 
 def equations(a, b, c, h, i, k, p, q, m_L, m_U, m_r, m_K):
