@@ -6,9 +6,10 @@ import sys
 from pathlib import Path
 
 
-def main(argv=None, *, records=None) -> int:
+def main(argv=None, *, records=None, files=None) -> int:
     """The command line.  ``records``: the audit's records if already at hand (the tests pass the session's
-    one run), else they are derived here."""
+    one run), else they are derived here; ``files``: ``emit.render(records)`` if already at hand (the
+    session's one rendering of those records), else rendered here."""
     ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__)
     ap.add_argument("--check", action="store_true", help="regenerate in memory; exit 1 with a diff if generated/ is stale")
     ap.add_argument("--out", type=Path, default=None, help="directory to write or check (default: generated/)")
@@ -19,7 +20,8 @@ def main(argv=None, *, records=None) -> int:
 
     if records is None:
         records = run_audit()
-    files = emit.render(records)
+    if files is None:
+        files = emit.render(records)
     root = args.out or emit.GENERATED
     if args.check:
         diffs = emit.stale(files, root)

@@ -31,16 +31,44 @@ def paper_text() -> str:
     return path.read_text(encoding="utf-8")
 
 
-@pytest.fixture(scope="session")
-def derive_run():
-    """One derivation for the whole session, in this process: the audit records and the files
-    ``python -m derive`` would write from them ({name: text}).  The freshness, audit and registry
-    tests all read this one run."""
-    from derive import emit
-    from derive.audit import run_audit
+# The session's one derivation (fixture ``derive_run``), started in the background at collection:
+# (process, pickle file it writes).
+SESSION_RUN = pytest.StashKey[tuple]()
 
-    records = run_audit()
-    return records, emit.render(records)
+# What the background session derivation runs: run_audit() on the machine's cores (as in process: the
+# environment and so the hash seed are this session's), then emit.render; both pickled to argv[1].
+_SESSION_SCRIPT = """
+import pickle, sys
+from derive import emit
+from derive.audit import run_audit
+records = run_audit()
+files = emit.render(records)
+with open(sys.argv[1], "wb") as f:
+    pickle.dump((records, files), f, protocol=pickle.HIGHEST_PROTOCOL)
+"""
+
+
+@pytest.fixture(scope="session")
+def derive_run(request):
+    """One derivation for the whole session: the audit records and the files ``python -m derive`` would
+    write from them ({name: text}).  The freshness, audit and registry tests all read this one run.
+    Where the session collected tests that use it, it was started at collection in a subprocess of this
+    interpreter, environment and working tree (conftest.pytest_collection_modifyitems), so that it runs
+    beside the tests that do not need it; here it is waited for.  Otherwise it is derived here."""
+    run = request.config.stash.get(SESSION_RUN, None)
+    if run is None:
+        from derive import emit
+        from derive.audit import run_audit
+
+        records = run_audit()
+        return records, emit.render(records)
+    proc, path = run
+    _, err = proc.communicate(timeout=1800)
+    assert proc.returncode == 0, f"the session's derivation failed:\n{err}"
+    import pickle
+
+    with open(path, "rb") as f:
+        return pickle.load(f)
 
 
 @pytest.fixture(scope="session")
@@ -67,9 +95,29 @@ def _other_seed():
     return "4242" if os.environ.get("PYTHONHASHSEED") != "4242" else "1"
 
 
+def _uses_derive_run(item) -> bool:
+    return "derive_run" in getattr(item, "fixturenames", ())
+
+
 def pytest_collection_modifyitems(session, config, items):
-    """Where the determinism test is selected, start its derivation now, in the background: one process
-    (FRONTWHEEL_DERIVE_JOBS=1) under another hash seed, on the core the test session leaves free."""
+    """Start the derivations the selected tests need now, in the background, so that they run while the
+    tests that need neither run:
+
+    - the session's one derivation (fixture ``derive_run``), as ``run_audit()`` would run in process;
+    - where the determinism test is selected, its derivation: one process (FRONTWHEEL_DERIVE_JOBS=1)
+      under another hash seed.
+
+    The modules with a test that reads the session's derivation run last (each module whole, in its own
+    order), so that the others do not wait for it."""
+    if any(_uses_derive_run(item) for item in items):
+        waiting = {getattr(item, "module", None) for item in items if _uses_derive_run(item)}
+        late = [getattr(i, "module", None) in waiting for i in items]
+        items[:] = [i for i, w in zip(items, late) if not w] + [i for i, w in zip(items, late) if w]
+        fd, path = tempfile.mkstemp(prefix="frontwheel-session-", suffix=".pickle")
+        os.close(fd)
+        proc = subprocess.Popen([sys.executable, "-c", _SESSION_SCRIPT, path], cwd=ROOT,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        config.stash[SESSION_RUN] = (proc, path)
     if not any("test_generated.py::test_byte_identical" in item.nodeid for item in items):
         return
     out_dir = Path(tempfile.mkdtemp(prefix="frontwheel-seed-"))
@@ -80,6 +128,12 @@ def pytest_collection_modifyitems(session, config, items):
 
 
 def pytest_unconfigure(config):
+    session = config.stash.get(SESSION_RUN, None)
+    if session is not None:
+        if session[0].poll() is None:
+            session[0].kill()
+        session[0].communicate()
+        Path(session[1]).unlink(missing_ok=True)
     run = config.stash.get(SEED_RUN, None)
     if run is not None:
         if run[0].poll() is None:

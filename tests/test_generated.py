@@ -51,20 +51,21 @@ def test_byte_identical_across_hash_seeds_and_process_counts(seed_run, derive_ru
 
 def test_check_fails_with_a_diff_when_stale(derive_run, tmp_path, capsys):
     """`python -m derive --check` against a copy of generated/ with one edit: exit 1 with the diff (the command
-    line in process, given the session's records rather than deriving them a second time)."""
+    line in process, given the session's records and their rendering rather than deriving and rendering
+    them again: the rendering itself is the freshness test's)."""
     from derive.__main__ import main
 
     for name, text in derive_run[1].items():
         (tmp_path / name).write_text(text, encoding="utf-8")
     target = tmp_path / "frontwheel_kernels.h"
     target.write_text(target.read_text(encoding="utf-8").replace("road_frame", "road_frame_edited", 1), encoding="utf-8")
-    code = main(["--check", "--out", str(tmp_path)], records=derive_run[0])
+    code = main(["--check", "--out", str(tmp_path)], records=derive_run[0], files=derive_run[1])
     out, err = capsys.readouterr()
     assert code == 1, err
     assert "road_frame_edited" in out and "---" in out and "stale" in err
     assert "1 file(s) differ" in err
     target.write_text(derive_run[1]["frontwheel_kernels.h"], encoding="utf-8")
-    assert main(["--check", "--out", str(tmp_path)], records=derive_run[0]) == 0
+    assert main(["--check", "--out", str(tmp_path)], records=derive_run[0], files=derive_run[1]) == 0
     assert "is fresh" in capsys.readouterr().out
 
 

@@ -291,6 +291,17 @@ def test_out_argument(spec, backend):
         f(*args, out=np.empty((11,) + spec.out_shape))
 
 
+_FREE = {}
+
+
+def output_free_symbols(spec):
+    """The free symbols of each output expression (row-major), computed once per spec: SymPy does not
+    cache ``free_symbols`` and walks the whole tree each time (seconds for the closure's Newton step)."""
+    if spec.name not in _FREE:
+        _FREE[spec.name] = [frozenset(sympy.sympify(e).free_symbols) for e in spec.outputs]
+    return _FREE[spec.name]
+
+
 @pytest.mark.parametrize("backend", list(ALL_BACKENDS))
 @pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
 def test_nan_in_nan_out(spec, backend):
@@ -299,7 +310,7 @@ def test_nan_in_nan_out(spec, backend):
     import warnings
 
     f = getattr(ALL_BACKENDS[backend], spec.name)
-    flat = spec.outputs
+    free = output_free_symbols(spec)
     for k, name in enumerate(spec.components):
         args = typical(spec)
         args[k] = np.array([np.nan, args[k][1]])
@@ -307,7 +318,7 @@ def test_nan_in_nan_out(spec, backend):
             warnings.simplefilter("error")
             res = call(f, spec, args)
         first = np.asarray(res[0]).reshape(-1)
-        depends = np.array([spec.symbols[k] in sympy.sympify(e).free_symbols for e in flat])
+        depends = np.array([spec.symbols[k] in fs for fs in free])
         if name == "u":
             depends[:] = True  # an invalid side sign makes the whole sample NaN
         assert np.isnan(first[depends]).all(), f"{spec.name}: NaN in {name} did not reach its outputs"
