@@ -76,6 +76,22 @@ def audit_records(derive_run):
     return derive_run[0]
 
 
+@pytest.fixture(autouse=True)
+def _derive_submodules_as_imported():
+    """After each test, every loaded ``derive`` submodule is its parent's attribute again.  A test that
+    re-imports part of the package (test_specs: derive.checks afresh, then sys.modules restored) leaves the
+    parent's attribute on the fresh copy, so ``import derive.checks as checks`` in a later test would patch
+    a module that the rest of the package does not use; the tests' order (conftest puts the modules that
+    read the session's derivation last) must not decide whether a check can fail."""
+    yield
+    for name, module in list(sys.modules.items()):
+        if name.startswith("derive.") and module is not None:
+            parent = sys.modules.get(name.rpartition(".")[0])
+            attr = name.rpartition(".")[2]
+            if parent is not None and getattr(parent, attr, module) is not module:
+                setattr(parent, attr, module)
+
+
 def pytest_addoption(parser):
     parser.addoption("--update-golden", action="store_true", default=False,
                      help="rewrite tests/golden/ from the toy kernel specs (tests/test_emit_golden.py)")
