@@ -88,7 +88,10 @@ def _derive_submodules_as_imported():
         if name.startswith("derive.") and module is not None:
             parent = sys.modules.get(name.rpartition(".")[0])
             attr = name.rpartition(".")[2]
-            if parent is not None and getattr(parent, attr, module) is not module:
+            current = getattr(parent, attr, module) if parent is not None else module
+            # only where the attribute is another copy of the module (a package may export a function under
+            # a submodule's name: derive.emit's templates, derive.model's decorators)
+            if current is not module and getattr(current, "__name__", None) == name and type(current) is type(module):
                 setattr(parent, attr, module)
 
 
