@@ -103,7 +103,8 @@ def scale(spec, ref, args=None):
             _JAC[spec.name] = sympy.lambdify(spec.symbols, list(spec.solves), modules="numpy", cse=True)
         n = len(ref)
         entries = [np.broadcast_to(np.asarray(e, dtype=float), (n,)) for e in _JAC[spec.name](*args)]
-        jac = np.stack(entries, axis=-1).reshape(n, 3, 3)
+        size = int(round(len(entries) ** 0.5))  # the closure's 3 x 3 Jacobian, the loads' 15 x 15 system
+        jac = np.stack(entries, axis=-1).reshape(n, size, size)
         kappa = np.linalg.cond(jac)
         return (kappa * np.maximum(1.0, np.abs(ref).max(axis=-1)))[:, None]
     if spec.out_shape == ():
