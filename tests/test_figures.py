@@ -8,7 +8,7 @@ import pytest
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 FIGURES = ["fig06_steer_angle.png", "fig07_camber.png", "fig08_steer_increment.png", "fig09_ground_steer.png",
            "fig10_ground_camber.png", "fig12_caster_kpi.png", "fig13_kingpin_rotation.png",
-           "fig18_steer_gyro.png"]
+           "fig18_steer_gyro.png", "fig_member_loads.png"]
 
 
 @pytest.fixture(scope="module")

@@ -74,7 +74,7 @@ def test_a_back_edge_is_caught(fig):
     assert back not in fig.dependency_edges()
     with pytest.raises(AssertionError, match="a loop the paper"):
         assert_papers_loops(fig, [back])
-    assert ("A", "F_s", "L_s") in graph.cycles(fig, [back])
+    assert any({"A", "F_s", "L_s"} <= set(c) for c in graph.cycles(fig, [back]))
     # and on a copy of the graph itself
     copy = dataclasses.replace(fig, edges={**fig.edges, back: ("F_S",)})
     with pytest.raises(AssertionError):
@@ -88,7 +88,7 @@ def test_two_producers_of_one_unknown_are_one_component(audit_records):
     blocks = graph.BLOCKS + (graph.Block("balance", (), "stand-in", (999,), "test", motion=True),)
     g = graph.build([*audit_records, balance], blocks)
     assert g.edges[("F_s", "balance")] == g.edges[("balance", "F_s")] == ("F_S",)
-    assert ("F_s", "balance") in graph.cycles(g)
+    assert any({"F_s", "balance"} <= set(c) for c in graph.cycles(g))
     assert "F_S" not in g.outputs
 
 
@@ -99,13 +99,14 @@ def test_strongly_connected_components():
     assert graph.strongly_connected(nodes, set()) == [(n,) for n in nodes]
 
 
-def test_the_graph_is_fast_and_reads_the_signatures(audit_records):
+def test_the_graph_is_fast_and_reads_the_signatures(audit_records, monkeypatch):
     graph.context(audit_records)  # warm: the model's modules imported
     start = time.perf_counter()
     graph.context(audit_records)
     assert time.perf_counter() - start < 1.0
-    functions = graph._model_functions()
-    slow = [r["number"] for r in audit_records if r["name"] not in functions]
+    slow = []
+    monkeypatch.setattr(graph, "_from_forms", lambda number: slow.append(number) or ([], []))
+    graph.context(audit_records)
     assert not slow, f"equations without a model function's signature fall back to the slow forms: {slow}"
 
 

@@ -129,8 +129,10 @@ def spindle_loads(g: DoubleWishbone, state, fz, fy=0.0, *, rolling=0.0, camber_t
     forces at the contact centre E (the closure's, one tyre radius below K in the wheel plane), by (34)-(39).
 
     fz: the road's vertical reaction N [N] (the tyre load, ≥ 0); fy: the cornering force C [N], along the road
-    normal to the wheel's travel, positive to the vehicle's LEFT on either wheel (a left turn loads both wheels
-    with fy > 0); rolling: the rolling resistance R [N], against the travel (forward motion), ≥ 0;
+    normal to the travel, which is the vehicle's straight ahead whatever the steer (θ_W = 0), positive to the
+    vehicle's LEFT on either wheel (a left turn loads both wheels with fy > 0); rolling: the rolling resistance R
+    [N], against that travel, ≥ 0 (with the wheel free on its bearing its moment about the spin axis is the
+    wheel's to take, (38): a braking force reacted by the upright is another load, not this one);
     camber_thrust: S_C [N], left positive; wheel_weight: W_W [N] of the wheel (acting at K).  The road is the
     body's xy plane (no roll, no pitch), the travel straight ahead (θ_W = 0), the tyre rigid (Δ = 0, r_e = r)
     and the forces act at E itself (d'' = d''' = d* = 0); no accelerations, no gyroscopic moment.  Returns
