@@ -340,8 +340,8 @@ def loads_row(n=1000, baseline_states=20000) -> bool:
     f = {k: np.ascontiguousarray(v.reshape(-1)) for k, v in forces.items()}
     args = (flat["theta_L"], flat["phi_L"], flat["theta_oa"], flat["theta_U"], flat["phi_U"], flat["theta_bc"],
             flat["lam"], flat["theta_K"], flat["alpha"], flat["sigma"], flat["A"], flat["B"],
-            np.broadcast_to(d.c, (n * n, 3)), flat["H"], flat["I"], flat["K"], flat["P"],
-            np.broadcast_to(d.points["q"], (n * n, 3)), f["X_r"], f["Y_r"], f["Z_r"], f["M_Wx_r"], f["M_Wz_r"],
+            np.ascontiguousarray(np.broadcast_to(d.c, (n * n, 3))), flat["H"], flat["I"], flat["K"], flat["P"],
+            np.ascontiguousarray(np.broadcast_to(d.points["q"], (n * n, 3))), f["X_r"], f["Y_r"], f["Z_r"], f["M_Wx_r"], f["M_Wz_r"],
             flat["side"])
     print(f"\nmember loads (49)-(62), Chrono Sedan: {n} x {n} grid of (wheel travel ±80 mm, rack ±40 mm), "
           f"lateral force ±4 kN, one call")
@@ -350,7 +350,7 @@ def loads_row(n=1000, baseline_states=20000) -> bool:
     x = frontwheel.member_loads(*args)
     print(f"  frontwheel.member_loads (generated, block by block): {1 / t_kernel:12.0f} states/s ({t_kernel * 1e9:.0f} "
           f"ns/state)")
-    print(f"  frontwheel.loads.solve (with the pivots, body-axes vectors): {1 / t_solve:12.0f} states/s "
+    print(f"  frontwheel.loads.solve (with the rank from the pivots; body-axes vectors when asked for): {1 / t_solve:12.0f} states/s "
           f"({t_solve * 1e9:.0f} ns/state)")
     pick = np.random.default_rng(3).choice(n * n, baseline_states, replace=False)
     system = frontwheel.loads_system(*[a[pick] for a in args])
@@ -362,7 +362,7 @@ def loads_row(n=1000, baseline_states=20000) -> bool:
     t_each = (time.perf_counter() - start) / baseline_states
     t_batched = best_time(lambda: np.linalg.solve(A, b[..., None]), repeats=3) / baseline_states
     scale = np.abs(ref).max(axis=-1, keepdims=True)
-    agree = (np.abs(x[pick] - ref) / scale).max()
+    agree = (np.abs(x[pick, :15] - ref) / scale).max()  # (the kernel's last two outputs are the pivots)
     print(f"  numpy.linalg.solve per state on the generated system ({baseline_states} states): {1 / t_each:12.0f} "
           f"states/s ({t_each * 1e6:.1f} us/state); batched in one call: {1 / t_batched:12.0f} states/s")
     print(f"  the solutions agree to {agree:.1e} of each state's largest member force")

@@ -450,12 +450,13 @@ def _arm_axis(d):
 
 
 def _outputs(g, d, q, i, target, u, travel, steering):
-    th_oa, th_bc, a_K = q[..., 0], q[..., 1], q[..., 2]
+    th_oa, th_bc, a_K = (np.array(q[..., j], order="C") for j in range(3))
     w = fw.closure_wheel(th_oa, th_bc, a_K, *_wheel_args(d), u, g.wheel_radius)
-    k, e, s = w[..., 0, :], w[..., 1, :], w[..., 2, :]
+    # each point its own contiguous array: kernels called on them take their fast, contiguous path
+    k, e, s = (np.ascontiguousarray(w[..., j, :]) for j in range(3))
     jo = fw.closure_joints(th_oa, th_bc, a_K, d.theta_L, d.phi_L, d.l_L, d.c, d.theta_U, d.phi_U, d.l_U,
                            d.l_G, d.l_GH, d.phi_kh, u)
-    a, b, h = jo[..., 0, :], jo[..., 1, :], jo[..., 2, :]
+    a, b, h = (np.ascontiguousarray(jo[..., j, :]) for j in range(3))
     kp = (b - a) / fw.spring_length(a, b)[..., None]
     j = a + d.l_J * kp
     gpt = a + d.l_G * kp
@@ -480,7 +481,7 @@ def _outputs(g, d, q, i, target, u, travel, steering):
     spring = fw.spring_length(p, d.points["q"])
     out = dict(
         wheel_travel=k[..., 2] - d.points["k"][2], ball_joint_dz=a[..., 2] - d.points["a"][2],
-        steering=steering, side=u, target=target,
+        steering=steering, side=np.array(u, order="C"), target=target,
         theta_oa=th_oa, theta_bc=th_bc, alpha_K=a_K, alpha_K_from_design=a_K - u * d.alpha_K,
         alpha=alpha, sigma=sigma, lam=lam, gamma=gamma, theta_K=fw.kingpin_theta_K(gamma, lam),
         eps=np.arccos(np.clip(-np.sum(s * kp, axis=-1), -1.0, 1.0)),

@@ -149,8 +149,10 @@ def spindle_loads(g: DoubleWishbone, state, fz, fy=0.0, *, rolling=0.0, camber_t
                              alpha, sigma, zero, zero, zero, alpha_R, u)
     moment = fw.spindle_moments(zero, zero, N, C, R, S, alpha, sigma, zero, zero, zero, alpha_R, zero, zero, zero,
                                 zero, g.wheel_radius, 1.0, zero, zero, zero, zero, zero, zero, u)
-    return {"X_r": force[..., 0], "Y_r": force[..., 1], "Z_r": force[..., 2], "M_Wx_r": moment[..., 0],
-            "M_Wz_r": moment[..., 1]}
+    # each its own contiguous array, as member_loads reads them fastest
+    return {n: np.array(v, order="C") for n, v in (("X_r", force[..., 0]), ("Y_r", force[..., 1]),
+                                                    ("Z_r", force[..., 2]), ("M_Wx_r", moment[..., 0]),
+                                                    ("M_Wz_r", moment[..., 1]))}
 
 
 def _unit(v):
@@ -171,8 +173,10 @@ def solve(g: DoubleWishbone, state, forces) -> Loads:
     given = np.broadcast_shapes(s["alpha"].shape, *(np.shape(forces[n]) for n in ("X_r", "Y_r", "Z_r", "M_Wx_r",
                                                                                       "M_Wz_r")))
     shape = given or (1,)  # a single state is solved as one of one
-    q = np.broadcast_to(d.points["q"], shape + (3,))
-    c = np.broadcast_to(d.c, shape + (3,))
+    # the body's points C and Q as full arrays: a contiguous input keeps the kernel on its fast path (a broadcast
+    # one, of stride 0, takes the strided loop: a third slower)
+    q = np.ascontiguousarray(np.broadcast_to(d.points["q"], shape + (3,)))
+    c = np.ascontiguousarray(np.broadcast_to(d.c, shape + (3,)))
     points = {"A", "B", "H", "I", "K", "P"}
     s = {k: np.broadcast_to(v, shape + ((3,) if k in points else ())) for k, v in s.items()}
     args = (s["theta_L"], s["phi_L"], s["theta_oa"], s["theta_U"], s["phi_U"], s["theta_bc"], s["lam"], s["theta_K"],
@@ -181,23 +185,41 @@ def solve(g: DoubleWishbone, state, forces) -> Loads:
               for n in ("X_r", "Y_r", "Z_r", "M_Wx_r", "M_Wz_r")), s["side"])
     with np.errstate(all="ignore"):
         solved = fw.member_loads(*args)
-    x, up, sp = solved[..., :15], np.sqrt(solved[..., 15]), np.sqrt(solved[..., 16])
+    x, up2, sp2 = solved[..., :15], solved[..., 15], solved[..., 16]  # (the kernel's pivots are squared)
     rank = np.full(shape, 15, dtype=np.int64)
-    determined = np.ones(shape + (15,), dtype=bool)
-    reason = np.full(shape, "", dtype=object)
-    singular = (up < RANK_TOLERANCE) | (sp < RANK_TOLERANCE)
-    for idx in zip(*np.nonzero(singular & np.isfinite(up) & np.isfinite(sp))):
-        _singular_state(args, idx, x, rank, determined, reason)
-    bad = ~s["ok"] | ~np.isfinite(up) | ~np.isfinite(sp)
-    x[bad] = np.nan
-    determined[bad] = False
-    rank[bad] = 0
-    for idx in zip(*np.nonzero(bad)):
-        reason[idx] = "the state did not assemble (see the closure's reason)"
-    ok = (rank == 15) & np.all(np.isfinite(x), axis=-1)
+    reasons, determined = {}, {}  # the states not of full rank: index -> why, which unknowns are determined
+    # two passes over the kernel's rows: every output finite (so is their sum: the pivots bound the forces far
+    # below overflow, and a NaN or an infinity anywhere makes the sum NaN or infinite), and the smaller pivot
+    finite = np.isfinite(solved @ np.ones(solved.shape[-1]))
+    singular = np.minimum(up2, sp2) < RANK_TOLERANCE ** 2  # (False where a pivot is NaN)
+    for idx in zip(*np.nonzero(singular & np.isfinite(up2 + sp2))):
+        reasons[idx], determined[idx] = _singular_state(args, idx, x, rank)
+    bad = ~s["ok"]
+    if not finite.all():  # the states with a non-finite output: those whose pivots are not finite have no loads
+        bad = bad | ~np.isfinite(up2 + sp2)
+    if bad.any():
+        x[bad] = np.nan
+        rank[bad] = 0
+        for idx in zip(*np.nonzero(bad)):
+            reasons[idx] = "the state did not assemble (see the closure's reason)"
+            determined[idx] = np.zeros(15, dtype=bool)
+    ok = (rank == 15) & finite
     out = {n: x[..., j] for j, n in enumerate(UNKNOWNS)}
-    out.update(rank=rank, determined=determined, pivot_upright=up, pivot_spring=sp, ok=ok, reason=reason)
+    out.update(rank=rank, ok=ok)
     one = (lambda v: v[0]) if given == () else (lambda v: v)  # noqa: E731
+
+    def why():
+        out = np.full(shape, "", dtype=object)
+        for idx, text in reasons.items():
+            out[idx] = text
+        return one(out)
+
+    def which_determined():
+        out = np.ones(shape + (15,), dtype=bool)
+        for idx, mask in determined.items():
+            out[idx] = mask
+        return one(out)
+
 
     def frame(which):
         return lambda: (fw.lower_arm_frame(s["theta_L"], s["phi_L"], s["theta_oa"]) if which == "L"
@@ -206,14 +228,15 @@ def solve(g: DoubleWishbone, state, forces) -> Loads:
     def in_body(which, cols):
         return lambda: one(np.einsum("...ji,...j->...i", frame(which)()[..., :len(cols), :], x[..., cols]))
 
-    lazy = dict(lower_ball_joint=in_body("L", [0, 1, 2]), upper_ball_joint=in_body("U", [3, 4]),
+    lazy = dict(reason=why, pivot_upright=lambda: one(np.sqrt(up2)), pivot_spring=lambda: one(np.sqrt(sp2)),
+                determined=which_determined, lower_ball_joint=in_body("L", [0, 1, 2]), upper_ball_joint=in_body("U", [3, 4]),
                 tie_rod=lambda: one(x[..., 5, None] * _unit(s["I"] - s["H"])),
                 spring=lambda: one(-x[..., 14, None] * _unit(q - s["P"])),
                 lower_pivot=in_body("L", [6, 7, 8]), upper_pivot=in_body("U", [11, 12]))
     return Loads({k: one(v) for k, v in out.items()}, lazy)
 
 
-def _singular_state(args, idx, x, rank, determined, reason):
+def _singular_state(args, idx, x, rank):
     """One singular state: its rank from the system's singular values, NaN for every member force the
     balances leave free, and for all of them if the balances cannot hold (the loads move the linkage)."""
     pick = [a[idx] for a in args]
@@ -229,17 +252,15 @@ def _singular_state(args, idx, x, rank, determined, reason):
     sol, *_ = np.linalg.lstsq(As, rhs, rcond=RANK_TOLERANCE)
     residual = np.linalg.norm(As @ sol - rhs)
     rank[idx] = r
+    names = ", ".join(n for n, f in zip(UNKNOWNS, free) if f)
     if residual > 1e-9 * max(1.0, np.linalg.norm(rhs)):
         x[idx] = np.nan
-        determined[idx] = False
-        reason[idx] = (f"no static equilibrium: the system has rank {r} and the loads are not in its range "
-                       f"(they would move the linkage); free: {', '.join(n for n, f in zip(UNKNOWNS, free) if f)}")
-        return
+        return (f"no static equilibrium: the system has rank {r} and the loads are not in its range (they would "
+                f"move the linkage); free: {names}"), np.zeros(15, dtype=bool)
     value = sol / scale
     value[free] = np.nan
     x[idx] = value
-    determined[idx] = ~free
-    reason[idx] = f"rank {r}: the balances leave {', '.join(n for n, f in zip(UNKNOWNS, free) if f)} undetermined"
+    return f"rank {r}: the balances leave {names} undetermined", ~free
 
 
 def corner(g: DoubleWishbone, fz, fy=0.0, steering=0.0, side=1.0, *, spring_rate=None, free_length=None,
