@@ -192,8 +192,9 @@ def solve(g: DoubleWishbone, state, forces) -> Loads:
     # below overflow, and a NaN or an infinity anywhere makes the sum NaN or infinite), and the smaller pivot
     finite = np.isfinite(solved @ np.ones(solved.shape[-1]))
     singular = np.minimum(up2, sp2) < RANK_TOLERANCE ** 2  # (False where a pivot is NaN)
-    for idx in zip(*np.nonzero(singular & np.isfinite(up2 + sp2))):
-        reasons[idx], determined[idx] = _singular_state(args, idx, x, rank)
+    for idx in zip(*np.nonzero(singular)):
+        if np.isfinite(up2[idx] + sp2[idx]):
+            reasons[idx], determined[idx] = _singular_state(args, idx, x, rank)
     bad = ~s["ok"]
     if not finite.all():  # the states with a non-finite output: those whose pivots are not finite have no loads
         bad = bad | ~np.isfinite(up2 + sp2)
@@ -203,7 +204,7 @@ def solve(g: DoubleWishbone, state, forces) -> Loads:
         for idx in zip(*np.nonzero(bad)):
             reasons[idx] = "the state did not assemble (see the closure's reason)"
             determined[idx] = np.zeros(15, dtype=bool)
-    ok = (rank == 15) & finite
+    ok = (rank == 15) & finite if reasons else finite
     out = {n: x[..., j] for j, n in enumerate(UNKNOWNS)}
     out.update(rank=rank, ok=ok)
     one = (lambda v: v[0]) if given == () else (lambda v: v)  # noqa: E731
