@@ -24,6 +24,7 @@ tuple contributes its records (:func:`all_records`).
 """
 from __future__ import annotations
 
+import functools
 import importlib
 import pkgutil
 import re
@@ -262,6 +263,26 @@ class Lost:
 def record_modules() -> tuple[str, ...]:
     """The modules of this package, in name order (the record files are found, not listed)."""
     return tuple(sorted(m.name for m in pkgutil.iter_modules(__path__) if not m.ispkg))
+
+
+def _join_display(text: str, pages: str, lines: tuple[str, str]) -> tuple[str, int]:
+    """One expression from an aligned display split over lines and blocks: the page breaks ``pages`` become
+    a line end, the line breaks ``lines`` (pattern, replacement) go, and the invisible delimiters
+    ``\\left.``, ``\\right.``; the line ends are kept, so that the report shows the repaired text line by line."""
+    text, n_pages = re.subn(pages, " \n ", text)
+    text, n_lines = re.subn(lines[0], lines[1], text)
+    text, dots = re.subn(r"\\(?:left|right)\.", "", text)
+    return text, n_pages + n_lines + dots
+
+
+def join_display(count: int, reason: str, *, pages: str, lines: tuple[str, str]) -> OcrFix:
+    """The layout fix "join-display" of a long aligned display (§4.1's (37)-(39), §4.3's (49)-(54)): each
+    record's text breaks its pages and lines its own way, given as the two patterns."""
+    return OcrFix(name="join-display", category="layout", count=count, reason=reason,
+                  transform=functools.partial(_join_display, pages=pages, lines=lines),
+                  describe="page breaks, line breaks \\\\ and the invisible \\left. \\right. of the display removed",
+                  alternative_reading="none: these are the display's breaks and the invisible delimiters LaTeX "
+                  "needs at them; without the join the text does not parse")
 
 
 def all_records() -> tuple[Printed, ...]:

@@ -8,9 +8,7 @@ blocks (page breaks: (49), (52), (54)); one layout fix joins them.
 """
 from __future__ import annotations
 
-import re
-
-from derive.paper import OcrFix, Printed
+from derive.paper import join_display, OcrFix, Printed
 
 _EQ49_LINES = (
     (657, r"""$$\begin{aligned} & -X_T \left\{ -u(l, r) \sin \alpha \sin \chi \sin \theta_K + \cos \alpha \cos \theta_K \right\} \\ & -Y_T \left\{ -u(l, r) \sin \alpha \cos \sigma \cos \theta_K - (\cos \alpha \cos \sigma \sin \chi + \sin \sigma \cos \chi) \sin \theta_K \right\} \\ & -Z_T \left\{ -u(l, r) \sin \alpha \sin \sigma \cos \theta_K - (\cos \alpha \sin \sigma \sin \chi - \cos \sigma \cos \chi) \sin \theta_K \right\} \\ & + X_L \left\{ \cos \theta_K \cos \phi_L \cos \theta_L - (\sin \chi \cos \phi_L \sin \theta_L - \cos \chi \sin \phi_L) \sin \theta_K \right\} \\ & + Y_L \left\{ (\sin \theta_{oa} \sin \phi_L \cos \theta_L - \cos \theta_{oa} \sin \theta_L) \cos \theta_K \right. \\ & \quad \left. - (\sin \theta_{oa} \sin \phi_L \sin \theta_L + \cos \theta_{oa} \cos \theta_L) \sin \chi \sin \theta_K - \cos \chi \sin \theta_K \sin \theta_{oa} \cos \phi_L \right\} \\ & + Z_L \left\{ -(\cos \theta_{oa} \sin \phi_L \cos \theta_L + \sin \theta_{oa} \sin \theta_L) \cos \theta_K \right. \\ & \quad \left. + (\cos \theta_{oa} \sin \phi_L \sin \theta_L - \sin \theta_{oa} \cos \theta_L) \sin \chi \sin \theta_K + \cos \chi \sin \theta_K \cos \theta_{oa} \cos \phi_L \right\} \\ & + X_V \left\{ \cos \theta_K \cos \phi_V \cos \theta_V - (\sin \chi \cos \phi_V \sin \theta_V - \cos \chi \sin \phi_V) \sin \theta_K \right\} \end{aligned}$$"""),
@@ -101,23 +99,10 @@ def _blocks(rows):
     return tuple(b for _, b in rows), tuple(n for n, _ in rows)
 
 
-def _join_display(text: str) -> tuple[str, int]:
-    """One expression from a display split over blocks: the page breaks (``\\end{aligned}$$`` then
-    ``$$\\begin{aligned}`` or a bare ``$$``), the line breaks ``\\\\`` (at line ends and inside the one-line
-    block of (49)) and the invisible delimiters ``\\left.``, ``\\right.`` go; the line ends are kept."""
-    text, pages = re.subn(r" ?\\end\{aligned\}\$\$\n\$\$(?:\\begin\{aligned\})?", " \n ", text)
-    text, lines = re.subn(r" \\\\(?=\s)", "", text)
-    text, dots = re.subn(r"\\(?:left|right)\.", "", text)
-    return text, pages + lines + dots
-
-
 def _join(count):
-    return OcrFix(name="join-display", category="layout", transform=_join_display, count=count,
-                  describe="page breaks, line breaks \\\\ and the invisible \\left. \\right. of the display removed",
-                  reason="The display is one equation over several lines (and blocks, at a page break): LaTeX needs an "
-                  "invisible \\left. or \\right. at each break inside a group; joined, they carry nothing.",
-                  alternative_reading="none: these are the display's breaks and the invisible delimiters LaTeX "
-                  "needs at them; without the join the text does not parse")
+    return join_display(count, "The display is one equation over several lines (and blocks, at a page break): LaTeX needs an "
+                        "invisible \\left. or \\right. at each break inside a group; joined, they carry nothing.",
+                        pages=r" ?\\end\{aligned\}\$\$\n\$\$(?:\\begin\{aligned\})?", lines=(r" \\\\(?=\s)", ""))
 
 
 _CHI = ("χ printed for the kingpin inclination λ (symbol table: 134 times in (43)-(54)); χ is used for nothing "

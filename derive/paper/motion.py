@@ -9,9 +9,7 @@ fix, applied after the named literal fixes.
 """
 from __future__ import annotations
 
-import re
-
-from derive.paper import Erratum, OcrFix, Printed
+from derive.paper import join_display, Erratum, OcrFix, Printed
 
 _EQ37_LINES = (
     (475, r"""$$\begin{aligned}"""),
@@ -122,23 +120,10 @@ def _blocks(rows):
     return tuple(b for _, b in rows), tuple(n for n, _ in rows)
 
 
-def _join_display(text: str) -> tuple[str, int]:
-    """One expression from an aligned display: page breaks (``\\end{aligned}$$`` then ``$$\\begin{aligned}``)
-    and line breaks (``\\\\``) go, and the invisible delimiters ``\\left.``, ``\\right.``; the line ends are
-    kept, so that the report shows the repaired text line by line, as printed."""
-    text, pages = re.subn(r"\\end\{aligned\}\$\$\n\$\$\\begin\{aligned\}", " \n ", text)
-    text, lines = re.subn(r" ?\\\\\n", " \n", text)
-    text, dots = re.subn(r"\\(?:left|right)\.", "", text)
-    return text, pages + lines + dots
-
-
 def _join(count):
-    return OcrFix(name="join-display", category="layout", transform=_join_display, count=count,
-                  describe="page breaks, line breaks \\\\ and the invisible \\left. \\right. of the display removed",
-                  reason="The display is one equation set over many lines (and a page break): LaTeX needs an "
-                  "invisible \\left. or \\right. at each break inside a group; joined, they carry nothing.",
-                  alternative_reading="none: these are the display's breaks and the invisible delimiters LaTeX "
-                  "needs at them; without the join the text does not parse")
+    return join_display(count, "The display is one equation set over many lines (and a page break): LaTeX needs an "
+                        "invisible \\left. or \\right. at each break inside a group; joined, they carry nothing.",
+                        pages=r"\\end\{aligned\}\$\$\n\$\$\\begin\{aligned\}", lines=(r" ?\\\\\n", " \n"))
 
 
 _DELTA_U = ("Δ_u, the tyre's lateral deformation (27), is printed '\\Delta u' (the subscript's underscore lost; "
