@@ -4,8 +4,10 @@
  * with a vector or matrix result, or with a point input, are generalized
  * ufuncs with a (3) or (3,3) core.  One float64 loop each;
  * NumPy casts other inputs (float32, integers) safely.  A contiguous inner
- * loop calls the kernel on the arrays directly; a strided one gathers
- * blocks into buffers, calls the kernel, and scatters the result.
+ * loop calls the kernel on the arrays directly; otherwise the kernel runs
+ * block by block, on the contiguous inputs where they lie and on buffers
+ * for the others (a broadcast one filled once), writing a contiguous output
+ * where it lies and scattering a strided one.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -33,8 +35,14 @@ static void fwu_road_frame(char **args, npy_intp const *dimensions, npy_intp con
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_road_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -44,17 +52,18 @@ static void fwu_road_frame(char **args, npy_intp const *dimensions, npy_intp con
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        fw_road_frame((size_t)m, in_0, in_1, in_2, out_b);
+        fw_road_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
             for (int r = 0; r < 3; ++r)
@@ -92,8 +101,14 @@ static void fwu_lower_arm_frame(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_lower_arm_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -103,17 +118,18 @@ static void fwu_lower_arm_frame(char **args, npy_intp const *dimensions, npy_int
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        fw_lower_arm_frame((size_t)m, in_0, in_1, in_2, out_b);
+        fw_lower_arm_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
             for (int r = 0; r < 3; ++r)
@@ -149,8 +165,14 @@ static void fwu_upper_arm_frame(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_upper_arm_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -160,17 +182,18 @@ static void fwu_upper_arm_frame(char **args, npy_intp const *dimensions, npy_int
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        fw_upper_arm_frame((size_t)m, in_0, in_1, in_2, out_b);
+        fw_upper_arm_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
             for (int r = 0; r < 3; ++r)
@@ -206,8 +229,14 @@ static void fwu_wheel_frame(char **args, npy_intp const *dimensions, npy_intp co
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_wheel_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -217,17 +246,18 @@ static void fwu_wheel_frame(char **args, npy_intp const *dimensions, npy_intp co
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        fw_wheel_frame((size_t)m, in_0, in_1, in_2, out_b);
+        fw_wheel_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
             for (int r = 0; r < 3; ++r)
@@ -264,8 +294,13 @@ static void fwu_kingpin_theta_K(char **args, npy_intp const *dimensions, npy_int
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[2] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
+    if (out_contiguous && direct_0 && direct_1) {
         fw_kingpin_theta_K((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -274,14 +309,15 @@ static void fwu_kingpin_theta_K(char **args, npy_intp const *dimensions, npy_int
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        fw_kingpin_theta_K((size_t)m, in_0, in_1, out_b);
+        fw_kingpin_theta_K((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             *(double *)o = out_b[j];
@@ -314,8 +350,13 @@ static void fwu_kingpin_frame(char **args, npy_intp const *dimensions, npy_intp 
     (void)data;
     const npy_intp s_row = steps[3], s_col = steps[4];
     const int out_contiguous = steps[2] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
+    if (out_contiguous && direct_0 && direct_1) {
         fw_kingpin_frame((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -324,14 +365,15 @@ static void fwu_kingpin_frame(char **args, npy_intp const *dimensions, npy_intp 
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        fw_kingpin_frame((size_t)m, in_0, in_1, out_b);
+        fw_kingpin_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             for (int r = 0; r < 3; ++r)
@@ -366,8 +408,16 @@ static void fwu_wheel_from_road(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_row = steps[6], s_col = steps[7];
     const int out_contiguous = steps[5] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[5] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[5] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[5] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[5] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[5]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[5];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[5];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[5];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[5];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[5];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4) {
         fw_wheel_from_road((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5]);
         return;
     }
@@ -379,23 +429,24 @@ static void fwu_wheel_from_road(char **args, npy_intp const *dimensions, npy_int
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        fw_wheel_from_road((size_t)m, in_0, in_1, in_2, in_3, in_4, out_b);
+        fw_wheel_from_road((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, out_contiguous ? (double *)(args[5] + i0 * steps[5]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[5] + (i0 + j) * steps[5];
             for (int r = 0; r < 3; ++r)
@@ -434,8 +485,16 @@ static void fwu_ground_steer_angle(char **args, npy_intp const *dimensions, npy_
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[5] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[5] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[5] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[5] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[5] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[5]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[5];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[5];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[5];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[5];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[5];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4) {
         fw_ground_steer_angle((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5]);
         return;
     }
@@ -447,23 +506,24 @@ static void fwu_ground_steer_angle(char **args, npy_intp const *dimensions, npy_
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        fw_ground_steer_angle((size_t)m, in_0, in_1, in_2, in_3, in_4, out_b);
+        fw_ground_steer_angle((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, out_contiguous ? (double *)(args[5] + i0 * steps[5]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[5] + (i0 + j) * steps[5];
             *(double *)o = out_b[j];
@@ -500,8 +560,16 @@ static void fwu_ground_camber(char **args, npy_intp const *dimensions, npy_intp 
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[5] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[5] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[5] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[5] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[5] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[5]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[5];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[5];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[5];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[5];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[5];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4) {
         fw_ground_camber((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5]);
         return;
     }
@@ -513,23 +581,24 @@ static void fwu_ground_camber(char **args, npy_intp const *dimensions, npy_intp 
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        fw_ground_camber((size_t)m, in_0, in_1, in_2, in_3, in_4, out_b);
+        fw_ground_camber((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, out_contiguous ? (double *)(args[5] + i0 * steps[5]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[5] + (i0 + j) * steps[5];
             *(double *)o = out_b[j];
@@ -567,8 +636,14 @@ static void fwu_spindle_direction_kingpin(char **args, npy_intp const *dimension
     (void)data;
     const npy_intp s_col = steps[4];
     const int out_contiguous = steps[3] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_spindle_direction_kingpin((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -578,17 +653,18 @@ static void fwu_spindle_direction_kingpin(char **args, npy_intp const *dimension
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        fw_spindle_direction_kingpin((size_t)m, in_0, in_1, in_2, out_b);
+        fw_spindle_direction_kingpin((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
             for (int c = 0; c < 3; ++c)
@@ -624,8 +700,16 @@ static void fwu_kingpin_rotation_angle(char **args, npy_intp const *dimensions, 
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[5] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[5] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[5] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[5] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[5] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[5]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[5];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[5];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[5];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[5];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[5];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4) {
         fw_kingpin_rotation_angle((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5]);
         return;
     }
@@ -637,23 +721,24 @@ static void fwu_kingpin_rotation_angle(char **args, npy_intp const *dimensions, 
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        fw_kingpin_rotation_angle((size_t)m, in_0, in_1, in_2, in_3, in_4, out_b);
+        fw_kingpin_rotation_angle((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, out_contiguous ? (double *)(args[5] + i0 * steps[5]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[5] + (i0 + j) * steps[5];
             *(double *)o = out_b[j];
@@ -690,8 +775,21 @@ static void fwu_contact_travel_angle(char **args, npy_intp const *dimensions, np
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[10] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[10] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[10] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[10] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[10] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[10] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[10] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[10] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[10] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[10] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[10]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[10];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[10];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[10];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[10];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[10];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[10];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[10];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[10];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[10];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[10];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9) {
         fw_contact_travel_angle((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (double *)args[10]);
         return;
     }
@@ -708,38 +806,39 @@ static void fwu_contact_travel_angle(char **args, npy_intp const *dimensions, np
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        fw_contact_travel_angle((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, out_b);
+        fw_contact_travel_angle((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, out_contiguous ? (double *)(args[10] + i0 * steps[10]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[10] + (i0 + j) * steps[10];
             *(double *)o = out_b[j];
@@ -781,8 +880,14 @@ static void fwu_wheel_spin_rate(char **args, npy_intp const *dimensions, npy_int
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[3] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_wheel_spin_rate((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -792,17 +897,18 @@ static void fwu_wheel_spin_rate(char **args, npy_intp const *dimensions, npy_int
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        fw_wheel_spin_rate((size_t)m, in_0, in_1, in_2, out_b);
+        fw_wheel_spin_rate((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
             *(double *)o = out_b[j];
@@ -835,8 +941,19 @@ static void fwu_contact_speed(char **args, npy_intp const *dimensions, npy_intp 
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[8] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[8] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[8] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[8] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[8] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[8] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[8] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[8] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[8]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[8];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[8];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[8];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[8];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[8];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[8];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[8];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[8];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7) {
         fw_contact_speed((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (double *)args[8]);
         return;
     }
@@ -851,32 +968,33 @@ static void fwu_contact_speed(char **args, npy_intp const *dimensions, npy_intp 
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        fw_contact_speed((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, out_b);
+        fw_contact_speed((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, out_contiguous ? (double *)(args[8] + i0 * steps[8]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[8] + (i0 + j) * steps[8];
             *(double *)o = out_b[j];
@@ -916,8 +1034,13 @@ static void fwu_front_slip_angle(char **args, npy_intp const *dimensions, npy_in
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[2] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
+    if (out_contiguous && direct_0 && direct_1) {
         fw_front_slip_angle((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -926,14 +1049,15 @@ static void fwu_front_slip_angle(char **args, npy_intp const *dimensions, npy_in
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        fw_front_slip_angle((size_t)m, in_0, in_1, out_b);
+        fw_front_slip_angle((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             *(double *)o = out_b[j];
@@ -965,8 +1089,17 @@ static void fwu_lower_arm_angle(char **args, npy_intp const *dimensions, npy_int
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[6] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[6] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[6];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
         fw_lower_arm_angle((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
         return;
     }
@@ -979,26 +1112,27 @@ static void fwu_lower_arm_angle(char **args, npy_intp const *dimensions, npy_int
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        fw_lower_arm_angle((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, out_b);
+        fw_lower_arm_angle((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, out_contiguous ? (double *)(args[6] + i0 * steps[6]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[6] + (i0 + j) * steps[6];
             *(double *)o = out_b[j];
@@ -1034,8 +1168,20 @@ static void fwu_upper_arm_angle(char **args, npy_intp const *dimensions, npy_int
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[9] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[9] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[9] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[9] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[9] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[9] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[9] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[9] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[9] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[9]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[9];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[9];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[9];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[9];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[9];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[9];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[9];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[9];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[9];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8) {
         fw_upper_arm_angle((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (double *)args[9]);
         return;
     }
@@ -1051,35 +1197,36 @@ static void fwu_upper_arm_angle(char **args, npy_intp const *dimensions, npy_int
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        fw_upper_arm_angle((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, out_b);
+        fw_upper_arm_angle((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, out_contiguous ? (double *)(args[9] + i0 * steps[9]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[9] + (i0 + j) * steps[9];
             *(double *)o = out_b[j];
@@ -1119,8 +1266,13 @@ static void fwu_tie_rod_direction(char **args, npy_intp const *dimensions, npy_i
     (void)data;
     const npy_intp s_col = steps[5];
     const int out_contiguous = steps[2] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 3 * (npy_intp)FWU_D && steps[3] == (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 3 * (npy_intp)FWU_D && steps[3] == (npy_intp)FWU_D && args[0] != args[2];
+    const int direct_1 = steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2];
+    if (out_contiguous && direct_0 && direct_1) {
         fw_tie_rod_direction((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -1129,16 +1281,17 @@ static void fwu_tie_rod_direction(char **args, npy_intp const *dimensions, npy_i
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[3]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
-        fw_tie_rod_direction((size_t)m, in_0, in_1, out_b);
+        fw_tie_rod_direction((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             for (int c = 0; c < 3; ++c)
@@ -1172,8 +1325,13 @@ static void fwu_spring_direction(char **args, npy_intp const *dimensions, npy_in
     (void)data;
     const npy_intp s_col = steps[5];
     const int out_contiguous = steps[2] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 3 * (npy_intp)FWU_D && steps[3] == (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 3 * (npy_intp)FWU_D && steps[3] == (npy_intp)FWU_D && args[0] != args[2];
+    const int direct_1 = steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2];
+    if (out_contiguous && direct_0 && direct_1) {
         fw_spring_direction((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -1182,16 +1340,17 @@ static void fwu_spring_direction(char **args, npy_intp const *dimensions, npy_in
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[3]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
-        fw_spring_direction((size_t)m, in_0, in_1, out_b);
+        fw_spring_direction((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             for (int c = 0; c < 3; ++c)
@@ -1224,8 +1383,13 @@ static void fwu_spring_length(char **args, npy_intp const *dimensions, npy_intp 
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[2] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 3 * (npy_intp)FWU_D && steps[3] == (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 3 * (npy_intp)FWU_D && steps[3] == (npy_intp)FWU_D && args[0] != args[2];
+    const int direct_1 = steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2];
+    if (out_contiguous && direct_0 && direct_1) {
         fw_spring_length((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -1234,16 +1398,17 @@ static void fwu_spring_length(char **args, npy_intp const *dimensions, npy_intp 
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[3]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
-        fw_spring_length((size_t)m, in_0, in_1, out_b);
+        fw_spring_length((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             *(double *)o = out_b[j];
@@ -1275,8 +1440,13 @@ static void fwu_spring_deflection(char **args, npy_intp const *dimensions, npy_i
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[2] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
+    if (out_contiguous && direct_0 && direct_1) {
         fw_spring_deflection((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -1285,14 +1455,15 @@ static void fwu_spring_deflection(char **args, npy_intp const *dimensions, npy_i
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        fw_spring_deflection((size_t)m, in_0, in_1, out_b);
+        fw_spring_deflection((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             *(double *)o = out_b[j];
@@ -1325,8 +1496,14 @@ static void fwu_spring_seat(char **args, npy_intp const *dimensions, npy_intp co
     (void)data;
     const npy_intp s_col = steps[5];
     const int out_contiguous = steps[3] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_spring_seat((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -1336,18 +1513,19 @@ static void fwu_spring_seat(char **args, npy_intp const *dimensions, npy_intp co
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[4]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        fw_spring_seat((size_t)m, in_0, in_1, in_2, out_b);
+        fw_spring_seat((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
             for (int c = 0; c < 3; ++c)
@@ -1382,8 +1560,22 @@ static void fwu_road_forces_wheel_frame(char **args, npy_intp const *dimensions,
     (void)data;
     const npy_intp s_row = steps[12], s_col = steps[13];
     const int out_contiguous = steps[11] == 12 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[11] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[11] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[11] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[11] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[11] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[11] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[11] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[11] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[11] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[11] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[11]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[11];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[11];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[11];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[11];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[11];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[11];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[11];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[11];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[11];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[11];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[11];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10) {
         fw_road_forces_wheel_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (double *)args[11]);
         return;
     }
@@ -1401,41 +1593,42 @@ static void fwu_road_forces_wheel_frame(char **args, npy_intp const *dimensions,
     double out_b[12 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        fw_road_forces_wheel_frame((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, out_b);
+        fw_road_forces_wheel_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, out_contiguous ? (double *)(args[11] + i0 * steps[11]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[11] + (i0 + j) * steps[11];
             for (int r = 0; r < 4; ++r)
@@ -1481,8 +1674,24 @@ static void fwu_tyre_deflection(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_col = steps[14];
     const int out_contiguous = steps[13] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[13] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[13] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[13] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[13] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[13] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[13] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[13] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[13] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[13] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[13] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[13] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[13] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[13]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[13];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[13];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[13];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[13];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[13];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[13];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[13];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[13];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[13];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[13];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[13];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[13];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[13];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12) {
         fw_tyre_deflection((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (double *)args[13]);
         return;
     }
@@ -1502,47 +1711,48 @@ static void fwu_tyre_deflection(char **args, npy_intp const *dimensions, npy_int
     double out_b[2 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
-        fw_tyre_deflection((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, out_b);
+        fw_tyre_deflection((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, out_contiguous ? (double *)(args[13] + i0 * steps[13]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[13] + (i0 + j) * steps[13];
             for (int c = 0; c < 2; ++c)
@@ -1588,8 +1798,13 @@ static void fwu_effective_radius(char **args, npy_intp const *dimensions, npy_in
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[2] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
+    if (out_contiguous && direct_0 && direct_1) {
         fw_effective_radius((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -1598,14 +1813,15 @@ static void fwu_effective_radius(char **args, npy_intp const *dimensions, npy_in
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        fw_effective_radius((size_t)m, in_0, in_1, out_b);
+        fw_effective_radius((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             *(double *)o = out_b[j];
@@ -1638,8 +1854,17 @@ static void fwu_deflected_contact_centre(char **args, npy_intp const *dimensions
     (void)data;
     const npy_intp s_col = steps[8];
     const int out_contiguous = steps[6] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 3 * (npy_intp)FWU_D && steps[7] == (npy_intp)FWU_D && args[0] != args[6] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 3 * (npy_intp)FWU_D && steps[7] == (npy_intp)FWU_D && args[0] != args[6];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
         fw_deflected_contact_centre((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
         return;
     }
@@ -1652,27 +1877,28 @@ static void fwu_deflected_contact_centre(char **args, npy_intp const *dimensions
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[7]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        fw_deflected_contact_centre((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, out_b);
+        fw_deflected_contact_centre((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, out_contiguous ? (double *)(args[6] + i0 * steps[6]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[6] + (i0 + j) * steps[6];
             for (int c = 0; c < 3; ++c)
@@ -1712,8 +1938,22 @@ static void fwu_force_application_points(char **args, npy_intp const *dimensions
     (void)data;
     const npy_intp s_row = steps[13], s_col = steps[14];
     const int out_contiguous = steps[11] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 3 * (npy_intp)FWU_D && steps[12] == (npy_intp)FWU_D && args[0] != args[11] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[11] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[11] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[11] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[11] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[11] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[11] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[11] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[11] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[11] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[11]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 3 * (npy_intp)FWU_D && steps[12] == (npy_intp)FWU_D && args[0] != args[11];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[11];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[11];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[11];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[11];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[11];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[11];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[11];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[11];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[11];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[11];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10) {
         fw_force_application_points((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (double *)args[11]);
         return;
     }
@@ -1731,42 +1971,43 @@ static void fwu_force_application_points(char **args, npy_intp const *dimensions
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[12]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        fw_force_application_points((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, out_b);
+        fw_force_application_points((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, out_contiguous ? (double *)(args[11] + i0 * steps[11]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[11] + (i0 + j) * steps[11];
             for (int r = 0; r < 3; ++r)
@@ -1812,8 +2053,29 @@ static void fwu_spindle_force(char **args, npy_intp const *dimensions, npy_intp 
     (void)data;
     const npy_intp s_col = steps[19];
     const int out_contiguous = steps[18] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[18] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[18] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[18] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[18] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[18] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[18] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[18] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[18] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[18] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[18] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[18] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[18] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[18] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[18] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[18] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[18] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[18] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[18]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[18];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[18];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[18];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[18];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[18];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[18];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[18];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[18];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[18];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[18];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[18];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[18];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[18];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[18];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[18];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[18];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[18];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[18];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17) {
         fw_spindle_force((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (double *)args[18]);
         return;
     }
@@ -1838,62 +2100,63 @@ static void fwu_spindle_force(char **args, npy_intp const *dimensions, npy_intp 
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
-        if (i0 == 0 || steps[13] != 0)
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
-        if (i0 == 0 || steps[14] != 0)
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
-        if (i0 == 0 || steps[15] != 0)
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
-        if (i0 == 0 || steps[16] != 0)
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
-        if (i0 == 0 || steps[17] != 0)
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
-        fw_spindle_force((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, out_b);
+        fw_spindle_force((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, out_contiguous ? (double *)(args[18] + i0 * steps[18]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[18] + (i0 + j) * steps[18];
             for (int c = 0; c < 3; ++c)
@@ -1945,8 +2208,36 @@ static void fwu_spindle_moments(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_col = steps[26];
     const int out_contiguous = steps[25] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[25] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[25] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[25] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[25] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[25] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[25] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[25] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[25] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[25] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[25] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[25] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[25] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[25] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[25] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[25] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[25] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[25] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[25] && steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[25] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[25] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[25] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[25] && steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[25] && steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[25] && steps[24] == 1 * (npy_intp)FWU_D && args[24] != args[25]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[25];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[25];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[25];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[25];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[25];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[25];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[25];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[25];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[25];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[25];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[25];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[25];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[25];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[25];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[25];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[25];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[25];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[25];
+    const int direct_18 = steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[25];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[25];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[25];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[25];
+    const int direct_22 = steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[25];
+    const int direct_23 = steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[25];
+    const int direct_24 = steps[24] == 1 * (npy_intp)FWU_D && args[24] != args[25];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23 && direct_24) {
         fw_spindle_moments((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (const double *)args[24], (double *)args[25]);
         return;
     }
@@ -1978,83 +2269,84 @@ static void fwu_spindle_moments(char **args, npy_intp const *dimensions, npy_int
     double out_b[2 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
-        if (i0 == 0 || steps[13] != 0)
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
-        if (i0 == 0 || steps[14] != 0)
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
-        if (i0 == 0 || steps[15] != 0)
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
-        if (i0 == 0 || steps[16] != 0)
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
-        if (i0 == 0 || steps[17] != 0)
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
-        if (i0 == 0 || steps[18] != 0)
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_18[j] = *(const double *)(args[18] + (i0 + j) * steps[18]);
-        if (i0 == 0 || steps[19] != 0)
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
-        if (i0 == 0 || steps[20] != 0)
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
-        if (i0 == 0 || steps[21] != 0)
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        if (i0 == 0 || steps[22] != 0)
+        if (!direct_22 && (i0 == 0 || steps[22] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_22[j] = *(const double *)(args[22] + (i0 + j) * steps[22]);
-        if (i0 == 0 || steps[23] != 0)
+        if (!direct_23 && (i0 == 0 || steps[23] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
-        if (i0 == 0 || steps[24] != 0)
+        if (!direct_24 && (i0 == 0 || steps[24] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_24[j] = *(const double *)(args[24] + (i0 + j) * steps[24]);
-        fw_spindle_moments((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, in_22, in_23, in_24, out_b);
+        fw_spindle_moments((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, direct_24 ? (const double *)(args[24] + i0 * steps[24]) : in_24, out_contiguous ? (double *)(args[25] + i0 * steps[25]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[25] + (i0 + j) * steps[25];
             for (int c = 0; c < 2; ++c)
@@ -2112,8 +2404,32 @@ static void fwu_wheel_spin_acceleration(char **args, npy_intp const *dimensions,
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[21] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[21] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[21] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[21] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[21] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[21] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[21] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[21] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[21] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[21] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[21] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[21] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[21] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[21] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[21] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[21] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[21] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[21] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[21] && steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[21] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[21] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[21]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[21];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[21];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[21];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[21];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[21];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[21];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[21];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[21];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[21];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[21];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[21];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[21];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[21];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[21];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[21];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[21];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[21];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[21];
+    const int direct_18 = steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[21];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[21];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[21];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20) {
         fw_wheel_spin_acceleration((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (double *)args[21]);
         return;
     }
@@ -2141,71 +2457,72 @@ static void fwu_wheel_spin_acceleration(char **args, npy_intp const *dimensions,
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
-        if (i0 == 0 || steps[13] != 0)
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
-        if (i0 == 0 || steps[14] != 0)
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
-        if (i0 == 0 || steps[15] != 0)
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
-        if (i0 == 0 || steps[16] != 0)
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
-        if (i0 == 0 || steps[17] != 0)
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
-        if (i0 == 0 || steps[18] != 0)
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_18[j] = *(const double *)(args[18] + (i0 + j) * steps[18]);
-        if (i0 == 0 || steps[19] != 0)
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
-        if (i0 == 0 || steps[20] != 0)
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
-        fw_wheel_spin_acceleration((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, out_b);
+        fw_wheel_spin_acceleration((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, out_contiguous ? (double *)(args[21] + i0 * steps[21]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[21] + (i0 + j) * steps[21];
             *(double *)o = out_b[j];
@@ -2259,8 +2576,17 @@ static void fwu_wheel_rotation_angles(char **args, npy_intp const *dimensions, n
     (void)data;
     const npy_intp s_col = steps[7];
     const int out_contiguous = steps[6] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[6] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[6];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
         fw_wheel_rotation_angles((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
         return;
     }
@@ -2273,26 +2599,27 @@ static void fwu_wheel_rotation_angles(char **args, npy_intp const *dimensions, n
     double out_b[2 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        fw_wheel_rotation_angles((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, out_b);
+        fw_wheel_rotation_angles((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, out_contiguous ? (double *)(args[6] + i0 * steps[6]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[6] + (i0 + j) * steps[6];
             for (int c = 0; c < 2; ++c)
@@ -2331,8 +2658,17 @@ static void fwu_steer_gyro_moment(char **args, npy_intp const *dimensions, npy_i
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[6] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[6] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[6];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
         fw_steer_gyro_moment((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
         return;
     }
@@ -2345,26 +2681,27 @@ static void fwu_steer_gyro_moment(char **args, npy_intp const *dimensions, npy_i
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        fw_steer_gyro_moment((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, out_b);
+        fw_steer_gyro_moment((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, out_contiguous ? (double *)(args[6] + i0 * steps[6]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[6] + (i0 + j) * steps[6];
             *(double *)o = out_b[j];
@@ -2403,8 +2740,17 @@ static void fwu_steer_gyro_direction(char **args, npy_intp const *dimensions, np
     (void)data;
     const npy_intp s_col = steps[7];
     const int out_contiguous = steps[6] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[6] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[6];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
         fw_steer_gyro_direction((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
         return;
     }
@@ -2417,26 +2763,27 @@ static void fwu_steer_gyro_direction(char **args, npy_intp const *dimensions, np
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        fw_steer_gyro_direction((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, out_b);
+        fw_steer_gyro_direction((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, out_contiguous ? (double *)(args[6] + i0 * steps[6]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[6] + (i0 + j) * steps[6];
             for (int c = 0; c < 3; ++c)
@@ -2475,8 +2822,19 @@ static void fwu_roll_gyro_moment(char **args, npy_intp const *dimensions, npy_in
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[8] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[8] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[8] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[8] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[8] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[8] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[8] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[8] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[8]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[8];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[8];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[8];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[8];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[8];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[8];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[8];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[8];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7) {
         fw_roll_gyro_moment((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (double *)args[8]);
         return;
     }
@@ -2491,32 +2849,33 @@ static void fwu_roll_gyro_moment(char **args, npy_intp const *dimensions, npy_in
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        fw_roll_gyro_moment((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, out_b);
+        fw_roll_gyro_moment((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, out_contiguous ? (double *)(args[8] + i0 * steps[8]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[8] + (i0 + j) * steps[8];
             *(double *)o = out_b[j];
@@ -2557,8 +2916,18 @@ static void fwu_roll_gyro_direction(char **args, npy_intp const *dimensions, npy
     (void)data;
     const npy_intp s_col = steps[8];
     const int out_contiguous = steps[7] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[7] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[7] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[7] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[7] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[7] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[7] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[7]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[7];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[7];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[7];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[7];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[7];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[7];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[7];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6) {
         fw_roll_gyro_direction((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (double *)args[7]);
         return;
     }
@@ -2572,29 +2941,30 @@ static void fwu_roll_gyro_direction(char **args, npy_intp const *dimensions, npy
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        fw_roll_gyro_direction((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, out_b);
+        fw_roll_gyro_direction((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, out_contiguous ? (double *)(args[7] + i0 * steps[7]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[7] + (i0 + j) * steps[7];
             for (int c = 0; c < 3; ++c)
@@ -2634,8 +3004,13 @@ static void fwu_cornering_force(char **args, npy_intp const *dimensions, npy_int
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[2] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
+    if (out_contiguous && direct_0 && direct_1) {
         fw_cornering_force((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -2644,14 +3019,15 @@ static void fwu_cornering_force(char **args, npy_intp const *dimensions, npy_int
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        fw_cornering_force((size_t)m, in_0, in_1, out_b);
+        fw_cornering_force((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             *(double *)o = out_b[j];
@@ -2683,8 +3059,16 @@ static void fwu_road_resistance(char **args, npy_intp const *dimensions, npy_int
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[5] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[5] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[5] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[5] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[5] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[5]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[5];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[5];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[5];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[5];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[5];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4) {
         fw_road_resistance((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5]);
         return;
     }
@@ -2696,23 +3080,24 @@ static void fwu_road_resistance(char **args, npy_intp const *dimensions, npy_int
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        fw_road_resistance((size_t)m, in_0, in_1, in_2, in_3, in_4, out_b);
+        fw_road_resistance((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, out_contiguous ? (double *)(args[5] + i0 * steps[5]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[5] + (i0 + j) * steps[5];
             *(double *)o = out_b[j];
@@ -2747,8 +3132,14 @@ static void fwu_camber_thrust(char **args, npy_intp const *dimensions, npy_intp 
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[3] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_camber_thrust((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -2758,17 +3149,18 @@ static void fwu_camber_thrust(char **args, npy_intp const *dimensions, npy_intp 
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        fw_camber_thrust((size_t)m, in_0, in_1, in_2, out_b);
+        fw_camber_thrust((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
             *(double *)o = out_b[j];
@@ -2803,8 +3195,15 @@ static void fwu_spring_force(char **args, npy_intp const *dimensions, npy_intp c
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[4] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[4] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[4] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[4] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[4]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[4];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[4];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[4];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[4];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3) {
         fw_spring_force((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (double *)args[4]);
         return;
     }
@@ -2815,20 +3214,21 @@ static void fwu_spring_force(char **args, npy_intp const *dimensions, npy_intp c
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        fw_spring_force((size_t)m, in_0, in_1, in_2, in_3, out_b);
+        fw_spring_force((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, out_contiguous ? (double *)(args[4] + i0 * steps[4]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[4] + (i0 + j) * steps[4];
             *(double *)o = out_b[j];
@@ -2862,8 +3262,20 @@ static void fwu_body_roll_angle(char **args, npy_intp const *dimensions, npy_int
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[9] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[9] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[9] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[9] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[9] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[9] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[9] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[9] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[9] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[9]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[9];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[9];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[9];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[9];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[9];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[9];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[9];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[9];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[9];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8) {
         fw_body_roll_angle((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (double *)args[9]);
         return;
     }
@@ -2879,35 +3291,36 @@ static void fwu_body_roll_angle(char **args, npy_intp const *dimensions, npy_int
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        fw_body_roll_angle((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, out_b);
+        fw_body_roll_angle((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, out_contiguous ? (double *)(args[9] + i0 * steps[9]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[9] + (i0 + j) * steps[9];
             *(double *)o = out_b[j];
@@ -2949,8 +3362,35 @@ static void fwu_member_loads(char **args, npy_intp const *dimensions, npy_intp c
     (void)data;
     const npy_intp s_col = steps[33];
     const int out_contiguous = steps[24] == 17 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[24] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[24] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[24] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[24] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[24] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[24] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[24] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[24] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[24] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[24] && steps[10] == 3 * (npy_intp)FWU_D && steps[25] == (npy_intp)FWU_D && args[10] != args[24] && steps[11] == 3 * (npy_intp)FWU_D && steps[26] == (npy_intp)FWU_D && args[11] != args[24] && steps[12] == 3 * (npy_intp)FWU_D && steps[27] == (npy_intp)FWU_D && args[12] != args[24] && steps[13] == 3 * (npy_intp)FWU_D && steps[28] == (npy_intp)FWU_D && args[13] != args[24] && steps[14] == 3 * (npy_intp)FWU_D && steps[29] == (npy_intp)FWU_D && args[14] != args[24] && steps[15] == 3 * (npy_intp)FWU_D && steps[30] == (npy_intp)FWU_D && args[15] != args[24] && steps[16] == 3 * (npy_intp)FWU_D && steps[31] == (npy_intp)FWU_D && args[16] != args[24] && steps[17] == 3 * (npy_intp)FWU_D && steps[32] == (npy_intp)FWU_D && args[17] != args[24] && steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[24] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[24] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[24] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[24] && steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[24] && steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[24]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[24];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[24];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[24];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[24];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[24];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[24];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[24];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[24];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[24];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[24];
+    const int direct_10 = steps[10] == 3 * (npy_intp)FWU_D && steps[25] == (npy_intp)FWU_D && args[10] != args[24];
+    const int direct_11 = steps[11] == 3 * (npy_intp)FWU_D && steps[26] == (npy_intp)FWU_D && args[11] != args[24];
+    const int direct_12 = steps[12] == 3 * (npy_intp)FWU_D && steps[27] == (npy_intp)FWU_D && args[12] != args[24];
+    const int direct_13 = steps[13] == 3 * (npy_intp)FWU_D && steps[28] == (npy_intp)FWU_D && args[13] != args[24];
+    const int direct_14 = steps[14] == 3 * (npy_intp)FWU_D && steps[29] == (npy_intp)FWU_D && args[14] != args[24];
+    const int direct_15 = steps[15] == 3 * (npy_intp)FWU_D && steps[30] == (npy_intp)FWU_D && args[15] != args[24];
+    const int direct_16 = steps[16] == 3 * (npy_intp)FWU_D && steps[31] == (npy_intp)FWU_D && args[16] != args[24];
+    const int direct_17 = steps[17] == 3 * (npy_intp)FWU_D && steps[32] == (npy_intp)FWU_D && args[17] != args[24];
+    const int direct_18 = steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[24];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[24];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[24];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[24];
+    const int direct_22 = steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[24];
+    const int direct_23 = steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[24];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23) {
         fw_member_loads((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (double *)args[24]);
         return;
     }
@@ -2981,88 +3421,89 @@ static void fwu_member_loads(char **args, npy_intp const *dimensions, npy_intp c
     double out_b[17 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_10[3 * j + c] = *(const double *)(args[10] + (i0 + j) * steps[10] + c * steps[25]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_11[3 * j + c] = *(const double *)(args[11] + (i0 + j) * steps[11] + c * steps[26]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_12[3 * j + c] = *(const double *)(args[12] + (i0 + j) * steps[12] + c * steps[27]);
-        if (i0 == 0 || steps[13] != 0)
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_13[3 * j + c] = *(const double *)(args[13] + (i0 + j) * steps[13] + c * steps[28]);
-        if (i0 == 0 || steps[14] != 0)
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_14[3 * j + c] = *(const double *)(args[14] + (i0 + j) * steps[14] + c * steps[29]);
-        if (i0 == 0 || steps[15] != 0)
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_15[3 * j + c] = *(const double *)(args[15] + (i0 + j) * steps[15] + c * steps[30]);
-        if (i0 == 0 || steps[16] != 0)
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_16[3 * j + c] = *(const double *)(args[16] + (i0 + j) * steps[16] + c * steps[31]);
-        if (i0 == 0 || steps[17] != 0)
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_17[3 * j + c] = *(const double *)(args[17] + (i0 + j) * steps[17] + c * steps[32]);
-        if (i0 == 0 || steps[18] != 0)
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_18[j] = *(const double *)(args[18] + (i0 + j) * steps[18]);
-        if (i0 == 0 || steps[19] != 0)
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
-        if (i0 == 0 || steps[20] != 0)
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
-        if (i0 == 0 || steps[21] != 0)
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        if (i0 == 0 || steps[22] != 0)
+        if (!direct_22 && (i0 == 0 || steps[22] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_22[j] = *(const double *)(args[22] + (i0 + j) * steps[22]);
-        if (i0 == 0 || steps[23] != 0)
+        if (!direct_23 && (i0 == 0 || steps[23] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
-        fw_member_loads((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, in_22, in_23, out_b);
+        fw_member_loads((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, out_contiguous ? (double *)(args[24] + i0 * steps[24]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[24] + (i0 + j) * steps[24];
             for (int c = 0; c < 17; ++c)
@@ -3120,8 +3561,35 @@ static void fwu_loads_system(char **args, npy_intp const *dimensions, npy_intp c
     (void)data;
     const npy_intp s_row = steps[33], s_col = steps[34];
     const int out_contiguous = steps[24] == 240 * (npy_intp)FWU_D && s_row == 16 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[24] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[24] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[24] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[24] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[24] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[24] && steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[24] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[24] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[24] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[24] && steps[10] == 3 * (npy_intp)FWU_D && steps[25] == (npy_intp)FWU_D && args[10] != args[24] && steps[11] == 3 * (npy_intp)FWU_D && steps[26] == (npy_intp)FWU_D && args[11] != args[24] && steps[12] == 3 * (npy_intp)FWU_D && steps[27] == (npy_intp)FWU_D && args[12] != args[24] && steps[13] == 3 * (npy_intp)FWU_D && steps[28] == (npy_intp)FWU_D && args[13] != args[24] && steps[14] == 3 * (npy_intp)FWU_D && steps[29] == (npy_intp)FWU_D && args[14] != args[24] && steps[15] == 3 * (npy_intp)FWU_D && steps[30] == (npy_intp)FWU_D && args[15] != args[24] && steps[16] == 3 * (npy_intp)FWU_D && steps[31] == (npy_intp)FWU_D && args[16] != args[24] && steps[17] == 3 * (npy_intp)FWU_D && steps[32] == (npy_intp)FWU_D && args[17] != args[24] && steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[24] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[24] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[24] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[24] && steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[24] && steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[24]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[24];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[24];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[24];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[24];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[24];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[24];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[24];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[24];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[24];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[24];
+    const int direct_10 = steps[10] == 3 * (npy_intp)FWU_D && steps[25] == (npy_intp)FWU_D && args[10] != args[24];
+    const int direct_11 = steps[11] == 3 * (npy_intp)FWU_D && steps[26] == (npy_intp)FWU_D && args[11] != args[24];
+    const int direct_12 = steps[12] == 3 * (npy_intp)FWU_D && steps[27] == (npy_intp)FWU_D && args[12] != args[24];
+    const int direct_13 = steps[13] == 3 * (npy_intp)FWU_D && steps[28] == (npy_intp)FWU_D && args[13] != args[24];
+    const int direct_14 = steps[14] == 3 * (npy_intp)FWU_D && steps[29] == (npy_intp)FWU_D && args[14] != args[24];
+    const int direct_15 = steps[15] == 3 * (npy_intp)FWU_D && steps[30] == (npy_intp)FWU_D && args[15] != args[24];
+    const int direct_16 = steps[16] == 3 * (npy_intp)FWU_D && steps[31] == (npy_intp)FWU_D && args[16] != args[24];
+    const int direct_17 = steps[17] == 3 * (npy_intp)FWU_D && steps[32] == (npy_intp)FWU_D && args[17] != args[24];
+    const int direct_18 = steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[24];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[24];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[24];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[24];
+    const int direct_22 = steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[24];
+    const int direct_23 = steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[24];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23) {
         fw_loads_system((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (double *)args[24]);
         return;
     }
@@ -3152,88 +3620,89 @@ static void fwu_loads_system(char **args, npy_intp const *dimensions, npy_intp c
     double out_b[240 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_10[3 * j + c] = *(const double *)(args[10] + (i0 + j) * steps[10] + c * steps[25]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_11[3 * j + c] = *(const double *)(args[11] + (i0 + j) * steps[11] + c * steps[26]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_12[3 * j + c] = *(const double *)(args[12] + (i0 + j) * steps[12] + c * steps[27]);
-        if (i0 == 0 || steps[13] != 0)
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_13[3 * j + c] = *(const double *)(args[13] + (i0 + j) * steps[13] + c * steps[28]);
-        if (i0 == 0 || steps[14] != 0)
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_14[3 * j + c] = *(const double *)(args[14] + (i0 + j) * steps[14] + c * steps[29]);
-        if (i0 == 0 || steps[15] != 0)
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_15[3 * j + c] = *(const double *)(args[15] + (i0 + j) * steps[15] + c * steps[30]);
-        if (i0 == 0 || steps[16] != 0)
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_16[3 * j + c] = *(const double *)(args[16] + (i0 + j) * steps[16] + c * steps[31]);
-        if (i0 == 0 || steps[17] != 0)
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_17[3 * j + c] = *(const double *)(args[17] + (i0 + j) * steps[17] + c * steps[32]);
-        if (i0 == 0 || steps[18] != 0)
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_18[j] = *(const double *)(args[18] + (i0 + j) * steps[18]);
-        if (i0 == 0 || steps[19] != 0)
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
-        if (i0 == 0 || steps[20] != 0)
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
-        if (i0 == 0 || steps[21] != 0)
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        if (i0 == 0 || steps[22] != 0)
+        if (!direct_22 && (i0 == 0 || steps[22] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_22[j] = *(const double *)(args[22] + (i0 + j) * steps[22]);
-        if (i0 == 0 || steps[23] != 0)
+        if (!direct_23 && (i0 == 0 || steps[23] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
-        fw_loads_system((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, in_22, in_23, out_b);
+        fw_loads_system((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, out_contiguous ? (double *)(args[24] + i0 * steps[24]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[24] + (i0 + j) * steps[24];
             for (int r = 0; r < 15; ++r)
@@ -3292,8 +3761,33 @@ static void fwu_closure_residual_wheel(char **args, npy_intp const *dimensions, 
     (void)data;
     const npy_intp s_col = steps[25];
     const int out_contiguous = steps[22] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22] && steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22] && steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22];
+    const int direct_6 = steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22];
+    const int direct_18 = steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_residual_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
         return;
     }
@@ -3322,76 +3816,77 @@ static void fwu_closure_residual_wheel(char **args, npy_intp const *dimensions, 
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[23]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
-        if (i0 == 0 || steps[13] != 0)
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
-        if (i0 == 0 || steps[14] != 0)
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
-        if (i0 == 0 || steps[15] != 0)
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
-        if (i0 == 0 || steps[16] != 0)
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
-        if (i0 == 0 || steps[17] != 0)
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
-        if (i0 == 0 || steps[18] != 0)
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_18[3 * j + c] = *(const double *)(args[18] + (i0 + j) * steps[18] + c * steps[24]);
-        if (i0 == 0 || steps[19] != 0)
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
-        if (i0 == 0 || steps[20] != 0)
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
-        if (i0 == 0 || steps[21] != 0)
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        fw_closure_residual_wheel((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, out_b);
+        fw_closure_residual_wheel((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[22] + (i0 + j) * steps[22];
             for (int c = 0; c < 3; ++c)
@@ -3447,8 +3942,33 @@ static void fwu_closure_step_wheel(char **args, npy_intp const *dimensions, npy_
     (void)data;
     const npy_intp s_col = steps[25];
     const int out_contiguous = steps[22] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22] && steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22] && steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22];
+    const int direct_6 = steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22];
+    const int direct_18 = steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_step_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
         return;
     }
@@ -3477,76 +3997,77 @@ static void fwu_closure_step_wheel(char **args, npy_intp const *dimensions, npy_
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[23]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
-        if (i0 == 0 || steps[13] != 0)
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
-        if (i0 == 0 || steps[14] != 0)
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
-        if (i0 == 0 || steps[15] != 0)
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
-        if (i0 == 0 || steps[16] != 0)
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
-        if (i0 == 0 || steps[17] != 0)
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
-        if (i0 == 0 || steps[18] != 0)
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_18[3 * j + c] = *(const double *)(args[18] + (i0 + j) * steps[18] + c * steps[24]);
-        if (i0 == 0 || steps[19] != 0)
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
-        if (i0 == 0 || steps[20] != 0)
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
-        if (i0 == 0 || steps[21] != 0)
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        fw_closure_step_wheel((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, out_b);
+        fw_closure_step_wheel((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[22] + (i0 + j) * steps[22];
             for (int c = 0; c < 3; ++c)
@@ -3602,8 +4123,33 @@ static void fwu_closure_residual_ball(char **args, npy_intp const *dimensions, n
     (void)data;
     const npy_intp s_col = steps[25];
     const int out_contiguous = steps[22] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22] && steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22] && steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22];
+    const int direct_6 = steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22];
+    const int direct_18 = steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_residual_ball((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
         return;
     }
@@ -3632,76 +4178,77 @@ static void fwu_closure_residual_ball(char **args, npy_intp const *dimensions, n
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[23]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
-        if (i0 == 0 || steps[13] != 0)
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
-        if (i0 == 0 || steps[14] != 0)
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
-        if (i0 == 0 || steps[15] != 0)
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
-        if (i0 == 0 || steps[16] != 0)
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
-        if (i0 == 0 || steps[17] != 0)
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
-        if (i0 == 0 || steps[18] != 0)
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_18[3 * j + c] = *(const double *)(args[18] + (i0 + j) * steps[18] + c * steps[24]);
-        if (i0 == 0 || steps[19] != 0)
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
-        if (i0 == 0 || steps[20] != 0)
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
-        if (i0 == 0 || steps[21] != 0)
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        fw_closure_residual_ball((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, out_b);
+        fw_closure_residual_ball((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[22] + (i0 + j) * steps[22];
             for (int c = 0; c < 3; ++c)
@@ -3757,8 +4304,33 @@ static void fwu_closure_step_ball(char **args, npy_intp const *dimensions, npy_i
     (void)data;
     const npy_intp s_col = steps[25];
     const int out_contiguous = steps[22] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22] && steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22] && steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22];
+    const int direct_6 = steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22];
+    const int direct_18 = steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_step_ball((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
         return;
     }
@@ -3787,76 +4359,77 @@ static void fwu_closure_step_ball(char **args, npy_intp const *dimensions, npy_i
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[23]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
-        if (i0 == 0 || steps[13] != 0)
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
-        if (i0 == 0 || steps[14] != 0)
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
-        if (i0 == 0 || steps[15] != 0)
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
-        if (i0 == 0 || steps[16] != 0)
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
-        if (i0 == 0 || steps[17] != 0)
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
-        if (i0 == 0 || steps[18] != 0)
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_18[3 * j + c] = *(const double *)(args[18] + (i0 + j) * steps[18] + c * steps[24]);
-        if (i0 == 0 || steps[19] != 0)
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
-        if (i0 == 0 || steps[20] != 0)
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
-        if (i0 == 0 || steps[21] != 0)
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        fw_closure_step_ball((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, out_b);
+        fw_closure_step_ball((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[22] + (i0 + j) * steps[22];
             for (int c = 0; c < 3; ++c)
@@ -3912,8 +4485,33 @@ static void fwu_closure_jacobian(char **args, npy_intp const *dimensions, npy_in
     (void)data;
     const npy_intp s_row = steps[25], s_col = steps[26];
     const int out_contiguous = steps[22] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22] && steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22] && steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22] && steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22] && steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22] && steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22] && steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22] && steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[22];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[22];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[22];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[22];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[22];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[22];
+    const int direct_6 = steps[6] == 3 * (npy_intp)FWU_D && steps[23] == (npy_intp)FWU_D && args[6] != args[22];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[22];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[22];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[22];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[22];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[22];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[22];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[22];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[22];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[22];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[22];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[22];
+    const int direct_18 = steps[18] == 3 * (npy_intp)FWU_D && steps[24] == (npy_intp)FWU_D && args[18] != args[22];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_jacobian((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
         return;
     }
@@ -3942,76 +4540,77 @@ static void fwu_closure_jacobian(char **args, npy_intp const *dimensions, npy_in
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[23]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
-        if (i0 == 0 || steps[13] != 0)
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
-        if (i0 == 0 || steps[14] != 0)
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
-        if (i0 == 0 || steps[15] != 0)
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
-        if (i0 == 0 || steps[16] != 0)
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
-        if (i0 == 0 || steps[17] != 0)
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
-        if (i0 == 0 || steps[18] != 0)
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_18[3 * j + c] = *(const double *)(args[18] + (i0 + j) * steps[18] + c * steps[24]);
-        if (i0 == 0 || steps[19] != 0)
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
-        if (i0 == 0 || steps[20] != 0)
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
-        if (i0 == 0 || steps[21] != 0)
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        fw_closure_jacobian((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, in_16, in_17, in_18, in_19, in_20, in_21, out_b);
+        fw_closure_jacobian((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[22] + (i0 + j) * steps[22];
             for (int r = 0; r < 3; ++r)
@@ -4068,8 +4667,27 @@ static void fwu_closure_wheel(char **args, npy_intp const *dimensions, npy_intp 
     (void)data;
     const npy_intp s_row = steps[18], s_col = steps[19];
     const int out_contiguous = steps[16] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[16] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[16] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[16] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[16] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[16] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[16] && steps[6] == 3 * (npy_intp)FWU_D && steps[17] == (npy_intp)FWU_D && args[6] != args[16] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[16] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[16] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[16] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[16] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[16] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[16] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[16] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[16] && steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[16]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[16];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[16];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[16];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[16];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[16];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[16];
+    const int direct_6 = steps[6] == 3 * (npy_intp)FWU_D && steps[17] == (npy_intp)FWU_D && args[6] != args[16];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[16];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[16];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[16];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[16];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[16];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[16];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[16];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[16];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[16];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15) {
         fw_closure_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (double *)args[16]);
         return;
     }
@@ -4092,57 +4710,58 @@ static void fwu_closure_wheel(char **args, npy_intp const *dimensions, npy_intp 
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[17]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
-        if (i0 == 0 || steps[13] != 0)
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
-        if (i0 == 0 || steps[14] != 0)
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
-        if (i0 == 0 || steps[15] != 0)
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
-        fw_closure_wheel((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, in_15, out_b);
+        fw_closure_wheel((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, out_contiguous ? (double *)(args[16] + i0 * steps[16]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[16] + (i0 + j) * steps[16];
             for (int r = 0; r < 3; ++r)
@@ -4193,8 +4812,26 @@ static void fwu_closure_spindle_rates(char **args, npy_intp const *dimensions, n
     (void)data;
     const npy_intp s_row = steps[17], s_col = steps[18];
     const int out_contiguous = steps[15] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[15] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[15] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[15] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[15] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[15] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[15] && steps[6] == 3 * (npy_intp)FWU_D && steps[16] == (npy_intp)FWU_D && args[6] != args[15] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[15] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[15] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[15] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[15] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[15] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[15] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[15] && steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[15]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[15];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[15];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[15];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[15];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[15];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[15];
+    const int direct_6 = steps[6] == 3 * (npy_intp)FWU_D && steps[16] == (npy_intp)FWU_D && args[6] != args[15];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[15];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[15];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[15];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[15];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[15];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[15];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[15];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[15];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14) {
         fw_closure_spindle_rates((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (double *)args[15]);
         return;
     }
@@ -4216,54 +4853,55 @@ static void fwu_closure_spindle_rates(char **args, npy_intp const *dimensions, n
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[16]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
-        if (i0 == 0 || steps[13] != 0)
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
-        if (i0 == 0 || steps[14] != 0)
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
-        fw_closure_spindle_rates((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, in_14, out_b);
+        fw_closure_spindle_rates((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, out_contiguous ? (double *)(args[15] + i0 * steps[15]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[15] + (i0 + j) * steps[15];
             for (int r = 0; r < 3; ++r)
@@ -4313,8 +4951,25 @@ static void fwu_closure_joints(char **args, npy_intp const *dimensions, npy_intp
     (void)data;
     const npy_intp s_row = steps[16], s_col = steps[17];
     const int out_contiguous = steps[14] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[14] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[14] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[14] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[14] && steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[14] && steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[14] && steps[6] == 3 * (npy_intp)FWU_D && steps[15] == (npy_intp)FWU_D && args[6] != args[14] && steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[14] && steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[14] && steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[14] && steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[14] && steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[14] && steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[14] && steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[14]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[14];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[14];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[14];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[14];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[14];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[14];
+    const int direct_6 = steps[6] == 3 * (npy_intp)FWU_D && steps[15] == (npy_intp)FWU_D && args[6] != args[14];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[14];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[14];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[14];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[14];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[14];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[14];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[14];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13) {
         fw_closure_joints((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (double *)args[14]);
         return;
     }
@@ -4335,51 +4990,52 @@ static void fwu_closure_joints(char **args, npy_intp const *dimensions, npy_intp
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (i0 == 0 || steps[4] != 0)
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (i0 == 0 || steps[5] != 0)
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (i0 == 0 || steps[6] != 0)
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[15]);
-        if (i0 == 0 || steps[7] != 0)
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
-        if (i0 == 0 || steps[8] != 0)
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
-        if (i0 == 0 || steps[9] != 0)
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
-        if (i0 == 0 || steps[10] != 0)
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (i0 == 0 || steps[11] != 0)
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
-        if (i0 == 0 || steps[12] != 0)
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
-        if (i0 == 0 || steps[13] != 0)
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
-        fw_closure_joints((size_t)m, in_0, in_1, in_2, in_3, in_4, in_5, in_6, in_7, in_8, in_9, in_10, in_11, in_12, in_13, out_b);
+        fw_closure_joints((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, out_contiguous ? (double *)(args[14] + i0 * steps[14]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[14] + (i0 + j) * steps[14];
             for (int r = 0; r < 3; ++r)

@@ -442,6 +442,28 @@ def test_points_in_any_memory_layout(spec, backend):
 
 
 @pytest.mark.parametrize("backend", list(BACKENDS))
+@pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
+def test_broadcast_inputs_among_contiguous_ones(spec, backend):
+    """An input broadcast over the samples (outer stride 0: a geometry constant) beside contiguous ones,
+    the output contiguous or not: the compiled glue reads the contiguous inputs where they lie, the
+    broadcast one from a block filled once, and gives the bits of the all-contiguous call.  700 samples:
+    more than one of the glue's blocks, the last one partial."""
+    f = getattr(BACKENDS[backend], spec.name)
+    args = spec.pack(inputs(spec, 1, n=700, seed=5))
+    for k in range(len(args)):
+        given = [np.broadcast_to(a[:1], a.shape) if j == k else a for j, a in enumerate(args)]
+        assert given[k].strides[0] == 0
+        expect = f(*[np.ascontiguousarray(a) for a in given])
+        np.testing.assert_array_equal(f(*given), expect)
+        if spec.out_shape:  # the output strided: every row of a wider array
+            out = np.zeros((700,) + spec.out_shape[:-1] + (2 * spec.out_shape[-1],))[..., ::2]
+        else:
+            out = np.zeros(1400)[::2]
+        f(*given, out=out)
+        np.testing.assert_array_equal(out, expect)
+
+
+@pytest.mark.parametrize("backend", list(BACKENDS))
 def test_point_kernel_in_place(backend):
     f = BACKENDS[backend].spring_seat
     a = np.random.default_rng(9).uniform(0.1, 0.4, (600, 3))

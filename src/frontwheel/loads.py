@@ -173,10 +173,9 @@ def solve(g: DoubleWishbone, state, forces) -> Loads:
     given = np.broadcast_shapes(s["alpha"].shape, *(np.shape(forces[n]) for n in ("X_r", "Y_r", "Z_r", "M_Wx_r",
                                                                                       "M_Wz_r")))
     shape = given or (1,)  # a single state is solved as one of one
-    # the body's points C and Q as full arrays: a contiguous input keeps the kernel on its fast path (a broadcast
-    # one, of stride 0, takes the strided loop: a third slower)
-    q = np.ascontiguousarray(np.broadcast_to(d.points["q"], shape + (3,)))
-    c = np.ascontiguousarray(np.broadcast_to(d.c, shape + (3,)))
+    # the body's points C and Q broadcast (the kernel reads them once per call, the contiguous inputs where they lie)
+    q = np.broadcast_to(d.points["q"], shape + (3,))
+    c = np.broadcast_to(d.c, shape + (3,))
     points = {"A", "B", "H", "I", "K", "P"}
     s = {k: np.broadcast_to(v, shape + ((3,) if k in points else ())) for k, v in s.items()}
     args = (s["theta_L"], s["phi_L"], s["theta_oa"], s["theta_U"], s["phi_U"], s["theta_bc"], s["lam"], s["theta_K"],
