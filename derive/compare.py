@@ -98,14 +98,20 @@ def typical_point(variables, domains) -> dict:
 def mp_function(variables, expr):
     """``expr`` as a function of ``variables`` for mpmath, each sine and cosine of the expression computed
     once per call: the printed forms repeat sin α, cos σ, ... hundreds of times, and at 30 digits a
-    sine costs far more than a product."""
+    sine costs far more than a product.  The variables and the sines and cosines are renamed to plain
+    identifiers in one pass before lambdify sees them: given a Dummy, or a name that is not an identifier,
+    lambdify renames every argument itself, one pass over the whole expression each (most of the
+    audit's time on the long printed forms)."""
     trig = sorted({a for a in expr.atoms(sympy.sin, sympy.cos) if not a.args[0].atoms(sympy.sin, sympy.cos)},
                   key=sympy.default_sort_key)
+    args = [sympy.Symbol(f"_fw_a{k}") for k in range(len(variables))]
+    names = [sympy.Symbol(f"_fw_t{k}") for k in range(len(trig))]
+    rename = dict(zip(variables, args))
+    body = sympy.lambdify(args + names, expr.xreplace(dict(zip(trig, names)) | rename), modules="mpmath",
+                          dummify=False)
     if not trig:
-        return sympy.lambdify(variables, expr, modules="mpmath")
-    names = [sympy.Dummy(f"t{k}") for k in range(len(trig))]
-    body = sympy.lambdify(list(variables) + names, expr.xreplace(dict(zip(trig, names))), modules="mpmath")
-    angles = sympy.lambdify(variables, trig, modules="mpmath")
+        return body
+    angles = sympy.lambdify(args, [t.xreplace(rename) for t in trig], modules="mpmath", dummify=False)
     return lambda *values: body(*values, *angles(*values))
 
 
