@@ -81,6 +81,17 @@ def _components(vector):
 
 
 def derivations() -> dict[int, Derivation]:
+    """Every derivation by number.  Built once per process (about a second and a half of SymPy); each call
+    returns its own dict of the same (frozen) derivations."""
+    if not _DERIVED:
+        _DERIVED.update((d.number, d) for d in _build())
+    return dict(_DERIVED)
+
+
+_DERIVED: dict[int, Derivation] = {}
+
+
+def _build() -> list[Derivation]:
     items = [
         _frame(1, frames.road_frame, "pitch φ about y, then roll ψ about x_R, senses as §2 states them"),
         _frame(2, frames.lower_arm_frame, "θ_L about z, φ_L about y'_L, θ_oa about x_L, senses as §2 states them"),
@@ -276,7 +287,7 @@ def derivations() -> dict[int, Derivation]:
                                                "the pitch φ (the print takes φ = 0: its terms sin φ (x'_el - x'_er) "
                                                "and the factor cos φ of z'_er - z'_el)")}),
     ]
-    return {d.number: d for d in items}
+    return items
 
 
 # §4.2: the gyroscopic moments' directions (all inputs free) and Γ of (48), which (45)-(47) use

@@ -47,7 +47,6 @@ asserts they are exactly the paper's couplings.
 """
 from __future__ import annotations
 
-import functools
 import importlib
 import pkgutil
 import re
@@ -202,20 +201,14 @@ def _coordinates(names, points=()):
     return out
 
 
-@functools.lru_cache(maxsize=None)
-def _derivations():
-    from derive.equations import derivations
-
-    return derivations()
-
-
 def _from_forms(number):
     """(consumed, produced) of equation ``number`` from its derivation's forms: slow (every derivation
     is built), for an equation whose model function has no signature interface.  Consumed: the forms'
     free symbols; produced: a relation's solved symbols, the ``quantity``, its kernels' ``returns``."""
+    from derive.equations import derivations
     from derive.kernels import SPECS
 
-    d = _derivations()[number]
+    d = derivations()[number]
     free, solved = set(), set()
     for f in d.forms.values():
         if isinstance(f, dict):

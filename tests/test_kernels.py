@@ -76,17 +76,17 @@ def typical(spec):
 def reference(spec, args):
     """The spec's expression at 30 digits, rounded to float64 at the end."""
     if spec.name not in _REF:
-        _REF[spec.name] = sympy.lambdify(spec.symbols, spec.expr, modules="mpmath", cse=True)
+        # the outputs as a flat list (row-major): lambdify then neither walks the expression as a tree
+        # for its symbols and implemented functions nor prints it for a docstring (the member loads'
+        # shared subexpressions make that tree 10^7 nodes: 30 s, against 1 s)
+        flat = list(spec.expr) if isinstance(spec.expr, sympy.MatrixBase) else [spec.expr]
+        _REF[spec.name] = sympy.lambdify(spec.symbols, flat, modules="mpmath", cse=True, use_imps=False,
+                                         docstring_limit=0)
     f = _REF[spec.name]
     out = []
     with mpmath.workdps(30):
         for row in zip(*args):
-            v = f(*[mpmath.mpf(float(a)) for a in row])
-            if isinstance(v, mpmath.matrix) or hasattr(v, "tolist"):
-                v = [[_real(x) for x in r] for r in v.tolist()]
-            else:
-                v = _real(v)
-            out.append(v)
+            out.append([_real(x) for x in f(*[mpmath.mpf(float(a)) for a in row])])
     return np.array(out).reshape((len(out),) + spec.out_shape)
 
 

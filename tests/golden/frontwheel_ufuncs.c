@@ -4,8 +4,10 @@
  * with a vector or matrix result, or with a point input, are generalized
  * ufuncs with a (3) or (3,3) core.  One float64 loop each;
  * NumPy casts other inputs (float32, integers) safely.  A contiguous inner
- * loop calls the kernel on the arrays directly; a strided one gathers
- * blocks into buffers, calls the kernel, and scatters the result.
+ * loop calls the kernel on the arrays directly; otherwise the kernel runs
+ * block by block, on the contiguous inputs where they lie and on buffers
+ * for the others (a broadcast one filled once), writing a contiguous output
+ * where it lies and scattering a strided one.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -32,8 +34,13 @@ static void fwu_scalar(char **args, npy_intp const *dimensions, npy_intp const *
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[2] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
+    if (out_contiguous && direct_0 && direct_1) {
         fw_scalar((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -42,14 +49,15 @@ static void fwu_scalar(char **args, npy_intp const *dimensions, npy_intp const *
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        fw_scalar((size_t)m, in_0, in_1, out_b);
+        fw_scalar((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             *(double *)o = out_b[j];
@@ -82,8 +90,13 @@ static void fwu_points(char **args, npy_intp const *dimensions, npy_intp const *
     (void)data;
     const npy_intp s_col = steps[5];
     const int out_contiguous = steps[2] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 3 * (npy_intp)FWU_D && steps[3] == (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 3 * (npy_intp)FWU_D && steps[3] == (npy_intp)FWU_D && args[0] != args[2];
+    const int direct_1 = steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2];
+    if (out_contiguous && direct_0 && direct_1) {
         fw_points((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -92,16 +105,17 @@ static void fwu_points(char **args, npy_intp const *dimensions, npy_intp const *
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_0[3 * j + c] = *(const double *)(args[0] + (i0 + j) * steps[0] + c * steps[3]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
-        fw_points((size_t)m, in_0, in_1, out_b);
+        fw_points((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             for (int c = 0; c < 3; ++c)
@@ -135,8 +149,15 @@ static void fwu_matrix(char **args, npy_intp const *dimensions, npy_intp const *
     (void)data;
     const npy_intp s_row = steps[5], s_col = steps[6];
     const int out_contiguous = steps[4] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[4] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[4] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[4] && steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[4]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[4];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[4];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[4];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[4];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3) {
         fw_matrix((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (double *)args[4]);
         return;
     }
@@ -147,20 +168,21 @@ static void fwu_matrix(char **args, npy_intp const *dimensions, npy_intp const *
     double out_b[9 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (i0 == 0 || steps[3] != 0)
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        fw_matrix((size_t)m, in_0, in_1, in_2, in_3, out_b);
+        fw_matrix((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, out_contiguous ? (double *)(args[4] + i0 * steps[4]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[4] + (i0 + j) * steps[4];
             for (int r = 0; r < 3; ++r)
@@ -196,8 +218,14 @@ static void fwu_side(char **args, npy_intp const *dimensions, npy_intp const *st
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[3] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_side((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -207,17 +235,18 @@ static void fwu_side(char **args, npy_intp const *dimensions, npy_intp const *st
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        fw_side((size_t)m, in_0, in_1, in_2, out_b);
+        fw_side((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
             *(double *)o = out_b[j];
@@ -253,8 +282,13 @@ static void fwu_trig_fused(char **args, npy_intp const *dimensions, npy_intp con
     (void)data;
     const npy_intp s_col = steps[3];
     const int out_contiguous = steps[2] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
+    if (out_contiguous && direct_0 && direct_1) {
         fw_trig_fused((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -263,14 +297,15 @@ static void fwu_trig_fused(char **args, npy_intp const *dimensions, npy_intp con
     double out_b[3 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        fw_trig_fused((size_t)m, in_0, in_1, out_b);
+        fw_trig_fused((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             for (int c = 0; c < 3; ++c)
@@ -303,8 +338,14 @@ static void fwu_trig_prepass(char **args, npy_intp const *dimensions, npy_intp c
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[3] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_trig_prepass((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -314,17 +355,18 @@ static void fwu_trig_prepass(char **args, npy_intp const *dimensions, npy_intp c
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        fw_trig_prepass((size_t)m, in_0, in_1, in_2, out_b);
+        fw_trig_prepass((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
             *(double *)o = out_b[j];
@@ -357,8 +399,14 @@ static void fwu_unused(char **args, npy_intp const *dimensions, npy_intp const *
     const npy_intp n = dimensions[0];
     (void)data;
     const int out_contiguous = steps[3] == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_unused((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -368,17 +416,18 @@ static void fwu_unused(char **args, npy_intp const *dimensions, npy_intp const *
     double out_b[1 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        fw_unused((size_t)m, in_0, in_1, in_2, out_b);
+        fw_unused((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
             *(double *)o = out_b[j];
@@ -412,8 +461,14 @@ static void fwu_rows(char **args, npy_intp const *dimensions, npy_intp const *st
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 6 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3] && steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_rows((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
         return;
     }
@@ -423,17 +478,18 @@ static void fwu_rows(char **args, npy_intp const *dimensions, npy_intp const *st
     double out_b[6 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (i0 == 0 || steps[2] != 0)
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        fw_rows((size_t)m, in_0, in_1, in_2, out_b);
+        fw_rows((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
             for (int r = 0; r < 2; ++r)
@@ -469,8 +525,13 @@ static void fwu_pair(char **args, npy_intp const *dimensions, npy_intp const *st
     (void)data;
     const npy_intp s_col = steps[3];
     const int out_contiguous = steps[2] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
-    /* The kernels' pointers are restrict: an input that is also the output (in place) takes the buffered path. */
-    if (out_contiguous && steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2] && steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2]) {
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
+    if (out_contiguous && direct_0 && direct_1) {
         fw_pair((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
         return;
     }
@@ -479,14 +540,15 @@ static void fwu_pair(char **args, npy_intp const *dimensions, npy_intp const *st
     double out_b[2 * FWU_BLOCK];
     for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
         const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
-        /* A broadcast input (outer stride 0, e.g. a geometry constant) is gathered for the first block only. */
-        if (i0 == 0 || steps[0] != 0)
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
-        if (i0 == 0 || steps[1] != 0)
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        fw_pair((size_t)m, in_0, in_1, out_b);
+        fw_pair((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
+        if (out_contiguous)
+            continue;
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             for (int c = 0; c < 2; ++c)
