@@ -14,6 +14,7 @@ from dataclasses import dataclass, replace
 
 import sympy
 
+from derive import dag
 from derive.model import closure, frames, geometry, gyro, laws, loads, motion, wheel
 from derive.symbols import ANY_ANGLE, BY_NAME, FULL_LOCK, POINTS, sym
 
@@ -109,7 +110,7 @@ class KernelSpec:
         return f"{name}: {meaning} [{s.unit}]"
 
     def check(self):
-        free = set().union(*(sympy.sympify(e).free_symbols for e in self.outputs))
+        free = dag.free_symbols(*self.outputs)
         extra = free - set(self.symbols)
         if extra:
             raise ValueError(f"kernel {self.name}: expression uses symbols not among its inputs: {sorted(map(str, extra))}")
@@ -157,7 +158,7 @@ def kernel(model, *equations, name=None, note="", rename=None, notes=None, any_a
     any_angle / widen: where the tests sample wider than the physical domain (KernelSpec)."""
     rename = rename or {}
     expr = model(**options)
-    expr = expr.xreplace({sym(a): sym(b) for a, b in rename.items()})
+    expr = dag.xreplace(expr, {sym(a): sym(b) for a, b in rename.items()})
     shape = _shape(expr)
     unit, doc = _output(model, shape)
     return KernelSpec(name or model.__name__, tuple(equations), model.summary,

@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import sympy
 
+from derive import dag
+
 
 @dataclass(frozen=True)
 class Lowered:
@@ -47,8 +49,8 @@ def lower(spec) -> Lowered:
         sn, cs = sympy.Symbol(f"sin_{s.name}", real=True), sympy.Symbol(f"cos_{s.name}", real=True)
         trig_map[sympy.sin(s)] = sn
         trig_map[sympy.cos(s)] = cs
-    outs = [sympy.sympify(e).xreplace(trig_map) for e in spec.outputs]
-    used = set().union(*(e.free_symbols for e in outs))
+    outs = [dag.xreplace(e, trig_map) for e in spec.outputs]
+    used = dag.free_symbols(*outs)
     trig = tuple(s.name for s in syms if {trig_map[sympy.sin(s)], trig_map[sympy.cos(s)]} & used)
     direct = tuple(s.name for s in syms if s in used)
     from derive.kernels import POINTS

@@ -25,6 +25,7 @@ import functools
 
 import sympy
 
+from derive import dag
 from derive.model import Point, arms, at, frames, kingpin, point, symbolic
 from derive.model.geometry import direction
 from derive.model.sides import u
@@ -121,7 +122,7 @@ def block_solution(A, rhs):
         values.update(zip(names, sol))
         done += list(names)
     subs = {s: A[r, j] for (r, j), s in a_ph.items()} | {s: rhs[r] for r, s in b_ph.items()}
-    return sympy.Matrix([values[n] for n in UNKNOWNS]).xreplace(subs)
+    return dag.xreplace(sympy.Matrix([values[n] for n in UNKNOWNS]), subs)
 
 
 def loads_system():
@@ -144,7 +145,7 @@ def pivots(A):
     ph = sympy.Matrix(3, 3, lambda r, j: sympy.Symbol(f"M{r}{j}", real=True) if entries[r, j] != 0 else 0)
     lengths = [sum(ph[r, j] ** 2 for r in range(3)) for j in range(3)]
     upright = ph.det(method="berkowitz") ** 2 / (lengths[0] * lengths[1] * lengths[2])
-    upright = upright.xreplace({ph[r, j]: entries[r, j] for r in range(3) for j in range(3) if entries[r, j] != 0})
+    upright = dag.xreplace(upright, {ph[r, j]: entries[r, j] for r in range(3) for j in range(3) if entries[r, j] != 0})
     p = point("p")
     return upright, A[BLOCKS[2][0][0], spring] ** 2 / (p.T * p)[0]
 
