@@ -41,6 +41,17 @@ def test_loads_sweep_over_travel_and_lateral_force_on_the_sedan(tmp_path):
     assert float(r["spring_N"]) > 0  # compressed under load
 
 
+def test_a_corner_without_load_carries_nothing_and_says_0(tmp_path):
+    """No road force, no wheel weight: every member force is exactly zero, written 0 (the spring's
+    -F_S of nothing once came out as "-0")."""
+    out = tmp_path / "z.csv"
+    assert run("sedan", "--travel", "-40:40:40", "--fz", "0", "--fy", "0", "--csv", out) == 0
+    rows = read(out)
+    forces = [c for c in rows[0] if c.endswith(("_N", "_Nm")) and c not in ("fz_N", "fy_N")]
+    assert forces and all(r[c] == "0" for r in rows for c in forces), [(c, r[c]) for r in rows for c in forces
+                                                                        if r[c] != "0"]
+
+
 def test_loads_of_the_right_wheel_mirror_the_left(tmp_path):
     left, right = tmp_path / "l.csv", tmp_path / "r.csv"
     assert run("sedan", "--travel", "20", "--rack", "5", "--fz", "3000", "--fy", "1500", "--csv", left) == 0

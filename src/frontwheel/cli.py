@@ -408,12 +408,18 @@ def _write(g, args, pitman, travel, steer, f):
                     row.append(c.reason[k])
                 else:
                     v = table[col][k]
-                    row.append("" if not np.isfinite(v) else f"{v:.10g}")
+                    row.append(_cell(v))
             w.writerow(row)
         failed += int(np.count_nonzero(~np.asarray(c.ok)))
         progress.update(sl.stop - sl.start)
     progress.close()
     return failed, total
+
+
+def _cell(v) -> str:
+    """A number as a CSV cell: ten significant digits, empty where it is not finite, a negative zero
+    (a force that is exactly nothing, from a product with a minus sign) written as 0."""
+    return "" if not np.isfinite(v) else f"{v + 0.0:.10g}"
 
 
 def _write_loads(g, args, pitman, travel, steer, f):
@@ -459,7 +465,7 @@ def _write_loads(g, args, pitman, travel, steer, f):
                     row.append(int(ld.rank[k]))
                 else:
                     v = table[col][k]
-                    row.append("" if not np.isfinite(v) else f"{v:.10g}")
+                    row.append(_cell(v))
             w.writerow(row)
         failed += int(np.count_nonzero(~np.asarray(ld.ok)))
         progress.update(sl.stop - sl.start)
