@@ -118,6 +118,111 @@ FW_INLINE double fw_within(double x, uint64_t limit_bits)
     return fw_from_bits(fw_to_bits(x) & keep);
 }
 
+/* a where mask is all ones, b where it is zero: a select on bit patterns (both already computed). */
+FW_INLINE double fw_select(uint64_t mask, double a, double b)
+{
+    return fw_from_bits((fw_to_bits(a) & mask) | (fw_to_bits(b) & ~mask));
+}
+
+/* All ones if the bit pattern of a is above that of b (for non-negative doubles and NaNs: the order of
+ * their values, NaN above infinity), else zero: an integer comparison, so a NaN raises no flag. */
+FW_INLINE uint64_t fw_above(uint64_t a, uint64_t b) { return (uint64_t)0 - (uint64_t)(a > b); }
+
+/* atan2, asin, acos without branches (derive/emit/trig.py): a loop that calls them vectorises.  Every
+ * operation is computed for every sample and the results selected by bit masks, so no sample raises a
+ * flag another would not: NaN in gives NaN out with no flag, asin and acos past +-1 raise invalid as libm's
+ * do.  Strict build: within 2 ulp over the whole double range (tests/test_inverse_trig.py); fast build:
+ * shorter polynomials (fit error 1.1e-08). */
+#ifdef FW_FAST
+static const double FW_ATAN[5] = { -0x1.55554f5bf0758p-2, 0x1.999039a8bdf49p-3, -0x1.235f85eaa339dp-3, 0x1.aaea19ad66435p-4, -0x1.c93ff3ee5d304p-5 };
+static const double FW_ASIN[5] = { 0x1.55555d0c60135p-3, 0x1.332731cf15102p-4, 0x1.70a6bbf59aab0p-5, 0x1.b311d2957c591p-6, 0x1.37fe1555316aep-5 };
+#else
+static const double FW_ATAN[12] = { -0x1.5555555555554p-2, 0x1.9999999998dc7p-3, -0x1.2492492404d83p-3, 0x1.c71c7173fae64p-4, -0x1.745d0a99d91e0p-4, 0x1.3b128bfd32fbbp-4, -0x1.110025075dddcp-4, 0x1.e0955a999ace7p-5, -0x1.a680f4658c711p-5, 0x1.5ee9281016ed2p-5, -0x1.da5fdeb30e33ep-6, 0x1.6d755fc1636f4p-7 };
+static const double FW_ASIN[13] = { 0x1.5555555555556p-3, 0x1.3333333332ecap-4, 0x1.6db6db6e31f13p-5, 0x1.f1c71c1db0623p-6, 0x1.6e8bb1c8209a2p-6, 0x1.1c4d35cf95421p-6, 0x1.c9cf07674736ap-7, 0x1.782651caa6547p-7, 0x1.52420b04b37bep-7, 0x1.65a9c4dfcf8b2p-8, 0x1.1d189408314eep-6, -0x1.e6aaa8a0a04ccp-7, 0x1.d72b2bc8155f8p-6 };
+#endif
+#define FW_PIO4_HI 0x1.921fb54442d18p-1 /* k * FW_PIO4_HI is exact for k <= 4 */
+#define FW_PIO4_LO 0x1.1a62633145c07p-55
+#define FW_ASIN_PIO2_HI 0x1.921fb54442d18p+0
+#define FW_ASIN_PIO2_LO 0x1.1a62633145c07p-54
+#define FW_ASIN_PIO4_HI 0x1.921fb54442d18p-1
+#define FW_ASIN_PIO4_LO 0x1.1a62633145c07p-55
+#define FW_SIGN 0x8000000000000000u
+#define FW_INF_BITS 0x7ff0000000000000u
+
+/* r^3 times the tail polynomial c of atan or asin at s = r^2 (Horner). */
+FW_INLINE double fw_tail(const double *c, int n, double r)
+{
+    const double s = r * r;
+    double p = c[n - 1];
+    for (int k = n - 2; k >= 0; --k)
+        p = p * s + c[k];
+    return (r * s) * p;
+}
+
+FW_INLINE double fw_atan2(double y, double x)
+{
+    const uint64_t bx = fw_to_bits(x) & ~FW_SIGN, by = fw_to_bits(y) & ~FW_SIGN;
+    const uint64_t swap = fw_above(by, bx); /* |y| > |x| (or y NaN): the ratio |x|/|y| */
+    const uint64_t bn = (bx & swap) | (by & ~swap), bd = (by & swap) | (bx & ~swap);
+    /* inf/inf is 1, 0/0 is 0, without dividing them */
+    const uint64_t dinf = (uint64_t)0 - (uint64_t)(bd == FW_INF_BITS), dzero = (uint64_t)0 - (uint64_t)(bd == 0);
+    const double num = fw_select(dinf, (bn == FW_INF_BITS) ? 1.0 : 0.0, fw_from_bits(bn));
+    const double den = fw_select(dinf | dzero, 1.0, fw_from_bits(bd));
+    const double a = num / den;
+    /* above the split: pi/4 + atan((num - den) / (num + den)), scaled by 1/4 near overflow (exact) */
+    const double sc = fw_select(fw_above(bd, 0x7fb0000000000000u), 0.25, 1.0);
+    const double ns = num * sc, ds = den * sc;
+    const uint64_t big = fw_above(fw_to_bits(a), 0x3fe0000000000000u);
+    const double r = fw_select(big, (ns - ds) / (ns + ds), a);
+    const double tail = fw_tail(FW_ATAN, (int)(sizeof FW_ATAN / sizeof FW_ATAN[0]), r);
+    /* the octant: k pi/4 + (+-atan r), k in 0..4 */
+    const double base = fw_select(big, 1.0, 0.0);
+    const double k1 = fw_select(swap, 2.0 - base, base);
+    const uint64_t neg = (uint64_t)0 - (fw_to_bits(x) >> 63);
+    const double k2 = fw_select(neg, 4.0 - k1, k1);
+    const uint64_t flip = (swap ^ neg) & FW_SIGN; /* -p after one of the two reflections, +p after both */
+    /* k pi/4 + (+-r) summed with its rounding error kept (Knuth's two-sum), the error added to the small
+     * parts: the result is rounded once at its own scale (0.5 ulp less than rounding +-r + tail first) */
+    const double hi = k2 * FW_PIO4_HI, lead = fw_from_bits(fw_to_bits(r) ^ flip);
+    const double sum = hi + lead, back = sum - hi, err = (hi - (sum - back)) + (lead - back);
+    const double res = sum + (err + (fw_from_bits(fw_to_bits(tail) ^ flip) + k2 * FW_PIO4_LO));
+    return fw_from_bits(fw_to_bits(res) | (fw_to_bits(y) & FW_SIGN));
+}
+
+FW_INLINE double fw_atan(double x) { return fw_atan2(x, 1.0); }
+
+/* The two parts of asin and acos: for |x| <= 1/2 the polynomial at |x|; above, at w = sqrt((1 - |x|)/2). */
+#define FW_ASIN_N ((int)(sizeof FW_ASIN / sizeof FW_ASIN[0]))
+
+FW_INLINE double fw_asin(double x)
+{
+    const double ax = fabs(x);
+    const uint64_t big = fw_above(fw_to_bits(ax), 0x3fe0000000000000u);
+    const double w = sqrt(fw_select(big, (1.0 - ax) * 0.5, 0.0));
+    const double tw = fw_tail(FW_ASIN, FW_ASIN_N, w);
+    const uint64_t exact = fw_above(fw_to_bits(w), 0x3fd921ff2e48e8a7u);
+    const double far = fw_select(exact, 2.0 * ((FW_ASIN_PIO4_HI - w) + (FW_ASIN_PIO4_LO - tw)),
+                                 FW_ASIN_PIO2_HI + (FW_ASIN_PIO2_LO - 2.0 * (w + tw)));
+    const double xs = fw_select(big, 0.0, ax); /* (a huge |x| is not squared: no overflow flag) */
+    const double res = fw_select(big, far, xs + fw_tail(FW_ASIN, FW_ASIN_N, xs));
+    return fw_from_bits(fw_to_bits(res) | (fw_to_bits(x) & FW_SIGN));
+}
+
+FW_INLINE double fw_acos(double x)
+{
+    const double ax = fabs(x);
+    const uint64_t big = fw_above(fw_to_bits(ax), 0x3fe0000000000000u);
+    const uint64_t neg = (uint64_t)0 - (fw_to_bits(x) >> 63);
+    const double w = sqrt(fw_select(big, (1.0 - ax) * 0.5, 0.0));
+    const double pw = w + fw_tail(FW_ASIN, FW_ASIN_N, w);
+    const double xs = fw_select(big, 0.0, ax);
+    const double px = xs + fw_tail(FW_ASIN, FW_ASIN_N, xs);
+    /* |x| <= 1/2: pi/2 - asin x; x > 1/2: 2 asin w; x < -1/2: pi - 2 asin w */
+    const double near = FW_ASIN_PIO2_HI + (FW_ASIN_PIO2_LO - fw_from_bits(fw_to_bits(px) ^ (neg & FW_SIGN)));
+    const double far = fw_select(neg, 2.0 * FW_ASIN_PIO2_HI + (2.0 * FW_ASIN_PIO2_LO - 2.0 * pw), 2.0 * pw);
+    return fw_select(big, far, near);
+}
+
 /* sin and cos of m values of any size: Cody-Waite reduction by pi/2, the polynomials above, and
  * libm for |x| > FW_REDUCTION_LIMIT.  NaN gives NaN, +-Inf gives NaN. */
 FW_INLINE void fw_sincos_block(size_t m, const double *restrict x, double *restrict s, double *restrict c)
@@ -163,6 +268,24 @@ FW_INLINE void fw_store_fence(int stream)
 #else
     (void)stream;
 #endif
+}
+
+FW_CLONES void fw_atan2_n(size_t n, const double *restrict y, const double *restrict x, double *restrict out)
+{
+    for (size_t j = 0; j < n; ++j)
+        out[j] = fw_atan2(y[j], x[j]);
+}
+
+FW_CLONES void fw_asin_n(size_t n, const double *restrict x, double *restrict out)
+{
+    for (size_t j = 0; j < n; ++j)
+        out[j] = fw_asin(x[j]);
+}
+
+FW_CLONES void fw_acos_n(size_t n, const double *restrict x, double *restrict out)
+{
+    for (size_t j = 0; j < n; ++j)
+        out[j] = fw_acos(x[j]);
 }
 
 /* road_frame: eq. 1.  7 operations after CSE: 5 mul, 2 neg; and sin, cos of psi, phi. */
@@ -555,7 +678,7 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
             FW_SMALL_T sin_lam, cos_lam;
             FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
             (void)sin_lam;
-            ob[0 * FW_BLOCK + j] = (fw_out_t)(atan2(cos_lam*sin_gamma, cos_gamma));
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_atan2(cos_lam*sin_gamma, cos_gamma));
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -567,7 +690,7 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
                 const double sin_gamma = sin_gamma_b[j], cos_gamma = cos_gamma_b[j];
                 const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
                 (void)sin_lam;
-                ob[0 * FW_BLOCK + j] = (fw_out_t)(atan2(cos_lam*sin_gamma, cos_gamma));
+                ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_atan2(cos_lam*sin_gamma, cos_gamma));
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -807,7 +930,7 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
             const FW_SMALL_T t1 = cos_sigma*sin_alpha;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(sin_phi*sin_sigma + t0*t1, cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0)), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(sin_phi*sin_sigma + t0*t1, cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0)), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -827,7 +950,7 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
                 const double t1 = cos_sigma*sin_alpha;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(sin_phi*sin_sigma + t0*t1, cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(sin_phi*sin_sigma + t0*t1, cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0)), bad);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -867,7 +990,7 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
             const FW_SMALL_T t3 = t2*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, (sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)))))), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, (sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)))))), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -889,7 +1012,7 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
                 const double t3 = t2*u_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, (sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)))))), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, (sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)))))), bad);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -992,7 +1115,7 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
             const FW_SMALL_T t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)))) - atan2(-cos_lam*t0, t2)), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)))) - fw_atan2(-cos_lam*t0, t2)), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1013,7 +1136,7 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
                 const double t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)))) - atan2(-cos_lam*t0, t2)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)))) - fw_atan2(-cos_lam*t0, t2)), bad);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -1054,7 +1177,7 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
             const FW_SMALL_T t1 = cos_phi*u_*yaw_rate_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(-V_*sin_beta*u_ + a_*cos_psi*u_*yaw_rate_ - c_*t0 + cos_psi*u_*x_e_*yaw_rate_ - t0*y_e_, V_*cos_beta - c_*t1 - t1*y_e_)), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(-V_*sin_beta*u_ + a_*cos_psi*u_*yaw_rate_ - c_*t0 + cos_psi*u_*x_e_*yaw_rate_ - t0*y_e_, V_*cos_beta - c_*t1 - t1*y_e_)), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1078,7 +1201,7 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
                 const double t1 = cos_phi*u_*yaw_rate_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(-V_*sin_beta*u_ + a_*cos_psi*u_*yaw_rate_ - c_*t0 + cos_psi*u_*x_e_*yaw_rate_ - t0*y_e_, V_*cos_beta - c_*t1 - t1*y_e_)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(-V_*sin_beta*u_ + a_*cos_psi*u_*yaw_rate_ - c_*t0 + cos_psi*u_*x_e_*yaw_rate_ - t0*y_e_, V_*cos_beta - c_*t1 - t1*y_e_)), bad);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -1229,7 +1352,7 @@ FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const do
             const FW_SMALL_T y_a_ = (FW_SMALL_T)y_a[i0 + j];
             const FW_SMALL_T z_a_ = (FW_SMALL_T)z_a[i0 + j];
             const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
-            ob[0 * FW_BLOCK + j] = (fw_out_t)(asin((-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_));
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_asin((-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_));
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1244,7 +1367,7 @@ FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const do
                 const double y_a_ = (double)y_a[i0 + j];
                 const double z_a_ = (double)z_a[i0 + j];
                 const double l_L_ = (double)l_L[i0 + j];
-                ob[0 * FW_BLOCK + j] = (fw_out_t)(asin((-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_));
+                ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_asin((-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_));
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -1278,7 +1401,7 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
             const FW_SMALL_T y_c_ = (FW_SMALL_T)y_c[i0 + j];
             const FW_SMALL_T z_c_ = (FW_SMALL_T)z_c[i0 + j];
             const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
-            ob[0 * FW_BLOCK + j] = (fw_out_t)(asin((-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_));
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_asin((-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_));
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1296,7 +1419,7 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
                 const double y_c_ = (double)y_c[i0 + j];
                 const double z_c_ = (double)z_c[i0 + j];
                 const double l_U_ = (double)l_U[i0 + j];
-                ob[0 * FW_BLOCK + j] = (fw_out_t)(asin((-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_));
+                ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_asin((-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_));
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -2614,8 +2737,8 @@ FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, 
             const FW_SMALL_T t8 = sin_theta*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt((t6*t6) + (t7*t7))))), bad);
-            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt((t6*t6) + (t7*t7))))), bad);
+            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -2644,8 +2767,8 @@ FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, 
                 const double t8 = sin_theta*u_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt((t6*t6) + (t7*t7))))), bad);
-                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt((t6*t6) + (t7*t7))))), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
             }
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */
@@ -3097,7 +3220,7 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
             const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_, 2.0*c_ + y_e_p_other_ + y_e_p_this_)), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_, 2.0*c_ + y_e_p_other_ + y_e_p_this_)), bad);
         }
         if (beyond) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -3116,7 +3239,7 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
                 const double u_ = (double)u[i0 + j];
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*atan2(cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_, 2.0*c_ + y_e_p_other_ + y_e_p_this_)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_, 2.0*c_ + y_e_p_other_ + y_e_p_this_)), bad);
             }
         }
         for (size_t j = 0; j < m; ++j)

@@ -1288,6 +1288,14 @@ void fw_closure_spindle_rates(size_t n, const double *restrict theta_oa, const d
  */
 void fw_closure_joints(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict u, double *restrict out);
 
+/* The inverse trigonometric functions of the kernels, n values at a time (fw_atan2_n: out[i] =
+ * atan2(y[i], x[i])), branch-free so that the kernels' loops vectorise.  Strict build: within 2 ulp of
+ * the exact values over the whole double range, signed zeros, infinities and the quadrants of atan2 as
+ * C99's Annex F gives them; NaN in, NaN out; asin and acos past +-1 are NaN. */
+void fw_atan2_n(size_t n, const double *y, const double *x, double *out);
+void fw_asin_n(size_t n, const double *x, double *out);
+void fw_acos_n(size_t n, const double *x, double *out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -5077,6 +5077,63 @@ static const char fwu_closure_joints_doc[] =
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
 
+/* The inverse trigonometric functions of the kernels as plain ufuncs (frontwheel._ufuncs.atan2, asin, acos:
+   for their own tests, not part of the API): blocks gathered, computed and scattered. */
+static void fwu_elem_atan2(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    double b[3][FWU_BLOCK];
+    (void)data;
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (int a = 0; a < 2; ++a)
+            for (npy_intp j = 0; j < m; ++j)
+                b[a][j] = *(const double *)(args[a] + (i0 + j) * steps[a]);
+        fw_atan2_n((size_t)m, b[0], b[1], b[2]);
+        for (npy_intp j = 0; j < m; ++j)
+            *(double *)(args[2] + (i0 + j) * steps[2]) = b[2][j];
+    }
+}
+static PyUFuncGenericFunction fwu_elem_atan2_funcs[1] = { fwu_elem_atan2 };
+static void *fwu_elem_atan2_data[1] = { NULL };
+static char fwu_elem_atan2_types[3] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static void fwu_elem_asin(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    double b[2][FWU_BLOCK];
+    (void)data;
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (int a = 0; a < 1; ++a)
+            for (npy_intp j = 0; j < m; ++j)
+                b[a][j] = *(const double *)(args[a] + (i0 + j) * steps[a]);
+        fw_asin_n((size_t)m, b[0], b[1]);
+        for (npy_intp j = 0; j < m; ++j)
+            *(double *)(args[1] + (i0 + j) * steps[1]) = b[1][j];
+    }
+}
+static PyUFuncGenericFunction fwu_elem_asin_funcs[1] = { fwu_elem_asin };
+static void *fwu_elem_asin_data[1] = { NULL };
+static char fwu_elem_asin_types[2] = { NPY_DOUBLE, NPY_DOUBLE };
+static void fwu_elem_acos(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    double b[2][FWU_BLOCK];
+    (void)data;
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (int a = 0; a < 1; ++a)
+            for (npy_intp j = 0; j < m; ++j)
+                b[a][j] = *(const double *)(args[a] + (i0 + j) * steps[a]);
+        fw_acos_n((size_t)m, b[0], b[1]);
+        for (npy_intp j = 0; j < m; ++j)
+            *(double *)(args[1] + (i0 + j) * steps[1]) = b[1][j];
+    }
+}
+static PyUFuncGenericFunction fwu_elem_acos_funcs[1] = { fwu_elem_acos };
+static void *fwu_elem_acos_data[1] = { NULL };
+static char fwu_elem_acos_types[2] = { NPY_DOUBLE, NPY_DOUBLE };
+
 static struct PyModuleDef fwu_module = { PyModuleDef_HEAD_INIT, FWU_MODULE, "frontwheel compiled kernels (generated).", -1, NULL };
 
 static int fwu_add(PyObject *module, PyObject *ufunc, const char *name)
@@ -5296,6 +5353,15 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_joints_funcs, fwu_closure_joints_data,
             fwu_closure_joints_types, 1, 14, 1, PyUFunc_None, "closure_joints", fwu_closure_joints_doc, 0,
             "(),(),(),(),(),(),(3),(),(),(),(),(),(),()->(3,3)"), "closure_joints") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndData(fwu_elem_atan2_funcs, fwu_elem_atan2_data, fwu_elem_atan2_types, 1,
+            2, 1, PyUFunc_None, "atan2", "atan2 as the kernels compute it (fw_atan2_n).", 0), "atan2") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndData(fwu_elem_asin_funcs, fwu_elem_asin_data, fwu_elem_asin_types, 1,
+            1, 1, PyUFunc_None, "asin", "asin as the kernels compute it (fw_asin_n).", 0), "asin") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndData(fwu_elem_acos_funcs, fwu_elem_acos_data, fwu_elem_acos_types, 1,
+            1, 1, PyUFunc_None, "acos", "acos as the kernels compute it (fw_acos_n).", 0), "acos") < 0)
         goto fail;
     return module;
 fail:

@@ -28,6 +28,19 @@ class CPrinter(FloatLiterals, C99CodePrinter):
             return f"({prod})" if e > 0 else f"(1.0/({prod}))"
         return super()._print_Pow(expr)
 
+    # The inverse trigonometric functions of the runtime (branch-free: the loop vectorises), not libm's.
+    def _print_atan2(self, expr):
+        return f"fw_atan2({self._print(expr.args[0])}, {self._print(expr.args[1])})"
+
+    def _print_atan(self, expr):
+        return f"fw_atan({self._print(expr.args[0])})"
+
+    def _print_asin(self, expr):
+        return f"fw_asin({self._print(expr.args[0])})"
+
+    def _print_acos(self, expr):
+        return f"fw_acos({self._print(expr.args[0])})"
+
 
 C = Backend(
     name="c",

@@ -7,6 +7,22 @@ so that k * part is exact for |k| < 2^20.  The strict build uses degree 5 in
 x^2 (fit error below 2e-17 relative).  The opt-in fast build evaluates, for
 |x| <= NO_REDUCTION_LIMIT, a degree-2 fit in single precision (fit error
 about 1.4e-8, below float rounding); larger angles take the strict path.
+
+The inverse functions (atan2, asin, acos; atan as atan2(x, 1)) are branch-free too, so that the
+loops that use them vectorise:
+
+- atan2(y, x): a = min(|x|, |y|) / max(|x|, |y|) in [0, 1]; atan a = a + a^3 A(a^2) on
+  a <= ATAN_SPLIT, and pi/4 + atan r with r = (num - den) / (num + den) in [-1/3, 0] above it
+  (num - den exact there: Sterbenz); then the octant, k pi/4 + (+-atan), with pi/4 in two parts
+  (k pi/4 exact in the first for k <= 4), and y's sign.
+- asin x = x + x^3 S(x^2) on |x| <= 1/2; above, pi/2 - 2 asin w with w = sqrt((1 - |x|)/2) <= 1/2
+  (1 - |x| exact), written 2 ((pi/4 - w) - w^3 S(w^2)) where pi/4 - w is exact (w >= pi/8) and
+  pi/2 - 2 (w + w^3 S(w^2)) below; acos from the same parts.
+
+A and S are Chebyshev fits at 40 digits on s = a^2 (or x^2) in [0, 1/4]; the strict build uses degree
+ATAN_DEGREE and ASIN_DEGREE (measured, tests/test_inverse_trig.py: within 2 ulp of the 30-digit values
+over the whole double range), the fast build ATAN_FAST_DEGREE and ASIN_FAST_DEGREE (fit errors about
+1e-8, inside its budget).
 """
 from __future__ import annotations
 
@@ -19,6 +35,48 @@ STRICT_DEGREE = 5
 FAST_DEGREE = 2  # single precision, small-angle path of the fast build
 NO_REDUCTION_LIMIT = 0.78  # |x| <= this: k = 0, the reduction is the identity
 REDUCTION_LIMIT = 1.0e5  # beyond: the libm sin/cos in a scalar fix-up pass
+
+
+ATAN_DEGREE, ASIN_DEGREE = 11, 12
+ATAN_FAST_DEGREE, ASIN_FAST_DEGREE = 4, 4
+ATAN_SPLIT = 0.5  # atan2's ratio above this goes through pi/4 + atan((a - 1) / (a + 1))
+ASIN_SPLIT = 0.5  # |x| above this goes through asin x = pi/2 - 2 asin sqrt((1 - |x|)/2)
+ASIN_EXACT = 0.3927  # w >= this (> pi/8): pi/4 - w is exact (Sterbenz) and asin uses it
+
+
+def _atan_tail(t):
+    if t == 0:
+        return mpmath.mpf(-1) / 3
+    x = mpmath.sqrt(t)
+    return (mpmath.atan(x) - x) / x**3
+
+
+def _asin_tail(t):
+    if t == 0:
+        return mpmath.mpf(1) / 6
+    x = mpmath.sqrt(t)
+    return (mpmath.asin(x) - x) / x**3
+
+
+@lru_cache(maxsize=None)
+def inverse_coefficients(degree: int, function: str):
+    """The tail polynomial of atan or asin (``function``), lowest power first, and its fit error at
+    the end of its interval (absolute, in radians), as floats."""
+    tail = {"atan": _atan_tail, "asin": _asin_tail}[function]
+    with mpmath.workdps(40):
+        p, err = mpmath.chebyfit(tail, [0, mpmath.mpf(1) / 4], degree + 1, error=True)
+        return [float(c) for c in reversed(p)], float(err * mpmath.mpf(1) / 8)
+
+
+@lru_cache(maxsize=None)
+def pi_parts(multiple, bits: int):
+    """pi * multiple = hi + lo, hi with ``bits`` significant bits (so that hi times a small integer is
+    exact), lo the rest rounded to double."""
+    with mpmath.workdps(60):
+        v = mpmath.pi * mpmath.mpf(multiple)
+        e = int(mpmath.floor(mpmath.log(v, 2)))
+        hi = mpmath.nint(v * mpmath.mpf(2) ** (bits - 1 - e)) / mpmath.mpf(2) ** (bits - 1 - e)
+        return float(hi), float(v - hi)
 
 
 def _sin_tail(t):
@@ -77,4 +135,21 @@ def context():
         "no_reduction_bits": hex(struct.unpack("<Q", struct.pack("<d", NO_REDUCTION_LIMIT))[0]),
         "pio2": [p1.hex(), p2.hex(), p3.hex()], "two_over_pi": two_over_pi.hex(),
         "no_reduction_limit": NO_REDUCTION_LIMIT, "reduction_limit": REDUCTION_LIMIT,
+        "atan_coef": [x.hex() for x in inverse_coefficients(ATAN_DEGREE, "atan")[0]],
+        "asin_coef": [x.hex() for x in inverse_coefficients(ASIN_DEGREE, "asin")[0]],
+        "fast_atan_coef": [x.hex() for x in inverse_coefficients(ATAN_FAST_DEGREE, "atan")[0]],
+        "fast_asin_coef": [x.hex() for x in inverse_coefficients(ASIN_FAST_DEGREE, "asin")[0]],
+        "inverse_fit_error": max(inverse_coefficients(ATAN_DEGREE, "atan")[1],
+                                 inverse_coefficients(ASIN_DEGREE, "asin")[1]),
+        "fast_inverse_fit_error": max(inverse_coefficients(ATAN_FAST_DEGREE, "atan")[1],
+                                      inverse_coefficients(ASIN_FAST_DEGREE, "asin")[1]),
+        "pio4_octant": [x.hex() for x in pi_parts(mpmath.mpf(1) / 4, 50)],  # k pi/4 exact for k <= 4
+        "pio2_asin": [x.hex() for x in pi_parts(mpmath.mpf(1) / 2, 52)],
+        "pio4_asin": [x.hex() for x in pi_parts(mpmath.mpf(1) / 4, 52)],
+        "atan_split_bits": _bits(ATAN_SPLIT), "asin_split_bits": _bits(ASIN_SPLIT),
+        "asin_exact_bits": _bits(ASIN_EXACT), "scale_bits": _bits(2.0 ** 1020),
     }
+
+
+def _bits(x: float) -> str:
+    return hex(struct.unpack("<Q", struct.pack("<d", x))[0])

@@ -179,6 +179,14 @@ void fw_rows(size_t n, const double *restrict x_a, const double *restrict y_a, c
  */
 void fw_pair(size_t n, const double *restrict x_a, const double *restrict l_L, double *restrict out);
 
+/* The inverse trigonometric functions of the kernels, n values at a time (fw_atan2_n: out[i] =
+ * atan2(y[i], x[i])), branch-free so that the kernels' loops vectorise.  Strict build: within 2 ulp of
+ * the exact values over the whole double range, signed zeros, infinities and the quadrants of atan2 as
+ * C99's Annex F gives them; NaN in, NaN out; asin and acos past +-1 are NaN. */
+void fw_atan2_n(size_t n, const double *y, const double *x, double *out);
+void fw_asin_n(size_t n, const double *x, double *out);
+void fw_acos_n(size_t n, const double *x, double *out);
+
 #ifdef __cplusplus
 }
 #endif
