@@ -294,12 +294,21 @@ def closure_row(n=1000, baseline_states=200) -> bool:
     travel = np.linspace(-0.08, 0.08, n)[:, None]
     rack = np.linspace(-0.04, 0.04, n)[None, :]
     print(f"\nlinkage closure, Chrono Sedan: {n} x {n} grid of (wheel travel ±80 mm, rack ±40 mm), one call")
+    cores = closure.default_jobs()
+    t1 = best_time(lambda: closure.solve(g, travel, rack, 1.0, rates=False, jobs=1), repeats=3) / n**2
     t = best_time(lambda: closure.solve(g, travel, rack, 1.0, rates=False), repeats=3) / n**2
     c = closure.solve(g, travel, rack, 1.0, rates=False)
+    c1 = closure.solve(g, travel, rack, 1.0, rates=False, jobs=1)
+    same = all(np.array_equal(np.asarray(c[k]), np.asarray(c1[k]), equal_nan=np.asarray(c[k]).dtype.kind == "f")
+               for k in c.keys())
     d = geometry.describe(g)
     worst = max(np.abs(c.kingpin_length - d.l_B).max(), np.abs(c.tie_rod_length - d.l_I).max())
-    print(f"  frontwheel.closure.solve: {1 / t:12.0f} states/s ({t * 1e6:.2f} us/state), all assembled: "
-          f"{bool(c.ok.all())}, worst link-length error {worst:.1e} m")
+    print(f"  frontwheel.closure.solve, one thread (jobs=1): {1 / t1:12.0f} states/s ({t1 * 1e6:.2f} us/state)")
+    print(f"  frontwheel.closure.solve, {cores} threads (the default): {1 / t:12.0f} states/s ({t * 1e6:.2f} us/state), "
+          f"all assembled: {bool(c.ok.all())}, worst link-length error {worst:.1e} m; the same as one thread's: {same}")
+    threads_ok = same and (cores < 2 or t1 / t >= 1.8)
+    print(f"  target (issue 12): >= 1.8x on 2 cores: {t1 / t:.2f}x on {cores} "
+          f"{'met' if threads_ok else 'MISSED'}")
     try:
         import scipy  # noqa: F401
     except ImportError:
@@ -316,7 +325,7 @@ def closure_row(n=1000, baseline_states=200) -> bool:
           f"({tf * 1e6:.0f} us/state), worst constraint {worst_f:.1e} m; its solutions agree with ours to {agree:.1e} m")
     ratio = tf / t
     print(f"  target: >= 1000x faster per state than fsolve: {ratio:.0f}x {'met' if ratio >= 1000 else 'MISSED'}")
-    return ratio >= 1000
+    return ratio >= 1000 and threads_ok
 
 
 def loads_row(n=1000, baseline_states=20000) -> bool:

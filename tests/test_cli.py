@@ -324,3 +324,27 @@ def test_standard_output_that_cannot_be_written_is_one_line():
         p = subprocess.run([sys.executable, "-m", "frontwheel", "sweep", "sedan", "--csv", "-"], stdout=full,
                            stderr=subprocess.PIPE, text=True, timeout=60)
     assert p.returncode == 2 and p.stderr.count("\n") == 1 and "No space left on device" in p.stderr, p.stderr
+
+
+def test_jobs_give_the_same_csv_byte_for_byte(tmp_path, monkeypatch):
+    """--jobs N splits the closure over N threads (blocks of at least closure.PARALLEL_MIN states, made
+    small here so that this sweep of 41 x 21 states, 164 of them unreachable, really is split)."""
+    from frontwheel import closure
+
+    monkeypatch.setattr(closure, "PARALLEL_MIN", 50)
+    outs = []
+    for jobs in ("1", "2", "3"):
+        out = tmp_path / f"j{jobs}.csv"
+        assert cli.main(["sweep", "sedan", "--travel=-300:300:15", "--rack=-60:60:6", "--side", "right",
+                         "--jobs", jobs, "--csv", str(out)]) == 0
+        outs.append(out.read_bytes())
+    assert outs[0] == outs[1] == outs[2]
+    rows = list(csv.DictReader(outs[0].decode().splitlines()))
+    assert len(rows) == 41 * 21 and sum(r["ok"] == "0" for r in rows) > 100  # with states that did not assemble
+
+
+@pytest.mark.parametrize("bad", ["0", "-2", "two", "1.5"])
+def test_jobs_must_be_a_positive_whole_number(bad, capsys):
+    with pytest.raises(SystemExit) as e:
+        cli.main(["sweep", "sedan", "--jobs", bad, "--csv", "-"])
+    assert e.value.code == 2 and "--jobs" in capsys.readouterr().err

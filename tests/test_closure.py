@@ -255,3 +255,38 @@ def test_continuation_reaches_states_the_first_order_start_misses():
     assert np.all(np.abs(c.kingpin_length - d.l_B) <= 1e-12) and np.all(np.abs(c.tie_rod_length - d.l_I) <= 1e-12)
     one = closure.solve(g, travel[1], steering[1], 1.0)  # the same for a single state (scalar inputs)
     assert one.ok and one.camber == c.camber[1]
+
+
+@pytest.mark.parametrize("jobs", [2, 3])
+def test_threads_give_the_same_result_bit_for_bit(jobs, monkeypatch):
+    """jobs > 1 splits the states into blocks solved on threads (PARALLEL_MIN and BLOCK made small here:
+    several blocks per thread); every field, ok and reason included, is the one-thread result, in the
+    inputs' shape, with states that do not assemble among them."""
+    g = geo.example("sedan")
+    travel = np.linspace(-0.3, 0.3, 41)[:, None]
+    rack = np.linspace(-0.06, 0.06, 23)[None, :]
+    one = closure.solve(g, travel, rack, -1.0, jobs=1)
+    monkeypatch.setattr(closure, "PARALLEL_MIN", 40)
+    monkeypatch.setattr(closure, "BLOCK", 97)
+    split = closure.solve(g, travel, rack, -1.0, jobs=jobs)
+    assert 50 < np.count_nonzero(~one.ok) < one.ok.size
+    assert set(split.keys()) == set(one.keys())
+    for name in one.keys():
+        a, b = np.asarray(one[name]), np.asarray(split[name])
+        assert a.shape == b.shape == (41, 23) + a.shape[2:], name
+        if a.dtype.kind == "f":
+            assert np.array_equal(a.view(np.uint64), b.view(np.uint64)), name  # the same bits, NaNs included
+        else:
+            assert np.array_equal(a, b), name
+
+
+@pytest.mark.parametrize("bad", [0, -1, 1.5, True, "2"])
+def test_jobs_must_be_a_positive_whole_number(bad):
+    with pytest.raises(ValueError, match="jobs"):
+        closure.solve(geo.example("sedan"), 0.0, 0.0, 1.0, jobs=bad)
+
+
+def test_default_jobs_is_the_cores_this_process_may_use():
+    import os
+
+    assert closure.default_jobs() == len(os.sched_getaffinity(0))

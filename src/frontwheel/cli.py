@@ -4,7 +4,7 @@ the loads, the tyre's vertical and lateral force), one CSV row per state.
     frontwheel sweep GEOMETRY [--travel A:B:STEP] [--rack A:B:STEP | --pitman A:B:STEP]
                      [--radius R] [--side left|right] [--ball-joint]
                      [--steering PITMAN.json [--steering-location X,Y,Z] [--steering-orientation W,X,Y,Z]
-                      [--suspension-location X,Y,Z]] --csv OUT
+                      [--suspension-location X,Y,Z]] [--jobs N] --csv OUT
     frontwheel loads GEOMETRY [the same options] [--fz A:B:STEP] [--fy A:B:STEP] [--rolling N]
                      [--wheel-weight N] --csv OUT
 
@@ -385,7 +385,8 @@ def _write(g, args, pitman, travel, steer, f):
     for start in range(0, total, CHUNK):
         sl = slice(start, min(start + CHUNK, total))
         with np.errstate(all="ignore"):  # a state far out of range is a row with a reason, not a warning
-            c = closure.solve(g, t[sl] / 1e3, steering[sl], side, travel_of="ball" if args.ball_joint else "wheel")
+            c = closure.solve(g, t[sl] / 1e3, steering[sl], side, travel_of="ball" if args.ball_joint else "wheel",
+                              jobs=args.jobs)
             rack_mm = 1e3 * g.steering.link_translation(steering[sl])[..., 1] if pitman else s[sl]
             table = {}
             for col in cols:
@@ -441,7 +442,7 @@ def _write_loads(g, args, pitman, travel, steer, f):
         sl = slice(start, min(start + CHUNK, total))
         with np.errstate(all="ignore"):
             c = closure.solve(g, t[sl] / 1e3, steering[sl], side, travel_of="ball" if args.ball_joint else "wheel",
-                              rates=False)
+                              rates=False, jobs=args.jobs)
             ld = loads.solve(g, c, loads.spindle_loads(g, c, fz[sl], fy[sl], rolling=args.rolling,
                                                        wheel_weight=args.wheel_weight))
             table = {"wheel_travel_mm": t[sl], "dz_a_mm": t[sl], "fz_N": fz[sl], "fy_N": fy[sl],
@@ -538,6 +539,19 @@ def _state_options(sw):
                     "the input geometry")
     sw.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                     help="show a progress bar (default: on a terminal, for sweeps over 200000 states)")
+    sw.add_argument("--jobs", type=_jobs, default=None, metavar="N",
+                    help="threads to solve the linkage on (default: the machine's cores); the CSV is the same, "
+                    "byte for byte, whatever N")
+
+
+def _jobs(text):
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"--jobs: a whole number of threads, at least 1, not {text!r}")
+    return n
 
 
 _RANGE_OPTIONS = ("--travel", "--rack", "--pitman", "--fz", "--fy", "--rolling", "--wheel-weight", "--radius", "--steering-location", "--steering-orientation",

@@ -40,6 +40,8 @@ centre".  No state is given as a wrong solution.
 """
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -60,6 +62,8 @@ CONTINUATION_ITERATIONS = 8  # Newton iterations per step
 CONTINUATION_JUMP = 0.25  # rad: the most any unknown may move in one step (so as not to jump branches) ...
 CONTINUATION_CORRECTION = 0.02  # rad: ... and the most Newton may move it from the step's prediction
 STEP_SMALL = 1e-6  # rad: once no state's Newton step is larger, check whether the constraints are met
+PARALLEL_MIN = 20_000  # states: a thread of solve() gets at least this many (below, one thread is faster)
+BLOCK = 1_000_000  # states: the most solve() works on at once (its work arrays: about 1.5 kB per state)
 _CONSTRAINTS = ("travel target", "kingpin length |AB| - l_B", "tie-rod length |HI| - l_I")
 _REASONS = ("the travel cannot be reached (an arm would pass over centre)",
             "the arms cannot hold the kingpin's length (the ball joints are out of reach)",
@@ -184,8 +188,16 @@ def inner_joint(g: DoubleWishbone, steering, u, d=None):
     return i0 + _own(move, u), _own(rate, u)
 
 
+def default_jobs() -> int:
+    """The threads a large solve uses by default: the cores this process may run on."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # (not on every platform)
+        return max(1, os.cpu_count() or 1)
+
+
 def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="wheel", rates=True,
-          tolerance=TOLERANCE, max_iterations=MAX_ITERATIONS) -> Closure:
+          tolerance=TOLERANCE, max_iterations=MAX_ITERATIONS, jobs=None) -> Closure:
     """Solve the corner for every state of the broadcast inputs.
 
     travel: wheel travel [m] (``travel_of="wheel"``, the wheel centre's vertical displacement,
@@ -195,14 +207,45 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
     side: u, +1 left, -1 right.
     rates: also the derivatives with respect to the wheel travel and the steering input, from the
         generated Jacobian (camber gain, bump steer, motion ratio).
+    jobs: threads to solve on (default :func:`default_jobs`, the machine's cores), each with at least
+        PARALLEL_MIN states (a small call runs on the calling thread); the states are split into one
+        contiguous block per thread, or blocks of at most BLOCK; the kernels release the GIL.  Each
+        state is solved on its own, so the result is the same, bit for bit, whatever ``jobs`` is and
+        however the states are blocked.
     """
     if travel_of not in ("wheel", "ball"):
         raise ValueError(f"travel_of must be 'wheel' or 'ball', not {travel_of!r}")
     side_arr = np.asarray(side, dtype=np.float64)
     if not np.all((side_arr == 1.0) | (side_arr == -1.0)):
         raise ValueError("side must be +1 (left) or -1 (right)")
+    if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)) or jobs < 1):
+        raise ValueError(f"jobs must be a whole number of threads, at least 1, not {jobs!r}")
     travel, steering, u = np.broadcast_arrays(np.asarray(travel, dtype=np.float64),
                                               np.asarray(steering, dtype=np.float64), side_arr)
+    options = dict(travel_of=travel_of, rates=rates, tolerance=tolerance, max_iterations=max_iterations)
+    threads = max(1, min(default_jobs() if jobs is None else int(jobs), travel.size // PARALLEL_MIN))
+    count = max(threads, -(-travel.size // BLOCK))
+    if count == 1:
+        return _solve(g, travel, steering, u, **options)
+    # contiguous blocks of the flattened states, as large as the threads allow (NumPy gives large arrays huge
+    # pages: fewer page faults than many small blocks), solved on the threads and joined in order
+    shape = travel.shape
+    blocks = [np.array_split(a.reshape(-1), count) for a in (travel, steering, u)]
+
+    def one(k):
+        return _solve(g, blocks[0][k], blocks[1][k], blocks[2][k], **options)
+
+    if threads <= 1:
+        parts = [one(k) for k in range(count)]
+    else:
+        with ThreadPoolExecutor(threads) as pool:
+            parts = list(pool.map(one, range(count)))
+    return Closure({name: np.concatenate([p.fields[name] for p in parts]).reshape(shape + np.shape(v)[1:])
+                    for name, v in parts[0].fields.items()})
+
+
+def _solve(g, travel, steering, u, *, travel_of, rates, tolerance, max_iterations) -> Closure:
+    """solve() on one thread: travel, steering and u already broadcast and checked."""
     bad_input = ~(np.isfinite(travel) & np.isfinite(steering))
     if np.any(bad_input):  # solved at the design pose, reported as not assembled
         travel, steering = np.where(bad_input, 0.0, travel), np.where(bad_input, 0.0, steering)
@@ -292,6 +335,10 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
         if rates:
             out.update(_rates(d, q, i, i_rate, u, out, travel_of, jac))
     out["steering"] = np.where(bad_input, np.nan, steering) if np.any(bad_input) else steering
+    if not ok.all():  # one NaN for a state that did not assemble (its sign bit would otherwise depend on the
+        for name, v in out.items():  # kernels' path through the block it was solved in)
+            if name not in ("steering", "constraint", "target", "side") and isinstance(v, np.ndarray) and v.dtype.kind == "f":
+                v[~ok] = np.nan
     if shape == ():  # scalar inputs, scalar outputs (points stay (3,))
         out = {k: (v[()] if isinstance(v, np.ndarray) else v) for k, v in out.items()}
     return Closure(out)
@@ -318,17 +365,21 @@ class _Solver:
         singular = np.zeros(n, dtype=bool)
         # the states still iterating are act[live]; a state that stops is recorded then and its later iterates
         # (computed with the others until the arrays are next compacted) are discarded
-        act, qa, ia, ta, ua = np.arange(n), q, i, target, u
+        act, qa, ia, ta, ua = np.arange(n), q.copy(), i, target, u
         live = np.ones(n, dtype=bool)
+        # the iteration's work arrays, allocated once (and again when the states are compacted): fresh
+        # memory for each step's temporaries cost more in page faults than the step itself
+        step, work, finite, large = np.empty_like(qa), np.empty_like(qa), np.empty(qa.shape, bool), np.empty(qa.shape, bool)
         with np.errstate(all="ignore"):
             for _ in range(self.max_iterations if max_iterations is None else max_iterations):
-                step = self.step_k(*self._args(qa, ia, ta, ua))
-                finite = np.isfinite(step)
+                self.step_k(*self._args(qa, ia, ta, ua), out=step)
+                np.isfinite(step, out=finite)
                 stuck = ~finite.all(axis=-1)
-                qa = np.where(finite, qa + step, qa)  # a state whose Jacobian is singular keeps its last iterate
+                np.add(qa, step, out=qa, where=finite)  # a state whose Jacobian is singular keeps its last iterate
                 # Newton converges quadratically: after a step this small the constraints are usually met
                 # to rounding; check them, and go on only if they are not
-                check = np.flatnonzero(live & (stuck | ~np.any(np.abs(step) > STEP_SMALL, axis=-1)))
+                np.greater(np.abs(step, out=work), STEP_SMALL, out=large)
+                check = np.flatnonzero(live & (stuck | ~large.any(axis=-1)))
                 if check.size:
                     rr = self.res_k(*self._args(qa[check], ia[check], ta[check], ua[check]))
                     stop = stuck[check] | np.all(np.abs(rr) <= self.tolerance, axis=-1)
@@ -341,6 +392,7 @@ class _Solver:
                     if remaining < 0.75 * live.size:
                         act, qa, ia, ta, ua = act[live], qa[live], ia[live], ta[live], ua[live]
                         live = np.ones(remaining, dtype=bool)
+                        step, work, finite, large = step[:remaining], work[:remaining], finite[:remaining], large[:remaining]
             rest = np.flatnonzero(live)
             if rest.size:
                 q[act[rest]] = qa[rest]
