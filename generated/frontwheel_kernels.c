@@ -168,12 +168,12 @@ FW_INLINE double fw_atan2(double y, double x)
     const uint64_t dinf = (uint64_t)0 - (uint64_t)(bd == FW_INF_BITS), dzero = (uint64_t)0 - (uint64_t)(bd == 0);
     const double num = fw_select(dinf, (bn == FW_INF_BITS) ? 1.0 : 0.0, fw_from_bits(bn));
     const double den = fw_select(dinf | dzero, 1.0, fw_from_bits(bd));
-    const double a = num / den;
-    /* above the split: pi/4 + atan((num - den) / (num + den)), scaled by 1/4 near overflow (exact) */
+    /* a = num/den; above the split (num > den/2): pi/4 + atan((num - den) / (num + den)), scaled by 1/4 near
+     * overflow (exact).  The quotient's parts are chosen first: one division either way. */
     const double sc = fw_select(fw_above(bd, 0x7fb0000000000000u), 0.25, 1.0);
     const double ns = num * sc, ds = den * sc;
-    const uint64_t big = fw_above(fw_to_bits(a), 0x3fe0000000000000u);
-    const double r = fw_select(big, (ns - ds) / (ns + ds), a);
+    const uint64_t big = fw_above(fw_to_bits(num), fw_to_bits(den * 0x1.0000000000000p-1));
+    const double r = fw_select(big, ns - ds, num) / fw_select(big, ns + ds, den);
     const double tail = fw_tail(FW_ATAN, (int)(sizeof FW_ATAN / sizeof FW_ATAN[0]), r);
     /* the octant: k pi/4 + (+-atan r), k in 0..4 */
     const double base = fw_select(big, 1.0, 0.0);
@@ -1030,27 +1030,25 @@ FW_CLONES void fw_spindle_direction_kingpin(size_t n, const double *restrict eps
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond = 0;
-        fexcept_t flags;
-        fegetexceptflag(&flags, FE_ALL_EXCEPT);
-        for (size_t j = 0; j < m; ++j) {
+        for (size_t j = 0; j < m; ++j)
             beyond |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
-            FW_SMALL_T sin_eps, cos_eps;
-            FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
-            FW_SMALL_T sin_alpha_K, cos_alpha_K;
-            FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
-            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
-            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_alpha_K*sin_eps*u_), bad);
-            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha_K*sin_eps), bad);
-            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_eps), bad);
-        }
-        if (beyond) {
-            /* The inline results of this block are discarded: so are the flags they raised (a huge
-             * angle squared overflows), leaving only those of the reduction below. */
-            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_eps, cos_eps;
+                FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_alpha_K*sin_eps*u_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha_K*sin_eps), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_eps), bad);
+            }
+        } else {
             fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             for (size_t j = 0; j < m; ++j) {
@@ -1095,32 +1093,30 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond = 0;
-        fexcept_t flags;
-        fegetexceptflag(&flags, FE_ALL_EXCEPT);
-        for (size_t j = 0; j < m; ++j) {
+        for (size_t j = 0; j < m; ++j)
             beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
-            FW_SMALL_T sin_alpha, cos_alpha;
-            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
-            FW_SMALL_T sin_lam, cos_lam;
-            FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
-            FW_SMALL_T sin_theta_K, cos_theta_K;
-            FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
-            FW_SMALL_T sin_eps, cos_eps;
-            FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
-            const FW_SMALL_T t0 = sin_alpha*sin_eps;
-            const FW_SMALL_T t1 = sin_theta_K*u_;
-            const FW_SMALL_T t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1;
-            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
-            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)))) - fw_atan2(-cos_lam*t0, t2)), bad);
-        }
-        if (beyond) {
-            /* The inline results of this block are discarded: so are the flags they raised (a huge
-             * angle squared overflows), leaving only those of the reduction below. */
-            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_alpha, cos_alpha;
+                FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+                FW_SMALL_T sin_lam, cos_lam;
+                FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
+                FW_SMALL_T sin_theta_K, cos_theta_K;
+                FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
+                FW_SMALL_T sin_eps, cos_eps;
+                FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T t0 = sin_alpha*sin_eps;
+                const FW_SMALL_T t1 = sin_theta_K*u_;
+                const FW_SMALL_T t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)))) - fw_atan2(-cos_lam*t0, t2)), bad);
+            }
+        } else {
             fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
             fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
@@ -2709,41 +2705,39 @@ FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, 
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[2 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond = 0;
-        fexcept_t flags;
-        fegetexceptflag(&flags, FE_ALL_EXCEPT);
-        for (size_t j = 0; j < m; ++j) {
+        for (size_t j = 0; j < m; ++j)
             beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta[i0 + j], FW_NO_REDUCTION_BITS);
-            FW_SMALL_T sin_alpha, cos_alpha;
-            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
-            FW_SMALL_T sin_sigma, cos_sigma;
-            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
-            FW_SMALL_T sin_psi, cos_psi;
-            FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
-            FW_SMALL_T sin_phi, cos_phi;
-            FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
-            FW_SMALL_T sin_theta, cos_theta;
-            FW_SINCOS_SMALL(theta[i0 + j], sin_theta, cos_theta);
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
-            const FW_SMALL_T t0 = cos_phi*sin_sigma;
-            const FW_SMALL_T t1 = cos_alpha*cos_sigma;
-            const FW_SMALL_T t2 = sin_psi*u_;
-            const FW_SMALL_T t3 = sin_alpha*u_;
-            const FW_SMALL_T t4 = cos_psi*t3;
-            const FW_SMALL_T t5 = cos_sigma*sin_phi;
-            const FW_SMALL_T t6 = -cos_phi*cos_sigma*t3 - sin_phi*sin_sigma;
-            const FW_SMALL_T t7 = cos_psi*t1 - sin_alpha*sin_psi*t5 + t0*t2;
-            const FW_SMALL_T t8 = sin_theta*u_;
-            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
-            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt((t6*t6) + (t7*t7))))), bad);
-            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
-        }
-        if (beyond) {
-            /* The inline results of this block are discarded: so are the flags they raised (a huge
-             * angle squared overflows), leaving only those of the reduction below. */
-            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_alpha, cos_alpha;
+                FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+                FW_SMALL_T sin_sigma, cos_sigma;
+                FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+                FW_SMALL_T sin_psi, cos_psi;
+                FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
+                FW_SMALL_T sin_phi, cos_phi;
+                FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+                FW_SMALL_T sin_theta, cos_theta;
+                FW_SINCOS_SMALL(theta[i0 + j], sin_theta, cos_theta);
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T t0 = cos_phi*sin_sigma;
+                const FW_SMALL_T t1 = cos_alpha*cos_sigma;
+                const FW_SMALL_T t2 = sin_psi*u_;
+                const FW_SMALL_T t3 = sin_alpha*u_;
+                const FW_SMALL_T t4 = cos_psi*t3;
+                const FW_SMALL_T t5 = cos_sigma*sin_phi;
+                const FW_SMALL_T t6 = -cos_phi*cos_sigma*t3 - sin_phi*sin_sigma;
+                const FW_SMALL_T t7 = cos_psi*t1 - sin_alpha*sin_psi*t5 + t0*t2;
+                const FW_SMALL_T t8 = sin_theta*u_;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt((t6*t6) + (t7*t7))))), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
+            }
+        } else {
             fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
@@ -2797,28 +2791,26 @@ FW_CLONES void fw_steer_gyro_moment(size_t n, const double *restrict J_W, const 
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond = 0;
-        fexcept_t flags;
-        fegetexceptflag(&flags, FE_ALL_EXCEPT);
-        for (size_t j = 0; j < m; ++j) {
+        for (size_t j = 0; j < m; ++j)
             beyond |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
-            FW_SMALL_T sin_eps, cos_eps;
-            FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
-            const FW_SMALL_T J_W_ = (FW_SMALL_T)J_W[i0 + j];
-            const FW_SMALL_T J_W_p_ = (FW_SMALL_T)J_W_p[i0 + j];
-            const FW_SMALL_T omega_ = (FW_SMALL_T)omega[i0 + j];
-            const FW_SMALL_T alpha_K_dot_ = (FW_SMALL_T)alpha_K_dot[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
-            const FW_SMALL_T t0 = cos_eps*u_;
-            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
-            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-alpha_K_dot_*sin_eps*(-J_W_*omega_ + alpha_K_dot_*(J_W_*t0 - J_W_p_*t0))), bad);
-        }
-        if (beyond) {
-            /* The inline results of this block are discarded: so are the flags they raised (a huge
-             * angle squared overflows), leaving only those of the reduction below. */
-            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_eps, cos_eps;
+                FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+                const FW_SMALL_T J_W_ = (FW_SMALL_T)J_W[i0 + j];
+                const FW_SMALL_T J_W_p_ = (FW_SMALL_T)J_W_p[i0 + j];
+                const FW_SMALL_T omega_ = (FW_SMALL_T)omega[i0 + j];
+                const FW_SMALL_T alpha_K_dot_ = (FW_SMALL_T)alpha_K_dot[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T t0 = cos_eps*u_;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-alpha_K_dot_*sin_eps*(-J_W_*omega_ + alpha_K_dot_*(J_W_*t0 - J_W_p_*t0))), bad);
+            }
+        } else {
             fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
@@ -2851,42 +2843,40 @@ FW_CLONES void fw_steer_gyro_direction(size_t n, const double *restrict alpha, c
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond = 0;
-        fexcept_t flags;
-        fegetexceptflag(&flags, FE_ALL_EXCEPT);
-        for (size_t j = 0; j < m; ++j) {
+        for (size_t j = 0; j < m; ++j)
             beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
-            FW_SMALL_T sin_alpha, cos_alpha;
-            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
-            FW_SMALL_T sin_sigma, cos_sigma;
-            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
-            FW_SMALL_T sin_lam, cos_lam;
-            FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
-            FW_SMALL_T sin_theta_K, cos_theta_K;
-            FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
-            FW_SMALL_T sin_alpha_K, cos_alpha_K;
-            FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
-            const FW_SMALL_T t0 = cos_alpha*cos_alpha_K;
-            const FW_SMALL_T t1 = cos_lam*sin_alpha_K;
-            const FW_SMALL_T t2 = cos_alpha_K*sin_theta_K;
-            const FW_SMALL_T t3 = sin_lam*u_;
-            const FW_SMALL_T t4 = cos_lam*t2;
-            const FW_SMALL_T t5 = sin_alpha_K*t3;
-            const FW_SMALL_T t6 = sin_lam*sin_theta_K*t0;
-            const FW_SMALL_T t7 = cos_alpha_K*cos_theta_K*sin_alpha;
-            const FW_SMALL_T t8 = sin_sigma*u_;
-            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
-            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_theta_K*t0 + sin_alpha*t1 - sin_alpha*t2*t3), bad);
-            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_lam*cos_sigma*sin_alpha_K*u_ - cos_sigma*t6 - cos_sigma*t7*u_ - sin_sigma*t4 - sin_sigma*t5), bad);
-            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*t1*t8 + cos_sigma*t4 + cos_sigma*t5 - sin_sigma*t6 - t7*t8), bad);
-        }
-        if (beyond) {
-            /* The inline results of this block are discarded: so are the flags they raised (a huge
-             * angle squared overflows), leaving only those of the reduction below. */
-            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_alpha, cos_alpha;
+                FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+                FW_SMALL_T sin_sigma, cos_sigma;
+                FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+                FW_SMALL_T sin_lam, cos_lam;
+                FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
+                FW_SMALL_T sin_theta_K, cos_theta_K;
+                FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T t0 = cos_alpha*cos_alpha_K;
+                const FW_SMALL_T t1 = cos_lam*sin_alpha_K;
+                const FW_SMALL_T t2 = cos_alpha_K*sin_theta_K;
+                const FW_SMALL_T t3 = sin_lam*u_;
+                const FW_SMALL_T t4 = cos_lam*t2;
+                const FW_SMALL_T t5 = sin_alpha_K*t3;
+                const FW_SMALL_T t6 = sin_lam*sin_theta_K*t0;
+                const FW_SMALL_T t7 = cos_alpha_K*cos_theta_K*sin_alpha;
+                const FW_SMALL_T t8 = sin_sigma*u_;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_theta_K*t0 + sin_alpha*t1 - sin_alpha*t2*t3), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_lam*cos_sigma*sin_alpha_K*u_ - cos_sigma*t6 - cos_sigma*t7*u_ - sin_sigma*t4 - sin_sigma*t5), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*t1*t8 + cos_sigma*t4 + cos_sigma*t5 - sin_sigma*t6 - t7*t8), bad);
+            }
+        } else {
             fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
@@ -2945,40 +2935,38 @@ FW_CLONES void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const d
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond = 0;
-        fexcept_t flags;
-        fegetexceptflag(&flags, FE_ALL_EXCEPT);
-        for (size_t j = 0; j < m; ++j) {
+        for (size_t j = 0; j < m; ++j)
             beyond |= fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
-            FW_SMALL_T sin_theta_K, cos_theta_K;
-            FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
-            FW_SMALL_T sin_eps, cos_eps;
-            FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
-            FW_SMALL_T sin_alpha_K, cos_alpha_K;
-            FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
-            const FW_SMALL_T J_W_ = (FW_SMALL_T)J_W[i0 + j];
-            const FW_SMALL_T J_W_p_ = (FW_SMALL_T)J_W_p[i0 + j];
-            const FW_SMALL_T omega_ = (FW_SMALL_T)omega[i0 + j];
-            const FW_SMALL_T psi_dot_ = (FW_SMALL_T)psi_dot[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
-            const FW_SMALL_T t0 = omega_*u_;
-            const FW_SMALL_T t1 = sin_alpha_K*sin_eps*u_;
-            const FW_SMALL_T t2 = -cos_eps*cos_theta_K - sin_theta_K*t1;
-            const FW_SMALL_T t3 = cos_eps*sin_theta_K - cos_theta_K*t1;
-            const FW_SMALL_T t4 = (cos_alpha_K*cos_alpha_K)*(sin_eps*sin_eps)*t0 + t0*(t2*t2) + t3*(psi_dot_ + t0*t3);
-            const FW_SMALL_T t5 = cos_alpha_K*sin_eps;
-            const FW_SMALL_T t6 = t4*t5;
-            const FW_SMALL_T t7 = psi_dot_*u_/(sqrt(1.0 - (t3*t3)));
-            const FW_SMALL_T t8 = t2*t4;
-            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
-            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t2*t7*(J_W_*t8 + J_W_p_*(t0*t2 - t8)) + t5*t7*(J_W_*t6 + J_W_p_*(t0*t5 - t6))), bad);
-        }
-        if (beyond) {
-            /* The inline results of this block are discarded: so are the flags they raised (a huge
-             * angle squared overflows), leaving only those of the reduction below. */
-            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_theta_K, cos_theta_K;
+                FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
+                FW_SMALL_T sin_eps, cos_eps;
+                FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                const FW_SMALL_T J_W_ = (FW_SMALL_T)J_W[i0 + j];
+                const FW_SMALL_T J_W_p_ = (FW_SMALL_T)J_W_p[i0 + j];
+                const FW_SMALL_T omega_ = (FW_SMALL_T)omega[i0 + j];
+                const FW_SMALL_T psi_dot_ = (FW_SMALL_T)psi_dot[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T t0 = omega_*u_;
+                const FW_SMALL_T t1 = sin_alpha_K*sin_eps*u_;
+                const FW_SMALL_T t2 = -cos_eps*cos_theta_K - sin_theta_K*t1;
+                const FW_SMALL_T t3 = cos_eps*sin_theta_K - cos_theta_K*t1;
+                const FW_SMALL_T t4 = (cos_alpha_K*cos_alpha_K)*(sin_eps*sin_eps)*t0 + t0*(t2*t2) + t3*(psi_dot_ + t0*t3);
+                const FW_SMALL_T t5 = cos_alpha_K*sin_eps;
+                const FW_SMALL_T t6 = t4*t5;
+                const FW_SMALL_T t7 = psi_dot_*u_/(sqrt(1.0 - (t3*t3)));
+                const FW_SMALL_T t8 = t2*t4;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t2*t7*(J_W_*t8 + J_W_p_*(t0*t2 - t8)) + t5*t7*(J_W_*t6 + J_W_p_*(t0*t5 - t6))), bad);
+            }
+        } else {
             fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
             fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
@@ -3024,49 +3012,47 @@ FW_CLONES void fw_roll_gyro_direction(size_t n, const double *restrict alpha, co
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond = 0;
-        fexcept_t flags;
-        fegetexceptflag(&flags, FE_ALL_EXCEPT);
-        for (size_t j = 0; j < m; ++j) {
+        for (size_t j = 0; j < m; ++j)
             beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
-            FW_SMALL_T sin_alpha, cos_alpha;
-            FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
-            FW_SMALL_T sin_sigma, cos_sigma;
-            FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
-            FW_SMALL_T sin_lam, cos_lam;
-            FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
-            FW_SMALL_T sin_theta_K, cos_theta_K;
-            FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
-            FW_SMALL_T sin_eps, cos_eps;
-            FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
-            FW_SMALL_T sin_alpha_K, cos_alpha_K;
-            FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
-            const FW_SMALL_T t0 = (1.0/(sqrt(-(cos_eps*cos_eps)*(sin_theta_K*sin_theta_K) + 2.0*cos_eps*cos_theta_K*sin_alpha_K*sin_eps*sin_theta_K*u_ - (cos_theta_K*cos_theta_K)*(sin_alpha_K*sin_alpha_K)*(sin_eps*sin_eps) + 1.0)));
-            const FW_SMALL_T t1 = cos_lam*sin_alpha*t0;
-            const FW_SMALL_T t2 = cos_eps*cos_theta_K;
-            const FW_SMALL_T t3 = sin_alpha_K*sin_eps*sin_theta_K;
-            const FW_SMALL_T t4 = cos_alpha_K*sin_eps;
-            const FW_SMALL_T t5 = sin_sigma*t0;
-            const FW_SMALL_T t6 = cos_lam*t5;
-            const FW_SMALL_T t7 = sin_lam*t5;
-            const FW_SMALL_T t8 = cos_sigma*t0;
-            const FW_SMALL_T t9 = t4*t8;
-            const FW_SMALL_T t10 = t2*t8;
-            const FW_SMALL_T t11 = cos_alpha*cos_lam;
-            const FW_SMALL_T t12 = t3*u_;
-            const FW_SMALL_T t13 = cos_alpha*t6;
-            /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
-            const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha_K*sin_alpha*sin_eps*sin_lam*t0*u_ - t1*t2*u_ - t1*t3), bad);
-            ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*sin_lam*t9 - t10*t11 - t11*t12*t8 + t12*t7 + t2*t7 + t4*t6), bad);
-            ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_alpha_K*sin_eps*sin_lam*sin_sigma*t0 - cos_lam*t9 - sin_lam*t10 - sin_lam*t3*t8*u_ - t12*t13 - t13*t2), bad);
-        }
-        if (beyond) {
-            /* The inline results of this block are discarded: so are the flags they raised (a huge
-             * angle squared overflows), leaving only those of the reduction below. */
-            fesetexceptflag(&flags, FE_ALL_EXCEPT);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_alpha, cos_alpha;
+                FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
+                FW_SMALL_T sin_sigma, cos_sigma;
+                FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
+                FW_SMALL_T sin_lam, cos_lam;
+                FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
+                FW_SMALL_T sin_theta_K, cos_theta_K;
+                FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
+                FW_SMALL_T sin_eps, cos_eps;
+                FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T t0 = (1.0/(sqrt(-(cos_eps*cos_eps)*(sin_theta_K*sin_theta_K) + 2.0*cos_eps*cos_theta_K*sin_alpha_K*sin_eps*sin_theta_K*u_ - (cos_theta_K*cos_theta_K)*(sin_alpha_K*sin_alpha_K)*(sin_eps*sin_eps) + 1.0)));
+                const FW_SMALL_T t1 = cos_lam*sin_alpha*t0;
+                const FW_SMALL_T t2 = cos_eps*cos_theta_K;
+                const FW_SMALL_T t3 = sin_alpha_K*sin_eps*sin_theta_K;
+                const FW_SMALL_T t4 = cos_alpha_K*sin_eps;
+                const FW_SMALL_T t5 = sin_sigma*t0;
+                const FW_SMALL_T t6 = cos_lam*t5;
+                const FW_SMALL_T t7 = sin_lam*t5;
+                const FW_SMALL_T t8 = cos_sigma*t0;
+                const FW_SMALL_T t9 = t4*t8;
+                const FW_SMALL_T t10 = t2*t8;
+                const FW_SMALL_T t11 = cos_alpha*cos_lam;
+                const FW_SMALL_T t12 = t3*u_;
+                const FW_SMALL_T t13 = cos_alpha*t6;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha_K*sin_alpha*sin_eps*sin_lam*t0*u_ - t1*t2*u_ - t1*t3), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*sin_lam*t9 - t10*t11 - t11*t12*t8 + t12*t7 + t2*t7 + t4*t6), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_alpha_K*sin_eps*sin_lam*sin_sigma*t0 - cos_lam*t9 - sin_lam*t10 - sin_lam*t3*t8*u_ - t12*t13 - t13*t2), bad);
+            }
+        } else {
             fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);

@@ -57,11 +57,13 @@ class Kernel:
     def prepass(self) -> bool:
         """Decide a block's trig path before its algebra (rather than computing the inline path and
         redoing the block if an angle was large): for kernels whose angles are routinely beyond the
-        inline range, such as the closure's ε and φ_kh near 90°, where the inline attempt would
-        always be wasted.  From the spec's sampling ranges; the others keep the fused single pass."""
-        limit = trig.NO_REDUCTION_LIMIT
-        sample = self.spec.sample or {}
-        return any(max(abs(v) for v in sample[n]) > float(limit) for n in self.low.trig if n in sample)
+        inline range, such as the closure's ε and φ_kh near 90°, or the kingpin's ε in (11) and the wheel's
+        rotation θ in (40), where the inline attempt would always or mostly be wasted.  From the physical
+        domains of the angles (the spec's joint sample, else the symbol table's); the others keep the
+        fused single pass."""
+        limit = float(trig.NO_REDUCTION_LIMIT)
+        domains = [self.spec.domain(n) for n in self.low.trig]
+        return any(d is not None and max(abs(v) for v in d) > limit for d in domains)
 
     @property
     def points(self) -> tuple[str, ...]:

@@ -146,7 +146,7 @@ def context():
         "pio4_octant": [x.hex() for x in pi_parts(mpmath.mpf(1) / 4, 50)],  # k pi/4 exact for k <= 4
         "pio2_asin": [x.hex() for x in pi_parts(mpmath.mpf(1) / 2, 52)],
         "pio4_asin": [x.hex() for x in pi_parts(mpmath.mpf(1) / 4, 52)],
-        "atan_split_bits": _bits(ATAN_SPLIT), "asin_split_bits": _bits(ASIN_SPLIT),
+        "atan_split": float(ATAN_SPLIT).hex(), "atan_split_bits": _bits(ATAN_SPLIT), "asin_split_bits": _bits(ASIN_SPLIT),
         "asin_exact_bits": _bits(ASIN_EXACT), "scale_bits": _bits(2.0 ** 1020),
     }
 

@@ -168,12 +168,12 @@ FW_INLINE double fw_atan2(double y, double x)
     const uint64_t dinf = (uint64_t)0 - (uint64_t)(bd == FW_INF_BITS), dzero = (uint64_t)0 - (uint64_t)(bd == 0);
     const double num = fw_select(dinf, (bn == FW_INF_BITS) ? 1.0 : 0.0, fw_from_bits(bn));
     const double den = fw_select(dinf | dzero, 1.0, fw_from_bits(bd));
-    const double a = num / den;
-    /* above the split: pi/4 + atan((num - den) / (num + den)), scaled by 1/4 near overflow (exact) */
+    /* a = num/den; above the split (num > den/2): pi/4 + atan((num - den) / (num + den)), scaled by 1/4 near
+     * overflow (exact).  The quotient's parts are chosen first: one division either way. */
     const double sc = fw_select(fw_above(bd, 0x7fb0000000000000u), 0.25, 1.0);
     const double ns = num * sc, ds = den * sc;
-    const uint64_t big = fw_above(fw_to_bits(a), 0x3fe0000000000000u);
-    const double r = fw_select(big, (ns - ds) / (ns + ds), a);
+    const uint64_t big = fw_above(fw_to_bits(num), fw_to_bits(den * 0x1.0000000000000p-1));
+    const double r = fw_select(big, ns - ds, num) / fw_select(big, ns + ds, den);
     const double tail = fw_tail(FW_ATAN, (int)(sizeof FW_ATAN / sizeof FW_ATAN[0]), r);
     /* the octant: k pi/4 + (+-atan r), k in 0..4 */
     const double base = fw_select(big, 1.0, 0.0);
