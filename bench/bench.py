@@ -43,13 +43,19 @@ BY_NAME = {s.name: s for s in SPECS}
 class Row:
     title: str
     kernels: tuple[str, ...]  # measured together, one call each, on the same inputs
-    targets: bool = False  # the foundation issue's targets apply to this row
+    targets: str = ""  # "frame": the targets of the foundation issue and issue 12; "angle": issue 12's
 
 
+# Every kernel whose result is an angle from atan2 or asin (issue 12: they were scalar loops over libm).
+ANGLE_KERNELS = (("kingpin_theta_K", "(5)"), ("kingpin_rotation_angle", "(11)"), ("contact_travel_angle", "(12)"),
+                 ("lower_arm_angle", "(16)"), ("upper_arm_angle", "(17)"), ("wheel_rotation_angles", "(40)"),
+                 ("body_roll_angle", "(67)"))
 ROWS = [
-    Row("wheel_from_road (7)", ("wheel_from_road",), targets=True),
-    Row("ground_steer_angle (8) + ground_camber (9)", ("ground_steer_angle", "ground_camber")),
+    Row("wheel_from_road (7)", ("wheel_from_road",), targets="frame"),
+    Row("ground_steer_angle (8) + ground_camber (9)", ("ground_steer_angle", "ground_camber"), targets="angle"),
+    *(Row(f"{name} {eq}", (name,), targets="angle") for name, eq in ANGLE_KERNELS),
 ]
+SYMENGINE = "symengine.Lambdify(llvm, cse=True)"
 
 
 def best_time(f, repeats=REPEATS):
@@ -162,14 +168,25 @@ def main() -> int:
         others = {k: v for k, v in times.items() if not k.startswith("frontwheel (") and not k.startswith("frontwheel.fast")}
         best_other = min(others, key=others.get)
         print(f"  strict is {others[best_other] / strict:.1f}x faster than the fastest other ({best_other})")
-        if not row.targets:
+        if row.targets == "frame":
+            checks = [
+                (f"strict >= 2x faster than the fastest other ({best_other})", others[best_other] / strict >= 2,
+                 f"{others[best_other] / strict:.1f}x"),
+                ("strict within 4x of the floor", strict / floor <= 4, f"{strict / floor:.2f}x"),
+                ("fast within 2x of the floor", fast / floor <= 2, f"{fast / floor:.2f}x"),
+                ("(issue 12) strict within 3x of the floor", strict / floor <= 3, f"{strict / floor:.2f}x"),
+                ("(issue 12) fast within 1.5x of the floor", fast / floor <= 1.5, f"{fast / floor:.2f}x"),
+            ]
+        elif row.targets == "angle":
+            llvm = times.get(SYMENGINE)
+            checks = [
+                ("(issue 12) strict within 6x of the floor", strict / floor <= 6, f"{strict / floor:.2f}x"),
+                (f"(issue 12) strict >= 3x faster than {SYMENGINE}", llvm is not None and llvm / strict >= 3,
+                 f"{llvm / strict:.1f}x" if llvm is not None else "(not installed)"),
+                ("(issue 12) fast within 3x of the floor", fast / floor <= 3, f"{fast / floor:.2f}x"),
+            ]
+        else:
             continue
-        checks = [
-            (f"strict >= 2x faster than the fastest other ({best_other})", others[best_other] / strict >= 2,
-             f"{others[best_other] / strict:.1f}x"),
-            ("strict within 4x of the floor", strict / floor <= 4, f"{strict / floor:.2f}x"),
-            ("fast within 2x of the floor", fast / floor <= 2, f"{fast / floor:.2f}x"),
-        ]
         for text, passed, value in checks:
             print(f"  target: {text}: {value} {'met' if passed else 'MISSED'}")
             ok &= passed
