@@ -41,14 +41,29 @@ def atan2_samples():
     y2 = x2 * rng.choice([-1.0, 1.0], n) * 2.0 ** rng.uniform(-60, 60, n)
     x3 = rng.uniform(-1, 1, n)
     y3 = x3 * rng.choice([-1.0, 1.0], n) * rng.choice([0.5, 1.0, 2.0], n) * (1 + rng.uniform(-1e-3, 1e-3, n))
-    return np.concatenate([y, y2, y3, rng.uniform(-1, 1, n)]), np.concatenate([x, x2, x3, rng.uniform(-1, 1, n)])
+    # both tiny: small multiples of the smallest subnormal, every sign and order (halving an odd multiple
+    # of it is not exact: the split once went wrong there, by up to 1.3e7 ulp)
+    k, m = rng.integers(1, 300, n), rng.integers(1, 300, n)
+    y4 = rng.choice([-1.0, 1.0], n) * k * 5e-324
+    x4 = rng.choice([-1.0, 1.0], n) * m * 5e-324
+    pairs = [(a, b) for a, b in ((2, 3), (4, 7), (8, 15)) for a, b in ((a, b), (b, a))]
+    y5 = np.array([sy * a * 5e-324 for a, _ in pairs for sy in (1, -1) for _sx in (1, -1)])
+    x5 = np.array([sx * b * 5e-324 for _, b in pairs for _sy in (1, -1) for sx in (1, -1)])
+    return (np.concatenate([y, y2, y3, y4, y5, rng.uniform(-1, 1, n)]),
+            np.concatenate([x, x2, x3, x4, x5, rng.uniform(-1, 1, n)]))
 
 
 def unit_samples():
     rng = np.random.default_rng(12)
     n = 6000
+    # dense about |x| = 1/2 (the split) and |x| = 1 - 2 ASIN_EXACT^2 = 0.69157 (where w = sqrt((1 - |x|)/2)
+    # passes ASIN_EXACT and asin changes its form)
+    from derive.emit.trig import ASIN_EXACT
+
+    switch = 1 - 2 * ASIN_EXACT**2
     return np.concatenate([rng.uniform(-1, 1, n), rng.choice([-1.0, 1.0], n) * (1 - 2.0 ** rng.uniform(-53, -1, n)),
-                           doubles(rng, n, -1074, -1), rng.choice([-1.0, 1.0], n) * rng.uniform(0.38, 0.62, n),
+                           doubles(rng, n, -1074, -1), rng.choice([-1.0, 1.0], n) * rng.uniform(0.45, 0.55, n),
+                           rng.choice([-1.0, 1.0], n) * rng.uniform(switch - 0.02, switch + 0.02, n),
                            [0.5, -0.5, np.nextafter(0.5, 1), np.nextafter(-0.5, -1), 1.0, -1.0]])
 
 
@@ -123,8 +138,19 @@ def test_asin_acos_ends_and_outside(build):
     out = np.array([1.0 + 2**-52, -2.0, 1e300, INF, -INF])
     with np.errstate(invalid="ignore"):
         assert np.isnan(m.asin(out)).all() and np.isnan(m.acos(out)).all()
-    with np.errstate(invalid="raise", over="raise"), pytest.raises(FloatingPointError, match="invalid"):
-        m.asin(out[:1])
+    for f in (m.asin, m.acos):
+        with np.errstate(invalid="raise", over="raise"), pytest.raises(FloatingPointError, match="invalid"):
+            f(out[:1])
+
+
+@pytest.mark.parametrize("build", list(BUILDS))
+def test_no_flag_inside_the_domains(build):
+    """No invalid, divide or overflow flag for any argument in the functions' domains (NumPy would warn)."""
+    m = BUILDS[build]
+    y, x = atan2_samples()
+    u = unit_samples()
+    with np.errstate(invalid="raise", divide="raise", over="raise"):
+        m.atan2(y, x), m.asin(u), m.acos(u)
 
 
 def test_kernels_call_no_libm_inverse_trig():

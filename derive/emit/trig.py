@@ -39,7 +39,7 @@ REDUCTION_LIMIT = 1.0e5  # beyond: the libm sin/cos in a scalar fix-up pass
 
 ATAN_DEGREE, ASIN_DEGREE = 11, 12
 ATAN_FAST_DEGREE, ASIN_FAST_DEGREE = 4, 4
-ATAN_SPLIT = 0.5  # atan2's ratio above this goes through pi/4 + atan((a - 1) / (a + 1))
+ATAN_SPLIT = 0.5  # atan2's ratio above this goes through pi/4 + atan((a - 1) / (a + 1)) (the C: 2 num > den)
 ASIN_SPLIT = 0.5  # |x| above this goes through asin x = pi/2 - 2 asin sqrt((1 - |x|)/2)
 ASIN_EXACT = 0.3927  # w >= this (> pi/8): pi/4 - w is exact (Sterbenz) and asin uses it
 
@@ -124,6 +124,8 @@ def _single(x: float) -> float:
 
 
 def context():
+    if ATAN_SPLIT != 0.5:
+        raise ValueError("the runtime's atan2 compares 2 num > den: ATAN_SPLIT is 1/2")
     s, c, err = coefficients(STRICT_DEGREE)
     fs, fc, ferr = coefficients(FAST_DEGREE)
     fs, fc = [_single(x) for x in fs], [_single(x) for x in fc]
@@ -139,14 +141,12 @@ def context():
         "asin_coef": [x.hex() for x in inverse_coefficients(ASIN_DEGREE, "asin")[0]],
         "fast_atan_coef": [x.hex() for x in inverse_coefficients(ATAN_FAST_DEGREE, "atan")[0]],
         "fast_asin_coef": [x.hex() for x in inverse_coefficients(ASIN_FAST_DEGREE, "asin")[0]],
-        "inverse_fit_error": max(inverse_coefficients(ATAN_DEGREE, "atan")[1],
-                                 inverse_coefficients(ASIN_DEGREE, "asin")[1]),
         "fast_inverse_fit_error": max(inverse_coefficients(ATAN_FAST_DEGREE, "atan")[1],
                                       inverse_coefficients(ASIN_FAST_DEGREE, "asin")[1]),
         "pio4_octant": [x.hex() for x in pi_parts(mpmath.mpf(1) / 4, 50)],  # k pi/4 exact for k <= 4
         "pio2_asin": [x.hex() for x in pi_parts(mpmath.mpf(1) / 2, 52)],
         "pio4_asin": [x.hex() for x in pi_parts(mpmath.mpf(1) / 4, 52)],
-        "atan_split": float(ATAN_SPLIT).hex(), "atan_split_bits": _bits(ATAN_SPLIT), "asin_split_bits": _bits(ASIN_SPLIT),
+        "asin_split_bits": _bits(ASIN_SPLIT),
         "asin_exact_bits": _bits(ASIN_EXACT), "scale_bits": _bits(2.0 ** 1020),
     }
 

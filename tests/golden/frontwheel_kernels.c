@@ -132,7 +132,7 @@ FW_INLINE uint64_t fw_above(uint64_t a, uint64_t b) { return (uint64_t)0 - (uint
  * operation is computed for every sample and the results selected by bit masks, so no sample raises a
  * flag another would not: NaN in gives NaN out with no flag, asin and acos past +-1 raise invalid as libm's
  * do.  Strict build: within 2 ulp over the whole double range (tests/test_inverse_trig.py); fast build:
- * shorter polynomials (fit error 1.1e-08). */
+ * shorter polynomials (fit error 1.1e-08; asin and acos above |x| = 1/2 double it). */
 #ifdef FW_FAST
 static const double FW_ATAN[5] = { -0x1.55554f5bf0758p-2, 0x1.999039a8bdf49p-3, -0x1.235f85eaa339dp-3, 0x1.aaea19ad66435p-4, -0x1.c93ff3ee5d304p-5 };
 static const double FW_ASIN[5] = { 0x1.55555d0c60135p-3, 0x1.332731cf15102p-4, 0x1.70a6bbf59aab0p-5, 0x1.b311d2957c591p-6, 0x1.37fe1555316aep-5 };
@@ -172,7 +172,9 @@ FW_INLINE double fw_atan2(double y, double x)
      * overflow (exact).  The quotient's parts are chosen first: one division either way. */
     const double sc = fw_select(fw_above(bd, 0x7fb0000000000000u), 0.25, 1.0);
     const double ns = num * sc, ds = den * sc;
-    const uint64_t big = fw_above(fw_to_bits(num), fw_to_bits(den * 0x1.0000000000000p-1));
+    /* num > den/2 compared as 2 num > den: doubling is exact (den/2 is not for an odd multiple of the
+     * smallest subnormal), and 2 ns cannot overflow (ns <= 2^1021 after the scaling) */
+    const uint64_t big = fw_above(fw_to_bits(ns + ns), fw_to_bits(ds));
     const double r = fw_select(big, ns - ds, num) / fw_select(big, ns + ds, den);
     const double tail = fw_tail(FW_ATAN, (int)(sizeof FW_ATAN / sizeof FW_ATAN[0]), r);
     /* the octant: k pi/4 + (+-atan r), k in 0..4 */
