@@ -85,6 +85,14 @@ FW_INLINE uint64_t fw_to_bits(double d) { uint64_t b; memcpy(&b, &d, sizeof b); 
 /* 1 unless u is exactly +1 or -1 (compared by bit pattern: |u| has the bits of 1.0). */
 FW_INLINE int fw_not_unit(double u) { return (fw_to_bits(u) & 0x7fffffffffffffffu) != 0x3ff0000000000000u; }
 
+/* u where it is +1 or -1, else a quiet NaN: the algebra then computes NaN for a bad side sign without
+ * dividing by a zero u (no flag: NumPy would warn), and the outputs are NaN as the kernels promise. */
+FW_INLINE double fw_unit_or_nan(double u)
+{
+    const uint64_t bad = (uint64_t)0 - (uint64_t)fw_not_unit(u);
+    return fw_from_bits((fw_to_bits(u) & ~bad) | (0x7ff8000000000000u & bad));
+}
+
 /* A block's results wait in fw_out_t before they are interleaved into out: double in the strict
  * build, float in the fast one (half the traffic; within its error budget).  A bad side sign ors
  * quiet-NaN bits into a result. */
@@ -310,7 +318,7 @@ FW_CLONES void fw_road_frame(size_t n, const double *restrict psi, const double 
             FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
             FW_SMALL_T sin_phi, cos_phi;
             FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = sin_psi*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
@@ -333,7 +341,7 @@ FW_CLONES void fw_road_frame(size_t n, const double *restrict psi, const double 
             for (size_t j = 0; j < m; ++j) {
                 const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
                 const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = sin_psi*u_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
@@ -590,7 +598,7 @@ FW_CLONES void fw_wheel_frame(size_t n, const double *restrict alpha, const doub
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
             FW_SINCOS_SMALL(sigma[i0 + j], sin_sigma, cos_sigma);
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = sin_alpha*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
@@ -613,7 +621,7 @@ FW_CLONES void fw_wheel_frame(size_t n, const double *restrict alpha, const doub
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = sin_alpha*u_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
@@ -808,7 +816,7 @@ FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const 
             FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
             FW_SMALL_T sin_phi, cos_phi;
             FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = sin_alpha*u_;
             const FW_SMALL_T t1 = cos_psi*t0;
             const FW_SMALL_T t2 = sin_psi*u_;
@@ -845,7 +853,7 @@ FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const 
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
                 const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
                 const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = sin_alpha*u_;
                 const double t1 = cos_psi*t0;
                 const double t2 = sin_psi*u_;
@@ -927,7 +935,7 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
             FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
             FW_SMALL_T sin_phi, cos_phi;
             FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = cos_phi*u_;
             const FW_SMALL_T t1 = cos_sigma*sin_alpha;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
@@ -947,7 +955,7 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
                 const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
                 const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_phi*u_;
                 const double t1 = cos_sigma*sin_alpha;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
@@ -985,7 +993,7 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
             FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
             FW_SMALL_T sin_phi, cos_phi;
             FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = cos_alpha*cos_sigma;
             const FW_SMALL_T t1 = sin_psi*u_;
             const FW_SMALL_T t2 = cos_sigma*sin_alpha;
@@ -1007,7 +1015,7 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
                 const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
                 const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_alpha*cos_sigma;
                 const double t1 = sin_psi*u_;
                 const double t2 = cos_sigma*sin_alpha;
@@ -1043,7 +1051,7 @@ FW_CLONES void fw_spindle_direction_kingpin(size_t n, const double *restrict eps
                 FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
                 FW_SMALL_T sin_alpha_K, cos_alpha_K;
                 FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_alpha_K*sin_eps*u_), bad);
@@ -1056,7 +1064,7 @@ FW_CLONES void fw_spindle_direction_kingpin(size_t n, const double *restrict eps
             for (size_t j = 0; j < m; ++j) {
                 const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
                 const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-sin_alpha_K*sin_eps*u_), bad);
@@ -1110,7 +1118,7 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
                 FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
                 FW_SMALL_T sin_eps, cos_eps;
                 FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T t0 = sin_alpha*sin_eps;
                 const FW_SMALL_T t1 = sin_theta_K*u_;
                 const FW_SMALL_T t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1;
@@ -1128,7 +1136,7 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
                 const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
                 const double sin_theta_K = sin_theta_K_b[j], cos_theta_K = cos_theta_K_b[j];
                 const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = sin_alpha*sin_eps;
                 const double t1 = sin_theta_K*u_;
                 const double t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1;
@@ -1170,7 +1178,7 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
             const FW_SMALL_T c_ = (FW_SMALL_T)c[i0 + j];
             const FW_SMALL_T x_e_ = (FW_SMALL_T)x_e[i0 + j];
             const FW_SMALL_T y_e_ = (FW_SMALL_T)y_e[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = sin_phi*sin_psi*yaw_rate_;
             const FW_SMALL_T t1 = cos_phi*u_*yaw_rate_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
@@ -1194,7 +1202,7 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
                 const double c_ = (double)c[i0 + j];
                 const double x_e_ = (double)x_e[i0 + j];
                 const double y_e_ = (double)y_e[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = sin_phi*sin_psi*yaw_rate_;
                 const double t1 = cos_phi*u_*yaw_rate_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
@@ -1275,7 +1283,7 @@ FW_CLONES void fw_contact_speed(size_t n, const double *restrict V, const double
             const FW_SMALL_T yaw_rate_ = (FW_SMALL_T)yaw_rate[i0 + j];
             const FW_SMALL_T c_ = (FW_SMALL_T)c[i0 + j];
             const FW_SMALL_T y_e_ = (FW_SMALL_T)y_e[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = cos_phi*u_*yaw_rate_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
@@ -1299,7 +1307,7 @@ FW_CLONES void fw_contact_speed(size_t n, const double *restrict V, const double
                 const double yaw_rate_ = (double)yaw_rate[i0 + j];
                 const double c_ = (double)c[i0 + j];
                 const double y_e_ = (double)y_e[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_phi*u_*yaw_rate_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
@@ -1619,7 +1627,7 @@ FW_CLONES void fw_road_forces_wheel_frame(size_t n, const double *restrict N, co
             const FW_SMALL_T C_force_ = (FW_SMALL_T)C_force[i0 + j];
             const FW_SMALL_T R_force_ = (FW_SMALL_T)R_force[i0 + j];
             const FW_SMALL_T S_C_ = (FW_SMALL_T)S_C[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = cos_alpha*cos_psi;
             const FW_SMALL_T t1 = cos_phi*cos_psi;
             const FW_SMALL_T t2 = sin_psi*u_;
@@ -1680,7 +1688,7 @@ FW_CLONES void fw_road_forces_wheel_frame(size_t n, const double *restrict N, co
                 const double C_force_ = (double)C_force[i0 + j];
                 const double R_force_ = (double)R_force[i0 + j];
                 const double S_C_ = (double)S_C[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_alpha*cos_psi;
                 const double t1 = cos_phi*cos_psi;
                 const double t2 = sin_psi*u_;
@@ -1797,7 +1805,7 @@ FW_CLONES void fw_tyre_deflection(size_t n, const double *restrict N, const doub
             const FW_SMALL_T S_C_ = (FW_SMALL_T)S_C[i0 + j];
             const FW_SMALL_T k_Tu_ = (FW_SMALL_T)k_Tu[i0 + j];
             const FW_SMALL_T k_Tv_ = (FW_SMALL_T)k_Tv[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = sin_phi*sin_sigma;
             const FW_SMALL_T t1 = cos_sigma*u_;
             const FW_SMALL_T t2 = cos_phi*sin_alpha;
@@ -1844,7 +1852,7 @@ FW_CLONES void fw_tyre_deflection(size_t n, const double *restrict N, const doub
                 const double S_C_ = (double)S_C[i0 + j];
                 const double k_Tu_ = (double)k_Tu[i0 + j];
                 const double k_Tv_ = (double)k_Tv[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = sin_phi*sin_sigma;
                 const double t1 = cos_sigma*u_;
                 const double t2 = cos_phi*sin_alpha;
@@ -1928,7 +1936,7 @@ FW_CLONES void fw_deflected_contact_centre(size_t n, const double *restrict e, c
             const FW_SMALL_T z_e_ = (FW_SMALL_T)e[3 * (i0 + j) + 2];
             const FW_SMALL_T Delta_u_ = (FW_SMALL_T)Delta_u[i0 + j];
             const FW_SMALL_T Delta_v_ = (FW_SMALL_T)Delta_v[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = Delta_u_*cos_sigma;
             const FW_SMALL_T t1 = sin_alpha*u_;
             const FW_SMALL_T t2 = Delta_v_*sin_sigma;
@@ -1952,7 +1960,7 @@ FW_CLONES void fw_deflected_contact_centre(size_t n, const double *restrict e, c
                 const double z_e_ = (double)e[3 * (i0 + j) + 2];
                 const double Delta_u_ = (double)Delta_u[i0 + j];
                 const double Delta_v_ = (double)Delta_v[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = Delta_u_*cos_sigma;
                 const double t1 = sin_alpha*u_;
                 const double t2 = Delta_v_*sin_sigma;
@@ -2021,7 +2029,7 @@ FW_CLONES void fw_force_application_points(size_t n, const double *restrict e_p_
             const FW_SMALL_T d_2_ = (FW_SMALL_T)d_2[i0 + j];
             const FW_SMALL_T d_3_ = (FW_SMALL_T)d_3[i0 + j];
             const FW_SMALL_T d_star_ = (FW_SMALL_T)d_star[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = cos_theta_W*d_2_;
             const FW_SMALL_T t1 = cos_alpha*cos_phi;
             const FW_SMALL_T t2 = cos_psi*sin_alpha;
@@ -2094,7 +2102,7 @@ FW_CLONES void fw_force_application_points(size_t n, const double *restrict e_p_
                 const double d_2_ = (double)d_2[i0 + j];
                 const double d_3_ = (double)d_3[i0 + j];
                 const double d_star_ = (double)d_star[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_theta_W*d_2_;
                 const double t1 = cos_alpha*cos_phi;
                 const double t2 = cos_psi*sin_alpha;
@@ -2220,7 +2228,7 @@ FW_CLONES void fw_spindle_force(size_t n, const double *restrict W_W, const doub
             const FW_SMALL_T C_force_ = (FW_SMALL_T)C_force[i0 + j];
             const FW_SMALL_T R_force_ = (FW_SMALL_T)R_force[i0 + j];
             const FW_SMALL_T S_C_ = (FW_SMALL_T)S_C[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = C_force_*sin_theta_W;
             const FW_SMALL_T t1 = cos_alpha*cos_phi;
             const FW_SMALL_T t2 = R_force_*cos_theta_W;
@@ -2291,7 +2299,7 @@ FW_CLONES void fw_spindle_force(size_t n, const double *restrict W_W, const doub
                 const double C_force_ = (double)C_force[i0 + j];
                 const double R_force_ = (double)R_force[i0 + j];
                 const double S_C_ = (double)S_C[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = C_force_*sin_theta_W;
                 const double t1 = cos_alpha*cos_phi;
                 const double t2 = R_force_*cos_theta_W;
@@ -2405,7 +2413,7 @@ FW_CLONES void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd
             const FW_SMALL_T M_psi_ = (FW_SMALL_T)M_psi[i0 + j];
             const FW_SMALL_T lambda_Mpsi_r_ = (FW_SMALL_T)lambda_Mpsi_r[i0 + j];
             const FW_SMALL_T nu_Mpsi_r_ = (FW_SMALL_T)nu_Mpsi_r[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = cos_phi*cos_psi;
             const FW_SMALL_T t1 = sin_psi*u_;
             const FW_SMALL_T t2 = cos_alpha*t1;
@@ -2489,7 +2497,7 @@ FW_CLONES void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd
                 const double M_psi_ = (double)M_psi[i0 + j];
                 const double lambda_Mpsi_r_ = (double)lambda_Mpsi_r[i0 + j];
                 const double nu_Mpsi_r_ = (double)nu_Mpsi_r[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_phi*cos_psi;
                 const double t1 = sin_psi*u_;
                 const double t2 = cos_alpha*t1;
@@ -2602,7 +2610,7 @@ FW_CLONES void fw_wheel_spin_acceleration(size_t n, const double *restrict N, co
             const FW_SMALL_T mu_Ma_r_ = (FW_SMALL_T)mu_Ma_r[i0 + j];
             const FW_SMALL_T M_psi_ = (FW_SMALL_T)M_psi[i0 + j];
             const FW_SMALL_T mu_Mpsi_r_ = (FW_SMALL_T)mu_Mpsi_r[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = cos_phi*cos_sigma;
             const FW_SMALL_T t1 = sin_psi*u_;
             const FW_SMALL_T t2 = cos_alpha*t1;
@@ -2660,7 +2668,7 @@ FW_CLONES void fw_wheel_spin_acceleration(size_t n, const double *restrict N, co
                 const double mu_Ma_r_ = (double)mu_Ma_r[i0 + j];
                 const double M_psi_ = (double)M_psi[i0 + j];
                 const double mu_Mpsi_r_ = (double)mu_Mpsi_r[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_phi*cos_sigma;
                 const double t1 = sin_psi*u_;
                 const double t2 = cos_alpha*t1;
@@ -2724,7 +2732,7 @@ FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, 
                 FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
                 FW_SMALL_T sin_theta, cos_theta;
                 FW_SINCOS_SMALL(theta[i0 + j], sin_theta, cos_theta);
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T t0 = cos_phi*sin_sigma;
                 const FW_SMALL_T t1 = cos_alpha*cos_sigma;
                 const FW_SMALL_T t2 = sin_psi*u_;
@@ -2751,7 +2759,7 @@ FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, 
                 const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
                 const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
                 const double sin_theta = sin_theta_b[j], cos_theta = cos_theta_b[j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_phi*sin_sigma;
                 const double t1 = cos_alpha*cos_sigma;
                 const double t2 = sin_psi*u_;
@@ -2806,7 +2814,7 @@ FW_CLONES void fw_steer_gyro_moment(size_t n, const double *restrict J_W, const 
                 const FW_SMALL_T J_W_p_ = (FW_SMALL_T)J_W_p[i0 + j];
                 const FW_SMALL_T omega_ = (FW_SMALL_T)omega[i0 + j];
                 const FW_SMALL_T alpha_K_dot_ = (FW_SMALL_T)alpha_K_dot[i0 + j];
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T t0 = cos_eps*u_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
@@ -2820,7 +2828,7 @@ FW_CLONES void fw_steer_gyro_moment(size_t n, const double *restrict J_W, const 
                 const double J_W_p_ = (double)J_W_p[i0 + j];
                 const double omega_ = (double)omega[i0 + j];
                 const double alpha_K_dot_ = (double)alpha_K_dot[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_eps*u_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
@@ -2862,7 +2870,7 @@ FW_CLONES void fw_steer_gyro_direction(size_t n, const double *restrict alpha, c
                 FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
                 FW_SMALL_T sin_alpha_K, cos_alpha_K;
                 FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T t0 = cos_alpha*cos_alpha_K;
                 const FW_SMALL_T t1 = cos_lam*sin_alpha_K;
                 const FW_SMALL_T t2 = cos_alpha_K*sin_theta_K;
@@ -2890,7 +2898,7 @@ FW_CLONES void fw_steer_gyro_direction(size_t n, const double *restrict alpha, c
                 const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
                 const double sin_theta_K = sin_theta_K_b[j], cos_theta_K = cos_theta_K_b[j];
                 const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_alpha*cos_alpha_K;
                 const double t1 = cos_lam*sin_alpha_K;
                 const double t2 = cos_alpha_K*sin_theta_K;
@@ -2954,7 +2962,7 @@ FW_CLONES void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const d
                 const FW_SMALL_T J_W_p_ = (FW_SMALL_T)J_W_p[i0 + j];
                 const FW_SMALL_T omega_ = (FW_SMALL_T)omega[i0 + j];
                 const FW_SMALL_T psi_dot_ = (FW_SMALL_T)psi_dot[i0 + j];
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T t0 = omega_*u_;
                 const FW_SMALL_T t1 = sin_alpha_K*sin_eps*u_;
                 const FW_SMALL_T t2 = -cos_eps*cos_theta_K - sin_theta_K*t1;
@@ -2980,7 +2988,7 @@ FW_CLONES void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const d
                 const double J_W_p_ = (double)J_W_p[i0 + j];
                 const double omega_ = (double)omega[i0 + j];
                 const double psi_dot_ = (double)psi_dot[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = omega_*u_;
                 const double t1 = sin_alpha_K*sin_eps*u_;
                 const double t2 = -cos_eps*cos_theta_K - sin_theta_K*t1;
@@ -3033,7 +3041,7 @@ FW_CLONES void fw_roll_gyro_direction(size_t n, const double *restrict alpha, co
                 FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
                 FW_SMALL_T sin_alpha_K, cos_alpha_K;
                 FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T t0 = (1.0/(sqrt(-(cos_eps*cos_eps)*(sin_theta_K*sin_theta_K) + 2.0*cos_eps*cos_theta_K*sin_alpha_K*sin_eps*sin_theta_K*u_ - (cos_theta_K*cos_theta_K)*(sin_alpha_K*sin_alpha_K)*(sin_eps*sin_eps) + 1.0)));
                 const FW_SMALL_T t1 = cos_lam*sin_alpha*t0;
                 const FW_SMALL_T t2 = cos_eps*cos_theta_K;
@@ -3068,7 +3076,7 @@ FW_CLONES void fw_roll_gyro_direction(size_t n, const double *restrict alpha, co
                 const double sin_theta_K = sin_theta_K_b[j], cos_theta_K = cos_theta_K_b[j];
                 const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
                 const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = (1.0/(sqrt(-(cos_eps*cos_eps)*(sin_theta_K*sin_theta_K) + 2.0*cos_eps*cos_theta_K*sin_alpha_K*sin_eps*sin_theta_K*u_ - (cos_theta_K*cos_theta_K)*(sin_alpha_K*sin_alpha_K)*(sin_eps*sin_eps) + 1.0)));
                 const double t1 = cos_lam*sin_alpha*t0;
                 const double t2 = cos_eps*cos_theta_K;
@@ -3154,7 +3162,7 @@ FW_CLONES void fw_camber_thrust(size_t n, const double *restrict C_C, const doub
         for (size_t j = 0; j < m; ++j) {
             const double C_C_ = (double)C_C[i0 + j];
             const double sigma_R_ = (double)sigma_R[i0 + j];
-            const double u_ = (double)u[i0 + j];
+            const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
             ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_C_*sigma_R_*u_), bad);
@@ -3205,7 +3213,7 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
             const FW_SMALL_T y_e_p_other_ = (FW_SMALL_T)y_e_p_other[i0 + j];
             const FW_SMALL_T z_e_p_other_ = (FW_SMALL_T)z_e_p_other[i0 + j];
             const FW_SMALL_T c_ = (FW_SMALL_T)c[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
             ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_, 2.0*c_ + y_e_p_other_ + y_e_p_this_)), bad);
@@ -3224,7 +3232,7 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
                 const double y_e_p_other_ = (double)y_e_p_other[i0 + j];
                 const double z_e_p_other_ = (double)z_e_p_other[i0 + j];
                 const double c_ = (double)c[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_, 2.0*c_ + y_e_p_other_ + y_e_p_this_)), bad);
@@ -3308,7 +3316,7 @@ FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const d
             const FW_SMALL_T Z_r_ = (FW_SMALL_T)Z_r[i0 + j];
             const FW_SMALL_T M_Wx_r_ = (FW_SMALL_T)M_Wx_r[i0 + j];
             const FW_SMALL_T M_Wz_r_ = (FW_SMALL_T)M_Wz_r[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = cos_theta_L*cos_theta_oa;
             const FW_SMALL_T t1 = cos_phi_L*sin_lam;
             const FW_SMALL_T t2 = sin_theta_L*sin_theta_oa;
@@ -3664,7 +3672,7 @@ FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const d
                 const double Z_r_ = (double)Z_r[i0 + j];
                 const double M_Wx_r_ = (double)M_Wx_r[i0 + j];
                 const double M_Wz_r_ = (double)M_Wz_r[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_theta_L*cos_theta_oa;
                 const double t1 = cos_phi_L*sin_lam;
                 const double t2 = sin_theta_L*sin_theta_oa;
@@ -4088,7 +4096,7 @@ FW_CLONES void fw_loads_system(size_t n, const double *restrict theta_L, const d
             const FW_SMALL_T Z_r_ = (FW_SMALL_T)Z_r[i0 + j];
             const FW_SMALL_T M_Wx_r_ = (FW_SMALL_T)M_Wx_r[i0 + j];
             const FW_SMALL_T M_Wz_r_ = (FW_SMALL_T)M_Wz_r[i0 + j];
-            const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+            const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             const FW_SMALL_T t0 = cos_lam*sin_theta_K;
             const FW_SMALL_T t1 = cos_phi_L*cos_theta_L;
             const FW_SMALL_T t2 = cos_phi_L*sin_theta_L;
@@ -4622,7 +4630,7 @@ FW_CLONES void fw_loads_system(size_t n, const double *restrict theta_L, const d
                 const double Z_r_ = (double)Z_r[i0 + j];
                 const double M_Wx_r_ = (double)M_Wx_r[i0 + j];
                 const double M_Wz_r_ = (double)M_Wz_r[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_lam*sin_theta_K;
                 const double t1 = cos_phi_L*cos_theta_L;
                 const double t2 = cos_phi_L*sin_theta_L;
@@ -5655,7 +5663,7 @@ FW_CLONES void fw_closure_residual_wheel(size_t n, const double *restrict theta_
                 const FW_SMALL_T z_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 2];
                 const FW_SMALL_T l_I_ = (FW_SMALL_T)l_I[i0 + j];
                 const FW_SMALL_T z_k_ = (FW_SMALL_T)z_k[i0 + j];
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T t0 = cos_phi_L*l_L_*sin_theta_oa;
                 const FW_SMALL_T t1 = -cos_phi_U*l_U_*sin_theta_bc + t0 + z_c_;
                 const FW_SMALL_T t2 = (t1*t1);
@@ -5725,7 +5733,7 @@ FW_CLONES void fw_closure_residual_wheel(size_t n, const double *restrict theta_
                 const double z_i_ = (double)i[3 * (i0 + j) + 2];
                 const double l_I_ = (double)l_I[i0 + j];
                 const double z_k_ = (double)z_k[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_phi_L*l_L_*sin_theta_oa;
                 const double t1 = -cos_phi_U*l_U_*sin_theta_bc + t0 + z_c_;
                 const double t2 = (t1*t1);
@@ -5838,7 +5846,7 @@ FW_CLONES void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, 
                 const FW_SMALL_T z_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 2];
                 const FW_SMALL_T l_I_ = (FW_SMALL_T)l_I[i0 + j];
                 const FW_SMALL_T z_k_ = (FW_SMALL_T)z_k[i0 + j];
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T t0 = cos_phi_L*l_L_;
                 const FW_SMALL_T t1 = sin_theta_oa*t0;
                 const FW_SMALL_T t2 = cos_phi_U*l_U_;
@@ -6023,7 +6031,7 @@ FW_CLONES void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, 
                 const double z_i_ = (double)i[3 * (i0 + j) + 2];
                 const double l_I_ = (double)l_I[i0 + j];
                 const double z_k_ = (double)z_k[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_phi_L*l_L_;
                 const double t1 = sin_theta_oa*t0;
                 const double t2 = cos_phi_U*l_U_;
@@ -6249,7 +6257,7 @@ FW_CLONES void fw_closure_residual_ball(size_t n, const double *restrict theta_o
                 const FW_SMALL_T z_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 2];
                 const FW_SMALL_T l_I_ = (FW_SMALL_T)l_I[i0 + j];
                 const FW_SMALL_T z_a_ = (FW_SMALL_T)z_a[i0 + j];
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T t0 = cos_phi_L*l_L_*sin_theta_oa;
                 const FW_SMALL_T t1 = -cos_phi_U*l_U_*sin_theta_bc + t0 + z_c_;
                 const FW_SMALL_T t2 = (t1*t1);
@@ -6311,7 +6319,7 @@ FW_CLONES void fw_closure_residual_ball(size_t n, const double *restrict theta_o
                 const double z_i_ = (double)i[3 * (i0 + j) + 2];
                 const double l_I_ = (double)l_I[i0 + j];
                 const double z_a_ = (double)z_a[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_phi_L*l_L_*sin_theta_oa;
                 const double t1 = -cos_phi_U*l_U_*sin_theta_bc + t0 + z_c_;
                 const double t2 = (t1*t1);
@@ -6419,7 +6427,7 @@ FW_CLONES void fw_closure_step_ball(size_t n, const double *restrict theta_oa, c
                 const FW_SMALL_T z_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 2];
                 const FW_SMALL_T l_I_ = (FW_SMALL_T)l_I[i0 + j];
                 const FW_SMALL_T z_a_ = (FW_SMALL_T)z_a[i0 + j];
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T t0 = cos_phi_L*l_L_;
                 const FW_SMALL_T t1 = sin_theta_oa*t0;
                 const FW_SMALL_T t2 = -t1 - z_a_;
@@ -6576,7 +6584,7 @@ FW_CLONES void fw_closure_step_ball(size_t n, const double *restrict theta_oa, c
                 const double z_i_ = (double)i[3 * (i0 + j) + 2];
                 const double l_I_ = (double)l_I[i0 + j];
                 const double z_a_ = (double)z_a[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_phi_L*l_L_;
                 const double t1 = sin_theta_oa*t0;
                 const double t2 = -t1 - z_a_;
@@ -6781,7 +6789,7 @@ FW_CLONES void fw_closure_jacobian(size_t n, const double *restrict theta_oa, co
                 const FW_SMALL_T x_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 0];
                 const FW_SMALL_T y_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 1];
                 const FW_SMALL_T z_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 2];
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T t0 = cos_phi_L*l_L_;
                 const FW_SMALL_T t1 = cos_theta_oa*t0;
                 const FW_SMALL_T t2 = sin_theta_oa*t0;
@@ -6948,7 +6956,7 @@ FW_CLONES void fw_closure_jacobian(size_t n, const double *restrict theta_oa, co
                 const double x_i_ = (double)i[3 * (i0 + j) + 0];
                 const double y_i_ = (double)i[3 * (i0 + j) + 1];
                 const double z_i_ = (double)i[3 * (i0 + j) + 2];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = cos_phi_L*l_L_;
                 const double t1 = cos_theta_oa*t0;
                 const double t2 = sin_theta_oa*t0;
@@ -7162,7 +7170,7 @@ FW_CLONES void fw_closure_wheel(size_t n, const double *restrict theta_oa, const
                 const FW_SMALL_T l_J_ = (FW_SMALL_T)l_J[i0 + j];
                 const FW_SMALL_T l_K_ = (FW_SMALL_T)l_K[i0 + j];
                 const FW_SMALL_T d_JK_ = (FW_SMALL_T)d_JK[i0 + j];
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T r_ = (FW_SMALL_T)r[i0 + j];
                 const FW_SMALL_T t0 = sin_phi_L*sin_theta_oa;
                 const FW_SMALL_T t1 = l_L_*(cos_theta_L*t0 - cos_theta_oa*sin_theta_L);
@@ -7237,7 +7245,7 @@ FW_CLONES void fw_closure_wheel(size_t n, const double *restrict theta_oa, const
                 const double l_J_ = (double)l_J[i0 + j];
                 const double l_K_ = (double)l_K[i0 + j];
                 const double d_JK_ = (double)d_JK[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double r_ = (double)r[i0 + j];
                 const double t0 = sin_phi_L*sin_theta_oa;
                 const double t1 = l_L_*(cos_theta_L*t0 - cos_theta_oa*sin_theta_L);
@@ -7366,7 +7374,7 @@ FW_CLONES void fw_closure_spindle_rates(size_t n, const double *restrict theta_o
                 const FW_SMALL_T y_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 1];
                 const FW_SMALL_T z_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 2];
                 const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T t0 = sin_theta_L*sin_theta_oa;
                 const FW_SMALL_T t1 = cos_theta_L*cos_theta_oa;
                 const FW_SMALL_T t2 = sin_phi_L*t1 + t0;
@@ -7478,7 +7486,7 @@ FW_CLONES void fw_closure_spindle_rates(size_t n, const double *restrict theta_o
                 const double y_c_ = (double)c[3 * (i0 + j) + 1];
                 const double z_c_ = (double)c[3 * (i0 + j) + 2];
                 const double l_U_ = (double)l_U[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = sin_theta_L*sin_theta_oa;
                 const double t1 = cos_theta_L*cos_theta_oa;
                 const double t2 = sin_phi_L*t1 + t0;
@@ -7646,7 +7654,7 @@ FW_CLONES void fw_closure_joints(size_t n, const double *restrict theta_oa, cons
                 const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
                 const FW_SMALL_T l_G_ = (FW_SMALL_T)l_G[i0 + j];
                 const FW_SMALL_T l_GH_ = (FW_SMALL_T)l_GH[i0 + j];
-                const FW_SMALL_T u_ = (FW_SMALL_T)u[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const FW_SMALL_T t0 = sin_phi_L*sin_theta_oa;
                 const FW_SMALL_T t1 = l_L_*(cos_theta_L*t0 - cos_theta_oa*sin_theta_L);
                 const FW_SMALL_T t2 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t0);
@@ -7711,7 +7719,7 @@ FW_CLONES void fw_closure_joints(size_t n, const double *restrict theta_oa, cons
                 const double l_U_ = (double)l_U[i0 + j];
                 const double l_G_ = (double)l_G[i0 + j];
                 const double l_GH_ = (double)l_GH[i0 + j];
-                const double u_ = (double)u[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
                 const double t0 = sin_phi_L*sin_theta_oa;
                 const double t1 = l_L_*(cos_theta_L*t0 - cos_theta_oa*sin_theta_L);
                 const double t2 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t0);

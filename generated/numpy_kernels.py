@@ -59,10 +59,12 @@ def road_frame(psi, phi, u, out=None):
     shape = numpy.broadcast_shapes(psi.shape, phi.shape, u.shape, )
     out = _output("road_frame", out, shape + (3, 3))
     psi, phi, u = _unaliased(out, psi, phi, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
     sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     t0 = sin_psi*u
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0, 0] = cos_phi
     out[..., 0, 1] = 0.0
     out[..., 0, 2] = sin_phi
@@ -179,10 +181,12 @@ def wheel_frame(alpha, sigma, u, out=None):
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, u.shape, )
     out = _output("wheel_frame", out, shape + (3, 3))
     alpha, sigma, u = _unaliased(out, alpha, sigma, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     t0 = sin_alpha*u
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0, 0] = cos_alpha
     out[..., 0, 1] = t0
     out[..., 0, 2] = 0.0
@@ -281,6 +285,9 @@ def wheel_from_road(alpha, sigma, psi, phi, u, out=None):
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, u.shape, )
     out = _output("wheel_from_road", out, shape + (3, 3))
     alpha, sigma, psi, phi, u = _unaliased(out, alpha, sigma, psi, phi, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
@@ -296,7 +303,6 @@ def wheel_from_road(alpha, sigma, psi, phi, u, out=None):
     t8 = sin_alpha*sin_psi
     t9 = cos_sigma*sin_phi
     t10 = cos_phi*cos_psi
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0, 0] = cos_alpha*cos_phi
     out[..., 0, 1] = sin_phi*t3 + t1
     out[..., 0, 2] = sin_alpha*sin_psi - sin_phi*t4
@@ -335,13 +341,15 @@ def ground_steer_angle(alpha, sigma, psi, phi, u, out=None):
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, u.shape, )
     out = _output("ground_steer_angle", out, shape + ())
     alpha, sigma, psi, phi, u = _unaliased(out, alpha, sigma, psi, phi, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
     sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     t0 = cos_phi*u
     t1 = cos_sigma*sin_alpha
-    bad = (u != 1.0) & (u != -1.0)
     out[...] = u*numpy.arctan2(sin_phi*sin_sigma + t0*t1, cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0)
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
@@ -372,6 +380,9 @@ def ground_camber(alpha, sigma, psi, phi, u, out=None):
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, u.shape, )
     out = _output("ground_camber", out, shape + ())
     alpha, sigma, psi, phi, u = _unaliased(out, alpha, sigma, psi, phi, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
@@ -380,7 +391,6 @@ def ground_camber(alpha, sigma, psi, phi, u, out=None):
     t1 = sin_psi*u
     t2 = cos_sigma*sin_alpha
     t3 = t2*u
-    bad = (u != 1.0) & (u != -1.0)
     out[...] = numpy.arctan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, numpy.sqrt((-cos_phi*t3 - sin_phi*sin_sigma)**2.0 + (cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)**2.0))
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
@@ -409,9 +419,11 @@ def spindle_direction_kingpin(eps, alpha_K, u, out=None):
     shape = numpy.broadcast_shapes(eps.shape, alpha_K.shape, u.shape, )
     out = _output("spindle_direction_kingpin", out, shape + (3,))
     eps, alpha_K, u = _unaliased(out, eps, alpha_K, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_eps, cos_eps = numpy.sin(eps), numpy.cos(eps)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0] = -sin_alpha_K*sin_eps*u
     out[..., 1] = cos_alpha_K*sin_eps
     out[..., 2] = -cos_eps
@@ -444,6 +456,9 @@ def kingpin_rotation_angle(alpha, lam, theta_K, eps, u, out=None):
     shape = numpy.broadcast_shapes(alpha.shape, lam.shape, theta_K.shape, eps.shape, u.shape, )
     out = _output("kingpin_rotation_angle", out, shape + ())
     alpha, lam, theta_K, eps, u = _unaliased(out, alpha, lam, theta_K, eps, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_lam, cos_lam = numpy.sin(lam), numpy.cos(lam)
     sin_theta_K, cos_theta_K = numpy.sin(theta_K), numpy.cos(theta_K)
@@ -451,7 +466,6 @@ def kingpin_rotation_angle(alpha, lam, theta_K, eps, u, out=None):
     t0 = sin_alpha*sin_eps
     t1 = sin_theta_K*u
     t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1
-    bad = (u != 1.0) & (u != -1.0)
     out[...] = numpy.arcsin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/numpy.sqrt(cos_lam**2.0*sin_alpha**2.0*sin_eps**2.0 + t2**2.0)) - numpy.arctan2(-cos_lam*t0, t2)
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
@@ -487,12 +501,14 @@ def contact_travel_angle(V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u, out=Non
     shape = numpy.broadcast_shapes(V.shape, beta.shape, yaw_rate.shape, a.shape, c.shape, x_e.shape, y_e.shape, psi.shape, phi.shape, u.shape, )
     out = _output("contact_travel_angle", out, shape + ())
     V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u = _unaliased(out, V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_beta, cos_beta = numpy.sin(beta), numpy.cos(beta)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
     sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     t0 = sin_phi*sin_psi*yaw_rate
     t1 = cos_phi*u*yaw_rate
-    bad = (u != 1.0) & (u != -1.0)
     out[...] = u*numpy.arctan2(-V*sin_beta*u + a*cos_psi*u*yaw_rate - c*t0 + cos_psi*u*x_e*yaw_rate - t0*y_e, V*cos_beta - c*t1 - t1*y_e)
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
@@ -552,11 +568,13 @@ def contact_speed(V, beta, yaw_rate, c, y_e, phi, theta_W, u, out=None):
     shape = numpy.broadcast_shapes(V.shape, beta.shape, yaw_rate.shape, c.shape, y_e.shape, phi.shape, theta_W.shape, u.shape, )
     out = _output("contact_speed", out, shape + ())
     V, beta, yaw_rate, c, y_e, phi, theta_W, u = _unaliased(out, V, beta, yaw_rate, c, y_e, phi, theta_W, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_beta, cos_beta = numpy.sin(beta), numpy.cos(beta)
     sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     sin_theta_W, cos_theta_W = numpy.sin(theta_W), numpy.cos(theta_W)
     t0 = cos_phi*u*yaw_rate
-    bad = (u != 1.0) & (u != -1.0)
     out[...] = (V*cos_beta - c*t0 - t0*y_e)/cos_theta_W
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
@@ -851,6 +869,9 @@ def road_forces_wheel_frame(N, C_force, R_force, S_C, alpha, sigma, psi, phi, th
     shape = numpy.broadcast_shapes(N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, u.shape, )
     out = _output("road_forces_wheel_frame", out, shape + (4, 3))
     N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u = _unaliased(out, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
@@ -881,7 +902,6 @@ def road_forces_wheel_frame(N, C_force, R_force, S_C, alpha, sigma, psi, phi, th
     t21 = t20*u
     t22 = S_C*sin_alpha_R
     t23 = S_C*cos_alpha_R*u
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0, 0] = N*(sin_alpha*sin_psi - sin_phi*t0)
     out[..., 0, 1] = N*(cos_sigma*t3 - sin_sigma*t1 + t4*t6)
     out[..., 0, 2] = N*(cos_sigma*t1 + sin_sigma*t3 + t6*t7)
@@ -931,6 +951,9 @@ def tyre_deflection(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, a
     shape = numpy.broadcast_shapes(N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, k_Tu.shape, k_Tv.shape, u.shape, )
     out = _output("tyre_deflection", out, shape + (2,))
     N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, k_Tu, k_Tv, u = _unaliased(out, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, k_Tu, k_Tv, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
@@ -955,7 +978,6 @@ def tyre_deflection(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, a
     t15 = R_force*sin_theta_W
     t16 = cos_sigma*sin_phi - t11*t2
     t17 = cos_alpha*cos_psi*sin_sigma - t0*t13 - t1*t12
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0] = (C_force*cos_theta_W*t14*u + N*(-sin_sigma*t7 + t1*t8 + t10*t9) + S_C*cos_alpha_R*t14*u - t14*t15*u - t3*t4 - t3*t5 - t3*t6)/k_Tu
     out[..., 1] = (C_force*cos_theta_W*t17*u + N*(cos_sigma*t7 + t0*t10 + t11*t8) + S_C*cos_alpha_R*t17*u - t15*t17*u - t16*t4 - t16*t5 - t16*t6)/k_Tv
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
@@ -1014,6 +1036,9 @@ def deflected_contact_centre(e, Delta_u, Delta_v, alpha, sigma, u, out=None):
     shape = numpy.broadcast_shapes(e.shape[:-1], Delta_u.shape, Delta_v.shape, alpha.shape, sigma.shape, u.shape, )
     out = _output("deflected_contact_centre", out, shape + (3,))
     e, Delta_u, Delta_v, alpha, sigma, u = _unaliased(out, e, Delta_u, Delta_v, alpha, sigma, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     x_e = e[..., 0]
@@ -1022,7 +1047,6 @@ def deflected_contact_centre(e, Delta_u, Delta_v, alpha, sigma, u, out=None):
     t0 = Delta_u*cos_sigma
     t1 = sin_alpha*u
     t2 = Delta_v*sin_sigma
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0] = -t0*t1 - t1*t2 + x_e
     out[..., 1] = cos_alpha*t0 + cos_alpha*t2 + y_e
     out[..., 2] = -Delta_u*sin_sigma + Delta_v*cos_sigma + z_e
@@ -1063,6 +1087,9 @@ def force_application_points(e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, th
     shape = numpy.broadcast_shapes(e_p_r.shape[:-1], d_2.shape, d_3.shape, d_star.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, u.shape, )
     out = _output("force_application_points", out, shape + (3, 3))
     e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u = _unaliased(out, e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
@@ -1109,7 +1136,6 @@ def force_application_points(e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, th
     t34 = t13*t29
     t35 = t16*t30
     t36 = cos_phi*t32
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0, 0] = t0*t1 + t2*t5 + t6*t7 + x_e_p_r
     out[..., 0, 1] = sin_sigma*t15 - sin_sigma*t8 - t10*t14 - t10*t17 + t12*t9 + y_e_p_r
     out[..., 0, 2] = -cos_sigma*t15 + cos_sigma*t8 - t14*t18 - t17*t18 + t19*t9 + z_e_p_r
@@ -1161,6 +1187,9 @@ def spindle_force(W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_
     shape = numpy.broadcast_shapes(W_W.shape, g.shape, x_k_r_dd.shape, y_k_r_dd.shape, z_k_r_dd.shape, V_F.shape, rho.shape, N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, u.shape, )
     out = _output("spindle_force", out, shape + (3,))
     W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u = _unaliased(out, W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
@@ -1203,7 +1232,6 @@ def spindle_force(W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_
     t33 = cos_sigma*sin_phi - t32
     t34 = t19*t26
     t35 = u*(cos_alpha*cos_psi*sin_sigma - cos_sigma*t30 - t34)
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0] = -N*(sin_alpha*sin_psi - sin_phi*t5) + cos_alpha*sin_phi*t18 + cos_psi*sin_alpha*t17 + t0*t1 - t1*t15 + t1*t2 + t1*t3 + t10*t11 - t10*t12 - t10*t13 + t4*x_k_r_dd
     out[..., 1] = -N*(cos_sigma*t9 - sin_sigma*t29 + t27*t7) + sin_sigma*t25 + t0*t22 + t11*t31 - t12*t31 - t13*t31 + t15*t19 + t15*t21 + t2*t22 + t22*t3 + t23*t24 - t24*t28 + t4*y_k_r_dd
     out[..., 2] = -N*(cos_sigma*t29 + sin_sigma*t9 + t19*t7) - cos_sigma*t25 + sin_sigma*t24*t5 + t0*t33 + t11*t35 - t12*t35 - t13*t35 - t15*t27 + t15*t32 + t2*t33 - t24*t34 + t3*t33 + t4*z_k_r_dd
@@ -1256,6 +1284,9 @@ def spindle_moments(phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alph
     shape = numpy.broadcast_shapes(phi_star_x_dd.shape, phi_star_z_dd.shape, N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, d_2.shape, d_3.shape, d_star.shape, Delta_u.shape, r_e.shape, J_W_p.shape, M_a.shape, lambda_Ma_r.shape, nu_Ma_r.shape, M_psi.shape, lambda_Mpsi_r.shape, nu_Mpsi_r.shape, u.shape, )
     out = _output("spindle_moments", out, shape + (2,))
     phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W_p, M_a, lambda_Ma_r, nu_Ma_r, M_psi, lambda_Mpsi_r, nu_Mpsi_r, u = _unaliased(out, phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W_p, M_a, lambda_Ma_r, nu_Ma_r, M_psi, lambda_Mpsi_r, nu_Mpsi_r, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
@@ -1305,7 +1336,6 @@ def spindle_moments(phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alph
     t40 = t14*t39
     t41 = t38 + t40
     t42 = d_3*t41
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0] = u*(J_W_p*phi_star_x_dd - M_a*lambda_Ma_r - M_psi*lambda_Mpsi_r - u*(t17*(cos_sigma*t0 + sin_sigma*t2 + t3*t5) - t23*(d_2*t22 - r_e)) - u*(t27*(-R_force*t19 - R_force*t21) - t30*t36) - u*(t27*(-t18*t24 + t25*t26) - t29*t30) - u*(t34*(-t18*t31 + t25*t32) - t35*(-d_star*(cos_alpha_R*t18 + t20*t33) - r_e)))
     out[..., 1] = u*(J_W_p*phi_star_z_dd - M_a*nu_Ma_r - M_psi*nu_Mpsi_r - u*(-t27*(-R_force*t38 - R_force*t40) - t36*t42) - u*(-t27*(C_force*cos_theta_W*t39*u - t24*t37) - t29*t42) - u*(d_2*t23*t41 - t17*(sin_alpha*sin_psi - sin_phi*t9)) - u*(-d_star*t35*(cos_alpha_R*t37 + t33*t39) - t34*(S_C*cos_alpha_R*t39*u - t31*t37)))
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
@@ -1353,6 +1383,9 @@ def wheel_spin_acceleration(N, C_force, R_force, S_C, alpha, sigma, psi, phi, th
     shape = numpy.broadcast_shapes(N.shape, C_force.shape, R_force.shape, S_C.shape, alpha.shape, sigma.shape, psi.shape, phi.shape, theta_W.shape, alpha_R.shape, d_2.shape, d_3.shape, d_star.shape, Delta_u.shape, r_e.shape, J_W.shape, M_a.shape, mu_Ma_r.shape, M_psi.shape, mu_Mpsi_r.shape, u.shape, )
     out = _output("wheel_spin_acceleration", out, shape + ())
     N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W, M_a, mu_Ma_r, M_psi, mu_Mpsi_r, u = _unaliased(out, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W, M_a, mu_Ma_r, M_psi, mu_Mpsi_r, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
@@ -1382,7 +1415,6 @@ def wheel_spin_acceleration(N, C_force, R_force, S_C, alpha, sigma, psi, phi, th
     t20 = -d_3*t16 - r_e
     t21 = sin_alpha_R*u
     t22 = S_C*sin_alpha_R
-    bad = (u != 1.0) & (u != -1.0)
     out[...] = (M_a*mu_Ma_r + M_psi*mu_Mpsi_r + u*(t19*(-R_force*t13 - R_force*t15) + t20*(-R_force*t10 - R_force*t7)) + u*(t19*(C_force*cos_theta_W*t18 - t12*t17) + t20*(C_force*cos_theta_W*t8*u - t17*t6)) + u*(d_star*(cos_alpha_R*t6 + t21*t8)*(S_C*cos_alpha_R*t18 - t12*t22) + (-d_star*(cos_alpha_R*t12 + t14*t21) - r_e)*(S_C*cos_alpha_R*t8*u - t22*t6)) + u*(-N*d_2*t11*(cos_psi*t0 + sin_sigma*t2 + t4*t5) + N*(d_2*t16 - r_e)*(-cos_alpha*cos_psi*sin_phi + sin_alpha*sin_psi)))/J_W
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
@@ -1414,6 +1446,9 @@ def wheel_rotation_angles(alpha, sigma, psi, phi, theta, u, out=None):
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, psi.shape, phi.shape, theta.shape, u.shape, )
     out = _output("wheel_rotation_angles", out, shape + (2,))
     alpha, sigma, psi, phi, theta, u = _unaliased(out, alpha, sigma, psi, phi, theta, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_psi, cos_psi = numpy.sin(psi), numpy.cos(psi)
@@ -1428,7 +1463,6 @@ def wheel_rotation_angles(alpha, sigma, psi, phi, theta, u, out=None):
     t6 = -cos_phi*cos_sigma*t3 - sin_phi*sin_sigma
     t7 = cos_psi*t1 - sin_alpha*sin_psi*t5 + t0*t2
     t8 = sin_theta*u
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0] = u*numpy.arctan2(-cos_psi*t0 + t1*t2 + t4*t5, numpy.sqrt(t6**2.0 + t7**2.0))
     out[..., 1] = u*numpy.arctan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
@@ -1461,9 +1495,11 @@ def steer_gyro_moment(J_W, J_W_p, omega, alpha_K_dot, eps, u, out=None):
     shape = numpy.broadcast_shapes(J_W.shape, J_W_p.shape, omega.shape, alpha_K_dot.shape, eps.shape, u.shape, )
     out = _output("steer_gyro_moment", out, shape + ())
     J_W, J_W_p, omega, alpha_K_dot, eps, u = _unaliased(out, J_W, J_W_p, omega, alpha_K_dot, eps, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_eps, cos_eps = numpy.sin(eps), numpy.cos(eps)
     t0 = cos_eps*u
-    bad = (u != 1.0) & (u != -1.0)
     out[...] = -alpha_K_dot*sin_eps*(-J_W*omega + alpha_K_dot*(J_W*t0 - J_W_p*t0))
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
@@ -1495,6 +1531,9 @@ def steer_gyro_direction(alpha, sigma, lam, theta_K, alpha_K, u, out=None):
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, lam.shape, theta_K.shape, alpha_K.shape, u.shape, )
     out = _output("steer_gyro_direction", out, shape + (3,))
     alpha, sigma, lam, theta_K, alpha_K, u = _unaliased(out, alpha, sigma, lam, theta_K, alpha_K, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_lam, cos_lam = numpy.sin(lam), numpy.cos(lam)
@@ -1509,7 +1548,6 @@ def steer_gyro_direction(alpha, sigma, lam, theta_K, alpha_K, u, out=None):
     t6 = sin_lam*sin_theta_K*t0
     t7 = cos_alpha_K*cos_theta_K*sin_alpha
     t8 = sin_sigma*u
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0] = cos_theta_K*t0 + sin_alpha*t1 - sin_alpha*t2*t3
     out[..., 1] = cos_alpha*cos_lam*cos_sigma*sin_alpha_K*u - cos_sigma*t6 - cos_sigma*t7*u - sin_sigma*t4 - sin_sigma*t5
     out[..., 2] = cos_alpha*t1*t8 + cos_sigma*t4 + cos_sigma*t5 - sin_sigma*t6 - t7*t8
@@ -1545,6 +1583,9 @@ def roll_gyro_moment(J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u, out=N
     shape = numpy.broadcast_shapes(J_W.shape, J_W_p.shape, omega.shape, psi_dot.shape, theta_K.shape, eps.shape, alpha_K.shape, u.shape, )
     out = _output("roll_gyro_moment", out, shape + ())
     J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u = _unaliased(out, J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_theta_K, cos_theta_K = numpy.sin(theta_K), numpy.cos(theta_K)
     sin_eps, cos_eps = numpy.sin(eps), numpy.cos(eps)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -1557,7 +1598,6 @@ def roll_gyro_moment(J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u, out=N
     t6 = t4*t5
     t7 = psi_dot*u/numpy.sqrt(1.0 - t3**2.0)
     t8 = t2*t4
-    bad = (u != 1.0) & (u != -1.0)
     out[...] = t2*t7*(J_W*t8 + J_W_p*(t0*t2 - t8)) + t5*t7*(J_W*t6 + J_W_p*(t0*t5 - t6))
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
@@ -1590,6 +1630,9 @@ def roll_gyro_direction(alpha, sigma, lam, theta_K, eps, alpha_K, u, out=None):
     shape = numpy.broadcast_shapes(alpha.shape, sigma.shape, lam.shape, theta_K.shape, eps.shape, alpha_K.shape, u.shape, )
     out = _output("roll_gyro_direction", out, shape + (3,))
     alpha, sigma, lam, theta_K, eps, alpha_K, u = _unaliased(out, alpha, sigma, lam, theta_K, eps, alpha_K, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_alpha, cos_alpha = numpy.sin(alpha), numpy.cos(alpha)
     sin_sigma, cos_sigma = numpy.sin(sigma), numpy.cos(sigma)
     sin_lam, cos_lam = numpy.sin(lam), numpy.cos(lam)
@@ -1610,7 +1653,6 @@ def roll_gyro_direction(alpha, sigma, lam, theta_K, eps, alpha_K, u, out=None):
     t11 = cos_alpha*cos_lam
     t12 = t3*u
     t13 = cos_alpha*t6
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0] = cos_alpha_K*sin_alpha*sin_eps*sin_lam*t0*u - t1*t2*u - t1*t3
     out[..., 1] = cos_alpha*sin_lam*t9 - t10*t11 - t11*t12*t8 + t12*t7 + t2*t7 + t4*t6
     out[..., 2] = cos_alpha*cos_alpha_K*sin_eps*sin_lam*sin_sigma*t0 - cos_lam*t9 - sin_lam*t10 - sin_lam*t3*t8*u - t12*t13 - t13*t2
@@ -1693,6 +1735,8 @@ def camber_thrust(C_C, sigma_R, u, out=None):
     out = _output("camber_thrust", out, shape + ())
     C_C, sigma_R, u = _unaliased(out, C_C, sigma_R, u)
     bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     out[...] = C_C*sigma_R*u
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
@@ -1753,8 +1797,10 @@ def body_roll_angle(x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other
     shape = numpy.broadcast_shapes(x_e_p_this.shape, y_e_p_this.shape, z_e_p_this.shape, x_e_p_other.shape, y_e_p_other.shape, z_e_p_other.shape, c.shape, phi.shape, u.shape, )
     out = _output("body_roll_angle", out, shape + ())
     x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other, z_e_p_other, c, phi, u = _unaliased(out, x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other, z_e_p_other, c, phi, u)
-    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
+    sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     out[...] = u*numpy.arctan2(cos_phi*z_e_p_other - cos_phi*z_e_p_this - sin_phi*x_e_p_other + sin_phi*x_e_p_this, 2.0*c + y_e_p_other + y_e_p_this)
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
@@ -1820,6 +1866,9 @@ def member_loads(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_
     shape = numpy.broadcast_shapes(theta_L.shape, phi_L.shape, theta_oa.shape, theta_U.shape, phi_U.shape, theta_bc.shape, lam.shape, theta_K.shape, alpha.shape, sigma.shape, a.shape[:-1], b.shape[:-1], c.shape[:-1], h.shape[:-1], i.shape[:-1], k.shape[:-1], p.shape[:-1], q.shape[:-1], X_r.shape, Y_r.shape, Z_r.shape, M_Wx_r.shape, M_Wz_r.shape, u.shape, )
     out = _output("member_loads", out, shape + (17,))
     theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u = _unaliased(out, theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_theta_L, cos_theta_L = numpy.sin(theta_L), numpy.cos(theta_L)
     sin_phi_L, cos_phi_L = numpy.sin(phi_L), numpy.cos(phi_L)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
@@ -2135,7 +2184,6 @@ def member_loads(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_
     t278 = z_b - z_c
     t279 = x_b - x_c
     t280 = y_b - y_c
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0] = t251
     out[..., 1] = t252
     out[..., 2] = t253
@@ -2217,6 +2265,9 @@ def loads_system(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_
     shape = numpy.broadcast_shapes(theta_L.shape, phi_L.shape, theta_oa.shape, theta_U.shape, phi_U.shape, theta_bc.shape, lam.shape, theta_K.shape, alpha.shape, sigma.shape, a.shape[:-1], b.shape[:-1], c.shape[:-1], h.shape[:-1], i.shape[:-1], k.shape[:-1], p.shape[:-1], q.shape[:-1], X_r.shape, Y_r.shape, Z_r.shape, M_Wx_r.shape, M_Wz_r.shape, u.shape, )
     out = _output("loads_system", out, shape + (15, 16))
     theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u = _unaliased(out, theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_theta_L, cos_theta_L = numpy.sin(theta_L), numpy.cos(theta_L)
     sin_phi_L, cos_phi_L = numpy.sin(phi_L), numpy.cos(phi_L)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
@@ -2487,7 +2538,6 @@ def loads_system(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_
     t233 = z_b - z_c
     t234 = y_b - y_c
     t235 = x_b - x_c
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0, 0] = cos_theta_K*t1 + sin_phi_L*t0 - t2*t3
     out[..., 0, 1] = -cos_phi_L*sin_theta_oa*t0 + cos_theta_K*cos_theta_L*sin_phi_L*sin_theta_oa - t3*t6 - t5 - t7*t9
     out[..., 0, 2] = cos_lam*cos_phi_L*cos_theta_oa*sin_theta_K - cos_theta_K*t11 + cos_theta_oa*sin_lam*sin_phi_L*sin_theta_K*sin_theta_L - t10 - t12*t3
@@ -2778,6 +2828,9 @@ def closure_residual_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, 
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_k.shape, u.shape, )
     out = _output("closure_residual_wheel", out, shape + (3,))
     theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -2820,7 +2873,6 @@ def closure_residual_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, 
     t24 = sin_alpha_K*t1*t15*t17*t9*u - t14*t20
     t25 = l_GH*sin_phi_kh
     t26 = cos_phi_kh*l_GH
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0] = d_JK*t23 + l_K*sin_eps*t24 - t0 + t13*(-cos_eps*l_K + l_J) - z_k
     out[..., 1] = -l_B + t11
     out[..., 2] = -l_I + numpy.sqrt((-cos_alpha_K*t16*t25 + l_G*t12*t9 - t16*t18*t26 - t8 - x_i)**2.0 + (cos_phi_kh*l_GH*t24 + l_G*t1*t12 - t0 - t23*t25 - z_i)**2.0 + (l_G*t12*t6 - t25*(sin_alpha_K*t1*t12*t17*u - t22*t6) + t26*(t13*t20 + t19*t21*t6) + t5 - y_i)**2.0)
@@ -2874,6 +2926,9 @@ def closure_step_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, thet
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_k.shape, u.shape, )
     out = _output("closure_step_wheel", out, shape + (3,))
     theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -3031,7 +3086,6 @@ def closure_step_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, thet
     t139 = t108*t138
     t140 = (-t100*t134 + t109*t134 + t132*t58*t68 - t139*t58)**(-1.0)
     t141 = t107*t61
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0] = t140*(t18*t24*t40*t57 - t58*t60*t68 - t69*(-t100 + t109))
     out[..., 1] = t140*(t133*t18*t60*t61*t67 - t134*t40*t57 - t69*(t132*t61*t67 - t139))
     out[..., 2] = t140*(-t57*(t132*t18*t24 - t134*t99) - t60*(t134*t141 - t138*t58*t61) - t69*(-t132*t141 + t138*t61*t99))
@@ -3085,6 +3139,9 @@ def closure_residual_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, t
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_a.shape, u.shape, )
     out = _output("closure_residual_ball", out, shape + (3,))
     theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -3123,7 +3180,6 @@ def closure_residual_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, t
     t21 = t17*t18
     t22 = t13*t9
     t23 = t19*t22
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0] = -t0 - z_a
     out[..., 1] = -l_B + t11
     out[..., 2] = -l_I + numpy.sqrt((-cos_alpha_K*t14*t15 + l_G*t12*t9 - t14*t16*t17 - t8 - x_i)**2.0 + (cos_phi_kh*l_GH*(sin_alpha_K*t1*t13*t18*t9*u - t20*t6) + l_G*t1*t12 - t0 - t15*(-t1*t23 - t12*t21*t6) - z_i)**2.0 + (l_G*t12*t6 - t15*(sin_alpha_K*t1*t12*t18*u - t23*t6) + t16*(t1*t20 + t21*t22*t6) + t5 - y_i)**2.0)
@@ -3177,6 +3233,9 @@ def closure_step_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_a.shape, u.shape, )
     out = _output("closure_step_ball", out, shape + (3,))
     theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -3310,7 +3369,6 @@ def closure_step_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta
     t116 = t115*t89
     t117 = t115*t98
     t118 = 2.0*t56
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0] = t2*t3
     out[..., 1] = -t71*(t2*t50*t63 + t50*t54)
     out[..., 2] = -t71*(cos_phi_L*cos_theta_oa*l_L*t25*t70*(-l_I + t51) - t103*t54 - t2*(t103*t63 - t62*t70*(t29*(2.0*l_G*t17*t61*t72 + 2.0*l_L*t58 - t107*t79 - t107*t81 - 2.0*t47*t59) + t41*(t108*t47 - t108 + t110*t5 + t23*(-t109*t86 - t111*t112 + t111*t117 + t113*t114 - t116*t45 + t53*t84 + t56*t83) - t39*(cos_alpha_K*l_L*t19*t30*t5*t58 + l_L*sin_alpha_K*t25*t30*t55*u - t101*t109 - t102*t53 - t114*t94 - t116*t97 - t117*t34)) + t49*(t110*t12 - t118*t47 + t118 + t23*(t101*t114 + t109*t94 - t112*t97 + t116*t34 + t117*t97 + t53*t83 - t56*t84) - t39*(t102*t56 + t109*t113 + t111*t116 + t112*t45 - t114*t86 - t117*t45 + t53*t91)))))
@@ -3364,6 +3422,9 @@ def closure_jacobian(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_k.shape, u.shape, )
     out = _output("closure_jacobian", out, shape + (3, 3))
     theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -3500,7 +3561,6 @@ def closure_jacobian(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_
     t118 = ((1.0/2.0))*t99
     t119 = t35*t81
     t120 = 2.0*t95
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0, 0] = d_JK*t57 + t1*t20 - t1 + t30*t31 + t67*t68
     out[..., 0, 1] = d_JK*t84 - t20*t69 + t31*t77 + t68*t85
     out[..., 0, 2] = d_JK*t87 + t68*t90
@@ -3552,6 +3612,9 @@ def closure_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, 
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, u.shape, r.shape, )
     out = _output("closure_wheel", out, shape + (3, 3))
     theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, r = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, r)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -3598,7 +3661,6 @@ def closure_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, 
     t32 = r/numpy.sqrt(-t31)
     t33 = t30*t32
     t34 = sin_eps*t24 - t28*t8
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0, 0] = t17
     out[..., 0, 1] = t25
     out[..., 0, 2] = t27
@@ -3649,6 +3711,9 @@ def closure_spindle_rates(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, t
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, u.shape, )
     out = _output("closure_spindle_rates", out, shape + (3, 3))
     theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -3736,7 +3801,6 @@ def closure_spindle_rates(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, t
     t73 = t5*t55
     t74 = t15*t9
     t75 = t65*t74
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0, 0] = cos_eps*l_L*t15*t2 - t22*t25 - t31*t37
     out[..., 0, 1] = -t25*t44 - t37*t48 - t39*t40
     out[..., 0, 2] = -cos_alpha_K*t32*t34
@@ -3786,6 +3850,9 @@ def closure_joints(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U,
     shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_G.shape, l_GH.shape, phi_kh.shape, u.shape, )
     out = _output("closure_joints", out, shape + (3, 3))
     theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_G, l_GH, phi_kh, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_G, l_GH, phi_kh, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
     sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
     sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
@@ -3824,7 +3891,6 @@ def closure_joints(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U,
     t24 = t20*t21
     t25 = t16*t9
     t26 = t22*t25
-    bad = (u != 1.0) & (u != -1.0)
     out[..., 0, 0] = t1
     out[..., 0, 1] = t2
     out[..., 0, 2] = -t3

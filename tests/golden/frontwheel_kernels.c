@@ -85,6 +85,14 @@ FW_INLINE uint64_t fw_to_bits(double d) { uint64_t b; memcpy(&b, &d, sizeof b); 
 /* 1 unless u is exactly +1 or -1 (compared by bit pattern: |u| has the bits of 1.0). */
 FW_INLINE int fw_not_unit(double u) { return (fw_to_bits(u) & 0x7fffffffffffffffu) != 0x3ff0000000000000u; }
 
+/* u where it is +1 or -1, else a quiet NaN: the algebra then computes NaN for a bad side sign without
+ * dividing by a zero u (no flag: NumPy would warn), and the outputs are NaN as the kernels promise. */
+FW_INLINE double fw_unit_or_nan(double u)
+{
+    const uint64_t bad = (uint64_t)0 - (uint64_t)fw_not_unit(u);
+    return fw_from_bits((fw_to_bits(u) & ~bad) | (0x7ff8000000000000u & bad));
+}
+
 /* A block's results wait in fw_out_t before they are interleaved into out: double in the strict
  * build, float in the fast one (half the traffic; within its error budget).  A bad side sign ors
  * quiet-NaN bits into a result. */
@@ -416,7 +424,7 @@ FW_CLONES void fw_side(size_t n, const double *restrict l_L, const double *restr
         for (size_t j = 0; j < m; ++j) {
             const double l_L_ = (double)l_L[i0 + j];
             const double l_P_ = (double)l_P[i0 + j];
-            const double u_ = (double)u[i0 + j];
+            const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
             ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-1.0 + l_P_*u_/l_L_), bad);

@@ -163,6 +163,8 @@ def side(l_L, l_P, u, out=None):
     out = _output("side", out, shape + ())
     l_L, l_P, u = _unaliased(out, l_L, l_P, u)
     bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
     out[...] = -1.0 + l_P*u/l_L
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out[()]
