@@ -42,6 +42,9 @@ ATAN_FAST_DEGREE, ASIN_FAST_DEGREE = 4, 4
 ATAN_SPLIT = 0.5  # atan2's ratio above this goes through pi/4 + atan((a - 1) / (a + 1)) (the C: 2 num > den)
 ASIN_SPLIT = 0.5  # |x| above this goes through asin x = pi/2 - 2 asin sqrt((1 - |x|)/2)
 ASIN_EXACT = 0.3927  # w >= this (> pi/8): pi/4 - w is exact (Sterbenz) and asin uses it
+# The inverse functions the runtime also exports n values at a time (fw_<name>_n; the ufuncs <name> of the
+# extensions for their tests): name and arguments.
+INVERSE_FUNCTIONS = (("atan2", ("y", "x")), ("asin", ("x",)), ("acos", ("x",)))
 
 
 def _atan_tail(t):
@@ -148,6 +151,7 @@ def context():
         "pio4_asin": [x.hex() for x in pi_parts(mpmath.mpf(1) / 4, 52)],
         "asin_split_bits": _bits(ASIN_SPLIT),
         "asin_exact_bits": _bits(ASIN_EXACT), "scale_bits": _bits(2.0 ** 1020),
+        "inverse_functions": INVERSE_FUNCTIONS,
     }
 
 

@@ -85,12 +85,17 @@ FW_INLINE uint64_t fw_to_bits(double d) { uint64_t b; memcpy(&b, &d, sizeof b); 
 /* 1 unless u is exactly +1 or -1 (compared by bit pattern: |u| has the bits of 1.0). */
 FW_INLINE int fw_not_unit(double u) { return (fw_to_bits(u) & 0x7fffffffffffffffu) != 0x3ff0000000000000u; }
 
+/* a where mask is all ones, b where it is zero: a select on bit patterns (both already computed). */
+FW_INLINE double fw_select(uint64_t mask, double a, double b)
+{
+    return fw_from_bits((fw_to_bits(a) & mask) | (fw_to_bits(b) & ~mask));
+}
+
 /* u where it is +1 or -1, else a quiet NaN: the algebra then computes NaN for a bad side sign without
  * dividing by a zero u (no flag: NumPy would warn), and the outputs are NaN as the kernels promise. */
 FW_INLINE double fw_unit_or_nan(double u)
 {
-    const uint64_t bad = (uint64_t)0 - (uint64_t)fw_not_unit(u);
-    return fw_from_bits((fw_to_bits(u) & ~bad) | (0x7ff8000000000000u & bad));
+    return fw_select((uint64_t)0 - (uint64_t)fw_not_unit(u), fw_from_bits(0x7ff8000000000000u), u);
 }
 
 /* A block's results wait in fw_out_t before they are interleaved into out: double in the strict
@@ -124,12 +129,6 @@ FW_INLINE double fw_within(double x, uint64_t limit_bits)
 {
     const uint64_t keep = fw_beyond(x, limit_bits) - 1u; /* all ones if |x| <= limit */
     return fw_from_bits(fw_to_bits(x) & keep);
-}
-
-/* a where mask is all ones, b where it is zero: a select on bit patterns (both already computed). */
-FW_INLINE double fw_select(uint64_t mask, double a, double b)
-{
-    return fw_from_bits((fw_to_bits(a) & mask) | (fw_to_bits(b) & ~mask));
 }
 
 /* All ones if the bit pattern of a is above that of b (for non-negative doubles and NaNs: the order of
