@@ -196,8 +196,9 @@ _CLOSURE_NARROW = {
     "eps": (1.35, 1.4), "l_GH": (0.13, 0.16), "x_i": (-0.25, -0.2), "y_i": (0.1, 0.15), "z_i": (0.1, 0.2),
     "l_I": (0.35, 0.42), "z_a": (-0.15, 0.05), "r": (0.3, 0.47), "u": (1.0, 1.0),
 }
-_CLOSURE_SAMPLE = {**{c: BY_NAME[c].domain for n in ("theta_oa", "theta_bc", "alpha_K") + _CLOSURE_GEOMETRY + ("z_k", "r")
-                      for c in (POINTS[n].components if n in ("c", "i") else (n,))}, **_CLOSURE_NARROW}
+_CLOSURE_SAMPLE = {**{c: BY_NAME[c].domain
+                      for n in ("theta_oa", "theta_bc", "alpha_K") + _CLOSURE_GEOMETRY + ("z_k", "r", "p_L", "q")
+                      for c in (POINTS[n].components if n in ("c", "i", "p_L", "q") else (n,))}, **_CLOSURE_NARROW}
 
 
 def _closure_kernel(name, summary, expr, inputs, unit, doc, points=("c", "i"), solves=None):
@@ -215,6 +216,11 @@ def _closure_specs():
                               f"Linkage closure, travel given as {what}: residuals of the three constraints.",
                               closure.residual(mode), ins, "m",
                               f"(...,3) residuals: {what} minus its target, |AB| - l_B, |HI| - l_I")
+        yield _closure_kernel(f"closure_check_{mode}",
+                              f"Linkage closure, travel given as {what}: residuals and assembly branch of a state.",
+                              closure.check(mode), ins, "m, m^3/rad^3, m/rad",
+                              f"(...,6) the residuals ({what} minus its target, |AB| - l_B, |HI| - l_I) [m], "
+                              "det J [m^3/rad^3], J_11 = ∂|AB|/∂θ_bc and J_22 = ∂|HI|/∂α_K [m/rad]")
         yield _closure_kernel(f"closure_step_{mode}",
                               f"Linkage closure, travel given as {what}: one Newton step of the three constraints.",
                               closure.newton_step(mode), ins, "rad", step_doc, solves=closure.jacobian(mode))
@@ -233,6 +239,11 @@ def _closure_specs():
     yield _closure_kernel("closure_joints", "A state's ball joints A, B and tie-rod end H.", closure.joints(),
                           q + ("theta_L", "phi_L", "l_L", "c", "theta_U", "phi_U", "l_U", "l_G", "l_GH", "phi_kh", "u"),
                           "m", "(...,3,3) rows: A, B, H in xyz [m]", points=("c",))
+    names = [f"{p}_{c}" for p in closure.OUTPUT_POINTS for c in "xyz"] + list(closure.OUTPUT_SCALARS)
+    yield _closure_kernel("closure_outputs", "A solved state's points, angles and lengths, in one pass.",
+                          closure.outputs(), up + ("l_G", "l_GH", "phi_kh", "i", "p_L", "q", "r"), "m, rad",
+                          f"(...,{len(names)}) {', '.join(names)}: points in xyz [m], the spindle unit [1], angles [rad], "
+                          "lengths [m] (frontwheel.closure.OUTPUTS)", points=("c", "i", "p_L", "q"))
 
 
 _LOADS = tuple(range(49, 63))

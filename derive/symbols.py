@@ -1745,6 +1745,17 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
              "sense, like M'_L (derive/model/arms.py lower_arm_equilibrium, its sixth row).",
     ),
     PaperSymbol(
+        "x_p_L", "x_{p(L)}",
+        "x_L coordinate of the spring seat P in the lower arm's frame (2): along the arm's axis, fixed in the "
+        "arm; the closure turns P with the arm by it (derive/model/closure.py outputs).  (22) has P on OA: 0.",
+        "m", "even", "project", (),
+        note="Own-frame coordinate in the lower arm's frame of its side: even, like x_p.",
+    ),
+    PaperSymbol("y_p_L", "y_{p(L)}", "y_L coordinate (along OA) of the spring seat P in the lower arm's frame (2); "
+                "(22): l_P.", "m", "even", "project", ()),
+    PaperSymbol("z_p_L", "z_{p(L)}", "z_L coordinate (normal to the arm's plane) of the spring seat P in the lower "
+                "arm's frame (2); (22): 0.", "m", "even", "project", ()),
+    PaperSymbol(
         "pivot_upright", r"\pi_{U}",
         "Pivot of the member-load system's kingpin-part moment block (the moments about A of X_U, Y_U, F_I): "
         "det^2 over the product of its columns' squared lengths, 1 for three orthogonal levers, 0 where the "
@@ -1789,6 +1800,7 @@ DOMAINS: dict[str, tuple[float, float]] = {
     "x_i": (-0.25, -0.1), "y_i": (-0.1, 0.1), "z_i": (-0.05, 0.15),
     "x_p": (-0.05, 0.05), "y_p": (0.1, 0.25), "z_p": (-0.05, 0.05),
     "x_q": (-0.05, 0.05), "y_q": (0.0, 0.15), "z_q": (0.25, 0.45),
+    "x_p_L": (-0.05, 0.05), "y_p_L": (0.1, 0.3), "z_p_L": (-0.05, 0.05),
     # §4.4: the spring's direction cosines P -> Q (19), within 30° of upright (a coil over the lower arm); the
     # body's reactions on the arms and the spring force (66) of a front corner
     "lambda_S": (-0.3, 0.3), "mu_S": (-0.5, 0.2), "nu_S": (0.85, 1.0),
@@ -1889,6 +1901,7 @@ POINTS: dict[str, Point] = {p.name: p for p in (
     Point("i", "inner tie-rod end I (on the steering linkage)"),
     Point("p", "spring seat P on the lower arm (lower end of the shock absorber)"),
     Point("q", "upper end Q of the shock absorber, fixed in the body"),
+    Point("p_L", "spring seat P, fixed in the lower arm", "the lower arm's frame x_L y_L z_L of (2)"),
     Point("e", "lowest point E of the wheel, tyre deformation ignored (30)"),
     Point("e_p", "tyre contact centre E' after the tyre's deformation (30)"),
     Point("e_p_r", "tyre contact centre E' (31)-(33)", "the wheel frame x_r y_r z_r"),

@@ -5787,6 +5787,405 @@ FW_CLONES void fw_closure_residual_wheel(size_t n, const double *restrict theta_
     fw_store_fence(stream);
 }
 
+/* closure_check_wheel: eq. 2, 3, 6, 10.  524 operations after CSE: 341 mul, 79 sub, 70 add, 13 div, 12 pow, 9 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh. */
+FW_CLONES void fw_closure_check_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
+{
+    double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
+    double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
+    double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
+    double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
+    double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
+    double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 6);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[6 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond = 0;
+        for (size_t j = 0; j < m; ++j)
+            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                FW_SMALL_T sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                FW_SMALL_T sin_theta_L, cos_theta_L;
+                FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                FW_SMALL_T sin_phi_L, cos_phi_L;
+                FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                FW_SMALL_T sin_theta_U, cos_theta_U;
+                FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                FW_SMALL_T sin_phi_U, cos_phi_U;
+                FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                FW_SMALL_T sin_eps, cos_eps;
+                FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+                FW_SMALL_T sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_SMALL(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
+                const FW_SMALL_T x_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
+                const FW_SMALL_T l_B_ = (FW_SMALL_T)l_B[i0 + j];
+                const FW_SMALL_T l_J_ = (FW_SMALL_T)l_J[i0 + j];
+                const FW_SMALL_T l_K_ = (FW_SMALL_T)l_K[i0 + j];
+                const FW_SMALL_T d_JK_ = (FW_SMALL_T)d_JK[i0 + j];
+                const FW_SMALL_T l_G_ = (FW_SMALL_T)l_G[i0 + j];
+                const FW_SMALL_T l_GH_ = (FW_SMALL_T)l_GH[i0 + j];
+                const FW_SMALL_T x_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_I_ = (FW_SMALL_T)l_I[i0 + j];
+                const FW_SMALL_T z_k_ = (FW_SMALL_T)z_k[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const FW_SMALL_T t0 = cos_phi_L*l_L_;
+                const FW_SMALL_T t1 = sin_theta_oa*t0;
+                const FW_SMALL_T t2 = -cos_eps*l_K_ + l_J_;
+                const FW_SMALL_T t3 = cos_phi_U*l_U_;
+                const FW_SMALL_T t4 = -sin_theta_bc*t3 + t1 + z_c_;
+                const FW_SMALL_T t5 = (t4*t4);
+                const FW_SMALL_T t6 = cos_theta_U*cos_theta_bc;
+                const FW_SMALL_T t7 = sin_theta_U*sin_theta_bc;
+                const FW_SMALL_T t8 = cos_theta_L*cos_theta_oa;
+                const FW_SMALL_T t9 = sin_theta_L*sin_theta_oa;
+                const FW_SMALL_T t10 = l_L_*(sin_phi_L*t9 + t8);
+                const FW_SMALL_T t11 = l_U_*(sin_phi_U*t7 + t6) - t10 + y_c_;
+                const FW_SMALL_T t12 = (t11*t11);
+                const FW_SMALL_T t13 = cos_theta_U*sin_theta_bc;
+                const FW_SMALL_T t14 = cos_theta_L*sin_theta_oa;
+                const FW_SMALL_T t15 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t14);
+                const FW_SMALL_T t16 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t13) + t15 + x_c_;
+                const FW_SMALL_T t17 = t12 + (t16*t16) + t5;
+                const FW_SMALL_T t18 = (sqrt(t17));
+                const FW_SMALL_T t19 = (1.0/(t18));
+                const FW_SMALL_T t20 = t19*t4;
+                const FW_SMALL_T t21 = t11*t19;
+                const FW_SMALL_T t22 = (1.0/(t17));
+                const FW_SMALL_T t23 = t12*t22 + t22*t5;
+                const FW_SMALL_T t24 = (sqrt(t23));
+                const FW_SMALL_T t25 = (1.0/(t24));
+                const FW_SMALL_T t26 = sin_alpha_K*t25;
+                const FW_SMALL_T t27 = t21*t26;
+                const FW_SMALL_T t28 = cos_alpha_K*t25;
+                const FW_SMALL_T t29 = t16*t22;
+                const FW_SMALL_T t30 = t28*t29;
+                const FW_SMALL_T t31 = t30*t4;
+                const FW_SMALL_T t32 = -t27*u_ - t31;
+                const FW_SMALL_T t33 = t21*t28;
+                const FW_SMALL_T t34 = sin_alpha_K*t16*t22*t25*t4*u_ - t33;
+                const FW_SMALL_T t35 = l_K_*sin_eps;
+                const FW_SMALL_T t36 = l_GH_*sin_phi_kh;
+                const FW_SMALL_T t37 = cos_phi_kh*l_GH_;
+                const FW_SMALL_T t38 = sin_alpha_K*u_;
+                const FW_SMALL_T t39 = -cos_alpha_K*t24*t36 + l_G_*t16*t19 - t15 - t24*t37*t38 - x_i_;
+                const FW_SMALL_T t40 = cos_phi_kh*l_GH_*t34 + l_G_*t19*t4 - t1 - t32*t36 - z_i_;
+                const FW_SMALL_T t41 = l_G_*t19;
+                const FW_SMALL_T t42 = t20*t28;
+                const FW_SMALL_T t43 = t26*t29;
+                const FW_SMALL_T t44 = t11*t43;
+                const FW_SMALL_T t45 = t11*t30;
+                const FW_SMALL_T t46 = t10 + t11*t41 - t36*(sin_alpha_K*t19*t25*t4*u_ - t45) + t37*(t42 + t44*u_) - y_i_;
+                const FW_SMALL_T t47 = (sqrt((t39*t39) + (t40*t40) + (t46*t46)));
+                const FW_SMALL_T t48 = cos_theta_oa*t0;
+                const FW_SMALL_T t49 = t19*t2;
+                const FW_SMALL_T t50 = cos_theta_oa*sin_phi_L*sin_theta_L - t14;
+                const FW_SMALL_T t51 = l_L_*t50;
+                const FW_SMALL_T t52 = t11*t51;
+                const FW_SMALL_T t53 = sin_phi_L*t8 + t9;
+                const FW_SMALL_T t54 = l_L_*t53;
+                const FW_SMALL_T t55 = t16*t54;
+                const FW_SMALL_T t56 = -cos_phi_L*cos_theta_oa*l_L_*t4 + t52 + t55;
+                const FW_SMALL_T t57 = (1.0/(t17*sqrt(t17)));
+                const FW_SMALL_T t58 = t4*t57;
+                const FW_SMALL_T t59 = t2*t58;
+                const FW_SMALL_T t60 = t11*t57;
+                const FW_SMALL_T t61 = t26*u_;
+                const FW_SMALL_T t62 = t56*t61;
+                const FW_SMALL_T t63 = t28*t4;
+                const FW_SMALL_T t64 = t4*t48;
+                const FW_SMALL_T t65 = 2.0*t52 + 2.0*t55 - 2.0*t64;
+                const FW_SMALL_T t66 = (1.0/(t17*t17));
+                const FW_SMALL_T t67 = t16*t66;
+                const FW_SMALL_T t68 = t65*t67;
+                const FW_SMALL_T t69 = ((1.0/2.0))*t66;
+                const FW_SMALL_T t70 = t65*t69;
+                const FW_SMALL_T t71 = -l_L_*t11*t22*t50 + t12*t70 + t22*t64 + t5*t70;
+                const FW_SMALL_T t72 = -t71;
+                const FW_SMALL_T t73 = (1.0/(t23*sqrt(t23)));
+                const FW_SMALL_T t74 = t38*t73;
+                const FW_SMALL_T t75 = t72*t74;
+                const FW_SMALL_T t76 = cos_alpha_K*t73;
+                const FW_SMALL_T t77 = t72*t76;
+                const FW_SMALL_T t78 = t29*t77;
+                const FW_SMALL_T t79 = cos_alpha_K*l_L_*t22*t25*t4*t53 + l_L_*sin_alpha_K*t19*t25*t50*u_ - t21*t75 - t30*t48 - t4*t78 - t60*t62 - t63*t68;
+                const FW_SMALL_T t80 = t19*t28;
+                const FW_SMALL_T t81 = t22*t54;
+                const FW_SMALL_T t82 = t4*t61;
+                const FW_SMALL_T t83 = t43*u_;
+                const FW_SMALL_T t84 = t28*t56;
+                const FW_SMALL_T t85 = t29*t75;
+                const FW_SMALL_T t86 = -t21*t77 + t4*t85 + t48*t83 + t51*t80 - t60*t84 + t68*t82 - t81*t82;
+                const FW_SMALL_T t87 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t13);
+                const FW_SMALL_T t88 = t11*t87;
+                const FW_SMALL_T t89 = sin_phi_U*t6 + t7;
+                const FW_SMALL_T t90 = l_U_*t89;
+                const FW_SMALL_T t91 = t16*t90;
+                const FW_SMALL_T t92 = -cos_phi_U*cos_theta_bc*l_U_*t4 + t88 + t91;
+                const FW_SMALL_T t93 = t19*t92;
+                const FW_SMALL_T t94 = (1.0/(t47));
+                const FW_SMALL_T t95 = 2.0*t37;
+                const FW_SMALL_T t96 = ((1.0/2.0))*t39;
+                const FW_SMALL_T t97 = t27 + t31*u_;
+                const FW_SMALL_T t98 = sin_alpha_K*t16*t22*t25*t4 - t33*u_;
+                const FW_SMALL_T t99 = 2.0*t36;
+                const FW_SMALL_T t100 = ((1.0/2.0))*t40;
+                const FW_SMALL_T t101 = ((1.0/2.0))*t46;
+                const FW_SMALL_T t102 = t94*(t100*(t95*t97 - t98*t99) + t101*(t95*(-t20*t26 + t45*u_) - t99*(t42*u_ + t44)) + t96*(-cos_alpha_K*t24*t95*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t24));
+                const FW_SMALL_T t103 = cos_theta_bc*t3;
+                const FW_SMALL_T t104 = -t92;
+                const FW_SMALL_T t105 = t19*t61;
+                const FW_SMALL_T t106 = t22*t90;
+                const FW_SMALL_T t107 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t4 - 2.0*t88 - 2.0*t91;
+                const FW_SMALL_T t108 = t107*t67;
+                const FW_SMALL_T t109 = t107*t69;
+                const FW_SMALL_T t110 = -cos_phi_U*cos_theta_bc*l_U_*t22*t4 + t109*t12 + t109*t5 + t22*t88;
+                const FW_SMALL_T t111 = -t110;
+                const FW_SMALL_T t112 = t111*t74;
+                const FW_SMALL_T t113 = t111*t76;
+                const FW_SMALL_T t114 = t113*t29;
+                const FW_SMALL_T t115 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t16*t22*t25 - t104*t60*t61 - t105*t87 - t106*t63 - t108*t63 - t112*t21 - t114*t4;
+                const FW_SMALL_T t116 = t104*t28;
+                const FW_SMALL_T t117 = l_U_*sin_alpha_K*t22*t25*t4*t89*u_ + sin_alpha_K*t107*t16*t25*t4*t66*u_ + sin_alpha_K*t111*t16*t22*t4*t73*u_ - t103*t83 - t113*t21 - t116*t60 - t80*t87;
+                const FW_SMALL_T t118 = -t19*t56;
+                const FW_SMALL_T t119 = t28*t99;
+                const FW_SMALL_T t120 = t61*t95;
+                const FW_SMALL_T t121 = 2.0*t41;
+                const FW_SMALL_T t122 = 2.0*l_G_;
+                const FW_SMALL_T t123 = t11*t61;
+                const FW_SMALL_T t124 = t11*t28;
+                const FW_SMALL_T t125 = t94*(d_JK_*t98 + t35*t97);
+                const FW_SMALL_T t126 = 2.0*t48;
+                const FW_SMALL_T t127 = t122*t56;
+                const FW_SMALL_T t128 = 2.0*t51;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(d_JK_*t32 - t1 + t2*t20 + t34*t35 - z_k_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_B_ + t18), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_I_ + t47), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t102*t118*(d_JK_*t115 - t103*t49 + t104*t59 + t117*t35) + t102*t93*(d_JK_*t79 + t35*t86 + t48*t49 - t48 + t56*t59) + t118*t125*(t100*(2.0*cos_phi_kh*l_GH_*t117 + 2.0*l_G_*t104*t4*t57 - t103*t121 - t115*t99) + t101*(t104*t122*t60 + t121*t87 + t95*(-t103*t80 + t106*t123 + t108*t123 + t11*t112*t29 + t113*t20 + t116*t58 + t83*t87) - t99*(sin_alpha_K*t104*t25*t4*t57*u_ + sin_alpha_K*t111*t19*t4*t73*u_ - t103*t105 - t106*t124 - t108*t124 - t11*t114 - t30*t87)) + t96*(2.0*l_G_*l_U_*t19*t89 + 2.0*l_G_*t104*t16*t57 - t110*t119 - t110*t120)) - t125*t93*(t100*(t126*t41 - t126 + t127*t58 - t79*t99 + t86*t95) + t101*(t127*t60 - t128*t41 + t128 + t95*(t11*t85 + t123*t68 - t123*t81 + t20*t77 + t48*t80 - t51*t83 + t58*t84) - t99*(t105*t48 - t11*t78 - t124*t68 + t124*t81 + t20*t75 + t30*t51 + t58*t62)) + t96*(2.0*l_G_*t16*t56*t57 + 2.0*l_L_*t53 - t119*t71 - t120*t71 - 2.0*t41*t54))), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t93), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t102), bad);
+            }
+        } else {
+            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
+                const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
+                const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
+                const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
+                const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
+                const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
+                const double sin_phi_kh = sin_phi_kh_b[j], cos_phi_kh = cos_phi_kh_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_J_ = (double)l_J[i0 + j];
+                const double l_K_ = (double)l_K[i0 + j];
+                const double d_JK_ = (double)d_JK[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_k_ = (double)z_k[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const double t0 = cos_phi_L*l_L_;
+                const double t1 = sin_theta_oa*t0;
+                const double t2 = -cos_eps*l_K_ + l_J_;
+                const double t3 = cos_phi_U*l_U_;
+                const double t4 = -sin_theta_bc*t3 + t1 + z_c_;
+                const double t5 = (t4*t4);
+                const double t6 = cos_theta_U*cos_theta_bc;
+                const double t7 = sin_theta_U*sin_theta_bc;
+                const double t8 = cos_theta_L*cos_theta_oa;
+                const double t9 = sin_theta_L*sin_theta_oa;
+                const double t10 = l_L_*(sin_phi_L*t9 + t8);
+                const double t11 = l_U_*(sin_phi_U*t7 + t6) - t10 + y_c_;
+                const double t12 = (t11*t11);
+                const double t13 = cos_theta_U*sin_theta_bc;
+                const double t14 = cos_theta_L*sin_theta_oa;
+                const double t15 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t14);
+                const double t16 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t13) + t15 + x_c_;
+                const double t17 = t12 + (t16*t16) + t5;
+                const double t18 = (sqrt(t17));
+                const double t19 = (1.0/(t18));
+                const double t20 = t19*t4;
+                const double t21 = t11*t19;
+                const double t22 = (1.0/(t17));
+                const double t23 = t12*t22 + t22*t5;
+                const double t24 = (sqrt(t23));
+                const double t25 = (1.0/(t24));
+                const double t26 = sin_alpha_K*t25;
+                const double t27 = t21*t26;
+                const double t28 = cos_alpha_K*t25;
+                const double t29 = t16*t22;
+                const double t30 = t28*t29;
+                const double t31 = t30*t4;
+                const double t32 = -t27*u_ - t31;
+                const double t33 = t21*t28;
+                const double t34 = sin_alpha_K*t16*t22*t25*t4*u_ - t33;
+                const double t35 = l_K_*sin_eps;
+                const double t36 = l_GH_*sin_phi_kh;
+                const double t37 = cos_phi_kh*l_GH_;
+                const double t38 = sin_alpha_K*u_;
+                const double t39 = -cos_alpha_K*t24*t36 + l_G_*t16*t19 - t15 - t24*t37*t38 - x_i_;
+                const double t40 = cos_phi_kh*l_GH_*t34 + l_G_*t19*t4 - t1 - t32*t36 - z_i_;
+                const double t41 = l_G_*t19;
+                const double t42 = t20*t28;
+                const double t43 = t26*t29;
+                const double t44 = t11*t43;
+                const double t45 = t11*t30;
+                const double t46 = t10 + t11*t41 - t36*(sin_alpha_K*t19*t25*t4*u_ - t45) + t37*(t42 + t44*u_) - y_i_;
+                const double t47 = (sqrt((t39*t39) + (t40*t40) + (t46*t46)));
+                const double t48 = cos_theta_oa*t0;
+                const double t49 = t19*t2;
+                const double t50 = cos_theta_oa*sin_phi_L*sin_theta_L - t14;
+                const double t51 = l_L_*t50;
+                const double t52 = t11*t51;
+                const double t53 = sin_phi_L*t8 + t9;
+                const double t54 = l_L_*t53;
+                const double t55 = t16*t54;
+                const double t56 = -cos_phi_L*cos_theta_oa*l_L_*t4 + t52 + t55;
+                const double t57 = (1.0/(t17*sqrt(t17)));
+                const double t58 = t4*t57;
+                const double t59 = t2*t58;
+                const double t60 = t11*t57;
+                const double t61 = t26*u_;
+                const double t62 = t56*t61;
+                const double t63 = t28*t4;
+                const double t64 = t4*t48;
+                const double t65 = 2.0*t52 + 2.0*t55 - 2.0*t64;
+                const double t66 = (1.0/(t17*t17));
+                const double t67 = t16*t66;
+                const double t68 = t65*t67;
+                const double t69 = ((1.0/2.0))*t66;
+                const double t70 = t65*t69;
+                const double t71 = -l_L_*t11*t22*t50 + t12*t70 + t22*t64 + t5*t70;
+                const double t72 = -t71;
+                const double t73 = (1.0/(t23*sqrt(t23)));
+                const double t74 = t38*t73;
+                const double t75 = t72*t74;
+                const double t76 = cos_alpha_K*t73;
+                const double t77 = t72*t76;
+                const double t78 = t29*t77;
+                const double t79 = cos_alpha_K*l_L_*t22*t25*t4*t53 + l_L_*sin_alpha_K*t19*t25*t50*u_ - t21*t75 - t30*t48 - t4*t78 - t60*t62 - t63*t68;
+                const double t80 = t19*t28;
+                const double t81 = t22*t54;
+                const double t82 = t4*t61;
+                const double t83 = t43*u_;
+                const double t84 = t28*t56;
+                const double t85 = t29*t75;
+                const double t86 = -t21*t77 + t4*t85 + t48*t83 + t51*t80 - t60*t84 + t68*t82 - t81*t82;
+                const double t87 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t13);
+                const double t88 = t11*t87;
+                const double t89 = sin_phi_U*t6 + t7;
+                const double t90 = l_U_*t89;
+                const double t91 = t16*t90;
+                const double t92 = -cos_phi_U*cos_theta_bc*l_U_*t4 + t88 + t91;
+                const double t93 = t19*t92;
+                const double t94 = (1.0/(t47));
+                const double t95 = 2.0*t37;
+                const double t96 = ((1.0/2.0))*t39;
+                const double t97 = t27 + t31*u_;
+                const double t98 = sin_alpha_K*t16*t22*t25*t4 - t33*u_;
+                const double t99 = 2.0*t36;
+                const double t100 = ((1.0/2.0))*t40;
+                const double t101 = ((1.0/2.0))*t46;
+                const double t102 = t94*(t100*(t95*t97 - t98*t99) + t101*(t95*(-t20*t26 + t45*u_) - t99*(t42*u_ + t44)) + t96*(-cos_alpha_K*t24*t95*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t24));
+                const double t103 = cos_theta_bc*t3;
+                const double t104 = -t92;
+                const double t105 = t19*t61;
+                const double t106 = t22*t90;
+                const double t107 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t4 - 2.0*t88 - 2.0*t91;
+                const double t108 = t107*t67;
+                const double t109 = t107*t69;
+                const double t110 = -cos_phi_U*cos_theta_bc*l_U_*t22*t4 + t109*t12 + t109*t5 + t22*t88;
+                const double t111 = -t110;
+                const double t112 = t111*t74;
+                const double t113 = t111*t76;
+                const double t114 = t113*t29;
+                const double t115 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t16*t22*t25 - t104*t60*t61 - t105*t87 - t106*t63 - t108*t63 - t112*t21 - t114*t4;
+                const double t116 = t104*t28;
+                const double t117 = l_U_*sin_alpha_K*t22*t25*t4*t89*u_ + sin_alpha_K*t107*t16*t25*t4*t66*u_ + sin_alpha_K*t111*t16*t22*t4*t73*u_ - t103*t83 - t113*t21 - t116*t60 - t80*t87;
+                const double t118 = -t19*t56;
+                const double t119 = t28*t99;
+                const double t120 = t61*t95;
+                const double t121 = 2.0*t41;
+                const double t122 = 2.0*l_G_;
+                const double t123 = t11*t61;
+                const double t124 = t11*t28;
+                const double t125 = t94*(d_JK_*t98 + t35*t97);
+                const double t126 = 2.0*t48;
+                const double t127 = t122*t56;
+                const double t128 = 2.0*t51;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(d_JK_*t32 - t1 + t2*t20 + t34*t35 - z_k_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_B_ + t18), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_I_ + t47), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t102*t118*(d_JK_*t115 - t103*t49 + t104*t59 + t117*t35) + t102*t93*(d_JK_*t79 + t35*t86 + t48*t49 - t48 + t56*t59) + t118*t125*(t100*(2.0*cos_phi_kh*l_GH_*t117 + 2.0*l_G_*t104*t4*t57 - t103*t121 - t115*t99) + t101*(t104*t122*t60 + t121*t87 + t95*(-t103*t80 + t106*t123 + t108*t123 + t11*t112*t29 + t113*t20 + t116*t58 + t83*t87) - t99*(sin_alpha_K*t104*t25*t4*t57*u_ + sin_alpha_K*t111*t19*t4*t73*u_ - t103*t105 - t106*t124 - t108*t124 - t11*t114 - t30*t87)) + t96*(2.0*l_G_*l_U_*t19*t89 + 2.0*l_G_*t104*t16*t57 - t110*t119 - t110*t120)) - t125*t93*(t100*(t126*t41 - t126 + t127*t58 - t79*t99 + t86*t95) + t101*(t127*t60 - t128*t41 + t128 + t95*(t11*t85 + t123*t68 - t123*t81 + t20*t77 + t48*t80 - t51*t83 + t58*t84) - t99*(t105*t48 - t11*t78 - t124*t68 + t124*t81 + t20*t75 + t30*t51 + t58*t62)) + t96*(2.0*l_G_*t16*t56*t57 + 2.0*l_L_*t53 - t119*t71 - t120*t71 - 2.0*t41*t54))), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t93), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t102), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 6 pairs. */
+        double *restrict d = out + 6 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 12) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v0, v1, 3));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v2, v3, 3));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v4, v5, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 6)
+            for (size_t q = 0; q < 6; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
 /* closure_step_wheel: eq. 2, 3, 6, 10.  564 operations after CSE: 368 mul, 90 sub, 70 add, 14 div, 12 pow, 10 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh. */
 FW_CLONES void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
 {
@@ -6365,6 +6764,222 @@ FW_CLONES void fw_closure_residual_ball(size_t n, const double *restrict theta_o
 #endif
         for (; j < m; ++j, d += 3)
             for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* closure_check_ball: eq. 2, 3, 6, 10.  172 operations after CSE: 102 mul, 26 sub, 21 add, 10 div, 9 pow, 4 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, phi_kh. */
+FW_CLONES void fw_closure_check_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out)
+{
+    (void)l_J; /* not needed by this kernel: its family shares one argument list */
+    (void)l_K; /* not needed by this kernel: its family shares one argument list */
+    (void)eps; /* not needed by this kernel: its family shares one argument list */
+    (void)d_JK; /* not needed by this kernel: its family shares one argument list */
+    double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
+    double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
+    double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
+    double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
+    double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
+    double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 6);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[6 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond = 0;
+        for (size_t j = 0; j < m; ++j)
+            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                FW_SMALL_T sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                FW_SMALL_T sin_theta_L, cos_theta_L;
+                FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                FW_SMALL_T sin_phi_L, cos_phi_L;
+                FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                FW_SMALL_T sin_theta_U, cos_theta_U;
+                FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                FW_SMALL_T sin_phi_U, cos_phi_U;
+                FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                FW_SMALL_T sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_SMALL(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
+                const FW_SMALL_T x_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
+                const FW_SMALL_T l_B_ = (FW_SMALL_T)l_B[i0 + j];
+                const FW_SMALL_T l_G_ = (FW_SMALL_T)l_G[i0 + j];
+                const FW_SMALL_T l_GH_ = (FW_SMALL_T)l_GH[i0 + j];
+                const FW_SMALL_T x_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_I_ = (FW_SMALL_T)l_I[i0 + j];
+                const FW_SMALL_T z_a_ = (FW_SMALL_T)z_a[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const FW_SMALL_T t0 = cos_phi_L*l_L_;
+                const FW_SMALL_T t1 = sin_theta_oa*t0;
+                const FW_SMALL_T t2 = cos_phi_U*l_U_;
+                const FW_SMALL_T t3 = -sin_theta_bc*t2 + t1 + z_c_;
+                const FW_SMALL_T t4 = (t3*t3);
+                const FW_SMALL_T t5 = cos_theta_U*cos_theta_bc;
+                const FW_SMALL_T t6 = sin_theta_U*sin_theta_bc;
+                const FW_SMALL_T t7 = sin_phi_L*sin_theta_oa;
+                const FW_SMALL_T t8 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t7);
+                const FW_SMALL_T t9 = l_U_*(sin_phi_U*t6 + t5) - t8 + y_c_;
+                const FW_SMALL_T t10 = (t9*t9);
+                const FW_SMALL_T t11 = cos_theta_U*sin_theta_bc;
+                const FW_SMALL_T t12 = -l_L_*(cos_theta_L*t7 - cos_theta_oa*sin_theta_L);
+                const FW_SMALL_T t13 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t11) + t12 + x_c_;
+                const FW_SMALL_T t14 = t10 + (t13*t13) + t4;
+                const FW_SMALL_T t15 = (sqrt(t14));
+                const FW_SMALL_T t16 = (1.0/(t15));
+                const FW_SMALL_T t17 = (1.0/(t14));
+                const FW_SMALL_T t18 = (sqrt(t10*t17 + t17*t4));
+                const FW_SMALL_T t19 = l_GH_*sin_phi_kh;
+                const FW_SMALL_T t20 = cos_phi_kh*l_GH_;
+                const FW_SMALL_T t21 = sin_alpha_K*u_;
+                const FW_SMALL_T t22 = -cos_alpha_K*t18*t19 + l_G_*t13*t16 - t12 - t18*t20*t21 - x_i_;
+                const FW_SMALL_T t23 = (1.0/(t18));
+                const FW_SMALL_T t24 = t16*t23;
+                const FW_SMALL_T t25 = cos_alpha_K*t24;
+                const FW_SMALL_T t26 = t25*t9;
+                const FW_SMALL_T t27 = sin_alpha_K*t24;
+                const FW_SMALL_T t28 = t27*t9;
+                const FW_SMALL_T t29 = t13*t17*t23;
+                const FW_SMALL_T t30 = cos_alpha_K*t29;
+                const FW_SMALL_T t31 = t3*t30;
+                const FW_SMALL_T t32 = cos_phi_kh*l_GH_*(sin_alpha_K*t13*t17*t23*t3*u_ - t26) + l_G_*t16*t3 - t1 - t19*(-t28*u_ - t31) - z_i_;
+                const FW_SMALL_T t33 = t25*t3;
+                const FW_SMALL_T t34 = t30*t9;
+                const FW_SMALL_T t35 = l_G_*t16*t9 - t19*(sin_alpha_K*t16*t23*t3*u_ - t34) + t20*(t21*t29*t9 + t33) + t8 - y_i_;
+                const FW_SMALL_T t36 = (sqrt((t22*t22) + (t32*t32) + (t35*t35)));
+                const FW_SMALL_T t37 = t16*(-cos_theta_bc*t2*t3 + l_U_*t13*(sin_phi_U*t5 + t6) + l_U_*t9*(cos_theta_bc*sin_phi_U*sin_theta_U - t11));
+                const FW_SMALL_T t38 = 2.0*t20;
+                const FW_SMALL_T t39 = 2.0*t19;
+                const FW_SMALL_T t40 = (((1.0/2.0))*t22*(-cos_alpha_K*t18*t38*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t18) + ((1.0/2.0))*t32*(t38*(t28 + t31*u_) - t39*(sin_alpha_K*t13*t17*t23*t3 - t26*u_)) + ((1.0/2.0))*t35*(t38*(-t27*t3 + t34*u_) - t39*(sin_alpha_K*t29*t9 + t33*u_)))/t36;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1 - z_a_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_B_ + t15), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_I_ + t36), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_theta_oa*t0*t37*t40), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t37), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t40), bad);
+            }
+        } else {
+            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
+                const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
+                const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
+                const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
+                const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
+                const double sin_phi_kh = sin_phi_kh_b[j], cos_phi_kh = cos_phi_kh_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_a_ = (double)z_a[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const double t0 = cos_phi_L*l_L_;
+                const double t1 = sin_theta_oa*t0;
+                const double t2 = cos_phi_U*l_U_;
+                const double t3 = -sin_theta_bc*t2 + t1 + z_c_;
+                const double t4 = (t3*t3);
+                const double t5 = cos_theta_U*cos_theta_bc;
+                const double t6 = sin_theta_U*sin_theta_bc;
+                const double t7 = sin_phi_L*sin_theta_oa;
+                const double t8 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t7);
+                const double t9 = l_U_*(sin_phi_U*t6 + t5) - t8 + y_c_;
+                const double t10 = (t9*t9);
+                const double t11 = cos_theta_U*sin_theta_bc;
+                const double t12 = -l_L_*(cos_theta_L*t7 - cos_theta_oa*sin_theta_L);
+                const double t13 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t11) + t12 + x_c_;
+                const double t14 = t10 + (t13*t13) + t4;
+                const double t15 = (sqrt(t14));
+                const double t16 = (1.0/(t15));
+                const double t17 = (1.0/(t14));
+                const double t18 = (sqrt(t10*t17 + t17*t4));
+                const double t19 = l_GH_*sin_phi_kh;
+                const double t20 = cos_phi_kh*l_GH_;
+                const double t21 = sin_alpha_K*u_;
+                const double t22 = -cos_alpha_K*t18*t19 + l_G_*t13*t16 - t12 - t18*t20*t21 - x_i_;
+                const double t23 = (1.0/(t18));
+                const double t24 = t16*t23;
+                const double t25 = cos_alpha_K*t24;
+                const double t26 = t25*t9;
+                const double t27 = sin_alpha_K*t24;
+                const double t28 = t27*t9;
+                const double t29 = t13*t17*t23;
+                const double t30 = cos_alpha_K*t29;
+                const double t31 = t3*t30;
+                const double t32 = cos_phi_kh*l_GH_*(sin_alpha_K*t13*t17*t23*t3*u_ - t26) + l_G_*t16*t3 - t1 - t19*(-t28*u_ - t31) - z_i_;
+                const double t33 = t25*t3;
+                const double t34 = t30*t9;
+                const double t35 = l_G_*t16*t9 - t19*(sin_alpha_K*t16*t23*t3*u_ - t34) + t20*(t21*t29*t9 + t33) + t8 - y_i_;
+                const double t36 = (sqrt((t22*t22) + (t32*t32) + (t35*t35)));
+                const double t37 = t16*(-cos_theta_bc*t2*t3 + l_U_*t13*(sin_phi_U*t5 + t6) + l_U_*t9*(cos_theta_bc*sin_phi_U*sin_theta_U - t11));
+                const double t38 = 2.0*t20;
+                const double t39 = 2.0*t19;
+                const double t40 = (((1.0/2.0))*t22*(-cos_alpha_K*t18*t38*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t18) + ((1.0/2.0))*t32*(t38*(t28 + t31*u_) - t39*(sin_alpha_K*t13*t17*t23*t3 - t26*u_)) + ((1.0/2.0))*t35*(t38*(-t27*t3 + t34*u_) - t39*(sin_alpha_K*t29*t9 + t33*u_)))/t36;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1 - z_a_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_B_ + t15), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_I_ + t36), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_theta_oa*t0*t37*t40), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t37), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t40), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 6 pairs. */
+        double *restrict d = out + 6 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 12) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v0, v1, 3));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v2, v3, 3));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v4, v5, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 6)
+            for (size_t q = 0; q < 6; ++q)
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
@@ -7786,6 +8401,447 @@ FW_CLONES void fw_closure_joints(size_t n, const double *restrict theta_oa, cons
 #endif
         for (; j < m; ++j, d += 9)
             for (size_t q = 0; q < 9; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* closure_outputs: eq. 2, 3, 6, 10.  251 operations after CSE: 120 mul, 45 add, 34 sub, 18 pow, 17 neg, 11 div, 4 atan2, 1 acos, 1 asin; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh. */
+FW_CLONES void fw_closure_outputs(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict p_L, const double *restrict q, const double *restrict r, double *restrict out)
+{
+    double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
+    double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
+    double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
+    double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
+    double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
+    double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
+    double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 39);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[39 * FW_BLOCK];
+        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
+         * where any angle is larger goes through the full reduction instead (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond = 0;
+        for (size_t j = 0; j < m; ++j)
+            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        if (!beyond) {
+            for (size_t j = 0; j < m; ++j) {
+                FW_SMALL_T sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                FW_SMALL_T sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_SMALL(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                FW_SMALL_T sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_SMALL(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                FW_SMALL_T sin_theta_L, cos_theta_L;
+                FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                FW_SMALL_T sin_phi_L, cos_phi_L;
+                FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                FW_SMALL_T sin_theta_U, cos_theta_U;
+                FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                FW_SMALL_T sin_phi_U, cos_phi_U;
+                FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                FW_SMALL_T sin_eps, cos_eps;
+                FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
+                FW_SMALL_T sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_SMALL(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
+                const FW_SMALL_T x_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_c_ = (FW_SMALL_T)c[3 * (i0 + j) + 2];
+                const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
+                const FW_SMALL_T l_J_ = (FW_SMALL_T)l_J[i0 + j];
+                const FW_SMALL_T l_K_ = (FW_SMALL_T)l_K[i0 + j];
+                const FW_SMALL_T d_JK_ = (FW_SMALL_T)d_JK[i0 + j];
+                const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const FW_SMALL_T l_G_ = (FW_SMALL_T)l_G[i0 + j];
+                const FW_SMALL_T l_GH_ = (FW_SMALL_T)l_GH[i0 + j];
+                const FW_SMALL_T x_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_i_ = (FW_SMALL_T)i[3 * (i0 + j) + 2];
+                const FW_SMALL_T x_p_L_ = (FW_SMALL_T)p_L[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_p_L_ = (FW_SMALL_T)p_L[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_p_L_ = (FW_SMALL_T)p_L[3 * (i0 + j) + 2];
+                const FW_SMALL_T x_q_ = (FW_SMALL_T)q[3 * (i0 + j) + 0];
+                const FW_SMALL_T y_q_ = (FW_SMALL_T)q[3 * (i0 + j) + 1];
+                const FW_SMALL_T z_q_ = (FW_SMALL_T)q[3 * (i0 + j) + 2];
+                const FW_SMALL_T r_ = (FW_SMALL_T)r[i0 + j];
+                const FW_SMALL_T t0 = cos_theta_oa*sin_theta_L;
+                const FW_SMALL_T t1 = cos_theta_L*sin_theta_oa;
+                const FW_SMALL_T t2 = sin_phi_L*t1 - t0;
+                const FW_SMALL_T t3 = l_L_*t2;
+                const FW_SMALL_T t4 = cos_theta_L*cos_theta_oa;
+                const FW_SMALL_T t5 = sin_theta_L*sin_theta_oa;
+                const FW_SMALL_T t6 = sin_phi_L*t5 + t4;
+                const FW_SMALL_T t7 = l_L_*t6;
+                const FW_SMALL_T t8 = cos_phi_L*sin_theta_oa;
+                const FW_SMALL_T t9 = l_L_*t8;
+                const FW_SMALL_T t10 = -t9;
+                const FW_SMALL_T t11 = sin_phi_U*sin_theta_bc;
+                const FW_SMALL_T t12 = l_U_*(cos_theta_U*t11 - cos_theta_bc*sin_theta_U) + x_c_;
+                const FW_SMALL_T t13 = l_U_*(cos_theta_U*cos_theta_bc + sin_theta_U*t11) + y_c_;
+                const FW_SMALL_T t14 = cos_phi_U*l_U_*sin_theta_bc;
+                const FW_SMALL_T t15 = -t3;
+                const FW_SMALL_T t16 = t12 + t15;
+                const FW_SMALL_T t17 = -t14 + t9 + z_c_;
+                const FW_SMALL_T t18 = (t17*t17);
+                const FW_SMALL_T t19 = t13 - t7;
+                const FW_SMALL_T t20 = (t19*t19);
+                const FW_SMALL_T t21 = (t16*t16) + t18 + t20;
+                const FW_SMALL_T t22 = (sqrt(t21));
+                const FW_SMALL_T t23 = (1.0/(t22));
+                const FW_SMALL_T t24 = t16*t23;
+                const FW_SMALL_T t25 = t19*t23;
+                const FW_SMALL_T t26 = l_G_*t25 + t7;
+                const FW_SMALL_T t27 = -l_G_*t17*t23 + t9;
+                const FW_SMALL_T t28 = l_GH_*sin_phi_kh;
+                const FW_SMALL_T t29 = (1.0/(t21));
+                const FW_SMALL_T t30 = (sqrt(t18*t29 + t20*t29));
+                const FW_SMALL_T t31 = cos_alpha_K*t30;
+                const FW_SMALL_T t32 = cos_phi_kh*l_GH_;
+                const FW_SMALL_T t33 = sin_alpha_K*u_;
+                const FW_SMALL_T t34 = t30*t33;
+                const FW_SMALL_T t35 = -l_G_*t16*t23 + t15 + t28*t31 + t32*t34;
+                const FW_SMALL_T t36 = t17*t23;
+                const FW_SMALL_T t37 = (1.0/(t30));
+                const FW_SMALL_T t38 = cos_alpha_K*t37;
+                const FW_SMALL_T t39 = t33*t37;
+                const FW_SMALL_T t40 = t16*t29;
+                const FW_SMALL_T t41 = t19*t39*t40 + t36*t38;
+                const FW_SMALL_T t42 = t38*t40;
+                const FW_SMALL_T t43 = sin_alpha_K*t17*t23*t37*u_ - t19*t42;
+                const FW_SMALL_T t44 = t26 - t28*t43 + t32*t41;
+                const FW_SMALL_T t45 = -t17*t42 - t25*t39;
+                const FW_SMALL_T t46 = sin_alpha_K*t16*t17*t29*t37*u_ - t25*t38;
+                const FW_SMALL_T t47 = -cos_phi_kh*l_GH_*t46 + t27 + t28*t45;
+                const FW_SMALL_T t48 = -cos_eps*l_K_ + l_J_;
+                const FW_SMALL_T t49 = sin_eps*t34;
+                const FW_SMALL_T t50 = d_JK_*t31 - l_K_*t49 + t24*t48;
+                const FW_SMALL_T t51 = t3 + t50;
+                const FW_SMALL_T t52 = d_JK_*t43 + l_K_*sin_eps*t41 + t25*t48;
+                const FW_SMALL_T t53 = t52 + t7;
+                const FW_SMALL_T t54 = d_JK_*t45 + l_K_*sin_eps*t46 + t36*t48;
+                const FW_SMALL_T t55 = t10 + t54;
+                const FW_SMALL_T t56 = cos_eps*t24 + t49;
+                const FW_SMALL_T t57 = -t56;
+                const FW_SMALL_T t58 = cos_eps*t36 - sin_eps*t46;
+                const FW_SMALL_T t59 = -t58;
+                const FW_SMALL_T t60 = (t59*t59) - 1.0;
+                const FW_SMALL_T t61 = r_/(sqrt(-t60));
+                const FW_SMALL_T t62 = t59*t61;
+                const FW_SMALL_T t63 = t57*t62;
+                const FW_SMALL_T t64 = -cos_eps*t25 + sin_eps*t41;
+                const FW_SMALL_T t65 = t62*t64;
+                const FW_SMALL_T t66 = t60*t61;
+                const FW_SMALL_T t67 = cos_phi_L*x_p_L_;
+                const FW_SMALL_T t68 = cos_theta_L*t67 + t2*y_p_L_ + z_p_L_*(-sin_phi_L*t4 - t5);
+                const FW_SMALL_T t69 = sin_theta_L*t67 + t6*y_p_L_ + z_p_L_*(-sin_phi_L*t0 + t1);
+                const FW_SMALL_T t70 = cos_phi_L*cos_theta_oa*z_p_L_ + sin_phi_L*x_p_L_ - t8*y_p_L_;
+                const FW_SMALL_T t71 = -t24;
+                const FW_SMALL_T t72 = (1.0/(t17));
+                const FW_SMALL_T t73 = t72*(t54 + t66);
+                const FW_SMALL_T t74 = -t16*t73 + t50 + t63;
+                const FW_SMALL_T t75 = (1.0/(sqrt((t57*t57) + (t64*t64))));
+                const FW_SMALL_T t76 = t57*t75;
+                const FW_SMALL_T t77 = -t19*t73 + t52 + t65;
+                const FW_SMALL_T t78 = t64*t75;
+                const FW_SMALL_T t79 = t54*t72;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t3), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t7), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t10), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t12), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t13), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t14 + z_c_), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(l_G_*t24 + t3), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t26), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t27), bad);
+                ob[9 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t35), bad);
+                ob[10 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t44), bad);
+                ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t47), bad);
+                ob[12 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(l_J_*t24 + t3), bad);
+                ob[13 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(l_J_*t25 + t7), bad);
+                ob[14 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(l_J_*t17*t23 - t9), bad);
+                ob[15 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t51), bad);
+                ob[16 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t53), bad);
+                ob[17 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t55), bad);
+                ob[18 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t51 + t63), bad);
+                ob[19 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t53 + t65), bad);
+                ob[20 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t55 + t66), bad);
+                ob[21 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t68), bad);
+                ob[22 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t69), bad);
+                ob[23 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t70), bad);
+                ob[24 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t57), bad);
+                ob[25 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t64), bad);
+                ob[26 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t59), bad);
+                ob[27 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(t56, t64)), bad);
+                ob[28 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_asin(t58)), bad);
+                ob[29 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_atan2(-t25, t36)), bad);
+                ob[30 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_atan2(t71, t36)), bad);
+                ob[31 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_atan2(t71, t30)), bad);
+                ob[32 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_acos(-t24*t57 - t25*t64 - t36*t59)), bad);
+                ob[33 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t74*t76 + t77*t78), bad);
+                ob[34 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t56*t75*t77 - t74*t78), bad);
+                ob[35 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t76*(-t16*t79 + t50) + t78*(-t19*t79 + t52)), bad);
+                ob[36 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((sqrt(((-t68 + x_q_)*(-t68 + x_q_)) + ((-t69 + y_q_)*(-t69 + y_q_)) + ((-t70 + z_q_)*(-t70 + z_q_))))), bad);
+                ob[37 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t22), bad);
+                ob[38 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((sqrt(((-t35 - x_i_)*(-t35 - x_i_)) + ((t44 - y_i_)*(t44 - y_i_)) + ((-t47 - z_i_)*(-t47 - z_i_))))), bad);
+            }
+        } else {
+            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            for (size_t j = 0; j < m; ++j) {
+                const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
+                const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
+                const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
+                const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
+                const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
+                const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
+                const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
+                const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
+                const double sin_phi_kh = sin_phi_kh_b[j], cos_phi_kh = cos_phi_kh_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_J_ = (double)l_J[i0 + j];
+                const double l_K_ = (double)l_K[i0 + j];
+                const double d_JK_ = (double)d_JK[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double x_p_L_ = (double)p_L[3 * (i0 + j) + 0];
+                const double y_p_L_ = (double)p_L[3 * (i0 + j) + 1];
+                const double z_p_L_ = (double)p_L[3 * (i0 + j) + 2];
+                const double x_q_ = (double)q[3 * (i0 + j) + 0];
+                const double y_q_ = (double)q[3 * (i0 + j) + 1];
+                const double z_q_ = (double)q[3 * (i0 + j) + 2];
+                const double r_ = (double)r[i0 + j];
+                const double t0 = cos_theta_oa*sin_theta_L;
+                const double t1 = cos_theta_L*sin_theta_oa;
+                const double t2 = sin_phi_L*t1 - t0;
+                const double t3 = l_L_*t2;
+                const double t4 = cos_theta_L*cos_theta_oa;
+                const double t5 = sin_theta_L*sin_theta_oa;
+                const double t6 = sin_phi_L*t5 + t4;
+                const double t7 = l_L_*t6;
+                const double t8 = cos_phi_L*sin_theta_oa;
+                const double t9 = l_L_*t8;
+                const double t10 = -t9;
+                const double t11 = sin_phi_U*sin_theta_bc;
+                const double t12 = l_U_*(cos_theta_U*t11 - cos_theta_bc*sin_theta_U) + x_c_;
+                const double t13 = l_U_*(cos_theta_U*cos_theta_bc + sin_theta_U*t11) + y_c_;
+                const double t14 = cos_phi_U*l_U_*sin_theta_bc;
+                const double t15 = -t3;
+                const double t16 = t12 + t15;
+                const double t17 = -t14 + t9 + z_c_;
+                const double t18 = (t17*t17);
+                const double t19 = t13 - t7;
+                const double t20 = (t19*t19);
+                const double t21 = (t16*t16) + t18 + t20;
+                const double t22 = (sqrt(t21));
+                const double t23 = (1.0/(t22));
+                const double t24 = t16*t23;
+                const double t25 = t19*t23;
+                const double t26 = l_G_*t25 + t7;
+                const double t27 = -l_G_*t17*t23 + t9;
+                const double t28 = l_GH_*sin_phi_kh;
+                const double t29 = (1.0/(t21));
+                const double t30 = (sqrt(t18*t29 + t20*t29));
+                const double t31 = cos_alpha_K*t30;
+                const double t32 = cos_phi_kh*l_GH_;
+                const double t33 = sin_alpha_K*u_;
+                const double t34 = t30*t33;
+                const double t35 = -l_G_*t16*t23 + t15 + t28*t31 + t32*t34;
+                const double t36 = t17*t23;
+                const double t37 = (1.0/(t30));
+                const double t38 = cos_alpha_K*t37;
+                const double t39 = t33*t37;
+                const double t40 = t16*t29;
+                const double t41 = t19*t39*t40 + t36*t38;
+                const double t42 = t38*t40;
+                const double t43 = sin_alpha_K*t17*t23*t37*u_ - t19*t42;
+                const double t44 = t26 - t28*t43 + t32*t41;
+                const double t45 = -t17*t42 - t25*t39;
+                const double t46 = sin_alpha_K*t16*t17*t29*t37*u_ - t25*t38;
+                const double t47 = -cos_phi_kh*l_GH_*t46 + t27 + t28*t45;
+                const double t48 = -cos_eps*l_K_ + l_J_;
+                const double t49 = sin_eps*t34;
+                const double t50 = d_JK_*t31 - l_K_*t49 + t24*t48;
+                const double t51 = t3 + t50;
+                const double t52 = d_JK_*t43 + l_K_*sin_eps*t41 + t25*t48;
+                const double t53 = t52 + t7;
+                const double t54 = d_JK_*t45 + l_K_*sin_eps*t46 + t36*t48;
+                const double t55 = t10 + t54;
+                const double t56 = cos_eps*t24 + t49;
+                const double t57 = -t56;
+                const double t58 = cos_eps*t36 - sin_eps*t46;
+                const double t59 = -t58;
+                const double t60 = (t59*t59) - 1.0;
+                const double t61 = r_/(sqrt(-t60));
+                const double t62 = t59*t61;
+                const double t63 = t57*t62;
+                const double t64 = -cos_eps*t25 + sin_eps*t41;
+                const double t65 = t62*t64;
+                const double t66 = t60*t61;
+                const double t67 = cos_phi_L*x_p_L_;
+                const double t68 = cos_theta_L*t67 + t2*y_p_L_ + z_p_L_*(-sin_phi_L*t4 - t5);
+                const double t69 = sin_theta_L*t67 + t6*y_p_L_ + z_p_L_*(-sin_phi_L*t0 + t1);
+                const double t70 = cos_phi_L*cos_theta_oa*z_p_L_ + sin_phi_L*x_p_L_ - t8*y_p_L_;
+                const double t71 = -t24;
+                const double t72 = (1.0/(t17));
+                const double t73 = t72*(t54 + t66);
+                const double t74 = -t16*t73 + t50 + t63;
+                const double t75 = (1.0/(sqrt((t57*t57) + (t64*t64))));
+                const double t76 = t57*t75;
+                const double t77 = -t19*t73 + t52 + t65;
+                const double t78 = t64*t75;
+                const double t79 = t54*t72;
+                /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
+                const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t3), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t7), bad);
+                ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t10), bad);
+                ob[3 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t12), bad);
+                ob[4 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t13), bad);
+                ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t14 + z_c_), bad);
+                ob[6 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(l_G_*t24 + t3), bad);
+                ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t26), bad);
+                ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t27), bad);
+                ob[9 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t35), bad);
+                ob[10 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t44), bad);
+                ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t47), bad);
+                ob[12 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(l_J_*t24 + t3), bad);
+                ob[13 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(l_J_*t25 + t7), bad);
+                ob[14 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(l_J_*t17*t23 - t9), bad);
+                ob[15 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t51), bad);
+                ob[16 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t53), bad);
+                ob[17 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t55), bad);
+                ob[18 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t51 + t63), bad);
+                ob[19 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t53 + t65), bad);
+                ob[20 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t55 + t66), bad);
+                ob[21 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t68), bad);
+                ob[22 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t69), bad);
+                ob[23 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t70), bad);
+                ob[24 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t57), bad);
+                ob[25 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t64), bad);
+                ob[26 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t59), bad);
+                ob[27 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(t56, t64)), bad);
+                ob[28 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_asin(t58)), bad);
+                ob[29 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_atan2(-t25, t36)), bad);
+                ob[30 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_atan2(t71, t36)), bad);
+                ob[31 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_atan2(t71, t30)), bad);
+                ob[32 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_acos(-t24*t57 - t25*t64 - t36*t59)), bad);
+                ob[33 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t74*t76 + t77*t78), bad);
+                ob[34 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t56*t75*t77 - t74*t78), bad);
+                ob[35 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t76*(-t16*t79 + t50) + t78*(-t19*t79 + t52)), bad);
+                ob[36 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((sqrt(((-t68 + x_q_)*(-t68 + x_q_)) + ((-t69 + y_q_)*(-t69 + y_q_)) + ((-t70 + z_q_)*(-t70 + z_q_))))), bad);
+                ob[37 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t22), bad);
+                ob[38 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((sqrt(((-t35 - x_i_)*(-t35 - x_i_)) + ((t44 - y_i_)*(t44 - y_i_)) + ((-t47 - z_i_)*(-t47 - z_i_))))), bad);
+            }
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 39 pairs. */
+        double *restrict d = out + 39 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 78) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            const __m128d v3 = FW_LOAD_PAIR(ob + 3 * FW_BLOCK + j);
+            const __m128d v4 = FW_LOAD_PAIR(ob + 4 * FW_BLOCK + j);
+            const __m128d v5 = FW_LOAD_PAIR(ob + 5 * FW_BLOCK + j);
+            const __m128d v6 = FW_LOAD_PAIR(ob + 6 * FW_BLOCK + j);
+            const __m128d v7 = FW_LOAD_PAIR(ob + 7 * FW_BLOCK + j);
+            const __m128d v8 = FW_LOAD_PAIR(ob + 8 * FW_BLOCK + j);
+            const __m128d v9 = FW_LOAD_PAIR(ob + 9 * FW_BLOCK + j);
+            const __m128d v10 = FW_LOAD_PAIR(ob + 10 * FW_BLOCK + j);
+            const __m128d v11 = FW_LOAD_PAIR(ob + 11 * FW_BLOCK + j);
+            const __m128d v12 = FW_LOAD_PAIR(ob + 12 * FW_BLOCK + j);
+            const __m128d v13 = FW_LOAD_PAIR(ob + 13 * FW_BLOCK + j);
+            const __m128d v14 = FW_LOAD_PAIR(ob + 14 * FW_BLOCK + j);
+            const __m128d v15 = FW_LOAD_PAIR(ob + 15 * FW_BLOCK + j);
+            const __m128d v16 = FW_LOAD_PAIR(ob + 16 * FW_BLOCK + j);
+            const __m128d v17 = FW_LOAD_PAIR(ob + 17 * FW_BLOCK + j);
+            const __m128d v18 = FW_LOAD_PAIR(ob + 18 * FW_BLOCK + j);
+            const __m128d v19 = FW_LOAD_PAIR(ob + 19 * FW_BLOCK + j);
+            const __m128d v20 = FW_LOAD_PAIR(ob + 20 * FW_BLOCK + j);
+            const __m128d v21 = FW_LOAD_PAIR(ob + 21 * FW_BLOCK + j);
+            const __m128d v22 = FW_LOAD_PAIR(ob + 22 * FW_BLOCK + j);
+            const __m128d v23 = FW_LOAD_PAIR(ob + 23 * FW_BLOCK + j);
+            const __m128d v24 = FW_LOAD_PAIR(ob + 24 * FW_BLOCK + j);
+            const __m128d v25 = FW_LOAD_PAIR(ob + 25 * FW_BLOCK + j);
+            const __m128d v26 = FW_LOAD_PAIR(ob + 26 * FW_BLOCK + j);
+            const __m128d v27 = FW_LOAD_PAIR(ob + 27 * FW_BLOCK + j);
+            const __m128d v28 = FW_LOAD_PAIR(ob + 28 * FW_BLOCK + j);
+            const __m128d v29 = FW_LOAD_PAIR(ob + 29 * FW_BLOCK + j);
+            const __m128d v30 = FW_LOAD_PAIR(ob + 30 * FW_BLOCK + j);
+            const __m128d v31 = FW_LOAD_PAIR(ob + 31 * FW_BLOCK + j);
+            const __m128d v32 = FW_LOAD_PAIR(ob + 32 * FW_BLOCK + j);
+            const __m128d v33 = FW_LOAD_PAIR(ob + 33 * FW_BLOCK + j);
+            const __m128d v34 = FW_LOAD_PAIR(ob + 34 * FW_BLOCK + j);
+            const __m128d v35 = FW_LOAD_PAIR(ob + 35 * FW_BLOCK + j);
+            const __m128d v36 = FW_LOAD_PAIR(ob + 36 * FW_BLOCK + j);
+            const __m128d v37 = FW_LOAD_PAIR(ob + 37 * FW_BLOCK + j);
+            const __m128d v38 = FW_LOAD_PAIR(ob + 38 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v3, 0));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v4, v5, 0));
+            FW_PUT(stream, d + 6, _mm_shuffle_pd(v6, v7, 0));
+            FW_PUT(stream, d + 8, _mm_shuffle_pd(v8, v9, 0));
+            FW_PUT(stream, d + 10, _mm_shuffle_pd(v10, v11, 0));
+            FW_PUT(stream, d + 12, _mm_shuffle_pd(v12, v13, 0));
+            FW_PUT(stream, d + 14, _mm_shuffle_pd(v14, v15, 0));
+            FW_PUT(stream, d + 16, _mm_shuffle_pd(v16, v17, 0));
+            FW_PUT(stream, d + 18, _mm_shuffle_pd(v18, v19, 0));
+            FW_PUT(stream, d + 20, _mm_shuffle_pd(v20, v21, 0));
+            FW_PUT(stream, d + 22, _mm_shuffle_pd(v22, v23, 0));
+            FW_PUT(stream, d + 24, _mm_shuffle_pd(v24, v25, 0));
+            FW_PUT(stream, d + 26, _mm_shuffle_pd(v26, v27, 0));
+            FW_PUT(stream, d + 28, _mm_shuffle_pd(v28, v29, 0));
+            FW_PUT(stream, d + 30, _mm_shuffle_pd(v30, v31, 0));
+            FW_PUT(stream, d + 32, _mm_shuffle_pd(v32, v33, 0));
+            FW_PUT(stream, d + 34, _mm_shuffle_pd(v34, v35, 0));
+            FW_PUT(stream, d + 36, _mm_shuffle_pd(v36, v37, 0));
+            FW_PUT(stream, d + 38, _mm_shuffle_pd(v38, v0, 2));
+            FW_PUT(stream, d + 40, _mm_shuffle_pd(v1, v2, 3));
+            FW_PUT(stream, d + 42, _mm_shuffle_pd(v3, v4, 3));
+            FW_PUT(stream, d + 44, _mm_shuffle_pd(v5, v6, 3));
+            FW_PUT(stream, d + 46, _mm_shuffle_pd(v7, v8, 3));
+            FW_PUT(stream, d + 48, _mm_shuffle_pd(v9, v10, 3));
+            FW_PUT(stream, d + 50, _mm_shuffle_pd(v11, v12, 3));
+            FW_PUT(stream, d + 52, _mm_shuffle_pd(v13, v14, 3));
+            FW_PUT(stream, d + 54, _mm_shuffle_pd(v15, v16, 3));
+            FW_PUT(stream, d + 56, _mm_shuffle_pd(v17, v18, 3));
+            FW_PUT(stream, d + 58, _mm_shuffle_pd(v19, v20, 3));
+            FW_PUT(stream, d + 60, _mm_shuffle_pd(v21, v22, 3));
+            FW_PUT(stream, d + 62, _mm_shuffle_pd(v23, v24, 3));
+            FW_PUT(stream, d + 64, _mm_shuffle_pd(v25, v26, 3));
+            FW_PUT(stream, d + 66, _mm_shuffle_pd(v27, v28, 3));
+            FW_PUT(stream, d + 68, _mm_shuffle_pd(v29, v30, 3));
+            FW_PUT(stream, d + 70, _mm_shuffle_pd(v31, v32, 3));
+            FW_PUT(stream, d + 72, _mm_shuffle_pd(v33, v34, 3));
+            FW_PUT(stream, d + 74, _mm_shuffle_pd(v35, v36, 3));
+            FW_PUT(stream, d + 76, _mm_shuffle_pd(v37, v38, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 39)
+            for (size_t q = 0; q < 39; ++q)
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);

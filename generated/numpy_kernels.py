@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "road_forces_wheel_frame", "tyre_deflection", "effective_radius", "deflected_contact_centre", "force_application_points", "spindle_force", "spindle_moments", "wheel_spin_acceleration", "wheel_rotation_angles", "steer_gyro_moment", "steer_gyro_direction", "roll_gyro_moment", "roll_gyro_direction", "cornering_force", "road_resistance", "camber_thrust", "spring_force", "body_roll_angle", "member_loads", "loads_system", "closure_residual_wheel", "closure_step_wheel", "closure_residual_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints"]
+__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "road_forces_wheel_frame", "tyre_deflection", "effective_radius", "deflected_contact_centre", "force_application_points", "spindle_force", "spindle_moments", "wheel_spin_acceleration", "wheel_rotation_angles", "steer_gyro_moment", "steer_gyro_direction", "roll_gyro_moment", "roll_gyro_direction", "cornering_force", "road_resistance", "camber_thrust", "spring_force", "body_roll_angle", "member_loads", "loads_system", "closure_residual_wheel", "closure_check_wheel", "closure_step_wheel", "closure_residual_ball", "closure_check_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints", "closure_outputs"]
 
 
 # What the ufuncs do for their arguments, done the same way here: inputs cast to float64 only where
@@ -2880,6 +2880,209 @@ def closure_residual_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, 
     return out
 
 
+def closure_check_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, out=None):
+    """Linkage closure, travel given as the wheel centre's height: residuals and assembly branch of a state.
+
+    Irie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, definition.
+
+    Parameters
+    ----------
+    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+    phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+    l_L: Length of the lower arm OA (16). [m]
+    c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+    theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+    phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+    l_U: Length of the upper arm BC (17), (62). [m]
+    l_B: Length AB of the king-pin (text after (54)). [m]
+    l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]
+    l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]
+    eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+    d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]
+    l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]
+    l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]
+    phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
+    i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+    l_I: Length of the tie rod HI (18). [m]
+    z_k: the wheel centre's height z_K that the travel input asks for [m] [m]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    (...,6) the residuals (the wheel centre's height minus its target, |AB| - l_B, |HI| - l_I) [m], det J [m^3/rad^3], J_11 = ∂|AB|/∂θ_bc and J_22 = ∂|HI|/∂α_K [m/rad] [m, m^3/rad^3, m/rad]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 524 operations after CSE: 341 mul, 79 sub, 70 add, 13 div, 12 pow, 9 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh.
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = _inputs("closure_check_wheel", theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u)
+    if c.shape[-1:] != (3,):
+        raise ValueError(f"closure_check_wheel: c must be a point, an array of shape (..., 3), got shape {c.shape}")
+    if i.shape[-1:] != (3,):
+        raise ValueError(f"closure_check_wheel: i must be a point, an array of shape (..., 3), got shape {i.shape}")
+    shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_k.shape, u.shape, )
+    out = _output("closure_check_wheel", out, shape + (6,))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
+    sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
+    sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
+    sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
+    sin_theta_L, cos_theta_L = numpy.sin(theta_L), numpy.cos(theta_L)
+    sin_phi_L, cos_phi_L = numpy.sin(phi_L), numpy.cos(phi_L)
+    sin_theta_U, cos_theta_U = numpy.sin(theta_U), numpy.cos(theta_U)
+    sin_phi_U, cos_phi_U = numpy.sin(phi_U), numpy.cos(phi_U)
+    sin_eps, cos_eps = numpy.sin(eps), numpy.cos(eps)
+    sin_phi_kh, cos_phi_kh = numpy.sin(phi_kh), numpy.cos(phi_kh)
+    x_c = c[..., 0]
+    y_c = c[..., 1]
+    z_c = c[..., 2]
+    x_i = i[..., 0]
+    y_i = i[..., 1]
+    z_i = i[..., 2]
+    t0 = cos_phi_L*l_L
+    t1 = sin_theta_oa*t0
+    t2 = -cos_eps*l_K + l_J
+    t3 = cos_phi_U*l_U
+    t4 = -sin_theta_bc*t3 + t1 + z_c
+    t5 = t4**2.0
+    t6 = cos_theta_U*cos_theta_bc
+    t7 = sin_theta_U*sin_theta_bc
+    t8 = cos_theta_L*cos_theta_oa
+    t9 = sin_theta_L*sin_theta_oa
+    t10 = l_L*(sin_phi_L*t9 + t8)
+    t11 = l_U*(sin_phi_U*t7 + t6) - t10 + y_c
+    t12 = t11**2.0
+    t13 = cos_theta_U*sin_theta_bc
+    t14 = cos_theta_L*sin_theta_oa
+    t15 = -l_L*(-cos_theta_oa*sin_theta_L + sin_phi_L*t14)
+    t16 = l_U*(-cos_theta_bc*sin_theta_U + sin_phi_U*t13) + t15 + x_c
+    t17 = t12 + t16**2.0 + t5
+    t18 = numpy.sqrt(t17)
+    t19 = t18**(-1.0)
+    t20 = t19*t4
+    t21 = t11*t19
+    t22 = t17**(-1.0)
+    t23 = t12*t22 + t22*t5
+    t24 = numpy.sqrt(t23)
+    t25 = t24**(-1.0)
+    t26 = sin_alpha_K*t25
+    t27 = t21*t26
+    t28 = cos_alpha_K*t25
+    t29 = t16*t22
+    t30 = t28*t29
+    t31 = t30*t4
+    t32 = -t27*u - t31
+    t33 = t21*t28
+    t34 = sin_alpha_K*t16*t22*t25*t4*u - t33
+    t35 = l_K*sin_eps
+    t36 = l_GH*sin_phi_kh
+    t37 = cos_phi_kh*l_GH
+    t38 = sin_alpha_K*u
+    t39 = -cos_alpha_K*t24*t36 + l_G*t16*t19 - t15 - t24*t37*t38 - x_i
+    t40 = cos_phi_kh*l_GH*t34 + l_G*t19*t4 - t1 - t32*t36 - z_i
+    t41 = l_G*t19
+    t42 = t20*t28
+    t43 = t26*t29
+    t44 = t11*t43
+    t45 = t11*t30
+    t46 = t10 + t11*t41 - t36*(sin_alpha_K*t19*t25*t4*u - t45) + t37*(t42 + t44*u) - y_i
+    t47 = numpy.sqrt(t39**2.0 + t40**2.0 + t46**2.0)
+    t48 = cos_theta_oa*t0
+    t49 = t19*t2
+    t50 = cos_theta_oa*sin_phi_L*sin_theta_L - t14
+    t51 = l_L*t50
+    t52 = t11*t51
+    t53 = sin_phi_L*t8 + t9
+    t54 = l_L*t53
+    t55 = t16*t54
+    t56 = -cos_phi_L*cos_theta_oa*l_L*t4 + t52 + t55
+    t57 = t17**((-3.0/2.0))
+    t58 = t4*t57
+    t59 = t2*t58
+    t60 = t11*t57
+    t61 = t26*u
+    t62 = t56*t61
+    t63 = t28*t4
+    t64 = t4*t48
+    t65 = 2.0*t52 + 2.0*t55 - 2.0*t64
+    t66 = t17**(-2.0)
+    t67 = t16*t66
+    t68 = t65*t67
+    t69 = ((1.0/2.0))*t66
+    t70 = t65*t69
+    t71 = -l_L*t11*t22*t50 + t12*t70 + t22*t64 + t5*t70
+    t72 = -t71
+    t73 = t23**((-3.0/2.0))
+    t74 = t38*t73
+    t75 = t72*t74
+    t76 = cos_alpha_K*t73
+    t77 = t72*t76
+    t78 = t29*t77
+    t79 = cos_alpha_K*l_L*t22*t25*t4*t53 + l_L*sin_alpha_K*t19*t25*t50*u - t21*t75 - t30*t48 - t4*t78 - t60*t62 - t63*t68
+    t80 = t19*t28
+    t81 = t22*t54
+    t82 = t4*t61
+    t83 = t43*u
+    t84 = t28*t56
+    t85 = t29*t75
+    t86 = -t21*t77 + t4*t85 + t48*t83 + t51*t80 - t60*t84 + t68*t82 - t81*t82
+    t87 = l_U*(cos_theta_bc*sin_phi_U*sin_theta_U - t13)
+    t88 = t11*t87
+    t89 = sin_phi_U*t6 + t7
+    t90 = l_U*t89
+    t91 = t16*t90
+    t92 = -cos_phi_U*cos_theta_bc*l_U*t4 + t88 + t91
+    t93 = t19*t92
+    t94 = t47**(-1.0)
+    t95 = 2.0*t37
+    t96 = ((1.0/2.0))*t39
+    t97 = t27 + t31*u
+    t98 = sin_alpha_K*t16*t22*t25*t4 - t33*u
+    t99 = 2.0*t36
+    t100 = ((1.0/2.0))*t40
+    t101 = ((1.0/2.0))*t46
+    t102 = t94*(t100*(t95*t97 - t98*t99) + t101*(t95*(-t20*t26 + t45*u) - t99*(t42*u + t44)) + t96*(-cos_alpha_K*t24*t95*u + 2.0*l_GH*sin_alpha_K*sin_phi_kh*t24))
+    t103 = cos_theta_bc*t3
+    t104 = -t92
+    t105 = t19*t61
+    t106 = t22*t90
+    t107 = 2.0*cos_phi_U*cos_theta_bc*l_U*t4 - 2.0*t88 - 2.0*t91
+    t108 = t107*t67
+    t109 = t107*t69
+    t110 = -cos_phi_U*cos_theta_bc*l_U*t22*t4 + t109*t12 + t109*t5 + t22*t88
+    t111 = -t110
+    t112 = t111*t74
+    t113 = t111*t76
+    t114 = t113*t29
+    t115 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U*t16*t22*t25 - t104*t60*t61 - t105*t87 - t106*t63 - t108*t63 - t112*t21 - t114*t4
+    t116 = t104*t28
+    t117 = l_U*sin_alpha_K*t22*t25*t4*t89*u + sin_alpha_K*t107*t16*t25*t4*t66*u + sin_alpha_K*t111*t16*t22*t4*t73*u - t103*t83 - t113*t21 - t116*t60 - t80*t87
+    t118 = -t19*t56
+    t119 = t28*t99
+    t120 = t61*t95
+    t121 = 2.0*t41
+    t122 = 2.0*l_G
+    t123 = t11*t61
+    t124 = t11*t28
+    t125 = t94*(d_JK*t98 + t35*t97)
+    t126 = 2.0*t48
+    t127 = t122*t56
+    t128 = 2.0*t51
+    out[..., 0] = d_JK*t32 - t1 + t2*t20 + t34*t35 - z_k
+    out[..., 1] = -l_B + t18
+    out[..., 2] = -l_I + t47
+    out[..., 3] = -t102*t118*(d_JK*t115 - t103*t49 + t104*t59 + t117*t35) + t102*t93*(d_JK*t79 + t35*t86 + t48*t49 - t48 + t56*t59) + t118*t125*(t100*(2.0*cos_phi_kh*l_GH*t117 + 2.0*l_G*t104*t4*t57 - t103*t121 - t115*t99) + t101*(t104*t122*t60 + t121*t87 + t95*(-t103*t80 + t106*t123 + t108*t123 + t11*t112*t29 + t113*t20 + t116*t58 + t83*t87) - t99*(sin_alpha_K*t104*t25*t4*t57*u + sin_alpha_K*t111*t19*t4*t73*u - t103*t105 - t106*t124 - t108*t124 - t11*t114 - t30*t87)) + t96*(2.0*l_G*l_U*t19*t89 + 2.0*l_G*t104*t16*t57 - t110*t119 - t110*t120)) - t125*t93*(t100*(t126*t41 - t126 + t127*t58 - t79*t99 + t86*t95) + t101*(t127*t60 - t128*t41 + t128 + t95*(t11*t85 + t123*t68 - t123*t81 + t20*t77 + t48*t80 - t51*t83 + t58*t84) - t99*(t105*t48 - t11*t78 - t124*t68 + t124*t81 + t20*t75 + t30*t51 + t58*t62)) + t96*(2.0*l_G*t16*t56*t57 + 2.0*l_L*t53 - t119*t71 - t120*t71 - 2.0*t41*t54))
+    out[..., 4] = t93
+    out[..., 5] = t102
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out
+
+
 def closure_step_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, out=None):
     """Linkage closure, travel given as the wheel centre's height: one Newton step of the three constraints.
 
@@ -3183,6 +3386,120 @@ def closure_residual_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, t
     out[..., 0] = -t0 - z_a
     out[..., 1] = -l_B + t11
     out[..., 2] = -l_I + numpy.sqrt((-cos_alpha_K*t14*t15 + l_G*t12*t9 - t14*t16*t17 - t8 - x_i)**2.0 + (cos_phi_kh*l_GH*(sin_alpha_K*t1*t13*t18*t9*u - t20*t6) + l_G*t1*t12 - t0 - t15*(-t1*t23 - t12*t21*t6) - z_i)**2.0 + (l_G*t12*t6 - t15*(sin_alpha_K*t1*t12*t18*u - t23*t6) + t16*(t1*t20 + t21*t22*t6) + t5 - y_i)**2.0)
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out
+
+
+def closure_check_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u, out=None):
+    """Linkage closure, travel given as the lower ball joint's height: residuals and assembly branch of a state.
+
+    Irie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, definition.
+
+    Parameters
+    ----------
+    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+    phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+    l_L: Length of the lower arm OA (16). [m]
+    c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+    theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+    phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+    l_U: Length of the upper arm BC (17), (62). [m]
+    l_B: Length AB of the king-pin (text after (54)). [m]
+    l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m] (not used by this kernel: its family shares one argument list)
+    l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m] (not used by this kernel: its family shares one argument list)
+    eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad] (not used by this kernel: its family shares one argument list)
+    d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m] (not used by this kernel: its family shares one argument list)
+    l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]
+    l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]
+    phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
+    i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+    l_I: Length of the tie rod HI (18). [m]
+    z_a: the lower ball joint's height z_A that the travel input asks for [m] [m]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+
+    Returns
+    -------
+    (...,6) the residuals (the lower ball joint's height minus its target, |AB| - l_B, |HI| - l_I) [m], det J [m^3/rad^3], J_11 = ∂|AB|/∂θ_bc and J_22 = ∂|HI|/∂α_K [m/rad] [m, m^3/rad^3, m/rad]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 172 operations after CSE: 102 mul, 26 sub, 21 add, 10 div, 9 pow, 4 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, phi_kh.
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u = _inputs("closure_check_ball", theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u)
+    if c.shape[-1:] != (3,):
+        raise ValueError(f"closure_check_ball: c must be a point, an array of shape (..., 3), got shape {c.shape}")
+    if i.shape[-1:] != (3,):
+        raise ValueError(f"closure_check_ball: i must be a point, an array of shape (..., 3), got shape {i.shape}")
+    shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_a.shape, u.shape, )
+    out = _output("closure_check_ball", out, shape + (6,))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
+    sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
+    sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
+    sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
+    sin_theta_L, cos_theta_L = numpy.sin(theta_L), numpy.cos(theta_L)
+    sin_phi_L, cos_phi_L = numpy.sin(phi_L), numpy.cos(phi_L)
+    sin_theta_U, cos_theta_U = numpy.sin(theta_U), numpy.cos(theta_U)
+    sin_phi_U, cos_phi_U = numpy.sin(phi_U), numpy.cos(phi_U)
+    sin_phi_kh, cos_phi_kh = numpy.sin(phi_kh), numpy.cos(phi_kh)
+    x_c = c[..., 0]
+    y_c = c[..., 1]
+    z_c = c[..., 2]
+    x_i = i[..., 0]
+    y_i = i[..., 1]
+    z_i = i[..., 2]
+    t0 = cos_phi_L*l_L
+    t1 = sin_theta_oa*t0
+    t2 = cos_phi_U*l_U
+    t3 = -sin_theta_bc*t2 + t1 + z_c
+    t4 = t3**2.0
+    t5 = cos_theta_U*cos_theta_bc
+    t6 = sin_theta_U*sin_theta_bc
+    t7 = sin_phi_L*sin_theta_oa
+    t8 = l_L*(cos_theta_L*cos_theta_oa + sin_theta_L*t7)
+    t9 = l_U*(sin_phi_U*t6 + t5) - t8 + y_c
+    t10 = t9**2.0
+    t11 = cos_theta_U*sin_theta_bc
+    t12 = -l_L*(cos_theta_L*t7 - cos_theta_oa*sin_theta_L)
+    t13 = l_U*(-cos_theta_bc*sin_theta_U + sin_phi_U*t11) + t12 + x_c
+    t14 = t10 + t13**2.0 + t4
+    t15 = numpy.sqrt(t14)
+    t16 = t15**(-1.0)
+    t17 = t14**(-1.0)
+    t18 = numpy.sqrt(t10*t17 + t17*t4)
+    t19 = l_GH*sin_phi_kh
+    t20 = cos_phi_kh*l_GH
+    t21 = sin_alpha_K*u
+    t22 = -cos_alpha_K*t18*t19 + l_G*t13*t16 - t12 - t18*t20*t21 - x_i
+    t23 = t18**(-1.0)
+    t24 = t16*t23
+    t25 = cos_alpha_K*t24
+    t26 = t25*t9
+    t27 = sin_alpha_K*t24
+    t28 = t27*t9
+    t29 = t13*t17*t23
+    t30 = cos_alpha_K*t29
+    t31 = t3*t30
+    t32 = cos_phi_kh*l_GH*(sin_alpha_K*t13*t17*t23*t3*u - t26) + l_G*t16*t3 - t1 - t19*(-t28*u - t31) - z_i
+    t33 = t25*t3
+    t34 = t30*t9
+    t35 = l_G*t16*t9 - t19*(sin_alpha_K*t16*t23*t3*u - t34) + t20*(t21*t29*t9 + t33) + t8 - y_i
+    t36 = numpy.sqrt(t22**2.0 + t32**2.0 + t35**2.0)
+    t37 = t16*(-cos_theta_bc*t2*t3 + l_U*t13*(sin_phi_U*t5 + t6) + l_U*t9*(cos_theta_bc*sin_phi_U*sin_theta_U - t11))
+    t38 = 2.0*t20
+    t39 = 2.0*t19
+    t40 = (((1.0/2.0))*t22*(-cos_alpha_K*t18*t38*u + 2.0*l_GH*sin_alpha_K*sin_phi_kh*t18) + ((1.0/2.0))*t32*(t38*(t28 + t31*u) - t39*(sin_alpha_K*t13*t17*t23*t3 - t26*u)) + ((1.0/2.0))*t35*(t38*(-t27*t3 + t34*u) - t39*(sin_alpha_K*t29*t9 + t33*u)))/t36
+    out[..., 0] = -t1 - z_a
+    out[..., 1] = -l_B + t15
+    out[..., 2] = -l_I + t36
+    out[..., 3] = -cos_theta_oa*t0*t37*t40
+    out[..., 4] = t37
+    out[..., 5] = t40
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out
 
@@ -3900,5 +4217,202 @@ def closure_joints(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U,
     out[..., 2, 0] = -cos_alpha_K*t17*t18 + l_G*t15*t9 - t17*t19*t20 - t8
     out[..., 2, 1] = l_G*t12*t15 - t18*(sin_alpha_K*t10*t15*t21*u - t12*t26) + t19*(t10*t23 + t12*t24*t25) + t2
     out[..., 2, 2] = cos_phi_kh*l_GH*(sin_alpha_K*t10*t16*t21*t9*u - t12*t23) + l_G*t10*t15 - t18*(-t10*t26 - t12*t15*t24) - t3
+    out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out
+
+
+def closure_outputs(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, l_G, l_GH, phi_kh, i, p_L, q, r, out=None):
+    """A solved state's points, angles and lengths, in one pass.
+
+    Irie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, definition.
+
+    Parameters
+    ----------
+    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+    phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+    l_L: Length of the lower arm OA (16). [m]
+    c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+    theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+    phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+    l_U: Length of the upper arm BC (17), (62). [m]
+    l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]
+    l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]
+    eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+    d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+    l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]
+    l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]
+    phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
+    i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+    p_L: (..., 3) spring seat P, fixed in the lower arm, (x_p_L, y_p_L, z_p_L) in the lower arm's frame x_L y_L z_L of (2) [m]
+    q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
+    r: tyre radius [m] [m]
+
+    Returns
+    -------
+    (...,39) A_x, A_y, A_z, B_x, B_y, B_z, G_x, G_y, G_z, H_x, H_y, H_z, J_x, J_y, J_z, K_x, K_y, K_z, E_x, E_y, E_z, P_x, P_y, P_z, spindle_x, spindle_y, spindle_z, alpha, sigma, lam, gamma, theta_K, eps, scrub_radius, trail, kingpin_offset, spring_length, kingpin_length, tie_rod_length: points in xyz [m], the spindle unit [1], angles [rad], lengths [m] (frontwheel.closure.OUTPUTS) [m, rad]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 251 operations after CSE: 120 mul, 45 add, 34 sub, 18 pow, 17 neg, 11 div, 4 atan2, 1 acos, 1 asin; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh.
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, l_G, l_GH, phi_kh, i, p_L, q, r = _inputs("closure_outputs", theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, l_G, l_GH, phi_kh, i, p_L, q, r)
+    if c.shape[-1:] != (3,):
+        raise ValueError(f"closure_outputs: c must be a point, an array of shape (..., 3), got shape {c.shape}")
+    if i.shape[-1:] != (3,):
+        raise ValueError(f"closure_outputs: i must be a point, an array of shape (..., 3), got shape {i.shape}")
+    if p_L.shape[-1:] != (3,):
+        raise ValueError(f"closure_outputs: p_L must be a point, an array of shape (..., 3), got shape {p_L.shape}")
+    if q.shape[-1:] != (3,):
+        raise ValueError(f"closure_outputs: q must be a point, an array of shape (..., 3), got shape {q.shape}")
+    shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, u.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], p_L.shape[:-1], q.shape[:-1], r.shape, )
+    out = _output("closure_outputs", out, shape + (39,))
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, l_G, l_GH, phi_kh, i, p_L, q, r = _unaliased(out, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, l_G, l_GH, phi_kh, i, p_L, q, r)
+    bad = (u != 1.0) & (u != -1.0)
+    if bad.any():  # computed with u NaN there: no 0/0 of u = 0 and no warning; the result is NaN below
+        u = numpy.where(bad, numpy.nan, u)
+    sin_theta_oa, cos_theta_oa = numpy.sin(theta_oa), numpy.cos(theta_oa)
+    sin_theta_bc, cos_theta_bc = numpy.sin(theta_bc), numpy.cos(theta_bc)
+    sin_alpha_K, cos_alpha_K = numpy.sin(alpha_K), numpy.cos(alpha_K)
+    sin_theta_L, cos_theta_L = numpy.sin(theta_L), numpy.cos(theta_L)
+    sin_phi_L, cos_phi_L = numpy.sin(phi_L), numpy.cos(phi_L)
+    sin_theta_U, cos_theta_U = numpy.sin(theta_U), numpy.cos(theta_U)
+    sin_phi_U, cos_phi_U = numpy.sin(phi_U), numpy.cos(phi_U)
+    sin_eps, cos_eps = numpy.sin(eps), numpy.cos(eps)
+    sin_phi_kh, cos_phi_kh = numpy.sin(phi_kh), numpy.cos(phi_kh)
+    x_c = c[..., 0]
+    y_c = c[..., 1]
+    z_c = c[..., 2]
+    x_i = i[..., 0]
+    y_i = i[..., 1]
+    z_i = i[..., 2]
+    x_p_L = p_L[..., 0]
+    y_p_L = p_L[..., 1]
+    z_p_L = p_L[..., 2]
+    x_q = q[..., 0]
+    y_q = q[..., 1]
+    z_q = q[..., 2]
+    t0 = cos_theta_oa*sin_theta_L
+    t1 = cos_theta_L*sin_theta_oa
+    t2 = sin_phi_L*t1 - t0
+    t3 = l_L*t2
+    t4 = cos_theta_L*cos_theta_oa
+    t5 = sin_theta_L*sin_theta_oa
+    t6 = sin_phi_L*t5 + t4
+    t7 = l_L*t6
+    t8 = cos_phi_L*sin_theta_oa
+    t9 = l_L*t8
+    t10 = -t9
+    t11 = sin_phi_U*sin_theta_bc
+    t12 = l_U*(cos_theta_U*t11 - cos_theta_bc*sin_theta_U) + x_c
+    t13 = l_U*(cos_theta_U*cos_theta_bc + sin_theta_U*t11) + y_c
+    t14 = cos_phi_U*l_U*sin_theta_bc
+    t15 = -t3
+    t16 = t12 + t15
+    t17 = -t14 + t9 + z_c
+    t18 = t17**2.0
+    t19 = t13 - t7
+    t20 = t19**2.0
+    t21 = t16**2.0 + t18 + t20
+    t22 = numpy.sqrt(t21)
+    t23 = t22**(-1.0)
+    t24 = t16*t23
+    t25 = t19*t23
+    t26 = l_G*t25 + t7
+    t27 = -l_G*t17*t23 + t9
+    t28 = l_GH*sin_phi_kh
+    t29 = t21**(-1.0)
+    t30 = numpy.sqrt(t18*t29 + t20*t29)
+    t31 = cos_alpha_K*t30
+    t32 = cos_phi_kh*l_GH
+    t33 = sin_alpha_K*u
+    t34 = t30*t33
+    t35 = -l_G*t16*t23 + t15 + t28*t31 + t32*t34
+    t36 = t17*t23
+    t37 = t30**(-1.0)
+    t38 = cos_alpha_K*t37
+    t39 = t33*t37
+    t40 = t16*t29
+    t41 = t19*t39*t40 + t36*t38
+    t42 = t38*t40
+    t43 = sin_alpha_K*t17*t23*t37*u - t19*t42
+    t44 = t26 - t28*t43 + t32*t41
+    t45 = -t17*t42 - t25*t39
+    t46 = sin_alpha_K*t16*t17*t29*t37*u - t25*t38
+    t47 = -cos_phi_kh*l_GH*t46 + t27 + t28*t45
+    t48 = -cos_eps*l_K + l_J
+    t49 = sin_eps*t34
+    t50 = d_JK*t31 - l_K*t49 + t24*t48
+    t51 = t3 + t50
+    t52 = d_JK*t43 + l_K*sin_eps*t41 + t25*t48
+    t53 = t52 + t7
+    t54 = d_JK*t45 + l_K*sin_eps*t46 + t36*t48
+    t55 = t10 + t54
+    t56 = cos_eps*t24 + t49
+    t57 = -t56
+    t58 = cos_eps*t36 - sin_eps*t46
+    t59 = -t58
+    t60 = t59**2.0 - 1.0
+    t61 = r/numpy.sqrt(-t60)
+    t62 = t59*t61
+    t63 = t57*t62
+    t64 = -cos_eps*t25 + sin_eps*t41
+    t65 = t62*t64
+    t66 = t60*t61
+    t67 = cos_phi_L*x_p_L
+    t68 = cos_theta_L*t67 + t2*y_p_L + z_p_L*(-sin_phi_L*t4 - t5)
+    t69 = sin_theta_L*t67 + t6*y_p_L + z_p_L*(-sin_phi_L*t0 + t1)
+    t70 = cos_phi_L*cos_theta_oa*z_p_L + sin_phi_L*x_p_L - t8*y_p_L
+    t71 = -t24
+    t72 = t17**(-1.0)
+    t73 = t72*(t54 + t66)
+    t74 = -t16*t73 + t50 + t63
+    t75 = 1.0/numpy.sqrt(t57**2.0 + t64**2.0)
+    t76 = t57*t75
+    t77 = -t19*t73 + t52 + t65
+    t78 = t64*t75
+    t79 = t54*t72
+    out[..., 0] = t3
+    out[..., 1] = t7
+    out[..., 2] = t10
+    out[..., 3] = t12
+    out[..., 4] = t13
+    out[..., 5] = -t14 + z_c
+    out[..., 6] = l_G*t24 + t3
+    out[..., 7] = t26
+    out[..., 8] = -t27
+    out[..., 9] = -t35
+    out[..., 10] = t44
+    out[..., 11] = -t47
+    out[..., 12] = l_J*t24 + t3
+    out[..., 13] = l_J*t25 + t7
+    out[..., 14] = l_J*t17*t23 - t9
+    out[..., 15] = t51
+    out[..., 16] = t53
+    out[..., 17] = t55
+    out[..., 18] = t51 + t63
+    out[..., 19] = t53 + t65
+    out[..., 20] = t55 + t66
+    out[..., 21] = t68
+    out[..., 22] = t69
+    out[..., 23] = t70
+    out[..., 24] = t57
+    out[..., 25] = t64
+    out[..., 26] = t59
+    out[..., 27] = u*numpy.arctan2(t56, t64)
+    out[..., 28] = numpy.arcsin(t58)
+    out[..., 29] = numpy.arctan2(-t25, t36)
+    out[..., 30] = numpy.arctan2(t71, t36)
+    out[..., 31] = numpy.arctan2(t71, t30)
+    out[..., 32] = numpy.arccos(-t24*t57 - t25*t64 - t36*t59)
+    out[..., 33] = t74*t76 + t77*t78
+    out[..., 34] = -t56*t75*t77 - t74*t78
+    out[..., 35] = t76*(-t16*t79 + t50) + t78*(-t19*t79 + t52)
+    out[..., 36] = numpy.sqrt((-t68 + x_q)**2.0 + (-t69 + y_q)**2.0 + (-t70 + z_q)**2.0)
+    out[..., 37] = t22
+    out[..., 38] = numpy.sqrt((-t35 - x_i)**2.0 + (t44 - y_i)**2.0 + (-t47 - z_i)**2.0)
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
     return out

@@ -82,18 +82,31 @@ def jacobian(mode: str) -> sympy.Matrix:
     return residual(mode).jacobian(sympy.Matrix(UNKNOWNS))
 
 
-def newton_step(mode: str) -> sympy.Matrix:
-    """The Newton step Δ with J Δ = -r, by Cramer's rule: the 3x3 solve written out, so that the
-    kernel is straight-line code.  J and r enter through placeholders, then are substituted, so the
-    common subexpressions of J, r and the solve are shared."""
+def _placeholders(mode):
+    """J and r as placeholder symbols, and their substitution: an expression written in the placeholders and
+    then substituted shares the common subexpressions of J and r."""
     js = sympy.Matrix(3, 3, lambda i, j: sympy.Symbol(f"J{i}{j}", real=True))
     rs = sympy.Matrix(3, 1, lambda i, _: sympy.Symbol(f"R{i}", real=True))
-    det = js.det(method="berkowitz")
-    adj = js.adjugate()
-    step = -(adj * rs) / det
     subs = {js[i, j]: e for (i, j), e in zip(((i, j) for i in range(3) for j in range(3)), jacobian(mode))}
     subs.update({rs[i]: e for i, e in enumerate(residual(mode))})
+    return js, rs, subs
+
+
+def newton_step(mode: str) -> sympy.Matrix:
+    """The Newton step Δ with J Δ = -r, by Cramer's rule: the 3x3 solve written out, so that the
+    kernel is straight-line code."""
+    js, rs, subs = _placeholders(mode)
+    step = -(js.adjugate() * rs) / js.det(method="berkowitz")
     return step.xreplace(subs)
+
+
+def check(mode: str) -> sympy.Matrix:
+    """(6,): the residuals r (3,) and the assembly branch of the state: det J and the arms' and the upright's own
+    terms J_11 = ∂|AB|/∂θ_bc, J_22 = ∂|HI|/∂α_K (J is lower triangular but for its first row; with the travel
+    as the ball joint's height its first row is (∂z_A/∂θ_oa, 0, 0)).  Their signs change only through a dead
+    point: the closure's solver keeps a state on the design pose's branch by them."""
+    js, rs, subs = _placeholders(mode)
+    return sympy.Matrix([*rs, js.det(method="berkowitz"), js[1, 1], js[2, 2]]).xreplace(subs)
 
 
 def wheel_points() -> sympy.Matrix:
@@ -116,3 +129,45 @@ def joints() -> sympy.Matrix:
     a, b = ball_joints()
     h = upright_points()[2]
     return sympy.Matrix([list(a), list(b), list(h)])
+
+
+# The closure's outputs of a solved state, in the order of the kernel closure_outputs: the points (each x, y, z)
+# and then the angles and lengths (frontwheel.closure.OUTPUTS says what each is).
+OUTPUT_POINTS = ("A", "B", "G", "H", "J", "K", "E", "P", "spindle")
+OUTPUT_SCALARS = ("alpha", "sigma", "lam", "gamma", "theta_K", "eps", "scrub_radius", "trail", "kingpin_offset",
+                  "spring_length", "kingpin_length", "tie_rod_length")
+
+
+def outputs() -> sympy.Matrix:
+    """(39,): a state's points and angles from its unknowns, in the order OUTPUT_POINTS (x, y, z each),
+    OUTPUT_SCALARS.
+
+    The kingpin's direction k = (B - A)/|AB| gives λ = atan2(-k_y, k_z), γ = atan2(-k_x, k_z) and
+    θ_K = atan2(-k_x, sqrt(k_y^2 + k_z^2)) (the third row of (6), k = (-sin θ_K, -sin λ cos θ_K,
+    cos λ cos θ_K)); the spindle s = (-u sin α cos σ, cos α cos σ, -sin σ) of (4) gives α = u atan2(-s_x, s_y)
+    and σ = asin(-s_z); ε = acos(-s . k) (10).  J and G are l_J and l_G up the kingpin from A; the spring
+    seat P is fixed in the lower arm, P = m_L^T p_L (2).  The ground is the horizontal plane through E: the
+    kingpin axis meets it at a + t k, and the wheel's own axes on it are its heading f = s x z / |s x z|
+    and lateral l = z x f (outward); the scrub radius is E's offset from that point along l, the trail the
+    point's lead ahead of E along f, the kingpin offset K's from the axis at K's height along l."""
+    a, b = ball_joints()
+    s, k, h = upright_points()
+    e = sympy.Matrix(wheel_points()[1, :]).T
+    kp = (b - a) / distance(a, b)
+    j = a + sym("l_J") * kp
+    g = a + sym("l_G") * kp
+    p = frames.lower_arm_frame().T * point("p_L")
+    alpha = reduce_side(u * sympy.atan2(-s[0], s[1]))
+    sigma = sympy.asin(-s[2])
+    lam, gamma = sympy.atan2(-kp[1], kp[2]), sympy.atan2(-kp[0], kp[2])
+    theta_K = sympy.atan2(-kp[0], sympy.sqrt(kp[1] ** 2 + kp[2] ** 2))
+    eps = sympy.acos(-(s.T * kp)[0])
+    ground = a + kp * ((e[2] - a[2]) / kp[2])
+    at_centre = a + kp * ((k[2] - a[2]) / kp[2])
+    norm = sympy.sqrt(s[0] ** 2 + s[1] ** 2)
+    heading, lateral = (s[1] / norm, -s[0] / norm), (s[0] / norm, s[1] / norm)
+    along = lambda v, w: v[0] * w[0] + v[1] * w[1]  # noqa: E731  (the horizontal components)
+    scalars = (alpha, sigma, lam, gamma, theta_K, eps, along(e - ground, lateral), along(ground - e, heading),
+               along(k - at_centre, lateral), distance(p, point("q")), distance(a, b), distance(point("i"), h))
+    points = (a, b, g, h, j, k, e, p, s)
+    return sympy.Matrix([c for v in points for c in v] + list(scalars))

@@ -725,6 +725,7 @@ class PaperGeometry:
     l_I: float  # tie rod |HI|
     l_P: float  # |OP|, O to the spring seat (22)
     l_S: float  # spring length |PQ| (20)
+    p_L: np.ndarray  # the spring seat P in the lower arm's frame (2): fixed in the arm, P = (m_L)^T p_L
     points: dict  # name -> point in xyz: a, b, c, h, i, p, q, k (wheel centre), j, g, e (contact centre)
 
 
@@ -780,13 +781,14 @@ def describe(g: DoubleWishbone) -> PaperGeometry:
     down = _unit(np.array([0.0, 0.0, -1.0]) + s * s[2])  # in the wheel plane, towards the road
     e = P["k"] + g.wheel_radius * down
     pts = dict(P, c=c, j=j, g=g_pt, e=e)
+    theta_oa = float(fw.lower_arm_angle(*a, theta_L, phi_L, l_L))
     return PaperGeometry(
         origin=o, theta_L=theta_L, phi_L=phi_L, l_L=l_L,
-        theta_oa=float(fw.lower_arm_angle(*a, theta_L, phi_L, l_L)),
-        c=c, theta_U=theta_U, phi_U=phi_U, l_U=l_U,
+        theta_oa=theta_oa, c=c, theta_U=theta_U, phi_U=phi_U, l_U=l_U,
         theta_bc=float(fw.upper_arm_angle(*b, *c, theta_U, phi_U, l_U)),
         lam=lam, gamma=gamma, theta_K=theta_K, l_B=float(np.linalg.norm(b - a)), eps=eps, alpha_K=alpha_K,
         l_J=float(t), l_K=float(s @ (P["k"] - j)), spindle_offset=float((upright @ (P["k"] - a))[0]),
         l_G=float(kp @ (P["h"] - a)), l_GH=float(np.linalg.norm(P["h"] - g_pt)), phi_kh=phi_kh,
         l_I=float(np.linalg.norm(P["h"] - P["i"])), l_P=float(np.linalg.norm(P["p"])),
-        l_S=float(fw.spring_length(P["p"], P["q"])), points=pts)
+        l_S=float(fw.spring_length(P["p"], P["q"])), p_L=fw.lower_arm_frame(theta_L, phi_L, theta_oa) @ P["p"],
+        points=pts)

@@ -58,10 +58,8 @@ static void fwu_scalar(char **args, npy_intp const *dimensions, npy_intp const *
         fw_scalar((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
         if (out_contiguous)
             continue;
-        for (npy_intp j = 0; j < m; ++j) {
-            char *o = args[2] + (i0 + j) * steps[2];
-            *(double *)o = out_b[j];
-        }
+        for (npy_intp j = 0; j < m; ++j)
+            *(double *)(args[2] + (i0 + j) * steps[2]) = out_b[j];
     }
 }
 
@@ -116,6 +114,14 @@ static void fwu_points(char **args, npy_intp const *dimensions, npy_intp const *
         fw_points((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
         if (out_contiguous)
             continue;
+        if (steps[2] < s_col) {  /* the samples adjacent: one run per component */
+            for (int c = 0; c < 3; ++c) {
+                char *o = args[2] + i0 * steps[2] + c * s_col;
+                for (npy_intp j = 0; j < m; ++j)
+                    *(double *)(o + j * steps[2]) = out_b[3 * j + c];
+            }
+            continue;
+        }
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             for (int c = 0; c < 3; ++c)
@@ -183,6 +189,15 @@ static void fwu_matrix(char **args, npy_intp const *dimensions, npy_intp const *
         fw_matrix((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, out_contiguous ? (double *)(args[4] + i0 * steps[4]) : out_b);
         if (out_contiguous)
             continue;
+        if (steps[4] < s_row && steps[4] < s_col) {  /* the samples adjacent: one run per component */
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c) {
+                    char *o = args[4] + i0 * steps[4] + r * s_row + c * s_col;
+                    for (npy_intp j = 0; j < m; ++j)
+                        *(double *)(o + j * steps[4]) = out_b[9 * j + 3 * r + c];
+                }
+            continue;
+        }
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[4] + (i0 + j) * steps[4];
             for (int r = 0; r < 3; ++r)
@@ -247,10 +262,8 @@ static void fwu_side(char **args, npy_intp const *dimensions, npy_intp const *st
         fw_side((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
         if (out_contiguous)
             continue;
-        for (npy_intp j = 0; j < m; ++j) {
-            char *o = args[3] + (i0 + j) * steps[3];
-            *(double *)o = out_b[j];
-        }
+        for (npy_intp j = 0; j < m; ++j)
+            *(double *)(args[3] + (i0 + j) * steps[3]) = out_b[j];
     }
 }
 
@@ -306,6 +319,14 @@ static void fwu_trig_fused(char **args, npy_intp const *dimensions, npy_intp con
         fw_trig_fused((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
         if (out_contiguous)
             continue;
+        if (steps[2] < s_col) {  /* the samples adjacent: one run per component */
+            for (int c = 0; c < 3; ++c) {
+                char *o = args[2] + i0 * steps[2] + c * s_col;
+                for (npy_intp j = 0; j < m; ++j)
+                    *(double *)(o + j * steps[2]) = out_b[3 * j + c];
+            }
+            continue;
+        }
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             for (int c = 0; c < 3; ++c)
@@ -367,10 +388,8 @@ static void fwu_trig_prepass(char **args, npy_intp const *dimensions, npy_intp c
         fw_trig_prepass((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
         if (out_contiguous)
             continue;
-        for (npy_intp j = 0; j < m; ++j) {
-            char *o = args[3] + (i0 + j) * steps[3];
-            *(double *)o = out_b[j];
-        }
+        for (npy_intp j = 0; j < m; ++j)
+            *(double *)(args[3] + (i0 + j) * steps[3]) = out_b[j];
     }
 }
 
@@ -428,10 +447,8 @@ static void fwu_unused(char **args, npy_intp const *dimensions, npy_intp const *
         fw_unused((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
         if (out_contiguous)
             continue;
-        for (npy_intp j = 0; j < m; ++j) {
-            char *o = args[3] + (i0 + j) * steps[3];
-            *(double *)o = out_b[j];
-        }
+        for (npy_intp j = 0; j < m; ++j)
+            *(double *)(args[3] + (i0 + j) * steps[3]) = out_b[j];
     }
 }
 
@@ -490,6 +507,15 @@ static void fwu_rows(char **args, npy_intp const *dimensions, npy_intp const *st
         fw_rows((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
         if (out_contiguous)
             continue;
+        if (steps[3] < s_row && steps[3] < s_col) {  /* the samples adjacent: one run per component */
+            for (int r = 0; r < 2; ++r)
+                for (int c = 0; c < 3; ++c) {
+                    char *o = args[3] + i0 * steps[3] + r * s_row + c * s_col;
+                    for (npy_intp j = 0; j < m; ++j)
+                        *(double *)(o + j * steps[3]) = out_b[6 * j + 3 * r + c];
+                }
+            continue;
+        }
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[3] + (i0 + j) * steps[3];
             for (int r = 0; r < 2; ++r)
@@ -549,6 +575,14 @@ static void fwu_pair(char **args, npy_intp const *dimensions, npy_intp const *st
         fw_pair((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
         if (out_contiguous)
             continue;
+        if (steps[2] < s_col) {  /* the samples adjacent: one run per component */
+            for (int c = 0; c < 2; ++c) {
+                char *o = args[2] + i0 * steps[2] + c * s_col;
+                for (npy_intp j = 0; j < m; ++j)
+                    *(double *)(o + j * steps[2]) = out_b[2 * j + c];
+            }
+            continue;
+        }
         for (npy_intp j = 0; j < m; ++j) {
             char *o = args[2] + (i0 + j) * steps[2];
             for (int c = 0; c < 2; ++c)
