@@ -244,9 +244,8 @@ def test_continuation_reaches_states_the_first_order_start_misses():
     travel, steering, u = np.array([-0.26, -0.26]), np.array([0.02, 0.03]), np.array([1.0, 1.0])
     q0 = closure._first_guess(g, d, travel, steering, u, "wheel")
     i, _ = closure.inner_joint(g, steering, u)
-    solver = closure._Solver(fw.closure_step_wheel, fw.closure_residual_wheel, closure._geometry_args(d), d.l_I,
-                             closure.TOLERANCE, closure.MAX_ITERATIONS)
-    q, r, _ = solver.newton(q0, i, d.points["k"][2] + travel, u)
+    solver = closure._Solver("wheel", closure._geometry_args(d), d.l_I, closure.TOLERANCE, closure.MAX_ITERATIONS)
+    q, r, _, _ = solver.newton(q0, i, d.points["k"][2] + travel, u)
     turned = np.abs(np.remainder(q - [d.theta_oa, d.theta_bc, d.alpha_K] + np.pi, 2 * np.pi) - np.pi)
     assert np.all(np.abs(r) <= 1e-12) and np.all(turned.max(axis=-1) > np.pi / 2)  # the first attempt: over centre
     c = closure.solve(g, travel, steering, 1.0)
@@ -290,3 +289,26 @@ def test_default_jobs_is_the_cores_this_process_may_use():
     import os
 
     assert closure.default_jobs() == len(os.sched_getaffinity(0))
+
+
+def test_the_runtime_reads_the_columns_the_outputs_kernel_writes():
+    """closure_outputs' (39,) columns are named in derive (OUTPUT_POINTS, OUTPUT_SCALARS) and read by name in
+    the runtime (its own copy: src/ does not import derive); the two lists are one, and the kernel's width is
+    theirs.  The values by name: test_constraints_hold_at_every_state and the others read them."""
+    from derive.model import closure as model
+
+    assert closure._KERNEL_POINTS == model.OUTPUT_POINTS
+    assert closure._KERNEL_SCALARS == model.OUTPUT_SCALARS
+    assert fw.closure_outputs.signature.endswith(f"->({3 * len(model.OUTPUT_POINTS) + len(model.OUTPUT_SCALARS)})")
+
+
+def test_outputs_are_views_of_one_block_each_a_contiguous_run():
+    """A solve's float outputs live in one (field, state) array: each scalar field is contiguous in the inputs'
+    shape, each point and vector a (..., 3) view, the same as a solve of its states one at a time."""
+    travel, rack = np.linspace(-0.05, 0.05, 7)[:, None], np.linspace(-0.02, 0.02, 5)
+    c = closure.solve(geo.example("sedan"), travel, rack, 1.0)
+    assert c.camber.shape == (7, 5) and c.camber.flags.c_contiguous
+    assert c.K.shape == (7, 5, 3) and c.dq_dtravel.shape == (7, 5, 3)
+    one = closure.solve(geo.example("sedan"), travel[3, 0], rack[2], 1.0)
+    for name in ("K", "spindle", "dq_dtravel", "camber", "theta_bc", "I"):
+        np.testing.assert_array_equal(c[name][3, 2], one[name], err_msg=name)

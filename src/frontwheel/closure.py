@@ -63,7 +63,9 @@ CONTINUATION_JUMP = 0.25  # rad: the most any unknown may move in one step (so a
 CONTINUATION_CORRECTION = 0.02  # rad: ... and the most Newton may move it from the step's prediction
 STEP_SMALL = 1e-6  # rad: once no state's Newton step is larger, check whether the constraints are met
 PARALLEL_MIN = 20_000  # states: a thread of solve() gets at least this many (below, one thread is faster)
-BLOCK = 1_000_000  # states: the most solve() works on at once (its work arrays: about 1.5 kB per state)
+# states: solve() works on blocks of at most this many at once: its work arrays (about 1.5 kB per state) stay
+# in the caches and are reused, where a block of 10^6 spends as long again in page faults and memory traffic
+BLOCK = 16_384
 _CONSTRAINTS = ("travel target", "kingpin length |AB| - l_B", "tie-rod length |HI| - l_I")
 _REASONS = ("the travel cannot be reached (an arm would pass over centre)",
             "the arms cannot hold the kingpin's length (the ball joints are out of reach)",
@@ -208,104 +210,157 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
     rates: also the derivatives with respect to the wheel travel and the steering input, from the
         generated Jacobian (camber gain, bump steer, motion ratio).
     jobs: threads to solve on (default :func:`default_jobs`, the machine's cores), each with at least
-        PARALLEL_MIN states (a small call runs on the calling thread); the states are split into one
-        contiguous block per thread, or blocks of at most BLOCK; the kernels release the GIL.  Each
+        PARALLEL_MIN states (a small call runs on the calling thread); the states are split into contiguous
+        blocks of at most BLOCK, which the threads take in turn; the kernels release the GIL.  Each
         state is solved on its own, so the result is the same, bit for bit, whatever ``jobs`` is and
         however the states are blocked.
     """
     if travel_of not in ("wheel", "ball"):
         raise ValueError(f"travel_of must be 'wheel' or 'ball', not {travel_of!r}")
+    if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)) or jobs < 1):
+        raise ValueError(f"jobs must be a whole number of threads, at least 1, not {jobs!r}")
     side_arr = np.asarray(side, dtype=np.float64)
     if not np.all((side_arr == 1.0) | (side_arr == -1.0)):
         raise ValueError("side must be +1 (left) or -1 (right)")
-    if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)) or jobs < 1):
-        raise ValueError(f"jobs must be a whole number of threads, at least 1, not {jobs!r}")
     travel, steering, u = np.broadcast_arrays(np.asarray(travel, dtype=np.float64),
                                               np.asarray(steering, dtype=np.float64), side_arr)
-    options = dict(travel_of=travel_of, rates=rates, tolerance=tolerance, max_iterations=max_iterations)
-    threads = max(1, min(default_jobs() if jobs is None else int(jobs), travel.size // PARALLEL_MIN))
-    count = max(threads, -(-travel.size // BLOCK))
-    if count == 1:
-        return _solve(g, travel, steering, u, **options)
-    # contiguous blocks of the flattened states, as large as the threads allow (NumPy gives large arrays huge
-    # pages: fewer page faults than many small blocks), solved on the threads and joined in order
-    shape = travel.shape
-    blocks = [np.array_split(a.reshape(-1), count) for a in (travel, steering, u)]
+    setup = _Setup(g, travel_of, tolerance, max_iterations)
+    shape, n = travel.shape, travel.size
+    layout = _Layout(g.spring_free_length is not None, rates)
+    flat = [np.ascontiguousarray(a).reshape(n) for a in (travel, steering, u)]
+    threads = max(1, min(default_jobs() if jobs is None else int(jobs), n // PARALLEL_MIN))
+    count = max(1, -(-n // BLOCK))
+    # contiguous blocks of the flattened states, solved on the threads, each written in its place in the whole
+    # (a join after the threads would copy on one core)
+    start = np.linspace(0, n, count + 1).astype(np.intp)
+    whole = (np.empty((layout.width, n)), np.empty(n, dtype=bool), np.empty(n, dtype=object))
 
     def one(k):
-        return _solve(g, blocks[0][k], blocks[1][k], blocks[2][k], **options)
+        part = slice(start[k], start[k + 1])
+        _solve(setup, *(a[part] for a in flat), layout, whole[0][:, part], whole[1][part], whole[2][part], rates)
 
     if threads <= 1:
-        parts = [one(k) for k in range(count)]
+        for k in range(count):
+            one(k)
     else:
         with ThreadPoolExecutor(threads) as pool:
-            parts = list(pool.map(one, range(count)))
-    return Closure({name: np.concatenate([p.fields[name] for p in parts]).reshape(shape + np.shape(v)[1:])
-                    for name, v in parts[0].fields.items()})
+            list(pool.map(one, range(count)))
+    return layout.closure(*whole, shape)
 
 
-def _solve(g, travel, steering, u, *, travel_of, rates, tolerance, max_iterations) -> Closure:
-    """solve() on one thread: travel, steering and u already broadcast and checked."""
+class _Layout:
+    """Where a solve keeps its float outputs: one (width, ...) array, a row (or three, for a point or a
+    vector) each, so that every output is written and read as contiguous streams (the states of a block are
+    contiguous in each row); the kernel closure_outputs writes its own in place, first.  The rows before
+    ``masked`` are NaN for a state that did not assemble; the inputs and the constraint after it are kept."""
+
+    def __init__(self, spring, rates):
+        cols = [(name, 3) for name in _KERNEL_POINTS] + [(name, 1) for name in _KERNEL_SCALARS]
+        self.kernel = slice(0, sum(w for _, w in cols))  # closure_outputs' own
+        cols += [("q", 3), ("I", 3)] + [(name, 1) for name in _PER_STATE]
+        cols += [("spring_deflection", 1)] if spring else []
+        cols += [(name, 1) for name in _RATE_SCALARS] + [(name, 3) for name in _RATE_VECTORS] if rates else []
+        self.masked = sum(w for _, w in cols)
+        cols += [(name, 1) for name in ("steering", "side", "target", "constraint")]
+        self.index, k = {}, 0
+        for name, w in cols:
+            self.index[name] = k if w == 1 else slice(k, k + w)
+            k += w
+        self.width = k
+
+    def views(self, out):
+        """The outputs by name, each a view of ``out`` (width, ...): (...) or, for a point, (..., 3)."""
+        return {name: out[k, ...] if isinstance(k, int) else np.moveaxis(out[k], 0, -1) for name, k in self.index.items()}
+
+    def closure(self, out, ok, reason, shape):
+        """The Closure of a solve's outputs: out (width, n), ok and reason (n,), for inputs of ``shape``."""
+        out, ok, reason = out.reshape((self.width,) + shape), ok.reshape(shape), reason.reshape(shape)
+        v = self.views(out)
+        q = v.pop("q")
+        v.update(theta_oa=q[..., 0], theta_bc=q[..., 1], alpha_K=q[..., 2], camber=v["sigma"], caster=v["gamma"],
+                 kpi=v["lam"], ok=ok, reason=reason)
+        fields = {name: v[name] for name in OUTPUTS if name in v}
+        if shape == ():  # scalar inputs, scalar outputs (points stay (3,))
+            fields = {name: (f[()] if f.ndim == 0 else f) for name, f in fields.items()}
+        return Closure(fields)
+
+
+class _Setup:
+    """What every block of a solve shares, computed once: the geometry's description, the Newton solver, and
+    per side (u = +1, -1) the design pose, its assembly branch (the sign of the Jacobian's determinant, and
+    of the arms' and the upright's own terms ∂|AB|/∂θ_bc, ∂|HI|/∂α_K: the Jacobian is lower triangular but
+    for its first row) and its first-order rates."""
+
+    def __init__(self, g, travel_of, tolerance, max_iterations):
+        d = describe(g)
+        self.g, self.d, self.travel_of, self.tolerance = g, d, travel_of, tolerance
+        self.base = d.points["k"][2] if travel_of == "wheel" else d.points["a"][2]
+        self.solver = _Solver(travel_of, _geometry_args(d), d.l_I, tolerance, max_iterations)
+        self.first, self.branch = {}, {}
+        for side in (1.0, -1.0):
+            design = np.array([d.theta_oa, d.theta_bc, side * d.alpha_K])
+            branch = self.solver.check(design, inner_joint(g, 0.0, np.array(side), d)[0], np.array(self.base),
+                                       np.array(side))[3:]
+            self.branch[side] = (design, np.sign(branch[0]), np.sign(branch[1:]))
+            self.first[side] = _first_order(g, d, side, travel_of)
+
+    def per_side(self, u):
+        """The design pose (n, 3), the determinant's sign (n,) and the two terms' signs (n, 2) of each state
+        (read-only views where every state is of one side)."""
+        left = u > 0
+        if left.all() or not left.any():
+            return [np.broadcast_to(a, u.shape + np.shape(a)) for a in self.branch[1.0 if left.all() else -1.0]]
+        return [np.where(left[:, None] if np.ndim(a) else left, a, b) for a, b in zip(self.branch[1.0], self.branch[-1.0])]
+
+
+def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
+    """solve() on one thread, for one block of states: travel, steering and u (n,), broadcast and checked.
+    Writes the outputs into out (layout.width, n), ok and reason (n,)."""
+    g, d, solver, travel_of, tolerance = setup.g, setup.d, setup.solver, setup.travel_of, setup.tolerance
     bad_input = ~(np.isfinite(travel) & np.isfinite(steering))
     if np.any(bad_input):  # solved at the design pose, reported as not assembled
         travel, steering = np.where(bad_input, 0.0, travel), np.where(bad_input, 0.0, steering)
-    d = describe(g)
-    geo = _geometry_args(d)
     i, i_rate = inner_joint(g, steering, u, d)
-    if travel_of == "wheel":
-        target, step_k, res_k = d.points["k"][2] + travel, fw.closure_step_wheel, fw.closure_residual_wheel
-    else:
-        target, step_k, res_k = d.points["a"][2] + travel, fw.closure_step_ball, fw.closure_residual_ball
-    shape = travel.shape
+    base = setup.base
+    target = base + travel
     n = travel.size
-    flat = lambda a: np.ascontiguousarray(a).reshape(n, *a.shape[len(shape):])  # noqa: E731
-    tr, st, uu, tg, ii = flat(travel), flat(steering), flat(u), flat(target), flat(i)
-    base = d.points["k"][2] if travel_of == "wheel" else d.points["a"][2]
-    design = np.stack([np.full(n, d.theta_oa), np.full(n, d.theta_bc), uu * d.alpha_K], axis=-1)
-    # the design pose's assembly branch, per side: the sign of the determinant, and of the arms' and the
-    # upright's own terms ∂|AB|/∂θ_bc, ∂|HI|/∂α_K (the Jacobian is lower triangular but for its first row)
-    poses = [(np.array([d.theta_oa, d.theta_bc, side * d.alpha_K]), inner_joint(g, 0.0, np.array(side), d)[0],
-              np.array(base), np.array(side)) for side in (1.0, -1.0)]
-    jac0 = [_jacobian(d, *pose) for pose in poses]
-    sign0 = np.where(uu > 0, *(np.sign(_det(g, d, *pose, travel_of, j)) for pose, j in zip(poses, jac0)))
-    terms0 = np.where(uu[:, None] > 0, *(np.sign(j[[1, 2], [1, 2]]) for j in jac0))
-    solver = _Solver(step_k, res_k, geo, d.l_I, tolerance, max_iterations)
+    tr, st, uu, tg, ii = travel, steering, u, target, i
+    design, sign0, terms0 = setup.per_side(uu)
     # 1. Newton from the design pose moved to first order in the inputs: kept if it converges on the design
     #    pose's assembly branch (the same sign of the Jacobian's determinant) without turning over centre
-    q_guess = flat(_first_guess(g, d, travel, steering, u, travel_of))
-    q, r, singular = solver.newton(q_guess, ii, tg, uu)
+    q_guess = _first_guess(g, d, travel, steering, u, travel_of, setup.first)
+    q, r, singular, branch = solver.newton(q_guess, ii, tg, uu)
     met = _met(r, tolerance)
     q = _nearest_turn(q, design)
-    jac = _jacobian(d, q, ii, tg, uu)
-    det = _det(g, d, q, ii, tg, uu, travel_of, jac)
     # (far from the first-order start, or with the arms or the upright alone on another branch, a solution may
     # be on a part of the closure that does not connect with the design pose even with the determinant's sign
     # kept, as past two dead points: the continuation decides)
-    good = (met & (np.sign(det) == sign0) & np.all(np.sign(jac[:, [1, 2], [1, 2]]) == terms0, axis=-1)
-            & (np.abs(q - q_guess).max(axis=-1) <= FIRST_ORDER_TRUST)
-            & (np.abs(q - design).max(axis=-1) <= np.pi / 2) & ~flat(bad_input))
+    good = (met & (np.sign(branch[:, 0]) == sign0) & (np.sign(branch[:, 1]) == terms0[:, 0])
+            & (np.sign(branch[:, 2]) == terms0[:, 1]) & (_max3(np.abs(q - q_guess)) <= FIRST_ORDER_TRUST)
+            & (_max3(np.abs(q - design)) <= np.pi / 2) & ~bad_input)
     # 2. Every other state: continuation from the design pose along the straight line to its inputs, in
     #    steps each state chooses for itself, staying on the design pose's branch
-    retry = np.flatnonzero(~good & ~flat(bad_input))
+    retry = np.flatnonzero(~good & ~bad_input)
     status = np.zeros(n, dtype=np.int8)  # 0 ok, 1 not converged, 2 other branch, 3 over centre, 4 beyond a dead point
     reached = np.ones(n)  # how far along the path from the design pose the branch was followed
     if retry.size:
-        qc, sc, rc, singc, stc, jc = _continue(g, d, solver, design[retry], sign0[retry], tr[retry], st[retry],
-                                               uu[retry], base, travel_of, q[retry], met[retry],
-                                               np.sign(det[retry]), q_guess[retry])
+        qc, sc, rc, singc, stc = _continue(g, d, solver, design[retry], sign0[retry], tr[retry], st[retry],
+                                           uu[retry], base, q[retry], met[retry], np.sign(branch[retry, 0]),
+                                           q_guess[retry])
         q[retry], r[retry], singular[retry], status[retry], reached[retry] = qc, rc, singc, stc, sc
-        jac[retry] = jc
-    status[flat(bad_input)] = 1
+    status[bad_input] = 1
     turned = np.abs(q - design)
     met = _met(r, tolerance)
-    worst = np.argmax(np.abs(r), axis=-1)
-    err = np.take_along_axis(r, worst[..., None], axis=-1)[..., 0]
-    ok = status == 0
-    reason = np.full(n, "", dtype=object)
+    worst, err = np.zeros(n, dtype=np.intp), np.zeros(n)  # the largest residual, of the states not met
+    unmet = np.flatnonzero(~met)
+    worst[unmet] = np.argmax(np.abs(r[unmet]), axis=-1)
+    err[unmet] = r[unmet, worst[unmet]]
+    np.equal(status, 0, out=ok)
+    reason[...] = ""
     names = ("the lower arm", "the upper arm", "the upright about the kingpin")
     for k in np.flatnonzero(~ok):
         where = f"{100 * reached[k]:.0f}% of the way from the design pose"
-        if flat(bad_input)[k]:
+        if bad_input[k]:
             reason[k] = "the travel or steering input is not finite"
         elif status[k] == 3 or (status[k] == 4 and turned[k].max() > np.pi / 2):
             j = int(np.argmax(turned[k]))
@@ -325,43 +380,41 @@ def _solve(g, travel, steering, u, *, travel_of, rates, tolerance, max_iteration
                 why += f"; the branch of the design pose ends at a dead point {where}"
             reason[k] = f"{why}: {_CONSTRAINTS[worst[k]]} = {err[k]:.3g} m"
     q[~ok] = np.nan
-    jac[~ok] = np.nan
-    unflat = lambda a: a.reshape(shape + a.shape[1:])  # noqa: E731
-    q, ok, met, err, jac = unflat(q), unflat(ok), unflat(met), unflat(err), unflat(jac)
-    reason = unflat(reason)
     with np.errstate(invalid="ignore", divide="ignore"):  # the states that did not assemble are NaN throughout
-        out = _outputs(g, d, q, i, target, u, travel, steering)
-        out.update(ok=ok, reason=reason, constraint=np.where(met | bad_input, 0.0, err))
+        v = _outputs(g, d, q, ii, tg, uu, layout, out)
         if rates:
-            out.update(_rates(d, q, i, i_rate, u, out, travel_of, jac))
-    out["steering"] = np.where(bad_input, np.nan, steering) if np.any(bad_input) else steering
+            for name, x in _rates(d, q, ii, i_rate, uu, v, travel_of).items():
+                v[name][...] = x
+    v["steering"][...] = np.where(bad_input, np.nan, steering)
+    v["constraint"][...] = np.where(met | bad_input, 0.0, err)
     if not ok.all():  # one NaN for a state that did not assemble (its sign bit would otherwise depend on the
-        for name, v in out.items():  # kernels' path through the block it was solved in)
-            if name not in ("steering", "constraint", "target", "side") and isinstance(v, np.ndarray) and v.dtype.kind == "f":
-                v[~ok] = np.nan
-    if shape == ():  # scalar inputs, scalar outputs (points stay (3,))
-        out = {k: (v[()] if isinstance(v, np.ndarray) else v) for k, v in out.items()}
-    return Closure(out)
+        out[:layout.masked, ~ok] = np.nan  # kernels' path through the block it was solved in)
 
 
 class _Solver:
     """Newton's method on every state at once, each state stopping on its own: a state's iterates, and
     so its result, do not depend on the other states of the call."""
 
-    def __init__(self, step_k, res_k, geo, l_I, tolerance, max_iterations):
-        self.step_k, self.res_k, self.geo, self.l_I = step_k, res_k, geo, l_I
-        self.tolerance, self.max_iterations = tolerance, max_iterations
+    def __init__(self, travel_of, geo, l_I, tolerance, max_iterations):
+        self.step_k = fw.closure_step_wheel if travel_of == "wheel" else fw.closure_step_ball
+        self.check_k = fw.closure_check_wheel if travel_of == "wheel" else fw.closure_check_ball
+        self.geo, self.l_I, self.tolerance, self.max_iterations = geo, l_I, tolerance, max_iterations
 
     def _args(self, q, i, target, u):
         return (q[..., 0], q[..., 1], q[..., 2], *self.geo, i, self.l_I, target, u)
 
+    def check(self, q, i, target, u):
+        """(..., 6): the residuals (3) and the assembly branch (det J, J_11, J_22) of states q."""
+        return self.check_k(*self._args(q, i, target, u))
+
     def newton(self, q, i, target, u, max_iterations=None):
-        """q (n, 3) the starts, i (n, 3), target and u (n,): the iterates, the residuals and which
-        states met a singular Jacobian.  A state stops once its step is below STEP_SMALL and its
-        constraints are met, or when its step is not finite (a dead point: it would not move again)."""
+        """q (n, 3) the starts, i (n, 3), target and u (n,): the iterates, their residuals (n, 3), which
+        states met a singular Jacobian, and the iterates' assembly branch (n, 3: det J, J_11, J_22).  A state
+        stops once its step is below STEP_SMALL and its constraints are met, or when its step is not finite
+        (a dead point: it would not move again)."""
         q = np.array(q, dtype=np.float64)
         n = q.shape[0]
-        r = np.empty((n, 3))
+        checked = np.empty((n, 6))  # of each state's last iterate: the residuals, then the branch
         singular = np.zeros(n, dtype=bool)
         # the states still iterating are act[live]; a state that stops is recorded then and its later iterates
         # (computed with the others until the arrays are next compacted) are discarded
@@ -374,66 +427,85 @@ class _Solver:
             for _ in range(self.max_iterations if max_iterations is None else max_iterations):
                 self.step_k(*self._args(qa, ia, ta, ua), out=step)
                 np.isfinite(step, out=finite)
-                stuck = ~finite.all(axis=-1)
+                stuck = ~_all3(finite)
                 np.add(qa, step, out=qa, where=finite)  # a state whose Jacobian is singular keeps its last iterate
                 # Newton converges quadratically: after a step this small the constraints are usually met
                 # to rounding; check them, and go on only if they are not
                 np.greater(np.abs(step, out=work), STEP_SMALL, out=large)
-                check = np.flatnonzero(live & (stuck | ~large.any(axis=-1)))
-                if check.size:
-                    rr = self.res_k(*self._args(qa[check], ia[check], ta[check], ua[check]))
-                    stop = stuck[check] | np.all(np.abs(rr) <= self.tolerance, axis=-1)
+                check = np.flatnonzero(live & (stuck | ~(large[:, 0] | large[:, 1] | large[:, 2])))
+                if check.size:  # (np.take: NumPy's fancy indexing of rows is several times slower)
+                    if check.size == live.size:
+                        rr = self.check(qa, ia, ta, ua)
+                    else:
+                        rr = self.check(_rows(qa, check), _rows(ia, check), ta[check], ua[check])
+                    stop = stuck[check] | (_max3(np.abs(rr[:, :3])) <= self.tolerance)
                     k = check[stop]
-                    q[act[k]], r[act[k]], singular[act[k]] = qa[k], rr[stop], stuck[k]
+                    done = act[k]
+                    _set_rows(q, done, _rows(qa, k))
+                    _set_rows(checked, done, _rows(rr, np.flatnonzero(stop)))
+                    singular[done] = stuck[k]
                     live[k] = False
                     remaining = np.count_nonzero(live)
                     if remaining == 0:
                         break
                     if remaining < 0.75 * live.size:
-                        act, qa, ia, ta, ua = act[live], qa[live], ia[live], ta[live], ua[live]
+                        keep = np.flatnonzero(live)
+                        act, qa, ia, ta, ua = act[keep], _rows(qa, keep), _rows(ia, keep), ta[keep], ua[keep]
                         live = np.ones(remaining, dtype=bool)
                         step, work, finite, large = step[:remaining], work[:remaining], finite[:remaining], large[:remaining]
             rest = np.flatnonzero(live)
             if rest.size:
                 q[act[rest]] = qa[rest]
-                r[act[rest]] = self.res_k(*self._args(qa[rest], ia[rest], ta[rest], ua[rest]))
-        return q, r, singular
+                checked[act[rest]] = self.check(qa[rest], ia[rest], ta[rest], ua[rest])
+        return q, checked[:, :3], singular, checked[:, 3:]
+
+
+def _rows(a, index):
+    """a[index] for an (n, 3) array a and an index array (faster)."""
+    return np.take(a, index, axis=0)
+
+
+def _set_rows(a, index, values):
+    """a[index] = values for C-contiguous (n, k) arrays, each row moved as one item (faster)."""
+    row = np.dtype((np.void, 8 * a.shape[1]))
+    a.view(row)[:, 0][index] = np.ascontiguousarray(values).view(row)[:, 0]
 
 
 def _met(r, tolerance):
-    return np.all(np.abs(np.where(np.isfinite(r), r, np.inf)) <= tolerance, axis=-1)
+    """Every constraint within the tolerance (a NaN residual is not)."""
+    return _max3(np.abs(r)) <= tolerance
+
+
+# Over the last axis, of length 3, as np.max and np.all would (NaN if any is NaN): NumPy's reductions over so
+# short an axis cost several times these element-wise passes over its columns
+def _max3(a):
+    return np.maximum(np.maximum(a[..., 0], a[..., 1]), a[..., 2])
+
+
+def _all3(b):
+    return b[..., 0] & b[..., 1] & b[..., 2]
 
 
 def _nearest_turn(q, design):
-    """The turn of each angle nearest the design pose."""
-    return design + np.remainder(q - design + np.pi, 2 * np.pi) - np.pi
+    """The turn of each angle nearest the design pose (q itself, to the bit, where it is within π)."""
+    far = np.flatnonzero(_max3(np.abs(q - design)) > np.pi)
+    if far.size:
+        q = q.copy()
+        q[far] = design[far] + np.remainder(q[far] - design[far] + np.pi, 2 * np.pi) - np.pi
+    return q
 
 
 def _jacobian(d, q, i, target, u):
     return fw.closure_jacobian(q[..., 0], q[..., 1], q[..., 2], *_geometry_args(d), i, d.l_I, target, u)
 
 
-def _det(g, d, q, i, target, u, travel_of, jac=None):
-    """The determinant of the closure's Jacobian in the solve's own unknowns and constraints: its sign
-    tells the assembly branch (it changes only through a dead point).  With travel_of="ball" the first
-    constraint is z_A, which depends on θ_oa alone (dz_A/dθ_oa = (-x_L × A)_z)."""
-    j = _jacobian(d, q, i, target, u) if jac is None else jac
-    minor = j[..., 1, 1] * j[..., 2, 2] - j[..., 1, 2] * j[..., 2, 1]
-    if travel_of == "ball":
-        a = fw.closure_joints(q[..., 0], q[..., 1], q[..., 2], d.theta_L, d.phi_L, d.l_L, d.c, d.theta_U, d.phi_U,
-                              d.l_U, d.l_G, d.l_GH, d.phi_kh, u)[..., 0, :]
-        return -np.cross(_arm_axis(d), a)[..., 2] * minor
-    return (j[..., 0, 0] * minor - j[..., 0, 1] * (j[..., 1, 0] * j[..., 2, 2] - j[..., 1, 2] * j[..., 2, 0])
-            + j[..., 0, 2] * (j[..., 1, 0] * j[..., 2, 1] - j[..., 1, 1] * j[..., 2, 0]))
-
-
-def _continue(g, d, solver, design, sign0, travel, steering, u, base, travel_of, q1, met1, sign1, q_guess):
+def _continue(g, d, solver, design, sign0, travel, steering, u, base, q1, met1, sign1, q_guess):
     """Continuation along the straight line from the design pose (fraction 0) to each state's inputs
     (fraction 1), each state choosing its own steps: each step predicted along the path's tangent (at
     first the first-order start's q_guess, then the secant of the last step) and kept if Newton converges
     on the design pose's branch close to the prediction, and halved otherwise; a state whose step falls below CONTINUATION_MIN
     has met a dead point.  q1, met1, sign1: the first attempt's result, for the reason of such a state.
-    Returns the solution, the fraction reached, the residuals, singular, the status and the Jacobian."""
+    Returns the solution, the fraction reached, the residuals, singular and the status."""
     m = design.shape[0]
     q, v = design.copy(), q_guess - design  # v: dq per unit of the way
     s, h = np.zeros(m), np.full(m, CONTINUATION_MAX)
@@ -447,10 +519,10 @@ def _continue(g, d, solver, design, sign0, travel, steering, u, base, travel_of,
             pred = q[a] + v[a] * hh[:, None]
             i_s, _ = inner_joint(g, s_new * steering[a], u[a], d)
             tgt = base + s_new * travel[a]
-            qn, rn, _ = solver.newton(pred, i_s, tgt, u[a], CONTINUATION_ITERATIONS)
-            acc = (_met(rn, solver.tolerance) & (np.sign(_det(g, d, qn, i_s, tgt, u[a], travel_of)) == sign0[a])
-                   & (np.abs(qn - q[a]).max(axis=-1) <= CONTINUATION_JUMP)
-                   & (np.abs(qn - pred).max(axis=-1) <= CONTINUATION_CORRECTION))
+            qn, rn, _, branch = solver.newton(pred, i_s, tgt, u[a], CONTINUATION_ITERATIONS)
+            acc = (_met(rn, solver.tolerance) & (np.sign(branch[:, 0]) == sign0[a])
+                   & (_max3(np.abs(qn - q[a])) <= CONTINUATION_JUMP)
+                   & (_max3(np.abs(qn - pred)) <= CONTINUATION_CORRECTION))
             k = a[acc]
             v[k] = (qn[acc] - q[k]) / hh[acc][:, None]
             q[k], r[k], s[k] = qn[acc], rn[acc], s_new[acc]
@@ -460,39 +532,49 @@ def _continue(g, d, solver, design, sign0, travel, steering, u, base, travel_of,
             h[k] /= 2
             stop = k[h[k] < CONTINUATION_MIN]
             active[stop], blocked[stop] = False, True
-    status = np.where(np.abs(q - design).max(axis=-1) > np.pi / 2, 3, 0).astype(np.int8)
+    status = np.where(_max3(np.abs(q - design)) > np.pi / 2, 3, 0).astype(np.int8)
     singular = np.zeros(m, dtype=bool)
     b = np.flatnonzero(blocked)
     if b.size:  # where the closure can still be met: Newton from the end of the branch, or the first attempt
         i_b, _ = inner_joint(g, steering[b], u[b], d)
         tgt = base + travel[b]
-        qb, rb, singular[b] = solver.newton(q[b], i_b, tgt, u[b])
+        qb, rb, singular[b], branch = solver.newton(q[b], i_b, tgt, u[b])
         metb = _met(rb, solver.tolerance)
-        sb = np.sign(_det(g, d, qb, i_b, tgt, u[b], travel_of))
+        sb = np.sign(branch[:, 0])
         use1 = ~metb & met1[b]
         qb[use1], rb[use1], sb[use1], metb[use1] = q1[b][use1], 0.0, sign1[b][use1], True
         q[b], r[b] = _nearest_turn(qb, design[b]), rb
         status[b] = np.where(metb, np.where(sb == sign0[b], 4, 2), 1)
-    i_f, _ = inner_joint(g, steering, u, d)
-    return q, s, r, singular, status, _jacobian(d, q, i_f, base + travel, u)
+    return q, s, r, singular, status
 
 
-def _first_guess(g, d, travel, steering, u, travel_of):
+def _first_order(g, d, side, travel_of):
+    """Side ``side``'s design pose q0 and its rates dq/d travel, dq/d steering (3,) each."""
+    base = np.array([d.theta_oa, d.theta_bc, side * d.alpha_K])
+    i, i_rate = inner_joint(g, 0.0, np.array(side), d)
+    out = _outputs(g, d, base, i, np.array(d.points["k"][2]), np.array(side))
+    r = _rates(d, base, i, i_rate, np.array(side), out)
+    dq_t, dq_s = r["dq_dtravel"], r["dq_dsteering"]
+    if travel_of == "ball":  # per unit Δz_a: the ball joint turns about the arm's axis, dA/dθ_oa = -x_L × A
+        dq_t = dq_t / (-np.cross(_arm_axis(d), out["A"]))[2] / dq_t[0]
+    return base, dq_t, dq_s
+
+
+def _first_guess(g, d, travel, steering, u, travel_of, first=None):
     """The design pose moved to first order, q0 + (dq/d travel) travel + (dq/d steering) steering,
-    with the rates of each side's design pose: about two Newton steps fewer than from the design."""
+    with the rates of each side's design pose (``first``: _first_order's, by side, if at hand): about two
+    Newton steps fewer than from the design."""
     q = np.empty(travel.shape + (3,))
     for side in (1.0, -1.0):
         sel = u == side
         if not np.any(sel):
             continue
-        base = np.array([d.theta_oa, d.theta_bc, side * d.alpha_K])
-        i, i_rate = inner_joint(g, 0.0, np.array(side), d)
-        out = _outputs(g, d, base, i, np.array(d.points["k"][2]), np.array(side), np.array(0.0), np.array(0.0))
-        r = _rates(d, base, i, i_rate, np.array(side), out)
-        dq_t, dq_s = r["dq_dtravel"], r["dq_dsteering"]
-        if travel_of == "ball":  # per unit Δz_a: the ball joint turns about the arm's axis, dA/dθ_oa = -x_L × A
-            dq_t = dq_t / (-np.cross(_arm_axis(d), out["A"]))[2] / dq_t[0]
-        q[sel] = base + dq_t * travel[sel][..., None] + dq_s * steering[sel][..., None]
+        base, dq_t, dq_s = _first_order(g, d, side, travel_of) if first is None else first[side]
+        if sel.all():  # (a column at a time: NumPy's loops over a last axis of 3 are slow)
+            for j in range(3):
+                np.add(base[j] + dq_t[j] * travel, dq_s[j] * steering, out=q[:, j])
+        else:
+            q[sel] = base + dq_t * travel[sel][..., None] + dq_s * steering[sel][..., None]
     return q
 
 
@@ -501,54 +583,41 @@ def _arm_axis(d):
     return np.array([np.cos(d.phi_L) * np.cos(d.theta_L), np.cos(d.phi_L) * np.sin(d.theta_L), np.sin(d.phi_L)])
 
 
-def _outputs(g, d, q, i, target, u, travel, steering):
-    th_oa, th_bc, a_K = (np.array(q[..., j], order="C") for j in range(3))
-    w = fw.closure_wheel(th_oa, th_bc, a_K, *_wheel_args(d), u, g.wheel_radius)
-    # each point its own contiguous array: kernels called on them take their fast, contiguous path
-    k, e, s = (np.ascontiguousarray(w[..., j, :]) for j in range(3))
-    jo = fw.closure_joints(th_oa, th_bc, a_K, d.theta_L, d.phi_L, d.l_L, d.c, d.theta_U, d.phi_U, d.l_U,
-                           d.l_G, d.l_GH, d.phi_kh, u)
-    a, b, h = (np.ascontiguousarray(jo[..., j, :]) for j in range(3))
-    kp = (b - a) / fw.spring_length(a, b)[..., None]
-    j = a + d.l_J * kp
-    gpt = a + d.l_G * kp
-    # the spring seat is fixed in the lower arm, which turns about its axis x_L through O: P is the same
-    # combination of x_L, A and x_L × A in every state
-    x_L = _arm_axis(d)
-    basis0 = np.array([x_L, d.points["a"], np.cross(x_L, d.points["a"])])
-    coef = np.linalg.solve(basis0.T, d.points["p"])
-    p = coef[0] * x_L + coef[1] * a + coef[2] * np.cross(x_L, a)
-    lam, gamma = np.arctan2(-kp[..., 1], kp[..., 2]), np.arctan2(-kp[..., 0], kp[..., 2])
-    alpha = u * np.arctan2(-s[..., 0], s[..., 1])  # (4): the spindle y_r = (-u sin α cos σ, cos α cos σ, -sin σ)
-    sigma = np.arcsin(np.clip(-s[..., 2], -1.0, 1.0))
-    # the kingpin axis meets the ground plane through E (horizontal in the body) at g_pt
-    t = (e[..., 2] - a[..., 2]) / kp[..., 2]
-    ground = a + t[..., None] * kp  # where the kingpin axis meets the ground plane (horizontal, through E)
-    tc = (k[..., 2] - a[..., 2]) / kp[..., 2]
-    at_centre = a + tc[..., None] * kp
-    # the wheel's own axes on the ground (SAE/ISO): heading f = spindle × z, lateral l = z × f (outward)
-    f = np.stack([s[..., 1], -s[..., 0], np.zeros_like(s[..., 0])], axis=-1)
-    f /= np.hypot(s[..., 0], s[..., 1])[..., None]
-    lat = np.stack([-f[..., 1], f[..., 0]], axis=-1)
-    spring = fw.spring_length(p, d.points["q"])
-    out = dict(
-        wheel_travel=k[..., 2] - d.points["k"][2], ball_joint_dz=a[..., 2] - d.points["a"][2],
-        steering=steering, side=np.array(u, order="C"), target=target,
-        theta_oa=th_oa, theta_bc=th_bc, alpha_K=a_K, alpha_K_from_design=a_K - u * d.alpha_K,
-        alpha=alpha, sigma=sigma, lam=lam, gamma=gamma, theta_K=fw.kingpin_theta_K(gamma, lam),
-        eps=np.arccos(np.clip(-np.sum(s * kp, axis=-1), -1.0, 1.0)),
-        theta_L=np.full_like(th_oa, d.theta_L), phi_L=np.full_like(th_oa, d.phi_L),
-        theta_U=np.full_like(th_oa, d.theta_U), phi_U=np.full_like(th_oa, d.phi_U),
-        phi_kh=np.full_like(th_oa, d.phi_kh),
-        A=a, B=b, G=gpt, H=h, I=i, J=j, K=k, E=e, P=p, spindle=s,
-        toe_in=-u * alpha, camber=sigma, caster=gamma, kpi=lam,
-        scrub_radius=np.sum((e - ground)[..., :2] * lat, axis=-1), trail=np.sum((ground - e)[..., :2] * f[..., :2], axis=-1),
-        kingpin_offset=np.sum((k - at_centre)[..., :2] * lat, axis=-1), spring_length=spring,
-        kingpin_length=fw.spring_length(a, b), tie_rod_length=fw.spring_length(h, i),  # (20): |PQ| of any two points
-    )
-    if g.spring_free_length is not None:
-        out["spring_deflection"] = fw.spring_deflection(g.spring_free_length, spring)
-    return out
+# The columns of the kernel closure_outputs (derive/model/closure.py OUTPUT_POINTS, OUTPUT_SCALARS; a test
+# holds the two lists together): each point's x, y, z, then the angles and lengths
+_KERNEL_POINTS = ("A", "B", "G", "H", "J", "K", "E", "P", "spindle")
+_KERNEL_SCALARS = ("alpha", "sigma", "lam", "gamma", "theta_K", "eps", "scrub_radius", "trail", "kingpin_offset",
+                   "spring_length", "kingpin_length", "tie_rod_length")
+# the other outputs of a state, computed in NumPy: per state, then the rates
+_PER_STATE = ("wheel_travel", "ball_joint_dz", "alpha_K_from_design", "toe_in", "theta_L", "phi_L", "theta_U", "phi_U",
+              "phi_kh")
+_RATE_SCALARS = ("camber_gain", "bump_steer", "toe_in_gain", "steer_rate", "camber_per_steer", "spring_rate",
+                 "motion_ratio")
+_RATE_VECTORS = ("dq_dtravel", "dq_dsteering")
+
+
+def _outputs(g, d, q, i, target, u, layout=None, out=None):
+    """Every output of states q but the rates and the steering, written into ``out`` (layout.width, ...),
+    a new array if None; returns them by name, views of ``out``.  The points, angles and lengths are one
+    pass of the kernel closure_outputs, in place."""
+    layout = _Layout(False, False) if layout is None else layout
+    out = np.empty((layout.width,) + np.shape(q)[:-1]) if out is None else out
+    v = layout.views(out)
+    v["q"][...] = q
+    th_oa, th_bc, a_K = (v["q"][..., j] for j in range(3))
+    fw.closure_outputs(th_oa, th_bc, a_K, d.theta_L, d.phi_L, d.l_L, d.c, d.theta_U, d.phi_U, d.l_U, d.l_J,
+                       d.l_K, d.eps, d.spindle_offset, u, d.l_G, d.l_GH, d.phi_kh, i, d.p_L, d.points["q"],
+                       g.wheel_radius, out=np.moveaxis(out[layout.kernel], 0, -1))
+    np.subtract(v["K"][..., 2], d.points["k"][2], out=v["wheel_travel"])
+    np.subtract(v["A"][..., 2], d.points["a"][2], out=v["ball_joint_dz"])
+    np.subtract(a_K, np.multiply(u, d.alpha_K), out=v["alpha_K_from_design"])
+    np.multiply(np.negative(u), v["alpha"], out=v["toe_in"])
+    for name in ("theta_L", "phi_L", "theta_U", "phi_U", "phi_kh"):  # the design's, per state
+        v[name][...] = getattr(d, name)
+    v["I"][...], v["side"][...], v["target"][...] = i, u, target
+    if g.spring_free_length is not None and "spring_deflection" in v:
+        fw.spring_deflection(g.spring_free_length, v["spring_length"], out=v["spring_deflection"])
+    return v
 
 
 def _rates(d, q, i, i_rate, u, out, travel_of="wheel", jac=None):
