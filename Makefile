@@ -19,10 +19,10 @@ $(VENV)/.created:
 	$(PIP) install --upgrade "pip>=23" "setuptools>=64" wheel "numpy>=1.23"
 	@touch $@
 
-# Build-time tools only (SymPy pinned exactly, jinja2, mpmath; matplotlib pinned exactly for the figures,
-# so that docs/*.png are byte-identical between runs and machines).
+# Build-time and test tools only (SymPy pinned exactly, jinja2, mpmath; matplotlib pinned exactly for the
+# figures, so that docs/*.png are byte-identical between runs and machines; dask, an optional extra, for its tests).
 $(VENV)/.derive-deps: $(VENV)/.created pyproject.toml
-	$(PIP) install "sympy==1.14.0" "jinja2>=3.1" "mpmath>=1.3" "pytest>=7" "matplotlib==3.10.8"
+	$(PIP) install "sympy==1.14.0" "jinja2>=3.1" "mpmath>=1.3" "pytest>=7" "matplotlib==3.10.8" "dask[array]>=2024.1"
 	@touch $@
 
 # The package itself, with the C kernels compiled.

@@ -1,6 +1,10 @@
 """The README's walk-through of adding an equation shows the code as it is in the project."""
+import os
 import re
 from pathlib import Path
+
+import numpy as np
+import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -63,3 +67,23 @@ def test_worked_example_runs_and_prints_what_the_readme_says(capsys):
     # the spindle holds each wheel against the road: inward against C (own -y_r on the left, +y_r on the
     # mirrored right), down against N
     assert X[0, 1] < 0 < X[1, 1] and (X[:, 2] < 0).all()
+
+
+def test_dask_sweep_runs_as_shown(capsys):
+    """The README's 10^8-state dask sweep, run as it stands but for its size (10^2 x 10^2 states in blocks of
+    10^3): the reduction has one value per wheel travel and every state of the Sedan's range assembles."""
+    try:
+        import dask  # noqa: F401
+    except ImportError:  # pragma: no cover - the extra is installed by `make test`
+        if os.environ.get("CI") == "true":
+            raise
+        pytest.skip("dask (the dask extra) is missing: pip install 'frontwheel[dask]'")
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    section = readme.split("## Sweeps larger than memory: dask", 1)[1].split("\n## ", 1)[0]
+    code = re.search(r"```python\n(.*?)```", section, flags=re.S).group(1)
+    assert "n = 10_000" in code and "chunks=100" in code
+    scope = {}
+    exec(compile(code.replace("n = 10_000", "n = 100").replace("chunks=100", "chunks=10"), "README dask", "exec"),
+         scope)
+    assert capsys.readouterr().out == "(100,) True\n"
+    assert scope["worst_toe"].shape == (100,) and np.all(np.isfinite(scope["worst_toe"]))

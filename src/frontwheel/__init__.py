@@ -11,9 +11,13 @@ for the right; a frame matrix maps body coordinates to the frame's, shaped
 On top of the kernels: ``frontwheel.geometry`` (hardpoints from Chrono JSON or the project's TOML,
 the paper's description of a corner), ``frontwheel.closure`` (the linkage solved for whole grids of
 states) and the command line ``frontwheel sweep`` (``frontwheel.cli``).
+
+dask arrays (the optional ``dask`` extra): an element-wise kernel takes them as it is, a kernel with
+points or matrices through ``frontwheel.apply_gufunc(kernel, *args)``, ``closure.solve`` directly.
 """
 from frontwheel import _ufuncs
 from frontwheel._equations import Equation, equations
+from frontwheel._lazy import apply_gufunc
 from frontwheel._generated.numpy_kernels import __all__ as KERNELS
 
 __version__ = "0.1.0"
@@ -22,4 +26,4 @@ for _name in KERNELS:
     globals()[_name] = getattr(_ufuncs, _name)
 del _name
 
-__all__ = ["KERNELS", "Equation", "equations", *KERNELS]
+__all__ = ["KERNELS", "Equation", "equations", "apply_gufunc", *KERNELS]

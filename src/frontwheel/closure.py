@@ -157,6 +157,17 @@ class Closure:
     def keys(self):
         return self.fields.keys()
 
+    def compute(self, **kwargs):
+        """The Closure with every field a NumPy array: for a solve of dask arrays, all of its fields computed
+        together (``dask.compute``, each block solved once; ``kwargs`` go to it, e.g. ``scheduler``); a
+        Closure of NumPy arrays is returned as it is."""
+        lazy = [name for name, f in self.fields.items() if _is_dask(f)]
+        if not lazy:
+            return self
+        import dask
+
+        return Closure({**self.fields, **dict(zip(lazy, dask.compute(*(self.fields[n] for n in lazy), **kwargs)))})
+
 
 def _geometry_args(d):
     return (d.theta_L, d.phi_L, d.l_L, d.c, d.theta_U, d.phi_U, d.l_U, d.l_B, d.l_J, d.l_K, d.eps, d.spindle_offset,
@@ -214,11 +225,22 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
         blocks of at most BLOCK, which the threads take in turn; the kernels release the GIL.  Each
         state is solved on its own, so the result is the same, bit for bit, whatever ``jobs`` is and
         however the states are blocked.
+
+    Any input a dask array: nothing is solved yet.  Each block (chunk) of the broadcast inputs becomes one
+    task, solved by this function on ``jobs`` threads (default 1: the dask scheduler runs the blocks in
+    parallel, on its threads or a cluster's workers), and every field of the Closure is a dask array of
+    those tasks' results, chunked as the inputs.  ``Closure.compute()`` computes every field at once; a
+    reduction of a few fields (``c.camber.max().compute()``) needs the blocks' results only one at a time.
+    The values are the NumPy solve's, bit for bit.  A side other than ±1 in a dask ``side`` is found when
+    its block is solved (ValueError then).
     """
     if travel_of not in ("wheel", "ball"):
         raise ValueError(f"travel_of must be 'wheel' or 'ball', not {travel_of!r}")
     if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)) or jobs < 1):
         raise ValueError(f"jobs must be a whole number of threads, at least 1, not {jobs!r}")
+    if any(_is_dask(x) for x in (travel, steering, side)):
+        return _solve_dask(g, travel, steering, side, jobs=1 if jobs is None else jobs, travel_of=travel_of,
+                           rates=rates, tolerance=tolerance, max_iterations=max_iterations)
     side_arr = np.asarray(side, dtype=np.float64)
     if not np.all((side_arr == 1.0) | (side_arr == -1.0)):
         raise ValueError("side must be +1 (left) or -1 (right)")
@@ -246,6 +268,45 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
         with ThreadPoolExecutor(threads) as pool:
             list(pool.map(one, range(count)))
     return layout.closure(*whole, shape)
+
+
+def _is_dask(x):
+    """x is a dask collection (it has a task graph), so solve() builds a graph rather than computing."""
+    return hasattr(x, "__dask_graph__") and callable(x.__dask_graph__) and x.__dask_graph__() is not None
+
+
+def _solve_dask(g, travel, steering, side, **options):
+    """solve() of inputs of which one at least is a dask array: a Closure of dask arrays, one task per block."""
+    import dask
+    import dask.array as da
+
+    t, s, u = da.broadcast_arrays(*(da.asarray(x).astype(np.float64) for x in (travel, steering, side)))
+    probe = solve(g, 0.0, 0.0, 1.0, **{**options, "jobs": 1})  # the fields, their dtypes and per-state shapes
+    blocks = [x.to_delayed() for x in (t, s, u)]
+    pieces = {name: np.empty(t.numblocks, dtype=object) for name in probe.keys()}
+    for index in np.ndindex(*t.numblocks):
+        part = dask.delayed(_solve_block, pure=True)(g, *(b[index] for b in blocks), options)
+        shape = tuple(c[k] for c, k in zip(t.chunks, index))
+        for name, p in pieces.items():
+            f = np.asarray(probe[name])
+            p[index] = da.from_delayed(part[name], shape + f.shape, dtype=f.dtype)
+    return Closure({name: _assemble(p) for name, p in pieces.items()})
+
+
+def _solve_block(g, travel, steering, side, options):
+    """One task of a dask solve: the fields of solve() of one block, as arrays of the block's shape."""
+    c = solve(g, travel, steering, side, **options)
+    return {name: np.asarray(f) for name, f in c.fields.items()}
+
+
+def _assemble(pieces, axis=0):
+    """The dask array of an object array of blocks, joined along the leading axes (a point's own last axis,
+    of length 3, is not one of them, as it would be for dask.array.block)."""
+    import dask.array as da
+
+    if pieces.ndim == 0:
+        return pieces[()]
+    return da.concatenate([_assemble(pieces[k, ...], axis + 1) for k in range(len(pieces))], axis=axis)
 
 
 class _Layout:
