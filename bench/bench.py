@@ -192,7 +192,10 @@ def main() -> int:
             ok &= passed
     ok &= chain_row()
     ok &= closure_row()
+    ok &= closure_growth_row()
+    ok &= dask_row()
     ok &= loads_row()
+    ok &= derive_row()
     return 0 if ok else 1
 
 
@@ -326,6 +329,10 @@ def closure_row(n=1000, baseline_states=200) -> bool:
     threads_ok = same and (cores < 2 or t1 / t >= 1.8)
     print(f"  target (issue 12): >= 1.8x on 2 cores: {t1 / t:.2f}x on {cores} "
           f"{'met' if threads_ok else 'MISSED'}")
+    one_ok = 1 / t1 >= 2e6
+    print(f"  target (issue 12): one thread >= 2 M states/s (3x the 0.62 M of the issue's first run): "
+          f"{1 / t1 / 1e6:.2f} M {'met' if one_ok else 'MISSED'}")
+    threads_ok &= one_ok
     try:
         import scipy  # noqa: F401
     except ImportError:
@@ -343,6 +350,100 @@ def closure_row(n=1000, baseline_states=200) -> bool:
     ratio = tf / t
     print(f"  target: >= 1000x faster per state than fsolve: {ratio:.0f}x {'met' if ratio >= 1000 else 'MISSED'}")
     return ratio >= 1000 and threads_ok
+
+
+def _sedan_grid(n, rows=None):
+    """The closure row's Sedan and its grid of (wheel travel ±80 mm) x (rack ±40 mm), n states, 1000 racks."""
+    from frontwheel import geometry
+
+    rows = rows or max(1, n // 1000)
+    return (geometry.example("sedan"), np.linspace(-0.08, 0.08, rows)[:, None],
+            np.linspace(-0.04, 0.04, n // rows)[None, :])
+
+
+def closure_growth_row() -> bool:
+    """How the closure's cost grows: one call of closure.solve (default threads, no rates) at 10^4 ... 10^7
+    states of the Sedan grid.  Target (issue 12): linear, no cliff: the time per state at 10^5, 10^6 and
+    10^7 within 1.5x of each other (10^4 is below two threads' PARALLEL_MIN and shows the call's fixed cost)."""
+    from frontwheel import closure
+
+    print("\nlinkage closure, cost growth: one closure.solve call (default threads, rates=False), Chrono Sedan grid")
+    per = {}
+    for e in (4, 5, 6, 7):
+        g, travel, rack = _sedan_grid(10**e)
+        per[e] = best_time(lambda: closure.solve(g, travel, rack, 1.0, rates=False), repeats=3 if e < 7 else 2) / 10**e
+    for e in (4, 5, 6, 7):
+        print(f"  10^{e} states: {per[e] * 1e9:6.0f} ns/state ({1 / per[e] / 1e6:.2f} M states/s), "
+              f"{per[e] / per[6]:.2f}x the per-state time at 10^6")
+    spread = max(per[e] for e in (5, 6, 7)) / min(per[e] for e in (5, 6, 7))
+    ok = spread <= 1.5
+    print(f"  target (issue 12): linear from 10^5 to 10^7 (per-state times within 1.5x): {spread:.2f}x "
+          f"{'met' if ok else 'MISSED'}")
+    return ok
+
+
+def dask_row(n=10**7, block=10**6) -> bool:
+    """The dask path against the threaded one on n states: closure.solve of a dask array of the wheel travel
+    (blocks of ``block`` states, dask's threaded scheduler, each block on one thread) computing the toe-in,
+    the camber and ok, against closure.solve of the NumPy arrays on the default threads (which solves every
+    field).  Target (issue 12): the dask path within 1.3x of the threaded one."""
+    try:
+        import dask
+        import dask.array as da
+    except ImportError:
+        print("\n(dask not installed: `pip install 'frontwheel[dask]'` for the dask row)")
+        return False
+    from frontwheel import closure
+
+    g, travel, rack = _sedan_grid(n)
+    lazy_travel = da.from_array(travel, chunks=(block // rack.size, 1))
+    print(f"\nlinkage closure on dask: {n:.0e} Sedan states, blocks of {block:.0e}, the threaded scheduler")
+
+    def threaded():
+        c = closure.solve(g, travel, rack, 1.0, rates=False)
+        return c.toe_in, c.camber, c.ok
+
+    def lazy():
+        c = closure.solve(g, lazy_travel, rack, 1.0, rates=False)
+        return dask.compute(c.toe_in, c.camber, c.ok, scheduler="threads")
+
+    t_thr, t_dask = best_time(threaded, repeats=2), best_time(lazy, repeats=2)
+    same = all(np.array_equal(a, b, equal_nan=a.dtype.kind == "f") for a, b in zip(threaded(), lazy()))
+    print(f"  threaded closure.solve (every field): {n / t_thr / 1e6:.2f} M states/s; dask (toe-in, camber, ok): "
+          f"{n / t_dask / 1e6:.2f} M states/s; the same values: {same}")
+    ok = same and t_dask / t_thr <= 1.3
+    print(f"  target (issue 12): the dask path within 1.3x of the threaded one: {t_dask / t_thr:.2f}x "
+          f"{'met' if ok else 'MISSED'}")
+    return ok
+
+
+def derive_row() -> bool:
+    """`python -m derive` as the equations are added: the whole run's wall time (the budget: 45 s for all 67 on
+    this 2-core machine) and each equation's task (its cross-checks and audit record), summed by the paper's
+    groups in order, as measured in that run."""
+    import subprocess
+
+    root = Path(__file__).resolve().parents[1]
+    print("\npython -m derive --check (derive, audit, render in memory, compare with generated/)")
+    start = time.perf_counter()
+    run = subprocess.run([sys.executable, "-m", "derive", "--check", "--timings"], cwd=root, capture_output=True,
+                         text=True)
+    wall = time.perf_counter() - start
+    times = {}
+    for line in run.stdout.splitlines():
+        if line.startswith("task ("):
+            number, seconds = line[6:].split(")")
+            times[int(number)] = float(seconds.split()[0])
+    groups = [(1, 7), (8, 22), (23, 40), (41, 48), (49, 62), (63, 67)]
+    total = 0.0
+    for lo, hi in groups:
+        part = sum(v for k, v in times.items() if lo <= k <= hi)
+        total += part
+        print(f"  ({lo})-({hi}): tasks {part:6.1f} s; equations (1)-({hi}): {total:6.1f} s of task time")
+    ok = run.returncode == 0 and wall <= 45 and len(times) == 67
+    print(f"  wall time for all {len(times)} equations on {os.cpu_count()} cores: {wall:.1f} s "
+          f"(budget 45 s; generated/ {'fresh' if run.returncode == 0 else 'STALE'}) {'met' if ok else 'MISSED'}")
+    return ok
 
 
 def loads_row(n=1000, baseline_states=20000) -> bool:

@@ -13,13 +13,18 @@ def main(argv=None, *, records=None, files=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__)
     ap.add_argument("--check", action="store_true", help="regenerate in memory; exit 1 with a diff if generated/ is stale")
     ap.add_argument("--out", type=Path, default=None, help="directory to write or check (default: generated/)")
+    ap.add_argument("--timings", action="store_true",
+                    help="print each equation's audit task time in seconds ('task (n) s'; make bench reads them)")
     args = ap.parse_args(argv)
 
     from derive import emit
     from derive.audit import run_audit
 
     if records is None:
-        records = run_audit()
+        timings = {} if args.timings else None
+        records = run_audit(timings=timings)
+        for number, seconds in sorted((timings or {}).items()):
+            print(f"task ({number}) {seconds:.3f} s")
     if files is None:
         files = emit.render(records)
     root = args.out or emit.GENERATED

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import time
 
 import mpmath
 import sympy
@@ -318,10 +319,11 @@ def audit_jobs(jobs=None, tasks=1) -> int:
     return max(1, min(jobs, tasks))
 
 
-def run_audit(jobs=None):
+def run_audit(jobs=None, timings=None):
     """Every record audited, in equation order.  Each equation (its cross-checks and its audit) is one
     task; the tasks run on ``audit_jobs(jobs)`` processes.  The records are the same whatever the
-    number of processes: every sample is seeded from the check's name, never from the process."""
+    number of processes: every sample is seeded from the check's name, never from the process.
+    ``timings``: a dict, filled with each task's time in seconds by equation number (never in a record)."""
     global _TASK
     names = canonical_names()
     derived = derivations()
@@ -339,11 +341,22 @@ def run_audit(jobs=None):
     try:
         jobs = audit_jobs(jobs, len(numbers))
         if jobs == 1:
-            return [_audit_one(n) for n in numbers]
-        with multiprocessing.get_context("fork").Pool(jobs) as pool:
-            return pool.map(_audit_one, numbers, chunksize=1)
+            done = [_audit_timed(n) for n in numbers]
+        else:
+            with multiprocessing.get_context("fork").Pool(jobs) as pool:
+                done = pool.map(_audit_timed, numbers, chunksize=1)
     finally:
         _TASK = None
+    if timings is not None:
+        timings.update((n, seconds) for n, (_, seconds) in zip(numbers, done))
+    return [entry for entry, _ in done]
+
+
+def _audit_timed(number):
+    """_audit_one and the seconds it took."""
+    start = time.perf_counter()
+    entry = _audit_one(number)
+    return entry, time.perf_counter() - start
 
 
 # --- closed forms, worked examples, domains: what the report shows beside the verdicts ----------
