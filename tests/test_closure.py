@@ -256,27 +256,44 @@ def test_continuation_reaches_states_the_first_order_start_misses():
     assert one.ok and one.camber == c.camber[1]
 
 
-@pytest.mark.parametrize("jobs", [2, 3])
-def test_threads_give_the_same_result_bit_for_bit(jobs, monkeypatch):
-    """jobs > 1 splits the states into blocks solved on threads (PARALLEL_MIN and BLOCK made small here:
-    several blocks per thread); every field, ok and reason included, is the one-thread result, in the
-    inputs' shape, with states that do not assemble among them."""
-    g = geo.example("sedan")
-    travel = np.linspace(-0.3, 0.3, 41)[:, None]
-    rack = np.linspace(-0.06, 0.06, 23)[None, :]
-    one = closure.solve(g, travel, rack, -1.0, jobs=1)
-    monkeypatch.setattr(closure, "PARALLEL_MIN", 40)
-    monkeypatch.setattr(closure, "BLOCK", 97)
-    split = closure.solve(g, travel, rack, -1.0, jobs=jobs)
-    assert 50 < np.count_nonzero(~one.ok) < one.ok.size
-    assert set(split.keys()) == set(one.keys())
+def assert_same_bits(one, other, shape):
+    """Every field of two Closures the same: floats bit for bit (NaN payloads and signed zeros included)."""
+    assert set(other.keys()) == set(one.keys())
     for name in one.keys():
-        a, b = np.asarray(one[name]), np.asarray(split[name])
-        assert a.shape == b.shape == (41, 23) + a.shape[2:], name
+        a, b = np.asarray(one[name]), np.asarray(other[name])
+        assert a.shape == b.shape == shape + a.shape[len(shape):], name
+        assert a.dtype == b.dtype, name
         if a.dtype.kind == "f":
-            assert np.array_equal(a.view(np.uint64), b.view(np.uint64)), name  # the same bits, NaNs included
+            assert np.array_equal(a.view(np.uint64), b.view(np.uint64)), name
         else:
             assert np.array_equal(a, b), name
+
+
+@pytest.mark.parametrize("jobs", [2, 3])
+@pytest.mark.parametrize("travel_of, rates, mixed", [("wheel", True, False), ("ball", False, True)])
+def test_threads_give_the_same_result_bit_for_bit(jobs, travel_of, rates, mixed, monkeypatch):
+    """jobs > 1 splits the states into blocks solved on threads (PARALLEL_MIN and BLOCK made small here:
+    several blocks per thread); every field, ok and reason included, is the one-thread result, in the
+    inputs' shape, with states that do not assemble among them; both travel inputs, with and without the
+    rates, one side or both sides mixed within the blocks, non-finite inputs among them.  And each state is
+    its own scalar solve's."""
+    g = geo.example("sedan")
+    travel = np.linspace(-0.3, 0.3, 41)[:, None] + np.zeros((1, 23))
+    travel[3, 4], travel[20, 7] = np.nan, np.inf
+    rack = np.linspace(-0.06, 0.06, 23)[None, :]
+    side = np.where((np.arange(41)[:, None] + np.arange(23)) % 3 == 0, 1.0, -1.0) if mixed else -1.0
+    one = closure.solve(g, travel, rack, side, travel_of=travel_of, rates=rates, jobs=1)
+    monkeypatch.setattr(closure, "PARALLEL_MIN", 40)
+    monkeypatch.setattr(closure, "BLOCK", 97)
+    split = closure.solve(g, travel, rack, side, travel_of=travel_of, rates=rates, jobs=jobs)
+    assert 50 < np.count_nonzero(~one.ok) < one.ok.size
+    assert_same_bits(one, split, (41, 23))
+    for k in ((0, 0), (3, 4), (20, 7), (25, 11), (40, 22)):
+        alone = closure.solve(g, travel[k], rack[0, k[1]], np.broadcast_to(side, travel.shape)[k],
+                              travel_of=travel_of, rates=rates)
+        for name in one.keys():
+            a, b = np.asarray(np.asarray(one[name])[k]), np.asarray(alone[name])
+            assert (a.view(np.uint64) == b.view(np.uint64)).all() if a.dtype.kind == "f" else a == b, (name, k)
 
 
 @pytest.mark.parametrize("bad", [0, -1, 1.5, True, "2"])
@@ -309,6 +326,13 @@ def test_outputs_are_views_of_one_block_each_a_contiguous_run():
     c = closure.solve(geo.example("sedan"), travel, rack, 1.0)
     assert c.camber.shape == (7, 5) and c.camber.flags.c_contiguous
     assert c.K.shape == (7, 5, 3) and c.dq_dtravel.shape == (7, 5, 3)
+
+    def root(a):
+        while a.base is not None:
+            a = a.base
+        return a
+
+    assert root(c.camber) is root(c.K) is root(c.dq_dtravel)
     one = closure.solve(geo.example("sedan"), travel[3, 0], rack[2], 1.0)
     for name in ("K", "spindle", "dq_dtravel", "camber", "theta_bc", "I"):
         np.testing.assert_array_equal(c[name][3, 2], one[name], err_msg=name)

@@ -21,9 +21,27 @@ SCHEDULERS = ["synchronous", "threads"]
 
 
 def same(a, b, name=""):
+    """The same array, floats bit for bit (NaN payloads and signed zeros included)."""
     a, b = np.asarray(a), np.asarray(b)
     assert a.shape == b.shape and a.dtype == b.dtype, (name, a.shape, b.shape, a.dtype, b.dtype)
-    assert np.array_equal(a, b, equal_nan=a.dtype.kind == "f"), name
+    if a.dtype.kind == "f":
+        assert np.array_equal(a.view(np.uint64), b.view(np.uint64)), name
+    else:
+        assert np.array_equal(a, b), name
+
+
+def same_closure(lazy, ref, **compute):
+    """A Closure of dask arrays, its fields declared as they compute, against a NumPy solve."""
+    got = lazy.compute(**compute)
+    assert set(got.keys()) == set(ref.keys()) == set(lazy.keys())
+    for name in ref.keys():
+        # as declared, before computing (the reasons are str objects; a scalar solve's reason is a str)
+        assert lazy[name].dtype == (object if name == "reason" else np.asarray(ref[name]).dtype), name
+        assert type(got[name]) is type(ref[name]), name
+        if name == "reason":
+            same(np.asarray(got[name], dtype=object), np.asarray(ref[name], dtype=object), name)
+        else:
+            same(got[name], ref[name], name)
 
 
 @pytest.mark.parametrize("build", ["strict", "fast"])
@@ -79,11 +97,12 @@ def test_solve_of_dask_arrays_is_the_numpy_solve(scheduler):
     lazy = closure.solve(g, da.from_array(travel, chunks=(10, 1)), rack, -1.0)
     assert isinstance(lazy.camber, da.Array) and lazy.camber.chunks == ((10, 10, 10, 10, 1), (23,))
     assert lazy.K.chunks == ((10, 10, 10, 10, 1), (23,), (3,))
-    got = lazy.compute(scheduler=scheduler)
     assert 50 < np.count_nonzero(~ref.ok) < ref.ok.size
-    assert set(got.keys()) == set(ref.keys())
-    for name in ref.keys():
-        same(got[name], ref[name], name)
+    same_closure(lazy, ref, scheduler=scheduler)
+    # a field stored by its declared dtype keeps its whole value (the reasons are object, not one character)
+    stored = np.empty(lazy.reason.shape, lazy.reason.dtype)
+    da.store(lazy.reason, stored, scheduler="threads")  # (into this process's memory)
+    same(stored, ref.reason, "reason")
     # one field alone, and a reduction, without the others
     same(lazy.toe_in.compute(scheduler=scheduler), ref.toe_in, "toe_in")
     assert float(da.nanmax(lazy.camber).compute(scheduler=scheduler)) == np.nanmax(ref.camber)
@@ -96,17 +115,49 @@ def test_every_input_may_be_dask_and_chunked_on_both_axes():
     travel, rack = np.linspace(-0.08, 0.08, 12)[:, None], np.linspace(-0.04, 0.04, 9)[None, :]
     side = np.where(np.arange(9) % 2, 1.0, -1.0)[None, :]
     ref = closure.solve(g, travel, rack, side)
-    got = closure.solve(g, da.from_array(travel, chunks=(5, 1)), da.from_array(rack, chunks=(1, 4)),
-                        da.from_array(side, chunks=(1, 3))).compute(scheduler="threads")
+    lazy = closure.solve(g, da.from_array(travel, chunks=(5, 1)), da.from_array(rack, chunks=(1, 4)),
+                         da.from_array(side, chunks=(1, 3)))
     assert ref.ok.all()
-    for name in ref.keys():
-        same(got[name], ref[name], name)
+    same_closure(lazy, ref, scheduler="threads")
+
+
+@pytest.mark.parametrize("shape", [(), (0,), (3, 0)])
+def test_scalar_and_empty_dask_inputs(shape):
+    """0-d dask inputs compute to what a NumPy solve of scalars gives (scalars, points (3,)); empty ones to
+    empty fields of the right shapes."""
+    g = geo.example("sedan")
+    travel = np.full(shape, 0.02)
+    same_closure(closure.solve(g, da.from_array(travel), 0.01, 1.0), closure.solve(g, travel, 0.01, 1.0))
+
+
+def test_a_persisted_field_holds_only_its_own_values():
+    """Each block's fields are arrays of their own: a field kept (persisted) does not keep the block's
+    other outputs alive with it."""
+    lazy = closure.solve(geo.example("sedan"), da.from_array(np.linspace(-0.05, 0.05, 100), chunks=50), 0.0, 1.0)
+    block = lazy.camber.blocks[0].compute(scheduler="synchronous")
+    assert block.base is None or block.base.nbytes == block.nbytes
+
+
+def test_inputs_of_unknown_chunk_sizes_are_refused_clearly():
+    t = da.from_array(np.linspace(-0.05, 0.05, 10), chunks=5)
+    with pytest.raises(ValueError, match="compute_chunk_sizes"):
+        closure.solve(geo.example("sedan"), t[t > 0], 0.0, 1.0)
 
 
 def test_a_bad_side_in_a_dask_array_is_reported_when_its_block_is_solved():
     lazy = closure.solve(geo.example("sedan"), da.zeros(10, chunks=5), 0.0, da.from_array(np.r_[np.ones(9), 0.5], chunks=5))
     with pytest.raises(ValueError, match="side must be"):
         lazy.compute(scheduler="synchronous")
+    with pytest.raises(ValueError, match="side must be"):  # a NumPy side, at once
+        closure.solve(geo.example("sedan"), da.zeros(10, chunks=5), 0.0, 0.5)
+
+
+def test_apply_gufunc_passes_dask_options_on():
+    a = da.from_array(np.linspace(-0.3, 0.3, 10), chunks=5)
+    out = fw.apply_gufunc(fw.lower_arm_frame, a, 0.02, 0.1, output_dtypes=np.float64)
+    assert out.dtype == np.float64 and out.shape == (10, 3, 3)
+    same(fw.apply_gufunc(fw.ground_camber, a, 0.1, 0.0, 0.0, 1.0, output_dtypes=float).compute(),
+         fw.ground_camber(np.linspace(-0.3, 0.3, 10), 0.1, 0.0, 0.0, 1.0))
 
 
 def test_a_numpy_closure_computes_to_itself():

@@ -30,10 +30,29 @@ def _named(signature: str):
 def apply_gufunc(kernel, *args, **kwargs):
     """``kernel(*args)`` for dask arrays (any of ``args``; the others NumPy arrays or numbers): a dask array,
     one task per block of the broadcast inputs, the kernel's own values when computed.  A point input's last
-    axis (3) must be one chunk.  ``kwargs`` go to ``dask.array.apply_gufunc`` (``output_dtypes``, ...)."""
+    axis (3) must be one chunk.  ``kwargs`` go to ``dask.array.apply_gufunc`` (e.g. ``allow_rechunk``)."""
     import dask.array as da
+    from dask.array.core import unify_chunks
 
-    if kernel.signature is None:  # element-wise: the ufunc protocol does it
-        return kernel(*args, **kwargs)
-    signature, sizes = _named(kernel.signature)
-    return da.apply_gufunc(kernel, signature, *args, output_sizes=sizes, output_dtypes=float, **kwargs)
+    if kernel.signature is None:  # element-wise (which the ufunc protocol does too)
+        signature, sizes = ",".join(["()"] * kernel.nin) + "->()", {}
+    else:
+        signature, sizes = _named(kernel.signature)
+    # the arrays as dask arrays, their loop dimensions chunked alike (as the ufunc protocol does it): each
+    # argument's loop axes named from the right, its core axes its own
+    cores = [len([d for d in group.split(",") if d.strip()])
+             for group in re.findall(r"\(([^)]*)\)", signature.split("->")[0])]
+    args = [da.asarray(a) if getattr(a, "ndim", 0) > 0 else a for a in args]
+    loop = max([a.ndim - c for a, c in zip(args, cores) if isinstance(a, da.Array)], default=0)
+    pairs = []
+    for k, (a, c) in enumerate(zip(args, cores)):
+        if isinstance(a, da.Array):
+            pairs += [a, tuple(f"loop{loop - a.ndim + c + j}" for j in range(a.ndim - c))
+                      + tuple(f"core{k}_{j}" for j in range(c))]
+    if pairs:
+        _, unified = unify_chunks(*pairs, warn=False)
+        it = iter(unified)
+        args = [next(it) if isinstance(a, da.Array) else a for a in args]
+    kwargs.setdefault("output_dtypes", float)
+    kwargs["output_sizes"] = {**sizes, **kwargs.get("output_sizes", {})}
+    return da.apply_gufunc(kernel, signature, *args, **kwargs)

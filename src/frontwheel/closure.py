@@ -40,6 +40,7 @@ centre".  No state is given as a wrong solution.
 """
 from __future__ import annotations
 
+import math
 import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -160,13 +161,14 @@ class Closure:
     def compute(self, **kwargs):
         """The Closure with every field a NumPy array: for a solve of dask arrays, all of its fields computed
         together (``dask.compute``, each block solved once; ``kwargs`` go to it, e.g. ``scheduler``); a
-        Closure of NumPy arrays is returned as it is."""
+        Closure of NumPy arrays is returned as it is.  Scalar inputs give scalars, as in a NumPy solve."""
         lazy = [name for name, f in self.fields.items() if _is_dask(f)]
         if not lazy:
             return self
         import dask
 
-        return Closure({**self.fields, **dict(zip(lazy, dask.compute(*(self.fields[n] for n in lazy), **kwargs)))})
+        done = dask.compute(*(self.fields[n] for n in lazy), **kwargs)
+        return Closure({**self.fields, **{n: f[()] if np.ndim(f) == 0 else f for n, f in zip(lazy, done)}})
 
 
 def _geometry_args(d):
@@ -232,18 +234,23 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
     those tasks' results, chunked as the inputs.  ``Closure.compute()`` computes every field at once; a
     reduction of a few fields (``c.camber.max().compute()``) needs the blocks' results only one at a time.
     The values are the NumPy solve's, bit for bit.  A side other than ±1 in a dask ``side`` is found when
-    its block is solved (ValueError then).
+    its block is solved (ValueError then); the inputs' chunk sizes must be known.
+
+    The float fields of a NumPy solve are views of one (field, state) array (a point's (..., 3) is not
+    C-contiguous); a field kept on its own keeps that whole array alive: copy it (``np.array(c.camber)``)
+    to keep only it.
     """
     if travel_of not in ("wheel", "ball"):
         raise ValueError(f"travel_of must be 'wheel' or 'ball', not {travel_of!r}")
     if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)) or jobs < 1):
         raise ValueError(f"jobs must be a whole number of threads, at least 1, not {jobs!r}")
+    if not _is_dask(side):
+        side_arr = np.asarray(side, dtype=np.float64)
+        if not np.all((side_arr == 1.0) | (side_arr == -1.0)):
+            raise ValueError("side must be +1 (left) or -1 (right)")
     if any(_is_dask(x) for x in (travel, steering, side)):
         return _solve_dask(g, travel, steering, side, jobs=1 if jobs is None else jobs, travel_of=travel_of,
                            rates=rates, tolerance=tolerance, max_iterations=max_iterations)
-    side_arr = np.asarray(side, dtype=np.float64)
-    if not np.all((side_arr == 1.0) | (side_arr == -1.0)):
-        raise ValueError("side must be +1 (left) or -1 (right)")
     travel, steering, u = np.broadcast_arrays(np.asarray(travel, dtype=np.float64),
                                               np.asarray(steering, dtype=np.float64), side_arr)
     setup = _Setup(g, travel_of, tolerance, max_iterations)
@@ -276,37 +283,45 @@ def _is_dask(x):
 
 
 def _solve_dask(g, travel, steering, side, **options):
-    """solve() of inputs of which one at least is a dask array: a Closure of dask arrays, one task per block."""
+    """solve() of inputs of which one at least is a dask array: a Closure of dask arrays.  The graph has one
+    layer of tasks, a solve per block of the broadcast inputs, and one layer per field taking that field
+    from each block's solve (so that it grows with the blocks by a task per field, not a layer)."""
     import dask
     import dask.array as da
+    from dask.highlevelgraph import HighLevelGraph
 
+    for x in (travel, steering, side):
+        if _is_dask(x) and any(math.isnan(c) for axis in x.chunks for c in axis):
+            raise ValueError("closure.solve needs the dask inputs' chunk sizes: call .compute_chunk_sizes() first")
     t, s, u = da.broadcast_arrays(*(da.asarray(x).astype(np.float64) for x in (travel, steering, side)))
     probe = solve(g, 0.0, 0.0, 1.0, **{**options, "jobs": 1})  # the fields, their dtypes and per-state shapes
-    blocks = [x.to_delayed() for x in (t, s, u)]
-    pieces = {name: np.empty(t.numblocks, dtype=object) for name in probe.keys()}
-    for index in np.ndindex(*t.numblocks):
-        part = dask.delayed(_solve_block, pure=True)(g, *(b[index] for b in blocks), options)
-        shape = tuple(c[k] for c, k in zip(t.chunks, index))
-        for name, p in pieces.items():
-            f = np.asarray(probe[name])
-            p[index] = da.from_delayed(part[name], shape + f.shape, dtype=f.dtype)
-    return Closure({name: _assemble(p) for name, p in pieces.items()})
+    token = dask.base.tokenize(g, t, s, u, options)
+    solved = f"frontwheel-closure-{token}"
+    blocks = list(np.ndindex(*t.numblocks))
+    layer = {(solved, *k): (_solve_block, g, (t.name, *k), (s.name, *k), (u.name, *k), options) for k in blocks}
+    graph = HighLevelGraph.from_collections(solved, layer, dependencies=[t, s, u])
+    fields = {}
+    for name, f in probe.fields.items():
+        f = np.asarray(f)
+        dtype = object if name == "reason" else f.dtype
+        key = f"frontwheel-closure-{name}-{token}"
+        extra = tuple((w,) for w in f.shape)  # a point's 3, one chunk
+        tail = (0,) * f.ndim
+        g_field = HighLevelGraph({**graph.layers, key: {(key, *k, *tail): (_field, (solved, *k), name) for k in blocks}},
+                                 {**graph.dependencies, key: {solved}})
+        fields[name] = da.Array(g_field, key, t.chunks + extra, dtype=dtype, meta=np.empty((0,) * (t.ndim + f.ndim), dtype))
+    return Closure(fields)
 
 
 def _solve_block(g, travel, steering, side, options):
-    """One task of a dask solve: the fields of solve() of one block, as arrays of the block's shape."""
+    """One task of a dask solve: the fields of solve() of one block, each an array of its own (not a view of
+    the block's whole output, which a persisted field would otherwise keep alive)."""
     c = solve(g, travel, steering, side, **options)
-    return {name: np.asarray(f) for name, f in c.fields.items()}
+    return {name: np.array(f, dtype=object if name == "reason" else None) for name, f in c.fields.items()}
 
 
-def _assemble(pieces, axis=0):
-    """The dask array of an object array of blocks, joined along the leading axes (a point's own last axis,
-    of length 3, is not one of them, as it would be for dask.array.block)."""
-    import dask.array as da
-
-    if pieces.ndim == 0:
-        return pieces[()]
-    return da.concatenate([_assemble(pieces[k, ...], axis + 1) for k in range(len(pieces))], axis=axis)
+def _field(part, name):
+    return part[name]
 
 
 class _Layout:
