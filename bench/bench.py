@@ -319,8 +319,7 @@ def closure_row(n=1000, baseline_states=200) -> bool:
     t = best_time(lambda: closure.solve(g, travel, rack, 1.0, rates=False), repeats=3) / n**2
     c = closure.solve(g, travel, rack, 1.0, rates=False)
     c1 = closure.solve(g, travel, rack, 1.0, rates=False, jobs=1)
-    same = all(np.array_equal(np.asarray(c[k]), np.asarray(c1[k]), equal_nan=np.asarray(c[k]).dtype.kind == "f")
-               for k in c.keys())
+    same = all(same_bits(c[k], c1[k]) for k in c.keys())
     d = geometry.describe(g)
     worst = max(np.abs(c.kingpin_length - d.l_B).max(), np.abs(c.tie_rod_length - d.l_I).max())
     print(f"  frontwheel.closure.solve, one thread (jobs=1): {1 / t1:12.0f} states/s ({t1 * 1e6:.2f} us/state)")
@@ -350,6 +349,14 @@ def closure_row(n=1000, baseline_states=200) -> bool:
     ratio = tf / t
     print(f"  target: >= 1000x faster per state than fsolve: {ratio:.0f}x {'met' if ratio >= 1000 else 'MISSED'}")
     return ratio >= 1000 and threads_ok
+
+
+def same_bits(a, b) -> bool:
+    """The same array, floats bit for bit (NaN payloads and signed zeros included)."""
+    a, b = np.asarray(a), np.asarray(b)
+    if a.dtype.kind == "f":
+        return a.shape == b.shape and a.dtype == b.dtype and np.array_equal(a.view(np.uint64), b.view(np.uint64))
+    return np.array_equal(a, b)
 
 
 def _sedan_grid(n, rows=None):
@@ -408,7 +415,7 @@ def dask_row(n=10**7, block=10**6) -> bool:
         return dask.compute(c.toe_in, c.camber, c.ok, scheduler="threads")
 
     t_thr, t_dask = best_time(threaded, repeats=2), best_time(lazy, repeats=2)
-    same = all(np.array_equal(a, b, equal_nan=a.dtype.kind == "f") for a, b in zip(threaded(), lazy()))
+    same = all(same_bits(a, b) for a, b in zip(threaded(), lazy()))
     print(f"  threaded closure.solve (every field): {n / t_thr / 1e6:.2f} M states/s; dask (toe-in, camber, ok): "
           f"{n / t_dask / 1e6:.2f} M states/s; the same values: {same}")
     ok = same and t_dask / t_thr <= 1.3
