@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 import frontwheel as fw
+import frontwheel.numpy as fnp
 from frontwheel import closure, fast, geometry as geo
 
 try:
@@ -44,21 +45,24 @@ def same_closure(lazy, ref, **compute):
             same(got[name], ref[name], name)
 
 
-@pytest.mark.parametrize("build", ["strict", "fast"])
+@pytest.mark.parametrize("build", ["strict", "fast", "numpy"])
 @pytest.mark.parametrize("scheduler", SCHEDULERS)
 def test_kernels_take_dask_arrays_lazily(scheduler, build):
-    """An element-wise kernel through the ufunc protocol, and kernels with fixed core dimensions (a (3,3)
-    frame out; points in and a (39) vector out) through fw.apply_gufunc: a dask array in, a dask array out
-    with the input's chunks (nothing computed yet), the NumPy kernel's values when computed."""
-    k = fw if build == "strict" else fast
+    """A compiled element-wise kernel through the ufunc protocol, and every kernel (frontwheel.numpy's too,
+    Python functions) through fw.apply_gufunc, those with fixed core dimensions (a (3,3) frame out; points
+    in and a (39) vector out) included: a dask array in, a dask array out with the input's chunks (nothing
+    computed yet), the NumPy kernel's values when computed."""
+    k = {"strict": fw, "fast": fast, "numpy": fnp}[build]
     rng = np.random.default_rng(7)
     alpha, sigma = rng.uniform(-0.5, 0.5, (2, 1000))
     a = da.from_array(alpha, chunks=300)
-    lazy = k.ground_camber(a, sigma, 0.01, 0.02, 1.0)
+    if build != "numpy":
+        lazy = k.ground_camber(a, sigma, 0.01, 0.02, 1.0)
+        assert isinstance(lazy, da.Array) and lazy.chunks == a.chunks
+        same(lazy.compute(scheduler=scheduler), k.ground_camber(alpha, sigma, 0.01, 0.02, 1.0))
+    lazy = fw.apply_gufunc(k.ground_camber, a, sigma, 0.01, 0.02, 1.0)
     assert isinstance(lazy, da.Array) and lazy.chunks == a.chunks
     same(lazy.compute(scheduler=scheduler), k.ground_camber(alpha, sigma, 0.01, 0.02, 1.0))
-    same(fw.apply_gufunc(k.ground_camber, a, sigma, 0.01, 0.02, 1.0).compute(scheduler=scheduler),
-         k.ground_camber(alpha, sigma, 0.01, 0.02, 1.0))
     theta = rng.uniform(-0.3, 0.3, 1000)
     frame = fw.apply_gufunc(k.lower_arm_frame, da.from_array(theta, chunks=250), 0.02, 0.1)
     assert isinstance(frame, da.Array) and frame.shape == (1000, 3, 3) and frame.chunks[0] == (250,) * 4

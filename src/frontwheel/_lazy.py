@@ -3,11 +3,13 @@
 An element-wise kernel takes dask arrays as it is (the ufunc protocol: ``frontwheel.ground_camber(a, ...)``
 of a dask array is a dask array).  A kernel with points or matrices has fixed core dimensions in its
 signature (``(),(),()->(3,3)``), which dask's ``apply_gufunc`` does not read; :func:`apply_gufunc` names
-them for it, so that every kernel, of either build, runs the same way.
+them for it, so that every kernel, of either build or of ``frontwheel.numpy``, runs the same way.
 """
 from __future__ import annotations
 
 import re
+
+from frontwheel import _ufuncs
 
 __all__ = ["apply_gufunc"]
 
@@ -34,10 +36,12 @@ def apply_gufunc(kernel, *args, **kwargs):
     import dask.array as da
     from dask.array.core import unify_chunks
 
-    if kernel.signature is None:  # element-wise (which the ufunc protocol does too)
-        signature, sizes = ",".join(["()"] * kernel.nin) + "->()", {}
+    # a kernel of frontwheel.numpy (a Python function) has the compiled kernel's signature
+    ufunc = kernel if hasattr(kernel, "signature") else getattr(_ufuncs, kernel.__name__)
+    if ufunc.signature is None:  # element-wise (which the ufunc protocol does too)
+        signature, sizes = ",".join(["()"] * ufunc.nin) + "->()", {}
     else:
-        signature, sizes = _named(kernel.signature)
+        signature, sizes = _named(ufunc.signature)
     # the arrays as dask arrays, their loop dimensions chunked alike (as the ufunc protocol does it): each
     # argument's loop axes named from the right, its core axes its own
     cores = [len([d for d in group.split(",") if d.strip()])
