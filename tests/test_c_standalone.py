@@ -1,5 +1,7 @@
 """The generated C stands alone: it compiles as strict C99 without Python or NumPy, and a
-program linked against it gets the same numbers as the ufuncs."""
+program linked against it gets the same numbers as the ufuncs.  The program is built without the
+run-time AVX2 clones (FW_NO_CLONES), so that it runs the default code path the ufuncs do not where the
+machine has AVX2: the two are bit-identical by design, and this checks it (and halves the compile)."""
 import os
 import shutil
 import subprocess
@@ -13,7 +15,7 @@ from derive.emit import GENERATED
 from derive.kernels import SPECS
 
 CC = os.environ.get("CC") or (sysconfig.get_config_var("CC") or "cc").split()[0]
-FLAGS = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2", "-ffp-contract=off"]
+FLAGS = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2", "-ffp-contract=off", "-DFW_NO_CLONES"]
 
 
 def have_cc():
