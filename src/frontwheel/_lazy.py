@@ -7,6 +7,7 @@ them for it, so that every kernel, of either build or of ``frontwheel.numpy``, r
 """
 from __future__ import annotations
 
+import itertools
 import re
 
 from frontwheel import _ufuncs
@@ -17,7 +18,7 @@ __all__ = ["apply_gufunc"]
 def _named(signature: str):
     """A gufunc signature with fixed sizes, as dask reads it: each fixed size a dimension of its own name,
     and the output's sizes.  "(),(3)->(3,3)" -> "(),(d0)->(d1,d2)", {"d1": 3, "d2": 3}."""
-    sizes, count = {}, iter(range(10**6))
+    sizes, count = {}, itertools.count()
 
     def name(m):
         key = f"d{next(count)}"

@@ -167,8 +167,13 @@ class Closure:
             return self
         import dask
 
-        done = dask.compute(*(self.fields[n] for n in lazy), **kwargs)
-        return Closure({**self.fields, **{n: f[()] if np.ndim(f) == 0 else f for n, f in zip(lazy, done)}})
+        done = dict(zip(lazy, dask.compute(*(self.fields[n] for n in lazy), **kwargs)))
+        return Closure(_scalars({**self.fields, **done}))
+
+
+def _scalars(fields):
+    """Scalar inputs, scalar outputs: each 0-d field as its scalar (points stay (3,))."""
+    return {name: (f[()] if np.ndim(f) == 0 else f) for name, f in fields.items()}
 
 
 def _geometry_args(d):
@@ -355,10 +360,7 @@ class _Layout:
         q = v.pop("q")
         v.update(theta_oa=q[..., 0], theta_bc=q[..., 1], alpha_K=q[..., 2], camber=v["sigma"], caster=v["gamma"],
                  kpi=v["lam"], ok=ok, reason=reason)
-        fields = {name: v[name] for name in OUTPUTS if name in v}
-        if shape == ():  # scalar inputs, scalar outputs (points stay (3,))
-            fields = {name: (f[()] if f.ndim == 0 else f) for name, f in fields.items()}
-        return Closure(fields)
+        return Closure(_scalars({name: v[name] for name in OUTPUTS if name in v}))
 
 
 class _Setup:
@@ -400,12 +402,11 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
     base = setup.base
     target = base + travel
     n = travel.size
-    tr, st, uu, tg, ii = travel, steering, u, target, i
-    design, sign0, terms0 = setup.per_side(uu)
+    design, sign0, terms0 = setup.per_side(u)
     # 1. Newton from the design pose moved to first order in the inputs: kept if it converges on the design
     #    pose's assembly branch (the same sign of the Jacobian's determinant) without turning over centre
     q_guess = _first_guess(g, d, travel, steering, u, travel_of, setup.first)
-    q, r, singular, branch = solver.newton(q_guess, ii, tg, uu)
+    q, r, singular, branch = solver.newton(q_guess, i, target, u)
     met = _met(r, tolerance)
     q = _nearest_turn(q, design)
     # (far from the first-order start, or with the arms or the upright alone on another branch, a solution may
@@ -420,8 +421,8 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
     status = np.zeros(n, dtype=np.int8)  # 0 ok, 1 not converged, 2 other branch, 3 over centre, 4 beyond a dead point
     reached = np.ones(n)  # how far along the path from the design pose the branch was followed
     if retry.size:
-        qc, sc, rc, singc, stc = _continue(g, d, solver, design[retry], sign0[retry], tr[retry], st[retry],
-                                           uu[retry], base, q[retry], met[retry], np.sign(branch[retry, 0]),
+        qc, sc, rc, singc, stc = _continue(g, d, solver, design[retry], sign0[retry], travel[retry],
+                                           steering[retry], u[retry], base, q[retry], met[retry], np.sign(branch[retry, 0]),
                                            q_guess[retry])
         q[retry], r[retry], singular[retry], status[retry], reached[retry] = qc, rc, singc, stc, sc
     status[bad_input] = 1
@@ -457,9 +458,9 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
             reason[k] = f"{why}: {_CONSTRAINTS[worst[k]]} = {err[k]:.3g} m"
     q[~ok] = np.nan
     with np.errstate(invalid="ignore", divide="ignore"):  # the states that did not assemble are NaN throughout
-        v = _outputs(g, d, q, ii, tg, uu, layout, out)
+        v = _outputs(g, d, q, i, target, u, layout, out)
         if rates:
-            for name, x in _rates(d, q, ii, i_rate, uu, v, travel_of).items():
+            for name, x in _rates(d, q, i, i_rate, u, v, travel_of).items():
                 v[name][...] = x
     v["steering"][...] = np.where(bad_input, np.nan, steering)
     v["constraint"][...] = np.where(met | bad_input, 0.0, err)
@@ -537,7 +538,7 @@ class _Solver:
 
 
 def _rows(a, index):
-    """a[index] for an (n, 3) array a and an index array (faster)."""
+    """a[index] for an (n, k) array a and an index array (np.take: faster than fancy indexing of rows)."""
     return np.take(a, index, axis=0)
 
 
@@ -696,14 +697,12 @@ def _outputs(g, d, q, i, target, u, layout=None, out=None):
     return v
 
 
-def _rates(d, q, i, i_rate, u, out, travel_of="wheel", jac=None):
+def _rates(d, q, i, i_rate, u, out, travel_of="wheel"):
     """Derivatives with respect to the wheel travel and the steering input: dq = J^-1 (-∂r/∂input)
     with the generated Jacobian of the wheel-travel residuals (implicit function theorem).  The
     steering rates hold the travel input of the solve fixed: the wheel centre's height, or with
     travel_of="ball" the ball joint's (Δz_a)."""
-    th_oa, th_bc, a_K = q[..., 0], q[..., 1], q[..., 2]
-    if jac is None:
-        jac = fw.closure_jacobian(th_oa, th_bc, a_K, *_geometry_args(d), i, d.l_I, out["target"], u)
+    jac = _jacobian(d, q, i, out["target"], u)
     hi = out["H"] - i
     dr3 = -np.sum(hi / np.linalg.norm(hi, axis=-1, keepdims=True) * i_rate, axis=-1)  # ∂r3/∂(steering)
     rhs = np.zeros(q.shape + (2,))
@@ -715,7 +714,7 @@ def _rates(d, q, i, i_rate, u, out, travel_of="wheel", jac=None):
     dq[bad] = np.nan
     if travel_of == "ball":  # hold the ball joint's height, i.e. θ_oa (z_A depends on θ_oa alone)
         dq[..., :, 1] -= dq[..., :, 0] * (dq[..., 0, 1] / dq[..., 0, 0])[..., None]
-    ds = np.einsum("...ij,...jk->...ik", fw.closure_spindle_rates(th_oa, th_bc, a_K, *_wheel_args(d), u), dq)
+    ds = np.einsum("...ij,...jk->...ik", fw.closure_spindle_rates(q[..., 0], q[..., 1], q[..., 2], *_wheel_args(d), u), dq)
     s = out["spindle"]
     dsigma = -ds[..., 2, :] / np.cos(out["sigma"])[..., None]
     dalpha = u[..., None] * (-s[..., 1, None] * ds[..., 0, :] + s[..., 0, None] * ds[..., 1, :]) / \
