@@ -179,13 +179,13 @@ _WHEEL_ON_ROAD = {"sigma": (-0.5, 0.5), "psi": (-0.5, 0.5), "phi": (-0.5, 0.5)}
 # and the travel / steering inputs.
 _CLOSURE_GEOMETRY = ("theta_L", "phi_L", "l_L", "c", "theta_U", "phi_U", "l_U", "l_B", "l_J", "l_K", "eps", "d_JK",
                      "l_G", "l_GH", "phi_kh", "i", "l_I")
-_CLOSURE_NOTES = {"i": "inner tie-rod joint I of the state (moved by the steering input), xyz [m]",
-                  "z_k": "the wheel centre's height z_K that the travel input asks for [m]",
-                  "z_a": "the lower ball joint's height z_A that the travel input asks for [m]",
-                  "alpha_K": "kingpin rotation angle of the current iterate (left positive, like α) [rad]",
-                  "theta_oa": "lower arm's angle (2) of the current iterate [rad]",
-                  "theta_bc": "upper arm's angle (3) of the current iterate [rad]",
-                  "r": "tyre radius [m]"}
+_CLOSURE_NOTES = {"i": "inner tie-rod joint I of the state (moved by the steering input), xyz",
+                  "z_k": "the wheel centre's height z_K that the travel input asks for",
+                  "z_a": "the lower ball joint's height z_A that the travel input asks for",
+                  "alpha_K": "kingpin rotation angle of the current iterate (left positive, like α)",
+                  "theta_oa": "lower arm's angle (2) of the current iterate",
+                  "theta_bc": "upper arm's angle (3) of the current iterate",
+                  "r": "tyre radius"}
 # Near the shipped corners, where the closure's inputs make a corner together: the symbol table's
 # domains, narrowed where one corner's geometry ties them (arms 0.2-0.5 m, the kingpin 0.33-0.52 m, the
 # tie rod 0.35-0.42 m, the upper pivot above and behind O).
@@ -345,3 +345,86 @@ SPECS = (
     *_loads_specs(),
 
 ) + tuple(_closure_specs())
+
+
+@dataclass(frozen=True)
+class SolverSpec:
+    """Newton's method as a kernel: two kernels of one family (the same argument list) iterated sample by
+    sample inside the generated loop.  ``step`` gives the Newton step of the unknowns, its first n_unknowns
+    inputs (the starts); ``check`` gives the residuals (its first n_unknowns outputs) and what else a stopped
+    sample reports.  Each sample iterates on its own: after a step it is checked if the step is not finite (a
+    singular Jacobian: its finite components are still taken) or no component exceeds ``step_small``, and it
+    stops if the step was not finite or every residual is within ``tolerance``; at ``iterations`` steps (at
+    most 10^4; NaN: none) it stops anyway, the last iterate checked.  The result per sample: the iterate, the
+    check of it, and 1 where it stopped on a step that was not finite (else 0).  Its arithmetic is the two
+    kernels': in the strict build the result is theirs to the bit, whatever else is in the call."""
+
+    name: str
+    summary: str
+    step: KernelSpec
+    check: KernelSpec
+
+    STOPS = ("tolerance", "step_small", "iterations")
+    _STOP_DOCS = {"tolerance": "every residual within this stops a sample [the residuals' unit]",
+                  "step_small": "a sample is checked once no component of its step exceeds this [the unknowns' unit]",
+                  "iterations": "the most steps a sample takes (a whole number, at most 10^4; NaN: none) [1]"}
+    # names the generated C solver uses for itself: no input may take one (nor begin with fw_ or g_)
+    _LOCALS = ("n", "m", "j", "i0", "out")
+    equations = property(lambda self: self.step.equations)
+    points = property(lambda self: self.step.points)
+    has_side = property(lambda self: self.step.has_side)
+    out_unit = property(lambda self: f"{self.step.out_unit}; {self.check.out_unit}; 1")
+    solves = None
+
+    def __post_init__(self):
+        if self.step.inputs != self.check.inputs or self.step.out_shape != (self.n_unknowns,):
+            raise ValueError(f"solver {self.name}: its step and check kernels must share one argument list, and the "
+                             "step be a vector of the unknowns")
+        if any(self.step.width(n) != 1 for n in self.unknowns) or self.check.n_out < self.n_unknowns:
+            raise ValueError(f"solver {self.name}: the unknowns must be scalars, each with its residual in the check")
+        clash = [n for n in self.step.inputs if n in self.STOPS + self._LOCALS or n.startswith(("fw_", "g_"))]
+        if clash:
+            raise ValueError(f"solver {self.name}: inputs named as the solver's own arguments or locals: {clash}")
+
+    @property
+    def n_unknowns(self) -> int:
+        return self.step.n_out
+
+    @property
+    def unknowns(self) -> tuple[str, ...]:
+        return self.step.inputs[:self.n_unknowns]
+
+    @property
+    def inputs(self) -> tuple[str, ...]:
+        return self.step.inputs + self.STOPS
+
+    @property
+    def out_shape(self) -> tuple[int, ...]:
+        return (self.n_out,)
+
+    @property
+    def n_out(self) -> int:
+        return self.n_unknowns + self.check.n_out + 1
+
+    def width(self, name: str) -> int:
+        return 1 if name in self.STOPS else self.step.width(name)
+
+    def input_doc(self, name: str) -> str:
+        if name in self.STOPS:
+            return f"{name}: {self._STOP_DOCS[name]}"
+        doc = self.step.input_doc(name)
+        return doc.replace(" of the current iterate", ", the start") if name in self.unknowns else doc
+
+    @property
+    def out_doc(self) -> str:
+        k = self.n_unknowns
+        return (f"(...,{self.n_out}) the last iterate of {', '.join(self.unknowns)} [{self.step.out_unit}]; then "
+                f"{self.check.name} of it ({self.check.out_doc.split(') ', 1)[1]}); then 1 where the sample stopped "
+                f"on a step that was not finite (a singular Jacobian), else 0.  A sample converged where each of "
+                f"outputs {k}..{2 * k - 1} (its residuals) is within the tolerance")
+
+
+SOLVERS = tuple(SolverSpec(f"closure_newton_{mode}", f"Linkage closure, travel given as {what}: Newton's method from "
+                           "each state's start, state by state, to the tolerance (the closure's solver).",
+                           *(next(s for s in SPECS if s.name == f"closure_{kind}_{mode}") for kind in ("step", "check")))
+                for mode, what in (("wheel", "the wheel centre's height"), ("ball", "the lower ball joint's height")))

@@ -156,14 +156,25 @@ static const double FW_ASIN[13] = { 0x1.5555555555556p-3, 0x1.3333333332ecap-4, 
 #define FW_SIGN 0x8000000000000000u
 #define FW_INF_BITS 0x7ff0000000000000u
 
-/* r^3 times the tail polynomial c of atan or asin at s = r^2 (Horner). */
+/* r^3 times the tail polynomial c of atan or asin at s = r^2 (n <= 16 coefficients, n a constant: the
+ * loops unroll).  Estrin's scheme: the pairs c_k + c_(k+1) s, then pairs of those by s^2, s^4 and s^8, a
+ * chain of four multiply-adds where Horner's is n - 1; a loop over samples is then bound by the operations'
+ * throughput, not their latency (measured: atan2 and asin a quarter faster).  The tail is at most 1/12 of
+ * the result, so the order of its additions moves it by less than its own rounding (tests/test_inverse_trig.py).
+ * s^8 underflows (FE_UNDERFLOW, which NumPy ignores by default) for |r| below about 1e-19, as r^3 does below
+ * 1e-103; the result is r then, to the bit. */
 FW_INLINE double fw_tail(const double *c, int n, double r)
 {
-    const double s = r * r;
-    double p = c[n - 1];
-    for (int k = n - 2; k >= 0; --k)
-        p = p * s + c[k];
-    return (r * s) * p;
+    const double s = r * r, s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
+    double p[8], q[4], w[2];
+    int np = 0, nq = 0, nw = 0;
+    for (int k = 0; k < n; k += 2)
+        p[np++] = (k + 1 < n) ? c[k] + s * c[k + 1] : c[k];
+    for (int k = 0; k < np; k += 2)
+        q[nq++] = (k + 1 < np) ? p[k] + s2 * p[k + 1] : p[k];
+    for (int k = 0; k < nq; k += 2)
+        w[nw++] = (k + 1 < nq) ? q[k] + s4 * q[k + 1] : q[k];
+    return (r * s) * ((nw > 1) ? w[0] + s8 * w[1] : w[0]);
 }
 
 FW_INLINE double fw_atan2(double y, double x)
@@ -232,11 +243,59 @@ FW_INLINE double fw_acos(double x)
     return fw_select(big, far, near);
 }
 
+/* How many of the m values the block functions below compute: 1 if all have x[0]'s bit pattern (an input the
+ * ufunc glue broadcast, such as a geometry constant: its sin and cos are computed once and copied, the same
+ * values bit for bit), else m.  A varying input costs one comparison. */
+FW_INLINE size_t fw_distinct(size_t m, const double *restrict x)
+{
+    if (m < 2 || fw_to_bits(x[m - 1]) != fw_to_bits(x[0]))
+        return m;
+    uint64_t diff = 0;
+    for (size_t j = 1; j < m; ++j)
+        diff |= fw_to_bits(x[j]) ^ fw_to_bits(x[0]);
+    return diff ? m : 1;
+}
+
+/* The most steps a Newton solver takes, whatever its iterations argument (a larger or infinite limit would
+ * leave a sample that never converges iterating for ever). */
+#define FW_NEWTON_MAX_ITERATIONS 10000.0
+
+/* 1 if the m rows of w values at x all have the first row's bit patterns (an input the ufunc glue broadcast),
+ * and then g holds that row m times; else 0 (g untouched).  The Newton solvers gather such an input once per
+ * block instead of once per call of their kernels. */
+FW_INLINE int fw_same_rows(size_t m, size_t w, const double *restrict x, double *restrict g)
+{
+    for (size_t c = 0; c < w; ++c) /* the last row first: a varying input differs there */
+        if (fw_to_bits(x[w * (m - 1) + c]) != fw_to_bits(x[c]))
+            return 0;
+    uint64_t diff = 0;
+    for (size_t j = 1; j < m; ++j)
+        for (size_t c = 0; c < w; ++c)
+            diff |= fw_to_bits(x[w * j + c]) ^ fw_to_bits(x[c]);
+    if (diff)
+        return 0;
+    for (size_t j = 0; j < m; ++j)
+        for (size_t c = 0; c < w; ++c)
+            g[w * j + c] = x[c];
+    return 1;
+}
+
+/* s[j], c[j] = s[0], c[0] for j < m, where only the first was computed (k = 1). */
+FW_INLINE void fw_copy_first(size_t k, size_t m, double *restrict s, double *restrict c)
+{
+    if (k == 1)
+        for (size_t j = 1; j < m; ++j) {
+            s[j] = s[0];
+            c[j] = c[0];
+        }
+}
+
 /* sin and cos of m values of any size: Cody-Waite reduction by pi/2, the polynomials above, and
  * libm for |x| > FW_REDUCTION_LIMIT.  NaN gives NaN, +-Inf gives NaN. */
-FW_INLINE void fw_sincos_block(size_t m, const double *restrict x, double *restrict s, double *restrict c)
+FW_INLINE void fw_sincos_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
 {
     const uint64_t reduction = fw_to_bits(FW_REDUCTION_LIMIT);
+    const size_t m = fw_distinct(m_all, x);
     for (size_t j = 0; j < m; ++j) {
         const double xj = fw_within(x[j], reduction);
         const double t = xj * FW_TWO_OVER_PI + FW_ROUND_SHIFT;
@@ -251,12 +310,30 @@ FW_INLINE void fw_sincos_block(size_t m, const double *restrict x, double *restr
         s[j] = fw_from_bits(((bs & ~swap) | (bc & swap)) ^ ((q & 2u) << 62));
         c[j] = fw_from_bits(((bc & ~swap) | (bs & swap)) ^ (((q + 1u) & 2u) << 62));
     }
+    uint64_t any = 0; /* (a vectorised pass: most blocks have no such sample) */
+    for (size_t j = 0; j < m; ++j)
+        any |= fw_beyond(x[j], reduction);
+    if (any)
+        for (size_t j = 0; j < m; ++j)
+            if (fw_beyond(x[j], reduction)) {
+                s[j] = sin(x[j]);
+                c[j] = cos(x[j]);
+            }
+    fw_copy_first(m, m_all, s, c);
+}
+
+/* sin and cos of m values within |x| <= FW_NO_REDUCTION, in double in both builds: the polynomials of
+ * fw_sincos_block without the reduction (k = 0), bit for bit its results, at a third of its cost.  A block
+ * that needs the reduction for some angles takes this for the others. */
+FW_INLINE void fw_sincos_small_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
+{
+    const size_t m = fw_distinct(m_all, x);
     for (size_t j = 0; j < m; ++j) {
-        if (fw_beyond(x[j], reduction)) {
-            s[j] = sin(x[j]);
-            c[j] = cos(x[j]);
-        }
+        const double r = x[j], z = r * r, z2 = z * z;
+        s[j] = r + (r * z) * FW_SIN_POLY(z, z2);
+        c[j] = (1.0 - 0.5 * z) + z2 * FW_COS_POLY(z, z2);
     }
+    fw_copy_first(m, m_all, s, c);
 }
 /* Large results go out with non-temporal stores (where SSE2 has them): the output is not read
  * again soon, and streaming saves the read-for-ownership of every cache line. */
@@ -307,12 +384,13 @@ FW_CLONES void fw_road_frame(size_t n, const double *restrict psi, const double 
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_psi = 0, beyond_phi = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_psi, cos_psi;
             FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
             FW_SMALL_T sin_phi, cos_phi;
@@ -331,12 +409,18 @@ FW_CLONES void fw_road_frame(size_t n, const double *restrict psi, const double 
             ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t0), bad);
             ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi*cos_psi), bad);
         }
-        if (beyond) {
+        if (beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_psi)
+                fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            else
+                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
                 const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
@@ -398,12 +482,14 @@ FW_CLONES void fw_lower_arm_frame(size_t n, const double *restrict theta_L, cons
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_oa = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_theta_L, cos_theta_L;
             FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
             FW_SMALL_T sin_phi_L, cos_phi_L;
@@ -424,13 +510,22 @@ FW_CLONES void fw_lower_arm_frame(size_t n, const double *restrict theta_L, cons
             ob[7 * FW_BLOCK + j] = (fw_out_t)(-sin_phi_L*t0 + t1);
             ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_phi_L*cos_theta_oa);
         }
-        if (beyond) {
+        if (beyond_theta_L | beyond_phi_L | beyond_theta_oa) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
                 const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
@@ -493,12 +588,14 @@ FW_CLONES void fw_upper_arm_frame(size_t n, const double *restrict theta_U, cons
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_theta_U = 0, beyond_phi_U = 0, beyond_theta_bc = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_theta_U, cos_theta_U;
             FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
             FW_SMALL_T sin_phi_U, cos_phi_U;
@@ -519,13 +616,22 @@ FW_CLONES void fw_upper_arm_frame(size_t n, const double *restrict theta_U, cons
             ob[7 * FW_BLOCK + j] = (fw_out_t)(-sin_phi_U*t0 + t1);
             ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_phi_U*cos_theta_bc);
         }
-        if (beyond) {
+        if (beyond_theta_U | beyond_phi_U | beyond_theta_bc) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
                 const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
@@ -587,12 +693,13 @@ FW_CLONES void fw_wheel_frame(size_t n, const double *restrict alpha, const doub
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
@@ -611,12 +718,18 @@ FW_CLONES void fw_wheel_frame(size_t n, const double *restrict alpha, const doub
             ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*sin_sigma), bad);
             ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma), bad);
         }
-        if (beyond) {
+        if (beyond_alpha | beyond_sigma) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -676,12 +789,13 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_gamma = 0, beyond_lam = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(gamma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_gamma |= fw_beyond(gamma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_lam |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_gamma, cos_gamma;
             FW_SINCOS_SMALL(gamma[i0 + j], sin_gamma, cos_gamma);
             FW_SMALL_T sin_lam, cos_lam;
@@ -689,12 +803,18 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
             (void)sin_lam;
             ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_atan2(cos_lam*sin_gamma, cos_gamma));
         }
-        if (beyond) {
+        if (beyond_gamma | beyond_lam) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, gamma + i0, sin_gamma_b, cos_gamma_b);
-            fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            if (beyond_gamma)
+                fw_sincos_block(m, gamma + i0, sin_gamma_b, cos_gamma_b);
+            else
+                fw_sincos_small_block(m, gamma + i0, sin_gamma_b, cos_gamma_b);
+            if (beyond_lam)
+                fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            else
+                fw_sincos_small_block(m, lam + i0, sin_lam_b, cos_lam_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_gamma = sin_gamma_b[j], cos_gamma = cos_gamma_b[j];
                 const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
@@ -717,12 +837,13 @@ FW_CLONES void fw_kingpin_frame(size_t n, const double *restrict lam, const doub
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_lam = 0, beyond_theta_K = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_lam |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_lam, cos_lam;
             FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
             FW_SMALL_T sin_theta_K, cos_theta_K;
@@ -737,12 +858,18 @@ FW_CLONES void fw_kingpin_frame(size_t n, const double *restrict lam, const doub
             ob[7 * FW_BLOCK + j] = (fw_out_t)(-cos_theta_K*sin_lam);
             ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_lam*cos_theta_K);
         }
-        if (beyond) {
+        if (beyond_lam | beyond_theta_K) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
-            fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            if (beyond_lam)
+                fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            else
+                fw_sincos_small_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            if (beyond_theta_K)
+                fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            else
+                fw_sincos_small_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
                 const double sin_theta_K = sin_theta_K_b[j], cos_theta_K = cos_theta_K_b[j];
@@ -801,12 +928,15 @@ FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const 
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_psi = 0, beyond_phi = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
@@ -839,14 +969,26 @@ FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const 
             ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_psi*sin_sigma - cos_sigma*t7 - t5*t8), bad);
             ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t10 + sin_sigma*t3 + t1*t5), bad);
         }
-        if (beyond) {
+        if (beyond_alpha | beyond_sigma | beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_psi)
+                fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            else
+                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -920,12 +1062,15 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_psi = 0, beyond_phi = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
@@ -941,14 +1086,26 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
             ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(sin_phi*sin_sigma + t0*t1, cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0)), bad);
         }
-        if (beyond) {
+        if (beyond_alpha | beyond_sigma | beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_psi)
+                fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            else
+                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -978,12 +1135,15 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_psi = 0, beyond_phi = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
@@ -1001,14 +1161,26 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
             ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, (sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)))))), bad);
         }
-        if (beyond) {
+        if (beyond_alpha | beyond_sigma | beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_psi)
+                fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            else
+                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -1039,12 +1211,14 @@ FW_CLONES void fw_spindle_direction_kingpin(size_t n, const double *restrict eps
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_eps = 0, beyond_alpha_K = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_eps | beyond_alpha_K)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_eps, cos_eps;
                 FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
@@ -1058,8 +1232,14 @@ FW_CLONES void fw_spindle_direction_kingpin(size_t n, const double *restrict eps
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_eps), bad);
             }
         } else {
-            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_eps)
+                fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            else
+                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
                 const double sin_alpha_K = sin_alpha_K_b[j], cos_alpha_K = cos_alpha_K_b[j];
@@ -1102,12 +1282,16 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_alpha = 0, beyond_lam = 0, beyond_theta_K = 0, beyond_eps = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_lam |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_alpha | beyond_lam | beyond_theta_K | beyond_eps)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_alpha, cos_alpha;
                 FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
@@ -1126,10 +1310,22 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)))) - fw_atan2(-cos_lam*t0, t2)), bad);
             }
         } else {
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
-            fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
-            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_lam)
+                fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            else
+                fw_sincos_small_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            if (beyond_theta_K)
+                fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            else
+                fw_sincos_small_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            if (beyond_eps)
+                fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            else
+                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_lam = sin_lam_b[j], cos_lam = cos_lam_b[j];
@@ -1159,12 +1355,14 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_beta = 0, beyond_psi = 0, beyond_phi = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(beta[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_beta |= fw_beyond(beta[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_beta, cos_beta;
             FW_SINCOS_SMALL(beta[i0 + j], sin_beta, cos_beta);
             FW_SMALL_T sin_psi, cos_psi;
@@ -1184,13 +1382,22 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
             ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(-V_*sin_beta*u_ + a_*cos_psi*u_*yaw_rate_ - c_*t0 + cos_psi*u_*x_e_*yaw_rate_ - t0*y_e_, V_*cos_beta - c_*t1 - t1*y_e_)), bad);
         }
-        if (beyond) {
+        if (beyond_beta | beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, beta + i0, sin_beta_b, cos_beta_b);
-            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_beta)
+                fw_sincos_block(m, beta + i0, sin_beta_b, cos_beta_b);
+            else
+                fw_sincos_small_block(m, beta + i0, sin_beta_b, cos_beta_b);
+            if (beyond_psi)
+                fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            else
+                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_beta = sin_beta_b[j], cos_beta = cos_beta_b[j];
                 const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
@@ -1222,12 +1429,12 @@ FW_CLONES void fw_wheel_spin_rate(size_t n, const double *restrict V_F, const do
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_beta_F = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(beta_F[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_beta_F |= fw_beyond(beta_F[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_beta_F, cos_beta_F;
             FW_SINCOS_SMALL(beta_F[i0 + j], sin_beta_F, cos_beta_F);
             (void)sin_beta_F;
@@ -1235,11 +1442,14 @@ FW_CLONES void fw_wheel_spin_rate(size_t n, const double *restrict V_F, const do
             const FW_SMALL_T r_e_ = (FW_SMALL_T)r_e[i0 + j];
             ob[0 * FW_BLOCK + j] = (fw_out_t)(V_F_*cos_beta_F/r_e_);
         }
-        if (beyond) {
+        if (beyond_beta_F) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, beta_F + i0, sin_beta_F_b, cos_beta_F_b);
+            if (beyond_beta_F)
+                fw_sincos_block(m, beta_F + i0, sin_beta_F_b, cos_beta_F_b);
+            else
+                fw_sincos_small_block(m, beta_F + i0, sin_beta_F_b, cos_beta_F_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_beta_F = sin_beta_F_b[j], cos_beta_F = cos_beta_F_b[j];
                 (void)sin_beta_F;
@@ -1263,12 +1473,14 @@ FW_CLONES void fw_contact_speed(size_t n, const double *restrict V, const double
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_beta = 0, beyond_phi = 0, beyond_theta_W = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(beta[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_beta |= fw_beyond(beta[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_beta, cos_beta;
             FW_SINCOS_SMALL(beta[i0 + j], sin_beta, cos_beta);
             FW_SMALL_T sin_phi, cos_phi;
@@ -1288,13 +1500,22 @@ FW_CLONES void fw_contact_speed(size_t n, const double *restrict V, const double
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
             ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((V_*cos_beta - c_*t0 - t0*y_e_)/cos_theta_W), bad);
         }
-        if (beyond) {
+        if (beyond_beta | beyond_phi | beyond_theta_W) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, beta + i0, sin_beta_b, cos_beta_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
-            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            if (beyond_beta)
+                fw_sincos_block(m, beta + i0, sin_beta_b, cos_beta_b);
+            else
+                fw_sincos_small_block(m, beta + i0, sin_beta_b, cos_beta_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_theta_W)
+                fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            else
+                fw_sincos_small_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_beta = sin_beta_b[j], cos_beta = cos_beta_b[j];
                 const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
@@ -1343,12 +1564,13 @@ FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const do
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_theta_L = 0, beyond_phi_L = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_theta_L, cos_theta_L;
             FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
             FW_SMALL_T sin_phi_L, cos_phi_L;
@@ -1359,12 +1581,18 @@ FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const do
             const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
             ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_asin((-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_));
         }
-        if (beyond) {
+        if (beyond_theta_L | beyond_phi_L) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
                 const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
@@ -1389,12 +1617,13 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_theta_U = 0, beyond_phi_U = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_theta_U, cos_theta_U;
             FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
             FW_SMALL_T sin_phi_U, cos_phi_U;
@@ -1408,12 +1637,18 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
             const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
             ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_asin((-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_));
         }
-        if (beyond) {
+        if (beyond_theta_U | beyond_phi_U) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_U = sin_theta_U_b[j], cos_theta_U = cos_theta_U_b[j];
                 const double sin_phi_U = sin_phi_U_b[j], cos_phi_U = cos_phi_U_b[j];
@@ -1604,12 +1839,17 @@ FW_CLONES void fw_road_forces_wheel_frame(size_t n, const double *restrict N, co
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[12 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_psi = 0, beyond_phi = 0, beyond_theta_W = 0, beyond_alpha_R = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_R |= fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
@@ -1666,16 +1906,34 @@ FW_CLONES void fw_road_forces_wheel_frame(size_t n, const double *restrict N, co
             ob[10 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t12*t22 + t15*t23), bad);
             ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t17*t22 + t18*t23), bad);
         }
-        if (beyond) {
+        if (beyond_alpha | beyond_sigma | beyond_psi | beyond_phi | beyond_theta_W | beyond_alpha_R) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
-            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
-            fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_psi)
+                fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            else
+                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_theta_W)
+                fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            else
+                fw_sincos_small_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            if (beyond_alpha_R)
+                fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            else
+                fw_sincos_small_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -1780,12 +2038,17 @@ FW_CLONES void fw_tyre_deflection(size_t n, const double *restrict N, const doub
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[2 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_psi = 0, beyond_phi = 0, beyond_theta_W = 0, beyond_alpha_R = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_R |= fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
@@ -1828,16 +2091,34 @@ FW_CLONES void fw_tyre_deflection(size_t n, const double *restrict N, const doub
             ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((C_force_*cos_theta_W*t14*u_ + N_*(-sin_sigma*t7 + t1*t8 + t10*t9) + S_C_*cos_alpha_R*t14*u_ - t14*t15*u_ - t3*t4 - t3*t5 - t3*t6)/k_Tu_), bad);
             ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((C_force_*cos_theta_W*t17*u_ + N_*(cos_sigma*t7 + t0*t10 + t11*t8) + S_C_*cos_alpha_R*t17*u_ - t15*t17*u_ - t16*t4 - t16*t5 - t16*t6)/k_Tv_), bad);
         }
-        if (beyond) {
+        if (beyond_alpha | beyond_sigma | beyond_psi | beyond_phi | beyond_theta_W | beyond_alpha_R) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
-            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
-            fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_psi)
+                fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            else
+                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_theta_W)
+                fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            else
+                fw_sincos_small_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            if (beyond_alpha_R)
+                fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            else
+                fw_sincos_small_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -1920,12 +2201,13 @@ FW_CLONES void fw_deflected_contact_centre(size_t n, const double *restrict e, c
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
@@ -1945,12 +2227,18 @@ FW_CLONES void fw_deflected_contact_centre(size_t n, const double *restrict e, c
             ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*t0 + cos_alpha*t2 + y_e_), bad);
             ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-Delta_u_*sin_sigma + Delta_v_*cos_sigma + z_e_), bad);
         }
-        if (beyond) {
+        if (beyond_alpha | beyond_sigma) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -2004,12 +2292,17 @@ FW_CLONES void fw_force_application_points(size_t n, const double *restrict e_p_
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_psi = 0, beyond_phi = 0, beyond_theta_W = 0, beyond_alpha_R = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_R |= fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
@@ -2078,16 +2371,34 @@ FW_CLONES void fw_force_application_points(size_t n, const double *restrict e_p_
             ob[7 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_sigma*t33 - sin_sigma*t36 + t10*t34 + t10*t35 - t12*t30 + y_e_p_r_), bad);
             ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t33 + cos_sigma*t36 + t18*t34 + t18*t35 - t19*t30 + z_e_p_r_), bad);
         }
-        if (beyond) {
+        if (beyond_alpha | beyond_sigma | beyond_psi | beyond_phi | beyond_theta_W | beyond_alpha_R) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
-            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
-            fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_psi)
+                fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            else
+                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_theta_W)
+                fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            else
+                fw_sincos_small_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            if (beyond_alpha_R)
+                fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            else
+                fw_sincos_small_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -2198,12 +2509,17 @@ FW_CLONES void fw_spindle_force(size_t n, const double *restrict W_W, const doub
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_psi = 0, beyond_phi = 0, beyond_theta_W = 0, beyond_alpha_R = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_R |= fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
@@ -2270,16 +2586,34 @@ FW_CLONES void fw_spindle_force(size_t n, const double *restrict W_W, const doub
             ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-N_*(cos_sigma*t9 - sin_sigma*t29 + t27*t7) + sin_sigma*t25 + t0*t22 + t11*t31 - t12*t31 - t13*t31 + t15*t19 + t15*t21 + t2*t22 + t22*t3 + t23*t24 - t24*t28 + t4*y_k_r_dd_), bad);
             ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-N_*(cos_sigma*t29 + sin_sigma*t9 + t19*t7) - cos_sigma*t25 + sin_sigma*t24*t5 + t0*t33 + t11*t35 - t12*t35 - t13*t35 - t15*t27 + t15*t32 + t2*t33 - t24*t34 + t3*t33 + t4*z_k_r_dd_), bad);
         }
-        if (beyond) {
+        if (beyond_alpha | beyond_sigma | beyond_psi | beyond_phi | beyond_theta_W | beyond_alpha_R) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
-            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
-            fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_psi)
+                fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            else
+                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_theta_W)
+                fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            else
+                fw_sincos_small_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            if (beyond_alpha_R)
+                fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            else
+                fw_sincos_small_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -2376,12 +2710,17 @@ FW_CLONES void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[2 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_psi = 0, beyond_phi = 0, beyond_theta_W = 0, beyond_alpha_R = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_R |= fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
@@ -2461,16 +2800,34 @@ FW_CLONES void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd
             ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_x_dd_ - M_a_*lambda_Ma_r_ - M_psi_*lambda_Mpsi_r_ - u_*(t17*(cos_sigma*t0 + sin_sigma*t2 + t3*t5) - t23*(d_2_*t22 - r_e_)) - u_*(t27*(-R_force_*t19 - R_force_*t21) - t30*t36) - u_*(t27*(-t18*t24 + t25*t26) - t29*t30) - u_*(t34*(-t18*t31 + t25*t32) - t35*(-d_star_*(cos_alpha_R*t18 + t20*t33) - r_e_)))), bad);
             ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_z_dd_ - M_a_*nu_Ma_r_ - M_psi_*nu_Mpsi_r_ - u_*(-t27*(-R_force_*t38 - R_force_*t40) - t36*t42) - u_*(-t27*(C_force_*cos_theta_W*t39*u_ - t24*t37) - t29*t42) - u_*(d_2_*t23*t41 - t17*(sin_alpha*sin_psi - sin_phi*t9)) - u_*(-d_star_*t35*(cos_alpha_R*t37 + t33*t39) - t34*(S_C_*cos_alpha_R*t39*u_ - t31*t37)))), bad);
         }
-        if (beyond) {
+        if (beyond_alpha | beyond_sigma | beyond_psi | beyond_phi | beyond_theta_W | beyond_alpha_R) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
-            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
-            fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_psi)
+                fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            else
+                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_theta_W)
+                fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            else
+                fw_sincos_small_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            if (beyond_alpha_R)
+                fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            else
+                fw_sincos_small_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -2578,12 +2935,17 @@ FW_CLONES void fw_wheel_spin_acceleration(size_t n, const double *restrict N, co
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_psi = 0, beyond_phi = 0, beyond_theta_W = 0, beyond_alpha_R = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_R |= fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_SMALL_T sin_sigma, cos_sigma;
@@ -2637,16 +2999,34 @@ FW_CLONES void fw_wheel_spin_acceleration(size_t n, const double *restrict N, co
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
             ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((M_a_*mu_Ma_r_ + M_psi_*mu_Mpsi_r_ + u_*(t19*(-R_force_*t13 - R_force_*t15) + t20*(-R_force_*t10 - R_force_*t7)) + u_*(t19*(C_force_*cos_theta_W*t18 - t12*t17) + t20*(C_force_*cos_theta_W*t8*u_ - t17*t6)) + u_*(d_star_*(cos_alpha_R*t6 + t21*t8)*(S_C_*cos_alpha_R*t18 - t12*t22) + (-d_star_*(cos_alpha_R*t12 + t14*t21) - r_e_)*(S_C_*cos_alpha_R*t8*u_ - t22*t6)) + u_*(-N_*d_2_*t11*(cos_psi*t0 + sin_sigma*t2 + t4*t5) + N_*(d_2_*t16 - r_e_)*(-cos_alpha*cos_psi*sin_phi + sin_alpha*sin_psi)))/J_W_), bad);
         }
-        if (beyond) {
+        if (beyond_alpha | beyond_sigma | beyond_psi | beyond_phi | beyond_theta_W | beyond_alpha_R) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
-            fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
-            fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_psi)
+                fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            else
+                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_theta_W)
+                fw_sincos_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            else
+                fw_sincos_small_block(m, theta_W + i0, sin_theta_W_b, cos_theta_W_b);
+            if (beyond_alpha_R)
+                fw_sincos_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
+            else
+                fw_sincos_small_block(m, alpha_R + i0, sin_alpha_R_b, cos_alpha_R_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -2714,12 +3094,17 @@ FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, 
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[2 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_psi = 0, beyond_phi = 0, beyond_theta = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta |= fw_beyond(theta[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_alpha | beyond_sigma | beyond_psi | beyond_phi | beyond_theta)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_alpha, cos_alpha;
                 FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
@@ -2747,11 +3132,26 @@ FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, 
                 ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
             }
         } else {
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
-            fw_sincos_block(m, theta + i0, sin_theta_b, cos_theta_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_psi)
+                fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            else
+                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_theta)
+                fw_sincos_block(m, theta + i0, sin_theta_b, cos_theta_b);
+            else
+                fw_sincos_small_block(m, theta + i0, sin_theta_b, cos_theta_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -2800,12 +3200,13 @@ FW_CLONES void fw_steer_gyro_moment(size_t n, const double *restrict J_W, const 
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_eps = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_eps)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_eps, cos_eps;
                 FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
@@ -2820,7 +3221,10 @@ FW_CLONES void fw_steer_gyro_moment(size_t n, const double *restrict J_W, const 
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-alpha_K_dot_*sin_eps*(-J_W_*omega_ + alpha_K_dot_*(J_W_*t0 - J_W_p_*t0))), bad);
             }
         } else {
-            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            if (beyond_eps)
+                fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            else
+                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
                 const double J_W_ = (double)J_W[i0 + j];
@@ -2852,12 +3256,17 @@ FW_CLONES void fw_steer_gyro_direction(size_t n, const double *restrict alpha, c
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_lam = 0, beyond_theta_K = 0, beyond_alpha_K = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_lam |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_alpha | beyond_sigma | beyond_lam | beyond_theta_K | beyond_alpha_K)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_alpha, cos_alpha;
                 FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
@@ -2886,11 +3295,26 @@ FW_CLONES void fw_steer_gyro_direction(size_t n, const double *restrict alpha, c
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*t1*t8 + cos_sigma*t4 + cos_sigma*t5 - sin_sigma*t6 - t7*t8), bad);
             }
         } else {
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-            fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
-            fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_lam)
+                fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            else
+                fw_sincos_small_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            if (beyond_theta_K)
+                fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            else
+                fw_sincos_small_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -2944,12 +3368,15 @@ FW_CLONES void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const d
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_theta_K = 0, beyond_eps = 0, beyond_alpha_K = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_theta_K | beyond_eps | beyond_alpha_K)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_theta_K, cos_theta_K;
                 FW_SINCOS_SMALL(theta_K[i0 + j], sin_theta_K, cos_theta_K);
@@ -2976,9 +3403,18 @@ FW_CLONES void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const d
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t2*t7*(J_W_*t8 + J_W_p_*(t0*t2 - t8)) + t5*t7*(J_W_*t6 + J_W_p_*(t0*t5 - t6))), bad);
             }
         } else {
-            fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
-            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_theta_K)
+                fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            else
+                fw_sincos_small_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            if (beyond_eps)
+                fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            else
+                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_K = sin_theta_K_b[j], cos_theta_K = cos_theta_K_b[j];
                 const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
@@ -3021,12 +3457,18 @@ FW_CLONES void fw_roll_gyro_direction(size_t n, const double *restrict alpha, co
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_lam = 0, beyond_theta_K = 0, beyond_eps = 0, beyond_alpha_K = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_lam |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_alpha | beyond_sigma | beyond_lam | beyond_theta_K | beyond_eps | beyond_alpha_K)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_alpha, cos_alpha;
                 FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
@@ -3062,12 +3504,30 @@ FW_CLONES void fw_roll_gyro_direction(size_t n, const double *restrict alpha, co
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_alpha_K*sin_eps*sin_lam*sin_sigma*t0 - cos_lam*t9 - sin_lam*t10 - sin_lam*t3*t8*u_ - t12*t13 - t13*t2), bad);
             }
         } else {
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
-            fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
-            fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
-            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_lam)
+                fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            else
+                fw_sincos_small_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            if (beyond_theta_K)
+                fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            else
+                fw_sincos_small_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            if (beyond_eps)
+                fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            else
+                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_alpha = sin_alpha_b[j], cos_alpha = cos_alpha_b[j];
                 const double sin_sigma = sin_sigma_b[j], cos_sigma = cos_sigma_b[j];
@@ -3197,12 +3657,12 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_phi = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_phi, cos_phi;
             FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
             const FW_SMALL_T x_e_p_this_ = (FW_SMALL_T)x_e_p_this[i0 + j];
@@ -3217,11 +3677,14 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
             ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_, 2.0*c_ + y_e_p_other_ + y_e_p_this_)), bad);
         }
-        if (beyond) {
+        if (beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
                 const double x_e_p_this_ = (double)x_e_p_this[i0 + j];
@@ -3260,12 +3723,21 @@ FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const d
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[17 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_oa = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_theta_bc = 0, beyond_lam = 0, beyond_theta_K = 0, beyond_alpha = 0, beyond_sigma = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_lam |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_theta_L, cos_theta_L;
             FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
             FW_SMALL_T sin_phi_L, cos_phi_L;
@@ -3617,20 +4089,50 @@ FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const d
             ob[15 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t237*t237)/(((t114*t114) + (t136*t136) + (t172*t172))*((t132*t132) + (t148*t148) + (t181*t181))*((t216*t216) + (t225*t225) + (t233*t233)))), bad);
             ob[16 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t272*t272)/((x_p_*x_p_) + (y_p_*y_p_) + (z_p_*z_p_))), bad);
         }
-        if (beyond) {
+        if (beyond_theta_L | beyond_phi_L | beyond_theta_oa | beyond_theta_U | beyond_phi_U | beyond_theta_bc | beyond_lam | beyond_theta_K | beyond_alpha | beyond_sigma) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-            fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
-            fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_lam)
+                fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            else
+                fw_sincos_small_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            if (beyond_theta_K)
+                fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            else
+                fw_sincos_small_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
                 const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
@@ -4040,12 +4542,21 @@ FW_CLONES void fw_loads_system(size_t n, const double *restrict theta_L, const d
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[240 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_oa = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_theta_bc = 0, beyond_lam = 0, beyond_theta_K = 0, beyond_alpha = 0, beyond_sigma = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_lam |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_theta_L, cos_theta_L;
             FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
             FW_SMALL_T sin_phi_L, cos_phi_L;
@@ -4575,20 +5086,50 @@ FW_CLONES void fw_loads_system(size_t n, const double *restrict theta_L, const d
             ob[238 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(0.0), bad);
             ob[239 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(0.0), bad);
         }
-        if (beyond) {
+        if (beyond_theta_L | beyond_phi_L | beyond_theta_oa | beyond_theta_U | beyond_phi_U | beyond_theta_bc | beyond_lam | beyond_theta_K | beyond_alpha | beyond_sigma) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-            fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
-            fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
-            fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
-            fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_lam)
+                fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            else
+                fw_sincos_small_block(m, lam + i0, sin_lam_b, cos_lam_b);
+            if (beyond_theta_K)
+                fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            else
+                fw_sincos_small_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+            if (beyond_alpha)
+                fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            else
+                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+            if (beyond_sigma)
+                fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+            else
+                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_L = sin_theta_L_b[j], cos_theta_L = cos_theta_L_b[j];
                 const double sin_phi_L = sin_phi_L_b[j], cos_phi_L = cos_phi_L_b[j];
@@ -5621,12 +6162,21 @@ FW_CLONES void fw_closure_residual_wheel(size_t n, const double *restrict theta_
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_theta_oa, cos_theta_oa;
                 FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
@@ -5697,15 +6247,42 @@ FW_CLONES void fw_closure_residual_wheel(size_t n, const double *restrict theta_
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_I_ + (sqrt(((-cos_alpha_K*t16*t25 + l_G_*t12*t9 - t16*t18*t26 - t8 - x_i_)*(-cos_alpha_K*t16*t25 + l_G_*t12*t9 - t16*t18*t26 - t8 - x_i_)) + ((cos_phi_kh*l_GH_*t24 + l_G_*t1*t12 - t0 - t23*t25 - z_i_)*(cos_phi_kh*l_GH_*t24 + l_G_*t1*t12 - t0 - t23*t25 - z_i_)) + ((l_G_*t12*t6 - t25*(sin_alpha_K*t1*t12*t17*u_ - t22*t6) + t26*(t13*t20 + t19*t21*t6) + t5 - y_i_)*(l_G_*t12*t6 - t25*(sin_alpha_K*t1*t12*t17*u_ - t22*t6) + t26*(t13*t20 + t19*t21*t6) + t5 - y_i_))))), bad);
             }
         } else {
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
-            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_eps)
+                fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            else
+                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            if (beyond_phi_kh)
+                fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            else
+                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
                 const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
@@ -5804,12 +6381,21 @@ FW_CLONES void fw_closure_check_wheel(size_t n, const double *restrict theta_oa,
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[6 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_theta_oa, cos_theta_oa;
                 FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
@@ -5985,15 +6571,42 @@ FW_CLONES void fw_closure_check_wheel(size_t n, const double *restrict theta_oa,
                 ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t102), bad);
             }
         } else {
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
-            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_eps)
+                fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            else
+                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            if (beyond_phi_kh)
+                fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            else
+                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
                 const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
@@ -6203,12 +6816,21 @@ FW_CLONES void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, 
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_theta_oa, cos_theta_oa;
                 FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
@@ -6394,15 +7016,42 @@ FW_CLONES void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, 
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t140*(-t57*(t132*t18*t24 - t134*t99) - t60*(t134*t141 - t138*t58*t61) - t69*(-t132*t141 + t138*t61*t99))), bad);
             }
         } else {
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
-            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_eps)
+                fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            else
+                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            if (beyond_phi_kh)
+                fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            else
+                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
                 const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
@@ -6619,12 +7268,20 @@ FW_CLONES void fw_closure_residual_ball(size_t n, const double *restrict theta_o
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_phi_kh = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_theta_oa, cos_theta_oa;
                 FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
@@ -6687,14 +7344,38 @@ FW_CLONES void fw_closure_residual_ball(size_t n, const double *restrict theta_o
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_I_ + (sqrt(((-cos_alpha_K*t14*t15 + l_G_*t12*t9 - t14*t16*t17 - t8 - x_i_)*(-cos_alpha_K*t14*t15 + l_G_*t12*t9 - t14*t16*t17 - t8 - x_i_)) + ((cos_phi_kh*l_GH_*(sin_alpha_K*t1*t13*t18*t9*u_ - t20*t6) + l_G_*t1*t12 - t0 - t15*(-t1*t23 - t12*t21*t6) - z_i_)*(cos_phi_kh*l_GH_*(sin_alpha_K*t1*t13*t18*t9*u_ - t20*t6) + l_G_*t1*t12 - t0 - t15*(-t1*t23 - t12*t21*t6) - z_i_)) + ((l_G_*t12*t6 - t15*(sin_alpha_K*t1*t12*t18*u_ - t23*t6) + t16*(t1*t20 + t21*t22*t6) + t5 - y_i_)*(l_G_*t12*t6 - t15*(sin_alpha_K*t1*t12*t18*u_ - t23*t6) + t16*(t1*t20 + t21*t22*t6) + t5 - y_i_))))), bad);
             }
         } else {
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_phi_kh)
+                fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            else
+                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
                 const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
@@ -6789,12 +7470,20 @@ FW_CLONES void fw_closure_check_ball(size_t n, const double *restrict theta_oa, 
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[6 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_phi_kh = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_theta_oa, cos_theta_oa;
                 FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
@@ -6877,14 +7566,38 @@ FW_CLONES void fw_closure_check_ball(size_t n, const double *restrict theta_oa, 
                 ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t40), bad);
             }
         } else {
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_phi_kh)
+                fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            else
+                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
                 const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
@@ -7005,12 +7718,20 @@ FW_CLONES void fw_closure_step_ball(size_t n, const double *restrict theta_oa, c
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_phi_kh = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_theta_oa, cos_theta_oa;
                 FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
@@ -7168,14 +7889,38 @@ FW_CLONES void fw_closure_step_ball(size_t n, const double *restrict theta_oa, c
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t71*(cos_phi_L*cos_theta_oa*l_L_*t25*t70*(-l_I_ + t51) - t103*t54 - t2*(t103*t63 - t62*t70*(t29*(2.0*l_G_*t17*t61*t72 + 2.0*l_L_*t58 - t107*t79 - t107*t81 - 2.0*t47*t59) + t41*(t108*t47 - t108 + t110*t5 + t23*(-t109*t86 - t111*t112 + t111*t117 + t113*t114 - t116*t45 + t53*t84 + t56*t83) - t39*(cos_alpha_K*l_L_*t19*t30*t5*t58 + l_L_*sin_alpha_K*t25*t30*t55*u_ - t101*t109 - t102*t53 - t114*t94 - t116*t97 - t117*t34)) + t49*(t110*t12 - t118*t47 + t118 + t23*(t101*t114 + t109*t94 - t112*t97 + t116*t34 + t117*t97 + t53*t83 - t56*t84) - t39*(t102*t56 + t109*t113 + t111*t116 + t112*t45 - t114*t86 - t117*t45 + t53*t91)))))), bad);
             }
         } else {
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_phi_kh)
+                fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            else
+                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
                 const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
@@ -7365,12 +8110,21 @@ FW_CLONES void fw_closure_jacobian(size_t n, const double *restrict theta_oa, co
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_theta_oa, cos_theta_oa;
                 FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
@@ -7538,15 +8292,42 @@ FW_CLONES void fw_closure_jacobian(size_t n, const double *restrict theta_oa, co
                 ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t100*(t106*(-cos_alpha_K*t104*t34*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t34) + t110*(-t102*t87 + t104*t90) + t118*(-t102*(t96*u_ + t97) + t104*(-t58*t60 + t98*u_)))), bad);
             }
         } else {
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
-            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_eps)
+                fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            else
+                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            if (beyond_phi_kh)
+                fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            else
+                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
                 const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
@@ -7753,12 +8534,20 @@ FW_CLONES void fw_closure_wheel(size_t n, const double *restrict theta_oa, const
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_theta_oa, cos_theta_oa;
                 FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
@@ -7834,14 +8623,38 @@ FW_CLONES void fw_closure_wheel(size_t n, const double *restrict theta_oa, const
                 ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t30), bad);
             }
         } else {
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_eps)
+                fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            else
+                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
                 const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
@@ -7960,12 +8773,20 @@ FW_CLONES void fw_closure_spindle_rates(size_t n, const double *restrict theta_o
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_theta_oa, cos_theta_oa;
                 FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
@@ -8078,14 +8899,38 @@ FW_CLONES void fw_closure_spindle_rates(size_t n, const double *restrict theta_o
                 ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(t36*t74 + t70*t73)), bad);
             }
         } else {
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_eps)
+                fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            else
+                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
                 const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
@@ -8238,12 +9083,20 @@ FW_CLONES void fw_closure_joints(size_t n, const double *restrict theta_oa, cons
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_phi_kh = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_theta_oa, cos_theta_oa;
                 FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
@@ -8309,14 +9162,38 @@ FW_CLONES void fw_closure_joints(size_t n, const double *restrict theta_oa, cons
                 ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi_kh*l_GH_*(sin_alpha_K*t10*t16*t21*t9*u_ - t12*t23) + l_G_*t10*t15 - t18*(-t10*t26 - t12*t15*t24) - t3), bad);
             }
         } else {
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_phi_kh)
+                fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            else
+                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
                 const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
@@ -8423,12 +9300,21 @@ FW_CLONES void fw_closure_outputs(size_t n, const double *restrict theta_oa, con
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[39 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_theta_oa, cos_theta_oa;
                 FW_SINCOS_SMALL(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
@@ -8592,15 +9478,42 @@ FW_CLONES void fw_closure_outputs(size_t n, const double *restrict theta_oa, con
                 ob[38 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((sqrt(((-t35 - x_i_)*(-t35 - x_i_)) + ((t44 - y_i_)*(t44 - y_i_)) + ((-t47 - z_i_)*(-t47 - z_i_))))), bad);
             }
         } else {
-            fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
-            fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
-            fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
-            fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
-            fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
-            fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
-            fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
-            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
-            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            if (beyond_theta_oa)
+                fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            else
+                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+            if (beyond_theta_bc)
+                fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            else
+                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+            if (beyond_alpha_K)
+                fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            else
+                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+            if (beyond_theta_L)
+                fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            else
+                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+            if (beyond_phi_L)
+                fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            else
+                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+            if (beyond_theta_U)
+                fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            else
+                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+            if (beyond_phi_U)
+                fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            else
+                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+            if (beyond_eps)
+                fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            else
+                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            if (beyond_phi_kh)
+                fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            else
+                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_theta_oa = sin_theta_oa_b[j], cos_theta_oa = cos_theta_oa_b[j];
                 const double sin_theta_bc = sin_theta_bc_b[j], cos_theta_bc = cos_theta_bc_b[j];
@@ -8845,4 +9758,692 @@ FW_CLONES void fw_closure_outputs(size_t n, const double *restrict theta_oa, con
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+/* closure_newton_wheel: Newton's method on fw_closure_step_wheel, each sample stopped by fw_closure_check_wheel
+ * (derive/kernels.py SolverSpec says when).  Block by block, the samples still iterating are gathered for
+ * each call of the two kernels: the arithmetic is theirs, and a sample's iterates do not depend on the others.
+ * The floating-point flags the iteration raises are not kept: a start that diverges is an answer (its
+ * residuals say so), not an error. */
+void fw_closure_newton_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, const double *restrict tolerance, const double *restrict step_small, const double *restrict iterations, double *restrict out)
+{
+    fexcept_t fw_flags;
+    fegetexceptflag(&fw_flags, FE_ALL_EXCEPT);
+    double g_theta_oa[1 * FW_BLOCK];
+    double g_theta_bc[1 * FW_BLOCK];
+    double g_alpha_K[1 * FW_BLOCK];
+    double g_theta_L[1 * FW_BLOCK];
+    double g_phi_L[1 * FW_BLOCK];
+    double g_l_L[1 * FW_BLOCK];
+    double g_c[3 * FW_BLOCK];
+    double g_theta_U[1 * FW_BLOCK];
+    double g_phi_U[1 * FW_BLOCK];
+    double g_l_U[1 * FW_BLOCK];
+    double g_l_B[1 * FW_BLOCK];
+    double g_l_J[1 * FW_BLOCK];
+    double g_l_K[1 * FW_BLOCK];
+    double g_eps[1 * FW_BLOCK];
+    double g_d_JK[1 * FW_BLOCK];
+    double g_l_G[1 * FW_BLOCK];
+    double g_l_GH[1 * FW_BLOCK];
+    double g_phi_kh[1 * FW_BLOCK];
+    double g_i[3 * FW_BLOCK];
+    double g_l_I[1 * FW_BLOCK];
+    double g_z_k[1 * FW_BLOCK];
+    double g_u[1 * FW_BLOCK];
+    double fw_x[3][FW_BLOCK], fw_st[3 * FW_BLOCK], fw_ck[6 * FW_BLOCK];
+    size_t fw_live[FW_BLOCK], fw_pick[FW_BLOCK];
+    unsigned char fw_stuck[FW_BLOCK], fw_stop[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        size_t fw_na = m; /* fw_live[0 .. fw_na): the samples of the block still iterating, in order */
+        for (size_t j = 0; j < m; ++j) {
+            fw_live[j] = j;
+            fw_x[0][j] = theta_oa[i0 + j];
+            fw_x[1][j] = theta_bc[i0 + j];
+            fw_x[2][j] = alpha_K[i0 + j];
+        }
+        const int fw_same_theta_L = fw_same_rows(m, 1, theta_L + i0, g_theta_L);
+        const int fw_same_phi_L = fw_same_rows(m, 1, phi_L + i0, g_phi_L);
+        const int fw_same_l_L = fw_same_rows(m, 1, l_L + i0, g_l_L);
+        const int fw_same_c = fw_same_rows(m, 3, c + 3 * i0, g_c);
+        const int fw_same_theta_U = fw_same_rows(m, 1, theta_U + i0, g_theta_U);
+        const int fw_same_phi_U = fw_same_rows(m, 1, phi_U + i0, g_phi_U);
+        const int fw_same_l_U = fw_same_rows(m, 1, l_U + i0, g_l_U);
+        const int fw_same_l_B = fw_same_rows(m, 1, l_B + i0, g_l_B);
+        const int fw_same_l_J = fw_same_rows(m, 1, l_J + i0, g_l_J);
+        const int fw_same_l_K = fw_same_rows(m, 1, l_K + i0, g_l_K);
+        const int fw_same_eps = fw_same_rows(m, 1, eps + i0, g_eps);
+        const int fw_same_d_JK = fw_same_rows(m, 1, d_JK + i0, g_d_JK);
+        const int fw_same_l_G = fw_same_rows(m, 1, l_G + i0, g_l_G);
+        const int fw_same_l_GH = fw_same_rows(m, 1, l_GH + i0, g_l_GH);
+        const int fw_same_phi_kh = fw_same_rows(m, 1, phi_kh + i0, g_phi_kh);
+        const int fw_same_i = fw_same_rows(m, 3, i + 3 * i0, g_i);
+        const int fw_same_l_I = fw_same_rows(m, 1, l_I + i0, g_l_I);
+        const int fw_same_z_k = fw_same_rows(m, 1, z_k + i0, g_z_k);
+        const int fw_same_u = fw_same_rows(m, 1, u + i0, g_u);
+        for (double fw_it = 0.0; fw_na > 0; fw_it += 1.0) {
+            /* a sample at its limit (FW_NEWTON_MAX_ITERATIONS at most; a limit that is NaN: 0) stops, checked where it is */
+            size_t fw_nc = 0, fw_nl = 0;
+            for (size_t fw_a = 0; fw_a < fw_na; ++fw_a) {
+                const size_t j = fw_live[fw_a];
+                if (fw_it < iterations[i0 + j] && fw_it < FW_NEWTON_MAX_ITERATIONS) {
+                    fw_live[fw_nl++] = j;
+                } else {
+                    fw_pick[fw_nc++] = j;
+                    fw_stuck[j] = 0;
+                }
+            }
+            if (fw_nc) {
+                if (fw_nc == m) {
+                    fw_closure_check_wheel(m, fw_x[0], fw_x[1], fw_x[2], theta_L + i0, phi_L + i0, l_L + i0, c + 3 * i0, theta_U + i0, phi_U + i0, l_U + i0, l_B + i0, l_J + i0, l_K + i0, eps + i0, d_JK + i0, l_G + i0, l_GH + i0, phi_kh + i0, i + 3 * i0, l_I + i0, z_k + i0, u + i0, fw_ck);
+                } else {
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_theta_oa[fw_a] = fw_x[0][fw_pick[fw_a]];
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_theta_bc[fw_a] = fw_x[1][fw_pick[fw_a]];
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_alpha_K[fw_a] = fw_x[2][fw_pick[fw_a]];
+                    if (!fw_same_theta_L)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_theta_L[fw_a] = theta_L[i0 + fw_pick[fw_a]];
+                    if (!fw_same_phi_L)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_phi_L[fw_a] = phi_L[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_L)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_L[fw_a] = l_L[i0 + fw_pick[fw_a]];
+                    if (!fw_same_c)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            for (int fw_c = 0; fw_c < 3; ++fw_c)
+                                g_c[3 * fw_a + fw_c] = c[3 * (i0 + fw_pick[fw_a]) + fw_c];
+                    if (!fw_same_theta_U)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_theta_U[fw_a] = theta_U[i0 + fw_pick[fw_a]];
+                    if (!fw_same_phi_U)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_phi_U[fw_a] = phi_U[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_U)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_U[fw_a] = l_U[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_B)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_B[fw_a] = l_B[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_J)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_J[fw_a] = l_J[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_K)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_K[fw_a] = l_K[i0 + fw_pick[fw_a]];
+                    if (!fw_same_eps)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_eps[fw_a] = eps[i0 + fw_pick[fw_a]];
+                    if (!fw_same_d_JK)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_d_JK[fw_a] = d_JK[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_G)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_G[fw_a] = l_G[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_GH)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_GH[fw_a] = l_GH[i0 + fw_pick[fw_a]];
+                    if (!fw_same_phi_kh)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_phi_kh[fw_a] = phi_kh[i0 + fw_pick[fw_a]];
+                    if (!fw_same_i)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            for (int fw_c = 0; fw_c < 3; ++fw_c)
+                                g_i[3 * fw_a + fw_c] = i[3 * (i0 + fw_pick[fw_a]) + fw_c];
+                    if (!fw_same_l_I)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_I[fw_a] = l_I[i0 + fw_pick[fw_a]];
+                    if (!fw_same_z_k)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_z_k[fw_a] = z_k[i0 + fw_pick[fw_a]];
+                    if (!fw_same_u)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_u[fw_a] = u[i0 + fw_pick[fw_a]];
+                    fw_closure_check_wheel(fw_nc, g_theta_oa, g_theta_bc, g_alpha_K, g_theta_L, g_phi_L, g_l_L, g_c, g_theta_U, g_phi_U, g_l_U, g_l_B, g_l_J, g_l_K, g_eps, g_d_JK, g_l_G, g_l_GH, g_phi_kh, g_i, g_l_I, g_z_k, g_u, fw_ck);
+                }
+                for (size_t fw_c = 0; fw_c < fw_nc; ++fw_c) {
+                    const size_t j = fw_pick[fw_c];
+                    out[10 * (i0 + j) + 0] = fw_x[0][j];
+                    out[10 * (i0 + j) + 1] = fw_x[1][j];
+                    out[10 * (i0 + j) + 2] = fw_x[2][j];
+                    for (int fw_r = 0; fw_r < 6; ++fw_r)
+                        out[10 * (i0 + j) + 3 + fw_r] = fw_ck[6 * fw_c + fw_r];
+                    out[10 * (i0 + j) + 9] = fw_stuck[j] ? 1.0 : 0.0;
+                }
+            }
+            fw_na = fw_nl;
+            if (!fw_na)
+                break;
+            /* one step of every live sample (its finite components taken) */
+            if (fw_na == m) {
+                fw_closure_step_wheel(m, fw_x[0], fw_x[1], fw_x[2], theta_L + i0, phi_L + i0, l_L + i0, c + 3 * i0, theta_U + i0, phi_U + i0, l_U + i0, l_B + i0, l_J + i0, l_K + i0, eps + i0, d_JK + i0, l_G + i0, l_GH + i0, phi_kh + i0, i + 3 * i0, l_I + i0, z_k + i0, u + i0, fw_st);
+            } else {
+                for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                    g_theta_oa[fw_a] = fw_x[0][fw_live[fw_a]];
+                for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                    g_theta_bc[fw_a] = fw_x[1][fw_live[fw_a]];
+                for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                    g_alpha_K[fw_a] = fw_x[2][fw_live[fw_a]];
+                if (!fw_same_theta_L)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_theta_L[fw_a] = theta_L[i0 + fw_live[fw_a]];
+                if (!fw_same_phi_L)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_phi_L[fw_a] = phi_L[i0 + fw_live[fw_a]];
+                if (!fw_same_l_L)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_L[fw_a] = l_L[i0 + fw_live[fw_a]];
+                if (!fw_same_c)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        for (int fw_c = 0; fw_c < 3; ++fw_c)
+                            g_c[3 * fw_a + fw_c] = c[3 * (i0 + fw_live[fw_a]) + fw_c];
+                if (!fw_same_theta_U)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_theta_U[fw_a] = theta_U[i0 + fw_live[fw_a]];
+                if (!fw_same_phi_U)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_phi_U[fw_a] = phi_U[i0 + fw_live[fw_a]];
+                if (!fw_same_l_U)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_U[fw_a] = l_U[i0 + fw_live[fw_a]];
+                if (!fw_same_l_B)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_B[fw_a] = l_B[i0 + fw_live[fw_a]];
+                if (!fw_same_l_J)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_J[fw_a] = l_J[i0 + fw_live[fw_a]];
+                if (!fw_same_l_K)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_K[fw_a] = l_K[i0 + fw_live[fw_a]];
+                if (!fw_same_eps)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_eps[fw_a] = eps[i0 + fw_live[fw_a]];
+                if (!fw_same_d_JK)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_d_JK[fw_a] = d_JK[i0 + fw_live[fw_a]];
+                if (!fw_same_l_G)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_G[fw_a] = l_G[i0 + fw_live[fw_a]];
+                if (!fw_same_l_GH)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_GH[fw_a] = l_GH[i0 + fw_live[fw_a]];
+                if (!fw_same_phi_kh)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_phi_kh[fw_a] = phi_kh[i0 + fw_live[fw_a]];
+                if (!fw_same_i)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        for (int fw_c = 0; fw_c < 3; ++fw_c)
+                            g_i[3 * fw_a + fw_c] = i[3 * (i0 + fw_live[fw_a]) + fw_c];
+                if (!fw_same_l_I)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_I[fw_a] = l_I[i0 + fw_live[fw_a]];
+                if (!fw_same_z_k)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_z_k[fw_a] = z_k[i0 + fw_live[fw_a]];
+                if (!fw_same_u)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_u[fw_a] = u[i0 + fw_live[fw_a]];
+                fw_closure_step_wheel(fw_na, g_theta_oa, g_theta_bc, g_alpha_K, g_theta_L, g_phi_L, g_l_L, g_c, g_theta_U, g_phi_U, g_l_U, g_l_B, g_l_J, g_l_K, g_eps, g_d_JK, g_l_G, g_l_GH, g_phi_kh, g_i, g_l_I, g_z_k, g_u, fw_st);
+            }
+            fw_nc = 0;
+            for (size_t fw_a = 0; fw_a < fw_na; ++fw_a) {
+                const size_t j = fw_live[fw_a];
+                int fw_finite = 1, fw_large = 0;
+                for (int fw_q = 0; fw_q < 3; ++fw_q) {
+                    const double fw_d = fw_st[3 * fw_a + fw_q];
+                    if (isfinite(fw_d))
+                        fw_x[fw_q][j] += fw_d;
+                    else
+                        fw_finite = 0;
+                    fw_large |= fabs(fw_d) > step_small[i0 + j];
+                }
+                fw_stuck[j] = !fw_finite;
+                fw_stop[j] = 0;
+                if (!fw_finite || !fw_large)
+                    fw_pick[fw_nc++] = j;
+            }
+            if (!fw_nc)
+                continue;
+            /* the samples checked stop where the step was not finite or every residual is within the tolerance */
+            if (fw_nc == m) {
+                fw_closure_check_wheel(m, fw_x[0], fw_x[1], fw_x[2], theta_L + i0, phi_L + i0, l_L + i0, c + 3 * i0, theta_U + i0, phi_U + i0, l_U + i0, l_B + i0, l_J + i0, l_K + i0, eps + i0, d_JK + i0, l_G + i0, l_GH + i0, phi_kh + i0, i + 3 * i0, l_I + i0, z_k + i0, u + i0, fw_ck);
+            } else {
+                for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                    g_theta_oa[fw_a] = fw_x[0][fw_pick[fw_a]];
+                for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                    g_theta_bc[fw_a] = fw_x[1][fw_pick[fw_a]];
+                for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                    g_alpha_K[fw_a] = fw_x[2][fw_pick[fw_a]];
+                if (!fw_same_theta_L)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_theta_L[fw_a] = theta_L[i0 + fw_pick[fw_a]];
+                if (!fw_same_phi_L)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_phi_L[fw_a] = phi_L[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_L)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_L[fw_a] = l_L[i0 + fw_pick[fw_a]];
+                if (!fw_same_c)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        for (int fw_c = 0; fw_c < 3; ++fw_c)
+                            g_c[3 * fw_a + fw_c] = c[3 * (i0 + fw_pick[fw_a]) + fw_c];
+                if (!fw_same_theta_U)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_theta_U[fw_a] = theta_U[i0 + fw_pick[fw_a]];
+                if (!fw_same_phi_U)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_phi_U[fw_a] = phi_U[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_U)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_U[fw_a] = l_U[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_B)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_B[fw_a] = l_B[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_J)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_J[fw_a] = l_J[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_K)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_K[fw_a] = l_K[i0 + fw_pick[fw_a]];
+                if (!fw_same_eps)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_eps[fw_a] = eps[i0 + fw_pick[fw_a]];
+                if (!fw_same_d_JK)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_d_JK[fw_a] = d_JK[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_G)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_G[fw_a] = l_G[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_GH)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_GH[fw_a] = l_GH[i0 + fw_pick[fw_a]];
+                if (!fw_same_phi_kh)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_phi_kh[fw_a] = phi_kh[i0 + fw_pick[fw_a]];
+                if (!fw_same_i)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        for (int fw_c = 0; fw_c < 3; ++fw_c)
+                            g_i[3 * fw_a + fw_c] = i[3 * (i0 + fw_pick[fw_a]) + fw_c];
+                if (!fw_same_l_I)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_I[fw_a] = l_I[i0 + fw_pick[fw_a]];
+                if (!fw_same_z_k)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_z_k[fw_a] = z_k[i0 + fw_pick[fw_a]];
+                if (!fw_same_u)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_u[fw_a] = u[i0 + fw_pick[fw_a]];
+                fw_closure_check_wheel(fw_nc, g_theta_oa, g_theta_bc, g_alpha_K, g_theta_L, g_phi_L, g_l_L, g_c, g_theta_U, g_phi_U, g_l_U, g_l_B, g_l_J, g_l_K, g_eps, g_d_JK, g_l_G, g_l_GH, g_phi_kh, g_i, g_l_I, g_z_k, g_u, fw_ck);
+            }
+            for (size_t fw_c = 0; fw_c < fw_nc; ++fw_c) {
+                const size_t j = fw_pick[fw_c];
+                int fw_met = 1;
+                for (int fw_q = 0; fw_q < 3; ++fw_q)
+                    fw_met &= fabs(fw_ck[6 * fw_c + fw_q]) <= tolerance[i0 + j];
+                if (fw_stuck[j] || fw_met) {
+                    fw_stop[j] = 1;
+                    out[10 * (i0 + j) + 0] = fw_x[0][j];
+                    out[10 * (i0 + j) + 1] = fw_x[1][j];
+                    out[10 * (i0 + j) + 2] = fw_x[2][j];
+                    for (int fw_r = 0; fw_r < 6; ++fw_r)
+                        out[10 * (i0 + j) + 3 + fw_r] = fw_ck[6 * fw_c + fw_r];
+                    out[10 * (i0 + j) + 9] = fw_stuck[j] ? 1.0 : 0.0;
+                }
+            }
+            fw_nl = 0;
+            for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                if (!fw_stop[fw_live[fw_a]])
+                    fw_live[fw_nl++] = fw_live[fw_a];
+            fw_na = fw_nl;
+        }
+    }
+    fesetexceptflag(&fw_flags, FE_ALL_EXCEPT);
+}
+
+/* closure_newton_ball: Newton's method on fw_closure_step_ball, each sample stopped by fw_closure_check_ball
+ * (derive/kernels.py SolverSpec says when).  Block by block, the samples still iterating are gathered for
+ * each call of the two kernels: the arithmetic is theirs, and a sample's iterates do not depend on the others.
+ * The floating-point flags the iteration raises are not kept: a start that diverges is an answer (its
+ * residuals say so), not an error. */
+void fw_closure_newton_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, const double *restrict tolerance, const double *restrict step_small, const double *restrict iterations, double *restrict out)
+{
+    fexcept_t fw_flags;
+    fegetexceptflag(&fw_flags, FE_ALL_EXCEPT);
+    double g_theta_oa[1 * FW_BLOCK];
+    double g_theta_bc[1 * FW_BLOCK];
+    double g_alpha_K[1 * FW_BLOCK];
+    double g_theta_L[1 * FW_BLOCK];
+    double g_phi_L[1 * FW_BLOCK];
+    double g_l_L[1 * FW_BLOCK];
+    double g_c[3 * FW_BLOCK];
+    double g_theta_U[1 * FW_BLOCK];
+    double g_phi_U[1 * FW_BLOCK];
+    double g_l_U[1 * FW_BLOCK];
+    double g_l_B[1 * FW_BLOCK];
+    double g_l_J[1 * FW_BLOCK];
+    double g_l_K[1 * FW_BLOCK];
+    double g_eps[1 * FW_BLOCK];
+    double g_d_JK[1 * FW_BLOCK];
+    double g_l_G[1 * FW_BLOCK];
+    double g_l_GH[1 * FW_BLOCK];
+    double g_phi_kh[1 * FW_BLOCK];
+    double g_i[3 * FW_BLOCK];
+    double g_l_I[1 * FW_BLOCK];
+    double g_z_a[1 * FW_BLOCK];
+    double g_u[1 * FW_BLOCK];
+    double fw_x[3][FW_BLOCK], fw_st[3 * FW_BLOCK], fw_ck[6 * FW_BLOCK];
+    size_t fw_live[FW_BLOCK], fw_pick[FW_BLOCK];
+    unsigned char fw_stuck[FW_BLOCK], fw_stop[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        size_t fw_na = m; /* fw_live[0 .. fw_na): the samples of the block still iterating, in order */
+        for (size_t j = 0; j < m; ++j) {
+            fw_live[j] = j;
+            fw_x[0][j] = theta_oa[i0 + j];
+            fw_x[1][j] = theta_bc[i0 + j];
+            fw_x[2][j] = alpha_K[i0 + j];
+        }
+        const int fw_same_theta_L = fw_same_rows(m, 1, theta_L + i0, g_theta_L);
+        const int fw_same_phi_L = fw_same_rows(m, 1, phi_L + i0, g_phi_L);
+        const int fw_same_l_L = fw_same_rows(m, 1, l_L + i0, g_l_L);
+        const int fw_same_c = fw_same_rows(m, 3, c + 3 * i0, g_c);
+        const int fw_same_theta_U = fw_same_rows(m, 1, theta_U + i0, g_theta_U);
+        const int fw_same_phi_U = fw_same_rows(m, 1, phi_U + i0, g_phi_U);
+        const int fw_same_l_U = fw_same_rows(m, 1, l_U + i0, g_l_U);
+        const int fw_same_l_B = fw_same_rows(m, 1, l_B + i0, g_l_B);
+        const int fw_same_l_J = fw_same_rows(m, 1, l_J + i0, g_l_J);
+        const int fw_same_l_K = fw_same_rows(m, 1, l_K + i0, g_l_K);
+        const int fw_same_eps = fw_same_rows(m, 1, eps + i0, g_eps);
+        const int fw_same_d_JK = fw_same_rows(m, 1, d_JK + i0, g_d_JK);
+        const int fw_same_l_G = fw_same_rows(m, 1, l_G + i0, g_l_G);
+        const int fw_same_l_GH = fw_same_rows(m, 1, l_GH + i0, g_l_GH);
+        const int fw_same_phi_kh = fw_same_rows(m, 1, phi_kh + i0, g_phi_kh);
+        const int fw_same_i = fw_same_rows(m, 3, i + 3 * i0, g_i);
+        const int fw_same_l_I = fw_same_rows(m, 1, l_I + i0, g_l_I);
+        const int fw_same_z_a = fw_same_rows(m, 1, z_a + i0, g_z_a);
+        const int fw_same_u = fw_same_rows(m, 1, u + i0, g_u);
+        for (double fw_it = 0.0; fw_na > 0; fw_it += 1.0) {
+            /* a sample at its limit (FW_NEWTON_MAX_ITERATIONS at most; a limit that is NaN: 0) stops, checked where it is */
+            size_t fw_nc = 0, fw_nl = 0;
+            for (size_t fw_a = 0; fw_a < fw_na; ++fw_a) {
+                const size_t j = fw_live[fw_a];
+                if (fw_it < iterations[i0 + j] && fw_it < FW_NEWTON_MAX_ITERATIONS) {
+                    fw_live[fw_nl++] = j;
+                } else {
+                    fw_pick[fw_nc++] = j;
+                    fw_stuck[j] = 0;
+                }
+            }
+            if (fw_nc) {
+                if (fw_nc == m) {
+                    fw_closure_check_ball(m, fw_x[0], fw_x[1], fw_x[2], theta_L + i0, phi_L + i0, l_L + i0, c + 3 * i0, theta_U + i0, phi_U + i0, l_U + i0, l_B + i0, l_J + i0, l_K + i0, eps + i0, d_JK + i0, l_G + i0, l_GH + i0, phi_kh + i0, i + 3 * i0, l_I + i0, z_a + i0, u + i0, fw_ck);
+                } else {
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_theta_oa[fw_a] = fw_x[0][fw_pick[fw_a]];
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_theta_bc[fw_a] = fw_x[1][fw_pick[fw_a]];
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_alpha_K[fw_a] = fw_x[2][fw_pick[fw_a]];
+                    if (!fw_same_theta_L)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_theta_L[fw_a] = theta_L[i0 + fw_pick[fw_a]];
+                    if (!fw_same_phi_L)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_phi_L[fw_a] = phi_L[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_L)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_L[fw_a] = l_L[i0 + fw_pick[fw_a]];
+                    if (!fw_same_c)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            for (int fw_c = 0; fw_c < 3; ++fw_c)
+                                g_c[3 * fw_a + fw_c] = c[3 * (i0 + fw_pick[fw_a]) + fw_c];
+                    if (!fw_same_theta_U)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_theta_U[fw_a] = theta_U[i0 + fw_pick[fw_a]];
+                    if (!fw_same_phi_U)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_phi_U[fw_a] = phi_U[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_U)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_U[fw_a] = l_U[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_B)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_B[fw_a] = l_B[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_J)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_J[fw_a] = l_J[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_K)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_K[fw_a] = l_K[i0 + fw_pick[fw_a]];
+                    if (!fw_same_eps)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_eps[fw_a] = eps[i0 + fw_pick[fw_a]];
+                    if (!fw_same_d_JK)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_d_JK[fw_a] = d_JK[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_G)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_G[fw_a] = l_G[i0 + fw_pick[fw_a]];
+                    if (!fw_same_l_GH)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_GH[fw_a] = l_GH[i0 + fw_pick[fw_a]];
+                    if (!fw_same_phi_kh)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_phi_kh[fw_a] = phi_kh[i0 + fw_pick[fw_a]];
+                    if (!fw_same_i)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            for (int fw_c = 0; fw_c < 3; ++fw_c)
+                                g_i[3 * fw_a + fw_c] = i[3 * (i0 + fw_pick[fw_a]) + fw_c];
+                    if (!fw_same_l_I)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_I[fw_a] = l_I[i0 + fw_pick[fw_a]];
+                    if (!fw_same_z_a)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_z_a[fw_a] = z_a[i0 + fw_pick[fw_a]];
+                    if (!fw_same_u)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_u[fw_a] = u[i0 + fw_pick[fw_a]];
+                    fw_closure_check_ball(fw_nc, g_theta_oa, g_theta_bc, g_alpha_K, g_theta_L, g_phi_L, g_l_L, g_c, g_theta_U, g_phi_U, g_l_U, g_l_B, g_l_J, g_l_K, g_eps, g_d_JK, g_l_G, g_l_GH, g_phi_kh, g_i, g_l_I, g_z_a, g_u, fw_ck);
+                }
+                for (size_t fw_c = 0; fw_c < fw_nc; ++fw_c) {
+                    const size_t j = fw_pick[fw_c];
+                    out[10 * (i0 + j) + 0] = fw_x[0][j];
+                    out[10 * (i0 + j) + 1] = fw_x[1][j];
+                    out[10 * (i0 + j) + 2] = fw_x[2][j];
+                    for (int fw_r = 0; fw_r < 6; ++fw_r)
+                        out[10 * (i0 + j) + 3 + fw_r] = fw_ck[6 * fw_c + fw_r];
+                    out[10 * (i0 + j) + 9] = fw_stuck[j] ? 1.0 : 0.0;
+                }
+            }
+            fw_na = fw_nl;
+            if (!fw_na)
+                break;
+            /* one step of every live sample (its finite components taken) */
+            if (fw_na == m) {
+                fw_closure_step_ball(m, fw_x[0], fw_x[1], fw_x[2], theta_L + i0, phi_L + i0, l_L + i0, c + 3 * i0, theta_U + i0, phi_U + i0, l_U + i0, l_B + i0, l_J + i0, l_K + i0, eps + i0, d_JK + i0, l_G + i0, l_GH + i0, phi_kh + i0, i + 3 * i0, l_I + i0, z_a + i0, u + i0, fw_st);
+            } else {
+                for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                    g_theta_oa[fw_a] = fw_x[0][fw_live[fw_a]];
+                for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                    g_theta_bc[fw_a] = fw_x[1][fw_live[fw_a]];
+                for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                    g_alpha_K[fw_a] = fw_x[2][fw_live[fw_a]];
+                if (!fw_same_theta_L)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_theta_L[fw_a] = theta_L[i0 + fw_live[fw_a]];
+                if (!fw_same_phi_L)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_phi_L[fw_a] = phi_L[i0 + fw_live[fw_a]];
+                if (!fw_same_l_L)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_L[fw_a] = l_L[i0 + fw_live[fw_a]];
+                if (!fw_same_c)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        for (int fw_c = 0; fw_c < 3; ++fw_c)
+                            g_c[3 * fw_a + fw_c] = c[3 * (i0 + fw_live[fw_a]) + fw_c];
+                if (!fw_same_theta_U)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_theta_U[fw_a] = theta_U[i0 + fw_live[fw_a]];
+                if (!fw_same_phi_U)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_phi_U[fw_a] = phi_U[i0 + fw_live[fw_a]];
+                if (!fw_same_l_U)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_U[fw_a] = l_U[i0 + fw_live[fw_a]];
+                if (!fw_same_l_B)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_B[fw_a] = l_B[i0 + fw_live[fw_a]];
+                if (!fw_same_l_J)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_J[fw_a] = l_J[i0 + fw_live[fw_a]];
+                if (!fw_same_l_K)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_K[fw_a] = l_K[i0 + fw_live[fw_a]];
+                if (!fw_same_eps)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_eps[fw_a] = eps[i0 + fw_live[fw_a]];
+                if (!fw_same_d_JK)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_d_JK[fw_a] = d_JK[i0 + fw_live[fw_a]];
+                if (!fw_same_l_G)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_G[fw_a] = l_G[i0 + fw_live[fw_a]];
+                if (!fw_same_l_GH)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_GH[fw_a] = l_GH[i0 + fw_live[fw_a]];
+                if (!fw_same_phi_kh)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_phi_kh[fw_a] = phi_kh[i0 + fw_live[fw_a]];
+                if (!fw_same_i)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        for (int fw_c = 0; fw_c < 3; ++fw_c)
+                            g_i[3 * fw_a + fw_c] = i[3 * (i0 + fw_live[fw_a]) + fw_c];
+                if (!fw_same_l_I)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_I[fw_a] = l_I[i0 + fw_live[fw_a]];
+                if (!fw_same_z_a)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_z_a[fw_a] = z_a[i0 + fw_live[fw_a]];
+                if (!fw_same_u)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_u[fw_a] = u[i0 + fw_live[fw_a]];
+                fw_closure_step_ball(fw_na, g_theta_oa, g_theta_bc, g_alpha_K, g_theta_L, g_phi_L, g_l_L, g_c, g_theta_U, g_phi_U, g_l_U, g_l_B, g_l_J, g_l_K, g_eps, g_d_JK, g_l_G, g_l_GH, g_phi_kh, g_i, g_l_I, g_z_a, g_u, fw_st);
+            }
+            fw_nc = 0;
+            for (size_t fw_a = 0; fw_a < fw_na; ++fw_a) {
+                const size_t j = fw_live[fw_a];
+                int fw_finite = 1, fw_large = 0;
+                for (int fw_q = 0; fw_q < 3; ++fw_q) {
+                    const double fw_d = fw_st[3 * fw_a + fw_q];
+                    if (isfinite(fw_d))
+                        fw_x[fw_q][j] += fw_d;
+                    else
+                        fw_finite = 0;
+                    fw_large |= fabs(fw_d) > step_small[i0 + j];
+                }
+                fw_stuck[j] = !fw_finite;
+                fw_stop[j] = 0;
+                if (!fw_finite || !fw_large)
+                    fw_pick[fw_nc++] = j;
+            }
+            if (!fw_nc)
+                continue;
+            /* the samples checked stop where the step was not finite or every residual is within the tolerance */
+            if (fw_nc == m) {
+                fw_closure_check_ball(m, fw_x[0], fw_x[1], fw_x[2], theta_L + i0, phi_L + i0, l_L + i0, c + 3 * i0, theta_U + i0, phi_U + i0, l_U + i0, l_B + i0, l_J + i0, l_K + i0, eps + i0, d_JK + i0, l_G + i0, l_GH + i0, phi_kh + i0, i + 3 * i0, l_I + i0, z_a + i0, u + i0, fw_ck);
+            } else {
+                for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                    g_theta_oa[fw_a] = fw_x[0][fw_pick[fw_a]];
+                for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                    g_theta_bc[fw_a] = fw_x[1][fw_pick[fw_a]];
+                for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                    g_alpha_K[fw_a] = fw_x[2][fw_pick[fw_a]];
+                if (!fw_same_theta_L)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_theta_L[fw_a] = theta_L[i0 + fw_pick[fw_a]];
+                if (!fw_same_phi_L)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_phi_L[fw_a] = phi_L[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_L)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_L[fw_a] = l_L[i0 + fw_pick[fw_a]];
+                if (!fw_same_c)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        for (int fw_c = 0; fw_c < 3; ++fw_c)
+                            g_c[3 * fw_a + fw_c] = c[3 * (i0 + fw_pick[fw_a]) + fw_c];
+                if (!fw_same_theta_U)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_theta_U[fw_a] = theta_U[i0 + fw_pick[fw_a]];
+                if (!fw_same_phi_U)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_phi_U[fw_a] = phi_U[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_U)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_U[fw_a] = l_U[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_B)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_B[fw_a] = l_B[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_J)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_J[fw_a] = l_J[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_K)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_K[fw_a] = l_K[i0 + fw_pick[fw_a]];
+                if (!fw_same_eps)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_eps[fw_a] = eps[i0 + fw_pick[fw_a]];
+                if (!fw_same_d_JK)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_d_JK[fw_a] = d_JK[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_G)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_G[fw_a] = l_G[i0 + fw_pick[fw_a]];
+                if (!fw_same_l_GH)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_GH[fw_a] = l_GH[i0 + fw_pick[fw_a]];
+                if (!fw_same_phi_kh)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_phi_kh[fw_a] = phi_kh[i0 + fw_pick[fw_a]];
+                if (!fw_same_i)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        for (int fw_c = 0; fw_c < 3; ++fw_c)
+                            g_i[3 * fw_a + fw_c] = i[3 * (i0 + fw_pick[fw_a]) + fw_c];
+                if (!fw_same_l_I)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_I[fw_a] = l_I[i0 + fw_pick[fw_a]];
+                if (!fw_same_z_a)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_z_a[fw_a] = z_a[i0 + fw_pick[fw_a]];
+                if (!fw_same_u)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_u[fw_a] = u[i0 + fw_pick[fw_a]];
+                fw_closure_check_ball(fw_nc, g_theta_oa, g_theta_bc, g_alpha_K, g_theta_L, g_phi_L, g_l_L, g_c, g_theta_U, g_phi_U, g_l_U, g_l_B, g_l_J, g_l_K, g_eps, g_d_JK, g_l_G, g_l_GH, g_phi_kh, g_i, g_l_I, g_z_a, g_u, fw_ck);
+            }
+            for (size_t fw_c = 0; fw_c < fw_nc; ++fw_c) {
+                const size_t j = fw_pick[fw_c];
+                int fw_met = 1;
+                for (int fw_q = 0; fw_q < 3; ++fw_q)
+                    fw_met &= fabs(fw_ck[6 * fw_c + fw_q]) <= tolerance[i0 + j];
+                if (fw_stuck[j] || fw_met) {
+                    fw_stop[j] = 1;
+                    out[10 * (i0 + j) + 0] = fw_x[0][j];
+                    out[10 * (i0 + j) + 1] = fw_x[1][j];
+                    out[10 * (i0 + j) + 2] = fw_x[2][j];
+                    for (int fw_r = 0; fw_r < 6; ++fw_r)
+                        out[10 * (i0 + j) + 3 + fw_r] = fw_ck[6 * fw_c + fw_r];
+                    out[10 * (i0 + j) + 9] = fw_stuck[j] ? 1.0 : 0.0;
+                }
+            }
+            fw_nl = 0;
+            for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                if (!fw_stop[fw_live[fw_a]])
+                    fw_live[fw_nl++] = fw_live[fw_a];
+            fw_na = fw_nl;
+        }
+    }
+    fesetexceptflag(&fw_flags, FE_ALL_EXCEPT);
 }

@@ -1004,9 +1004,9 @@ void fw_loads_system(size_t n, const double *restrict theta_L, const double *res
  *
  * Parameters
  * ----------
- * theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
- * theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
- * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+ * theta_oa: lower arm's angle (2) of the current iterate [rad]
+ * theta_bc: upper arm's angle (3) of the current iterate [rad]
+ * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
  * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
  * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
  * l_L: Length of the lower arm OA (16). [m]
@@ -1024,7 +1024,7 @@ void fw_loads_system(size_t n, const double *restrict theta_L, const double *res
  * phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
  * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
  * l_I: Length of the tie rod HI (18). [m]
- * z_k: the wheel centre's height z_K that the travel input asks for [m] [m]
+ * z_k: the wheel centre's height z_K that the travel input asks for [m]
  * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
  *
  * Returns
@@ -1043,9 +1043,9 @@ void fw_closure_residual_wheel(size_t n, const double *restrict theta_oa, const 
  *
  * Parameters
  * ----------
- * theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
- * theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
- * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+ * theta_oa: lower arm's angle (2) of the current iterate [rad]
+ * theta_bc: upper arm's angle (3) of the current iterate [rad]
+ * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
  * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
  * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
  * l_L: Length of the lower arm OA (16). [m]
@@ -1063,7 +1063,7 @@ void fw_closure_residual_wheel(size_t n, const double *restrict theta_oa, const 
  * phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
  * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
  * l_I: Length of the tie rod HI (18). [m]
- * z_k: the wheel centre's height z_K that the travel input asks for [m] [m]
+ * z_k: the wheel centre's height z_K that the travel input asks for [m]
  * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
  *
  * Returns
@@ -1082,9 +1082,9 @@ void fw_closure_check_wheel(size_t n, const double *restrict theta_oa, const dou
  *
  * Parameters
  * ----------
- * theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
- * theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
- * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+ * theta_oa: lower arm's angle (2) of the current iterate [rad]
+ * theta_bc: upper arm's angle (3) of the current iterate [rad]
+ * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
  * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
  * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
  * l_L: Length of the lower arm OA (16). [m]
@@ -1102,7 +1102,7 @@ void fw_closure_check_wheel(size_t n, const double *restrict theta_oa, const dou
  * phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
  * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
  * l_I: Length of the tie rod HI (18). [m]
- * z_k: the wheel centre's height z_K that the travel input asks for [m] [m]
+ * z_k: the wheel centre's height z_K that the travel input asks for [m]
  * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
  *
  * Returns
@@ -1121,9 +1121,9 @@ void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, const doub
  *
  * Parameters
  * ----------
- * theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
- * theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
- * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+ * theta_oa: lower arm's angle (2) of the current iterate [rad]
+ * theta_bc: upper arm's angle (3) of the current iterate [rad]
+ * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
  * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
  * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
  * l_L: Length of the lower arm OA (16). [m]
@@ -1141,7 +1141,7 @@ void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, const doub
  * phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
  * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
  * l_I: Length of the tie rod HI (18). [m]
- * z_a: the lower ball joint's height z_A that the travel input asks for [m] [m]
+ * z_a: the lower ball joint's height z_A that the travel input asks for [m]
  * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
  *
  * Returns
@@ -1160,9 +1160,9 @@ void fw_closure_residual_ball(size_t n, const double *restrict theta_oa, const d
  *
  * Parameters
  * ----------
- * theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
- * theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
- * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+ * theta_oa: lower arm's angle (2) of the current iterate [rad]
+ * theta_bc: upper arm's angle (3) of the current iterate [rad]
+ * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
  * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
  * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
  * l_L: Length of the lower arm OA (16). [m]
@@ -1180,7 +1180,7 @@ void fw_closure_residual_ball(size_t n, const double *restrict theta_oa, const d
  * phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
  * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
  * l_I: Length of the tie rod HI (18). [m]
- * z_a: the lower ball joint's height z_A that the travel input asks for [m] [m]
+ * z_a: the lower ball joint's height z_A that the travel input asks for [m]
  * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
  *
  * Returns
@@ -1199,9 +1199,9 @@ void fw_closure_check_ball(size_t n, const double *restrict theta_oa, const doub
  *
  * Parameters
  * ----------
- * theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
- * theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
- * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+ * theta_oa: lower arm's angle (2) of the current iterate [rad]
+ * theta_bc: upper arm's angle (3) of the current iterate [rad]
+ * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
  * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
  * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
  * l_L: Length of the lower arm OA (16). [m]
@@ -1219,7 +1219,7 @@ void fw_closure_check_ball(size_t n, const double *restrict theta_oa, const doub
  * phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
  * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
  * l_I: Length of the tie rod HI (18). [m]
- * z_a: the lower ball joint's height z_A that the travel input asks for [m] [m]
+ * z_a: the lower ball joint's height z_A that the travel input asks for [m]
  * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
  *
  * Returns
@@ -1238,9 +1238,9 @@ void fw_closure_step_ball(size_t n, const double *restrict theta_oa, const doubl
  *
  * Parameters
  * ----------
- * theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
- * theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
- * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+ * theta_oa: lower arm's angle (2) of the current iterate [rad]
+ * theta_bc: upper arm's angle (3) of the current iterate [rad]
+ * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
  * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
  * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
  * l_L: Length of the lower arm OA (16). [m]
@@ -1258,7 +1258,7 @@ void fw_closure_step_ball(size_t n, const double *restrict theta_oa, const doubl
  * phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
  * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
  * l_I: Length of the tie rod HI (18). [m] (not used by this kernel: its family shares one argument list)
- * z_k: the wheel centre's height z_K that the travel input asks for [m] [m] (not used by this kernel: its family shares one argument list)
+ * z_k: the wheel centre's height z_K that the travel input asks for [m] (not used by this kernel: its family shares one argument list)
  * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
  *
  * Returns
@@ -1277,9 +1277,9 @@ void fw_closure_jacobian(size_t n, const double *restrict theta_oa, const double
  *
  * Parameters
  * ----------
- * theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
- * theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
- * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+ * theta_oa: lower arm's angle (2) of the current iterate [rad]
+ * theta_bc: upper arm's angle (3) of the current iterate [rad]
+ * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
  * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
  * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
  * l_L: Length of the lower arm OA (16). [m]
@@ -1292,7 +1292,7 @@ void fw_closure_jacobian(size_t n, const double *restrict theta_oa, const double
  * eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
  * d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]
  * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
- * r: tyre radius [m] [m]
+ * r: tyre radius [m]
  *
  * Returns
  * -------
@@ -1310,9 +1310,9 @@ void fw_closure_wheel(size_t n, const double *restrict theta_oa, const double *r
  *
  * Parameters
  * ----------
- * theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
- * theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
- * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+ * theta_oa: lower arm's angle (2) of the current iterate [rad]
+ * theta_bc: upper arm's angle (3) of the current iterate [rad]
+ * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
  * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
  * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
  * l_L: Length of the lower arm OA (16). [m]
@@ -1342,9 +1342,9 @@ void fw_closure_spindle_rates(size_t n, const double *restrict theta_oa, const d
  *
  * Parameters
  * ----------
- * theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
- * theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
- * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+ * theta_oa: lower arm's angle (2) of the current iterate [rad]
+ * theta_bc: upper arm's angle (3) of the current iterate [rad]
+ * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
  * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
  * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
  * l_L: Length of the lower arm OA (16). [m]
@@ -1373,9 +1373,9 @@ void fw_closure_joints(size_t n, const double *restrict theta_oa, const double *
  *
  * Parameters
  * ----------
- * theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
- * theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
- * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+ * theta_oa: lower arm's angle (2) of the current iterate [rad]
+ * theta_bc: upper arm's angle (3) of the current iterate [rad]
+ * alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
  * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
  * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
  * l_L: Length of the lower arm OA (16). [m]
@@ -1394,7 +1394,7 @@ void fw_closure_joints(size_t n, const double *restrict theta_oa, const double *
  * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
  * p_L: (..., 3) spring seat P, fixed in the lower arm, (x_p_L, y_p_L, z_p_L) in the lower arm's frame x_L y_L z_L of (2) [m]
  * q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
- * r: tyre radius [m] [m]
+ * r: tyre radius [m]
  *
  * Returns
  * -------
@@ -1404,6 +1404,90 @@ void fw_closure_joints(size_t n, const double *restrict theta_oa, const double *
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_closure_outputs(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict p_L, const double *restrict q, const double *restrict r, double *restrict out);
+
+/* fw_closure_newton_wheel: 10 double(s) out per sample.
+ * Linkage closure, travel given as the wheel centre's height: Newton's method from each state's start, state by state, to the tolerance (the closure's solver).
+ *
+ * Irie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, definition.
+ *
+ * Parameters
+ * ----------
+ * theta_oa: lower arm's angle (2), the start [rad]
+ * theta_bc: upper arm's angle (3), the start [rad]
+ * alpha_K: kingpin rotation angle, the start (left positive, like α) [rad]
+ * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+ * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+ * l_L: Length of the lower arm OA (16). [m]
+ * c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+ * theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+ * phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+ * l_U: Length of the upper arm BC (17), (62). [m]
+ * l_B: Length AB of the king-pin (text after (54)). [m]
+ * l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]
+ * l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]
+ * eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+ * d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]
+ * l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]
+ * l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]
+ * phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
+ * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+ * l_I: Length of the tie rod HI (18). [m]
+ * z_k: the wheel centre's height z_K that the travel input asks for [m]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ * tolerance: every residual within this stops a sample [the residuals' unit]
+ * step_small: a sample is checked once no component of its step exceeds this [the unknowns' unit]
+ * iterations: the most steps a sample takes (a whole number, at most 10^4; NaN: none) [1]
+ *
+ * Returns
+ * -------
+ * (...,10) the last iterate of theta_oa, theta_bc, alpha_K [rad]; then closure_check_wheel of it (the residuals (the wheel centre's height minus its target, |AB| - l_B, |HI| - l_I) [m], det J [m^3/rad^3], J_11 = ∂|AB|/∂θ_bc and J_22 = ∂|HI|/∂α_K [m/rad]); then 1 where the sample stopped on a step that was not finite (a singular Jacobian), else 0.  A sample converged where each of outputs 3..5 (its residuals) is within the tolerance [rad; m, m^3/rad^3, m/rad; 1]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_closure_newton_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, const double *restrict tolerance, const double *restrict step_small, const double *restrict iterations, double *restrict out);
+
+/* fw_closure_newton_ball: 10 double(s) out per sample.
+ * Linkage closure, travel given as the lower ball joint's height: Newton's method from each state's start, state by state, to the tolerance (the closure's solver).
+ *
+ * Irie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, definition.
+ *
+ * Parameters
+ * ----------
+ * theta_oa: lower arm's angle (2), the start [rad]
+ * theta_bc: upper arm's angle (3), the start [rad]
+ * alpha_K: kingpin rotation angle, the start (left positive, like α) [rad]
+ * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+ * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+ * l_L: Length of the lower arm OA (16). [m]
+ * c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+ * theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+ * phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+ * l_U: Length of the upper arm BC (17), (62). [m]
+ * l_B: Length AB of the king-pin (text after (54)). [m]
+ * l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]
+ * l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]
+ * eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+ * d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]
+ * l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]
+ * l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]
+ * phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
+ * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+ * l_I: Length of the tie rod HI (18). [m]
+ * z_a: the lower ball joint's height z_A that the travel input asks for [m]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ * tolerance: every residual within this stops a sample [the residuals' unit]
+ * step_small: a sample is checked once no component of its step exceeds this [the unknowns' unit]
+ * iterations: the most steps a sample takes (a whole number, at most 10^4; NaN: none) [1]
+ *
+ * Returns
+ * -------
+ * (...,10) the last iterate of theta_oa, theta_bc, alpha_K [rad]; then closure_check_ball of it (the residuals (the lower ball joint's height minus its target, |AB| - l_B, |HI| - l_I) [m], det J [m^3/rad^3], J_11 = ∂|AB|/∂θ_bc and J_22 = ∂|HI|/∂α_K [m/rad]); then 1 where the sample stopped on a step that was not finite (a singular Jacobian), else 0.  A sample converged where each of outputs 3..5 (its residuals) is within the tolerance [rad; m, m^3/rad^3, m/rad; 1]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_closure_newton_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, const double *restrict tolerance, const double *restrict step_small, const double *restrict iterations, double *restrict out);
 
 /* The inverse trigonometric functions of the kernels, n values at a time (fw_atan2_n: out[i] =
  * atan2(y[i], x[i])), branch-free so that the kernels' loops vectorise.  Strict build: within 2 ulp of

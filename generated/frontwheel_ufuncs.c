@@ -4048,9 +4048,9 @@ static const char fwu_closure_residual_wheel_doc[] =
     "\n"
     "Parameters\n"
     "----------\n"
-    "theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\n"
-    "theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\n"
-    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\n"
+    "theta_oa: lower arm's angle (2) of the current iterate [rad]\n"
+    "theta_bc: upper arm's angle (3) of the current iterate [rad]\n"
+    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]\n"
     "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
     "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
     "l_L: Length of the lower arm OA (16). [m]\n"
@@ -4068,7 +4068,7 @@ static const char fwu_closure_residual_wheel_doc[] =
     "phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\n"
     "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
     "l_I: Length of the tie rod HI (18). [m]\n"
-    "z_k: the wheel centre's height z_K that the travel input asks for [m] [m]\n"
+    "z_k: the wheel centre's height z_K that the travel input asks for [m]\n"
     "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
     "\n"
     "Returns\n"
@@ -4237,9 +4237,9 @@ static const char fwu_closure_check_wheel_doc[] =
     "\n"
     "Parameters\n"
     "----------\n"
-    "theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\n"
-    "theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\n"
-    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\n"
+    "theta_oa: lower arm's angle (2) of the current iterate [rad]\n"
+    "theta_bc: upper arm's angle (3) of the current iterate [rad]\n"
+    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]\n"
     "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
     "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
     "l_L: Length of the lower arm OA (16). [m]\n"
@@ -4257,7 +4257,7 @@ static const char fwu_closure_check_wheel_doc[] =
     "phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\n"
     "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
     "l_I: Length of the tie rod HI (18). [m]\n"
-    "z_k: the wheel centre's height z_K that the travel input asks for [m] [m]\n"
+    "z_k: the wheel centre's height z_K that the travel input asks for [m]\n"
     "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
     "\n"
     "Returns\n"
@@ -4426,9 +4426,9 @@ static const char fwu_closure_step_wheel_doc[] =
     "\n"
     "Parameters\n"
     "----------\n"
-    "theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\n"
-    "theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\n"
-    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\n"
+    "theta_oa: lower arm's angle (2) of the current iterate [rad]\n"
+    "theta_bc: upper arm's angle (3) of the current iterate [rad]\n"
+    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]\n"
     "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
     "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
     "l_L: Length of the lower arm OA (16). [m]\n"
@@ -4446,7 +4446,7 @@ static const char fwu_closure_step_wheel_doc[] =
     "phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\n"
     "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
     "l_I: Length of the tie rod HI (18). [m]\n"
-    "z_k: the wheel centre's height z_K that the travel input asks for [m] [m]\n"
+    "z_k: the wheel centre's height z_K that the travel input asks for [m]\n"
     "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
     "\n"
     "Returns\n"
@@ -4615,9 +4615,9 @@ static const char fwu_closure_residual_ball_doc[] =
     "\n"
     "Parameters\n"
     "----------\n"
-    "theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\n"
-    "theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\n"
-    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\n"
+    "theta_oa: lower arm's angle (2) of the current iterate [rad]\n"
+    "theta_bc: upper arm's angle (3) of the current iterate [rad]\n"
+    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]\n"
     "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
     "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
     "l_L: Length of the lower arm OA (16). [m]\n"
@@ -4635,7 +4635,7 @@ static const char fwu_closure_residual_ball_doc[] =
     "phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\n"
     "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
     "l_I: Length of the tie rod HI (18). [m]\n"
-    "z_a: the lower ball joint's height z_A that the travel input asks for [m] [m]\n"
+    "z_a: the lower ball joint's height z_A that the travel input asks for [m]\n"
     "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
     "\n"
     "Returns\n"
@@ -4804,9 +4804,9 @@ static const char fwu_closure_check_ball_doc[] =
     "\n"
     "Parameters\n"
     "----------\n"
-    "theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\n"
-    "theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\n"
-    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\n"
+    "theta_oa: lower arm's angle (2) of the current iterate [rad]\n"
+    "theta_bc: upper arm's angle (3) of the current iterate [rad]\n"
+    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]\n"
     "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
     "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
     "l_L: Length of the lower arm OA (16). [m]\n"
@@ -4824,7 +4824,7 @@ static const char fwu_closure_check_ball_doc[] =
     "phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\n"
     "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
     "l_I: Length of the tie rod HI (18). [m]\n"
-    "z_a: the lower ball joint's height z_A that the travel input asks for [m] [m]\n"
+    "z_a: the lower ball joint's height z_A that the travel input asks for [m]\n"
     "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
     "\n"
     "Returns\n"
@@ -4993,9 +4993,9 @@ static const char fwu_closure_step_ball_doc[] =
     "\n"
     "Parameters\n"
     "----------\n"
-    "theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\n"
-    "theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\n"
-    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\n"
+    "theta_oa: lower arm's angle (2) of the current iterate [rad]\n"
+    "theta_bc: upper arm's angle (3) of the current iterate [rad]\n"
+    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]\n"
     "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
     "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
     "l_L: Length of the lower arm OA (16). [m]\n"
@@ -5013,7 +5013,7 @@ static const char fwu_closure_step_ball_doc[] =
     "phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\n"
     "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
     "l_I: Length of the tie rod HI (18). [m]\n"
-    "z_a: the lower ball joint's height z_A that the travel input asks for [m] [m]\n"
+    "z_a: the lower ball joint's height z_A that the travel input asks for [m]\n"
     "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
     "\n"
     "Returns\n"
@@ -5184,9 +5184,9 @@ static const char fwu_closure_jacobian_doc[] =
     "\n"
     "Parameters\n"
     "----------\n"
-    "theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\n"
-    "theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\n"
-    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\n"
+    "theta_oa: lower arm's angle (2) of the current iterate [rad]\n"
+    "theta_bc: upper arm's angle (3) of the current iterate [rad]\n"
+    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]\n"
     "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
     "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
     "l_L: Length of the lower arm OA (16). [m]\n"
@@ -5204,7 +5204,7 @@ static const char fwu_closure_jacobian_doc[] =
     "phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\n"
     "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
     "l_I: Length of the tie rod HI (18). [m] (not used by this kernel: its family shares one argument list)\n"
-    "z_k: the wheel centre's height z_K that the travel input asks for [m] [m] (not used by this kernel: its family shares one argument list)\n"
+    "z_k: the wheel centre's height z_K that the travel input asks for [m] (not used by this kernel: its family shares one argument list)\n"
     "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
     "\n"
     "Returns\n"
@@ -5344,9 +5344,9 @@ static const char fwu_closure_wheel_doc[] =
     "\n"
     "Parameters\n"
     "----------\n"
-    "theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\n"
-    "theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\n"
-    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\n"
+    "theta_oa: lower arm's angle (2) of the current iterate [rad]\n"
+    "theta_bc: upper arm's angle (3) of the current iterate [rad]\n"
+    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]\n"
     "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
     "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
     "l_L: Length of the lower arm OA (16). [m]\n"
@@ -5359,7 +5359,7 @@ static const char fwu_closure_wheel_doc[] =
     "eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\n"
     "d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]\n"
     "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
-    "r: tyre radius [m] [m]\n"
+    "r: tyre radius [m]\n"
     "\n"
     "Returns\n"
     "-------\n"
@@ -5493,9 +5493,9 @@ static const char fwu_closure_spindle_rates_doc[] =
     "\n"
     "Parameters\n"
     "----------\n"
-    "theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\n"
-    "theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\n"
-    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\n"
+    "theta_oa: lower arm's angle (2) of the current iterate [rad]\n"
+    "theta_bc: upper arm's angle (3) of the current iterate [rad]\n"
+    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]\n"
     "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
     "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
     "l_L: Length of the lower arm OA (16). [m]\n"
@@ -5636,9 +5636,9 @@ static const char fwu_closure_joints_doc[] =
     "\n"
     "Parameters\n"
     "----------\n"
-    "theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\n"
-    "theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\n"
-    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\n"
+    "theta_oa: lower arm's angle (2) of the current iterate [rad]\n"
+    "theta_bc: upper arm's angle (3) of the current iterate [rad]\n"
+    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]\n"
     "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
     "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
     "l_L: Length of the lower arm OA (16). [m]\n"
@@ -5819,9 +5819,9 @@ static const char fwu_closure_outputs_doc[] =
     "\n"
     "Parameters\n"
     "----------\n"
-    "theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]\n"
-    "theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]\n"
-    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]\n"
+    "theta_oa: lower arm's angle (2) of the current iterate [rad]\n"
+    "theta_bc: upper arm's angle (3) of the current iterate [rad]\n"
+    "alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]\n"
     "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
     "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
     "l_L: Length of the lower arm OA (16). [m]\n"
@@ -5840,11 +5840,425 @@ static const char fwu_closure_outputs_doc[] =
     "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
     "p_L: (..., 3) spring seat P, fixed in the lower arm, (x_p_L, y_p_L, z_p_L) in the lower arm's frame x_L y_L z_L of (2) [m]\n"
     "q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]\n"
-    "r: tyre radius [m] [m]\n"
+    "r: tyre radius [m]\n"
     "\n"
     "Returns\n"
     "-------\n"
     "(...,39) A_x, A_y, A_z, B_x, B_y, B_z, G_x, G_y, G_z, H_x, H_y, H_z, J_x, J_y, J_z, K_x, K_y, K_z, E_x, E_y, E_z, P_x, P_y, P_z, spindle_x, spindle_y, spindle_z, alpha, sigma, lam, gamma, theta_K, eps, scrub_radius, trail, kingpin_offset, spring_length, kingpin_length, tie_rod_length: points in xyz [m], the spindle unit [1], angles [rad], lengths [m] (frontwheel.closure.OUTPUTS) [m, rad]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* closure_newton_wheel: 25 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1 doubles per sample), 10 output value(s) per sample. */
+static void fwu_closure_newton_wheel(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[28];
+    const int out_contiguous = steps[25] == 10 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[25];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[25];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[25];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[25];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[25];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[25];
+    const int direct_6 = steps[6] == 3 * (npy_intp)FWU_D && steps[26] == (npy_intp)FWU_D && args[6] != args[25];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[25];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[25];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[25];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[25];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[25];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[25];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[25];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[25];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[25];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[25];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[25];
+    const int direct_18 = steps[18] == 3 * (npy_intp)FWU_D && steps[27] == (npy_intp)FWU_D && args[18] != args[25];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[25];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[25];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[25];
+    const int direct_22 = steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[25];
+    const int direct_23 = steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[25];
+    const int direct_24 = steps[24] == 1 * (npy_intp)FWU_D && args[24] != args[25];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23 && direct_24) {
+        fw_closure_newton_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (const double *)args[24], (double *)args[25]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[3 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double in_18[3 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double in_22[1 * FWU_BLOCK];
+    double in_23[1 * FWU_BLOCK];
+    double in_24[1 * FWU_BLOCK];
+    double out_b[10 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[26]);
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_18[3 * j + c] = *(const double *)(args[18] + (i0 + j) * steps[18] + c * steps[27]);
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (!direct_22 && (i0 == 0 || steps[22] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_22[j] = *(const double *)(args[22] + (i0 + j) * steps[22]);
+        if (!direct_23 && (i0 == 0 || steps[23] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
+        if (!direct_24 && (i0 == 0 || steps[24] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_24[j] = *(const double *)(args[24] + (i0 + j) * steps[24]);
+        fw_closure_newton_wheel((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, direct_24 ? (const double *)(args[24] + i0 * steps[24]) : in_24, out_contiguous ? (double *)(args[25] + i0 * steps[25]) : out_b);
+        if (out_contiguous)
+            continue;
+        if (steps[25] < s_col) {  /* the samples adjacent: one run per component */
+            for (int c = 0; c < 10; ++c) {
+                char *o = args[25] + i0 * steps[25] + c * s_col;
+                for (npy_intp j = 0; j < m; ++j)
+                    *(double *)(o + j * steps[25]) = out_b[10 * j + c];
+            }
+            continue;
+        }
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[25] + (i0 + j) * steps[25];
+            for (int c = 0; c < 10; ++c)
+                *(double *)(o + c * s_col) = out_b[10 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_closure_newton_wheel_funcs[1] = { fwu_closure_newton_wheel };
+static void *fwu_closure_newton_wheel_data[1] = { NULL };
+static char fwu_closure_newton_wheel_types[26] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_closure_newton_wheel_doc[] =
+    "Linkage closure, travel given as the wheel centre's height: Newton's method from each state's start, state by state, to the tolerance (the closure's solver).\n"
+    "\n"
+    "Irie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, definition.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "theta_oa: lower arm's angle (2), the start [rad]\n"
+    "theta_bc: upper arm's angle (3), the start [rad]\n"
+    "alpha_K: kingpin rotation angle, the start (left positive, like α) [rad]\n"
+    "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
+    "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
+    "l_L: Length of the lower arm OA (16). [m]\n"
+    "c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\n"
+    "theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\n"
+    "phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\n"
+    "l_U: Length of the upper arm BC (17), (62). [m]\n"
+    "l_B: Length AB of the king-pin (text after (54)). [m]\n"
+    "l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]\n"
+    "l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]\n"
+    "eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\n"
+    "d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]\n"
+    "l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]\n"
+    "l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]\n"
+    "phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\n"
+    "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
+    "l_I: Length of the tie rod HI (18). [m]\n"
+    "z_k: the wheel centre's height z_K that the travel input asks for [m]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "tolerance: every residual within this stops a sample [the residuals' unit]\n"
+    "step_small: a sample is checked once no component of its step exceeds this [the unknowns' unit]\n"
+    "iterations: the most steps a sample takes (a whole number, at most 10^4; NaN: none) [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,10) the last iterate of theta_oa, theta_bc, alpha_K [rad]; then closure_check_wheel of it (the residuals (the wheel centre's height minus its target, |AB| - l_B, |HI| - l_I) [m], det J [m^3/rad^3], J_11 = ∂|AB|/∂θ_bc and J_22 = ∂|HI|/∂α_K [m/rad]); then 1 where the sample stopped on a step that was not finite (a singular Jacobian), else 0.  A sample converged where each of outputs 3..5 (its residuals) is within the tolerance [rad; m, m^3/rad^3, m/rad; 1]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* closure_newton_ball: 25 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1 doubles per sample), 10 output value(s) per sample. */
+static void fwu_closure_newton_ball(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[28];
+    const int out_contiguous = steps[25] == 10 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[25];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[25];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[25];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[25];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[25];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[25];
+    const int direct_6 = steps[6] == 3 * (npy_intp)FWU_D && steps[26] == (npy_intp)FWU_D && args[6] != args[25];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[25];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[25];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[25];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[25];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[25];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[25];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[25];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[25];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[25];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[25];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[25];
+    const int direct_18 = steps[18] == 3 * (npy_intp)FWU_D && steps[27] == (npy_intp)FWU_D && args[18] != args[25];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[25];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[25];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[25];
+    const int direct_22 = steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[25];
+    const int direct_23 = steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[25];
+    const int direct_24 = steps[24] == 1 * (npy_intp)FWU_D && args[24] != args[25];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23 && direct_24) {
+        fw_closure_newton_ball((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (const double *)args[24], (double *)args[25]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[3 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double in_18[3 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double in_22[1 * FWU_BLOCK];
+    double in_23[1 * FWU_BLOCK];
+    double in_24[1 * FWU_BLOCK];
+    double out_b[10 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_6[3 * j + c] = *(const double *)(args[6] + (i0 + j) * steps[6] + c * steps[26]);
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_18[3 * j + c] = *(const double *)(args[18] + (i0 + j) * steps[18] + c * steps[27]);
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (!direct_22 && (i0 == 0 || steps[22] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_22[j] = *(const double *)(args[22] + (i0 + j) * steps[22]);
+        if (!direct_23 && (i0 == 0 || steps[23] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
+        if (!direct_24 && (i0 == 0 || steps[24] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_24[j] = *(const double *)(args[24] + (i0 + j) * steps[24]);
+        fw_closure_newton_ball((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, direct_24 ? (const double *)(args[24] + i0 * steps[24]) : in_24, out_contiguous ? (double *)(args[25] + i0 * steps[25]) : out_b);
+        if (out_contiguous)
+            continue;
+        if (steps[25] < s_col) {  /* the samples adjacent: one run per component */
+            for (int c = 0; c < 10; ++c) {
+                char *o = args[25] + i0 * steps[25] + c * s_col;
+                for (npy_intp j = 0; j < m; ++j)
+                    *(double *)(o + j * steps[25]) = out_b[10 * j + c];
+            }
+            continue;
+        }
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[25] + (i0 + j) * steps[25];
+            for (int c = 0; c < 10; ++c)
+                *(double *)(o + c * s_col) = out_b[10 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_closure_newton_ball_funcs[1] = { fwu_closure_newton_ball };
+static void *fwu_closure_newton_ball_data[1] = { NULL };
+static char fwu_closure_newton_ball_types[26] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_closure_newton_ball_doc[] =
+    "Linkage closure, travel given as the lower ball joint's height: Newton's method from each state's start, state by state, to the tolerance (the closure's solver).\n"
+    "\n"
+    "Irie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, definition.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "theta_oa: lower arm's angle (2), the start [rad]\n"
+    "theta_bc: upper arm's angle (3), the start [rad]\n"
+    "alpha_K: kingpin rotation angle, the start (left positive, like α) [rad]\n"
+    "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
+    "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
+    "l_L: Length of the lower arm OA (16). [m]\n"
+    "c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\n"
+    "theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\n"
+    "phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\n"
+    "l_U: Length of the upper arm BC (17), (62). [m]\n"
+    "l_B: Length AB of the king-pin (text after (54)). [m]\n"
+    "l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]\n"
+    "l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]\n"
+    "eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\n"
+    "d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]\n"
+    "l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]\n"
+    "l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]\n"
+    "phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\n"
+    "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
+    "l_I: Length of the tie rod HI (18). [m]\n"
+    "z_a: the lower ball joint's height z_A that the travel input asks for [m]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "tolerance: every residual within this stops a sample [the residuals' unit]\n"
+    "step_small: a sample is checked once no component of its step exceeds this [the unknowns' unit]\n"
+    "iterations: the most steps a sample takes (a whole number, at most 10^4; NaN: none) [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,10) the last iterate of theta_oa, theta_bc, alpha_K [rad]; then closure_check_ball of it (the residuals (the lower ball joint's height minus its target, |AB| - l_B, |HI| - l_I) [m], det J [m^3/rad^3], J_11 = ∂|AB|/∂θ_bc and J_22 = ∂|HI|/∂α_K [m/rad]); then 1 where the sample stopped on a step that was not finite (a singular Jacobian), else 0.  A sample converged where each of outputs 3..5 (its residuals) is within the tolerance [rad; m, m^3/rad^3, m/rad; 1]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -6137,6 +6551,14 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_outputs_funcs, fwu_closure_outputs_data,
             fwu_closure_outputs_types, 1, 22, 1, PyUFunc_None, "closure_outputs", fwu_closure_outputs_doc, 0,
             "(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),(),(),(),(3),(3),(3),()->(39)"), "closure_outputs") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_newton_wheel_funcs, fwu_closure_newton_wheel_data,
+            fwu_closure_newton_wheel_types, 1, 25, 1, PyUFunc_None, "closure_newton_wheel", fwu_closure_newton_wheel_doc, 0,
+            "(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),(),(),(),(3),(),(),(),(),(),()->(10)"), "closure_newton_wheel") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_newton_ball_funcs, fwu_closure_newton_ball_data,
+            fwu_closure_newton_ball_types, 1, 25, 1, PyUFunc_None, "closure_newton_ball", fwu_closure_newton_ball_doc, 0,
+            "(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),(),(),(),(3),(),(),(),(),(),()->(10)"), "closure_newton_ball") < 0)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndData(fwu_elem_atan2_funcs, fwu_elem_atan2_data, fwu_elem_atan2_types, 1,
             2, 1, PyUFunc_None, "atan2", "atan2 as the kernels compute it (fw_atan2_n).", 0), "atan2") < 0)

@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "road_forces_wheel_frame", "tyre_deflection", "effective_radius", "deflected_contact_centre", "force_application_points", "spindle_force", "spindle_moments", "wheel_spin_acceleration", "wheel_rotation_angles", "steer_gyro_moment", "steer_gyro_direction", "roll_gyro_moment", "roll_gyro_direction", "cornering_force", "road_resistance", "camber_thrust", "spring_force", "body_roll_angle", "member_loads", "loads_system", "closure_residual_wheel", "closure_check_wheel", "closure_step_wheel", "closure_residual_ball", "closure_check_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints", "closure_outputs"]
+__all__ = ["road_frame", "lower_arm_frame", "upper_arm_frame", "wheel_frame", "kingpin_theta_K", "kingpin_frame", "wheel_from_road", "ground_steer_angle", "ground_camber", "spindle_direction_kingpin", "kingpin_rotation_angle", "contact_travel_angle", "wheel_spin_rate", "contact_speed", "front_slip_angle", "lower_arm_angle", "upper_arm_angle", "tie_rod_direction", "spring_direction", "spring_length", "spring_deflection", "spring_seat", "road_forces_wheel_frame", "tyre_deflection", "effective_radius", "deflected_contact_centre", "force_application_points", "spindle_force", "spindle_moments", "wheel_spin_acceleration", "wheel_rotation_angles", "steer_gyro_moment", "steer_gyro_direction", "roll_gyro_moment", "roll_gyro_direction", "cornering_force", "road_resistance", "camber_thrust", "spring_force", "body_roll_angle", "member_loads", "loads_system", "closure_residual_wheel", "closure_check_wheel", "closure_step_wheel", "closure_residual_ball", "closure_check_ball", "closure_step_ball", "closure_jacobian", "closure_wheel", "closure_spindle_rates", "closure_joints", "closure_outputs", "closure_newton_wheel", "closure_newton_ball"]
 
 
 # What the ufuncs do for their arguments, done the same way here: inputs cast to float64 only where
@@ -34,6 +34,56 @@ def _output(kernel, out, shape):
 
 def _unaliased(out, *args):
     return [a.copy() if numpy.may_share_memory(a, out) else a for a in args]
+
+
+_NEWTON_MAX_ITERATIONS = 10_000  # the most steps a solver takes, as the C's FW_NEWTON_MAX_ITERATIONS
+
+
+def _newton(step, check, nu, args, points, tolerance, step_small, iterations, shape):
+    """The solvers' Newton iteration (derive/kernels.py SolverSpec) on every sample at once, each stopping on its
+    own: the unknowns are args[:nu]; a (n, nu + check's outputs + 1) array of the samples of ``shape``."""
+    n = int(numpy.prod(shape, dtype=numpy.int64))
+    flat = [numpy.broadcast_to(a, shape + ((3,) if p else ())).reshape((n, 3) if p else n) for a, p in zip(args, points)]
+    tol, small, limit = (numpy.broadcast_to(a, shape).reshape(n) for a in (tolerance, step_small, iterations))
+    limit = numpy.where(limit > _NEWTON_MAX_ITERATIONS, _NEWTON_MAX_ITERATIONS, limit)  # (NaN kept: no step)
+    x, rest = numpy.stack(flat[:nu], axis=-1), flat[nu:]
+    result, live, it = None, numpy.arange(n), 0
+
+    def checked(k):
+        return check(*x[k].T, *(a[k] for a in rest))
+
+    def record(k, c, stuck):
+        nonlocal result
+        if result is None:
+            result = numpy.empty((n, nu + c.shape[-1] + 1))
+        result[k, :nu], result[k, nu:-1], result[k, -1] = x[k], c, stuck
+
+    with numpy.errstate(all="ignore"):
+        while live.size:
+            at = ~(it < limit[live])  # at its limit (or with a limit that is NaN): stopped, checked where it is
+            if at.any():
+                record(live[at], checked(live[at]), 0.0)
+                live = live[~at]
+            if not live.size:
+                break
+            s = step(*x[live].T, *(a[live] for a in rest))
+            finite = numpy.isfinite(s)
+            xl = x[live]
+            numpy.add(xl, s, out=xl, where=finite)  # the finite components of the step are taken
+            x[live] = xl
+            stuck = ~finite.all(axis=-1)
+            pick = numpy.flatnonzero(stuck | ~(numpy.abs(s) > small[live, None]).any(axis=-1))
+            if pick.size:
+                c = checked(live[pick])
+                stop = stuck[pick] | (numpy.abs(c[:, :nu]) <= tol[live[pick], None]).all(axis=-1)
+                record(live[pick[stop]], c[stop], stuck[pick[stop]])
+                keep = numpy.ones(live.size, dtype=bool)
+                keep[pick[stop]] = False
+                live = live[keep]
+            it += 1
+    if result is None:  # no sample at all
+        result = numpy.empty((n, nu + check(*x[:0].T, *(a[:0] for a in rest)).shape[-1] + 1))
+    return result
 
 
 def road_frame(psi, phi, u, out=None):
@@ -2789,9 +2839,9 @@ def closure_residual_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, 
 
     Parameters
     ----------
-    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
-    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
-    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_oa: lower arm's angle (2) of the current iterate [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
     theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
     phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
     l_L: Length of the lower arm OA (16). [m]
@@ -2809,7 +2859,7 @@ def closure_residual_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, 
     phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
     i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
     l_I: Length of the tie rod HI (18). [m]
-    z_k: the wheel centre's height z_K that the travel input asks for [m] [m]
+    z_k: the wheel centre's height z_K that the travel input asks for [m]
     u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
 
     Returns
@@ -2887,9 +2937,9 @@ def closure_check_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, the
 
     Parameters
     ----------
-    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
-    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
-    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_oa: lower arm's angle (2) of the current iterate [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
     theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
     phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
     l_L: Length of the lower arm OA (16). [m]
@@ -2907,7 +2957,7 @@ def closure_check_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, the
     phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
     i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
     l_I: Length of the tie rod HI (18). [m]
-    z_k: the wheel centre's height z_K that the travel input asks for [m] [m]
+    z_k: the wheel centre's height z_K that the travel input asks for [m]
     u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
 
     Returns
@@ -3090,9 +3140,9 @@ def closure_step_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, thet
 
     Parameters
     ----------
-    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
-    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
-    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_oa: lower arm's angle (2) of the current iterate [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
     theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
     phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
     l_L: Length of the lower arm OA (16). [m]
@@ -3110,7 +3160,7 @@ def closure_step_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, thet
     phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
     i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
     l_I: Length of the tie rod HI (18). [m]
-    z_k: the wheel centre's height z_K that the travel input asks for [m] [m]
+    z_k: the wheel centre's height z_K that the travel input asks for [m]
     u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
 
     Returns
@@ -3303,9 +3353,9 @@ def closure_residual_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, t
 
     Parameters
     ----------
-    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
-    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
-    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_oa: lower arm's angle (2) of the current iterate [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
     theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
     phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
     l_L: Length of the lower arm OA (16). [m]
@@ -3323,7 +3373,7 @@ def closure_residual_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, t
     phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
     i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
     l_I: Length of the tie rod HI (18). [m]
-    z_a: the lower ball joint's height z_A that the travel input asks for [m] [m]
+    z_a: the lower ball joint's height z_A that the travel input asks for [m]
     u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
 
     Returns
@@ -3397,9 +3447,9 @@ def closure_check_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, thet
 
     Parameters
     ----------
-    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
-    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
-    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_oa: lower arm's angle (2) of the current iterate [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
     theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
     phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
     l_L: Length of the lower arm OA (16). [m]
@@ -3417,7 +3467,7 @@ def closure_check_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, thet
     phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
     i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
     l_I: Length of the tie rod HI (18). [m]
-    z_a: the lower ball joint's height z_A that the travel input asks for [m] [m]
+    z_a: the lower ball joint's height z_A that the travel input asks for [m]
     u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
 
     Returns
@@ -3511,9 +3561,9 @@ def closure_step_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta
 
     Parameters
     ----------
-    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
-    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
-    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_oa: lower arm's angle (2) of the current iterate [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
     theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
     phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
     l_L: Length of the lower arm OA (16). [m]
@@ -3531,7 +3581,7 @@ def closure_step_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta
     phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
     i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
     l_I: Length of the tie rod HI (18). [m]
-    z_a: the lower ball joint's height z_A that the travel input asks for [m] [m]
+    z_a: the lower ball joint's height z_A that the travel input asks for [m]
     u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
 
     Returns
@@ -3700,9 +3750,9 @@ def closure_jacobian(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_
 
     Parameters
     ----------
-    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
-    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
-    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_oa: lower arm's angle (2) of the current iterate [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
     theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
     phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
     l_L: Length of the lower arm OA (16). [m]
@@ -3720,7 +3770,7 @@ def closure_jacobian(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_
     phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
     i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
     l_I: Length of the tie rod HI (18). [m] (not used by this kernel: its family shares one argument list)
-    z_k: the wheel centre's height z_K that the travel input asks for [m] [m] (not used by this kernel: its family shares one argument list)
+    z_k: the wheel centre's height z_K that the travel input asks for [m] (not used by this kernel: its family shares one argument list)
     u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
 
     Returns
@@ -3898,9 +3948,9 @@ def closure_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, 
 
     Parameters
     ----------
-    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
-    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
-    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_oa: lower arm's angle (2) of the current iterate [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
     theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
     phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
     l_L: Length of the lower arm OA (16). [m]
@@ -3913,7 +3963,7 @@ def closure_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, 
     eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
     d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]
     u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
-    r: tyre radius [m] [m]
+    r: tyre radius [m]
 
     Returns
     -------
@@ -3998,9 +4048,9 @@ def closure_spindle_rates(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, t
 
     Parameters
     ----------
-    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
-    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
-    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_oa: lower arm's angle (2) of the current iterate [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
     theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
     phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
     l_L: Length of the lower arm OA (16). [m]
@@ -4138,9 +4188,9 @@ def closure_joints(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U,
 
     Parameters
     ----------
-    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
-    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
-    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_oa: lower arm's angle (2) of the current iterate [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
     theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
     phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
     l_L: Length of the lower arm OA (16). [m]
@@ -4228,9 +4278,9 @@ def closure_outputs(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U
 
     Parameters
     ----------
-    theta_oa: lower arm's angle (2) of the current iterate [rad] [rad]
-    theta_bc: upper arm's angle (3) of the current iterate [rad] [rad]
-    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad] [rad]
+    theta_oa: lower arm's angle (2) of the current iterate [rad]
+    theta_bc: upper arm's angle (3) of the current iterate [rad]
+    alpha_K: kingpin rotation angle of the current iterate (left positive, like α) [rad]
     theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
     phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
     l_L: Length of the lower arm OA (16). [m]
@@ -4249,7 +4299,7 @@ def closure_outputs(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U
     i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
     p_L: (..., 3) spring seat P, fixed in the lower arm, (x_p_L, y_p_L, z_p_L) in the lower arm's frame x_L y_L z_L of (2) [m]
     q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
-    r: tyre radius [m] [m]
+    r: tyre radius [m]
 
     Returns
     -------
@@ -4415,4 +4465,112 @@ def closure_outputs(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U
     out[..., 37] = t22
     out[..., 38] = numpy.sqrt((-t35 - x_i)**2.0 + (t44 - y_i)**2.0 + (-t47 - z_i)**2.0)
     out[numpy.broadcast_to(bad, shape)] = numpy.nan
+    return out
+
+
+def closure_newton_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, tolerance, step_small, iterations, out=None):
+    """Linkage closure, travel given as the wheel centre's height: Newton's method from each state's start, state by state, to the tolerance (the closure's solver).
+
+    Irie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, definition.
+
+    Parameters
+    ----------
+    theta_oa: lower arm's angle (2), the start [rad]
+    theta_bc: upper arm's angle (3), the start [rad]
+    alpha_K: kingpin rotation angle, the start (left positive, like α) [rad]
+    theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+    phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+    l_L: Length of the lower arm OA (16). [m]
+    c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+    theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+    phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+    l_U: Length of the upper arm BC (17), (62). [m]
+    l_B: Length AB of the king-pin (text after (54)). [m]
+    l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]
+    l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]
+    eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+    d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]
+    l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]
+    l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]
+    phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
+    i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+    l_I: Length of the tie rod HI (18). [m]
+    z_k: the wheel centre's height z_K that the travel input asks for [m]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+    tolerance: every residual within this stops a sample [the residuals' unit]
+    step_small: a sample is checked once no component of its step exceeds this [the unknowns' unit]
+    iterations: the most steps a sample takes (a whole number, at most 10^4; NaN: none) [1]
+
+    Returns
+    -------
+    (...,10) the last iterate of theta_oa, theta_bc, alpha_K [rad]; then closure_check_wheel of it (the residuals (the wheel centre's height minus its target, |AB| - l_B, |HI| - l_I) [m], det J [m^3/rad^3], J_11 = ∂|AB|/∂θ_bc and J_22 = ∂|HI|/∂α_K [m/rad]); then 1 where the sample stopped on a step that was not finite (a singular Jacobian), else 0.  A sample converged where each of outputs 3..5 (its residuals) is within the tolerance [rad; m, m^3/rad^3, m/rad; 1]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # Newton's method on closure_step_wheel, each sample stopped by closure_check_wheel (_newton).
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, tolerance, step_small, iterations = _inputs("closure_newton_wheel", theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, tolerance, step_small, iterations)
+    if c.shape[-1:] != (3,):
+        raise ValueError(f"closure_newton_wheel: c must be a point, an array of shape (..., 3), got shape {c.shape}")
+    if i.shape[-1:] != (3,):
+        raise ValueError(f"closure_newton_wheel: i must be a point, an array of shape (..., 3), got shape {i.shape}")
+    shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_k.shape, u.shape, tolerance.shape, step_small.shape, iterations.shape, )
+    out = _output("closure_newton_wheel", out, shape + (10,))
+    out[...] = _newton(closure_step_wheel, closure_check_wheel, 3, [theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u],
+                       [False, False, False, False, False, False, True, False, False, False, False, False, False, False, False, False, False, False, True, False, False, False], tolerance, step_small, iterations,
+                       shape).reshape(out.shape)
+    return out
+
+
+def closure_newton_ball(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u, tolerance, step_small, iterations, out=None):
+    """Linkage closure, travel given as the lower ball joint's height: Newton's method from each state's start, state by state, to the tolerance (the closure's solver).
+
+    Irie & Ueda (1967), equation (2), (3), (6), (10); audit verdict: verified, verified-after-ocr-fix, verified, definition.
+
+    Parameters
+    ----------
+    theta_oa: lower arm's angle (2), the start [rad]
+    theta_bc: upper arm's angle (3), the start [rad]
+    alpha_K: kingpin rotation angle, the start (left positive, like α) [rad]
+    theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+    phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+    l_L: Length of the lower arm OA (16). [m]
+    c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+    theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+    phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+    l_U: Length of the upper arm BC (17), (62). [m]
+    l_B: Length AB of the king-pin (text after (54)). [m]
+    l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]
+    l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]
+    eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+    d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]
+    l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]
+    l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]
+    phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
+    i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+    l_I: Length of the tie rod HI (18). [m]
+    z_a: the lower ball joint's height z_A that the travel input asks for [m]
+    u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+    tolerance: every residual within this stops a sample [the residuals' unit]
+    step_small: a sample is checked once no component of its step exceeds this [the unknowns' unit]
+    iterations: the most steps a sample takes (a whole number, at most 10^4; NaN: none) [1]
+
+    Returns
+    -------
+    (...,10) the last iterate of theta_oa, theta_bc, alpha_K [rad]; then closure_check_ball of it (the residuals (the lower ball joint's height minus its target, |AB| - l_B, |HI| - l_I) [m], det J [m^3/rad^3], J_11 = ∂|AB|/∂θ_bc and J_22 = ∂|HI|/∂α_K [m/rad]); then 1 where the sample stopped on a step that was not finite (a singular Jacobian), else 0.  A sample converged where each of outputs 3..5 (its residuals) is within the tolerance [rad; m, m^3/rad^3, m/rad; 1]
+
+    u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # Newton's method on closure_step_ball, each sample stopped by closure_check_ball (_newton).
+    theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u, tolerance, step_small, iterations = _inputs("closure_newton_ball", theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u, tolerance, step_small, iterations)
+    if c.shape[-1:] != (3,):
+        raise ValueError(f"closure_newton_ball: c must be a point, an array of shape (..., 3), got shape {c.shape}")
+    if i.shape[-1:] != (3,):
+        raise ValueError(f"closure_newton_ball: i must be a point, an array of shape (..., 3), got shape {i.shape}")
+    shape = numpy.broadcast_shapes(theta_oa.shape, theta_bc.shape, alpha_K.shape, theta_L.shape, phi_L.shape, l_L.shape, c.shape[:-1], theta_U.shape, phi_U.shape, l_U.shape, l_B.shape, l_J.shape, l_K.shape, eps.shape, d_JK.shape, l_G.shape, l_GH.shape, phi_kh.shape, i.shape[:-1], l_I.shape, z_a.shape, u.shape, tolerance.shape, step_small.shape, iterations.shape, )
+    out = _output("closure_newton_ball", out, shape + (10,))
+    out[...] = _newton(closure_step_ball, closure_check_ball, 3, [theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u],
+                       [False, False, False, False, False, False, True, False, False, False, False, False, False, False, False, False, False, False, True, False, False, False], tolerance, step_small, iterations,
+                       shape).reshape(out.shape)
     return out

@@ -1,7 +1,7 @@
 """Golden tests of the generator: toy kernel specs rendered through every kernel template.
 
 The toys cover a scalar kernel, point inputs, a 3x3 gufunc, a side sign (u), a trig kernel on the
-fused path and one on the pre-pass path, and a kernel with an unused input.  Their rendering is
+fused path and one on the pre-pass path, a kernel with an unused input, and a Newton solver.  Their rendering is
 compared byte for byte with tests/golden/; a template or lowering change shows here as a small
 diff of toy kernels rather than of the real ones.  After an intended change, regenerate and
 review the golden files with
@@ -30,7 +30,7 @@ import pytest
 import sympy
 
 from derive import emit
-from derive.kernels import KernelSpec
+from derive.kernels import KernelSpec, SolverSpec
 from derive.symbols import sym
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -66,12 +66,19 @@ TOYS = (
     toy("rows", ("x_a", "y_a", "l_L"), sympy.Matrix([[x_a, y_a, l_L], [y_a * l_L, x_a - y_a, 1]]), (2, 3),
         out_doc="(...,2,3) a matrix that is neither 3 by 3 nor square (the road forces' (4,3) layout)"),
     toy("pair", ("x_a", "l_L"), sympy.Matrix([x_a / l_L, x_a * l_L]), (2,), out_doc="(...,2) a vector of two"),
+    # a Newton solver's two kernels: the residuals (x^2 - l_L, y - 1), their step (its x part not finite at x = 0,
+    # its y part finite), and the check (the residuals and the Jacobian's determinant 2x)
+    toy("newton_step", ("x_a", "y_a", "l_L"), sympy.Matrix([-(x_a**2 - l_L) / (2 * x_a), 1 - y_a]), (2,),
+        out_doc="(...,2) the Newton step"),
+    toy("newton_check", ("x_a", "y_a", "l_L"), sympy.Matrix([x_a**2 - l_L, y_a - 1, 2 * x_a]), (3,),
+        out_doc="(...,3) the residuals and det J"),
 )
+SOLVERS = (SolverSpec("newton", "Toy Newton solver.", TOYS[-2], TOYS[-1]),)
 VERDICTS = {1: "verified"}
 
 
 def render():
-    return emit.render_kernels(TOYS, VERDICTS)
+    return emit.render_kernels(TOYS, VERDICTS, solvers=SOLVERS)
 
 
 @pytest.fixture(scope="module")
@@ -182,6 +189,36 @@ def test_toy_ufunc_glue_compiles(toy_library):
            str(d / "frontwheel_ufuncs.c")]
     res = subprocess.run(cmd, capture_output=True, text=True)
     assert res.returncode == 0, f"{' '.join(cmd)}\n{res.stderr}"
+
+
+def test_toy_c_solver_follows_the_rule(toy_library):
+    """From x = 1 and -1 it converges to ±sqrt(l_L), y to 1; from x = 0 the step's x part is not finite: its y
+    part is taken, x stays, and the sample stops as stuck; with 0 iterations the start is checked as it is;
+    more than one block of 256, and no flag left raised by the division by zero."""
+    _, lib = toy_library
+    n = 300
+    x = np.tile([1.0, 0.0, -1.0], n // 3)
+    y = np.tile([0.0, 5.0, 0.0], n // 3)
+    l_l = np.linspace(0.3, 0.5, n)
+    out = np.empty((n, 6))
+    f = lib.fw_newton
+    f.restype = None
+    ptr = lambda a: np.ascontiguousarray(a, dtype=np.float64).ctypes.data_as(ctypes.POINTER(ctypes.c_double))  # noqa: E731
+    keep = [np.ascontiguousarray(a, dtype=np.float64) for a in (x, y, l_l, np.full(n, 1e-15), np.full(n, 1e-9))]
+    for limit in (25.0, 0.0):
+        lim = np.full(n, limit)
+        f(ctypes.c_size_t(n), *[a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)) for a in keep], ptr(lim),
+          out.ctypes.data_as(ctypes.POINTER(ctypes.c_double)))
+        start = x == 0
+        if limit == 0.0:
+            np.testing.assert_array_equal(out[:, :2], np.stack([x, y], axis=1))
+            assert not out[:, 5].any()
+            continue
+        np.testing.assert_allclose(out[~start, 0], np.sign(x[~start]) * np.sqrt(l_l[~start]), rtol=1e-15)
+        assert (out[~start, 1] == 1.0).all() and not out[~start, 5].any()
+        assert (np.abs(out[~start, 2:4]) <= 1e-15).all()
+        assert (out[start, 0] == 0.0).all() and (out[start, 1] == 1.0).all() and (out[start, 5] == 1.0).all()
+        np.testing.assert_array_equal(out[start, 2], -l_l[start])
 
 
 @pytest.mark.parametrize("spec", TOYS, ids=[s.name for s in TOYS])

@@ -162,8 +162,13 @@ def _lower_all(specs):
         return pool.map(lower, specs, chunksize=1)
 
 
-def render_kernels(specs, verdicts=None, env=None) -> dict[str, str]:
-    """Every backend's files for ``specs`` ({equation: verdict} for their docstrings): {path: text}."""
+# A solver (derive.kernels.SolverSpec) has no algebra of its own: its kernels' are printed as theirs.
+_NO_ALGEBRA = Lowered((), (), (), (), (), (), (), (), ())
+
+
+def render_kernels(specs, verdicts=None, env=None, solvers=()) -> dict[str, str]:
+    """Every backend's files for ``specs`` and ``solvers`` (their kernels among ``specs``; {equation: verdict}
+    for their docstrings): {path: text}.  The templates get both as Kernels: ``kernels`` and ``solvers``."""
     env = env or environment()
     verdicts = verdicts or {}
     lowered = list(zip(specs, _lower_all(specs)))
@@ -171,18 +176,19 @@ def render_kernels(specs, verdicts=None, env=None) -> dict[str, str]:
     files = {}
     for b in BACKENDS:
         ks = [Kernel(spec, low, b.code(low), tuple(verdicts.get(n) for n in spec.equations)) for spec, low in lowered]
+        ss = [Kernel(s, _NO_ALGEBRA, None, tuple(verdicts.get(n) for n in s.equations)) for s in solvers]
         for path, name in b.artefacts:
             files[path] = env.get_template(b.template(name)).render(banner=_banner(b.template(name), b), backend=b,
-                                                                    kernels=ks, **ctx)
+                                                                    kernels=ks, solvers=ss, **ctx)
     return files
 
 
 def render(records) -> dict[str, str]:
     from derive.compare import DIGITS, POINTS
-    from derive.kernels import SPECS
+    from derive.kernels import SOLVERS, SPECS
 
     env = environment()
-    files = render_kernels(SPECS, {r["number"]: r["verdict"] for r in records}, env)
+    files = render_kernels(SPECS, {r["number"]: r["verdict"] for r in records}, env, SOLVERS)
     ctx = {"records": records, "points": POINTS, "digits": DIGITS}
     from derive import graph
 

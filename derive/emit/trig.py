@@ -129,6 +129,8 @@ def _single(x: float) -> float:
 def context():
     if ATAN_SPLIT != 0.5:
         raise ValueError("the runtime's atan2 compares 2 num > den: ATAN_SPLIT is 1/2")
+    if max(ATAN_DEGREE, ASIN_DEGREE, ATAN_FAST_DEGREE, ASIN_FAST_DEGREE) + 1 > 16:
+        raise ValueError("the runtime's fw_tail (Estrin's scheme in three levels) takes at most 16 coefficients")
     s, c, err = coefficients(STRICT_DEGREE)
     fs, fc, ferr = coefficients(FAST_DEGREE)
     fs, fc = [_single(x) for x in fs], [_single(x) for x in fc]

@@ -4,10 +4,10 @@
 travel (or the lower ball joint's Δz_a, as the paper does) and the steering
 input (rack travel, or the Pitman arm's angle α_P), each an array, broadcast
 together, and solves the three constraints of the corner (kingpin length,
-tie-rod length, the travel) for all states at once by a vectorised Newton
-method whose residuals, Jacobian and step are the generated kernels
-``closure_residual_*``, ``closure_step_*`` and ``closure_jacobian``.  The
-unknowns are the paper's own angles θ_oa, θ_bc and α_K.
+tie-rod length, the travel) for all states at once by Newton's method, the
+generated kernel ``closure_newton_*`` (which iterates the generated step
+``closure_step_*`` and checks each state with ``closure_check_*``, state by
+state, in C).  The unknowns are the paper's own angles θ_oa, θ_bc and α_K.
 
 Conventions: paper xyz of the side (origin O, x forward, y outward, z up),
 metres and radians; ``side`` is u, +1 left and -1 right.  Wheel travel is
@@ -192,20 +192,26 @@ def _own(v, u):
     return out
 
 
-def inner_joint(g: DoubleWishbone, steering, u, d=None):
+def inner_joint(g: DoubleWishbone, steering, u, d=None, rate=True):
     """The inner tie-rod joint I of each state (paper xyz of the side) and its rate with respect to the
-    steering input (``d``: ``describe(g)``, if already at hand)."""
+    steering input (None with ``rate=False``; ``d``: ``describe(g)``, if already at hand)."""
     i0 = (describe(g) if d is None else d).points["i"]
     steering = np.asarray(steering, dtype=np.float64)
     u = np.asarray(u, dtype=np.float64)
     if isinstance(g.steering, PitmanSteering):
-        move, rate = g.steering.link_translation(steering), g.steering.link_rate(steering)
-    else:
-        move = np.zeros(steering.shape + (3,))
-        move[..., 1] = steering
-        rate = np.zeros(steering.shape + (3,))
-        rate[..., 1] = 1.0
-    return i0 + _own(move, u), _own(rate, u)
+        move = g.steering.link_translation(steering)
+        return i0 + _own(move, u), (_own(g.steering.link_rate(steering), u) if rate else None)
+    # the rack moves I along y: I = I0 + (0, u s, 0), written in place (to the bit the sum I0 + move: x and z
+    # plus a zero, y plus -0.0 before its move)
+    shape = np.broadcast_shapes(steering.shape, u.shape)
+    i = np.empty(shape + (3,))
+    i[...] = i0 + np.array([0.0, -0.0, 0.0])
+    np.add(i[..., 1], steering * u, out=i[..., 1])
+    if not rate:
+        return i, None
+    di = np.zeros(shape + (3,))
+    di[..., 1] = u
+    return i, di
 
 
 def default_jobs() -> int:
@@ -377,7 +383,7 @@ class _Setup:
         self.first, self.branch = {}, {}
         for side in (1.0, -1.0):
             design = np.array([d.theta_oa, d.theta_bc, side * d.alpha_K])
-            branch = self.solver.check(design, inner_joint(g, 0.0, np.array(side), d)[0], np.array(self.base),
+            branch = self.solver.check(design, inner_joint(g, 0.0, np.array(side), d, rate=False)[0], np.array(self.base),
                                        np.array(side))[3:]
             self.branch[side] = (design, np.sign(branch[0]), np.sign(branch[1:]))
             self.first[side] = _first_order(g, d, side, travel_of)
@@ -398,7 +404,7 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
     bad_input = ~(np.isfinite(travel) & np.isfinite(steering))
     if np.any(bad_input):  # solved at the design pose, reported as not assembled
         travel, steering = np.where(bad_input, 0.0, travel), np.where(bad_input, 0.0, steering)
-    i, i_rate = inner_joint(g, steering, u, d)
+    i, i_rate = inner_joint(g, steering, u, d, rate=rates)
     base = setup.base
     target = base + travel
     n = travel.size
@@ -408,13 +414,13 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
     q_guess = _first_guess(g, d, travel, steering, u, travel_of, setup.first)
     q, r, singular, branch = solver.newton(q_guess, i, target, u)
     met = _met(r, tolerance)
-    q = _nearest_turn(q, design)
+    q, turn = _nearest_turn(q, design, with_turn=True)
     # (far from the first-order start, or with the arms or the upright alone on another branch, a solution may
     # be on a part of the closure that does not connect with the design pose even with the determinant's sign
     # kept, as past two dead points: the continuation decides)
     good = (met & (np.sign(branch[:, 0]) == sign0) & (np.sign(branch[:, 1]) == terms0[:, 0])
             & (np.sign(branch[:, 2]) == terms0[:, 1]) & (_max3(np.abs(q - q_guess)) <= FIRST_ORDER_TRUST)
-            & (_max3(np.abs(q - design)) <= np.pi / 2) & ~bad_input)
+            & (turn <= np.pi / 2) & ~bad_input)
     # 2. Every other state: continuation from the design pose along the straight line to its inputs, in
     #    steps each state chooses for itself, staying on the design pose's branch
     retry = np.flatnonzero(~good & ~bad_input)
@@ -425,9 +431,8 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
                                            steering[retry], u[retry], base, q[retry], met[retry], np.sign(branch[retry, 0]),
                                            q_guess[retry])
         q[retry], r[retry], singular[retry], status[retry], reached[retry] = qc, rc, singc, stc, sc
+        met[retry] = _met(rc, tolerance)
     status[bad_input] = 1
-    turned = np.abs(q - design)
-    met = _met(r, tolerance)
     worst, err = np.zeros(n, dtype=np.intp), np.zeros(n)  # the largest residual, of the states not met
     unmet = np.flatnonzero(~met)
     worst[unmet] = np.argmax(np.abs(r[unmet]), axis=-1)
@@ -436,12 +441,13 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
     reason[...] = ""
     names = ("the lower arm", "the upper arm", "the upright about the kingpin")
     for k in np.flatnonzero(~ok):
+        turned = np.abs(q[k] - design[k])
         where = f"{100 * reached[k]:.0f}% of the way from the design pose"
         if bad_input[k]:
             reason[k] = "the travel or steering input is not finite"
-        elif status[k] == 3 or (status[k] == 4 and turned[k].max() > np.pi / 2):
-            j = int(np.argmax(turned[k]))
-            reason[k] = (f"over centre: {names[j]} turned {np.degrees(turned[k][j]):.1f}° from the design pose "
+        elif status[k] == 3 or (status[k] == 4 and turned.max() > np.pi / 2):
+            j = int(np.argmax(turned))
+            reason[k] = (f"over centre: {names[j]} turned {np.degrees(turned[j]):.1f}° from the design pose "
                          f"(more than 90°)" + (f", past a dead point {where}" if status[k] == 4 else ""))
         elif status[k] == 2:
             reason[k] = (f"other assembly branch: the closure is met only with the Jacobian's determinant of the "
@@ -469,11 +475,11 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
 
 
 class _Solver:
-    """Newton's method on every state at once, each state stopping on its own: a state's iterates, and
-    so its result, do not depend on the other states of the call."""
+    """Newton's method on every state at once, each state stopping on its own (the generated kernel
+    closure_newton_*: a state's iterates, and so its result, do not depend on the other states of the call)."""
 
     def __init__(self, travel_of, geo, l_I, tolerance, max_iterations):
-        self.step_k = fw.closure_step_wheel if travel_of == "wheel" else fw.closure_step_ball
+        self.newton_k = fw.closure_newton_wheel if travel_of == "wheel" else fw.closure_newton_ball
         self.check_k = fw.closure_check_wheel if travel_of == "wheel" else fw.closure_check_ball
         self.geo, self.l_I, self.tolerance, self.max_iterations = geo, l_I, tolerance, max_iterations
 
@@ -489,63 +495,9 @@ class _Solver:
         states met a singular Jacobian, and the iterates' assembly branch (n, 3: det J, J_11, J_22).  A state
         stops once its step is below STEP_SMALL and its constraints are met, or when its step is not finite
         (a dead point: it would not move again)."""
-        q = np.array(q, dtype=np.float64)
-        n = q.shape[0]
-        checked = np.empty((n, 6))  # of each state's last iterate: the residuals, then the branch
-        singular = np.zeros(n, dtype=bool)
-        # the states still iterating are act[live]; a state that stops is recorded then and its later iterates
-        # (computed with the others until the arrays are next compacted) are discarded
-        act, qa, ia, ta, ua = np.arange(n), q.copy(), i, target, u
-        live = np.ones(n, dtype=bool)
-        # the iteration's work arrays, allocated once (and again when the states are compacted): fresh
-        # memory for each step's temporaries cost more in page faults than the step itself
-        step, work, finite, large = np.empty_like(qa), np.empty_like(qa), np.empty(qa.shape, bool), np.empty(qa.shape, bool)
-        with np.errstate(all="ignore"):
-            for _ in range(self.max_iterations if max_iterations is None else max_iterations):
-                self.step_k(*self._args(qa, ia, ta, ua), out=step)
-                np.isfinite(step, out=finite)
-                stuck = ~_all3(finite)
-                np.add(qa, step, out=qa, where=finite)  # a state whose Jacobian is singular keeps its last iterate
-                # Newton converges quadratically: after a step this small the constraints are usually met
-                # to rounding; check them, and go on only if they are not
-                np.greater(np.abs(step, out=work), STEP_SMALL, out=large)
-                check = np.flatnonzero(live & (stuck | ~(large[:, 0] | large[:, 1] | large[:, 2])))
-                if check.size:  # (np.take: NumPy's fancy indexing of rows is several times slower)
-                    if check.size == live.size:
-                        rr = self.check(qa, ia, ta, ua)
-                    else:
-                        rr = self.check(_rows(qa, check), _rows(ia, check), ta[check], ua[check])
-                    stop = stuck[check] | (_max3(np.abs(rr[:, :3])) <= self.tolerance)
-                    k = check[stop]
-                    done = act[k]
-                    _set_rows(q, done, _rows(qa, k))
-                    _set_rows(checked, done, _rows(rr, np.flatnonzero(stop)))
-                    singular[done] = stuck[k]
-                    live[k] = False
-                    remaining = np.count_nonzero(live)
-                    if remaining == 0:
-                        break
-                    if remaining < 0.75 * live.size:
-                        keep = np.flatnonzero(live)
-                        act, qa, ia, ta, ua = act[keep], _rows(qa, keep), _rows(ia, keep), ta[keep], ua[keep]
-                        live = np.ones(remaining, dtype=bool)
-                        step, work, finite, large = step[:remaining], work[:remaining], finite[:remaining], large[:remaining]
-            rest = np.flatnonzero(live)
-            if rest.size:
-                q[act[rest]] = qa[rest]
-                checked[act[rest]] = self.check(qa[rest], ia[rest], ta[rest], ua[rest])
-        return q, checked[:, :3], singular, checked[:, 3:]
-
-
-def _rows(a, index):
-    """a[index] for an (n, k) array a and an index array (np.take: faster than fancy indexing of rows)."""
-    return np.take(a, index, axis=0)
-
-
-def _set_rows(a, index, values):
-    """a[index] = values for C-contiguous (n, k) arrays, each row moved as one item (faster)."""
-    row = np.dtype((np.void, 8 * a.shape[1]))
-    a.view(row)[:, 0][index] = np.ascontiguousarray(values).view(row)[:, 0]
+        iterations = self.max_iterations if max_iterations is None else max_iterations
+        r = self.newton_k(*self._args(q, i, target, u), self.tolerance, STEP_SMALL, iterations)
+        return r[:, :3], r[:, 3:6], r[:, 9] != 0, r[:, 6:9]
 
 
 def _met(r, tolerance):
@@ -553,23 +505,22 @@ def _met(r, tolerance):
     return _max3(np.abs(r)) <= tolerance
 
 
-# Over the last axis, of length 3, as np.max and np.all would (NaN if any is NaN): NumPy's reductions over so
+# Over the last axis, of length 3, as np.max would (NaN if any is NaN): NumPy's reductions over so
 # short an axis cost several times these element-wise passes over its columns
 def _max3(a):
     return np.maximum(np.maximum(a[..., 0], a[..., 1]), a[..., 2])
 
 
-def _all3(b):
-    return b[..., 0] & b[..., 1] & b[..., 2]
-
-
-def _nearest_turn(q, design):
-    """The turn of each angle nearest the design pose (q itself, to the bit, where it is within π)."""
-    far = np.flatnonzero(_max3(np.abs(q - design)) > np.pi)
+def _nearest_turn(q, design, with_turn=False):
+    """The turn of each angle nearest the design pose (q itself, to the bit, where it is within π), and with
+    ``with_turn`` the largest of each state's three turns from the design pose."""
+    turn = _max3(np.abs(q - design))
+    far = np.flatnonzero(turn > np.pi)
     if far.size:
         q = q.copy()
         q[far] = design[far] + np.remainder(q[far] - design[far] + np.pi, 2 * np.pi) - np.pi
-    return q
+        turn[far] = _max3(np.abs(q[far] - design[far]))
+    return (q, turn) if with_turn else q
 
 
 def _jacobian(d, q, i, target, u):
@@ -594,7 +545,7 @@ def _continue(g, d, solver, design, sign0, travel, steering, u, base, q1, met1, 
             s_new = np.minimum(s[a] + h[a], 1.0)
             hh = s_new - s[a]
             pred = q[a] + v[a] * hh[:, None]
-            i_s, _ = inner_joint(g, s_new * steering[a], u[a], d)
+            i_s, _ = inner_joint(g, s_new * steering[a], u[a], d, rate=False)
             tgt = base + s_new * travel[a]
             qn, rn, _, branch = solver.newton(pred, i_s, tgt, u[a], CONTINUATION_ITERATIONS)
             acc = (_met(rn, solver.tolerance) & (np.sign(branch[:, 0]) == sign0[a])
@@ -613,7 +564,7 @@ def _continue(g, d, solver, design, sign0, travel, steering, u, base, q1, met1, 
     singular = np.zeros(m, dtype=bool)
     b = np.flatnonzero(blocked)
     if b.size:  # where the closure can still be met: Newton from the end of the branch, or the first attempt
-        i_b, _ = inner_joint(g, steering[b], u[b], d)
+        i_b, _ = inner_joint(g, steering[b], u[b], d, rate=False)
         tgt = base + travel[b]
         qb, rb, singular[b], branch = solver.newton(q[b], i_b, tgt, u[b])
         metb = _met(rb, solver.tolerance)

@@ -156,14 +156,25 @@ static const double FW_ASIN[13] = { 0x1.5555555555556p-3, 0x1.3333333332ecap-4, 
 #define FW_SIGN 0x8000000000000000u
 #define FW_INF_BITS 0x7ff0000000000000u
 
-/* r^3 times the tail polynomial c of atan or asin at s = r^2 (Horner). */
+/* r^3 times the tail polynomial c of atan or asin at s = r^2 (n <= 16 coefficients, n a constant: the
+ * loops unroll).  Estrin's scheme: the pairs c_k + c_(k+1) s, then pairs of those by s^2, s^4 and s^8, a
+ * chain of four multiply-adds where Horner's is n - 1; a loop over samples is then bound by the operations'
+ * throughput, not their latency (measured: atan2 and asin a quarter faster).  The tail is at most 1/12 of
+ * the result, so the order of its additions moves it by less than its own rounding (tests/test_inverse_trig.py).
+ * s^8 underflows (FE_UNDERFLOW, which NumPy ignores by default) for |r| below about 1e-19, as r^3 does below
+ * 1e-103; the result is r then, to the bit. */
 FW_INLINE double fw_tail(const double *c, int n, double r)
 {
-    const double s = r * r;
-    double p = c[n - 1];
-    for (int k = n - 2; k >= 0; --k)
-        p = p * s + c[k];
-    return (r * s) * p;
+    const double s = r * r, s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
+    double p[8], q[4], w[2];
+    int np = 0, nq = 0, nw = 0;
+    for (int k = 0; k < n; k += 2)
+        p[np++] = (k + 1 < n) ? c[k] + s * c[k + 1] : c[k];
+    for (int k = 0; k < np; k += 2)
+        q[nq++] = (k + 1 < np) ? p[k] + s2 * p[k + 1] : p[k];
+    for (int k = 0; k < nq; k += 2)
+        w[nw++] = (k + 1 < nq) ? q[k] + s4 * q[k + 1] : q[k];
+    return (r * s) * ((nw > 1) ? w[0] + s8 * w[1] : w[0]);
 }
 
 FW_INLINE double fw_atan2(double y, double x)
@@ -232,11 +243,59 @@ FW_INLINE double fw_acos(double x)
     return fw_select(big, far, near);
 }
 
+/* How many of the m values the block functions below compute: 1 if all have x[0]'s bit pattern (an input the
+ * ufunc glue broadcast, such as a geometry constant: its sin and cos are computed once and copied, the same
+ * values bit for bit), else m.  A varying input costs one comparison. */
+FW_INLINE size_t fw_distinct(size_t m, const double *restrict x)
+{
+    if (m < 2 || fw_to_bits(x[m - 1]) != fw_to_bits(x[0]))
+        return m;
+    uint64_t diff = 0;
+    for (size_t j = 1; j < m; ++j)
+        diff |= fw_to_bits(x[j]) ^ fw_to_bits(x[0]);
+    return diff ? m : 1;
+}
+
+/* The most steps a Newton solver takes, whatever its iterations argument (a larger or infinite limit would
+ * leave a sample that never converges iterating for ever). */
+#define FW_NEWTON_MAX_ITERATIONS 10000.0
+
+/* 1 if the m rows of w values at x all have the first row's bit patterns (an input the ufunc glue broadcast),
+ * and then g holds that row m times; else 0 (g untouched).  The Newton solvers gather such an input once per
+ * block instead of once per call of their kernels. */
+FW_INLINE int fw_same_rows(size_t m, size_t w, const double *restrict x, double *restrict g)
+{
+    for (size_t c = 0; c < w; ++c) /* the last row first: a varying input differs there */
+        if (fw_to_bits(x[w * (m - 1) + c]) != fw_to_bits(x[c]))
+            return 0;
+    uint64_t diff = 0;
+    for (size_t j = 1; j < m; ++j)
+        for (size_t c = 0; c < w; ++c)
+            diff |= fw_to_bits(x[w * j + c]) ^ fw_to_bits(x[c]);
+    if (diff)
+        return 0;
+    for (size_t j = 0; j < m; ++j)
+        for (size_t c = 0; c < w; ++c)
+            g[w * j + c] = x[c];
+    return 1;
+}
+
+/* s[j], c[j] = s[0], c[0] for j < m, where only the first was computed (k = 1). */
+FW_INLINE void fw_copy_first(size_t k, size_t m, double *restrict s, double *restrict c)
+{
+    if (k == 1)
+        for (size_t j = 1; j < m; ++j) {
+            s[j] = s[0];
+            c[j] = c[0];
+        }
+}
+
 /* sin and cos of m values of any size: Cody-Waite reduction by pi/2, the polynomials above, and
  * libm for |x| > FW_REDUCTION_LIMIT.  NaN gives NaN, +-Inf gives NaN. */
-FW_INLINE void fw_sincos_block(size_t m, const double *restrict x, double *restrict s, double *restrict c)
+FW_INLINE void fw_sincos_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
 {
     const uint64_t reduction = fw_to_bits(FW_REDUCTION_LIMIT);
+    const size_t m = fw_distinct(m_all, x);
     for (size_t j = 0; j < m; ++j) {
         const double xj = fw_within(x[j], reduction);
         const double t = xj * FW_TWO_OVER_PI + FW_ROUND_SHIFT;
@@ -251,12 +310,30 @@ FW_INLINE void fw_sincos_block(size_t m, const double *restrict x, double *restr
         s[j] = fw_from_bits(((bs & ~swap) | (bc & swap)) ^ ((q & 2u) << 62));
         c[j] = fw_from_bits(((bc & ~swap) | (bs & swap)) ^ (((q + 1u) & 2u) << 62));
     }
+    uint64_t any = 0; /* (a vectorised pass: most blocks have no such sample) */
+    for (size_t j = 0; j < m; ++j)
+        any |= fw_beyond(x[j], reduction);
+    if (any)
+        for (size_t j = 0; j < m; ++j)
+            if (fw_beyond(x[j], reduction)) {
+                s[j] = sin(x[j]);
+                c[j] = cos(x[j]);
+            }
+    fw_copy_first(m, m_all, s, c);
+}
+
+/* sin and cos of m values within |x| <= FW_NO_REDUCTION, in double in both builds: the polynomials of
+ * fw_sincos_block without the reduction (k = 0), bit for bit its results, at a third of its cost.  A block
+ * that needs the reduction for some angles takes this for the others. */
+FW_INLINE void fw_sincos_small_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
+{
+    const size_t m = fw_distinct(m_all, x);
     for (size_t j = 0; j < m; ++j) {
-        if (fw_beyond(x[j], reduction)) {
-            s[j] = sin(x[j]);
-            c[j] = cos(x[j]);
-        }
+        const double r = x[j], z = r * r, z2 = z * z;
+        s[j] = r + (r * z) * FW_SIN_POLY(z, z2);
+        c[j] = (1.0 - 0.5 * z) + z2 * FW_COS_POLY(z, z2);
     }
+    fw_copy_first(m, m_all, s, c);
 }
 /* Large results go out with non-temporal stores (where SSE2 has them): the output is not read
  * again soon, and streaming saves the read-for-ownership of every cache line. */
@@ -443,12 +520,13 @@ FW_CLONES void fw_trig_fused(size_t n, const double *restrict psi, const double 
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger is computed again with the full reduction. */
-        uint64_t beyond = 0;
+         * where any angle is larger is computed again, each angle with a larger sample reduced. */
+        uint64_t beyond_psi = 0, beyond_phi = 0;
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_SMALL_T sin_psi, cos_psi;
             FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
             FW_SMALL_T sin_phi, cos_phi;
@@ -457,12 +535,18 @@ FW_CLONES void fw_trig_fused(size_t n, const double *restrict psi, const double 
             ob[1 * FW_BLOCK + j] = (fw_out_t)(cos_phi*sin_psi);
             ob[2 * FW_BLOCK + j] = (fw_out_t)(sin_phi);
         }
-        if (beyond) {
+        if (beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
              * angle squared overflows), leaving only those of the reduction below. */
             fesetexceptflag(&flags, FE_ALL_EXCEPT);
-            fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
-            fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            if (beyond_psi)
+                fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            else
+                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+            if (beyond_phi)
+                fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
+            else
+                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
                 const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
@@ -500,12 +584,14 @@ FW_CLONES void fw_trig_prepass(size_t n, const double *restrict eps, const doubl
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
         /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the full reduction instead (a first pass over the
-         * block's angles decides: bit tests only, no flags raised). */
-        uint64_t beyond = 0;
-        for (size_t j = 0; j < m; ++j)
-            beyond |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS) | fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
-        if (!beyond) {
+         * where any angle is larger goes through the block path instead, each angle with a larger
+         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        uint64_t beyond_eps = 0, beyond_phi_kh = 0;
+        for (size_t j = 0; j < m; ++j) {
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+        }
+        if (!(beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
                 FW_SMALL_T sin_eps, cos_eps;
                 FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
@@ -516,8 +602,14 @@ FW_CLONES void fw_trig_prepass(size_t n, const double *restrict eps, const doubl
                 ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_phi_kh*l_L_*sin_eps + sin_phi_kh);
             }
         } else {
-            fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
-            fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            if (beyond_eps)
+                fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            else
+                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+            if (beyond_phi_kh)
+                fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+            else
+                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
                 const double sin_phi_kh = sin_phi_kh_b[j], cos_phi_kh = cos_phi_kh_b[j];
@@ -621,4 +713,201 @@ FW_CLONES void fw_pair(size_t n, const double *restrict x_a, const double *restr
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+/* newton_step: eq. 1.  5 operations after CSE: 2 sub, 1 div, 1 mul, 1 pow. */
+FW_CLONES void fw_newton_step(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out)
+{
+    const int stream = fw_streaming(out, n, 2);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[2 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double x_a_ = (double)x_a[i0 + j];
+            const double y_a_ = (double)y_a[i0 + j];
+            const double l_L_ = (double)l_L[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(((1.0/2.0))*(l_L_ - (x_a_*x_a_))/x_a_);
+            ob[1 * FW_BLOCK + j] = (fw_out_t)(1.0 - y_a_);
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */
+        double *restrict d = out + 2 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 4) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v0, v1, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 2)
+            for (size_t q = 0; q < 2; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* newton_check: eq. 1.  4 operations after CSE: 2 sub, 1 mul, 1 pow. */
+FW_CLONES void fw_newton_check(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out)
+{
+    const int stream = fw_streaming(out, n, 3);
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        fw_out_t ob[3 * FW_BLOCK];
+        for (size_t j = 0; j < m; ++j) {
+            const double x_a_ = (double)x_a[i0 + j];
+            const double y_a_ = (double)y_a[i0 + j];
+            const double l_L_ = (double)l_L[i0 + j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(-l_L_ + (x_a_*x_a_));
+            ob[1 * FW_BLOCK + j] = (fw_out_t)(y_a_ - 1.0);
+            ob[2 * FW_BLOCK + j] = (fw_out_t)(2.0*x_a_);
+        }
+        /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
+        double *restrict d = out + 3 * i0;
+        size_t j = 0;
+#if defined(__SSE2__)
+        for (; j + 2 <= m; j += 2, d += 6) {
+            const __m128d v0 = FW_LOAD_PAIR(ob + 0 * FW_BLOCK + j);
+            const __m128d v1 = FW_LOAD_PAIR(ob + 1 * FW_BLOCK + j);
+            const __m128d v2 = FW_LOAD_PAIR(ob + 2 * FW_BLOCK + j);
+            FW_PUT(stream, d + 0, _mm_shuffle_pd(v0, v1, 0));
+            FW_PUT(stream, d + 2, _mm_shuffle_pd(v2, v0, 2));
+            FW_PUT(stream, d + 4, _mm_shuffle_pd(v1, v2, 3));
+        }
+#endif
+        for (; j < m; ++j, d += 3)
+            for (size_t q = 0; q < 3; ++q)
+                d[q] = (double)ob[q * FW_BLOCK + j];
+    }
+    fw_store_fence(stream);
+}
+
+/* newton: Newton's method on fw_newton_step, each sample stopped by fw_newton_check
+ * (derive/kernels.py SolverSpec says when).  Block by block, the samples still iterating are gathered for
+ * each call of the two kernels: the arithmetic is theirs, and a sample's iterates do not depend on the others.
+ * The floating-point flags the iteration raises are not kept: a start that diverges is an answer (its
+ * residuals say so), not an error. */
+void fw_newton(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, const double *restrict tolerance, const double *restrict step_small, const double *restrict iterations, double *restrict out)
+{
+    fexcept_t fw_flags;
+    fegetexceptflag(&fw_flags, FE_ALL_EXCEPT);
+    double g_x_a[1 * FW_BLOCK];
+    double g_y_a[1 * FW_BLOCK];
+    double g_l_L[1 * FW_BLOCK];
+    double fw_x[2][FW_BLOCK], fw_st[2 * FW_BLOCK], fw_ck[3 * FW_BLOCK];
+    size_t fw_live[FW_BLOCK], fw_pick[FW_BLOCK];
+    unsigned char fw_stuck[FW_BLOCK], fw_stop[FW_BLOCK];
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        size_t fw_na = m; /* fw_live[0 .. fw_na): the samples of the block still iterating, in order */
+        for (size_t j = 0; j < m; ++j) {
+            fw_live[j] = j;
+            fw_x[0][j] = x_a[i0 + j];
+            fw_x[1][j] = y_a[i0 + j];
+        }
+        const int fw_same_l_L = fw_same_rows(m, 1, l_L + i0, g_l_L);
+        for (double fw_it = 0.0; fw_na > 0; fw_it += 1.0) {
+            /* a sample at its limit (FW_NEWTON_MAX_ITERATIONS at most; a limit that is NaN: 0) stops, checked where it is */
+            size_t fw_nc = 0, fw_nl = 0;
+            for (size_t fw_a = 0; fw_a < fw_na; ++fw_a) {
+                const size_t j = fw_live[fw_a];
+                if (fw_it < iterations[i0 + j] && fw_it < FW_NEWTON_MAX_ITERATIONS) {
+                    fw_live[fw_nl++] = j;
+                } else {
+                    fw_pick[fw_nc++] = j;
+                    fw_stuck[j] = 0;
+                }
+            }
+            if (fw_nc) {
+                if (fw_nc == m) {
+                    fw_newton_check(m, fw_x[0], fw_x[1], l_L + i0, fw_ck);
+                } else {
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_x_a[fw_a] = fw_x[0][fw_pick[fw_a]];
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_y_a[fw_a] = fw_x[1][fw_pick[fw_a]];
+                    if (!fw_same_l_L)
+                        for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                            g_l_L[fw_a] = l_L[i0 + fw_pick[fw_a]];
+                    fw_newton_check(fw_nc, g_x_a, g_y_a, g_l_L, fw_ck);
+                }
+                for (size_t fw_c = 0; fw_c < fw_nc; ++fw_c) {
+                    const size_t j = fw_pick[fw_c];
+                    out[6 * (i0 + j) + 0] = fw_x[0][j];
+                    out[6 * (i0 + j) + 1] = fw_x[1][j];
+                    for (int fw_r = 0; fw_r < 3; ++fw_r)
+                        out[6 * (i0 + j) + 2 + fw_r] = fw_ck[3 * fw_c + fw_r];
+                    out[6 * (i0 + j) + 5] = fw_stuck[j] ? 1.0 : 0.0;
+                }
+            }
+            fw_na = fw_nl;
+            if (!fw_na)
+                break;
+            /* one step of every live sample (its finite components taken) */
+            if (fw_na == m) {
+                fw_newton_step(m, fw_x[0], fw_x[1], l_L + i0, fw_st);
+            } else {
+                for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                    g_x_a[fw_a] = fw_x[0][fw_live[fw_a]];
+                for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                    g_y_a[fw_a] = fw_x[1][fw_live[fw_a]];
+                if (!fw_same_l_L)
+                    for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                        g_l_L[fw_a] = l_L[i0 + fw_live[fw_a]];
+                fw_newton_step(fw_na, g_x_a, g_y_a, g_l_L, fw_st);
+            }
+            fw_nc = 0;
+            for (size_t fw_a = 0; fw_a < fw_na; ++fw_a) {
+                const size_t j = fw_live[fw_a];
+                int fw_finite = 1, fw_large = 0;
+                for (int fw_q = 0; fw_q < 2; ++fw_q) {
+                    const double fw_d = fw_st[2 * fw_a + fw_q];
+                    if (isfinite(fw_d))
+                        fw_x[fw_q][j] += fw_d;
+                    else
+                        fw_finite = 0;
+                    fw_large |= fabs(fw_d) > step_small[i0 + j];
+                }
+                fw_stuck[j] = !fw_finite;
+                fw_stop[j] = 0;
+                if (!fw_finite || !fw_large)
+                    fw_pick[fw_nc++] = j;
+            }
+            if (!fw_nc)
+                continue;
+            /* the samples checked stop where the step was not finite or every residual is within the tolerance */
+            if (fw_nc == m) {
+                fw_newton_check(m, fw_x[0], fw_x[1], l_L + i0, fw_ck);
+            } else {
+                for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                    g_x_a[fw_a] = fw_x[0][fw_pick[fw_a]];
+                for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                    g_y_a[fw_a] = fw_x[1][fw_pick[fw_a]];
+                if (!fw_same_l_L)
+                    for (size_t fw_a = 0; fw_a < fw_nc; ++fw_a)
+                        g_l_L[fw_a] = l_L[i0 + fw_pick[fw_a]];
+                fw_newton_check(fw_nc, g_x_a, g_y_a, g_l_L, fw_ck);
+            }
+            for (size_t fw_c = 0; fw_c < fw_nc; ++fw_c) {
+                const size_t j = fw_pick[fw_c];
+                int fw_met = 1;
+                for (int fw_q = 0; fw_q < 2; ++fw_q)
+                    fw_met &= fabs(fw_ck[3 * fw_c + fw_q]) <= tolerance[i0 + j];
+                if (fw_stuck[j] || fw_met) {
+                    fw_stop[j] = 1;
+                    out[6 * (i0 + j) + 0] = fw_x[0][j];
+                    out[6 * (i0 + j) + 1] = fw_x[1][j];
+                    for (int fw_r = 0; fw_r < 3; ++fw_r)
+                        out[6 * (i0 + j) + 2 + fw_r] = fw_ck[3 * fw_c + fw_r];
+                    out[6 * (i0 + j) + 5] = fw_stuck[j] ? 1.0 : 0.0;
+                }
+            }
+            fw_nl = 0;
+            for (size_t fw_a = 0; fw_a < fw_na; ++fw_a)
+                if (!fw_stop[fw_live[fw_a]])
+                    fw_live[fw_nl++] = fw_live[fw_a];
+            fw_na = fw_nl;
+        }
+    }
+    fesetexceptflag(&fw_flags, FE_ALL_EXCEPT);
 }

@@ -179,6 +179,63 @@ void fw_rows(size_t n, const double *restrict x_a, const double *restrict y_a, c
  */
 void fw_pair(size_t n, const double *restrict x_a, const double *restrict l_L, double *restrict out);
 
+/* fw_newton_step: 2 double(s) out per sample.
+ * Toy newton step.
+ *
+ * Irie & Ueda (1967), equation (1); audit verdict: verified.
+ *
+ * Parameters
+ * ----------
+ * x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]
+ * y_a: y coordinate of the lower ball joint A (16). [m]
+ * l_L: Length of the lower arm OA (16). [m]
+ *
+ * Returns
+ * -------
+ * (...,2) the Newton step [1]
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_newton_step(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out);
+
+/* fw_newton_check: 3 double(s) out per sample.
+ * Toy newton check.
+ *
+ * Irie & Ueda (1967), equation (1); audit verdict: verified.
+ *
+ * Parameters
+ * ----------
+ * x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]
+ * y_a: y coordinate of the lower ball joint A (16). [m]
+ * l_L: Length of the lower arm OA (16). [m]
+ *
+ * Returns
+ * -------
+ * (...,3) the residuals and det J [1]
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_newton_check(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out);
+
+/* fw_newton: 6 double(s) out per sample.
+ * Toy Newton solver.
+ *
+ * Irie & Ueda (1967), equation (1); audit verdict: verified.
+ *
+ * Parameters
+ * ----------
+ * x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]
+ * y_a: y coordinate of the lower ball joint A (16). [m]
+ * l_L: Length of the lower arm OA (16). [m]
+ * tolerance: every residual within this stops a sample [the residuals' unit]
+ * step_small: a sample is checked once no component of its step exceeds this [the unknowns' unit]
+ * iterations: the most steps a sample takes (a whole number, at most 10^4; NaN: none) [1]
+ *
+ * Returns
+ * -------
+ * (...,6) the last iterate of x_a, y_a [1]; then newton_check of it (the residuals and det J); then 1 where the sample stopped on a step that was not finite (a singular Jacobian), else 0.  A sample converged where each of outputs 2..3 (its residuals) is within the tolerance [1; 1; 1]
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_newton(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, const double *restrict tolerance, const double *restrict step_small, const double *restrict iterations, double *restrict out);
+
 /* The inverse trigonometric functions of the kernels, n values at a time (fw_atan2_n: out[i] =
  * atan2(y[i], x[i])), branch-free so that the kernels' loops vectorise.  Strict build: within 2 ulp of
  * the exact values over the whole double range, signed zeros, infinities and the quadrants of atan2 as

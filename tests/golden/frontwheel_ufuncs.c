@@ -609,6 +609,237 @@ static const char fwu_pair_doc[] =
     "(...,2) a vector of two [1]\n"
     "NaN in gives NaN out.  Angles in radians.";
 
+/* newton_step: 3 inputs (1, 1, 1 doubles per sample), 2 output value(s) per sample. */
+static void fwu_newton_step(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[4];
+    const int out_contiguous = steps[3] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
+        fw_newton_step((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double out_b[2 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        fw_newton_step((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
+        if (steps[3] < s_col) {  /* the samples adjacent: one run per component */
+            for (int c = 0; c < 2; ++c) {
+                char *o = args[3] + i0 * steps[3] + c * s_col;
+                for (npy_intp j = 0; j < m; ++j)
+                    *(double *)(o + j * steps[3]) = out_b[2 * j + c];
+            }
+            continue;
+        }
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[3] + (i0 + j) * steps[3];
+            for (int c = 0; c < 2; ++c)
+                *(double *)(o + c * s_col) = out_b[2 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_newton_step_funcs[1] = { fwu_newton_step };
+static void *fwu_newton_step_data[1] = { NULL };
+static char fwu_newton_step_types[4] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_newton_step_doc[] =
+    "Toy newton step.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (1); audit verdict: verified.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]\n"
+    "y_a: y coordinate of the lower ball joint A (16). [m]\n"
+    "l_L: Length of the lower arm OA (16). [m]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,2) the Newton step [1]\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* newton_check: 3 inputs (1, 1, 1 doubles per sample), 3 output value(s) per sample. */
+static void fwu_newton_check(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[4];
+    const int out_contiguous = steps[3] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
+    if (out_contiguous && direct_0 && direct_1 && direct_2) {
+        fw_newton_check((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double out_b[3 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        fw_newton_check((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
+        if (out_contiguous)
+            continue;
+        if (steps[3] < s_col) {  /* the samples adjacent: one run per component */
+            for (int c = 0; c < 3; ++c) {
+                char *o = args[3] + i0 * steps[3] + c * s_col;
+                for (npy_intp j = 0; j < m; ++j)
+                    *(double *)(o + j * steps[3]) = out_b[3 * j + c];
+            }
+            continue;
+        }
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[3] + (i0 + j) * steps[3];
+            for (int c = 0; c < 3; ++c)
+                *(double *)(o + c * s_col) = out_b[3 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_newton_check_funcs[1] = { fwu_newton_check };
+static void *fwu_newton_check_data[1] = { NULL };
+static char fwu_newton_check_types[4] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_newton_check_doc[] =
+    "Toy newton check.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (1); audit verdict: verified.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]\n"
+    "y_a: y coordinate of the lower ball joint A (16). [m]\n"
+    "l_L: Length of the lower arm OA (16). [m]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,3) the residuals and det J [1]\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* newton: 6 inputs (1, 1, 1, 1, 1, 1 doubles per sample), 6 output value(s) per sample. */
+static void fwu_newton(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_col = steps[7];
+    const int out_contiguous = steps[6] == 6 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[6];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[6];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[6];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6];
+    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
+        fw_newton((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double out_b[6 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        fw_newton((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, out_contiguous ? (double *)(args[6] + i0 * steps[6]) : out_b);
+        if (out_contiguous)
+            continue;
+        if (steps[6] < s_col) {  /* the samples adjacent: one run per component */
+            for (int c = 0; c < 6; ++c) {
+                char *o = args[6] + i0 * steps[6] + c * s_col;
+                for (npy_intp j = 0; j < m; ++j)
+                    *(double *)(o + j * steps[6]) = out_b[6 * j + c];
+            }
+            continue;
+        }
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[6] + (i0 + j) * steps[6];
+            for (int c = 0; c < 6; ++c)
+                *(double *)(o + c * s_col) = out_b[6 * j + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_newton_funcs[1] = { fwu_newton };
+static void *fwu_newton_data[1] = { NULL };
+static char fwu_newton_types[7] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_newton_doc[] =
+    "Toy Newton solver.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (1); audit verdict: verified.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]\n"
+    "y_a: y coordinate of the lower ball joint A (16). [m]\n"
+    "l_L: Length of the lower arm OA (16). [m]\n"
+    "tolerance: every residual within this stops a sample [the residuals' unit]\n"
+    "step_small: a sample is checked once no component of its step exceeds this [the unknowns' unit]\n"
+    "iterations: the most steps a sample takes (a whole number, at most 10^4; NaN: none) [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,6) the last iterate of x_a, y_a [1]; then newton_check of it (the residuals and det J); then 1 where the sample stopped on a step that was not finite (a singular Jacobian), else 0.  A sample converged where each of outputs 2..3 (its residuals) is within the tolerance [1; 1; 1]\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
 /* The inverse trigonometric functions of the kernels as plain ufuncs (frontwheel._ufuncs.atan2, asin, acos:
    for their own tests, not part of the API): blocks gathered, computed and scattered. */
 static void fwu_elem_atan2(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
@@ -721,6 +952,18 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_pair_funcs, fwu_pair_data,
             fwu_pair_types, 1, 2, 1, PyUFunc_None, "pair", fwu_pair_doc, 0,
             "(),()->(2)"), "pair") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_newton_step_funcs, fwu_newton_step_data,
+            fwu_newton_step_types, 1, 3, 1, PyUFunc_None, "newton_step", fwu_newton_step_doc, 0,
+            "(),(),()->(2)"), "newton_step") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_newton_check_funcs, fwu_newton_check_data,
+            fwu_newton_check_types, 1, 3, 1, PyUFunc_None, "newton_check", fwu_newton_check_doc, 0,
+            "(),(),()->(3)"), "newton_check") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_newton_funcs, fwu_newton_data,
+            fwu_newton_types, 1, 6, 1, PyUFunc_None, "newton", fwu_newton_doc, 0,
+            "(),(),(),(),(),()->(6)"), "newton") < 0)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndData(fwu_elem_atan2_funcs, fwu_elem_atan2_data, fwu_elem_atan2_types, 1,
             2, 1, PyUFunc_None, "atan2", "atan2 as the kernels compute it (fw_atan2_n).", 0), "atan2") < 0)

@@ -2,7 +2,7 @@
 """frontwheel kernels in pure NumPy: the same names, arguments and results as the compiled ufuncs."""
 import numpy
 
-__all__ = ["scalar", "points", "matrix", "side", "trig_fused", "trig_prepass", "unused", "rows", "pair"]
+__all__ = ["scalar", "points", "matrix", "side", "trig_fused", "trig_prepass", "unused", "rows", "pair", "newton_step", "newton_check", "newton"]
 
 
 # What the ufuncs do for their arguments, done the same way here: inputs cast to float64 only where
@@ -34,6 +34,56 @@ def _output(kernel, out, shape):
 
 def _unaliased(out, *args):
     return [a.copy() if numpy.may_share_memory(a, out) else a for a in args]
+
+
+_NEWTON_MAX_ITERATIONS = 10_000  # the most steps a solver takes, as the C's FW_NEWTON_MAX_ITERATIONS
+
+
+def _newton(step, check, nu, args, points, tolerance, step_small, iterations, shape):
+    """The solvers' Newton iteration (derive/kernels.py SolverSpec) on every sample at once, each stopping on its
+    own: the unknowns are args[:nu]; a (n, nu + check's outputs + 1) array of the samples of ``shape``."""
+    n = int(numpy.prod(shape, dtype=numpy.int64))
+    flat = [numpy.broadcast_to(a, shape + ((3,) if p else ())).reshape((n, 3) if p else n) for a, p in zip(args, points)]
+    tol, small, limit = (numpy.broadcast_to(a, shape).reshape(n) for a in (tolerance, step_small, iterations))
+    limit = numpy.where(limit > _NEWTON_MAX_ITERATIONS, _NEWTON_MAX_ITERATIONS, limit)  # (NaN kept: no step)
+    x, rest = numpy.stack(flat[:nu], axis=-1), flat[nu:]
+    result, live, it = None, numpy.arange(n), 0
+
+    def checked(k):
+        return check(*x[k].T, *(a[k] for a in rest))
+
+    def record(k, c, stuck):
+        nonlocal result
+        if result is None:
+            result = numpy.empty((n, nu + c.shape[-1] + 1))
+        result[k, :nu], result[k, nu:-1], result[k, -1] = x[k], c, stuck
+
+    with numpy.errstate(all="ignore"):
+        while live.size:
+            at = ~(it < limit[live])  # at its limit (or with a limit that is NaN): stopped, checked where it is
+            if at.any():
+                record(live[at], checked(live[at]), 0.0)
+                live = live[~at]
+            if not live.size:
+                break
+            s = step(*x[live].T, *(a[live] for a in rest))
+            finite = numpy.isfinite(s)
+            xl = x[live]
+            numpy.add(xl, s, out=xl, where=finite)  # the finite components of the step are taken
+            x[live] = xl
+            stuck = ~finite.all(axis=-1)
+            pick = numpy.flatnonzero(stuck | ~(numpy.abs(s) > small[live, None]).any(axis=-1))
+            if pick.size:
+                c = checked(live[pick])
+                stop = stuck[pick] | (numpy.abs(c[:, :nu]) <= tol[live[pick], None]).all(axis=-1)
+                record(live[pick[stop]], c[stop], stuck[pick[stop]])
+                keep = numpy.ones(live.size, dtype=bool)
+                keep[pick[stop]] = False
+                live = live[keep]
+            it += 1
+    if result is None:  # no sample at all
+        result = numpy.empty((n, nu + check(*x[:0].T, *(a[:0] for a in rest)).shape[-1] + 1))
+    return result
 
 
 def scalar(V, l_L, out=None):
@@ -302,4 +352,86 @@ def pair(x_a, l_L, out=None):
     x_a, l_L = _unaliased(out, x_a, l_L)
     out[..., 0] = x_a/l_L
     out[..., 1] = l_L*x_a
+    return out
+
+
+def newton_step(x_a, y_a, l_L, out=None):
+    """Toy newton step.
+
+    Irie & Ueda (1967), equation (1); audit verdict: verified.
+
+    Parameters
+    ----------
+    x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]
+    y_a: y coordinate of the lower ball joint A (16). [m]
+    l_L: Length of the lower arm OA (16). [m]
+
+    Returns
+    -------
+    (...,2) the Newton step [1]
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 5 operations after CSE: 2 sub, 1 div, 1 mul, 1 pow.
+    x_a, y_a, l_L = _inputs("newton_step", x_a, y_a, l_L)
+    shape = numpy.broadcast_shapes(x_a.shape, y_a.shape, l_L.shape, )
+    out = _output("newton_step", out, shape + (2,))
+    x_a, y_a, l_L = _unaliased(out, x_a, y_a, l_L)
+    out[..., 0] = ((1.0/2.0))*(l_L - x_a**2.0)/x_a
+    out[..., 1] = 1.0 - y_a
+    return out
+
+
+def newton_check(x_a, y_a, l_L, out=None):
+    """Toy newton check.
+
+    Irie & Ueda (1967), equation (1); audit verdict: verified.
+
+    Parameters
+    ----------
+    x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]
+    y_a: y coordinate of the lower ball joint A (16). [m]
+    l_L: Length of the lower arm OA (16). [m]
+
+    Returns
+    -------
+    (...,3) the residuals and det J [1]
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # 4 operations after CSE: 2 sub, 1 mul, 1 pow.
+    x_a, y_a, l_L = _inputs("newton_check", x_a, y_a, l_L)
+    shape = numpy.broadcast_shapes(x_a.shape, y_a.shape, l_L.shape, )
+    out = _output("newton_check", out, shape + (3,))
+    x_a, y_a, l_L = _unaliased(out, x_a, y_a, l_L)
+    out[..., 0] = -l_L + x_a**2.0
+    out[..., 1] = y_a - 1.0
+    out[..., 2] = 2.0*x_a
+    return out
+
+
+def newton(x_a, y_a, l_L, tolerance, step_small, iterations, out=None):
+    """Toy Newton solver.
+
+    Irie & Ueda (1967), equation (1); audit verdict: verified.
+
+    Parameters
+    ----------
+    x_a: x coordinate of the outer end A of the lower arm (ball joint, lower end of the king-pin) (16). [m]
+    y_a: y coordinate of the lower ball joint A (16). [m]
+    l_L: Length of the lower arm OA (16). [m]
+    tolerance: every residual within this stops a sample [the residuals' unit]
+    step_small: a sample is checked once no component of its step exceeds this [the unknowns' unit]
+    iterations: the most steps a sample takes (a whole number, at most 10^4; NaN: none) [1]
+
+    Returns
+    -------
+    (...,6) the last iterate of x_a, y_a [1]; then newton_check of it (the residuals and det J); then 1 where the sample stopped on a step that was not finite (a singular Jacobian), else 0.  A sample converged where each of outputs 2..3 (its residuals) is within the tolerance [1; 1; 1]
+    NaN in gives NaN out.  Angles in radians.
+    """
+    # Newton's method on newton_step, each sample stopped by newton_check (_newton).
+    x_a, y_a, l_L, tolerance, step_small, iterations = _inputs("newton", x_a, y_a, l_L, tolerance, step_small, iterations)
+    shape = numpy.broadcast_shapes(x_a.shape, y_a.shape, l_L.shape, tolerance.shape, step_small.shape, iterations.shape, )
+    out = _output("newton", out, shape + (6,))
+    out[...] = _newton(newton_step, newton_check, 2, [x_a, y_a, l_L],
+                       [False, False, False], tolerance, step_small, iterations,
+                       shape).reshape(out.shape)
     return out
