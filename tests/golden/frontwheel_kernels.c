@@ -291,8 +291,10 @@ FW_INLINE void fw_copy_first(size_t k, size_t m, double *restrict s, double *res
 }
 
 /* sin and cos of m values of any size: Cody-Waite reduction by pi/2, the polynomials above, and
- * libm for |x| > FW_REDUCTION_LIMIT.  NaN gives NaN, +-Inf gives NaN. */
-FW_INLINE void fw_sincos_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
+ * libm for |x| > FW_REDUCTION_LIMIT.  NaN gives NaN, +-Inf gives NaN.  This and fw_sincos_small_block are
+ * functions of their own, cloned for AVX2 like the kernels (not inlined into each kernel: a call per block of
+ * FW_BLOCK values costs nothing, and hundreds of inlined copies cost the build a minute). */
+static FW_CLONES void fw_sincos_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
 {
     const uint64_t reduction = fw_to_bits(FW_REDUCTION_LIMIT);
     const size_t m = fw_distinct(m_all, x);
@@ -325,7 +327,7 @@ FW_INLINE void fw_sincos_block(size_t m_all, const double *restrict x, double *r
 /* sin and cos of m values within |x| <= FW_NO_REDUCTION, in double in both builds: the polynomials of
  * fw_sincos_block without the reduction (k = 0), bit for bit its results, at a third of its cost.  A block
  * that needs the reduction for some angles takes this for the others. */
-FW_INLINE void fw_sincos_small_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
+static FW_CLONES void fw_sincos_small_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
 {
     const size_t m = fw_distinct(m_all, x);
     for (size_t j = 0; j < m; ++j) {
