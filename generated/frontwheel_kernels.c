@@ -62,8 +62,10 @@ static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 
 
 #if defined(__GNUC__)
 #define FW_INLINE static inline __attribute__((always_inline))
+#define FW_UNUSED __attribute__((unused)) /* a file of kernels without trig does not call the block functions */
 #else
 #define FW_INLINE static inline
+#define FW_UNUSED
 #endif
 
 /* Run-time dispatch to an AVX2 build of each kernel where the compiler and loader support it.
@@ -294,7 +296,7 @@ FW_INLINE void fw_copy_first(size_t k, size_t m, double *restrict s, double *res
  * libm for |x| > FW_REDUCTION_LIMIT.  NaN gives NaN, +-Inf gives NaN.  This and fw_sincos_small_block are
  * functions of their own, cloned for AVX2 like the kernels (not inlined into each kernel: a call per block of
  * FW_BLOCK values costs nothing, and hundreds of inlined copies cost the build a minute). */
-static FW_CLONES void fw_sincos_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
+static FW_UNUSED FW_CLONES void fw_sincos_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
 {
     const uint64_t reduction = fw_to_bits(FW_REDUCTION_LIMIT);
     const size_t m = fw_distinct(m_all, x);
@@ -327,7 +329,7 @@ static FW_CLONES void fw_sincos_block(size_t m_all, const double *restrict x, do
 /* sin and cos of m values within |x| <= FW_NO_REDUCTION, in double in both builds: the polynomials of
  * fw_sincos_block without the reduction (k = 0), bit for bit its results, at a third of its cost.  A block
  * that needs the reduction for some angles takes this for the others. */
-static FW_CLONES void fw_sincos_small_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
+static FW_UNUSED FW_CLONES void fw_sincos_small_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
 {
     const size_t m = fw_distinct(m_all, x);
     for (size_t j = 0; j < m; ++j) {

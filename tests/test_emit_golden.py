@@ -181,6 +181,18 @@ def test_toy_c_compiles_as_strict_c99_also_fast(toy_library):
     assert res.returncode == 0, f"{' '.join(cmd)}\n{res.stderr}"
 
 
+def test_kernels_without_trig_compile_warning_free(tmp_path):
+    """A file of kernels none of which has an angle input leaves the runtime's block functions uncalled: no
+    warning for that (-Werror), in both builds."""
+    files = emit.render_kernels(tuple(s for s in TOYS if not emit.lower(s).trig), VERDICTS)
+    emit.write(files, tmp_path)
+    for extra in ([], ["-DFW_FAST"], ["-DFW_NO_CLONES"]):
+        cmd = [CC, *STRICT_C99, *extra, "-c", f"-I{tmp_path}", str(tmp_path / "frontwheel_kernels.c"), "-o",
+               str(tmp_path / "k.o")]
+        res = subprocess.run(cmd, capture_output=True, text=True)
+        assert res.returncode == 0, f"{' '.join(cmd)}\n{res.stderr}"
+
+
 def test_toy_ufunc_glue_compiles(toy_library):
     d, _ = toy_library
     inc = [f"-I{sysconfig.get_paths()['include']}", f"-I{np.get_include()}", f"-I{d}"]

@@ -67,7 +67,7 @@ def same_bits(a, b):
 
 
 @pytest.mark.parametrize("tolerance", [closure.TOLERANCE, 0.0, np.nan])
-@pytest.mark.parametrize("iterations", [25, 2, 0])
+@pytest.mark.parametrize("iterations", [25, 2, 0, np.nan])
 @pytest.mark.parametrize("side", [1.0, -1.0])
 @pytest.mark.parametrize("mode", MODES)
 def test_the_solver_is_its_two_kernels_iterated_sample_by_sample(mode, side, iterations, tolerance):
@@ -174,8 +174,11 @@ def test_the_rule_on_a_step_only_partly_finite_and_an_endless_limit():
     assert len(calls) == 10_000 and r[0, 0] == 1.0 + 1e4
 
 
-def test_the_compiled_solver_stops_at_its_own_limit():
+@pytest.mark.parametrize("module", [fw, fwn], ids=["compiled", "numpy"])
+def test_a_solver_stops_at_its_own_limit(module):
     args = states("wheel", 1.0, n=12)
     args = [a[:8] if np.ndim(a) and np.shape(a)[0] == 12 else a for a in args]  # the 8 that cannot converge
-    r = fw.closure_newton_wheel(*args, closure.TOLERANCE, closure.STEP_SMALL, np.inf)  # returns (10^4 steps)
-    assert not (np.abs(r[:, 3:6]) <= closure.TOLERANCE).all(axis=1).any()
+    solve = lambda limit: module.closure_newton_wheel(*args, closure.TOLERANCE, closure.STEP_SMALL, limit)  # noqa: E731
+    endless = solve(np.inf)  # returns: 10^4 steps
+    assert not (np.abs(endless[:, 3:6]) <= closure.TOLERANCE).all(axis=1).any()
+    assert same_bits(endless, solve(1e4)) and not same_bits(endless, solve(9999))

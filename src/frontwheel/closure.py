@@ -233,6 +233,8 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
     side: u, +1 left, -1 right.
     rates: also the derivatives with respect to the wheel travel and the steering input, from the
         generated Jacobian (camber gain, bump steer, motion ratio).
+    tolerance: every constraint within this [m] (TOLERANCE, 1e-12 m); max_iterations: Newton steps per state
+        from the first-order start (MAX_ITERATIONS; the solver kernel takes at most 10^4).
     jobs: threads to solve on (default :func:`default_jobs`, the machine's cores), each with at least
         PARALLEL_MIN states (a small call runs on the calling thread); the states are split into contiguous
         blocks of at most BLOCK, which the threads take in turn; the kernels release the GIL.  Each
