@@ -245,36 +245,39 @@ FW_INLINE double fw_acos(double x)
     return fw_select(big, far, near);
 }
 
-/* How many of the m values the block functions below compute: 1 if all have x[0]'s bit pattern (an input the
- * ufunc glue broadcast, such as a geometry constant: its sin and cos are computed once and copied, the same
- * values bit for bit), else m.  A varying input costs one comparison. */
-FW_INLINE size_t fw_distinct(size_t m, const double *restrict x)
+/* 1 if the m rows of w values at x all have the first row's bit patterns (an input the ufunc glue broadcast,
+ * such as a geometry constant), else 0.  The last row is compared first: a varying input differs there, and
+ * costs no more. */
+FW_INLINE int fw_rows_alike(size_t m, size_t w, const double *restrict x)
 {
-    if (m < 2 || fw_to_bits(x[m - 1]) != fw_to_bits(x[0]))
-        return m;
-    uint64_t diff = 0;
-    for (size_t j = 1; j < m; ++j)
-        diff |= fw_to_bits(x[j]) ^ fw_to_bits(x[0]);
-    return diff ? m : 1;
-}
-
-/* The most steps a Newton solver takes, whatever its iterations argument (a larger or infinite limit would
- * leave a sample that never converges iterating for ever). */
-#define FW_NEWTON_MAX_ITERATIONS 10000.0
-
-/* 1 if the m rows of w values at x all have the first row's bit patterns (an input the ufunc glue broadcast),
- * and then g holds that row m times; else 0 (g untouched).  The Newton solvers gather such an input once per
- * block instead of once per call of their kernels. */
-FW_INLINE int fw_same_rows(size_t m, size_t w, const double *restrict x, double *restrict g)
-{
-    for (size_t c = 0; c < w; ++c) /* the last row first: a varying input differs there */
+    if (m < 2)
+        return 1;
+    for (size_t c = 0; c < w; ++c)
         if (fw_to_bits(x[w * (m - 1) + c]) != fw_to_bits(x[c]))
             return 0;
     uint64_t diff = 0;
     for (size_t j = 1; j < m; ++j)
         for (size_t c = 0; c < w; ++c)
             diff |= fw_to_bits(x[w * j + c]) ^ fw_to_bits(x[c]);
-    if (diff)
+    return diff == 0;
+}
+
+/* How many of the m values the block functions below compute: 1 if all are alike (their sin and cos are
+ * computed once and copied, the same values bit for bit), else m. */
+FW_INLINE size_t fw_distinct(size_t m, const double *restrict x)
+{
+    return fw_rows_alike(m, 1, x) ? 1 : m;
+}
+
+/* The most steps a Newton solver takes, whatever its iterations argument (a larger or infinite limit would
+ * leave a sample that never converges iterating for ever). */
+#define FW_NEWTON_MAX_ITERATIONS 10000.0
+
+/* 1 if the m rows of w values at x are alike, and then g holds that row m times; else 0 (g untouched).  The
+ * Newton solvers gather such an input once per block instead of once per call of their kernels. */
+FW_INLINE int fw_same_rows(size_t m, size_t w, const double *restrict x, double *restrict g)
+{
+    if (!fw_rows_alike(m, w, x))
         return 0;
     for (size_t j = 0; j < m; ++j)
         for (size_t c = 0; c < w; ++c)
