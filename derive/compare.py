@@ -95,24 +95,73 @@ def typical_point(variables, domains) -> dict:
             for v in sorted(variables, key=lambda s: s.name)}
 
 
+# The functions a compared expression may contain, by SymPy class: mpmath's, as lambdify maps them.
+_MP_FUNCTIONS = {sympy.sin: "sin", sympy.cos: "cos", sympy.tan: "tan", sympy.asin: "asin", sympy.acos: "acos",
+                 sympy.sec: "sec", sympy.csc: "csc", sympy.cot: "cot", sympy.atan: "atan", sympy.atan2: "atan2", sympy.exp: "exp", sympy.log: "log", sympy.Abs: "fabs",
+                 sympy.sign: "sign"}
+_MP_CONSTANTS = {sympy.pi: "+mpmath.pi", sympy.E: "+mpmath.e", sympy.I: "mpmath.mpc(0, 1)", sympy.nan: "mpmath.nan",
+                 sympy.oo: "mpmath.inf", -sympy.oo: "-mpmath.inf", sympy.zoo: "mpmath.nan"}
+_MP_NAMESPACE = {name: getattr(mpmath, name) for name in _MP_FUNCTIONS.values()} | {
+    "mpf": mpmath.mpf, "sqrt": mpmath.sqrt, "mpmath": mpmath}
+
+
 def mp_function(variables, expr):
-    """``expr`` as a function of ``variables`` for mpmath, each sine and cosine of the expression computed
-    once per call: the printed forms repeat sin α, cos σ, ... hundreds of times, and at 30 digits a
-    sine costs far more than a product.  The variables and the sines and cosines are renamed to plain
-    identifiers in one pass before lambdify sees them: given a Dummy, or a name that is not an identifier,
-    lambdify renames every argument itself, one pass over the whole expression each (most of the
-    audit's time on the long printed forms)."""
-    trig = sorted({a for a in expr.atoms(sympy.sin, sympy.cos) if not a.args[0].atoms(sympy.sin, sympy.cos)},
-                  key=sympy.default_sort_key)
-    args = [sympy.Symbol(f"_fw_a{k}") for k in range(len(variables))]
-    names = [sympy.Symbol(f"_fw_t{k}") for k in range(len(trig))]
-    rename = dict(zip(variables, args))
-    body = sympy.lambdify(args + names, expr.xreplace(dict(zip(trig, names)) | rename), modules="mpmath",
-                          dummify=False)
-    if not trig:
-        return body
-    angles = sympy.lambdify(args, [t.xreplace(rename) for t in trig], modules="mpmath", dummify=False)
-    return lambda *values: body(*values, *angles(*values))
+    """``expr`` (an expression or a matrix) as a function of ``variables`` for mpmath: it returns the entries
+    as rows (lists) of mpf at the working precision of the call.
+
+    Each distinct subexpression is computed once per call, in one line of the function's Python code: the
+    printed forms and their differences repeat sin α cos σ, whole products and sums, hundreds of times, and
+    an expression is a tree that shares them.  Written by one walk over the distinct subexpressions rather
+    than by lambdify, which prints the whole tree (shared parts once per occurrence) and then evaluates it
+    as printed: at 30 digits each operation is a Python-level mpmath call, so the evaluation's cost is the
+    number of operations.  Sums and products are taken in SymPy's order of their arguments."""
+    args = {v: f"a{k}" for k, v in enumerate(variables)}
+    lines, names = [], {}
+
+    def name_of(e):
+        known = names.get(e)
+        if known is not None:
+            return known
+        if e in args:
+            return args[e]
+        if e.is_Integer:
+            return f"({int(e)})"
+        if e.is_Rational:
+            code = f"mpf({e.p}) / {e.q}"
+        elif e.is_Float:
+            code = f"mpf({tuple(e._mpf_)!r})"
+        elif e in _MP_CONSTANTS:
+            code = _MP_CONSTANTS[e]
+        elif e.is_Symbol:
+            raise ValueError(f"{e} is in the expression but not among the variables {list(variables)}")
+        elif e.is_Add or e.is_Mul:
+            op = " + " if e.is_Add else " * "
+            code = op.join(name_of(a) for a in e.args)
+        elif e.is_Pow:
+            base, x = name_of(e.base), e.exp
+            if x == sympy.S.Half:
+                code = f"sqrt({base})"
+            elif x == -sympy.S.Half:
+                code = f"1 / sqrt({base})"
+            elif x.is_Integer and x < 0:
+                code = f"1 / {base}" if x == -1 else f"1 / {base} ** {int(-x)}"
+            else:
+                code = f"{base} ** {name_of(x)}"
+        elif type(e) in _MP_FUNCTIONS:
+            code = f"{_MP_FUNCTIONS[type(e)]}({', '.join(name_of(a) for a in e.args)})"
+        else:
+            raise TypeError(f"no 30-digit evaluation of {type(e).__name__} (in {sympy.sstr(e)[:80]})")
+        name = names[e] = f"t{len(names)}"
+        lines.append(f"    {name} = {code}")
+        return name
+
+    rows = [[name_of(x) for x in row] for row in _as_matrix(expr).tolist()]
+    body = "\n".join(lines) or "    pass"
+    source = (f"def _f({', '.join(args.values())}):\n{body}\n"
+              f"    return [{', '.join('[' + ', '.join(r) + ']' for r in rows)}]\n")
+    namespace = dict(_MP_NAMESPACE)
+    exec(compile(source, "<derive.compare.mp_function>", "exec"), namespace)
+    return namespace["_f"]
 
 
 def evaluate(expr, point, side):
@@ -121,7 +170,7 @@ def evaluate(expr, point, side):
     variables = sorted(point, key=lambda s: s.name)
     with mpmath.workdps(DIGITS):
         vals = mp_function(variables, m)(*[mpmath.mpf(point[v]) for v in variables])
-        return [[mpmath.mpf(x) for x in row] for row in vals.tolist()]
+        return [[mpmath.mpf(x) for x in row] for row in vals]
 
 
 def _fmt(x) -> str:
@@ -156,7 +205,7 @@ def _compare(check, a, b, variables, domains, seed, sides, symbolic):
         with mpmath.workdps(DIGITS):
             for k, p in enumerate(_points(variables, domains, POINTS, hash_seed(seed, side, check))):
                 vals = f(*[mpmath.mpf(p[v]) for v in variables])
-                m = max(abs(x) for x in vals)
+                m = max(abs(x) for row in vals for x in row)
                 if not mpmath.isfinite(m):
                     m = mpmath.inf  # NaN or infinity: a failure, never skipped
                 if m > worst or where is None:

@@ -118,6 +118,40 @@ def test_compare_fails_on_nan_and_infinity():
         assert all(e["result"] == "fail" and "counterexample" in e for e in ev)
 
 
+def test_the_30_digit_sampler_is_lambdify_computing_each_subexpression_once(monkeypatch):
+    """compare.mp_function against sympy.lambdify (mpmath) on every kind of node it evaluates, at 30 digits:
+    the same values to rounding (it may take a sum's terms in another order); an unknown function and a
+    free symbol that is not a variable are refused by name, never evaluated as something else."""
+    import mpmath
+    import sympy
+
+    from derive import compare
+    from derive.compare import mp_function
+
+    calls = []
+    monkeypatch.setitem(compare._MP_NAMESPACE, "sin", lambda v: calls.append(v) or mpmath.sin(v))
+    x, y, z = sympy.symbols("x y z")
+    s = sympy.sin(x) * sympy.cos(y)
+    exprs = [s + s**2 - 3 * s / (1 + z**2), sympy.sqrt(z) - 1 / sympy.sqrt(1 + x**2) + z**sympy.Rational(3, 2),
+             sympy.atan2(y, x) * sympy.asin(x / 2) - sympy.acos(y / 3) + sympy.atan(z) + sympy.tan(x),
+             sympy.sec(x) + sympy.csc(y) + sympy.cot(z) + sympy.Abs(y - z) * sympy.sign(y - 1),
+             sympy.exp(x) * sympy.log(2 + y) + sympy.pi * sympy.E + sympy.Float("0.1", 40) * x**-3,
+             sympy.Integer(0), sympy.asin(x + 3)]
+    m = sympy.Matrix([exprs[:4], exprs[3:]])
+    reference = sympy.lambdify([x, y, z], m, modules="mpmath")
+    with mpmath.workdps(30):
+        point = [mpmath.mpf("0.3"), mpmath.mpf("-0.7"), mpmath.mpf("1.9")]
+        got, want = mp_function([x, y, z], m)(*point), reference(*point).tolist()
+        assert all(abs(g - w) <= mpmath.mpf(10) ** -28 * (1 + abs(w)) for gr, wr in zip(got, want) for g, w in zip(gr, wr))
+        assert calls == [point[0]]  # sin x: in three places, computed once
+        assert isinstance(got[1][3], mpmath.mpc)  # asin(3.3): complex, as in lambdify, and so a failing sample
+        assert all(mpmath.isnan(v) for v in mp_function([x], sympy.Matrix([[sympy.nan, sympy.zoo]]))(point[0])[0])
+    with pytest.raises(TypeError, match="Heaviside"):
+        mp_function([x], sympy.Heaviside(x))
+    with pytest.raises(ValueError, match="z is in the expression but not among the variables"):
+        mp_function([x, y], s + z)
+
+
 def test_the_deliberate_approximation_of_12_is_recorded_with_its_size(audit_records):
     r = next(r for r in audit_records if r["number"] == 12)
     (approx,) = r["approximations"]

@@ -1,7 +1,10 @@
 """The generated C stands alone: it compiles as strict C99 without Python or NumPy, and a
 program linked against it gets the same numbers as the ufuncs.  The program is built without the
 run-time AVX2 clones (FW_NO_CLONES), so that it runs the default code path the ufuncs do not where the
-machine has AVX2: the two are bit-identical by design, and this checks it (and halves the compile)."""
+machine has AVX2: the two are bit-identical by design, and this checks it (and halves the compile).  It is
+built at -O1, the lowest level at which gcc's flow-based warnings (-Wmaybe-uninitialized) are on: the
+values are the same at every level (no fp contraction, errno ignored), and -O2 would double the compile
+(16.6 s against 8.7 s alone on the 2-core CI machine)."""
 import os
 import shutil
 import subprocess
@@ -15,7 +18,7 @@ from derive.emit import GENERATED
 from derive.kernels import SPECS
 
 CC = os.environ.get("CC") or (sysconfig.get_config_var("CC") or "cc").split()[0]
-FLAGS = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2", "-ffp-contract=off", "-DFW_NO_CLONES"]
+FLAGS = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O1", "-ffp-contract=off", "-DFW_NO_CLONES"]
 
 
 def have_cc():

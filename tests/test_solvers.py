@@ -175,10 +175,17 @@ def test_the_rule_on_a_step_only_partly_finite_and_an_endless_limit():
 
 
 @pytest.mark.parametrize("module", [fw, fwn], ids=["compiled", "numpy"])
-def test_a_solver_stops_at_its_own_limit(module):
+def test_a_solver_stops_at_its_own_limit(module, monkeypatch):
+    """An infinite limit is the cap: 10^4 steps in C; in the NumPy backend (whose Python-level loop would take
+    20 s for 3 x 10^4 steps) the cap is set to 50 here, and the toy test above holds it at 10^4 to the step."""
+    cap = 10_000
+    if module is fwn:
+        assert numpy_kernels._NEWTON_MAX_ITERATIONS == cap
+        cap = 50
+        monkeypatch.setattr(numpy_kernels, "_NEWTON_MAX_ITERATIONS", cap)
     args = states("wheel", 1.0, n=12)
     args = [a[:8] if np.ndim(a) and np.shape(a)[0] == 12 else a for a in args]  # the 8 that cannot converge
     solve = lambda limit: module.closure_newton_wheel(*args, closure.TOLERANCE, closure.STEP_SMALL, limit)  # noqa: E731
-    endless = solve(np.inf)  # returns: 10^4 steps
+    endless = solve(np.inf)  # returns: the cap's steps
     assert not (np.abs(endless[:, 3:6]) <= closure.TOLERANCE).all(axis=1).any()
-    assert same_bits(endless, solve(1e4)) and not same_bits(endless, solve(9999))
+    assert same_bits(endless, solve(float(cap))) and not same_bits(endless, solve(cap - 1.0))
