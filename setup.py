@@ -23,9 +23,11 @@ if sys.platform == "win32":
     FAST = ["/O2", "/std:c11", "/fp:fast"]
 else:
     # Hidden visibility: the two modules define the same fw_* kernels, and only PyInit_* need exporting
-    # (with RTLD_GLOBAL the fast module would otherwise bind to the strict kernels).
-    STRICT = ["-O3", "-std=c99", "-ffp-contract=off", "-fno-math-errno", "-fvisibility=hidden"]
-    FAST = ["-O3", "-std=c99", "-ffp-contract=fast", "-fno-math-errno", "-fno-trapping-math", "-fvisibility=hidden"]
+    # (with RTLD_GLOBAL the fast module would otherwise bind to the strict kernels).  No debug information
+    # (-g0 overrides Python's -g): for the generated C it took a third of the build's time (the strict
+    # kernels.c 56.6 s with it, 36.6 s without); FRONTWHEEL_CFLAGS=-g puts it back.
+    STRICT = ["-g0", "-O3", "-std=c99", "-ffp-contract=off", "-fno-math-errno", "-fvisibility=hidden"]
+    FAST = ["-g0", "-O3", "-std=c99", "-ffp-contract=fast", "-fno-math-errno", "-fno-trapping-math", "-fvisibility=hidden"]
 EXTRA = os.environ.get("FRONTWHEEL_CFLAGS", "").split()
 LIBS = [] if sys.platform == "win32" else ["m"]
 

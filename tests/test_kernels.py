@@ -53,7 +53,7 @@ def inputs(spec, side, n=N_POINTS, seed=0, angles=None):
 
 
 _REF = {}
-_SIDE_REF = {}
+_VALUES = {}  # (spec name, the inputs' bytes) -> the 30-digit reference: each sample set evaluated once
 
 
 def _real(x):
@@ -74,7 +74,15 @@ def typical(spec):
 
 
 def reference(spec, args):
-    """The spec's expression at 30 digits, rounded to float64 at the end."""
+    """The spec's expression at 30 digits, rounded to float64 at the end (once per sample set: the tests of
+    both backends and of the fast build on the same inputs share it)."""
+    key = (spec.name, tuple(np.asarray(a, dtype=float).tobytes() for a in args))
+    if key not in _VALUES:
+        _VALUES[key] = _reference(spec, args)
+    return _VALUES[key]
+
+
+def _reference(spec, args):
     if spec.name not in _REF:
         # the outputs as a flat list (row-major): lambdify then neither walks the expression as a tree
         # for its symbols and implemented functions nor prints it for a docstring (the member loads'
@@ -144,9 +152,7 @@ def term_sizes(spec, args):
 @pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
 def test_against_30_digit_reference(spec, side, backend):
     args = inputs(spec, side)
-    if (spec.name, side) not in _SIDE_REF:  # one 30-digit reference for both backends
-        _SIDE_REF[spec.name, side] = reference(spec, args)
-    ref = _SIDE_REF[spec.name, side]
+    ref = reference(spec, args)
     got = call(getattr(BACKENDS[backend], spec.name), spec, args)
     assert got.shape == ref.shape
     err = np.abs(got - ref) / scale(spec, ref, args)
@@ -385,8 +391,8 @@ def test_kernels_are_ufuncs_with_docs():
 
 
 def fast_inputs(spec, side, lo, hi, seed):
-    if physical_only(spec):  # only its own domain makes sense
-        return inputs(spec, side, seed=seed)
+    if physical_only(spec):  # only its own domain makes sense: the strict tests' samples (their reference)
+        return inputs(spec, side)
     rng = np.random.default_rng([seed, side + 2])
     return [np.full(N_POINTS, float(side)) if n == "u" else rng.choice([-1, 1], N_POINTS) * rng.uniform(lo, hi, N_POINTS)
             for n in spec.components]
@@ -404,7 +410,8 @@ def test_fast_build_within_its_error_budget(spec, side, path):
     # All angles within ±0.7 rad: every block takes the single-precision path; within 0.8..1.4 rad
     # every block takes the double-precision reduction path.
     lo, hi = (0.0, 0.7) if path == "single-precision" else (0.8, 1.4)
-    args = inputs(spec, side, seed=3) if path == "no-angles" else fast_inputs(spec, side, lo, hi, seed=3)
+    # (no angles: the strict tests' samples, and their reference)
+    args = inputs(spec, side) if path == "no-angles" else fast_inputs(spec, side, lo, hi, seed=3)
     ref = reference(spec, args)
     got = call(getattr(frontwheel.fast, spec.name), spec, args)
     err = np.abs(got - ref) / scale(spec, ref, args)
