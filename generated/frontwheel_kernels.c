@@ -63,9 +63,11 @@ static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 
 #if defined(__GNUC__)
 #define FW_INLINE static inline __attribute__((always_inline))
 #define FW_UNUSED __attribute__((unused)) /* a file of kernels without trig does not call the block functions */
+#define FW_NOINLINE __attribute__((noinline)) /* a kernel's body: once, not in each of its two entry points */
 #else
 #define FW_INLINE static inline
 #define FW_UNUSED
+#define FW_NOINLINE
 #endif
 
 /* Run-time dispatch to an AVX2 build of each kernel where the compiler and loader support it.
@@ -382,11 +384,12 @@ FW_CLONES void fw_acos_n(size_t n, const double *restrict x, double *restrict ou
 }
 
 /* road_frame: eq. 1.  7 operations after CSE: 5 mul, 2 neg; and sin, cos of psi, phi. */
-FW_CLONES void fw_road_frame(size_t n, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out)
+/* The body of fw_road_frame (stride 0: sample after sample) and of fw_road_frame_strided. */
+static FW_NOINLINE FW_CLONES void fw_road_frame_body(size_t n, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 9);
+    const int stream = !stride && fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
@@ -446,6 +449,12 @@ FW_CLONES void fw_road_frame(size_t n, const double *restrict psi, const double 
                 ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi*cos_psi), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 9; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
         double *restrict d = out + 9 * i0;
         size_t j = 0;
@@ -478,13 +487,24 @@ FW_CLONES void fw_road_frame(size_t n, const double *restrict psi, const double 
     fw_store_fence(stream);
 }
 
+void fw_road_frame(size_t n, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out)
+{
+    fw_road_frame_body(n, psi, phi, u, out, 0);
+}
+
+void fw_road_frame_strided(size_t n, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_road_frame_body(n, psi, phi, u, out, stride);
+}
+
 /* lower_arm_frame: eq. 2.  18 operations after CSE: 12 mul, 3 sub, 2 neg, 1 add; and sin, cos of theta_L, phi_L, theta_oa. */
-FW_CLONES void fw_lower_arm_frame(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, double *restrict out)
+/* The body of fw_lower_arm_frame (stride 0: sample after sample) and of fw_lower_arm_frame_strided. */
+static FW_NOINLINE FW_CLONES void fw_lower_arm_frame_body(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, double *restrict out, size_t stride)
 {
     double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
     double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
     double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 9);
+    const int stream = !stride && fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
@@ -552,6 +572,12 @@ FW_CLONES void fw_lower_arm_frame(size_t n, const double *restrict theta_L, cons
                 ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_phi_L*cos_theta_oa);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 9; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
         double *restrict d = out + 9 * i0;
         size_t j = 0;
@@ -584,13 +610,24 @@ FW_CLONES void fw_lower_arm_frame(size_t n, const double *restrict theta_L, cons
     fw_store_fence(stream);
 }
 
+void fw_lower_arm_frame(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, double *restrict out)
+{
+    fw_lower_arm_frame_body(n, theta_L, phi_L, theta_oa, out, 0);
+}
+
+void fw_lower_arm_frame_strided(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, double *restrict out, size_t stride)
+{
+    fw_lower_arm_frame_body(n, theta_L, phi_L, theta_oa, out, stride);
+}
+
 /* upper_arm_frame: eq. 3.  18 operations after CSE: 12 mul, 3 sub, 2 neg, 1 add; and sin, cos of theta_U, phi_U, theta_bc. */
-FW_CLONES void fw_upper_arm_frame(size_t n, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, double *restrict out)
+/* The body of fw_upper_arm_frame (stride 0: sample after sample) and of fw_upper_arm_frame_strided. */
+static FW_NOINLINE FW_CLONES void fw_upper_arm_frame_body(size_t n, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, double *restrict out, size_t stride)
 {
     double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 9);
+    const int stream = !stride && fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
@@ -658,6 +695,12 @@ FW_CLONES void fw_upper_arm_frame(size_t n, const double *restrict theta_U, cons
                 ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_phi_U*cos_theta_bc);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 9; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
         double *restrict d = out + 9 * i0;
         size_t j = 0;
@@ -690,12 +733,23 @@ FW_CLONES void fw_upper_arm_frame(size_t n, const double *restrict theta_U, cons
     fw_store_fence(stream);
 }
 
+void fw_upper_arm_frame(size_t n, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, double *restrict out)
+{
+    fw_upper_arm_frame_body(n, theta_U, phi_U, theta_bc, out, 0);
+}
+
+void fw_upper_arm_frame_strided(size_t n, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, double *restrict out, size_t stride)
+{
+    fw_upper_arm_frame_body(n, theta_U, phi_U, theta_bc, out, stride);
+}
+
 /* wheel_frame: eq. 4.  8 operations after CSE: 5 mul, 3 neg; and sin, cos of alpha, sigma. */
-FW_CLONES void fw_wheel_frame(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out)
+/* The body of fw_wheel_frame (stride 0: sample after sample) and of fw_wheel_frame_strided. */
+static FW_NOINLINE FW_CLONES void fw_wheel_frame_body(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 9);
+    const int stream = !stride && fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
@@ -755,6 +809,12 @@ FW_CLONES void fw_wheel_frame(size_t n, const double *restrict alpha, const doub
                 ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 9; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
         double *restrict d = out + 9 * i0;
         size_t j = 0;
@@ -785,6 +845,16 @@ FW_CLONES void fw_wheel_frame(size_t n, const double *restrict alpha, const doub
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+void fw_wheel_frame(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out)
+{
+    fw_wheel_frame_body(n, alpha, sigma, u, out, 0);
+}
+
+void fw_wheel_frame_strided(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_wheel_frame_body(n, alpha, sigma, u, out, stride);
 }
 
 /* kingpin_theta_K: eq. 5.  2 operations after CSE: 1 atan2, 1 mul; and sin, cos of gamma, lam. */
@@ -835,11 +905,12 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
 }
 
 /* kingpin_frame: eq. 6.  7 operations after CSE: 4 mul, 3 neg; and sin, cos of lam, theta_K. */
-FW_CLONES void fw_kingpin_frame(size_t n, const double *restrict lam, const double *restrict theta_K, double *restrict out)
+/* The body of fw_kingpin_frame (stride 0: sample after sample) and of fw_kingpin_frame_strided. */
+static FW_NOINLINE FW_CLONES void fw_kingpin_frame_body(size_t n, const double *restrict lam, const double *restrict theta_K, double *restrict out, size_t stride)
 {
     double sin_lam_b[FW_BLOCK], cos_lam_b[FW_BLOCK];
     double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 9);
+    const int stream = !stride && fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
@@ -891,6 +962,12 @@ FW_CLONES void fw_kingpin_frame(size_t n, const double *restrict lam, const doub
                 ob[8 * FW_BLOCK + j] = (fw_out_t)(cos_lam*cos_theta_K);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 9; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
         double *restrict d = out + 9 * i0;
         size_t j = 0;
@@ -923,14 +1000,25 @@ FW_CLONES void fw_kingpin_frame(size_t n, const double *restrict lam, const doub
     fw_store_fence(stream);
 }
 
+void fw_kingpin_frame(size_t n, const double *restrict lam, const double *restrict theta_K, double *restrict out)
+{
+    fw_kingpin_frame_body(n, lam, theta_K, out, 0);
+}
+
+void fw_kingpin_frame_strided(size_t n, const double *restrict lam, const double *restrict theta_K, double *restrict out, size_t stride)
+{
+    fw_kingpin_frame_body(n, lam, theta_K, out, stride);
+}
+
 /* wheel_from_road: eq. 7.  44 operations after CSE: 31 mul, 7 sub, 5 add, 1 neg; and sin, cos of alpha, sigma, psi, phi. */
-FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out)
+/* The body of fw_wheel_from_road (stride 0: sample after sample) and of fw_wheel_from_road_strided. */
+static FW_NOINLINE FW_CLONES void fw_wheel_from_road_body(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 9);
+    const int stream = !stride && fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
@@ -1026,6 +1114,12 @@ FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const 
                 ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_sigma*t10 + sin_sigma*t3 + t1*t5), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 9; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
         double *restrict d = out + 9 * i0;
         size_t j = 0;
@@ -1056,6 +1150,16 @@ FW_CLONES void fw_wheel_from_road(size_t n, const double *restrict alpha, const 
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+void fw_wheel_from_road(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out)
+{
+    fw_wheel_from_road_body(n, alpha, sigma, psi, phi, u, out, 0);
+}
+
+void fw_wheel_from_road_strided(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_wheel_from_road_body(n, alpha, sigma, psi, phi, u, out, stride);
 }
 
 /* ground_steer_angle: eq. 8.  15 operations after CSE: 11 mul, 2 add, 1 atan2, 1 sub; and sin, cos of alpha, sigma, psi, phi. */
@@ -1209,11 +1313,12 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
 }
 
 /* spindle_direction_kingpin: eq. 10.  5 operations after CSE: 3 mul, 2 neg; and sin, cos of eps, alpha_K. */
-FW_CLONES void fw_spindle_direction_kingpin(size_t n, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out)
+/* The body of fw_spindle_direction_kingpin (stride 0: sample after sample) and of fw_spindle_direction_kingpin_strided. */
+static FW_NOINLINE FW_CLONES void fw_spindle_direction_kingpin_body(size_t n, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
     double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 3);
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -1258,6 +1363,12 @@ FW_CLONES void fw_spindle_direction_kingpin(size_t n, const double *restrict eps
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_eps), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
         size_t j = 0;
@@ -1276,6 +1387,16 @@ FW_CLONES void fw_spindle_direction_kingpin(size_t n, const double *restrict eps
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+void fw_spindle_direction_kingpin(size_t n, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out)
+{
+    fw_spindle_direction_kingpin_body(n, eps, alpha_K, u, out, 0);
+}
+
+void fw_spindle_direction_kingpin_strided(size_t n, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_spindle_direction_kingpin_body(n, eps, alpha_K, u, out, stride);
 }
 
 /* kingpin_rotation_angle: eq. 11.  28 operations after CSE: 14 mul, 5 pow, 2 add, 2 div, 2 sub, 1 asin, 1 atan2, 1 neg; and sin, cos of alpha, lam, theta_K, eps. */
@@ -1675,9 +1796,10 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
 }
 
 /* tie_rod_direction: eq. 18.  14 operations after CSE: 4 pow, 3 mul, 3 sub, 2 add, 1 div, 1 neg. */
-FW_CLONES void fw_tie_rod_direction(size_t n, const double *restrict h, const double *restrict i, double *restrict out)
+/* The body of fw_tie_rod_direction (stride 0: sample after sample) and of fw_tie_rod_direction_strided. */
+static FW_NOINLINE FW_CLONES void fw_tie_rod_direction_body(size_t n, const double *restrict h, const double *restrict i, double *restrict out, size_t stride)
 {
-    const int stream = fw_streaming(out, n, 3);
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -1695,6 +1817,12 @@ FW_CLONES void fw_tie_rod_direction(size_t n, const double *restrict h, const do
             ob[0 * FW_BLOCK + j] = (fw_out_t)(t0*t3);
             ob[1 * FW_BLOCK + j] = (fw_out_t)(t1*t3);
             ob[2 * FW_BLOCK + j] = (fw_out_t)(t2*t3);
+        }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
@@ -1716,10 +1844,21 @@ FW_CLONES void fw_tie_rod_direction(size_t n, const double *restrict h, const do
     fw_store_fence(stream);
 }
 
-/* spring_direction: eq. 19.  14 operations after CSE: 4 pow, 3 mul, 3 sub, 2 add, 1 div, 1 neg. */
-FW_CLONES void fw_spring_direction(size_t n, const double *restrict p, const double *restrict q, double *restrict out)
+void fw_tie_rod_direction(size_t n, const double *restrict h, const double *restrict i, double *restrict out)
 {
-    const int stream = fw_streaming(out, n, 3);
+    fw_tie_rod_direction_body(n, h, i, out, 0);
+}
+
+void fw_tie_rod_direction_strided(size_t n, const double *restrict h, const double *restrict i, double *restrict out, size_t stride)
+{
+    fw_tie_rod_direction_body(n, h, i, out, stride);
+}
+
+/* spring_direction: eq. 19.  14 operations after CSE: 4 pow, 3 mul, 3 sub, 2 add, 1 div, 1 neg. */
+/* The body of fw_spring_direction (stride 0: sample after sample) and of fw_spring_direction_strided. */
+static FW_NOINLINE FW_CLONES void fw_spring_direction_body(size_t n, const double *restrict p, const double *restrict q, double *restrict out, size_t stride)
+{
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -1737,6 +1876,12 @@ FW_CLONES void fw_spring_direction(size_t n, const double *restrict p, const dou
             ob[0 * FW_BLOCK + j] = (fw_out_t)(t0*t3);
             ob[1 * FW_BLOCK + j] = (fw_out_t)(t1*t3);
             ob[2 * FW_BLOCK + j] = (fw_out_t)(t2*t3);
+        }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
@@ -1756,6 +1901,16 @@ FW_CLONES void fw_spring_direction(size_t n, const double *restrict p, const dou
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+void fw_spring_direction(size_t n, const double *restrict p, const double *restrict q, double *restrict out)
+{
+    fw_spring_direction_body(n, p, q, out, 0);
+}
+
+void fw_spring_direction_strided(size_t n, const double *restrict p, const double *restrict q, double *restrict out, size_t stride)
+{
+    fw_spring_direction_body(n, p, q, out, stride);
 }
 
 /* spring_length: eq. 20.  10 operations after CSE: 4 pow, 3 sub, 2 add, 1 div. */
@@ -1795,9 +1950,10 @@ FW_CLONES void fw_spring_deflection(size_t n, const double *restrict l_s0, const
 }
 
 /* spring_seat: eq. 22.  4 operations after CSE: 3 mul, 1 div. */
-FW_CLONES void fw_spring_seat(size_t n, const double *restrict a, const double *restrict l_P, const double *restrict l_L, double *restrict out)
+/* The body of fw_spring_seat (stride 0: sample after sample) and of fw_spring_seat_strided. */
+static FW_NOINLINE FW_CLONES void fw_spring_seat_body(size_t n, const double *restrict a, const double *restrict l_P, const double *restrict l_L, double *restrict out, size_t stride)
 {
-    const int stream = fw_streaming(out, n, 3);
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -1811,6 +1967,12 @@ FW_CLONES void fw_spring_seat(size_t n, const double *restrict a, const double *
             ob[0 * FW_BLOCK + j] = (fw_out_t)(t0*x_a_);
             ob[1 * FW_BLOCK + j] = (fw_out_t)(t0*y_a_);
             ob[2 * FW_BLOCK + j] = (fw_out_t)(t0*z_a_);
+        }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
@@ -1832,8 +1994,19 @@ FW_CLONES void fw_spring_seat(size_t n, const double *restrict a, const double *
     fw_store_fence(stream);
 }
 
+void fw_spring_seat(size_t n, const double *restrict a, const double *restrict l_P, const double *restrict l_L, double *restrict out)
+{
+    fw_spring_seat_body(n, a, l_P, l_L, out, 0);
+}
+
+void fw_spring_seat_strided(size_t n, const double *restrict a, const double *restrict l_P, const double *restrict l_L, double *restrict out, size_t stride)
+{
+    fw_spring_seat_body(n, a, l_P, l_L, out, stride);
+}
+
 /* road_forces_wheel_frame: eq. 23, 24, 25, 26.  91 operations after CSE: 66 mul, 16 sub, 5 add, 4 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
-FW_CLONES void fw_road_forces_wheel_frame(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out)
+/* The body of fw_road_forces_wheel_frame (stride 0: sample after sample) and of fw_road_forces_wheel_frame_strided. */
+static FW_NOINLINE FW_CLONES void fw_road_forces_wheel_frame_body(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
@@ -1841,7 +2014,7 @@ FW_CLONES void fw_road_forces_wheel_frame(size_t n, const double *restrict N, co
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
     double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
     double sin_alpha_R_b[FW_BLOCK], cos_alpha_R_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 12);
+    const int stream = !stride && fw_streaming(out, n, 12);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[12 * FW_BLOCK];
@@ -1993,6 +2166,12 @@ FW_CLONES void fw_road_forces_wheel_frame(size_t n, const double *restrict N, co
                 ob[11 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t17*t22 + t18*t23), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 12; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 12 pairs. */
         double *restrict d = out + 12 * i0;
         size_t j = 0;
@@ -2031,8 +2210,19 @@ FW_CLONES void fw_road_forces_wheel_frame(size_t n, const double *restrict N, co
     fw_store_fence(stream);
 }
 
+void fw_road_forces_wheel_frame(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out)
+{
+    fw_road_forces_wheel_frame_body(n, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u, out, 0);
+}
+
+void fw_road_forces_wheel_frame_strided(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_road_forces_wheel_frame_body(n, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u, out, stride);
+}
+
 /* tyre_deflection: eq. 27, 28.  81 operations after CSE: 56 mul, 14 sub, 8 add, 2 div, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
-FW_CLONES void fw_tyre_deflection(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict k_Tu, const double *restrict k_Tv, const double *restrict u, double *restrict out)
+/* The body of fw_tyre_deflection (stride 0: sample after sample) and of fw_tyre_deflection_strided. */
+static FW_NOINLINE FW_CLONES void fw_tyre_deflection_body(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict k_Tu, const double *restrict k_Tv, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
@@ -2040,7 +2230,7 @@ FW_CLONES void fw_tyre_deflection(size_t n, const double *restrict N, const doub
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
     double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
     double sin_alpha_R_b[FW_BLOCK], cos_alpha_R_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 2);
+    const int stream = !stride && fw_streaming(out, n, 2);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[2 * FW_BLOCK];
@@ -2164,6 +2354,12 @@ FW_CLONES void fw_tyre_deflection(size_t n, const double *restrict N, const doub
                 ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((C_force_*cos_theta_W*t17*u_ + N_*(cos_sigma*t7 + t0*t10 + t11*t8) + S_C_*cos_alpha_R*t17*u_ - t15*t17*u_ - t16*t4 - t16*t5 - t16*t6)/k_Tv_), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 2; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */
         double *restrict d = out + 2 * i0;
         size_t j = 0;
@@ -2180,6 +2376,16 @@ FW_CLONES void fw_tyre_deflection(size_t n, const double *restrict N, const doub
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+void fw_tyre_deflection(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict k_Tu, const double *restrict k_Tv, const double *restrict u, double *restrict out)
+{
+    fw_tyre_deflection_body(n, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, k_Tu, k_Tv, u, out, 0);
+}
+
+void fw_tyre_deflection_strided(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict k_Tu, const double *restrict k_Tv, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_tyre_deflection_body(n, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, k_Tu, k_Tv, u, out, stride);
 }
 
 /* effective_radius: eq. 29.  1 operation after CSE: 1 sub. */
@@ -2199,11 +2405,12 @@ FW_CLONES void fw_effective_radius(size_t n, const double *restrict r, const dou
 }
 
 /* deflected_contact_centre: eq. 30.  15 operations after CSE: 9 mul, 3 add, 3 sub; and sin, cos of alpha, sigma. */
-FW_CLONES void fw_deflected_contact_centre(size_t n, const double *restrict e, const double *restrict Delta_u, const double *restrict Delta_v, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out)
+/* The body of fw_deflected_contact_centre (stride 0: sample after sample) and of fw_deflected_contact_centre_strided. */
+static FW_NOINLINE FW_CLONES void fw_deflected_contact_centre_body(size_t n, const double *restrict e, const double *restrict Delta_u, const double *restrict Delta_v, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 3);
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -2265,6 +2472,12 @@ FW_CLONES void fw_deflected_contact_centre(size_t n, const double *restrict e, c
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-Delta_u_*sin_sigma + Delta_v_*cos_sigma + z_e_), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
         size_t j = 0;
@@ -2285,8 +2498,19 @@ FW_CLONES void fw_deflected_contact_centre(size_t n, const double *restrict e, c
     fw_store_fence(stream);
 }
 
+void fw_deflected_contact_centre(size_t n, const double *restrict e, const double *restrict Delta_u, const double *restrict Delta_v, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out)
+{
+    fw_deflected_contact_centre_body(n, e, Delta_u, Delta_v, alpha, sigma, u, out, 0);
+}
+
+void fw_deflected_contact_centre_strided(size_t n, const double *restrict e, const double *restrict Delta_u, const double *restrict Delta_v, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_deflected_contact_centre_body(n, e, Delta_u, Delta_v, alpha, sigma, u, out, stride);
+}
+
 /* force_application_points: eq. 31, 32, 33.  118 operations after CSE: 75 mul, 20 sub, 19 add, 3 neg, 1 pow; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
-FW_CLONES void fw_force_application_points(size_t n, const double *restrict e_p_r, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out)
+/* The body of fw_force_application_points (stride 0: sample after sample) and of fw_force_application_points_strided. */
+static FW_NOINLINE FW_CLONES void fw_force_application_points_body(size_t n, const double *restrict e_p_r, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
@@ -2294,7 +2518,7 @@ FW_CLONES void fw_force_application_points(size_t n, const double *restrict e_p_
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
     double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
     double sin_alpha_R_b[FW_BLOCK], cos_alpha_R_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 9);
+    const int stream = !stride && fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
@@ -2470,6 +2694,12 @@ FW_CLONES void fw_force_application_points(size_t n, const double *restrict e_p_
                 ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-cos_sigma*t33 + cos_sigma*t36 + t18*t34 + t18*t35 - t19*t30 + z_e_p_r_), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 9; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
         double *restrict d = out + 9 * i0;
         size_t j = 0;
@@ -2502,8 +2732,19 @@ FW_CLONES void fw_force_application_points(size_t n, const double *restrict e_p_
     fw_store_fence(stream);
 }
 
+void fw_force_application_points(size_t n, const double *restrict e_p_r, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out)
+{
+    fw_force_application_points_body(n, e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u, out, 0);
+}
+
+void fw_force_application_points_strided(size_t n, const double *restrict e_p_r, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_force_application_points_body(n, e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u, out, stride);
+}
+
 /* spindle_force: eq. 34, 35, 36.  138 operations after CSE: 87 mul, 25 add, 21 sub, 2 div, 2 pow, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
-FW_CLONES void fw_spindle_force(size_t n, const double *restrict W_W, const double *restrict g, const double *restrict x_k_r_dd, const double *restrict y_k_r_dd, const double *restrict z_k_r_dd, const double *restrict V_F, const double *restrict rho, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out)
+/* The body of fw_spindle_force (stride 0: sample after sample) and of fw_spindle_force_strided. */
+static FW_NOINLINE FW_CLONES void fw_spindle_force_body(size_t n, const double *restrict W_W, const double *restrict g, const double *restrict x_k_r_dd, const double *restrict y_k_r_dd, const double *restrict z_k_r_dd, const double *restrict V_F, const double *restrict rho, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
@@ -2511,7 +2752,7 @@ FW_CLONES void fw_spindle_force(size_t n, const double *restrict W_W, const doub
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
     double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
     double sin_alpha_R_b[FW_BLOCK], cos_alpha_R_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 3);
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -2683,6 +2924,12 @@ FW_CLONES void fw_spindle_force(size_t n, const double *restrict W_W, const doub
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-N_*(cos_sigma*t29 + sin_sigma*t9 + t19*t7) - cos_sigma*t25 + sin_sigma*t24*t5 + t0*t33 + t11*t35 - t12*t35 - t13*t35 - t15*t27 + t15*t32 + t2*t33 - t24*t34 + t3*t33 + t4*z_k_r_dd_), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
         size_t j = 0;
@@ -2703,8 +2950,19 @@ FW_CLONES void fw_spindle_force(size_t n, const double *restrict W_W, const doub
     fw_store_fence(stream);
 }
 
+void fw_spindle_force(size_t n, const double *restrict W_W, const double *restrict g, const double *restrict x_k_r_dd, const double *restrict y_k_r_dd, const double *restrict z_k_r_dd, const double *restrict V_F, const double *restrict rho, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out)
+{
+    fw_spindle_force_body(n, W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u, out, 0);
+}
+
+void fw_spindle_force_strided(size_t n, const double *restrict W_W, const double *restrict g, const double *restrict x_k_r_dd, const double *restrict y_k_r_dd, const double *restrict z_k_r_dd, const double *restrict V_F, const double *restrict rho, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_spindle_force_body(n, W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u, out, stride);
+}
+
 /* spindle_moments: eq. 37, 39.  178 operations after CSE: 116 mul, 41 sub, 12 add, 9 neg; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
-FW_CLONES void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd, const double *restrict phi_star_z_dd, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict Delta_u, const double *restrict r_e, const double *restrict J_W_p, const double *restrict M_a, const double *restrict lambda_Ma_r, const double *restrict nu_Ma_r, const double *restrict M_psi, const double *restrict lambda_Mpsi_r, const double *restrict nu_Mpsi_r, const double *restrict u, double *restrict out)
+/* The body of fw_spindle_moments (stride 0: sample after sample) and of fw_spindle_moments_strided. */
+static FW_NOINLINE FW_CLONES void fw_spindle_moments_body(size_t n, const double *restrict phi_star_x_dd, const double *restrict phi_star_z_dd, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict Delta_u, const double *restrict r_e, const double *restrict J_W_p, const double *restrict M_a, const double *restrict lambda_Ma_r, const double *restrict nu_Ma_r, const double *restrict M_psi, const double *restrict lambda_Mpsi_r, const double *restrict nu_Mpsi_r, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
@@ -2712,7 +2970,7 @@ FW_CLONES void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
     double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
     double sin_alpha_R_b[FW_BLOCK], cos_alpha_R_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 2);
+    const int stream = !stride && fw_streaming(out, n, 2);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[2 * FW_BLOCK];
@@ -2910,6 +3168,12 @@ FW_CLONES void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd
                 ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*(J_W_p_*phi_star_z_dd_ - M_a_*nu_Ma_r_ - M_psi_*nu_Mpsi_r_ - u_*(-t27*(-R_force_*t38 - R_force_*t40) - t36*t42) - u_*(-t27*(C_force_*cos_theta_W*t39*u_ - t24*t37) - t29*t42) - u_*(d_2_*t23*t41 - t17*(sin_alpha*sin_psi - sin_phi*t9)) - u_*(-d_star_*t35*(cos_alpha_R*t37 + t33*t39) - t34*(S_C_*cos_alpha_R*t39*u_ - t31*t37)))), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 2; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */
         double *restrict d = out + 2 * i0;
         size_t j = 0;
@@ -2926,6 +3190,16 @@ FW_CLONES void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd, const double *restrict phi_star_z_dd, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict Delta_u, const double *restrict r_e, const double *restrict J_W_p, const double *restrict M_a, const double *restrict lambda_Ma_r, const double *restrict nu_Ma_r, const double *restrict M_psi, const double *restrict lambda_Mpsi_r, const double *restrict nu_Mpsi_r, const double *restrict u, double *restrict out)
+{
+    fw_spindle_moments_body(n, phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W_p, M_a, lambda_Ma_r, nu_Ma_r, M_psi, lambda_Mpsi_r, nu_Mpsi_r, u, out, 0);
+}
+
+void fw_spindle_moments_strided(size_t n, const double *restrict phi_star_x_dd, const double *restrict phi_star_z_dd, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict Delta_u, const double *restrict r_e, const double *restrict J_W_p, const double *restrict M_a, const double *restrict lambda_Ma_r, const double *restrict nu_Ma_r, const double *restrict M_psi, const double *restrict lambda_Mpsi_r, const double *restrict nu_Mpsi_r, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_spindle_moments_body(n, phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W_p, M_a, lambda_Ma_r, nu_Ma_r, M_psi, lambda_Mpsi_r, nu_Mpsi_r, u, out, stride);
 }
 
 /* wheel_spin_acceleration: eq. 38.  109 operations after CSE: 75 mul, 15 add, 14 sub, 4 neg, 1 div; and sin, cos of alpha, sigma, psi, phi, theta_W, alpha_R. */
@@ -3089,14 +3363,15 @@ FW_CLONES void fw_wheel_spin_acceleration(size_t n, const double *restrict N, co
 }
 
 /* wheel_rotation_angles: eq. 40.  42 operations after CSE: 26 mul, 6 add, 3 pow, 3 sub, 2 atan2, 1 div, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta. */
-FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta, const double *restrict u, double *restrict out)
+/* The body of fw_wheel_rotation_angles (stride 0: sample after sample) and of fw_wheel_rotation_angles_strided. */
+static FW_NOINLINE FW_CLONES void fw_wheel_rotation_angles_body(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
     double sin_theta_b[FW_BLOCK], cos_theta_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 2);
+    const int stream = !stride && fw_streaming(out, n, 2);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[2 * FW_BLOCK];
@@ -3181,6 +3456,12 @@ FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, 
                 ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 2; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */
         double *restrict d = out + 2 * i0;
         size_t j = 0;
@@ -3197,6 +3478,16 @@ FW_CLONES void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, 
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta, const double *restrict u, double *restrict out)
+{
+    fw_wheel_rotation_angles_body(n, alpha, sigma, psi, phi, theta, u, out, 0);
+}
+
+void fw_wheel_rotation_angles_strided(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_wheel_rotation_angles_body(n, alpha, sigma, psi, phi, theta, u, out, stride);
 }
 
 /* steer_gyro_moment: eq. 42, 41.  10 operations after CSE: 7 mul, 2 sub, 1 neg; and sin, cos of eps. */
@@ -3251,14 +3542,15 @@ FW_CLONES void fw_steer_gyro_moment(size_t n, const double *restrict J_W, const 
 }
 
 /* steer_gyro_direction: eq. 43.  40 operations after CSE: 30 mul, 7 sub, 3 add; and sin, cos of alpha, sigma, lam, theta_K, alpha_K. */
-FW_CLONES void fw_steer_gyro_direction(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha_K, const double *restrict u, double *restrict out)
+/* The body of fw_steer_gyro_direction (stride 0: sample after sample) and of fw_steer_gyro_direction_strided. */
+static FW_NOINLINE FW_CLONES void fw_steer_gyro_direction_body(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha_K, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
     double sin_lam_b[FW_BLOCK], cos_lam_b[FW_BLOCK];
     double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
     double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 3);
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -3345,6 +3637,12 @@ FW_CLONES void fw_steer_gyro_direction(size_t n, const double *restrict alpha, c
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*t1*t8 + cos_sigma*t4 + cos_sigma*t5 - sin_sigma*t6 - t7*t8), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
         size_t j = 0;
@@ -3363,6 +3661,16 @@ FW_CLONES void fw_steer_gyro_direction(size_t n, const double *restrict alpha, c
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+void fw_steer_gyro_direction(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha_K, const double *restrict u, double *restrict out)
+{
+    fw_steer_gyro_direction_body(n, alpha, sigma, lam, theta_K, alpha_K, u, out, 0);
+}
+
+void fw_steer_gyro_direction_strided(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha_K, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_steer_gyro_direction_body(n, alpha, sigma, lam, theta_K, alpha_K, u, out, stride);
 }
 
 /* roll_gyro_moment: eq. 46, 44, 45.  45 operations after CSE: 26 mul, 6 add, 5 pow, 5 sub, 2 div, 1 neg; and sin, cos of theta_K, eps, alpha_K. */
@@ -3451,7 +3759,8 @@ FW_CLONES void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const d
 }
 
 /* roll_gyro_direction: eq. 48, 47.  75 operations after CSE: 52 mul, 11 sub, 6 pow, 4 add, 1 div, 1 neg; and sin, cos of alpha, sigma, lam, theta_K, eps, alpha_K. */
-FW_CLONES void fw_roll_gyro_direction(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out)
+/* The body of fw_roll_gyro_direction (stride 0: sample after sample) and of fw_roll_gyro_direction_strided. */
+static FW_NOINLINE FW_CLONES void fw_roll_gyro_direction_body(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
@@ -3459,7 +3768,7 @@ FW_CLONES void fw_roll_gyro_direction(size_t n, const double *restrict alpha, co
     double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
     double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 3);
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -3564,6 +3873,12 @@ FW_CLONES void fw_roll_gyro_direction(size_t n, const double *restrict alpha, co
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_alpha*cos_alpha_K*sin_eps*sin_lam*sin_sigma*t0 - cos_lam*t9 - sin_lam*t10 - sin_lam*t3*t8*u_ - t12*t13 - t13*t2), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
         size_t j = 0;
@@ -3582,6 +3897,16 @@ FW_CLONES void fw_roll_gyro_direction(size_t n, const double *restrict alpha, co
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+void fw_roll_gyro_direction(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out)
+{
+    fw_roll_gyro_direction_body(n, alpha, sigma, lam, theta_K, eps, alpha_K, u, out, 0);
+}
+
+void fw_roll_gyro_direction_strided(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_roll_gyro_direction_body(n, alpha, sigma, lam, theta_K, eps, alpha_K, u, out, stride);
 }
 
 /* cornering_force: eq. 63.  1 operation after CSE: 1 mul. */
@@ -3713,7 +4038,8 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
 }
 
 /* member_loads: eq. 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62.  1872 operations after CSE: 1318 mul, 280 sub, 233 add, 29 pow, 7 div, 5 neg; and sin, cos of theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma. */
-FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out)
+/* The body of fw_member_loads (stride 0: sample after sample) and of fw_member_loads_strided. */
+static FW_NOINLINE FW_CLONES void fw_member_loads_body(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
     double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
@@ -3725,7 +4051,7 @@ FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const d
     double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 17);
+    const int stream = !stride && fw_streaming(out, n, 17);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[17 * FW_BLOCK];
@@ -4483,6 +4809,12 @@ FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const d
                 ob[16 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((t272*t272)/((x_p_*x_p_) + (y_p_*y_p_) + (z_p_*z_p_))), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 17; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 17 pairs. */
         double *restrict d = out + 17 * i0;
         size_t j = 0;
@@ -4531,8 +4863,19 @@ FW_CLONES void fw_member_loads(size_t n, const double *restrict theta_L, const d
     fw_store_fence(stream);
 }
 
+void fw_member_loads(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out)
+{
+    fw_member_loads_body(n, theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u, out, 0);
+}
+
+void fw_member_loads_strided(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_member_loads_body(n, theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u, out, stride);
+}
+
 /* loads_system: eq. 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62.  1694 operations after CSE: 1215 mul, 241 sub, 206 add, 15 neg, 15 pow, 2 div; and sin, cos of theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma. */
-FW_CLONES void fw_loads_system(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out)
+/* The body of fw_loads_system (stride 0: sample after sample) and of fw_loads_system_strided. */
+static FW_NOINLINE FW_CLONES void fw_loads_system_body(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
     double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
@@ -4544,7 +4887,7 @@ FW_CLONES void fw_loads_system(size_t n, const double *restrict theta_L, const d
     double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
     double sin_alpha_b[FW_BLOCK], cos_alpha_b[FW_BLOCK];
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 240);
+    const int stream = !stride && fw_streaming(out, n, 240);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[240 * FW_BLOCK];
@@ -5658,6 +6001,12 @@ FW_CLONES void fw_loads_system(size_t n, const double *restrict theta_L, const d
                 ob[239 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(0.0), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 240; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 240 pairs. */
         double *restrict d = out + 240 * i0;
         size_t j = 0;
@@ -6152,8 +6501,19 @@ FW_CLONES void fw_loads_system(size_t n, const double *restrict theta_L, const d
     fw_store_fence(stream);
 }
 
+void fw_loads_system(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out)
+{
+    fw_loads_system_body(n, theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u, out, 0);
+}
+
+void fw_loads_system_strided(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_loads_system_body(n, theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u, out, stride);
+}
+
 /* closure_residual_wheel: eq. 2, 3, 6, 10.  120 operations after CSE: 65 mul, 21 sub, 17 add, 9 pow, 6 div, 2 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh. */
-FW_CLONES void fw_closure_residual_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
+/* The body of fw_closure_residual_wheel (stride 0: sample after sample) and of fw_closure_residual_wheel_strided. */
+static FW_NOINLINE FW_CLONES void fw_closure_residual_wheel_body(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
     double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
@@ -6164,7 +6524,7 @@ FW_CLONES void fw_closure_residual_wheel(size_t n, const double *restrict theta_
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
     double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 3);
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -6351,6 +6711,12 @@ FW_CLONES void fw_closure_residual_wheel(size_t n, const double *restrict theta_
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_I_ + (sqrt(((-cos_alpha_K*t16*t25 + l_G_*t12*t9 - t16*t18*t26 - t8 - x_i_)*(-cos_alpha_K*t16*t25 + l_G_*t12*t9 - t16*t18*t26 - t8 - x_i_)) + ((cos_phi_kh*l_GH_*t24 + l_G_*t1*t12 - t0 - t23*t25 - z_i_)*(cos_phi_kh*l_GH_*t24 + l_G_*t1*t12 - t0 - t23*t25 - z_i_)) + ((l_G_*t12*t6 - t25*(sin_alpha_K*t1*t12*t17*u_ - t22*t6) + t26*(t13*t20 + t19*t21*t6) + t5 - y_i_)*(l_G_*t12*t6 - t25*(sin_alpha_K*t1*t12*t17*u_ - t22*t6) + t26*(t13*t20 + t19*t21*t6) + t5 - y_i_))))), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
         size_t j = 0;
@@ -6371,8 +6737,19 @@ FW_CLONES void fw_closure_residual_wheel(size_t n, const double *restrict theta_
     fw_store_fence(stream);
 }
 
+void fw_closure_residual_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
+{
+    fw_closure_residual_wheel_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, out, 0);
+}
+
+void fw_closure_residual_wheel_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_closure_residual_wheel_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, out, stride);
+}
+
 /* closure_check_wheel: eq. 2, 3, 6, 10.  524 operations after CSE: 341 mul, 79 sub, 70 add, 13 div, 12 pow, 9 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh. */
-FW_CLONES void fw_closure_check_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
+/* The body of fw_closure_check_wheel (stride 0: sample after sample) and of fw_closure_check_wheel_strided. */
+static FW_NOINLINE FW_CLONES void fw_closure_check_wheel_body(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
     double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
@@ -6383,7 +6760,7 @@ FW_CLONES void fw_closure_check_wheel(size_t n, const double *restrict theta_oa,
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
     double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 6);
+    const int stream = !stride && fw_streaming(out, n, 6);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[6 * FW_BLOCK];
@@ -6780,6 +7157,12 @@ FW_CLONES void fw_closure_check_wheel(size_t n, const double *restrict theta_oa,
                 ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t102), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 6; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 6 pairs. */
         double *restrict d = out + 6 * i0;
         size_t j = 0;
@@ -6806,8 +7189,19 @@ FW_CLONES void fw_closure_check_wheel(size_t n, const double *restrict theta_oa,
     fw_store_fence(stream);
 }
 
+void fw_closure_check_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
+{
+    fw_closure_check_wheel_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, out, 0);
+}
+
+void fw_closure_check_wheel_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_closure_check_wheel_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, out, stride);
+}
+
 /* closure_step_wheel: eq. 2, 3, 6, 10.  564 operations after CSE: 368 mul, 90 sub, 70 add, 14 div, 12 pow, 10 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh. */
-FW_CLONES void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
+/* The body of fw_closure_step_wheel (stride 0: sample after sample) and of fw_closure_step_wheel_strided. */
+static FW_NOINLINE FW_CLONES void fw_closure_step_wheel_body(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
     double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
@@ -6818,7 +7212,7 @@ FW_CLONES void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, 
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
     double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 3);
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -7235,6 +7629,12 @@ FW_CLONES void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, 
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t140*(-t57*(t132*t18*t24 - t134*t99) - t60*(t134*t141 - t138*t58*t61) - t69*(-t132*t141 + t138*t61*t99))), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
         size_t j = 0;
@@ -7255,8 +7655,19 @@ FW_CLONES void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, 
     fw_store_fence(stream);
 }
 
+void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
+{
+    fw_closure_step_wheel_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, out, 0);
+}
+
+void fw_closure_step_wheel_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_closure_step_wheel_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, out, stride);
+}
+
 /* closure_residual_ball: eq. 2, 3, 6, 10.  112 operations after CSE: 60 mul, 19 sub, 15 add, 9 pow, 6 div, 3 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, phi_kh. */
-FW_CLONES void fw_closure_residual_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out)
+/* The body of fw_closure_residual_ball (stride 0: sample after sample) and of fw_closure_residual_ball_strided. */
+static FW_NOINLINE FW_CLONES void fw_closure_residual_ball_body(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out, size_t stride)
 {
     (void)l_J; /* not needed by this kernel: its family shares one argument list */
     (void)l_K; /* not needed by this kernel: its family shares one argument list */
@@ -7270,7 +7681,7 @@ FW_CLONES void fw_closure_residual_ball(size_t n, const double *restrict theta_o
     double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 3);
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -7437,6 +7848,12 @@ FW_CLONES void fw_closure_residual_ball(size_t n, const double *restrict theta_o
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-l_I_ + (sqrt(((-cos_alpha_K*t14*t15 + l_G_*t12*t9 - t14*t16*t17 - t8 - x_i_)*(-cos_alpha_K*t14*t15 + l_G_*t12*t9 - t14*t16*t17 - t8 - x_i_)) + ((cos_phi_kh*l_GH_*(sin_alpha_K*t1*t13*t18*t9*u_ - t20*t6) + l_G_*t1*t12 - t0 - t15*(-t1*t23 - t12*t21*t6) - z_i_)*(cos_phi_kh*l_GH_*(sin_alpha_K*t1*t13*t18*t9*u_ - t20*t6) + l_G_*t1*t12 - t0 - t15*(-t1*t23 - t12*t21*t6) - z_i_)) + ((l_G_*t12*t6 - t15*(sin_alpha_K*t1*t12*t18*u_ - t23*t6) + t16*(t1*t20 + t21*t22*t6) + t5 - y_i_)*(l_G_*t12*t6 - t15*(sin_alpha_K*t1*t12*t18*u_ - t23*t6) + t16*(t1*t20 + t21*t22*t6) + t5 - y_i_))))), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
         size_t j = 0;
@@ -7457,8 +7874,19 @@ FW_CLONES void fw_closure_residual_ball(size_t n, const double *restrict theta_o
     fw_store_fence(stream);
 }
 
+void fw_closure_residual_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out)
+{
+    fw_closure_residual_ball_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u, out, 0);
+}
+
+void fw_closure_residual_ball_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_closure_residual_ball_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u, out, stride);
+}
+
 /* closure_check_ball: eq. 2, 3, 6, 10.  172 operations after CSE: 102 mul, 26 sub, 21 add, 10 div, 9 pow, 4 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, phi_kh. */
-FW_CLONES void fw_closure_check_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out)
+/* The body of fw_closure_check_ball (stride 0: sample after sample) and of fw_closure_check_ball_strided. */
+static FW_NOINLINE FW_CLONES void fw_closure_check_ball_body(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out, size_t stride)
 {
     (void)l_J; /* not needed by this kernel: its family shares one argument list */
     (void)l_K; /* not needed by this kernel: its family shares one argument list */
@@ -7472,7 +7900,7 @@ FW_CLONES void fw_closure_check_ball(size_t n, const double *restrict theta_oa, 
     double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 6);
+    const int stream = !stride && fw_streaming(out, n, 6);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[6 * FW_BLOCK];
@@ -7679,6 +8107,12 @@ FW_CLONES void fw_closure_check_ball(size_t n, const double *restrict theta_oa, 
                 ob[5 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t40), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 6; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 6 pairs. */
         double *restrict d = out + 6 * i0;
         size_t j = 0;
@@ -7705,8 +8139,19 @@ FW_CLONES void fw_closure_check_ball(size_t n, const double *restrict theta_oa, 
     fw_store_fence(stream);
 }
 
+void fw_closure_check_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out)
+{
+    fw_closure_check_ball_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u, out, 0);
+}
+
+void fw_closure_check_ball_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_closure_check_ball_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u, out, stride);
+}
+
 /* closure_step_ball: eq. 2, 3, 6, 10.  508 operations after CSE: 331 mul, 76 sub, 62 add, 15 div, 12 neg, 12 pow; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, phi_kh. */
-FW_CLONES void fw_closure_step_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out)
+/* The body of fw_closure_step_ball (stride 0: sample after sample) and of fw_closure_step_ball_strided. */
+static FW_NOINLINE FW_CLONES void fw_closure_step_ball_body(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out, size_t stride)
 {
     (void)l_J; /* not needed by this kernel: its family shares one argument list */
     (void)l_K; /* not needed by this kernel: its family shares one argument list */
@@ -7720,7 +8165,7 @@ FW_CLONES void fw_closure_step_ball(size_t n, const double *restrict theta_oa, c
     double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 3);
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -8077,6 +8522,12 @@ FW_CLONES void fw_closure_step_ball(size_t n, const double *restrict theta_oa, c
                 ob[2 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t71*(cos_phi_L*cos_theta_oa*l_L_*t25*t70*(-l_I_ + t51) - t103*t54 - t2*(t103*t63 - t62*t70*(t29*(2.0*l_G_*t17*t61*t72 + 2.0*l_L_*t58 - t107*t79 - t107*t81 - 2.0*t47*t59) + t41*(t108*t47 - t108 + t110*t5 + t23*(-t109*t86 - t111*t112 + t111*t117 + t113*t114 - t116*t45 + t53*t84 + t56*t83) - t39*(cos_alpha_K*l_L_*t19*t30*t5*t58 + l_L_*sin_alpha_K*t25*t30*t55*u_ - t101*t109 - t102*t53 - t114*t94 - t116*t97 - t117*t34)) + t49*(t110*t12 - t118*t47 + t118 + t23*(t101*t114 + t109*t94 - t112*t97 + t116*t34 + t117*t97 + t53*t83 - t56*t84) - t39*(t102*t56 + t109*t113 + t111*t116 + t112*t45 - t114*t86 - t117*t45 + t53*t91)))))), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
         size_t j = 0;
@@ -8097,8 +8548,19 @@ FW_CLONES void fw_closure_step_ball(size_t n, const double *restrict theta_oa, c
     fw_store_fence(stream);
 }
 
+void fw_closure_step_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out)
+{
+    fw_closure_step_ball_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u, out, 0);
+}
+
+void fw_closure_step_ball_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_closure_step_ball_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_a, u, out, stride);
+}
+
 /* closure_jacobian: eq. 2, 3, 6, 10.  505 operations after CSE: 331 mul, 73 sub, 67 add, 12 pow, 11 div, 11 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh. */
-FW_CLONES void fw_closure_jacobian(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
+/* The body of fw_closure_jacobian (stride 0: sample after sample) and of fw_closure_jacobian_strided. */
+static FW_NOINLINE FW_CLONES void fw_closure_jacobian_body(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out, size_t stride)
 {
     (void)l_B; /* not needed by this kernel: its family shares one argument list */
     (void)l_I; /* not needed by this kernel: its family shares one argument list */
@@ -8112,7 +8574,7 @@ FW_CLONES void fw_closure_jacobian(size_t n, const double *restrict theta_oa, co
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
     double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 9);
+    const int stream = !stride && fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
@@ -8493,6 +8955,12 @@ FW_CLONES void fw_closure_jacobian(size_t n, const double *restrict theta_oa, co
                 ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t100*(t106*(-cos_alpha_K*t104*t34*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t34) + t110*(-t102*t87 + t104*t90) + t118*(-t102*(t96*u_ + t97) + t104*(-t58*t60 + t98*u_)))), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 9; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
         double *restrict d = out + 9 * i0;
         size_t j = 0;
@@ -8525,8 +8993,19 @@ FW_CLONES void fw_closure_jacobian(size_t n, const double *restrict theta_oa, co
     fw_store_fence(stream);
 }
 
+void fw_closure_jacobian(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out)
+{
+    fw_closure_jacobian_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, out, 0);
+}
+
+void fw_closure_jacobian_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_closure_jacobian_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_B, l_J, l_K, eps, d_JK, l_G, l_GH, phi_kh, i, l_I, z_k, u, out, stride);
+}
+
 /* closure_wheel: eq. 2, 3, 6, 10.  120 operations after CSE: 69 mul, 19 add, 15 sub, 7 pow, 6 div, 4 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps. */
-FW_CLONES void fw_closure_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict r, double *restrict out)
+/* The body of fw_closure_wheel (stride 0: sample after sample) and of fw_closure_wheel_strided. */
+static FW_NOINLINE FW_CLONES void fw_closure_wheel_body(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict r, double *restrict out, size_t stride)
 {
     double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
     double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
@@ -8536,7 +9015,7 @@ FW_CLONES void fw_closure_wheel(size_t n, const double *restrict theta_oa, const
     double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 9);
+    const int stream = !stride && fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
@@ -8729,6 +9208,12 @@ FW_CLONES void fw_closure_wheel(size_t n, const double *restrict theta_oa, const
                 ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t30), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 9; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
         double *restrict d = out + 9 * i0;
         size_t j = 0;
@@ -8761,8 +9246,19 @@ FW_CLONES void fw_closure_wheel(size_t n, const double *restrict theta_oa, const
     fw_store_fence(stream);
 }
 
+void fw_closure_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict r, double *restrict out)
+{
+    fw_closure_wheel_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, r, out, 0);
+}
+
+void fw_closure_wheel_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict r, double *restrict out, size_t stride)
+{
+    fw_closure_wheel_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, r, out, stride);
+}
+
 /* closure_spindle_rates: eq. 2, 3, 6, 10.  259 operations after CSE: 167 mul, 36 sub, 33 add, 8 neg, 8 pow, 7 div; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps. */
-FW_CLONES void fw_closure_spindle_rates(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, double *restrict out)
+/* The body of fw_closure_spindle_rates (stride 0: sample after sample) and of fw_closure_spindle_rates_strided. */
+static FW_NOINLINE FW_CLONES void fw_closure_spindle_rates_body(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, double *restrict out, size_t stride)
 {
     (void)l_J; /* not needed by this kernel: its family shares one argument list */
     (void)l_K; /* not needed by this kernel: its family shares one argument list */
@@ -8775,7 +9271,7 @@ FW_CLONES void fw_closure_spindle_rates(size_t n, const double *restrict theta_o
     double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 9);
+    const int stream = !stride && fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
@@ -9042,6 +9538,12 @@ FW_CLONES void fw_closure_spindle_rates(size_t n, const double *restrict theta_o
                 ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(sin_eps*(t36*t74 + t70*t73)), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 9; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
         double *restrict d = out + 9 * i0;
         size_t j = 0;
@@ -9074,8 +9576,19 @@ FW_CLONES void fw_closure_spindle_rates(size_t n, const double *restrict theta_o
     fw_store_fence(stream);
 }
 
+void fw_closure_spindle_rates(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, double *restrict out)
+{
+    fw_closure_spindle_rates_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, out, 0);
+}
+
+void fw_closure_spindle_rates_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_closure_spindle_rates_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, out, stride);
+}
+
 /* closure_joints: eq. 2, 3, 6, 10.  100 operations after CSE: 60 mul, 14 sub, 13 add, 5 pow, 4 div, 4 neg; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, phi_kh. */
-FW_CLONES void fw_closure_joints(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict u, double *restrict out)
+/* The body of fw_closure_joints (stride 0: sample after sample) and of fw_closure_joints_strided. */
+static FW_NOINLINE FW_CLONES void fw_closure_joints_body(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict u, double *restrict out, size_t stride)
 {
     double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
     double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
@@ -9085,7 +9598,7 @@ FW_CLONES void fw_closure_joints(size_t n, const double *restrict theta_oa, cons
     double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 9);
+    const int stream = !stride && fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
@@ -9258,6 +9771,12 @@ FW_CLONES void fw_closure_joints(size_t n, const double *restrict theta_oa, cons
                 ob[8 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(cos_phi_kh*l_GH_*(sin_alpha_K*t10*t16*t21*t9*u_ - t12*t23) + l_G_*t10*t15 - t18*(-t10*t26 - t12*t15*t24) - t3), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 9; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
         double *restrict d = out + 9 * i0;
         size_t j = 0;
@@ -9290,8 +9809,19 @@ FW_CLONES void fw_closure_joints(size_t n, const double *restrict theta_oa, cons
     fw_store_fence(stream);
 }
 
+void fw_closure_joints(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict u, double *restrict out)
+{
+    fw_closure_joints_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_G, l_GH, phi_kh, u, out, 0);
+}
+
+void fw_closure_joints_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict u, double *restrict out, size_t stride)
+{
+    fw_closure_joints_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_G, l_GH, phi_kh, u, out, stride);
+}
+
 /* closure_outputs: eq. 2, 3, 6, 10.  251 operations after CSE: 120 mul, 45 add, 34 sub, 18 pow, 17 neg, 11 div, 4 atan2, 1 acos, 1 asin; and sin, cos of theta_oa, theta_bc, alpha_K, theta_L, phi_L, theta_U, phi_U, eps, phi_kh. */
-FW_CLONES void fw_closure_outputs(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict p_L, const double *restrict q, const double *restrict r, double *restrict out)
+/* The body of fw_closure_outputs (stride 0: sample after sample) and of fw_closure_outputs_strided. */
+static FW_NOINLINE FW_CLONES void fw_closure_outputs_body(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict p_L, const double *restrict q, const double *restrict r, double *restrict out, size_t stride)
 {
     double sin_theta_oa_b[FW_BLOCK], cos_theta_oa_b[FW_BLOCK];
     double sin_theta_bc_b[FW_BLOCK], cos_theta_bc_b[FW_BLOCK];
@@ -9302,7 +9832,7 @@ FW_CLONES void fw_closure_outputs(size_t n, const double *restrict theta_oa, con
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
     double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 39);
+    const int stream = !stride && fw_streaming(out, n, 39);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[39 * FW_BLOCK];
@@ -9675,6 +10205,12 @@ FW_CLONES void fw_closure_outputs(size_t n, const double *restrict theta_oa, con
                 ob[38 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((sqrt(((-t35 - x_i_)*(-t35 - x_i_)) + ((t44 - y_i_)*(t44 - y_i_)) + ((-t47 - z_i_)*(-t47 - z_i_))))), bad);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 39; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 39 pairs. */
         double *restrict d = out + 39 * i0;
         size_t j = 0;
@@ -9765,6 +10301,16 @@ FW_CLONES void fw_closure_outputs(size_t n, const double *restrict theta_oa, con
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+void fw_closure_outputs(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict p_L, const double *restrict q, const double *restrict r, double *restrict out)
+{
+    fw_closure_outputs_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, l_G, l_GH, phi_kh, i, p_L, q, r, out, 0);
+}
+
+void fw_closure_outputs_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict p_L, const double *restrict q, const double *restrict r, double *restrict out, size_t stride)
+{
+    fw_closure_outputs_body(n, theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, phi_U, l_U, l_J, l_K, eps, d_JK, u, l_G, l_GH, phi_kh, i, p_L, q, r, out, stride);
 }
 
 /* closure_newton_wheel: Newton's method on fw_closure_step_wheel, each sample stopped by fw_closure_check_wheel

@@ -7,7 +7,10 @@
  * of its shape stored one sample after the other (a 3x3 matrix row-major,
  * 9 doubles per sample).  Pointers must not
  * overlap.  u is the side sign u(l, r): +1 left wheel, -1 right wheel; any
- * other value gives NaN.  NaN in gives NaN out.
+ * other value gives NaN.  NaN in gives NaN out.  A kernel of more than one
+ * output value has a second entry, fw_<name>_strided(n, ..., out, stride),
+ * that stores them component-major instead: value q of sample i (q in the
+ * row-major order of the output's shape) at out[q * stride + i], stride >= n.
  */
 #ifndef FRONTWHEEL_KERNELS_H
 #define FRONTWHEEL_KERNELS_H
@@ -37,6 +40,7 @@ extern "C" {
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_road_frame(size_t n, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out);
+void fw_road_frame_strided(size_t n, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_lower_arm_frame: 9 double(s) out per sample.
  * Body -> lower-arm frame (m_L): θ_L about z, φ_L about y'_L, θ_oa about x_L.
@@ -55,6 +59,7 @@ void fw_road_frame(size_t n, const double *restrict psi, const double *restrict 
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_lower_arm_frame(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, double *restrict out);
+void fw_lower_arm_frame_strided(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, double *restrict out, size_t stride);
 
 /* fw_upper_arm_frame: 9 double(s) out per sample.
  * Body -> upper-arm frame (m_U): θ_U about z, φ_U about y'_U, θ_bc about x_U.
@@ -73,6 +78,7 @@ void fw_lower_arm_frame(size_t n, const double *restrict theta_L, const double *
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_upper_arm_frame(size_t n, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, double *restrict out);
+void fw_upper_arm_frame_strided(size_t n, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, double *restrict out, size_t stride);
 
 /* fw_wheel_frame: 9 double(s) out per sample.
  * Body -> wheel frame (m_r): steer α about z, then camber σ about x_r.
@@ -93,6 +99,7 @@ void fw_upper_arm_frame(size_t n, const double *restrict theta_U, const double *
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_wheel_frame(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out);
+void fw_wheel_frame_strided(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_kingpin_theta_K: 1 double(s) out per sample.
  * Kingpin angle θ_K about y_K from caster γ and inclination λ: tan θ_K = tan γ cos λ.
@@ -127,6 +134,7 @@ void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const double *re
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_kingpin_frame(size_t n, const double *restrict lam, const double *restrict theta_K, double *restrict out);
+void fw_kingpin_frame_strided(size_t n, const double *restrict lam, const double *restrict theta_K, double *restrict out, size_t stride);
 
 /* fw_wheel_from_road: 9 double(s) out per sample.
  * Road -> wheel frame, (m_r)(m_R)^-1 = (m_r)(m_R)^T.
@@ -149,6 +157,7 @@ void fw_kingpin_frame(size_t n, const double *restrict lam, const double *restri
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_wheel_from_road(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out);
+void fw_wheel_from_road_strided(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_ground_steer_angle: 1 double(s) out per sample.
  * Ground steer angle α_R: the wheel's heading on the road, left positive on both wheels.
@@ -213,6 +222,7 @@ void fw_ground_camber(size_t n, const double *restrict alpha, const double *rest
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_spindle_direction_kingpin(size_t n, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out);
+void fw_spindle_direction_kingpin_strided(size_t n, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_kingpin_rotation_angle: 1 double(s) out per sample.
  * Kingpin rotation angle α_K that gives the steer angle α (wheel plane normal to the spindle (10)).
@@ -384,6 +394,7 @@ void fw_upper_arm_angle(size_t n, const double *restrict x_b, const double *rest
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_tie_rod_direction(size_t n, const double *restrict h, const double *restrict i, double *restrict out);
+void fw_tie_rod_direction_strided(size_t n, const double *restrict h, const double *restrict i, double *restrict out, size_t stride);
 
 /* fw_spring_direction: 3 double(s) out per sample.
  * Direction cosines (λ_S, μ_S, ν_S) of the shock absorber, positive from P to Q.
@@ -401,6 +412,7 @@ void fw_tie_rod_direction(size_t n, const double *restrict h, const double *rest
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_spring_direction(size_t n, const double *restrict p, const double *restrict q, double *restrict out);
+void fw_spring_direction_strided(size_t n, const double *restrict p, const double *restrict q, double *restrict out, size_t stride);
 
 /* fw_spring_length: 1 double(s) out per sample.
  * Length l_S of the shock absorber (suspension spring) PQ.
@@ -453,6 +465,7 @@ void fw_spring_deflection(size_t n, const double *restrict l_s0, const double *r
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_spring_seat(size_t n, const double *restrict a, const double *restrict l_P, const double *restrict l_L, double *restrict out);
+void fw_spring_seat_strided(size_t n, const double *restrict a, const double *restrict l_P, const double *restrict l_L, double *restrict out, size_t stride);
 
 /* fw_road_forces_wheel_frame: 12 double(s) out per sample.
  * The road forces N, C, R, S_C in the wheel frame, one row each.
@@ -481,6 +494,7 @@ void fw_spring_seat(size_t n, const double *restrict a, const double *restrict l
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_road_forces_wheel_frame(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out);
+void fw_road_forces_wheel_frame_strided(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_tyre_deflection: 2 double(s) out per sample.
  * The tyre's lateral and vertical deformations Δ_u, Δ_v: the road forces' y_r and z_r sums over the stiffnesses.
@@ -511,6 +525,7 @@ void fw_road_forces_wheel_frame(size_t n, const double *restrict N, const double
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_tyre_deflection(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict k_Tu, const double *restrict k_Tv, const double *restrict u, double *restrict out);
+void fw_tyre_deflection_strided(size_t n, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict k_Tu, const double *restrict k_Tv, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_effective_radius: 1 double(s) out per sample.
  * The wheel's effective (rolling) radius r_e = r - Δ_v.
@@ -551,6 +566,7 @@ void fw_effective_radius(size_t n, const double *restrict r, const double *restr
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_deflected_contact_centre(size_t n, const double *restrict e, const double *restrict Delta_u, const double *restrict Delta_v, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out);
+void fw_deflected_contact_centre_strided(size_t n, const double *restrict e, const double *restrict Delta_u, const double *restrict Delta_v, const double *restrict alpha, const double *restrict sigma, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_force_application_points: 9 double(s) out per sample.
  * The points of action E'' (of N), E''' (of C and R) and E* (of S_C) in the wheel frame, one row each.
@@ -579,6 +595,7 @@ void fw_deflected_contact_centre(size_t n, const double *restrict e, const doubl
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_force_application_points(size_t n, const double *restrict e_p_r, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out);
+void fw_force_application_points_strided(size_t n, const double *restrict e_p_r, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_spindle_force: 3 double(s) out per sample.
  * The spindle's force (X_r, Y_r, Z_r) on the wheel centre, from Newton's law for the wheel in wheel axes.
@@ -614,6 +631,7 @@ void fw_force_application_points(size_t n, const double *restrict e_p_r, const d
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_spindle_force(size_t n, const double *restrict W_W, const double *restrict g, const double *restrict x_k_r_dd, const double *restrict y_k_r_dd, const double *restrict z_k_r_dd, const double *restrict V_F, const double *restrict rho, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out);
+void fw_spindle_force_strided(size_t n, const double *restrict W_W, const double *restrict g, const double *restrict x_k_r_dd, const double *restrict y_k_r_dd, const double *restrict z_k_r_dd, const double *restrict V_F, const double *restrict rho, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_spindle_moments: 2 double(s) out per sample.
  * The wheel spindle's moment on the wheel, x_r and z_r components, from the wheel's angular accelerations.
@@ -656,6 +674,7 @@ void fw_spindle_force(size_t n, const double *restrict W_W, const double *restri
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_spindle_moments(size_t n, const double *restrict phi_star_x_dd, const double *restrict phi_star_z_dd, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict Delta_u, const double *restrict r_e, const double *restrict J_W_p, const double *restrict M_a, const double *restrict lambda_Ma_r, const double *restrict nu_Ma_r, const double *restrict M_psi, const double *restrict lambda_Mpsi_r, const double *restrict nu_Mpsi_r, const double *restrict u, double *restrict out);
+void fw_spindle_moments_strided(size_t n, const double *restrict phi_star_x_dd, const double *restrict phi_star_z_dd, const double *restrict N, const double *restrict C_force, const double *restrict R_force, const double *restrict S_C, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta_W, const double *restrict alpha_R, const double *restrict d_2, const double *restrict d_3, const double *restrict d_star, const double *restrict Delta_u, const double *restrict r_e, const double *restrict J_W_p, const double *restrict M_a, const double *restrict lambda_Ma_r, const double *restrict nu_Ma_r, const double *restrict M_psi, const double *restrict lambda_Mpsi_r, const double *restrict nu_Mpsi_r, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_wheel_spin_acceleration: 1 double(s) out per sample.
  * The wheel's angular acceleration φ̈*_y about its spin axis (= u ω̇: ω̇ > 0 speeds up forward rolling).
@@ -717,6 +736,7 @@ void fw_wheel_spin_acceleration(size_t n, const double *restrict N, const double
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_wheel_rotation_angles(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta, const double *restrict u, double *restrict out);
+void fw_wheel_rotation_angles_strided(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict psi, const double *restrict phi, const double *restrict theta, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_steer_gyro_moment: 1 double(s) out per sample.
  * Gyroscopic moment M_α of the front wheel from steering, positive along η (forward).
@@ -763,6 +783,7 @@ void fw_steer_gyro_moment(size_t n, const double *restrict J_W, const double *re
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_steer_gyro_direction(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha_K, const double *restrict u, double *restrict out);
+void fw_steer_gyro_direction_strided(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha_K, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_roll_gyro_moment: 1 double(s) out per sample.
  * Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).
@@ -812,6 +833,7 @@ void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const double *res
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_roll_gyro_direction(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out);
+void fw_roll_gyro_direction_strided(size_t n, const double *restrict alpha, const double *restrict sigma, const double *restrict lam, const double *restrict theta_K, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_cornering_force: 1 double(s) out per sample.
  * The cornering force C = K_F β_F: the cornering power times the slip angle, positive to the left.
@@ -955,6 +977,7 @@ void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, const doubl
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_member_loads(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out);
+void fw_member_loads_strided(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_loads_system: 240 double(s) out per sample.
  * The linear system of (49)-(62) in the member forces at a state: [A | rhs], one row per balance.
@@ -996,6 +1019,7 @@ void fw_member_loads(size_t n, const double *restrict theta_L, const double *res
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_loads_system(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out);
+void fw_loads_system_strided(size_t n, const double *restrict theta_L, const double *restrict phi_L, const double *restrict theta_oa, const double *restrict theta_U, const double *restrict phi_U, const double *restrict theta_bc, const double *restrict lam, const double *restrict theta_K, const double *restrict alpha, const double *restrict sigma, const double *restrict a, const double *restrict b, const double *restrict c, const double *restrict h, const double *restrict i, const double *restrict k, const double *restrict p, const double *restrict q, const double *restrict X_r, const double *restrict Y_r, const double *restrict Z_r, const double *restrict M_Wx_r, const double *restrict M_Wz_r, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_closure_residual_wheel: 3 double(s) out per sample.
  * Linkage closure, travel given as the wheel centre's height: residuals of the three constraints.
@@ -1035,6 +1059,7 @@ void fw_loads_system(size_t n, const double *restrict theta_L, const double *res
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_closure_residual_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out);
+void fw_closure_residual_wheel_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_closure_check_wheel: 6 double(s) out per sample.
  * Linkage closure, travel given as the wheel centre's height: residuals and assembly branch of a state.
@@ -1074,6 +1099,7 @@ void fw_closure_residual_wheel(size_t n, const double *restrict theta_oa, const 
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_closure_check_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out);
+void fw_closure_check_wheel_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_closure_step_wheel: 3 double(s) out per sample.
  * Linkage closure, travel given as the wheel centre's height: one Newton step of the three constraints.
@@ -1113,6 +1139,7 @@ void fw_closure_check_wheel(size_t n, const double *restrict theta_oa, const dou
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out);
+void fw_closure_step_wheel_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_closure_residual_ball: 3 double(s) out per sample.
  * Linkage closure, travel given as the lower ball joint's height: residuals of the three constraints.
@@ -1152,6 +1179,7 @@ void fw_closure_step_wheel(size_t n, const double *restrict theta_oa, const doub
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_closure_residual_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out);
+void fw_closure_residual_ball_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_closure_check_ball: 6 double(s) out per sample.
  * Linkage closure, travel given as the lower ball joint's height: residuals and assembly branch of a state.
@@ -1191,6 +1219,7 @@ void fw_closure_residual_ball(size_t n, const double *restrict theta_oa, const d
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_closure_check_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out);
+void fw_closure_check_ball_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_closure_step_ball: 3 double(s) out per sample.
  * Linkage closure, travel given as the lower ball joint's height: one Newton step of the three constraints.
@@ -1230,6 +1259,7 @@ void fw_closure_check_ball(size_t n, const double *restrict theta_oa, const doub
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_closure_step_ball(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out);
+void fw_closure_step_ball_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_a, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_closure_jacobian: 9 double(s) out per sample.
  * Linkage closure (travel as the wheel centre's height): Jacobian of the residuals.
@@ -1269,6 +1299,7 @@ void fw_closure_step_ball(size_t n, const double *restrict theta_oa, const doubl
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_closure_jacobian(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out);
+void fw_closure_jacobian_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict z_k, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_closure_wheel: 9 double(s) out per sample.
  * A state's wheel: the wheel centre K, the contact centre E and the spindle's direction.
@@ -1302,6 +1333,7 @@ void fw_closure_jacobian(size_t n, const double *restrict theta_oa, const double
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_closure_wheel(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict r, double *restrict out);
+void fw_closure_wheel_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict r, double *restrict out, size_t stride);
 
 /* fw_closure_spindle_rates: 9 double(s) out per sample.
  * A state's spindle direction, differentiated: ∂s/∂(θ_oa, θ_bc, α_K).
@@ -1334,6 +1366,7 @@ void fw_closure_wheel(size_t n, const double *restrict theta_oa, const double *r
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_closure_spindle_rates(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, double *restrict out);
+void fw_closure_spindle_rates_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_closure_joints: 9 double(s) out per sample.
  * A state's ball joints A, B and tie-rod end H.
@@ -1365,6 +1398,7 @@ void fw_closure_spindle_rates(size_t n, const double *restrict theta_oa, const d
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_closure_joints(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict u, double *restrict out);
+void fw_closure_joints_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict u, double *restrict out, size_t stride);
 
 /* fw_closure_outputs: 39 double(s) out per sample.
  * A solved state's points, angles and lengths, in one pass.
@@ -1404,6 +1438,7 @@ void fw_closure_joints(size_t n, const double *restrict theta_oa, const double *
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_closure_outputs(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict p_L, const double *restrict q, const double *restrict r, double *restrict out);
+void fw_closure_outputs_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict p_L, const double *restrict q, const double *restrict r, double *restrict out, size_t stride);
 
 /* fw_closure_newton_wheel: 10 double(s) out per sample.
  * Linkage closure, travel given as the wheel centre's height: Newton's method from each state's start, state by state, to the tolerance (the closure's solver).

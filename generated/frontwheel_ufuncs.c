@@ -35,6 +35,11 @@ static void fwu_road_frame(char **args, npy_intp const *dimensions, npy_intp con
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_road_frame_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[3] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -44,6 +49,10 @@ static void fwu_road_frame(char **args, npy_intp const *dimensions, npy_intp con
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
     if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_road_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2) {
+        fw_road_frame_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -61,6 +70,10 @@ static void fwu_road_frame(char **args, npy_intp const *dimensions, npy_intp con
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (out_strided) {
+            fw_road_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
+            continue;
+        }
         fw_road_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
         if (out_contiguous)
             continue;
@@ -110,6 +123,11 @@ static void fwu_lower_arm_frame(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_lower_arm_frame_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[3] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -119,6 +137,10 @@ static void fwu_lower_arm_frame(char **args, npy_intp const *dimensions, npy_int
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
     if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_lower_arm_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2) {
+        fw_lower_arm_frame_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -136,6 +158,10 @@ static void fwu_lower_arm_frame(char **args, npy_intp const *dimensions, npy_int
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (out_strided) {
+            fw_lower_arm_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
+            continue;
+        }
         fw_lower_arm_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
         if (out_contiguous)
             continue;
@@ -183,6 +209,11 @@ static void fwu_upper_arm_frame(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_upper_arm_frame_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[3] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -192,6 +223,10 @@ static void fwu_upper_arm_frame(char **args, npy_intp const *dimensions, npy_int
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
     if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_upper_arm_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2) {
+        fw_upper_arm_frame_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -209,6 +244,10 @@ static void fwu_upper_arm_frame(char **args, npy_intp const *dimensions, npy_int
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (out_strided) {
+            fw_upper_arm_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
+            continue;
+        }
         fw_upper_arm_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
         if (out_contiguous)
             continue;
@@ -256,6 +295,11 @@ static void fwu_wheel_frame(char **args, npy_intp const *dimensions, npy_intp co
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_wheel_frame_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[3] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -265,6 +309,10 @@ static void fwu_wheel_frame(char **args, npy_intp const *dimensions, npy_intp co
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
     if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_wheel_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2) {
+        fw_wheel_frame_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -282,6 +330,10 @@ static void fwu_wheel_frame(char **args, npy_intp const *dimensions, npy_intp co
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (out_strided) {
+            fw_wheel_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
+            continue;
+        }
         fw_wheel_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
         if (out_contiguous)
             continue;
@@ -384,6 +436,11 @@ static void fwu_kingpin_frame(char **args, npy_intp const *dimensions, npy_intp 
     (void)data;
     const npy_intp s_row = steps[3], s_col = steps[4];
     const int out_contiguous = steps[2] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_kingpin_frame_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[2] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -392,6 +449,10 @@ static void fwu_kingpin_frame(char **args, npy_intp const *dimensions, npy_intp 
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
     if (out_contiguous && direct_0 && direct_1) {
         fw_kingpin_frame((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1) {
+        fw_kingpin_frame_strided((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -405,6 +466,10 @@ static void fwu_kingpin_frame(char **args, npy_intp const *dimensions, npy_intp 
         if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (out_strided) {
+            fw_kingpin_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (double *)(args[2] + i0 * steps[2]), stride);
+            continue;
+        }
         fw_kingpin_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
         if (out_contiguous)
             continue;
@@ -451,6 +516,11 @@ static void fwu_wheel_from_road(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_row = steps[6], s_col = steps[7];
     const int out_contiguous = steps[5] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_wheel_from_road_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[5] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -462,6 +532,10 @@ static void fwu_wheel_from_road(char **args, npy_intp const *dimensions, npy_int
     const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[5];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4) {
         fw_wheel_from_road((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4) {
+        fw_wheel_from_road_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -487,6 +561,10 @@ static void fwu_wheel_from_road(char **args, npy_intp const *dimensions, npy_int
         if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (out_strided) {
+            fw_wheel_from_road_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, (double *)(args[5] + i0 * steps[5]), stride);
+            continue;
+        }
         fw_wheel_from_road((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, out_contiguous ? (double *)(args[5] + i0 * steps[5]) : out_b);
         if (out_contiguous)
             continue;
@@ -684,6 +762,11 @@ static void fwu_spindle_direction_kingpin(char **args, npy_intp const *dimension
     (void)data;
     const npy_intp s_col = steps[4];
     const int out_contiguous = steps[3] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_spindle_direction_kingpin_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[3] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -693,6 +776,10 @@ static void fwu_spindle_direction_kingpin(char **args, npy_intp const *dimension
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
     if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_spindle_direction_kingpin((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2) {
+        fw_spindle_direction_kingpin_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -710,6 +797,10 @@ static void fwu_spindle_direction_kingpin(char **args, npy_intp const *dimension
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (out_strided) {
+            fw_spindle_direction_kingpin_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
+            continue;
+        }
         fw_spindle_direction_kingpin((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
         if (out_contiguous)
             continue;
@@ -1308,6 +1399,11 @@ static void fwu_tie_rod_direction(char **args, npy_intp const *dimensions, npy_i
     (void)data;
     const npy_intp s_col = steps[5];
     const int out_contiguous = steps[2] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_tie_rod_direction_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[2] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -1316,6 +1412,10 @@ static void fwu_tie_rod_direction(char **args, npy_intp const *dimensions, npy_i
     const int direct_1 = steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2];
     if (out_contiguous && direct_0 && direct_1) {
         fw_tie_rod_direction((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1) {
+        fw_tie_rod_direction_strided((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2], stride);
         return;
     }
     double in_0[3 * FWU_BLOCK];
@@ -1331,6 +1431,10 @@ static void fwu_tie_rod_direction(char **args, npy_intp const *dimensions, npy_i
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
+        if (out_strided) {
+            fw_tie_rod_direction_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (double *)(args[2] + i0 * steps[2]), stride);
+            continue;
+        }
         fw_tie_rod_direction((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
         if (out_contiguous)
             continue;
@@ -1375,6 +1479,11 @@ static void fwu_spring_direction(char **args, npy_intp const *dimensions, npy_in
     (void)data;
     const npy_intp s_col = steps[5];
     const int out_contiguous = steps[2] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_spring_direction_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[2] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -1383,6 +1492,10 @@ static void fwu_spring_direction(char **args, npy_intp const *dimensions, npy_in
     const int direct_1 = steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2];
     if (out_contiguous && direct_0 && direct_1) {
         fw_spring_direction((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1) {
+        fw_spring_direction_strided((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2], stride);
         return;
     }
     double in_0[3 * FWU_BLOCK];
@@ -1398,6 +1511,10 @@ static void fwu_spring_direction(char **args, npy_intp const *dimensions, npy_in
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
+        if (out_strided) {
+            fw_spring_direction_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (double *)(args[2] + i0 * steps[2]), stride);
+            continue;
+        }
         fw_spring_direction((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
         if (out_contiguous)
             continue;
@@ -1550,6 +1667,11 @@ static void fwu_spring_seat(char **args, npy_intp const *dimensions, npy_intp co
     (void)data;
     const npy_intp s_col = steps[5];
     const int out_contiguous = steps[3] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_spring_seat_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[3] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -1559,6 +1681,10 @@ static void fwu_spring_seat(char **args, npy_intp const *dimensions, npy_intp co
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
     if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_spring_seat((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2) {
+        fw_spring_seat_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
     double in_0[3 * FWU_BLOCK];
@@ -1577,6 +1703,10 @@ static void fwu_spring_seat(char **args, npy_intp const *dimensions, npy_intp co
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (out_strided) {
+            fw_spring_seat_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
+            continue;
+        }
         fw_spring_seat((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
         if (out_contiguous)
             continue;
@@ -1622,6 +1752,11 @@ static void fwu_road_forces_wheel_frame(char **args, npy_intp const *dimensions,
     (void)data;
     const npy_intp s_row = steps[12], s_col = steps[13];
     const int out_contiguous = steps[11] == 12 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_road_forces_wheel_frame_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[11] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -1639,6 +1774,10 @@ static void fwu_road_forces_wheel_frame(char **args, npy_intp const *dimensions,
     const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[11];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10) {
         fw_road_forces_wheel_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (double *)args[11]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10) {
+        fw_road_forces_wheel_frame_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (double *)args[11], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -1688,6 +1827,10 @@ static void fwu_road_forces_wheel_frame(char **args, npy_intp const *dimensions,
         if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (out_strided) {
+            fw_road_forces_wheel_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, (double *)(args[11] + i0 * steps[11]), stride);
+            continue;
+        }
         fw_road_forces_wheel_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, out_contiguous ? (double *)(args[11] + i0 * steps[11]) : out_b);
         if (out_contiguous)
             continue;
@@ -1745,6 +1888,11 @@ static void fwu_tyre_deflection(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_col = steps[14];
     const int out_contiguous = steps[13] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_tyre_deflection_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[13] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -1764,6 +1912,10 @@ static void fwu_tyre_deflection(char **args, npy_intp const *dimensions, npy_int
     const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[13];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12) {
         fw_tyre_deflection((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (double *)args[13]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12) {
+        fw_tyre_deflection_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (double *)args[13], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -1821,6 +1973,10 @@ static void fwu_tyre_deflection(char **args, npy_intp const *dimensions, npy_int
         if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (out_strided) {
+            fw_tyre_deflection_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, (double *)(args[13] + i0 * steps[13]), stride);
+            continue;
+        }
         fw_tyre_deflection((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, out_contiguous ? (double *)(args[13] + i0 * steps[13]) : out_b);
         if (out_contiguous)
             continue;
@@ -1931,6 +2087,11 @@ static void fwu_deflected_contact_centre(char **args, npy_intp const *dimensions
     (void)data;
     const npy_intp s_col = steps[8];
     const int out_contiguous = steps[6] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_deflected_contact_centre_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[6] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -1943,6 +2104,10 @@ static void fwu_deflected_contact_centre(char **args, npy_intp const *dimensions
     const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
         fw_deflected_contact_centre((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
+        fw_deflected_contact_centre_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6], stride);
         return;
     }
     double in_0[3 * FWU_BLOCK];
@@ -1973,6 +2138,10 @@ static void fwu_deflected_contact_centre(char **args, npy_intp const *dimensions
         if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (out_strided) {
+            fw_deflected_contact_centre_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, (double *)(args[6] + i0 * steps[6]), stride);
+            continue;
+        }
         fw_deflected_contact_centre((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, out_contiguous ? (double *)(args[6] + i0 * steps[6]) : out_b);
         if (out_contiguous)
             continue;
@@ -2023,6 +2192,11 @@ static void fwu_force_application_points(char **args, npy_intp const *dimensions
     (void)data;
     const npy_intp s_row = steps[13], s_col = steps[14];
     const int out_contiguous = steps[11] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_force_application_points_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[11] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -2040,6 +2214,10 @@ static void fwu_force_application_points(char **args, npy_intp const *dimensions
     const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[11];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10) {
         fw_force_application_points((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (double *)args[11]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10) {
+        fw_force_application_points_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (double *)args[11], stride);
         return;
     }
     double in_0[3 * FWU_BLOCK];
@@ -2090,6 +2268,10 @@ static void fwu_force_application_points(char **args, npy_intp const *dimensions
         if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (out_strided) {
+            fw_force_application_points_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, (double *)(args[11] + i0 * steps[11]), stride);
+            continue;
+        }
         fw_force_application_points((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, out_contiguous ? (double *)(args[11] + i0 * steps[11]) : out_b);
         if (out_contiguous)
             continue;
@@ -2147,6 +2329,11 @@ static void fwu_spindle_force(char **args, npy_intp const *dimensions, npy_intp 
     (void)data;
     const npy_intp s_col = steps[19];
     const int out_contiguous = steps[18] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_spindle_force_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[18] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -2171,6 +2358,10 @@ static void fwu_spindle_force(char **args, npy_intp const *dimensions, npy_intp 
     const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[18];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17) {
         fw_spindle_force((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (double *)args[18]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17) {
+        fw_spindle_force_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (double *)args[18], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -2248,6 +2439,10 @@ static void fwu_spindle_force(char **args, npy_intp const *dimensions, npy_intp 
         if (!direct_17 && (i0 == 0 || steps[17] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (out_strided) {
+            fw_spindle_force_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, (double *)(args[18] + i0 * steps[18]), stride);
+            continue;
+        }
         fw_spindle_force((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, out_contiguous ? (double *)(args[18] + i0 * steps[18]) : out_b);
         if (out_contiguous)
             continue;
@@ -2310,6 +2505,11 @@ static void fwu_spindle_moments(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_col = steps[26];
     const int out_contiguous = steps[25] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_spindle_moments_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[25] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -2341,6 +2541,10 @@ static void fwu_spindle_moments(char **args, npy_intp const *dimensions, npy_int
     const int direct_24 = steps[24] == 1 * (npy_intp)FWU_D && args[24] != args[25];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23 && direct_24) {
         fw_spindle_moments((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (const double *)args[24], (double *)args[25]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23 && direct_24) {
+        fw_spindle_moments_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (const double *)args[24], (double *)args[25], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -2446,6 +2650,10 @@ static void fwu_spindle_moments(char **args, npy_intp const *dimensions, npy_int
         if (!direct_24 && (i0 == 0 || steps[24] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_24[j] = *(const double *)(args[24] + (i0 + j) * steps[24]);
+        if (out_strided) {
+            fw_spindle_moments_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, direct_24 ? (const double *)(args[24] + i0 * steps[24]) : in_24, (double *)(args[25] + i0 * steps[25]), stride);
+            continue;
+        }
         fw_spindle_moments((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, direct_24 ? (const double *)(args[24] + i0 * steps[24]) : in_24, out_contiguous ? (double *)(args[25] + i0 * steps[25]) : out_b);
         if (out_contiguous)
             continue;
@@ -2684,6 +2892,11 @@ static void fwu_wheel_rotation_angles(char **args, npy_intp const *dimensions, n
     (void)data;
     const npy_intp s_col = steps[7];
     const int out_contiguous = steps[6] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_wheel_rotation_angles_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[6] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -2696,6 +2909,10 @@ static void fwu_wheel_rotation_angles(char **args, npy_intp const *dimensions, n
     const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
         fw_wheel_rotation_angles((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
+        fw_wheel_rotation_angles_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -2725,6 +2942,10 @@ static void fwu_wheel_rotation_angles(char **args, npy_intp const *dimensions, n
         if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (out_strided) {
+            fw_wheel_rotation_angles_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, (double *)(args[6] + i0 * steps[6]), stride);
+            continue;
+        }
         fw_wheel_rotation_angles((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, out_contiguous ? (double *)(args[6] + i0 * steps[6]) : out_b);
         if (out_contiguous)
             continue;
@@ -2854,6 +3075,11 @@ static void fwu_steer_gyro_direction(char **args, npy_intp const *dimensions, np
     (void)data;
     const npy_intp s_col = steps[7];
     const int out_contiguous = steps[6] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_steer_gyro_direction_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[6] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -2866,6 +3092,10 @@ static void fwu_steer_gyro_direction(char **args, npy_intp const *dimensions, np
     const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
         fw_steer_gyro_direction((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
+        fw_steer_gyro_direction_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -2895,6 +3125,10 @@ static void fwu_steer_gyro_direction(char **args, npy_intp const *dimensions, np
         if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (out_strided) {
+            fw_steer_gyro_direction_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, (double *)(args[6] + i0 * steps[6]), stride);
+            continue;
+        }
         fw_steer_gyro_direction((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, out_contiguous ? (double *)(args[6] + i0 * steps[6]) : out_b);
         if (out_contiguous)
             continue;
@@ -3036,6 +3270,11 @@ static void fwu_roll_gyro_direction(char **args, npy_intp const *dimensions, npy
     (void)data;
     const npy_intp s_col = steps[8];
     const int out_contiguous = steps[7] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_roll_gyro_direction_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[7] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -3049,6 +3288,10 @@ static void fwu_roll_gyro_direction(char **args, npy_intp const *dimensions, npy
     const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[7];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6) {
         fw_roll_gyro_direction((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (double *)args[7]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6) {
+        fw_roll_gyro_direction_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (double *)args[7], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -3082,6 +3325,10 @@ static void fwu_roll_gyro_direction(char **args, npy_intp const *dimensions, npy
         if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (out_strided) {
+            fw_roll_gyro_direction_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, (double *)(args[7] + i0 * steps[7]), stride);
+            continue;
+        }
         fw_roll_gyro_direction((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, out_contiguous ? (double *)(args[7] + i0 * steps[7]) : out_b);
         if (out_contiguous)
             continue;
@@ -3480,6 +3727,11 @@ static void fwu_member_loads(char **args, npy_intp const *dimensions, npy_intp c
     (void)data;
     const npy_intp s_col = steps[33];
     const int out_contiguous = steps[24] == 17 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_member_loads_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[24] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -3510,6 +3762,10 @@ static void fwu_member_loads(char **args, npy_intp const *dimensions, npy_intp c
     const int direct_23 = steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[24];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23) {
         fw_member_loads((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (double *)args[24]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23) {
+        fw_member_loads_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (double *)args[24], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -3619,6 +3875,10 @@ static void fwu_member_loads(char **args, npy_intp const *dimensions, npy_intp c
         if (!direct_23 && (i0 == 0 || steps[23] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
+        if (out_strided) {
+            fw_member_loads_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, (double *)(args[24] + i0 * steps[24]), stride);
+            continue;
+        }
         fw_member_loads((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, out_contiguous ? (double *)(args[24] + i0 * steps[24]) : out_b);
         if (out_contiguous)
             continue;
@@ -3687,6 +3947,11 @@ static void fwu_loads_system(char **args, npy_intp const *dimensions, npy_intp c
     (void)data;
     const npy_intp s_row = steps[33], s_col = steps[34];
     const int out_contiguous = steps[24] == 240 * (npy_intp)FWU_D && s_row == 16 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_loads_system_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[24] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 16 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -3717,6 +3982,10 @@ static void fwu_loads_system(char **args, npy_intp const *dimensions, npy_intp c
     const int direct_23 = steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[24];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23) {
         fw_loads_system((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (double *)args[24]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23) {
+        fw_loads_system_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (double *)args[24], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -3826,6 +4095,10 @@ static void fwu_loads_system(char **args, npy_intp const *dimensions, npy_intp c
         if (!direct_23 && (i0 == 0 || steps[23] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
+        if (out_strided) {
+            fw_loads_system_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, (double *)(args[24] + i0 * steps[24]), stride);
+            continue;
+        }
         fw_loads_system((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, out_contiguous ? (double *)(args[24] + i0 * steps[24]) : out_b);
         if (out_contiguous)
             continue;
@@ -3896,6 +4169,11 @@ static void fwu_closure_residual_wheel(char **args, npy_intp const *dimensions, 
     (void)data;
     const npy_intp s_col = steps[25];
     const int out_contiguous = steps[22] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_closure_residual_wheel_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[22] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -3924,6 +4202,10 @@ static void fwu_closure_residual_wheel(char **args, npy_intp const *dimensions, 
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_residual_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+        fw_closure_residual_wheel_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -4019,6 +4301,10 @@ static void fwu_closure_residual_wheel(char **args, npy_intp const *dimensions, 
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (out_strided) {
+            fw_closure_residual_wheel_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
+            continue;
+        }
         fw_closure_residual_wheel((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
         if (out_contiguous)
             continue;
@@ -4085,6 +4371,11 @@ static void fwu_closure_check_wheel(char **args, npy_intp const *dimensions, npy
     (void)data;
     const npy_intp s_col = steps[25];
     const int out_contiguous = steps[22] == 6 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_closure_check_wheel_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[22] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -4113,6 +4404,10 @@ static void fwu_closure_check_wheel(char **args, npy_intp const *dimensions, npy
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_check_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+        fw_closure_check_wheel_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -4208,6 +4503,10 @@ static void fwu_closure_check_wheel(char **args, npy_intp const *dimensions, npy
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (out_strided) {
+            fw_closure_check_wheel_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
+            continue;
+        }
         fw_closure_check_wheel((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
         if (out_contiguous)
             continue;
@@ -4274,6 +4573,11 @@ static void fwu_closure_step_wheel(char **args, npy_intp const *dimensions, npy_
     (void)data;
     const npy_intp s_col = steps[25];
     const int out_contiguous = steps[22] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_closure_step_wheel_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[22] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -4302,6 +4606,10 @@ static void fwu_closure_step_wheel(char **args, npy_intp const *dimensions, npy_
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_step_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+        fw_closure_step_wheel_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -4397,6 +4705,10 @@ static void fwu_closure_step_wheel(char **args, npy_intp const *dimensions, npy_
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (out_strided) {
+            fw_closure_step_wheel_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
+            continue;
+        }
         fw_closure_step_wheel((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
         if (out_contiguous)
             continue;
@@ -4463,6 +4775,11 @@ static void fwu_closure_residual_ball(char **args, npy_intp const *dimensions, n
     (void)data;
     const npy_intp s_col = steps[25];
     const int out_contiguous = steps[22] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_closure_residual_ball_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[22] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -4491,6 +4808,10 @@ static void fwu_closure_residual_ball(char **args, npy_intp const *dimensions, n
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_residual_ball((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+        fw_closure_residual_ball_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -4586,6 +4907,10 @@ static void fwu_closure_residual_ball(char **args, npy_intp const *dimensions, n
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (out_strided) {
+            fw_closure_residual_ball_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
+            continue;
+        }
         fw_closure_residual_ball((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
         if (out_contiguous)
             continue;
@@ -4652,6 +4977,11 @@ static void fwu_closure_check_ball(char **args, npy_intp const *dimensions, npy_
     (void)data;
     const npy_intp s_col = steps[25];
     const int out_contiguous = steps[22] == 6 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_closure_check_ball_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[22] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -4680,6 +5010,10 @@ static void fwu_closure_check_ball(char **args, npy_intp const *dimensions, npy_
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_check_ball((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+        fw_closure_check_ball_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -4775,6 +5109,10 @@ static void fwu_closure_check_ball(char **args, npy_intp const *dimensions, npy_
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (out_strided) {
+            fw_closure_check_ball_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
+            continue;
+        }
         fw_closure_check_ball((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
         if (out_contiguous)
             continue;
@@ -4841,6 +5179,11 @@ static void fwu_closure_step_ball(char **args, npy_intp const *dimensions, npy_i
     (void)data;
     const npy_intp s_col = steps[25];
     const int out_contiguous = steps[22] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_closure_step_ball_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[22] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -4869,6 +5212,10 @@ static void fwu_closure_step_ball(char **args, npy_intp const *dimensions, npy_i
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_step_ball((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+        fw_closure_step_ball_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -4964,6 +5311,10 @@ static void fwu_closure_step_ball(char **args, npy_intp const *dimensions, npy_i
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (out_strided) {
+            fw_closure_step_ball_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
+            continue;
+        }
         fw_closure_step_ball((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
         if (out_contiguous)
             continue;
@@ -5030,6 +5381,11 @@ static void fwu_closure_jacobian(char **args, npy_intp const *dimensions, npy_in
     (void)data;
     const npy_intp s_row = steps[25], s_col = steps[26];
     const int out_contiguous = steps[22] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_closure_jacobian_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[22] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -5058,6 +5414,10 @@ static void fwu_closure_jacobian(char **args, npy_intp const *dimensions, npy_in
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_jacobian((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+        fw_closure_jacobian_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -5153,6 +5513,10 @@ static void fwu_closure_jacobian(char **args, npy_intp const *dimensions, npy_in
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (out_strided) {
+            fw_closure_jacobian_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
+            continue;
+        }
         fw_closure_jacobian((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
         if (out_contiguous)
             continue;
@@ -5221,6 +5585,11 @@ static void fwu_closure_wheel(char **args, npy_intp const *dimensions, npy_intp 
     (void)data;
     const npy_intp s_row = steps[18], s_col = steps[19];
     const int out_contiguous = steps[16] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_closure_wheel_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[16] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -5243,6 +5612,10 @@ static void fwu_closure_wheel(char **args, npy_intp const *dimensions, npy_intp 
     const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[16];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15) {
         fw_closure_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (double *)args[16]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15) {
+        fw_closure_wheel_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (double *)args[16], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -5313,6 +5686,10 @@ static void fwu_closure_wheel(char **args, npy_intp const *dimensions, npy_intp 
         if (!direct_15 && (i0 == 0 || steps[15] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (out_strided) {
+            fw_closure_wheel_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, (double *)(args[16] + i0 * steps[16]), stride);
+            continue;
+        }
         fw_closure_wheel((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, out_contiguous ? (double *)(args[16] + i0 * steps[16]) : out_b);
         if (out_contiguous)
             continue;
@@ -5375,6 +5752,11 @@ static void fwu_closure_spindle_rates(char **args, npy_intp const *dimensions, n
     (void)data;
     const npy_intp s_row = steps[17], s_col = steps[18];
     const int out_contiguous = steps[15] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_closure_spindle_rates_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[15] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -5396,6 +5778,10 @@ static void fwu_closure_spindle_rates(char **args, npy_intp const *dimensions, n
     const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[15];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14) {
         fw_closure_spindle_rates((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (double *)args[15]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14) {
+        fw_closure_spindle_rates_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (double *)args[15], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -5462,6 +5848,10 @@ static void fwu_closure_spindle_rates(char **args, npy_intp const *dimensions, n
         if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (out_strided) {
+            fw_closure_spindle_rates_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, (double *)(args[15] + i0 * steps[15]), stride);
+            continue;
+        }
         fw_closure_spindle_rates((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, out_contiguous ? (double *)(args[15] + i0 * steps[15]) : out_b);
         if (out_contiguous)
             continue;
@@ -5523,6 +5913,11 @@ static void fwu_closure_joints(char **args, npy_intp const *dimensions, npy_intp
     (void)data;
     const npy_intp s_row = steps[16], s_col = steps[17];
     const int out_contiguous = steps[14] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_closure_joints_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[14] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -5543,6 +5938,10 @@ static void fwu_closure_joints(char **args, npy_intp const *dimensions, npy_intp
     const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[14];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13) {
         fw_closure_joints((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (double *)args[14]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13) {
+        fw_closure_joints_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (double *)args[14], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -5605,6 +6004,10 @@ static void fwu_closure_joints(char **args, npy_intp const *dimensions, npy_intp
         if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (out_strided) {
+            fw_closure_joints_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, (double *)(args[14] + i0 * steps[14]), stride);
+            continue;
+        }
         fw_closure_joints((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, out_contiguous ? (double *)(args[14] + i0 * steps[14]) : out_b);
         if (out_contiguous)
             continue;
@@ -5665,6 +6068,11 @@ static void fwu_closure_outputs(char **args, npy_intp const *dimensions, npy_int
     (void)data;
     const npy_intp s_col = steps[27];
     const int out_contiguous = steps[22] == 39 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_closure_outputs_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[22] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -5693,6 +6101,10 @@ static void fwu_closure_outputs(char **args, npy_intp const *dimensions, npy_int
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_outputs((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+        fw_closure_outputs_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -5790,6 +6202,10 @@ static void fwu_closure_outputs(char **args, npy_intp const *dimensions, npy_int
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (out_strided) {
+            fw_closure_outputs_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
+            continue;
+        }
         fw_closure_outputs((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
         if (out_contiguous)
             continue;

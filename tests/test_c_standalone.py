@@ -38,7 +38,7 @@ def program(tmp_path_factory):
         pytest.fail(f"no C compiler ({CC}); the project needs one")
     d = tmp_path_factory.mktemp("c")
     n = 5
-    lines = ['#include <stdio.h>', '#include "frontwheel_kernels.h"', "int main(void) {"]
+    lines = ['#include <stdio.h>', '#include <string.h>', '#include "frontwheel_kernels.h"', "int main(void) {"]
     for spec in SPECS:
         lines.append("  {")
         for name, arr in zip(spec.inputs, call_args(spec, n)):
@@ -47,6 +47,13 @@ def program(tmp_path_factory):
         lines.append(f"    double out[{n * spec.n_out}];")
         lines.append(f"    fw_{spec.name}({n}, {', '.join(spec.inputs)}, out);")
         lines.append(f'    for (int i = 0; i < {n * spec.n_out}; ++i) printf("%a\\n", out[i]);')
+        if spec.n_out > 1:  # the component-major entry, at a stride past n: the same bits, counted as differing
+            lines.append(f"    double outs[{(n + 1) * spec.n_out}];")
+            lines.append(f"    fw_{spec.name}_strided({n}, {', '.join(spec.inputs)}, outs, {n + 1});")
+            lines.append("    int differ = 0;")
+            lines.append(f"    for (int i = 0; i < {n}; ++i) for (int q = 0; q < {spec.n_out}; ++q)")
+            lines.append(f"      differ += memcmp(&outs[q * {n + 1} + i], &out[i * {spec.n_out} + q], sizeof(double)) != 0;")
+            lines.append('    printf("%a\\n", (double)differ);')
         lines.append("  }")
     lines += ["  return 0;", "}"]
     (d / "main.c").write_text("\n".join(lines) + "\n")
@@ -68,6 +75,9 @@ def test_c_program_matches_the_ufuncs(program):
         got = np.array(values[pos:pos + expect.size])
         pos += expect.size
         np.testing.assert_array_equal(got, expect, err_msg=spec.name)
+        if spec.n_out > 1:
+            assert values[pos] == 0, f"fw_{spec.name}_strided: {values[pos]:.0f} values differ from fw_{spec.name}'s"
+            pos += 1
     assert pos == len(values)
 
 

@@ -302,18 +302,25 @@ def test_out_argument(spec, backend):
 @pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
 def test_out_in_any_memory_layout(spec, backend):
     """out= a view whose samples are far apart (rows of a wider array) or adjacent (each component its own
-    run, as closure.solve's (component, sample) layout): the same values, over several of the glue's blocks
-    (FWU_BLOCK, 256 samples), and nothing written outside the view."""
+    run, as closure.solve's (component, sample) layout, which the compiled kernels write themselves: their
+    _strided entry), with every input contiguous or one broadcast (the glue's block path): the same values
+    to the bit, over several of the glue's blocks (FWU_BLOCK, 256 samples), and nothing written outside the
+    view."""
     n, k = 600, len(spec.out_shape)
-    args = inputs(spec, 1, n=n)
-    ref = call(getattr(BACKENDS[backend], spec.name), spec, args)
-    wide = np.full((n,) + tuple(w + 1 for w in spec.out_shape) if k else (n, 2), -7.0)
-    runs = np.full(spec.out_shape + (n + 5,), -7.0)
-    for base, out in ((wide, wide[(slice(None),) + tuple(slice(0, w) for w in spec.out_shape)] if k else wide[:, 0]),
-                      (runs, np.moveaxis(runs[..., 2:n + 2], -1, 0))):
-        call(getattr(BACKENDS[backend], spec.name), spec, args, out=out)
-        np.testing.assert_array_equal(out, ref)
-        assert np.count_nonzero(base == -7.0) == base.size - ref.size
+    f = getattr(BACKENDS[backend], spec.name)
+    contiguous = inputs(spec, 1, n=n)
+    one = spec.width(spec.inputs[0])  # the first input (its components): one value for all samples
+    broadcast = [a[:1] if j < one else a for j, a in enumerate(contiguous)]
+    for args in (contiguous, broadcast):
+        ref = call(f, spec, args)
+        wide = np.full((n,) + tuple(w + 1 for w in spec.out_shape) if k else (n, 2), -7.0)
+        runs = np.full(spec.out_shape + (n + 5,), -7.0)
+        packed = np.full(spec.out_shape + (n,), -7.0)
+        for base, out in ((wide, wide[(slice(None),) + tuple(slice(0, w) for w in spec.out_shape)] if k else wide[:, 0]),
+                          (runs, np.moveaxis(runs[..., 2:n + 2], -1, 0)), (packed, np.moveaxis(packed, -1, 0))):
+            call(f, spec, args, out=out)
+            np.testing.assert_array_equal(out, ref)
+            assert np.count_nonzero(base == -7.0) == base.size - ref.size
 
 
 _FREE = {}

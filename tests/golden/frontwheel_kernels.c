@@ -63,9 +63,11 @@ static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 
 #if defined(__GNUC__)
 #define FW_INLINE static inline __attribute__((always_inline))
 #define FW_UNUSED __attribute__((unused)) /* a file of kernels without trig does not call the block functions */
+#define FW_NOINLINE __attribute__((noinline)) /* a kernel's body: once, not in each of its two entry points */
 #else
 #define FW_INLINE static inline
 #define FW_UNUSED
+#define FW_NOINLINE
 #endif
 
 /* Run-time dispatch to an AVX2 build of each kernel where the compiler and loader support it.
@@ -398,9 +400,10 @@ FW_CLONES void fw_scalar(size_t n, const double *restrict V, const double *restr
 }
 
 /* points: eq. 1.  14 operations after CSE: 4 pow, 3 mul, 3 sub, 2 add, 1 div, 1 neg. */
-FW_CLONES void fw_points(size_t n, const double *restrict p, const double *restrict q, double *restrict out)
+/* The body of fw_points (stride 0: sample after sample) and of fw_points_strided. */
+static FW_NOINLINE FW_CLONES void fw_points_body(size_t n, const double *restrict p, const double *restrict q, double *restrict out, size_t stride)
 {
-    const int stream = fw_streaming(out, n, 3);
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -418,6 +421,12 @@ FW_CLONES void fw_points(size_t n, const double *restrict p, const double *restr
             ob[0 * FW_BLOCK + j] = (fw_out_t)(t0*t3);
             ob[1 * FW_BLOCK + j] = (fw_out_t)(t1*t3);
             ob[2 * FW_BLOCK + j] = (fw_out_t)(t2*t3);
+        }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
@@ -439,10 +448,21 @@ FW_CLONES void fw_points(size_t n, const double *restrict p, const double *restr
     fw_store_fence(stream);
 }
 
-/* matrix: eq. 1.  13 operations after CSE: 8 mul, 4 pow, 1 neg. */
-FW_CLONES void fw_matrix(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict z_a, const double *restrict l_L, double *restrict out)
+void fw_points(size_t n, const double *restrict p, const double *restrict q, double *restrict out)
 {
-    const int stream = fw_streaming(out, n, 9);
+    fw_points_body(n, p, q, out, 0);
+}
+
+void fw_points_strided(size_t n, const double *restrict p, const double *restrict q, double *restrict out, size_t stride)
+{
+    fw_points_body(n, p, q, out, stride);
+}
+
+/* matrix: eq. 1.  13 operations after CSE: 8 mul, 4 pow, 1 neg. */
+/* The body of fw_matrix (stride 0: sample after sample) and of fw_matrix_strided. */
+static FW_NOINLINE FW_CLONES void fw_matrix_body(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict z_a, const double *restrict l_L, double *restrict out, size_t stride)
+{
+    const int stream = !stride && fw_streaming(out, n, 9);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[9 * FW_BLOCK];
@@ -465,6 +485,12 @@ FW_CLONES void fw_matrix(size_t n, const double *restrict x_a, const double *res
             ob[6 * FW_BLOCK + j] = (fw_out_t)(t3);
             ob[7 * FW_BLOCK + j] = (fw_out_t)(t4);
             ob[8 * FW_BLOCK + j] = (fw_out_t)(t0*(z_a_*z_a_));
+        }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 9; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 9 pairs. */
         double *restrict d = out + 9 * i0;
@@ -498,6 +524,16 @@ FW_CLONES void fw_matrix(size_t n, const double *restrict x_a, const double *res
     fw_store_fence(stream);
 }
 
+void fw_matrix(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict z_a, const double *restrict l_L, double *restrict out)
+{
+    fw_matrix_body(n, x_a, y_a, z_a, l_L, out, 0);
+}
+
+void fw_matrix_strided(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict z_a, const double *restrict l_L, double *restrict out, size_t stride)
+{
+    fw_matrix_body(n, x_a, y_a, z_a, l_L, out, stride);
+}
+
 /* side: eq. 1.  3 operations after CSE: 1 div, 1 mul, 1 sub. */
 FW_CLONES void fw_side(size_t n, const double *restrict l_L, const double *restrict l_P, const double *restrict u, double *restrict out)
 {
@@ -518,11 +554,12 @@ FW_CLONES void fw_side(size_t n, const double *restrict l_L, const double *restr
 }
 
 /* trig_fused: eq. 1.  2 operations after CSE: 2 mul; and sin, cos of psi, phi. */
-FW_CLONES void fw_trig_fused(size_t n, const double *restrict psi, const double *restrict phi, double *restrict out)
+/* The body of fw_trig_fused (stride 0: sample after sample) and of fw_trig_fused_strided. */
+static FW_NOINLINE FW_CLONES void fw_trig_fused_body(size_t n, const double *restrict psi, const double *restrict phi, double *restrict out, size_t stride)
 {
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
-    const int stream = fw_streaming(out, n, 3);
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -562,6 +599,12 @@ FW_CLONES void fw_trig_fused(size_t n, const double *restrict psi, const double 
                 ob[2 * FW_BLOCK + j] = (fw_out_t)(sin_phi);
             }
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
         size_t j = 0;
@@ -580,6 +623,16 @@ FW_CLONES void fw_trig_fused(size_t n, const double *restrict psi, const double 
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+void fw_trig_fused(size_t n, const double *restrict psi, const double *restrict phi, double *restrict out)
+{
+    fw_trig_fused_body(n, psi, phi, out, 0);
+}
+
+void fw_trig_fused_strided(size_t n, const double *restrict psi, const double *restrict phi, double *restrict out, size_t stride)
+{
+    fw_trig_fused_body(n, psi, phi, out, stride);
 }
 
 /* trig_prepass: eq. 1.  3 operations after CSE: 2 mul, 1 add; and sin, cos of eps, phi_kh. */
@@ -648,9 +701,10 @@ FW_CLONES void fw_unused(size_t n, const double *restrict V, const double *restr
 }
 
 /* rows: eq. 1.  2 operations after CSE: 1 mul, 1 sub. */
-FW_CLONES void fw_rows(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out)
+/* The body of fw_rows (stride 0: sample after sample) and of fw_rows_strided. */
+static FW_NOINLINE FW_CLONES void fw_rows_body(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out, size_t stride)
 {
-    const int stream = fw_streaming(out, n, 6);
+    const int stream = !stride && fw_streaming(out, n, 6);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[6 * FW_BLOCK];
@@ -664,6 +718,12 @@ FW_CLONES void fw_rows(size_t n, const double *restrict x_a, const double *restr
             ob[3 * FW_BLOCK + j] = (fw_out_t)(l_L_*y_a_);
             ob[4 * FW_BLOCK + j] = (fw_out_t)(x_a_ - y_a_);
             ob[5 * FW_BLOCK + j] = (fw_out_t)(1.0);
+        }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 6; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 6 pairs. */
         double *restrict d = out + 6 * i0;
@@ -691,10 +751,21 @@ FW_CLONES void fw_rows(size_t n, const double *restrict x_a, const double *restr
     fw_store_fence(stream);
 }
 
-/* pair: eq. 1.  2 operations after CSE: 1 div, 1 mul. */
-FW_CLONES void fw_pair(size_t n, const double *restrict x_a, const double *restrict l_L, double *restrict out)
+void fw_rows(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out)
 {
-    const int stream = fw_streaming(out, n, 2);
+    fw_rows_body(n, x_a, y_a, l_L, out, 0);
+}
+
+void fw_rows_strided(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out, size_t stride)
+{
+    fw_rows_body(n, x_a, y_a, l_L, out, stride);
+}
+
+/* pair: eq. 1.  2 operations after CSE: 1 div, 1 mul. */
+/* The body of fw_pair (stride 0: sample after sample) and of fw_pair_strided. */
+static FW_NOINLINE FW_CLONES void fw_pair_body(size_t n, const double *restrict x_a, const double *restrict l_L, double *restrict out, size_t stride)
+{
+    const int stream = !stride && fw_streaming(out, n, 2);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[2 * FW_BLOCK];
@@ -703,6 +774,12 @@ FW_CLONES void fw_pair(size_t n, const double *restrict x_a, const double *restr
             const double l_L_ = (double)l_L[i0 + j];
             ob[0 * FW_BLOCK + j] = (fw_out_t)(x_a_/l_L_);
             ob[1 * FW_BLOCK + j] = (fw_out_t)(l_L_*x_a_);
+        }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 2; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */
         double *restrict d = out + 2 * i0;
@@ -722,10 +799,21 @@ FW_CLONES void fw_pair(size_t n, const double *restrict x_a, const double *restr
     fw_store_fence(stream);
 }
 
-/* newton_step: eq. 1.  5 operations after CSE: 2 sub, 1 div, 1 mul, 1 pow. */
-FW_CLONES void fw_newton_step(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out)
+void fw_pair(size_t n, const double *restrict x_a, const double *restrict l_L, double *restrict out)
 {
-    const int stream = fw_streaming(out, n, 2);
+    fw_pair_body(n, x_a, l_L, out, 0);
+}
+
+void fw_pair_strided(size_t n, const double *restrict x_a, const double *restrict l_L, double *restrict out, size_t stride)
+{
+    fw_pair_body(n, x_a, l_L, out, stride);
+}
+
+/* newton_step: eq. 1.  5 operations after CSE: 2 sub, 1 div, 1 mul, 1 pow. */
+/* The body of fw_newton_step (stride 0: sample after sample) and of fw_newton_step_strided. */
+static FW_NOINLINE FW_CLONES void fw_newton_step_body(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out, size_t stride)
+{
+    const int stream = !stride && fw_streaming(out, n, 2);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[2 * FW_BLOCK];
@@ -736,6 +824,12 @@ FW_CLONES void fw_newton_step(size_t n, const double *restrict x_a, const double
             ob[0 * FW_BLOCK + j] = (fw_out_t)(((1.0/2.0))*(l_L_ - (x_a_*x_a_))/x_a_);
             ob[1 * FW_BLOCK + j] = (fw_out_t)(1.0 - y_a_);
         }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 2; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
+        }
         /* Interleave the block into out, sample by sample: two samples at a time as 2 pairs. */
         double *restrict d = out + 2 * i0;
         size_t j = 0;
@@ -754,10 +848,21 @@ FW_CLONES void fw_newton_step(size_t n, const double *restrict x_a, const double
     fw_store_fence(stream);
 }
 
-/* newton_check: eq. 1.  4 operations after CSE: 2 sub, 1 mul, 1 pow. */
-FW_CLONES void fw_newton_check(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out)
+void fw_newton_step(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out)
 {
-    const int stream = fw_streaming(out, n, 3);
+    fw_newton_step_body(n, x_a, y_a, l_L, out, 0);
+}
+
+void fw_newton_step_strided(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out, size_t stride)
+{
+    fw_newton_step_body(n, x_a, y_a, l_L, out, stride);
+}
+
+/* newton_check: eq. 1.  4 operations after CSE: 2 sub, 1 mul, 1 pow. */
+/* The body of fw_newton_check (stride 0: sample after sample) and of fw_newton_check_strided. */
+static FW_NOINLINE FW_CLONES void fw_newton_check_body(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out, size_t stride)
+{
+    const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
@@ -768,6 +873,12 @@ FW_CLONES void fw_newton_check(size_t n, const double *restrict x_a, const doubl
             ob[0 * FW_BLOCK + j] = (fw_out_t)(-l_L_ + (x_a_*x_a_));
             ob[1 * FW_BLOCK + j] = (fw_out_t)(y_a_ - 1.0);
             ob[2 * FW_BLOCK + j] = (fw_out_t)(2.0*x_a_);
+        }
+        if (stride) {  /* component-major: a run of the block's samples per component */
+            for (size_t q = 0; q < 3; ++q)
+                for (size_t j = 0; j < m; ++j)
+                    out[q * stride + i0 + j] = (double)ob[q * FW_BLOCK + j];
+            continue;
         }
         /* Interleave the block into out, sample by sample: two samples at a time as 3 pairs. */
         double *restrict d = out + 3 * i0;
@@ -787,6 +898,16 @@ FW_CLONES void fw_newton_check(size_t n, const double *restrict x_a, const doubl
                 d[q] = (double)ob[q * FW_BLOCK + j];
     }
     fw_store_fence(stream);
+}
+
+void fw_newton_check(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out)
+{
+    fw_newton_check_body(n, x_a, y_a, l_L, out, 0);
+}
+
+void fw_newton_check_strided(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out, size_t stride)
+{
+    fw_newton_check_body(n, x_a, y_a, l_L, out, stride);
 }
 
 /* newton: Newton's method on fw_newton_step, each sample stopped by fw_newton_check

@@ -7,7 +7,10 @@
  * of its shape stored one sample after the other (a 3x3 matrix row-major,
  * 9 doubles per sample).  Pointers must not
  * overlap.  u is the side sign u(l, r): +1 left wheel, -1 right wheel; any
- * other value gives NaN.  NaN in gives NaN out.
+ * other value gives NaN.  NaN in gives NaN out.  A kernel of more than one
+ * output value has a second entry, fw_<name>_strided(n, ..., out, stride),
+ * that stores them component-major instead: value q of sample i (q in the
+ * row-major order of the output's shape) at out[q * stride + i], stride >= n.
  */
 #ifndef FRONTWHEEL_KERNELS_H
 #define FRONTWHEEL_KERNELS_H
@@ -51,6 +54,7 @@ void fw_scalar(size_t n, const double *restrict V, const double *restrict l_L, d
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_points(size_t n, const double *restrict p, const double *restrict q, double *restrict out);
+void fw_points_strided(size_t n, const double *restrict p, const double *restrict q, double *restrict out, size_t stride);
 
 /* fw_matrix: 9 double(s) out per sample.
  * Toy matrix.
@@ -70,6 +74,7 @@ void fw_points(size_t n, const double *restrict p, const double *restrict q, dou
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_matrix(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict z_a, const double *restrict l_L, double *restrict out);
+void fw_matrix_strided(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict z_a, const double *restrict l_L, double *restrict out, size_t stride);
 
 /* fw_side: 1 double(s) out per sample.
  * Toy side.
@@ -107,6 +112,7 @@ void fw_side(size_t n, const double *restrict l_L, const double *restrict l_P, c
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_trig_fused(size_t n, const double *restrict psi, const double *restrict phi, double *restrict out);
+void fw_trig_fused_strided(size_t n, const double *restrict psi, const double *restrict phi, double *restrict out, size_t stride);
 
 /* fw_trig_prepass: 1 double(s) out per sample.
  * Toy trig prepass.
@@ -161,6 +167,7 @@ void fw_unused(size_t n, const double *restrict V, const double *restrict psi, c
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_rows(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out);
+void fw_rows_strided(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out, size_t stride);
 
 /* fw_pair: 2 double(s) out per sample.
  * Toy pair.
@@ -178,6 +185,7 @@ void fw_rows(size_t n, const double *restrict x_a, const double *restrict y_a, c
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_pair(size_t n, const double *restrict x_a, const double *restrict l_L, double *restrict out);
+void fw_pair_strided(size_t n, const double *restrict x_a, const double *restrict l_L, double *restrict out, size_t stride);
 
 /* fw_newton_step: 2 double(s) out per sample.
  * Toy newton step.
@@ -196,6 +204,7 @@ void fw_pair(size_t n, const double *restrict x_a, const double *restrict l_L, d
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_newton_step(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out);
+void fw_newton_step_strided(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out, size_t stride);
 
 /* fw_newton_check: 3 double(s) out per sample.
  * Toy newton check.
@@ -214,6 +223,7 @@ void fw_newton_step(size_t n, const double *restrict x_a, const double *restrict
  * NaN in gives NaN out.  Angles in radians.
  */
 void fw_newton_check(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out);
+void fw_newton_check_strided(size_t n, const double *restrict x_a, const double *restrict y_a, const double *restrict l_L, double *restrict out, size_t stride);
 
 /* fw_newton: 6 double(s) out per sample.
  * Toy Newton solver.

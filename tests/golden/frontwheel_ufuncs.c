@@ -88,6 +88,11 @@ static void fwu_points(char **args, npy_intp const *dimensions, npy_intp const *
     (void)data;
     const npy_intp s_col = steps[5];
     const int out_contiguous = steps[2] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_points_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[2] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -96,6 +101,10 @@ static void fwu_points(char **args, npy_intp const *dimensions, npy_intp const *
     const int direct_1 = steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2];
     if (out_contiguous && direct_0 && direct_1) {
         fw_points((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1) {
+        fw_points_strided((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2], stride);
         return;
     }
     double in_0[3 * FWU_BLOCK];
@@ -111,6 +120,10 @@ static void fwu_points(char **args, npy_intp const *dimensions, npy_intp const *
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
+        if (out_strided) {
+            fw_points_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (double *)(args[2] + i0 * steps[2]), stride);
+            continue;
+        }
         fw_points((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
         if (out_contiguous)
             continue;
@@ -155,6 +168,11 @@ static void fwu_matrix(char **args, npy_intp const *dimensions, npy_intp const *
     (void)data;
     const npy_intp s_row = steps[5], s_col = steps[6];
     const int out_contiguous = steps[4] == 9 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_matrix_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[4] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -165,6 +183,10 @@ static void fwu_matrix(char **args, npy_intp const *dimensions, npy_intp const *
     const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[4];
     if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3) {
         fw_matrix((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (double *)args[4]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3) {
+        fw_matrix_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (double *)args[4], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -186,6 +208,10 @@ static void fwu_matrix(char **args, npy_intp const *dimensions, npy_intp const *
         if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (out_strided) {
+            fw_matrix_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, (double *)(args[4] + i0 * steps[4]), stride);
+            continue;
+        }
         fw_matrix((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, out_contiguous ? (double *)(args[4] + i0 * steps[4]) : out_b);
         if (out_contiguous)
             continue;
@@ -295,6 +321,11 @@ static void fwu_trig_fused(char **args, npy_intp const *dimensions, npy_intp con
     (void)data;
     const npy_intp s_col = steps[3];
     const int out_contiguous = steps[2] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_trig_fused_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[2] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -303,6 +334,10 @@ static void fwu_trig_fused(char **args, npy_intp const *dimensions, npy_intp con
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
     if (out_contiguous && direct_0 && direct_1) {
         fw_trig_fused((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1) {
+        fw_trig_fused_strided((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -316,6 +351,10 @@ static void fwu_trig_fused(char **args, npy_intp const *dimensions, npy_intp con
         if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (out_strided) {
+            fw_trig_fused_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (double *)(args[2] + i0 * steps[2]), stride);
+            continue;
+        }
         fw_trig_fused((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
         if (out_contiguous)
             continue;
@@ -478,6 +517,11 @@ static void fwu_rows(char **args, npy_intp const *dimensions, npy_intp const *st
     (void)data;
     const npy_intp s_row = steps[4], s_col = steps[5];
     const int out_contiguous = steps[3] == 6 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_rows_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[3] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -487,6 +531,10 @@ static void fwu_rows(char **args, npy_intp const *dimensions, npy_intp const *st
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
     if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_rows((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2) {
+        fw_rows_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -504,6 +552,10 @@ static void fwu_rows(char **args, npy_intp const *dimensions, npy_intp const *st
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (out_strided) {
+            fw_rows_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
+            continue;
+        }
         fw_rows((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
         if (out_contiguous)
             continue;
@@ -551,6 +603,11 @@ static void fwu_pair(char **args, npy_intp const *dimensions, npy_intp const *st
     (void)data;
     const npy_intp s_col = steps[3];
     const int out_contiguous = steps[2] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_pair_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[2] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -559,6 +616,10 @@ static void fwu_pair(char **args, npy_intp const *dimensions, npy_intp const *st
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
     if (out_contiguous && direct_0 && direct_1) {
         fw_pair((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1) {
+        fw_pair_strided((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -572,6 +633,10 @@ static void fwu_pair(char **args, npy_intp const *dimensions, npy_intp const *st
         if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (out_strided) {
+            fw_pair_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (double *)(args[2] + i0 * steps[2]), stride);
+            continue;
+        }
         fw_pair((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
         if (out_contiguous)
             continue;
@@ -616,6 +681,11 @@ static void fwu_newton_step(char **args, npy_intp const *dimensions, npy_intp co
     (void)data;
     const npy_intp s_col = steps[4];
     const int out_contiguous = steps[3] == 2 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_newton_step_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[3] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -625,6 +695,10 @@ static void fwu_newton_step(char **args, npy_intp const *dimensions, npy_intp co
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
     if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_newton_step((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2) {
+        fw_newton_step_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -642,6 +716,10 @@ static void fwu_newton_step(char **args, npy_intp const *dimensions, npy_intp co
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (out_strided) {
+            fw_newton_step_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
+            continue;
+        }
         fw_newton_step((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
         if (out_contiguous)
             continue;
@@ -687,6 +765,11 @@ static void fwu_newton_check(char **args, npy_intp const *dimensions, npy_intp c
     (void)data;
     const npy_intp s_col = steps[4];
     const int out_contiguous = steps[3] == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_newton_check_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[3] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
     /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
        (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
        where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
@@ -696,6 +779,10 @@ static void fwu_newton_check(char **args, npy_intp const *dimensions, npy_intp c
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
     if (out_contiguous && direct_0 && direct_1 && direct_2) {
         fw_newton_check((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
+        return;
+    }
+    if (out_strided && direct_0 && direct_1 && direct_2) {
+        fw_newton_check_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
     double in_0[1 * FWU_BLOCK];
@@ -713,6 +800,10 @@ static void fwu_newton_check(char **args, npy_intp const *dimensions, npy_intp c
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (out_strided) {
+            fw_newton_check_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
+            continue;
+        }
         fw_newton_check((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
         if (out_contiguous)
             continue;
