@@ -124,12 +124,12 @@ def mp_function(variables, expr):
             return known
         if e in args:
             return args[e]
-        if e.is_Integer:
+        if e.is_Integer:  # exact with an mpf; a line never divides by a bare int (mpf(1) / ..., below)
             return f"({int(e)})"
         if e.is_Rational:
             code = f"mpf({e.p}) / {e.q}"
         elif e.is_Float:
-            code = f"mpf({tuple(e._mpf_)!r})"
+            code = f"mpf({tuple(map(int, e._mpf_))!r})"  # (plain ints: under gmpy the mantissa is an mpz)
         elif e in _MP_CONSTANTS:
             code = _MP_CONSTANTS[e]
         elif e.is_Symbol:
@@ -142,9 +142,9 @@ def mp_function(variables, expr):
             if x == sympy.S.Half:
                 code = f"sqrt({base})"
             elif x == -sympy.S.Half:
-                code = f"1 / sqrt({base})"
+                code = f"mpf(1) / sqrt({base})"
             elif x.is_Integer and x < 0:
-                code = f"1 / {base}" if x == -1 else f"1 / {base} ** {int(-x)}"
+                code = f"mpf(1) / {base}" if x == -1 else f"mpf(1) / {base} ** {int(-x)}"
             else:
                 code = f"{base} ** {name_of(x)}"
         elif type(e) in _MP_FUNCTIONS:
@@ -205,9 +205,9 @@ def _compare(check, a, b, variables, domains, seed, sides, symbolic):
         with mpmath.workdps(DIGITS):
             for k, p in enumerate(_points(variables, domains, POINTS, hash_seed(seed, side, check))):
                 vals = f(*[mpmath.mpf(p[v]) for v in variables])
-                m = max(abs(x) for row in vals for x in row)
-                if not mpmath.isfinite(m):
-                    m = mpmath.inf  # NaN or infinity: a failure, never skipped
+                sizes = [abs(x) for row in vals for x in row]
+                # NaN or infinity in any entry: a failure, never skipped (max() passes over a NaN after the first)
+                m = mpmath.inf if not all(mpmath.isfinite(x) for x in sizes) else max(sizes)
                 if m > worst or where is None:
                     worst, where = m, p
         ok = worst <= TOLERANCE

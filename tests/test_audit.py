@@ -116,6 +116,9 @@ def test_compare_fails_on_nan_and_infinity():
     for bad in (sympy.nan, sympy.oo, sympy.asin(a + 3)):
         ev = compare("x", bad, 0, {a})
         assert all(e["result"] == "fail" and "counterexample" in e for e in ev)
+    for bad in (sympy.nan, sympy.oo):  # in any entry of a matrix, not only the first
+        ev = compare("x", sympy.Matrix([[a, a, bad]]), sympy.Matrix([[a, a, 0]]), {a})
+        assert all(e["result"] == "fail" for e in ev), ev
 
 
 def test_the_30_digit_sampler_is_lambdify_computing_each_subexpression_once(monkeypatch):
@@ -136,12 +139,13 @@ def test_the_30_digit_sampler_is_lambdify_computing_each_subexpression_once(monk
              sympy.atan2(y, x) * sympy.asin(x / 2) - sympy.acos(y / 3) + sympy.atan(z) + sympy.tan(x),
              sympy.sec(x) + sympy.csc(y) + sympy.cot(z) + sympy.Abs(y - z) * sympy.sign(y - 1),
              sympy.exp(x) * sympy.log(2 + y) + sympy.pi * sympy.E + sympy.Float("0.1", 40) * x**-3,
-             sympy.Integer(0), sympy.asin(x + 3)]
+             sympy.Integer(0), sympy.asin(x + 3) + sympy.Mul(x, sympy.Pow(3, -1, evaluate=False), evaluate=False)]
     m = sympy.Matrix([exprs[:4], exprs[3:]])
     reference = sympy.lambdify([x, y, z], m, modules="mpmath")
     with mpmath.workdps(30):
         point = [mpmath.mpf("0.3"), mpmath.mpf("-0.7"), mpmath.mpf("1.9")]
         got, want = mp_function([x, y, z], m)(*point), reference(*point).tolist()
+        assert [len(r) for r in got] == [len(r) for r in want] == [4, 4]
         assert all(abs(g - w) <= mpmath.mpf(10) ** -28 * (1 + abs(w)) for gr, wr in zip(got, want) for g, w in zip(gr, wr))
         assert calls == [point[0]]  # sin x: in three places, computed once
         assert isinstance(got[1][3], mpmath.mpc)  # asin(3.3): complex, as in lambdify, and so a failing sample

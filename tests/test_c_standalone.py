@@ -2,9 +2,10 @@
 program linked against it gets the same numbers as the ufuncs.  The program is built without the
 run-time AVX2 clones (FW_NO_CLONES), so that it runs the default code path the ufuncs do not where the
 machine has AVX2: the two are bit-identical by design, and this checks it (and halves the compile).  It is
-built at -O1, the lowest level at which gcc's flow-based warnings (-Wmaybe-uninitialized) are on: the
-values are the same at every level (no fp contraction, errno ignored), and -O2 would double the compile
-(16.6 s against 8.7 s alone on the 2-core CI machine)."""
+built at -O1 (-Wmaybe-uninitialized is on from -O1; -Warray-bounds needs -O2's value ranges, and the toy
+kernels of tests/test_emit_golden.py, from the same templates, are compiled at -O2 for it): the values are
+the same at every level (no fp contraction, errno ignored), and -O2 would double the compile (16.6 s against
+8.7 s alone on the 2-core CI machine)."""
 import os
 import shutil
 import subprocess

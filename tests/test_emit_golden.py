@@ -36,8 +36,8 @@ from derive.symbols import sym
 ROOT = Path(__file__).resolve().parents[1]
 GOLDEN = Path(__file__).resolve().parent / "golden"
 CC = os.environ.get("CC") or (sysconfig.get_config_var("CC") or "cc").split()[0]
-# -O1: the lowest level with gcc's flow-based warnings (-Wmaybe-uninitialized) on; the values do not depend on it
-STRICT_C99 = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O1", "-ffp-contract=off"]
+# -O2: the toy C is small, and -O2's value-range pass is what finds out-of-bounds indices (-Warray-bounds)
+STRICT_C99 = ["-std=c99", "-pedantic", "-Wall", "-Wextra", "-Werror", "-O2", "-ffp-contract=off"]
 
 V, l_L, l_P, u, psi, phi, eps, phi_kh = (sym(n) for n in ("V", "l_L", "l_P", "u", "psi", "phi", "eps", "phi_kh"))
 x_a, y_a, z_a = sym("x_a"), sym("y_a"), sym("z_a")

@@ -316,8 +316,15 @@ def test_out_in_any_memory_layout(spec, backend):
         wide = np.full((n,) + tuple(w + 1 for w in spec.out_shape) if k else (n, 2), -7.0)
         runs = np.full(spec.out_shape + (n + 5,), -7.0)
         packed = np.full(spec.out_shape + (n,), -7.0)
-        for base, out in ((wide, wide[(slice(None),) + tuple(slice(0, w) for w in spec.out_shape)] if k else wide[:, 0]),
-                          (runs, np.moveaxis(runs[..., 2:n + 2], -1, 0)), (packed, np.moveaxis(packed, -1, 0))):
+        layouts = [(wide, wide[(slice(None),) + tuple(slice(0, w) for w in spec.out_shape)] if k else wide[:, 0]),
+                   (runs, np.moveaxis(runs[..., 2:n + 2], -1, 0)), (packed, np.moveaxis(packed, -1, 0))]
+        if k:  # the samples adjacent but the components not in order: not the strided entry's layout
+            flipped = np.full(spec.out_shape + (n,), -7.0)
+            layouts.append((flipped, np.moveaxis(flipped, -1, 0)[(slice(None),) + (slice(None, None, -1),) * k]))
+        if k == 2:
+            transposed = np.full(spec.out_shape[::-1] + (n,), -7.0)
+            layouts.append((transposed, np.moveaxis(transposed, -1, 0).swapaxes(1, 2)))
+        for base, out in layouts:
             call(f, spec, args, out=out)
             np.testing.assert_array_equal(out, ref)
             assert np.count_nonzero(base == -7.0) == base.size - ref.size
