@@ -95,7 +95,8 @@ def typical_point(variables, domains) -> dict:
             for v in sorted(variables, key=lambda s: s.name)}
 
 
-# The functions a compared expression may contain, by SymPy class: mpmath's, as lambdify maps them.
+# The functions a compared expression may contain, by SymPy class, and mpmath's for them (lambdify's choices, but
+# fabs for Abs, the same values); anything else is refused by name (TypeError), never evaluated as something else.
 _MP_FUNCTIONS = {sympy.sin: "sin", sympy.cos: "cos", sympy.tan: "tan", sympy.asin: "asin", sympy.acos: "acos",
                  sympy.sec: "sec", sympy.csc: "csc", sympy.cot: "cot", sympy.atan: "atan", sympy.atan2: "atan2", sympy.exp: "exp", sympy.log: "log", sympy.Abs: "fabs",
                  sympy.sign: "sign"}

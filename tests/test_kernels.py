@@ -76,9 +76,10 @@ def typical(spec):
 def reference(spec, args):
     """The spec's expression at 30 digits, rounded to float64 at the end (once per sample set: the tests of
     both backends and of the fast build on the same inputs share it)."""
-    key = (spec.name, tuple(np.asarray(a, dtype=float).tobytes() for a in args))
+    key = (spec.name, tuple((np.shape(a), np.asarray(a, dtype=float).tobytes()) for a in args))
     if key not in _VALUES:
         _VALUES[key] = _reference(spec, args)
+        _VALUES[key].flags.writeable = False  # shared by the tests that ask for it
     return _VALUES[key]
 
 
