@@ -118,6 +118,12 @@ def _uses_derive_run(item) -> bool:
     return "derive_run" in getattr(item, "fixturenames", ())
 
 
+def _background():
+    """Popen options for a background derivation: at a lower priority (POSIX nice 10), so that the tests, whose
+    process is the session's critical path, keep their core and the derivations take the time left over."""
+    return {"preexec_fn": (lambda: os.nice(10))} if hasattr(os, "nice") else {}
+
+
 def pytest_collection_modifyitems(session, config, items):
     """Start the derivations the selected tests need now, in the background, so that they run while the
     tests that need neither run:
@@ -135,14 +141,14 @@ def pytest_collection_modifyitems(session, config, items):
         fd, path = tempfile.mkstemp(prefix="frontwheel-session-", suffix=".pickle")
         os.close(fd)
         proc = subprocess.Popen([sys.executable, "-c", _SESSION_SCRIPT, path], cwd=ROOT,
-                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, **_background())
         config.stash[SESSION_RUN] = (proc, path)
     if not any("test_generated.py::test_byte_identical" in item.nodeid for item in items):
         return
     out_dir = Path(tempfile.mkdtemp(prefix="frontwheel-seed-"))
     env = dict(os.environ, PYTHONHASHSEED=_other_seed(), FRONTWHEEL_DERIVE_JOBS="1")
     proc = subprocess.Popen([sys.executable, "-m", "derive", "--out", str(out_dir)], cwd=ROOT, env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **_background())
     config.stash[SEED_RUN] = (proc, out_dir)
 
 
