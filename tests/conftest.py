@@ -118,10 +118,9 @@ def _uses_derive_run(item) -> bool:
     return "derive_run" in getattr(item, "fixturenames", ())
 
 
-def _background():
-    """Popen options for a background derivation: at a lower priority (POSIX nice 10), so that the tests, whose
-    process is the session's critical path, keep their core and the derivations take the time left over."""
-    return {"preexec_fn": (lambda: os.nice(10))} if hasattr(os, "nice") else {}
+# A background derivation runs at a lower priority (POSIX nice 10, set by the child itself), so that the tests,
+# whose process is the session's critical path, keep their core and the derivations take the time left over.
+_NICE = "import os\nif hasattr(os, 'nice'):\n    os.nice(10)\n"
 
 
 def pytest_collection_modifyitems(session, config, items):
@@ -140,15 +139,16 @@ def pytest_collection_modifyitems(session, config, items):
         items[:] = [i for i, w in zip(items, late) if not w] + [i for i, w in zip(items, late) if w]
         fd, path = tempfile.mkstemp(prefix="frontwheel-session-", suffix=".pickle")
         os.close(fd)
-        proc = subprocess.Popen([sys.executable, "-c", _SESSION_SCRIPT, path], cwd=ROOT,
-                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, **_background())
+        proc = subprocess.Popen([sys.executable, "-c", _NICE + _SESSION_SCRIPT, path], cwd=ROOT,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         config.stash[SESSION_RUN] = (proc, path)
     if not any("test_generated.py::test_byte_identical" in item.nodeid for item in items):
         return
     out_dir = Path(tempfile.mkdtemp(prefix="frontwheel-seed-"))
     env = dict(os.environ, PYTHONHASHSEED=_other_seed(), FRONTWHEEL_DERIVE_JOBS="1")
-    proc = subprocess.Popen([sys.executable, "-m", "derive", "--out", str(out_dir)], cwd=ROOT, env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **_background())
+    run = _NICE + "import runpy, sys\nsys.argv[0] = 'derive'\nrunpy.run_module('derive', run_name='__main__', alter_sys=True)\n"
+    proc = subprocess.Popen([sys.executable, "-c", run, "--out", str(out_dir)], cwd=ROOT, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     config.stash[SEED_RUN] = (proc, out_dir)
 
 
