@@ -146,7 +146,7 @@ def pytest_collection_modifyitems(session, config, items):
         return
     out_dir = Path(tempfile.mkdtemp(prefix="frontwheel-seed-"))
     env = dict(os.environ, PYTHONHASHSEED=_other_seed(), FRONTWHEEL_DERIVE_JOBS="1")
-    run = _NICE + "import runpy, sys\nsys.argv[0] = 'derive'\nrunpy.run_module('derive', run_name='__main__', alter_sys=True)\n"
+    run = _NICE + "import runpy\nrunpy.run_module('derive', run_name='__main__', alter_sys=True)\n"  # as -m does
     proc = subprocess.Popen([sys.executable, "-c", run, "--out", str(out_dir)], cwd=ROOT, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     config.stash[SEED_RUN] = (proc, out_dir)
