@@ -16,7 +16,7 @@ all: derive figures
 
 $(VENV)/.created:
 	$(PYTHON) -m venv $(VENV)
-	$(PIP) install --upgrade "pip>=23" "setuptools>=64" wheel "numpy>=1.23"
+	$(PIP) install --upgrade "pip>=23" "setuptools>=77" wheel "numpy>=1.23"
 	@touch $@
 
 # Build-time and test tools only (SymPy pinned exactly, jinja2, mpmath; matplotlib pinned exactly for the
