@@ -97,9 +97,9 @@ def typical_point(variables, domains) -> dict:
 
 # The functions a compared expression may contain, by SymPy class, and mpmath's for them (lambdify's choices, but
 # fabs for Abs, the same values); anything else is refused by name (TypeError), never evaluated as something else.
-_MP_FUNCTIONS = {sympy.sin: "sin", sympy.cos: "cos", sympy.tan: "tan", sympy.asin: "asin", sympy.acos: "acos",
-                 sympy.sec: "sec", sympy.csc: "csc", sympy.cot: "cot", sympy.atan: "atan", sympy.atan2: "atan2", sympy.exp: "exp", sympy.log: "log", sympy.Abs: "fabs",
-                 sympy.sign: "sign"}
+_MP_FUNCTIONS = {sympy.sin: "sin", sympy.cos: "cos", sympy.tan: "tan", sympy.sec: "sec", sympy.csc: "csc",
+                 sympy.cot: "cot", sympy.asin: "asin", sympy.acos: "acos", sympy.atan: "atan", sympy.atan2: "atan2",
+                 sympy.exp: "exp", sympy.log: "log", sympy.Abs: "fabs", sympy.sign: "sign"}
 _MP_CONSTANTS = {sympy.pi: "+mpmath.pi", sympy.E: "+mpmath.e", sympy.I: "mpmath.mpc(0, 1)", sympy.nan: "mpmath.nan",
                  sympy.oo: "mpmath.inf", -sympy.oo: "-mpmath.inf", sympy.zoo: "mpmath.nan"}
 _MP_NAMESPACE = {name: getattr(mpmath, name) for name in _MP_FUNCTIONS.values()} | {

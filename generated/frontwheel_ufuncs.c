@@ -47,11 +47,7 @@ static void fwu_road_frame(char **args, npy_intp const *dimensions, npy_intp con
     const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
-    if (out_contiguous && direct_0 && direct_1 && direct_2) {
-        fw_road_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2) {
         fw_road_frame_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
@@ -70,12 +66,8 @@ static void fwu_road_frame(char **args, npy_intp const *dimensions, npy_intp con
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (out_strided) {
-            fw_road_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
-            continue;
-        }
-        fw_road_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
-        if (out_contiguous)
+        fw_road_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (out_contiguous || out_strided) ? (double *)(args[3] + i0 * steps[3]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[3] < s_row && steps[3] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 3; ++r)
@@ -135,11 +127,7 @@ static void fwu_lower_arm_frame(char **args, npy_intp const *dimensions, npy_int
     const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
-    if (out_contiguous && direct_0 && direct_1 && direct_2) {
-        fw_lower_arm_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2) {
         fw_lower_arm_frame_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
@@ -158,12 +146,8 @@ static void fwu_lower_arm_frame(char **args, npy_intp const *dimensions, npy_int
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (out_strided) {
-            fw_lower_arm_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
-            continue;
-        }
-        fw_lower_arm_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
-        if (out_contiguous)
+        fw_lower_arm_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (out_contiguous || out_strided) ? (double *)(args[3] + i0 * steps[3]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[3] < s_row && steps[3] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 3; ++r)
@@ -221,11 +205,7 @@ static void fwu_upper_arm_frame(char **args, npy_intp const *dimensions, npy_int
     const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
-    if (out_contiguous && direct_0 && direct_1 && direct_2) {
-        fw_upper_arm_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2) {
         fw_upper_arm_frame_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
@@ -244,12 +224,8 @@ static void fwu_upper_arm_frame(char **args, npy_intp const *dimensions, npy_int
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (out_strided) {
-            fw_upper_arm_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
-            continue;
-        }
-        fw_upper_arm_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
-        if (out_contiguous)
+        fw_upper_arm_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (out_contiguous || out_strided) ? (double *)(args[3] + i0 * steps[3]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[3] < s_row && steps[3] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 3; ++r)
@@ -307,11 +283,7 @@ static void fwu_wheel_frame(char **args, npy_intp const *dimensions, npy_intp co
     const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
-    if (out_contiguous && direct_0 && direct_1 && direct_2) {
-        fw_wheel_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2) {
         fw_wheel_frame_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
@@ -330,12 +302,8 @@ static void fwu_wheel_frame(char **args, npy_intp const *dimensions, npy_intp co
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (out_strided) {
-            fw_wheel_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
-            continue;
-        }
-        fw_wheel_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
-        if (out_contiguous)
+        fw_wheel_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (out_contiguous || out_strided) ? (double *)(args[3] + i0 * steps[3]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[3] < s_row && steps[3] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 3; ++r)
@@ -447,11 +415,7 @@ static void fwu_kingpin_frame(char **args, npy_intp const *dimensions, npy_intp 
        output (in place) is gathered. */
     const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2];
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
-    if (out_contiguous && direct_0 && direct_1) {
-        fw_kingpin_frame((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1) {
         fw_kingpin_frame_strided((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2], stride);
         return;
     }
@@ -466,12 +430,8 @@ static void fwu_kingpin_frame(char **args, npy_intp const *dimensions, npy_intp 
         if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (out_strided) {
-            fw_kingpin_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (double *)(args[2] + i0 * steps[2]), stride);
-            continue;
-        }
-        fw_kingpin_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
-        if (out_contiguous)
+        fw_kingpin_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (out_contiguous || out_strided) ? (double *)(args[2] + i0 * steps[2]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[2] < s_row && steps[2] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 3; ++r)
@@ -530,11 +490,7 @@ static void fwu_wheel_from_road(char **args, npy_intp const *dimensions, npy_int
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[5];
     const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[5];
     const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[5];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4) {
-        fw_wheel_from_road((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4) {
         fw_wheel_from_road_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (double *)args[5], stride);
         return;
     }
@@ -561,12 +517,8 @@ static void fwu_wheel_from_road(char **args, npy_intp const *dimensions, npy_int
         if (!direct_4 && (i0 == 0 || steps[4] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
-        if (out_strided) {
-            fw_wheel_from_road_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, (double *)(args[5] + i0 * steps[5]), stride);
-            continue;
-        }
-        fw_wheel_from_road((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, out_contiguous ? (double *)(args[5] + i0 * steps[5]) : out_b);
-        if (out_contiguous)
+        fw_wheel_from_road_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, (out_contiguous || out_strided) ? (double *)(args[5] + i0 * steps[5]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[5] < s_row && steps[5] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 3; ++r)
@@ -774,11 +726,7 @@ static void fwu_spindle_direction_kingpin(char **args, npy_intp const *dimension
     const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
-    if (out_contiguous && direct_0 && direct_1 && direct_2) {
-        fw_spindle_direction_kingpin((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2) {
         fw_spindle_direction_kingpin_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
@@ -797,12 +745,8 @@ static void fwu_spindle_direction_kingpin(char **args, npy_intp const *dimension
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (out_strided) {
-            fw_spindle_direction_kingpin_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
-            continue;
-        }
-        fw_spindle_direction_kingpin((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
-        if (out_contiguous)
+        fw_spindle_direction_kingpin_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (out_contiguous || out_strided) ? (double *)(args[3] + i0 * steps[3]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[3] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -1410,11 +1354,7 @@ static void fwu_tie_rod_direction(char **args, npy_intp const *dimensions, npy_i
        output (in place) is gathered. */
     const int direct_0 = steps[0] == 3 * (npy_intp)FWU_D && steps[3] == (npy_intp)FWU_D && args[0] != args[2];
     const int direct_1 = steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2];
-    if (out_contiguous && direct_0 && direct_1) {
-        fw_tie_rod_direction((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1) {
         fw_tie_rod_direction_strided((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2], stride);
         return;
     }
@@ -1431,12 +1371,8 @@ static void fwu_tie_rod_direction(char **args, npy_intp const *dimensions, npy_i
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
-        if (out_strided) {
-            fw_tie_rod_direction_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (double *)(args[2] + i0 * steps[2]), stride);
-            continue;
-        }
-        fw_tie_rod_direction((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
-        if (out_contiguous)
+        fw_tie_rod_direction_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (out_contiguous || out_strided) ? (double *)(args[2] + i0 * steps[2]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[2] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -1490,11 +1426,7 @@ static void fwu_spring_direction(char **args, npy_intp const *dimensions, npy_in
        output (in place) is gathered. */
     const int direct_0 = steps[0] == 3 * (npy_intp)FWU_D && steps[3] == (npy_intp)FWU_D && args[0] != args[2];
     const int direct_1 = steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2];
-    if (out_contiguous && direct_0 && direct_1) {
-        fw_spring_direction((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1) {
         fw_spring_direction_strided((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2], stride);
         return;
     }
@@ -1511,12 +1443,8 @@ static void fwu_spring_direction(char **args, npy_intp const *dimensions, npy_in
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
-        if (out_strided) {
-            fw_spring_direction_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (double *)(args[2] + i0 * steps[2]), stride);
-            continue;
-        }
-        fw_spring_direction((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
-        if (out_contiguous)
+        fw_spring_direction_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (out_contiguous || out_strided) ? (double *)(args[2] + i0 * steps[2]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[2] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -1679,11 +1607,7 @@ static void fwu_spring_seat(char **args, npy_intp const *dimensions, npy_intp co
     const int direct_0 = steps[0] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[0] != args[3];
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
-    if (out_contiguous && direct_0 && direct_1 && direct_2) {
-        fw_spring_seat((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2) {
         fw_spring_seat_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
@@ -1703,12 +1627,8 @@ static void fwu_spring_seat(char **args, npy_intp const *dimensions, npy_intp co
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (out_strided) {
-            fw_spring_seat_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
-            continue;
-        }
-        fw_spring_seat((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
-        if (out_contiguous)
+        fw_spring_seat_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (out_contiguous || out_strided) ? (double *)(args[3] + i0 * steps[3]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[3] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -1772,11 +1692,7 @@ static void fwu_road_forces_wheel_frame(char **args, npy_intp const *dimensions,
     const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[11];
     const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[11];
     const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[11];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10) {
-        fw_road_forces_wheel_frame((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (double *)args[11]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10) {
         fw_road_forces_wheel_frame_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (double *)args[11], stride);
         return;
     }
@@ -1827,12 +1743,8 @@ static void fwu_road_forces_wheel_frame(char **args, npy_intp const *dimensions,
         if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (out_strided) {
-            fw_road_forces_wheel_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, (double *)(args[11] + i0 * steps[11]), stride);
-            continue;
-        }
-        fw_road_forces_wheel_frame((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, out_contiguous ? (double *)(args[11] + i0 * steps[11]) : out_b);
-        if (out_contiguous)
+        fw_road_forces_wheel_frame_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, (out_contiguous || out_strided) ? (double *)(args[11] + i0 * steps[11]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[11] < s_row && steps[11] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 4; ++r)
@@ -1910,11 +1822,7 @@ static void fwu_tyre_deflection(char **args, npy_intp const *dimensions, npy_int
     const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[13];
     const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[13];
     const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[13];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12) {
-        fw_tyre_deflection((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (double *)args[13]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12) {
         fw_tyre_deflection_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (double *)args[13], stride);
         return;
     }
@@ -1973,12 +1881,8 @@ static void fwu_tyre_deflection(char **args, npy_intp const *dimensions, npy_int
         if (!direct_12 && (i0 == 0 || steps[12] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
-        if (out_strided) {
-            fw_tyre_deflection_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, (double *)(args[13] + i0 * steps[13]), stride);
-            continue;
-        }
-        fw_tyre_deflection((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, out_contiguous ? (double *)(args[13] + i0 * steps[13]) : out_b);
-        if (out_contiguous)
+        fw_tyre_deflection_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, (out_contiguous || out_strided) ? (double *)(args[13] + i0 * steps[13]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[13] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 2; ++c) {
@@ -2102,11 +2006,7 @@ static void fwu_deflected_contact_centre(char **args, npy_intp const *dimensions
     const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6];
     const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6];
     const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
-        fw_deflected_contact_centre((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
         fw_deflected_contact_centre_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6], stride);
         return;
     }
@@ -2138,12 +2038,8 @@ static void fwu_deflected_contact_centre(char **args, npy_intp const *dimensions
         if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (out_strided) {
-            fw_deflected_contact_centre_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, (double *)(args[6] + i0 * steps[6]), stride);
-            continue;
-        }
-        fw_deflected_contact_centre((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, out_contiguous ? (double *)(args[6] + i0 * steps[6]) : out_b);
-        if (out_contiguous)
+        fw_deflected_contact_centre_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, (out_contiguous || out_strided) ? (double *)(args[6] + i0 * steps[6]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[6] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -2212,11 +2108,7 @@ static void fwu_force_application_points(char **args, npy_intp const *dimensions
     const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[11];
     const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[11];
     const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[11];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10) {
-        fw_force_application_points((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (double *)args[11]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10) {
         fw_force_application_points_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (double *)args[11], stride);
         return;
     }
@@ -2268,12 +2160,8 @@ static void fwu_force_application_points(char **args, npy_intp const *dimensions
         if (!direct_10 && (i0 == 0 || steps[10] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
-        if (out_strided) {
-            fw_force_application_points_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, (double *)(args[11] + i0 * steps[11]), stride);
-            continue;
-        }
-        fw_force_application_points((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, out_contiguous ? (double *)(args[11] + i0 * steps[11]) : out_b);
-        if (out_contiguous)
+        fw_force_application_points_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, (out_contiguous || out_strided) ? (double *)(args[11] + i0 * steps[11]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[11] < s_row && steps[11] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 3; ++r)
@@ -2356,11 +2244,7 @@ static void fwu_spindle_force(char **args, npy_intp const *dimensions, npy_intp 
     const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[18];
     const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[18];
     const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[18];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17) {
-        fw_spindle_force((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (double *)args[18]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17) {
         fw_spindle_force_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (double *)args[18], stride);
         return;
     }
@@ -2439,12 +2323,8 @@ static void fwu_spindle_force(char **args, npy_intp const *dimensions, npy_intp 
         if (!direct_17 && (i0 == 0 || steps[17] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
-        if (out_strided) {
-            fw_spindle_force_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, (double *)(args[18] + i0 * steps[18]), stride);
-            continue;
-        }
-        fw_spindle_force((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, out_contiguous ? (double *)(args[18] + i0 * steps[18]) : out_b);
-        if (out_contiguous)
+        fw_spindle_force_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, (out_contiguous || out_strided) ? (double *)(args[18] + i0 * steps[18]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[18] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -2539,11 +2419,7 @@ static void fwu_spindle_moments(char **args, npy_intp const *dimensions, npy_int
     const int direct_22 = steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[25];
     const int direct_23 = steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[25];
     const int direct_24 = steps[24] == 1 * (npy_intp)FWU_D && args[24] != args[25];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23 && direct_24) {
-        fw_spindle_moments((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (const double *)args[24], (double *)args[25]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23 && direct_24) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23 && direct_24) {
         fw_spindle_moments_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (const double *)args[24], (double *)args[25], stride);
         return;
     }
@@ -2650,12 +2526,8 @@ static void fwu_spindle_moments(char **args, npy_intp const *dimensions, npy_int
         if (!direct_24 && (i0 == 0 || steps[24] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_24[j] = *(const double *)(args[24] + (i0 + j) * steps[24]);
-        if (out_strided) {
-            fw_spindle_moments_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, direct_24 ? (const double *)(args[24] + i0 * steps[24]) : in_24, (double *)(args[25] + i0 * steps[25]), stride);
-            continue;
-        }
-        fw_spindle_moments((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, direct_24 ? (const double *)(args[24] + i0 * steps[24]) : in_24, out_contiguous ? (double *)(args[25] + i0 * steps[25]) : out_b);
-        if (out_contiguous)
+        fw_spindle_moments_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, direct_24 ? (const double *)(args[24] + i0 * steps[24]) : in_24, (out_contiguous || out_strided) ? (double *)(args[25] + i0 * steps[25]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[25] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 2; ++c) {
@@ -2907,11 +2779,7 @@ static void fwu_wheel_rotation_angles(char **args, npy_intp const *dimensions, n
     const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6];
     const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6];
     const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
-        fw_wheel_rotation_angles((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
         fw_wheel_rotation_angles_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6], stride);
         return;
     }
@@ -2942,12 +2810,8 @@ static void fwu_wheel_rotation_angles(char **args, npy_intp const *dimensions, n
         if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (out_strided) {
-            fw_wheel_rotation_angles_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, (double *)(args[6] + i0 * steps[6]), stride);
-            continue;
-        }
-        fw_wheel_rotation_angles((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, out_contiguous ? (double *)(args[6] + i0 * steps[6]) : out_b);
-        if (out_contiguous)
+        fw_wheel_rotation_angles_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, (out_contiguous || out_strided) ? (double *)(args[6] + i0 * steps[6]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[6] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 2; ++c) {
@@ -3090,11 +2954,7 @@ static void fwu_steer_gyro_direction(char **args, npy_intp const *dimensions, np
     const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[6];
     const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[6];
     const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[6];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
-        fw_steer_gyro_direction((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5) {
         fw_steer_gyro_direction_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (double *)args[6], stride);
         return;
     }
@@ -3125,12 +2985,8 @@ static void fwu_steer_gyro_direction(char **args, npy_intp const *dimensions, np
         if (!direct_5 && (i0 == 0 || steps[5] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
-        if (out_strided) {
-            fw_steer_gyro_direction_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, (double *)(args[6] + i0 * steps[6]), stride);
-            continue;
-        }
-        fw_steer_gyro_direction((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, out_contiguous ? (double *)(args[6] + i0 * steps[6]) : out_b);
-        if (out_contiguous)
+        fw_steer_gyro_direction_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, (out_contiguous || out_strided) ? (double *)(args[6] + i0 * steps[6]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[6] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -3286,11 +3142,7 @@ static void fwu_roll_gyro_direction(char **args, npy_intp const *dimensions, npy
     const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[7];
     const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[7];
     const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[7];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6) {
-        fw_roll_gyro_direction((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (double *)args[7]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6) {
         fw_roll_gyro_direction_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (double *)args[7], stride);
         return;
     }
@@ -3325,12 +3177,8 @@ static void fwu_roll_gyro_direction(char **args, npy_intp const *dimensions, npy
         if (!direct_6 && (i0 == 0 || steps[6] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
-        if (out_strided) {
-            fw_roll_gyro_direction_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, (double *)(args[7] + i0 * steps[7]), stride);
-            continue;
-        }
-        fw_roll_gyro_direction((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, out_contiguous ? (double *)(args[7] + i0 * steps[7]) : out_b);
-        if (out_contiguous)
+        fw_roll_gyro_direction_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, (out_contiguous || out_strided) ? (double *)(args[7] + i0 * steps[7]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[7] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -3760,11 +3608,7 @@ static void fwu_member_loads(char **args, npy_intp const *dimensions, npy_intp c
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[24];
     const int direct_22 = steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[24];
     const int direct_23 = steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[24];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23) {
-        fw_member_loads((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (double *)args[24]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23) {
         fw_member_loads_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (double *)args[24], stride);
         return;
     }
@@ -3875,12 +3719,8 @@ static void fwu_member_loads(char **args, npy_intp const *dimensions, npy_intp c
         if (!direct_23 && (i0 == 0 || steps[23] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
-        if (out_strided) {
-            fw_member_loads_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, (double *)(args[24] + i0 * steps[24]), stride);
-            continue;
-        }
-        fw_member_loads((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, out_contiguous ? (double *)(args[24] + i0 * steps[24]) : out_b);
-        if (out_contiguous)
+        fw_member_loads_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, (out_contiguous || out_strided) ? (double *)(args[24] + i0 * steps[24]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[24] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 17; ++c) {
@@ -3980,11 +3820,7 @@ static void fwu_loads_system(char **args, npy_intp const *dimensions, npy_intp c
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[24];
     const int direct_22 = steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[24];
     const int direct_23 = steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[24];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23) {
-        fw_loads_system((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (double *)args[24]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23) {
         fw_loads_system_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (double *)args[24], stride);
         return;
     }
@@ -4095,12 +3931,8 @@ static void fwu_loads_system(char **args, npy_intp const *dimensions, npy_intp c
         if (!direct_23 && (i0 == 0 || steps[23] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
-        if (out_strided) {
-            fw_loads_system_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, (double *)(args[24] + i0 * steps[24]), stride);
-            continue;
-        }
-        fw_loads_system((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, out_contiguous ? (double *)(args[24] + i0 * steps[24]) : out_b);
-        if (out_contiguous)
+        fw_loads_system_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, (out_contiguous || out_strided) ? (double *)(args[24] + i0 * steps[24]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[24] < s_row && steps[24] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 15; ++r)
@@ -4200,11 +4032,7 @@ static void fwu_closure_residual_wheel(char **args, npy_intp const *dimensions, 
     const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22];
     const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22];
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
-        fw_closure_residual_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_residual_wheel_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
@@ -4301,12 +4129,8 @@ static void fwu_closure_residual_wheel(char **args, npy_intp const *dimensions, 
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        if (out_strided) {
-            fw_closure_residual_wheel_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
-            continue;
-        }
-        fw_closure_residual_wheel((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
-        if (out_contiguous)
+        fw_closure_residual_wheel_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (out_contiguous || out_strided) ? (double *)(args[22] + i0 * steps[22]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[22] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -4402,11 +4226,7 @@ static void fwu_closure_check_wheel(char **args, npy_intp const *dimensions, npy
     const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22];
     const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22];
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
-        fw_closure_check_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_check_wheel_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
@@ -4503,12 +4323,8 @@ static void fwu_closure_check_wheel(char **args, npy_intp const *dimensions, npy
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        if (out_strided) {
-            fw_closure_check_wheel_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
-            continue;
-        }
-        fw_closure_check_wheel((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
-        if (out_contiguous)
+        fw_closure_check_wheel_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (out_contiguous || out_strided) ? (double *)(args[22] + i0 * steps[22]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[22] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 6; ++c) {
@@ -4604,11 +4420,7 @@ static void fwu_closure_step_wheel(char **args, npy_intp const *dimensions, npy_
     const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22];
     const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22];
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
-        fw_closure_step_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_step_wheel_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
@@ -4705,12 +4517,8 @@ static void fwu_closure_step_wheel(char **args, npy_intp const *dimensions, npy_
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        if (out_strided) {
-            fw_closure_step_wheel_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
-            continue;
-        }
-        fw_closure_step_wheel((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
-        if (out_contiguous)
+        fw_closure_step_wheel_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (out_contiguous || out_strided) ? (double *)(args[22] + i0 * steps[22]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[22] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -4806,11 +4614,7 @@ static void fwu_closure_residual_ball(char **args, npy_intp const *dimensions, n
     const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22];
     const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22];
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
-        fw_closure_residual_ball((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_residual_ball_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
@@ -4907,12 +4711,8 @@ static void fwu_closure_residual_ball(char **args, npy_intp const *dimensions, n
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        if (out_strided) {
-            fw_closure_residual_ball_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
-            continue;
-        }
-        fw_closure_residual_ball((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
-        if (out_contiguous)
+        fw_closure_residual_ball_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (out_contiguous || out_strided) ? (double *)(args[22] + i0 * steps[22]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[22] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -5008,11 +4808,7 @@ static void fwu_closure_check_ball(char **args, npy_intp const *dimensions, npy_
     const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22];
     const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22];
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
-        fw_closure_check_ball((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_check_ball_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
@@ -5109,12 +4905,8 @@ static void fwu_closure_check_ball(char **args, npy_intp const *dimensions, npy_
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        if (out_strided) {
-            fw_closure_check_ball_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
-            continue;
-        }
-        fw_closure_check_ball((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
-        if (out_contiguous)
+        fw_closure_check_ball_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (out_contiguous || out_strided) ? (double *)(args[22] + i0 * steps[22]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[22] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 6; ++c) {
@@ -5210,11 +5002,7 @@ static void fwu_closure_step_ball(char **args, npy_intp const *dimensions, npy_i
     const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22];
     const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22];
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
-        fw_closure_step_ball((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_step_ball_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
@@ -5311,12 +5099,8 @@ static void fwu_closure_step_ball(char **args, npy_intp const *dimensions, npy_i
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        if (out_strided) {
-            fw_closure_step_ball_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
-            continue;
-        }
-        fw_closure_step_ball((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
-        if (out_contiguous)
+        fw_closure_step_ball_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (out_contiguous || out_strided) ? (double *)(args[22] + i0 * steps[22]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[22] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -5412,11 +5196,7 @@ static void fwu_closure_jacobian(char **args, npy_intp const *dimensions, npy_in
     const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[22];
     const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[22];
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
-        fw_closure_jacobian((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_jacobian_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
@@ -5513,12 +5293,8 @@ static void fwu_closure_jacobian(char **args, npy_intp const *dimensions, npy_in
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        if (out_strided) {
-            fw_closure_jacobian_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
-            continue;
-        }
-        fw_closure_jacobian((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
-        if (out_contiguous)
+        fw_closure_jacobian_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (out_contiguous || out_strided) ? (double *)(args[22] + i0 * steps[22]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[22] < s_row && steps[22] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 3; ++r)
@@ -5610,11 +5386,7 @@ static void fwu_closure_wheel(char **args, npy_intp const *dimensions, npy_intp 
     const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[16];
     const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[16];
     const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[16];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15) {
-        fw_closure_wheel((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (double *)args[16]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15) {
         fw_closure_wheel_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (double *)args[16], stride);
         return;
     }
@@ -5686,12 +5458,8 @@ static void fwu_closure_wheel(char **args, npy_intp const *dimensions, npy_intp 
         if (!direct_15 && (i0 == 0 || steps[15] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
-        if (out_strided) {
-            fw_closure_wheel_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, (double *)(args[16] + i0 * steps[16]), stride);
-            continue;
-        }
-        fw_closure_wheel((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, out_contiguous ? (double *)(args[16] + i0 * steps[16]) : out_b);
-        if (out_contiguous)
+        fw_closure_wheel_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, (out_contiguous || out_strided) ? (double *)(args[16] + i0 * steps[16]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[16] < s_row && steps[16] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 3; ++r)
@@ -5776,11 +5544,7 @@ static void fwu_closure_spindle_rates(char **args, npy_intp const *dimensions, n
     const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[15];
     const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[15];
     const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[15];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14) {
-        fw_closure_spindle_rates((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (double *)args[15]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14) {
         fw_closure_spindle_rates_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (double *)args[15], stride);
         return;
     }
@@ -5848,12 +5612,8 @@ static void fwu_closure_spindle_rates(char **args, npy_intp const *dimensions, n
         if (!direct_14 && (i0 == 0 || steps[14] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
-        if (out_strided) {
-            fw_closure_spindle_rates_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, (double *)(args[15] + i0 * steps[15]), stride);
-            continue;
-        }
-        fw_closure_spindle_rates((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, out_contiguous ? (double *)(args[15] + i0 * steps[15]) : out_b);
-        if (out_contiguous)
+        fw_closure_spindle_rates_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, (out_contiguous || out_strided) ? (double *)(args[15] + i0 * steps[15]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[15] < s_row && steps[15] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 3; ++r)
@@ -5936,11 +5696,7 @@ static void fwu_closure_joints(char **args, npy_intp const *dimensions, npy_intp
     const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[14];
     const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[14];
     const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[14];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13) {
-        fw_closure_joints((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (double *)args[14]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13) {
         fw_closure_joints_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (double *)args[14], stride);
         return;
     }
@@ -6004,12 +5760,8 @@ static void fwu_closure_joints(char **args, npy_intp const *dimensions, npy_intp
         if (!direct_13 && (i0 == 0 || steps[13] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
-        if (out_strided) {
-            fw_closure_joints_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, (double *)(args[14] + i0 * steps[14]), stride);
-            continue;
-        }
-        fw_closure_joints((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, out_contiguous ? (double *)(args[14] + i0 * steps[14]) : out_b);
-        if (out_contiguous)
+        fw_closure_joints_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, (out_contiguous || out_strided) ? (double *)(args[14] + i0 * steps[14]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[14] < s_row && steps[14] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 3; ++r)
@@ -6099,11 +5851,7 @@ static void fwu_closure_outputs(char **args, npy_intp const *dimensions, npy_int
     const int direct_19 = steps[19] == 3 * (npy_intp)FWU_D && steps[25] == (npy_intp)FWU_D && args[19] != args[22];
     const int direct_20 = steps[20] == 3 * (npy_intp)FWU_D && steps[26] == (npy_intp)FWU_D && args[20] != args[22];
     const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[22];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
-        fw_closure_outputs((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21) {
         fw_closure_outputs_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (double *)args[22], stride);
         return;
     }
@@ -6202,12 +5950,8 @@ static void fwu_closure_outputs(char **args, npy_intp const *dimensions, npy_int
         if (!direct_21 && (i0 == 0 || steps[21] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
-        if (out_strided) {
-            fw_closure_outputs_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (double *)(args[22] + i0 * steps[22]), stride);
-            continue;
-        }
-        fw_closure_outputs((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, out_contiguous ? (double *)(args[22] + i0 * steps[22]) : out_b);
-        if (out_contiguous)
+        fw_closure_outputs_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, (out_contiguous || out_strided) ? (double *)(args[22] + i0 * steps[22]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[22] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 39; ++c) {

@@ -8,10 +8,11 @@
  * 9 doubles per sample).  Pointers must not
  * overlap.  u is the side sign u(l, r): +1 left wheel, -1 right wheel; any
  * other value gives NaN.  NaN in gives NaN out.  A kernel of more than one
- * output value (not a solver, fw_closure_newton_*) has a second entry, fw_<name>_strided(n, ..., out, stride),
- * that stores them component-major instead: value q of sample i (q in the
- * row-major order of the output's shape) at out[q * stride + i], stride >= n
- * (stride 0 is fw_<name>'s own layout, sample after sample).
+ * output value (not a solver, fw_closure_newton_*) has a second entry,
+ * fw_<name>_strided(n, ..., out, stride), that stores them component-major
+ * instead: value q of sample i (q in the row-major order of the output's
+ * shape) at out[q * stride + i], stride >= n (stride 0 is fw_<name>'s own
+ * layout, sample after sample).
  */
 #ifndef FRONTWHEEL_KERNELS_H
 #define FRONTWHEEL_KERNELS_H

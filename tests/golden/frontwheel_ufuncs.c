@@ -99,11 +99,7 @@ static void fwu_points(char **args, npy_intp const *dimensions, npy_intp const *
        output (in place) is gathered. */
     const int direct_0 = steps[0] == 3 * (npy_intp)FWU_D && steps[3] == (npy_intp)FWU_D && args[0] != args[2];
     const int direct_1 = steps[1] == 3 * (npy_intp)FWU_D && steps[4] == (npy_intp)FWU_D && args[1] != args[2];
-    if (out_contiguous && direct_0 && direct_1) {
-        fw_points((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1) {
         fw_points_strided((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2], stride);
         return;
     }
@@ -120,12 +116,8 @@ static void fwu_points(char **args, npy_intp const *dimensions, npy_intp const *
             for (npy_intp j = 0; j < m; ++j)
                 for (int c = 0; c < 3; ++c)
                     in_1[3 * j + c] = *(const double *)(args[1] + (i0 + j) * steps[1] + c * steps[4]);
-        if (out_strided) {
-            fw_points_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (double *)(args[2] + i0 * steps[2]), stride);
-            continue;
-        }
-        fw_points((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
-        if (out_contiguous)
+        fw_points_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (out_contiguous || out_strided) ? (double *)(args[2] + i0 * steps[2]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[2] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -181,11 +173,7 @@ static void fwu_matrix(char **args, npy_intp const *dimensions, npy_intp const *
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[4];
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[4];
     const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[4];
-    if (out_contiguous && direct_0 && direct_1 && direct_2 && direct_3) {
-        fw_matrix((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (double *)args[4]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2 && direct_3) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3) {
         fw_matrix_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (double *)args[4], stride);
         return;
     }
@@ -208,12 +196,8 @@ static void fwu_matrix(char **args, npy_intp const *dimensions, npy_intp const *
         if (!direct_3 && (i0 == 0 || steps[3] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
-        if (out_strided) {
-            fw_matrix_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, (double *)(args[4] + i0 * steps[4]), stride);
-            continue;
-        }
-        fw_matrix((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, out_contiguous ? (double *)(args[4] + i0 * steps[4]) : out_b);
-        if (out_contiguous)
+        fw_matrix_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, (out_contiguous || out_strided) ? (double *)(args[4] + i0 * steps[4]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[4] < s_row && steps[4] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 3; ++r)
@@ -332,11 +316,7 @@ static void fwu_trig_fused(char **args, npy_intp const *dimensions, npy_intp con
        output (in place) is gathered. */
     const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2];
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
-    if (out_contiguous && direct_0 && direct_1) {
-        fw_trig_fused((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1) {
         fw_trig_fused_strided((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2], stride);
         return;
     }
@@ -351,12 +331,8 @@ static void fwu_trig_fused(char **args, npy_intp const *dimensions, npy_intp con
         if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (out_strided) {
-            fw_trig_fused_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (double *)(args[2] + i0 * steps[2]), stride);
-            continue;
-        }
-        fw_trig_fused((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
-        if (out_contiguous)
+        fw_trig_fused_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (out_contiguous || out_strided) ? (double *)(args[2] + i0 * steps[2]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[2] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
@@ -529,11 +505,7 @@ static void fwu_rows(char **args, npy_intp const *dimensions, npy_intp const *st
     const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
-    if (out_contiguous && direct_0 && direct_1 && direct_2) {
-        fw_rows((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2) {
         fw_rows_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
@@ -552,12 +524,8 @@ static void fwu_rows(char **args, npy_intp const *dimensions, npy_intp const *st
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (out_strided) {
-            fw_rows_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
-            continue;
-        }
-        fw_rows((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
-        if (out_contiguous)
+        fw_rows_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (out_contiguous || out_strided) ? (double *)(args[3] + i0 * steps[3]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[3] < s_row && steps[3] < s_col) {  /* the samples adjacent: one run per component */
             for (int r = 0; r < 2; ++r)
@@ -614,11 +582,7 @@ static void fwu_pair(char **args, npy_intp const *dimensions, npy_intp const *st
        output (in place) is gathered. */
     const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[2];
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[2];
-    if (out_contiguous && direct_0 && direct_1) {
-        fw_pair((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1) {
         fw_pair_strided((size_t)n, (const double *)args[0], (const double *)args[1], (double *)args[2], stride);
         return;
     }
@@ -633,12 +597,8 @@ static void fwu_pair(char **args, npy_intp const *dimensions, npy_intp const *st
         if (!direct_1 && (i0 == 0 || steps[1] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
-        if (out_strided) {
-            fw_pair_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (double *)(args[2] + i0 * steps[2]), stride);
-            continue;
-        }
-        fw_pair((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, out_contiguous ? (double *)(args[2] + i0 * steps[2]) : out_b);
-        if (out_contiguous)
+        fw_pair_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, (out_contiguous || out_strided) ? (double *)(args[2] + i0 * steps[2]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[2] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 2; ++c) {
@@ -693,11 +653,7 @@ static void fwu_newton_step(char **args, npy_intp const *dimensions, npy_intp co
     const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
-    if (out_contiguous && direct_0 && direct_1 && direct_2) {
-        fw_newton_step((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2) {
         fw_newton_step_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
@@ -716,12 +672,8 @@ static void fwu_newton_step(char **args, npy_intp const *dimensions, npy_intp co
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (out_strided) {
-            fw_newton_step_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
-            continue;
-        }
-        fw_newton_step((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
-        if (out_contiguous)
+        fw_newton_step_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (out_contiguous || out_strided) ? (double *)(args[3] + i0 * steps[3]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[3] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 2; ++c) {
@@ -777,11 +729,7 @@ static void fwu_newton_check(char **args, npy_intp const *dimensions, npy_intp c
     const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[3];
     const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[3];
     const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[3];
-    if (out_contiguous && direct_0 && direct_1 && direct_2) {
-        fw_newton_check((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3]);
-        return;
-    }
-    if (out_strided && direct_0 && direct_1 && direct_2) {
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2) {
         fw_newton_check_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (double *)args[3], stride);
         return;
     }
@@ -800,12 +748,8 @@ static void fwu_newton_check(char **args, npy_intp const *dimensions, npy_intp c
         if (!direct_2 && (i0 == 0 || steps[2] != 0))
             for (npy_intp j = 0; j < m; ++j)
                 in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
-        if (out_strided) {
-            fw_newton_check_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (double *)(args[3] + i0 * steps[3]), stride);
-            continue;
-        }
-        fw_newton_check((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, out_contiguous ? (double *)(args[3] + i0 * steps[3]) : out_b);
-        if (out_contiguous)
+        fw_newton_check_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, (out_contiguous || out_strided) ? (double *)(args[3] + i0 * steps[3]) : out_b, stride);
+        if ((out_contiguous || out_strided))
             continue;
         if (steps[3] < s_col) {  /* the samples adjacent: one run per component */
             for (int c = 0; c < 3; ++c) {
