@@ -166,20 +166,24 @@ static const double FW_ASIN[13] = { 0x1.5555555555556p-3, 0x1.3333333332ecap-4, 
  * throughput, not their latency (measured: atan2 and asin a quarter faster).  The tail is at most 1/12 of
  * the result, so the order of its additions moves it by less than its own rounding (tests/test_inverse_trig.py).
  * s^8 underflows (FE_UNDERFLOW, which NumPy ignores by default) for |r| below about 1e-19, as r^3 does below
- * 1e-103; the result is r then, to the bit. */
-FW_INLINE double fw_tail(const double *c, int n, double r)
-{
-    const double s = r * r, s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
-    double p[8], q[4], w[2];
-    int np = 0, nq = 0, nw = 0;
-    for (int k = 0; k < n; k += 2)
-        p[np++] = (k + 1 < n) ? c[k] + s * c[k + 1] : c[k];
-    for (int k = 0; k < np; k += 2)
-        q[nq++] = (k + 1 < np) ? p[k] + s2 * p[k + 1] : p[k];
-    for (int k = 0; k < nq; k += 2)
-        w[nw++] = (k + 1 < nq) ? q[k] + s4 * q[k + 1] : q[k];
-    return (r * s) * ((nw > 1) ? w[0] + s8 * w[1] : w[0]);
-}
+ * 1e-103; the result is r then, to the bit.  (In float, fw_tailf: s^4 below about 2e-5, r^3
+ * below about 2e-13.) */
+#define FW_DEFINE_TAIL(name, T) \
+    FW_INLINE T name(const T *c, int n, T r) \
+    { \
+        const T s = r * r, s2 = s * s, s4 = s2 * s2, s8 = s4 * s4; \
+        T p[8], q[4], w[2]; \
+        int np = 0, nq = 0, nw = 0; \
+        for (int k = 0; k < n; k += 2) \
+            p[np++] = (k + 1 < n) ? c[k] + s * c[k + 1] : c[k]; \
+        for (int k = 0; k < np; k += 2) \
+            q[nq++] = (k + 1 < np) ? p[k] + s2 * p[k + 1] : p[k]; \
+        for (int k = 0; k < nq; k += 2) \
+            w[nw++] = (k + 1 < nq) ? q[k] + s4 * q[k + 1] : q[k]; \
+        return (r * s) * ((nw > 1) ? w[0] + s8 * w[1] : w[0]); \
+    }
+FW_DEFINE_TAIL(fw_tail, double)
+FW_DEFINE_TAIL(fw_tailf, float) /* (for fw_atan2f and the others below) */
 
 FW_INLINE double fw_atan2(double y, double x)
 {
@@ -246,6 +250,97 @@ FW_INLINE double fw_acos(double x)
     const double far = fw_select(neg, 2.0 * FW_ASIN_PIO2_HI + (2.0 * FW_ASIN_PIO2_LO - 2.0 * pw), 2.0 * pw);
     return fw_select(big, far, near);
 }
+
+/* The fast build's small-angle path computes in single precision (FW_SMALL_T float), and so do its atan2, asin
+ * and acos: fw_atan2f, fw_asinf, fw_acosf are the forms above on floats, with uint32 masks (eight lanes to an
+ * AVX2 vector where the double ones have four), the fast coefficients rounded to float, and plain sums where
+ * the double ones keep a rounding error: within the fast build's budget (tests/test_inverse_trig.py measures
+ * them over the whole float range).  The small path's algebra calls them as fw_small_atan2 and the others,
+ * which in the strict build are the double functions (its small path is double). */
+static const float FW_ATANF[5] = { -0x1.5555500000000p-2f, 0x1.99903a0000000p-3f, -0x1.235f860000000p-3f, 0x1.aaea1a0000000p-4f, -0x1.c93ff40000000p-5f };
+static const float FW_ASINF[5] = { 0x1.55555e0000000p-3f, 0x1.3327320000000p-4f, 0x1.70a6bc0000000p-5f, 0x1.b311d20000000p-6f, 0x1.37fe160000000p-5f };
+#define FW_ATANF_N ((int)(sizeof FW_ATANF / sizeof FW_ATANF[0]))
+#define FW_ASINF_N ((int)(sizeof FW_ASINF / sizeof FW_ASINF[0]))
+#define FW_PIO4F_HI 0x1.921fb00000000p-1f /* k * FW_PIO4F_HI is exact for k <= 4 */
+#define FW_PIO4F_LO 0x1.5110b40000000p-23f
+#define FW_PIO2F_HI 0x1.921fb60000000p+0f
+#define FW_PIO2F_LO -0x1.777a5c0000000p-25f
+#define FW_SIGNF 0x80000000u
+#define FW_INFF_BITS 0x7f800000u
+
+FW_INLINE float fw_f32_from_bits(uint32_t b) { float f; memcpy(&f, &b, sizeof f); return f; }
+FW_INLINE uint32_t fw_f32_to_bits(float f) { uint32_t b; memcpy(&b, &f, sizeof b); return b; }
+FW_INLINE float fw_selectf(uint32_t mask, float a, float b)
+{
+    return fw_f32_from_bits((fw_f32_to_bits(a) & mask) | (fw_f32_to_bits(b) & ~mask));
+}
+/* fw_above for the bit patterns of non-negative floats and NaNs (below 2^31): one signed comparison. */
+FW_INLINE uint32_t fw_abovef(uint32_t a, uint32_t b) { return (uint32_t)0 - (uint32_t)((int32_t)a > (int32_t)b); }
+
+FW_INLINE float fw_atan2f(float y, float x)
+{
+    const uint32_t bx = fw_f32_to_bits(x) & ~FW_SIGNF, by = fw_f32_to_bits(y) & ~FW_SIGNF;
+    const uint32_t swap = fw_abovef(by, bx);
+    const uint32_t bn = (bx & swap) | (by & ~swap), bd = (by & swap) | (bx & ~swap);
+    const uint32_t dinf = (uint32_t)0 - (uint32_t)(bd == FW_INFF_BITS), dzero = (uint32_t)0 - (uint32_t)(bd == 0);
+    const float num = fw_selectf(dinf, (bn == FW_INFF_BITS) ? 1.0f : 0.0f, fw_f32_from_bits(bn));
+    const float den = fw_selectf(dinf | dzero, 1.0f, fw_f32_from_bits(bd));
+    const float sc = fw_selectf(fw_abovef(bd, 0x7d800000u), 0.25f, 1.0f);
+    const float ns = num * sc, ds = den * sc;
+    const uint32_t big = fw_abovef(fw_f32_to_bits(ns + ns), fw_f32_to_bits(ds));
+    const float r = fw_selectf(big, ns - ds, num) / fw_selectf(big, ns + ds, den);
+    const float tail = fw_tailf(FW_ATANF, FW_ATANF_N, r);
+    const float base = fw_selectf(big, 1.0f, 0.0f);
+    const float k1 = fw_selectf(swap, 2.0f - base, base);
+    const uint32_t neg = (uint32_t)0 - (fw_f32_to_bits(x) >> 31);
+    const float k2 = fw_selectf(neg, 4.0f - k1, k1);
+    const uint32_t flip = (swap ^ neg) & FW_SIGNF;
+    const float lead = fw_f32_from_bits(fw_f32_to_bits(r) ^ flip), small = fw_f32_from_bits(fw_f32_to_bits(tail) ^ flip);
+    const float res = k2 * FW_PIO4F_HI + (lead + (small + k2 * FW_PIO4F_LO));
+    return fw_f32_from_bits(fw_f32_to_bits(res) | (fw_f32_to_bits(y) & FW_SIGNF));
+}
+
+FW_INLINE float fw_atanf(float x) { return fw_atan2f(x, 1.0f); }
+
+FW_INLINE float fw_asinf(float x)
+{
+    const float ax = fabsf(x);
+    const uint32_t big = fw_abovef(fw_f32_to_bits(ax), 0x3f000000u);
+    const float w = sqrtf(fw_selectf(big, (1.0f - ax) * 0.5f, 0.0f));
+    const float tw = fw_tailf(FW_ASINF, FW_ASINF_N, w);
+    const uint32_t exact = fw_abovef(fw_f32_to_bits(w), 0x3ec90ff9u); /* pi/4 - w exact (Sterbenz) */
+    const float far = fw_selectf(exact, 2.0f * ((FW_PIO4F_HI - w) + (FW_PIO4F_LO - tw)),
+                                 FW_PIO2F_HI + (FW_PIO2F_LO - 2.0f * (w + tw)));
+    const float xs = fw_selectf(big, 0.0f, ax);
+    const float res = fw_selectf(big, far, xs + fw_tailf(FW_ASINF, FW_ASINF_N, xs));
+    return fw_f32_from_bits(fw_f32_to_bits(res) | (fw_f32_to_bits(x) & FW_SIGNF));
+}
+
+FW_INLINE float fw_acosf(float x)
+{
+    const float ax = fabsf(x);
+    const uint32_t big = fw_abovef(fw_f32_to_bits(ax), 0x3f000000u);
+    const uint32_t neg = (uint32_t)0 - (fw_f32_to_bits(x) >> 31);
+    const float w = sqrtf(fw_selectf(big, (1.0f - ax) * 0.5f, 0.0f));
+    const float pw = w + fw_tailf(FW_ASINF, FW_ASINF_N, w);
+    const float xs = fw_selectf(big, 0.0f, ax);
+    const float px = xs + fw_tailf(FW_ASINF, FW_ASINF_N, xs);
+    const float near = FW_PIO2F_HI + (FW_PIO2F_LO - fw_f32_from_bits(fw_f32_to_bits(px) ^ (neg & FW_SIGNF)));
+    const float far = fw_selectf(neg, 2.0f * FW_PIO2F_HI + (2.0f * FW_PIO2F_LO - 2.0f * pw), 2.0f * pw);
+    return fw_selectf(big, far, near);
+}
+
+#ifdef FW_FAST
+#define fw_small_atan2 fw_atan2f
+#define fw_small_atan fw_atanf
+#define fw_small_asin fw_asinf
+#define fw_small_acos fw_acosf
+#else
+#define fw_small_atan2 fw_atan2
+#define fw_small_atan fw_atan
+#define fw_small_asin fw_asin
+#define fw_small_acos fw_acos
+#endif
 
 /* 1 if the m rows of w values at x all have the first row's bit patterns (an input the ufunc glue broadcast,
  * such as a geometry constant), else 0.  The last row is compared first: a varying input differs there, and
@@ -381,6 +476,24 @@ FW_CLONES void fw_acos_n(size_t n, const double *restrict x, double *restrict ou
 {
     for (size_t j = 0; j < n; ++j)
         out[j] = fw_acos(x[j]);
+}
+
+FW_CLONES void fw_atan2f_n(size_t n, const double *restrict y, const double *restrict x, double *restrict out)
+{
+    for (size_t j = 0; j < n; ++j)
+        out[j] = fw_atan2f(y[j], x[j]);
+}
+
+FW_CLONES void fw_asinf_n(size_t n, const double *restrict x, double *restrict out)
+{
+    for (size_t j = 0; j < n; ++j)
+        out[j] = fw_asinf(x[j]);
+}
+
+FW_CLONES void fw_acosf_n(size_t n, const double *restrict x, double *restrict out)
+{
+    for (size_t j = 0; j < n; ++j)
+        out[j] = fw_acosf(x[j]);
 }
 
 /* road_frame: eq. 1.  7 operations after CSE: 5 mul, 2 neg; and sin, cos of psi, phi. */
@@ -878,7 +991,7 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
             FW_SMALL_T sin_lam, cos_lam;
             FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
             (void)sin_lam;
-            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_atan2(cos_lam*sin_gamma, cos_gamma));
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_small_atan2(cos_lam*sin_gamma, cos_gamma));
         }
         if (beyond_gamma | beyond_lam) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1195,7 +1308,7 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
             const FW_SMALL_T t1 = cos_sigma*sin_alpha;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(sin_phi*sin_sigma + t0*t1, cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0)), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_small_atan2(sin_phi*sin_sigma + t0*t1, cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0)), bad);
         }
         if (beyond_alpha | beyond_sigma | beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1270,7 +1383,7 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
             const FW_SMALL_T t3 = t2*u_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, (sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)))))), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_small_atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, (sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)))))), bad);
         }
         if (beyond_alpha | beyond_sigma | beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1435,7 +1548,7 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
                 const FW_SMALL_T t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)))) - fw_atan2(-cos_lam*t0, t2)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_small_asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)))) - fw_small_atan2(-cos_lam*t0, t2)), bad);
             }
         } else {
             if (beyond_alpha)
@@ -1508,7 +1621,7 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
             const FW_SMALL_T t1 = cos_phi*u_*yaw_rate_;
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(-V_*sin_beta*u_ + a_*cos_psi*u_*yaw_rate_ - c_*t0 + cos_psi*u_*x_e_*yaw_rate_ - t0*y_e_, V_*cos_beta - c_*t1 - t1*y_e_)), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_small_atan2(-V_*sin_beta*u_ + a_*cos_psi*u_*yaw_rate_ - c_*t0 + cos_psi*u_*x_e_*yaw_rate_ - t0*y_e_, V_*cos_beta - c_*t1 - t1*y_e_)), bad);
         }
         if (beyond_beta | beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1707,7 +1820,7 @@ FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const do
             const FW_SMALL_T y_a_ = (FW_SMALL_T)y_a[i0 + j];
             const FW_SMALL_T z_a_ = (FW_SMALL_T)z_a[i0 + j];
             const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
-            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_asin((-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_));
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_small_asin((-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_));
         }
         if (beyond_theta_L | beyond_phi_L) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1763,7 +1876,7 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
             const FW_SMALL_T y_c_ = (FW_SMALL_T)y_c[i0 + j];
             const FW_SMALL_T z_c_ = (FW_SMALL_T)z_c[i0 + j];
             const FW_SMALL_T l_U_ = (FW_SMALL_T)l_U[i0 + j];
-            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_asin((-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_));
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_small_asin((-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_));
         }
         if (beyond_theta_U | beyond_phi_U) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -3410,8 +3523,8 @@ static FW_NOINLINE FW_CLONES void fw_wheel_rotation_angles_body(size_t n, const 
                 const FW_SMALL_T t8 = sin_theta*u_;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt((t6*t6) + (t7*t7))))), bad);
-                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_small_atan2(-cos_psi*t0 + t1*t2 + t4*t5, (sqrt((t6*t6) + (t7*t7))))), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_small_atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
             }
         } else {
             if (beyond_alpha)
@@ -4007,7 +4120,7 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
             const FW_SMALL_T u_ = (FW_SMALL_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_, 2.0*c_ + y_e_p_other_ + y_e_p_this_)), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_small_atan2(cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_, 2.0*c_ + y_e_p_other_ + y_e_p_this_)), bad);
         }
         if (beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -10001,12 +10114,12 @@ static FW_NOINLINE FW_CLONES void fw_closure_outputs_body(size_t n, const double
                 ob[24 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t57), bad);
                 ob[25 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t64), bad);
                 ob[26 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t59), bad);
-                ob[27 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_atan2(t56, t64)), bad);
-                ob[28 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_asin(t58)), bad);
-                ob[29 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_atan2(-t25, t36)), bad);
-                ob[30 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_atan2(t71, t36)), bad);
-                ob[31 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_atan2(t71, t30)), bad);
-                ob[32 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_acos(-t24*t57 - t25*t64 - t36*t59)), bad);
+                ob[27 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_small_atan2(t56, t64)), bad);
+                ob[28 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_small_asin(t58)), bad);
+                ob[29 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_small_atan2(-t25, t36)), bad);
+                ob[30 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_small_atan2(t71, t36)), bad);
+                ob[31 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_small_atan2(t71, t30)), bad);
+                ob[32 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_small_acos(-t24*t57 - t25*t64 - t36*t59)), bad);
                 ob[33 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t74*t76 + t77*t78), bad);
                 ob[34 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t56*t75*t77 - t74*t78), bad);
                 ob[35 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t76*(-t16*t79 + t50) + t78*(-t19*t79 + t52)), bad);

@@ -1533,6 +1533,9 @@ void fw_closure_newton_ball(size_t n, const double *restrict theta_oa, const dou
 void fw_atan2_n(size_t n, const double *y, const double *x, double *out);
 void fw_asin_n(size_t n, const double *x, double *out);
 void fw_acos_n(size_t n, const double *x, double *out);
+void fw_atan2f_n(size_t n, const double *y, const double *x, double *out);
+void fw_asinf_n(size_t n, const double *x, double *out);
+void fw_acosf_n(size_t n, const double *x, double *out);
 
 #ifdef __cplusplus
 }

@@ -6479,6 +6479,60 @@ static void fwu_elem_acos(char **args, npy_intp const *dimensions, npy_intp cons
 static PyUFuncGenericFunction fwu_elem_acos_funcs[1] = { fwu_elem_acos };
 static void *fwu_elem_acos_data[1] = { NULL };
 static char fwu_elem_acos_types[2] = { NPY_DOUBLE, NPY_DOUBLE };
+static void fwu_elem_atan2f(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    double b[3][FWU_BLOCK];
+    (void)data;
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (int a = 0; a < 2; ++a)
+            for (npy_intp j = 0; j < m; ++j)
+                b[a][j] = *(const double *)(args[a] + (i0 + j) * steps[a]);
+        fw_atan2f_n((size_t)m, b[0], b[1], b[2]);
+        for (npy_intp j = 0; j < m; ++j)
+            *(double *)(args[2] + (i0 + j) * steps[2]) = b[2][j];
+    }
+}
+static PyUFuncGenericFunction fwu_elem_atan2f_funcs[1] = { fwu_elem_atan2f };
+static void *fwu_elem_atan2f_data[1] = { NULL };
+static char fwu_elem_atan2f_types[3] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static void fwu_elem_asinf(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    double b[2][FWU_BLOCK];
+    (void)data;
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (int a = 0; a < 1; ++a)
+            for (npy_intp j = 0; j < m; ++j)
+                b[a][j] = *(const double *)(args[a] + (i0 + j) * steps[a]);
+        fw_asinf_n((size_t)m, b[0], b[1]);
+        for (npy_intp j = 0; j < m; ++j)
+            *(double *)(args[1] + (i0 + j) * steps[1]) = b[1][j];
+    }
+}
+static PyUFuncGenericFunction fwu_elem_asinf_funcs[1] = { fwu_elem_asinf };
+static void *fwu_elem_asinf_data[1] = { NULL };
+static char fwu_elem_asinf_types[2] = { NPY_DOUBLE, NPY_DOUBLE };
+static void fwu_elem_acosf(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    double b[2][FWU_BLOCK];
+    (void)data;
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        for (int a = 0; a < 1; ++a)
+            for (npy_intp j = 0; j < m; ++j)
+                b[a][j] = *(const double *)(args[a] + (i0 + j) * steps[a]);
+        fw_acosf_n((size_t)m, b[0], b[1]);
+        for (npy_intp j = 0; j < m; ++j)
+            *(double *)(args[1] + (i0 + j) * steps[1]) = b[1][j];
+    }
+}
+static PyUFuncGenericFunction fwu_elem_acosf_funcs[1] = { fwu_elem_acosf };
+static void *fwu_elem_acosf_data[1] = { NULL };
+static char fwu_elem_acosf_types[2] = { NPY_DOUBLE, NPY_DOUBLE };
 
 static struct PyModuleDef fwu_module = { PyModuleDef_HEAD_INIT, FWU_MODULE, "frontwheel compiled kernels (generated).", -1, NULL };
 
@@ -6728,6 +6782,15 @@ PyMODINIT_FUNC FWU_INIT(void)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndData(fwu_elem_acos_funcs, fwu_elem_acos_data, fwu_elem_acos_types, 1,
             1, 1, PyUFunc_None, "acos", "acos as the kernels compute it (fw_acos_n).", 0), "acos") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndData(fwu_elem_atan2f_funcs, fwu_elem_atan2f_data, fwu_elem_atan2f_types, 1,
+            2, 1, PyUFunc_None, "atan2f", "atan2f as the kernels compute it (fw_atan2f_n).", 0), "atan2f") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndData(fwu_elem_asinf_funcs, fwu_elem_asinf_data, fwu_elem_asinf_types, 1,
+            1, 1, PyUFunc_None, "asinf", "asinf as the kernels compute it (fw_asinf_n).", 0), "asinf") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndData(fwu_elem_acosf_funcs, fwu_elem_acosf_data, fwu_elem_acosf_types, 1,
+            1, 1, PyUFunc_None, "acosf", "acosf as the kernels compute it (fw_acosf_n).", 0), "acosf") < 0)
         goto fail;
     return module;
 fail:

@@ -1,9 +1,11 @@
 """The generated C's own atan2, asin and acos (derive/emit/trig.py, the runtime of every kernel) against
 30-digit values over the whole double range, both builds; their special cases as C99's Annex F gives
-them; no floating-point flag a libm call would not raise.
+them; no floating-point flag a libm call would not raise.  The same for their single-precision versions
+(atan2f, asinf, acosf: the fast build's small-angle path) over the whole float range.
 
-They are reached through frontwheel._ufuncs.atan2 / asin / acos (and _ufuncs_fast's): the very
-functions of the compiled extensions, not a copy."""
+They are reached through frontwheel._ufuncs.atan2 / asin / acos / atan2f / asinf / acosf (and
+_ufuncs_fast's): the very functions of the compiled extensions, not a copy.  The float ones take and
+return float64 arrays whose values they round to float first; the tests pass floats only."""
 import math
 
 import mpmath
@@ -15,15 +17,21 @@ from frontwheel import _ufuncs, _ufuncs_fast
 
 BUILDS = {"strict": _ufuncs, "fast": _ufuncs_fast}
 STRICT_ULP = 2.0
+FLOAT_ULP = 2.0  # the float functions, both builds: in float ulps of the exact value (measured: at most 1.47)
 REFERENCE = {"atan2": mpmath.atan2, "asin": mpmath.asin, "acos": mpmath.acos}
+FLOAT_NAMES = ("atan2f", "asinf", "acosf")
+# (significand bits, smallest exponent of a normal number, smallest subnormal) of each precision
+FORMATS = {"double": (53, -1022, 5e-324), "float": (24, -126, float(np.float32(1.4e-45)))}
 
 
-def ulps(got, exact):
-    """|got - exact| in units in the last place of the exact value (subnormal spacing below 2^-1022)."""
+def ulps(got, exact, precision="double"):
+    """|got - exact| in units in the last place of the exact value in that precision (subnormal spacing below
+    its smallest normal number)."""
     if exact == 0:
         return 0.0 if got == 0 else math.inf
+    bits, emin, _ = FORMATS[precision]
     e = int(mpmath.floor(mpmath.log(abs(exact), 2)))
-    return float(abs(mpmath.mpf(got) - exact) / mpmath.mpf(2) ** max(e - 52, -1074))
+    return float(abs(mpmath.mpf(got) - exact) / mpmath.mpf(2) ** (max(e, emin) - bits + 1))
 
 
 def doubles(rng, n, lo_exp=-1074, hi_exp=1023):
@@ -31,11 +39,20 @@ def doubles(rng, n, lo_exp=-1074, hi_exp=1023):
     return rng.choice([-1.0, 1.0], n) * np.ldexp(rng.uniform(1.0, 2.0, n), rng.integers(lo_exp, hi_exp, n))
 
 
-def atan2_samples():
+def as_float(x):
+    """x rounded to float32 and back: the values the float functions take exactly (beyond its range: inf)."""
+    with np.errstate(over="ignore"):
+        return np.asarray(x, dtype=np.float32).astype(np.float64)
+
+
+def atan2_samples(precision="double"):
+    """(y, x) over the whole range of the precision (for float: the same kinds of sample, rounded to float)."""
     rng = np.random.default_rng(11)
     n = 6000
-    x = doubles(rng, n)
-    y = doubles(rng, n)
+    lo, hi = (-1074, 1023) if precision == "double" else (-149, 127)
+    tiny = FORMATS[precision][2]
+    x = doubles(rng, n, lo, hi)
+    y = doubles(rng, n, lo, hi)
     # ratios |y/x| over every size, and dense near the split points (1/2, 1) and the octants
     x2 = doubles(rng, n, -60, 60)
     y2 = x2 * rng.choice([-1.0, 1.0], n) * 2.0 ** rng.uniform(-60, 60, n)
@@ -44,16 +61,17 @@ def atan2_samples():
     # both tiny: small multiples of the smallest subnormal, every sign and order (halving an odd multiple
     # of it is not exact: the split once went wrong there, by up to 1.3e7 ulp)
     k, m = rng.integers(1, 300, n), rng.integers(1, 300, n)
-    y4 = rng.choice([-1.0, 1.0], n) * k * 5e-324
-    x4 = rng.choice([-1.0, 1.0], n) * m * 5e-324
+    y4 = rng.choice([-1.0, 1.0], n) * k * tiny
+    x4 = rng.choice([-1.0, 1.0], n) * m * tiny
     pairs = [(a, b) for a, b in ((2, 3), (4, 7), (8, 15)) for a, b in ((a, b), (b, a))]
-    y5 = np.array([sy * a * 5e-324 for a, _ in pairs for sy in (1, -1) for _sx in (1, -1)])
-    x5 = np.array([sx * b * 5e-324 for _, b in pairs for _sy in (1, -1) for sx in (1, -1)])
-    return (np.concatenate([y, y2, y3, y4, y5, rng.uniform(-1, 1, n)]),
+    y5 = np.array([sy * a * tiny for a, _ in pairs for sy in (1, -1) for _sx in (1, -1)])
+    x5 = np.array([sx * b * tiny for _, b in pairs for _sy in (1, -1) for sx in (1, -1)])
+    y, x = (np.concatenate([y, y2, y3, y4, y5, rng.uniform(-1, 1, n)]),
             np.concatenate([x, x2, x3, x4, x5, rng.uniform(-1, 1, n)]))
+    return (y, x) if precision == "double" else (as_float(y), as_float(x))
 
 
-def unit_samples():
+def unit_samples(precision="double"):
     rng = np.random.default_rng(12)
     n = 6000
     # dense about |x| = 1/2 (the split) and |x| = 1 - 2 ASIN_EXACT^2 = 0.69157 (where w = sqrt((1 - |x|)/2)
@@ -61,24 +79,39 @@ def unit_samples():
     from derive.emit.trig import ASIN_EXACT
 
     switch = 1 - 2 * ASIN_EXACT**2
-    return np.concatenate([rng.uniform(-1, 1, n), rng.choice([-1.0, 1.0], n) * (1 - 2.0 ** rng.uniform(-53, -1, n)),
-                           doubles(rng, n, -1074, -1), rng.choice([-1.0, 1.0], n) * rng.uniform(0.45, 0.55, n),
-                           rng.choice([-1.0, 1.0], n) * rng.uniform(switch - 0.02, switch + 0.02, n),
-                           [0.5, -0.5, np.nextafter(0.5, 1), np.nextafter(-0.5, -1), 1.0, -1.0]])
+    bits, _, _ = FORMATS[precision]
+    lo = -1074 if precision == "double" else -149
+    x = np.concatenate([rng.uniform(-1, 1, n), rng.choice([-1.0, 1.0], n) * (1 - 2.0 ** rng.uniform(-bits, -1, n)),
+                        doubles(rng, n, lo, -1), rng.choice([-1.0, 1.0], n) * rng.uniform(0.45, 0.55, n),
+                        rng.choice([-1.0, 1.0], n) * rng.uniform(switch - 0.02, switch + 0.02, n),
+                        [0.5, -0.5, np.nextafter(0.5, 1), np.nextafter(-0.5, -1), 1.0, -1.0]])
+    if precision == "double":
+        return x
+    f = np.float32
+    ends = [np.nextafter(f(0.5), f(1)), np.nextafter(f(-0.5), f(-1)), np.nextafter(f(1), f(0)), np.nextafter(f(-1), f(0))]
+    return np.concatenate([as_float(x), np.array(ends, dtype=np.float64)])
 
 
-def errors(name, build):
+def errors(name, build, measure=None):
+    """The worst error of the function ``name`` of a build over its samples, and where: ulps of its precision,
+    or ``measure(got, exact)``."""
     f = getattr(BUILDS[build], name)
-    args = atan2_samples() if name == "atan2" else (unit_samples(),)
+    precision = "float" if name in FLOAT_NAMES else "double"
+    base = name.rstrip("f") if precision == "float" else name
+    args = atan2_samples(precision) if base == "atan2" else (unit_samples(precision),)
     got = f(*args)
     worst, where = 0.0, None
     with mpmath.workdps(30):
         for k in range(len(got)):
-            exact = REFERENCE[name](*[mpmath.mpf(float(a[k])) for a in args])
-            e = ulps(float(got[k]), exact) if build == "strict" else float(abs(mpmath.mpf(float(got[k])) - exact))
+            exact = REFERENCE[base](*[mpmath.mpf(float(a[k])) for a in args])
+            e = measure(float(got[k]), exact) if measure else ulps(float(got[k]), exact, precision)
             if e > worst:
                 worst, where = e, tuple(float(a[k]) for a in args)
     return worst, where
+
+
+def radians(got, exact):
+    return float(abs(mpmath.mpf(got) - exact))
 
 
 @pytest.mark.parametrize("name", ["atan2", "asin", "acos"])
@@ -90,9 +123,21 @@ def test_strict_within_2_ulp_over_the_whole_range(name):
 @pytest.mark.parametrize("name", ["atan2", "asin", "acos"])
 def test_fast_within_the_fast_builds_budget(name):
     """Absolute error in radians (the results are at most pi), against the fast build's budget."""
-    worst, where = errors(name, "fast")
+    worst, where = errors(name, "fast", radians)
     assert worst <= frontwheel.fast.ERROR_BUDGET, (name, worst, where)
     assert worst > 1e-12  # the fast build really takes its shorter polynomials
+
+
+@pytest.mark.parametrize("build", list(BUILDS))
+@pytest.mark.parametrize("name", FLOAT_NAMES)
+def test_float_within_2_float_ulp_over_the_whole_float_range(name, build):
+    """The small-angle path's functions (the fast build's; the strict build has them too, compiled without
+    FMA contraction): within FLOAT_ULP float ulps of the 30-digit value of the float input, and so within the
+    fast build's budget in radians."""
+    worst, where = errors(name, build)
+    assert worst <= FLOAT_ULP, (name, worst, where)
+    assert worst > 0.5  # it really is single precision (a double result would be within half a float ulp)
+    assert errors(name, build, radians)[0] <= frontwheel.fast.ERROR_BUDGET
 
 
 INF, NAN = math.inf, math.nan
@@ -109,48 +154,61 @@ ATAN2_CASES = [  # (y, x, atan2(y, x)) by C99 Annex F.9.1.4
 ]
 
 
-@pytest.mark.parametrize("build", list(BUILDS))
-def test_atan2_special_cases(build):
-    y, x, expect = (np.array(v) for v in zip(*ATAN2_CASES))
+# The same cases in float: those whose arguments are floats, and the float range's own ends.
+F_TINY, F_MAX = float(np.float32(1.4e-45)), float(np.finfo(np.float32).max)
+FLOAT_ATAN2_CASES = [c for c in ATAN2_CASES if all(v == as_float(v) for v in c[:2])] + [
+    (F_TINY, 1.0, F_TINY), (F_MAX, F_MAX, math.pi / 4), (as_float(1e-30), as_float(1e30), 0.0),
+    (as_float(-1e30), as_float(-1e-30), -math.pi / 2), (F_TINY, -F_MAX, math.pi), (-F_MAX, F_TINY, -math.pi / 2),
+]
+PRECISIONS = {"double": ("atan2", "asin", "acos", ATAN2_CASES, lambda v: v),
+              "float": (*FLOAT_NAMES, FLOAT_ATAN2_CASES, as_float)}
+BOTH = [(b, p) for b in BUILDS for p in PRECISIONS]
+
+
+@pytest.mark.parametrize("build,precision", BOTH)
+def test_atan2_special_cases(build, precision):
+    atan2, _, _, cases, rounded = PRECISIONS[precision]
+    y, x, expect = (np.array(v) for v in zip(*cases))
     with np.errstate(invalid="raise", divide="raise", over="raise"):  # no flag (underflow aside: NumPy ignores it)
-        got = BUILDS[build].atan2(y, x)
-    np.testing.assert_array_equal(got, expect)  # exact values and signs of zero (assert_array_equal checks them)
+        got = getattr(BUILDS[build], atan2)(y, x)
+    # exact values (the exact value rounded to the precision) and signs of zero (assert_array_equal checks them)
+    np.testing.assert_array_equal(got, rounded(expect))
     assert np.array_equal(np.signbit(got), np.signbit(expect))
 
 
-@pytest.mark.parametrize("build", list(BUILDS))
-def test_nan_in_nan_out_without_flags(build):
-    m = BUILDS[build]
+@pytest.mark.parametrize("build,precision", BOTH)
+def test_nan_in_nan_out_without_flags(build, precision):
+    atan2, asin, acos, _, _ = (getattr(BUILDS[build], n) if isinstance(n, str) else n for n in PRECISIONS[precision])
     with np.errstate(invalid="raise", divide="raise", over="raise"):
-        assert np.isnan(m.atan2(np.array([NAN, 1.0, NAN, INF, NAN]), np.array([1.0, NAN, NAN, NAN, INF]))).all()
-        assert np.isnan(m.asin(np.array([NAN, -NAN]))).all() and np.isnan(m.acos(np.array([NAN]))).all()
+        assert np.isnan(atan2(np.array([NAN, 1.0, NAN, INF, NAN]), np.array([1.0, NAN, NAN, NAN, INF]))).all()
+        assert np.isnan(asin(np.array([NAN, -NAN]))).all() and np.isnan(acos(np.array([NAN]))).all()
 
 
-@pytest.mark.parametrize("build", list(BUILDS))
-def test_asin_acos_ends_and_outside(build):
-    m = BUILDS[build]
+@pytest.mark.parametrize("build,precision", BOTH)
+def test_asin_acos_ends_and_outside(build, precision):
+    _, asin, acos, _, rounded = (getattr(BUILDS[build], n) if isinstance(n, str) else n for n in PRECISIONS[precision])
     x = np.array([0.0, -0.0, 1.0, -1.0, 0.5, -0.5])
-    np.testing.assert_array_equal(m.asin(x)[:4], [0.0, -0.0, math.pi / 2, -math.pi / 2])
-    assert np.signbit(m.asin(x)[1])
-    np.testing.assert_array_equal(m.acos(x)[2:4], [0.0, math.pi])
-    np.testing.assert_allclose(m.acos(x[:2]), math.pi / 2, rtol=0, atol=1e-15)
+    np.testing.assert_array_equal(asin(x)[:4], rounded([0.0, -0.0, math.pi / 2, -math.pi / 2]))
+    assert np.signbit(asin(x)[1])
+    np.testing.assert_array_equal(acos(x)[2:4], rounded([0.0, math.pi]))
+    np.testing.assert_allclose(acos(x[:2]), math.pi / 2, rtol=0, atol=1e-15 if precision == "double" else 1e-7)
     # past +-1 (and the infinities): NaN with the invalid flag, as libm's asin and acos
-    out = np.array([1.0 + 2**-52, -2.0, 1e300, INF, -INF])
-    with np.errstate(invalid="ignore"):
-        assert np.isnan(m.asin(out)).all() and np.isnan(m.acos(out)).all()
-    for f in (m.asin, m.acos):
+    out = np.array([1.0 + (2**-52 if precision == "double" else 2**-23), -2.0, 1e300, INF, -INF])
+    with np.errstate(invalid="ignore", over="ignore"):  # (1e300 overflows to inf as it is rounded to float)
+        assert np.isnan(asin(out)).all() and np.isnan(acos(out)).all()
+    for f in (asin, acos):
         with np.errstate(invalid="raise", over="raise"), pytest.raises(FloatingPointError, match="invalid"):
             f(out[:1])
 
 
-@pytest.mark.parametrize("build", list(BUILDS))
-def test_no_flag_inside_the_domains(build):
+@pytest.mark.parametrize("build,precision", BOTH)
+def test_no_flag_inside_the_domains(build, precision):
     """No invalid, divide or overflow flag for any argument in the functions' domains (NumPy would warn)."""
-    m = BUILDS[build]
-    y, x = atan2_samples()
-    u = unit_samples()
+    atan2, asin, acos, _, _ = (getattr(BUILDS[build], n) if isinstance(n, str) else n for n in PRECISIONS[precision])
+    y, x = atan2_samples(precision)
+    u = unit_samples(precision)
     with np.errstate(invalid="raise", divide="raise", over="raise"):
-        m.atan2(y, x), m.asin(u), m.acos(u)
+        atan2(y, x), asin(u), acos(u)
 
 
 def test_kernels_call_no_libm_inverse_trig():
@@ -161,4 +219,5 @@ def test_kernels_call_no_libm_inverse_trig():
 
     text = re.sub(r"/\*.*?\*/", "", (GENERATED / "frontwheel_kernels.c").read_text(), flags=re.S)  # code only
     assert "fw_atan2(" in text and "fw_asin(" in text
+    assert "fw_small_atan2(" in text and "fw_small_asin(" in text  # the small-angle path's (float in the fast build)
     assert not re.findall(r"(?<![\w])(atan2|asin|acos|atan)\(", text)

@@ -32,6 +32,7 @@ class Printed:
 
     lines: tuple[tuple[str, str], ...]  # (temporary, expression) after CSE, in evaluation order
     outputs: tuple[str, ...]  # the outputs, row-major
+    small: "Printed | None" = None  # the same printed for the small-angle path (Backend.small_printer), if any
 
 
 @dataclass(frozen=True)
@@ -42,14 +43,19 @@ class Backend:
     artefacts: tuple[tuple[str, str], ...]  # (file under generated/, its template inside the folder)
     # Appended to every input symbol in the printed algebra (C: the per-sample value of pointer x is x_).
     input_suffix: str = ""
+    # The printer of the small-angle path's algebra where it differs (C: its own inverse functions).
+    small_printer: Callable[[], object] | None = None
 
     def template(self, name: str) -> str:
         return f"{self.templates}/{name}"
 
     def code(self, low) -> Printed:
-        p = self.printer()
-        if self.input_suffix:
-            rename = {s: sympy.Symbol(f"{s.name}{self.input_suffix}", real=True) for s in low.inputs}
-            lines = tuple((str(t), p.doprint(e.xreplace(rename))) for t, e in low.temps)
-            return Printed(lines, tuple(p.doprint(e.xreplace(rename)) for e in low.reduced))
-        return Printed(tuple((str(t), p.doprint(e)) for t, e in low.temps), tuple(p.doprint(e) for e in low.reduced))
+        rename = {s: sympy.Symbol(f"{s.name}{self.input_suffix}", real=True) for s in low.inputs} if self.input_suffix else {}
+        temps = [(t, e.xreplace(rename)) for t, e in low.temps]
+        outs = [e.xreplace(rename) for e in low.reduced]
+
+        def printed(printer, small=None):
+            p = printer()
+            return Printed(tuple((str(t), p.doprint(e)) for t, e in temps), tuple(p.doprint(e) for e in outs), small)
+
+        return printed(self.printer, printed(self.small_printer) if self.small_printer else None)

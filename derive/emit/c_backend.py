@@ -29,17 +29,26 @@ class CPrinter(FloatLiterals, C99CodePrinter):
         return super()._print_Pow(expr)
 
     # The inverse trigonometric functions of the runtime (branch-free: the loop vectorises), not libm's.
+    inverse_prefix = "fw_"
+
     def _print_atan2(self, expr):
-        return f"fw_atan2({self._print(expr.args[0])}, {self._print(expr.args[1])})"
+        return f"{self.inverse_prefix}atan2({self._print(expr.args[0])}, {self._print(expr.args[1])})"
 
     def _print_atan(self, expr):
-        return f"fw_atan({self._print(expr.args[0])})"
+        return f"{self.inverse_prefix}atan({self._print(expr.args[0])})"
 
     def _print_asin(self, expr):
-        return f"fw_asin({self._print(expr.args[0])})"
+        return f"{self.inverse_prefix}asin({self._print(expr.args[0])})"
 
     def _print_acos(self, expr):
-        return f"fw_acos({self._print(expr.args[0])})"
+        return f"{self.inverse_prefix}acos({self._print(expr.args[0])})"
+
+
+class SmallPathCPrinter(CPrinter):
+    """The small-angle path's algebra, in FW_SMALL_T: its inverse functions are the runtime's fw_small_*
+    (float in the fast build, the double ones in the strict build)."""
+
+    inverse_prefix = "fw_small_"
 
 
 C = Backend(
@@ -49,4 +58,5 @@ C = Backend(
     artefacts=(("frontwheel_kernels.h", "kernels.h.j2"), ("frontwheel_kernels.c", "kernels.c.j2"),
                ("frontwheel_ufuncs.c", "ufuncs.c.j2")),
     input_suffix="_",  # the inputs are pointers; x_ is x[i0 + j]
+    small_printer=SmallPathCPrinter,
 )

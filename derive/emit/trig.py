@@ -22,7 +22,10 @@ loops that use them vectorise:
 A and S are Chebyshev fits at 40 digits on s = a^2 (or x^2) in [0, 1/4]; the strict build uses degree
 ATAN_DEGREE and ASIN_DEGREE (measured, tests/test_inverse_trig.py: within 2 ulp of the 30-digit values
 over the whole double range), the fast build ATAN_FAST_DEGREE and ASIN_FAST_DEGREE (fit errors about
-1e-8, inside its budget).
+1e-8, inside its budget).  The fast build's small-angle path, whose algebra is in single precision, has
+float versions of the three (fw_atan2f, fw_asinf, fw_acosf): the same forms on floats, the fast
+coefficients rounded to float, pi/4 in two float parts (k pi/4 exact in the first for k <= 4 without an
+FMA too), and plain sums where the double ones keep a rounding error.
 """
 from __future__ import annotations
 
@@ -44,7 +47,8 @@ ASIN_SPLIT = 0.5  # |x| above this goes through asin x = pi/2 - 2 asin sqrt((1 -
 ASIN_EXACT = 0.3927  # w >= this (> pi/8): pi/4 - w is exact (Sterbenz) and asin uses it
 # The inverse functions the runtime also exports n values at a time (fw_<name>_n; the ufuncs <name> of the
 # extensions for their tests): name and arguments.
-INVERSE_FUNCTIONS = (("atan2", ("y", "x")), ("asin", ("x",)), ("acos", ("x",)))
+INVERSE_FUNCTIONS = (("atan2", ("y", "x")), ("asin", ("x",)), ("acos", ("x",)),
+                     ("atan2f", ("y", "x")), ("asinf", ("x",)), ("acosf", ("x",)))
 
 
 def _atan_tail(t):
@@ -133,11 +137,10 @@ def context():
         raise ValueError("the runtime's fw_tail (Estrin's scheme in three levels) takes at most 16 coefficients")
     s, c, err = coefficients(STRICT_DEGREE)
     fs, fc, ferr = coefficients(FAST_DEGREE)
-    fs, fc = [_single(x) for x in fs], [_single(x) for x in fc]
     p1, p2, p3, two_over_pi = pio2_parts()
     return {
         "sin_coef": [x.hex() for x in s], "cos_coef": [x.hex() for x in c],
-        "fast_sin_coef": [x.hex() for x in fs], "fast_cos_coef": [x.hex() for x in fc],
+        "fast_sin_coef": _float_literals(fs), "fast_cos_coef": _float_literals(fc),
         "fit_error": err, "fast_fit_error": ferr, "fast_degree": FAST_DEGREE,
         "no_reduction_bits": hex(struct.unpack("<Q", struct.pack("<d", NO_REDUCTION_LIMIT))[0]),
         "pio2": [p1.hex(), p2.hex(), p3.hex()], "two_over_pi": two_over_pi.hex(),
@@ -148,6 +151,11 @@ def context():
         "fast_asin_coef": [x.hex() for x in inverse_coefficients(ASIN_FAST_DEGREE, "asin")[0]],
         "fast_inverse_fit_error": max(inverse_coefficients(ATAN_FAST_DEGREE, "atan")[1],
                                       inverse_coefficients(ASIN_FAST_DEGREE, "asin")[1]),
+        "fast_atanf_coef": _float_literals(inverse_coefficients(ATAN_FAST_DEGREE, "atan")[0]),
+        "fast_asinf_coef": _float_literals(inverse_coefficients(ASIN_FAST_DEGREE, "asin")[0]),
+        "pio4f_octant": _float_literals(pi_parts(mpmath.mpf(1) / 4, 21)),  # k pi/4 exact for k <= 4
+        "pio2f_asin": _float_literals(pi_parts(mpmath.mpf(1) / 2, 24)),
+        "asinf_split_bits": _float_bits(ASIN_SPLIT), "asinf_exact_bits": _float_bits(ASIN_EXACT), "scalef_bits": _float_bits(2.0 ** 124),
         "pio4_octant": [x.hex() for x in pi_parts(mpmath.mpf(1) / 4, 50)],  # k pi/4 exact for k <= 4
         "pio2_asin": [x.hex() for x in pi_parts(mpmath.mpf(1) / 2, 52)],
         "pio4_asin": [x.hex() for x in pi_parts(mpmath.mpf(1) / 4, 52)],
@@ -159,3 +167,12 @@ def context():
 
 def _bits(x: float) -> str:
     return hex(struct.unpack("<Q", struct.pack("<d", x))[0])
+
+
+def _float_bits(x: float) -> str:
+    return hex(struct.unpack("<I", struct.pack("<f", x))[0])
+
+
+def _float_literals(xs) -> list[str]:
+    """xs rounded to single precision, as exact C float literals (hex with an f suffix)."""
+    return [_single(x).hex() + "f" for x in xs]

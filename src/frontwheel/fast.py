@@ -2,8 +2,10 @@
 
 Where every angle of a block of samples is within ±0.78 rad (±44.7°, the
 physical range), the fast build computes in single precision: a degree-2
-sin/cos polynomial and the equation's algebra in float, FMA contraction, and
-an AVX2/FMA clone where the CPU has one; inputs and outputs stay float64.
+sin/cos polynomial, the equation's algebra and its atan2, asin and acos in
+float (within 2 float ulps, tested over the whole float range), FMA
+contraction, and an AVX2/FMA clone where the CPU has one; inputs and outputs
+stay float64.
 Larger angles take the strict build's double-precision reduction.  So its
 results carry single-precision error: ``ERROR_BUDGET`` is the largest
 error of any output against the 30-digit reference, measured against

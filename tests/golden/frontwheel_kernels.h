@@ -255,6 +255,9 @@ void fw_newton(size_t n, const double *restrict x_a, const double *restrict y_a,
 void fw_atan2_n(size_t n, const double *y, const double *x, double *out);
 void fw_asin_n(size_t n, const double *x, double *out);
 void fw_acos_n(size_t n, const double *x, double *out);
+void fw_atan2f_n(size_t n, const double *y, const double *x, double *out);
+void fw_asinf_n(size_t n, const double *x, double *out);
+void fw_acosf_n(size_t n, const double *x, double *out);
 
 #ifdef __cplusplus
 }

@@ -235,7 +235,7 @@ def trig_fused(psi, phi, out=None):
     the toy trig_fused [1]
     NaN in gives NaN out.  Angles in radians.
     """
-    # 2 operations after CSE: 2 mul; and sin, cos of psi, phi.
+    # 3 operations after CSE: 2 mul, 1 atan2; and sin, cos of psi, phi.
     psi, phi = _inputs("trig_fused", psi, phi)
     shape = numpy.broadcast_shapes(psi.shape, phi.shape, )
     out = _output("trig_fused", out, shape + (3,))
@@ -244,7 +244,7 @@ def trig_fused(psi, phi, out=None):
     sin_phi, cos_phi = numpy.sin(phi), numpy.cos(phi)
     out[..., 0] = cos_phi*cos_psi
     out[..., 1] = cos_phi*sin_psi
-    out[..., 2] = sin_phi
+    out[..., 2] = numpy.arctan2(sin_phi, cos_psi)
     return out
 
 
