@@ -135,9 +135,12 @@ FW_INLINE double fw_within(double x, uint64_t limit_bits)
     return fw_from_bits(fw_to_bits(x) & keep);
 }
 
-/* All ones if the bit pattern of a is above that of b (for non-negative doubles and NaNs: the order of
- * their values, NaN above infinity), else zero: an integer comparison, so a NaN raises no flag. */
-FW_INLINE uint64_t fw_above(uint64_t a, uint64_t b) { return (uint64_t)0 - (uint64_t)(a > b); }
+/* All ones if the bit pattern of a is above that of b, else zero, for the bit patterns of non-negative doubles
+ * and of NaNs with the sign bit clear (below 2^63: the order of their values, NaN above infinity): an integer
+ * comparison, so a NaN raises no flag, and a signed one, which AVX2 has (an unsigned one costs two more
+ * operations).  A NaN with its sign bit set compares below everything; where one can reach here (asin's w
+ * past |x| = 1) the result is NaN whichever way the comparison goes. */
+FW_INLINE uint64_t fw_above(uint64_t a, uint64_t b) { return (uint64_t)0 - (uint64_t)((int64_t)a > (int64_t)b); }
 
 /* atan2, asin, acos without branches (derive/emit/trig.py): a loop that calls them vectorises.  Every
  * operation is computed for every sample and the results selected by bit masks, so no sample raises a
@@ -274,7 +277,7 @@ FW_INLINE float fw_selectf(uint32_t mask, float a, float b)
 {
     return fw_f32_from_bits((fw_f32_to_bits(a) & mask) | (fw_f32_to_bits(b) & ~mask));
 }
-/* fw_above for the bit patterns of non-negative floats and NaNs (below 2^31): one signed comparison. */
+/* fw_above for floats: the bit patterns of non-negative floats and NaNs with the sign bit clear (below 2^31). */
 FW_INLINE uint32_t fw_abovef(uint32_t a, uint32_t b) { return (uint32_t)0 - (uint32_t)((int32_t)a > (int32_t)b); }
 
 FW_INLINE float fw_atan2f(float y, float x)
