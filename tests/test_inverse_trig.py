@@ -92,38 +92,35 @@ def unit_samples(precision="double"):
     return np.concatenate([as_float(x), np.array(ends, dtype=np.float64)])
 
 
-def errors(name, build, measure=None):
-    """The worst error of the function ``name`` of a build over its samples, and where: ulps of its precision,
-    or ``measure(got, exact)``."""
+def errors(name, build):
+    """The worst errors of the function ``name`` of a build over its samples, in ulps of its precision and in
+    radians: {measure: (worst, where)}."""
     f = getattr(BUILDS[build], name)
     precision = "float" if name in FLOAT_NAMES else "double"
     base = name.rstrip("f") if precision == "float" else name
     args = atan2_samples(precision) if base == "atan2" else (unit_samples(precision),)
     got = f(*args)
-    worst, where = 0.0, None
+    worst = {"ulps": (0.0, None), "radians": (0.0, None)}
     with mpmath.workdps(30):
         for k in range(len(got)):
             exact = REFERENCE[base](*[mpmath.mpf(float(a[k])) for a in args])
-            e = measure(float(got[k]), exact) if measure else ulps(float(got[k]), exact, precision)
-            if e > worst:
-                worst, where = e, tuple(float(a[k]) for a in args)
-    return worst, where
-
-
-def radians(got, exact):
-    return float(abs(mpmath.mpf(got) - exact))
+            for measure, e in (("ulps", ulps(float(got[k]), exact, precision)),
+                               ("radians", float(abs(mpmath.mpf(float(got[k])) - exact)))):
+                if e > worst[measure][0]:
+                    worst[measure] = (e, tuple(float(a[k]) for a in args))
+    return worst
 
 
 @pytest.mark.parametrize("name", ["atan2", "asin", "acos"])
 def test_strict_within_2_ulp_over_the_whole_range(name):
-    worst, where = errors(name, "strict")
+    worst, where = errors(name, "strict")["ulps"]
     assert worst <= STRICT_ULP, (name, worst, where)
 
 
 @pytest.mark.parametrize("name", ["atan2", "asin", "acos"])
 def test_fast_within_the_fast_builds_budget(name):
     """Absolute error in radians (the results are at most pi), against the fast build's budget."""
-    worst, where = errors(name, "fast", radians)
+    worst, where = errors(name, "fast")["radians"]
     assert worst <= frontwheel.fast.ERROR_BUDGET, (name, worst, where)
     assert worst > 1e-12  # the fast build really takes its shorter polynomials
 
@@ -134,10 +131,10 @@ def test_float_within_2_float_ulp_over_the_whole_float_range(name, build):
     """The small-angle path's functions (the fast build's; the strict build has them too, compiled without
     FMA contraction): within FLOAT_ULP float ulps of the 30-digit value of the float input, and so within the
     fast build's budget in radians."""
-    worst, where = errors(name, build)
-    assert worst <= FLOAT_ULP, (name, worst, where)
-    assert worst > 0.5  # it really is single precision (a double result would be within half a float ulp)
-    assert errors(name, build, radians)[0] <= frontwheel.fast.ERROR_BUDGET
+    worst = errors(name, build)
+    assert worst["ulps"][0] <= FLOAT_ULP, (name, worst)
+    assert worst["ulps"][0] > 0.5  # it really is single precision (a double result would be within half a float ulp)
+    assert worst["radians"][0] <= frontwheel.fast.ERROR_BUDGET, (name, worst)
 
 
 INF, NAN = math.inf, math.nan
