@@ -319,6 +319,32 @@ def test_interrupted_sweep_exits_130_and_leaves_nothing(sig, tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_a_signal_whose_exception_was_lost_still_stops_the_sweep(tmp_path, monkeypatch, capsys):
+    """Python drops an exception raised in a finalizer; a Ctrl-C landing in one must still stop the sweep (at the
+    next chunk), exit 130 and leave nothing (it once ran a sweep to its end, past the test's timeout)."""
+    import signal
+
+    from frontwheel import closure
+
+    real, calls = closure.solve, []
+
+    def solve(*a, **k):
+        calls.append(1)
+        if len(calls) == 1:
+            try:
+                cli._terminate(signal.SIGINT, None)  # the handler's raise, as a finalizer would lose it
+            except cli.Interrupted:
+                pass
+        return real(*a, **k)
+
+    monkeypatch.setattr(closure, "solve", solve)
+    monkeypatch.setattr(cli, "CHUNK", 100)
+    out = tmp_path / "s.csv"
+    assert cli.main(["sweep", "sedan", "--travel=-100:100:5", "--rack=-50:50:5", "--csv", str(out)]) == 130
+    assert len(calls) == 1 and list(tmp_path.iterdir()) == []
+    assert "interrupted (SIGINT)" in capsys.readouterr().err
+
+
 def test_standard_output_that_cannot_be_written_is_one_line():
     with open("/dev/full", "w") as full:
         p = subprocess.run([sys.executable, "-m", "frontwheel", "sweep", "sedan", "--csv", "-"], stdout=full,

@@ -140,7 +140,7 @@ class UsageError(Exception):
 
 
 class Interrupted(BaseException):
-    """SIGTERM, raised where the sweep is, so that it cleans up as for Ctrl-C."""
+    """SIGINT or SIGTERM (its number the first argument), raised where the sweep is, so that it cleans up."""
 
 
 def parse_range(text: str, what: str) -> np.ndarray:
@@ -383,6 +383,7 @@ def _write(g, args, pitman, travel, steer, f):
     w = csv.writer(f)
     w.writerow(cols)
     for start in range(0, total, CHUNK):
+        _stop_if_asked()
         sl = slice(start, min(start + CHUNK, total))
         with np.errstate(all="ignore"):  # a state far out of range is a row with a reason, not a warning
             c = closure.solve(g, t[sl] / 1e3, steering[sl], side, travel_of="ball" if args.ball_joint else "wheel",
@@ -439,6 +440,7 @@ def _write_loads(g, args, pitman, travel, steer, f):
     w = csv.writer(f)
     w.writerow(cols)
     for start in range(0, total, CHUNK):
+        _stop_if_asked()
         sl = slice(start, min(start + CHUNK, total))
         with np.errstate(all="ignore"):
             c = closure.solve(g, t[sl] / 1e3, steering[sl], side, travel_of="ball" if args.ball_joint else "wheel",
@@ -576,16 +578,31 @@ def _join_negative_values(argv):
     return out
 
 
+# The signal that asked the command to stop, once one has.  Python drops an exception raised while a finalizer
+# runs (a __del__ or a weakref callback the signal happened to land in: "Exception ignored in ..."), so the
+# raise alone can be lost and the sweep would run to its end; the sweep loops look here between chunks too.
+_ASKED: list[int] = []
+
+
 def _terminate(signum, frame):
+    _ASKED.append(signum)
     raise Interrupted(signum)
+
+
+def _stop_if_asked():
+    """Raise Interrupted if a signal asked the command to stop (its own raise lost in a finalizer)."""
+    if _ASKED:
+        raise Interrupted(_ASKED[0])
 
 
 def main(argv=None) -> int:
     """The command line.  Bad input: one line on standard error, status 2; Ctrl-C or SIGTERM: status 130."""
     handlers = {}
     try:
-        # SIGTERM cleans up as Ctrl-C does; past the file-size limit (RLIMIT_FSIZE) a write fails with
-        # EFBIG, a one-line error, instead of SIGXFSZ killing the process with a core dump
+        # Ctrl-C and SIGTERM stop the sweep where it is, and clean up; past the file-size limit (RLIMIT_FSIZE) a
+        # write fails with EFBIG, a one-line error, instead of SIGXFSZ killing the process with a core dump
+        _ASKED.clear()
+        handlers[signal.SIGINT] = signal.signal(signal.SIGINT, _terminate)
         handlers[signal.SIGTERM] = signal.signal(signal.SIGTERM, _terminate)
         handlers[signal.SIGXFSZ] = signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
     except (ValueError, AttributeError, OSError):  # not the main thread, or no such signal here
@@ -602,8 +619,8 @@ def main(argv=None) -> int:
     except (GeometryError, UsageError) as exc:
         print(f"{PROG}: {_one_line(exc)}", file=sys.stderr)
         return 2
-    except (KeyboardInterrupt, Interrupted) as exc:
-        what = "SIGTERM" if isinstance(exc, Interrupted) else "interrupted (SIGINT)"
+    except (KeyboardInterrupt, Interrupted) as exc:  # (KeyboardInterrupt: where the handlers could not be set)
+        what = "SIGTERM" if isinstance(exc, Interrupted) and exc.args[0] == signal.SIGTERM else "interrupted (SIGINT)"
         print(f"{PROG}: {what}: stopped; no output written", file=sys.stderr)
         return 130
     except MemoryError:
