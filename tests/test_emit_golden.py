@@ -102,7 +102,8 @@ def test_toys_cover_what_they_claim():
     assert kernels["side"].spec.has_side
     assert kernels["rows"].spec.out_shape == (2, 3) and kernels["pair"].spec.out_shape == (2,)
     assert lowered["trig_fused"].trig and not kernels["trig_fused"].prepass
-    assert any(isinstance(e, sympy.atan2) for e in sympy.preorder_traversal(TOYS[4].expr))  # an inverse function
+    trig_fused = next(s for s in TOYS if s.name == "trig_fused")
+    assert any(isinstance(e, sympy.atan2) for e in sympy.preorder_traversal(trig_fused.expr))  # an inverse function
     assert lowered["trig_prepass"].trig and kernels["trig_prepass"].prepass
     assert lowered["trig_prepass"].unused == ("cos_eps",)
     assert lowered["unused"].unused_inputs == ("psi",)

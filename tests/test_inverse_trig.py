@@ -17,7 +17,9 @@ from frontwheel import _ufuncs, _ufuncs_fast
 
 BUILDS = {"strict": _ufuncs, "fast": _ufuncs_fast}
 STRICT_ULP = 2.0
-FLOAT_ULP = 2.0  # the float functions, both builds: in float ulps of the exact value (measured: at most 1.47)
+# the float functions, both builds: in float ulps of the exact value (measured: at most 1.615, atan2f at a ratio
+# just above 1/2, the worst a review's search of ~10^8 points found; two of its points are among the samples)
+FLOAT_ULP = 2.0
 REFERENCE = {"atan2": mpmath.atan2, "asin": mpmath.asin, "acos": mpmath.acos}
 FLOAT_NAMES = ("atan2f", "asinf", "acosf")
 # (significand bits, smallest exponent of a normal number, smallest subnormal) of each precision
@@ -36,7 +38,7 @@ def ulps(got, exact, precision="double"):
 
 def doubles(rng, n, lo_exp=-1074, hi_exp=1023):
     """n doubles of random sign with exponents uniform over [lo_exp, hi_exp]: the whole range."""
-    return rng.choice([-1.0, 1.0], n) * np.ldexp(rng.uniform(1.0, 2.0, n), rng.integers(lo_exp, hi_exp, n))
+    return rng.choice([-1.0, 1.0], n) * np.ldexp(rng.uniform(1.0, 2.0, n), rng.integers(lo_exp, hi_exp + 1, n))
 
 
 def as_float(x):
@@ -68,7 +70,11 @@ def atan2_samples(precision="double"):
     x5 = np.array([sx * b * tiny for _, b in pairs for _sy in (1, -1) for sx in (1, -1)])
     y, x = (np.concatenate([y, y2, y3, y4, y5, rng.uniform(-1, 1, n)]),
             np.concatenate([x, x2, x3, x4, x5, rng.uniform(-1, 1, n)]))
-    return (y, x) if precision == "double" else (as_float(y), as_float(x))
+    if precision == "double":
+        return y, x
+    # the worst points a review found (1.615 and 1.606 float ulps), where the ratio is just above 1/2
+    worst_y, worst_x = [float.fromhex("0x1.5cdc64p-1"), float.fromhex("0x1.5575c8p+66")], [float.fromhex("0x1.538a38p+0"), float.fromhex("0x1.5572b6p+67")]
+    return np.concatenate([as_float(y), worst_y]), np.concatenate([as_float(x), worst_x])
 
 
 def unit_samples(precision="double"):
@@ -133,7 +139,8 @@ def test_float_within_2_float_ulp_over_the_whole_float_range(name, build):
     fast build's budget in radians."""
     worst = errors(name, build)
     assert worst["ulps"][0] <= FLOAT_ULP, (name, worst)
-    assert worst["ulps"][0] > 0.5  # it really is single precision (a double result would be within half a float ulp)
+    # it really is single precision (a double result rounded to float is within 0.5 + 2^-29 float ulps)
+    assert worst["ulps"][0] > 0.55
     assert worst["radians"][0] <= frontwheel.fast.ERROR_BUDGET, (name, worst)
 
 
@@ -218,3 +225,27 @@ def test_kernels_call_no_libm_inverse_trig():
     assert "fw_atan2(" in text and "fw_asin(" in text
     assert "fw_small_atan2(" in text and "fw_small_asin(" in text  # the small-angle path's (float in the fast build)
     assert not re.findall(r"(?<![\w])(atan2|asin|acos|atan)\(", text)
+
+
+def test_the_fast_builds_small_path_calls_the_float_functions():
+    """Preprocessed as each build compiles it, the kernels' code calls fw_atan2f and fw_asinf in the fast build
+    (its small-angle path) and never in the strict one."""
+    import re
+    import subprocess
+    import sysconfig
+
+    from derive.emit import GENERATED
+
+    cc = (sysconfig.get_config_var("CC") or "cc").split()[0]
+
+    def calls(*flags):
+        text = subprocess.run([cc, "-E", "-P", *flags, "-I", str(GENERATED), str(GENERATED / "frontwheel_kernels.c")],
+                              capture_output=True, text=True, check=True).stdout
+        # the kernels' definitions, after the runtime's (a definition, not the header's prototype)
+        body = text[re.search(r"void fw_kingpin_theta_K\([^;{]*\)\s*\{", text).start():]
+        return {f: len(re.findall(rf"\b{f}\(", body)) for f in ("fw_atan2f", "fw_asinf", "fw_atan2", "fw_asin")}
+
+    fast, strict = calls("-DFW_FAST"), calls()
+    assert fast["fw_atan2f"] > 0 and fast["fw_asinf"] > 0, fast
+    assert fast["fw_atan2"] > 0  # (the block path, past the inline range, is double)
+    assert strict["fw_atan2f"] == 0 and strict["fw_asinf"] == 0 and strict["fw_atan2"] > 0, strict

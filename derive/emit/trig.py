@@ -25,7 +25,7 @@ over the whole double range), the fast build ATAN_FAST_DEGREE and ASIN_FAST_DEGR
 1e-8, inside its budget).  The fast build's small-angle path, whose algebra is in single precision, has
 float versions of the three (fw_atan2f, fw_asinf, fw_acosf): the same forms on floats, the fast
 coefficients rounded to float, pi/4 in two float parts (k pi/4 exact in the first for k <= 4 without an
-FMA too), and plain sums where the double ones keep a rounding error.
+FMA too), and in atan2 a plain sum where the double one keeps its rounding error.
 """
 from __future__ import annotations
 

@@ -256,8 +256,8 @@ FW_INLINE double fw_acos(double x)
 
 /* The fast build's small-angle path computes in single precision (FW_SMALL_T float), and so do its atan2, asin
  * and acos: fw_atan2f, fw_asinf, fw_acosf are the forms above on floats, with uint32 masks (eight lanes to an
- * AVX2 vector where the double ones have four), the fast coefficients rounded to float, and plain sums where
- * the double ones keep a rounding error: within the fast build's budget (tests/test_inverse_trig.py measures
+ * AVX2 vector where the double ones have four), the fast coefficients rounded to float, and in atan2 a plain
+ * sum where the double one keeps its rounding error: within the fast build's budget (tests/test_inverse_trig.py measures
  * them over the whole float range).  The small path's algebra calls them as fw_small_atan2 and the others,
  * which in the strict build are the double functions (its small path is double). */
 static const float FW_ATANF[5] = { -0x1.5555500000000p-2f, 0x1.99903a0000000p-3f, -0x1.235f860000000p-3f, 0x1.aaea1a0000000p-4f, -0x1.c93ff40000000p-5f };
@@ -277,7 +277,8 @@ FW_INLINE float fw_selectf(uint32_t mask, float a, float b)
 {
     return fw_f32_from_bits((fw_f32_to_bits(a) & mask) | (fw_f32_to_bits(b) & ~mask));
 }
-/* fw_above for floats: the bit patterns of non-negative floats and NaNs with the sign bit clear (below 2^31). */
+/* fw_above for floats: the bit patterns of non-negative floats and NaNs with the sign bit clear (below 2^31;
+ * as there, asinf's w past |x| = 1 is a NaN with the sign bit set, and the result NaN either way). */
 FW_INLINE uint32_t fw_abovef(uint32_t a, uint32_t b) { return (uint32_t)0 - (uint32_t)((int32_t)a > (int32_t)b); }
 
 FW_INLINE float fw_atan2f(float y, float x)
