@@ -59,7 +59,7 @@ TOYS = (
     toy("matrix", ("x_a", "y_a", "z_a", "l_L"), sympy.Matrix([x_a, y_a, z_a]) * sympy.Matrix([[x_a, y_a, z_a]]) / l_L**2,
         (3, 3), out_doc="(...,3,3) outer product A A^T / l_L² (non-ASCII stays UTF-8)??!"),
     toy("side", ("l_L", "l_P", "u"), u * l_P / l_L - 1, out_unit="1"),
-    # (an inverse function: the small path calls fw_small_atan2, the block path fw_atan2)
+    # (an inverse function: the small path calls fw_algebra_atan2, the block path fw_atan2)
     toy("trig_fused", ("psi", "phi"), sympy.Matrix([sympy.cos(psi) * sympy.cos(phi), sympy.sin(psi) * sympy.cos(phi),
                                                     sympy.atan2(sympy.sin(phi), sympy.cos(psi))]), (3,), input_notes={"psi": "toy roll angle"}),
     toy("trig_prepass", ("eps", "phi_kh", "l_L"), l_L * sympy.sin(eps) * sympy.cos(phi_kh) + sympy.sin(phi_kh), (),

@@ -223,13 +223,13 @@ def test_kernels_call_no_libm_inverse_trig():
 
     text = re.sub(r"/\*.*?\*/", "", (GENERATED / "frontwheel_kernels.c").read_text(), flags=re.S)  # code only
     assert "fw_atan2(" in text and "fw_asin(" in text
-    assert "fw_small_atan2(" in text and "fw_small_asin(" in text  # the small-angle path's (float in the fast build)
+    assert "fw_algebra_atan2(" in text and "fw_algebra_asin(" in text  # the small-angle path's (float in the fast build)
     assert not re.findall(r"(?<![\w])(atan2|asin|acos|atan)\(", text)
 
 
 def test_the_fast_builds_small_path_calls_the_float_functions():
     """Preprocessed as each build compiles it, the kernels' code calls fw_atan2f and fw_asinf in the fast build
-    (its small-angle path) and never in the strict one."""
+    (the algebra of a kernel with angles, FW_ALGEBRA_T, on both paths) and never in the strict one."""
     import re
     import subprocess
     import sysconfig
@@ -246,6 +246,8 @@ def test_the_fast_builds_small_path_calls_the_float_functions():
         return {f: len(re.findall(rf"\b{f}\(", body)) for f in ("fw_atan2f", "fw_asinf", "fw_atan2", "fw_asin")}
 
     fast, strict = calls("-DFW_FAST"), calls()
-    assert fast["fw_atan2f"] > 0 and fast["fw_asinf"] > 0, fast
-    assert fast["fw_atan2"] > 0  # (the block path, past the inline range, is double)
     assert strict["fw_atan2f"] == 0 and strict["fw_asinf"] == 0 and strict["fw_atan2"] > 0, strict
+    # each of the strict build's calls is a float one in the fast build (every kernel with an inverse function
+    # has angles; one without would compute its algebra, and call the double functions, in double)
+    assert (fast["fw_atan2f"], fast["fw_asinf"], fast["fw_atan2"], fast["fw_asin"]) == (
+        strict["fw_atan2"], strict["fw_asin"], 0, 0), (fast, strict)

@@ -9,6 +9,7 @@ import sympy
 import frontwheel
 import frontwheel.fast
 import frontwheel.numpy
+from derive import dag
 from derive.kernels import SPECS
 
 EPS = np.finfo(np.float64).eps
@@ -437,14 +438,56 @@ def test_fast_build_within_its_error_budget(spec, side, path):
         assert err.max() > 1e4 * max(strict_err.max(), EPS)
 
 
-def test_fast_single_precision_path_is_taken_only_for_small_blocks():
+def _wide_angle(spec):
+    """An angle input of a kernel whose angles are routinely beyond the strict inline range (a pre-pass kernel,
+    derive.emit.Kernel.prepass), used only inside sin and cos (so that adding 2 pi leaves the exact values), or None."""
+    import sympy
+
+    from derive.emit import trig
+    from derive.symbols import BY_NAME
+
+    for name in spec.components:
+        if name == "u" or BY_NAME[name].unit != "rad" or max(abs(v) for v in spec.domain(name)) <= trig.NO_REDUCTION_LIMIT:
+            continue
+        x = next(s for s in spec.symbols if s.name == name)
+        hidden = [dag.xreplace(e, {sympy.sin(x): sympy.Symbol("s_"), sympy.cos(x): sympy.Symbol("c_")}) for e in spec.outputs]
+        if not any(x in dag.free_symbols(e) for e in hidden):
+            return name
+    return None
+
+
+WIDE_SPECS = [s for s in SPECS if _has_angle(s) and physical_only(s) and _wide_angle(s)]
+
+
+@pytest.mark.parametrize("spec", WIDE_SPECS, ids=lambda s: s.name)
+def test_fast_build_reduction_path_of_the_wide_kernels(spec):
+    """The fast build computes these kernels' physical samples inline (one step of reduction first, to 2.35 rad);
+    with the first sample of each block moved by 2 pi (the same exact values) every block takes the reduction
+    instead, its other samples the inline range's polynomials: still within the budget (the reduction recovers the
+    angle to float precision, so the results are often the inline ones to the bit)."""
+    args = inputs(spec, 1)
+    ref = reference(spec, args)
+    name = _wide_angle(spec)
+    shifted = [a.copy() for a in args]
+    k = spec.components.index(name)
+    shifted[k][::256] += 2 * np.pi
+    got = call(getattr(frontwheel.fast, spec.name), spec, shifted)
+    err = np.abs(got - ref) / scale(spec, ref, args)
+    assert err.max() <= frontwheel.fast.ERROR_BUDGET
+
+
+def test_fast_build_block_path_keeps_the_small_samples_values():
+    """Fast build: one large angle sends its block through the reduction (in double), the algebra and the other
+    angles' polynomials staying single precision, as on the inline path: the block's small samples keep their
+    values to the bit, and the large one is within the budget."""
     x = np.full(256, 0.5)
     small = frontwheel.fast.wheel_frame(x, x, 1.0)
     x2 = x.copy()
-    x2[0] = 0.9
+    x2[0] = 2.5  # beyond the inline range
     mixed = frontwheel.fast.wheel_frame(x2, x, 1.0)
-    assert not np.array_equal(small[1:], mixed[1:])  # the block went through the double-precision path
-    np.testing.assert_allclose(mixed[1:], frontwheel.wheel_frame(x, x, 1.0)[1:], rtol=0, atol=1e-7)
+    np.testing.assert_array_equal(mixed[1:], small[1:])
+    assert np.abs(mixed[0] - frontwheel.wheel_frame(x2[:1], x[:1], 1.0)[0]).max() <= frontwheel.fast.ERROR_BUDGET
+    assert np.abs(small - frontwheel.wheel_frame(x, x, 1.0)).max() > 1e-9  # single precision, both paths
 
 
 @pytest.mark.parametrize("spec", ANY_ANGLE_SPECS, ids=lambda s: s.name)

@@ -32,7 +32,7 @@ class Printed:
 
     lines: tuple[tuple[str, str], ...]  # (temporary, expression) after CSE, in evaluation order
     outputs: tuple[str, ...]  # the outputs, row-major
-    small: "Printed | None" = None  # the same printed for the small-angle path (Backend.small_printer), if any
+    algebra: "Printed | None" = None  # the same in the trig kernels' algebra type (Backend.algebra_printer), if any
 
 
 @dataclass(frozen=True)
@@ -43,8 +43,8 @@ class Backend:
     artefacts: tuple[tuple[str, str], ...]  # (file under generated/, its template inside the folder)
     # Appended to every input symbol in the printed algebra (C: the per-sample value of pointer x is x_).
     input_suffix: str = ""
-    # The printer of the small-angle path's algebra where it differs (C: its own inverse functions).
-    small_printer: Callable[[], object] | None = None
+    # The printer of the trig kernels' algebra where it differs (C: FW_ALGEBRA_T, its own inverse functions).
+    algebra_printer: Callable[[], object] | None = None
 
     def template(self, name: str) -> str:
         return f"{self.templates}/{name}"
@@ -54,8 +54,8 @@ class Backend:
         temps = [(t, e.xreplace(rename)) for t, e in low.temps]
         outs = [e.xreplace(rename) for e in low.reduced]
 
-        def printed(printer, small=None):
+        def printed(printer, algebra=None):
             p = printer()
-            return Printed(tuple((str(t), p.doprint(e)) for t, e in temps), tuple(p.doprint(e) for e in outs), small)
+            return Printed(tuple((str(t), p.doprint(e)) for t, e in temps), tuple(p.doprint(e) for e in outs), algebra)
 
-        return printed(self.printer, printed(self.small_printer) if self.small_printer else None)
+        return printed(self.printer, printed(self.algebra_printer) if self.algebra_printer else None)

@@ -44,11 +44,11 @@ class CPrinter(FloatLiterals, C99CodePrinter):
         return f"{self.inverse_prefix}acos({self._print(expr.args[0])})"
 
 
-class SmallPathCPrinter(CPrinter):
-    """The small-angle path's algebra, in FW_SMALL_T: its inverse functions are the runtime's fw_small_*
-    (float in the fast build, the double ones in the strict build)."""
+class AlgebraCPrinter(CPrinter):
+    """The algebra of a kernel with angles, in FW_ALGEBRA_T (float in the fast build, double in the strict one):
+    its inverse functions are the runtime's fw_algebra_*, of the same precision."""
 
-    inverse_prefix = "fw_small_"
+    inverse_prefix = "fw_algebra_"
 
 
 C = Backend(
@@ -58,5 +58,5 @@ C = Backend(
     artefacts=(("frontwheel_kernels.h", "kernels.h.j2"), ("frontwheel_kernels.c", "kernels.c.j2"),
                ("frontwheel_ufuncs.c", "ufuncs.c.j2")),
     input_suffix="_",  # the inputs are pointers; x_ is x[i0 + j]
-    small_printer=SmallPathCPrinter,
+    algebra_printer=AlgebraCPrinter,
 )

@@ -6,7 +6,9 @@ argument is reduced by x - k π/2 with π/2 split in three parts (Cody & Waite)
 so that k * part is exact for |k| < 2^20.  The strict build uses degree 5 in
 x^2 (fit error below 2e-17 relative).  The opt-in fast build evaluates, for
 |x| <= NO_REDUCTION_LIMIT, a degree-2 fit in single precision (fit error
-about 1.4e-8, below float rounding); larger angles take the strict path.
+about 1.4e-8, below float rounding), after one step of reduction (k in -1, 0, 1) up to
+FAST_NO_REDUCTION_LIMIT in the kernels whose angles are routinely larger; a larger angle takes the
+strict build's reduction, and then the same float polynomial.
 
 The inverse functions (atan2, asin, acos; atan as atan2(x, 1)) are branch-free too, so that the
 loops that use them vectorise:
@@ -37,6 +39,7 @@ import mpmath
 STRICT_DEGREE = 5
 FAST_DEGREE = 2  # single precision, small-angle path of the fast build
 NO_REDUCTION_LIMIT = 0.78  # |x| <= this: k = 0, the reduction is the identity
+FAST_NO_REDUCTION_LIMIT = 2.35  # the fast build inline: one step of reduction, k in -1, 0, 1 (below 3 pi/4)
 REDUCTION_LIMIT = 1.0e5  # beyond: the libm sin/cos in a scalar fix-up pass
 
 
@@ -145,6 +148,8 @@ def context():
         "no_reduction_bits": hex(struct.unpack("<Q", struct.pack("<d", NO_REDUCTION_LIMIT))[0]),
         "pio2": [p1.hex(), p2.hex(), p3.hex()], "two_over_pi": two_over_pi.hex(),
         "no_reduction_limit": NO_REDUCTION_LIMIT, "reduction_limit": REDUCTION_LIMIT,
+        "fast_no_reduction_limit": FAST_NO_REDUCTION_LIMIT, "fast_no_reduction_bits": _bits(FAST_NO_REDUCTION_LIMIT),
+        "two_over_pif": _float_literals([two_over_pi])[0],
         "atan_coef": [x.hex() for x in inverse_coefficients(ATAN_DEGREE, "atan")[0]],
         "asin_coef": [x.hex() for x in inverse_coefficients(ASIN_DEGREE, "asin")[0]],
         "fast_atan_coef": [x.hex() for x in inverse_coefficients(ATAN_FAST_DEGREE, "atan")[0]],

@@ -1,12 +1,15 @@
 """The opt-in fast build of the compiled kernels: same names and signatures as ``frontwheel``.
 
 Where every angle of a block of samples is within ±0.78 rad (±44.7°, the
-physical range), the fast build computes in single precision: a degree-2
+physical range; ±2.35 rad, after one step of reduction, for the kernels whose
+angles are routinely larger, such as the kingpin's ε in (11) and the wheel's θ
+in (40)), the fast build computes inline in single precision: a degree-2
 sin/cos polynomial, the equation's algebra and its atan2, asin and acos in
 float (within 2 float ulps, tested over the whole float range), FMA
 contraction, and an AVX2/FMA clone where the CPU has one; inputs and outputs
-stay float64.
-Larger angles take the strict build's double-precision reduction.  So its
+stay float64.  A block with a larger angle reduces it in double precision
+(Cody-Waite, as the strict build does) and evaluates the rest as the inline
+path does.  So its
 results carry single-precision error: ``ERROR_BUDGET`` is the largest
 error of any output against the 30-digit reference, measured against
 max(1, the output's size) (absolute for the frame matrices, bounded by 1;

@@ -9,7 +9,8 @@
  * Default build: strict IEEE-754 arithmetic (compile with -ffp-contract=off,
  * no -ffast-math); sin/cos within about 1 ulp on |x| <= 1e5 and libm's
  * beyond.  -DFW_FAST (with -ffp-contract=fast, as setup.py builds it) is the opt-in fast
- * build: single precision where all angles of a block are small (error budget in the tests).
+ * build: the algebra of a kernel with angles in single precision, and their sin/cos too where all angles
+ * of a block are small (error budget in the tests).
  */
 #include "frontwheel_kernels.h"
 
@@ -25,29 +26,49 @@
 #define FW_MAX_OUT 9
 #define FW_STREAM_BYTES (1u << 19) /* results this large (per call) bypass the cache */
 
+#ifndef FW_FAST /* (the fast build evaluates its float polynomials on both paths) */
 static const double FW_SIN[6] = { -0x1.5555555555555p-3, 0x1.1111111110bb2p-7, -0x1.a01a019e83aaep-13, 0x1.71de37968a100p-19, -0x1.ae600b02b6262p-26, 0x1.5e0b19f8b1451p-33 };
 static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 0x1.a01a019f4eb01p-16, -0x1.27e4fa17da09ep-22, 0x1.1eeb68e93b64cp-29, -0x1.907da367a37cbp-37 };
 #define FW_SIN_POLY(z, z2) ((FW_SIN[0] + (z) * FW_SIN[1]) + (z2) * (FW_SIN[2] + (z) * FW_SIN[3]) + (z2) * (z2) * (FW_SIN[4] + (z) * FW_SIN[5]))
 #define FW_COS_POLY(z, z2) ((FW_COS[0] + (z) * FW_COS[1]) + (z2) * (FW_COS[2] + (z) * FW_COS[3]) + (z2) * (z2) * (FW_COS[4] + (z) * FW_COS[5]))
+#endif
 
 /* sin and cos of |x| <= FW_NO_REDUCTION, no reduction needed (k = 0).  Strict: the double
  * polynomials above, bit for bit what fw_sincos_block gives.  Fast: single precision (and the
  * algebra of that path too), degree
- * 2 in x^2 (fit error 1.4e-08), within the build's error budget. */
+ * 2 in x^2 (fit error 1.4e-08), within the build's error budget.
+ * FW_SINCOS_WIDE, of |x| <= FW_WIDE: the inline path of the kernels whose angles are routinely larger (the pre-pass
+ * kernels, such as the kingpin's (11) and the wheel's (40)).  In the fast build it takes one step of reduction first
+ * (k in -1, 0, 1: |x| <= 2.35 < 3 pi/4; x - k pi/2 exact in its first part, Sterbenz), so that their blocks stay
+ * inline; in the strict build it is FW_SINCOS_SMALL. */
 #ifdef FW_FAST
-#define FW_SMALL_T float /* the small-angle path of the fast build computes in single precision */
-#define FW_SINCOS_SMALL(x, s, c) do { \
-        const float r_ = (float)(x), z_ = r_ * r_, w_ = z_ * z_; \
-        (s) = (r_ + (r_ * z_) * (-0x1.5555520000000p-3f + z_ * 0x1.110c280000000p-7f + w_ * -0x1.9ac9b00000000p-13f)); \
+#define FW_ALGEBRA_T float /* the fast build's kernels with angles compute their algebra in single precision */
+#define FW_SINCOS_POLYF(r, s, c) do { \
+        const float z_ = (r) * (r), w_ = z_ * z_; \
+        (s) = ((r) + ((r) * z_) * (-0x1.5555520000000p-3f + z_ * 0x1.110c280000000p-7f + w_ * -0x1.9ac9b00000000p-13f)); \
         (c) = ((1.0f - 0.5f * z_) + w_ * (0x1.5555540000000p-5f + z_ * -0x1.6c12d20000000p-10f + w_ * 0x1.9bd89c0000000p-16f)); \
     } while (0)
+#define FW_SINCOS_SMALL(x, s, c) do { \
+        const float x_ = (float)(x); \
+        FW_SINCOS_POLYF(x_, s, c); \
+    } while (0)
+#define FW_SINCOS_WIDE(x, s, c) do { \
+        const float x_ = (float)(x); \
+        const float k_ = (x_ * 0x1.45f3060000000p-1f + 0x1.8p23f) - 0x1.8p23f; /* nearest k (the float rounding trick) */ \
+        const float r_ = (x_ - k_ * FW_PIO2F_HI) - k_ * FW_PIO2F_LO; /* (defined with the float inverse functions) */ \
+        float ps_, pc_; \
+        FW_SINCOS_POLYF(r_, ps_, pc_); \
+        (s) = (k_ == 0.0f) ? ps_ : k_ * pc_; /* sin(r + k pi/2): cos r for k = 1, -cos r for k = -1 */ \
+        (c) = (k_ == 0.0f) ? pc_ : -k_ * ps_; \
+    } while (0)
 #else
-#define FW_SMALL_T double
+#define FW_ALGEBRA_T double /* (the strict build's in double) */
 #define FW_SINCOS_SMALL(x, s, c) do { \
         const double r_ = (x), z_ = r_ * r_, w_ = z_ * z_; \
         (s) = r_ + (r_ * z_) * FW_SIN_POLY(z_, w_); \
         (c) = (1.0 - 0.5 * z_) + w_ * FW_COS_POLY(z_, w_); \
     } while (0)
+#define FW_SINCOS_WIDE FW_SINCOS_SMALL
 #endif
 
 /* pi/2 = FW_PIO2_1 + FW_PIO2_2 + FW_PIO2_3; k * FW_PIO2_1 and k * FW_PIO2_2 are exact for |k| < 2^20. */
@@ -58,6 +79,13 @@ static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 
 #define FW_ROUND_SHIFT 0x1.8p52
 #define FW_NO_REDUCTION 0.78
 #define FW_NO_REDUCTION_BITS 0x3fe8f5c28f5c28f6u /* bit pattern of FW_NO_REDUCTION */
+#ifdef FW_FAST
+#define FW_WIDE 2.35
+#define FW_WIDE_BITS 0x4002cccccccccccdu /* bit pattern of FW_WIDE */
+#else
+#define FW_WIDE FW_NO_REDUCTION
+#define FW_WIDE_BITS FW_NO_REDUCTION_BITS
+#endif
 #define FW_REDUCTION_LIMIT 100000.0
 
 #if defined(__GNUC__)
@@ -254,12 +282,13 @@ FW_INLINE double fw_acos(double x)
     return fw_select(big, far, near);
 }
 
-/* The fast build's small-angle path computes in single precision (FW_SMALL_T float), and so do its atan2, asin
- * and acos: fw_atan2f, fw_asinf, fw_acosf are the forms above on floats, with uint32 masks (eight lanes to an
+/* The fast build's kernels with angles compute their algebra in single precision (FW_ALGEBRA_T float, on the
+ * small-angle path and after the reduction alike), and so do their atan2, asin and acos: fw_atan2f, fw_asinf,
+ * fw_acosf are the forms above on floats, with uint32 masks (eight lanes to an
  * AVX2 vector where the double ones have four), the fast coefficients rounded to float, and in atan2 a plain
  * sum where the double one keeps its rounding error: within the fast build's budget (tests/test_inverse_trig.py measures
- * them over the whole float range).  The small path's algebra calls them as fw_small_atan2 and the others,
- * which in the strict build are the double functions (its small path is double). */
+ * them over the whole float range).  The algebra calls them as fw_algebra_atan2 and the others, which in the
+ * strict build are the double functions. */
 static const float FW_ATANF[5] = { -0x1.5555500000000p-2f, 0x1.99903a0000000p-3f, -0x1.235f860000000p-3f, 0x1.aaea1a0000000p-4f, -0x1.c93ff40000000p-5f };
 static const float FW_ASINF[5] = { 0x1.55555e0000000p-3f, 0x1.3327320000000p-4f, 0x1.70a6bc0000000p-5f, 0x1.b311d20000000p-6f, 0x1.37fe160000000p-5f };
 #define FW_ATANF_N ((int)(sizeof FW_ATANF / sizeof FW_ATANF[0]))
@@ -335,15 +364,15 @@ FW_INLINE float fw_acosf(float x)
 }
 
 #ifdef FW_FAST
-#define fw_small_atan2 fw_atan2f
-#define fw_small_atan fw_atanf
-#define fw_small_asin fw_asinf
-#define fw_small_acos fw_acosf
+#define fw_algebra_atan2 fw_atan2f
+#define fw_algebra_atan fw_atanf
+#define fw_algebra_asin fw_asinf
+#define fw_algebra_acos fw_acosf
 #else
-#define fw_small_atan2 fw_atan2
-#define fw_small_atan fw_atan
-#define fw_small_asin fw_asin
-#define fw_small_acos fw_acos
+#define fw_algebra_atan2 fw_atan2
+#define fw_algebra_atan fw_atan
+#define fw_algebra_asin fw_asin
+#define fw_algebra_acos fw_acos
 #endif
 
 /* 1 if the m rows of w values at x all have the first row's bit patterns (an input the ufunc glue broadcast,
@@ -410,9 +439,16 @@ static FW_UNUSED FW_CLONES void fw_sincos_block(size_t m_all, const double *rest
         const double k = t - FW_ROUND_SHIFT;
         const uint64_t q = fw_to_bits(t);
         const double r = ((xj - k * FW_PIO2_1) - k * FW_PIO2_2) - k * FW_PIO2_3;
+#ifdef FW_FAST
+        float fs, fc; /* the fast build: the reduced argument's polynomials in float, as on its small-angle path */
+        const float rf = (float)r;
+        FW_SINCOS_POLYF(rf, fs, fc);
+        const double ps = fs, pc = fc;
+#else
         const double z = r * r, z2 = z * z;
         const double ps = r + (r * z) * FW_SIN_POLY(z, z2);
         const double pc = (1.0 - 0.5 * z) + z2 * FW_COS_POLY(z, z2);
+#endif
         const uint64_t swap = (uint64_t)0 - (q & 1u);
         const uint64_t bs = fw_to_bits(ps), bc = fw_to_bits(pc);
         s[j] = fw_from_bits(((bs & ~swap) | (bc & swap)) ^ ((q & 2u) << 62));
@@ -430,16 +466,24 @@ static FW_UNUSED FW_CLONES void fw_sincos_block(size_t m_all, const double *rest
     fw_copy_first(m, m_all, s, c);
 }
 
-/* sin and cos of m values within |x| <= FW_NO_REDUCTION, in double in both builds: the polynomials of
- * fw_sincos_block without the reduction (k = 0), bit for bit its results, at a third of its cost.  A block
- * that needs the reduction for some angles takes this for the others. */
+/* sin and cos of m values within the inline range.  Strict: |x| <= FW_NO_REDUCTION, in double: the polynomials
+ * of fw_sincos_block without the reduction (k = 0), bit for bit its results, at a third of its cost.  Fast:
+ * |x| <= FW_WIDE, the inline path's FW_SINCOS_WIDE.  A block that needs the reduction for some angles takes this
+ * for the others. */
 static FW_UNUSED FW_CLONES void fw_sincos_small_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
 {
     const size_t m = fw_distinct(m_all, x);
     for (size_t j = 0; j < m; ++j) {
+#ifdef FW_FAST
+        FW_ALGEBRA_T fs, fc; /* the fast build: its inline path's float polynomials, the same values */
+        FW_SINCOS_WIDE(x[j], fs, fc);
+        s[j] = fs;
+        c[j] = fc;
+#else
         const double r = x[j], z = r * r, z2 = z * z;
         s[j] = r + (r * z) * FW_SIN_POLY(z, z2);
         c[j] = (1.0 - 0.5 * z) + z2 * FW_COS_POLY(z, z2);
+#endif
     }
     fw_copy_first(m, m_all, s, c);
 }
@@ -688,13 +732,13 @@ static FW_NOINLINE FW_CLONES void fw_trig_fused_body(size_t n, const double *res
         for (size_t j = 0; j < m; ++j) {
             beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
             beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
-            FW_SMALL_T sin_psi, cos_psi;
+            FW_ALGEBRA_T sin_psi, cos_psi;
             FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
-            FW_SMALL_T sin_phi, cos_phi;
+            FW_ALGEBRA_T sin_phi, cos_phi;
             FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
             ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_phi*cos_psi);
             ob[1 * FW_BLOCK + j] = (fw_out_t)(cos_phi*sin_psi);
-            ob[2 * FW_BLOCK + j] = (fw_out_t)(fw_small_atan2(sin_phi, cos_psi));
+            ob[2 * FW_BLOCK + j] = (fw_out_t)(fw_algebra_atan2(sin_phi, cos_psi));
         }
         if (beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -709,11 +753,11 @@ static FW_NOINLINE FW_CLONES void fw_trig_fused_body(size_t n, const double *res
             else
                 fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
             for (size_t j = 0; j < m; ++j) {
-                const double sin_psi = sin_psi_b[j], cos_psi = cos_psi_b[j];
-                const double sin_phi = sin_phi_b[j], cos_phi = cos_phi_b[j];
+                const FW_ALGEBRA_T sin_psi = (FW_ALGEBRA_T)sin_psi_b[j], cos_psi = (FW_ALGEBRA_T)cos_psi_b[j];
+                const FW_ALGEBRA_T sin_phi = (FW_ALGEBRA_T)sin_phi_b[j], cos_phi = (FW_ALGEBRA_T)cos_phi_b[j];
                 ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_phi*cos_psi);
                 ob[1 * FW_BLOCK + j] = (fw_out_t)(cos_phi*sin_psi);
-                ob[2 * FW_BLOCK + j] = (fw_out_t)(fw_atan2(sin_phi, cos_psi));
+                ob[2 * FW_BLOCK + j] = (fw_out_t)(fw_algebra_atan2(sin_phi, cos_psi));
             }
         }
         if (stride) {  /* component-major: a run of the block's samples per component */
@@ -760,22 +804,23 @@ FW_CLONES void fw_trig_prepass(size_t n, const double *restrict eps, const doubl
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
-        /* Small angles (|x| <= FW_NO_REDUCTION, the physical range) are computed inline; a block
-         * where any angle is larger goes through the block path instead, each angle with a larger
-         * sample reduced (a first pass over the block's angles decides: bit tests only, no flags raised). */
+        /* Angles within FW_WIDE (FW_NO_REDUCTION, the physical range, in the strict build; 2.35 rad in the fast
+         * one, after a step of reduction) are computed inline; a block where any angle is larger goes through the
+         * block path instead, each angle with a larger sample reduced (a first pass over the block's angles
+         * decides: bit tests only, no flags raised). */
         uint64_t beyond_eps = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
-                FW_SMALL_T sin_eps, cos_eps;
-                FW_SINCOS_SMALL(eps[i0 + j], sin_eps, cos_eps);
-                FW_SMALL_T sin_phi_kh, cos_phi_kh;
-                FW_SINCOS_SMALL(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                FW_ALGEBRA_T sin_eps, cos_eps;
+                FW_SINCOS_WIDE(eps[i0 + j], sin_eps, cos_eps);
+                FW_ALGEBRA_T sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_WIDE(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
                 (void)cos_eps;
-                const FW_SMALL_T l_L_ = (FW_SMALL_T)l_L[i0 + j];
+                const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
                 ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_phi_kh*l_L_*sin_eps + sin_phi_kh);
             }
         } else {
@@ -788,10 +833,10 @@ FW_CLONES void fw_trig_prepass(size_t n, const double *restrict eps, const doubl
             else
                 fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
-                const double sin_eps = sin_eps_b[j], cos_eps = cos_eps_b[j];
-                const double sin_phi_kh = sin_phi_kh_b[j], cos_phi_kh = cos_phi_kh_b[j];
+                const FW_ALGEBRA_T sin_eps = (FW_ALGEBRA_T)sin_eps_b[j], cos_eps = (FW_ALGEBRA_T)cos_eps_b[j];
+                const FW_ALGEBRA_T sin_phi_kh = (FW_ALGEBRA_T)sin_phi_kh_b[j], cos_phi_kh = (FW_ALGEBRA_T)cos_phi_kh_b[j];
                 (void)cos_eps;
-                const double l_L_ = (double)l_L[i0 + j];
+                const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
                 ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_phi_kh*l_L_*sin_eps + sin_phi_kh);
             }
         }
