@@ -26,12 +26,10 @@
 #define FW_MAX_OUT 240
 #define FW_STREAM_BYTES (1u << 19) /* results this large (per call) bypass the cache */
 
-#ifndef FW_FAST /* (the fast build evaluates its float polynomials on both paths) */
 static const double FW_SIN[6] = { -0x1.5555555555555p-3, 0x1.1111111110bb2p-7, -0x1.a01a019e83aaep-13, 0x1.71de37968a100p-19, -0x1.ae600b02b6262p-26, 0x1.5e0b19f8b1451p-33 };
 static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 0x1.a01a019f4eb01p-16, -0x1.27e4fa17da09ep-22, 0x1.1eeb68e93b64cp-29, -0x1.907da367a37cbp-37 };
 #define FW_SIN_POLY(z, z2) ((FW_SIN[0] + (z) * FW_SIN[1]) + (z2) * (FW_SIN[2] + (z) * FW_SIN[3]) + (z2) * (z2) * (FW_SIN[4] + (z) * FW_SIN[5]))
 #define FW_COS_POLY(z, z2) ((FW_COS[0] + (z) * FW_COS[1]) + (z2) * (FW_COS[2] + (z) * FW_COS[3]) + (z2) * (z2) * (FW_COS[4] + (z) * FW_COS[5]))
-#endif
 
 /* sin and cos of |x| <= FW_NO_REDUCTION, no reduction needed (k = 0).  Strict: the double
  * polynomials above, bit for bit what fw_sincos_block gives.  Fast: single precision (and the
@@ -63,13 +61,16 @@ static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 
     } while (0)
 #else
 #define FW_ALGEBRA_T double /* (the strict build's in double) */
-#define FW_SINCOS_SMALL(x, s, c) do { \
+#define FW_SINCOS_SMALL FW_SINCOS_DOUBLE
+#define FW_SINCOS_WIDE FW_SINCOS_DOUBLE
+#endif
+/* The strict build's inline sin and cos, in both builds: a Newton solver's step and check kernels compute as the strict
+ * build does in the fast build too (their residuals must reach the solver's tolerance, 1e-12 m, far below float's). */
+#define FW_SINCOS_DOUBLE(x, s, c) do { \
         const double r_ = (x), z_ = r_ * r_, w_ = z_ * z_; \
         (s) = r_ + (r_ * z_) * FW_SIN_POLY(z_, w_); \
         (c) = (1.0 - 0.5 * z_) + w_ * FW_COS_POLY(z_, w_); \
     } while (0)
-#define FW_SINCOS_WIDE FW_SINCOS_SMALL
-#endif
 
 /* pi/2 = FW_PIO2_1 + FW_PIO2_2 + FW_PIO2_3; k * FW_PIO2_1 and k * FW_PIO2_2 are exact for |k| < 2^20. */
 #define FW_PIO2_1 0x1.921fb54400000p+0
@@ -283,7 +284,8 @@ FW_INLINE double fw_acos(double x)
 }
 
 /* The fast build's kernels with angles compute their algebra in single precision (FW_ALGEBRA_T float, on the
- * small-angle path and after the reduction alike), and so do their atan2, asin and acos: fw_atan2f, fw_asinf,
+ * inline path and on the block path alike; not a Newton solver's step and check), and so do their atan2, asin
+ * and acos: fw_atan2f, fw_asinf,
  * fw_acosf are the forms above on floats, with uint32 masks (eight lanes to an
  * AVX2 vector where the double ones have four), the fast coefficients rounded to float, and in atan2 a plain
  * sum where the double one keeps its rounding error: within the fast build's budget (tests/test_inverse_trig.py measures
@@ -439,16 +441,9 @@ static FW_UNUSED FW_CLONES void fw_sincos_block(size_t m_all, const double *rest
         const double k = t - FW_ROUND_SHIFT;
         const uint64_t q = fw_to_bits(t);
         const double r = ((xj - k * FW_PIO2_1) - k * FW_PIO2_2) - k * FW_PIO2_3;
-#ifdef FW_FAST
-        float fs, fc; /* the fast build: the reduced argument's polynomials in float, as on its small-angle path */
-        const float rf = (float)r;
-        FW_SINCOS_POLYF(rf, fs, fc);
-        const double ps = fs, pc = fc;
-#else
         const double z = r * r, z2 = z * z;
         const double ps = r + (r * z) * FW_SIN_POLY(z, z2);
         const double pc = (1.0 - 0.5 * z) + z2 * FW_COS_POLY(z, z2);
-#endif
         const uint64_t swap = (uint64_t)0 - (q & 1u);
         const uint64_t bs = fw_to_bits(ps), bc = fw_to_bits(pc);
         s[j] = fw_from_bits(((bs & ~swap) | (bc & swap)) ^ ((q & 2u) << 62));
@@ -466,27 +461,39 @@ static FW_UNUSED FW_CLONES void fw_sincos_block(size_t m_all, const double *rest
     fw_copy_first(m, m_all, s, c);
 }
 
-/* sin and cos of m values within the inline range.  Strict: |x| <= FW_NO_REDUCTION, in double: the polynomials
- * of fw_sincos_block without the reduction (k = 0), bit for bit its results, at a third of its cost.  Fast:
- * |x| <= FW_WIDE, the inline path's FW_SINCOS_WIDE.  A block that needs the reduction for some angles takes this
- * for the others. */
+/* sin and cos of m values within |x| <= FW_NO_REDUCTION, in double in both builds: the polynomials of
+ * fw_sincos_block without the reduction (k = 0), bit for bit its results, at a third of its cost.  A block
+ * that needs the reduction for some angles takes this for the others (fw_sincos_wide_block below in the fast
+ * build's pre-pass kernels, whose inline range is FW_WIDE). */
 static FW_UNUSED FW_CLONES void fw_sincos_small_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
 {
     const size_t m = fw_distinct(m_all, x);
     for (size_t j = 0; j < m; ++j) {
-#ifdef FW_FAST
-        FW_ALGEBRA_T fs, fc; /* the fast build: its inline path's float polynomials, the same values */
-        FW_SINCOS_WIDE(x[j], fs, fc);
-        s[j] = fs;
-        c[j] = fc;
-#else
         const double r = x[j], z = r * r, z2 = z * z;
         s[j] = r + (r * z) * FW_SIN_POLY(z, z2);
         c[j] = (1.0 - 0.5 * z) + z2 * FW_COS_POLY(z, z2);
-#endif
     }
     fw_copy_first(m, m_all, s, c);
 }
+
+/* The block path's sin and cos of an angle of a fast pre-pass kernel with no sample beyond FW_WIDE: its inline
+ * path's FW_SINCOS_WIDE, in float (as that kernel's algebra is).  The strict build's inline range is FW_NO_REDUCTION
+ * for every kernel: fw_sincos_small_block. */
+#ifdef FW_FAST
+static FW_UNUSED FW_CLONES void fw_sincos_wide_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
+{
+    const size_t m = fw_distinct(m_all, x);
+    for (size_t j = 0; j < m; ++j) {
+        float fs, fc;
+        FW_SINCOS_WIDE(x[j], fs, fc);
+        s[j] = fs;
+        c[j] = fc;
+    }
+    fw_copy_first(m, m_all, s, c);
+}
+#else
+#define fw_sincos_wide_block fw_sincos_small_block
+#endif
 /* Large results go out with non-temporal stores (where SSE2 has them): the output is not read
  * again soon, and streaming saves the read-for-ownership of every cache line. */
 #if defined(__SSE2__)
@@ -1509,11 +1516,11 @@ static FW_NOINLINE FW_CLONES void fw_spindle_direction_kingpin_body(size_t n, co
             if (beyond_eps)
                 fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             else
-                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+                fw_sincos_wide_block(m, eps + i0, sin_eps_b, cos_eps_b);
             if (beyond_alpha_K)
                 fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             else
-                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+                fw_sincos_wide_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_eps = (FW_ALGEBRA_T)sin_eps_b[j], cos_eps = (FW_ALGEBRA_T)cos_eps_b[j];
                 const FW_ALGEBRA_T sin_alpha_K = (FW_ALGEBRA_T)sin_alpha_K_b[j], cos_alpha_K = (FW_ALGEBRA_T)cos_alpha_K_b[j];
@@ -1604,19 +1611,19 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
             if (beyond_alpha)
                 fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             else
-                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+                fw_sincos_wide_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             if (beyond_lam)
                 fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
             else
-                fw_sincos_small_block(m, lam + i0, sin_lam_b, cos_lam_b);
+                fw_sincos_wide_block(m, lam + i0, sin_lam_b, cos_lam_b);
             if (beyond_theta_K)
                 fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
             else
-                fw_sincos_small_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+                fw_sincos_wide_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
             if (beyond_eps)
                 fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             else
-                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+                fw_sincos_wide_block(m, eps + i0, sin_eps_b, cos_eps_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_alpha = (FW_ALGEBRA_T)sin_alpha_b[j], cos_alpha = (FW_ALGEBRA_T)cos_alpha_b[j];
                 const FW_ALGEBRA_T sin_lam = (FW_ALGEBRA_T)sin_lam_b[j], cos_lam = (FW_ALGEBRA_T)cos_lam_b[j];
@@ -3581,23 +3588,23 @@ static FW_NOINLINE FW_CLONES void fw_wheel_rotation_angles_body(size_t n, const 
             if (beyond_alpha)
                 fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             else
-                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+                fw_sincos_wide_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             if (beyond_sigma)
                 fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             else
-                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+                fw_sincos_wide_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             if (beyond_psi)
                 fw_sincos_block(m, psi + i0, sin_psi_b, cos_psi_b);
             else
-                fw_sincos_small_block(m, psi + i0, sin_psi_b, cos_psi_b);
+                fw_sincos_wide_block(m, psi + i0, sin_psi_b, cos_psi_b);
             if (beyond_phi)
                 fw_sincos_block(m, phi + i0, sin_phi_b, cos_phi_b);
             else
-                fw_sincos_small_block(m, phi + i0, sin_phi_b, cos_phi_b);
+                fw_sincos_wide_block(m, phi + i0, sin_phi_b, cos_phi_b);
             if (beyond_theta)
                 fw_sincos_block(m, theta + i0, sin_theta_b, cos_theta_b);
             else
-                fw_sincos_small_block(m, theta + i0, sin_theta_b, cos_theta_b);
+                fw_sincos_wide_block(m, theta + i0, sin_theta_b, cos_theta_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_alpha = (FW_ALGEBRA_T)sin_alpha_b[j], cos_alpha = (FW_ALGEBRA_T)cos_alpha_b[j];
                 const FW_ALGEBRA_T sin_sigma = (FW_ALGEBRA_T)sin_sigma_b[j], cos_sigma = (FW_ALGEBRA_T)cos_sigma_b[j];
@@ -3687,7 +3694,7 @@ FW_CLONES void fw_steer_gyro_moment(size_t n, const double *restrict J_W, const 
             if (beyond_eps)
                 fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             else
-                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+                fw_sincos_wide_block(m, eps + i0, sin_eps_b, cos_eps_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_eps = (FW_ALGEBRA_T)sin_eps_b[j], cos_eps = (FW_ALGEBRA_T)cos_eps_b[j];
                 const FW_ALGEBRA_T J_W_ = (FW_ALGEBRA_T)J_W[i0 + j];
@@ -3763,23 +3770,23 @@ static FW_NOINLINE FW_CLONES void fw_steer_gyro_direction_body(size_t n, const d
             if (beyond_alpha)
                 fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             else
-                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+                fw_sincos_wide_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             if (beyond_sigma)
                 fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             else
-                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+                fw_sincos_wide_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             if (beyond_lam)
                 fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
             else
-                fw_sincos_small_block(m, lam + i0, sin_lam_b, cos_lam_b);
+                fw_sincos_wide_block(m, lam + i0, sin_lam_b, cos_lam_b);
             if (beyond_theta_K)
                 fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
             else
-                fw_sincos_small_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+                fw_sincos_wide_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
             if (beyond_alpha_K)
                 fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             else
-                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+                fw_sincos_wide_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_alpha = (FW_ALGEBRA_T)sin_alpha_b[j], cos_alpha = (FW_ALGEBRA_T)cos_alpha_b[j];
                 const FW_ALGEBRA_T sin_sigma = (FW_ALGEBRA_T)sin_sigma_b[j], cos_sigma = (FW_ALGEBRA_T)cos_sigma_b[j];
@@ -3888,15 +3895,15 @@ FW_CLONES void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const d
             if (beyond_theta_K)
                 fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
             else
-                fw_sincos_small_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+                fw_sincos_wide_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
             if (beyond_eps)
                 fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             else
-                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+                fw_sincos_wide_block(m, eps + i0, sin_eps_b, cos_eps_b);
             if (beyond_alpha_K)
                 fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             else
-                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+                fw_sincos_wide_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_theta_K = (FW_ALGEBRA_T)sin_theta_K_b[j], cos_theta_K = (FW_ALGEBRA_T)cos_theta_K_b[j];
                 const FW_ALGEBRA_T sin_eps = (FW_ALGEBRA_T)sin_eps_b[j], cos_eps = (FW_ALGEBRA_T)cos_eps_b[j];
@@ -3991,27 +3998,27 @@ static FW_NOINLINE FW_CLONES void fw_roll_gyro_direction_body(size_t n, const do
             if (beyond_alpha)
                 fw_sincos_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             else
-                fw_sincos_small_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
+                fw_sincos_wide_block(m, alpha + i0, sin_alpha_b, cos_alpha_b);
             if (beyond_sigma)
                 fw_sincos_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             else
-                fw_sincos_small_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
+                fw_sincos_wide_block(m, sigma + i0, sin_sigma_b, cos_sigma_b);
             if (beyond_lam)
                 fw_sincos_block(m, lam + i0, sin_lam_b, cos_lam_b);
             else
-                fw_sincos_small_block(m, lam + i0, sin_lam_b, cos_lam_b);
+                fw_sincos_wide_block(m, lam + i0, sin_lam_b, cos_lam_b);
             if (beyond_theta_K)
                 fw_sincos_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
             else
-                fw_sincos_small_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
+                fw_sincos_wide_block(m, theta_K + i0, sin_theta_K_b, cos_theta_K_b);
             if (beyond_eps)
                 fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             else
-                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+                fw_sincos_wide_block(m, eps + i0, sin_eps_b, cos_eps_b);
             if (beyond_alpha_K)
                 fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             else
-                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+                fw_sincos_wide_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_alpha = (FW_ALGEBRA_T)sin_alpha_b[j], cos_alpha = (FW_ALGEBRA_T)cos_alpha_b[j];
                 const FW_ALGEBRA_T sin_sigma = (FW_ALGEBRA_T)sin_sigma_b[j], cos_sigma = (FW_ALGEBRA_T)cos_sigma_b[j];
@@ -6786,39 +6793,39 @@ static FW_NOINLINE FW_CLONES void fw_closure_residual_wheel_body(size_t n, const
             if (beyond_theta_oa)
                 fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             else
-                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+                fw_sincos_wide_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             if (beyond_theta_bc)
                 fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             else
-                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+                fw_sincos_wide_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             if (beyond_alpha_K)
                 fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             else
-                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+                fw_sincos_wide_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             if (beyond_theta_L)
                 fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             else
-                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+                fw_sincos_wide_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             if (beyond_phi_L)
                 fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             else
-                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+                fw_sincos_wide_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             if (beyond_theta_U)
                 fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             else
-                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+                fw_sincos_wide_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             if (beyond_phi_U)
                 fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             else
-                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+                fw_sincos_wide_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             if (beyond_eps)
                 fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             else
-                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+                fw_sincos_wide_block(m, eps + i0, sin_eps_b, cos_eps_b);
             if (beyond_phi_kh)
                 fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             else
-                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+                fw_sincos_wide_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_theta_oa = (FW_ALGEBRA_T)sin_theta_oa_b[j], cos_theta_oa = (FW_ALGEBRA_T)cos_theta_oa_b[j];
                 const FW_ALGEBRA_T sin_theta_bc = (FW_ALGEBRA_T)sin_theta_bc_b[j], cos_theta_bc = (FW_ALGEBRA_T)cos_theta_bc_b[j];
@@ -6939,182 +6946,182 @@ static FW_NOINLINE FW_CLONES void fw_closure_check_wheel_body(size_t n, const do
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_WIDE_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_WIDE_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_WIDE_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_WIDE_BITS);
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_WIDE_BITS);
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
-                FW_ALGEBRA_T sin_theta_oa, cos_theta_oa;
-                FW_SINCOS_WIDE(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
-                FW_ALGEBRA_T sin_theta_bc, cos_theta_bc;
-                FW_SINCOS_WIDE(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
-                FW_ALGEBRA_T sin_alpha_K, cos_alpha_K;
-                FW_SINCOS_WIDE(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
-                FW_ALGEBRA_T sin_theta_L, cos_theta_L;
-                FW_SINCOS_WIDE(theta_L[i0 + j], sin_theta_L, cos_theta_L);
-                FW_ALGEBRA_T sin_phi_L, cos_phi_L;
-                FW_SINCOS_WIDE(phi_L[i0 + j], sin_phi_L, cos_phi_L);
-                FW_ALGEBRA_T sin_theta_U, cos_theta_U;
-                FW_SINCOS_WIDE(theta_U[i0 + j], sin_theta_U, cos_theta_U);
-                FW_ALGEBRA_T sin_phi_U, cos_phi_U;
-                FW_SINCOS_WIDE(phi_U[i0 + j], sin_phi_U, cos_phi_U);
-                FW_ALGEBRA_T sin_eps, cos_eps;
-                FW_SINCOS_WIDE(eps[i0 + j], sin_eps, cos_eps);
-                FW_ALGEBRA_T sin_phi_kh, cos_phi_kh;
-                FW_SINCOS_WIDE(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
-                const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
-                const FW_ALGEBRA_T x_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_U_ = (FW_ALGEBRA_T)l_U[i0 + j];
-                const FW_ALGEBRA_T l_B_ = (FW_ALGEBRA_T)l_B[i0 + j];
-                const FW_ALGEBRA_T l_J_ = (FW_ALGEBRA_T)l_J[i0 + j];
-                const FW_ALGEBRA_T l_K_ = (FW_ALGEBRA_T)l_K[i0 + j];
-                const FW_ALGEBRA_T d_JK_ = (FW_ALGEBRA_T)d_JK[i0 + j];
-                const FW_ALGEBRA_T l_G_ = (FW_ALGEBRA_T)l_G[i0 + j];
-                const FW_ALGEBRA_T l_GH_ = (FW_ALGEBRA_T)l_GH[i0 + j];
-                const FW_ALGEBRA_T x_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_I_ = (FW_ALGEBRA_T)l_I[i0 + j];
-                const FW_ALGEBRA_T z_k_ = (FW_ALGEBRA_T)z_k[i0 + j];
-                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
-                const FW_ALGEBRA_T t0 = cos_phi_L*l_L_;
-                const FW_ALGEBRA_T t1 = sin_theta_oa*t0;
-                const FW_ALGEBRA_T t2 = -cos_eps*l_K_ + l_J_;
-                const FW_ALGEBRA_T t3 = cos_phi_U*l_U_;
-                const FW_ALGEBRA_T t4 = -sin_theta_bc*t3 + t1 + z_c_;
-                const FW_ALGEBRA_T t5 = (t4*t4);
-                const FW_ALGEBRA_T t6 = cos_theta_U*cos_theta_bc;
-                const FW_ALGEBRA_T t7 = sin_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t8 = cos_theta_L*cos_theta_oa;
-                const FW_ALGEBRA_T t9 = sin_theta_L*sin_theta_oa;
-                const FW_ALGEBRA_T t10 = l_L_*(sin_phi_L*t9 + t8);
-                const FW_ALGEBRA_T t11 = l_U_*(sin_phi_U*t7 + t6) - t10 + y_c_;
-                const FW_ALGEBRA_T t12 = (t11*t11);
-                const FW_ALGEBRA_T t13 = cos_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t14 = cos_theta_L*sin_theta_oa;
-                const FW_ALGEBRA_T t15 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t14);
-                const FW_ALGEBRA_T t16 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t13) + t15 + x_c_;
-                const FW_ALGEBRA_T t17 = t12 + (t16*t16) + t5;
-                const FW_ALGEBRA_T t18 = (sqrt(t17));
-                const FW_ALGEBRA_T t19 = (1.0/(t18));
-                const FW_ALGEBRA_T t20 = t19*t4;
-                const FW_ALGEBRA_T t21 = t11*t19;
-                const FW_ALGEBRA_T t22 = (1.0/(t17));
-                const FW_ALGEBRA_T t23 = t12*t22 + t22*t5;
-                const FW_ALGEBRA_T t24 = (sqrt(t23));
-                const FW_ALGEBRA_T t25 = (1.0/(t24));
-                const FW_ALGEBRA_T t26 = sin_alpha_K*t25;
-                const FW_ALGEBRA_T t27 = t21*t26;
-                const FW_ALGEBRA_T t28 = cos_alpha_K*t25;
-                const FW_ALGEBRA_T t29 = t16*t22;
-                const FW_ALGEBRA_T t30 = t28*t29;
-                const FW_ALGEBRA_T t31 = t30*t4;
-                const FW_ALGEBRA_T t32 = -t27*u_ - t31;
-                const FW_ALGEBRA_T t33 = t21*t28;
-                const FW_ALGEBRA_T t34 = sin_alpha_K*t16*t22*t25*t4*u_ - t33;
-                const FW_ALGEBRA_T t35 = l_K_*sin_eps;
-                const FW_ALGEBRA_T t36 = l_GH_*sin_phi_kh;
-                const FW_ALGEBRA_T t37 = cos_phi_kh*l_GH_;
-                const FW_ALGEBRA_T t38 = sin_alpha_K*u_;
-                const FW_ALGEBRA_T t39 = -cos_alpha_K*t24*t36 + l_G_*t16*t19 - t15 - t24*t37*t38 - x_i_;
-                const FW_ALGEBRA_T t40 = cos_phi_kh*l_GH_*t34 + l_G_*t19*t4 - t1 - t32*t36 - z_i_;
-                const FW_ALGEBRA_T t41 = l_G_*t19;
-                const FW_ALGEBRA_T t42 = t20*t28;
-                const FW_ALGEBRA_T t43 = t26*t29;
-                const FW_ALGEBRA_T t44 = t11*t43;
-                const FW_ALGEBRA_T t45 = t11*t30;
-                const FW_ALGEBRA_T t46 = t10 + t11*t41 - t36*(sin_alpha_K*t19*t25*t4*u_ - t45) + t37*(t42 + t44*u_) - y_i_;
-                const FW_ALGEBRA_T t47 = (sqrt((t39*t39) + (t40*t40) + (t46*t46)));
-                const FW_ALGEBRA_T t48 = cos_theta_oa*t0;
-                const FW_ALGEBRA_T t49 = t19*t2;
-                const FW_ALGEBRA_T t50 = cos_theta_oa*sin_phi_L*sin_theta_L - t14;
-                const FW_ALGEBRA_T t51 = l_L_*t50;
-                const FW_ALGEBRA_T t52 = t11*t51;
-                const FW_ALGEBRA_T t53 = sin_phi_L*t8 + t9;
-                const FW_ALGEBRA_T t54 = l_L_*t53;
-                const FW_ALGEBRA_T t55 = t16*t54;
-                const FW_ALGEBRA_T t56 = -cos_phi_L*cos_theta_oa*l_L_*t4 + t52 + t55;
-                const FW_ALGEBRA_T t57 = (1.0/(t17*sqrt(t17)));
-                const FW_ALGEBRA_T t58 = t4*t57;
-                const FW_ALGEBRA_T t59 = t2*t58;
-                const FW_ALGEBRA_T t60 = t11*t57;
-                const FW_ALGEBRA_T t61 = t26*u_;
-                const FW_ALGEBRA_T t62 = t56*t61;
-                const FW_ALGEBRA_T t63 = t28*t4;
-                const FW_ALGEBRA_T t64 = t4*t48;
-                const FW_ALGEBRA_T t65 = 2.0*t52 + 2.0*t55 - 2.0*t64;
-                const FW_ALGEBRA_T t66 = (1.0/(t17*t17));
-                const FW_ALGEBRA_T t67 = t16*t66;
-                const FW_ALGEBRA_T t68 = t65*t67;
-                const FW_ALGEBRA_T t69 = ((1.0/2.0))*t66;
-                const FW_ALGEBRA_T t70 = t65*t69;
-                const FW_ALGEBRA_T t71 = -l_L_*t11*t22*t50 + t12*t70 + t22*t64 + t5*t70;
-                const FW_ALGEBRA_T t72 = -t71;
-                const FW_ALGEBRA_T t73 = (1.0/(t23*sqrt(t23)));
-                const FW_ALGEBRA_T t74 = t38*t73;
-                const FW_ALGEBRA_T t75 = t72*t74;
-                const FW_ALGEBRA_T t76 = cos_alpha_K*t73;
-                const FW_ALGEBRA_T t77 = t72*t76;
-                const FW_ALGEBRA_T t78 = t29*t77;
-                const FW_ALGEBRA_T t79 = cos_alpha_K*l_L_*t22*t25*t4*t53 + l_L_*sin_alpha_K*t19*t25*t50*u_ - t21*t75 - t30*t48 - t4*t78 - t60*t62 - t63*t68;
-                const FW_ALGEBRA_T t80 = t19*t28;
-                const FW_ALGEBRA_T t81 = t22*t54;
-                const FW_ALGEBRA_T t82 = t4*t61;
-                const FW_ALGEBRA_T t83 = t43*u_;
-                const FW_ALGEBRA_T t84 = t28*t56;
-                const FW_ALGEBRA_T t85 = t29*t75;
-                const FW_ALGEBRA_T t86 = -t21*t77 + t4*t85 + t48*t83 + t51*t80 - t60*t84 + t68*t82 - t81*t82;
-                const FW_ALGEBRA_T t87 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t13);
-                const FW_ALGEBRA_T t88 = t11*t87;
-                const FW_ALGEBRA_T t89 = sin_phi_U*t6 + t7;
-                const FW_ALGEBRA_T t90 = l_U_*t89;
-                const FW_ALGEBRA_T t91 = t16*t90;
-                const FW_ALGEBRA_T t92 = -cos_phi_U*cos_theta_bc*l_U_*t4 + t88 + t91;
-                const FW_ALGEBRA_T t93 = t19*t92;
-                const FW_ALGEBRA_T t94 = (1.0/(t47));
-                const FW_ALGEBRA_T t95 = 2.0*t37;
-                const FW_ALGEBRA_T t96 = ((1.0/2.0))*t39;
-                const FW_ALGEBRA_T t97 = t27 + t31*u_;
-                const FW_ALGEBRA_T t98 = sin_alpha_K*t16*t22*t25*t4 - t33*u_;
-                const FW_ALGEBRA_T t99 = 2.0*t36;
-                const FW_ALGEBRA_T t100 = ((1.0/2.0))*t40;
-                const FW_ALGEBRA_T t101 = ((1.0/2.0))*t46;
-                const FW_ALGEBRA_T t102 = t94*(t100*(t95*t97 - t98*t99) + t101*(t95*(-t20*t26 + t45*u_) - t99*(t42*u_ + t44)) + t96*(-cos_alpha_K*t24*t95*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t24));
-                const FW_ALGEBRA_T t103 = cos_theta_bc*t3;
-                const FW_ALGEBRA_T t104 = -t92;
-                const FW_ALGEBRA_T t105 = t19*t61;
-                const FW_ALGEBRA_T t106 = t22*t90;
-                const FW_ALGEBRA_T t107 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t4 - 2.0*t88 - 2.0*t91;
-                const FW_ALGEBRA_T t108 = t107*t67;
-                const FW_ALGEBRA_T t109 = t107*t69;
-                const FW_ALGEBRA_T t110 = -cos_phi_U*cos_theta_bc*l_U_*t22*t4 + t109*t12 + t109*t5 + t22*t88;
-                const FW_ALGEBRA_T t111 = -t110;
-                const FW_ALGEBRA_T t112 = t111*t74;
-                const FW_ALGEBRA_T t113 = t111*t76;
-                const FW_ALGEBRA_T t114 = t113*t29;
-                const FW_ALGEBRA_T t115 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t16*t22*t25 - t104*t60*t61 - t105*t87 - t106*t63 - t108*t63 - t112*t21 - t114*t4;
-                const FW_ALGEBRA_T t116 = t104*t28;
-                const FW_ALGEBRA_T t117 = l_U_*sin_alpha_K*t22*t25*t4*t89*u_ + sin_alpha_K*t107*t16*t25*t4*t66*u_ + sin_alpha_K*t111*t16*t22*t4*t73*u_ - t103*t83 - t113*t21 - t116*t60 - t80*t87;
-                const FW_ALGEBRA_T t118 = -t19*t56;
-                const FW_ALGEBRA_T t119 = t28*t99;
-                const FW_ALGEBRA_T t120 = t61*t95;
-                const FW_ALGEBRA_T t121 = 2.0*t41;
-                const FW_ALGEBRA_T t122 = 2.0*l_G_;
-                const FW_ALGEBRA_T t123 = t11*t61;
-                const FW_ALGEBRA_T t124 = t11*t28;
-                const FW_ALGEBRA_T t125 = t94*(d_JK_*t98 + t35*t97);
-                const FW_ALGEBRA_T t126 = 2.0*t48;
-                const FW_ALGEBRA_T t127 = t122*t56;
-                const FW_ALGEBRA_T t128 = 2.0*t51;
+                double sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_DOUBLE(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                double sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_DOUBLE(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                double sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_DOUBLE(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                double sin_theta_L, cos_theta_L;
+                FW_SINCOS_DOUBLE(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                double sin_phi_L, cos_phi_L;
+                FW_SINCOS_DOUBLE(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                double sin_theta_U, cos_theta_U;
+                FW_SINCOS_DOUBLE(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                double sin_phi_U, cos_phi_U;
+                FW_SINCOS_DOUBLE(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                double sin_eps, cos_eps;
+                FW_SINCOS_DOUBLE(eps[i0 + j], sin_eps, cos_eps);
+                double sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_DOUBLE(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_J_ = (double)l_J[i0 + j];
+                const double l_K_ = (double)l_K[i0 + j];
+                const double d_JK_ = (double)d_JK[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_k_ = (double)z_k[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const double t0 = cos_phi_L*l_L_;
+                const double t1 = sin_theta_oa*t0;
+                const double t2 = -cos_eps*l_K_ + l_J_;
+                const double t3 = cos_phi_U*l_U_;
+                const double t4 = -sin_theta_bc*t3 + t1 + z_c_;
+                const double t5 = (t4*t4);
+                const double t6 = cos_theta_U*cos_theta_bc;
+                const double t7 = sin_theta_U*sin_theta_bc;
+                const double t8 = cos_theta_L*cos_theta_oa;
+                const double t9 = sin_theta_L*sin_theta_oa;
+                const double t10 = l_L_*(sin_phi_L*t9 + t8);
+                const double t11 = l_U_*(sin_phi_U*t7 + t6) - t10 + y_c_;
+                const double t12 = (t11*t11);
+                const double t13 = cos_theta_U*sin_theta_bc;
+                const double t14 = cos_theta_L*sin_theta_oa;
+                const double t15 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t14);
+                const double t16 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t13) + t15 + x_c_;
+                const double t17 = t12 + (t16*t16) + t5;
+                const double t18 = (sqrt(t17));
+                const double t19 = (1.0/(t18));
+                const double t20 = t19*t4;
+                const double t21 = t11*t19;
+                const double t22 = (1.0/(t17));
+                const double t23 = t12*t22 + t22*t5;
+                const double t24 = (sqrt(t23));
+                const double t25 = (1.0/(t24));
+                const double t26 = sin_alpha_K*t25;
+                const double t27 = t21*t26;
+                const double t28 = cos_alpha_K*t25;
+                const double t29 = t16*t22;
+                const double t30 = t28*t29;
+                const double t31 = t30*t4;
+                const double t32 = -t27*u_ - t31;
+                const double t33 = t21*t28;
+                const double t34 = sin_alpha_K*t16*t22*t25*t4*u_ - t33;
+                const double t35 = l_K_*sin_eps;
+                const double t36 = l_GH_*sin_phi_kh;
+                const double t37 = cos_phi_kh*l_GH_;
+                const double t38 = sin_alpha_K*u_;
+                const double t39 = -cos_alpha_K*t24*t36 + l_G_*t16*t19 - t15 - t24*t37*t38 - x_i_;
+                const double t40 = cos_phi_kh*l_GH_*t34 + l_G_*t19*t4 - t1 - t32*t36 - z_i_;
+                const double t41 = l_G_*t19;
+                const double t42 = t20*t28;
+                const double t43 = t26*t29;
+                const double t44 = t11*t43;
+                const double t45 = t11*t30;
+                const double t46 = t10 + t11*t41 - t36*(sin_alpha_K*t19*t25*t4*u_ - t45) + t37*(t42 + t44*u_) - y_i_;
+                const double t47 = (sqrt((t39*t39) + (t40*t40) + (t46*t46)));
+                const double t48 = cos_theta_oa*t0;
+                const double t49 = t19*t2;
+                const double t50 = cos_theta_oa*sin_phi_L*sin_theta_L - t14;
+                const double t51 = l_L_*t50;
+                const double t52 = t11*t51;
+                const double t53 = sin_phi_L*t8 + t9;
+                const double t54 = l_L_*t53;
+                const double t55 = t16*t54;
+                const double t56 = -cos_phi_L*cos_theta_oa*l_L_*t4 + t52 + t55;
+                const double t57 = (1.0/(t17*sqrt(t17)));
+                const double t58 = t4*t57;
+                const double t59 = t2*t58;
+                const double t60 = t11*t57;
+                const double t61 = t26*u_;
+                const double t62 = t56*t61;
+                const double t63 = t28*t4;
+                const double t64 = t4*t48;
+                const double t65 = 2.0*t52 + 2.0*t55 - 2.0*t64;
+                const double t66 = (1.0/(t17*t17));
+                const double t67 = t16*t66;
+                const double t68 = t65*t67;
+                const double t69 = ((1.0/2.0))*t66;
+                const double t70 = t65*t69;
+                const double t71 = -l_L_*t11*t22*t50 + t12*t70 + t22*t64 + t5*t70;
+                const double t72 = -t71;
+                const double t73 = (1.0/(t23*sqrt(t23)));
+                const double t74 = t38*t73;
+                const double t75 = t72*t74;
+                const double t76 = cos_alpha_K*t73;
+                const double t77 = t72*t76;
+                const double t78 = t29*t77;
+                const double t79 = cos_alpha_K*l_L_*t22*t25*t4*t53 + l_L_*sin_alpha_K*t19*t25*t50*u_ - t21*t75 - t30*t48 - t4*t78 - t60*t62 - t63*t68;
+                const double t80 = t19*t28;
+                const double t81 = t22*t54;
+                const double t82 = t4*t61;
+                const double t83 = t43*u_;
+                const double t84 = t28*t56;
+                const double t85 = t29*t75;
+                const double t86 = -t21*t77 + t4*t85 + t48*t83 + t51*t80 - t60*t84 + t68*t82 - t81*t82;
+                const double t87 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t13);
+                const double t88 = t11*t87;
+                const double t89 = sin_phi_U*t6 + t7;
+                const double t90 = l_U_*t89;
+                const double t91 = t16*t90;
+                const double t92 = -cos_phi_U*cos_theta_bc*l_U_*t4 + t88 + t91;
+                const double t93 = t19*t92;
+                const double t94 = (1.0/(t47));
+                const double t95 = 2.0*t37;
+                const double t96 = ((1.0/2.0))*t39;
+                const double t97 = t27 + t31*u_;
+                const double t98 = sin_alpha_K*t16*t22*t25*t4 - t33*u_;
+                const double t99 = 2.0*t36;
+                const double t100 = ((1.0/2.0))*t40;
+                const double t101 = ((1.0/2.0))*t46;
+                const double t102 = t94*(t100*(t95*t97 - t98*t99) + t101*(t95*(-t20*t26 + t45*u_) - t99*(t42*u_ + t44)) + t96*(-cos_alpha_K*t24*t95*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t24));
+                const double t103 = cos_theta_bc*t3;
+                const double t104 = -t92;
+                const double t105 = t19*t61;
+                const double t106 = t22*t90;
+                const double t107 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t4 - 2.0*t88 - 2.0*t91;
+                const double t108 = t107*t67;
+                const double t109 = t107*t69;
+                const double t110 = -cos_phi_U*cos_theta_bc*l_U_*t22*t4 + t109*t12 + t109*t5 + t22*t88;
+                const double t111 = -t110;
+                const double t112 = t111*t74;
+                const double t113 = t111*t76;
+                const double t114 = t113*t29;
+                const double t115 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t16*t22*t25 - t104*t60*t61 - t105*t87 - t106*t63 - t108*t63 - t112*t21 - t114*t4;
+                const double t116 = t104*t28;
+                const double t117 = l_U_*sin_alpha_K*t22*t25*t4*t89*u_ + sin_alpha_K*t107*t16*t25*t4*t66*u_ + sin_alpha_K*t111*t16*t22*t4*t73*u_ - t103*t83 - t113*t21 - t116*t60 - t80*t87;
+                const double t118 = -t19*t56;
+                const double t119 = t28*t99;
+                const double t120 = t61*t95;
+                const double t121 = 2.0*t41;
+                const double t122 = 2.0*l_G_;
+                const double t123 = t11*t61;
+                const double t124 = t11*t28;
+                const double t125 = t94*(d_JK_*t98 + t35*t97);
+                const double t126 = 2.0*t48;
+                const double t127 = t122*t56;
+                const double t128 = 2.0*t51;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(d_JK_*t32 - t1 + t2*t20 + t34*t35 - z_k_), bad);
@@ -7162,161 +7169,161 @@ static FW_NOINLINE FW_CLONES void fw_closure_check_wheel_body(size_t n, const do
             else
                 fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
-                const FW_ALGEBRA_T sin_theta_oa = (FW_ALGEBRA_T)sin_theta_oa_b[j], cos_theta_oa = (FW_ALGEBRA_T)cos_theta_oa_b[j];
-                const FW_ALGEBRA_T sin_theta_bc = (FW_ALGEBRA_T)sin_theta_bc_b[j], cos_theta_bc = (FW_ALGEBRA_T)cos_theta_bc_b[j];
-                const FW_ALGEBRA_T sin_alpha_K = (FW_ALGEBRA_T)sin_alpha_K_b[j], cos_alpha_K = (FW_ALGEBRA_T)cos_alpha_K_b[j];
-                const FW_ALGEBRA_T sin_theta_L = (FW_ALGEBRA_T)sin_theta_L_b[j], cos_theta_L = (FW_ALGEBRA_T)cos_theta_L_b[j];
-                const FW_ALGEBRA_T sin_phi_L = (FW_ALGEBRA_T)sin_phi_L_b[j], cos_phi_L = (FW_ALGEBRA_T)cos_phi_L_b[j];
-                const FW_ALGEBRA_T sin_theta_U = (FW_ALGEBRA_T)sin_theta_U_b[j], cos_theta_U = (FW_ALGEBRA_T)cos_theta_U_b[j];
-                const FW_ALGEBRA_T sin_phi_U = (FW_ALGEBRA_T)sin_phi_U_b[j], cos_phi_U = (FW_ALGEBRA_T)cos_phi_U_b[j];
-                const FW_ALGEBRA_T sin_eps = (FW_ALGEBRA_T)sin_eps_b[j], cos_eps = (FW_ALGEBRA_T)cos_eps_b[j];
-                const FW_ALGEBRA_T sin_phi_kh = (FW_ALGEBRA_T)sin_phi_kh_b[j], cos_phi_kh = (FW_ALGEBRA_T)cos_phi_kh_b[j];
-                const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
-                const FW_ALGEBRA_T x_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_U_ = (FW_ALGEBRA_T)l_U[i0 + j];
-                const FW_ALGEBRA_T l_B_ = (FW_ALGEBRA_T)l_B[i0 + j];
-                const FW_ALGEBRA_T l_J_ = (FW_ALGEBRA_T)l_J[i0 + j];
-                const FW_ALGEBRA_T l_K_ = (FW_ALGEBRA_T)l_K[i0 + j];
-                const FW_ALGEBRA_T d_JK_ = (FW_ALGEBRA_T)d_JK[i0 + j];
-                const FW_ALGEBRA_T l_G_ = (FW_ALGEBRA_T)l_G[i0 + j];
-                const FW_ALGEBRA_T l_GH_ = (FW_ALGEBRA_T)l_GH[i0 + j];
-                const FW_ALGEBRA_T x_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_I_ = (FW_ALGEBRA_T)l_I[i0 + j];
-                const FW_ALGEBRA_T z_k_ = (FW_ALGEBRA_T)z_k[i0 + j];
-                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
-                const FW_ALGEBRA_T t0 = cos_phi_L*l_L_;
-                const FW_ALGEBRA_T t1 = sin_theta_oa*t0;
-                const FW_ALGEBRA_T t2 = -cos_eps*l_K_ + l_J_;
-                const FW_ALGEBRA_T t3 = cos_phi_U*l_U_;
-                const FW_ALGEBRA_T t4 = -sin_theta_bc*t3 + t1 + z_c_;
-                const FW_ALGEBRA_T t5 = (t4*t4);
-                const FW_ALGEBRA_T t6 = cos_theta_U*cos_theta_bc;
-                const FW_ALGEBRA_T t7 = sin_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t8 = cos_theta_L*cos_theta_oa;
-                const FW_ALGEBRA_T t9 = sin_theta_L*sin_theta_oa;
-                const FW_ALGEBRA_T t10 = l_L_*(sin_phi_L*t9 + t8);
-                const FW_ALGEBRA_T t11 = l_U_*(sin_phi_U*t7 + t6) - t10 + y_c_;
-                const FW_ALGEBRA_T t12 = (t11*t11);
-                const FW_ALGEBRA_T t13 = cos_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t14 = cos_theta_L*sin_theta_oa;
-                const FW_ALGEBRA_T t15 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t14);
-                const FW_ALGEBRA_T t16 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t13) + t15 + x_c_;
-                const FW_ALGEBRA_T t17 = t12 + (t16*t16) + t5;
-                const FW_ALGEBRA_T t18 = (sqrt(t17));
-                const FW_ALGEBRA_T t19 = (1.0/(t18));
-                const FW_ALGEBRA_T t20 = t19*t4;
-                const FW_ALGEBRA_T t21 = t11*t19;
-                const FW_ALGEBRA_T t22 = (1.0/(t17));
-                const FW_ALGEBRA_T t23 = t12*t22 + t22*t5;
-                const FW_ALGEBRA_T t24 = (sqrt(t23));
-                const FW_ALGEBRA_T t25 = (1.0/(t24));
-                const FW_ALGEBRA_T t26 = sin_alpha_K*t25;
-                const FW_ALGEBRA_T t27 = t21*t26;
-                const FW_ALGEBRA_T t28 = cos_alpha_K*t25;
-                const FW_ALGEBRA_T t29 = t16*t22;
-                const FW_ALGEBRA_T t30 = t28*t29;
-                const FW_ALGEBRA_T t31 = t30*t4;
-                const FW_ALGEBRA_T t32 = -t27*u_ - t31;
-                const FW_ALGEBRA_T t33 = t21*t28;
-                const FW_ALGEBRA_T t34 = sin_alpha_K*t16*t22*t25*t4*u_ - t33;
-                const FW_ALGEBRA_T t35 = l_K_*sin_eps;
-                const FW_ALGEBRA_T t36 = l_GH_*sin_phi_kh;
-                const FW_ALGEBRA_T t37 = cos_phi_kh*l_GH_;
-                const FW_ALGEBRA_T t38 = sin_alpha_K*u_;
-                const FW_ALGEBRA_T t39 = -cos_alpha_K*t24*t36 + l_G_*t16*t19 - t15 - t24*t37*t38 - x_i_;
-                const FW_ALGEBRA_T t40 = cos_phi_kh*l_GH_*t34 + l_G_*t19*t4 - t1 - t32*t36 - z_i_;
-                const FW_ALGEBRA_T t41 = l_G_*t19;
-                const FW_ALGEBRA_T t42 = t20*t28;
-                const FW_ALGEBRA_T t43 = t26*t29;
-                const FW_ALGEBRA_T t44 = t11*t43;
-                const FW_ALGEBRA_T t45 = t11*t30;
-                const FW_ALGEBRA_T t46 = t10 + t11*t41 - t36*(sin_alpha_K*t19*t25*t4*u_ - t45) + t37*(t42 + t44*u_) - y_i_;
-                const FW_ALGEBRA_T t47 = (sqrt((t39*t39) + (t40*t40) + (t46*t46)));
-                const FW_ALGEBRA_T t48 = cos_theta_oa*t0;
-                const FW_ALGEBRA_T t49 = t19*t2;
-                const FW_ALGEBRA_T t50 = cos_theta_oa*sin_phi_L*sin_theta_L - t14;
-                const FW_ALGEBRA_T t51 = l_L_*t50;
-                const FW_ALGEBRA_T t52 = t11*t51;
-                const FW_ALGEBRA_T t53 = sin_phi_L*t8 + t9;
-                const FW_ALGEBRA_T t54 = l_L_*t53;
-                const FW_ALGEBRA_T t55 = t16*t54;
-                const FW_ALGEBRA_T t56 = -cos_phi_L*cos_theta_oa*l_L_*t4 + t52 + t55;
-                const FW_ALGEBRA_T t57 = (1.0/(t17*sqrt(t17)));
-                const FW_ALGEBRA_T t58 = t4*t57;
-                const FW_ALGEBRA_T t59 = t2*t58;
-                const FW_ALGEBRA_T t60 = t11*t57;
-                const FW_ALGEBRA_T t61 = t26*u_;
-                const FW_ALGEBRA_T t62 = t56*t61;
-                const FW_ALGEBRA_T t63 = t28*t4;
-                const FW_ALGEBRA_T t64 = t4*t48;
-                const FW_ALGEBRA_T t65 = 2.0*t52 + 2.0*t55 - 2.0*t64;
-                const FW_ALGEBRA_T t66 = (1.0/(t17*t17));
-                const FW_ALGEBRA_T t67 = t16*t66;
-                const FW_ALGEBRA_T t68 = t65*t67;
-                const FW_ALGEBRA_T t69 = ((1.0/2.0))*t66;
-                const FW_ALGEBRA_T t70 = t65*t69;
-                const FW_ALGEBRA_T t71 = -l_L_*t11*t22*t50 + t12*t70 + t22*t64 + t5*t70;
-                const FW_ALGEBRA_T t72 = -t71;
-                const FW_ALGEBRA_T t73 = (1.0/(t23*sqrt(t23)));
-                const FW_ALGEBRA_T t74 = t38*t73;
-                const FW_ALGEBRA_T t75 = t72*t74;
-                const FW_ALGEBRA_T t76 = cos_alpha_K*t73;
-                const FW_ALGEBRA_T t77 = t72*t76;
-                const FW_ALGEBRA_T t78 = t29*t77;
-                const FW_ALGEBRA_T t79 = cos_alpha_K*l_L_*t22*t25*t4*t53 + l_L_*sin_alpha_K*t19*t25*t50*u_ - t21*t75 - t30*t48 - t4*t78 - t60*t62 - t63*t68;
-                const FW_ALGEBRA_T t80 = t19*t28;
-                const FW_ALGEBRA_T t81 = t22*t54;
-                const FW_ALGEBRA_T t82 = t4*t61;
-                const FW_ALGEBRA_T t83 = t43*u_;
-                const FW_ALGEBRA_T t84 = t28*t56;
-                const FW_ALGEBRA_T t85 = t29*t75;
-                const FW_ALGEBRA_T t86 = -t21*t77 + t4*t85 + t48*t83 + t51*t80 - t60*t84 + t68*t82 - t81*t82;
-                const FW_ALGEBRA_T t87 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t13);
-                const FW_ALGEBRA_T t88 = t11*t87;
-                const FW_ALGEBRA_T t89 = sin_phi_U*t6 + t7;
-                const FW_ALGEBRA_T t90 = l_U_*t89;
-                const FW_ALGEBRA_T t91 = t16*t90;
-                const FW_ALGEBRA_T t92 = -cos_phi_U*cos_theta_bc*l_U_*t4 + t88 + t91;
-                const FW_ALGEBRA_T t93 = t19*t92;
-                const FW_ALGEBRA_T t94 = (1.0/(t47));
-                const FW_ALGEBRA_T t95 = 2.0*t37;
-                const FW_ALGEBRA_T t96 = ((1.0/2.0))*t39;
-                const FW_ALGEBRA_T t97 = t27 + t31*u_;
-                const FW_ALGEBRA_T t98 = sin_alpha_K*t16*t22*t25*t4 - t33*u_;
-                const FW_ALGEBRA_T t99 = 2.0*t36;
-                const FW_ALGEBRA_T t100 = ((1.0/2.0))*t40;
-                const FW_ALGEBRA_T t101 = ((1.0/2.0))*t46;
-                const FW_ALGEBRA_T t102 = t94*(t100*(t95*t97 - t98*t99) + t101*(t95*(-t20*t26 + t45*u_) - t99*(t42*u_ + t44)) + t96*(-cos_alpha_K*t24*t95*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t24));
-                const FW_ALGEBRA_T t103 = cos_theta_bc*t3;
-                const FW_ALGEBRA_T t104 = -t92;
-                const FW_ALGEBRA_T t105 = t19*t61;
-                const FW_ALGEBRA_T t106 = t22*t90;
-                const FW_ALGEBRA_T t107 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t4 - 2.0*t88 - 2.0*t91;
-                const FW_ALGEBRA_T t108 = t107*t67;
-                const FW_ALGEBRA_T t109 = t107*t69;
-                const FW_ALGEBRA_T t110 = -cos_phi_U*cos_theta_bc*l_U_*t22*t4 + t109*t12 + t109*t5 + t22*t88;
-                const FW_ALGEBRA_T t111 = -t110;
-                const FW_ALGEBRA_T t112 = t111*t74;
-                const FW_ALGEBRA_T t113 = t111*t76;
-                const FW_ALGEBRA_T t114 = t113*t29;
-                const FW_ALGEBRA_T t115 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t16*t22*t25 - t104*t60*t61 - t105*t87 - t106*t63 - t108*t63 - t112*t21 - t114*t4;
-                const FW_ALGEBRA_T t116 = t104*t28;
-                const FW_ALGEBRA_T t117 = l_U_*sin_alpha_K*t22*t25*t4*t89*u_ + sin_alpha_K*t107*t16*t25*t4*t66*u_ + sin_alpha_K*t111*t16*t22*t4*t73*u_ - t103*t83 - t113*t21 - t116*t60 - t80*t87;
-                const FW_ALGEBRA_T t118 = -t19*t56;
-                const FW_ALGEBRA_T t119 = t28*t99;
-                const FW_ALGEBRA_T t120 = t61*t95;
-                const FW_ALGEBRA_T t121 = 2.0*t41;
-                const FW_ALGEBRA_T t122 = 2.0*l_G_;
-                const FW_ALGEBRA_T t123 = t11*t61;
-                const FW_ALGEBRA_T t124 = t11*t28;
-                const FW_ALGEBRA_T t125 = t94*(d_JK_*t98 + t35*t97);
-                const FW_ALGEBRA_T t126 = 2.0*t48;
-                const FW_ALGEBRA_T t127 = t122*t56;
-                const FW_ALGEBRA_T t128 = 2.0*t51;
+                const double sin_theta_oa = (double)sin_theta_oa_b[j], cos_theta_oa = (double)cos_theta_oa_b[j];
+                const double sin_theta_bc = (double)sin_theta_bc_b[j], cos_theta_bc = (double)cos_theta_bc_b[j];
+                const double sin_alpha_K = (double)sin_alpha_K_b[j], cos_alpha_K = (double)cos_alpha_K_b[j];
+                const double sin_theta_L = (double)sin_theta_L_b[j], cos_theta_L = (double)cos_theta_L_b[j];
+                const double sin_phi_L = (double)sin_phi_L_b[j], cos_phi_L = (double)cos_phi_L_b[j];
+                const double sin_theta_U = (double)sin_theta_U_b[j], cos_theta_U = (double)cos_theta_U_b[j];
+                const double sin_phi_U = (double)sin_phi_U_b[j], cos_phi_U = (double)cos_phi_U_b[j];
+                const double sin_eps = (double)sin_eps_b[j], cos_eps = (double)cos_eps_b[j];
+                const double sin_phi_kh = (double)sin_phi_kh_b[j], cos_phi_kh = (double)cos_phi_kh_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_J_ = (double)l_J[i0 + j];
+                const double l_K_ = (double)l_K[i0 + j];
+                const double d_JK_ = (double)d_JK[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_k_ = (double)z_k[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const double t0 = cos_phi_L*l_L_;
+                const double t1 = sin_theta_oa*t0;
+                const double t2 = -cos_eps*l_K_ + l_J_;
+                const double t3 = cos_phi_U*l_U_;
+                const double t4 = -sin_theta_bc*t3 + t1 + z_c_;
+                const double t5 = (t4*t4);
+                const double t6 = cos_theta_U*cos_theta_bc;
+                const double t7 = sin_theta_U*sin_theta_bc;
+                const double t8 = cos_theta_L*cos_theta_oa;
+                const double t9 = sin_theta_L*sin_theta_oa;
+                const double t10 = l_L_*(sin_phi_L*t9 + t8);
+                const double t11 = l_U_*(sin_phi_U*t7 + t6) - t10 + y_c_;
+                const double t12 = (t11*t11);
+                const double t13 = cos_theta_U*sin_theta_bc;
+                const double t14 = cos_theta_L*sin_theta_oa;
+                const double t15 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t14);
+                const double t16 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t13) + t15 + x_c_;
+                const double t17 = t12 + (t16*t16) + t5;
+                const double t18 = (sqrt(t17));
+                const double t19 = (1.0/(t18));
+                const double t20 = t19*t4;
+                const double t21 = t11*t19;
+                const double t22 = (1.0/(t17));
+                const double t23 = t12*t22 + t22*t5;
+                const double t24 = (sqrt(t23));
+                const double t25 = (1.0/(t24));
+                const double t26 = sin_alpha_K*t25;
+                const double t27 = t21*t26;
+                const double t28 = cos_alpha_K*t25;
+                const double t29 = t16*t22;
+                const double t30 = t28*t29;
+                const double t31 = t30*t4;
+                const double t32 = -t27*u_ - t31;
+                const double t33 = t21*t28;
+                const double t34 = sin_alpha_K*t16*t22*t25*t4*u_ - t33;
+                const double t35 = l_K_*sin_eps;
+                const double t36 = l_GH_*sin_phi_kh;
+                const double t37 = cos_phi_kh*l_GH_;
+                const double t38 = sin_alpha_K*u_;
+                const double t39 = -cos_alpha_K*t24*t36 + l_G_*t16*t19 - t15 - t24*t37*t38 - x_i_;
+                const double t40 = cos_phi_kh*l_GH_*t34 + l_G_*t19*t4 - t1 - t32*t36 - z_i_;
+                const double t41 = l_G_*t19;
+                const double t42 = t20*t28;
+                const double t43 = t26*t29;
+                const double t44 = t11*t43;
+                const double t45 = t11*t30;
+                const double t46 = t10 + t11*t41 - t36*(sin_alpha_K*t19*t25*t4*u_ - t45) + t37*(t42 + t44*u_) - y_i_;
+                const double t47 = (sqrt((t39*t39) + (t40*t40) + (t46*t46)));
+                const double t48 = cos_theta_oa*t0;
+                const double t49 = t19*t2;
+                const double t50 = cos_theta_oa*sin_phi_L*sin_theta_L - t14;
+                const double t51 = l_L_*t50;
+                const double t52 = t11*t51;
+                const double t53 = sin_phi_L*t8 + t9;
+                const double t54 = l_L_*t53;
+                const double t55 = t16*t54;
+                const double t56 = -cos_phi_L*cos_theta_oa*l_L_*t4 + t52 + t55;
+                const double t57 = (1.0/(t17*sqrt(t17)));
+                const double t58 = t4*t57;
+                const double t59 = t2*t58;
+                const double t60 = t11*t57;
+                const double t61 = t26*u_;
+                const double t62 = t56*t61;
+                const double t63 = t28*t4;
+                const double t64 = t4*t48;
+                const double t65 = 2.0*t52 + 2.0*t55 - 2.0*t64;
+                const double t66 = (1.0/(t17*t17));
+                const double t67 = t16*t66;
+                const double t68 = t65*t67;
+                const double t69 = ((1.0/2.0))*t66;
+                const double t70 = t65*t69;
+                const double t71 = -l_L_*t11*t22*t50 + t12*t70 + t22*t64 + t5*t70;
+                const double t72 = -t71;
+                const double t73 = (1.0/(t23*sqrt(t23)));
+                const double t74 = t38*t73;
+                const double t75 = t72*t74;
+                const double t76 = cos_alpha_K*t73;
+                const double t77 = t72*t76;
+                const double t78 = t29*t77;
+                const double t79 = cos_alpha_K*l_L_*t22*t25*t4*t53 + l_L_*sin_alpha_K*t19*t25*t50*u_ - t21*t75 - t30*t48 - t4*t78 - t60*t62 - t63*t68;
+                const double t80 = t19*t28;
+                const double t81 = t22*t54;
+                const double t82 = t4*t61;
+                const double t83 = t43*u_;
+                const double t84 = t28*t56;
+                const double t85 = t29*t75;
+                const double t86 = -t21*t77 + t4*t85 + t48*t83 + t51*t80 - t60*t84 + t68*t82 - t81*t82;
+                const double t87 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t13);
+                const double t88 = t11*t87;
+                const double t89 = sin_phi_U*t6 + t7;
+                const double t90 = l_U_*t89;
+                const double t91 = t16*t90;
+                const double t92 = -cos_phi_U*cos_theta_bc*l_U_*t4 + t88 + t91;
+                const double t93 = t19*t92;
+                const double t94 = (1.0/(t47));
+                const double t95 = 2.0*t37;
+                const double t96 = ((1.0/2.0))*t39;
+                const double t97 = t27 + t31*u_;
+                const double t98 = sin_alpha_K*t16*t22*t25*t4 - t33*u_;
+                const double t99 = 2.0*t36;
+                const double t100 = ((1.0/2.0))*t40;
+                const double t101 = ((1.0/2.0))*t46;
+                const double t102 = t94*(t100*(t95*t97 - t98*t99) + t101*(t95*(-t20*t26 + t45*u_) - t99*(t42*u_ + t44)) + t96*(-cos_alpha_K*t24*t95*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t24));
+                const double t103 = cos_theta_bc*t3;
+                const double t104 = -t92;
+                const double t105 = t19*t61;
+                const double t106 = t22*t90;
+                const double t107 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t4 - 2.0*t88 - 2.0*t91;
+                const double t108 = t107*t67;
+                const double t109 = t107*t69;
+                const double t110 = -cos_phi_U*cos_theta_bc*l_U_*t22*t4 + t109*t12 + t109*t5 + t22*t88;
+                const double t111 = -t110;
+                const double t112 = t111*t74;
+                const double t113 = t111*t76;
+                const double t114 = t113*t29;
+                const double t115 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t16*t22*t25 - t104*t60*t61 - t105*t87 - t106*t63 - t108*t63 - t112*t21 - t114*t4;
+                const double t116 = t104*t28;
+                const double t117 = l_U_*sin_alpha_K*t22*t25*t4*t89*u_ + sin_alpha_K*t107*t16*t25*t4*t66*u_ + sin_alpha_K*t111*t16*t22*t4*t73*u_ - t103*t83 - t113*t21 - t116*t60 - t80*t87;
+                const double t118 = -t19*t56;
+                const double t119 = t28*t99;
+                const double t120 = t61*t95;
+                const double t121 = 2.0*t41;
+                const double t122 = 2.0*l_G_;
+                const double t123 = t11*t61;
+                const double t124 = t11*t28;
+                const double t125 = t94*(d_JK_*t98 + t35*t97);
+                const double t126 = 2.0*t48;
+                const double t127 = t122*t56;
+                const double t128 = 2.0*t51;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(d_JK_*t32 - t1 + t2*t20 + t34*t35 - z_k_), bad);
@@ -7392,195 +7399,195 @@ static FW_NOINLINE FW_CLONES void fw_closure_step_wheel_body(size_t n, const dou
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_WIDE_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_WIDE_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_WIDE_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_WIDE_BITS);
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_WIDE_BITS);
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
-                FW_ALGEBRA_T sin_theta_oa, cos_theta_oa;
-                FW_SINCOS_WIDE(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
-                FW_ALGEBRA_T sin_theta_bc, cos_theta_bc;
-                FW_SINCOS_WIDE(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
-                FW_ALGEBRA_T sin_alpha_K, cos_alpha_K;
-                FW_SINCOS_WIDE(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
-                FW_ALGEBRA_T sin_theta_L, cos_theta_L;
-                FW_SINCOS_WIDE(theta_L[i0 + j], sin_theta_L, cos_theta_L);
-                FW_ALGEBRA_T sin_phi_L, cos_phi_L;
-                FW_SINCOS_WIDE(phi_L[i0 + j], sin_phi_L, cos_phi_L);
-                FW_ALGEBRA_T sin_theta_U, cos_theta_U;
-                FW_SINCOS_WIDE(theta_U[i0 + j], sin_theta_U, cos_theta_U);
-                FW_ALGEBRA_T sin_phi_U, cos_phi_U;
-                FW_SINCOS_WIDE(phi_U[i0 + j], sin_phi_U, cos_phi_U);
-                FW_ALGEBRA_T sin_eps, cos_eps;
-                FW_SINCOS_WIDE(eps[i0 + j], sin_eps, cos_eps);
-                FW_ALGEBRA_T sin_phi_kh, cos_phi_kh;
-                FW_SINCOS_WIDE(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
-                const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
-                const FW_ALGEBRA_T x_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_U_ = (FW_ALGEBRA_T)l_U[i0 + j];
-                const FW_ALGEBRA_T l_B_ = (FW_ALGEBRA_T)l_B[i0 + j];
-                const FW_ALGEBRA_T l_J_ = (FW_ALGEBRA_T)l_J[i0 + j];
-                const FW_ALGEBRA_T l_K_ = (FW_ALGEBRA_T)l_K[i0 + j];
-                const FW_ALGEBRA_T d_JK_ = (FW_ALGEBRA_T)d_JK[i0 + j];
-                const FW_ALGEBRA_T l_G_ = (FW_ALGEBRA_T)l_G[i0 + j];
-                const FW_ALGEBRA_T l_GH_ = (FW_ALGEBRA_T)l_GH[i0 + j];
-                const FW_ALGEBRA_T x_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_I_ = (FW_ALGEBRA_T)l_I[i0 + j];
-                const FW_ALGEBRA_T z_k_ = (FW_ALGEBRA_T)z_k[i0 + j];
-                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
-                const FW_ALGEBRA_T t0 = cos_phi_L*l_L_;
-                const FW_ALGEBRA_T t1 = sin_theta_oa*t0;
-                const FW_ALGEBRA_T t2 = cos_phi_U*l_U_;
-                const FW_ALGEBRA_T t3 = -sin_theta_bc*t2 + t1 + z_c_;
-                const FW_ALGEBRA_T t4 = (t3*t3);
-                const FW_ALGEBRA_T t5 = cos_theta_U*cos_theta_bc;
-                const FW_ALGEBRA_T t6 = sin_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t7 = cos_theta_L*cos_theta_oa;
-                const FW_ALGEBRA_T t8 = sin_theta_L*sin_theta_oa;
-                const FW_ALGEBRA_T t9 = l_L_*(sin_phi_L*t8 + t7);
-                const FW_ALGEBRA_T t10 = l_U_*(sin_phi_U*t6 + t5) - t9 + y_c_;
-                const FW_ALGEBRA_T t11 = (t10*t10);
-                const FW_ALGEBRA_T t12 = cos_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t13 = cos_theta_L*sin_theta_oa;
-                const FW_ALGEBRA_T t14 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t13);
-                const FW_ALGEBRA_T t15 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t12) + t14 + x_c_;
-                const FW_ALGEBRA_T t16 = t11 + (t15*t15) + t4;
-                const FW_ALGEBRA_T t17 = (sqrt(t16));
-                const FW_ALGEBRA_T t18 = (1.0/(t17));
-                const FW_ALGEBRA_T t19 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t12);
-                const FW_ALGEBRA_T t20 = t10*t19;
-                const FW_ALGEBRA_T t21 = sin_phi_U*t5 + t6;
-                const FW_ALGEBRA_T t22 = l_U_*t21;
-                const FW_ALGEBRA_T t23 = t15*t22;
-                const FW_ALGEBRA_T t24 = -cos_phi_U*cos_theta_bc*l_U_*t3 + t20 + t23;
-                const FW_ALGEBRA_T t25 = (1.0/(t16));
-                const FW_ALGEBRA_T t26 = t11*t25 + t25*t4;
-                const FW_ALGEBRA_T t27 = (sqrt(t26));
-                const FW_ALGEBRA_T t28 = (1.0/(t27));
-                const FW_ALGEBRA_T t29 = cos_alpha_K*t28;
-                const FW_ALGEBRA_T t30 = t10*t18;
-                const FW_ALGEBRA_T t31 = t29*t30;
-                const FW_ALGEBRA_T t32 = sin_alpha_K*t15*t25*t28*t3 - t31*u_;
-                const FW_ALGEBRA_T t33 = sin_alpha_K*t28;
-                const FW_ALGEBRA_T t34 = t30*t33;
-                const FW_ALGEBRA_T t35 = t15*t25;
-                const FW_ALGEBRA_T t36 = t3*t35;
-                const FW_ALGEBRA_T t37 = t29*t36;
-                const FW_ALGEBRA_T t38 = t34 + t37*u_;
-                const FW_ALGEBRA_T t39 = l_K_*sin_eps;
-                const FW_ALGEBRA_T t40 = d_JK_*t32 + t38*t39;
-                const FW_ALGEBRA_T t41 = l_GH_*sin_phi_kh;
-                const FW_ALGEBRA_T t42 = cos_phi_kh*l_GH_;
-                const FW_ALGEBRA_T t43 = sin_alpha_K*u_;
-                const FW_ALGEBRA_T t44 = -cos_alpha_K*t27*t41 + l_G_*t15*t18 - t14 - t27*t42*t43 - x_i_;
-                const FW_ALGEBRA_T t45 = sin_alpha_K*t15*t25*t28*t3*u_ - t31;
-                const FW_ALGEBRA_T t46 = -t34*u_ - t37;
-                const FW_ALGEBRA_T t47 = cos_phi_kh*l_GH_*t45 + l_G_*t18*t3 - t1 - t41*t46 - z_i_;
-                const FW_ALGEBRA_T t48 = l_G_*t18;
-                const FW_ALGEBRA_T t49 = t18*t3;
-                const FW_ALGEBRA_T t50 = t29*t49;
-                const FW_ALGEBRA_T t51 = t10*t35;
-                const FW_ALGEBRA_T t52 = t33*t51;
-                const FW_ALGEBRA_T t53 = t10*t29;
-                const FW_ALGEBRA_T t54 = t35*t53;
-                const FW_ALGEBRA_T t55 = t10*t48 - t41*(sin_alpha_K*t18*t28*t3*u_ - t54) + t42*(t50 + t52*u_) + t9 - y_i_;
-                const FW_ALGEBRA_T t56 = (sqrt((t44*t44) + (t47*t47) + (t55*t55)));
-                const FW_ALGEBRA_T t57 = -l_I_ + t56;
-                const FW_ALGEBRA_T t58 = t18*t24;
-                const FW_ALGEBRA_T t59 = -cos_eps*l_K_ + l_J_;
-                const FW_ALGEBRA_T t60 = d_JK_*t46 - t1 + t39*t45 + t49*t59 - z_k_;
-                const FW_ALGEBRA_T t61 = (1.0/(t56));
-                const FW_ALGEBRA_T t62 = 2.0*t42;
-                const FW_ALGEBRA_T t63 = ((1.0/2.0))*t44;
-                const FW_ALGEBRA_T t64 = 2.0*t41;
-                const FW_ALGEBRA_T t65 = ((1.0/2.0))*t47;
-                const FW_ALGEBRA_T t66 = ((1.0/2.0))*t55;
-                const FW_ALGEBRA_T t67 = t63*(-cos_alpha_K*t27*t62*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t27) + t65*(-t32*t64 + t38*t62) + t66*(t62*(-t33*t49 + t54*u_) - t64*(t50*u_ + t52));
-                const FW_ALGEBRA_T t68 = t61*t67;
-                const FW_ALGEBRA_T t69 = -l_B_ + t17;
-                const FW_ALGEBRA_T t70 = cos_theta_bc*t2;
-                const FW_ALGEBRA_T t71 = t18*t59;
-                const FW_ALGEBRA_T t72 = -t24;
-                const FW_ALGEBRA_T t73 = (1.0/(t16*sqrt(t16)));
-                const FW_ALGEBRA_T t74 = t3*t73;
-                const FW_ALGEBRA_T t75 = t59*t74;
-                const FW_ALGEBRA_T t76 = t33*u_;
-                const FW_ALGEBRA_T t77 = t18*t76;
-                const FW_ALGEBRA_T t78 = t22*t25;
-                const FW_ALGEBRA_T t79 = t29*t3;
-                const FW_ALGEBRA_T t80 = t72*t73;
-                const FW_ALGEBRA_T t81 = t10*t80;
-                const FW_ALGEBRA_T t82 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t3 - 2.0*t20 - 2.0*t23;
-                const FW_ALGEBRA_T t83 = (1.0/(t16*t16));
-                const FW_ALGEBRA_T t84 = t15*t83;
-                const FW_ALGEBRA_T t85 = t82*t84;
-                const FW_ALGEBRA_T t86 = ((1.0/2.0))*t83;
-                const FW_ALGEBRA_T t87 = t82*t86;
-                const FW_ALGEBRA_T t88 = -cos_phi_U*cos_theta_bc*l_U_*t25*t3 + t11*t87 + t20*t25 + t4*t87;
-                const FW_ALGEBRA_T t89 = -t88;
-                const FW_ALGEBRA_T t90 = (1.0/(t26*sqrt(t26)));
-                const FW_ALGEBRA_T t91 = t43*t90;
-                const FW_ALGEBRA_T t92 = t89*t91;
-                const FW_ALGEBRA_T t93 = cos_alpha_K*t90;
-                const FW_ALGEBRA_T t94 = t89*t93;
-                const FW_ALGEBRA_T t95 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t15*t25*t28 - t19*t77 - t30*t92 - t36*t94 - t76*t81 - t78*t79 - t79*t85;
-                const FW_ALGEBRA_T t96 = t18*t29;
-                const FW_ALGEBRA_T t97 = t35*t76;
-                const FW_ALGEBRA_T t98 = l_U_*sin_alpha_K*t21*t25*t28*t3*u_ + sin_alpha_K*t15*t25*t3*t89*t90*u_ + sin_alpha_K*t15*t28*t3*t82*t83*u_ - t19*t96 - t30*t94 - t53*t80 - t70*t97;
-                const FW_ALGEBRA_T t99 = d_JK_*t95 + t39*t98 - t70*t71 + t72*t75;
-                const FW_ALGEBRA_T t100 = t68*t99;
-                const FW_ALGEBRA_T t101 = t29*t64;
-                const FW_ALGEBRA_T t102 = t62*t76;
-                const FW_ALGEBRA_T t103 = 2.0*t48;
-                const FW_ALGEBRA_T t104 = 2.0*l_G_;
-                const FW_ALGEBRA_T t105 = t10*t76;
-                const FW_ALGEBRA_T t106 = t29*t35;
-                const FW_ALGEBRA_T t107 = t63*(2.0*l_G_*l_U_*t18*t21 + 2.0*l_G_*t15*t72*t73 - t101*t88 - t102*t88) + t65*(2.0*cos_phi_kh*l_GH_*t98 + 2.0*l_G_*t3*t72*t73 - t103*t70 - t64*t95) + t66*(t103*t19 + t104*t81 + t62*(t105*t78 + t105*t85 + t19*t97 + t29*t72*t74 + t49*t94 + t51*t92 - t70*t96) - t64*(sin_alpha_K*t18*t3*t89*t90*u_ + sin_alpha_K*t28*t3*t72*t73*u_ - t106*t19 - t51*t94 - t53*t78 - t53*t85 - t70*t77));
-                const FW_ALGEBRA_T t108 = t40*t61;
-                const FW_ALGEBRA_T t109 = t107*t108;
-                const FW_ALGEBRA_T t110 = cos_theta_oa*t0;
-                const FW_ALGEBRA_T t111 = cos_theta_oa*sin_phi_L*sin_theta_L - t13;
-                const FW_ALGEBRA_T t112 = l_L_*t111;
-                const FW_ALGEBRA_T t113 = t10*t112;
-                const FW_ALGEBRA_T t114 = sin_phi_L*t7 + t8;
-                const FW_ALGEBRA_T t115 = l_L_*t114;
-                const FW_ALGEBRA_T t116 = t115*t15;
-                const FW_ALGEBRA_T t117 = -cos_phi_L*cos_theta_oa*l_L_*t3 + t113 + t116;
-                const FW_ALGEBRA_T t118 = t117*t73;
-                const FW_ALGEBRA_T t119 = t10*t118;
-                const FW_ALGEBRA_T t120 = t110*t3;
-                const FW_ALGEBRA_T t121 = 2.0*t113 + 2.0*t116 - 2.0*t120;
-                const FW_ALGEBRA_T t122 = t121*t84;
-                const FW_ALGEBRA_T t123 = t121*t86;
-                const FW_ALGEBRA_T t124 = -l_L_*t10*t111*t25 + t11*t123 + t120*t25 + t123*t4;
-                const FW_ALGEBRA_T t125 = -t124;
-                const FW_ALGEBRA_T t126 = t125*t91;
-                const FW_ALGEBRA_T t127 = t125*t93;
-                const FW_ALGEBRA_T t128 = cos_alpha_K*l_L_*t114*t25*t28*t3 + l_L_*sin_alpha_K*t111*t18*t28*u_ - t106*t110 - t119*t76 - t122*t79 - t126*t30 - t127*t36;
-                const FW_ALGEBRA_T t129 = t115*t25;
-                const FW_ALGEBRA_T t130 = t3*t76;
-                const FW_ALGEBRA_T t131 = t110*t97 + t112*t96 - t118*t53 + t122*t130 + t126*t36 - t127*t30 - t129*t130;
-                const FW_ALGEBRA_T t132 = d_JK_*t128 + t110*t71 - t110 + t117*t75 + t131*t39;
-                const FW_ALGEBRA_T t133 = -t117;
-                const FW_ALGEBRA_T t134 = t133*t18;
-                const FW_ALGEBRA_T t135 = 2.0*t110;
-                const FW_ALGEBRA_T t136 = t117*t74;
-                const FW_ALGEBRA_T t137 = 2.0*t112;
-                const FW_ALGEBRA_T t138 = t63*(2.0*l_G_*t117*t15*t73 + 2.0*l_L_*t114 - t101*t124 - t102*t124 - 2.0*t115*t48) + t65*(t104*t136 - t128*t64 + t131*t62 + t135*t48 - t135) + t66*(t104*t119 - t137*t48 + t137 + t62*(t105*t122 - t105*t129 + t110*t96 - t112*t97 + t126*t51 + t127*t49 + t136*t29) - t64*(t106*t112 + t110*t77 - t122*t53 + t126*t49 - t127*t51 + t129*t53 + t136*t76));
-                const FW_ALGEBRA_T t139 = t108*t138;
-                const FW_ALGEBRA_T t140 = (1.0/((-t100*t134 + t109*t134 + t132*t58*t68 - t139*t58)));
-                const FW_ALGEBRA_T t141 = t107*t61;
+                double sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_DOUBLE(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                double sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_DOUBLE(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                double sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_DOUBLE(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                double sin_theta_L, cos_theta_L;
+                FW_SINCOS_DOUBLE(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                double sin_phi_L, cos_phi_L;
+                FW_SINCOS_DOUBLE(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                double sin_theta_U, cos_theta_U;
+                FW_SINCOS_DOUBLE(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                double sin_phi_U, cos_phi_U;
+                FW_SINCOS_DOUBLE(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                double sin_eps, cos_eps;
+                FW_SINCOS_DOUBLE(eps[i0 + j], sin_eps, cos_eps);
+                double sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_DOUBLE(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_J_ = (double)l_J[i0 + j];
+                const double l_K_ = (double)l_K[i0 + j];
+                const double d_JK_ = (double)d_JK[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_k_ = (double)z_k[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const double t0 = cos_phi_L*l_L_;
+                const double t1 = sin_theta_oa*t0;
+                const double t2 = cos_phi_U*l_U_;
+                const double t3 = -sin_theta_bc*t2 + t1 + z_c_;
+                const double t4 = (t3*t3);
+                const double t5 = cos_theta_U*cos_theta_bc;
+                const double t6 = sin_theta_U*sin_theta_bc;
+                const double t7 = cos_theta_L*cos_theta_oa;
+                const double t8 = sin_theta_L*sin_theta_oa;
+                const double t9 = l_L_*(sin_phi_L*t8 + t7);
+                const double t10 = l_U_*(sin_phi_U*t6 + t5) - t9 + y_c_;
+                const double t11 = (t10*t10);
+                const double t12 = cos_theta_U*sin_theta_bc;
+                const double t13 = cos_theta_L*sin_theta_oa;
+                const double t14 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t13);
+                const double t15 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t12) + t14 + x_c_;
+                const double t16 = t11 + (t15*t15) + t4;
+                const double t17 = (sqrt(t16));
+                const double t18 = (1.0/(t17));
+                const double t19 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t12);
+                const double t20 = t10*t19;
+                const double t21 = sin_phi_U*t5 + t6;
+                const double t22 = l_U_*t21;
+                const double t23 = t15*t22;
+                const double t24 = -cos_phi_U*cos_theta_bc*l_U_*t3 + t20 + t23;
+                const double t25 = (1.0/(t16));
+                const double t26 = t11*t25 + t25*t4;
+                const double t27 = (sqrt(t26));
+                const double t28 = (1.0/(t27));
+                const double t29 = cos_alpha_K*t28;
+                const double t30 = t10*t18;
+                const double t31 = t29*t30;
+                const double t32 = sin_alpha_K*t15*t25*t28*t3 - t31*u_;
+                const double t33 = sin_alpha_K*t28;
+                const double t34 = t30*t33;
+                const double t35 = t15*t25;
+                const double t36 = t3*t35;
+                const double t37 = t29*t36;
+                const double t38 = t34 + t37*u_;
+                const double t39 = l_K_*sin_eps;
+                const double t40 = d_JK_*t32 + t38*t39;
+                const double t41 = l_GH_*sin_phi_kh;
+                const double t42 = cos_phi_kh*l_GH_;
+                const double t43 = sin_alpha_K*u_;
+                const double t44 = -cos_alpha_K*t27*t41 + l_G_*t15*t18 - t14 - t27*t42*t43 - x_i_;
+                const double t45 = sin_alpha_K*t15*t25*t28*t3*u_ - t31;
+                const double t46 = -t34*u_ - t37;
+                const double t47 = cos_phi_kh*l_GH_*t45 + l_G_*t18*t3 - t1 - t41*t46 - z_i_;
+                const double t48 = l_G_*t18;
+                const double t49 = t18*t3;
+                const double t50 = t29*t49;
+                const double t51 = t10*t35;
+                const double t52 = t33*t51;
+                const double t53 = t10*t29;
+                const double t54 = t35*t53;
+                const double t55 = t10*t48 - t41*(sin_alpha_K*t18*t28*t3*u_ - t54) + t42*(t50 + t52*u_) + t9 - y_i_;
+                const double t56 = (sqrt((t44*t44) + (t47*t47) + (t55*t55)));
+                const double t57 = -l_I_ + t56;
+                const double t58 = t18*t24;
+                const double t59 = -cos_eps*l_K_ + l_J_;
+                const double t60 = d_JK_*t46 - t1 + t39*t45 + t49*t59 - z_k_;
+                const double t61 = (1.0/(t56));
+                const double t62 = 2.0*t42;
+                const double t63 = ((1.0/2.0))*t44;
+                const double t64 = 2.0*t41;
+                const double t65 = ((1.0/2.0))*t47;
+                const double t66 = ((1.0/2.0))*t55;
+                const double t67 = t63*(-cos_alpha_K*t27*t62*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t27) + t65*(-t32*t64 + t38*t62) + t66*(t62*(-t33*t49 + t54*u_) - t64*(t50*u_ + t52));
+                const double t68 = t61*t67;
+                const double t69 = -l_B_ + t17;
+                const double t70 = cos_theta_bc*t2;
+                const double t71 = t18*t59;
+                const double t72 = -t24;
+                const double t73 = (1.0/(t16*sqrt(t16)));
+                const double t74 = t3*t73;
+                const double t75 = t59*t74;
+                const double t76 = t33*u_;
+                const double t77 = t18*t76;
+                const double t78 = t22*t25;
+                const double t79 = t29*t3;
+                const double t80 = t72*t73;
+                const double t81 = t10*t80;
+                const double t82 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t3 - 2.0*t20 - 2.0*t23;
+                const double t83 = (1.0/(t16*t16));
+                const double t84 = t15*t83;
+                const double t85 = t82*t84;
+                const double t86 = ((1.0/2.0))*t83;
+                const double t87 = t82*t86;
+                const double t88 = -cos_phi_U*cos_theta_bc*l_U_*t25*t3 + t11*t87 + t20*t25 + t4*t87;
+                const double t89 = -t88;
+                const double t90 = (1.0/(t26*sqrt(t26)));
+                const double t91 = t43*t90;
+                const double t92 = t89*t91;
+                const double t93 = cos_alpha_K*t90;
+                const double t94 = t89*t93;
+                const double t95 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t15*t25*t28 - t19*t77 - t30*t92 - t36*t94 - t76*t81 - t78*t79 - t79*t85;
+                const double t96 = t18*t29;
+                const double t97 = t35*t76;
+                const double t98 = l_U_*sin_alpha_K*t21*t25*t28*t3*u_ + sin_alpha_K*t15*t25*t3*t89*t90*u_ + sin_alpha_K*t15*t28*t3*t82*t83*u_ - t19*t96 - t30*t94 - t53*t80 - t70*t97;
+                const double t99 = d_JK_*t95 + t39*t98 - t70*t71 + t72*t75;
+                const double t100 = t68*t99;
+                const double t101 = t29*t64;
+                const double t102 = t62*t76;
+                const double t103 = 2.0*t48;
+                const double t104 = 2.0*l_G_;
+                const double t105 = t10*t76;
+                const double t106 = t29*t35;
+                const double t107 = t63*(2.0*l_G_*l_U_*t18*t21 + 2.0*l_G_*t15*t72*t73 - t101*t88 - t102*t88) + t65*(2.0*cos_phi_kh*l_GH_*t98 + 2.0*l_G_*t3*t72*t73 - t103*t70 - t64*t95) + t66*(t103*t19 + t104*t81 + t62*(t105*t78 + t105*t85 + t19*t97 + t29*t72*t74 + t49*t94 + t51*t92 - t70*t96) - t64*(sin_alpha_K*t18*t3*t89*t90*u_ + sin_alpha_K*t28*t3*t72*t73*u_ - t106*t19 - t51*t94 - t53*t78 - t53*t85 - t70*t77));
+                const double t108 = t40*t61;
+                const double t109 = t107*t108;
+                const double t110 = cos_theta_oa*t0;
+                const double t111 = cos_theta_oa*sin_phi_L*sin_theta_L - t13;
+                const double t112 = l_L_*t111;
+                const double t113 = t10*t112;
+                const double t114 = sin_phi_L*t7 + t8;
+                const double t115 = l_L_*t114;
+                const double t116 = t115*t15;
+                const double t117 = -cos_phi_L*cos_theta_oa*l_L_*t3 + t113 + t116;
+                const double t118 = t117*t73;
+                const double t119 = t10*t118;
+                const double t120 = t110*t3;
+                const double t121 = 2.0*t113 + 2.0*t116 - 2.0*t120;
+                const double t122 = t121*t84;
+                const double t123 = t121*t86;
+                const double t124 = -l_L_*t10*t111*t25 + t11*t123 + t120*t25 + t123*t4;
+                const double t125 = -t124;
+                const double t126 = t125*t91;
+                const double t127 = t125*t93;
+                const double t128 = cos_alpha_K*l_L_*t114*t25*t28*t3 + l_L_*sin_alpha_K*t111*t18*t28*u_ - t106*t110 - t119*t76 - t122*t79 - t126*t30 - t127*t36;
+                const double t129 = t115*t25;
+                const double t130 = t3*t76;
+                const double t131 = t110*t97 + t112*t96 - t118*t53 + t122*t130 + t126*t36 - t127*t30 - t129*t130;
+                const double t132 = d_JK_*t128 + t110*t71 - t110 + t117*t75 + t131*t39;
+                const double t133 = -t117;
+                const double t134 = t133*t18;
+                const double t135 = 2.0*t110;
+                const double t136 = t117*t74;
+                const double t137 = 2.0*t112;
+                const double t138 = t63*(2.0*l_G_*t117*t15*t73 + 2.0*l_L_*t114 - t101*t124 - t102*t124 - 2.0*t115*t48) + t65*(t104*t136 - t128*t64 + t131*t62 + t135*t48 - t135) + t66*(t104*t119 - t137*t48 + t137 + t62*(t105*t122 - t105*t129 + t110*t96 - t112*t97 + t126*t51 + t127*t49 + t136*t29) - t64*(t106*t112 + t110*t77 - t122*t53 + t126*t49 - t127*t51 + t129*t53 + t136*t76));
+                const double t139 = t108*t138;
+                const double t140 = (1.0/((-t100*t134 + t109*t134 + t132*t58*t68 - t139*t58)));
+                const double t141 = t107*t61;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t140*(t18*t24*t40*t57 - t58*t60*t68 - t69*(-t100 + t109))), bad);
@@ -7625,174 +7632,174 @@ static FW_NOINLINE FW_CLONES void fw_closure_step_wheel_body(size_t n, const dou
             else
                 fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
-                const FW_ALGEBRA_T sin_theta_oa = (FW_ALGEBRA_T)sin_theta_oa_b[j], cos_theta_oa = (FW_ALGEBRA_T)cos_theta_oa_b[j];
-                const FW_ALGEBRA_T sin_theta_bc = (FW_ALGEBRA_T)sin_theta_bc_b[j], cos_theta_bc = (FW_ALGEBRA_T)cos_theta_bc_b[j];
-                const FW_ALGEBRA_T sin_alpha_K = (FW_ALGEBRA_T)sin_alpha_K_b[j], cos_alpha_K = (FW_ALGEBRA_T)cos_alpha_K_b[j];
-                const FW_ALGEBRA_T sin_theta_L = (FW_ALGEBRA_T)sin_theta_L_b[j], cos_theta_L = (FW_ALGEBRA_T)cos_theta_L_b[j];
-                const FW_ALGEBRA_T sin_phi_L = (FW_ALGEBRA_T)sin_phi_L_b[j], cos_phi_L = (FW_ALGEBRA_T)cos_phi_L_b[j];
-                const FW_ALGEBRA_T sin_theta_U = (FW_ALGEBRA_T)sin_theta_U_b[j], cos_theta_U = (FW_ALGEBRA_T)cos_theta_U_b[j];
-                const FW_ALGEBRA_T sin_phi_U = (FW_ALGEBRA_T)sin_phi_U_b[j], cos_phi_U = (FW_ALGEBRA_T)cos_phi_U_b[j];
-                const FW_ALGEBRA_T sin_eps = (FW_ALGEBRA_T)sin_eps_b[j], cos_eps = (FW_ALGEBRA_T)cos_eps_b[j];
-                const FW_ALGEBRA_T sin_phi_kh = (FW_ALGEBRA_T)sin_phi_kh_b[j], cos_phi_kh = (FW_ALGEBRA_T)cos_phi_kh_b[j];
-                const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
-                const FW_ALGEBRA_T x_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_U_ = (FW_ALGEBRA_T)l_U[i0 + j];
-                const FW_ALGEBRA_T l_B_ = (FW_ALGEBRA_T)l_B[i0 + j];
-                const FW_ALGEBRA_T l_J_ = (FW_ALGEBRA_T)l_J[i0 + j];
-                const FW_ALGEBRA_T l_K_ = (FW_ALGEBRA_T)l_K[i0 + j];
-                const FW_ALGEBRA_T d_JK_ = (FW_ALGEBRA_T)d_JK[i0 + j];
-                const FW_ALGEBRA_T l_G_ = (FW_ALGEBRA_T)l_G[i0 + j];
-                const FW_ALGEBRA_T l_GH_ = (FW_ALGEBRA_T)l_GH[i0 + j];
-                const FW_ALGEBRA_T x_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_I_ = (FW_ALGEBRA_T)l_I[i0 + j];
-                const FW_ALGEBRA_T z_k_ = (FW_ALGEBRA_T)z_k[i0 + j];
-                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
-                const FW_ALGEBRA_T t0 = cos_phi_L*l_L_;
-                const FW_ALGEBRA_T t1 = sin_theta_oa*t0;
-                const FW_ALGEBRA_T t2 = cos_phi_U*l_U_;
-                const FW_ALGEBRA_T t3 = -sin_theta_bc*t2 + t1 + z_c_;
-                const FW_ALGEBRA_T t4 = (t3*t3);
-                const FW_ALGEBRA_T t5 = cos_theta_U*cos_theta_bc;
-                const FW_ALGEBRA_T t6 = sin_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t7 = cos_theta_L*cos_theta_oa;
-                const FW_ALGEBRA_T t8 = sin_theta_L*sin_theta_oa;
-                const FW_ALGEBRA_T t9 = l_L_*(sin_phi_L*t8 + t7);
-                const FW_ALGEBRA_T t10 = l_U_*(sin_phi_U*t6 + t5) - t9 + y_c_;
-                const FW_ALGEBRA_T t11 = (t10*t10);
-                const FW_ALGEBRA_T t12 = cos_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t13 = cos_theta_L*sin_theta_oa;
-                const FW_ALGEBRA_T t14 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t13);
-                const FW_ALGEBRA_T t15 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t12) + t14 + x_c_;
-                const FW_ALGEBRA_T t16 = t11 + (t15*t15) + t4;
-                const FW_ALGEBRA_T t17 = (sqrt(t16));
-                const FW_ALGEBRA_T t18 = (1.0/(t17));
-                const FW_ALGEBRA_T t19 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t12);
-                const FW_ALGEBRA_T t20 = t10*t19;
-                const FW_ALGEBRA_T t21 = sin_phi_U*t5 + t6;
-                const FW_ALGEBRA_T t22 = l_U_*t21;
-                const FW_ALGEBRA_T t23 = t15*t22;
-                const FW_ALGEBRA_T t24 = -cos_phi_U*cos_theta_bc*l_U_*t3 + t20 + t23;
-                const FW_ALGEBRA_T t25 = (1.0/(t16));
-                const FW_ALGEBRA_T t26 = t11*t25 + t25*t4;
-                const FW_ALGEBRA_T t27 = (sqrt(t26));
-                const FW_ALGEBRA_T t28 = (1.0/(t27));
-                const FW_ALGEBRA_T t29 = cos_alpha_K*t28;
-                const FW_ALGEBRA_T t30 = t10*t18;
-                const FW_ALGEBRA_T t31 = t29*t30;
-                const FW_ALGEBRA_T t32 = sin_alpha_K*t15*t25*t28*t3 - t31*u_;
-                const FW_ALGEBRA_T t33 = sin_alpha_K*t28;
-                const FW_ALGEBRA_T t34 = t30*t33;
-                const FW_ALGEBRA_T t35 = t15*t25;
-                const FW_ALGEBRA_T t36 = t3*t35;
-                const FW_ALGEBRA_T t37 = t29*t36;
-                const FW_ALGEBRA_T t38 = t34 + t37*u_;
-                const FW_ALGEBRA_T t39 = l_K_*sin_eps;
-                const FW_ALGEBRA_T t40 = d_JK_*t32 + t38*t39;
-                const FW_ALGEBRA_T t41 = l_GH_*sin_phi_kh;
-                const FW_ALGEBRA_T t42 = cos_phi_kh*l_GH_;
-                const FW_ALGEBRA_T t43 = sin_alpha_K*u_;
-                const FW_ALGEBRA_T t44 = -cos_alpha_K*t27*t41 + l_G_*t15*t18 - t14 - t27*t42*t43 - x_i_;
-                const FW_ALGEBRA_T t45 = sin_alpha_K*t15*t25*t28*t3*u_ - t31;
-                const FW_ALGEBRA_T t46 = -t34*u_ - t37;
-                const FW_ALGEBRA_T t47 = cos_phi_kh*l_GH_*t45 + l_G_*t18*t3 - t1 - t41*t46 - z_i_;
-                const FW_ALGEBRA_T t48 = l_G_*t18;
-                const FW_ALGEBRA_T t49 = t18*t3;
-                const FW_ALGEBRA_T t50 = t29*t49;
-                const FW_ALGEBRA_T t51 = t10*t35;
-                const FW_ALGEBRA_T t52 = t33*t51;
-                const FW_ALGEBRA_T t53 = t10*t29;
-                const FW_ALGEBRA_T t54 = t35*t53;
-                const FW_ALGEBRA_T t55 = t10*t48 - t41*(sin_alpha_K*t18*t28*t3*u_ - t54) + t42*(t50 + t52*u_) + t9 - y_i_;
-                const FW_ALGEBRA_T t56 = (sqrt((t44*t44) + (t47*t47) + (t55*t55)));
-                const FW_ALGEBRA_T t57 = -l_I_ + t56;
-                const FW_ALGEBRA_T t58 = t18*t24;
-                const FW_ALGEBRA_T t59 = -cos_eps*l_K_ + l_J_;
-                const FW_ALGEBRA_T t60 = d_JK_*t46 - t1 + t39*t45 + t49*t59 - z_k_;
-                const FW_ALGEBRA_T t61 = (1.0/(t56));
-                const FW_ALGEBRA_T t62 = 2.0*t42;
-                const FW_ALGEBRA_T t63 = ((1.0/2.0))*t44;
-                const FW_ALGEBRA_T t64 = 2.0*t41;
-                const FW_ALGEBRA_T t65 = ((1.0/2.0))*t47;
-                const FW_ALGEBRA_T t66 = ((1.0/2.0))*t55;
-                const FW_ALGEBRA_T t67 = t63*(-cos_alpha_K*t27*t62*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t27) + t65*(-t32*t64 + t38*t62) + t66*(t62*(-t33*t49 + t54*u_) - t64*(t50*u_ + t52));
-                const FW_ALGEBRA_T t68 = t61*t67;
-                const FW_ALGEBRA_T t69 = -l_B_ + t17;
-                const FW_ALGEBRA_T t70 = cos_theta_bc*t2;
-                const FW_ALGEBRA_T t71 = t18*t59;
-                const FW_ALGEBRA_T t72 = -t24;
-                const FW_ALGEBRA_T t73 = (1.0/(t16*sqrt(t16)));
-                const FW_ALGEBRA_T t74 = t3*t73;
-                const FW_ALGEBRA_T t75 = t59*t74;
-                const FW_ALGEBRA_T t76 = t33*u_;
-                const FW_ALGEBRA_T t77 = t18*t76;
-                const FW_ALGEBRA_T t78 = t22*t25;
-                const FW_ALGEBRA_T t79 = t29*t3;
-                const FW_ALGEBRA_T t80 = t72*t73;
-                const FW_ALGEBRA_T t81 = t10*t80;
-                const FW_ALGEBRA_T t82 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t3 - 2.0*t20 - 2.0*t23;
-                const FW_ALGEBRA_T t83 = (1.0/(t16*t16));
-                const FW_ALGEBRA_T t84 = t15*t83;
-                const FW_ALGEBRA_T t85 = t82*t84;
-                const FW_ALGEBRA_T t86 = ((1.0/2.0))*t83;
-                const FW_ALGEBRA_T t87 = t82*t86;
-                const FW_ALGEBRA_T t88 = -cos_phi_U*cos_theta_bc*l_U_*t25*t3 + t11*t87 + t20*t25 + t4*t87;
-                const FW_ALGEBRA_T t89 = -t88;
-                const FW_ALGEBRA_T t90 = (1.0/(t26*sqrt(t26)));
-                const FW_ALGEBRA_T t91 = t43*t90;
-                const FW_ALGEBRA_T t92 = t89*t91;
-                const FW_ALGEBRA_T t93 = cos_alpha_K*t90;
-                const FW_ALGEBRA_T t94 = t89*t93;
-                const FW_ALGEBRA_T t95 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t15*t25*t28 - t19*t77 - t30*t92 - t36*t94 - t76*t81 - t78*t79 - t79*t85;
-                const FW_ALGEBRA_T t96 = t18*t29;
-                const FW_ALGEBRA_T t97 = t35*t76;
-                const FW_ALGEBRA_T t98 = l_U_*sin_alpha_K*t21*t25*t28*t3*u_ + sin_alpha_K*t15*t25*t3*t89*t90*u_ + sin_alpha_K*t15*t28*t3*t82*t83*u_ - t19*t96 - t30*t94 - t53*t80 - t70*t97;
-                const FW_ALGEBRA_T t99 = d_JK_*t95 + t39*t98 - t70*t71 + t72*t75;
-                const FW_ALGEBRA_T t100 = t68*t99;
-                const FW_ALGEBRA_T t101 = t29*t64;
-                const FW_ALGEBRA_T t102 = t62*t76;
-                const FW_ALGEBRA_T t103 = 2.0*t48;
-                const FW_ALGEBRA_T t104 = 2.0*l_G_;
-                const FW_ALGEBRA_T t105 = t10*t76;
-                const FW_ALGEBRA_T t106 = t29*t35;
-                const FW_ALGEBRA_T t107 = t63*(2.0*l_G_*l_U_*t18*t21 + 2.0*l_G_*t15*t72*t73 - t101*t88 - t102*t88) + t65*(2.0*cos_phi_kh*l_GH_*t98 + 2.0*l_G_*t3*t72*t73 - t103*t70 - t64*t95) + t66*(t103*t19 + t104*t81 + t62*(t105*t78 + t105*t85 + t19*t97 + t29*t72*t74 + t49*t94 + t51*t92 - t70*t96) - t64*(sin_alpha_K*t18*t3*t89*t90*u_ + sin_alpha_K*t28*t3*t72*t73*u_ - t106*t19 - t51*t94 - t53*t78 - t53*t85 - t70*t77));
-                const FW_ALGEBRA_T t108 = t40*t61;
-                const FW_ALGEBRA_T t109 = t107*t108;
-                const FW_ALGEBRA_T t110 = cos_theta_oa*t0;
-                const FW_ALGEBRA_T t111 = cos_theta_oa*sin_phi_L*sin_theta_L - t13;
-                const FW_ALGEBRA_T t112 = l_L_*t111;
-                const FW_ALGEBRA_T t113 = t10*t112;
-                const FW_ALGEBRA_T t114 = sin_phi_L*t7 + t8;
-                const FW_ALGEBRA_T t115 = l_L_*t114;
-                const FW_ALGEBRA_T t116 = t115*t15;
-                const FW_ALGEBRA_T t117 = -cos_phi_L*cos_theta_oa*l_L_*t3 + t113 + t116;
-                const FW_ALGEBRA_T t118 = t117*t73;
-                const FW_ALGEBRA_T t119 = t10*t118;
-                const FW_ALGEBRA_T t120 = t110*t3;
-                const FW_ALGEBRA_T t121 = 2.0*t113 + 2.0*t116 - 2.0*t120;
-                const FW_ALGEBRA_T t122 = t121*t84;
-                const FW_ALGEBRA_T t123 = t121*t86;
-                const FW_ALGEBRA_T t124 = -l_L_*t10*t111*t25 + t11*t123 + t120*t25 + t123*t4;
-                const FW_ALGEBRA_T t125 = -t124;
-                const FW_ALGEBRA_T t126 = t125*t91;
-                const FW_ALGEBRA_T t127 = t125*t93;
-                const FW_ALGEBRA_T t128 = cos_alpha_K*l_L_*t114*t25*t28*t3 + l_L_*sin_alpha_K*t111*t18*t28*u_ - t106*t110 - t119*t76 - t122*t79 - t126*t30 - t127*t36;
-                const FW_ALGEBRA_T t129 = t115*t25;
-                const FW_ALGEBRA_T t130 = t3*t76;
-                const FW_ALGEBRA_T t131 = t110*t97 + t112*t96 - t118*t53 + t122*t130 + t126*t36 - t127*t30 - t129*t130;
-                const FW_ALGEBRA_T t132 = d_JK_*t128 + t110*t71 - t110 + t117*t75 + t131*t39;
-                const FW_ALGEBRA_T t133 = -t117;
-                const FW_ALGEBRA_T t134 = t133*t18;
-                const FW_ALGEBRA_T t135 = 2.0*t110;
-                const FW_ALGEBRA_T t136 = t117*t74;
-                const FW_ALGEBRA_T t137 = 2.0*t112;
-                const FW_ALGEBRA_T t138 = t63*(2.0*l_G_*t117*t15*t73 + 2.0*l_L_*t114 - t101*t124 - t102*t124 - 2.0*t115*t48) + t65*(t104*t136 - t128*t64 + t131*t62 + t135*t48 - t135) + t66*(t104*t119 - t137*t48 + t137 + t62*(t105*t122 - t105*t129 + t110*t96 - t112*t97 + t126*t51 + t127*t49 + t136*t29) - t64*(t106*t112 + t110*t77 - t122*t53 + t126*t49 - t127*t51 + t129*t53 + t136*t76));
-                const FW_ALGEBRA_T t139 = t108*t138;
-                const FW_ALGEBRA_T t140 = (1.0/((-t100*t134 + t109*t134 + t132*t58*t68 - t139*t58)));
-                const FW_ALGEBRA_T t141 = t107*t61;
+                const double sin_theta_oa = (double)sin_theta_oa_b[j], cos_theta_oa = (double)cos_theta_oa_b[j];
+                const double sin_theta_bc = (double)sin_theta_bc_b[j], cos_theta_bc = (double)cos_theta_bc_b[j];
+                const double sin_alpha_K = (double)sin_alpha_K_b[j], cos_alpha_K = (double)cos_alpha_K_b[j];
+                const double sin_theta_L = (double)sin_theta_L_b[j], cos_theta_L = (double)cos_theta_L_b[j];
+                const double sin_phi_L = (double)sin_phi_L_b[j], cos_phi_L = (double)cos_phi_L_b[j];
+                const double sin_theta_U = (double)sin_theta_U_b[j], cos_theta_U = (double)cos_theta_U_b[j];
+                const double sin_phi_U = (double)sin_phi_U_b[j], cos_phi_U = (double)cos_phi_U_b[j];
+                const double sin_eps = (double)sin_eps_b[j], cos_eps = (double)cos_eps_b[j];
+                const double sin_phi_kh = (double)sin_phi_kh_b[j], cos_phi_kh = (double)cos_phi_kh_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_J_ = (double)l_J[i0 + j];
+                const double l_K_ = (double)l_K[i0 + j];
+                const double d_JK_ = (double)d_JK[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_k_ = (double)z_k[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const double t0 = cos_phi_L*l_L_;
+                const double t1 = sin_theta_oa*t0;
+                const double t2 = cos_phi_U*l_U_;
+                const double t3 = -sin_theta_bc*t2 + t1 + z_c_;
+                const double t4 = (t3*t3);
+                const double t5 = cos_theta_U*cos_theta_bc;
+                const double t6 = sin_theta_U*sin_theta_bc;
+                const double t7 = cos_theta_L*cos_theta_oa;
+                const double t8 = sin_theta_L*sin_theta_oa;
+                const double t9 = l_L_*(sin_phi_L*t8 + t7);
+                const double t10 = l_U_*(sin_phi_U*t6 + t5) - t9 + y_c_;
+                const double t11 = (t10*t10);
+                const double t12 = cos_theta_U*sin_theta_bc;
+                const double t13 = cos_theta_L*sin_theta_oa;
+                const double t14 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t13);
+                const double t15 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t12) + t14 + x_c_;
+                const double t16 = t11 + (t15*t15) + t4;
+                const double t17 = (sqrt(t16));
+                const double t18 = (1.0/(t17));
+                const double t19 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t12);
+                const double t20 = t10*t19;
+                const double t21 = sin_phi_U*t5 + t6;
+                const double t22 = l_U_*t21;
+                const double t23 = t15*t22;
+                const double t24 = -cos_phi_U*cos_theta_bc*l_U_*t3 + t20 + t23;
+                const double t25 = (1.0/(t16));
+                const double t26 = t11*t25 + t25*t4;
+                const double t27 = (sqrt(t26));
+                const double t28 = (1.0/(t27));
+                const double t29 = cos_alpha_K*t28;
+                const double t30 = t10*t18;
+                const double t31 = t29*t30;
+                const double t32 = sin_alpha_K*t15*t25*t28*t3 - t31*u_;
+                const double t33 = sin_alpha_K*t28;
+                const double t34 = t30*t33;
+                const double t35 = t15*t25;
+                const double t36 = t3*t35;
+                const double t37 = t29*t36;
+                const double t38 = t34 + t37*u_;
+                const double t39 = l_K_*sin_eps;
+                const double t40 = d_JK_*t32 + t38*t39;
+                const double t41 = l_GH_*sin_phi_kh;
+                const double t42 = cos_phi_kh*l_GH_;
+                const double t43 = sin_alpha_K*u_;
+                const double t44 = -cos_alpha_K*t27*t41 + l_G_*t15*t18 - t14 - t27*t42*t43 - x_i_;
+                const double t45 = sin_alpha_K*t15*t25*t28*t3*u_ - t31;
+                const double t46 = -t34*u_ - t37;
+                const double t47 = cos_phi_kh*l_GH_*t45 + l_G_*t18*t3 - t1 - t41*t46 - z_i_;
+                const double t48 = l_G_*t18;
+                const double t49 = t18*t3;
+                const double t50 = t29*t49;
+                const double t51 = t10*t35;
+                const double t52 = t33*t51;
+                const double t53 = t10*t29;
+                const double t54 = t35*t53;
+                const double t55 = t10*t48 - t41*(sin_alpha_K*t18*t28*t3*u_ - t54) + t42*(t50 + t52*u_) + t9 - y_i_;
+                const double t56 = (sqrt((t44*t44) + (t47*t47) + (t55*t55)));
+                const double t57 = -l_I_ + t56;
+                const double t58 = t18*t24;
+                const double t59 = -cos_eps*l_K_ + l_J_;
+                const double t60 = d_JK_*t46 - t1 + t39*t45 + t49*t59 - z_k_;
+                const double t61 = (1.0/(t56));
+                const double t62 = 2.0*t42;
+                const double t63 = ((1.0/2.0))*t44;
+                const double t64 = 2.0*t41;
+                const double t65 = ((1.0/2.0))*t47;
+                const double t66 = ((1.0/2.0))*t55;
+                const double t67 = t63*(-cos_alpha_K*t27*t62*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t27) + t65*(-t32*t64 + t38*t62) + t66*(t62*(-t33*t49 + t54*u_) - t64*(t50*u_ + t52));
+                const double t68 = t61*t67;
+                const double t69 = -l_B_ + t17;
+                const double t70 = cos_theta_bc*t2;
+                const double t71 = t18*t59;
+                const double t72 = -t24;
+                const double t73 = (1.0/(t16*sqrt(t16)));
+                const double t74 = t3*t73;
+                const double t75 = t59*t74;
+                const double t76 = t33*u_;
+                const double t77 = t18*t76;
+                const double t78 = t22*t25;
+                const double t79 = t29*t3;
+                const double t80 = t72*t73;
+                const double t81 = t10*t80;
+                const double t82 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t3 - 2.0*t20 - 2.0*t23;
+                const double t83 = (1.0/(t16*t16));
+                const double t84 = t15*t83;
+                const double t85 = t82*t84;
+                const double t86 = ((1.0/2.0))*t83;
+                const double t87 = t82*t86;
+                const double t88 = -cos_phi_U*cos_theta_bc*l_U_*t25*t3 + t11*t87 + t20*t25 + t4*t87;
+                const double t89 = -t88;
+                const double t90 = (1.0/(t26*sqrt(t26)));
+                const double t91 = t43*t90;
+                const double t92 = t89*t91;
+                const double t93 = cos_alpha_K*t90;
+                const double t94 = t89*t93;
+                const double t95 = cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t15*t25*t28 - t19*t77 - t30*t92 - t36*t94 - t76*t81 - t78*t79 - t79*t85;
+                const double t96 = t18*t29;
+                const double t97 = t35*t76;
+                const double t98 = l_U_*sin_alpha_K*t21*t25*t28*t3*u_ + sin_alpha_K*t15*t25*t3*t89*t90*u_ + sin_alpha_K*t15*t28*t3*t82*t83*u_ - t19*t96 - t30*t94 - t53*t80 - t70*t97;
+                const double t99 = d_JK_*t95 + t39*t98 - t70*t71 + t72*t75;
+                const double t100 = t68*t99;
+                const double t101 = t29*t64;
+                const double t102 = t62*t76;
+                const double t103 = 2.0*t48;
+                const double t104 = 2.0*l_G_;
+                const double t105 = t10*t76;
+                const double t106 = t29*t35;
+                const double t107 = t63*(2.0*l_G_*l_U_*t18*t21 + 2.0*l_G_*t15*t72*t73 - t101*t88 - t102*t88) + t65*(2.0*cos_phi_kh*l_GH_*t98 + 2.0*l_G_*t3*t72*t73 - t103*t70 - t64*t95) + t66*(t103*t19 + t104*t81 + t62*(t105*t78 + t105*t85 + t19*t97 + t29*t72*t74 + t49*t94 + t51*t92 - t70*t96) - t64*(sin_alpha_K*t18*t3*t89*t90*u_ + sin_alpha_K*t28*t3*t72*t73*u_ - t106*t19 - t51*t94 - t53*t78 - t53*t85 - t70*t77));
+                const double t108 = t40*t61;
+                const double t109 = t107*t108;
+                const double t110 = cos_theta_oa*t0;
+                const double t111 = cos_theta_oa*sin_phi_L*sin_theta_L - t13;
+                const double t112 = l_L_*t111;
+                const double t113 = t10*t112;
+                const double t114 = sin_phi_L*t7 + t8;
+                const double t115 = l_L_*t114;
+                const double t116 = t115*t15;
+                const double t117 = -cos_phi_L*cos_theta_oa*l_L_*t3 + t113 + t116;
+                const double t118 = t117*t73;
+                const double t119 = t10*t118;
+                const double t120 = t110*t3;
+                const double t121 = 2.0*t113 + 2.0*t116 - 2.0*t120;
+                const double t122 = t121*t84;
+                const double t123 = t121*t86;
+                const double t124 = -l_L_*t10*t111*t25 + t11*t123 + t120*t25 + t123*t4;
+                const double t125 = -t124;
+                const double t126 = t125*t91;
+                const double t127 = t125*t93;
+                const double t128 = cos_alpha_K*l_L_*t114*t25*t28*t3 + l_L_*sin_alpha_K*t111*t18*t28*u_ - t106*t110 - t119*t76 - t122*t79 - t126*t30 - t127*t36;
+                const double t129 = t115*t25;
+                const double t130 = t3*t76;
+                const double t131 = t110*t97 + t112*t96 - t118*t53 + t122*t130 + t126*t36 - t127*t30 - t129*t130;
+                const double t132 = d_JK_*t128 + t110*t71 - t110 + t117*t75 + t131*t39;
+                const double t133 = -t117;
+                const double t134 = t133*t18;
+                const double t135 = 2.0*t110;
+                const double t136 = t117*t74;
+                const double t137 = 2.0*t112;
+                const double t138 = t63*(2.0*l_G_*t117*t15*t73 + 2.0*l_L_*t114 - t101*t124 - t102*t124 - 2.0*t115*t48) + t65*(t104*t136 - t128*t64 + t131*t62 + t135*t48 - t135) + t66*(t104*t119 - t137*t48 + t137 + t62*(t105*t122 - t105*t129 + t110*t96 - t112*t97 + t126*t51 + t127*t49 + t136*t29) - t64*(t106*t112 + t110*t77 - t122*t53 + t126*t49 - t127*t51 + t129*t53 + t136*t76));
+                const double t139 = t108*t138;
+                const double t140 = (1.0/((-t100*t134 + t109*t134 + t132*t58*t68 - t139*t58)));
+                const double t141 = t107*t61;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t140*(t18*t24*t40*t57 - t58*t60*t68 - t69*(-t100 + t109))), bad);
@@ -7937,35 +7944,35 @@ static FW_NOINLINE FW_CLONES void fw_closure_residual_ball_body(size_t n, const 
             if (beyond_theta_oa)
                 fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             else
-                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+                fw_sincos_wide_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             if (beyond_theta_bc)
                 fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             else
-                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+                fw_sincos_wide_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             if (beyond_alpha_K)
                 fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             else
-                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+                fw_sincos_wide_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             if (beyond_theta_L)
                 fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             else
-                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+                fw_sincos_wide_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             if (beyond_phi_L)
                 fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             else
-                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+                fw_sincos_wide_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             if (beyond_theta_U)
                 fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             else
-                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+                fw_sincos_wide_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             if (beyond_phi_U)
                 fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             else
-                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+                fw_sincos_wide_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             if (beyond_phi_kh)
                 fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             else
-                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+                fw_sincos_wide_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_theta_oa = (FW_ALGEBRA_T)sin_theta_oa_b[j], cos_theta_oa = (FW_ALGEBRA_T)cos_theta_oa_b[j];
                 const FW_ALGEBRA_T sin_theta_bc = (FW_ALGEBRA_T)sin_theta_bc_b[j], cos_theta_bc = (FW_ALGEBRA_T)cos_theta_bc_b[j];
@@ -8082,88 +8089,88 @@ static FW_NOINLINE FW_CLONES void fw_closure_check_ball_body(size_t n, const dou
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_WIDE_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_WIDE_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_WIDE_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_WIDE_BITS);
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
-                FW_ALGEBRA_T sin_theta_oa, cos_theta_oa;
-                FW_SINCOS_WIDE(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
-                FW_ALGEBRA_T sin_theta_bc, cos_theta_bc;
-                FW_SINCOS_WIDE(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
-                FW_ALGEBRA_T sin_alpha_K, cos_alpha_K;
-                FW_SINCOS_WIDE(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
-                FW_ALGEBRA_T sin_theta_L, cos_theta_L;
-                FW_SINCOS_WIDE(theta_L[i0 + j], sin_theta_L, cos_theta_L);
-                FW_ALGEBRA_T sin_phi_L, cos_phi_L;
-                FW_SINCOS_WIDE(phi_L[i0 + j], sin_phi_L, cos_phi_L);
-                FW_ALGEBRA_T sin_theta_U, cos_theta_U;
-                FW_SINCOS_WIDE(theta_U[i0 + j], sin_theta_U, cos_theta_U);
-                FW_ALGEBRA_T sin_phi_U, cos_phi_U;
-                FW_SINCOS_WIDE(phi_U[i0 + j], sin_phi_U, cos_phi_U);
-                FW_ALGEBRA_T sin_phi_kh, cos_phi_kh;
-                FW_SINCOS_WIDE(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
-                const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
-                const FW_ALGEBRA_T x_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_U_ = (FW_ALGEBRA_T)l_U[i0 + j];
-                const FW_ALGEBRA_T l_B_ = (FW_ALGEBRA_T)l_B[i0 + j];
-                const FW_ALGEBRA_T l_G_ = (FW_ALGEBRA_T)l_G[i0 + j];
-                const FW_ALGEBRA_T l_GH_ = (FW_ALGEBRA_T)l_GH[i0 + j];
-                const FW_ALGEBRA_T x_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_I_ = (FW_ALGEBRA_T)l_I[i0 + j];
-                const FW_ALGEBRA_T z_a_ = (FW_ALGEBRA_T)z_a[i0 + j];
-                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
-                const FW_ALGEBRA_T t0 = cos_phi_L*l_L_;
-                const FW_ALGEBRA_T t1 = sin_theta_oa*t0;
-                const FW_ALGEBRA_T t2 = cos_phi_U*l_U_;
-                const FW_ALGEBRA_T t3 = -sin_theta_bc*t2 + t1 + z_c_;
-                const FW_ALGEBRA_T t4 = (t3*t3);
-                const FW_ALGEBRA_T t5 = cos_theta_U*cos_theta_bc;
-                const FW_ALGEBRA_T t6 = sin_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t7 = sin_phi_L*sin_theta_oa;
-                const FW_ALGEBRA_T t8 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t7);
-                const FW_ALGEBRA_T t9 = l_U_*(sin_phi_U*t6 + t5) - t8 + y_c_;
-                const FW_ALGEBRA_T t10 = (t9*t9);
-                const FW_ALGEBRA_T t11 = cos_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t12 = -l_L_*(cos_theta_L*t7 - cos_theta_oa*sin_theta_L);
-                const FW_ALGEBRA_T t13 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t11) + t12 + x_c_;
-                const FW_ALGEBRA_T t14 = t10 + (t13*t13) + t4;
-                const FW_ALGEBRA_T t15 = (sqrt(t14));
-                const FW_ALGEBRA_T t16 = (1.0/(t15));
-                const FW_ALGEBRA_T t17 = (1.0/(t14));
-                const FW_ALGEBRA_T t18 = (sqrt(t10*t17 + t17*t4));
-                const FW_ALGEBRA_T t19 = l_GH_*sin_phi_kh;
-                const FW_ALGEBRA_T t20 = cos_phi_kh*l_GH_;
-                const FW_ALGEBRA_T t21 = sin_alpha_K*u_;
-                const FW_ALGEBRA_T t22 = -cos_alpha_K*t18*t19 + l_G_*t13*t16 - t12 - t18*t20*t21 - x_i_;
-                const FW_ALGEBRA_T t23 = (1.0/(t18));
-                const FW_ALGEBRA_T t24 = t16*t23;
-                const FW_ALGEBRA_T t25 = cos_alpha_K*t24;
-                const FW_ALGEBRA_T t26 = t25*t9;
-                const FW_ALGEBRA_T t27 = sin_alpha_K*t24;
-                const FW_ALGEBRA_T t28 = t27*t9;
-                const FW_ALGEBRA_T t29 = t13*t17*t23;
-                const FW_ALGEBRA_T t30 = cos_alpha_K*t29;
-                const FW_ALGEBRA_T t31 = t3*t30;
-                const FW_ALGEBRA_T t32 = cos_phi_kh*l_GH_*(sin_alpha_K*t13*t17*t23*t3*u_ - t26) + l_G_*t16*t3 - t1 - t19*(-t28*u_ - t31) - z_i_;
-                const FW_ALGEBRA_T t33 = t25*t3;
-                const FW_ALGEBRA_T t34 = t30*t9;
-                const FW_ALGEBRA_T t35 = l_G_*t16*t9 - t19*(sin_alpha_K*t16*t23*t3*u_ - t34) + t20*(t21*t29*t9 + t33) + t8 - y_i_;
-                const FW_ALGEBRA_T t36 = (sqrt((t22*t22) + (t32*t32) + (t35*t35)));
-                const FW_ALGEBRA_T t37 = t16*(-cos_theta_bc*t2*t3 + l_U_*t13*(sin_phi_U*t5 + t6) + l_U_*t9*(cos_theta_bc*sin_phi_U*sin_theta_U - t11));
-                const FW_ALGEBRA_T t38 = 2.0*t20;
-                const FW_ALGEBRA_T t39 = 2.0*t19;
-                const FW_ALGEBRA_T t40 = (((1.0/2.0))*t22*(-cos_alpha_K*t18*t38*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t18) + ((1.0/2.0))*t32*(t38*(t28 + t31*u_) - t39*(sin_alpha_K*t13*t17*t23*t3 - t26*u_)) + ((1.0/2.0))*t35*(t38*(-t27*t3 + t34*u_) - t39*(sin_alpha_K*t29*t9 + t33*u_)))/t36;
+                double sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_DOUBLE(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                double sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_DOUBLE(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                double sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_DOUBLE(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                double sin_theta_L, cos_theta_L;
+                FW_SINCOS_DOUBLE(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                double sin_phi_L, cos_phi_L;
+                FW_SINCOS_DOUBLE(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                double sin_theta_U, cos_theta_U;
+                FW_SINCOS_DOUBLE(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                double sin_phi_U, cos_phi_U;
+                FW_SINCOS_DOUBLE(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                double sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_DOUBLE(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_a_ = (double)z_a[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const double t0 = cos_phi_L*l_L_;
+                const double t1 = sin_theta_oa*t0;
+                const double t2 = cos_phi_U*l_U_;
+                const double t3 = -sin_theta_bc*t2 + t1 + z_c_;
+                const double t4 = (t3*t3);
+                const double t5 = cos_theta_U*cos_theta_bc;
+                const double t6 = sin_theta_U*sin_theta_bc;
+                const double t7 = sin_phi_L*sin_theta_oa;
+                const double t8 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t7);
+                const double t9 = l_U_*(sin_phi_U*t6 + t5) - t8 + y_c_;
+                const double t10 = (t9*t9);
+                const double t11 = cos_theta_U*sin_theta_bc;
+                const double t12 = -l_L_*(cos_theta_L*t7 - cos_theta_oa*sin_theta_L);
+                const double t13 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t11) + t12 + x_c_;
+                const double t14 = t10 + (t13*t13) + t4;
+                const double t15 = (sqrt(t14));
+                const double t16 = (1.0/(t15));
+                const double t17 = (1.0/(t14));
+                const double t18 = (sqrt(t10*t17 + t17*t4));
+                const double t19 = l_GH_*sin_phi_kh;
+                const double t20 = cos_phi_kh*l_GH_;
+                const double t21 = sin_alpha_K*u_;
+                const double t22 = -cos_alpha_K*t18*t19 + l_G_*t13*t16 - t12 - t18*t20*t21 - x_i_;
+                const double t23 = (1.0/(t18));
+                const double t24 = t16*t23;
+                const double t25 = cos_alpha_K*t24;
+                const double t26 = t25*t9;
+                const double t27 = sin_alpha_K*t24;
+                const double t28 = t27*t9;
+                const double t29 = t13*t17*t23;
+                const double t30 = cos_alpha_K*t29;
+                const double t31 = t3*t30;
+                const double t32 = cos_phi_kh*l_GH_*(sin_alpha_K*t13*t17*t23*t3*u_ - t26) + l_G_*t16*t3 - t1 - t19*(-t28*u_ - t31) - z_i_;
+                const double t33 = t25*t3;
+                const double t34 = t30*t9;
+                const double t35 = l_G_*t16*t9 - t19*(sin_alpha_K*t16*t23*t3*u_ - t34) + t20*(t21*t29*t9 + t33) + t8 - y_i_;
+                const double t36 = (sqrt((t22*t22) + (t32*t32) + (t35*t35)));
+                const double t37 = t16*(-cos_theta_bc*t2*t3 + l_U_*t13*(sin_phi_U*t5 + t6) + l_U_*t9*(cos_theta_bc*sin_phi_U*sin_theta_U - t11));
+                const double t38 = 2.0*t20;
+                const double t39 = 2.0*t19;
+                const double t40 = (((1.0/2.0))*t22*(-cos_alpha_K*t18*t38*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t18) + ((1.0/2.0))*t32*(t38*(t28 + t31*u_) - t39*(sin_alpha_K*t13*t17*t23*t3 - t26*u_)) + ((1.0/2.0))*t35*(t38*(-t27*t3 + t34*u_) - t39*(sin_alpha_K*t29*t9 + t33*u_)))/t36;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1 - z_a_), bad);
@@ -8207,69 +8214,69 @@ static FW_NOINLINE FW_CLONES void fw_closure_check_ball_body(size_t n, const dou
             else
                 fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
-                const FW_ALGEBRA_T sin_theta_oa = (FW_ALGEBRA_T)sin_theta_oa_b[j], cos_theta_oa = (FW_ALGEBRA_T)cos_theta_oa_b[j];
-                const FW_ALGEBRA_T sin_theta_bc = (FW_ALGEBRA_T)sin_theta_bc_b[j], cos_theta_bc = (FW_ALGEBRA_T)cos_theta_bc_b[j];
-                const FW_ALGEBRA_T sin_alpha_K = (FW_ALGEBRA_T)sin_alpha_K_b[j], cos_alpha_K = (FW_ALGEBRA_T)cos_alpha_K_b[j];
-                const FW_ALGEBRA_T sin_theta_L = (FW_ALGEBRA_T)sin_theta_L_b[j], cos_theta_L = (FW_ALGEBRA_T)cos_theta_L_b[j];
-                const FW_ALGEBRA_T sin_phi_L = (FW_ALGEBRA_T)sin_phi_L_b[j], cos_phi_L = (FW_ALGEBRA_T)cos_phi_L_b[j];
-                const FW_ALGEBRA_T sin_theta_U = (FW_ALGEBRA_T)sin_theta_U_b[j], cos_theta_U = (FW_ALGEBRA_T)cos_theta_U_b[j];
-                const FW_ALGEBRA_T sin_phi_U = (FW_ALGEBRA_T)sin_phi_U_b[j], cos_phi_U = (FW_ALGEBRA_T)cos_phi_U_b[j];
-                const FW_ALGEBRA_T sin_phi_kh = (FW_ALGEBRA_T)sin_phi_kh_b[j], cos_phi_kh = (FW_ALGEBRA_T)cos_phi_kh_b[j];
-                const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
-                const FW_ALGEBRA_T x_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_U_ = (FW_ALGEBRA_T)l_U[i0 + j];
-                const FW_ALGEBRA_T l_B_ = (FW_ALGEBRA_T)l_B[i0 + j];
-                const FW_ALGEBRA_T l_G_ = (FW_ALGEBRA_T)l_G[i0 + j];
-                const FW_ALGEBRA_T l_GH_ = (FW_ALGEBRA_T)l_GH[i0 + j];
-                const FW_ALGEBRA_T x_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_I_ = (FW_ALGEBRA_T)l_I[i0 + j];
-                const FW_ALGEBRA_T z_a_ = (FW_ALGEBRA_T)z_a[i0 + j];
-                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
-                const FW_ALGEBRA_T t0 = cos_phi_L*l_L_;
-                const FW_ALGEBRA_T t1 = sin_theta_oa*t0;
-                const FW_ALGEBRA_T t2 = cos_phi_U*l_U_;
-                const FW_ALGEBRA_T t3 = -sin_theta_bc*t2 + t1 + z_c_;
-                const FW_ALGEBRA_T t4 = (t3*t3);
-                const FW_ALGEBRA_T t5 = cos_theta_U*cos_theta_bc;
-                const FW_ALGEBRA_T t6 = sin_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t7 = sin_phi_L*sin_theta_oa;
-                const FW_ALGEBRA_T t8 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t7);
-                const FW_ALGEBRA_T t9 = l_U_*(sin_phi_U*t6 + t5) - t8 + y_c_;
-                const FW_ALGEBRA_T t10 = (t9*t9);
-                const FW_ALGEBRA_T t11 = cos_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t12 = -l_L_*(cos_theta_L*t7 - cos_theta_oa*sin_theta_L);
-                const FW_ALGEBRA_T t13 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t11) + t12 + x_c_;
-                const FW_ALGEBRA_T t14 = t10 + (t13*t13) + t4;
-                const FW_ALGEBRA_T t15 = (sqrt(t14));
-                const FW_ALGEBRA_T t16 = (1.0/(t15));
-                const FW_ALGEBRA_T t17 = (1.0/(t14));
-                const FW_ALGEBRA_T t18 = (sqrt(t10*t17 + t17*t4));
-                const FW_ALGEBRA_T t19 = l_GH_*sin_phi_kh;
-                const FW_ALGEBRA_T t20 = cos_phi_kh*l_GH_;
-                const FW_ALGEBRA_T t21 = sin_alpha_K*u_;
-                const FW_ALGEBRA_T t22 = -cos_alpha_K*t18*t19 + l_G_*t13*t16 - t12 - t18*t20*t21 - x_i_;
-                const FW_ALGEBRA_T t23 = (1.0/(t18));
-                const FW_ALGEBRA_T t24 = t16*t23;
-                const FW_ALGEBRA_T t25 = cos_alpha_K*t24;
-                const FW_ALGEBRA_T t26 = t25*t9;
-                const FW_ALGEBRA_T t27 = sin_alpha_K*t24;
-                const FW_ALGEBRA_T t28 = t27*t9;
-                const FW_ALGEBRA_T t29 = t13*t17*t23;
-                const FW_ALGEBRA_T t30 = cos_alpha_K*t29;
-                const FW_ALGEBRA_T t31 = t3*t30;
-                const FW_ALGEBRA_T t32 = cos_phi_kh*l_GH_*(sin_alpha_K*t13*t17*t23*t3*u_ - t26) + l_G_*t16*t3 - t1 - t19*(-t28*u_ - t31) - z_i_;
-                const FW_ALGEBRA_T t33 = t25*t3;
-                const FW_ALGEBRA_T t34 = t30*t9;
-                const FW_ALGEBRA_T t35 = l_G_*t16*t9 - t19*(sin_alpha_K*t16*t23*t3*u_ - t34) + t20*(t21*t29*t9 + t33) + t8 - y_i_;
-                const FW_ALGEBRA_T t36 = (sqrt((t22*t22) + (t32*t32) + (t35*t35)));
-                const FW_ALGEBRA_T t37 = t16*(-cos_theta_bc*t2*t3 + l_U_*t13*(sin_phi_U*t5 + t6) + l_U_*t9*(cos_theta_bc*sin_phi_U*sin_theta_U - t11));
-                const FW_ALGEBRA_T t38 = 2.0*t20;
-                const FW_ALGEBRA_T t39 = 2.0*t19;
-                const FW_ALGEBRA_T t40 = (((1.0/2.0))*t22*(-cos_alpha_K*t18*t38*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t18) + ((1.0/2.0))*t32*(t38*(t28 + t31*u_) - t39*(sin_alpha_K*t13*t17*t23*t3 - t26*u_)) + ((1.0/2.0))*t35*(t38*(-t27*t3 + t34*u_) - t39*(sin_alpha_K*t29*t9 + t33*u_)))/t36;
+                const double sin_theta_oa = (double)sin_theta_oa_b[j], cos_theta_oa = (double)cos_theta_oa_b[j];
+                const double sin_theta_bc = (double)sin_theta_bc_b[j], cos_theta_bc = (double)cos_theta_bc_b[j];
+                const double sin_alpha_K = (double)sin_alpha_K_b[j], cos_alpha_K = (double)cos_alpha_K_b[j];
+                const double sin_theta_L = (double)sin_theta_L_b[j], cos_theta_L = (double)cos_theta_L_b[j];
+                const double sin_phi_L = (double)sin_phi_L_b[j], cos_phi_L = (double)cos_phi_L_b[j];
+                const double sin_theta_U = (double)sin_theta_U_b[j], cos_theta_U = (double)cos_theta_U_b[j];
+                const double sin_phi_U = (double)sin_phi_U_b[j], cos_phi_U = (double)cos_phi_U_b[j];
+                const double sin_phi_kh = (double)sin_phi_kh_b[j], cos_phi_kh = (double)cos_phi_kh_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_a_ = (double)z_a[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const double t0 = cos_phi_L*l_L_;
+                const double t1 = sin_theta_oa*t0;
+                const double t2 = cos_phi_U*l_U_;
+                const double t3 = -sin_theta_bc*t2 + t1 + z_c_;
+                const double t4 = (t3*t3);
+                const double t5 = cos_theta_U*cos_theta_bc;
+                const double t6 = sin_theta_U*sin_theta_bc;
+                const double t7 = sin_phi_L*sin_theta_oa;
+                const double t8 = l_L_*(cos_theta_L*cos_theta_oa + sin_theta_L*t7);
+                const double t9 = l_U_*(sin_phi_U*t6 + t5) - t8 + y_c_;
+                const double t10 = (t9*t9);
+                const double t11 = cos_theta_U*sin_theta_bc;
+                const double t12 = -l_L_*(cos_theta_L*t7 - cos_theta_oa*sin_theta_L);
+                const double t13 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t11) + t12 + x_c_;
+                const double t14 = t10 + (t13*t13) + t4;
+                const double t15 = (sqrt(t14));
+                const double t16 = (1.0/(t15));
+                const double t17 = (1.0/(t14));
+                const double t18 = (sqrt(t10*t17 + t17*t4));
+                const double t19 = l_GH_*sin_phi_kh;
+                const double t20 = cos_phi_kh*l_GH_;
+                const double t21 = sin_alpha_K*u_;
+                const double t22 = -cos_alpha_K*t18*t19 + l_G_*t13*t16 - t12 - t18*t20*t21 - x_i_;
+                const double t23 = (1.0/(t18));
+                const double t24 = t16*t23;
+                const double t25 = cos_alpha_K*t24;
+                const double t26 = t25*t9;
+                const double t27 = sin_alpha_K*t24;
+                const double t28 = t27*t9;
+                const double t29 = t13*t17*t23;
+                const double t30 = cos_alpha_K*t29;
+                const double t31 = t3*t30;
+                const double t32 = cos_phi_kh*l_GH_*(sin_alpha_K*t13*t17*t23*t3*u_ - t26) + l_G_*t16*t3 - t1 - t19*(-t28*u_ - t31) - z_i_;
+                const double t33 = t25*t3;
+                const double t34 = t30*t9;
+                const double t35 = l_G_*t16*t9 - t19*(sin_alpha_K*t16*t23*t3*u_ - t34) + t20*(t21*t29*t9 + t33) + t8 - y_i_;
+                const double t36 = (sqrt((t22*t22) + (t32*t32) + (t35*t35)));
+                const double t37 = t16*(-cos_theta_bc*t2*t3 + l_U_*t13*(sin_phi_U*t5 + t6) + l_U_*t9*(cos_theta_bc*sin_phi_U*sin_theta_U - t11));
+                const double t38 = 2.0*t20;
+                const double t39 = 2.0*t19;
+                const double t40 = (((1.0/2.0))*t22*(-cos_alpha_K*t18*t38*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t18) + ((1.0/2.0))*t32*(t38*(t28 + t31*u_) - t39*(sin_alpha_K*t13*t17*t23*t3 - t26*u_)) + ((1.0/2.0))*t35*(t38*(-t27*t3 + t34*u_) - t39*(sin_alpha_K*t29*t9 + t33*u_)))/t36;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-t1 - z_a_), bad);
@@ -8348,166 +8355,166 @@ static FW_NOINLINE FW_CLONES void fw_closure_step_ball_body(size_t n, const doub
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_WIDE_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_WIDE_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_WIDE_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_WIDE_BITS);
+            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
-                FW_ALGEBRA_T sin_theta_oa, cos_theta_oa;
-                FW_SINCOS_WIDE(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
-                FW_ALGEBRA_T sin_theta_bc, cos_theta_bc;
-                FW_SINCOS_WIDE(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
-                FW_ALGEBRA_T sin_alpha_K, cos_alpha_K;
-                FW_SINCOS_WIDE(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
-                FW_ALGEBRA_T sin_theta_L, cos_theta_L;
-                FW_SINCOS_WIDE(theta_L[i0 + j], sin_theta_L, cos_theta_L);
-                FW_ALGEBRA_T sin_phi_L, cos_phi_L;
-                FW_SINCOS_WIDE(phi_L[i0 + j], sin_phi_L, cos_phi_L);
-                FW_ALGEBRA_T sin_theta_U, cos_theta_U;
-                FW_SINCOS_WIDE(theta_U[i0 + j], sin_theta_U, cos_theta_U);
-                FW_ALGEBRA_T sin_phi_U, cos_phi_U;
-                FW_SINCOS_WIDE(phi_U[i0 + j], sin_phi_U, cos_phi_U);
-                FW_ALGEBRA_T sin_phi_kh, cos_phi_kh;
-                FW_SINCOS_WIDE(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
-                const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
-                const FW_ALGEBRA_T x_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_U_ = (FW_ALGEBRA_T)l_U[i0 + j];
-                const FW_ALGEBRA_T l_B_ = (FW_ALGEBRA_T)l_B[i0 + j];
-                const FW_ALGEBRA_T l_G_ = (FW_ALGEBRA_T)l_G[i0 + j];
-                const FW_ALGEBRA_T l_GH_ = (FW_ALGEBRA_T)l_GH[i0 + j];
-                const FW_ALGEBRA_T x_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_I_ = (FW_ALGEBRA_T)l_I[i0 + j];
-                const FW_ALGEBRA_T z_a_ = (FW_ALGEBRA_T)z_a[i0 + j];
-                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
-                const FW_ALGEBRA_T t0 = cos_phi_L*l_L_;
-                const FW_ALGEBRA_T t1 = sin_theta_oa*t0;
-                const FW_ALGEBRA_T t2 = -t1 - z_a_;
-                const FW_ALGEBRA_T t3 = 1.0/(cos_phi_L*cos_theta_oa*l_L_);
-                const FW_ALGEBRA_T t4 = cos_phi_U*l_U_;
-                const FW_ALGEBRA_T t5 = -sin_theta_bc*t4 + t1 + z_c_;
-                const FW_ALGEBRA_T t6 = (t5*t5);
-                const FW_ALGEBRA_T t7 = cos_theta_U*cos_theta_bc;
-                const FW_ALGEBRA_T t8 = sin_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t9 = cos_theta_L*cos_theta_oa;
-                const FW_ALGEBRA_T t10 = sin_theta_L*sin_theta_oa;
-                const FW_ALGEBRA_T t11 = l_L_*(sin_phi_L*t10 + t9);
-                const FW_ALGEBRA_T t12 = l_U_*(sin_phi_U*t8 + t7) - t11 + y_c_;
-                const FW_ALGEBRA_T t13 = (t12*t12);
-                const FW_ALGEBRA_T t14 = cos_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t15 = cos_theta_L*sin_theta_oa;
-                const FW_ALGEBRA_T t16 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t15);
-                const FW_ALGEBRA_T t17 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t14) + t16 + x_c_;
-                const FW_ALGEBRA_T t18 = t13 + (t17*t17) + t6;
-                const FW_ALGEBRA_T t19 = (1.0/(t18));
-                const FW_ALGEBRA_T t20 = t13*t19 + t19*t6;
-                const FW_ALGEBRA_T t21 = (sqrt(t20));
-                const FW_ALGEBRA_T t22 = cos_phi_kh*l_GH_;
-                const FW_ALGEBRA_T t23 = 2.0*t22;
-                const FW_ALGEBRA_T t24 = (sqrt(t18));
-                const FW_ALGEBRA_T t25 = (1.0/(t24));
-                const FW_ALGEBRA_T t26 = l_GH_*sin_phi_kh;
-                const FW_ALGEBRA_T t27 = sin_alpha_K*u_;
-                const FW_ALGEBRA_T t28 = -cos_alpha_K*t21*t26 + l_G_*t17*t25 - t16 - t21*t22*t27 - x_i_;
-                const FW_ALGEBRA_T t29 = ((1.0/2.0))*t28;
-                const FW_ALGEBRA_T t30 = (1.0/(t21));
-                const FW_ALGEBRA_T t31 = t25*t30;
-                const FW_ALGEBRA_T t32 = t12*t31;
-                const FW_ALGEBRA_T t33 = sin_alpha_K*t32;
-                const FW_ALGEBRA_T t34 = cos_alpha_K*t5;
-                const FW_ALGEBRA_T t35 = t19*t30;
-                const FW_ALGEBRA_T t36 = t17*t35;
-                const FW_ALGEBRA_T t37 = t34*t36;
-                const FW_ALGEBRA_T t38 = cos_alpha_K*t32;
-                const FW_ALGEBRA_T t39 = 2.0*t26;
-                const FW_ALGEBRA_T t40 = cos_phi_kh*l_GH_*(sin_alpha_K*t17*t19*t30*t5*u_ - t38) + l_G_*t25*t5 - t1 - t26*(-t33*u_ - t37) - z_i_;
-                const FW_ALGEBRA_T t41 = ((1.0/2.0))*t40;
-                const FW_ALGEBRA_T t42 = t31*t34;
-                const FW_ALGEBRA_T t43 = t12*t36;
-                const FW_ALGEBRA_T t44 = sin_alpha_K*t5;
-                const FW_ALGEBRA_T t45 = cos_alpha_K*t12;
-                const FW_ALGEBRA_T t46 = t36*t45;
-                const FW_ALGEBRA_T t47 = l_G_*t25;
-                const FW_ALGEBRA_T t48 = t11 + t12*t47 + t22*(t27*t43 + t42) - t26*(sin_alpha_K*t25*t30*t5*u_ - t46) - y_i_;
-                const FW_ALGEBRA_T t49 = ((1.0/2.0))*t48;
-                const FW_ALGEBRA_T t50 = t29*(-cos_alpha_K*t21*t23*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t21) + t41*(t23*(t33 + t37*u_) - t39*(sin_alpha_K*t17*t19*t30*t5 - t38*u_)) + t49*(t23*(-t31*t44 + t46*u_) - t39*(sin_alpha_K*t43 + t42*u_));
-                const FW_ALGEBRA_T t51 = (sqrt((t28*t28) + (t40*t40) + (t48*t48)));
-                const FW_ALGEBRA_T t52 = (1.0/(t51));
-                const FW_ALGEBRA_T t53 = cos_theta_oa*t0;
-                const FW_ALGEBRA_T t54 = t52*t53*(-l_B_ + t24);
-                const FW_ALGEBRA_T t55 = cos_theta_oa*sin_phi_L*sin_theta_L - t15;
-                const FW_ALGEBRA_T t56 = l_L_*t55;
-                const FW_ALGEBRA_T t57 = t12*t56;
-                const FW_ALGEBRA_T t58 = sin_phi_L*t9 + t10;
-                const FW_ALGEBRA_T t59 = l_L_*t58;
-                const FW_ALGEBRA_T t60 = t17*t59;
-                const FW_ALGEBRA_T t61 = -cos_phi_L*cos_theta_oa*l_L_*t5 + t57 + t60;
-                const FW_ALGEBRA_T t62 = t25*t52;
-                const FW_ALGEBRA_T t63 = -t61*t62;
-                const FW_ALGEBRA_T t64 = cos_theta_bc*t4;
-                const FW_ALGEBRA_T t65 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t14);
-                const FW_ALGEBRA_T t66 = t12*t65;
-                const FW_ALGEBRA_T t67 = sin_phi_U*t7 + t8;
-                const FW_ALGEBRA_T t68 = l_U_*t67;
-                const FW_ALGEBRA_T t69 = t17*t68;
-                const FW_ALGEBRA_T t70 = -t5*t64 + t66 + t69;
-                const FW_ALGEBRA_T t71 = t24*t3*t51/(t50*t70);
-                const FW_ALGEBRA_T t72 = (1.0/(t18*sqrt(t18)));
-                const FW_ALGEBRA_T t73 = -t70;
-                const FW_ALGEBRA_T t74 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t5 - 2.0*t66 - 2.0*t69;
-                const FW_ALGEBRA_T t75 = (1.0/(t18*t18));
-                const FW_ALGEBRA_T t76 = ((1.0/2.0))*t75;
-                const FW_ALGEBRA_T t77 = t74*t76;
-                const FW_ALGEBRA_T t78 = -cos_phi_U*cos_theta_bc*l_U_*t19*t5 + t13*t77 + t19*t66 + t6*t77;
-                const FW_ALGEBRA_T t79 = cos_alpha_K*t30*t39;
-                const FW_ALGEBRA_T t80 = t27*t30;
-                const FW_ALGEBRA_T t81 = t23*t80;
-                const FW_ALGEBRA_T t82 = 2.0*t47;
-                const FW_ALGEBRA_T t83 = cos_alpha_K*t31;
-                const FW_ALGEBRA_T t84 = t27*t36;
-                const FW_ALGEBRA_T t85 = t72*t73;
-                const FW_ALGEBRA_T t86 = t30*t45;
-                const FW_ALGEBRA_T t87 = -t78;
-                const FW_ALGEBRA_T t88 = (1.0/(t20*sqrt(t20)));
-                const FW_ALGEBRA_T t89 = t25*t88;
-                const FW_ALGEBRA_T t90 = t87*t89;
-                const FW_ALGEBRA_T t91 = t27*t31;
-                const FW_ALGEBRA_T t92 = t35*t68;
-                const FW_ALGEBRA_T t93 = t12*t85;
-                const FW_ALGEBRA_T t94 = t30*t34;
-                const FW_ALGEBRA_T t95 = t17*t75;
-                const FW_ALGEBRA_T t96 = t74*t95;
-                const FW_ALGEBRA_T t97 = t12*t27;
-                const FW_ALGEBRA_T t98 = t17*t19*t88;
-                const FW_ALGEBRA_T t99 = t87*t98;
-                const FW_ALGEBRA_T t100 = 2.0*l_G_;
-                const FW_ALGEBRA_T t101 = t30*t97;
-                const FW_ALGEBRA_T t102 = cos_alpha_K*t36;
-                const FW_ALGEBRA_T t103 = t29*(2.0*l_G_*l_U_*t25*t67 + 2.0*l_G_*t17*t72*t73 - t78*t79 - t78*t81) + t41*(2.0*cos_phi_kh*l_GH_*(l_U_*sin_alpha_K*t19*t30*t5*t67*u_ + sin_alpha_K*t17*t19*t5*t87*t88*u_ + sin_alpha_K*t17*t30*t5*t74*t75*u_ - t45*t90 - t64*t84 - t65*t83 - t85*t86) + 2.0*l_G_*t5*t72*t73 - t39*(cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t17*t19*t30 - t34*t92 - t34*t99 - t65*t91 - t80*t93 - t90*t97 - t94*t96) - t64*t82) + t49*(t100*t93 + t23*(t101*t96 + t34*t90 - t64*t83 + t65*t84 + t85*t94 + t92*t97 + t97*t99) - t39*(sin_alpha_K*t25*t5*t87*t88*u_ + sin_alpha_K*t30*t5*t72*t73*u_ - t102*t65 - t45*t92 - t45*t99 - t64*t91 - t86*t96) + t65*t82);
-                const FW_ALGEBRA_T t104 = t5*t53;
-                const FW_ALGEBRA_T t105 = -2.0*t104 + 2.0*t57 + 2.0*t60;
-                const FW_ALGEBRA_T t106 = t105*t76;
-                const FW_ALGEBRA_T t107 = t104*t19 + t106*t13 + t106*t6 - t19*t57;
-                const FW_ALGEBRA_T t108 = 2.0*t53;
-                const FW_ALGEBRA_T t109 = t61*t72;
-                const FW_ALGEBRA_T t110 = t100*t109;
-                const FW_ALGEBRA_T t111 = t44*u_;
-                const FW_ALGEBRA_T t112 = t35*t59;
-                const FW_ALGEBRA_T t113 = t111*t30;
-                const FW_ALGEBRA_T t114 = t105*t95;
-                const FW_ALGEBRA_T t115 = -t107;
-                const FW_ALGEBRA_T t116 = t115*t89;
-                const FW_ALGEBRA_T t117 = t115*t98;
-                const FW_ALGEBRA_T t118 = 2.0*t56;
+                double sin_theta_oa, cos_theta_oa;
+                FW_SINCOS_DOUBLE(theta_oa[i0 + j], sin_theta_oa, cos_theta_oa);
+                double sin_theta_bc, cos_theta_bc;
+                FW_SINCOS_DOUBLE(theta_bc[i0 + j], sin_theta_bc, cos_theta_bc);
+                double sin_alpha_K, cos_alpha_K;
+                FW_SINCOS_DOUBLE(alpha_K[i0 + j], sin_alpha_K, cos_alpha_K);
+                double sin_theta_L, cos_theta_L;
+                FW_SINCOS_DOUBLE(theta_L[i0 + j], sin_theta_L, cos_theta_L);
+                double sin_phi_L, cos_phi_L;
+                FW_SINCOS_DOUBLE(phi_L[i0 + j], sin_phi_L, cos_phi_L);
+                double sin_theta_U, cos_theta_U;
+                FW_SINCOS_DOUBLE(theta_U[i0 + j], sin_theta_U, cos_theta_U);
+                double sin_phi_U, cos_phi_U;
+                FW_SINCOS_DOUBLE(phi_U[i0 + j], sin_phi_U, cos_phi_U);
+                double sin_phi_kh, cos_phi_kh;
+                FW_SINCOS_DOUBLE(phi_kh[i0 + j], sin_phi_kh, cos_phi_kh);
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_a_ = (double)z_a[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const double t0 = cos_phi_L*l_L_;
+                const double t1 = sin_theta_oa*t0;
+                const double t2 = -t1 - z_a_;
+                const double t3 = 1.0/(cos_phi_L*cos_theta_oa*l_L_);
+                const double t4 = cos_phi_U*l_U_;
+                const double t5 = -sin_theta_bc*t4 + t1 + z_c_;
+                const double t6 = (t5*t5);
+                const double t7 = cos_theta_U*cos_theta_bc;
+                const double t8 = sin_theta_U*sin_theta_bc;
+                const double t9 = cos_theta_L*cos_theta_oa;
+                const double t10 = sin_theta_L*sin_theta_oa;
+                const double t11 = l_L_*(sin_phi_L*t10 + t9);
+                const double t12 = l_U_*(sin_phi_U*t8 + t7) - t11 + y_c_;
+                const double t13 = (t12*t12);
+                const double t14 = cos_theta_U*sin_theta_bc;
+                const double t15 = cos_theta_L*sin_theta_oa;
+                const double t16 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t15);
+                const double t17 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t14) + t16 + x_c_;
+                const double t18 = t13 + (t17*t17) + t6;
+                const double t19 = (1.0/(t18));
+                const double t20 = t13*t19 + t19*t6;
+                const double t21 = (sqrt(t20));
+                const double t22 = cos_phi_kh*l_GH_;
+                const double t23 = 2.0*t22;
+                const double t24 = (sqrt(t18));
+                const double t25 = (1.0/(t24));
+                const double t26 = l_GH_*sin_phi_kh;
+                const double t27 = sin_alpha_K*u_;
+                const double t28 = -cos_alpha_K*t21*t26 + l_G_*t17*t25 - t16 - t21*t22*t27 - x_i_;
+                const double t29 = ((1.0/2.0))*t28;
+                const double t30 = (1.0/(t21));
+                const double t31 = t25*t30;
+                const double t32 = t12*t31;
+                const double t33 = sin_alpha_K*t32;
+                const double t34 = cos_alpha_K*t5;
+                const double t35 = t19*t30;
+                const double t36 = t17*t35;
+                const double t37 = t34*t36;
+                const double t38 = cos_alpha_K*t32;
+                const double t39 = 2.0*t26;
+                const double t40 = cos_phi_kh*l_GH_*(sin_alpha_K*t17*t19*t30*t5*u_ - t38) + l_G_*t25*t5 - t1 - t26*(-t33*u_ - t37) - z_i_;
+                const double t41 = ((1.0/2.0))*t40;
+                const double t42 = t31*t34;
+                const double t43 = t12*t36;
+                const double t44 = sin_alpha_K*t5;
+                const double t45 = cos_alpha_K*t12;
+                const double t46 = t36*t45;
+                const double t47 = l_G_*t25;
+                const double t48 = t11 + t12*t47 + t22*(t27*t43 + t42) - t26*(sin_alpha_K*t25*t30*t5*u_ - t46) - y_i_;
+                const double t49 = ((1.0/2.0))*t48;
+                const double t50 = t29*(-cos_alpha_K*t21*t23*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t21) + t41*(t23*(t33 + t37*u_) - t39*(sin_alpha_K*t17*t19*t30*t5 - t38*u_)) + t49*(t23*(-t31*t44 + t46*u_) - t39*(sin_alpha_K*t43 + t42*u_));
+                const double t51 = (sqrt((t28*t28) + (t40*t40) + (t48*t48)));
+                const double t52 = (1.0/(t51));
+                const double t53 = cos_theta_oa*t0;
+                const double t54 = t52*t53*(-l_B_ + t24);
+                const double t55 = cos_theta_oa*sin_phi_L*sin_theta_L - t15;
+                const double t56 = l_L_*t55;
+                const double t57 = t12*t56;
+                const double t58 = sin_phi_L*t9 + t10;
+                const double t59 = l_L_*t58;
+                const double t60 = t17*t59;
+                const double t61 = -cos_phi_L*cos_theta_oa*l_L_*t5 + t57 + t60;
+                const double t62 = t25*t52;
+                const double t63 = -t61*t62;
+                const double t64 = cos_theta_bc*t4;
+                const double t65 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t14);
+                const double t66 = t12*t65;
+                const double t67 = sin_phi_U*t7 + t8;
+                const double t68 = l_U_*t67;
+                const double t69 = t17*t68;
+                const double t70 = -t5*t64 + t66 + t69;
+                const double t71 = t24*t3*t51/(t50*t70);
+                const double t72 = (1.0/(t18*sqrt(t18)));
+                const double t73 = -t70;
+                const double t74 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t5 - 2.0*t66 - 2.0*t69;
+                const double t75 = (1.0/(t18*t18));
+                const double t76 = ((1.0/2.0))*t75;
+                const double t77 = t74*t76;
+                const double t78 = -cos_phi_U*cos_theta_bc*l_U_*t19*t5 + t13*t77 + t19*t66 + t6*t77;
+                const double t79 = cos_alpha_K*t30*t39;
+                const double t80 = t27*t30;
+                const double t81 = t23*t80;
+                const double t82 = 2.0*t47;
+                const double t83 = cos_alpha_K*t31;
+                const double t84 = t27*t36;
+                const double t85 = t72*t73;
+                const double t86 = t30*t45;
+                const double t87 = -t78;
+                const double t88 = (1.0/(t20*sqrt(t20)));
+                const double t89 = t25*t88;
+                const double t90 = t87*t89;
+                const double t91 = t27*t31;
+                const double t92 = t35*t68;
+                const double t93 = t12*t85;
+                const double t94 = t30*t34;
+                const double t95 = t17*t75;
+                const double t96 = t74*t95;
+                const double t97 = t12*t27;
+                const double t98 = t17*t19*t88;
+                const double t99 = t87*t98;
+                const double t100 = 2.0*l_G_;
+                const double t101 = t30*t97;
+                const double t102 = cos_alpha_K*t36;
+                const double t103 = t29*(2.0*l_G_*l_U_*t25*t67 + 2.0*l_G_*t17*t72*t73 - t78*t79 - t78*t81) + t41*(2.0*cos_phi_kh*l_GH_*(l_U_*sin_alpha_K*t19*t30*t5*t67*u_ + sin_alpha_K*t17*t19*t5*t87*t88*u_ + sin_alpha_K*t17*t30*t5*t74*t75*u_ - t45*t90 - t64*t84 - t65*t83 - t85*t86) + 2.0*l_G_*t5*t72*t73 - t39*(cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t17*t19*t30 - t34*t92 - t34*t99 - t65*t91 - t80*t93 - t90*t97 - t94*t96) - t64*t82) + t49*(t100*t93 + t23*(t101*t96 + t34*t90 - t64*t83 + t65*t84 + t85*t94 + t92*t97 + t97*t99) - t39*(sin_alpha_K*t25*t5*t87*t88*u_ + sin_alpha_K*t30*t5*t72*t73*u_ - t102*t65 - t45*t92 - t45*t99 - t64*t91 - t86*t96) + t65*t82);
+                const double t104 = t5*t53;
+                const double t105 = -2.0*t104 + 2.0*t57 + 2.0*t60;
+                const double t106 = t105*t76;
+                const double t107 = t104*t19 + t106*t13 + t106*t6 - t19*t57;
+                const double t108 = 2.0*t53;
+                const double t109 = t61*t72;
+                const double t110 = t100*t109;
+                const double t111 = t44*u_;
+                const double t112 = t35*t59;
+                const double t113 = t111*t30;
+                const double t114 = t105*t95;
+                const double t115 = -t107;
+                const double t116 = t115*t89;
+                const double t117 = t115*t98;
+                const double t118 = 2.0*t56;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t2*t3), bad);
@@ -8548,147 +8555,147 @@ static FW_NOINLINE FW_CLONES void fw_closure_step_ball_body(size_t n, const doub
             else
                 fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
-                const FW_ALGEBRA_T sin_theta_oa = (FW_ALGEBRA_T)sin_theta_oa_b[j], cos_theta_oa = (FW_ALGEBRA_T)cos_theta_oa_b[j];
-                const FW_ALGEBRA_T sin_theta_bc = (FW_ALGEBRA_T)sin_theta_bc_b[j], cos_theta_bc = (FW_ALGEBRA_T)cos_theta_bc_b[j];
-                const FW_ALGEBRA_T sin_alpha_K = (FW_ALGEBRA_T)sin_alpha_K_b[j], cos_alpha_K = (FW_ALGEBRA_T)cos_alpha_K_b[j];
-                const FW_ALGEBRA_T sin_theta_L = (FW_ALGEBRA_T)sin_theta_L_b[j], cos_theta_L = (FW_ALGEBRA_T)cos_theta_L_b[j];
-                const FW_ALGEBRA_T sin_phi_L = (FW_ALGEBRA_T)sin_phi_L_b[j], cos_phi_L = (FW_ALGEBRA_T)cos_phi_L_b[j];
-                const FW_ALGEBRA_T sin_theta_U = (FW_ALGEBRA_T)sin_theta_U_b[j], cos_theta_U = (FW_ALGEBRA_T)cos_theta_U_b[j];
-                const FW_ALGEBRA_T sin_phi_U = (FW_ALGEBRA_T)sin_phi_U_b[j], cos_phi_U = (FW_ALGEBRA_T)cos_phi_U_b[j];
-                const FW_ALGEBRA_T sin_phi_kh = (FW_ALGEBRA_T)sin_phi_kh_b[j], cos_phi_kh = (FW_ALGEBRA_T)cos_phi_kh_b[j];
-                const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
-                const FW_ALGEBRA_T x_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_c_ = (FW_ALGEBRA_T)c[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_U_ = (FW_ALGEBRA_T)l_U[i0 + j];
-                const FW_ALGEBRA_T l_B_ = (FW_ALGEBRA_T)l_B[i0 + j];
-                const FW_ALGEBRA_T l_G_ = (FW_ALGEBRA_T)l_G[i0 + j];
-                const FW_ALGEBRA_T l_GH_ = (FW_ALGEBRA_T)l_GH[i0 + j];
-                const FW_ALGEBRA_T x_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 0];
-                const FW_ALGEBRA_T y_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 1];
-                const FW_ALGEBRA_T z_i_ = (FW_ALGEBRA_T)i[3 * (i0 + j) + 2];
-                const FW_ALGEBRA_T l_I_ = (FW_ALGEBRA_T)l_I[i0 + j];
-                const FW_ALGEBRA_T z_a_ = (FW_ALGEBRA_T)z_a[i0 + j];
-                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
-                const FW_ALGEBRA_T t0 = cos_phi_L*l_L_;
-                const FW_ALGEBRA_T t1 = sin_theta_oa*t0;
-                const FW_ALGEBRA_T t2 = -t1 - z_a_;
-                const FW_ALGEBRA_T t3 = 1.0/(cos_phi_L*cos_theta_oa*l_L_);
-                const FW_ALGEBRA_T t4 = cos_phi_U*l_U_;
-                const FW_ALGEBRA_T t5 = -sin_theta_bc*t4 + t1 + z_c_;
-                const FW_ALGEBRA_T t6 = (t5*t5);
-                const FW_ALGEBRA_T t7 = cos_theta_U*cos_theta_bc;
-                const FW_ALGEBRA_T t8 = sin_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t9 = cos_theta_L*cos_theta_oa;
-                const FW_ALGEBRA_T t10 = sin_theta_L*sin_theta_oa;
-                const FW_ALGEBRA_T t11 = l_L_*(sin_phi_L*t10 + t9);
-                const FW_ALGEBRA_T t12 = l_U_*(sin_phi_U*t8 + t7) - t11 + y_c_;
-                const FW_ALGEBRA_T t13 = (t12*t12);
-                const FW_ALGEBRA_T t14 = cos_theta_U*sin_theta_bc;
-                const FW_ALGEBRA_T t15 = cos_theta_L*sin_theta_oa;
-                const FW_ALGEBRA_T t16 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t15);
-                const FW_ALGEBRA_T t17 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t14) + t16 + x_c_;
-                const FW_ALGEBRA_T t18 = t13 + (t17*t17) + t6;
-                const FW_ALGEBRA_T t19 = (1.0/(t18));
-                const FW_ALGEBRA_T t20 = t13*t19 + t19*t6;
-                const FW_ALGEBRA_T t21 = (sqrt(t20));
-                const FW_ALGEBRA_T t22 = cos_phi_kh*l_GH_;
-                const FW_ALGEBRA_T t23 = 2.0*t22;
-                const FW_ALGEBRA_T t24 = (sqrt(t18));
-                const FW_ALGEBRA_T t25 = (1.0/(t24));
-                const FW_ALGEBRA_T t26 = l_GH_*sin_phi_kh;
-                const FW_ALGEBRA_T t27 = sin_alpha_K*u_;
-                const FW_ALGEBRA_T t28 = -cos_alpha_K*t21*t26 + l_G_*t17*t25 - t16 - t21*t22*t27 - x_i_;
-                const FW_ALGEBRA_T t29 = ((1.0/2.0))*t28;
-                const FW_ALGEBRA_T t30 = (1.0/(t21));
-                const FW_ALGEBRA_T t31 = t25*t30;
-                const FW_ALGEBRA_T t32 = t12*t31;
-                const FW_ALGEBRA_T t33 = sin_alpha_K*t32;
-                const FW_ALGEBRA_T t34 = cos_alpha_K*t5;
-                const FW_ALGEBRA_T t35 = t19*t30;
-                const FW_ALGEBRA_T t36 = t17*t35;
-                const FW_ALGEBRA_T t37 = t34*t36;
-                const FW_ALGEBRA_T t38 = cos_alpha_K*t32;
-                const FW_ALGEBRA_T t39 = 2.0*t26;
-                const FW_ALGEBRA_T t40 = cos_phi_kh*l_GH_*(sin_alpha_K*t17*t19*t30*t5*u_ - t38) + l_G_*t25*t5 - t1 - t26*(-t33*u_ - t37) - z_i_;
-                const FW_ALGEBRA_T t41 = ((1.0/2.0))*t40;
-                const FW_ALGEBRA_T t42 = t31*t34;
-                const FW_ALGEBRA_T t43 = t12*t36;
-                const FW_ALGEBRA_T t44 = sin_alpha_K*t5;
-                const FW_ALGEBRA_T t45 = cos_alpha_K*t12;
-                const FW_ALGEBRA_T t46 = t36*t45;
-                const FW_ALGEBRA_T t47 = l_G_*t25;
-                const FW_ALGEBRA_T t48 = t11 + t12*t47 + t22*(t27*t43 + t42) - t26*(sin_alpha_K*t25*t30*t5*u_ - t46) - y_i_;
-                const FW_ALGEBRA_T t49 = ((1.0/2.0))*t48;
-                const FW_ALGEBRA_T t50 = t29*(-cos_alpha_K*t21*t23*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t21) + t41*(t23*(t33 + t37*u_) - t39*(sin_alpha_K*t17*t19*t30*t5 - t38*u_)) + t49*(t23*(-t31*t44 + t46*u_) - t39*(sin_alpha_K*t43 + t42*u_));
-                const FW_ALGEBRA_T t51 = (sqrt((t28*t28) + (t40*t40) + (t48*t48)));
-                const FW_ALGEBRA_T t52 = (1.0/(t51));
-                const FW_ALGEBRA_T t53 = cos_theta_oa*t0;
-                const FW_ALGEBRA_T t54 = t52*t53*(-l_B_ + t24);
-                const FW_ALGEBRA_T t55 = cos_theta_oa*sin_phi_L*sin_theta_L - t15;
-                const FW_ALGEBRA_T t56 = l_L_*t55;
-                const FW_ALGEBRA_T t57 = t12*t56;
-                const FW_ALGEBRA_T t58 = sin_phi_L*t9 + t10;
-                const FW_ALGEBRA_T t59 = l_L_*t58;
-                const FW_ALGEBRA_T t60 = t17*t59;
-                const FW_ALGEBRA_T t61 = -cos_phi_L*cos_theta_oa*l_L_*t5 + t57 + t60;
-                const FW_ALGEBRA_T t62 = t25*t52;
-                const FW_ALGEBRA_T t63 = -t61*t62;
-                const FW_ALGEBRA_T t64 = cos_theta_bc*t4;
-                const FW_ALGEBRA_T t65 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t14);
-                const FW_ALGEBRA_T t66 = t12*t65;
-                const FW_ALGEBRA_T t67 = sin_phi_U*t7 + t8;
-                const FW_ALGEBRA_T t68 = l_U_*t67;
-                const FW_ALGEBRA_T t69 = t17*t68;
-                const FW_ALGEBRA_T t70 = -t5*t64 + t66 + t69;
-                const FW_ALGEBRA_T t71 = t24*t3*t51/(t50*t70);
-                const FW_ALGEBRA_T t72 = (1.0/(t18*sqrt(t18)));
-                const FW_ALGEBRA_T t73 = -t70;
-                const FW_ALGEBRA_T t74 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t5 - 2.0*t66 - 2.0*t69;
-                const FW_ALGEBRA_T t75 = (1.0/(t18*t18));
-                const FW_ALGEBRA_T t76 = ((1.0/2.0))*t75;
-                const FW_ALGEBRA_T t77 = t74*t76;
-                const FW_ALGEBRA_T t78 = -cos_phi_U*cos_theta_bc*l_U_*t19*t5 + t13*t77 + t19*t66 + t6*t77;
-                const FW_ALGEBRA_T t79 = cos_alpha_K*t30*t39;
-                const FW_ALGEBRA_T t80 = t27*t30;
-                const FW_ALGEBRA_T t81 = t23*t80;
-                const FW_ALGEBRA_T t82 = 2.0*t47;
-                const FW_ALGEBRA_T t83 = cos_alpha_K*t31;
-                const FW_ALGEBRA_T t84 = t27*t36;
-                const FW_ALGEBRA_T t85 = t72*t73;
-                const FW_ALGEBRA_T t86 = t30*t45;
-                const FW_ALGEBRA_T t87 = -t78;
-                const FW_ALGEBRA_T t88 = (1.0/(t20*sqrt(t20)));
-                const FW_ALGEBRA_T t89 = t25*t88;
-                const FW_ALGEBRA_T t90 = t87*t89;
-                const FW_ALGEBRA_T t91 = t27*t31;
-                const FW_ALGEBRA_T t92 = t35*t68;
-                const FW_ALGEBRA_T t93 = t12*t85;
-                const FW_ALGEBRA_T t94 = t30*t34;
-                const FW_ALGEBRA_T t95 = t17*t75;
-                const FW_ALGEBRA_T t96 = t74*t95;
-                const FW_ALGEBRA_T t97 = t12*t27;
-                const FW_ALGEBRA_T t98 = t17*t19*t88;
-                const FW_ALGEBRA_T t99 = t87*t98;
-                const FW_ALGEBRA_T t100 = 2.0*l_G_;
-                const FW_ALGEBRA_T t101 = t30*t97;
-                const FW_ALGEBRA_T t102 = cos_alpha_K*t36;
-                const FW_ALGEBRA_T t103 = t29*(2.0*l_G_*l_U_*t25*t67 + 2.0*l_G_*t17*t72*t73 - t78*t79 - t78*t81) + t41*(2.0*cos_phi_kh*l_GH_*(l_U_*sin_alpha_K*t19*t30*t5*t67*u_ + sin_alpha_K*t17*t19*t5*t87*t88*u_ + sin_alpha_K*t17*t30*t5*t74*t75*u_ - t45*t90 - t64*t84 - t65*t83 - t85*t86) + 2.0*l_G_*t5*t72*t73 - t39*(cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t17*t19*t30 - t34*t92 - t34*t99 - t65*t91 - t80*t93 - t90*t97 - t94*t96) - t64*t82) + t49*(t100*t93 + t23*(t101*t96 + t34*t90 - t64*t83 + t65*t84 + t85*t94 + t92*t97 + t97*t99) - t39*(sin_alpha_K*t25*t5*t87*t88*u_ + sin_alpha_K*t30*t5*t72*t73*u_ - t102*t65 - t45*t92 - t45*t99 - t64*t91 - t86*t96) + t65*t82);
-                const FW_ALGEBRA_T t104 = t5*t53;
-                const FW_ALGEBRA_T t105 = -2.0*t104 + 2.0*t57 + 2.0*t60;
-                const FW_ALGEBRA_T t106 = t105*t76;
-                const FW_ALGEBRA_T t107 = t104*t19 + t106*t13 + t106*t6 - t19*t57;
-                const FW_ALGEBRA_T t108 = 2.0*t53;
-                const FW_ALGEBRA_T t109 = t61*t72;
-                const FW_ALGEBRA_T t110 = t100*t109;
-                const FW_ALGEBRA_T t111 = t44*u_;
-                const FW_ALGEBRA_T t112 = t35*t59;
-                const FW_ALGEBRA_T t113 = t111*t30;
-                const FW_ALGEBRA_T t114 = t105*t95;
-                const FW_ALGEBRA_T t115 = -t107;
-                const FW_ALGEBRA_T t116 = t115*t89;
-                const FW_ALGEBRA_T t117 = t115*t98;
-                const FW_ALGEBRA_T t118 = 2.0*t56;
+                const double sin_theta_oa = (double)sin_theta_oa_b[j], cos_theta_oa = (double)cos_theta_oa_b[j];
+                const double sin_theta_bc = (double)sin_theta_bc_b[j], cos_theta_bc = (double)cos_theta_bc_b[j];
+                const double sin_alpha_K = (double)sin_alpha_K_b[j], cos_alpha_K = (double)cos_alpha_K_b[j];
+                const double sin_theta_L = (double)sin_theta_L_b[j], cos_theta_L = (double)cos_theta_L_b[j];
+                const double sin_phi_L = (double)sin_phi_L_b[j], cos_phi_L = (double)cos_phi_L_b[j];
+                const double sin_theta_U = (double)sin_theta_U_b[j], cos_theta_U = (double)cos_theta_U_b[j];
+                const double sin_phi_U = (double)sin_phi_U_b[j], cos_phi_U = (double)cos_phi_U_b[j];
+                const double sin_phi_kh = (double)sin_phi_kh_b[j], cos_phi_kh = (double)cos_phi_kh_b[j];
+                const double l_L_ = (double)l_L[i0 + j];
+                const double x_c_ = (double)c[3 * (i0 + j) + 0];
+                const double y_c_ = (double)c[3 * (i0 + j) + 1];
+                const double z_c_ = (double)c[3 * (i0 + j) + 2];
+                const double l_U_ = (double)l_U[i0 + j];
+                const double l_B_ = (double)l_B[i0 + j];
+                const double l_G_ = (double)l_G[i0 + j];
+                const double l_GH_ = (double)l_GH[i0 + j];
+                const double x_i_ = (double)i[3 * (i0 + j) + 0];
+                const double y_i_ = (double)i[3 * (i0 + j) + 1];
+                const double z_i_ = (double)i[3 * (i0 + j) + 2];
+                const double l_I_ = (double)l_I[i0 + j];
+                const double z_a_ = (double)z_a[i0 + j];
+                const double u_ = (double)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                const double t0 = cos_phi_L*l_L_;
+                const double t1 = sin_theta_oa*t0;
+                const double t2 = -t1 - z_a_;
+                const double t3 = 1.0/(cos_phi_L*cos_theta_oa*l_L_);
+                const double t4 = cos_phi_U*l_U_;
+                const double t5 = -sin_theta_bc*t4 + t1 + z_c_;
+                const double t6 = (t5*t5);
+                const double t7 = cos_theta_U*cos_theta_bc;
+                const double t8 = sin_theta_U*sin_theta_bc;
+                const double t9 = cos_theta_L*cos_theta_oa;
+                const double t10 = sin_theta_L*sin_theta_oa;
+                const double t11 = l_L_*(sin_phi_L*t10 + t9);
+                const double t12 = l_U_*(sin_phi_U*t8 + t7) - t11 + y_c_;
+                const double t13 = (t12*t12);
+                const double t14 = cos_theta_U*sin_theta_bc;
+                const double t15 = cos_theta_L*sin_theta_oa;
+                const double t16 = -l_L_*(-cos_theta_oa*sin_theta_L + sin_phi_L*t15);
+                const double t17 = l_U_*(-cos_theta_bc*sin_theta_U + sin_phi_U*t14) + t16 + x_c_;
+                const double t18 = t13 + (t17*t17) + t6;
+                const double t19 = (1.0/(t18));
+                const double t20 = t13*t19 + t19*t6;
+                const double t21 = (sqrt(t20));
+                const double t22 = cos_phi_kh*l_GH_;
+                const double t23 = 2.0*t22;
+                const double t24 = (sqrt(t18));
+                const double t25 = (1.0/(t24));
+                const double t26 = l_GH_*sin_phi_kh;
+                const double t27 = sin_alpha_K*u_;
+                const double t28 = -cos_alpha_K*t21*t26 + l_G_*t17*t25 - t16 - t21*t22*t27 - x_i_;
+                const double t29 = ((1.0/2.0))*t28;
+                const double t30 = (1.0/(t21));
+                const double t31 = t25*t30;
+                const double t32 = t12*t31;
+                const double t33 = sin_alpha_K*t32;
+                const double t34 = cos_alpha_K*t5;
+                const double t35 = t19*t30;
+                const double t36 = t17*t35;
+                const double t37 = t34*t36;
+                const double t38 = cos_alpha_K*t32;
+                const double t39 = 2.0*t26;
+                const double t40 = cos_phi_kh*l_GH_*(sin_alpha_K*t17*t19*t30*t5*u_ - t38) + l_G_*t25*t5 - t1 - t26*(-t33*u_ - t37) - z_i_;
+                const double t41 = ((1.0/2.0))*t40;
+                const double t42 = t31*t34;
+                const double t43 = t12*t36;
+                const double t44 = sin_alpha_K*t5;
+                const double t45 = cos_alpha_K*t12;
+                const double t46 = t36*t45;
+                const double t47 = l_G_*t25;
+                const double t48 = t11 + t12*t47 + t22*(t27*t43 + t42) - t26*(sin_alpha_K*t25*t30*t5*u_ - t46) - y_i_;
+                const double t49 = ((1.0/2.0))*t48;
+                const double t50 = t29*(-cos_alpha_K*t21*t23*u_ + 2.0*l_GH_*sin_alpha_K*sin_phi_kh*t21) + t41*(t23*(t33 + t37*u_) - t39*(sin_alpha_K*t17*t19*t30*t5 - t38*u_)) + t49*(t23*(-t31*t44 + t46*u_) - t39*(sin_alpha_K*t43 + t42*u_));
+                const double t51 = (sqrt((t28*t28) + (t40*t40) + (t48*t48)));
+                const double t52 = (1.0/(t51));
+                const double t53 = cos_theta_oa*t0;
+                const double t54 = t52*t53*(-l_B_ + t24);
+                const double t55 = cos_theta_oa*sin_phi_L*sin_theta_L - t15;
+                const double t56 = l_L_*t55;
+                const double t57 = t12*t56;
+                const double t58 = sin_phi_L*t9 + t10;
+                const double t59 = l_L_*t58;
+                const double t60 = t17*t59;
+                const double t61 = -cos_phi_L*cos_theta_oa*l_L_*t5 + t57 + t60;
+                const double t62 = t25*t52;
+                const double t63 = -t61*t62;
+                const double t64 = cos_theta_bc*t4;
+                const double t65 = l_U_*(cos_theta_bc*sin_phi_U*sin_theta_U - t14);
+                const double t66 = t12*t65;
+                const double t67 = sin_phi_U*t7 + t8;
+                const double t68 = l_U_*t67;
+                const double t69 = t17*t68;
+                const double t70 = -t5*t64 + t66 + t69;
+                const double t71 = t24*t3*t51/(t50*t70);
+                const double t72 = (1.0/(t18*sqrt(t18)));
+                const double t73 = -t70;
+                const double t74 = 2.0*cos_phi_U*cos_theta_bc*l_U_*t5 - 2.0*t66 - 2.0*t69;
+                const double t75 = (1.0/(t18*t18));
+                const double t76 = ((1.0/2.0))*t75;
+                const double t77 = t74*t76;
+                const double t78 = -cos_phi_U*cos_theta_bc*l_U_*t19*t5 + t13*t77 + t19*t66 + t6*t77;
+                const double t79 = cos_alpha_K*t30*t39;
+                const double t80 = t27*t30;
+                const double t81 = t23*t80;
+                const double t82 = 2.0*t47;
+                const double t83 = cos_alpha_K*t31;
+                const double t84 = t27*t36;
+                const double t85 = t72*t73;
+                const double t86 = t30*t45;
+                const double t87 = -t78;
+                const double t88 = (1.0/(t20*sqrt(t20)));
+                const double t89 = t25*t88;
+                const double t90 = t87*t89;
+                const double t91 = t27*t31;
+                const double t92 = t35*t68;
+                const double t93 = t12*t85;
+                const double t94 = t30*t34;
+                const double t95 = t17*t75;
+                const double t96 = t74*t95;
+                const double t97 = t12*t27;
+                const double t98 = t17*t19*t88;
+                const double t99 = t87*t98;
+                const double t100 = 2.0*l_G_;
+                const double t101 = t30*t97;
+                const double t102 = cos_alpha_K*t36;
+                const double t103 = t29*(2.0*l_G_*l_U_*t25*t67 + 2.0*l_G_*t17*t72*t73 - t78*t79 - t78*t81) + t41*(2.0*cos_phi_kh*l_GH_*(l_U_*sin_alpha_K*t19*t30*t5*t67*u_ + sin_alpha_K*t17*t19*t5*t87*t88*u_ + sin_alpha_K*t17*t30*t5*t74*t75*u_ - t45*t90 - t64*t84 - t65*t83 - t85*t86) + 2.0*l_G_*t5*t72*t73 - t39*(cos_alpha_K*cos_phi_U*cos_theta_bc*l_U_*t17*t19*t30 - t34*t92 - t34*t99 - t65*t91 - t80*t93 - t90*t97 - t94*t96) - t64*t82) + t49*(t100*t93 + t23*(t101*t96 + t34*t90 - t64*t83 + t65*t84 + t85*t94 + t92*t97 + t97*t99) - t39*(sin_alpha_K*t25*t5*t87*t88*u_ + sin_alpha_K*t30*t5*t72*t73*u_ - t102*t65 - t45*t92 - t45*t99 - t64*t91 - t86*t96) + t65*t82);
+                const double t104 = t5*t53;
+                const double t105 = -2.0*t104 + 2.0*t57 + 2.0*t60;
+                const double t106 = t105*t76;
+                const double t107 = t104*t19 + t106*t13 + t106*t6 - t19*t57;
+                const double t108 = 2.0*t53;
+                const double t109 = t61*t72;
+                const double t110 = t100*t109;
+                const double t111 = t44*u_;
+                const double t112 = t35*t59;
+                const double t113 = t111*t30;
+                const double t114 = t105*t95;
+                const double t115 = -t107;
+                const double t116 = t115*t89;
+                const double t117 = t115*t98;
+                const double t118 = 2.0*t56;
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t2*t3), bad);
@@ -8939,39 +8946,39 @@ static FW_NOINLINE FW_CLONES void fw_closure_jacobian_body(size_t n, const doubl
             if (beyond_theta_oa)
                 fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             else
-                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+                fw_sincos_wide_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             if (beyond_theta_bc)
                 fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             else
-                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+                fw_sincos_wide_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             if (beyond_alpha_K)
                 fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             else
-                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+                fw_sincos_wide_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             if (beyond_theta_L)
                 fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             else
-                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+                fw_sincos_wide_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             if (beyond_phi_L)
                 fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             else
-                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+                fw_sincos_wide_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             if (beyond_theta_U)
                 fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             else
-                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+                fw_sincos_wide_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             if (beyond_phi_U)
                 fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             else
-                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+                fw_sincos_wide_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             if (beyond_eps)
                 fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             else
-                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+                fw_sincos_wide_block(m, eps + i0, sin_eps_b, cos_eps_b);
             if (beyond_phi_kh)
                 fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             else
-                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+                fw_sincos_wide_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_theta_oa = (FW_ALGEBRA_T)sin_theta_oa_b[j], cos_theta_oa = (FW_ALGEBRA_T)cos_theta_oa_b[j];
                 const FW_ALGEBRA_T sin_theta_bc = (FW_ALGEBRA_T)sin_theta_bc_b[j], cos_theta_bc = (FW_ALGEBRA_T)cos_theta_bc_b[j];
@@ -9288,35 +9295,35 @@ static FW_NOINLINE FW_CLONES void fw_closure_wheel_body(size_t n, const double *
             if (beyond_theta_oa)
                 fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             else
-                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+                fw_sincos_wide_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             if (beyond_theta_bc)
                 fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             else
-                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+                fw_sincos_wide_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             if (beyond_alpha_K)
                 fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             else
-                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+                fw_sincos_wide_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             if (beyond_theta_L)
                 fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             else
-                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+                fw_sincos_wide_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             if (beyond_phi_L)
                 fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             else
-                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+                fw_sincos_wide_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             if (beyond_theta_U)
                 fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             else
-                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+                fw_sincos_wide_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             if (beyond_phi_U)
                 fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             else
-                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+                fw_sincos_wide_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             if (beyond_eps)
                 fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             else
-                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+                fw_sincos_wide_block(m, eps + i0, sin_eps_b, cos_eps_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_theta_oa = (FW_ALGEBRA_T)sin_theta_oa_b[j], cos_theta_oa = (FW_ALGEBRA_T)cos_theta_oa_b[j];
                 const FW_ALGEBRA_T sin_theta_bc = (FW_ALGEBRA_T)sin_theta_bc_b[j], cos_theta_bc = (FW_ALGEBRA_T)cos_theta_bc_b[j];
@@ -9582,35 +9589,35 @@ static FW_NOINLINE FW_CLONES void fw_closure_spindle_rates_body(size_t n, const 
             if (beyond_theta_oa)
                 fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             else
-                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+                fw_sincos_wide_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             if (beyond_theta_bc)
                 fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             else
-                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+                fw_sincos_wide_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             if (beyond_alpha_K)
                 fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             else
-                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+                fw_sincos_wide_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             if (beyond_theta_L)
                 fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             else
-                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+                fw_sincos_wide_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             if (beyond_phi_L)
                 fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             else
-                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+                fw_sincos_wide_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             if (beyond_theta_U)
                 fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             else
-                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+                fw_sincos_wide_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             if (beyond_phi_U)
                 fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             else
-                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+                fw_sincos_wide_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             if (beyond_eps)
                 fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             else
-                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+                fw_sincos_wide_block(m, eps + i0, sin_eps_b, cos_eps_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_theta_oa = (FW_ALGEBRA_T)sin_theta_oa_b[j], cos_theta_oa = (FW_ALGEBRA_T)cos_theta_oa_b[j];
                 const FW_ALGEBRA_T sin_theta_bc = (FW_ALGEBRA_T)sin_theta_bc_b[j], cos_theta_bc = (FW_ALGEBRA_T)cos_theta_bc_b[j];
@@ -9863,35 +9870,35 @@ static FW_NOINLINE FW_CLONES void fw_closure_joints_body(size_t n, const double 
             if (beyond_theta_oa)
                 fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             else
-                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+                fw_sincos_wide_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             if (beyond_theta_bc)
                 fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             else
-                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+                fw_sincos_wide_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             if (beyond_alpha_K)
                 fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             else
-                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+                fw_sincos_wide_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             if (beyond_theta_L)
                 fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             else
-                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+                fw_sincos_wide_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             if (beyond_phi_L)
                 fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             else
-                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+                fw_sincos_wide_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             if (beyond_theta_U)
                 fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             else
-                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+                fw_sincos_wide_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             if (beyond_phi_U)
                 fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             else
-                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+                fw_sincos_wide_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             if (beyond_phi_kh)
                 fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             else
-                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+                fw_sincos_wide_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_theta_oa = (FW_ALGEBRA_T)sin_theta_oa_b[j], cos_theta_oa = (FW_ALGEBRA_T)cos_theta_oa_b[j];
                 const FW_ALGEBRA_T sin_theta_bc = (FW_ALGEBRA_T)sin_theta_bc_b[j], cos_theta_bc = (FW_ALGEBRA_T)cos_theta_bc_b[j];
@@ -10197,39 +10204,39 @@ static FW_NOINLINE FW_CLONES void fw_closure_outputs_body(size_t n, const double
             if (beyond_theta_oa)
                 fw_sincos_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             else
-                fw_sincos_small_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
+                fw_sincos_wide_block(m, theta_oa + i0, sin_theta_oa_b, cos_theta_oa_b);
             if (beyond_theta_bc)
                 fw_sincos_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             else
-                fw_sincos_small_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
+                fw_sincos_wide_block(m, theta_bc + i0, sin_theta_bc_b, cos_theta_bc_b);
             if (beyond_alpha_K)
                 fw_sincos_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             else
-                fw_sincos_small_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
+                fw_sincos_wide_block(m, alpha_K + i0, sin_alpha_K_b, cos_alpha_K_b);
             if (beyond_theta_L)
                 fw_sincos_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             else
-                fw_sincos_small_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
+                fw_sincos_wide_block(m, theta_L + i0, sin_theta_L_b, cos_theta_L_b);
             if (beyond_phi_L)
                 fw_sincos_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             else
-                fw_sincos_small_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
+                fw_sincos_wide_block(m, phi_L + i0, sin_phi_L_b, cos_phi_L_b);
             if (beyond_theta_U)
                 fw_sincos_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             else
-                fw_sincos_small_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
+                fw_sincos_wide_block(m, theta_U + i0, sin_theta_U_b, cos_theta_U_b);
             if (beyond_phi_U)
                 fw_sincos_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             else
-                fw_sincos_small_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
+                fw_sincos_wide_block(m, phi_U + i0, sin_phi_U_b, cos_phi_U_b);
             if (beyond_eps)
                 fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             else
-                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+                fw_sincos_wide_block(m, eps + i0, sin_eps_b, cos_eps_b);
             if (beyond_phi_kh)
                 fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             else
-                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+                fw_sincos_wide_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_theta_oa = (FW_ALGEBRA_T)sin_theta_oa_b[j], cos_theta_oa = (FW_ALGEBRA_T)cos_theta_oa_b[j];
                 const FW_ALGEBRA_T sin_theta_bc = (FW_ALGEBRA_T)sin_theta_bc_b[j], cos_theta_bc = (FW_ALGEBRA_T)cos_theta_bc_b[j];

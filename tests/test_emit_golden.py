@@ -1,7 +1,7 @@
 """Golden tests of the generator: toy kernel specs rendered through every kernel template.
 
 The toys cover a scalar kernel, point inputs, a 3x3 gufunc, a side sign (u), a trig kernel on the
-fused path (with an inverse function: its small-angle path's own) and one on the pre-pass path, a kernel with an unused input, and a Newton solver.  Their rendering is
+fused path (with an inverse function: the algebra type's own) and one on the pre-pass path, a kernel with an unused input, and a Newton solver.  Their rendering is
 compared byte for byte with tests/golden/; a template or lowering change shows here as a small
 diff of toy kernels rather than of the real ones.  After an intended change, regenerate and
 review the golden files with
@@ -59,7 +59,7 @@ TOYS = (
     toy("matrix", ("x_a", "y_a", "z_a", "l_L"), sympy.Matrix([x_a, y_a, z_a]) * sympy.Matrix([[x_a, y_a, z_a]]) / l_L**2,
         (3, 3), out_doc="(...,3,3) outer product A A^T / l_L² (non-ASCII stays UTF-8)??!"),
     toy("side", ("l_L", "l_P", "u"), u * l_P / l_L - 1, out_unit="1"),
-    # (an inverse function: the small path calls fw_algebra_atan2, the block path fw_atan2)
+    # (an inverse function: both paths call fw_algebra_atan2, float in the fast build)
     toy("trig_fused", ("psi", "phi"), sympy.Matrix([sympy.cos(psi) * sympy.cos(phi), sympy.sin(psi) * sympy.cos(phi),
                                                     sympy.atan2(sympy.sin(phi), sympy.cos(psi))]), (3,), input_notes={"psi": "toy roll angle"}),
     toy("trig_prepass", ("eps", "phi_kh", "l_L"), l_L * sympy.sin(eps) * sympy.cos(phi_kh) + sympy.sin(phi_kh), (),

@@ -1,7 +1,7 @@
 """The generated C's own atan2, asin and acos (derive/emit/trig.py, the runtime of every kernel) against
 30-digit values over the whole double range, both builds; their special cases as C99's Annex F gives
 them; no floating-point flag a libm call would not raise.  The same for their single-precision versions
-(atan2f, asinf, acosf: the fast build's small-angle path) over the whole float range.
+(atan2f, asinf, acosf: the fast build's algebra, which is float) over the whole float range.
 
 They are reached through frontwheel._ufuncs.atan2 / asin / acos / atan2f / asinf / acosf (and
 _ufuncs_fast's): the very functions of the compiled extensions, not a copy.  The float ones take and
@@ -134,7 +134,7 @@ def test_fast_within_the_fast_builds_budget(name):
 @pytest.mark.parametrize("build", list(BUILDS))
 @pytest.mark.parametrize("name", FLOAT_NAMES)
 def test_float_within_2_float_ulp_over_the_whole_float_range(name, build):
-    """The small-angle path's functions (the fast build's; the strict build has them too, compiled without
+    """The float algebra's functions (the fast build's; the strict build has them too, compiled without
     FMA contraction): within FLOAT_ULP float ulps of the 30-digit value of the float input, and so within the
     fast build's budget in radians."""
     worst = errors(name, build)
@@ -223,7 +223,7 @@ def test_kernels_call_no_libm_inverse_trig():
 
     text = re.sub(r"/\*.*?\*/", "", (GENERATED / "frontwheel_kernels.c").read_text(), flags=re.S)  # code only
     assert "fw_atan2(" in text and "fw_asin(" in text
-    assert "fw_algebra_atan2(" in text and "fw_algebra_asin(" in text  # the small-angle path's (float in the fast build)
+    assert "fw_algebra_atan2(" in text and "fw_algebra_asin(" in text  # the algebra's (float in the fast build)
     assert not re.findall(r"(?<![\w])(atan2|asin|acos|atan)\(", text)
 
 
@@ -248,6 +248,6 @@ def test_the_fast_builds_small_path_calls_the_float_functions():
     fast, strict = calls("-DFW_FAST"), calls()
     assert strict["fw_atan2f"] == 0 and strict["fw_asinf"] == 0 and strict["fw_atan2"] > 0, strict
     # each of the strict build's calls is a float one in the fast build (every kernel with an inverse function
-    # has angles; one without would compute its algebra, and call the double functions, in double)
+    # has angles, and none is a Newton solver's step or check; those, and kernels without angles, compute in double)
     assert (fast["fw_atan2f"], fast["fw_asinf"], fast["fw_atan2"], fast["fw_asin"]) == (
         strict["fw_atan2"], strict["fw_asin"], 0, 0), (fast, strict)

@@ -424,7 +424,8 @@ FAST_CASES = [(s, p) for s in SPECS for p in ("single-precision", "reduction", "
 @pytest.mark.parametrize("spec,path", FAST_CASES, ids=[f"{s.name}-{p}" for s, p in FAST_CASES])
 def test_fast_build_within_its_error_budget(spec, side, path):
     # All angles within ±0.7 rad: every block takes the single-precision path; within 0.8..1.4 rad
-    # every block takes the double-precision reduction path.
+    # every block takes the block path (sin and cos in double), but in the fast build's pre-pass kernels, whose
+    # inline range is 2.35 rad (test_fast_build_reduction_path_of_the_wide_kernels covers their block path).
     lo, hi = (0.0, 0.7) if path == "single-precision" else (0.8, 1.4)
     # (no angles: the strict tests' samples, and their reference)
     args = inputs(spec, side) if path == "no-angles" else fast_inputs(spec, side, lo, hi, seed=3)
@@ -476,18 +477,19 @@ def test_fast_build_reduction_path_of_the_wide_kernels(spec):
     assert err.max() <= frontwheel.fast.ERROR_BUDGET
 
 
-def test_fast_build_block_path_keeps_the_small_samples_values():
-    """Fast build: one large angle sends its block through the reduction (in double), the algebra and the other
-    angles' polynomials staying single precision, as on the inline path: the block's small samples keep their
-    values to the bit, and the large one is within the budget."""
-    x = np.full(256, 0.5)
-    small = frontwheel.fast.wheel_frame(x, x, 1.0)
+def test_fast_build_block_path():
+    """Fast build: one large angle sends its block through the block path (sin and cos in double, the algebra
+    in single precision): every sample, the large one too, within the budget; single precision on both paths."""
+    rng = np.random.default_rng(5)
+    x, y = rng.uniform(-0.7, 0.7, 256), rng.uniform(-0.7, 0.7, 256)
+    small = frontwheel.fast.wheel_frame(x, y, 1.0)
     x2 = x.copy()
     x2[0] = 2.5  # beyond the inline range
-    mixed = frontwheel.fast.wheel_frame(x2, x, 1.0)
-    np.testing.assert_array_equal(mixed[1:], small[1:])
-    assert np.abs(mixed[0] - frontwheel.wheel_frame(x2[:1], x[:1], 1.0)[0]).max() <= frontwheel.fast.ERROR_BUDGET
-    assert np.abs(small - frontwheel.wheel_frame(x, x, 1.0)).max() > 1e-9  # single precision, both paths
+    mixed = frontwheel.fast.wheel_frame(x2, y, 1.0)
+    assert not np.array_equal(mixed[1:], small[1:])  # (the block path's sin and cos are double)
+    for got, xs in ((small, x), (mixed, x2)):
+        err = np.abs(got - frontwheel.wheel_frame(xs, y, 1.0)).max()
+        assert 1e-9 < err <= frontwheel.fast.ERROR_BUDGET  # single precision, within the budget
 
 
 @pytest.mark.parametrize("spec", ANY_ANGLE_SPECS, ids=lambda s: s.name)

@@ -189,3 +189,21 @@ def test_a_solver_stops_at_its_own_limit(module, monkeypatch):
     endless = solve(np.inf)  # returns: the cap's steps
     assert not (np.abs(endless[:, 3:6]) <= closure.TOLERANCE).all(axis=1).any()
     assert same_bits(endless, solve(float(cap))) and not same_bits(endless, solve(cap - 1.0))
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_the_fast_builds_solver_meets_the_tolerance(mode):
+    """frontwheel.fast's solver: its step and check kernels compute in double as the strict build's do (the residuals
+    must reach 1e-12 m, far below float's), so it assembles the same states, to the same solutions."""
+    import frontwheel.fast as fwf
+
+    args = states(mode, 1.0)
+    name = f"closure_newton_{mode}"
+    got = getattr(fwf, name)(*args, closure.TOLERANCE, closure.STEP_SMALL, 25)
+    want = getattr(fw, name)(*args, closure.TOLERANCE, closure.STEP_SMALL, 25)
+
+    def met(r):
+        return (np.abs(r[:, 3:6]) <= closure.TOLERANCE).all(axis=1)
+
+    assert met(want).sum() > 100 and np.array_equal(met(got), met(want))
+    np.testing.assert_allclose(got[met(want), :3], want[met(want), :3], rtol=0, atol=1e-9)

@@ -48,6 +48,9 @@ class Kernel:
     low: Lowered
     code: Printed
     verdicts: tuple
+    # A Newton solver's step or check kernel: its algebra and sin/cos in double in every build (the residuals must
+    # reach the solver's tolerance, 1e-12 m, far below the fast build's float).
+    exact: bool = False
 
     @property
     def n_out(self):
@@ -64,6 +67,17 @@ class Kernel:
         limit = float(trig.NO_REDUCTION_LIMIT)
         domains = [self.spec.domain(n) for n in self.low.trig]
         return any(d is not None and max(abs(v) for v in d) > limit for d in domains)
+
+    @property
+    def wide(self) -> bool:
+        """A pre-pass kernel computed in the fast build's float: its inline range is FW_WIDE (2.35 rad, after one
+        step of reduction) there, not FW_NO_REDUCTION."""
+        return self.prepass and not self.exact
+
+    @property
+    def algebra_type(self) -> str:
+        """The C type of the algebra of a kernel with angles: FW_ALGEBRA_T (float in the fast build), or double."""
+        return "double" if self.exact else "FW_ALGEBRA_T"
 
     @property
     def points(self) -> tuple[str, ...]:
@@ -175,7 +189,9 @@ def render_kernels(specs, verdicts=None, env=None, solvers=()) -> dict[str, str]
     ctx = {"max_out": max(s.n_out for s in specs), "trig": trig.context()}
     files = {}
     for b in BACKENDS:
-        ks = [Kernel(spec, low, b.code(low), tuple(verdicts.get(n) for n in spec.equations)) for spec, low in lowered]
+        exact = {k.name for s in solvers for k in (s.step, s.check)}
+        ks = [Kernel(spec, low, b.code(low), tuple(verdicts.get(n) for n in spec.equations), spec.name in exact)
+              for spec, low in lowered]
         ss = [Kernel(s, _NO_ALGEBRA, None, tuple(verdicts.get(n) for n in s.equations)) for s in solvers]
         for path, name in b.artefacts:
             files[path] = env.get_template(b.template(name)).render(banner=_banner(b.template(name), b), backend=b,

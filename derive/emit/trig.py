@@ -7,8 +7,8 @@ so that k * part is exact for |k| < 2^20.  The strict build uses degree 5 in
 x^2 (fit error below 2e-17 relative).  The opt-in fast build evaluates, for
 |x| <= NO_REDUCTION_LIMIT, a degree-2 fit in single precision (fit error
 about 1.4e-8, below float rounding), after one step of reduction (k in -1, 0, 1) up to
-FAST_NO_REDUCTION_LIMIT in the kernels whose angles are routinely larger; a larger angle takes the
-strict build's reduction, and then the same float polynomial.
+FAST_NO_REDUCTION_LIMIT in the kernels whose angles are routinely larger; a block with a larger
+angle takes the strict build's sin and cos (its algebra stays float).
 
 The inverse functions (atan2, asin, acos; atan as atan2(x, 1)) are branch-free too, so that the
 loops that use them vectorise:
@@ -24,7 +24,7 @@ loops that use them vectorise:
 A and S are Chebyshev fits at 40 digits on s = a^2 (or x^2) in [0, 1/4]; the strict build uses degree
 ATAN_DEGREE and ASIN_DEGREE (measured, tests/test_inverse_trig.py: within 2 ulp of the 30-digit values
 over the whole double range), the fast build ATAN_FAST_DEGREE and ASIN_FAST_DEGREE (fit errors about
-1e-8, inside its budget).  The fast build's small-angle path, whose algebra is in single precision, has
+1e-8, inside its budget).  The fast build's algebra of a kernel with angles, in single precision, has
 float versions of the three (fw_atan2f, fw_asinf, fw_acosf): the same forms on floats, the fast
 coefficients rounded to float, pi/4 in two float parts (k pi/4 exact in the first for k <= 4 without an
 FMA too), and in atan2 a plain sum where the double one keeps its rounding error.
@@ -37,7 +37,7 @@ from functools import lru_cache
 import mpmath
 
 STRICT_DEGREE = 5
-FAST_DEGREE = 2  # single precision, small-angle path of the fast build
+FAST_DEGREE = 2  # single precision, the fast build's inline path
 NO_REDUCTION_LIMIT = 0.78  # |x| <= this: k = 0, the reduction is the identity
 FAST_NO_REDUCTION_LIMIT = 2.35  # the fast build inline: one step of reduction, k in -1, 0, 1 (below 3 pi/4)
 REDUCTION_LIMIT = 1.0e5  # beyond: the libm sin/cos in a scalar fix-up pass
@@ -134,6 +134,8 @@ def _single(x: float) -> float:
 
 
 def context():
+    if not FAST_NO_REDUCTION_LIMIT < 3 * mpmath.pi / 4:
+        raise ValueError("the fast build's one step of reduction takes k in -1, 0, 1: its limit is below 3 pi/4")
     if ATAN_SPLIT != 0.5:
         raise ValueError("the runtime's atan2 compares 2 num > den: ATAN_SPLIT is 1/2")
     if max(ATAN_DEGREE, ASIN_DEGREE, ATAN_FAST_DEGREE, ASIN_FAST_DEGREE) + 1 > 16:

@@ -26,12 +26,10 @@
 #define FW_MAX_OUT 9
 #define FW_STREAM_BYTES (1u << 19) /* results this large (per call) bypass the cache */
 
-#ifndef FW_FAST /* (the fast build evaluates its float polynomials on both paths) */
 static const double FW_SIN[6] = { -0x1.5555555555555p-3, 0x1.1111111110bb2p-7, -0x1.a01a019e83aaep-13, 0x1.71de37968a100p-19, -0x1.ae600b02b6262p-26, 0x1.5e0b19f8b1451p-33 };
 static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 0x1.a01a019f4eb01p-16, -0x1.27e4fa17da09ep-22, 0x1.1eeb68e93b64cp-29, -0x1.907da367a37cbp-37 };
 #define FW_SIN_POLY(z, z2) ((FW_SIN[0] + (z) * FW_SIN[1]) + (z2) * (FW_SIN[2] + (z) * FW_SIN[3]) + (z2) * (z2) * (FW_SIN[4] + (z) * FW_SIN[5]))
 #define FW_COS_POLY(z, z2) ((FW_COS[0] + (z) * FW_COS[1]) + (z2) * (FW_COS[2] + (z) * FW_COS[3]) + (z2) * (z2) * (FW_COS[4] + (z) * FW_COS[5]))
-#endif
 
 /* sin and cos of |x| <= FW_NO_REDUCTION, no reduction needed (k = 0).  Strict: the double
  * polynomials above, bit for bit what fw_sincos_block gives.  Fast: single precision (and the
@@ -63,13 +61,16 @@ static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 
     } while (0)
 #else
 #define FW_ALGEBRA_T double /* (the strict build's in double) */
-#define FW_SINCOS_SMALL(x, s, c) do { \
+#define FW_SINCOS_SMALL FW_SINCOS_DOUBLE
+#define FW_SINCOS_WIDE FW_SINCOS_DOUBLE
+#endif
+/* The strict build's inline sin and cos, in both builds: a Newton solver's step and check kernels compute as the strict
+ * build does in the fast build too (their residuals must reach the solver's tolerance, 1e-12 m, far below float's). */
+#define FW_SINCOS_DOUBLE(x, s, c) do { \
         const double r_ = (x), z_ = r_ * r_, w_ = z_ * z_; \
         (s) = r_ + (r_ * z_) * FW_SIN_POLY(z_, w_); \
         (c) = (1.0 - 0.5 * z_) + w_ * FW_COS_POLY(z_, w_); \
     } while (0)
-#define FW_SINCOS_WIDE FW_SINCOS_SMALL
-#endif
 
 /* pi/2 = FW_PIO2_1 + FW_PIO2_2 + FW_PIO2_3; k * FW_PIO2_1 and k * FW_PIO2_2 are exact for |k| < 2^20. */
 #define FW_PIO2_1 0x1.921fb54400000p+0
@@ -283,7 +284,8 @@ FW_INLINE double fw_acos(double x)
 }
 
 /* The fast build's kernels with angles compute their algebra in single precision (FW_ALGEBRA_T float, on the
- * small-angle path and after the reduction alike), and so do their atan2, asin and acos: fw_atan2f, fw_asinf,
+ * inline path and on the block path alike; not a Newton solver's step and check), and so do their atan2, asin
+ * and acos: fw_atan2f, fw_asinf,
  * fw_acosf are the forms above on floats, with uint32 masks (eight lanes to an
  * AVX2 vector where the double ones have four), the fast coefficients rounded to float, and in atan2 a plain
  * sum where the double one keeps its rounding error: within the fast build's budget (tests/test_inverse_trig.py measures
@@ -439,16 +441,9 @@ static FW_UNUSED FW_CLONES void fw_sincos_block(size_t m_all, const double *rest
         const double k = t - FW_ROUND_SHIFT;
         const uint64_t q = fw_to_bits(t);
         const double r = ((xj - k * FW_PIO2_1) - k * FW_PIO2_2) - k * FW_PIO2_3;
-#ifdef FW_FAST
-        float fs, fc; /* the fast build: the reduced argument's polynomials in float, as on its small-angle path */
-        const float rf = (float)r;
-        FW_SINCOS_POLYF(rf, fs, fc);
-        const double ps = fs, pc = fc;
-#else
         const double z = r * r, z2 = z * z;
         const double ps = r + (r * z) * FW_SIN_POLY(z, z2);
         const double pc = (1.0 - 0.5 * z) + z2 * FW_COS_POLY(z, z2);
-#endif
         const uint64_t swap = (uint64_t)0 - (q & 1u);
         const uint64_t bs = fw_to_bits(ps), bc = fw_to_bits(pc);
         s[j] = fw_from_bits(((bs & ~swap) | (bc & swap)) ^ ((q & 2u) << 62));
@@ -466,27 +461,39 @@ static FW_UNUSED FW_CLONES void fw_sincos_block(size_t m_all, const double *rest
     fw_copy_first(m, m_all, s, c);
 }
 
-/* sin and cos of m values within the inline range.  Strict: |x| <= FW_NO_REDUCTION, in double: the polynomials
- * of fw_sincos_block without the reduction (k = 0), bit for bit its results, at a third of its cost.  Fast:
- * |x| <= FW_WIDE, the inline path's FW_SINCOS_WIDE.  A block that needs the reduction for some angles takes this
- * for the others. */
+/* sin and cos of m values within |x| <= FW_NO_REDUCTION, in double in both builds: the polynomials of
+ * fw_sincos_block without the reduction (k = 0), bit for bit its results, at a third of its cost.  A block
+ * that needs the reduction for some angles takes this for the others (fw_sincos_wide_block below in the fast
+ * build's pre-pass kernels, whose inline range is FW_WIDE). */
 static FW_UNUSED FW_CLONES void fw_sincos_small_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
 {
     const size_t m = fw_distinct(m_all, x);
     for (size_t j = 0; j < m; ++j) {
-#ifdef FW_FAST
-        FW_ALGEBRA_T fs, fc; /* the fast build: its inline path's float polynomials, the same values */
-        FW_SINCOS_WIDE(x[j], fs, fc);
-        s[j] = fs;
-        c[j] = fc;
-#else
         const double r = x[j], z = r * r, z2 = z * z;
         s[j] = r + (r * z) * FW_SIN_POLY(z, z2);
         c[j] = (1.0 - 0.5 * z) + z2 * FW_COS_POLY(z, z2);
-#endif
     }
     fw_copy_first(m, m_all, s, c);
 }
+
+/* The block path's sin and cos of an angle of a fast pre-pass kernel with no sample beyond FW_WIDE: its inline
+ * path's FW_SINCOS_WIDE, in float (as that kernel's algebra is).  The strict build's inline range is FW_NO_REDUCTION
+ * for every kernel: fw_sincos_small_block. */
+#ifdef FW_FAST
+static FW_UNUSED FW_CLONES void fw_sincos_wide_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
+{
+    const size_t m = fw_distinct(m_all, x);
+    for (size_t j = 0; j < m; ++j) {
+        float fs, fc;
+        FW_SINCOS_WIDE(x[j], fs, fc);
+        s[j] = fs;
+        c[j] = fc;
+    }
+    fw_copy_first(m, m_all, s, c);
+}
+#else
+#define fw_sincos_wide_block fw_sincos_small_block
+#endif
 /* Large results go out with non-temporal stores (where SSE2 has them): the output is not read
  * again soon, and streaming saves the read-for-ownership of every cache line. */
 #if defined(__SSE2__)
@@ -827,11 +834,11 @@ FW_CLONES void fw_trig_prepass(size_t n, const double *restrict eps, const doubl
             if (beyond_eps)
                 fw_sincos_block(m, eps + i0, sin_eps_b, cos_eps_b);
             else
-                fw_sincos_small_block(m, eps + i0, sin_eps_b, cos_eps_b);
+                fw_sincos_wide_block(m, eps + i0, sin_eps_b, cos_eps_b);
             if (beyond_phi_kh)
                 fw_sincos_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             else
-                fw_sincos_small_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
+                fw_sincos_wide_block(m, phi_kh + i0, sin_phi_kh_b, cos_phi_kh_b);
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_eps = (FW_ALGEBRA_T)sin_eps_b[j], cos_eps = (FW_ALGEBRA_T)cos_eps_b[j];
                 const FW_ALGEBRA_T sin_phi_kh = (FW_ALGEBRA_T)sin_phi_kh_b[j], cos_phi_kh = (FW_ALGEBRA_T)cos_phi_kh_b[j];
