@@ -464,7 +464,7 @@ static FW_UNUSED FW_CLONES void fw_sincos_block(size_t m_all, const double *rest
 /* sin and cos of m values within |x| <= FW_NO_REDUCTION, in double in both builds: the polynomials of
  * fw_sincos_block without the reduction (k = 0), bit for bit its results, at a third of its cost.  A block
  * that needs the reduction for some angles takes this for the others (fw_sincos_wide_block below in the fast
- * build's pre-pass kernels, whose inline range is FW_WIDE). */
+ * build's wide kernels: pre-pass kernels but a solver's step and check, whose inline range is FW_WIDE). */
 static FW_UNUSED FW_CLONES void fw_sincos_small_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
 {
     const size_t m = fw_distinct(m_all, x);
@@ -6940,10 +6940,9 @@ static FW_NOINLINE FW_CLONES void fw_closure_check_wheel_body(size_t n, const do
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[6 * FW_BLOCK];
-        /* Angles within FW_WIDE (FW_NO_REDUCTION, the physical range, in the strict build; 2.35 rad in the fast
-         * one, after a step of reduction) are computed inline; a block where any angle is larger goes through the
-         * block path instead, each angle with a larger sample reduced (a first pass over the block's angles
-         * decides: bit tests only, no flags raised). */
+        /* Angles within FW_NO_REDUCTION (the physical range) are computed inline; a block where any angle is larger
+         * goes through the block path instead, each angle with a larger sample reduced (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
             beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
@@ -7393,10 +7392,9 @@ static FW_NOINLINE FW_CLONES void fw_closure_step_wheel_body(size_t n, const dou
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
-        /* Angles within FW_WIDE (FW_NO_REDUCTION, the physical range, in the strict build; 2.35 rad in the fast
-         * one, after a step of reduction) are computed inline; a block where any angle is larger goes through the
-         * block path instead, each angle with a larger sample reduced (a first pass over the block's angles
-         * decides: bit tests only, no flags raised). */
+        /* Angles within FW_NO_REDUCTION (the physical range) are computed inline; a block where any angle is larger
+         * goes through the block path instead, each angle with a larger sample reduced (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
             beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
@@ -8083,10 +8081,9 @@ static FW_NOINLINE FW_CLONES void fw_closure_check_ball_body(size_t n, const dou
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[6 * FW_BLOCK];
-        /* Angles within FW_WIDE (FW_NO_REDUCTION, the physical range, in the strict build; 2.35 rad in the fast
-         * one, after a step of reduction) are computed inline; a block where any angle is larger goes through the
-         * block path instead, each angle with a larger sample reduced (a first pass over the block's angles
-         * decides: bit tests only, no flags raised). */
+        /* Angles within FW_NO_REDUCTION (the physical range) are computed inline; a block where any angle is larger
+         * goes through the block path instead, each angle with a larger sample reduced (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
             beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
@@ -8349,10 +8346,9 @@ static FW_NOINLINE FW_CLONES void fw_closure_step_ball_body(size_t n, const doub
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[3 * FW_BLOCK];
-        /* Angles within FW_WIDE (FW_NO_REDUCTION, the physical range, in the strict build; 2.35 rad in the fast
-         * one, after a step of reduction) are computed inline; a block where any angle is larger goes through the
-         * block path instead, each angle with a larger sample reduced (a first pass over the block's angles
-         * decides: bit tests only, no flags raised). */
+        /* Angles within FW_NO_REDUCTION (the physical range) are computed inline; a block where any angle is larger
+         * goes through the block path instead, each angle with a larger sample reduced (a first pass over the
+         * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
             beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);

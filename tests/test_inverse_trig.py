@@ -227,7 +227,7 @@ def test_kernels_call_no_libm_inverse_trig():
     assert not re.findall(r"(?<![\w])(atan2|asin|acos|atan)\(", text)
 
 
-def test_the_fast_builds_small_path_calls_the_float_functions():
+def test_the_fast_builds_algebra_calls_the_float_functions():
     """Preprocessed as each build compiles it, the kernels' code calls fw_atan2f and fw_asinf in the fast build
     (the algebra of a kernel with angles, FW_ALGEBRA_T, on both paths) and never in the strict one."""
     import re

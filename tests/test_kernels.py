@@ -10,7 +10,7 @@ import frontwheel
 import frontwheel.fast
 import frontwheel.numpy
 from derive import dag
-from derive.kernels import SPECS
+from derive.kernels import SOLVERS, SPECS
 
 EPS = np.finfo(np.float64).eps
 ULPS = 4  # "a few ulp" of the output's scale (matrix entries are bounded by 1)
@@ -457,7 +457,9 @@ def _wide_angle(spec):
     return None
 
 
-WIDE_SPECS = [s for s in SPECS if _has_angle(s) and physical_only(s) and _wide_angle(s)]
+# (not a Newton solver's step or check kernel: those compute as the strict build does, inline range 0.78 rad)
+WIDE_SPECS = [s for s in SPECS if _has_angle(s) and physical_only(s) and _wide_angle(s)
+              and s.name not in {k.name for sv in SOLVERS for k in (sv.step, sv.check)}]
 
 
 @pytest.mark.parametrize("spec", WIDE_SPECS, ids=lambda s: s.name)

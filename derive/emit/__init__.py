@@ -187,9 +187,9 @@ def render_kernels(specs, verdicts=None, env=None, solvers=()) -> dict[str, str]
     verdicts = verdicts or {}
     lowered = list(zip(specs, _lower_all(specs)))
     ctx = {"max_out": max(s.n_out for s in specs), "trig": trig.context()}
+    exact = {k.name for s in solvers for k in (s.step, s.check)}  # a Newton solver's kernels: double in every build
     files = {}
     for b in BACKENDS:
-        exact = {k.name for s in solvers for k in (s.step, s.check)}
         ks = [Kernel(spec, low, b.code(low), tuple(verdicts.get(n) for n in spec.equations), spec.name in exact)
               for spec, low in lowered]
         ss = [Kernel(s, _NO_ALGEBRA, None, tuple(verdicts.get(n) for n in s.equations)) for s in solvers]

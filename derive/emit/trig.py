@@ -8,7 +8,7 @@ x^2 (fit error below 2e-17 relative).  The opt-in fast build evaluates, for
 |x| <= NO_REDUCTION_LIMIT, a degree-2 fit in single precision (fit error
 about 1.4e-8, below float rounding), after one step of reduction (k in -1, 0, 1) up to
 FAST_NO_REDUCTION_LIMIT in the kernels whose angles are routinely larger; a block with a larger
-angle takes the strict build's sin and cos (its algebra stays float).
+angle takes the strict build's reduction and sin and cos for that angle (its algebra stays float).
 
 The inverse functions (atan2, asin, acos; atan as atan2(x, 1)) are branch-free too, so that the
 loops that use them vectorise:

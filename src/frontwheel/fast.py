@@ -7,10 +7,11 @@ in (40)), the fast build computes inline in single precision: a degree-2
 sin/cos polynomial, the equation's algebra and its atan2, asin and acos in
 float (within 2 float ulps, tested over the whole float range), FMA
 contraction, and an AVX2/FMA clone where the CPU has one; inputs and outputs
-stay float64.  A block with a larger angle takes the strict build's sin and
-cos (Cody-Waite reduction) and the same float algebra.  The Newton solvers'
-step and check kernels compute as the strict build does (their residuals must
-reach 1e-12 m).  So its
+stay float64.  A block with a larger angle takes the strict build's reduction
+and sin and cos for that angle, and the same float algebra.  The Newton
+solvers' step and check kernels compute their sin, cos and algebra in double
+(their residuals must reach 1e-12 m); their results, as every fast kernel's,
+are rounded to float on output.  So its
 results carry single-precision error: ``ERROR_BUDGET`` is the largest
 error of any output against the 30-digit reference, measured against
 max(1, the output's size) (absolute for the frame matrices, bounded by 1;

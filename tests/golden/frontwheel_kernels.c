@@ -464,7 +464,7 @@ static FW_UNUSED FW_CLONES void fw_sincos_block(size_t m_all, const double *rest
 /* sin and cos of m values within |x| <= FW_NO_REDUCTION, in double in both builds: the polynomials of
  * fw_sincos_block without the reduction (k = 0), bit for bit its results, at a third of its cost.  A block
  * that needs the reduction for some angles takes this for the others (fw_sincos_wide_block below in the fast
- * build's pre-pass kernels, whose inline range is FW_WIDE). */
+ * build's wide kernels: pre-pass kernels but a solver's step and check, whose inline range is FW_WIDE). */
 static FW_UNUSED FW_CLONES void fw_sincos_small_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
 {
     const size_t m = fw_distinct(m_all, x);
