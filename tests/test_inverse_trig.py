@@ -6,6 +6,7 @@ them; no floating-point flag a libm call would not raise.  The same for their si
 They are reached through frontwheel._ufuncs.atan2 / asin / acos / atan2f / asinf / acosf (and
 _ufuncs_fast's): the very functions of the compiled extensions, not a copy.  The float ones take and
 return float64 arrays whose values they round to float first; the tests pass floats only."""
+import functools
 import math
 
 import mpmath
@@ -98,18 +99,26 @@ def unit_samples(precision="double"):
     return np.concatenate([as_float(x), np.array(ends, dtype=np.float64)])
 
 
+@functools.lru_cache(maxsize=None)
+def exact_values(base, precision):
+    """The samples of ``base`` (atan2, asin, acos) in a precision and their 30-digit values, computed once for both
+    builds (the samples are the same)."""
+    args = atan2_samples(precision) if base == "atan2" else (unit_samples(precision),)
+    with mpmath.workdps(30):
+        return args, [REFERENCE[base](*[mpmath.mpf(float(a[k])) for a in args]) for k in range(len(args[0]))]
+
+
 def errors(name, build):
     """The worst errors of the function ``name`` of a build over its samples, in ulps of its precision and in
     radians: {measure: (worst, where)}."""
     f = getattr(BUILDS[build], name)
     precision = "float" if name in FLOAT_NAMES else "double"
     base = name.rstrip("f") if precision == "float" else name
-    args = atan2_samples(precision) if base == "atan2" else (unit_samples(precision),)
+    args, exacts = exact_values(base, precision)
     got = f(*args)
     worst = {"ulps": (0.0, None), "radians": (0.0, None)}
     with mpmath.workdps(30):
-        for k in range(len(got)):
-            exact = REFERENCE[base](*[mpmath.mpf(float(a[k])) for a in args])
+        for k, exact in enumerate(exacts):
             for measure, e in (("ulps", ulps(float(got[k]), exact, precision)),
                                ("radians", float(abs(mpmath.mpf(float(got[k])) - exact)))):
                 if e > worst[measure][0]:
