@@ -285,12 +285,11 @@ FW_INLINE double fw_acos(double x)
 
 /* The fast build's kernels with angles compute their algebra in single precision (FW_ALGEBRA_T float, on the
  * inline path and on the block path alike; not a Newton solver's step and check), and so do their atan2, asin
- * and acos: fw_atan2f, fw_asinf,
- * fw_acosf are the forms above on floats, with uint32 masks (eight lanes to an
+ * and acos: fw_atan2f, fw_asinf, fw_acosf are the forms above on floats, with uint32 masks (eight lanes to an
  * AVX2 vector where the double ones have four), the fast coefficients rounded to float, and in atan2 a plain
- * sum where the double one keeps its rounding error: within the fast build's budget (tests/test_inverse_trig.py measures
- * them over the whole float range).  The algebra calls them as fw_algebra_atan2 and the others, which in the
- * strict build are the double functions. */
+ * sum where the double one keeps its rounding error: within the fast build's budget (tests/test_inverse_trig.py
+ * measures them over the whole float range).  The algebra calls them as fw_algebra_atan2 and the others, which
+ * in the strict build are the double functions. */
 static const float FW_ATANF[5] = { -0x1.5555500000000p-2f, 0x1.99903a0000000p-3f, -0x1.235f860000000p-3f, 0x1.aaea1a0000000p-4f, -0x1.c93ff40000000p-5f };
 static const float FW_ASINF[5] = { 0x1.55555e0000000p-3f, 0x1.3327320000000p-4f, 0x1.70a6bc0000000p-5f, 0x1.b311d20000000p-6f, 0x1.37fe160000000p-5f };
 #define FW_ATANF_N ((int)(sizeof FW_ATANF / sizeof FW_ATANF[0]))
@@ -464,15 +463,12 @@ static FW_UNUSED FW_CLONES void fw_sincos_block(size_t m_all, const double *rest
 /* sin and cos of m values within |x| <= FW_NO_REDUCTION, in double in both builds: the polynomials of
  * fw_sincos_block without the reduction (k = 0), bit for bit its results, at a third of its cost.  A block
  * that needs the reduction for some angles takes this for the others (fw_sincos_wide_block below in the fast
- * build's wide kernels: pre-pass kernels but a solver's step and check, whose inline range is FW_WIDE). */
+ * build's wide kernels: the pre-pass kernels but a solver's step and check, whose inline range is FW_WIDE). */
 static FW_UNUSED FW_CLONES void fw_sincos_small_block(size_t m_all, const double *restrict x, double *restrict s, double *restrict c)
 {
     const size_t m = fw_distinct(m_all, x);
-    for (size_t j = 0; j < m; ++j) {
-        const double r = x[j], z = r * r, z2 = z * z;
-        s[j] = r + (r * z) * FW_SIN_POLY(z, z2);
-        c[j] = (1.0 - 0.5 * z) + z2 * FW_COS_POLY(z, z2);
-    }
+    for (size_t j = 0; j < m; ++j)
+        FW_SINCOS_DOUBLE(x[j], s[j], c[j]);
     fw_copy_first(m, m_all, s, c);
 }
 
