@@ -68,6 +68,20 @@ def best_time(f, repeats=REPEATS):
     return best
 
 
+def best_times(*fs, rounds=4):
+    """The best time of each of fs, timed in turn, round after round: a slow spell of this shared machine
+    then falls on every f alike, not on one f's repeats, so the ratios of the bests mean more."""
+    for f in fs:
+        f()
+    best = [float("inf")] * len(fs)
+    for _ in range(rounds):
+        for k, f in enumerate(fs):
+            t = time.perf_counter()
+            f()
+            best[k] = min(best[k], time.perf_counter() - t)
+    return best
+
+
 def copy_bandwidth():
     """Bytes moved (read + written) per second by np.copyto on arrays far larger than the caches."""
     src = np.random.default_rng(0).random(16 * 2**20)
@@ -315,8 +329,8 @@ def closure_row(n=1000, baseline_states=200) -> bool:
     rack = np.linspace(-0.04, 0.04, n)[None, :]
     print(f"\nlinkage closure, Chrono Sedan: {n} x {n} grid of (wheel travel ±80 mm, rack ±40 mm), one call")
     cores = closure.default_jobs()
-    t1 = best_time(lambda: closure.solve(g, travel, rack, 1.0, rates=False, jobs=1), repeats=3) / n**2
-    t = best_time(lambda: closure.solve(g, travel, rack, 1.0, rates=False), repeats=3) / n**2
+    t1, t = (x / n**2 for x in best_times(lambda: closure.solve(g, travel, rack, 1.0, rates=False, jobs=1),
+                                           lambda: closure.solve(g, travel, rack, 1.0, rates=False)))
     c = closure.solve(g, travel, rack, 1.0, rates=False)
     c1 = closure.solve(g, travel, rack, 1.0, rates=False, jobs=1)
     same = all(same_bits(c[k], c1[k]) for k in c.keys())
@@ -414,7 +428,7 @@ def dask_row(n=10**7, block=10**6) -> bool:
         c = closure.solve(g, lazy_travel, rack, 1.0, rates=False)
         return dask.compute(c.toe_in, c.camber, c.ok, scheduler="threads")
 
-    t_thr, t_dask = best_time(threaded, repeats=2), best_time(lazy, repeats=2)
+    t_thr, t_dask = best_times(threaded, lazy, rounds=2)
     same = all(same_bits(a, b) for a, b in zip(threaded(), lazy()))
     print(f"  threaded closure.solve (every field): {n / t_thr / 1e6:.2f} M states/s; dask (toe-in, camber, ok): "
           f"{n / t_dask / 1e6:.2f} M states/s; the same values: {same}")

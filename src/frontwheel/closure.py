@@ -205,7 +205,8 @@ def inner_joint(g: DoubleWishbone, steering, u, d=None, rate=True):
     # plus a zero, y plus -0.0 before its move)
     shape = np.broadcast_shapes(steering.shape, u.shape)
     i = np.empty(shape + (3,))
-    i[...] = i0 + np.array([0.0, -0.0, 0.0])
+    for j, zero in enumerate((0.0, -0.0, 0.0)):  # a column at a time (see _max_abs)
+        i[..., j] = i0[j] + zero
     np.add(i[..., 1], steering * u, out=i[..., 1])
     if not rate:
         return i, None
@@ -359,7 +360,8 @@ class _Layout:
 
     def views(self, out):
         """The outputs by name, each a view of ``out`` (width, ...): (...) or, for a point, (..., 3)."""
-        return {name: out[k, ...] if isinstance(k, int) else np.moveaxis(out[k], 0, -1) for name, k in self.index.items()}
+        last = tuple(range(1, out.ndim)) + (0,)  # a point's rows (3, ...) as (..., 3): np.moveaxis, but cheaper
+        return {name: out[k, ...] if isinstance(k, int) else out[k].transpose(last) for name, k in self.index.items()}
 
     def closure(self, out, ok, reason, shape):
         """The Closure of a solve's outputs: out (width, n), ok and reason (n,), for inputs of ``shape``."""
@@ -421,7 +423,7 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
     # be on a part of the closure that does not connect with the design pose even with the determinant's sign
     # kept, as past two dead points: the continuation decides)
     good = (met & (np.sign(branch[:, 0]) == sign0) & (np.sign(branch[:, 1]) == terms0[:, 0])
-            & (np.sign(branch[:, 2]) == terms0[:, 1]) & (_max3(np.abs(q - q_guess)) <= FIRST_ORDER_TRUST)
+            & (np.sign(branch[:, 2]) == terms0[:, 1]) & (_max_abs(q, q_guess) <= FIRST_ORDER_TRUST)
             & (turn <= np.pi / 2) & ~bad_input)
     # 2. Every other state: continuation from the design pose along the straight line to its inputs, in
     #    steps each state chooses for itself, staying on the design pose's branch
@@ -504,24 +506,35 @@ class _Solver:
 
 def _met(r, tolerance):
     """Every constraint within the tolerance (a NaN residual is not)."""
-    return _max3(np.abs(r)) <= tolerance
+    return _max_abs(r) <= tolerance
 
 
-# Over the last axis, of length 3, as np.max would (NaN if any is NaN): NumPy's reductions over so
-# short an axis cost several times these element-wise passes over its columns
-def _max3(a):
-    return np.maximum(np.maximum(a[..., 0], a[..., 1]), a[..., 2])
+def _put3(dst, src):
+    """dst[...] = src for points (..., 3), a column at a time (see _max_abs)."""
+    src = np.asarray(src)
+    for j in range(3):
+        dst[..., j] = src[..., j]
+
+
+def _max_abs(a, b=None):
+    """The largest |a - b| (|a| without b) over the last axis, of length 3, as np.max would (NaN if any is
+    NaN).  A column at a time: NumPy's loops over so short a last axis (and its reductions over it) cost
+    several times these passes over the columns, the same arithmetic."""
+    m = np.asarray(np.abs(a[..., 0] if b is None else a[..., 0] - b[..., 0]))
+    for j in (1, 2):
+        np.maximum(m, np.abs(a[..., j] if b is None else a[..., j] - b[..., j]), out=m)
+    return m
 
 
 def _nearest_turn(q, design, with_turn=False):
     """The turn of each angle nearest the design pose (q itself, to the bit, where it is within π), and with
     ``with_turn`` the largest of each state's three turns from the design pose."""
-    turn = _max3(np.abs(q - design))
+    turn = _max_abs(q, design)
     far = np.flatnonzero(turn > np.pi)
     if far.size:
         q = q.copy()
         q[far] = design[far] + np.remainder(q[far] - design[far] + np.pi, 2 * np.pi) - np.pi
-        turn[far] = _max3(np.abs(q[far] - design[far]))
+        turn[far] = _max_abs(q[far], design[far])
     return (q, turn) if with_turn else q
 
 
@@ -551,8 +564,8 @@ def _continue(g, d, solver, design, sign0, travel, steering, u, base, q1, met1, 
             tgt = base + s_new * travel[a]
             qn, rn, _, branch = solver.newton(pred, i_s, tgt, u[a], CONTINUATION_ITERATIONS)
             acc = (_met(rn, solver.tolerance) & (np.sign(branch[:, 0]) == sign0[a])
-                   & (_max3(np.abs(qn - q[a])) <= CONTINUATION_JUMP)
-                   & (_max3(np.abs(qn - pred)) <= CONTINUATION_CORRECTION))
+                   & (_max_abs(qn, q[a]) <= CONTINUATION_JUMP)
+                   & (_max_abs(qn, pred) <= CONTINUATION_CORRECTION))
             k = a[acc]
             v[k] = (qn[acc] - q[k]) / hh[acc][:, None]
             q[k], r[k], s[k] = qn[acc], rn[acc], s_new[acc]
@@ -562,7 +575,7 @@ def _continue(g, d, solver, design, sign0, travel, steering, u, base, q1, met1, 
             h[k] /= 2
             stop = k[h[k] < CONTINUATION_MIN]
             active[stop], blocked[stop] = False, True
-    status = np.where(_max3(np.abs(q - design)) > np.pi / 2, 3, 0).astype(np.int8)
+    status = np.where(_max_abs(q, design) > np.pi / 2, 3, 0).astype(np.int8)
     singular = np.zeros(m, dtype=bool)
     b = np.flatnonzero(blocked)
     if b.size:  # where the closure can still be met: Newton from the end of the branch, or the first attempt
@@ -633,7 +646,7 @@ def _outputs(g, d, q, i, target, u, layout=None, out=None):
     layout = _Layout(False, False) if layout is None else layout
     out = np.empty((layout.width,) + np.shape(q)[:-1]) if out is None else out
     v = layout.views(out)
-    v["q"][...] = q
+    _put3(v["q"], q)
     th_oa, th_bc, a_K = (v["q"][..., j] for j in range(3))
     fw.closure_outputs(th_oa, th_bc, a_K, d.theta_L, d.phi_L, d.l_L, d.c, d.theta_U, d.phi_U, d.l_U, d.l_J,
                        d.l_K, d.eps, d.spindle_offset, u, d.l_G, d.l_GH, d.phi_kh, i, d.p_L, d.points["q"],
@@ -644,7 +657,8 @@ def _outputs(g, d, q, i, target, u, layout=None, out=None):
     np.multiply(np.negative(u), v["alpha"], out=v["toe_in"])
     for name in ("theta_L", "phi_L", "theta_U", "phi_U", "phi_kh"):  # the design's, per state
         v[name][...] = getattr(d, name)
-    v["I"][...], v["side"][...], v["target"][...] = i, u, target
+    _put3(v["I"], i)
+    v["side"][...], v["target"][...] = u, target
     if g.spring_free_length is not None and "spring_deflection" in v:
         fw.spring_deflection(g.spring_free_length, v["spring_length"], out=v["spring_deflection"])
     return v
