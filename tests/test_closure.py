@@ -296,6 +296,24 @@ def test_threads_give_the_same_result_bit_for_bit(jobs, travel_of, rates, mixed,
             assert (a.view(np.uint64) == b.view(np.uint64)).all() if a.dtype.kind == "f" else a == b, (name, k)
 
 
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_inputs_in_any_memory_layout_give_the_contiguous_inputs_result(jobs, monkeypatch):
+    """Each thread takes its blocks' states from the broadcast inputs where they lie (without flattening
+    them whole first): transposed, reversed and broadcast 3-D inputs, with blocks that start and end inside
+    rows at every level, give bit for bit the result of contiguous copies of the same inputs."""
+    g = geo.example("sedan")
+    monkeypatch.setattr(closure, "PARALLEL_MIN", 30)
+    monkeypatch.setattr(closure, "BLOCK", 37)
+    travel = np.linspace(-0.1, 0.1, 5)[:, None, None]  # (5, 1, 1): broadcast along two axes
+    rack = np.linspace(-0.05, 0.05, 7 * 6).reshape(6, 7).T[::-1]  # (7, 6): transposed and reversed
+    side = np.where(np.arange(6) % 2 == 0, 1.0, -1.0)[::-1]  # (6,), negative stride
+    shape = (5, 7, 6)
+    layouts = closure.solve(g, travel, rack, side, jobs=jobs)
+    copies = closure.solve(g, *(np.ascontiguousarray(np.broadcast_to(a, shape)) for a in (travel, rack, side)), jobs=1)
+    assert layouts.ok.any()
+    assert_same_bits(copies, layouts, shape)
+
+
 @pytest.mark.parametrize("bad", [0, -1, 1.5, True, "2"])
 def test_jobs_must_be_a_positive_whole_number(bad):
     with pytest.raises(ValueError, match="jobs"):

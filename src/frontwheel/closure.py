@@ -270,7 +270,6 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
     setup = _Setup(g, travel_of, tolerance, max_iterations)
     shape, n = travel.shape, travel.size
     layout = _Layout(g.spring_free_length is not None, rates)
-    flat = [np.ascontiguousarray(a).reshape(n) for a in (travel, steering, u)]
     threads = max(1, min(default_jobs() if jobs is None else int(jobs), n // PARALLEL_MIN))
     count = max(1, -(-n // BLOCK))
     # contiguous blocks of the flattened states, solved on the threads, each written in its place in the whole
@@ -280,7 +279,8 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
 
     def one(k):
         part = slice(start[k], start[k + 1])
-        _solve(setup, *(a[part] for a in flat), layout, whole[0][:, part], whole[1][part], whole[2][part], rates)
+        _solve(setup, *(_flat_part(a, part.start, part.stop) for a in (travel, steering, u)), layout,
+               whole[0][:, part], whole[1][part], whole[2][part], rates)
 
     if threads <= 1:
         for k in range(count):
@@ -289,6 +289,20 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
         with ThreadPoolExecutor(threads) as pool:
             list(pool.map(one, range(count)))
     return layout.closure(*whole, shape)
+
+
+def _flat_part(a, start, stop):
+    """a.reshape(-1)[start:stop], 0 <= start < stop <= a.size, copying no more of a than that part (on the
+    thread that solves it: a broadcast input, as a grid's axes are, is not flattened whole on one core first)."""
+    if stop <= start or a.flags.c_contiguous or a.ndim <= 1:
+        return np.ascontiguousarray(a.reshape(-1)[start:stop])
+    row = a[0].size  # elements per index of the first axis
+    first, last = start // row, (stop - 1) // row
+    if first == last:
+        return _flat_part(a[first], start - first * row, stop - first * row)
+    middle = [np.ascontiguousarray(a[first + 1:last]).reshape(-1)] if last > first + 1 else []
+    return np.concatenate([_flat_part(a[first], start - first * row, row), *middle,
+                           _flat_part(a[last], 0, stop - last * row)])
 
 
 def _is_dask(x):
