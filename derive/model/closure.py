@@ -22,6 +22,8 @@ rule on the generated Jacobian.
 """
 from __future__ import annotations
 
+import functools
+
 import sympy
 
 from derive.model import frames
@@ -78,7 +80,13 @@ def residual(mode: str) -> sympy.Matrix:
 
 
 def jacobian(mode: str) -> sympy.Matrix:
-    """∂ residual / ∂ (θ_oa, θ_bc, α_K)."""
+    """∂ residual / ∂ (θ_oa, θ_bc, α_K) (a copy of the one differentiation per mode: the closure's step, check and
+    Jacobian kernels all use it)."""
+    return _jacobian(mode).copy()
+
+
+@functools.lru_cache(maxsize=None)
+def _jacobian(mode):
     return residual(mode).jacobian(sympy.Matrix(UNKNOWNS))
 
 
