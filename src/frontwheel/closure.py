@@ -293,7 +293,8 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
 
 def _flat_part(a, start, stop):
     """a.reshape(-1)[start:stop], 0 <= start < stop <= a.size, copying no more of a than that part (on the
-    thread that solves it: a broadcast input, as a grid's axes are, is not flattened whole on one core first)."""
+    thread that solves it: a broadcast input, as a grid's axes are, is not flattened whole on one core first).
+    It may be a view of the caller's array, perhaps read-only: the solve only reads its inputs."""
     if stop <= start or a.flags.c_contiguous or a.ndim <= 1:
         return np.ascontiguousarray(a.reshape(-1)[start:stop])
     row = a[0].size  # elements per index of the first axis
