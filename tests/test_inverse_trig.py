@@ -260,3 +260,21 @@ def test_the_fast_builds_algebra_calls_the_float_functions():
     # has angles, and none is a Newton solver's step or check; those, and kernels without angles, compute in double)
     assert (fast["fw_atan2f"], fast["fw_asinf"], fast["fw_atan2"], fast["fw_asin"]) == (
         strict["fw_atan2"], strict["fw_asin"], 0, 0), (fast, strict)
+
+
+def test_the_fast_builds_float_algebra_never_turns_double():
+    """A double constant or sqrt in a float expression makes it double, and with it everything it feeds: the
+    algebra prints its constants as FW_L(...) and its roots as fw_algebra_sqrt (the same double values and calls in
+    the strict build).  -Wdouble-promotion (gcc's and clang's) finds any float the fast build's kernels promote
+    to double."""
+    import subprocess
+    import sysconfig
+
+    from derive.emit import GENERATED
+
+    cc = (sysconfig.get_config_var("CC") or "cc").split()[0]
+    run = subprocess.run([cc, "-fsyntax-only", "-std=c99", "-DFW_FAST", "-Wdouble-promotion", "-I", str(GENERATED),
+                          str(GENERATED / "frontwheel_kernels.c")], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    promoted = [line for line in run.stderr.splitlines() if "Wdouble-promotion" in line]
+    assert not promoted, f"{len(promoted)} promotions, the first: {promoted[0]}"

@@ -6,6 +6,7 @@ helpers) is c/runtime.c.j2.
 """
 from __future__ import annotations
 
+from sympy import S
 from sympy.printing.c import C99CodePrinter
 
 from derive.emit.backend import Backend, FloatLiterals
@@ -19,14 +20,17 @@ class CPrinter(FloatLiterals, C99CodePrinter):
         which would keep the loop from vectorising (x^(-3/2) is 1/(x sqrt(x)))."""
         b, e = expr.base, expr.exp
         base = self.parenthesize(b, 100)
+        one = self._print(S.One)
         if e.is_Integer and 2 <= abs(int(e)) <= 4 or e == -1:
             prod = "(" + "*".join([base] * abs(int(e))) + ")"
-            return prod if e > 0 else f"(1.0/{prod})"
+            return prod if e > 0 else f"({one}/{prod})"
         if e.is_Rational and e.q == 2 and abs(e.p) <= 7:
             k = (abs(int(e.p)) - 1) // 2
-            prod = "*".join([base] * k + [f"sqrt({self._print(b)})"])
-            return f"({prod})" if e > 0 else f"(1.0/({prod}))"
+            prod = "*".join([base] * k + [f"{self.sqrt}({self._print(b)})"])
+            return f"({prod})" if e > 0 else f"({one}/({prod}))"
         return super()._print_Pow(expr)
+
+    sqrt = "sqrt"
 
     # The inverse trigonometric functions of the runtime (branch-free: the loop vectorises), not libm's.
     inverse_prefix = "fw_"
@@ -46,9 +50,21 @@ class CPrinter(FloatLiterals, C99CodePrinter):
 
 class AlgebraCPrinter(CPrinter):
     """The algebra of a kernel with angles, in FW_ALGEBRA_T (float in the fast build, double in the strict one):
-    its inverse functions are the runtime's fw_algebra_*, of the same precision."""
+    its inverse functions and square root are the runtime's fw_algebra_*, and its constants FW_L(...), of the same
+    type (a double constant or sqrt would turn a float expression into a double one: in the strict build both are
+    the same double values and calls as CPrinter's)."""
 
     inverse_prefix = "fw_algebra_"
+    sqrt = "fw_algebra_sqrt"
+
+    def _print_Integer(self, expr):
+        return f"FW_L({super()._print_Integer(expr)})"
+
+    def _print_Rational(self, expr):
+        return f"FW_L({super()._print_Rational(expr)})"
+
+    def _print_Float(self, expr):
+        return f"FW_L({super()._print_Float(expr)})"
 
 
 C = Backend(

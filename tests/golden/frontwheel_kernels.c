@@ -64,6 +64,8 @@ static const double FW_COS[6] = { 0x1.5555555555555p-5, -0x1.6c16c16c16967p-10, 
 #define FW_SINCOS_SMALL FW_SINCOS_DOUBLE
 #define FW_SINCOS_WIDE FW_SINCOS_DOUBLE
 #endif
+/* A constant of that algebra, in its type: a double constant would make the float expression around it double. */
+#define FW_L(x) ((FW_ALGEBRA_T)(x))
 /* The strict build's inline sin and cos, in both builds: a Newton solver's step and check kernels compute as the strict
  * build does in the fast build too (their residuals must reach the solver's tolerance, 1e-12 m, far below float's). */
 #define FW_SINCOS_DOUBLE(x, s, c) do { \
@@ -369,11 +371,13 @@ FW_INLINE float fw_acosf(float x)
 #define fw_algebra_atan fw_atanf
 #define fw_algebra_asin fw_asinf
 #define fw_algebra_acos fw_acosf
+#define fw_algebra_sqrt sqrtf
 #else
 #define fw_algebra_atan2 fw_atan2
 #define fw_algebra_atan fw_atan
 #define fw_algebra_asin fw_asin
 #define fw_algebra_acos fw_acos
+#define fw_algebra_sqrt sqrt
 #endif
 
 /* 1 if the m rows of w values at x all have the first row's bit patterns (an input the ufunc glue broadcast,
