@@ -64,9 +64,12 @@ CONTINUATION_JUMP = 0.25  # rad: the most any unknown may move in one step (so a
 CONTINUATION_CORRECTION = 0.02  # rad: ... and the most Newton may move it from the step's prediction
 STEP_SMALL = 1e-6  # rad: once no state's Newton step is larger, check whether the constraints are met
 PARALLEL_MIN = 20_000  # states: a thread of solve() gets at least this many (below, one thread is faster)
-# states: solve() works on blocks of at most this many at once: its work arrays (about 1.5 kB per state) stay
-# in the caches and are reused, where a block of 10^6 spends as long again in page faults and memory traffic
-BLOCK = 16_384
+# states: solve() works on blocks of at most this many at once: its work arrays (about 1.5 kB per state) are
+# reused from block to block, where a block of 10^6 spends as long again in page faults and memory traffic.  On
+# the bench's 10^6-state grid (best of 5, interleaved, three runs): 16 384 and 32 768 within 3% of each other on one
+# thread, 32 768 1.91-1.94x on two against 1.67-1.78x (half the blocks: less of the threads' time is the Python
+# between kernels, which holds the GIL); 131 072 a quarter slower on one thread (out of the caches)
+BLOCK = 32_768
 _CONSTRAINTS = ("travel target", "kingpin length |AB| - l_B", "tie-rod length |HI| - l_I")
 _REASONS = ("the travel cannot be reached (an arm would pass over centre)",
             "the arms cannot hold the kingpin's length (the ball joints are out of reach)",
