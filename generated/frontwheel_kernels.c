@@ -1030,6 +1030,7 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
 {
     double sin_gamma_b[FW_BLOCK], cos_gamma_b[FW_BLOCK];
     double sin_lam_b[FW_BLOCK], cos_lam_b[FW_BLOCK];
+    FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -1046,7 +1047,15 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
             FW_ALGEBRA_T sin_lam, cos_lam;
             FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
             (void)sin_lam;
-            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_algebra_atan2(cos_lam*sin_gamma, cos_gamma));
+            fw_st_fw_arg0_0[j] = cos_lam*sin_gamma;
+            fw_st_fw_arg0_1[j] = cos_gamma;
+        }
+        for (size_t j = 0; j < m; ++j) {
+            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+        }
+        for (size_t j = 0; j < m; ++j) {
+            const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_inv0);
         }
         if (beyond_gamma | beyond_lam) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1064,7 +1073,15 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
                 const FW_ALGEBRA_T sin_gamma = (FW_ALGEBRA_T)sin_gamma_b[j], cos_gamma = (FW_ALGEBRA_T)cos_gamma_b[j];
                 const FW_ALGEBRA_T sin_lam = (FW_ALGEBRA_T)sin_lam_b[j], cos_lam = (FW_ALGEBRA_T)cos_lam_b[j];
                 (void)sin_lam;
-                ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_algebra_atan2(cos_lam*sin_gamma, cos_gamma));
+                fw_st_fw_arg0_0[j] = cos_lam*sin_gamma;
+                fw_st_fw_arg0_1[j] = cos_gamma;
+            }
+            for (size_t j = 0; j < m; ++j) {
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+            }
+            for (size_t j = 0; j < m; ++j) {
+                const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
+                ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_inv0);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -1337,6 +1354,7 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -1359,11 +1377,22 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
             FW_ALGEBRA_T sin_phi, cos_phi;
             FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
             const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+            (void)u_;
             const FW_ALGEBRA_T t0 = cos_phi*u_;
             const FW_ALGEBRA_T t1 = cos_sigma*sin_alpha;
+            fw_st_fw_arg0_0[j] = sin_phi*sin_sigma + t0*t1;
+            fw_st_fw_arg0_1[j] = cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0;
+        }
+        for (size_t j = 0; j < m; ++j) {
+            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+        }
+        for (size_t j = 0; j < m; ++j) {
+            const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+            (void)u_;
+            const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_algebra_atan2(sin_phi*sin_sigma + t0*t1, cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0)), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0*u_), bad);
         }
         if (beyond_alpha | beyond_sigma | beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1391,11 +1420,22 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
                 const FW_ALGEBRA_T sin_psi = (FW_ALGEBRA_T)sin_psi_b[j], cos_psi = (FW_ALGEBRA_T)cos_psi_b[j];
                 const FW_ALGEBRA_T sin_phi = (FW_ALGEBRA_T)sin_phi_b[j], cos_phi = (FW_ALGEBRA_T)cos_phi_b[j];
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
                 const FW_ALGEBRA_T t0 = cos_phi*u_;
                 const FW_ALGEBRA_T t1 = cos_sigma*sin_alpha;
+                fw_st_fw_arg0_0[j] = sin_phi*sin_sigma + t0*t1;
+                fw_st_fw_arg0_1[j] = cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0;
+            }
+            for (size_t j = 0; j < m; ++j) {
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+            }
+            for (size_t j = 0; j < m; ++j) {
+                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
+                const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_algebra_atan2(sin_phi*sin_sigma + t0*t1, cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0*u_), bad);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -1410,6 +1450,7 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
     double sin_sigma_b[FW_BLOCK], cos_sigma_b[FW_BLOCK];
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -1432,13 +1473,24 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
             FW_ALGEBRA_T sin_phi, cos_phi;
             FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
             const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+            (void)u_;
             const FW_ALGEBRA_T t0 = cos_alpha*cos_sigma;
             const FW_ALGEBRA_T t1 = sin_psi*u_;
             const FW_ALGEBRA_T t2 = cos_sigma*sin_alpha;
             const FW_ALGEBRA_T t3 = t2*u_;
+            fw_st_fw_arg0_0[j] = cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1;
+            fw_st_fw_arg0_1[j] = (fw_algebra_sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2))));
+        }
+        for (size_t j = 0; j < m; ++j) {
+            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+        }
+        for (size_t j = 0; j < m; ++j) {
+            const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+            (void)u_;
+            const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_algebra_atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, (fw_algebra_sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)))))), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0), bad);
         }
         if (beyond_alpha | beyond_sigma | beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1466,13 +1518,24 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
                 const FW_ALGEBRA_T sin_psi = (FW_ALGEBRA_T)sin_psi_b[j], cos_psi = (FW_ALGEBRA_T)cos_psi_b[j];
                 const FW_ALGEBRA_T sin_phi = (FW_ALGEBRA_T)sin_phi_b[j], cos_phi = (FW_ALGEBRA_T)cos_phi_b[j];
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
                 const FW_ALGEBRA_T t0 = cos_alpha*cos_sigma;
                 const FW_ALGEBRA_T t1 = sin_psi*u_;
                 const FW_ALGEBRA_T t2 = cos_sigma*sin_alpha;
                 const FW_ALGEBRA_T t3 = t2*u_;
+                fw_st_fw_arg0_0[j] = cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1;
+                fw_st_fw_arg0_1[j] = (fw_algebra_sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2))));
+            }
+            for (size_t j = 0; j < m; ++j) {
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+            }
+            for (size_t j = 0; j < m; ++j) {
+                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
+                const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_algebra_atan2(cos_phi*cos_psi*sin_sigma - cos_psi*sin_phi*t3 - t0*t1, (fw_algebra_sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)))))), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0), bad);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -1575,6 +1638,7 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
     double sin_lam_b[FW_BLOCK], cos_lam_b[FW_BLOCK];
     double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_arg1_0[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK], fw_st_fw_inv1[FW_BLOCK]; /* between the passes */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -1600,12 +1664,26 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
                 FW_ALGEBRA_T sin_eps, cos_eps;
                 FW_SINCOS_WIDE(eps[i0 + j], sin_eps, cos_eps);
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
                 const FW_ALGEBRA_T t0 = sin_alpha*sin_eps;
                 const FW_ALGEBRA_T t1 = sin_theta_K*u_;
                 const FW_ALGEBRA_T t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1;
+                fw_st_fw_arg0_0[j] = -cos_lam*t0;
+                fw_st_fw_arg0_1[j] = t2;
+                fw_st_fw_arg1_0[j] = (cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(fw_algebra_sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)));
+            }
+            for (size_t j = 0; j < m; ++j) {
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+                fw_st_fw_inv1[j] = fw_algebra_asin(fw_st_fw_arg1_0[j]);
+            }
+            for (size_t j = 0; j < m; ++j) {
+                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
+                const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
+                const FW_ALGEBRA_T fw_inv1 = fw_st_fw_inv1[j];
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_algebra_asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(fw_algebra_sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)))) - fw_algebra_atan2(-cos_lam*t0, t2)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-fw_inv0 + fw_inv1), bad);
             }
         } else {
             if (beyond_alpha)
@@ -1630,12 +1708,26 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
                 const FW_ALGEBRA_T sin_theta_K = (FW_ALGEBRA_T)sin_theta_K_b[j], cos_theta_K = (FW_ALGEBRA_T)cos_theta_K_b[j];
                 const FW_ALGEBRA_T sin_eps = (FW_ALGEBRA_T)sin_eps_b[j], cos_eps = (FW_ALGEBRA_T)cos_eps_b[j];
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
                 const FW_ALGEBRA_T t0 = sin_alpha*sin_eps;
                 const FW_ALGEBRA_T t1 = sin_theta_K*u_;
                 const FW_ALGEBRA_T t2 = cos_alpha*cos_theta_K*sin_eps - sin_lam*t0*t1;
+                fw_st_fw_arg0_0[j] = -cos_lam*t0;
+                fw_st_fw_arg0_1[j] = t2;
+                fw_st_fw_arg1_0[j] = (cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(fw_algebra_sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)));
+            }
+            for (size_t j = 0; j < m; ++j) {
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+                fw_st_fw_inv1[j] = fw_algebra_asin(fw_st_fw_arg1_0[j]);
+            }
+            for (size_t j = 0; j < m; ++j) {
+                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
+                const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
+                const FW_ALGEBRA_T fw_inv1 = fw_st_fw_inv1[j];
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_algebra_asin((cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(fw_algebra_sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)))) - fw_algebra_atan2(-cos_lam*t0, t2)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-fw_inv0 + fw_inv1), bad);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -1649,6 +1741,7 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
     double sin_beta_b[FW_BLOCK], cos_beta_b[FW_BLOCK];
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -1668,17 +1761,46 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
             FW_ALGEBRA_T sin_phi, cos_phi;
             FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
             const FW_ALGEBRA_T V_ = (FW_ALGEBRA_T)V[i0 + j];
+            (void)V_;
             const FW_ALGEBRA_T yaw_rate_ = (FW_ALGEBRA_T)yaw_rate[i0 + j];
+            (void)yaw_rate_;
             const FW_ALGEBRA_T a_ = (FW_ALGEBRA_T)a[i0 + j];
+            (void)a_;
             const FW_ALGEBRA_T c_ = (FW_ALGEBRA_T)c[i0 + j];
+            (void)c_;
             const FW_ALGEBRA_T x_e_ = (FW_ALGEBRA_T)x_e[i0 + j];
+            (void)x_e_;
             const FW_ALGEBRA_T y_e_ = (FW_ALGEBRA_T)y_e[i0 + j];
+            (void)y_e_;
             const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+            (void)u_;
             const FW_ALGEBRA_T t0 = sin_phi*sin_psi*yaw_rate_;
             const FW_ALGEBRA_T t1 = cos_phi*u_*yaw_rate_;
+            fw_st_fw_arg0_0[j] = -V_*sin_beta*u_ + a_*cos_psi*u_*yaw_rate_ - c_*t0 + cos_psi*u_*x_e_*yaw_rate_ - t0*y_e_;
+            fw_st_fw_arg0_1[j] = V_*cos_beta - c_*t1 - t1*y_e_;
+        }
+        for (size_t j = 0; j < m; ++j) {
+            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+        }
+        for (size_t j = 0; j < m; ++j) {
+            const FW_ALGEBRA_T V_ = (FW_ALGEBRA_T)V[i0 + j];
+            (void)V_;
+            const FW_ALGEBRA_T yaw_rate_ = (FW_ALGEBRA_T)yaw_rate[i0 + j];
+            (void)yaw_rate_;
+            const FW_ALGEBRA_T a_ = (FW_ALGEBRA_T)a[i0 + j];
+            (void)a_;
+            const FW_ALGEBRA_T c_ = (FW_ALGEBRA_T)c[i0 + j];
+            (void)c_;
+            const FW_ALGEBRA_T x_e_ = (FW_ALGEBRA_T)x_e[i0 + j];
+            (void)x_e_;
+            const FW_ALGEBRA_T y_e_ = (FW_ALGEBRA_T)y_e[i0 + j];
+            (void)y_e_;
+            const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+            (void)u_;
+            const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_algebra_atan2(-V_*sin_beta*u_ + a_*cos_psi*u_*yaw_rate_ - c_*t0 + cos_psi*u_*x_e_*yaw_rate_ - t0*y_e_, V_*cos_beta - c_*t1 - t1*y_e_)), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0*u_), bad);
         }
         if (beyond_beta | beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1701,17 +1823,46 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
                 const FW_ALGEBRA_T sin_psi = (FW_ALGEBRA_T)sin_psi_b[j], cos_psi = (FW_ALGEBRA_T)cos_psi_b[j];
                 const FW_ALGEBRA_T sin_phi = (FW_ALGEBRA_T)sin_phi_b[j], cos_phi = (FW_ALGEBRA_T)cos_phi_b[j];
                 const FW_ALGEBRA_T V_ = (FW_ALGEBRA_T)V[i0 + j];
+                (void)V_;
                 const FW_ALGEBRA_T yaw_rate_ = (FW_ALGEBRA_T)yaw_rate[i0 + j];
+                (void)yaw_rate_;
                 const FW_ALGEBRA_T a_ = (FW_ALGEBRA_T)a[i0 + j];
+                (void)a_;
                 const FW_ALGEBRA_T c_ = (FW_ALGEBRA_T)c[i0 + j];
+                (void)c_;
                 const FW_ALGEBRA_T x_e_ = (FW_ALGEBRA_T)x_e[i0 + j];
+                (void)x_e_;
                 const FW_ALGEBRA_T y_e_ = (FW_ALGEBRA_T)y_e[i0 + j];
+                (void)y_e_;
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
                 const FW_ALGEBRA_T t0 = sin_phi*sin_psi*yaw_rate_;
                 const FW_ALGEBRA_T t1 = cos_phi*u_*yaw_rate_;
+                fw_st_fw_arg0_0[j] = -V_*sin_beta*u_ + a_*cos_psi*u_*yaw_rate_ - c_*t0 + cos_psi*u_*x_e_*yaw_rate_ - t0*y_e_;
+                fw_st_fw_arg0_1[j] = V_*cos_beta - c_*t1 - t1*y_e_;
+            }
+            for (size_t j = 0; j < m; ++j) {
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+            }
+            for (size_t j = 0; j < m; ++j) {
+                const FW_ALGEBRA_T V_ = (FW_ALGEBRA_T)V[i0 + j];
+                (void)V_;
+                const FW_ALGEBRA_T yaw_rate_ = (FW_ALGEBRA_T)yaw_rate[i0 + j];
+                (void)yaw_rate_;
+                const FW_ALGEBRA_T a_ = (FW_ALGEBRA_T)a[i0 + j];
+                (void)a_;
+                const FW_ALGEBRA_T c_ = (FW_ALGEBRA_T)c[i0 + j];
+                (void)c_;
+                const FW_ALGEBRA_T x_e_ = (FW_ALGEBRA_T)x_e[i0 + j];
+                (void)x_e_;
+                const FW_ALGEBRA_T y_e_ = (FW_ALGEBRA_T)y_e[i0 + j];
+                (void)y_e_;
+                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
+                const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_algebra_atan2(-V_*sin_beta*u_ + a_*cos_psi*u_*yaw_rate_ - c_*t0 + cos_psi*u_*x_e_*yaw_rate_ - t0*y_e_, V_*cos_beta - c_*t1 - t1*y_e_)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0*u_), bad);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -1858,6 +2009,7 @@ FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const do
 {
     double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
     double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
+    FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -1874,10 +2026,29 @@ FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const do
             FW_ALGEBRA_T sin_phi_L, cos_phi_L;
             FW_SINCOS_SMALL(phi_L[i0 + j], sin_phi_L, cos_phi_L);
             const FW_ALGEBRA_T x_a_ = (FW_ALGEBRA_T)x_a[i0 + j];
+            (void)x_a_;
             const FW_ALGEBRA_T y_a_ = (FW_ALGEBRA_T)y_a[i0 + j];
+            (void)y_a_;
             const FW_ALGEBRA_T z_a_ = (FW_ALGEBRA_T)z_a[i0 + j];
+            (void)z_a_;
             const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
-            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_algebra_asin((-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_));
+            (void)l_L_;
+            fw_st_fw_arg0_0[j] = (-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_;
+        }
+        for (size_t j = 0; j < m; ++j) {
+            fw_st_fw_inv0[j] = fw_algebra_asin(fw_st_fw_arg0_0[j]);
+        }
+        for (size_t j = 0; j < m; ++j) {
+            const FW_ALGEBRA_T x_a_ = (FW_ALGEBRA_T)x_a[i0 + j];
+            (void)x_a_;
+            const FW_ALGEBRA_T y_a_ = (FW_ALGEBRA_T)y_a[i0 + j];
+            (void)y_a_;
+            const FW_ALGEBRA_T z_a_ = (FW_ALGEBRA_T)z_a[i0 + j];
+            (void)z_a_;
+            const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
+            (void)l_L_;
+            const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_inv0);
         }
         if (beyond_theta_L | beyond_phi_L) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1895,10 +2066,29 @@ FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const do
                 const FW_ALGEBRA_T sin_theta_L = (FW_ALGEBRA_T)sin_theta_L_b[j], cos_theta_L = (FW_ALGEBRA_T)cos_theta_L_b[j];
                 const FW_ALGEBRA_T sin_phi_L = (FW_ALGEBRA_T)sin_phi_L_b[j], cos_phi_L = (FW_ALGEBRA_T)cos_phi_L_b[j];
                 const FW_ALGEBRA_T x_a_ = (FW_ALGEBRA_T)x_a[i0 + j];
+                (void)x_a_;
                 const FW_ALGEBRA_T y_a_ = (FW_ALGEBRA_T)y_a[i0 + j];
+                (void)y_a_;
                 const FW_ALGEBRA_T z_a_ = (FW_ALGEBRA_T)z_a[i0 + j];
+                (void)z_a_;
                 const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
-                ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_algebra_asin((-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_));
+                (void)l_L_;
+                fw_st_fw_arg0_0[j] = (-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_;
+            }
+            for (size_t j = 0; j < m; ++j) {
+                fw_st_fw_inv0[j] = fw_algebra_asin(fw_st_fw_arg0_0[j]);
+            }
+            for (size_t j = 0; j < m; ++j) {
+                const FW_ALGEBRA_T x_a_ = (FW_ALGEBRA_T)x_a[i0 + j];
+                (void)x_a_;
+                const FW_ALGEBRA_T y_a_ = (FW_ALGEBRA_T)y_a[i0 + j];
+                (void)y_a_;
+                const FW_ALGEBRA_T z_a_ = (FW_ALGEBRA_T)z_a[i0 + j];
+                (void)z_a_;
+                const FW_ALGEBRA_T l_L_ = (FW_ALGEBRA_T)l_L[i0 + j];
+                (void)l_L_;
+                const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
+                ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_inv0);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -1911,6 +2101,7 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
 {
     double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
+    FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -1927,13 +2118,41 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
             FW_ALGEBRA_T sin_phi_U, cos_phi_U;
             FW_SINCOS_SMALL(phi_U[i0 + j], sin_phi_U, cos_phi_U);
             const FW_ALGEBRA_T x_b_ = (FW_ALGEBRA_T)x_b[i0 + j];
+            (void)x_b_;
             const FW_ALGEBRA_T y_b_ = (FW_ALGEBRA_T)y_b[i0 + j];
+            (void)y_b_;
             const FW_ALGEBRA_T z_b_ = (FW_ALGEBRA_T)z_b[i0 + j];
+            (void)z_b_;
             const FW_ALGEBRA_T x_c_ = (FW_ALGEBRA_T)x_c[i0 + j];
+            (void)x_c_;
             const FW_ALGEBRA_T y_c_ = (FW_ALGEBRA_T)y_c[i0 + j];
+            (void)y_c_;
             const FW_ALGEBRA_T z_c_ = (FW_ALGEBRA_T)z_c[i0 + j];
+            (void)z_c_;
             const FW_ALGEBRA_T l_U_ = (FW_ALGEBRA_T)l_U[i0 + j];
-            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_algebra_asin((-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_));
+            (void)l_U_;
+            fw_st_fw_arg0_0[j] = (-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_;
+        }
+        for (size_t j = 0; j < m; ++j) {
+            fw_st_fw_inv0[j] = fw_algebra_asin(fw_st_fw_arg0_0[j]);
+        }
+        for (size_t j = 0; j < m; ++j) {
+            const FW_ALGEBRA_T x_b_ = (FW_ALGEBRA_T)x_b[i0 + j];
+            (void)x_b_;
+            const FW_ALGEBRA_T y_b_ = (FW_ALGEBRA_T)y_b[i0 + j];
+            (void)y_b_;
+            const FW_ALGEBRA_T z_b_ = (FW_ALGEBRA_T)z_b[i0 + j];
+            (void)z_b_;
+            const FW_ALGEBRA_T x_c_ = (FW_ALGEBRA_T)x_c[i0 + j];
+            (void)x_c_;
+            const FW_ALGEBRA_T y_c_ = (FW_ALGEBRA_T)y_c[i0 + j];
+            (void)y_c_;
+            const FW_ALGEBRA_T z_c_ = (FW_ALGEBRA_T)z_c[i0 + j];
+            (void)z_c_;
+            const FW_ALGEBRA_T l_U_ = (FW_ALGEBRA_T)l_U[i0 + j];
+            (void)l_U_;
+            const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
+            ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_inv0);
         }
         if (beyond_theta_U | beyond_phi_U) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -1951,13 +2170,41 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
                 const FW_ALGEBRA_T sin_theta_U = (FW_ALGEBRA_T)sin_theta_U_b[j], cos_theta_U = (FW_ALGEBRA_T)cos_theta_U_b[j];
                 const FW_ALGEBRA_T sin_phi_U = (FW_ALGEBRA_T)sin_phi_U_b[j], cos_phi_U = (FW_ALGEBRA_T)cos_phi_U_b[j];
                 const FW_ALGEBRA_T x_b_ = (FW_ALGEBRA_T)x_b[i0 + j];
+                (void)x_b_;
                 const FW_ALGEBRA_T y_b_ = (FW_ALGEBRA_T)y_b[i0 + j];
+                (void)y_b_;
                 const FW_ALGEBRA_T z_b_ = (FW_ALGEBRA_T)z_b[i0 + j];
+                (void)z_b_;
                 const FW_ALGEBRA_T x_c_ = (FW_ALGEBRA_T)x_c[i0 + j];
+                (void)x_c_;
                 const FW_ALGEBRA_T y_c_ = (FW_ALGEBRA_T)y_c[i0 + j];
+                (void)y_c_;
                 const FW_ALGEBRA_T z_c_ = (FW_ALGEBRA_T)z_c[i0 + j];
+                (void)z_c_;
                 const FW_ALGEBRA_T l_U_ = (FW_ALGEBRA_T)l_U[i0 + j];
-                ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_algebra_asin((-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_));
+                (void)l_U_;
+                fw_st_fw_arg0_0[j] = (-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_;
+            }
+            for (size_t j = 0; j < m; ++j) {
+                fw_st_fw_inv0[j] = fw_algebra_asin(fw_st_fw_arg0_0[j]);
+            }
+            for (size_t j = 0; j < m; ++j) {
+                const FW_ALGEBRA_T x_b_ = (FW_ALGEBRA_T)x_b[i0 + j];
+                (void)x_b_;
+                const FW_ALGEBRA_T y_b_ = (FW_ALGEBRA_T)y_b[i0 + j];
+                (void)y_b_;
+                const FW_ALGEBRA_T z_b_ = (FW_ALGEBRA_T)z_b[i0 + j];
+                (void)z_b_;
+                const FW_ALGEBRA_T x_c_ = (FW_ALGEBRA_T)x_c[i0 + j];
+                (void)x_c_;
+                const FW_ALGEBRA_T y_c_ = (FW_ALGEBRA_T)y_c[i0 + j];
+                (void)y_c_;
+                const FW_ALGEBRA_T z_c_ = (FW_ALGEBRA_T)z_c[i0 + j];
+                (void)z_c_;
+                const FW_ALGEBRA_T l_U_ = (FW_ALGEBRA_T)l_U[i0 + j];
+                (void)l_U_;
+                const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
+                ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_inv0);
             }
         }
         for (size_t j = 0; j < m; ++j)
@@ -3541,6 +3788,7 @@ static FW_NOINLINE FW_CLONES void fw_wheel_rotation_angles_body(size_t n, const 
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
     double sin_theta_b[FW_BLOCK], cos_theta_b[FW_BLOCK];
+    FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_arg1_0[FW_BLOCK], fw_st_fw_arg1_1[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK], fw_st_fw_inv1[FW_BLOCK]; /* between the passes */
     const int stream = !stride && fw_streaming(out, n, 2);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
@@ -3570,6 +3818,7 @@ static FW_NOINLINE FW_CLONES void fw_wheel_rotation_angles_body(size_t n, const 
                 FW_ALGEBRA_T sin_theta, cos_theta;
                 FW_SINCOS_WIDE(theta[i0 + j], sin_theta, cos_theta);
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
                 const FW_ALGEBRA_T t0 = cos_phi*sin_sigma;
                 const FW_ALGEBRA_T t1 = cos_alpha*cos_sigma;
                 const FW_ALGEBRA_T t2 = sin_psi*u_;
@@ -3579,10 +3828,24 @@ static FW_NOINLINE FW_CLONES void fw_wheel_rotation_angles_body(size_t n, const 
                 const FW_ALGEBRA_T t6 = -cos_phi*cos_sigma*t3 - sin_phi*sin_sigma;
                 const FW_ALGEBRA_T t7 = cos_psi*t1 - sin_alpha*sin_psi*t5 + t0*t2;
                 const FW_ALGEBRA_T t8 = sin_theta*u_;
+                fw_st_fw_arg0_0[j] = -cos_psi*t0 + t1*t2 + t4*t5;
+                fw_st_fw_arg0_1[j] = (fw_algebra_sqrt((t6*t6) + (t7*t7)));
+                fw_st_fw_arg1_0[j] = cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4);
+                fw_st_fw_arg1_1[j] = cos_theta*t7 + t6*t8;
+            }
+            for (size_t j = 0; j < m; ++j) {
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+                fw_st_fw_inv1[j] = fw_algebra_atan2(fw_st_fw_arg1_0[j], fw_st_fw_arg1_1[j]);
+            }
+            for (size_t j = 0; j < m; ++j) {
+                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
+                const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
+                const FW_ALGEBRA_T fw_inv1 = fw_st_fw_inv1[j];
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_algebra_atan2(-cos_psi*t0 + t1*t2 + t4*t5, (fw_algebra_sqrt((t6*t6) + (t7*t7))))), bad);
-                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_algebra_atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0*u_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv1*u_), bad);
             }
         } else {
             if (beyond_alpha)
@@ -3612,6 +3875,7 @@ static FW_NOINLINE FW_CLONES void fw_wheel_rotation_angles_body(size_t n, const 
                 const FW_ALGEBRA_T sin_phi = (FW_ALGEBRA_T)sin_phi_b[j], cos_phi = (FW_ALGEBRA_T)cos_phi_b[j];
                 const FW_ALGEBRA_T sin_theta = (FW_ALGEBRA_T)sin_theta_b[j], cos_theta = (FW_ALGEBRA_T)cos_theta_b[j];
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
                 const FW_ALGEBRA_T t0 = cos_phi*sin_sigma;
                 const FW_ALGEBRA_T t1 = cos_alpha*cos_sigma;
                 const FW_ALGEBRA_T t2 = sin_psi*u_;
@@ -3621,10 +3885,24 @@ static FW_NOINLINE FW_CLONES void fw_wheel_rotation_angles_body(size_t n, const 
                 const FW_ALGEBRA_T t6 = -cos_phi*cos_sigma*t3 - sin_phi*sin_sigma;
                 const FW_ALGEBRA_T t7 = cos_psi*t1 - sin_alpha*sin_psi*t5 + t0*t2;
                 const FW_ALGEBRA_T t8 = sin_theta*u_;
+                fw_st_fw_arg0_0[j] = -cos_psi*t0 + t1*t2 + t4*t5;
+                fw_st_fw_arg0_1[j] = (fw_algebra_sqrt((t6*t6) + (t7*t7)));
+                fw_st_fw_arg1_0[j] = cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4);
+                fw_st_fw_arg1_1[j] = cos_theta*t7 + t6*t8;
+            }
+            for (size_t j = 0; j < m; ++j) {
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+                fw_st_fw_inv1[j] = fw_algebra_atan2(fw_st_fw_arg1_0[j], fw_st_fw_arg1_1[j]);
+            }
+            for (size_t j = 0; j < m; ++j) {
+                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
+                const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
+                const FW_ALGEBRA_T fw_inv1 = fw_st_fw_inv1[j];
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_algebra_atan2(-cos_psi*t0 + t1*t2 + t4*t5, (fw_algebra_sqrt((t6*t6) + (t7*t7))))), bad);
-                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_algebra_atan2(cos_alpha*cos_phi*t8 + cos_theta*(cos_alpha*sin_phi*t2 + t4), cos_theta*t7 + t6*t8)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0*u_), bad);
+                ob[1 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv1*u_), bad);
             }
         }
         if (stride) {  /* component-major: a run of the block's samples per component */
@@ -4160,6 +4438,7 @@ FW_CLONES void fw_spring_force(size_t n, const double *restrict k_S, const doubl
 FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, const double *restrict y_e_p_this, const double *restrict z_e_p_this, const double *restrict x_e_p_other, const double *restrict y_e_p_other, const double *restrict z_e_p_other, const double *restrict c, const double *restrict phi, const double *restrict u, double *restrict out)
 {
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -4173,16 +4452,48 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
             FW_ALGEBRA_T sin_phi, cos_phi;
             FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
             const FW_ALGEBRA_T x_e_p_this_ = (FW_ALGEBRA_T)x_e_p_this[i0 + j];
+            (void)x_e_p_this_;
             const FW_ALGEBRA_T y_e_p_this_ = (FW_ALGEBRA_T)y_e_p_this[i0 + j];
+            (void)y_e_p_this_;
             const FW_ALGEBRA_T z_e_p_this_ = (FW_ALGEBRA_T)z_e_p_this[i0 + j];
+            (void)z_e_p_this_;
             const FW_ALGEBRA_T x_e_p_other_ = (FW_ALGEBRA_T)x_e_p_other[i0 + j];
+            (void)x_e_p_other_;
             const FW_ALGEBRA_T y_e_p_other_ = (FW_ALGEBRA_T)y_e_p_other[i0 + j];
+            (void)y_e_p_other_;
             const FW_ALGEBRA_T z_e_p_other_ = (FW_ALGEBRA_T)z_e_p_other[i0 + j];
+            (void)z_e_p_other_;
             const FW_ALGEBRA_T c_ = (FW_ALGEBRA_T)c[i0 + j];
+            (void)c_;
             const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+            (void)u_;
+            fw_st_fw_arg0_0[j] = cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_;
+            fw_st_fw_arg0_1[j] = FW_L(2.0)*c_ + y_e_p_other_ + y_e_p_this_;
+        }
+        for (size_t j = 0; j < m; ++j) {
+            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+        }
+        for (size_t j = 0; j < m; ++j) {
+            const FW_ALGEBRA_T x_e_p_this_ = (FW_ALGEBRA_T)x_e_p_this[i0 + j];
+            (void)x_e_p_this_;
+            const FW_ALGEBRA_T y_e_p_this_ = (FW_ALGEBRA_T)y_e_p_this[i0 + j];
+            (void)y_e_p_this_;
+            const FW_ALGEBRA_T z_e_p_this_ = (FW_ALGEBRA_T)z_e_p_this[i0 + j];
+            (void)z_e_p_this_;
+            const FW_ALGEBRA_T x_e_p_other_ = (FW_ALGEBRA_T)x_e_p_other[i0 + j];
+            (void)x_e_p_other_;
+            const FW_ALGEBRA_T y_e_p_other_ = (FW_ALGEBRA_T)y_e_p_other[i0 + j];
+            (void)y_e_p_other_;
+            const FW_ALGEBRA_T z_e_p_other_ = (FW_ALGEBRA_T)z_e_p_other[i0 + j];
+            (void)z_e_p_other_;
+            const FW_ALGEBRA_T c_ = (FW_ALGEBRA_T)c[i0 + j];
+            (void)c_;
+            const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+            (void)u_;
+            const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
             /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_algebra_atan2(cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_, FW_L(2.0)*c_ + y_e_p_other_ + y_e_p_this_)), bad);
+            ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0*u_), bad);
         }
         if (beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -4195,16 +4506,48 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_phi = (FW_ALGEBRA_T)sin_phi_b[j], cos_phi = (FW_ALGEBRA_T)cos_phi_b[j];
                 const FW_ALGEBRA_T x_e_p_this_ = (FW_ALGEBRA_T)x_e_p_this[i0 + j];
+                (void)x_e_p_this_;
                 const FW_ALGEBRA_T y_e_p_this_ = (FW_ALGEBRA_T)y_e_p_this[i0 + j];
+                (void)y_e_p_this_;
                 const FW_ALGEBRA_T z_e_p_this_ = (FW_ALGEBRA_T)z_e_p_this[i0 + j];
+                (void)z_e_p_this_;
                 const FW_ALGEBRA_T x_e_p_other_ = (FW_ALGEBRA_T)x_e_p_other[i0 + j];
+                (void)x_e_p_other_;
                 const FW_ALGEBRA_T y_e_p_other_ = (FW_ALGEBRA_T)y_e_p_other[i0 + j];
+                (void)y_e_p_other_;
                 const FW_ALGEBRA_T z_e_p_other_ = (FW_ALGEBRA_T)z_e_p_other[i0 + j];
+                (void)z_e_p_other_;
                 const FW_ALGEBRA_T c_ = (FW_ALGEBRA_T)c[i0 + j];
+                (void)c_;
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
+                fw_st_fw_arg0_0[j] = cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_;
+                fw_st_fw_arg0_1[j] = FW_L(2.0)*c_ + y_e_p_other_ + y_e_p_this_;
+            }
+            for (size_t j = 0; j < m; ++j) {
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+            }
+            for (size_t j = 0; j < m; ++j) {
+                const FW_ALGEBRA_T x_e_p_this_ = (FW_ALGEBRA_T)x_e_p_this[i0 + j];
+                (void)x_e_p_this_;
+                const FW_ALGEBRA_T y_e_p_this_ = (FW_ALGEBRA_T)y_e_p_this[i0 + j];
+                (void)y_e_p_this_;
+                const FW_ALGEBRA_T z_e_p_this_ = (FW_ALGEBRA_T)z_e_p_this[i0 + j];
+                (void)z_e_p_this_;
+                const FW_ALGEBRA_T x_e_p_other_ = (FW_ALGEBRA_T)x_e_p_other[i0 + j];
+                (void)x_e_p_other_;
+                const FW_ALGEBRA_T y_e_p_other_ = (FW_ALGEBRA_T)y_e_p_other[i0 + j];
+                (void)y_e_p_other_;
+                const FW_ALGEBRA_T z_e_p_other_ = (FW_ALGEBRA_T)z_e_p_other[i0 + j];
+                (void)z_e_p_other_;
+                const FW_ALGEBRA_T c_ = (FW_ALGEBRA_T)c[i0 + j];
+                (void)c_;
+                const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
+                (void)u_;
+                const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
                 /* u other than +1/-1: every output NaN (quiet NaN bits or-ed in, so the loop stays branch-free). */
                 const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
-                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(u_*fw_algebra_atan2(cos_phi*z_e_p_other_ - cos_phi*z_e_p_this_ - sin_phi*x_e_p_other_ + sin_phi*x_e_p_this_, FW_L(2.0)*c_ + y_e_p_other_ + y_e_p_this_)), bad);
+                ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0*u_), bad);
             }
         }
         for (size_t j = 0; j < m; ++j)

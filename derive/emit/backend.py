@@ -27,12 +27,25 @@ class FloatLiterals:
 
 
 @dataclass(frozen=True)
+class StagedPrinted:
+    """A lowering's Staging (derive.emit.lower) in one backend's language: names and expressions as strings."""
+
+    first: tuple[tuple[str, str], ...]
+    args: tuple[tuple[str, str], ...]
+    calls: tuple[tuple[str, str, tuple[str, ...]], ...]  # (result, function: atan2, asin, acos, atan; arguments)
+    live: tuple[str, ...]
+    second: tuple[tuple[str, str], ...]
+    outputs: tuple[str, ...]
+
+
+@dataclass(frozen=True)
 class Printed:
     """A lowered kernel in one backend's language: one expression a line; the templates lay them out."""
 
     lines: tuple[tuple[str, str], ...]  # (temporary, expression) after CSE, in evaluation order
     outputs: tuple[str, ...]  # the outputs, row-major
     algebra: "Printed | None" = None  # the same in the trig kernels' algebra type (Backend.algebra_printer), if any
+    staged: StagedPrinted | None = None  # the lowering's three passes, where it has them
 
 
 @dataclass(frozen=True)
@@ -54,8 +67,16 @@ class Backend:
         temps = [(t, e.xreplace(rename)) for t, e in low.temps]
         outs = [e.xreplace(rename) for e in low.reduced]
 
+        st = low.staged
+
         def printed(printer, algebra=None):
             p = printer()
-            return Printed(tuple((str(t), p.doprint(e)) for t, e in temps), tuple(p.doprint(e) for e in outs), algebra)
+            lines = lambda pairs: tuple((str(t), p.doprint(e.xreplace(rename))) for t, e in pairs)  # noqa: E731
+            staged = st and StagedPrinted(lines(st.first), lines(st.args),
+                                          tuple((str(r), f, tuple(map(str, a))) for r, f, a in st.calls),
+                                          tuple(map(str, st.live)), lines(st.second),
+                                          tuple(p.doprint(e.xreplace(rename)) for e in st.outputs))
+            return Printed(tuple((str(t), p.doprint(e)) for t, e in temps), tuple(p.doprint(e) for e in outs), algebra,
+                           staged)
 
         return printed(self.printer, printed(self.algebra_printer) if self.algebra_printer else None)

@@ -15,6 +15,72 @@ import sympy
 from derive import dag
 
 
+# The inverse functions the C runtime computes (fw_atan2 and the others): long dependency chains each, one
+# division or square root among them.  Inline in a loop with the rest of a sample's algebra, the chain of a whole
+# sample is longer than the processor's window holds, and the loop waits on it; in a loop of their own over the
+# block, several samples' chains overlap.
+INVERSE = {sympy.atan2: "atan2", sympy.asin: "asin", sympy.acos: "acos", sympy.atan: "atan"}
+STAGED_LIVE_MAX = 8  # a staged kernel keeps at most this many values of each sample in block arrays between passes
+
+
+@dataclass(frozen=True)
+class Staging:
+    """A kernel's algebra in three passes over the block (the C backend's kernels with inverse functions):
+    ``first`` the temporaries the inverse functions' arguments need, and ``args`` those arguments
+    ((symbol, expression), each kept in a block array); ``calls`` the inverse functions of the kept arguments
+    ((result symbol, function name, argument symbols)); ``live`` the values of the first pass the third uses
+    (temporaries and sin/cos, kept in block arrays); ``second`` the other temporaries, and ``outputs``, in terms
+    of the results, the live values and the inputs.  The same arithmetic as the one pass, in the same order."""
+
+    first: tuple[tuple[object, object], ...]
+    args: tuple[tuple[object, object], ...]
+    calls: tuple[tuple[object, str, tuple[object, ...]], ...]
+    live: tuple[object, ...]
+    second: tuple[tuple[object, object], ...]
+    outputs: tuple[object, ...]
+
+
+def staging(temps, reduced, inputs) -> Staging | None:
+    """The three passes of a CSE'd kernel (temps, reduced; ``inputs`` its per-sample input symbols, which the
+    third pass reads again rather than keeping them), or None: without an inverse function, with one inside
+    another's argument, or with more than STAGED_LIVE_MAX values to keep between the passes."""
+    exprs = [e for _, e in temps] + list(reduced)
+    calls = []
+    for e in exprs:
+        for node in sympy.preorder_traversal(e):
+            if node.func in INVERSE and node not in calls:
+                calls.append(node)
+    if not calls or any(a.has(*INVERSE) for c in calls for a in c.args):
+        return None
+    defined = {t: e for t, e in temps}
+    need = set()
+    stack = [sym for c in calls for a in c.args for sym in a.free_symbols]
+    while stack:
+        sym = stack.pop()
+        if sym in defined and sym not in need:
+            need.add(sym)
+            stack.extend(defined[sym].free_symbols)
+    results = {c: sympy.Symbol(f"fw_inv{k}", real=True) for k, c in enumerate(calls)}
+    args, call_rows = [], []
+    for c, r in results.items():
+        names = []
+        for j, a in enumerate(c.args):
+            name = sympy.Symbol(f"fw_arg{len(call_rows)}_{j}", real=True)
+            args.append((name, a))
+            names.append(name)
+        call_rows.append((r, INVERSE[c.func], tuple(names)))
+    first = tuple((t, e) for t, e in temps if t in need)
+    second = tuple((t, e.xreplace(results)) for t, e in temps if t not in need)
+    outputs = tuple(e.xreplace(results) for e in reduced)
+    used = set().union(*(e.free_symbols for _, e in second), *(e.free_symbols for e in outputs))
+    first_defined = {t for t, _ in first} | {sym for e in exprs for sym in e.free_symbols
+                                             if sym.name.startswith(("sin_", "cos_")) and sym not in set(inputs)}
+    live = tuple(sorted((sym for sym in used if sym in first_defined), key=lambda x: x.name))
+    if len(live) > STAGED_LIVE_MAX:
+        return None
+    return Staging(first, tuple(args), tuple(call_rows), live, second, outputs)
+
+
 @dataclass(frozen=True)
 class Lowered:
     trig: tuple[str, ...]  # inputs whose sin and cos the trig pass computes
@@ -26,6 +92,7 @@ class Lowered:
     temps: tuple[tuple[object, object], ...]  # (symbol, SymPy expression) CSE temporaries, in evaluation order
     reduced: tuple[object, ...]  # the outputs in terms of the temporaries, row-major
     ops: tuple[tuple[str, int], ...]  # sympy.count_ops over temps and outputs: (operation, count), most first
+    staged: Staging | None = None  # the same algebra in three passes, where the kernel has inverse functions
 
     @property
     def n_ops(self) -> int:
@@ -72,4 +139,5 @@ def lower(spec) -> Lowered:
         temps=tuple(temps),
         reduced=tuple(reduced),
         ops=count_ops([e for _, e in temps] + list(reduced)),
+        staged=staging(temps, reduced, syms),
     )

@@ -727,6 +727,7 @@ static FW_NOINLINE FW_CLONES void fw_trig_fused_body(size_t n, const double *res
 {
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
+    FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK], fw_st_cos_phi[FW_BLOCK], fw_st_cos_psi[FW_BLOCK], fw_st_sin_psi[FW_BLOCK]; /* between the passes */
     const int stream = !stride && fw_streaming(out, n, 3);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
@@ -743,9 +744,23 @@ static FW_NOINLINE FW_CLONES void fw_trig_fused_body(size_t n, const double *res
             FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
             FW_ALGEBRA_T sin_phi, cos_phi;
             FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
+            fw_st_fw_arg0_0[j] = sin_phi;
+            fw_st_fw_arg0_1[j] = cos_psi;
+            fw_st_cos_phi[j] = cos_phi;
+            fw_st_cos_psi[j] = cos_psi;
+            fw_st_sin_psi[j] = sin_psi;
+        }
+        for (size_t j = 0; j < m; ++j) {
+            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+        }
+        for (size_t j = 0; j < m; ++j) {
+            const FW_ALGEBRA_T cos_phi = fw_st_cos_phi[j];
+            const FW_ALGEBRA_T cos_psi = fw_st_cos_psi[j];
+            const FW_ALGEBRA_T sin_psi = fw_st_sin_psi[j];
+            const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
             ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_phi*cos_psi);
             ob[1 * FW_BLOCK + j] = (fw_out_t)(cos_phi*sin_psi);
-            ob[2 * FW_BLOCK + j] = (fw_out_t)(fw_algebra_atan2(sin_phi, cos_psi));
+            ob[2 * FW_BLOCK + j] = (fw_out_t)(fw_inv0);
         }
         if (beyond_psi | beyond_phi) {
             /* The inline results of this block are discarded: so are the flags they raised (a huge
@@ -762,9 +777,23 @@ static FW_NOINLINE FW_CLONES void fw_trig_fused_body(size_t n, const double *res
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T sin_psi = (FW_ALGEBRA_T)sin_psi_b[j], cos_psi = (FW_ALGEBRA_T)cos_psi_b[j];
                 const FW_ALGEBRA_T sin_phi = (FW_ALGEBRA_T)sin_phi_b[j], cos_phi = (FW_ALGEBRA_T)cos_phi_b[j];
+                fw_st_fw_arg0_0[j] = sin_phi;
+                fw_st_fw_arg0_1[j] = cos_psi;
+                fw_st_cos_phi[j] = cos_phi;
+                fw_st_cos_psi[j] = cos_psi;
+                fw_st_sin_psi[j] = sin_psi;
+            }
+            for (size_t j = 0; j < m; ++j) {
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+            }
+            for (size_t j = 0; j < m; ++j) {
+                const FW_ALGEBRA_T cos_phi = fw_st_cos_phi[j];
+                const FW_ALGEBRA_T cos_psi = fw_st_cos_psi[j];
+                const FW_ALGEBRA_T sin_psi = fw_st_sin_psi[j];
+                const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
                 ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_phi*cos_psi);
                 ob[1 * FW_BLOCK + j] = (fw_out_t)(cos_phi*sin_psi);
-                ob[2 * FW_BLOCK + j] = (fw_out_t)(fw_algebra_atan2(sin_phi, cos_psi));
+                ob[2 * FW_BLOCK + j] = (fw_out_t)(fw_inv0);
             }
         }
         if (stride) {  /* component-major: a run of the block's samples per component */
