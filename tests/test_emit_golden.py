@@ -298,3 +298,29 @@ def test_rendering_is_deterministic_across_hash_seeds(rendered, other_seed):
     out, err = other_seed.communicate(timeout=300)
     assert other_seed.returncode == 0, err
     assert json.loads(out) == rendered
+
+
+def test_staging_splits_the_algebra_at_its_inverse_functions():
+    """staging() of a CSE'd algebra: the arguments' temporaries first, the calls, the rest in terms of their
+    results; None without an inverse function, with one inside another's argument, or with more values to keep
+    between the passes than STAGED_LIVE_MAX."""
+    import sympy
+
+    from derive.emit.lower import STAGED_LIVE_MAX, staging
+
+    a, b, c = sympy.symbols("a b c", real=True)
+    sin_a = sympy.Symbol("sin_a", real=True)
+    t0, t1 = sympy.symbols("t0 t1", real=True)
+    temps = [(t0, a * b), (t1, c + t0)]
+    st = staging(temps, [sympy.atan2(t0, c) * t1 + sin_a], (a, b, c))
+    assert [t for t, _ in st.first] == [t0] and [t for t, _ in st.second] == [t1]
+    (r, f, names), = st.calls
+    assert f == "atan2" and [e for _, e in st.args] == [t0, c] and len(names) == 2
+    assert st.live == (sin_a, t0)  # t0 for t1 in the last pass; sin_a computed in the first; a, b, c read again
+    assert st.outputs == (r * t1 + sin_a,)
+    assert staging(temps, [t1 * a], (a, b, c)) is None
+    assert staging([], [sympy.atan2(sympy.asin(a), b)], (a, b)) is None
+    many = sympy.symbols(f"s0:{STAGED_LIVE_MAX + 1}", real=True)
+    trig = [sympy.Symbol(f"sin_{s}", real=True) for s in many]
+    assert staging([], [sympy.asin(a) + sum(trig)], (a,)) is None
+    assert staging([], [sympy.asin(a) + sum(trig[:-1])], (a,)).live == tuple(sorted(trig[:-1], key=lambda x: x.name))
