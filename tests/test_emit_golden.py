@@ -302,8 +302,9 @@ def test_rendering_is_deterministic_across_hash_seeds(rendered, other_seed):
 
 def test_staging_splits_the_algebra_at_its_inverse_functions():
     """staging() of a CSE'd algebra: the arguments' temporaries first, the calls, the rest in terms of their
-    results; None without an inverse function, with one inside another's argument, or with more values to keep
-    between the passes than STAGED_LIVE_MAX."""
+    results; None without an inverse function, with one inside another's argument (also through a temporary), with a
+    result in a sum or product of more than two terms, or with more values to keep between the passes than
+    STAGED_LIVE_MAX."""
     import sympy
 
     from derive.emit.lower import STAGED_LIVE_MAX, staging
@@ -320,7 +321,10 @@ def test_staging_splits_the_algebra_at_its_inverse_functions():
     assert st.outputs == (r * t1 + sin_a,)
     assert staging(temps, [t1 * a], (a, b, c)) is None
     assert staging([], [sympy.atan2(sympy.asin(a), b)], (a, b)) is None
+    assert staging([(t0, sympy.atan2(a, b))], [sympy.asin(t0), c * t0], (a, b, c)) is None  # nested through t0
+    assert staging([], [sympy.atan2(a, b) * b * c], (a, b, c)) is None  # a product of three terms
+    assert staging([], [sympy.atan2(a, b) * c], (a, b, c)) is not None
     many = sympy.symbols(f"s0:{STAGED_LIVE_MAX + 1}", real=True)
     trig = [sympy.Symbol(f"sin_{s}", real=True) for s in many]
-    assert staging([], [sympy.asin(a) + sum(trig)], (a,)) is None
-    assert staging([], [sympy.asin(a) + sum(trig[:-1])], (a,)).live == tuple(sorted(trig[:-1], key=lambda x: x.name))
+    assert staging([], [sympy.asin(a), *trig], (a,)) is None
+    assert staging([], [sympy.asin(a), *trig[:-1]], (a,)).live == tuple(sorted(trig[:-1], key=lambda x: x.name))

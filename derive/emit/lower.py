@@ -30,7 +30,7 @@ class Staging:
     ((symbol, expression), each kept in a block array); ``calls`` the inverse functions of the kept arguments
     ((result symbol, function name, argument symbols)); ``live`` the values of the first pass the third uses
     (temporaries and sin/cos, kept in block arrays); ``second`` the other temporaries, and ``outputs``, in terms
-    of the results, the live values and the inputs.  The same arithmetic as the one pass, in the same order."""
+    of the results, the live values and the inputs.  The same arithmetic as the one pass: the same bits (see staging)."""
 
     first: tuple[tuple[object, object], ...]
     args: tuple[tuple[object, object], ...]
@@ -43,7 +43,9 @@ class Staging:
 def staging(temps, reduced, inputs) -> Staging | None:
     """The three passes of a CSE'd kernel (temps, reduced; ``inputs`` its per-sample input symbols, which the
     third pass reads again rather than keeping them), or None: without an inverse function, with one inside
-    another's argument, or with more than STAGED_LIVE_MAX values to keep between the passes."""
+    another's argument (directly or through a temporary), with a result in a sum or product of more than two
+    terms (whose printed order, and so its rounding, could change), or with more than STAGED_LIVE_MAX values
+    to keep between the passes."""
     exprs = [e for _, e in temps] + list(reduced)
     calls = []
     for e in exprs:
@@ -60,6 +62,8 @@ def staging(temps, reduced, inputs) -> Staging | None:
         if sym in defined and sym not in need:
             need.add(sym)
             stack.extend(defined[sym].free_symbols)
+    if any(defined[t].has(*INVERSE) for t in need):  # one inside another's argument through a temporary
+        return None
     results = {c: sympy.Symbol(f"fw_inv{k}", real=True) for k, c in enumerate(calls)}
     args, call_rows = [], []
     for c, r in results.items():
@@ -72,6 +76,13 @@ def staging(temps, reduced, inputs) -> Staging | None:
     first = tuple((t, e) for t, e in temps if t in need)
     second = tuple((t, e.xreplace(results)) for t, e in temps if t not in need)
     outputs = tuple(e.xreplace(results) for e in reduced)
+    # A sum or product with a result among its terms is printed in the order of its new terms, which C evaluates
+    # left to right: with two terms either order gives the same bits, with more it may not (then: one pass)
+    placeholders = set(results.values())
+    for e in [e for _, e in second] + list(outputs):
+        for node in sympy.preorder_traversal(e):
+            if isinstance(node, (sympy.Add, sympy.Mul)) and len(node.args) > 2 and node.free_symbols & placeholders:
+                return None
     used = set().union(*(e.free_symbols for _, e in second), *(e.free_symbols for e in outputs))
     first_defined = {t for t, _ in first} | {sym for e in exprs for sym in e.free_symbols
                                              if sym.name.startswith(("sin_", "cos_")) and sym not in set(inputs)}
