@@ -20,7 +20,9 @@ from derive import dag
 # sample is longer than the processor's window holds, and the loop waits on it; in a loop of their own over the
 # block, several samples' chains overlap.
 INVERSE = {sympy.atan2: "atan2", sympy.asin: "asin", sympy.acos: "acos", sympy.atan: "atan"}
-STAGED_LIVE_MAX = 8  # a staged kernel keeps at most this many values of each sample in block arrays between passes
+# A staged kernel keeps at most this many values of each sample in block arrays between its passes.  Staged with
+# its 37, closure_outputs took 170-204 ns per state against 88-112 in one pass (three interleaved runs, the same bits).
+STAGED_LIVE_MAX = 8
 
 
 @dataclass(frozen=True)
