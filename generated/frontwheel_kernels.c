@@ -1051,7 +1051,9 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
             fw_st_fw_arg0_1[j] = cos_gamma;
         }
         for (size_t j = 0; j < m; ++j) {
-            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+            const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+            const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
         }
         for (size_t j = 0; j < m; ++j) {
             const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
@@ -1077,7 +1079,9 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
                 fw_st_fw_arg0_1[j] = cos_gamma;
             }
             for (size_t j = 0; j < m; ++j) {
-                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
             }
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T fw_inv0 = fw_st_fw_inv0[j];
@@ -1384,7 +1388,9 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
             fw_st_fw_arg0_1[j] = cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0;
         }
         for (size_t j = 0; j < m; ++j) {
-            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+            const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+            const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
         }
         for (size_t j = 0; j < m; ++j) {
             const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
@@ -1427,7 +1433,9 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
                 fw_st_fw_arg0_1[j] = cos_alpha*cos_psi*cos_sigma - sin_phi*sin_psi*t1 + sin_psi*sin_sigma*t0;
             }
             for (size_t j = 0; j < m; ++j) {
-                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
             }
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
@@ -1482,7 +1490,9 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
             fw_st_fw_arg0_1[j] = (fw_algebra_sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2))));
         }
         for (size_t j = 0; j < m; ++j) {
-            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+            const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+            const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
         }
         for (size_t j = 0; j < m; ++j) {
             const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
@@ -1527,7 +1537,9 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
                 fw_st_fw_arg0_1[j] = (fw_algebra_sqrt(((-cos_phi*t3 - sin_phi*sin_sigma)*(-cos_phi*t3 - sin_phi*sin_sigma)) + ((cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2)*(cos_phi*sin_sigma*t1 + cos_psi*t0 - sin_phi*sin_psi*t2))));
             }
             for (size_t j = 0; j < m; ++j) {
-                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
             }
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
@@ -1673,8 +1685,11 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
                 fw_st_fw_arg1_0[j] = (cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(fw_algebra_sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)));
             }
             for (size_t j = 0; j < m; ++j) {
-                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
-                fw_st_fw_inv1[j] = fw_algebra_asin(fw_st_fw_arg1_0[j]);
+                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                const FW_ALGEBRA_T fw_arg1_0 = fw_st_fw_arg1_0[j];
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
+                fw_st_fw_inv1[j] = fw_algebra_asin(fw_arg1_0);
             }
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
@@ -1717,8 +1732,11 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
                 fw_st_fw_arg1_0[j] = (cos_alpha*cos_eps*t1 + cos_eps*cos_theta_K*sin_alpha*sin_lam)/(fw_algebra_sqrt((cos_lam*cos_lam)*(sin_alpha*sin_alpha)*(sin_eps*sin_eps) + (t2*t2)));
             }
             for (size_t j = 0; j < m; ++j) {
-                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
-                fw_st_fw_inv1[j] = fw_algebra_asin(fw_st_fw_arg1_0[j]);
+                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                const FW_ALGEBRA_T fw_arg1_0 = fw_st_fw_arg1_0[j];
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
+                fw_st_fw_inv1[j] = fw_algebra_asin(fw_arg1_0);
             }
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
@@ -1780,7 +1798,9 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
             fw_st_fw_arg0_1[j] = V_*cos_beta - c_*t1 - t1*y_e_;
         }
         for (size_t j = 0; j < m; ++j) {
-            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+            const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+            const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
         }
         for (size_t j = 0; j < m; ++j) {
             const FW_ALGEBRA_T V_ = (FW_ALGEBRA_T)V[i0 + j];
@@ -1842,7 +1862,9 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
                 fw_st_fw_arg0_1[j] = V_*cos_beta - c_*t1 - t1*y_e_;
             }
             for (size_t j = 0; j < m; ++j) {
-                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
             }
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T V_ = (FW_ALGEBRA_T)V[i0 + j];
@@ -2036,7 +2058,8 @@ FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const do
             fw_st_fw_arg0_0[j] = (-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_;
         }
         for (size_t j = 0; j < m; ++j) {
-            fw_st_fw_inv0[j] = fw_algebra_asin(fw_st_fw_arg0_0[j]);
+            const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+            fw_st_fw_inv0[j] = fw_algebra_asin(fw_arg0_0);
         }
         for (size_t j = 0; j < m; ++j) {
             const FW_ALGEBRA_T x_a_ = (FW_ALGEBRA_T)x_a[i0 + j];
@@ -2076,7 +2099,8 @@ FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const do
                 fw_st_fw_arg0_0[j] = (-cos_phi_L*z_a_ + cos_theta_L*sin_phi_L*x_a_ + sin_phi_L*sin_theta_L*y_a_)/l_L_;
             }
             for (size_t j = 0; j < m; ++j) {
-                fw_st_fw_inv0[j] = fw_algebra_asin(fw_st_fw_arg0_0[j]);
+                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                fw_st_fw_inv0[j] = fw_algebra_asin(fw_arg0_0);
             }
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T x_a_ = (FW_ALGEBRA_T)x_a[i0 + j];
@@ -2134,7 +2158,8 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
             fw_st_fw_arg0_0[j] = (-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_;
         }
         for (size_t j = 0; j < m; ++j) {
-            fw_st_fw_inv0[j] = fw_algebra_asin(fw_st_fw_arg0_0[j]);
+            const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+            fw_st_fw_inv0[j] = fw_algebra_asin(fw_arg0_0);
         }
         for (size_t j = 0; j < m; ++j) {
             const FW_ALGEBRA_T x_b_ = (FW_ALGEBRA_T)x_b[i0 + j];
@@ -2186,7 +2211,8 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
                 fw_st_fw_arg0_0[j] = (-cos_phi_U*z_b_ + cos_phi_U*z_c_ + cos_theta_U*sin_phi_U*x_b_ - cos_theta_U*sin_phi_U*x_c_ + sin_phi_U*sin_theta_U*y_b_ - sin_phi_U*sin_theta_U*y_c_)/l_U_;
             }
             for (size_t j = 0; j < m; ++j) {
-                fw_st_fw_inv0[j] = fw_algebra_asin(fw_st_fw_arg0_0[j]);
+                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                fw_st_fw_inv0[j] = fw_algebra_asin(fw_arg0_0);
             }
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T x_b_ = (FW_ALGEBRA_T)x_b[i0 + j];
@@ -3834,8 +3860,12 @@ static FW_NOINLINE FW_CLONES void fw_wheel_rotation_angles_body(size_t n, const 
                 fw_st_fw_arg1_1[j] = cos_theta*t7 + t6*t8;
             }
             for (size_t j = 0; j < m; ++j) {
-                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
-                fw_st_fw_inv1[j] = fw_algebra_atan2(fw_st_fw_arg1_0[j], fw_st_fw_arg1_1[j]);
+                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                const FW_ALGEBRA_T fw_arg1_0 = fw_st_fw_arg1_0[j];
+                const FW_ALGEBRA_T fw_arg1_1 = fw_st_fw_arg1_1[j];
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
+                fw_st_fw_inv1[j] = fw_algebra_atan2(fw_arg1_0, fw_arg1_1);
             }
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
@@ -3891,8 +3921,12 @@ static FW_NOINLINE FW_CLONES void fw_wheel_rotation_angles_body(size_t n, const 
                 fw_st_fw_arg1_1[j] = cos_theta*t7 + t6*t8;
             }
             for (size_t j = 0; j < m; ++j) {
-                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
-                fw_st_fw_inv1[j] = fw_algebra_atan2(fw_st_fw_arg1_0[j], fw_st_fw_arg1_1[j]);
+                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                const FW_ALGEBRA_T fw_arg1_0 = fw_st_fw_arg1_0[j];
+                const FW_ALGEBRA_T fw_arg1_1 = fw_st_fw_arg1_1[j];
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
+                fw_st_fw_inv1[j] = fw_algebra_atan2(fw_arg1_0, fw_arg1_1);
             }
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T u_ = (FW_ALGEBRA_T)fw_unit_or_nan(u[i0 + j]); /* NaN unless +-1 */
@@ -4471,7 +4505,9 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
             fw_st_fw_arg0_1[j] = FW_L(2.0)*c_ + y_e_p_other_ + y_e_p_this_;
         }
         for (size_t j = 0; j < m; ++j) {
-            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+            const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+            const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
         }
         for (size_t j = 0; j < m; ++j) {
             const FW_ALGEBRA_T x_e_p_this_ = (FW_ALGEBRA_T)x_e_p_this[i0 + j];
@@ -4525,7 +4561,9 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
                 fw_st_fw_arg0_1[j] = FW_L(2.0)*c_ + y_e_p_other_ + y_e_p_this_;
             }
             for (size_t j = 0; j < m; ++j) {
-                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
             }
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T x_e_p_this_ = (FW_ALGEBRA_T)x_e_p_this[i0 + j];

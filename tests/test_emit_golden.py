@@ -315,8 +315,8 @@ def test_staging_splits_the_algebra_at_its_inverse_functions():
     temps = [(t0, a * b), (t1, c + t0)]
     st = staging(temps, [sympy.atan2(t0, c) * t1 + sin_a], (a, b, c))
     assert [t for t, _ in st.first] == [t0] and [t for t, _ in st.second] == [t1]
-    (r, f, names), = st.calls
-    assert f == "atan2" and [e for _, e in st.args] == [t0, c] and len(names) == 2
+    (r, call), = st.calls
+    assert call.func == sympy.atan2 and [e for _, e in st.args] == [t0, c] and call.args == tuple(n for n, _ in st.args)
     assert st.live == (sin_a, t0)  # t0 for t1 in the last pass; sin_a computed in the first; a, b, c read again
     assert st.outputs == (r * t1 + sin_a,)
     assert staging(temps, [t1 * a], (a, b, c)) is None

@@ -76,8 +76,9 @@ class Kernel:
 
     @property
     def algebra_type(self) -> str:
-        """The C type of the algebra of a kernel with angles: FW_ALGEBRA_T (float in the fast build), or double."""
-        return "double" if self.exact else "FW_ALGEBRA_T"
+        """The C type of a kernel's algebra: FW_ALGEBRA_T (float in the fast build) for a kernel with angles, double
+        for a solver's kernel and for a kernel without angles."""
+        return "double" if self.exact or not self.low.trig else "FW_ALGEBRA_T"
 
     @property
     def points(self) -> tuple[str, ...]:

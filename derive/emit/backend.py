@@ -32,7 +32,7 @@ class StagedPrinted:
 
     first: tuple[tuple[str, str], ...]
     args: tuple[tuple[str, str], ...]
-    calls: tuple[tuple[str, str, tuple[str, ...]], ...]  # (result, function: atan2, asin, acos, atan; arguments)
+    calls: tuple[tuple[str, str], ...]  # (result, the call in the arguments' names)
     live: tuple[str, ...]
     second: tuple[tuple[str, str], ...]
     outputs: tuple[str, ...]
@@ -58,25 +58,22 @@ class Backend:
     input_suffix: str = ""
     # The printer of the trig kernels' algebra where it differs (C: FW_ALGEBRA_T, its own inverse functions).
     algebra_printer: Callable[[], object] | None = None
+    # Its templates lay out a kernel with inverse functions in the lowering's three passes (Lowered.staged).
+    staged: bool = False
 
     def template(self, name: str) -> str:
         return f"{self.templates}/{name}"
 
     def code(self, low) -> Printed:
         rename = {s: sympy.Symbol(f"{s.name}{self.input_suffix}", real=True) for s in low.inputs} if self.input_suffix else {}
-        temps = [(t, e.xreplace(rename)) for t, e in low.temps]
-        outs = [e.xreplace(rename) for e in low.reduced]
-
-        st = low.staged
+        st = low.staged if self.staged else None
 
         def printed(printer, algebra=None):
             p = printer()
-            lines = lambda pairs: tuple((str(t), p.doprint(e.xreplace(rename))) for t, e in pairs)  # noqa: E731
-            staged = st and StagedPrinted(lines(st.first), lines(st.args),
-                                          tuple((str(r), f, tuple(map(str, a))) for r, f, a in st.calls),
-                                          tuple(map(str, st.live)), lines(st.second),
-                                          tuple(p.doprint(e.xreplace(rename)) for e in st.outputs))
-            return Printed(tuple((str(t), p.doprint(e)) for t, e in temps), tuple(p.doprint(e) for e in outs), algebra,
-                           staged)
+            exprs = lambda es: tuple(p.doprint(e.xreplace(rename)) for e in es)  # noqa: E731
+            lines = lambda pairs: tuple(zip((str(t) for t, _ in pairs), exprs(e for _, e in pairs)))  # noqa: E731
+            staged = st and StagedPrinted(lines(st.first), lines(st.args), lines(st.calls), tuple(map(str, st.live)),
+                                          lines(st.second), exprs(st.outputs))
+            return Printed(lines(low.temps), exprs(low.reduced), algebra, staged)
 
         return printed(self.printer, printed(self.algebra_printer) if self.algebra_printer else None)

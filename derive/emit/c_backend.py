@@ -75,4 +75,5 @@ C = Backend(
                ("frontwheel_ufuncs.c", "ufuncs.c.j2")),
     input_suffix="_",  # the inputs are pointers; x_ is x[i0 + j]
     algebra_printer=AlgebraCPrinter,
+    staged=True,
 )

@@ -19,7 +19,7 @@ from derive import dag
 # division or square root among them.  Inline in a loop with the rest of a sample's algebra, the chain of a whole
 # sample is longer than the processor's window holds, and the loop waits on it; in a loop of their own over the
 # block, several samples' chains overlap.
-INVERSE = {sympy.atan2: "atan2", sympy.asin: "asin", sympy.acos: "acos", sympy.atan: "atan"}
+INVERSE = (sympy.atan2, sympy.asin, sympy.acos, sympy.atan)
 # A staged kernel keeps at most this many values of each sample in block arrays between its passes.  Staged with
 # its 37, closure_outputs took 170-204 ns per state against 88-112 in one pass (three interleaved runs, the same bits).
 STAGED_LIVE_MAX = 8
@@ -30,13 +30,13 @@ class Staging:
     """A kernel's algebra in three passes over the block (the C backend's kernels with inverse functions):
     ``first`` the temporaries the inverse functions' arguments need, and ``args`` those arguments
     ((symbol, expression), each kept in a block array); ``calls`` the inverse functions of the kept arguments
-    ((result symbol, function name, argument symbols)); ``live`` the values of the first pass the third uses
+    ((result symbol, the call in the argument symbols)); ``live`` the values of the first pass the third uses
     (temporaries and sin/cos, kept in block arrays); ``second`` the other temporaries, and ``outputs``, in terms
     of the results, the live values and the inputs.  The same arithmetic as the one pass: the same bits (see staging)."""
 
     first: tuple[tuple[object, object], ...]
     args: tuple[tuple[object, object], ...]
-    calls: tuple[tuple[object, str, tuple[object, ...]], ...]
+    calls: tuple[tuple[object, object], ...]
     live: tuple[object, ...]
     second: tuple[tuple[object, object], ...]
     outputs: tuple[object, ...]
@@ -54,7 +54,7 @@ def staging(temps, reduced, inputs) -> Staging | None:
         for node in sympy.preorder_traversal(e):
             if node.func in INVERSE and node not in calls:
                 calls.append(node)
-    if not calls or any(a.has(*INVERSE) for c in calls for a in c.args):
+    if not calls:
         return None
     defined = {t: e for t, e in temps}
     need = set()
@@ -64,17 +64,15 @@ def staging(temps, reduced, inputs) -> Staging | None:
         if sym in defined and sym not in need:
             need.add(sym)
             stack.extend(defined[sym].free_symbols)
-    if any(defined[t].has(*INVERSE) for t in need):  # one inside another's argument through a temporary
+    # one inside another's argument, directly or through a temporary
+    if any(x.has(*INVERSE) for x in [a for c in calls for a in c.args] + [defined[t] for t in need]):
         return None
     results = {c: sympy.Symbol(f"fw_inv{k}", real=True) for k, c in enumerate(calls)}
     args, call_rows = [], []
-    for c, r in results.items():
-        names = []
-        for j, a in enumerate(c.args):
-            name = sympy.Symbol(f"fw_arg{len(call_rows)}_{j}", real=True)
-            args.append((name, a))
-            names.append(name)
-        call_rows.append((r, INVERSE[c.func], tuple(names)))
+    for k, (c, r) in enumerate(results.items()):
+        names = [sympy.Symbol(f"fw_arg{k}_{j}", real=True) for j in range(len(c.args))]
+        args += zip(names, c.args)
+        call_rows.append((r, c.func(*names)))
     first = tuple((t, e) for t, e in temps if t in need)
     second = tuple((t, e.xreplace(results)) for t, e in temps if t not in need)
     outputs = tuple(e.xreplace(results) for e in reduced)
@@ -85,10 +83,10 @@ def staging(temps, reduced, inputs) -> Staging | None:
         for node in sympy.preorder_traversal(e):
             if isinstance(node, (sympy.Add, sympy.Mul)) and len(node.args) > 2 and node.free_symbols & placeholders:
                 return None
+    # what the last pass uses and neither reads again (an input), computes (a temporary of its own) nor takes from
+    # the second (a result): a temporary of the first pass, or a sin/cos of the trig pass, kept between the passes
     used = set().union(*(e.free_symbols for _, e in second), *(e.free_symbols for e in outputs))
-    first_defined = {t for t, _ in first} | {sym for e in exprs for sym in e.free_symbols
-                                             if sym.name.startswith(("sin_", "cos_")) and sym not in set(inputs)}
-    live = tuple(sorted((sym for sym in used if sym in first_defined), key=lambda x: x.name))
+    live = tuple(sorted(used - set(inputs) - {t for t, _ in second} - placeholders, key=lambda x: x.name))
     if len(live) > STAGED_LIVE_MAX:
         return None
     return Staging(first, tuple(args), tuple(call_rows), live, second, outputs)

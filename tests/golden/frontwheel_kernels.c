@@ -751,7 +751,9 @@ static FW_NOINLINE FW_CLONES void fw_trig_fused_body(size_t n, const double *res
             fw_st_sin_psi[j] = sin_psi;
         }
         for (size_t j = 0; j < m; ++j) {
-            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+            const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+            const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
         }
         for (size_t j = 0; j < m; ++j) {
             const FW_ALGEBRA_T cos_phi = fw_st_cos_phi[j];
@@ -784,7 +786,9 @@ static FW_NOINLINE FW_CLONES void fw_trig_fused_body(size_t n, const double *res
                 fw_st_sin_psi[j] = sin_psi;
             }
             for (size_t j = 0; j < m; ++j) {
-                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_st_fw_arg0_0[j], fw_st_fw_arg0_1[j]);
+                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
             }
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T cos_phi = fw_st_cos_phi[j];
