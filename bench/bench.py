@@ -59,13 +59,8 @@ SYMENGINE = "symengine.Lambdify(llvm, cse=True)"
 
 
 def best_time(f, repeats=REPEATS):
-    f()
-    best = float("inf")
-    for _ in range(repeats):
-        t = time.perf_counter()
-        f()
-        best = min(best, time.perf_counter() - t)
-    return best
+    """The best of ``repeats`` timings of f, after one call to warm it."""
+    return best_times(f, rounds=repeats)[0]
 
 
 def best_times(*fs, rounds=4):
