@@ -153,6 +153,37 @@ def test_float_within_2_float_ulp_over_the_whole_float_range(name, build):
     assert worst["radians"][0] <= frontwheel.fast.ERROR_BUDGET, (name, worst)
 
 
+@pytest.mark.parametrize("build", list(BUILDS))
+@pytest.mark.parametrize("name", ["atan2", "asin", "acos", *FLOAT_NAMES])
+def test_the_lean_forms_give_the_full_forms_bits(name, build):
+    """fw_<name>_n (the ufunc's loop) takes the lean form of a block whose values are all inside it, the full form
+    of any other.  A NaN every 64 values (in every block of 256) sends all of them through the full form: the other
+    values keep their bits.  The samples: the whole range's (the full form's own tests) less those outside the
+    lean forms (larger magnitude 0 or beyond 2^1000, 2^100 in float, for atan2; |x| > 1/2 for asin and acos)."""
+    f = getattr(BUILDS[build], name)
+    precision = "float" if name in FLOAT_NAMES else "double"
+    big = 2.0**1000 if precision == "double" else 2.0**100
+    if name.startswith("atan2"):
+        y, x = atan2_samples(precision)
+        m = np.maximum(np.abs(y), np.abs(x))
+        args = [a[(m > 0) & (m <= big)] for a in (y, x)]
+    else:
+        u = unit_samples(precision)
+        args = [u[np.abs(u) <= 0.5]]
+    n = len(args[0]) - len(args[0]) % 64
+    args = [a[:n] for a in args]
+    assert n > 5000
+    clean = f(*args)
+    spoilt = [a.copy() for a in args]
+    for a in spoilt:
+        a[::64] = np.nan
+    mixed = f(*spoilt)
+    keep = np.ones(n, bool)
+    keep[::64] = False
+    assert np.isnan(mixed[~keep]).all()
+    np.testing.assert_array_equal(mixed[keep], clean[keep])
+
+
 INF, NAN = math.inf, math.nan
 ATAN2_CASES = [  # (y, x, atan2(y, x)) by C99 Annex F.9.1.4
     (0.0, 0.0, 0.0), (-0.0, 0.0, -0.0), (0.0, -0.0, math.pi), (-0.0, -0.0, -math.pi),

@@ -510,6 +510,52 @@ def test_small_angle_path_is_bit_identical_to_the_reduction_path(spec):
     assert not np.array_equal(full[0], small[0])
 
 
+def _staged_kernels():
+    """The kernels whose generated C computes inverse functions in a pass of their own (a lean form per block)."""
+    import re
+
+    from derive.emit import GENERATED
+
+    text = (GENERATED / "frontwheel_kernels.c").read_text()
+    bodies = re.split(r"\nFW_CLONES void fw_", text)[1:]
+    return {b.split("(", 1)[0] for b in bodies if "_lean(" in b.split("\n}\n", 1)[0]}
+
+
+STAGED_SPECS = [s for s in SPECS if s.name in _staged_kernels()]
+
+
+def _not_angles(spec):
+    from derive.symbols import BY_NAME
+
+    return [k for k, c in enumerate(spec.components) if c == "u" or BY_NAME[c].unit != "rad"]
+
+
+# The fast build's inline path and its block path (a NaN angle sends the block there) differ in their sin and cos
+# (float polynomials against the strict ones rounded), so its samples are spoilt in the inputs that are not angles:
+# a kernel of angles alone is tested in the strict build (the float forms, directly, in test_inverse_trig.py).
+LEAN_CASES = [(s, m) for s in STAGED_SPECS for m in ("strict", "fast") if m == "strict" or _not_angles(s)]
+
+
+@pytest.mark.parametrize("spec,build", LEAN_CASES, ids=[f"{s.name}-{m}" for s, m in LEAN_CASES])
+def test_a_samples_bits_do_not_depend_on_its_blocks_lean_or_full_inverse_functions(spec, build):
+    """A staged kernel's inverse functions take their lean forms in a block where no argument is outside them, the
+    full forms in any other (derive/templates/c/runtime.c.j2).  A NaN sample every 64 (every block of 256 has one)
+    sends every block through the full forms: the other samples' results keep their bits, both builds."""
+    assert STAGED_SPECS, "no kernel calls the lean inverse functions"
+    f = getattr(frontwheel if build == "strict" else frontwheel.fast, spec.name)
+    args = inputs(spec, +1, n=1024, seed=3)
+    clean = np.asarray(call(f, spec, args))
+    spoilt = [a.copy() for a in args]
+    for k in range(len(spoilt)) if build == "strict" else _not_angles(spec):
+        spoilt[k][::64] = np.nan
+    with np.errstate(invalid="ignore"):
+        mixed = np.asarray(call(f, spec, spoilt))
+    keep = np.ones(1024, bool)
+    keep[::64] = False
+    assert np.isnan(mixed[~keep]).all()
+    np.testing.assert_array_equal(mixed[keep], clean[keep])
+
+
 POINT_SPECS = [s for s in SPECS if s.points]
 
 

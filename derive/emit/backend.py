@@ -32,7 +32,9 @@ class StagedPrinted:
 
     first: tuple[tuple[str, str], ...]
     args: tuple[tuple[str, str], ...]
-    calls: tuple[tuple[str, str], ...]  # (result, the call in the arguments' names)
+    # (result, the call in the arguments' names, its lean form, the test of a sample outside that, the arguments'
+    # names): a backend that prints the passes takes the lean form for a block where no sample is outside it
+    calls: tuple[tuple[str, str, str, str, tuple[str, ...]], ...]
     live: tuple[str, ...]
     second: tuple[tuple[str, str], ...]
     outputs: tuple[str, ...]
@@ -72,7 +74,15 @@ class Backend:
             p = printer()
             exprs = lambda es: tuple(p.doprint(e.xreplace(rename)) for e in es)  # noqa: E731
             lines = lambda pairs: tuple(zip((str(t) for t, _ in pairs), exprs(e for _, e in pairs)))  # noqa: E731
-            staged = st and StagedPrinted(lines(st.first), lines(st.args), lines(st.calls), tuple(map(str, st.live)),
+
+            def variant(name, call):
+                v = printer()
+                v.inverse_variant = name
+                return v.doprint(call)
+
+            calls = tuple((str(r), p.doprint(c), variant("_lean", c), variant("_outside", c), tuple(map(str, c.args)))
+                          for r, c in st.calls) if st else ()
+            staged = st and StagedPrinted(lines(st.first), lines(st.args), calls, tuple(map(str, st.live)),
                                           lines(st.second), exprs(st.outputs))
             return Printed(lines(low.temps), exprs(low.reduced), algebra, staged)
 

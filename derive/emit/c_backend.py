@@ -32,20 +32,25 @@ class CPrinter(FloatLiterals, C99CodePrinter):
 
     sqrt = "sqrt"
 
-    # The inverse trigonometric functions of the runtime (branch-free: the loop vectorises), not libm's.
+    # The inverse trigonometric functions of the runtime (branch-free: the loop vectorises), not libm's; with a
+    # variant (Backend.code: "_lean", "_outside"), that form of them (derive/templates/c/runtime.c.j2).
     inverse_prefix = "fw_"
+    inverse_variant = ""
+
+    def _inverse(self, name, expr):
+        return f"{self.inverse_prefix}{name}{self.inverse_variant}({', '.join(self._print(a) for a in expr.args)})"
 
     def _print_atan2(self, expr):
-        return f"{self.inverse_prefix}atan2({self._print(expr.args[0])}, {self._print(expr.args[1])})"
+        return self._inverse("atan2", expr)
 
     def _print_atan(self, expr):
-        return f"{self.inverse_prefix}atan({self._print(expr.args[0])})"
+        return self._inverse("atan", expr)
 
     def _print_asin(self, expr):
-        return f"{self.inverse_prefix}asin({self._print(expr.args[0])})"
+        return self._inverse("asin", expr)
 
     def _print_acos(self, expr):
-        return f"{self.inverse_prefix}acos({self._print(expr.args[0])})"
+        return self._inverse("acos", expr)
 
 
 class AlgebraCPrinter(CPrinter):

@@ -219,19 +219,12 @@ static const double FW_ASIN[13] = { 0x1.5555555555556p-3, 0x1.3333333332ecap-4, 
 FW_DEFINE_TAIL(fw_tail, double)
 FW_DEFINE_TAIL(fw_tailf, float) /* (for fw_atan2f and the others below) */
 
-FW_INLINE double fw_atan2(double y, double x)
+/* atan2 from the ordered magnitudes num <= den (and the same scaled by 1/4 near overflow, ns and ds), swap (|y| > |x|)
+ * and the signs of x and y: the part of fw_atan2 that every sample takes. */
+FW_INLINE double fw_atan2_octant(double num, double den, double ns, double ds, uint64_t swap, double y, double x)
 {
-    const uint64_t bx = fw_to_bits(x) & ~FW_SIGN, by = fw_to_bits(y) & ~FW_SIGN;
-    const uint64_t swap = fw_above(by, bx); /* |y| > |x| (or y NaN): the ratio |x|/|y| */
-    const uint64_t bn = (bx & swap) | (by & ~swap), bd = (by & swap) | (bx & ~swap);
-    /* inf/inf is 1, 0/0 is 0, without dividing them */
-    const uint64_t dinf = (uint64_t)0 - (uint64_t)(bd == FW_INF_BITS), dzero = (uint64_t)0 - (uint64_t)(bd == 0);
-    const double num = fw_select(dinf, (bn == FW_INF_BITS) ? 1.0 : 0.0, fw_from_bits(bn));
-    const double den = fw_select(dinf | dzero, 1.0, fw_from_bits(bd));
     /* a = num/den; above the split (num > den/2): pi/4 + atan((num - den) / (num + den)), scaled by 1/4 near
      * overflow (exact).  The quotient's parts are chosen first: one division either way. */
-    const double sc = fw_select(fw_above(bd, 0x7fb0000000000000u), 0.25, 1.0);
-    const double ns = num * sc, ds = den * sc;
     /* num > den/2 compared as 2 num > den: doubling is exact (den/2 is not for an odd multiple of the
      * smallest subnormal), and 2 ns cannot overflow (ns <= 2^1021 after the scaling) */
     const uint64_t big = fw_above(fw_to_bits(ns + ns), fw_to_bits(ds));
@@ -251,7 +244,43 @@ FW_INLINE double fw_atan2(double y, double x)
     return fw_from_bits(fw_to_bits(res) | (fw_to_bits(y) & FW_SIGN));
 }
 
+FW_INLINE double fw_atan2(double y, double x)
+{
+    const uint64_t bx = fw_to_bits(x) & ~FW_SIGN, by = fw_to_bits(y) & ~FW_SIGN;
+    const uint64_t swap = fw_above(by, bx); /* |y| > |x| (or y NaN): the ratio |x|/|y| */
+    const uint64_t bn = (bx & swap) | (by & ~swap), bd = (by & swap) | (bx & ~swap);
+    /* inf/inf is 1, 0/0 is 0, without dividing them */
+    const uint64_t dinf = (uint64_t)0 - (uint64_t)(bd == FW_INF_BITS), dzero = (uint64_t)0 - (uint64_t)(bd == 0);
+    const double num = fw_select(dinf, (bn == FW_INF_BITS) ? 1.0 : 0.0, fw_from_bits(bn));
+    const double den = fw_select(dinf | dzero, 1.0, fw_from_bits(bd));
+    const double sc = fw_select(fw_above(bd, 0x7fb0000000000000u), 0.25, 1.0);
+    return fw_atan2_octant(num, den, num * sc, den * sc, swap, y, x);
+}
+
+/* The lean forms of the inverse functions (fw_atan2_lean and the others): the same operations on the samples
+ * that fw_<name>_outside leaves at 0, and so the same bits and flags, without the parts only the others need.
+ * Each loop of them over a block (a staged kernel's second pass, fw_<name>_n) first ors fw_<name>_outside over
+ * the block and takes the full form for every sample if any is outside: a sample's result never depends on
+ * which of the two its block took.  atan2: outside where the larger magnitude is 0 or above the scaling's
+ * threshold (infinities and NaNs too); there the full form scales by 1 (exact), and its special cases do not
+ * apply. */
+FW_INLINE uint64_t fw_atan2_outside(double y, double x)
+{
+    const uint64_t bx = fw_to_bits(x) & ~FW_SIGN, by = fw_to_bits(y) & ~FW_SIGN;
+    return fw_above(bx, 0x7fb0000000000000u) | fw_above(by, 0x7fb0000000000000u) | ((uint64_t)0 - (uint64_t)((bx | by) == 0));
+}
+
+FW_INLINE double fw_atan2_lean(double y, double x)
+{
+    const uint64_t bx = fw_to_bits(x) & ~FW_SIGN, by = fw_to_bits(y) & ~FW_SIGN;
+    const uint64_t swap = fw_above(by, bx);
+    const double num = fw_from_bits((bx & swap) | (by & ~swap)), den = fw_from_bits((by & swap) | (bx & ~swap));
+    return fw_atan2_octant(num, den, num, den, swap, y, x);
+}
+
 FW_INLINE double fw_atan(double x) { return fw_atan2(x, 1.0); }
+FW_INLINE uint64_t fw_atan_outside(double x) { return fw_atan2_outside(x, 1.0); }
+FW_INLINE double fw_atan_lean(double x) { return fw_atan2_lean(x, 1.0); }
 
 /* The two parts of asin and acos: for |x| <= 1/2 the polynomial at |x|; above, at w = sqrt((1 - |x|)/2). */
 #define FW_ASIN_N ((int)(sizeof FW_ASIN / sizeof FW_ASIN[0]))
@@ -285,6 +314,26 @@ FW_INLINE double fw_acos(double x)
     return fw_select(big, far, near);
 }
 
+/* asin and acos: outside above |x| = 1/2 (NaNs too), where the full forms take the part at w; below they take the
+ * polynomial at |x|, which is all the lean forms compute. */
+FW_INLINE uint64_t fw_asin_outside(double x) { return fw_above(fw_to_bits(x) & ~FW_SIGN, 0x3fe0000000000000u); }
+FW_INLINE uint64_t fw_acos_outside(double x) { return fw_asin_outside(x); }
+
+FW_INLINE double fw_asin_lean(double x)
+{
+    const double ax = fabs(x);
+    const double res = ax + fw_tail(FW_ASIN, FW_ASIN_N, ax);
+    return fw_from_bits(fw_to_bits(res) | (fw_to_bits(x) & FW_SIGN));
+}
+
+FW_INLINE double fw_acos_lean(double x)
+{
+    const double ax = fabs(x);
+    const uint64_t neg = (uint64_t)0 - (fw_to_bits(x) >> 63);
+    const double px = ax + fw_tail(FW_ASIN, FW_ASIN_N, ax);
+    return FW_ASIN_PIO2_HI + (FW_ASIN_PIO2_LO - fw_from_bits(fw_to_bits(px) ^ (neg & FW_SIGN)));
+}
+
 /* The fast build's kernels with angles compute their algebra in single precision (FW_ALGEBRA_T float, on the
  * inline path and on the block path alike; not a Newton solver's step and check), and so do their atan2, asin
  * and acos: fw_atan2f, fw_asinf, fw_acosf are the forms above on floats, with uint32 masks (eight lanes to an
@@ -313,16 +362,9 @@ FW_INLINE float fw_selectf(uint32_t mask, float a, float b)
  * as there, asinf's w past |x| = 1 is a NaN with the sign bit set, and the result NaN either way). */
 FW_INLINE uint32_t fw_abovef(uint32_t a, uint32_t b) { return (uint32_t)0 - (uint32_t)((int32_t)a > (int32_t)b); }
 
-FW_INLINE float fw_atan2f(float y, float x)
+/* (fw_atan2f: fw_atan2's form; fw_atan2f_octant the part every sample takes) */
+FW_INLINE float fw_atan2f_octant(float num, float den, float ns, float ds, uint32_t swap, float y, float x)
 {
-    const uint32_t bx = fw_f32_to_bits(x) & ~FW_SIGNF, by = fw_f32_to_bits(y) & ~FW_SIGNF;
-    const uint32_t swap = fw_abovef(by, bx);
-    const uint32_t bn = (bx & swap) | (by & ~swap), bd = (by & swap) | (bx & ~swap);
-    const uint32_t dinf = (uint32_t)0 - (uint32_t)(bd == FW_INFF_BITS), dzero = (uint32_t)0 - (uint32_t)(bd == 0);
-    const float num = fw_selectf(dinf, (bn == FW_INFF_BITS) ? 1.0f : 0.0f, fw_f32_from_bits(bn));
-    const float den = fw_selectf(dinf | dzero, 1.0f, fw_f32_from_bits(bd));
-    const float sc = fw_selectf(fw_abovef(bd, 0x7d800000u), 0.25f, 1.0f);
-    const float ns = num * sc, ds = den * sc;
     const uint32_t big = fw_abovef(fw_f32_to_bits(ns + ns), fw_f32_to_bits(ds));
     const float r = fw_selectf(big, ns - ds, num) / fw_selectf(big, ns + ds, den);
     const float tail = fw_tailf(FW_ATANF, FW_ATANF_N, r);
@@ -336,7 +378,36 @@ FW_INLINE float fw_atan2f(float y, float x)
     return fw_f32_from_bits(fw_f32_to_bits(res) | (fw_f32_to_bits(y) & FW_SIGNF));
 }
 
+FW_INLINE float fw_atan2f(float y, float x)
+{
+    const uint32_t bx = fw_f32_to_bits(x) & ~FW_SIGNF, by = fw_f32_to_bits(y) & ~FW_SIGNF;
+    const uint32_t swap = fw_abovef(by, bx);
+    const uint32_t bn = (bx & swap) | (by & ~swap), bd = (by & swap) | (bx & ~swap);
+    const uint32_t dinf = (uint32_t)0 - (uint32_t)(bd == FW_INFF_BITS), dzero = (uint32_t)0 - (uint32_t)(bd == 0);
+    const float num = fw_selectf(dinf, (bn == FW_INFF_BITS) ? 1.0f : 0.0f, fw_f32_from_bits(bn));
+    const float den = fw_selectf(dinf | dzero, 1.0f, fw_f32_from_bits(bd));
+    const float sc = fw_selectf(fw_abovef(bd, 0x7d800000u), 0.25f, 1.0f);
+    return fw_atan2f_octant(num, den, num * sc, den * sc, swap, y, x);
+}
+
+/* the lean float forms, as the double ones */
+FW_INLINE uint32_t fw_atan2f_outside(float y, float x)
+{
+    const uint32_t bx = fw_f32_to_bits(x) & ~FW_SIGNF, by = fw_f32_to_bits(y) & ~FW_SIGNF;
+    return fw_abovef(bx, 0x7d800000u) | fw_abovef(by, 0x7d800000u) | ((uint32_t)0 - (uint32_t)((bx | by) == 0));
+}
+
+FW_INLINE float fw_atan2f_lean(float y, float x)
+{
+    const uint32_t bx = fw_f32_to_bits(x) & ~FW_SIGNF, by = fw_f32_to_bits(y) & ~FW_SIGNF;
+    const uint32_t swap = fw_abovef(by, bx);
+    const float num = fw_f32_from_bits((bx & swap) | (by & ~swap)), den = fw_f32_from_bits((by & swap) | (bx & ~swap));
+    return fw_atan2f_octant(num, den, num, den, swap, y, x);
+}
+
 FW_INLINE float fw_atanf(float x) { return fw_atan2f(x, 1.0f); }
+FW_INLINE uint32_t fw_atanf_outside(float x) { return fw_atan2f_outside(x, 1.0f); }
+FW_INLINE float fw_atanf_lean(float x) { return fw_atan2f_lean(x, 1.0f); }
 
 FW_INLINE float fw_asinf(float x)
 {
@@ -366,18 +437,54 @@ FW_INLINE float fw_acosf(float x)
     return fw_selectf(big, far, near);
 }
 
+FW_INLINE uint32_t fw_asinf_outside(float x) { return fw_abovef(fw_f32_to_bits(x) & ~FW_SIGNF, 0x3f000000u); }
+FW_INLINE uint32_t fw_acosf_outside(float x) { return fw_asinf_outside(x); }
+
+FW_INLINE float fw_asinf_lean(float x)
+{
+    const float ax = fabsf(x);
+    const float res = ax + fw_tailf(FW_ASINF, FW_ASINF_N, ax);
+    return fw_f32_from_bits(fw_f32_to_bits(res) | (fw_f32_to_bits(x) & FW_SIGNF));
+}
+
+FW_INLINE float fw_acosf_lean(float x)
+{
+    const float ax = fabsf(x);
+    const uint32_t neg = (uint32_t)0 - (fw_f32_to_bits(x) >> 31);
+    const float px = ax + fw_tailf(FW_ASINF, FW_ASINF_N, ax);
+    return FW_PIO2F_HI + (FW_PIO2F_LO - fw_f32_from_bits(fw_f32_to_bits(px) ^ (neg & FW_SIGNF)));
+}
+
 #ifdef FW_FAST
 #define fw_algebra_atan2 fw_atan2f
 #define fw_algebra_atan fw_atanf
 #define fw_algebra_asin fw_asinf
 #define fw_algebra_acos fw_acosf
 #define fw_algebra_sqrt sqrtf
+#define fw_algebra_atan2_lean fw_atan2f_lean
+#define fw_algebra_atan2_outside fw_atan2f_outside
+#define fw_algebra_atan_lean fw_atanf_lean
+#define fw_algebra_atan_outside fw_atanf_outside
+#define fw_algebra_asin_lean fw_asinf_lean
+#define fw_algebra_asin_outside fw_asinf_outside
+#define fw_algebra_acos_lean fw_acosf_lean
+#define fw_algebra_acos_outside fw_acosf_outside
+typedef uint32_t fw_algebra_bits_t; /* what fw_algebra_<name>_outside returns */
 #else
 #define fw_algebra_atan2 fw_atan2
 #define fw_algebra_atan fw_atan
 #define fw_algebra_asin fw_asin
 #define fw_algebra_acos fw_acos
 #define fw_algebra_sqrt sqrt
+#define fw_algebra_atan2_lean fw_atan2_lean
+#define fw_algebra_atan2_outside fw_atan2_outside
+#define fw_algebra_atan_lean fw_atan_lean
+#define fw_algebra_atan_outside fw_atan_outside
+#define fw_algebra_asin_lean fw_asin_lean
+#define fw_algebra_asin_outside fw_asin_outside
+#define fw_algebra_acos_lean fw_acos_lean
+#define fw_algebra_acos_outside fw_acos_outside
+typedef uint64_t fw_algebra_bits_t;
 #endif
 
 /* 1 if the m rows of w values at x all have the first row's bit patterns (an input the ufunc glue broadcast,
@@ -517,38 +624,104 @@ FW_INLINE void fw_store_fence(int stream)
 
 FW_CLONES void fw_atan2_n(size_t n, const double *restrict y, const double *restrict x, double *restrict out)
 {
-    for (size_t j = 0; j < n; ++j)
-        out[j] = fw_atan2(y[j], x[j]);
+    /* a block at a time, its lean form where no value of the block is outside it (as a staged kernel's pass) */
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        uint64_t outside = 0;
+        for (size_t j = i0; j < i0 + m; ++j)
+            outside |= fw_atan2_outside(y[j], x[j]);
+        if (outside)
+            for (size_t j = i0; j < i0 + m; ++j)
+                out[j] = fw_atan2(y[j], x[j]);
+        else
+            for (size_t j = i0; j < i0 + m; ++j)
+                out[j] = fw_atan2_lean(y[j], x[j]);
+    }
 }
 
 FW_CLONES void fw_asin_n(size_t n, const double *restrict x, double *restrict out)
 {
-    for (size_t j = 0; j < n; ++j)
-        out[j] = fw_asin(x[j]);
+    /* a block at a time, its lean form where no value of the block is outside it (as a staged kernel's pass) */
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        uint64_t outside = 0;
+        for (size_t j = i0; j < i0 + m; ++j)
+            outside |= fw_asin_outside(x[j]);
+        if (outside)
+            for (size_t j = i0; j < i0 + m; ++j)
+                out[j] = fw_asin(x[j]);
+        else
+            for (size_t j = i0; j < i0 + m; ++j)
+                out[j] = fw_asin_lean(x[j]);
+    }
 }
 
 FW_CLONES void fw_acos_n(size_t n, const double *restrict x, double *restrict out)
 {
-    for (size_t j = 0; j < n; ++j)
-        out[j] = fw_acos(x[j]);
+    /* a block at a time, its lean form where no value of the block is outside it (as a staged kernel's pass) */
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        uint64_t outside = 0;
+        for (size_t j = i0; j < i0 + m; ++j)
+            outside |= fw_acos_outside(x[j]);
+        if (outside)
+            for (size_t j = i0; j < i0 + m; ++j)
+                out[j] = fw_acos(x[j]);
+        else
+            for (size_t j = i0; j < i0 + m; ++j)
+                out[j] = fw_acos_lean(x[j]);
+    }
 }
 
 FW_CLONES void fw_atan2f_n(size_t n, const double *restrict y, const double *restrict x, double *restrict out)
 {
-    for (size_t j = 0; j < n; ++j)
-        out[j] = fw_atan2f(y[j], x[j]);
+    /* a block at a time, its lean form where no value of the block is outside it (as a staged kernel's pass) */
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        uint32_t outside = 0;
+        for (size_t j = i0; j < i0 + m; ++j)
+            outside |= fw_atan2f_outside(y[j], x[j]);
+        if (outside)
+            for (size_t j = i0; j < i0 + m; ++j)
+                out[j] = fw_atan2f(y[j], x[j]);
+        else
+            for (size_t j = i0; j < i0 + m; ++j)
+                out[j] = fw_atan2f_lean(y[j], x[j]);
+    }
 }
 
 FW_CLONES void fw_asinf_n(size_t n, const double *restrict x, double *restrict out)
 {
-    for (size_t j = 0; j < n; ++j)
-        out[j] = fw_asinf(x[j]);
+    /* a block at a time, its lean form where no value of the block is outside it (as a staged kernel's pass) */
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        uint32_t outside = 0;
+        for (size_t j = i0; j < i0 + m; ++j)
+            outside |= fw_asinf_outside(x[j]);
+        if (outside)
+            for (size_t j = i0; j < i0 + m; ++j)
+                out[j] = fw_asinf(x[j]);
+        else
+            for (size_t j = i0; j < i0 + m; ++j)
+                out[j] = fw_asinf_lean(x[j]);
+    }
 }
 
 FW_CLONES void fw_acosf_n(size_t n, const double *restrict x, double *restrict out)
 {
-    for (size_t j = 0; j < n; ++j)
-        out[j] = fw_acosf(x[j]);
+    /* a block at a time, its lean form where no value of the block is outside it (as a staged kernel's pass) */
+    for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
+        const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
+        uint32_t outside = 0;
+        for (size_t j = i0; j < i0 + m; ++j)
+            outside |= fw_acosf_outside(x[j]);
+        if (outside)
+            for (size_t j = i0; j < i0 + m; ++j)
+                out[j] = fw_acosf(x[j]);
+        else
+            for (size_t j = i0; j < i0 + m; ++j)
+                out[j] = fw_acosf_lean(x[j]);
+    }
 }
 
 /* scalar: eq. 98.  7 operations after CSE: 3 div, 2 add, 2 pow. */
@@ -750,10 +923,25 @@ static FW_NOINLINE FW_CLONES void fw_trig_fused_body(size_t n, const double *res
             fw_st_cos_psi[j] = cos_psi;
             fw_st_sin_psi[j] = sin_psi;
         }
-        for (size_t j = 0; j < m; ++j) {
-            const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
-            const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
-            fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
+        {
+            fw_algebra_bits_t outside = 0;
+            for (size_t j = 0; j < m; ++j) {
+                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                outside |= fw_algebra_atan2_outside(fw_arg0_0, fw_arg0_1);
+            }
+            if (outside)
+                for (size_t j = 0; j < m; ++j) {
+                    const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                    const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                    fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
+                }
+            else
+                for (size_t j = 0; j < m; ++j) {
+                    const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                    const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                    fw_st_fw_inv0[j] = fw_algebra_atan2_lean(fw_arg0_0, fw_arg0_1);
+                }
         }
         for (size_t j = 0; j < m; ++j) {
             const FW_ALGEBRA_T cos_phi = fw_st_cos_phi[j];
@@ -785,10 +973,25 @@ static FW_NOINLINE FW_CLONES void fw_trig_fused_body(size_t n, const double *res
                 fw_st_cos_psi[j] = cos_psi;
                 fw_st_sin_psi[j] = sin_psi;
             }
-            for (size_t j = 0; j < m; ++j) {
-                const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
-                const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
-                fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
+            {
+                fw_algebra_bits_t outside = 0;
+                for (size_t j = 0; j < m; ++j) {
+                    const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                    const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                    outside |= fw_algebra_atan2_outside(fw_arg0_0, fw_arg0_1);
+                }
+                if (outside)
+                    for (size_t j = 0; j < m; ++j) {
+                        const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                        const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                        fw_st_fw_inv0[j] = fw_algebra_atan2(fw_arg0_0, fw_arg0_1);
+                    }
+                else
+                    for (size_t j = 0; j < m; ++j) {
+                        const FW_ALGEBRA_T fw_arg0_0 = fw_st_fw_arg0_0[j];
+                        const FW_ALGEBRA_T fw_arg0_1 = fw_st_fw_arg0_1[j];
+                        fw_st_fw_inv0[j] = fw_algebra_atan2_lean(fw_arg0_0, fw_arg0_1);
+                    }
             }
             for (size_t j = 0; j < m; ++j) {
                 const FW_ALGEBRA_T cos_phi = fw_st_cos_phi[j];
