@@ -28,6 +28,12 @@ over the whole double range), the fast build ATAN_FAST_DEGREE and ASIN_FAST_DEGR
 float versions of the three (fw_atan2f, fw_asinf, fw_acosf): the same forms on floats, the fast
 coefficients rounded to float, pi/4 in two float parts (k pi/4 exact in the first for k <= 4 without an
 FMA too), and in atan2 a plain sum where the double one keeps its rounding error.
+
+Each also has a lean form (fw_atan2_lean and the others), the same operations on the arguments its bit test
+fw_<name>_outside passes: atan2 without its zero, infinity and near-overflow cases (outside: the larger
+magnitude 0 or above the scaling's threshold, NaN too), asin and acos without their part at w (outside:
+|x| > ASIN_SPLIT).  A loop over a block (a staged kernel's second pass, fw_<name>_n) takes the lean form for
+every sample when no sample of the block is outside it, else the full form: the same bits either way.
 """
 from __future__ import annotations
 
