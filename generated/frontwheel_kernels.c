@@ -1204,6 +1204,7 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
     double sin_gamma_b[FW_BLOCK], cos_gamma_b[FW_BLOCK];
     double sin_lam_b[FW_BLOCK], cos_lam_b[FW_BLOCK];
     FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -1291,9 +1292,20 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
                 ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_inv0);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* kingpin_frame: eq. 6.  7 operations after CSE: 4 mul, 3 neg; and sin, cos of lam, theta_K. */
@@ -1562,6 +1574,7 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
     FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -1679,9 +1692,20 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0*u_), bad);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* ground_camber: eq. 9.  28 operations after CSE: 16 mul, 4 sub, 3 pow, 2 add, 1 atan2, 1 div, 1 neg; and sin, cos of alpha, sigma, psi, phi. */
@@ -1692,6 +1716,7 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
     FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -1813,9 +1838,20 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0), bad);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* spindle_direction_kingpin: eq. 10.  5 operations after CSE: 3 mul, 2 neg; and sin, cos of eps, alpha_K. */
@@ -1914,6 +1950,7 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
     double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
     FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_arg1_0[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK], fw_st_fw_inv1[FW_BLOCK]; /* between the passes */
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -2071,9 +2108,20 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-fw_inv0 + fw_inv1), bad);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* contact_travel_angle: eq. 12.  25 operations after CSE: 18 mul, 5 sub, 1 add, 1 atan2; and sin, cos of beta, psi, phi. */
@@ -2083,6 +2131,7 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
     double sin_psi_b[FW_BLOCK], cos_psi_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
     FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -2240,15 +2289,27 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0*u_), bad);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* wheel_spin_rate: eq. 13.  2 operations after CSE: 1 div, 1 mul; and sin, cos of beta_F. */
 FW_CLONES void fw_wheel_spin_rate(size_t n, const double *restrict V_F, const double *restrict beta_F, const double *restrict r_e, double *restrict out)
 {
     double sin_beta_F_b[FW_BLOCK], cos_beta_F_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -2282,9 +2343,20 @@ FW_CLONES void fw_wheel_spin_rate(size_t n, const double *restrict V_F, const do
                 ob[0 * FW_BLOCK + j] = (fw_out_t)(V_F_*cos_beta_F/r_e_);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* contact_speed: eq. 14.  8 operations after CSE: 5 mul, 2 sub, 1 div; and sin, cos of beta, phi, theta_W. */
@@ -2293,6 +2365,7 @@ FW_CLONES void fw_contact_speed(size_t n, const double *restrict V, const double
     double sin_beta_b[FW_BLOCK], cos_beta_b[FW_BLOCK];
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
     double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -2358,14 +2431,26 @@ FW_CLONES void fw_contact_speed(size_t n, const double *restrict V, const double
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((V_*cos_beta - c_*t0 - t0*y_e_)/cos_theta_W), bad);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* front_slip_angle: eq. 15.  1 operation after CSE: 1 sub. */
 FW_CLONES void fw_front_slip_angle(size_t n, const double *restrict alpha_R, const double *restrict theta_W, double *restrict out)
 {
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -2374,9 +2459,20 @@ FW_CLONES void fw_front_slip_angle(size_t n, const double *restrict alpha_R, con
             const double theta_W_ = (double)theta_W[i0 + j];
             ob[0 * FW_BLOCK + j] = (fw_out_t)(alpha_R_ - theta_W_);
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* lower_arm_angle: eq. 16.  9 operations after CSE: 5 mul, 1 add, 1 asin, 1 div, 1 sub; and sin, cos of theta_L, phi_L. */
@@ -2385,6 +2481,7 @@ FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const do
     double sin_theta_L_b[FW_BLOCK], cos_theta_L_b[FW_BLOCK];
     double sin_phi_L_b[FW_BLOCK], cos_phi_L_b[FW_BLOCK];
     FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -2494,9 +2591,20 @@ FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const do
                 ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_inv0);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* upper_arm_angle: eq. 17.  17 operations after CSE: 10 mul, 3 sub, 2 add, 1 asin, 1 div; and sin, cos of theta_U, phi_U. */
@@ -2505,6 +2613,7 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
     double sin_theta_U_b[FW_BLOCK], cos_theta_U_b[FW_BLOCK];
     double sin_phi_U_b[FW_BLOCK], cos_phi_U_b[FW_BLOCK];
     FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -2638,9 +2747,20 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
                 ob[0 * FW_BLOCK + j] = (fw_out_t)(fw_inv0);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* tie_rod_direction: eq. 18.  14 operations after CSE: 4 pow, 3 mul, 3 sub, 2 add, 1 div, 1 neg. */
@@ -2764,6 +2884,7 @@ void fw_spring_direction_strided(size_t n, const double *restrict p, const doubl
 /* spring_length: eq. 20.  10 operations after CSE: 4 pow, 3 sub, 2 add, 1 div. */
 FW_CLONES void fw_spring_length(size_t n, const double *restrict p, const double *restrict q, double *restrict out)
 {
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -2776,14 +2897,26 @@ FW_CLONES void fw_spring_length(size_t n, const double *restrict p, const double
             const double z_q_ = (double)q[3 * (i0 + j) + 2];
             ob[0 * FW_BLOCK + j] = (fw_out_t)((sqrt(((-x_p_ + x_q_)*(-x_p_ + x_q_)) + ((-y_p_ + y_q_)*(-y_p_ + y_q_)) + ((-z_p_ + z_q_)*(-z_p_ + z_q_)))));
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* spring_deflection: eq. 21.  1 operation after CSE: 1 sub. */
 FW_CLONES void fw_spring_deflection(size_t n, const double *restrict l_s0, const double *restrict l_s, double *restrict out)
 {
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -2792,9 +2925,20 @@ FW_CLONES void fw_spring_deflection(size_t n, const double *restrict l_s0, const
             const double l_s_ = (double)l_s[i0 + j];
             ob[0 * FW_BLOCK + j] = (fw_out_t)(l_s0_ - l_s_);
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* spring_seat: eq. 22.  4 operations after CSE: 3 mul, 1 div. */
@@ -3239,6 +3383,7 @@ void fw_tyre_deflection_strided(size_t n, const double *restrict N, const double
 /* effective_radius: eq. 29.  1 operation after CSE: 1 sub. */
 FW_CLONES void fw_effective_radius(size_t n, const double *restrict r, const double *restrict Delta_v, double *restrict out)
 {
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -3247,9 +3392,20 @@ FW_CLONES void fw_effective_radius(size_t n, const double *restrict r, const dou
             const double Delta_v_ = (double)Delta_v[i0 + j];
             ob[0 * FW_BLOCK + j] = (fw_out_t)(-Delta_v_ + r_);
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* deflected_contact_centre: eq. 30.  15 operations after CSE: 9 mul, 3 add, 3 sub; and sin, cos of alpha, sigma. */
@@ -4060,6 +4216,7 @@ FW_CLONES void fw_wheel_spin_acceleration(size_t n, const double *restrict N, co
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
     double sin_theta_W_b[FW_BLOCK], cos_theta_W_b[FW_BLOCK];
     double sin_alpha_R_b[FW_BLOCK], cos_alpha_R_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -4205,9 +4362,20 @@ FW_CLONES void fw_wheel_spin_acceleration(size_t n, const double *restrict N, co
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)((M_a_*mu_Ma_r_ + M_psi_*mu_Mpsi_r_ + u_*(t19*(-R_force_*t13 - R_force_*t15) + t20*(-R_force_*t10 - R_force_*t7)) + u_*(t19*(C_force_*cos_theta_W*t18 - t12*t17) + t20*(C_force_*cos_theta_W*t8*u_ - t17*t6)) + u_*(d_star_*(cos_alpha_R*t6 + t21*t8)*(S_C_*cos_alpha_R*t18 - t12*t22) + (-d_star_*(cos_alpha_R*t12 + t14*t21) - r_e_)*(S_C_*cos_alpha_R*t8*u_ - t22*t6)) + u_*(-N_*d_2_*t11*(cos_psi*t0 + sin_sigma*t2 + t4*t5) + N_*(d_2_*t16 - r_e_)*(-cos_alpha*cos_psi*sin_phi + sin_alpha*sin_psi)))/J_W_), bad);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* wheel_rotation_angles: eq. 40.  42 operations after CSE: 26 mul, 6 add, 3 pow, 3 sub, 2 atan2, 1 div, 1 neg; and sin, cos of alpha, sigma, psi, phi, theta. */
@@ -4446,6 +4614,7 @@ void fw_wheel_rotation_angles_strided(size_t n, const double *restrict alpha, co
 FW_CLONES void fw_steer_gyro_moment(size_t n, const double *restrict J_W, const double *restrict J_W_p, const double *restrict omega, const double *restrict alpha_K_dot, const double *restrict eps, const double *restrict u, double *restrict out)
 {
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -4489,9 +4658,20 @@ FW_CLONES void fw_steer_gyro_moment(size_t n, const double *restrict J_W, const 
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-alpha_K_dot_*sin_eps*(-J_W_*omega_ + alpha_K_dot_*(J_W_*t0 - J_W_p_*t0))), bad);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* steer_gyro_direction: eq. 43.  40 operations after CSE: 30 mul, 7 sub, 3 add; and sin, cos of alpha, sigma, lam, theta_K, alpha_K. */
@@ -4633,6 +4813,7 @@ FW_CLONES void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const d
     double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
     double sin_alpha_K_b[FW_BLOCK], cos_alpha_K_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -4708,9 +4889,20 @@ FW_CLONES void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const d
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(t2*t7*(J_W_*t8 + J_W_p_*(t0*t2 - t8)) + t5*t7*(J_W_*t6 + J_W_p_*(t0*t5 - t6))), bad);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* roll_gyro_direction: eq. 48, 47.  75 operations after CSE: 52 mul, 11 sub, 6 pow, 4 add, 1 div, 1 neg; and sin, cos of alpha, sigma, lam, theta_K, eps, alpha_K. */
@@ -4868,6 +5060,7 @@ void fw_roll_gyro_direction_strided(size_t n, const double *restrict alpha, cons
 /* cornering_force: eq. 63.  1 operation after CSE: 1 mul. */
 FW_CLONES void fw_cornering_force(size_t n, const double *restrict K_F, const double *restrict beta_F, double *restrict out)
 {
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -4876,14 +5069,26 @@ FW_CLONES void fw_cornering_force(size_t n, const double *restrict K_F, const do
             const double beta_F_ = (double)beta_F[i0 + j];
             ob[0 * FW_BLOCK + j] = (fw_out_t)(K_F_*beta_F_);
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* road_resistance: eq. 64.  6 operations after CSE: 3 mul, 1 abs, 1 add, 1 pow. */
 FW_CLONES void fw_road_resistance(size_t n, const double *restrict mu_r0, const double *restrict m_R_exp, const double *restrict n_R_exp, const double *restrict beta_F, const double *restrict N, double *restrict out)
 {
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -4895,14 +5100,26 @@ FW_CLONES void fw_road_resistance(size_t n, const double *restrict mu_r0, const 
             const double N_ = (double)N[i0 + j];
             ob[0 * FW_BLOCK + j] = (fw_out_t)(N_*mu_r0_*(m_R_exp_*pow(fabs(beta_F_), n_R_exp_) + 1.0));
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* camber_thrust: eq. 65.  2 operations after CSE: 2 mul. */
 FW_CLONES void fw_camber_thrust(size_t n, const double *restrict C_C, const double *restrict sigma_R, const double *restrict u, double *restrict out)
 {
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -4914,14 +5131,26 @@ FW_CLONES void fw_camber_thrust(size_t n, const double *restrict C_C, const doub
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
             ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(C_C_*sigma_R_*u_), bad);
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* spring_force: eq. 66.  3 operations after CSE: 2 mul, 1 add. */
 FW_CLONES void fw_spring_force(size_t n, const double *restrict k_S, const double *restrict delta, const double *restrict c_S, const double *restrict delta_dot, double *restrict out)
 {
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -4932,9 +5161,20 @@ FW_CLONES void fw_spring_force(size_t n, const double *restrict k_S, const doubl
             const double delta_dot_ = (double)delta_dot[i0 + j];
             ob[0 * FW_BLOCK + j] = (fw_out_t)(c_S_*delta_dot_ + delta_*k_S_);
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* body_roll_angle: eq. 67.  12 operations after CSE: 6 mul, 3 add, 2 sub, 1 atan2; and sin, cos of phi. */
@@ -4942,6 +5182,7 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
 {
     double sin_phi_b[FW_BLOCK], cos_phi_b[FW_BLOCK];
     FW_ALGEBRA_T fw_st_fw_arg0_0[FW_BLOCK], fw_st_fw_arg0_1[FW_BLOCK], fw_st_fw_inv0[FW_BLOCK]; /* between the passes */
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -5087,9 +5328,20 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
                 ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(fw_inv0*u_), bad);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* member_loads: eq. 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62.  1872 operations after CSE: 1318 mul, 280 sub, 233 add, 29 pow, 7 div, 5 neg; and sin, cos of theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma. */

@@ -227,6 +227,18 @@ def test_large_calls_stream_their_results_correctly(module, offset):
     ALL_BACKENDS[module].wheel_from_road(*args, out=out)
     tol = 4 * EPS if module == "compiled" else frontwheel.fast.ERROR_BUDGET
     np.testing.assert_allclose(out, frontwheel.numpy.wheel_from_road(*args), rtol=0, atol=tol)
+    # a kernel of one value per sample streams its results too (65 537 of them are 512 KiB): the same bits as
+    # the calls of fewer samples, which do not
+    m = 70001
+    args = [rng.uniform(-0.7, 0.7, m), rng.uniform(-0.2, 0.2, m), rng.uniform(-0.1, 0.1, m),
+            rng.uniform(-0.1, 0.1, m), rng.choice([-1.0, 1.0], m)]
+    raw = np.empty(m + 1)
+    out = raw[offset:offset + m]
+    assert (out.ctypes.data % 16 == 0) == (offset == 0)
+    f = ALL_BACKENDS[module].ground_camber
+    f(*args, out=out)
+    pieces = np.concatenate([f(*(a[k:k + 1000] for a in args)) for k in range(0, m, 1000)])
+    np.testing.assert_array_equal(out, pieces)
 
 
 def test_in_place_call():

@@ -727,6 +727,7 @@ FW_CLONES void fw_acosf_n(size_t n, const double *restrict x, double *restrict o
 /* scalar: eq. 98.  7 operations after CSE: 3 div, 2 add, 2 pow. */
 FW_CLONES void fw_scalar(size_t n, const double *restrict V, const double *restrict l_L, double *restrict out)
 {
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -735,9 +736,20 @@ FW_CLONES void fw_scalar(size_t n, const double *restrict V, const double *restr
             const double l_L_ = (double)l_L[i0 + j];
             ob[0 * FW_BLOCK + j] = (fw_out_t)((V_*V_)/l_L_ + ((1.0/3.0))*V_ + (sqrt(l_L_)));
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* points: eq. 1.  14 operations after CSE: 4 pow, 3 mul, 3 sub, 2 add, 1 div, 1 neg. */
@@ -878,6 +890,7 @@ void fw_matrix_strided(size_t n, const double *restrict x_a, const double *restr
 /* side: eq. 1.  3 operations after CSE: 1 div, 1 mul, 1 sub. */
 FW_CLONES void fw_side(size_t n, const double *restrict l_L, const double *restrict l_P, const double *restrict u, double *restrict out)
 {
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -889,9 +902,20 @@ FW_CLONES void fw_side(size_t n, const double *restrict l_L, const double *restr
             const fw_bits_t bad = ((fw_bits_t)0 - (fw_bits_t)fw_not_unit(u[i0 + j])) & FW_OUT_QNAN;
             ob[0 * FW_BLOCK + j] = fw_or_nan((fw_out_t)(-1.0 + l_P_*u_/l_L_), bad);
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* trig_fused: eq. 1.  3 operations after CSE: 2 mul, 1 atan2; and sin, cos of psi, phi. */
@@ -1044,6 +1068,7 @@ FW_CLONES void fw_trig_prepass(size_t n, const double *restrict eps, const doubl
 {
     double sin_eps_b[FW_BLOCK], cos_eps_b[FW_BLOCK];
     double sin_phi_kh_b[FW_BLOCK], cos_phi_kh_b[FW_BLOCK];
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -1083,15 +1108,27 @@ FW_CLONES void fw_trig_prepass(size_t n, const double *restrict eps, const doubl
                 ob[0 * FW_BLOCK + j] = (fw_out_t)(cos_phi_kh*l_L_*sin_eps + sin_phi_kh);
             }
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* unused: eq. 1.  2 operations after CSE: 1 add, 1 mul. */
 FW_CLONES void fw_unused(size_t n, const double *restrict V, const double *restrict psi, const double *restrict l_L, double *restrict out)
 {
     (void)psi; /* not needed by this kernel: its family shares one argument list */
+    const int stream = fw_streaming(out, n, 1);
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
         fw_out_t ob[1 * FW_BLOCK];
@@ -1100,9 +1137,20 @@ FW_CLONES void fw_unused(size_t n, const double *restrict V, const double *restr
             const double l_L_ = (double)l_L[i0 + j];
             ob[0 * FW_BLOCK + j] = (fw_out_t)(V_*l_L_ + 2.0);
         }
+#if defined(__SSE2__)
+        if (stream) {  /* two samples at a time, past the cache (i0 is even: aligned as out) */
+            size_t j = 0;
+            for (; j + 2 <= m; j += 2)
+                _mm_stream_pd(out + i0 + j, FW_LOAD_PAIR(ob + j));
+            for (; j < m; ++j)
+                out[i0 + j] = (double)ob[j];
+            continue;
+        }
+#endif
         for (size_t j = 0; j < m; ++j)
             out[i0 + j] = (double)ob[j];
     }
+    fw_store_fence(stream);
 }
 
 /* rows: eq. 1.  2 operations after CSE: 1 mul, 1 sub. */
