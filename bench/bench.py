@@ -324,8 +324,11 @@ def closure_row(n=1000, baseline_states=200) -> bool:
     rack = np.linspace(-0.04, 0.04, n)[None, :]
     print(f"\nlinkage closure, Chrono Sedan: {n} x {n} grid of (wheel travel ±80 mm, rack ±40 mm), one call")
     cores = closure.default_jobs()
+    # as many rounds as the kernel rows' repeats: the two-thread time needs both cores free at once, which this
+    # shared machine gives less often than one (a run of 4 rounds once measured 1.26x, the next 1.8x)
     t1, t = (x / n**2 for x in best_times(lambda: closure.solve(g, travel, rack, 1.0, rates=False, jobs=1),
-                                           lambda: closure.solve(g, travel, rack, 1.0, rates=False)))
+                                           lambda: closure.solve(g, travel, rack, 1.0, rates=False),
+                                           rounds=REPEATS))
     c = closure.solve(g, travel, rack, 1.0, rates=False)
     c1 = closure.solve(g, travel, rack, 1.0, rates=False, jobs=1)
     same = all(same_bits(c[k], c1[k]) for k in c.keys())

@@ -173,6 +173,9 @@ FW_INLINE double fw_within(double x, uint64_t limit_bits)
  * past |x| = 1) the result is NaN whichever way the comparison goes. */
 FW_INLINE uint64_t fw_above(uint64_t a, uint64_t b) { return (uint64_t)0 - (uint64_t)((int64_t)a > (int64_t)b); }
 
+/* fw_beyond as a mask (all ones, or zero), one comparison: what a kernel ors over its block to choose its path. */
+FW_INLINE uint64_t fw_beyond_mask(double x, uint64_t limit_bits) { return fw_above(fw_to_bits(x) & 0x7fffffffffffffffu, limit_bits); }
+
 /* atan2, asin, acos without branches (derive/emit/trig.py): a loop that calls them vectorises.  Every
  * operation is computed for every sample and the results selected by bit masks, so no sample raises a
  * flag another would not: NaN in gives NaN out with no flag, asin and acos past +-1 raise invalid as libm's
@@ -740,8 +743,8 @@ static FW_NOINLINE FW_CLONES void fw_road_frame_body(size_t n, const double *res
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond_mask(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_psi, cos_psi;
             FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
             FW_ALGEBRA_T sin_phi, cos_phi;
@@ -855,9 +858,9 @@ static FW_NOINLINE FW_CLONES void fw_lower_arm_frame_body(size_t n, const double
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_theta_L, cos_theta_L;
             FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
             FW_ALGEBRA_T sin_phi_L, cos_phi_L;
@@ -978,9 +981,9 @@ static FW_NOINLINE FW_CLONES void fw_upper_arm_frame_body(size_t n, const double
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_theta_U, cos_theta_U;
             FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
             FW_ALGEBRA_T sin_phi_U, cos_phi_U;
@@ -1100,8 +1103,8 @@ static FW_NOINLINE FW_CLONES void fw_wheel_frame_body(size_t n, const double *re
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_ALGEBRA_T sin_sigma, cos_sigma;
@@ -1214,8 +1217,8 @@ FW_CLONES void fw_kingpin_theta_K(size_t n, const double *restrict gamma, const 
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_gamma |= fw_beyond(gamma[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_lam |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_gamma |= fw_beyond_mask(gamma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_lam |= fw_beyond_mask(lam[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_gamma, cos_gamma;
             FW_SINCOS_SMALL(gamma[i0 + j], sin_gamma, cos_gamma);
             FW_ALGEBRA_T sin_lam, cos_lam;
@@ -1324,8 +1327,8 @@ static FW_NOINLINE FW_CLONES void fw_kingpin_frame_body(size_t n, const double *
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_lam |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_lam |= fw_beyond_mask(lam[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_K |= fw_beyond_mask(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_lam, cos_lam;
             FW_SINCOS_SMALL(lam[i0 + j], sin_lam, cos_lam);
             FW_ALGEBRA_T sin_theta_K, cos_theta_K;
@@ -1432,10 +1435,10 @@ static FW_NOINLINE FW_CLONES void fw_wheel_from_road_body(size_t n, const double
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond_mask(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_ALGEBRA_T sin_sigma, cos_sigma;
@@ -1584,10 +1587,10 @@ FW_CLONES void fw_ground_steer_angle(size_t n, const double *restrict alpha, con
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond_mask(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_ALGEBRA_T sin_sigma, cos_sigma;
@@ -1726,10 +1729,10 @@ FW_CLONES void fw_ground_camber(size_t n, const double *restrict alpha, const do
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond_mask(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_ALGEBRA_T sin_sigma, cos_sigma;
@@ -1870,8 +1873,8 @@ static FW_NOINLINE FW_CLONES void fw_spindle_direction_kingpin_body(size_t n, co
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_eps = 0, beyond_alpha_K = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
+            beyond_eps |= fw_beyond_mask(eps[i0 + j], FW_WIDE_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_eps | beyond_alpha_K)) {
             for (size_t j = 0; j < m; ++j) {
@@ -1960,10 +1963,10 @@ FW_CLONES void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha,
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_alpha = 0, beyond_lam = 0, beyond_theta_K = 0, beyond_eps = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_WIDE_BITS);
-            beyond_lam |= fw_beyond(lam[i0 + j], FW_WIDE_BITS);
-            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_WIDE_BITS);
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_WIDE_BITS);
+            beyond_lam |= fw_beyond_mask(lam[i0 + j], FW_WIDE_BITS);
+            beyond_theta_K |= fw_beyond_mask(theta_K[i0 + j], FW_WIDE_BITS);
+            beyond_eps |= fw_beyond_mask(eps[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_alpha | beyond_lam | beyond_theta_K | beyond_eps)) {
             for (size_t j = 0; j < m; ++j) {
@@ -2141,9 +2144,9 @@ FW_CLONES void fw_contact_travel_angle(size_t n, const double *restrict V, const
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_beta |= fw_beyond(beta[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_beta |= fw_beyond_mask(beta[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond_mask(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_beta, cos_beta;
             FW_SINCOS_SMALL(beta[i0 + j], sin_beta, cos_beta);
             FW_ALGEBRA_T sin_psi, cos_psi;
@@ -2319,7 +2322,7 @@ FW_CLONES void fw_wheel_spin_rate(size_t n, const double *restrict V_F, const do
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_beta_F |= fw_beyond(beta_F[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_beta_F |= fw_beyond_mask(beta_F[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_beta_F, cos_beta_F;
             FW_SINCOS_SMALL(beta_F[i0 + j], sin_beta_F, cos_beta_F);
             (void)sin_beta_F;
@@ -2375,9 +2378,9 @@ FW_CLONES void fw_contact_speed(size_t n, const double *restrict V, const double
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_beta |= fw_beyond(beta[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_beta |= fw_beyond_mask(beta[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond_mask(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_beta, cos_beta;
             FW_SINCOS_SMALL(beta[i0 + j], sin_beta, cos_beta);
             FW_ALGEBRA_T sin_phi, cos_phi;
@@ -2491,8 +2494,8 @@ FW_CLONES void fw_lower_arm_angle(size_t n, const double *restrict x_a, const do
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_theta_L, cos_theta_L;
             FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
             FW_ALGEBRA_T sin_phi_L, cos_phi_L;
@@ -2623,8 +2626,8 @@ FW_CLONES void fw_upper_arm_angle(size_t n, const double *restrict x_b, const do
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_theta_U, cos_theta_U;
             FW_SINCOS_SMALL(theta_U[i0 + j], sin_theta_U, cos_theta_U);
             FW_ALGEBRA_T sin_phi_U, cos_phi_U;
@@ -3016,12 +3019,12 @@ static FW_NOINLINE FW_CLONES void fw_road_forces_wheel_frame_body(size_t n, cons
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_alpha_R |= fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond_mask(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond_mask(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_R |= fw_beyond_mask(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_ALGEBRA_T sin_sigma, cos_sigma;
@@ -3232,12 +3235,12 @@ static FW_NOINLINE FW_CLONES void fw_tyre_deflection_body(size_t n, const double
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_alpha_R |= fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond_mask(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond_mask(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_R |= fw_beyond_mask(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_ALGEBRA_T sin_sigma, cos_sigma;
@@ -3424,8 +3427,8 @@ static FW_NOINLINE FW_CLONES void fw_deflected_contact_centre_body(size_t n, con
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_ALGEBRA_T sin_sigma, cos_sigma;
@@ -3532,12 +3535,12 @@ static FW_NOINLINE FW_CLONES void fw_force_application_points_body(size_t n, con
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_alpha_R |= fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond_mask(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond_mask(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_R |= fw_beyond_mask(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_ALGEBRA_T sin_sigma, cos_sigma;
@@ -3766,12 +3769,12 @@ static FW_NOINLINE FW_CLONES void fw_spindle_force_body(size_t n, const double *
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_alpha_R |= fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond_mask(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond_mask(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_R |= fw_beyond_mask(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_ALGEBRA_T sin_sigma, cos_sigma;
@@ -3984,12 +3987,12 @@ static FW_NOINLINE FW_CLONES void fw_spindle_moments_body(size_t n, const double
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_alpha_R |= fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond_mask(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond_mask(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_R |= fw_beyond_mask(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_ALGEBRA_T sin_sigma, cos_sigma;
@@ -4226,12 +4229,12 @@ FW_CLONES void fw_wheel_spin_acceleration(size_t n, const double *restrict N, co
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_W |= fw_beyond(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_alpha_R |= fw_beyond(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond_mask(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_W |= fw_beyond_mask(theta_W[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_R |= fw_beyond_mask(alpha_R[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_alpha, cos_alpha;
             FW_SINCOS_SMALL(alpha[i0 + j], sin_alpha, cos_alpha);
             FW_ALGEBRA_T sin_sigma, cos_sigma;
@@ -4398,11 +4401,11 @@ static FW_NOINLINE FW_CLONES void fw_wheel_rotation_angles_body(size_t n, const 
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_psi = 0, beyond_phi = 0, beyond_theta = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_WIDE_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_WIDE_BITS);
-            beyond_psi |= fw_beyond(psi[i0 + j], FW_WIDE_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_WIDE_BITS);
-            beyond_theta |= fw_beyond(theta[i0 + j], FW_WIDE_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_WIDE_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_WIDE_BITS);
+            beyond_psi |= fw_beyond_mask(psi[i0 + j], FW_WIDE_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_WIDE_BITS);
+            beyond_theta |= fw_beyond_mask(theta[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_alpha | beyond_sigma | beyond_psi | beyond_phi | beyond_theta)) {
             for (size_t j = 0; j < m; ++j) {
@@ -4624,7 +4627,7 @@ FW_CLONES void fw_steer_gyro_moment(size_t n, const double *restrict J_W, const 
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_eps = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
+            beyond_eps |= fw_beyond_mask(eps[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_eps)) {
             for (size_t j = 0; j < m; ++j) {
@@ -4693,11 +4696,11 @@ static FW_NOINLINE FW_CLONES void fw_steer_gyro_direction_body(size_t n, const d
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_lam = 0, beyond_theta_K = 0, beyond_alpha_K = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_WIDE_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_WIDE_BITS);
-            beyond_lam |= fw_beyond(lam[i0 + j], FW_WIDE_BITS);
-            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_WIDE_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_WIDE_BITS);
+            beyond_lam |= fw_beyond_mask(lam[i0 + j], FW_WIDE_BITS);
+            beyond_theta_K |= fw_beyond_mask(theta_K[i0 + j], FW_WIDE_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_alpha | beyond_sigma | beyond_lam | beyond_theta_K | beyond_alpha_K)) {
             for (size_t j = 0; j < m; ++j) {
@@ -4823,9 +4826,9 @@ FW_CLONES void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const d
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_K = 0, beyond_eps = 0, beyond_alpha_K = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_WIDE_BITS);
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
+            beyond_theta_K |= fw_beyond_mask(theta_K[i0 + j], FW_WIDE_BITS);
+            beyond_eps |= fw_beyond_mask(eps[i0 + j], FW_WIDE_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_theta_K | beyond_eps | beyond_alpha_K)) {
             for (size_t j = 0; j < m; ++j) {
@@ -4925,12 +4928,12 @@ static FW_NOINLINE FW_CLONES void fw_roll_gyro_direction_body(size_t n, const do
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_alpha = 0, beyond_sigma = 0, beyond_lam = 0, beyond_theta_K = 0, beyond_eps = 0, beyond_alpha_K = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_WIDE_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_WIDE_BITS);
-            beyond_lam |= fw_beyond(lam[i0 + j], FW_WIDE_BITS);
-            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_WIDE_BITS);
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_WIDE_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_WIDE_BITS);
+            beyond_lam |= fw_beyond_mask(lam[i0 + j], FW_WIDE_BITS);
+            beyond_theta_K |= fw_beyond_mask(theta_K[i0 + j], FW_WIDE_BITS);
+            beyond_eps |= fw_beyond_mask(eps[i0 + j], FW_WIDE_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_alpha | beyond_sigma | beyond_lam | beyond_theta_K | beyond_eps | beyond_alpha_K)) {
             for (size_t j = 0; j < m; ++j) {
@@ -5192,7 +5195,7 @@ FW_CLONES void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, c
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_phi, cos_phi;
             FW_SINCOS_SMALL(phi[i0 + j], sin_phi, cos_phi);
             const FW_ALGEBRA_T x_e_p_this_ = (FW_ALGEBRA_T)x_e_p_this[i0 + j];
@@ -5368,16 +5371,16 @@ static FW_NOINLINE FW_CLONES void fw_member_loads_body(size_t n, const double *r
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_lam |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_lam |= fw_beyond_mask(lam[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_K |= fw_beyond_mask(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_theta_L, cos_theta_L;
             FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
             FW_ALGEBRA_T sin_phi_L, cos_phi_L;
@@ -6204,16 +6207,16 @@ static FW_NOINLINE FW_CLONES void fw_loads_system_body(size_t n, const double *r
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_lam |= fw_beyond(lam[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_K |= fw_beyond(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_alpha |= fw_beyond(alpha[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_sigma |= fw_beyond(sigma[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_lam |= fw_beyond_mask(lam[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_K |= fw_beyond_mask(theta_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha |= fw_beyond_mask(alpha[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_sigma |= fw_beyond_mask(sigma[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_theta_L, cos_theta_L;
             FW_SINCOS_SMALL(theta_L[i0 + j], sin_theta_L, cos_theta_L);
             FW_ALGEBRA_T sin_phi_L, cos_phi_L;
@@ -7841,15 +7844,15 @@ static FW_NOINLINE FW_CLONES void fw_closure_residual_wheel_body(size_t n, const
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_WIDE_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_WIDE_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_WIDE_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_WIDE_BITS);
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_WIDE_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_WIDE_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_WIDE_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_WIDE_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_WIDE_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_WIDE_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_WIDE_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_WIDE_BITS);
+            beyond_eps |= fw_beyond_mask(eps[i0 + j], FW_WIDE_BITS);
+            beyond_phi_kh |= fw_beyond_mask(phi_kh[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
@@ -8077,15 +8080,15 @@ static FW_NOINLINE FW_CLONES void fw_closure_check_wheel_body(size_t n, const do
          * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond_mask(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond_mask(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
@@ -8529,15 +8532,15 @@ static FW_NOINLINE FW_CLONES void fw_closure_step_wheel_body(size_t n, const dou
          * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_eps |= fw_beyond_mask(eps[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond_mask(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
@@ -8999,14 +9002,14 @@ static FW_NOINLINE FW_CLONES void fw_closure_residual_ball_body(size_t n, const 
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_WIDE_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_WIDE_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_WIDE_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_WIDE_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_WIDE_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_WIDE_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_WIDE_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_WIDE_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_WIDE_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_WIDE_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_WIDE_BITS);
+            beyond_phi_kh |= fw_beyond_mask(phi_kh[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
@@ -9218,14 +9221,14 @@ static FW_NOINLINE FW_CLONES void fw_closure_check_ball_body(size_t n, const dou
          * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond_mask(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
@@ -9483,14 +9486,14 @@ static FW_NOINLINE FW_CLONES void fw_closure_step_ball_body(size_t n, const doub
          * block's angles decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi_kh |= fw_beyond_mask(phi_kh[i0 + j], FW_NO_REDUCTION_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
@@ -9893,15 +9896,15 @@ static FW_NOINLINE FW_CLONES void fw_closure_jacobian_body(size_t n, const doubl
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_WIDE_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_WIDE_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_WIDE_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_WIDE_BITS);
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_WIDE_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_WIDE_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_WIDE_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_WIDE_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_WIDE_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_WIDE_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_WIDE_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_WIDE_BITS);
+            beyond_eps |= fw_beyond_mask(eps[i0 + j], FW_WIDE_BITS);
+            beyond_phi_kh |= fw_beyond_mask(phi_kh[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
@@ -10335,14 +10338,14 @@ static FW_NOINLINE FW_CLONES void fw_closure_wheel_body(size_t n, const double *
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_WIDE_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_WIDE_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_WIDE_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_WIDE_BITS);
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_WIDE_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_WIDE_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_WIDE_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_WIDE_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_WIDE_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_WIDE_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_WIDE_BITS);
+            beyond_eps |= fw_beyond_mask(eps[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps)) {
             for (size_t j = 0; j < m; ++j) {
@@ -10592,14 +10595,14 @@ static FW_NOINLINE FW_CLONES void fw_closure_spindle_rates_body(size_t n, const 
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_WIDE_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_WIDE_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_WIDE_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_WIDE_BITS);
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_WIDE_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_WIDE_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_WIDE_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_WIDE_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_WIDE_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_WIDE_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_WIDE_BITS);
+            beyond_eps |= fw_beyond_mask(eps[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps)) {
             for (size_t j = 0; j < m; ++j) {
@@ -10920,14 +10923,14 @@ static FW_NOINLINE FW_CLONES void fw_closure_joints_body(size_t n, const double 
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_WIDE_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_WIDE_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_WIDE_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_WIDE_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_WIDE_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_WIDE_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_WIDE_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_WIDE_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_WIDE_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_WIDE_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_WIDE_BITS);
+            beyond_phi_kh |= fw_beyond_mask(phi_kh[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
@@ -11155,15 +11158,15 @@ static FW_NOINLINE FW_CLONES void fw_closure_outputs_body(size_t n, const double
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_theta_oa = 0, beyond_theta_bc = 0, beyond_alpha_K = 0, beyond_theta_L = 0, beyond_phi_L = 0, beyond_theta_U = 0, beyond_phi_U = 0, beyond_eps = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_theta_oa |= fw_beyond(theta_oa[i0 + j], FW_WIDE_BITS);
-            beyond_theta_bc |= fw_beyond(theta_bc[i0 + j], FW_WIDE_BITS);
-            beyond_alpha_K |= fw_beyond(alpha_K[i0 + j], FW_WIDE_BITS);
-            beyond_theta_L |= fw_beyond(theta_L[i0 + j], FW_WIDE_BITS);
-            beyond_phi_L |= fw_beyond(phi_L[i0 + j], FW_WIDE_BITS);
-            beyond_theta_U |= fw_beyond(theta_U[i0 + j], FW_WIDE_BITS);
-            beyond_phi_U |= fw_beyond(phi_U[i0 + j], FW_WIDE_BITS);
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_WIDE_BITS);
+            beyond_theta_oa |= fw_beyond_mask(theta_oa[i0 + j], FW_WIDE_BITS);
+            beyond_theta_bc |= fw_beyond_mask(theta_bc[i0 + j], FW_WIDE_BITS);
+            beyond_alpha_K |= fw_beyond_mask(alpha_K[i0 + j], FW_WIDE_BITS);
+            beyond_theta_L |= fw_beyond_mask(theta_L[i0 + j], FW_WIDE_BITS);
+            beyond_phi_L |= fw_beyond_mask(phi_L[i0 + j], FW_WIDE_BITS);
+            beyond_theta_U |= fw_beyond_mask(theta_U[i0 + j], FW_WIDE_BITS);
+            beyond_phi_U |= fw_beyond_mask(phi_U[i0 + j], FW_WIDE_BITS);
+            beyond_eps |= fw_beyond_mask(eps[i0 + j], FW_WIDE_BITS);
+            beyond_phi_kh |= fw_beyond_mask(phi_kh[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_theta_oa | beyond_theta_bc | beyond_alpha_K | beyond_theta_L | beyond_phi_L | beyond_theta_U | beyond_phi_U | beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {

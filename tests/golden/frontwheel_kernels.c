@@ -173,6 +173,9 @@ FW_INLINE double fw_within(double x, uint64_t limit_bits)
  * past |x| = 1) the result is NaN whichever way the comparison goes. */
 FW_INLINE uint64_t fw_above(uint64_t a, uint64_t b) { return (uint64_t)0 - (uint64_t)((int64_t)a > (int64_t)b); }
 
+/* fw_beyond as a mask (all ones, or zero), one comparison: what a kernel ors over its block to choose its path. */
+FW_INLINE uint64_t fw_beyond_mask(double x, uint64_t limit_bits) { return fw_above(fw_to_bits(x) & 0x7fffffffffffffffu, limit_bits); }
+
 /* atan2, asin, acos without branches (derive/emit/trig.py): a loop that calls them vectorises.  Every
  * operation is computed for every sample and the results selected by bit masks, so no sample raises a
  * flag another would not: NaN in gives NaN out with no flag, asin and acos past +-1 raise invalid as libm's
@@ -935,8 +938,8 @@ static FW_NOINLINE FW_CLONES void fw_trig_fused_body(size_t n, const double *res
         fexcept_t flags;
         fegetexceptflag(&flags, FE_ALL_EXCEPT);
         for (size_t j = 0; j < m; ++j) {
-            beyond_psi |= fw_beyond(psi[i0 + j], FW_NO_REDUCTION_BITS);
-            beyond_phi |= fw_beyond(phi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_psi |= fw_beyond_mask(psi[i0 + j], FW_NO_REDUCTION_BITS);
+            beyond_phi |= fw_beyond_mask(phi[i0 + j], FW_NO_REDUCTION_BITS);
             FW_ALGEBRA_T sin_psi, cos_psi;
             FW_SINCOS_SMALL(psi[i0 + j], sin_psi, cos_psi);
             FW_ALGEBRA_T sin_phi, cos_phi;
@@ -1078,8 +1081,8 @@ FW_CLONES void fw_trig_prepass(size_t n, const double *restrict eps, const doubl
          * decides: bit tests only, no flags raised). */
         uint64_t beyond_eps = 0, beyond_phi_kh = 0;
         for (size_t j = 0; j < m; ++j) {
-            beyond_eps |= fw_beyond(eps[i0 + j], FW_WIDE_BITS);
-            beyond_phi_kh |= fw_beyond(phi_kh[i0 + j], FW_WIDE_BITS);
+            beyond_eps |= fw_beyond_mask(eps[i0 + j], FW_WIDE_BITS);
+            beyond_phi_kh |= fw_beyond_mask(phi_kh[i0 + j], FW_WIDE_BITS);
         }
         if (!(beyond_eps | beyond_phi_kh)) {
             for (size_t j = 0; j < m; ++j) {
