@@ -261,12 +261,13 @@ FW_INLINE double fw_atan2(double y, double x)
 }
 
 /* The lean forms of the inverse functions (fw_atan2_lean and the others): the same operations on the samples
- * that fw_<name>_outside leaves at 0, and so the same bits and flags, without the parts only the others need.
+ * that fw_<name>_outside leaves at 0, and so the same bits, without the parts only the others need.
  * Each loop of them over a block (a staged kernel's second pass, fw_<name>_n) first ors fw_<name>_outside over
  * the block and takes the full form for every sample if any is outside: a sample's result never depends on
  * which of the two its block took.  atan2: outside where the larger magnitude is 0 or above the scaling's
- * threshold (infinities and NaNs too); there the full form scales by 1 (exact), and its special cases do not
- * apply. */
+ * threshold (infinities and NaNs too); inside, the full form scales by 1 (exact), and its special cases do not
+ * apply.  The flags are the same too, with one exception: asin of +-0 is exact in the lean form, where the
+ * full one raises inexact from the part it discards (NumPy ignores inexact). */
 FW_INLINE uint64_t fw_atan2_outside(double y, double x)
 {
     const uint64_t bx = fw_to_bits(x) & ~FW_SIGN, by = fw_to_bits(y) & ~FW_SIGN;

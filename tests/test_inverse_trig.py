@@ -159,12 +159,18 @@ def test_the_lean_forms_give_the_full_forms_bits(name, build):
     """fw_<name>_n (the ufunc's loop) takes the lean form of a block whose values are all inside it, the full form
     of any other.  A NaN every 64 values (in every block of 256) sends all of them through the full form: the other
     values keep their bits.  The samples: the whole range's (the full form's own tests) less those outside the
-    lean forms (larger magnitude 0 or beyond 2^1000, 2^100 in float, for atan2; |x| > 1/2 for asin and acos)."""
+    lean forms (larger magnitude 0 or beyond 2^1020, 2^124 in float, for atan2; |x| > 1/2 for asin and acos), and
+    the lean forms' largest magnitudes with their neighbours."""
     f = getattr(BUILDS[build], name)
     precision = "float" if name in FLOAT_NAMES else "double"
-    big = 2.0**1000 if precision == "double" else 2.0**100
+    big = 2.0**1020 if precision == "double" else 2.0**124  # (trig.py's scale_bits and scalef_bits)
     if name.startswith("atan2"):
         y, x = atan2_samples(precision)
+        below = np.nextafter(big, 0) if precision == "double" else float(np.nextafter(np.float32(big), np.float32(0)))
+        edge = np.array([big, below, big / 2, big / 4])
+        y, x = np.concatenate([y, edge, -edge, edge / 3]), np.concatenate([x, edge / 3, edge, -edge])
+        if precision == "float":
+            y, x = as_float(y), as_float(x)
         m = np.maximum(np.abs(y), np.abs(x))
         args = [a[(m > 0) & (m <= big)] for a in (y, x)]
     else:

@@ -227,7 +227,7 @@ def test_large_calls_stream_their_results_correctly(module, offset):
     ALL_BACKENDS[module].wheel_from_road(*args, out=out)
     tol = 4 * EPS if module == "compiled" else frontwheel.fast.ERROR_BUDGET
     np.testing.assert_allclose(out, frontwheel.numpy.wheel_from_road(*args), rtol=0, atol=tol)
-    # a kernel of one value per sample streams its results too (65 537 of them are 512 KiB): the same bits as
+    # a kernel of one value per sample streams its results too (from 65 536 of them, 512 KiB): the same bits as
     # the calls of fewer samples, which do not
     m = 70001
     args = [rng.uniform(-0.7, 0.7, m), rng.uniform(-0.2, 0.2, m), rng.uniform(-0.1, 0.1, m),
@@ -529,8 +529,9 @@ def _staged_kernels():
     from derive.emit import GENERATED
 
     text = (GENERATED / "frontwheel_kernels.c").read_text()
-    bodies = re.split(r"\nFW_CLONES void fw_", text)[1:]
-    return {b.split("(", 1)[0] for b in bodies if "_lean(" in b.split("\n}\n", 1)[0]}
+    # (a kernel of several values per sample has its loop in fw_<name>_body)
+    bodies = re.split(r"\n(?:static FW_NOINLINE )?FW_CLONES void fw_", text)[1:]
+    return {re.sub(r"_body$", "", b.split("(", 1)[0]) for b in bodies if "_lean(" in b.split("\n}\n", 1)[0]}
 
 
 STAGED_SPECS = [s for s in SPECS if s.name in _staged_kernels()]

@@ -33,7 +33,8 @@ Each also has a lean form (fw_atan2_lean and the others), the same operations on
 fw_<name>_outside passes: atan2 without its zero, infinity and near-overflow cases (outside: the larger
 magnitude 0 or above the scaling's threshold, NaN too), asin and acos without their part at w (outside:
 |x| > ASIN_SPLIT).  A loop over a block (a staged kernel's second pass, fw_<name>_n) takes the lean form for
-every sample when no sample of the block is outside it, else the full form: the same bits either way.
+every sample when no sample of the block is outside it, else the full form: the same bits either way (and
+the same flags, but that asin of +-0 no longer raises inexact: exact in the lean form).
 """
 from __future__ import annotations
 
