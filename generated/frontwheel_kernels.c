@@ -631,15 +631,20 @@ FW_CLONES void fw_atan2_n(size_t n, const double *restrict y, const double *rest
     /* a block at a time, its lean form where no value of the block is outside it (as a staged kernel's pass) */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        uint64_t outside = 0;
-        for (size_t j = i0; j < i0 + m; ++j)
-            outside |= fw_atan2_outside(y[j], x[j]);
-        if (outside)
-            for (size_t j = i0; j < i0 + m; ++j)
-                out[j] = fw_atan2(y[j], x[j]);
-        else
-            for (size_t j = i0; j < i0 + m; ++j)
-                out[j] = fw_atan2_lean(y[j], x[j]);
+        {
+            uint64_t outside = 0;
+            for (size_t j = 0; j < m; ++j) {
+                outside |= fw_atan2_outside(y[i0 + j], x[i0 + j]);
+            }
+            if (outside)
+                for (size_t j = 0; j < m; ++j) {
+                    out[i0 + j] = fw_atan2(y[i0 + j], x[i0 + j]);
+                }
+            else
+                for (size_t j = 0; j < m; ++j) {
+                    out[i0 + j] = fw_atan2_lean(y[i0 + j], x[i0 + j]);
+                }
+        }
     }
 }
 
@@ -648,15 +653,20 @@ FW_CLONES void fw_asin_n(size_t n, const double *restrict x, double *restrict ou
     /* a block at a time, its lean form where no value of the block is outside it (as a staged kernel's pass) */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        uint64_t outside = 0;
-        for (size_t j = i0; j < i0 + m; ++j)
-            outside |= fw_asin_outside(x[j]);
-        if (outside)
-            for (size_t j = i0; j < i0 + m; ++j)
-                out[j] = fw_asin(x[j]);
-        else
-            for (size_t j = i0; j < i0 + m; ++j)
-                out[j] = fw_asin_lean(x[j]);
+        {
+            uint64_t outside = 0;
+            for (size_t j = 0; j < m; ++j) {
+                outside |= fw_asin_outside(x[i0 + j]);
+            }
+            if (outside)
+                for (size_t j = 0; j < m; ++j) {
+                    out[i0 + j] = fw_asin(x[i0 + j]);
+                }
+            else
+                for (size_t j = 0; j < m; ++j) {
+                    out[i0 + j] = fw_asin_lean(x[i0 + j]);
+                }
+        }
     }
 }
 
@@ -665,15 +675,20 @@ FW_CLONES void fw_acos_n(size_t n, const double *restrict x, double *restrict ou
     /* a block at a time, its lean form where no value of the block is outside it (as a staged kernel's pass) */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        uint64_t outside = 0;
-        for (size_t j = i0; j < i0 + m; ++j)
-            outside |= fw_acos_outside(x[j]);
-        if (outside)
-            for (size_t j = i0; j < i0 + m; ++j)
-                out[j] = fw_acos(x[j]);
-        else
-            for (size_t j = i0; j < i0 + m; ++j)
-                out[j] = fw_acos_lean(x[j]);
+        {
+            uint64_t outside = 0;
+            for (size_t j = 0; j < m; ++j) {
+                outside |= fw_acos_outside(x[i0 + j]);
+            }
+            if (outside)
+                for (size_t j = 0; j < m; ++j) {
+                    out[i0 + j] = fw_acos(x[i0 + j]);
+                }
+            else
+                for (size_t j = 0; j < m; ++j) {
+                    out[i0 + j] = fw_acos_lean(x[i0 + j]);
+                }
+        }
     }
 }
 
@@ -682,15 +697,20 @@ FW_CLONES void fw_atan2f_n(size_t n, const double *restrict y, const double *res
     /* a block at a time, its lean form where no value of the block is outside it (as a staged kernel's pass) */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        uint32_t outside = 0;
-        for (size_t j = i0; j < i0 + m; ++j)
-            outside |= fw_atan2f_outside(y[j], x[j]);
-        if (outside)
-            for (size_t j = i0; j < i0 + m; ++j)
-                out[j] = fw_atan2f(y[j], x[j]);
-        else
-            for (size_t j = i0; j < i0 + m; ++j)
-                out[j] = fw_atan2f_lean(y[j], x[j]);
+        {
+            uint32_t outside = 0;
+            for (size_t j = 0; j < m; ++j) {
+                outside |= fw_atan2f_outside(y[i0 + j], x[i0 + j]);
+            }
+            if (outside)
+                for (size_t j = 0; j < m; ++j) {
+                    out[i0 + j] = fw_atan2f(y[i0 + j], x[i0 + j]);
+                }
+            else
+                for (size_t j = 0; j < m; ++j) {
+                    out[i0 + j] = fw_atan2f_lean(y[i0 + j], x[i0 + j]);
+                }
+        }
     }
 }
 
@@ -699,15 +719,20 @@ FW_CLONES void fw_asinf_n(size_t n, const double *restrict x, double *restrict o
     /* a block at a time, its lean form where no value of the block is outside it (as a staged kernel's pass) */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        uint32_t outside = 0;
-        for (size_t j = i0; j < i0 + m; ++j)
-            outside |= fw_asinf_outside(x[j]);
-        if (outside)
-            for (size_t j = i0; j < i0 + m; ++j)
-                out[j] = fw_asinf(x[j]);
-        else
-            for (size_t j = i0; j < i0 + m; ++j)
-                out[j] = fw_asinf_lean(x[j]);
+        {
+            uint32_t outside = 0;
+            for (size_t j = 0; j < m; ++j) {
+                outside |= fw_asinf_outside(x[i0 + j]);
+            }
+            if (outside)
+                for (size_t j = 0; j < m; ++j) {
+                    out[i0 + j] = fw_asinf(x[i0 + j]);
+                }
+            else
+                for (size_t j = 0; j < m; ++j) {
+                    out[i0 + j] = fw_asinf_lean(x[i0 + j]);
+                }
+        }
     }
 }
 
@@ -716,15 +741,20 @@ FW_CLONES void fw_acosf_n(size_t n, const double *restrict x, double *restrict o
     /* a block at a time, its lean form where no value of the block is outside it (as a staged kernel's pass) */
     for (size_t i0 = 0; i0 < n; i0 += FW_BLOCK) {
         const size_t m = (n - i0 < FW_BLOCK) ? n - i0 : FW_BLOCK;
-        uint32_t outside = 0;
-        for (size_t j = i0; j < i0 + m; ++j)
-            outside |= fw_acosf_outside(x[j]);
-        if (outside)
-            for (size_t j = i0; j < i0 + m; ++j)
-                out[j] = fw_acosf(x[j]);
-        else
-            for (size_t j = i0; j < i0 + m; ++j)
-                out[j] = fw_acosf_lean(x[j]);
+        {
+            uint32_t outside = 0;
+            for (size_t j = 0; j < m; ++j) {
+                outside |= fw_acosf_outside(x[i0 + j]);
+            }
+            if (outside)
+                for (size_t j = 0; j < m; ++j) {
+                    out[i0 + j] = fw_acosf(x[i0 + j]);
+                }
+            else
+                for (size_t j = 0; j < m; ++j) {
+                    out[i0 + j] = fw_acosf_lean(x[i0 + j]);
+                }
+        }
     }
 }
 
