@@ -31,6 +31,12 @@ def same(a, b, name=""):
         assert np.array_equal(a, b), name
 
 
+def near(a, b):
+    """The NumPy twin's contract between two calls (tests/test_kernels.py LAYOUT_ULPS): within 2 x 4 ulp of the
+    output's scale, max(1, |value|); NumPy's own sin, cos, ... may differ by an ulp between a chunk and the whole."""
+    np.testing.assert_allclose(a, b, rtol=0, atol=8 * np.finfo(np.float64).eps * max(1.0, np.abs(b).max()))
+
+
 def same_closure(lazy, ref, **compute):
     """A Closure of dask arrays, its fields declared as they compute, against a NumPy solve."""
     got = lazy.compute(**compute)
@@ -53,20 +59,21 @@ def test_kernels_take_dask_arrays_lazily(scheduler, build):
     in and a (39) vector out) included: a dask array in, a dask array out with the input's chunks (nothing
     computed yet), the NumPy kernel's values when computed."""
     k = {"strict": fw, "fast": fast, "numpy": fnp}[build]
+    check = near if build == "numpy" else same
     rng = np.random.default_rng(7)
     alpha, sigma = rng.uniform(-0.5, 0.5, (2, 1000))
     a = da.from_array(alpha, chunks=300)
     if build != "numpy":
         lazy = k.ground_camber(a, sigma, 0.01, 0.02, 1.0)
         assert isinstance(lazy, da.Array) and lazy.chunks == a.chunks
-        same(lazy.compute(scheduler=scheduler), k.ground_camber(alpha, sigma, 0.01, 0.02, 1.0))
+        check(lazy.compute(scheduler=scheduler), k.ground_camber(alpha, sigma, 0.01, 0.02, 1.0))
     lazy = fw.apply_gufunc(k.ground_camber, a, sigma, 0.01, 0.02, 1.0)
     assert isinstance(lazy, da.Array) and lazy.chunks == a.chunks
-    same(lazy.compute(scheduler=scheduler), k.ground_camber(alpha, sigma, 0.01, 0.02, 1.0))
+    check(lazy.compute(scheduler=scheduler), k.ground_camber(alpha, sigma, 0.01, 0.02, 1.0))
     theta = rng.uniform(-0.3, 0.3, 1000)
     frame = fw.apply_gufunc(k.lower_arm_frame, da.from_array(theta, chunks=250), 0.02, 0.1)
     assert isinstance(frame, da.Array) and frame.shape == (1000, 3, 3) and frame.chunks[0] == (250,) * 4
-    same(frame.compute(scheduler=scheduler), k.lower_arm_frame(theta, 0.02, 0.1))
+    check(frame.compute(scheduler=scheduler), k.lower_arm_frame(theta, 0.02, 0.1))
     # points in: a solved state's outputs from its unknowns, the point inputs chunked with the states
     g = geo.example("sedan")
     d = geo.describe(g)
@@ -79,7 +86,7 @@ def test_kernels_take_dask_arrays_lazily(scheduler, build):
     out = fw.apply_gufunc(k.closure_outputs, *(da.from_array(x, chunks=200) for x in q), *args,
                           da.from_array(i, chunks=(200, 3)), *rest)
     assert out.shape == (600, 39) and out.chunks == ((200,) * 3, (39,))
-    same(out.compute(scheduler=scheduler), k.closure_outputs(*q, *args, i, *rest))
+    check(out.compute(scheduler=scheduler), k.closure_outputs(*q, *args, i, *rest))
 
 
 def test_fixed_core_dimensions_are_named_for_dask():

@@ -149,6 +149,45 @@ def term_sizes(spec, args):
     return np.broadcast_to(vals.max(axis=-1).reshape((n,) + (1,) * len(spec.out_shape)), (n,) + spec.out_shape)
 
 
+# The contract between two calls of one kernel on the same samples in other layouts (contiguous, strided,
+# broadcast, a single sample, out= anywhere, float32 or integer inputs), batches or threads:
+# - the compiled kernels are the project's own code: the same bits, on every dispatch target they are built
+#   for (the fast build's too, where a sample's block is the same: its path depends on the block);
+# - the NumPy twin calls NumPy's own ufuncs (sin, cos, arctan2, ...), whose SIMD loops differ by an ulp between
+#   contiguous, strided and scalar calls and between CPUs (NPY_DISABLE_CPU_FEATURES shows it on one machine):
+#   every result of it is within ULPS of the 30-digit reference, so two calls agree within 2 ULPS of the
+#   output's scale (scale()).
+LAYOUT_ULPS = {"compiled": 0, "fast": 0, "numpy": 2 * ULPS}
+
+
+def unpack(spec, args):
+    """One array per component from a kernel's call arguments (``spec.pack`` undone)."""
+    return [c for n, a in zip(spec.inputs, args)
+            for c in ([np.asarray(a)[..., j] for j in range(3)] if n in spec.points else [a])]
+
+
+def assert_layouts_agree(backend, spec, got, expect, args):
+    """got and expect, two calls of ``spec`` on the same samples, agree as the backend's contract says
+    (LAYOUT_ULPS); ``args``: expect's call arguments (points packed), broadcasting to its samples."""
+    comps = unpack(spec, args)
+    got, expect = np.asarray(got), np.asarray(expect)
+    assert got.shape == expect.shape
+    if LAYOUT_ULPS[backend] == 0:
+        np.testing.assert_array_equal(got, expect)
+        return
+    lead = expect.shape[:expect.ndim - len(spec.out_shape)]
+    flat = expect.reshape((-1,) + spec.out_shape)
+    size = scale(spec, np.where(np.isfinite(flat), flat, 0.0),
+                 [np.broadcast_to(c, lead).reshape(-1) for c in comps])
+    size = np.broadcast_to(size, flat.shape).reshape(expect.shape)
+    nan = np.isnan(got), np.isnan(expect)
+    assert np.array_equal(*nan), f"{spec.name} {backend}: NaN in one call and not in the other"
+    err = np.where(nan[0], 0.0, np.abs(got - expect)) / size
+    assert err.max(initial=0.0) <= LAYOUT_ULPS[backend] * EPS, (
+        f"{spec.name} {backend}: {err.max() / EPS:.2f} ulp of the output's scale between two layouts "
+        f"(the contract: at most {LAYOUT_ULPS[backend]})")
+
+
 @pytest.mark.parametrize("backend", list(BACKENDS))
 @pytest.mark.parametrize("side", [1, -1])
 @pytest.mark.parametrize("spec", SPECS, ids=SPEC_IDS)
@@ -262,37 +301,40 @@ def test_strided_broadcast_empty_and_float32(spec, backend):
     if backend == "fast":
         # which path (single or double precision) a sample takes depends on the other samples of
         # its block, so the fast build agrees with itself only within its budget
-        def same(a, b):
+        def same(a, b, comps):
             np.testing.assert_allclose(a, b, rtol=0, atol=frontwheel.fast.ERROR_BUDGET)
     else:
-        same = np.testing.assert_array_equal
+        def same(a, b, comps):
+            assert_layouts_agree(backend, spec, a, b, spec.pack(comps))
     # non-contiguous inputs
     strided = [np.repeat(a, 2)[::2] if n != "u" else a for a, n in zip(args, spec.components)]
     wide = [np.stack([a, a], axis=1)[:, 0] for a in args]
     assert not wide[0].flags.c_contiguous
-    same(f(*wide), ref)
-    same(f(*strided), ref)
+    same(f(*wide), ref, args)
+    same(f(*strided), ref, args)
     # broadcasting: a column against a row
     col = [a[:5, None] for a in args]
     row = [a[None, :4] for a in args]
     mixed = [col[0]] + row[1:]
     got = f(*mixed)
     assert got.shape == (5, 4) + spec.out_shape
-    same(got[2, 3], f(*([args[0][2]] + [a[3] for a in args[1:]])))
+    one = [args[0][2]] + [a[3] for a in args[1:]]
+    same(got[2, 3], f(*one), one)
     # zero-length
     assert f(*[a[:0] for a in args]).shape == (0,) + spec.out_shape
     # float32 in: computed in float64 from the float32 values
     a32 = [a.astype(np.float32) for a in args]
     got32 = f(*a32)
     assert got32.dtype == np.float64
-    same(got32, f(*[a.astype(np.float64) for a in a32]))
+    a64 = [a.astype(np.float64) for a in a32]
+    same(got32, f(*a64), a64)
     # non-contiguous output
     if spec.out_shape:
         buf = np.zeros((600,) + spec.out_shape[::-1]).swapaxes(-1, -2) if len(spec.out_shape) == 2 else None
         if buf is not None:
             assert not buf.flags.c_contiguous
-            res = f(*args, out=buf)
-            same(buf, ref)
+            f(*args, out=buf)
+            same(buf, ref, args)
 
 
 @pytest.mark.parametrize("backend", list(BACKENDS))
@@ -340,7 +382,7 @@ def test_out_in_any_memory_layout(spec, backend):
             layouts.append((transposed, np.moveaxis(transposed, -1, 0).swapaxes(1, 2)))
         for base, out in layouts:
             call(f, spec, args, out=out)
-            np.testing.assert_array_equal(out, ref)
+            assert_layouts_agree(backend, spec, out, ref, spec.pack(args))
             assert np.count_nonzero(base == -7.0) == base.size - ref.size
 
 
@@ -582,9 +624,9 @@ def test_points_in_any_memory_layout(spec, backend):
     ref = f(*args)
     fortran = [np.asfortranarray(a) if n in spec.points else a for a, n in zip(args, spec.inputs)]
     assert all(not a.flags.c_contiguous for a, n in zip(fortran, spec.inputs) if n in spec.points)
-    np.testing.assert_array_equal(f(*fortran), ref)
+    assert_layouts_agree(backend, spec, f(*fortran), ref, args)
     rows = [np.repeat(a, 2, axis=0)[::2] for a in args]
-    np.testing.assert_array_equal(f(*rows), ref)
+    assert_layouts_agree(backend, spec, f(*rows), ref, args)
 
 
 @pytest.mark.parametrize("backend", list(BACKENDS))
@@ -600,13 +642,13 @@ def test_broadcast_inputs_among_contiguous_ones(spec, backend):
         given = [np.broadcast_to(a[:1], a.shape) if j == k else a for j, a in enumerate(args)]
         assert given[k].strides[0] == 0
         expect = f(*[np.ascontiguousarray(a) for a in given])
-        np.testing.assert_array_equal(f(*given), expect)
+        assert_layouts_agree(backend, spec, f(*given), expect, given)
         if spec.out_shape:  # the output strided: every row of a wider array
             out = np.zeros((700,) + spec.out_shape[:-1] + (2 * spec.out_shape[-1],))[..., ::2]
         else:
             out = np.zeros(1400)[::2]
         f(*given, out=out)
-        np.testing.assert_array_equal(out, expect)
+        assert_layouts_agree(backend, spec, out, expect, given)
 
 
 @pytest.mark.parametrize("backend", list(BACKENDS))
