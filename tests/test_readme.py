@@ -1,12 +1,69 @@
-"""The README's walk-through of adding an equation shows the code as it is in the project."""
+"""The README's code: every Python block runs on its own in a fresh interpreter, as a user would paste it (and
+prints what the README says it prints); the walk-through of adding an equation shows the code as it is in the
+project."""
 import os
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+
+
+# Sections whose Python blocks are excerpts of the project's source (checked against it below), not programs.
+EXCERPTS = ("Adding an equation",)
+# What a block is changed by before it runs, and why: (section, old, new).
+SMALLER = {"Sweeps larger than memory: dask": (("n = 10_000", "n = 100"), ("chunks=100", "chunks=10"))}  # 10^4 states
+
+
+def python_blocks():
+    """(section, code, the text block right after it or None) for every Python block of the README outside the
+    excerpts, in order."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    out = []
+    for part in re.split(r"\n(?=##+ )", readme):
+        title = part.split("\n", 1)[0].lstrip("# ").strip()
+        if title.startswith(EXCERPTS):
+            continue
+        for m in re.finditer(r"```python\n(.*?)```(?:\s*(?:\n[^`\n]*)*?\n```text\n(.*?)```)?", part, flags=re.S):
+            out.append((title, m.group(1), m.group(2)))
+    return out
+
+
+BLOCKS = python_blocks()
+
+
+@pytest.mark.parametrize("section,code,shown", BLOCKS, ids=[f"{t}-{k}" for k, (t, _, _) in enumerate(BLOCKS)])
+def test_every_python_block_runs_on_its_own(section, code, shown, tmp_path):
+    """Each block in a fresh interpreter, in an empty directory, with nothing imported for it: a block that
+    leans on an earlier one (np, g, st) fails here.  Where a text block follows it, that is what it prints."""
+    for old, new in SMALLER.get(section, ()):
+        assert old in code, (section, old)
+        code = code.replace(old, new)
+    try:
+        import dask  # noqa: F401
+    except ImportError:  # pragma: no cover - the extra is installed by `make test`
+        if "dask" in code and os.environ.get("CI") != "true":
+            pytest.skip("dask (the dask extra) is missing: pip install 'frontwheel[dask]'")
+    env = {k: v for k, v in os.environ.items() if not k.startswith("PYTHON")}
+    env.update(PYTHONPATH=os.environ.get("PYTHONPATH", ""), PYTHONHASHSEED="0")
+    res = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
+                         timeout=300)
+    assert res.returncode == 0, f"README block in {section!r} fails on its own:\n{res.stderr}"
+    assert not res.stderr, f"README block in {section!r} writes to standard error:\n{res.stderr}"
+    if shown is not None:
+        assert res.stdout == shown
+
+
+def test_the_blocks_are_found():
+    """The README's runnable blocks (a change of the block syntax must not silently run none of them)."""
+    sections = [t for t, _, _ in BLOCKS]
+    for title in ("A short tour", "Worked example", "Sweeps larger than memory: dask", "Loads in every member"):
+        assert any(t.startswith(title) for t in sections), title
+    assert sum(shown is not None for _, _, shown in BLOCKS) >= 1
 
 
 def _normalise(text):
