@@ -24,23 +24,27 @@ Everything else comes from the audit's records and the model:
   link equations (49)-(62) are balances of free bodies whose model functions take any frames and points:
   each is read as the loads' solution reads it (``derive.model.loads.interface``): it determines the
   unknowns of its block of the block-triangular system and takes the state and the earlier blocks'.
+  The solution's rows that no paper equation numbers (the lower arm's moment about y_L) belong to the
+  block of their free body (the numbered row before them): their unknowns (M'_Ly) are its products.
 * A block produces what its equations produce and consumes what they consume that it does not
   produce itself; an edge A -> B carries every quantity A produces and B consumes.
 * The graph is the instantaneous one.  The state of the front wheel system (the links' positions and
-  velocities, the accelerations the equations of motion balance) is given at an instant: the
-  input node "link motion".  The links' equations of motion determine it only through time
-  integration, drawn as a dashed edge that is not a dependency: an integrator breaks the loop, so
-  the cycles that remain are the algebraic couplings of one instant.
+  velocities, the accelerations the equations of motion balance) and the body's motion are given at
+  an instant: the input nodes "link motion" and "body motion".  The links' equations of motion
+  determine the first only through time integration, drawn as a dashed edge that is not a dependency:
+  an integrator breaks the loop, so the cycles that remain are the algebraic couplings of one instant.
 * Balance equations' unknowns.  A balance equation is drawn as producing what its model function
   solves it for and consuming everything else it contains.  Where two blocks produce one quantity
   (an unknown that a balance equation and a law both determine, such as the spring force F_S of the
   arms' balance and of the spring law (66)), the two determine it together: each is drawn as also
   consuming it from the other, a two-way edge, and the pair is one strongly connected component.
   The same holds inside a block (M_α by (41) and (42)), where it is no edge.
-* The forces and moments (unit N, N m) an equation-of-motion block produces and no block consumes
-  are the loads passed on (to the body through the arms' axes): the output node.  Other products
-  that nothing consumes (the frames' matrices, the points of action of (31)-(33), whose distances
-  (37)-(39) take directly, the wheel's rotation angles (40)) are listed, not drawn.
+* The forces and moments (unit N, N m) an equation-of-motion block produces and no other block
+  consumes are the loads it passes on: a free body's reaction that no other member of the model takes
+  is applied by what holds that body, which for the arms is the body of the car, at their axes (§5,
+  line 831).  They go to the body node.  Other products that no block consumes (the frames' matrices,
+  the points of action of (31)-(33), whose distances (37)-(39) take directly, the wheel's rotation
+  angles (40)) are listed, not drawn.
 
 ``cycles()`` returns the strongly connected components of more than one block; tests/test_graph.py
 asserts they are exactly the paper's couplings.
@@ -63,7 +67,7 @@ class Block:
     title: str
     equations: tuple[int, ...]
     reason: str  # why these equations are this block of Fig. 22
-    motion: bool = False  # the links' equations of motion: their unconsumed products are loads passed on
+    motion: bool = False  # the links' equations of motion: their unconsumed loads are passed on
 
 
 # Fig. 22's blocks (§5, lines ~805-830 of irie-ueda-1967.txt), each equation in exactly one.
@@ -133,7 +137,7 @@ class External:
 EXTERNAL: tuple[External, ...] = (
     External("steering", "steering", ("alpha", "alpha_K_dot", "x_i", "y_i", "z_i"),
              "the driver's input: the steer angle, its rate, and the inner tie-rod end the steering gear moves"),
-    External("body", "body motion", ("V", "beta", "yaw_rate", "theta", "phi", "psi", "psi_dot", "rho"),
+    External("body_motion", "body motion", ("V", "beta", "yaw_rate", "theta", "phi", "psi", "psi_dot", "rho"),
              "§5: the body's motion fed back: speed, slip angle, yaw, pitch, roll and the turning radius"),
     External("road", "road", ("N",), "the road's normal reaction on the tyre (flat road: (67))"),
     External("link_motion", "link motion (state)",
@@ -144,9 +148,9 @@ EXTERNAL: tuple[External, ...] = (
     External("data", "vehicle data", (), "constants of the car: geometry, stiffnesses, inertias, tyre and road "
              "coefficients (listed, not drawn: every block has some)", drawn=False),
 )
-OUTPUT_ID = "loads"
+OUTPUT_ID = "body"
 LOAD_UNITS = ("N", "N m")  # a force or a moment: what an equation-of-motion block passes on as a load
-OUTPUT_TITLE = "loads to the body (through the arms' axes)"
+OUTPUT_TITLE = "body (loads through both arms' axes)"
 
 
 @dataclass
@@ -240,6 +244,21 @@ def equation_interface(record, functions) -> tuple[list, list]:
     return (sorted({alias(n) for n in consumed} - {"u"}), sorted({alias(n) for n in produced} - {"u"}))
 
 
+def unnumbered_unknowns() -> dict:
+    """{equation number: unknowns}: the loads' solution's rows that no paper equation numbers, each given to
+    the numbered row before it (``loads.equations`` lists each free body's rows together: the lower arm's
+    moment about y_L follows (59))."""
+    from derive.model import loads
+
+    out = {}
+    for rows, names in loads.BLOCKS:
+        for r in rows:
+            if loads.ROW_EQUATIONS[r] is None:
+                before = next(loads.ROW_EQUATIONS[j] for j in range(r, -1, -1) if loads.ROW_EQUATIONS[j] is not None)
+                out.setdefault(before, []).extend(names)
+    return {n: tuple(sorted(set(v))) for n, v in out.items()}
+
+
 def check_blocks(records, blocks=BLOCKS):
     """Every audited equation in exactly one block, every block id valid and unique."""
     numbers = [r["number"] for r in records]
@@ -263,11 +282,15 @@ def build(records, blocks=BLOCKS) -> Graph:
     present = {r["number"]: r for r in records}
     owner = {n: b.id for b in blocks for n in b.equations if n in present}
     cons, prod = {b.id: set() for b in blocks}, {b.id: set() for b in blocks}
+    extra = unnumbered_unknowns()
     for r in records:
         c, p = equation_interface(r, functions)
         cons[owner[r["number"]]] |= set(c)
-        prod[owner[r["number"]]] |= set(p)
-    consumed_anywhere = set().union(*cons.values())  # inside a block too
+        prod[owner[r["number"]]] |= set(p) | set(extra.get(r["number"], ()))
+    consumed_by = {}  # name -> the blocks that consume it, inside themselves too
+    for b in blocks:
+        for n in cons[b.id]:
+            consumed_by.setdefault(n, set()).add(b.id)
     for b in blocks:
         cons[b.id] -= prod[b.id]
     producers = {}
@@ -294,13 +317,15 @@ def build(records, blocks=BLOCKS) -> Graph:
                 edges.setdefault((x, b.id), set()).add(n)
     outputs, unconsumed = set(), {}
     for b in blocks:
-        left = prod[b.id] - consumed_anywhere - {n for n, w in producers.items() if len(w) > 1}
+        shared = {n for n, w in producers.items() if len(w) > 1}
+        left = {n for n in prod[b.id] - shared if not consumed_by.get(n, set()) - {b.id}}  # no other block takes it
         loads = {n for n in left if BY_NAME[n].unit in LOAD_UNITS} if b.motion else set()
         outputs |= loads
         if loads:
             edges.setdefault((b.id, OUTPUT_ID), set()).update(loads)
-        if left - loads:
-            unconsumed[b.id] = tuple(sorted(left - loads))
+        rest = {n for n in left - loads if n not in consumed_by}
+        if rest:
+            unconsumed[b.id] = tuple(sorted(rest))
     dashed = tuple((b.id, "link_motion") for b in blocks if b.motion and any(n in owner for n in b.equations))
     anchors = {r["number"]: github_anchor(section_heading(r)) for r in records}
     return Graph(tuple(blocks), {k: tuple(sorted(v)) for k, v in cons.items()},

@@ -7,6 +7,7 @@ import time
 import pytest
 
 from derive import emit, graph
+from derive.model import loads
 
 FIG22 = emit.GENERATED / "FIG22.md"
 AUDIT = emit.GENERATED / "AUDIT.md"
@@ -118,10 +119,27 @@ def test_the_forms_agree_with_the_signatures_where_both_read(audit_records):
 
 
 def test_inputs_and_outputs_are_nodes(fig):
-    assert "psi" not in fig.externals["body"], "(67) gives the roll: the body's roll is produced, not an input"
-    assert fig.externals["steering"] and fig.externals["body"] and fig.externals["road"]
+    assert "psi" not in fig.externals["body_motion"], "(67) gives the roll: the body's roll is produced, not an input"
+    assert fig.externals["steering"] and fig.externals["body_motion"] and fig.externals["road"]
     assert fig.outputs and all(n in ("X_r", "Y_r", "Z_r", "M_Wx_r", "M_Wz_r") or not n.startswith("phi_star")
                                for n in fig.outputs)
+
+
+# --- §5's text (lines 827, 829, 831 of irie-ueda-1967.txt) ----------------------------------------
+
+LOWER_AXIS = {"X_L_p", "Y_L_p", "Z_L_p", "M_L_p", "M_Ly_p"}  # the body's force and moments on the lower arm
+UPPER_AXIS = {"X_U_p", "Y_U_p", "M_U"}  # on the upper arm
+
+
+def test_the_loads_pass_through_both_arms_axes_to_the_body(fig):
+    """§5 (831): the links' forces and constraint moments pass through the two arms' axes to the body: the
+    body's reactions on the lower arm at its axis (X'_L, Y'_L, Z'_L, M'_L, and the project's M'_Ly) and on the
+    upper arm (X'_U, Y'_U, M_U), which the arms' balances solve for and no other member takes."""
+    assert set(fig.outputs) == LOWER_AXIS | UPPER_AXIS
+    assert LOWER_AXIS | UPPER_AXIS <= set(loads.UNKNOWNS)
+    assert "M_Ly_p" not in fig.externals["data"], "the lower arm's moment about y_L is solved for, not vehicle data"
+    arrow, label = mermaid_edges()[("arms", "body")]
+    assert arrow == "-->" and set(label.split(", ")) == LOWER_AXIS | UPPER_AXIS
 
 
 # --- the generated file -------------------------------------------------------------------------
@@ -136,6 +154,12 @@ def mermaid_lines():
 ID = r"[A-Za-z][A-Za-z0-9_]*"
 LABEL = r'"[^"]*"'
 RESERVED = {"end", "graph", "flowchart", "subgraph", "click", "style", "class", "classDef", "linkStyle", "direction"}
+
+
+def mermaid_edges():
+    """{(src, dst): (arrow, label)} of the diagram's edges (each pair once: test_mermaid_is_well_formed)."""
+    edges = [re.fullmatch(rf'    ({ID}) (-->|-\.->)\|"([^"]*)"\| ({ID})', line) for line in mermaid_lines()]
+    return {(m[1], m[4]): (m[2], m[3]) for m in edges if m}
 
 
 def test_mermaid_is_well_formed():
