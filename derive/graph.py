@@ -9,8 +9,9 @@ audited equation consumes and produces, not by hand; ``generated/FIG22.md`` (tem
 draws it as a Mermaid flowchart.
 
 What is data here, stated once: ``BLOCKS``, the paper's block labels and the equations each groups,
-with the reason; ``ALIASES``, one quantity under two names; ``EXTERNAL``, what the inputs that no
-equation produces are (steering, body motion, road, the links' own motion, vehicle data).
+with the reason; ``INLINE``, a relation of the model that no signature shows; ``ALIASES``, one
+quantity under two names; ``EXTERNAL``, what the inputs that no equation produces are (steering, body
+motion, road, the links' own motion, vehicle data).
 Everything else comes from the audit's records and the model:
 
 * An equation consumes its model function's inputs (``derive.model.symbolic``: the signature every
@@ -26,6 +27,11 @@ Everything else comes from the audit's records and the model:
   unknowns of its block of the block-triangular system and takes the state and the earlier blocks'.
   The solution's rows that no paper equation numbers (the lower arm's moment about y_L) belong to the
   block of their free body (the numbered row before them): their unknowns (M'_Ly) are its products.
+* A model function may build another block's product inside itself, from that block's own inputs,
+  instead of taking it as an input: the moments of (37)-(39) are taken about K at the points of action
+  of (31)-(33), which ``derive.model.motion.arms`` builds less K.  Such a relation is the model's, but
+  no signature shows it: ``INLINE`` names it, and tests/test_graph.py checks that the model builds
+  those very points.  It is a dependency like the others.
 * A block produces what its equations produce and consumes what they consume that it does not
   produce itself; an edge A -> B carries every quantity A produces and B consumes.
 * The graph is the instantaneous one.  The state of the front wheel system (the links' positions and
@@ -43,8 +49,7 @@ Everything else comes from the audit's records and the model:
   consumes are the loads it passes on: a free body's reaction that no other member of the model takes
   is applied by what holds that body, which for the arms is the body of the car, at their axes (§5,
   line 831).  They go to the body node.  Other products that no block consumes (the frames' matrices,
-  the points of action of (31)-(33), whose distances (37)-(39) take directly, the wheel's rotation
-  angles (40)) are listed, not drawn.
+  the wheel's rotation angles (40)) are listed, not drawn.
 
 ``cycles()`` returns the strongly connected components of more than one block; tests/test_graph.py
 asserts they are exactly the paper's couplings.
@@ -122,6 +127,16 @@ ALIASES = {
 
 # Forms named after a symbol that are a vector's components, not that symbol's definition.
 COMPONENT_FORMS = ("x", "y", "z", "lambda", "mu", "nu")
+
+# Relations of the model that no signature shows: {(src block, dst block): (names, why)}: dst's model function
+# builds src's products ``names`` inside itself, from src's own inputs (tests/test_graph.py checks each).
+INLINE = {
+    ("E2", "wheel"): (
+        ("x_e2_r", "y_e2_r", "z_e2_r", "x_e3_r", "y_e3_r", "z_e3_r", "x_estar_r", "y_estar_r", "z_estar_r"),
+        "(37)-(39) take the moments of N, of C and R, and of S_C about K at their points of action: "
+        "derive.model.motion.arms builds E'' - K, E''' - K, E* - K from the d'', d''', d* and road directions "
+        "of (31)-(33), with E' - K = (0, Δ_u, -r_e) in the wheel frame"),
+}
 
 
 @dataclass(frozen=True)
@@ -287,6 +302,11 @@ def build(records, blocks=BLOCKS) -> Graph:
         c, p = equation_interface(r, functions)
         cons[owner[r["number"]]] |= set(c)
         prod[owner[r["number"]]] |= set(p) | set(extra.get(r["number"], ()))
+    for (src, dst), (names, _) in INLINE.items():
+        if src in cons and dst in cons and prod[src] and prod[dst]:
+            if not set(names) <= prod[src]:
+                raise ValueError(f"INLINE {src} -> {dst}: {sorted(set(names) - prod[src])} are not {src}'s products")
+            cons[dst] |= set(names)
     consumed_by = {}  # name -> the blocks that consume it, inside themselves too
     for b in blocks:
         for n in cons[b.id]:
@@ -376,13 +396,19 @@ def cycles(graph: Graph, extra_edges=()) -> list[tuple[str, ...]]:
 
 # --- what the template draws ------------------------------------------------------------------
 
+# Points the symbol table has as three coordinates but no ``POINTS`` entry: {the paper's name: coordinates}.
+NAMED_POINTS = {name: tuple(f"{c}_{p}_r" for c in "xyz")
+                for name, p in (("E''", "e2"), ("E'''", "e3"), ("E*", "estar"))}
+
+
 def short(names) -> str:
     """Names on an edge, concisely: a point's three coordinates as the point (E' for x_e_p, y_e_p, z_e_p)."""
     names, out = set(names), []
-    for p, pt in sorted(POINTS.items()):
-        if set(pt.components) <= names:
-            names -= set(pt.components)
-            out.append(p.upper().replace("_P", "'"))  # the point as the paper names it: A, E'
+    points = [(p.upper().replace("_P", "'"), pt.components) for p, pt in sorted(POINTS.items())]  # as the paper: A, E'
+    for p, components in points + sorted(NAMED_POINTS.items()):
+        if set(components) <= names:
+            names -= set(components)
+            out.append(p)
     return ", ".join(sorted(out + sorted(names)))
 
 
@@ -406,4 +432,5 @@ def context(records) -> dict:
     return {"graph_blocks": blocks, "graph_externals": externals, "graph_edges": edges, "graph_dashed": g.dashed,
             "graph_output": {"id": OUTPUT_ID, "title": OUTPUT_TITLE, "names": short(g.outputs)},
             "graph_cycles": [{"blocks": c} for c in cycles(g)],
-            "graph_aliases": [{"name": k, "as": v, "why": w} for k, (v, w) in sorted(ALIASES.items())]}
+            "graph_aliases": [{"name": k, "as": v, "why": w} for k, (v, w) in sorted(ALIASES.items())],
+            "graph_inline": [{"src": a, "dst": b, "names": short(ns), "why": w} for (a, b), (ns, w) in INLINE.items()]}

@@ -5,9 +5,11 @@ import re
 import time
 
 import pytest
+import sympy
 
 from derive import emit, graph
-from derive.model import loads
+from derive.model import loads, motion, wheel
+from derive.symbols import sym
 
 FIG22 = emit.GENERATED / "FIG22.md"
 AUDIT = emit.GENERATED / "AUDIT.md"
@@ -140,6 +142,28 @@ def test_the_loads_pass_through_both_arms_axes_to_the_body(fig):
     assert "M_Ly_p" not in fig.externals["data"], "the lower arm's moment about y_L is solved for, not vehicle data"
     arrow, label = mermaid_edges()[("arms", "body")]
     assert arrow == "-->" and set(label.split(", ")) == LOWER_AXIS | UPPER_AXIS
+
+
+def test_the_points_of_action_enter_the_equations_of_motion(fig):
+    """§5 (829-831): the points of action [E''], [E'''], [E*] enter the links' equations of motion: (37)-(39)
+    take the road forces' moments at them; nothing the block gives is left unconsumed."""
+    drawn = mermaid_edges()
+    assert ("E2", "wheel") in drawn, "[E''], [E'''], [E*] -> the equations of motion is not drawn"
+    assert drawn[("E2", "wheel")] == ("-->", "E'', E''', E*")
+    assert fig.edges[("E2", "wheel")] == tuple(sorted(c for p in graph.NAMED_POINTS.values() for c in p))
+    assert "E2" not in fig.unconsumed
+
+
+def test_the_wheels_moments_are_taken_at_the_points_of_action():
+    """The relation INLINE draws E2 -> wheel by: the lever arms of (37)-(39) (motion.arms) are the points of
+    action of (31)-(33) less K, K being E' - Δ_u y_r + r_e z_r (E' - K = (0, Δ_u, -r_e) in the wheel frame)."""
+    names, _ = graph.INLINE[("E2", "wheel")]
+    assert names == wheel.force_application_points.outputs
+    k = sympy.Matrix(sympy.symbols("x_K y_K z_K", real=True))
+    points = wheel.force_application_points(e_p_r=k + sympy.Matrix([0, sym("Delta_u"), -sym("r_e")]))
+    lever = motion.arms()
+    for row, force in ((0, "N"), (1, "C"), (1, "R"), (2, "S_C")):
+        assert (points[row, :].T - k - lever[force]).applyfunc(sympy.expand) == sympy.zeros(3, 1), force
 
 
 # --- the generated file -------------------------------------------------------------------------
