@@ -1,17 +1,23 @@
 """The front wheel system as a whole: Fig. 22 of the paper, from the model's own dependency graph.
 
-§5 of Irie & Ueda (1967) draws the front wheel system as an input-output block diagram (Fig. 22):
-the steering mechanism [S], [K], [R], the tyre's deformation [T], [R_c], the speed conditions [B],
-[Q], [V], the gyroscopic moments [M_a], [M_p], the points of action [E'], [E''], [E'''], [E*], the
-spring [L_s], [A], [F_s], and the links' equations of motion, which pass the loads to the body through
-the two arms' axes; the body's motion is fed back.  This module rebuilds that diagram from what each
-audited equation consumes and produces, not by hand; ``generated/FIG22.md`` (template FIG22.md.j2)
-draws it as a Mermaid flowchart.
+§5 of Irie & Ueda (1967) draws the front wheel system as an input-output block diagram (Fig. 22) and
+describes it in lines 827, 829 and 831 of irie-ueda-1967.txt: steering changes, in the steering
+mechanism [S], [K], [R], the ground steer angle, the ground camber and the kingpin rotation angle,
+which bear on the tyre's deformation and on the motion; the tyre deformation mechanism [T], [R_c] gives
+the deformations, the speed conditions [B], [Q], [V] the slip angle, spin rate and speed, [M_a], [M_p]
+the gyroscopic moments; the contact-point formulas [E'], [E''], [E'''], [E*] give the points of action
+of the forces, [L_s], [A], [F_s] the spring force; these deformations, forces and moments meet in the
+links' equations of motion, which determine the front wheel system's motion and pass the links' forces
+and constraint moments through the two arms' axes to the body and on to the rear wheel system; the
+body's motion is fed back as speed and slip angle, or as translation and rotation.  This module rebuilds
+that diagram from what each audited equation consumes and produces, not by hand; ``generated/FIG22.md``
+(template FIG22.md.j2) draws it as a Mermaid flowchart.
 
 What is data here, stated once: ``BLOCKS``, the paper's block labels and the equations each groups,
-with the reason; ``INLINE``, a relation of the model that no signature shows; ``ALIASES``, one
-quantity under two names; ``EXTERNAL``, what the inputs that no equation produces are (steering, body
-motion, road, the links' own motion, vehicle data).
+with the reason and §5's words for it; ``STATED``, every relation §5 states, in its words, with its
+line; ``INLINE``, a relation of the model that no signature shows; ``ALIASES``, one quantity under two
+names; ``EXTERNAL``, what the inputs that no equation produces are (steering, body motion, road, the
+links' own motion, vehicle data); ``OUTSIDE``, Fig. 22's nodes beyond the front wheel system.
 Everything else comes from the audit's records and the model:
 
 * An equation consumes its model function's inputs (``derive.model.symbolic``: the signature every
@@ -35,10 +41,16 @@ Everything else comes from the audit's records and the model:
 * A block produces what its equations produce and consumes what they consume that it does not
   produce itself; an edge A -> B carries every quantity A produces and B consumes.
 * The graph is the instantaneous one.  The state of the front wheel system (the links' positions and
-  velocities, the accelerations the equations of motion balance) and the body's motion are given at
-  an instant: the input nodes "link motion" and "body motion".  The links' equations of motion
-  determine the first only through time integration, drawn as a dashed edge that is not a dependency:
-  an integrator breaks the loop, so the cycles that remain are the algebraic couplings of one instant.
+  velocities, the accelerations the equations of motion balance) and the body's motion are given at an
+  instant: the input nodes "link motion" and "body motion".  The model has no integrator and no
+  equations of motion of the body, so the motion the links' equations of motion would determine and
+  the body's motion fed back from the loads it receives are relations §5 states that the model does
+  not compute: drawn dotted, in their own colour, and no dependency.  The cycles that remain are the
+  algebraic couplings of one instant.
+* What §5 states (``STATED``): each relation is either the model's, a path of drawn dependencies from
+  each of its sources to each of its destinations (a group, such as "the equations of motion", standing
+  for any of its blocks), or declared not computed, with the reason, and drawn as such.  ``build``
+  refuses a stated relation that is neither, and a declaration "not computed" where the model has a path.
 * Balance equations' unknowns.  A balance equation is drawn as producing what its model function
   solves it for and consuming everything else it contains.  Where two blocks produce one quantity
   (an unknown that a balance equation and a law both determine, such as the spring force F_S of the
@@ -66,6 +78,32 @@ from derive.symbols import BY_NAME, POINTS
 
 
 @dataclass(frozen=True)
+class Text:
+    """Words of the paper as the OCR has them, and the lines of irie-ueda-1967.txt (1-based) they stand
+    on: ``quote`` is a substring of those lines joined (a phrase the text breaks across two lines)."""
+    lines: tuple[int, ...]
+    quote: str
+
+    @property
+    def where(self) -> str:
+        return ", ".join(str(n) for n in self.lines)
+
+
+# §5's three lines (827, 829, 831): the words each block and relation below quotes.
+_STEERING = Text((827,), "まず操舵により、操舵機構 [S], [K], [R] において対地舵角、対地キャンバ角、キングピン回転角が変化し")
+_TO_TYRE_AND_MOTION = Text((827,), "それがタイヤ変形、自動車全系の運動に関連する")
+_TYRE = Text((827,), "タイヤ変形機構 [T], [R_c] によりタイヤ変形量が")
+_SPEED = Text((827,), "車速条件 [B], [Q], [V] により前輪横すべり角、前輪回転角速度、前車輪速度がきまり")
+_GYRO = Text((827,), "[M_a], [M_p] によりジャイロモーメントが求められる")
+_POINTS = Text((829,), "タイヤ接地点計算式 [E'], [E''], [E'''], [E*] により力の作用点が決定し")
+_SPRING = Text((829,), "[L_s], [A], [F_s] により懸架ばね力が決まる")
+_MOTION = Text((829, 831), "これらの変形、力、モーメントが各リンク機構に関する一連の運動方程式によって相互に関連し合い")
+_DETERMINED = Text((831,), "前輪系の運動が決定する")
+_TO_BODY = Text((831,), "リンク機構からの力、拘束モーメントは2つのアーム回転軸を通して車体、さらに後輪系に伝達される")
+_FED_BACK = Text((831,), "車体運動は車速と横すべり角、あるいは並進、回転運動として前輪系に帰還される")
+
+
+@dataclass(frozen=True)
 class Block:
     id: str  # Mermaid node id
     labels: tuple[str, ...]  # Fig. 22's labels for it ("" where §5 names none)
@@ -73,49 +111,58 @@ class Block:
     equations: tuple[int, ...]
     reason: str  # why these equations are this block of Fig. 22
     motion: bool = False  # the links' equations of motion: their unconsumed loads are passed on
+    text: Text | None = None  # §5's words for it (None: a block of the model §5 names none for)
 
 
-# Fig. 22's blocks (§5, lines ~805-830 of irie-ueda-1967.txt), each equation in exactly one.
+# Fig. 22's blocks (§5, lines 827-831 of irie-ueda-1967.txt), each equation in exactly one.
 BLOCKS: tuple[Block, ...] = (
     Block("frames", (), "coordinate frames", (1, 2, 3, 4, 5, 6, 7),
           "§2's transformations, the language every block is written in; Fig. 22 draws no block for them"),
-    Block("S", ("[S]",), "ground steer angle", (8,), "§5: the steering mechanism [S] gives the ground steer angle"),
-    Block("K", ("[K]",), "ground camber", (9,), "§5: the steering mechanism [K] gives the ground camber"),
+    Block("S", ("[S]",), "ground steer angle", (8,), "§5: the steering mechanism [S] gives the ground steer angle",
+          text=_STEERING),
+    Block("K", ("[K]",), "ground camber", (9,), "§5: the steering mechanism [K] gives the ground camber",
+          text=_STEERING),
     Block("R", ("[R]",), "kingpin rotation angle", (10, 11, 18),
           "§5: the steering mechanism [R] gives the kingpin rotation angle; the spindle about the kingpin (10) and "
-          "the tie rod H→I (18), the link through which steering turns the kingpin, are that mechanism"),
+          "the tie rod H→I (18), the link through which steering turns the kingpin, are that mechanism",
+          text=_STEERING),
     Block("V", ("[V]",), "front wheel speed", (12, 14),
           "§5: the speed condition [V], the front wheel's speed: the contact centre's velocity, its direction (12) "
-          "and magnitude (14)"),
-    Block("B", ("[B]",), "front slip angle", (15,), "§5: the speed condition [B], the front slip angle"),
-    Block("Q", ("[Q]",), "wheel spin rate", (13,), "§5: the speed condition [Q], the wheel's spin rate"),
+          "and magnitude (14)", text=_SPEED),
+    Block("B", ("[B]",), "front slip angle", (15,), "§5: the speed condition [B], the front slip angle", text=_SPEED),
+    Block("Q", ("[Q]",), "wheel spin rate", (13,), "§5: the speed condition [Q], the wheel's spin rate", text=_SPEED),
     Block("tyre_forces", (), "road forces on the tyre", (23, 24, 25, 26, 63, 64, 65),
           "the four forces of §4.1 and their laws (§4.5), which §5's text names no block for: they enter Fig. 22's "
           "tyre deformation and equations of motion"),
-    Block("T", ("[T]",), "tyre deformation", (27, 28), "§5: the tyre deformation mechanism [T], the deformations"),
+    Block("T", ("[T]",), "tyre deformation", (27, 28), "§5: the tyre deformation mechanism [T], the deformations",
+          text=_TYRE),
     Block("R_c", ("[R_c]",), "effective radius", (29,),
-          "§5: the tyre deformation mechanism [R_c], the effective radius r_e (r_c is the OCR's r_e)"),
-    Block("E1", ("[E']",), "contact centre", (30,), "§5: the contact-point formula [E'], the deformed contact centre"),
+          "§5: the tyre deformation mechanism [R_c], the effective radius r_e (r_c is the OCR's r_e)", text=_TYRE),
+    Block("E1", ("[E']",), "contact centre", (30,), "§5: the contact-point formula [E'], the deformed contact centre",
+          text=_POINTS),
     Block("E2", ("[E'']", "[E''']", "[E*]"), "points of action", (31, 32, 33),
           "§5: the contact-point formulas [E''], [E'''], [E*], where N, C and R, S_C act; one model function "
-          "computes the three, so they are one block"),
+          "computes the three, so they are one block", text=_POINTS),
     Block("road_plane", (), "body roll from the road", (67,),
           "the relation of §4.5 between the body's roll and both contact centres on a flat road, through which "
           "Fig. 22's body motion meets the road"),
-    Block("M_a", ("[M_a]",), "steering gyroscopic moment", (41, 42, 43), "§5: the gyroscopic moment [M_a]"),
+    Block("M_a", ("[M_a]",), "steering gyroscopic moment", (41, 42, 43), "§5: the gyroscopic moment [M_a]", text=_GYRO),
     Block("M_p", ("[M_p]",), "roll gyroscopic moment", (44, 45, 46, 47, 48),
-          "§5: the gyroscopic moment [M_p] (M_ψ; p the OCR's ψ)"),
+          "§5: the gyroscopic moment [M_p] (M_ψ; p the OCR's ψ)", text=_GYRO),
     Block("A", ("[A]",), "arms' angles and spring seat", (16, 17, 22),
-          "§5: [A], the arms, between the links' motion and the spring length: their angles and the seat P on OA"),
-    Block("L_s", ("[L_s]",), "spring length", (19, 20, 21), "§5: [L_s], the spring's direction, length and deflection"),
-    Block("F_s", ("[F_s]",), "spring force", (66,), "§5: [F_s], the suspension spring's force"),
+          "§5: [A], the arms, between the links' motion and the spring length: their angles and the seat P on OA",
+          text=_SPRING),
+    Block("L_s", ("[L_s]",), "spring length", (19, 20, 21), "§5: [L_s], the spring's direction, length and deflection",
+          text=_SPRING),
+    Block("F_s", ("[F_s]",), "spring force", (66,), "§5: [F_s], the suspension spring's force", text=_SPRING),
     Block("wheel", ("equations of motion",), "wheel", (34, 35, 36, 37, 38, 39, 40),
           "§5: the links' equations of motion, the wheel's: its translation (34)-(36), rotation (37)-(39) and "
-          "the rotation angles they balance (40)", motion=True),
+          "the rotation angles they balance (40)", motion=True, text=_MOTION),
     Block("kingpin", ("equations of motion",), "kingpin part", (49, 50, 51, 52, 53, 54),
-          "§5: the links' equations of motion, the kingpin part's (§4.3)", motion=True),
+          "§5: the links' equations of motion, the kingpin part's (§4.3)", motion=True, text=_MOTION),
     Block("arms", ("equations of motion",), "arms", (55, 56, 57, 58, 59, 60, 61, 62),
-          "§5: the links' equations of motion, the arms' (§4.4), whose axes pass the loads to the body", motion=True),
+          "§5: the links' equations of motion, the arms' (§4.4), whose axes pass the loads to the body", motion=True,
+          text=_MOTION),
 )
 
 # One quantity under two names: {name: (the name it is drawn as, why)}.
@@ -151,21 +198,90 @@ class External:
 # What the quantities no equation produces are.  The first match wins; "data" takes the rest.
 EXTERNAL: tuple[External, ...] = (
     External("steering", "steering", ("alpha", "alpha_K_dot", "x_i", "y_i", "z_i"),
-             "the driver's input: the steer angle, its rate, and the inner tie-rod end the steering gear moves"),
-    External("body_motion", "body motion", ("V", "beta", "yaw_rate", "theta", "phi", "psi", "psi_dot", "rho"),
-             "§5: the body's motion fed back: speed, slip angle, yaw, pitch, roll and the turning radius"),
+             "§5 (827): the driver's input: the steer angle, its rate, and the inner tie-rod end the steering gear "
+             "moves"),
+    External("body_motion", "body motion (fed back)",
+             ("V", "beta", "yaw_rate", "theta", "phi", "psi", "psi_dot", "rho"),
+             "§5 (831): the body's motion fed back: speed, slip angle, yaw, pitch, roll and the turning radius, given "
+             "at the instant (the body's equations of motion are not in the model)"),
     External("road", "road", ("N",), "the road's normal reaction on the tyre (flat road: (67))"),
     External("link_motion", "link motion (state)",
              ("sigma", "x_a", "y_a", "z_a", "x_b", "y_b", "z_b", "x_h", "y_h", "z_h", "x_e", "y_e", "z_e", "delta_dot",
-              "x_k_r_dd", "y_k_r_dd", "z_k_r_dd", "phi_star_x_dd", "phi_star_y_dd", "phi_star_z_dd"),
+              "x_k_r_dd", "y_k_r_dd", "z_k_r_dd", "phi_star_x_dd", "phi_star_z_dd"),
              "the front wheel system's own state at the instant: positions, rates and the accelerations its "
-             "equations of motion balance, determined by integrating them (the dashed edge)"),
+             "equations of motion balance, given (§5, 831: the equations of motion determine it; the model does "
+             "not integrate them)"),
     External("data", "vehicle data", (), "constants of the car: geometry, stiffnesses, inertias, tyre and road "
              "coefficients (listed, not drawn: every block has some)", drawn=False),
 )
 OUTPUT_ID = "body"
 LOAD_UNITS = ("N", "N m")  # a force or a moment: what an equation-of-motion block passes on as a load
 OUTPUT_TITLE = "body (loads through both arms' axes)"
+
+
+@dataclass(frozen=True)
+class Outside:
+    id: str
+    title: str
+    why: str
+
+
+# Fig. 22's nodes beyond the front wheel system that the model has nothing of.
+OUTSIDE: tuple[Outside, ...] = (
+    Outside("rear", "rear wheel system", "§5 (831): the loads the body receives pass on to it; not in the model"),
+)
+
+
+def groups(blocks=BLOCKS) -> dict:
+    """The groups a stated relation may name, each standing for any of its blocks: the links' equations of
+    motion, the front wheel system."""
+    return {"motion": tuple(b.id for b in blocks if b.motion), "front_wheel_system": tuple(b.id for b in blocks)}
+
+
+@dataclass(frozen=True)
+class Stated:
+    """A relation §5 states: from each of ``src`` to each of ``dst`` (node ids, or names of ``groups()``)."""
+    src: tuple[str, ...]
+    dst: tuple[str, ...]
+    says: str  # what the text says, in English
+    text: Text
+    not_computed: str = ""  # why the model does not compute it ("": a path of the model's dependencies has it)
+    label: str = ""  # not computed: the drawn edge's label
+
+
+# Every relation between Fig. 22's blocks and nodes that §5 states, in the order of its text.
+STATED: tuple[Stated, ...] = (
+    Stated(("steering",), ("S", "K", "R"), "steering changes the ground steer angle, ground camber and kingpin "
+           "rotation angle in the steering mechanism [S], [K], [R]", _STEERING),
+    Stated(("S", "K"), ("T",), "the ground steer angle and the ground camber bear on the tyre's deformation",
+           _TO_TYRE_AND_MOTION),
+    Stated(("R",), ("T",), "the kingpin rotation angle bears on the tyre's deformation", _TO_TYRE_AND_MOTION,
+           not_computed="the kingpin's rotation α_K turns the wheel to its steer angle α, on which the tyre's "
+           "deformation (27), (28) depends; the model's coordinate is α, taken from the steering, and (11) gives "
+           "α_K from it: the model computes the relation the other way, and nothing of [R] reaches [T]",
+           label="α_K sets α: (11) the other way"),
+    Stated(("S", "K", "R"), ("motion",), "the three bear on the motion", _TO_TYRE_AND_MOTION),
+    Stated(("L_s", "A"), ("F_s",), "[L_s], [A], [F_s] determine the spring force", _SPRING),
+    Stated(("T", "R_c", "E1", "E2", "F_s", "M_a", "M_p"), ("motion",), "the deformations, the forces at their "
+           "points of action and the spring force, and the gyroscopic moments meet in the links' equations of "
+           "motion", _MOTION),
+    Stated(("motion",), ("link_motion",), "the equations of motion determine the front wheel system's motion",
+           _DETERMINED,
+           not_computed="the model evaluates (34)-(62) at a given state, solving them for the loads; no "
+           "integrator determines the motion from them yet",
+           label="the motion (no integrator yet)"),
+    Stated(("motion",), (OUTPUT_ID,), "the links' forces and constraint moments pass through the two arms' axes "
+           "to the body", _TO_BODY),
+    Stated((OUTPUT_ID,), ("rear",), "and on to the rear wheel system", _TO_BODY,
+           not_computed="the rear wheel system is not in the model", label="to the rear wheel system"),
+    Stated((OUTPUT_ID,), ("body_motion",), "the body's motion, from the loads it receives, is fed back to the "
+           "front wheel system", _FED_BACK,
+           not_computed="the body's equations of motion are not in the model: its motion is an input of the instant",
+           label="fed back: speed and slip angle, or translation and rotation"),
+    Stated(("body_motion",), ("V",), "as speed and slip angle (the body's V and β, which [V]'s (12), (14) take)",
+           _FED_BACK),
+    Stated(("body_motion",), ("front_wheel_system",), "or as translation and rotation", _FED_BACK),
+)
 
 
 @dataclass
@@ -178,8 +294,9 @@ class Graph:
     outputs: tuple[str, ...]  # what the output node receives
     unconsumed: dict  # block id -> products no block consumes, not drawn
     anchors: dict  # equation number -> AUDIT.md anchor
-    dashed: tuple = ()  # (src, dst): not dependencies (integration)
+    uncomputed: dict = field(default_factory=dict)  # (src, dst) -> label: stated by §5, not computed, no dependency
     records: dict = field(default_factory=dict)  # equation number -> title
+    stated: tuple = ()  # (Stated, {(src, dst): the path of drawn dependencies, None where not computed})
 
     def dependency_edges(self):
         """The block -> block edges (the ones a cycle can run through), sorted."""
@@ -290,7 +407,64 @@ def check_blocks(records, blocks=BLOCKS):
         raise ValueError("duplicate block ids")
 
 
-def build(records, blocks=BLOCKS) -> Graph:
+def path(edges, src, dst) -> tuple[str, ...] | None:
+    """The shortest path src -> ... -> dst along ``edges`` (pairs), the first in sorted order; None if none."""
+    succ = {}
+    for a, b in sorted(edges):
+        succ.setdefault(a, []).append(b)
+    before, frontier = {src: None}, [src]
+    while frontier:
+        nxt = []
+        for v in frontier:
+            for w in succ.get(v, ()):
+                if w not in before:
+                    before[w] = v
+                    nxt.append(w)
+        if dst in before:
+            out = [dst]
+            while before[out[-1]] is not None:
+                out.append(before[out[-1]])
+            return tuple(reversed(out))
+        frontier = nxt
+    return None
+
+
+def stated_relations(edges, present, stated=STATED, blocks=BLOCKS) -> tuple[tuple, dict]:
+    """(for each of ``stated``: (the relation, {(src, dst): its path or None})), the uncomputed edges) over the
+    drawn dependencies ``edges``: each source to each destination a group standing for any of its blocks in
+    ``present`` (a path to one suffices; not computed, it is drawn from and to each; a block not in ``present``
+    has no audited equation yet, and a relation of it is left out).  Refuses a relation the
+    model has no path for that is not declared not computed, and a declaration where it has one."""
+    named, ids = groups(blocks), {b.id for b in blocks}
+
+    def members(n):
+        return tuple(b for b in named.get(n, (n,)) if b in present or b not in ids)
+
+    out, uncomputed = [], {}
+    for s in stated:
+        pairs = {}
+        for a in s.src:
+            for b in s.dst:
+                if not members(a) or not members(b):  # a block with no audited equation yet: nothing to draw
+                    pairs[(a, b)] = None
+                    continue
+                found = [p for x in members(a) for y in members(b) if (p := path(edges, x, y))]
+                pairs[(a, b)] = min(found, key=lambda p: (len(p), p)) if found else None
+                if s.not_computed and found:
+                    raise ValueError(f"§5 (line {s.text.where}) {a} -> {b}: declared not computed, but the model has "
+                                     f"{' -> '.join(pairs[(a, b)])}")
+                if not s.not_computed and not found:
+                    raise ValueError(f"§5 (line {s.text.where}) states {a} -> {b} ({s.says}): no path of the model's "
+                                     "dependencies has it, and it is not declared not computed")
+                if s.not_computed:
+                    for x in members(a):
+                        for y in members(b):
+                            uncomputed[(x, y)] = s.label
+        out.append((s, pairs))
+    return tuple(out), dict(sorted(uncomputed.items()))
+
+
+def build(records, blocks=BLOCKS, stated=STATED) -> Graph:
     """The block graph of the audited equations ``records`` (the audit's records, in order)."""
     check_blocks(records, blocks)
     functions = _model_functions()
@@ -346,12 +520,14 @@ def build(records, blocks=BLOCKS) -> Graph:
         rest = {n for n in left - loads if n not in consumed_by}
         if rest:
             unconsumed[b.id] = tuple(sorted(rest))
-    dashed = tuple((b.id, "link_motion") for b in blocks if b.motion and any(n in owner for n in b.equations))
+    edges = {k: tuple(sorted(v)) for k, v in sorted(edges.items())}
+    with_equations = {b.id for b in blocks if prod[b.id] or cons[b.id]}
+    relations, uncomputed = stated_relations(edges, with_equations, stated, blocks)
     anchors = {r["number"]: github_anchor(section_heading(r)) for r in records}
     return Graph(tuple(blocks), {k: tuple(sorted(v)) for k, v in cons.items()},
-                 {k: tuple(sorted(v)) for k, v in prod.items()}, {k: tuple(sorted(v)) for k, v in sorted(edges.items())},
+                 {k: tuple(sorted(v)) for k, v in prod.items()}, edges,
                  {k: tuple(sorted(v)) for k, v in externals.items()}, tuple(sorted(outputs)), unconsumed, anchors,
-                 dashed, {r["number"]: r["title"] for r in records})
+                 uncomputed, {r["number"]: r["title"] for r in records}, relations)
 
 
 def strongly_connected(nodes, edges) -> list[tuple[str, ...]]:
@@ -416,6 +592,8 @@ def context(records) -> dict:
     """The FIG22.md.j2 template's context."""
     g = build(records)
     present = set(g.records)
+    titles = {b.id: b.title for b in g.blocks} | {e.id: e.title for e in EXTERNAL} | {o.id: o.title for o in OUTSIDE}
+    titles |= {OUTPUT_ID: "body", "motion": "the equations of motion", "front_wheel_system": "the front wheel system"}
     blocks = []
     for b in g.blocks:
         eqs = tuple(n for n in b.equations if n in present)
@@ -423,14 +601,26 @@ def context(records) -> dict:
         span = ", ".join(f"({n})" for n in eqs) or "(not yet audited)"
         blocks.append({"id": b.id, "label": (label + " " if label else "") + b.title, "equations": eqs, "span": span,
                        "labels": b.labels, "reason": b.reason, "present": bool(eqs),
+                       "text": {"where": b.text.where, "quote": b.text.quote} if b.text else None,
                        "links": [{"number": n, "anchor": g.anchors[n], "title": g.records[n]} for n in eqs],
                        "consumes": short(g.consumes[b.id]), "produces": short(g.produces[b.id]),
                        "unconsumed": short(g.unconsumed.get(b.id, ()))})
     externals = [{"id": e.id, "title": e.title, "why": e.why, "drawn": e.drawn, "names": short(g.externals[e.id])}
                  for e in EXTERNAL if g.externals[e.id] or e.id == "link_motion"]
     edges = [{"src": a, "dst": b, "label": short(ns)} for (a, b), ns in g.edges.items()]
-    return {"graph_blocks": blocks, "graph_externals": externals, "graph_edges": edges, "graph_dashed": g.dashed,
+    uncomputed = [{"src": a, "dst": b, "label": label} for (a, b), label in g.uncomputed.items()]
+    arrow = lambda p: " → ".join(f"`{n}`" for n in p)  # noqa: E731
+    stated = []
+    for s, pairs in g.stated:
+        how = [f"{arrow(p)}" for p in pairs.values() if p]
+        stated.append({"says": s.says, "where": s.text.where, "quote": s.text.quote,
+                       "relation": " → ".join(", ".join(titles[n] for n in side) for side in (s.src, s.dst)),
+                       "computed": not s.not_computed, "how": "; ".join(how), "why": s.not_computed})
+    return {"graph_blocks": blocks, "graph_externals": externals, "graph_edges": edges,
+            "graph_uncomputed": uncomputed, "graph_uncomputed_from": len(edges),
             "graph_output": {"id": OUTPUT_ID, "title": OUTPUT_TITLE, "names": short(g.outputs)},
+            "graph_outside": [{"id": o.id, "title": o.title, "why": o.why} for o in OUTSIDE],
+            "graph_stated": stated,
             "graph_cycles": [{"blocks": c} for c in cycles(g)],
             "graph_aliases": [{"name": k, "as": v, "why": w} for k, (v, w) in sorted(ALIASES.items())],
             "graph_inline": [{"src": a, "dst": b, "names": short(ns), "why": w} for (a, b), (ns, w) in INLINE.items()]}

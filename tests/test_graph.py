@@ -1,5 +1,6 @@
 """Fig. 22 from the model's dependency graph (derive/graph.py, generated/FIG22.md): every audited
-equation in one block, exactly the paper's loops, a well-formed Mermaid diagram, links that resolve."""
+equation in one block, exactly the paper's loops, every relation §5's text states drawn (computed where the
+model computes it, marked where it does not), a well-formed Mermaid diagram, links that resolve."""
 import dataclasses
 import re
 import time
@@ -166,6 +167,93 @@ def test_the_wheels_moments_are_taken_at_the_points_of_action():
         assert (points[row, :].T - k - lever[force]).applyfunc(sympy.expand) == sympy.zeros(3, 1), force
 
 
+def test_the_kingpin_rotation_bears_on_the_tyre_deformation(fig):
+    """§5 (827): the kingpin rotation angle [R], with [S] and [K], bears on the tyre's deformation [T].  The
+    model has no path from [R] to [T] ((11) gives α_K from the steer angle α, which [T] takes from the
+    steering), so the relation is drawn, and drawn as not computed."""
+    drawn = mermaid_edges()
+    assert ("R", "T") in drawn, "[R] -> [T] is not drawn"
+    assert drawn[("R", "T")][0] == "-.->" and ("R", "T") in fig.uncomputed
+    assert graph.path(fig.edges, "R", "T") is None
+    assert graph.path(fig.edges, "S", "T") and graph.path(fig.edges, "K", "T")
+
+
+def test_the_bodys_motion_is_fed_back(fig):
+    """§5 (831): the body receives the loads and its motion is fed back, as speed and slip angle or as
+    translation and rotation.  The body's equations of motion are not in the model: the feedback is drawn,
+    from the node the loads reach to the body-motion input, as not computed; the input's edges are computed."""
+    drawn = mermaid_edges()
+    assert ("body", "body_motion") in drawn, "the body's motion fed back is not drawn"
+    assert drawn[("body", "body_motion")][0] == "-.->"
+    assert drawn[("arms", "body")][0] == "-->"
+    assert not [e for e, (arrow, _) in drawn.items() if e[0] == "body" and arrow == "-->"], "nothing computes it"
+    arrow, label = drawn[("body_motion", "V")]
+    assert arrow == "-->" and {"V", "beta"} <= set(label.split(", ")), "speed and slip angle"
+    assert drawn[("body", "rear")][0] == "-.->", "and on to the rear wheel system"
+
+
+def test_the_motion_is_marked_not_computed(fig):
+    """The links' equations of motion would determine the front wheel system's motion (§5, 831) by
+    integration in time; the model has no integrator: those edges are not computed, not 'integrated'."""
+    drawn = mermaid_edges()
+    assert not [e for e, (_, label) in drawn.items() if "integrated" in label]
+    for b in graph.groups()["motion"]:
+        assert drawn[(b, "link_motion")][0] == "-.->", b
+        assert "no integrator" in fig.uncomputed[(b, "link_motion")]
+    assert not [e for e, (arrow, _) in drawn.items() if e[1] == "link_motion" and arrow == "-->"]
+    assert not [e for e in fig.edges if e[1] == "link_motion"]
+    legend = FIG22.read_text(encoding="utf-8").split("```mermaid")[1].split("## Blocks")[0]
+    assert "(solid) | computed by the model" in legend and "(dotted, red) | stated by §5, not computed" in legend
+
+
+def _paper_words(text, paper_text):
+    lines = paper_text.splitlines()
+    return "".join(lines[n - 1] for n in text.lines)
+
+
+def test_every_relation_section_5_states_is_drawn(fig, paper_text):
+    """Every relation of STATED is §5's words at its lines, and the diagram draws it: a path of solid
+    (computed) edges from a block of each source to a block of each destination, or, declared not computed,
+    a dotted edge between each.  Every block label §5 names is a block's, in that block's words."""
+    drawn = mermaid_edges()
+    solid = [e for e, (arrow, _) in drawn.items() if arrow == "-->"]
+    named = graph.groups()
+    assert fig.stated and len(fig.stated) == len(graph.STATED)
+    for s, pairs in fig.stated:
+        assert s.text.quote in _paper_words(s.text, paper_text), s.says
+        for (a, b), found in pairs.items():
+            xs, ys = named.get(a, (a,)), named.get(b, (b,))
+            if s.not_computed:
+                assert found is None
+                assert all(drawn[(x, y)][0] == "-.->" for x in xs for y in ys), (a, b)
+            else:
+                assert found and found[0] in xs and found[-1] in ys, (a, b)
+                assert graph.path(solid, found[0], found[-1]), f"{a} -> {b} not along the drawn edges"
+    labels = {lab for b in graph.BLOCKS for lab in b.labels if lab.startswith("[")}
+    section = "".join(paper_text.splitlines()[n - 1] for n in (827, 829))
+    assert set(re.findall(r"\[[A-Za-z_'*]+\]", section)) == labels
+    for b in graph.BLOCKS:
+        if b.text:
+            assert b.text.quote in _paper_words(b.text, paper_text), b.id
+            assert all(lab in b.text.quote for lab in b.labels if lab.startswith("[")), b.id
+
+
+def test_a_stated_relation_must_be_computed_or_declared(fig):
+    """A relation §5 states that the model has no path for is refused unless declared not computed, and a
+    declaration 'not computed' is refused where the model has a path."""
+    present = {b.id for b in graph.BLOCKS}
+    r_to_t = next(s for s in graph.STATED if s.src == ("R",) and s.dst == ("T",))
+    with pytest.raises(ValueError, match=r"R -> T.*not declared not computed"):
+        graph.stated_relations(fig.edges, present, [dataclasses.replace(r_to_t, not_computed="")])
+    s_to_t = graph.Stated(("S",), ("T",), "test", r_to_t.text, not_computed="test", label="test")
+    with pytest.raises(ValueError, match=r"S -> T: declared not computed, but the model has S -> T"):
+        graph.stated_relations(fig.edges, present, [s_to_t])
+    # a group is any of its blocks; a block with no audited equation yet leaves its relation out
+    stated = [graph.Stated(("F_s",), ("motion",), "test", r_to_t.text)]
+    assert graph.stated_relations(fig.edges, present, stated)[0][0][1] == {("F_s", "motion"): ("F_s", "arms")}
+    assert graph.stated_relations(fig.edges, present - {"R"}, [r_to_t]) == (((r_to_t, {("R", "T"): None}),), {})
+
+
 # --- the generated file -------------------------------------------------------------------------
 
 def mermaid_lines():
@@ -189,21 +277,26 @@ def mermaid_edges():
 def test_mermaid_is_well_formed():
     lines = mermaid_lines()
     assert lines[0] == "flowchart LR"
-    declared, edges, clicks = [], [], []
+    declared, edges, arrows, clicks, styled = [], [], [], [], []
     for line in lines[1:]:
         if m := re.fullmatch(rf"    ({ID})(\[{LABEL}\]|\(\[{LABEL}\]\))", line):
             declared.append(m[1])
         elif m := re.fullmatch(rf"    ({ID}) (-->|-\.->)\|{LABEL}\| ({ID})", line):
             edges.append((m[1], m[3]))
+            arrows.append(m[2])
         elif m := re.fullmatch(rf'    click ({ID}) "AUDIT\.md#[^"\s]+" {LABEL}', line):
             clicks.append(m[1])
+        elif m := re.fullmatch(r"    linkStyle (\d+(?:,\d+)*) stroke:#[0-9a-f]{6}[,:a-z0-9#-]*", line):
+            styled.append([int(i) for i in m[1].split(",")])
         else:
-            pytest.fail(f"not a node, edge or click line: {line!r}")
+            pytest.fail(f"not a node, edge, style or click line: {line!r}")
     assert len(declared) == len(set(declared)) and not RESERVED & set(declared)
     assert all(a in declared and b in declared for a, b in edges), "an edge to an undeclared node"
     assert set(clicks) <= set(declared) and len(clicks) == len(set(clicks))
     assert {b.id for b in graph.BLOCKS} <= set(declared)
     assert len(edges) == len(set(edges))
+    # the one style line colours exactly the dotted (not computed) edges, by their index among the edges
+    assert styled == [[i for i, a in enumerate(arrows) if a == "-.->"]]
 
 
 def test_every_audit_link_resolves():
@@ -217,6 +310,11 @@ def test_every_audit_link_resolves():
     numbers = {int(n) for n in re.findall(r"^## \((\d+)\)", audit, re.M)}
     linked = {int(n) for n in re.findall(r"\[\((\d+)\)\]\(AUDIT\.md#", FIG22.read_text(encoding="utf-8"))}
     assert linked == numbers
+    # and the links within the file
+    text = FIG22.read_text(encoding="utf-8")
+    own = {graph.github_anchor(h) for h in re.findall(r"^#{1,6} (.+)$", text, re.M)}
+    inner = re.findall(r"\]\(#([^)\s]+)\)", text)
+    assert inner and set(inner) <= own, sorted(set(inner) - own)
 
 
 def test_github_anchor():
