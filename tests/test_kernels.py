@@ -461,11 +461,18 @@ def test_kernels_are_ufuncs_with_docs():
 
 
 def fast_inputs(spec, side, lo, hi, seed):
+    """Every angle of the kernel within lo..hi in size, either sign; the other inputs (speeds, lengths, forces)
+    over their test ranges, as the strict tests sample them (squeezed into ±0.7 with the angles, a speed of a few
+    cm/s beside a yaw rate made (12)'s velocity nearly cancel: its float algebra's error was 0.85e-6 with FMA and
+    1.07e-6 without, beyond the budget, at inputs outside the kernel's domain)."""
+    from derive.symbols import BY_NAME
+
     if physical_only(spec):  # only its own domain makes sense: the strict tests' samples (their reference)
         return inputs(spec, side)
     rng = np.random.default_rng([seed, side + 2])
-    return [np.full(N_POINTS, float(side)) if n == "u" else rng.choice([-1, 1], N_POINTS) * rng.uniform(lo, hi, N_POINTS)
-            for n in spec.components]
+    return [np.full(N_POINTS, float(side)) if n == "u"
+            else rng.choice([-1, 1], N_POINTS) * rng.uniform(lo, hi, N_POINTS) if BY_NAME[n].unit == "rad"
+            else rng.uniform(*spec.test_range(n), N_POINTS) for n in spec.components]
 
 
 # Kernels with angles take the single-precision path (small angles) or the reduction; the others only
