@@ -9,7 +9,7 @@ PKG_INPUTS := pyproject.toml setup.py $(wildcard generated/*) $(wildcard src/fro
               $(wildcard src/frontwheel/data/chrono/*) \
               $(wildcard csrc/*.c)
 
-.PHONY: all derive figures check test bench clean
+.PHONY: all derive figures check test test-dispatch bench clean FORCE
 
 all: derive figures
 	@echo "audit report: generated/AUDIT.md (machine-readable: generated/audit.json); figures: docs/*.png"
@@ -25,8 +25,13 @@ $(VENV)/.derive-deps: $(VENV)/.created pyproject.toml
 	$(PIP) install "sympy==1.14.0" "jinja2>=3.1" "mpmath>=1.3" "pytest>=7" "matplotlib==3.10.8" "dask[array]>=2024.1"
 	@touch $@
 
+# The C build's extra flags (FRONTWHEEL_CFLAGS, e.g. -DFW_NO_CLONES -march=x86-64-v3, read by setup.py): the
+# package is rebuilt when they change.
+$(VENV)/.cflags: FORCE | $(VENV)/.created
+	@printf '%s\n' '$(FRONTWHEEL_CFLAGS)' | cmp -s - $@ || printf '%s\n' '$(FRONTWHEEL_CFLAGS)' > $@
+
 # The package itself, with the C kernels compiled.
-$(VENV)/.installed: $(VENV)/.derive-deps $(PKG_INPUTS)
+$(VENV)/.installed: $(VENV)/.derive-deps $(VENV)/.cflags $(PKG_INPUTS)
 	rm -rf build
 	$(PIP) install --no-build-isolation --no-deps --force-reinstall .
 	@touch $@
@@ -45,6 +50,10 @@ check: $(VENV)/.derive-deps
 # generated/ fails it with "run `make derive`".
 test: $(VENV)/.installed
 	$(VPY) -m pytest
+
+# The suite at each of NumPy's SIMD levels this CPU has, and against each of the C runtime's targets built alone.
+test-dispatch: $(VENV)/.installed
+	.ci/dispatch
 
 bench: $(VENV)/.installed
 	$(PIP) install "symengine>=0.11" "scipy>=1.9"
