@@ -266,3 +266,41 @@ def test_the_quasi_static_corner_settles_where_the_spring_carries_the_load():
     assert st.wheel_travel[1] > st.wheel_travel[0]  # more load, more bump
     with pytest.raises(ValueError, match="spring rate"):
         loads.corner(dataclasses.replace(SEDAN, spring_rate=None), 3000.0)
+
+
+def test_a_state_solved_for_another_geometry_is_refused(tmp_path):
+    """A Sedan state with the HMMWV's geometry (or the Sedan's with another tyre radius) is refused by both
+    spindle_loads and solve; an equal geometry built separately (read twice from one file, written to TOML and
+    read back) is taken, and so is a state that went through pickle (as dask's workers send it)."""
+    import pickle
+
+    hmmwv = geometry.example("hmmwv")
+    st = closure.solve(SEDAN, np.array([0.0, 0.02]), 0.0, 1.0)
+    f = loads.spindle_loads(SEDAN, st, 3000.0)
+    for other in (hmmwv, SEDAN.with_radius(0.33)):
+        with pytest.raises(ValueError, match="state: solved for another geometry"):
+            loads.spindle_loads(other, st, 3000.0)
+        with pytest.raises(ValueError, match="state: solved for another geometry"):
+            loads.solve(other, st, f)
+    want = loads.solve(SEDAN, st, f).F_S
+    path = tmp_path / "sedan.toml"
+    geometry.write_toml(SEDAN, path)
+    a, b = geometry.read_toml(path), geometry.read_toml(path)
+    st_a = closure.solve(a, np.array([0.0, 0.02]), 0.0, 1.0)
+    np.testing.assert_array_equal(loads.solve(b, st_a, loads.spindle_loads(b, st_a, 3000.0)).F_S, want)
+    np.testing.assert_array_equal(loads.solve(geometry.example("sedan"), pickle.loads(pickle.dumps(st)), f).F_S, want)
+    # what does not move the linkage does not make it another geometry: its name, its spring
+    same = dataclasses.replace(SEDAN, name="mine", spring_rate=3e5)
+    np.testing.assert_array_equal(loads.solve(same, st, f).F_S, want)
+
+
+def test_a_dask_state_carries_its_geometry():
+    da = pytest.importorskip("dask.array")
+    st = closure.solve(SEDAN, da.from_array(np.array([0.0, 0.02]), chunks=1), 0.0, 1.0)
+    for s in (st, st.compute()):
+        with pytest.raises(ValueError, match="state: solved for another geometry"):
+            loads.spindle_loads(geometry.example("hmmwv"), s, 3000.0)
+    s = st.compute()
+    np.testing.assert_array_equal(loads.solve(SEDAN, s, loads.spindle_loads(SEDAN, s, 3000.0)).F_S,
+                                  loads.solve(SEDAN, closure.solve(SEDAN, np.array([0.0, 0.02]), 0.0, 1.0),
+                                              loads.spindle_loads(SEDAN, s, 3000.0)).F_S)

@@ -138,13 +138,15 @@ class Closure:
     """Solved states: every field is an array over the broadcast shape of the inputs ((..., 3)
     for points).  ``ok`` marks the states that assembled; elsewhere the values are NaN and
     ``reason`` says why.  ``OUTPUTS[name]`` (or ``Closure.describe(name)``) gives each field's
-    unit and convention."""
+    unit and convention.  ``geometry``: the geometry the states were solved for (:mod:`frontwheel.loads`
+    refuses them with another, :func:`frontwheel.geometry.fingerprint`)."""
 
     @staticmethod
     def describe(name: str) -> str:
         return OUTPUTS[name]
 
     fields: dict
+    geometry: DoubleWishbone | None = None
 
     def __getattr__(self, name):
         fields_ = self.__dict__.get("fields")
@@ -171,7 +173,7 @@ class Closure:
         import dask
 
         done = dict(zip(lazy, dask.compute(*(self.fields[n] for n in lazy), **kwargs)))
-        return Closure(_scalars({**self.fields, **done}))
+        return Closure(_scalars({**self.fields, **done}), self.geometry)
 
 
 def _scalars(fields):
@@ -291,7 +293,7 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
     else:
         with ThreadPoolExecutor(threads) as pool:
             list(pool.map(one, range(count)))
-    return layout.closure(*whole, shape)
+    return layout.closure(*whole, shape, g)
 
 
 def _flat_part(a, start, stop):
@@ -342,7 +344,7 @@ def _solve_dask(g, travel, steering, side, **options):
         g_field = HighLevelGraph({**graph.layers, key: {(key, *k, *tail): (_field, (solved, *k), name) for k in blocks}},
                                  {**graph.dependencies, key: {solved}})
         fields[name] = da.Array(g_field, key, t.chunks + extra, dtype=dtype, meta=np.empty((0,) * (t.ndim + f.ndim), dtype))
-    return Closure(fields)
+    return Closure(fields, g)
 
 
 def _solve_block(g, travel, steering, side, options):
@@ -381,14 +383,15 @@ class _Layout:
         last = tuple(range(1, out.ndim)) + (0,)  # a point's rows (3, ...) as (..., 3): np.moveaxis, but cheaper
         return {name: out[k, ...] if isinstance(k, int) else out[k].transpose(last) for name, k in self.index.items()}
 
-    def closure(self, out, ok, reason, shape):
-        """The Closure of a solve's outputs: out (width, n), ok and reason (n,), for inputs of ``shape``."""
+    def closure(self, out, ok, reason, shape, g):
+        """The Closure of a solve's outputs: out (width, n), ok and reason (n,), for inputs of ``shape``, of the
+        geometry g."""
         out, ok, reason = out.reshape((self.width,) + shape), ok.reshape(shape), reason.reshape(shape)
         v = self.views(out)
         q = v.pop("q")
         v.update(theta_oa=q[..., 0], theta_bc=q[..., 1], alpha_K=q[..., 2], camber=v["sigma"], caster=v["gamma"],
                  kpi=v["lam"], ok=ok, reason=reason)
-        return Closure(_scalars({name: v[name] for name in OUTPUTS if name in v}))
+        return Closure(_scalars({name: v[name] for name in OUTPUTS if name in v}), g)
 
 
 class _Setup:

@@ -14,7 +14,9 @@ JSON as it is (and its ``PitmanArm`` steering JSON); :func:`read_toml` and
 :func:`write_toml` the project's own format, which holds the same
 information and round-trips exactly; :func:`example` the shipped Chrono
 data sets.  :func:`load` picks by file suffix.  :func:`describe` converts
-to the paper's description (O, θ_L, φ_L, l_L, ...).
+to the paper's description (O, θ_L, φ_L, l_L, ...).  :func:`fingerprint` names what a
+corner's motion depends on (a state of :mod:`frontwheel.closure` carries its geometry, and
+:mod:`frontwheel.loads` refuses it with another).
 
 Every problem with the input raises :class:`GeometryError` naming the point
 (a missing field, a non-finite value, coincident pivots, a zero-length
@@ -24,6 +26,7 @@ no real corner exceeds (camber, toe, tyre radius, link lengths).
 """
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import re
@@ -34,7 +37,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["GeometryError", "DoubleWishbone", "RackSteering", "PitmanSteering", "PaperGeometry",
-           "from_chrono", "read_toml", "write_toml", "load", "example", "EXAMPLES", "describe"]
+           "from_chrono", "read_toml", "write_toml", "load", "example", "EXAMPLES", "describe", "fingerprint"]
 
 TOLERANCE = 1e-9  # m: points closer than this coincide; a ball joint this close to its arm's axis is on it
 
@@ -308,6 +311,20 @@ class DoubleWishbone:
 
     def with_radius(self, radius) -> "DoubleWishbone":
         return replace(self, wheel_radius=radius)
+
+
+def fingerprint(g: DoubleWishbone) -> str:
+    """A digest (hex) of what the corner's motion depends on: its hardpoints, tyre radius, design camber and
+    toe and its steering linkage, by value (-0.0 as 0.0).  Equal for an equal geometry however it was built
+    (read twice from one file, written to TOML and read back, unpickled); not changed by the name, the
+    source or the spring (its free length and rate do not move the linkage)."""
+    h = hashlib.sha256(g.steering.kind.encode())
+    values = [getattr(g, name) for name in POINTS] + [g.wheel_radius, g.camber_deg, g.toe_deg]
+    if isinstance(g.steering, PitmanSteering):
+        values += [getattr(g.steering, name) for name in _PITMAN_FIELDS]
+    for v in values:
+        h.update((np.asarray(v, dtype="<f8") + 0.0).tobytes())
+    return h.hexdigest()
 
 
 # --- Chrono JSON ------------------------------------------------------------------------------------

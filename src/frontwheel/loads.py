@@ -5,7 +5,8 @@ and moments on the wheel ((34)-(39); :func:`spindle_loads` makes them from the r
 wheel at rest), and returns the force in each ball joint, the tie rod, the spring and the arms'
 pivots, batched over any number of states by the generated kernel ``member_loads``.  :func:`corner`
 finds, for a given tyre load, the wheel travel at which the spring law (66) carries it, with every
-member force there.
+member force there.  A state carries the geometry it was solved for, and a state of another geometry
+(one that moves otherwise: :func:`frontwheel.geometry.fingerprint`) is refused.
 
 The unknowns and their conventions (``OUTPUTS`` has each with its unit):
 
@@ -39,7 +40,7 @@ import numpy as np
 
 import frontwheel as fw
 from frontwheel.closure import Closure
-from frontwheel.geometry import DoubleWishbone, describe
+from frontwheel.geometry import DoubleWishbone, describe, fingerprint
 
 __all__ = ["solve", "spindle_loads", "corner", "Loads", "OUTPUTS", "UNKNOWNS", "RANK_TOLERANCE"]
 
@@ -90,8 +91,8 @@ class Loads(Closure):
     def describe(name: str) -> str:
         return OUTPUTS[name]
 
-    def __init__(self, fields, lazy=None):
-        self.fields, self._lazy = fields, dict(lazy or {})
+    def __init__(self, fields, lazy=None, geometry=None):
+        self.fields, self._lazy, self.geometry = fields, dict(lazy or {}), geometry
 
     def _field(self, name):
         if name not in self.fields and name in self.__dict__.get("_lazy", {}):
@@ -113,7 +114,19 @@ class Loads(Closure):
         return (self.fields.keys() | self._lazy.keys())
 
 
+def _check_geometry(g: DoubleWishbone, state):
+    """ValueError if ``state`` (a Closure) was solved for a geometry other than g: one whose motion differs
+    (:func:`frontwheel.geometry.fingerprint`; an equal geometry built separately is the same one)."""
+    solved = getattr(state, "geometry", None) if isinstance(state, Closure) else None
+    if solved is None or solved is g or fingerprint(solved) == fingerprint(g):
+        return
+    raise ValueError(f"state: solved for another geometry ({solved.name!r}) than the one given ({g.name!r}): their "
+                     f"hardpoints, tyre radius, design camber and toe or steering differ; solve the states with "
+                     f"closure.solve of the geometry given")
+
+
 def _state_arrays(g: DoubleWishbone, state):
+    _check_geometry(g, state)
     d = describe(g)
     f = state.fields if isinstance(state, Closure) else state
     need = ("theta_L", "phi_L", "theta_oa", "theta_U", "phi_U", "theta_bc", "lam", "theta_K", "alpha", "sigma", "A",
@@ -162,7 +175,9 @@ def _unit(v):
 def solve(g: DoubleWishbone, state, forces) -> Loads:
     """The member loads at every state.
 
-    g: the geometry the states were solved for; state: the result of :func:`frontwheel.closure.solve`;
+    g: the geometry the states were solved for; state: the result of :func:`frontwheel.closure.solve` (a state
+    solved for another geometry is a ValueError: the Closure carries its own, compared by
+    :func:`frontwheel.geometry.fingerprint`; a plain mapping of its fields is taken as solved for g);
     forces: {X_r, Y_r, Z_r, M_Wx_r, M_Wz_r} the spindle's force [N] and moments [N m] on the wheel in wheel
     axes (the moments in the side's own coordinate sense), arrays broadcasting with the states (from
     :func:`spindle_loads`, or from (34)-(39) of a manoeuvre)."""
@@ -233,7 +248,7 @@ def solve(g: DoubleWishbone, state, forces) -> Loads:
                 tie_rod=lambda: one(x[..., 5, None] * _unit(s["I"] - s["H"])),
                 spring=lambda: one(-x[..., 14, None] * _unit(q - s["P"])),
                 lower_pivot=in_body("L", [6, 7, 8]), upper_pivot=in_body("U", [11, 12]))
-    return Loads({k: one(v) for k, v in out.items()}, lazy)
+    return Loads({k: one(v) for k, v in out.items()}, lazy, g)
 
 
 def _singular_state(args, idx, x, rank):
