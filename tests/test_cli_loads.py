@@ -99,3 +99,17 @@ def test_help_lists_every_column_with_its_unit(capsys):
     text = capsys.readouterr().out
     for col, (_, unit, _) in cli.LOAD_COLUMNS.items():
         assert f"  {col}" + (f" [{unit}]" if unit else "") in text
+
+
+def test_the_command_line_refuses_the_road_forces_by_the_apis_own_rule(tmp_path, capsys, monkeypatch):
+    """One validation: `frontwheel loads` asks frontwheel.loads.check_road_forces, in its options' names."""
+    seen = []
+
+    def check(**kw):
+        seen.append(kw)
+        raise ValueError("--fz: the API's own words")
+
+    monkeypatch.setattr(loads, "check_road_forces", check)
+    assert run("sedan", "--fz", "-100", "--csv", tmp_path / "x.csv") == 2
+    assert "frontwheel loads: --fz: the API's own words" in capsys.readouterr().err
+    assert seen and seen[0]["names"]["wheel_weight"] == "--wheel-weight" and seen[0]["finite"]

@@ -304,3 +304,67 @@ def test_a_dask_state_carries_its_geometry():
     np.testing.assert_array_equal(loads.solve(SEDAN, s, loads.spindle_loads(SEDAN, s, 3000.0)).F_S,
                                   loads.solve(SEDAN, closure.solve(SEDAN, np.array([0.0, 0.02]), 0.0, 1.0),
                                               loads.spindle_loads(SEDAN, s, 3000.0)).F_S)
+
+
+def _every_field(ld):
+    return {name: ld[name] for name in ld.keys()}
+
+
+def test_a_force_that_is_not_finite_is_a_states_own_reason_and_no_warning():
+    """NaN or infinite road forces, wheel weight or spindle moments: that state is not ok, says so, and claims no
+    rank and nothing determined; the others are as they would be alone; no RuntimeWarning escapes."""
+    import warnings
+
+    st = closure.solve(SEDAN, np.array([0.0, 0.02, 0.04, -0.02]), 0.0, 1.0)
+    alone = loads.solve(SEDAN, st, loads.spindle_loads(SEDAN, st, 3000.0, 500.0, wheel_weight=W_W))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for kw in (dict(fz=np.array([3000.0, np.nan, 3000.0, np.inf])),
+                   dict(fz=3000.0, fy=np.array([500.0, np.inf, 500.0, -np.inf])),
+                   dict(fz=3000.0, wheel_weight=np.array([W_W, np.nan, W_W, np.inf])),
+                   dict(fz=3000.0, rolling=np.array([0.0, np.nan, 0.0, np.inf])),
+                   dict(fz=3000.0, camber_thrust=np.array([0.0, np.nan, 0.0, -np.inf]))):
+            args = dict(dict(fy=500.0, wheel_weight=W_W), **kw)
+            ld = loads.solve(SEDAN, st, loads.spindle_loads(SEDAN, st, **args))
+            fields = _every_field(ld)
+            np.testing.assert_array_equal(ld.ok, [True, False, True, False], err_msg=str(kw))
+            assert ld.reason[0] == ld.reason[2] == "" and all("not finite" in ld.reason[k] for k in (1, 3)), ld.reason
+            np.testing.assert_array_equal(ld.rank, [15, 0, 15, 0])
+            assert ld.determined[[0, 2]].all() and not ld.determined[[1, 3]].any()
+            for n in loads.UNKNOWNS:
+                assert np.isnan(fields[n][[1, 3]]).all(), n
+                if "rolling" not in kw and "camber_thrust" not in kw:
+                    np.testing.assert_array_equal(fields[n][[0, 2]], alone[n][[0, 2]], err_msg=n)
+        f = loads.spindle_loads(SEDAN, st, 3000.0)
+        f["M_Wx_r"] = np.array([f["M_Wx_r"][0], np.nan, f["M_Wx_r"][2], f["M_Wx_r"][3]])
+        ld = loads.solve(SEDAN, st, f)
+        _every_field(ld)
+        assert list(ld.ok) == [True, False, True, True] and "M_Wx_r" in ld.reason[1] and ld.rank[1] == 0
+        # a single state, a scalar NaN
+        one = closure.solve(SEDAN, 0.0, 0.0, 1.0)
+        ld = loads.solve(SEDAN, one, loads.spindle_loads(SEDAN, one, 3000.0, wheel_weight=np.nan))
+        _every_field(ld)
+        assert not ld.ok and ld.rank == 0 and "not finite" in ld.reason and isinstance(ld.reason, str)
+        # forces so large that a member force is beyond what a double holds
+        ld = loads.solve(SEDAN, one, dict(X_r=1e308, Y_r=1e308, Z_r=-1e308, M_Wx_r=1e308, M_Wz_r=1e308))
+        _every_field(ld)
+        assert not ld.ok and ld.rank == 0 and "beyond" in ld.reason
+
+
+def test_loads_of_the_wrong_sign_are_refused_as_the_command_line_refuses_them():
+    """fz, rolling and wheel_weight ≥ 0 (the docstrings say so): a ValueError naming the argument, from the one
+    validation the command line calls too, so that the two say the same."""
+    st = closure.solve(SEDAN, 0.0, 0.0, 1.0)
+    for kw, message in ((dict(fz=-1.0), "fz: the tyre's vertical load must be ≥ 0 N"),
+                        (dict(fz=np.array([10.0, -5.0])), "fz: the tyre's vertical load must be ≥ 0 N .*got -5"),
+                        (dict(fz=3000.0, rolling=-3.0), "rolling: must be a force ≥ 0 N, got -3"),
+                        (dict(fz=3000.0, wheel_weight=-1.0), "wheel_weight: must be a force ≥ 0 N")):
+        with pytest.raises(ValueError, match=message):
+            loads.spindle_loads(SEDAN, st, **kw)
+        if "rolling" in kw or "wheel_weight" in kw or np.ndim(kw["fz"]) == 0:
+            with pytest.raises(ValueError, match=message):
+                loads.corner(SEDAN, **kw)
+    # the command line's names for them, and its own rule that they be finite
+    with pytest.raises(ValueError, match="--rolling: must be a finite force ≥ 0 N, got nan"):
+        loads.check_road_forces(rolling=np.nan, names={"rolling": "--rolling"}, finite=True)
+    loads.check_road_forces(fz=np.array([0.0, np.nan]), rolling=np.inf, wheel_weight=0.0)  # a state's own reason

@@ -328,14 +328,14 @@ def sweep(args) -> int:
 
 
 def loads_command(args) -> int:
+    from frontwheel import loads
+
     g, pitman, travel, steer = _prepare(args)
-    for name in ("rolling", "wheel_weight"):
-        v = getattr(args, name)
-        if not (math.isfinite(v) and v >= 0):
-            raise UsageError(f"--{name.replace('_', '-')}: must be a finite force ≥ 0 N, got {v:g}")
-    if np.any(args.fz < 0):
-        raise UsageError(f"--fz: the tyre's vertical load must be ≥ 0 N (the road pushes, never pulls), got "
-                         f"{args.fz.min():g}")
+    try:  # the API's own rule on the road's forces, in the options' names (and finite, as every number here)
+        loads.check_road_forces(fz=args.fz, rolling=args.rolling, wheel_weight=args.wheel_weight, finite=True,
+                                names={"fz": "--fz", "rolling": "--rolling", "wheel_weight": "--wheel-weight"})
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
     return _run(args, g, lambda f: _write_loads(g, args, pitman, travel, steer, f))
 
 

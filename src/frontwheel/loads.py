@@ -33,6 +33,13 @@ forces that the equations leave free are NaN (``determined`` False), the others 
 balances can hold at all, and ``reason`` says which.  The paper's equations never determine more than
 the 15 unknowns: its own 14 and the lower arm's constraint moment about y_L (``M_Ly_p``), which it
 leaves out because it vanishes with the spring seat on the line OA (22).
+
+Bad input: an argument wrong for the whole call (a state of another geometry, a missing force, a tyre load,
+rolling resistance or wheel weight below 0 (:func:`check_road_forces`, the rule the command line applies
+too), a spring law without a rate) is a ValueError naming it.  A value of one state that is not finite (NaN
+or infinite: a road force, the wheel's weight, a spindle force or moment) makes that state not ok, with a
+reason of its own, ``rank`` 0 and nothing ``determined``; so does a member force beyond the range of a
+double; the other states are as they would be alone.  No floating-point warning escapes.
 """
 from __future__ import annotations
 
@@ -42,7 +49,7 @@ import frontwheel as fw
 from frontwheel.closure import Closure
 from frontwheel.geometry import DoubleWishbone, describe, fingerprint
 
-__all__ = ["solve", "spindle_loads", "corner", "Loads", "OUTPUTS", "UNKNOWNS", "RANK_TOLERANCE"]
+__all__ = ["solve", "spindle_loads", "corner", "check_road_forces", "Loads", "OUTPUTS", "UNKNOWNS", "RANK_TOLERANCE"]
 
 UNKNOWNS = ("X_L", "Y_L", "Z_L", "X_U", "Y_U", "F_I", "X_L_p", "Y_L_p", "Z_L_p", "M_L_p", "M_Ly_p",
             "X_U_p", "Y_U_p", "M_U", "F_S")
@@ -73,11 +80,13 @@ OUTPUTS = {
     "spring": "N (..., 3): the spring's force on the lower arm at P, xyz",
     "lower_pivot": "N (..., 3): the body's force on the lower arm at its pivot axis, xyz",
     "upper_pivot": "N (..., 3): the body's force on the upper arm at its pivot axis, xyz",
-    "rank": "int: the rank of the 15 x 15 system at the state (15: every member force determined)",
-    "determined": "bool (..., 15): which of UNKNOWNS the balances determine at the state",
+    "rank": "int: the rank of the 15 x 15 system at the state (15: every member force determined; 0 for a state with "
+            "no loads: it did not assemble, or a force given is not finite or too large)",
+    "determined": "bool (..., 15): which of UNKNOWNS the balances determine at the state (none for a state with no loads)",
     "pivot_upright": "1: the kingpin part's moment block (X_U, Y_U, F_I about A), det over its columns' lengths",
     "pivot_spring": "1: the spring's lever about the lower arm's axis over |OP|",
-    "ok": "bool: every member force determined and finite (the closure assembled, the system has full rank)",
+    "ok": "bool: every member force determined and finite (the closure assembled, the spindle's force and moments are "
+          "finite, the system has full rank)",
     "reason": "str: why not; '' if ok",
 }
 
@@ -137,6 +146,26 @@ def _state_arrays(g: DoubleWishbone, state):
     return d, {n: np.asarray(f[n], dtype=np.float64) for n in need} | {"ok": np.asarray(f.get("ok", True))}
 
 
+def check_road_forces(*, fz=None, rolling=None, wheel_weight=None, names=None, finite=False):
+    """The rule on the road's forces that :func:`spindle_loads` and :func:`corner` apply, and the command line
+    too: fz (the tyre load), rolling (the rolling resistance) and wheel_weight are ≥ 0 N; ValueError naming
+    the first that is not (``names[argument]`` its name, as the command line names its options), with its
+    most negative value.  A value that is not finite is not refused here: in the API it is a state's own
+    reason (ok False); with ``finite`` (the command line's rule) it is refused too."""
+    for arg, value, what in (("fz", fz, "the tyre's vertical load must be ≥ 0 N (the road pushes, never pulls)"),
+                             ("rolling", rolling, None), ("wheel_weight", wheel_weight, None)):
+        if value is None:
+            continue
+        v = np.asarray(value, dtype=np.float64)
+        wrong = (v < 0) | ~np.isfinite(v) if finite else v < 0
+        if np.any(wrong):
+            name = (names or {}).get(arg, arg)
+            shown = v[wrong]
+            shown = shown[np.argmin(np.where(np.isnan(shown), np.inf, shown))]
+            rule = what or f"must be {'a finite force' if finite else 'a force'} ≥ 0 N"
+            raise ValueError(f"{name}: {rule}, got {shown:g}")
+
+
 def spindle_loads(g: DoubleWishbone, state, fz, fy=0.0, *, rolling=0.0, camber_thrust=0.0, wheel_weight=0.0):
     """The spindle's force (X_r, Y_r, Z_r) and moments (M_Wx_r, M_Wz_r) on a wheel at rest, from the road's
     forces at the contact centre E (the closure's, one tyre radius below K in the wheel plane), by (34)-(39).
@@ -151,6 +180,7 @@ def spindle_loads(g: DoubleWishbone, state, fz, fy=0.0, *, rolling=0.0, camber_t
     and the forces act at E itself (d'' = d''' = d* = 0); no accelerations, no gyroscopic moment.  Returns
     {name: array}: X_r, Y_r, Z_r [N] and M_Wx_r, M_Wz_r [N m], wheel axes (4), the moments in the side's
     own coordinate sense, as ``member_loads`` takes them."""
+    check_road_forces(fz=fz, rolling=rolling, wheel_weight=wheel_weight)
     _, s = _state_arrays(g, state)
     u, alpha, sigma = s["side"], s["alpha"], s["sigma"]
     zero = np.zeros_like(alpha)
@@ -158,10 +188,11 @@ def spindle_loads(g: DoubleWishbone, state, fz, fy=0.0, *, rolling=0.0, camber_t
     gravity = G * m[..., :, 2]  # a* of (34)-(36) at rest: +g along the road normal, in wheel axes
     alpha_R = fw.ground_steer_angle(alpha, sigma, zero, zero, u)
     N, C, R, S = (np.broadcast_to(np.asarray(v, dtype=np.float64), alpha.shape) for v in (fz, fy, rolling, camber_thrust))
-    force = fw.spindle_force(wheel_weight, G, gravity[..., 0], gravity[..., 1], gravity[..., 2], 0.0, 1.0, N, C, R, S,
-                             alpha, sigma, zero, zero, zero, alpha_R, u)
-    moment = fw.spindle_moments(zero, zero, N, C, R, S, alpha, sigma, zero, zero, zero, alpha_R, zero, zero, zero,
-                                zero, g.wheel_radius, 1.0, zero, zero, zero, zero, zero, zero, u)
+    with np.errstate(invalid="ignore", over="ignore"):  # (a force not finite: NaN, the state's own reason in solve)
+        force = fw.spindle_force(wheel_weight, G, gravity[..., 0], gravity[..., 1], gravity[..., 2], 0.0, 1.0, N, C, R,
+                                 S, alpha, sigma, zero, zero, zero, alpha_R, u)
+        moment = fw.spindle_moments(zero, zero, N, C, R, S, alpha, sigma, zero, zero, zero, alpha_R, zero, zero, zero,
+                                    zero, g.wheel_radius, 1.0, zero, zero, zero, zero, zero, zero, u)
     # each its own contiguous array, as member_loads reads them fastest
     return {n: np.array(v, order="C") for n, v in (("X_r", force[..., 0]), ("Y_r", force[..., 1]),
                                                     ("Z_r", force[..., 2]), ("M_Wx_r", moment[..., 0]),
@@ -199,25 +230,42 @@ def solve(g: DoubleWishbone, state, forces) -> Loads:
               for n in ("X_r", "Y_r", "Z_r", "M_Wx_r", "M_Wz_r")), s["side"])
     with np.errstate(all="ignore"):
         solved = fw.member_loads(*args)
+        # two passes over the kernel's rows: every output finite (so is their sum, but where it overflows: those
+        # states are looked at again; a NaN or an infinity anywhere makes the sum NaN or infinite), and the
+        # smaller pivot
+        finite = np.isfinite(solved @ np.ones(solved.shape[-1]))
     x, up2, sp2 = solved[..., :15], solved[..., 15], solved[..., 16]  # (the kernel's pivots are squared)
     rank = np.full(shape, 15, dtype=np.int64)
     reasons, determined = {}, {}  # the states not of full rank: index -> why, which unknowns are determined
-    # two passes over the kernel's rows: every output finite (so is their sum: the pivots bound the forces far
-    # below overflow, and a NaN or an infinity anywhere makes the sum NaN or infinite), and the smaller pivot
-    finite = np.isfinite(solved @ np.ones(solved.shape[-1]))
+    none = {}  # the states with no loads at all: index -> why
+    given_finite = np.ones(shape, dtype=bool)  # the spindle's force and moments, where an output is not
+    if not finite.all():
+        k = np.nonzero(~finite)
+        finite[k] = np.isfinite(solved[k]).all(axis=-1)  # (a sum that overflowed)
+        given_finite[k] = np.isfinite(np.stack([a[k] for a in args[-6:-1]], axis=-1)).all(axis=-1)
     singular = np.minimum(up2, sp2) < RANK_TOLERANCE ** 2  # (False where a pivot is NaN)
-    for idx in zip(*np.nonzero(singular)):
+    for idx in zip(*np.nonzero(singular & given_finite)):
         if np.isfinite(up2[idx] + sp2[idx]):
             reasons[idx], determined[idx] = _singular_state(args, idx, x, rank)
+    names = ("X_r", "Y_r", "Z_r", "M_Wx_r", "M_Wz_r")
+    for idx in zip(*np.nonzero(~finite & ~singular)):  # no loads: why
+        if not (s["ok"][idx] and np.isfinite(up2[idx] + sp2[idx])):
+            none[idx] = "the state did not assemble (see the closure's reason)"
+        elif not given_finite[idx]:
+            none[idx] = ("the spindle's force or moments on the wheel are not finite: " +
+                         ", ".join(f"{n} = {a[idx]:g}" for n, a in zip(names, args[-6:-1]) if not np.isfinite(a[idx])))
+        else:
+            none[idx] = ("a member force is beyond the range of a double: the spindle's force and moments given are "
+                         "too large")
     bad = ~s["ok"]
-    if not finite.all():  # the states with a non-finite output: those whose pivots are not finite have no loads
-        bad = bad | ~np.isfinite(up2 + sp2)
     if bad.any():
-        x[bad] = np.nan
-        rank[bad] = 0
         for idx in zip(*np.nonzero(bad)):
-            reasons[idx] = "the state did not assemble (see the closure's reason)"
-            determined[idx] = np.zeros(15, dtype=bool)
+            none[idx] = "the state did not assemble (see the closure's reason)"
+    for idx, why in none.items():
+        x[idx] = np.nan
+        rank[idx] = 0
+        reasons[idx] = why
+        determined[idx] = np.zeros(15, dtype=bool)
     ok = (rank == 15) & finite if reasons else finite
     out = {n: x[..., j] for j, n in enumerate(UNKNOWNS)}
     out.update(rank=rank, ok=ok)
