@@ -368,3 +368,62 @@ def test_loads_of_the_wrong_sign_are_refused_as_the_command_line_refuses_them():
     with pytest.raises(ValueError, match="--rolling: must be a finite force ≥ 0 N, got nan"):
         loads.check_road_forces(rolling=np.nan, names={"rolling": "--rolling"}, finite=True)
     loads.check_road_forces(fz=np.array([0.0, np.nan]), rolling=np.inf, wheel_weight=0.0)  # a state's own reason
+
+
+def _number(text, before, after):
+    return float(text.split(before, 1)[1].split(after, 1)[0])
+
+
+def test_a_load_beyond_what_the_linkage_carries_says_the_most_it_can_and_where():
+    """The Sedan's spring law peaks near 255 mm of bump: a load above the peak is refused with the peak in newtons
+    and its travel (not with a closure reason about an iterate far outside the stroke); the peak is the real limit
+    (a load 0.5% below it settles, 0.5% above it does not) and at the travel given the spring carries it."""
+    for side in (1.0, -1.0):
+        st, ld = loads.corner(SEDAN, 40000.0, 0.0, 0.0, side)
+        assert not ld.ok and isinstance(ld.reason, str)
+        assert "more than the linkage can carry" in ld.reason and "travel target" not in ld.reason, ld.reason
+        most, at = _number(ld.reason, "at most ", " N"), 1e-3 * _number(ld.reason, " N, at ", " mm")
+        assert 30000 < most < 30600 and 0.245 < at < 0.265, ld.reason
+        assert loads.corner(SEDAN, 0.995 * most, 0.0, 0.0, side)[1].ok
+        assert "more than the linkage can carry" in loads.corner(SEDAN, 1.005 * most, 0.0, 0.0, side)[1].reason
+        at_peak = closure.solve(SEDAN, at, 0.0, side)
+        need = loads.solve(SEDAN, at_peak, loads.spindle_loads(SEDAN, at_peak, most)).F_S
+        push = SEDAN.spring_rate * (SEDAN.spring_free_length - at_peak.spring_length)
+        assert abs(need - push) < 1e-3 * push
+        assert st.ok and abs(st.wheel_travel) < 0.3  # the last iterate that assembled, within the stroke
+    # a spring so long that it pushes the unloaded wheel past its rebound: the least it carries
+    st, ld = loads.corner(SEDAN, 0.0, free_length=0.7)
+    assert not ld.ok and "less than the linkage carries" in ld.reason and "at least" in ld.reason, ld.reason
+
+
+def test_a_corner_out_of_iterations_says_so():
+    """3300 N is carried at 27.2 mm; with two iterations the corner has not converged, which is what it says."""
+    st, ld = loads.corner(SEDAN, 3300.0)
+    assert ld.ok and st.wheel_travel == pytest.approx(0.0272, abs=1e-4)
+    st, ld = loads.corner(SEDAN, 3300.0, max_iterations=2)
+    assert not ld.ok and ld.reason.startswith("not converged in 2 iterations"), ld.reason
+    assert "cannot carry" not in ld.reason and st.wheel_travel == pytest.approx(0.0272, abs=1e-3)
+
+
+def test_a_corner_input_that_is_not_finite_is_a_states_own_reason():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        st, ld = loads.corner(SEDAN, np.nan)
+        assert not ld.ok and np.isnan(st.wheel_travel) and isinstance(ld.reason, str) and "fz = nan" in ld.reason
+        st, ld = loads.corner(SEDAN, np.array([3000.0, np.nan, 3000.0]), wheel_weight=np.array([0.0, 0.0, np.inf]))
+        assert list(ld.ok) == [True, False, False] and np.isnan(st.wheel_travel[1:]).all()
+        assert ld.reason[0] == "" and "fz = nan" in ld.reason[1] and "wheel_weight = inf" in ld.reason[2]
+        assert st.wheel_travel[0] == loads.corner(SEDAN, 3000.0)[0].wheel_travel
+
+
+@pytest.mark.parametrize("kw,message", [(dict(spring_rate=-1.0), "spring_rate must be"),
+                                        (dict(spring_rate=1e300), "spring_rate must be"),
+                                        (dict(free_length=np.nan), "free_length must be"),
+                                        (dict(tolerance=0.0), "tolerance"), (dict(tolerance=np.nan), "tolerance"),
+                                        (dict(max_iterations=0), "max_iterations"),
+                                        (dict(max_iterations=2.5), "max_iterations")])
+def test_corner_arguments_wrong_for_the_whole_call_are_a_value_error_naming_them(kw, message):
+    with pytest.raises(ValueError, match=message):
+        loads.corner(SEDAN, 3000.0, **kw)

@@ -333,12 +333,29 @@ def corner(g: DoubleWishbone, fz, fy=0.0, steering=0.0, side=1.0, *, spring_rate
     force there.
 
     spring_rate: k_S [N/m] (default: the geometry's, from its file); free_length: l_S(0) [m] (default the
-    geometry's).  Returns (closure state, Loads) at the travel found; each state's ``travel`` is in the
-    state's ``wheel_travel``.  A state whose load the spring cannot carry within the linkage's travel is
-    not ok and its reason says so.  Newton's method on the travel, the derivative from the closure's
-    generated Jacobian (dl_S/d travel) with the spring rate; converged when the spring's force and the
-    force the balances ask of it agree to ``tolerance`` relative."""
+    geometry's); each within the bounds a geometry's are held to (``geometry.LIMITS``), or a ValueError.  fz,
+    rolling and wheel_weight ≥ 0 (:func:`check_road_forces`); tolerance > 0; max_iterations ≥ 1.  Every input
+    broadcasts as the states' shape; scalars give scalars.  Returns (closure state, Loads) at the travel
+    found; each state's travel is in the state's ``wheel_travel``.
+
+    Newton's method on the travel from the design pose, the derivative from the closure's generated Jacobian
+    (dl_S/d travel) with the spring rate; an iterate that does not assemble is taken back halfway to the last
+    one that did (each such step one of the iterations); converged when the spring's force and the force the
+    balances ask of it agree to ``tolerance`` relative.  A state that is not ok says why, in ``reason``:
+
+    * an input that is not finite (named), the state NaN;
+    * a load beyond what the linkage can carry with this spring: the spring law's peak over the stroke that
+      assembles (the tyre load it carries at each travel, with the state's fy, steering and side, on the
+      stretch of the stroke around the design pose where more load asks more of the spring), in newtons,
+      with the travel where it peaks; or a load below the least it carries there (the spring would push the
+      wheel past its rebound);
+    * not converged in max_iterations iterations, with how far from it the last iterate is;
+    * the state's own reason where the corner does not assemble at this steering, or its balances do not
+      determine the spring's force.
+
+    A state that is not ok is returned at its last iterate that assembled (NaN if none did)."""
     from frontwheel import closure
+    from frontwheel.geometry import LIMITS
 
     k = g.spring_rate if spring_rate is None else spring_rate
     l0 = g.spring_free_length if free_length is None else free_length
@@ -346,27 +363,137 @@ def corner(g: DoubleWishbone, fz, fy=0.0, steering=0.0, side=1.0, *, spring_rate
         raise ValueError("the spring law needs a spring rate and a free length: give spring_rate= (N/m) and "
                          "free_length= (m), the geometry has " + ("neither" if k is None and l0 is None else
                                                                    "no rate" if k is None else "no free length"))
-    if not (np.isfinite(k) and k > 0 and np.isfinite(l0) and l0 > 0):
-        raise ValueError(f"spring_rate and free_length must be positive and finite, not {k!r}, {l0!r}")
-    fz, fy, steering, side = np.broadcast_arrays(*(np.asarray(v, dtype=np.float64) for v in (fz, fy, steering, side)))
-    travel = np.zeros(fz.shape)
-    done = np.zeros(fz.shape, dtype=bool)
-    for _ in range(max_iterations):
-        st = closure.solve(g, travel, steering, side)
-        ld = solve(g, st, spindle_loads(g, st, fz, fy, rolling=rolling, camber_thrust=camber_thrust,
-                                        wheel_weight=wheel_weight))
+    for name, v, (lo, hi), unit in (("spring_rate", k, LIMITS["spring_rate"], "N/m"),
+                                    ("free_length", l0, (LIMITS["min_link"], LIMITS["max_link"]), "m")):
+        if isinstance(v, bool) or not isinstance(v, (int, float, np.integer, np.floating)) or not lo <= v <= hi:
+            raise ValueError(f"{name} must be a number from {lo:g} to {hi:g} {unit} (a real spring's), not {v!r}")
+    if not (isinstance(tolerance, (int, float, np.integer, np.floating)) and 0 < tolerance < 1):
+        raise ValueError(f"tolerance must be a relative tolerance between 0 and 1, not {tolerance!r}")
+    if isinstance(max_iterations, bool) or not isinstance(max_iterations, (int, np.integer)) or max_iterations < 1:
+        raise ValueError(f"max_iterations must be a whole number of iterations, at least 1, not {max_iterations!r}")
+    check_road_forces(fz=fz, rolling=rolling, wheel_weight=wheel_weight)
+    inputs = dict(fz=fz, fy=fy, steering=steering, side=side, rolling=rolling, camber_thrust=camber_thrust,
+                  wheel_weight=wheel_weight)
+    given = dict(zip(inputs, np.broadcast_arrays(*(np.asarray(v, dtype=np.float64) for v in inputs.values()))))
+    inputs = {n: np.atleast_1d(v) for n, v in given.items()}  # (a single state solved as one of one)
+    fz = inputs["fz"]
+    shape = fz.shape
+    not_finite = np.zeros(shape, dtype=bool)
+    for v in inputs.values():
+        not_finite |= ~np.isfinite(v)
+
+    def settle(travel, v=inputs):
+        st = closure.solve(g, travel, v["steering"], v["side"])
+        ld = solve(g, st, spindle_loads(g, st, v["fz"], v["fy"], rolling=v["rolling"], camber_thrust=v["camber_thrust"],
+                                        wheel_weight=v["wheel_weight"]))
         push = k * (l0 - np.asarray(st.spring_length))
-        need = np.asarray(ld.F_S)
+        return st, ld, np.asarray(ld.F_S), push
+
+    travel = np.where(not_finite, np.nan, 0.0)
+    good = np.full(shape, np.nan)  # the last iterate that assembled, and what the balances asked there
+    good_need = np.full(shape, np.nan)
+    done = np.zeros(shape, dtype=bool)
+    dead = not_finite.copy()  # the states that cannot go on: an input not finite, no state to go from
+    for _ in range(max_iterations):
+        st, ld, need, push = settle(travel)
         err = need - push
-        done = np.abs(err) <= tolerance * np.maximum(np.abs(need), 1.0)
-        if np.all(done | ~np.isfinite(err)):
+        assembled = np.asarray(ld.ok)
+        done = assembled & (np.abs(err) <= tolerance * np.maximum(np.abs(need), 1.0))
+        dead |= ~assembled & np.isnan(good)
+        if np.all(done | dead):
             break
-        # d(err)/d(travel) ≈ -d(push)/d(travel) = k dl_S/d(travel): the balances' own change with travel is
-        # small beside the spring's
-        step = err / (k * np.asarray(st.spring_rate))
-        travel = np.where(done, travel, travel - step)
-    ok = np.asarray(ld.ok) & done
-    reason = np.where(ok, "", np.where(np.asarray(ld.ok), "the spring cannot carry the load within the linkage's "
-                                       "travel (Newton did not converge)", ld.reason))
+        # d(err)/d(travel) = d(need)/d(travel) - d(push)/d(travel): the spring's part k dl_S/d(travel) from the
+        # closure's Jacobian, the balances' own from this iterate and the last that assembled, taken where the
+        # sum has the spring's sign and at least a tenth of its size (near the peak of what the linkage carries
+        # the two cancel, and past it they change sign: there the spring's part alone)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            spring = k * np.asarray(st.spring_rate)
+            slope = spring + (need - good_need) / (travel - good)
+            slope = np.where(np.isfinite(slope) & (slope <= 0.1 * spring), slope, spring)
+            step = err / slope
+        good_need = np.where(assembled, need, good_need)
+        good = np.where(assembled, travel, good)
+        travel = np.where(done | dead, travel, np.where(assembled, travel - step, (travel + good) / 2))
+    ok = done & ~dead
+    final = np.where(ok | np.isnan(good), travel, good)
+    if not np.array_equal(final, travel, equal_nan=True):  # a state not ok: at its last iterate that assembled
+        st, ld, need, push = settle(final)
+    reason = np.full(shape, "", dtype=object)
+    closure_reason, loads_reason = np.asarray(st.reason), np.asarray(ld.reason)
+    wrong = ~ok & ~dead
+    for idx in zip(*np.nonzero(not_finite)):
+        names = ", ".join(f"{n} = {v[idx]:g}" for n, v in inputs.items() if not np.isfinite(v[idx]))
+        reason[idx] = f"an input is not finite: {names}"
+    for idx in zip(*np.nonzero(dead & ~not_finite)):
+        reason[idx] = (f"the corner does not assemble at this steering: {closure_reason[idx]}" if not np.asarray(st.ok)[idx]
+                       else f"the balances do not give the spring's force: {loads_reason[idx]}")
+    if wrong.any():
+        reach = _carried_range(g, k, l0, {n: v[wrong] for n, v in inputs.items() if n != "fz"})
+        for j, idx in enumerate(zip(*np.nonzero(wrong))):
+            most, at_most, least, at_least, lo, hi = reach[j]
+            stroke = (f"the spring law's peak over the stroke that assembles, {1e3 * lo:.0f} to {1e3 * hi:.0f} mm of "
+                      f"wheel travel, with this fy, steering and side")
+            if np.isfinite(most) and fz[idx] > most:
+                reason[idx] = (f"the load fz = {fz[idx]:.0f} N is more than the linkage can carry with this spring: at "
+                               f"most {most:.0f} N, at {1e3 * at_most:.0f} mm of wheel travel ({stroke})")
+            elif np.isfinite(least) and fz[idx] < least:
+                reason[idx] = (f"the load fz = {fz[idx]:.0f} N is less than the linkage carries with this spring: at "
+                               f"least {least:.0f} N, at {1e3 * at_least:.0f} mm of wheel travel (the spring would push "
+                               f"the wheel past the stroke that assembles, {1e3 * lo:.0f} to {1e3 * hi:.0f} mm)")
+            else:
+                reason[idx] = (f"not converged in {max_iterations} iterations: at {1e3 * final[idx]:.1f} mm of wheel "
+                               f"travel the spring gives {push[idx]:.0f} N and the balances ask {need[idx]:.0f} N of it "
+                               f"(give max_iterations= more)")
+    if given["fz"].shape == ():  # scalars in, scalars out
+        st, ld, _, _ = settle(final[0], given)
+        ok, reason = ok[0], reason[0]
     ld.fields["ok"], ld.fields["reason"] = ok, reason
     return st, ld
+
+
+# the carried-load curve: its grid's spacing over the corner's reach
+CARRIED_STEP = 1e-3  # m
+
+
+def _carried_range(g, k, l0, cases):
+    """For each case (its fy, steering, side, rolling, camber_thrust, wheel_weight: arrays (m,)), the tyre load
+    the spring law carries at each wheel travel of a grid over the corner's reach, on the stretch around the
+    design pose that assembles and is regular (more tyre load asks more of the spring, which compresses in
+    bump): its largest and least values with their travels (the peak found to second order between the grid's
+    points), and the stretch's ends.  Returns (m, 6): most, its travel, least, its travel, lo, hi (NaN where
+    the design travel itself is not regular).  The balances are linear in fz, so one solve at fz = 0 and one
+    at fz = 1 give the load carried at every travel: fz = (k (l0 - l_S) - F_S(0)) / (F_S(1) - F_S(0))."""
+    from frontwheel import closure
+
+    d = describe(g)
+    reach = d.l_L + float(np.linalg.norm(d.points["k"] - d.points["a"]))  # |K - O| at most: the wheel centre's
+    low, high = -reach - d.points["k"][2], reach - d.points["k"][2]  # travel within these, whatever the linkage
+    t = CARRIED_STEP * np.arange(np.ceil(low / CARRIED_STEP), np.floor(high / CARRIED_STEP) + 1)
+    keys = np.stack([cases[n] for n in ("fy", "steering", "side", "rolling", "camber_thrust", "wheel_weight")], -1)
+    unique, which = np.unique(keys, axis=0, return_inverse=True)
+    out = np.full((len(unique), 6), np.nan)
+    zero = int(np.argmin(np.abs(t)))
+    for c, (fy, steering, side, rolling, camber_thrust, wheel_weight) in enumerate(unique):
+        st = closure.solve(g, t, steering, side)
+        road = dict(rolling=rolling, camber_thrust=camber_thrust, wheel_weight=wheel_weight)
+        n0 = np.asarray(solve(g, st, spindle_loads(g, st, 0.0, fy, **road)).F_S)
+        n1 = np.asarray(solve(g, st, spindle_loads(g, st, 1.0, fy, **road)).F_S) - n0
+        with np.errstate(invalid="ignore", divide="ignore"):
+            regular = np.asarray(st.ok) & (n1 > 0) & (np.asarray(st.motion_ratio) > 0)
+            carried = (k * (l0 - np.asarray(st.spring_length)) - n0) / n1
+        if not regular[zero]:
+            continue
+        stops = np.flatnonzero(~regular)
+        a = stops[stops < zero].max(initial=-1) + 1
+        b = stops[stops > zero].min(initial=t.size) - 1
+        f = carried[a:b + 1]
+        out[c, 4:] = t[a], t[b]
+        for col, j in ((0, int(np.argmax(f))), (2, int(np.argmin(f)))):
+            value, at = f[j], t[a + j]
+            if 0 < j < f.size - 1:  # a parabola through the grid's three points about the extreme
+                curve = f[j - 1] - 2 * f[j] + f[j + 1]
+                if curve != 0:
+                    value = f[j] - (f[j - 1] - f[j + 1]) ** 2 / (8 * curve)
+                    at = t[a + j] + CARRIED_STEP * (f[j - 1] - f[j + 1]) / (2 * curve)
+            out[c, col:col + 2] = value, at
+    return out[which.ravel()]
