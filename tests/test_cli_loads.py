@@ -113,3 +113,24 @@ def test_the_command_line_refuses_the_road_forces_by_the_apis_own_rule(tmp_path,
     assert run("sedan", "--fz", "-100", "--csv", tmp_path / "x.csv") == 2
     assert "frontwheel loads: --fz: the API's own words" in capsys.readouterr().err
     assert seen and seen[0]["names"]["wheel_weight"] == "--wheel-weight" and seen[0]["finite"]
+
+
+def test_ball_joint_travel_keeps_the_wheel_centres_travel_as_solved(tmp_path):
+    """--ball-joint: the help says the CSV then has the wheel centre's travel as solved; so it has, beside Δz_a."""
+    out = tmp_path / "b.csv"
+    assert run("sedan", "--ball-joint", "--travel", "-30:30:30", "--fz", "3000", "--csv", out) == 0
+    rows = read(out)
+    assert [float(r["dz_a_mm"]) for r in rows] == [-30.0, 0.0, 30.0]
+    c = closure.solve(geo.example("sedan"), np.array([-0.03, 0.0, 0.03]), 0.0, 1.0, travel_of="ball")
+    np.testing.assert_allclose([float(r["wheel_travel_mm"]) for r in rows], 1e3 * c.wheel_travel, atol=1e-8)
+    assert list(rows[0])[:3] == ["side", "wheel_travel_mm", "dz_a_mm"]
+
+
+def test_loads_without_a_tyre_load_says_so(tmp_path, capsys):
+    """No --fz: every member force is 0 (or the wheel's weight's); the command says that no load was given."""
+    out = tmp_path / "z.csv"
+    assert run("sedan", "--csv", out) == 0
+    err = capsys.readouterr().err
+    assert "no --fz" in err and "give --fz" in err and "wrote 1 states" in err
+    assert run("sedan", "--fz", "0", "--csv", out) == 0  # a load of 0 asked for: no warning
+    assert "warning" not in capsys.readouterr().err

@@ -336,6 +336,10 @@ def loads_command(args) -> int:
                                 names={"fz": "--fz", "rolling": "--rolling", "wheel_weight": "--wheel-weight"})
     except ValueError as exc:
         raise UsageError(str(exc)) from None
+    if args.fz is None:
+        args.fz = np.array([0.0])
+        print(f"{PROG}: warning: no --fz: the tyre carries no load (fz = 0 N), so the members carry only what --fy, "
+              f"--rolling and --wheel-weight give them; give --fz N for the tyre's load", file=sys.stderr)
     return _run(args, g, lambda f: _write_loads(g, args, pitman, travel, steer, f))
 
 
@@ -434,7 +438,7 @@ def _write_loads(g, args, pitman, travel, steer, f):
     progress = Progress(total, sys.stderr, args.progress if args.progress is not None
                         else (total > 200_000 and sys.stderr.isatty()))
     skip = {"pitman_deg"} if not pitman else set()
-    skip |= {"wheel_travel_mm"} if args.ball_joint else {"dz_a_mm"}
+    skip |= set() if args.ball_joint else {"dz_a_mm"}  # (with --ball-joint the wheel centre's travel as solved too)
     cols = [c for c in LOAD_COLUMNS if c not in skip]
     failed = 0
     w = csv.writer(f)
@@ -447,7 +451,8 @@ def _write_loads(g, args, pitman, travel, steer, f):
                               rates=False, jobs=args.jobs)
             ld = loads.solve(g, c, loads.spindle_loads(g, c, fz[sl], fy[sl], rolling=args.rolling,
                                                        wheel_weight=args.wheel_weight))
-            table = {"wheel_travel_mm": t[sl], "dz_a_mm": t[sl], "fz_N": fz[sl], "fy_N": fy[sl],
+            table = {"wheel_travel_mm": 1e3 * np.asarray(c.wheel_travel) if args.ball_joint else t[sl], "dz_a_mm": t[sl],
+                     "fz_N": fz[sl], "fy_N": fy[sl],
                      "rack_mm": 1e3 * g.steering.link_translation(steering[sl])[..., 1] if pitman else s[sl],
                      "pitman_deg": s[sl]}
             for col in cols:
@@ -495,8 +500,8 @@ def build_parser():
                         epilog=columns_help({n: c[1:] for n, c in LOAD_COLUMNS.items()}),
                         formatter_class=argparse.RawDescriptionHelpFormatter, allow_abbrev=False)
     _state_options(ld)
-    ld.add_argument("--fz", type=lambda x: parse_range(x, "--fz"), default=np.array([0.0]), metavar="A:B:STEP",
-                    help="the tyre's vertical load, N, ≥ 0 (default 0)")
+    ld.add_argument("--fz", type=lambda x: parse_range(x, "--fz"), default=None, metavar="A:B:STEP",
+                    help="the tyre's vertical load, N, ≥ 0 (default 0, with a warning: the tyre then carries nothing)")
     ld.add_argument("--fy", type=lambda x: parse_range(x, "--fy"), default=np.array([0.0]), metavar="A:B:STEP",
                     help="the cornering force at the contact centre, N, + = to the vehicle's left on either wheel "
                     "(default 0)")
