@@ -427,3 +427,40 @@ def test_a_corner_input_that_is_not_finite_is_a_states_own_reason():
 def test_corner_arguments_wrong_for_the_whole_call_are_a_value_error_naming_them(kw, message):
     with pytest.raises(ValueError, match=message):
         loads.corner(SEDAN, 3000.0, **kw)
+
+
+def test_camber_thrust_acts_along_the_wheels_own_lateral_axis_and_fy_along_body_y():
+    """What spindle_loads' docstring says of the two lateral forces: fy along body y whatever the steer, S_C normal
+    to the wheel's heading on the road (turned with it); the spindle holds the wheel against each."""
+    assert "the wheel's own lateral axis on the road" in " ".join(loads.spindle_loads.__doc__.split())
+    for side in (1.0, -1.0):
+        st = closure.solve(SEDAN, 0.02, side * 0.02, side)
+        m_r = fw.wheel_frame(st.alpha, st.sigma, st.side)
+        alpha_R = fw.ground_steer_angle(st.alpha, st.sigma, 0.0, 0.0, side)  # the wheel's heading on the road
+        heading = np.array([np.cos(alpha_R), side * np.sin(alpha_R), 0.0])
+        assert abs(alpha_R) > np.radians(5)
+        for kw, along in ((dict(fy=1000.0), np.array([0.0, side, 0.0])),
+                          (dict(camber_thrust=1000.0), np.array([-side * heading[1], side * heading[0], 0.0]))):
+            f = loads.spindle_loads(SEDAN, st, 0.0, **dict(dict(fy=0.0), **kw))
+            spindle = m_r.T @ np.array([f["X_r"], f["Y_r"], f["Z_r"]])  # on the wheel, xyz of the side
+            np.testing.assert_allclose(-spindle, 1000.0 * along, atol=1e-9)
+
+
+def test_the_moment_about_the_spin_axis_the_free_bearing_drops_is_the_size_the_docstring_says():
+    """spindle_loads' docstring gives the size of the road force's moment about the spin axis that no member
+    carries (the wheel turns freely on its bearing): measured here as it says (fy = 3 kN, fz = 3300 N, ±80 mm of
+    travel, the Sedan at up to 20 mm of rack, the HMMWV at up to 20° of Pitman arm, both sides)."""
+    doc = " ".join(loads.spindle_loads.__doc__.split())
+    for g, steer, words in ((SEDAN, np.linspace(-0.02, 0.02, 41), "N m on the Sedan"),
+                            (geometry.example("hmmwv"), np.radians(np.linspace(-20, 20, 41)), "N m on the HMMWV")):
+        said = float(doc.split(words)[0].split()[-1])
+        for side in (1.0, -1.0):
+            t, s = np.meshgrid(np.linspace(-0.08, 0.08, 17), steer, indexing="ij")
+            st = closure.solve(g, t.ravel(), side * s.ravel(), side, rates=False)
+            assert np.all(st.ok)
+            road = road_forces(st, 3300.0, 3000.0)
+            spin = np.sum(np.cross(np.asarray(st.E) - np.asarray(st.K), road) * np.asarray(st.spindle), -1)
+            assert round(np.abs(spin).max()) == said, (words, np.abs(spin).max())
+            # and none of it reaches the upright: the spindle's moments have no part about the spin axis
+            f = loads.spindle_loads(g, st, 3300.0, 3000.0)
+            assert "M_Wy_r" not in f

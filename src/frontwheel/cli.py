@@ -18,6 +18,8 @@ make a grid (travel varies slowest, then steering, fz, fy).  A sweep has at most
 ``loads`` solves each state's linkage (as ``sweep``) and then the balances (49)-(62) for the force in every
 member (``frontwheel.loads``), the wheel at rest with the road's forces at its contact centre: fz the
 vertical load, fy the cornering force (left positive on either wheel), --rolling the rolling resistance.
+The wheel turns freely on its bearing: the road force's moment about its spin axis (large on a steered
+wheel: see frontwheel.loads.spindle_loads) is the wheel's, and no member carries it.
 
 Bad input (a geometry, a range, an output it cannot write) is one line on standard error and exit
 status 2; an interrupted sweep (Ctrl-C, SIGTERM) exits 130.  Either way nothing is left at OUT: the
@@ -94,8 +96,8 @@ _LOAD_INPUTS = ("side", "wheel_travel_mm", "dz_a_mm", "rack_mm", "pitman_deg")
 LOAD_COLUMNS = {
     **{c: (None, COLUMNS[c][2], COLUMNS[c][3]) for c in _LOAD_INPUTS},
     "fz_N": (None, "N", "the road's vertical force on the tyre (the tyre load), at the contact centre"),
-    "fy_N": (None, "N", "the cornering force at the contact centre, along the road across the travel, + = to the "
-             "vehicle's left on either wheel"),
+    "fy_N": (None, "N", "the cornering force at the contact centre, along the road across the travel (body y, "
+             "whatever the steer), + = to the vehicle's left on either wheel"),
     "X_L_N": ("X_L", "N", "lower ball joint A: the lower arm's force on the upright along x_L (the arm's pivot axis, "
               "forward)"),
     "Y_L_N": ("Y_L", "N", "the same along y_L (along the arm, pivot -> A: + pushes the upright outward)"),

@@ -171,15 +171,24 @@ def spindle_loads(g: DoubleWishbone, state, fz, fy=0.0, *, rolling=0.0, camber_t
     forces at the contact centre E (the closure's, one tyre radius below K in the wheel plane), by (34)-(39).
 
     fz: the road's vertical reaction N [N] (the tyre load, ≥ 0); fy: the cornering force C [N], along the road
-    normal to the travel, which is the vehicle's straight ahead whatever the steer (θ_W = 0), positive to the
-    vehicle's LEFT on either wheel (a left turn loads both wheels with fy > 0); rolling: the rolling resistance R
-    [N], against that travel, ≥ 0 (with the wheel free on its bearing its moment about the spin axis is the
-    wheel's to take, (38): a braking force reacted by the upright is another load, not this one);
-    camber_thrust: S_C [N], left positive; wheel_weight: W_W [N] of the wheel (acting at K).  The road is the
-    body's xy plane (no roll, no pitch), the travel straight ahead (θ_W = 0), the tyre rigid (Δ = 0, r_e = r)
-    and the forces act at E itself (d'' = d''' = d* = 0); no accelerations, no gyroscopic moment.  Returns
-    {name: array}: X_r, Y_r, Z_r [N] and M_Wx_r, M_Wz_r [N m], wheel axes (4), the moments in the side's
-    own coordinate sense, as ``member_loads`` takes them."""
+    normal to the travel, which is the vehicle's straight ahead whatever the steer (θ_W = 0): along the body's
+    y, positive to the vehicle's LEFT on either wheel (a left turn loads both wheels with fy > 0); rolling: the
+    rolling resistance R [N], against that travel, ≥ 0; camber_thrust: S_C [N] of (26), (65), along the
+    wheel's own lateral axis on the road (normal to the wheel's heading there, α_R: it turns with the steer,
+    where fy stays along body y), positive to the vehicle's left; wheel_weight: W_W [N] of the wheel (acting at
+    K), ≥ 0.  Each broadcasts with the states; one that is not finite makes its state's loads NaN, and
+    :func:`solve` says so (ok False).  The road is the body's xy plane (no roll, no pitch), the travel straight
+    ahead (θ_W = 0), the tyre rigid (Δ = 0, r_e = r) and the forces act at E itself (d'' = d''' = d* = 0);
+    no accelerations, no gyroscopic moment.  Returns {name: array}: X_r, Y_r, Z_r [N] and M_Wx_r, M_Wz_r
+    [N m], wheel axes (4), the moments in the side's own coordinate sense, as ``member_loads`` takes them.
+
+    The wheel turns freely on its bearing: the road force's moment about the spin axis is the wheel's to take,
+    (38), and no member carries it (the spindle's moments are about x_r and z_r alone); a drive or brake torque
+    reacted by the upright is another load, not this one.  It is not small on a steered wheel: fy and R, along
+    the body's y and x, have parts along the wheel's heading (fy sin α_R, R cos α_R), and their moment about the
+    spin axis through K is about the tyre radius times those.  With fy = 3 kN (fz = 3300 N, R = 0) over ±80 mm
+    of wheel travel it is up to 224 N m on the Sedan with up to 20 mm of rack (13.2° of steer) and 450 N m on
+    the HMMWV with up to 20° of Pitman arm (18.7° of steer; 1137 N m at its 50° limit), on either wheel."""
     check_road_forces(fz=fz, rolling=rolling, wheel_weight=wheel_weight)
     _, s = _state_arrays(g, state)
     u, alpha, sigma = s["side"], s["alpha"], s["sigma"]
