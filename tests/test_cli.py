@@ -213,6 +213,8 @@ def _files(tmp):
     (tmp / "nested.json").write_text("[" * 200000 + "]" * 200000)
     (tmp / "bignum.json").write_text(re.sub(r'"Free Length":\s*0.51', '"Free Length": ' + "9" * 400, sedan))
     (tmp / "bools.json").write_text(sedan.replace("[0.0, 0.7700, -0.3200]", "[false, true, true]", 1))
+    shock = sedan.index('"Shock"')  # the shock's hardpoints, which are not read (the spring's are)
+    (tmp / "shock.json").write_text(sedan[:shock] + sedan[shock:].replace("[-0.04, 0.5200, 0.2300]", "[false, true, true]", 1))
     (tmp / "strings.json").write_text(sedan.replace("[0.0, 0.7700, -0.3200]", '["0", "0.77", "-0.32"]', 1))
     (tmp / "camber.json").write_text(re.sub(r'"Camber Angle \(deg\)":\s*0', '"Camber Angle (deg)": 90', sedan))
     (tmp / "commas.json").write_text(sedan.replace("]", ",]", 1))
@@ -250,6 +252,7 @@ HOSTILE = [
         ("nested", ": not valid here: JSON nested too deeply"), ("bignum", ": not valid JSON (the number '999"),
         ("bools", ": Lower Control Arm / Location Upright (lower ball joint A): expected three"),
         ("strings", ": Lower Control Arm / Location Upright (lower ball joint A): expected three"),
+        ("shock", ": Shock / Location Chassis: expected three numbers"),
         ("camber", ": camber_deg: 90° is beyond ±15°"), ("commas", ": not valid JSON"))),
     (["steering5.toml", "--csv", "o.csv"], "steering5.toml: steering: expected a table"),
     # the command line

@@ -356,3 +356,28 @@ def test_missing_radius_is_its_own_error():
         geo.example("generic")
     with pytest.raises(geo.MissingRadius):
         geo.from_chrono(DATA / "Sedan_DoubleWishbone.json", None)
+
+
+@pytest.mark.parametrize("section,key", [("Shock", "Location Chassis"), ("Shock", "Location Arm"),
+                                         ("Spindle", "COM"), ("Upright", "COM")])
+@pytest.mark.parametrize("value", [[False, True, True], ["0", "0.5", "0.2"], [0.1, 0.2], [0.1, 0.2, 0.3, 0.4], 5.0])
+def test_every_point_of_a_chrono_file_must_be_three_numbers_even_one_not_read(tmp_path, section, key, value):
+    """The shock's hardpoints (the spring's are read, the shock's not) and the bodies' centres of mass: Chrono
+    reads them as vectors, and booleans or strings are not numbers."""
+    def edit(d):
+        d[section][key] = value
+    where = f"{section} / {key}"
+    p = _chrono(tmp_path, edit)
+    with pytest.raises(geo.GeometryError, match=where):
+        geo.from_chrono(p, 0.3)
+
+
+def test_every_point_of_a_pitman_file_must_be_three_numbers(tmp_path):
+    for section, key in (("Tierod Locations", "Pitman Side"), ("Universal Joint", "Direction Arm"),
+                         ("Steering Link", "COM")):
+        d = json.loads((DATA / "HMMWV_PitmanArm.json").read_text())
+        d[section][key] = [False, True, True]
+        p = tmp_path / "pitman.json"
+        p.write_text(json.dumps(d))
+        with pytest.raises(geo.GeometryError, match=f"{section} / {key}"):
+            geo.pitman_from_chrono(p)

@@ -19,7 +19,8 @@ corner's motion depends on (a state of :mod:`frontwheel.closure` carries its geo
 :mod:`frontwheel.loads` refuses it with another).
 
 Every problem with the input raises :class:`GeometryError` naming the point
-(a missing field, a non-finite value, coincident pivots, a zero-length
+(a missing field, a non-finite value, a point of a Chrono file that is not three
+numbers, read here or not, coincident pivots, a zero-length
 link, a ball joint on its arm's axis), the file (not UTF-8 text, not JSON
 as Chrono reads it, nested too deeply), or the bound in :data:`LIMITS` that
 no real corner exceeds (camber, toe, tyre radius, link lengths).
@@ -330,6 +331,18 @@ def fingerprint(g: DoubleWishbone) -> str:
 # --- Chrono JSON ------------------------------------------------------------------------------------
 
 
+def _check_vectors(d, where):
+    """Every point and direction of a Chrono file, read here or not (the shock's hardpoints, the bodies' centres of
+    mass, a steering's tie-rod locations and joint directions): three finite numbers, as Chrono reads them
+    (ReadVectorJSON), and not booleans or strings."""
+    for section, node in d.items():
+        if not isinstance(node, dict):
+            continue
+        for key, value in node.items():
+            if section == "Tierod Locations" or key == "COM" or key.startswith(("Location", "Direction")):
+                _point(value, f"{where}: {section} / {key}", bound=False)
+
+
 def _get(d, path, where):
     node = d
     for key in path:
@@ -462,9 +475,11 @@ def pitman_from_chrono(path, steering_location=(0.0, 0.0, 0.0), steering_orienta
     # Chrono's PitmanArm reads "Maximum Angle" in degrees; some files spell it "Maximum Angle (deg)"
     max_angle = rev.get("Maximum Angle (deg)", rev.get("Maximum Angle"))
     try:
-        return _pitman(place, turn, rev, univ, idler, max_angle, where)
+        steering = _pitman(place, turn, rev, univ, idler, max_angle, where)
     except GeometryError as exc:
         raise GeometryError(exc if str(exc).startswith(where) else f"{where}: {exc}") from None
+    _check_vectors(d, where)
+    return steering
 
 
 def _pitman(place, turn, rev, univ, idler, max_angle, where) -> PitmanSteering:
@@ -494,6 +509,7 @@ def from_chrono(path, radius, steering=None, name=None, source=None) -> DoubleWi
                             where)
     pts = {name_: _point(_get(d, jpath, where), f"{where}: {' / '.join(jpath)} ({what})")
            for name_, (jpath, what) in POINTS.items()}
+    _check_vectors(d, where)
     free = d.get("Spring", {}).get("Free Length")
     rate = d.get("Spring", {}).get("Spring Coefficient")  # a linear spring; a curve ("Spring Curve Data") is not read
     try:
