@@ -377,3 +377,13 @@ def test_jobs_must_be_a_positive_whole_number(bad, capsys):
     with pytest.raises(SystemExit) as e:
         cli.main(["sweep", "sedan", "--jobs", bad, "--csv", "-"])
     assert e.value.code == 2 and "--jobs" in capsys.readouterr().err
+
+
+def test_a_closed_pipe_is_a_silent_exit():
+    """A sweep piped into `head`: the reader goes away; as Unix tools do, the command stops without a word, its
+    status 141 (128 + SIGPIPE, as a shell reports a command a closed pipe stopped)."""
+    p = _cli("sedan", "--travel", "-100:100:0.01", "--csv", "-")
+    assert p.stdout.readline().startswith("side,")
+    p.stdout.close()
+    err = p.stderr.read()
+    assert p.wait(timeout=60) == 141 and err == "", err

@@ -22,7 +22,8 @@ The wheel turns freely on its bearing: the road force's moment about its spin ax
 wheel: see frontwheel.loads.spindle_loads) is the wheel's, and no member carries it.
 
 Bad input (a geometry, a range, an output it cannot write) is one line on standard error and exit
-status 2; an interrupted sweep (Ctrl-C, SIGTERM) exits 130.  Either way nothing is left at OUT: the
+status 2; an interrupted sweep (Ctrl-C, SIGTERM) exits 130; a pipe its reader closed (``| head``) stops it
+without a word, status 141 (128 + SIGPIPE, as the Unix tools).  Either way nothing is left at OUT: the
 CSV is written to a temporary file beside it and renamed only when complete.
 """
 from __future__ import annotations
@@ -46,6 +47,7 @@ from frontwheel.geometry import EXAMPLES, GeometryError, MissingRadius, PitmanSt
 
 PROG = "frontwheel sweep"  # the command's name in its messages (main sets it to the subcommand's)
 MAX_STATES = 10_000_000  # states in one sweep: beyond this a sweep is a mistake, not a question
+CLOSED_PIPE = 128 + 13  # the status on a closed pipe (128 + SIGPIPE, as a shell reports a command a closed pipe stopped)
 DEG = 180 / math.pi
 
 # column -> (closure output, factor, unit, what it is and its sign)
@@ -353,9 +355,11 @@ def _run(args, g, write) -> int:
         out.commit()
     except OSError as exc:
         out.discard()
-        if out.file is sys.stdout:
-            if isinstance(exc, BrokenPipeError) or exc.errno == errno.EPIPE:
+        if isinstance(exc, BrokenPipeError) or exc.errno == errno.EPIPE:  # the reader went away (`| head`)
+            if out.file is sys.stdout:
                 _silence_stdout()
+            return CLOSED_PIPE
+        if out.file is sys.stdout:
             raise UsageError(f"cannot write standard output: {exc.strerror or exc}; the CSV there is incomplete"
                              ) from None
         raise UsageError(f"cannot write {out.name}: {exc.strerror or exc}; nothing written to {out.name}") from None
