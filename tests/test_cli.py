@@ -1,6 +1,7 @@
 """`frontwheel sweep`: every shipped data set, the CSV's columns and units, ranges, errors."""
 import csv
 import math
+import os
 import re
 import subprocess
 import sys
@@ -387,3 +388,27 @@ def test_a_closed_pipe_is_a_silent_exit():
     p.stdout.close()
     err = p.stderr.read()
     assert p.wait(timeout=60) == 141 and err == "", err
+
+
+def _closing(fd):
+    def close():
+        os.close(fd)
+    return close
+
+
+def test_a_closed_standard_output_is_one_line_and_status_2(tmp_path):
+    p = subprocess.run([sys.executable, "-m", "frontwheel", "sweep", "sedan", "--csv", "-"], stderr=subprocess.PIPE,
+                       text=True, timeout=60, preexec_fn=_closing(1))
+    assert p.returncode == 2 and p.stderr.count("\n") == 1 and "Traceback" not in p.stderr, p.stderr
+    assert "cannot write standard output: it is closed" in p.stderr
+
+
+@pytest.mark.parametrize("args,status", [(["--travel", "-10:10:10"], 0), (["--travel", "1:2"], 2), (["--rack", "9"], 2)])
+def test_a_closed_standard_error_puts_nothing_on_standard_output_but_the_csv(args, status, tmp_path):
+    """Messages are for standard error; with it closed they are dropped, never written into the CSV."""
+    p = subprocess.run([sys.executable, "-m", "frontwheel", "sweep", "hmmwv" if "--rack" in args else "sedan", *args,
+                        "--csv", "-"], stdout=subprocess.PIPE, text=True, timeout=60, preexec_fn=_closing(2))
+    assert p.returncode == status
+    rows = list(csv.reader(p.stdout.splitlines()))
+    assert (len(rows) == 4 and rows[0][0] == "side" and all(r[0] == "L" for r in rows[1:])) if status == 0 else \
+        p.stdout == "", p.stdout

@@ -139,6 +139,17 @@ def columns_help(columns=None) -> str:
     return "\n".join(lines)
 
 
+def _say(text):
+    """One line on standard error; none if it is closed (never into the CSV on standard output)."""
+    if sys.stderr is None:
+        return
+    try:
+        sys.stderr.write(text + "\n")
+        sys.stderr.flush()
+    except (OSError, ValueError):
+        pass
+
+
 class UsageError(Exception):
     """Bad input to the command: one line on standard error, exit status 2."""
 
@@ -189,7 +200,7 @@ def parse_vector(text: str, what: str, n: int) -> tuple:
 
 class Progress:
     def __init__(self, total, stream, enabled):
-        self.total, self.stream, self.enabled, self.done = total, stream, enabled, 0
+        self.total, self.stream, self.enabled, self.done = total, stream, enabled and stream is not None, 0
 
     def update(self, n):
         self.done += n
@@ -204,6 +215,13 @@ class Progress:
             self.stream.write("\n")
 
 
+def _is_terminal(stream) -> bool:
+    try:
+        return stream is not None and stream.isatty()
+    except (OSError, ValueError):
+        return False
+
+
 # --- the output file ---------------------------------------------------------------------------------
 
 
@@ -216,6 +234,8 @@ class Output:
         self.target, self.tmp, self.file = target, None, None
         if target == "-":
             self.file, self.name = sys.stdout, "standard output"
+            if sys.stdout is None:  # (started with it closed)
+                raise UsageError("cannot write standard output: it is closed (give --csv a file)")
             return
         self.name = target
         if target == "":
@@ -321,8 +341,8 @@ def _prepare(args):
         raise UsageError(f"the grid has {' x '.join(f'{r.size:,}' for r in ranges)} = {size:,} states, "
                          f"more than the limit of {MAX_STATES:,} states in one sweep")
     if pitman and g.steering.max_angle_deg is not None and np.max(np.abs(steer)) > g.steering.max_angle_deg:
-        print(f"{PROG}: warning: --pitman reaches {np.max(np.abs(steer)):g}°, beyond the steering's own limit of "
-              f"±{g.steering.max_angle_deg:g}° (its 'Maximum Angle'); sweeping anyway", file=sys.stderr)
+        _say(f"{PROG}: warning: --pitman reaches {np.max(np.abs(steer)):g}°, beyond the steering's own limit of "
+              f"±{g.steering.max_angle_deg:g}° (its 'Maximum Angle'); sweeping anyway")
     return g, pitman, travel, steer
 
 
@@ -342,8 +362,8 @@ def loads_command(args) -> int:
         raise UsageError(str(exc)) from None
     if args.fz is None:
         args.fz = np.array([0.0])
-        print(f"{PROG}: warning: no --fz: the tyre carries no load (fz = 0 N), so the members carry only what --fy, "
-              f"--rolling and --wheel-weight give them; give --fz N for the tyre's load", file=sys.stderr)
+        _say(f"{PROG}: warning: no --fz: the tyre carries no load (fz = 0 N), so the members carry only what --fy, "
+              f"--rolling and --wheel-weight give them; give --fz N for the tyre's load")
     return _run(args, g, lambda f: _write_loads(g, args, pitman, travel, steer, f))
 
 
@@ -366,9 +386,9 @@ def _run(args, g, write) -> int:
     except BaseException:
         out.discard()
         raise
-    print(f"{PROG}: wrote {total} states of {g.name!r} to {out.name}"
+    _say(f"{PROG}: wrote {total} states of {g.name!r} to {out.name}"
           + (f"; {failed} {'did not assemble' if args.command == 'sweep' else 'have no (or not every) member force'}"
-             " (see the reason column)" if failed else ""), file=sys.stderr)
+             " (see the reason column)" if failed else ""))
     return 0
 
 
@@ -387,7 +407,7 @@ def _write(g, args, pitman, travel, steer, f):
     steering = np.radians(s) if pitman else s / 1e3
     total = t.size
     progress = Progress(total, sys.stderr, args.progress if args.progress is not None
-                        else (total > 200_000 and sys.stderr.isatty()))
+                        else (total > 200_000 and _is_terminal(sys.stderr)))
     cols = [c for c in COLUMNS if c != "pitman_deg" or pitman]
     failed = 0
     w = csv.writer(f)
@@ -442,7 +462,7 @@ def _write_loads(g, args, pitman, travel, steer, f):
     steering = np.radians(s) if pitman else s / 1e3
     total = t.size
     progress = Progress(total, sys.stderr, args.progress if args.progress is not None
-                        else (total > 200_000 and sys.stderr.isatty()))
+                        else (total > 200_000 and _is_terminal(sys.stderr)))
     skip = {"pitman_deg"} if not pitman else set()
     skip |= set() if args.ball_joint else {"dz_a_mm"}  # (with --ball-joint the wheel centre's travel as solved too)
     cols = [c for c in LOAD_COLUMNS if c not in skip]
@@ -628,14 +648,14 @@ def main(argv=None) -> int:
             return loads_command(args)
         return 2  # pragma: no cover
     except (GeometryError, UsageError) as exc:
-        print(f"{PROG}: {_one_line(exc)}", file=sys.stderr)
+        _say(f"{PROG}: {_one_line(exc)}")
         return 2
     except (KeyboardInterrupt, Interrupted) as exc:  # (KeyboardInterrupt: where the handlers could not be set)
         what = "SIGTERM" if isinstance(exc, Interrupted) and exc.args[0] == signal.SIGTERM else "interrupted (SIGINT)"
-        print(f"{PROG}: {what}: stopped; no output written", file=sys.stderr)
+        _say(f"{PROG}: {what}: stopped; no output written")
         return 130
     except MemoryError:
-        print(f"{PROG}: out of memory: make the sweep smaller", file=sys.stderr)
+        _say(f"{PROG}: out of memory: make the sweep smaller")
         return 2
     finally:
         for sig, old in handlers.items():
