@@ -305,7 +305,7 @@ def test_file_size_limit_is_one_line_and_leaves_nothing(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM"])
+@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM", "SIGHUP"])
 def test_interrupted_sweep_exits_130_and_leaves_nothing(sig, tmp_path):
     import signal
     import time
@@ -412,3 +412,17 @@ def test_a_closed_standard_error_puts_nothing_on_standard_output_but_the_csv(arg
     rows = list(csv.reader(p.stdout.splitlines()))
     assert (len(rows) == 4 and rows[0][0] == "side" and all(r[0] == "L" for r in rows[1:])) if status == 0 else \
         p.stdout == "", p.stdout
+
+
+@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM", "SIGHUP"])
+def test_a_sweep_to_standard_output_interrupted_says_its_csv_is_incomplete(sig):
+    """Standard output cannot be taken back: rows went out before the signal, and the message says the CSV there
+    is incomplete (it said 'no output written')."""
+    import signal
+
+    p = _cli("sedan", "--travel", "-100:100:0.001", "--rack", "-50:50:5", "--csv", "-")
+    assert p.stdout.readline().startswith("side,") and p.stdout.readline().startswith("L,")
+    p.send_signal(getattr(signal, sig))
+    out, err = p.communicate(timeout=60)
+    assert p.returncode == 130 and err.count("\n") == 1 and "Traceback" not in err, err
+    assert "stopped; the CSV on standard output is incomplete" in err and "no output written" not in err, err

@@ -22,9 +22,11 @@ The wheel turns freely on its bearing: the road force's moment about its spin ax
 wheel: see frontwheel.loads.spindle_loads) is the wheel's, and no member carries it.
 
 Bad input (a geometry, a range, an output it cannot write) is one line on standard error and exit
-status 2; an interrupted sweep (Ctrl-C, SIGTERM) exits 130; a pipe its reader closed (``| head``) stops it
-without a word, status 141 (128 + SIGPIPE, as the Unix tools).  Either way nothing is left at OUT: the
-CSV is written to a temporary file beside it and renamed only when complete.
+status 2; an interrupted sweep (Ctrl-C, SIGTERM, SIGHUP) exits 130; a pipe its reader closed (``| head``)
+stops it without a word, status 141 (128 + SIGPIPE, as the Unix tools).  Either way nothing is left at OUT:
+the CSV is written to a temporary file beside it and renamed only when complete.  Standard output (``--csv
+-``), a device or a pipe is written as it goes: what went out stays out, and the message says the CSV there
+is incomplete.
 """
 from __future__ import annotations
 
@@ -155,7 +157,7 @@ class UsageError(Exception):
 
 
 class Interrupted(BaseException):
-    """SIGINT or SIGTERM (its number the first argument), raised where the sweep is, so that it cleans up."""
+    """SIGINT, SIGTERM or SIGHUP (its number the first argument), raised where the sweep is, so that it cleans up."""
 
 
 def parse_range(text: str, what: str) -> np.ndarray:
@@ -232,6 +234,7 @@ class Output:
 
     def __init__(self, target: str, inputs=()):
         self.target, self.tmp, self.file = target, None, None
+        self.direct = True  # written as it goes (standard output, a device or a pipe): what went out stays out
         if target == "-":
             self.file, self.name = sys.stdout, "standard output"
             if sys.stdout is None:  # (started with it closed)
@@ -268,6 +271,7 @@ class Output:
             raise UsageError(f"cannot write {target}: the file is read-only")
         if not os.access(directory, os.W_OK) or not os.stat(directory).st_mode & 0o222:
             raise UsageError(f"cannot write {target}: the directory {directory} is read-only")
+        self.direct = False
         try:
             fd, self.tmp = tempfile.mkstemp(prefix=".frontwheel-", suffix=".csv.tmp", dir=directory)
         except OSError as exc:
@@ -383,8 +387,10 @@ def _run(args, g, write) -> int:
             raise UsageError(f"cannot write standard output: {exc.strerror or exc}; the CSV there is incomplete"
                              ) from None
         raise UsageError(f"cannot write {out.name}: {exc.strerror or exc}; nothing written to {out.name}") from None
-    except BaseException:
+    except BaseException as exc:
         out.discard()
+        if out.direct and isinstance(exc, (KeyboardInterrupt, Interrupted)):
+            exc.incomplete = out.name  # (for main's message)
         raise
     _say(f"{PROG}: wrote {total} states of {g.name!r} to {out.name}"
           + (f"; {failed} {'did not assemble' if args.command == 'sweep' else 'have no (or not every) member force'}"
@@ -627,16 +633,19 @@ def _stop_if_asked():
 
 
 def main(argv=None) -> int:
-    """The command line.  Bad input: one line on standard error, status 2; Ctrl-C or SIGTERM: status 130."""
+    """The command line.  Bad input: one line on standard error, status 2; Ctrl-C, SIGTERM or SIGHUP: status 130."""
     handlers = {}
     try:
-        # Ctrl-C and SIGTERM stop the sweep where it is, and clean up; past the file-size limit (RLIMIT_FSIZE) a
-        # write fails with EFBIG, a one-line error, instead of SIGXFSZ killing the process with a core dump
+        # Ctrl-C, SIGTERM and SIGHUP (the terminal closed) stop the sweep where it is, and clean up; past the
+        # file-size limit (RLIMIT_FSIZE) a write fails with EFBIG, a one-line error, instead of SIGXFSZ killing
+        # the process with a core dump
         _ASKED.clear()
-        handlers[signal.SIGINT] = signal.signal(signal.SIGINT, _terminate)
-        handlers[signal.SIGTERM] = signal.signal(signal.SIGTERM, _terminate)
-        handlers[signal.SIGXFSZ] = signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
-    except (ValueError, AttributeError, OSError):  # not the main thread, or no such signal here
+        for name, handler in (("SIGINT", _terminate), ("SIGTERM", _terminate), ("SIGHUP", _terminate),
+                              ("SIGXFSZ", signal.SIG_IGN)):
+            if hasattr(signal, name):  # (no SIGHUP, SIGXFSZ on Windows)
+                sig = getattr(signal, name)
+                handlers[sig] = signal.signal(sig, handler)
+    except (ValueError, OSError):  # not the main thread
         pass
     try:
         args = build_parser().parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv)))
@@ -651,8 +660,10 @@ def main(argv=None) -> int:
         _say(f"{PROG}: {_one_line(exc)}")
         return 2
     except (KeyboardInterrupt, Interrupted) as exc:  # (KeyboardInterrupt: where the handlers could not be set)
-        what = "SIGTERM" if isinstance(exc, Interrupted) and exc.args[0] == signal.SIGTERM else "interrupted (SIGINT)"
-        _say(f"{PROG}: {what}: stopped; no output written")
+        sig = exc.args[0] if isinstance(exc, Interrupted) else signal.SIGINT
+        what = "interrupted (SIGINT)" if sig == signal.SIGINT else signal.Signals(sig).name
+        where = getattr(exc, "incomplete", None)
+        _say(f"{PROG}: {what}: stopped; " + (f"the CSV on {where} is incomplete" if where else "no output written"))
         return 130
     except MemoryError:
         _say(f"{PROG}: out of memory: make the sweep smaller")
