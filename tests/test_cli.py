@@ -426,3 +426,51 @@ def test_a_sweep_to_standard_output_interrupted_says_its_csv_is_incomplete(sig):
     out, err = p.communicate(timeout=60)
     assert p.returncode == 130 and err.count("\n") == 1 and "Traceback" not in err, err
     assert "stopped; the CSV on standard output is incomplete" in err and "no output written" not in err, err
+
+
+# A signal that lands while the command starts (its imports take about 0.15 s): sent by the process to itself
+# when a module is first looked for, from a sitecustomize on PYTHONPATH (so the test does not race the clock).
+_SIGNAL_AT_IMPORT = """
+import os, signal, sys
+
+class _SignalAt:
+    def find_spec(self, name, path=None, target=None):
+        if name == os.environ["FW_SIGNAL_AT"]:
+            sys.meta_path.remove(self)
+            os.kill(os.getpid(), getattr(signal, os.environ["FW_SIGNAL"]))
+        return None
+
+sys.meta_path.insert(0, _SignalAt())
+"""
+
+
+@pytest.mark.parametrize("entry", ["python -m frontwheel", "console script"])
+@pytest.mark.parametrize("at", ["numpy", "frontwheel._ufuncs", "argparse", "frontwheel.closure"])
+@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM"])
+def test_a_signal_while_the_command_starts_is_a_clean_exit_130(entry, at, sig, tmp_path):
+    """Ctrl-C in the first 0.15 s landed in the imports, before main() set its handlers: an ImportError traceback
+    (NumPy's C import turns the KeyboardInterrupt into one), status 1.  Now the same one line and status 130 as
+    later, from both entry points."""
+    (tmp_path / "sitecustomize.py").write_text(_SIGNAL_AT_IMPORT)
+    env = dict(os.environ, PYTHONPATH=str(tmp_path), FW_SIGNAL_AT=at, FW_SIGNAL=sig)
+    script = os.path.join(os.path.dirname(sys.executable), "frontwheel")
+    if entry == "console script" and not os.path.isfile(script):
+        pytest.skip(f"no console script at {script}")
+    cmd = [sys.executable, "-m", "frontwheel"] if entry.startswith("python") else [script]
+    out = tmp_path / "out" / "x.csv"
+    out.parent.mkdir()
+    p = subprocess.run(cmd + ["sweep", "sedan", "--csv", str(out)], env=env, capture_output=True, text=True,
+                       timeout=120)
+    assert p.returncode == 130, p.stderr
+    assert p.stderr.count("\n") == 1 and "Traceback" not in p.stderr and "no output written" in p.stderr, p.stderr
+    assert list(out.parent.iterdir()) == []
+
+
+def test_importing_the_package_leaves_the_signals_alone():
+    """Only the command line's process holds its signals while it starts; a program importing frontwheel keeps its
+    own (Python's default here), also one run as python -m of another module."""
+    code = ("import signal, frontwheel, frontwheel.cli; "
+            "print(signal.getsignal(signal.SIGINT) is signal.default_int_handler, "
+            "signal.getsignal(signal.SIGTERM) == signal.SIG_DFL, signal.getsignal(signal.SIGHUP) == signal.SIG_DFL)")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=True)
+    assert p.stdout.split() == ["True"] * 3, p.stdout

@@ -15,6 +15,7 @@ states) and the command line ``frontwheel sweep`` (``frontwheel.cli``).
 dask arrays (the optional ``dask`` extra): an element-wise kernel takes them as it is, a kernel with
 points or matrices through ``frontwheel.apply_gufunc(kernel, *args)``, ``closure.solve`` directly.
 """
+from frontwheel import _startup  # noqa: F401  (first: a signal while the command line starts, see there)
 from frontwheel import _ufuncs
 from frontwheel._equations import Equation, equations
 from frontwheel._lazy import apply_gufunc

@@ -44,7 +44,7 @@ import textwrap
 
 import numpy as np
 
-from frontwheel import closure
+from frontwheel import _startup, closure
 from frontwheel.geometry import EXAMPLES, GeometryError, MissingRadius, PitmanSteering, load, pitman_from_chrono
 
 PROG = "frontwheel sweep"  # the command's name in its messages (main sets it to the subcommand's)
@@ -644,7 +644,10 @@ def main(argv=None) -> int:
                               ("SIGXFSZ", signal.SIG_IGN)):
             if hasattr(signal, name):  # (no SIGHUP, SIGXFSZ on Windows)
                 sig = getattr(signal, name)
-                handlers[sig] = signal.signal(sig, handler)
+                old = signal.signal(sig, handler)
+                # (the command's process, started: its signals held by frontwheel._startup until now; put back
+                # what was there before that)
+                handlers[sig] = _startup.ORIGINAL.get(sig, old) if old is _startup._stop else old
     except (ValueError, OSError):  # not the main thread
         pass
     try:
