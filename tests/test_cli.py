@@ -1,5 +1,6 @@
 """`frontwheel sweep`: every shipped data set, the CSV's columns and units, ranges, errors."""
 import csv
+import json
 import math
 import os
 import re
@@ -216,6 +217,12 @@ def _files(tmp):
     (tmp / "bools.json").write_text(sedan.replace("[0.0, 0.7700, -0.3200]", "[false, true, true]", 1))
     shock = sedan.index('"Shock"')  # the shock's hardpoints, which are not read (the spring's are)
     (tmp / "shock.json").write_text(sedan[:shock] + sedan[shock:].replace("[-0.04, 0.5200, 0.2300]", "[false, true, true]", 1))
+    mirrored = json.loads(sedan)  # the right corner's points given as the left's
+    for section in mirrored.values():
+        for key, v in (section.items() if isinstance(section, dict) else ()):
+            if key.startswith("Location") or key == "COM":
+                section[key] = [v[0], -v[1], v[2]]
+    (tmp / "mirrored.json").write_text(json.dumps(mirrored))
     (tmp / "strings.json").write_text(sedan.replace("[0.0, 0.7700, -0.3200]", '["0", "0.77", "-0.32"]', 1))
     (tmp / "camber.json").write_text(re.sub(r'"Camber Angle \(deg\)":\s*0', '"Camber Angle (deg)": 90', sedan))
     (tmp / "commas.json").write_text(sedan.replace("]", ",]", 1))
@@ -254,6 +261,7 @@ HOSTILE = [
         ("bools", ": Lower Control Arm / Location Upright (lower ball joint A): expected three"),
         ("strings", ": Lower Control Arm / Location Upright (lower ball joint A): expected three"),
         ("shock", ": Shock / Location Chassis: expected three numbers"),
+        ("mirrored", ": the design pose does not assemble"),
         ("camber", ": camber_deg: 90° is beyond ±15°"), ("commas", ": not valid JSON"))),
     (["steering5.toml", "--csv", "o.csv"], "steering5.toml: steering: expected a table"),
     # the command line

@@ -381,3 +381,36 @@ def test_every_point_of_a_pitman_file_must_be_three_numbers(tmp_path):
         p.write_text(json.dumps(d))
         with pytest.raises(geo.GeometryError, match=f"{section} / {key}"):
             geo.pitman_from_chrono(p)
+
+
+def _mirrored(d):
+    """The Sedan's file with every y negated: the right corner's points given as the left's."""
+    for section in d.values():
+        if isinstance(section, dict):
+            for key, v in section.items():
+                if key.startswith("Location") or key == "COM":
+                    section[key] = [v[0], -v[1], v[2]]
+
+
+def _swapped(d):
+    d["Upper Control Arm"], d["Lower Control Arm"] = d["Lower Control Arm"], d["Upper Control Arm"]
+
+
+@pytest.mark.parametrize("edit,message", [(_mirrored, "inboard of the lower arm's body pivots"),
+                                          (_swapped, "upper ball joint is below the lower")])
+def test_a_geometry_that_does_not_assemble_at_its_own_design_pose_is_refused(tmp_path, edit, message):
+    """The Sedan with every y negated, or its arms swapped: every state failed (a sweep exited 0 with every row
+    not ok); refused when it is read, with the closure's reason and what looks wrong."""
+    with pytest.raises(geo.GeometryError, match="the design pose does not assemble") as exc:
+        geo.from_chrono(_chrono(tmp_path, edit), 0.3)
+    assert message in str(exc.value)
+    g = geo.example("sedan")
+    p = tmp_path / "g.toml"
+    geo.write_toml(g, p)
+    text = p.read_text()
+    for name in geo.POINTS:  # the same in the project's TOML
+        v = getattr(g, name)
+        text = text.replace(geo._toml_value(v), geo._toml_value([v[0], -v[1], v[2]]))
+    p.write_text(text)
+    with pytest.raises(geo.GeometryError, match="the design pose does not assemble"):
+        geo.read_toml(p)

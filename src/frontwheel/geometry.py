@@ -266,6 +266,25 @@ class DoubleWishbone:
         if not isinstance(self.steering, (RackSteering, PitmanSteering)):
             raise GeometryError(f"steering: expected RackSteering or PitmanSteering, got {_show(self.steering)}")
         self._check_links()
+        self._check_design_pose()
+
+    def _check_design_pose(self):
+        """The corner assembles at its own design pose (no travel, no steering): the closure solves it on its
+        own assembly branch.  One that does not (the right corner's points given as the left's, the arms
+        swapped) would give every state 'not assembled'."""
+        from frontwheel import closure
+
+        c = closure.solve(self, 0.0, 0.0, 1.0, rates=False, jobs=1)
+        if c.ok:
+            return
+        hints = []
+        inner = min(self.lower_front[1], self.lower_back[1])
+        if self.wheel_centre[1] < inner:
+            hints.append("the wheel centre is inboard of the lower arm's body pivots: are these the right corner's "
+                         "points? give the left corner's (y to the left, outward)")
+        if self.upper_ball[2] < self.lower_ball[2]:
+            hints.append("the upper ball joint is below the lower one: are the arms swapped?")
+        raise GeometryError(f"the design pose does not assemble: {c.reason}" + "".join(f"; {h}" for h in hints))
 
     def _check_links(self):
         def apart(a, b, what):
