@@ -414,3 +414,44 @@ def test_a_geometry_that_does_not_assemble_at_its_own_design_pose_is_refused(tmp
     p.write_text(text)
     with pytest.raises(geo.GeometryError, match="the design pose does not assemble"):
         geo.read_toml(p)
+
+
+@pytest.mark.parametrize("parser", ["tomllib", "subset"])
+@pytest.mark.parametrize("name", ["del\x7fhere", "nul\x00 and \x1f", "tab\there, line\nbreak", 'quote " and \\ back',
+                                  "\u2028 \U0001f697 Séd\u00e0n", "\x80\x85\x9f C1 controls, \x0b\x0c\x1c"])
+def test_toml_round_trips_any_text_in_the_name_and_source(tmp_path, monkeypatch, parser, name):
+    if parser == "subset":
+        monkeypatch.setattr(geo, "_parse_toml", geo._parse_toml_subset)
+    else:
+        pytest.importorskip("tomllib")
+    from dataclasses import replace
+
+    g = replace(geo.example("sedan"), name=name, source=name[::-1])
+    p = tmp_path / "g.toml"
+    geo.write_toml(g, p)
+    back = geo.read_toml(p)
+    assert (back.name, back.source) == (g.name, g.source)
+
+
+def test_a_name_that_is_not_text_is_refused(tmp_path):
+    """A lone surrogate (from a JSON escape, or a file name's undecodable bytes) is no text: TOML and UTF-8
+    cannot hold it, so the geometry would not round-trip (write_toml raised UnicodeEncodeError)."""
+    from dataclasses import replace
+
+    g = geo.example("sedan")
+    for bad in ("\ud800", "a\udcff"):
+        with pytest.raises(geo.GeometryError, match="name: .*lone surrogate"):
+            replace(g, name=bad)
+        with pytest.raises(geo.GeometryError, match="source: .*lone surrogate"):
+            replace(g, source=bad)
+    p = _chrono(tmp_path, lambda d: d.__setitem__("Name", "\ud83d"))
+    with pytest.raises(geo.GeometryError, match="name: .*lone surrogate"):
+        geo.from_chrono(p, 0.3)
+    # a file whose name is not UTF-8: its stem, the default name, is read with U+FFFD for what does not decode
+    text = (DATA / "Sedan_DoubleWishbone.json").read_text().replace('"Name":', '"Nom":')
+    odd = Path(os.fsdecode(bytes(tmp_path) + b"/car\xff.json"))
+    odd.write_text(text)
+    g = geo.from_chrono(odd, 0.3)
+    assert g.name == "car\ufffd"
+    geo.write_toml(g, tmp_path / "car.toml")
+    assert geo.read_toml(tmp_path / "car.toml").name == "car\ufffd"

@@ -82,6 +82,28 @@ def _is_number(x) -> bool:
     return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, (bool, np.bool_))
 
 
+def _text(value, what: str) -> None:
+    """A string that is text: no lone surrogate (from a JSON escape, or a file name's undecodable bytes), which
+    neither UTF-8 nor TOML can hold, so that the geometry round-trips."""
+    if not isinstance(value, str):
+        raise GeometryError(f"{what}: expected a string, got {_show(value)}")
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError as exc:
+        raise GeometryError(f"{what}: {_show(value)} is not text: a lone surrogate (U+{ord(value[exc.start]):04X}), "
+                            f"which neither UTF-8 nor TOML can hold") from None
+
+
+def _as_text(name: str) -> str:
+    """A file name as text: an undecodable byte (a lone surrogate in the str) as U+FFFD."""
+    return name.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
+
+
+def _stem(path) -> str:
+    """A file's name without its suffix, as text: the default name."""
+    return _as_text(Path(path).stem)
+
+
 def _point(value, what: str, bound=True) -> np.ndarray:
     bad = GeometryError(f"{what}: expected three numbers (x, y, z) in metres, got {_show(value)}")
     if isinstance(value, np.ndarray):
@@ -244,12 +266,10 @@ class DoubleWishbone:
     source: str = ""  # provenance, free text
 
     def __post_init__(self):
-        if not isinstance(self.name, str):
-            raise GeometryError(f"name: expected a string, got {_show(self.name)}")
+        _text(self.name, "name")
         for name, (_, what) in POINTS.items():
             object.__setattr__(self, name, _point(getattr(self, name), f"{name} ({what})"))
-        if not isinstance(self.source, str):
-            raise GeometryError(f"source: expected a string, got {_show(self.source)}")
+        _text(self.source, "source")
         object.__setattr__(self, "wheel_radius", _number(self.wheel_radius, "wheel_radius", positive=True,
                                                          bound=LIMITS["wheel_radius"], unit=" m"))
         object.__setattr__(self, "camber_deg", _number(self.camber_deg, "camber_deg",
@@ -533,10 +553,10 @@ def from_chrono(path, radius, steering=None, name=None, source=None) -> DoubleWi
     rate = d.get("Spring", {}).get("Spring Coefficient")  # a linear spring; a curve ("Spring Curve Data") is not read
     try:
         return DoubleWishbone(
-            name=name or d.get("Name", Path(path).stem), **pts, wheel_radius=radius,
+            name=name or d.get("Name", _stem(path)), **pts, wheel_radius=radius,
             camber_deg=d.get("Camber Angle (deg)", 0.0), toe_deg=d.get("Toe Angle (deg)", 0.0),
             spring_free_length=free, spring_rate=rate, steering=steering or RackSteering(),
-            source=source or f"Project Chrono DoubleWishbone JSON {Path(path).name}")
+            source=source or f"Project Chrono DoubleWishbone JSON {_as_text(Path(path).name)}")
     except GeometryError as exc:
         raise GeometryError(f"{where}: {exc}") from None
 
@@ -549,9 +569,14 @@ _TOP_FIELDS = {"format", "name", "source", "wheel_radius", "camber_deg", "toe_de
 _PITMAN_FIELDS = ("pitman_pivot", "pitman_axis", "pitman_end", "idler_pivot", "idler_axis", "idler_end")
 
 
+# what a TOML basic string cannot hold as it is (DEL), and the C1 controls and U+2028, U+2029 that a reader may
+# take for a line break (NEL, ...): written as \uXXXX, as JSON writes the C0 controls
+_TOML_ESCAPE = re.compile("[\x7f-\x9f\u2028\u2029]")
+
+
 def _toml_value(v) -> str:
-    if isinstance(v, str):
-        return json.dumps(v, ensure_ascii=False)  # a JSON string is a TOML basic string
+    if isinstance(v, str):  # a JSON string is a TOML basic string, but for the characters above
+        return _TOML_ESCAPE.sub(lambda m: f"\\u{ord(m.group()):04x}", json.dumps(v, ensure_ascii=False))
     if isinstance(v, (list, tuple, np.ndarray)):
         return "[" + ", ".join(_toml_value(float(x)) for x in v) + "]"
     return repr(float(v))  # shortest repr: reads back to the same double
@@ -608,8 +633,8 @@ def _parse_toml(text: str, where: str) -> dict:
 def _parse_toml_subset(text: str, where: str) -> dict:
     out: dict = {}
     table = out
-    for n, raw in enumerate(text.splitlines(), 1):
-        line = _strip_comment(raw).strip()
+    for n, raw in enumerate(text.split("\n"), 1):  # (TOML's line breaks alone: not str.splitlines' U+2028, NEL, ...)
+        line = _strip_comment(raw).strip(" \t\r")
         if not line:
             continue
         if line.startswith("[") and line.endswith("]"):
@@ -682,7 +707,7 @@ def read_toml(path) -> DoubleWishbone:
             raise GeometryError(f"steering.type must be 'rack' or 'pitman', got {_show(kind)}")
         if "wheel_radius" not in d:
             raise GeometryError("missing field wheel_radius")
-        return DoubleWishbone(name=d.get("name", path.stem), **{k: pts[k] for k in POINTS},
+        return DoubleWishbone(name=d.get("name", _stem(path)), **{k: pts[k] for k in POINTS},
                               wheel_radius=d["wheel_radius"], camber_deg=d.get("camber_deg", 0.0),
                               toe_deg=d.get("toe_deg", 0.0), spring_free_length=d.get("spring_free_length"),
                               spring_rate=d.get("spring_rate"), steering=steering, source=d.get("source", ""))
