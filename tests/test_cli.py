@@ -482,3 +482,29 @@ def test_importing_the_package_leaves_the_signals_alone():
             "signal.getsignal(signal.SIGTERM) == signal.SIG_DFL, signal.getsignal(signal.SIGHUP) == signal.SIG_DFL)")
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=True)
     assert p.stdout.split() == ["True"] * 3, p.stdout
+
+
+@pytest.mark.parametrize("text", ["1_0", "1_000:2_000:1_0", "\uff15", "\u0663", " 5", "5 ", "0x10", "1e", "--5"])
+def test_a_range_is_written_in_plain_decimal(text):
+    """Python's float() reads '1_0' as 10 (and full-width or Arabic-Indic digits, surrounding blanks): a typo
+    read as another number.  Ranges take plain decimal numbers only."""
+    with pytest.raises(Exception, match="expected A:B:STEP or a number"):
+        cli.parse_range(text, "--travel")
+
+
+@pytest.mark.parametrize("option,value", [("--radius", "3_30"), ("--jobs", "1_0"), ("--steering-location", "1_0,0,0"),
+                                          ("--travel", "1_0")])
+def test_every_number_on_the_command_line_is_plain_decimal(option, value, capsys, tmp_path):
+    args = ["sweep", "sedan", option, value, "--csv", str(tmp_path / "x.csv")]
+    if option == "--steering-location":
+        args += ["--steering", str(CHRONO / "HMMWV_PitmanArm.json")]
+    with pytest.raises(SystemExit) as exc:
+        cli.main(args)
+    assert exc.value.code == 2 and option in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("option", ["--rolling", "--wheel-weight"])
+def test_a_load_option_is_plain_decimal(option, capsys, tmp_path):
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["loads", "sedan", "--fz", "3000", option, "1_0", "--csv", str(tmp_path / "x.csv")])
+    assert exc.value.code == 2 and option in capsys.readouterr().err

@@ -160,11 +160,33 @@ class Interrupted(BaseException):
     """SIGINT, SIGTERM or SIGHUP (its number the first argument), raised where the sweep is, so that it cleans up."""
 
 
+# A number on the command line: plain decimal (Python's float() would also read "1_0" as 10, full-width and other
+# scripts' digits, and blanks around it: a typo read as another number); inf and nan are read, to be refused as
+# not finite where they are
+_NUMBER = re.compile(r"[+-]?(?:(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?|inf|infinity|nan)", re.I | re.A)
+
+
+def number(text: str) -> float:
+    """A plain decimal number (ValueError otherwise)."""
+    if not _NUMBER.fullmatch(text):
+        raise ValueError(f"not a plain decimal number: {text!r}")
+    return float(text)
+
+
+def _option_number(option):
+    def read(text):
+        try:
+            return number(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{option}: expected a number, got {text!r}") from None
+    return read
+
+
 def parse_range(text: str, what: str) -> np.ndarray:
-    """``A:B:STEP`` (A to B inclusive) or a single value; at most MAX_STATES values."""
+    """``A:B:STEP`` (A to B inclusive) or a single value, plain decimal numbers; at most MAX_STATES values."""
     parts = text.split(":")
     try:
-        values = [float(p) for p in parts]
+        values = [number(p) for p in parts]
     except ValueError:
         raise argparse.ArgumentTypeError(f"{what}: expected A:B:STEP or a number, got {text!r}") from None
     if len(values) not in (1, 3):
@@ -192,7 +214,7 @@ def parse_range(text: str, what: str) -> np.ndarray:
 def parse_vector(text: str, what: str, n: int) -> tuple:
     """``X,Y,Z`` (n numbers, comma-separated)."""
     try:
-        values = tuple(float(p) for p in text.split(","))
+        values = tuple(number(p) for p in text.split(","))
     except ValueError:
         values = ()
     if len(values) != n or not all(map(math.isfinite, values)):
@@ -537,9 +559,9 @@ def build_parser():
     ld.add_argument("--fy", type=lambda x: parse_range(x, "--fy"), default=np.array([0.0]), metavar="A:B:STEP",
                     help="the cornering force at the contact centre, N, + = to the vehicle's left on either wheel "
                     "(default 0)")
-    ld.add_argument("--rolling", type=float, default=0.0, metavar="N",
+    ld.add_argument("--rolling", type=_option_number("--rolling"), default=0.0, metavar="N",
                     help="rolling resistance, N, against the travel (default 0)")
-    ld.add_argument("--wheel-weight", type=float, default=0.0, metavar="N",
+    ld.add_argument("--wheel-weight", type=_option_number("--wheel-weight"), default=0.0, metavar="N",
                     help="the wheel's and tyre's weight, N, at the wheel centre (default 0)")
     return p
 
@@ -555,7 +577,7 @@ def _state_options(sw):
     sw.add_argument("--pitman", type=lambda x: parse_range(x, "--pitman"), metavar="A:B:STEP",
                     help="Pitman arm angle α_P, degrees (Pitman-arm geometries; default 0); beyond the steering's "
                     "own limit, if it gives one, is a warning")
-    sw.add_argument("--radius", type=float, metavar="R", help="tyre radius, mm (overrides the geometry's)")
+    sw.add_argument("--radius", type=_option_number("--radius"), metavar="R", help="tyre radius, mm (overrides the geometry's)")
     sw.add_argument("--side", choices=("left", "right"), default="left", help="which wheel (default left)")
     sw.add_argument("--ball-joint", action="store_true",
                     help="--travel is the lower ball joint's Δz_a, as in the paper, not the wheel centre's "
@@ -584,10 +606,7 @@ def _state_options(sw):
 
 
 def _jobs(text):
-    try:
-        n = int(text)
-    except ValueError:
-        n = 0
+    n = int(text) if re.fullmatch(r"[0-9]+", text, re.A) else 0
     if n < 1:
         raise argparse.ArgumentTypeError(f"--jobs: a whole number of threads, at least 1, not {text!r}")
     return n
