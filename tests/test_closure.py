@@ -354,3 +354,36 @@ def test_outputs_are_views_of_one_block_each_a_contiguous_run():
     one = closure.solve(geo.example("sedan"), travel[3, 0], rack[2], 1.0)
     for name in ("K", "spindle", "dq_dtravel", "camber", "theta_bc", "I"):
         np.testing.assert_array_equal(c[name][3, 2], one[name], err_msg=name)
+
+
+@pytest.mark.parametrize("name", sorted(geo.EXAMPLES))
+@pytest.mark.parametrize("travel_of", ["wheel", "ball"])
+def test_absurd_inputs_are_states_beyond_the_corners_reach_and_no_warning(name, travel_of):
+    """Inputs up to a double's largest: no RuntimeWarning escapes (the CLI hid them); a state beyond the corner's
+    reach (the wheel centre or the ball joint cannot be that high, the tie rod cannot reach the inner joint, a
+    Pitman arm turned more than a full turn) is not ok, says so, and is not solved; the others are as alone."""
+    import warnings
+
+    g = corner(name)
+    big = np.array([0.0, 0.02, -0.02, 0.5, 3.0, -10.0, 1e3, 1e10, 1e100, 1e300, -1.7e308, 1.7e308, 5e-324])
+    t, s = np.meshgrid(big, big, indexing="ij")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for side in (1.0, -1.0):
+            c = closure.solve(g, t, s, side, travel_of=travel_of)
+            fields = {k: np.asarray(c[k]) for k in c.keys()}
+            far = (np.abs(t) >= 10.0) | (np.abs(s) >= 10.0)
+            assert not fields["ok"][far].any() and fields["ok"][:3, :3].all()
+            assert all(("beyond" in r) for r in fields["reason"][far]), set(fields["reason"][far])
+            np.testing.assert_array_equal(fields["wheel_travel"][:3, :3],
+                                          closure.solve(g, t[:3, :3], s[:3, :3], side, travel_of=travel_of).wheel_travel)
+
+
+def test_the_solver_s_arguments_are_checked():
+    g = corner("sedan")
+    for kw, message in ((dict(tolerance=0.0), "tolerance"), (dict(tolerance=-1.0), "tolerance"),
+                        (dict(tolerance=np.nan), "tolerance"), (dict(max_iterations=0), "max_iterations"),
+                        (dict(max_iterations=2.5), "max_iterations"), (dict(max_iterations=10**5), "max_iterations"),
+                        (dict(max_iterations=True), "max_iterations")):
+        with pytest.raises(ValueError, match=message):
+            closure.solve(g, 0.01, 0.0, 1.0, **kw)

@@ -37,6 +37,14 @@ determinant's sign reversed), "beyond a dead point" (met, but not on a path
 from the design pose without one), or the constraint that cannot be met; a
 state reached with an arm or the upright turned more than 90° is "over
 centre".  No state is given as a wrong solution.
+
+The domain: any finite travel and steering, each state on its own.  One that no linkage of these links can
+reach (a travel target farther from O than the wheel centre, or the ball joint, can be: the lower arm's
+length and the upright's reach; a rack travel that takes the inner tie-rod joint out of the tie rod's reach
+at any travel; a Pitman arm turned more than a full turn, PITMAN_TURN) is "beyond the corner's reach", not
+solved, with ``constraint`` how far beyond (m).  An input that is not finite is a state's own reason too.
+An argument wrong for the whole call (a side other than ±1, a tolerance outside 0 to 1 m, max_iterations not
+a whole number from 1 to 10^4) is a ValueError naming it.  No floating-point warning escapes.
 """
 from __future__ import annotations
 
@@ -70,6 +78,8 @@ PARALLEL_MIN = 20_000  # states: a thread of solve() gets at least this many (be
 # thread, 32 768 1.91-1.94x on two against 1.67-1.78x (half the blocks: less of the threads' time is the Python
 # between kernels, which holds the GIL); 131 072 a quarter slower on one thread (out of the caches)
 BLOCK = 32_768
+PITMAN_TURN = 2 * math.pi  # rad: a Pitman arm's angle beyond a full turn is outside the domain
+MAX_SOLVER_ITERATIONS = 10_000  # the most the solver kernel takes
 _CONSTRAINTS = ("travel target", "kingpin length |AB| - l_B", "tie-rod length |HI| - l_I")
 _REASONS = ("the travel cannot be reached (an arm would pass over centre)",
             "the arms cannot hold the kingpin's length (the ball joints are out of reach)",
@@ -239,8 +249,9 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
     side: u, +1 left, -1 right.
     rates: also the derivatives with respect to the wheel travel and the steering input, from the
         generated Jacobian (camber gain, bump steer, motion ratio).
-    tolerance: every constraint within this [m] (TOLERANCE, 1e-12 m); max_iterations: Newton steps per state
-        from the first-order start (MAX_ITERATIONS; the solver kernel takes at most 10^4).
+    tolerance: every constraint within this [m] (TOLERANCE, 1e-12 m; more than 0, less than 1); max_iterations:
+        Newton steps per state from the first-order start (MAX_ITERATIONS; 1 to 10^4, what the solver kernel
+        takes).
     jobs: threads to solve on (default :func:`default_jobs`, the machine's cores), each with at least
         PARALLEL_MIN states (a small call runs on the calling thread); the states are split into contiguous
         blocks of at most BLOCK, which the threads take in turn; the kernels release the GIL.  Each
@@ -261,6 +272,12 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
     """
     if travel_of not in ("wheel", "ball"):
         raise ValueError(f"travel_of must be 'wheel' or 'ball', not {travel_of!r}")
+    if isinstance(tolerance, bool) or not isinstance(tolerance, (int, float, np.integer, np.floating)) or \
+            not 0 < tolerance < 1:
+        raise ValueError(f"tolerance must be a length in metres between 0 and 1, not {tolerance!r}")
+    if (isinstance(max_iterations, bool) or not isinstance(max_iterations, (int, np.integer))
+            or not 1 <= max_iterations <= MAX_SOLVER_ITERATIONS):
+        raise ValueError(f"max_iterations must be a whole number from 1 to {MAX_SOLVER_ITERATIONS}, not {max_iterations!r}")
     if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)) or jobs < 1):
         raise ValueError(f"jobs must be a whole number of threads, at least 1, not {jobs!r}")
     if not _is_dask(side):
@@ -405,6 +422,13 @@ class _Setup:
         self.g, self.d, self.travel_of, self.tolerance = g, d, travel_of, tolerance
         self.base = d.points["k"][2] if travel_of == "wheel" else d.points["a"][2]
         self.solver = _Solver(travel_of, _geometry_args(d), d.l_I, tolerance, max_iterations)
+        # the corner's reach: |A| = l_L from O whatever the linkage does, K and H at fixed distances from A, I at
+        # l_I from H; a state beyond it cannot assemble and is not solved
+        a = d.points["a"]
+        self.reach = d.l_L + (float(np.linalg.norm(d.points["k"] - a)) if travel_of == "wheel" else 0.0)
+        self.reach_of = "wheel centre" if travel_of == "wheel" else "lower ball joint"
+        self.reach_i = d.l_L + float(np.linalg.norm(d.points["h"] - a)) + d.l_I
+        self.pitman = isinstance(g.steering, PitmanSteering)
         self.first, self.branch = {}, {}
         for side in (1.0, -1.0):
             design = np.array([d.theta_oa, d.theta_bc, side * d.alpha_K])
@@ -412,6 +436,23 @@ class _Setup:
                                        np.array(side))[3:]
             self.branch[side] = (design, np.sign(branch[0]), np.sign(branch[1:]))
             self.first[side] = _first_order(g, d, side, travel_of)
+
+    def beyond(self, travel, steering, u):
+        """The states beyond the corner's reach: their travel target farther from O than the wheel centre (or the
+        ball joint) can be; their rack travel putting the inner joint I out of the tie rod's reach at any travel
+        (or a Pitman arm turned more than PITMAN_TURN); and by how much (m; 0 for a Pitman angle)."""
+        with np.errstate(invalid="ignore", over="ignore"):
+            over_t = np.abs(self.base + travel) - self.reach
+            if self.pitman:
+                far_s, over_s = np.abs(steering) > PITMAN_TURN, np.zeros(travel.shape)
+            else:  # |I| = |I0 + (0, u s, 0)| > reach_i, without squaring s
+                i0 = self.d.points["i"]
+                across = math.sqrt(max(self.reach_i ** 2 - i0[0] ** 2 - i0[2] ** 2, 0.0))
+                along = np.abs(i0[1] + u * steering)
+                far_s = along > across
+                over_s = np.hypot(np.hypot(i0[0], i0[2]), along) - self.reach_i
+        far_t = over_t > 0
+        return far_t, far_s & ~far_t, np.where(far_t, over_t, np.where(far_s, over_s, 0.0))
 
     def per_side(self, u):
         """The design pose (n, 3), the determinant's sign (n,) and the two terms' signs (n, 2) of each state
@@ -426,9 +467,12 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
     """solve() on one thread, for one block of states: travel, steering and u (n,), broadcast and checked.
     Writes the outputs into out (layout.width, n), ok and reason (n,)."""
     g, d, solver, travel_of, tolerance = setup.g, setup.d, setup.solver, setup.travel_of, setup.tolerance
+    travel_in, steering_in = travel, steering
     bad_input = ~(np.isfinite(travel) & np.isfinite(steering))
-    if np.any(bad_input):  # solved at the design pose, reported as not assembled
-        travel, steering = np.where(bad_input, 0.0, travel), np.where(bad_input, 0.0, steering)
+    far_travel, far_steering, excess = setup.beyond(travel, steering, u)
+    skip = bad_input | far_travel | far_steering
+    if np.any(skip):  # solved at the design pose, reported as not assembled
+        travel, steering = np.where(skip, 0.0, travel), np.where(skip, 0.0, steering)
     i, i_rate = inner_joint(g, steering, u, d, rate=rates)
     base = setup.base
     target = base + travel
@@ -445,10 +489,10 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
     # kept, as past two dead points: the continuation decides)
     good = (met & (np.sign(branch[:, 0]) == sign0) & (np.sign(branch[:, 1]) == terms0[:, 0])
             & (np.sign(branch[:, 2]) == terms0[:, 1]) & (_max_abs(q, q_guess) <= FIRST_ORDER_TRUST)
-            & (turn <= np.pi / 2) & ~bad_input)
+            & (turn <= np.pi / 2) & ~skip)
     # 2. Every other state: continuation from the design pose along the straight line to its inputs, in
     #    steps each state chooses for itself, staying on the design pose's branch
-    retry = np.flatnonzero(~good & ~bad_input)
+    retry = np.flatnonzero(~good & ~skip)
     status = np.zeros(n, dtype=np.int8)  # 0 ok, 1 not converged, 2 other branch, 3 over centre, 4 beyond a dead point
     reached = np.ones(n)  # how far along the path from the design pose the branch was followed
     if retry.size:
@@ -457,7 +501,7 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
                                            q_guess[retry])
         q[retry], r[retry], singular[retry], status[retry], reached[retry] = qc, rc, singc, stc, sc
         met[retry] = _met(rc, tolerance)
-    status[bad_input] = 1
+    status[skip] = 1
     worst, err = np.zeros(n, dtype=np.intp), np.zeros(n)  # the largest residual, of the states not met
     unmet = np.flatnonzero(~met)
     worst[unmet] = np.argmax(np.abs(r[unmet]), axis=-1)
@@ -470,6 +514,16 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
         where = f"{100 * reached[k]:.0f}% of the way from the design pose"
         if bad_input[k]:
             reason[k] = "the travel or steering input is not finite"
+        elif far_travel[k]:
+            reason[k] = (f"the travel cannot be reached (beyond the corner's reach: the {setup.reach_of} is never more "
+                         f"than {setup.reach:.4g} m from O): travel target = {excess[k]:.3g} m beyond it")
+        elif far_steering[k] and setup.pitman:
+            reason[k] = (f"the steering is beyond the domain: the Pitman arm's angle {steering_in[k]:.4g} rad is more "
+                         f"than a full turn")
+        elif far_steering[k]:
+            reason[k] = (f"the tie rod cannot reach the knuckle arm (beyond the corner's reach at any travel: the inner "
+                         f"joint is {excess[k] + setup.reach_i:.4g} m from O, and the lower arm, the knuckle arm and the "
+                         f"tie rod reach {setup.reach_i:.4g} m): tie-rod length |HI| - l_I = {excess[k]:.3g} m at least")
         elif status[k] == 3 or (status[k] == 4 and turned.max() > np.pi / 2):
             j = int(np.argmax(turned))
             reason[k] = (f"over centre: {names[j]} turned {np.degrees(turned[j]):.1f}° from the design pose "
@@ -493,8 +547,11 @@ def _solve(setup, travel, steering, u, layout, out, ok, reason, rates):
         if rates:
             for name, x in _rates(d, q, i, i_rate, u, v, travel_of).items():
                 v[name][...] = x
-    v["steering"][...] = np.where(bad_input, np.nan, steering)
+    v["steering"][...] = np.where(bad_input, np.nan, steering_in)
     v["constraint"][...] = np.where(met | bad_input, 0.0, err)
+    if np.any(far_travel | far_steering):  # how far beyond the reach, its travel target as asked
+        v["constraint"][...] = np.where(far_travel | far_steering, excess, v["constraint"])
+        v["target"][...] = np.where(far_travel, base + np.where(far_travel, travel_in, 0.0), v["target"])
     if not ok.all():  # one NaN for a state that did not assemble (its sign bit would otherwise depend on the
         out[:layout.masked, ~ok] = np.nan  # kernels' path through the block it was solved in)
 
