@@ -1,6 +1,8 @@
 """`frontwheel sweep`: every shipped data set, the CSV's columns and units, ranges, errors."""
 import csv
+import json
 import math
+import os
 import re
 import subprocess
 import sys
@@ -213,6 +215,14 @@ def _files(tmp):
     (tmp / "nested.json").write_text("[" * 200000 + "]" * 200000)
     (tmp / "bignum.json").write_text(re.sub(r'"Free Length":\s*0.51', '"Free Length": ' + "9" * 400, sedan))
     (tmp / "bools.json").write_text(sedan.replace("[0.0, 0.7700, -0.3200]", "[false, true, true]", 1))
+    shock = sedan.index('"Shock"')  # the shock's hardpoints, which are not read (the spring's are)
+    (tmp / "shock.json").write_text(sedan[:shock] + sedan[shock:].replace("[-0.04, 0.5200, 0.2300]", "[false, true, true]", 1))
+    mirrored = json.loads(sedan)  # the right corner's points given as the left's
+    for section in mirrored.values():
+        for key, v in (section.items() if isinstance(section, dict) else ()):
+            if key.startswith("Location") or key == "COM":
+                section[key] = [v[0], -v[1], v[2]]
+    (tmp / "mirrored.json").write_text(json.dumps(mirrored))
     (tmp / "strings.json").write_text(sedan.replace("[0.0, 0.7700, -0.3200]", '["0", "0.77", "-0.32"]', 1))
     (tmp / "camber.json").write_text(re.sub(r'"Camber Angle \(deg\)":\s*0', '"Camber Angle (deg)": 90', sedan))
     (tmp / "commas.json").write_text(sedan.replace("]", ",]", 1))
@@ -250,6 +260,8 @@ HOSTILE = [
         ("nested", ": not valid here: JSON nested too deeply"), ("bignum", ": not valid JSON (the number '999"),
         ("bools", ": Lower Control Arm / Location Upright (lower ball joint A): expected three"),
         ("strings", ": Lower Control Arm / Location Upright (lower ball joint A): expected three"),
+        ("shock", ": Shock / Location Chassis: expected three numbers"),
+        ("mirrored", ": the design pose does not assemble"),
         ("camber", ": camber_deg: 90° is beyond ±15°"), ("commas", ": not valid JSON"))),
     (["steering5.toml", "--csv", "o.csv"], "steering5.toml: steering: expected a table"),
     # the command line
@@ -301,7 +313,7 @@ def test_file_size_limit_is_one_line_and_leaves_nothing(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM"])
+@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM", "SIGHUP"])
 def test_interrupted_sweep_exits_130_and_leaves_nothing(sig, tmp_path):
     import signal
     import time
@@ -374,3 +386,125 @@ def test_jobs_must_be_a_positive_whole_number(bad, capsys):
     with pytest.raises(SystemExit) as e:
         cli.main(["sweep", "sedan", "--jobs", bad, "--csv", "-"])
     assert e.value.code == 2 and "--jobs" in capsys.readouterr().err
+
+
+def test_a_closed_pipe_is_a_silent_exit():
+    """A sweep piped into `head`: the reader goes away; as Unix tools do, the command stops without a word, its
+    status 141 (128 + SIGPIPE, as a shell reports a command a closed pipe stopped)."""
+    p = _cli("sedan", "--travel", "-100:100:0.01", "--csv", "-")
+    assert p.stdout.readline().startswith("side,")
+    p.stdout.close()
+    err = p.stderr.read()
+    assert p.wait(timeout=60) == 141 and err == "", err
+
+
+def _closing(fd):
+    def close():
+        os.close(fd)
+    return close
+
+
+def test_a_closed_standard_output_is_one_line_and_status_2(tmp_path):
+    p = subprocess.run([sys.executable, "-m", "frontwheel", "sweep", "sedan", "--csv", "-"], stderr=subprocess.PIPE,
+                       text=True, timeout=60, preexec_fn=_closing(1))
+    assert p.returncode == 2 and p.stderr.count("\n") == 1 and "Traceback" not in p.stderr, p.stderr
+    assert "cannot write standard output: it is closed" in p.stderr
+
+
+@pytest.mark.parametrize("args,status", [(["--travel", "-10:10:10"], 0), (["--travel", "1:2"], 2), (["--rack", "9"], 2)])
+def test_a_closed_standard_error_puts_nothing_on_standard_output_but_the_csv(args, status, tmp_path):
+    """Messages are for standard error; with it closed they are dropped, never written into the CSV."""
+    p = subprocess.run([sys.executable, "-m", "frontwheel", "sweep", "hmmwv" if "--rack" in args else "sedan", *args,
+                        "--csv", "-"], stdout=subprocess.PIPE, text=True, timeout=60, preexec_fn=_closing(2))
+    assert p.returncode == status
+    rows = list(csv.reader(p.stdout.splitlines()))
+    assert (len(rows) == 4 and rows[0][0] == "side" and all(r[0] == "L" for r in rows[1:])) if status == 0 else \
+        p.stdout == "", p.stdout
+
+
+@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM", "SIGHUP"])
+def test_a_sweep_to_standard_output_interrupted_says_its_csv_is_incomplete(sig):
+    """Standard output cannot be taken back: rows went out before the signal, and the message says the CSV there
+    is incomplete (it said 'no output written')."""
+    import signal
+
+    p = _cli("sedan", "--travel", "-100:100:0.001", "--rack", "-50:50:5", "--csv", "-")
+    assert p.stdout.readline().startswith("side,") and p.stdout.readline().startswith("L,")
+    p.send_signal(getattr(signal, sig))
+    out, err = p.communicate(timeout=60)
+    assert p.returncode == 130 and err.count("\n") == 1 and "Traceback" not in err, err
+    assert "stopped; the CSV on standard output is incomplete" in err and "no output written" not in err, err
+
+
+# A signal that lands while the command starts (its imports take about 0.15 s): sent by the process to itself
+# when a module is first looked for, from a sitecustomize on PYTHONPATH (so the test does not race the clock).
+_SIGNAL_AT_IMPORT = """
+import os, signal, sys
+
+class _SignalAt:
+    def find_spec(self, name, path=None, target=None):
+        if name == os.environ["FW_SIGNAL_AT"]:
+            sys.meta_path.remove(self)
+            os.kill(os.getpid(), getattr(signal, os.environ["FW_SIGNAL"]))
+        return None
+
+sys.meta_path.insert(0, _SignalAt())
+"""
+
+
+@pytest.mark.parametrize("entry", ["python -m frontwheel", "console script"])
+@pytest.mark.parametrize("at", ["numpy", "frontwheel._ufuncs", "argparse", "frontwheel.closure"])
+@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM"])
+def test_a_signal_while_the_command_starts_is_a_clean_exit_130(entry, at, sig, tmp_path):
+    """Ctrl-C in the first 0.15 s landed in the imports, before main() set its handlers: an ImportError traceback
+    (NumPy's C import turns the KeyboardInterrupt into one), status 1.  Now the same one line and status 130 as
+    later, from both entry points."""
+    (tmp_path / "sitecustomize.py").write_text(_SIGNAL_AT_IMPORT)
+    env = dict(os.environ, PYTHONPATH=str(tmp_path), FW_SIGNAL_AT=at, FW_SIGNAL=sig)
+    script = os.path.join(os.path.dirname(sys.executable), "frontwheel")
+    if entry == "console script" and not os.path.isfile(script):
+        pytest.skip(f"no console script at {script}")
+    cmd = [sys.executable, "-m", "frontwheel"] if entry.startswith("python") else [script]
+    out = tmp_path / "out" / "x.csv"
+    out.parent.mkdir()
+    p = subprocess.run(cmd + ["sweep", "sedan", "--csv", str(out)], env=env, capture_output=True, text=True,
+                       timeout=120)
+    assert p.returncode == 130, p.stderr
+    assert p.stderr.count("\n") == 1 and "Traceback" not in p.stderr and "no output written" in p.stderr, p.stderr
+    assert list(out.parent.iterdir()) == []
+
+
+def test_importing_the_package_leaves_the_signals_alone():
+    """Only the command line's process holds its signals while it starts; a program importing frontwheel keeps its
+    own (Python's default here), also one run as python -m of another module."""
+    code = ("import signal, frontwheel, frontwheel.cli; "
+            "print(signal.getsignal(signal.SIGINT) is signal.default_int_handler, "
+            "signal.getsignal(signal.SIGTERM) == signal.SIG_DFL, signal.getsignal(signal.SIGHUP) == signal.SIG_DFL)")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=True)
+    assert p.stdout.split() == ["True"] * 3, p.stdout
+
+
+@pytest.mark.parametrize("text", ["1_0", "1_000:2_000:1_0", "\uff15", "\u0663", " 5", "5 ", "0x10", "1e", "--5"])
+def test_a_range_is_written_in_plain_decimal(text):
+    """Python's float() reads '1_0' as 10 (and full-width or Arabic-Indic digits, surrounding blanks): a typo
+    read as another number.  Ranges take plain decimal numbers only."""
+    with pytest.raises(Exception, match="expected A:B:STEP or a number"):
+        cli.parse_range(text, "--travel")
+
+
+@pytest.mark.parametrize("option,value", [("--radius", "3_30"), ("--jobs", "1_0"), ("--steering-location", "1_0,0,0"),
+                                          ("--travel", "1_0")])
+def test_every_number_on_the_command_line_is_plain_decimal(option, value, capsys, tmp_path):
+    args = ["sweep", "sedan", option, value, "--csv", str(tmp_path / "x.csv")]
+    if option == "--steering-location":
+        args += ["--steering", str(CHRONO / "HMMWV_PitmanArm.json")]
+    with pytest.raises(SystemExit) as exc:
+        cli.main(args)
+    assert exc.value.code == 2 and option in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("option", ["--rolling", "--wheel-weight"])
+def test_a_load_option_is_plain_decimal(option, capsys, tmp_path):
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["loads", "sedan", "--fz", "3000", option, "1_0", "--csv", str(tmp_path / "x.csv")])
+    assert exc.value.code == 2 and option in capsys.readouterr().err

@@ -356,3 +356,102 @@ def test_missing_radius_is_its_own_error():
         geo.example("generic")
     with pytest.raises(geo.MissingRadius):
         geo.from_chrono(DATA / "Sedan_DoubleWishbone.json", None)
+
+
+@pytest.mark.parametrize("section,key", [("Shock", "Location Chassis"), ("Shock", "Location Arm"),
+                                         ("Spindle", "COM"), ("Upright", "COM")])
+@pytest.mark.parametrize("value", [[False, True, True], ["0", "0.5", "0.2"], [0.1, 0.2], [0.1, 0.2, 0.3, 0.4], 5.0])
+def test_every_point_of_a_chrono_file_must_be_three_numbers_even_one_not_read(tmp_path, section, key, value):
+    """The shock's hardpoints (the spring's are read, the shock's not) and the bodies' centres of mass: Chrono
+    reads them as vectors, and booleans or strings are not numbers."""
+    def edit(d):
+        d[section][key] = value
+    where = f"{section} / {key}"
+    p = _chrono(tmp_path, edit)
+    with pytest.raises(geo.GeometryError, match=where):
+        geo.from_chrono(p, 0.3)
+
+
+def test_every_point_of_a_pitman_file_must_be_three_numbers(tmp_path):
+    for section, key in (("Tierod Locations", "Pitman Side"), ("Universal Joint", "Direction Arm"),
+                         ("Steering Link", "COM")):
+        d = json.loads((DATA / "HMMWV_PitmanArm.json").read_text())
+        d[section][key] = [False, True, True]
+        p = tmp_path / "pitman.json"
+        p.write_text(json.dumps(d))
+        with pytest.raises(geo.GeometryError, match=f"{section} / {key}"):
+            geo.pitman_from_chrono(p)
+
+
+def _mirrored(d):
+    """The Sedan's file with every y negated: the right corner's points given as the left's."""
+    for section in d.values():
+        if isinstance(section, dict):
+            for key, v in section.items():
+                if key.startswith("Location") or key == "COM":
+                    section[key] = [v[0], -v[1], v[2]]
+
+
+def _swapped(d):
+    d["Upper Control Arm"], d["Lower Control Arm"] = d["Lower Control Arm"], d["Upper Control Arm"]
+
+
+@pytest.mark.parametrize("edit,message", [(_mirrored, "inboard of the lower arm's body pivots"),
+                                          (_swapped, "upper ball joint is below the lower")])
+def test_a_geometry_that_does_not_assemble_at_its_own_design_pose_is_refused(tmp_path, edit, message):
+    """The Sedan with every y negated, or its arms swapped: every state failed (a sweep exited 0 with every row
+    not ok); refused when it is read, with the closure's reason and what looks wrong."""
+    with pytest.raises(geo.GeometryError, match="the design pose does not assemble") as exc:
+        geo.from_chrono(_chrono(tmp_path, edit), 0.3)
+    assert message in str(exc.value)
+    g = geo.example("sedan")
+    p = tmp_path / "g.toml"
+    geo.write_toml(g, p)
+    text = p.read_text()
+    for name in geo.POINTS:  # the same in the project's TOML
+        v = getattr(g, name)
+        text = text.replace(geo._toml_value(v), geo._toml_value([v[0], -v[1], v[2]]))
+    p.write_text(text)
+    with pytest.raises(geo.GeometryError, match="the design pose does not assemble"):
+        geo.read_toml(p)
+
+
+@pytest.mark.parametrize("parser", ["tomllib", "subset"])
+@pytest.mark.parametrize("name", ["del\x7fhere", "nul\x00 and \x1f", "tab\there, line\nbreak", 'quote " and \\ back',
+                                  "\u2028 \U0001f697 Séd\u00e0n", "\x80\x85\x9f C1 controls, \x0b\x0c\x1c"])
+def test_toml_round_trips_any_text_in_the_name_and_source(tmp_path, monkeypatch, parser, name):
+    if parser == "subset":
+        monkeypatch.setattr(geo, "_parse_toml", geo._parse_toml_subset)
+    else:
+        pytest.importorskip("tomllib")
+    from dataclasses import replace
+
+    g = replace(geo.example("sedan"), name=name, source=name[::-1])
+    p = tmp_path / "g.toml"
+    geo.write_toml(g, p)
+    back = geo.read_toml(p)
+    assert (back.name, back.source) == (g.name, g.source)
+
+
+def test_a_name_that_is_not_text_is_refused(tmp_path):
+    """A lone surrogate (from a JSON escape, or a file name's undecodable bytes) is no text: TOML and UTF-8
+    cannot hold it, so the geometry would not round-trip (write_toml raised UnicodeEncodeError)."""
+    from dataclasses import replace
+
+    g = geo.example("sedan")
+    for bad in ("\ud800", "a\udcff"):
+        with pytest.raises(geo.GeometryError, match="name: .*lone surrogate"):
+            replace(g, name=bad)
+        with pytest.raises(geo.GeometryError, match="source: .*lone surrogate"):
+            replace(g, source=bad)
+    p = _chrono(tmp_path, lambda d: d.__setitem__("Name", "\ud83d"))
+    with pytest.raises(geo.GeometryError, match="name: .*lone surrogate"):
+        geo.from_chrono(p, 0.3)
+    # a file whose name is not UTF-8: its stem, the default name, is read with U+FFFD for what does not decode
+    text = (DATA / "Sedan_DoubleWishbone.json").read_text().replace('"Name":', '"Nom":')
+    odd = Path(os.fsdecode(bytes(tmp_path) + b"/car\xff.json"))
+    odd.write_text(text)
+    g = geo.from_chrono(odd, 0.3)
+    assert g.name == "car\ufffd"
+    geo.write_toml(g, tmp_path / "car.toml")
+    assert geo.read_toml(tmp_path / "car.toml").name == "car\ufffd"

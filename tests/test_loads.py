@@ -266,3 +266,201 @@ def test_the_quasi_static_corner_settles_where_the_spring_carries_the_load():
     assert st.wheel_travel[1] > st.wheel_travel[0]  # more load, more bump
     with pytest.raises(ValueError, match="spring rate"):
         loads.corner(dataclasses.replace(SEDAN, spring_rate=None), 3000.0)
+
+
+def test_a_state_solved_for_another_geometry_is_refused(tmp_path):
+    """A Sedan state with the HMMWV's geometry (or the Sedan's with another tyre radius) is refused by both
+    spindle_loads and solve; an equal geometry built separately (read twice from one file, written to TOML and
+    read back) is taken, and so is a state that went through pickle (as dask's workers send it)."""
+    import pickle
+
+    hmmwv = geometry.example("hmmwv")
+    st = closure.solve(SEDAN, np.array([0.0, 0.02]), 0.0, 1.0)
+    f = loads.spindle_loads(SEDAN, st, 3000.0)
+    for other in (hmmwv, SEDAN.with_radius(0.33)):
+        with pytest.raises(ValueError, match="state: solved for another geometry"):
+            loads.spindle_loads(other, st, 3000.0)
+        with pytest.raises(ValueError, match="state: solved for another geometry"):
+            loads.solve(other, st, f)
+    want = loads.solve(SEDAN, st, f).F_S
+    path = tmp_path / "sedan.toml"
+    geometry.write_toml(SEDAN, path)
+    a, b = geometry.read_toml(path), geometry.read_toml(path)
+    st_a = closure.solve(a, np.array([0.0, 0.02]), 0.0, 1.0)
+    np.testing.assert_array_equal(loads.solve(b, st_a, loads.spindle_loads(b, st_a, 3000.0)).F_S, want)
+    np.testing.assert_array_equal(loads.solve(geometry.example("sedan"), pickle.loads(pickle.dumps(st)), f).F_S, want)
+    # what does not move the linkage does not make it another geometry: its name, its spring
+    same = dataclasses.replace(SEDAN, name="mine", spring_rate=3e5)
+    np.testing.assert_array_equal(loads.solve(same, st, f).F_S, want)
+
+
+def test_a_dask_state_carries_its_geometry():
+    da = pytest.importorskip("dask.array")
+    st = closure.solve(SEDAN, da.from_array(np.array([0.0, 0.02]), chunks=1), 0.0, 1.0)
+    for s in (st, st.compute()):
+        with pytest.raises(ValueError, match="state: solved for another geometry"):
+            loads.spindle_loads(geometry.example("hmmwv"), s, 3000.0)
+    s = st.compute()
+    np.testing.assert_array_equal(loads.solve(SEDAN, s, loads.spindle_loads(SEDAN, s, 3000.0)).F_S,
+                                  loads.solve(SEDAN, closure.solve(SEDAN, np.array([0.0, 0.02]), 0.0, 1.0),
+                                              loads.spindle_loads(SEDAN, s, 3000.0)).F_S)
+
+
+def _every_field(ld):
+    return {name: ld[name] for name in ld.keys()}
+
+
+def test_a_force_that_is_not_finite_is_a_states_own_reason_and_no_warning():
+    """NaN or infinite road forces, wheel weight or spindle moments: that state is not ok, says so, and claims no
+    rank and nothing determined; the others are as they would be alone; no RuntimeWarning escapes."""
+    import warnings
+
+    st = closure.solve(SEDAN, np.array([0.0, 0.02, 0.04, -0.02]), 0.0, 1.0)
+    alone = loads.solve(SEDAN, st, loads.spindle_loads(SEDAN, st, 3000.0, 500.0, wheel_weight=W_W))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for kw in (dict(fz=np.array([3000.0, np.nan, 3000.0, np.inf])),
+                   dict(fz=3000.0, fy=np.array([500.0, np.inf, 500.0, -np.inf])),
+                   dict(fz=3000.0, wheel_weight=np.array([W_W, np.nan, W_W, np.inf])),
+                   dict(fz=3000.0, rolling=np.array([0.0, np.nan, 0.0, np.inf])),
+                   dict(fz=3000.0, camber_thrust=np.array([0.0, np.nan, 0.0, -np.inf]))):
+            args = dict(dict(fy=500.0, wheel_weight=W_W), **kw)
+            ld = loads.solve(SEDAN, st, loads.spindle_loads(SEDAN, st, **args))
+            fields = _every_field(ld)
+            np.testing.assert_array_equal(ld.ok, [True, False, True, False], err_msg=str(kw))
+            assert ld.reason[0] == ld.reason[2] == "" and all("not finite" in ld.reason[k] for k in (1, 3)), ld.reason
+            np.testing.assert_array_equal(ld.rank, [15, 0, 15, 0])
+            assert ld.determined[[0, 2]].all() and not ld.determined[[1, 3]].any()
+            for n in loads.UNKNOWNS:
+                assert np.isnan(fields[n][[1, 3]]).all(), n
+                if "rolling" not in kw and "camber_thrust" not in kw:
+                    np.testing.assert_array_equal(fields[n][[0, 2]], alone[n][[0, 2]], err_msg=n)
+        f = loads.spindle_loads(SEDAN, st, 3000.0)
+        f["M_Wx_r"] = np.array([f["M_Wx_r"][0], np.nan, f["M_Wx_r"][2], f["M_Wx_r"][3]])
+        ld = loads.solve(SEDAN, st, f)
+        _every_field(ld)
+        assert list(ld.ok) == [True, False, True, True] and "M_Wx_r" in ld.reason[1] and ld.rank[1] == 0
+        # a single state, a scalar NaN
+        one = closure.solve(SEDAN, 0.0, 0.0, 1.0)
+        ld = loads.solve(SEDAN, one, loads.spindle_loads(SEDAN, one, 3000.0, wheel_weight=np.nan))
+        _every_field(ld)
+        assert not ld.ok and ld.rank == 0 and "not finite" in ld.reason and isinstance(ld.reason, str)
+        # forces so large that a member force is beyond what a double holds
+        ld = loads.solve(SEDAN, one, dict(X_r=1e308, Y_r=1e308, Z_r=-1e308, M_Wx_r=1e308, M_Wz_r=1e308))
+        _every_field(ld)
+        assert not ld.ok and ld.rank == 0 and "beyond" in ld.reason
+
+
+def test_loads_of_the_wrong_sign_are_refused_as_the_command_line_refuses_them():
+    """fz, rolling and wheel_weight ≥ 0 (the docstrings say so): a ValueError naming the argument, from the one
+    validation the command line calls too, so that the two say the same."""
+    st = closure.solve(SEDAN, 0.0, 0.0, 1.0)
+    for kw, message in ((dict(fz=-1.0), "fz: the tyre's vertical load must be ≥ 0 N"),
+                        (dict(fz=np.array([10.0, -5.0])), "fz: the tyre's vertical load must be ≥ 0 N .*got -5"),
+                        (dict(fz=3000.0, rolling=-3.0), "rolling: must be a force ≥ 0 N, got -3"),
+                        (dict(fz=3000.0, wheel_weight=-1.0), "wheel_weight: must be a force ≥ 0 N")):
+        with pytest.raises(ValueError, match=message):
+            loads.spindle_loads(SEDAN, st, **kw)
+        if "rolling" in kw or "wheel_weight" in kw or np.ndim(kw["fz"]) == 0:
+            with pytest.raises(ValueError, match=message):
+                loads.corner(SEDAN, **kw)
+    # the command line's names for them, and its own rule that they be finite
+    with pytest.raises(ValueError, match="--rolling: must be a finite force ≥ 0 N, got nan"):
+        loads.check_road_forces(rolling=np.nan, names={"rolling": "--rolling"}, finite=True)
+    loads.check_road_forces(fz=np.array([0.0, np.nan]), rolling=np.inf, wheel_weight=0.0)  # a state's own reason
+
+
+def _number(text, before, after):
+    return float(text.split(before, 1)[1].split(after, 1)[0])
+
+
+def test_a_load_beyond_what_the_linkage_carries_says_the_most_it_can_and_where():
+    """The Sedan's spring law peaks near 255 mm of bump: a load above the peak is refused with the peak in newtons
+    and its travel (not with a closure reason about an iterate far outside the stroke); the peak is the real limit
+    (a load 0.5% below it settles, 0.5% above it does not) and at the travel given the spring carries it."""
+    for side in (1.0, -1.0):
+        st, ld = loads.corner(SEDAN, 40000.0, 0.0, 0.0, side)
+        assert not ld.ok and isinstance(ld.reason, str)
+        assert "more than the linkage can carry" in ld.reason and "travel target" not in ld.reason, ld.reason
+        most, at = _number(ld.reason, "at most ", " N"), 1e-3 * _number(ld.reason, " N, at ", " mm")
+        assert 30000 < most < 30600 and 0.245 < at < 0.265, ld.reason
+        assert loads.corner(SEDAN, 0.995 * most, 0.0, 0.0, side)[1].ok
+        assert "more than the linkage can carry" in loads.corner(SEDAN, 1.005 * most, 0.0, 0.0, side)[1].reason
+        at_peak = closure.solve(SEDAN, at, 0.0, side)
+        need = loads.solve(SEDAN, at_peak, loads.spindle_loads(SEDAN, at_peak, most)).F_S
+        push = SEDAN.spring_rate * (SEDAN.spring_free_length - at_peak.spring_length)
+        assert abs(need - push) < 1e-3 * push
+        assert st.ok and abs(st.wheel_travel) < 0.3  # the last iterate that assembled, within the stroke
+    # a spring so long that it pushes the unloaded wheel past its rebound: the least it carries
+    st, ld = loads.corner(SEDAN, 0.0, free_length=0.7)
+    assert not ld.ok and "less than the linkage carries" in ld.reason and "at least" in ld.reason, ld.reason
+
+
+def test_a_corner_out_of_iterations_says_so():
+    """3300 N is carried at 27.2 mm; with two iterations the corner has not converged, which is what it says."""
+    st, ld = loads.corner(SEDAN, 3300.0)
+    assert ld.ok and st.wheel_travel == pytest.approx(0.0272, abs=1e-4)
+    st, ld = loads.corner(SEDAN, 3300.0, max_iterations=2)
+    assert not ld.ok and ld.reason.startswith("not converged in 2 iterations"), ld.reason
+    assert "cannot carry" not in ld.reason and st.wheel_travel == pytest.approx(0.0272, abs=1e-3)
+
+
+def test_a_corner_input_that_is_not_finite_is_a_states_own_reason():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        st, ld = loads.corner(SEDAN, np.nan)
+        assert not ld.ok and np.isnan(st.wheel_travel) and isinstance(ld.reason, str) and "fz = nan" in ld.reason
+        st, ld = loads.corner(SEDAN, np.array([3000.0, np.nan, 3000.0]), wheel_weight=np.array([0.0, 0.0, np.inf]))
+        assert list(ld.ok) == [True, False, False] and np.isnan(st.wheel_travel[1:]).all()
+        assert ld.reason[0] == "" and "fz = nan" in ld.reason[1] and "wheel_weight = inf" in ld.reason[2]
+        assert st.wheel_travel[0] == loads.corner(SEDAN, 3000.0)[0].wheel_travel
+
+
+@pytest.mark.parametrize("kw,message", [(dict(spring_rate=-1.0), "spring_rate must be"),
+                                        (dict(spring_rate=1e300), "spring_rate must be"),
+                                        (dict(free_length=np.nan), "free_length must be"),
+                                        (dict(tolerance=0.0), "tolerance"), (dict(tolerance=np.nan), "tolerance"),
+                                        (dict(max_iterations=0), "max_iterations"),
+                                        (dict(max_iterations=2.5), "max_iterations")])
+def test_corner_arguments_wrong_for_the_whole_call_are_a_value_error_naming_them(kw, message):
+    with pytest.raises(ValueError, match=message):
+        loads.corner(SEDAN, 3000.0, **kw)
+
+
+def test_camber_thrust_acts_along_the_wheels_own_lateral_axis_and_fy_along_body_y():
+    """What spindle_loads' docstring says of the two lateral forces: fy along body y whatever the steer, S_C normal
+    to the wheel's heading on the road (turned with it); the spindle holds the wheel against each."""
+    assert "the wheel's own lateral axis on the road" in " ".join(loads.spindle_loads.__doc__.split())
+    for side in (1.0, -1.0):
+        st = closure.solve(SEDAN, 0.02, side * 0.02, side)
+        m_r = fw.wheel_frame(st.alpha, st.sigma, st.side)
+        alpha_R = fw.ground_steer_angle(st.alpha, st.sigma, 0.0, 0.0, side)  # the wheel's heading on the road
+        heading = np.array([np.cos(alpha_R), side * np.sin(alpha_R), 0.0])
+        assert abs(alpha_R) > np.radians(5)
+        for kw, along in ((dict(fy=1000.0), np.array([0.0, side, 0.0])),
+                          (dict(camber_thrust=1000.0), np.array([-side * heading[1], side * heading[0], 0.0]))):
+            f = loads.spindle_loads(SEDAN, st, 0.0, **dict(dict(fy=0.0), **kw))
+            spindle = m_r.T @ np.array([f["X_r"], f["Y_r"], f["Z_r"]])  # on the wheel, xyz of the side
+            np.testing.assert_allclose(-spindle, 1000.0 * along, atol=1e-9)
+
+
+def test_the_moment_about_the_spin_axis_the_free_bearing_drops_is_the_size_the_docstring_says():
+    """spindle_loads' docstring gives the size of the road force's moment about the spin axis that no member
+    carries (the wheel turns freely on its bearing): measured here as it says (fy = 3 kN, fz = 3300 N, ±80 mm of
+    travel, the Sedan at up to 20 mm of rack, the HMMWV at up to 20° of Pitman arm, both sides)."""
+    doc = " ".join(loads.spindle_loads.__doc__.split())
+    for g, steer, words in ((SEDAN, np.linspace(-0.02, 0.02, 41), "N m on the Sedan"),
+                            (geometry.example("hmmwv"), np.radians(np.linspace(-20, 20, 41)), "N m on the HMMWV")):
+        said = float(doc.split(words)[0].split()[-1])
+        for side in (1.0, -1.0):
+            t, s = np.meshgrid(np.linspace(-0.08, 0.08, 17), steer, indexing="ij")
+            st = closure.solve(g, t.ravel(), side * s.ravel(), side, rates=False)
+            assert np.all(st.ok)
+            road = road_forces(st, 3300.0, 3000.0)
+            spin = np.sum(np.cross(np.asarray(st.E) - np.asarray(st.K), road) * np.asarray(st.spindle), -1)
+            assert round(np.abs(spin).max()) == said, (words, np.abs(spin).max())
+            # and none of it reaches the upright: the spindle's moments have no part about the spin axis
+            f = loads.spindle_loads(g, st, 3300.0, 3000.0)
+            assert "M_Wy_r" not in f

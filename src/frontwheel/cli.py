@@ -18,10 +18,15 @@ make a grid (travel varies slowest, then steering, fz, fy).  A sweep has at most
 ``loads`` solves each state's linkage (as ``sweep``) and then the balances (49)-(62) for the force in every
 member (``frontwheel.loads``), the wheel at rest with the road's forces at its contact centre: fz the
 vertical load, fy the cornering force (left positive on either wheel), --rolling the rolling resistance.
+The wheel turns freely on its bearing: the road force's moment about its spin axis (large on a steered
+wheel: see frontwheel.loads.spindle_loads) is the wheel's, and no member carries it.
 
 Bad input (a geometry, a range, an output it cannot write) is one line on standard error and exit
-status 2; an interrupted sweep (Ctrl-C, SIGTERM) exits 130.  Either way nothing is left at OUT: the
-CSV is written to a temporary file beside it and renamed only when complete.
+status 2; an interrupted sweep (Ctrl-C, SIGTERM, SIGHUP) exits 130; a pipe its reader closed (``| head``)
+stops it without a word, status 141 (128 + SIGPIPE, as the Unix tools).  Either way nothing is left at OUT:
+the CSV is written to a temporary file beside it and renamed only when complete.  Standard output (``--csv
+-``), a device or a pipe is written as it goes: what went out stays out, and the message says the CSV there
+is incomplete.
 """
 from __future__ import annotations
 
@@ -39,11 +44,12 @@ import textwrap
 
 import numpy as np
 
-from frontwheel import closure
+from frontwheel import _startup, closure
 from frontwheel.geometry import EXAMPLES, GeometryError, MissingRadius, PitmanSteering, load, pitman_from_chrono
 
 PROG = "frontwheel sweep"  # the command's name in its messages (main sets it to the subcommand's)
 MAX_STATES = 10_000_000  # states in one sweep: beyond this a sweep is a mistake, not a question
+CLOSED_PIPE = 128 + 13  # the status on a closed pipe (128 + SIGPIPE, as a shell reports a command a closed pipe stopped)
 DEG = 180 / math.pi
 
 # column -> (closure output, factor, unit, what it is and its sign)
@@ -94,8 +100,8 @@ _LOAD_INPUTS = ("side", "wheel_travel_mm", "dz_a_mm", "rack_mm", "pitman_deg")
 LOAD_COLUMNS = {
     **{c: (None, COLUMNS[c][2], COLUMNS[c][3]) for c in _LOAD_INPUTS},
     "fz_N": (None, "N", "the road's vertical force on the tyre (the tyre load), at the contact centre"),
-    "fy_N": (None, "N", "the cornering force at the contact centre, along the road across the travel, + = to the "
-             "vehicle's left on either wheel"),
+    "fy_N": (None, "N", "the cornering force at the contact centre, along the road across the travel (body y, "
+             "whatever the steer), + = to the vehicle's left on either wheel"),
     "X_L_N": ("X_L", "N", "lower ball joint A: the lower arm's force on the upright along x_L (the arm's pivot axis, "
               "forward)"),
     "Y_L_N": ("Y_L", "N", "the same along y_L (along the arm, pivot -> A: + pushes the upright outward)"),
@@ -135,19 +141,52 @@ def columns_help(columns=None) -> str:
     return "\n".join(lines)
 
 
+def _say(text):
+    """One line on standard error; none if it is closed (never into the CSV on standard output)."""
+    if sys.stderr is None:
+        return
+    try:
+        sys.stderr.write(text + "\n")
+        sys.stderr.flush()
+    except (OSError, ValueError):
+        pass
+
+
 class UsageError(Exception):
     """Bad input to the command: one line on standard error, exit status 2."""
 
 
 class Interrupted(BaseException):
-    """SIGINT or SIGTERM (its number the first argument), raised where the sweep is, so that it cleans up."""
+    """SIGINT, SIGTERM or SIGHUP (its number the first argument), raised where the sweep is, so that it cleans up."""
+
+
+# A number on the command line: plain decimal (Python's float() would also read "1_0" as 10, full-width and other
+# scripts' digits, and blanks around it: a typo read as another number); inf and nan are read, to be refused as
+# not finite where they are
+_NUMBER = re.compile(r"[+-]?(?:(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?|inf|infinity|nan)", re.I | re.A)
+
+
+def number(text: str) -> float:
+    """A plain decimal number (ValueError otherwise)."""
+    if not _NUMBER.fullmatch(text):
+        raise ValueError(f"not a plain decimal number: {text!r}")
+    return float(text)
+
+
+def _option_number(option):
+    def read(text):
+        try:
+            return number(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{option}: expected a number, got {text!r}") from None
+    return read
 
 
 def parse_range(text: str, what: str) -> np.ndarray:
-    """``A:B:STEP`` (A to B inclusive) or a single value; at most MAX_STATES values."""
+    """``A:B:STEP`` (A to B inclusive) or a single value, plain decimal numbers; at most MAX_STATES values."""
     parts = text.split(":")
     try:
-        values = [float(p) for p in parts]
+        values = [number(p) for p in parts]
     except ValueError:
         raise argparse.ArgumentTypeError(f"{what}: expected A:B:STEP or a number, got {text!r}") from None
     if len(values) not in (1, 3):
@@ -175,7 +214,7 @@ def parse_range(text: str, what: str) -> np.ndarray:
 def parse_vector(text: str, what: str, n: int) -> tuple:
     """``X,Y,Z`` (n numbers, comma-separated)."""
     try:
-        values = tuple(float(p) for p in text.split(","))
+        values = tuple(number(p) for p in text.split(","))
     except ValueError:
         values = ()
     if len(values) != n or not all(map(math.isfinite, values)):
@@ -185,7 +224,7 @@ def parse_vector(text: str, what: str, n: int) -> tuple:
 
 class Progress:
     def __init__(self, total, stream, enabled):
-        self.total, self.stream, self.enabled, self.done = total, stream, enabled, 0
+        self.total, self.stream, self.enabled, self.done = total, stream, enabled and stream is not None, 0
 
     def update(self, n):
         self.done += n
@@ -200,6 +239,13 @@ class Progress:
             self.stream.write("\n")
 
 
+def _is_terminal(stream) -> bool:
+    try:
+        return stream is not None and stream.isatty()
+    except (OSError, ValueError):
+        return False
+
+
 # --- the output file ---------------------------------------------------------------------------------
 
 
@@ -210,8 +256,11 @@ class Output:
 
     def __init__(self, target: str, inputs=()):
         self.target, self.tmp, self.file = target, None, None
+        self.direct = True  # written as it goes (standard output, a device or a pipe): what went out stays out
         if target == "-":
             self.file, self.name = sys.stdout, "standard output"
+            if sys.stdout is None:  # (started with it closed)
+                raise UsageError("cannot write standard output: it is closed (give --csv a file)")
             return
         self.name = target
         if target == "":
@@ -244,6 +293,7 @@ class Output:
             raise UsageError(f"cannot write {target}: the file is read-only")
         if not os.access(directory, os.W_OK) or not os.stat(directory).st_mode & 0o222:
             raise UsageError(f"cannot write {target}: the directory {directory} is read-only")
+        self.direct = False
         try:
             fd, self.tmp = tempfile.mkstemp(prefix=".frontwheel-", suffix=".csv.tmp", dir=directory)
         except OSError as exc:
@@ -317,8 +367,8 @@ def _prepare(args):
         raise UsageError(f"the grid has {' x '.join(f'{r.size:,}' for r in ranges)} = {size:,} states, "
                          f"more than the limit of {MAX_STATES:,} states in one sweep")
     if pitman and g.steering.max_angle_deg is not None and np.max(np.abs(steer)) > g.steering.max_angle_deg:
-        print(f"{PROG}: warning: --pitman reaches {np.max(np.abs(steer)):g}°, beyond the steering's own limit of "
-              f"±{g.steering.max_angle_deg:g}° (its 'Maximum Angle'); sweeping anyway", file=sys.stderr)
+        _say(f"{PROG}: warning: --pitman reaches {np.max(np.abs(steer)):g}°, beyond the steering's own limit of "
+              f"±{g.steering.max_angle_deg:g}° (its 'Maximum Angle'); sweeping anyway")
     return g, pitman, travel, steer
 
 
@@ -328,14 +378,18 @@ def sweep(args) -> int:
 
 
 def loads_command(args) -> int:
+    from frontwheel import loads
+
     g, pitman, travel, steer = _prepare(args)
-    for name in ("rolling", "wheel_weight"):
-        v = getattr(args, name)
-        if not (math.isfinite(v) and v >= 0):
-            raise UsageError(f"--{name.replace('_', '-')}: must be a finite force ≥ 0 N, got {v:g}")
-    if np.any(args.fz < 0):
-        raise UsageError(f"--fz: the tyre's vertical load must be ≥ 0 N (the road pushes, never pulls), got "
-                         f"{args.fz.min():g}")
+    try:  # the API's own rule on the road's forces, in the options' names (and finite, as every number here)
+        loads.check_road_forces(fz=args.fz, rolling=args.rolling, wheel_weight=args.wheel_weight, finite=True,
+                                names={"fz": "--fz", "rolling": "--rolling", "wheel_weight": "--wheel-weight"})
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    if args.fz is None:
+        args.fz = np.array([0.0])
+        _say(f"{PROG}: warning: no --fz: the tyre carries no load (fz = 0 N), so the members carry only what --fy, "
+              f"--rolling and --wheel-weight give them; give --fz N for the tyre's load")
     return _run(args, g, lambda f: _write_loads(g, args, pitman, travel, steer, f))
 
 
@@ -347,18 +401,22 @@ def _run(args, g, write) -> int:
         out.commit()
     except OSError as exc:
         out.discard()
-        if out.file is sys.stdout:
-            if isinstance(exc, BrokenPipeError) or exc.errno == errno.EPIPE:
+        if isinstance(exc, BrokenPipeError) or exc.errno == errno.EPIPE:  # the reader went away (`| head`)
+            if out.file is sys.stdout:
                 _silence_stdout()
+            return CLOSED_PIPE
+        if out.file is sys.stdout:
             raise UsageError(f"cannot write standard output: {exc.strerror or exc}; the CSV there is incomplete"
                              ) from None
         raise UsageError(f"cannot write {out.name}: {exc.strerror or exc}; nothing written to {out.name}") from None
-    except BaseException:
+    except BaseException as exc:
         out.discard()
+        if out.direct and isinstance(exc, (KeyboardInterrupt, Interrupted)):
+            exc.incomplete = out.name  # (for main's message)
         raise
-    print(f"{PROG}: wrote {total} states of {g.name!r} to {out.name}"
+    _say(f"{PROG}: wrote {total} states of {g.name!r} to {out.name}"
           + (f"; {failed} {'did not assemble' if args.command == 'sweep' else 'have no (or not every) member force'}"
-             " (see the reason column)" if failed else ""), file=sys.stderr)
+             " (see the reason column)" if failed else ""))
     return 0
 
 
@@ -377,7 +435,7 @@ def _write(g, args, pitman, travel, steer, f):
     steering = np.radians(s) if pitman else s / 1e3
     total = t.size
     progress = Progress(total, sys.stderr, args.progress if args.progress is not None
-                        else (total > 200_000 and sys.stderr.isatty()))
+                        else (total > 200_000 and _is_terminal(sys.stderr)))
     cols = [c for c in COLUMNS if c != "pitman_deg" or pitman]
     failed = 0
     w = csv.writer(f)
@@ -432,9 +490,9 @@ def _write_loads(g, args, pitman, travel, steer, f):
     steering = np.radians(s) if pitman else s / 1e3
     total = t.size
     progress = Progress(total, sys.stderr, args.progress if args.progress is not None
-                        else (total > 200_000 and sys.stderr.isatty()))
+                        else (total > 200_000 and _is_terminal(sys.stderr)))
     skip = {"pitman_deg"} if not pitman else set()
-    skip |= {"wheel_travel_mm"} if args.ball_joint else {"dz_a_mm"}
+    skip |= set() if args.ball_joint else {"dz_a_mm"}  # (with --ball-joint the wheel centre's travel as solved too)
     cols = [c for c in LOAD_COLUMNS if c not in skip]
     failed = 0
     w = csv.writer(f)
@@ -447,7 +505,8 @@ def _write_loads(g, args, pitman, travel, steer, f):
                               rates=False, jobs=args.jobs)
             ld = loads.solve(g, c, loads.spindle_loads(g, c, fz[sl], fy[sl], rolling=args.rolling,
                                                        wheel_weight=args.wheel_weight))
-            table = {"wheel_travel_mm": t[sl], "dz_a_mm": t[sl], "fz_N": fz[sl], "fy_N": fy[sl],
+            table = {"wheel_travel_mm": 1e3 * np.asarray(c.wheel_travel) if args.ball_joint else t[sl], "dz_a_mm": t[sl],
+                     "fz_N": fz[sl], "fy_N": fy[sl],
                      "rack_mm": 1e3 * g.steering.link_translation(steering[sl])[..., 1] if pitman else s[sl],
                      "pitman_deg": s[sl]}
             for col in cols:
@@ -495,14 +554,14 @@ def build_parser():
                         epilog=columns_help({n: c[1:] for n, c in LOAD_COLUMNS.items()}),
                         formatter_class=argparse.RawDescriptionHelpFormatter, allow_abbrev=False)
     _state_options(ld)
-    ld.add_argument("--fz", type=lambda x: parse_range(x, "--fz"), default=np.array([0.0]), metavar="A:B:STEP",
-                    help="the tyre's vertical load, N, ≥ 0 (default 0)")
+    ld.add_argument("--fz", type=lambda x: parse_range(x, "--fz"), default=None, metavar="A:B:STEP",
+                    help="the tyre's vertical load, N, ≥ 0 (default 0, with a warning: the tyre then carries nothing)")
     ld.add_argument("--fy", type=lambda x: parse_range(x, "--fy"), default=np.array([0.0]), metavar="A:B:STEP",
                     help="the cornering force at the contact centre, N, + = to the vehicle's left on either wheel "
                     "(default 0)")
-    ld.add_argument("--rolling", type=float, default=0.0, metavar="N",
+    ld.add_argument("--rolling", type=_option_number("--rolling"), default=0.0, metavar="N",
                     help="rolling resistance, N, against the travel (default 0)")
-    ld.add_argument("--wheel-weight", type=float, default=0.0, metavar="N",
+    ld.add_argument("--wheel-weight", type=_option_number("--wheel-weight"), default=0.0, metavar="N",
                     help="the wheel's and tyre's weight, N, at the wheel centre (default 0)")
     return p
 
@@ -518,7 +577,7 @@ def _state_options(sw):
     sw.add_argument("--pitman", type=lambda x: parse_range(x, "--pitman"), metavar="A:B:STEP",
                     help="Pitman arm angle α_P, degrees (Pitman-arm geometries; default 0); beyond the steering's "
                     "own limit, if it gives one, is a warning")
-    sw.add_argument("--radius", type=float, metavar="R", help="tyre radius, mm (overrides the geometry's)")
+    sw.add_argument("--radius", type=_option_number("--radius"), metavar="R", help="tyre radius, mm (overrides the geometry's)")
     sw.add_argument("--side", choices=("left", "right"), default="left", help="which wheel (default left)")
     sw.add_argument("--ball-joint", action="store_true",
                     help="--travel is the lower ball joint's Δz_a, as in the paper, not the wheel centre's "
@@ -547,10 +606,7 @@ def _state_options(sw):
 
 
 def _jobs(text):
-    try:
-        n = int(text)
-    except ValueError:
-        n = 0
+    n = int(text) if re.fullmatch(r"[0-9]+", text, re.A) else 0
     if n < 1:
         raise argparse.ArgumentTypeError(f"--jobs: a whole number of threads, at least 1, not {text!r}")
     return n
@@ -596,16 +652,22 @@ def _stop_if_asked():
 
 
 def main(argv=None) -> int:
-    """The command line.  Bad input: one line on standard error, status 2; Ctrl-C or SIGTERM: status 130."""
+    """The command line.  Bad input: one line on standard error, status 2; Ctrl-C, SIGTERM or SIGHUP: status 130."""
     handlers = {}
     try:
-        # Ctrl-C and SIGTERM stop the sweep where it is, and clean up; past the file-size limit (RLIMIT_FSIZE) a
-        # write fails with EFBIG, a one-line error, instead of SIGXFSZ killing the process with a core dump
+        # Ctrl-C, SIGTERM and SIGHUP (the terminal closed) stop the sweep where it is, and clean up; past the
+        # file-size limit (RLIMIT_FSIZE) a write fails with EFBIG, a one-line error, instead of SIGXFSZ killing
+        # the process with a core dump
         _ASKED.clear()
-        handlers[signal.SIGINT] = signal.signal(signal.SIGINT, _terminate)
-        handlers[signal.SIGTERM] = signal.signal(signal.SIGTERM, _terminate)
-        handlers[signal.SIGXFSZ] = signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
-    except (ValueError, AttributeError, OSError):  # not the main thread, or no such signal here
+        for name, handler in (("SIGINT", _terminate), ("SIGTERM", _terminate), ("SIGHUP", _terminate),
+                              ("SIGXFSZ", signal.SIG_IGN)):
+            if hasattr(signal, name):  # (no SIGHUP, SIGXFSZ on Windows)
+                sig = getattr(signal, name)
+                old = signal.signal(sig, handler)
+                # (the command's process, started: its signals held by frontwheel._startup until now; put back
+                # what was there before that)
+                handlers[sig] = _startup.ORIGINAL.get(sig, old) if old is _startup._stop else old
+    except (ValueError, OSError):  # not the main thread
         pass
     try:
         args = build_parser().parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv)))
@@ -617,14 +679,16 @@ def main(argv=None) -> int:
             return loads_command(args)
         return 2  # pragma: no cover
     except (GeometryError, UsageError) as exc:
-        print(f"{PROG}: {_one_line(exc)}", file=sys.stderr)
+        _say(f"{PROG}: {_one_line(exc)}")
         return 2
     except (KeyboardInterrupt, Interrupted) as exc:  # (KeyboardInterrupt: where the handlers could not be set)
-        what = "SIGTERM" if isinstance(exc, Interrupted) and exc.args[0] == signal.SIGTERM else "interrupted (SIGINT)"
-        print(f"{PROG}: {what}: stopped; no output written", file=sys.stderr)
+        sig = exc.args[0] if isinstance(exc, Interrupted) else signal.SIGINT
+        what = "interrupted (SIGINT)" if sig == signal.SIGINT else signal.Signals(sig).name
+        where = getattr(exc, "incomplete", None)
+        _say(f"{PROG}: {what}: stopped; " + (f"the CSV on {where} is incomplete" if where else "no output written"))
         return 130
     except MemoryError:
-        print(f"{PROG}: out of memory: make the sweep smaller", file=sys.stderr)
+        _say(f"{PROG}: out of memory: make the sweep smaller")
         return 2
     finally:
         for sig, old in handlers.items():

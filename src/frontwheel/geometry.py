@@ -14,16 +14,20 @@ JSON as it is (and its ``PitmanArm`` steering JSON); :func:`read_toml` and
 :func:`write_toml` the project's own format, which holds the same
 information and round-trips exactly; :func:`example` the shipped Chrono
 data sets.  :func:`load` picks by file suffix.  :func:`describe` converts
-to the paper's description (O, θ_L, φ_L, l_L, ...).
+to the paper's description (O, θ_L, φ_L, l_L, ...).  :func:`fingerprint` names what a
+corner's motion depends on (a state of :mod:`frontwheel.closure` carries its geometry, and
+:mod:`frontwheel.loads` refuses it with another).
 
 Every problem with the input raises :class:`GeometryError` naming the point
-(a missing field, a non-finite value, coincident pivots, a zero-length
+(a missing field, a non-finite value, a point of a Chrono file that is not three
+numbers, read here or not, coincident pivots, a zero-length
 link, a ball joint on its arm's axis), the file (not UTF-8 text, not JSON
 as Chrono reads it, nested too deeply), or the bound in :data:`LIMITS` that
 no real corner exceeds (camber, toe, tyre radius, link lengths).
 """
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import re
@@ -34,7 +38,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["GeometryError", "DoubleWishbone", "RackSteering", "PitmanSteering", "PaperGeometry",
-           "from_chrono", "read_toml", "write_toml", "load", "example", "EXAMPLES", "describe"]
+           "from_chrono", "read_toml", "write_toml", "load", "example", "EXAMPLES", "describe", "fingerprint"]
 
 TOLERANCE = 1e-9  # m: points closer than this coincide; a ball joint this close to its arm's axis is on it
 
@@ -76,6 +80,28 @@ def _show(value, limit=80) -> str:
 
 def _is_number(x) -> bool:
     return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(x, (bool, np.bool_))
+
+
+def _text(value, what: str) -> None:
+    """A string that is text: no lone surrogate (from a JSON escape, or a file name's undecodable bytes), which
+    neither UTF-8 nor TOML can hold, so that the geometry round-trips."""
+    if not isinstance(value, str):
+        raise GeometryError(f"{what}: expected a string, got {_show(value)}")
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError as exc:
+        raise GeometryError(f"{what}: {_show(value)} is not text: a lone surrogate (U+{ord(value[exc.start]):04X}), "
+                            f"which neither UTF-8 nor TOML can hold") from None
+
+
+def _as_text(name: str) -> str:
+    """A file name as text: an undecodable byte (a lone surrogate in the str) as U+FFFD."""
+    return name.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
+
+
+def _stem(path) -> str:
+    """A file's name without its suffix, as text: the default name."""
+    return _as_text(Path(path).stem)
 
 
 def _point(value, what: str, bound=True) -> np.ndarray:
@@ -240,12 +266,10 @@ class DoubleWishbone:
     source: str = ""  # provenance, free text
 
     def __post_init__(self):
-        if not isinstance(self.name, str):
-            raise GeometryError(f"name: expected a string, got {_show(self.name)}")
+        _text(self.name, "name")
         for name, (_, what) in POINTS.items():
             object.__setattr__(self, name, _point(getattr(self, name), f"{name} ({what})"))
-        if not isinstance(self.source, str):
-            raise GeometryError(f"source: expected a string, got {_show(self.source)}")
+        _text(self.source, "source")
         object.__setattr__(self, "wheel_radius", _number(self.wheel_radius, "wheel_radius", positive=True,
                                                          bound=LIMITS["wheel_radius"], unit=" m"))
         object.__setattr__(self, "camber_deg", _number(self.camber_deg, "camber_deg",
@@ -262,6 +286,25 @@ class DoubleWishbone:
         if not isinstance(self.steering, (RackSteering, PitmanSteering)):
             raise GeometryError(f"steering: expected RackSteering or PitmanSteering, got {_show(self.steering)}")
         self._check_links()
+        self._check_design_pose()
+
+    def _check_design_pose(self):
+        """The corner assembles at its own design pose (no travel, no steering): the closure solves it on its
+        own assembly branch.  One that does not (the right corner's points given as the left's, the arms
+        swapped) would give every state 'not assembled'."""
+        from frontwheel import closure
+
+        c = closure.solve(self, 0.0, 0.0, 1.0, rates=False, jobs=1)
+        if c.ok:
+            return
+        hints = []
+        inner = min(self.lower_front[1], self.lower_back[1])
+        if self.wheel_centre[1] < inner:
+            hints.append("the wheel centre is inboard of the lower arm's body pivots: are these the right corner's "
+                         "points? give the left corner's (y to the left, outward)")
+        if self.upper_ball[2] < self.lower_ball[2]:
+            hints.append("the upper ball joint is below the lower one: are the arms swapped?")
+        raise GeometryError(f"the design pose does not assemble: {c.reason}" + "".join(f"; {h}" for h in hints))
 
     def _check_links(self):
         def apart(a, b, what):
@@ -310,7 +353,33 @@ class DoubleWishbone:
         return replace(self, wheel_radius=radius)
 
 
+def fingerprint(g: DoubleWishbone) -> str:
+    """A digest (hex) of what the corner's motion depends on: its hardpoints, tyre radius, design camber and
+    toe and its steering linkage, by value (-0.0 as 0.0).  Equal for an equal geometry however it was built
+    (read twice from one file, written to TOML and read back, unpickled); not changed by the name, the
+    source or the spring (its free length and rate do not move the linkage)."""
+    h = hashlib.sha256(g.steering.kind.encode())
+    values = [getattr(g, name) for name in POINTS] + [g.wheel_radius, g.camber_deg, g.toe_deg]
+    if isinstance(g.steering, PitmanSteering):
+        values += [getattr(g.steering, name) for name in _PITMAN_FIELDS]
+    for v in values:
+        h.update((np.asarray(v, dtype="<f8") + 0.0).tobytes())
+    return h.hexdigest()
+
+
 # --- Chrono JSON ------------------------------------------------------------------------------------
+
+
+def _check_vectors(d, where):
+    """Every point and direction of a Chrono file, read here or not (the shock's hardpoints, the bodies' centres of
+    mass, a steering's tie-rod locations and joint directions): three finite numbers, as Chrono reads them
+    (ReadVectorJSON), and not booleans or strings."""
+    for section, node in d.items():
+        if not isinstance(node, dict):
+            continue
+        for key, value in node.items():
+            if section == "Tierod Locations" or key == "COM" or key.startswith(("Location", "Direction")):
+                _point(value, f"{where}: {section} / {key}", bound=False)
 
 
 def _get(d, path, where):
@@ -445,9 +514,11 @@ def pitman_from_chrono(path, steering_location=(0.0, 0.0, 0.0), steering_orienta
     # Chrono's PitmanArm reads "Maximum Angle" in degrees; some files spell it "Maximum Angle (deg)"
     max_angle = rev.get("Maximum Angle (deg)", rev.get("Maximum Angle"))
     try:
-        return _pitman(place, turn, rev, univ, idler, max_angle, where)
+        steering = _pitman(place, turn, rev, univ, idler, max_angle, where)
     except GeometryError as exc:
         raise GeometryError(exc if str(exc).startswith(where) else f"{where}: {exc}") from None
+    _check_vectors(d, where)
+    return steering
 
 
 def _pitman(place, turn, rev, univ, idler, max_angle, where) -> PitmanSteering:
@@ -477,14 +548,15 @@ def from_chrono(path, radius, steering=None, name=None, source=None) -> DoubleWi
                             where)
     pts = {name_: _point(_get(d, jpath, where), f"{where}: {' / '.join(jpath)} ({what})")
            for name_, (jpath, what) in POINTS.items()}
+    _check_vectors(d, where)
     free = d.get("Spring", {}).get("Free Length")
     rate = d.get("Spring", {}).get("Spring Coefficient")  # a linear spring; a curve ("Spring Curve Data") is not read
     try:
         return DoubleWishbone(
-            name=name or d.get("Name", Path(path).stem), **pts, wheel_radius=radius,
+            name=name or d.get("Name", _stem(path)), **pts, wheel_radius=radius,
             camber_deg=d.get("Camber Angle (deg)", 0.0), toe_deg=d.get("Toe Angle (deg)", 0.0),
             spring_free_length=free, spring_rate=rate, steering=steering or RackSteering(),
-            source=source or f"Project Chrono DoubleWishbone JSON {Path(path).name}")
+            source=source or f"Project Chrono DoubleWishbone JSON {_as_text(Path(path).name)}")
     except GeometryError as exc:
         raise GeometryError(f"{where}: {exc}") from None
 
@@ -497,9 +569,14 @@ _TOP_FIELDS = {"format", "name", "source", "wheel_radius", "camber_deg", "toe_de
 _PITMAN_FIELDS = ("pitman_pivot", "pitman_axis", "pitman_end", "idler_pivot", "idler_axis", "idler_end")
 
 
+# what a TOML basic string cannot hold as it is (DEL), and the C1 controls and U+2028, U+2029 that a reader may
+# take for a line break (NEL, ...): written as \uXXXX, as JSON writes the C0 controls
+_TOML_ESCAPE = re.compile("[\x7f-\x9f\u2028\u2029]")
+
+
 def _toml_value(v) -> str:
-    if isinstance(v, str):
-        return json.dumps(v, ensure_ascii=False)  # a JSON string is a TOML basic string
+    if isinstance(v, str):  # a JSON string is a TOML basic string, but for the characters above
+        return _TOML_ESCAPE.sub(lambda m: f"\\u{ord(m.group()):04x}", json.dumps(v, ensure_ascii=False))
     if isinstance(v, (list, tuple, np.ndarray)):
         return "[" + ", ".join(_toml_value(float(x)) for x in v) + "]"
     return repr(float(v))  # shortest repr: reads back to the same double
@@ -556,8 +633,8 @@ def _parse_toml(text: str, where: str) -> dict:
 def _parse_toml_subset(text: str, where: str) -> dict:
     out: dict = {}
     table = out
-    for n, raw in enumerate(text.splitlines(), 1):
-        line = _strip_comment(raw).strip()
+    for n, raw in enumerate(text.split("\n"), 1):  # (TOML's line breaks alone: not str.splitlines' U+2028, NEL, ...)
+        line = _strip_comment(raw).strip(" \t\r")
         if not line:
             continue
         if line.startswith("[") and line.endswith("]"):
@@ -630,7 +707,7 @@ def read_toml(path) -> DoubleWishbone:
             raise GeometryError(f"steering.type must be 'rack' or 'pitman', got {_show(kind)}")
         if "wheel_radius" not in d:
             raise GeometryError("missing field wheel_radius")
-        return DoubleWishbone(name=d.get("name", path.stem), **{k: pts[k] for k in POINTS},
+        return DoubleWishbone(name=d.get("name", _stem(path)), **{k: pts[k] for k in POINTS},
                               wheel_radius=d["wheel_radius"], camber_deg=d.get("camber_deg", 0.0),
                               toe_deg=d.get("toe_deg", 0.0), spring_free_length=d.get("spring_free_length"),
                               spring_rate=d.get("spring_rate"), steering=steering, source=d.get("source", ""))
