@@ -16,7 +16,12 @@ results carry single-precision error: ``ERROR_BUDGET`` is the largest
 error of any output against the 30-digit reference, measured against
 max(1, the output's size) (absolute for the frame matrices, bounded by 1;
 relative for forces and moments; for the balances of (23) on, against the
-sizes of the terms they sum), and is checked by the tests.  The path is
+sizes of the terms they sum), and is checked by the tests, on every angle
+of a sample within the path's range and the other inputs (speeds, lengths,
+forces) over the kernels' test ranges.  Near a standstill, where the
+contact centre's velocity of (12) nearly cancels, the float algebra's error
+in θ_W grows as the speed falls (1.1e-6 rad at 4 cm/s beside a yaw rate of
+0.35 rad/s, built without FMA).  The path is
 chosen per block of 256 samples, so a sample's result may differ (within the
 budget) with the other samples it is computed with.  Use it for
 sweeps, plots and Monte-Carlo where 1e-6 is ample; use ``frontwheel`` where
