@@ -4,6 +4,7 @@ import json
 import math
 import os
 import re
+import signal
 import subprocess
 import sys
 
@@ -474,14 +475,30 @@ def test_a_signal_while_the_command_starts_is_a_clean_exit_130(entry, at, sig, t
     assert list(out.parent.iterdir()) == []
 
 
-def test_importing_the_package_leaves_the_signals_alone():
+def _default_signals():
+    """In a child, before it runs: SIGINT, SIGTERM and SIGHUP as a terminal's shell leaves them (a background job
+    of a non-interactive shell, as CI may run the tests, starts with SIGINT ignored, and Python then keeps it so)."""
+    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, signal.SIG_DFL)
+
+
+@pytest.mark.parametrize("how", ["-c", "-m"])
+def test_importing_the_package_leaves_the_signals_alone(how, tmp_path):
     """Only the command line's process holds its signals while it starts; a program importing frontwheel keeps its
-    own (Python's default here), also one run as python -m of another module."""
-    code = ("import signal, frontwheel, frontwheel.cli; "
+    own: Python's defaults, as a program that does not import it has them, run as -c or as python -m of another
+    module."""
+    show = ("import signal\n"
             "print(signal.getsignal(signal.SIGINT) is signal.default_int_handler, "
-            "signal.getsignal(signal.SIGTERM) == signal.SIG_DFL, signal.getsignal(signal.SIGHUP) == signal.SIG_DFL)")
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=True)
-    assert p.stdout.split() == ["True"] * 3, p.stdout
+            "signal.getsignal(signal.SIGTERM) == signal.SIG_DFL, signal.getsignal(signal.SIGHUP) == signal.SIG_DFL)\n")
+    out = []
+    for code in (show, "import frontwheel, frontwheel.cli\n" + show):
+        (tmp_path / "prog.py").write_text(code)
+        cmd = [sys.executable, "-c", code] if how == "-c" else [sys.executable, "-m", "prog"]
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=60, check=True, cwd=tmp_path,
+                           preexec_fn=_default_signals, env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
+        out.append(p.stdout.split())
+    assert out[0] == ["True"] * 3, out[0]
+    assert out[1] == out[0], out
 
 
 @pytest.mark.parametrize("text", ["1_0", "1_000:2_000:1_0", "\uff15", "\u0663", " 5", "5 ", "0x10", "1e", "--5"])
