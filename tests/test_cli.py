@@ -461,7 +461,9 @@ def test_a_signal_while_the_command_starts_is_a_clean_exit_130(entry, at, sig, t
     (NumPy's C import turns the KeyboardInterrupt into one), status 1.  Now the same one line and status 130 as
     later, from both entry points."""
     (tmp_path / "sitecustomize.py").write_text(_SIGNAL_AT_IMPORT)
-    env = dict(os.environ, PYTHONPATH=str(tmp_path), FW_SIGNAL_AT=at, FW_SIGNAL=sig)
+    # (prepended: a PYTHONPATH already set names the build under test, as .ci/dispatch's do)
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(filter(None, (str(tmp_path), os.environ.get("PYTHONPATH")))),
+               FW_SIGNAL_AT=at, FW_SIGNAL=sig)
     script = os.path.join(os.path.dirname(sys.executable), "frontwheel")
     if entry == "console script" and not os.path.isfile(script):
         pytest.skip(f"no console script at {script}")
