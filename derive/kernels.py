@@ -231,17 +231,17 @@ def _closure_specs():
     up = q + ("theta_L", "phi_L", "l_L", "c", "theta_U", "phi_U", "l_U", "l_J", "l_K", "eps", "d_JK", "u")
     yield _closure_kernel("closure_wheel",
                           "A state's wheel: the wheel centre K, the contact centre E and the spindle's direction.",
-                          closure.wheel_points(), up + ("r",), "m",
+                          closure.wheel_points(), up + ("r",), "m, 1",
                           "(...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1]",
                           points=("c",))
     yield _closure_kernel("closure_spindle_rates", "A state's spindle direction, differentiated: ∂s/∂(θ_oa, θ_bc, α_K).",
                           closure.spindle_rates(), up, "1/rad", "(...,3,3) ∂s_i/∂q_j", points=("c",))
     yield _closure_kernel("closure_joints", "A state's ball joints A, B and tie-rod end H.", closure.joints(),
                           q + ("theta_L", "phi_L", "l_L", "c", "theta_U", "phi_U", "l_U", "l_G", "l_GH", "phi_kh", "u"),
-                          "m", "(...,3,3) rows: A, B, H in xyz [m]", points=("c",))
+                          "m", "(...,3,3) rows: A, B, H in xyz", points=("c",))
     names = [f"{p}_{c}" for p in closure.OUTPUT_POINTS for c in "xyz"] + list(closure.OUTPUT_SCALARS)
     yield _closure_kernel("closure_outputs", "A solved state's points, angles and lengths, in one pass.",
-                          closure.outputs(), up + ("l_G", "l_GH", "phi_kh", "i", "p_L", "q", "r"), "m, rad",
+                          closure.outputs(), up + ("l_G", "l_GH", "phi_kh", "i", "p_L", "q", "r"), "m, 1, rad",
                           f"(...,{len(names)}) {', '.join(names)}: points in xyz [m], the spindle unit [1], angles [rad], "
                           "lengths [m] (frontwheel.closure.OUTPUTS)", points=("c", "i", "p_L", "q"))
 

@@ -1329,7 +1329,7 @@ void fw_closure_jacobian_strided(size_t n, const double *restrict theta_oa, cons
  *
  * Returns
  * -------
- * (...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1] [m]
+ * (...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1] [m, 1]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -1394,7 +1394,7 @@ void fw_closure_spindle_rates_strided(size_t n, const double *restrict theta_oa,
  *
  * Returns
  * -------
- * (...,3,3) rows: A, B, H in xyz [m] [m]
+ * (...,3,3) rows: A, B, H in xyz [m]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -1434,7 +1434,7 @@ void fw_closure_joints_strided(size_t n, const double *restrict theta_oa, const 
  *
  * Returns
  * -------
- * (...,39) A_x, A_y, A_z, B_x, B_y, B_z, G_x, G_y, G_z, H_x, H_y, H_z, J_x, J_y, J_z, K_x, K_y, K_z, E_x, E_y, E_z, P_x, P_y, P_z, spindle_x, spindle_y, spindle_z, alpha, sigma, lam, gamma, theta_K, eps, scrub_radius, trail, kingpin_offset, spring_length, kingpin_length, tie_rod_length: points in xyz [m], the spindle unit [1], angles [rad], lengths [m] (frontwheel.closure.OUTPUTS) [m, rad]
+ * (...,39) A_x, A_y, A_z, B_x, B_y, B_z, G_x, G_y, G_z, H_x, H_y, H_z, J_x, J_y, J_z, K_x, K_y, K_z, E_x, E_y, E_z, P_x, P_y, P_z, spindle_x, spindle_y, spindle_z, alpha, sigma, lam, gamma, theta_K, eps, scrub_radius, trail, kingpin_offset, spring_length, kingpin_length, tie_rod_length: points in xyz [m], the spindle unit [1], angles [rad], lengths [m] (frontwheel.closure.OUTPUTS) [m, 1, rad]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.

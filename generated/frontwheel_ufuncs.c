@@ -5508,7 +5508,7 @@ static const char fwu_closure_wheel_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1] [m]\n"
+    "(...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1] [m, 1]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -5808,7 +5808,7 @@ static const char fwu_closure_joints_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3,3) rows: A, B, H in xyz [m] [m]\n"
+    "(...,3,3) rows: A, B, H in xyz [m]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -6004,7 +6004,7 @@ static const char fwu_closure_outputs_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,39) A_x, A_y, A_z, B_x, B_y, B_z, G_x, G_y, G_z, H_x, H_y, H_z, J_x, J_y, J_z, K_x, K_y, K_z, E_x, E_y, E_z, P_x, P_y, P_z, spindle_x, spindle_y, spindle_z, alpha, sigma, lam, gamma, theta_K, eps, scrub_radius, trail, kingpin_offset, spring_length, kingpin_length, tie_rod_length: points in xyz [m], the spindle unit [1], angles [rad], lengths [m] (frontwheel.closure.OUTPUTS) [m, rad]\n"
+    "(...,39) A_x, A_y, A_z, B_x, B_y, B_z, G_x, G_y, G_z, H_x, H_y, H_z, J_x, J_y, J_z, K_x, K_y, K_z, E_x, E_y, E_z, P_x, P_y, P_z, spindle_x, spindle_y, spindle_z, alpha, sigma, lam, gamma, theta_K, eps, scrub_radius, trail, kingpin_offset, spring_length, kingpin_length, tie_rod_length: points in xyz [m], the spindle unit [1], angles [rad], lengths [m] (frontwheel.closure.OUTPUTS) [m, 1, rad]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";

@@ -153,3 +153,26 @@ def test_compare_refuses_a_quantity_without_a_domain():
 
     with pytest.raises(ValueError, match="x_R \\[m\\] has no sampling domain"):
         compare("x", sym("x_R"), 0, {sym("x_R")})
+
+
+def _units(text):
+    """The units a unit string lists: 'm, m^3/rad^3; 1' -> {'m', 'm^3/rad^3', '1'}."""
+    import re
+
+    return {x.strip() for x in re.split(r"[,;|]", text) if x.strip()}
+
+
+def test_each_docstrings_returns_line_states_its_units_once():
+    """The returns line of a kernel's docstring is '<out_doc> [<out_unit>]' (derive/templates/macros.j2): the
+    doc must not end with the unit the line ends with ('xyz [m] [m]'), and a unit the doc gives one of the
+    values in brackets must be among the units the line ends with."""
+    import re
+
+    from derive.kernels import SOLVERS
+
+    for spec in SPECS + SOLVERS:
+        doc = spec.out_doc
+        last = re.search(r"\[([^\]]*)\]\s*$", doc)
+        assert not (last and _units(last.group(1)) == _units(spec.out_unit)), f"{spec.name}: '{doc[-40:]} [{spec.out_unit}]'"
+        stated = {u for m in re.findall(r"\[([^\]]*)\]", doc) for u in _units(m)}
+        assert stated <= _units(spec.out_unit), (spec.name, sorted(stated - _units(spec.out_unit)), spec.out_unit)
