@@ -35,10 +35,10 @@ class Derivation:
 
     @property
     def kernels(self) -> tuple[str, ...]:
-        """The kernels that implement this equation: every spec that cites it (derive/kernels.py)."""
-        from derive.kernels import SPECS
+        """The kernels that implement this equation: every kernel and solver spec that cites it (derive/kernels.py)."""
+        from derive.kernels import implementing
 
-        return tuple(k.name for k in SPECS if self.number in k.equations)
+        return implementing(self.number)
 
     @property
     def domains(self) -> dict:

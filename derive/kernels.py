@@ -428,3 +428,9 @@ SOLVERS = tuple(SolverSpec(f"closure_newton_{mode}", f"Linkage closure, travel g
                            "each state's start, state by state, to the tolerance (the closure's solver).",
                            *(next(s for s in SPECS if s.name == f"closure_{kind}_{mode}") for kind in ("step", "check")))
                 for mode, what in (("wheel", "the wheel centre's height"), ("ball", "the lower ball joint's height")))
+
+
+def implementing(number: int) -> tuple[str, ...]:
+    """The kernels and solvers that implement equation ``number``: every spec that cites it, in the order they
+    are emitted (the registry's list, the audit's, and the docstrings' citations all come from here)."""
+    return tuple(k.name for k in SPECS + SOLVERS if number in k.equations)

@@ -43,10 +43,24 @@ def test_numpy_backend_has_the_same_names():
 
 
 def test_each_equation_lists_every_kernel_that_implements_it():
-    """The registry's kernels per equation come from the kernel specs: every spec citing (n)."""
-    from derive.kernels import SPECS
+    """The registry's kernels per equation come from the kernel specs: every spec and every solver citing (n),
+    in the order they are emitted (derive.kernels.implementing)."""
+    from derive.kernels import SOLVERS, SPECS
 
     for n, eq in frontwheel.equations.items():
-        assert eq.kernel_names == tuple(s.name for s in SPECS if n in s.equations), n
+        assert eq.kernel_names == tuple(s.name for s in SPECS + SOLVERS if n in s.equations), n
     assert "closure_jacobian" in frontwheel.equations[2].kernel_names
     assert frontwheel.equations[2].kernel is frontwheel.lower_arm_frame
+
+
+def test_the_registry_and_the_kernel_docstrings_cite_the_same_equations():
+    """Each compiled kernel's docstring names the equations it implements ('Irie & Ueda (1967), equation (2),
+    (3), ...'); the registry lists the kernel under exactly those equations (the closure's Newton solvers too)."""
+    import re
+
+    for name in frontwheel.KERNELS:
+        doc = getattr(frontwheel, name).__doc__
+        cited = {int(n) for n in re.findall(r"\((\d+)\)", re.search(r"Irie & Ueda \(1967\), equations? ([^;]*);", doc).group(1))}
+        listed = {n for n, eq in frontwheel.equations.items() if name in eq.kernel_names}
+        assert listed == cited, (name, sorted(listed), sorted(cited))
+    assert {"closure_newton_wheel", "closure_newton_ball"} <= set(frontwheel.equations[10].kernel_names)
