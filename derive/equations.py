@@ -203,9 +203,10 @@ def _build() -> list[Derivation]:
                sample={sym("theta"): Domain(-0.8, 0.8)}),
 
         # §4.2 the gyroscopic moments, (41)-(48) (derive/model/gyro.py)
+        # (41), (44): the vector law is the definition; the magnitude line printed after it is derived from the law
+        # (the η component of the cross product in the text's triad) and checked, not a definition
         derivation(41, gyro.steer_gyro_magnitude,
-               "the η component of -u (α̇_K × H_α) for two vectors of the ξζ plane, in the triad ξ, η = ζ × ξ, ζ",
-               definition=True),
+               "the η component of -u (α̇_K × H_α) for two vectors of the ξζ plane, in the triad ξ, η = ζ × ξ, ζ"),
         derivation(42, gyro.steer_gyro_moment,
                "-u (α̇_K × H_α) on η, α̇_K along the kingpin, the spin u ω along the spindle at ε, H_α from J_W, J'_W",
                {"value": gyro.steer_gyro_moment(), **gyro.steer_components()}, quantity="M_a"),
@@ -215,8 +216,7 @@ def _build() -> list[Derivation]:
                {"relation_plane": gyro.wheel_plane_points(), "relation_line": gyro.intersection_points(),
                 "lambda": _STEER_DIRECTION[0], "nu": _STEER_DIRECTION[2]}),
         derivation(44, gyro.roll_gyro_magnitude,
-               "the η' component of -u (ψ̇ × H_ψ) for two vectors of the ξ'ζ' plane, in the triad ξ', η' = ζ' × ξ', ζ'",
-               definition=True),
+               "the η' component of -u (ψ̇ × H_ψ) for two vectors of the ξ'ζ' plane, in the triad ξ', η' = ζ' × ξ', ζ'"),
         derivation(45, gyro.roll_gyro_moment,
                "the roll rate ψ̇ along x and H_ψ (J_W, J'_W, the spin u ω along the spindle of (10), (6)) projected "
                "on ξ', ζ'", {**gyro.roll_components(), "Gamma": gyro.roll_gamma()}),

@@ -743,7 +743,7 @@ void fw_wheel_rotation_angles_strided(size_t n, const double *restrict alpha, co
 /* fw_steer_gyro_moment: 1 double(s) out per sample.
  * Gyroscopic moment M_α of the front wheel from steering, positive along η (forward).
  *
- * Irie & Ueda (1967), equation (42), (41); audit verdict: verified, definition.
+ * Irie & Ueda (1967), equation (42), (41); audit verdict: verified, verified-after-ocr-fix.
  *
  * Parameters
  * ----------
@@ -790,7 +790,7 @@ void fw_steer_gyro_direction_strided(size_t n, const double *restrict alpha, con
 /* fw_roll_gyro_moment: 1 double(s) out per sample.
  * Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).
  *
- * Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, definition, reconstructed.
+ * Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, verified-after-ocr-fix, reconstructed.
  *
  * Parameters
  * ----------

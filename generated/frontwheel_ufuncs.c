@@ -2914,7 +2914,7 @@ static char fwu_steer_gyro_moment_types[7] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBL
 static const char fwu_steer_gyro_moment_doc[] =
     "Gyroscopic moment M_α of the front wheel from steering, positive along η (forward).\n"
     "\n"
-    "Irie & Ueda (1967), equation (42), (41); audit verdict: verified, definition.\n"
+    "Irie & Ueda (1967), equation (42), (41); audit verdict: verified, verified-after-ocr-fix.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -3099,7 +3099,7 @@ static char fwu_roll_gyro_moment_types[9] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE
 static const char fwu_roll_gyro_moment_doc[] =
     "Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).\n"
     "\n"
-    "Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, definition, reconstructed.\n"
+    "Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, verified-after-ocr-fix, reconstructed.\n"
     "\n"
     "Parameters\n"
     "----------\n"

@@ -1522,7 +1522,7 @@ def wheel_rotation_angles(alpha, sigma, psi, phi, theta, u, out=None):
 def steer_gyro_moment(J_W, J_W_p, omega, alpha_K_dot, eps, u, out=None):
     """Gyroscopic moment M_α of the front wheel from steering, positive along η (forward).
 
-    Irie & Ueda (1967), equation (42), (41); audit verdict: verified, definition.
+    Irie & Ueda (1967), equation (42), (41); audit verdict: verified, verified-after-ocr-fix.
 
     Parameters
     ----------
@@ -1608,7 +1608,7 @@ def steer_gyro_direction(alpha, sigma, lam, theta_K, alpha_K, u, out=None):
 def roll_gyro_moment(J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u, out=None):
     """Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).
 
-    Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, definition, reconstructed.
+    Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, verified-after-ocr-fix, reconstructed.
 
     Parameters
     ----------
