@@ -6,8 +6,8 @@ fix is necessary (DESIGN §4.2): by leaving it out, and, where the damaged glyph
 can be read as another symbol of the table (or the layout another way), by
 substituting that alternative reading, which must then fail the comparison
 (the size of the mismatch is recorded); then give the verdict.  Errata and
-approximations get their difference in closed form, every form one worked
-example at a typical point of its domain.
+approximations (an approximation the paper does not state is a verdict of its own) get their difference
+in closed form, every form one worked example at a typical point of its domain.
 """
 from __future__ import annotations
 
@@ -27,7 +27,12 @@ from derive.paper.latex import LatexError, parse
 from derive.symbols import BY_NAME, SYMBOLS, sym
 from derive.units import unit_of_text
 
-VERDICTS = ("verified", "verified-after-ocr-fix", "erratum", "definition", "reconstructed", "undetermined")
+# verified: as printed; verified-after-ocr-fix: after the named OCR fixes; unstated-approximation: the printed form is
+# the derived one with a term dropped that the paper does not say it drops (the size is measured); erratum: the
+# printed form disagrees with its definitions, and a corrected form matches; definition: a law or definition, nothing
+# to derive; reconstructed: lost from the source, rebuilt from the text around it; undetermined: why is given.
+VERDICTS = ("verified", "verified-after-ocr-fix", "unstated-approximation", "erratum", "definition", "reconstructed",
+            "undetermined")
 
 
 def canonical_names() -> dict[str, sympy.Symbol]:
@@ -67,9 +72,10 @@ def _compare_form(number, form, printed, derived, domains, cmp=compare):
 
 
 def _compare_approximate(number, form, printed, derivation, domains, cmp=compare, size=True):
-    """The paper's deliberate approximation: the printed form must equal the derived form with the
-    named term dropped; the size of what is dropped is measured on the physical domain."""
-    approx, what = derivation.approximations[form]
+    """A printed form that is an approximation (``derive.equations.Approximation``): it must equal the derived form
+    with the named term dropped; the size of what is dropped is measured on the physical domain."""
+    a = derivation.approximations[form]
+    approx, what = a.expr, a.dropped
     exact = derivation.forms[form]
     ev = cmp(f"({number}) printed {form} = derived without {what}", printed, approx,
              _free(printed, approx), domains, seed=number)
@@ -191,9 +197,9 @@ def audit_record(record, derivation, names, cross_evidence):
                             parsed["expanded"], _free(parsed["factors"], parsed["expanded"]), seed=record.number)
     entry["printed_latex"] = latex
     entry["approximations"] = [
-        {"form": form, "dropped": what, "derived_latex": latex_of(approx),
+        {"form": form, "dropped": a.dropped, "stated": a.stated, "text": a.text, "derived_latex": latex_of(a.expr),
          "max_abs_size": max((e["max_abs_diff"] for e in evidence if e["result"] == "measured"), key=float, default="0")}
-        for form, (approx, what) in derivation.approximations.items()
+        for form, a in derivation.approximations.items()
     ]
     entry["derived_latex"] = {form: _derived_latex(form, d) for form, d in derivation.forms.items()}
     entry["given"] = [{"symbol": latex_of(k), "value_latex": latex_of(v), "where": where}
@@ -226,9 +232,9 @@ def audit_record(record, derivation, names, cross_evidence):
                "difference": _erratum_difference(parsed[e.form], corrected_parsed[e.form], derivation.forms[e.form])}
               for e in record.errata]
     for a in entry["approximations"]:
-        a["difference"] = closed_difference(derivation.forms[a["form"]], derivation.approximations[a["form"]][0])
+        a["difference"] = closed_difference(derivation.forms[a["form"]], derivation.approximations[a["form"]].expr)
         a["unit"] = next((e["unit"] for e in evidence if e["result"] == "measured"), "?")
-        for f in fixes:  # a reading off by less than the paper's own approximation is excluded only algebraically
+        for f in fixes:  # a reading off by less than the printed form's own approximation is excluded only algebraically
             alt = f["alternative"]
             if alt["kind"] == "alternative-fails" and float(alt["max_abs_diff"]) < float(a["max_abs_size"]):
                 alt["below_approximation"] = {"form": a["form"], "size": a["max_abs_size"], "unit": a["unit"]}
@@ -238,12 +244,16 @@ def audit_record(record, derivation, names, cross_evidence):
     entry["examples"] = [_example(form, p, derivation, "printed") for form, p in parsed.items()]
     entry["examples"] += [_example(form, p, derivation, "corrected")  # the corrected forms and what uses them
                           for form, p in corrected_parsed.items() if p != parsed[form]]
+    for a in entry["approximations"]:  # the size at the worked example, relative to the exact value
+        a["at_example"] = next(x.get("approximation", {}) for x in entry["examples"] if x["form"] == a["form"])
     if cross and not passed(cross):
         failing = sorted({e.get("cross_check", e["check"]) for e in cross if e["result"] == "fail"})
         entry["verdict"] = "undetermined"
         entry["why_undetermined"] = "a cross-check of the derived form fails: " + ", ".join(failing)
     elif printed_ok and passed(evidence):
-        if derivation.definition:
+        if any(not a["stated"] for a in entry["approximations"]):
+            entry["verdict"] = "unstated-approximation"
+        elif derivation.definition:
             entry["verdict"] = "definition"
         else:
             entry["verdict"] = "verified-after-ocr-fix" if record.fixes else "verified"
@@ -382,8 +392,11 @@ def closed_difference(a, b) -> dict:
     """a - b in closed form: the smallest of the expanded, factored and trigonometrically simplified
     difference of the innermost parts where a and b differ (``where`` names that place)."""
     a, b, path = _narrow(sympy.sympify(a), sympy.sympify(b))
-    functions = [(f, i) for f, i in path if f not in ("Mul", "Add")]
-    where = (f"argument {functions[-1][1] + 1} of {functions[-1][0]}" if functions else "the whole form")
+    functions = [(k, f, i) for k, (f, i) in enumerate(path) if f not in ("Mul", "Add")]
+    where = (f"argument {functions[-1][2] + 1} of {functions[-1][1]}" if functions else "the whole form")
+    if any(f == "Mul" for f, _ in path[(functions[-1][0] + 1) if functions else 0:]):
+        where = "the factor in which they differ, the common factors left out" + (
+            f", in {where}" if functions else "")
     d = sympy.expand(a - b)
     if sympy.count_ops(d) > CLOSED_FORM_OPS_LIMIT:
         return {"where": where, "latex": "", "expression": "",
@@ -435,14 +448,20 @@ def _example(form, printed, derivation, kind) -> dict:
         unit = unit_of_text(derived)
         pairs = [(kind, "", printed, unit), ("derived", "", derived, unit)]
         if form in derivation.approximations:
-            pairs.append(("derived without the dropped term", "", derivation.approximations[form][0], unit))
+            pairs.append(("derived without the dropped term", "", derivation.approximations[form].expr, unit))
     variables = _free(*[v for _, _, v, _ in pairs])
     physical = {v: Domain(*BY_NAME[v.name].domain) for v in variables if v.name in BY_NAME and BY_NAME[v.name].domain}
     point = typical_point(variables, {**derivation.domains, **physical})
-    values = [{"what": what, "latex": tex, "value": _value(evaluate(v, point, 1)), "unit": un}
-              for what, tex, v, un in pairs]
-    return {"form": form, "kind": kind, "u": 1, "values": values, "at_fraction_of_range": TYPICAL,
-            "inputs": [_input(s, x) for s, x in point.items()]}
+    raw = [evaluate(v, point, 1) for _, _, v, _ in pairs]
+    values = [{"what": what, "latex": tex, "value": _value(r), "unit": un} for (what, tex, _, un), r in zip(pairs, raw)]
+    out = {"form": form, "kind": kind, "u": 1, "values": values, "at_fraction_of_range": TYPICAL,
+           "inputs": [_input(s, x) for s, x in point.items()]}
+    if form in derivation.approximations and len(raw[1]) == len(raw[1][0]) == 1:
+        # how far the derived form without the dropped term is from the exact one here, relative to it
+        exact, approx = raw[1][0][0], raw[2][0][0]
+        out["approximation"] = {"exact": _number(exact), "without": _number(approx),
+                                "relative_percent": _number(100 * (approx - exact) / exact, 3) if exact else "∞"}
+    return out
 
 
 def _label_domains(entry):

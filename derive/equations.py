@@ -17,6 +17,19 @@ from derive.symbols import BY_NAME, sym
 
 
 @dataclass(frozen=True)
+class Approximation:
+    """A printed form that is the derived one with a term dropped: ``expr`` the derived form without it, ``dropped``
+    what is dropped (in words), ``stated`` whether the paper says it drops it, ``text`` what the paper's text says
+    about it (quoted, with its line).  The audit measures the size of what is dropped; an approximation the paper
+    does not state gives the verdict ``unstated-approximation``."""
+
+    expr: object
+    dropped: str
+    stated: bool
+    text: str
+
+
+@dataclass(frozen=True)
 class Derivation:
     number: int
     name: str  # physical name, as in the API: its model function's
@@ -27,7 +40,7 @@ class Derivation:
     sample: dict = field(default_factory=dict)
     definition: bool = False  # a law or definition: nothing to derive (verdict "definition")
     quantity: str = ""  # symbol-table name of the scalar its "value" form computes (for the mirror rule)
-    # form -> (the derived form with the paper's deliberate approximation, what is dropped)
+    # form -> Approximation: where the printed form is the derived one with a term dropped
     approximations: dict = field(default_factory=dict)
     # symbol -> (its value, where the text defines it): substituted into the printed forms before they
     # are compared (l_I of (18) is "the length of the tie rod", |HI|)
@@ -48,8 +61,8 @@ class Derivation:
         for f in self.forms.values():
             # a relation's solved symbols are substituted, not sampled
             free |= set().union(*(v.free_symbols for v in f.values())) if isinstance(f, dict) else f.free_symbols
-        for approx, _ in self.approximations.values():
-            free |= approx.free_symbols
+        for a in self.approximations.values():
+            free |= a.expr.free_symbols
         out = {s: Domain(*BY_NAME[s.name].domain) for s in free if BY_NAME[s.name].domain}
         out.update(self.sample)
         missing = sorted(s.name for s in free - set(out) - {sym("u")} if s not in self.given)
@@ -120,9 +133,11 @@ def _build() -> list[Derivation]:
                quantity="alpha_K", sample={frames.alpha: Domain(*symbols.FULL_LOCK)}),
         derivation(12, geometry.contact_travel_angle,
                "the rigid-body velocity of the contact centre under body yaw plus the centre of gravity's velocity, in road axes",
-               approximations={"value": (geometry.contact_travel_angle(exact=False),
-                                         "the yaw term -u θ̇ (c + y'_e) sin ψ sin φ of the lateral velocity "
-                                         "(second order in roll and pitch)")}),
+               approximations={"value": Approximation(
+                   geometry.contact_travel_angle(exact=False),
+                   "the yaw term -u θ̇ (c + y'_e) sin ψ sin φ of the lateral velocity (second order in roll and pitch)",
+                   stated=False, text="the text before (12) (line 243) gives the velocity components of the yaw, "
+                   "(a + x'_e) θ̇ cos ψ and u (c + y'_e) θ̇ cos φ, as they are: it does not say that a term is left out")}),
         derivation(13, geometry.wheel_spin_rate, "rolling without slip along the wheel's heading",
                {"relation": {geometry.omega: geometry.wheel_spin_rate()}}),
         derivation(14, geometry.contact_speed, "the contact centre's speed from its longitudinal velocity and θ_W"),
@@ -196,9 +211,12 @@ def _build() -> list[Derivation]:
                {"phi_star_x": motion.camber_rotation(), "phi_star_y_dot": motion.spin_rate(),
                 "phi_star_z": motion.heading_rotation()}, definition=True,
                given={sym("sigma_R"): (geometry.ground_camber(), "(9): σ_R, the ground camber")},
-               approximations={"phi_star_z": (motion.heading_rotation(exact=False),
-                                              "the body's roll ψ and pitch φ (the print measures steer α and camber σ "
-                                              "against the body, which is the road only with no roll or pitch)")},
+               approximations={"phi_star_z": Approximation(
+                   motion.heading_rotation(exact=False),
+                   "the body's roll ψ and pitch φ (the print measures steer α and camber σ against the body, which is "
+                   "the road only with no roll or pitch)",
+                   stated=False, text="the text after (39) (line 576) defines φ*_z as the rotation about a stationary "
+                   "axis parallel to z_r and prints it in α, θ, σ alone: it does not say that roll and pitch are left out")},
                # the printed tan⁻¹ holds while the heading α + θ is within ±90°
                sample={sym("theta"): Domain(-0.8, 0.8)}),
 
@@ -283,9 +301,12 @@ def _build() -> list[Derivation]:
                    "both contact centres E' on the one road plane, its normal the third row of (1) for each side, "
                    "the sides' origins 2c apart: n · (E'_l - E'_r) = 0 in vehicle axes, solved for tan ψ",
                    {"tan_psi": laws.roll_tangent()},
-                   approximations={"tan_psi": (laws.roll_tangent(exact=False),
-                                               "the pitch φ (the print takes φ = 0: its terms sin φ (x'_el - x'_er) "
-                                               "and the factor cos φ of z'_er - z'_el)")}),
+                   approximations={"tan_psi": Approximation(
+                       laws.roll_tangent(exact=False),
+                       "the pitch φ (the print takes φ = 0: its terms sin φ (x'_el - x'_er) and the factor cos φ of "
+                       "z'_er - z'_el)",
+                       stated=False, text="the text before (67) (line 805) states one condition, a plane road "
+                       "(路面が平面の場合は): it does not say that the pitch is taken as zero")}),
     ]
     return items
 

@@ -251,7 +251,7 @@ void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha, const dou
 /* fw_contact_travel_angle: 1 double(s) out per sample.
  * Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.
  *
- * Irie & Ueda (1967), equation (12); audit verdict: verified-after-ocr-fix.
+ * Irie & Ueda (1967), equation (12); audit verdict: unstated-approximation.
  *
  * Parameters
  * ----------
@@ -719,7 +719,7 @@ void fw_wheel_spin_acceleration(size_t n, const double *restrict N, const double
 /* fw_wheel_rotation_angles: 2 double(s) out per sample.
  * The wheel's rotation angles φ*_x (camber, = -u σ_R) and φ*_z (heading) about stationary axes ∥ x_r, z_r.
  *
- * Irie & Ueda (1967), equation (40); audit verdict: definition.
+ * Irie & Ueda (1967), equation (40); audit verdict: unstated-approximation.
  *
  * Parameters
  * ----------
@@ -916,7 +916,7 @@ void fw_spring_force(size_t n, const double *restrict k_S, const double *restric
 /* fw_body_roll_angle: 1 double(s) out per sample.
  * The body's roll angle ψ from the two tyre contact centres E' on a flat road, at pitch φ.
  *
- * Irie & Ueda (1967), equation (67); audit verdict: verified.
+ * Irie & Ueda (1967), equation (67); audit verdict: unstated-approximation.
  *
  * Parameters
  * ----------

@@ -939,7 +939,7 @@ static char fwu_contact_travel_angle_types[11] = { NPY_DOUBLE, NPY_DOUBLE, NPY_D
 static const char fwu_contact_travel_angle_doc[] =
     "Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.\n"
     "\n"
-    "Irie & Ueda (1967), equation (12); audit verdict: verified-after-ocr-fix.\n"
+    "Irie & Ueda (1967), equation (12); audit verdict: unstated-approximation.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -2835,7 +2835,7 @@ static char fwu_wheel_rotation_angles_types[7] = { NPY_DOUBLE, NPY_DOUBLE, NPY_D
 static const char fwu_wheel_rotation_angles_doc[] =
     "The wheel's rotation angles φ*_x (camber, = -u σ_R) and φ*_z (heading) about stationary axes ∥ x_r, z_r.\n"
     "\n"
-    "Irie & Ueda (1967), equation (40); audit verdict: definition.\n"
+    "Irie & Ueda (1967), equation (40); audit verdict: unstated-approximation.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -3547,7 +3547,7 @@ static char fwu_body_roll_angle_types[10] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE
 static const char fwu_body_roll_angle_doc[] =
     "The body's roll angle ψ from the two tyre contact centres E' on a flat road, at pitch φ.\n"
     "\n"
-    "Irie & Ueda (1967), equation (67); audit verdict: verified.\n"
+    "Irie & Ueda (1967), equation (67); audit verdict: unstated-approximation.\n"
     "\n"
     "Parameters\n"
     "----------\n"

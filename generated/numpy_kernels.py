@@ -524,7 +524,7 @@ def kingpin_rotation_angle(alpha, lam, theta_K, eps, u, out=None):
 def contact_travel_angle(V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u, out=None):
     """Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.
 
-    Irie & Ueda (1967), equation (12); audit verdict: verified-after-ocr-fix.
+    Irie & Ueda (1967), equation (12); audit verdict: unstated-approximation.
 
     Parameters
     ----------
@@ -1473,7 +1473,7 @@ def wheel_spin_acceleration(N, C_force, R_force, S_C, alpha, sigma, psi, phi, th
 def wheel_rotation_angles(alpha, sigma, psi, phi, theta, u, out=None):
     """The wheel's rotation angles φ*_x (camber, = -u σ_R) and φ*_z (heading) about stationary axes ∥ x_r, z_r.
 
-    Irie & Ueda (1967), equation (40); audit verdict: definition.
+    Irie & Ueda (1967), equation (40); audit verdict: unstated-approximation.
 
     Parameters
     ----------
@@ -1821,7 +1821,7 @@ def spring_force(k_S, delta, c_S, delta_dot, out=None):
 def body_roll_angle(x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other, z_e_p_other, c, phi, u, out=None):
     """The body's roll angle ψ from the two tyre contact centres E' on a flat road, at pitch φ.
 
-    Irie & Ueda (1967), equation (67); audit verdict: verified.
+    Irie & Ueda (1967), equation (67); audit verdict: unstated-approximation.
 
     Parameters
     ----------

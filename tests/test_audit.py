@@ -7,7 +7,7 @@ from derive.compare import passed
 
 EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verified", 5: "verified",
             6: "verified", 7: "verified-after-ocr-fix", 8: "verified", 9: "verified", 10: "definition", 11: "erratum",
-            12: "verified-after-ocr-fix", 13: "erratum", 14: "verified-after-ocr-fix", 15: "definition",
+            12: "unstated-approximation", 13: "erratum", 14: "verified-after-ocr-fix", 15: "definition",
             16: "verified", 17: "verified-after-ocr-fix", 18: "definition", 19: "definition", 20: "definition",
             21: "definition", 22: "verified-after-ocr-fix",
             # §4.1 (23)-(36)
@@ -18,7 +18,7 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
             36: "verified-after-ocr-fix",
 
             # §4.1 (37)-(40)
-            37: "erratum", 38: "verified-after-ocr-fix", 39: "verified-after-ocr-fix", 40: "definition",
+            37: "erratum", 38: "verified-after-ocr-fix", 39: "verified-after-ocr-fix", 40: "unstated-approximation",
 
             # §4.2 (41)-(48)
             41: "verified-after-ocr-fix", 42: "verified", 43: "verified-after-ocr-fix", 44: "verified-after-ocr-fix", 45: "reconstructed",
@@ -33,7 +33,7 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
             62: "verified",
 
             # §4.5 (63)-(67)
-            63: "definition", 64: "definition", 65: "definition", 66: "definition", 67: "verified",
+            63: "definition", 64: "definition", 65: "definition", 66: "definition", 67: "unstated-approximation",
 
             }
 FIELDS = {"number", "verdict", "ocr_fixes", "printed_latex", "derived_latex", "evidence"}
@@ -156,10 +156,10 @@ def test_the_30_digit_sampler_is_lambdify_computing_each_subexpression_once(monk
         mp_function([x, y], s + z)
 
 
-def test_the_deliberate_approximation_of_12_is_recorded_with_its_size(audit_records):
+def test_the_approximation_of_12_is_recorded_with_its_size(audit_records):
     r = next(r for r in audit_records if r["number"] == 12)
     (approx,) = r["approximations"]
-    assert "sin ψ sin φ" in approx["dropped"]
+    assert "sin ψ sin φ" in approx["dropped"] and not approx["stated"]
     size = float(approx["max_abs_size"])
     assert 1e-5 < size < 1e-2  # radians, over the physical domain
     measured = [e for e in r["evidence"] if e["result"] == "measured"]
@@ -229,8 +229,8 @@ def test_audit_md_shows_errata_approximations_and_givens(audit_records):
     # one paragraph per erratum, approximation and given of the records ((11) Γ_K, (13), (37), ...)
     assert text.count("Erratum in the printed") == sum(len(r["errata"]) for r in audit_records) >= 3
     assert r"\omega r_e = V_F \cos \beta_F" in text
-    assert text.count("Deliberate approximation in the printed") == sum(
-        len(r["approximations"]) for r in audit_records) >= 2  # (12), (40)
+    assert text.count("Approximation in the printed") == sum(
+        len(r["approximations"]) for r in audit_records) >= 3  # (12), (40), (67)
     assert text.count("Given by the text") == sum(bool(r["given"]) for r in audit_records) >= 3  # (18), (19), (22)
 
 
@@ -418,3 +418,44 @@ def test_a_failing_cross_check_leaves_the_equation_undetermined_and_is_named():
     bad = {"check": "(4) something", "u": 1, "result": "fail", "cross_check": "wheel_is_square"}
     entry = audit_record(rec, derivations()[4], canonical_names(), {4: [bad]})
     assert entry["verdict"] == "undetermined" and "wheel_is_square" in entry["why_undetermined"]
+
+
+def test_an_approximation_the_paper_does_not_state_is_the_verdict_with_its_size(audit_records):
+    """(67) drops the pitch; the paper states only a plane road.  The verdict says so, and the record gives the
+    size: the largest sampled |exact - printed| and, at the worked example, the printed tan ψ 0.00765 against
+    the exact 0.00908, 15.7 % low."""
+    r = next(r for r in audit_records if r["number"] == 67)
+    assert r["verdict"] == "unstated-approximation"
+    (a,) = r["approximations"]
+    assert not a["stated"] and "plane road" in a["text"] and float(a["max_abs_size"]) > 0.01
+    assert a["at_example"] == {"exact": "0.00907513", "without": "0.00765306", "relative_percent": "-15.7"}
+    section = _audit_md().split("\n## (67) ")[1].split("\n## (")[0]
+    assert "`unstated-approximation`" in section.splitlines()[0] and "**not stated by the paper**" in section
+    assert "0.00765306 where the exact one gives 0.00907513 (-15.7 %)" in section
+
+
+def test_a_stated_approximation_keeps_the_verdict_of_the_comparison():
+    """The same (67) with its approximation marked as one the paper states: verified, the size still recorded."""
+    from dataclasses import replace
+
+    from derive.audit import audit_record, canonical_names
+    from derive.equations import derivations
+    from derive.paper import all_records
+
+    d = derivations()[67]
+    stated = {k: replace(a, stated=True, text="test") for k, a in d.approximations.items()}
+    rec = next(r for r in all_records() if r.number == 67)
+    entry = audit_record(rec, replace(d, approximations=stated), canonical_names(), {})
+    assert entry["verdict"] == "verified" and entry["approximations"][0]["stated"]
+
+
+def test_the_report_lists_the_verdicts_in_the_vocabularys_order():
+    import re
+
+    from derive.audit import VERDICTS
+    from derive.emit import TEMPLATES
+
+    template = (TEMPLATES / "AUDIT.md.j2").read_text(encoding="utf-8")
+    order = re.search(r"{% set order = \[(.*?)\] %}", template).group(1)
+    assert tuple(re.findall(r'"([^"]+)"', order)) == VERDICTS
+    assert set(EXPECTED.values()) <= set(VERDICTS)
