@@ -30,8 +30,9 @@ from derive.units import unit_of_text
 # verified: as printed; verified-after-ocr-fix: after the named OCR fixes; unstated-approximation: the printed form is
 # the derived one with a term dropped that the paper does not say it drops (the size is measured); erratum: the
 # printed form disagrees with its definitions, and a corrected form matches; definition: a law or definition, nothing
-# to derive; reconstructed: lost from the source, rebuilt from the text around it; undetermined: why is given.
-VERDICTS = ("verified", "verified-after-ocr-fix", "unstated-approximation", "erratum", "definition", "reconstructed",
+# to derive; lost: not in the source, what was printed is undetermined, and the project's reconstruction (shown as
+# the project's) matches the derivation; undetermined: why is given.
+VERDICTS = ("verified", "verified-after-ocr-fix", "unstated-approximation", "erratum", "definition", "lost",
             "undetermined")
 
 
@@ -267,9 +268,10 @@ def audit_record(record, derivation, names, cross_evidence):
 
 
 def audit_lost(record, derivation, names, cross_evidence):
-    """A lost equation (``derive.paper.Lost``): its reconstructed forms against the derivation, and its
-    cross-checks (which tie it to the printed text that survives).  Verdict ``reconstructed`` when
-    every comparison passes; ``undetermined`` when it cannot be rebuilt or a comparison fails."""
+    """A lost equation (``derive.paper.Lost``): what was printed is undetermined; the project's reconstruction of
+    it is compared with the derivation, and its cross-checks tie it to the printed text that survives.  Verdict
+    ``lost`` when every comparison passes (the reconstruction shown beside it as the project's); ``undetermined``
+    when it cannot be rebuilt or a comparison fails."""
     reconstructed = record.form_latex()
     given = {k: v for k, (v, _) in derivation.given.items()}
     raw = {k: parse(v, names) for k, v in reconstructed.items()}
@@ -282,12 +284,14 @@ def audit_lost(record, derivation, names, cross_evidence):
                      for e in _compare_form(record.number, form, p, derivation.forms[form], derivation.domains)]
     evidence += cross_evidence.get(record.number, [])
     assumed = " ".join(f"({k}) {a}" for k, a in enumerate(record.assumed, 1))
-    shown = "\n\n".join(f"Reconstructed ({form}):\n\n$$\n{tex}\n$$" for form, tex in reconstructed.items())
+    shown = "\n\n".join(f"The project's reconstruction ({form}), not the paper's:\n\n$$\n{tex}\n$$"
+                        for form, tex in reconstructed.items())
     entry = {
         "number": record.number, "title": record.title, "name": derivation.name, "kernels": list(derivation.kernels),
         "how_derived": derivation.how, "printed_verbatim": record.verbatim, "lost": True,
-        "note": "\n\n".join(x for x in (record.note, "Lost from the OCR text; what survives around it is quoted "
-                                           "below.  The reconstruction assumes: " + assumed, shown) if x),
+        "note": "\n\n".join(x for x in (record.note, "What was printed is lost, and undetermined; what survives "
+                                           "around it is quoted below.  The project's reconstruction assumes: " + assumed,
+                                           shown) if x),
         "assumed": list(record.assumed), "lines": list(record.lines),
         "blocks": [{"line": n, "verbatim": b, "after_fixes": b} for n, b in zip(record.lines, record.blocks)],
         "printed_latex": {}, "reconstructed_latex": reconstructed,
@@ -301,7 +305,7 @@ def audit_lost(record, derivation, names, cross_evidence):
     if not reconstructed:
         entry["verdict"], entry["why_undetermined"] = "undetermined", "lost and not rebuilt: " + record.why_not
     elif passed(evidence):
-        entry["verdict"] = "reconstructed"
+        entry["verdict"] = "lost"
     else:
         failing = sorted({e.get("cross_check", e["check"]) for e in evidence if e["result"] == "fail"})
         entry["verdict"], entry["why_undetermined"] = "undetermined", "the reconstruction fails: " + ", ".join(failing)

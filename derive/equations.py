@@ -235,11 +235,14 @@ def _build() -> list[Derivation]:
                 "lambda": _STEER_DIRECTION[0], "nu": _STEER_DIRECTION[2]}),
         derivation(44, gyro.roll_gyro_magnitude,
                "the η' component of -u (ψ̇ × H_ψ) for two vectors of the ξ'ζ' plane, in the triad ξ', η' = ζ' × ξ', ζ'"),
-        derivation(45, gyro.roll_gyro_moment,
-               "the roll rate ψ̇ along x and H_ψ (J_W, J'_W, the spin u ω along the spindle of (10), (6)) projected "
-               "on ξ', ζ'", {**gyro.roll_components(), "Gamma": gyro.roll_gamma()}),
-        derivation(46, gyro.roll_gyro_moment, "-u (ψ̇ × H_ψ) projected on η', ψ̇ along x, H_ψ as in (45)",
-               {"value": gyro.roll_gyro_moment(), "Gamma": gyro.roll_gamma()}, quantity="M_psi"),
+        # (45), (46): lost, and which was which the text does not tell; both are compared with what the gap must
+        # hold (derive/paper/gyro.py), the components and the magnitude
+        *[derivation(n, gyro.roll_gyro_moment, "the lost text between (44) and (47), as the project reconstructs it: "
+                     "the roll rate ψ̇ along x and H_ψ (J_W, J'_W, the spin u ω along the spindle of (10), (6)) "
+                     "projected on ξ', ζ', and -u (ψ̇ × H_ψ) projected on η'",
+                     {**gyro.roll_components(), "value": gyro.roll_gyro_moment()}, quantity="M_psi",
+                     given={sym("Gamma"): (gyro.roll_gamma(), "the line after (48): Γ, as (47), (48) use it (compared "
+                                                             "there)")}) for n in (45, 46)],
         derivation(47, gyro.roll_gyro_direction_body, "η' = ζ' × x / |ζ' × x|, the downward normal of the plane "
                "of the spindle and x, with the spindle of (10) through (6)",
                {"mu": _ROLL_DIRECTION_BODY[1], "nu": _ROLL_DIRECTION_BODY[2], "Gamma": gyro.roll_gamma()}),

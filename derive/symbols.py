@@ -1310,9 +1310,9 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "M_ψ = -u (ψ̇ × H_ψ) (44).",
         "N m", "odd", "4.2", (37, 38, 39, 44),
         ocr_spellings=(r"M_\phi",),
-        note="Printed M_\\phi in (37), (39) and the text after (40).  Odd: its magnitude (46), lost "
-             "and reconstructed, is ψ̇ √Γ {J_W ω + u (J_W - J'_W) ψ̇ ζ'_x} with ψ̇ odd and the braces "
-             "even (the audit's mirror rule of (46) checks it), as (37)-(39) need (λ_Mψ(r) even).",
+        note="Printed M_\\phi in (37), (39) and the text after (40).  Odd: its magnitude is lost with (45), (46); "
+             "the project's reconstruction, ψ̇ √Γ {J_W ω + u (J_W - J'_W) ψ̇ ζ'_x}, has ψ̇ odd and the braces "
+             "even (the audit's mirror rule of (45), (46) checks it), as (37)-(39) need (λ_Mψ(r) even).",
     ),
     PaperSymbol(
         "psi_dot", r"\dot{\psi}",
@@ -1355,8 +1355,8 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "ξ' component of the wheel's angular momentum H_ψ (magnitude line after (44)).",
         "N m s", "odd", "4.2", (44,),
         ocr_spellings=(r"H_{\psi_{\xi'}}",),
-        note="Its formula (45) is lost; reconstructed as J'_W ψ̇ √Γ: odd, like H_αξ (ψ̇ odd, Γ even; the "
-             "audit's mirror check of (45) confirms it).",
+        note="Its formula is lost with (45), (46); the project reconstructs it as J'_W ψ̇ √Γ: odd, like H_αξ (ψ̇ "
+             "odd, Γ even; the audit's mirror check of the reconstruction confirms it).",
     ),
     PaperSymbol(
         "H_psi_zeta_p", r"H_{\psi\zeta'}",
@@ -1364,8 +1364,8 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "(44)).",
         "N m s", "odd", "4.2", (44,),
         ocr_spellings=(r"H_{\psi_{\zeta'}}",),
-        note="Formula (45) lost; reconstructed as J_W (u ω + ψ̇ ζ'_x), like H_αζ: odd (u ω odd, ψ̇ odd, ζ'_x "
-             "even; the audit's mirror check of (45) confirms it).",
+        note="Its formula is lost with (45), (46); the project reconstructs it as J_W (u ω + ψ̇ ζ'_x), like H_αζ: "
+             "odd (u ω odd, ψ̇ odd, ζ'_x even; the audit's mirror check of the reconstruction confirms it).",
     ),
     PaperSymbol(
         "x_k", "x_k",
@@ -1373,7 +1373,7 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "m", "even", "4.2", (47,),
         note="Appears in the surviving fragment 'K(x_k, y_k, z_k), U(o, y_k, z_k) を含む平面' "
              "before (47); U there is a point (0, y_k, z_k), not the upper-arm axis.  The lost "
-             "(45), (46) presumably used these coordinates.",
+             "(45), (46) may have used these coordinates.",
     ),
     PaperSymbol("y_k", "y_k", "y coordinate (xyz) of the wheel centre K (before (47)).",
                 "m", "even", "4.2", (47,)),

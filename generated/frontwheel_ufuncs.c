@@ -3099,7 +3099,7 @@ static char fwu_roll_gyro_moment_types[9] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE
 static const char fwu_roll_gyro_moment_doc[] =
     "Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).\n"
     "\n"
-    "Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, verified-after-ocr-fix, reconstructed.\n"
+    "Irie & Ueda (1967), equation (46), (44), (45); audit verdict: lost, verified-after-ocr-fix, lost.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -3114,7 +3114,7 @@ static const char fwu_roll_gyro_moment_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); (45), (46) are lost from the paper: reconstructed (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' (48); the body's roll rate about x [N m]\n"
+    "Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); the paper's (45), (46) are lost (what they were is undetermined): this is the project's reconstruction from the law (44), checked against the printed (44), (47), (48) (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' (48); the body's roll rate about x [N m]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";

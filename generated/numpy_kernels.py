@@ -1608,7 +1608,7 @@ def steer_gyro_direction(alpha, sigma, lam, theta_K, alpha_K, u, out=None):
 def roll_gyro_moment(J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u, out=None):
     """Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).
 
-    Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, verified-after-ocr-fix, reconstructed.
+    Irie & Ueda (1967), equation (46), (44), (45); audit verdict: lost, verified-after-ocr-fix, lost.
 
     Parameters
     ----------
@@ -1623,7 +1623,7 @@ def roll_gyro_moment(J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u, out=N
 
     Returns
     -------
-    Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); (45), (46) are lost from the paper: reconstructed (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' (48); the body's roll rate about x [N m]
+    Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); the paper's (45), (46) are lost (what they were is undetermined): this is the project's reconstruction from the law (44), checked against the printed (44), (47), (48) (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' (48); the body's roll rate about x [N m]
 
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.

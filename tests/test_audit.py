@@ -21,8 +21,8 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
             37: "erratum", 38: "verified-after-ocr-fix", 39: "verified-after-ocr-fix", 40: "unstated-approximation",
 
             # §4.2 (41)-(48)
-            41: "verified-after-ocr-fix", 42: "verified", 43: "verified-after-ocr-fix", 44: "verified-after-ocr-fix", 45: "reconstructed",
-            46: "reconstructed", 47: "verified-after-ocr-fix", 48: "verified-after-ocr-fix",
+            41: "verified-after-ocr-fix", 42: "verified", 43: "verified-after-ocr-fix", 44: "verified-after-ocr-fix", 45: "lost",
+            46: "lost", 47: "verified-after-ocr-fix", 48: "verified-after-ocr-fix",
 
             # §4.3 (49)-(54)
             49: "verified-after-ocr-fix", 50: "verified-after-ocr-fix", 51: "verified-after-ocr-fix",

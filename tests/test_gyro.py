@@ -78,18 +78,36 @@ def test_mu_of_43_vanishes_only_where_the_wheel_frame_has_the_spindle():
     assert abs(fw.steer_gyro_direction(alpha, sigma + 0.05, LAM, THETA_K, 0.3, 1.0)[1]) > 1e-3
 
 
-def test_45_and_46_are_reconstructed_from_the_surviving_text(audit_records):
+def test_45_and_46_are_lost_and_the_reconstruction_is_the_projects(audit_records):
+    """What (45), (46) were is undetermined: the verdict is lost, and both hold the one reconstruction of the gap
+    (the components and the magnitude), assigned to neither; it is compared with the derivation and tied by
+    cross-checks to the printed (44), (47)."""
     by = {r["number"]: r for r in audit_records}
+    assert by[45]["reconstructed_latex"] == by[46]["reconstructed_latex"]
+    assert set(by[45]["reconstructed_latex"]) == {"psi_dot_xi_p", "psi_dot_zeta_p", "H_psi_xi_p", "H_psi_zeta_p",
+                                                  "value"}
     for n in (45, 46):
         r = by[n]
-        assert r["verdict"] == "reconstructed" and r["lost"] and r["assumed"] and r["reconstructed_latex"]
+        assert r["verdict"] == "lost" and r["lost"] and r["assumed"] and r["reconstructed_latex"]
+        assert "undetermined" in r["note"] and "not the paper's" in r["note"] and "assigned to neither" in r["note"]
         assert any("ピンドル長" in b["verbatim"] for b in r["blocks"])
         printed = [e for e in r["evidence"] if e["check"].startswith(f"({n}) printed")]
         assert printed and all(e["result"] == "pass" for e in printed) and {e["u"] for e in printed} == {1, -1}
+        rebuilt = [e for e in r["evidence"] if e["check"].startswith(f"({n}) reconstructed")]
+        assert {e["check"].split()[2] for e in rebuilt} == set(r["reconstructed_latex"])
+
+
+def test_roll_gyro_moments_docstring_keeps_the_print_and_the_reconstruction_apart():
+    """The kernel's docstring says that (45), (46) are lost and undetermined and that it computes the project's
+    reconstruction; its verdicts are lost, never 'reconstructed'."""
+    doc = " ".join(fw.roll_gyro_moment.__doc__.split())
+    assert "equation (46), (44), (45); audit verdict: lost, verified-after-ocr-fix, lost." in doc
+    assert "(45), (46) are lost (what they were is undetermined): this is the project's reconstruction" in doc
 
 
 def test_a_wrong_reconstruction_is_undetermined():
-    """(46) with the sign of its second term flipped: the audit must not call it reconstructed."""
+    """The reconstructed magnitude with the sign of its second term flipped: the audit must not call it lost
+    (the reconstruction matched), but undetermined."""
     from dataclasses import replace
 
     from derive.audit import audit_lost, canonical_names
@@ -97,8 +115,8 @@ def test_a_wrong_reconstruction_is_undetermined():
     from derive.paper import all_lost
 
     rec = next(r for r in all_lost() if r.number == 46)
-    bad = replace(rec, forms=(("value", rec.forms[0][1].replace("J_W \\omega + u(l, r)", "J_W \\omega - u(l, r)")),)
-                  + rec.forms[1:])
+    bad = replace(rec, forms=tuple((k, v.replace("J_W \\omega + u(l, r)", "J_W \\omega - u(l, r)") if k == "value" else v)
+                                   for k, v in rec.forms))
     assert bad.forms != rec.forms
     entry = audit_lost(bad, derivations()[46], canonical_names(), {})
     assert entry["verdict"] == "undetermined"

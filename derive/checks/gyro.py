@@ -105,7 +105,7 @@ def steer_components_put_in_41_give_42(d, derived, printed):
                    d.domains, seed=42)
 
 
-@cross_check(42, 45)
+@cross_check(42, 45, 46)
 def components_are_odd(d, derived, printed):
     return [e for k, f in d.forms.items() if k not in ("value", "Gamma")
             for e in compare(f"({d.number}) mirror rule: {k} is odd", mirror(f), -f, free(f), d.domains, seed=d.number)]
@@ -138,18 +138,20 @@ def steer_direction_is_forward_in_the_wheel_plane(d, derived, printed):
                       sympy.zeros(2, 1), free(eta.T * s), d.domains, seed=43))
 
 
-@cross_check(45)
+# (45), (46): the same reconstruction under both numbers (derive/paper/gyro.py), so the same checks
+
+@cross_check(45, 46)
 def printed_44_with_the_reconstructed_components_is_the_roll_moment(d, derived, printed):
-    """The surviving magnitude line of (44), with the reconstructed (45), gives -u (ψ̇ × H_ψ) on η'."""
-    comps = {sym(k): v.xreplace(_GAMMA) for k, v in _reconstructed(45).items() if k != "Gamma"}
+    """The surviving magnitude line of (44), with the reconstructed components, gives -u (ψ̇ × H_ψ) on η'."""
+    comps = {sym(k): v.xreplace(_GAMMA) for k, v in _reconstructed(d.number).items() if k not in ("value", "Gamma")}
     m = printed[44]["value"].xreplace(comps)
-    return compare("(45) printed magnitude line of (44) with the reconstructed components = -u (ψ̇ × H_ψ) on η'",
-                   m, gyro.roll_gyro_moment(), free(m), d.domains, seed=45)
+    return compare(f"({d.number}) printed magnitude line of (44) with the reconstructed components = -u (ψ̇ × H_ψ) "
+                   "on η'", m, gyro.roll_gyro_moment(), free(m), d.domains, seed=d.number)
 
 
-@cross_check(46)
-def roll_moment_vector_is_46_along_printed_47(d, derived, printed):
-    """The reconstructed (46) along the printed direction (47) = -dH/dt of the wheel on the rolling body."""
+@cross_check(45, 46)
+def reconstructed_magnitude_along_printed_47_is_minus_dH_dt(d, derived, printed):
+    """The reconstructed magnitude along the printed direction (47) = -dH/dt of the wheel on the rolling body."""
     t = sympy.Symbol("t", real=True)
     s0 = _TO_VEHICLE * gyro.spindle_body()
     turn = frames.frame_rotation("x", gyro.psi_dot * t).T  # the body turns at ψ̇ about x (right-hand)
@@ -159,18 +161,19 @@ def roll_moment_vector_is_46_along_printed_47(d, derived, printed):
 
     m = -_angular_momentum_rate(spindle, t, gyro.psi_dot * sympy.Matrix([1, 0, 0]))
     direction = _vector(printed[47]).xreplace(_GAMMA)
-    paper = _reconstructed(46)["value"].xreplace(_GAMMA) * _TO_VEHICLE * direction
-    return compare_numeric("(46) printed (47) direction with the reconstructed (46): M_ψ (λ, μ, ν) = -dH/dt of the wheel "
-                   "on the rolling body, right-handed vehicle axes", paper, m, free(m),
-                   d.domains, seed=46)  # λ, which (46) lacks, at any angle: (47) is a rotation's row
+    paper = _reconstructed(d.number)["value"].xreplace(_GAMMA) * _TO_VEHICLE * direction
+    return compare_numeric(f"({d.number}) printed (47) direction with the reconstructed magnitude: M_ψ (λ, μ, ν) = "
+                           "-dH/dt of the wheel on the rolling body, right-handed vehicle axes", paper, m, free(m),
+                           d.domains, seed=d.number)  # λ, which the magnitude lacks, at any angle: (47) is a rotation's row
 
 
-@cross_check(46)
-def reconstructed_46_is_printed_44_with_45(d, derived, printed):
-    comps = {sym(k): v.xreplace(_GAMMA) for k, v in _reconstructed(45).items() if k != "Gamma"}
+@cross_check(45, 46)
+def reconstructed_magnitude_is_printed_44_with_the_reconstructed_components(d, derived, printed):
+    comps = {sym(k): v.xreplace(_GAMMA) for k, v in _reconstructed(d.number).items() if k not in ("value", "Gamma")}
     m = printed[44]["value"].xreplace(comps)
-    return compare("(46) printed magnitude line of (44) with the reconstructed (45) = the reconstructed (46)",
-                   m, _reconstructed(46)["value"].xreplace(_GAMMA), free(m), d.domains, seed=46)
+    return compare(f"({d.number}) printed magnitude line of (44) with the reconstructed components = the "
+                   "reconstructed magnitude", m, _reconstructed(d.number)["value"].xreplace(_GAMMA), free(m), d.domains,
+                   seed=d.number)
 
 
 @cross_check(47)

@@ -177,7 +177,8 @@ def roll_rate_body(psi_dot=psi_dot):
 
 def roll_components(J_W=J_W, J_W_p=J_W_p, omega=omega, psi_dot=psi_dot, theta_K=theta_K, eps=eps, alpha_K=alpha_K,
                     u=u):
-    """{ψ̇_ξ', ψ̇_ζ', H_ψξ', H_ψζ'} projected from the vectors (the reconstruction of (45))."""
+    """{ψ̇_ξ', ψ̇_ζ', H_ψξ', H_ψζ'} projected from the vectors (the project's reconstruction of what the text
+    lost between (44) and (47) held)."""
     xi, _, zeta = roll_axes(0, theta_K, eps, alpha_K, u)  # λ, a turn about x, changes no component
     rate = roll_rate_body(psi_dot)
     r_xi, r_zeta = (rate.T * xi)[0], (rate.T * zeta)[0]
@@ -191,9 +192,11 @@ def roll_components(J_W=J_W, J_W_p=J_W_p, omega=omega, psi_dot=psi_dot, theta_K=
 def roll_gyro_moment(J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u) -> "M_psi":
     """Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).
 
-    (44)-(46), reconstructed: -u (ψ̇ × H_ψ) projected on η', with the roll rate ψ̇ along x, the spin
-    u ω along the spindle (10) through (6), H_ψ = J_W (spin-axis part) + J'_W (the rest).  λ does
-    not enter (a turn about x changes no component along x)."""
+    The law (44), -u (ψ̇ × H_ψ), projected on η', with the roll rate ψ̇ along x, the spin u ω along the
+    spindle (10) through (6), H_ψ = J_W (spin-axis part) + J'_W (the rest).  The paper's own (45) and (46) are
+    lost with the text between (44) and (47) (at least a page, Figs. 19 and 20): what they were is
+    undetermined, and this is the project's reconstruction, not the paper's (the audit checks it against the
+    printed (44), (47), (48)).  λ does not enter (a turn about x changes no component along x)."""
     _, eta, zeta = roll_axes(0, theta_K, eps, alpha_K, u)
     m = gyroscopic_moment(roll_rate_body(psi_dot), zeta, J_W, J_W_p, omega, u)
     return (m.T * eta)[0]
@@ -201,8 +204,9 @@ def roll_gyro_moment(J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u) -> "M
 
 def roll_gyro_moment_compact(J_W=J_W, J_W_p=J_W_p, omega=omega, psi_dot=psi_dot, theta_K=theta_K, eps=eps,
                              alpha_K=alpha_K, u=u):
-    """(46) as the paper would print it (the analogue of (42)): ψ̇ √Γ {J_W ω + u (J_W - J'_W) ψ̇ ζ'_x}
-    with ζ'_x = cos ε sin θ_K - u sin ε sin α_K cos θ_K the spindle's x component."""
+    """M_ψ gathered as (42) gathers M_α (the project's reconstruction; the paper's own form is lost):
+    ψ̇ √Γ {J_W ω + u (J_W - J'_W) ψ̇ ζ'_x} with ζ'_x = cos ε sin θ_K - u sin ε sin α_K cos θ_K the spindle's x
+    component."""
     sx = sympy.cos(eps) * sympy.sin(theta_K) - u * sympy.sin(eps) * sympy.sin(alpha_K) * sympy.cos(theta_K)
     root = sympy.sqrt(roll_gamma(theta_K, eps, alpha_K, u))
     return psi_dot * root * (J_W * omega + u * (J_W - J_W_p) * psi_dot * sx)

@@ -1,8 +1,9 @@
 """Printed records of §4.2: the gyroscopic moments of a front wheel, (41)-(48).
 
 Each block is the OCR text verbatim (``lines``: where each block stands in ``irie-ueda-1967.txt``).
-(45) and (46) are lost from the OCR text with part of the text around them (between lines 632 and
-639): ``LOST`` holds what survives and their reconstruction.
+(45) and (46) are lost from the OCR text with at least a page around them (between lines 632 and 639):
+``LOST`` holds what survives and the project's reconstruction of what the gap must hold, the same under both
+numbers (which of them was which the text does not tell).
 """
 from __future__ import annotations
 
@@ -189,44 +190,45 @@ _H_PSI = ("H_ψ is the angular momentum of the wheel spinning at u ω about the 
           "round at ψ̇: J_W times the spindle component of the angular velocity, J'_W times the rest, as H_α of "
           "(42) is with α̇_K; the steering rate is left out of H_ψ (M_α holds it), so the products of α̇_K and "
           "ψ̇ are neglected, as the paper splits the two moments.")
-# Γ as the line after (48) prints it (the reconstructed forms use it as (47), (48) do)
-_GAMMA_AS_PRINTED = r"\left\{ \sin \theta_K \sin \varepsilon \sin \alpha_K + u(l, r) \cos \theta_K \cos \varepsilon \right\}^2 + \sin^2 \varepsilon \cos^2 \alpha_K"
 _SPINDLE_X = r"(\cos \varepsilon \sin \theta_K - u(l, r) \sin \varepsilon \sin \alpha_K \cos \theta_K)"
 
-EQ45 = Lost(
-    number=45,
-    title="components of the roll rate and of H_ψ along ξ', ζ' (lost)",
-    blocks=_GAP,
-    lines=(632, 639),
-    assumed=(_ROLL_AXIS, _H_PSI,
-             "the components are written as the paper writes those of (42): projections on ξ' and ζ' of ψ̇ "
-             "along x and of H_ψ, with ζ'·x the spindle's x component from (10) and (6), and the component of "
-             "x normal to ζ' √Γ (Γ of (48)).",
-             "the gap held (45) and (46) in this order (components, then magnitude), as (42) follows its "
-             "components."),
-    forms=(
-        ("psi_dot_xi_p", r"\dot{\psi} \sqrt{\Gamma}"),
-        ("psi_dot_zeta_p", r"\dot{\psi} " + _SPINDLE_X),
-        ("H_psi_xi_p", r"J'_W \dot{\psi} \sqrt{\Gamma}"),
-        ("H_psi_zeta_p", r"J_W \left\{ u(l, r) \omega + \dot{\psi} " + _SPINDLE_X + r" \right\}"),
-        ("Gamma", _GAMMA_AS_PRINTED),
-    ),
-    note="The lost text between lines 632 and 639 (and the end of the sentence at 632) held the components of "
-         "ψ̇ and H_ψ, the magnitude M_ψ and the start of the sentence on its direction.",
+# What the lost text must hold between (44)'s magnitude line and (47), as the project reconstructs it: the
+# components of ψ̇ and H_ψ on ξ', ζ' (they enter (44)'s magnitude line) and the magnitude M_ψ (which (37)-(39)
+# multiply by the cosines of (48)).  Which of them (45) and (46) were, and what else the lost page held, the text
+# does not tell: the reconstruction is recorded under both numbers and assigned to neither.
+_GAP_ASSUMED = (
+    _ROLL_AXIS, _H_PSI,
+    "the components are written as the paper writes those of (42): projections on ξ' and ζ' of ψ̇ along x and of "
+    "H_ψ, with ζ'·x the spindle's x component from (10) and (6), and the component of x normal to ζ' √Γ (Γ of (48)).",
+    "the magnitude is (44)'s magnitude line with these components put in, gathered as (42) is: "
+    "ψ̇ √Γ {J_W ω + u (J_W - J'_W) ψ̇ ζ'_x}.",
 )
+_GAP_FORMS = (
+    ("psi_dot_xi_p", r"\dot{\psi} \sqrt{\Gamma}"),
+    ("psi_dot_zeta_p", r"\dot{\psi} " + _SPINDLE_X),
+    ("H_psi_xi_p", r"J'_W \dot{\psi} \sqrt{\Gamma}"),
+    ("H_psi_zeta_p", r"J_W \left\{ u(l, r) \omega + \dot{\psi} " + _SPINDLE_X + r" \right\}"),
+    ("value", r"\dot{\psi} \sqrt{\Gamma} \left\{ J_W \omega + u(l, r) (J_W - J'_W) \dot{\psi} " + _SPINDLE_X
+     + r" \right\}"),
+)
+_GAP_NOTE = ("At least a page of the paper is lost from the OCR text between line 632, where the sentence on the "
+             "components of ψ̇ and H_ψ breaks off ('... の各'), and line 639, which begins in the middle of the "
+             "sentence on M_ψ's direction ('...ピンドル長)'): Figs. 19 and 20, which the numbering needs between "
+             "Fig. 18 (line 637) and Fig. 21 (line 813), never appear, and (45) and (46) are lost with them.  What "
+             "(45) and (46) were is undetermined: only their numbers are known, from the sequence (44), (47).  The "
+             "forms below are the project's reconstruction of what the lost text must hold for (44), (47) and "
+             "(37)-(39) to be used: the components of ψ̇ and H_ψ along ξ', ζ' and the magnitude M_ψ.  They are "
+             "not the paper's, and they are given under both numbers, assigned to neither.  As in (42), the second "
+             "term in the braces of M_ψ is small beside the first (ψ̇ ≪ ω): M_ψ ≈ J_W ω ψ̇ √Γ.")
 
-EQ46 = Lost(
-    number=46,
-    title="gyroscopic moment M_ψ from roll: magnitude (lost)",
-    blocks=_GAP,
-    lines=(632, 639),
-    assumed=(_ROLL_AXIS, _H_PSI,
-             "(46) is (44)'s magnitude line with (45) put in, gathered as (42) is: "
-             "ψ̇ √Γ {J_W ω + u (J_W - J'_W) ψ̇ ζ'_x}."),
-    forms=(("value", r"\dot{\psi} \sqrt{\Gamma} \left\{ J_W \omega + u(l, r) (J_W - J'_W) \dot{\psi} " + _SPINDLE_X
-            + r" \right\}"), ("Gamma", _GAMMA_AS_PRINTED)),
-    note="As in (42), the second term in the braces is small beside the first (ψ̇ ≪ ω): M_ψ ≈ J_W ω ψ̇ √Γ.",
-)
+
+def _lost(number):
+    return Lost(number=number, title="lost with the text between (44) and (47); the project's reconstruction of M_ψ",
+                blocks=_GAP, lines=(632, 639), assumed=_GAP_ASSUMED, forms=_GAP_FORMS, note=_GAP_NOTE)
+
+
+EQ45 = _lost(45)
+EQ46 = _lost(46)
 
 RECORDS = (EQ41, EQ42, EQ43, EQ44, EQ47, EQ48)
 LOST = (EQ45, EQ46)
