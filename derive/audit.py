@@ -230,6 +230,7 @@ def audit_record(record, derivation, names, cross_evidence):
         corrected_parsed = fixed_parsed
         corrected = _compare_parsed(record, derivation, corrected_parsed, corrected=True)
     errata = [{"form": e.form, "corrected_latex": e.corrected_latex, "explanation": e.explanation,
+               "origin": e.origin, "ocr_possible": e.ocr_possible,
                "difference": _erratum_difference(parsed[e.form], corrected_parsed[e.form], derivation.forms[e.form])}
               for e in record.errata]
     for a in entry["approximations"]:

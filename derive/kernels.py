@@ -315,7 +315,7 @@ SPECS = (
 
     # §4.1 the wheel's rotation, (37)-(40)
     kernel(motion.spindle_moments, 37, 39, note="in the side's own coordinate sense (u M_W is the physical moment "
-           "about the own axis); J'_W, not the J_W (37) prints (an erratum)"),
+           "about the own axis); J'_W, not the J_W (37) prints (an erratum, or a prime lost in the OCR: undecided)"),
     kernel(motion.wheel_spin_acceleration, 38, note="physical sense about the own spin axis y_r: = u ω̇"),
     kernel(motion.wheel_rotation_angles, 40, note="physical sense, odd; φ*_z exact with roll and pitch (the print's "
            "tan⁻¹{tan(α + θ)/cos σ} neglects them), as atan2: valid past ±90°", any_angle=False),

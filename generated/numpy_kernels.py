@@ -1324,7 +1324,7 @@ def spindle_moments(phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alph
 
     Returns
     -------
-    (...,2) x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)); z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)); in the side's own coordinate sense (u M_W is the physical moment about the own axis); J'_W, not the J_W (37) prints (an erratum) [N m]
+    (...,2) x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)); z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)); in the side's own coordinate sense (u M_W is the physical moment about the own axis); J'_W, not the J_W (37) prints (an erratum, or a prime lost in the OCR: undecided) [N m]
 
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.

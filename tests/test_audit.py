@@ -459,3 +459,17 @@ def test_the_report_lists_the_verdicts_in_the_vocabularys_order():
     order = re.search(r"{% set order = \[(.*?)\] %}", template).group(1)
     assert tuple(re.findall(r'"([^"]+)"', order)) == VERDICTS
     assert set(EXPECTED.values()) <= set(VERDICTS)
+
+
+def test_the_37_erratum_says_the_print_or_the_ocr_lost_the_prime(audit_records):
+    """J_W for J'_W in (37): the text cannot decide whether the typesetter or the OCR lost the prime (the OCR
+    damaged the next token of the same left side, fix 1), and the record says so; it does not claim that no glyph
+    there is damaged.  The other errata are the print's."""
+    r = next(r for r in audit_records if r["number"] == 37)
+    (e,) = r["errata"]
+    assert e["origin"] == "the print or the OCR, undecided" and "next token of this left side" in e["ocr_possible"]
+    assert "no glyph here is damaged" not in e["explanation"]
+    assert r["ocr_fixes"][0]["name"] == "left-side-angle-x"  # the damaged token the erratum's reason cites
+    others = {n: [x["origin"] for x in rr["errata"]] for rr in audit_records for n in [rr["number"]] if rr["errata"]}
+    assert {n: o for n, o in others.items() if n != 37} == {n: ["the print"] for n in (11, 13, 55, 56, 57, 58, 59)}
+    assert "| (37) | inertia | the print or the OCR, undecided |" in _audit_md()

@@ -124,11 +124,18 @@ def _changed_span(old: str, new: str) -> tuple[str, str, str, str]:
 
 @dataclass(frozen=True)
 class Erratum:
-    """The paper's own error: printed form (after OCR fixes) vs its definitions."""
+    """The printed form (after OCR fixes) disagrees with its definitions, and no OCR damage can be shown to explain
+    it (no damaged glyph reads as the corrected form): the paper's own error, or, where ``ocr_possible`` says why
+    the text cannot exclude it, the paper's error or the OCR's, undecided (only the scan can tell)."""
 
     form: str  # which printed form is wrong
     corrected_latex: str
     explanation: str
+    ocr_possible: str = ""  # why OCR damage cannot be excluded (the origin is then undecided), or ""
+
+    @property
+    def origin(self) -> str:
+        return "the print or the OCR, undecided" if self.ocr_possible else "the print"
 
 
 @dataclass(frozen=True)

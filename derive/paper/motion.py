@@ -171,10 +171,13 @@ _INERTIA_37 = Erratum(
     form="inertia", corrected_latex=r"J'_W \ddot{\varphi}^*_{x(r)}",
     explanation="(37) is the rotation about the x_r-parallel axis, a diameter of the wheel: its moment of inertia is "
     "J'_W by the text after (39) ('J_W, J'_W: about the wheel's symmetry axis, and about an axis through its centre "
-    "of gravity perpendicular to it'), as (39) has it about z_r; J_W is the spin axis's, (38).  Not an OCR fix: the "
-    "OCR reads J'_W correctly in (39), (42) and the text before (42), and no glyph here is damaged; the printed "
-    "J_W is a different quantity (DESIGN §4: a change of the mathematics is an erratum).  Whether the prime was "
-    "lost in print or in the scan only the original page can tell; the kernel uses J'_W.")
+    "of gravity perpendicular to it'), as (39) has it about z_r; J_W is the spin axis's, (38).  The printed J_W is "
+    "a different quantity of the table, so the change is one of the mathematics and is recorded as an erratum with "
+    "its corrected form (DESIGN §4), not as an OCR fix: an OCR fix would need a damaged glyph that reads as J'_W, and "
+    "J_W is whole.  The kernel uses J'_W.",
+    ocr_possible="a prime lost by the typesetter and one lost by the OCR give the same text.  The OCR reads J'_W "
+    "correctly in (39), (42) and the text before (42), but it damaged the very next token of this left side (fix 1: "
+    "ψ for φ and z(T) for x(r) in the angle), so it may have dropped the prime too")
 
 EQ37 = Printed(
     number=37,
