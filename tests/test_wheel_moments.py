@@ -100,3 +100,15 @@ def test_heading_angle_of_a_wheel_steered_left(u):
     assert call("wheel_rotation_angles", u, alpha=0.2, theta=0.3)[1] == pytest.approx(0.5)
     got = call("wheel_rotation_angles", u, alpha=0.2, theta=0.3, sigma=0.1)[1]
     assert got == pytest.approx(np.arctan(np.tan(0.5) / np.cos(0.1)))
+
+
+def test_40_records_that_the_heading_rate_is_the_turn_about_z_r_to_first_order_only(audit_records):
+    """d/dt of the printed φ*_z against ω·z_r = ḣ cos σ: the closed form of the excess holds, it vanishes at σ = 0,
+    and its size with the camber constant is measured (a few per cent at the domain's camber), not zero."""
+    r = next(r for r in audit_records if r["number"] == 40)
+    ev = [e for e in r["evidence"] if e.get("cross_check") == "heading_rate_is_the_rate_of_turn_about_z_r_to_first_order_only"]
+    assert {e["result"] for e in ev if "camber constant" not in e["check"]} == {"pass"}
+    size = [e for e in ev if "camber constant" in e["check"]]
+    assert {e["u"] for e in size} == {1, -1} and all(e["result"] == "measured" for e in size)
+    assert 0.01 < max(float(e["max_abs_diff"]) for e in size) < 0.1
+    assert "σ σ̇ sin h cos h + ḣ σ² cos²h + O(σ³)" in r["note"]

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sympy
 
 from derive.checks import cross_check, free, mirror
-from derive.compare import compare
+from derive.compare import Domain, compare, measure
 from derive.model import frames, motion, wheel
 from derive.model.sides import reduce_side, u
 from derive.symbols import sym
@@ -92,3 +92,52 @@ def upright_wheel_heading_is_steer_plus_yaw(d, derived, printed):
     return (compare("(40) φ*_z = α + θ for an upright wheel", z, frames.alpha + motion.theta, free(z), d.domains, seed=40)
             + compare("(40) φ*_x = -u σ on a level body, straight ahead", x, -u * frames.sigma, free(x), d.domains,
                       seed=40))
+
+
+def _heading_rate_excess():
+    """(d/dt of the printed φ*_z - ω·z_r, ω·z_r, the closed form of the first) with no roll or pitch (where the
+    printed φ*_z holds), the heading h = α + θ and the camber σ turning at ḣ, σ̇: the wheel frame (4) at (h, σ),
+    ω·z_r the wheel's rate of turn about its own z_r in the physical sense, u (de_x/dt · e_y) (the spin, about y_r,
+    has none), as the sense of φ*_z."""
+    t = sympy.Symbol("t", real=True)
+    h, s = sympy.Function("h")(t), sympy.Function("s")(t)
+    rows = frames.wheel_frame(h, s, u)
+    turn = u * (rows[0, :].diff(t) * rows[1, :].T)[0]
+    heading = motion.heading_rotation(exact=False).xreplace({frames.alpha: h - motion.theta, frames.sigma: s})
+    rates = {h.diff(t): _H_DOT, s.diff(t): _SIGMA_DOT}
+    at = {h: frames.alpha + motion.theta, s: frames.sigma}
+    excess = (heading.diff(t) - turn).subs(rates).subs(at)
+    hh, sg = frames.alpha + motion.theta, frames.sigma
+    closed = (sympy.sin(sg) * sympy.cos(hh) * (_SIGMA_DOT * sympy.sin(hh) + _H_DOT * sympy.sin(sg) * sympy.cos(sg)
+                                               * sympy.cos(hh)) / (1 - sympy.sin(sg) ** 2 * sympy.cos(hh) ** 2))
+    return excess, turn.subs(rates).subs(at), closed
+
+
+_H_DOT, _SIGMA_DOT = sympy.Symbol("h_dot"), sympy.Symbol("sigma_dot")  # ḣ = α̇ + θ̇, σ̇ [rad/s]
+_RATES = {_H_DOT: Domain(-1.0, 1.0), _SIGMA_DOT: Domain(-1.0, 1.0)}
+
+
+@cross_check(40)
+def heading_rate_is_the_rate_of_turn_about_z_r_to_first_order_only(d, derived, printed):
+    """The left side of (39), J'_W φ̈*_z, takes the printed φ*_z's rate for the wheel's rate of turn about z_r.  With
+    no roll or pitch that rate is ω·z_r = ḣ cos σ (h = α + θ), and d/dt φ*_z exceeds it by
+    sin σ cos h (σ̇ sin h + ḣ sin σ cos σ cos h) / (1 - sin²σ cos²h) = σ σ̇ sin h cos h + ḣ σ² cos²h + O(σ³):
+    zero at σ = 0, of second order in the camber and its rate together.  With the camber constant the excess is
+    the fraction sin²σ cos²h / (1 - sin²σ cos²h) of ω·z_r, measured here over (40)'s domain; rates ḣ, σ̇ to
+    ±1 rad/s."""
+    excess, turn, closed = _heading_rate_excess()
+    domains = {**d.domains, **_RATES}
+    fraction = (closed / turn).xreplace({_SIGMA_DOT: 0})
+    evidence = (compare("(40) with no roll or pitch: ω·z_r = ḣ cos σ, h = α + θ", turn,
+                        _H_DOT * sympy.cos(frames.sigma), free(turn), domains, seed=40)
+                + compare("(40) d/dt of the printed φ*_z - ω·z_r = sin σ cos h (σ̇ sin h + ḣ sin σ cos σ cos h) / "
+                          "(1 - sin²σ cos²h)", excess, closed, free(excess), domains, seed=40)
+                + compare("(40) d/dt of the printed φ*_z - ω·z_r = 0 at σ = 0", excess.xreplace({frames.sigma: 0}), 0,
+                          free(excess) - {frames.sigma}, domains, seed=40))
+    for ev in evidence:
+        ev["unit"] = "rad/s"
+    size = measure("(40) camber constant: (d/dt of the printed φ*_z - ω·z_r) / ω·z_r = sin²σ cos²h / (1 - sin²σ cos²h)",
+                   fraction, 0, free(fraction), domains, seed=40)
+    for ev in size:
+        ev["unit"] = "1"
+    return evidence + size

@@ -311,7 +311,12 @@ EQ40 = Printed(
            ("phi_star_y_dot", r"\\dot\{\\varphi\}_\{y\(x\)\}\^\* = (.*?), \\quad"),
            ("phi_star_z", r"\\varphi_\{z\(x\)\}\^\* = (.*?) \\tag\{40\}")),
     note="Rotation angles about stationary axes through K parallel to x_r, y_r, z_r (text after (39)), in one "
-         "physical sense on both wheels (right-hand about the own axis in space): the camber, the spin and the heading.",
+         "physical sense on both wheels (right-hand about the own axis in space): the camber, the spin and the heading.  "
+         "(39) takes φ̈*_z for the wheel's angular acceleration about z_r; but even with no roll or pitch the rate of "
+         "the printed φ*_z is not the wheel's rate of turn about z_r, ω·z_r = ḣ cos σ (h = α + θ): it exceeds it by "
+         "sin σ cos h (σ̇ sin h + ḣ sin σ cos σ cos h) / (1 - sin²σ cos²h) = σ σ̇ sin h cos h + ḣ σ² cos²h + O(σ³), zero "
+         "at σ = 0 and of second order in the camber and its rate together (cross-check "
+         "heading_rate_is_the_rate_of_turn_about_z_r_to_first_order_only, which measures the fraction).",
 )
 
 RECORDS = (EQ37, EQ38, EQ39, EQ40)
