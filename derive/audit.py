@@ -2,10 +2,12 @@
 
 For each record: parse every printed form after all OCR fixes and compare it
 with the derived form for u = +1 and u = -1 (DESIGN §4.5); show that each
-fix is necessary (DESIGN §4.2): by leaving it out, and, where the damaged glyph
-can be read as another symbol of the table (or the layout another way), by
-substituting that alternative reading, which must then fail the comparison
-(the size of the mismatch is recorded); then give the verdict.  Errata and
+fix is necessary (DESIGN §4.2): by leaving it out, and, where the damaged text
+can be read as another symbol or expression of the paper (the glyph as the symbol
+it looks like, a bracket placed the other way, the other layout), by substituting
+that alternative reading, which must then fail the comparison (the size of the
+mismatch is recorded); a fix of pure transcription damage, with no such reading,
+says which kind and why (``derive.paper.TRANSCRIPTION``); then give the verdict.  Errata and
 approximations (an approximation the paper does not state is a verdict of its own) get their difference
 in closed form, every form one worked example at a typical point of its domain.
 """
@@ -22,7 +24,7 @@ from derive import checks
 from derive.compare import TYPICAL, Domain, compare, compare_numeric, evaluate, measure, passed, typical_point
 from derive.equations import derivations
 from derive.model.sides import u
-from derive.paper import FixError, Lost, all_lost, all_records
+from derive.paper import TRANSCRIPTION, FixError, Lost, all_lost, all_records
 from derive.paper.latex import LatexError, parse
 from derive.symbols import BY_NAME, SYMBOLS, sym
 from derive.units import unit_of_text
@@ -146,17 +148,17 @@ def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_
     of the symbol it displaces, like for like (so the mismatch measures the reading, not the sizes of
     two different quantities), and the record says so."""
     out = {"reading": fix.alternative_reading, "change": fix.alternative_summary()}
-    if not fix.has_alternative:
-        out["kind"] = "unreadable"
+    if not fix.has_alternative:  # pure transcription damage: its kind, and why it has no other reading
+        out.update(kind="transcription", transcription=fix.transcription, means=TRANSCRIPTION[fix.transcription])
         return out
     corrected = None
     if corrected_forms:  # the corrected form is the printed one corrected: the glyph is read the same way there
         corrected = {k: (v.replace(fix.new, fix.alternative) if fix.alternative else v) for k, v in corrected_forms.items()}
     try:
         _, parsed = _parse_record(record, derivation, names, corrected=corrected, alternative=fix.name)
-    except (LatexError, FixError, ValueError) as exc:
-        out.update(kind="unreadable", detail=f"{type(exc).__name__}: {str(exc).splitlines()[0]}")
-        return out
+    except (LatexError, FixError, ValueError) as exc:  # a reading that is no expression is no alternative
+        raise ValueError(f"({record.number}) fix {fix.name!r}: its alternative reading does not parse: "
+                         f"{type(exc).__name__}: {str(exc).splitlines()[0]}") from exc
     domains = dict(derivation.domains)
     fixed, alt = _free_of(fixed_parsed), _free_of(parsed)
     introduced = sorted(alt - fixed - set(domains), key=lambda s: s.name)
@@ -175,6 +177,10 @@ def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_
     out.update(kind="alternative-fails", check=worst["check"], u=worst["u"],
                max_abs_diff=worst.get("max_abs_diff", worst.get("detail")), unit=worst.get("unit", "?"),
                counterexample=worst.get("counterexample", {}), domain=worst.get("domain", {}), evidence=evidence)
+    if out["unit"] == "?":  # the reading adds quantities of unlike units: its mismatch is in the fixed form's unit
+        units = {unit_of_text(f.lhs if isinstance(f, sympy.Equality) else f) for k, f in fixed_parsed.items() if k in changed}
+        if len(units) == 1 and "?" not in units:
+            out.update(unit=units.pop(), unlike_units=True)
     return out
 
 
@@ -215,10 +221,14 @@ def audit_record(record, derivation, names, cross_evidence):
             _, _, ev = _check_record(record, derivation, names, skip=fix.name, corrected=corrected_forms)
             why = "comparison fails: " + "; ".join(
                 f"{e['check']} u={e['u']} max|diff|={e.get('max_abs_diff', e.get('detail'))}" for e in ev if e["result"] != "pass")
-            necessary = not passed(ev)
+            necessary, without = not passed(ev), "the comparison fails"
         except (LatexError, FixError, ValueError) as exc:
             necessary, why = True, f"{type(exc).__name__}: {str(exc).splitlines()[0]}"
+            without = ("the text does not parse" if isinstance(exc, LatexError) else "a later fix does not apply"
+                       if isinstance(exc, FixError) else "the form is not found" if " not found by " in str(exc)
+                       else "the text cannot be read")
         alternative = _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed)
+        alternative["without_it"] = without  # what leaving the fix out does, in short: the whole evidence of a transcription
         necessary = necessary and alternative["kind"] != "alternative-matches"
         fixes.append({"index": len(fixes) + 1, "name": fix.name, "category": fix.category, "count": fix.count,
                       "change": fix.summary(), "reason": fix.reason, "necessary": necessary,

@@ -69,7 +69,8 @@ def test_a_wrong_printed_form_is_caught():
 
     rec = next(r for r in all_records() if r.number == 4)
     sabotage = OcrFix(name="sabotage", category="glyph", old=r"-\sin \sigma \\ 0 & \sin \sigma",
-                      new=r"\sin \sigma \\ 0 & \sin \sigma", count=1, reason="test")
+                      new=r"\sin \sigma \\ 0 & \sin \sigma", count=1, reason="test",
+                      alternative_reading="none: a test", transcription="spelling")
     entry = audit_record(replace(rec, fixes=(sabotage,)), derivations()[4], canonical_names(), {})
     assert entry["verdict"] == "undetermined"
     bad = [e for e in entry["evidence"] if e["result"] == "fail"]
@@ -96,7 +97,8 @@ def test_an_erratum_needs_a_corrected_form_that_matches():
 
     rec = next(r for r in all_records() if r.number == 5)
     wrong_sign = OcrFix(name="pretend-print", category="glyph", old=r"\tan \gamma \cos", new=r"-\tan \gamma \cos",
-                        count=1, reason="test: simulate a printed sign error")
+                        count=1, reason="test: simulate a printed sign error",
+                        alternative_reading="none: a test", transcription="spelling")
     good = Erratum("relation", r"\tan \theta_K = \tan \gamma \cos \lambda", "sign")
     bad = Erratum("relation", r"\tan \theta_K = \tan \gamma", "wrong correction")
     for erratum, verdict in ((good, "erratum"), (bad, "undetermined")):
@@ -193,7 +195,8 @@ def test_a_reversed_tie_rod_is_caught():
     from derive.paper import OcrFix, all_records
 
     rec = next(r for r in all_records() if r.number == 18)
-    sabotage = OcrFix(name="sabotage", category="glyph", old="y_i - y_h", new="y_h - y_i", count=1, reason="test")
+    sabotage = OcrFix(name="sabotage", category="glyph", old="y_i - y_h", new="y_h - y_i", count=1, reason="test",
+                      alternative_reading="none: a test", transcription="spelling")
     entry = audit_record(replace(rec, fixes=(sabotage,)), derivations()[18], canonical_names(), {})
     assert entry["verdict"] == "undetermined"
     assert {e["check"] for e in entry["evidence"] if e["result"] == "fail"} == {"(18) printed mu = derived"}

@@ -69,18 +69,53 @@ def test_a_wrong_line_number_is_caught(paper_text):
 
 
 def test_every_fix_says_how_else_its_text_reads():
-    """An alternative reading, or in words why the symbol table has none."""
+    """An alternative reading, or the kind of pure transcription damage and in words why it has no other reading
+    (never only that the symbol table has no row spelled so: that is what a parse failure says)."""
+    from derive.paper import TRANSCRIPTION
+
     for record in RECORDS:
         for fix in record.fixes:
             assert fix.alternative_reading, f"({record.number}) {fix.name}"
             assert fix.has_alternative != fix.alternative_reading.startswith("none:"), (record.number, fix.name)
+            assert fix.has_alternative != (fix.transcription in TRANSCRIPTION), (record.number, fix.name)
+            assert fix.has_alternative or ("no row" not in fix.alternative_reading
+                                           and "recorded OCR spelling" not in fix.alternative_reading), (
+                record.number, fix.name)
             if fix.has_alternative:  # the reading is applied where the fix is, as often
                 record.fixed_text(alternative=fix.name)
 
 
+def test_a_fix_with_neither_an_alternative_nor_a_kind_of_transcription_is_refused():
+    from derive.paper import OcrFix
+
+    with pytest.raises(ValueError, match="alternative reading or is pure transcription"):
+        OcrFix(name="x", category="glyph", old="a", new="b", count=1, reason="r", alternative_reading="none: why")
+    with pytest.raises(ValueError, match="not one of"):
+        OcrFix(name="x", category="glyph", old="a", new="b", count=1, reason="r", alternative_reading="none: why",
+               transcription="unreadable")
+    with pytest.raises(ValueError, match="alternative reading or is pure transcription"):
+        OcrFix(name="x", category="glyph", old="a", new="b", count=1, reason="r", alternative="c",
+               alternative_reading="c", transcription="spelling")
+
+
+def test_an_alternative_reading_that_does_not_parse_is_refused_not_counted():
+    """A reading substituted for a fix must be an expression: one that does not parse is a defect of the record,
+    never evidence."""
+    from dataclasses import replace
+
+    from derive.audit import audit_record, canonical_names
+    from derive.equations import derivations
+
+    rec = next(r for r in RECORDS if r.number == 14)
+    bad = replace(rec.fixes[0], alternative=r"\dot{\theta} \cos \nosuchsymbol")
+    with pytest.raises(ValueError, match="its alternative reading does not parse"):
+        audit_record(replace(rec, fixes=(bad,) + rec.fixes[1:]), derivations()[14], canonical_names(), {})
+
+
 def test_alternative_readings_fail_with_a_recorded_size(audit_records):
     """Substituting each fix's alternative reading makes the comparison fail, by a recorded size, with
-    a counterexample, unit and domain; a fix without one says so and is unreadable without it."""
+    a counterexample, unit and domain; a fix without one is pure transcription damage of the kind it names, and
+    without it the text does not parse or the form is not found."""
     by_number = {r.number: r for r in RECORDS}
     for r in audit_records:
         if r.get("lost"):  # a lost equation (derive.paper.Lost) has no printed text to fix
@@ -94,8 +129,30 @@ def test_alternative_readings_fail_with_a_recorded_size(audit_records):
                 assert alt["counterexample"] and alt["unit"] != "?" and alt["domain"]
                 assert any(e["result"] == "fail" for e in alt["evidence"])
             else:
-                assert alt["kind"] == "unreadable", (r["number"], f["name"])
+                assert alt["kind"] == "transcription" and alt["transcription"] == fixes[f["name"]].transcription
+                assert alt["without_it"] in ("the text does not parse", "the form is not found"), (r["number"], f["name"])
                 assert f["without_it"].startswith(("LatexError", "ValueError")), f["without_it"]
+
+
+def test_the_transcription_fixes_and_the_alternatives_are_counted(audit_records):
+    """134 fixes: 32 with an alternative reading that fails (the brackets of (36)-(39) placed the other way, (39)'s
+    M_{Wz(x)} read as the text after (40) lists it and its ν_{Mϕ(x)} as the xyz cosine of (47), among them), 102
+    pure transcription damage by kind; the report's table gives the same counts."""
+    from collections import Counter
+
+    alts = [f["alternative"] for r in audit_records for f in r["ocr_fixes"]]
+    kinds = Counter(a["transcription"] if a["kind"] == "transcription" else a["kind"] for a in alts)
+    assert kinds == {"alternative-fails": 32, "spelling": 69, "layout": 22, "label": 9, "delimiter": 1, "lost-text": 1}
+    failing = {(r["number"], f["name"]) for r in audit_records for f in r["ocr_fixes"]
+               if f["alternative"]["kind"] == "alternative-fails"}
+    assert {(36, "lost-closing-parenthesis"), (37, "N-term-closing-brace"), (38, "C-term-early-brace"),
+            (39, "C-term-closing-bracket"), (39, "R-term-closing-brace"), (39, "S_C-term-closing-brace"),
+            (39, "spindle-moment-z"), (39, "gyro-rolling-cosine-z")} <= failing
+    from derive.emit import GENERATED
+
+    text = (GENERATED / "AUDIT.md").read_text(encoding="utf-8")
+    assert "| an alternative reading substituted, and the comparison fails | 32 |" in text
+    assert "unreadable" not in text
 
 
 def test_7_row_major_fails_numerically_not_by_shape(audit_records):

@@ -10,11 +10,13 @@ side of a relation) out of the repaired text.  The LaTeX of each form is
 then converted to SymPy by :mod:`derive.paper.latex`, so what the audit
 report shows is exactly what was compared.
 
-Each fix also says how else the damaged glyph could be read (``OcrFix.alternative``:
-the symbol it looks like, or the other layout): the audit substitutes that reading
-and shows the comparison then fails.  Where no symbol of the table is spelled like
-the glyph, the fix says so (``alternative_reading``) and its only evidence is that
-the text does not parse without it.
+Each fix also says how else the damaged text could be read (``OcrFix.alternative`` or
+``alternative_transform``: the symbol the glyph looks like, a bracket placed the other way,
+the other layout): the audit substitutes that reading and shows the comparison then fails,
+by how much.  Where the damage is pure transcription, with no other reading that is a
+symbol or an expression of the paper, the fix says which kind (``transcription``, one of
+``TRANSCRIPTION``) and why (``alternative_reading``): its only evidence is then that the text
+does not parse, or the form is not found, without it.
 
 A disagreement that is not OCR damage is never "fixed" here: it is an
 erratum, recorded with its corrected form (``Printed.errata``).
@@ -33,6 +35,18 @@ from typing import Callable
 
 CATEGORIES = ("glyph", "subscript", "bracket", "layout", "lost-text")
 
+# Pure transcription damage, by kind: a fix with no alternative reading names one, and says why there is none.
+TRANSCRIPTION = {
+    "layout": "a line or page break of the display, or an invisible delimiter LaTeX needs at one: the pieces it "
+              "separates are not equations of their own",
+    "label": "the left side that names the form: the comparison reads the right side only, so no reading of the "
+             "label can change it",
+    "spelling": "a symbol's spelling that names no quantity of the paper, and whose glyph suggests none (a case, a "
+                "nesting or a parenthesis of its subscript, a letter read as one that names nothing there)",
+    "delimiter": "a bracket lost, doubled or misplaced at a break where no other placement gives an expression",
+    "lost-text": "text lost that has one content it can have (the '= 0' of a balance)",
+}
+
 
 class FixError(ValueError):
     """A fix did not apply the asserted number of times."""
@@ -49,9 +63,12 @@ class OcrFix:
 
     The alternative reading of the damaged text: ``alternative`` (literal
     fixes: what ``old`` reads as if its glyph is taken for the other symbol
-    it looks like) or ``alternative_transform`` (layout fixes: the other way
-    to read the layout).  ``alternative_reading`` says in words what that
-    reading is, or, with neither given, why the table has no such symbol.
+    it looks like) or ``alternative_transform`` (the other way to read a
+    layout, or a repair placed elsewhere: a lost bracket closed at another
+    place).  ``alternative_reading`` says in words what that reading is; with
+    neither given, the damage is pure transcription: ``transcription`` names
+    its kind (``TRANSCRIPTION``) and ``alternative_reading`` says why it has
+    no other reading.
     """
 
     name: str
@@ -65,14 +82,23 @@ class OcrFix:
     alternative: str = ""
     alternative_transform: Callable[[str], tuple[str, int]] | None = None
     alternative_reading: str = ""
+    transcription: str = ""  # with no alternative: the kind of pure transcription damage (TRANSCRIPTION)
 
     def __post_init__(self):
         if self.category not in CATEGORIES:
             raise ValueError(f"fix {self.name!r}: category {self.category!r} is not one of {CATEGORIES}")
         if (self.transform is None) == (not self.old):
             raise ValueError(f"fix {self.name!r}: give either old/new or a transform")
-        if self.alternative and self.transform is not None or self.alternative_transform and self.old:
-            raise ValueError(f"fix {self.name!r}: a literal fix has a literal alternative, a transform a transform")
+        if self.alternative and (self.transform is not None or self.alternative_transform is not None):
+            raise ValueError(f"fix {self.name!r}: a literal alternative is for a literal fix, and one alternative only")
+        if not self.alternative_reading:
+            raise ValueError(f"fix {self.name!r}: say what the alternative reading is, or why there is none")
+        if self.has_alternative == bool(self.transcription):
+            raise ValueError(f"fix {self.name!r}: a fix has an alternative reading or is pure transcription, not both "
+                             "or neither")
+        if self.transcription and self.transcription not in TRANSCRIPTION:
+            raise ValueError(f"fix {self.name!r}: transcription {self.transcription!r} is not one of "
+                             f"{tuple(TRANSCRIPTION)}")
 
     @property
     def has_alternative(self) -> bool:
@@ -82,8 +108,8 @@ class OcrFix:
         """The same repair site read the other way (same ``old``, same count)."""
         if not self.has_alternative:
             raise ValueError(f"fix {self.name!r} has no alternative reading: {self.alternative_reading}")
-        if self.transform is not None:
-            return replace(self, transform=self.alternative_transform, describe=self.alternative_reading)
+        if self.alternative_transform is not None:  # a layout read the other way, or a repair placed elsewhere
+            return replace(self, old="", new="", transform=self.alternative_transform, describe=self.alternative_reading)
         return replace(self, new=self.alternative)
 
     def apply(self, text: str) -> str:
@@ -102,6 +128,8 @@ class OcrFix:
         return f"{self.old!r} -> {self.new!r}"
 
     def alternative_summary(self) -> str:
+        if not self.has_alternative:
+            return ""
         if self.alternative_transform is not None:
             return self.alternative_reading
         if self.alternative == self.old:
@@ -272,6 +300,19 @@ def record_modules() -> tuple[str, ...]:
     return tuple(sorted(m.name for m in pkgutil.iter_modules(__path__) if not m.ispkg))
 
 
+def rewrite(*pairs: tuple[str, str]) -> Callable[[str], tuple[str, int]]:
+    """A transform of literal rewrites (old, new), each applied to every occurrence, in order; its count is the
+    number of occurrences of each (-1, which no fix asserts, where they differ).  For an alternative reading that
+    places a repair elsewhere (a lost bracket closed at another place) or reads two places of the text together."""
+    def transform(text: str) -> tuple[str, int]:
+        counts = []
+        for old, new in pairs:
+            counts.append(text.count(old))
+            text = text.replace(old, new)
+        return text, (counts[0] if len(set(counts)) == 1 else -1)
+    return transform
+
+
 def _join_display(text: str, pages: str, lines: tuple[str, str]) -> tuple[str, int]:
     """One expression from an aligned display split over lines and blocks: the page breaks ``pages`` become
     a line end, the line breaks ``lines`` (pattern, replacement) go, and the invisible delimiters
@@ -289,7 +330,9 @@ def join_display(count: int, reason: str, *, pages: str, lines: tuple[str, str])
                   transform=functools.partial(_join_display, pages=pages, lines=lines),
                   describe="page breaks, line breaks \\\\ and the invisible \\left. \\right. of the display removed",
                   alternative_reading="none: these are the display's breaks and the invisible delimiters LaTeX "
-                  "needs at them; without the join the text does not parse")
+                  "needs at them; every line after the first begins with a sign or closes a group the line before "
+                  "opened, so read as an equation of its own none is one",
+                  transcription="layout")
 
 
 def all_records() -> tuple[Printed, ...]:

@@ -60,9 +60,10 @@ EQ3 = Printed(
             count=24,
             reason="The text names the frame x_U y_U z_U (upper arm, アッパ・アーム); the OCR read the "
             "subscript U as V throughout (3): x_V, (m_V), θ_V, φ_V.",
-            alternative_reading="none: no row of the symbol table is spelled with the subscript V (x_V, θ_V, "
-            "φ_V, m_V are recorded there as OCR spellings of the upper-arm rows themselves; V alone is the "
-            "vehicle's speed), so the only evidence is that (3) does not parse without the fix",
+            alternative_reading="none: no frame, member or angle of the paper has the subscript V (x_V, θ_V, φ_V, "
+            "m_V name nothing; V alone is the vehicle's speed), while the heading of the paragraph (line 115) names the "
+            "frame x_U y_U z_U and (17), (52), (53), (60)-(62) print U: one letter of a subscript, misread 24 times",
+            transcription="spelling",
         ),
     ),
     note='Only the expanded matrix is printed; the text says the rotations are those of (2) for the upper arm.',

@@ -186,9 +186,10 @@ EQ17 = Printed(
         OcrFix(name="upper-arm-angle-bc", category="subscript", old=r"\theta_{bo}", new=r"\theta_{bc}", count=1,
                reason="The heading (アッパ・アームと x_U y'_U 面のなす角) and (3) name this angle θ_bc, the angle of the "
                "arm BC; the OCR read c as o.",
-               alternative_reading="none: no row of the table is spelled θ_bo (θ_oa is the lower arm's angle); "
-               "the fix renames the left-hand side only, so without it the form is not found and the comparison "
-               "cannot judge it"),
+               alternative_reading="none: the fix renames the left side, θ_bo (which names nothing; θ_oa is the "
+               "lower arm's angle), to the angle the heading and (3) name; the comparison reads the right side only, "
+               "so no reading of the label can change it",
+               transcription="label"),
     ),
 )
 
@@ -232,9 +233,7 @@ EQ19 = Printed(
     note="Positive direction P → Q: P (spring seat) moves with the lower arm, Q is fixed in the body.",
 )
 
-_CASE_ONLY = ("none: the case of a subscript; the table has no row spelled in the lower case (it is recorded "
-              "as the upper-case row's OCR spelling), so the only evidence is that the text does not parse "
-              "without the fix")
+_CASE_ONLY = ("none: the case of a subscript; the paper has no quantity with the lower-case subscript (the text prints the same quantity both ways)")
 
 _SPRING_LENGTH_CASE = ("The text before (20) and (19) print the spring length as l_S, (20) and (21) as l_s: one "
                        "quantity (the text names it 緩衝器の長さ l_S), the case of the subscript is not mathematics.")
@@ -248,8 +247,9 @@ EQ20 = Printed(
     lines=(300,),
     forms=(("value", r"l_S = (.*?) \\quad \(20\)"),),
     fixes=(OcrFix(name="spring-length-l_S", category="subscript", old="l_s", new="l_S", count=1,
-                  reason=_SPRING_LENGTH_CASE, alternative_reading=_CASE_ONLY + "; it renames the left-hand side "
-                  "only, so without it the form is not found"),),
+                  reason=_SPRING_LENGTH_CASE, alternative_reading="none: the case of the subscript of the left side, "
+                  "the label that names the form; the comparison reads the right side only, so no reading of the "
+                  "label can change it", transcription="label"),),
 )
 
 EQ21 = Printed(
@@ -262,9 +262,10 @@ EQ21 = Printed(
     forms=(("value", r"\\delta = (.*?) \\quad \(21\)"),),
     fixes=(
         OcrFix(name="free-length-l_S(0)", category="subscript", old="l_{s(0)}", new="l_{S(0)}", count=1,
-               reason="the free length of the spring l_S: " + _SPRING_LENGTH_CASE, alternative_reading=_CASE_ONLY),
+               reason="the free length of the spring l_S: " + _SPRING_LENGTH_CASE, alternative_reading=_CASE_ONLY,
+               transcription="spelling"),
         OcrFix(name="spring-length-l_S", category="subscript", old="l_s ", new="l_S ", count=1,
-               reason=_SPRING_LENGTH_CASE, alternative_reading=_CASE_ONLY),
+               reason=_SPRING_LENGTH_CASE, alternative_reading=_CASE_ONLY, transcription="spelling"),
     ),
     note="Deflection positive in compression (the spring shorter than its free length).",
 )
@@ -286,12 +287,13 @@ EQ22 = Printed(
     fixes=(
         OcrFix(name="seat-distance-l_P", category="subscript", old="l_p", new="l_P", count=1,
                reason="The text before (22) uses the ratio of OP to the arm's length; (58), (59) print that "
-               "length OP as l_P.", alternative_reading=_CASE_ONLY),
+               "length OP as l_P.", alternative_reading=_CASE_ONLY, transcription="spelling"),
         OcrFix(name="arm-length-l_L", category="subscript", old="l_r", new="l_L", count=1,
                reason="The ratio's denominator is the arm's length (アーム長), the lower arm's l_L of (16); "
                "the OCR read L as r.",
-               alternative_reading="none: no row of the table is spelled l_r (it is recorded as l_L's OCR "
-               "spelling); the only evidence is that (22) does not parse without the fix"),
+               alternative_reading="none: l_r names nothing (r subscripts the wheel frame's components, and no "
+               "length of the paper is l_r); the text names the denominator the arm's length (アーム長), and the only arm OA is the lower arm of (16)",
+               transcription="spelling"),
     ),
     note="P is taken on the line OA from the lower-arm pivot O (the origin of xyz) to the ball joint A.",
 )

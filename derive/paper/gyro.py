@@ -9,14 +9,19 @@ from __future__ import annotations
 
 from derive.paper import Lost, OcrFix, Printed
 
+_NESTED = ("none: the component's subscript set as a subscript of the subscript ψ, a nesting that names nothing "
+           "else (the text after the line names the components of H_ψ along ξ', ζ')")
+_RUNNING = ("none: not damage but the paper's own notation: the subscript (K) denotes the x_K y_K z_K system "
+            "(the text after (10): 添字(K)は x_K y_K z_K 座標系をあらわす), so x_{(K)}, y_{(K)}, z_{(K)} are the running "
+            "coordinates x_K, y_K, z_K, which the canonical spellings write without the parentheses")
 _CHI = ("The OCR prints χ for the kingpin inclination λ throughout §4 (the symbol table's note on lam); "
         "the kingpin frame (6) is built from λ and θ_K alone.")
-_CHI_NONE = "none: χ is used for nothing else in the paper, and no row of the table is spelled \\chi but λ's"
+_CHI_NONE = ("none: χ names nothing in the paper (no quantity is defined as χ, and none is a function of it); λ is the kingpin frame's inclination, the one angle of (6) beside θ_K, and the last line of (54) prints λ itself where the others print χ")
 
 
 def _chi(count):
     return OcrFix(name="chi-for-lambda", category="glyph", old=r"\chi", new=r"\lambda", count=count, reason=_CHI,
-                  alternative_reading=_CHI_NONE)
+                  alternative_reading=_CHI_NONE, transcription="spelling")
 
 
 def _join(count, old=r" \\ &\quad "):
@@ -24,8 +29,8 @@ def _join(count, old=r" \\ &\quad "):
                   reason="A row of the aligned display is continued on the next line (the continuation starts "
                   "with an operator or closes the group opened on the line before); the lines are one "
                   "expression.",
-                  alternative_reading="none: a continuation line that starts with an operator cannot be read as "
-                  "a row of its own")
+                  alternative_reading="none: a continuation line that starts with an operator has no left side, so "
+                  "read as a row of its own it is no equation", transcription="layout")
 
 
 EQ41 = Printed(
@@ -96,16 +101,13 @@ EQ43 = Printed(
         OcrFix(name="running-x_K", category="subscript", old="x_{(K)}", new="x_K", count=2,
                reason="x_{(K)} is the running coordinate x_K of the kingpin frame (the subscript (K): 'in x_K y_K "
                "z_K'), as in the plane equations after (10).",
-               alternative_reading="none: x_{(K)} is recorded as x_K's OCR spelling and no other row is spelled "
-               "like it"),
+               alternative_reading=_RUNNING, transcription="spelling"),
         OcrFix(name="running-y_K", category="subscript", old="y_{(K)}", new="y_K", count=2,
                reason="as x_{(K)}: the running coordinate y_K.",
-               alternative_reading="none: y_{(K)} is recorded as y_K's OCR spelling and no other row is spelled "
-               "like it"),
+               alternative_reading=_RUNNING, transcription="spelling"),
         OcrFix(name="running-z_K", category="subscript", old="z_{(K)}", new="z_K", count=1,
                reason="as x_{(K)}: the running coordinate z_K.",
-               alternative_reading="none: z_{(K)} is recorded as z_K's OCR spelling and no other row is spelled "
-               "like it"),
+               alternative_reading=_RUNNING, transcription="spelling"),
         _chi(6),
         _join(1),
     ),
@@ -128,12 +130,10 @@ EQ44 = Printed(
         OcrFix(name="H-psi-zeta-subscript", category="subscript", old=r"H_{\psi_{\zeta'}}", new=r"H_{\psi\zeta'}",
                count=1, reason="The ζ' component of H_ψ (text after the line): the subscript ζ' is set as a "
                "subscript of the subscript ψ.",
-               alternative_reading="none: H_{\\psi_{\\zeta'}} is recorded as H_ψζ''s OCR spelling and no other row "
-               "is spelled like it"),
+               alternative_reading=_NESTED, transcription="spelling"),
         OcrFix(name="H-psi-xi-subscript", category="subscript", old=r"H_{\psi_{\xi'}}", new=r"H_{\psi\xi'}",
                count=1, reason="as for the ζ' component: the ξ' component of H_ψ.",
-               alternative_reading="none: H_{\\psi_{\\xi'}} is recorded as H_ψξ''s OCR spelling and no other row "
-               "is spelled like it"),
+               alternative_reading=_NESTED, transcription="spelling"),
     ),
     note="The text after the line defines ζ' along the spindle, ξ' in the plane of x and ζ' normal to ζ', "
          "forward, η' normal to both, downward (its prose prints ξ' where ζ', the spindle direction, is meant: "

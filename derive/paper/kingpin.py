@@ -111,21 +111,23 @@ _CHI = ("χ printed for the kingpin inclination λ (symbol table: 134 times in (
 
 def _chi(count):
     return OcrFix(name="kingpin-inclination-chi", category="glyph", old=r"\chi", new=r"\lambda", count=count,
-                  reason=_CHI, alternative_reading="none: no row is spelled \\chi but λ's recorded OCR spelling")
+                  reason=_CHI, alternative_reading="none: χ names nothing in the paper (no quantity is defined as χ, and none is a function of it); λ is the kingpin frame's inclination, the one angle of (6) beside θ_K, and the last line of (54) prints λ itself where the others print χ", transcription="spelling")
 
 
 def _spindle_force(c):
     return OcrFix(name=f"spindle-force-{c}", category="subscript", old=f"{c}_T", new=f"{c}_r", count=1,
                   reason=f"{c}_r, the spindle's force on the wheel, wheel-frame component (34)-(36): the wheel-frame "
                   "subscript (r) printed T (symbol table: (T) and (x) for (r) in (24)-(39)).",
-                  alternative_reading=f"none: no row is spelled {c}_T but {c}_r's recorded OCR spelling")
+                  alternative_reading=f"none: {c}_T names nothing (the paper has no member or frame T; the forces on "
+                  "the kingpin part are the wheel's at K, the arms' at A and B and the tie rod's at H, and the text before "
+                  f"(49) and (34) name the first {c}_r)", transcription="spelling")
 
 
 def _upper(old, new, count, what):
     return OcrFix(name=f"upper-arm-{what}", category="subscript", old=old, new=new, count=count,
                   reason="The upper-arm subscript U printed V (symbol table: in (3), (49)-(51) and the text after (3); "
-                  "(52), (53) print U).", alternative_reading=f"none: no row is spelled {old} but the upper-arm row's "
-                  "recorded OCR spelling")
+                  "(52), (53) print U).", alternative_reading=f"none: {old} names nothing (no member, frame or angle "
+                  "of the paper has the subscript V, while U is the upper arm's at line 115 and in (17), (52), (53), (60)-(62))", transcription="spelling")
 
 
 def _upper_all(counts):
@@ -170,7 +172,9 @@ _NO_EQUALS = OcrFix(
     name="balance-equals-zero", category="lost-text", old=r"\tag{51}", new=r"= 0 \tag{51}", count=1,
     reason="(51) is the balance of the forces along z_K, like (49), (50) before it: its '= 0' is lost (the text "
     "before (49): 'the following relations of the forces and moments hold').",
-    alternative_reading="none: without '= 0' (51) is an expression, not an equation; its form is the left side of one")
+    alternative_reading="none: a balance of forces has one right side, 0, as (49), (50) print it and the text before "
+    "(49) says; without '= 0' (51) is no equation and its form, the left side of one, is not found",
+    transcription="lost-text")
 
 _FORCE_NOTE = ("The forces on the kingpin part along {axis}, as printed: the reaction -(X_r, Y_r, Z_r) of the "
                "spindle's force on the wheel (so the print's '-X_T {{...}}' is -X_r times the entry of m_K m_r^T), "

@@ -9,7 +9,7 @@ fix, applied after the named literal fixes.
 """
 from __future__ import annotations
 
-from derive.paper import join_display, Erratum, OcrFix, Printed
+from derive.paper import join_display, rewrite, Erratum, OcrFix, Printed
 
 _EQ37_LINES = (
     (475, r"""$$\begin{aligned}"""),
@@ -132,13 +132,17 @@ _DELTA_AS_V = ("'\\Delta u' read as \\Delta_v, the tyre's vertical deformation (
                "(u and v are one stroke apart)")
 _R_SUB = ("the wheel-frame subscript (r) printed (T) (symbol table: (T) and (x) for (r) in (24)-(26), "
           "(33)-(39)); it is part of the spelling of M_Wx(r), λ_Mα(r), ...")
-_R_SUB_ALT = "none: no row is spelled with a (T) or (x) subscript but the wheel-frame rows' recorded OCR spellings"
+_R_SUB_ALT = ("none: the paper has no frame (T) or (x) (the subscript (K) of the text after (10) names the kingpin "
+              "frame, (r) the wheel's); the symbol is the wheel-frame one the text after (40) and (43), (48) define")
 _M_ALPHA = ("M_α, the steering gyro moment of (41), (42), printed M_a throughout (symbol table).")
-_M_ALPHA_ALT = "none: no row is spelled M_a but M_α's recorded OCR spelling (a for α)"
+_M_ALPHA_ALT = ("none: M_a names nothing (a, the distance of (12), subscripts no moment; §4.2 has two gyroscopic "
+                "moments, M_α of steering and M_ψ of roll, and M_a is printed for the first throughout, with its "
+                "direction cosines of (43) beside it)")
 _M_PSI = ("M_ψ, the rolling gyro moment of (44), printed M_\\phi (ϕ for ψ, as in (23)); its direction cosines "
           "λ, ν_Mψ(r) of (48) likewise.")
-_M_PSI_ALT = ("none: no row is spelled M_\\phi, M_\\varphi or λ_{M\\varphi} (no gyro moment of pitching exists "
-              "in §4.2); read as printed it does not parse")
+_M_PSI_ALT = ("none: the glyph ϕ read as the pitch φ would make a gyroscopic moment of pitching, M_φ, which the "
+              "paper does not have (§4.2 has two, of steering and of roll; the text after (40) calls M_ϕ the one of "
+              "roll); read as the roll ψ it is the fix")
 
 
 def _delta_u(count):
@@ -192,22 +196,26 @@ EQ37 = Printed(
                alternative_reading="the spelling read as it stands, z: φ̈*_z, the angular acceleration about z_r of (39)"),
         OcrFix(name="gyro-steering-cosine-x", category="subscript", old=r"\lambda_{Ma(T)}", new=r"\lambda_{M\alpha(r)}",
                count=1, reason="λ_Mα(r), the x_r direction cosine of M_α (43): a for α and (T) for (r).",
-               alternative_reading="none: no row is spelled λ_{Ma(T)} but λ_Mα(r)'s recorded OCR spelling"),
+               alternative_reading="none: a for α and (T) for (r), as in M_a and the other cosines; " + _R_SUB_ALT[6:],
+               transcription="spelling"),
         OcrFix(name="gyro-rolling-cosine-x", category="glyph", old=r"\lambda_{M\phi(T)}", new=r"\lambda_{M\psi(r)}",
-               count=1, reason=_M_PSI, alternative_reading=_M_PSI_ALT),
+               count=1, reason=_M_PSI, alternative_reading=_M_PSI_ALT, transcription="spelling"),
         OcrFix(name="gyro-steering-moment", category="glyph", old="M_a", new=r"M_\alpha", count=1, reason=_M_ALPHA,
-               alternative_reading=_M_ALPHA_ALT),
+               alternative_reading=_M_ALPHA_ALT, transcription="spelling"),
         OcrFix(name="gyro-rolling-moment", category="glyph", old=r"M_\phi", new=r"M_\psi", count=1, reason=_M_PSI,
-               alternative_reading=_M_PSI_ALT),
+               alternative_reading=_M_PSI_ALT, transcription="spelling"),
         _delta_u(4),
         OcrFix(name="spindle-moment-x", category="subscript", old=r"M_{Wx(T)}", new=r"M_{Wx(r)}", count=1,
                reason="M_Wx(r), the spindle's moment about x_r (text after (40)): " + _R_SUB,
-               alternative_reading=_R_SUB_ALT),
+               alternative_reading=_R_SUB_ALT, transcription="spelling"),
         OcrFix(name="N-term-closing-brace", category="bracket",
                old="\\sin \\sigma \\right\\} \\\\\n& \\quad + C", new="\\sin \\sigma \\right\\} \\right\\} \\\\\n& \\quad + C",
                count=1, reason="The N term opens N \\left\\{ (line 476) and never closes it before + C: the brace "
                "closing it at the end of line 481 was lost.",
-               alternative_reading="none: without a closing brace the N term does not parse"),
+               alternative_transform=rewrite(("\\cos \\sigma \\right\\} \\\\\n& \\quad + \\left(\\Delta_u - d''",
+                                              "\\cos \\sigma \\right\\} \\right\\} \\\\\n& \\quad + \\left(\\Delta_u - d''")),
+               alternative_reading="the lost brace at the other line end where a product of the N term ends, line "
+               "478: N then multiplies its first product only, the second (Δ_u - d''[...]) × {...} standing alone"),
         _join(80),
     ),
     errata=(_INERTIA_37,),
@@ -227,19 +235,17 @@ EQ38 = Printed(
     fixes=(
         OcrFix(name="left-side-angle-y", category="glyph", old=r"\ddot{\psi}_{\mathcal{D}}^*(T)", new=r"\ddot{\varphi}^*_{y(r)}",
                count=1, reason=_ANGLE.format(axis="y_r (the spin axis)", a="y", printed=r"\ddot{\psi}_{\mathcal{D}}^*(T)"),
-               alternative_reading="none: no row is spelled like it but φ̈*_y's recorded OCR spelling"),
+               alternative_reading="none: the starred angles with a frame subscript are the φ* of the text after "
+               "(39) (φ*_x, φ*_y, φ*_z); ψ, the body's roll, has no starred or subscripted form, and the damaged "
+               "subscript 𝒟 is no axis; the heading of (38) names the axis y_r", transcription="spelling"),
         OcrFix(name="gyro-steering-moment", category="glyph", old="M_a", new=r"M_\alpha", count=1, reason=_M_ALPHA,
-               alternative_reading=_M_ALPHA_ALT),
+               alternative_reading=_M_ALPHA_ALT, transcription="spelling"),
         OcrFix(name="gyro-steering-cosine-y", category="subscript", old=r"\mu_{M\alpha(T)}", new=r"\mu_{M\alpha(r)}",
-               count=1, reason="μ_Mα(r), the y_r direction cosine of M_α (43): " + _R_SUB, alternative_reading=_R_SUB_ALT),
+               count=1, reason="μ_Mα(r), the y_r direction cosine of M_α (43): " + _R_SUB, alternative_reading=_R_SUB_ALT,
+               transcription="spelling"),
         OcrFix(name="gyro-rolling-cosine-y", category="subscript", old=r"\mu_{M\psi(T)}", new=r"\mu_{M\psi(r)}",
-               count=1, reason="μ_Mψ(r), the y_r direction cosine of M_ψ (48): " + _R_SUB, alternative_reading=_R_SUB_ALT),
-        OcrFix(name="C-term-early-brace", category="bracket", old="\\cos \\theta_W \\right] \\right\\}\n\\end{aligned}$$",
-               new="\\cos \\theta_W \\right]\n\\end{aligned}$$", count=1,
-               reason="The C term's brace is closed at the page break (line 522) after its first product, so its "
-               "second product (lines 526-528) would stand outside the factor C; the term ends at line 528, where "
-               "the brace closes again.",
-               alternative_reading="none: with both closing braces the C term does not parse"),
+               count=1, reason="μ_Mψ(r), the y_r direction cosine of M_ψ (48): " + _R_SUB, alternative_reading=_R_SUB_ALT,
+               transcription="spelling"),
         OcrFix(name="C-term-heading-parentheses", category="bracket",
                old=r"\left\{ \cos \alpha \cos \varphi \sin \theta_W - \cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi \right\} \cos \theta_W \left. \right\}",
                new=r"\left\{ \cos \alpha \cos \varphi \sin \theta_W - (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \cos \theta_W \right\} \left. \right\}",
@@ -251,6 +257,16 @@ EQ38 = Printed(
                "(24) and (39) print for the same direction; only the scan could tell a misprint from the OCR.",
                alternative=r"\left\{ \cos \alpha \cos \varphi \sin \theta_W - \cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi \right\} \cos \theta_W \left. \right\}",
                alternative_reading="as printed: no parentheses, the brace closed before cos θ_W"),
+        OcrFix(name="C-term-early-brace", category="bracket", old="\\cos \\theta_W \\right] \\right\\}\n\\end{aligned}$$",
+               new="\\cos \\theta_W \\right]\n\\end{aligned}$$", count=1,
+               reason="The C term's brace is closed at the page break (line 522) after its first product, so its "
+               "second product (lines 526-528) would stand outside the factor C; the term ends at line 528, where "
+               "the brace closes again.",
+               alternative_transform=rewrite(("\\cos \\theta_W \\right\\} \\left. \\right\\} \\\\\n& + R",
+                                              "\\cos \\theta_W \\right\\} \\left. \\\\\n& + R")),
+               alternative_reading="the brace closed where it is printed, at line 522 after the term's first product, "
+               "and the lone brace at line 528 (\\left. \\right\\}) the stray one: C then multiplies its first "
+               "product only, the second (r_e - d'''[...]) × u {...} standing alone"),
         _join(58),
     ),
     note="About the spin axis y_r: no spindle moment (the bearing turns freely; friction and brake torques are "
@@ -265,39 +281,65 @@ EQ39 = Printed(
     fixes=(
         OcrFix(name="left-side-angle-z", category="glyph", old=r"\ddot{\psi}_{z(T)}^*", new=r"\ddot{\varphi}^*_{z(r)}",
                count=1, reason=_ANGLE.format(axis="z_r", a="z", printed=r"\ddot{\psi}_{z(T)}^*"),
-               alternative_reading="none: no row is spelled like it but φ̈*_z's recorded OCR spelling"),
+               alternative_reading="none: the starred angles with a frame subscript are the φ* of the text after "
+               "(39); ψ, the body's roll, has no starred or subscripted form; the subscript z and the heading of (39) "
+               "agree on the axis z_r",
+               transcription="spelling"),
         OcrFix(name="gyro-steering-cosine-z", category="subscript", old=r"\nu_{M\alpha(x)}", new=r"\nu_{M\alpha(r)}",
                count=1, reason="ν_Mα(r), the z_r direction cosine of M_α (43), its (r) printed (x).",
-               alternative_reading="none: no row is spelled ν_{Mα(x)} but ν_Mα(r)'s recorded OCR spelling"),
+               alternative_reading="none: read as the body frame xyz's (a subscript names the frame, the text after "
+               "(10)), ν_Mα(x) would be M_α's z cosine in xyz, which the paper does not give (only the wheel frame's, "
+               "(43)); " + _R_SUB_ALT[6:], transcription="spelling"),
         OcrFix(name="gyro-rolling-cosine-z", category="glyph", old=r"\nu_{M\phi(x)}", new=r"\nu_{M\psi(r)}",
-               count=1, reason=_M_PSI, alternative_reading=_M_PSI_ALT),
+               count=1, reason=_M_PSI + "  Its subscript (x) is (r) misread, as in ν_Mα(x) beside it.",
+               alternative=r"\nu_{M\psi}",
+               alternative_reading="the subscript (x) read in the paper's notation (the text after (10): a subscript "
+               "names the frame) as the body frame xyz's: ν_Mψ, M_ψ's z cosine in xyz of (47), not in the wheel "
+               "frame of (48)"),
         OcrFix(name="gyro-steering-moment", category="glyph", old="M_a", new=r"M_\alpha", count=1, reason=_M_ALPHA,
-               alternative_reading=_M_ALPHA_ALT),
+               alternative_reading=_M_ALPHA_ALT, transcription="spelling"),
         OcrFix(name="gyro-rolling-moment", category="glyph", old=r"M_\phi", new=r"M_\psi", count=1, reason=_M_PSI,
-               alternative_reading=_M_PSI_ALT),
+               alternative_reading=_M_PSI_ALT, transcription="spelling"),
         OcrFix(name="spindle-moment-z", category="subscript", old=r"M_{Wz(x)}", new=r"M_{Wz(r)}", count=1,
                reason="M_Wz(r), the spindle's moment about z_r (text after (40)), its (r) printed (x).",
-               alternative_reading="none: no row is spelled M_{Wz(x)} but M_Wz(r)'s recorded OCR spelling"),
+               alternative=r"M_{Wx(r)}",
+               alternative_reading="M_{Wz(x)} read as the text after (40) lists it, 'M_{Wz(x)}, M_{Wz(z)}: the x, z "
+               "components': the x component M_Wx(r)"),
         _delta_u(4),
         OcrFix(name="C-term-bracket-across-the-page", category="bracket",
                old=r"\sin \theta_W \right. \left. \right\}", new=r"\sin \theta_W \right. \left.",
                count=1, reason="C's second direction factor [{...} sin θ_W + {...} cos θ_W] runs across the page "
                "break (lines 556, 560): the brace at line 556 closes the term in mid-bracket; the bracket and the term "
                "close at line 560.",
-               alternative_reading="none: with the brace at line 556 the C term does not parse"),
+               alternative_reading="none: the brace at line 556 cannot close the term: line 560 goes on with the "
+               "term's bracket (+ {...} cos θ_W) and closes the term itself (\\Big\\}), so with the brace kept the "
+               "term has one closing brace too many, and no other place takes it", transcription="delimiter"),
         OcrFix(name="C-term-closing-bracket", category="bracket", old=r"\cos \theta_W \Big\} \\",
                new=r"\cos \theta_W \right] \right\} \\", count=1,
                reason="Line 560 closes C's direction bracket and the C term: the OCR kept one \\Big\\} of the two "
                "delimiters ], }.",
-               alternative_reading="none: with one delimiter the C term does not parse"),
+               alternative_transform=rewrite(
+                   (r"\sin \theta_W \right. \left.", r"\sin \theta_W \right] \right. \left."),
+                   (r"\cos \theta_W \Big\} \\", r"\cos \theta_W \right\} \\")),
+               alternative_reading="the one delimiter kept, \\Big\\}, read as the term's brace, and the bracket "
+               "closed at the other place it can close, line 556 (the \\right. there read as ]): the product "
+               "{...} cos θ_W of line 560 then stands outside the bracket that -d''' {...} multiplies"),
         OcrFix(name="R-term-closing-brace", category="bracket",
                old="\\sin \\theta_W \\right] \\\\\n+ S_C &", new="\\sin \\theta_W \\right] \\right\\} \\\\\n+ S_C &",
                count=1, reason="The R term opens R \\left\\{ (line 561) and the brace closing it before + S_C "
-               "(line 566) was lost.", alternative_reading="none: without it the R term does not parse"),
+               "(line 566) was lost.",
+               alternative_transform=rewrite(("\\sin \\theta_W \\right\\} \\\\\n& - d''' \\left\\{ \\cos \\alpha \\cos \\varphi \\cos \\theta_W",
+                                              "\\sin \\theta_W \\right\\} \\right\\} \\\\\n& - d''' \\left\\{ \\cos \\alpha \\cos \\varphi \\cos \\theta_W")),
+               alternative_reading="the lost brace at the other line end where a product of the R term ends, line "
+               "563: R then multiplies its first product only, the second -d''' {...} × [...] standing alone"),
         OcrFix(name="S_C-term-closing-brace", category="bracket",
                old="\\cos \\alpha_R \\right] \\\\\n& + u(l, r) M", new="\\cos \\alpha_R \\right] \\right\\} \\\\\n& + u(l, r) M",
                count=1, reason="The S_C term opens S_C \\left\\{ (line 567) and the brace closing it before the "
-               "spindle moment (line 572) was lost.", alternative_reading="none: without it the S_C term does not parse"),
+               "spindle moment (line 572) was lost.",
+               alternative_transform=rewrite(("\\cos \\alpha_R \\right\\} \\\\\n& - d^*",
+                                              "\\cos \\alpha_R \\right\\} \\right\\} \\\\\n& - d^*")),
+               alternative_reading="the lost brace at the other line end where a product of the S_C term ends, line "
+               "569: S_C then multiplies its first product only, the second -d* {...} × [...] standing alone"),
         _join(50),
     ),
     note="About the z_r-parallel axis through K, with J'_W (a diameter's inertia) as the text after (39) defines it.",

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 
-from derive.paper import OcrFix, Printed
+from derive.paper import OcrFix, Printed, rewrite
 
 # A line break inside one expression: any \right. before it, the break (or the display break of (36)),
 # then the alignment marks, and the next line's \left. marks around the sign or = it continues with.
@@ -45,8 +45,9 @@ def rejoin(count: int) -> OcrFix:
                   reason="The display breaks one expression over several lines, closing each open bracket with "
                   "\\right. at a line's end and reopening it with \\left. on the next; a layout of the page, "
                   "not mathematics.  Joined, each form is one expression the parser reads.",
-                  alternative_reading="none: a line break has no other reading; without the rejoin the form "
-                  "does not parse (the parser refuses a line break outside a matrix)")
+                  alternative_reading="none: a continuation line begins with the sign that joins it to the line "
+                  "before and has no left side, so read as a row of its own it is no equation",
+                  transcription="layout")
 
 
 def _transform(pattern: str, repl: str):
@@ -56,10 +57,14 @@ def _transform(pattern: str, repl: str):
     return transform
 
 
+# 𝒜 (\mathcal{A}) for Δ: why it has no other reading
+_A_NAMES = ("a calligraphic A names no quantity of the paper (A is the lower ball joint, a the distance of (12), and "
+            "neither takes the subscript u or v); the subscripts u, v are legible, and Δ_u, Δ_v are the only "
+            "quantities of §4.1 with them")
+
 _WHEEL_SUBSCRIPT = ("The wheel-frame subscript (r) printed (T), as throughout (24)-(26), (33)-(39) (the symbol "
                     "table's rows for these components); it renames the left-hand sides only.")
-_NO_T_ROW = ("none: no row of the table is spelled with the subscript (T) (each is recorded as its (r) row's OCR "
-             "spelling); it renames the left-hand side only, so without it the form is not found")
+_NO_T_ROW = ("none: the fix renames the left sides, the labels that name the forms (the paper has no frame (T)); " + "the comparison reads the right side only, so no reading of the label can change it")
 
 # \phi in (23): the roll angle ψ.
 _PHI_IN_23 = ("The bare ϕ of (23) is the roll ψ, 8 times: the third column of (7), N's direction z_R in the wheel "
@@ -116,7 +121,7 @@ EQ24 = Printed(
     forms=_components("C_{{{}(r)}}"),
     fixes=(
         OcrFix(name="wheel-subscript-r", category="subscript", old="(T)}", new="(r)}", count=3,
-               reason=_WHEEL_SUBSCRIPT, alternative_reading=_NO_T_ROW),
+               reason=_WHEEL_SUBSCRIPT, alternative_reading=_NO_T_ROW, transcription="label"),
         rejoin(2),
     ),
     note="C in the road plane normal to the contact centre's travel θ_W, positive to the vehicle's left on both "
@@ -140,7 +145,7 @@ EQ25 = Printed(
     forms=_components("R_{{{}(r)}}"),
     fixes=(
         OcrFix(name="wheel-subscript-r", category="subscript", old="(T)}", new="(r)}", count=3,
-               reason=_WHEEL_SUBSCRIPT, alternative_reading=_NO_T_ROW),
+               reason=_WHEEL_SUBSCRIPT, alternative_reading=_NO_T_ROW, transcription="label"),
         rejoin(2),
     ),
     note="R against the travel θ_W: -R (cos θ_W, u sin θ_W, 0) in road axes, carried by (7).  " + _LABEL_NOTE,
@@ -166,7 +171,7 @@ EQ26 = Printed(
                                                                                     r"S_{C\1(r)}"), count=3,
                describe="S_{C_x(T)} -> S_{Cx(r)}, and for y, z",
                reason=_WHEEL_SUBSCRIPT + "  The component letter is printed as a second subscript of C.",
-               alternative_reading=_NO_T_ROW),
+               alternative_reading=_NO_T_ROW, transcription="label"),
         rejoin(2),
     ),
     note="S_C in the road plane normal to the wheel's ground heading α_R, positive to the vehicle's left on both "
@@ -195,8 +200,8 @@ EQ27 = Printed(
     forms=(("value", r"\\Delta_u &= (.*?) \\tag\{27\}"),),
     fixes=(
         OcrFix(name="lateral-stiffness-k_Tu", category="subscript", old="k_{T_u}", new="k_{Tu}", count=1, reason=_K_T,
-               alternative_reading="none: no row of the table is spelled k_{T_u} (it is recorded as k_Tu's OCR "
-               "spelling); the only evidence is that (27) does not parse without the fix"),
+               alternative_reading="none: k_{T_u} is k_Tu with its u set as a subscript of the T, a nesting that "
+               "names nothing else (the paper's one lateral stiffness of the tyre)", transcription="spelling"),
         rejoin(6),
     ),
     note="The sum of the y_r components (23)-(26) of the four road forces over the lateral stiffness: the tyre a "
@@ -222,11 +227,11 @@ EQ28 = Printed(
     fixes=(
         OcrFix(name="deformation-Delta_v", category="glyph", old=r"\mathcal{A}_v", new=r"\Delta_v", count=1,
                reason="Δ_v (縦変形量, the text before (27)) printed as a calligraphic A, as in (29), (30).",
-               alternative_reading="none: no row of the table is spelled \\mathcal{A}_v (it is recorded as Δ_v's "
-               "OCR spelling); it renames the left-hand side only, so without it the form is not found"),
+               alternative_reading="none: the fix renames the left side, the label that names the form; " + _A_NAMES
+               + "; the comparison reads the right side only, so no reading of the label can change it", transcription="label"),
         OcrFix(name="vertical-stiffness-k_Tv", category="subscript", old="k_{rv}", new="k_{Tv}", count=1, reason=_K_T,
-               alternative_reading="none: no row of the table is spelled k_{rv} (it is recorded as k_Tv's OCR "
-               "spelling); the only evidence is that (28) does not parse without the fix"),
+               alternative_reading="none: k_{rv} names nothing (no stiffness of the paper but the tyre's pair "
+               "k_Tu, k_Tv, which the text also prints k_{rw}, k_{rv})", transcription="spelling"),
         rejoin(6),
     ),
     note="The sum of the z_r components (23)-(26) of the four road forces over the vertical stiffness.",
@@ -243,14 +248,12 @@ EQ29 = Printed(
     fixes=(
         OcrFix(name="deformation-Delta_v", category="glyph", old=r"\mathcal{A}_v", new=r"\Delta_v", count=1,
                reason="Δ_v printed as a calligraphic A, as in (28), (30).",
-               alternative_reading="none: no row of the table is spelled \\mathcal{A}_v (it is recorded as Δ_v's "
-               "OCR spelling); the only evidence is that (29) does not parse without the fix"),
+               alternative_reading="none: " + _A_NAMES + "", transcription="spelling"),
     ),
     note="A definition: the unloaded radius r less the tyre's vertical deformation Δ_v (28).",
 )
 
-_A_FOR_DELTA = "none: no row of the table is spelled \\mathcal{{A}}_{0} (it is recorded as Δ_{0}'s OCR spelling); " \
-               "the only evidence is that (30) does not parse without the fix"
+_A_FOR_DELTA = "none: " + _A_NAMES + ""
 
 EQ30 = Printed(
     number=30,
@@ -267,10 +270,10 @@ EQ30 = Printed(
     fixes=(
         OcrFix(name="deformation-Delta_u", category="glyph", old=r"\mathcal{A}_u", new=r"\Delta_u", count=3,
                reason="Δ_u (横変形量, (27)) printed as a calligraphic A; the text before (30) names Δ_u, Δ_v.",
-               alternative_reading=_A_FOR_DELTA.format("u")),
+               alternative_reading=_A_FOR_DELTA, transcription="spelling"),
         OcrFix(name="deformation-Delta_v", category="glyph", old=r"\mathcal{A}_v", new=r"\Delta_v", count=3,
                reason="Δ_v (縦変形量, (28)) printed as a calligraphic A, as in (28), (29).",
-               alternative_reading=_A_FOR_DELTA.format("v")),
+               alternative_reading=_A_FOR_DELTA, transcription="spelling"),
     ),
     note="E' = E + Δ_u ŷ_r + Δ_v ẑ_r: E, the wheel's lowest point with the tyre undeformed, moved by the "
          "deformations along the wheel frame's y_r and z_r, the second and third rows of (4) (Fig. 5).",
@@ -302,8 +305,8 @@ EQ31 = Printed(
         OcrFix(name="point-E2-left-side", category="subscript", old="'_{e''}(r) &=", new="_{e''(r)} &=", count=3,
                reason="The left-hand sides are E'' in the wheel frame, x_{e''(r)}; the OCR added a prime and moved "
                "(r) out of the subscript.",
-               alternative_reading="none: no row of the table is spelled x'_{e''}(r) (it is recorded as x_e2_r's OCR "
-               "spelling); it renames the left-hand side only, so without it the form is not found"),
+               alternative_reading="none: the fix renames the left sides, the labels that name the forms (E'' in "
+               "the wheel frame); the comparison reads the right side only, so no reading of the label can change it", transcription="label"),
         OcrFix(name="contact-centre-E-prime-right-side", category="subscript", old="'_{e''(r)}", new="'_{e(r)}",
                count=3, reason=_E_PRIME_RHS, alternative="_e", alternative_reading=_E_PRIME_XYZ),
         rejoin(2),
@@ -330,8 +333,8 @@ EQ32 = Printed(
         OcrFix(name="point-E3-left-side", category="subscript", old="'_{e'''}(r) &=", new="_{e'''(r)} &=", count=3,
                reason="The left-hand sides are E''' in the wheel frame, x_{e'''(r)}; the OCR added a prime and moved "
                "(r) out of the subscript.",
-               alternative_reading="none: no row of the table is spelled x'_{e'''}(r) (it is recorded as x_e3_r's "
-               "OCR spelling); it renames the left-hand side only, so without it the form is not found"),
+               alternative_reading="none: the fix renames the left sides, the labels that name the forms (E''' in "
+               "the wheel frame); the comparison reads the right side only, so no reading of the label can change it", transcription="label"),
         OcrFix(name="contact-centre-E-prime-right-side", category="subscript",
                transform=_transform(r"(?<== )([xyz])'_\{e'''\}\(r\)", r"\1'_{e(r)}"), count=3,
                describe="x'_{e'''}(r) -> x'_{e(r)} on the right-hand sides, and for y, z",
@@ -361,8 +364,8 @@ EQ33 = Printed(
     fixes=(
         OcrFix(name="point-Estar-left-side", category="subscript", old="_e^*(r) &=", new="_{e^*(r)} &=", count=3,
                reason="The left-hand sides are E* in the wheel frame, x_{e^*(r)}: (r) printed outside the subscript.",
-               alternative_reading="none: no row of the table is spelled x_e^*(r) (it is recorded as x_estar_r's "
-               "OCR spelling); it renames the left-hand side only, so without it the form is not found"),
+               alternative_reading="none: the fix renames the left sides, the labels that name the forms (E* in "
+               "the wheel frame); the comparison reads the right side only, so no reading of the label can change it", transcription="label"),
         OcrFix(name="contact-centre-E-prime-right-side", category="subscript",
                transform=_transform(r"([xyz])_e'\(r\) ", r"\1'_{e(r)} "), count=3,
                describe="x_e'(r) -> x'_{e(r)}, and for y, z",
@@ -382,8 +385,9 @@ EQ33 = Printed(
 
 _LHS_ACCEL = ("The centre of gravity's acceleration, {0}^*_{{k(r)}} as the text after (36) defines it (printed there "
               "{0}_{{k(T)}}^*); here the subscript's (r) printed outside it.")
-_LHS_ACCEL_ALT = ("none: no row of the table is spelled {0}_k^*(r) (it is recorded as the acceleration row's OCR "
-                  "spelling); the only evidence is that ({1}) does not parse without the fix")
+_LHS_ACCEL_ALT = ("none: {0}_k^*(r) is the acceleration of the text after (36) with its (r) set outside the "
+                  "subscript; read apart, (r) would multiply by the tyre radius r a symbol that names nothing "
+                  "({0}_k^* alone)")
 _NEWTON_NOTE = ("Newton's law for the wheel's centre of gravity in wheel axes: (W_W/g)(a* + (V_F²/ρ) n_W) = N + C + R "
                 "+ S_C + (X_r, Y_r, Z_r), with a* the acceleration with gravity's components included (the text "
                 "after (36)), n_W the road-plane unit vector to the vehicle's left of the travel θ_W (C's direction) and "
@@ -414,7 +418,8 @@ EQ34 = Printed(
     forms=(("relation", r"\\begin\{aligned\}\s*&(.*?) \\quad \(34\)"),),
     fixes=(
         OcrFix(name="acceleration-subscript", category="subscript", old=r"\ddot{x}_k^*(r)", new=r"\ddot{x}^*_{k(r)}",
-               count=1, reason=_LHS_ACCEL.format(r"\ddot{x}"), alternative_reading=_LHS_ACCEL_ALT.format(r"\ddot{x}", 34)),
+               count=1, reason=_LHS_ACCEL.format(r"\ddot{x}"), alternative_reading=_LHS_ACCEL_ALT.format(r"\ddot{x}", 34),
+               transcription="spelling"),
         OcrFix(name="pitch-varphi-printed-psi", category="glyph",
                transform=_transform(_PITCH_34_AT, r"\\cos \\alpha \\cos \\varphi "), count=4,
                describe="cos α cos ψ -> cos α cos φ before sin θ_W (twice: n_W and C), cos θ_W (R) and sin α_R (S_C)",
@@ -445,7 +450,8 @@ EQ35 = Printed(
     forms=(("relation", r"\\begin\{aligned\}\s*&(.*?) \\quad \(35\)"),),
     fixes=(
         OcrFix(name="acceleration-subscript", category="subscript", old=r"\ddot{y}_k^*(r)", new=r"\ddot{y}^*_{k(r)}",
-               count=1, reason=_LHS_ACCEL.format(r"\ddot{y}"), alternative_reading=_LHS_ACCEL_ALT.format(r"\ddot{y}", 35)),
+               count=1, reason=_LHS_ACCEL.format(r"\ddot{y}"), alternative_reading=_LHS_ACCEL_ALT.format(r"\ddot{y}", 35),
+               transcription="spelling"),
         rejoin(8),
     ),
     note=_NEWTON_NOTE,
@@ -471,15 +477,18 @@ EQ36 = Printed(
     forms=(("relation", r"\$\$(\\frac\{W_W\}.*?) \\quad \(36\)"),),
     fixes=(
         OcrFix(name="acceleration-subscript", category="subscript", old=r"\ddot{z}_k^*(r)", new=r"\ddot{z}^*_{k(r)}",
-               count=1, reason=_LHS_ACCEL.format(r"\ddot{z}"), alternative_reading=_LHS_ACCEL_ALT.format(r"\ddot{z}", 36)),
+               count=1, reason=_LHS_ACCEL.format(r"\ddot{z}"), alternative_reading=_LHS_ACCEL_ALT.format(r"\ddot{z}", 36),
+               transcription="spelling"),
         OcrFix(name="lost-closing-parenthesis", category="bracket", old=r"\cos \theta_W \Big] \\",
                new=r"\cos \theta_W \Big] \Big) \\", count=1,
                reason="The left-hand side opens \\left( before the acceleration and never closes it: the display is "
                "broken in two after its first line (the first closes its brackets with \\right. \\right., the "
                "second reopens only the square one and closes it, \\Big]); the parenthesis closes where (35)'s "
                "does, after the centripetal bracket, before the = sign.",
-               alternative_reading="none: a closing bracket has no other reading; without it the left-hand side "
-               "does not parse"),
+               alternative_transform=rewrite((r"\ddot{z}^*_{k(r)} + \frac{V_F^2}{\rho}",
+                                              r"\ddot{z}^*_{k(r)} \Big) + \frac{V_F^2}{\rho}")),
+               alternative_reading="the parenthesis closed at the other place it can close, right after the "
+               "acceleration: the mass W_W/g then multiplies the acceleration alone, not the centripetal term"),
         rejoin(8),
     ),
     note=_NEWTON_NOTE + "  The display is printed in two parts (its first line alone), rejoined by the layout fix.",
