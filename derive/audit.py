@@ -27,6 +27,7 @@ from derive.model.sides import u
 from derive.paper import TRANSCRIPTION, FixError, Lost, all_lost, all_records
 from derive.paper.latex import LatexError, parse
 from derive.symbols import BY_NAME, SYMBOLS, sym
+from derive.terms import term_table
 from derive.units import unit_of_text
 
 # verified: as printed; verified-after-ocr-fix: after the named OCR fixes; unstated-approximation: the printed form is
@@ -196,6 +197,10 @@ def audit_record(record, derivation, names, cross_evidence):
     }
     latex, parsed, evidence = _check_record(record, derivation, names)
     printed_ok = passed(evidence)
+    if derivation.terms is not None:  # a balance, term by term: each force's point, arm and direction
+        entry["terms"], summary = term_table(record.number, derivation.terms, latex, names, parsed, derivation.domains,
+                                             latex_of)
+        evidence.append(summary)
     entry["lines"] = list(record.lines)
     entry["blocks"] = [{"line": n, "verbatim": b, "after_fixes": m}
                        for n, b, m in zip(record.lines, record.blocks, record.marked_blocks())]

@@ -14,6 +14,7 @@ from derive.compare import Domain
 from derive.model import arms, frames, geometry, gyro, kingpin, laws, motion, point, wheel
 from derive import symbols
 from derive.symbols import BY_NAME, sym
+from derive.terms import TermTable
 
 
 @dataclass(frozen=True)
@@ -45,6 +46,8 @@ class Derivation:
     # symbol -> (its value, where the text defines it): substituted into the printed forms before they
     # are compared (l_I of (18) is "the length of the tie rod", |HI|)
     given: dict = field(default_factory=dict)
+    # a balance's terms, for the report's table of each force's point, arm and direction (derive.terms.TermTable)
+    terms: object = None
 
     @property
     def kernels(self) -> tuple[str, ...]:
@@ -198,13 +201,13 @@ def _build() -> list[Derivation]:
         derivation(37, motion.spindle_moments,
                "about the x_r-parallel axis through K: J'_W φ̈*_x = the physical moments u (arm × F)_x of N at E'', "
                "C and R at E''', S_C at E* (arms from K = E' - Δ_u y_r + r_e z_r) + u M_Wx(r) + the gyro moments",
-               motion.moment_terms("x")),
+               motion.moment_terms("x"), terms=_moment_table("x")),
         derivation(38, motion.wheel_spin_acceleration,
                "about the spin axis y_r: J_W φ̈*_y = u (Σ arm × F)_y + the gyro moments; no spindle moment",
-               motion.moment_terms("y")),
+               motion.moment_terms("y"), terms=_moment_table("y")),
         derivation(39, motion.spindle_moments,
                "about the z_r-parallel axis through K: J'_W φ̈*_z = u (Σ arm × F)_z + u M_Wz(r) + the gyro moments",
-               motion.moment_terms("z")),
+               motion.moment_terms("z"), terms=_moment_table("z")),
         derivation(40, motion.wheel_rotation_angles,
                "the rotations about stationary axes ∥ x_r, y_r, z_r in the physical sense: the spindle's tilt out of "
                "the road plane, rolling without slip, and the heading about z_r from the stationary vertical plane",
@@ -251,7 +254,9 @@ def _build() -> list[Derivation]:
                                   "Gamma": gyro.roll_gamma()}),
 
         # §4.3 the kingpin part, (49)-(54) (derive/model/kingpin.py)
-        *[derivation(n, kingpin.upright_equilibrium, how, {"lhs": _KINGPIN[k]}, sample=_KINGPIN_SAMPLE)
+        *[derivation(n, kingpin.upright_equilibrium, how, {"lhs": _KINGPIN[k]}, sample=_KINGPIN_SAMPLE,
+                     terms=TermTable("coefficients", "x_K y_K z_K", "A", k % 3, k >= 3,
+                                     kingpin.term_structure(wheel_on_spindle=n == 54)))
           for k, (n, how) in enumerate((
               (49, "the forces on the kingpin part along x_K: -(X_r, Y_r, Z_r) at K through m_K m_r^T, the lower arm's "
                    "(X_L, Y_L, Z_L) through m_K m_L^T, the upper arm's (X_U, Y_U, 0) through m_K m_U^T, F_I along +HI "
@@ -312,6 +317,11 @@ def _build() -> list[Derivation]:
                        "(路面が平面の場合は): it does not say that the pitch is taken as zero")}),
     ]
     return items
+
+
+def _moment_table(axis):
+    """(37)-(39) term by term: each road force's point of action, arm from K and direction, wheel axes."""
+    return TermTable("products", "x_r y_r z_r", "K", "xyz".index(axis), True, motion.moment_structure())
 
 
 # §4.2: the gyroscopic moments' directions (all inputs free) and Γ of (48), which (45)-(47) use

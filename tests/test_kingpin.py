@@ -200,3 +200,23 @@ def test_the_interface():
 def sym_free(expr, *symbols):
     e = sympy.expand(expr)
     return all(e.coeff(s) == 0 for s in symbols)
+
+
+def test_49_to_54_are_shown_term_by_term(audit_records):
+    """Each printed coefficient of (49)-(54) beside the derived one of its force or moment (direction component, or
+    u (r × f) about the axis through A), compared at 200 points on both sides; what a row does not print has a
+    derived coefficient of 0: the lower arm's force at A in (52)-(54) (A is on the axes), the upper arm's at B in
+    (54) (B is on the kingpin), Y_r in (54) (along the spindle through K and J), the couples in the force rows."""
+    by = {r["number"]: r for r in audit_records}
+    unprinted = {}
+    for n in range(49, 55):
+        t = by[n]["terms"]
+        assert t["kind"] == "coefficients" and t["moment"] == (n >= 52) and t["reference"] == "A"
+        assert all(r["check"]["result"] == "pass" and r["check"]["points"] >= 200 for r in t["rows"]), n
+        unprinted[n] = {r["symbol"] for r in t["rows"] if not r["printed"]}
+    couples = {"M_{Wx(r)}", "M_{Wz(r)}"}
+    assert unprinted == {49: couples, 50: couples, 51: couples, 52: {"X_L", "Y_L", "Z_L"}, 53: {"X_L", "Y_L", "Z_L"},
+                         54: {"X_L", "Y_L", "Z_L", "X_U", "Y_U", "Y_r"}}
+    arm_K = next(r["arm"] for r in by[52]["terms"]["rows"] if r["symbol"] == "X_r")
+    assert [a["latex"] for a in arm_K] == [r"- l_K u(l, r) \sin \alpha_K \sin \varepsilon",
+                                           r"l_K \sin \varepsilon \cos \alpha_K", r"l_J - l_K \cos \varepsilon"]

@@ -112,3 +112,63 @@ def test_40_records_that_the_heading_rate_is_the_turn_about_z_r_to_first_order_o
     assert {e["u"] for e in size} == {1, -1} and all(e["result"] == "measured" for e in size)
     assert 0.01 < max(float(e["max_abs_diff"]) for e in size) < 0.1
     assert "σ σ̇ sin h cos h + ḣ σ² cos²h + O(σ³)" in r["note"]
+
+
+def test_37_to_39_are_shown_term_by_term(audit_records):
+    """Each road force's printed term of (37)-(39) is split into arm × direction products, each factor matched with
+    the derived component it stands for (printed = ±1 or ±u times it, compared at 200 points on both sides), each
+    product's sign the derived moment's; and the upright, straight moments are the physical ones: N's about x_r is
+    u N Δ_u (N up at Δ_u outward), its about y_r -u N d'' (ahead of the contact, it retards the spin), C's about z_r
+    -C d''' (behind the centre, it turns the wheel to the right, as the trail does), R has none about x_r."""
+    by = {r["number"]: r for r in audit_records}
+    upright = {}
+    for n in (37, 38, 39):
+        t = by[n]["terms"]
+        assert t["kind"] == "products" and [r["form"] for r in t["rows"]] == ["N", "C", "R", "S_C"]
+        for row in t["rows"]:
+            assert len(row["products"]) == 2, (n, row["form"])
+            for p in row["products"]:
+                assert p["sign_agrees"] and "?" not in (p["arm_relation"], p["direction_relation"]), (n, row["form"], p)
+                assert all(c["result"] == "pass" and c["points"] >= 200 and c["sides"] == [1, -1] for c in p["checks"])
+            upright[n, row["form"]] = row["upright"]
+        summary = [e for e in by[n]["evidence"] if "term by term" in e["check"]]
+        assert len(summary) == 1 and summary[0]["result"] == "pass"
+    assert upright[37, "N"] == r"\Delta_u N u(l, r)" and upright[37, "R"] == "0"
+    assert upright[38, "N"] == r"- N d'' u(l, r)" and upright[39, "C"] == r"- C d'''"
+
+
+def test_a_wrong_sign_in_a_printed_product_shows_in_the_term_table():
+    """(37)'s N term with the sign of its second product flipped: the table marks that product's sign as not the
+    derived moment's, and its summary check fails."""
+    from derive.audit import _parse_record, canonical_names, latex_of
+    from derive.equations import derivations
+    from derive.paper import all_records
+    from derive.terms import term_table
+
+    rec, d, names = next(r for r in all_records() if r.number == 37), derivations()[37], canonical_names()
+    latex, parsed = _parse_record(rec, d, names)
+    flipped = latex["N"].replace(r"\quad + \left(\Delta_u", r"\quad - \left(\Delta_u", 1)
+    assert flipped != latex["N"]
+    table, summary = term_table(37, d.terms, {**latex, "N": flipped}, names, parsed, d.domains, latex_of)
+    n = next(r for r in table["rows"] if r["form"] == "N")
+    assert [p["sign_agrees"] for p in n["products"]] == [True, False] and n["products"][1]["arm_relation"] == "-r_y"
+    assert summary["result"] == "fail"
+    _, good = term_table(37, d.terms, latex, names, parsed, d.domains, latex_of)
+    assert good["result"] == "pass"
+
+
+def test_the_moment_equations_report_their_terms_instead_of_the_long_expansions(audit_records):
+    """(37)-(39), (49)-(54): the term table in AUDIT.md, and the forms it covers not printed whole there (they stay in
+    audit.json); the forms it does not cover ((37)-(39)'s left side and spindle and gyroscopic moments) are."""
+    from derive.emit import GENERATED
+
+    text = (GENERATED / "AUDIT.md").read_text(encoding="utf-8")
+    by = {r["number"]: r for r in audit_records}
+    for n in (37, 38, 39, 49, 50, 51, 52, 53, 54):
+        section = text.split(f"\n## ({n}) ")[1].split("\n## (")[0]
+        assert "| force | at |" in section.split("Term by term", 1)[1] and "The derived arms and directions" in section
+        covered = by[n]["terms"]["forms"]
+        assert covered == (["N", "C", "R", "S_C"] if n < 40 else ["lhs"])
+        for form in by[n]["derived_latex"]:
+            assert (f"Derived ({form}):" in section) == (form not in covered), (n, form)
+            assert form in by[n]["printed_latex"] or n == 37 and form == "inertia"

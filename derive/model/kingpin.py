@@ -134,3 +134,24 @@ def terms(row, equation=None):
     eq = paper_equilibrium() if equation is None else equation
     e = sympy.expand(eq[row])
     return {s: e.coeff(s) for s in UNKNOWNS + GIVEN}
+
+
+# --- the terms of (49)-(54), for the audit's term-by-term table ------------------------------------
+
+def term_structure(wheel_on_spindle: bool = False):
+    """{symbol: (point of action, arm from A, direction)} of every force and moment of the kingpin part at the
+    paper's points, kingpin-frame columns: the force (moment) on the kingpin part is the symbol times the direction;
+    the arm of a couple (the spindle's moments) is None.  A row of (49)-(51) is the sum of symbol × direction_i, a
+    row of (52)-(54) of symbol × u (arm × direction)_i, a couple's symbol × direction_i
+    (``upright_equilibrium``)."""
+    k, b, h = paper_points()
+    m_K = frames.kingpin_frame()
+    m_r = wheel_on_spindle_frame() if wheel_on_spindle else frames.wheel_frame()
+    to_K, e = m_K * m_r.T, sympy.eye(3)
+    out = {s: ("K", _column(k), -to_K * e[:, i]) for i, s in enumerate((X_r, Y_r, Z_r))}
+    out.update({s: ("A", sympy.zeros(3, 1), m_K * frames.lower_arm_frame().T * e[:, i])
+                for i, s in enumerate((X_L, Y_L, Z_L))})
+    out.update({s: ("B", _column(b), m_K * frames.upper_arm_frame().T * e[:, i]) for i, s in enumerate((X_U, Y_U))})
+    out[F_I] = ("H", _column(h), m_K * tie_rod())
+    out.update({s: ("", None, -u * to_K * e[:, i]) for i, s in ((0, M_Wx), (2, M_Wz))})
+    return out

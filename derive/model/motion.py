@@ -171,3 +171,17 @@ def wheel_rotation_angles(alpha, sigma, psi, phi, theta, u) -> "phi_star_x, phi_
     about z_r from the stationary vertical plane through the reference heading (the road frame turned
     back by the yaw θ), exact with roll and pitch (the print's tan⁻¹{tan(α + θ)/cos σ} neglects them)."""
     return sympy.Matrix([camber_rotation(alpha, sigma, psi, phi, u), heading_rotation(alpha, sigma, psi, phi, theta, u)])
+
+
+# --- the terms of (37)-(39), for the audit's term-by-term table ------------------------------------
+
+POINTS_OF_ACTION = {"N": "E''", "C": "E'''", "R": "E'''", "S_C": "E^*"}
+
+
+def moment_structure():
+    """{force: (its point of action, the arm from K to it, its direction)} in wheel coordinates: the force is its
+    magnitude (N, C, R, S_C) times the direction (a unit vector), and its moment about the own axis i is
+    u F (arm × direction)_i, the terms ``moment_terms`` compares."""
+    lever = arms()
+    unit = road_forces_wheel(1, 1, 1, 1)
+    return {k: (POINTS_OF_ACTION[k], lever[k], unit[k]) for k in FORCES}
