@@ -240,7 +240,7 @@ def hash_seed(seed, side, check) -> int:
 
 
 def measure(check, a, b, variables, domains=None, seed=0, sides=SIDES):
-    """The size of a - b over the domain (for an approximation the paper makes on purpose): the
+    """The size of a - b over the domain (for an approximation in a printed form): the
     same sampling as compare(), recorded as 'measured' rather than judged."""
     evidence = compare_numeric(check, a, b, variables, domains, seed, sides)
     for e in evidence:

@@ -265,11 +265,12 @@ class Lost:
     """An equation lost from the OCR text, with part of the text around it.
 
     It holds what survives (``blocks``: verbatim lines of the paper, with their line numbers, as in
-    ``Printed``), what the reconstruction assumes (``assumed``: one statement each) and the
-    reconstructed forms (``forms``: form name -> LaTeX, the equation as the paper would have printed
-    it, in the canonical spellings).  The audit compares them with the derivation and gives the
-    verdict ``reconstructed``; a lost equation that cannot be rebuilt has no forms and says why
-    (``why_not``): its verdict is ``undetermined``.  Listed in a module's ``LOST`` tuple.
+    ``Printed``), what the project's reconstruction assumes (``assumed``: one statement each) and the
+    reconstructed forms (``forms``: form name -> LaTeX, in the canonical spellings): what the lost text
+    must hold, the project's, not the paper's, since what was printed is undetermined.  The audit
+    compares them with the derivation and gives the verdict ``lost``; a lost equation that cannot be
+    rebuilt has no forms and says why (``why_not``): its verdict is ``undetermined``.  Listed in a
+    module's ``LOST`` tuple.
     """
 
     number: int
