@@ -24,8 +24,8 @@ from dataclasses import dataclass
 import mpmath
 import sympy
 
-from derive.compare import compare_numeric, evaluate
-from derive.model.sides import reduce_side, u
+from derive.compare import DIGITS, POINTS, TOLERANCE, _fmt, _points, domain_record, evaluate, hash_seed, mp_function
+from derive.model.sides import SIDES, reduce_side, u
 from derive.paper.latex import parse
 from derive.symbols import BY_NAME, sym
 
@@ -117,19 +117,43 @@ _RELATIONS = {(1, 1): 1, (-1, -1): -1, (1, -1): u, (-1, 1): -u}
 _TOL = mpmath.mpf(10) ** -20
 
 
-def relation(printed, derived, variables, domains, seed):
-    """s in (+1, -1, u, -u) with printed = s × derived at a sampled point of each side, or None."""
+def _at_a_point(exprs, domains, seed):
+    """The values of ``exprs`` at one sampled point, {side: [value, ...]} (one evaluation of all of them)."""
     rng = random.Random(seed)
     point = {v: rng.uniform(domains[v].lo, domains[v].hi) if v in domains else rng.uniform(-1.2, 1.2)
-             for v in sorted(variables, key=lambda s: s.name)}
+             for v in sorted(_free(*exprs), key=lambda x: x.name)}
+    column = sympy.Matrix([sympy.sympify(e) for e in exprs])
+    return {side: [row[0] for row in evaluate(column, point, side)] for side in SIDES}
+
+
+def relation(printed, derived):
+    """s in (+1, -1, u, -u) with printed = s × derived, from their values at one point of each side
+    ({side: value}, as ``_at_a_point`` gives them), or None."""
     ratios = []
-    for side in (1, -1):
-        p, d = evaluate(printed, point, side)[0][0], evaluate(derived, point, side)[0][0]
+    for side in SIDES:
+        p, d = printed[side], derived[side]
         if abs(d) < _TOL:
             return None
         r = p / d
         ratios.append(1 if abs(r - 1) < _TOL else -1 if abs(r + 1) < _TOL else None)
     return _RELATIONS.get(tuple(ratios))
+
+
+def _checks(label, pairs, domains, seed):
+    """printed = s × derived for each (printed, s, derived) of ``pairs``, sampled as ``derive.compare`` samples (its
+    points, digits and both sides), all of them in one function of the variables: one result each."""
+    exprs = [sympy.sympify(p) - s * d for p, s, d in pairs]
+    variables = sorted(_free(*exprs), key=lambda x: x.name)
+    worst = [mpmath.mpf(0)] * len(exprs)
+    for side in SIDES:
+        f = mp_function(variables, sympy.Matrix(exprs).subs(u, side).applyfunc(reduce_side))
+        with mpmath.workdps(DIGITS):
+            for p in _points(variables, domains, POINTS, hash_seed(seed, side, label)):
+                for n, row in enumerate(f(*[mpmath.mpf(p[v]) for v in variables])):
+                    x = abs(row[0])
+                    worst[n] = max(worst[n], x) if mpmath.isfinite(x) else mpmath.inf
+    return [{"result": "pass" if w <= TOLERANCE else "fail", "max_abs_diff": _fmt(w), "points": POINTS,
+             "digits": DIGITS, "sides": list(SIDES)} for w in worst], domain_record(variables, domains)
 
 
 def _bare(latex):
@@ -139,14 +163,6 @@ def _bare(latex):
 
 def _free(*exprs):
     return set().union(*(sympy.sympify(e).free_symbols for e in exprs)) - {u}
-
-
-def _factor_check(label, printed, s, derived, domains, seed):
-    """The comparison printed factor = s × derived component (sampling: small expressions, a match expected)."""
-    ev = compare_numeric(label, printed, s * derived, _free(printed, derived), domains, seed=seed)
-    return {"result": "pass" if all(e["result"] == "pass" for e in ev) else "fail",
-            "max_abs_diff": max((e["max_abs_diff"] for e in ev), key=float), "points": ev[0]["points"],
-            "digits": ev[0]["digits"], "sides": [e["u"] for e in ev], "domain": ev[0]["domain"]}
 
 
 _MAGNITUDE = {"N": "N", "C": "C_force", "R": "R_force", "S_C": "S_C"}  # a road force's symbol, by its form
@@ -176,66 +192,77 @@ def _vector(v, names, latex_of):
 
 
 def products_table(number, table, latex_forms, names, domains, latex_of):
-    """(37)-(39): each force's printed term split into products and factors, each factor matched."""
+    """(37)-(39): each force's printed term split into products and factors, each factor matched; and the
+    comparisons of the matches."""
     i = table.axis
     j, k = (i + 1) % 3, (i + 2) % 3
-    rows = []
-    for form, (point, arm, direction) in table.terms.items():
-        force_latex, inside = inner_group(latex_forms[form])
-        force_latex = force_latex.replace("&", "").strip()
+    # the derived moment's two terms: u r_j f_k and -u r_k f_j
+    candidates = ((j, k, 1), (k, j, -1))
+    cut = []  # (form, n, arm factor's LaTeX, direction factor's, their parse)
+    heads = {}
+    for form in table.terms:
+        head, inside = inner_group(latex_forms[form])
+        heads[form] = head.replace("&", "").strip()
         products = split_top(inside, lambda t, cur: t in ("+", "-") and r"\times" in cur
                              and _bare(cur)[-1:] in ")]}")  # a sign after a complete product begins the next
-        # the derived moment's two terms: u r_j f_k and -u r_k f_j
-        candidates = ((AXES[j], AXES[k], 1), (AXES[k], AXES[j], -1))
-        out = []
         for n, text in enumerate(products, 1):
             factors = split_top(text, lambda t, cur: t.strip() == r"\times")
             if len(factors) != 2:
                 raise ValueError(f"({number}) {form}: product {n} is not arm × direction: {text[:80]!r}")
-            a_tex, b_tex = factors
-            a, b = parse(a_tex, names), parse(b_tex, names)
-            found = None
-            for ra, fb, sign in candidates:
-                sa = relation(a, arm[AXES.index(ra)], _free(a, arm[AXES.index(ra)]), domains, f"{number}|{form}|{n}|a")
-                sb = relation(b, direction[AXES.index(fb)], _free(b, direction[AXES.index(fb)]), domains,
-                              f"{number}|{form}|{n}|b")
-                if sa is not None and sb is not None:
-                    found = (ra, fb, sign, sa, sb)
-                    break
-            if found is None:  # the factors are no arm and direction components: shown, and the table's check fails
-                out.append({"n": n, "arm_printed": _printed(a_tex), "arm_relation": "?",
-                            "direction_printed": _printed(b_tex), "direction_relation": "?", "printed_product": "?",
-                            "derived_product": "?", "sign_agrees": False,
-                            "checks": [{"result": "fail", "max_abs_diff": "inf", "points": 0, "digits": 0, "sides": [],
-                                        "why": "no arm and direction component matches these factors"}]})
-                continue
-            ra, fb, sign, sa, sb = found
-            arm_c, dir_c = arm[AXES.index(ra)], direction[AXES.index(fb)]
-            check_a = _factor_check(f"({number}) {form} product {n}: printed arm factor = s r_{ra}", a, sa, arm_c,
-                                    domains, f"{number}|{form}|{n}|arm")
-            check_b = _factor_check(f"({number}) {form} product {n}: printed direction factor = s f_{fb}", b, sb, dir_c,
-                                    domains, f"{number}|{form}|{n}|dir")
-            # the printed term is F {a_1 b_1 + a_2 b_2}, the derived u F (r_j f_k - r_k f_j): a b = u (±) r f
-            printed_sign = reduce_side(sympy.expand(sa * sb))
-            out.append({"n": n, "arm_printed": _printed(a_tex), "arm_relation": _relation_latex(sa, f"r_{ra}"),
-                        "direction_printed": _printed(b_tex), "direction_relation": _relation_latex(sb, f"f_{fb}"),
-                        "printed_product": _relation_latex(printed_sign, f"r_{ra} f_{fb}"),
-                        "derived_product": _relation_latex(u * sign, f"r_{ra} f_{fb}"),
-                        "sign_agrees": reduce_side(sympy.expand(printed_sign - u * sign)) == 0,
-                        "checks": [check_a, check_b]})
+            cut.append((form, n, *factors, parse(factors[0], names), parse(factors[1], names)))
+    # every printed factor and every derived component at one point of each side, in one evaluation
+    derived = [c for form in table.terms for c in (*table.terms[form][1], *table.terms[form][2])]
+    values = _at_a_point([x for *_, a, b in cut for x in (a, b)] + derived, domains, f"{number}|terms")
+    at = lambda n: {side: values[side][n] for side in SIDES}  # noqa: E731
+    base = {form: 2 * len(cut) + 6 * m for m, form in enumerate(table.terms)}  # where a form's components are
+    matched, pairs = [], []
+    for m, (form, n, a_tex, b_tex, a, b) in enumerate(cut):
+        _, arm, direction = table.terms[form]
+        found = None
+        for ra, fb, sign in candidates:
+            sa, sb = relation(at(2 * m), at(base[form] + ra)), relation(at(2 * m + 1), at(base[form] + 3 + fb))
+            if sa is not None and sb is not None:
+                found = (ra, fb, sign, sa, sb)
+                pairs += [(a, sa, arm[ra]), (b, sb, direction[fb])]
+                break
+        matched.append(found)
+    results, domain = _checks(f"({number}) term by term", pairs, domains, f"{number}|terms") if pairs else ([], {})
+    rows = {form: [] for form in table.terms}
+    for (form, n, a_tex, b_tex, _, _), found in zip(cut, matched):
+        if found is None:  # the factors are no arm and direction components: shown, and the table's check fails
+            rows[form].append({"n": n, "arm_printed": _printed(a_tex), "arm_relation": "?",
+                               "direction_printed": _printed(b_tex), "direction_relation": "?", "printed_product": "?",
+                               "derived_product": "?", "sign_agrees": False,
+                               "checks": [{"result": "fail", "max_abs_diff": "inf", "points": 0, "digits": 0,
+                                           "sides": [], "why": "no arm and direction component matches these factors"}]})
+            continue
+        ra, fb, sign, sa, sb = found
+        check_a, check_b, results = results[0], results[1], results[2:]
+        # the printed term is F {a_1 b_1 + a_2 b_2}, the derived u F (r_j f_k - r_k f_j): a b = u (±) r f
+        printed_sign = reduce_side(sympy.expand(sa * sb))
+        rows[form].append({"n": n, "arm_printed": _printed(a_tex), "arm_relation": _relation_latex(sa, f"r_{AXES[ra]}"),
+                           "direction_printed": _printed(b_tex),
+                           "direction_relation": _relation_latex(sb, f"f_{AXES[fb]}"),
+                           "printed_product": _relation_latex(printed_sign, f"r_{AXES[ra]} f_{AXES[fb]}"),
+                           "derived_product": _relation_latex(u * sign, f"r_{AXES[ra]} f_{AXES[fb]}"),
+                           "sign_agrees": reduce_side(sympy.expand(printed_sign - u * sign)) == 0,
+                           "checks": [check_a, check_b]})
+    out = []
+    for form, (point, arm, direction) in table.terms.items():
         # the force's moment with the wheel upright and running straight (every angle 0): the sign to check physically
         zero = {a: 0 for a in _free(arm, direction) if BY_NAME.get(a.name) and BY_NAME[a.name].unit == "rad"}
         upright = reduce_side(sympy.expand((u * sym(_MAGNITUDE[form]) * (arm[j] * direction[k] - arm[k] * direction[j]))
                                            .xreplace(zero)))
-        rows.append({"form": form, "force_latex": force_latex, "point": point, "upright": _latex(upright, latex_of),
-                     "arm": _vector(arm, [f"r_{c}" for c in AXES], latex_of),
-                     "direction": _vector(direction, [f"f_{c}" for c in AXES], latex_of), "products": out})
+        out.append({"form": form, "force_latex": heads[form], "point": point, "upright": _latex(upright, latex_of),
+                    "arm": _vector(arm, [f"r_{c}" for c in AXES], latex_of),
+                    "direction": _vector(direction, [f"f_{c}" for c in AXES], latex_of), "products": rows[form]})
     return {"kind": "products", "frame": table.frame, "reference": table.reference, "axis": AXES[i],
-            "moment_latex": f"u\\,F\\,(r_{AXES[j]} f_{AXES[k]} - r_{AXES[k]} f_{AXES[j]})", "rows": rows}
+            "moment_latex": f"u\\,F\\,(r_{AXES[j]} f_{AXES[k]} - r_{AXES[k]} f_{AXES[j]})", "rows": out}, domain
 
 
 def coefficients_table(number, table, latex_forms, names, parsed, domains, latex_of):
-    """(49)-(54): the printed form cut into symbol × coefficient terms, each coefficient set beside the derived."""
+    """(49)-(54): the printed form cut into symbol × coefficient terms, each coefficient set beside the derived; and
+    the comparisons."""
     i = table.axis
     j, k = (i + 1) % 3, (i + 2) % 3
     spelled = {BY_NAME[s.name].latex: s for s in table.terms}
@@ -244,53 +271,53 @@ def coefficients_table(number, table, latex_forms, names, parsed, domains, latex
     cut = {}
     for term in terms:
         body = term.replace("&", " ").replace(r"\quad", " ").strip()
-        m = re.match(r"([+-]?)\s*(" + "|".join(re.escape(x) for x in sorted(spelled, key=len, reverse=True)) + r")(?![A-Za-z_'{])\s*(.*)$",
-                     body, flags=re.S)
+        m = re.match(r"([+-]?)\s*(" + "|".join(re.escape(x) for x in sorted(spelled, key=len, reverse=True))
+                     + r")(?![A-Za-z_'{])\s*(.*)$", body, flags=re.S)
         if m is None:
             raise ValueError(f"({number}): a printed term with no force or moment of the table: {body[:60]!r}")
         sign, symbol, rest = m.groups()
         cut[spelled[symbol]] = (sign + " " + rest).strip() if rest.strip() else sign + " 1"
+    coefficients = {s: parse(c, names) for s, c in cut.items()}
     # the terms make up the printed form, no more, no less
-    printed = parsed[table.form]
-    total = sum((parse(c, names) * s for s, c in cut.items()), sympy.S.Zero)
-    if sympy.expand(total - printed) != 0:
+    if sympy.expand(sum((c * s for s, c in coefficients.items()), sympy.S.Zero) - parsed[table.form]) != 0:
         raise ValueError(f"({number}): the printed terms do not add up to the printed form")
-    rows = []
+    derived, hows = {}, {}
     for s, (point, arm, direction) in table.terms.items():
         if arm is None:  # a couple: its component along the axis in a moment row, nothing in a force row
-            derived, how = (direction[i], f"f_{AXES[i]}") if table.moment else (sympy.S.Zero, "0")
+            derived[s], hows[s] = (direction[i], f"f_{AXES[i]}") if table.moment else (sympy.S.Zero, "0")
         elif table.moment:
-            derived, how = u * (arm[j] * direction[k] - arm[k] * direction[j]), f"u\\,(r_{AXES[j]} f_{AXES[k]} - r_{AXES[k]} f_{AXES[j]})"
+            derived[s] = u * (arm[j] * direction[k] - arm[k] * direction[j])
+            hows[s] = f"u\\,(r_{AXES[j]} f_{AXES[k]} - r_{AXES[k]} f_{AXES[j]})"
         else:
-            derived, how = direction[i], f"f_{AXES[i]}"
-        row = {"symbol": BY_NAME[s.name].latex, "point": point, "how": how,
-               "arm": _vector(arm, [f"r_{c}" for c in AXES], latex_of) if arm is not None and table.moment else [],
-               "direction": _vector(direction, [f"f_{c}" for c in AXES], latex_of)}
-        if s not in cut:  # not printed: the derived coefficient must vanish
-            row.update(printed="", relation="", derived_latex=_latex(derived, latex_of),
-                       check=_factor_check(f"({number}) {s.name} is not printed: its derived coefficient = 0",
-                                           sympy.S.Zero, 1, derived, domains, f"{number}|{s.name}|coef"))
-        else:
-            p = parse(cut[s], names)
-            sgn = relation(p, derived, _free(p, derived), domains, seed=f"{number}|{s.name}")
-            row.update(printed=_printed(cut[s]), relation=_relation_latex(sgn, "c") if sgn is not None else "?",
-                       derived_latex=_latex(derived, latex_of),
-                       check=_factor_check(f"({number}) coefficient of {s.name}: printed = derived", p, 1, derived,
-                                           domains, f"{number}|{s.name}|coef"))
-        rows.append(row)
+            derived[s], hows[s] = direction[i], f"f_{AXES[i]}"
+    printed = {s: coefficients.get(s, sympy.S.Zero) for s in table.terms}  # not printed: the derived must vanish
+    values = _at_a_point(list(printed.values()) + list(derived.values()), domains, f"{number}|terms")
+    n = len(printed)
+    signs = {s: relation({side: values[side][m] for side in SIDES}, {side: values[side][n + m] for side in SIDES})
+             for m, s in enumerate(printed) if s in cut}
+    results, domain = _checks(f"({number}) term by term", [(printed[s], 1, derived[s]) for s in printed], domains,
+                              f"{number}|terms")
+    rows = []
+    for (s, (point, arm, direction)), check in zip(table.terms.items(), results):
+        rows.append({"symbol": BY_NAME[s.name].latex, "point": point, "how": hows[s],
+                     "arm": _vector(arm, [f"r_{c}" for c in AXES], latex_of) if arm is not None and table.moment else [],
+                     "direction": _vector(direction, [f"f_{c}" for c in AXES], latex_of),
+                     "printed": _printed(cut[s]) if s in cut else "",
+                     "relation": (_relation_latex(signs[s], "c") if signs[s] is not None else "?") if s in cut else "",
+                     "derived_latex": _latex(derived[s], latex_of), "check": check})
     return {"kind": "coefficients", "frame": table.frame, "reference": table.reference, "axis": AXES[i],
-            "moment": table.moment, "rows": rows}
+            "moment": table.moment, "rows": rows}, domain
 
 
 def term_table(number, table, latex_forms, names, parsed, domains, latex_of):
     """The table of ``TermTable`` ``table`` for equation ``number`` (its printed forms' LaTeX and parse), and one
     evidence record that sums up its factor comparisons (each printed factor = s × its derived component)."""
     if table.kind == "products":
-        out = products_table(number, table, latex_forms, names, domains, latex_of)
+        out, domain = products_table(number, table, latex_forms, names, domains, latex_of)
         checks = [c for r in out["rows"] for p in r["products"] for c in p["checks"]]
         signs = all(p["sign_agrees"] for r in out["rows"] for p in r["products"])
     else:
-        out = coefficients_table(number, table, latex_forms, names, parsed, domains, latex_of)
+        out, domain = coefficients_table(number, table, latex_forms, names, parsed, domains, latex_of)
         checks, signs = [r["check"] for r in out["rows"]], True
     ok = signs and all(c["result"] == "pass" for c in checks)
     if table.kind == "products":
@@ -302,10 +329,7 @@ def term_table(number, table, latex_forms, names, parsed, domains, latex_of):
     evidence = {"check": f"({number}) term by term: {claim}", "u": None, "method": "numeric",
                 "points": min(c["points"] for c in checks), "digits": min(c["digits"] for c in checks),
                 "max_abs_diff": max((c["max_abs_diff"] for c in checks), key=float), "unit": "",
-                "domain": dict(sorted({k: v for c in checks for k, v in c.get("domain", {}).items()}.items())),
-                "result": "pass" if ok else "fail"}
-    for c in checks:  # one domain for the table: the summary's
-        c.pop("domain", None)
+                "domain": domain, "result": "pass" if ok else "fail"}
     out["forms"] = list(table.terms) if table.kind == "products" else [table.form]  # the forms the table shows whole
     return out, evidence
 
