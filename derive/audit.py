@@ -2,12 +2,14 @@
 
 For each record: parse every printed form after all OCR fixes and compare it
 with the derived form for u = +1 and u = -1 (DESIGN §4.5); show that each
-fix is necessary (DESIGN §4.2): by leaving it out, and, where the damaged glyph
-can be read as another symbol of the table (or the layout another way), by
-substituting that alternative reading, which must then fail the comparison
-(the size of the mismatch is recorded); then give the verdict.  Errata and
-approximations get their difference in closed form, every form one worked
-example at a typical point of its domain.
+fix is necessary (DESIGN §4.2): by leaving it out, and, where the damaged text
+can be read as another symbol or expression of the paper (the glyph as the symbol
+it looks like, a bracket placed the other way, the other layout), by substituting
+that alternative reading, which must then fail the comparison (the size of the
+mismatch is recorded); a fix of pure transcription damage, with no such reading,
+says which kind and why (``derive.paper.TRANSCRIPTION``); then give the verdict.  Errata and
+approximations (an approximation the paper does not state is a verdict of its own) get their difference
+in closed form, every form one worked example at a typical point of its domain.
 """
 from __future__ import annotations
 
@@ -22,12 +24,19 @@ from derive import checks
 from derive.compare import TYPICAL, Domain, compare, compare_numeric, evaluate, measure, passed, typical_point
 from derive.equations import derivations
 from derive.model.sides import u
-from derive.paper import FixError, Lost, all_lost, all_records
+from derive.paper import TRANSCRIPTION, FixError, Lost, all_lost, all_records
 from derive.paper.latex import LatexError, parse
 from derive.symbols import BY_NAME, SYMBOLS, sym
+from derive.terms import term_table
 from derive.units import unit_of_text
 
-VERDICTS = ("verified", "verified-after-ocr-fix", "erratum", "definition", "reconstructed", "undetermined")
+# verified: as printed; verified-after-ocr-fix: after the named OCR fixes; unstated-approximation: the printed form is
+# the derived one with a term dropped that the paper does not say it drops (the size is measured); erratum: the
+# printed form disagrees with its definitions, and a corrected form matches; definition: a law or definition, nothing
+# to derive; lost: not in the source, what was printed is undetermined, and the project's reconstruction (shown as
+# the project's) matches the derivation; undetermined: why is given.
+VERDICTS = ("verified", "verified-after-ocr-fix", "unstated-approximation", "erratum", "definition", "lost",
+            "undetermined")
 
 
 def canonical_names() -> dict[str, sympy.Symbol]:
@@ -67,9 +76,10 @@ def _compare_form(number, form, printed, derived, domains, cmp=compare):
 
 
 def _compare_approximate(number, form, printed, derivation, domains, cmp=compare, size=True):
-    """The paper's deliberate approximation: the printed form must equal the derived form with the
-    named term dropped; the size of what is dropped is measured on the physical domain."""
-    approx, what = derivation.approximations[form]
+    """A printed form that is an approximation (``derive.equations.Approximation``): it must equal the derived form
+    with the named term dropped; the size of what is dropped is measured on the physical domain."""
+    a = derivation.approximations[form]
+    approx, what = a.expr, a.dropped
     exact = derivation.forms[form]
     ev = cmp(f"({number}) printed {form} = derived without {what}", printed, approx,
              _free(printed, approx), domains, seed=number)
@@ -139,17 +149,17 @@ def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_
     of the symbol it displaces, like for like (so the mismatch measures the reading, not the sizes of
     two different quantities), and the record says so."""
     out = {"reading": fix.alternative_reading, "change": fix.alternative_summary()}
-    if not fix.has_alternative:
-        out["kind"] = "unreadable"
+    if not fix.has_alternative:  # pure transcription damage: its kind, and why it has no other reading
+        out.update(kind="transcription", transcription=fix.transcription, means=TRANSCRIPTION[fix.transcription])
         return out
     corrected = None
     if corrected_forms:  # the corrected form is the printed one corrected: the glyph is read the same way there
         corrected = {k: (v.replace(fix.new, fix.alternative) if fix.alternative else v) for k, v in corrected_forms.items()}
     try:
         _, parsed = _parse_record(record, derivation, names, corrected=corrected, alternative=fix.name)
-    except (LatexError, FixError, ValueError) as exc:
-        out.update(kind="unreadable", detail=f"{type(exc).__name__}: {str(exc).splitlines()[0]}")
-        return out
+    except (LatexError, FixError, ValueError) as exc:  # a reading that is no expression is no alternative
+        raise ValueError(f"({record.number}) fix {fix.name!r}: its alternative reading does not parse: "
+                         f"{type(exc).__name__}: {str(exc).splitlines()[0]}") from exc
     domains = dict(derivation.domains)
     fixed, alt = _free_of(fixed_parsed), _free_of(parsed)
     introduced = sorted(alt - fixed - set(domains), key=lambda s: s.name)
@@ -168,6 +178,10 @@ def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_
     out.update(kind="alternative-fails", check=worst["check"], u=worst["u"],
                max_abs_diff=worst.get("max_abs_diff", worst.get("detail")), unit=worst.get("unit", "?"),
                counterexample=worst.get("counterexample", {}), domain=worst.get("domain", {}), evidence=evidence)
+    if out["unit"] == "?":  # the reading adds quantities of unlike units: its mismatch is in the fixed form's unit
+        units = {unit_of_text(f.lhs if isinstance(f, sympy.Equality) else f) for k, f in fixed_parsed.items() if k in changed}
+        if len(units) == 1 and "?" not in units:
+            out.update(unit=units.pop(), unlike_units=True)
     return out
 
 
@@ -183,6 +197,10 @@ def audit_record(record, derivation, names, cross_evidence):
     }
     latex, parsed, evidence = _check_record(record, derivation, names)
     printed_ok = passed(evidence)
+    if derivation.terms is not None:  # a balance, term by term: each force's point, arm and direction
+        entry["terms"], summary = term_table(record.number, derivation.terms, latex, names, parsed, derivation.domains,
+                                             latex_of)
+        evidence.append(summary)
     entry["lines"] = list(record.lines)
     entry["blocks"] = [{"line": n, "verbatim": b, "after_fixes": m}
                        for n, b, m in zip(record.lines, record.blocks, record.marked_blocks())]
@@ -191,9 +209,9 @@ def audit_record(record, derivation, names, cross_evidence):
                             parsed["expanded"], _free(parsed["factors"], parsed["expanded"]), seed=record.number)
     entry["printed_latex"] = latex
     entry["approximations"] = [
-        {"form": form, "dropped": what, "derived_latex": latex_of(approx),
+        {"form": form, "dropped": a.dropped, "stated": a.stated, "text": a.text, "derived_latex": latex_of(a.expr),
          "max_abs_size": max((e["max_abs_diff"] for e in evidence if e["result"] == "measured"), key=float, default="0")}
-        for form, (approx, what) in derivation.approximations.items()
+        for form, a in derivation.approximations.items()
     ]
     entry["derived_latex"] = {form: _derived_latex(form, d) for form, d in derivation.forms.items()}
     entry["given"] = [{"symbol": latex_of(k), "value_latex": latex_of(v), "where": where}
@@ -208,10 +226,14 @@ def audit_record(record, derivation, names, cross_evidence):
             _, _, ev = _check_record(record, derivation, names, skip=fix.name, corrected=corrected_forms)
             why = "comparison fails: " + "; ".join(
                 f"{e['check']} u={e['u']} max|diff|={e.get('max_abs_diff', e.get('detail'))}" for e in ev if e["result"] != "pass")
-            necessary = not passed(ev)
+            necessary, without = not passed(ev), "the comparison fails"
         except (LatexError, FixError, ValueError) as exc:
             necessary, why = True, f"{type(exc).__name__}: {str(exc).splitlines()[0]}"
+            without = ("the text does not parse" if isinstance(exc, LatexError) else "a later fix does not apply"
+                       if isinstance(exc, FixError) else "the form is not found" if " not found by " in str(exc)
+                       else "the text cannot be read")
         alternative = _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed)
+        alternative["without_it"] = without  # what leaving the fix out does, in short: the whole evidence of a transcription
         necessary = necessary and alternative["kind"] != "alternative-matches"
         fixes.append({"index": len(fixes) + 1, "name": fix.name, "category": fix.category, "count": fix.count,
                       "change": fix.summary(), "reason": fix.reason, "necessary": necessary,
@@ -223,12 +245,13 @@ def audit_record(record, derivation, names, cross_evidence):
         corrected_parsed = fixed_parsed
         corrected = _compare_parsed(record, derivation, corrected_parsed, corrected=True)
     errata = [{"form": e.form, "corrected_latex": e.corrected_latex, "explanation": e.explanation,
+               "origin": e.origin, "ocr_possible": e.ocr_possible,
                "difference": _erratum_difference(parsed[e.form], corrected_parsed[e.form], derivation.forms[e.form])}
               for e in record.errata]
     for a in entry["approximations"]:
-        a["difference"] = closed_difference(derivation.forms[a["form"]], derivation.approximations[a["form"]][0])
+        a["difference"] = closed_difference(derivation.forms[a["form"]], derivation.approximations[a["form"]].expr)
         a["unit"] = next((e["unit"] for e in evidence if e["result"] == "measured"), "?")
-        for f in fixes:  # a reading off by less than the paper's own approximation is excluded only algebraically
+        for f in fixes:  # a reading off by less than the printed form's own approximation is excluded only algebraically
             alt = f["alternative"]
             if alt["kind"] == "alternative-fails" and float(alt["max_abs_diff"]) < float(a["max_abs_size"]):
                 alt["below_approximation"] = {"form": a["form"], "size": a["max_abs_size"], "unit": a["unit"]}
@@ -238,12 +261,16 @@ def audit_record(record, derivation, names, cross_evidence):
     entry["examples"] = [_example(form, p, derivation, "printed") for form, p in parsed.items()]
     entry["examples"] += [_example(form, p, derivation, "corrected")  # the corrected forms and what uses them
                           for form, p in corrected_parsed.items() if p != parsed[form]]
+    for a in entry["approximations"]:  # the size at the worked example, relative to the exact value
+        a["at_example"] = next(x.get("approximation", {}) for x in entry["examples"] if x["form"] == a["form"])
     if cross and not passed(cross):
         failing = sorted({e.get("cross_check", e["check"]) for e in cross if e["result"] == "fail"})
         entry["verdict"] = "undetermined"
         entry["why_undetermined"] = "a cross-check of the derived form fails: " + ", ".join(failing)
     elif printed_ok and passed(evidence):
-        if derivation.definition:
+        if any(not a["stated"] for a in entry["approximations"]):
+            entry["verdict"] = "unstated-approximation"
+        elif derivation.definition:
             entry["verdict"] = "definition"
         else:
             entry["verdict"] = "verified-after-ocr-fix" if record.fixes else "verified"
@@ -257,9 +284,10 @@ def audit_record(record, derivation, names, cross_evidence):
 
 
 def audit_lost(record, derivation, names, cross_evidence):
-    """A lost equation (``derive.paper.Lost``): its reconstructed forms against the derivation, and its
-    cross-checks (which tie it to the printed text that survives).  Verdict ``reconstructed`` when
-    every comparison passes; ``undetermined`` when it cannot be rebuilt or a comparison fails."""
+    """A lost equation (``derive.paper.Lost``): what was printed is undetermined; the project's reconstruction of
+    it is compared with the derivation, and its cross-checks tie it to the printed text that survives.  Verdict
+    ``lost`` when every comparison passes (the reconstruction shown beside it as the project's); ``undetermined``
+    when it cannot be rebuilt or a comparison fails."""
     reconstructed = record.form_latex()
     given = {k: v for k, (v, _) in derivation.given.items()}
     raw = {k: parse(v, names) for k, v in reconstructed.items()}
@@ -272,12 +300,14 @@ def audit_lost(record, derivation, names, cross_evidence):
                      for e in _compare_form(record.number, form, p, derivation.forms[form], derivation.domains)]
     evidence += cross_evidence.get(record.number, [])
     assumed = " ".join(f"({k}) {a}" for k, a in enumerate(record.assumed, 1))
-    shown = "\n\n".join(f"Reconstructed ({form}):\n\n$$\n{tex}\n$$" for form, tex in reconstructed.items())
+    shown = "\n\n".join(f"The project's reconstruction ({form}), not the paper's:\n\n$$\n{tex}\n$$"
+                        for form, tex in reconstructed.items())
     entry = {
         "number": record.number, "title": record.title, "name": derivation.name, "kernels": list(derivation.kernels),
         "how_derived": derivation.how, "printed_verbatim": record.verbatim, "lost": True,
-        "note": "\n\n".join(x for x in (record.note, "Lost from the OCR text; what survives around it is quoted "
-                                           "below.  The reconstruction assumes: " + assumed, shown) if x),
+        "note": "\n\n".join(x for x in (record.note, "What was printed is lost, and undetermined; what survives "
+                                           "around it is quoted below.  The project's reconstruction assumes: " + assumed,
+                                           shown) if x),
         "assumed": list(record.assumed), "lines": list(record.lines),
         "blocks": [{"line": n, "verbatim": b, "after_fixes": b} for n, b in zip(record.lines, record.blocks)],
         "printed_latex": {}, "reconstructed_latex": reconstructed,
@@ -291,7 +321,7 @@ def audit_lost(record, derivation, names, cross_evidence):
     if not reconstructed:
         entry["verdict"], entry["why_undetermined"] = "undetermined", "lost and not rebuilt: " + record.why_not
     elif passed(evidence):
-        entry["verdict"] = "reconstructed"
+        entry["verdict"] = "lost"
     else:
         failing = sorted({e.get("cross_check", e["check"]) for e in evidence if e["result"] == "fail"})
         entry["verdict"], entry["why_undetermined"] = "undetermined", "the reconstruction fails: " + ", ".join(failing)
@@ -382,8 +412,11 @@ def closed_difference(a, b) -> dict:
     """a - b in closed form: the smallest of the expanded, factored and trigonometrically simplified
     difference of the innermost parts where a and b differ (``where`` names that place)."""
     a, b, path = _narrow(sympy.sympify(a), sympy.sympify(b))
-    functions = [(f, i) for f, i in path if f not in ("Mul", "Add")]
-    where = (f"argument {functions[-1][1] + 1} of {functions[-1][0]}" if functions else "the whole form")
+    functions = [(k, f, i) for k, (f, i) in enumerate(path) if f not in ("Mul", "Add")]
+    where = (f"argument {functions[-1][2] + 1} of {functions[-1][1]}" if functions else "the whole form")
+    if any(f == "Mul" for f, _ in path[(functions[-1][0] + 1) if functions else 0:]):
+        where = "the factor in which they differ, the common factors left out" + (
+            f", in {where}" if functions else "")
     d = sympy.expand(a - b)
     if sympy.count_ops(d) > CLOSED_FORM_OPS_LIMIT:
         return {"where": where, "latex": "", "expression": "",
@@ -435,14 +468,20 @@ def _example(form, printed, derivation, kind) -> dict:
         unit = unit_of_text(derived)
         pairs = [(kind, "", printed, unit), ("derived", "", derived, unit)]
         if form in derivation.approximations:
-            pairs.append(("derived without the dropped term", "", derivation.approximations[form][0], unit))
+            pairs.append(("derived without the dropped term", "", derivation.approximations[form].expr, unit))
     variables = _free(*[v for _, _, v, _ in pairs])
     physical = {v: Domain(*BY_NAME[v.name].domain) for v in variables if v.name in BY_NAME and BY_NAME[v.name].domain}
     point = typical_point(variables, {**derivation.domains, **physical})
-    values = [{"what": what, "latex": tex, "value": _value(evaluate(v, point, 1)), "unit": un}
-              for what, tex, v, un in pairs]
-    return {"form": form, "kind": kind, "u": 1, "values": values, "at_fraction_of_range": TYPICAL,
-            "inputs": [_input(s, x) for s, x in point.items()]}
+    raw = [evaluate(v, point, 1) for _, _, v, _ in pairs]
+    values = [{"what": what, "latex": tex, "value": _value(r), "unit": un} for (what, tex, _, un), r in zip(pairs, raw)]
+    out = {"form": form, "kind": kind, "u": 1, "values": values, "at_fraction_of_range": TYPICAL,
+           "inputs": [_input(s, x) for s, x in point.items()]}
+    if form in derivation.approximations and len(raw[1]) == len(raw[1][0]) == 1:
+        # how far the derived form without the dropped term is from the exact one here, relative to it
+        exact, approx = raw[1][0][0], raw[2][0][0]
+        out["approximation"] = {"exact": _number(exact), "without": _number(approx),
+                                "relative_percent": _number(100 * (approx - exact) / exact, 3) if exact else "∞"}
+    return out
 
 
 def _label_domains(entry):

@@ -14,6 +14,20 @@ from derive.compare import Domain
 from derive.model import arms, frames, geometry, gyro, kingpin, laws, motion, point, wheel
 from derive import symbols
 from derive.symbols import BY_NAME, sym
+from derive.terms import TermTable
+
+
+@dataclass(frozen=True)
+class Approximation:
+    """A printed form that is the derived one with a term dropped: ``expr`` the derived form without it, ``dropped``
+    what is dropped (in words), ``stated`` whether the paper says it drops it, ``text`` what the paper's text says
+    about it (quoted, with its line).  The audit measures the size of what is dropped; an approximation the paper
+    does not state gives the verdict ``unstated-approximation``."""
+
+    expr: object
+    dropped: str
+    stated: bool
+    text: str
 
 
 @dataclass(frozen=True)
@@ -27,18 +41,20 @@ class Derivation:
     sample: dict = field(default_factory=dict)
     definition: bool = False  # a law or definition: nothing to derive (verdict "definition")
     quantity: str = ""  # symbol-table name of the scalar its "value" form computes (for the mirror rule)
-    # form -> (the derived form with the paper's deliberate approximation, what is dropped)
+    # form -> Approximation: where the printed form is the derived one with a term dropped
     approximations: dict = field(default_factory=dict)
     # symbol -> (its value, where the text defines it): substituted into the printed forms before they
     # are compared (l_I of (18) is "the length of the tie rod", |HI|)
     given: dict = field(default_factory=dict)
+    # a balance's terms, for the report's table of each force's point, arm and direction (derive.terms.TermTable)
+    terms: object = None
 
     @property
     def kernels(self) -> tuple[str, ...]:
-        """The kernels that implement this equation: every spec that cites it (derive/kernels.py)."""
-        from derive.kernels import SPECS
+        """The kernels that implement this equation: every kernel and solver spec that cites it (derive/kernels.py)."""
+        from derive.kernels import implementing
 
-        return tuple(k.name for k in SPECS if self.number in k.equations)
+        return implementing(self.number)
 
     @property
     def domains(self) -> dict:
@@ -48,8 +64,8 @@ class Derivation:
         for f in self.forms.values():
             # a relation's solved symbols are substituted, not sampled
             free |= set().union(*(v.free_symbols for v in f.values())) if isinstance(f, dict) else f.free_symbols
-        for approx, _ in self.approximations.values():
-            free |= approx.free_symbols
+        for a in self.approximations.values():
+            free |= a.expr.free_symbols
         out = {s: Domain(*BY_NAME[s.name].domain) for s in free if BY_NAME[s.name].domain}
         out.update(self.sample)
         missing = sorted(s.name for s in free - set(out) - {sym("u")} if s not in self.given)
@@ -120,9 +136,11 @@ def _build() -> list[Derivation]:
                quantity="alpha_K", sample={frames.alpha: Domain(*symbols.FULL_LOCK)}),
         derivation(12, geometry.contact_travel_angle,
                "the rigid-body velocity of the contact centre under body yaw plus the centre of gravity's velocity, in road axes",
-               approximations={"value": (geometry.contact_travel_angle(exact=False),
-                                         "the yaw term -u θ̇ (c + y'_e) sin ψ sin φ of the lateral velocity "
-                                         "(second order in roll and pitch)")}),
+               approximations={"value": Approximation(
+                   geometry.contact_travel_angle(exact=False),
+                   "the yaw term -u θ̇ (c + y'_e) sin ψ sin φ of the lateral velocity (second order in roll and pitch)",
+                   stated=False, text="the text before (12) (line 243) gives the velocity components of the yaw, "
+                   "(a + x'_e) θ̇ cos ψ and u (c + y'_e) θ̇ cos φ, as they are: it does not say that a term is left out")}),
         derivation(13, geometry.wheel_spin_rate, "rolling without slip along the wheel's heading",
                {"relation": {geometry.omega: geometry.wheel_spin_rate()}}),
         derivation(14, geometry.contact_speed, "the contact centre's speed from its longitudinal velocity and θ_W"),
@@ -183,29 +201,33 @@ def _build() -> list[Derivation]:
         derivation(37, motion.spindle_moments,
                "about the x_r-parallel axis through K: J'_W φ̈*_x = the physical moments u (arm × F)_x of N at E'', "
                "C and R at E''', S_C at E* (arms from K = E' - Δ_u y_r + r_e z_r) + u M_Wx(r) + the gyro moments",
-               motion.moment_terms("x")),
+               motion.moment_terms("x"), terms=_moment_table("x")),
         derivation(38, motion.wheel_spin_acceleration,
                "about the spin axis y_r: J_W φ̈*_y = u (Σ arm × F)_y + the gyro moments; no spindle moment",
-               motion.moment_terms("y")),
+               motion.moment_terms("y"), terms=_moment_table("y")),
         derivation(39, motion.spindle_moments,
                "about the z_r-parallel axis through K: J'_W φ̈*_z = u (Σ arm × F)_z + u M_Wz(r) + the gyro moments",
-               motion.moment_terms("z")),
+               motion.moment_terms("z"), terms=_moment_table("z")),
         derivation(40, motion.wheel_rotation_angles,
                "the rotations about stationary axes ∥ x_r, y_r, z_r in the physical sense: the spindle's tilt out of "
                "the road plane, rolling without slip, and the heading about z_r from the stationary vertical plane",
                {"phi_star_x": motion.camber_rotation(), "phi_star_y_dot": motion.spin_rate(),
                 "phi_star_z": motion.heading_rotation()}, definition=True,
                given={sym("sigma_R"): (geometry.ground_camber(), "(9): σ_R, the ground camber")},
-               approximations={"phi_star_z": (motion.heading_rotation(exact=False),
-                                              "the body's roll ψ and pitch φ (the print measures steer α and camber σ "
-                                              "against the body, which is the road only with no roll or pitch)")},
+               approximations={"phi_star_z": Approximation(
+                   motion.heading_rotation(exact=False),
+                   "the body's roll ψ and pitch φ (the print measures steer α and camber σ against the body, which is "
+                   "the road only with no roll or pitch)",
+                   stated=False, text="the text after (39) (line 576) defines φ*_z as the rotation about a stationary "
+                   "axis parallel to z_r and prints it in α, θ, σ alone: it does not say that roll and pitch are left out")},
                # the printed tan⁻¹ holds while the heading α + θ is within ±90°
                sample={sym("theta"): Domain(-0.8, 0.8)}),
 
         # §4.2 the gyroscopic moments, (41)-(48) (derive/model/gyro.py)
+        # (41), (44): the vector law is the definition; the magnitude line printed after it is derived from the law
+        # (the η component of the cross product in the text's triad) and checked, not a definition
         derivation(41, gyro.steer_gyro_magnitude,
-               "the η component of -u (α̇_K × H_α) for two vectors of the ξζ plane, in the triad ξ, η = ζ × ξ, ζ",
-               definition=True),
+               "the η component of -u (α̇_K × H_α) for two vectors of the ξζ plane, in the triad ξ, η = ζ × ξ, ζ"),
         derivation(42, gyro.steer_gyro_moment,
                "-u (α̇_K × H_α) on η, α̇_K along the kingpin, the spin u ω along the spindle at ε, H_α from J_W, J'_W",
                {"value": gyro.steer_gyro_moment(), **gyro.steer_components()}, quantity="M_a"),
@@ -215,13 +237,15 @@ def _build() -> list[Derivation]:
                {"relation_plane": gyro.wheel_plane_points(), "relation_line": gyro.intersection_points(),
                 "lambda": _STEER_DIRECTION[0], "nu": _STEER_DIRECTION[2]}),
         derivation(44, gyro.roll_gyro_magnitude,
-               "the η' component of -u (ψ̇ × H_ψ) for two vectors of the ξ'ζ' plane, in the triad ξ', η' = ζ' × ξ', ζ'",
-               definition=True),
-        derivation(45, gyro.roll_gyro_moment,
-               "the roll rate ψ̇ along x and H_ψ (J_W, J'_W, the spin u ω along the spindle of (10), (6)) projected "
-               "on ξ', ζ'", {**gyro.roll_components(), "Gamma": gyro.roll_gamma()}),
-        derivation(46, gyro.roll_gyro_moment, "-u (ψ̇ × H_ψ) projected on η', ψ̇ along x, H_ψ as in (45)",
-               {"value": gyro.roll_gyro_moment(), "Gamma": gyro.roll_gamma()}, quantity="M_psi"),
+               "the η' component of -u (ψ̇ × H_ψ) for two vectors of the ξ'ζ' plane, in the triad ξ', η' = ζ' × ξ', ζ'"),
+        # (45), (46): lost, and which was which the text does not tell; both are compared with what the gap must
+        # hold (derive/paper/gyro.py), the components and the magnitude
+        *[derivation(n, gyro.roll_gyro_moment, "the lost text between (44) and (47), as the project reconstructs it: "
+                     "the roll rate ψ̇ along x and H_ψ (J_W, J'_W, the spin u ω along the spindle of (10), (6)) "
+                     "projected on ξ', ζ', and -u (ψ̇ × H_ψ) projected on η'",
+                     {**gyro.roll_components(), "value": gyro.roll_gyro_moment()}, quantity="M_psi",
+                     given={sym("Gamma"): (gyro.roll_gamma(), "the line after (48): Γ, as (47), (48) use it (compared "
+                                                             "there)")}) for n in (45, 46)],
         derivation(47, gyro.roll_gyro_direction_body, "η' = ζ' × x / |ζ' × x|, the downward normal of the plane "
                "of the spindle and x, with the spindle of (10) through (6)",
                {"mu": _ROLL_DIRECTION_BODY[1], "nu": _ROLL_DIRECTION_BODY[2], "Gamma": gyro.roll_gamma()}),
@@ -230,7 +254,9 @@ def _build() -> list[Derivation]:
                                   "Gamma": gyro.roll_gamma()}),
 
         # §4.3 the kingpin part, (49)-(54) (derive/model/kingpin.py)
-        *[derivation(n, kingpin.upright_equilibrium, how, {"lhs": _KINGPIN[k]}, sample=_KINGPIN_SAMPLE)
+        *[derivation(n, kingpin.upright_equilibrium, how, {"lhs": _KINGPIN[k]}, sample=_KINGPIN_SAMPLE,
+                     terms=TermTable("coefficients", "x_K y_K z_K", "A", k % 3, k >= 3,
+                                     kingpin.term_structure(wheel_on_spindle=n == 54)))
           for k, (n, how) in enumerate((
               (49, "the forces on the kingpin part along x_K: -(X_r, Y_r, Z_r) at K through m_K m_r^T, the lower arm's "
                    "(X_L, Y_L, Z_L) through m_K m_L^T, the upper arm's (X_U, Y_U, 0) through m_K m_U^T, F_I along +HI "
@@ -283,11 +309,19 @@ def _build() -> list[Derivation]:
                    "both contact centres E' on the one road plane, its normal the third row of (1) for each side, "
                    "the sides' origins 2c apart: n · (E'_l - E'_r) = 0 in vehicle axes, solved for tan ψ",
                    {"tan_psi": laws.roll_tangent()},
-                   approximations={"tan_psi": (laws.roll_tangent(exact=False),
-                                               "the pitch φ (the print takes φ = 0: its terms sin φ (x'_el - x'_er) "
-                                               "and the factor cos φ of z'_er - z'_el)")}),
+                   approximations={"tan_psi": Approximation(
+                       laws.roll_tangent(exact=False),
+                       "the pitch φ (the print takes φ = 0: its terms sin φ (x'_el - x'_er) and the factor cos φ of "
+                       "z'_er - z'_el)",
+                       stated=False, text="the text before (67) (line 805) states one condition, a plane road "
+                       "(路面が平面の場合は): it does not say that the pitch is taken as zero")}),
     ]
     return items
+
+
+def _moment_table(axis):
+    """(37)-(39) term by term: each road force's point of action, arm from K and direction, wheel axes."""
+    return TermTable("products", "x_r y_r z_r", "K", "xyz".index(axis), True, motion.moment_structure())
 
 
 # §4.2: the gyroscopic moments' directions (all inputs free) and Γ of (48), which (45)-(47) use

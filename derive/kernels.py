@@ -231,17 +231,17 @@ def _closure_specs():
     up = q + ("theta_L", "phi_L", "l_L", "c", "theta_U", "phi_U", "l_U", "l_J", "l_K", "eps", "d_JK", "u")
     yield _closure_kernel("closure_wheel",
                           "A state's wheel: the wheel centre K, the contact centre E and the spindle's direction.",
-                          closure.wheel_points(), up + ("r",), "m",
+                          closure.wheel_points(), up + ("r",), "m, 1",
                           "(...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1]",
                           points=("c",))
     yield _closure_kernel("closure_spindle_rates", "A state's spindle direction, differentiated: ∂s/∂(θ_oa, θ_bc, α_K).",
                           closure.spindle_rates(), up, "1/rad", "(...,3,3) ∂s_i/∂q_j", points=("c",))
     yield _closure_kernel("closure_joints", "A state's ball joints A, B and tie-rod end H.", closure.joints(),
                           q + ("theta_L", "phi_L", "l_L", "c", "theta_U", "phi_U", "l_U", "l_G", "l_GH", "phi_kh", "u"),
-                          "m", "(...,3,3) rows: A, B, H in xyz [m]", points=("c",))
+                          "m", "(...,3,3) rows: A, B, H in xyz", points=("c",))
     names = [f"{p}_{c}" for p in closure.OUTPUT_POINTS for c in "xyz"] + list(closure.OUTPUT_SCALARS)
     yield _closure_kernel("closure_outputs", "A solved state's points, angles and lengths, in one pass.",
-                          closure.outputs(), up + ("l_G", "l_GH", "phi_kh", "i", "p_L", "q", "r"), "m, rad",
+                          closure.outputs(), up + ("l_G", "l_GH", "phi_kh", "i", "p_L", "q", "r"), "m, 1, rad",
                           f"(...,{len(names)}) {', '.join(names)}: points in xyz [m], the spindle unit [1], angles [rad], "
                           "lengths [m] (frontwheel.closure.OUTPUTS)", points=("c", "i", "p_L", "q"))
 
@@ -315,7 +315,7 @@ SPECS = (
 
     # §4.1 the wheel's rotation, (37)-(40)
     kernel(motion.spindle_moments, 37, 39, note="in the side's own coordinate sense (u M_W is the physical moment "
-           "about the own axis); J'_W, not the J_W (37) prints (an erratum)"),
+           "about the own axis); J'_W, not the J_W (37) prints (an erratum, or a prime lost in the OCR: undecided)"),
     kernel(motion.wheel_spin_acceleration, 38, note="physical sense about the own spin axis y_r: = u ω̇"),
     kernel(motion.wheel_rotation_angles, 40, note="physical sense, odd; φ*_z exact with roll and pitch (the print's "
            "tan⁻¹{tan(α + θ)/cos σ} neglects them), as atan2: valid past ±90°", any_angle=False),
@@ -325,9 +325,10 @@ SPECS = (
            "(the spindle supplies its negative), positive forward along η (43); ≈ J_W ω α̇_K sin ε for α̇_K ≪ ω"),
     kernel(gyro.steer_gyro_direction, 43, note="unit; μ = 0 where α, σ are the steer and camber α_K gives",
            any_angle=True),
-    kernel(gyro.roll_gyro_moment, 46, 44, 45, note="(45), (46) are lost from the paper: reconstructed (see the "
-           "audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' "
-           "(48); the body's roll rate about x"),
+    kernel(gyro.roll_gyro_moment, 46, 44, 45, note="the paper's (45), (46) are lost (what they were is "
+           "undetermined): this is the project's reconstruction from the law (44), checked against the printed (44), "
+           "(47), (48) (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive "
+           "downward along η' (48); the body's roll rate about x"),
     kernel(gyro.roll_gyro_direction, 48, 47, note="unit; μ = 0 where α, σ are the steer and camber α_K gives"),
     # §4.3 the kingpin part, (49)-(54)
 
@@ -428,3 +429,9 @@ SOLVERS = tuple(SolverSpec(f"closure_newton_{mode}", f"Linkage closure, travel g
                            "each state's start, state by state, to the tolerance (the closure's solver).",
                            *(next(s for s in SPECS if s.name == f"closure_{kind}_{mode}") for kind in ("step", "check")))
                 for mode, what in (("wheel", "the wheel centre's height"), ("ball", "the lower ball joint's height")))
+
+
+def implementing(number: int) -> tuple[str, ...]:
+    """The kernels and solvers that implement equation ``number``: every spec that cites it, in the order they
+    are emitted (the registry's list, the audit's, and the docstrings' citations all come from here)."""
+    return tuple(k.name for k in SPECS + SOLVERS if number in k.equations)

@@ -251,7 +251,7 @@ void fw_kingpin_rotation_angle(size_t n, const double *restrict alpha, const dou
 /* fw_contact_travel_angle: 1 double(s) out per sample.
  * Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.
  *
- * Irie & Ueda (1967), equation (12); audit verdict: verified-after-ocr-fix.
+ * Irie & Ueda (1967), equation (12); audit verdict: unstated-approximation.
  *
  * Parameters
  * ----------
@@ -670,7 +670,7 @@ void fw_spindle_force_strided(size_t n, const double *restrict W_W, const double
  *
  * Returns
  * -------
- * (...,2) x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)); z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)); in the side's own coordinate sense (u M_W is the physical moment about the own axis); J'_W, not the J_W (37) prints (an erratum) [N m]
+ * (...,2) x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)); z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)); in the side's own coordinate sense (u M_W is the physical moment about the own axis); J'_W, not the J_W (37) prints (an erratum, or a prime lost in the OCR: undecided) [N m]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -719,7 +719,7 @@ void fw_wheel_spin_acceleration(size_t n, const double *restrict N, const double
 /* fw_wheel_rotation_angles: 2 double(s) out per sample.
  * The wheel's rotation angles φ*_x (camber, = -u σ_R) and φ*_z (heading) about stationary axes ∥ x_r, z_r.
  *
- * Irie & Ueda (1967), equation (40); audit verdict: definition.
+ * Irie & Ueda (1967), equation (40); audit verdict: unstated-approximation.
  *
  * Parameters
  * ----------
@@ -743,7 +743,7 @@ void fw_wheel_rotation_angles_strided(size_t n, const double *restrict alpha, co
 /* fw_steer_gyro_moment: 1 double(s) out per sample.
  * Gyroscopic moment M_α of the front wheel from steering, positive along η (forward).
  *
- * Irie & Ueda (1967), equation (42), (41); audit verdict: verified, definition.
+ * Irie & Ueda (1967), equation (42), (41); audit verdict: verified, verified-after-ocr-fix.
  *
  * Parameters
  * ----------
@@ -790,7 +790,7 @@ void fw_steer_gyro_direction_strided(size_t n, const double *restrict alpha, con
 /* fw_roll_gyro_moment: 1 double(s) out per sample.
  * Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).
  *
- * Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, definition, reconstructed.
+ * Irie & Ueda (1967), equation (46), (44), (45); audit verdict: lost, verified-after-ocr-fix, lost.
  *
  * Parameters
  * ----------
@@ -805,7 +805,7 @@ void fw_steer_gyro_direction_strided(size_t n, const double *restrict alpha, con
  *
  * Returns
  * -------
- * Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); (45), (46) are lost from the paper: reconstructed (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' (48); the body's roll rate about x [N m]
+ * Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); the paper's (45), (46) are lost (what they were is undetermined): this is the project's reconstruction from the law (44), checked against the printed (44), (47), (48) (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' (48); the body's roll rate about x [N m]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -916,7 +916,7 @@ void fw_spring_force(size_t n, const double *restrict k_S, const double *restric
 /* fw_body_roll_angle: 1 double(s) out per sample.
  * The body's roll angle ψ from the two tyre contact centres E' on a flat road, at pitch φ.
  *
- * Irie & Ueda (1967), equation (67); audit verdict: verified.
+ * Irie & Ueda (1967), equation (67); audit verdict: unstated-approximation.
  *
  * Parameters
  * ----------
@@ -1329,7 +1329,7 @@ void fw_closure_jacobian_strided(size_t n, const double *restrict theta_oa, cons
  *
  * Returns
  * -------
- * (...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1] [m]
+ * (...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1] [m, 1]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -1394,7 +1394,7 @@ void fw_closure_spindle_rates_strided(size_t n, const double *restrict theta_oa,
  *
  * Returns
  * -------
- * (...,3,3) rows: A, B, H in xyz [m] [m]
+ * (...,3,3) rows: A, B, H in xyz [m]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -1434,7 +1434,7 @@ void fw_closure_joints_strided(size_t n, const double *restrict theta_oa, const 
  *
  * Returns
  * -------
- * (...,39) A_x, A_y, A_z, B_x, B_y, B_z, G_x, G_y, G_z, H_x, H_y, H_z, J_x, J_y, J_z, K_x, K_y, K_z, E_x, E_y, E_z, P_x, P_y, P_z, spindle_x, spindle_y, spindle_z, alpha, sigma, lam, gamma, theta_K, eps, scrub_radius, trail, kingpin_offset, spring_length, kingpin_length, tie_rod_length: points in xyz [m], the spindle unit [1], angles [rad], lengths [m] (frontwheel.closure.OUTPUTS) [m, rad]
+ * (...,39) A_x, A_y, A_z, B_x, B_y, B_z, G_x, G_y, G_z, H_x, H_y, H_z, J_x, J_y, J_z, K_x, K_y, K_z, E_x, E_y, E_z, P_x, P_y, P_z, spindle_x, spindle_y, spindle_z, alpha, sigma, lam, gamma, theta_K, eps, scrub_radius, trail, kingpin_offset, spring_length, kingpin_length, tie_rod_length: points in xyz [m], the spindle unit [1], angles [rad], lengths [m] (frontwheel.closure.OUTPUTS) [m, 1, rad]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.

@@ -939,7 +939,7 @@ static char fwu_contact_travel_angle_types[11] = { NPY_DOUBLE, NPY_DOUBLE, NPY_D
 static const char fwu_contact_travel_angle_doc[] =
     "Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.\n"
     "\n"
-    "Irie & Ueda (1967), equation (12); audit verdict: verified-after-ocr-fix.\n"
+    "Irie & Ueda (1967), equation (12); audit verdict: unstated-approximation.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -2583,7 +2583,7 @@ static const char fwu_spindle_moments_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,2) x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)); z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)); in the side's own coordinate sense (u M_W is the physical moment about the own axis); J'_W, not the J_W (37) prints (an erratum) [N m]\n"
+    "(...,2) x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)); z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)); in the side's own coordinate sense (u M_W is the physical moment about the own axis); J'_W, not the J_W (37) prints (an erratum, or a prime lost in the OCR: undecided) [N m]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -2835,7 +2835,7 @@ static char fwu_wheel_rotation_angles_types[7] = { NPY_DOUBLE, NPY_DOUBLE, NPY_D
 static const char fwu_wheel_rotation_angles_doc[] =
     "The wheel's rotation angles φ*_x (camber, = -u σ_R) and φ*_z (heading) about stationary axes ∥ x_r, z_r.\n"
     "\n"
-    "Irie & Ueda (1967), equation (40); audit verdict: definition.\n"
+    "Irie & Ueda (1967), equation (40); audit verdict: unstated-approximation.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -2914,7 +2914,7 @@ static char fwu_steer_gyro_moment_types[7] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBL
 static const char fwu_steer_gyro_moment_doc[] =
     "Gyroscopic moment M_α of the front wheel from steering, positive along η (forward).\n"
     "\n"
-    "Irie & Ueda (1967), equation (42), (41); audit verdict: verified, definition.\n"
+    "Irie & Ueda (1967), equation (42), (41); audit verdict: verified, verified-after-ocr-fix.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -3099,7 +3099,7 @@ static char fwu_roll_gyro_moment_types[9] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE
 static const char fwu_roll_gyro_moment_doc[] =
     "Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).\n"
     "\n"
-    "Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, definition, reconstructed.\n"
+    "Irie & Ueda (1967), equation (46), (44), (45); audit verdict: lost, verified-after-ocr-fix, lost.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -3114,7 +3114,7 @@ static const char fwu_roll_gyro_moment_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); (45), (46) are lost from the paper: reconstructed (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' (48); the body's roll rate about x [N m]\n"
+    "Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); the paper's (45), (46) are lost (what they were is undetermined): this is the project's reconstruction from the law (44), checked against the printed (44), (47), (48) (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' (48); the body's roll rate about x [N m]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -3547,7 +3547,7 @@ static char fwu_body_roll_angle_types[10] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE
 static const char fwu_body_roll_angle_doc[] =
     "The body's roll angle ψ from the two tyre contact centres E' on a flat road, at pitch φ.\n"
     "\n"
-    "Irie & Ueda (1967), equation (67); audit verdict: verified.\n"
+    "Irie & Ueda (1967), equation (67); audit verdict: unstated-approximation.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -5508,7 +5508,7 @@ static const char fwu_closure_wheel_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1] [m]\n"
+    "(...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1] [m, 1]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -5808,7 +5808,7 @@ static const char fwu_closure_joints_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3,3) rows: A, B, H in xyz [m] [m]\n"
+    "(...,3,3) rows: A, B, H in xyz [m]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -6004,7 +6004,7 @@ static const char fwu_closure_outputs_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,39) A_x, A_y, A_z, B_x, B_y, B_z, G_x, G_y, G_z, H_x, H_y, H_z, J_x, J_y, J_z, K_x, K_y, K_z, E_x, E_y, E_z, P_x, P_y, P_z, spindle_x, spindle_y, spindle_z, alpha, sigma, lam, gamma, theta_K, eps, scrub_radius, trail, kingpin_offset, spring_length, kingpin_length, tie_rod_length: points in xyz [m], the spindle unit [1], angles [rad], lengths [m] (frontwheel.closure.OUTPUTS) [m, rad]\n"
+    "(...,39) A_x, A_y, A_z, B_x, B_y, B_z, G_x, G_y, G_z, H_x, H_y, H_z, J_x, J_y, J_z, K_x, K_y, K_z, E_x, E_y, E_z, P_x, P_y, P_z, spindle_x, spindle_y, spindle_z, alpha, sigma, lam, gamma, theta_K, eps, scrub_radius, trail, kingpin_offset, spring_length, kingpin_length, tie_rod_length: points in xyz [m], the spindle unit [1], angles [rad], lengths [m] (frontwheel.closure.OUTPUTS) [m, 1, rad]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";

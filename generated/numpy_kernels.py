@@ -524,7 +524,7 @@ def kingpin_rotation_angle(alpha, lam, theta_K, eps, u, out=None):
 def contact_travel_angle(V, beta, yaw_rate, a, c, x_e, y_e, psi, phi, u, out=None):
     """Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.
 
-    Irie & Ueda (1967), equation (12); audit verdict: verified-after-ocr-fix.
+    Irie & Ueda (1967), equation (12); audit verdict: unstated-approximation.
 
     Parameters
     ----------
@@ -1324,7 +1324,7 @@ def spindle_moments(phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alph
 
     Returns
     -------
-    (...,2) x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)); z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)); in the side's own coordinate sense (u M_W is the physical moment about the own axis); J'_W, not the J_W (37) prints (an erratum) [N m]
+    (...,2) x_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (37), (52)-(54)); z_r component of the moment acting on the wheel from the wheel spindle, in the side's own coordinate sense (text after (40); (39), (52)-(54)); in the side's own coordinate sense (u M_W is the physical moment about the own axis); J'_W, not the J_W (37) prints (an erratum, or a prime lost in the OCR: undecided) [N m]
 
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
@@ -1473,7 +1473,7 @@ def wheel_spin_acceleration(N, C_force, R_force, S_C, alpha, sigma, psi, phi, th
 def wheel_rotation_angles(alpha, sigma, psi, phi, theta, u, out=None):
     """The wheel's rotation angles φ*_x (camber, = -u σ_R) and φ*_z (heading) about stationary axes ∥ x_r, z_r.
 
-    Irie & Ueda (1967), equation (40); audit verdict: definition.
+    Irie & Ueda (1967), equation (40); audit verdict: unstated-approximation.
 
     Parameters
     ----------
@@ -1522,7 +1522,7 @@ def wheel_rotation_angles(alpha, sigma, psi, phi, theta, u, out=None):
 def steer_gyro_moment(J_W, J_W_p, omega, alpha_K_dot, eps, u, out=None):
     """Gyroscopic moment M_α of the front wheel from steering, positive along η (forward).
 
-    Irie & Ueda (1967), equation (42), (41); audit verdict: verified, definition.
+    Irie & Ueda (1967), equation (42), (41); audit verdict: verified, verified-after-ocr-fix.
 
     Parameters
     ----------
@@ -1608,7 +1608,7 @@ def steer_gyro_direction(alpha, sigma, lam, theta_K, alpha_K, u, out=None):
 def roll_gyro_moment(J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u, out=None):
     """Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).
 
-    Irie & Ueda (1967), equation (46), (44), (45); audit verdict: reconstructed, definition, reconstructed.
+    Irie & Ueda (1967), equation (46), (44), (45); audit verdict: lost, verified-after-ocr-fix, lost.
 
     Parameters
     ----------
@@ -1623,7 +1623,7 @@ def roll_gyro_moment(J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u, out=N
 
     Returns
     -------
-    Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); (45), (46) are lost from the paper: reconstructed (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' (48); the body's roll rate about x [N m]
+    Gyroscopic moment due to rolling (ローリングによるジャイロモーメント), M_ψ = -u (ψ̇ × H_ψ) (44); the paper's (45), (46) are lost (what they were is undetermined): this is the project's reconstruction from the law (44), checked against the printed (44), (47), (48) (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive downward along η' (48); the body's roll rate about x [N m]
 
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
@@ -1821,7 +1821,7 @@ def spring_force(k_S, delta, c_S, delta_dot, out=None):
 def body_roll_angle(x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other, z_e_p_other, c, phi, u, out=None):
     """The body's roll angle ψ from the two tyre contact centres E' on a flat road, at pitch φ.
 
-    Irie & Ueda (1967), equation (67); audit verdict: verified.
+    Irie & Ueda (1967), equation (67); audit verdict: unstated-approximation.
 
     Parameters
     ----------
@@ -3967,7 +3967,7 @@ def closure_wheel(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U, 
 
     Returns
     -------
-    (...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1] [m]
+    (...,3,3) rows: K [m], E [m] (one tyre radius below K in the wheel plane), unit spindle s [1] [m, 1]
 
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
@@ -4205,7 +4205,7 @@ def closure_joints(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U,
 
     Returns
     -------
-    (...,3,3) rows: A, B, H in xyz [m] [m]
+    (...,3,3) rows: A, B, H in xyz [m]
 
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
@@ -4303,7 +4303,7 @@ def closure_outputs(theta_oa, theta_bc, alpha_K, theta_L, phi_L, l_L, c, theta_U
 
     Returns
     -------
-    (...,39) A_x, A_y, A_z, B_x, B_y, B_z, G_x, G_y, G_z, H_x, H_y, H_z, J_x, J_y, J_z, K_x, K_y, K_z, E_x, E_y, E_z, P_x, P_y, P_z, spindle_x, spindle_y, spindle_z, alpha, sigma, lam, gamma, theta_K, eps, scrub_radius, trail, kingpin_offset, spring_length, kingpin_length, tie_rod_length: points in xyz [m], the spindle unit [1], angles [rad], lengths [m] (frontwheel.closure.OUTPUTS) [m, rad]
+    (...,39) A_x, A_y, A_z, B_x, B_y, B_z, G_x, G_y, G_z, H_x, H_y, H_z, J_x, J_y, J_z, K_x, K_y, K_z, E_x, E_y, E_z, P_x, P_y, P_z, spindle_x, spindle_y, spindle_z, alpha, sigma, lam, gamma, theta_K, eps, scrub_radius, trail, kingpin_offset, spring_length, kingpin_length, tie_rod_length: points in xyz [m], the spindle unit [1], angles [rad], lengths [m] (frontwheel.closure.OUTPUTS) [m, 1, rad]
 
     u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
     NaN in gives NaN out.  Angles in radians.
