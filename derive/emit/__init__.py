@@ -33,7 +33,7 @@ GENERATED = ROOT / "generated"
 BACKENDS: tuple[Backend, ...] = (C, NUMPY)
 # The package's files, one template each at the top of derive/templates/.
 PACKAGE = (("__init__.py", "package_init.py.j2"), ("registry.py", "registry.py.j2"), ("AUDIT.md", "AUDIT.md.j2"),
-           ("FIG22.md", "FIG22.md.j2"))
+           ("FIG22.md", "FIG22.md.j2"), ("KERNELS.md", "KERNELS.md.j2"))
 
 # generated file -> template (relative to derive/templates/) that writes it
 ARTEFACTS = dict(PACKAGE) | {path: b.template(t) for b in BACKENDS for path, t in b.artefacts}
@@ -155,6 +155,7 @@ def environment(templates=TEMPLATES):
     env.filters["code"] = lambda s: f"`{s}`"
     env.filters["c_string"] = c_string
     env.filters["py_docstring"] = py_docstring
+    env.filters["md_cell"] = lambda s: " ".join(str(s).split()).replace("|", "\\|")  # one line of a Markdown table
     return env
 
 
@@ -206,7 +207,7 @@ def render(records) -> dict[str, str]:
 
     env = environment()
     files = render_kernels(SPECS, {r["number"]: r["verdict"] for r in records}, env, SOLVERS)
-    ctx = {"records": records, "points": POINTS, "digits": DIGITS}
+    ctx = {"records": records, "points": POINTS, "digits": DIGITS, "specs": SPECS + SOLVERS}
     from derive import graph
 
     ctx |= graph.context(records)  # FIG22.md.j2: Fig. 22 from the model's dependency graph
