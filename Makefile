@@ -5,7 +5,7 @@ VPY    := $(VENV)/bin/python
 PIP    := $(VPY) -m pip --disable-pip-version-check -q
 
 # What the installed package is built from: reinstall when any of it changes.
-PKG_INPUTS := pyproject.toml setup.py $(wildcard generated/*) $(wildcard src/frontwheel/*.py) \
+PKG_INPUTS := pyproject.toml setup.py $(wildcard generated/*) $(wildcard src/frontwheel/*.py src/frontwheel/io/*.py) \
               $(wildcard src/frontwheel/data/chrono/*) \
               $(wildcard csrc/*.c)
 

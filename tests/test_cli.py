@@ -7,6 +7,7 @@ import re
 import signal
 import subprocess
 import sys
+from importlib import resources
 
 import numpy as np
 import pytest
@@ -98,7 +99,7 @@ def test_ranges_include_both_ends(text, expect):
     (["nowhere.toml", "--csv", "x.csv"], "cannot read"),
     (["generic", "--csv", "x.csv"], "example 'generic': the tyre radius is not in this data set; give --radius (mm)"),
     (["hmmwv", "--rack", "10", "--csv", "x.csv"], "give --pitman"),
-    ([str(geo.resources.files("frontwheel") / "data" / "chrono" / "Sedan_DoubleWishbone.json"), "--csv", "x.csv"],
+    ([str(resources.files("frontwheel") / "data" / "chrono" / "Sedan_DoubleWishbone.json"), "--csv", "x.csv"],
      "Sedan_DoubleWishbone.json: the tyre radius is not in this data set; give --radius (mm)"),
     (["sedan", "--pitman", "10", "--csv", "x.csv"], "give --rack"),
 ])
@@ -182,7 +183,7 @@ def test_csv_naming_the_input_geometry_is_refused(tmp_path, capsys):
     assert p.read_bytes() == before
 
 
-CHRONO = geo.resources.files("frontwheel") / "data" / "chrono"
+CHRONO = resources.files("frontwheel") / "data" / "chrono"
 HMMWV_PLACE = ["--steering-location", "1.24498,0,0.101322", "--steering-orientation", "0.98699637,0,0.16074256,0",
                "--suspension-location", "1.688965,0,0"]
 

@@ -1,4 +1,5 @@
 """Geometry input: Chrono JSON and the project's TOML, clear errors, and the paper's description."""
+import dataclasses
 import json
 import math
 import os
@@ -9,6 +10,7 @@ import pytest
 
 import frontwheel as fw
 from frontwheel import geometry as geo
+from frontwheel.io import toml as io_toml
 
 DATA = Path(geo.__file__).parent / "data" / "chrono"
 SHARED = Path(os.environ.get("FRONTWHEEL_DATA", Path(__file__).resolve().parents[2] / "shared" / "data" / "chrono"))
@@ -69,7 +71,7 @@ def test_hmmwv_pitman_linkage_is_placed_in_the_suspension_frame():
 @pytest.mark.parametrize("parser", ["tomllib", "subset"])
 def test_toml_round_trips_exactly(name, parser, tmp_path, monkeypatch):
     if parser == "subset":
-        monkeypatch.setattr(geo, "_parse_toml", geo._parse_toml_subset)
+        monkeypatch.setattr(io_toml, "_parse_toml", io_toml._parse_toml_subset)
     else:
         pytest.importorskip("tomllib")
     g = examples()[name]
@@ -82,7 +84,7 @@ def test_toml_round_trips_exactly(name, parser, tmp_path, monkeypatch):
         (g.name, g.wheel_radius, g.camber_deg, g.toe_deg, g.spring_free_length, g.source)
     assert type(back.steering) is type(g.steering)
     if isinstance(g.steering, geo.PitmanSteering):
-        for f in geo._PITMAN_FIELDS:
+        for f in geo.PITMAN_FIELDS:
             np.testing.assert_array_equal(getattr(back.steering, f), getattr(g.steering, f))
     assert geo.to_toml(back) == geo.to_toml(g)
     assert geo.load(path).name == g.name
@@ -92,7 +94,7 @@ def test_subset_parser_agrees_with_tomllib_on_the_format():
     tomllib = pytest.importorskip("tomllib")
     for g in examples().values():
         text = geo.to_toml(g)
-        assert geo._parse_toml_subset(text, "x") == tomllib.loads(text)
+        assert io_toml._parse_toml_subset(text, "x") == tomllib.loads(text)
 
 
 def _chrono(tmp_path, edit, name="Sedan_DoubleWishbone.json"):
@@ -345,10 +347,10 @@ def test_tyre_radius_outside_the_stated_range_is_rejected(radius, message):
 
 def test_numpy_points_keep_working_but_not_bool_or_string_arrays():
     g = geo.example("sedan")
-    geo.DoubleWishbone(**{**{f.name: getattr(g, f.name) for f in geo.fields(g)}, "lower_ball": np.array([0, 0.77, -0.32])})
+    geo.DoubleWishbone(**{**{f.name: getattr(g, f.name) for f in dataclasses.fields(g)}, "lower_ball": np.array([0, 0.77, -0.32])})
     for bad in (np.array([False, True, True]), np.array(["0", "0.77", "-0.32"])):
         with pytest.raises(geo.GeometryError, match="expected three numbers"):
-            geo.DoubleWishbone(**{**{f.name: getattr(g, f.name) for f in geo.fields(g)}, "lower_ball": bad})
+            geo.DoubleWishbone(**{**{f.name: getattr(g, f.name) for f in dataclasses.fields(g)}, "lower_ball": bad})
 
 
 def test_missing_radius_is_its_own_error():
@@ -410,7 +412,7 @@ def test_a_geometry_that_does_not_assemble_at_its_own_design_pose_is_refused(tmp
     text = p.read_text()
     for name in geo.POINTS:  # the same in the project's TOML
         v = getattr(g, name)
-        text = text.replace(geo._toml_value(v), geo._toml_value([v[0], -v[1], v[2]]))
+        text = text.replace(io_toml._toml_value(v), io_toml._toml_value([v[0], -v[1], v[2]]))
     p.write_text(text)
     with pytest.raises(geo.GeometryError, match="the design pose does not assemble"):
         geo.read_toml(p)
@@ -421,7 +423,7 @@ def test_a_geometry_that_does_not_assemble_at_its_own_design_pose_is_refused(tmp
                                   "\u2028 \U0001f697 Séd\u00e0n", "\x80\x85\x9f C1 controls, \x0b\x0c\x1c"])
 def test_toml_round_trips_any_text_in_the_name_and_source(tmp_path, monkeypatch, parser, name):
     if parser == "subset":
-        monkeypatch.setattr(geo, "_parse_toml", geo._parse_toml_subset)
+        monkeypatch.setattr(io_toml, "_parse_toml", io_toml._parse_toml_subset)
     else:
         pytest.importorskip("tomllib")
     from dataclasses import replace

@@ -56,7 +56,8 @@ from dataclasses import dataclass
 import numpy as np
 
 import frontwheel as fw
-from frontwheel.geometry import DoubleWishbone, PitmanSteering, describe
+from frontwheel.hardpoints import DoubleWishbone, PitmanSteering
+from frontwheel.paper import describe
 
 __all__ = ["solve", "Closure", "OUTPUTS", "TOLERANCE", "MAX_ITERATIONS"]
 

@@ -47,7 +47,8 @@ import numpy as np
 
 import frontwheel as fw
 from frontwheel.closure import Closure
-from frontwheel.geometry import DoubleWishbone, describe, fingerprint
+from frontwheel.hardpoints import LIMITS, DoubleWishbone, fingerprint
+from frontwheel.paper import describe
 
 __all__ = ["solve", "spindle_loads", "corner", "check_road_forces", "Loads", "OUTPUTS", "UNKNOWNS", "RANK_TOLERANCE"]
 
@@ -364,7 +365,6 @@ def corner(g: DoubleWishbone, fz, fy=0.0, steering=0.0, side=1.0, *, spring_rate
 
     A state that is not ok is returned at its last iterate that assembled (NaN if none did)."""
     from frontwheel import closure
-    from frontwheel.geometry import LIMITS
 
     k = g.spring_rate if spring_rate is None else spring_rate
     l0 = g.spring_free_length if free_length is None else free_length
