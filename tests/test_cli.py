@@ -8,6 +8,7 @@ import signal
 import subprocess
 import sys
 from importlib import resources
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -133,6 +134,33 @@ def test_toml_geometry_on_the_command_line(tmp_path):
     a, b = tmp_path / "a.csv", tmp_path / "b.csv"
     assert run(p, "--travel", "15", "--csv", a) == 0 and run("sedan", "--travel", "15", "--csv", b) == 0
     assert a.read_text() == b.read_text()
+
+
+# --- the CSV's bytes ---------------------------------------------------------------------------------
+
+# The CSV of a few commands as the command line wrote it (tests/cli_golden/NAME.csv): both sides, a Pitman geometry
+# swept past its steering limit, --ball-joint for sweep and loads, states that fail with their reasons (quoted
+# where a reason holds a comma), loads with and without a tyre load.
+GOLDEN = Path(__file__).resolve().parent / "cli_golden"
+GOLDEN_COMMANDS = {
+    "sweep_sedan_right": ["sweep", "sedan", "--travel=-300:300:100", "--rack=-60:60:30", "--side", "right"],
+    "sweep_hmmwv_pitman": ["sweep", "hmmwv", "--travel=-80:80:40", "--pitman=-60:60:30"],
+    "sweep_sedan_ball_joint": ["sweep", "sedan", "--ball-joint", "--travel=-30:30:15", "--rack=-10:10:10"],
+    "loads_sedan": ["loads", "sedan", "--travel=-80:900:245", "--rack=-20:20:20", "--fz=0:6000:3000",
+                    "--fy=-3000:3000:3000", "--rolling", "40", "--wheel-weight", "242"],
+    "loads_hmmwv_right_ball_joint": ["loads", "hmmwv", "--ball-joint", "--travel=-30:30:30", "--pitman=-20:20:20",
+                                     "--fz", "8000", "--fy", "2000", "--side", "right"],
+    "loads_sedan_unloaded": ["loads", "sedan", "--travel=-40:40:40", "--fz", "0"],
+}
+
+
+@pytest.mark.parametrize("name", sorted(GOLDEN_COMMANDS))
+def test_the_csv_is_byte_for_byte_the_one_written_before(name, tmp_path):
+    out = tmp_path / f"{name}.csv"
+    assert cli.main([*GOLDEN_COMMANDS[name], "--csv", str(out)]) == 0
+    want = (GOLDEN / f"{name}.csv").read_bytes()
+    assert b"\r\n" in want and (name != "sweep_sedan_right" or b'"over centre: ' in want)  # (what it covers)
+    assert out.read_bytes() == want
 
 
 # --- the columns, standard output, a Pitman arm from a file -----------------------------------------
