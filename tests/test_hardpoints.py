@@ -68,12 +68,7 @@ def test_hmmwv_pitman_linkage_is_placed_in_the_suspension_frame():
 
 
 @pytest.mark.parametrize("name", sorted(geo.EXAMPLES))
-@pytest.mark.parametrize("parser", ["tomllib", "subset"])
-def test_toml_round_trips_exactly(name, parser, tmp_path, monkeypatch):
-    if parser == "subset":
-        monkeypatch.setattr(io_toml, "_parse_toml", io_toml._parse_toml_subset)
-    else:
-        pytest.importorskip("tomllib")
+def test_toml_round_trips_exactly(name, tmp_path):
     g = examples()[name]
     path = tmp_path / f"{name}.toml"
     geo.write_toml(g, path)
@@ -90,11 +85,31 @@ def test_toml_round_trips_exactly(name, parser, tmp_path, monkeypatch):
     assert geo.load(path).name == g.name
 
 
-def test_subset_parser_agrees_with_tomllib_on_the_format():
-    tomllib = pytest.importorskip("tomllib")
-    for g in examples().values():
-        text = geo.to_toml(g)
-        assert io_toml._parse_toml_subset(text, "x") == tomllib.loads(text)
+def test_toml_is_read_by_tomllib_or_on_python_3_10_by_tomli(monkeypatch, tmp_path):
+    """The standard library's tomllib from Python 3.11; before it, tomli, the package tomllib was made from (a
+    stand-in here: this interpreter is not 3.10); read_toml reads through the parser chosen."""
+    import sys
+    import tomllib
+    import types
+
+    assert io_toml.parser((3, 11)) is tomllib and io_toml.parser((3, 12)) is tomllib
+    stand_in = types.SimpleNamespace(loads=tomllib.loads, TOMLDecodeError=tomllib.TOMLDecodeError)
+    monkeypatch.setitem(sys.modules, "tomli", stand_in)
+    assert io_toml.parser((3, 10)) is stand_in
+    read = []
+    monkeypatch.setattr(io_toml, "parser", lambda: read.append(1) or stand_in)
+    p = tmp_path / "g.toml"
+    geo.write_toml(geo.example("sedan"), p)
+    assert geo.read_toml(p).name == "Sedan DoubleWishbone" and read == [1]
+    p.write_text("format = ")
+    with pytest.raises(geo.GeometryError, match="not valid TOML"):
+        geo.read_toml(p)
+
+
+def test_tomli_is_a_dependency_on_python_3_10_alone():
+    from importlib.metadata import requires
+
+    assert 'tomli>=1.1; python_version < "3.11"' in requires("frontwheel")
 
 
 def _chrono(tmp_path, edit, name="Sedan_DoubleWishbone.json"):
@@ -418,14 +433,9 @@ def test_a_geometry_that_does_not_assemble_at_its_own_design_pose_is_refused(tmp
         geo.read_toml(p)
 
 
-@pytest.mark.parametrize("parser", ["tomllib", "subset"])
 @pytest.mark.parametrize("name", ["del\x7fhere", "nul\x00 and \x1f", "tab\there, line\nbreak", 'quote " and \\ back',
                                   "\u2028 \U0001f697 Séd\u00e0n", "\x80\x85\x9f C1 controls, \x0b\x0c\x1c"])
-def test_toml_round_trips_any_text_in_the_name_and_source(tmp_path, monkeypatch, parser, name):
-    if parser == "subset":
-        monkeypatch.setattr(io_toml, "_parse_toml", io_toml._parse_toml_subset)
-    else:
-        pytest.importorskip("tomllib")
+def test_toml_round_trips_any_text_in_the_name_and_source(tmp_path, name):
     from dataclasses import replace
 
     g = replace(geo.example("sedan"), name=name, source=name[::-1])

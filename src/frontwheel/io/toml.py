@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import re
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -68,57 +69,27 @@ def write_toml(g: DoubleWishbone, path) -> None:
     Path(path).write_text(to_toml(g), encoding="utf-8")
 
 
-def _parse_toml(text: str, where: str) -> dict:
-    """TOML: the standard library's parser where there is one (Python >= 3.11); on 3.10, a reader
-    for the subset this format uses (tables; string, number and number-array values; comments)."""
-    try:
+def parser(version=sys.version_info):
+    """The TOML parser: the standard library's ``tomllib`` (Python >= 3.11), or on 3.10 ``tomli``, the package it
+    was made from (a dependency there: ``tomli>=1.1; python_version < "3.11"``), with the same ``loads`` and
+    ``TOMLDecodeError``."""
+    if version >= (3, 11):
         import tomllib
-    except ImportError:  # Python 3.10
-        return _parse_toml_subset(text, where)
+
+        return tomllib
+    import tomli
+
+    return tomli
+
+
+def _parse_toml(text: str, where: str) -> dict:
+    toml = parser()
     try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
+        return toml.loads(text)
+    except toml.TOMLDecodeError as exc:
         raise GeometryError(f"{where}: not valid TOML ({exc})") from None
     except RecursionError:
         raise GeometryError(f"{where}: not valid here: TOML nested too deeply") from None
-
-
-def _parse_toml_subset(text: str, where: str) -> dict:
-    out: dict = {}
-    table = out
-    for n, raw in enumerate(text.split("\n"), 1):  # (TOML's line breaks alone: not str.splitlines' U+2028, NEL, ...)
-        line = _strip_comment(raw).strip(" \t\r")
-        if not line:
-            continue
-        if line.startswith("[") and line.endswith("]"):
-            table = out.setdefault(line[1:-1].strip(), {})
-            continue
-        key, sep, value = line.partition("=")
-        if not sep:
-            raise GeometryError(f"{where}, line {n}: expected 'key = value', got {_show(raw)}")
-        table[key.strip()] = _subset_value(value.strip(), f"{where}, line {n}")
-    return out
-
-
-def _strip_comment(line: str) -> str:
-    in_string = False
-    for i, ch in enumerate(line):
-        if ch == '"' and (i == 0 or line[i - 1] != "\\"):
-            in_string = not in_string
-        elif ch == "#" and not in_string:
-            return line[:i]
-    return line
-
-
-def _subset_value(v: str, where: str):
-    try:
-        if v.startswith('"'):
-            return json.loads(v)
-        if v.startswith("["):
-            return [float(x) for x in v[1:-1].split(",") if x.strip()]
-        return float(v)
-    except ValueError:
-        raise GeometryError(f"{where}: cannot read the value {v!r}") from None
 
 
 def read_toml(path) -> DoubleWishbone:
