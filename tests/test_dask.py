@@ -90,7 +90,7 @@ def test_kernels_take_dask_arrays_lazily(scheduler, build):
 
 
 def test_fixed_core_dimensions_are_named_for_dask():
-    from frontwheel._lazy import _named
+    from frontwheel._dask import _named
 
     assert _named("(),(3)->(3,3)") == ("(),(d0)->(d1,d2)", {"d1": 3, "d2": 3})
     assert _named("(3),(3)->(39)") == ("(d0),(d1)->(d2)", {"d2": 39})

@@ -18,7 +18,7 @@ points or matrices through ``frontwheel.apply_gufunc(kernel, *args)``, ``closure
 from frontwheel import _startup  # noqa: F401  (first: a signal while the command line starts, see there)
 from frontwheel import _ufuncs
 from frontwheel._equations import Equation, equations
-from frontwheel._lazy import apply_gufunc
+from frontwheel._dask import apply_gufunc
 from frontwheel._generated.numpy_kernels import __all__ as KERNELS
 
 __version__ = "0.1.0"

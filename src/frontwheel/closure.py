@@ -56,6 +56,7 @@ from dataclasses import dataclass
 import numpy as np
 
 import frontwheel as fw
+from frontwheel._dask import closure_graph, is_dask
 from frontwheel.hardpoints import DoubleWishbone, PitmanSteering
 from frontwheel.paper import describe
 
@@ -178,7 +179,7 @@ class Closure:
         """The Closure with every field a NumPy array: for a solve of dask arrays, all of its fields computed
         together (``dask.compute``, each block solved once; ``kwargs`` go to it, e.g. ``scheduler``); a
         Closure of NumPy arrays is returned as it is.  Scalar inputs give scalars, as in a NumPy solve."""
-        lazy = [name for name, f in self.fields.items() if _is_dask(f)]
+        lazy = [name for name, f in self.fields.items() if is_dask(f)]
         if not lazy:
             return self
         import dask
@@ -281,13 +282,14 @@ def solve(g: DoubleWishbone, travel=0.0, steering=0.0, side=1.0, *, travel_of="w
         raise ValueError(f"max_iterations must be a whole number from 1 to {MAX_SOLVER_ITERATIONS}, not {max_iterations!r}")
     if jobs is not None and (isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)) or jobs < 1):
         raise ValueError(f"jobs must be a whole number of threads, at least 1, not {jobs!r}")
-    if not _is_dask(side):
+    if not is_dask(side):
         side_arr = np.asarray(side, dtype=np.float64)
         if not np.all((side_arr == 1.0) | (side_arr == -1.0)):
             raise ValueError("side must be +1 (left) or -1 (right)")
-    if any(_is_dask(x) for x in (travel, steering, side)):
-        return _solve_dask(g, travel, steering, side, jobs=1 if jobs is None else jobs, travel_of=travel_of,
-                           rates=rates, tolerance=tolerance, max_iterations=max_iterations)
+    if any(is_dask(x) for x in (travel, steering, side)):
+        options = dict(jobs=1 if jobs is None else jobs, travel_of=travel_of, rates=rates, tolerance=tolerance,
+                       max_iterations=max_iterations)
+        return Closure(closure_graph(solve, g, travel, steering, side, options), g)
     travel, steering, u = np.broadcast_arrays(np.asarray(travel, dtype=np.float64),
                                               np.asarray(steering, dtype=np.float64), side_arr)
     setup = _Setup(g, travel_of, tolerance, max_iterations)
@@ -327,53 +329,6 @@ def _flat_part(a, start, stop):
     middle = [np.ascontiguousarray(a[first + 1:last]).reshape(-1)] if last > first + 1 else []
     return np.concatenate([_flat_part(a[first], start - first * row, row), *middle,
                            _flat_part(a[last], 0, stop - last * row)])
-
-
-def _is_dask(x):
-    """x is a dask collection (it has a task graph), so solve() builds a graph rather than computing."""
-    return hasattr(x, "__dask_graph__") and callable(x.__dask_graph__) and x.__dask_graph__() is not None
-
-
-def _solve_dask(g, travel, steering, side, **options):
-    """solve() of inputs of which one at least is a dask array: a Closure of dask arrays.  The graph has one
-    layer of tasks, a solve per block of the broadcast inputs, and one layer per field taking that field
-    from each block's solve (so that it grows with the blocks by a task per field, not a layer)."""
-    import dask
-    import dask.array as da
-    from dask.highlevelgraph import HighLevelGraph
-
-    for x in (travel, steering, side):
-        if _is_dask(x) and any(math.isnan(c) for axis in x.chunks for c in axis):
-            raise ValueError("closure.solve needs the dask inputs' chunk sizes: call .compute_chunk_sizes() first")
-    t, s, u = da.broadcast_arrays(*(da.asarray(x).astype(np.float64) for x in (travel, steering, side)))
-    probe = solve(g, 0.0, 0.0, 1.0, **{**options, "jobs": 1})  # the fields, their dtypes and per-state shapes
-    token = dask.base.tokenize(g, t, s, u, options)
-    solved = f"frontwheel-closure-{token}"
-    blocks = list(np.ndindex(*t.numblocks))
-    layer = {(solved, *k): (_solve_block, g, (t.name, *k), (s.name, *k), (u.name, *k), options) for k in blocks}
-    graph = HighLevelGraph.from_collections(solved, layer, dependencies=[t, s, u])
-    fields = {}
-    for name, f in probe.fields.items():
-        f = np.asarray(f)
-        dtype = object if name == "reason" else f.dtype
-        key = f"frontwheel-closure-{name}-{token}"
-        extra = tuple((w,) for w in f.shape)  # a point's 3, one chunk
-        tail = (0,) * f.ndim
-        g_field = HighLevelGraph({**graph.layers, key: {(key, *k, *tail): (_field, (solved, *k), name) for k in blocks}},
-                                 {**graph.dependencies, key: {solved}})
-        fields[name] = da.Array(g_field, key, t.chunks + extra, dtype=dtype, meta=np.empty((0,) * (t.ndim + f.ndim), dtype))
-    return Closure(fields, g)
-
-
-def _solve_block(g, travel, steering, side, options):
-    """One task of a dask solve: the fields of solve() of one block, each an array of its own (not a view of
-    the block's whole output, which a persisted field would otherwise keep alive)."""
-    c = solve(g, travel, steering, side, **options)
-    return {name: np.array(f, dtype=object if name == "reason" else None) for name, f in c.fields.items()}
-
-
-def _field(part, name):
-    return part[name]
 
 
 class _Layout:
