@@ -306,6 +306,23 @@ def test_a_dask_state_carries_its_geometry():
                                               loads.spindle_loads(SEDAN, s, 3000.0)).F_S)
 
 
+def test_loads_pickle_and_copy_with_every_field():
+    """A Loads, its lazy fields (the body-axes vectors, reason, determined, ...) not yet asked for, pickles (as a
+    process pool or dask's workers send it) and copies, each copy with every field of the original, in the same
+    order (pickling failed: a lazy field is a function local to solve); so does the corner's."""
+    import copy
+    import pickle
+
+    st = closure.solve(SEDAN, np.array([0.0, 0.02]), 0.0, 1.0)
+    for make in (lambda ld: pickle.loads(pickle.dumps(ld)), copy.copy, copy.deepcopy):
+        for ld in (loads.solve(SEDAN, st, loads.spindle_loads(SEDAN, st, 3000.0)), loads.corner(SEDAN, 3000.0)[1]):
+            other = make(ld)
+            assert type(other) is loads.Loads and list(other.keys()) == list(ld.keys())
+            for name in ld.keys():
+                np.testing.assert_array_equal(np.asarray(other[name]), np.asarray(ld[name]), err_msg=name)
+    assert list(ld.keys())[:3] == ["X_L", "Y_L", "Z_L"] and set(ld.keys()) == set(loads.OUTPUTS)
+
+
 def _every_field(ld):
     return {name: ld[name] for name in ld.keys()}
 

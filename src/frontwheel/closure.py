@@ -51,12 +51,12 @@ from __future__ import annotations
 import math
 import os
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
 
 import numpy as np
 
 import frontwheel as fw
 from frontwheel._dask import closure_graph, is_dask
+from frontwheel._fields import Fields, scalars
 from frontwheel.hardpoints import DoubleWishbone, PitmanSteering
 from frontwheel.paper import describe
 
@@ -145,52 +145,15 @@ OUTPUTS = {
 }
 
 
-@dataclass
-class Closure:
+class Closure(Fields):
     """Solved states: every field is an array over the broadcast shape of the inputs ((..., 3)
     for points).  ``ok`` marks the states that assembled; elsewhere the values are NaN and
     ``reason`` says why.  ``OUTPUTS[name]`` (or ``Closure.describe(name)``) gives each field's
     unit and convention.  ``geometry``: the geometry the states were solved for (:mod:`frontwheel.loads`
     refuses them with another, :func:`frontwheel.geometry.fingerprint`)."""
 
-    @staticmethod
-    def describe(name: str) -> str:
-        return OUTPUTS[name]
-
-    fields: dict
-    geometry: DoubleWishbone | None = None
-
-    def __getattr__(self, name):
-        fields_ = self.__dict__.get("fields")
-        if fields_ is None or name.startswith("__"):  # (copy and pickle look up dunders before fields exist)
-            raise AttributeError(name)
-        try:
-            return fields_[name]
-        except KeyError:
-            raise AttributeError(f"no closure output {name!r}; have {sorted(fields_)}") from None
-
-    def __getitem__(self, name):
-        return self.fields[name]
-
-    def keys(self):
-        return self.fields.keys()
-
-    def compute(self, **kwargs):
-        """The Closure with every field a NumPy array: for a solve of dask arrays, all of its fields computed
-        together (``dask.compute``, each block solved once; ``kwargs`` go to it, e.g. ``scheduler``); a
-        Closure of NumPy arrays is returned as it is.  Scalar inputs give scalars, as in a NumPy solve."""
-        lazy = [name for name, f in self.fields.items() if is_dask(f)]
-        if not lazy:
-            return self
-        import dask
-
-        done = dict(zip(lazy, dask.compute(*(self.fields[n] for n in lazy), **kwargs)))
-        return Closure(_scalars({**self.fields, **done}), self.geometry)
-
-
-def _scalars(fields):
-    """Scalar inputs, scalar outputs: each 0-d field as its scalar (points stay (3,))."""
-    return {name: (f[()] if np.ndim(f) == 0 else f) for name, f in fields.items()}
+    OUTPUTS = OUTPUTS
+    WHAT = "closure output"
 
 
 def _geometry_args(d):
@@ -364,7 +327,7 @@ class _Layout:
         q = v.pop("q")
         v.update(theta_oa=q[..., 0], theta_bc=q[..., 1], alpha_K=q[..., 2], camber=v["sigma"], caster=v["gamma"],
                  kpi=v["lam"], ok=ok, reason=reason)
-        return Closure(_scalars({name: v[name] for name in OUTPUTS if name in v}), g)
+        return Closure(scalars({name: v[name] for name in OUTPUTS if name in v}), g)
 
 
 class _Setup:

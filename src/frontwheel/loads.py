@@ -46,6 +46,7 @@ from __future__ import annotations
 import numpy as np
 
 import frontwheel as fw
+from frontwheel._fields import Fields
 from frontwheel.closure import Closure
 from frontwheel.hardpoints import LIMITS, DoubleWishbone, fingerprint
 from frontwheel.paper import describe
@@ -92,36 +93,13 @@ OUTPUTS = {
 }
 
 
-class Loads(Closure):
+class Loads(Fields):
     """Member loads: every field an array over the states ((..., 3) for vectors).  ``OUTPUTS[name]``
     (or ``Loads.describe(name)``) gives each field's unit, body and sign convention.  The body-axes vectors
     are computed when first asked for."""
 
-    @staticmethod
-    def describe(name: str) -> str:
-        return OUTPUTS[name]
-
-    def __init__(self, fields, lazy=None, geometry=None):
-        self.fields, self._lazy, self.geometry = fields, dict(lazy or {}), geometry
-
-    def _field(self, name):
-        if name not in self.fields and name in self.__dict__.get("_lazy", {}):
-            self.fields[name] = self._lazy.pop(name)()
-        return self.fields[name]
-
-    def __getattr__(self, name):
-        if name.startswith("__") or "fields" not in self.__dict__:
-            raise AttributeError(name)
-        try:
-            return self._field(name)
-        except KeyError:
-            raise AttributeError(f"no loads output {name!r}; have {sorted(self.keys())}") from None
-
-    def __getitem__(self, name):
-        return self._field(name)
-
-    def keys(self):
-        return (self.fields.keys() | self._lazy.keys())
+    OUTPUTS = OUTPUTS
+    WHAT = "loads output"
 
 
 def _check_geometry(g: DoubleWishbone, state):
@@ -306,7 +284,7 @@ def solve(g: DoubleWishbone, state, forces) -> Loads:
                 tie_rod=lambda: one(x[..., 5, None] * _unit(s["I"] - s["H"])),
                 spring=lambda: one(-x[..., 14, None] * _unit(q - s["P"])),
                 lower_pivot=in_body("L", [6, 7, 8]), upper_pivot=in_body("U", [11, 12]))
-    return Loads({k: one(v) for k, v in out.items()}, lazy, g)
+    return Loads({k: one(v) for k, v in out.items()}, g, lazy)
 
 
 def _singular_state(args, idx, x, rank):
@@ -456,7 +434,8 @@ def corner(g: DoubleWishbone, fz, fy=0.0, steering=0.0, side=1.0, *, spring_rate
     if given["fz"].shape == ():  # scalars in, scalars out
         st, ld, _, _ = settle(final[0], given)
         ok, reason = ok[0], reason[0]
-    ld.fields["ok"], ld.fields["reason"] = ok, reason
+    ld._set("ok", ok)
+    ld._set("reason", reason)
     return st, ld
 
 
