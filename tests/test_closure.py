@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 import frontwheel as fw
-from frontwheel import closure, geometry as geo
+from frontwheel import _linkage, closure, geometry as geo
+from frontwheel.model import Corner
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "bench"))
 import closure_baseline  # noqa: E402  (an independent formulation of the same constraints)
@@ -242,9 +243,9 @@ def test_continuation_reaches_states_the_first_order_start_misses():
     g = corner("generic")
     d = geo.describe(g)
     travel, steering, u = np.array([-0.26, -0.26]), np.array([0.02, 0.03]), np.array([1.0, 1.0])
-    q0 = closure._first_guess(g, d, travel, steering, u, "wheel")
+    q0 = _linkage._first_guess(Corner(g), travel, steering, u, "wheel")
     i, _ = closure.inner_joint(g, steering, u)
-    solver = closure._Solver("wheel", closure._geometry_args(d), d.l_I, closure.TOLERANCE, closure.MAX_ITERATIONS)
+    solver = _linkage._Solver("wheel", _linkage._geometry_args(d), d.l_I, closure.TOLERANCE, closure.MAX_ITERATIONS)
     q, r, _, _ = solver.newton(q0, i, d.points["k"][2] + travel, u)
     turned = np.abs(np.remainder(q - [d.theta_oa, d.theta_bc, d.alpha_K] + np.pi, 2 * np.pi) - np.pi)
     assert np.all(np.abs(r) <= 1e-12) and np.all(turned.max(axis=-1) > np.pi / 2)  # the first attempt: over centre
@@ -332,8 +333,8 @@ def test_the_runtime_reads_the_columns_the_outputs_kernel_writes():
     theirs.  The values by name: test_constraints_hold_at_every_state and the others read them."""
     from derive.model import closure as model
 
-    assert closure._KERNEL_POINTS == model.OUTPUT_POINTS
-    assert closure._KERNEL_SCALARS == model.OUTPUT_SCALARS
+    assert _linkage._KERNEL_POINTS == model.OUTPUT_POINTS
+    assert _linkage._KERNEL_SCALARS == model.OUTPUT_SCALARS
     assert fw.closure_outputs.signature.endswith(f"->({3 * len(model.OUTPUT_POINTS) + len(model.OUTPUT_SCALARS)})")
 
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import frontwheel as fw
-from frontwheel import closure, geometry as geo
+from frontwheel import _linkage, closure, geometry as geo
 
 RADIUS = {"generic": 0.35}
 STEER = {"sedan": 0.04, "generic": 0.04, "hmmwv": math.radians(25)}
@@ -58,8 +58,8 @@ def residual_jacobian(g, q, steering, target, u, travel_of):
     """The residuals and a central-difference Jacobian of the generated residual kernels."""
     d = geo.describe(g)
     res_k = fw.closure_residual_wheel if travel_of == "wheel" else fw.closure_residual_ball
-    i, _ = closure.inner_joint(g, steering, u, d)
-    res = lambda q: res_k(q[..., 0], q[..., 1], q[..., 2], *closure._geometry_args(d), i, d.l_I, target, u)  # noqa: E731
+    i, _ = closure.inner_joint(g, steering, u)
+    res = lambda q: res_k(q[..., 0], q[..., 1], q[..., 2], *_linkage._geometry_args(d), i, d.l_I, target, u)  # noqa: E731
     jac = np.stack([(res(q + 1e-6 * e) - res(q - 1e-6 * e)) / 2e-6 for e in np.eye(3)], axis=-1)
     return res(q), jac
 
@@ -111,7 +111,7 @@ def test_a_state_past_a_dead_point_is_the_other_assembly_branch():
     path = closure.solve(g, -0.2 * frac, np.radians([-24.0, -18.0]) * frac, 1.0)
     assert path.ok[:91].all() and not path.ok[93:].any()
     i, _ = closure.inner_joint(g, path.steering[:91], 1.0)
-    jac = closure._jacobian(d, np.stack([path.theta_oa, path.theta_bc, path.alpha_K], -1)[:91], i, path.target[:91], 1.0)
+    jac = _linkage._jacobian(d, np.stack([path.theta_oa, path.theta_bc, path.alpha_K], -1)[:91], i, path.target[:91], 1.0)
     det = np.linalg.det(jac)
     assert np.all(det < 0) and np.all(np.abs(det[-1]) < 0.2 * np.abs(det[0]))  # towards the dead point
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import frontwheel as fw
-from frontwheel import closure, geometry, loads
+from frontwheel import _linkage, closure, geometry, loads
 
 SEDAN = geometry.example("sedan")
 W_W = 24.7 * loads.G  # the Sedan's tyre and wheel (Chrono: 11.5 kg + 13.2 kg)
@@ -137,13 +137,13 @@ def test_spring_and_tie_rod_forces_agree_with_virtual_work(side):
     st, fz, fy, rolling, f, ld = loaded(side, fz=None, fy=None)
     F_sp, M_sp = spindle_on_wheel(st, f)
     u = np.asarray(st.side)
-    x_L = closure._arm_axis(d)
+    x_L = _linkage._arm_axis(d)
     basis0 = np.array([x_L, d.points["a"], np.cross(x_L, d.points["a"])])
     coef = np.linalg.solve(basis0.T, d.points["p"])
     q_body = d.points["q"]
     i_pts = np.asarray(st.I)
-    geo = closure._geometry_args(d)
-    wheel = closure._wheel_args(d)
+    geo = _linkage._geometry_args(d)
+    wheel = _linkage._wheel_args(d)
     for n in range(len(u)):
         q0 = np.array([st.theta_oa[n], st.theta_bc[n], st.alpha_K[n]])
 

@@ -10,7 +10,8 @@ import frontwheel as fw
 import frontwheel.numpy as fwn
 from derive.kernels import SOLVERS
 from frontwheel._generated import numpy_kernels
-from frontwheel import closure, geometry as geo
+from frontwheel import _linkage, closure, geometry as geo
+from frontwheel.model import Corner
 
 MODES = [s.name.rsplit("_", 1)[1] for s in SOLVERS]
 
@@ -19,18 +20,18 @@ def states(mode, side, n=160, seed=3):
     """n Sedan states of one side, their first-order starts, and the solver's other arguments: most assemble,
     some ask for a travel no arm reaches (they run to the iteration limit), one has a NaN input (a step that is
     not finite: stopped at once)."""
-    g = geo.example("sedan")
-    d = geo.describe(g)
+    corner = Corner(geo.example("sedan"))
+    d = corner.paper
     rng = np.random.default_rng(seed)
     travel, rack = rng.uniform(-0.08, 0.08, n), rng.uniform(-0.04, 0.04, n)
     travel[:8] = rng.uniform(0.4, 0.6, 8) * rng.choice([-1, 1], 8)  # out of reach
     u = np.full(n, side)
-    i, _ = closure.inner_joint(g, rack, u, d)
-    setup = closure._Setup(g, mode, closure.TOLERANCE, closure.MAX_ITERATIONS)
-    q = closure._first_guess(g, d, travel, rack, u, mode, setup.first)
+    i, _ = closure.inner_joint(corner, rack, u)
+    setup = _linkage.Setup(corner, mode, closure.TOLERANCE, closure.MAX_ITERATIONS)
+    q = _linkage._first_guess(corner, travel, rack, u, mode, setup.first)
     q[8] = [np.nan, q[8, 1], q[8, 2]]
     target = setup.base + travel
-    return [q[:, 0], q[:, 1], q[:, 2], *closure._geometry_args(d), i, d.l_I, target, u]
+    return [q[:, 0], q[:, 1], q[:, 2], *_linkage._geometry_args(d), i, d.l_I, target, u]
 
 
 def reference(mode, args, tolerance, step_small, iterations):

@@ -13,14 +13,20 @@ class Fields:
     """Named arrays over the states of a run, each by attribute (``r.camber``) or by item (``r["camber"]``);
     ``keys()`` names them, in the order of ``OUTPUTS``; ``describe(name)`` says what a field is (its unit, body and
     convention: ``OUTPUTS[name]``).  A lazy field (``lazy``: name -> a function of nothing) is computed when first
-    asked for, and kept.  ``geometry``: the geometry the states are of (None if not known).  A result pickles and
-    copies with every field, the lazy ones computed first; :meth:`compute` computes its dask fields together."""
+    asked for, and kept.  ``corner``: the :class:`frontwheel.model.Corner` the states are of (None if not known),
+    ``geometry`` its hardpoints.  A result pickles and copies with every field, the lazy ones computed first (and
+    its corner, which is not built again); :meth:`compute` computes its dask fields together."""
 
     OUTPUTS: dict = {}  # name -> what it is: its unit, body and convention
     WHAT = "output"  # a field's kind, as a missing one's error names it
 
-    def __init__(self, fields, geometry=None, lazy=None):
-        self.fields, self.geometry, self._lazy = fields, geometry, dict(lazy or {})
+    def __init__(self, fields, corner=None, lazy=None):
+        self.fields, self.corner, self._lazy = fields, corner, dict(lazy or {})
+
+    @property
+    def geometry(self):
+        """The hardpoints (a DoubleWishbone) of the corner the states are of (None if not known)."""
+        return None if self.corner is None else self.corner.hardpoints
 
     @classmethod
     def describe(cls, name: str) -> str:
@@ -61,7 +67,7 @@ class Fields:
         return dict(self.__dict__)
 
     def __repr__(self):
-        of = f" of {self.geometry.name!r}" if self.geometry is not None else ""
+        of = f" of {self.corner.name!r}" if self.corner is not None else ""
         shape = f", states {np.shape(self.fields['ok'])}" if "ok" in self.fields else ""
         return f"<{type(self).__name__}{of}: {len(self.keys())} fields{shape}>"
 
@@ -75,7 +81,7 @@ class Fields:
         import dask
 
         done = dict(zip(lazy, dask.compute(*(self.fields[n] for n in lazy), **kwargs)))
-        return type(self)(scalars({**self.fields, **done}), self.geometry, self._lazy)
+        return type(self)(scalars({**self.fields, **done}), self.corner, self._lazy)
 
 
 def scalars(fields):

@@ -45,7 +45,9 @@ import textwrap
 import numpy as np
 
 from frontwheel import _startup, closure
-from frontwheel.geometry import EXAMPLES, GeometryError, MissingRadius, PitmanSteering, load, pitman_from_chrono
+from frontwheel.geometry import EXAMPLES, GeometryError, MissingRadius, pitman_from_chrono
+from frontwheel.io import load as load_hardpoints
+from frontwheel.model import Corner
 
 PROG = "frontwheel sweep"  # the command's name in its messages (main sets it to the subcommand's)
 MAX_STATES = 10_000_000  # states in one sweep: beyond this a sweep is a mistake, not a question
@@ -329,30 +331,38 @@ class Output:
             self.tmp = None
 
 
-def _geometry(args):
-    g = load(args.geometry, None if args.radius is None else args.radius / 1e3)
+def _corner(args) -> Corner:
+    """The corner the command solves, built once: the geometry read (and steered by --steering), a Corner of it
+    (which must assemble at its design pose: a GeometryError naming the files if not)."""
+    g = load_hardpoints(args.geometry, None if args.radius is None else args.radius / 1e3)
+    where = args.geometry
     placement = (args.steering_location, args.steering_orientation, args.suspension_location)
     if args.steering is None:
         if any(v is not None for v in placement):
             raise UsageError("--steering-location, --steering-orientation and --suspension-location place a "
                              "--steering file: give --steering PITMAN.json")
-        return g
-    st = pitman_from_chrono(args.steering, steering_location=args.steering_location or (0.0, 0.0, 0.0),
-                            steering_orientation=args.steering_orientation or (1.0, 0.0, 0.0, 0.0),
-                            suspension_location=args.suspension_location or (0.0, 0.0, 0.0))
+    else:
+        st = pitman_from_chrono(args.steering, steering_location=args.steering_location or (0.0, 0.0, 0.0),
+                                steering_orientation=args.steering_orientation or (1.0, 0.0, 0.0, 0.0),
+                                suspension_location=args.suspension_location or (0.0, 0.0, 0.0))
+        where = f"{args.geometry} with --steering {args.steering}"
+        try:
+            g = dataclasses.replace(g, steering=st)
+        except GeometryError as exc:
+            raise GeometryError(f"{where}: {exc}") from None
     try:
-        return dataclasses.replace(g, steering=st)
+        return Corner(g)
     except GeometryError as exc:
-        raise GeometryError(f"{args.geometry} with --steering {args.steering}: {exc}") from None
+        raise GeometryError(f"{where}: {exc}") from None
 
 
 def _prepare(args):
-    """The geometry, whether it steers with a Pitman arm, and the travel and steering ranges."""
+    """The corner, whether it steers with a Pitman arm, and the travel and steering ranges."""
     try:
-        g = _geometry(args)
+        g = _corner(args)
     except MissingRadius as exc:
         raise UsageError(f"{exc.args[1]}: the tyre radius is not in this data set; give --radius (mm)") from None
-    pitman = isinstance(g.steering, PitmanSteering)
+    pitman = g.pitman
     if pitman and args.rack is not None:
         raise UsageError("this geometry steers with a Pitman arm: give --pitman (degrees), not --rack")
     if not pitman and args.pitman is not None:

@@ -10,7 +10,8 @@ shifted to the origin O (the foot of the lower ball joint A on the
 lower arm's axis); the side enters only through u.  Its steering is a
 :class:`RackSteering` or a :class:`PitmanSteering`.  :func:`fingerprint` names what a
 corner's motion depends on (a state of :mod:`frontwheel.closure` carries its corner, and
-:mod:`frontwheel.loads` refuses it with another).
+:mod:`frontwheel.loads` refuses it with another).  The closure, the loads and the motion read a
+:class:`frontwheel.model.Corner` built once of these hardpoints.
 
 Every problem with a value raises :class:`GeometryError` naming the point or field (a missing field, a
 non-finite value, coincident pivots, a zero-length link, a ball joint on its arm's axis) or the bound in
@@ -221,7 +222,9 @@ POINTS = {
 class DoubleWishbone:
     """The hardpoints of the left front corner (metres, x forward, y left = outward, z up) and
     what the closure needs besides: the tyre radius, the wheel's design camber and toe, the
-    spring's free length and rate (for the loads, :mod:`frontwheel.loads`) and the steering linkage."""
+    spring's free length and rate (for the loads, :mod:`frontwheel.loads`) and the steering linkage.
+    Each field is checked when it is made; that the corner assembles at its own design pose, when a
+    :class:`frontwheel.model.Corner` is built of it (and when a file is read by :mod:`frontwheel.geometry`)."""
 
     name: str
     lower_front: np.ndarray
@@ -264,25 +267,6 @@ class DoubleWishbone:
         if not isinstance(self.steering, (RackSteering, PitmanSteering)):
             raise GeometryError(f"steering: expected RackSteering or PitmanSteering, got {_show(self.steering)}")
         self._check_links()
-        self._check_design_pose()
-
-    def _check_design_pose(self):
-        """The corner assembles at its own design pose (no travel, no steering): the closure solves it on its
-        own assembly branch.  One that does not (the right corner's points given as the left's, the arms
-        swapped) would give every state 'not assembled'."""
-        from frontwheel import closure
-
-        c = closure.solve(self, 0.0, 0.0, 1.0, rates=False, jobs=1)
-        if c.ok:
-            return
-        hints = []
-        inner = min(self.lower_front[1], self.lower_back[1])
-        if self.wheel_centre[1] < inner:
-            hints.append("the wheel centre is inboard of the lower arm's body pivots: are these the right corner's "
-                         "points? give the left corner's (y to the left, outward)")
-        if self.upper_ball[2] < self.lower_ball[2]:
-            hints.append("the upper ball joint is below the lower one: are the arms swapped?")
-        raise GeometryError(f"the design pose does not assemble: {c.reason}" + "".join(f"; {h}" for h in hints))
 
     def _check_links(self):
         def apart(a, b, what):

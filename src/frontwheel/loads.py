@@ -1,12 +1,13 @@
 """The load in every member of a corner: the balances (49)-(62) solved for the member forces.
 
-:func:`solve` takes a geometry, states from :func:`frontwheel.closure.solve` and the spindle's force
+:func:`solve` takes a corner (a :class:`frontwheel.model.Corner`, or its hardpoints, a DoubleWishbone, made one
+for the call), states from :func:`frontwheel.closure.solve` and the spindle's force
 and moments on the wheel ((34)-(39); :func:`spindle_loads` makes them from the road's forces on a
 wheel at rest), and returns the force in each ball joint, the tie rod, the spring and the arms'
 pivots, batched over any number of states by the generated kernel ``member_loads``.  :func:`corner`
 finds, for a given tyre load, the wheel travel at which the spring law (66) carries it, with every
-member force there.  A state carries the geometry it was solved for, and a state of another geometry
-(one that moves otherwise: :func:`frontwheel.geometry.fingerprint`) is refused.
+member force there.  A state carries the corner it was solved for, and a state of another corner
+(one that moves otherwise: their fingerprints, :func:`frontwheel.geometry.fingerprint`, differ) is refused.
 
 The unknowns and their conventions (``OUTPUTS`` has each with its unit):
 
@@ -46,10 +47,11 @@ from __future__ import annotations
 import numpy as np
 
 import frontwheel as fw
+from frontwheel import closure
 from frontwheel._fields import Fields
 from frontwheel.closure import Closure
-from frontwheel.hardpoints import LIMITS, DoubleWishbone, fingerprint
-from frontwheel.paper import describe
+from frontwheel.hardpoints import LIMITS, DoubleWishbone
+from frontwheel.model import Corner
 
 __all__ = ["solve", "spindle_loads", "corner", "check_road_forces", "Loads", "OUTPUTS", "UNKNOWNS", "RANK_TOLERANCE"]
 
@@ -102,27 +104,35 @@ class Loads(Fields):
     WHAT = "loads output"
 
 
-def _check_geometry(g: DoubleWishbone, state):
-    """ValueError if ``state`` (a Closure) was solved for a geometry other than g: one whose motion differs
-    (:func:`frontwheel.geometry.fingerprint`; an equal geometry built separately is the same one)."""
-    solved = getattr(state, "geometry", None) if isinstance(state, Closure) else None
-    if solved is None or solved is g or fingerprint(solved) == fingerprint(g):
+def _check_corner(corner: Corner, state):
+    """ValueError if ``state`` (a Closure) was solved for a corner other than this one: one whose motion differs
+    (its fingerprint; an equal corner built separately is the same one)."""
+    solved = getattr(state, "corner", None) if isinstance(state, Closure) else None
+    if solved is None or solved is corner or solved.fingerprint == corner.fingerprint:
         return
-    raise ValueError(f"state: solved for another geometry ({solved.name!r}) than the one given ({g.name!r}): their "
-                     f"hardpoints, tyre radius, design camber and toe or steering differ; solve the states with "
+    raise ValueError(f"state: solved for another geometry ({solved.name!r}) than the one given ({corner.name!r}): "
+                     f"their hardpoints, tyre radius, design camber and toe or steering differ; solve the states with "
                      f"closure.solve of the geometry given")
 
 
-def _state_arrays(g: DoubleWishbone, state):
-    _check_geometry(g, state)
-    d = describe(g)
+def _corner_of(corner, state) -> Corner:
+    """The Corner a call reads: ``corner`` if it is one; the one ``state`` was solved for if ``corner`` is that
+    Corner's very hardpoints (the same DoubleWishbone: nothing is built again); else a Corner of ``corner``."""
+    solved = getattr(state, "corner", None) if isinstance(state, Closure) else None
+    if solved is not None and solved.hardpoints is corner:
+        return solved
+    return Corner.of(corner)
+
+
+def _state_arrays(corner: Corner, state):
+    _check_corner(corner, state)
     f = state.fields if isinstance(state, Closure) else state
     need = ("theta_L", "phi_L", "theta_oa", "theta_U", "phi_U", "theta_bc", "lam", "theta_K", "alpha", "sigma", "A",
             "B", "H", "I", "K", "P", "side")
     missing = [n for n in need if n not in f]
     if missing:
         raise ValueError(f"state: missing {missing}; pass the result of frontwheel.closure.solve")
-    return d, {n: np.asarray(f[n], dtype=np.float64) for n in need} | {"ok": np.asarray(f.get("ok", True))}
+    return {n: np.asarray(f[n], dtype=np.float64) for n in need} | {"ok": np.asarray(f.get("ok", True))}
 
 
 def check_road_forces(*, fz=None, rolling=None, wheel_weight=None, names=None, finite=False):
@@ -145,7 +155,8 @@ def check_road_forces(*, fz=None, rolling=None, wheel_weight=None, names=None, f
             raise ValueError(f"{name}: {rule}, got {shown:g}")
 
 
-def spindle_loads(g: DoubleWishbone, state, fz, fy=0.0, *, rolling=0.0, camber_thrust=0.0, wheel_weight=0.0):
+def spindle_loads(corner: Corner | DoubleWishbone, state, fz, fy=0.0, *, rolling=0.0, camber_thrust=0.0,
+                  wheel_weight=0.0):
     """The spindle's force (X_r, Y_r, Z_r) and moments (M_Wx_r, M_Wz_r) on a wheel at rest, from the road's
     forces at the contact centre E (the closure's, one tyre radius below K in the wheel plane), by (34)-(39).
 
@@ -169,7 +180,8 @@ def spindle_loads(g: DoubleWishbone, state, fz, fy=0.0, *, rolling=0.0, camber_t
     of wheel travel it is up to 224 N m on the Sedan with up to 20 mm of rack (13.2° of steer) and 450 N m on
     the HMMWV with up to 20° of Pitman arm (18.7° of steer; 1137 N m at its 50° limit), on either wheel."""
     check_road_forces(fz=fz, rolling=rolling, wheel_weight=wheel_weight)
-    _, s = _state_arrays(g, state)
+    corner = _corner_of(corner, state)
+    s = _state_arrays(corner, state)
     u, alpha, sigma = s["side"], s["alpha"], s["sigma"]
     zero = np.zeros_like(alpha)
     m = fw.wheel_from_road(alpha, sigma, zero, zero, u)
@@ -180,7 +192,7 @@ def spindle_loads(g: DoubleWishbone, state, fz, fy=0.0, *, rolling=0.0, camber_t
         force = fw.spindle_force(wheel_weight, G, gravity[..., 0], gravity[..., 1], gravity[..., 2], 0.0, 1.0, N, C, R,
                                  S, alpha, sigma, zero, zero, zero, alpha_R, u)
         moment = fw.spindle_moments(zero, zero, N, C, R, S, alpha, sigma, zero, zero, zero, alpha_R, zero, zero, zero,
-                                    zero, g.wheel_radius, 1.0, zero, zero, zero, zero, zero, zero, u)
+                                    zero, corner.hardpoints.wheel_radius, 1.0, zero, zero, zero, zero, zero, zero, u)
     # each its own contiguous array, as member_loads reads them fastest
     return {n: np.array(v, order="C") for n, v in (("X_r", force[..., 0]), ("Y_r", force[..., 1]),
                                                     ("Z_r", force[..., 2]), ("M_Wx_r", moment[..., 0]),
@@ -191,16 +203,18 @@ def _unit(v):
     return v / np.linalg.norm(v, axis=-1, keepdims=True)
 
 
-def solve(g: DoubleWishbone, state, forces) -> Loads:
+def solve(corner: Corner | DoubleWishbone, state, forces) -> Loads:
     """The member loads at every state.
 
-    g: the geometry the states were solved for; state: the result of :func:`frontwheel.closure.solve` (a state
-    solved for another geometry is a ValueError: the Closure carries its own, compared by
-    :func:`frontwheel.geometry.fingerprint`; a plain mapping of its fields is taken as solved for g);
+    corner: the corner the states were solved for, a :class:`frontwheel.model.Corner` (or a DoubleWishbone, made one
+    for the call); state: the result of :func:`frontwheel.closure.solve` (a state solved for another corner is a
+    ValueError: the Closure carries its own, compared by fingerprint; a plain mapping of its fields is taken as
+    solved for this one);
     forces: {X_r, Y_r, Z_r, M_Wx_r, M_Wz_r} the spindle's force [N] and moments [N m] on the wheel in wheel
     axes (the moments in the side's own coordinate sense), arrays broadcasting with the states (from
     :func:`spindle_loads`, or from (34)-(39) of a manoeuvre)."""
-    d, s = _state_arrays(g, state)
+    corner = _corner_of(corner, state)
+    d, s = corner.paper, _state_arrays(corner, state)
     missing = [n for n in ("X_r", "Y_r", "Z_r", "M_Wx_r", "M_Wz_r") if n not in forces]
     if missing:
         raise ValueError(f"forces: missing {missing} (the spindle's force and moments on the wheel)")
@@ -284,7 +298,7 @@ def solve(g: DoubleWishbone, state, forces) -> Loads:
                 tie_rod=lambda: one(x[..., 5, None] * _unit(s["I"] - s["H"])),
                 spring=lambda: one(-x[..., 14, None] * _unit(q - s["P"])),
                 lower_pivot=in_body("L", [6, 7, 8]), upper_pivot=in_body("U", [11, 12]))
-    return Loads({k: one(v) for k, v in out.items()}, g, lazy)
+    return Loads({k: one(v) for k, v in out.items()}, corner, lazy)
 
 
 def _singular_state(args, idx, x, rank):
@@ -314,14 +328,14 @@ def _singular_state(args, idx, x, rank):
     return f"rank {r}: the balances leave {names} undetermined", ~free
 
 
-def corner(g: DoubleWishbone, fz, fy=0.0, steering=0.0, side=1.0, *, spring_rate=None, free_length=None,
+def corner(corner: Corner | DoubleWishbone, fz, fy=0.0, steering=0.0, side=1.0, *, spring_rate=None, free_length=None,
            rolling=0.0, camber_thrust=0.0, wheel_weight=0.0, tolerance=1e-9, max_iterations=50):
     """The quasi-static corner: the wheel travel at which the spring law (66), F_S = k_S δ (at rest,
     δ̇ = 0), carries the tyre load fz [N] with the lateral force fy [N] (left positive), and every member
     force there.
 
-    spring_rate: k_S [N/m] (default: the geometry's, from its file); free_length: l_S(0) [m] (default the
-    geometry's); each within the bounds a geometry's are held to (``geometry.LIMITS``), or a ValueError.  fz,
+    spring_rate: k_S [N/m] (default: the corner's, ``corner.spring``, its file's); free_length: l_S(0) [m] (default
+    the corner's); each within the bounds a geometry's are held to (``geometry.LIMITS``), or a ValueError.  fz,
     rolling and wheel_weight ≥ 0 (:func:`check_road_forces`); tolerance > 0; max_iterations ≥ 1.  Every input
     broadcasts as the states' shape; scalars give scalars.  Returns (closure state, Loads) at the travel
     found; each state's travel is in the state's ``wheel_travel``.
@@ -342,10 +356,9 @@ def corner(g: DoubleWishbone, fz, fy=0.0, steering=0.0, side=1.0, *, spring_rate
       determine the spring's force.
 
     A state that is not ok is returned at its last iterate that assembled (NaN if none did)."""
-    from frontwheel import closure
-
-    k = g.spring_rate if spring_rate is None else spring_rate
-    l0 = g.spring_free_length if free_length is None else free_length
+    c = Corner.of(corner)
+    k = c.spring.rate if spring_rate is None else spring_rate
+    l0 = c.spring.free_length if free_length is None else free_length
     if k is None or l0 is None:
         raise ValueError("the spring law needs a spring rate and a free length: give spring_rate= (N/m) and "
                          "free_length= (m), the geometry has " + ("neither" if k is None and l0 is None else
@@ -370,8 +383,8 @@ def corner(g: DoubleWishbone, fz, fy=0.0, steering=0.0, side=1.0, *, spring_rate
         not_finite |= ~np.isfinite(v)
 
     def settle(travel, v=inputs):
-        st = closure.solve(g, travel, v["steering"], v["side"])
-        ld = solve(g, st, spindle_loads(g, st, v["fz"], v["fy"], rolling=v["rolling"], camber_thrust=v["camber_thrust"],
+        st = closure.solve(c, travel, v["steering"], v["side"])
+        ld = solve(c, st, spindle_loads(c, st, v["fz"], v["fy"], rolling=v["rolling"], camber_thrust=v["camber_thrust"],
                                         wheel_weight=v["wheel_weight"]))
         push = k * (l0 - np.asarray(st.spring_length))
         return st, ld, np.asarray(ld.F_S), push
@@ -415,7 +428,7 @@ def corner(g: DoubleWishbone, fz, fy=0.0, steering=0.0, side=1.0, *, spring_rate
         reason[idx] = (f"the corner does not assemble at this steering: {closure_reason[idx]}" if not np.asarray(st.ok)[idx]
                        else f"the balances do not give the spring's force: {loads_reason[idx]}")
     if wrong.any():
-        reach = _carried_range(g, k, l0, {n: v[wrong] for n, v in inputs.items() if n != "fz"})
+        reach = _carried_range(c, k, l0, {n: v[wrong] for n, v in inputs.items() if n != "fz"})
         for j, idx in enumerate(zip(*np.nonzero(wrong))):
             most, at_most, least, at_least, lo, hi = reach[j]
             stroke = (f"the spring law's peak over the stroke that assembles, {1e3 * lo:.0f} to {1e3 * hi:.0f} mm of "
@@ -443,7 +456,7 @@ def corner(g: DoubleWishbone, fz, fy=0.0, steering=0.0, side=1.0, *, spring_rate
 CARRIED_STEP = 1e-3  # m
 
 
-def _carried_range(g, k, l0, cases):
+def _carried_range(corner: Corner, k, l0, cases):
     """For each case (its fy, steering, side, rolling, camber_thrust, wheel_weight: arrays (m,)), the tyre load
     the spring law carries at each wheel travel of a grid over the corner's reach, on the stretch around the
     design pose that assembles and is regular (more tyre load asks more of the spring, which compresses in
@@ -451,9 +464,7 @@ def _carried_range(g, k, l0, cases):
     points), and the stretch's ends.  Returns (m, 6): most, its travel, least, its travel, lo, hi (NaN where
     the design travel itself is not regular).  The balances are linear in fz, so one solve at fz = 0 and one
     at fz = 1 give the load carried at every travel: fz = (k (l0 - l_S) - F_S(0)) / (F_S(1) - F_S(0))."""
-    from frontwheel import closure
-
-    d = describe(g)
+    d = corner.paper
     reach = d.l_L + float(np.linalg.norm(d.points["k"] - d.points["a"]))  # |K - O| at most: the wheel centre's
     low, high = -reach - d.points["k"][2], reach - d.points["k"][2]  # travel within these, whatever the linkage
     t = CARRIED_STEP * np.arange(np.ceil(low / CARRIED_STEP), np.floor(high / CARRIED_STEP) + 1)
@@ -462,10 +473,10 @@ def _carried_range(g, k, l0, cases):
     out = np.full((len(unique), 6), np.nan)
     zero = int(np.argmin(np.abs(t)))
     for c, (fy, steering, side, rolling, camber_thrust, wheel_weight) in enumerate(unique):
-        st = closure.solve(g, t, steering, side)
+        st = closure.solve(corner, t, steering, side)
         road = dict(rolling=rolling, camber_thrust=camber_thrust, wheel_weight=wheel_weight)
-        n0 = np.asarray(solve(g, st, spindle_loads(g, st, 0.0, fy, **road)).F_S)
-        n1 = np.asarray(solve(g, st, spindle_loads(g, st, 1.0, fy, **road)).F_S) - n0
+        n0 = np.asarray(solve(corner, st, spindle_loads(corner, st, 0.0, fy, **road)).F_S)
+        n1 = np.asarray(solve(corner, st, spindle_loads(corner, st, 1.0, fy, **road)).F_S) - n0
         with np.errstate(invalid="ignore", divide="ignore"):
             regular = np.asarray(st.ok) & (n1 > 0) & (np.asarray(st.motion_ratio) > 0)
             carried = (k * (l0 - np.asarray(st.spring_length)) - n0) / n1

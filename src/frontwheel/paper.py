@@ -1,7 +1,8 @@
 """The paper's description of a corner's design pose (§2, §3): O, θ_L, φ_L, l_L, θ_oa, C, θ_U, φ_U, l_U, θ_bc,
 λ, γ, θ_K, the kingpin A-B, ε and α_K of the spindle, l_J, l_K (and the spindle's offset from the kingpin, which
 the paper takes as 0), the knuckle arm l_G, l_GH, φ_kh, the tie rod l_I, the spring l_P, l_S, p_L, and every
-point in the side's xyz frame.  :func:`describe` computes it from the hardpoints."""
+point in the side's xyz frame.  :func:`describe` computes it from the hardpoints; a
+:class:`frontwheel.model.Corner` holds it, computed once, and its arrays are read-only."""
 from __future__ import annotations
 
 import math
@@ -47,6 +48,26 @@ class PaperGeometry:
     l_S: float  # spring length |PQ| (20)
     p_L: np.ndarray  # the spring seat P in the lower arm's frame (2): fixed in the arm, P = (m_L)^T p_L
     points: dict  # name -> point in xyz: a, b, c, h, i, p, q, k (wheel centre), j, g, e (contact centre)
+
+    def __post_init__(self):
+        """Read-only: its arrays and its points (a corner's description never changes)."""
+        for name in ("origin", "c", "p_L"):
+            getattr(self, name).setflags(write=False)
+        for p in self.points.values():
+            p.setflags(write=False)
+        object.__setattr__(self, "points", _Points(self.points))
+
+
+class _Points(dict):
+    """A dict that cannot be changed (and pickles as a dict does)."""
+
+    def _read_only(self, *args, **kwargs):
+        raise TypeError("a PaperGeometry's points are read-only")
+
+    __setitem__ = __delitem__ = __ior__ = clear = pop = popitem = setdefault = update = _read_only
+
+    def __reduce__(self):
+        return type(self), (dict(self),)
 
 
 def _unit(v):

@@ -1,6 +1,8 @@
 """The file formats of a corner's hardpoints (a :class:`frontwheel.hardpoints.DoubleWishbone`), one module each:
 Chrono's JSON (:mod:`frontwheel.io.chrono`), the project's TOML (:mod:`frontwheel.io.toml`) and the shipped Chrono
-examples (:mod:`frontwheel.io.examples`); :func:`load` picks by the file's suffix or the example's name."""
+examples (:mod:`frontwheel.io.examples`); :func:`load` picks by the file's suffix or the example's name.  They give
+the hardpoints as the file has them, each field checked; :mod:`frontwheel.geometry`'s readers check besides that the
+corner assembles (a :class:`frontwheel.model.Corner` of it)."""
 from __future__ import annotations
 
 from pathlib import Path
