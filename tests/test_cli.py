@@ -170,9 +170,9 @@ def test_help_lists_every_column_with_its_unit_and_sign(capsys):
         run("--help")
     assert exc.value.code == 0
     text = " ".join(capsys.readouterr().out.split())
-    for name, (_, _, unit, doc) in cli.COLUMNS.items():
-        assert f"{name} [{unit}]" in text if unit else name in text
-        assert " ".join(doc.split()) in text
+    for name, column in cli.COLUMNS.items():
+        assert f"{name} [{column.unit}]" in text if column.unit else name in text
+        assert " ".join(column.doc.split()) in text
     assert "minus the usual toe-in gain" in text and "flips between the wheels" in text
     assert "kingpin offset at wheel-centre height, not on the ground" in text
     assert "metres (not mm)" in text  # the steering placement, as in Chrono's vehicle JSON

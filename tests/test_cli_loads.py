@@ -33,11 +33,15 @@ def test_loads_sweep_over_travel_and_lateral_force_on_the_sedan(tmp_path):
     st = closure.solve(geo.example("sedan"), 0.05, 0.01, 1.0)
     ld = loads.solve(geo.example("sedan"), st, loads.spindle_loads(geo.example("sedan"), st, 4000.0, 3000.0,
                                                                    rolling=40.0, wheel_weight=242.0))
-    for col, (key, _, _) in cli.LOAD_COLUMNS.items():
-        if key is None or col not in r:
+    checked = 0
+    for col, column in cli.LOAD_COLUMNS.items():
+        value = column.value
+        if not isinstance(value, (cli.Field, cli.Magnitude)) or value.of != "loads":
             continue
-        want = np.linalg.norm(ld[key[1:-1]]) if key.startswith("|") else float(ld[key])
+        want = np.linalg.norm(ld[value.name]) if isinstance(value, cli.Magnitude) else float(ld[value.name])
         assert float(r[col]) == pytest.approx(want, rel=1e-9, abs=1e-9), col
+        checked += 1
+    assert checked == 19  # every member force, moment and resultant
     assert float(r["spring_N"]) > 0  # compressed under load
 
 
@@ -97,8 +101,8 @@ def test_help_lists_every_column_with_its_unit(capsys):
     with pytest.raises(SystemExit):
         cli.main(["loads", "--help"])
     text = capsys.readouterr().out
-    for col, (_, unit, _) in cli.LOAD_COLUMNS.items():
-        assert f"  {col}" + (f" [{unit}]" if unit else "") in text
+    for col, column in cli.LOAD_COLUMNS.items():
+        assert f"  {col}" + (f" [{column.unit}]" if column.unit else "") in text
 
 
 def test_the_command_line_refuses_the_road_forces_by_the_apis_own_rule(tmp_path, capsys, monkeypatch):

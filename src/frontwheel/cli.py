@@ -33,6 +33,7 @@ from __future__ import annotations
 import argparse
 import csv
 import dataclasses
+import io
 import errno
 import math
 import os
@@ -41,6 +42,7 @@ import signal
 import sys
 import tempfile
 import textwrap
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -54,92 +56,240 @@ MAX_STATES = 10_000_000  # states in one sweep: beyond this a sweep is a mistake
 CLOSED_PIPE = 128 + 13  # the status on a closed pipe (128 + SIGPIPE, as a shell reports a command a closed pipe stopped)
 DEG = 180 / math.pi
 
-# column -> (closure output, factor, unit, what it is and its sign)
+# --- the columns ---------------------------------------------------------------------------------------
+#
+# A column of the CSV: its unit, what it is and its sign, and how its value comes from a block of solved states
+# (one of the value kinds below: a field of the closure or the loads times a factor, a vector field's magnitude,
+# an input as given, ...).  `sweep` writes COLUMNS, `loads` LOAD_COLUMNS; a column with ``only`` is written for a
+# Pitman linkage ("pitman") or with --ball-joint ("ball_joint") alone.
+
+
+@dataclass(frozen=True)
+class Block:
+    """A chunk of the grid's states, solved: the closure (and for `loads` the loads), the command's inputs as given
+    (travel and steering as on the command line, in mm or degrees; fz, fy in N), the steering in the solve's units,
+    and what the command was asked."""
+
+    corner: Corner
+    closure: object
+    loads: object
+    inputs: dict
+    steering: np.ndarray
+    side: float
+    ball_joint: bool
+
+    def result(self, of):
+        return self.closure if of == "closure" else self.loads
+
+
+@dataclass(frozen=True)
+class Field:
+    """A field of the closure's result or the loads' (``of``), times ``factor`` (1e3 for mm, DEG for degrees)."""
+
+    name: str
+    factor: float = 1.0
+    of: str = "closure"
+
+    def values(self, block):
+        return np.asarray(block.result(self.of)[self.name], dtype=np.float64) * self.factor
+
+
+@dataclass(frozen=True)
+class Magnitude:
+    """The length of a vector field of the loads (a force's resultant)."""
+
+    name: str
+    of: str = "loads"
+
+    def values(self, block):
+        return np.linalg.norm(block.result(self.of)[self.name], axis=-1)
+
+
+@dataclass(frozen=True)
+class Input:
+    """One of the command's inputs as given: "steering" (the --rack or --pitman value), "fz", "fy"."""
+
+    name: str
+
+    def values(self, block):
+        return block.inputs[self.name]
+
+
+@dataclass(frozen=True)
+class Travel:
+    """A travel: the --travel input as given where it is this one (the wheel centre's, or with --ball-joint the
+    lower ball joint's: ``ball_joint``), which the closure meets within 1e-9 mm; else the closure's field, times
+    ``factor``, as solved."""
+
+    name: str
+    factor: float
+    ball_joint: bool
+
+    def values(self, block):
+        return block.inputs["travel"] if block.ball_joint == self.ball_joint else Field(self.name, self.factor).values(block)
+
+
+@dataclass(frozen=True)
+class Rack:
+    """The rack's travel in mm: the --rack input as given; for a Pitman linkage, the steering link's along body y
+    at the arm's angle."""
+
+    def values(self, block):
+        if block.corner.pitman:
+            return 1e3 * block.corner.steering.link_translation(block.steering)[..., 1]
+        return block.inputs["steering"]
+
+
+@dataclass(frozen=True)
+class Side:
+    """The wheel, L or R (--side)."""
+
+    def values(self, block):
+        return ["L" if block.side > 0 else "R"] * len(block.inputs["travel"])
+
+
+@dataclass(frozen=True)
+class Flag:
+    """A boolean field of the closure's result or the loads' (``of``), as 1 or 0."""
+
+    name: str
+    of: str = "closure"
+
+    def values(self, block):
+        return ["1" if v else "0" for v in np.asarray(block.result(self.of)[self.name]).tolist()]
+
+
+@dataclass(frozen=True)
+class Count:
+    """A whole-number field of the closure's result or the loads' (``of``)."""
+
+    name: str
+    of: str = "loads"
+
+    def values(self, block):
+        return [str(int(v)) for v in np.asarray(block.result(self.of)[self.name]).tolist()]
+
+
+@dataclass(frozen=True)
+class Reason:
+    """Why a state is not ok: the closure's reason where it did not assemble, else the loads' (if any)."""
+
+    def values(self, block):
+        c = block.closure
+        if block.loads is None:
+            return list(np.asarray(c.reason).tolist())
+        return [rc if not ok else rl for rc, ok, rl in zip(np.asarray(c.reason).tolist(), np.asarray(c.ok).tolist(),
+                                                          np.asarray(block.loads.reason).tolist())]
+
+
+@dataclass(frozen=True)
+class Column:
+    unit: str
+    doc: str  # what it is and its sign
+    value: object  # how it comes from a block: Field, Magnitude, Input, Travel, Rack, Side, Flag, Count or Reason
+    only: str | None = None  # written only for a Pitman linkage ("pitman") or with --ball-joint ("ball_joint")
+
+    def written(self, pitman: bool, ball_joint: bool) -> bool:
+        return self.only is None or (self.only == "pitman" and pitman) or (self.only == "ball_joint" and ball_joint)
+
+
+# `frontwheel sweep`: column -> Column
 COLUMNS = {
-    "side": (None, None, "", "L or R: the wheel (--side)"),
-    "wheel_travel_mm": ("wheel_travel", 1e3, "mm", "wheel centre's vertical travel from the design pose, + = bump (up)"),
-    "dz_a_mm": ("ball_joint_dz", 1e3, "mm", "lower ball joint's vertical displacement Δz_a (the paper's stroke), "
-                "+ = up"),
-    "rack_mm": (None, None, "mm", "inner tie-rod joint's travel along body y, + = to the vehicle's left "
-                "(for a Pitman linkage: the steering link's)"),
-    "pitman_deg": (None, None, "deg", "Pitman arm angle α_P about its axis, right-hand rule (Pitman linkages only)"),
-    "steer_deg": ("alpha", DEG, "deg", "steer angle α of the paper, + = front of the wheel to the vehicle's left, "
-                  "on both wheels"),
-    "toe_in_deg": ("toe_in", DEG, "deg", "toe-in of this wheel, + = front of the wheel inward "
-                   "(= -steer_deg on the left wheel, +steer_deg on the right)"),
-    "camber_deg": ("camber", DEG, "deg", "camber σ of the paper, + = top of the wheel outward, against the body"),
-    "caster_deg": ("caster", DEG, "deg", "caster γ, + = kingpin top rearward"),
-    "kpi_deg": ("kpi", DEG, "deg", "kingpin inclination λ, + = kingpin top inward"),
-    "kingpin_rotation_deg": ("alpha_K_from_design", DEG, "deg",
-                             "kingpin rotation angle α_K of the paper (10), from its design value, + = left"),
-    "scrub_mm": ("scrub_radius", 1e3, "mm", "scrub radius, on the ground: contact centre outboard of where the "
-                 "kingpin axis meets the ground, along the wheel's lateral axis; + = positive scrub"),
-    "trail_mm": ("trail", 1e3, "mm", "mechanical trail, on the ground: kingpin axis at the ground ahead of the "
-                 "contact centre along the wheel's heading; + = positive trail"),
-    "kingpin_offset_mm": ("kingpin_offset", 1e3, "mm",
-                          "kingpin offset at wheel-centre height, not on the ground (that is scrub_mm): the wheel "
-                          "centre's horizontal distance outboard of the kingpin axis, where the axis passes the "
-                          "wheel centre's height, along the wheel's lateral axis; + = wheel centre outboard"),
-    "spring_length_mm": ("spring_length", 1e3, "mm", "spring length l_S = |PQ| (20)"),
-    "motion_ratio": ("motion_ratio", 1.0, "1", "spring compression per wheel travel, -dl_S/d(travel)"),
-    "camber_gain_deg_per_m": ("camber_gain", DEG, "deg/m", "dσ/d(travel), + = top outward with bump"),
-    "bump_steer_deg_per_m": ("bump_steer", DEG, "deg/m",
-                             "dα/d(travel): the steer angle's change with bump, + = to the vehicle's left on both "
-                             "wheels.  On the left wheel this is minus the usual toe-in gain, on the right wheel "
-                             "plus it, so for a symmetric car its sign flips between the wheels; for the toe-in "
-                             "form see toe_in_gain_deg_per_m"),
-    "toe_in_gain_deg_per_m": ("toe_in_gain", DEG, "deg/m", "d(toe-in)/d(travel), + = the wheel toes in with bump, "
-                              "on both wheels (= -bump_steer on the left wheel, +bump_steer on the right)"),
-    "theta_oa_deg": ("theta_oa", DEG, "deg", "lower arm angle θ_oa (2), (16)"),
-    "theta_bc_deg": ("theta_bc", DEG, "deg", "upper arm angle θ_bc (3), (17)"),
-    "ok": (None, None, "", "1 if the state assembled, 0 if not (its other values are then empty)"),
-    "reason": (None, None, "", "why not, with the offending constraint's value; empty if ok"),
+    "side": Column("", "L or R: the wheel (--side)", Side()),
+    "wheel_travel_mm": Column("mm", "wheel centre's vertical travel from the design pose, + = bump (up)",
+                              Travel("wheel_travel", 1e3, ball_joint=False)),
+    "dz_a_mm": Column("mm", "lower ball joint's vertical displacement Δz_a (the paper's stroke), + = up",
+                      Travel("ball_joint_dz", 1e3, ball_joint=True)),
+    "rack_mm": Column("mm", "inner tie-rod joint's travel along body y, + = to the vehicle's left (for a Pitman "
+                      "linkage: the steering link's)", Rack()),
+    "pitman_deg": Column("deg", "Pitman arm angle α_P about its axis, right-hand rule (Pitman linkages only)",
+                         Input("steering"), only="pitman"),
+    "steer_deg": Column("deg", "steer angle α of the paper, + = front of the wheel to the vehicle's left, on both "
+                        "wheels", Field("alpha", DEG)),
+    "toe_in_deg": Column("deg", "toe-in of this wheel, + = front of the wheel inward (= -steer_deg on the left wheel, "
+                         "+steer_deg on the right)", Field("toe_in", DEG)),
+    "camber_deg": Column("deg", "camber σ of the paper, + = top of the wheel outward, against the body",
+                         Field("camber", DEG)),
+    "caster_deg": Column("deg", "caster γ, + = kingpin top rearward", Field("caster", DEG)),
+    "kpi_deg": Column("deg", "kingpin inclination λ, + = kingpin top inward", Field("kpi", DEG)),
+    "kingpin_rotation_deg": Column("deg", "kingpin rotation angle α_K of the paper (10), from its design value, + = "
+                                   "left", Field("alpha_K_from_design", DEG)),
+    "scrub_mm": Column("mm", "scrub radius, on the ground: contact centre outboard of where the kingpin axis meets the "
+                       "ground, along the wheel's lateral axis; + = positive scrub", Field("scrub_radius", 1e3)),
+    "trail_mm": Column("mm", "mechanical trail, on the ground: kingpin axis at the ground ahead of the contact centre "
+                       "along the wheel's heading; + = positive trail", Field("trail", 1e3)),
+    "kingpin_offset_mm": Column("mm", "kingpin offset at wheel-centre height, not on the ground (that is scrub_mm): "
+                                "the wheel centre's horizontal distance outboard of the kingpin axis, where the axis "
+                                "passes the wheel centre's height, along the wheel's lateral axis; + = wheel centre "
+                                "outboard", Field("kingpin_offset", 1e3)),
+    "spring_length_mm": Column("mm", "spring length l_S = |PQ| (20)", Field("spring_length", 1e3)),
+    "motion_ratio": Column("1", "spring compression per wheel travel, -dl_S/d(travel)", Field("motion_ratio")),
+    "camber_gain_deg_per_m": Column("deg/m", "dσ/d(travel), + = top outward with bump", Field("camber_gain", DEG)),
+    "bump_steer_deg_per_m": Column("deg/m", "dα/d(travel): the steer angle's change with bump, + = to the vehicle's "
+                                   "left on both wheels.  On the left wheel this is minus the usual toe-in gain, on "
+                                   "the right wheel plus it, so for a symmetric car its sign flips between the "
+                                   "wheels; for the toe-in form see toe_in_gain_deg_per_m", Field("bump_steer", DEG)),
+    "toe_in_gain_deg_per_m": Column("deg/m", "d(toe-in)/d(travel), + = the wheel toes in with bump, on both wheels "
+                                    "(= -bump_steer on the left wheel, +bump_steer on the right)",
+                                    Field("toe_in_gain", DEG)),
+    "theta_oa_deg": Column("deg", "lower arm angle θ_oa (2), (16)", Field("theta_oa", DEG)),
+    "theta_bc_deg": Column("deg", "upper arm angle θ_bc (3), (17)", Field("theta_bc", DEG)),
+    "ok": Column("", "1 if the state assembled, 0 if not (its other values are then empty)", Flag("ok")),
+    "reason": Column("", "why not, with the offending constraint's value; empty if ok", Reason()),
 }
-CHUNK = 1 << 16
+CHUNK = 1 << 16  # states solved at a time
+ROWS = 1 << 12  # rows formatted at a time
 
-# ``frontwheel loads``: column -> (loads output, unit, what it is and its sign); the state's inputs first
-_LOAD_INPUTS = ("side", "wheel_travel_mm", "dz_a_mm", "rack_mm", "pitman_deg")
+
+def _loads(name, doc, unit="N"):
+    return Column(unit, doc, Field(name, of="loads"))
+
+
+# `frontwheel loads`: column -> Column; the state's inputs first (Δz_a only with --ball-joint, the input then; the
+# wheel centre's travel then as solved)
 LOAD_COLUMNS = {
-    **{c: (None, COLUMNS[c][2], COLUMNS[c][3]) for c in _LOAD_INPUTS},
-    "fz_N": (None, "N", "the road's vertical force on the tyre (the tyre load), at the contact centre"),
-    "fy_N": (None, "N", "the cornering force at the contact centre, along the road across the travel (body y, "
-             "whatever the steer), + = to the vehicle's left on either wheel"),
-    "X_L_N": ("X_L", "N", "lower ball joint A: the lower arm's force on the upright along x_L (the arm's pivot axis, "
-              "forward)"),
-    "Y_L_N": ("Y_L", "N", "the same along y_L (along the arm, pivot -> A: + pushes the upright outward)"),
-    "Z_L_N": ("Z_L", "N", "the same along z_L (normal to the arm and its axis, up for a level arm)"),
-    "X_U_N": ("X_U", "N", "upper ball joint B: the upper arm's force on the upright along x_U (its pivot axis)"),
-    "Y_U_N": ("Y_U", "N", "the same along y_U (along the arm, pivot -> B); the upper arm carries no z_U force"),
-    "tie_rod_N": ("F_I", "N", "tie-rod force, + = tension (pulls the knuckle arm towards the inner joint)"),
-    "spring_N": ("F_S", "N", "spring force (66), + = compression (pushes the lower arm away from the body)"),
-    "lower_pivot_x_N": ("X_L_p", "N", "the body's force on the lower arm at its pivot axis, along x_L"),
-    "lower_pivot_y_N": ("Y_L_p", "N", "the same along y_L"),
-    "lower_pivot_z_N": ("Z_L_p", "N", "the same along z_L"),
-    "lower_pivot_Mz_Nm": ("M_L_p", "N m", "the body's constraint moment on the lower arm about z_L (the paper's "
-                          "M'_L), in the side's own axes (x forward, y outward, z up)"),
-    "lower_pivot_My_Nm": ("M_Ly_p", "N m", "the same about y_L (not in the paper: zero with the spring seat on the "
-                          "line from the pivot to A)"),
-    "upper_pivot_x_N": ("X_U_p", "N", "the body's force on the upper arm at its pivot axis, along x_U"),
-    "upper_pivot_y_N": ("Y_U_p", "N", "the same along y_U"),
-    "upper_pivot_Mz_Nm": ("M_U", "N m", "the body's constraint moment on the upper arm about z_U, own axes"),
-    "lower_ball_joint_N": ("|lower_ball_joint|", "N", "magnitude of the force in the lower ball joint"),
-    "upper_ball_joint_N": ("|upper_ball_joint|", "N", "magnitude of the force in the upper ball joint"),
-    "lower_pivot_N": ("|lower_pivot|", "N", "magnitude of the force at the lower arm's pivot axis"),
-    "upper_pivot_N": ("|upper_pivot|", "N", "magnitude of the force at the upper arm's pivot axis"),
-    "rank": ("rank", "", "rank of the 15 x 15 system of (49)-(62) at the state (15: every member force determined)"),
-    "ok": (None, "", "1 if the state assembled and every member force is determined, 0 if not (the undetermined "
-           "values are then empty)"),
-    "reason": (None, "", "why not; empty if ok"),
+    **{c: COLUMNS[c] for c in ("side", "wheel_travel_mm")},
+    "dz_a_mm": dataclasses.replace(COLUMNS["dz_a_mm"], only="ball_joint"),
+    **{c: COLUMNS[c] for c in ("rack_mm", "pitman_deg")},
+    "fz_N": Column("N", "the road's vertical force on the tyre (the tyre load), at the contact centre", Input("fz")),
+    "fy_N": Column("N", "the cornering force at the contact centre, along the road across the travel (body y, "
+                   "whatever the steer), + = to the vehicle's left on either wheel", Input("fy")),
+    "X_L_N": _loads("X_L", "lower ball joint A: the lower arm's force on the upright along x_L (the arm's pivot axis, "
+                    "forward)"),
+    "Y_L_N": _loads("Y_L", "the same along y_L (along the arm, pivot -> A: + pushes the upright outward)"),
+    "Z_L_N": _loads("Z_L", "the same along z_L (normal to the arm and its axis, up for a level arm)"),
+    "X_U_N": _loads("X_U", "upper ball joint B: the upper arm's force on the upright along x_U (its pivot axis)"),
+    "Y_U_N": _loads("Y_U", "the same along y_U (along the arm, pivot -> B); the upper arm carries no z_U force"),
+    "tie_rod_N": _loads("F_I", "tie-rod force, + = tension (pulls the knuckle arm towards the inner joint)"),
+    "spring_N": _loads("F_S", "spring force (66), + = compression (pushes the lower arm away from the body)"),
+    "lower_pivot_x_N": _loads("X_L_p", "the body's force on the lower arm at its pivot axis, along x_L"),
+    "lower_pivot_y_N": _loads("Y_L_p", "the same along y_L"),
+    "lower_pivot_z_N": _loads("Z_L_p", "the same along z_L"),
+    "lower_pivot_Mz_Nm": _loads("M_L_p", "the body's constraint moment on the lower arm about z_L (the paper's M'_L), "
+                                "in the side's own axes (x forward, y outward, z up)", "N m"),
+    "lower_pivot_My_Nm": _loads("M_Ly_p", "the same about y_L (not in the paper: zero with the spring seat on the "
+                                "line from the pivot to A)", "N m"),
+    "upper_pivot_x_N": _loads("X_U_p", "the body's force on the upper arm at its pivot axis, along x_U"),
+    "upper_pivot_y_N": _loads("Y_U_p", "the same along y_U"),
+    "upper_pivot_Mz_Nm": _loads("M_U", "the body's constraint moment on the upper arm about z_U, own axes", "N m"),
+    "lower_ball_joint_N": Column("N", "magnitude of the force in the lower ball joint", Magnitude("lower_ball_joint")),
+    "upper_ball_joint_N": Column("N", "magnitude of the force in the upper ball joint", Magnitude("upper_ball_joint")),
+    "lower_pivot_N": Column("N", "magnitude of the force at the lower arm's pivot axis", Magnitude("lower_pivot")),
+    "upper_pivot_N": Column("N", "magnitude of the force at the upper arm's pivot axis", Magnitude("upper_pivot")),
+    "rank": Column("", "rank of the 15 x 15 system of (49)-(62) at the state (15: every member force determined)",
+                   Count("rank")),
+    "ok": Column("", "1 if the state assembled and every member force is determined, 0 if not (the undetermined "
+                 "values are then empty)", Flag("ok", of="loads")),
+    "reason": Column("", "why not; empty if ok", Reason()),
 }
 
 
-def columns_help(columns=None) -> str:
+def columns_help(columns=COLUMNS) -> str:
     """The --help epilog: every column, its unit and sign convention."""
     lines = ["output columns, one row per state (units in brackets):"]
-    columns = {n: (c[2], c[3]) for n, c in COLUMNS.items()} if columns is None else columns
-    for name, (unit, doc) in columns.items():
-        lines.append(f"  {name}" + (f" [{unit}]" if unit else ""))
-        lines.append(textwrap.fill(doc, 96, initial_indent=" " * 6, subsequent_indent=" " * 6))
+    for name, column in columns.items():
+        lines.append(f"  {name}" + (f" [{column.unit}]" if column.unit else ""))
+        lines.append(textwrap.fill(column.doc, 96, initial_indent=" " * 6, subsequent_indent=" " * 6))
     return "\n".join(lines)
 
 
@@ -359,10 +509,10 @@ def _corner(args) -> Corner:
 def _prepare(args):
     """The corner, whether it steers with a Pitman arm, and the travel and steering ranges."""
     try:
-        g = _corner(args)
+        corner = _corner(args)
     except MissingRadius as exc:
         raise UsageError(f"{exc.args[1]}: the tyre radius is not in this data set; give --radius (mm)") from None
-    pitman = g.pitman
+    pitman = corner.pitman
     if pitman and args.rack is not None:
         raise UsageError("this geometry steers with a Pitman arm: give --pitman (degrees), not --rack")
     if not pitman and args.pitman is not None:
@@ -376,21 +526,21 @@ def _prepare(args):
     if size > MAX_STATES:
         raise UsageError(f"the grid has {' x '.join(f'{r.size:,}' for r in ranges)} = {size:,} states, "
                          f"more than the limit of {MAX_STATES:,} states in one sweep")
-    if pitman and g.steering.max_angle_deg is not None and np.max(np.abs(steer)) > g.steering.max_angle_deg:
+    if pitman and corner.steering.max_angle_deg is not None and np.max(np.abs(steer)) > corner.steering.max_angle_deg:
         _say(f"{PROG}: warning: --pitman reaches {np.max(np.abs(steer)):g}°, beyond the steering's own limit of "
-              f"±{g.steering.max_angle_deg:g}° (its 'Maximum Angle'); sweeping anyway")
-    return g, pitman, travel, steer
+              f"±{corner.steering.max_angle_deg:g}° (its 'Maximum Angle'); sweeping anyway")
+    return corner, pitman, travel, steer
 
 
 def sweep(args) -> int:
-    g, pitman, travel, steer = _prepare(args)
-    return _run(args, g, lambda f: _write(g, args, pitman, travel, steer, f))
+    corner, pitman, travel, steer = _prepare(args)
+    return _run(args, corner, lambda f: _write(COLUMNS, corner, args, pitman, (travel, steer), f))
 
 
 def loads_command(args) -> int:
     from frontwheel import loads
 
-    g, pitman, travel, steer = _prepare(args)
+    corner, pitman, travel, steer = _prepare(args)
     try:  # the API's own rule on the road's forces, in the options' names (and finite, as every number here)
         loads.check_road_forces(fz=args.fz, rolling=args.rolling, wheel_weight=args.wheel_weight, finite=True,
                                 names={"fz": "--fz", "rolling": "--rolling", "wheel_weight": "--wheel-weight"})
@@ -400,10 +550,10 @@ def loads_command(args) -> int:
         args.fz = np.array([0.0])
         _say(f"{PROG}: warning: no --fz: the tyre carries no load (fz = 0 N), so the members carry only what --fy, "
               f"--rolling and --wheel-weight give them; give --fz N for the tyre's load")
-    return _run(args, g, lambda f: _write_loads(g, args, pitman, travel, steer, f))
+    return _run(args, corner, lambda f: _write(LOAD_COLUMNS, corner, args, pitman, (travel, steer, args.fz, args.fy), f))
 
 
-def _run(args, g, write) -> int:
+def _run(args, corner, write) -> int:
     inputs = [x for x in (args.geometry, args.steering) if x is not None and x not in EXAMPLES]
     out = Output(args.csv, inputs)
     try:
@@ -424,7 +574,7 @@ def _run(args, g, write) -> int:
         if out.direct and isinstance(exc, (KeyboardInterrupt, Interrupted)):
             exc.incomplete = out.name  # (for main's message)
         raise
-    _say(f"{PROG}: wrote {total} states of {g.name!r} to {out.name}"
+    _say(f"{PROG}: wrote {total} states of {corner.name!r} to {out.name}"
           + (f"; {failed} {'did not assemble' if args.command == 'sweep' else 'have no (or not every) member force'}"
              " (see the reason column)" if failed else ""))
     return 0
@@ -439,110 +589,57 @@ def _silence_stdout():
         pass
 
 
-def _write(g, args, pitman, travel, steer, f):
-    t, s = (a.ravel() for a in np.meshgrid(travel, steer, indexing="ij"))
+def _write(columns, corner, args, pitman, grid, f):
+    """The CSV of the command's grid of states (travel varies slowest, then steering, fz, fy), ``columns``
+    (COLUMNS or LOAD_COLUMNS: with LOAD_COLUMNS the loads are solved too), a chunk of CHUNK states at a time;
+    returns the states that are not ok and all of them."""
+    loads = None
+    if columns is LOAD_COLUMNS:
+        from frontwheel import loads
+    mesh = [a.ravel() for a in np.meshgrid(*grid, indexing="ij")]
+    t, s = mesh[:2]
     side = 1.0 if args.side == "left" else -1.0
     steering = np.radians(s) if pitman else s / 1e3
     total = t.size
     progress = Progress(total, sys.stderr, args.progress if args.progress is not None
                         else (total > 200_000 and _is_terminal(sys.stderr)))
-    cols = [c for c in COLUMNS if c != "pitman_deg" or pitman]
+    cols = [(name, c) for name, c in columns.items() if c.written(pitman, args.ball_joint)]
     failed = 0
-    w = csv.writer(f)
-    w.writerow(cols)
+    f.write(format_rows([[name] for name, _ in cols]))
     for start in range(0, total, CHUNK):
         _stop_if_asked()
         sl = slice(start, min(start + CHUNK, total))
         with np.errstate(all="ignore"):  # a state far out of range is a row with a reason, not a warning
-            c = closure.solve(g, t[sl] / 1e3, steering[sl], side, travel_of="ball" if args.ball_joint else "wheel",
-                              jobs=args.jobs)
-            rack_mm = 1e3 * g.steering.link_translation(steering[sl])[..., 1] if pitman else s[sl]
-            table = {}
-            for col in cols:
-                key, factor, _, _ = COLUMNS[col]
-                if key is not None:
-                    table[col] = np.asarray(c[key]) * factor
-        # the travel input as given (the closure meets it within 1e-9 mm); the other travel as solved
-        table["dz_a_mm" if args.ball_joint else "wheel_travel_mm"] = t[sl]
-        table["rack_mm"] = rack_mm
-        if pitman:
-            table["pitman_deg"] = s[sl]
-        for k in range(sl.stop - sl.start):
-            row = []
-            for col in cols:
-                if col == "side":
-                    row.append("L" if side > 0 else "R")
-                elif col == "ok":
-                    row.append(int(c.ok[k]))
-                elif col == "reason":
-                    row.append(c.reason[k])
-                else:
-                    v = table[col][k]
-                    row.append(_cell(v))
-            w.writerow(row)
-        failed += int(np.count_nonzero(~np.asarray(c.ok)))
+            c = closure.solve(corner, t[sl] / 1e3, steering[sl], side, travel_of="ball" if args.ball_joint else "wheel",
+                              rates=loads is None, jobs=args.jobs)
+            ld = None if loads is None else loads.solve(corner, c, loads.spindle_loads(
+                corner, c, mesh[2][sl], mesh[3][sl], rolling=args.rolling, wheel_weight=args.wheel_weight))
+            inputs = dict(zip(("travel", "steering", "fz", "fy"), (m[sl] for m in mesh)))
+            block = Block(corner, c, ld, inputs, steering[sl], side, args.ball_joint)
+            values = [column.value.values(block) for _, column in cols]
+        for lo in range(0, sl.stop - sl.start, ROWS):
+            f.write(format_rows([v[lo:lo + ROWS] for v in values]))
+        failed += int(np.count_nonzero(~np.asarray((c if ld is None else ld).ok)))
         progress.update(sl.stop - sl.start)
     progress.close()
     return failed, total
+
+
+def format_rows(columns) -> str:
+    """The CSV text of a block of rows, given by column: each column a float64 array (a number in each cell, as
+    :func:`_cell` writes it) or a list of str (text, quoted where it must be); every row ends with CRLF, as the csv
+    module's writer ends it.  One function for every row the command line writes, so that a compiled formatter
+    can take its place."""
+    cells = [[_cell(v) for v in c.tolist()] if isinstance(c, np.ndarray) else c for c in columns]
+    text = io.StringIO()
+    csv.writer(text).writerows(zip(*cells))
+    return text.getvalue()
 
 
 def _cell(v) -> str:
     """A number as a CSV cell: ten significant digits, empty where it is not finite, a negative zero
     (a force that is exactly nothing, from a product with a minus sign) written as 0."""
-    return "" if not np.isfinite(v) else f"{v + 0.0:.10g}"
-
-
-def _write_loads(g, args, pitman, travel, steer, f):
-    from frontwheel import loads
-
-    t, s, fz, fy = (a.ravel() for a in np.meshgrid(travel, steer, args.fz, args.fy, indexing="ij"))
-    side = 1.0 if args.side == "left" else -1.0
-    steering = np.radians(s) if pitman else s / 1e3
-    total = t.size
-    progress = Progress(total, sys.stderr, args.progress if args.progress is not None
-                        else (total > 200_000 and _is_terminal(sys.stderr)))
-    skip = {"pitman_deg"} if not pitman else set()
-    skip |= set() if args.ball_joint else {"dz_a_mm"}  # (with --ball-joint the wheel centre's travel as solved too)
-    cols = [c for c in LOAD_COLUMNS if c not in skip]
-    failed = 0
-    w = csv.writer(f)
-    w.writerow(cols)
-    for start in range(0, total, CHUNK):
-        _stop_if_asked()
-        sl = slice(start, min(start + CHUNK, total))
-        with np.errstate(all="ignore"):
-            c = closure.solve(g, t[sl] / 1e3, steering[sl], side, travel_of="ball" if args.ball_joint else "wheel",
-                              rates=False, jobs=args.jobs)
-            ld = loads.solve(g, c, loads.spindle_loads(g, c, fz[sl], fy[sl], rolling=args.rolling,
-                                                       wheel_weight=args.wheel_weight))
-            table = {"wheel_travel_mm": 1e3 * np.asarray(c.wheel_travel) if args.ball_joint else t[sl], "dz_a_mm": t[sl],
-                     "fz_N": fz[sl], "fy_N": fy[sl],
-                     "rack_mm": 1e3 * g.steering.link_translation(steering[sl])[..., 1] if pitman else s[sl],
-                     "pitman_deg": s[sl]}
-            for col in cols:
-                key = LOAD_COLUMNS[col][0]
-                if key is not None and col not in table:
-                    table[col] = (np.linalg.norm(ld[key[1:-1]], axis=-1) if key.startswith("|")
-                                  else np.asarray(ld[key], dtype=np.float64))
-        for k in range(sl.stop - sl.start):
-            row = []
-            for col in cols:
-                if col == "side":
-                    row.append("L" if side > 0 else "R")
-                elif col == "ok":
-                    row.append(int(ld.ok[k]))
-                elif col == "reason":
-                    row.append(c.reason[k] if not c.ok[k] else ld.reason[k])
-                elif col == "rank":
-                    row.append(int(ld.rank[k]))
-                else:
-                    v = table[col][k]
-                    row.append(_cell(v))
-            w.writerow(row)
-        failed += int(np.count_nonzero(~np.asarray(ld.ok)))
-        progress.update(sl.stop - sl.start)
-    progress.close()
-    return failed, total
+    return "" if not math.isfinite(v) else f"{v + 0.0:.10g}"
 
 
 class Parser(argparse.ArgumentParser):
@@ -561,7 +658,7 @@ def build_parser():
     _state_options(sw)
     ld = sub.add_parser("loads", help="the force in every member over travel, steering and the tyre's forces, "
                         "write a CSV", description=__doc__,
-                        epilog=columns_help({n: c[1:] for n, c in LOAD_COLUMNS.items()}),
+                        epilog=columns_help(LOAD_COLUMNS),
                         formatter_class=argparse.RawDescriptionHelpFormatter, allow_abbrev=False)
     _state_options(ld)
     ld.add_argument("--fz", type=lambda x: parse_range(x, "--fz"), default=None, metavar="A:B:STEP",
