@@ -8,9 +8,12 @@ pivot O, x forward, y outward, z up; ``u`` is +1 for the left wheel and -1
 for the right; a frame matrix maps body coordinates to the frame's, shaped
 (..., 3, 3).  ``frontwheel.equations[n]`` is the audit record of equation n.
 
-On top of the kernels: ``frontwheel.geometry`` (hardpoints from Chrono JSON or the project's TOML,
-the paper's description of a corner), ``frontwheel.closure`` (the linkage solved for whole grids of
-states) and the command line ``frontwheel sweep`` (``frontwheel.cli``).
+On top of the kernels, each module importing only those below it: ``frontwheel.hardpoints`` (a corner's
+hardpoints, validated) and ``frontwheel.io`` (Chrono's JSON, the project's TOML, the shipped examples), with
+``frontwheel.geometry`` the front users import; ``frontwheel.paper`` (the paper's description of a corner);
+``frontwheel.model`` (the Corner: built once, read by everything above); ``frontwheel.closure`` (the linkage
+solved for whole grids of states), ``frontwheel.loads`` (the load in every member) and the command line
+``frontwheel sweep`` and ``frontwheel loads`` (``frontwheel.cli``).
 
 dask arrays (the optional ``dask`` extra): an element-wise kernel takes them as it is, a kernel with
 points or matrices through ``frontwheel.apply_gufunc(kernel, *args)``, ``closure.solve`` directly.
