@@ -7,6 +7,8 @@ import re
 import signal
 import subprocess
 import sys
+from importlib import resources
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -98,7 +100,7 @@ def test_ranges_include_both_ends(text, expect):
     (["nowhere.toml", "--csv", "x.csv"], "cannot read"),
     (["generic", "--csv", "x.csv"], "example 'generic': the tyre radius is not in this data set; give --radius (mm)"),
     (["hmmwv", "--rack", "10", "--csv", "x.csv"], "give --pitman"),
-    ([str(geo.resources.files("frontwheel") / "data" / "chrono" / "Sedan_DoubleWishbone.json"), "--csv", "x.csv"],
+    ([str(resources.files("frontwheel") / "data" / "chrono" / "Sedan_DoubleWishbone.json"), "--csv", "x.csv"],
      "Sedan_DoubleWishbone.json: the tyre radius is not in this data set; give --radius (mm)"),
     (["sedan", "--pitman", "10", "--csv", "x.csv"], "give --rack"),
 ])
@@ -134,6 +136,33 @@ def test_toml_geometry_on_the_command_line(tmp_path):
     assert a.read_text() == b.read_text()
 
 
+# --- the CSV's bytes ---------------------------------------------------------------------------------
+
+# The CSV of a few commands as the command line wrote it (tests/cli_golden/NAME.csv): both sides, a Pitman geometry
+# swept past its steering limit, --ball-joint for sweep and loads, states that fail with their reasons (quoted
+# where a reason holds a comma), loads with and without a tyre load.
+GOLDEN = Path(__file__).resolve().parent / "cli_golden"
+GOLDEN_COMMANDS = {
+    "sweep_sedan_right": ["sweep", "sedan", "--travel=-300:300:100", "--rack=-60:60:30", "--side", "right"],
+    "sweep_hmmwv_pitman": ["sweep", "hmmwv", "--travel=-80:80:40", "--pitman=-60:60:30"],
+    "sweep_sedan_ball_joint": ["sweep", "sedan", "--ball-joint", "--travel=-30:30:15", "--rack=-10:10:10"],
+    "loads_sedan": ["loads", "sedan", "--travel=-80:900:245", "--rack=-20:20:20", "--fz=0:6000:3000",
+                    "--fy=-3000:3000:3000", "--rolling", "40", "--wheel-weight", "242"],
+    "loads_hmmwv_right_ball_joint": ["loads", "hmmwv", "--ball-joint", "--travel=-30:30:30", "--pitman=-20:20:20",
+                                     "--fz", "8000", "--fy", "2000", "--side", "right"],
+    "loads_sedan_unloaded": ["loads", "sedan", "--travel=-40:40:40", "--fz", "0"],
+}
+
+
+@pytest.mark.parametrize("name", sorted(GOLDEN_COMMANDS))
+def test_the_csv_is_byte_for_byte_the_one_written_before(name, tmp_path):
+    out = tmp_path / f"{name}.csv"
+    assert cli.main([*GOLDEN_COMMANDS[name], "--csv", str(out)]) == 0
+    want = (GOLDEN / f"{name}.csv").read_bytes()
+    assert b"\r\n" in want and (name != "sweep_sedan_right" or b'"over centre: ' in want)  # (what it covers)
+    assert out.read_bytes() == want
+
+
 # --- the columns, standard output, a Pitman arm from a file -----------------------------------------
 
 def test_help_lists_every_column_with_its_unit_and_sign(capsys):
@@ -141,9 +170,9 @@ def test_help_lists_every_column_with_its_unit_and_sign(capsys):
         run("--help")
     assert exc.value.code == 0
     text = " ".join(capsys.readouterr().out.split())
-    for name, (_, _, unit, doc) in cli.COLUMNS.items():
-        assert f"{name} [{unit}]" in text if unit else name in text
-        assert " ".join(doc.split()) in text
+    for name, column in cli.COLUMNS.items():
+        assert f"{name} [{column.unit}]" in text if column.unit else name in text
+        assert " ".join(column.doc.split()) in text
     assert "minus the usual toe-in gain" in text and "flips between the wheels" in text
     assert "kingpin offset at wheel-centre height, not on the ground" in text
     assert "metres (not mm)" in text  # the steering placement, as in Chrono's vehicle JSON
@@ -182,7 +211,7 @@ def test_csv_naming_the_input_geometry_is_refused(tmp_path, capsys):
     assert p.read_bytes() == before
 
 
-CHRONO = geo.resources.files("frontwheel") / "data" / "chrono"
+CHRONO = resources.files("frontwheel") / "data" / "chrono"
 HMMWV_PLACE = ["--steering-location", "1.24498,0,0.101322", "--steering-orientation", "0.98699637,0,0.16074256,0",
                "--suspension-location", "1.688965,0,0"]
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import frontwheel as fw
-from frontwheel import closure, geometry, loads
+from frontwheel import _linkage, closure, geometry, loads
 
 SEDAN = geometry.example("sedan")
 W_W = 24.7 * loads.G  # the Sedan's tyre and wheel (Chrono: 11.5 kg + 13.2 kg)
@@ -137,13 +137,13 @@ def test_spring_and_tie_rod_forces_agree_with_virtual_work(side):
     st, fz, fy, rolling, f, ld = loaded(side, fz=None, fy=None)
     F_sp, M_sp = spindle_on_wheel(st, f)
     u = np.asarray(st.side)
-    x_L = closure._arm_axis(d)
+    x_L = _linkage._arm_axis(d)
     basis0 = np.array([x_L, d.points["a"], np.cross(x_L, d.points["a"])])
     coef = np.linalg.solve(basis0.T, d.points["p"])
     q_body = d.points["q"]
     i_pts = np.asarray(st.I)
-    geo = closure._geometry_args(d)
-    wheel = closure._wheel_args(d)
+    geo = _linkage._geometry_args(d)
+    wheel = _linkage._wheel_args(d)
     for n in range(len(u)):
         q0 = np.array([st.theta_oa[n], st.theta_bc[n], st.alpha_K[n]])
 
@@ -304,6 +304,23 @@ def test_a_dask_state_carries_its_geometry():
     np.testing.assert_array_equal(loads.solve(SEDAN, s, loads.spindle_loads(SEDAN, s, 3000.0)).F_S,
                                   loads.solve(SEDAN, closure.solve(SEDAN, np.array([0.0, 0.02]), 0.0, 1.0),
                                               loads.spindle_loads(SEDAN, s, 3000.0)).F_S)
+
+
+def test_loads_pickle_and_copy_with_every_field():
+    """A Loads, its lazy fields (the body-axes vectors, reason, determined, ...) not yet asked for, pickles (as a
+    process pool or dask's workers send it) and copies, each copy with every field of the original, in the same
+    order (pickling failed: a lazy field is a function local to solve); so does the corner's."""
+    import copy
+    import pickle
+
+    st = closure.solve(SEDAN, np.array([0.0, 0.02]), 0.0, 1.0)
+    for make in (lambda ld: pickle.loads(pickle.dumps(ld)), copy.copy, copy.deepcopy):
+        for ld in (loads.solve(SEDAN, st, loads.spindle_loads(SEDAN, st, 3000.0)), loads.corner(SEDAN, 3000.0)[1]):
+            other = make(ld)
+            assert type(other) is loads.Loads and list(other.keys()) == list(ld.keys())
+            for name in ld.keys():
+                np.testing.assert_array_equal(np.asarray(other[name]), np.asarray(ld[name]), err_msg=name)
+    assert list(ld.keys())[:3] == ["X_L", "Y_L", "Z_L"] and set(ld.keys()) == set(loads.OUTPUTS)
 
 
 def _every_field(ld):
