@@ -16,7 +16,8 @@ SOURCES = ["generated/frontwheel_ufuncs.c", "generated/frontwheel_kernels.c"]
 FAST_SOURCES = ["csrc/fast_ufuncs.c", "csrc/fast_kernels.c"]
 INCLUDES = ["generated", numpy.get_include()]
 # The fast sources #include the generated ones: rebuild both whenever any generated C changes.
-DEPENDS = ["generated/frontwheel_kernels.c", "generated/frontwheel_kernels.h", "generated/frontwheel_ufuncs.c"]
+DEPENDS = ["generated/frontwheel_kernels.c", "generated/frontwheel_kernels.h", "generated/frontwheel_ufuncs.c",
+           "generated/frontwheel_runtime.h", "generated/frontwheel_inverse.h", "generated/frontwheel_trig.h"]
 
 if sys.platform == "win32":
     STRICT = ["/O2", "/std:c11", "/fp:precise"]

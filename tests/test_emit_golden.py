@@ -83,15 +83,20 @@ def render():
     return emit.render_kernels(TOYS, VERDICTS, solvers=SOLVERS)
 
 
+# The golden files: every rendered template's output.  The fixed files a backend copies (the C runtime) are the
+# same for any specs, and are compiled with the toys and tested on their own (tests/test_c_runtime.py).
+GOLDEN_FILES = sorted(path for b in emit.BACKENDS for path, _ in b.artefacts)
+
+
 @pytest.fixture(scope="module")
 def rendered(update_golden):
     files = render()
     if update_golden:
         GOLDEN.mkdir(exist_ok=True)
         for stale in GOLDEN.iterdir():
-            if stale.name not in files:
+            if stale.name not in GOLDEN_FILES:
                 stale.unlink()
-        emit.write(files, GOLDEN)
+        emit.write({name: files[name] for name in GOLDEN_FILES}, GOLDEN)
     return files
 
 
@@ -110,10 +115,21 @@ def test_toys_cover_what_they_claim():
 
 
 def test_every_kernel_template_is_rendered():
-    assert set(render()) == {path for b in emit.BACKENDS for path, _ in b.artefacts}
+    assert set(render()) == {path for b in emit.BACKENDS for path, _ in b.files}
 
 
-@pytest.mark.parametrize("name", sorted(path for b in emit.BACKENDS for path, _ in b.artefacts))
+def test_copied_files_are_their_sources_after_the_banner():
+    """The C runtime's fixed files reach generated/ as they are in derive/templates/c/, after a banner line."""
+    files = render()
+    for b in emit.BACKENDS:
+        for path, name in b.copies:
+            banner, _, rest = files[path].partition("\n")
+            assert rest == (emit.TEMPLATES / b.template(name)).read_text(encoding="utf-8"), path
+            assert f"derive/templates/{b.template(name)}" in banner and "do not edit" in banner
+    assert {path for path, _ in emit.C.copies} == {"frontwheel_runtime.h", "frontwheel_inverse.h"}
+
+
+@pytest.mark.parametrize("name", GOLDEN_FILES)
 def test_golden(rendered, name):
     golden = GOLDEN / name
     assert golden.exists(), f"{golden} missing: run pytest {__file__} --update-golden"
@@ -127,7 +143,7 @@ def test_templates_are_strict():
     assert env.undefined is jinja2.StrictUndefined
     assert env.trim_blocks and env.lstrip_blocks and env.keep_trailing_newline
     with pytest.raises(jinja2.UndefinedError):  # a missing context variable
-        env.get_template("c/kernels.c.j2").render(banner="b", backend=emit.C, kernels=[], max_out=1)
+        env.get_template("c/kernels.c.j2").render(banner="b", backend=emit.C, kernels=[])
     spec = TOYS[0]
     low = emit.lower(spec)
     k = emit.Kernel(spec, low, emit.NUMPY.code(low), ())

@@ -163,7 +163,7 @@ def test_the_lean_forms_give_the_full_forms_bits(name, build):
     the lean forms' largest magnitudes with their neighbours."""
     f = getattr(BUILDS[build], name)
     precision = "float" if name in FLOAT_NAMES else "double"
-    big = 2.0**1020 if precision == "double" else 2.0**124  # (trig.py's scale_bits and scalef_bits)
+    big = 2.0**1020 if precision == "double" else 2.0**124  # (FW_D_SCALE_BITS and FW_F_SCALE_BITS, frontwheel_trig.h)
     if name.startswith("atan2"):
         y, x = atan2_samples(precision)
         below = np.nextafter(big, 0) if precision == "double" else float(np.nextafter(np.float32(big), np.float32(0)))

@@ -1,7 +1,8 @@
 """A backend: how one target language is emitted, as a small config (SymForce's CodegenConfig).
 
 A backend names its printer (SymPy -> one expression of its language), its
-templates folder under derive/templates/ and the files it writes there.
+templates folder under derive/templates/ and the files it writes from there:
+rendered templates, and fixed source files copied as they are.
 ``Backend.code`` prints a lowered kernel's CSE temporaries and outputs with
 that printer; the lowering itself (trig pass, CSE, operation count) is shared
 by all backends, so every backend evaluates the same expressions in the same
@@ -62,9 +63,18 @@ class Backend:
     algebra_printer: Callable[[], object] | None = None
     # Its templates lay out a kernel with inverse functions in the lowering's three passes (Lowered.staged).
     staged: bool = False
+    # Fixed files of the folder (real source, not templates: C that compiles and is tested on its own) copied into
+    # generated/ as they are, after the banner in a comment line of the language (``comment``, "{}" the banner).
+    copies: tuple[tuple[str, str], ...] = ()
+    comment: str = "# {}"
 
     def template(self, name: str) -> str:
         return f"{self.templates}/{name}"
+
+    @property
+    def files(self) -> tuple[tuple[str, str], ...]:
+        """Every file the backend writes under generated/, rendered or copied: (path, its source in the folder)."""
+        return self.artefacts + self.copies
 
     def code(self, low) -> Printed:
         rename = {s: sympy.Symbol(f"{s.name}{self.input_suffix}", real=True) for s in low.inputs} if self.input_suffix else {}

@@ -1,8 +1,10 @@
 """The C backend: standalone C99 kernels, their header, and the NumPy ufunc glue (templates in derive/templates/c/).
 
-kernels.c.j2 holds the per-kernel loop; the fixed runtime it includes (sin/cos
-polynomials, argument reduction, target clones, streaming stores, NaN
-helpers) is c/runtime.c.j2.
+kernels.c.j2 holds the per-kernel loop.  The fixed runtime the kernels include (sin/cos polynomials,
+argument reduction, the inverse trigonometric functions, target clones, streaming stores, NaN helpers) is
+real C, c/frontwheel_runtime.h and c/frontwheel_inverse.h (the inverse functions, written once for double
+and float), copied into generated/ as they are; only its numbers are rendered, by c/trig.h.j2 from
+derive/emit/trig.py, into frontwheel_trig.h.
 """
 from __future__ import annotations
 
@@ -33,7 +35,7 @@ class CPrinter(FloatLiterals, C99CodePrinter):
     sqrt = "sqrt"
 
     # The inverse trigonometric functions of the runtime (branch-free: the loop vectorises), not libm's; with a
-    # variant (Backend.code: "_lean", "_outside"), that form of them (derive/templates/c/runtime.c.j2).
+    # variant (Backend.code: "_lean", "_outside"), that form of them (derive/templates/c/frontwheel_inverse.h).
     inverse_prefix = "fw_"
     inverse_variant = ""
 
@@ -77,7 +79,9 @@ C = Backend(
     printer=CPrinter,
     templates="c",
     artefacts=(("frontwheel_kernels.h", "kernels.h.j2"), ("frontwheel_kernels.c", "kernels.c.j2"),
-               ("frontwheel_ufuncs.c", "ufuncs.c.j2")),
+               ("frontwheel_ufuncs.c", "ufuncs.c.j2"), ("frontwheel_trig.h", "trig.h.j2")),
+    copies=(("frontwheel_runtime.h", "frontwheel_runtime.h"), ("frontwheel_inverse.h", "frontwheel_inverse.h")),
+    comment="/* {} */",
     input_suffix="_",  # the inputs are pointers; x_ is x[i0 + j]
     algebra_printer=AlgebraCPrinter,
     staged=True,

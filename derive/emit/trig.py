@@ -35,6 +35,10 @@ magnitude 0 or above the scaling's threshold, NaN too), asin and acos without th
 |x| > ASIN_SPLIT).  A loop over a block (a staged kernel's second pass, fw_<name>_n) takes the lean form for
 every sample when no sample of the block is outside it, else the full form: the same bits either way (and
 the same flags, but that asin of +-0 no longer raises inexact: exact in the lean form).
+
+``context()`` gives these numbers to the template c/trig.h.j2 (generated/frontwheel_trig.h); the fixed C that
+uses them is real C, derive/templates/c/frontwheel_runtime.h and frontwheel_inverse.h (the inverse functions
+written once for double and float), copied into generated/.
 """
 from __future__ import annotations
 
@@ -141,6 +145,8 @@ def _single(x: float) -> float:
 
 
 def context():
+    """The numbers of the C runtime (the template c/trig.h.j2 writes them into frontwheel_trig.h), as exact C
+    literals: hex floats, with an f suffix for float, and bit patterns with a u suffix."""
     if not FAST_NO_REDUCTION_LIMIT < 3 * mpmath.pi / 4:
         raise ValueError("the fast build's one step of reduction takes k in -1, 0, 1: its limit is below 3 pi/4")
     if ATAN_SPLIT != 0.5:
@@ -151,40 +157,59 @@ def context():
     fs, fc, ferr = coefficients(FAST_DEGREE)
     p1, p2, p3, two_over_pi = pio2_parts()
     return {
-        "sin_coef": [x.hex() for x in s], "cos_coef": [x.hex() for x in c],
+        "sin_coef": [x.hex() for x in s], "cos_coef": [x.hex() for x in c], "degree": STRICT_DEGREE, "fit_error": err,
         "fast_sin_coef": _float_literals(fs), "fast_cos_coef": _float_literals(fc),
-        "fit_error": err, "fast_fit_error": ferr, "fast_degree": FAST_DEGREE,
-        "no_reduction_bits": hex(struct.unpack("<Q", struct.pack("<d", NO_REDUCTION_LIMIT))[0]),
+        "fast_fit_error": ferr, "fast_degree": FAST_DEGREE,
         "pio2": [p1.hex(), p2.hex(), p3.hex()], "two_over_pi": two_over_pi.hex(),
-        "no_reduction_limit": NO_REDUCTION_LIMIT, "reduction_limit": REDUCTION_LIMIT,
-        "fast_no_reduction_limit": FAST_NO_REDUCTION_LIMIT, "fast_no_reduction_bits": _bits(FAST_NO_REDUCTION_LIMIT),
         "two_over_pif": _float_literals([two_over_pi])[0],
-        "atan_coef": [x.hex() for x in inverse_coefficients(ATAN_DEGREE, "atan")[0]],
-        "asin_coef": [x.hex() for x in inverse_coefficients(ASIN_DEGREE, "asin")[0]],
-        "fast_atan_coef": [x.hex() for x in inverse_coefficients(ATAN_FAST_DEGREE, "atan")[0]],
-        "fast_asin_coef": [x.hex() for x in inverse_coefficients(ASIN_FAST_DEGREE, "asin")[0]],
+        "no_reduction_limit": NO_REDUCTION_LIMIT, "no_reduction_bits": _bits(NO_REDUCTION_LIMIT),
+        "fast_no_reduction_limit": FAST_NO_REDUCTION_LIMIT, "fast_no_reduction_bits": _bits(FAST_NO_REDUCTION_LIMIT),
+        "reduction_limit": REDUCTION_LIMIT,
+        "inverse": (_inverse_numbers("double"), _inverse_numbers("float")),
+        "inverse_fit_error": max(inverse_coefficients(ATAN_DEGREE, "atan")[1], inverse_coefficients(ASIN_DEGREE, "asin")[1]),
         "fast_inverse_fit_error": max(inverse_coefficients(ATAN_FAST_DEGREE, "atan")[1],
                                       inverse_coefficients(ASIN_FAST_DEGREE, "asin")[1]),
-        "fast_atanf_coef": _float_literals(inverse_coefficients(ATAN_FAST_DEGREE, "atan")[0]),
-        "fast_asinf_coef": _float_literals(inverse_coefficients(ASIN_FAST_DEGREE, "asin")[0]),
-        "pio4f_octant": _float_literals(pi_parts(mpmath.mpf(1) / 4, 21)),  # k pi/4 exact for k <= 4
-        "pio2f_asin": _float_literals(pi_parts(mpmath.mpf(1) / 2, 24)),
-        "asinf_split_bits": _float_bits(ASIN_SPLIT), "asinf_exact_bits": _float_bits(ASIN_EXACT), "scalef_bits": _float_bits(2.0 ** 124),
-        "pio4_octant": [x.hex() for x in pi_parts(mpmath.mpf(1) / 4, 50)],  # k pi/4 exact for k <= 4
-        "pio2_asin": [x.hex() for x in pi_parts(mpmath.mpf(1) / 2, 52)],
-        "pio4_asin": [x.hex() for x in pi_parts(mpmath.mpf(1) / 4, 52)],
-        "asin_split_bits": _bits(ASIN_SPLIT),
-        "asin_exact_bits": _bits(ASIN_EXACT), "scale_bits": _bits(2.0 ** 1020),
         "inverse_functions": INVERSE_FUNCTIONS,
     }
 
 
+def _inverse_numbers(precision: str) -> dict:
+    """The numbers of the inverse functions in one precision, "double" or "float", by the names the runtime's
+    frontwheel_inverse.h reads (FW_D_<name>, FW_F_<name>): ``tails``, the tail polynomials (name, the strict
+    build's coefficients, the fast build's or None where the two builds share them: float has only the fast ones),
+    and ``numbers``, the parts of pi and the bit patterns of the thresholds (name, literal).  pi/4 in the octant
+    of atan2 in parts whose first times k <= 4 is exact (without an FMA too); pi/2 and pi/4 in asin and acos in
+    parts of the full precision, but in float, where asin's pi/4 is the octant's."""
+    fast = {f: inverse_coefficients(d, f)[0] for f, d in (("atan", ATAN_FAST_DEGREE), ("asin", ASIN_FAST_DEGREE))}
+    if precision == "double":
+        strict = {f: inverse_coefficients(d, f)[0] for f, d in (("atan", ATAN_DEGREE), ("asin", ASIN_DEGREE))}
+        lit, bits, octant_bits, pio2_bits, pio4_bits = _hex_literals, _bits, 50, 52, 52
+        tails = [(f.upper(), lit(strict[f]), lit(fast[f])) for f in ("atan", "asin")]
+        scale = 2.0 ** 1020
+    else:
+        lit, bits, octant_bits, pio2_bits, pio4_bits = _float_literals, _float_bits, 21, 24, 21
+        tails = [(f.upper(), lit(fast[f]), None) for f in ("atan", "asin")]
+        scale = 2.0 ** 124
+    parts = {"PIO4": pi_parts(mpmath.mpf(1) / 4, octant_bits), "PIO2": pi_parts(mpmath.mpf(1) / 2, pio2_bits),
+             "ASIN_PIO4": pi_parts(mpmath.mpf(1) / 4, pio4_bits)}
+    numbers = [(f"{name}_{half}", v) for name, pair in parts.items() for half, v in zip(("HI", "LO"), lit(pair))]
+    numbers += [("SCALE_BITS", bits(scale)), ("ASIN_SPLIT_BITS", bits(ASIN_SPLIT)), ("ASIN_EXACT_BITS", bits(ASIN_EXACT))]
+    return {"type": precision, "prefix": "FW_D_" if precision == "double" else "FW_F_", "tails": tails,
+            "numbers": numbers}
+
+
+def _hex_literals(xs) -> list[str]:
+    return [x.hex() for x in xs]
+
+
 def _bits(x: float) -> str:
-    return hex(struct.unpack("<Q", struct.pack("<d", x))[0])
+    """The bit pattern of the double x, as a C literal."""
+    return hex(struct.unpack("<Q", struct.pack("<d", x))[0]) + "u"
 
 
 def _float_bits(x: float) -> str:
-    return hex(struct.unpack("<I", struct.pack("<f", x))[0])
+    """The bit pattern of x rounded to float, as a C literal."""
+    return hex(struct.unpack("<I", struct.pack("<f", x))[0]) + "u"
 
 
 def _float_literals(xs) -> list[str]:
