@@ -1,5 +1,6 @@
-"""The generated C stands alone: it compiles as strict C99 without Python or NumPy, and a
-program linked against it gets the same numbers as the ufuncs.  The program is built without the
+"""The generated C stands alone: its files in generated/ (the kernels, their header, the runtime they include)
+compile as strict C99 without Python, NumPy or any other file, and a program linked against them gets the same
+numbers as the ufuncs.  The program is built without the
 run-time AVX2 clones (FW_NO_CLONES), so that it runs the default code path the ufuncs do not where the
 machine has AVX2: the two are bit-identical by design, and this checks it (and halves the compile).  It is
 built at -O1 (-Wmaybe-uninitialized is on from -O1; -Warray-bounds needs -O2's value ranges, and the toy
@@ -58,8 +59,13 @@ def program(tmp_path_factory):
         lines.append("  }")
     lines += ["  return 0;", "}"]
     (d / "main.c").write_text("\n".join(lines) + "\n")
+    # the C files of generated/ alone, as a user takes them: nothing else is on the include path
+    src = d / "generated"
+    src.mkdir()
+    for p in [*GENERATED.glob("*.c"), *GENERATED.glob("*.h")]:
+        shutil.copy(p, src / p.name)
     exe = d / "main"
-    cmd = [CC, *FLAGS, f"-I{GENERATED}", str(d / "main.c"), str(GENERATED / "frontwheel_kernels.c"), "-o", str(exe), "-lm"]
+    cmd = [CC, *FLAGS, f"-I{src}", str(d / "main.c"), str(src / "frontwheel_kernels.c"), "-o", str(exe), "-lm"]
     res = subprocess.run(cmd, capture_output=True, text=True)
     assert res.returncode == 0, f"{' '.join(cmd)}\n{res.stderr}"
     out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.split()
@@ -80,6 +86,16 @@ def test_c_program_matches_the_ufuncs(program):
             assert values[pos] == 0, f"fw_{spec.name}_strided: {values[pos]:.0f} values differ from fw_{spec.name}'s"
             pos += 1
     assert pos == len(values)
+
+
+def test_generated_c_includes_only_generated_files_and_the_c_library():
+    """Every file a generated C file includes in quotes is in generated/: the directory is the whole C source."""
+    import re
+
+    names = {p.name for p in GENERATED.iterdir()}
+    for p in [*GENERATED.glob("*.c"), *GENERATED.glob("*.h")]:
+        for inc in re.findall(r'^\s*#\s*include\s+"([^"]+)"', p.read_text(encoding="utf-8"), flags=re.M):
+            assert inc in names, f"generated/{p.name} includes {inc}, which is not in generated/"
 
 
 def test_header_declares_every_kernel():
