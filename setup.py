@@ -37,6 +37,8 @@ setup(
                   libraries=LIBS, depends=DEPENDS),
         Extension("frontwheel._ufuncs_fast", FAST_SOURCES, include_dirs=INCLUDES, extra_compile_args=FAST + EXTRA,
                   libraries=LIBS, depends=DEPENDS),
+        # the CSV writer's formatter (frontwheel._csvfmt)
+        Extension("frontwheel._csv", ["csrc/csvfmt.c"], extra_compile_args=STRICT + EXTRA),
     ],
     # the two builds compile side by side (each is several thousand lines of generated C at -O3)
     options={"build_ext": {"parallel": os.cpu_count() or 1}},
