@@ -1,14 +1,18 @@
-"""The CSV formatter (frontwheel._csv): the digits of '%.10g' over 10^7 doubles, the GIL."""
+"""The CSV formatter (frontwheel._csvfmt, frontwheel._csv): the digits of '%.10g' over 10^7 doubles, csv.writer's
+text cells, the pure-Python fallback, threads, the GIL, and real sweeps byte for byte against the CLI's writer."""
+import csv
+import io
 import math
 import os
 import threading
 import time
+import types
 from fractions import Fraction
 
 import numpy as np
 import pytest
 
-from frontwheel import _csv
+from frontwheel import _csv, _csvfmt, cli
 
 CHUNK = 10**6
 
@@ -216,3 +220,176 @@ def test_formatting_releases_the_gil():
     gaps = np.diff([span["start"], *inside, span["stop"]])
     call = span["stop"] - span["start"]
     assert gaps.max() < 0.5 * call, (gaps.max(), call)
+
+
+# --- the table: kinds, text cells, the fallback ---------------------------------------------------
+
+TEXTS = ["", "ok", "a, b", 'say "no"', "line\nbreak", "cr\rhere", "crlf\r\n", " lead", "trail ", "tab\tin",
+         "°θ±≥ beyond 95.0°", '"', ",", "''", "a;b", "\x00nul", "é"]
+
+
+def random_table(rng, n):
+    reasons = np.array(rng.choice(TEXTS, n).tolist(), dtype=object)
+    floats = log_uniform(rng, n, 1e-20, 1e20)
+    floats[rng.random(n) < 0.1] = np.nan
+    floats[rng.random(n) < 0.05] = -0.0
+    columns = ["L", floats, rng.uniform(-100, 100, n), rng.integers(-2**63, 2**63 - 1, n, dtype=np.int64),
+               rng.random(n) < 0.5, rng.integers(0, 16, n).astype(np.int32), reasons, list(reasons[::-1]),
+               np.full(n, np.inf), "R, quoted"]
+    kinds = ["s", "g", "g", "d", "d", "d", "s", "s", "g", "s"]
+    return columns, kinds
+
+
+def todays_cell(v) -> str:
+    """A number as the CLI's writer has made a cell of it (its _cell)."""
+    return "" if not np.isfinite(v) else f"{v + 0.0:.10g}"
+
+
+def csv_writer_rows(columns, kinds):
+    """The reference for a table: csv.writer on rows of cells made as the CLI's writer made them."""
+    n = next(len(c) for c in columns if not isinstance(c, str))
+    out = io.StringIO()
+    w = csv.writer(out)
+    for k in range(n):
+        row = []
+        for col, kind in zip(columns, kinds):
+            if isinstance(col, str):
+                row.append(col)
+            elif kind == "g":
+                row.append(todays_cell(np.float64(col[k])))
+            elif kind == "d":
+                row.append(int(col[k]))
+            else:
+                row.append(col[k])
+        w.writerow(row)
+    return out.getvalue()
+
+
+def test_a_table_is_csv_writers_text_compiled_and_in_python():
+    """Numbers, integers (int64 extremes, bool), constant and per-row text with every character csv.writer quotes
+    for: the compiled formatter, the pure-Python one and csv.writer itself give the same text."""
+    rng = np.random.default_rng(11)
+    columns, kinds = random_table(rng, 20_000)
+    want = csv_writer_rows(columns, kinds)
+    assert _csvfmt.format_rows(columns, kinds) == want
+    assert _csvfmt.format_rows_python(columns, kinds) == want
+    assert '"a, b"' in want and '"say ""no"""' in want and '"line\nbreak"' in want and '"cr\rhere"' in want
+
+
+def test_without_the_extension_the_python_formatter_writes_the_same(monkeypatch):
+    columns, kinds = random_table(np.random.default_rng(12), 3000)
+    compiled, python, calls = _csvfmt.format_rows(columns, kinds), _csvfmt.format_rows_python, []
+    monkeypatch.setattr(_csvfmt, "_csv", None)
+    monkeypatch.setattr(_csvfmt, "format_rows_python", lambda *a: calls.append(a) or python(*a))
+    assert _csvfmt.format_rows(columns, kinds) == compiled and calls
+
+
+@pytest.mark.parametrize("n", [0, 1, 2, 3, 5, 1000, 65537])
+def test_two_threads_write_the_same_bytes(n):
+    rng = np.random.default_rng(n)
+    columns, kinds = random_table(rng, n)
+    one = _csvfmt.format_rows(columns, kinds, threads=1)
+    assert _csvfmt.format_rows(columns, kinds, threads=2) == one == _csvfmt.format_rows(columns, kinds)
+    ascii_only = [c for c, k in zip(columns, kinds) if k != "s"]  # the all-ASCII path as well
+    ak = [k for k in kinds if k != "s"]
+    assert (_csvfmt.format_rows(ascii_only, ak, threads=2) == _csvfmt.format_rows(ascii_only, ak, threads=1)
+            == _csvfmt.format_rows_python(ascii_only, ak))
+
+
+def test_bad_tables_are_refused_alike():
+    for f in (_csvfmt.format_rows, _csvfmt.format_rows_python):
+        with pytest.raises(ValueError, match="different numbers of rows|has 2 rows"):
+            f([np.zeros(3), np.zeros(2)], "gg")
+        with pytest.raises(ValueError, match="kind 'x'"):
+            f([np.zeros(3)], "x")
+        with pytest.raises(ValueError, match="one kind a column"):
+            f([np.zeros(3)], "gg")
+        with pytest.raises(TypeError, match="integers"):
+            f([np.zeros(3)], "d")
+        with pytest.raises(TypeError, match="expected str"):
+            f([np.zeros(2), ["a", 3]], "gs")
+        with pytest.raises(ValueError, match="no column gives the number of rows"):
+            f(["L"], "s")
+    with pytest.raises(ValueError, match="code 5 is not a cell's"):
+        _csv.format_rows("s", [(np.array([0, 5]), [b"a"])])
+
+
+# --- real sweeps: byte for byte what the CLI's writer writes ----------------------------------------
+
+def cli_run_and_table(monkeypatch, tmp_path, argv):
+    """Run the CLI (its own writer) on argv; return the CSV it wrote and the table it wrote it from: each
+    column's values as its writer was given them (the numbers before its formatting, ok and rank as integers,
+    side and reason as text)."""
+    values, rows = [], []
+    cell = cli._cell
+
+    def recording_cell(v):
+        values.append(v)
+        return cell(v)
+
+    def recording_writer(f):
+        w = csv.writer(f)
+
+        class Writer:
+            def writerow(self, row):
+                rows.append(list(row))
+                return w.writerow(row)
+        return Writer()
+
+    monkeypatch.setattr(cli, "_cell", recording_cell)
+    monkeypatch.setattr(cli, "csv", types.SimpleNamespace(writer=recording_writer))
+    out = tmp_path / "out.csv"
+    assert cli.main([*argv, "--csv", str(out)]) == 0
+    header, body = rows[0], rows[1:]
+    text_kinds = {"side": "s", "reason": "s", "ok": "d", "rank": "d"}
+    kinds = [text_kinds.get(name, "g") for name in header]
+    it = iter(values)
+    table = [[next(it) if kind == "g" else cell for kind, cell in zip(kinds, row)] for row in body]
+    assert next(it, None) is None and all(type(v) is np.float64 for v in values)
+    columns = [np.array(c, dtype=np.float64) if k == "g" else np.array(c) if k == "d" else list(c)
+               for c, k in zip(zip(*table), kinds)]
+    assert all(type(v) is str for c, k in zip(columns, kinds) if k == "s" for v in c)
+    return out.read_bytes(), header, columns, kinds
+
+
+REAL_SWEEPS = {
+    "sedan sweep, left": ["sweep", "sedan", "--travel", "-90:90:3", "--rack", "-40:40:2"],
+    "sedan sweep, right, --ball-joint": ["sweep", "sedan", "--side", "right", "--ball-joint", "--travel",
+                                         "-60:60:4", "--rack", "-30:30:3"],
+    "sedan sweep, failures": ["sweep", "sedan", "--travel", "-400:400:25", "--rack", "-1500:1500:150"],
+    "hmmwv (Pitman) sweep, left": ["sweep", "hmmwv", "--travel", "-100:100:5", "--pitman", "-50:50:2.5"],
+    "hmmwv (Pitman) sweep, right, failures": ["sweep", "hmmwv", "--side", "right", "--travel", "-600:600:40",
+                                              "--pitman", "-170:170:10"],
+    "sedan loads, left": ["loads", "sedan", "--travel", "-80:80:10", "--rack", "-30:30:10", "--fz", "0:6000:1500",
+                          "--fy", "-3000:3000:1500", "--wheel-weight", "242"],
+    "sedan loads, right, failures": ["loads", "sedan", "--side", "right", "--travel", "-300:900:100", "--rack",
+                                     "-900:900:300", "--fz", "3000:90000:29000", "--rolling", "50"],
+    "hmmwv (Pitman) loads, both sides": ["loads", "hmmwv", "--travel", "-100:100:20", "--pitman", "-40:40:10",
+                                         "--fz", "8000", "--fy", "-4000:4000:2000"],
+    "hmmwv (Pitman) loads, right, failures": ["loads", "hmmwv", "--side", "right", "--travel", "-500:500:100",
+                                              "--pitman", "-160:160:40", "--fz", "0:200000:50000"],
+}
+
+
+@pytest.mark.parametrize("name", REAL_SWEEPS)
+def test_real_sweeps_are_byte_identical_to_the_clis_writer(name, monkeypatch, tmp_path):
+    """The Chrono Sedan and the HMMWV (Pitman steering), sweep and loads, both sides, states that fail with their
+    reasons: the compiled formatter (one thread and two) and the Python one, given the table the CLI's writer was
+    given, write the CSV it wrote, byte for byte."""
+    written, header, columns, kinds = cli_run_and_table(monkeypatch, tmp_path, REAL_SWEEPS[name])
+    head = io.StringIO()
+    csv.writer(head).writerow(header)
+    head = head.getvalue()
+    for got in (_csvfmt.format_rows(columns, kinds, threads=1), _csvfmt.format_rows(columns, kinds, threads=2),
+                _csvfmt.format_rows_python(columns, kinds)):
+        assert (head + got).encode("utf-8") == written
+    reasons = columns[header.index("reason")]
+    if "failures" in name:
+        assert any(reasons) and not all(reasons), "the case must have states that fail and states that do not"
+    else:
+        assert not any(reasons)
+    if name.startswith("hmmwv"):
+        assert "pitman_deg" in header
+    g = np.concatenate([c for c, k in zip(columns, kinds) if k == "g"])
+    finite = g[np.isfinite(g) & (g != 0)]
+    assert _csv.shortcut_count(finite) >= 0.999 * finite.size  # the sweeps' numbers take the shortcut
