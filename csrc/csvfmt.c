@@ -2,17 +2,19 @@
  * frontwheel._csvfmt, which prepares the columns and documents the format).
  *
  * A float cell is exactly what Python's '%.10g' % (v + 0.0) writes for a finite double v, and empty
- * where v is NaN or infinite.  The ten digits come from an exact integer computation wherever it fits
- * in 128 bits (1e-18 <= |v| < 2**64: every value a sweep writes but residues below 1e-18), else from
- * the C library's snprintf (correctly rounded in glibc and the tests check it; its locale's decimal
- * point written as '.'):
+ * where v is NaN or infinite.  The ten digits come from an exact computation wherever it fits in 128-bit
+ * integers (1e-18 <= |v| < 2**64: every value a sweep writes but residues below 1e-18), else from the
+ * C library's snprintf (correctly rounded in glibc and the tests check it; its locale's decimal point
+ * written as '.'):
  *
- *   |v| = m 2^e (m < 2^53).  The digits are D = round(|v| 10^k), ties to even, with k chosen so that
- *   10^9 <= |v| 10^k < 10^10; the decimal exponent is X = 9 - k (X + 1 if D rounds up to 10^10).
- *   For k >= 0, |v| 10^k = m 5^k / 2^n with n = -(e + k) > 0: a 116-bit product and a shift, the
- *   remainder against 2^(n-1) deciding the rounding.  For k < 0, |v| 10^k = m 2^e / 10^-k: a 64-bit
- *   integer division and its remainder.  k itself comes from a table of the smallest doubles >= 10^j,
- *   exactly; a D outside [10^9, 10^10) (which that rules out) would go to snprintf.
+ *   The digits are D = round(|v| 10^k), ties to even, with k chosen so that 10^9 <= |v| 10^k < 10^10
+ *   (from a table of the smallest doubles >= 10^j, exactly); the decimal exponent is X = 9 - k (X + 1
+ *   if D rounds up to 10^10).  For 0 <= k <= 22, 10^k is a double and |v| 10^k one rounding in double
+ *   arithmetic, within 2^-20 of the exact product: rounded to an integer it is D, unless it lies within
+ *   2^-18 of a half-way point.  There, and for the other k, integers: |v| = m 2^e (m < 2^53); for k >= 0,
+ *   |v| 10^k = m 5^k / 2^n with n = -(e + k) > 0, a 116-bit product and a shift, the remainder against
+ *   2^(n-1) deciding the rounding; for k < 0, |v| 10^k = m 2^e / 10^-k, a 64-bit division and its
+ *   remainder.
  *
  * '%.10g' then writes D's digits without trailing zeros in fixed notation if -4 <= X < 10 ("0.00123",
  * "12345.6789"), else as d.ddde+XX (at least two exponent digits).  Integer cells are decimal; text cells
@@ -22,6 +24,8 @@
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 
+#include <float.h>
+#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,9 +37,10 @@
 #include <pthread.h>
 #endif
 
-/* The exact shortcut needs 128-bit integers (GCC, Clang) and a little-endian machine; without them every float
- * cell is snprintf's. */
-#if defined(__SIZEOF_INT128__) && defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+/* The exact shortcut needs 128-bit integers (GCC, Clang), a little-endian machine and double arithmetic as IEEE
+ * 754 has it (no excess precision, no -ffast-math); without them every float cell is snprintf's. */
+#if defined(__SIZEOF_INT128__) && defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ && \
+    FLT_EVAL_METHOD == 0 && !defined(__FAST_MATH__)
 #define CSV_SHORTCUT 1
 typedef unsigned __int128 u128;
 #else
@@ -104,6 +109,8 @@ static int scaled(uint64_t m, int e, int k, uint64_t *q, int *up)
 /* The smallest double >= 10^j, j = -18 ... 20: X = floor(log10 |v|) is x or x + 1 for x = floor(E log10 2),
  * and |v| >= CEIL10[x + 1] says which, exactly. */
 #define CEIL10_MIN (-18)
+static const double POW10D[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                  1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 static const double CEIL10[39] = {
     0x1.2725dd1d243acp-60, 0x1.70ef54646d497p-57, 0x1.cd2b297d889bdp-54, 0x1.203af9ee75616p-50,
     0x1.6849b86a12b9cp-47, 0x1.c25c268497682p-44, 0x1.19799812dea12p-40, 0x1.5fd7fe1796496p-37,
@@ -116,21 +123,10 @@ static const double CEIL10[39] = {
     0x1.6bcc41e900000p+46, 0x1.c6bf526340000p+49, 0x1.1c37937e08000p+53, 0x1.6345785d8a000p+56,
     0x1.bc16d674ec800p+59, 0x1.158e460913d00p+63, 0x1.5af1d78b58c40p+66};
 
-/* The ten digits D (10^9 <= D < 10^10) and decimal exponent X of '%.9e' of the positive finite double
- * with these bits; 0 where the shortcut does not apply. */
-static int digits10(uint64_t bits, uint64_t *D, int *X)
+/* The ten digits D (10^9 <= D < 10^10) and exponent X of |v| = m 2^e, 10^9 <= |v| 10^(9-x) < 10^10, in
+ * integers; 0 where they do not fit. */
+static int digits10_exact(uint64_t m, int e, int x, uint64_t *D, int *X)
 {
-    int be = (int)(bits >> 52);
-    if (be == 0) /* subnormal */
-        return 0;
-    uint64_t m = (bits & ((UINT64_C(1) << 52) - 1)) | (UINT64_C(1) << 52);
-    int e = be - 1075, E = be - 1023; /* |v| = m 2^e, 2^E <= |v| < 2^(E+1) */
-    int x = E >= 0 ? (E * 78913) >> 18 : -((-E * 78913 + (1 << 18) - 1) >> 18); /* floor(E log10 2) */
-    if (x < CEIL10_MIN - 1 || x > 19)
-        return 0;
-    double a;
-    memcpy(&a, &bits, sizeof a);
-    x += a >= CEIL10[x + 1 - CEIL10_MIN];
     uint64_t q;
     int up;
     if (!scaled(m, e, 9 - x, &q, &up) || q < POW10[9] || q >= POW10[10])
@@ -140,6 +136,38 @@ static int digits10(uint64_t bits, uint64_t *D, int *X)
         q = POW10[9], x++;
     *D = q, *X = x;
     return 1;
+}
+
+/* The ten digits D (10^9 <= D < 10^10) and decimal exponent X of '%.9e' of the positive finite double
+ * with these bits; 0 where the shortcut does not apply. */
+static inline int digits10(uint64_t bits, uint64_t *D, int *X)
+{
+    int be = (int)(bits >> 52);
+    if (be == 0) /* subnormal */
+        return 0;
+    int E = be - 1023; /* 2^E <= |v| < 2^(E+1) */
+    /* floor(E log10 2) (>> of a negative int is arithmetic, a floor, in GCC and Clang) */
+    int x = (E * 78913) >> 18;
+    if (x < CEIL10_MIN - 1 || x > 19)
+        return 0;
+    double a;
+    memcpy(&a, &bits, sizeof a);
+    x += a >= CEIL10[x + 1 - CEIL10_MIN];
+    int k = 9 - x;
+    if (k >= 0 && k <= 22) {
+        /* |v| 10^k in double arithmetic: one rounding (10^k is exact), so s is within half an ulp (2^-20
+         * here) of the exact product, and r, s rounded to an integer (adding and taking away 2^52), is the
+         * exact product's D unless s is within 2^-18 of a half-way point: there the integers decide */
+        double s = a * POW10D[k], r = (s + 0x1p52) - 0x1p52;
+        if (0.5 - fabs(s - r) > 0x1p-18) {
+            uint64_t q = (uint64_t)(int64_t)r;
+            if (q == POW10[10]) /* rounded up to the next power of ten */
+                q = POW10[9], x++;
+            *D = q, *X = x;
+            return 1;
+        }
+    }
+    return digits10_exact((bits & ((UINT64_C(1) << 52) - 1)) | (UINT64_C(1) << 52), be - 1075, x, D, X);
 }
 #endif
 
@@ -179,8 +207,8 @@ static char *g10(char *p, double v, int shortcut)
     int X;
     if (!shortcut || !digits10(mag, &D, &X))
         return g10_libc(p, v);
-    /* The ten digits as ASCII in one 128-bit integer, the first digit in its lowest byte (the machine is
-     * little-endian: stored, its bytes are the text), laid out in registers and stored 16 bytes at a time:
+    /* The ten digits as ASCII in two integers, the first digit in the lowest byte (the machine is
+     * little-endian: stored, their bytes are the text), laid out in registers and stored 8 bytes at a time:
      * each cell may write up to 17 bytes from its start, within its CELL_MAX; what lands past its end is
      * overwritten by what follows, or left past the text's end. */
     uint32_t lo = (uint32_t)(D % 100000000u), hi = (uint32_t)(D / 100000000u); /* 8 digits, 2 digits */
@@ -191,23 +219,33 @@ static char *g10(char *p, double v, int shortcut)
     x = (y | ((x - y * 10u) << 8)) | UINT64_C(0x3030303030303030);          /* a digit a byte */
     uint16_t pair;
     memcpy(&pair, PAIRS + 2 * hi, 2);
-    u128 digits = (u128)pair | ((u128)x << 16);
-    uint64_t zeros = x ^ UINT64_C(0x3030303030303030); /* the last 8 digits, '0' as 0 */
+    uint64_t head = pair | (x << 16), tail = x >> 48; /* digits 1-8, digits 9-10 */
+    uint64_t zeros = x ^ UINT64_C(0x3030303030303030); /* digits 3-10, '0' as 0 */
     int nd = zeros ? 10 - __builtin_clzll(zeros) / 8 : 2 - (pair >> 8 == '0');
+    uint64_t w0, w1;
     *p = '-';
     p += bits >> 63;
-    if (X >= -4 && X < 0) {
-        /* "0." and -X - 1 zeros, then the digits */
-        int lead = 1 - X;
-        u128 text = (digits << (8 * lead)) | (UINT64_C(0x303030302E30) & ((UINT64_C(1) << (8 * lead)) - 1));
-        memcpy(p, &text, 16);
+    if (X >= -4 && X < 0) { /* "0." and -X - 1 zeros, then the digits */
+        int lead = 1 - X;  /* 2 ... 5 bytes */
+        w0 = (UINT64_C(0x303030302E30) & ((UINT64_C(1) << (8 * lead)) - 1)) | (head << (8 * lead));
+        w1 = (head >> (64 - 8 * lead)) | (tail << (8 * lead));
+        memcpy(p, &w0, 8);
+        memcpy(p + 8, &w1, 8);
         return p + lead + nd;
     }
     /* the digits with '.' after the first (exponent form) or after X + 1 (fixed) */
     int point = X >= 0 && X < 10 ? X + 1 : 1;
-    u128 low = ((u128)1 << (8 * point)) - 1;
-    u128 text = (digits & low) | ((u128)'.' << (8 * point)) | ((digits & ~low) << 8);
-    memcpy(p, &text, 16);
+    if (point < 8) {
+        uint64_t low = (UINT64_C(1) << (8 * point)) - 1;
+        w0 = (head & low) | ((uint64_t)'.' << (8 * point)) | ((head << 8) & ~(low << 8));
+        w1 = (head >> 56) | (tail << 8);
+    } else { /* '.' among the last three digits */
+        uint64_t low = (UINT64_C(1) << (8 * (point - 8))) - 1;
+        w0 = head;
+        w1 = (tail & low) | ((uint64_t)'.' << (8 * (point - 8))) | ((tail & ~low) << 8);
+    }
+    memcpy(p, &w0, 8);
+    memcpy(p + 8, &w1, 8);
     p += nd > point ? nd + 1 : point;
     if (X >= 0 && X < 10)
         return p;
@@ -534,6 +572,58 @@ done:
     return result;
 }
 
+PyDoc_STRVAR(text_codes_doc,
+"text_codes(texts) -> (codes, distinct)\n\n"
+"A column of str as codes into its distinct texts: codes the int64 index of each row's text in distinct\n"
+"(as bytes, native order), distinct the texts in order of first appearance.  TypeError for a text that\n"
+"is not a str.");
+
+static PyObject *text_codes(PyObject *self, PyObject *texts)
+{
+    (void)self;
+    PyObject *seq = PySequence_Fast(texts, "expected a sequence of str");
+    if (!seq)
+        return NULL;
+    Py_ssize_t n = PySequence_Fast_GET_SIZE(seq);
+    PyObject **items = PySequence_Fast_ITEMS(seq), *last = NULL, *result = NULL;
+    PyObject *codes = PyBytes_FromStringAndSize(NULL, n * (Py_ssize_t)sizeof(int64_t));
+    PyObject *index = PyDict_New(), *distinct = PyList_New(0);
+    if (!codes || !index || !distinct)
+        goto done;
+    int64_t *code = (int64_t *)PyBytes_AS_STRING(codes), last_code = 0;
+    for (Py_ssize_t r = 0; r < n; r++) {
+        PyObject *text = items[r];
+        if (text != last) { /* (a run of one object, as a column of '' mostly is: no lookup) */
+            PyObject *known = PyDict_GetItemWithError(index, text);
+            if (known) {
+                last_code = PyLong_AsLongLong(known);
+            } else {
+                if (PyErr_Occurred())
+                    goto done;
+                if (!PyUnicode_Check(text)) {
+                    PyErr_Format(PyExc_TypeError, "expected str, got %.100s", Py_TYPE(text)->tp_name);
+                    goto done;
+                }
+                last_code = PyList_GET_SIZE(distinct);
+                PyObject *value = PyLong_FromLongLong(last_code);
+                int failed = !value || PyDict_SetItem(index, text, value) < 0 || PyList_Append(distinct, text) < 0;
+                Py_XDECREF(value);
+                if (failed)
+                    goto done;
+            }
+            last = text;
+        }
+        code[r] = last_code;
+    }
+    result = PyTuple_Pack(2, codes, distinct);
+done:
+    Py_XDECREF(codes);
+    Py_XDECREF(index);
+    Py_XDECREF(distinct);
+    Py_DECREF(seq);
+    return result;
+}
+
 PyDoc_STRVAR(shortcut_count_doc,
 "shortcut_count(values) -> int\n\n"
 "How many of the finite nonzero float64 values (a contiguous buffer) get their digits from the exact\n"
@@ -566,6 +656,7 @@ static PyObject *shortcut_count(PyObject *self, PyObject *obj)
 
 static PyMethodDef METHODS[] = {
     {"format_rows", (PyCFunction)(void (*)(void))format_rows, METH_VARARGS | METH_KEYWORDS, format_rows_doc},
+    {"text_codes", text_codes, METH_O, text_codes_doc},
     {"shortcut_count", shortcut_count, METH_O, shortcut_count_doc},
     {NULL, NULL, 0, NULL},
 };

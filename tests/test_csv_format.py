@@ -235,8 +235,8 @@ def random_table(rng, n):
     floats[rng.random(n) < 0.05] = -0.0
     columns = ["L", floats, rng.uniform(-100, 100, n), rng.integers(-2**63, 2**63 - 1, n, dtype=np.int64),
                rng.random(n) < 0.5, rng.integers(0, 16, n).astype(np.int32), reasons, list(reasons[::-1]),
-               np.full(n, np.inf), "R, quoted"]
-    kinds = ["s", "g", "g", "d", "d", "d", "s", "s", "g", "s"]
+               np.full(n, np.inf), "R, quoted", reasons.astype(str)]
+    kinds = ["s", "g", "g", "d", "d", "d", "s", "s", "g", "s", "s"]
     return columns, kinds
 
 

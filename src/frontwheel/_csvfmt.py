@@ -134,9 +134,13 @@ def _prepare(col, kind, c):
         return _integers(col, c)
     if isinstance(col, str):
         return None, _quoted([col])
-    values, index = _texts(col, c)
-    codes = np.fromiter(map(index.__getitem__, values), dtype=np.int64, count=len(values))
-    return codes, _quoted(index)
+    if isinstance(col, np.ndarray) and col.ndim != 1:
+        raise TypeError(f"column {c}: expected a 1-d sequence of str, got shape {col.shape}")
+    try:
+        codes, distinct = _csv.text_codes(col)
+    except TypeError as exc:
+        raise TypeError(f"column {c}: {exc}") from None
+    return np.frombuffer(codes, dtype=np.int64), _quoted(distinct)
 
 
 def _rows(prepared, kinds) -> int:
