@@ -205,6 +205,7 @@ def main() -> int:
     ok &= dask_row()
     ok &= loads_row()
     ok &= derive_row()
+    ok &= csv_row()
     return 0 if ok else 1
 
 
@@ -518,6 +519,107 @@ def loads_row(n=1000, baseline_states=20000) -> bool:
     print(f"  target: >= 50x faster per state than numpy.linalg.solve per state: {ratio:.0f}x "
           f"{'met' if ratio >= 50 else 'MISSED'}")
     return ratio >= 50 and agree <= 1e-9
+
+
+def csv_row(n=10**6, sample=20_000) -> bool:
+    """The CSV writer's formatting: rows/s of frontwheel._csvfmt.format_rows (compiled; blocks of cli.CHUNK rows,
+    as the CLI writes them, on its default threads) on a sweep's and a loads' table of n Chrono Sedan states (a grid
+    of wheel travel ±80 mm x rack ±40 mm; for the loads fz 3300 N, a lateral force ±4 kN along it), against today's
+    writer (the CLI's loop: csv.writer, a row at a time, each number through cli's _cell) on ``sample`` rows of the
+    same table, its time scaled to n.  The one-thread call's CPU time is printed too: on a shared machine the wall
+    time is what the formatter got of it.  Target (the CSV issue): >= 1 M rows/s on both tables."""
+    import csv
+    import io
+
+    from frontwheel import _csvfmt, cli, closure, geometry, loads
+
+    g = geometry.example("sedan")
+    side = int(np.sqrt(n))
+    n = side * (n // side)  # (the grid's)
+    travel, rack = np.linspace(-0.08, 0.08, side)[:, None], np.linspace(-0.04, 0.04, n // side)[None, :]
+    grid_t, grid_r = (1e3 * np.broadcast_to(a, (side, n // side)).ravel() for a in (travel, rack))
+    kinds_of = {"side": "s", "reason": "s", "ok": "d", "rank": "d"}
+
+    def sweep_table():
+        c = closure.solve(g, travel, rack, 1.0)
+        table = {"side": "L", "wheel_travel_mm": grid_t, "rack_mm": grid_r, "ok": np.ravel(c.ok),
+                 "reason": np.ravel(c.reason)}
+        for col, (key, factor, _, _) in cli.COLUMNS.items():
+            if col not in table and key is not None:
+                table[col] = np.ravel(np.asarray(c[key]) * factor)
+        return [col for col in cli.COLUMNS if col != "pitman_deg"], table
+
+    def loads_table():
+        c = closure.solve(g, travel, rack, 1.0, rates=False)
+        fy = np.broadcast_to(np.linspace(-4000.0, 4000.0, n // side)[None, :], c.alpha.shape)
+        ld = loads.solve(g, c, loads.spindle_loads(g, c, 3300.0, fy, wheel_weight=242.0))
+        ok, creason = np.ravel(c.ok), np.ravel(c.reason)
+        table = {"side": "L", "wheel_travel_mm": grid_t, "rack_mm": grid_r, "fz_N": np.full(grid_t.size, 3300.0),
+                 "fy_N": np.ravel(fy), "rank": np.ravel(ld.rank), "ok": np.ravel(ld.ok),
+                 "reason": np.where(ok, np.ravel(ld.reason), creason)}
+        cols = [col for col in cli.LOAD_COLUMNS if col not in ("pitman_deg", "dz_a_mm")]
+        for col in cols:
+            key = cli.LOAD_COLUMNS[col][0]
+            if col not in table:
+                table[col] = np.ravel(np.linalg.norm(ld[key[1:-1]], axis=-1) if key.startswith("|")
+                                      else np.asarray(ld[key], dtype=np.float64))
+        return cols, table
+
+    def todays_writer(cols, table, rows):
+        """The CLI's writer: csv.writer, a row at a time (cli._write's loop; _csvfmt._cell is cli's _cell)."""
+        out = io.StringIO()
+        w = csv.writer(out)
+        for k in rows:
+            row = []
+            for col in cols:
+                if col == "side":
+                    row.append("L")
+                elif kinds_of.get(col) == "d":
+                    row.append(int(table[col][k]))
+                elif col == "reason":
+                    row.append(table[col][k])
+                else:
+                    row.append(_csvfmt._cell(table[col][k]))
+            w.writerow(row)
+        return out.getvalue()
+
+    print(f"\nCSV formatting, Chrono Sedan: {n:.0e} rows of a sweep's and of a loads' table; "
+          f"{'compiled' if _csvfmt._csv is not None else 'NOT COMPILED (the Python fallback)'} formatter")
+    ok = True
+    for name, make in (("sweep", sweep_table), ("loads", loads_table)):
+        cols, table = make()
+        kinds = [kinds_of.get(col, "g") for col in cols]
+        columns = [table[col] for col in cols]
+
+        def blocks():
+            return [_csvfmt.format_rows([c if isinstance(c, str) else c[a:a + cli.CHUNK] for c in columns], kinds)
+                    for a in range(0, n, cli.CHUNK)]
+
+        cpu = []
+
+        def one_thread():
+            start = time.thread_time()
+            _csvfmt.format_rows(columns, kinds, threads=1)
+            cpu.append(time.thread_time() - start)
+
+        t_blocks, t_one, t_one_thread = best_times(blocks, lambda: _csvfmt.format_rows(columns, kinds), one_thread,
+                                                   rounds=3)
+        pick = np.sort(np.random.default_rng(2).choice(n, sample, replace=False))
+        start = time.perf_counter()
+        want = todays_writer(cols, table, pick)
+        t_today = (time.perf_counter() - start) / sample * n
+        got = _csvfmt.format_rows([c if isinstance(c, str) else c[pick] for c in columns], kinds)
+        rate = n / t_blocks
+        print(f"  {name} ({len(cols)} columns, {len(''.join(blocks())) / n:.0f} bytes a row): format_rows "
+              f"{rate / 1e6:.2f} M rows/s in blocks of {cli.CHUNK}, {n / t_one / 1e6:.2f} M rows/s in one call "
+              f"({n / t_one_thread / 1e6:.2f} on one thread, {n / min(cpu) / 1e6:.2f} per second of its CPU time); "
+              f"today's writer {n / t_today / 1e6:.3f} M rows/s "
+              f"({sample} rows, scaled): {t_today / t_blocks:.0f}x; the same text: {got == want}")
+        met = rate >= 1e6 and got == want
+        print(f"  target: >= 1 M rows/s ({name}): {rate / 1e6:.2f} M rows/s {'met' if met else 'MISSED'}")
+        ok &= met
+        columns = table = None  # (before the next table is made)
+    return ok
 
 
 if __name__ == "__main__":
