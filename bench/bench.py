@@ -7,8 +7,8 @@ SymPy expressions, and the memory-bandwidth floor: bytes in + out per
 sample at the ``np.copyto`` bandwidth measured in this run.  Each time is
 the best of several repeats on one thread; the machine is shared and noisy,
 so read the ratios.  The compiled builds' largest error against the
-30-digit reference is measured on a subset.  Exit status 1 if a target of
-the foundation issue is missed.
+30-digit reference is measured on a subset.  Exit status 1 if a target is
+missed.
 """
 from __future__ import annotations
 
@@ -43,10 +43,10 @@ BY_NAME = {s.name: s for s in SPECS}
 class Row:
     title: str
     kernels: tuple[str, ...]  # measured together, one call each, on the same inputs
-    targets: str = ""  # "frame": the targets of the foundation issue and issue 12; "angle": issue 12's
+    targets: str = ""  # "frame": the frame kernels' targets; "angle": the angle kernels' 
 
 
-# Every kernel whose result is an angle from atan2 or asin (issue 12: they were scalar loops over libm).
+# Every kernel whose result is an angle from atan2 or asin (vectorised inverse trigonometry, not scalar loops over libm).
 ANGLE_KERNELS = (("kingpin_theta_K", "(5)"), ("kingpin_rotation_angle", "(11)"), ("contact_travel_angle", "(12)"),
                  ("lower_arm_angle", "(16)"), ("upper_arm_angle", "(17)"), ("wheel_rotation_angles", "(40)"),
                  ("body_roll_angle", "(67)"))
@@ -183,16 +183,16 @@ def main() -> int:
                  f"{others[best_other] / strict:.1f}x"),
                 ("strict within 4x of the floor", strict / floor <= 4, f"{strict / floor:.2f}x"),
                 ("fast within 2x of the floor", fast / floor <= 2, f"{fast / floor:.2f}x"),
-                ("(issue 12) strict within 3x of the floor", strict / floor <= 3, f"{strict / floor:.2f}x"),
-                ("(issue 12) fast within 1.5x of the floor", fast / floor <= 1.5, f"{fast / floor:.2f}x"),
+                ("strict within 3x of the floor", strict / floor <= 3, f"{strict / floor:.2f}x"),
+                ("fast within 1.5x of the floor", fast / floor <= 1.5, f"{fast / floor:.2f}x"),
             ]
         elif row.targets == "angle":
             llvm = times.get(SYMENGINE)
             checks = [
-                ("(issue 12) strict within 6x of the floor", strict / floor <= 6, f"{strict / floor:.2f}x"),
-                (f"(issue 12) strict >= 3x faster than {SYMENGINE}", llvm is not None and llvm / strict >= 3,
+                ("strict within 6x of the floor", strict / floor <= 6, f"{strict / floor:.2f}x"),
+                (f"strict >= 3x faster than {SYMENGINE}", llvm is not None and llvm / strict >= 3,
                  f"{llvm / strict:.1f}x" if llvm is not None else "(not installed)"),
-                ("(issue 12) fast within 3x of the floor", fast / floor <= 3, f"{fast / floor:.2f}x"),
+                ("fast within 3x of the floor", fast / floor <= 3, f"{fast / floor:.2f}x"),
             ]
         else:
             continue
@@ -227,7 +227,7 @@ def chain_row(n=N) -> bool:
     result passed on, against the same chain of the generated NumPy, of sympy.lambdify(cse=True) and of
     SymEngine's Lambdify (one function per kernel, on the kernels' expressions); and, for the peers, the
     whole chain as one set of expressions (the intermediate results substituted: fused, which the
-    generated kernels are not).  Target (issue 10): the compiled chain >= 3x faster than the fastest
+    generated kernels are not).  Target: the compiled chain >= 3x faster than the fastest
     other chain of the same kernels."""
     specs = [BY_NAME[k] for k, _ in CHAIN]
     fed = {k: v for _, feeds in CHAIN for k, v in feeds.items()}
@@ -339,10 +339,10 @@ def closure_row(n=1000, baseline_states=200) -> bool:
     print(f"  frontwheel.closure.solve, {cores} threads (the default): {1 / t:12.0f} states/s ({t * 1e6:.2f} us/state), "
           f"all assembled: {bool(c.ok.all())}, worst link-length error {worst:.1e} m; the same as one thread's: {same}")
     threads_ok = same and (cores < 2 or t1 / t >= 1.8)
-    print(f"  target (issue 12): >= 1.8x on 2 cores: {t1 / t:.2f}x on {cores} "
+    print(f"  target: >= 1.8x on 2 cores: {t1 / t:.2f}x on {cores} "
           f"{'met' if threads_ok else 'MISSED'}")
     one_ok = 1 / t1 >= 2e6
-    print(f"  target (issue 12): one thread >= 2 M states/s (3x the 0.62 M of the issue's first run): "
+    print(f"  target: one thread >= 2 M states/s : "
           f"{1 / t1 / 1e6:.2f} M {'met' if one_ok else 'MISSED'}")
     threads_ok &= one_ok
     try:
@@ -383,7 +383,7 @@ def _sedan_grid(n, rows=None):
 
 def closure_growth_row() -> bool:
     """How the closure's cost grows: one call of closure.solve (default threads, no rates) at 10^4 ... 10^7
-    states of the Sedan grid.  Target (issue 12): linear, no cliff: the time per state at 10^5, 10^6 and
+    states of the Sedan grid.  Target: linear, no cliff: the time per state at 10^5, 10^6 and
     10^7 within 1.5x of each other (10^4 is below two threads' PARALLEL_MIN and shows the call's fixed cost)."""
     from frontwheel import closure
 
@@ -397,7 +397,7 @@ def closure_growth_row() -> bool:
               f"{per[e] / per[6]:.2f}x the per-state time at 10^6")
     spread = max(per[e] for e in (5, 6, 7)) / min(per[e] for e in (5, 6, 7))
     ok = spread <= 1.5
-    print(f"  target (issue 12): linear from 10^5 to 10^7 (per-state times within 1.5x): {spread:.2f}x "
+    print(f"  target: linear from 10^5 to 10^7 (per-state times within 1.5x): {spread:.2f}x "
           f"{'met' if ok else 'MISSED'}")
     return ok
 
@@ -406,7 +406,7 @@ def dask_row(n=10**7, block=10**6) -> bool:
     """The dask path against the threaded one on n states: closure.solve of a dask array of the wheel travel
     (blocks of ``block`` states, dask's threaded scheduler, each block on one thread) computing the toe-in,
     the camber and ok, against closure.solve of the NumPy arrays on the default threads (which solves every
-    field).  Target (issue 12): the dask path within 1.3x of the threaded one."""
+    field).  Target: the dask path within 1.3x of the threaded one."""
     try:
         import dask
         import dask.array as da
@@ -432,7 +432,7 @@ def dask_row(n=10**7, block=10**6) -> bool:
     print(f"  threaded closure.solve (every field): {n / t_thr / 1e6:.2f} M states/s; dask (toe-in, camber, ok): "
           f"{n / t_dask / 1e6:.2f} M states/s; the same values: {same}")
     ok = same and t_dask / t_thr <= 1.3
-    print(f"  target (issue 12): the dask path within 1.3x of the threaded one: {t_dask / t_thr:.2f}x "
+    print(f"  target: the dask path within 1.3x of the threaded one: {t_dask / t_thr:.2f}x "
           f"{'met' if ok else 'MISSED'}")
     return ok
 
@@ -470,7 +470,7 @@ def loads_row(n=1000, baseline_states=20000) -> bool:
     """The member loads (49)-(62): states/s of the generated block-by-block solution (the kernel member_loads)
     and of frontwheel.loads.solve (with the pivots and the vectors in body axes) on an n x n grid of (wheel
     travel, rack travel) with a lateral force varying along it, against numpy.linalg.solve of the same 15 x 15
-    system (the generated loads_system) state by state, on baseline_states of them.  Target (issue 11): >= 50x
+    system (the generated loads_system) state by state, on baseline_states of them.  Target: >= 50x
     faster per state on 10^6 states."""
     from frontwheel import closure, geometry, loads
 
@@ -524,71 +524,60 @@ def loads_row(n=1000, baseline_states=20000) -> bool:
 def csv_row(n=10**6, sample=20_000) -> bool:
     """The CSV writer's formatting: rows/s of frontwheel._csvfmt.format_rows (compiled; blocks of cli.CHUNK rows,
     as the CLI writes them, on its default threads) on a sweep's and a loads' table of n Chrono Sedan states (a grid
-    of wheel travel ±80 mm x rack ±40 mm; for the loads fz 3300 N, a lateral force ±4 kN along it), against today's
-    writer (the CLI's loop: csv.writer, a row at a time, each number through cli's _cell) on ``sample`` rows of the
-    same table, its time scaled to n.  The one-thread call's CPU time is printed too: on a shared machine the wall
-    time is what the formatter got of it.  Target (the CSV issue): >= 1 M rows/s on both tables."""
+    of wheel travel ±80 mm x rack ±40 mm; for the loads fz 3300 N, a lateral force ±4 kN along it), against the
+    writer it replaces (csv.writer, a row at a time, each number through _cell) on ``sample`` rows of the same
+    table, its time scaled to n.  The one-thread call's CPU time is printed too: on a shared machine the wall
+    time is what the formatter got of it.  Target: >= 1 M rows/s on both tables."""
     import csv
     import io
 
     from frontwheel import _csvfmt, cli, closure, geometry, loads
+    from frontwheel.model import Corner
 
     g = geometry.example("sedan")
     side = int(np.sqrt(n))
     n = side * (n // side)  # (the grid's)
     travel, rack = np.linspace(-0.08, 0.08, side)[:, None], np.linspace(-0.04, 0.04, n // side)[None, :]
     grid_t, grid_r = (1e3 * np.broadcast_to(a, (side, n // side)).ravel() for a in (travel, rack))
-    kinds_of = {"side": "s", "reason": "s", "ok": "d", "rank": "d"}
+    corner = Corner(g)
+
+    def solved_columns(columns, loads_too):
+        """The CLI's columns of the grid's states, solved as the CLI solves a block: {column: values}."""
+        c = closure.solve(corner, grid_t / 1e3, grid_r / 1e3, 1.0, rates=not loads_too)
+        ld = None
+        if loads_too:
+            fz, fy = np.full(n, 3300.0), np.tile(np.linspace(-4000.0, 4000.0, n // side), side)
+            ld = loads.solve(corner, c, loads.spindle_loads(corner, c, fz, fy, wheel_weight=242.0))
+            inputs = {"travel": grid_t, "steering": grid_r, "fz": fz, "fy": fy}
+        else:
+            inputs = {"travel": grid_t, "steering": grid_r}
+        block = cli.Block(corner, c, ld, inputs, grid_r / 1e3, 1.0, False)
+        cols = [col for col, column in columns.items() if column.written(False, False)]
+        values = {col: columns[col].value.values(block) for col in cols}
+        values = {col: v if isinstance(v, (str, np.ndarray)) else np.asarray(v, dtype=str) for col, v in values.items()}
+        return cols, values, [columns[col].value.kind for col in cols]
 
     def sweep_table():
-        c = closure.solve(g, travel, rack, 1.0)
-        table = {"side": "L", "wheel_travel_mm": grid_t, "rack_mm": grid_r, "ok": np.ravel(c.ok),
-                 "reason": np.ravel(c.reason)}
-        for col, (key, factor, _, _) in cli.COLUMNS.items():
-            if col not in table and key is not None:
-                table[col] = np.ravel(np.asarray(c[key]) * factor)
-        return [col for col in cli.COLUMNS if col != "pitman_deg"], table
+        return solved_columns(cli.COLUMNS, False)
 
     def loads_table():
-        c = closure.solve(g, travel, rack, 1.0, rates=False)
-        fy = np.broadcast_to(np.linspace(-4000.0, 4000.0, n // side)[None, :], c.alpha.shape)
-        ld = loads.solve(g, c, loads.spindle_loads(g, c, 3300.0, fy, wheel_weight=242.0))
-        ok, creason = np.ravel(c.ok), np.ravel(c.reason)
-        table = {"side": "L", "wheel_travel_mm": grid_t, "rack_mm": grid_r, "fz_N": np.full(grid_t.size, 3300.0),
-                 "fy_N": np.ravel(fy), "rank": np.ravel(ld.rank), "ok": np.ravel(ld.ok),
-                 "reason": np.where(ok, np.ravel(ld.reason), creason)}
-        cols = [col for col in cli.LOAD_COLUMNS if col not in ("pitman_deg", "dz_a_mm")]
-        for col in cols:
-            key = cli.LOAD_COLUMNS[col][0]
-            if col not in table:
-                table[col] = np.ravel(np.linalg.norm(ld[key[1:-1]], axis=-1) if key.startswith("|")
-                                      else np.asarray(ld[key], dtype=np.float64))
-        return cols, table
+        return solved_columns(cli.LOAD_COLUMNS, True)
 
-    def todays_writer(cols, table, rows):
-        """The CLI's writer: csv.writer, a row at a time (cli._write's loop; _csvfmt._cell is cli's _cell)."""
+    def todays_writer(cols, table, kinds, rows):
+        """The writer the formatter replaces: csv.writer, a row at a time, each number through _cell."""
         out = io.StringIO()
         w = csv.writer(out)
         for k in rows:
-            row = []
-            for col in cols:
-                if col == "side":
-                    row.append("L")
-                elif kinds_of.get(col) == "d":
-                    row.append(int(table[col][k]))
-                elif col == "reason":
-                    row.append(table[col][k])
-                else:
-                    row.append(_csvfmt._cell(table[col][k]))
-            w.writerow(row)
+            w.writerow([table[col] if isinstance(table[col], str) else int(table[col][k]) if kind == "d"
+                        else table[col][k] if kind == "s" else _csvfmt._cell(table[col][k])
+                        for col, kind in zip(cols, kinds)])
         return out.getvalue()
 
     print(f"\nCSV formatting, Chrono Sedan: {n:.0e} rows of a sweep's and of a loads' table; "
           f"{'compiled' if _csvfmt._csv is not None else 'NOT COMPILED (the Python fallback)'} formatter")
     ok = True
     for name, make in (("sweep", sweep_table), ("loads", loads_table)):
-        cols, table = make()
-        kinds = [kinds_of.get(col, "g") for col in cols]
+        cols, table, kinds = make()
         columns = [table[col] for col in cols]
 
         def blocks():
@@ -606,14 +595,14 @@ def csv_row(n=10**6, sample=20_000) -> bool:
                                                    rounds=3)
         pick = np.sort(np.random.default_rng(2).choice(n, sample, replace=False))
         start = time.perf_counter()
-        want = todays_writer(cols, table, pick)
+        want = todays_writer(cols, table, kinds, pick)
         t_today = (time.perf_counter() - start) / sample * n
         got = _csvfmt.format_rows([c if isinstance(c, str) else c[pick] for c in columns], kinds)
         rate = n / t_blocks
         print(f"  {name} ({len(cols)} columns, {len(''.join(blocks())) / n:.0f} bytes a row): format_rows "
               f"{rate / 1e6:.2f} M rows/s in blocks of {cli.CHUNK}, {n / t_one / 1e6:.2f} M rows/s in one call "
               f"({n / t_one_thread / 1e6:.2f} on one thread, {n / min(cpu) / 1e6:.2f} per second of its CPU time); "
-              f"today's writer {n / t_today / 1e6:.3f} M rows/s "
+              f"csv.writer loop {n / t_today / 1e6:.3f} M rows/s "
               f"({sample} rows, scaled): {t_today / t_blocks:.0f}x; the same text: {got == want}")
         met = rate >= 1e6 and got == want
         print(f"  target: >= 1 M rows/s ({name}): {rate / 1e6:.2f} M rows/s {'met' if met else 'MISSED'}")

@@ -6,7 +6,6 @@ import math
 import os
 import threading
 import time
-import types
 from fractions import Fraction
 
 import numpy as np
@@ -316,40 +315,27 @@ def test_bad_tables_are_refused_alike():
 
 # --- real sweeps: byte for byte what the CLI's writer writes ----------------------------------------
 
-def cli_run_and_table(monkeypatch, tmp_path, argv):
-    """Run the CLI (its own writer) on argv; return the CSV it wrote and the table it wrote it from: each
-    column's values as its writer was given them (the numbers before its formatting, ok and rank as integers,
-    side and reason as text)."""
-    values, rows = [], []
-    cell = cli._cell
+def cli_run(monkeypatch, tmp_path, argv, formatter="compiled"):
+    """Run the CLI on argv with its formatter ``formatter`` ("compiled" on its default threads: one for
+    a block under PARALLEL_MIN rows, "two threads" on every block, or
+    "python": the pure-Python twin, csv.writer row by row, where the extension is not built); return the CSV's
+    bytes and the blocks its writer formatted (columns, kinds)."""
+    blocks = []
+    with monkeypatch.context() as m:
+        if formatter == "python":
+            m.setattr(_csvfmt, "_csv", None)
+        elif formatter == "two threads":
+            m.setattr(_csvfmt, "PARALLEL_MIN", 1)
+        real = cli.format_rows
 
-    def recording_cell(v):
-        values.append(v)
-        return cell(v)
+        def recording(columns, kinds):
+            blocks.append((columns, kinds))
+            return real(columns, kinds)
 
-    def recording_writer(f):
-        w = csv.writer(f)
-
-        class Writer:
-            def writerow(self, row):
-                rows.append(list(row))
-                return w.writerow(row)
-        return Writer()
-
-    monkeypatch.setattr(cli, "_cell", recording_cell)
-    monkeypatch.setattr(cli, "csv", types.SimpleNamespace(writer=recording_writer))
-    out = tmp_path / "out.csv"
-    assert cli.main([*argv, "--csv", str(out)]) == 0
-    header, body = rows[0], rows[1:]
-    text_kinds = {"side": "s", "reason": "s", "ok": "d", "rank": "d"}
-    kinds = [text_kinds.get(name, "g") for name in header]
-    it = iter(values)
-    table = [[next(it) if kind == "g" else cell for kind, cell in zip(kinds, row)] for row in body]
-    assert next(it, None) is None and all(type(v) is np.float64 for v in values)
-    columns = [np.array(c, dtype=np.float64) if k == "g" else np.array(c) if k == "d" else list(c)
-               for c, k in zip(zip(*table), kinds)]
-    assert all(type(v) is str for c, k in zip(columns, kinds) if k == "s" for v in c)
-    return out.read_bytes(), header, columns, kinds
+        m.setattr(cli, "format_rows", recording)
+        out = tmp_path / f"out-{formatter.replace(' ', '-')}.csv"
+        assert cli.main([*argv, "--csv", str(out)]) == 0
+    return out.read_bytes(), blocks
 
 
 REAL_SWEEPS = {
@@ -372,24 +358,23 @@ REAL_SWEEPS = {
 
 
 @pytest.mark.parametrize("name", REAL_SWEEPS)
-def test_real_sweeps_are_byte_identical_to_the_clis_writer(name, monkeypatch, tmp_path):
+def test_real_sweeps_are_byte_identical_to_the_python_writer(name, monkeypatch, tmp_path):
     """The Chrono Sedan and the HMMWV (Pitman steering), sweep and loads, both sides, states that fail with their
-    reasons: the compiled formatter (one thread and two) and the Python one, given the table the CLI's writer was
-    given, write the CSV it wrote, byte for byte."""
-    written, header, columns, kinds = cli_run_and_table(monkeypatch, tmp_path, REAL_SWEEPS[name])
-    head = io.StringIO()
-    csv.writer(head).writerow(header)
-    head = head.getvalue()
-    for got in (_csvfmt.format_rows(columns, kinds, threads=1), _csvfmt.format_rows(columns, kinds, threads=2),
-                _csvfmt.format_rows_python(columns, kinds)):
-        assert (head + got).encode("utf-8") == written
-    reasons = columns[header.index("reason")]
+    reasons: the CLI's CSV written by the compiled formatter (on one thread, and on two) is the CSV
+    the pure-Python writer (csv.writer, a row at a time, ten digits a number) writes, byte for byte."""
+    argv = REAL_SWEEPS[name]
+    written, blocks = cli_run(monkeypatch, tmp_path, argv)
+    for formatter in ("two threads", "python"):
+        assert cli_run(monkeypatch, tmp_path, argv, formatter)[0] == written, formatter
+    header = [c[0] for c in blocks[0][0]]
+    reasons = [r for columns, _ in blocks[1:] for r in columns[header.index("reason")]]
     if "failures" in name:
         assert any(reasons) and not all(reasons), "the case must have states that fail and states that do not"
     else:
         assert not any(reasons)
     if name.startswith("hmmwv"):
         assert "pitman_deg" in header
-    g = np.concatenate([c for c, k in zip(columns, kinds) if k == "g"])
+    g = np.concatenate([np.asarray(c, dtype=np.float64) for columns, kinds in blocks[1:]
+                        for c, k in zip(columns, kinds) if k == "g"])
     finite = g[np.isfinite(g) & (g != 0)]
     assert _csv.shortcut_count(finite) >= 0.999 * finite.size  # the sweeps' numbers take the shortcut

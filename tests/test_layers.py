@@ -11,7 +11,7 @@ ROOT = "frontwheel"  # the package itself: the compiled kernels (fw.closure_outp
 
 # Lowest first; a module may import only modules of the layers before its own.
 LAYERS = [
-    ["frontwheel._startup", "frontwheel._equations", "frontwheel.numpy", "frontwheel.fast"],
+    ["frontwheel._startup", "frontwheel._equations", "frontwheel.numpy", "frontwheel.fast", "frontwheel._csvfmt"],
     ["frontwheel._dask"],
     ["frontwheel.hardpoints"],
     ["frontwheel.io._files", "frontwheel.paper", "frontwheel._fields"],

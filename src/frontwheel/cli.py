@@ -31,9 +31,7 @@ is incomplete.
 from __future__ import annotations
 
 import argparse
-import csv
 import dataclasses
-import io
 import errno
 import math
 import os
@@ -47,6 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from frontwheel import _startup, closure
+from frontwheel._csvfmt import format_rows
 from frontwheel.geometry import EXAMPLES, GeometryError, MissingRadius, pitman_from_chrono
 from frontwheel.io import load as load_hardpoints
 from frontwheel.model import Corner
@@ -60,7 +59,8 @@ DEG = 180 / math.pi
 #
 # A column of the CSV: its unit, what it is and its sign, and how its value comes from a block of solved states
 # (one of the value kinds below: a field of the closure or the loads times a factor, a vector field's magnitude,
-# an input as given, ...).  `sweep` writes COLUMNS, `loads` LOAD_COLUMNS; a column with ``only`` is written for a
+# an input as given, ...); its ``kind`` is the cell's for the formatter (frontwheel._csvfmt: "g" a number, "d" an
+# integer, "s" text).  `sweep` writes COLUMNS, `loads` LOAD_COLUMNS; a column with ``only`` is written for a
 # Pitman linkage ("pitman") or with --ball-joint ("ball_joint") alone.
 
 
@@ -86,6 +86,8 @@ class Block:
 class Field:
     """A field of the closure's result or the loads' (``of``), times ``factor`` (1e3 for mm, DEG for degrees)."""
 
+    kind = "g"
+
     name: str
     factor: float = 1.0
     of: str = "closure"
@@ -98,6 +100,8 @@ class Field:
 class Magnitude:
     """The length of a vector field of the loads (a force's resultant)."""
 
+    kind = "g"
+
     name: str
     of: str = "loads"
 
@@ -108,6 +112,8 @@ class Magnitude:
 @dataclass(frozen=True)
 class Input:
     """One of the command's inputs as given: "steering" (the --rack or --pitman value), "fz", "fy"."""
+
+    kind = "g"
 
     name: str
 
@@ -120,6 +126,8 @@ class Travel:
     """A travel: the --travel input as given where it is this one (the wheel centre's, or with --ball-joint the
     lower ball joint's: ``ball_joint``), which the closure meets within 1e-9 mm; else the closure's field, times
     ``factor``, as solved."""
+
+    kind = "g"
 
     name: str
     factor: float
@@ -134,6 +142,8 @@ class Rack:
     """The rack's travel in mm: the --rack input as given; for a Pitman linkage, the steering link's along body y
     at the arm's angle."""
 
+    kind = "g"
+
     def values(self, block):
         if block.corner.pitman:
             return 1e3 * block.corner.steering.link_translation(block.steering)[..., 1]
@@ -144,35 +154,43 @@ class Rack:
 class Side:
     """The wheel, L or R (--side)."""
 
+    kind = "s"
+
     def values(self, block):
-        return ["L" if block.side > 0 else "R"] * len(block.inputs["travel"])
+        return "L" if block.side > 0 else "R"  # (the text of every row)
 
 
 @dataclass(frozen=True)
 class Flag:
     """A boolean field of the closure's result or the loads' (``of``), as 1 or 0."""
 
+    kind = "d"
+
     name: str
     of: str = "closure"
 
     def values(self, block):
-        return ["1" if v else "0" for v in np.asarray(block.result(self.of)[self.name]).tolist()]
+        return np.asarray(block.result(self.of)[self.name], dtype=bool)
 
 
 @dataclass(frozen=True)
 class Count:
     """A whole-number field of the closure's result or the loads' (``of``)."""
 
+    kind = "d"
+
     name: str
     of: str = "loads"
 
     def values(self, block):
-        return [str(int(v)) for v in np.asarray(block.result(self.of)[self.name]).tolist()]
+        return np.asarray(block.result(self.of)[self.name], dtype=np.int64)
 
 
 @dataclass(frozen=True)
 class Reason:
     """Why a state is not ok: the closure's reason where it did not assemble, else the loads' (if any)."""
+
+    kind = "s"
 
     def values(self, block):
         c = block.closure
@@ -238,7 +256,6 @@ COLUMNS = {
     "reason": Column("", "why not, with the offending constraint's value; empty if ok", Reason()),
 }
 CHUNK = 1 << 16  # states solved at a time
-ROWS = 1 << 12  # rows formatted at a time
 
 
 def _loads(name, doc, unit="N"):
@@ -605,7 +622,8 @@ def _write(columns, corner, args, pitman, grid, f):
                         else (total > 200_000 and _is_terminal(sys.stderr)))
     cols = [(name, c) for name, c in columns.items() if c.written(pitman, args.ball_joint)]
     failed = 0
-    f.write(format_rows([[name] for name, _ in cols]))
+    kinds = [column.value.kind for _, column in cols]
+    f.write(format_rows([[name] for name, _ in cols], ["s"] * len(cols)))
     for start in range(0, total, CHUNK):
         _stop_if_asked()
         sl = slice(start, min(start + CHUNK, total))
@@ -617,29 +635,11 @@ def _write(columns, corner, args, pitman, grid, f):
             inputs = dict(zip(("travel", "steering", "fz", "fy"), (m[sl] for m in mesh)))
             block = Block(corner, c, ld, inputs, steering[sl], side, args.ball_joint)
             values = [column.value.values(block) for _, column in cols]
-        for lo in range(0, sl.stop - sl.start, ROWS):
-            f.write(format_rows([v[lo:lo + ROWS] for v in values]))
+        f.write(format_rows(values, kinds))
         failed += int(np.count_nonzero(~np.asarray((c if ld is None else ld).ok)))
         progress.update(sl.stop - sl.start)
     progress.close()
     return failed, total
-
-
-def format_rows(columns) -> str:
-    """The CSV text of a block of rows, given by column: each column a float64 array (a number in each cell, as
-    :func:`_cell` writes it) or a list of str (text, quoted where it must be); every row ends with CRLF, as the csv
-    module's writer ends it.  One function for every row the command line writes, so that a compiled formatter
-    can take its place."""
-    cells = [[_cell(v) for v in c.tolist()] if isinstance(c, np.ndarray) else c for c in columns]
-    text = io.StringIO()
-    csv.writer(text).writerows(zip(*cells))
-    return text.getvalue()
-
-
-def _cell(v) -> str:
-    """A number as a CSV cell: ten significant digits, empty where it is not finite, a negative zero
-    (a force that is exactly nothing, from a product with a minus sign) written as 0."""
-    return "" if not math.isfinite(v) else f"{v + 0.0:.10g}"
 
 
 class Parser(argparse.ArgumentParser):
