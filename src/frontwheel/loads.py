@@ -52,6 +52,7 @@ from frontwheel._fields import Fields
 from frontwheel.closure import Closure
 from frontwheel.hardpoints import LIMITS, DoubleWishbone
 from frontwheel.model import Corner
+from frontwheel.paper import unit
 
 __all__ = ["solve", "spindle_loads", "corner", "check_road_forces", "Loads", "OUTPUTS", "UNKNOWNS", "RANK_TOLERANCE"]
 
@@ -199,10 +200,6 @@ def spindle_loads(corner: Corner | DoubleWishbone, state, fz, fy=0.0, *, rolling
                                                     ("M_Wz_r", moment[..., 1]))}
 
 
-def _unit(v):
-    return v / np.linalg.norm(v, axis=-1, keepdims=True)
-
-
 def solve(corner: Corner | DoubleWishbone, state, forces) -> Loads:
     """The member loads at every state.
 
@@ -295,8 +292,8 @@ def solve(corner: Corner | DoubleWishbone, state, forces) -> Loads:
 
     lazy = dict(reason=why, pivot_upright=lambda: one(np.sqrt(up2)), pivot_spring=lambda: one(np.sqrt(sp2)),
                 determined=which_determined, lower_ball_joint=in_body("L", [0, 1, 2]), upper_ball_joint=in_body("U", [3, 4]),
-                tie_rod=lambda: one(x[..., 5, None] * _unit(s["I"] - s["H"])),
-                spring=lambda: one(-x[..., 14, None] * _unit(q - s["P"])),
+                tie_rod=lambda: one(x[..., 5, None] * unit(s["I"] - s["H"])),
+                spring=lambda: one(-x[..., 14, None] * unit(q - s["P"])),
                 lower_pivot=in_body("L", [6, 7, 8]), upper_pivot=in_body("U", [11, 12]))
     return Loads({k: one(v) for k, v in out.items()}, corner, lazy)
 

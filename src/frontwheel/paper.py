@@ -70,17 +70,18 @@ class _Points(dict):
         return type(self), (dict(self),)
 
 
-def _unit(v):
-    return v / np.linalg.norm(v)
+def unit(v):
+    """v over its length, along the last axis (a vector, or an array of vectors)."""
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
 
 
 def _axis_angles(front, back):
-    d = _unit(front - back)
+    d = unit(front - back)
     return math.atan2(d[1], d[0]), math.atan2(d[2], math.hypot(d[0], d[1]))
 
 
 def _foot(p, a, b):
-    d = _unit(a - b)
+    d = unit(a - b)
     return b + d * (d @ (p - b))
 
 
@@ -96,7 +97,7 @@ def describe(g: DoubleWishbone) -> PaperGeometry:
     c = _foot(g.upper_ball, g.upper_front, g.upper_back) - o
     l_L, l_U = float(np.linalg.norm(P["a"])), float(np.linalg.norm(P["b"] - c))
     a, b = P["a"], P["b"]
-    kp = _unit(b - a)
+    kp = unit(b - a)
     lam, gamma = math.atan2(-kp[1], kp[2]), math.atan2(-kp[0], kp[2])
     theta_K = float(fw.kingpin_theta_K(gamma, lam))
     m_K = fw.kingpin_frame(lam, theta_K)
@@ -117,7 +118,7 @@ def describe(g: DoubleWishbone) -> PaperGeometry:
     gh_K = m_K @ (P["h"] - g_pt)
     phi_kh = math.atan2(-gh_K[0], gh_K[1]) - alpha_K  # from the spindle JK's projection, as (10) turns it
     phi_kh = math.atan2(math.sin(phi_kh), math.cos(phi_kh))
-    down = _unit(np.array([0.0, 0.0, -1.0]) + s * s[2])  # in the wheel plane, towards the road
+    down = unit(np.array([0.0, 0.0, -1.0]) + s * s[2])  # in the wheel plane, towards the road
     e = P["k"] + g.wheel_radius * down
     pts = dict(P, c=c, j=j, g=g_pt, e=e)
     theta_oa = float(fw.lower_arm_angle(*a, theta_L, phi_L, l_L))
