@@ -13,8 +13,9 @@ body's motion is fed back as speed and slip angle, or as translation and rotatio
 that diagram from what each audited equation consumes and produces, not by hand; ``generated/FIG22.md``
 (template FIG22.md.j2) draws it as a Mermaid flowchart.
 
-What is data here, stated once: ``BLOCKS``, the paper's block labels and the equations each groups,
-with the reason and §5's words for it; ``STATED``, every relation §5 states, in its words, with its
+What is data here, stated once: ``BLOCKS``, the paper's block labels, with the reason and §5's words
+for each (the equations each groups name it where they are registered, ``block=`` of
+``derive.model.equation``); ``STATED``, every relation §5 states, in its words, with its
 line; ``INLINE``, a relation of the model that no signature shows; ``ALIASES``, one quantity under two
 names; ``EXTERNAL``, what the inputs that no equation produces are (steering, body motion, road, the
 links' own motion, vehicle data); ``OUTSIDE``, Fig. 22's nodes beyond the front wheel system.
@@ -114,56 +115,80 @@ class Block:
     text: Text | None = None  # §5's words for it (None: a block of the model §5 names none for)
 
 
-# Fig. 22's blocks (§5, lines 827-831 of irie-ueda-1967.txt), each equation in exactly one.
+def _placed() -> dict:
+    """{block id: the equations registered to it (``block=`` of derive.model.equation), in number order}."""
+    from derive.model import registered
+
+    out = {}
+    for r in registered().values():
+        out.setdefault(r.block, []).append(r.number)
+    return {k: tuple(v) for k, v in out.items()}
+
+
+_PLACED = _placed()
+
+
+def block(id, labels, title, reason, **kw) -> Block:
+    """A block of Fig. 22 with the equations the model registers to it."""
+    return Block(id, labels, title, _PLACED.get(id, ()), reason, **kw)
+
+
+# Fig. 22's blocks (§5, lines 827-831 of irie-ueda-1967.txt); each equation names its block where it is
+# registered (derive.model.equation), so is in exactly one.
 BLOCKS: tuple[Block, ...] = (
-    Block("frames", (), "coordinate frames", (1, 2, 3, 4, 5, 6, 7),
+    block("frames", (), "coordinate frames",
           "§2's transformations, the language every block is written in; Fig. 22 draws no block for them"),
-    Block("S", ("[S]",), "ground steer angle", (8,), "§5: the steering mechanism [S] gives the ground steer angle",
+    block("S", ("[S]",), "ground steer angle", "§5: the steering mechanism [S] gives the ground steer angle",
           text=_STEERING),
-    Block("K", ("[K]",), "ground camber", (9,), "§5: the steering mechanism [K] gives the ground camber",
+    block("K", ("[K]",), "ground camber", "§5: the steering mechanism [K] gives the ground camber",
           text=_STEERING),
-    Block("R", ("[R]",), "kingpin rotation angle", (10, 11, 18),
+    block("R", ("[R]",), "kingpin rotation angle",
           "§5: the steering mechanism [R] gives the kingpin rotation angle; the spindle about the kingpin (10) and "
           "the tie rod H→I (18), the link through which steering turns the kingpin, are that mechanism",
           text=_STEERING),
-    Block("V", ("[V]",), "front wheel speed", (12, 14),
+    block("V", ("[V]",), "front wheel speed",
           "§5: the speed condition [V], the front wheel's speed: the contact centre's velocity, its direction (12) "
           "and magnitude (14)", text=_SPEED),
-    Block("B", ("[B]",), "front slip angle", (15,), "§5: the speed condition [B], the front slip angle", text=_SPEED),
-    Block("Q", ("[Q]",), "wheel spin rate", (13,), "§5: the speed condition [Q], the wheel's spin rate", text=_SPEED),
-    Block("tyre_forces", (), "road forces on the tyre", (23, 24, 25, 26, 63, 64, 65),
+    block("B", ("[B]",), "front slip angle", "§5: the speed condition [B], the front slip angle", text=_SPEED),
+    block("Q", ("[Q]",), "wheel spin rate", "§5: the speed condition [Q], the wheel's spin rate", text=_SPEED),
+    block("tyre_forces", (), "road forces on the tyre",
           "the four forces of §4.1 and their laws (§4.5), which §5's text names no block for: they enter Fig. 22's "
           "tyre deformation and equations of motion"),
-    Block("T", ("[T]",), "tyre deformation", (27, 28), "§5: the tyre deformation mechanism [T], the deformations",
+    block("T", ("[T]",), "tyre deformation", "§5: the tyre deformation mechanism [T], the deformations",
           text=_TYRE),
-    Block("R_c", ("[R_c]",), "effective radius", (29,),
+    block("R_c", ("[R_c]",), "effective radius",
           "§5: the tyre deformation mechanism [R_c], the effective radius r_e (r_c is the OCR's r_e)", text=_TYRE),
-    Block("E1", ("[E']",), "contact centre", (30,), "§5: the contact-point formula [E'], the deformed contact centre",
+    block("E1", ("[E']",), "contact centre", "§5: the contact-point formula [E'], the deformed contact centre",
           text=_POINTS),
-    Block("E2", ("[E'']", "[E''']", "[E*]"), "points of action", (31, 32, 33),
+    block("E2", ("[E'']", "[E''']", "[E*]"), "points of action",
           "§5: the contact-point formulas [E''], [E'''], [E*], where N, C and R, S_C act; one model function "
           "computes the three, so they are one block", text=_POINTS),
-    Block("road_plane", (), "body roll from the road", (67,),
+    block("road_plane", (), "body roll from the road",
           "the relation of §4.5 between the body's roll and both contact centres on a flat road, through which "
           "Fig. 22's body motion meets the road"),
-    Block("M_a", ("[M_a]",), "steering gyroscopic moment", (41, 42, 43), "§5: the gyroscopic moment [M_a]", text=_GYRO),
-    Block("M_p", ("[M_p]",), "roll gyroscopic moment", (44, 45, 46, 47, 48),
+    block("M_a", ("[M_a]",), "steering gyroscopic moment", "§5: the gyroscopic moment [M_a]", text=_GYRO),
+    block("M_p", ("[M_p]",), "roll gyroscopic moment",
           "§5: the gyroscopic moment [M_p] (M_ψ; p the OCR's ψ)", text=_GYRO),
-    Block("A", ("[A]",), "arms' angles and spring seat", (16, 17, 22),
+    block("A", ("[A]",), "arms' angles and spring seat",
           "§5: [A], the arms, between the links' motion and the spring length: their angles and the seat P on OA",
           text=_SPRING),
-    Block("L_s", ("[L_s]",), "spring length", (19, 20, 21), "§5: [L_s], the spring's direction, length and deflection",
+    block("L_s", ("[L_s]",), "spring length", "§5: [L_s], the spring's direction, length and deflection",
           text=_SPRING),
-    Block("F_s", ("[F_s]",), "spring force", (66,), "§5: [F_s], the suspension spring's force", text=_SPRING),
-    Block("wheel", ("equations of motion",), "wheel", (34, 35, 36, 37, 38, 39, 40),
+    block("F_s", ("[F_s]",), "spring force", "§5: [F_s], the suspension spring's force", text=_SPRING),
+    block("wheel", ("equations of motion",), "wheel",
           "§5: the links' equations of motion, the wheel's: its translation (34)-(36), rotation (37)-(39) and "
           "the rotation angles they balance (40)", motion=True, text=_MOTION),
-    Block("kingpin", ("equations of motion",), "kingpin part", (49, 50, 51, 52, 53, 54),
+    block("kingpin", ("equations of motion",), "kingpin part",
           "§5: the links' equations of motion, the kingpin part's (§4.3)", motion=True, text=_MOTION),
-    Block("arms", ("equations of motion",), "arms", (55, 56, 57, 58, 59, 60, 61, 62),
+    block("arms", ("equations of motion",), "arms",
           "§5: the links' equations of motion, the arms' (§4.4), whose axes pass the loads to the body", motion=True,
           text=_MOTION),
 )
+
+_UNPLACED = sorted(set(_PLACED) - {b.id for b in BLOCKS})
+if _UNPLACED:
+    raise ValueError(f"equations registered to blocks derive.graph.BLOCKS does not have: "
+                     f"{ {k: _PLACED[k] for k in _UNPLACED} }")
 
 # One quantity under two names: {name: (the name it is drawn as, why)}.
 ALIASES = {

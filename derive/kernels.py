@@ -1,12 +1,14 @@
-"""Kernel specs: one line per kernel, made from its model function.
+"""Kernel specs, made from their model functions.
 
-A spec's interface is its model function's (``derive.model.symbolic``): the parameters are its
-inputs in call order (symbol-table names, so each carries its meaning, unit and physical domain),
-the function's name is the kernel's, the first line of its docstring the summary, and its return
-annotation names the output in the symbol table (meaning and unit).  ``kernel()`` adds only what the
-function cannot say: the equations the kernel implements, a remark on its result, where its tests
-sample wider than the physical domain.  The closure's kernels share one argument list and override
-it (``_closure_specs``).
+A model function that is its equation's kernel says so where it registers the equation (``kernel=`` of
+``derive.model.equation``); this module makes the specs of those, and of the kernels that are no one
+equation's (the member loads' solution and system, the closure's family).  A spec's interface is its model
+function's (``derive.model.symbolic``): the parameters are its inputs in call order (symbol-table names, so
+each carries its meaning, unit and physical domain), the function's name is the kernel's, the first line of
+its docstring the summary, and its return annotation names the output in the symbol table (meaning and
+unit).  ``kernel()`` adds only what the function cannot say (its registration's options): the equations the
+kernel implements, a remark on its result, where its tests sample wider than the physical domain.  The
+closure's kernels share one argument list and override it (``_closure_specs``).
 """
 from __future__ import annotations
 
@@ -15,8 +17,8 @@ from dataclasses import dataclass, replace
 import sympy
 
 from derive import dag
-from derive.model import closure, frames, geometry, gyro, laws, loads, motion, wheel
-from derive.symbols import ANY_ANGLE, BY_NAME, FULL_LOCK, POINTS, sym
+from derive.model import closure, loads, registered
+from derive.symbols import ANY_ANGLE, BY_NAME, POINTS, sym
 
 
 @dataclass(frozen=True)
@@ -167,14 +169,6 @@ def kernel(model, *equations, name=None, note="", rename=None, notes=None, any_a
                       any_angle=any_angle, widen=widen, returns=model.outputs).check()
 
 
-_CONTACT = {"x_e": "x coordinate (xyz frame of the wheel system) of the tyre contact centre: E' of (30) "
-                   "with the tyre deformed, E without",
-            "y_e": "y coordinate (xyz frame, outward) of the tyre contact centre: E' of (30), or E"}
-_RENAME_CONTACT = {"x_e_p": "x_e", "y_e_p": "y_e"}  # the kernels take the contact centre E' or E
-# The ground angles are atan2 of a spindle's components, ill-conditioned as the spindle nears the road
-# normal: tested to a few ulp where the wheel is a wheel (camber, roll and pitch within ±30°).
-_WHEEL_ON_ROAD = {"sigma": (-0.5, 0.5), "psi": (-0.5, 0.5), "phi": (-0.5, 0.5)}
-
 # The closure's inputs: its unknowns, the design geometry in the paper's terms (frontwheel.geometry.describe)
 # and the travel / steering inputs.
 _CLOSURE_GEOMETRY = ("theta_L", "phi_L", "l_L", "c", "theta_U", "phi_U", "l_U", "l_B", "l_J", "l_K", "eps", "d_JK",
@@ -269,83 +263,34 @@ INTERNAL = {"loads_system": "the linear system member_loads solves, [A | rhs] of
                             "compared at 30 digits like every kernel's; the mirror rule on member_loads' solution "
                             "(tests/test_mirror.py), and tests/test_loads.py solves it state by state"}
 
-SPECS = (
-    kernel(frames.road_frame, 1, any_angle=True),
-    kernel(frames.lower_arm_frame, 2, any_angle=True),
-    kernel(frames.upper_arm_frame, 3, any_angle=True),
-    kernel(frames.wheel_frame, 4, any_angle=True),
-    kernel(frames.kingpin_theta_K, 5, note="atan2(sin γ cos λ, cos γ), the two-argument form of (5) (|γ| < 90°)",
-           widen={"gamma": (-1.2, 1.2), "lam": (-1.2, 1.2)}),
-    kernel(frames.kingpin_frame, 6, any_angle=True),
-    kernel(frames.wheel_from_road, 7, any_angle=True),
-    kernel(geometry.ground_steer_angle, 8, note="left positive on both wheels, like α", any_angle=True,
-           widen=_WHEEL_ON_ROAD),
-    kernel(geometry.ground_camber, 9, note="against the road plane (σ is against the body); top outward positive",
-           any_angle=True, widen=_WHEEL_ON_ROAD),
-    kernel(geometry.spindle_direction_kingpin, 10, any_angle=True),
-    kernel(geometry.kingpin_rotation_angle, 11, note="left positive like α; NaN where no rotation about the "
-           "kingpin reaches α", widen={"alpha": FULL_LOCK}),
-    kernel(geometry.contact_travel_angle, 12, note="exact: with the second-order yaw term (12) drops",
-           rename=_RENAME_CONTACT, notes=_CONTACT, any_angle=True,
-           widen={"beta": (-0.3, 0.3), "psi": (-0.5, 0.5), "phi": (-0.5, 0.5)}),
-    kernel(geometry.wheel_spin_rate, 13, note="the printed (13), ω r_e cos β_F = V_F, is an erratum (see the audit)",
-           any_angle=True),
-    kernel(geometry.contact_speed, 14, rename=_RENAME_CONTACT, notes=_CONTACT, any_angle=True,
-           widen={"beta": (-0.3, 0.3), "phi": (-0.5, 0.5), "theta_W": (-0.5, 0.5)}),
-    kernel(geometry.front_slip_angle, 15, any_angle=True),
-    kernel(geometry.lower_arm_angle, 16, note="NaN where A's offset from the x_L y'_L plane exceeds l_L"),
-    kernel(geometry.upper_arm_angle, 17, note="NaN where B's offset from the x_U y'_U plane exceeds l_U"),
-    kernel(geometry.tie_rod_direction, 18, note="NaN where H and I coincide"),
-    kernel(geometry.spring_direction, 19, note="NaN where P and Q coincide"),
-    kernel(geometry.spring_length, 20),
-    kernel(geometry.spring_deflection, 21),
-    kernel(geometry.spring_seat, 22, note="O is the origin; l_L = |OA|, the lower arm's length"),
-    # §4.1 the road forces, the tyre and the points of action, (23)-(36)
-    kernel(wheel.road_forces_wheel_frame, 23, 24, 25, 26, any_angle=True,
-           note="rows N, C, R, S_C; C and S_C positive to the vehicle's left on both wheels, R against the travel"),
-    # sampled on the physical domain only: a force sum over a stiffness, meaningless for a stiffness near zero
-    kernel(wheel.tyre_deflection, 27, 28, note="Δ_u along +y_r (outward), Δ_v along +z_r (up: the tyre compressed)"),
-    kernel(wheel.effective_radius, 29),
-    kernel(wheel.deflected_contact_centre, 30, any_angle=True),
-    kernel(wheel.force_application_points, 31, 32, 33, any_angle=True,
-           note="in the wheel frame x_r y_r z_r; E'' ahead of E' along the travel, E''' and E* behind"),
-    kernel(wheel.spindle_force, 34, 35, 36, any_angle=True,
-           note="ρ signed, positive for a left turn; a* includes gravity's components (+g along the road normal "
-           "at rest)"),
+def _registered_specs():
+    """The kernels the model functions register (``kernel=`` of ``derive.model.equation``), in the order of the
+    equation that registers each: it is the first the kernel implements, then ``also`` (by default the function's
+    other registered equations, in number order)."""
+    regs = registered()
+    for r in regs.values():
+        if r.kernel is None:
+            continue
+        options = dict(r.kernel)
+        own = tuple(n for n, o in regs.items() if o.model is r.model and n != r.number)
+        also = tuple(options.pop("also", own))
+        if not set(own) <= set(also) or r.number in also:
+            raise ValueError(f"kernel {r.model.__name__} of ({r.number}): also={also} must name the function's other "
+                             f"registered equations {own}, and not ({r.number}) itself")
+        yield kernel(r.model, r.number, *also, **options)
 
-    # §4.1 the wheel's rotation, (37)-(40)
-    kernel(motion.spindle_moments, 37, 39, note="in the side's own coordinate sense (u M_W is the physical moment "
-           "about the own axis); J'_W, not the J_W (37) prints (an erratum, or a prime lost in the OCR: undecided)"),
-    kernel(motion.wheel_spin_acceleration, 38, note="physical sense about the own spin axis y_r: = u ω̇"),
-    kernel(motion.wheel_rotation_angles, 40, note="physical sense, odd; φ*_z exact with roll and pitch (the print's "
-           "tan⁻¹{tan(α + θ)/cos σ} neglects them), as atan2: valid past ±90°", any_angle=False),
 
-    # §4.2 the gyroscopic moments, (41)-(48)
-    kernel(gyro.steer_gyro_moment, 42, 41, note="the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it "
-           "(the spindle supplies its negative), positive forward along η (43); ≈ J_W ω α̇_K sin ε for α̇_K ≪ ω"),
-    kernel(gyro.steer_gyro_direction, 43, note="unit; μ = 0 where α, σ are the steer and camber α_K gives",
-           any_angle=True),
-    kernel(gyro.roll_gyro_moment, 46, 44, 45, note="the paper's (45), (46) are lost (what they were is "
-           "undetermined): this is the project's reconstruction from the law (44), checked against the printed (44), "
-           "(47), (48) (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive "
-           "downward along η' (48); the body's roll rate about x"),
-    kernel(gyro.roll_gyro_direction, 48, 47, note="unit; μ = 0 where α, σ are the steer and camber α_K gives"),
-    # §4.3 the kingpin part, (49)-(54)
+def _unique(specs):
+    names = [s.name for s in specs]
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        raise ValueError(f"kernels registered twice: {twice}")
+    return specs
 
-    # §4.4 the arms, (55)-(62)
 
-    # §4.5 the laws, (63)-(67)
-    kernel(laws.cornering_force, 63, note="left positive on both wheels, like β_F"),
-    kernel(laws.road_resistance, 64, note="against the travel, ≥ 0; |β_F|^n for the printed β_F^n (even in the "
-           "slip angle, real for any n)"),
-    kernel(laws.camber_thrust, 65, note="left positive on both wheels: towards the side the wheel's top leans to"),
-    kernel(laws.spring_force, 66, note="positive in compression: a push, on the lower arm along Q → P"),
-    kernel(laws.body_roll_angle, 67, note="exact with the pitch (the printed (67) is φ = 0); ψ in the sense of (1)"),
-
-    # the loads in every member, (49)-(62) (derive/model/loads.py)
-    *_loads_specs(),
-
-) + tuple(_closure_specs())
+# The model functions' kernels (registered with their equations), then the member loads' (49)-(62)
+# (derive/model/loads.py) and the closure's (derive/model/closure.py), which are no one equation's.
+SPECS = _unique(tuple(_registered_specs()) + tuple(_loads_specs()) + tuple(_closure_specs()))
 
 
 @dataclass(frozen=True)

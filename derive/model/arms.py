@@ -36,8 +36,13 @@ from __future__ import annotations
 
 import sympy
 
-from derive.model import frames
+from derive.compare import Domain
+from derive.model import equation, frames
 from derive.symbols import sym
+
+# (55)-(62)'s given forces, the arms' forces on the kingpin part, sampled as a front corner's, to 15 kN either way
+_LOWER_SAMPLE = {sym(f): Domain(-15000.0, 15000.0) for f in ("X_L", "Y_L", "Z_L")}
+_UPPER_SAMPLE = {sym(f): Domain(-15000.0, 15000.0) for f in ("X_U", "Y_U")}
 
 # the given forces: the arms' forces on the kingpin part (text after (54)), arm components
 X_L, Y_L, Z_L = sym("X_L"), sym("Y_L"), sym("Z_L")
@@ -82,6 +87,22 @@ def lower_arm_balance_in_arm_axes(a_L, p_L, t_L) -> sympy.Matrix:
     return sympy.Matrix([force[0], force[1], force[2], moment[0], moment[2], moment[1]])
 
 
+# (55)-(62): each a balance "... = 0", compared as its left-hand side: the forces on the arm in arm components, the
+# moments in the own-coordinate sense (u times the physical moment: a common factor, left out as the print does);
+# the given forces, the arms' forces on the kingpin part (§4.3's rows, no physical domain in the table yet), sampled
+# as a front corner's, to 15 kN either way
+@equation(55, "the lower arm's forces along x_L: -X_L at A from the kingpin part, the spring's -F_S (λ_S, μ_S, "
+          "ν_S) at P (compression positive, (66)) in lower-arm components through (2), and X'_L from the body",
+          block="arms", forms=lambda: {"lhs": paper_lower_arm()[0]}, sample=_LOWER_SAMPLE)
+@equation(56, "the lower arm's forces along y_L, as (55)", block="arms",
+          forms=lambda: {"lhs": paper_lower_arm()[1]}, sample=_LOWER_SAMPLE)
+@equation(57, "the lower arm's forces along z_L, as (55)", block="arms",
+          forms=lambda: {"lhs": paper_lower_arm()[2]}, sample=_LOWER_SAMPLE)
+@equation(58, "the lower arm's moments about x_L through O, (r × F)_x with A = (0, l_L, 0), P = (0, l_P, 0) in "
+          "lower-arm components ((16), (22)); a revolute axis: no reaction moment about it", block="arms",
+          forms=lambda: {"lhs": paper_lower_arm()[3]}, sample=_LOWER_SAMPLE)
+@equation(59, "the lower arm's moments about z_L through O, (r × F)_z, with the constraint moment M'_L",
+          block="arms", forms=lambda: {"lhs": paper_lower_arm()[4]}, sample=_LOWER_SAMPLE)
 def lower_arm_equilibrium(a, p, t_S, m_L) -> sympy.Matrix:
     """(6, 1): the lower arm's force and moment balance, each row "= 0": (55), (56), (57) (forces along x_L,
     y_L, z_L), (58) (moment about x_L through O), (59) (about z_L), and the moment about the arm's own axis
@@ -107,6 +128,13 @@ def upper_arm_free_body(b_c, m_U, Z_U=Z_U) -> sympy.Matrix:
     return sympy.Matrix([*force, *moment])
 
 
+@equation(60, "the upper arm's forces along x_U: -X_U at B from the kingpin part, X'_U from the body", block="arms",
+          forms=lambda: {"lhs": paper_upper_arm_in_arm_axes()[0]}, sample=_UPPER_SAMPLE)
+@equation(61, "the upper arm's forces along y_U, as (60)", block="arms",
+          forms=lambda: {"lhs": paper_upper_arm_in_arm_axes()[1]}, sample=_UPPER_SAMPLE)
+@equation(62, "the upper arm's moments about z_U through C, (r × F)_z with B - C = (0, l_U, 0) in upper-arm "
+          "components (17), and the constraint moment M_U; Z_U = 0 by its moment about x_U", block="arms",
+          forms=lambda: {"lhs": paper_upper_arm_in_arm_axes()[2]}, sample=_UPPER_SAMPLE)
 def upper_arm_equilibrium(b_c, m_U) -> sympy.Matrix:
     """(3, 1): the upper arm's balance, each row "= 0": (60) force along x_U, (61) along y_U, (62) moment
     about the axis through C normal to the arm and its axis (z_U); with Z_U = 0 (its moment about x_U).

@@ -32,7 +32,8 @@ from dataclasses import dataclass
 
 import sympy
 
-from derive.model import at, symbolic
+from derive.compare import Domain
+from derive.model import at, equation, symbolic
 from derive.model.sides import reduce_side_matrix, u
 from derive.symbols import sym
 
@@ -41,6 +42,9 @@ theta_L, phi_L, theta_oa = sym("theta_L"), sym("phi_L"), sym("theta_oa")
 theta_U, phi_U, theta_bc = sym("theta_U"), sym("phi_U"), sym("theta_bc")
 alpha, sigma = sym("alpha"), sym("sigma")
 gamma, lam, theta_K = sym("gamma"), sym("lam"), sym("theta_K")
+
+# A frame is compared at any angle (a rotation matrix holds for all of them), factored and expanded.
+_FRAME = {"forms": ("factors", "expanded"), "any_angle": True}
 
 
 def frame_rotation(axis: str, angle) -> sympy.Matrix:
@@ -119,6 +123,8 @@ def _frame(rotations, **angles):
     return at(reduce_side_matrix(compose(rotations)), **angles)
 
 
+@equation(1, "pitch φ about y, then roll ψ about x_R, senses as §2 states them", block="frames", **_FRAME,
+          kernel={"any_angle": True})
 @symbolic
 def road_frame(psi, phi, u) -> "m_R":
     """Body -> road frame (m_R): pitch φ about y, then roll ψ about x_R.
@@ -127,6 +133,8 @@ def road_frame(psi, phi, u) -> "m_R":
     return _frame(ROAD, psi=psi, phi=phi, u=u)
 
 
+@equation(2, "θ_L about z, φ_L about y'_L, θ_oa about x_L, senses as §2 states them", block="frames", **_FRAME,
+          kernel={"any_angle": True})
 @symbolic
 def lower_arm_frame(theta_L, phi_L, theta_oa) -> "m_L":
     """Body -> lower-arm frame (m_L): θ_L about z, φ_L about y'_L, θ_oa about x_L.
@@ -135,6 +143,8 @@ def lower_arm_frame(theta_L, phi_L, theta_oa) -> "m_L":
     return _frame(LOWER_ARM, theta_L=theta_L, phi_L=phi_L, theta_oa=theta_oa)
 
 
+@equation(3, "the rotations of (2) for the upper arm: θ_U, φ_U, θ_bc", block="frames", forms=("expanded",),
+          any_angle=True, kernel={"any_angle": True})
 @symbolic
 def upper_arm_frame(theta_U, phi_U, theta_bc) -> "m_U":
     """Body -> upper-arm frame (m_U): θ_U about z, φ_U about y'_U, θ_bc about x_U.
@@ -143,6 +153,8 @@ def upper_arm_frame(theta_U, phi_U, theta_bc) -> "m_U":
     return _frame(UPPER_ARM, theta_U=theta_U, phi_U=phi_U, theta_bc=theta_bc)
 
 
+@equation(4, "steer α about z (same sense both wheels), camber σ about x_r", block="frames", **_FRAME,
+          kernel={"any_angle": True})
 @symbolic
 def wheel_frame(alpha, sigma, u) -> "m_r":
     """Body -> wheel frame (m_r): steer α about z, then camber σ about x_r.
@@ -151,6 +163,8 @@ def wheel_frame(alpha, sigma, u) -> "m_r":
     return _frame(WHEEL, alpha=alpha, sigma=sigma, u=u)
 
 
+@equation(6, "λ about x, then θ_K about y_K, senses as §2 states them", block="frames", **_FRAME,
+          kernel={"any_angle": True})
 @symbolic
 def kingpin_frame(lam, theta_K) -> "m_K":
     """Body -> kingpin frame (m_K): λ about x, then θ_K about y_K.
@@ -176,6 +190,12 @@ def kpi_of(theta_K_, lam_):
     return sympy.atan2(-k[1], k[2])
 
 
+@equation(5, "caster γ is the side-view inclination of the kingpin axis (third row of (6)); solved for θ_K",
+          block="frames", forms=lambda: {"relation": {theta_K: kingpin_theta_K()}},
+          # the two-argument form holds for |γ|, |λ| < 90°: compared far past the physical range
+          sample={gamma: Domain(-1.2, 1.2), lam: Domain(-1.2, 1.2)},
+          kernel={"note": "atan2(sin γ cos λ, cos γ), the two-argument form of (5) (|γ| < 90°)",
+                  "widen": {"gamma": (-1.2, 1.2), "lam": (-1.2, 1.2)}})
 @symbolic
 def kingpin_theta_K(gamma, lam) -> "theta_K":
     """Kingpin angle θ_K about y_K from caster γ and inclination λ: tan θ_K = tan γ cos λ.
@@ -187,6 +207,8 @@ def kingpin_theta_K(gamma, lam) -> "theta_K":
     return sympy.atan2(sympy.sin(gamma) * sympy.cos(lam), sympy.cos(gamma))
 
 
+@equation(7, "the product (4)(1)^{-1} with the inverse of (1) its transpose", block="frames", forms=("expanded",),
+          any_angle=True, kernel={"any_angle": True})
 @symbolic
 def wheel_from_road(alpha, sigma, psi, phi, u) -> "m_rR":
     """Road -> wheel frame, (m_r)(m_R)^-1 = (m_r)(m_R)^T.

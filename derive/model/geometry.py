@@ -9,12 +9,28 @@ from __future__ import annotations
 
 import sympy
 
-from derive.model import Point, at, frames, point, symbolic
+from derive.compare import Domain
+from derive.equations import Approximation
+from derive.model import Point, at, components, equation, frames, point, symbolic
 from derive.model.sides import reduce_side, u
-from derive.symbols import sym
+from derive.symbols import ANY_ANGLE, FULL_LOCK, sym
 
 alpha_R, sigma_R = sym("alpha_R"), sym("sigma_R")
 theta_W, beta_F = sym("theta_W"), sym("beta_F")
+
+# Unit vectors are compared past ±90°: they hold at every angle.
+_ANY_ANGLE = Domain(*ANY_ANGLE)
+# Where the printed single-argument forms of (8) are valid (the wheel heading within ±90° of x_R):
+# compared wider than the physical domain, steer to ±57°, camber, roll and pitch to ±17°.
+_ROAD_DOMAIN = {frames.alpha: Domain(-1.0, 1.0), frames.sigma: Domain(-0.3, 0.3),
+                frames.psi: Domain(-0.3, 0.3), frames.phi: Domain(-0.3, 0.3)}
+# The ground angles are atan2 of a spindle's components, ill-conditioned as the spindle nears the road
+# normal: their kernels are tested to a few ulp where the wheel is a wheel (camber, roll and pitch within ±30°).
+_WHEEL_ON_ROAD = {"sigma": (-0.5, 0.5), "psi": (-0.5, 0.5), "phi": (-0.5, 0.5)}
+_CONTACT = {"x_e": "x coordinate (xyz frame of the wheel system) of the tyre contact centre: E' of (30) "
+                   "with the tyre deformed, E without",
+            "y_e": "y coordinate (xyz frame, outward) of the tyre contact centre: E' of (30), or E"}
+_RENAME_CONTACT = {"x_e_p": "x_e", "y_e_p": "y_e"}  # the kernels take the contact centre E' or E
 
 
 def wheel_axis_in_road(alpha=frames.alpha, sigma=frames.sigma, psi=frames.psi, phi=frames.phi, u=u):
@@ -22,6 +38,9 @@ def wheel_axis_in_road(alpha=frames.alpha, sigma=frames.sigma, psi=frames.psi, p
     return frames.wheel_from_road(alpha, sigma, psi, phi, u)[1, :]
 
 
+@equation(8, "the heading of the line where the wheel plane meets the road plane, from the spindle row of (7)",
+          block="S", sample=_ROAD_DOMAIN,
+          kernel={"note": "left positive on both wheels, like α", "any_angle": True, "widen": _WHEEL_ON_ROAD})
 @symbolic
 def ground_steer_angle(alpha, sigma, psi, phi, u) -> "alpha_R":
     """Ground steer angle α_R: the wheel's heading on the road, left positive on both wheels.
@@ -35,6 +54,9 @@ def ground_steer_angle(alpha, sigma, psi, phi, u) -> "alpha_R":
     return reduce_side(u * sympy.atan2(-n[0], n[1]))
 
 
+@equation(9, "the inclination of the spindle (second row of (7)) to the road plane", block="K", sample=_ROAD_DOMAIN,
+          kernel={"note": "against the road plane (σ is against the body); top outward positive", "any_angle": True,
+                  "widen": _WHEEL_ON_ROAD})
 @symbolic
 def ground_camber(alpha, sigma, psi, phi, u) -> "sigma_R":
     """Ground camber σ_R: the spindle's inclination to the road plane, top outward positive.
@@ -49,6 +71,8 @@ def ground_camber(alpha, sigma, psi, phi, u) -> "sigma_R":
     return sympy.atan2(-n[2], sympy.sqrt(n[0] ** 2 + n[1] ** 2))
 
 
+@equation(15, "heading on the road minus direction of travel of the contact centre", block="B", definition=True,
+          kernel={"any_angle": True})
 @symbolic
 def front_slip_angle(alpha_R, theta_W) -> "beta_F":
     """Front-wheel slip angle β_F = α_R - θ_W.
@@ -90,6 +114,16 @@ def contact_velocity(exact: bool = True):
     return reduce_side(sympy.expand(vx)), reduce_side(sympy.expand(vy))
 
 
+@equation(12, "the rigid-body velocity of the contact centre under body yaw plus the centre of gravity's velocity, in "
+          "road axes", block="V",
+          approximations=lambda: {"value": Approximation(
+              contact_travel_angle(exact=False),
+              "the yaw term -u θ̇ (c + y'_e) sin ψ sin φ of the lateral velocity (second order in roll and pitch)",
+              stated=False, text="the text before (12) (line 243) gives the velocity components of the yaw, "
+              "(a + x'_e) θ̇ cos ψ and u (c + y'_e) θ̇ cos φ, as they are: it does not say that a term is left out")},
+          kernel={"note": "exact: with the second-order yaw term (12) drops", "rename": _RENAME_CONTACT,
+                  "notes": _CONTACT, "any_angle": True,
+                  "widen": {"beta": (-0.3, 0.3), "psi": (-0.5, 0.5), "phi": (-0.5, 0.5)}})
 @symbolic
 def contact_travel_angle(V, beta, yaw_rate, a, c, x_e_p, y_e_p, psi, phi, u, *, exact: bool = True) -> "theta_W":
     """Direction of travel θ_W of the contact centre from the body's heading, in the road plane, left positive.
@@ -101,6 +135,9 @@ def contact_travel_angle(V, beta, yaw_rate, a, c, x_e_p, y_e_p, psi, phi, u, *, 
               y_e_p=y_e_p, psi=psi, phi=phi, u=u)
 
 
+@equation(14, "the contact centre's speed from its longitudinal velocity and θ_W", block="V",
+          kernel={"rename": _RENAME_CONTACT, "notes": _CONTACT, "any_angle": True,
+                  "widen": {"beta": (-0.3, 0.3), "phi": (-0.5, 0.5), "theta_W": (-0.5, 0.5)}})
 @symbolic
 def contact_speed(V, beta, yaw_rate, c, y_e_p, phi, theta_W, u) -> "V_F":
     """Speed V_F of the contact centre: its longitudinal velocity times sec θ_W.
@@ -112,6 +149,9 @@ def contact_speed(V, beta, yaw_rate, c, y_e_p, phi, theta_W, u) -> "V_F":
               theta_W=theta_W, u=u)
 
 
+@equation(13, "rolling without slip along the wheel's heading", block="Q",
+          forms=lambda: {"relation": {omega: wheel_spin_rate()}},
+          kernel={"note": "the printed (13), ω r_e cos β_F = V_F, is an erratum (see the audit)", "any_angle": True})
 @symbolic
 def wheel_spin_rate(V_F, beta_F, r_e) -> "omega":
     """Wheel spin rate ω for rolling without slip: ω r_e = V_F cos β_F (corrected (13)).
@@ -126,6 +166,10 @@ def wheel_spin_rate(V_F, beta_F, r_e) -> "omega":
 eps, alpha_K = sym("eps"), sym("alpha_K")
 
 
+@equation(10, "the spindle at ε from the kingpin's downward direction, turned about the kingpin by α_K", block="R",
+          forms=lambda: components(spindle_direction_kingpin()), definition=True,
+          # a unit vector turned about z_K: it holds at any angle (ε's physical range, to 1.55, included)
+          sample={sym("eps"): _ANY_ANGLE, sym("alpha_K"): _ANY_ANGLE}, kernel={"any_angle": True})
 @symbolic
 def spindle_direction_kingpin(eps, alpha_K, u) -> "lambda_W_K, mu_W_K, nu_W_K":
     """Unit wheel spindle J→K in the kingpin frame: (-u sin ε sin α_K, sin ε cos α_K, -cos ε).
@@ -162,6 +206,11 @@ def _heading_condition():
     return gs, gc, g0
 
 
+@equation(11, "the wheel plane normal to the spindle (10) in body axes through (6), its horizontal trace at u tan α",
+          block="R", forms=lambda: {"value": kingpin_rotation_angle(), **kingpin_rotation_helpers()},
+          quantity="alpha_K", sample={frames.alpha: Domain(*FULL_LOCK)},
+          kernel={"note": "left positive like α; NaN where no rotation about the kingpin reaches α",
+                  "widen": {"alpha": FULL_LOCK}})
 @symbolic
 def kingpin_rotation_angle(alpha, lam, theta_K, eps, u) -> "alpha_K":
     """Kingpin rotation angle α_K that gives the steer angle α (wheel plane normal to the spindle (10)).
@@ -195,6 +244,8 @@ def _arm_angle(point, rotations, length):
     return sympy.asin(reduce_side(sympy.expand(-p[2])) / length)
 
 
+@equation(16, "the tip A in the frame of (2) before its last rotation: sin θ_oa = -z'/l_L", block="A",
+          kernel={"note": "NaN where A's offset from the x_L y'_L plane exceeds l_L"})
 @symbolic
 def lower_arm_angle(x_a, y_a, z_a, theta_L, phi_L, l_L) -> "theta_oa":
     """Lower arm's angle θ_oa to the x_L y'_L plane, from its ball joint A.
@@ -203,6 +254,8 @@ def lower_arm_angle(x_a, y_a, z_a, theta_L, phi_L, l_L) -> "theta_oa":
     return at(_arm_angle([x_a, y_a, z_a], frames.LOWER_ARM, l_L), theta_L=theta_L, phi_L=phi_L)
 
 
+@equation(17, "the tip B, from the pivot C, in the frame of (3) before its last rotation", block="A",
+          kernel={"note": "NaN where B's offset from the x_U y'_U plane exceeds l_U"})
 @symbolic
 def upper_arm_angle(x_b, y_b, z_b, x_c, y_c, z_c, theta_U, phi_U, l_U) -> "theta_bc":
     """Upper arm's angle θ_bc to the x_U y'_U plane, from its ball joint B and pivot C.
@@ -225,6 +278,11 @@ def direction(p, q):
     return (q - p) / distance(p, q)
 
 
+@equation(18, "the unit vector from H to I in the orthonormal xyz frame", block="R",
+          forms=lambda: components(tie_rod_direction()), definition=True,
+          given=lambda: {sym("l_I"): (distance(point("h"), point("i")),
+                                      "the text after (18): l_I is the length of the tie rod HI")},
+          kernel={"note": "NaN where H and I coincide"})
 @symbolic
 def tie_rod_direction(h: Point, i: Point) -> "lambda_I, mu_I, nu_I":
     """Direction cosines (λ_I, μ_I, ν_I) of the tie rod, positive from H to I.
@@ -233,6 +291,10 @@ def tie_rod_direction(h: Point, i: Point) -> "lambda_I, mu_I, nu_I":
     return direction(h, i)
 
 
+@equation(19, "the unit vector from P to Q in the orthonormal xyz frame", block="L_s",
+          forms=lambda: components(spring_direction()), definition=True,
+          given=lambda: {l_s: (spring_length(), "the text after (19) and (20): l_S is the length of PQ")},
+          kernel={"note": "NaN where P and Q coincide"})
 @symbolic
 def spring_direction(p: Point, q: Point) -> "lambda_S, mu_S, nu_S":
     """Direction cosines (λ_S, μ_S, ν_S) of the shock absorber, positive from P to Q.
@@ -241,6 +303,8 @@ def spring_direction(p: Point, q: Point) -> "lambda_S, mu_S, nu_S":
     return direction(p, q)
 
 
+@equation(20, "the Euclidean distance of P and Q in the orthonormal xyz frame", block="L_s", definition=True,
+          kernel=True)
 @symbolic
 def spring_length(p: Point, q: Point) -> "l_s":
     """Length l_S of the shock absorber (suspension spring) PQ.
@@ -252,6 +316,7 @@ def spring_length(p: Point, q: Point) -> "l_s":
 l_s, l_s0, delta = sym("l_s"), sym("l_s0"), sym("delta")
 
 
+@equation(21, "free length minus length: compression positive", block="L_s", definition=True, kernel=True)
 @symbolic
 def spring_deflection(l_s0, l_s) -> "delta":
     """Deflection δ = l_S(0) - l_S of the suspension spring, compression positive.
@@ -260,6 +325,11 @@ def spring_deflection(l_s0, l_s) -> "delta":
     return l_s0 - l_s
 
 
+@equation(22, "the point of the segment OA (O the origin) at the distance l_P from O", block="A",
+          forms=lambda: {f"relation_{c}": dict(zip(point("p"), spring_seat(l_L=_oa()))) for c in "xyz"},
+          given=lambda: {sym("l_L"): (_oa(), "the text after (16): l_L is the length of the lower arm OA, "
+                                             "O the origin of xyz")},
+          kernel={"note": "O is the origin; l_L = |OA|, the lower arm's length"})
 @symbolic
 def spring_seat(a: Point, l_P, l_L) -> "p":
     """Spring seat P on the lower arm: on OA at l_P from the pivot O, P = (l_P / l_L) A.
@@ -269,3 +339,8 @@ def spring_seat(a: Point, l_P, l_L) -> "p":
     after (16)); the audit passes |OA| itself as ``l_L``, to derive the point from its definition
     alone."""
     return l_P * a / l_L
+
+
+def _oa():
+    """|OA|, O the origin of xyz: the lower arm's length l_L as (22) takes it."""
+    return distance(sympy.zeros(3, 1), point("a"))

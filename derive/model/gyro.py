@@ -18,9 +18,22 @@ from __future__ import annotations
 
 import sympy
 
-from derive.model import frames, geometry, symbolic
+from derive.model import equation, frames, geometry, symbolic
 from derive.model.sides import reduce_side, u
 from derive.symbols import sym
+
+
+def _cosines(vector, *names) -> dict:
+    """The direction cosines ``names`` (of λ, μ, ν) of ``vector``, as forms."""
+    return {n: vector[("lambda", "mu", "nu").index(n)] for n in names}
+
+
+_RECONSTRUCTED = ("the lost text between (44) and (47), as the project reconstructs it: the roll rate ψ̇ along x and "
+                  "H_ψ (J_W, J'_W, the spin u ω along the spindle of (10), (6)) projected on ξ', ζ', and -u (ψ̇ × H_ψ) "
+                  "projected on η'")
+_RECONSTRUCTED_FORMS = {
+    "forms": lambda: {**roll_components(), "value": roll_gyro_moment()}, "quantity": "M_psi",
+    "given": lambda: {sym("Gamma"): (roll_gamma(), "the line after (48): Γ, as (47), (48) use it (compared there)")}}
 
 eps, alpha_K, lam, theta_K = geometry.eps, geometry.alpha_K, frames.lam, frames.theta_K
 alpha, sigma = frames.alpha, frames.sigma
@@ -81,6 +94,10 @@ def steer_components(J_W=J_W, J_W_p=J_W_p, omega=omega, alpha_K_dot=alpha_K_dot,
             "H_a_xi": proj(h, xi), "H_a_zeta": proj(h, zeta)}
 
 
+# (41), (44): the vector law is the definition; the magnitude line printed after it is derived from the law (the η
+# component of the cross product in the text's triad) and checked, not a definition
+@equation(41, "the η component of -u (α̇_K × H_α) for two vectors of the ξζ plane, in the triad ξ, η = ζ × ξ, ζ",
+          block="M_a")
 @symbolic
 def steer_gyro_magnitude(alpha_K_dot_xi, alpha_K_dot_zeta, H_a_xi, H_a_zeta, u) -> "M_a":
     """The η component of -u (α̇_K × H_α) from the ξ, ζ components of α̇_K and H_α.
@@ -94,6 +111,10 @@ def steer_gyro_magnitude(alpha_K_dot_xi, alpha_K_dot_zeta, H_a_xi, H_a_zeta, u) 
     return sympy.expand((-u * a.cross(h)).T * eta)[0]
 
 
+@equation(42, "-u (α̇_K × H_α) on η, α̇_K along the kingpin, the spin u ω along the spindle at ε, H_α from J_W, J'_W",
+          block="M_a", forms=lambda: {"value": steer_gyro_moment(), **steer_components()}, quantity="M_a",
+          kernel={"also": (41,), "note": "the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it (the "
+                  "spindle supplies its negative), positive forward along η (43); ≈ J_W ω α̇_K sin ε for α̇_K ≪ ω"})
 @symbolic
 def steer_gyro_moment(J_W, J_W_p, omega, alpha_K_dot, eps, u) -> "M_a":
     """Gyroscopic moment M_α of the front wheel from steering, positive along η (forward).
@@ -112,6 +133,11 @@ def steer_direction_kingpin(alpha_K=alpha_K, u=u):
     return steer_axes(eps, alpha_K, u)[1]
 
 
+@equation(43, "η (the wheel plane's trace on the plane through K normal to the kingpin) through (6) and (4); "
+          "μ where α, σ are those α_K gives", block="M_a",
+          forms=lambda: {"relation_plane": wheel_plane_points(), "relation_line": intersection_points(),
+                         **_cosines(steer_gyro_direction(), "lambda", "nu")},
+          kernel={"note": "unit; μ = 0 where α, σ are the steer and camber α_K gives", "any_angle": True})
 @symbolic
 def steer_gyro_direction(alpha, sigma, lam, theta_K, alpha_K, u) -> "lambda_Ma_r, mu_Ma_r, nu_Ma_r":
     """Direction cosines of the steering gyroscopic moment M_α in the wheel frame x_r y_r z_r.
@@ -188,6 +214,14 @@ def roll_components(J_W=J_W, J_W_p=J_W_p, omega=omega, psi_dot=psi_dot, theta_K=
             "H_psi_xi_p": J_W_p * r_xi, "H_psi_zeta_p": J_W * (u * omega + r_zeta)}
 
 
+# (45), (46): lost, and which was which the text does not tell; both are compared with what the gap must hold
+# (derive/paper/gyro.py), the components and the magnitude
+@equation(45, _RECONSTRUCTED, block="M_p", **_RECONSTRUCTED_FORMS)
+@equation(46, _RECONSTRUCTED, block="M_p", **_RECONSTRUCTED_FORMS,
+          kernel={"also": (44, 45), "note": "the paper's (45), (46) are lost (what they were is undetermined): this "
+                  "is the project's reconstruction from the law (44), checked against the printed (44), (47), (48) "
+                  "(see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive "
+                  "downward along η' (48); the body's roll rate about x"})
 @symbolic
 def roll_gyro_moment(J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u) -> "M_psi":
     """Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).
@@ -212,6 +246,9 @@ def roll_gyro_moment_compact(J_W=J_W, J_W_p=J_W_p, omega=omega, psi_dot=psi_dot,
     return psi_dot * root * (J_W * omega + u * (J_W - J_W_p) * psi_dot * sx)
 
 
+@equation(47, "η' = ζ' × x / |ζ' × x|, the downward normal of the plane of the spindle and x, with the spindle of "
+          "(10) through (6)", block="M_p",
+          forms=lambda: {**_cosines(roll_gyro_direction_body(), "mu", "nu"), "Gamma": roll_gamma()})
 @symbolic
 def roll_gyro_direction_body(lam, theta_K, eps, alpha_K, u) -> "lambda_Mpsi, mu_Mpsi, nu_Mpsi":
     """Direction cosines of the roll gyroscopic moment M_ψ in xyz.
@@ -221,6 +258,9 @@ def roll_gyro_direction_body(lam, theta_K, eps, alpha_K, u) -> "lambda_Mpsi, mu_
     return _clean(roll_axes(lam, theta_K, eps, alpha_K, u)[1])
 
 
+@equation(48, "η' of (47) through (4); μ where α, σ are those α_K gives; Γ = |ζ' × x|^2", block="M_p",
+          forms=lambda: {**_cosines(roll_gyro_direction(), "lambda", "nu"), "Gamma": roll_gamma()},
+          kernel={"also": (47,), "note": "unit; μ = 0 where α, σ are the steer and camber α_K gives"})
 @symbolic
 def roll_gyro_direction(alpha, sigma, lam, theta_K, eps, alpha_K, u) -> "lambda_Mpsi_r, mu_Mpsi_r, nu_Mpsi_r":
     """Direction cosines of the roll gyroscopic moment M_ψ in the wheel frame x_r y_r z_r.
@@ -239,6 +279,8 @@ def consistent_wheel_angles(lam=lam, theta_K=theta_K, eps=eps, alpha_K=alpha_K, 
     return {alpha: sympy.atan2(-u * s[0], s[1]), sigma: sympy.atan2(-s[2], sympy.sqrt(s[0] ** 2 + s[1] ** 2))}
 
 
+@equation(44, "the η' component of -u (ψ̇ × H_ψ) for two vectors of the ξ'ζ' plane, in the triad ξ', η' = ζ' × ξ', ζ'",
+          block="M_p")
 @symbolic
 def roll_gyro_magnitude(psi_dot_xi_p, psi_dot_zeta_p, H_psi_xi_p, H_psi_zeta_p, u) -> "M_psi":
     """The η' component of -u (ψ̇ × H_ψ) from the ξ', ζ' components of ψ̇ and H_ψ.

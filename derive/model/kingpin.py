@@ -25,11 +25,36 @@ left-handed) kingpin coordinates, and the reacted spindle moment is -u m_K m_r^T
 """
 from __future__ import annotations
 
+import functools
+
 import sympy
 
-from derive.model import frames, geometry
+from derive.compare import Domain
+from derive.model import equation, frames, geometry
 from derive.model.sides import reduce_side, u
-from derive.symbols import sym
+from derive.symbols import ANY_ANGLE, sym
+from derive.terms import TermTable
+
+# (49)-(54) are identities of the rotations, so the angles are compared past ±90°; the tie rod's direction cosines
+# over [-1, 1] (they enter linearly).
+_SAMPLE = {**{sym(n): Domain(*ANY_ANGLE) for n in ("alpha", "sigma", "lam", "theta_K", "theta_L", "phi_L", "theta_oa",
+                                                  "theta_U", "phi_U", "theta_bc", "eps", "alpha_K", "phi_kh")},
+           **{sym(n): Domain(-1.0, 1.0) for n in ("lambda_I", "mu_I", "nu_I")}}
+
+
+@functools.cache
+def _paper_balances():
+    """The six balances at the paper's points: (54) with the wheel's axis y_r the spindle (10), as the print has it
+    (its other terms hold at any α, σ, ε, α_K)."""
+    return (*paper_equilibrium()[:5], paper_equilibrium(wheel_on_spindle=True)[5])
+
+
+def _balance(number) -> dict:
+    """What @equation says of balance ``number`` of (49)-(54): its left side, sampling and terms."""
+    k = number - 49
+    return {"forms": lambda: {"lhs": _paper_balances()[k]}, "sample": _SAMPLE,
+            "terms": lambda: TermTable("coefficients", "x_K y_K z_K", "A", k % 3, k >= 3,
+                                       term_structure(wheel_on_spindle=number == 54))}
 
 X_r, Y_r, Z_r = sym("X_r"), sym("Y_r"), sym("Z_r")
 M_Wx, M_Wz = sym("M_Wx_r"), sym("M_Wz_r")
@@ -63,6 +88,21 @@ def upright_forces(k, b, h, t_I, m_K, m_r, m_L, m_U):
     }
 
 
+# (49)-(54): the kingpin part's six balances at the paper's points (``_paper_balances``), each compared as its left
+# side, with its terms for the report's table
+@equation(49, "the forces on the kingpin part along x_K: -(X_r, Y_r, Z_r) at K through m_K m_r^T, the lower arm's "
+          "(X_L, Y_L, Z_L) through m_K m_L^T, the upper arm's (X_U, Y_U, 0) through m_K m_U^T, F_I along +HI "
+          "through m_K", block="kingpin", **_balance(49))
+@equation(50, "the same forces along y_K", block="kingpin", **_balance(50))
+@equation(51, "the same forces along z_K", block="kingpin", **_balance(51))
+@equation(52, "the moments about the axis through A parallel to x_K, physical sense: u (r × F) in own kingpin "
+          "coordinates for each force (K = (0, 0, l_J) + l_K s, B = (0, 0, l_B), H = G + l_GH (-sin, cos, 0)"
+          "(u α_K + φ_kh)) and the reacted spindle moment -u m_K m_r^T (M_Wx(r), 0, M_Wz(r))", block="kingpin",
+          **_balance(52))
+@equation(53, "the same moments about the axis through A parallel to y_K", block="kingpin", **_balance(53))
+@equation(54, "the same moments about the axis through A parallel to z_K, the wheel's axis y_r the spindle JK "
+          "(10) through (6) (the wheel turns on it): Y_r, along it through K and J, has no moment about the "
+          "kingpin", block="kingpin", **_balance(54))
 def upright_equilibrium(k, b, h, t_I, m_K, m_r, m_L, m_U, u=u) -> sympy.Matrix:
     """The six balance equations of the kingpin part, (49)-(54): their left-hand sides, a (6, 1) column.
 

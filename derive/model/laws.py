@@ -21,13 +21,17 @@ from __future__ import annotations
 
 import sympy
 
-from derive.model import frames, symbolic
+from derive.compare import Domain
+from derive.equations import Approximation
+from derive.model import equation, frames, symbolic
 from derive.model.sides import u
 from derive.symbols import sym
 
 beta_F, N = sym("beta_F"), sym("N")
 
 
+@equation(63, "a law: the cornering power times the slip angle, C and β_F left positive on both wheels",
+          block="tyre_forces", definition=True, kernel={"note": "left positive on both wheels, like β_F"})
 @symbolic
 def cornering_force(K_F, beta_F) -> "C_force":
     """The cornering force C = K_F β_F: the cornering power times the slip angle, positive to the left.
@@ -36,6 +40,12 @@ def cornering_force(K_F, beta_F) -> "C_force":
     return K_F * beta_F
 
 
+@equation(64, "a law: μ_r0 (1 + m |β_F|^n) N, read with |β_F|^n (R even and ≥ 0 for a slip either way; β_F^n is "
+          "not real for β_F < 0 and a non-integer n)", block="tyre_forces", definition=True,
+          # compared where the printed β_F^n and the reading |β_F|^n are one: β_F ≥ 0
+          sample={sym("beta_F"): Domain(0.0, 0.2)},
+          kernel={"note": "against the travel, ≥ 0; |β_F|^n for the printed β_F^n (even in the slip angle, real for "
+                  "any n)"})
 @symbolic
 def road_resistance(mu_r0, m_R_exp, n_R_exp, beta_F, N) -> "R_force":
     """The road resistance R = μ_r0 (1 + m |β_F|^n) N, against the travel.
@@ -47,6 +57,9 @@ def road_resistance(mu_r0, m_R_exp, n_R_exp, beta_F, N) -> "R_force":
     return mu_r0 * (1 + m_R_exp * sympy.Abs(beta_F)**n_R_exp) * N
 
 
+@equation(65, "a law: C_C σ_R towards the side the top leans to, σ_R top outward positive and S_C left positive: "
+          "the factor u", block="tyre_forces", definition=True,
+          kernel={"note": "left positive on both wheels: towards the side the wheel's top leans to"})
 @symbolic
 def camber_thrust(C_C, sigma_R, u) -> "S_C":
     """The camber thrust S_C = u C_C σ_R, positive to the left: towards the side the wheel's top leans to.
@@ -55,6 +68,8 @@ def camber_thrust(C_C, sigma_R, u) -> "S_C":
     return u * C_C * sigma_R
 
 
+@equation(66, "a law: spring and damper in parallel, δ (21) compression positive", block="F_s", definition=True,
+          kernel={"note": "positive in compression: a push, on the lower arm along Q → P"})
 @symbolic
 def spring_force(k_S, delta, c_S, delta_dot) -> "F_S":
     """The suspension's spring and damper force F_S = k_S δ + c_S δ̇, positive in compression.
@@ -117,6 +132,16 @@ _LEFT = ("x_e_p_left", "y_e_p_left", "z_e_p_left")
 _RIGHT = ("x_e_p_right", "y_e_p_right", "z_e_p_right")
 
 
+@equation(67, "both contact centres E' on the one road plane, its normal the third row of (1) for each side, the "
+          "sides' origins 2c apart: n · (E'_l - E'_r) = 0 in vehicle axes, solved for tan ψ", block="road_plane",
+          forms=lambda: {"tan_psi": roll_tangent()},
+          approximations=lambda: {"tan_psi": Approximation(
+              roll_tangent(exact=False),
+              "the pitch φ (the print takes φ = 0: its terms sin φ (x'_el - x'_er) and the factor cos φ of "
+              "z'_er - z'_el)",
+              stated=False, text="the text before (67) (line 805) states one condition, a plane road "
+              "(路面が平面の場合は): it does not say that the pitch is taken as zero")},
+          kernel={"note": "exact with the pitch (the printed (67) is φ = 0); ψ in the sense of (1)"})
 @symbolic
 def body_roll_angle(x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other, z_e_p_other, c, phi, u) -> "psi":
     """The body's roll angle ψ from the two tyre contact centres E' on a flat road, at pitch φ.

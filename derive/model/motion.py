@@ -27,10 +27,13 @@ from __future__ import annotations
 
 import sympy
 
-from derive.model import frames, symbolic
+from derive.compare import Domain
+from derive.equations import Approximation
+from derive.model import equation, frames, geometry, symbolic
 from derive.model.sides import reduce_side, u
 from derive.model.wheel import in_wheel_axes, road_directions_wheel, road_forces_wheel
 from derive.symbols import sym
+from derive.terms import TermTable
 
 FORCES = ("N", "C", "R", "S_C")
 AXES = {"x": 0, "y": 1, "z": 2}
@@ -96,6 +99,13 @@ def _road_sum(axis, **inputs):
     return sum(m[i] for m in road_moments(**inputs).values())
 
 
+@equation(37, "about the x_r-parallel axis through K: J'_W φ̈*_x = the physical moments u (arm × F)_x of N at E'', "
+          "C and R at E''', S_C at E* (arms from K = E' - Δ_u y_r + r_e z_r) + u M_Wx(r) + the gyro moments",
+          block="wheel", forms=lambda: moment_terms("x"), terms=lambda: _moment_table("x"),
+          kernel={"note": "in the side's own coordinate sense (u M_W is the physical moment about the own axis); "
+                  "J'_W, not the J_W (37) prints (an erratum, or a prime lost in the OCR: undecided)"})
+@equation(39, "about the z_r-parallel axis through K: J'_W φ̈*_z = u (Σ arm × F)_z + u M_Wz(r) + the gyro moments",
+          block="wheel", forms=lambda: moment_terms("z"), terms=lambda: _moment_table("z"))
 @symbolic
 def spindle_moments(phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W,
                     alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W_p, M_a, lambda_Ma_r, nu_Ma_r, M_psi,
@@ -114,6 +124,9 @@ def spindle_moments(phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alph
     return sympy.Matrix(out)
 
 
+@equation(38, "about the spin axis y_r: J_W φ̈*_y = u (Σ arm × F)_y + the gyro moments; no spindle moment",
+          block="wheel", forms=lambda: moment_terms("y"), terms=lambda: _moment_table("y"),
+          kernel={"note": "physical sense about the own spin axis y_r: = u ω̇"})
 @symbolic
 def wheel_spin_acceleration(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star,
                             Delta_u, r_e, J_W, M_a, mu_Ma_r, M_psi, mu_Mpsi_r, u) -> "phi_star_y_dd":
@@ -163,6 +176,21 @@ def heading_rotation(alpha=frames.alpha, sigma=frames.sigma, psi=frames.psi, phi
     return reduce_side(u * sympy.atan2(y_s[0], y_s[1]))
 
 
+@equation(40, "the rotations about stationary axes ∥ x_r, y_r, z_r in the physical sense: the spindle's tilt out of "
+          "the road plane, rolling without slip, and the heading about z_r from the stationary vertical plane",
+          block="wheel", forms=lambda: {"phi_star_x": camber_rotation(), "phi_star_y_dot": spin_rate(),
+                                        "phi_star_z": heading_rotation()}, definition=True,
+          given=lambda: {sym("sigma_R"): (geometry.ground_camber(), "(9): σ_R, the ground camber")},
+          approximations=lambda: {"phi_star_z": Approximation(
+              heading_rotation(exact=False),
+              "the body's roll ψ and pitch φ (the print measures steer α and camber σ against the body, which is "
+              "the road only with no roll or pitch)",
+              stated=False, text="the text after (39) (line 576) defines φ*_z as the rotation about a stationary "
+              "axis parallel to z_r and prints it in α, θ, σ alone: it does not say that roll and pitch are left out")},
+          # the printed tan⁻¹ holds while the heading α + θ is within ±90°
+          sample={sym("theta"): Domain(-0.8, 0.8)},
+          kernel={"note": "physical sense, odd; φ*_z exact with roll and pitch (the print's tan⁻¹{tan(α + θ)/cos σ} "
+                  "neglects them), as atan2: valid past ±90°", "any_angle": False})
 @symbolic
 def wheel_rotation_angles(alpha, sigma, psi, phi, theta, u) -> "phi_star_x, phi_star_z":
     """The wheel's rotation angles φ*_x (camber, = -u σ_R) and φ*_z (heading) about stationary axes ∥ x_r, z_r.
@@ -185,3 +213,8 @@ def moment_structure():
     lever = arms()
     unit = road_forces_wheel(1, 1, 1, 1)
     return {k: (POINTS_OF_ACTION[k], lever[k], unit[k]) for k in FORCES}
+
+
+def _moment_table(axis):
+    """(37)-(39) term by term: each road force's point of action, arm from K and direction, wheel axes."""
+    return TermTable("products", "x_r y_r z_r", "K", "xyz".index(axis), True, moment_structure())

@@ -21,15 +21,30 @@ from __future__ import annotations
 
 import sympy
 
-from derive.model import Point, at, frames, symbolic
+from derive.compare import Domain
+from derive.model import Point, at, equation, frames, symbolic
 from derive.model.sides import reduce_side, u
-from derive.symbols import sym
+from derive.symbols import ANY_ANGLE, BY_NAME, sym
 
 theta_W, alpha_R = sym("theta_W"), sym("alpha_R")
 N, C, R, S_C = sym("N"), sym("C_force"), sym("R_force"), sym("S_C")
 Delta_u, Delta_v = sym("Delta_u"), sym("Delta_v")
 # The angles the vectors of (23)-(36) are made of: rotations (7) and road-plane headings alone.
 ROTATION_ANGLES = (frames.alpha, frames.sigma, frames.psi, frames.phi, theta_W, alpha_R)
+_ANY_ANGLE = Domain(*ANY_ANGLE)
+_ANY_ROTATION = dict.fromkeys(ROTATION_ANGLES, _ANY_ANGLE)
+_SPINDLE_BALANCE = ("(W_W/g)(a* + V_F²/ρ n_W) = N + C + R + S_C + the spindle's force, in wheel axes, n_W to the "
+                    "vehicle's left of θ_W, ρ > 0 for a left turn: ")
+
+
+def _xyz(vector) -> dict:
+    """A point's or a force's forms by its components x, y, z."""
+    return dict(zip("xyz", vector))
+
+
+def _spindle_sample(name) -> dict:
+    """(34)-(36): the angles at any angle, the relation's unknown ``name`` over its physical domain."""
+    return {**_ANY_ROTATION, sym(name): Domain(*BY_NAME[name].domain)}
 
 
 def heading(angle, u=u) -> sympy.Matrix:
@@ -73,6 +88,19 @@ def road_directions_wheel(alpha=frames.alpha, sigma=frames.sigma, psi=frames.psi
             in_wheel_axes(heading(alpha_R, u), alpha, sigma, psi, phi, u))
 
 
+# (23)-(26): one row of road_forces_wheel_frame each, by its three components.  The forces, points and directions
+# of (23)-(36) are made of rotations alone, so their angles are compared past ±90° (a misread angle shows at its
+# full size there).
+@equation(23, "N along the road normal z_R, (0, 0, N) in road axes, carried into the wheel frame by (7)",
+          block="tyre_forces", forms=lambda: _xyz(road_forces_wheel_frame()[0, :]), sample=_ANY_ROTATION,
+          kernel={"any_angle": True, "note": "rows N, C, R, S_C; C and S_C positive to the vehicle's left on both "
+                  "wheels, R against the travel"})
+@equation(24, "C to the vehicle's left of the travel θ_W in the road plane, carried by (7)", block="tyre_forces",
+          forms=lambda: _xyz(road_forces_wheel_frame()[1, :]), sample=_ANY_ROTATION)
+@equation(25, "R against the travel θ_W in the road plane, carried by (7)", block="tyre_forces",
+          forms=lambda: _xyz(road_forces_wheel_frame()[2, :]), sample=_ANY_ROTATION)
+@equation(26, "S_C to the vehicle's left of the ground heading α_R in the road plane, carried by (7)",
+          block="tyre_forces", forms=lambda: _xyz(road_forces_wheel_frame()[3, :]), sample=_ANY_ROTATION)
 @symbolic
 def road_forces_wheel_frame(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u) -> (
         "N_x_r, N_y_r, N_z_r, C_x_r, C_y_r, C_z_r, R_x_r, R_y_r, R_z_r, S_C_x_r, S_C_y_r, S_C_z_r"):
@@ -100,6 +128,12 @@ def total_road_force(N=N, C=C, R=R, S_C=S_C, alpha=frames.alpha, sigma=frames.si
     return f["N"] + f["C"] + f["R"] + f["S_C"]
 
 
+@equation(27, "the y_r components of N, C, R, S_C (7) summed, over the lateral stiffness", block="T",
+          forms=lambda: {"value": tyre_deflection()[0]}, quantity="Delta_u", sample=_ANY_ROTATION,
+          # sampled on the physical domain only: a force sum over a stiffness, meaningless for a stiffness near zero
+          kernel={"note": "Δ_u along +y_r (outward), Δ_v along +z_r (up: the tyre compressed)"})
+@equation(28, "the z_r components of N, C, R, S_C (7) summed, over the vertical stiffness", block="T",
+          forms=lambda: {"value": tyre_deflection()[1]}, quantity="Delta_v", sample=_ANY_ROTATION)
 @symbolic
 def tyre_deflection(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, k_Tu, k_Tv, u) -> (
         "Delta_u, Delta_v"):
@@ -112,6 +146,7 @@ def tyre_deflection(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, a
     return sympy.Matrix([f[1] / k_Tu, f[2] / k_Tv])
 
 
+@equation(29, "the unloaded radius less the vertical deformation", block="R_c", definition=True, kernel=True)
 @symbolic
 def effective_radius(r, Delta_v) -> "r_e":
     """The wheel's effective (rolling) radius r_e = r - Δ_v.
@@ -120,6 +155,9 @@ def effective_radius(r, Delta_v) -> "r_e":
     return r - Delta_v
 
 
+@equation(30, "E moved by Δ_u along y_r and Δ_v along z_r, the rows of (4)", block="E1",
+          forms=lambda: _xyz(deflected_contact_centre()), sample=dict.fromkeys(ROTATION_ANGLES[:2], _ANY_ANGLE),
+          kernel={"any_angle": True})
 @symbolic
 def deflected_contact_centre(e: Point, Delta_u, Delta_v, alpha, sigma, u) -> "e_p":
     """The contact centre E' of the deformed tyre: E moved by Δ_u along y_r and Δ_v along z_r.
@@ -132,6 +170,14 @@ def deflected_contact_centre(e: Point, Delta_u, Delta_v, alpha, sigma, u) -> "e_
 
 # --- (31)-(33): the points of action E'', E''', E* -------------------------------------------------
 
+@equation(31, "E' plus d'' along the travel t_W (θ_W in the road plane, carried by (7))", block="E2",
+          forms=lambda: _xyz(force_application_points()[0, :]), sample=_ANY_ROTATION,
+          kernel={"any_angle": True, "note": "in the wheel frame x_r y_r z_r; E'' ahead of E' along the travel, E''' "
+                  "and E* behind"})
+@equation(32, "E' minus d''' along the travel t_W", block="E2",
+          forms=lambda: _xyz(force_application_points()[1, :]), sample=_ANY_ROTATION)
+@equation(33, "E' minus d* along the ground heading t_R (α_R in the road plane, carried by (7))", block="E2",
+          forms=lambda: _xyz(force_application_points()[2, :]), sample=_ANY_ROTATION)
 @symbolic
 def force_application_points(e_p_r: Point, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u) -> (
         "x_e2_r, y_e2_r, z_e2_r, x_e3_r, y_e3_r, z_e3_r, x_estar_r, y_estar_r, z_estar_r"):
@@ -165,6 +211,16 @@ def wheel_inertia_force(W_W=W_W, g=g, x_k_r_dd=sym("x_k_r_dd"), y_k_r_dd=sym("y_
         sympy.expand)
 
 
+# (34)-(36): each printed relation holds on the derived spindle force.  The relation's unknown is substituted; its
+# domain is where the cross-check of the right-hand side (derive/checks/wheel.py) samples it.
+@equation(34, _SPINDLE_BALANCE + "the x_r component", block="wheel",
+          forms=lambda: {"relation": {sym("X_r"): spindle_force()[0]}}, sample=_spindle_sample("X_r"),
+          kernel={"any_angle": True, "note": "ρ signed, positive for a left turn; a* includes gravity's components "
+                  "(+g along the road normal at rest)"})
+@equation(35, _SPINDLE_BALANCE + "the y_r component", block="wheel",
+          forms=lambda: {"relation": {sym("Y_r"): spindle_force()[1]}}, sample=_spindle_sample("Y_r"))
+@equation(36, _SPINDLE_BALANCE + "the z_r component", block="wheel",
+          forms=lambda: {"relation": {sym("Z_r"): spindle_force()[2]}}, sample=_spindle_sample("Z_r"))
 @symbolic
 def spindle_force(W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi,
                   theta_W, alpha_R, u) -> "X_r, Y_r, Z_r":
