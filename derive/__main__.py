@@ -1,4 +1,4 @@
-"""python -m derive [--check]: derive, audit and write generated/ (or check that it is fresh)."""
+"""python -m derive [--check] [--only N ... --out DIR]: derive, audit and write generated/ (or check that it is fresh)."""
 from __future__ import annotations
 
 import argparse
@@ -13,20 +13,25 @@ def main(argv=None, *, records=None, files=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m derive", description=__doc__)
     ap.add_argument("--check", action="store_true", help="regenerate in memory; exit 1 with a diff if generated/ is stale")
     ap.add_argument("--out", type=Path, default=None, help="directory to write or check (default: generated/)")
+    ap.add_argument("--only", type=int, nargs="+", metavar="N",
+                    help="derive and audit only equations N ... and write what they give (their records, the kernels "
+                         "that implement them) to --out, which it requires: a contributor's quick look at one equation")
     ap.add_argument("--timings", action="store_true",
                     help="print each equation's audit task time in seconds ('task (n) s'; make bench reads them)")
     args = ap.parse_args(argv)
+    if args.only and (args.out is None or args.check or records is not None):
+        ap.error("--only writes a part of the output: give it --out DIR (not generated/), and not --check")
 
     from derive import emit
     from derive.audit import run_audit
 
     if records is None:
         timings = {} if args.timings else None
-        records = run_audit(timings=timings)
+        records = run_audit(timings=timings, only=args.only)
         for number, seconds in sorted((timings or {}).items()):
             print(f"task ({number}) {seconds:.3f} s")
     if files is None:
-        files = emit.render(records)
+        files = emit.render(records, only=args.only)
     root = args.out or emit.GENERATED
     if args.check:
         diffs = emit.stale(files, root)

@@ -349,11 +349,12 @@ def audit_jobs(jobs=None, tasks=1) -> int:
     return max(1, min(jobs, tasks))
 
 
-def run_audit(jobs=None, timings=None):
+def run_audit(jobs=None, timings=None, only=None):
     """Every record audited, in equation order.  Each equation (its cross-checks and its audit) is one
     task; the tasks run on ``audit_jobs(jobs)`` processes.  The records are the same whatever the
     number of processes: every sample is seeded from the check's name, never from the process.
-    ``timings``: a dict, filled with each task's time in seconds by equation number (never in a record)."""
+    ``timings``: a dict, filled with each task's time in seconds by equation number (never in a record);
+    ``only``: the equation numbers to audit (None: every one); their cross-checks see every derivation."""
     global _TASK
     names = canonical_names()
     derived = derivations()
@@ -367,7 +368,7 @@ def run_audit(jobs=None, timings=None):
     for d in derived.values():
         d.kernels
     _TASK = (names, derived, {r.number: r for r in records}, printed)
-    numbers = [r.number for r in records]
+    numbers = [r.number for r in records if only is None or r.number in only]
     try:
         jobs = audit_jobs(jobs, len(numbers))
         if jobs == 1:

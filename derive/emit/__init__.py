@@ -188,7 +188,7 @@ def render_kernels(specs, verdicts=None, env=None, solvers=()) -> dict[str, str]
     env = env or environment()
     verdicts = verdicts or {}
     lowered = list(zip(specs, _lower_all(specs)))
-    ctx = {"max_out": max(s.n_out for s in specs), "trig": trig.context()}
+    ctx = {"max_out": max((s.n_out for s in specs), default=1), "trig": trig.context()}
     exact = {k.name for s in solvers for k in (s.step, s.check)}  # a Newton solver's kernels: double in every build
     files = {}
     for b in BACKENDS:
@@ -201,17 +201,27 @@ def render_kernels(specs, verdicts=None, env=None, solvers=()) -> dict[str, str]
     return files
 
 
-def render(records) -> dict[str, str]:
+def render(records, only=None) -> dict[str, str]:
+    """Every file ``python -m derive`` writes, from the audit's ``records``; ``only``: equation numbers, whose
+    kernels alone are rendered, without Fig. 22 (``python -m derive --only``)."""
     from derive.compare import DIGITS, POINTS
     from derive.kernels import SOLVERS, SPECS
 
+    if only is not None:
+        SOLVERS = tuple(s for s in SOLVERS if set(s.equations) & set(only))
+        theirs = {k.name for s in SOLVERS for k in (s.step, s.check)}
+        SPECS = tuple(s for s in SPECS if set(s.equations) & set(only) or s.name in theirs)
     env = environment()
     files = render_kernels(SPECS, {r["number"]: r["verdict"] for r in records}, env, SOLVERS)
     ctx = {"records": records, "points": POINTS, "digits": DIGITS, "specs": SPECS + SOLVERS}
     from derive import graph
 
-    ctx |= graph.context(records)  # FIG22.md.j2: Fig. 22 from the model's dependency graph
-    for path, template in PACKAGE:
+    package = PACKAGE
+    if only is None:
+        ctx |= graph.context(records)  # FIG22.md.j2: Fig. 22 from the model's dependency graph
+    else:  # Fig. 22 is the whole system's: a part of the equations does not draw it
+        package = tuple((path, template) for path, template in PACKAGE if path != "FIG22.md")
+    for path, template in package:
         files[path] = env.get_template(template).render(banner=_banner(template), **ctx)
     files["audit.json"] = json.dumps(records, indent=2, sort_keys=True, ensure_ascii=False) + "\n"
     return files
