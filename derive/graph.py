@@ -185,10 +185,16 @@ BLOCKS: tuple[Block, ...] = (
           text=_MOTION),
 )
 
-_UNPLACED = sorted(set(_PLACED) - {b.id for b in BLOCKS})
-if _UNPLACED:
-    raise ValueError(f"equations registered to blocks derive.graph.BLOCKS does not have: "
-                     f"{ {k: _PLACED[k] for k in _UNPLACED} }")
+
+
+def check_placed(placed, blocks=BLOCKS):
+    """Every block an equation is registered to (``placed``: {block id: equations}) is one of ``blocks``."""
+    unknown = {k: v for k, v in sorted(placed.items()) if k not in {b.id for b in blocks}}
+    if unknown:
+        raise ValueError(f"equations registered to blocks derive.graph.BLOCKS does not have: {unknown}")
+
+
+check_placed(_PLACED)
 
 # One quantity under two names: {name: (the name it is drawn as, why)}.
 ALIASES = {
