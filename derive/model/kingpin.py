@@ -31,7 +31,7 @@ import sympy
 
 from derive.compare import Domain
 from derive.model import equation, frames, geometry
-from derive.model.sides import reduce_side, u
+from derive.model.sides import reduce_side_matrix, u
 from derive.symbols import ANY_ANGLE, sym
 from derive.terms import TermTable
 
@@ -70,10 +70,6 @@ ROWS = (49, 50, 51, 52, 53, 54)
 
 def _column(v):
     return sympy.Matrix(v).reshape(3, 1)
-
-
-def _reduce(v):
-    return v.applyfunc(lambda e: reduce_side(sympy.expand(e)))
 
 
 def upright_forces(k, b, h, t_I, m_K, m_r, m_L, m_U):
@@ -125,7 +121,7 @@ def upright_equilibrium(k, b, h, t_I, m_K, m_r, m_L, m_U, u=u) -> sympy.Matrix:
     force = sum((f for _, f in parts.values()), sympy.zeros(3, 1))
     moment = sum((u * r.cross(f) for r, f in parts.values()), sympy.zeros(3, 1))
     moment += -u * (m_K * m_r.T * sympy.Matrix([M_Wx, 0, M_Wz]))
-    return _reduce(force.col_join(moment))
+    return reduce_side_matrix(force.col_join(moment))
 
 
 def spindle_root():

@@ -53,10 +53,6 @@ INERTIA = {"x": J_W_p, "y": J_W, "z": J_W_p}  # J_W about the symmetry axis y_r,
 omega, theta = sym("omega"), sym("theta")
 
 
-def _reduce(v):
-    return v.applyfunc(lambda e: reduce_side(sympy.expand(e)))
-
-
 def arms(alpha=frames.alpha, sigma=frames.sigma, psi=frames.psi, phi=frames.phi, theta_W=theta_W,
          alpha_R=alpha_R, d_2=d_2, d_3=d_3, d_star=d_star, Delta_u=Delta_u, r_e=r_e, u=u):
     """{force: point of action - K} in wheel coordinates: E'' for N, E''' for C and R, E* for S_C."""
