@@ -70,9 +70,9 @@ import numpy as np
 from frontwheel.geometry import EXAMPLES, DoubleWishbone, PitmanSteering
 
 __all__ = ["Link", "Parameters", "Corner", "SEDAN_QUARTER", "chrono_links", "example_parameters", "mjcf", "build",
-           "assemble", "static", "hop_frequency", "free_response_frequency", "step_response", "energy", "quarter_car_estimate", "tyre", "settle", "modes",
-           "linearise", "mechanism_direction", "wheel_pose", "tyre_force", "contact_point", "design_tyre_load",
-           "with_params"]
+           "assemble", "static", "settle", "hop_frequency", "free_response_frequency", "step_response", "energy",
+           "quarter_car_estimate", "tyre", "modes", "linearise", "mechanism_direction", "wheel_pose", "tyre_force",
+           "contact_point", "design_tyre_load", "with_params"]
 
 IMPEDANCE = 0.9999  # MuJoCo's largest constraint impedance (mjMAXIMP): the hardest equality it has
 NEWTON_TOL = 1e-13  # m: the kinematic closure's residual
@@ -138,11 +138,12 @@ class Parameters:
     timestep: float = 1e-4
 
     @classmethod
-    def from_chrono(cls, path, links=False, **overrides) -> "Parameters":
+    def from_chrono(cls, path, links=False, balance=False, **overrides) -> "Parameters":
         """The spring, damper and (``links=True``) the linkage's masses of a Chrono DoubleWishbone suspension
         JSON: Spring "Spring Coefficient" (a "Curve Data" spring, as the HMMWV's: its slope at zero, the central
         difference of the curve's points either side of 0), Spring "Free Length", Shock (else Spring) "Damping
-        Coefficient".  The wheel's mass and the tyre stay the defaults (the suspension file has neither)."""
+        Coefficient".  The wheel's mass and the tyre stay the defaults (the suspension file has neither).
+        ``balance``: see :func:`chrono_links`."""
         d = _read_json(path)
         spring, shock = d.get("Spring", {}), d.get("Shock", {})
         values = {}
@@ -157,7 +158,7 @@ class Parameters:
                 values["damping"] = float(section["Damping Coefficient"])
                 break
         if links:
-            values["links"] = chrono_links(path)
+            values["links"] = chrono_links(path, balance)
         values.update(overrides)
         return cls(**values)
 
@@ -183,11 +184,29 @@ def _read_json(path) -> dict:
                               if not t.startswith(("//", "/*"))))
 
 
-def chrono_links(path) -> tuple:
+def _rigid(moments, what: str, balance: bool) -> tuple:
+    """Principal moments a rigid body has (each at most the sum of the other two; MuJoCo refuses others).  With
+    ``balance``, the two smaller of moments that break it are raised by half the shortfall each (the least added
+    inertia that makes them a rigid body's); without, a ValueError naming the body."""
+    m = [float(x) for x in moments]
+    k = int(np.argmax(m))
+    short = m[k] - (sum(m) - m[k])
+    if short <= 0:
+        return tuple(m)
+    if not balance:
+        raise ValueError(f"{what}: moments of inertia {tuple(m)} are no rigid body's (the largest exceeds the sum of "
+                         f"the other two by {short:.6g} kg m^2); pass balance=True to raise the other two by half that "
+                         f"each")
+    return tuple(x if j == k else x + short / 2 for j, x in enumerate(m))
+
+
+def chrono_links(path, balance=False) -> tuple:
     """(upper arm, lower arm, upright) as Chrono's suspension JSON gives them ("Mass", "COM", "Moments of Inertia",
     or "Inertia" in the older files), the moments taken along the suspension's axes.  (Chrono's DoubleWishbone
     without "Vehicle-Frame Inertia" takes an arm's moments in the arm's own frame, turned into the plane of its
-    hardpoints; they are not turned here: the arms' rotary inertia is a small part of the wheel hop's mass.)"""
+    hardpoints; they are not turned here: the arms' rotary inertia is a small part of the wheel hop's mass.)  Some
+    of Chrono's moments are no rigid body's (the HMMWV's and the van's lower arm, 0.4, 0.4, 0.8938): a ValueError,
+    or with ``balance`` the smaller two raised until they are (:func:`_rigid`)."""
     d = _read_json(path)
     out = []
     for s in ("Upper Control Arm", "Lower Control Arm", "Upright"):
@@ -195,15 +214,15 @@ def chrono_links(path) -> tuple:
         moments = b.get("Moments of Inertia", b.get("Inertia"))  # the older files' key (the Generic's)
         if any(float(x) != 0.0 for x in b.get("Products of Inertia", (0, 0, 0))):
             raise ValueError(f"{path}: {s}: products of inertia are not supported")
-        out.append(Link(float(b["Mass"]), tuple(map(float, b["COM"])), tuple(map(float, moments))))
+        out.append(Link(float(b["Mass"]), tuple(map(float, b["COM"])), _rigid(moments, f"{path}: {s}", balance)))
     return tuple(out)
 
 
-def example_parameters(name: str, links=False, **overrides) -> Parameters:
+def example_parameters(name: str, links=False, balance=False, **overrides) -> Parameters:
     """:meth:`Parameters.from_chrono` of a shipped example's suspension file ('sedan', 'generic', 'hmmwv': the
     files :func:`frontwheel.geometry.example` reads)."""
     with resources.as_file(resources.files("frontwheel") / "data" / "chrono" / EXAMPLES[name][0]) as path:
-        return Parameters.from_chrono(path, links, **overrides)
+        return Parameters.from_chrono(path, links, balance, **overrides)
 
 
 def _inner_joint(g: DoubleWishbone, steering: float) -> np.ndarray:
@@ -550,9 +569,9 @@ def linearise(c: Corner, d: mujoco.MjData, eps=1e-6, refine=10):
 
 
 def modes(c: Corner, d: mujoco.MjData):
-    """The corner's vibration modes about the state d: (natural frequency [Hz], damping ratio) of each complex
-    pair of :func:`linearise` slower than the constraints' own (|λ| below a tenth of 1/time constant), the
-    fastest last."""
+    """The corner's vibration modes about the state d: (natural frequency |λ| / 2π [Hz], damping ratio) of each
+    complex pair of :func:`linearise` slower than the constraints' own (|λ| below a tenth of 1/time constant), the
+    fastest last.  A mode damped past critical (a real pair) is not among them."""
     lam = linearise(c, d)
     tc = 2.0 * c.model.opt.timestep  # the equality constraints' time constant (solref)
     keep = [x for x in lam if x.imag > 1e-3 and abs(x) < 0.1 / tc]
@@ -560,10 +579,15 @@ def modes(c: Corner, d: mujoco.MjData):
 
 
 def hop_frequency(c: Corner, d: mujoco.MjData | None = None) -> float:
-    """The wheel-hop natural frequency [Hz] from MuJoCo's linearisation about the static state (default
-    :func:`static`): the fastest mode of :func:`modes` (for the fixed body, the only one)."""
+    """The wheel-hop natural frequency [Hz] from MuJoCo's linearisation about a static state: the fastest mode of
+    :func:`modes` of the corner with its damping off (c_S = 0: a natural frequency, defined however heavily the
+    damper damps it), about d (a static state of c, default :func:`static`).  For the fixed body the only mode."""
     d = static(c) if d is None else d
-    return modes(c, d)[-1][0]
+    u = c if c.params.damping == 0.0 else with_params(c, damping=0.0)
+    e = mujoco.MjData(u.model)
+    e.qpos[:], e.time, u.road = d.qpos, d.time, c.road
+    mujoco.mj_forward(u.model, e)
+    return modes(u, e)[-1][0]
 
 
 def _run(c: Corner, d: mujoco.MjData, duration: float, every: int, record):
@@ -612,7 +636,8 @@ def step_response(c: Corner, step=0.02, duration=1.0, dt_out=1e-3) -> dict:
     seconds = time.perf_counter() - t0
     c.road -= step
     return dict(t=np.arange(len(rec)) * dt_out, wheel_centre_z=rec[:, 0], travel=rec[:, 0] - z0,
-                spring_length=rec[:, 1], tyre_force=rec[:, 2], seconds=seconds, integrator="RK4", timestep=c.model.opt.timestep)
+                spring_length=rec[:, 1], tyre_force=rec[:, 2], seconds=seconds, integrator="RK4",
+                timestep=c.model.opt.timestep)
 
 
 def energy(c: Corner, d: mujoco.MjData) -> float:
@@ -646,7 +671,7 @@ def main(argv=None) -> None:
     name = args[0] if args else "sedan"
     g = example(name, 0.3 if name == "generic" else None)
     c = build(g, example_parameters(name))
-    c0 = build(g, example_parameters(name, damping=0.0))
+    c0 = build(g, example_parameters(name, damping=0.0))  # for the free response's natural frequency
 
     def timed(f, *a):
         t0 = time.perf_counter()

@@ -168,8 +168,8 @@ def test_quarter_car_static_and_modes():
     d = mj.static(c)
     assert abs(mj.tyre_force(c, d) - mj.design_tyre_load(c)) < 1e-6 * mj.design_tyre_load(c)
     assert np.max(np.abs(mj.accelerations(c, d))) < 1e-6
-    (body, _), (hop, _) = mj.modes(c, d)
-    fixed = mj.hop_frequency(corner("sedan"))
+    (body, _), _ = mj.modes(c, d)
+    hop, fixed = mj.hop_frequency(c, d), mj.hop_frequency(corner("sedan"))
     assert abs(hop - fixed) < 0.02 * fixed
     g = c.geometry
     mr = float(closure.solve(g, d.xpos[c.ids["wheel"], 2] - g.wheel_centre[2] - d.qpos[0]).motion_ratio)
@@ -257,3 +257,27 @@ def test_step_response_converged_and_settles(sedan):
     end = d.xpos[sedan.ids["wheel"], 2]
     sedan.road -= 0.02
     assert abs(r["wheel_centre_z"][-1] - end) < 1e-3 * np.max(np.abs(r["travel"]))
+
+
+@pytest.mark.parametrize("name", ["sedan", "hmmwv"])
+def test_hop_frequency_is_the_natural_one_however_damped(name):
+    """hop_frequency is the undamped natural frequency, the same with the damper on as off (the Sedan's hop is damped
+    to ζ 0.46, the HMMWV's to 0.85; a damper past critical would leave modes() no pair to read)."""
+    on, off = corner(name), corner(name, damping=0.0)
+    assert mj.hop_frequency(on) == pytest.approx(mj.hop_frequency(off), rel=1e-9)
+    (_, zeta), = mj.modes(on, mj.static(on))
+    assert 0.3 < zeta < 1.0
+
+
+def test_chrono_moments_that_are_no_rigid_body_are_refused_or_balanced():
+    """The HMMWV's arms (the upper's 0.03, 0.03, 0.06276 kg m^2, the lower's 0.4, 0.4, 0.8938) break the triangle
+    inequality MuJoCo holds inertias to: refused naming the body, or with balance=True the smaller two raised by
+    half the shortfall each, and built."""
+    with pytest.raises(ValueError, match="Upper Control Arm: moments of inertia .* no rigid body"):
+        mj.example_parameters("hmmwv", links=True)
+    p = mj.example_parameters("hmmwv", links=True, balance=True)
+    lower = p.links[1].inertia
+    assert lower == pytest.approx((0.44690, 0.44690, 0.8938), abs=1e-12)
+    assert max(lower) <= sum(lower) - max(lower) + 1e-15
+    mj.build(geo.example("hmmwv"), p)
+    assert mj.example_parameters("sedan", links=True).links[1].inertia == (0.0151, 0.0207, 0.0355)
