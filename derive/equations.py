@@ -49,6 +49,11 @@ class Derivation:
     # a balance's terms, for the report's table of each force's point, arm and direction (derive.terms.TermTable)
     terms: object = None
 
+    def __post_init__(self):
+        if self.definition and self.approximations:
+            raise ValueError(f"({self.number}): a definition has nothing derived to approximate: a printed form that "
+                             "is the derived one with a term dropped is no definition")
+
     @property
     def kernels(self) -> tuple[str, ...]:
         """The kernels that implement this equation: every kernel and solver spec that cites it (derive/kernels.py)."""
@@ -212,7 +217,7 @@ def _build() -> list[Derivation]:
                "the rotations about stationary axes ∥ x_r, y_r, z_r in the physical sense: the spindle's tilt out of "
                "the road plane, rolling without slip, and the heading about z_r from the stationary vertical plane",
                {"phi_star_x": motion.camber_rotation(), "phi_star_y_dot": motion.spin_rate(),
-                "phi_star_z": motion.heading_rotation()}, definition=True,
+                "phi_star_z": motion.heading_rotation()},
                given={sym("sigma_R"): (geometry.ground_camber(), "(9): σ_R, the ground camber")},
                approximations={"phi_star_z": Approximation(
                    motion.heading_rotation(exact=False),

@@ -476,3 +476,17 @@ def test_the_37_erratum_says_the_print_or_the_ocr_lost_the_prime(audit_records):
     others = {n: [x["origin"] for x in rr["errata"]] for rr in audit_records for n in [rr["number"]] if rr["errata"]}
     assert {n: o for n, o in others.items() if n != 37} == {n: ["the print"] for n in (11, 13, 55, 56, 57, 58, 59)}
     assert "| (37) | inertia | the print or the OCR, undecided |" in _audit_md()
+
+
+def test_a_definition_has_no_approximation():
+    """A derivation is a definition (nothing to derive) or has a printed form that is the derived one with a term
+    dropped, not both: (40), whose φ*_z drops the roll and pitch, is no definition, and the two are refused
+    together."""
+    from dataclasses import replace
+
+    from derive.equations import derivations
+
+    d = derivations()[40]
+    assert d.approximations and not d.definition
+    with pytest.raises(ValueError, match="a definition has nothing derived to approximate"):
+        replace(d, definition=True)
