@@ -1745,6 +1745,28 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
              "sense, like M'_L (derive/model/arms.py lower_arm_equilibrium, its sixth row).",
     ),
     PaperSymbol(
+        "Z_U", "Z_U",
+        "The upper arm's force on the kingpin part along z_U, normal to the arm and its axis: the component "
+        "(49)-(54) and (60)-(62) leave out; the upper arm's moment about its axis x_U is -l_U Z_U alone, so it is 0 "
+        "(derive/model/arms.py).",
+        "N", "even", "project", (),
+        note="Own-frame component of a polar vector, like X_U, Y_U: even.",
+    ),
+    PaperSymbol(
+        "Z_U_p", "Z'_U",
+        "The body's force on the upper arm along z_U, through its axis at C: the balance the paper leaves out "
+        "gives Z'_U = Z_U = 0 (derive/model/arms.py).",
+        "N", "even", "project", (),
+        note="Own-frame component of a polar vector, like X'_U, Y'_U: even.",
+    ),
+    PaperSymbol(
+        "M_Uy_p", "M'_{Uy}",
+        "Constraint moment on the upper arm from the body about its arm axis y_U: the balance the paper leaves "
+        "out, 0 (B lies on the line C y_U) (derive/model/arms.py).",
+        "N m", "even", "project", (),
+        note="Own-coordinate sense, like M_U and M'_{Ly}.",
+    ),
+    PaperSymbol(
         "x_p_L", "x_{p(L)}",
         "x_L coordinate of the spring seat P in the lower arm's frame (2): along the arm's axis, fixed in the "
         "arm; the closure turns P with the arm by it (derive/model/closure.py outputs).  (22) has P on OA: 0.",
@@ -1755,6 +1777,17 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
                 "(22): l_P.", "m", "even", "project", ()),
     PaperSymbol("z_p_L", "z_{p(L)}", "z_L coordinate (normal to the arm's plane) of the spring seat P in the lower "
                 "arm's frame (2); (22): 0.", "m", "even", "project", ()),
+    PaperSymbol(
+        "h_dot", r"\dot{h}",
+        "Rate of the wheel's heading h = α + θ, ḣ = α̇ + θ̇ (steer rate plus yaw rate): the audit's check of the rate "
+        "of (40)'s φ*_z (derive/checks/motion.py).",
+        "rad/s", "odd", "project", (),
+    ),
+    PaperSymbol(
+        "sigma_dot", r"\dot{\sigma}",
+        "Rate of the camber σ: the audit's check of the rate of (40)'s φ*_z (derive/checks/motion.py).",
+        "rad/s", "even", "project", (),
+    ),
     PaperSymbol(
         "pivot_upright", r"\pi_{U}",
         "Pivot of the member-load system's kingpin-part moment block (the moments about A of X_U, Y_U, F_I): "
@@ -1811,6 +1844,7 @@ DOMAINS: dict[str, tuple[float, float]] = {
     "l_P": (0.1, 0.3), "l_s": (0.2, 0.5), "l_s0": (0.25, 0.6), "l_I": (0.3, 0.45),
     # the upright and the knuckle arm (the closure): kingpin 0.3-0.55 m, spindle and arm lengths
     "l_B": (0.3, 0.55), "l_J": (0.1, 0.25), "l_K": (0.06, 0.25), "d_JK": (-0.02, 0.02),
+    "h_dot": (-1.0, 1.0), "sigma_dot": (-1.0, 1.0),  # to 1 rad/s: a steering or yaw transient, a wheel's camber change
     "l_G": (0.1, 0.25), "l_GH": (0.1, 0.2), "phi_kh": (1.2, 1.6),
     # the travel targets of the closure: wheel centre and ball joint heights
     "z_k": (-0.15, 0.15),

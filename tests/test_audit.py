@@ -490,3 +490,13 @@ def test_a_definition_has_no_approximation():
     assert d.approximations and not d.definition
     with pytest.raises(ValueError, match="a definition has nothing derived to approximate"):
         replace(d, definition=True)
+
+
+def test_every_sampling_domain_has_its_unit(audit_records):
+    """Each range of each record's sampling domains names its quantity's unit (the rates ḣ, σ̇ of (40)'s check
+    included): no "?" in the report's domain lists."""
+    unknown = [(r["number"], d["label"], g["name"]) for r in audit_records for d in r["domains"] for g in d["ranges"]
+               if g["unit"] == "?"]
+    assert not unknown
+    section = _audit_md().split("\n## (40) ")[1].split("\n## (")[0]
+    assert r"$\dot{h}$ ∈ [-1.0, 1.0] rad/s" in section and r"$\dot{\sigma}$ ∈ [-1.0, 1.0] rad/s" in section

@@ -8,7 +8,7 @@ from derive.checks import cross_check, free, mirror
 from derive.compare import Domain, compare, measure
 from derive.model import frames, motion, wheel
 from derive.model.sides import reduce_side, u
-from derive.symbols import sym
+from derive.symbols import BY_NAME, sym
 
 _AXES = {37: "x", 38: "y", 39: "z"}
 M_psi = sym("M_psi")
@@ -113,8 +113,8 @@ def _heading_rate_excess():
     return excess, turn.subs(rates).subs(at), closed
 
 
-_H_DOT, _SIGMA_DOT = sympy.Symbol("h_dot"), sympy.Symbol("sigma_dot")  # ḣ = α̇ + θ̇, σ̇ [rad/s]
-_RATES = {_H_DOT: Domain(-1.0, 1.0), _SIGMA_DOT: Domain(-1.0, 1.0)}
+_H_DOT, _SIGMA_DOT = sym("h_dot"), sym("sigma_dot")  # ḣ = α̇ + θ̇, σ̇ (rad/s, the symbol table's project rows)
+_RATES = {s: Domain(*BY_NAME[s.name].domain) for s in (_H_DOT, _SIGMA_DOT)}
 
 
 @cross_check(40)

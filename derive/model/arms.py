@@ -52,10 +52,10 @@ SPRING = sympy.Matrix([sym("lambda_S"), sym("mu_S"), sym("nu_S")])  # (19): P ->
 
 LOWER_UNKNOWNS = (X_L_p, Y_L_p, Z_L_p, M_L_p, M_Ly_p, F_S)
 UPPER_UNKNOWNS = (X_U_p, Y_U_p, M_U)
-# what the paper leaves out of the upper arm (not rows of the symbol table: the balances below show them 0)
-Z_U = sympy.Symbol("Z_U", real=True)  # the upper arm's force on the kingpin part along z_U
-Z_U_p = sympy.Symbol("Z'_U", real=True)  # the body's force on the upper arm along z_U
-M_Uy_p = sympy.Symbol("M'_Uy", real=True)  # the body's constraint moment on the upper arm about y_U
+# what the paper leaves out of the upper arm (the symbol table's project rows: the balances below show them 0)
+Z_U = sym("Z_U")  # the upper arm's force on the kingpin part along z_U
+Z_U_p = sym("Z_U_p")  # the body's force on the upper arm along z_U
+M_Uy_p = sym("M_Uy_p")  # the body's constraint moment on the upper arm about y_U
 
 # the rows of lower_arm_equilibrium: (55), (56), (57) forces along x_L, y_L, z_L; (58) about x_L; (59)
 # about z_L; the project's moment about y_L
