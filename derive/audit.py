@@ -185,6 +185,30 @@ def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_
     return out
 
 
+def _left_out(record, derivation, names, name, corrected_forms):
+    """(necessary, why, in short) of leaving the fix or notation ``name`` out: the comparison must fail, or the
+    text not parse, or the form not be found."""
+    try:
+        _, _, ev = _check_record(record, derivation, names, skip=name, corrected=corrected_forms)
+    except (LatexError, FixError, ValueError) as exc:
+        short = ("the text does not parse" if isinstance(exc, LatexError) else "a later fix does not apply"
+                 if isinstance(exc, FixError) else "the form is not found" if " not found by " in str(exc)
+                 else "the text cannot be read")
+        return True, f"{type(exc).__name__}: {str(exc).splitlines()[0]}", short
+    why = "comparison fails: " + "; ".join(
+        f"{e['check']} u={e['u']} max|diff|={e.get('max_abs_diff', e.get('detail'))}" for e in ev if e["result"] != "pass")
+    return not passed(ev), why, "the comparison fails"
+
+
+def _notation_entry(record, derivation, names, corrected_forms, reading):
+    """A spelling of the paper's own notation (``derive.paper.Notation``), read as the text defines it: where, what
+    it means, and that without the reading the record does not compare (not an OCR fix; not counted among them)."""
+    necessary, why, short = _left_out(record, derivation, names, reading.name, corrected_forms)
+    return {"name": reading.name, "change": reading.summary(), "count": reading.count, "line": reading.line,
+            "quote": reading.quote, "means": reading.means, "clash": reading.clash, "necessary": necessary,
+            "without_it": why if necessary else "still matches", "without_it_short": short}
+
+
 def audit_record(record, derivation, names, cross_evidence):
     entry = {
         "number": record.number,
@@ -222,16 +246,7 @@ def audit_record(record, derivation, names, cross_evidence):
     # the forms after all fixes, with the errata's corrected forms: what an alternative reading is set against
     fixed_parsed = _parse_record(record, derivation, names, corrected=corrected_forms)[1] if corrected_forms else parsed
     for fix in record.fixes:
-        try:
-            _, _, ev = _check_record(record, derivation, names, skip=fix.name, corrected=corrected_forms)
-            why = "comparison fails: " + "; ".join(
-                f"{e['check']} u={e['u']} max|diff|={e.get('max_abs_diff', e.get('detail'))}" for e in ev if e["result"] != "pass")
-            necessary, without = not passed(ev), "the comparison fails"
-        except (LatexError, FixError, ValueError) as exc:
-            necessary, why = True, f"{type(exc).__name__}: {str(exc).splitlines()[0]}"
-            without = ("the text does not parse" if isinstance(exc, LatexError) else "a later fix does not apply"
-                       if isinstance(exc, FixError) else "the form is not found" if " not found by " in str(exc)
-                       else "the text cannot be read")
+        necessary, why, without = _left_out(record, derivation, names, fix.name, corrected_forms)
         alternative = _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed)
         alternative["without_it"] = without  # what leaving the fix out does, in short: the whole evidence of a transcription
         necessary = necessary and alternative["kind"] != "alternative-matches"
@@ -239,6 +254,7 @@ def audit_record(record, derivation, names, cross_evidence):
                       "change": fix.summary(), "reason": fix.reason, "necessary": necessary,
                       "without_it": why if necessary else "still matches", "alternative": alternative})
     entry["ocr_fixes"] = fixes
+    entry["notation"] = [_notation_entry(record, derivation, names, corrected_forms, n) for n in record.notation]
     cross = cross_evidence.get(record.number, [])
     corrected, corrected_parsed = [], {}
     if record.errata:
@@ -314,7 +330,7 @@ def audit_lost(record, derivation, names, cross_evidence):
         "derived_latex": {form: _derived_latex(form, d) for form, d in derivation.forms.items()},
         "given": [{"symbol": latex_of(k), "value_latex": latex_of(v), "where": where}
                   for k, (v, where) in derivation.given.items()],
-        "approximations": [], "ocr_fixes": [], "errata": [], "evidence": evidence,
+        "approximations": [], "ocr_fixes": [], "notation": [], "errata": [], "evidence": evidence,
         "examples": [_example(form, p, derivation, "reconstructed") for form, p in parsed.items()],
     }
     _label_domains(entry)

@@ -718,10 +718,10 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "l_U", "l_U",
         "Length of the upper arm BC (17), (62).",
         "m", "even", "3", (17, 62),
-        note="The OCR (or the paper) also prints l_U for the knuckle-arm length GH in (52), "
-             "(53) and in the list after (54) ('l_J, l_K, l_U, l_G, l_B はそれぞれ AJ, JK, GH, "
-             "AG, AB の長さ'); that quantity is the row l_GH (l_H in (54)).  A parser must "
-             "map l_U to l_GH in (52), (53).",
+        note="The paper also names the knuckle-arm length GH l_U, in (52), (53) and in the list "
+             "after (54) ('l_J, l_K, l_U, l_G, l_B はそれぞれ AJ, JK, GH, AG, AB の長さ', line 743); "
+             "that quantity is the row l_GH (l_H in (54)), and the records of (52), (53) read their "
+             "l_U so (the paper's notation, derive.paper.Notation).",
     ),
     PaperSymbol(
         "lambda_I", r"\lambda_I",
@@ -1492,11 +1492,10 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "(text after (54), Fig. 15).",
         "m", "even", "4.3", (52, 53, 54),
         note="Printed l_H in (54) but l_U in (52), (53) and in the definition list after (54) "
-             "(l_J, l_K, l_U, l_G, l_B = AJ, JK, GH, AG, AB); l_U is also the upper-arm length "
-             "BC of (17), (62), so l_U is not listed here: a parser must map l_U to l_GH in "
-             "(52), (53).  Whether the paper itself reused l_U or the OCR turned l_H into l_U "
-             "is not decidable from the text; the lever arms of (52)-(54) are the same length. "
-             "There is no separate l_H row: l_H (54) is this quantity.",
+             "(l_J, l_K, l_U, l_G, l_B = AJ, JK, GH, AG, AB, line 743); l_U is also the upper-arm length "
+             "BC of (17), (62), so l_U is not listed here: the records of (52), (53) read their l_U as "
+             "this quantity, the paper's notation the list defines (derive.paper.Notation), not as an "
+             "OCR fix.  There is no separate l_H row: l_H (54) is this quantity.",
     ),
     PaperSymbol(
         "l_G", "l_G",

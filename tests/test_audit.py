@@ -170,7 +170,7 @@ def test_the_approximation_of_12_is_recorded_with_its_size(audit_records):
 
 def test_13_is_an_erratum_not_ocr_damage(audit_records):
     r = next(r for r in audit_records if r["number"] == 13)
-    assert [f["name"] for f in r["ocr_fixes"]] == ["effective-radius"]
+    assert not r["ocr_fixes"] and [n["name"] for n in r["notation"]] == ["effective-radius"]  # r_c: line 268
     assert r["errata"][0]["corrected_latex"] == r"\omega r_e = V_F \cos \beta_F"
     failing = [e for e in r["evidence"] if e["result"] == "fail"]
     assert failing and all(e["check"].startswith("(13) printed") for e in failing)
@@ -500,3 +500,24 @@ def test_every_sampling_domain_has_its_unit(audit_records):
     assert not unknown
     section = _audit_md().split("\n## (40) ")[1].split("\n## (")[0]
     assert r"$\dot{h}$ ∈ [-1.0, 1.0] rad/s" in section and r"$\dot{\sigma}$ ∈ [-1.0, 1.0] rad/s" in section
+
+
+def test_the_papers_own_notation_is_read_where_the_text_defines_it(audit_records, paper_text):
+    """A spelling the text defines is the paper's notation, not OCR damage: the knuckle arm GH's l_U of (52), (53)
+    (the list after (54), line 743; the table's l_U is the upper arm's), (43)'s running x_{(K)}, y_{(K)}, z_{(K)}
+    (the subscript (K), line 210), the contact centre's x'_c, y'_c of (12), (14) (line 243) and the effective radius
+    r_c of (13) (line 268).  Each is read at its line, whose words the record quotes verbatim, is shown needed, and
+    is no OCR fix."""
+    lines = paper_text.splitlines()
+    got = {(r["number"], n["name"]): n for r in audit_records for n in r["notation"]}
+    assert set(got) == {(12, "contact-centre-x"), (12, "contact-centre-y"), (13, "effective-radius"),
+                        (14, "contact-centre-y"), (43, "running-x_K"), (43, "running-y_K"), (43, "running-z_K"),
+                        (52, "knuckle-arm-length"), (53, "knuckle-arm-length")}
+    for (number, name), n in got.items():
+        assert n["quote"] in lines[n["line"] - 1] and n["necessary"], (number, name)
+    assert {n["without_it_short"] for (number, _), n in got.items() if number in (52, 53)} == {"the comparison fails"}
+    assert got[(52, "knuckle-arm-length")]["clash"].startswith("l_U, the upper arm")
+    fixes = {(r["number"], f["name"]) for r in audit_records for f in r["ocr_fixes"]}
+    assert not fixes & set(got)
+    section = _audit_md().split("\n## (52) ")[1].split("\n## (")[0]
+    assert "The paper's own notation, read as the text defines it" in section and "Line 743 of" in section

@@ -135,14 +135,15 @@ def test_alternative_readings_fail_with_a_recorded_size(audit_records):
 
 
 def test_the_transcription_fixes_and_the_alternatives_are_counted(audit_records):
-    """134 fixes: 32 with an alternative reading that fails (the brackets of (36)-(39) placed the other way, (39)'s
-    M_{Wz(x)} read as the text after (40) lists it and its ν_{Mϕ(x)} as the xyz cosine of (47), among them), 102
-    pure transcription damage by kind; the report's table gives the same counts."""
+    """125 fixes (the paper's own notation apart, not counted): 26 with an alternative reading that fails (the
+    brackets of (36)-(39) placed the other way, (39)'s M_{Wz(x)} read as the text after (40) lists it and its
+    ν_{Mϕ(x)} as the xyz cosine of (47), among them), 99 pure transcription damage by kind; the report's table gives
+    the same counts."""
     from collections import Counter
 
     alts = [f["alternative"] for r in audit_records for f in r["ocr_fixes"]]
     kinds = Counter(a["transcription"] if a["kind"] == "transcription" else a["kind"] for a in alts)
-    assert kinds == {"alternative-fails": 32, "spelling": 69, "layout": 22, "label": 9, "delimiter": 1, "lost-text": 1}
+    assert kinds == {"alternative-fails": 26, "spelling": 66, "layout": 22, "label": 9, "delimiter": 1, "lost-text": 1}
     failing = {(r["number"], f["name"]) for r in audit_records for f in r["ocr_fixes"]
                if f["alternative"]["kind"] == "alternative-fails"}
     assert {(36, "lost-closing-parenthesis"), (37, "N-term-closing-brace"), (38, "C-term-early-brace"),
@@ -151,7 +152,7 @@ def test_the_transcription_fixes_and_the_alternatives_are_counted(audit_records)
     from derive.emit import GENERATED
 
     text = (GENERATED / "AUDIT.md").read_text(encoding="utf-8")
-    assert "| an alternative reading substituted, and the comparison fails | 32 |" in text
+    assert "| an alternative reading substituted, and the comparison fails | 26 |" in text
     assert "unreadable" not in text
 
 

@@ -21,6 +21,10 @@ does not parse, or the form is not found, without it.
 A disagreement that is not OCR damage is never "fixed" here: it is an
 erratum, recorded with its corrected form (``Printed.errata``).
 
+Nor is the paper's own notation: a spelling the text itself defines for a quantity (the list after (54)
+names the knuckle arm GH's length l_U, which (17), (62) use for the upper arm) is read as the text defines it,
+at the line that defines it (``Printed.notation``, ``Notation``): not an OCR fix, and not counted among them.
+
 Record modules are discovered: every module of this package with a ``RECORDS``
 tuple contributes its records (:func:`all_records`).
 """
@@ -151,6 +155,36 @@ def _changed_span(old: str, new: str) -> tuple[str, str, str, str]:
 
 
 @dataclass(frozen=True)
+class Notation:
+    """The paper's own notation: a spelling the text itself defines for a quantity, at ``line`` of
+    irie-ueda-1967.txt, whose words ``quote`` (verbatim, a substring of that line) say so (``means``: what they
+    say, and so what the spelling is).  Each occurrence of ``old`` (``count`` asserted) is read as the quantity's
+    canonical spelling ``new``, before the OCR fixes.  It is not OCR damage, not an OCR fix and not counted among
+    them: the text is read as the paper defines its symbols.  ``clash``: where the spelling is the symbol table's
+    for another quantity (l_U, the upper arm's length in (17), (62), for the knuckle arm GH in (52), (53)), that
+    quantity.  Where the OCR may have misread the spelling in the defining line too (c for e in §3), the text's
+    definition still decides what it means; ``means`` says so."""
+
+    name: str
+    old: str
+    new: str
+    count: int
+    line: int
+    quote: str
+    means: str
+    clash: str = ""
+
+    def apply(self, text: str) -> str:
+        n = text.count(self.old)
+        if n != self.count:
+            raise FixError(f"notation {self.name!r} applies {n} times, record asserts {self.count}")
+        return text.replace(self.old, self.new)
+
+    def summary(self) -> str:
+        return f"{self.old!r} -> {self.new!r}"
+
+
+@dataclass(frozen=True)
 class Erratum:
     """The printed form (after OCR fixes) disagrees with its definitions, and no OCR damage can be shown to explain
     it (no damaged glyph reads as the corrected form): the paper's own error, or, where ``ocr_possible`` says why
@@ -178,19 +212,26 @@ class Printed:
     fixes: tuple[OcrFix, ...] = ()
     errata: tuple[Erratum, ...] = ()
     note: str = ""
+    notation: tuple[Notation, ...] = ()  # the paper's own spellings, read as the text defines them (not fixes)
 
     def __post_init__(self):
         if len(self.lines) != len(self.blocks):
             raise ValueError(f"({self.number}): {len(self.blocks)} blocks but {len(self.lines)} line numbers")
+        names = [x.name for x in self.notation + self.fixes]
+        if len(set(names)) != len(names):
+            raise ValueError(f"({self.number}): a name is given to two fixes or notations: {names}")
 
     @property
     def verbatim(self) -> str:
         return "\n".join(self.blocks)
 
     def fixed_text(self, skip: str | None = None, alternative: str | None = None) -> str:
-        """The blocks with every fix applied (or every fix but ``skip``; with the fix named
-        ``alternative`` replaced by its alternative reading)."""
+        """The blocks read in the paper's notation and with every fix applied (or every notation and fix but
+        ``skip``; with the fix named ``alternative`` replaced by its alternative reading)."""
         text = self.verbatim
+        for reading in self.notation:
+            if reading.name != skip:
+                text = reading.apply(text)
         for fix in self.fixes:
             if fix.name == alternative:
                 text = fix.as_alternative().apply(text)
@@ -200,8 +241,14 @@ class Printed:
 
     def marked_blocks(self) -> tuple[str, ...]:
         """The fixed text of each block with every literal fix marked ``⟦k: old → new⟧`` (k its
-        1-based position in ``fixes``); a layout fix is not marked inline (it rewrites the display)."""
+        1-based position in ``fixes``) and every reading of the paper's notation ``⟦notation k: old → new⟧``;
+        a layout fix is not marked inline (it rewrites the display)."""
         text, spans = self.verbatim, {}
+        for k, reading in enumerate(self.notation, 1):
+            token = f"\ue000n{k}\ue001"
+            head, old, new, tail = _changed_span(reading.old, reading.new)
+            spans[token] = f"⟦notation {k}: {old} → {new}⟧"
+            text = text.replace(reading.old, head + token + tail)
         for k, fix in enumerate(self.fixes, 1):
             if fix.transform is not None:
                 text = fix.apply(text)

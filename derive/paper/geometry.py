@@ -5,7 +5,7 @@ stands in ``irie-ueda-1967.txt``).
 """
 from __future__ import annotations
 
-from derive.paper import Erratum, OcrFix, Printed
+from derive.paper import Erratum, Notation, OcrFix, Printed
 
 EQ8 = Printed(
     number=8,
@@ -85,17 +85,17 @@ EQ11 = Printed(
 _PHI_AS_ROLL = ("the bare ϕ read as the roll ψ, as the symbol table maps \\phi (it means roll in (23)), "
                 "the other angle this glyph is printed for")
 
-# The contact centre E' is x'_e, y'_e (text before (12): 接地中心 E' の座標); the OCR read e as c.
-E_PRIME_X = OcrFix(name="contact-centre-x", category="subscript", old="x'_c", new="x'_e", count=1,
-                   reason="x'_c, y'_c are defined in the text before (12) as the coordinates of the contact "
-                   "centre E' (x'_e, y'_e of (30)); c is the OCR's reading of e, and x_c is the upper-arm pivot.",
-                   alternative="x_c", alternative_reading="x'_c read as x_c, the upper-arm pivot C's x (17), the "
-                   "only row spelled like it (no row is spelled x'_c but x'_e's recorded OCR spelling); the prime "
-                   "taken for a speck")
-E_PRIME_Y = OcrFix(name="contact-centre-y", category="subscript", old="y'_c", new="y'_e", count=1,
-                   reason="as for x'_c: the y coordinate of the contact centre E'.",
-                   alternative="y_c", alternative_reading="y'_c read as y_c, the upper-arm pivot C's y (17), the "
-                   "only row spelled like it; the prime taken for a speck")
+# The text before (12) names the contact centre E' x'_c, y'_c (line 243); from (30) on it is x'_e, y'_e.
+_E_PRIME_QUOTE = "x'_c, y'_c は前車輪 xyz 座標系における接地中心 E' の座標"
+_E_PRIME_MEANS = ("'x'_c, y'_c are the coordinates of the contact centre E' in the front wheel's xyz frame': the "
+                  "text's name for E' in §3, which (30) on write x'_e, y'_e.  Whether the print has c there or "
+                  "the OCR read e as c (in the equations and in this line alike) the text cannot tell; either way "
+                  "the line defines what the spelling means (x_c, y_c without the prime are the upper-arm pivot "
+                  "C's, (17), another quantity)")
+E_PRIME_X = Notation(name="contact-centre-x", old="x'_c", new="x'_e", count=1, line=243, quote=_E_PRIME_QUOTE,
+                     means=_E_PRIME_MEANS)
+E_PRIME_Y = Notation(name="contact-centre-y", old="y'_c", new="y'_e", count=1, line=243, quote=_E_PRIME_QUOTE,
+                     means=_E_PRIME_MEANS)
 
 EQ12 = Printed(
     number=12,
@@ -116,9 +116,8 @@ EQ12 = Printed(
                count=1, reason="The text before (12) names the longitudinal yaw term u(c+y'_c) θ̇ cos φ (pitch); "
                "the OCR prints ϕ. The longitudinal road axis sees it through cos φ of (1).",
                alternative=r"\dot{\theta} \cos \psi}", alternative_reading=_PHI_AS_ROLL),
-        E_PRIME_X,
-        E_PRIME_Y,
     ),
+    notation=(E_PRIME_X, E_PRIME_Y),
     note="Body yaw θ̇ about the body z axis and the centre of gravity's velocity (V, β) in the road plane.",
 )
 
@@ -130,13 +129,11 @@ EQ13 = Printed(
     ),
     lines=(266,),
     forms=(("relation", r"\$\$(.*?) \\quad \(13\)"),),
-    fixes=(
-        OcrFix(name="effective-radius", category="subscript", old="r_c", new="r_e", count=1,
-               reason="The text after (13) calls r_c the effective radius of the wheel, defined later as "
-               "r_e = r - Δ_v (29); c is the OCR's reading of e.",
-               alternative="r", alternative_reading="r_c read as r, the unloaded tyre radius, the nearest row (no "
-               "row is spelled r_c but r_e's recorded OCR spelling; the subscript taken for a speck); the reading "
-               "is carried into the corrected form, which is the printed relation corrected"),
+    notation=(
+        Notation(name="effective-radius", old="r_c", new="r_e", count=1, line=268, quote="r_c は車輪の有効半径 (後述)",
+                 means="'r_c is the effective radius of the wheel (see later)': the text's name for the effective "
+                 "radius, which (29) defines as r_e = r - Δ_v.  Whether the print has c or the OCR read e as c (here "
+                 "and in this line alike) the text cannot tell; either way the line defines what r_c means"),
     ),
     errata=(
         Erratum(form="relation", corrected_latex=r"\omega r_e = V_F \cos \beta_F",
@@ -160,8 +157,8 @@ EQ14 = Printed(
         OcrFix(name="yaw-longitudinal-cos-varphi", category="glyph", old=r"\dot{\theta} \cos \phi", new=r"\dot{\theta} \cos \varphi",
                count=1, reason="as in (12): the longitudinal yaw term carries cos φ (pitch), printed ϕ.",
                alternative=r"\dot{\theta} \cos \psi", alternative_reading=_PHI_AS_ROLL),
-        E_PRIME_Y,
     ),
+    notation=(E_PRIME_Y,),
 )
 
 EQ16 = Printed(

@@ -7,13 +7,21 @@ numbers (which of them was which the text does not tell).
 """
 from __future__ import annotations
 
-from derive.paper import Lost, OcrFix, Printed
+from derive.paper import Lost, Notation, OcrFix, Printed
 
 _NESTED = ("none: the component's subscript set as a subscript of the subscript ψ, a nesting that names nothing "
            "else (the text after the line names the components of H_ψ along ξ', ζ')")
-_RUNNING = ("none: not damage but the paper's own notation: the subscript (K) denotes the x_K y_K z_K system "
-            "(the text after (10): 添字(K)は x_K y_K z_K 座標系をあらわす), so x_{(K)}, y_{(K)}, z_{(K)} are the running "
-            "coordinates x_K, y_K, z_K, which the canonical spellings write without the parentheses")
+_RUNNING_QUOTE = "添字(K)は $x_K y_K z_K$ 座標系をあらわす(以下他座標系についても同様)"
+_RUNNING = ("'the subscript (K) denotes the x_K y_K z_K system (and likewise for the other frames)': so x_{(K)}, "
+            "y_{(K)}, z_{(K)} of (43) are the running coordinates of the kingpin frame, x_K, y_K, z_K, which the "
+            "canonical spellings write without the parentheses (x_{k(K)}, ... being K's own)")
+
+
+def _running(c, count):
+    return Notation(name=f"running-{c}_K", old=f"{c}_{{(K)}}", new=f"{c}_K", count=count, line=210,
+                    quote=_RUNNING_QUOTE, means=_RUNNING)
+
+
 _CHI = ("The OCR prints χ for the kingpin inclination λ throughout §4 (the symbol table's note on lam); "
         "the kingpin frame (6) is built from λ and θ_K alone.")
 _CHI_NONE = ("none: χ names nothing in the paper (no quantity is defined as χ, and none is a function of it); λ is the kingpin frame's inclination, the one angle of (6) beside θ_K, and the last line of (54) prints λ itself where the others print χ")
@@ -98,19 +106,10 @@ EQ43 = Printed(
         ("nu", r"\\nu_\{M_a\(T\)\} &= (.*?) \\end\{aligned\}"),
     ),
     fixes=(
-        OcrFix(name="running-x_K", category="subscript", old="x_{(K)}", new="x_K", count=2,
-               reason="x_{(K)} is the running coordinate x_K of the kingpin frame (the subscript (K): 'in x_K y_K "
-               "z_K'), as in the plane equations after (10).",
-               alternative_reading=_RUNNING, transcription="spelling"),
-        OcrFix(name="running-y_K", category="subscript", old="y_{(K)}", new="y_K", count=2,
-               reason="as x_{(K)}: the running coordinate y_K.",
-               alternative_reading=_RUNNING, transcription="spelling"),
-        OcrFix(name="running-z_K", category="subscript", old="z_{(K)}", new="z_K", count=1,
-               reason="as x_{(K)}: the running coordinate z_K.",
-               alternative_reading=_RUNNING, transcription="spelling"),
         _chi(6),
         _join(1),
     ),
+    notation=(_running("x", 2), _running("y", 2), _running("z", 1)),
     note="The wheel plane through K in x_K y_K z_K (from (10)), its intersection with the plane through K normal "
          "to the kingpin, and that line's direction cosines in the wheel frame (printed (T)), which are M_α's.  "
          "μ = 0 holds where the wheel frame's y_r is the spindle, i.e. α and σ are the steer and camber the "

@@ -8,7 +8,7 @@ blocks (page breaks: (49), (52), (54)); one layout fix joins them.
 """
 from __future__ import annotations
 
-from derive.paper import join_display, OcrFix, Printed
+from derive.paper import join_display, Notation, OcrFix, Printed
 
 _EQ49_LINES = (
     (657, r"""$$\begin{aligned} & -X_T \left\{ -u(l, r) \sin \alpha \sin \chi \sin \theta_K + \cos \alpha \cos \theta_K \right\} \\ & -Y_T \left\{ -u(l, r) \sin \alpha \cos \sigma \cos \theta_K - (\cos \alpha \cos \sigma \sin \chi + \sin \sigma \cos \chi) \sin \theta_K \right\} \\ & -Z_T \left\{ -u(l, r) \sin \alpha \sin \sigma \cos \theta_K - (\cos \alpha \sin \sigma \sin \chi - \cos \sigma \cos \chi) \sin \theta_K \right\} \\ & + X_L \left\{ \cos \theta_K \cos \phi_L \cos \theta_L - (\sin \chi \cos \phi_L \sin \theta_L - \cos \chi \sin \phi_L) \sin \theta_K \right\} \\ & + Y_L \left\{ (\sin \theta_{oa} \sin \phi_L \cos \theta_L - \cos \theta_{oa} \sin \theta_L) \cos \theta_K \right. \\ & \quad \left. - (\sin \theta_{oa} \sin \phi_L \sin \theta_L + \cos \theta_{oa} \cos \theta_L) \sin \chi \sin \theta_K - \cos \chi \sin \theta_K \sin \theta_{oa} \cos \phi_L \right\} \\ & + Z_L \left\{ -(\cos \theta_{oa} \sin \phi_L \cos \theta_L + \sin \theta_{oa} \sin \theta_L) \cos \theta_K \right. \\ & \quad \left. + (\cos \theta_{oa} \sin \phi_L \sin \theta_L - \sin \theta_{oa} \cos \theta_L) \sin \chi \sin \theta_K + \cos \chi \sin \theta_K \cos \theta_{oa} \cos \phi_L \right\} \\ & + X_V \left\{ \cos \theta_K \cos \phi_V \cos \theta_V - (\sin \chi \cos \phi_V \sin \theta_V - \cos \chi \sin \phi_V) \sin \theta_K \right\} \end{aligned}$$"""),
@@ -136,12 +136,16 @@ def _upper_all(counts):
          (r"\theta_V", r"\theta_U", "heading")), counts))
 
 
-def _knuckle_arm(count):
-    return OcrFix(name="knuckle-arm-length", category="subscript", old="l_U", new="l_H", count=count,
-                  reason="The knuckle-arm length GH, printed l_H in (54) and l_U here and in the list after (54) "
-                  "('l_J, l_K, l_U, l_G, l_B: AJ, JK, GH, AG, AB'); l_U is the upper arm's length BC of (17), (62), "
-                  "which has no place in the moment of the tie rod's force at H (symbol table row l_GH).",
-                  alternative="l_U", alternative_reading="as printed: l_U, the upper arm's length BC")
+# The list after (54) names the knuckle arm GH's length l_U (line 743), which (52), (53) print; (17), (62) use
+# l_U for the upper arm BC, and (54) prints GH's length l_H.
+KNUCKLE_ARM = Notation(
+    name="knuckle-arm-length", old="l_U", new="l_H", count=1, line=743,
+    quote="l_J, l_K, l_U, l_G, l_B はそれぞれ AJ, JK, GH, AG, AB の長さ",
+    means="'l_J, l_K, l_U, l_G, l_B are the lengths of AJ, JK, GH, AG, AB': the list after (54) names the knuckle "
+    "arm GH's length l_U, and (52), (53) print it so in the moment of the tie rod's force at H; (54) prints the "
+    "same length l_H, the symbol table's spelling (row l_GH).  The OCR would have had to read l_H as l_U three "
+    "times, in (52), (53) and this list, and l_H right in (54)",
+    clash="l_U, the upper arm BC's length of (17), (62)")
 
 
 _X_R_LEVER = OcrFix(
@@ -191,8 +195,8 @@ _MOMENT_NOTE = ("The moments about the axis through A parallel to {axis} in the 
                 "with the sign of a reaction (M_W acts on the wheel, -M_W on the kingpin part) and the same u as "
                 "(37), (39) give them.  K = (0, 0, l_J) + l_K s (10), B = (0, 0, l_B), H = (0, 0, l_G) + l_GH "
                 "(-sin(u α_K + φ_kh), cos(u α_K + φ_kh), 0), relative to A in the kingpin frame.")
-_TEXT_NOTE = ("  The text after (54) prints F_L for the tie-rod force F_I and l_U for the knuckle-arm length GH "
-              "(symbol table rows F_I, l_GH).")
+_TEXT_NOTE = ("  The text after (54) prints F_L for the tie-rod force F_I (symbol table row F_I), and names the "
+              "knuckle-arm length GH l_U, as this display prints it: the paper's notation, read so (row l_GH).")
 
 _FORCES = tuple(_spindle_force(c) for c in "XYZ")
 
@@ -209,10 +213,10 @@ EQ51 = Printed(number=51, title="the forces on the kingpin part along z_K", bloc
                fixes=(_chi(17), *_FORCES, *_upper_all((1, 1, 6, 6)), _NO_EQUALS, _join(17)),
                note=_FORCE_NOTE.format(axis="z_K") + "  Printed without '= 0' (a lost-text fix restores it).")
 EQ52 = Printed(number=52, title="the moments about the axis through A parallel to x_K", blocks=_B52, lines=_L52,
-               forms=(("lhs", _tag(52)),), fixes=(_X_R_LEVER, _chi(21), *_FORCES, _knuckle_arm(1), _join(16)),
+               forms=(("lhs", _tag(52)),), fixes=(_X_R_LEVER, _chi(21), *_FORCES, _join(16)), notation=(KNUCKLE_ARM,),
                note=_MOMENT_NOTE.format(axis="x_K") + _TEXT_NOTE)
 EQ53 = Printed(number=53, title="the moments about the axis through A parallel to y_K", blocks=_B53, lines=_L53,
-               forms=(("lhs", _tag(53)),), fixes=(_chi(21), *_FORCES, _knuckle_arm(1), _join(21)),
+               forms=(("lhs", _tag(53)),), fixes=(_chi(21), *_FORCES, _join(21)), notation=(KNUCKLE_ARM,),
                note=_MOMENT_NOTE.format(axis="y_K") + _TEXT_NOTE)
 EQ54 = Printed(number=54, title="the moments about the axis through A parallel to z_K", blocks=_B54, lines=_L54,
                forms=(("lhs", _tag(54)),), fixes=(_chi(11), _FORCES[0], _FORCES[2], _join(10)),

@@ -508,7 +508,7 @@ class _Parser:
 
         owners = [s.name for s in SYMBOLS if spelling in s.ocr_spellings]
         if owners:
-            msg += f" (it is a recorded OCR spelling of {', '.join(owners)}: repair it with a named OcrFix)"
+            msg += f" (it is a recorded OCR spelling of {', '.join(owners)}: repair it with a named OcrFix, or read it as the paper's notation where the text defines it)"
         if hint:
             msg += " " + hint
         if similar:
