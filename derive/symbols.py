@@ -1843,7 +1843,6 @@ DOMAINS: dict[str, tuple[float, float]] = {
     "l_P": (0.1, 0.3), "l_s": (0.2, 0.5), "l_s0": (0.25, 0.6), "l_I": (0.3, 0.45),
     # the upright and the knuckle arm (the closure): kingpin 0.3-0.55 m, spindle and arm lengths
     "l_B": (0.3, 0.55), "l_J": (0.1, 0.25), "l_K": (0.06, 0.25), "d_JK": (-0.02, 0.02),
-    "h_dot": (-1.0, 1.0), "sigma_dot": (-1.0, 1.0),  # to 1 rad/s: a steering or yaw transient, a wheel's camber change
     "l_G": (0.1, 0.25), "l_GH": (0.1, 0.2), "phi_kh": (1.2, 1.6),
     # the travel targets of the closure: wheel centre and ball joint heights
     "z_k": (-0.15, 0.15),

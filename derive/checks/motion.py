@@ -8,7 +8,7 @@ from derive.checks import cross_check, free, mirror
 from derive.compare import Domain, compare, measure
 from derive.model import frames, motion, wheel
 from derive.model.sides import reduce_side, u
-from derive.symbols import BY_NAME, sym
+from derive.symbols import sym
 
 _AXES = {37: "x", 38: "y", 39: "z"}
 M_psi = sym("M_psi")
@@ -114,7 +114,7 @@ def _heading_rate_excess():
 
 
 _H_DOT, _SIGMA_DOT = sym("h_dot"), sym("sigma_dot")  # ḣ = α̇ + θ̇, σ̇ (rad/s, the symbol table's project rows)
-_RATES = {s: Domain(*BY_NAME[s.name].domain) for s in (_H_DOT, _SIGMA_DOT)}
+_RATES = {_H_DOT: Domain(-1.0, 1.0), _SIGMA_DOT: Domain(-1.0, 1.0)}  # to 1 rad/s: a steering transient, a camber change
 
 
 @cross_check(40)
