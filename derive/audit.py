@@ -153,9 +153,9 @@ def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_
         out.update(kind="transcription", transcription=fix.transcription, means=TRANSCRIPTION[fix.transcription])
         return out
     corrected = None
-    if corrected_forms:  # the corrected form is the printed one corrected: the glyph is read the same way there
-        corrected = {k: (v.replace(fix.new, fix.alternative) if fix.alternative else v) for k, v in corrected_forms.items()}
     try:
+        if corrected_forms:  # the corrected form is the printed one corrected: the damaged text is read the same way
+            corrected = record.corrected_forms(alternative=fix.name)
         _, parsed = _parse_record(record, derivation, names, corrected=corrected, alternative=fix.name)
     except (LatexError, FixError, ValueError) as exc:  # a reading that is no expression is no alternative
         raise ValueError(f"({record.number}) fix {fix.name!r}: its alternative reading does not parse: "
@@ -188,8 +188,15 @@ def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_
 def _left_out(record, derivation, names, name, corrected_forms):
     """(necessary, why, in short) of leaving the fix or notation ``name`` out: the comparison must fail, or the
     text not parse, or the form not be found."""
+    stale = False
     try:
-        _, _, ev = _check_record(record, derivation, names, skip=name, corrected=corrected_forms)
+        corrected = record.corrected_forms(skip=name) if corrected_forms else None
+    except (FixError, ValueError):  # an erratum's correction reads the repaired text: without the fix, as it stands
+        corrected, stale = None, True
+    try:
+        _, _, ev = _check_record(record, derivation, names, skip=name, corrected=corrected)
+        if stale:
+            return True, "an erratum's correction no longer applies to the text", "a later fix does not apply"
     except (LatexError, FixError, ValueError) as exc:
         short = ("the text does not parse" if isinstance(exc, LatexError) else "a later fix does not apply"
                  if isinstance(exc, FixError) else "the form is not found" if " not found by " in str(exc)
@@ -221,9 +228,15 @@ def audit_record(record, derivation, names, cross_evidence):
     }
     latex, parsed, evidence = _check_record(record, derivation, names)
     printed_ok = passed(evidence)
+    # the errata's corrected forms, and the forms with them: what an alternative reading is set against
+    corrected_forms = record.corrected_forms() or None
+    fixed_parsed = _parse_record(record, derivation, names, corrected=corrected_forms)[1] if corrected_forms else parsed
     if derivation.terms is not None:  # a balance, term by term: each force's point, arm and direction
-        entry["terms"], summary = term_table(record.number, derivation.terms, latex, names, parsed, derivation.domains,
-                                             latex_of)
+        # (an erratum's form corrected, the rows it changes saying what the print has)
+        entry["terms"], summary = term_table(record.number, derivation.terms, {**latex, **(corrected_forms or {})},
+                                             names, fixed_parsed, derivation.domains, latex_of,
+                                             latex if corrected_forms else None)
+        entry["terms"]["corrected"] = sorted(set(corrected_forms or {}) & set(entry["terms"]["forms"]))
         evidence.append(summary)
     entry["lines"] = list(record.lines)
     entry["blocks"] = [{"line": n, "verbatim": b, "after_fixes": m}
@@ -242,9 +255,6 @@ def audit_record(record, derivation, names, cross_evidence):
                       for k, (v, where) in derivation.given.items()]
     fixes = []
     # A fix is necessary if leaving it out breaks the match; with errata, the match of the corrected forms.
-    corrected_forms = {e.form: e.corrected_latex for e in record.errata} or None
-    # the forms after all fixes, with the errata's corrected forms: what an alternative reading is set against
-    fixed_parsed = _parse_record(record, derivation, names, corrected=corrected_forms)[1] if corrected_forms else parsed
     for fix in record.fixes:
         necessary, why, without = _left_out(record, derivation, names, fix.name, corrected_forms)
         alternative = _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed)
@@ -260,8 +270,8 @@ def audit_record(record, derivation, names, cross_evidence):
     if record.errata:
         corrected_parsed = fixed_parsed
         corrected = _compare_parsed(record, derivation, corrected_parsed, corrected=True)
-    errata = [{"form": e.form, "corrected_latex": e.corrected_latex, "explanation": e.explanation,
-               "origin": e.origin, "ocr_possible": e.ocr_possible,
+    errata = [{"form": e.form, "corrected_latex": corrected_forms[e.form], "explanation": e.explanation,
+               "origin": e.origin, "ocr_possible": e.ocr_possible, "correction": e.describe,
                "difference": _erratum_difference(parsed[e.form], corrected_parsed[e.form], derivation.forms[e.form])}
               for e in record.errata]
     for a in entry["approximations"]:
@@ -352,7 +362,12 @@ def _audit_one(number):
     names, derived, records, printed = _TASK
     d, record = derived[number], records[number]
     audit = audit_lost if isinstance(record, Lost) else audit_record
-    return audit(record, d, names, {number: checks.cross_checks_of(d, derived, printed)})
+    cross = checks.cross_checks_of(d, derived, printed)
+    if getattr(record, "errata", ()):  # the checks read the erratum's corrected form: say so, as the audit's own do
+        head = f"({number}) printed"
+        cross = [dict(e, check=e["check"].replace("printed", "corrected", 1)) if e["check"].startswith(head) else e
+                 for e in cross]
+    return audit(record, d, names, {number: cross})
 
 
 def audit_jobs(jobs=None, tasks=1) -> int:
@@ -363,6 +378,15 @@ def audit_jobs(jobs=None, tasks=1) -> int:
     if "fork" not in multiprocessing.get_all_start_methods():
         return 1
     return max(1, min(jobs, tasks))
+
+
+def _as_read(record) -> dict[str, str]:
+    """A record's forms' LaTeX as the audit reads the paper: the printed forms after the OCR fixes, each form with an
+    erratum corrected (a lost equation's: the reconstruction)."""
+    forms = record.form_latex()
+    if not isinstance(record, Lost):
+        forms.update(record.corrected_forms())
+    return forms
 
 
 def run_audit(jobs=None, timings=None):
@@ -377,8 +401,10 @@ def run_audit(jobs=None, timings=None):
     missing = sorted(set(derived) - {r.number for r in records})
     if missing:
         raise ValueError(f"derived equations without a printed record: {missing}")
-    # the printed forms by number (for a lost equation: its reconstructed forms), for the cross-checks
-    printed = {r.number: {k: parse(v, names) for k, v in r.form_latex().items()} for r in records}
+    # the printed forms by number as the audit reads them, for the cross-checks: an erratum's form corrected (the
+    # cross-checks test what the kernels implement; the printed form's own comparison shows the erratum), and for a
+    # lost equation its reconstructed forms
+    printed = {r.number: {k: parse(v, names) for k, v in _as_read(r).items()} for r in records}
     checks.registered()  # import what every task needs once, before the processes fork
     for d in derived.values():
         d.kernels

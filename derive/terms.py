@@ -191,25 +191,52 @@ def _vector(v, names, latex_of):
     return [{"name": n, "latex": _latex(x, latex_of)} for n, x in zip(names, v)]
 
 
-def products_table(number, table, latex_forms, names, domains, latex_of):
+def _products(number, form, latex):
+    """(head, [(arm factor's LaTeX, direction factor's), ...]) of a force's term F {a_1 × b_1 + a_2 × b_2}."""
+    head, inside = inner_group(latex)
+    products = split_top(inside, lambda t, cur: t in ("+", "-") and r"\times" in cur
+                         and _bare(cur)[-1:] in ")]}")  # a sign after a complete product begins the next
+    out = []
+    for n, text in enumerate(products, 1):
+        factors = split_top(text, lambda t, cur: t.strip() == r"\times")
+        if len(factors) != 2:
+            raise ValueError(f"({number}) {form}: product {n} is not arm × direction: {text[:80]!r}")
+        out.append(tuple(factors))
+    return head.replace("&", "").strip(), out
+
+
+def _printed_as(tabled, printed, cut):
+    """Where the table shows a corrected form (an erratum's), what the print has instead, piece by piece: {key:
+    printed text} for each piece ``cut(text)`` gives differently, or {None: the whole printed form} where the
+    print does not cut into the same pieces."""
+    if printed is None or printed == tabled:
+        return {}
+    try:
+        a, b = cut(tabled), cut(printed)
+    except ValueError:
+        return {None: _printed(printed)}
+    if set(a) != set(b):
+        return {None: _printed(printed)}
+    return {key: b[key] for key in a if a[key] != b[key]}
+
+
+def products_table(number, table, latex_forms, names, domains, latex_of, printed_latex=None):
     """(37)-(39): each force's printed term split into products and factors, each factor matched; and the
-    comparisons of the matches."""
+    comparisons of the matches.  ``printed_latex``: the forms as printed, where ``latex_forms`` holds an erratum's
+    corrected form instead (the rows it changes then say what the print has)."""
     i = table.axis
     j, k = (i + 1) % 3, (i + 2) % 3
     # the derived moment's two terms: u r_j f_k and -u r_k f_j
     candidates = ((j, k, 1), (k, j, -1))
     cut = []  # (form, n, arm factor's LaTeX, direction factor's, their parse)
-    heads = {}
+    heads, printed_as = {}, {}
     for form in table.terms:
-        head, inside = inner_group(latex_forms[form])
-        heads[form] = head.replace("&", "").strip()
-        products = split_top(inside, lambda t, cur: t in ("+", "-") and r"\times" in cur
-                             and _bare(cur)[-1:] in ")]}")  # a sign after a complete product begins the next
-        for n, text in enumerate(products, 1):
-            factors = split_top(text, lambda t, cur: t.strip() == r"\times")
-            if len(factors) != 2:
-                raise ValueError(f"({number}) {form}: product {n} is not arm × direction: {text[:80]!r}")
+        heads[form], products = _products(number, form, latex_forms[form])
+        for n, factors in enumerate(products, 1):
             cut.append((form, n, *factors, parse(factors[0], names), parse(factors[1], names)))
+        printed_as[form] = _printed_as(latex_forms[form], (printed_latex or {}).get(form), lambda t, f=form: {
+            (n, side): _printed(x) for n, pair in enumerate(_products(number, f, t)[1], 1) for side, x in
+            zip(("arm", "direction"), pair)})
     # every printed factor and every derived component at one point of each side, in one evaluation
     derived = [c for form in table.terms for c in (*table.terms[form][1], *table.terms[form][2])]
     values = _at_a_point([x for *_, a, b in cut for x in (a, b)] + derived, domains, f"{number}|terms")
@@ -238,6 +265,7 @@ def products_table(number, table, latex_forms, names, domains, latex_of):
             continue
         ra, fb, sign, sa, sb = found
         check_a, check_b, results = results[0], results[1], results[2:]
+        differs = printed_as[form]
         # the printed term is F {a_1 b_1 + a_2 b_2}, the derived u F (r_j f_k - r_k f_j): a b = u (±) r f
         printed_sign = reduce_side(sympy.expand(sa * sb))
         rows[form].append({"n": n, "arm_printed": _printed(a_tex), "arm_relation": _relation_latex(sa, f"r_{AXES[ra]}"),
@@ -246,7 +274,9 @@ def products_table(number, table, latex_forms, names, domains, latex_of):
                            "printed_product": _relation_latex(printed_sign, f"r_{AXES[ra]} f_{AXES[fb]}"),
                            "derived_product": _relation_latex(u * sign, f"r_{AXES[ra]} f_{AXES[fb]}"),
                            "sign_agrees": reduce_side(sympy.expand(printed_sign - u * sign)) == 0,
-                           "checks": [check_a, check_b]})
+                           "checks": [check_a, check_b],
+                           "printed_as": {side: differs[(n, side)] for side in ("arm", "direction") if (n, side) in differs},
+                           "printed_whole": differs.get(None, "")})
     out = []
     for form, (point, arm, direction) in table.terms.items():
         # the force's moment with the wheel upright and running straight (every angle 0): the sign to check physically
@@ -260,13 +290,9 @@ def products_table(number, table, latex_forms, names, domains, latex_of):
             "moment_latex": f"u\\,F\\,(r_{AXES[j]} f_{AXES[k]} - r_{AXES[k]} f_{AXES[j]})", "rows": out}, domain
 
 
-def coefficients_table(number, table, latex_forms, names, parsed, domains, latex_of):
-    """(49)-(54): the printed form cut into symbol × coefficient terms, each coefficient set beside the derived; and
-    the comparisons."""
-    i = table.axis
-    j, k = (i + 1) % 3, (i + 2) % 3
+def _coefficient_texts(number, table, text):
+    """{symbol: its coefficient's LaTeX} of a printed form that is a sum of symbol × coefficient."""
     spelled = {BY_NAME[s.name].latex: s for s in table.terms}
-    text = latex_forms[table.form]
     terms = split_top(text, lambda t, cur: t in ("+", "-") and _bare(cur) != "")
     cut = {}
     for term in terms:
@@ -277,6 +303,18 @@ def coefficients_table(number, table, latex_forms, names, parsed, domains, latex
             raise ValueError(f"({number}): a printed term with no force or moment of the table: {body[:60]!r}")
         sign, symbol, rest = m.groups()
         cut[spelled[symbol]] = (sign + " " + rest).strip() if rest.strip() else sign + " 1"
+    return cut
+
+
+def coefficients_table(number, table, latex_forms, names, parsed, domains, latex_of, printed_latex=None):
+    """(49)-(54): the printed form cut into symbol × coefficient terms, each coefficient set beside the derived; and
+    the comparisons.  ``printed_latex``: the form as printed, where ``latex_forms`` holds an erratum's corrected
+    form instead (the rows it changes then say what the print has)."""
+    i = table.axis
+    j, k = (i + 1) % 3, (i + 2) % 3
+    cut = _coefficient_texts(number, table, latex_forms[table.form])
+    differs = _printed_as(latex_forms[table.form], (printed_latex or {}).get(table.form),
+                          lambda t: {s: _printed(c) for s, c in _coefficient_texts(number, table, t).items()})
     coefficients = {s: parse(c, names) for s, c in cut.items()}
     # the terms make up the printed form, no more, no less
     if sympy.expand(sum((c * s for s, c in coefficients.items()), sympy.S.Zero) - parsed[table.form]) != 0:
@@ -304,20 +342,22 @@ def coefficients_table(number, table, latex_forms, names, parsed, domains, latex
                      "direction": _vector(direction, [f"f_{c}" for c in AXES], latex_of),
                      "printed": _printed(cut[s]) if s in cut else "",
                      "relation": (_relation_latex(signs[s], "c") if signs[s] is not None else "?") if s in cut else "",
-                     "derived_latex": _latex(derived[s], latex_of), "check": check})
+                     "derived_latex": _latex(derived[s], latex_of), "check": check,
+                     "printed_as": differs.get(s, ""), "printed_whole": differs.get(None, "")})
     return {"kind": "coefficients", "frame": table.frame, "reference": table.reference, "axis": AXES[i],
             "moment": table.moment, "rows": rows}, domain
 
 
-def term_table(number, table, latex_forms, names, parsed, domains, latex_of):
-    """The table of ``TermTable`` ``table`` for equation ``number`` (its printed forms' LaTeX and parse), and one
-    evidence record that sums up its factor comparisons (each printed factor = s × its derived component)."""
+def term_table(number, table, latex_forms, names, parsed, domains, latex_of, printed_latex=None):
+    """The table of ``TermTable`` ``table`` for equation ``number`` (its printed forms' LaTeX and parse, an
+    erratum's form corrected; ``printed_latex`` the forms as printed, if any differs), and one evidence record that
+    sums up its factor comparisons (each printed factor = s × its derived component)."""
     if table.kind == "products":
-        out, domain = products_table(number, table, latex_forms, names, domains, latex_of)
+        out, domain = products_table(number, table, latex_forms, names, domains, latex_of, printed_latex)
         checks = [c for r in out["rows"] for p in r["products"] for c in p["checks"]]
         signs = all(p["sign_agrees"] for r in out["rows"] for p in r["products"])
     else:
-        out, domain = coefficients_table(number, table, latex_forms, names, parsed, domains, latex_of)
+        out, domain = coefficients_table(number, table, latex_forms, names, parsed, domains, latex_of, printed_latex)
         checks, signs = [r["check"] for r in out["rows"]], True
     ok = signs and all(c["result"] == "pass" for c in checks)
     if table.kind == "products":

@@ -25,6 +25,16 @@ def _domains(d, *names):
     return {**d.domains, **_GIVEN, **_LOST, **extra}
 
 
+def _as_printed(number):
+    """The printed forms of ``number`` as printed, parsed (the checks' ``printed`` holds an erratum's form corrected)."""
+    from derive.audit import canonical_names
+    from derive.paper import all_records
+    from derive.paper.latex import parse
+
+    record = next(r for r in all_records() if r.number == number)
+    return {k: parse(v, canonical_names()) for k, v in record.form_latex().items()}
+
+
 def _with_unit(evidence, unit):
     for ev in evidence:
         ev["unit"] = unit
@@ -210,7 +220,7 @@ def a_car_at_rest_compresses_its_spring(d, derived, printed):
     load = {arms.Z_L: -(sym("N") - sym("W_W"))}
     domains = _domains(d, "N", "W_W")
     out = []
-    for what, row, sense in (("derived (corrected)", d.forms["lhs"], 1), ("printed", printed[58]["lhs"], -1)):
+    for what, row, sense in (("derived (corrected)", d.forms["lhs"], 1), ("as printed", _as_printed(58)["lhs"], -1)):
         f_s = sympy.solve(row.xreplace({**level, **load}), arms.F_S)[0]
         word = "compressed: F_S > 0" if sense > 0 else "in tension: F_S < 0, against (66)"
         out += _with_unit(compare_numeric(f"(58) {what}, a car at rest, level arms: the spring is {word}",

@@ -186,18 +186,44 @@ class Notation:
 
 @dataclass(frozen=True)
 class Erratum:
-    """The printed form (after OCR fixes) disagrees with its definitions, and no OCR damage can be shown to explain
-    it (no damaged glyph reads as the corrected form): the paper's own error, or, where ``ocr_possible`` says why
-    the text cannot exclude it, the paper's error or the OCR's, undecided (only the scan can tell)."""
+    """The printed form (after the OCR fixes) disagrees with its definitions.  The rule that tells it from OCR
+    damage: an OCR fix repairs text that does not read (a spelling that names nothing in the paper, a glyph that
+    reads as another symbol, a layout, a lost or misplaced delimiter, lost text); where the printed form reads, as
+    it stands, as an expression of legible quantities of the table and a change of a legible token (a symbol, a
+    prime, a subscript, a placed bracket) is what makes it agree, the change is one of the mathematics: an
+    erratum, with the corrected form.  Its origin is the print, or, where ``ocr_possible`` says why the text
+    cannot exclude that the OCR misread the glyph, the print or the OCR, undecided (only the scan can tell).
+
+    The corrected form is given whole (``corrected_latex``) or as a rewrite of the printed form's LaTeX
+    (``correction``, a transform ``text -> (text, n)`` like an OCR fix's, ``n`` equal to ``count``; ``describe``
+    says what it changes), so that it follows the printed form wherever an OCR fix is read another way."""
 
     form: str  # which printed form is wrong
-    corrected_latex: str
-    explanation: str
+    corrected_latex: str = ""
+    explanation: str = ""
     ocr_possible: str = ""  # why OCR damage cannot be excluded (the origin is then undecided), or ""
+    correction: Callable[[str], tuple[str, int]] | None = None
+    count: int = 0
+    describe: str = ""
+
+    def __post_init__(self):
+        if bool(self.corrected_latex) == (self.correction is not None):
+            raise ValueError(f"erratum of {self.form!r}: give the corrected form whole or as a correction, not both")
+        if not self.explanation:
+            raise ValueError(f"erratum of {self.form!r}: say why the printed form is wrong")
 
     @property
     def origin(self) -> str:
         return "the print or the OCR, undecided" if self.ocr_possible else "the print"
+
+    def corrected(self, printed: str) -> str:
+        """The corrected form from the printed form's LaTeX (after the fixes)."""
+        if self.correction is None:
+            return self.corrected_latex
+        text, n = self.correction(printed)
+        if n != self.count:
+            raise FixError(f"erratum of {self.form!r}: its correction applies {n} times, the record asserts {self.count}")
+        return text
 
 
 @dataclass(frozen=True)
@@ -262,6 +288,22 @@ class Printed:
         for token, mark in spans.items():
             text = text.replace(token, mark)
         return tuple(text.split("\n"))
+
+    def corrected_forms(self, skip: str | None = None, alternative: str | None = None) -> dict[str, str]:
+        """LaTeX of each erratum's corrected form (form name -> LaTeX), read as ``form_latex`` reads the printed
+        forms (a correction rewrites the printed form so read; a whole corrected form takes a literal fix's
+        alternative reading where the fix's replacement stands in it)."""
+        printed = self.form_latex(skip, alternative) if any(e.correction for e in self.errata) else {}
+        fix = next((f for f in self.fixes if f.name == alternative), None)
+        out = {}
+        for e in self.errata:
+            if e.correction is not None:
+                out[e.form] = e.corrected(printed[e.form])
+            elif fix is not None and fix.alternative:
+                out[e.form] = e.corrected_latex.replace(fix.new, fix.alternative)
+            else:
+                out[e.form] = e.corrected_latex
+        return out
 
     def form_latex(self, skip: str | None = None, alternative: str | None = None) -> dict[str, str]:
         """LaTeX of each printed form, after the fixes."""
