@@ -573,7 +573,7 @@ void fw_deflected_contact_centre_strided(size_t n, const double *restrict e, con
 /* fw_force_application_points: 9 double(s) out per sample.
  * The points of action E'' (of N), E''' (of C and R) and E* (of S_C) in the wheel frame, one row each.
  *
- * Irie & Ueda (1967), equation (31), (32), (33); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.
+ * Irie & Ueda (1967), equation (31), (32), (33); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, erratum.
  *
  * Parameters
  * ----------
@@ -602,7 +602,7 @@ void fw_force_application_points_strided(size_t n, const double *restrict e_p_r,
 /* fw_spindle_force: 3 double(s) out per sample.
  * The spindle's force (X_r, Y_r, Z_r) on the wheel centre, from Newton's law for the wheel in wheel axes.
  *
- * Irie & Ueda (1967), equation (34), (35), (36); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.
+ * Irie & Ueda (1967), equation (34), (35), (36); audit verdict: erratum, verified-after-ocr-fix, verified-after-ocr-fix.
  *
  * Parameters
  * ----------
@@ -681,7 +681,7 @@ void fw_spindle_moments_strided(size_t n, const double *restrict phi_star_x_dd, 
 /* fw_wheel_spin_acceleration: 1 double(s) out per sample.
  * The wheel's angular acceleration φ̈*_y about its spin axis (= u ω̇: ω̇ > 0 speeds up forward rolling).
  *
- * Irie & Ueda (1967), equation (38); audit verdict: verified-after-ocr-fix.
+ * Irie & Ueda (1967), equation (38); audit verdict: erratum.
  *
  * Parameters
  * ----------
@@ -942,7 +942,7 @@ void fw_body_roll_angle(size_t n, const double *restrict x_e_p_this, const doubl
 /* fw_member_loads: 17 double(s) out per sample.
  * The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns, and the pivots.
  *
- * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
+ * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
  *
  * Parameters
  * ----------
@@ -984,7 +984,7 @@ void fw_member_loads_strided(size_t n, const double *restrict theta_L, const dou
 /* fw_loads_system: 240 double(s) out per sample.
  * The linear system of (49)-(62) in the member forces at a state: [A | rhs], one row per balance.
  *
- * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
+ * Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
  *
  * Parameters
  * ----------

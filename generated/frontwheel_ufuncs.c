@@ -2187,7 +2187,7 @@ static char fwu_force_application_points_types[12] = { NPY_DOUBLE, NPY_DOUBLE, N
 static const char fwu_force_application_points_doc[] =
     "The points of action E'' (of N), E''' (of C and R) and E* (of S_C) in the wheel frame, one row each.\n"
     "\n"
-    "Irie & Ueda (1967), equation (31), (32), (33); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.\n"
+    "Irie & Ueda (1967), equation (31), (32), (33); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, erratum.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -2348,7 +2348,7 @@ static char fwu_spindle_force_types[19] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, 
 static const char fwu_spindle_force_doc[] =
     "The spindle's force (X_r, Y_r, Z_r) on the wheel centre, from Newton's law for the wheel in wheel axes.\n"
     "\n"
-    "Irie & Ueda (1967), equation (34), (35), (36); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.\n"
+    "Irie & Ueda (1967), equation (34), (35), (36); audit verdict: erratum, verified-after-ocr-fix, verified-after-ocr-fix.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -2724,7 +2724,7 @@ static char fwu_wheel_spin_acceleration_types[22] = { NPY_DOUBLE, NPY_DOUBLE, NP
 static const char fwu_wheel_spin_acceleration_doc[] =
     "The wheel's angular acceleration φ̈*_y about its spin axis (= u ω̇: ω̇ > 0 speeds up forward rolling).\n"
     "\n"
-    "Irie & Ueda (1967), equation (38); audit verdict: verified-after-ocr-fix.\n"
+    "Irie & Ueda (1967), equation (38); audit verdict: erratum.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -3744,7 +3744,7 @@ static char fwu_member_loads_types[25] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, N
 static const char fwu_member_loads_doc[] =
     "The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns, and the pivots.\n"
     "\n"
-    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.\n"
+    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.\n"
     "\n"
     "Parameters\n"
     "----------\n"
@@ -3958,7 +3958,7 @@ static char fwu_loads_system_types[25] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, N
 static const char fwu_loads_system_doc[] =
     "The linear system of (49)-(62) in the member forces at a state: [A | rhs], one row per balance.\n"
     "\n"
-    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.\n"
+    "Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.\n"
     "\n"
     "Parameters\n"
     "----------\n"

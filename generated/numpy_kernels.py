@@ -1107,7 +1107,7 @@ def deflected_contact_centre(e, Delta_u, Delta_v, alpha, sigma, u, out=None):
 def force_application_points(e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, theta_W, alpha_R, u, out=None):
     """The points of action E'' (of N), E''' (of C and R) and E* (of S_C) in the wheel frame, one row each.
 
-    Irie & Ueda (1967), equation (31), (32), (33); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.
+    Irie & Ueda (1967), equation (31), (32), (33); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, erratum.
 
     Parameters
     ----------
@@ -1202,7 +1202,7 @@ def force_application_points(e_p_r, d_2, d_3, d_star, alpha, sigma, psi, phi, th
 def spindle_force(W_W, g, x_k_r_dd, y_k_r_dd, z_k_r_dd, V_F, rho, N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, u, out=None):
     """The spindle's force (X_r, Y_r, Z_r) on the wheel centre, from Newton's law for the wheel in wheel axes.
 
-    Irie & Ueda (1967), equation (34), (35), (36); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix.
+    Irie & Ueda (1967), equation (34), (35), (36); audit verdict: erratum, verified-after-ocr-fix, verified-after-ocr-fix.
 
     Parameters
     ----------
@@ -1395,7 +1395,7 @@ def spindle_moments(phi_star_x_dd, phi_star_z_dd, N, C_force, R_force, S_C, alph
 def wheel_spin_acceleration(N, C_force, R_force, S_C, alpha, sigma, psi, phi, theta_W, alpha_R, d_2, d_3, d_star, Delta_u, r_e, J_W, M_a, mu_Ma_r, M_psi, mu_Mpsi_r, u, out=None):
     """The wheel's angular acceleration φ̈*_y about its spin axis (= u ω̇: ω̇ > 0 speeds up forward rolling).
 
-    Irie & Ueda (1967), equation (38); audit verdict: verified-after-ocr-fix.
+    Irie & Ueda (1967), equation (38); audit verdict: erratum.
 
     Parameters
     ----------
@@ -1859,7 +1859,7 @@ def body_roll_angle(x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other
 def member_loads(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u, out=None):
     """The force in every member of a corner at a state: (49)-(62) solved for the 15 unknowns, and the pivots.
 
-    Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
+    Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
 
     Parameters
     ----------
@@ -2258,7 +2258,7 @@ def member_loads(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_
 def loads_system(theta_L, phi_L, theta_oa, theta_U, phi_U, theta_bc, lam, theta_K, alpha, sigma, a, b, c, h, i, k, p, q, X_r, Y_r, Z_r, M_Wx_r, M_Wz_r, u, out=None):
     """The linear system of (49)-(62) in the member forces at a state: [A | rhs], one row per balance.
 
-    Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
+    Irie & Ueda (1967), equation (49), (50), (51), (52), (53), (54), (55), (56), (57), (58), (59), (60), (61), (62); audit verdict: verified-after-ocr-fix, verified-after-ocr-fix, verified-after-ocr-fix, erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, erratum, erratum, erratum, verified, verified, verified.
 
     Parameters
     ----------

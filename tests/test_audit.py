@@ -14,11 +14,11 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
             23: "verified-after-ocr-fix", 24: "verified-after-ocr-fix", 25: "verified-after-ocr-fix",
             26: "verified-after-ocr-fix", 27: "verified-after-ocr-fix", 28: "verified-after-ocr-fix", 29: "definition",
             30: "verified-after-ocr-fix", 31: "verified-after-ocr-fix", 32: "verified-after-ocr-fix",
-            33: "verified-after-ocr-fix", 34: "verified-after-ocr-fix", 35: "verified-after-ocr-fix",
+            33: "erratum", 34: "erratum", 35: "verified-after-ocr-fix",
             36: "verified-after-ocr-fix",
 
             # §4.1 (37)-(40)
-            37: "erratum", 38: "verified-after-ocr-fix", 39: "verified-after-ocr-fix", 40: "unstated-approximation",
+            37: "erratum", 38: "erratum", 39: "verified-after-ocr-fix", 40: "unstated-approximation",
 
             # §4.2 (41)-(48)
             41: "verified-after-ocr-fix", 42: "verified", 43: "verified-after-ocr-fix", 44: "verified-after-ocr-fix", 45: "lost",
@@ -26,7 +26,7 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
 
             # §4.3 (49)-(54)
             49: "verified-after-ocr-fix", 50: "verified-after-ocr-fix", 51: "verified-after-ocr-fix",
-            52: "verified-after-ocr-fix", 53: "verified-after-ocr-fix", 54: "verified-after-ocr-fix",
+            52: "erratum", 53: "verified-after-ocr-fix", 54: "verified-after-ocr-fix",
 
             # §4.4 (55)-(62)
             55: "erratum", 56: "erratum", 57: "erratum", 58: "erratum", 59: "erratum", 60: "verified", 61: "verified",
@@ -176,14 +176,17 @@ def test_13_is_an_erratum_not_ocr_damage(audit_records):
     assert failing and all(e["check"].startswith("(13) printed") for e in failing)
 
 
-def test_11_gamma_K_is_an_erratum_and_the_radical_an_ocr_fix(audit_records):
+def test_11_gamma_K_and_the_radical_are_errata(audit_records):
+    """(11): the printed radical over Γ_K tan ε is a legible, well-formed delimiter placed where it can stand, so
+    closing it after Γ_K is a change of the mathematics (an erratum, the print or the OCR undecided), not an OCR fix;
+    Γ_K's factor cos ε is the print's."""
     r = next(r for r in audit_records if r["number"] == 11)
-    assert [e["form"] for e in r["errata"]] == ["Gamma_K"]
-    (fix,) = r["ocr_fixes"]
-    assert fix["category"] == "bracket" and fix["necessary"]
-    assert "corrected" in fix["without_it"]  # necessary for the corrected forms to match, not only the printed
+    assert {e["form"]: e["origin"] for e in r["errata"]} == {"value": "the print or the OCR, undecided",
+                                                              "Gamma_K": "the print"}
+    assert not r["ocr_fixes"]
     fails = {e["check"] for e in r["evidence"] if e["result"] == "fail"}
     assert fails == {"(11) printed value = derived", "(11) printed Gamma_K = derived"}
+    assert r["verdict"] == "erratum"
 
 
 def test_a_reversed_tie_rod_is_caught():
@@ -295,7 +298,7 @@ def test_closed_form_of_the_11_erratum_is_the_cross_term_times_1_minus_cos_eps(a
     from derive.symbols import sym
 
     r = next(r for r in audit_records if r["number"] == 11)
-    (e,) = r["errata"]
+    e = next(e for e in r["errata"] if e["form"] == "Gamma_K")
     got = _closed_form(e["difference"]["expression"])
     assert got.is_Mul
     a, lam, th, eps, u = (sym(n) for n in ("alpha", "lam", "theta_K", "eps", "u"))
@@ -464,18 +467,51 @@ def test_the_report_lists_the_verdicts_in_the_vocabularys_order():
     assert set(EXPECTED.values()) <= set(VERDICTS)
 
 
-def test_the_37_erratum_says_the_print_or_the_ocr_lost_the_prime(audit_records):
-    """J_W for J'_W in (37): the text cannot decide whether the typesetter or the OCR lost the prime (the OCR
-    damaged the next token of the same left side, fix 1), and the record says so; it does not claim that no glyph
-    there is damaged.  The other errata are the print's."""
+def test_the_37_erratum_says_the_print_or_the_ocr_lost_the_prime_and_the_axis(audit_records):
+    """J_W φ̈*_z for J'_W φ̈*_x in (37): the print, its damaged spelling repaired (ψ for φ, (T) for (r): fix 1), is
+    (39)'s left side without the prime, two legible tokens that name other quantities, so the change is an erratum;
+    the text cannot decide whether the typesetter or the OCR lost the prime and read x as z (the OCR damaged the next
+    token of the same left side), and the record says so."""
     r = next(r for r in audit_records if r["number"] == 37)
     (e,) = r["errata"]
     assert e["origin"] == "the print or the OCR, undecided" and "next token of this left side" in e["ocr_possible"]
-    assert "no glyph here is damaged" not in e["explanation"]
-    assert r["ocr_fixes"][0]["name"] == "left-side-angle-x"  # the damaged token the erratum's reason cites
-    others = {n: [x["origin"] for x in rr["errata"]] for rr in audit_records for n in [rr["number"]] if rr["errata"]}
-    assert {n: o for n, o in others.items() if n != 37} == {n: ["the print"] for n in (11, 13, 55, 56, 57, 58, 59)}
+    assert "J_W is whole" not in e["explanation"] and "no glyph here is damaged" not in e["explanation"]
+    fix = r["ocr_fixes"][0]
+    assert fix["name"] == "left-side-angle" and fix["change"].endswith(r"'\\ddot{\\varphi}^*_{z(r)}'")
+    assert r["printed_latex"]["inertia"] == r"J_W \ddot{\varphi}^*_{z(r)}" and e["corrected_latex"] == (
+        r"J'_W \ddot{\varphi}^*_{x(r)}")
     assert "| (37) | inertia | the print or the OCR, undecided |" in _audit_md()
+
+
+def test_errata_and_their_origins(audit_records):
+    """Every erratum by equation and form, with its origin: a legible token of the print changed (J_W, z in (37); ψ
+    for φ in (33), (34); σ for α in (52); the parentheses and brace of (38); the radical of (11)) where the OCR may
+    have misread it is the print's or the OCR's, undecided; (11)'s Γ_K, (13) and (55)-(59) are the print's."""
+    got = {(r["number"], e["form"]): e["origin"] for r in audit_records for e in r["errata"]}
+    undecided, print_ = "the print or the OCR, undecided", "the print"
+    assert got == {(11, "value"): undecided, (11, "Gamma_K"): print_, (13, "relation"): print_,
+                   (33, "x"): undecided, (34, "relation"): undecided, (37, "inertia"): undecided,
+                   (38, "C"): undecided, (52, "lhs"): undecided, **{(n, "lhs"): print_ for n in range(55, 60)}}
+    for r in audit_records:
+        if r["errata"]:
+            assert r["verdict"] == "erratum", r["number"]
+
+
+def test_a_balance_with_an_erratum_is_tabled_corrected_and_says_what_the_print_has(audit_records):
+    """(52)'s X_r coefficient and (38)'s C term are tabled term by term as corrected (their comparisons pass), each
+    changed piece beside what the print has (sin σ; the brace closed before cos θ_W)."""
+    for number, form in ((52, "lhs"), (38, "C")):
+        r = next(r for r in audit_records if r["number"] == number)
+        assert r["terms"]["corrected"] == [form]
+        summary = next(e for e in r["evidence"] if e["check"].startswith(f"({number}) term by term"))
+        assert summary["result"] == "pass"
+    rows = next(r for r in audit_records if r["number"] == 52)["terms"]["rows"]
+    x_r = next(row for row in rows if row["symbol"] == "X_r")
+    assert r"\sin \sigma \sin \lambda" in x_r["printed_as"] and r"\sin \alpha \sin \lambda" in x_r["printed"]
+    assert all(not row["printed_as"] for row in rows if row["symbol"] != "X_r")
+    c = next(row for row in next(r for r in audit_records if r["number"] == 38)["terms"]["rows"] if row["form"] == "C")
+    assert [bool(p["printed_as"]) for p in c["products"]] == [False, True]
+    assert "the erratum's correction; the print has" in _audit_md()
 
 
 def test_a_definition_has_no_approximation():

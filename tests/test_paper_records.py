@@ -135,15 +135,15 @@ def test_alternative_readings_fail_with_a_recorded_size(audit_records):
 
 
 def test_the_transcription_fixes_and_the_alternatives_are_counted(audit_records):
-    """125 fixes (the paper's own notation apart, not counted): 26 with an alternative reading that fails (the
-    brackets of (36)-(39) placed the other way, (39)'s M_{Wz(x)} read as the text after (40) lists it and its
-    ν_{Mϕ(x)} as the xyz cosine of (47), among them), 99 pure transcription damage by kind; the report's table gives
-    the same counts."""
+    """120 fixes (the paper's own notation and the errata apart, not counted): 20 with an alternative reading that
+    fails (the brackets of (36)-(39) placed the other way, (39)'s M_{Wz(x)} read as the text after (40) lists it and
+    its ν_{Mϕ(x)} as the xyz cosine of (47), among them), 100 pure transcription damage by kind; the report's table
+    gives the same counts."""
     from collections import Counter
 
     alts = [f["alternative"] for r in audit_records for f in r["ocr_fixes"]]
     kinds = Counter(a["transcription"] if a["kind"] == "transcription" else a["kind"] for a in alts)
-    assert kinds == {"alternative-fails": 26, "spelling": 66, "layout": 22, "label": 9, "delimiter": 1, "lost-text": 1}
+    assert kinds == {"alternative-fails": 20, "spelling": 67, "layout": 22, "label": 9, "delimiter": 1, "lost-text": 1}
     failing = {(r["number"], f["name"]) for r in audit_records for f in r["ocr_fixes"]
                if f["alternative"]["kind"] == "alternative-fails"}
     assert {(36, "lost-closing-parenthesis"), (37, "N-term-closing-brace"), (38, "C-term-early-brace"),
@@ -152,7 +152,7 @@ def test_the_transcription_fixes_and_the_alternatives_are_counted(audit_records)
     from derive.emit import GENERATED
 
     text = (GENERATED / "AUDIT.md").read_text(encoding="utf-8")
-    assert "| an alternative reading substituted, and the comparison fails | 26 |" in text
+    assert "| an alternative reading substituted, and the comparison fails | 20 |" in text
     assert "unreadable" not in text
 
 
@@ -227,3 +227,17 @@ def test_a_record_left_out_of_its_modules_RECORDS_is_refused(monkeypatch):
     monkeypatch.setattr(geometry_records, "RECORDS", geometry_records.RECORDS[:-1])
     with pytest.raises(ValueError, match=r"defines records of \[22\] that its RECORDS does not list"):
         discover()
+
+
+def test_an_ocr_fix_repairs_text_that_does_not_read(audit_records):
+    """The rule that tells an OCR fix from an erratum: a fix repairs text that does not read as it stands, so
+    without it the text does not parse, or the form is not found (a layout fix excepted: a display broken over lines
+    or printed as one column is damage whatever its pieces read as).  A change of a legible, well-formed printed form
+    (without it the comparison merely fails; its alternative reading is the text as printed) is an erratum."""
+    by_number = {r.number: r for r in RECORDS}
+    for r in audit_records:
+        for f in r["ocr_fixes"]:
+            fix = next(x for x in by_number[r["number"]].fixes if x.name == f["name"])
+            assert not (fix.alternative and fix.alternative == fix.old), (r["number"], f["name"])
+            if f["category"] != "layout":
+                assert f["alternative"]["without_it"] != "the comparison fails", (r["number"], f["name"])

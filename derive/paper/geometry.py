@@ -5,7 +5,7 @@ stands in ``irie-ueda-1967.txt``).
 """
 from __future__ import annotations
 
-from derive.paper import Erratum, Notation, OcrFix, Printed
+from derive.paper import Erratum, Notation, OcrFix, Printed, rewrite
 
 EQ8 = Printed(
     number=8,
@@ -58,26 +58,28 @@ EQ11 = Printed(
         ("Gamma_K", r"\\Gamma_K = (.*?)\$\$"),
         ("kappa_K", r"\\kappa_K = (.*?)\$\$"),
     ),
-    fixes=(
-        OcrFix(name="radical-over-Gamma-only", category="bracket", old=r"\sqrt{\Gamma_K \tan \varepsilon}",
-               new=r"\sqrt{\Gamma_K} \tan \varepsilon", count=1,
-               reason="The radical covers Γ_K alone: the amplitude of the condition before (11) is "
-               "tan ε times the square root of Γ_K (tan ε multiplies both of its trigonometric terms); the OCR "
-               "closed the radical's brace after tan ε.",
-               alternative=r"\sqrt{\Gamma_K \tan \varepsilon}",
-               alternative_reading="the radical as printed, over the product Γ_K tan ε"),
-    ),
     errata=(
+        Erratum(form="value", correction=rewrite((r"\sqrt{\Gamma_K \tan \varepsilon}", r"\sqrt{\Gamma_K} \tan \varepsilon")),
+                count=1, describe="the radical over Γ_K alone: √(Γ_K tan ε) -> √Γ_K tan ε",
+                explanation="The printed radical covers the product Γ_K tan ε; the amplitude of the condition "
+                "before (11) is tan ε times the square root of Γ_K (tan ε multiplies both of its trigonometric "
+                "terms), so the radical must close after Γ_K.  As printed the radical is a legible, well-formed "
+                "expression (its comparison fails, it does not fail to parse), and the change moves a delimiter that "
+                "stands where it can stand: a change of the mathematics, recorded as an erratum with its corrected "
+                "form, not as an OCR fix.  The kernel computes α_K from the derivation.",
+                ocr_possible="the OCR sets a radical's extent from the bar it sees in the scan, and it misplaces "
+                "delimiters elsewhere in this text (the brackets of (36)-(39)): a bar the typesetter drew over tan ε "
+                "and one the OCR read as reaching over it give the same text"),
         Erratum(form="Gamma_K",
                 corrected_latex=r"-2u(l, r) \tan \alpha \sin \lambda \sin \theta_K \cos \theta_K + \tan^2 \alpha "
                 r"+ (1 - \tan^2 \alpha \sin^2 \lambda) \cos^2 \theta_K",
                 explanation="Γ_K is the sum of the squares of the coefficients of tan ε sin α_K and tan ε cos α_K in "
                 "the condition printed before (11): (u tan α sin λ sin θ_K - cos θ_K)^2 + tan^2 α cos^2 λ.  Its "
                 "cross term is -2u tan α sin λ sin θ_K cos θ_K; the printed factor cos ε there does not belong "
-                "(ε appears in the condition only through tan ε, which is outside Γ_K).  Whether that extra factor "
-                "cos ε is a misprint of the paper or a token the OCR inserted, only the original scan could tell; "
-                "either way it is no misread glyph a named OCR fix could repair, so the verdict is erratum.  The "
-                "kernel computes α_K from the derivation."),
+                "(ε appears in the condition only through tan ε, which is outside Γ_K).  The factor is a whole, "
+                "legible token, and removing it changes the mathematics: an erratum.  OCR damage misreads a glyph; "
+                "no glyph here reads as another, so its origin is the print (a token an OCR added from nothing "
+                "only the scan could show).  The kernel computes α_K from the derivation."),
     ),
     note="The wheel plane is normal to the spindle (10); its trace on a horizontal plane has the slope u tan α.",
 )

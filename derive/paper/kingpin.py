@@ -8,7 +8,7 @@ blocks (page breaks: (49), (52), (54)); one layout fix joins them.
 """
 from __future__ import annotations
 
-from derive.paper import join_display, Notation, OcrFix, Printed
+from derive.paper import join_display, rewrite, Erratum, Notation, OcrFix, Printed
 
 _EQ49_LINES = (
     (657, r"""$$\begin{aligned} & -X_T \left\{ -u(l, r) \sin \alpha \sin \chi \sin \theta_K + \cos \alpha \cos \theta_K \right\} \\ & -Y_T \left\{ -u(l, r) \sin \alpha \cos \sigma \cos \theta_K - (\cos \alpha \cos \sigma \sin \chi + \sin \sigma \cos \chi) \sin \theta_K \right\} \\ & -Z_T \left\{ -u(l, r) \sin \alpha \sin \sigma \cos \theta_K - (\cos \alpha \sin \sigma \sin \chi - \cos \sigma \cos \chi) \sin \theta_K \right\} \\ & + X_L \left\{ \cos \theta_K \cos \phi_L \cos \theta_L - (\sin \chi \cos \phi_L \sin \theta_L - \cos \chi \sin \phi_L) \sin \theta_K \right\} \\ & + Y_L \left\{ (\sin \theta_{oa} \sin \phi_L \cos \theta_L - \cos \theta_{oa} \sin \theta_L) \cos \theta_K \right. \\ & \quad \left. - (\sin \theta_{oa} \sin \phi_L \sin \theta_L + \cos \theta_{oa} \cos \theta_L) \sin \chi \sin \theta_K - \cos \chi \sin \theta_K \sin \theta_{oa} \cos \phi_L \right\} \\ & + Z_L \left\{ -(\cos \theta_{oa} \sin \phi_L \cos \theta_L + \sin \theta_{oa} \sin \theta_L) \cos \theta_K \right. \\ & \quad \left. + (\cos \theta_{oa} \sin \phi_L \sin \theta_L - \sin \theta_{oa} \cos \theta_L) \sin \chi \sin \theta_K + \cos \chi \sin \theta_K \cos \theta_{oa} \cos \phi_L \right\} \\ & + X_V \left\{ \cos \theta_K \cos \phi_V \cos \theta_V - (\sin \chi \cos \phi_V \sin \theta_V - \cos \chi \sin \phi_V) \sin \theta_K \right\} \end{aligned}$$"""),
@@ -148,17 +148,18 @@ KNUCKLE_ARM = Notation(
     clash="l_U, the upper arm BC's length of (17), (62)")
 
 
-_X_R_LEVER = OcrFix(
-    name="steer-sine-for-camber-sine", category="glyph", old=r"\sin \theta_K + \sin \sigma \sin \chi \cos \theta_K",
-    new=r"\sin \theta_K + \sin \alpha \sin \chi \cos \theta_K", count=1,
-    reason="In X_r's term of (52) the factor {u cos α sin θ_K + sin α sin λ cos θ_K} is -u times the z_K component "
+_X_R_LEVER = Erratum(
+    form="lhs", correction=rewrite((r"\sin \theta_K + \sin \sigma \sin \lambda \cos \theta_K",
+                                    r"\sin \theta_K + \sin \alpha \sin \lambda \cos \theta_K")), count=1,
+    describe="in X_r's lever: {u cos α sin θ_K + sin σ sin λ cos θ_K} -> {u cos α sin θ_K + sin α sin λ cos θ_K}",
+    explanation="In X_r's term of (52) the factor {u cos α sin θ_K + sin α sin λ cos θ_K} is -u times the z_K component "
     "of x_r, (m_K m_r^T)_{31} = -u sin α sin λ cos θ_K - cos α sin θ_K, which (51) prints (its X_r term) and (53) "
-    "prints again in X_r's lever l_K sin ε sin α_K {u sin α sin λ cos θ_K + cos α sin θ_K}.  The wheel's x_r axis does "
-    "not depend on the camber σ at all (camber turns the wheel about x_r, (4)), so no X_r coefficient can hold sin σ: "
-    "the one letter α, of the shape of σ in this face, was read σ.  Filed as a misread glyph, not an erratum, because "
-    "that one letter is all that differs; only the scan can tell whether the print itself has σ.",
-    alternative=r"\sin \theta_K + \sin \sigma \sin \chi \cos \theta_K",
-    alternative_reading="as printed: sin σ, the camber's sine")
+    "prints again in X_r's lever l_K sin ε sin α_K {u sin α sin λ cos θ_K + cos α sin θ_K}.  The wheel's x_r axis "
+    "does not depend on the camber σ at all (camber turns the wheel about x_r, (4)), so no X_r coefficient can hold "
+    "sin σ.  The printed σ is a legible quantity of the table: the change of σ for α is one of the mathematics, an "
+    "erratum with its corrected form.  The kernels use the derivation.",
+    ocr_possible="the one letter α, of the shape of σ in this face, is all that differs: an α the OCR read as σ "
+    "cannot be excluded")
 
 
 def _tag(number):
@@ -213,7 +214,8 @@ EQ51 = Printed(number=51, title="the forces on the kingpin part along z_K", bloc
                fixes=(_chi(17), *_FORCES, *_upper_all((1, 1, 6, 6)), _NO_EQUALS, _join(17)),
                note=_FORCE_NOTE.format(axis="z_K") + "  Printed without '= 0' (a lost-text fix restores it).")
 EQ52 = Printed(number=52, title="the moments about the axis through A parallel to x_K", blocks=_B52, lines=_L52,
-               forms=(("lhs", _tag(52)),), fixes=(_X_R_LEVER, _chi(21), *_FORCES, _join(16)), notation=(KNUCKLE_ARM,),
+               forms=(("lhs", _tag(52)),), fixes=(_chi(21), *_FORCES, _join(16)), notation=(KNUCKLE_ARM,),
+               errata=(_X_R_LEVER,),
                note=_MOMENT_NOTE.format(axis="x_K") + _TEXT_NOTE)
 EQ53 = Printed(number=53, title="the moments about the axis through A parallel to y_K", blocks=_B53, lines=_L53,
                forms=(("lhs", _tag(53)),), fixes=(_chi(21), *_FORCES, _join(21)), notation=(KNUCKLE_ARM,),

@@ -173,15 +173,18 @@ _ANGLE = ("The left side's angular acceleration about the stationary axis throug
           "subscript ({printed}).")
 _INERTIA_37 = Erratum(
     form="inertia", corrected_latex=r"J'_W \ddot{\varphi}^*_{x(r)}",
-    explanation="(37) is the rotation about the x_r-parallel axis, a diameter of the wheel: its moment of inertia is "
-    "J'_W by the text after (39) ('J_W, J'_W: about the wheel's symmetry axis, and about an axis through its centre "
-    "of gravity perpendicular to it'), as (39) has it about z_r; J_W is the spin axis's, (38).  The printed J_W is "
-    "a different quantity of the table, so the change is one of the mathematics and is recorded as an erratum with "
-    "its corrected form (DESIGN §4), not as an OCR fix: an OCR fix would need a damaged glyph that reads as J'_W, and "
-    "J_W is whole.  The kernel uses J'_W.",
-    ocr_possible="a prime lost by the typesetter and one lost by the OCR give the same text.  The OCR reads J'_W "
-    "correctly in (39), (42) and the text before (42), but it damaged the very next token of this left side (fix 1: "
-    "ψ for φ and z(T) for x(r) in the angle), so it may have dropped the prime too")
+    explanation="(37) is the rotation about the x_r-parallel axis through the wheel's centre of gravity (its heading, "
+    "line 473: 車輪重心を通り x_r 軸に平行な軸まわり), a diameter of the wheel: its moment of inertia is J'_W by the text "
+    "after (39) (line 576: 'J_W, J'_W: about the wheel's symmetry axis, and about an axis through its centre of gravity "
+    "perpendicular to it'), as (39) has it about z_r, and its angle φ̈*_x.  The print, read with the one damaged "
+    "spelling repaired (fix 1: ψ for φ, (T) for (r)), is J_W φ̈*_z: two legible tokens that name other quantities of "
+    "the table, J_W the spin axis's inertia of (38) and z the axis of (39)'s angle.  Replacing them changes the "
+    "mathematics, so the change is an erratum with its corrected form (DESIGN §4), not an OCR fix.  The printed "
+    "left side is (39)'s, J'_W φ̈*_z, with the prime gone.  The kernel uses J'_W φ̈*_x.",
+    ocr_possible="a prime and an axis lost by the typesetter and lost by the OCR give the same text.  The OCR reads "
+    "J'_W correctly in (39), (42) and the text before (42), but it damaged this very left side (fix 1: ψ for φ and "
+    "(T) for (r) in the angle, the next token of this left side), so it may have dropped the prime and read x as z "
+    "too")
 
 EQ37 = Printed(
     number=37,
@@ -189,11 +192,14 @@ EQ37 = Printed(
     blocks=_B37, lines=_L37,
     forms=_term_forms(37, spindle=True),
     fixes=(
-        OcrFix(name="left-side-angle-x", category="glyph", old=r"\ddot{\psi}_{z(T)}^*", new=r"\ddot{\varphi}^*_{x(r)}",
-               count=1, reason=_ANGLE.format(axis="x_r", a="x", printed=r"\ddot{\psi}_{z(T)}^*, the spelling of (39)'s "
-               "left side; (37) is the equation about x_r (its heading, line 473)"),
-               alternative=r"\ddot{\varphi}^*_{z(r)}",
-               alternative_reading="the spelling read as it stands, z: φ̈*_z, the angular acceleration about z_r of (39)"),
+        OcrFix(name="left-side-angle", category="glyph", old=r"\ddot{\psi}_{z(T)}^*", new=r"\ddot{\varphi}^*_{z(r)}",
+               count=1, reason="The left side's angular acceleration, printed \\ddot{\\psi}_{z(T)}^*, (39)'s spelling: "
+               "the starred angles about stationary axes are the φ* of the text after (39) (φ*_x, φ*_y, φ*_z); the "
+               "OCR printed ψ for φ and (T) for (r).  Its subscript z is legible and is kept: that (37), the "
+               "equation about x_r, needs x there is the erratum below, not this fix.",
+               alternative_reading="none: ψ, the body's roll, has no starred or frame-subscripted form, and (T) is "
+               "no frame (the text after (39) names the starred angles φ*); read with φ and (r) it is φ̈*_z, the "
+               "legible subscript kept", transcription="spelling"),
         OcrFix(name="gyro-steering-cosine-x", category="subscript", old=r"\lambda_{Ma(T)}", new=r"\lambda_{M\alpha(r)}",
                count=1, reason="λ_Mα(r), the x_r direction cosine of M_α (43): a for α and (T) for (r).",
                alternative_reading="none: a for α and (T) for (r), as in M_a and the other cosines; " + _R_SUB_ALT[6:],
@@ -227,6 +233,22 @@ EQ37 = Printed(
          "with the tyre's lateral deformation left out.",
 )
 
+_C_HEADING_38 = Erratum(
+    form="C", correction=rewrite((r"\left\{ \cos \alpha \cos \varphi \sin \theta_W - \cos \alpha \sin \psi \sin \varphi "
+                                  r"+ \sin \alpha \cos \psi \right\} \cos \theta_W",
+                                  r"\left\{ \cos \alpha \cos \varphi \sin \theta_W - (\cos \alpha \sin \psi \sin \varphi "
+                                  r"+ \sin \alpha \cos \psi) \cos \theta_W \right\}")), count=1,
+    describe="u {cos α cos φ sin θ_W - cos α sin ψ sin φ + sin α cos ψ} cos θ_W -> u {cos α cos φ sin θ_W - (cos α sin "
+    "ψ sin φ + sin α cos ψ) cos θ_W}: two parentheses placed and the brace closed after cos θ_W",
+    explanation="The x_r component of C's direction is u{cos α cos φ sin θ_W - (cos α sin ψ sin φ + sin α cos ψ) cos θ_W}, "
+    "as (24) prints it and the same term of (39).  The print (line 528) has no parentheses and closes the brace "
+    "before cos θ_W: as it stands a legible, well-formed factor (it parses; its comparison fails) in which the sin α "
+    "cos ψ term has the other sign and cos θ_W multiplies the whole brace (at ψ = φ = θ_W = 0 the factor is +sin α "
+    "printed, -sin α corrected).  Placing two parentheses and moving a brace that stands where it can stand changes "
+    "the mathematics: an erratum with its corrected form, not an OCR fix.  The kernels use the derivation.",
+    ocr_possible="the OCR loses and misplaces brackets throughout (36)-(39) (the delimiter fixes of these displays), "
+    "so two parentheses it lost and a brace it set early give the same text as a typesetter's")
+
 EQ38 = Printed(
     number=38,
     title="rotation of the wheel about its spin axis y_r",
@@ -246,29 +268,19 @@ EQ38 = Printed(
         OcrFix(name="gyro-rolling-cosine-y", category="subscript", old=r"\mu_{M\psi(T)}", new=r"\mu_{M\psi(r)}",
                count=1, reason="μ_Mψ(r), the y_r direction cosine of M_ψ (48): " + _R_SUB, alternative_reading=_R_SUB_ALT,
                transcription="spelling"),
-        OcrFix(name="C-term-heading-parentheses", category="bracket",
-               old=r"\left\{ \cos \alpha \cos \varphi \sin \theta_W - \cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi \right\} \cos \theta_W \left. \right\}",
-               new=r"\left\{ \cos \alpha \cos \varphi \sin \theta_W - (\cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi) \cos \theta_W \right\} \left. \right\}",
-               count=1, reason="The x_r component of C's direction is u{cos α cos φ sin θ_W - (cos α sin ψ sin φ + sin α "
-               "cos ψ) cos θ_W}, as in (24) and in the same term of (39): the parentheses were lost and the brace "
-               "closed before cos θ_W.  The loss changes the sign of the sin α cos ψ term (at ψ = φ = θ_W = 0 the "
-               "factor is +sin α as printed, -sin α repaired); it is filed as bracket damage, not an erratum, "
-               "because restoring the two lost parentheses and moving one brace, nothing else, gives the form "
-               "(24) and (39) print for the same direction; only the scan could tell a misprint from the OCR.",
-               alternative=r"\left\{ \cos \alpha \cos \varphi \sin \theta_W - \cos \alpha \sin \psi \sin \varphi + \sin \alpha \cos \psi \right\} \cos \theta_W \left. \right\}",
-               alternative_reading="as printed: no parentheses, the brace closed before cos θ_W"),
         OcrFix(name="C-term-early-brace", category="bracket", old="\\cos \\theta_W \\right] \\right\\}\n\\end{aligned}$$",
                new="\\cos \\theta_W \\right]\n\\end{aligned}$$", count=1,
                reason="The C term's brace is closed at the page break (line 522) after its first product, so its "
                "second product (lines 526-528) would stand outside the factor C; the term ends at line 528, where "
                "the brace closes again.",
-               alternative_transform=rewrite(("\\cos \\theta_W \\right\\} \\left. \\right\\} \\\\\n& + R",
-                                              "\\cos \\theta_W \\right\\} \\left. \\\\\n& + R")),
+               alternative_transform=rewrite(("\\cos \\theta_W \\left. \\right\\} \\\\\n& + R",
+                                              "\\cos \\theta_W \\left. \\\\\n& + R")),
                alternative_reading="the brace closed where it is printed, at line 522 after the term's first product, "
                "and the lone brace at line 528 (\\left. \\right\\}) the stray one: C then multiplies its first "
                "product only, the second (r_e - d'''[...]) × u {...} standing alone"),
         _join(58),
     ),
+    errata=(_C_HEADING_38,),
     note="About the spin axis y_r: no spindle moment (the bearing turns freely; friction and brake torques are "
          "omitted, text after (40)); the gyro moments' y_r cosines are 0 by (43), (48).",
 )

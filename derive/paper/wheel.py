@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 
-from derive.paper import OcrFix, Printed, rewrite
+from derive.paper import Erratum, OcrFix, Printed, rewrite
 
 # A line break inside one expression: any \right. before it, the break (or the display break of (36)),
 # then the alignment marks, and the next line's \left. marks around the sign or = it continues with.
@@ -287,6 +287,11 @@ _E_PRIME_XYZ = ("the point E, x_e, y_e, z_e (30), the rows spelled like it witho
                 "wheel frame)")
 
 
+# ψ (roll) printed where the pitch φ is meant, in (33), (34): legible, but the OCR confuses the two here
+_PSI_FOR_PHI = ("the OCR confuses φ (pitch), ϕ and ψ (roll) in this text: it prints ϕ for ψ eight times in (23) and "
+                "for both angles in (12), (14), so a φ it read as ψ cannot be excluded")
+
+
 EQ31 = Printed(
     number=31,
     title="the point of action E'' of N",
@@ -372,12 +377,17 @@ EQ33 = Printed(
                reason="E' in the wheel frame, x'_{e(r)} as in (31), (32): the prime printed after the subscript and "
                "(r) outside it.",
                alternative_transform=_transform(r"([xyz])_e'\(r\) ", r"\1_e "), alternative_reading=_E_PRIME_XYZ),
-        OcrFix(name="pitch-varphi-printed-psi", category="glyph", old=r"\cos \alpha \cos \psi \cos \alpha_R",
-               new=r"\cos \alpha \cos \varphi \cos \alpha_R", count=1,
-               reason="The x_r component of the ground heading t_R is cos α cos φ cos α_R + ... (the first entry of "
-               "(7), cos α cos φ, as in (31), (32) and (26)); ψ printed for the pitch φ.",
-               alternative=r"\cos \alpha \cos \psi \cos \alpha_R", alternative_reading="the roll ψ as printed"),
         rejoin(2),
+    ),
+    errata=(
+        Erratum(form="x", correction=rewrite((r"\cos \alpha \cos \psi \cos \alpha_R",
+                                                r"\cos \alpha \cos \varphi \cos \alpha_R")), count=1,
+                describe="cos α cos ψ cos α_R -> cos α cos φ cos α_R",
+                explanation="The x_r component of the ground heading t_R is cos α cos φ cos α_R + ... (the first "
+                "entry of (7), cos α cos φ, as (31), (32) and (26) print it); the print has the roll ψ, a legible "
+                "quantity of the table, for the pitch φ.  The change of one legible angle for another is one of the "
+                "mathematics: an erratum with its corrected form.  The kernels use the derivation.",
+                ocr_possible=_PSI_FOR_PHI),
     ),
     note="E* = E' - d* t_R: d* behind E' along the wheel's ground heading α_R, t_R = (cos α_R, u sin α_R, 0) in "
          "road axes carried by (7).",
@@ -420,12 +430,14 @@ EQ34 = Printed(
         OcrFix(name="acceleration-subscript", category="subscript", old=r"\ddot{x}_k^*(r)", new=r"\ddot{x}^*_{k(r)}",
                count=1, reason=_LHS_ACCEL.format(r"\ddot{x}"), alternative_reading=_LHS_ACCEL_ALT.format(r"\ddot{x}", 34),
                transcription="spelling"),
-        OcrFix(name="pitch-varphi-printed-psi", category="glyph",
-               transform=_transform(_PITCH_34_AT, r"\\cos \\alpha \\cos \\varphi "), count=4,
-               describe="cos α cos ψ -> cos α cos φ before sin θ_W (twice: n_W and C), cos θ_W (R) and sin α_R (S_C)",
-               reason=_PITCH_34, alternative_transform=_transform(_PITCH_34_AT, r"\\cos \\alpha \\cos \\psi "),
-               alternative_reading="the roll ψ as printed"),
         rejoin(4),
+    ),
+    errata=(
+        Erratum(form="relation", correction=_transform(_PITCH_34_AT, r"\\cos \\alpha \\cos \\varphi "), count=4,
+                describe="cos α cos ψ -> cos α cos φ before sin θ_W (twice: n_W and C), cos θ_W (R) and sin α_R (S_C)",
+                explanation=_PITCH_34 + "  The change of one legible angle for another is one of the mathematics: "
+                "an erratum with its corrected form.  The kernels use the derivation.",
+                ocr_possible=_PSI_FOR_PHI),
     ),
     note=_NEWTON_NOTE,
 )
