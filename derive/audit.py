@@ -22,7 +22,7 @@ import sympy
 
 from derive import checks
 from derive.compare import TYPICAL, Domain, compare, compare_numeric, evaluate, measure, passed, typical_point
-from derive.equations import derivations
+from derive.equations import APPROXIMATION_VALUE, derivations
 from derive.model.sides import u
 from derive.paper import TRANSCRIPTION, FixError, Lost, all_lost, all_records
 from derive.paper.latex import LatexError, parse
@@ -247,6 +247,7 @@ def audit_record(record, derivation, names, cross_evidence):
     entry["printed_latex"] = latex
     entry["approximations"] = [
         {"form": form, "dropped": a.dropped, "stated": a.stated, "text": a.text, "derived_latex": latex_of(a.expr),
+         "remarks": a.remarks, "reading": a.reading, "relative_note": a.relative_note,
          "max_abs_size": max((e["max_abs_diff"] for e in evidence if e["result"] == "measured"), key=float, default="0")}
         for form, a in derivation.approximations.items()
     ]
@@ -519,11 +520,29 @@ def _example(form, printed, derivation, kind) -> dict:
     out = {"form": form, "kind": kind, "u": 1, "values": values, "at_fraction_of_range": TYPICAL,
            "inputs": [_input(s, x) for s, x in point.items()]}
     if form in derivation.approximations and len(raw[1]) == len(raw[1][0]) == 1:
-        # how far the derived form without the dropped term is from the exact one here, relative to it
-        exact, approx = raw[1][0][0], raw[2][0][0]
-        out["approximation"] = {"exact": _number(exact), "without": _number(approx),
-                                "relative_percent": _number(100 * (approx - exact) / exact, 3) if exact else "∞"}
+        out["approximation"] = _approximation_at(derivation.approximations[form], derived, point, unit)
     return out
+
+
+def _approximation_at(a, exact_expr, point, unit) -> dict:
+    """How far the derived form without the dropped term is from the exact one at ``point``, on each side: first
+    the absolute difference (and, for a function of an angle, the angle exact and printed in degrees), then the
+    difference relative to the exact value.  The left side's (u = +1) at the top level, the right side's under
+    "right"."""
+    def side(u_):
+        exact, approx = (evaluate(v, point, u_)[0][0] for v in (exact_expr, a.expr))
+        out = {"exact": _number(exact), "without": _number(approx), "difference": _number(approx - exact, 3),
+               "unit": unit, "relative_percent": _number(100 * (approx - exact) / exact, 3) if exact else "∞"}
+        if a.angle is not None:
+            symbol, of_value = a.angle
+            with mpmath.workdps(30):
+                exact_deg, approx_deg = (mpmath.degrees(sympy.lambdify(APPROXIMATION_VALUE, of_value, "mpmath")(x))
+                                         for x in (exact, approx))
+            out["angle"] = {"latex": latex_of(symbol), "exact_degrees": _number(exact_deg, 4),
+                            "without_degrees": _number(approx_deg, 4), "difference_degrees": _number(approx_deg - exact_deg, 3)}
+        return out
+
+    return {**side(1), "right": side(-1)}
 
 
 def _label_domains(entry):

@@ -17,6 +17,10 @@ from derive.symbols import BY_NAME, sym
 from derive.terms import TermTable
 
 
+# what an Approximation's ``angle`` expression is written in: the form's value
+APPROXIMATION_VALUE = sympy.Symbol("value", real=True)
+
+
 @dataclass(frozen=True)
 class Approximation:
     """A printed form that is the derived one with a term dropped: ``expr`` the derived form without it, ``dropped``
@@ -28,6 +32,17 @@ class Approximation:
     dropped: str
     stated: bool
     text: str
+    # the remarks of the text near it that a reader may take for a statement of it, and why they are not (quoted,
+    # with their lines), or ""
+    remarks: str = ""
+    # where the exact form is the project's reading of the text's definition, not the text itself: what the text
+    # says (quoted, with its line) and how the project reads it, or ""
+    reading: str = ""
+    # (symbol, expression of ``value``) where the form is a function of an angle (tan ψ): the worked example gives
+    # the angle, exact and printed, in degrees; ``value`` stands for the form's value
+    angle: tuple | None = None
+    # why the relative size at the worked example is what it is, where it is large, or ""
+    relative_note: str = ""
 
 
 @dataclass(frozen=True)
@@ -145,7 +160,8 @@ def _build() -> list[Derivation]:
                    geometry.contact_travel_angle(exact=False),
                    "the yaw term -u θ̇ (c + y'_e) sin ψ sin φ of the lateral velocity (second order in roll and pitch)",
                    stated=False, text="the text before (12) (line 243) gives the velocity components of the yaw, "
-                   "(a + x'_e) θ̇ cos ψ and u (c + y'_e) θ̇ cos φ, as they are: it does not say that a term is left out")}),
+                   "(a + x'_e) θ̇ cos ψ and u (c + y'_e) θ̇ cos φ, as they are: it does not say that a term is left out",
+                   remarks=REMARKS)}),
         derivation(13, geometry.wheel_spin_rate, "rolling without slip along the wheel's heading",
                {"relation": {geometry.omega: geometry.wheel_spin_rate()}}),
         derivation(14, geometry.contact_speed, "the contact centre's speed from its longitudinal velocity and θ_W"),
@@ -224,7 +240,15 @@ def _build() -> list[Derivation]:
                    "the body's roll ψ and pitch φ (the print measures steer α and camber σ against the body, which is "
                    "the road only with no roll or pitch)",
                    stated=False, text="the text after (39) (line 576) defines φ*_z as the rotation about a stationary "
-                   "axis parallel to z_r and prints it in α, θ, σ alone: it does not say that roll and pitch are left out")},
+                   "axis parallel to z_r and prints it in α, θ, σ alone: it does not say that roll and pitch are left out",
+                   remarks=REMARKS,
+                   reading="the exact φ*_z is the project's reading of the text's definition, line 576: "
+                   "'車輪重心を通りそれぞれ x, y, z 座標軸に平行な静止座標軸まわりの回転角' (the rotation angles about the "
+                   "stationary axes through the wheel's centre of gravity parallel to the x, y, z axes), read as the "
+                   "axes parallel to x_r, y_r, z_r (the subscripts (x) of φ*_{x(x)} ... are the OCR's (r), as in (37)-"
+                   "(39)), and φ*_z as the heading of x_r about z_r from the stationary vertical plane (the road frame "
+                   "turned back by the yaw θ).  It is the reading under which the printed form is exact at zero roll and "
+                   "pitch; the sizes below hold against it, not against the text itself")},
                # the printed tan⁻¹ holds while the heading α + θ is within ±90°
                sample={sym("theta"): Domain(-0.8, 0.8)}),
 
@@ -319,9 +343,27 @@ def _build() -> list[Derivation]:
                        "the pitch φ (the print takes φ = 0: its terms sin φ (x'_el - x'_er) and the factor cos φ of "
                        "z'_er - z'_el)",
                        stated=False, text="the text before (67) (line 805) states one condition, a plane road "
-                       "(路面が平面の場合は): it does not say that the pitch is taken as zero")}),
+                       "(路面が平面の場合は): it does not say that the pitch is taken as zero",
+                       remarks=REMARKS, angle=(sym("psi"), sympy.atan(APPROXIMATION_VALUE)),
+                       relative_note="the roll is small there while the dropped sin φ (x'_el - x'_er) is of the first "
+                       "order in the pitch and in the contacts' fore-aft offset (x'_el ≠ x'_er), so the relative size "
+                       "grows without bound as ψ → 0; with the contacts abreast only the cos φ part is left, of the "
+                       "second order in φ")}),
     ]
     return items
+
+
+# The remarks of the text on small angles and simplification, which a reader may take for a statement of an
+# approximation of (12), (40) or (67); none names them (no equation number of the three is cited anywhere else)
+_REMARK_169_176 = ("line 176 (on Fig. 9 and (8)): 'ロール角、ピッチ角、キングピンの下端変位による影響はきわめて小さい。これは実際上の"
+                   "ロール角、ピッチ角が微小であることから明らかである' (the effect of roll and pitch is very small, as "
+                   "they are small in practice) measures their effect on (8), which is exact; it drops nothing")
+_REMARK_204 = ("line 204 (on Fig. 10 and (9)): '計算の便宜上ピッチ角は0としてある' (pitch set to 0 for convenience) is said of "
+               "that figure's computation only; where the authors set the pitch to 0, they say so")
+_REMARK_847 = ("line 847 (§6): '実用上簡略化(あるいは線型化)して差し支えない関係も多いと思われる' (many relations may be simplified "
+               "or linearised in practice) names no relation and leaves the simplification to a later report "
+               "(後日あらためて報告する); the relations as printed are the unsimplified ones")
+REMARKS = f"{_REMARK_169_176}; {_REMARK_204}; {_REMARK_847}"
 
 
 def _moment_table(axis):

@@ -428,16 +428,52 @@ def test_a_failing_cross_check_leaves_the_equation_undetermined_and_is_named():
 
 def test_an_approximation_the_paper_does_not_state_is_the_verdict_with_its_size(audit_records):
     """(67) drops the pitch; the paper states only a plane road.  The verdict says so, and the record gives the
-    size: the largest sampled |exact - printed| and, at the worked example, the printed tan ψ 0.00765 against
-    the exact 0.00908, 15.7 % low."""
+    size: the largest sampled |exact - printed| and, at the worked example, first the absolute size (the printed
+    tan ψ 0.00765 against the exact 0.00908, ψ 0.44° against 0.52°), then the relative one (15.7 % low) with why it
+    is large there (the dropped sin φ (x'_el - x'_er) against a small roll)."""
     r = next(r for r in audit_records if r["number"] == 67)
     assert r["verdict"] == "unstated-approximation"
     (a,) = r["approximations"]
     assert not a["stated"] and "plane road" in a["text"] and float(a["max_abs_size"]) > 0.01
-    assert a["at_example"] == {"exact": "0.00907513", "without": "0.00765306", "relative_percent": "-15.7"}
+    x = a["at_example"]
+    assert (x["exact"], x["without"], x["difference"], x["relative_percent"]) == (
+        "0.00907513", "0.00765306", "-0.00142", "-15.7")
+    assert x["angle"] == {"latex": r"\psi", "exact_degrees": "0.52", "without_degrees": "0.4385",
+                          "difference_degrees": "-0.0815"}
+    assert "sin φ (x'_el - x'_er)" in a["relative_note"] and "ψ → 0" in a["relative_note"]
     section = _audit_md().split("\n## (67) ")[1].split("\n## (")[0]
     assert "`unstated-approximation`" in section.splitlines()[0] and "**not stated by the paper**" in section
-    assert "0.00765306 where the exact one gives 0.00907513 (-15.7 %)" in section
+    assert ("0.00765306 where the exact one gives 0.00907513, off by -0.00142 ($\\psi$ 0.4385° against 0.52°, off by "
+            "-0.0815°); relative to the exact value -15.7 %") in section
+
+
+def test_the_unstated_approximations_cite_the_nearby_remarks_and_both_sides(audit_records):
+    """(12), (40), (67): each record cites the remarks a reader may take for a statement of the approximation
+    (lines 176, 204, 847) and says why they are not; (40) says its exact φ*_z is the project's reading of line 576,
+    and gives the size on both sides at the worked example (the right wheel's 11 times the left's)."""
+    for n in (12, 40, 67):
+        (a,) = next(r for r in audit_records if r["number"] == n)["approximations"]
+        assert all(f"line {k}" in a["remarks"] for k in (176, 204, 847)), n
+        assert "right" in a["at_example"], n
+    (a,) = next(r for r in audit_records if r["number"] == 40)["approximations"]
+    assert "project's reading" in a["reading"] and "line 576" in a["reading"] and "静止座標軸" in a["reading"]
+    left, right = float(a["at_example"]["difference"]), float(a["at_example"]["right"]["difference"])
+    assert left < 0 and right < 0 and abs(right) > 10 * abs(left)
+    section = _audit_md().split("\n## (40) ")[1].split("\n## (")[0]
+    assert "The exact φ*_z is the project's reading" in section and "on the right wheel (u = -1)" in section
+
+
+def test_the_40_rate_note_says_differs_and_names_the_camber(audit_records):
+    """The rate of the printed φ*_z differs from ω·z_r (either sign when the camber changes; it exceeds it only at a
+    constant camber), and each measured fraction names the σ it was measured at: over (40)'s domain, and at a small
+    camber, where it is of the order of σ² (below 0.1 %)."""
+    r = next(r for r in audit_records if r["number"] == 40)
+    assert "it differs from it by" in r["note"] and "of either sign where the camber changes" in r["note"]
+    assert "With the camber constant it exceeds it" in r["note"]
+    sizes = {e["check"].split(":")[0]: float(e["max_abs_diff"]) for e in r["evidence"]
+             if e["check"].startswith("(40) camber constant") and e["u"] == 1}
+    assert set(sizes) == {"(40) camber constant, -0.2 ≤ σ ≤ 0.2 rad", "(40) camber constant, -0.02 ≤ σ ≤ 0.02 rad"}
+    assert sizes["(40) camber constant, -0.02 ≤ σ ≤ 0.02 rad"] < 1e-3 < sizes["(40) camber constant, -0.2 ≤ σ ≤ 0.2 rad"]
 
 
 def test_a_stated_approximation_keeps_the_verdict_of_the_comparison():

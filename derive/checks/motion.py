@@ -5,7 +5,7 @@ from __future__ import annotations
 import sympy
 
 from derive.checks import cross_check, free, mirror
-from derive.compare import Domain, compare, measure
+from derive.compare import Domain, compare, domain_of, measure
 from derive.model import frames, motion, wheel
 from derive.model.sides import reduce_side, u
 from derive.symbols import sym
@@ -114,17 +114,18 @@ def _heading_rate_excess():
 
 
 _H_DOT, _SIGMA_DOT = sym("h_dot"), sym("sigma_dot")  # ḣ = α̇ + θ̇, σ̇ (rad/s, the symbol table's project rows)
+_SMALL_CAMBER = Domain(-0.02, 0.02)  # a camber of about 1°, where the fraction is of the order of σ²
 _RATES = {_H_DOT: Domain(-1.0, 1.0), _SIGMA_DOT: Domain(-1.0, 1.0)}  # to 1 rad/s: a steering transient, a camber change
 
 
 @cross_check(40)
 def heading_rate_is_the_rate_of_turn_about_z_r_to_first_order_only(d, derived, printed):
     """The left side of (39), J'_W φ̈*_z, takes the printed φ*_z's rate for the wheel's rate of turn about z_r.  With
-    no roll or pitch that rate is ω·z_r = ḣ cos σ (h = α + θ), and d/dt φ*_z exceeds it by
+    no roll or pitch that rate is ω·z_r = ḣ cos σ (h = α + θ), and d/dt φ*_z differs from it by
     sin σ cos h (σ̇ sin h + ḣ sin σ cos σ cos h) / (1 - sin²σ cos²h) = σ σ̇ sin h cos h + ḣ σ² cos²h + O(σ³):
-    zero at σ = 0, of second order in the camber and its rate together.  With the camber constant the excess is
-    the fraction sin²σ cos²h / (1 - sin²σ cos²h) of ω·z_r, measured here over (40)'s domain; rates ḣ, σ̇ to
-    ±1 rad/s."""
+    zero at σ = 0, of second order in the camber and its rate together, of either sign where σ̇ ≠ 0.  With the
+    camber constant it exceeds it by the fraction sin²σ cos²h / (1 - sin²σ cos²h) of ω·z_r, measured here over
+    (40)'s domain and at a small camber (|σ| ≤ 0.02 rad), each row naming its σ; rates ḣ, σ̇ to ±1 rad/s."""
     excess, turn, closed = _heading_rate_excess()
     domains = {**d.domains, **_RATES}
     fraction = (closed / turn).xreplace({_SIGMA_DOT: 0})
@@ -136,8 +137,11 @@ def heading_rate_is_the_rate_of_turn_about_z_r_to_first_order_only(d, derived, p
                           free(excess) - {frames.sigma}, domains, seed=40))
     for ev in evidence:
         ev["unit"] = "rad/s"
-    size = measure("(40) camber constant: (d/dt of the printed φ*_z - ω·z_r) / ω·z_r = sin²σ cos²h / (1 - sin²σ cos²h)",
-                   fraction, 0, free(fraction), domains, seed=40)
+    size = []
+    for camber in (domain_of(frames.sigma, domains), _SMALL_CAMBER):
+        size += measure(f"(40) camber constant, {camber.lo:g} ≤ σ ≤ {camber.hi:g} rad: (d/dt of the printed φ*_z - "
+                        "ω·z_r) / ω·z_r = sin²σ cos²h / (1 - sin²σ cos²h)", fraction, 0, free(fraction),
+                        {**domains, frames.sigma: camber}, seed=40)
     for ev in size:
         ev["unit"] = "1"
     return evidence + size

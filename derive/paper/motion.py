@@ -367,10 +367,12 @@ EQ40 = Printed(
     note="Rotation angles about stationary axes through K parallel to x_r, y_r, z_r (text after (39)), in one "
          "physical sense on both wheels (right-hand about the own axis in space): the camber, the spin and the heading.  "
          "(39) takes φ̈*_z for the wheel's angular acceleration about z_r; but even with no roll or pitch the rate of "
-         "the printed φ*_z is not the wheel's rate of turn about z_r, ω·z_r = ḣ cos σ (h = α + θ): it exceeds it by "
+         "the printed φ*_z is not the wheel's rate of turn about z_r, ω·z_r = ḣ cos σ (h = α + θ): it differs from it by "
          "sin σ cos h (σ̇ sin h + ḣ sin σ cos σ cos h) / (1 - sin²σ cos²h) = σ σ̇ sin h cos h + ḣ σ² cos²h + O(σ³), zero "
-         "at σ = 0 and of second order in the camber and its rate together (cross-check "
-         "heading_rate_is_the_rate_of_turn_about_z_r_to_first_order_only, which measures the fraction).",
+         "at σ = 0 and of second order in the camber and its rate together, of either sign where the camber changes "
+         "(σ̇ ≠ 0).  With the camber constant it exceeds it by the fraction sin²σ cos²h / (1 - sin²σ cos²h) of ω·z_r, "
+         "which the cross-check heading_rate_is_the_rate_of_turn_about_z_r_to_first_order_only measures over (40)'s "
+         "domain and at a small camber, each row naming the σ it was measured at.",
 )
 
 RECORDS = (EQ37, EQ38, EQ39, EQ40)
