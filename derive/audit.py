@@ -332,7 +332,8 @@ def audit_lost(record, derivation, names, cross_evidence):
     entry = {
         "number": record.number, "title": record.title, "name": derivation.name, "kernels": list(derivation.kernels),
         "how_derived": derivation.how, "printed_verbatim": record.verbatim, "lost": True,
-        "note": "\n\n".join(x for x in (record.note, "What was printed is lost, and undetermined; what survives "
+        "basis": record.basis,
+        "note": "\n\n".join(x for x in (record.note, record.basis, "What was printed is lost, and undetermined; what survives "
                                            "around it is quoted below.  The project's reconstruction assumes: " + assumed,
                                            shown) if x),
         "assumed": list(record.assumed), "lines": list(record.lines),

@@ -325,7 +325,7 @@ SPECS = (
            "(the spindle supplies its negative), positive forward along η (43); ≈ J_W ω α̇_K sin ε for α̇_K ≪ ω"),
     kernel(gyro.steer_gyro_direction, 43, note="unit; μ = 0 where α, σ are the steer and camber α_K gives",
            any_angle=True),
-    kernel(gyro.roll_gyro_moment, 46, 44, 45, note="the paper's (45), (46) are lost (what they were is "
+    kernel(gyro.roll_gyro_moment, 44, 45, 46, note="the paper's (45), (46) are lost (what they were is "
            "undetermined): this is the project's reconstruction from the law (44), checked against the printed (44), "
            "(47), (48) (see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive "
            "downward along η' (48); the body's roll rate about x"),

@@ -4841,7 +4841,7 @@ void fw_steer_gyro_direction_strided(size_t n, const double *restrict alpha, con
     fw_steer_gyro_direction_body(n, alpha, sigma, lam, theta_K, alpha_K, u, out, stride);
 }
 
-/* roll_gyro_moment: eq. 46, 44, 45.  45 operations after CSE: 26 mul, 6 add, 5 pow, 5 sub, 2 div, 1 neg; and sin, cos of theta_K, eps, alpha_K. */
+/* roll_gyro_moment: eq. 44, 45, 46.  45 operations after CSE: 26 mul, 6 add, 5 pow, 5 sub, 2 div, 1 neg; and sin, cos of theta_K, eps, alpha_K. */
 FW_CLONES void fw_roll_gyro_moment(size_t n, const double *restrict J_W, const double *restrict J_W_p, const double *restrict omega, const double *restrict psi_dot, const double *restrict theta_K, const double *restrict eps, const double *restrict alpha_K, const double *restrict u, double *restrict out)
 {
     double sin_theta_K_b[FW_BLOCK], cos_theta_K_b[FW_BLOCK];

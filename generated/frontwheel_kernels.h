@@ -790,7 +790,7 @@ void fw_steer_gyro_direction_strided(size_t n, const double *restrict alpha, con
 /* fw_roll_gyro_moment: 1 double(s) out per sample.
  * Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).
  *
- * Irie & Ueda (1967), equation (46), (44), (45); audit verdict: lost, verified-after-ocr-fix, lost.
+ * Irie & Ueda (1967), equation (44), (45), (46); audit verdict: verified-after-ocr-fix, lost, lost.
  *
  * Parameters
  * ----------

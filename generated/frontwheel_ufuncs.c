@@ -3099,7 +3099,7 @@ static char fwu_roll_gyro_moment_types[9] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE
 static const char fwu_roll_gyro_moment_doc[] =
     "Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).\n"
     "\n"
-    "Irie & Ueda (1967), equation (46), (44), (45); audit verdict: lost, verified-after-ocr-fix, lost.\n"
+    "Irie & Ueda (1967), equation (44), (45), (46); audit verdict: verified-after-ocr-fix, lost, lost.\n"
     "\n"
     "Parameters\n"
     "----------\n"

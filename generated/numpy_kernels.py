@@ -1608,7 +1608,7 @@ def steer_gyro_direction(alpha, sigma, lam, theta_K, alpha_K, u, out=None):
 def roll_gyro_moment(J_W, J_W_p, omega, psi_dot, theta_K, eps, alpha_K, u, out=None):
     """Gyroscopic moment M_ψ of the front wheel from body roll, positive along η' (downward).
 
-    Irie & Ueda (1967), equation (46), (44), (45); audit verdict: lost, verified-after-ocr-fix, lost.
+    Irie & Ueda (1967), equation (44), (45), (46); audit verdict: verified-after-ocr-fix, lost, lost.
 
     Parameters
     ----------

@@ -241,3 +241,38 @@ def test_an_ocr_fix_repairs_text_that_does_not_read(audit_records):
             assert not (fix.alternative and fix.alternative == fix.old), (r["number"], f["name"])
             if f["category"] != "layout":
                 assert f["alternative"]["without_it"] != "the comparison fails", (r["number"], f["name"])
+
+
+def test_the_lost_pages_basis_is_counted_from_the_text(paper_text, audit_records):
+    """(45), (46): the basis of 'at least a page is lost' is stated and holds in the OCR text: the table of contents
+    sets §4.2 on pp. 18-21 and §4.3 on pp. 21-24, the sections' characters (whitespace apart) are the counts stated,
+    line 843 says the gyro moments' diagrams were given; and the reconstruction's evidence is named as the
+    cross-checks against the printed (44), (47), not its agreement with the derivation it was written from."""
+    from derive.paper.gyro import EQ45, SECTION_LINES
+
+    lines = paper_text.split("\n")
+    assert lines[45].split()[-1] == "18" and lines[46].split()[-1] == "21" and lines[46].startswith("4・3")
+    for name, n in SECTION_LINES.items():
+        assert lines[n - 1].startswith(name), name
+
+    def chars(a, b):
+        return len("".join("".join(lines[a - 1:b - 1]).split()))
+
+    starts = sorted(SECTION_LINES.values())
+    counts = [chars(a, b) for a, b in zip(starts, starts[1:])]
+    for c in counts:
+        assert str(c) in EQ45.basis, c
+    assert counts[1] < counts[2] * 2 / 3  # §4.2, two pages whole and more, holds less than two of §4.3's three pages
+    assert "ジャイロモーメントを計算し、その図表を与えた" in lines[842] and "line 843" in EQ45.basis
+    for r in (r for r in audit_records if r["number"] in (45, 46)):
+        assert r["basis"] == EQ45.basis and EQ45.basis in r["note"]
+        assert "cross-checks against the printed text that survives" in r["note"]
+        assert "shows only that they were written from it" in r["note"]
+
+
+def test_roll_gyro_moment_cites_the_printed_44_first():
+    """The kernel of the lost (45), (46) cites the printed law (44) first, then the lost numbers."""
+    from derive.kernels import SPECS
+
+    spec = next(k for k in SPECS if k.name == "roll_gyro_moment")
+    assert spec.equations == (44, 45, 46)

@@ -370,6 +370,7 @@ class Lost:
     forms: tuple[tuple[str, str], ...] = ()
     why_not: str = ""
     note: str = ""
+    basis: str = ""  # what shows how much is lost (the table of contents, the surviving text against its neighbours')
 
     def __post_init__(self):
         if len(self.lines) != len(self.blocks):

@@ -210,6 +210,17 @@ _GAP_FORMS = (
     ("value", r"\dot{\psi} \sqrt{\Gamma} \left\{ J_W \omega + u(l, r) (J_W - J'_W) \dot{\psi} " + _SPINDLE_X
      + r" \right\}"),
 )
+# the sections' first lines in the OCR text, and the characters (whitespace apart) of the text between: what
+# _GAP_BASIS states, recomputed from the paper by tests/test_paper_records.py
+SECTION_LINES = {"4.1": 315, "4.2": 582, "4.3": 651, "4.4": 745}
+_GAP_BASIS = ("The basis of 'at least a page': the table of contents (lines 46-47) sets §4.2 on pp. 18-21 and §4.3 on "
+              "pp. 21-24, so §4.2 fills pp. 19 and 20 whole, two pages, and parts of pp. 18 and 21.  Of §4.2 (lines "
+              "582-650) 3408 characters survive (whitespace apart), against 8074 for the three pages of §4.3 (lines "
+              "651-744) and 21946 for the seven of §4.1 (pp. 11-18, lines 315-581): 2.7k to 3.1k a page, equations and "
+              "figures included, so two pages hold about 5.4k or more.  The figures of §4.2 (Figs. 19, 20) are lost, "
+              "and §6 (line 843: '操舵、ローリングによるジャイロモーメントを計算し、その図表を与えた') says the steering and "
+              "rolling gyro moments were computed and their diagrams given, which no surviving page holds.  The size "
+              "is an estimate from these counts, not a measurement of the print.")
 _GAP_NOTE = ("At least a page of the paper is lost from the OCR text between line 632, where the sentence on the "
              "components of ψ̇ and H_ψ breaks off ('... の各'), and line 639, which begins in the middle of the "
              "sentence on M_ψ's direction ('...ピンドル長)'): Figs. 19 and 20, which the numbering needs between "
@@ -217,13 +228,18 @@ _GAP_NOTE = ("At least a page of the paper is lost from the OCR text between lin
              "(45) and (46) were is undetermined: only their numbers are known, from the sequence (44), (47).  The "
              "forms below are the project's reconstruction of what the lost text must hold for (44), (47) and "
              "(37)-(39) to be used: the components of ψ̇ and H_ψ along ξ', ζ' and the magnitude M_ψ.  They are "
-             "not the paper's, and they are given under both numbers, assigned to neither.  As in (42), the second "
+             "not the paper's, and they are given under both numbers, assigned to neither.  Their evidence is the "
+             "cross-checks against the printed text that survives: the printed magnitude line of (44) with the "
+             "reconstructed components gives -u (ψ̇ × H_ψ) on η', and the reconstructed magnitude along the printed "
+             "direction (47) is -dH/dt of the wheel on the rolling body; that they match the derivation shows only "
+             "that they were written from it.  As in (42), the second "
              "term in the braces of M_ψ is small beside the first (ψ̇ ≪ ω): M_ψ ≈ J_W ω ψ̇ √Γ.")
 
 
 def _lost(number):
     return Lost(number=number, title="lost with the text between (44) and (47); the project's reconstruction of M_ψ",
-                blocks=_GAP, lines=(632, 639), assumed=_GAP_ASSUMED, forms=_GAP_FORMS, note=_GAP_NOTE)
+                blocks=_GAP, lines=(632, 639), assumed=_GAP_ASSUMED, forms=_GAP_FORMS, note=_GAP_NOTE,
+                basis=_GAP_BASIS)
 
 
 EQ45 = _lost(45)
