@@ -143,7 +143,7 @@ def _free_of(parsed):
     return _free(*[(v.lhs - v.rhs) if isinstance(v, sympy.Equality) else v for v in parsed.values()])
 
 
-def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed):
+def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed, others=None):
     """Substitute the fix's alternative reading of the damaged text for the fix: the comparison must
     fail.  A symbol the reading brings in that the derivation does not sample is sampled on the domain
     of the symbol it displaces, like for like (so the mismatch measures the reading, not the sizes of
@@ -152,24 +152,36 @@ def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_
     if not fix.has_alternative:  # pure transcription damage: its kind, and why it has no other reading
         out.update(kind="transcription", transcription=fix.transcription, means=TRANSCRIPTION[fix.transcription])
         return out
+    if fix.label_as:  # the label read as another quantity: the right side set against that quantity's derivation
+        other = (others or {})[fix.label_as]
+        domains = {**other.domains, **derivation.domains}
+        evidence = [dict(e, check=e["check"].replace("= derived", f"= derived of ({fix.label_as})", 1))
+                    for form, p in fixed_parsed.items() if form in other.forms
+                    for e in _compare_form(record.number, form, p, other.forms[form], domains)]
+        if not evidence:
+            raise ValueError(f"({record.number}) fix {fix.name!r}: ({fix.label_as}) has no form of the same name")
+        fixed_parsed = {}  # the units are the forms' own
+    else:
+        evidence = None
     corrected = None
-    try:
-        if corrected_forms:  # the corrected form is the printed one corrected: the damaged text is read the same way
-            corrected = record.corrected_forms(alternative=fix.name)
-        _, parsed = _parse_record(record, derivation, names, corrected=corrected, alternative=fix.name)
-    except (LatexError, FixError, ValueError) as exc:  # a reading that is no expression is no alternative
-        raise ValueError(f"({record.number}) fix {fix.name!r}: its alternative reading does not parse: "
-                         f"{type(exc).__name__}: {str(exc).splitlines()[0]}") from exc
-    domains = dict(derivation.domains)
-    fixed, alt = _free_of(fixed_parsed), _free_of(parsed)
-    introduced = sorted(alt - fixed - set(domains), key=lambda s: s.name)
-    removed = sorted(fixed - alt, key=lambda s: s.name)
-    if introduced and len(removed) == 1 and removed[0] in domains:
-        domains.update({s: domains[removed[0]] for s in introduced})
-        out["sampled"] = (", ".join(s.name for s in introduced) + f" sampled on the domain of {removed[0].name}, "
-                          "the symbol it displaces")
-    changed = {k for k, v in parsed.items() if k not in fixed_parsed or v != fixed_parsed[k]}
-    evidence = _compare_parsed(record, derivation, parsed, bool(corrected), domains, only=changed)
+    if evidence is None:
+        try:
+            if corrected_forms:  # the corrected form is the printed one corrected: the damaged text is read the same way
+                corrected = record.corrected_forms(alternative=fix.name)
+            _, parsed = _parse_record(record, derivation, names, corrected=corrected, alternative=fix.name)
+        except (LatexError, FixError, ValueError) as exc:  # a reading that is no expression is no alternative
+            raise ValueError(f"({record.number}) fix {fix.name!r}: its alternative reading does not parse: "
+                             f"{type(exc).__name__}: {str(exc).splitlines()[0]}") from exc
+        domains = dict(derivation.domains)
+        fixed, alt = _free_of(fixed_parsed), _free_of(parsed)
+        introduced = sorted(alt - fixed - set(domains), key=lambda s: s.name)
+        removed = sorted(fixed - alt, key=lambda s: s.name)
+        if introduced and len(removed) == 1 and removed[0] in domains:
+            domains.update({s: domains[removed[0]] for s in introduced})
+            out["sampled"] = (", ".join(s.name for s in introduced) + f" sampled on the domain of {removed[0].name}, "
+                              "the symbol it displaces")
+        changed = {k for k, v in parsed.items() if k not in fixed_parsed or v != fixed_parsed[k]}
+        evidence = _compare_parsed(record, derivation, parsed, bool(corrected), domains, only=changed)
     failing = [e for e in evidence if e["result"] == "fail"]
     if not failing:
         out.update(kind="alternative-matches", evidence=evidence)
@@ -216,7 +228,7 @@ def _notation_entry(record, derivation, names, corrected_forms, reading):
             "without_it": why if necessary else "still matches", "without_it_short": short}
 
 
-def audit_record(record, derivation, names, cross_evidence):
+def audit_record(record, derivation, names, cross_evidence, others=None):
     entry = {
         "number": record.number,
         "title": record.title,
@@ -258,7 +270,7 @@ def audit_record(record, derivation, names, cross_evidence):
     # A fix is necessary if leaving it out breaks the match; with errata, the match of the corrected forms.
     for fix in record.fixes:
         necessary, why, without = _left_out(record, derivation, names, fix.name, corrected_forms)
-        alternative = _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed)
+        alternative = _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed, others)
         alternative["without_it"] = without  # what leaving the fix out does, in short: the whole evidence of a transcription
         necessary = necessary and alternative["kind"] != "alternative-matches"
         fixes.append({"index": len(fixes) + 1, "name": fix.name, "category": fix.category, "count": fix.count,
@@ -369,7 +381,9 @@ def _audit_one(number):
         head = f"({number}) printed"
         cross = [dict(e, check=e["check"].replace("printed", "corrected", 1)) if e["check"].startswith(head) else e
                  for e in cross]
-    return audit(record, d, names, {number: cross})
+    if audit is audit_lost:
+        return audit(record, d, names, {number: cross})
+    return audit(record, d, names, {number: cross}, others=derived)  # others: for a label read as another quantity
 
 
 def audit_jobs(jobs=None, tasks=1) -> int:

@@ -81,7 +81,8 @@ def test_every_fix_says_how_else_its_text_reads():
             assert fix.has_alternative or ("no row" not in fix.alternative_reading
                                            and "recorded OCR spelling" not in fix.alternative_reading), (
                 record.number, fix.name)
-            if fix.has_alternative:  # the reading is applied where the fix is, as often
+            if fix.has_alternative and not fix.label_as:  # the reading is applied where the fix is, as often (a
+                # label read as another quantity keeps the text: its right side is set against that quantity)
                 record.fixed_text(alternative=fix.name)
 
 
@@ -135,15 +136,16 @@ def test_alternative_readings_fail_with_a_recorded_size(audit_records):
 
 
 def test_the_transcription_fixes_and_the_alternatives_are_counted(audit_records):
-    """120 fixes (the paper's own notation and the errata apart, not counted): 20 with an alternative reading that
+    """120 fixes (the paper's own notation and the errata apart, not counted): 22 with an alternative reading that
     fails (the brackets of (36)-(39) placed the other way, (39)'s M_{Wz(x)} read as the text after (40) lists it and
-    its ν_{Mϕ(x)} as the xyz cosine of (47), among them), 100 pure transcription damage by kind; the report's table
+    its ν_{Mϕ(x)} as the xyz cosine of (47), the labels of (28), (31) read as Δ_u and E''' among them), 98 pure
+    transcription damage by kind; the report's table
     gives the same counts."""
     from collections import Counter
 
     alts = [f["alternative"] for r in audit_records for f in r["ocr_fixes"]]
     kinds = Counter(a["transcription"] if a["kind"] == "transcription" else a["kind"] for a in alts)
-    assert kinds == {"alternative-fails": 20, "spelling": 67, "layout": 22, "label": 9, "delimiter": 1, "lost-text": 1}
+    assert kinds == {"alternative-fails": 22, "spelling": 67, "layout": 22, "label": 7, "delimiter": 1, "lost-text": 1}
     failing = {(r["number"], f["name"]) for r in audit_records for f in r["ocr_fixes"]
                if f["alternative"]["kind"] == "alternative-fails"}
     assert {(36, "lost-closing-parenthesis"), (37, "N-term-closing-brace"), (38, "C-term-early-brace"),
@@ -152,7 +154,7 @@ def test_the_transcription_fixes_and_the_alternatives_are_counted(audit_records)
     from derive.emit import GENERATED
 
     text = (GENERATED / "AUDIT.md").read_text(encoding="utf-8")
-    assert "| an alternative reading substituted, and the comparison fails | 20 |" in text
+    assert "| an alternative reading substituted, and the comparison fails | 22 |" in text
     assert "unreadable" not in text
 
 
@@ -276,3 +278,34 @@ def test_roll_gyro_moment_cites_the_printed_44_first():
 
     spec = next(k for k in SPECS if k.name == "roll_gyro_moment")
     assert spec.equations == (44, 45, 46)
+
+
+def test_a_label_that_reads_as_another_quantity_is_tested_against_it(audit_records):
+    """A label names the quantity its right side is claimed to equal: (28)'s damaged Δ_v read as Δ_u and (31)'s
+    x'_{e''}(r) read as E''' are set against the derivations of (27) and (32), and fail; the labels kept as pure
+    transcription say why their text reads as no other quantity, not that the comparison ignores them."""
+    by = {(r["number"], f["name"]): f["alternative"] for r in audit_records for f in r["ocr_fixes"]}
+    for key, other in (((28, "deformation-Delta_v"), 27), ((31, "point-E2-left-side"), 32)):
+        alt = by[key]
+        assert alt["kind"] == "alternative-fails" and f"= derived of ({other})" in alt["check"], key
+        assert float(alt["max_abs_diff"]) > 1e-3 and alt["unit"] == "m", key
+    labels = [a for a in by.values() if a.get("transcription") == "label"]
+    assert len(labels) == 7 and all("reads as no other quantity" in a["reading"] or "names nothing" in a["reading"]
+                                    for a in labels)
+    assert not any("reads the right side only" in a["reading"] or "reads the right side only" in a.get("means", "")
+                   for a in by.values())
+
+
+def test_a_label_read_as_its_own_quantity_is_an_alternative_that_matches():
+    """The label test can fail: (28)'s label read as (28)'s own quantity matches, and the fix is then unproven."""
+    from dataclasses import replace
+
+    from derive.audit import audit_record
+    from derive.equations import derivations
+
+    rec = next(r for r in RECORDS if r.number == 28)
+    fixes = tuple(replace(f, label_as=28) if f.name == "deformation-Delta_v" else f for f in rec.fixes)
+    derived = derivations()
+    entry = audit_record(replace(rec, fixes=fixes), derived[28], canonical_names(), {}, others=derived)
+    fix = next(f for f in entry["ocr_fixes"] if f["name"] == "deformation-Delta_v")
+    assert fix["alternative"]["kind"] == "alternative-matches" and not fix["necessary"]

@@ -43,8 +43,9 @@ CATEGORIES = ("glyph", "subscript", "bracket", "layout", "lost-text")
 TRANSCRIPTION = {
     "layout": "a line or page break of the display, or an invisible delimiter LaTeX needs at one: the pieces it "
               "separates are not equations of their own",
-    "label": "the left side that names the form: the comparison reads the right side only, so no reading of the "
-             "label can change it",
+    "label": "the left side, which names the quantity the right side is claimed to equal, damaged where its text "
+             "reads as no other quantity of the paper (a label that does is read so, and the right side compared "
+             "with that quantity's derivation, which must fail)",
     "spelling": "a symbol's spelling that names no quantity of the paper, and whose glyph suggests none (a case, a "
                 "nesting or a parenthesis of its subscript, a letter read as one that names nothing there)",
     "delimiter": "a bracket lost, doubled or misplaced at a break where no other placement gives an expression",
@@ -87,12 +88,17 @@ class OcrFix:
     alternative_transform: Callable[[str], tuple[str, int]] | None = None
     alternative_reading: str = ""
     transcription: str = ""  # with no alternative: the kind of pure transcription damage (TRANSCRIPTION)
+    # a label (the left side) whose damaged text reads as another quantity of the paper: the number of the equation
+    # whose derivation gives that quantity (its forms of the same names); the right side compared with it must fail
+    label_as: int = 0
 
     def __post_init__(self):
         if self.category not in CATEGORIES:
             raise ValueError(f"fix {self.name!r}: category {self.category!r} is not one of {CATEGORIES}")
         if (self.transform is None) == (not self.old):
             raise ValueError(f"fix {self.name!r}: give either old/new or a transform")
+        if self.label_as and (self.alternative or self.alternative_transform is not None):
+            raise ValueError(f"fix {self.name!r}: a label read as another quantity has no other alternative")
         if self.alternative and (self.transform is not None or self.alternative_transform is not None):
             raise ValueError(f"fix {self.name!r}: a literal alternative is for a literal fix, and one alternative only")
         if not self.alternative_reading:
@@ -106,12 +112,12 @@ class OcrFix:
 
     @property
     def has_alternative(self) -> bool:
-        return bool(self.alternative) or self.alternative_transform is not None
+        return bool(self.alternative) or self.alternative_transform is not None or bool(self.label_as)
 
     def as_alternative(self) -> "OcrFix":
         """The same repair site read the other way (same ``old``, same count)."""
-        if not self.has_alternative:
-            raise ValueError(f"fix {self.name!r} has no alternative reading: {self.alternative_reading}")
+        if not self.has_alternative or self.label_as:
+            raise ValueError(f"fix {self.name!r} has no alternative text: {self.alternative_reading}")
         if self.alternative_transform is not None:  # a layout read the other way, or a repair placed elsewhere
             return replace(self, old="", new="", transform=self.alternative_transform, describe=self.alternative_reading)
         return replace(self, new=self.alternative)
@@ -134,6 +140,8 @@ class OcrFix:
     def alternative_summary(self) -> str:
         if not self.has_alternative:
             return ""
+        if self.label_as:
+            return f"the left side read as the quantity ({self.label_as}) derives"
         if self.alternative_transform is not None:
             return self.alternative_reading
         if self.alternative == self.old:

@@ -185,9 +185,9 @@ EQ17 = Printed(
         OcrFix(name="upper-arm-angle-bc", category="subscript", old=r"\theta_{bo}", new=r"\theta_{bc}", count=1,
                reason="The heading (アッパ・アームと x_U y'_U 面のなす角) and (3) name this angle θ_bc, the angle of the "
                "arm BC; the OCR read c as o.",
-               alternative_reading="none: the fix renames the left side, θ_bo (which names nothing; θ_oa is the "
-               "lower arm's angle), to the angle the heading and (3) name; the comparison reads the right side only, "
-               "so no reading of the label can change it",
+               alternative_reading="none: the label θ_bo names nothing; the only other arm angle, the lower arm's "
+               "θ_oa of (16), would need both letters read otherwise (b for o and o for a), where c read as o is one "
+               "round letter for another",
                transcription="label"),
     ),
 )
@@ -246,9 +246,9 @@ EQ20 = Printed(
     lines=(300,),
     forms=(("value", r"l_S = (.*?) \\quad \(20\)"),),
     fixes=(OcrFix(name="spring-length-l_S", category="subscript", old="l_s", new="l_S", count=1,
-                  reason=_SPRING_LENGTH_CASE, alternative_reading="none: the case of the subscript of the left side, "
-                  "the label that names the form; the comparison reads the right side only, so no reading of the "
-                  "label can change it", transcription="label"),),
+                  reason=_SPRING_LENGTH_CASE, alternative_reading="none: the case of the subscript of the label; no "
+                  "other quantity of the paper is l with the subscript s (the free length is l_{s0}, with its 0), so "
+                  "the label reads as no other quantity", transcription="label"),),
 )
 
 EQ21 = Printed(

@@ -64,7 +64,8 @@ _A_NAMES = ("a calligraphic A names no quantity of the paper (A is the lower bal
 
 _WHEEL_SUBSCRIPT = ("The wheel-frame subscript (r) printed (T), as throughout (24)-(26), (33)-(39) (the symbol "
                     "table's rows for these components); it renames the left-hand sides only.")
-_NO_T_ROW = ("none: the fix renames the left sides, the labels that name the forms (the paper has no frame (T)); " + "the comparison reads the right side only, so no reading of the label can change it")
+_NO_T_ROW = ("none: the labels name the forms' force in the wheel frame; the paper has no frame (T), and the table "
+             "has these forces' components in no other frame, so the damaged subscript reads as no other quantity")
 
 # \phi in (23): the roll angle ψ.
 _PHI_IN_23 = ("The bare ϕ of (23) is the roll ψ, 8 times: the third column of (7), N's direction z_R in the wheel "
@@ -227,8 +228,9 @@ EQ28 = Printed(
     fixes=(
         OcrFix(name="deformation-Delta_v", category="glyph", old=r"\mathcal{A}_v", new=r"\Delta_v", count=1,
                reason="Δ_v (縦変形量, the text before (27)) printed as a calligraphic A, as in (29), (30).",
-               alternative_reading="none: the fix renames the left side, the label that names the form; " + _A_NAMES
-               + "; the comparison reads the right side only, so no reading of the label can change it", transcription="label"),
+               alternative_reading="the label read as Δ_u, the tyre's lateral deformation of (27), the other Δ of "
+               "§4.1 (a calligraphic A names no quantity of the paper, and the subscript, u or v one stroke apart, "
+               "alone tells the two Δ apart): (28)'s right side set against (27)'s derivation", label_as=27),
         OcrFix(name="vertical-stiffness-k_Tv", category="subscript", old="k_{rv}", new="k_{Tv}", count=1, reason=_K_T,
                alternative_reading="none: k_{rv} names nothing (no stiffness of the paper but the tyre's pair "
                "k_Tu, k_Tv, which the text also prints k_{rw}, k_{rv})", transcription="spelling"),
@@ -310,8 +312,9 @@ EQ31 = Printed(
         OcrFix(name="point-E2-left-side", category="subscript", old="'_{e''}(r) &=", new="_{e''(r)} &=", count=3,
                reason="The left-hand sides are E'' in the wheel frame, x_{e''(r)}; the OCR added a prime and moved "
                "(r) out of the subscript.",
-               alternative_reading="none: the fix renames the left sides, the labels that name the forms (E'' in "
-               "the wheel frame); the comparison reads the right side only, so no reading of the label can change it", transcription="label"),
+               alternative_reading="the label x'_{e''}(r) read with its three primes together, x_{e'''(r)}: E''', "
+               "the point of action of C and R (32), a row of the table: (31)'s right sides set against (32)'s "
+               "derivation", label_as=32),
         OcrFix(name="contact-centre-E-prime-right-side", category="subscript", old="'_{e''(r)}", new="'_{e(r)}",
                count=3, reason=_E_PRIME_RHS, alternative="_e", alternative_reading=_E_PRIME_XYZ),
         rejoin(2),
@@ -338,8 +341,9 @@ EQ32 = Printed(
         OcrFix(name="point-E3-left-side", category="subscript", old="'_{e'''}(r) &=", new="_{e'''(r)} &=", count=3,
                reason="The left-hand sides are E''' in the wheel frame, x_{e'''(r)}; the OCR added a prime and moved "
                "(r) out of the subscript.",
-               alternative_reading="none: the fix renames the left sides, the labels that name the forms (E''' in "
-               "the wheel frame); the comparison reads the right side only, so no reading of the label can change it", transcription="label"),
+               alternative_reading="none: the labels name E''' in the wheel frame; read with all four primes "
+               "together the point would be E'''', which the paper does not have, so the damaged label reads as no "
+               "other quantity", transcription="label"),
         OcrFix(name="contact-centre-E-prime-right-side", category="subscript",
                transform=_transform(r"(?<== )([xyz])'_\{e'''\}\(r\)", r"\1'_{e(r)}"), count=3,
                describe="x'_{e'''}(r) -> x'_{e(r)} on the right-hand sides, and for y, z",
@@ -369,8 +373,9 @@ EQ33 = Printed(
     fixes=(
         OcrFix(name="point-Estar-left-side", category="subscript", old="_e^*(r) &=", new="_{e^*(r)} &=", count=3,
                reason="The left-hand sides are E* in the wheel frame, x_{e^*(r)}: (r) printed outside the subscript.",
-               alternative_reading="none: the fix renames the left sides, the labels that name the forms (E* in "
-               "the wheel frame); the comparison reads the right side only, so no reading of the label can change it", transcription="label"),
+               alternative_reading="none: the labels name E* in the wheel frame, (r) printed outside the subscript; "
+               "x_e^* names nothing else (the table has E* in the wheel frame only), so the damaged label reads as no "
+               "other quantity", transcription="label"),
         OcrFix(name="contact-centre-E-prime-right-side", category="subscript",
                transform=_transform(r"([xyz])_e'\(r\) ", r"\1'_{e(r)} "), count=3,
                describe="x_e'(r) -> x'_{e(r)}, and for y, z",
