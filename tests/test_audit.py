@@ -593,3 +593,15 @@ def test_the_papers_own_notation_is_read_where_the_text_defines_it(audit_records
     assert not fixes & set(got)
     section = _audit_md().split("\n## (52) ")[1].split("\n## (")[0]
     assert "The paper's own notation, read as the text defines it" in section and "Line 743 of" in section
+
+
+def test_the_44_prose_repair_is_evidence_with_the_other_reading(audit_records):
+    """(44) rests on reading line 632's ξ' as ζ' where the spindle is meant: the record carries it as evidence, the
+    reading giving (47)'s printed downward η', the other one-glyph reading (ξ' the spindle) giving minus it, upward,
+    against '垂直下方'; the note quotes the line."""
+    r = next(r for r in audit_records if r["number"] == 44)
+    checks = {e["check"]: e["result"] for e in r["evidence"] if e["check"].startswith("(44) line 632")
+              or e["check"].startswith("(44) the other reading")}
+    assert len(checks) == 3 and set(checks.values()) == {"pass"}
+    assert any("read with ξ' the spindle" in c and "upward against 垂直下方" in c for c in checks)
+    assert "ξ' はホイール・スピンドル方向" in r["note"] and "point up" in r["note"]

@@ -176,6 +176,28 @@ def reconstructed_magnitude_is_printed_44_with_the_reconstructed_components(d, d
                    seed=d.number)
 
 
+
+@cross_check(44)
+def the_prose_of_line_632_names_the_spindle_zeta_prime(d, derived, printed):
+    """Line 632 prints ξ' four times: 'ξ' はホイール・スピンドル方向、ξ' は x 軸と ξ' 軸を含む平面内において ξ' 軸に垂直に
+    車体前方にとった軸、η' はこれらに垂直下方にとった軸'.  Read with ζ' the spindle (the first, third and fourth ξ'
+    are ζ'), the forward axis ξ' and the magnitude line's triad η' = ζ' × ξ' give the downward η' that (47) prints.
+    The other reading that changes one glyph (the second ξ' read ζ': ξ' the spindle, ζ' forward) gives
+    η' = ζ' × ξ' = -(47), upward, against '垂直下方' (downward): it fails."""
+    s = gyro.spindle_body()
+    x = sympy.Matrix([1, 0, 0])
+    forward = (x - s[0] * s) / sympy.sqrt(1 - s[0] ** 2)  # in the plane of x and the spindle, normal to it, forward
+    down = _vector(printed[47]).xreplace(_GAMMA)
+    read, other = s.cross(forward), forward.cross(s)  # η' = ζ' × ξ' with ζ' = spindle, and with ξ' = spindle
+    upright = {gyro.lam: 0, gyro.theta_K: 0, gyro.alpha_K: 0}
+    return (compare("(44) line 632 read with ζ' the spindle: η' = ζ' × ξ' is the printed (47) direction", read, down,
+                    free(read), d.domains, seed=44)
+            + compare("(44) line 632 read with ξ' the spindle (the second ξ' read ζ'): η' = ζ' × ξ' is minus the "
+                      "printed (47) direction, upward against 垂直下方: that reading fails", other, -down, free(other),
+                      d.domains, seed=44)
+            + compare("(44) the other reading with the kingpin upright and α_K = 0: η' points up, ν = +sin ε",
+                      other.xreplace(upright)[2], sympy.sin(geometry.eps), {geometry.eps}, d.domains, seed=44))
+
 @cross_check(47)
 def roll_direction_is_normal_to_the_plane_of_J_K_and_U(d, derived, printed):
     """(47) is normal to the spindle J→K and to KU, U = (0, y_k, z_k) (so KU is along -x), and downward;

@@ -134,9 +134,14 @@ EQ44 = Printed(
                count=1, reason="as for the ζ' component: the ξ' component of H_ψ.",
                alternative_reading=_NESTED, transcription="spelling"),
     ),
-    note="The text after the line defines ζ' along the spindle, ξ' in the plane of x and ζ' normal to ζ', "
-         "forward, η' normal to both, downward (its prose prints ξ' where ζ', the spindle direction, is meant: "
-         "'ξ' はホイール・スピンドル方向').  The roll rate is printed \\vec{\\psi} (dot lost).",
+    note="The text after the line (line 632) defines ζ' along the spindle, ξ' in the plane of x and ζ' normal to "
+         "ζ', forward, η' normal to both, downward.  Its prose prints ξ' four times ('ξ' はホイール・スピンドル方向、"
+         "ξ' は x 軸と ξ' 軸を含む平面内において ξ' 軸に垂直に車体前方にとった軸、η' はこれらに垂直下方にとった軸'); the "
+         "project reads the first, third and fourth as ζ', the spindle.  The other reading that changes one glyph "
+         "(the second ξ' read ζ': ξ' the spindle, ζ' forward) makes the magnitude line's η' = ζ' × ξ' point up, "
+         "against '垂直下方' (downward) and the direction (47) prints: the cross-check "
+         "the_prose_of_line_632_names_the_spindle_zeta_prime shows both.  The roll rate is printed \\vec{\\psi} "
+         "(dot lost).",
 )
 
 EQ47 = Printed(
