@@ -342,10 +342,19 @@ def coefficients_table(number, table, latex_forms, names, parsed, domains, latex
                      "direction": _vector(direction, [f"f_{c}" for c in AXES], latex_of),
                      "printed": _printed(cut[s]) if s in cut else "",
                      "relation": (_relation_latex(signs[s], "c") if signs[s] is not None else "?") if s in cut else "",
-                     "derived_latex": _latex(derived[s], latex_of), "check": check,
+                     **_derived_display(s, derived[s], s in cut, hows[s], latex_of), "check": check,
                      "printed_as": differs.get(s, ""), "printed_whole": differs.get(None, "")})
     return {"kind": "coefficients", "frame": table.frame, "reference": table.reference, "axis": AXES[i],
             "moment": table.moment, "rows": rows}, domain
+
+
+def _derived_display(symbol, derived, printed, how, latex_of):
+    """The derived coefficient for the table: where the print has no term for it and it vanishes identically (a
+    sum that sin² + cos² = 1 reduces to 0), 0 and a note that says so; otherwise its LaTeX as derived."""
+    if not printed and derived != 0 and sympy.trigsimp(sympy.expand(derived)) == 0:
+        return {"derived_latex": "0", "derived_note": f"${how}$ expanded is a sum that sin² + cos² = 1 reduces to 0 "
+                "identically: the print has no term, and none is due"}
+    return {"derived_latex": _latex(derived, latex_of)}
 
 
 def term_table(number, table, latex_forms, names, parsed, domains, latex_of, printed_latex=None):

@@ -605,3 +605,19 @@ def test_the_44_prose_repair_is_evidence_with_the_other_reading(audit_records):
     assert len(checks) == 3 and set(checks.values()) == {"pass"}
     assert any("read with ξ' the spindle" in c and "upward against 垂直下方" in c for c in checks)
     assert "ξ' はホイール・スピンドル方向" in r["note"] and "point up" in r["note"]
+
+
+def test_the_term_tables_say_what_each_column_holds(audit_records):
+    """(54)'s Y_r row, identically 0 once sin² + cos² = 1 is used, is shown as 0 with what reduces it; the header of
+    the coefficient tables says a couple's direction already carries the -u and a force's is in the side's own
+    coordinates; each product row's comparisons say which is the arm factor's and which the direction factor's."""
+    rows = next(r for r in audit_records if r["number"] == 54)["terms"]["rows"]
+    y_r = next(row for row in rows if row["symbol"] == "Y_r")
+    assert not y_r["printed"] and y_r["derived_latex"] == "0" and "reduces to 0 identically" in y_r["derived_note"]
+    assert all("derived_note" not in row for row in rows if row["symbol"] != "Y_r")
+    text = _audit_md()
+    assert "a couple's f is minus u times its axis: the -u (the reaction, and the right side's left-handed axes) is " \
+           "already in f" in text and "A force's f is its direction on the kingpin part in the side's own coordinates" in text
+    products = sum(len(row["products"]) for n in (37, 38, 39)
+                   for row in next(r for r in audit_records if r["number"] == n)["terms"]["rows"])
+    assert text.count("| arm factor: pass (") == products
