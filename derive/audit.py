@@ -514,6 +514,23 @@ def _input(s, x) -> dict:
     return out
 
 
+# direction cosines the comparisons sample each on its own range (they enter linearly), but a worked example must
+# take as one unit vector: the tie rod's (18)
+UNIT_DIRECTIONS = (("lambda_I", "mu_I", "nu_I"),)
+
+
+def _unit_directions(point) -> dict:
+    """``point`` with each group of direction cosines of ``UNIT_DIRECTIONS`` it holds scaled to a unit vector (where
+    it holds part of a group, to one whose other cosines can make it a unit vector: a sum of squares ≤ 1)."""
+    out = dict(point)
+    for group in UNIT_DIRECTIONS:
+        keys = [k for k in point if k.name in group]
+        norm = mpmath.sqrt(sum(mpmath.mpf(point[k]) ** 2 for k in keys)) if keys else 0
+        if keys and (len(keys) == len(group) or norm > 1):
+            out.update({k: mpmath.mpf(point[k]) / norm for k in keys})
+    return out
+
+
 def _example(form, printed, derivation, kind) -> dict:
     """The printed (or corrected) and derived values at one typical point of the physical domain (the
     symbol table's, even where the comparison samples wider), u = +1."""
@@ -529,7 +546,7 @@ def _example(form, printed, derivation, kind) -> dict:
             pairs.append(("derived without the dropped term", "", derivation.approximations[form].expr, unit))
     variables = _free(*[v for _, _, v, _ in pairs])
     physical = {v: Domain(*BY_NAME[v.name].domain) for v in variables if v.name in BY_NAME and BY_NAME[v.name].domain}
-    point = typical_point(variables, {**derivation.domains, **physical})
+    point = _unit_directions(typical_point(variables, {**derivation.domains, **physical}))
     raw = [evaluate(v, point, 1) for _, _, v, _ in pairs]
     values = [{"what": what, "latex": tex, "value": _value(r), "unit": un} for (what, tex, _, un), r in zip(pairs, raw)]
     out = {"form": form, "kind": kind, "u": 1, "values": values, "at_fraction_of_range": TYPICAL,

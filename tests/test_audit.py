@@ -621,3 +621,22 @@ def test_the_term_tables_say_what_each_column_holds(audit_records):
     products = sum(len(row["products"]) for n in (37, 38, 39)
                    for row in next(r for r in audit_records if r["number"] == n)["terms"]["rows"])
     assert text.count("| arm factor: pass (") == products
+
+
+def test_worked_examples_take_the_tie_rods_cosines_as_a_unit_vector(audit_records):
+    """(49)-(54) sample λ_I, μ_I, ν_I each on [-1, 1] (they enter linearly); a worked example takes them as one unit
+    vector (where it has two of them, as two cosines of one).  (54)'s Y_r coefficient is 0 at a consistent geometry (α, σ those α_K gives), and the nonzero size of the
+    wheel frame off the spindle is labelled as no state of the linkage."""
+    seen = 0
+    for r in audit_records:
+        for x in r["examples"]:
+            cos = [float(i["value"]) for i in x["inputs"] if i["name"] in ("lambda_I", "mu_I", "nu_I")]
+            if cos:
+                seen += 1
+                squares = sum(c * c for c in cos)  # a part of the vector: the others can make it a unit vector
+                assert abs(squares - 1) < 1e-3 if len(cos) == 3 else squares <= 1, (r["number"], cos)
+    assert seen >= 6
+    ev = {e["check"]: e["result"] for e in next(r for r in audit_records if r["number"] == 54)["evidence"]}
+    assert ev["(54) Y_r's moment coefficient about z_K of the wheel frame (4) where α, σ are those α_K gives (a "
+              "consistent geometry) = 0"] == "pass"
+    assert any("no state of the linkage" in c and v == "measured" for c, v in ev.items())

@@ -6,8 +6,8 @@ from __future__ import annotations
 import sympy
 
 from derive.checks import cross_check, free, mirror
-from derive.compare import compare, measure
-from derive.model import frames, kingpin
+from derive.compare import compare, compare_numeric, measure
+from derive.model import frames, gyro, kingpin
 from derive.model.sides import u
 
 _ROW = {n: k for k, n in enumerate(kingpin.ROWS)}
@@ -86,14 +86,20 @@ def moments_about_A_have_no_lower_arm_force(d, derived, printed):
 @cross_check(54)
 def spindle_thrust_has_no_moment_about_the_kingpin(d, derived, printed):
     """Y_r acts along the wheel's axis y_r through K.  With the wheel on the spindle JK (y_r = s of (10)) its line
-    passes through J on the kingpin, so its moment about z_K vanishes and (54) rightly has no Y_r term; with the
-    wheel frame free of the spindle the derived coefficient is not zero (its size is recorded, not judged)."""
+    passes through J on the kingpin, so its moment about z_K vanishes and (54) rightly has no Y_r term.  The wheel
+    frame (4) in α, σ is that frame where α, σ are the steer and camber α_K gives (a consistent geometry): there the
+    coefficient is 0 too.  With α, σ sampled apart from α_K, ε (no state of the linkage: a wheel frame off the
+    spindle) it is not zero; its size is recorded, not judged, as that of a frame error."""
     on = sympy.expand(kingpin.paper_equilibrium(wheel_on_spindle=True)[5]).coeff(kingpin.Y_r)
     off = sympy.expand(kingpin.paper_equilibrium()[5]).coeff(kingpin.Y_r)
+    consistent = off.xreplace(gyro.consistent_wheel_trig())
     return (compare("(54) Y_r's moment about z_K = 0 with the wheel on the spindle", on, 0, free(on), d.domains,
                     seed=54)
-            + measure("(54) Y_r's moment coefficient about z_K with y_r not along the spindle (size)", off, 0,
-                      free(off), d.domains, seed=54))
+            + compare_numeric("(54) Y_r's moment coefficient about z_K of the wheel frame (4) where α, σ are those α_K "
+                              "gives (a consistent geometry) = 0", consistent, 0, free(consistent), d.domains, seed=54)
+            + measure("(54) Y_r's moment coefficient about z_K with α, σ sampled apart from α_K, ε (y_r off the "
+                      "spindle, no state of the linkage: the size of a frame error)", off, 0, free(off), d.domains,
+                      seed=54))
 
 
 @cross_check(49, 50, 51, 52, 53, 54)
