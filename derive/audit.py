@@ -182,6 +182,14 @@ def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_
                               "the symbol it displaces")
         changed = {k for k, v in parsed.items() if k not in fixed_parsed or v != fixed_parsed[k]}
         evidence = _compare_parsed(record, derivation, parsed, bool(corrected), domains, only=changed)
+    if fix.dimensional:  # units alone exclude the other placement: delimiter damage, the evidence dimensional
+        unlike = sorted({u_ for k in changed for u_ in _unlike_sum(parsed[k])})
+        if len(unlike) < 2:
+            raise ValueError(f"({record.number}) fix {fix.name!r}: its other placement adds no quantities of unlike "
+                             "units; units alone do not exclude it")
+        return {"reading": fix.alternative_reading, "change": out["change"], "kind": "transcription",
+                "transcription": "delimiter", "means": TRANSCRIPTION["delimiter"],
+                "dimensional": f"the other placement adds {' to '.join(_unit_words(x) for x in unlike)}"}
     failing = [e for e in evidence if e["result"] == "fail"]
     if not failing:
         out.update(kind="alternative-matches", evidence=evidence)
@@ -195,6 +203,20 @@ def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_
         if len(units) == 1 and "?" not in units:
             out.update(unit=units.pop(), unlike_units=True)
     return out
+
+
+def _unlike_sum(expr) -> set:
+    """The units of the terms of the first sum in ``expr`` whose terms have unlike known units, or an empty set."""
+    for sub in sympy.preorder_traversal(expr.lhs - expr.rhs if isinstance(expr, sympy.Equality) else expr):
+        if isinstance(sub, sympy.Add):
+            units = {unit_of_text(a) for a in sub.args} - {"?"}
+            if len(units) > 1:
+                return units
+    return set()
+
+
+def _unit_words(unit) -> str:
+    return "a pure number" if unit == "1" else unit
 
 
 def _left_out(record, derivation, names, name, corrected_forms):

@@ -124,7 +124,11 @@ def test_alternative_readings_fail_with_a_recorded_size(audit_records):
         fixes = {f.name: f for f in by_number[r["number"]].fixes}
         for f in r["ocr_fixes"]:
             alt = f["alternative"]
-            if fixes[f["name"]].has_alternative:
+            if fixes[f["name"]].dimensional:  # the other placement substituted, excluded by units alone
+                assert alt["kind"] == "transcription" and alt["transcription"] == "delimiter", (r["number"], f["name"])
+                assert alt["dimensional"].startswith("the other placement adds ") and " to " in alt["dimensional"]
+                assert "max_abs_diff" not in alt  # no physical-looking size
+            elif fixes[f["name"]].has_alternative:
                 assert alt["kind"] == "alternative-fails", (r["number"], f["name"], alt)
                 assert float(alt["max_abs_diff"]) > 1e-12
                 assert alt["counterexample"] and alt["unit"] != "?" and alt["domain"]
@@ -136,25 +140,28 @@ def test_alternative_readings_fail_with_a_recorded_size(audit_records):
 
 
 def test_the_transcription_fixes_and_the_alternatives_are_counted(audit_records):
-    """120 fixes (the paper's own notation and the errata apart, not counted): 22 with an alternative reading that
-    fails (the brackets of (36)-(39) placed the other way, (39)'s M_{Wz(x)} read as the text after (40) lists it and
-    its ν_{Mϕ(x)} as the xyz cosine of (47), the labels of (28), (31) read as Δ_u and E''' among them), 98 pure
-    transcription damage by kind; the report's table
-    gives the same counts."""
+    """120 fixes (the paper's own notation and the errata apart, not counted): 15 with an alternative reading that
+    fails ((39)'s M_{Wz(x)} read as the text after (40) lists it and its ν_{Mϕ(x)} as the xyz cosine of (47), (38)'s
+    damaged axis read as z, (41)'s products paired the other way, the labels of (28), (31) read as other
+    quantities, among them), 105 pure transcription damage by kind, the brackets of (36)-(39) among them as delimiter
+    damage whose other placements units alone exclude; the report's table gives the same counts."""
     from collections import Counter
 
     alts = [f["alternative"] for r in audit_records for f in r["ocr_fixes"]]
     kinds = Counter(a["transcription"] if a["kind"] == "transcription" else a["kind"] for a in alts)
-    assert kinds == {"alternative-fails": 22, "spelling": 67, "layout": 22, "label": 7, "delimiter": 1, "lost-text": 1}
+    assert kinds == {"alternative-fails": 15, "spelling": 68, "layout": 22, "label": 7, "delimiter": 7, "lost-text": 1}
     failing = {(r["number"], f["name"]) for r in audit_records for f in r["ocr_fixes"]
                if f["alternative"]["kind"] == "alternative-fails"}
-    assert {(36, "lost-closing-parenthesis"), (37, "N-term-closing-brace"), (38, "C-term-early-brace"),
-            (39, "C-term-closing-bracket"), (39, "R-term-closing-brace"), (39, "S_C-term-closing-brace"),
-            (39, "spindle-moment-z"), (39, "gyro-rolling-cosine-z")} <= failing
+    assert {(39, "spindle-moment-z"), (39, "gyro-rolling-cosine-z"), (38, "left-side-angle-y"),
+            (41, "first-product-xi-zeta"), (41, "second-product-zeta-xi")} <= failing
+    dimensional = {(r["number"], f["name"]) for r in audit_records for f in r["ocr_fixes"]
+                   if f["alternative"].get("dimensional")}
+    assert dimensional == {(36, "lost-closing-parenthesis"), (37, "N-term-closing-brace"), (38, "C-term-early-brace"),
+                           (39, "C-term-closing-bracket"), (39, "R-term-closing-brace"), (39, "S_C-term-closing-brace")}
     from derive.emit import GENERATED
 
     text = (GENERATED / "AUDIT.md").read_text(encoding="utf-8")
-    assert "| an alternative reading substituted, and the comparison fails | 22 |" in text
+    assert "| an alternative reading substituted, and the comparison fails | 15 |" in text
     assert "unreadable" not in text
 
 
@@ -309,3 +316,20 @@ def test_a_label_read_as_its_own_quantity_is_an_alternative_that_matches():
     entry = audit_record(replace(rec, fixes=fixes), derived[28], canonical_names(), {}, others=derived)
     fix = next(f for f in entry["ocr_fixes"] if f["name"] == "deformation-Delta_v")
     assert fix["alternative"]["kind"] == "alternative-matches" and not fix["necessary"]
+
+
+def test_a_dimensional_exclusion_needs_unlike_units():
+    """A bracket fix marked dimensional whose other placement adds no unlike units is refused: (41)'s products are
+    no bracket, and a bracket of like units is not excluded by units alone."""
+    from dataclasses import replace
+
+    from derive.audit import audit_record
+    from derive.equations import derivations
+    from derive.paper import rewrite
+
+    rec = next(r for r in RECORDS if r.number == 36)
+    fix = next(f for f in rec.fixes if f.name == "lost-closing-parenthesis")
+    same = replace(fix, alternative_transform=rewrite((fix.old, fix.new)))  # the "other" placement is the fix itself
+    with pytest.raises(ValueError, match="adds no quantities of unlike units"):
+        audit_record(replace(rec, fixes=tuple(same if f is fix else f for f in rec.fixes)), derivations()[36],
+                     canonical_names(), {})

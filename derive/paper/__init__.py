@@ -48,7 +48,9 @@ TRANSCRIPTION = {
              "with that quantity's derivation, which must fail)",
     "spelling": "a symbol's spelling that names no quantity of the paper, and whose glyph suggests none (a case, a "
                 "nesting or a parenthesis of its subscript, a letter read as one that names nothing there)",
-    "delimiter": "a bracket lost, doubled or misplaced at a break where no other placement gives an expression",
+    "delimiter": "a bracket lost, doubled or misplaced at a break where no other placement gives an expression, or "
+                 "where every other placement adds quantities of unlike units (units alone exclude it: the evidence "
+                 "is dimensional, not a size)",
     "lost-text": "text lost that has one content it can have (the '= 0' of a balance)",
 }
 
@@ -91,12 +93,17 @@ class OcrFix:
     # a label (the left side) whose damaged text reads as another quantity of the paper: the number of the equation
     # whose derivation gives that quantity (its forms of the same names); the right side compared with it must fail
     label_as: int = 0
+    # a misplaced delimiter whose other placement (``alternative_transform``) units alone exclude: it is substituted
+    # and must add quantities of unlike units; the fix is then delimiter damage, its evidence dimensional
+    dimensional: bool = False
 
     def __post_init__(self):
         if self.category not in CATEGORIES:
             raise ValueError(f"fix {self.name!r}: category {self.category!r} is not one of {CATEGORIES}")
         if (self.transform is None) == (not self.old):
             raise ValueError(f"fix {self.name!r}: give either old/new or a transform")
+        if self.dimensional and (self.category != "bracket" or self.alternative_transform is None):
+            raise ValueError(f"fix {self.name!r}: a dimensional exclusion is of a bracket's other placement")
         if self.label_as and (self.alternative or self.alternative_transform is not None):
             raise ValueError(f"fix {self.name!r}: a label read as another quantity has no other alternative")
         if self.alternative and (self.transform is not None or self.alternative_transform is not None):

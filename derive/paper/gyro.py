@@ -56,14 +56,17 @@ EQ41 = Printed(
                reason="The text after the line defines the components along ξ (normal to the spindle) and ζ (along "
                "it) and Fig. 17 and (42) pair them: the first product is α̇_Kξ H_αζ.  The OCR prints every "
                "subscript ξ and ζ as z (the sentence after it lists 'α̇_Kz, α̇_Kz; H_az, H_az'), and a for α.",
-               alternative=r"(\dot{\alpha}_{K\zeta} H_{\alpha\zeta}",
-               alternative_reading="the glyph z taken at its face value, ζ, in both factors of the first product"),
+               alternative=r"(\dot{\alpha}_{K\zeta} H_{\alpha\xi}",
+               alternative_reading="the other pairing: every z is ξ or ζ, and the first product read as α̇_Kζ H_αξ "
+               "(the second as fixed, the two products then cancel; both read so, the pair swapped, the line is "
+               "minus (42), off by 2|M_α|)"),
         OcrFix(name="second-product-zeta-xi", category="subscript", old=r"- \dot{\alpha}_{Kz} H_{az})",
                new=r"- \dot{\alpha}_{K\zeta} H_{\alpha\xi})", count=1,
                reason="as for the first product: the second is α̇_Kζ H_αξ (the η component of a cross product of "
                "two vectors of the ξζ plane).",
-               alternative=r"- \dot{\alpha}_{K\zeta} H_{\alpha\zeta})",
-               alternative_reading="the glyph z taken at its face value, ζ, in both factors of the second product"),
+               alternative=r"- \dot{\alpha}_{K\xi} H_{\alpha\zeta})",
+               alternative_reading="the other pairing: the second product read as α̇_Kξ H_αζ (the first as fixed, the "
+               "two products then cancel; both read so, the pair swapped, the line is minus (42))"),
     ),
     note="The vector law (line 587, \\vec arrows, not parsed) is the definition of the gyroscopic moment; the "
          "magnitude line after it is its η component, compared here.  -u turns the coordinate formula of the "

@@ -128,8 +128,6 @@ def _join(count):
 
 _DELTA_U = ("Δ_u, the tyre's lateral deformation (27), is printed '\\Delta u' (the subscript's underscore lost; "
             "the symbol table records the spelling): the arms Δ_u y_r - r_e z_r + ... of the forces about K.")
-_DELTA_AS_V = ("'\\Delta u' read as \\Delta_v, the tyre's vertical deformation (28), the other Δ of §4.1 "
-               "(u and v are one stroke apart)")
 _R_SUB = ("the wheel-frame subscript (r) printed (T) (symbol table: (T) and (x) for (r) in (24)-(26), "
           "(33)-(39)); it is part of the spelling of M_Wx(r), λ_Mα(r), ...")
 _R_SUB_ALT = ("none: the paper has no frame (T) or (x) (the subscript (K) of the text after (10) names the kingpin "
@@ -147,7 +145,10 @@ _M_PSI_ALT = ("none: the glyph ϕ read as the pitch φ would make a gyroscopic m
 
 def _delta_u(count):
     return OcrFix(name="tyre-lateral-deformation", category="subscript", old=r"\Delta u", new=r"\Delta_u", count=count,
-                  reason=_DELTA_U, alternative=r"\Delta_v", alternative_reading=_DELTA_AS_V)
+                  reason=_DELTA_U, transcription="spelling",
+                  alternative_reading="none: the letter u is legible and only the underscore is lost; Δ alone names "
+                  "nothing of the paper (its Δ are Δ_u, Δ_v, Δα, Δz_a, each with its subscript), so 'Δ u' reads as no "
+                  "other quantity")
 
 
 def _term_forms(number, spindle):
@@ -214,7 +215,7 @@ EQ37 = Printed(
         OcrFix(name="spindle-moment-x", category="subscript", old=r"M_{Wx(T)}", new=r"M_{Wx(r)}", count=1,
                reason="M_Wx(r), the spindle's moment about x_r (text after (40)): " + _R_SUB,
                alternative_reading=_R_SUB_ALT, transcription="spelling"),
-        OcrFix(name="N-term-closing-brace", category="bracket",
+        OcrFix(name="N-term-closing-brace", category="bracket", dimensional=True,
                old="\\sin \\sigma \\right\\} \\\\\n& \\quad + C", new="\\sin \\sigma \\right\\} \\right\\} \\\\\n& \\quad + C",
                count=1, reason="The N term opens N \\left\\{ (line 476) and never closes it before + C: the brace "
                "closing it at the end of line 481 was lost.",
@@ -257,9 +258,10 @@ EQ38 = Printed(
     fixes=(
         OcrFix(name="left-side-angle-y", category="glyph", old=r"\ddot{\psi}_{\mathcal{D}}^*(T)", new=r"\ddot{\varphi}^*_{y(r)}",
                count=1, reason=_ANGLE.format(axis="y_r (the spin axis)", a="y", printed=r"\ddot{\psi}_{\mathcal{D}}^*(T)"),
-               alternative_reading="none: the starred angles with a frame subscript are the φ* of the text after "
-               "(39) (φ*_x, φ*_y, φ*_z); ψ, the body's roll, has no starred or subscripted form, and the damaged "
-               "subscript 𝒟 is no axis; the heading of (38) names the axis y_r", transcription="spelling"),
+               alternative=r"\ddot{\varphi}^*_{z(r)}",
+               alternative_reading="the damaged axis subscript 𝒟 (no axis letter) read as z, the axis (37) and (39) "
+               "print in this place (ψ and (T) read as φ and (r), as there): φ̈*_z, the angular acceleration about "
+               "z_r, against the spin axis y_r that the heading of (38) names"),
         OcrFix(name="gyro-steering-moment", category="glyph", old="M_a", new=r"M_\alpha", count=1, reason=_M_ALPHA,
                alternative_reading=_M_ALPHA_ALT, transcription="spelling"),
         OcrFix(name="gyro-steering-cosine-y", category="subscript", old=r"\mu_{M\alpha(T)}", new=r"\mu_{M\alpha(r)}",
@@ -268,7 +270,7 @@ EQ38 = Printed(
         OcrFix(name="gyro-rolling-cosine-y", category="subscript", old=r"\mu_{M\psi(T)}", new=r"\mu_{M\psi(r)}",
                count=1, reason="μ_Mψ(r), the y_r direction cosine of M_ψ (48): " + _R_SUB, alternative_reading=_R_SUB_ALT,
                transcription="spelling"),
-        OcrFix(name="C-term-early-brace", category="bracket", old="\\cos \\theta_W \\right] \\right\\}\n\\end{aligned}$$",
+        OcrFix(name="C-term-early-brace", category="bracket", dimensional=True, old="\\cos \\theta_W \\right] \\right\\}\n\\end{aligned}$$",
                new="\\cos \\theta_W \\right]\n\\end{aligned}$$", count=1,
                reason="The C term's brace is closed at the page break (line 522) after its first product, so its "
                "second product (lines 526-528) would stand outside the factor C; the term ends at line 528, where "
@@ -326,7 +328,7 @@ EQ39 = Printed(
                alternative_reading="none: the brace at line 556 cannot close the term: line 560 goes on with the "
                "term's bracket (+ {...} cos θ_W) and closes the term itself (\\Big\\}), so with the brace kept the "
                "term has one closing brace too many, and no other place takes it", transcription="delimiter"),
-        OcrFix(name="C-term-closing-bracket", category="bracket", old=r"\cos \theta_W \Big\} \\",
+        OcrFix(name="C-term-closing-bracket", category="bracket", dimensional=True, old=r"\cos \theta_W \Big\} \\",
                new=r"\cos \theta_W \right] \right\} \\", count=1,
                reason="Line 560 closes C's direction bracket and the C term: the OCR kept one \\Big\\} of the two "
                "delimiters ], }.",
@@ -336,7 +338,7 @@ EQ39 = Printed(
                alternative_reading="the one delimiter kept, \\Big\\}, read as the term's brace, and the bracket "
                "closed at the other place it can close, line 556 (the \\right. there read as ]): the product "
                "{...} cos θ_W of line 560 then stands outside the bracket that -d''' {...} multiplies"),
-        OcrFix(name="R-term-closing-brace", category="bracket",
+        OcrFix(name="R-term-closing-brace", category="bracket", dimensional=True,
                old="\\sin \\theta_W \\right] \\\\\n+ S_C &", new="\\sin \\theta_W \\right] \\right\\} \\\\\n+ S_C &",
                count=1, reason="The R term opens R \\left\\{ (line 561) and the brace closing it before + S_C "
                "(line 566) was lost.",
@@ -344,7 +346,7 @@ EQ39 = Printed(
                                               "\\sin \\theta_W \\right\\} \\right\\} \\\\\n& - d''' \\left\\{ \\cos \\alpha \\cos \\varphi \\cos \\theta_W")),
                alternative_reading="the lost brace at the other line end where a product of the R term ends, line "
                "563: R then multiplies its first product only, the second -d''' {...} × [...] standing alone"),
-        OcrFix(name="S_C-term-closing-brace", category="bracket",
+        OcrFix(name="S_C-term-closing-brace", category="bracket", dimensional=True,
                old="\\cos \\alpha_R \\right] \\\\\n& + u(l, r) M", new="\\cos \\alpha_R \\right] \\right\\} \\\\\n& + u(l, r) M",
                count=1, reason="The S_C term opens S_C \\left\\{ (line 567) and the brace closing it before the "
                "spindle moment (line 572) was lost.",

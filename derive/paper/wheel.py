@@ -496,7 +496,7 @@ EQ36 = Printed(
         OcrFix(name="acceleration-subscript", category="subscript", old=r"\ddot{z}_k^*(r)", new=r"\ddot{z}^*_{k(r)}",
                count=1, reason=_LHS_ACCEL.format(r"\ddot{z}"), alternative_reading=_LHS_ACCEL_ALT.format(r"\ddot{z}", 36),
                transcription="spelling"),
-        OcrFix(name="lost-closing-parenthesis", category="bracket", old=r"\cos \theta_W \Big] \\",
+        OcrFix(name="lost-closing-parenthesis", category="bracket", dimensional=True, old=r"\cos \theta_W \Big] \\",
                new=r"\cos \theta_W \Big] \Big) \\", count=1,
                reason="The left-hand side opens \\left( before the acceleration and never closes it: the display is "
                "broken in two after its first line (the first closes its brackets with \\right. \\right., the "
