@@ -101,7 +101,7 @@ def test_roll_gyro_moments_docstring_keeps_the_print_and_the_reconstruction_apar
     """The kernel's docstring says that (45), (46) are lost and undetermined and that it computes the project's
     reconstruction; its verdicts are lost, never 'reconstructed'."""
     doc = " ".join(fw.roll_gyro_moment.__doc__.split())
-    assert "equation (46), (44), (45); audit verdict: lost, verified-after-ocr-fix, lost." in doc
+    assert "equation (44), (45), (46); audit verdict: verified-after-ocr-fix, lost, lost." in doc
     assert "(45), (46) are lost (what they were is undetermined): this is the project's reconstruction" in doc
 
 
