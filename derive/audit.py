@@ -22,7 +22,7 @@ import sympy
 
 from derive import checks
 from derive.compare import TYPICAL, Domain, compare, compare_numeric, evaluate, measure, passed, typical_point
-from derive.equations import derivations
+from derive.equations import APPROXIMATION_VALUE, derivations
 from derive.model.sides import u
 from derive.paper import TRANSCRIPTION, FixError, Lost, all_lost, all_records
 from derive.paper.latex import LatexError, parse
@@ -143,7 +143,7 @@ def _free_of(parsed):
     return _free(*[(v.lhs - v.rhs) if isinstance(v, sympy.Equality) else v for v in parsed.values()])
 
 
-def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed):
+def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed, others=None):
     """Substitute the fix's alternative reading of the damaged text for the fix: the comparison must
     fail.  A symbol the reading brings in that the derivation does not sample is sampled on the domain
     of the symbol it displaces, like for like (so the mismatch measures the reading, not the sizes of
@@ -152,24 +152,44 @@ def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_
     if not fix.has_alternative:  # pure transcription damage: its kind, and why it has no other reading
         out.update(kind="transcription", transcription=fix.transcription, means=TRANSCRIPTION[fix.transcription])
         return out
+    if fix.label_as:  # the label read as another quantity: the right side set against that quantity's derivation
+        other = (others or {})[fix.label_as]
+        domains = {**other.domains, **derivation.domains}
+        evidence = [dict(e, check=e["check"].replace("= derived", f"= derived of ({fix.label_as})", 1))
+                    for form, p in fixed_parsed.items() if form in other.forms
+                    for e in _compare_form(record.number, form, p, other.forms[form], domains)]
+        if not evidence:
+            raise ValueError(f"({record.number}) fix {fix.name!r}: ({fix.label_as}) has no form of the same name")
+        fixed_parsed = {}  # the units are the forms' own
+    else:
+        evidence = None
     corrected = None
-    if corrected_forms:  # the corrected form is the printed one corrected: the glyph is read the same way there
-        corrected = {k: (v.replace(fix.new, fix.alternative) if fix.alternative else v) for k, v in corrected_forms.items()}
-    try:
-        _, parsed = _parse_record(record, derivation, names, corrected=corrected, alternative=fix.name)
-    except (LatexError, FixError, ValueError) as exc:  # a reading that is no expression is no alternative
-        raise ValueError(f"({record.number}) fix {fix.name!r}: its alternative reading does not parse: "
-                         f"{type(exc).__name__}: {str(exc).splitlines()[0]}") from exc
-    domains = dict(derivation.domains)
-    fixed, alt = _free_of(fixed_parsed), _free_of(parsed)
-    introduced = sorted(alt - fixed - set(domains), key=lambda s: s.name)
-    removed = sorted(fixed - alt, key=lambda s: s.name)
-    if introduced and len(removed) == 1 and removed[0] in domains:
-        domains.update({s: domains[removed[0]] for s in introduced})
-        out["sampled"] = (", ".join(s.name for s in introduced) + f" sampled on the domain of {removed[0].name}, "
-                          "the symbol it displaces")
-    changed = {k for k, v in parsed.items() if k not in fixed_parsed or v != fixed_parsed[k]}
-    evidence = _compare_parsed(record, derivation, parsed, bool(corrected), domains, only=changed)
+    if evidence is None:
+        try:
+            if corrected_forms:  # the corrected form is the printed one corrected: the damaged text is read the same way
+                corrected = record.corrected_forms(alternative=fix.name)
+            _, parsed = _parse_record(record, derivation, names, corrected=corrected, alternative=fix.name)
+        except (LatexError, FixError, ValueError) as exc:  # a reading that is no expression is no alternative
+            raise ValueError(f"({record.number}) fix {fix.name!r}: its alternative reading does not parse: "
+                             f"{type(exc).__name__}: {str(exc).splitlines()[0]}") from exc
+        domains = dict(derivation.domains)
+        fixed, alt = _free_of(fixed_parsed), _free_of(parsed)
+        introduced = sorted(alt - fixed - set(domains), key=lambda s: s.name)
+        removed = sorted(fixed - alt, key=lambda s: s.name)
+        if introduced and len(removed) == 1 and removed[0] in domains:
+            domains.update({s: domains[removed[0]] for s in introduced})
+            out["sampled"] = (", ".join(s.name for s in introduced) + f" sampled on the domain of {removed[0].name}, "
+                              "the symbol it displaces")
+        changed = {k for k, v in parsed.items() if k not in fixed_parsed or v != fixed_parsed[k]}
+        evidence = _compare_parsed(record, derivation, parsed, bool(corrected), domains, only=changed)
+    if fix.dimensional:  # units alone exclude the other placement: delimiter damage, the evidence dimensional
+        unlike = sorted({u_ for k in changed for u_ in _unlike_sum(parsed[k])})
+        if len(unlike) < 2:
+            raise ValueError(f"({record.number}) fix {fix.name!r}: its other placement adds no quantities of unlike "
+                             "units; units alone do not exclude it")
+        return {"reading": fix.alternative_reading, "change": out["change"], "kind": "transcription",
+                "transcription": "delimiter", "means": TRANSCRIPTION["delimiter"],
+                "dimensional": f"the other placement adds {' to '.join(_unit_words(x) for x in unlike)}"}
     failing = [e for e in evidence if e["result"] == "fail"]
     if not failing:
         out.update(kind="alternative-matches", evidence=evidence)
@@ -185,7 +205,52 @@ def _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_
     return out
 
 
-def audit_record(record, derivation, names, cross_evidence):
+def _unlike_sum(expr) -> set:
+    """The units of the terms of the first sum in ``expr`` whose terms have unlike known units, or an empty set."""
+    for sub in sympy.preorder_traversal(expr.lhs - expr.rhs if isinstance(expr, sympy.Equality) else expr):
+        if isinstance(sub, sympy.Add):
+            units = {unit_of_text(a) for a in sub.args} - {"?"}
+            if len(units) > 1:
+                return units
+    return set()
+
+
+def _unit_words(unit) -> str:
+    return "a pure number" if unit == "1" else unit
+
+
+def _left_out(record, derivation, names, name, corrected_forms):
+    """(necessary, why, in short) of leaving the fix or notation ``name`` out: the comparison must fail, or the
+    text not parse, or the form not be found."""
+    stale = False
+    try:
+        corrected = record.corrected_forms(skip=name) if corrected_forms else None
+    except (FixError, ValueError):  # an erratum's correction reads the repaired text: without the fix, as it stands
+        corrected, stale = None, True
+    try:
+        _, _, ev = _check_record(record, derivation, names, skip=name, corrected=corrected)
+        if stale:
+            return True, "an erratum's correction no longer applies to the text", "a later fix does not apply"
+    except (LatexError, FixError, ValueError) as exc:
+        short = ("the text does not parse" if isinstance(exc, LatexError) else "a later fix does not apply"
+                 if isinstance(exc, FixError) else "the form is not found" if " not found by " in str(exc)
+                 else "the text cannot be read")
+        return True, f"{type(exc).__name__}: {str(exc).splitlines()[0]}", short
+    why = "comparison fails: " + "; ".join(
+        f"{e['check']} u={e['u']} max|diff|={e.get('max_abs_diff', e.get('detail'))}" for e in ev if e["result"] != "pass")
+    return not passed(ev), why, "the comparison fails"
+
+
+def _notation_entry(record, derivation, names, corrected_forms, reading):
+    """A spelling of the paper's own notation (``derive.paper.Notation``), read as the text defines it: where, what
+    it means, and that without the reading the record does not compare (not an OCR fix; not counted among them)."""
+    necessary, why, short = _left_out(record, derivation, names, reading.name, corrected_forms)
+    return {"name": reading.name, "change": reading.summary(), "count": reading.count, "line": reading.line,
+            "quote": reading.quote, "means": reading.means, "clash": reading.clash, "necessary": necessary,
+            "without_it": why if necessary else "still matches", "without_it_short": short}
+
+
+def audit_record(record, derivation, names, cross_evidence, others=None):
     entry = {
         "number": record.number,
         "title": record.title,
@@ -197,9 +262,15 @@ def audit_record(record, derivation, names, cross_evidence):
     }
     latex, parsed, evidence = _check_record(record, derivation, names)
     printed_ok = passed(evidence)
+    # the errata's corrected forms, and the forms with them: what an alternative reading is set against
+    corrected_forms = record.corrected_forms() or None
+    fixed_parsed = _parse_record(record, derivation, names, corrected=corrected_forms)[1] if corrected_forms else parsed
     if derivation.terms is not None:  # a balance, term by term: each force's point, arm and direction
-        entry["terms"], summary = term_table(record.number, derivation.terms, latex, names, parsed, derivation.domains,
-                                             latex_of)
+        # (an erratum's form corrected, the rows it changes saying what the print has)
+        entry["terms"], summary = term_table(record.number, derivation.terms, {**latex, **(corrected_forms or {})},
+                                             names, fixed_parsed, derivation.domains, latex_of,
+                                             latex if corrected_forms else None)
+        entry["terms"]["corrected"] = sorted(set(corrected_forms or {}) & set(entry["terms"]["forms"]))
         evidence.append(summary)
     entry["lines"] = list(record.lines)
     entry["blocks"] = [{"line": n, "verbatim": b, "after_fixes": m}
@@ -210,6 +281,7 @@ def audit_record(record, derivation, names, cross_evidence):
     entry["printed_latex"] = latex
     entry["approximations"] = [
         {"form": form, "dropped": a.dropped, "stated": a.stated, "text": a.text, "derived_latex": latex_of(a.expr),
+         "remarks": a.remarks, "reading": a.reading, "relative_note": a.relative_note,
          "max_abs_size": max((e["max_abs_diff"] for e in evidence if e["result"] == "measured"), key=float, default="0")}
         for form, a in derivation.approximations.items()
     ]
@@ -218,34 +290,23 @@ def audit_record(record, derivation, names, cross_evidence):
                       for k, (v, where) in derivation.given.items()]
     fixes = []
     # A fix is necessary if leaving it out breaks the match; with errata, the match of the corrected forms.
-    corrected_forms = {e.form: e.corrected_latex for e in record.errata} or None
-    # the forms after all fixes, with the errata's corrected forms: what an alternative reading is set against
-    fixed_parsed = _parse_record(record, derivation, names, corrected=corrected_forms)[1] if corrected_forms else parsed
     for fix in record.fixes:
-        try:
-            _, _, ev = _check_record(record, derivation, names, skip=fix.name, corrected=corrected_forms)
-            why = "comparison fails: " + "; ".join(
-                f"{e['check']} u={e['u']} max|diff|={e.get('max_abs_diff', e.get('detail'))}" for e in ev if e["result"] != "pass")
-            necessary, without = not passed(ev), "the comparison fails"
-        except (LatexError, FixError, ValueError) as exc:
-            necessary, why = True, f"{type(exc).__name__}: {str(exc).splitlines()[0]}"
-            without = ("the text does not parse" if isinstance(exc, LatexError) else "a later fix does not apply"
-                       if isinstance(exc, FixError) else "the form is not found" if " not found by " in str(exc)
-                       else "the text cannot be read")
-        alternative = _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed)
+        necessary, why, without = _left_out(record, derivation, names, fix.name, corrected_forms)
+        alternative = _alternative_reading(record, derivation, names, fix, corrected_forms, fixed_parsed, others)
         alternative["without_it"] = without  # what leaving the fix out does, in short: the whole evidence of a transcription
         necessary = necessary and alternative["kind"] != "alternative-matches"
         fixes.append({"index": len(fixes) + 1, "name": fix.name, "category": fix.category, "count": fix.count,
                       "change": fix.summary(), "reason": fix.reason, "necessary": necessary,
                       "without_it": why if necessary else "still matches", "alternative": alternative})
     entry["ocr_fixes"] = fixes
+    entry["notation"] = [_notation_entry(record, derivation, names, corrected_forms, n) for n in record.notation]
     cross = cross_evidence.get(record.number, [])
     corrected, corrected_parsed = [], {}
     if record.errata:
         corrected_parsed = fixed_parsed
         corrected = _compare_parsed(record, derivation, corrected_parsed, corrected=True)
-    errata = [{"form": e.form, "corrected_latex": e.corrected_latex, "explanation": e.explanation,
-               "origin": e.origin, "ocr_possible": e.ocr_possible,
+    errata = [{"form": e.form, "corrected_latex": corrected_forms[e.form], "explanation": e.explanation,
+               "origin": e.origin, "ocr_possible": e.ocr_possible, "correction": e.describe,
                "difference": _erratum_difference(parsed[e.form], corrected_parsed[e.form], derivation.forms[e.form])}
               for e in record.errata]
     for a in entry["approximations"]:
@@ -305,7 +366,8 @@ def audit_lost(record, derivation, names, cross_evidence):
     entry = {
         "number": record.number, "title": record.title, "name": derivation.name, "kernels": list(derivation.kernels),
         "how_derived": derivation.how, "printed_verbatim": record.verbatim, "lost": True,
-        "note": "\n\n".join(x for x in (record.note, "What was printed is lost, and undetermined; what survives "
+        "basis": record.basis,
+        "note": "\n\n".join(x for x in (record.note, record.basis, "What was printed is lost, and undetermined; what survives "
                                            "around it is quoted below.  The project's reconstruction assumes: " + assumed,
                                            shown) if x),
         "assumed": list(record.assumed), "lines": list(record.lines),
@@ -314,7 +376,7 @@ def audit_lost(record, derivation, names, cross_evidence):
         "derived_latex": {form: _derived_latex(form, d) for form, d in derivation.forms.items()},
         "given": [{"symbol": latex_of(k), "value_latex": latex_of(v), "where": where}
                   for k, (v, where) in derivation.given.items()],
-        "approximations": [], "ocr_fixes": [], "errata": [], "evidence": evidence,
+        "approximations": [], "ocr_fixes": [], "notation": [], "errata": [], "evidence": evidence,
         "examples": [_example(form, p, derivation, "reconstructed") for form, p in parsed.items()],
     }
     _label_domains(entry)
@@ -336,7 +398,14 @@ def _audit_one(number):
     names, derived, records, printed = _TASK
     d, record = derived[number], records[number]
     audit = audit_lost if isinstance(record, Lost) else audit_record
-    return audit(record, d, names, {number: checks.cross_checks_of(d, derived, printed)})
+    cross = checks.cross_checks_of(d, derived, printed)
+    if getattr(record, "errata", ()):  # the checks read the erratum's corrected form: say so, as the audit's own do
+        head = f"({number}) printed"
+        cross = [dict(e, check=e["check"].replace("printed", "corrected", 1)) if e["check"].startswith(head) else e
+                 for e in cross]
+    if audit is audit_lost:
+        return audit(record, d, names, {number: cross})
+    return audit(record, d, names, {number: cross}, others=derived)  # others: for a label read as another quantity
 
 
 def audit_jobs(jobs=None, tasks=1) -> int:
@@ -347,6 +416,15 @@ def audit_jobs(jobs=None, tasks=1) -> int:
     if "fork" not in multiprocessing.get_all_start_methods():
         return 1
     return max(1, min(jobs, tasks))
+
+
+def _as_read(record) -> dict[str, str]:
+    """A record's forms' LaTeX as the audit reads the paper: the printed forms after the OCR fixes, each form with an
+    erratum corrected (a lost equation's: the reconstruction)."""
+    forms = record.form_latex()
+    if not isinstance(record, Lost):
+        forms.update(record.corrected_forms())
+    return forms
 
 
 def run_audit(jobs=None, timings=None, only=None):
@@ -362,8 +440,10 @@ def run_audit(jobs=None, timings=None, only=None):
     missing = sorted(set(derived) - {r.number for r in records})
     if missing:
         raise ValueError(f"derived equations without a printed record: {missing}")
-    # the printed forms by number (for a lost equation: its reconstructed forms), for the cross-checks
-    printed = {r.number: {k: parse(v, names) for k, v in r.form_latex().items()} for r in records}
+    # the printed forms by number as the audit reads them, for the cross-checks: an erratum's form corrected (the
+    # cross-checks test what the kernels implement; the printed form's own comparison shows the erratum), and for a
+    # lost equation its reconstructed forms
+    printed = {r.number: {k: parse(v, names) for k, v in _as_read(r).items()} for r in records}
     checks.registered()  # import what every task needs once, before the processes fork
     for d in derived.values():
         d.kernels
@@ -457,6 +537,23 @@ def _input(s, x) -> dict:
     return out
 
 
+# direction cosines the comparisons sample each on its own range (they enter linearly), but a worked example must
+# take as one unit vector: the tie rod's (18)
+UNIT_DIRECTIONS = (("lambda_I", "mu_I", "nu_I"),)
+
+
+def _unit_directions(point) -> dict:
+    """``point`` with each group of direction cosines of ``UNIT_DIRECTIONS`` it holds scaled to a unit vector (where
+    it holds part of a group, to one whose other cosines can make it a unit vector: a sum of squares ≤ 1)."""
+    out = dict(point)
+    for group in UNIT_DIRECTIONS:
+        keys = [k for k in point if k.name in group]
+        norm = mpmath.sqrt(sum(mpmath.mpf(point[k]) ** 2 for k in keys)) if keys else 0
+        if keys and (len(keys) == len(group) or norm > 1):
+            out.update({k: mpmath.mpf(point[k]) / norm for k in keys})
+    return out
+
+
 def _example(form, printed, derivation, kind) -> dict:
     """The printed (or corrected) and derived values at one typical point of the physical domain (the
     symbol table's, even where the comparison samples wider), u = +1."""
@@ -472,17 +569,35 @@ def _example(form, printed, derivation, kind) -> dict:
             pairs.append(("derived without the dropped term", "", derivation.approximations[form].expr, unit))
     variables = _free(*[v for _, _, v, _ in pairs])
     physical = {v: Domain(*BY_NAME[v.name].domain) for v in variables if v.name in BY_NAME and BY_NAME[v.name].domain}
-    point = typical_point(variables, {**derivation.domains, **physical})
+    point = _unit_directions(typical_point(variables, {**derivation.domains, **physical}))
     raw = [evaluate(v, point, 1) for _, _, v, _ in pairs]
     values = [{"what": what, "latex": tex, "value": _value(r), "unit": un} for (what, tex, _, un), r in zip(pairs, raw)]
     out = {"form": form, "kind": kind, "u": 1, "values": values, "at_fraction_of_range": TYPICAL,
            "inputs": [_input(s, x) for s, x in point.items()]}
     if form in derivation.approximations and len(raw[1]) == len(raw[1][0]) == 1:
-        # how far the derived form without the dropped term is from the exact one here, relative to it
-        exact, approx = raw[1][0][0], raw[2][0][0]
-        out["approximation"] = {"exact": _number(exact), "without": _number(approx),
-                                "relative_percent": _number(100 * (approx - exact) / exact, 3) if exact else "∞"}
+        out["approximation"] = _approximation_at(derivation.approximations[form], derived, point, unit)
     return out
+
+
+def _approximation_at(a, exact_expr, point, unit) -> dict:
+    """How far the derived form without the dropped term is from the exact one at ``point``, on each side: first
+    the absolute difference (and, for a function of an angle, the angle exact and printed in degrees), then the
+    difference relative to the exact value.  The left side's (u = +1) at the top level, the right side's under
+    "right"."""
+    def side(u_):
+        exact, approx = (evaluate(v, point, u_)[0][0] for v in (exact_expr, a.expr))
+        out = {"exact": _number(exact), "without": _number(approx), "difference": _number(approx - exact, 3),
+               "unit": unit, "relative_percent": _number(100 * (approx - exact) / exact, 3) if exact else "∞"}
+        if a.angle is not None:
+            symbol, of_value = a.angle
+            with mpmath.workdps(30):
+                exact_deg, approx_deg = (mpmath.degrees(sympy.lambdify(APPROXIMATION_VALUE, of_value, "mpmath")(x))
+                                         for x in (exact, approx))
+            out["angle"] = {"latex": latex_of(symbol), "exact_degrees": _number(exact_deg, 4),
+                            "without_degrees": _number(approx_deg, 4), "difference_degrees": _number(approx_deg - exact_deg, 3)}
+        return out
+
+    return {**side(1), "right": side(-1)}
 
 
 def _label_domains(entry):

@@ -9,10 +9,29 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import sympy
+
 from derive.compare import Domain
 from derive.model import registered
 from derive import symbols
 from derive.symbols import BY_NAME, sym
+
+
+# what an Approximation's ``angle`` expression is written in: the form's value
+APPROXIMATION_VALUE = sympy.Symbol("value", real=True)
+
+
+# The remarks of the text on small angles and simplification, which a reader may take for a statement of an
+# approximation of (12), (40) or (67); none names them (no equation number of the three is cited anywhere else)
+_REMARK_169_176 = ("line 176 (on Fig. 9 and (8)): 'ロール角、ピッチ角、キングピンの下端変位による影響はきわめて小さい。これは実際上の"
+                   "ロール角、ピッチ角が微小であることから明らかである' (the effect of roll and pitch is very small, as "
+                   "they are small in practice) measures their effect on (8), which is exact; it drops nothing")
+_REMARK_204 = ("line 204 (on Fig. 10 and (9)): '計算の便宜上ピッチ角は0としてある' (pitch set to 0 for convenience) is said of "
+               "that figure's computation only; where the authors set the pitch to 0, they say so")
+_REMARK_847 = ("line 847 (§6): '実用上簡略化(あるいは線型化)して差し支えない関係も多いと思われる' (many relations may be simplified "
+               "or linearised in practice) names no relation and leaves the simplification to a later report "
+               "(後日あらためて報告する); the relations as printed are the unsimplified ones")
+REMARKS = f"{_REMARK_169_176}; {_REMARK_204}; {_REMARK_847}"
 
 
 @dataclass(frozen=True)
@@ -26,6 +45,17 @@ class Approximation:
     dropped: str
     stated: bool
     text: str
+    # the remarks of the text near it that a reader may take for a statement of it, and why they are not (quoted,
+    # with their lines), or ""
+    remarks: str = ""
+    # where the exact form is the project's reading of the text's definition, not the text itself: what the text
+    # says (quoted, with its line) and how the project reads it, or ""
+    reading: str = ""
+    # (symbol, expression of ``value``) where the form is a function of an angle (tan ψ): the worked example gives
+    # the angle, exact and printed, in degrees; ``value`` stands for the form's value
+    angle: tuple | None = None
+    # why the relative size at the worked example is what it is, where it is large, or ""
+    relative_note: str = ""
 
 
 @dataclass(frozen=True)
@@ -46,6 +76,11 @@ class Derivation:
     given: dict = field(default_factory=dict)
     # a balance's terms, for the report's table of each force's point, arm and direction (derive.terms.TermTable)
     terms: object = None
+
+    def __post_init__(self):
+        if self.definition and self.approximations:
+            raise ValueError(f"({self.number}): a definition has nothing derived to approximate: a printed form that "
+                             "is the derived one with a term dropped is no definition")
 
     @property
     def kernels(self) -> tuple[str, ...]:

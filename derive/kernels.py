@@ -273,6 +273,13 @@ def _registered_specs():
             continue
         options = dict(r.kernel)
         own = tuple(n for n, o in regs.items() if o.model is r.model and n != r.number)
+        if "cites" in options:  # the equations it cites, in the order given (the one registering it among them)
+            cites = tuple(options.pop("cites"))
+            if r.number not in cites or not set(own) <= set(cites) or "also" in options:
+                raise ValueError(f"kernel {r.model.__name__} of ({r.number}): cites={cites} must name ({r.number}) "
+                                 f"and the function's other registered equations {own} (and no also=)")
+            yield kernel(r.model, *cites, **options)
+            continue
         also = tuple(options.pop("also", own))
         if not set(own) <= set(also) or r.number in also:
             raise ValueError(f"kernel {r.model.__name__} of ({r.number}): also={also} must name the function's other "

@@ -718,10 +718,10 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "l_U", "l_U",
         "Length of the upper arm BC (17), (62).",
         "m", "even", "3", (17, 62),
-        note="The OCR (or the paper) also prints l_U for the knuckle-arm length GH in (52), "
-             "(53) and in the list after (54) ('l_J, l_K, l_U, l_G, l_B はそれぞれ AJ, JK, GH, "
-             "AG, AB の長さ'); that quantity is the row l_GH (l_H in (54)).  A parser must "
-             "map l_U to l_GH in (52), (53).",
+        note="The paper also names the knuckle-arm length GH l_U, in (52), (53) and in the list "
+             "after (54) ('l_J, l_K, l_U, l_G, l_B はそれぞれ AJ, JK, GH, AG, AB の長さ', line 743); "
+             "that quantity is the row l_GH (l_H in (54)), and the records of (52), (53) read their "
+             "l_U so (the paper's notation, derive.paper.Notation).",
     ),
     PaperSymbol(
         "lambda_I", r"\lambda_I",
@@ -1492,11 +1492,10 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "(text after (54), Fig. 15).",
         "m", "even", "4.3", (52, 53, 54),
         note="Printed l_H in (54) but l_U in (52), (53) and in the definition list after (54) "
-             "(l_J, l_K, l_U, l_G, l_B = AJ, JK, GH, AG, AB); l_U is also the upper-arm length "
-             "BC of (17), (62), so l_U is not listed here: a parser must map l_U to l_GH in "
-             "(52), (53).  Whether the paper itself reused l_U or the OCR turned l_H into l_U "
-             "is not decidable from the text; the lever arms of (52)-(54) are the same length. "
-             "There is no separate l_H row: l_H (54) is this quantity.",
+             "(l_J, l_K, l_U, l_G, l_B = AJ, JK, GH, AG, AB, line 743); l_U is also the upper-arm length "
+             "BC of (17), (62), so l_U is not listed here: the records of (52), (53) read their l_U as "
+             "this quantity, the paper's notation the list defines (derive.paper.Notation), not as an "
+             "OCR fix.  There is no separate l_H row: l_H (54) is this quantity.",
     ),
     PaperSymbol(
         "l_G", "l_G",
@@ -1745,6 +1744,28 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
              "sense, like M'_L (derive/model/arms.py lower_arm_equilibrium, its sixth row).",
     ),
     PaperSymbol(
+        "Z_U", "Z_U",
+        "The upper arm's force on the kingpin part along z_U, normal to the arm and its axis: the component "
+        "(49)-(54) and (60)-(62) leave out; the upper arm's moment about its axis x_U is -l_U Z_U alone, so it is 0 "
+        "(derive/model/arms.py).",
+        "N", "even", "project", (),
+        note="Own-frame component of a polar vector, like X_U, Y_U: even.",
+    ),
+    PaperSymbol(
+        "Z_U_p", "Z'_U",
+        "The body's force on the upper arm along z_U, through its axis at C: the balance the paper leaves out "
+        "gives Z'_U = Z_U = 0 (derive/model/arms.py).",
+        "N", "even", "project", (),
+        note="Own-frame component of a polar vector, like X'_U, Y'_U: even.",
+    ),
+    PaperSymbol(
+        "M_Uy_p", "M'_{Uy}",
+        "Constraint moment on the upper arm from the body about its arm axis y_U: the balance the paper leaves "
+        "out, 0 (B lies on the line C y_U) (derive/model/arms.py).",
+        "N m", "even", "project", (),
+        note="Own-coordinate sense, like M_U and M'_{Ly}.",
+    ),
+    PaperSymbol(
         "x_p_L", "x_{p(L)}",
         "x_L coordinate of the spring seat P in the lower arm's frame (2): along the arm's axis, fixed in the "
         "arm; the closure turns P with the arm by it (derive/model/closure.py outputs).  (22) has P on OA: 0.",
@@ -1755,6 +1776,17 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
                 "(22): l_P.", "m", "even", "project", ()),
     PaperSymbol("z_p_L", "z_{p(L)}", "z_L coordinate (normal to the arm's plane) of the spring seat P in the lower "
                 "arm's frame (2); (22): 0.", "m", "even", "project", ()),
+    PaperSymbol(
+        "h_dot", r"\dot{h}",
+        "Rate of the wheel's heading h = α + θ, ḣ = α̇ + θ̇ (steer rate plus yaw rate): the audit's check of the rate "
+        "of (40)'s φ*_z (derive/checks/motion.py).",
+        "rad/s", "odd", "project", (),
+    ),
+    PaperSymbol(
+        "sigma_dot", r"\dot{\sigma}",
+        "Rate of the camber σ: the audit's check of the rate of (40)'s φ*_z (derive/checks/motion.py).",
+        "rad/s", "even", "project", (),
+    ),
     PaperSymbol(
         "pivot_upright", r"\pi_{U}",
         "Pivot of the member-load system's kingpin-part moment block (the moments about A of X_U, Y_U, F_I): "

@@ -14,11 +14,11 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
             23: "verified-after-ocr-fix", 24: "verified-after-ocr-fix", 25: "verified-after-ocr-fix",
             26: "verified-after-ocr-fix", 27: "verified-after-ocr-fix", 28: "verified-after-ocr-fix", 29: "definition",
             30: "verified-after-ocr-fix", 31: "verified-after-ocr-fix", 32: "verified-after-ocr-fix",
-            33: "verified-after-ocr-fix", 34: "verified-after-ocr-fix", 35: "verified-after-ocr-fix",
+            33: "erratum", 34: "erratum", 35: "verified-after-ocr-fix",
             36: "verified-after-ocr-fix",
 
             # §4.1 (37)-(40)
-            37: "erratum", 38: "verified-after-ocr-fix", 39: "verified-after-ocr-fix", 40: "unstated-approximation",
+            37: "erratum", 38: "erratum", 39: "verified-after-ocr-fix", 40: "unstated-approximation",
 
             # §4.2 (41)-(48)
             41: "verified-after-ocr-fix", 42: "verified", 43: "verified-after-ocr-fix", 44: "verified-after-ocr-fix", 45: "lost",
@@ -26,7 +26,7 @@ EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verif
 
             # §4.3 (49)-(54)
             49: "verified-after-ocr-fix", 50: "verified-after-ocr-fix", 51: "verified-after-ocr-fix",
-            52: "verified-after-ocr-fix", 53: "verified-after-ocr-fix", 54: "verified-after-ocr-fix",
+            52: "erratum", 53: "verified-after-ocr-fix", 54: "verified-after-ocr-fix",
 
             # §4.4 (55)-(62)
             55: "erratum", 56: "erratum", 57: "erratum", 58: "erratum", 59: "erratum", 60: "verified", 61: "verified",
@@ -170,20 +170,23 @@ def test_the_approximation_of_12_is_recorded_with_its_size(audit_records):
 
 def test_13_is_an_erratum_not_ocr_damage(audit_records):
     r = next(r for r in audit_records if r["number"] == 13)
-    assert [f["name"] for f in r["ocr_fixes"]] == ["effective-radius"]
+    assert not r["ocr_fixes"] and [n["name"] for n in r["notation"]] == ["effective-radius"]  # r_c: line 268
     assert r["errata"][0]["corrected_latex"] == r"\omega r_e = V_F \cos \beta_F"
     failing = [e for e in r["evidence"] if e["result"] == "fail"]
     assert failing and all(e["check"].startswith("(13) printed") for e in failing)
 
 
-def test_11_gamma_K_is_an_erratum_and_the_radical_an_ocr_fix(audit_records):
+def test_11_gamma_K_and_the_radical_are_errata(audit_records):
+    """(11): the printed radical over Γ_K tan ε is a legible, well-formed delimiter placed where it can stand, so
+    closing it after Γ_K is a change of the mathematics (an erratum, the print or the OCR undecided), not an OCR fix;
+    Γ_K's factor cos ε is the print's."""
     r = next(r for r in audit_records if r["number"] == 11)
-    assert [e["form"] for e in r["errata"]] == ["Gamma_K"]
-    (fix,) = r["ocr_fixes"]
-    assert fix["category"] == "bracket" and fix["necessary"]
-    assert "corrected" in fix["without_it"]  # necessary for the corrected forms to match, not only the printed
+    assert {e["form"]: e["origin"] for e in r["errata"]} == {"value": "the print or the OCR, undecided",
+                                                              "Gamma_K": "the print"}
+    assert not r["ocr_fixes"]
     fails = {e["check"] for e in r["evidence"] if e["result"] == "fail"}
     assert fails == {"(11) printed value = derived", "(11) printed Gamma_K = derived"}
+    assert r["verdict"] == "erratum"
 
 
 def test_a_reversed_tie_rod_is_caught():
@@ -295,7 +298,7 @@ def test_closed_form_of_the_11_erratum_is_the_cross_term_times_1_minus_cos_eps(a
     from derive.symbols import sym
 
     r = next(r for r in audit_records if r["number"] == 11)
-    (e,) = r["errata"]
+    e = next(e for e in r["errata"] if e["form"] == "Gamma_K")
     got = _closed_form(e["difference"]["expression"])
     assert got.is_Mul
     a, lam, th, eps, u = (sym(n) for n in ("alpha", "lam", "theta_K", "eps", "u"))
@@ -425,16 +428,52 @@ def test_a_failing_cross_check_leaves_the_equation_undetermined_and_is_named():
 
 def test_an_approximation_the_paper_does_not_state_is_the_verdict_with_its_size(audit_records):
     """(67) drops the pitch; the paper states only a plane road.  The verdict says so, and the record gives the
-    size: the largest sampled |exact - printed| and, at the worked example, the printed tan ψ 0.00765 against
-    the exact 0.00908, 15.7 % low."""
+    size: the largest sampled |exact - printed| and, at the worked example, first the absolute size (the printed
+    tan ψ 0.00765 against the exact 0.00908, ψ 0.44° against 0.52°), then the relative one (15.7 % low) with why it
+    is large there (the dropped sin φ (x'_el - x'_er) against a small roll)."""
     r = next(r for r in audit_records if r["number"] == 67)
     assert r["verdict"] == "unstated-approximation"
     (a,) = r["approximations"]
     assert not a["stated"] and "plane road" in a["text"] and float(a["max_abs_size"]) > 0.01
-    assert a["at_example"] == {"exact": "0.00907513", "without": "0.00765306", "relative_percent": "-15.7"}
+    x = a["at_example"]
+    assert (x["exact"], x["without"], x["difference"], x["relative_percent"]) == (
+        "0.00907513", "0.00765306", "-0.00142", "-15.7")
+    assert x["angle"] == {"latex": r"\psi", "exact_degrees": "0.52", "without_degrees": "0.4385",
+                          "difference_degrees": "-0.0815"}
+    assert "sin φ (x'_el - x'_er)" in a["relative_note"] and "ψ → 0" in a["relative_note"]
     section = _audit_md().split("\n## (67) ")[1].split("\n## (")[0]
     assert "`unstated-approximation`" in section.splitlines()[0] and "**not stated by the paper**" in section
-    assert "0.00765306 where the exact one gives 0.00907513 (-15.7 %)" in section
+    assert ("0.00765306 where the exact one gives 0.00907513, off by -0.00142 ($\\psi$ 0.4385° against 0.52°, off by "
+            "-0.0815°); relative to the exact value -15.7 %") in section
+
+
+def test_the_unstated_approximations_cite_the_nearby_remarks_and_both_sides(audit_records):
+    """(12), (40), (67): each record cites the remarks a reader may take for a statement of the approximation
+    (lines 176, 204, 847) and says why they are not; (40) says its exact φ*_z is the project's reading of line 576,
+    and gives the size on both sides at the worked example (the right wheel's 11 times the left's)."""
+    for n in (12, 40, 67):
+        (a,) = next(r for r in audit_records if r["number"] == n)["approximations"]
+        assert all(f"line {k}" in a["remarks"] for k in (176, 204, 847)), n
+        assert "right" in a["at_example"], n
+    (a,) = next(r for r in audit_records if r["number"] == 40)["approximations"]
+    assert "project's reading" in a["reading"] and "line 576" in a["reading"] and "静止座標軸" in a["reading"]
+    left, right = float(a["at_example"]["difference"]), float(a["at_example"]["right"]["difference"])
+    assert left < 0 and right < 0 and abs(right) > 10 * abs(left)
+    section = _audit_md().split("\n## (40) ")[1].split("\n## (")[0]
+    assert "The exact φ*_z is the project's reading" in section and "on the right wheel (u = -1)" in section
+
+
+def test_the_40_rate_note_says_differs_and_names_the_camber(audit_records):
+    """The rate of the printed φ*_z differs from ω·z_r (either sign when the camber changes; it exceeds it only at a
+    constant camber), and each measured fraction names the σ it was measured at: over (40)'s domain, and at a small
+    camber, where it is of the order of σ² (below 0.1 %)."""
+    r = next(r for r in audit_records if r["number"] == 40)
+    assert "it differs from it by" in r["note"] and "of either sign where the camber changes" in r["note"]
+    assert "With the camber constant it exceeds it" in r["note"]
+    sizes = {e["check"].split(":")[0]: float(e["max_abs_diff"]) for e in r["evidence"]
+             if e["check"].startswith("(40) camber constant") and e["u"] == 1}
+    assert set(sizes) == {"(40) camber constant, -0.2 ≤ σ ≤ 0.2 rad", "(40) camber constant, -0.02 ≤ σ ≤ 0.02 rad"}
+    assert sizes["(40) camber constant, -0.02 ≤ σ ≤ 0.02 rad"] < 1e-3 < sizes["(40) camber constant, -0.2 ≤ σ ≤ 0.2 rad"]
 
 
 def test_a_stated_approximation_keeps_the_verdict_of_the_comparison():
@@ -464,15 +503,140 @@ def test_the_report_lists_the_verdicts_in_the_vocabularys_order():
     assert set(EXPECTED.values()) <= set(VERDICTS)
 
 
-def test_the_37_erratum_says_the_print_or_the_ocr_lost_the_prime(audit_records):
-    """J_W for J'_W in (37): the text cannot decide whether the typesetter or the OCR lost the prime (the OCR
-    damaged the next token of the same left side, fix 1), and the record says so; it does not claim that no glyph
-    there is damaged.  The other errata are the print's."""
+def test_the_37_erratum_says_the_print_or_the_ocr_lost_the_prime_and_the_axis(audit_records):
+    """J_W φ̈*_z for J'_W φ̈*_x in (37): the print, its damaged spelling repaired (ψ for φ, (T) for (r): fix 1), is
+    (39)'s left side without the prime, two legible tokens that name other quantities, so the change is an erratum;
+    the text cannot decide whether the typesetter or the OCR lost the prime and read x as z (the OCR damaged the next
+    token of the same left side), and the record says so."""
     r = next(r for r in audit_records if r["number"] == 37)
     (e,) = r["errata"]
     assert e["origin"] == "the print or the OCR, undecided" and "next token of this left side" in e["ocr_possible"]
-    assert "no glyph here is damaged" not in e["explanation"]
-    assert r["ocr_fixes"][0]["name"] == "left-side-angle-x"  # the damaged token the erratum's reason cites
-    others = {n: [x["origin"] for x in rr["errata"]] for rr in audit_records for n in [rr["number"]] if rr["errata"]}
-    assert {n: o for n, o in others.items() if n != 37} == {n: ["the print"] for n in (11, 13, 55, 56, 57, 58, 59)}
+    assert "J_W is whole" not in e["explanation"] and "no glyph here is damaged" not in e["explanation"]
+    fix = r["ocr_fixes"][0]
+    assert fix["name"] == "left-side-angle" and fix["change"].endswith(r"'\\ddot{\\varphi}^*_{z(r)}'")
+    assert r["printed_latex"]["inertia"] == r"J_W \ddot{\varphi}^*_{z(r)}" and e["corrected_latex"] == (
+        r"J'_W \ddot{\varphi}^*_{x(r)}")
     assert "| (37) | inertia | the print or the OCR, undecided |" in _audit_md()
+
+
+def test_errata_and_their_origins(audit_records):
+    """Every erratum by equation and form, with its origin: a legible token of the print changed (J_W, z in (37); ψ
+    for φ in (33), (34); σ for α in (52); the parentheses and brace of (38); the radical of (11)) where the OCR may
+    have misread it is the print's or the OCR's, undecided; (11)'s Γ_K, (13) and (55)-(59) are the print's."""
+    got = {(r["number"], e["form"]): e["origin"] for r in audit_records for e in r["errata"]}
+    undecided, print_ = "the print or the OCR, undecided", "the print"
+    assert got == {(11, "value"): undecided, (11, "Gamma_K"): print_, (13, "relation"): print_,
+                   (33, "x"): undecided, (34, "relation"): undecided, (37, "inertia"): undecided,
+                   (38, "C"): undecided, (52, "lhs"): undecided, **{(n, "lhs"): print_ for n in range(55, 60)}}
+    for r in audit_records:
+        if r["errata"]:
+            assert r["verdict"] == "erratum", r["number"]
+
+
+def test_a_balance_with_an_erratum_is_tabled_corrected_and_says_what_the_print_has(audit_records):
+    """(52)'s X_r coefficient and (38)'s C term are tabled term by term as corrected (their comparisons pass), each
+    changed piece beside what the print has (sin σ; the brace closed before cos θ_W)."""
+    for number, form in ((52, "lhs"), (38, "C")):
+        r = next(r for r in audit_records if r["number"] == number)
+        assert r["terms"]["corrected"] == [form]
+        summary = next(e for e in r["evidence"] if e["check"].startswith(f"({number}) term by term"))
+        assert summary["result"] == "pass"
+    rows = next(r for r in audit_records if r["number"] == 52)["terms"]["rows"]
+    x_r = next(row for row in rows if row["symbol"] == "X_r")
+    assert r"\sin \sigma \sin \lambda" in x_r["printed_as"] and r"\sin \alpha \sin \lambda" in x_r["printed"]
+    assert all(not row["printed_as"] for row in rows if row["symbol"] != "X_r")
+    c = next(row for row in next(r for r in audit_records if r["number"] == 38)["terms"]["rows"] if row["form"] == "C")
+    assert [bool(p["printed_as"]) for p in c["products"]] == [False, True]
+    assert "the erratum's correction; the print has" in _audit_md()
+
+
+def test_a_definition_has_no_approximation():
+    """A derivation is a definition (nothing to derive) or has a printed form that is the derived one with a term
+    dropped, not both: (40), whose φ*_z drops the roll and pitch, is no definition, and the two are refused
+    together."""
+    from dataclasses import replace
+
+    from derive.equations import derivations
+
+    d = derivations()[40]
+    assert d.approximations and not d.definition
+    with pytest.raises(ValueError, match="a definition has nothing derived to approximate"):
+        replace(d, definition=True)
+
+
+def test_every_sampling_domain_has_its_unit(audit_records):
+    """Each range of each record's sampling domains names its quantity's unit (the rates ḣ, σ̇ of (40)'s check
+    included): no "?" in the report's domain lists."""
+    unknown = [(r["number"], d["label"], g["name"]) for r in audit_records for d in r["domains"] for g in d["ranges"]
+               if g["unit"] == "?"]
+    assert not unknown
+    section = _audit_md().split("\n## (40) ")[1].split("\n## (")[0]
+    assert r"$\dot{h}$ ∈ [-1.0, 1.0] rad/s" in section and r"$\dot{\sigma}$ ∈ [-1.0, 1.0] rad/s" in section
+
+
+def test_the_papers_own_notation_is_read_where_the_text_defines_it(audit_records, paper_text):
+    """A spelling the text defines is the paper's notation, not OCR damage: the knuckle arm GH's l_U of (52), (53)
+    (the list after (54), line 743; the table's l_U is the upper arm's), (43)'s running x_{(K)}, y_{(K)}, z_{(K)}
+    (the subscript (K), line 210), the contact centre's x'_c, y'_c of (12), (14) (line 243) and the effective radius
+    r_c of (13) (line 268).  Each is read at its line, whose words the record quotes verbatim, is shown needed, and
+    is no OCR fix."""
+    lines = paper_text.splitlines()
+    got = {(r["number"], n["name"]): n for r in audit_records for n in r["notation"]}
+    assert set(got) == {(12, "contact-centre-x"), (12, "contact-centre-y"), (13, "effective-radius"),
+                        (14, "contact-centre-y"), (43, "running-x_K"), (43, "running-y_K"), (43, "running-z_K"),
+                        (52, "knuckle-arm-length"), (53, "knuckle-arm-length")}
+    for (number, name), n in got.items():
+        assert n["quote"] in lines[n["line"] - 1] and n["necessary"], (number, name)
+    assert {n["without_it_short"] for (number, _), n in got.items() if number in (52, 53)} == {"the comparison fails"}
+    assert got[(52, "knuckle-arm-length")]["clash"].startswith("l_U, the upper arm")
+    fixes = {(r["number"], f["name"]) for r in audit_records for f in r["ocr_fixes"]}
+    assert not fixes & set(got)
+    section = _audit_md().split("\n## (52) ")[1].split("\n## (")[0]
+    assert "The paper's own notation, read as the text defines it" in section and "Line 743 of" in section
+
+
+def test_the_44_prose_repair_is_evidence_with_the_other_reading(audit_records):
+    """(44) rests on reading line 632's ξ' as ζ' where the spindle is meant: the record carries it as evidence, the
+    reading giving (47)'s printed downward η', the other one-glyph reading (ξ' the spindle) giving minus it, upward,
+    against '垂直下方'; the note quotes the line."""
+    r = next(r for r in audit_records if r["number"] == 44)
+    checks = {e["check"]: e["result"] for e in r["evidence"] if e["check"].startswith("(44) line 632")
+              or e["check"].startswith("(44) the other reading")}
+    assert len(checks) == 3 and set(checks.values()) == {"pass"}
+    assert any("read with ξ' the spindle" in c and "upward against 垂直下方" in c for c in checks)
+    assert "ξ' はホイール・スピンドル方向" in r["note"] and "point up" in r["note"]
+
+
+def test_the_term_tables_say_what_each_column_holds(audit_records):
+    """(54)'s Y_r row, identically 0 once sin² + cos² = 1 is used, is shown as 0 with what reduces it; the header of
+    the coefficient tables says a couple's direction already carries the -u and a force's is in the side's own
+    coordinates; each product row's comparisons say which is the arm factor's and which the direction factor's."""
+    rows = next(r for r in audit_records if r["number"] == 54)["terms"]["rows"]
+    y_r = next(row for row in rows if row["symbol"] == "Y_r")
+    assert not y_r["printed"] and y_r["derived_latex"] == "0" and "reduces to 0 identically" in y_r["derived_note"]
+    assert all("derived_note" not in row for row in rows if row["symbol"] != "Y_r")
+    text = _audit_md()
+    assert "a couple's f is minus u times its axis: the -u (the reaction, and the right side's left-handed axes) is " \
+           "already in f" in text and "A force's f is its direction on the kingpin part in the side's own coordinates" in text
+    products = sum(len(row["products"]) for n in (37, 38, 39)
+                   for row in next(r for r in audit_records if r["number"] == n)["terms"]["rows"])
+    assert text.count("| arm factor: pass (") == products
+
+
+def test_worked_examples_take_the_tie_rods_cosines_as_a_unit_vector(audit_records):
+    """(49)-(54) sample λ_I, μ_I, ν_I each on [-1, 1] (they enter linearly); a worked example takes them as one unit
+    vector (where it has two of them, as two cosines of one).  (54)'s Y_r coefficient is 0 at a consistent geometry (α, σ those α_K gives), and the nonzero size of the
+    wheel frame off the spindle is labelled as no state of the linkage."""
+    seen = 0
+    for r in audit_records:
+        for x in r["examples"]:
+            cos = [float(i["value"]) for i in x["inputs"] if i["name"] in ("lambda_I", "mu_I", "nu_I")]
+            if cos:
+                seen += 1
+                squares = sum(c * c for c in cos)  # a part of the vector: the others can make it a unit vector
+                assert abs(squares - 1) < 1e-3 if len(cos) == 3 else squares <= 1, (r["number"], cos)
+    assert seen >= 6
+    ev = {e["check"]: e["result"] for e in next(r for r in audit_records if r["number"] == 54)["evidence"]}
+    assert ev["(54) Y_r's moment coefficient about z_K of the wheel frame (4) where α, σ are those α_K gives (a "
+              "consistent geometry) = 0"] == "pass"
+    assert any("no state of the linkage" in c and v == "measured" for c, v in ev.items())

@@ -81,7 +81,8 @@ def test_every_fix_says_how_else_its_text_reads():
             assert fix.has_alternative or ("no row" not in fix.alternative_reading
                                            and "recorded OCR spelling" not in fix.alternative_reading), (
                 record.number, fix.name)
-            if fix.has_alternative:  # the reading is applied where the fix is, as often
+            if fix.has_alternative and not fix.label_as:  # the reading is applied where the fix is, as often (a
+                # label read as another quantity keeps the text: its right side is set against that quantity)
                 record.fixed_text(alternative=fix.name)
 
 
@@ -123,7 +124,11 @@ def test_alternative_readings_fail_with_a_recorded_size(audit_records):
         fixes = {f.name: f for f in by_number[r["number"]].fixes}
         for f in r["ocr_fixes"]:
             alt = f["alternative"]
-            if fixes[f["name"]].has_alternative:
+            if fixes[f["name"]].dimensional:  # the other placement substituted, excluded by units alone
+                assert alt["kind"] == "transcription" and alt["transcription"] == "delimiter", (r["number"], f["name"])
+                assert alt["dimensional"].startswith("the other placement adds ") and " to " in alt["dimensional"]
+                assert "max_abs_diff" not in alt  # no physical-looking size
+            elif fixes[f["name"]].has_alternative:
                 assert alt["kind"] == "alternative-fails", (r["number"], f["name"], alt)
                 assert float(alt["max_abs_diff"]) > 1e-12
                 assert alt["counterexample"] and alt["unit"] != "?" and alt["domain"]
@@ -135,23 +140,28 @@ def test_alternative_readings_fail_with_a_recorded_size(audit_records):
 
 
 def test_the_transcription_fixes_and_the_alternatives_are_counted(audit_records):
-    """134 fixes: 32 with an alternative reading that fails (the brackets of (36)-(39) placed the other way, (39)'s
-    M_{Wz(x)} read as the text after (40) lists it and its ν_{Mϕ(x)} as the xyz cosine of (47), among them), 102
-    pure transcription damage by kind; the report's table gives the same counts."""
+    """120 fixes (the paper's own notation and the errata apart, not counted): 15 with an alternative reading that
+    fails ((39)'s M_{Wz(x)} read as the text after (40) lists it and its ν_{Mϕ(x)} as the xyz cosine of (47), (38)'s
+    damaged axis read as z, (41)'s products paired the other way, the labels of (28), (31) read as other
+    quantities, among them), 105 pure transcription damage by kind, the brackets of (36)-(39) among them as delimiter
+    damage whose other placements units alone exclude; the report's table gives the same counts."""
     from collections import Counter
 
     alts = [f["alternative"] for r in audit_records for f in r["ocr_fixes"]]
     kinds = Counter(a["transcription"] if a["kind"] == "transcription" else a["kind"] for a in alts)
-    assert kinds == {"alternative-fails": 32, "spelling": 69, "layout": 22, "label": 9, "delimiter": 1, "lost-text": 1}
+    assert kinds == {"alternative-fails": 15, "spelling": 68, "layout": 22, "label": 7, "delimiter": 7, "lost-text": 1}
     failing = {(r["number"], f["name"]) for r in audit_records for f in r["ocr_fixes"]
                if f["alternative"]["kind"] == "alternative-fails"}
-    assert {(36, "lost-closing-parenthesis"), (37, "N-term-closing-brace"), (38, "C-term-early-brace"),
-            (39, "C-term-closing-bracket"), (39, "R-term-closing-brace"), (39, "S_C-term-closing-brace"),
-            (39, "spindle-moment-z"), (39, "gyro-rolling-cosine-z")} <= failing
+    assert {(39, "spindle-moment-z"), (39, "gyro-rolling-cosine-z"), (38, "left-side-angle-y"),
+            (41, "first-product-xi-zeta"), (41, "second-product-zeta-xi")} <= failing
+    dimensional = {(r["number"], f["name"]) for r in audit_records for f in r["ocr_fixes"]
+                   if f["alternative"].get("dimensional")}
+    assert dimensional == {(36, "lost-closing-parenthesis"), (37, "N-term-closing-brace"), (38, "C-term-early-brace"),
+                           (39, "C-term-closing-bracket"), (39, "R-term-closing-brace"), (39, "S_C-term-closing-brace")}
     from derive.emit import GENERATED
 
     text = (GENERATED / "AUDIT.md").read_text(encoding="utf-8")
-    assert "| an alternative reading substituted, and the comparison fails | 32 |" in text
+    assert "| an alternative reading substituted, and the comparison fails | 15 |" in text
     assert "unreadable" not in text
 
 
@@ -226,3 +236,100 @@ def test_a_record_left_out_of_its_modules_RECORDS_is_refused(monkeypatch):
     monkeypatch.setattr(geometry_records, "RECORDS", geometry_records.RECORDS[:-1])
     with pytest.raises(ValueError, match=r"defines records of \[22\] that its RECORDS does not list"):
         discover()
+
+
+def test_an_ocr_fix_repairs_text_that_does_not_read(audit_records):
+    """The rule that tells an OCR fix from an erratum: a fix repairs text that does not read as it stands, so
+    without it the text does not parse, or the form is not found (a layout fix excepted: a display broken over lines
+    or printed as one column is damage whatever its pieces read as).  A change of a legible, well-formed printed form
+    (without it the comparison merely fails; its alternative reading is the text as printed) is an erratum."""
+    by_number = {r.number: r for r in RECORDS}
+    for r in audit_records:
+        for f in r["ocr_fixes"]:
+            fix = next(x for x in by_number[r["number"]].fixes if x.name == f["name"])
+            assert not (fix.alternative and fix.alternative == fix.old), (r["number"], f["name"])
+            if f["category"] != "layout":
+                assert f["alternative"]["without_it"] != "the comparison fails", (r["number"], f["name"])
+
+
+def test_the_lost_pages_basis_is_counted_from_the_text(paper_text, audit_records):
+    """(45), (46): the basis of 'at least a page is lost' is stated and holds in the OCR text: the table of contents
+    sets §4.2 on pp. 18-21 and §4.3 on pp. 21-24, the sections' characters (whitespace apart) are the counts stated,
+    line 843 says the gyro moments' diagrams were given; and the reconstruction's evidence is named as the
+    cross-checks against the printed (44), (47), not its agreement with the derivation it was written from."""
+    from derive.paper.gyro import EQ45, SECTION_LINES
+
+    lines = paper_text.split("\n")
+    assert lines[45].split()[-1] == "18" and lines[46].split()[-1] == "21" and lines[46].startswith("4・3")
+    for name, n in SECTION_LINES.items():
+        assert lines[n - 1].startswith(name), name
+
+    def chars(a, b):
+        return len("".join("".join(lines[a - 1:b - 1]).split()))
+
+    starts = sorted(SECTION_LINES.values())
+    counts = [chars(a, b) for a, b in zip(starts, starts[1:])]
+    for c in counts:
+        assert str(c) in EQ45.basis, c
+    assert counts[1] < counts[2] * 2 / 3  # §4.2, two pages whole and more, holds less than two of §4.3's three pages
+    assert "ジャイロモーメントを計算し、その図表を与えた" in lines[842] and "line 843" in EQ45.basis
+    for r in (r for r in audit_records if r["number"] in (45, 46)):
+        assert r["basis"] == EQ45.basis and EQ45.basis in r["note"]
+        assert "cross-checks against the printed text that survives" in r["note"]
+        assert "shows only that they were written from it" in r["note"]
+
+
+def test_roll_gyro_moment_cites_the_printed_44_first():
+    """The kernel of the lost (45), (46) cites the printed law (44) first, then the lost numbers."""
+    from derive.kernels import SPECS
+
+    spec = next(k for k in SPECS if k.name == "roll_gyro_moment")
+    assert spec.equations == (44, 45, 46)
+
+
+def test_a_label_that_reads_as_another_quantity_is_tested_against_it(audit_records):
+    """A label names the quantity its right side is claimed to equal: (28)'s damaged Δ_v read as Δ_u and (31)'s
+    x'_{e''}(r) read as E''' are set against the derivations of (27) and (32), and fail; the labels kept as pure
+    transcription say why their text reads as no other quantity, not that the comparison ignores them."""
+    by = {(r["number"], f["name"]): f["alternative"] for r in audit_records for f in r["ocr_fixes"]}
+    for key, other in (((28, "deformation-Delta_v"), 27), ((31, "point-E2-left-side"), 32)):
+        alt = by[key]
+        assert alt["kind"] == "alternative-fails" and f"= derived of ({other})" in alt["check"], key
+        assert float(alt["max_abs_diff"]) > 1e-3 and alt["unit"] == "m", key
+    labels = [a for a in by.values() if a.get("transcription") == "label"]
+    assert len(labels) == 7 and all("reads as no other quantity" in a["reading"] or "names nothing" in a["reading"]
+                                    for a in labels)
+    assert not any("reads the right side only" in a["reading"] or "reads the right side only" in a.get("means", "")
+                   for a in by.values())
+
+
+def test_a_label_read_as_its_own_quantity_is_an_alternative_that_matches():
+    """The label test can fail: (28)'s label read as (28)'s own quantity matches, and the fix is then unproven."""
+    from dataclasses import replace
+
+    from derive.audit import audit_record
+    from derive.equations import derivations
+
+    rec = next(r for r in RECORDS if r.number == 28)
+    fixes = tuple(replace(f, label_as=28) if f.name == "deformation-Delta_v" else f for f in rec.fixes)
+    derived = derivations()
+    entry = audit_record(replace(rec, fixes=fixes), derived[28], canonical_names(), {}, others=derived)
+    fix = next(f for f in entry["ocr_fixes"] if f["name"] == "deformation-Delta_v")
+    assert fix["alternative"]["kind"] == "alternative-matches" and not fix["necessary"]
+
+
+def test_a_dimensional_exclusion_needs_unlike_units():
+    """A bracket fix marked dimensional whose other placement adds no unlike units is refused: (41)'s products are
+    no bracket, and a bracket of like units is not excluded by units alone."""
+    from dataclasses import replace
+
+    from derive.audit import audit_record
+    from derive.equations import derivations
+    from derive.paper import rewrite
+
+    rec = next(r for r in RECORDS if r.number == 36)
+    fix = next(f for f in rec.fixes if f.name == "lost-closing-parenthesis")
+    same = replace(fix, alternative_transform=rewrite((fix.old, fix.new)))  # the "other" placement is the fix itself
+    with pytest.raises(ValueError, match="adds no quantities of unlike units"):
+        audit_record(replace(rec, fixes=tuple(same if f is fix else f for f in rec.fixes)), derivations()[36],
+                     canonical_names(), {})

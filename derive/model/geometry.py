@@ -10,7 +10,7 @@ from __future__ import annotations
 import sympy
 
 from derive.compare import Domain
-from derive.equations import Approximation
+from derive.equations import REMARKS, Approximation
 from derive.model import Point, at, components, equation, frames, point, symbolic
 from derive.model.sides import reduce_side, u
 from derive.symbols import ANY_ANGLE, FULL_LOCK, sym
@@ -120,7 +120,8 @@ def contact_velocity(exact: bool = True):
               contact_travel_angle(exact=False),
               "the yaw term -u θ̇ (c + y'_e) sin ψ sin φ of the lateral velocity (second order in roll and pitch)",
               stated=False, text="the text before (12) (line 243) gives the velocity components of the yaw, "
-              "(a + x'_e) θ̇ cos ψ and u (c + y'_e) θ̇ cos φ, as they are: it does not say that a term is left out")},
+              "(a + x'_e) θ̇ cos ψ and u (c + y'_e) θ̇ cos φ, as they are: it does not say that a term is left out",
+              remarks=REMARKS)},
           kernel={"note": "exact: with the second-order yaw term (12) drops", "rename": _RENAME_CONTACT,
                   "notes": _CONTACT, "any_angle": True,
                   "widen": {"beta": (-0.3, 0.3), "psi": (-0.5, 0.5), "phi": (-0.5, 0.5)}})

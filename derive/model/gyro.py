@@ -218,7 +218,7 @@ def roll_components(J_W=J_W, J_W_p=J_W_p, omega=omega, psi_dot=psi_dot, theta_K=
 # (derive/paper/gyro.py), the components and the magnitude
 @equation(45, _RECONSTRUCTED, block="M_p", **_RECONSTRUCTED_FORMS)
 @equation(46, _RECONSTRUCTED, block="M_p", **_RECONSTRUCTED_FORMS,
-          kernel={"also": (44, 45), "note": "the paper's (45), (46) are lost (what they were is undetermined): this "
+          kernel={"cites": (44, 45, 46), "note": "the paper's (45), (46) are lost (what they were is undetermined): this "
                   "is the project's reconstruction from the law (44), checked against the printed (44), (47), (48) "
                   "(see the audit); the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it, positive "
                   "downward along η' (48); the body's roll rate about x"})

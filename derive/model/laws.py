@@ -22,7 +22,7 @@ from __future__ import annotations
 import sympy
 
 from derive.compare import Domain
-from derive.equations import Approximation
+from derive.equations import APPROXIMATION_VALUE, REMARKS, Approximation
 from derive.model import equation, frames, symbolic
 from derive.model.sides import u
 from derive.symbols import sym
@@ -140,7 +140,12 @@ _RIGHT = ("x_e_p_right", "y_e_p_right", "z_e_p_right")
               "the pitch φ (the print takes φ = 0: its terms sin φ (x'_el - x'_er) and the factor cos φ of "
               "z'_er - z'_el)",
               stated=False, text="the text before (67) (line 805) states one condition, a plane road "
-              "(路面が平面の場合は): it does not say that the pitch is taken as zero")},
+              "(路面が平面の場合は): it does not say that the pitch is taken as zero",
+              remarks=REMARKS, angle=(sym("psi"), sympy.atan(APPROXIMATION_VALUE)),
+              relative_note="the roll is small there while the dropped sin φ (x'_el - x'_er) is of the first "
+              "order in the pitch and in the contacts' fore-aft offset (x'_el ≠ x'_er), so the relative size "
+              "grows without bound as ψ → 0; with the contacts abreast only the cos φ part is left, of the "
+              "second order in φ")},
           kernel={"note": "exact with the pitch (the printed (67) is φ = 0); ψ in the sense of (1)"})
 @symbolic
 def body_roll_angle(x_e_p_this, y_e_p_this, z_e_p_this, x_e_p_other, y_e_p_other, z_e_p_other, c, phi, u) -> "psi":

@@ -28,7 +28,7 @@ from __future__ import annotations
 import sympy
 
 from derive.compare import Domain
-from derive.equations import Approximation
+from derive.equations import APPROXIMATION_VALUE, REMARKS, Approximation
 from derive.model import equation, frames, geometry, symbolic
 from derive.model.sides import reduce_side, u
 from derive.model.wheel import in_wheel_axes, road_directions_wheel, road_forces_wheel
@@ -175,14 +175,22 @@ def heading_rotation(alpha=frames.alpha, sigma=frames.sigma, psi=frames.psi, phi
 @equation(40, "the rotations about stationary axes ∥ x_r, y_r, z_r in the physical sense: the spindle's tilt out of "
           "the road plane, rolling without slip, and the heading about z_r from the stationary vertical plane",
           block="wheel", forms=lambda: {"phi_star_x": camber_rotation(), "phi_star_y_dot": spin_rate(),
-                                        "phi_star_z": heading_rotation()}, definition=True,
+                                        "phi_star_z": heading_rotation()},
           given=lambda: {sym("sigma_R"): (geometry.ground_camber(), "(9): σ_R, the ground camber")},
           approximations=lambda: {"phi_star_z": Approximation(
               heading_rotation(exact=False),
               "the body's roll ψ and pitch φ (the print measures steer α and camber σ against the body, which is "
               "the road only with no roll or pitch)",
               stated=False, text="the text after (39) (line 576) defines φ*_z as the rotation about a stationary "
-              "axis parallel to z_r and prints it in α, θ, σ alone: it does not say that roll and pitch are left out")},
+              "axis parallel to z_r and prints it in α, θ, σ alone: it does not say that roll and pitch are left out",
+              remarks=REMARKS,
+              reading="the exact φ*_z is the project's reading of the text's definition, line 576: "
+              "'車輪重心を通りそれぞれ x, y, z 座標軸に平行な静止座標軸まわりの回転角' (the rotation angles about the "
+              "stationary axes through the wheel's centre of gravity parallel to the x, y, z axes), read as the "
+              "axes parallel to x_r, y_r, z_r (the subscripts (x) of φ*_{x(x)} ... are the OCR's (r), as in (37)-"
+              "(39)), and φ*_z as the heading of x_r about z_r from the stationary vertical plane (the road frame "
+              "turned back by the yaw θ).  It is the reading under which the printed form is exact at zero roll and "
+              "pitch; the sizes below hold against it, not against the text itself")},
           # the printed tan⁻¹ holds while the heading α + θ is within ±90°
           sample={sym("theta"): Domain(-0.8, 0.8)},
           kernel={"note": "physical sense, odd; φ*_z exact with roll and pitch (the print's tan⁻¹{tan(α + θ)/cos σ} "

@@ -21,6 +21,10 @@ does not parse, or the form is not found, without it.
 A disagreement that is not OCR damage is never "fixed" here: it is an
 erratum, recorded with its corrected form (``Printed.errata``).
 
+Nor is the paper's own notation: a spelling the text itself defines for a quantity (the list after (54)
+names the knuckle arm GH's length l_U, which (17), (62) use for the upper arm) is read as the text defines it,
+at the line that defines it (``Printed.notation``, ``Notation``): not an OCR fix, and not counted among them.
+
 Record modules are discovered: every module of this package with a ``RECORDS``
 tuple contributes its records (:func:`all_records`).
 """
@@ -39,11 +43,14 @@ CATEGORIES = ("glyph", "subscript", "bracket", "layout", "lost-text")
 TRANSCRIPTION = {
     "layout": "a line or page break of the display, or an invisible delimiter LaTeX needs at one: the pieces it "
               "separates are not equations of their own",
-    "label": "the left side that names the form: the comparison reads the right side only, so no reading of the "
-             "label can change it",
+    "label": "the left side, which names the quantity the right side is claimed to equal, damaged where its text "
+             "reads as no other quantity of the paper (a label that does is read so, and the right side compared "
+             "with that quantity's derivation, which must fail)",
     "spelling": "a symbol's spelling that names no quantity of the paper, and whose glyph suggests none (a case, a "
                 "nesting or a parenthesis of its subscript, a letter read as one that names nothing there)",
-    "delimiter": "a bracket lost, doubled or misplaced at a break where no other placement gives an expression",
+    "delimiter": "a bracket lost, doubled or misplaced at a break where no other placement gives an expression, or "
+                 "where every other placement adds quantities of unlike units (units alone exclude it: the evidence "
+                 "is dimensional, not a size)",
     "lost-text": "text lost that has one content it can have (the '= 0' of a balance)",
 }
 
@@ -83,12 +90,22 @@ class OcrFix:
     alternative_transform: Callable[[str], tuple[str, int]] | None = None
     alternative_reading: str = ""
     transcription: str = ""  # with no alternative: the kind of pure transcription damage (TRANSCRIPTION)
+    # a label (the left side) whose damaged text reads as another quantity of the paper: the number of the equation
+    # whose derivation gives that quantity (its forms of the same names); the right side compared with it must fail
+    label_as: int = 0
+    # a misplaced delimiter whose other placement (``alternative_transform``) units alone exclude: it is substituted
+    # and must add quantities of unlike units; the fix is then delimiter damage, its evidence dimensional
+    dimensional: bool = False
 
     def __post_init__(self):
         if self.category not in CATEGORIES:
             raise ValueError(f"fix {self.name!r}: category {self.category!r} is not one of {CATEGORIES}")
         if (self.transform is None) == (not self.old):
             raise ValueError(f"fix {self.name!r}: give either old/new or a transform")
+        if self.dimensional and (self.category != "bracket" or self.alternative_transform is None):
+            raise ValueError(f"fix {self.name!r}: a dimensional exclusion is of a bracket's other placement")
+        if self.label_as and (self.alternative or self.alternative_transform is not None):
+            raise ValueError(f"fix {self.name!r}: a label read as another quantity has no other alternative")
         if self.alternative and (self.transform is not None or self.alternative_transform is not None):
             raise ValueError(f"fix {self.name!r}: a literal alternative is for a literal fix, and one alternative only")
         if not self.alternative_reading:
@@ -102,12 +119,12 @@ class OcrFix:
 
     @property
     def has_alternative(self) -> bool:
-        return bool(self.alternative) or self.alternative_transform is not None
+        return bool(self.alternative) or self.alternative_transform is not None or bool(self.label_as)
 
     def as_alternative(self) -> "OcrFix":
         """The same repair site read the other way (same ``old``, same count)."""
-        if not self.has_alternative:
-            raise ValueError(f"fix {self.name!r} has no alternative reading: {self.alternative_reading}")
+        if not self.has_alternative or self.label_as:
+            raise ValueError(f"fix {self.name!r} has no alternative text: {self.alternative_reading}")
         if self.alternative_transform is not None:  # a layout read the other way, or a repair placed elsewhere
             return replace(self, old="", new="", transform=self.alternative_transform, describe=self.alternative_reading)
         return replace(self, new=self.alternative)
@@ -130,6 +147,8 @@ class OcrFix:
     def alternative_summary(self) -> str:
         if not self.has_alternative:
             return ""
+        if self.label_as:
+            return f"the left side read as the quantity ({self.label_as}) derives"
         if self.alternative_transform is not None:
             return self.alternative_reading
         if self.alternative == self.old:
@@ -151,19 +170,75 @@ def _changed_span(old: str, new: str) -> tuple[str, str, str, str]:
 
 
 @dataclass(frozen=True)
+class Notation:
+    """The paper's own notation: a spelling the text itself defines for a quantity, at ``line`` of
+    irie-ueda-1967.txt, whose words ``quote`` (verbatim, a substring of that line) say so (``means``: what they
+    say, and so what the spelling is).  Each occurrence of ``old`` (``count`` asserted) is read as the quantity's
+    canonical spelling ``new``, before the OCR fixes.  It is not OCR damage, not an OCR fix and not counted among
+    them: the text is read as the paper defines its symbols.  ``clash``: where the spelling is the symbol table's
+    for another quantity (l_U, the upper arm's length in (17), (62), for the knuckle arm GH in (52), (53)), that
+    quantity.  Where the OCR may have misread the spelling in the defining line too (c for e in §3), the text's
+    definition still decides what it means; ``means`` says so."""
+
+    name: str
+    old: str
+    new: str
+    count: int
+    line: int
+    quote: str
+    means: str
+    clash: str = ""
+
+    def apply(self, text: str) -> str:
+        n = text.count(self.old)
+        if n != self.count:
+            raise FixError(f"notation {self.name!r} applies {n} times, record asserts {self.count}")
+        return text.replace(self.old, self.new)
+
+    def summary(self) -> str:
+        return f"{self.old!r} -> {self.new!r}"
+
+
+@dataclass(frozen=True)
 class Erratum:
-    """The printed form (after OCR fixes) disagrees with its definitions, and no OCR damage can be shown to explain
-    it (no damaged glyph reads as the corrected form): the paper's own error, or, where ``ocr_possible`` says why
-    the text cannot exclude it, the paper's error or the OCR's, undecided (only the scan can tell)."""
+    """The printed form (after the OCR fixes) disagrees with its definitions.  The rule that tells it from OCR
+    damage: an OCR fix repairs text that does not read (a spelling that names nothing in the paper, a glyph that
+    reads as another symbol, a layout, a lost or misplaced delimiter, lost text); where the printed form reads, as
+    it stands, as an expression of legible quantities of the table and a change of a legible token (a symbol, a
+    prime, a subscript, a placed bracket) is what makes it agree, the change is one of the mathematics: an
+    erratum, with the corrected form.  Its origin is the print, or, where ``ocr_possible`` says why the text
+    cannot exclude that the OCR misread the glyph, the print or the OCR, undecided (only the scan can tell).
+
+    The corrected form is given whole (``corrected_latex``) or as a rewrite of the printed form's LaTeX
+    (``correction``, a transform ``text -> (text, n)`` like an OCR fix's, ``n`` equal to ``count``; ``describe``
+    says what it changes), so that it follows the printed form wherever an OCR fix is read another way."""
 
     form: str  # which printed form is wrong
-    corrected_latex: str
-    explanation: str
+    corrected_latex: str = ""
+    explanation: str = ""
     ocr_possible: str = ""  # why OCR damage cannot be excluded (the origin is then undecided), or ""
+    correction: Callable[[str], tuple[str, int]] | None = None
+    count: int = 0
+    describe: str = ""
+
+    def __post_init__(self):
+        if bool(self.corrected_latex) == (self.correction is not None):
+            raise ValueError(f"erratum of {self.form!r}: give the corrected form whole or as a correction, not both")
+        if not self.explanation:
+            raise ValueError(f"erratum of {self.form!r}: say why the printed form is wrong")
 
     @property
     def origin(self) -> str:
         return "the print or the OCR, undecided" if self.ocr_possible else "the print"
+
+    def corrected(self, printed: str) -> str:
+        """The corrected form from the printed form's LaTeX (after the fixes)."""
+        if self.correction is None:
+            return self.corrected_latex
+        text, n = self.correction(printed)
+        if n != self.count:
+            raise FixError(f"erratum of {self.form!r}: its correction applies {n} times, the record asserts {self.count}")
+        return text
 
 
 @dataclass(frozen=True)
@@ -178,19 +253,26 @@ class Printed:
     fixes: tuple[OcrFix, ...] = ()
     errata: tuple[Erratum, ...] = ()
     note: str = ""
+    notation: tuple[Notation, ...] = ()  # the paper's own spellings, read as the text defines them (not fixes)
 
     def __post_init__(self):
         if len(self.lines) != len(self.blocks):
             raise ValueError(f"({self.number}): {len(self.blocks)} blocks but {len(self.lines)} line numbers")
+        names = [x.name for x in self.notation + self.fixes]
+        if len(set(names)) != len(names):
+            raise ValueError(f"({self.number}): a name is given to two fixes or notations: {names}")
 
     @property
     def verbatim(self) -> str:
         return "\n".join(self.blocks)
 
     def fixed_text(self, skip: str | None = None, alternative: str | None = None) -> str:
-        """The blocks with every fix applied (or every fix but ``skip``; with the fix named
-        ``alternative`` replaced by its alternative reading)."""
+        """The blocks read in the paper's notation and with every fix applied (or every notation and fix but
+        ``skip``; with the fix named ``alternative`` replaced by its alternative reading)."""
         text = self.verbatim
+        for reading in self.notation:
+            if reading.name != skip:
+                text = reading.apply(text)
         for fix in self.fixes:
             if fix.name == alternative:
                 text = fix.as_alternative().apply(text)
@@ -200,8 +282,14 @@ class Printed:
 
     def marked_blocks(self) -> tuple[str, ...]:
         """The fixed text of each block with every literal fix marked ``⟦k: old → new⟧`` (k its
-        1-based position in ``fixes``); a layout fix is not marked inline (it rewrites the display)."""
+        1-based position in ``fixes``) and every reading of the paper's notation ``⟦notation k: old → new⟧``;
+        a layout fix is not marked inline (it rewrites the display)."""
         text, spans = self.verbatim, {}
+        for k, reading in enumerate(self.notation, 1):
+            token = f"\ue000n{k}\ue001"
+            head, old, new, tail = _changed_span(reading.old, reading.new)
+            spans[token] = f"⟦notation {k}: {old} → {new}⟧"
+            text = text.replace(reading.old, head + token + tail)
         for k, fix in enumerate(self.fixes, 1):
             if fix.transform is not None:
                 text = fix.apply(text)
@@ -215,6 +303,22 @@ class Printed:
         for token, mark in spans.items():
             text = text.replace(token, mark)
         return tuple(text.split("\n"))
+
+    def corrected_forms(self, skip: str | None = None, alternative: str | None = None) -> dict[str, str]:
+        """LaTeX of each erratum's corrected form (form name -> LaTeX), read as ``form_latex`` reads the printed
+        forms (a correction rewrites the printed form so read; a whole corrected form takes a literal fix's
+        alternative reading where the fix's replacement stands in it)."""
+        printed = self.form_latex(skip, alternative) if any(e.correction for e in self.errata) else {}
+        fix = next((f for f in self.fixes if f.name == alternative), None)
+        out = {}
+        for e in self.errata:
+            if e.correction is not None:
+                out[e.form] = e.corrected(printed[e.form])
+            elif fix is not None and fix.alternative:
+                out[e.form] = e.corrected_latex.replace(fix.new, fix.alternative)
+            else:
+                out[e.form] = e.corrected_latex
+        return out
 
     def form_latex(self, skip: str | None = None, alternative: str | None = None) -> dict[str, str]:
         """LaTeX of each printed form, after the fixes."""
@@ -281,6 +385,7 @@ class Lost:
     forms: tuple[tuple[str, str], ...] = ()
     why_not: str = ""
     note: str = ""
+    basis: str = ""  # what shows how much is lost (the table of contents, the surviving text against its neighbours')
 
     def __post_init__(self):
         if len(self.lines) != len(self.blocks):

@@ -5,7 +5,7 @@ stands in ``irie-ueda-1967.txt``).
 """
 from __future__ import annotations
 
-from derive.paper import Erratum, OcrFix, Printed
+from derive.paper import Erratum, Notation, OcrFix, Printed, rewrite
 
 EQ8 = Printed(
     number=8,
@@ -58,26 +58,28 @@ EQ11 = Printed(
         ("Gamma_K", r"\\Gamma_K = (.*?)\$\$"),
         ("kappa_K", r"\\kappa_K = (.*?)\$\$"),
     ),
-    fixes=(
-        OcrFix(name="radical-over-Gamma-only", category="bracket", old=r"\sqrt{\Gamma_K \tan \varepsilon}",
-               new=r"\sqrt{\Gamma_K} \tan \varepsilon", count=1,
-               reason="The radical covers Γ_K alone: the amplitude of the condition before (11) is "
-               "tan ε times the square root of Γ_K (tan ε multiplies both of its trigonometric terms); the OCR "
-               "closed the radical's brace after tan ε.",
-               alternative=r"\sqrt{\Gamma_K \tan \varepsilon}",
-               alternative_reading="the radical as printed, over the product Γ_K tan ε"),
-    ),
     errata=(
+        Erratum(form="value", correction=rewrite((r"\sqrt{\Gamma_K \tan \varepsilon}", r"\sqrt{\Gamma_K} \tan \varepsilon")),
+                count=1, describe="the radical over Γ_K alone: √(Γ_K tan ε) -> √Γ_K tan ε",
+                explanation="The printed radical covers the product Γ_K tan ε; the amplitude of the condition "
+                "before (11) is tan ε times the square root of Γ_K (tan ε multiplies both of its trigonometric "
+                "terms), so the radical must close after Γ_K.  As printed the radical is a legible, well-formed "
+                "expression (its comparison fails, it does not fail to parse), and the change moves a delimiter that "
+                "stands where it can stand: a change of the mathematics, recorded as an erratum with its corrected "
+                "form, not as an OCR fix.  The kernel computes α_K from the derivation.",
+                ocr_possible="the OCR sets a radical's extent from the bar it sees in the scan, and it misplaces "
+                "delimiters elsewhere in this text (the brackets of (36)-(39)): a bar the typesetter drew over tan ε "
+                "and one the OCR read as reaching over it give the same text"),
         Erratum(form="Gamma_K",
                 corrected_latex=r"-2u(l, r) \tan \alpha \sin \lambda \sin \theta_K \cos \theta_K + \tan^2 \alpha "
                 r"+ (1 - \tan^2 \alpha \sin^2 \lambda) \cos^2 \theta_K",
                 explanation="Γ_K is the sum of the squares of the coefficients of tan ε sin α_K and tan ε cos α_K in "
                 "the condition printed before (11): (u tan α sin λ sin θ_K - cos θ_K)^2 + tan^2 α cos^2 λ.  Its "
                 "cross term is -2u tan α sin λ sin θ_K cos θ_K; the printed factor cos ε there does not belong "
-                "(ε appears in the condition only through tan ε, which is outside Γ_K).  Whether that extra factor "
-                "cos ε is a misprint of the paper or a token the OCR inserted, only the original scan could tell; "
-                "either way it is no misread glyph a named OCR fix could repair, so the verdict is erratum.  The "
-                "kernel computes α_K from the derivation."),
+                "(ε appears in the condition only through tan ε, which is outside Γ_K).  The factor is a whole, "
+                "legible token, and removing it changes the mathematics: an erratum.  OCR damage misreads a glyph; "
+                "no glyph here reads as another, so its origin is the print (a token an OCR added from nothing "
+                "only the scan could show).  The kernel computes α_K from the derivation."),
     ),
     note="The wheel plane is normal to the spindle (10); its trace on a horizontal plane has the slope u tan α.",
 )
@@ -85,17 +87,17 @@ EQ11 = Printed(
 _PHI_AS_ROLL = ("the bare ϕ read as the roll ψ, as the symbol table maps \\phi (it means roll in (23)), "
                 "the other angle this glyph is printed for")
 
-# The contact centre E' is x'_e, y'_e (text before (12): 接地中心 E' の座標); the OCR read e as c.
-E_PRIME_X = OcrFix(name="contact-centre-x", category="subscript", old="x'_c", new="x'_e", count=1,
-                   reason="x'_c, y'_c are defined in the text before (12) as the coordinates of the contact "
-                   "centre E' (x'_e, y'_e of (30)); c is the OCR's reading of e, and x_c is the upper-arm pivot.",
-                   alternative="x_c", alternative_reading="x'_c read as x_c, the upper-arm pivot C's x (17), the "
-                   "only row spelled like it (no row is spelled x'_c but x'_e's recorded OCR spelling); the prime "
-                   "taken for a speck")
-E_PRIME_Y = OcrFix(name="contact-centre-y", category="subscript", old="y'_c", new="y'_e", count=1,
-                   reason="as for x'_c: the y coordinate of the contact centre E'.",
-                   alternative="y_c", alternative_reading="y'_c read as y_c, the upper-arm pivot C's y (17), the "
-                   "only row spelled like it; the prime taken for a speck")
+# The text before (12) names the contact centre E' x'_c, y'_c (line 243); from (30) on it is x'_e, y'_e.
+_E_PRIME_QUOTE = "x'_c, y'_c は前車輪 xyz 座標系における接地中心 E' の座標"
+_E_PRIME_MEANS = ("'x'_c, y'_c are the coordinates of the contact centre E' in the front wheel's xyz frame': the "
+                  "text's name for E' in §3, which (30) on write x'_e, y'_e.  Whether the print has c there or "
+                  "the OCR read e as c (in the equations and in this line alike) the text cannot tell; either way "
+                  "the line defines what the spelling means (x_c, y_c without the prime are the upper-arm pivot "
+                  "C's, (17), another quantity)")
+E_PRIME_X = Notation(name="contact-centre-x", old="x'_c", new="x'_e", count=1, line=243, quote=_E_PRIME_QUOTE,
+                     means=_E_PRIME_MEANS)
+E_PRIME_Y = Notation(name="contact-centre-y", old="y'_c", new="y'_e", count=1, line=243, quote=_E_PRIME_QUOTE,
+                     means=_E_PRIME_MEANS)
 
 EQ12 = Printed(
     number=12,
@@ -116,9 +118,8 @@ EQ12 = Printed(
                count=1, reason="The text before (12) names the longitudinal yaw term u(c+y'_c) θ̇ cos φ (pitch); "
                "the OCR prints ϕ. The longitudinal road axis sees it through cos φ of (1).",
                alternative=r"\dot{\theta} \cos \psi}", alternative_reading=_PHI_AS_ROLL),
-        E_PRIME_X,
-        E_PRIME_Y,
     ),
+    notation=(E_PRIME_X, E_PRIME_Y),
     note="Body yaw θ̇ about the body z axis and the centre of gravity's velocity (V, β) in the road plane.",
 )
 
@@ -130,13 +131,11 @@ EQ13 = Printed(
     ),
     lines=(266,),
     forms=(("relation", r"\$\$(.*?) \\quad \(13\)"),),
-    fixes=(
-        OcrFix(name="effective-radius", category="subscript", old="r_c", new="r_e", count=1,
-               reason="The text after (13) calls r_c the effective radius of the wheel, defined later as "
-               "r_e = r - Δ_v (29); c is the OCR's reading of e.",
-               alternative="r", alternative_reading="r_c read as r, the unloaded tyre radius, the nearest row (no "
-               "row is spelled r_c but r_e's recorded OCR spelling; the subscript taken for a speck); the reading "
-               "is carried into the corrected form, which is the printed relation corrected"),
+    notation=(
+        Notation(name="effective-radius", old="r_c", new="r_e", count=1, line=268, quote="r_c は車輪の有効半径 (後述)",
+                 means="'r_c is the effective radius of the wheel (see later)': the text's name for the effective "
+                 "radius, which (29) defines as r_e = r - Δ_v.  Whether the print has c or the OCR read e as c (here "
+                 "and in this line alike) the text cannot tell; either way the line defines what r_c means"),
     ),
     errata=(
         Erratum(form="relation", corrected_latex=r"\omega r_e = V_F \cos \beta_F",
@@ -160,8 +159,8 @@ EQ14 = Printed(
         OcrFix(name="yaw-longitudinal-cos-varphi", category="glyph", old=r"\dot{\theta} \cos \phi", new=r"\dot{\theta} \cos \varphi",
                count=1, reason="as in (12): the longitudinal yaw term carries cos φ (pitch), printed ϕ.",
                alternative=r"\dot{\theta} \cos \psi", alternative_reading=_PHI_AS_ROLL),
-        E_PRIME_Y,
     ),
+    notation=(E_PRIME_Y,),
 )
 
 EQ16 = Printed(
@@ -186,9 +185,9 @@ EQ17 = Printed(
         OcrFix(name="upper-arm-angle-bc", category="subscript", old=r"\theta_{bo}", new=r"\theta_{bc}", count=1,
                reason="The heading (アッパ・アームと x_U y'_U 面のなす角) and (3) name this angle θ_bc, the angle of the "
                "arm BC; the OCR read c as o.",
-               alternative_reading="none: the fix renames the left side, θ_bo (which names nothing; θ_oa is the "
-               "lower arm's angle), to the angle the heading and (3) name; the comparison reads the right side only, "
-               "so no reading of the label can change it",
+               alternative_reading="none: the label θ_bo names nothing; the only other arm angle, the lower arm's "
+               "θ_oa of (16), would need both letters read otherwise (b for o and o for a), where c read as o is one "
+               "round letter for another",
                transcription="label"),
     ),
 )
@@ -247,9 +246,9 @@ EQ20 = Printed(
     lines=(300,),
     forms=(("value", r"l_S = (.*?) \\quad \(20\)"),),
     fixes=(OcrFix(name="spring-length-l_S", category="subscript", old="l_s", new="l_S", count=1,
-                  reason=_SPRING_LENGTH_CASE, alternative_reading="none: the case of the subscript of the left side, "
-                  "the label that names the form; the comparison reads the right side only, so no reading of the "
-                  "label can change it", transcription="label"),),
+                  reason=_SPRING_LENGTH_CASE, alternative_reading="none: the case of the subscript of the label; no "
+                  "other quantity of the paper is l with the subscript s (the free length is l_{s0}, with its 0), so "
+                  "the label reads as no other quantity", transcription="label"),),
 )
 
 EQ21 = Printed(

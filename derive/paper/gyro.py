@@ -7,13 +7,21 @@ numbers (which of them was which the text does not tell).
 """
 from __future__ import annotations
 
-from derive.paper import Lost, OcrFix, Printed
+from derive.paper import Lost, Notation, OcrFix, Printed
 
 _NESTED = ("none: the component's subscript set as a subscript of the subscript ψ, a nesting that names nothing "
            "else (the text after the line names the components of H_ψ along ξ', ζ')")
-_RUNNING = ("none: not damage but the paper's own notation: the subscript (K) denotes the x_K y_K z_K system "
-            "(the text after (10): 添字(K)は x_K y_K z_K 座標系をあらわす), so x_{(K)}, y_{(K)}, z_{(K)} are the running "
-            "coordinates x_K, y_K, z_K, which the canonical spellings write without the parentheses")
+_RUNNING_QUOTE = "添字(K)は $x_K y_K z_K$ 座標系をあらわす(以下他座標系についても同様)"
+_RUNNING = ("'the subscript (K) denotes the x_K y_K z_K system (and likewise for the other frames)': so x_{(K)}, "
+            "y_{(K)}, z_{(K)} of (43) are the running coordinates of the kingpin frame, x_K, y_K, z_K, which the "
+            "canonical spellings write without the parentheses (x_{k(K)}, ... being K's own)")
+
+
+def _running(c, count):
+    return Notation(name=f"running-{c}_K", old=f"{c}_{{(K)}}", new=f"{c}_K", count=count, line=210,
+                    quote=_RUNNING_QUOTE, means=_RUNNING)
+
+
 _CHI = ("The OCR prints χ for the kingpin inclination λ throughout §4 (the symbol table's note on lam); "
         "the kingpin frame (6) is built from λ and θ_K alone.")
 _CHI_NONE = ("none: χ names nothing in the paper (no quantity is defined as χ, and none is a function of it); λ is the kingpin frame's inclination, the one angle of (6) beside θ_K, and the last line of (54) prints λ itself where the others print χ")
@@ -48,14 +56,17 @@ EQ41 = Printed(
                reason="The text after the line defines the components along ξ (normal to the spindle) and ζ (along "
                "it) and Fig. 17 and (42) pair them: the first product is α̇_Kξ H_αζ.  The OCR prints every "
                "subscript ξ and ζ as z (the sentence after it lists 'α̇_Kz, α̇_Kz; H_az, H_az'), and a for α.",
-               alternative=r"(\dot{\alpha}_{K\zeta} H_{\alpha\zeta}",
-               alternative_reading="the glyph z taken at its face value, ζ, in both factors of the first product"),
+               alternative=r"(\dot{\alpha}_{K\zeta} H_{\alpha\xi}",
+               alternative_reading="the other pairing: every z is ξ or ζ, and the first product read as α̇_Kζ H_αξ "
+               "(the second as fixed, the two products then cancel; both read so, the pair swapped, the line is "
+               "minus (42), off by 2|M_α|)"),
         OcrFix(name="second-product-zeta-xi", category="subscript", old=r"- \dot{\alpha}_{Kz} H_{az})",
                new=r"- \dot{\alpha}_{K\zeta} H_{\alpha\xi})", count=1,
                reason="as for the first product: the second is α̇_Kζ H_αξ (the η component of a cross product of "
                "two vectors of the ξζ plane).",
-               alternative=r"- \dot{\alpha}_{K\zeta} H_{\alpha\zeta})",
-               alternative_reading="the glyph z taken at its face value, ζ, in both factors of the second product"),
+               alternative=r"- \dot{\alpha}_{K\xi} H_{\alpha\zeta})",
+               alternative_reading="the other pairing: the second product read as α̇_Kξ H_αζ (the first as fixed, the "
+               "two products then cancel; both read so, the pair swapped, the line is minus (42))"),
     ),
     note="The vector law (line 587, \\vec arrows, not parsed) is the definition of the gyroscopic moment; the "
          "magnitude line after it is its η component, compared here.  -u turns the coordinate formula of the "
@@ -98,19 +109,10 @@ EQ43 = Printed(
         ("nu", r"\\nu_\{M_a\(T\)\} &= (.*?) \\end\{aligned\}"),
     ),
     fixes=(
-        OcrFix(name="running-x_K", category="subscript", old="x_{(K)}", new="x_K", count=2,
-               reason="x_{(K)} is the running coordinate x_K of the kingpin frame (the subscript (K): 'in x_K y_K "
-               "z_K'), as in the plane equations after (10).",
-               alternative_reading=_RUNNING, transcription="spelling"),
-        OcrFix(name="running-y_K", category="subscript", old="y_{(K)}", new="y_K", count=2,
-               reason="as x_{(K)}: the running coordinate y_K.",
-               alternative_reading=_RUNNING, transcription="spelling"),
-        OcrFix(name="running-z_K", category="subscript", old="z_{(K)}", new="z_K", count=1,
-               reason="as x_{(K)}: the running coordinate z_K.",
-               alternative_reading=_RUNNING, transcription="spelling"),
         _chi(6),
         _join(1),
     ),
+    notation=(_running("x", 2), _running("y", 2), _running("z", 1)),
     note="The wheel plane through K in x_K y_K z_K (from (10)), its intersection with the plane through K normal "
          "to the kingpin, and that line's direction cosines in the wheel frame (printed (T)), which are M_α's.  "
          "μ = 0 holds where the wheel frame's y_r is the spindle, i.e. α and σ are the steer and camber the "
@@ -135,9 +137,14 @@ EQ44 = Printed(
                count=1, reason="as for the ζ' component: the ξ' component of H_ψ.",
                alternative_reading=_NESTED, transcription="spelling"),
     ),
-    note="The text after the line defines ζ' along the spindle, ξ' in the plane of x and ζ' normal to ζ', "
-         "forward, η' normal to both, downward (its prose prints ξ' where ζ', the spindle direction, is meant: "
-         "'ξ' はホイール・スピンドル方向').  The roll rate is printed \\vec{\\psi} (dot lost).",
+    note="The text after the line (line 632) defines ζ' along the spindle, ξ' in the plane of x and ζ' normal to "
+         "ζ', forward, η' normal to both, downward.  Its prose prints ξ' four times ('ξ' はホイール・スピンドル方向、"
+         "ξ' は x 軸と ξ' 軸を含む平面内において ξ' 軸に垂直に車体前方にとった軸、η' はこれらに垂直下方にとった軸'); the "
+         "project reads the first, third and fourth as ζ', the spindle.  The other reading that changes one glyph "
+         "(the second ξ' read ζ': ξ' the spindle, ζ' forward) makes the magnitude line's η' = ζ' × ξ' point up, "
+         "against '垂直下方' (downward) and the direction (47) prints: the cross-check "
+         "the_prose_of_line_632_names_the_spindle_zeta_prime shows both.  The roll rate is printed \\vec{\\psi} "
+         "(dot lost).",
 )
 
 EQ47 = Printed(
@@ -211,6 +218,17 @@ _GAP_FORMS = (
     ("value", r"\dot{\psi} \sqrt{\Gamma} \left\{ J_W \omega + u(l, r) (J_W - J'_W) \dot{\psi} " + _SPINDLE_X
      + r" \right\}"),
 )
+# the sections' first lines in the OCR text, and the characters (whitespace apart) of the text between: what
+# _GAP_BASIS states, recomputed from the paper by tests/test_paper_records.py
+SECTION_LINES = {"4.1": 315, "4.2": 582, "4.3": 651, "4.4": 745}
+_GAP_BASIS = ("The basis of 'at least a page': the table of contents (lines 46-47) sets §4.2 on pp. 18-21 and §4.3 on "
+              "pp. 21-24, so §4.2 fills pp. 19 and 20 whole, two pages, and parts of pp. 18 and 21.  Of §4.2 (lines "
+              "582-650) 3408 characters survive (whitespace apart), against 8074 for the three pages of §4.3 (lines "
+              "651-744) and 21946 for the seven of §4.1 (pp. 11-18, lines 315-581): 2.7k to 3.1k a page, equations and "
+              "figures included, so two pages hold about 5.4k or more.  The figures of §4.2 (Figs. 19, 20) are lost, "
+              "and §6 (line 843: '操舵、ローリングによるジャイロモーメントを計算し、その図表を与えた') says the steering and "
+              "rolling gyro moments were computed and their diagrams given, which no surviving page holds.  The size "
+              "is an estimate from these counts, not a measurement of the print.")
 _GAP_NOTE = ("At least a page of the paper is lost from the OCR text between line 632, where the sentence on the "
              "components of ψ̇ and H_ψ breaks off ('... の各'), and line 639, which begins in the middle of the "
              "sentence on M_ψ's direction ('...ピンドル長)'): Figs. 19 and 20, which the numbering needs between "
@@ -218,13 +236,18 @@ _GAP_NOTE = ("At least a page of the paper is lost from the OCR text between lin
              "(45) and (46) were is undetermined: only their numbers are known, from the sequence (44), (47).  The "
              "forms below are the project's reconstruction of what the lost text must hold for (44), (47) and "
              "(37)-(39) to be used: the components of ψ̇ and H_ψ along ξ', ζ' and the magnitude M_ψ.  They are "
-             "not the paper's, and they are given under both numbers, assigned to neither.  As in (42), the second "
+             "not the paper's, and they are given under both numbers, assigned to neither.  Their evidence is the "
+             "cross-checks against the printed text that survives: the printed magnitude line of (44) with the "
+             "reconstructed components gives -u (ψ̇ × H_ψ) on η', and the reconstructed magnitude along the printed "
+             "direction (47) is -dH/dt of the wheel on the rolling body; that they match the derivation shows only "
+             "that they were written from it.  As in (42), the second "
              "term in the braces of M_ψ is small beside the first (ψ̇ ≪ ω): M_ψ ≈ J_W ω ψ̇ √Γ.")
 
 
 def _lost(number):
     return Lost(number=number, title="lost with the text between (44) and (47); the project's reconstruction of M_ψ",
-                blocks=_GAP, lines=(632, 639), assumed=_GAP_ASSUMED, forms=_GAP_FORMS, note=_GAP_NOTE)
+                blocks=_GAP, lines=(632, 639), assumed=_GAP_ASSUMED, forms=_GAP_FORMS, note=_GAP_NOTE,
+                basis=_GAP_BASIS)
 
 
 EQ45 = _lost(45)

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 
-from derive.paper import OcrFix, Printed, rewrite
+from derive.paper import Erratum, OcrFix, Printed, rewrite
 
 # A line break inside one expression: any \right. before it, the break (or the display break of (36)),
 # then the alignment marks, and the next line's \left. marks around the sign or = it continues with.
@@ -64,7 +64,8 @@ _A_NAMES = ("a calligraphic A names no quantity of the paper (A is the lower bal
 
 _WHEEL_SUBSCRIPT = ("The wheel-frame subscript (r) printed (T), as throughout (24)-(26), (33)-(39) (the symbol "
                     "table's rows for these components); it renames the left-hand sides only.")
-_NO_T_ROW = ("none: the fix renames the left sides, the labels that name the forms (the paper has no frame (T)); " + "the comparison reads the right side only, so no reading of the label can change it")
+_NO_T_ROW = ("none: the labels name the forms' force in the wheel frame; the paper has no frame (T), and the table "
+             "has these forces' components in no other frame, so the damaged subscript reads as no other quantity")
 
 # \phi in (23): the roll angle ψ.
 _PHI_IN_23 = ("The bare ϕ of (23) is the roll ψ, 8 times: the third column of (7), N's direction z_R in the wheel "
@@ -227,8 +228,9 @@ EQ28 = Printed(
     fixes=(
         OcrFix(name="deformation-Delta_v", category="glyph", old=r"\mathcal{A}_v", new=r"\Delta_v", count=1,
                reason="Δ_v (縦変形量, the text before (27)) printed as a calligraphic A, as in (29), (30).",
-               alternative_reading="none: the fix renames the left side, the label that names the form; " + _A_NAMES
-               + "; the comparison reads the right side only, so no reading of the label can change it", transcription="label"),
+               alternative_reading="the label read as Δ_u, the tyre's lateral deformation of (27), the other Δ of "
+               "§4.1 (a calligraphic A names no quantity of the paper, and the subscript, u or v one stroke apart, "
+               "alone tells the two Δ apart): (28)'s right side set against (27)'s derivation", label_as=27),
         OcrFix(name="vertical-stiffness-k_Tv", category="subscript", old="k_{rv}", new="k_{Tv}", count=1, reason=_K_T,
                alternative_reading="none: k_{rv} names nothing (no stiffness of the paper but the tyre's pair "
                "k_Tu, k_Tv, which the text also prints k_{rw}, k_{rv})", transcription="spelling"),
@@ -287,6 +289,11 @@ _E_PRIME_XYZ = ("the point E, x_e, y_e, z_e (30), the rows spelled like it witho
                 "wheel frame)")
 
 
+# ψ (roll) printed where the pitch φ is meant, in (33), (34): legible, but the OCR confuses the two here
+_PSI_FOR_PHI = ("the OCR confuses φ (pitch), ϕ and ψ (roll) in this text: it prints ϕ for ψ eight times in (23) and "
+                "for both angles in (12), (14), so a φ it read as ψ cannot be excluded")
+
+
 EQ31 = Printed(
     number=31,
     title="the point of action E'' of N",
@@ -305,8 +312,9 @@ EQ31 = Printed(
         OcrFix(name="point-E2-left-side", category="subscript", old="'_{e''}(r) &=", new="_{e''(r)} &=", count=3,
                reason="The left-hand sides are E'' in the wheel frame, x_{e''(r)}; the OCR added a prime and moved "
                "(r) out of the subscript.",
-               alternative_reading="none: the fix renames the left sides, the labels that name the forms (E'' in "
-               "the wheel frame); the comparison reads the right side only, so no reading of the label can change it", transcription="label"),
+               alternative_reading="the label x'_{e''}(r) read with its three primes together, x_{e'''(r)}: E''', "
+               "the point of action of C and R (32), a row of the table: (31)'s right sides set against (32)'s "
+               "derivation", label_as=32),
         OcrFix(name="contact-centre-E-prime-right-side", category="subscript", old="'_{e''(r)}", new="'_{e(r)}",
                count=3, reason=_E_PRIME_RHS, alternative="_e", alternative_reading=_E_PRIME_XYZ),
         rejoin(2),
@@ -333,8 +341,9 @@ EQ32 = Printed(
         OcrFix(name="point-E3-left-side", category="subscript", old="'_{e'''}(r) &=", new="_{e'''(r)} &=", count=3,
                reason="The left-hand sides are E''' in the wheel frame, x_{e'''(r)}; the OCR added a prime and moved "
                "(r) out of the subscript.",
-               alternative_reading="none: the fix renames the left sides, the labels that name the forms (E''' in "
-               "the wheel frame); the comparison reads the right side only, so no reading of the label can change it", transcription="label"),
+               alternative_reading="none: the labels name E''' in the wheel frame; read with all four primes "
+               "together the point would be E'''', which the paper does not have, so the damaged label reads as no "
+               "other quantity", transcription="label"),
         OcrFix(name="contact-centre-E-prime-right-side", category="subscript",
                transform=_transform(r"(?<== )([xyz])'_\{e'''\}\(r\)", r"\1'_{e(r)}"), count=3,
                describe="x'_{e'''}(r) -> x'_{e(r)} on the right-hand sides, and for y, z",
@@ -364,20 +373,26 @@ EQ33 = Printed(
     fixes=(
         OcrFix(name="point-Estar-left-side", category="subscript", old="_e^*(r) &=", new="_{e^*(r)} &=", count=3,
                reason="The left-hand sides are E* in the wheel frame, x_{e^*(r)}: (r) printed outside the subscript.",
-               alternative_reading="none: the fix renames the left sides, the labels that name the forms (E* in "
-               "the wheel frame); the comparison reads the right side only, so no reading of the label can change it", transcription="label"),
+               alternative_reading="none: the labels name E* in the wheel frame, (r) printed outside the subscript; "
+               "x_e^* names nothing else (the table has E* in the wheel frame only), so the damaged label reads as no "
+               "other quantity", transcription="label"),
         OcrFix(name="contact-centre-E-prime-right-side", category="subscript",
                transform=_transform(r"([xyz])_e'\(r\) ", r"\1'_{e(r)} "), count=3,
                describe="x_e'(r) -> x'_{e(r)}, and for y, z",
                reason="E' in the wheel frame, x'_{e(r)} as in (31), (32): the prime printed after the subscript and "
                "(r) outside it.",
                alternative_transform=_transform(r"([xyz])_e'\(r\) ", r"\1_e "), alternative_reading=_E_PRIME_XYZ),
-        OcrFix(name="pitch-varphi-printed-psi", category="glyph", old=r"\cos \alpha \cos \psi \cos \alpha_R",
-               new=r"\cos \alpha \cos \varphi \cos \alpha_R", count=1,
-               reason="The x_r component of the ground heading t_R is cos α cos φ cos α_R + ... (the first entry of "
-               "(7), cos α cos φ, as in (31), (32) and (26)); ψ printed for the pitch φ.",
-               alternative=r"\cos \alpha \cos \psi \cos \alpha_R", alternative_reading="the roll ψ as printed"),
         rejoin(2),
+    ),
+    errata=(
+        Erratum(form="x", correction=rewrite((r"\cos \alpha \cos \psi \cos \alpha_R",
+                                                r"\cos \alpha \cos \varphi \cos \alpha_R")), count=1,
+                describe="cos α cos ψ cos α_R -> cos α cos φ cos α_R",
+                explanation="The x_r component of the ground heading t_R is cos α cos φ cos α_R + ... (the first "
+                "entry of (7), cos α cos φ, as (31), (32) and (26) print it); the print has the roll ψ, a legible "
+                "quantity of the table, for the pitch φ.  The change of one legible angle for another is one of the "
+                "mathematics: an erratum with its corrected form.  The kernels use the derivation.",
+                ocr_possible=_PSI_FOR_PHI),
     ),
     note="E* = E' - d* t_R: d* behind E' along the wheel's ground heading α_R, t_R = (cos α_R, u sin α_R, 0) in "
          "road axes carried by (7).",
@@ -420,12 +435,14 @@ EQ34 = Printed(
         OcrFix(name="acceleration-subscript", category="subscript", old=r"\ddot{x}_k^*(r)", new=r"\ddot{x}^*_{k(r)}",
                count=1, reason=_LHS_ACCEL.format(r"\ddot{x}"), alternative_reading=_LHS_ACCEL_ALT.format(r"\ddot{x}", 34),
                transcription="spelling"),
-        OcrFix(name="pitch-varphi-printed-psi", category="glyph",
-               transform=_transform(_PITCH_34_AT, r"\\cos \\alpha \\cos \\varphi "), count=4,
-               describe="cos α cos ψ -> cos α cos φ before sin θ_W (twice: n_W and C), cos θ_W (R) and sin α_R (S_C)",
-               reason=_PITCH_34, alternative_transform=_transform(_PITCH_34_AT, r"\\cos \\alpha \\cos \\psi "),
-               alternative_reading="the roll ψ as printed"),
         rejoin(4),
+    ),
+    errata=(
+        Erratum(form="relation", correction=_transform(_PITCH_34_AT, r"\\cos \\alpha \\cos \\varphi "), count=4,
+                describe="cos α cos ψ -> cos α cos φ before sin θ_W (twice: n_W and C), cos θ_W (R) and sin α_R (S_C)",
+                explanation=_PITCH_34 + "  The change of one legible angle for another is one of the mathematics: "
+                "an erratum with its corrected form.  The kernels use the derivation.",
+                ocr_possible=_PSI_FOR_PHI),
     ),
     note=_NEWTON_NOTE,
 )
@@ -479,7 +496,7 @@ EQ36 = Printed(
         OcrFix(name="acceleration-subscript", category="subscript", old=r"\ddot{z}_k^*(r)", new=r"\ddot{z}^*_{k(r)}",
                count=1, reason=_LHS_ACCEL.format(r"\ddot{z}"), alternative_reading=_LHS_ACCEL_ALT.format(r"\ddot{z}", 36),
                transcription="spelling"),
-        OcrFix(name="lost-closing-parenthesis", category="bracket", old=r"\cos \theta_W \Big] \\",
+        OcrFix(name="lost-closing-parenthesis", category="bracket", dimensional=True, old=r"\cos \theta_W \Big] \\",
                new=r"\cos \theta_W \Big] \Big) \\", count=1,
                reason="The left-hand side opens \\left( before the acceleration and never closes it: the display is "
                "broken in two after its first line (the first closes its brackets with \\right. \\right., the "
