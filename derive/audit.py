@@ -24,19 +24,12 @@ from derive import checks
 from derive.compare import TYPICAL, Domain, compare, compare_numeric, evaluate, measure, passed, typical_point
 from derive.equations import APPROXIMATION_VALUE, derivations
 from derive.model.sides import u
-from derive.paper import TRANSCRIPTION, FixError, Lost, all_lost, all_records
+from derive.paper import TRANSCRIPTION, VERDICTS, FixError, Lost, all_lost, all_records
 from derive.paper.latex import LatexError, parse
 from derive.symbols import BY_NAME, SYMBOLS, sym
 from derive.terms import term_table
 from derive.units import unit_of_text
 
-# verified: as printed; verified-after-ocr-fix: after the named OCR fixes; unstated-approximation: the printed form is
-# the derived one with a term dropped that the paper does not say it drops (the size is measured); erratum: the
-# printed form disagrees with its definitions, and a corrected form matches; definition: a law or definition, nothing
-# to derive; lost: not in the source, what was printed is undetermined, and the project's reconstruction (shown as
-# the project's) matches the derivation; undetermined: why is given.
-VERDICTS = ("verified", "verified-after-ocr-fix", "unstated-approximation", "erratum", "definition", "lost",
-            "undetermined")
 
 
 def canonical_names() -> dict[str, sympy.Symbol]:

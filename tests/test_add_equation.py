@@ -21,8 +21,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 NUMBER, KERNEL, BLOCK = 21, "spring_deflection", "L_s"
-# The hand-edited files allowed: the model function's module, the record's, the checks', and the symbol table
-# (for a new quantity) or, until the verdicts move into the records, tests/test_audit.py's EXPECTED.
+# The hand-edited files allowed: the model function's module, the record's (with its verdict), the checks', and the
+# symbol table (for a new quantity).
 MOST_FILES = 4
 
 
@@ -139,7 +139,7 @@ from derive import checks, graph
 from derive.equations import derivations
 from derive.model import registered
 from derive.paper import all_records
-print(json.dumps({{"registered": {NUMBER} in registered(), "record": {NUMBER} in [r.number for r in all_records()],
+print(json.dumps({{"registered": {NUMBER} in registered(), "record": next((r.verdict for r in all_records() if r.number == {NUMBER}), None),
                    "checks": [c.name for c in checks.registered() if {NUMBER} in c.numbers],
                    "block": [b.id for b in graph.BLOCKS if {NUMBER} in b.equations],
                    "derived": {NUMBER} in derivations()}}))
@@ -175,7 +175,7 @@ def test_the_walkthrough_names_at_most_four_files_and_the_number_once():
     steps = walkthrough()
     files = {path for path, _ in steps}
     assert files == {"derive/model/geometry.py", "derive/paper/geometry.py", "derive/checks/geometry.py"}, files
-    assert len(files | {"tests/test_audit.py"}) <= MOST_FILES
+    assert len(files | {"derive/symbols.py"}) <= MOST_FILES
     elsewhere = [code for path, code in steps if not path.startswith(("derive/paper/", "derive/checks/"))]
     assert sum(_numbers(code, NUMBER) for code in elsewhere) == 1, "the number, outside its record and its checks"
 
@@ -192,7 +192,7 @@ def test_an_equation_taken_out_is_gone_and_the_walkthrough_brings_it_back(tree, 
     tree, changed = tree
     gone = _run(tree, script=_KNOWS)
     assert gone.returncode == 0, gone.stderr
-    assert json.loads(gone.stdout) == {"registered": False, "record": False, "checks": [], "block": [],
+    assert json.loads(gone.stdout) == {"registered": False, "record": None, "checks": [], "block": [],
                                        "derived": False}
 
     steps = walkthrough()
@@ -202,7 +202,7 @@ def test_an_equation_taken_out_is_gone_and_the_walkthrough_brings_it_back(tree, 
         apply(tree / path, [code for p, code in steps if p == path])
     back = _run(tree, script=_KNOWS)
     assert back.returncode == 0, back.stderr
-    assert json.loads(back.stdout) == {"registered": True, "record": True,
+    assert json.loads(back.stdout) == {"registered": True, "record": "definition",  # the verdict it states
                                        "checks": ["deflection_is_zero_at_the_free_length",
                                                   "shortening_the_spring_deflects_it_as_much"],
                                        "block": [BLOCK], "derived": True}

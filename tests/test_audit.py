@@ -4,43 +4,19 @@ import json
 import pytest
 
 from derive.compare import passed
+from derive.paper import all_lost, all_records
 
-EXPECTED = {1: "verified", 2: "verified", 3: "verified-after-ocr-fix", 4: "verified", 5: "verified",
-            6: "verified", 7: "verified-after-ocr-fix", 8: "verified", 9: "verified", 10: "definition", 11: "erratum",
-            12: "unstated-approximation", 13: "erratum", 14: "verified-after-ocr-fix", 15: "definition",
-            16: "verified", 17: "verified-after-ocr-fix", 18: "definition", 19: "definition", 20: "definition",
-            21: "definition", 22: "verified-after-ocr-fix",
-            # §4.1 (23)-(36)
-            23: "verified-after-ocr-fix", 24: "verified-after-ocr-fix", 25: "verified-after-ocr-fix",
-            26: "verified-after-ocr-fix", 27: "verified-after-ocr-fix", 28: "verified-after-ocr-fix", 29: "definition",
-            30: "verified-after-ocr-fix", 31: "verified-after-ocr-fix", 32: "verified-after-ocr-fix",
-            33: "erratum", 34: "erratum", 35: "verified-after-ocr-fix",
-            36: "verified-after-ocr-fix",
-
-            # §4.1 (37)-(40)
-            37: "erratum", 38: "erratum", 39: "verified-after-ocr-fix", 40: "unstated-approximation",
-
-            # §4.2 (41)-(48)
-            41: "verified-after-ocr-fix", 42: "verified", 43: "verified-after-ocr-fix", 44: "verified-after-ocr-fix", 45: "lost",
-            46: "lost", 47: "verified-after-ocr-fix", 48: "verified-after-ocr-fix",
-
-            # §4.3 (49)-(54)
-            49: "verified-after-ocr-fix", 50: "verified-after-ocr-fix", 51: "verified-after-ocr-fix",
-            52: "erratum", 53: "verified-after-ocr-fix", 54: "verified-after-ocr-fix",
-
-            # §4.4 (55)-(62)
-            55: "erratum", 56: "erratum", 57: "erratum", 58: "erratum", 59: "erratum", 60: "verified", 61: "verified",
-            62: "verified",
-
-            # §4.5 (63)-(67)
-            63: "definition", 64: "definition", 65: "definition", 66: "definition", 67: "unstated-approximation",
-
-            }
+# The verdict each equation's evidence gives, as its record states it (derive/paper): the audit must give it.
+EXPECTED = {r.number: r.verdict for r in sorted(all_records() + all_lost(), key=lambda r: r.number)}
 FIELDS = {"number", "verdict", "ocr_fixes", "printed_latex", "derived_latex", "evidence"}
 
 
 def test_verdicts(audit_records):
-    assert {r["number"]: r["verdict"] for r in audit_records} == EXPECTED
+    """Every equation (1)-(67) has a record, and the audit gives each the verdict its record states."""
+    assert sorted(EXPECTED) == list(range(1, 68))
+    got = {r["number"]: r["verdict"] for r in audit_records}
+    assert {n: (v, EXPECTED[n]) for n, v in got.items() if v != EXPECTED[n]} == {}, "(audit's, record's)"
+    assert set(got) == set(EXPECTED)
 
 
 @pytest.mark.parametrize("number", sorted(EXPECTED))

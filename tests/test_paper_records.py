@@ -208,7 +208,7 @@ def test_record_modules_are_discovered(tmp_path, monkeypatch):
     assert {"frames", "geometry"} <= set(paper.record_modules())
     (tmp_path / "zz_extra.py").write_text(
         "from derive.paper import Printed\n"
-        "RECORDS = (Printed(number=999, title='t', blocks=('x (999)',), lines=(1,), forms=()),)\n",
+        "RECORDS = (Printed(number=999, verdict='verified', title='t', blocks=('x (999)',), lines=(1,), forms=()),)\n",
         encoding="utf-8")
     monkeypatch.setattr(paper, "__path__", list(paper.__path__) + [str(tmp_path)])
     try:
@@ -226,7 +226,7 @@ def test_lines_must_match_blocks():
     from derive.paper import Printed
 
     with pytest.raises(ValueError, match="line numbers"):
-        Printed(number=1, title="t", blocks=("a", "b"), lines=(1,), forms=())
+        Printed(number=1, verdict="verified", title="t", blocks=("a", "b"), lines=(1,), forms=())
 
 
 def test_a_record_left_out_of_its_modules_RECORDS_is_refused(monkeypatch):

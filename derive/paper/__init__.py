@@ -55,6 +55,15 @@ TRANSCRIPTION = {
 }
 
 
+# verified: as printed; verified-after-ocr-fix: after the named OCR fixes; unstated-approximation: the printed form is
+# the derived one with a term dropped that the paper does not say it drops (the size is measured); erratum: the
+# printed form disagrees with its definitions, and a corrected form matches; definition: a law or definition, nothing
+# to derive; lost: not in the source, what was printed is undetermined, and the project's reconstruction (shown as
+# the project's) matches the derivation; undetermined: why is given.
+VERDICTS = ("verified", "verified-after-ocr-fix", "unstated-approximation", "erratum", "definition", "lost",
+            "undetermined")
+
+
 class FixError(ValueError):
     """A fix did not apply the asserted number of times."""
 
@@ -241,11 +250,18 @@ class Erratum:
         return text
 
 
+def _check_verdict(record):
+    if record.verdict not in VERDICTS:
+        raise ValueError(f"({record.number}): verdict={record.verdict!r}: state the verdict its evidence gives, one "
+                         f"of {VERDICTS}")
+
+
 @dataclass(frozen=True)
 class Printed:
     """One numbered equation as printed."""
 
     number: int
+    verdict: str  # the verdict its evidence gives (VERDICTS), stated where the record is: tests hold the audit to it
     title: str
     blocks: tuple[str, ...]  # verbatim OCR text, each one whole line of the paper file
     lines: tuple[int, ...]  # the line of irie-ueda-1967.txt (1-based) each block is, one per block
@@ -256,6 +272,7 @@ class Printed:
     notation: tuple[Notation, ...] = ()  # the paper's own spellings, read as the text defines them (not fixes)
 
     def __post_init__(self):
+        _check_verdict(self)
         if len(self.lines) != len(self.blocks):
             raise ValueError(f"({self.number}): {len(self.blocks)} blocks but {len(self.lines)} line numbers")
         names = [x.name for x in self.notation + self.fixes]
@@ -378,6 +395,7 @@ class Lost:
     """
 
     number: int
+    verdict: str  # "lost", or "undetermined" where it cannot be rebuilt: what the audit must give
     title: str
     blocks: tuple[str, ...]
     lines: tuple[int, ...]
@@ -390,6 +408,7 @@ class Lost:
     def __post_init__(self):
         if len(self.lines) != len(self.blocks):
             raise ValueError(f"({self.number}): {len(self.blocks)} blocks but {len(self.lines)} line numbers")
+        _check_verdict(self)
         if bool(self.forms) == bool(self.why_not):
             raise ValueError(f"({self.number}): a lost equation has reconstructed forms or says why it has none")
 

@@ -112,7 +112,8 @@ def _record(number):
     errata = ()
     if number <= 59:
         errata = (Erratum(form="lhs", corrected_latex=_corrected(number), explanation=_SPRING_SENSE),)
-    return Printed(number=number, title=_TITLES[number], blocks=(block,), lines=(line,), forms=_form(number),
+    # (55)-(59) apply the spring force in the wrong sense: errata; (60)-(62) verified as printed
+    return Printed(number=number, verdict="erratum" if number <= 59 else "verified", title=_TITLES[number], blocks=(block,), lines=(line,), forms=_form(number),
                    errata=errata, note=_NOTES[number])
 
 

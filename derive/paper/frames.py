@@ -18,6 +18,7 @@ EXPANDED = r"\\\\ &=(.*?)\\end\{aligned\}"
 
 EQ1 = Printed(
     number=1,
+    verdict="verified",
     title='road frame (m_R)',
     blocks=(
         r"""$$\begin{pmatrix} x_R \\ y_R \\ z_R \end{pmatrix} = (m_R) \begin{pmatrix} x \\ y \\ z \end{pmatrix} \quad (1)$$""",
@@ -31,6 +32,7 @@ EQ1 = Printed(
 
 EQ2 = Printed(
     number=2,
+    verdict="verified",
     title='lower-arm frame (m_L)',
     blocks=(
         r"""$$\begin{pmatrix} x_L \\ y_L \\ z_L \end{pmatrix} = (m_L) \begin{pmatrix} x \\ y \\ z \end{pmatrix} \quad (2)$$""",
@@ -44,6 +46,7 @@ EQ2 = Printed(
 
 EQ3 = Printed(
     number=3,
+    verdict="verified-after-ocr-fix",
     title='upper-arm frame (m_U)',
     blocks=(
         r"""$$\begin{pmatrix} x_V \\ y_V \\ z_V \end{pmatrix} = (m_V) \begin{pmatrix} x \\ y \\ z \end{pmatrix} \quad (3)$$""",
@@ -71,6 +74,7 @@ EQ3 = Printed(
 
 EQ4 = Printed(
     number=4,
+    verdict="verified",
     title='wheel frame (m_r)',
     blocks=(
         r"""$$\begin{pmatrix} x_r \\ y_r \\ z_r \end{pmatrix} = (m_r) \begin{pmatrix} x \\ y \\ z \end{pmatrix} \quad (4)$$""",
@@ -84,6 +88,7 @@ EQ4 = Printed(
 
 EQ5 = Printed(
     number=5,
+    verdict="verified",
     title='kingpin angle θ_K from caster γ and inclination λ',
     blocks=(
         r"""$$\tan \theta_K = \tan \gamma \cos \lambda \quad (5)$$""",
@@ -96,6 +101,7 @@ EQ5 = Printed(
 
 EQ6 = Printed(
     number=6,
+    verdict="verified",
     title='kingpin frame (m_K)',
     blocks=(
         r"""$$\begin{pmatrix} x_K \\ y_K \\ z_K \end{pmatrix} = (m_K) \begin{pmatrix} x \\ y \\ z \end{pmatrix} \quad (6)$$""",
@@ -109,6 +115,7 @@ EQ6 = Printed(
 
 EQ7 = Printed(
     number=7,
+    verdict="verified-after-ocr-fix",
     title='wheel from road (m_r)(m_R)^{-1}',
     blocks=(
         r"""$$\begin{pmatrix} x_r \\ y_r \\ z_r \end{pmatrix} = (m_r) (m_R)^{-1} \begin{pmatrix} x_R \\ y_R \\ z_R \end{pmatrix} \quad (7)$$""",

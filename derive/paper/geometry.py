@@ -9,6 +9,7 @@ from derive.paper import Erratum, Notation, OcrFix, Printed, rewrite
 
 EQ8 = Printed(
     number=8,
+    verdict="verified",
     title="ground steer angle α_R",
     blocks=(
         r"""$$\alpha_R = \tan^{-1} \frac{u(l, r) \sin \sigma \sin \varphi + \sin \alpha \cos \sigma \cos \varphi}{u(l, r) \sin \sigma \sin \psi \cos \varphi - (\sin \alpha \sin \psi \sin \varphi - \cos \alpha \cos \psi) \cos \sigma} \quad (8)$$""",
@@ -20,6 +21,7 @@ EQ8 = Printed(
 
 EQ9 = Printed(
     number=9,
+    verdict="verified",
     title="ground camber σ_R",
     blocks=(
         r"""$$\sigma_R = \sin^{-1} \left\{ -u(l, r) (\sin \alpha \cos \psi \sin \varphi + \cos \alpha \sin \psi) \cos \sigma + \sin \sigma \cos \psi \cos \varphi \right\} \quad (9)$$""",
@@ -31,6 +33,7 @@ EQ9 = Printed(
 
 EQ10 = Printed(
     number=10,
+    verdict="definition",
     title="wheel spindle direction in the kingpin frame",
     blocks=(
         r"""$$\begin{aligned} \lambda_{W(K)} &= -u(l, r) \sin \varepsilon \sin \alpha_K, \\ \mu_{W(K)} &= \sin \varepsilon \cos \alpha_K, \quad \nu_{W(K)} = -\cos \varepsilon \end{aligned} \quad (10)$$""",
@@ -46,6 +49,7 @@ EQ10 = Printed(
 
 EQ11 = Printed(
     number=11,
+    verdict="erratum",
     title="kingpin rotation angle α_K",
     blocks=(
         r"""$$\alpha_K = \sin^{-1} \frac{u(l, r) \sin \theta_K + \tan \alpha \sin \lambda \cos \theta_K}{\sqrt{\Gamma_K \tan \varepsilon}} + \kappa_K \quad (11)$$""",
@@ -101,6 +105,7 @@ E_PRIME_Y = Notation(name="contact-centre-y", old="y'_c", new="y'_e", count=1, l
 
 EQ12 = Printed(
     number=12,
+    verdict="unstated-approximation",
     title="direction of travel θ_W of the contact centre",
     blocks=(
         r"""$$\theta_W = \tan^{-1} \frac{(a+x'_c)\dot{\theta} \cos \phi - V \sin \beta}{V \cos \beta - u(l,r)(c+y'_c)\dot{\theta} \cos \phi} \quad (12)$$""",
@@ -125,6 +130,7 @@ EQ12 = Printed(
 
 EQ13 = Printed(
     number=13,
+    verdict="erratum",
     title="wheel spin rate ω and contact speed V_F",
     blocks=(
         r"""$$\omega r_c \cos \beta_F = V_F \quad (13)$$""",
@@ -149,6 +155,7 @@ EQ13 = Printed(
 
 EQ14 = Printed(
     number=14,
+    verdict="verified-after-ocr-fix",
     title="contact speed V_F",
     blocks=(
         r"""$$V_F = \left\{ V \cos \beta - u(l,r)(c+y'_c)\dot{\theta} \cos \phi \right\} \sec \theta_W \quad (14)$$""",
@@ -165,6 +172,7 @@ EQ14 = Printed(
 
 EQ16 = Printed(
     number=16,
+    verdict="verified",
     title="lower arm's angle θ_oa to the x_L y'_L plane",
     blocks=(
         r"""$$\theta_{oa} = \sin^{-1} \frac{x_a \sin \phi_L \cos \theta_L + y_a \sin \phi_L \sin \theta_L - z_a \cos \phi_L}{l_L} \quad (16)$$""",
@@ -175,6 +183,7 @@ EQ16 = Printed(
 
 EQ17 = Printed(
     number=17,
+    verdict="verified-after-ocr-fix",
     title="upper arm's angle θ_bc to the x_U y'_U plane",
     blocks=(
         r"""$$\theta_{bo} = \sin^{-1} \frac{(x_b - x_c) \sin \phi_U \cos \theta_U + (y_b - y_c) \sin \phi_U \sin \theta_U - (z_b - z_c) \cos \phi_U}{l_U} \quad (17)$$""",
@@ -194,6 +203,7 @@ EQ17 = Printed(
 
 EQ15 = Printed(
     number=15,
+    verdict="definition",
     title="front slip angle β_F",
     blocks=(
         r"""$$\beta_F = \alpha_R - \theta_W \quad (15)$$""",
@@ -204,6 +214,7 @@ EQ15 = Printed(
 
 EQ18 = Printed(
     number=18,
+    verdict="definition",
     title="tie rod direction cosines",
     blocks=(
         r"""$$\lambda_I = \frac{x_i - x_h}{l_I}, \quad \mu_I = \frac{y_i - y_h}{l_I}, \quad \nu_I = \frac{z_i - z_h}{l_I} \quad (18)$$""",
@@ -219,6 +230,7 @@ EQ18 = Printed(
 
 EQ19 = Printed(
     number=19,
+    verdict="definition",
     title="shock absorber (spring) direction cosines",
     blocks=(
         r"""$$\lambda_S = \frac{x_q - x_p}{l_S}, \quad \mu_S = \frac{y_q - y_p}{l_S}, \quad \nu_S = \frac{z_q - z_p}{l_S} \quad (19)$$""",
@@ -239,6 +251,7 @@ _SPRING_LENGTH_CASE = ("The text before (20) and (19) print the spring length as
 
 EQ20 = Printed(
     number=20,
+    verdict="definition",
     title="spring length l_S",
     blocks=(
         r"""$$l_s = \sqrt{(x_p - x_q)^2 + (y_p - y_q)^2 + (z_p - z_q)^2} \quad (20)$$""",
@@ -253,6 +266,7 @@ EQ20 = Printed(
 
 EQ21 = Printed(
     number=21,
+    verdict="definition",
     title="spring deflection δ",
     blocks=(
         r"""$$\delta = l_{s(0)} - l_s \quad (21)$$""",
@@ -271,6 +285,7 @@ EQ21 = Printed(
 
 EQ22 = Printed(
     number=22,
+    verdict="verified-after-ocr-fix",
     title="spring seat P on the lower arm",
     blocks=(
         r"""$$\frac{x_p}{x_a} = \frac{y_p}{y_a} = \frac{z_p}{z_a} = \frac{l_p}{l_r} \quad (22)$$""",

@@ -43,6 +43,7 @@ def _join(count, old=r" \\ &\quad "):
 
 EQ41 = Printed(
     number=41,
+    verdict="verified-after-ocr-fix",
     title="gyroscopic moment M_α from steering: the law and its η component",
     blocks=(
         r"""$$\vec{M}_a = -u(l, r) (\vec{\alpha}_K \times \vec{H}_a) \tag{41}$$""",
@@ -75,6 +76,7 @@ EQ41 = Printed(
 
 EQ42 = Printed(
     number=42,
+    verdict="verified",
     title="gyroscopic moment M_α from steering: components and magnitude",
     blocks=(
         r"""$$\begin{aligned} \dot{\alpha}_{K\xi} &= \dot{\alpha}_K \sin \varepsilon, & \dot{\alpha}_{K\zeta} &= -\dot{\alpha}_K \cos \varepsilon; \\ H_{a\xi} &= J'_W \dot{\alpha}_K \sin \varepsilon, & H_{a\zeta} &= J_W \{u(l, r) \omega - \dot{\alpha}_K \cos \varepsilon\} \end{aligned}$$""",
@@ -95,6 +97,7 @@ EQ42 = Printed(
 
 EQ43 = Printed(
     number=43,
+    verdict="verified-after-ocr-fix",
     title="direction cosines of M_α in the wheel frame",
     blocks=(
         r"""$$-u(l, r) (x_{(K)} - x_{k(K)}) \sin \varepsilon \sin \alpha_K + (y_{(K)} - y_{k(K)}) \sin \varepsilon \cos \alpha_K - (z_{(K)} - z_{k(K)}) \cos \varepsilon = 0$$""",
@@ -121,6 +124,7 @@ EQ43 = Printed(
 
 EQ44 = Printed(
     number=44,
+    verdict="verified-after-ocr-fix",
     title="gyroscopic moment M_ψ from roll: the law and its η' component",
     blocks=(
         r"""$$\vec{M}_\psi = -u(l, r) (\vec{\psi} \times \vec{H}_\psi) \quad (44)$$""",
@@ -149,6 +153,7 @@ EQ44 = Printed(
 
 EQ47 = Printed(
     number=47,
+    verdict="verified-after-ocr-fix",
     title="direction cosines of M_ψ in xyz",
     blocks=(
         r"""$$\left. \begin{aligned} \lambda_{M\phi} &= 0 \\ \mu_{M\phi} &= - \left\{ u(l, r) \cos \chi \sin \theta_K \sin \varepsilon \sin \alpha_K - \sin \chi \sin \varepsilon \cos \alpha_K + \cos \chi \cos \theta_K \cos \varepsilon \right\} / \sqrt{\Gamma} \\ \nu_{M\phi} &= - \left\{ u(l, r) \sin \chi \sin \theta_K \sin \varepsilon \sin \alpha_K + \cos \chi \sin \varepsilon \cos \alpha_K + \sin \chi \cos \theta_K \cos \varepsilon \right\} / \sqrt{\Gamma} \end{aligned} \right\} \quad (47)$$""",
@@ -169,6 +174,7 @@ EQ47 = Printed(
 
 EQ48 = Printed(
     number=48,
+    verdict="verified-after-ocr-fix",
     title="direction cosines of M_ψ in the wheel frame, and Γ",
     blocks=(
         r"""$$\left. \begin{aligned} \lambda_{M\phi(T)} &= \left\{ u(l, r) (\sin \chi \sin \varepsilon \cos \alpha_K - \cos \chi \cos \theta_K \cos \varepsilon) \right. \\ &\quad \left. - \cos \chi \sin \theta_K \sin \varepsilon \sin \alpha_K \right\} \sin \alpha / \sqrt{\Gamma} \\ \mu_{M\phi(T)} &= 0 \\ \nu_{M\phi(T)} &= \left\{ -u(l, r) (\cos \alpha \sin \sigma \cos \chi + \cos \sigma \sin \chi) \sin \theta_K \sin \varepsilon \sin \alpha_K \right. \\ &\quad \left. + (\cos \alpha \sin \sigma \sin \chi - \cos \sigma \cos \chi) \sin \varepsilon \cos \alpha_K \right. \\ &\quad \left. - (\cos \alpha \sin \sigma \cos \chi + \cos \sigma \sin \chi) \cos \theta_K \cos \varepsilon \right\} / \sqrt{\Gamma} \end{aligned} \right\} \quad (48)$$""",
@@ -245,7 +251,7 @@ _GAP_NOTE = ("At least a page of the paper is lost from the OCR text between lin
 
 
 def _lost(number):
-    return Lost(number=number, title="lost with the text between (44) and (47); the project's reconstruction of M_ψ",
+    return Lost(number=number, verdict="lost", title="lost with the text between (44) and (47); the project's reconstruction of M_ψ",
                 blocks=_GAP, lines=(632, 639), assumed=_GAP_ASSUMED, forms=_GAP_FORMS, note=_GAP_NOTE,
                 basis=_GAP_BASIS)
 

@@ -201,26 +201,26 @@ _TEXT_NOTE = ("  The text after (54) prints F_L for the tie-rod force F_I (symbo
 
 _FORCES = tuple(_spindle_force(c) for c in "XYZ")
 
-EQ49 = Printed(number=49, title="the forces on the kingpin part along x_K", blocks=_B49, lines=_L49,
+EQ49 = Printed(number=49, verdict="verified-after-ocr-fix", title="the forces on the kingpin part along x_K", blocks=_B49, lines=_L49,
                forms=(("lhs", _tag(49)),),
                fixes=(_chi(17), *_FORCES, *_upper_all((1, 1, 6, 6)), _join(17)),
                note=_FORCE_NOTE.format(axis="x_K"))
-EQ50 = Printed(number=50, title="the forces on the kingpin part along y_K", blocks=_B50, lines=_L50,
+EQ50 = Printed(number=50, verdict="verified-after-ocr-fix", title="the forces on the kingpin part along y_K", blocks=_B50, lines=_L50,
                forms=(("lhs", _tag(50)),),
                fixes=(_chi(17), *_FORCES, *_upper_all((1, 1, 4, 3)), _join(6)),
                note=_FORCE_NOTE.format(axis="y_K"))
-EQ51 = Printed(number=51, title="the forces on the kingpin part along z_K", blocks=_B51, lines=_L51,
+EQ51 = Printed(number=51, verdict="verified-after-ocr-fix", title="the forces on the kingpin part along z_K", blocks=_B51, lines=_L51,
                forms=(("lhs", _tag(51)),),
                fixes=(_chi(17), *_FORCES, *_upper_all((1, 1, 6, 6)), _NO_EQUALS, _join(17)),
                note=_FORCE_NOTE.format(axis="z_K") + "  Printed without '= 0' (a lost-text fix restores it).")
-EQ52 = Printed(number=52, title="the moments about the axis through A parallel to x_K", blocks=_B52, lines=_L52,
+EQ52 = Printed(number=52, verdict="erratum", title="the moments about the axis through A parallel to x_K", blocks=_B52, lines=_L52,
                forms=(("lhs", _tag(52)),), fixes=(_chi(21), *_FORCES, _join(16)), notation=(KNUCKLE_ARM,),
                errata=(_X_R_LEVER,),
                note=_MOMENT_NOTE.format(axis="x_K") + _TEXT_NOTE)
-EQ53 = Printed(number=53, title="the moments about the axis through A parallel to y_K", blocks=_B53, lines=_L53,
+EQ53 = Printed(number=53, verdict="verified-after-ocr-fix", title="the moments about the axis through A parallel to y_K", blocks=_B53, lines=_L53,
                forms=(("lhs", _tag(53)),), fixes=(_chi(21), *_FORCES, _join(21)), notation=(KNUCKLE_ARM,),
                note=_MOMENT_NOTE.format(axis="y_K") + _TEXT_NOTE)
-EQ54 = Printed(number=54, title="the moments about the axis through A parallel to z_K", blocks=_B54, lines=_L54,
+EQ54 = Printed(number=54, verdict="verified-after-ocr-fix", title="the moments about the axis through A parallel to z_K", blocks=_B54, lines=_L54,
                forms=(("lhs", _tag(54)),), fixes=(_chi(11), _FORCES[0], _FORCES[2], _join(10)),
                note=_MOMENT_NOTE.format(axis="z_K") + "  No X_L, Y_L, Z_L, X_U, Y_U: A and B are on the axis.  No "
                "Y_r: Y_r acts along the wheel's axis y_r through K, which with the wheel on the spindle JK passes "

@@ -9,6 +9,7 @@ from derive.paper import Printed
 
 EQ63 = Printed(
     number=63,
+    verdict="definition",
     title="the cornering force C",
     blocks=(r"""$$C = K_F \beta_F \tag{63}$$""",),
     lines=(791,),
@@ -20,6 +21,7 @@ EQ63 = Printed(
 
 EQ64 = Printed(
     number=64,
+    verdict="definition",
     title="the road resistance R",
     blocks=(r"""$$R = \mu_{r0}(1 + m \beta_F^n) N \tag{64}$$""",),
     lines=(795,),
@@ -35,6 +37,7 @@ EQ64 = Printed(
 
 EQ65 = Printed(
     number=65,
+    verdict="definition",
     title="the camber thrust S_C",
     blocks=(r"""$$S_C = u(l, r) C_C \sigma_R \tag{65}$$""",),
     lines=(799,),
@@ -47,6 +50,7 @@ EQ65 = Printed(
 
 EQ66 = Printed(
     number=66,
+    verdict="definition",
     title="the spring and damper force F_S",
     blocks=(r"""$$F_S = k_S \delta + c_S \dot{\delta} \tag{66}$$""",),
     lines=(803,),
@@ -59,6 +63,7 @@ EQ66 = Printed(
 
 EQ67 = Printed(
     number=67,
+    verdict="unstated-approximation",
     title="the body's roll angle from the contact centres on a flat road",
     blocks=(r"""$$\tan \psi = \frac{z'_{er} - z'_{el}}{y'_{er} + y'_{el} + 2c} \tag{67}$$""",),
     lines=(807,),

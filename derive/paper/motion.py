@@ -189,6 +189,7 @@ _INERTIA_37 = Erratum(
 
 EQ37 = Printed(
     number=37,
+    verdict="erratum",
     title="rotation of the wheel about the x_r-parallel axis through K",
     blocks=_B37, lines=_L37,
     forms=_term_forms(37, spindle=True),
@@ -252,6 +253,7 @@ _C_HEADING_38 = Erratum(
 
 EQ38 = Printed(
     number=38,
+    verdict="erratum",
     title="rotation of the wheel about its spin axis y_r",
     blocks=_B38, lines=_L38,
     forms=_term_forms(38, spindle=False),
@@ -289,6 +291,7 @@ EQ38 = Printed(
 
 EQ39 = Printed(
     number=39,
+    verdict="verified-after-ocr-fix",
     title="rotation of the wheel about the z_r-parallel axis through K",
     blocks=_B39, lines=_L39,
     forms=_term_forms(39, spindle=True),
@@ -361,6 +364,7 @@ EQ39 = Printed(
 
 EQ40 = Printed(
     number=40,
+    verdict="unstated-approximation",
     title="the wheel's rotation angles φ*_x, φ̇*_y, φ*_z",
     blocks=_B40, lines=_L40,
     forms=(("phi_star_x", r"\\varphi_\{x\(x\)\}\^\* = (.*?), \\quad"),

@@ -89,6 +89,7 @@ def _components(lhs: str, last: str = r"\\end\{aligned\}") -> tuple[tuple[str, s
 
 EQ23 = Printed(
     number=23,
+    verdict="verified-after-ocr-fix",
     title="the road reaction N in the wheel frame",
     blocks=(
         r"""$$\left. \begin{aligned} N_{x(r)} &= N(-\cos \alpha \cos \phi \sin \varphi + \sin \alpha \sin \phi) \\ N_{y(r)} &= N \{ u(l, r) (\sin \alpha \cos \phi \sin \varphi + \cos \alpha \sin \phi) \cos \sigma - \sin \sigma \cos \phi \cos \varphi \} \\ N_{z(r)} &= N \{ u(l, r) (\sin \alpha \cos \phi \sin \varphi + \cos \alpha \sin \phi) \sin \sigma + \cos \sigma \cos \phi \cos \varphi \} \end{aligned} \right\} \quad (23)$$""",
@@ -107,6 +108,7 @@ EQ23 = Printed(
 
 EQ24 = Printed(
     number=24,
+    verdict="verified-after-ocr-fix",
     title="the cornering force C in the wheel frame",
     blocks=(
         r"""$$\begin{aligned}""",
@@ -131,6 +133,7 @@ EQ24 = Printed(
 
 EQ25 = Printed(
     number=25,
+    verdict="verified-after-ocr-fix",
     title="the road resistance R in the wheel frame",
     blocks=(
         r"""$$\begin{aligned}""",
@@ -154,6 +157,7 @@ EQ25 = Printed(
 
 EQ26 = Printed(
     number=26,
+    verdict="verified-after-ocr-fix",
     title="the camber thrust S_C in the wheel frame",
     blocks=(
         r"""$$\begin{aligned}""",
@@ -185,6 +189,7 @@ _K_T = ("The tyre's stiffnesses are one pair k_Tu, k_Tv (the text after (28): �
 
 EQ27 = Printed(
     number=27,
+    verdict="verified-after-ocr-fix",
     title="the tyre's lateral deformation Δ_u",
     blocks=(
         r"""$$\begin{aligned}""",
@@ -211,6 +216,7 @@ EQ27 = Printed(
 
 EQ28 = Printed(
     number=28,
+    verdict="verified-after-ocr-fix",
     title="the tyre's vertical deformation Δ_v",
     blocks=(
         r"""$$\begin{aligned}""",
@@ -241,6 +247,7 @@ EQ28 = Printed(
 
 EQ29 = Printed(
     number=29,
+    verdict="definition",
     title="the effective radius r_e",
     blocks=(
         r"""$$r_e = r - \mathcal{A}_v \quad (29)$$""",
@@ -259,6 +266,7 @@ _A_FOR_DELTA = "none: " + _A_NAMES + ""
 
 EQ30 = Printed(
     number=30,
+    verdict="verified-after-ocr-fix",
     title="the contact centre E' of the deformed tyre",
     blocks=(
         r"""$$\left. \begin{aligned}""",
@@ -296,6 +304,7 @@ _PSI_FOR_PHI = ("the OCR confuses φ (pitch), ϕ and ψ (roll) in this text: it 
 
 EQ31 = Printed(
     number=31,
+    verdict="verified-after-ocr-fix",
     title="the point of action E'' of N",
     blocks=(
         r"""$$\left. \begin{aligned}""",
@@ -325,6 +334,7 @@ EQ31 = Printed(
 
 EQ32 = Printed(
     number=32,
+    verdict="verified-after-ocr-fix",
     title="the point of action E''' of C and R",
     blocks=(
         r"""$$\left. \begin{aligned}""",
@@ -358,6 +368,7 @@ EQ32 = Printed(
 
 EQ33 = Printed(
     number=33,
+    verdict="erratum",
     title="the point of action E* of S_C",
     blocks=(
         r"""$$\left. \begin{aligned}""",
@@ -419,6 +430,7 @@ _PITCH_34_AT = r"\\cos \\alpha \\cos \\psi (?=\\(?:sin|cos) \\(?:theta_W|alpha_R
 
 EQ34 = Printed(
     number=34,
+    verdict="erratum",
     title="Newton's law for the wheel along x_r",
     blocks=(
         r"""$$\begin{aligned}""",
@@ -449,6 +461,7 @@ EQ34 = Printed(
 
 EQ35 = Printed(
     number=35,
+    verdict="verified-after-ocr-fix",
     title="Newton's law for the wheel along y_r",
     blocks=(
         r"""$$\begin{aligned}""",
@@ -476,6 +489,7 @@ EQ35 = Printed(
 
 EQ36 = Printed(
     number=36,
+    verdict="verified-after-ocr-fix",
     title="Newton's law for the wheel along z_r",
     blocks=(
         r"""$$\frac{W_W}{g} \left(\ddot{z}_k^*(r) + \frac{V_F^2}{\rho} \left[\left\{ u(l, r) \sin \alpha \sin \sigma \cos \varphi - \cos \sigma \sin \varphi \right\} \sin \theta_W \right. \right.$$""",
