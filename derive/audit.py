@@ -24,17 +24,12 @@ from derive import checks
 from derive.compare import TYPICAL, Domain, compare, compare_numeric, evaluate, measure, passed, typical_point
 from derive.equations import APPROXIMATION_VALUE, derivations
 from derive.model.sides import u
-from derive.paper import TRANSCRIPTION, VERDICTS, FixError, Lost, all_lost, all_records
+from derive.paper import TRANSCRIPTION, VERDICTS, FixError, Lost, all_lost, all_records  # noqa: F401 (VERDICTS: the report's order)
 from derive.paper.latex import LatexError, parse
-from derive.symbols import BY_NAME, SYMBOLS, sym
+from derive.symbols import BY_NAME, SYMBOLS, canonical_names, sym
 from derive.terms import term_table
 from derive.units import unit_of_text
 
-
-
-def canonical_names() -> dict[str, sympy.Symbol]:
-    """Canonical LaTeX spellings only: OCR spellings must be repaired by a named fix."""
-    return {s.latex: sym(s.name) for s in SYMBOLS}
 
 
 def latex_of(expr) -> str:

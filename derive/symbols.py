@@ -2006,3 +2006,9 @@ def latex_names() -> dict[str, sympy.Symbol]:
 
 
 latex_names()  # fail at import if two entries claim one spelling
+
+
+def canonical_names() -> dict:
+    """{canonical LaTeX spelling: symbol} of every symbol of the table: what the parser reads (an OCR spelling
+    must be repaired by a named fix first)."""
+    return {s.latex: sym(s.name) for s in SYMBOLS}

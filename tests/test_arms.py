@@ -247,7 +247,7 @@ def test_a_car_at_rest_compresses_its_spring_by_virtual_work(u, travel):
 
 
 def _printed(number):
-    from derive.audit import canonical_names
+    from derive.symbols import canonical_names
     from derive.paper import all_records
     from derive.paper.latex import parse
 

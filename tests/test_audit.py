@@ -39,7 +39,8 @@ def test_a_wrong_printed_form_is_caught():
     """Change one sign of a printed record: the audit must no longer verify it."""
     from dataclasses import replace
 
-    from derive.audit import audit_record, canonical_names
+    from derive.audit import audit_record
+    from derive.symbols import canonical_names
     from derive.equations import derivations
     from derive.paper import OcrFix, all_records
 
@@ -67,7 +68,8 @@ def test_an_erratum_needs_a_corrected_form_that_matches():
     erratum; a wrong corrected form leaves it undetermined."""
     from dataclasses import replace
 
-    from derive.audit import audit_record, canonical_names
+    from derive.audit import audit_record
+    from derive.symbols import canonical_names
     from derive.equations import derivations
     from derive.paper import Erratum, OcrFix, all_records
 
@@ -169,7 +171,8 @@ def test_a_reversed_tie_rod_is_caught():
     """(18) with H and I swapped in one direction cosine is no longer verified."""
     from dataclasses import replace
 
-    from derive.audit import audit_record, canonical_names
+    from derive.audit import audit_record
+    from derive.symbols import canonical_names
     from derive.equations import derivations
     from derive.paper import OcrFix, all_records
 
@@ -187,7 +190,8 @@ def test_what_the_text_gives_is_needed_and_shown(audit_records, number):
     the printed forms cannot be compared with the points' coordinates."""
     from dataclasses import replace
 
-    from derive.audit import audit_record, canonical_names
+    from derive.audit import audit_record
+    from derive.symbols import canonical_names
     from derive.equations import derivations
     from derive.paper import all_records
 
@@ -268,7 +272,7 @@ def test_closed_form_of_the_11_erratum_is_the_cross_term_times_1_minus_cos_eps(a
 
     import sympy
 
-    from derive.audit import canonical_names
+    from derive.symbols import canonical_names
     from derive.paper import all_records
     from derive.paper.latex import parse
     from derive.symbols import sym
@@ -392,7 +396,8 @@ def test_a_reading_within_the_papers_own_approximation_is_flagged(audit_records)
 
 
 def test_a_failing_cross_check_leaves_the_equation_undetermined_and_is_named():
-    from derive.audit import audit_record, canonical_names
+    from derive.audit import audit_record
+    from derive.symbols import canonical_names
     from derive.equations import derivations
     from derive.paper import all_records
 
@@ -456,7 +461,8 @@ def test_a_stated_approximation_keeps_the_verdict_of_the_comparison():
     """The same (67) with its approximation marked as one the paper states: verified, the size still recorded."""
     from dataclasses import replace
 
-    from derive.audit import audit_record, canonical_names
+    from derive.audit import audit_record
+    from derive.symbols import canonical_names
     from derive.equations import derivations
     from derive.paper import all_records
 

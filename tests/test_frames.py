@@ -88,7 +88,7 @@ def test_mirror_rule_detects_a_wrong_parity(monkeypatch):
 
 @pytest.fixture(scope="module")
 def printed_forms():
-    from derive.audit import canonical_names
+    from derive.symbols import canonical_names
     from derive.paper import all_records
     from derive.paper.latex import parse
 

@@ -110,7 +110,8 @@ def test_a_wrong_reconstruction_is_undetermined():
     (the reconstruction matched), but undetermined."""
     from dataclasses import replace
 
-    from derive.audit import audit_lost, canonical_names
+    from derive.audit import audit_lost
+    from derive.symbols import canonical_names
     from derive.equations import derivations
     from derive.paper import all_lost
 

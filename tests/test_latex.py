@@ -426,7 +426,7 @@ def test_matrix_relations_and_shape_errors():
 
 
 def test_an_ocr_spelling_is_refused_with_the_row_it_belongs_to():
-    from derive.audit import canonical_names
+    from derive.symbols import canonical_names
 
     with pytest.raises(LatexError, match="recorded OCR spelling of Delta_v: repair it with a named OcrFix"):
         parse(r"r - \mathcal{A}_v", canonical_names())

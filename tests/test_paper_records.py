@@ -1,7 +1,8 @@
 """The printed records are the paper's text verbatim, and every OCR fix is needed."""
 import pytest
 
-from derive.audit import canonical_names, run_audit
+from derive.audit import run_audit
+from derive.symbols import canonical_names
 from derive.paper import CATEGORIES, FixError, all_records
 
 RECORDS = all_records()
@@ -104,7 +105,8 @@ def test_an_alternative_reading_that_does_not_parse_is_refused_not_counted():
     never evidence."""
     from dataclasses import replace
 
-    from derive.audit import audit_record, canonical_names
+    from derive.audit import audit_record
+    from derive.symbols import canonical_names
     from derive.equations import derivations
 
     rec = next(r for r in RECORDS if r.number == 14)

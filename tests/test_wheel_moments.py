@@ -140,7 +140,8 @@ def test_37_to_39_are_shown_term_by_term(audit_records):
 def test_a_wrong_sign_in_a_printed_product_shows_in_the_term_table():
     """(37)'s N term with the sign of its second product flipped: the table marks that product's sign as not the
     derived moment's, and its summary check fails."""
-    from derive.audit import _parse_record, canonical_names, latex_of
+    from derive.audit import _parse_record, latex_of
+    from derive.symbols import canonical_names
     from derive.equations import derivations
     from derive.paper import all_records
     from derive.terms import term_table

@@ -65,6 +65,14 @@ def mirror(expr):
     return expr.xreplace(swap)
 
 
+COSINES = ("lambda", "mu", "nu")  # a direction's forms
+
+
+def vector(forms, keys="xyz"):
+    """The column of ``forms``' entries ``keys``: a point's components "xyz", or a direction's COSINES."""
+    return sympy.Matrix([forms[k] for k in keys])
+
+
 def free(expr):
     """The variables a check samples: every free symbol but the side sign (set per side)."""
     return sympy.sympify(expr).free_symbols - {u}

@@ -27,7 +27,7 @@ def _domains(d, *names):
 
 def _as_printed(number):
     """The printed forms of ``number`` as printed, parsed (the checks' ``printed`` holds an erratum's form corrected)."""
-    from derive.audit import canonical_names
+    from derive.symbols import canonical_names
     from derive.paper import all_records
     from derive.paper.latex import parse
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import sympy
 
-from derive.checks import cross_check, free, mirror
+from derive.checks import COSINES, cross_check, free, mirror, vector
 from derive.compare import Domain, compare
 from derive.model import frames, geometry, point
 from derive.symbols import sym
@@ -23,21 +23,17 @@ def printed_9_is_the_inclination_from_the_entry_of_printed_7(d, derived, printed
                    free(m), d.domains, seed=9)
 
 
-def _vector(d):
-    return sympy.Matrix([d.forms[k] for k in ("lambda", "mu", "nu")])
-
-
 @cross_check(10)
 def spindle_is_a_unit_vector_at_eps_from_the_kingpin(d, derived, printed):
     """(10): a unit vector at ε from the kingpin's downward direction, whatever α_K."""
-    s = _vector(d)
+    s = vector(d.forms, COSINES)
     return (compare("(10) the spindle is a unit vector", (s.T * s)[0], 1, free(s), seed=10)
             + compare("(10) its angle to -z_K is ε: -ν = cos ε", -s[2], sympy.cos(geometry.eps), free(s), seed=10))
 
 
 @cross_check(10)
 def spindle_components_are_even(d, derived, printed):
-    s = _vector(d)
+    s = vector(d.forms, COSINES)
     return compare("(10) mirror rule: the spindle's own-frame components are even", mirror(s), s, free(s), seed=10)
 
 
@@ -88,7 +84,7 @@ _ENDS = {18: ("h", "i", "HI"), 19: ("p", "q", "PQ")}
 
 @cross_check(18, 19)
 def direction_cosines_are_a_unit_vector(d, derived, printed):
-    v = _vector(d)
+    v = vector(d.forms, COSINES)
     return compare(f"({d.number}) the direction cosines of {_ENDS[d.number][2]} are a unit vector", (v.T * v)[0], 1,
                    free(v), d.domains, seed=d.number)
 
@@ -96,14 +92,14 @@ def direction_cosines_are_a_unit_vector(d, derived, printed):
 @cross_check(18, 19)
 def reversed_ends_give_the_opposite_direction(d, derived, printed):
     start, end, _ = _ENDS[d.number]
-    v = _vector(d)
+    v = vector(d.forms, COSINES)
     return compare(f"({d.number}) reversed ends give the opposite direction",
                    geometry.direction(point(end), point(start)), -v, free(v), d.domains, seed=d.number)
 
 
 @cross_check(18, 19)
 def direction_cosines_are_even(d, derived, printed):
-    v = _vector(d)
+    v = vector(d.forms, COSINES)
     return compare(f"({d.number}) mirror rule: the own-frame direction cosines are even", mirror(v), v, free(v),
                    d.domains, seed=d.number)
 
@@ -111,7 +107,7 @@ def direction_cosines_are_even(d, derived, printed):
 @cross_check(20)
 def the_spring_reaches_from_P_to_Q_along_19(d, derived, printed):
     ls = d.forms["value"]
-    return compare("(20) with (19): Q = P + l_S (λ_S, μ_S, ν_S)", point("p") + ls * _vector(derived[19]), point("q"),
+    return compare("(20) with (19): Q = P + l_S (λ_S, μ_S, ν_S)", point("p") + ls * vector(derived[19].forms, COSINES), point("q"),
                    free(ls), d.domains, seed=20)
 
 

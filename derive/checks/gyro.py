@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import sympy
 
-from derive.checks import cross_check, free, mirror
+from derive.checks import COSINES, cross_check, free, mirror, vector
 from derive.compare import Domain, compare, compare_numeric
 from derive.model import frames, geometry, gyro
 from derive.model.sides import u
@@ -20,7 +20,7 @@ _GAMMA = {sym("Gamma"): gyro.roll_gamma()}
 
 def _reconstructed(number):
     """The reconstructed forms of lost equation ``number`` (derive.paper.Lost), parsed."""
-    from derive.audit import canonical_names
+    from derive.symbols import canonical_names
     from derive.paper import all_lost
     from derive.paper.latex import parse
 
@@ -31,7 +31,7 @@ _TO_VEHICLE = sympy.diag(1, u, 1)  # own xyz -> the vehicle's right-handed axes 
 
 def _vector(forms):
     """(λ, μ, ν) of a direction's forms; (47) prints λ = 0, which is no form (nothing to sample)."""
-    return sympy.Matrix([forms.get("lambda", 0), forms["mu"], forms["nu"]])
+    return vector({"lambda": 0, **forms}, COSINES)
 
 
 _DIRECTIONS = {43: gyro.steer_gyro_direction, 48: gyro.roll_gyro_direction}

@@ -4,17 +4,13 @@ from __future__ import annotations
 
 import sympy
 
-from derive.checks import cross_check, free, mirror
+from derive.checks import cross_check, free, mirror, vector
 from derive.compare import compare
 from derive.model import point, wheel
 from derive.symbols import sym
 
 _FORCES = {23: (wheel.N, "N"), 24: (wheel.C, "C"), 25: (wheel.R, "R"), 26: (wheel.S_C, "S_C")}
 _STRAIGHT = dict.fromkeys(wheel.ROTATION_ANGLES, 0)  # straight rolling on a level road: every angle zero
-
-
-def _vector(forms):
-    return sympy.Matrix([forms[c] for c in "xyz"])
 
 
 def _merged(derived, *numbers):
@@ -28,7 +24,7 @@ def _merged(derived, *numbers):
 @cross_check(23, 24, 25, 26)
 def each_printed_force_has_its_magnitude_in_the_wheel_frame(d, derived, printed):
     """(7) is a rotation: the printed wheel-frame components of a road force have the force's magnitude."""
-    v, (force, name) = _vector(printed[d.number]), _FORCES[d.number]
+    v, (force, name) = vector(printed[d.number]), _FORCES[d.number]
     # as a ratio: the squares of kilonewtons are ~1e7 N^2, past the comparison's absolute tolerance at 30 digits
     return compare(f"({d.number}) printed |{name} in wheel axes|^2 / {name}^2 = 1", (v.T * v)[0] / force**2, 1, free(v),
                    d.domains, seed=d.number)
@@ -38,7 +34,7 @@ def each_printed_force_has_its_magnitude_in_the_wheel_frame(d, derived, printed)
 def wheel_frame_components_are_even(d, derived, printed):
     """The mirror rule of a vector (or point) output: its own-frame components are even (the mirrored
     state, u -> -u, gives the same components), as the symbol table says of N_x_r ... and the points."""
-    v = _vector(d.forms)
+    v = vector(d.forms)
     return compare(f"({d.number}) mirror rule: the own-frame components are even", mirror(v), v, free(v),
                    d.domains, seed=d.number)
 
@@ -97,7 +93,7 @@ def point_of_action_is_on_the_road_at_its_distance_from_E_prime(d, derived, prin
     carried by (7)), has the length d'', d''', d*, and points ahead (E'') or behind (E''', E*) along the
     travel θ_W (the ground heading α_R for E*)."""
     sign, dist, angle, name, dname = _OFFSETS[d.number]
-    offset = _vector(printed[d.number]) - point("e_p_r")
+    offset = vector(printed[d.number]) - point("e_p_r")
     normal = wheel.in_wheel_axes(sympy.Matrix([0, 0, 1]))
     along = wheel.in_wheel_axes(wheel.heading(angle))
     v = free(offset)
@@ -122,7 +118,7 @@ def each_force_pushes_its_physical_way_on_a_straight_rolling_wheel(d, derived, p
     want = sympy.Matrix(want[d.number])
     sense = {23: "up", 24: "to the vehicle's left", 25: "rearward", 26: "to the vehicle's left"}[d.number]
     ev = []
-    for what, v in (("printed", _vector(printed[d.number])), ("derived", _vector(d.forms))):
+    for what, v in (("printed", vector(printed[d.number])), ("derived", vector(d.forms))):
         v = v.xreplace(_STRAIGHT)
         ev += compare(f"({d.number}) {what}: a positive {name} on a straight-rolling wheel pushes it {sense}", v,
                       want, free(v), d.domains, seed=d.number)
@@ -144,7 +140,7 @@ def the_tyre_gives_way_along_the_force(d, derived, printed):
 @cross_check(30)
 def the_contact_centre_moves_along_the_wheel_axes(d, derived, printed):
     """At zero steer and camber the wheel frame is xyz: E' - E = (0, Δ_u, Δ_v), Δ_u outward, Δ_v up."""
-    v = (_vector(printed[30]) - point("e")).xreplace(_STRAIGHT)
+    v = (vector(printed[30]) - point("e")).xreplace(_STRAIGHT)
     return compare("(30) printed, zero steer and camber: E' - E = (0, Δ_u, Δ_v)", v,
                    sympy.Matrix([0, wheel.Delta_u, wheel.Delta_v]), free(v), d.domains, seed=30)
 

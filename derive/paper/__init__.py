@@ -438,26 +438,51 @@ def rewrite(*pairs: tuple[str, str]) -> Callable[[str], tuple[str, int]]:
     return transform
 
 
-def _join_display(text: str, pages: str, lines: tuple[str, str]) -> tuple[str, int]:
+def _join_display(text: str, pages: str | None, lines) -> tuple[str, int]:
     """One expression from an aligned display split over lines and blocks: the page breaks ``pages`` become
-    a line end, the line breaks ``lines`` (pattern, replacement) go, and the invisible delimiters
-    ``\\left.``, ``\\right.``; the line ends are kept, so that the report shows the repaired text line by line."""
-    text, n_pages = re.subn(pages, " \n ", text)
-    text, n_lines = re.subn(lines[0], lines[1], text)
+    a line end, the line breaks ``lines`` (pattern, replacement; or a transform ``text -> (text, n)``) go, and the
+    invisible delimiters ``\\left.``, ``\\right.``; the line ends are kept, so that the report shows the repaired
+    text line by line."""
+    n_pages = 0
+    if pages:
+        text, n_pages = re.subn(pages, " \n ", text)
+    text, n_lines = lines(text) if callable(lines) else re.subn(lines[0], lines[1], text)
     text, dots = re.subn(r"\\(?:left|right)\.", "", text)
     return text, n_pages + n_lines + dots
 
 
-def join_display(count: int, reason: str, *, pages: str, lines: tuple[str, str]) -> OcrFix:
-    """The layout fix "join-display" of a long aligned display (§4.1's (37)-(39), §4.3's (49)-(54)): each
-    record's text breaks its pages and lines its own way, given as the two patterns."""
-    return OcrFix(name="join-display", category="layout", count=count, reason=reason,
+def join_display(count: int, *, lines, pages: str | None = None) -> OcrFix:
+    """The layout fix "join-display": a display that breaks one expression over lines (and, at a page break,
+    blocks), each record's text breaking its lines and pages its own way, given as ``lines`` (a pattern and its
+    replacement, or a transform) and ``pages`` (a pattern)."""
+    return OcrFix(name="join-display", category="layout", count=count,
+                  reason="The display breaks one expression over several lines (and blocks, at a page break), with "
+                  "the alignment marks at each break and the invisible \\right. and \\left. LaTeX needs where a "
+                  "break falls inside a group: a layout of the page, not mathematics.  Joined, each form is one "
+                  "expression the parser reads.",
                   transform=functools.partial(_join_display, pages=pages, lines=lines),
-                  describe="page breaks, line breaks \\\\ and the invisible \\left. \\right. of the display removed",
+                  describe="page breaks, line breaks \\\\ with their alignment marks, and the invisible \\left. "
+                  "\\right. of the display removed",
                   alternative_reading="none: these are the display's breaks and the invisible delimiters LaTeX "
                   "needs at them; every line after the first begins with a sign or closes a group the line before "
-                  "opened, so read as an equation of its own none is one",
+                  "opened (it has no left side), so read as an equation of its own none is one",
                   transcription="layout")
+
+
+def display_rows(rows) -> tuple[tuple[str, ...], tuple[int, ...]]:
+    """(blocks, lines) of a display given as its (line, block) rows."""
+    return tuple(b for _, b in rows), tuple(n for n, _ in rows)
+
+
+def chi_for_lambda(count: int) -> OcrFix:
+    """The glyph fix "chi-for-lambda": χ printed for the kingpin inclination λ (§4's (43)-(54))."""
+    return OcrFix(name="chi-for-lambda", category="glyph", old=r"\chi", new=r"\lambda", count=count,
+                  reason="The OCR prints χ for the kingpin inclination λ throughout §4 (the symbol table's note on "
+                  "lam); the kingpin frame (6) is built from λ and θ_K alone.",
+                  alternative_reading="none: χ names nothing in the paper (no quantity is defined as χ, and none is "
+                  "a function of it); λ is the kingpin frame's inclination, the one angle of (6) beside θ_K, and the "
+                  "last line of (54) prints λ itself where the others print χ",
+                  transcription="spelling")
 
 
 def all_records() -> tuple[Printed, ...]:

@@ -7,7 +7,9 @@ numbers (which of them was which the text does not tell).
 """
 from __future__ import annotations
 
-from derive.paper import Lost, Notation, OcrFix, Printed
+import re
+
+from derive.paper import chi_for_lambda, join_display, Lost, Notation, OcrFix, Printed
 
 _NESTED = ("none: the component's subscript set as a subscript of the subscript ψ, a nesting that names nothing "
            "else (the text after the line names the components of H_ψ along ξ', ζ')")
@@ -22,23 +24,8 @@ def _running(c, count):
                     quote=_RUNNING_QUOTE, means=_RUNNING)
 
 
-_CHI = ("The OCR prints χ for the kingpin inclination λ throughout §4 (the symbol table's note on lam); "
-        "the kingpin frame (6) is built from λ and θ_K alone.")
-_CHI_NONE = ("none: χ names nothing in the paper (no quantity is defined as χ, and none is a function of it); λ is the kingpin frame's inclination, the one angle of (6) beside θ_K, and the last line of (54) prints λ itself where the others print χ")
-
-
-def _chi(count):
-    return OcrFix(name="chi-for-lambda", category="glyph", old=r"\chi", new=r"\lambda", count=count, reason=_CHI,
-                  alternative_reading=_CHI_NONE, transcription="spelling")
-
-
 def _join(count, old=r" \\ &\quad "):
-    return OcrFix(name="join-continued-lines", category="layout", old=old, new=" ", count=count,
-                  reason="A row of the aligned display is continued on the next line (the continuation starts "
-                  "with an operator or closes the group opened on the line before); the lines are one "
-                  "expression.",
-                  alternative_reading="none: a continuation line that starts with an operator has no left side, so "
-                  "read as a row of its own it is no equation", transcription="layout")
+    return join_display(count, lines=(re.escape(old), " "))
 
 
 EQ41 = Printed(
@@ -112,8 +99,8 @@ EQ43 = Printed(
         ("nu", r"\\nu_\{M_a\(T\)\} &= (.*?) \\end\{aligned\}"),
     ),
     fixes=(
-        _chi(6),
-        _join(1),
+        chi_for_lambda(6),
+        _join(2),
     ),
     notation=(_running("x", 2), _running("y", 2), _running("z", 1)),
     note="The wheel plane through K in x_K y_K z_K (from (10)), its intersection with the plane through K normal "
@@ -165,7 +152,7 @@ EQ47 = Printed(
         ("nu", r"\\nu_\{M\\phi\} &= (.*?) \\end\{aligned\}"),
         ("Gamma", r"\\Gamma = (.*?)\$\$"),
     ),
-    fixes=(_chi(6),),
+    fixes=(chi_for_lambda(6),),
     note="The surviving text before (47): M_ψ has the direction of the normal to the plane that holds the "
          "spindle line (its end J given with the spindle length l_K, lost but for '...ピンドル長)'), "
          "K(x_k, y_k, z_k) and U(0, y_k, z_k); KU is parallel to x.  M_ψ is printed M_ϕ.  The printed λ = 0 has "
@@ -186,7 +173,7 @@ EQ48 = Printed(
         ("nu", r"\\nu_\{M\\phi\(T\)\} &= (.*?) \\end\{aligned\}"),
         ("Gamma", r"\\Gamma = (.*?)\$\$"),
     ),
-    fixes=(_chi(9), _join(3, r" \right. \\ &\quad \left. ")),
+    fixes=(chi_for_lambda(9), _join(4, r" \right. \\ &\quad \left. ")),
     note="(47) carried into the wheel frame (printed (T)) by (4); Γ (the line after (48)) is |ζ' × x|^2, the "
          "square of the sine of the spindle's angle to x.  μ = 0 holds where y_r is the spindle, as in (43) (a cross-check).",
 )

@@ -8,7 +8,7 @@ blocks (page breaks: (49), (52), (54)); one layout fix joins them.
 """
 from __future__ import annotations
 
-from derive.paper import join_display, rewrite, Erratum, Notation, OcrFix, Printed
+from derive.paper import chi_for_lambda, display_rows, join_display, rewrite, Erratum, Notation, OcrFix, Printed
 
 _EQ49_LINES = (
     (657, r"""$$\begin{aligned} & -X_T \left\{ -u(l, r) \sin \alpha \sin \chi \sin \theta_K + \cos \alpha \cos \theta_K \right\} \\ & -Y_T \left\{ -u(l, r) \sin \alpha \cos \sigma \cos \theta_K - (\cos \alpha \cos \sigma \sin \chi + \sin \sigma \cos \chi) \sin \theta_K \right\} \\ & -Z_T \left\{ -u(l, r) \sin \alpha \sin \sigma \cos \theta_K - (\cos \alpha \sin \sigma \sin \chi - \cos \sigma \cos \chi) \sin \theta_K \right\} \\ & + X_L \left\{ \cos \theta_K \cos \phi_L \cos \theta_L - (\sin \chi \cos \phi_L \sin \theta_L - \cos \chi \sin \phi_L) \sin \theta_K \right\} \\ & + Y_L \left\{ (\sin \theta_{oa} \sin \phi_L \cos \theta_L - \cos \theta_{oa} \sin \theta_L) \cos \theta_K \right. \\ & \quad \left. - (\sin \theta_{oa} \sin \phi_L \sin \theta_L + \cos \theta_{oa} \cos \theta_L) \sin \chi \sin \theta_K - \cos \chi \sin \theta_K \sin \theta_{oa} \cos \phi_L \right\} \\ & + Z_L \left\{ -(\cos \theta_{oa} \sin \phi_L \cos \theta_L + \sin \theta_{oa} \sin \theta_L) \cos \theta_K \right. \\ & \quad \left. + (\cos \theta_{oa} \sin \phi_L \sin \theta_L - \sin \theta_{oa} \cos \theta_L) \sin \chi \sin \theta_K + \cos \chi \sin \theta_K \cos \theta_{oa} \cos \phi_L \right\} \\ & + X_V \left\{ \cos \theta_K \cos \phi_V \cos \theta_V - (\sin \chi \cos \phi_V \sin \theta_V - \cos \chi \sin \phi_V) \sin \theta_K \right\} \end{aligned}$$"""),
@@ -95,23 +95,8 @@ _EQ54_LINES = (
     (741, r"""$$+M_{Wz(r)} \left\{ u(l, r) (\cos \alpha \sin \sigma \sin \lambda - \cos \sigma \cos \lambda) \cos \theta_K - \sin \alpha \sin \sigma \sin \theta_K \right\} = 0 \quad (54)$$"""),
 )
 
-def _blocks(rows):
-    return tuple(b for _, b in rows), tuple(n for n, _ in rows)
-
-
 def _join(count):
-    return join_display(count, "The display is one equation over several lines (and blocks, at a page break): LaTeX needs an "
-                        "invisible \\left. or \\right. at each break inside a group; joined, they carry nothing.",
-                        pages=r" ?\\end\{aligned\}\$\$\n\$\$(?:\\begin\{aligned\})?", lines=(r" \\\\(?=\s)", ""))
-
-
-_CHI = ("χ printed for the kingpin inclination λ (symbol table: 134 times in (43)-(54)); χ is used for nothing "
-        "else, and the last line of (54) prints λ itself in the same place.")
-
-
-def _chi(count):
-    return OcrFix(name="kingpin-inclination-chi", category="glyph", old=r"\chi", new=r"\lambda", count=count,
-                  reason=_CHI, alternative_reading="none: χ names nothing in the paper (no quantity is defined as χ, and none is a function of it); λ is the kingpin frame's inclination, the one angle of (6) beside θ_K, and the last line of (54) prints λ itself where the others print χ", transcription="spelling")
+    return join_display(count, pages=r" ?\\end\{aligned\}\$\$\n\$\$(?:\\begin\{aligned\})?", lines=(r" \\\\(?=\s)", ""))
 
 
 def _spindle_force(c):
@@ -166,12 +151,12 @@ def _tag(number):
     return r"\\begin\{aligned\}(.*?) = 0 " + (r"\\tag\{%d\}" % number if number < 52 else r"\\quad \(%d\)" % number)
 
 
-_B49, _L49 = _blocks(_EQ49_LINES)
-_B50, _L50 = _blocks(_EQ50_LINES)
-_B51, _L51 = _blocks(_EQ51_LINES)
-_B52, _L52 = _blocks(_EQ52_LINES)
-_B53, _L53 = _blocks(_EQ53_LINES)
-_B54, _L54 = _blocks(_EQ54_LINES)
+_B49, _L49 = display_rows(_EQ49_LINES)
+_B50, _L50 = display_rows(_EQ50_LINES)
+_B51, _L51 = display_rows(_EQ51_LINES)
+_B52, _L52 = display_rows(_EQ52_LINES)
+_B53, _L53 = display_rows(_EQ53_LINES)
+_B54, _L54 = display_rows(_EQ54_LINES)
 
 _NO_EQUALS = OcrFix(
     name="balance-equals-zero", category="lost-text", old=r"\tag{51}", new=r"= 0 \tag{51}", count=1,
@@ -203,25 +188,25 @@ _FORCES = tuple(_spindle_force(c) for c in "XYZ")
 
 EQ49 = Printed(number=49, verdict="verified-after-ocr-fix", title="the forces on the kingpin part along x_K", blocks=_B49, lines=_L49,
                forms=(("lhs", _tag(49)),),
-               fixes=(_chi(17), *_FORCES, *_upper_all((1, 1, 6, 6)), _join(17)),
+               fixes=(chi_for_lambda(17), *_FORCES, *_upper_all((1, 1, 6, 6)), _join(17)),
                note=_FORCE_NOTE.format(axis="x_K"))
 EQ50 = Printed(number=50, verdict="verified-after-ocr-fix", title="the forces on the kingpin part along y_K", blocks=_B50, lines=_L50,
                forms=(("lhs", _tag(50)),),
-               fixes=(_chi(17), *_FORCES, *_upper_all((1, 1, 4, 3)), _join(6)),
+               fixes=(chi_for_lambda(17), *_FORCES, *_upper_all((1, 1, 4, 3)), _join(6)),
                note=_FORCE_NOTE.format(axis="y_K"))
 EQ51 = Printed(number=51, verdict="verified-after-ocr-fix", title="the forces on the kingpin part along z_K", blocks=_B51, lines=_L51,
                forms=(("lhs", _tag(51)),),
-               fixes=(_chi(17), *_FORCES, *_upper_all((1, 1, 6, 6)), _NO_EQUALS, _join(17)),
+               fixes=(chi_for_lambda(17), *_FORCES, *_upper_all((1, 1, 6, 6)), _NO_EQUALS, _join(17)),
                note=_FORCE_NOTE.format(axis="z_K") + "  Printed without '= 0' (a lost-text fix restores it).")
 EQ52 = Printed(number=52, verdict="erratum", title="the moments about the axis through A parallel to x_K", blocks=_B52, lines=_L52,
-               forms=(("lhs", _tag(52)),), fixes=(_chi(21), *_FORCES, _join(16)), notation=(KNUCKLE_ARM,),
+               forms=(("lhs", _tag(52)),), fixes=(chi_for_lambda(21), *_FORCES, _join(16)), notation=(KNUCKLE_ARM,),
                errata=(_X_R_LEVER,),
                note=_MOMENT_NOTE.format(axis="x_K") + _TEXT_NOTE)
 EQ53 = Printed(number=53, verdict="verified-after-ocr-fix", title="the moments about the axis through A parallel to y_K", blocks=_B53, lines=_L53,
-               forms=(("lhs", _tag(53)),), fixes=(_chi(21), *_FORCES, _join(21)), notation=(KNUCKLE_ARM,),
+               forms=(("lhs", _tag(53)),), fixes=(chi_for_lambda(21), *_FORCES, _join(21)), notation=(KNUCKLE_ARM,),
                note=_MOMENT_NOTE.format(axis="y_K") + _TEXT_NOTE)
 EQ54 = Printed(number=54, verdict="verified-after-ocr-fix", title="the moments about the axis through A parallel to z_K", blocks=_B54, lines=_L54,
-               forms=(("lhs", _tag(54)),), fixes=(_chi(11), _FORCES[0], _FORCES[2], _join(10)),
+               forms=(("lhs", _tag(54)),), fixes=(chi_for_lambda(11), _FORCES[0], _FORCES[2], _join(10)),
                note=_MOMENT_NOTE.format(axis="z_K") + "  No X_L, Y_L, Z_L, X_U, Y_U: A and B are on the axis.  No "
                "Y_r: Y_r acts along the wheel's axis y_r through K, which with the wheel on the spindle JK passes "
                "through J on the kingpin, so it has no moment about the kingpin; the print uses that, and the "

@@ -9,7 +9,7 @@ fix, applied after the named literal fixes.
 """
 from __future__ import annotations
 
-from derive.paper import join_display, rewrite, Erratum, OcrFix, Printed
+from derive.paper import display_rows, join_display, rewrite, Erratum, OcrFix, Printed
 
 _EQ37_LINES = (
     (475, r"""$$\begin{aligned}"""),
@@ -116,14 +116,8 @@ _EQ40_LINES = (
 )
 
 
-def _blocks(rows):
-    return tuple(b for _, b in rows), tuple(n for n, _ in rows)
-
-
 def _join(count):
-    return join_display(count, "The display is one equation set over many lines (and a page break): LaTeX needs an "
-                        "invisible \\left. or \\right. at each break inside a group; joined, they carry nothing.",
-                        pages=r"\\end\{aligned\}\$\$\n\$\$\\begin\{aligned\}", lines=(r" ?\\\\\n", " \n"))
+    return join_display(count, pages=r"\\end\{aligned\}\$\$\n\$\$\\begin\{aligned\}", lines=(r" ?\\\\\n", " \n"))
 
 
 _DELTA_U = ("Δ_u, the tyre's lateral deformation (27), is printed '\\Delta u' (the subscript's underscore lost; "
@@ -164,10 +158,10 @@ def _term_forms(number, spindle):
             (rest, r"\+ ((?:u\(l, r\) M|M_\\alpha \\mu).*?) \\tag\{" + str(number) + r"\}"))
 
 
-_B37, _L37 = _blocks(_EQ37_LINES)
-_B38, _L38 = _blocks(_EQ38_LINES)
-_B39, _L39 = _blocks(_EQ39_LINES)
-_B40, _L40 = _blocks(_EQ40_LINES)
+_B37, _L37 = display_rows(_EQ37_LINES)
+_B38, _L38 = display_rows(_EQ38_LINES)
+_B39, _L39 = display_rows(_EQ39_LINES)
+_B40, _L40 = display_rows(_EQ40_LINES)
 
 _ANGLE = ("The left side's angular acceleration about the stationary axis through K parallel to {axis}: φ̈*_{a} "
           "(the text after (39) names the angles φ*_x, φ*_y, φ*_z); the OCR printed ψ for φ and damaged its "

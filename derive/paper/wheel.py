@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 
-from derive.paper import Erratum, OcrFix, Printed, rewrite
+from derive.paper import join_display, Erratum, OcrFix, Printed, rewrite
 
 # A line break inside one expression: any \right. before it, the break (or the display break of (36)),
 # then the alignment marks, and the next line's \left. marks around the sign or = it continues with.
@@ -39,15 +39,8 @@ def _rejoin(text: str) -> tuple[str, int]:
 
 
 def rejoin(count: int) -> OcrFix:
-    return OcrFix(name="rejoin-continuation-lines", category="layout", transform=_rejoin, count=count,
-                  describe="each continuation line joined to the one before: the \\right. ... \\left. pair "
-                  "and the alignment marks at the break removed, the sign kept",
-                  reason="The display breaks one expression over several lines, closing each open bracket with "
-                  "\\right. at a line's end and reopening it with \\left. on the next; a layout of the page, "
-                  "not mathematics.  Joined, each form is one expression the parser reads.",
-                  alternative_reading="none: a continuation line begins with the sign that joins it to the line "
-                  "before and has no left side, so read as a row of its own it is no equation",
-                  transcription="layout")
+    """join_display, each continuation line joined to the one before (a break before a new row kept)."""
+    return join_display(count, lines=_rejoin)
 
 
 def _transform(pattern: str, repl: str):
@@ -326,7 +319,7 @@ EQ31 = Printed(
                "derivation", label_as=32),
         OcrFix(name="contact-centre-E-prime-right-side", category="subscript", old="'_{e''(r)}", new="'_{e(r)}",
                count=3, reason=_E_PRIME_RHS, alternative="_e", alternative_reading=_E_PRIME_XYZ),
-        rejoin(2),
+        rejoin(3),
     ),
     note="E'' = E' + d'' t_W: d'' ahead of E' along the contact centre's travel θ_W (N acts ahead of the "
          "contact centre).  The text after (33) says d'', d''', d* are measured from E; (31)-(33) add them to E'.",
@@ -360,7 +353,7 @@ EQ32 = Printed(
                reason=_E_PRIME_RHS + "  (32) prints the right-hand side exactly like the left.",
                alternative_transform=_transform(r"(?<== )([xyz])'_\{e'''\}\(r\)", r"\1_e"),
                alternative_reading=_E_PRIME_XYZ),
-        rejoin(2),
+        rejoin(3),
     ),
     note="E''' = E' - d''' t_W: d''' behind E' along the travel (the pneumatic trail; C and R act there, as "
          "(37)-(39) use).",
@@ -393,7 +386,7 @@ EQ33 = Printed(
                reason="E' in the wheel frame, x'_{e(r)} as in (31), (32): the prime printed after the subscript and "
                "(r) outside it.",
                alternative_transform=_transform(r"([xyz])_e'\(r\) ", r"\1_e "), alternative_reading=_E_PRIME_XYZ),
-        rejoin(2),
+        rejoin(3),
     ),
     errata=(
         Erratum(form="x", correction=rewrite((r"\cos \alpha \cos \psi \cos \alpha_R",
