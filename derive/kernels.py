@@ -266,7 +266,7 @@ INTERNAL = {"loads_system": "the linear system member_loads solves, [A | rhs] of
 def _registered_specs():
     """The kernels the model functions register (``kernel=`` of ``derive.model.equation``), in the order of the
     equation that registers each: it is the first the kernel implements, then ``also`` (by default the function's
-    other registered equations, in number order)."""
+    other registered equations, in number order); or ``cites``, all of them in the order given."""
     regs = registered()
     for r in regs.values():
         if r.kernel is None:
