@@ -265,26 +265,20 @@ INTERNAL = {"loads_system": "the linear system member_loads solves, [A | rhs] of
 
 def _registered_specs():
     """The kernels the model functions register (``kernel=`` of ``derive.model.equation``), in the order of the
-    equation that registers each: it is the first the kernel implements, then ``also`` (by default the function's
-    other registered equations, in number order); or ``cites``, all of them in the order given."""
+    equation that registers each; it cites that equation, then the function's other registered equations in
+    number order, or ``cites``: those and any other equation it implements, in the order given."""
     regs = registered()
     for r in regs.values():
         if r.kernel is None:
             continue
         options = dict(r.kernel)
         own = tuple(n for n, o in regs.items() if o.model is r.model and n != r.number)
-        if "cites" in options:  # the equations it cites, in the order given (the one registering it among them)
-            cites = tuple(options.pop("cites"))
-            if r.number not in cites or not set(own) <= set(cites) or "also" in options:
-                raise ValueError(f"kernel {r.model.__name__} of ({r.number}): cites={cites} must name ({r.number}) "
-                                 f"and the function's other registered equations {own} (and no also=)")
-            yield kernel(r.model, *cites, **options)
-            continue
-        also = tuple(options.pop("also", own))
-        if not set(own) <= set(also) or r.number in also:
-            raise ValueError(f"kernel {r.model.__name__} of ({r.number}): also={also} must name the function's other "
-                             f"registered equations {own}, and not ({r.number}) itself")
-        yield kernel(r.model, r.number, *also, **options)
+        # the equations it cites, in this order: by default the registering one, then the function's others
+        cites = tuple(options.pop("cites", (r.number, *own)))
+        if not {r.number, *own} <= set(cites) or len(set(cites)) != len(cites):
+            raise ValueError(f"kernel {r.model.__name__} of ({r.number}): cites={cites} must name ({r.number}) and "
+                             f"the function's other registered equations {own} (and may name others), each once")
+        yield kernel(r.model, *cites, **options)
 
 
 def _unique(specs):

@@ -229,3 +229,25 @@ def test_a_registration_is_refused_where_it_is_wrong():
     graph.check_placed({"L_s": (19, 20, 21)})
     with pytest.raises(ValueError, match=r"'L_S': \(21,\)"):
         graph.check_placed({"L_S": (21,)})
+
+
+def test_a_kernel_cites_exactly_its_functions_equations(monkeypatch):
+    """A kernel of several equations cites each of its function's registrations once: by default the one
+    carrying kernel= first, cites= in another order and with others it implements (roll_gyro_moment cites
+    (44), registered on another function); one of its own left out, or one twice, is refused."""
+    from derive import kernels
+    from derive.model import Registration, gyro
+
+    def specs(cites):
+        kernel = {} if cites is None else {"cites": cites}
+        regs = {44: Registration(44, gyro.roll_gyro_moment, "", "M_p", {}, None, ""),
+                46: Registration(46, gyro.roll_gyro_moment, "", "M_p", {}, kernel, "")}
+        monkeypatch.setattr(kernels, "registered", lambda: regs)
+        return [s.equations for s in kernels._registered_specs()]
+
+    assert specs(None) == [(46, 44)]
+    assert specs((44, 46)) == [(44, 46)]
+    assert specs((45, 44, 46)) == [(45, 44, 46)]
+    for bad in ((46,), (44,), (46, 46, 44)):
+        with pytest.raises(ValueError, match="must name"):
+            specs(bad)

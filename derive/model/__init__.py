@@ -104,7 +104,7 @@ def symbolic(fn):
 # What @equation says of the derivation beyond its function (derive.equations.Derivation's fields, and
 # ``any_angle``), and of the kernel (derive.kernels.kernel's options, and ``also``).
 DERIVATION_OPTIONS = ("forms", "sample", "definition", "quantity", "approximations", "given", "terms", "any_angle")
-KERNEL_OPTIONS = ("also", "cites", "name", "note", "rename", "notes", "any_angle", "widen")
+KERNEL_OPTIONS = ("cites", "name", "note", "rename", "notes", "any_angle", "widen")
 
 
 class Registration:

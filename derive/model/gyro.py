@@ -113,7 +113,7 @@ def steer_gyro_magnitude(alpha_K_dot_xi, alpha_K_dot_zeta, H_a_xi, H_a_zeta, u) 
 
 @equation(42, "-u (α̇_K × H_α) on η, α̇_K along the kingpin, the spin u ω along the spindle at ε, H_α from J_W, J'_W",
           block="M_a", forms=lambda: {"value": steer_gyro_moment(), **steer_components()}, quantity="M_a",
-          kernel={"also": (41,), "note": "the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it (the "
+          kernel={"cites": (42, 41), "note": "the gyroscopic reaction -Ω × H on the wheel, as (37)-(39) add it (the "
                   "spindle supplies its negative), positive forward along η (43); ≈ J_W ω α̇_K sin ε for α̇_K ≪ ω"})
 @symbolic
 def steer_gyro_moment(J_W, J_W_p, omega, alpha_K_dot, eps, u) -> "M_a":
@@ -260,7 +260,7 @@ def roll_gyro_direction_body(lam, theta_K, eps, alpha_K, u) -> "lambda_Mpsi, mu_
 
 @equation(48, "η' of (47) through (4); μ where α, σ are those α_K gives; Γ = |ζ' × x|^2", block="M_p",
           forms=lambda: {**_cosines(roll_gyro_direction(), "lambda", "nu"), "Gamma": roll_gamma()},
-          kernel={"also": (47,), "note": "unit; μ = 0 where α, σ are the steer and camber α_K gives"})
+          kernel={"cites": (48, 47), "note": "unit; μ = 0 where α, σ are the steer and camber α_K gives"})
 @symbolic
 def roll_gyro_direction(alpha, sigma, lam, theta_K, eps, alpha_K, u) -> "lambda_Mpsi_r, mu_Mpsi_r, nu_Mpsi_r":
     """Direction cosines of the roll gyroscopic moment M_ψ in the wheel frame x_r y_r z_r.
