@@ -36,7 +36,7 @@ def test_loads_sweep_over_travel_and_lateral_force_on_the_sedan(tmp_path):
     checked = 0
     for col, column in cli.LOAD_COLUMNS.items():
         value = column.value
-        if not isinstance(value, (cli.Field, cli.Magnitude)) or value.of != "loads":
+        if not isinstance(value, (cli.Field, cli.Magnitude)) or value.of != "loads" or value.kind != "g":
             continue
         want = np.linalg.norm(ld[value.name]) if isinstance(value, cli.Magnitude) else float(ld[value.name])
         assert float(r[col]) == pytest.approx(want, rel=1e-9, abs=1e-9), col

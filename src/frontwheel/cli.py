@@ -84,16 +84,19 @@ class Block:
 
 @dataclass(frozen=True)
 class Field:
-    """A field of the closure's result or the loads' (``of``), times ``factor`` (1e3 for mm, DEG for degrees)."""
-
-    kind = "g"
+    """A field of the closure's result or the loads' (``of``), times ``factor`` (1e3 for mm, DEG for degrees);
+    with ``kind="d"`` a whole number (a count, or a flag as 1 or 0), as it is."""
 
     name: str
     factor: float = 1.0
     of: str = "closure"
+    kind: str = "g"
 
     def values(self, block):
-        return np.asarray(block.result(self.of)[self.name], dtype=np.float64) * self.factor
+        value = block.result(self.of)[self.name]
+        if self.kind == "d":
+            return np.asarray(value, dtype=np.int64)
+        return np.asarray(value, dtype=np.float64) * self.factor
 
 
 @dataclass(frozen=True)
@@ -161,32 +164,6 @@ class Side:
 
 
 @dataclass(frozen=True)
-class Flag:
-    """A boolean field of the closure's result or the loads' (``of``), as 1 or 0."""
-
-    kind = "d"
-
-    name: str
-    of: str = "closure"
-
-    def values(self, block):
-        return np.asarray(block.result(self.of)[self.name], dtype=bool)
-
-
-@dataclass(frozen=True)
-class Count:
-    """A whole-number field of the closure's result or the loads' (``of``)."""
-
-    kind = "d"
-
-    name: str
-    of: str = "loads"
-
-    def values(self, block):
-        return np.asarray(block.result(self.of)[self.name], dtype=np.int64)
-
-
-@dataclass(frozen=True)
 class Reason:
     """Why a state is not ok: the closure's reason where it did not assemble, else the loads' (if any)."""
 
@@ -204,7 +181,7 @@ class Reason:
 class Column:
     unit: str
     doc: str  # what it is and its sign
-    value: object  # how it comes from a block: Field, Magnitude, Input, Travel, Rack, Side, Flag, Count or Reason
+    value: object  # how it comes from a block: Field, Magnitude, Input, Travel, Rack, Side or Reason
     only: str | None = None  # written only for a Pitman linkage ("pitman") or with --ball-joint ("ball_joint")
 
     def written(self, pitman: bool, ball_joint: bool) -> bool:
@@ -252,7 +229,7 @@ COLUMNS = {
                                     Field("toe_in_gain", DEG)),
     "theta_oa_deg": Column("deg", "lower arm angle θ_oa (2), (16)", Field("theta_oa", DEG)),
     "theta_bc_deg": Column("deg", "upper arm angle θ_bc (3), (17)", Field("theta_bc", DEG)),
-    "ok": Column("", "1 if the state assembled, 0 if not (its other values are then empty)", Flag("ok")),
+    "ok": Column("", "1 if the state assembled, 0 if not (its other values are then empty)", Field("ok", kind="d")),
     "reason": Column("", "why not, with the offending constraint's value; empty if ok", Reason()),
 }
 CHUNK = 1 << 16  # states solved at a time
@@ -294,9 +271,9 @@ LOAD_COLUMNS = {
     "lower_pivot_N": Column("N", "magnitude of the force at the lower arm's pivot axis", Magnitude("lower_pivot")),
     "upper_pivot_N": Column("N", "magnitude of the force at the upper arm's pivot axis", Magnitude("upper_pivot")),
     "rank": Column("", "rank of the 15 x 15 system of (49)-(62) at the state (15: every member force determined)",
-                   Count("rank")),
+                   Field("rank", of="loads", kind="d")),
     "ok": Column("", "1 if the state assembled and every member force is determined, 0 if not (the undetermined "
-                 "values are then empty)", Flag("ok", of="loads")),
+                 "values are then empty)", Field("ok", of="loads", kind="d")),
     "reason": Column("", "why not; empty if ok", Reason()),
 }
 
