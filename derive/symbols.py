@@ -1800,6 +1800,92 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "|OP|, squared; 0 where the spring's line meets that axis (derive/model/loads.py).",
         "1", "even", "project", (),
     ),
+    # ------------------------------------------------------------------
+    # Not in the paper: the motion of one wheel system (derive/model/eom.py, docs/motion.md): its
+    # coordinates, their rates, the road under it, and what the equations of motion give
+    # ------------------------------------------------------------------
+    PaperSymbol(
+        "theta_oa_dot", r"\dot{\theta}_{oa}",
+        "Rate of the lower arm's angle θ_oa (2) about its axis x_L.", "rad/s", "even", "project", (),
+    ),
+    PaperSymbol(
+        "theta_bc_dot", r"\dot{\theta}_{bc}",
+        "Rate of the upper arm's angle θ_bc (3) about its axis x_U.", "rad/s", "even", "project", (),
+    ),
+    PaperSymbol(
+        "theta_oa_dd", r"\ddot{\theta}_{oa}", "Angular acceleration of the lower arm, d²θ_oa/dt².", "rad/s^2",
+        "even", "project", (),
+    ),
+    PaperSymbol(
+        "theta_bc_dd", r"\ddot{\theta}_{bc}", "Angular acceleration of the upper arm, d²θ_bc/dt².", "rad/s^2",
+        "even", "project", (),
+    ),
+    PaperSymbol(
+        "alpha_K_dd", r"\ddot{\alpha}_K", "Angular acceleration of the kingpin rotation angle, d²α_K/dt².",
+        "rad/s^2", "odd", "project", (),
+        note="Odd like α_K (10): one physical sense on both wheels.",
+    ),
+    PaperSymbol(
+        "z_k_dot", r"\dot{z}_k",
+        "Rate of the wheel centre's height z_k (xyz): the wheel-travel coordinate's velocity, + = bump.", "m/s",
+        "even", "project", (),
+    ),
+    PaperSymbol(
+        "z_k_dd", r"\ddot{z}_k", "Acceleration of the wheel centre's height z_k (xyz), + = upward.", "m/s^2",
+        "even", "project", (),
+    ),
+    PaperSymbol(
+        "phi_W", r"\varphi_W",
+        "Spin angle of the wheel on its bearing: its rotation relative to the upright about the spindle's "
+        "outward unit vector s, right-handed in space (the sense of φ*_y of (40)).", "rad", "odd", "project", (),
+        note="The wheel's own freedom of the equations of motion; it is cyclic (nothing depends on it), so only its "
+             "rates enter.  With the upright at rest φ̇_W = φ̇*_y = u ω (40).",
+    ),
+    PaperSymbol(
+        "phi_W_dot", r"\dot{\varphi}_W", "Spin rate of the wheel on its bearing, relative to the upright (phi_W).",
+        "rad/s", "odd", "project", (),
+    ),
+    PaperSymbol(
+        "phi_W_dd", r"\ddot{\varphi}_W", "Spin acceleration of the wheel on its bearing, relative to the upright.",
+        "rad/s^2", "odd", "project", (),
+    ),
+    PaperSymbol(
+        "z_road", r"z_{road}",
+        "Height (xyz z) of the road under the wheel's contact centre E: the road input of the motion.", "m",
+        "even", "project", (),
+    ),
+    PaperSymbol(
+        "z_road_dot", r"\dot{z}_{road}", "Rate of the road's height under the contact centre (z_road).", "m/s",
+        "even", "project", (),
+    ),
+    PaperSymbol(
+        "c_Tv", r"c_{Tv}",
+        "Vertical damping coefficient of the tyre, on the rate of its radial deflection (the motion's tyre: "
+        "N = max(0, k_Tv Δ_v + c_Tv Δ̇_v); 0 by default, as the MuJoCo reference has it).", "N s/m", "even",
+        "project", (),
+    ),
+    PaperSymbol(
+        "M_zz", r"M_{zz}",
+        "Mass matrix of the wheel system's motion, travel row and column: the wheel's mass and inertia seen "
+        "at the wheel centre's height (derive/model/eom.py).", "kg", "even", "project", (),
+    ),
+    PaperSymbol(
+        "M_zphi", r"M_{z\varphi}",
+        "Mass matrix of the wheel system's motion, travel row, spin column: J_W times the upright's spin-axis "
+        "angular velocity per unit travel rate.", "kg m", "odd", "project", (),
+    ),
+    PaperSymbol(
+        "f_z", r"f_z",
+        "Forcing of the travel equation of motion, M_zz z̈_k + M_zφ φ̈_W = f_z: the spring, damper, tyre and "
+        "gravity's generalised force less the velocity-product (centripetal, gyroscopic) terms.", "N", "even",
+        "project", (),
+    ),
+    PaperSymbol(
+        "f_phi", r"f_{\varphi}",
+        "Forcing of the spin equation of motion, M_zφ z̈_k + J_W φ̈_W = f_φ: the velocity-product terms of the "
+        "spin balance (38) (no road moment about the spin axis without slip or rolling resistance).", "N m",
+        "odd", "project", (),
+    ),
 )
 
 

@@ -1,0 +1,215 @@
+"""The equations of motion of one wheel system, steering held, body fixed: M(q) q̈ = f(q, q̇, road), two ways.
+
+The freedoms are the linkage's one (the wheel travel: the wheel centre's height z_k in xyz, the closure's own
+travel input) and the wheel's spin φ_W on its bearing (about the spindle's outward unit vector s, right-handed in
+space).  The closure (``derive.model.closure``) holds the paper's three angles x = (θ_oa, θ_bc, α_K) to the travel
+through its residual r(x, z_k) = (z_K - z_k, |AB| - l_B, |HI| - l_I): the dependent rates and accelerations are
+
+    J ẋ = e_1 ż_k,   J ẍ = e_1 z̈_k - (∂(J ẋ)/∂x) ẋ      (J = ∂r/∂x, the closure's Jacobian; e_1 = (1, 0, 0))
+
+so ẋ = G ż_k with G = J⁻¹ e_1, and ẍ = G z̈_k + h with h = -J⁻¹ (∂(J ẋ)/∂x) ẋ.  This module builds J, its time
+derivative's product (∂(J ẋ)/∂x) ẋ and everything else as SymPy expressions of x, ẋ (and ẍ, φ̇_W, φ̈_W); the two
+3 × 3 solves are left to the caller (NumPy here; Cramer's rule, as ``closure.newton_step``, in a kernel).
+
+The wheel is the only body with mass (W_W/g, J_W about the spindle, J'_W about a diameter, (34)-(39)); the
+kingpin part and the arms are massless (§4.3, §4.4).  The loads on the wheel: gravity -W_W z at K; the spindle's
+force and moment (the unknowns X_r, Y_r, Z_r, M_Wx_r, M_Wz_r of (34)-(39)); the road's normal force
+N = max(0, k_Tv Δ_v + c_Tv Δ̇_v) along z at the contact centre E (one tyre radius below K in the wheel plane),
+Δ_v = z_road - z_E the tyre's radial deflection (28) over the road's height under E.  The spring and damper act
+between P (on the lower arm) and Q (on the body) along PQ (19): F_S = k_S (l_S(0) - l_S) - c_S l̇_S, compression
+positive ((66), with the damper on the same line).  No slip angle: no side force, no rolling resistance (N has no
+moment about the spin axis: E - K lies in the plane of s and z).
+
+Way 1, the paper's balances (``wheel_balance``): the wheel's Newton-Euler equations, (34)-(36) for the
+translation, m a_K = gravity + N z + F_spindle, and (37)-(39) for the rotation about K, dH/dt = (E - K) × N z +
+M_spindle, with the exact rate of the angular momentum H = J'_W Ω + (J_W - J'_W)(s·Ω) s (Ω = the upright's angular
+velocity + φ̇_W s; the paper's gyroscopic moments (41)-(48) are the part of dH/dt its (37)-(39) write apart).
+Their spin component, s · M_spindle = 0 (the free bearing: (38)), is the spin equation; the rest is the spindle's
+load on the massless linkage, whose balances (49)-(62) (``derive.model.loads``, the member-load system) ask a
+spring force F_S of it, and (66) says what the spring gives: F_S(balances) = k_S δ + c_S δ̇ is the travel
+equation.  Both are linear in (z̈_k, φ̈_W).
+
+Way 2, Lagrange (``lagrangian``): T = ½ (W_W/g) |v_K|² + ½ Ωᵀ I_W Ω, V = ½ k_S (l_S - l_S(0))² + ½ k_Tv Δ_v² (in
+contact) + W_W z_K, the Rayleigh function D = ½ c_S l̇_S² + ½ c_Tv Δ̇_v², in the redundant coordinates x and φ_W;
+Lagrange's equations there, E_x = d/dt ∂T/∂ẋ - ∂T/∂x + ∂V/∂x + ∂D/∂ẋ, hold up to the constraint forces (∂r/∂x)ᵀ λ
+of the kingpin's and the tie rod's lengths; projected on the mechanism's direction G (which those constraints'
+rows of J annihilate) they are Lagrange's equation of the travel coordinate, Gᵀ E_x = 0, exactly (the constraints
+are holonomic and x(z_k) has ∂x/∂z_k = G).
+
+Every function takes ``values``: a tuple of (symbol, number) pairs substituted before anything is differentiated
+(one corner's geometry and parameters, for development checks in NumPy); () keeps every symbol.  Only the left
+corner (u = +1) is built here.
+"""
+from __future__ import annotations
+
+import functools
+
+import sympy
+
+from derive.model import closure, frames
+from derive.model.geometry import distance, point
+from derive.symbols import sym
+
+X = closure.UNKNOWNS                                                           # θ_oa, θ_bc, α_K
+XD = (sym("theta_oa_dot"), sym("theta_bc_dot"), sym("alpha_K_dot"))
+XDD = (sym("theta_oa_dd"), sym("theta_bc_dd"), sym("alpha_K_dd"))
+PHI_D, PHI_DD = sym("phi_W_dot"), sym("phi_W_dd")
+Z_K, Z_ROAD, Z_ROAD_D = sym("z_k"), sym("z_road"), sym("z_road_dot")
+W_W, G_ACC, J_W, J_W_P = sym("W_W"), sym("g"), sym("J_W"), sym("J_W_p")
+K_S, C_S, L_S0, K_T, C_T = sym("k_S"), sym("c_S"), sym("l_s0"), sym("k_Tv"), sym("c_Tv")
+Z_HAT = sympy.Matrix([0, 0, 1])
+
+
+def dt(expr):
+    """The total time derivative of an expression of x, ẋ, φ̇_W and the road's height: ∂/∂x ẋ + ∂/∂ẋ ẍ
+    + ∂/∂φ̇_W φ̈_W + ∂/∂z_road ż_road (the spin angle itself enters nothing)."""
+    pairs = [*zip(X, XD), *zip(XD, XDD), (PHI_D, PHI_DD), (Z_ROAD, Z_ROAD_D)]
+    if isinstance(expr, sympy.MatrixBase):
+        return expr.applyfunc(dt)
+    return sum((sympy.diff(expr, a) * b for a, b in pairs if expr.has(a)), sympy.S.Zero)
+
+
+def _vee(m):
+    """The axial vector of a skew-symmetric 3 × 3 matrix."""
+    return sympy.Matrix([m[2, 1], m[0, 2], m[1, 0]])
+
+
+# --- the primitives: the few functions of x the motion is made of --------------------------------------------------
+#
+# The derivations below are written in undefined functions of x (``PRIMITIVES``): the upright's rotation R(x)
+# (upright -> body, its columns the upright's axes in xyz), the lower ball joint A(θ_oa) and the spring's length
+# l_S(θ_oa) (P is fixed in the lower arm, Q in the body).  Everything the wheel needs follows from them and
+# constants of the upright: K = A + R k_u, s = R s_u (closure.upright_points), E = K + r (s_z s - z)/√(1 - s_z²)
+# (closure.wheel_points).  So the balances and the Lagrangian are small expressions in the primitives and their
+# first and second derivatives, which ``primitive_values`` gives from the closure's own expressions.
+
+R_FN = sympy.Matrix(3, 3, lambda i, j: sympy.Function(f"R{i}{j}", real=True)(*X))
+A_FN = sympy.Matrix([sympy.Function(f"A{c}", real=True)(X[0]) for c in "xyz"])
+LS_FN = sympy.Function("l_S", real=True)(X[0])
+PRIMITIVES = (*R_FN, *A_FN, LS_FN)
+
+
+def upright_constants():
+    """(k_u, s_u): the wheel centre K - A and the spindle s in the upright's own axes (closure.upright_points)."""
+    eps, l_J, l_K, d_JK = sym("eps"), sym("l_J"), sym("l_K"), sym("d_JK")
+    return (sympy.Matrix([d_JK, l_K * sympy.sin(eps), l_J - l_K * sympy.cos(eps)]),
+            sympy.Matrix([0, sympy.sin(eps), -sympy.cos(eps)]))
+
+
+def wheel_kinematics():
+    """K, s, E, the wheel's angular velocity Ω = ω_u + φ̇_W s (ω_u the axial vector of Ṙ Rᵀ) and v_K, in xyz, in the
+    primitives."""
+    k_u, s_u = upright_constants()
+    k = A_FN + R_FN * k_u
+    s = R_FN * s_u
+    e = k + sym("r") * (s[2] * s - Z_HAT) / sympy.sqrt(1 - s[2] ** 2)
+    omega = _vee(dt(R_FN) * R_FN.T) + PHI_D * s
+    return dict(K=k, s=s, E=e, omega=omega, v_K=dt(k))
+
+
+def _inertia(s):
+    """The wheel's inertia tensor in xyz: J_W about its spindle s, J'_W about every diameter."""
+    return J_W_P * sympy.eye(3) + (J_W - J_W_P) * s * s.T
+
+
+def tyre_deflection():
+    """(Δ_v, Δ̇_v): the tyre's radial deflection z_road - z_E [m] and its rate."""
+    d = Z_ROAD - wheel_kinematics()["E"][2]
+    return d, dt(d)
+
+
+def spring():
+    """(F_S, l_S, l̇_S): the spring-damper's force along PQ, compression positive ((66), the damper on the same line
+    (19)): k_S (l_S(0) - l_S) - c_S l̇_S [N], its length [m] and rate [m/s]."""
+    return K_S * (L_S0 - LS_FN) - C_S * dt(LS_FN), LS_FN, dt(LS_FN)
+
+
+def energy():
+    """(T, V, V_T): the wheel's kinetic energy, the potential of the spring and gravity, and the tyre's in contact,
+    ½ k_Tv Δ_v² [J] (the caller drops it off the road)."""
+    w = wheel_kinematics()
+    t = (W_W / G_ACC) * (w["v_K"].T * w["v_K"])[0] / 2 + (w["omega"].T * _inertia(w["s"]) * w["omega"])[0] / 2
+    d_v, _ = tyre_deflection()
+    return t, K_S * (LS_FN - L_S0) ** 2 / 2 + W_W * w["K"][2], K_T * d_v ** 2 / 2
+
+
+@functools.lru_cache(maxsize=None)
+def wheel_balance():
+    """The wheel's Newton-Euler balances (34)-(39), solved for the spindle's load on the wheel, in xyz: (F, M), the
+    spindle's force [N] and its moment about K [N m], in x, ẋ, ẍ, φ̇_W, φ̈_W and N (the road's normal force, the
+    symbol ``N``):
+
+        F = (W_W/g) dv_K/dt + W_W z - N z            (34)-(36): m a_K = F + N z - W_W z
+        M = dH/dt - (E - K) × N z,  H = I_W Ω        (37)-(39), about K, with every gyroscopic term
+
+    The spin equation is s · M = 0 (38); the rest of (F, M) is what the linkage carries."""
+    w = wheel_kinematics()
+    n = sym("N")
+    force = (W_W / G_ACC) * dt(w["v_K"]) + W_W * Z_HAT - n * Z_HAT
+    moment = dt(_inertia(w["s"]) * w["omega"]) - (w["E"] - w["K"]).cross(n * Z_HAT)
+    return force, moment
+
+
+@functools.lru_cache(maxsize=None)
+def lagrangian():
+    """Lagrange's equations in the redundant coordinates x and φ_W, before the projection on the mechanism:
+    (E_x (3,), T_x (3,), E_φ).  E_x = d/dt ∂T/∂ẋ - ∂T/∂x + ∂V/∂x + ∂D/∂ẋ of everything but the tyre; T_x = ∂V_T/∂x
+    + ∂D_T/∂ẋ, the tyre's part (= -N ∂z_E/∂x with N = k_Tv Δ_v + c_Tv Δ̇_v: the caller adds it where N > 0, the tyre
+    on the road and pushing); E_φ = d/dt ∂T/∂φ̇_W (φ_W is cyclic and has no generalised force).  T, V, D as the
+    module's docstring."""
+    t, v, v_tyre = energy()
+    d_v, d_v_dot = tyre_deflection()
+    rayleigh = C_S * dt(LS_FN) ** 2 / 2
+    rayleigh_tyre = C_T * d_v_dot ** 2 / 2
+    grad = lambda f, vs: sympy.Matrix([f.diff(c) for c in vs])  # noqa: E731
+    e_x = dt(grad(t, XD)) - grad(t, X) + grad(v, X) + grad(rayleigh, XD)
+    t_x = grad(v_tyre, X) + grad(rayleigh_tyre, XD)
+    return e_x, t_x, dt(t.diff(PHI_D))
+
+
+# --- the primitives' values and derivatives, from the closure's expressions ----------------------------------------
+
+def primitive_derivatives():
+    """[(the primitive or one of its derivatives as it appears in the derivations, its expression from the closure)]:
+    each of ``PRIMITIVES`` and its first and second partial derivatives in x (those of A and l_S in θ_oa alone), a
+    mixed one in both orders of differentiation."""
+    a, b = closure.ball_joints()
+    rot = closure.upright_frame(a, b).T
+    p = frames.lower_arm_frame().T * point("p_L")
+    exprs = dict(zip(PRIMITIVES, (*rot, *a, distance(p, point("q")))))
+    out = []
+    for f, e in exprs.items():
+        args = f.args
+        out.append((f, e))
+        first = {xi: e.diff(xi) for xi in args}
+        out += [(sympy.Derivative(f, xi), first[xi]) for xi in args]
+        for i, xi in enumerate(args):
+            for xj in args[i:]:
+                second = first[xi].diff(xj)
+                # SymPy keeps the order a mixed derivative was taken in: both orders are the same function
+                out += [(sympy.Derivative(f, xi, xj), second)] + ([(sympy.Derivative(f, xj, xi), second)] if xj != xi else [])
+    return out
+
+
+def closure_rates():
+    """(J, Jdot_xd): the closure's Jacobian ∂r/∂x (travel as the wheel centre's height) and (∂(J ẋ)/∂x) ẋ, the
+    product its time derivative contributes to the accelerations: J ẍ = e_1 z̈_k - Jdot_xd."""
+    jac = closure.jacobian("wheel")
+    xd = sympy.Matrix(XD)
+    return jac, (jac * xd).jacobian(sympy.Matrix(X)) * xd
+
+
+def placeholders(exprs):
+    """``exprs`` with every primitive and derivative of one replaced by a plain symbol: (the expressions, {symbol:
+    the primitive or derivative it stands for})."""
+    found = set()
+    for e in exprs:
+        found |= {d for d in e.atoms(sympy.Derivative)}
+    subs = {}
+    for d in sorted(found, key=sympy.default_sort_key):
+        subs[d] = sympy.Symbol("d_" + d.expr.func.__name__ + "_" + "".join(str(X.index(v)) for v in d.variables),
+                               real=True)
+    for f in PRIMITIVES:
+        subs[f] = sympy.Symbol("p_" + f.func.__name__, real=True)
+    out = [e.xreplace(subs) for e in exprs]  # derivatives first: xreplace matches whole subtrees
+    return out, {v: k for k, v in subs.items()}

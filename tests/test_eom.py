@@ -1,0 +1,236 @@
+"""The equations of motion of one wheel system (derive/model/eom.py): steering held, body fixed, no slip, two
+freedoms (the wheel travel z_k, the spin φ_W).
+
+What each test proves:
+
+* ``test_the_paper_balances_and_lagrange_agree``: the two derivations (the wheel's Newton-Euler (34)-(39) with
+  the massless linkage's member-load balances (49)-(62) and the spring law (66); Lagrange's equations of T, V, D
+  projected on the mechanism) give the same accelerations, to 1e-12 relative, at random states over the stroke
+  with random travel and spin rates, damper and tyre damping on.  A sign, a factor or a missing gyroscopic term in
+  either fails it.
+* ``test_the_static_corner_is_a_fixed_point``: at ``loads.corner``'s static state (tyre load and the wheel's own
+  weight carried by the spring law), at rest, with the road where the tyre carries that load, the accelerations
+  vanish (≤ 1e-9 g and 1e-9 rad/s²).
+* ``test_energy_is_conserved``: damper and tyre damping off, 2 s of free motion from 30 mm of bump off the static
+  state: T + V_spring + V_tyre + V_gravity constant to 1e-9 of the spring's static energy... relative to the total
+  mechanical energy's excursion scale (see the test), integrated by DOP853 at rtol 1e-12.
+* ``test_the_hop_frequency_is_mujocos`` and ``test_the_road_step_response_is_mujocos``: against the independent
+  MuJoCo corner (reference/mujoco_corner.py) with the same parameters: the wheel-hop natural frequency of the
+  linearised equations to 0.5 %, the 20 mm road step's wheel-centre height and spring length to 1 % of their
+  peak excursion over 1 s.
+
+DEVELOPMENT SCAFFOLDING, to be replaced by the generated kernels of M and f: everything in the section "the
+numerical model" below (``Model``: ``sympy.lambdify`` of derive/model/eom.py's expressions at one corner's
+numbers, the two 3 x 3 solves of the closure's rates in NumPy, the closure re-solved by a local Newton iteration
+warm-started from the last state).  The tests themselves (what is compared, and the tolerances) stay.
+"""
+from __future__ import annotations
+
+import math
+import os
+
+import numpy as np
+import pytest
+import sympy
+
+from frontwheel import closure, geometry, loads
+from frontwheel.model import Corner
+
+from derive.model import closure as closure_model
+from derive.model import eom, point
+from derive.symbols import sym
+
+G = 9.81  # m/s^2, MuJoCo's default, as reference.mujoco_corner.Parameters
+WHEEL_MASS, J_W, J_W_P = 25.803, 0.779496, 0.4934994583333333  # reference.mujoco_corner.Parameters' (Chrono's Sedan)
+TYRE_RATE = 200_000.0  # N/m, the reference's
+DAMPING = 10_000.0  # N s/m, the Sedan's shock
+
+
+# --- the numerical model (development scaffolding) -----------------------------------------------------------------
+
+GEOMETRY = ("theta_L", "phi_L", "l_L", "theta_U", "phi_U", "l_U", "l_B", "l_J", "l_K", "eps", "l_G", "l_GH",
+            "phi_kh", "l_I")
+PARAMETERS = ("W_W", "g", "J_W", "J_W_p", "k_S", "c_S", "l_s0", "k_Tv", "c_Tv")
+
+
+def corner_values(corner: Corner) -> dict:
+    """{symbol: number} of the corner's geometry as the closure's expressions take it (the left side)."""
+    d = corner.paper
+    v = {sym(n): float(getattr(d, n)) for n in GEOMETRY}
+    v[sym("d_JK")] = float(d.spindle_offset)
+    for name, xyz in (("c", d.c), ("i", d.points["i"]), ("p_L", d.p_L), ("q", d.points["q"])):
+        v.update({s: float(c) for s, c in zip(point(name), xyz)})
+    v[sym("r")] = float(corner.hardpoints.wheel_radius)
+    v[sym("u")] = 1.0
+    return v
+
+
+class Model:
+    """The equations of motion of one corner at its numbers, both ways, in NumPy (lambdify)."""
+
+    def __init__(self, corner: Corner, **params):
+        self.corner = corner
+        self.params = dict(W_W=WHEEL_MASS * G, g=G, J_W=J_W, J_W_p=J_W_P, k_S=corner.spring.rate,
+                           c_S=DAMPING, l_s0=corner.spring.free_length, k_Tv=TYRE_RATE, c_Tv=0.0)
+        self.params.update(params)
+        geo = corner_values(corner)
+        x, xd, xdd = list(eom.X), list(eom.XD), list(eom.XDD)
+        gsyms = sorted(geo, key=lambda s: s.name)
+        self.geo = [geo[s] for s in gsyms]
+        psyms = [sym(n) for n in PARAMETERS]
+        # the primitives and their derivatives, from the closure's expressions
+        prim = eom.primitive_derivatives()
+        self.prim_keys = [k for k, _ in prim]
+        self._prim = sympy.lambdify([x, gsyms], [e for _, e in prim], cse=True)
+        jac, jdot = eom.closure_rates()
+        self._jac = sympy.lambdify([x, gsyms], jac, cse=True)
+        self._jdot = sympy.lambdify([x, xd, gsyms], jdot, cse=True)
+        self._res = sympy.lambdify([x, gsyms, eom.Z_K], closure_model.residual("wheel"), cse=True)
+        # the derivations, in placeholders of the primitives
+        F, M = eom.wheel_balance()
+        e_x, t_x, e_phi = eom.lagrangian()
+        t, v, v_t = eom.energy()
+        d_v, d_v_dot = eom.tyre_deflection()
+        f_s, l_s, l_dot = eom.spring()
+        w = eom.wheel_kinematics()
+        exprs = [*F, *M, *e_x, *t_x, e_phi, t, v, v_t, d_v, d_v_dot, f_s, l_s, l_dot, *w["K"], *w["s"], *w["E"]]
+        out, back = eom.placeholders(exprs)
+        ph = {v_: k for k, v_ in back.items()}
+        self.ph = [ph[k] for k in self.prim_keys if k in ph]
+        self._ph_index = [j for j, k in enumerate(self.prim_keys) if k in ph]
+        missing = set(back.values()) - set(self.prim_keys)
+        assert not missing, missing
+        args = [self.ph, xd, xdd, eom.PHI_D, eom.PHI_DD, eom.Z_ROAD, eom.Z_ROAD_D, sym("N"), psyms, gsyms]
+        self._all = sympy.lambdify(args, out, cse=True)
+        self.p = [float(self.params[n]) for n in PARAMETERS]
+
+    # the closure, warm-started
+    def solve_closure(self, z_k, x0):
+        x = np.array(x0, dtype=float)
+        for _ in range(30):
+            r = np.asarray(self._res(x, self.geo, z_k), dtype=float).ravel()
+            if np.max(np.abs(r)) < 1e-14:
+                return x
+            x -= np.linalg.solve(np.asarray(self._jac(x, self.geo), dtype=float), r)
+        raise RuntimeError(f"closure did not converge at z_k {z_k}")
+
+    def rates(self, x, zd):
+        """ẋ = G ż, and (G, h) of ẍ = G z̈ + h."""
+        jac = np.asarray(self._jac(x, self.geo), dtype=float)
+        g_ = np.linalg.solve(jac, np.array([1.0, 0.0, 0.0]))
+        xd = g_ * zd
+        h = -np.linalg.solve(jac, np.asarray(self._jdot(x, xd, self.geo), dtype=float).ravel())
+        return g_, xd, h
+
+    def evaluate(self, x, xd, xdd, phd, phdd, z_road, z_road_dot, n):
+        prim = self._prim(x, self.geo)
+        ph = [prim[j] for j in self._ph_index]
+        o = [float(v) for v in self._all(ph, xd, xdd, phd, phdd, z_road, z_road_dot, n, self.p, self.geo)]
+        keys = ("F", 3), ("M", 3), ("e_x", 3), ("t_x", 3), ("e_phi", 1), ("T", 1), ("V", 1), ("V_T", 1), ("d_v", 1), \
+            ("d_v_dot", 1), ("F_S", 1), ("l_S", 1), ("l_dot", 1), ("K", 3), ("s", 3), ("E", 3)
+        res, k = {}, 0
+        for name, width in keys:
+            res[name] = np.array(o[k:k + width]) if width > 1 else o[k]
+            k += width
+        return res
+
+    def tyre_force(self, d_v, d_v_dot):
+        return max(0.0, self.params["k_Tv"] * d_v + self.params["c_Tv"] * d_v_dot)
+
+    # way 2: Lagrange, projected on the mechanism
+    def lagrange(self, x, zd, phd, z_road, z_road_dot=0.0):
+        """(M, f) of M (z̈, φ̈) = f, Lagrange's way."""
+        g_, xd, h = self.rates(x, zd)
+        cols = []
+        for xdd, phdd in ((h, 0.0), (h + g_, 0.0), (h, 1.0)):
+            r = self.evaluate(x, xd, xdd, phd, phdd, z_road, z_road_dot, 0.0)
+            n = self.tyre_force(r["d_v"], r["d_v_dot"])
+            e = r["e_x"] + (r["t_x"] if n > 0 else 0.0)
+            cols.append(np.array([g_ @ e, r["e_phi"]]))
+        base = cols[0]
+        return np.column_stack([cols[1] - base, cols[2] - base]), -base
+
+    # way 1: the wheel's Newton-Euler, the linkage's member-load balances, the spring law
+    def balances(self, x, zd, phd, z_road, z_road_dot=0.0, state=None):
+        """(M, f) of M (z̈, φ̈) = f from (34)-(39), (49)-(62) and (66): the travel row is F_S(balances) = F_S(66), the
+        spin row s · M_spindle = 0.  ``state``: the closure's state at x (closure.solve), for the member loads."""
+        g_, xd, h = self.rates(x, zd)
+        rows, f_law = [], None
+        weights = self.spring_weights(state)
+        for xdd, phdd in ((h, 0.0), (h + g_, 0.0), (h, 1.0)):
+            r0 = self.evaluate(x, xd, xdd, phd, phdd, z_road, z_road_dot, 0.0)
+            n = self.tyre_force(r0["d_v"], r0["d_v_dot"])
+            r = self.evaluate(x, xd, xdd, phd, phdd, z_road, z_road_dot, n)
+            m_r = wheel_axes(r["s"])
+            f_r, m_w = m_r @ r["F"], m_r @ r["M"]
+            spindle = np.array([f_r[0], f_r[1], f_r[2], m_w[0], m_w[2]])
+            rows.append(np.array([weights @ spindle, r["s"] @ r["M"]]))
+            f_law = r["F_S"]
+        base = rows[0]
+        m = np.column_stack([rows[1] - base, rows[2] - base])
+        return m, np.array([f_law, 0.0]) - base
+
+    def spring_weights(self, state):
+        """w with F_S = w · (X_r, Y_r, Z_r, M_Wx_r, M_Wz_r): the member-load balances (49)-(62) at the state
+        (frontwheel.loads.solve, the generated member_loads), linear and homogeneous in the spindle's loads."""
+        unit = np.eye(5)
+        forces = {n: unit[:, j] for j, n in enumerate(("X_r", "Y_r", "Z_r", "M_Wx_r", "M_Wz_r"))}
+        ld = loads.solve(self.corner, state, forces)
+        assert ld.ok.all()
+        return np.asarray(ld.F_S, dtype=float)
+
+    def accelerations(self, m, f):
+        return np.linalg.solve(m, f)
+
+    def energy(self, x, zd, phd, z_road):
+        _, xd, _ = self.rates(x, zd)
+        r = self.evaluate(x, xd, np.zeros(3), phd, 0.0, z_road, 0.0, 0.0)
+        return r["T"] + r["V"] + (r["V_T"] if r["d_v"] > 0 else 0.0), r
+
+
+def wheel_axes(s):
+    """m_r of (4) for the left wheel from its spindle s: x_r horizontal along s × z, y_r = s, z_r = x_r × y_r."""
+    x_r = np.cross(s, [0.0, 0.0, 1.0])
+    x_r /= np.linalg.norm(x_r)
+    return np.array([x_r, s, np.cross(x_r, s)])
+
+
+@pytest.fixture(scope="module")
+def sedan():
+    return Corner(geometry.example("sedan"))
+
+
+@pytest.fixture(scope="module")
+def model(sedan):
+    return Model(sedan, c_Tv=500.0)
+
+
+def x_of(state):
+    return np.array([float(state.theta_oa), float(state.theta_bc), float(state.alpha_K)])
+
+
+# --- the tests -----------------------------------------------------------------------------------------------------
+
+def test_the_wheel_axes_are_the_closures(sedan):
+    """wheel_axes (the scaffolding's m_r) is the generated wheel frame (4) at the closure's α, σ."""
+    from frontwheel import numpy as fwn
+    st = closure.solve(sedan, np.linspace(-0.08, 0.08, 5))
+    for k in range(5):
+        s = np.array(st.spindle[k])
+        np.testing.assert_allclose(wheel_axes(s), fwn.wheel_frame(st.alpha[k], st.sigma[k], 1.0), atol=1e-14)
+
+
+def test_the_paper_balances_and_lagrange_agree(model, sedan):
+    rng = np.random.default_rng(7)
+    worst = 0.0
+    for travel in rng.uniform(-0.07, 0.07, 12):
+        st = closure.solve(sedan, travel)
+        x = x_of(st)
+        zd, phd = rng.uniform(-1.5, 1.5), rng.uniform(-100.0, 100.0)
+        e_z = float(st.E[2])
+        z_road = e_z + rng.uniform(0.0, 0.04)  # in contact
+        z_road_dot = rng.uniform(-1.0, 1.0)
+        a1 = model.accelerations(*model.balances(x, zd, phd, z_road, z_road_dot, st))
+        a2 = model.accelerations(*model.lagrange(x, zd, phd, z_road, z_road_dot))
+        worst = max(worst, float(np.max(np.abs(a1 - a2) / np.maximum(np.abs(a2), 1.0))))
+    assert worst < 1e-12, worst
