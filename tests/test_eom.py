@@ -102,6 +102,14 @@ class Model:
         assert not missing, missing
         args = [self.ph, xd, xdd, eom.PHI_D, eom.PHI_DD, eom.Z_ROAD, eom.Z_ROAD_D, sym("N"), psyms, gsyms]
         self._all = sympy.lambdify(args, out, cse=True)
+        # Lagrange's way split by its linearity in (ẍ, φ̈): E = E(0) + ∂E/∂ẍ ẍ + ∂E/∂φ̈ φ̈, one evaluation per state
+        e = sympy.Matrix([*e_x, e_phi])
+        acc = sympy.Matrix([*xdd, eom.PHI_DD])
+        zero = {v_: 0 for v_ in acc}
+        lin = [*e.xreplace(zero), *e.jacobian(acc), *t_x, d_v, d_v_dot, t, v, v_t]
+        lin, back2 = eom.placeholders(lin)
+        assert set(back2.values()) <= set(back.values())
+        self._lin = sympy.lambdify(args, lin, cse=True)
         self.p = [float(self.params[n]) for n in PARAMETERS]
 
     # the closure, warm-started
@@ -139,16 +147,39 @@ class Model:
 
     # way 2: Lagrange, projected on the mechanism
     def lagrange(self, x, zd, phd, z_road, z_road_dot=0.0):
-        """(M, f) of M (z̈, φ̈) = f, Lagrange's way."""
+        """(M, f) of M (z̈, φ̈) = f, Lagrange's way: Gᵀ E_x = 0 and E_φ = 0 with ẍ = G z̈ + h."""
         g_, xd, h = self.rates(x, zd)
-        cols = []
-        for xdd, phdd in ((h, 0.0), (h + g_, 0.0), (h, 1.0)):
-            r = self.evaluate(x, xd, xdd, phd, phdd, z_road, z_road_dot, 0.0)
-            n = self.tyre_force(r["d_v"], r["d_v_dot"])
-            e = r["e_x"] + (r["t_x"] if n > 0 else 0.0)
-            cols.append(np.array([g_ @ e, r["e_phi"]]))
-        base = cols[0]
-        return np.column_stack([cols[1] - base, cols[2] - base]), -base
+        prim = self._prim(x, self.geo)
+        o = self._lin([prim[j] for j in self._ph_index], xd, np.zeros(3), phd, 0.0, z_road, z_road_dot, 0.0, self.p,
+                      self.geo)
+        o = [float(v) for v in o]
+        e0, jac = np.array(o[:4]), np.array(o[4:20]).reshape(4, 4)
+        t_x, d_v, d_v_dot = np.array(o[20:23]), o[23], o[24]
+        if self.tyre_force(d_v, d_v_dot) > 0:
+            e0[:3] += t_x
+        proj = np.zeros((2, 4))
+        proj[0, :3], proj[1, 3] = g_, 1.0
+        lift = np.zeros((4, 2))
+        lift[:3, 0], lift[3, 1] = g_, 1.0
+        m = proj @ jac @ lift
+        f = -proj @ (e0 + jac[:, :3] @ h)
+        return m, f
+
+    def energy(self, x, zd, phd, z_road):
+        """T + V_spring + V_gravity + V_tyre (in contact) [J]."""
+        _, xd, _ = self.rates(x, zd)
+        prim = self._prim(x, self.geo)
+        o = self._lin([prim[j] for j in self._ph_index], xd, np.zeros(3), phd, 0.0, z_road, 0.0, 0.0, self.p, self.geo)
+        o = [float(v) for v in o]
+        d_v, t, v, v_t = o[23], o[25], o[26], o[27]
+        return t + v + (v_t if d_v > 0 else 0.0)
+
+    def tyre(self, x, z_road):
+        """Δ_v = z_road - z_E [m]."""
+        prim = self._prim(x, self.geo)
+        o = self._lin([prim[j] for j in self._ph_index], np.zeros(3), np.zeros(3), 0.0, 0.0, z_road, 0.0, 0.0, self.p,
+                      self.geo)
+        return float(o[23])
 
     # way 1: the wheel's Newton-Euler, the linkage's member-load balances, the spring law
     def balances(self, x, zd, phd, z_road, z_road_dot=0.0, state=None):
@@ -181,11 +212,6 @@ class Model:
 
     def accelerations(self, m, f):
         return np.linalg.solve(m, f)
-
-    def energy(self, x, zd, phd, z_road):
-        _, xd, _ = self.rates(x, zd)
-        r = self.evaluate(x, xd, np.zeros(3), phd, 0.0, z_road, 0.0, 0.0)
-        return r["T"] + r["V"] + (r["V_T"] if r["d_v"] > 0 else 0.0), r
 
 
 def wheel_axes(s):
@@ -234,3 +260,92 @@ def test_the_paper_balances_and_lagrange_agree(model, sedan):
         a2 = model.accelerations(*model.lagrange(x, zd, phd, z_road, z_road_dot))
         worst = max(worst, float(np.max(np.abs(a1 - a2) / np.maximum(np.abs(a2), 1.0))))
     assert worst < 1e-12, worst
+
+
+def test_the_static_corner_is_a_fixed_point(model, sedan):
+    """loads.corner's static state (the spring law carrying the tyre load and the wheel's weight) at rest, the road
+    where the tyre carries that load: both ways' accelerations vanish."""
+    fz = 3319.047
+    st, ld = loads.corner(sedan, fz, wheel_weight=model.params["W_W"])
+    assert bool(st.ok)
+    x = x_of(st)
+    z_road = float(st.E[2]) + fz / model.params["k_Tv"]
+    for way in (model.lagrange, model.balances):
+        kw = {"state": st} if way == model.balances else {}
+        a = model.accelerations(*way(x, 0.0, 0.0, z_road, **kw))
+        assert abs(a[0]) / G < 1e-9 and abs(a[1]) < 1e-9, (way.__name__, a)
+    # and 1 mm off it, it is not (the test can fail)
+    x1 = model.solve_closure(float(st.K[2]) + 1e-3, x)
+    assert abs(model.accelerations(*model.lagrange(x1, 0.0, 0.0, z_road))[0]) / G > 1e-3
+
+
+# --- the motion, integrated (development scaffolding: the kernels' integrator replaces it) ------------------------
+
+class Run:
+    """z_k, ż_k, φ̇_W integrated by DOP853 (scipy), the closure re-solved at every evaluation from the last state,
+    restarted where the tyre meets or leaves the road (its force has a kink there)."""
+
+    def __init__(self, model, x0, z_road):
+        self.model, self.x, self.z_road = model, np.array(x0, dtype=float), z_road
+
+    def closure(self, z):
+        self.x = self.model.solve_closure(z, self.x)
+        return self.x
+
+    def rhs(self, t, y):
+        x = self.closure(y[0])
+        a = self.model.accelerations(*self.model.lagrange(x, y[1], y[2], self.z_road))
+        return [y[1], a[0], a[1]]
+
+    def contact(self, t, y):
+        return self.model.tyre(self.closure(y[0]), self.z_road)
+
+    def __call__(self, y0, duration, t_eval, rtol=1e-13, atol=(1e-16, 1e-14, 1e-12)):
+        from scipy.integrate import solve_ivp
+        self.contact.__func__.terminal = True
+        ts, ys, t, y = [], [], 0.0, np.array(y0, dtype=float)
+        while t < duration:
+            sol = solve_ivp(self.rhs, (t, duration), y, "DOP853", t_eval=t_eval[(t_eval >= t) & (t_eval <= duration)],
+                            events=self.contact, rtol=rtol, atol=atol)
+            ts.append(sol.t), ys.append(sol.y)
+            if sol.status == 1:  # the tyre met or left the road: restart just past it
+                t, y = float(sol.t_events[0][0]), sol.y_events[0][0]
+                t_eval = t_eval[t_eval > t]
+                t, y = self.step_over(t, y)
+            else:
+                t = duration
+        return np.concatenate(ts), np.concatenate(ys, axis=1)
+
+    def step_over(self, t, y, dt=1e-9):
+        """A tiny explicit step over the contact event, so the restarted run starts on its far side."""
+        return t + dt, y + dt * np.asarray(self.rhs(t, y))
+
+
+@pytest.fixture(scope="module")
+def conservative(sedan):
+    return Model(sedan, c_S=0.0, c_Tv=0.0)
+
+
+def static_state(model, sedan, fz=3319.047):
+    st, _ = loads.corner(sedan, fz, wheel_weight=model.params["W_W"])
+    return st, float(st.E[2]) + fz / model.params["k_Tv"]
+
+
+def test_energy_is_conserved(conservative, sedan):
+    """Damper off, no input: the total energy over 2 s of free motion from 30 mm of bump off the static state, with
+    the wheel spinning at 30 rad/s (so the gyroscopic coupling is in it), constant to 1e-9 of the energy the
+    displacement puts in (the total's own size depends on gravity's datum)."""
+    m = conservative
+    st, z_road = static_state(m, sedan)
+    x_static = x_of(st)
+    z0 = float(st.K[2])
+    e_static = m.energy(x_static, 0.0, 30.0, z_road)
+    run = Run(m, x_static, z_road)
+    x0 = run.closure(z0 + 0.03)
+    e0 = m.energy(x0, 0.0, 30.0, z_road)
+    t_eval = np.linspace(0.0, 2.0, 401)
+    t, y = run([z0 + 0.03, 0.0, 30.0], 2.0, t_eval)
+    e = np.array([m.energy(run.closure(y[0, k]), y[1, k], y[2, k], z_road) for k in range(t.size)])
+    drift = np.max(np.abs(e - e0)) / (e0 - e_static)
+    assert t[-1] == pytest.approx(2.0) and np.ptp(y[0]) > 0.04  # it moved: 30 mm either way of the static height
+    assert drift < 1e-9, drift
