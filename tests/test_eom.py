@@ -349,3 +349,66 @@ def test_energy_is_conserved(conservative, sedan):
     drift = np.max(np.abs(e - e0)) / (e0 - e_static)
     assert t[-1] == pytest.approx(2.0) and np.ptp(y[0]) > 0.04  # it moved: 30 mm either way of the static height
     assert drift < 1e-9, drift
+
+
+# --- against the independent MuJoCo corner -------------------------------------------------------------------------
+
+def mujoco_reference():
+    """reference.mujoco_corner, or a skip where MuJoCo (the `test` extra) is missing (a failure under CI=true)."""
+    try:
+        import mujoco  # noqa: F401
+    except ImportError:  # pragma: no cover - the extra is installed by `make test`
+        if os.environ.get("CI") == "true":
+            raise
+        pytest.skip("mujoco (the test extra) is missing: pip install 'frontwheel[test]'")
+    from reference import mujoco_corner
+    return mujoco_corner
+
+
+def linearised_frequency(model, sedan, fz):
+    """The natural frequency [Hz] of the linearised equations about the static state at tyre load fz: the
+    eigenvalues of the Jacobian of (ż, z̈, φ̈_W) in (z_k, ż_k, φ̇_W) by central differences, the closure re-solved at
+    each; the complex pair's |λ| / 2π (the third eigenvalue is the spin's, 0)."""
+    st, z_road = static_state(model, sedan, fz)
+    run = Run(model, x_of(st), z_road)
+    y0 = np.array([float(st.K[2]), 0.0, 0.0])
+    steps = (1e-7, 1e-5, 1e-3)
+    jac = np.column_stack([(np.array(run.rhs(0.0, y0 + h * e)) - np.array(run.rhs(0.0, y0 - h * e))) / (2 * h)
+                           for h, e in zip(steps, np.eye(3))])
+    lam = np.linalg.eigvals(jac)
+    return float(np.max(np.abs(lam.imag))) / (2 * math.pi), lam
+
+
+def test_the_hop_frequency_is_mujocos(sedan):
+    """The wheel-hop natural frequency (damper off) of the linearised equations, against MuJoCo's linearisation of the
+    same corner with the same parameters (reference.mujoco_corner.hop_frequency), to 0.5 %."""
+    mj = mujoco_reference()
+    ref = mj.build(sedan.hardpoints, mj.example_parameters("sedan"))
+    fz = mj.design_tyre_load(ref)
+    f_ref = mj.hop_frequency(ref)
+    model = Model(sedan, c_S=0.0, c_Tv=0.0)
+    f, lam = linearised_frequency(model, sedan, fz)
+    assert abs(f - f_ref) / f_ref < 0.005, (f, f_ref)
+    assert np.sort(np.abs(lam))[0] < 1e-6 * np.abs(lam).max()  # the spin's zero: the spin has no stiffness
+
+
+def test_the_road_step_response_is_mujocos(sedan):
+    """A 20 mm road step from the static state, damper on (10 kN s/m): the wheel centre's travel and the spring's
+    length over 1 s, against MuJoCo's (reference.mujoco_corner.step_response), each to 1 % of its peak excursion."""
+    mj = mujoco_reference()
+    ref = mj.build(sedan.hardpoints, mj.example_parameters("sedan"))
+    fz = mj.design_tyre_load(ref)
+    r = mj.step_response(ref, step=0.02, duration=1.0, dt_out=1e-3)
+    model = Model(sedan, c_S=DAMPING, c_Tv=0.0)
+    st, z_road = static_state(model, sedan, fz)
+    run = Run(model, x_of(st), z_road + 0.02)
+    z0 = float(st.K[2])
+    t, y = run([z0, 0.0, 0.0], 1.0, r["t"], rtol=1e-10, atol=(1e-13, 1e-11, 1e-9))
+    assert t.size == r["t"].size and np.allclose(t, r["t"], atol=1e-12)
+    travel = y[0] - z0
+    length = np.array([model.evaluate(run.closure(z), np.zeros(3), np.zeros(3), 0.0, 0.0, 0.0, 0.0, 0.0)["l_S"]
+                       for z in y[0]])
+    for name, ours, theirs in (("travel", travel, r["travel"]),
+                               ("spring length", length - length[0], r["spring_length"] - r["spring_length"][0])):
+        peak = np.max(np.abs(theirs))
+        assert np.max(np.abs(ours - theirs)) < 0.01 * peak, (name, np.max(np.abs(ours - theirs)) / peak)
