@@ -6,23 +6,31 @@ What each test proves:
 * ``test_the_paper_balances_and_lagrange_agree``: the two derivations (the wheel's Newton-Euler (34)-(39) with
   the massless linkage's member-load balances (49)-(62) and the spring law (66); Lagrange's equations of T, V, D
   projected on the mechanism) give the same accelerations, to 1e-12 relative, at random states over the stroke
-  with random travel and spin rates, damper and tyre damping on.  A sign, a factor or a missing gyroscopic term in
-  either fails it.
+  with random travel and spin rates, damper and tyre damping on.  Leaving the road force's moment about K out of
+  the balances fails it (1.7e-2).  The spin's gyroscopic moment on the upright, (J_W - J'_W)(s·Ω)(ω_u × s), is
+  normal to the upright's angular velocity ω_u: with one freedom of the linkage it does no work in the travel, so
+  it loads the members but not this comparison (left out of the balances, the two still agree to 7e-14); with the
+  steering a freedom it will.
 * ``test_the_static_corner_is_a_fixed_point``: at ``loads.corner``'s static state (tyre load and the wheel's own
   weight carried by the spring law), at rest, with the road where the tyre carries that load, the accelerations
-  vanish (≤ 1e-9 g and 1e-9 rad/s²).
-* ``test_energy_is_conserved``: damper and tyre damping off, 2 s of free motion from 30 mm of bump off the static
-  state: T + V_spring + V_tyre + V_gravity constant to 1e-9 of the spring's static energy... relative to the total
-  mechanical energy's excursion scale (see the test), integrated by DOP853 at rtol 1e-12.
+  vanish (≤ 1e-9 g and 1e-9 rad/s²), both ways: the equations' statics are the member-load solution's.
+* ``test_the_wheel_axes_are_the_closures``: the scaffolding's wheel axes (from the spindle) are the generated
+  wheel frame (4) the member loads take the spindle's load in.
+* ``test_energy_is_conserved``: damper and tyre damping off, no input, 2 s of free motion from 30 mm of bump off the
+  static state with the wheel spinning at 30 rad/s: T + V_spring + V_tyre + V_gravity constant to 1e-9 of the
+  energy the displacement puts in (the total's own size depends on gravity's datum), integrated by DOP853 at
+  rtol 1e-13 and restarted where the tyre leaves or meets the road.  It proves the equations are the Lagrangian's
+  and that the closure's rates and their time derivative (G, h) are right: without h the drift is O(1).
 * ``test_the_hop_frequency_is_mujocos`` and ``test_the_road_step_response_is_mujocos``: against the independent
   MuJoCo corner (reference/mujoco_corner.py) with the same parameters: the wheel-hop natural frequency of the
   linearised equations to 0.5 %, the 20 mm road step's wheel-centre height and spring length to 1 % of their
   peak excursion over 1 s.
 
-DEVELOPMENT SCAFFOLDING, to be replaced by the generated kernels of M and f: everything in the section "the
-numerical model" below (``Model``: ``sympy.lambdify`` of derive/model/eom.py's expressions at one corner's
-numbers, the two 3 x 3 solves of the closure's rates in NumPy, the closure re-solved by a local Newton iteration
-warm-started from the last state).  The tests themselves (what is compared, and the tolerances) stay.
+DEVELOPMENT SCAFFOLDING, to be replaced by the generated kernels of M and f, their Jacobians and the C
+integrator: ``Model`` (``sympy.lambdify`` of derive/model/eom.py's expressions at one corner's numbers, the two
+3 x 3 solves of the closure's rates in NumPy, the closure re-solved by a local Newton iteration warm-started from
+the last state), ``Run`` (scipy's DOP853) and ``linearised_frequency`` (central differences where the exact
+Jacobians will be).  The tests themselves (what is compared, and the tolerances) stay.
 """
 from __future__ import annotations
 
