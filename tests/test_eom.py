@@ -420,3 +420,40 @@ def test_the_road_step_response_is_mujocos(sedan):
                                ("spring length", length - length[0], r["spring_length"] - r["spring_length"][0])):
         peak = np.max(np.abs(theirs))
         assert np.max(np.abs(ours - theirs)) < 0.01 * peak, (name, np.max(np.abs(ours - theirs)) / peak)
+
+
+def test_the_derived_m_and_f_are_lagranges(model, sedan):
+    """derive's M(q) and f (eom.equations_of_motion: the reduction to the two freedoms by Cramer's rule, the tyre's
+    N = max(0, ...) in it), evaluated at the same primitives, are the scaffolding's numerical reduction of
+    Lagrange's equations, on and off the road, to 1e-12 relative."""
+    m_sym, f_sym, subs = eom.equations_of_motion()
+    _, back = eom.placeholders([sympy.Matrix(list(subs))])  # nothing: the closure's own placeholders
+    free = sorted((m_sym.free_symbols | f_sym.free_symbols), key=lambda s: s.name)
+    geo = corner_values(sedan)
+    gsyms = sorted(geo, key=lambda s: s.name)
+    closure_ph = [s for s in free if s in subs]
+    closure_fn = sympy.lambdify([list(eom.X), gsyms], [subs[s] for s in closure_ph], cse=True)
+    prim_ph = {}
+    for j, key in enumerate(model.prim_keys):
+        (ph,), _ = eom.placeholders([sympy.Matrix([key])])
+        prim_ph[ph[0]] = j
+    args = [s for s in free if s not in subs and s not in prim_ph]
+    fn = sympy.lambdify([[*closure_ph], [*prim_ph], args], [m_sym, f_sym], cse=True)
+    values = {**{sym(n): v for n, v in model.params.items()}, **geo}
+    rng = np.random.default_rng(11)
+    worst = 0.0
+    for k, travel in enumerate(rng.uniform(-0.07, 0.07, 8)):
+        st = closure.solve(sedan, travel)
+        x = x_of(st)
+        zd, phd = rng.uniform(-1.5, 1.5), rng.uniform(-100.0, 100.0)
+        z_road = float(st.E[2]) + (rng.uniform(0.0, 0.04) if k % 2 else -0.01)  # every other one off the road
+        z_road_dot = rng.uniform(-1.0, 1.0)
+        values.update({sym("z_k_dot"): zd, eom.PHI_D: phd, eom.Z_ROAD: z_road, eom.Z_ROAD_D: z_road_dot})
+        prim = model._prim(x, model.geo)
+        m1, f1 = fn(closure_fn(x, [geo[s] for s in gsyms]), [prim[j] for j in prim_ph.values()],
+                    [values[s] for s in args])
+        m2, f2 = model.lagrange(x, zd, phd, z_road, z_road_dot)
+        a1, a2 = np.linalg.solve(np.asarray(m1, float), np.asarray(f1, float).ravel()), np.linalg.solve(m2, f2)
+        worst = max(worst, float(np.max(np.abs(np.asarray(m1, float) - m2) / np.abs(m2).max())),
+                    float(np.max(np.abs(a1 - a2) / np.maximum(np.abs(a2), 1.0))))
+    assert worst < 1e-12, worst

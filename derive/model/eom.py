@@ -213,3 +213,51 @@ def placeholders(exprs):
         subs[f] = sympy.Symbol("p_" + f.func.__name__, real=True)
     out = [e.xreplace(subs) for e in exprs]  # derivatives first: xreplace matches whole subtrees
     return out, {v: k for k, v in subs.items()}
+
+
+# --- M(q) q̈ = f: Lagrange's equations reduced to the two freedoms -------------------------------------------------
+
+def _closure_placeholders():
+    """Symbols for the closure's Jacobian J (3 × 3) and its residual's second derivatives ∂²r_i/∂x_j∂x_k (3 × 3 × 3,
+    symmetric in j, k), and {symbol: its expression from the closure}."""
+    jac = closure.jacobian("wheel")
+    js = sympy.Matrix(3, 3, lambda i, j: sympy.Symbol(f"J{i}{j}", real=True))
+    hs = {(i, j, k): sympy.Symbol(f"H{i}{min(j, k)}{max(j, k)}", real=True) for i in range(3) for j in range(3)
+          for k in range(3)}
+    subs = {js[i, j]: jac[i, j] for i in range(3) for j in range(3)}
+    for (i, j, k), s in hs.items():
+        if j <= k:
+            subs[s] = jac[i, j].diff(X[k])
+    return js, hs, subs
+
+
+@functools.lru_cache(maxsize=None)
+def equations_of_motion():
+    """(M, f, subs): the equations of motion M (z̈_k, φ̈_W) = f of the wheel system, Lagrange's way, as 2 × 2 and
+    2 × 1 SymPy matrices in ż_k (``z_k_dot``), φ̇_W, z_road, ż_road, the parameters and placeholder symbols: those of
+    ``placeholders`` for the primitives and their derivatives, and J_ij, H_ijk for the closure's Jacobian and its
+    residual's second derivatives (``subs`` gives each of the latter its closure expression).
+
+    The tyre's generalised force is -N ∂z_E/∂x with N = max(0, k_Tv Δ_v + c_Tv Δ̇_v): in contact the gradient of V_T
+    and D_T (``lagrangian``'s T_x), off the road (or where it would pull) nothing.  The closure's rates by Cramer's
+    rule: G = adj(J) e_1 / det J, ẋ = G ż_k, h = -adj(J) (H[G, G]) ż_k² / det J, ẍ = G z̈_k + h."""
+    e_x, _, e_phi = lagrangian()
+    d_v, d_v_dot = tyre_deflection()
+    e_z = wheel_kinematics()["E"][2]
+    n = sympy.Max(0, K_T * d_v + C_T * d_v_dot)
+    e = sympy.Matrix([*(e_x - n * sympy.Matrix([e_z.diff(v) for v in X])), e_phi])
+    js, hs, subs = _closure_placeholders()
+    zd, zdd = sym("z_k_dot"), sym("z_k_dd")
+    det = js.det(method="berkowitz")
+    g_ = js.adjugate() * sympy.Matrix([1, 0, 0]) / det
+    hgg = sympy.Matrix([sum(hs[i, j, k] * g_[j] * g_[k] for j in range(3) for k in range(3)) for i in range(3)])
+    h = -js.adjugate() * hgg * zd ** 2 / det
+    rates = {**dict(zip(XD, g_ * zd)), **dict(zip(XDD, g_ * zdd + h))}
+    # the primitives' placeholders first (their derivatives are taken in x and ẋ), then the rates
+    (ex,), _ = placeholders([e])
+    ex = ex.xreplace(rates)
+    eqs = sympy.Matrix([(g_.T * ex[:3, 0])[0], ex[3]])
+    acc = (zdd, PHI_DD)
+    m = eqs.jacobian(sympy.Matrix(acc))
+    f = -eqs.xreplace({a: 0 for a in acc})
+    return m, f, subs
