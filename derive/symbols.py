@@ -1865,6 +1865,12 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
         "project", (),
     ),
     PaperSymbol(
+        "k_I", r"k_I",
+        "Axial stiffness of a compliant tie rod (the steering's compliance lumped in it): F_I = k_I (|HI| - l_I), "
+        "tension positive, l_I its length at the design pose (derive/model/eom.py, the steering freedom).",
+        "N/m", "even", "project", (),
+    ),
+    PaperSymbol(
         "M_zz", r"M_{zz}",
         "Mass matrix of the wheel system's motion, travel row and column: the wheel's mass and inertia seen "
         "at the wheel centre's height (derive/model/eom.py).", "kg", "even", "project", (),

@@ -21,6 +21,12 @@ What each test proves:
   energy the displacement puts in (the total's own size depends on gravity's datum), integrated by DOP853 at
   rtol 1e-13 and restarted where the tyre leaves or meets the road.  It proves the equations are the Lagrangian's
   and that the closure's rates and their time derivative (G, h) are right: without h the drift is O(1).
+* ``test_the_derived_m_and_f_are_lagranges``: derive's symbolic M and f (eom.equations_of_motion, the reduction by
+  Cramer's rule, N = max(0, ...)) are the scaffolding's numerical reduction, on and off the road, to 1e-12.
+* ``test_with_the_steering_free_the_paper_balances_and_lagrange_agree``: the tie rod compliant, q = (z_k, α_K, φ_W):
+  the balances (the member loads' F_S and F_I against (66) and the tie rod's law, and (38)) and derive's M and f
+  agree to 1e-12 of the largest acceleration of each unit.  Here the spin's gyroscopic moment does work: left out
+  of the balances, they differ by 0.16.
 * ``test_the_hop_frequency_is_mujocos`` and ``test_the_road_step_response_is_mujocos``: against the independent
   MuJoCo corner (reference/mujoco_corner.py) with the same parameters: the wheel-hop natural frequency of the
   linearised equations to 0.5 %, the 20 mm road step's wheel-centre height and spring length to 1 % of their
@@ -58,7 +64,7 @@ DAMPING = 10_000.0  # N s/m, the Sedan's shock
 
 GEOMETRY = ("theta_L", "phi_L", "l_L", "theta_U", "phi_U", "l_U", "l_B", "l_J", "l_K", "eps", "l_G", "l_GH",
             "phi_kh", "l_I")
-PARAMETERS = ("W_W", "g", "J_W", "J_W_p", "k_S", "c_S", "l_s0", "k_Tv", "c_Tv")
+PARAMETERS = ("W_W", "g", "J_W", "J_W_p", "k_S", "c_S", "l_s0", "k_Tv", "c_Tv", "k_I")  # l_I: the geometry's
 
 
 def corner_values(corner: Corner) -> dict:
@@ -79,7 +85,7 @@ class Model:
     def __init__(self, corner: Corner, **params):
         self.corner = corner
         self.params = dict(W_W=WHEEL_MASS * G, g=G, J_W=J_W, J_W_p=J_W_P, k_S=corner.spring.rate,
-                           c_S=DAMPING, l_s0=corner.spring.free_length, k_Tv=TYRE_RATE, c_Tv=0.0)
+                           c_S=DAMPING, l_s0=corner.spring.free_length, k_Tv=TYRE_RATE, c_Tv=0.0, k_I=0.0)
         self.params.update(params)
         geo = corner_values(corner)
         x, xd, xdd = list(eom.X), list(eom.XD), list(eom.XDD)
@@ -422,24 +428,45 @@ def test_the_road_step_response_is_mujocos(sedan):
         assert np.max(np.abs(ours - theirs)) < 0.01 * peak, (name, np.max(np.abs(ours - theirs)) / peak)
 
 
+
+# --- the steering a freedom: the tie rod compliant (q = z_k, α_K, φ_W) ------------------------------------------
+
+TIE_ROD_RATE = 2.0e6  # N/m: a test value (the steering's compliance lumped in the tie rod), not a default
+
+
+class Derived:
+    """derive's M and f (eom.equations_of_motion) at one corner's numbers, lambdified (development scaffolding)."""
+
+    def __init__(self, model, steering):
+        self.model = model
+        m_sym, f_sym, subs = eom.equations_of_motion(steering)
+        free = sorted((m_sym.free_symbols | f_sym.free_symbols), key=lambda s: s.name)
+        geo = corner_values(model.corner)
+        self.gsyms = sorted(geo, key=lambda s: s.name)
+        self.geo = geo
+        self.closure_ph = [s for s in free if s in subs]
+        self.closure_fn = sympy.lambdify([list(eom.X), self.gsyms], [subs[s] for s in self.closure_ph], cse=True)
+        self.prim_ph = {}
+        for j, key in enumerate(model.prim_keys):
+            (ph,), _ = eom.placeholders([sympy.Matrix([key])])
+            self.prim_ph[ph[0]] = j
+        self.args = [s for s in free if s not in subs and s not in self.prim_ph]
+        self.fn = sympy.lambdify([self.closure_ph, list(self.prim_ph), self.args], [m_sym, f_sym], cse=True)
+        self.values = {**{sym(n): v for n, v in model.params.items()}, **geo}
+
+    def __call__(self, x, **rates):
+        self.values.update({sym(k): v for k, v in rates.items()})
+        prim = self.model._prim(x, self.model.geo)
+        m, f = self.fn(self.closure_fn(x, [self.geo[s] for s in self.gsyms]), [prim[j] for j in self.prim_ph.values()],
+                       [self.values[s] for s in self.args])
+        return np.asarray(m, dtype=float), np.asarray(f, dtype=float).ravel()
+
+
 def test_the_derived_m_and_f_are_lagranges(model, sedan):
     """derive's M(q) and f (eom.equations_of_motion: the reduction to the two freedoms by Cramer's rule, the tyre's
     N = max(0, ...) in it), evaluated at the same primitives, are the scaffolding's numerical reduction of
     Lagrange's equations, on and off the road, to 1e-12 relative."""
-    m_sym, f_sym, subs = eom.equations_of_motion()
-    _, back = eom.placeholders([sympy.Matrix(list(subs))])  # nothing: the closure's own placeholders
-    free = sorted((m_sym.free_symbols | f_sym.free_symbols), key=lambda s: s.name)
-    geo = corner_values(sedan)
-    gsyms = sorted(geo, key=lambda s: s.name)
-    closure_ph = [s for s in free if s in subs]
-    closure_fn = sympy.lambdify([list(eom.X), gsyms], [subs[s] for s in closure_ph], cse=True)
-    prim_ph = {}
-    for j, key in enumerate(model.prim_keys):
-        (ph,), _ = eom.placeholders([sympy.Matrix([key])])
-        prim_ph[ph[0]] = j
-    args = [s for s in free if s not in subs and s not in prim_ph]
-    fn = sympy.lambdify([[*closure_ph], [*prim_ph], args], [m_sym, f_sym], cse=True)
-    values = {**{sym(n): v for n, v in model.params.items()}, **geo}
+    derived = Derived(model, False)
     rng = np.random.default_rng(11)
     worst = 0.0
     for k, travel in enumerate(rng.uniform(-0.07, 0.07, 8)):
@@ -448,12 +475,76 @@ def test_the_derived_m_and_f_are_lagranges(model, sedan):
         zd, phd = rng.uniform(-1.5, 1.5), rng.uniform(-100.0, 100.0)
         z_road = float(st.E[2]) + (rng.uniform(0.0, 0.04) if k % 2 else -0.01)  # every other one off the road
         z_road_dot = rng.uniform(-1.0, 1.0)
-        values.update({sym("z_k_dot"): zd, eom.PHI_D: phd, eom.Z_ROAD: z_road, eom.Z_ROAD_D: z_road_dot})
-        prim = model._prim(x, model.geo)
-        m1, f1 = fn(closure_fn(x, [geo[s] for s in gsyms]), [prim[j] for j in prim_ph.values()],
-                    [values[s] for s in args])
+        m1, f1 = derived(x, z_k_dot=zd, phi_W_dot=phd, z_road=z_road, z_road_dot=z_road_dot)
         m2, f2 = model.lagrange(x, zd, phd, z_road, z_road_dot)
-        a1, a2 = np.linalg.solve(np.asarray(m1, float), np.asarray(f1, float).ravel()), np.linalg.solve(m2, f2)
-        worst = max(worst, float(np.max(np.abs(np.asarray(m1, float) - m2) / np.abs(m2).max())),
+        a1, a2 = np.linalg.solve(m1, f1), np.linalg.solve(m2, f2)
+        worst = max(worst, float(np.max(np.abs(m1 - m2) / np.abs(m2).max())),
                     float(np.max(np.abs(a1 - a2) / np.maximum(np.abs(a2), 1.0))))
+    assert worst < 1e-12, worst
+
+
+def steered_state(model, sedan, travel, turn):
+    """x at the wheel travel of ``travel`` from the design pose with the upright turned ``turn`` [rad] about the
+    kingpin off where the rigid tie rod holds it (θ_oa, θ_bc re-solved), and its state fields for the member loads."""
+    from frontwheel import _linkage  # the closure's outputs at any angles (the kernel closure_outputs)
+    st = closure.solve(sedan, travel)
+    x = x_of(st)
+    x[2] += turn
+    z = float(st.K[2])
+    for _ in range(30):
+        r = np.asarray(model._res(x, model.geo, z), dtype=float).ravel()[:2]
+        jac = np.asarray(model._jac(x, model.geo), dtype=float)[:2, :2]
+        if np.max(np.abs(r)) < 1e-14:
+            break
+        x[:2] -= np.linalg.solve(jac, r)
+    fields = {k: np.array(v) for k, v in _linkage._outputs(sedan, x, sedan.paper.points["i"], z, 1.0).items()}
+    fields.update(theta_oa=x[0], theta_bc=x[1], alpha_K=x[2])
+    return x, fields
+
+
+def test_with_the_steering_free_the_paper_balances_and_lagrange_agree(sedan):
+    """The tie rod compliant (k_I), the upright's rotation about the kingpin a freedom: the member-load balances ask a
+    spring force and a tie-rod force of the spindle's load, (66) and the tie rod's law say what they give, and (38)
+    holds the spin: the three equations' accelerations are derive's M and f's (Lagrange with the tie rod's energy),
+    to 1e-12 of the largest acceleration of their unit, at random travels, turns about the kingpin (±10 mrad off
+    the rigid tie rod's), rates and spins."""
+    model = Model(sedan, c_Tv=500.0, k_I=TIE_ROD_RATE)
+    derived = Derived(model, True)
+    rng = np.random.default_rng(5)
+    worst = 0.0
+    for travel in rng.uniform(-0.07, 0.07, 8):
+        x, fields = steered_state(model, sedan, travel, rng.uniform(-0.01, 0.01))
+        qd = np.array([rng.uniform(-1.5, 1.5), rng.uniform(-2.0, 2.0)])
+        phd = rng.uniform(-100.0, 100.0)
+        z_road = float(fields["E"][2]) + rng.uniform(0.0, 0.04)
+        z_road_dot = rng.uniform(-1.0, 1.0)
+        m2, f2 = derived(x, z_k_dot=qd[0], alpha_K_dot=qd[1], phi_W_dot=phd, z_road=z_road, z_road_dot=z_road_dot)
+        a2 = np.linalg.solve(m2, f2)
+        # way 1: the closure's rates with α_K a coordinate (its row of J replaced by (0, 0, 1))
+        jac = np.asarray(model._jac(x, model.geo), dtype=float)
+        jac[2] = (0.0, 0.0, 1.0)
+        g_ = np.linalg.solve(jac, np.array([[1.0, 0.0], [0.0, 0.0], [0.0, 1.0]]))
+        xd = g_ @ qd
+        jd = np.asarray(model._jdot(x, xd, model.geo), dtype=float).ravel()
+        jd[2] = 0.0
+        h = -np.linalg.solve(jac, jd)
+        unit = np.eye(5)
+        ld = loads.solve(sedan, fields, {n: unit[:, j] for j, n in enumerate(("X_r", "Y_r", "Z_r", "M_Wx_r", "M_Wz_r"))})
+        w_s, w_i = np.asarray(ld.F_S, float), np.asarray(ld.F_I, float)
+        rows = []
+        for xdd, phdd in ((h, 0.0), (h + g_[:, 0], 0.0), (h + g_[:, 1], 0.0), (h, 1.0)):
+            r0 = model.evaluate(x, xd, xdd, phd, phdd, z_road, z_road_dot, 0.0)
+            r = model.evaluate(x, xd, xdd, phd, phdd, z_road, z_road_dot, model.tyre_force(r0["d_v"], r0["d_v_dot"]))
+            m_r = wheel_axes(r["s"])
+            f_r, m_w = m_r @ r["F"], m_r @ r["M"]
+            spindle = np.array([f_r[0], f_r[1], f_r[2], m_w[0], m_w[2]])
+            rows.append(np.array([w_s @ spindle, w_i @ spindle, r["s"] @ r["M"]]))
+        tie_rod = TIE_ROD_RATE * (float(fields["tie_rod_length"]) - sedan.paper.l_I)
+        m1 = np.column_stack([rows[k] - rows[0] for k in (1, 2, 3)])
+        f1 = np.array([r["F_S"], tie_rod, 0.0]) - rows[0]
+        a1 = np.linalg.solve(m1, f1)
+        # each relative to the largest acceleration of its unit: the travel's (m/s^2), the rotations' (rad/s^2): the
+        # kingpin's acceleration can be a small difference of the tie rod's and the spin's large terms
+        scale = np.array([abs(a2[0]), max(abs(a2[1]), abs(a2[2])), max(abs(a2[1]), abs(a2[2]))])
+        worst = max(worst, float(np.max(np.abs(a1 - a2) / np.maximum(scale, 1.0))))
     assert worst < 1e-12, worst

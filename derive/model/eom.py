@@ -86,7 +86,9 @@ def _vee(m):
 R_FN = sympy.Matrix(3, 3, lambda i, j: sympy.Function(f"R{i}{j}", real=True)(*X))
 A_FN = sympy.Matrix([sympy.Function(f"A{c}", real=True)(X[0]) for c in "xyz"])
 LS_FN = sympy.Function("l_S", real=True)(X[0])
-PRIMITIVES = (*R_FN, *A_FN, LS_FN)
+LHI_FN = sympy.Function("l_HI", real=True)(*X)  # the tie rod's length |HI|, for a compliant tie rod
+PRIMITIVES = (*R_FN, *A_FN, LS_FN, LHI_FN)
+K_I, L_I = sym("k_I"), sym("l_I")
 
 
 def upright_constants():
@@ -122,6 +124,12 @@ def spring():
     """(F_S, l_S, l̇_S): the spring-damper's force along PQ, compression positive ((66), the damper on the same line
     (19)): k_S (l_S(0) - l_S) - c_S l̇_S [N], its length [m] and rate [m/s]."""
     return K_S * (L_S0 - LS_FN) - C_S * dt(LS_FN), LS_FN, dt(LS_FN)
+
+
+def tie_rod():
+    """(F_I, V_I): a compliant tie rod's force along HI, tension positive (it pulls H towards I, as the member loads'
+    F_I), k_I (|HI| - l_I) [N], l_I its length at the design pose, and its energy ½ k_I (|HI| - l_I)² [J]."""
+    return K_I * (LHI_FN - L_I), K_I * (LHI_FN - L_I) ** 2 / 2
 
 
 def energy():
@@ -172,11 +180,13 @@ def lagrangian():
 def primitive_derivatives():
     """[(the primitive or one of its derivatives as it appears in the derivations, its expression from the closure)]:
     each of ``PRIMITIVES`` and its first and second partial derivatives in x (those of A and l_S in θ_oa alone), a
-    mixed one in both orders of differentiation."""
+    mixed one in both orders of differentiation.  (The tie rod's length |HI| is a primitive for the compliant tie
+    rod of ``equations_of_motion(steering=True)``.)"""
     a, b = closure.ball_joints()
     rot = closure.upright_frame(a, b).T
     p = frames.lower_arm_frame().T * point("p_L")
-    exprs = dict(zip(PRIMITIVES, (*rot, *a, distance(p, point("q")))))
+    h = closure.upright_points()[2]
+    exprs = dict(zip(PRIMITIVES, (*rot, *a, distance(p, point("q")), distance(point("i"), h))))
     out = []
     for f, e in exprs.items():
         args = f.args
@@ -217,47 +227,63 @@ def placeholders(exprs):
 
 # --- M(q) q̈ = f: Lagrange's equations reduced to the two freedoms -------------------------------------------------
 
-def _closure_placeholders():
+def _closure_placeholders(steering=False):
     """Symbols for the closure's Jacobian J (3 × 3) and its residual's second derivatives ∂²r_i/∂x_j∂x_k (3 × 3 × 3,
-    symmetric in j, k), and {symbol: its expression from the closure}."""
+    symmetric in j, k), and {symbol: its expression from the closure}.  With ``steering`` the tie rod's row is the
+    coordinate α_K itself: (0, 0, 1), no second derivatives."""
     jac = closure.jacobian("wheel")
-    js = sympy.Matrix(3, 3, lambda i, j: sympy.Symbol(f"J{i}{j}", real=True))
-    hs = {(i, j, k): sympy.Symbol(f"H{i}{min(j, k)}{max(j, k)}", real=True) for i in range(3) for j in range(3)
-          for k in range(3)}
-    subs = {js[i, j]: jac[i, j] for i in range(3) for j in range(3)}
+    rows = 2 if steering else 3
+    js = sympy.Matrix(3, 3, lambda i, j: sympy.Symbol(f"J{i}{j}", real=True) if i < rows else sympy.S(int(j == 2)))
+    hs = {(i, j, k): sympy.Symbol(f"H{i}{min(j, k)}{max(j, k)}", real=True) if i < rows else sympy.S.Zero
+          for i in range(3) for j in range(3) for k in range(3)}
+    subs = {js[i, j]: jac[i, j] for i in range(rows) for j in range(3)}
     for (i, j, k), s in hs.items():
-        if j <= k:
+        if j <= k and i < rows:
             subs[s] = jac[i, j].diff(X[k])
     return js, hs, subs
 
 
 @functools.lru_cache(maxsize=None)
-def equations_of_motion():
-    """(M, f, subs): the equations of motion M (z̈_k, φ̈_W) = f of the wheel system, Lagrange's way, as 2 × 2 and
-    2 × 1 SymPy matrices in ż_k (``z_k_dot``), φ̇_W, z_road, ż_road, the parameters and placeholder symbols: those of
-    ``placeholders`` for the primitives and their derivatives, and J_ij, H_ijk for the closure's Jacobian and its
-    residual's second derivatives (``subs`` gives each of the latter its closure expression).
+def equations_of_motion(steering=False):
+    """(M, f, subs): the equations of motion M q̈ = f of the wheel system, Lagrange's way, as SymPy matrices in the
+    coordinates' rates, φ̇_W, z_road, ż_road, the parameters and placeholder symbols: those of ``placeholders`` for
+    the primitives and their derivatives, and J_ij, H_ijk for the closure's Jacobian and its residual's second
+    derivatives (``subs`` gives each of the latter its closure expression).
+
+    q = (z_k, φ_W) with the steering held (the tie rod rigid: 2 × 2); with ``steering``, q = (z_k, α_K, φ_W), the
+    tie rod compliant (``tie_rod``, its energy in V) and the upright's rotation about the kingpin a freedom (3 × 3).
 
     The tyre's generalised force is -N ∂z_E/∂x with N = max(0, k_Tv Δ_v + c_Tv Δ̇_v): in contact the gradient of V_T
     and D_T (``lagrangian``'s T_x), off the road (or where it would pull) nothing.  The closure's rates by Cramer's
-    rule: G = adj(J) e_1 / det J, ẋ = G ż_k, h = -adj(J) (H[G, G]) ż_k² / det J, ẍ = G z̈_k + h."""
+    rule: J ẋ = B q̇ (B = e_1, or (e_1, e_3) with the steering free), G = adj(J) B / det J, ẋ = G q̇,
+    h = -adj(J) H[ẋ, ẋ] / det J, ẍ = G q̈ + h."""
     e_x, _, e_phi = lagrangian()
     d_v, d_v_dot = tyre_deflection()
     e_z = wheel_kinematics()["E"][2]
     n = sympy.Max(0, K_T * d_v + C_T * d_v_dot)
-    e = sympy.Matrix([*(e_x - n * sympy.Matrix([e_z.diff(v) for v in X])), e_phi])
-    js, hs, subs = _closure_placeholders()
-    zd, zdd = sym("z_k_dot"), sym("z_k_dd")
+    e_x = e_x - n * sympy.Matrix([e_z.diff(v) for v in X])
+    if steering:
+        _, v_i = tie_rod()
+        e_x = e_x + sympy.Matrix([v_i.diff(v) for v in X])
+    e = sympy.Matrix([*e_x, e_phi])
+    js, hs, subs = _closure_placeholders(steering)
+    coords = (sym("z_k_dot"), sym("alpha_K_dot")) if steering else (sym("z_k_dot"),)
+    accs = (sym("z_k_dd"), sym("alpha_K_dd")) if steering else (sym("z_k_dd"),)
+    b = sympy.Matrix([[1, 0], [0, 0], [0, 1]]) if steering else sympy.Matrix([1, 0, 0])
     det = js.det(method="berkowitz")
-    g_ = js.adjugate() * sympy.Matrix([1, 0, 0]) / det
-    hgg = sympy.Matrix([sum(hs[i, j, k] * g_[j] * g_[k] for j in range(3) for k in range(3)) for i in range(3)])
-    h = -js.adjugate() * hgg * zd ** 2 / det
-    rates = {**dict(zip(XD, g_ * zd)), **dict(zip(XDD, g_ * zdd + h))}
-    # the primitives' placeholders first (their derivatives are taken in x and ẋ), then the rates
+    g_ = js.adjugate() * b / det
+    qd = sympy.Matrix(coords)
+    xd = g_ * qd
+    hxx = sympy.Matrix([sum(hs[i, j, k] * xd[j] * xd[k] for j in range(3) for k in range(3)) for i in range(3)])
+    h = -js.adjugate() * hxx / det
+    xdd = g_ * sympy.Matrix(accs) + h
+    # the rates of the coordinates stand for themselves: rename α_K's (an element of XD) before substituting
+    own = {v: sympy.Symbol(f"q_{v.name}", real=True) for v in (*coords, *accs)}
+    rates = {**dict(zip(XD, xd.xreplace(own))), **dict(zip(XDD, xdd.xreplace(own)))}
     (ex,), _ = placeholders([e])
-    ex = ex.xreplace(rates)
-    eqs = sympy.Matrix([(g_.T * ex[:3, 0])[0], ex[3]])
-    acc = (zdd, PHI_DD)
+    ex = ex.xreplace(rates).xreplace({w: v for v, w in own.items()})
+    eqs = sympy.Matrix([*(g_.T * ex[:3, 0]), ex[3]])
+    acc = (*accs, PHI_DD)
     m = eqs.jacobian(sympy.Matrix(acc))
     f = -eqs.xreplace({a: 0 for a in acc})
     return m, f, subs
