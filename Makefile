@@ -21,10 +21,11 @@ $(VENV)/.created:
 
 # Build-time and test tools only (SymPy pinned exactly, jinja2, mpmath; matplotlib pinned exactly for the
 # figures, so that docs/*.png are byte-identical between runs and machines; dask, an optional extra, for its tests;
-# MuJoCo pinned exactly, the independent engine of reference/ the motion is checked against).
+# MuJoCo pinned exactly, the independent engine of reference/ the motion is checked against; SciPy, the integrator
+# of tests/test_eom.py's development checks of the motion).
 $(VENV)/.derive-deps: $(VENV)/.created pyproject.toml
 	$(PIP) install "sympy==1.14.0" "jinja2>=3.1" "mpmath>=1.3" "pytest>=7" "matplotlib==3.10.8" "dask[array]>=2024.1" \
-	    "mujoco==3.14.0"
+	    "mujoco==3.14.0" "scipy>=1.9"
 	@touch $@
 
 # The C build's extra flags (FRONTWHEEL_CFLAGS, e.g. -DFW_NO_CLONES -march=x86-64-v3, read by setup.py): the
