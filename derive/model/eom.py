@@ -1,15 +1,17 @@
-"""The equations of motion of one wheel system, steering held, body fixed: M(q) q̈ = f(q, q̇, road), two ways.
+"""The equations of motion of one wheel system, body fixed: M(q) q̈ = f(q, q̇, road), two ways.
 
-The freedoms are the linkage's one (the wheel travel: the wheel centre's height z_k in xyz, the closure's own
-travel input) and the wheel's spin φ_W on its bearing (about the spindle's outward unit vector s, right-handed in
-space).  The closure (``derive.model.closure``) holds the paper's three angles x = (θ_oa, θ_bc, α_K) to the travel
-through its residual r(x, z_k) = (z_K - z_k, |AB| - l_B, |HI| - l_I): the dependent rates and accelerations are
+The freedoms are the linkage's (the wheel travel: the wheel centre's height z_k in xyz, the closure's own travel
+input; with ``steering=True`` the upright's rotation α_K about the kingpin too, the tie rod compliant) and the
+wheel's spin φ_W on its bearing (about the spindle's outward unit vector s, right-handed in space).  The closure
+(``derive.model.closure``) holds the paper's three angles x = (θ_oa, θ_bc, α_K) to the travel through its residual
+r(x, z_k) = (z_K - z_k, |AB| - l_B, |HI| - l_I): the dependent rates and accelerations are
 
     J ẋ = e_1 ż_k,   J ẍ = e_1 z̈_k - (∂(J ẋ)/∂x) ẋ      (J = ∂r/∂x, the closure's Jacobian; e_1 = (1, 0, 0))
 
-so ẋ = G ż_k with G = J⁻¹ e_1, and ẍ = G z̈_k + h with h = -J⁻¹ (∂(J ẋ)/∂x) ẋ.  This module builds J, its time
-derivative's product (∂(J ẋ)/∂x) ẋ and everything else as SymPy expressions of x, ẋ (and ẍ, φ̇_W, φ̈_W); the two
-3 × 3 solves are left to the caller (NumPy here; Cramer's rule, as ``closure.newton_step``, in a kernel).
+so ẋ = G ż_k with G = J⁻¹ e_1, and ẍ = G z̈_k + h with h = -J⁻¹ (∂(J ẋ)/∂x) ẋ (``closure_rates``; with the
+steering free J's last row is (0, 0, 1) and the right side (e_1, e_3) (ż_k, α̇_K)).  J and the product
+(∂(J ẋ)/∂x) ẋ are built here from the closure's expressions; ``equations_of_motion`` solves for G and h by
+Cramer's rule, as ``closure.newton_step`` does.
 
 The wheel is the only body with mass (W_W/g, J_W about the spindle, J'_W about a diameter, (34)-(39)); the
 kingpin part and the arms are massless (§4.3, §4.4).  The loads on the wheel: gravity -W_W z at K; the spindle's
@@ -36,9 +38,9 @@ of the kingpin's and the tie rod's lengths; projected on the mechanism's directi
 rows of J annihilate) they are Lagrange's equation of the travel coordinate, Gᵀ E_x = 0, exactly (the constraints
 are holonomic and x(z_k) has ∂x/∂z_k = G).
 
-Every function takes ``values``: a tuple of (symbol, number) pairs substituted before anything is differentiated
-(one corner's geometry and parameters, for development checks in NumPy); () keeps every symbol.  Only the left
-corner (u = +1) is built here.
+The balances and the Lagrangian are written in a few undefined functions of x (the primitives, below) and their
+derivatives, so that they stay small; ``primitive_derivatives`` gives the primitives' closure expressions.  Only
+the left corner (u = +1) is built here.
 """
 from __future__ import annotations
 
@@ -81,7 +83,7 @@ def _vee(m):
 # l_S(θ_oa) (P is fixed in the lower arm, Q in the body).  Everything the wheel needs follows from them and
 # constants of the upright: K = A + R k_u, s = R s_u (closure.upright_points), E = K + r (s_z s - z)/√(1 - s_z²)
 # (closure.wheel_points).  So the balances and the Lagrangian are small expressions in the primitives and their
-# first and second derivatives, which ``primitive_values`` gives from the closure's own expressions.
+# first and second derivatives, which ``primitive_derivatives`` gives from the closure's own expressions.
 
 R_FN = sympy.Matrix(3, 3, lambda i, j: sympy.Function(f"R{i}{j}", real=True)(*X))
 A_FN = sympy.Matrix([sympy.Function(f"A{c}", real=True)(X[0]) for c in "xyz"])
