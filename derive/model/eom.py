@@ -48,6 +48,7 @@ import functools
 
 import sympy
 
+from derive import dag
 from derive.model import closure, frames
 from derive.model.geometry import distance, point
 from derive.symbols import sym
@@ -91,6 +92,51 @@ LS_FN = sympy.Function("l_S", real=True)(X[0])
 LHI_FN = sympy.Function("l_HI", real=True)(*X)  # the tie rod's length |HI|, for a compliant tie rod
 PRIMITIVES = (*R_FN, *A_FN, LS_FN, LHI_FN)
 K_I, L_I = sym("k_I"), sym("l_I")
+
+
+class contact(sympy.Function):
+    """max(0, y): the tyre pushes, never pulls.  Printed quiet and NaN-preserving (C99's isgreater and isnan: no
+    floating-point flag for a NaN, which C's fmax would also drop); its derivative is ``contact_step``."""
+
+    nargs = 1
+    is_real = True
+
+    def fdiff(self, argindex=1):
+        return contact_step(self.args[0])
+
+    def _ccode(self, printer):
+        y = printer._print(self.args[0])
+        return f"((isgreater({y}, 0.0) || isnan({y})) ? {y} : 0.0)"
+
+    def _numpycode(self, printer):
+        y = printer._print(self.args[0])
+        return f"numpy.where(numpy.greater({y}, 0.0) | numpy.isnan({y}), {y}, 0.0)"
+
+    def _mpmathcode(self, printer):
+        y = printer._print(self.args[0])
+        return f"({y} if not ({y} <= 0) else mpmath.mpf(0))"
+
+
+class contact_step(sympy.Function):
+    """d max(0, y)/dy: 1 where y > 0, 0 where y <= 0, NaN for NaN (quiet)."""
+
+    nargs = 1
+    is_real = True
+
+    def fdiff(self, argindex=1):
+        return sympy.S.Zero
+
+    def _ccode(self, printer):
+        y = printer._print(self.args[0])
+        return f"(isgreater({y}, 0.0) ? 1.0 : (isnan({y}) ? {y} : 0.0))"
+
+    def _numpycode(self, printer):
+        y = printer._print(self.args[0])
+        return f"numpy.where(numpy.isnan({y}), {y}, numpy.where(numpy.greater({y}, 0.0), 1.0, 0.0))"
+
+    def _mpmathcode(self, printer):
+        y = printer._print(self.args[0])
+        return f"(mpmath.mpf(1) if {y} > 0 else (mpmath.mpf(0) if {y} <= 0 else {y}))"
 
 
 def upright_constants():
@@ -179,18 +225,23 @@ def lagrangian():
 
 # --- the primitives' values and derivatives, from the closure's expressions ----------------------------------------
 
-def primitive_derivatives():
-    """[(the primitive or one of its derivatives as it appears in the derivations, its expression from the closure)]:
-    each of ``PRIMITIVES`` and its first and second partial derivatives in x (those of A and l_S in θ_oa alone), a
-    mixed one in both orders of differentiation.  (The tie rod's length |HI| is a primitive for the compliant tie
-    rod of ``equations_of_motion(steering=True)``.)"""
+def closure_values():
+    """({primitive: its expression from the closure}, the closure's residual r(x, z_k) (3,)), in x and the geometry."""
     a, b = closure.ball_joints()
     rot = closure.upright_frame(a, b).T
     p = frames.lower_arm_frame().T * point("p_L")
     h = closure.upright_points()[2]
     exprs = dict(zip(PRIMITIVES, (*rot, *a, distance(p, point("q")), distance(point("i"), h))))
+    return exprs, closure.residual("wheel")
+
+
+def primitive_derivatives():
+    """[(the primitive or one of its derivatives as it appears in the derivations, its expression from the closure)]:
+    each of ``PRIMITIVES`` and its first and second partial derivatives in x (those of A and l_S in θ_oa alone), a
+    mixed one in both orders of differentiation.  (The tie rod's length |HI| is a primitive for the compliant tie
+    rod of ``equations_of_motion(steering=True)``.)"""
     out = []
-    for f, e in exprs.items():
+    for f, e in closure_values()[0].items():
         args = f.args
         out.append((f, e))
         first = {xi: e.diff(xi) for xi in args}
@@ -231,26 +282,24 @@ def placeholders(exprs):
 
 def _closure_placeholders(steering=False):
     """Symbols for the closure's Jacobian J (3 × 3) and its residual's second derivatives ∂²r_i/∂x_j∂x_k (3 × 3 × 3,
-    symmetric in j, k), and {symbol: its expression from the closure}.  With ``steering`` the tie rod's row is the
-    coordinate α_K itself: (0, 0, 1), no second derivatives."""
-    jac = closure.jacobian("wheel")
+    symmetric in j, k), and {symbol: (its residual row i, the angles it differentiates by)}.  With ``steering`` the
+    tie rod's row is the coordinate α_K itself: (0, 0, 1), no second derivatives."""
     rows = 2 if steering else 3
     js = sympy.Matrix(3, 3, lambda i, j: sympy.Symbol(f"J{i}{j}", real=True) if i < rows else sympy.S(int(j == 2)))
     hs = {(i, j, k): sympy.Symbol(f"H{i}{min(j, k)}{max(j, k)}", real=True) if i < rows else sympy.S.Zero
           for i in range(3) for j in range(3) for k in range(3)}
-    subs = {js[i, j]: jac[i, j] for i in range(rows) for j in range(3)}
-    for (i, j, k), s in hs.items():
-        if j <= k and i < rows:
-            subs[s] = jac[i, j].diff(X[k])
-    return js, hs, subs
+    stands = {js[i, j]: (i, (X[j],)) for i in range(rows) for j in range(3)}
+    stands.update({s: (i, (X[j], X[k])) for (i, j, k), s in hs.items() if i < rows and j <= k})
+    return js, hs, stands
 
 
 @functools.lru_cache(maxsize=None)
 def equations_of_motion(steering=False):
-    """(M, f, subs): the equations of motion M q̈ = f of the wheel system, Lagrange's way, as SymPy matrices in the
+    """(M, f, stands): the equations of motion M q̈ = f of the wheel system, Lagrange's way, as SymPy matrices in the
     coordinates' rates, φ̇_W, z_road, ż_road, the parameters and placeholder symbols: those of ``placeholders`` for
     the primitives and their derivatives, and J_ij, H_ijk for the closure's Jacobian and its residual's second
-    derivatives (``subs`` gives each of the latter its closure expression).
+    derivatives.  ``stands``: {placeholder: (what it differentiates: one of ``PRIMITIVES``, or the row of the
+    closure's residual r(x, z_k), its index; the angles of x it is differentiated by, in order)}.
 
     q = (z_k, φ_W) with the steering held (the tie rod rigid: 2 × 2); with ``steering``, q = (z_k, α_K, φ_W), the
     tie rod compliant (``tie_rod``, its energy in V) and the upright's rotation about the kingpin a freedom (3 × 3).
@@ -262,13 +311,13 @@ def equations_of_motion(steering=False):
     e_x, _, e_phi = lagrangian()
     d_v, d_v_dot = tyre_deflection()
     e_z = wheel_kinematics()["E"][2]
-    n = sympy.Max(0, K_T * d_v + C_T * d_v_dot)
+    n = contact(K_T * d_v + C_T * d_v_dot)
     e_x = e_x - n * sympy.Matrix([e_z.diff(v) for v in X])
     if steering:
         _, v_i = tie_rod()
         e_x = e_x + sympy.Matrix([v_i.diff(v) for v in X])
     e = sympy.Matrix([*e_x, e_phi])
-    js, hs, subs = _closure_placeholders(steering)
+    js, hs, stands = _closure_placeholders(steering)
     coords = (sym("z_k_dot"), sym("alpha_K_dot")) if steering else (sym("z_k_dot"),)
     accs = (sym("z_k_dd"), sym("alpha_K_dd")) if steering else (sym("z_k_dd"),)
     b = sympy.Matrix([[1, 0], [0, 0], [0, 1]]) if steering else sympy.Matrix([1, 0, 0])
@@ -282,10 +331,83 @@ def equations_of_motion(steering=False):
     # the rates of the coordinates stand for themselves: rename α_K's (an element of XD) before substituting
     own = {v: sympy.Symbol(f"q_{v.name}", real=True) for v in (*coords, *accs)}
     rates = {**dict(zip(XD, xd.xreplace(own))), **dict(zip(XDD, xdd.xreplace(own)))}
-    (ex,), _ = placeholders([e])
+    (ex,), back = placeholders([e])
+    for ph, what in back.items():
+        stands[ph] = (what.expr, tuple(what.variables)) if isinstance(what, sympy.Derivative) else (what, ())
     ex = ex.xreplace(rates).xreplace({w: v for v, w in own.items()})
     eqs = sympy.Matrix([*(g_.T * ex[:3, 0]), ex[3]])
     acc = (*accs, PHI_DD)
     m = eqs.jacobian(sympy.Matrix(acc))
     f = -eqs.xreplace({a: 0 for a in acc})
-    return m, f, subs
+    used = dag.free_symbols(m, f)
+    return m, f, {k: v for k, v in stands.items() if k in used}
+
+
+# --- the kernels: M and f, and their Jacobian, as straight-line programs ------------------------------------------
+
+RATES = {False: ("z_k_dot", "phi_W_dot"), True: ("z_k_dot", "alpha_K_dot", "phi_W_dot")}
+ACCELERATIONS = {False: ("z_k_dd", "phi_W_dd"), True: ("z_k_dd", "alpha_K_dd", "phi_W_dd")}
+COORDINATES = {False: ("z_k",), True: ("z_k", "alpha_K")}  # the linkage's; the spin angle is cyclic
+PARAMETERS = {False: ("W_W", "g", "J_W", "J_W_p", "k_S", "c_S", "l_s0", "k_Tv", "c_Tv"),
+              True: ("W_W", "g", "J_W", "J_W_p", "k_S", "c_S", "l_s0", "k_Tv", "c_Tv", "k_I")}
+
+
+@functools.lru_cache(maxsize=None)
+def kernel_lets(steering=False, jacobian=False):
+    """(lets, outputs) of ``kernel_program``: the assignments the outputs need, in order (derive.cache keeps them
+    by input hash: building them takes SymPy half a minute)."""
+    from derive.cache import cached
+
+    def build():
+        prog, out = kernel_program(steering, jacobian)
+        return tuple(prog.needed(list(out))), out
+
+    return cached(f"eom-{'steered' if steering else 'held'}{'-jacobian' if jacobian else ''}", build)
+
+
+def kernel_program(steering=False, jacobian=False):
+    """(program, outputs): the equations of motion at a solved state of the closure x as a straight-line program
+    (derive.program): the primitives and the residual from the closure's expressions, their derivatives in x by
+    forward differentiation (the placeholders of ``equations_of_motion``), then
+
+    * ``jacobian=False``: [M | f] (n × (n+1)), n = 2 (z_k, φ_W) or 3 (z_k, α_K, φ_W);
+    * ``jacobian=True``: ∂e/∂(q, q̇, z_road, ż_road) of the residual e = M q̈ - f at given accelerations q̈
+      (n × (2 (n - 1) + 1 + 2)): the columns z_k (, α_K), ż_k (, α̇_K), φ̇_W, z_road, ż_road.  A coordinate's
+      column is the chain rule through the closure, ∂e/∂q = (∂e/∂x) G, G = ∂x/∂q = J⁻¹ B (Cramer's rule); it
+      is exact (the derivatives of the closure's expressions to third order, no differences).  Linearised,
+      M δq̈ = -(∂e/∂q δq + ∂e/∂q̇ δq̇ + ∂e/∂z_road δz_road + ...), with M at the state."""
+    from derive.program import Program
+
+    m, f, stands = equations_of_motion(steering)
+    prog = Program("w")
+    base, res = closure_values()
+    vals = prog.add([*base.values(), *res])
+    value, rows = dict(zip(base, vals)), vals[len(base):]
+    for x in X:
+        prog.direction(x, {x: 1})
+
+    def of(what, variables):
+        v = rows[what] if isinstance(what, int) else value[what]
+        for x in variables:
+            v = prog.d(v, x)
+        return v
+
+    sub = {ph: of(*what) for ph, what in sorted(stands.items(), key=lambda kv: kv[0].name)}
+    n = m.rows
+    if not jacobian:
+        out = prog.add([*m.xreplace(sub), *f.xreplace(sub)])
+        return prog, sympy.Matrix(n, n, out[:n * n]).row_join(sympy.Matrix(out[n * n:]))
+    acc = sympy.Matrix([sym(a) for a in ACCELERATIONS[steering]])
+    e = prog.add(list((m * acc - f).xreplace(sub)))
+    others = [sym(r) for r in RATES[steering]] + [Z_ROAD, Z_ROAD_D]
+    for v in others:
+        prog.direction(v, {v: 1})
+    dx = sympy.Matrix([[prog.d(ei, x) for x in X] for ei in e])
+    js, _, _ = _closure_placeholders(steering)
+    jac = js.xreplace(sub)
+    b = sympy.Matrix([[1, 0], [0, 0], [0, 1]]) if steering else sympy.Matrix([1, 0, 0])
+    g_ = jac.adjugate() * b / jac.det(method="berkowitz")
+    dq = prog.add(list(dx * g_))
+    nq = len(COORDINATES[steering])
+    cols = [[dq[i * nq + j] for j in range(nq)] + [prog.d(ei, v) for v in others] for i, ei in enumerate(e)]
+    return prog, sympy.Matrix(cols)
