@@ -47,6 +47,12 @@ class KernelSpec:
     # What the output is, in the symbol table: one name per output value (each with its mirror parity),
     # one point's name, or one matrix's name (a frame); empty where the table has no row for it.
     returns: tuple[str, ...] = ()
+    # A kernel written as a straight-line program (derive.program): its assignments (symbol, expression) in order,
+    # each in the inputs and the symbols before it; ``expr`` is then in the inputs and these symbols.
+    lets: tuple = ()
+    # Where the outputs have no rows of the table but a parity each all the same ("even" or "odd", row-major): the
+    # equations of motion's, from their coordinates'.
+    parities: tuple[str, ...] = ()
 
     @property
     def components(self) -> tuple[str, ...]:
@@ -111,8 +117,15 @@ class KernelSpec:
         meaning = (self.input_notes or {}).get(name, s.meaning)
         return f"{name}: {meaning} [{s.unit}]"
 
+    def inputs_of(self, exprs) -> list:
+        """For each expression (in the inputs and the ``lets``), the inputs it depends on (through the lets)."""
+        deps = {}
+        for s, e in self.lets:
+            deps[s] = frozenset().union(*(deps.get(v, {v}) for v in e.free_symbols))
+        return [frozenset().union(*(deps.get(v, {v}) for v in sympy.sympify(e).free_symbols)) for e in exprs]
+
     def check(self):
-        free = dag.free_symbols(*self.outputs)
+        free = dag.free_symbols(*self.outputs, *(e for _, e in self.lets)) - {s for s, _ in self.lets}
         extra = free - set(self.symbols)
         if extra:
             raise ValueError(f"kernel {self.name}: expression uses symbols not among its inputs: {sorted(map(str, extra))}")
@@ -240,6 +253,59 @@ def _closure_specs():
                           "lengths [m] (frontwheel.closure.OUTPUTS)", points=("c", "i", "p_L", "q"))
 
 
+def _motion_specs():
+    """The equations of motion of one wheel system (derive/model/eom.py) at a solved state of the closure: [M | f],
+    and the Jacobian of M q̈ - f in the coordinates, their rates and the road's inputs, with the steering held (the
+    tie rod rigid) and with it free (the tie rod compliant).  Straight-line programs (``lets``); the outputs'
+    parities from the coordinates' (M_ij: q_i's times q_j's; f_i: q_i's)."""
+    from derive.model import eom
+
+    parity = {"even": 1, "odd": -1}
+    for steering, name, what in ((False, "eom_held", "the steering held (the tie rod rigid): q = (z_k, φ_W)"),
+                                 (True, "eom_steered", "the steering free (the tie rod compliant, k_I): "
+                                                       "q = (z_k, α_K, φ_W)")):
+        acc = eom.ACCELERATIONS[steering]
+        n = len(acc)
+        p = [parity[BY_NAME[a].parity] for a in acc]
+        rates = eom.RATES[steering]
+        geometry = _CLOSURE_GEOMETRY + ("p_L", "q", "r")
+        inputs = ("theta_oa", "theta_bc", "alpha_K") + rates + ("z_road", "z_road_dot") + geometry
+        params = eom.PARAMETERS[steering] + ("u",)
+        accs = " ".join(acc)
+        for jacobian in (False, True):
+            lets, out = eom.kernel_lets(steering, jacobian)
+            if jacobian:
+                cols = eom.COORDINATES[steering] + rates + ("z_road", "z_road_dot")
+                pc = [parity[BY_NAME[c].parity] for c in cols]
+                par = [p[i] * pc[j] for i in range(n) for j in range(len(cols))]
+                summary = (f"The equations of motion of one wheel system, {what.split(':')[0]}: the Jacobian of "
+                           "M q̈ - f at given accelerations.")
+                doc = (f"(...,{n},{len(cols)}) ∂(M q̈ - f)_i/∂y_j, rows the equations of {', '.join(acc)}, columns y = "
+                       f"{', '.join(cols)} (a coordinate's through the closure, ∂x/∂q = J⁻¹ B); the linearised "
+                       f"motion is M δq̈ = -Σ_j ∂(M q̈ - f)/∂y_j δy_j")
+                ins, unit = inputs + tuple(acc) + params, "N or N m (the row's) per unit of y_j"
+            else:
+                par = [p[i] * (p[j] if j < n else 1) for i in range(n) for j in range(n + 1)]
+                summary = f"The equations of motion of one wheel system, {what.split(':')[0]}: [M | f] of M q̈ = f."
+                doc = (f"(...,{n},{n + 1}) [M | f] of M q̈ = f, {what}, q̈ = ({accs}): M the mass matrix [kg, kg m, kg m^2 "
+                       f"by the coordinates' units], f the generalised forces [N, N m] (gravity, the spring and damper "
+                       f"(66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms)")
+                ins, unit = inputs + params, "kg, kg m, kg m^2 | N, N m"
+            yield KernelSpec(name + ("_jacobian" if jacobian else ""), (34, 35, 36, 37, 38, 39, 66), summary, ins, out,
+                             out.shape, unit, doc, _MOTION_NOTES, ("c", "i", "p_L", "q"), _MOTION_SAMPLE,
+                             lets=lets,
+                             parities=tuple("even" if v > 0 else "odd" for v in par)).check()
+
+
+_MOTION_NOTES = {**_CLOSURE_NOTES, "theta_oa": "lower arm's angle (2) of the solved state",
+                 "theta_bc": "upper arm's angle (3) of the solved state",
+                 "alpha_K": "kingpin rotation angle of the solved state (left positive, like α)",
+                 "l_I": "the tie rod's length at the design pose (its free length, compliant)",
+                 "W_W": "weight of the wheel (the wheel system's only mass: the kingpin part and the arms massless)"}
+# The closure's joint sample; the motion's own inputs over their domains
+_MOTION_SAMPLE = _CLOSURE_SAMPLE
+
+
 _LOADS = tuple(range(49, 63))
 
 
@@ -291,7 +357,7 @@ def _unique(specs):
 
 # The model functions' kernels (registered with their equations), then the member loads' (49)-(62)
 # (derive/model/loads.py) and the closure's (derive/model/closure.py), which are no one equation's.
-SPECS = _unique(tuple(_registered_specs()) + tuple(_loads_specs()) + tuple(_closure_specs()))
+SPECS = _unique(tuple(_registered_specs()) + tuple(_loads_specs()) + tuple(_closure_specs()) + tuple(_motion_specs()))
 
 
 @dataclass(frozen=True)

@@ -1967,6 +1967,11 @@ DOMAINS: dict[str, tuple[float, float]] = {
     "theta": (-1.0, 1.0),
     # §4.2 the gyroscopic moments: steering rate to ±5 rad/s, roll rate to ±1 rad/s; the moments and the
     # direction cosines they enter (37)-(39) with
+    # the motion's rates and accelerations (the wheel's travel to ±2 m/s, its spin to 150 rad/s), the road under the
+    # contact centre (in xyz, the height of E over the stroke) and its rate, the tyre's damping and the tie rod's rate
+    "z_k_dot": (-2.0, 2.0), "phi_W_dot": (-150.0, 150.0), "z_road": (-0.6, -0.1), "z_road_dot": (-2.0, 2.0),
+    "z_k_dd": (-200.0, 200.0), "phi_W_dd": (-500.0, 500.0), "alpha_K_dd": (-200.0, 200.0),
+    "c_Tv": (0.0, 2000.0), "k_I": (1.0e5, 1.0e7),
     "alpha_K_dot": (-5.0, 5.0), "psi_dot": (-1.0, 1.0), "M_a": (-300.0, 300.0), "M_psi": (-100.0, 100.0),
     "lambda_Ma_r": (-1.0, 1.0), "mu_Ma_r": (-1.0, 1.0), "nu_Ma_r": (-1.0, 1.0),
     "lambda_Mpsi_r": (-1.0, 1.0), "mu_Mpsi_r": (-1.0, 1.0), "nu_Mpsi_r": (-1.0, 1.0),

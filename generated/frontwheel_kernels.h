@@ -1442,6 +1442,235 @@ void fw_closure_joints_strided(size_t n, const double *restrict theta_oa, const 
 void fw_closure_outputs(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict p_L, const double *restrict q, const double *restrict r, double *restrict out);
 void fw_closure_outputs_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict u, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict p_L, const double *restrict q, const double *restrict r, double *restrict out, size_t stride);
 
+/* fw_eom_held: 6 double(s) out per sample.
+ * The equations of motion of one wheel system, the steering held (the tie rod rigid): [M | f] of M q̈ = f.
+ *
+ * Irie & Ueda (1967), equation (34), (35), (36), (37), (38), (39), (66); audit verdict: erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, verified-after-ocr-fix, definition.
+ *
+ * Parameters
+ * ----------
+ * theta_oa: lower arm's angle (2) of the solved state [rad]
+ * theta_bc: upper arm's angle (3) of the solved state [rad]
+ * alpha_K: kingpin rotation angle of the solved state (left positive, like α) [rad]
+ * z_k_dot: Rate of the wheel centre's height z_k (xyz): the wheel-travel coordinate's velocity, + = bump. [m/s]
+ * phi_W_dot: Spin rate of the wheel on its bearing, relative to the upright (phi_W). [rad/s]
+ * z_road: Height (xyz z) of the road under the wheel's contact centre E: the road input of the motion. [m]
+ * z_road_dot: Rate of the road's height under the contact centre (z_road). [m/s]
+ * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+ * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+ * l_L: Length of the lower arm OA (16). [m]
+ * c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+ * theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+ * phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+ * l_U: Length of the upper arm BC (17), (62). [m]
+ * l_B: Length AB of the king-pin (text after (54)). [m] (not used by this kernel: its family shares one argument list)
+ * l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]
+ * l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]
+ * eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+ * d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]
+ * l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]
+ * l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]
+ * phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
+ * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+ * l_I: the tie rod's length at the design pose (its free length, compliant) [m] (not used by this kernel: its family shares one argument list)
+ * p_L: (..., 3) spring seat P, fixed in the lower arm, (x_p_L, y_p_L, z_p_L) in the lower arm's frame x_L y_L z_L of (2) [m]
+ * q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
+ * r: tyre radius [m]
+ * W_W: weight of the wheel (the wheel system's only mass: the kingpin part and the arms massless) [N]
+ * g: Acceleration of gravity (34)-(36). [m/s^2]
+ * J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]
+ * J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]
+ * k_S: Spring constant of the suspension spring (66). [N/m]
+ * c_S: Damping coefficient of the suspension (66). [N s/m]
+ * l_s0: Free (natural) length of the suspension spring (自然長 l_{s(0)}) (21). [m]
+ * k_Tv: Vertical stiffness of the tyre (縦剛性) (28). [N/m]
+ * c_Tv: Vertical damping coefficient of the tyre, on the rate of its radial deflection (the motion's tyre: N = max(0, k_Tv Δ_v + c_Tv Δ̇_v); 0 by default, as the MuJoCo reference has it). [N s/m]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,2,3) [M | f] of M q̈ = f, the steering held (the tie rod rigid): q = (z_k, φ_W), q̈ = (z_k_dd phi_W_dd): M the mass matrix [kg, kg m, kg m^2 by the coordinates' units], f the generalised forces [N, N m] (gravity, the spring and damper (66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms) [kg, kg m, kg m^2 | N, N m]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_eom_held(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict z_k_dot, const double *restrict phi_W_dot, const double *restrict z_road, const double *restrict z_road_dot, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict p_L, const double *restrict q, const double *restrict r, const double *restrict W_W, const double *restrict g, const double *restrict J_W, const double *restrict J_W_p, const double *restrict k_S, const double *restrict c_S, const double *restrict l_s0, const double *restrict k_Tv, const double *restrict c_Tv, const double *restrict u, double *restrict out);
+void fw_eom_held_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict z_k_dot, const double *restrict phi_W_dot, const double *restrict z_road, const double *restrict z_road_dot, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict p_L, const double *restrict q, const double *restrict r, const double *restrict W_W, const double *restrict g, const double *restrict J_W, const double *restrict J_W_p, const double *restrict k_S, const double *restrict c_S, const double *restrict l_s0, const double *restrict k_Tv, const double *restrict c_Tv, const double *restrict u, double *restrict out, size_t stride);
+
+/* fw_eom_held_jacobian: 10 double(s) out per sample.
+ * The equations of motion of one wheel system, the steering held (the tie rod rigid): the Jacobian of M q̈ - f at given accelerations.
+ *
+ * Irie & Ueda (1967), equation (34), (35), (36), (37), (38), (39), (66); audit verdict: erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, verified-after-ocr-fix, definition.
+ *
+ * Parameters
+ * ----------
+ * theta_oa: lower arm's angle (2) of the solved state [rad]
+ * theta_bc: upper arm's angle (3) of the solved state [rad]
+ * alpha_K: kingpin rotation angle of the solved state (left positive, like α) [rad]
+ * z_k_dot: Rate of the wheel centre's height z_k (xyz): the wheel-travel coordinate's velocity, + = bump. [m/s]
+ * phi_W_dot: Spin rate of the wheel on its bearing, relative to the upright (phi_W). [rad/s]
+ * z_road: Height (xyz z) of the road under the wheel's contact centre E: the road input of the motion. [m]
+ * z_road_dot: Rate of the road's height under the contact centre (z_road). [m/s]
+ * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+ * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+ * l_L: Length of the lower arm OA (16). [m]
+ * c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+ * theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+ * phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+ * l_U: Length of the upper arm BC (17), (62). [m]
+ * l_B: Length AB of the king-pin (text after (54)). [m] (not used by this kernel: its family shares one argument list)
+ * l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]
+ * l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]
+ * eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+ * d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]
+ * l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]
+ * l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]
+ * phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
+ * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+ * l_I: the tie rod's length at the design pose (its free length, compliant) [m] (not used by this kernel: its family shares one argument list)
+ * p_L: (..., 3) spring seat P, fixed in the lower arm, (x_p_L, y_p_L, z_p_L) in the lower arm's frame x_L y_L z_L of (2) [m]
+ * q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
+ * r: tyre radius [m]
+ * z_k_dd: Acceleration of the wheel centre's height z_k (xyz), + = upward. [m/s^2]
+ * phi_W_dd: Spin acceleration of the wheel on its bearing, relative to the upright. [rad/s^2]
+ * W_W: weight of the wheel (the wheel system's only mass: the kingpin part and the arms massless) [N]
+ * g: Acceleration of gravity (34)-(36). [m/s^2]
+ * J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]
+ * J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]
+ * k_S: Spring constant of the suspension spring (66). [N/m]
+ * c_S: Damping coefficient of the suspension (66). [N s/m]
+ * l_s0: Free (natural) length of the suspension spring (自然長 l_{s(0)}) (21). [m]
+ * k_Tv: Vertical stiffness of the tyre (縦剛性) (28). [N/m]
+ * c_Tv: Vertical damping coefficient of the tyre, on the rate of its radial deflection (the motion's tyre: N = max(0, k_Tv Δ_v + c_Tv Δ̇_v); 0 by default, as the MuJoCo reference has it). [N s/m]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,2,5) ∂(M q̈ - f)_i/∂y_j, rows the equations of z_k_dd, phi_W_dd, columns y = z_k, z_k_dot, phi_W_dot, z_road, z_road_dot (a coordinate's through the closure, ∂x/∂q = J⁻¹ B); the linearised motion is M δq̈ = -Σ_j ∂(M q̈ - f)/∂y_j δy_j [N or N m (the row's) per unit of y_j]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_eom_held_jacobian(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict z_k_dot, const double *restrict phi_W_dot, const double *restrict z_road, const double *restrict z_road_dot, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict p_L, const double *restrict q, const double *restrict r, const double *restrict z_k_dd, const double *restrict phi_W_dd, const double *restrict W_W, const double *restrict g, const double *restrict J_W, const double *restrict J_W_p, const double *restrict k_S, const double *restrict c_S, const double *restrict l_s0, const double *restrict k_Tv, const double *restrict c_Tv, const double *restrict u, double *restrict out);
+void fw_eom_held_jacobian_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict z_k_dot, const double *restrict phi_W_dot, const double *restrict z_road, const double *restrict z_road_dot, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict p_L, const double *restrict q, const double *restrict r, const double *restrict z_k_dd, const double *restrict phi_W_dd, const double *restrict W_W, const double *restrict g, const double *restrict J_W, const double *restrict J_W_p, const double *restrict k_S, const double *restrict c_S, const double *restrict l_s0, const double *restrict k_Tv, const double *restrict c_Tv, const double *restrict u, double *restrict out, size_t stride);
+
+/* fw_eom_steered: 12 double(s) out per sample.
+ * The equations of motion of one wheel system, the steering free (the tie rod compliant, k_I): [M | f] of M q̈ = f.
+ *
+ * Irie & Ueda (1967), equation (34), (35), (36), (37), (38), (39), (66); audit verdict: erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, verified-after-ocr-fix, definition.
+ *
+ * Parameters
+ * ----------
+ * theta_oa: lower arm's angle (2) of the solved state [rad]
+ * theta_bc: upper arm's angle (3) of the solved state [rad]
+ * alpha_K: kingpin rotation angle of the solved state (left positive, like α) [rad]
+ * z_k_dot: Rate of the wheel centre's height z_k (xyz): the wheel-travel coordinate's velocity, + = bump. [m/s]
+ * alpha_K_dot: Steering angular velocity (転舵速度): rate of the king-pin rotation angle, the vector along the king-pin (41), (42). [rad/s]
+ * phi_W_dot: Spin rate of the wheel on its bearing, relative to the upright (phi_W). [rad/s]
+ * z_road: Height (xyz z) of the road under the wheel's contact centre E: the road input of the motion. [m]
+ * z_road_dot: Rate of the road's height under the contact centre (z_road). [m/s]
+ * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+ * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+ * l_L: Length of the lower arm OA (16). [m]
+ * c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+ * theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+ * phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+ * l_U: Length of the upper arm BC (17), (62). [m]
+ * l_B: Length AB of the king-pin (text after (54)). [m] (not used by this kernel: its family shares one argument list)
+ * l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]
+ * l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]
+ * eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+ * d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]
+ * l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]
+ * l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]
+ * phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
+ * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+ * l_I: the tie rod's length at the design pose (its free length, compliant) [m]
+ * p_L: (..., 3) spring seat P, fixed in the lower arm, (x_p_L, y_p_L, z_p_L) in the lower arm's frame x_L y_L z_L of (2) [m]
+ * q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
+ * r: tyre radius [m]
+ * W_W: weight of the wheel (the wheel system's only mass: the kingpin part and the arms massless) [N]
+ * g: Acceleration of gravity (34)-(36). [m/s^2]
+ * J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]
+ * J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]
+ * k_S: Spring constant of the suspension spring (66). [N/m]
+ * c_S: Damping coefficient of the suspension (66). [N s/m]
+ * l_s0: Free (natural) length of the suspension spring (自然長 l_{s(0)}) (21). [m]
+ * k_Tv: Vertical stiffness of the tyre (縦剛性) (28). [N/m]
+ * c_Tv: Vertical damping coefficient of the tyre, on the rate of its radial deflection (the motion's tyre: N = max(0, k_Tv Δ_v + c_Tv Δ̇_v); 0 by default, as the MuJoCo reference has it). [N s/m]
+ * k_I: Axial stiffness of a compliant tie rod (the steering's compliance lumped in it): F_I = k_I (|HI| - l_I), tension positive, l_I its length at the design pose (derive/model/eom.py, the steering freedom). [N/m]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,3,4) [M | f] of M q̈ = f, the steering free (the tie rod compliant, k_I): q = (z_k, α_K, φ_W), q̈ = (z_k_dd alpha_K_dd phi_W_dd): M the mass matrix [kg, kg m, kg m^2 by the coordinates' units], f the generalised forces [N, N m] (gravity, the spring and damper (66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms) [kg, kg m, kg m^2 | N, N m]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_eom_steered(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict z_k_dot, const double *restrict alpha_K_dot, const double *restrict phi_W_dot, const double *restrict z_road, const double *restrict z_road_dot, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict p_L, const double *restrict q, const double *restrict r, const double *restrict W_W, const double *restrict g, const double *restrict J_W, const double *restrict J_W_p, const double *restrict k_S, const double *restrict c_S, const double *restrict l_s0, const double *restrict k_Tv, const double *restrict c_Tv, const double *restrict k_I, const double *restrict u, double *restrict out);
+void fw_eom_steered_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict z_k_dot, const double *restrict alpha_K_dot, const double *restrict phi_W_dot, const double *restrict z_road, const double *restrict z_road_dot, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict p_L, const double *restrict q, const double *restrict r, const double *restrict W_W, const double *restrict g, const double *restrict J_W, const double *restrict J_W_p, const double *restrict k_S, const double *restrict c_S, const double *restrict l_s0, const double *restrict k_Tv, const double *restrict c_Tv, const double *restrict k_I, const double *restrict u, double *restrict out, size_t stride);
+
+/* fw_eom_steered_jacobian: 21 double(s) out per sample.
+ * The equations of motion of one wheel system, the steering free (the tie rod compliant, k_I): the Jacobian of M q̈ - f at given accelerations.
+ *
+ * Irie & Ueda (1967), equation (34), (35), (36), (37), (38), (39), (66); audit verdict: erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, verified-after-ocr-fix, definition.
+ *
+ * Parameters
+ * ----------
+ * theta_oa: lower arm's angle (2) of the solved state [rad]
+ * theta_bc: upper arm's angle (3) of the solved state [rad]
+ * alpha_K: kingpin rotation angle of the solved state (left positive, like α) [rad]
+ * z_k_dot: Rate of the wheel centre's height z_k (xyz): the wheel-travel coordinate's velocity, + = bump. [m/s]
+ * alpha_K_dot: Steering angular velocity (転舵速度): rate of the king-pin rotation angle, the vector along the king-pin (41), (42). [rad/s]
+ * phi_W_dot: Spin rate of the wheel on its bearing, relative to the upright (phi_W). [rad/s]
+ * z_road: Height (xyz z) of the road under the wheel's contact centre E: the road input of the motion. [m]
+ * z_road_dot: Rate of the road's height under the contact centre (z_road). [m/s]
+ * theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]
+ * phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]
+ * l_L: Length of the lower arm OA (16). [m]
+ * c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]
+ * theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]
+ * phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]
+ * l_U: Length of the upper arm BC (17), (62). [m]
+ * l_B: Length AB of the king-pin (text after (54)). [m] (not used by this kernel: its family shares one argument list)
+ * l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]
+ * l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]
+ * eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]
+ * d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]
+ * l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]
+ * l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]
+ * phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]
+ * i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]
+ * l_I: the tie rod's length at the design pose (its free length, compliant) [m]
+ * p_L: (..., 3) spring seat P, fixed in the lower arm, (x_p_L, y_p_L, z_p_L) in the lower arm's frame x_L y_L z_L of (2) [m]
+ * q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]
+ * r: tyre radius [m]
+ * z_k_dd: Acceleration of the wheel centre's height z_k (xyz), + = upward. [m/s^2]
+ * alpha_K_dd: Angular acceleration of the kingpin rotation angle, d²α_K/dt². [rad/s^2]
+ * phi_W_dd: Spin acceleration of the wheel on its bearing, relative to the upright. [rad/s^2]
+ * W_W: weight of the wheel (the wheel system's only mass: the kingpin part and the arms massless) [N]
+ * g: Acceleration of gravity (34)-(36). [m/s^2]
+ * J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]
+ * J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]
+ * k_S: Spring constant of the suspension spring (66). [N/m]
+ * c_S: Damping coefficient of the suspension (66). [N s/m]
+ * l_s0: Free (natural) length of the suspension spring (自然長 l_{s(0)}) (21). [m]
+ * k_Tv: Vertical stiffness of the tyre (縦剛性) (28). [N/m]
+ * c_Tv: Vertical damping coefficient of the tyre, on the rate of its radial deflection (the motion's tyre: N = max(0, k_Tv Δ_v + c_Tv Δ̇_v); 0 by default, as the MuJoCo reference has it). [N s/m]
+ * k_I: Axial stiffness of a compliant tie rod (the steering's compliance lumped in it): F_I = k_I (|HI| - l_I), tension positive, l_I its length at the design pose (derive/model/eom.py, the steering freedom). [N/m]
+ * u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]
+ *
+ * Returns
+ * -------
+ * (...,3,7) ∂(M q̈ - f)_i/∂y_j, rows the equations of z_k_dd, alpha_K_dd, phi_W_dd, columns y = z_k, alpha_K, z_k_dot, alpha_K_dot, phi_W_dot, z_road, z_road_dot (a coordinate's through the closure, ∂x/∂q = J⁻¹ B); the linearised motion is M δq̈ = -Σ_j ∂(M q̈ - f)/∂y_j δy_j [N or N m (the row's) per unit of y_j]
+ *
+ * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
+ * NaN in gives NaN out.  Angles in radians.
+ */
+void fw_eom_steered_jacobian(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict z_k_dot, const double *restrict alpha_K_dot, const double *restrict phi_W_dot, const double *restrict z_road, const double *restrict z_road_dot, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict p_L, const double *restrict q, const double *restrict r, const double *restrict z_k_dd, const double *restrict alpha_K_dd, const double *restrict phi_W_dd, const double *restrict W_W, const double *restrict g, const double *restrict J_W, const double *restrict J_W_p, const double *restrict k_S, const double *restrict c_S, const double *restrict l_s0, const double *restrict k_Tv, const double *restrict c_Tv, const double *restrict k_I, const double *restrict u, double *restrict out);
+void fw_eom_steered_jacobian_strided(size_t n, const double *restrict theta_oa, const double *restrict theta_bc, const double *restrict alpha_K, const double *restrict z_k_dot, const double *restrict alpha_K_dot, const double *restrict phi_W_dot, const double *restrict z_road, const double *restrict z_road_dot, const double *restrict theta_L, const double *restrict phi_L, const double *restrict l_L, const double *restrict c, const double *restrict theta_U, const double *restrict phi_U, const double *restrict l_U, const double *restrict l_B, const double *restrict l_J, const double *restrict l_K, const double *restrict eps, const double *restrict d_JK, const double *restrict l_G, const double *restrict l_GH, const double *restrict phi_kh, const double *restrict i, const double *restrict l_I, const double *restrict p_L, const double *restrict q, const double *restrict r, const double *restrict z_k_dd, const double *restrict alpha_K_dd, const double *restrict phi_W_dd, const double *restrict W_W, const double *restrict g, const double *restrict J_W, const double *restrict J_W_p, const double *restrict k_S, const double *restrict c_S, const double *restrict l_s0, const double *restrict k_Tv, const double *restrict c_Tv, const double *restrict k_I, const double *restrict u, double *restrict out, size_t stride);
+
 /* fw_closure_newton_wheel: 10 double(s) out per sample.
  * Linkage closure, travel given as the wheel centre's height: Newton's method from each state's start, state by state, to the tolerance (the closure's solver).
  *

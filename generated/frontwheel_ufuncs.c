@@ -6009,6 +6009,1212 @@ static const char fwu_closure_outputs_doc[] =
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
 
+/* eom_held: 37 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 3, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 6 output value(s) per sample. */
+static void fwu_eom_held(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_row = steps[42], s_col = steps[43];
+    const int out_contiguous = steps[37] == 6 * (npy_intp)FWU_D && s_row == 3 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_eom_held_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[37] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 3 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[37];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[37];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[37];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[37];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[37];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[37];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[37];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[37];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[37];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[37];
+    const int direct_10 = steps[10] == 3 * (npy_intp)FWU_D && steps[38] == (npy_intp)FWU_D && args[10] != args[37];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[37];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[37];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[37];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[37];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[37];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[37];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[37];
+    const int direct_18 = steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[37];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[37];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[37];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[37];
+    const int direct_22 = steps[22] == 3 * (npy_intp)FWU_D && steps[39] == (npy_intp)FWU_D && args[22] != args[37];
+    const int direct_23 = steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[37];
+    const int direct_24 = steps[24] == 3 * (npy_intp)FWU_D && steps[40] == (npy_intp)FWU_D && args[24] != args[37];
+    const int direct_25 = steps[25] == 3 * (npy_intp)FWU_D && steps[41] == (npy_intp)FWU_D && args[25] != args[37];
+    const int direct_26 = steps[26] == 1 * (npy_intp)FWU_D && args[26] != args[37];
+    const int direct_27 = steps[27] == 1 * (npy_intp)FWU_D && args[27] != args[37];
+    const int direct_28 = steps[28] == 1 * (npy_intp)FWU_D && args[28] != args[37];
+    const int direct_29 = steps[29] == 1 * (npy_intp)FWU_D && args[29] != args[37];
+    const int direct_30 = steps[30] == 1 * (npy_intp)FWU_D && args[30] != args[37];
+    const int direct_31 = steps[31] == 1 * (npy_intp)FWU_D && args[31] != args[37];
+    const int direct_32 = steps[32] == 1 * (npy_intp)FWU_D && args[32] != args[37];
+    const int direct_33 = steps[33] == 1 * (npy_intp)FWU_D && args[33] != args[37];
+    const int direct_34 = steps[34] == 1 * (npy_intp)FWU_D && args[34] != args[37];
+    const int direct_35 = steps[35] == 1 * (npy_intp)FWU_D && args[35] != args[37];
+    const int direct_36 = steps[36] == 1 * (npy_intp)FWU_D && args[36] != args[37];
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23 && direct_24 && direct_25 && direct_26 && direct_27 && direct_28 && direct_29 && direct_30 && direct_31 && direct_32 && direct_33 && direct_34 && direct_35 && direct_36) {
+        fw_eom_held_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (const double *)args[24], (const double *)args[25], (const double *)args[26], (const double *)args[27], (const double *)args[28], (const double *)args[29], (const double *)args[30], (const double *)args[31], (const double *)args[32], (const double *)args[33], (const double *)args[34], (const double *)args[35], (const double *)args[36], (double *)args[37], stride);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[3 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double in_18[1 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double in_22[3 * FWU_BLOCK];
+    double in_23[1 * FWU_BLOCK];
+    double in_24[3 * FWU_BLOCK];
+    double in_25[3 * FWU_BLOCK];
+    double in_26[1 * FWU_BLOCK];
+    double in_27[1 * FWU_BLOCK];
+    double in_28[1 * FWU_BLOCK];
+    double in_29[1 * FWU_BLOCK];
+    double in_30[1 * FWU_BLOCK];
+    double in_31[1 * FWU_BLOCK];
+    double in_32[1 * FWU_BLOCK];
+    double in_33[1 * FWU_BLOCK];
+    double in_34[1 * FWU_BLOCK];
+    double in_35[1 * FWU_BLOCK];
+    double in_36[1 * FWU_BLOCK];
+    double out_b[6 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_10[3 * j + c] = *(const double *)(args[10] + (i0 + j) * steps[10] + c * steps[38]);
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_18[j] = *(const double *)(args[18] + (i0 + j) * steps[18]);
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (!direct_22 && (i0 == 0 || steps[22] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_22[3 * j + c] = *(const double *)(args[22] + (i0 + j) * steps[22] + c * steps[39]);
+        if (!direct_23 && (i0 == 0 || steps[23] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
+        if (!direct_24 && (i0 == 0 || steps[24] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_24[3 * j + c] = *(const double *)(args[24] + (i0 + j) * steps[24] + c * steps[40]);
+        if (!direct_25 && (i0 == 0 || steps[25] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_25[3 * j + c] = *(const double *)(args[25] + (i0 + j) * steps[25] + c * steps[41]);
+        if (!direct_26 && (i0 == 0 || steps[26] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_26[j] = *(const double *)(args[26] + (i0 + j) * steps[26]);
+        if (!direct_27 && (i0 == 0 || steps[27] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_27[j] = *(const double *)(args[27] + (i0 + j) * steps[27]);
+        if (!direct_28 && (i0 == 0 || steps[28] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_28[j] = *(const double *)(args[28] + (i0 + j) * steps[28]);
+        if (!direct_29 && (i0 == 0 || steps[29] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_29[j] = *(const double *)(args[29] + (i0 + j) * steps[29]);
+        if (!direct_30 && (i0 == 0 || steps[30] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_30[j] = *(const double *)(args[30] + (i0 + j) * steps[30]);
+        if (!direct_31 && (i0 == 0 || steps[31] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_31[j] = *(const double *)(args[31] + (i0 + j) * steps[31]);
+        if (!direct_32 && (i0 == 0 || steps[32] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_32[j] = *(const double *)(args[32] + (i0 + j) * steps[32]);
+        if (!direct_33 && (i0 == 0 || steps[33] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_33[j] = *(const double *)(args[33] + (i0 + j) * steps[33]);
+        if (!direct_34 && (i0 == 0 || steps[34] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_34[j] = *(const double *)(args[34] + (i0 + j) * steps[34]);
+        if (!direct_35 && (i0 == 0 || steps[35] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_35[j] = *(const double *)(args[35] + (i0 + j) * steps[35]);
+        if (!direct_36 && (i0 == 0 || steps[36] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_36[j] = *(const double *)(args[36] + (i0 + j) * steps[36]);
+        fw_eom_held_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, direct_24 ? (const double *)(args[24] + i0 * steps[24]) : in_24, direct_25 ? (const double *)(args[25] + i0 * steps[25]) : in_25, direct_26 ? (const double *)(args[26] + i0 * steps[26]) : in_26, direct_27 ? (const double *)(args[27] + i0 * steps[27]) : in_27, direct_28 ? (const double *)(args[28] + i0 * steps[28]) : in_28, direct_29 ? (const double *)(args[29] + i0 * steps[29]) : in_29, direct_30 ? (const double *)(args[30] + i0 * steps[30]) : in_30, direct_31 ? (const double *)(args[31] + i0 * steps[31]) : in_31, direct_32 ? (const double *)(args[32] + i0 * steps[32]) : in_32, direct_33 ? (const double *)(args[33] + i0 * steps[33]) : in_33, direct_34 ? (const double *)(args[34] + i0 * steps[34]) : in_34, direct_35 ? (const double *)(args[35] + i0 * steps[35]) : in_35, direct_36 ? (const double *)(args[36] + i0 * steps[36]) : in_36, (out_contiguous || out_strided) ? (double *)(args[37] + i0 * steps[37]) : out_b, stride);
+        if ((out_contiguous || out_strided))
+            continue;
+        if (steps[37] < s_row && steps[37] < s_col) {  /* the samples adjacent: one run per component */
+            for (int r = 0; r < 2; ++r)
+                for (int c = 0; c < 3; ++c) {
+                    char *o = args[37] + i0 * steps[37] + r * s_row + c * s_col;
+                    for (npy_intp j = 0; j < m; ++j)
+                        *(double *)(o + j * steps[37]) = out_b[6 * j + 3 * r + c];
+                }
+            continue;
+        }
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[37] + (i0 + j) * steps[37];
+            for (int r = 0; r < 2; ++r)
+                for (int c = 0; c < 3; ++c)
+                    *(double *)(o + r * s_row + c * s_col) = out_b[6 * j + 3 * r + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_eom_held_funcs[1] = { fwu_eom_held };
+static void *fwu_eom_held_data[1] = { NULL };
+static char fwu_eom_held_types[38] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_eom_held_doc[] =
+    "The equations of motion of one wheel system, the steering held (the tie rod rigid): [M | f] of M q̈ = f.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (34), (35), (36), (37), (38), (39), (66); audit verdict: erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, verified-after-ocr-fix, definition.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "theta_oa: lower arm's angle (2) of the solved state [rad]\n"
+    "theta_bc: upper arm's angle (3) of the solved state [rad]\n"
+    "alpha_K: kingpin rotation angle of the solved state (left positive, like α) [rad]\n"
+    "z_k_dot: Rate of the wheel centre's height z_k (xyz): the wheel-travel coordinate's velocity, + = bump. [m/s]\n"
+    "phi_W_dot: Spin rate of the wheel on its bearing, relative to the upright (phi_W). [rad/s]\n"
+    "z_road: Height (xyz z) of the road under the wheel's contact centre E: the road input of the motion. [m]\n"
+    "z_road_dot: Rate of the road's height under the contact centre (z_road). [m/s]\n"
+    "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
+    "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
+    "l_L: Length of the lower arm OA (16). [m]\n"
+    "c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\n"
+    "theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\n"
+    "phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\n"
+    "l_U: Length of the upper arm BC (17), (62). [m]\n"
+    "l_B: Length AB of the king-pin (text after (54)). [m] (not used by this kernel: its family shares one argument list)\n"
+    "l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]\n"
+    "l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]\n"
+    "eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\n"
+    "d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]\n"
+    "l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]\n"
+    "l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]\n"
+    "phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\n"
+    "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
+    "l_I: the tie rod's length at the design pose (its free length, compliant) [m] (not used by this kernel: its family shares one argument list)\n"
+    "p_L: (..., 3) spring seat P, fixed in the lower arm, (x_p_L, y_p_L, z_p_L) in the lower arm's frame x_L y_L z_L of (2) [m]\n"
+    "q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]\n"
+    "r: tyre radius [m]\n"
+    "W_W: weight of the wheel (the wheel system's only mass: the kingpin part and the arms massless) [N]\n"
+    "g: Acceleration of gravity (34)-(36). [m/s^2]\n"
+    "J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]\n"
+    "J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]\n"
+    "k_S: Spring constant of the suspension spring (66). [N/m]\n"
+    "c_S: Damping coefficient of the suspension (66). [N s/m]\n"
+    "l_s0: Free (natural) length of the suspension spring (自然長 l_{s(0)}) (21). [m]\n"
+    "k_Tv: Vertical stiffness of the tyre (縦剛性) (28). [N/m]\n"
+    "c_Tv: Vertical damping coefficient of the tyre, on the rate of its radial deflection (the motion's tyre: N = max(0, k_Tv Δ_v + c_Tv Δ̇_v); 0 by default, as the MuJoCo reference has it). [N s/m]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,2,3) [M | f] of M q̈ = f, the steering held (the tie rod rigid): q = (z_k, φ_W), q̈ = (z_k_dd phi_W_dd): M the mass matrix [kg, kg m, kg m^2 by the coordinates' units], f the generalised forces [N, N m] (gravity, the spring and damper (66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms) [kg, kg m, kg m^2 | N, N m]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* eom_held_jacobian: 39 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 3, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 10 output value(s) per sample. */
+static void fwu_eom_held_jacobian(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_row = steps[44], s_col = steps[45];
+    const int out_contiguous = steps[39] == 10 * (npy_intp)FWU_D && s_row == 5 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_eom_held_jacobian_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[39] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 5 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[39];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[39];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[39];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[39];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[39];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[39];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[39];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[39];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[39];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[39];
+    const int direct_10 = steps[10] == 3 * (npy_intp)FWU_D && steps[40] == (npy_intp)FWU_D && args[10] != args[39];
+    const int direct_11 = steps[11] == 1 * (npy_intp)FWU_D && args[11] != args[39];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[39];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[39];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[39];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[39];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[39];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[39];
+    const int direct_18 = steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[39];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[39];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[39];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[39];
+    const int direct_22 = steps[22] == 3 * (npy_intp)FWU_D && steps[41] == (npy_intp)FWU_D && args[22] != args[39];
+    const int direct_23 = steps[23] == 1 * (npy_intp)FWU_D && args[23] != args[39];
+    const int direct_24 = steps[24] == 3 * (npy_intp)FWU_D && steps[42] == (npy_intp)FWU_D && args[24] != args[39];
+    const int direct_25 = steps[25] == 3 * (npy_intp)FWU_D && steps[43] == (npy_intp)FWU_D && args[25] != args[39];
+    const int direct_26 = steps[26] == 1 * (npy_intp)FWU_D && args[26] != args[39];
+    const int direct_27 = steps[27] == 1 * (npy_intp)FWU_D && args[27] != args[39];
+    const int direct_28 = steps[28] == 1 * (npy_intp)FWU_D && args[28] != args[39];
+    const int direct_29 = steps[29] == 1 * (npy_intp)FWU_D && args[29] != args[39];
+    const int direct_30 = steps[30] == 1 * (npy_intp)FWU_D && args[30] != args[39];
+    const int direct_31 = steps[31] == 1 * (npy_intp)FWU_D && args[31] != args[39];
+    const int direct_32 = steps[32] == 1 * (npy_intp)FWU_D && args[32] != args[39];
+    const int direct_33 = steps[33] == 1 * (npy_intp)FWU_D && args[33] != args[39];
+    const int direct_34 = steps[34] == 1 * (npy_intp)FWU_D && args[34] != args[39];
+    const int direct_35 = steps[35] == 1 * (npy_intp)FWU_D && args[35] != args[39];
+    const int direct_36 = steps[36] == 1 * (npy_intp)FWU_D && args[36] != args[39];
+    const int direct_37 = steps[37] == 1 * (npy_intp)FWU_D && args[37] != args[39];
+    const int direct_38 = steps[38] == 1 * (npy_intp)FWU_D && args[38] != args[39];
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23 && direct_24 && direct_25 && direct_26 && direct_27 && direct_28 && direct_29 && direct_30 && direct_31 && direct_32 && direct_33 && direct_34 && direct_35 && direct_36 && direct_37 && direct_38) {
+        fw_eom_held_jacobian_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (const double *)args[24], (const double *)args[25], (const double *)args[26], (const double *)args[27], (const double *)args[28], (const double *)args[29], (const double *)args[30], (const double *)args[31], (const double *)args[32], (const double *)args[33], (const double *)args[34], (const double *)args[35], (const double *)args[36], (const double *)args[37], (const double *)args[38], (double *)args[39], stride);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[3 * FWU_BLOCK];
+    double in_11[1 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double in_18[1 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double in_22[3 * FWU_BLOCK];
+    double in_23[1 * FWU_BLOCK];
+    double in_24[3 * FWU_BLOCK];
+    double in_25[3 * FWU_BLOCK];
+    double in_26[1 * FWU_BLOCK];
+    double in_27[1 * FWU_BLOCK];
+    double in_28[1 * FWU_BLOCK];
+    double in_29[1 * FWU_BLOCK];
+    double in_30[1 * FWU_BLOCK];
+    double in_31[1 * FWU_BLOCK];
+    double in_32[1 * FWU_BLOCK];
+    double in_33[1 * FWU_BLOCK];
+    double in_34[1 * FWU_BLOCK];
+    double in_35[1 * FWU_BLOCK];
+    double in_36[1 * FWU_BLOCK];
+    double in_37[1 * FWU_BLOCK];
+    double in_38[1 * FWU_BLOCK];
+    double out_b[10 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_10[3 * j + c] = *(const double *)(args[10] + (i0 + j) * steps[10] + c * steps[40]);
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_11[j] = *(const double *)(args[11] + (i0 + j) * steps[11]);
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_18[j] = *(const double *)(args[18] + (i0 + j) * steps[18]);
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (!direct_22 && (i0 == 0 || steps[22] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_22[3 * j + c] = *(const double *)(args[22] + (i0 + j) * steps[22] + c * steps[41]);
+        if (!direct_23 && (i0 == 0 || steps[23] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_23[j] = *(const double *)(args[23] + (i0 + j) * steps[23]);
+        if (!direct_24 && (i0 == 0 || steps[24] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_24[3 * j + c] = *(const double *)(args[24] + (i0 + j) * steps[24] + c * steps[42]);
+        if (!direct_25 && (i0 == 0 || steps[25] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_25[3 * j + c] = *(const double *)(args[25] + (i0 + j) * steps[25] + c * steps[43]);
+        if (!direct_26 && (i0 == 0 || steps[26] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_26[j] = *(const double *)(args[26] + (i0 + j) * steps[26]);
+        if (!direct_27 && (i0 == 0 || steps[27] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_27[j] = *(const double *)(args[27] + (i0 + j) * steps[27]);
+        if (!direct_28 && (i0 == 0 || steps[28] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_28[j] = *(const double *)(args[28] + (i0 + j) * steps[28]);
+        if (!direct_29 && (i0 == 0 || steps[29] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_29[j] = *(const double *)(args[29] + (i0 + j) * steps[29]);
+        if (!direct_30 && (i0 == 0 || steps[30] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_30[j] = *(const double *)(args[30] + (i0 + j) * steps[30]);
+        if (!direct_31 && (i0 == 0 || steps[31] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_31[j] = *(const double *)(args[31] + (i0 + j) * steps[31]);
+        if (!direct_32 && (i0 == 0 || steps[32] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_32[j] = *(const double *)(args[32] + (i0 + j) * steps[32]);
+        if (!direct_33 && (i0 == 0 || steps[33] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_33[j] = *(const double *)(args[33] + (i0 + j) * steps[33]);
+        if (!direct_34 && (i0 == 0 || steps[34] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_34[j] = *(const double *)(args[34] + (i0 + j) * steps[34]);
+        if (!direct_35 && (i0 == 0 || steps[35] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_35[j] = *(const double *)(args[35] + (i0 + j) * steps[35]);
+        if (!direct_36 && (i0 == 0 || steps[36] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_36[j] = *(const double *)(args[36] + (i0 + j) * steps[36]);
+        if (!direct_37 && (i0 == 0 || steps[37] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_37[j] = *(const double *)(args[37] + (i0 + j) * steps[37]);
+        if (!direct_38 && (i0 == 0 || steps[38] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_38[j] = *(const double *)(args[38] + (i0 + j) * steps[38]);
+        fw_eom_held_jacobian_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, direct_24 ? (const double *)(args[24] + i0 * steps[24]) : in_24, direct_25 ? (const double *)(args[25] + i0 * steps[25]) : in_25, direct_26 ? (const double *)(args[26] + i0 * steps[26]) : in_26, direct_27 ? (const double *)(args[27] + i0 * steps[27]) : in_27, direct_28 ? (const double *)(args[28] + i0 * steps[28]) : in_28, direct_29 ? (const double *)(args[29] + i0 * steps[29]) : in_29, direct_30 ? (const double *)(args[30] + i0 * steps[30]) : in_30, direct_31 ? (const double *)(args[31] + i0 * steps[31]) : in_31, direct_32 ? (const double *)(args[32] + i0 * steps[32]) : in_32, direct_33 ? (const double *)(args[33] + i0 * steps[33]) : in_33, direct_34 ? (const double *)(args[34] + i0 * steps[34]) : in_34, direct_35 ? (const double *)(args[35] + i0 * steps[35]) : in_35, direct_36 ? (const double *)(args[36] + i0 * steps[36]) : in_36, direct_37 ? (const double *)(args[37] + i0 * steps[37]) : in_37, direct_38 ? (const double *)(args[38] + i0 * steps[38]) : in_38, (out_contiguous || out_strided) ? (double *)(args[39] + i0 * steps[39]) : out_b, stride);
+        if ((out_contiguous || out_strided))
+            continue;
+        if (steps[39] < s_row && steps[39] < s_col) {  /* the samples adjacent: one run per component */
+            for (int r = 0; r < 2; ++r)
+                for (int c = 0; c < 5; ++c) {
+                    char *o = args[39] + i0 * steps[39] + r * s_row + c * s_col;
+                    for (npy_intp j = 0; j < m; ++j)
+                        *(double *)(o + j * steps[39]) = out_b[10 * j + 5 * r + c];
+                }
+            continue;
+        }
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[39] + (i0 + j) * steps[39];
+            for (int r = 0; r < 2; ++r)
+                for (int c = 0; c < 5; ++c)
+                    *(double *)(o + r * s_row + c * s_col) = out_b[10 * j + 5 * r + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_eom_held_jacobian_funcs[1] = { fwu_eom_held_jacobian };
+static void *fwu_eom_held_jacobian_data[1] = { NULL };
+static char fwu_eom_held_jacobian_types[40] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_eom_held_jacobian_doc[] =
+    "The equations of motion of one wheel system, the steering held (the tie rod rigid): the Jacobian of M q̈ - f at given accelerations.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (34), (35), (36), (37), (38), (39), (66); audit verdict: erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, verified-after-ocr-fix, definition.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "theta_oa: lower arm's angle (2) of the solved state [rad]\n"
+    "theta_bc: upper arm's angle (3) of the solved state [rad]\n"
+    "alpha_K: kingpin rotation angle of the solved state (left positive, like α) [rad]\n"
+    "z_k_dot: Rate of the wheel centre's height z_k (xyz): the wheel-travel coordinate's velocity, + = bump. [m/s]\n"
+    "phi_W_dot: Spin rate of the wheel on its bearing, relative to the upright (phi_W). [rad/s]\n"
+    "z_road: Height (xyz z) of the road under the wheel's contact centre E: the road input of the motion. [m]\n"
+    "z_road_dot: Rate of the road's height under the contact centre (z_road). [m/s]\n"
+    "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
+    "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
+    "l_L: Length of the lower arm OA (16). [m]\n"
+    "c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\n"
+    "theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\n"
+    "phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\n"
+    "l_U: Length of the upper arm BC (17), (62). [m]\n"
+    "l_B: Length AB of the king-pin (text after (54)). [m] (not used by this kernel: its family shares one argument list)\n"
+    "l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]\n"
+    "l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]\n"
+    "eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\n"
+    "d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]\n"
+    "l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]\n"
+    "l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]\n"
+    "phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\n"
+    "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
+    "l_I: the tie rod's length at the design pose (its free length, compliant) [m] (not used by this kernel: its family shares one argument list)\n"
+    "p_L: (..., 3) spring seat P, fixed in the lower arm, (x_p_L, y_p_L, z_p_L) in the lower arm's frame x_L y_L z_L of (2) [m]\n"
+    "q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]\n"
+    "r: tyre radius [m]\n"
+    "z_k_dd: Acceleration of the wheel centre's height z_k (xyz), + = upward. [m/s^2]\n"
+    "phi_W_dd: Spin acceleration of the wheel on its bearing, relative to the upright. [rad/s^2]\n"
+    "W_W: weight of the wheel (the wheel system's only mass: the kingpin part and the arms massless) [N]\n"
+    "g: Acceleration of gravity (34)-(36). [m/s^2]\n"
+    "J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]\n"
+    "J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]\n"
+    "k_S: Spring constant of the suspension spring (66). [N/m]\n"
+    "c_S: Damping coefficient of the suspension (66). [N s/m]\n"
+    "l_s0: Free (natural) length of the suspension spring (自然長 l_{s(0)}) (21). [m]\n"
+    "k_Tv: Vertical stiffness of the tyre (縦剛性) (28). [N/m]\n"
+    "c_Tv: Vertical damping coefficient of the tyre, on the rate of its radial deflection (the motion's tyre: N = max(0, k_Tv Δ_v + c_Tv Δ̇_v); 0 by default, as the MuJoCo reference has it). [N s/m]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,2,5) ∂(M q̈ - f)_i/∂y_j, rows the equations of z_k_dd, phi_W_dd, columns y = z_k, z_k_dot, phi_W_dot, z_road, z_road_dot (a coordinate's through the closure, ∂x/∂q = J⁻¹ B); the linearised motion is M δq̈ = -Σ_j ∂(M q̈ - f)/∂y_j δy_j [N or N m (the row's) per unit of y_j]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* eom_steered: 39 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 3, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 12 output value(s) per sample. */
+static void fwu_eom_steered(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_row = steps[44], s_col = steps[45];
+    const int out_contiguous = steps[39] == 12 * (npy_intp)FWU_D && s_row == 4 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_eom_steered_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[39] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 4 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[39];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[39];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[39];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[39];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[39];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[39];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[39];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[39];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[39];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[39];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[39];
+    const int direct_11 = steps[11] == 3 * (npy_intp)FWU_D && steps[40] == (npy_intp)FWU_D && args[11] != args[39];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[39];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[39];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[39];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[39];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[39];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[39];
+    const int direct_18 = steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[39];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[39];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[39];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[39];
+    const int direct_22 = steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[39];
+    const int direct_23 = steps[23] == 3 * (npy_intp)FWU_D && steps[41] == (npy_intp)FWU_D && args[23] != args[39];
+    const int direct_24 = steps[24] == 1 * (npy_intp)FWU_D && args[24] != args[39];
+    const int direct_25 = steps[25] == 3 * (npy_intp)FWU_D && steps[42] == (npy_intp)FWU_D && args[25] != args[39];
+    const int direct_26 = steps[26] == 3 * (npy_intp)FWU_D && steps[43] == (npy_intp)FWU_D && args[26] != args[39];
+    const int direct_27 = steps[27] == 1 * (npy_intp)FWU_D && args[27] != args[39];
+    const int direct_28 = steps[28] == 1 * (npy_intp)FWU_D && args[28] != args[39];
+    const int direct_29 = steps[29] == 1 * (npy_intp)FWU_D && args[29] != args[39];
+    const int direct_30 = steps[30] == 1 * (npy_intp)FWU_D && args[30] != args[39];
+    const int direct_31 = steps[31] == 1 * (npy_intp)FWU_D && args[31] != args[39];
+    const int direct_32 = steps[32] == 1 * (npy_intp)FWU_D && args[32] != args[39];
+    const int direct_33 = steps[33] == 1 * (npy_intp)FWU_D && args[33] != args[39];
+    const int direct_34 = steps[34] == 1 * (npy_intp)FWU_D && args[34] != args[39];
+    const int direct_35 = steps[35] == 1 * (npy_intp)FWU_D && args[35] != args[39];
+    const int direct_36 = steps[36] == 1 * (npy_intp)FWU_D && args[36] != args[39];
+    const int direct_37 = steps[37] == 1 * (npy_intp)FWU_D && args[37] != args[39];
+    const int direct_38 = steps[38] == 1 * (npy_intp)FWU_D && args[38] != args[39];
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23 && direct_24 && direct_25 && direct_26 && direct_27 && direct_28 && direct_29 && direct_30 && direct_31 && direct_32 && direct_33 && direct_34 && direct_35 && direct_36 && direct_37 && direct_38) {
+        fw_eom_steered_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (const double *)args[24], (const double *)args[25], (const double *)args[26], (const double *)args[27], (const double *)args[28], (const double *)args[29], (const double *)args[30], (const double *)args[31], (const double *)args[32], (const double *)args[33], (const double *)args[34], (const double *)args[35], (const double *)args[36], (const double *)args[37], (const double *)args[38], (double *)args[39], stride);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[3 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double in_18[1 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double in_22[1 * FWU_BLOCK];
+    double in_23[3 * FWU_BLOCK];
+    double in_24[1 * FWU_BLOCK];
+    double in_25[3 * FWU_BLOCK];
+    double in_26[3 * FWU_BLOCK];
+    double in_27[1 * FWU_BLOCK];
+    double in_28[1 * FWU_BLOCK];
+    double in_29[1 * FWU_BLOCK];
+    double in_30[1 * FWU_BLOCK];
+    double in_31[1 * FWU_BLOCK];
+    double in_32[1 * FWU_BLOCK];
+    double in_33[1 * FWU_BLOCK];
+    double in_34[1 * FWU_BLOCK];
+    double in_35[1 * FWU_BLOCK];
+    double in_36[1 * FWU_BLOCK];
+    double in_37[1 * FWU_BLOCK];
+    double in_38[1 * FWU_BLOCK];
+    double out_b[12 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_11[3 * j + c] = *(const double *)(args[11] + (i0 + j) * steps[11] + c * steps[40]);
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_18[j] = *(const double *)(args[18] + (i0 + j) * steps[18]);
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (!direct_22 && (i0 == 0 || steps[22] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_22[j] = *(const double *)(args[22] + (i0 + j) * steps[22]);
+        if (!direct_23 && (i0 == 0 || steps[23] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_23[3 * j + c] = *(const double *)(args[23] + (i0 + j) * steps[23] + c * steps[41]);
+        if (!direct_24 && (i0 == 0 || steps[24] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_24[j] = *(const double *)(args[24] + (i0 + j) * steps[24]);
+        if (!direct_25 && (i0 == 0 || steps[25] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_25[3 * j + c] = *(const double *)(args[25] + (i0 + j) * steps[25] + c * steps[42]);
+        if (!direct_26 && (i0 == 0 || steps[26] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_26[3 * j + c] = *(const double *)(args[26] + (i0 + j) * steps[26] + c * steps[43]);
+        if (!direct_27 && (i0 == 0 || steps[27] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_27[j] = *(const double *)(args[27] + (i0 + j) * steps[27]);
+        if (!direct_28 && (i0 == 0 || steps[28] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_28[j] = *(const double *)(args[28] + (i0 + j) * steps[28]);
+        if (!direct_29 && (i0 == 0 || steps[29] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_29[j] = *(const double *)(args[29] + (i0 + j) * steps[29]);
+        if (!direct_30 && (i0 == 0 || steps[30] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_30[j] = *(const double *)(args[30] + (i0 + j) * steps[30]);
+        if (!direct_31 && (i0 == 0 || steps[31] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_31[j] = *(const double *)(args[31] + (i0 + j) * steps[31]);
+        if (!direct_32 && (i0 == 0 || steps[32] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_32[j] = *(const double *)(args[32] + (i0 + j) * steps[32]);
+        if (!direct_33 && (i0 == 0 || steps[33] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_33[j] = *(const double *)(args[33] + (i0 + j) * steps[33]);
+        if (!direct_34 && (i0 == 0 || steps[34] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_34[j] = *(const double *)(args[34] + (i0 + j) * steps[34]);
+        if (!direct_35 && (i0 == 0 || steps[35] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_35[j] = *(const double *)(args[35] + (i0 + j) * steps[35]);
+        if (!direct_36 && (i0 == 0 || steps[36] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_36[j] = *(const double *)(args[36] + (i0 + j) * steps[36]);
+        if (!direct_37 && (i0 == 0 || steps[37] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_37[j] = *(const double *)(args[37] + (i0 + j) * steps[37]);
+        if (!direct_38 && (i0 == 0 || steps[38] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_38[j] = *(const double *)(args[38] + (i0 + j) * steps[38]);
+        fw_eom_steered_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, direct_24 ? (const double *)(args[24] + i0 * steps[24]) : in_24, direct_25 ? (const double *)(args[25] + i0 * steps[25]) : in_25, direct_26 ? (const double *)(args[26] + i0 * steps[26]) : in_26, direct_27 ? (const double *)(args[27] + i0 * steps[27]) : in_27, direct_28 ? (const double *)(args[28] + i0 * steps[28]) : in_28, direct_29 ? (const double *)(args[29] + i0 * steps[29]) : in_29, direct_30 ? (const double *)(args[30] + i0 * steps[30]) : in_30, direct_31 ? (const double *)(args[31] + i0 * steps[31]) : in_31, direct_32 ? (const double *)(args[32] + i0 * steps[32]) : in_32, direct_33 ? (const double *)(args[33] + i0 * steps[33]) : in_33, direct_34 ? (const double *)(args[34] + i0 * steps[34]) : in_34, direct_35 ? (const double *)(args[35] + i0 * steps[35]) : in_35, direct_36 ? (const double *)(args[36] + i0 * steps[36]) : in_36, direct_37 ? (const double *)(args[37] + i0 * steps[37]) : in_37, direct_38 ? (const double *)(args[38] + i0 * steps[38]) : in_38, (out_contiguous || out_strided) ? (double *)(args[39] + i0 * steps[39]) : out_b, stride);
+        if ((out_contiguous || out_strided))
+            continue;
+        if (steps[39] < s_row && steps[39] < s_col) {  /* the samples adjacent: one run per component */
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 4; ++c) {
+                    char *o = args[39] + i0 * steps[39] + r * s_row + c * s_col;
+                    for (npy_intp j = 0; j < m; ++j)
+                        *(double *)(o + j * steps[39]) = out_b[12 * j + 4 * r + c];
+                }
+            continue;
+        }
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[39] + (i0 + j) * steps[39];
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 4; ++c)
+                    *(double *)(o + r * s_row + c * s_col) = out_b[12 * j + 4 * r + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_eom_steered_funcs[1] = { fwu_eom_steered };
+static void *fwu_eom_steered_data[1] = { NULL };
+static char fwu_eom_steered_types[40] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_eom_steered_doc[] =
+    "The equations of motion of one wheel system, the steering free (the tie rod compliant, k_I): [M | f] of M q̈ = f.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (34), (35), (36), (37), (38), (39), (66); audit verdict: erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, verified-after-ocr-fix, definition.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "theta_oa: lower arm's angle (2) of the solved state [rad]\n"
+    "theta_bc: upper arm's angle (3) of the solved state [rad]\n"
+    "alpha_K: kingpin rotation angle of the solved state (left positive, like α) [rad]\n"
+    "z_k_dot: Rate of the wheel centre's height z_k (xyz): the wheel-travel coordinate's velocity, + = bump. [m/s]\n"
+    "alpha_K_dot: Steering angular velocity (転舵速度): rate of the king-pin rotation angle, the vector along the king-pin (41), (42). [rad/s]\n"
+    "phi_W_dot: Spin rate of the wheel on its bearing, relative to the upright (phi_W). [rad/s]\n"
+    "z_road: Height (xyz z) of the road under the wheel's contact centre E: the road input of the motion. [m]\n"
+    "z_road_dot: Rate of the road's height under the contact centre (z_road). [m/s]\n"
+    "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
+    "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
+    "l_L: Length of the lower arm OA (16). [m]\n"
+    "c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\n"
+    "theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\n"
+    "phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\n"
+    "l_U: Length of the upper arm BC (17), (62). [m]\n"
+    "l_B: Length AB of the king-pin (text after (54)). [m] (not used by this kernel: its family shares one argument list)\n"
+    "l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]\n"
+    "l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]\n"
+    "eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\n"
+    "d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]\n"
+    "l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]\n"
+    "l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]\n"
+    "phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\n"
+    "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
+    "l_I: the tie rod's length at the design pose (its free length, compliant) [m]\n"
+    "p_L: (..., 3) spring seat P, fixed in the lower arm, (x_p_L, y_p_L, z_p_L) in the lower arm's frame x_L y_L z_L of (2) [m]\n"
+    "q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]\n"
+    "r: tyre radius [m]\n"
+    "W_W: weight of the wheel (the wheel system's only mass: the kingpin part and the arms massless) [N]\n"
+    "g: Acceleration of gravity (34)-(36). [m/s^2]\n"
+    "J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]\n"
+    "J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]\n"
+    "k_S: Spring constant of the suspension spring (66). [N/m]\n"
+    "c_S: Damping coefficient of the suspension (66). [N s/m]\n"
+    "l_s0: Free (natural) length of the suspension spring (自然長 l_{s(0)}) (21). [m]\n"
+    "k_Tv: Vertical stiffness of the tyre (縦剛性) (28). [N/m]\n"
+    "c_Tv: Vertical damping coefficient of the tyre, on the rate of its radial deflection (the motion's tyre: N = max(0, k_Tv Δ_v + c_Tv Δ̇_v); 0 by default, as the MuJoCo reference has it). [N s/m]\n"
+    "k_I: Axial stiffness of a compliant tie rod (the steering's compliance lumped in it): F_I = k_I (|HI| - l_I), tension positive, l_I its length at the design pose (derive/model/eom.py, the steering freedom). [N/m]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,3,4) [M | f] of M q̈ = f, the steering free (the tie rod compliant, k_I): q = (z_k, α_K, φ_W), q̈ = (z_k_dd alpha_K_dd phi_W_dd): M the mass matrix [kg, kg m, kg m^2 by the coordinates' units], f the generalised forces [N, N m] (gravity, the spring and damper (66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms) [kg, kg m, kg m^2 | N, N m]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
+/* eom_steered_jacobian: 42 inputs (1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 3, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1 doubles per sample), 21 output value(s) per sample. */
+static void fwu_eom_steered_jacobian(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
+{
+    const npy_intp n = dimensions[0];
+    (void)data;
+    const npy_intp s_row = steps[47], s_col = steps[48];
+    const int out_contiguous = steps[42] == 21 * (npy_intp)FWU_D && s_row == 7 * (npy_intp)FWU_D && s_col == (npy_intp)FWU_D;
+    /* Component-major (the samples adjacent, each component a run of its own, as a field of a (field, sample)
+       array): the kernel writes there itself, fw_eom_steered_jacobian_strided, at a stride of whole doubles. */
+    const int out_strided = !out_contiguous && steps[42] == (npy_intp)FWU_D && s_col % (npy_intp)FWU_D == 0
+                            && s_col >= n * (npy_intp)FWU_D && s_row == 7 * s_col;
+    const size_t stride = out_strided ? (size_t)(s_col / (npy_intp)FWU_D) : 0;
+    /* Each input is read where it lies when it is contiguous, gathered once into a block when it is broadcast
+       (outer stride 0: a geometry constant), and gathered block by block otherwise; the output is written
+       where it lies when it is contiguous.  The kernels' pointers are restrict: an input that is also the
+       output (in place) is gathered. */
+    const int direct_0 = steps[0] == 1 * (npy_intp)FWU_D && args[0] != args[42];
+    const int direct_1 = steps[1] == 1 * (npy_intp)FWU_D && args[1] != args[42];
+    const int direct_2 = steps[2] == 1 * (npy_intp)FWU_D && args[2] != args[42];
+    const int direct_3 = steps[3] == 1 * (npy_intp)FWU_D && args[3] != args[42];
+    const int direct_4 = steps[4] == 1 * (npy_intp)FWU_D && args[4] != args[42];
+    const int direct_5 = steps[5] == 1 * (npy_intp)FWU_D && args[5] != args[42];
+    const int direct_6 = steps[6] == 1 * (npy_intp)FWU_D && args[6] != args[42];
+    const int direct_7 = steps[7] == 1 * (npy_intp)FWU_D && args[7] != args[42];
+    const int direct_8 = steps[8] == 1 * (npy_intp)FWU_D && args[8] != args[42];
+    const int direct_9 = steps[9] == 1 * (npy_intp)FWU_D && args[9] != args[42];
+    const int direct_10 = steps[10] == 1 * (npy_intp)FWU_D && args[10] != args[42];
+    const int direct_11 = steps[11] == 3 * (npy_intp)FWU_D && steps[43] == (npy_intp)FWU_D && args[11] != args[42];
+    const int direct_12 = steps[12] == 1 * (npy_intp)FWU_D && args[12] != args[42];
+    const int direct_13 = steps[13] == 1 * (npy_intp)FWU_D && args[13] != args[42];
+    const int direct_14 = steps[14] == 1 * (npy_intp)FWU_D && args[14] != args[42];
+    const int direct_15 = steps[15] == 1 * (npy_intp)FWU_D && args[15] != args[42];
+    const int direct_16 = steps[16] == 1 * (npy_intp)FWU_D && args[16] != args[42];
+    const int direct_17 = steps[17] == 1 * (npy_intp)FWU_D && args[17] != args[42];
+    const int direct_18 = steps[18] == 1 * (npy_intp)FWU_D && args[18] != args[42];
+    const int direct_19 = steps[19] == 1 * (npy_intp)FWU_D && args[19] != args[42];
+    const int direct_20 = steps[20] == 1 * (npy_intp)FWU_D && args[20] != args[42];
+    const int direct_21 = steps[21] == 1 * (npy_intp)FWU_D && args[21] != args[42];
+    const int direct_22 = steps[22] == 1 * (npy_intp)FWU_D && args[22] != args[42];
+    const int direct_23 = steps[23] == 3 * (npy_intp)FWU_D && steps[44] == (npy_intp)FWU_D && args[23] != args[42];
+    const int direct_24 = steps[24] == 1 * (npy_intp)FWU_D && args[24] != args[42];
+    const int direct_25 = steps[25] == 3 * (npy_intp)FWU_D && steps[45] == (npy_intp)FWU_D && args[25] != args[42];
+    const int direct_26 = steps[26] == 3 * (npy_intp)FWU_D && steps[46] == (npy_intp)FWU_D && args[26] != args[42];
+    const int direct_27 = steps[27] == 1 * (npy_intp)FWU_D && args[27] != args[42];
+    const int direct_28 = steps[28] == 1 * (npy_intp)FWU_D && args[28] != args[42];
+    const int direct_29 = steps[29] == 1 * (npy_intp)FWU_D && args[29] != args[42];
+    const int direct_30 = steps[30] == 1 * (npy_intp)FWU_D && args[30] != args[42];
+    const int direct_31 = steps[31] == 1 * (npy_intp)FWU_D && args[31] != args[42];
+    const int direct_32 = steps[32] == 1 * (npy_intp)FWU_D && args[32] != args[42];
+    const int direct_33 = steps[33] == 1 * (npy_intp)FWU_D && args[33] != args[42];
+    const int direct_34 = steps[34] == 1 * (npy_intp)FWU_D && args[34] != args[42];
+    const int direct_35 = steps[35] == 1 * (npy_intp)FWU_D && args[35] != args[42];
+    const int direct_36 = steps[36] == 1 * (npy_intp)FWU_D && args[36] != args[42];
+    const int direct_37 = steps[37] == 1 * (npy_intp)FWU_D && args[37] != args[42];
+    const int direct_38 = steps[38] == 1 * (npy_intp)FWU_D && args[38] != args[42];
+    const int direct_39 = steps[39] == 1 * (npy_intp)FWU_D && args[39] != args[42];
+    const int direct_40 = steps[40] == 1 * (npy_intp)FWU_D && args[40] != args[42];
+    const int direct_41 = steps[41] == 1 * (npy_intp)FWU_D && args[41] != args[42];
+    if ((out_contiguous || out_strided) && direct_0 && direct_1 && direct_2 && direct_3 && direct_4 && direct_5 && direct_6 && direct_7 && direct_8 && direct_9 && direct_10 && direct_11 && direct_12 && direct_13 && direct_14 && direct_15 && direct_16 && direct_17 && direct_18 && direct_19 && direct_20 && direct_21 && direct_22 && direct_23 && direct_24 && direct_25 && direct_26 && direct_27 && direct_28 && direct_29 && direct_30 && direct_31 && direct_32 && direct_33 && direct_34 && direct_35 && direct_36 && direct_37 && direct_38 && direct_39 && direct_40 && direct_41) {
+        fw_eom_steered_jacobian_strided((size_t)n, (const double *)args[0], (const double *)args[1], (const double *)args[2], (const double *)args[3], (const double *)args[4], (const double *)args[5], (const double *)args[6], (const double *)args[7], (const double *)args[8], (const double *)args[9], (const double *)args[10], (const double *)args[11], (const double *)args[12], (const double *)args[13], (const double *)args[14], (const double *)args[15], (const double *)args[16], (const double *)args[17], (const double *)args[18], (const double *)args[19], (const double *)args[20], (const double *)args[21], (const double *)args[22], (const double *)args[23], (const double *)args[24], (const double *)args[25], (const double *)args[26], (const double *)args[27], (const double *)args[28], (const double *)args[29], (const double *)args[30], (const double *)args[31], (const double *)args[32], (const double *)args[33], (const double *)args[34], (const double *)args[35], (const double *)args[36], (const double *)args[37], (const double *)args[38], (const double *)args[39], (const double *)args[40], (const double *)args[41], (double *)args[42], stride);
+        return;
+    }
+    double in_0[1 * FWU_BLOCK];
+    double in_1[1 * FWU_BLOCK];
+    double in_2[1 * FWU_BLOCK];
+    double in_3[1 * FWU_BLOCK];
+    double in_4[1 * FWU_BLOCK];
+    double in_5[1 * FWU_BLOCK];
+    double in_6[1 * FWU_BLOCK];
+    double in_7[1 * FWU_BLOCK];
+    double in_8[1 * FWU_BLOCK];
+    double in_9[1 * FWU_BLOCK];
+    double in_10[1 * FWU_BLOCK];
+    double in_11[3 * FWU_BLOCK];
+    double in_12[1 * FWU_BLOCK];
+    double in_13[1 * FWU_BLOCK];
+    double in_14[1 * FWU_BLOCK];
+    double in_15[1 * FWU_BLOCK];
+    double in_16[1 * FWU_BLOCK];
+    double in_17[1 * FWU_BLOCK];
+    double in_18[1 * FWU_BLOCK];
+    double in_19[1 * FWU_BLOCK];
+    double in_20[1 * FWU_BLOCK];
+    double in_21[1 * FWU_BLOCK];
+    double in_22[1 * FWU_BLOCK];
+    double in_23[3 * FWU_BLOCK];
+    double in_24[1 * FWU_BLOCK];
+    double in_25[3 * FWU_BLOCK];
+    double in_26[3 * FWU_BLOCK];
+    double in_27[1 * FWU_BLOCK];
+    double in_28[1 * FWU_BLOCK];
+    double in_29[1 * FWU_BLOCK];
+    double in_30[1 * FWU_BLOCK];
+    double in_31[1 * FWU_BLOCK];
+    double in_32[1 * FWU_BLOCK];
+    double in_33[1 * FWU_BLOCK];
+    double in_34[1 * FWU_BLOCK];
+    double in_35[1 * FWU_BLOCK];
+    double in_36[1 * FWU_BLOCK];
+    double in_37[1 * FWU_BLOCK];
+    double in_38[1 * FWU_BLOCK];
+    double in_39[1 * FWU_BLOCK];
+    double in_40[1 * FWU_BLOCK];
+    double in_41[1 * FWU_BLOCK];
+    double out_b[21 * FWU_BLOCK];
+    for (npy_intp i0 = 0; i0 < n; i0 += FWU_BLOCK) {
+        const npy_intp m = (n - i0 < FWU_BLOCK) ? n - i0 : FWU_BLOCK;
+        if (!direct_0 && (i0 == 0 || steps[0] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_0[j] = *(const double *)(args[0] + (i0 + j) * steps[0]);
+        if (!direct_1 && (i0 == 0 || steps[1] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_1[j] = *(const double *)(args[1] + (i0 + j) * steps[1]);
+        if (!direct_2 && (i0 == 0 || steps[2] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_2[j] = *(const double *)(args[2] + (i0 + j) * steps[2]);
+        if (!direct_3 && (i0 == 0 || steps[3] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_3[j] = *(const double *)(args[3] + (i0 + j) * steps[3]);
+        if (!direct_4 && (i0 == 0 || steps[4] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_4[j] = *(const double *)(args[4] + (i0 + j) * steps[4]);
+        if (!direct_5 && (i0 == 0 || steps[5] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_5[j] = *(const double *)(args[5] + (i0 + j) * steps[5]);
+        if (!direct_6 && (i0 == 0 || steps[6] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_6[j] = *(const double *)(args[6] + (i0 + j) * steps[6]);
+        if (!direct_7 && (i0 == 0 || steps[7] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_7[j] = *(const double *)(args[7] + (i0 + j) * steps[7]);
+        if (!direct_8 && (i0 == 0 || steps[8] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_8[j] = *(const double *)(args[8] + (i0 + j) * steps[8]);
+        if (!direct_9 && (i0 == 0 || steps[9] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_9[j] = *(const double *)(args[9] + (i0 + j) * steps[9]);
+        if (!direct_10 && (i0 == 0 || steps[10] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_10[j] = *(const double *)(args[10] + (i0 + j) * steps[10]);
+        if (!direct_11 && (i0 == 0 || steps[11] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_11[3 * j + c] = *(const double *)(args[11] + (i0 + j) * steps[11] + c * steps[43]);
+        if (!direct_12 && (i0 == 0 || steps[12] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_12[j] = *(const double *)(args[12] + (i0 + j) * steps[12]);
+        if (!direct_13 && (i0 == 0 || steps[13] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_13[j] = *(const double *)(args[13] + (i0 + j) * steps[13]);
+        if (!direct_14 && (i0 == 0 || steps[14] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_14[j] = *(const double *)(args[14] + (i0 + j) * steps[14]);
+        if (!direct_15 && (i0 == 0 || steps[15] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_15[j] = *(const double *)(args[15] + (i0 + j) * steps[15]);
+        if (!direct_16 && (i0 == 0 || steps[16] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_16[j] = *(const double *)(args[16] + (i0 + j) * steps[16]);
+        if (!direct_17 && (i0 == 0 || steps[17] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_17[j] = *(const double *)(args[17] + (i0 + j) * steps[17]);
+        if (!direct_18 && (i0 == 0 || steps[18] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_18[j] = *(const double *)(args[18] + (i0 + j) * steps[18]);
+        if (!direct_19 && (i0 == 0 || steps[19] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_19[j] = *(const double *)(args[19] + (i0 + j) * steps[19]);
+        if (!direct_20 && (i0 == 0 || steps[20] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_20[j] = *(const double *)(args[20] + (i0 + j) * steps[20]);
+        if (!direct_21 && (i0 == 0 || steps[21] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_21[j] = *(const double *)(args[21] + (i0 + j) * steps[21]);
+        if (!direct_22 && (i0 == 0 || steps[22] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_22[j] = *(const double *)(args[22] + (i0 + j) * steps[22]);
+        if (!direct_23 && (i0 == 0 || steps[23] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_23[3 * j + c] = *(const double *)(args[23] + (i0 + j) * steps[23] + c * steps[44]);
+        if (!direct_24 && (i0 == 0 || steps[24] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_24[j] = *(const double *)(args[24] + (i0 + j) * steps[24]);
+        if (!direct_25 && (i0 == 0 || steps[25] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_25[3 * j + c] = *(const double *)(args[25] + (i0 + j) * steps[25] + c * steps[45]);
+        if (!direct_26 && (i0 == 0 || steps[26] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                for (int c = 0; c < 3; ++c)
+                    in_26[3 * j + c] = *(const double *)(args[26] + (i0 + j) * steps[26] + c * steps[46]);
+        if (!direct_27 && (i0 == 0 || steps[27] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_27[j] = *(const double *)(args[27] + (i0 + j) * steps[27]);
+        if (!direct_28 && (i0 == 0 || steps[28] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_28[j] = *(const double *)(args[28] + (i0 + j) * steps[28]);
+        if (!direct_29 && (i0 == 0 || steps[29] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_29[j] = *(const double *)(args[29] + (i0 + j) * steps[29]);
+        if (!direct_30 && (i0 == 0 || steps[30] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_30[j] = *(const double *)(args[30] + (i0 + j) * steps[30]);
+        if (!direct_31 && (i0 == 0 || steps[31] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_31[j] = *(const double *)(args[31] + (i0 + j) * steps[31]);
+        if (!direct_32 && (i0 == 0 || steps[32] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_32[j] = *(const double *)(args[32] + (i0 + j) * steps[32]);
+        if (!direct_33 && (i0 == 0 || steps[33] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_33[j] = *(const double *)(args[33] + (i0 + j) * steps[33]);
+        if (!direct_34 && (i0 == 0 || steps[34] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_34[j] = *(const double *)(args[34] + (i0 + j) * steps[34]);
+        if (!direct_35 && (i0 == 0 || steps[35] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_35[j] = *(const double *)(args[35] + (i0 + j) * steps[35]);
+        if (!direct_36 && (i0 == 0 || steps[36] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_36[j] = *(const double *)(args[36] + (i0 + j) * steps[36]);
+        if (!direct_37 && (i0 == 0 || steps[37] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_37[j] = *(const double *)(args[37] + (i0 + j) * steps[37]);
+        if (!direct_38 && (i0 == 0 || steps[38] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_38[j] = *(const double *)(args[38] + (i0 + j) * steps[38]);
+        if (!direct_39 && (i0 == 0 || steps[39] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_39[j] = *(const double *)(args[39] + (i0 + j) * steps[39]);
+        if (!direct_40 && (i0 == 0 || steps[40] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_40[j] = *(const double *)(args[40] + (i0 + j) * steps[40]);
+        if (!direct_41 && (i0 == 0 || steps[41] != 0))
+            for (npy_intp j = 0; j < m; ++j)
+                in_41[j] = *(const double *)(args[41] + (i0 + j) * steps[41]);
+        fw_eom_steered_jacobian_strided((size_t)m, direct_0 ? (const double *)(args[0] + i0 * steps[0]) : in_0, direct_1 ? (const double *)(args[1] + i0 * steps[1]) : in_1, direct_2 ? (const double *)(args[2] + i0 * steps[2]) : in_2, direct_3 ? (const double *)(args[3] + i0 * steps[3]) : in_3, direct_4 ? (const double *)(args[4] + i0 * steps[4]) : in_4, direct_5 ? (const double *)(args[5] + i0 * steps[5]) : in_5, direct_6 ? (const double *)(args[6] + i0 * steps[6]) : in_6, direct_7 ? (const double *)(args[7] + i0 * steps[7]) : in_7, direct_8 ? (const double *)(args[8] + i0 * steps[8]) : in_8, direct_9 ? (const double *)(args[9] + i0 * steps[9]) : in_9, direct_10 ? (const double *)(args[10] + i0 * steps[10]) : in_10, direct_11 ? (const double *)(args[11] + i0 * steps[11]) : in_11, direct_12 ? (const double *)(args[12] + i0 * steps[12]) : in_12, direct_13 ? (const double *)(args[13] + i0 * steps[13]) : in_13, direct_14 ? (const double *)(args[14] + i0 * steps[14]) : in_14, direct_15 ? (const double *)(args[15] + i0 * steps[15]) : in_15, direct_16 ? (const double *)(args[16] + i0 * steps[16]) : in_16, direct_17 ? (const double *)(args[17] + i0 * steps[17]) : in_17, direct_18 ? (const double *)(args[18] + i0 * steps[18]) : in_18, direct_19 ? (const double *)(args[19] + i0 * steps[19]) : in_19, direct_20 ? (const double *)(args[20] + i0 * steps[20]) : in_20, direct_21 ? (const double *)(args[21] + i0 * steps[21]) : in_21, direct_22 ? (const double *)(args[22] + i0 * steps[22]) : in_22, direct_23 ? (const double *)(args[23] + i0 * steps[23]) : in_23, direct_24 ? (const double *)(args[24] + i0 * steps[24]) : in_24, direct_25 ? (const double *)(args[25] + i0 * steps[25]) : in_25, direct_26 ? (const double *)(args[26] + i0 * steps[26]) : in_26, direct_27 ? (const double *)(args[27] + i0 * steps[27]) : in_27, direct_28 ? (const double *)(args[28] + i0 * steps[28]) : in_28, direct_29 ? (const double *)(args[29] + i0 * steps[29]) : in_29, direct_30 ? (const double *)(args[30] + i0 * steps[30]) : in_30, direct_31 ? (const double *)(args[31] + i0 * steps[31]) : in_31, direct_32 ? (const double *)(args[32] + i0 * steps[32]) : in_32, direct_33 ? (const double *)(args[33] + i0 * steps[33]) : in_33, direct_34 ? (const double *)(args[34] + i0 * steps[34]) : in_34, direct_35 ? (const double *)(args[35] + i0 * steps[35]) : in_35, direct_36 ? (const double *)(args[36] + i0 * steps[36]) : in_36, direct_37 ? (const double *)(args[37] + i0 * steps[37]) : in_37, direct_38 ? (const double *)(args[38] + i0 * steps[38]) : in_38, direct_39 ? (const double *)(args[39] + i0 * steps[39]) : in_39, direct_40 ? (const double *)(args[40] + i0 * steps[40]) : in_40, direct_41 ? (const double *)(args[41] + i0 * steps[41]) : in_41, (out_contiguous || out_strided) ? (double *)(args[42] + i0 * steps[42]) : out_b, stride);
+        if ((out_contiguous || out_strided))
+            continue;
+        if (steps[42] < s_row && steps[42] < s_col) {  /* the samples adjacent: one run per component */
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 7; ++c) {
+                    char *o = args[42] + i0 * steps[42] + r * s_row + c * s_col;
+                    for (npy_intp j = 0; j < m; ++j)
+                        *(double *)(o + j * steps[42]) = out_b[21 * j + 7 * r + c];
+                }
+            continue;
+        }
+        for (npy_intp j = 0; j < m; ++j) {
+            char *o = args[42] + (i0 + j) * steps[42];
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 7; ++c)
+                    *(double *)(o + r * s_row + c * s_col) = out_b[21 * j + 7 * r + c];
+        }
+    }
+}
+
+static PyUFuncGenericFunction fwu_eom_steered_jacobian_funcs[1] = { fwu_eom_steered_jacobian };
+static void *fwu_eom_steered_jacobian_data[1] = { NULL };
+static char fwu_eom_steered_jacobian_types[43] = { NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE, NPY_DOUBLE };
+static const char fwu_eom_steered_jacobian_doc[] =
+    "The equations of motion of one wheel system, the steering free (the tie rod compliant, k_I): the Jacobian of M q̈ - f at given accelerations.\n"
+    "\n"
+    "Irie & Ueda (1967), equation (34), (35), (36), (37), (38), (39), (66); audit verdict: erratum, verified-after-ocr-fix, verified-after-ocr-fix, erratum, erratum, verified-after-ocr-fix, definition.\n"
+    "\n"
+    "Parameters\n"
+    "----------\n"
+    "theta_oa: lower arm's angle (2) of the solved state [rad]\n"
+    "theta_bc: upper arm's angle (3) of the solved state [rad]\n"
+    "alpha_K: kingpin rotation angle of the solved state (left positive, like α) [rad]\n"
+    "z_k_dot: Rate of the wheel centre's height z_k (xyz): the wheel-travel coordinate's velocity, + = bump. [m/s]\n"
+    "alpha_K_dot: Steering angular velocity (転舵速度): rate of the king-pin rotation angle, the vector along the king-pin (41), (42). [rad/s]\n"
+    "phi_W_dot: Spin rate of the wheel on its bearing, relative to the upright (phi_W). [rad/s]\n"
+    "z_road: Height (xyz z) of the road under the wheel's contact centre E: the road input of the motion. [m]\n"
+    "z_road_dot: Rate of the road's height under the contact centre (z_road). [m/s]\n"
+    "theta_L: First Euler angle of the lower-arm frame: rotation of xyz about z (positive for the left, negative for the right wheel system) giving x'_L y'_L z; the angle between the projection of the lower-arm rotation axis L on the xy plane and the x axis (Fig. 2). [rad]\n"
+    "phi_L: Second Euler angle of the lower-arm frame: rotation about y'_L (negative for the left, positive for the right wheel system) that brings x'_L onto the lower-arm rotation axis L, i.e. the inclination of L to the xy plane; tan φ_L = tan φ'_L cos θ_L (text after (2), Fig. 3). [rad]\n"
+    "l_L: Length of the lower arm OA (16). [m]\n"
+    "c: (..., 3) upper arm's pivot C, the foot of B on the upper arm's axis, (x_c, y_c, z_c) in the xyz frame of its side [m]\n"
+    "theta_U: Angle between the projection of the upper-arm rotation axis U on the xy plane and the x axis (Fig. 2); first Euler angle of the upper-arm frame (3). [rad]\n"
+    "phi_U: Inclination of the upper-arm rotation axis U: second Euler angle of the upper-arm frame, given by the side-view angle φ'_U of Fig. 3 through tan φ_U = tan φ'_U cos θ_U (text after (3)). [rad]\n"
+    "l_U: Length of the upper arm BC (17), (62). [m]\n"
+    "l_B: Length AB of the king-pin (text after (54)). [m] (not used by this kernel: its family shares one argument list)\n"
+    "l_J: Length AJ, from the lower ball joint A to the spindle root J on the king-pin (text after (54), Fig. 15). [m]\n"
+    "l_K: Length JK of the wheel spindle (text after (54), Fig. 15). [m]\n"
+    "eps: Angle between the king-pin and the wheel spindle (10), Fig. 11. [rad]\n"
+    "d_JK: Offset of the wheel spindle's axis from the king-pin: the common perpendicular of the two lines, along the upright frame's x (the king-pin frame turned by α_K); the paper takes 0 (its spindle JK starts on the king-pin at J). [m]\n"
+    "l_G: Length AG, from A to the knuckle-arm root G on the king-pin (text after (54)). [m]\n"
+    "l_GH: Length GH of the knuckle arm (G on the king-pin with AB ⟂ GH, H the tie-rod end) (text after (54), Fig. 15). [m]\n"
+    "phi_kh: Angle between JK and GH projected on the x_K y_K plane (text after (54)). [rad]\n"
+    "i: (..., 3) inner tie-rod end I (on the steering linkage), (x_i, y_i, z_i) in the xyz frame of its side [m]\n"
+    "l_I: the tie rod's length at the design pose (its free length, compliant) [m]\n"
+    "p_L: (..., 3) spring seat P, fixed in the lower arm, (x_p_L, y_p_L, z_p_L) in the lower arm's frame x_L y_L z_L of (2) [m]\n"
+    "q: (..., 3) upper end Q of the shock absorber, fixed in the body, (x_q, y_q, z_q) in the xyz frame of its side [m]\n"
+    "r: tyre radius [m]\n"
+    "z_k_dd: Acceleration of the wheel centre's height z_k (xyz), + = upward. [m/s^2]\n"
+    "alpha_K_dd: Angular acceleration of the kingpin rotation angle, d²α_K/dt². [rad/s^2]\n"
+    "phi_W_dd: Spin acceleration of the wheel on its bearing, relative to the upright. [rad/s^2]\n"
+    "W_W: weight of the wheel (the wheel system's only mass: the kingpin part and the arms massless) [N]\n"
+    "g: Acceleration of gravity (34)-(36). [m/s^2]\n"
+    "J_W: Moment of inertia of the wheel about its symmetry (spin) axis (text after (39)). [kg m^2]\n"
+    "J_W_p: Moment of inertia of the wheel about an axis through its centre of gravity perpendicular to the symmetry axis (text after (39)). [kg m^2]\n"
+    "k_S: Spring constant of the suspension spring (66). [N/m]\n"
+    "c_S: Damping coefficient of the suspension (66). [N s/m]\n"
+    "l_s0: Free (natural) length of the suspension spring (自然長 l_{s(0)}) (21). [m]\n"
+    "k_Tv: Vertical stiffness of the tyre (縦剛性) (28). [N/m]\n"
+    "c_Tv: Vertical damping coefficient of the tyre, on the rate of its radial deflection (the motion's tyre: N = max(0, k_Tv Δ_v + c_Tv Δ̇_v); 0 by default, as the MuJoCo reference has it). [N s/m]\n"
+    "k_I: Axial stiffness of a compliant tie rod (the steering's compliance lumped in it): F_I = k_I (|HI| - l_I), tension positive, l_I its length at the design pose (derive/model/eom.py, the steering freedom). [N/m]\n"
+    "u: Side sign: +1 for the left-wheel system, -1 for the right-wheel system (definition after (1)). [1]\n"
+    "\n"
+    "Returns\n"
+    "-------\n"
+    "(...,3,7) ∂(M q̈ - f)_i/∂y_j, rows the equations of z_k_dd, alpha_K_dd, phi_W_dd, columns y = z_k, alpha_K, z_k_dot, alpha_K_dot, phi_W_dot, z_road, z_road_dot (a coordinate's through the closure, ∂x/∂q = J⁻¹ B); the linearised motion is M δq̈ = -Σ_j ∂(M q̈ - f)/∂y_j δy_j [N or N m (the row's) per unit of y_j]\n"
+    "\n"
+    "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
+    "NaN in gives NaN out.  Angles in radians.";
+
 /* closure_newton_wheel: 25 inputs (1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 3, 1, 1, 1, 1, 1, 1 doubles per sample), 10 output value(s) per sample. */
 static void fwu_closure_newton_wheel(char **args, npy_intp const *dimensions, npy_intp const *steps, void *data)
 {
@@ -6765,6 +7971,22 @@ PyMODINIT_FUNC FWU_INIT(void)
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_outputs_funcs, fwu_closure_outputs_data,
             fwu_closure_outputs_types, 1, 22, 1, PyUFunc_None, "closure_outputs", fwu_closure_outputs_doc, 0,
             "(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),(),(),(),(3),(3),(3),()->(39)"), "closure_outputs") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_eom_held_funcs, fwu_eom_held_data,
+            fwu_eom_held_types, 1, 37, 1, PyUFunc_None, "eom_held", fwu_eom_held_doc, 0,
+            "(),(),(),(),(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),(),(),(),(3),(),(3),(3),(),(),(),(),(),(),(),(),(),(),()->(2,3)"), "eom_held") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_eom_held_jacobian_funcs, fwu_eom_held_jacobian_data,
+            fwu_eom_held_jacobian_types, 1, 39, 1, PyUFunc_None, "eom_held_jacobian", fwu_eom_held_jacobian_doc, 0,
+            "(),(),(),(),(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),(),(),(),(3),(),(3),(3),(),(),(),(),(),(),(),(),(),(),(),(),()->(2,5)"), "eom_held_jacobian") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_eom_steered_funcs, fwu_eom_steered_data,
+            fwu_eom_steered_types, 1, 39, 1, PyUFunc_None, "eom_steered", fwu_eom_steered_doc, 0,
+            "(),(),(),(),(),(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),(),(),(),(3),(),(3),(3),(),(),(),(),(),(),(),(),(),(),(),()->(3,4)"), "eom_steered") < 0)
+        goto fail;
+    if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_eom_steered_jacobian_funcs, fwu_eom_steered_jacobian_data,
+            fwu_eom_steered_jacobian_types, 1, 42, 1, PyUFunc_None, "eom_steered_jacobian", fwu_eom_steered_jacobian_doc, 0,
+            "(),(),(),(),(),(),(),(),(),(),(),(3),(),(),(),(),(),(),(),(),(),(),(),(3),(),(3),(3),(),(),(),(),(),(),(),(),(),(),(),(),(),(),()->(3,7)"), "eom_steered_jacobian") < 0)
         goto fail;
     if (fwu_add(module, PyUFunc_FromFuncAndDataAndSignature(fwu_closure_newton_wheel_funcs, fwu_closure_newton_wheel_data,
             fwu_closure_newton_wheel_types, 1, 25, 1, PyUFunc_None, "closure_newton_wheel", fwu_closure_newton_wheel_doc, 0,

@@ -15,6 +15,13 @@ from derive.kernels import SOLVERS, SPECS
 EPS = np.finfo(np.float64).eps
 ULPS = 4  # "a few ulp" of the output's scale (matrix entries are bounded by 1)
 N_POINTS = 1000
+# A straight-line program's samples (the equations of motion: 4 000 to 24 000 operations each, at 30 digits in
+# mpmath about 0.1 s a sample): fewer, the same everywhere else
+PROGRAM_POINTS = 24
+
+
+def n_points(spec):
+    return PROGRAM_POINTS if spec.lets else N_POINTS
 BACKENDS = {"compiled": frontwheel, "numpy": frontwheel.numpy}
 ALL_BACKENDS = dict(BACKENDS, fast=frontwheel.fast)
 SPEC_IDS = [s.name for s in SPECS]
@@ -35,11 +42,12 @@ def call(f, spec, args, **kw):
     return f(*spec.pack(args), **kw)
 
 
-def inputs(spec, side, n=N_POINTS, seed=0, angles=None):
+def inputs(spec, side, n=None, seed=0, angles=None):
     """One array per component (``spec.components``; ``call`` packs the points), each over its
     test range; ``angles`` replaces the range of every angle of a kernel valid at any angle."""
     from derive.symbols import BY_NAME
 
+    n = n_points(spec) if n is None else n
     rng = np.random.default_rng([seed, side + 2, len(spec.name)])
     vals = []
     for name in spec.components:
@@ -85,6 +93,11 @@ def reference(spec, args):
 
 
 def _reference(spec, args):
+    if spec.name not in _REF and spec.lets:
+        # a straight-line program: its assignments in order, printed once (derive.program.function)
+        from derive.program import function
+
+        _REF[spec.name] = function(spec.symbols, spec.lets, spec.outputs, "mpmath")
     if spec.name not in _REF:
         # the outputs as a flat list (row-major): lambdify then neither walks the expression as a tree
         # for its symbols and implemented functions nor prints it for a docstring (the member loads'
@@ -138,9 +151,17 @@ _TERMS = {}
 def term_sizes(spec, args):
     """The spec's expression with every sum replaced by the sum of its terms' absolute values, per sample
     (vector and matrix outputs: the largest over the sample's entries, broadcast over them)."""
+    absolute = lambda e: sympy.sympify(e).replace(lambda x: x.is_Add, lambda x: sympy.Add(*map(sympy.Abs, x.args)))  # noqa: E731
+    if spec.name not in _TERMS and spec.lets:
+        # a program: each assignment's sums over its terms' absolute values, of the assignments' own such sizes
+        # before it (the size of the terms a rounding error of each sum is relative to, carried through)
+        from derive.program import function
+
+        # (each assignment's size taken positive: the next one's square root or power of it is real)
+        _TERMS[spec.name] = function(spec.symbols, [(t, sympy.Abs(absolute(e))) for t, e in spec.lets],
+                                     [absolute(e) for e in spec.outputs], "numpy")
     if spec.name not in _TERMS:
-        outs = [sympy.sympify(e).replace(lambda x: x.is_Add, lambda x: sympy.Add(*map(sympy.Abs, x.args)))
-                for e in spec.outputs]
+        outs = [absolute(e) for e in spec.outputs]
         _TERMS[spec.name] = sympy.lambdify(spec.symbols, outs, modules="numpy")
     n = len(np.broadcast_arrays(*args)[0])
     vals = np.abs(np.stack([np.broadcast_to(np.asarray(v, dtype=float), (n,)) for v in _TERMS[spec.name](*args)], -1))
@@ -206,7 +227,9 @@ def test_compiled_matches_numpy(spec):
     args = [np.where(np.arange(5000) % 2 == 0, a, -a) if n == "u" else a for a, n in zip(args, spec.components)]
     a = call(getattr(frontwheel, spec.name), spec, args)
     b = call(getattr(frontwheel.numpy, spec.name), spec, args)
-    if spec.solves is not None:
+    if spec.solves is not None or spec.lets:
+        # (a straight-line program of thousands of operations: the twins' sin and cos, a few ulp apart, carried
+        # through its sums, whose rounding is relative to their terms' sizes, as against the 30-digit reference)
         assert np.all(np.abs(a - b) <= 2 * ULPS * EPS * scale(spec, b, args))
     else:
         np.testing.assert_allclose(a, b, rtol=0, atol=2 * ULPS * EPS * max(1.0, np.abs(b).max()))
@@ -393,7 +416,7 @@ def output_free_symbols(spec):
     """The free symbols of each output expression (row-major), computed once per spec: SymPy does not
     cache ``free_symbols`` and walks the whole tree each time (seconds for the closure's Newton step)."""
     if spec.name not in _FREE:
-        _FREE[spec.name] = [frozenset(sympy.sympify(e).free_symbols) for e in spec.outputs]
+        _FREE[spec.name] = spec.inputs_of(spec.outputs)
     return _FREE[spec.name]
 
 
@@ -470,9 +493,10 @@ def fast_inputs(spec, side, lo, hi, seed):
     if physical_only(spec):  # only its own domain makes sense: the strict tests' samples (their reference)
         return inputs(spec, side)
     rng = np.random.default_rng([seed, side + 2])
-    return [np.full(N_POINTS, float(side)) if n == "u"
-            else rng.choice([-1, 1], N_POINTS) * rng.uniform(lo, hi, N_POINTS) if BY_NAME[n].unit == "rad"
-            else rng.uniform(*spec.test_range(n), N_POINTS) for n in spec.components]
+    k = n_points(spec)
+    return [np.full(k, float(side)) if n == "u"
+            else rng.choice([-1, 1], k) * rng.uniform(lo, hi, k) if BY_NAME[n].unit == "rad"
+            else rng.uniform(*spec.test_range(n), k) for n in spec.components]
 
 
 # Kernels with angles take the single-precision path (small angles) or the reduction; the others only
@@ -512,7 +536,8 @@ def _wide_angle(spec):
         if name == "u" or BY_NAME[name].unit != "rad" or max(abs(v) for v in spec.domain(name)) <= trig.NO_REDUCTION_LIMIT:
             continue
         x = next(s for s in spec.symbols if s.name == name)
-        hidden = [dag.xreplace(e, {sympy.sin(x): sympy.Symbol("s_"), sympy.cos(x): sympy.Symbol("c_")}) for e in spec.outputs]
+        hidden = [dag.xreplace(e, {sympy.sin(x): sympy.Symbol("s_"), sympy.cos(x): sympy.Symbol("c_")})
+                  for e in [*spec.outputs, *(e for _, e in spec.lets)]]
         if not any(x in dag.free_symbols(e) for e in hidden):
             return name
     return None

@@ -21,7 +21,8 @@ MODELS = _model_functions()
 RENAMED = {"x_e_p": "x_e", "y_e_p": "y_e"}
 
 
-@pytest.mark.parametrize("spec", [s for s in SPECS if not s.name.startswith("closure_") and s.name not in INTERNAL],
+# (the closure's family and the equations of motion are derive.kernels' own specs, not one model function's each)
+@pytest.mark.parametrize("spec", [s for s in SPECS if not s.name.startswith(("closure_", "eom_")) and s.name not in INTERNAL],
                          ids=lambda s: s.name)
 def test_spec_is_its_model_functions_interface(spec):
     assert spec.name in MODELS, f"no model function named {spec.name} in derive/model"

@@ -58,6 +58,13 @@ class Kernel:
         return self.spec.n_out
 
     @property
+    def program(self) -> bool:
+        """A straight-line program (the spec's ``lets``: thousands of assignments): its algebra is printed once, in
+        the block path (sin and cos of the block's angles into arrays, then the algebra), without target clones, so
+        that the C compiler sees it once per build (its register allocation grows faster than the code)."""
+        return bool(self.spec.lets)
+
+    @property
     def prepass(self) -> bool:
         """Decide a block's trig path before its algebra (rather than computing the inline path and
         redoing the block if an angle was large): for kernels whose angles are routinely beyond the
@@ -190,7 +197,9 @@ def render_kernels(specs, verdicts=None, env=None, solvers=()) -> dict[str, str]
     verdicts = verdicts or {}
     lowered = list(zip(specs, _lower_all(specs)))
     ctx = {"trig": trig.context()}
-    exact = {k.name for s in solvers for k in (s.step, s.check)}  # a Newton solver's kernels: double in every build
+    # a Newton solver's kernels, and the straight-line programs (the equations of motion, integrated in time and
+    # solved for accelerations): double in every build
+    exact = {k.name for s in solvers for k in (s.step, s.check)} | {s.name for s in specs if s.lets}
     files = {}
     for b in BACKENDS:
         ks = [Kernel(spec, low, b.code(low), tuple(verdicts.get(n) for n in spec.equations), spec.name in exact)

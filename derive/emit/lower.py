@@ -128,7 +128,8 @@ def lower(spec) -> Lowered:
         trig_map[sympy.sin(s)] = sn
         trig_map[sympy.cos(s)] = cs
     outs = [dag.xreplace(e, trig_map) for e in spec.outputs]
-    used = dag.free_symbols(*outs)
+    lets = tuple((s, dag.xreplace(e, trig_map)) for s, e in spec.lets)  # a straight-line program's: as they are
+    used = dag.free_symbols(*outs, *(e for _, e in lets))
     trig = tuple(s.name for s in syms if {trig_map[sympy.sin(s)], trig_map[sympy.cos(s)]} & used)
     direct = tuple(s.name for s in syms if s in used)
     from derive.kernels import POINTS
@@ -138,6 +139,7 @@ def lower(spec) -> Lowered:
     if any(where[t][1] is not None for t in trig):
         raise ValueError(f"kernel {spec.name}: a point's coordinate inside sin/cos (the trig pass reads scalars)")
     temps, reduced = sympy.cse(outs, symbols=sympy.numbered_symbols("t"), order="canonical")
+    temps = list(lets) + temps
     unused = tuple(v for name in trig for v in (f"sin_{name}", f"cos_{name}")
                    if sympy.Symbol(v, real=True) not in used)
     return Lowered(
