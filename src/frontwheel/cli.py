@@ -7,6 +7,9 @@ the loads, the tyre's vertical and lateral force), one CSV row per state.
                       [--suspension-location X,Y,Z]] [--jobs N] --csv OUT
     frontwheel loads GEOMETRY [the same options] [--fz A:B:STEP] [--fy A:B:STEP] [--rolling N]
                      [--wheel-weight N] --csv OUT
+    frontwheel modes GEOMETRY [--speed 0] [--steering held|compliant] [--body fixed] [--fz N]
+                     [--wheel-mass KG] [--spring-rate N/M] [--damping NS/M] [--tyre-rate N/M]
+                     [--tie-rod-rate N/M] [--radius R] --csv OUT
 
 GEOMETRY is a ``.toml`` file (the project's format), a Chrono ``DoubleWishbone`` ``.json`` file, or
 a shipped example (sedan, generic, hmmwv).  Lengths on the command line are millimetres (except the
@@ -475,6 +478,57 @@ class Output:
             self.tmp = None
 
 
+MODE_COLUMNS = ("speed_mps", "mode", "frequency_hz", "damping_ratio", "dominant")
+
+
+def modes_command(args) -> int:
+    """The linear model's modes at the static corner (frontwheel.motion): one row per mode, in order of frequency."""
+    from frontwheel import motion
+
+    if np.any(args.speed != 0.0):
+        raise UsageError("--speed: the equations of motion have no travel speed yet (the body fixed, the wheel at "
+                         "rest on the road): only 0")
+    if args.body != "fixed":
+        raise UsageError("--body: only 'fixed' (the body model is not built yet)")
+    try:
+        g = load_hardpoints(args.geometry, None if args.radius is None else args.radius / 1e3)
+        corner = Corner(g)
+    except MissingRadius as exc:
+        raise UsageError(f"{exc.args[1]}: the tyre radius is not in this data set; give --radius (mm)") from None
+    given = {"wheel_mass": args.wheel_mass, "spring_rate": args.spring_rate, "damping": args.damping,
+             "tyre_rate": args.tyre_rate, "tie_rod_rate": args.tie_rod_rate}
+    try:
+        params = motion.Parameters(**{k: v for k, v in given.items() if v is not None})
+        ws = motion.WheelSystem(corner, args.steering, parameters=params)
+        fz = _default_tyre_load(ws) if args.fz is None else args.fz
+        if not (math.isfinite(fz) and fz > 0):
+            raise UsageError(f"--fz: the tyre load must be a positive number of newtons, not {fz:g}")
+        modes = ws.linearise(ws.static(fz)).modes()
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    n = len(modes.dominant)
+    columns = [np.zeros(n), np.arange(1, n + 1), modes.frequency_hz, modes.damping_ratio, list(modes.dominant)]
+    out = Output(args.csv, (args.geometry,))
+    try:
+        out.file.write(",".join(MODE_COLUMNS) + "\r\n")
+        out.file.write(format_rows(columns, "gdggs"))
+        out.commit()
+    except BaseException:
+        out.discard()
+        raise
+    return 0
+
+
+# The static tyre load by default: the weight of a quarter of Chrono's Sedan, its sprung quarter (312.5 kg) and the
+# wheel (the reference corner's, reference/mujoco_corner.py SEDAN_QUARTER)
+QUARTER_MASS = 312.5
+
+
+def _default_tyre_load(ws) -> float:
+    """(QUARTER_MASS + the wheel's mass) g [N]."""
+    return (QUARTER_MASS + ws.parameters.wheel_mass) * ws.parameters.gravity
+
+
 def _corner(args) -> Corner:
     """The corner the command solves, built once: the geometry read (and steered by --steering), a Corner of it
     (which must assemble at its design pose: a GeometryError naming the files if not)."""
@@ -638,6 +692,13 @@ def build_parser():
                         epilog=columns_help(LOAD_COLUMNS),
                         formatter_class=argparse.RawDescriptionHelpFormatter, allow_abbrev=False)
     _state_options(ld)
+    md = sub.add_parser("modes", help="the natural frequencies, damping ratios and modes of a wheel system at its "
+                        "static corner, write a CSV", description=__doc__,
+                        epilog="columns: " + ", ".join(MODE_COLUMNS) + " (the speed in m/s; the mode's number in "
+                        "order of frequency; its undamped natural frequency |λ|/2π, Hz; its damping ratio -Re λ/|λ|; "
+                        "what dominates it: wheel hop, steering)",
+                        formatter_class=argparse.RawDescriptionHelpFormatter, allow_abbrev=False)
+    _modes_options(md)
     ld.add_argument("--fz", type=lambda x: parse_range(x, "--fz"), default=None, metavar="A:B:STEP",
                     help="the tyre's vertical load, N, ≥ 0 (default 0, with a warning: the tyre then carries nothing)")
     ld.add_argument("--fy", type=lambda x: parse_range(x, "--fy"), default=np.array([0.0]), metavar="A:B:STEP",
@@ -648,6 +709,40 @@ def build_parser():
     ld.add_argument("--wheel-weight", type=_option_number("--wheel-weight"), default=0.0, metavar="N",
                     help="the wheel's and tyre's weight, N, at the wheel centre (default 0)")
     return p
+
+
+def _modes_options(md):
+    from frontwheel.motion import Parameters
+
+    p = Parameters()
+    md.add_argument("geometry", help="a .toml or Chrono .json geometry, or an example: sedan, generic, hmmwv")
+    md.add_argument("--speed", type=lambda x: parse_range(x, "--speed"), default=np.array([0.0]), metavar="V",
+                    help="travel speed, m/s (default 0: at rest, no slip angle, the side-force laws off; only 0 so far)")
+    md.add_argument("--steering", choices=("held", "compliant"), default="held",
+                    help="held: the tie rod rigid, the rack fixed; compliant: the tie rod a spring (--tie-rod-rate), "
+                    "the upright's rotation about the kingpin a freedom (default held)")
+    md.add_argument("--body", choices=("fixed", "model"), default="fixed", help="the body fixed (default; 'model' "
+                    "is not built yet)")
+    md.add_argument("--fz", type=_option_number("--fz"), default=None, metavar="N",
+                    help="the static tyre load, N (default: the weight of a quarter of Chrono's Sedan, 312.5 kg sprung "
+                    "plus the wheel, times g: 3319 N with the default wheel)")
+    md.add_argument("--wheel-mass", type=_option_number("--wheel-mass"), default=None, metavar="KG",
+                    help=f"the wheel's mass with its tyre and spindle, kg (default {p.wheel_mass:g}: Chrono's Sedan's "
+                    "spindle, wheel and tyre)")
+    md.add_argument("--spring-rate", type=_option_number("--spring-rate"), default=None, metavar="N/M",
+                    help="the spring's rate, N/m (default: the geometry's, its file's Spring Coefficient)")
+    md.add_argument("--damping", type=_option_number("--damping"), default=None, metavar="NS/M",
+                    help=f"the damper's coefficient on the spring's line, N s/m (default {p.damping:g}: the Sedan's "
+                    "Shock Damping Coefficient)")
+    md.add_argument("--tyre-rate", type=_option_number("--tyre-rate"), default=None, metavar="N/M",
+                    help=f"the tyre's vertical rate, N/m (default {p.tyre_rate:g}: a typical passenger tyre's)")
+    md.add_argument("--tie-rod-rate", type=_option_number("--tie-rod-rate"), default=None, metavar="N/M",
+                    help=f"the compliant tie rod's axial rate, N/m (default {p.tie_rod_rate:g}: the steering's "
+                    "compliance lumped in the tie rod, an assumption; --steering compliant only)")
+    md.add_argument("--radius", type=_option_number("--radius"), metavar="R", help="tyre radius, mm (overrides the "
+                    "geometry's)")
+    md.add_argument("--csv", required=True, metavar="OUT",
+                    help="the CSV file to write (- for standard output); written only when complete")
 
 
 def _state_options(sw):
@@ -696,7 +791,7 @@ def _jobs(text):
     return n
 
 
-_RANGE_OPTIONS = ("--travel", "--rack", "--pitman", "--fz", "--fy", "--rolling", "--wheel-weight", "--radius", "--steering-location", "--steering-orientation",
+_RANGE_OPTIONS = ("--travel", "--rack", "--pitman", "--fz", "--fy", "--speed", "--rolling", "--wheel-weight", "--radius", "--steering-location", "--steering-orientation",
                   "--suspension-location")
 
 
@@ -761,6 +856,8 @@ def main(argv=None) -> int:
             return sweep(args)
         if args.command == "loads":
             return loads_command(args)
+        if args.command == "modes":
+            return modes_command(args)
         return 2  # pragma: no cover
     except (GeometryError, UsageError) as exc:
         _say(f"{PROG}: {_one_line(exc)}")
