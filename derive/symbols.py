@@ -1837,17 +1837,19 @@ SYMBOLS: tuple[PaperSymbol, ...] = (
     PaperSymbol(
         "phi_W", r"\varphi_W",
         "Spin angle of the wheel on its bearing: its rotation relative to the upright about the spindle's "
-        "outward unit vector s, right-handed in space (the sense of φ*_y of (40)).", "rad", "odd", "project", (),
+        "outward unit vector s, right-handed in the side's own axes (y outward: for the right wheel that is "
+        "left-handed in space), so that rolling forward is + on both wheels.", "rad", "even", "project", (),
         note="The wheel's own freedom of the equations of motion; it is cyclic (nothing depends on it), so only its "
-             "rates enter.  With the upright at rest φ̇_W = φ̇*_y = u ω (40).",
+             "rates enter.  The equations of motion are written in the side's own axes, identical on both sides: "
+             "with the upright at rest φ̇_W = u φ̇*_y = ω, where (40)'s φ*_y = u ω is right-handed in space.",
     ),
     PaperSymbol(
         "phi_W_dot", r"\dot{\varphi}_W", "Spin rate of the wheel on its bearing, relative to the upright (phi_W).",
-        "rad/s", "odd", "project", (),
+        "rad/s", "even", "project", (),
     ),
     PaperSymbol(
         "phi_W_dd", r"\ddot{\varphi}_W", "Spin acceleration of the wheel on its bearing, relative to the upright.",
-        "rad/s^2", "odd", "project", (),
+        "rad/s^2", "even", "project", (),
     ),
     PaperSymbol(
         "z_road", r"z_{road}",

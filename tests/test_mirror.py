@@ -16,6 +16,8 @@ PARITY = {"even": 1.0, "odd": -1.0}
 def output_parities(spec):
     """One sign per output value (row-major), or None where the table does not give the output one
     parity per value (a frame matrix: test_frames checks its entries; the closure's internals)."""
+    if spec.parities:  # the equations of motion's: from their coordinates' (derive.kernels._motion_specs)
+        return np.array([PARITY[p] for p in spec.parities])
     names = spec.returns
     if len(names) == 1 and names[0] in POINTS:
         return np.ones(3)  # own-frame coordinates of a point are even
