@@ -287,9 +287,9 @@ def _motion_specs():
             else:
                 par = [p[i] * (p[j] if j < n else 1) for i in range(n) for j in range(n + 1)]
                 summary = f"The equations of motion of one wheel system, {what.split(':')[0]}: [M | f] of M q̈ = f."
-                doc = (f"(...,{n},{n + 1}) [M | f] of M q̈ = f, {what}, q̈ = ({accs}): M the mass matrix [kg, kg m, kg m^2 "
-                       f"by the coordinates' units], f the generalised forces [N, N m] (gravity, the spring and damper "
-                       f"(66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms)")
+                doc = (f"(...,{n},{n + 1}) (M | f) of M q̈ = f, {what}, q̈ = ({accs}): M the mass matrix (by the "
+                       f"coordinates' units), f the generalised forces (gravity, the spring and damper (66), the "
+                       f"tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms)")
                 ins, unit = inputs + params, "kg, kg m, kg m^2 | N, N m"
             yield KernelSpec(name + ("_jacobian" if jacobian else ""), (34, 35, 36, 37, 38, 39, 66), summary, ins, out,
                              out.shape, unit, doc, _MOTION_NOTES, ("c", "i", "p_L", "q"), _MOTION_SAMPLE,

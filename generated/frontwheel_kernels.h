@@ -1489,7 +1489,7 @@ void fw_closure_outputs_strided(size_t n, const double *restrict theta_oa, const
  *
  * Returns
  * -------
- * (...,2,3) [M | f] of M q̈ = f, the steering held (the tie rod rigid): q = (z_k, φ_W), q̈ = (z_k_dd phi_W_dd): M the mass matrix [kg, kg m, kg m^2 by the coordinates' units], f the generalised forces [N, N m] (gravity, the spring and damper (66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms) [kg, kg m, kg m^2 | N, N m]
+ * (...,2,3) (M | f) of M q̈ = f, the steering held (the tie rod rigid): q = (z_k, φ_W), q̈ = (z_k_dd phi_W_dd): M the mass matrix (by the coordinates' units), f the generalised forces (gravity, the spring and damper (66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms) [kg, kg m, kg m^2 | N, N m]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.
@@ -1603,7 +1603,7 @@ void fw_eom_held_jacobian_strided(size_t n, const double *restrict theta_oa, con
  *
  * Returns
  * -------
- * (...,3,4) [M | f] of M q̈ = f, the steering free (the tie rod compliant, k_I): q = (z_k, α_K, φ_W), q̈ = (z_k_dd alpha_K_dd phi_W_dd): M the mass matrix [kg, kg m, kg m^2 by the coordinates' units], f the generalised forces [N, N m] (gravity, the spring and damper (66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms) [kg, kg m, kg m^2 | N, N m]
+ * (...,3,4) (M | f) of M q̈ = f, the steering free (the tie rod compliant, k_I): q = (z_k, α_K, φ_W), q̈ = (z_k_dd alpha_K_dd phi_W_dd): M the mass matrix (by the coordinates' units), f the generalised forces (gravity, the spring and damper (66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms) [kg, kg m, kg m^2 | N, N m]
  *
  * u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.
  * NaN in gives NaN out.  Angles in radians.

@@ -6292,7 +6292,7 @@ static const char fwu_eom_held_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,2,3) [M | f] of M q̈ = f, the steering held (the tie rod rigid): q = (z_k, φ_W), q̈ = (z_k_dd phi_W_dd): M the mass matrix [kg, kg m, kg m^2 by the coordinates' units], f the generalised forces [N, N m] (gravity, the spring and damper (66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms) [kg, kg m, kg m^2 | N, N m]\n"
+    "(...,2,3) (M | f) of M q̈ = f, the steering held (the tie rod rigid): q = (z_k, φ_W), q̈ = (z_k_dd phi_W_dd): M the mass matrix (by the coordinates' units), f the generalised forces (gravity, the spring and damper (66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms) [kg, kg m, kg m^2 | N, N m]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";
@@ -6892,7 +6892,7 @@ static const char fwu_eom_steered_doc[] =
     "\n"
     "Returns\n"
     "-------\n"
-    "(...,3,4) [M | f] of M q̈ = f, the steering free (the tie rod compliant, k_I): q = (z_k, α_K, φ_W), q̈ = (z_k_dd alpha_K_dd phi_W_dd): M the mass matrix [kg, kg m, kg m^2 by the coordinates' units], f the generalised forces [N, N m] (gravity, the spring and damper (66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms) [kg, kg m, kg m^2 | N, N m]\n"
+    "(...,3,4) (M | f) of M q̈ = f, the steering free (the tie rod compliant, k_I): q = (z_k, α_K, φ_W), q̈ = (z_k_dd alpha_K_dd phi_W_dd): M the mass matrix (by the coordinates' units), f the generalised forces (gravity, the spring and damper (66), the tyre's N = max(0, k_Tv Δ_v + c_Tv Δ̇_v), the gyroscopic and centripetal terms) [kg, kg m, kg m^2 | N, N m]\n"
     "\n"
     "u must be +1 (left wheel) or -1 (right wheel); any other value gives NaN.\n"
     "NaN in gives NaN out.  Angles in radians.";

@@ -20,6 +20,7 @@ LAYERS = [
     ["frontwheel.io"],
     ["frontwheel.geometry", "frontwheel.closure"],
     ["frontwheel.loads"],
+    ["frontwheel.motion"],
     ["frontwheel.cli"],
     ["frontwheel.__main__"],
 ]
