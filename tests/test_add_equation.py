@@ -127,8 +127,11 @@ def take_out(tree: Path, number: int):
 
 def _run(tree, *args, script=None):
     cmd = [sys.executable, *(["-c", script] if script else ["-m", "derive", *args])]
+    # (the equations of motion's programs from this tree's cache: keyed by what they are made of, which taking an
+    # equation's registration out does not change; derive/cache.py)
     return subprocess.run(cmd, cwd=tree, env={"PYTHONPATH": str(tree), "PATH": "/usr/bin:/bin", "PYTHONHASHSEED": "0",
-                                              "FRONTWHEEL_DERIVE_JOBS": "1"},
+                                              "FRONTWHEEL_DERIVE_JOBS": "1",
+                                              "FRONTWHEEL_DERIVE_CACHE_DIR": str(ROOT / ".cache" / "derive")},
                           capture_output=True, text=True, timeout=600)
 
 

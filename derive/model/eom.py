@@ -356,13 +356,19 @@ PARAMETERS = {False: ("W_W", "g", "J_W", "J_W_p", "k_S", "c_S", "l_s0", "k_Tv", 
 def kernel_lets(steering=False, jacobian=False):
     """(lets, outputs) of ``kernel_program``: the assignments the outputs need, in order (derive.cache keeps them
     by input hash: building them takes SymPy half a minute)."""
-    from derive.cache import cached
+    from derive.cache import cached, sources
+    from derive.symbols import BY_NAME
 
     def build():
         prog, out = kernel_program(steering, jacobian)
         return tuple(prog.needed(list(out))), out
 
-    return cached(f"eom-{'steered' if steering else 'held'}{'-jacobian' if jacobian else ''}", build)
+    # what they are made of: the closure's expressions (the geometry, the frames, the sides), this module's and the
+    # program's code, and the symbols (names and assumptions) of the table
+    base, res = closure_values()
+    inputs = [sympy.srepr([*base.values(), *res]), sympy.srepr([sym(n) for n in sorted(BY_NAME)]),
+              *sources("model/eom.py", "program.py", "dag.py")]
+    return cached(f"eom-{'steered' if steering else 'held'}{'-jacobian' if jacobian else ''}", build, inputs)
 
 
 def kernel_program(steering=False, jacobian=False):
