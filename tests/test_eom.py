@@ -25,7 +25,6 @@ What each test proves:
 from __future__ import annotations
 
 import functools
-import math
 import os
 
 import numpy as np

@@ -8,10 +8,10 @@ r(x, z_k) = (z_K - z_k, |AB| - l_B, |HI| - l_I): the dependent rates and acceler
 
     J ẋ = e_1 ż_k,   J ẍ = e_1 z̈_k - (∂(J ẋ)/∂x) ẋ      (J = ∂r/∂x, the closure's Jacobian; e_1 = (1, 0, 0))
 
-so ẋ = G ż_k with G = J⁻¹ e_1, and ẍ = G z̈_k + h with h = -J⁻¹ (∂(J ẋ)/∂x) ẋ (``closure_rates``; with the
-steering free J's last row is (0, 0, 1) and the right side (e_1, e_3) (ż_k, α̇_K)).  J and the product
-(∂(J ẋ)/∂x) ẋ are built here from the closure's expressions; ``equations_of_motion`` solves for G and h by
-Cramer's rule, as ``closure.newton_step`` does.
+so ẋ = G ż_k with G = J⁻¹ e_1, and ẍ = G z̈_k + h with h = -J⁻¹ (∂(J ẋ)/∂x) ẋ (with the
+steering free J's last row is (0, 0, 1) and the right side (e_1, e_3) (ż_k, α̇_K)).  J and ∂²r/∂x²
+are placeholders here (J_ij, H_ijk), their values the closure's derivatives in ``kernel_program``;
+``equations_of_motion`` solves for G and h by Cramer's rule, as ``closure.newton_step`` does.
 
 The wheel is the only body with mass (W_W/g, J_W about the spindle, J'_W about a diameter, (34)-(39)); the
 kingpin part and the arms are massless (§4.3, §4.4).  The loads on the wheel: gravity -W_W z at K; the spindle's
@@ -39,7 +39,7 @@ rows of J annihilate) they are Lagrange's equation of the travel coordinate, G�
 are holonomic and x(z_k) has ∂x/∂z_k = G).
 
 The balances and the Lagrangian are written in a few undefined functions of x (the primitives, below) and their
-derivatives, so that they stay small; ``primitive_derivatives`` gives the primitives' closure expressions.  Only
+derivatives, so that they stay small; ``closure_values`` gives the primitives' closure expressions.  Only
 the left corner (u = +1) is built here.
 """
 from __future__ import annotations
@@ -84,7 +84,7 @@ def _vee(m):
 # l_S(θ_oa) (P is fixed in the lower arm, Q in the body).  Everything the wheel needs follows from them and
 # constants of the upright: K = A + R k_u, s = R s_u (closure.upright_points), E = K + r (s_z s - z)/√(1 - s_z²)
 # (closure.wheel_points).  So the balances and the Lagrangian are small expressions in the primitives and their
-# first and second derivatives, which ``primitive_derivatives`` gives from the closure's own expressions.
+# derivatives, which ``kernel_program`` takes by forward differentiation of the closure's own expressions.
 
 R_FN = sympy.Matrix(3, 3, lambda i, j: sympy.Function(f"R{i}{j}", real=True)(*X))
 A_FN = sympy.Matrix([sympy.Function(f"A{c}", real=True)(X[0]) for c in "xyz"])
@@ -233,33 +233,6 @@ def closure_values():
     h = closure.upright_points()[2]
     exprs = dict(zip(PRIMITIVES, (*rot, *a, distance(p, point("q")), distance(point("i"), h))))
     return exprs, closure.residual("wheel")
-
-
-def primitive_derivatives():
-    """[(the primitive or one of its derivatives as it appears in the derivations, its expression from the closure)]:
-    each of ``PRIMITIVES`` and its first and second partial derivatives in x (those of A and l_S in θ_oa alone), a
-    mixed one in both orders of differentiation.  (The tie rod's length |HI| is a primitive for the compliant tie
-    rod of ``equations_of_motion(steering=True)``.)"""
-    out = []
-    for f, e in closure_values()[0].items():
-        args = f.args
-        out.append((f, e))
-        first = {xi: e.diff(xi) for xi in args}
-        out += [(sympy.Derivative(f, xi), first[xi]) for xi in args]
-        for i, xi in enumerate(args):
-            for xj in args[i:]:
-                second = first[xi].diff(xj)
-                # SymPy keeps the order a mixed derivative was taken in: both orders are the same function
-                out += [(sympy.Derivative(f, xi, xj), second)] + ([(sympy.Derivative(f, xj, xi), second)] if xj != xi else [])
-    return out
-
-
-def closure_rates():
-    """(J, Jdot_xd): the closure's Jacobian ∂r/∂x (travel as the wheel centre's height) and (∂(J ẋ)/∂x) ẋ, the
-    product its time derivative contributes to the accelerations: J ẍ = e_1 z̈_k - Jdot_xd."""
-    jac = closure.jacobian("wheel")
-    xd = sympy.Matrix(XD)
-    return jac, (jac * xd).jacobian(sympy.Matrix(X)) * xd
 
 
 def placeholders(exprs):

@@ -131,7 +131,7 @@ class Linear:
         nq = self.system.n_coordinates
         shapes, names = [], []
         for k in keep:
-            v = vec[:nq, k] if self.system.n_coordinates else vec[:, k]
+            v = vec[:nq, k]
             if np.abs(v).max() == 0:  # a rate-only mode (the spin): its rate part
                 v = vec[:, k]
             v = v / v[np.argmax(np.abs(v))]
@@ -307,7 +307,7 @@ class WheelSystem:
         m, f = self.mass_forcing(y, u, x)
         acc = np.linalg.solve(m, f[..., None])[..., 0]
         de = self._jacobian(*self._args(x, qd, phd, u), *np.moveaxis(acc, -1, 0), *self._params, 1.0)
-        n, nq = m.shape[-1], self.n_coordinates
+        nq = self.n_coordinates
         dacc = -np.linalg.solve(m, de)  # (..., n, columns): q, q̇ (without φ̇), φ̇, z_road, ż_road
         ns = 2 * nq + 1
         a = np.zeros(y.shape[:-1] + (ns, ns))
