@@ -56,3 +56,51 @@ def xreplace(expr, rule):
     if isinstance(expr, sympy.MatrixBase):
         return type(expr)(expr.rows, expr.cols, [walk(e) for e in expr])
     return walk(sympy.sympify(expr))
+
+
+
+def diff(expr, seeds):
+    """The derivative of ``expr`` along ``seeds`` ({symbol: its derivative}, the others' 0; a symbol alone: {s: 1}),
+    each distinct node differentiated once, the leaves replaced by their seeds: the sum, product, power and function
+    rules as SymPy's own, a node without a seeded symbol 0 at once (SymPy asks each node's ``free_symbols``, a walk
+    of its whole subtree, at every level, and would differentiate once per symbol).  A node of another kind asks
+    SymPy."""
+    if not isinstance(seeds, dict):
+        seeds = {seeds: sympy.S.One}
+    seeds = {k: sympy.sympify(v) for k, v in seeds.items() if v != 0}
+    has, memo = {}, {}  # id -> (whether it holds a seed / its derivative, the node: kept alive so its id stays its own)
+
+    def holds(e):
+        hit = has.get(id(e))
+        if hit is None:
+            hit = (e in seeds) if e.is_Atom else any(holds(a) for a in e.args if isinstance(a, sympy.Basic))
+            has[id(e)] = (hit, e)
+            return hit
+        return hit[0]
+
+    def d(e):
+        hit = memo.get(id(e))
+        if hit is not None:
+            return hit[0]
+        if not holds(e):
+            r = sympy.S.Zero
+        elif e.is_Symbol:
+            r = seeds[e]
+        elif e.is_Add:
+            r = sympy.Add(*[d(a) for a in e.args])
+        elif e.is_Mul:
+            a = e.args
+            r = sympy.Add(*[da * sympy.Mul(*a[:i], *a[i + 1:]) for i, da in enumerate(map(d, a)) if da != 0])
+        elif e.is_Pow:
+            base, exp = e.args
+            r = e * (d(exp) * sympy.log(base) + d(base) * exp / base)
+        elif isinstance(e, sympy.Function) and all(isinstance(a, sympy.Expr) for a in e.args):
+            r = sympy.Add(*[e.fdiff(i + 1) * da for i, da in enumerate(map(d, e.args)) if da != 0])
+        else:
+            r = sum((e.diff(k) * v for k, v in seeds.items()), sympy.S.Zero)
+        memo[id(e)] = (r, e)
+        return r
+
+    if isinstance(expr, sympy.MatrixBase):
+        return type(expr)(expr.rows, expr.cols, [d(e) for e in expr])
+    return d(sympy.sympify(expr))

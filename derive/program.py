@@ -76,6 +76,26 @@ class Program:
 
     def _chain(self, expr, direction):
         seeds = self.seeds[direction]
+
+        def dof(a):
+            if a in self.value:
+                return self._d[(a, direction)]
+            return seeds.get(a, sympy.S.Zero) if a.is_Symbol else sympy.S.Zero  # a number's is 0
+
+        if expr.is_Atom:
+            return dof(expr) if expr.is_Symbol else sympy.S.Zero
+        # one operation on atoms (what ``let`` assigns): its rule applied directly, far cheaper than SymPy's diff
+        ds = [dof(a) if isinstance(a, sympy.Expr) and a.is_Atom else None for a in expr.args]
+        if None not in ds:
+            if expr.is_Add:
+                return sympy.Add(*ds)
+            if expr.is_Mul:
+                a = expr.args
+                return sympy.Add(*(d * sympy.Mul(*a[:i], *a[i + 1:]) for i, d in enumerate(ds) if d != 0))
+            if expr.is_Pow and expr.exp.is_Number:
+                return expr.exp * expr.base ** (expr.exp - 1) * ds[0] if ds[0] != 0 else sympy.S.Zero
+            if isinstance(expr, sympy.Function) and not isinstance(expr, sympy.core.function.AppliedUndef):
+                return sympy.Add(*(expr.fdiff(i + 1) * d for i, d in enumerate(ds) if d != 0))
         total = sympy.S.Zero
         for s in sorted(expr.free_symbols, key=sympy.default_sort_key):
             ds = self._d[(s, direction)] if s in self.value else seeds.get(s, sympy.S.Zero)

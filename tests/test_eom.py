@@ -64,7 +64,7 @@ def balances_program():
     f_i, _ = eom.tie_rod()
     d_v, d_v_dot = eom.tyre_deflection()
     s = eom.wheel_kinematics()["s"]
-    exprs, back = eom.placeholders([*force, *moment, f_s, f_i, *s, d_v, d_v_dot])
+    exprs = [*force, *moment, f_s, f_i, *s, d_v, d_v_dot]
     prog = Program("b")
     base, res = eom.closure_values()
     vals = prog.add([*base.values(), *res])
@@ -77,7 +77,7 @@ def balances_program():
             v = prog.d(v, x)
         return v
 
-    sub = {ph: of(value[w.expr], w.variables) if isinstance(w, sympy.Derivative) else value[w] for ph, w in back.items()}
+    sub = {ph: of(value[prim], variables) for ph, (prim, variables) in eom.stands_for(exprs).items()}
     jac = [of(rows[i], (eom.X[j],)) for i in range(3) for j in range(3)]
     hess = [of(rows[i], (eom.X[j], eom.X[k])) for i in range(3) for j in range(3) for k in range(3)]
     outs = prog.add([e.xreplace(sub) for e in exprs]) + jac + hess

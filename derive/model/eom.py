@@ -10,8 +10,8 @@ r(x, z_k) = (z_K - z_k, |AB| - l_B, |HI| - l_I): the dependent rates and acceler
 
 so ẋ = G ż_k with G = J⁻¹ e_1, and ẍ = G z̈_k + h with h = -J⁻¹ (∂(J ẋ)/∂x) ẋ (with the
 steering free J's last row is (0, 0, 1) and the right side (e_1, e_3) (ż_k, α̇_K)).  J and ∂²r/∂x²
-are placeholders here (J_ij, H_ijk), their values the closure's derivatives in ``kernel_program``;
-``equations_of_motion`` solves for G and h by Cramer's rule, as ``closure.newton_step`` does.
+are placeholders (J_ij, H_ijk) whose values are the closure's derivatives; ``kernel_program`` solves for G and h
+by Cramer's rule, as ``closure.newton_step`` does, in the straight-line program.
 
 The wheel is the only body with mass (W_W/g, J_W about the spindle, J'_W about a diameter, (34)-(39)); the
 kingpin part and the arms are massless (§4.3, §4.4).  The loads on the wheel: gravity -W_W z at K; the spindle's
@@ -64,12 +64,18 @@ Z_HAT = sympy.Matrix([0, 0, 1])
 
 
 def dt(expr):
-    """The total time derivative of an expression of x, ẋ, φ̇_W and the road's height: ∂/∂x ẋ + ∂/∂ẋ ẍ
-    + ∂/∂φ̇_W φ̈_W + ∂/∂z_road ż_road (the spin angle itself enters nothing)."""
-    pairs = [*zip(X, XD), *zip(XD, XDD), (PHI_D, PHI_DD), (Z_ROAD, Z_ROAD_D)]
-    if isinstance(expr, sympy.MatrixBase):
-        return expr.applyfunc(dt)
-    return sum((sympy.diff(expr, a) * b for a, b in pairs if expr.has(a)), sympy.S.Zero)
+    """The total time derivative of an expression of x, ẋ, φ̇_W, the road's height and the primitives (and their
+    derivatives) in x: ∂/∂x ẋ + ∂/∂ẋ ẍ + ∂/∂φ̇_W φ̈_W + ∂/∂z_road ż_road (the spin angle itself enters nothing)."""
+    seeds = dict(_RATE)
+    for s in dag.free_symbols(expr) & _OF.keys():
+        seeds[s] = sum((_derivative(s, x) * xd for x, xd in zip(X, XD)), sympy.S.Zero)
+    return dag.diff(expr, seeds)
+
+
+def partial(expr, x):
+    """∂expr/∂x for an angle x of x, through the primitives and their derivatives (the rates held)."""
+    seeds = {x: sympy.S.One, **{s: _derivative(s, x) for s in dag.free_symbols(expr) & _OF.keys()}}
+    return dag.diff(expr, seeds)
 
 
 def _vee(m):
@@ -79,17 +85,42 @@ def _vee(m):
 
 # --- the primitives: the few functions of x the motion is made of --------------------------------------------------
 #
-# The derivations below are written in undefined functions of x (``PRIMITIVES``): the upright's rotation R(x)
+# The derivations below are written in a few functions of x (``PRIMITIVES``): the upright's rotation R(x)
 # (upright -> body, its columns the upright's axes in xyz), the lower ball joint A(θ_oa) and the spring's length
 # l_S(θ_oa) (P is fixed in the lower arm, Q in the body).  Everything the wheel needs follows from them and
 # constants of the upright: K = A + R k_u, s = R s_u (closure.upright_points), E = K + r (s_z s - z)/√(1 - s_z²)
 # (closure.wheel_points).  So the balances and the Lagrangian are small expressions in the primitives and their
-# derivatives, which ``kernel_program`` takes by forward differentiation of the closure's own expressions.
+# derivatives, which ``kernel_program`` takes by forward differentiation of the closure's own expressions.  Each
+# primitive is a plain symbol p_<name>, each of its derivatives d_<name>_<indices of the angles, in x's order> (the
+# mixed ones symmetric), and ``dt`` and ``partial`` differentiate through them: SymPy's own calculus of undefined
+# functions costs several times as much for the same result.
 
-R_FN = sympy.Matrix(3, 3, lambda i, j: sympy.Function(f"R{i}{j}", real=True)(*X))
-A_FN = sympy.Matrix([sympy.Function(f"A{c}", real=True)(X[0]) for c in "xyz"])
-LS_FN = sympy.Function("l_S", real=True)(X[0])
-LHI_FN = sympy.Function("l_HI", real=True)(*X)  # the tie rod's length |HI|, for a compliant tie rod
+_RATE = {**dict(zip(X, XD)), **dict(zip(XD, XDD)), PHI_D: PHI_DD, Z_ROAD: Z_ROAD_D}
+_DEPENDS = {}  # primitive -> the angles it is a function of
+_OF = {}  # primitive or derivative symbol -> (its primitive, the angles it is differentiated by, in x's order)
+
+
+def _primitive(name, depends):
+    p = sympy.Symbol("p_" + name, real=True)
+    _DEPENDS[p], _OF[p] = depends, (p, ())
+    return p
+
+
+def _derivative(s, x):
+    """∂s/∂x of a primitive or derivative symbol s: the next derivative's symbol, or 0."""
+    prim, vs = _OF[s]
+    if x not in _DEPENDS[prim]:
+        return sympy.S.Zero
+    vs = tuple(sorted((*vs, x), key=X.index))
+    d = sympy.Symbol("d_" + prim.name[2:] + "_" + "".join(str(X.index(v)) for v in vs), real=True)
+    _OF.setdefault(d, (prim, vs))
+    return d
+
+
+R_FN = sympy.Matrix(3, 3, lambda i, j: _primitive(f"R{i}{j}", X))
+A_FN = sympy.Matrix([_primitive(f"A{c}", X[:1]) for c in "xyz"])
+LS_FN = _primitive("l_S", X[:1])
+LHI_FN = _primitive("l_HI", X)  # the tie rod's length |HI|, for a compliant tie rod
 PRIMITIVES = (*R_FN, *A_FN, LS_FN, LHI_FN)
 K_I, L_I = sym("k_I"), sym("l_I")
 
@@ -217,9 +248,10 @@ def lagrangian():
     d_v, d_v_dot = tyre_deflection()
     rayleigh = C_S * dt(LS_FN) ** 2 / 2
     rayleigh_tyre = C_T * d_v_dot ** 2 / 2
-    grad = lambda f, vs: sympy.Matrix([f.diff(c) for c in vs])  # noqa: E731
-    e_x = dt(grad(t, XD)) - grad(t, X) + grad(v, X) + grad(rayleigh, XD)
-    t_x = grad(v_tyre, X) + grad(rayleigh_tyre, XD)
+    rates = lambda f: sympy.Matrix([dag.diff(f, c) for c in XD])  # noqa: E731
+    angles = lambda f: sympy.Matrix([partial(f, c) for c in X])  # noqa: E731
+    e_x = dt(rates(t)) - angles(t) + angles(v) + rates(rayleigh)
+    t_x = angles(v_tyre) + rates(rayleigh_tyre)
     return e_x, t_x, dt(t.diff(PHI_D))
 
 
@@ -235,23 +267,42 @@ def closure_values():
     return exprs, closure.residual("wheel")
 
 
-def placeholders(exprs):
-    """``exprs`` with every primitive and derivative of one replaced by a plain symbol: (the expressions, {symbol:
-    the primitive or derivative it stands for})."""
+def stands_for(exprs):
+    """{symbol: (the primitive, the angles of x it is differentiated by, in order)} of every primitive and derivative
+    symbol in ``exprs``."""
     found = set()
     for e in exprs:
-        found |= {d for d in e.atoms(sympy.Derivative)}
-    subs = {}
-    for d in sorted(found, key=sympy.default_sort_key):
-        subs[d] = sympy.Symbol("d_" + d.expr.func.__name__ + "_" + "".join(str(X.index(v)) for v in d.variables),
-                               real=True)
-    for f in PRIMITIVES:
-        subs[f] = sympy.Symbol("p_" + f.func.__name__, real=True)
-    out = [e.xreplace(subs) for e in exprs]  # derivatives first: xreplace matches whole subtrees
-    return out, {v: k for k, v in subs.items()}
+        found |= e.free_symbols & _OF.keys()
+    return {s: _OF[s] for s in sorted(found, key=sympy.default_sort_key)}
 
 
-# --- M(q) q̈ = f: Lagrange's equations reduced to the two freedoms -------------------------------------------------
+# --- Lagrange's equations, linear in the accelerations ------------------------------------------------------------
+
+@functools.lru_cache(maxsize=None)
+def equations_of_motion(steering=False):
+    """(a, b, stands): Lagrange's equations of the wheel system in the redundant coordinates, E = a (ẍ, φ̈_W) + b
+    (4 rows: x's three, then φ_W's), as SymPy matrices (a 4 × 4, b 4 × 1) in ẋ, φ̇_W, z_road, ż_road, the parameters
+    and the symbols of the primitives and their derivatives.  ``stands``:
+    {placeholder: (the primitive it stands for, the angles of x it is differentiated by, in order)}.  E is linear
+    in the accelerations (T is quadratic in the rates); ``kernel_program`` reduces it to the freedoms.
+
+    With ``steering`` the tie rod is compliant (``tie_rod``, its energy in V).  The tyre's generalised force is
+    -N ∂z_E/∂x with N = max(0, k_Tv Δ_v + c_Tv Δ̇_v): in contact the gradient of V_T and D_T (``lagrangian``'s T_x),
+    off the road (or where it would pull) nothing."""
+    e_x, _, e_phi = lagrangian()
+    d_v, d_v_dot = tyre_deflection()
+    e_z = wheel_kinematics()["E"][2]
+    n = contact(K_T * d_v + C_T * d_v_dot)
+    e_x = e_x - n * sympy.Matrix([partial(e_z, v) for v in X])
+    if steering:
+        _, v_i = tie_rod()
+        e_x = e_x + sympy.Matrix([partial(v_i, v) for v in X])
+    e = sympy.Matrix([*e_x, e_phi])
+    acc = sympy.Matrix([*XDD, PHI_DD])
+    a = sympy.Matrix([[dag.diff(ei, v) for v in acc] for ei in e])
+    b = e.xreplace({v: 0 for v in acc})
+    return a, b, stands_for([*a, *b])
+
 
 def _closure_placeholders(steering=False):
     """Symbols for the closure's Jacobian J (3 × 3) and its residual's second derivatives ∂²r_i/∂x_j∂x_k (3 × 3 × 3,
@@ -266,56 +317,6 @@ def _closure_placeholders(steering=False):
     return js, hs, stands
 
 
-@functools.lru_cache(maxsize=None)
-def equations_of_motion(steering=False):
-    """(M, f, stands): the equations of motion M q̈ = f of the wheel system, Lagrange's way, as SymPy matrices in the
-    coordinates' rates, φ̇_W, z_road, ż_road, the parameters and placeholder symbols: those of ``placeholders`` for
-    the primitives and their derivatives, and J_ij, H_ijk for the closure's Jacobian and its residual's second
-    derivatives.  ``stands``: {placeholder: (what it differentiates: one of ``PRIMITIVES``, or the row of the
-    closure's residual r(x, z_k), its index; the angles of x it is differentiated by, in order)}.
-
-    q = (z_k, φ_W) with the steering held (the tie rod rigid: 2 × 2); with ``steering``, q = (z_k, α_K, φ_W), the
-    tie rod compliant (``tie_rod``, its energy in V) and the upright's rotation about the kingpin a freedom (3 × 3).
-
-    The tyre's generalised force is -N ∂z_E/∂x with N = max(0, k_Tv Δ_v + c_Tv Δ̇_v): in contact the gradient of V_T
-    and D_T (``lagrangian``'s T_x), off the road (or where it would pull) nothing.  The closure's rates by Cramer's
-    rule: J ẋ = B q̇ (B = e_1, or (e_1, e_3) with the steering free), G = adj(J) B / det J, ẋ = G q̇,
-    h = -adj(J) H[ẋ, ẋ] / det J, ẍ = G q̈ + h."""
-    e_x, _, e_phi = lagrangian()
-    d_v, d_v_dot = tyre_deflection()
-    e_z = wheel_kinematics()["E"][2]
-    n = contact(K_T * d_v + C_T * d_v_dot)
-    e_x = e_x - n * sympy.Matrix([e_z.diff(v) for v in X])
-    if steering:
-        _, v_i = tie_rod()
-        e_x = e_x + sympy.Matrix([v_i.diff(v) for v in X])
-    e = sympy.Matrix([*e_x, e_phi])
-    js, hs, stands = _closure_placeholders(steering)
-    coords = (sym("z_k_dot"), sym("alpha_K_dot")) if steering else (sym("z_k_dot"),)
-    accs = (sym("z_k_dd"), sym("alpha_K_dd")) if steering else (sym("z_k_dd"),)
-    b = sympy.Matrix([[1, 0], [0, 0], [0, 1]]) if steering else sympy.Matrix([1, 0, 0])
-    det = js.det(method="berkowitz")
-    g_ = js.adjugate() * b / det
-    qd = sympy.Matrix(coords)
-    xd = g_ * qd
-    hxx = sympy.Matrix([sum(hs[i, j, k] * xd[j] * xd[k] for j in range(3) for k in range(3)) for i in range(3)])
-    h = -js.adjugate() * hxx / det
-    xdd = g_ * sympy.Matrix(accs) + h
-    # the rates of the coordinates stand for themselves: rename α_K's (an element of XD) before substituting
-    own = {v: sympy.Symbol(f"q_{v.name}", real=True) for v in (*coords, *accs)}
-    rates = {**dict(zip(XD, xd.xreplace(own))), **dict(zip(XDD, xdd.xreplace(own)))}
-    (ex,), back = placeholders([e])
-    for ph, what in back.items():
-        stands[ph] = (what.expr, tuple(what.variables)) if isinstance(what, sympy.Derivative) else (what, ())
-    ex = ex.xreplace(rates).xreplace({w: v for v, w in own.items()})
-    eqs = sympy.Matrix([*(g_.T * ex[:3, 0]), ex[3]])
-    acc = (*accs, PHI_DD)
-    m = eqs.jacobian(sympy.Matrix(acc))
-    f = -eqs.xreplace({a: 0 for a in acc})
-    used = dag.free_symbols(m, f)
-    return m, f, {k: v for k, v in stands.items() if k in used}
-
-
 # --- the kernels: M and f, and their Jacobian, as straight-line programs ------------------------------------------
 
 RATES = {False: ("z_k_dot", "phi_W_dot"), True: ("z_k_dot", "alpha_K_dot", "phi_W_dot")}
@@ -328,12 +329,13 @@ PARAMETERS = {False: ("W_W", "g", "J_W", "J_W_p", "k_S", "c_S", "l_s0", "k_Tv", 
 @functools.lru_cache(maxsize=None)
 def kernel_lets(steering=False, jacobian=False):
     """(lets, outputs) of ``kernel_program``: the assignments the outputs need, in order (derive.cache keeps them
-    by input hash: building them takes SymPy half a minute)."""
+    by input hash: building them takes SymPy several seconds)."""
     from derive.cache import cached, sources
     from derive.symbols import BY_NAME
 
     def build():
-        prog, out = kernel_program(steering, jacobian)
+        prog, mf, jac = kernel_program(steering)
+        out = jac if jacobian else mf
         return tuple(prog.needed(list(out))), out
 
     # what they are made of: the closure's expressions (the geometry, the frames, the sides), this module's and the
@@ -344,20 +346,42 @@ def kernel_lets(steering=False, jacobian=False):
     return cached(f"eom-{'steered' if steering else 'held'}{'-jacobian' if jacobian else ''}", build, inputs)
 
 
-def kernel_program(steering=False, jacobian=False):
-    """(program, outputs): the equations of motion at a solved state of the closure x as a straight-line program
-    (derive.program): the primitives and the residual from the closure's expressions, their derivatives in x by
-    forward differentiation (the placeholders of ``equations_of_motion``), then
+def _closure_rates(js, steering):
+    """(G, solve): the closure's ẋ = G q̇ (G = ∂x/∂q, 3 × n_q) and ``solve(v)`` = J⁻¹ v, by Cramer's rule on J
+    (held: 3 × 3) or, with the steering free (J's last row (0, 0, 1), α_K a coordinate), on its leading 2 × 2."""
+    if not steering:
+        adj, det = js.adjugate(), js.det(method="berkowitz")
+        return adj[:, 0] / det, lambda v: adj * v / det
+    j2 = js[:2, :2]
+    adj, det = j2.adjugate(), j2.det()
 
-    * ``jacobian=False``: [M | f] (n × (n+1)), n = 2 (z_k, φ_W) or 3 (z_k, α_K, φ_W);
-    * ``jacobian=True``: ∂e/∂(q, q̇, z_road, ż_road) of the residual e = M q̈ - f at given accelerations q̈
+    def solve(v):
+        top = adj * (v[:2, 0] - js[:2, 2] * v[2]) / det
+        return sympy.Matrix([top[0], top[1], v[2]])
+
+    return sympy.Matrix.hstack(solve(sympy.Matrix([1, 0, 0])), solve(sympy.Matrix([0, 0, 1]))), solve
+
+
+@functools.lru_cache(maxsize=None)
+def kernel_program(steering=False):
+    """(program, [M | f], Jacobian): the equations of motion at a solved state of the closure x as a straight-line
+    program (derive.program): the primitives and the residual from the closure's expressions, their derivatives in x
+    by forward differentiation (the symbols of ``equations_of_motion`` and J, H), the closure's rates, then
+    Lagrange's equations E = a (ẍ, φ̈_W) + b reduced to the freedoms q (J ẋ = B q̇, ẋ = G q̇, ẍ = G q̈ + h,
+    h = -J⁻¹ H[ẋ, ẋ]; the projection on G):
+
+        M = [[Gᵀ a_xx G, Gᵀ a_xφ], [a_φx G, a_φφ]],   f = -[Gᵀ (a_xx h + b_x), a_φx h + b_φ]
+
+    * [M | f]: n × (n+1), n = 2 (z_k, φ_W) or 3 (z_k, α_K, φ_W);
+    * the Jacobian: ∂e/∂(q, q̇, z_road, ż_road) of the residual e = M q̈ - f at given accelerations q̈
       (n × (2 (n - 1) + 1 + 2)): the columns z_k (, α_K), ż_k (, α̇_K), φ̇_W, z_road, ż_road.  A coordinate's
-      column is the chain rule through the closure, ∂e/∂q = (∂e/∂x) G, G = ∂x/∂q = J⁻¹ B (Cramer's rule); it
-      is exact (the derivatives of the closure's expressions to third order, no differences).  Linearised,
-      M δq̈ = -(∂e/∂q δq + ∂e/∂q̇ δq̇ + ∂e/∂z_road δz_road + ...), with M at the state."""
+      column is the chain rule through the closure, ∂e/∂q = (∂e/∂x) G; it is exact (the derivatives of the
+      closure's expressions to third order, no differences).  Linearised, M δq̈ = -(∂e/∂q δq + ∂e/∂q̇ δq̇ +
+      ∂e/∂z_road δz_road + ...), with M at the state."""
     from derive.program import Program
 
-    m, f, stands = equations_of_motion(steering)
+    a, b, stands = equations_of_motion(steering)
+    js, hs, closure_stands = _closure_placeholders(steering)
     prog = Program("w")
     base, res = closure_values()
     vals = prog.add([*base.values(), *res])
@@ -371,22 +395,30 @@ def kernel_program(steering=False, jacobian=False):
             v = prog.d(v, x)
         return v
 
-    sub = {ph: of(*what) for ph, what in sorted(stands.items(), key=lambda kv: kv[0].name)}
+    sub = {ph: of(*what) for ph, what in sorted({**stands, **closure_stands}.items(), key=lambda kv: kv[0].name)}
+    g_sym, solve = _closure_rates(js.xreplace(sub), steering)
+    nq = len(COORDINATES[steering])
+    g_ = sympy.Matrix(3, nq, prog.add(list(g_sym)))
+    qd = sympy.Matrix([sym(r) for r in RATES[steering][:nq]])
+    xd = prog.add(list(g_ * qd))
+    hxx = sympy.Matrix([sum(hs[i, j, k].xreplace(sub) * xd[j] * xd[k] for j in range(3) for k in range(3))
+                        for i in range(3)])
+    h = sympy.Matrix(prog.add(list(-solve(sympy.Matrix(prog.add(list(hxx)))))))
+    rate = dict(zip(XD, xd))
+    a = sympy.Matrix(4, 4, prog.add(list(a.xreplace(sub).xreplace(rate))))
+    b = sympy.Matrix(prog.add(list(b.xreplace(sub).xreplace(rate))))
+    a_xx, a_xp, a_px, a_pp = a[:3, :3], a[:3, 3], a[3, :3], a[3, 3]
+    m = sympy.BlockMatrix([[g_.T * a_xx * g_, g_.T * a_xp], [a_px * g_, sympy.Matrix([[a_pp]])]]).as_explicit()
+    f = -sympy.Matrix.vstack(g_.T * (a_xx * h + b[:3, 0]), a_px * h + sympy.Matrix([b[3]]))
     n = m.rows
-    if not jacobian:
-        out = prog.add([*m.xreplace(sub), *f.xreplace(sub)])
-        return prog, sympy.Matrix(n, n, out[:n * n]).row_join(sympy.Matrix(out[n * n:]))
-    acc = sympy.Matrix([sym(a) for a in ACCELERATIONS[steering]])
-    e = prog.add(list((m * acc - f).xreplace(sub)))
+    out = prog.add([*m, *f])
+    mf = sympy.Matrix(n, n, out[:n * n]).row_join(sympy.Matrix(out[n * n:]))
+    acc = sympy.Matrix([sym(v) for v in ACCELERATIONS[steering]])
+    e = prog.add(list(mf[:, :n] * acc - mf[:, n]))
     others = [sym(r) for r in RATES[steering]] + [Z_ROAD, Z_ROAD_D]
     for v in others:
         prog.direction(v, {v: 1})
     dx = sympy.Matrix([[prog.d(ei, x) for x in X] for ei in e])
-    js, _, _ = _closure_placeholders(steering)
-    jac = js.xreplace(sub)
-    b = sympy.Matrix([[1, 0], [0, 0], [0, 1]]) if steering else sympy.Matrix([1, 0, 0])
-    g_ = jac.adjugate() * b / jac.det(method="berkowitz")
     dq = prog.add(list(dx * g_))
-    nq = len(COORDINATES[steering])
     cols = [[dq[i * nq + j] for j in range(nq)] + [prog.d(ei, v) for v in others] for i, ei in enumerate(e)]
-    return prog, sympy.Matrix(cols)
+    return prog, mf, sympy.Matrix(cols)
