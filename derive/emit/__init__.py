@@ -172,18 +172,26 @@ def _banner(template: str, backend: Backend | None = None, verb: str = "Generate
     return f"{verb} by {by} from derive/templates/{template} (make derive); do not edit."
 
 
-def _lower_all(specs):
-    """Every spec lowered (its CSE: most of render's time), on the processes run_audit uses; the same result
-    whatever their number (each spec is lowered on its own)."""
+def _lower_all(specs, exact=frozenset()):
+    """Every spec lowered (its CSE) and printed by every backend (most of render's time), on the processes run_audit
+    uses: [(the lowering, (each backend's Printed))], the same whatever their number (each spec on its own).
+    ``exact``: the names of the kernels computed in double (no second printing in the trig kernels' algebra type)."""
     import multiprocessing
 
     from derive.audit import audit_jobs
 
     jobs = audit_jobs(None, len(specs))
+    tasks = [(spec, spec.name not in exact) for spec in specs]
     if jobs == 1:
-        return [lower(spec) for spec in specs]
+        return [_lower_and_print(t) for t in tasks]
     with multiprocessing.get_context("fork").Pool(jobs) as pool:
-        return pool.map(lower, specs, chunksize=1)
+        return pool.map(_lower_and_print, tasks, chunksize=1)
+
+
+def _lower_and_print(task):
+    spec, inexact = task
+    low = lower(spec)
+    return low, tuple(b.code(low, algebra=inexact and bool(low.trig)) for b in BACKENDS)
 
 
 # A solver (derive.kernels.SolverSpec) has no algebra of its own: its kernels' are printed as theirs.
@@ -195,15 +203,15 @@ def render_kernels(specs, verdicts=None, env=None, solvers=()) -> dict[str, str]
     for their docstrings): {path: text}.  The templates get both as Kernels: ``kernels`` and ``solvers``."""
     env = env or environment()
     verdicts = verdicts or {}
-    lowered = list(zip(specs, _lower_all(specs)))
-    ctx = {"trig": trig.context()}
     # a Newton solver's kernels, and the straight-line programs (the equations of motion, integrated in time and
     # solved for accelerations): double in every build
     exact = {k.name for s in solvers for k in (s.step, s.check)} | {s.name for s in specs if s.lets}
+    lowered = list(zip(specs, _lower_all(specs, exact)))
+    ctx = {"trig": trig.context()}
     files = {}
-    for b in BACKENDS:
-        ks = [Kernel(spec, low, b.code(low), tuple(verdicts.get(n) for n in spec.equations), spec.name in exact)
-              for spec, low in lowered]
+    for i, b in enumerate(BACKENDS):
+        ks = [Kernel(spec, low, code[i], tuple(verdicts.get(n) for n in spec.equations), spec.name in exact)
+              for spec, (low, code) in lowered]
         ss = [Kernel(s, _NO_ALGEBRA, None, tuple(verdicts.get(n) for n in s.equations)) for s in solvers]
         for path, name in b.artefacts:
             files[path] = env.get_template(b.template(name)).render(banner=_banner(b.template(name), b), backend=b,

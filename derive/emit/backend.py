@@ -76,7 +76,9 @@ class Backend:
         """Every file the backend writes under generated/, rendered or copied: (path, its source in the folder)."""
         return self.artefacts + self.copies
 
-    def code(self, low) -> Printed:
+    def code(self, low, algebra: bool = True) -> Printed:
+        """``low`` printed in the backend's language; with ``algebra`` also in the trig kernels' algebra type
+        (``algebra_printer``), which a kernel computed in double (``Kernel.algebra_type``) does not use."""
         rename = {s: sympy.Symbol(f"{s.name}{self.input_suffix}", real=True) for s in low.inputs} if self.input_suffix else {}
         st = low.staged if self.staged else None
 
@@ -96,4 +98,4 @@ class Backend:
                                           lines(st.second), exprs(st.outputs))
             return Printed(lines(low.temps), exprs(low.reduced), algebra, staged)
 
-        return printed(self.printer, printed(self.algebra_printer) if self.algebra_printer else None)
+        return printed(self.printer, printed(self.algebra_printer) if self.algebra_printer and algebra else None)
