@@ -210,18 +210,9 @@ def solve_block(setup, travel, steering, u, layout, out, ok, reason, rates):
     target = base + travel
     n = travel.size
     design, sign0, terms0 = setup.per_side(u)
-    # 1. Newton from the design pose moved to first order in the inputs: kept if it converges on the design
-    #    pose's assembly branch (the same sign of the Jacobian's determinant) without turning over centre
-    q_guess = _first_guess(corner, travel, steering, u, travel_of, setup.first)
-    q, r, singular, branch = solver.newton(q_guess, i, target, u)
-    met = _met(r, tolerance)
-    q, turn = _nearest_turn(q, design, with_turn=True)
-    # (far from the first-order start, or with the arms or the upright alone on another branch, a solution may
-    # be on a part of the closure that does not connect with the design pose even with the determinant's sign
-    # kept, as past two dead points: the continuation decides)
-    good = (met & (np.sign(branch[:, 0]) == sign0) & (np.sign(branch[:, 1]) == terms0[:, 0])
-            & (np.sign(branch[:, 2]) == terms0[:, 1]) & (_max_abs(q, q_guess) <= FIRST_ORDER_TRUST)
-            & (turn <= np.pi / 2) & ~skip)
+    # 1. Newton from the design pose moved to first order in the inputs
+    q, r, singular, branch, met, good, q_guess = first_order_newton(setup, travel, steering, u, i)
+    good &= ~skip
     # 2. Every other state: continuation from the design pose along the straight line to its inputs, in
     #    steps each state chooses for itself, staying on the design pose's branch
     retry = np.flatnonzero(~good & ~skip)
@@ -286,6 +277,25 @@ def solve_block(setup, travel, steering, u, layout, out, ok, reason, rates):
         v["target"][...] = np.where(far_travel, base + np.where(far_travel, travel_in, 0.0), v["target"])
     if not ok.all():  # one NaN for a state that did not assemble (its sign bit would otherwise depend on the
         out[:layout.masked, ~ok] = np.nan  # kernels' path through the block it was solved in)
+
+
+def first_order_newton(setup, travel, steering, u, i):
+    """Step 1 of solve_block: Newton from the design pose moved to first order in the inputs, (q, r, singular,
+    branch, met, good, the start) for travel, steering and u (n,) with the inner joints i (n, 3); ``good``: the
+    states it solved, converged on the design pose's assembly branch (the same sign of the Jacobian's determinant
+    and of its two terms), near the first-order start and not turned over centre.  (Far from the start, or with
+    the arms or the upright alone on another branch, a solution may be on a part of the closure that does not
+    connect with the design pose even with the determinant's sign kept, as past two dead points: solve_block's
+    continuation decides those.)"""
+    design, sign0, terms0 = setup.per_side(u)
+    q_guess = _first_guess(setup.corner, travel, steering, u, setup.travel_of, setup.first)
+    q, r, singular, branch = setup.solver.newton(q_guess, i, setup.base + travel, u)
+    met = _met(r, setup.tolerance)
+    q, turn = _nearest_turn(q, design, with_turn=True)
+    good = (met & (np.sign(branch[:, 0]) == sign0) & (np.sign(branch[:, 1]) == terms0[:, 0])
+            & (np.sign(branch[:, 2]) == terms0[:, 1]) & (_max_abs(q, q_guess) <= FIRST_ORDER_TRUST)
+            & (turn <= np.pi / 2))
+    return q, r, singular, branch, met, good, q_guess
 
 
 class _Solver:

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field, fields, replace
 import numpy as np
 
 import frontwheel as fw
+from frontwheel import _linkage
 from frontwheel import closure as _closure
 from frontwheel.model import Corner
 
@@ -197,6 +198,7 @@ class WheelSystem:
         self.units = {"z_k": "m", "alpha_K": "rad", "z_k_dot": "m/s", "alpha_K_dot": "rad/s", "phi_W_dot": "rad/s",
                       "z_road": "m", "z_road_dot": "m/s", "wheel_travel": "m", "spring_force": "N", "tyre_load": "N"}
         self.design = _closure.solve(self.corner, 0.0, steering_input)
+        self._setup = _linkage.Setup(self.corner, "wheel", _closure.TOLERANCE, _closure.MAX_ITERATIONS)
         self.z_design = float(self.design.K[..., 2])
 
     n_coordinates = property(lambda self: len(self.coordinates))
@@ -206,10 +208,13 @@ class WheelSystem:
         """(θ_oa, θ_bc, α_K) at the wheel centre's height z_k (and, compliant, the kingpin rotation α_K) [rad]; the
         closure's state at z_k with the tie rod rigid (closure.solve) first, then, with α_K given, the kingpin's
         length and the travel re-solved for θ_oa, θ_bc by Newton's method on the generated residual and Jacobian."""
-        st = _closure.solve(self.corner, np.asarray(z_k, dtype=float) - self.z_design, self.steering_input)
-        if not np.all(st.ok):
-            raise ValueError(f"the corner does not assemble at z_k {z_k}: {np.asarray(st.reason).ravel()[0]}")
-        x = np.stack([np.asarray(st.theta_oa), np.asarray(st.theta_bc), np.asarray(st.alpha_K)], axis=-1)
+        travel = np.asarray(z_k, dtype=float) - self.z_design
+        x = self._first_order_newton(travel)
+        if x is None:  # a state the first-order start does not solve on the design branch: closure.solve's way
+            st = _closure.solve(self.corner, travel, self.steering_input, rates=False)
+            if not np.all(st.ok):
+                raise ValueError(f"the corner does not assemble at z_k {z_k}: {np.asarray(st.reason).ravel()[0]}")
+            x = np.stack([np.asarray(st.theta_oa), np.asarray(st.theta_bc), np.asarray(st.alpha_K)], axis=-1)
         if alpha_K is None:
             return x
         x = x.copy()
@@ -222,6 +227,18 @@ class WheelSystem:
             jac = fw.closure_jacobian(x[..., 0], x[..., 1], x[..., 2], *g, z_k, 1.0)[..., :2, :2]
             x[..., :2] -= np.linalg.solve(jac, r[..., None])[..., 0]
         raise ValueError(f"the closure with α_K given did not converge at z_k {z_k}, α_K {alpha_K}")
+
+    def _first_order_newton(self, travel):
+        """closure.solve's first step alone (its states' angles, bit for bit), or None where it does not solve every
+        state: the states of an integration step are near the design pose, where it always does."""
+        flat = travel.reshape(-1)
+        n = flat.size
+        if n == 0 or not np.all(np.isfinite(flat)):
+            return None
+        u = np.ones(n)
+        steering = np.full(n, self.steering_input)
+        q, *_, good, _ = _linkage.first_order_newton(self._setup, flat, steering, u, np.broadcast_to(self.inner, (n, 3)))
+        return q.reshape(travel.shape + (3,)) if good.all() else None
 
     def _split(self, y):
         y = np.asarray(y, dtype=float)
