@@ -18,6 +18,10 @@ What each test proves:
   right-hand side to 1e-6 relative, at the static state and at moving states (dampers on), both steering modes.
 * ``test_the_spring_and_contact_rates_are_the_closures``: the linear model's output rows use dl_S/dz_k and dz_E/dz_k,
   which equal the closure's motion ratio and its contact centre's rate.
+* ``test_the_gyroscopic_moments_are_the_angular_momentums_rate``: the kernels of (41)-(48) equal the gyroscopic
+  part of a spinning wheel's dH/dt on the Sedan's knuckle under steering, body roll or both (central differences in
+  time of its orientation, nothing of derive's), to 1e-9; with both, once the cross terms the paper's sum leaves out
+  are added.
 * ``test_the_hop_frequency_is_mujocos`` and ``test_the_road_step_response_is_mujocos``: against the independent
   MuJoCo corner (reference/mujoco_corner.py) with the same parameters: the wheel-hop frequency of the linear model
   to 0.5 %, the 20 mm road step's wheel-centre height and spring length to 1 % of their peak over 1 s.
@@ -349,3 +353,90 @@ def test_frontwheel_modes_refuses_what_it_cannot_do(tmp_path, capsys, argv, mess
     assert cli.main(["modes", "sedan", *argv, "--csv", str(out)]) == 2
     err = capsys.readouterr().err
     assert message in err and len(err.strip().splitlines()) == 1 and not out.exists()
+
+
+# --- the gyroscopic moments (41)-(48) along a trajectory ------------------------------------------------------------
+
+# the central difference of order 8 for a first derivative: f'(t) ~ sum_j C8[j] f(t + (j - 4) h) / h
+C8 = np.array([1 / 280, -4 / 105, 1 / 5, -4 / 5, 0.0, 4 / 5, -1 / 5, 4 / 105, -1 / 280])
+
+
+def _rotation(axis, angle):
+    """The rotation by ``angle`` about the unit ``axis`` (right-handed), Rodrigues' formula."""
+    k = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * k @ k
+
+
+def _vee(m):
+    return np.array([m[2, 1], m[0, 2], m[1, 0]])
+
+
+def _derivative(f, t, h):
+    return sum(c * f(t + (j - 4) * h) for j, c in enumerate(C8) if c) / h
+
+
+@pytest.mark.parametrize("rates", ["steering", "roll", "both"])
+def test_the_gyroscopic_moments_are_the_angular_momentums_rate(sedan, rates):
+    """A wheel spinning (ω = 40 + 10 t rad/s) on the Sedan's knuckle, which turns about its kingpin (α_K(t)) in a body
+    that rolls about x (ψ(t)), the paper's setting of (41)-(48): its orientation R(t) = Rx(ψ) Rot(z_K, α_K - α_K0)
+    Rot(s, φ), its angular velocity Ω = vee(Ṙ Rᵀ) and H = I(t) Ω by central differences of order 8 in time.  The
+    gyroscopic part of dH/dt is what remains of it without the rates of H's components along the knuckle's own axes
+    (ξ, η, ζ of Fig. 17): Ω_f × H, Ω_f the knuckle's rotation.  It equals minus the kernels' M_α η + M_ψ η' (the
+    reaction, (41)-(48), the directions from (43), (48) through the wheel frame (4)), to 1e-9 of its size, with
+    steering or roll alone; with both, the paper's sum leaves out the cross terms -α̇_K z_K × H(ψ̇ x) - ψ̇ x × H(α̇_K
+    z_K) (H(v): the angular momentum of a rotation v), which this test adds and shows are there."""
+    import frontwheel as fw
+
+    d = sedan.paper
+    st = closure.solve(sedan, 0.0, 0.0)
+    lam, theta_K, a0 = float(st.lam), float(st.theta_K), float(st.alpha_K)
+    j_w, j_p, eps, u = 0.779496, 0.4934994583, d.eps, 1.0
+    m_k = fw.kingpin_frame(lam, theta_K)  # body -> kingpin: its rows are the kingpin's axes in xyz
+    z_k = m_k[2]
+    s0 = m_k.T @ fw.spindle_direction_kingpin(eps, a0, u)
+    # the convention checks: steering turns the spindle right-handed about z_K, and the closure's spindle is (10)'s
+    assert np.allclose(_rotation(z_k, 0.1) @ s0, m_k.T @ fw.spindle_direction_kingpin(eps, a0 + 0.1, u), atol=1e-14)
+    assert np.allclose(s0, np.asarray(st.spindle) / np.linalg.norm(st.spindle), atol=1e-12)
+    i0 = j_p * np.eye(3) + (j_w - j_p) * np.outer(s0, s0)
+    amp = {"steering": (0.2, 0.0), "roll": (0.0, 0.05), "both": (0.2, 0.05)}[rates]
+    alpha_k = lambda t: a0 + amp[0] * np.sin(2 * np.pi * 1.3 * t)  # noqa: E731
+    psi = lambda t: amp[1] * np.sin(2 * np.pi * 0.9 * t + 0.3)  # noqa: E731
+    phi = lambda t: 40.0 * t + 5.0 * t ** 2  # noqa: E731
+    x_axis = np.array([1.0, 0.0, 0.0])
+    body = lambda t: _rotation(x_axis, psi(t))  # noqa: E731
+    knuckle = lambda t: body(t) @ _rotation(z_k, alpha_k(t) - a0)  # noqa: E731
+    wheel = lambda t: knuckle(t) @ _rotation(s0, u * phi(t))  # noqa: E731
+    h = 1e-3
+    omega = lambda t: _vee(_derivative(wheel, t, h) @ wheel(t).T)  # noqa: E731
+    momentum = lambda t: wheel(t) @ i0 @ wheel(t).T @ omega(t)  # noqa: E731
+    xi0 = (z_k - (z_k @ s0) * s0) / np.sin(eps)
+    axes0 = np.array([xi0, np.cross(s0, xi0), s0])  # ξ, η, ζ at the design: rows, fixed in the knuckle
+
+    def components(t):  # H along the knuckle's own axes
+        return (knuckle(t) @ axes0.T).T @ momentum(t)
+
+    worst, cross_size = 0.0, 0.0
+    for t in np.linspace(0.1, 1.9, 7):
+        gyro = _derivative(momentum, t, h) - (knuckle(t) @ axes0.T) @ _derivative(components, t, h)
+        # the kernels, in the body's axes (the body's roll turns everything with it), at the state's angles
+        a_k = alpha_k(t)
+        a_dot, psi_dot, w = (_derivative(alpha_k, t, h), _derivative(psi, t, h), _derivative(phi, t, h))
+        s = m_k.T @ fw.spindle_direction_kingpin(eps, a_k, u)
+        alpha, sigma = np.arctan2(-u * s[0], s[1]), np.arctan2(-s[2], np.hypot(s[0], s[1]))
+        m_r = fw.wheel_frame(alpha, sigma, u)  # body -> wheel axes (4)
+        m_a = fw.steer_gyro_moment(j_w, j_p, w, a_dot, eps, u) * (m_r.T @ fw.steer_gyro_direction(alpha, sigma, lam,
+                                                                                                   theta_K, a_k, u))
+        m_p = fw.roll_gyro_moment(j_w, j_p, w, psi_dot, theta_K, eps, a_k, u) * (
+            m_r.T @ fw.roll_gyro_direction(alpha, sigma, lam, theta_K, eps, a_k, u))
+        # the cross terms the paper's sum leaves out, in the body's axes
+        ang = lambda v: j_w * (v @ s) * s + j_p * (v - (v @ s) * s)  # noqa: E731
+        cross = -np.cross(a_dot * z_k, ang(psi_dot * x_axis)) - np.cross(psi_dot * x_axis, ang(a_dot * z_k))
+        reaction = body(t) @ (m_a + m_p + cross)
+        worst = max(worst, float(np.linalg.norm(gyro + reaction) / np.linalg.norm(gyro)))
+        cross_size = max(cross_size, float(np.linalg.norm(cross) / np.linalg.norm(gyro)))
+    assert worst < 1e-9, worst
+    if rates == "both":
+        assert cross_size > 1e-4, cross_size  # the paper's superposition leaves out something there
+    else:
+        assert cross_size < 1e-15, cross_size
+
