@@ -22,6 +22,8 @@ What each test proves:
   part of a spinning wheel's dH/dt on the Sedan's knuckle under steering, body roll or both (central differences in
   time of its orientation, nothing of derive's), to 1e-9; with both, once the cross terms the paper's sum leaves out
   are added.
+* ``test_the_right_wheel_system_mirrors_the_left``: the right corner (u = -1, in its own axes, its rack the other
+  way) moves as the left's mirror image through u(l, r): static state, rates, Jacobian, a road step, modes.
 * ``test_the_hop_frequency_is_mujocos`` and ``test_the_road_step_response_is_mujocos``: against the independent
   MuJoCo corner (reference/mujoco_corner.py) with the same parameters: the wheel-hop frequency of the linear model
   to 0.5 %, the 20 mm road step's wheel-centre height and spring length to 1 % of their peak over 1 s.
@@ -440,3 +442,43 @@ def test_the_gyroscopic_moments_are_the_angular_momentums_rate(sedan, rates):
     else:
         assert cross_size < 1e-15, cross_size
 
+
+# --- the right corner: the left's mirror image in motion ------------------------------------------------------------
+
+@pytest.mark.parametrize("steering", motion.STEERING)
+def test_the_right_wheel_system_mirrors_the_left(sedan, steering):
+    """The right corner in its own axes (u = -1), its rack moved the other way (the rack's travel is towards the
+    vehicle's left on both: the mirror image of 3 mm on the left is -3 mm), moves as the left one's mirror image
+    through u(l, r): z_k and φ_W the same, α_K opposite (odd), at the static state, at random moving states (its accelerations and its exact
+    Jacobian), along 0.3 s of a 20 mm road step, and in its modes.  A left corner read as a right one (the side's sign
+    left at +1 in its kernels) would not: its static tie-rod stretch and its steering accelerations differ."""
+    from scipy.integrate import solve_ivp
+
+    left = motion.WheelSystem(sedan, steering, steering_input=0.003)
+    right = motion.WheelSystem(sedan, steering, steering_input=-0.003, side="right")
+    nq = left.n_coordinates
+    parity = np.array([1.0] + [-1.0] * (nq - 1) + [1.0] + [-1.0] * (nq - 1) + [1.0])  # z_k, α_K, rates, φ̇_W
+    op_l, op_r = left.static(FZ), right.static(FZ)
+    assert np.allclose(op_r.y, parity * op_l.y, rtol=0, atol=1e-12) and np.allclose(op_r.u, op_l.u, atol=1e-12)
+    rng = np.random.default_rng(3)
+    for _ in range(4):
+        y = op_l.y + rng.uniform(-1, 1, op_l.y.size) * np.r_[0.03, [0.005] * (nq - 1), 0.5, [1.0] * (nq - 1), 50.0]
+        u = op_l.u + rng.uniform(-1, 1, 2) * (0.01, 0.2)
+        a_l, a_r = left.rate(y, u), right.rate(parity * y, u)
+        assert np.allclose(a_r, parity * a_l, rtol=1e-12, atol=1e-9 * np.abs(a_l).max()), (a_l, a_r)
+        (al, bl), (ar, br) = left.jacobian(y, u), right.jacobian(parity * y, u)
+        assert np.allclose(ar, parity[:, None] * al * parity[None, :], rtol=1e-11, atol=1e-9 * np.abs(al).max())
+        assert np.allclose(br, parity[:, None] * bl, rtol=1e-11, atol=1e-9 * np.abs(bl).max())
+    step = op_l.u + np.array([0.02, 0.0])
+    run = lambda ws, y0: solve_ivp(lambda t, y: ws.rate(y, step), (0.0, 0.3), y0, "DOP853", rtol=1e-10,  # noqa: E731
+                                   atol=1e-12, t_eval=np.linspace(0.0, 0.3, 31)).y
+    y_l, y_r = run(left, op_l.y), run(right, op_r.y)
+    assert np.ptp(y_l[0]) > 0.005
+    assert np.allclose(y_r, parity[:, None] * y_l, rtol=1e-8, atol=1e-9)
+    m_l, m_r = left.linearise(op_l).modes(), right.linearise(op_r).modes()
+    assert np.allclose(m_r.frequency_hz, m_l.frequency_hz, rtol=1e-10)
+    assert np.allclose(m_r.damping_ratio, m_l.damping_ratio, rtol=1e-9, atol=1e-12)
+    if steering == "compliant":
+        wrong = motion.WheelSystem(sedan, steering, steering_input=-0.003, side="right")
+        wrong.u = 1.0  # the right corner's inner joint and closure, the left's kernels
+        assert not np.allclose(wrong.rate(parity * op_l.y, op_l.u), 0.0, atol=1e-3)

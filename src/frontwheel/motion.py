@@ -16,8 +16,9 @@ slip angle at rest).  ``steering``:
 The inputs are the road's height under E and its rate, u = (z_road, ż_road) [m, m/s].  Everything is evaluated by the
 generated kernels eom_held / eom_steered ([M | f]) and eom_held_jacobian / eom_steered_jacobian (∂(M q̈ - f) in the
 coordinates, their rates and the inputs, exact), at the closure's state of z_k (and α_K): derive/model/eom.py derives
-them from the paper's balances and from Lagrange's equations.  Only the left corner (u = +1) is modelled here; the
-kernels take the side (the right corner is the left's mirror image, tests/test_mirror.py).
+them from the paper's balances and from Lagrange's equations.  Either corner: the right one (u = -1) in its own axes
+(DESIGN §3: y mirrored), where its motion is the left's mirror image (z_k and φ_W the same, α_K opposite: the
+kernels' parities, tests/test_mirror.py and tests/test_eom.py).
 """
 from __future__ import annotations
 
@@ -31,9 +32,10 @@ from frontwheel import _linkage
 from frontwheel import closure as _closure
 from frontwheel.model import Corner
 
-__all__ = ["Parameters", "WheelSystem", "OperatingPoint", "Linear", "Modes", "STEERING"]
+__all__ = ["Parameters", "WheelSystem", "OperatingPoint", "Linear", "Modes", "STEERING", "SIDES"]
 
 STEERING = ("held", "compliant")
+SIDES = {"left": 1.0, "right": -1.0}  # u of DESIGN §3
 
 
 @dataclass(frozen=True)
@@ -168,20 +170,25 @@ class WheelSystem:
     """One wheel system's equations of motion at a corner (see the module's docstring).
 
     corner: a :class:`frontwheel.model.Corner` (or its hardpoints); steering: "held" or "compliant"; steering_input:
-    the rack's travel [m] (or the Pitman arm's angle [rad]) that holds the inner tie-rod joint I; parameters: a
+    the rack's travel [m] (or the Pitman arm's angle [rad]) that holds the inner tie-rod joint I; side: "left" (u =
+    +1, the default) or "right" (u = -1), its coordinates in the side's own axes; parameters: a
     :class:`Parameters` (default ``Parameters()``), or its fields as keywords."""
 
     MODE_NAMES = {"z_k": "wheel hop", "alpha_K": "steering", "phi_W_dot": "spin"}
 
-    def __init__(self, corner, steering="held", steering_input=0.0, parameters: Parameters | None = None, **kw):
+    def __init__(self, corner, steering="held", steering_input=0.0, parameters: Parameters | None = None, *,
+                 side="left", **kw):
         if steering not in STEERING:
             raise ValueError(f"steering must be one of {STEERING}, not {steering!r}")
+        if side not in SIDES:
+            raise ValueError(f"side must be one of {tuple(SIDES)}, not {side!r}")
+        self.side, self.u = side, SIDES[side]
         self.corner = Corner.of(corner)
         self.steering = steering
         self.parameters = replace(parameters or Parameters(), **kw)
         self.values = _params(self.corner, self.parameters)
         d = self.corner.paper
-        self.inner = np.asarray(_closure.inner_joint(self.corner, steering_input, 1.0, rate=False)[0], dtype=float)
+        self.inner = np.asarray(_closure.inner_joint(self.corner, steering_input, self.u, rate=False)[0], dtype=float)
         self.steering_input = float(steering_input)
         self._geometry = (d.theta_L, d.phi_L, d.l_L, d.c, d.theta_U, d.phi_U, d.l_U, d.l_B, d.l_J, d.l_K, d.eps,
                           d.spindle_offset, d.l_G, d.l_GH, d.phi_kh, self.inner, d.l_I, d.p_L, d.points["q"],
@@ -197,7 +204,7 @@ class WheelSystem:
         self.outputs = ("wheel_travel", "spring_force", "tyre_load")
         self.units = {"z_k": "m", "alpha_K": "rad", "z_k_dot": "m/s", "alpha_K_dot": "rad/s", "phi_W_dot": "rad/s",
                       "z_road": "m", "z_road_dot": "m/s", "wheel_travel": "m", "spring_force": "N", "tyre_load": "N"}
-        self.design = _closure.solve(self.corner, 0.0, steering_input)
+        self.design = _closure.solve(self.corner, 0.0, steering_input, self.u)
         self._setup = _linkage.Setup(self.corner, "wheel", _closure.TOLERANCE, _closure.MAX_ITERATIONS)
         self.z_design = float(self.design.K[..., 2])
 
@@ -211,7 +218,7 @@ class WheelSystem:
         travel = np.asarray(z_k, dtype=float) - self.z_design
         x = self._first_order_newton(travel)
         if x is None:  # a state the first-order start does not solve on the design branch: closure.solve's way
-            st = _closure.solve(self.corner, travel, self.steering_input, rates=False)
+            st = _closure.solve(self.corner, travel, self.steering_input, self.u, rates=False)
             if not np.all(st.ok):
                 raise ValueError(f"the corner does not assemble at z_k {z_k}: {np.asarray(st.reason).ravel()[0]}")
             x = np.stack([np.asarray(st.theta_oa), np.asarray(st.theta_bc), np.asarray(st.alpha_K)], axis=-1)
@@ -221,10 +228,10 @@ class WheelSystem:
         x[..., 2] = alpha_K
         g = self._geometry[:17]
         for _ in range(30):
-            r = fw.closure_residual_wheel(x[..., 0], x[..., 1], x[..., 2], *g, z_k, 1.0)[..., :2]
+            r = fw.closure_residual_wheel(x[..., 0], x[..., 1], x[..., 2], *g, z_k, self.u)[..., :2]
             if np.max(np.abs(r)) < 1e-13:
                 return x
-            jac = fw.closure_jacobian(x[..., 0], x[..., 1], x[..., 2], *g, z_k, 1.0)[..., :2, :2]
+            jac = fw.closure_jacobian(x[..., 0], x[..., 1], x[..., 2], *g, z_k, self.u)[..., :2, :2]
             x[..., :2] -= np.linalg.solve(jac, r[..., None])[..., 0]
         raise ValueError(f"the closure with α_K given did not converge at z_k {z_k}, α_K {alpha_K}")
 
@@ -235,7 +242,7 @@ class WheelSystem:
         n = flat.size
         if n == 0 or not np.all(np.isfinite(flat)):
             return None
-        u = np.ones(n)
+        u = np.full(n, self.u)
         steering = np.full(n, self.steering_input)
         q, *_, good, _ = _linkage.first_order_newton(self._setup, flat, steering, u, np.broadcast_to(self.inner, (n, 3)))
         return q.reshape(travel.shape + (3,)) if good.all() else None
@@ -258,7 +265,7 @@ class WheelSystem:
         (z̈_k, [α̈_K,] φ̈_W)."""
         q, qd, phd = self._split(y)
         x = self._x(q) if x is None else x
-        out = self._kernel(*self._args(x, qd, phd, u), *self._params, 1.0)
+        out = self._kernel(*self._args(x, qd, phd, u), *self._params, self.u)
         return out[..., :-1], out[..., -1]
 
     def accelerations(self, y, u, x=None):
@@ -277,8 +284,9 @@ class WheelSystem:
         carries that load (z_road = z_E + N / k_Tv) and the steering at the tie rod's free length."""
         from frontwheel import loads
 
-        st, _ = loads.corner(self.corner, tyre_load, steering=self.steering_input, spring_rate=self.values["k_S"],
-                             free_length=self.values["l_s0"], wheel_weight=self.values["W_W"], **kw)
+        st, _ = loads.corner(self.corner, tyre_load, steering=self.steering_input, side=self.u,
+                             spring_rate=self.values["k_S"], free_length=self.values["l_s0"],
+                             wheel_weight=self.values["W_W"], **kw)
         if not bool(np.all(st.ok)):
             raise ValueError(f"no static corner at tyre load {tyre_load} N: {st.reason}")
         x = np.array([float(st.theta_oa), float(st.theta_bc), float(st.alpha_K)])
@@ -295,12 +303,12 @@ class WheelSystem:
         for _ in range(20):
             m, f = self.mass_forcing(y, u, x)
             point = OperatingPoint(y, u, x)
-            z_e = float(fw.closure_wheel(x[0], x[1], x[2], *self._wheel_args(), 1.0,
+            z_e = float(fw.closure_wheel(x[0], x[1], x[2], *self._wheel_args(), self.u,
                                          self.corner.hardpoints.wheel_radius)[1, 2])
             g = np.append(f[:nq], k_T * (u[0] - z_e) - tyre_load)
             if np.max(np.abs(g[:nq])) < 1e-10 * tyre_load and abs(g[nq]) < 1e-10 * tyre_load:
                 return OperatingPoint(y, u, x, st)
-            de = self._jacobian(*self._args(x, y[nq:2 * nq], y[2 * nq], u), *np.zeros(nq + 1), *self._params, 1.0)
+            de = self._jacobian(*self._args(x, y[nq:2 * nq], y[2 * nq], u), *np.zeros(nq + 1), *self._params, self.u)
             _, dze = self._spring_and_contact_rates(point)
             jac = np.zeros((nq + 1, nq + 1))
             jac[:nq, :nq], jac[:nq, nq] = de[:nq, :nq], de[:nq, 2 * nq + 1]  # ∂e/∂q, ∂e/∂z_road (e = -f here)
@@ -323,7 +331,7 @@ class WheelSystem:
         x = self._x(q) if x is None else x
         m, f = self.mass_forcing(y, u, x)
         acc = np.linalg.solve(m, f[..., None])[..., 0]
-        de = self._jacobian(*self._args(x, qd, phd, u), *np.moveaxis(acc, -1, 0), *self._params, 1.0)
+        de = self._jacobian(*self._args(x, qd, phd, u), *np.moveaxis(acc, -1, 0), *self._params, self.u)
         nq = self.n_coordinates
         dacc = -np.linalg.solve(m, de)  # (..., n, columns): q, q̇ (without φ̇), φ̇, z_road, ż_road
         ns = 2 * nq + 1
@@ -356,7 +364,7 @@ class WheelSystem:
         closure's rates ∂x/∂q = J⁻¹ B and the rates of P (on the lower arm) and of E (the spindle's)."""
         x, d = point.x, self.corner.paper
         g = self._geometry[:17]
-        jac = fw.closure_jacobian(x[0], x[1], x[2], *g, point.y[0], 1.0)
+        jac = fw.closure_jacobian(x[0], x[1], x[2], *g, point.y[0], self.u)
         if self.n_coordinates == 1:
             bq = np.array([[1.0], [0.0], [0.0]])
         else:
@@ -364,7 +372,7 @@ class WheelSystem:
             jac[2] = (0.0, 0.0, 1.0)
             bq = np.array([[1.0, 0.0], [0.0, 0.0], [0.0, 1.0]])
         dx = np.linalg.solve(jac, bq)  # (3, nq)
-        out = fw.closure_outputs(x[0], x[1], x[2], *self._wheel_args(), 1.0, d.l_G, d.l_GH, d.phi_kh, self.inner,
+        out = fw.closure_outputs(x[0], x[1], x[2], *self._wheel_args(), self.u, d.l_G, d.l_GH, d.phi_kh, self.inner,
                                  d.p_L, d.points["q"], self.corner.hardpoints.wheel_radius)
         p = out[21:24]
         s = out[24:27]
@@ -375,7 +383,7 @@ class WheelSystem:
         axis = self._lower_axis()
         dp = -np.cross(axis, p)
         dls = (p - q_pt) @ dp / np.linalg.norm(p - q_pt) * dx[0]
-        ds = fw.closure_spindle_rates(x[0], x[1], x[2], *self._wheel_args(), 1.0) @ dx  # (3, nq)
+        ds = fw.closure_spindle_rates(x[0], x[1], x[2], *self._wheel_args(), self.u) @ dx  # (3, nq)
         r = self.corner.hardpoints.wheel_radius
         dze = np.eye(1, self.n_coordinates)[0] + r * s[2] * ds[2] / math.sqrt(1.0 - s[2] ** 2)
         return dls, dze
