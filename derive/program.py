@@ -131,9 +131,17 @@ class Program:
         return [(t, e) for t, e in self.lets if t in need]
 
 
-def function(inputs, lets, outputs, module: str = "numpy"):
+_FUNCTIONS = {"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "exp", "log", "sinh", "cosh", "tanh"}
+
+
+def function(inputs, lets, outputs, module: str = "numpy", absolute: bool = False):
     """A Python function of ``inputs`` (symbols) computing ``outputs`` through the assignments ``lets``, printed
-    for ``module`` ("numpy" or "mpmath"): f(*inputs) -> [output values]."""
+    for ``module`` ("numpy" or "mpmath"): f(*inputs) -> [output values].  ``absolute``: the terms' sizes instead,
+    every sum's terms taken by their absolute values and each assignment's value by its own (the size a rounding
+    error of each sum is relative to, carried through the program).
+
+    An assignment of one operation on atoms (what ``Program.let`` makes) is printed directly; anything else by
+    SymPy's printer for the module (a program of 16 000 assignments prints in a fraction of the time)."""
     from sympy.printing.numpy import NumPyPrinter
     from sympy.printing.pycode import MpmathPrinter
 
@@ -141,9 +149,48 @@ def function(inputs, lets, outputs, module: str = "numpy"):
     names = {s: f"a{k}" for k, s in enumerate(inputs)}
     names.update({s: f"v{k}" for k, (s, _) in enumerate(lets)})
     rename = {s: sympy.Symbol(n) for s, n in names.items()}
+
+    def number(a):
+        if a.is_Integer:
+            return f"{module}.mpf({int(a)})" if module == "mpmath" else repr(float(a))
+        if a.is_Rational:
+            return f"({module}.mpf({a.p}) / {a.q})" if module == "mpmath" else repr(float(a))
+        return None
+
+    def atom(a):
+        if a in names:
+            return names[a]
+        return number(a) if a.is_Number else None
+
+    def code(e, outer):
+        e = sympy.sympify(e)
+        args = [atom(a) if isinstance(a, sympy.Basic) and a.is_Atom else None for a in e.args]
+        text = None
+        if e.is_Atom:
+            text = atom(e)
+        elif None not in args:
+            if e.is_Add:
+                text = "(" + " + ".join(f"abs({a})" if absolute else a for a in args) + ")"
+            elif e.is_Mul:
+                text = "(" + "*".join(args) + ")"
+            elif e.is_Pow and e.exp.is_Integer:
+                text = f"({args[0]})**{int(e.exp)}"
+            elif e.is_Pow and e.exp == sympy.S.Half:
+                text = f"{module}.sqrt({args[0]})"
+            elif e.is_Pow and e.exp == -sympy.S.Half:
+                text = f"(1 / {module}.sqrt({args[0]}))"
+            elif e.is_Function and type(e).__name__ in _FUNCTIONS:
+                name = type(e).__name__
+                name = "arc" + name[1:] if module == "numpy" and name.startswith("a") else name
+                text = f"{module}.{name}(" + ", ".join(args) + ")"
+        if text is None:
+            inner = e.replace(lambda x: x.is_Add, lambda x: sympy.Add(*map(sympy.Abs, x.args))) if absolute else e
+            text = printer.doprint(inner.xreplace(rename))
+        return f"abs({text})" if absolute and outer else text
+
     lines = [f"def f({', '.join(names[s] for s in inputs)}):"]
-    lines += [f"    {names[s]} = {printer.doprint(e.xreplace(rename))}" for s, e in lets]
-    lines.append(f"    return [{', '.join(printer.doprint(sympy.sympify(e).xreplace(rename)) for e in outputs)}]")
+    lines += [f"    {names[s]} = {code(e, True)}" for s, e in lets]
+    lines.append(f"    return [{', '.join(code(e, False) for e in outputs)}]")
     src = "\n".join(lines)
     env = {m: __import__(m) for m in ("numpy", "mpmath", "functools", "math")}
     exec(compile(src, "<program>", "exec"), env)

@@ -15,7 +15,7 @@ from derive.kernels import SOLVERS, SPECS
 EPS = np.finfo(np.float64).eps
 ULPS = 4  # "a few ulp" of the output's scale (matrix entries are bounded by 1)
 N_POINTS = 1000
-# A straight-line program's samples (the equations of motion: 4 000 to 24 000 operations each, at 30 digits in
+# A straight-line program's samples (the equations of motion: 2 500 to 16 000 assignments each, at 30 digits in
 # mpmath about 0.1 s a sample): fewer, the same everywhere else
 PROGRAM_POINTS = 24
 
@@ -158,8 +158,7 @@ def term_sizes(spec, args):
         from derive.program import function
 
         # (each assignment's size taken positive: the next one's square root or power of it is real)
-        _TERMS[spec.name] = function(spec.symbols, [(t, sympy.Abs(absolute(e))) for t, e in spec.lets],
-                                     [absolute(e) for e in spec.outputs], "numpy")
+        _TERMS[spec.name] = function(spec.symbols, spec.lets, spec.outputs, "numpy", absolute=True)
     if spec.name not in _TERMS:
         outs = [absolute(e) for e in spec.outputs]
         _TERMS[spec.name] = sympy.lambdify(spec.symbols, outs, modules="numpy")
@@ -667,10 +666,13 @@ def test_broadcast_inputs_among_contiguous_ones(spec, backend):
     """An input broadcast over the samples (outer stride 0: a geometry constant) beside contiguous ones,
     the output contiguous or not: the compiled glue reads the contiguous inputs where they lie, the
     broadcast one from a block filled once, and gives the bits of the all-contiguous call.  700 samples:
-    more than one of the glue's blocks, the last one partial."""
+    more than one of the glue's blocks, the last one partial.  (The NumPy twin of a straight-line program has no
+    glue: every input is an operand of NumPy's own broadcasting, and it takes seconds a call; every fifth input, the
+    fourth (a rate) and the last are broadcast there: an angle, a rate, the road, points, lengths, parameters, u.)"""
     f = getattr(BACKENDS[backend], spec.name)
     args = spec.pack(inputs(spec, 1, n=700, seed=5))
-    for k in range(len(args)):
+    which = range(len(args)) if backend != "numpy" or not spec.lets else sorted({*range(0, len(args), 5), 3, len(args) - 1})
+    for k in which:
         given = [np.broadcast_to(a[:1], a.shape) if j == k else a for j, a in enumerate(args)]
         assert given[k].strides[0] == 0
         expect = f(*[np.ascontiguousarray(a) for a in given])
