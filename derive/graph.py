@@ -43,10 +43,11 @@ Everything else comes from the audit's records and the model:
   produce itself; an edge A -> B carries every quantity A produces and B consumes.
 * The graph is the instantaneous one.  The state of the front wheel system (the links' positions and
   velocities, the accelerations the equations of motion balance) and the body's motion are given at an
-  instant: the input nodes "link motion" and "body motion".  The model has no integrator and no
-  equations of motion of the body, so the motion the links' equations of motion would determine and
-  the body's motion fed back from the loads it receives are relations §5 states that the model does
-  not compute: drawn dotted, in their own colour, and no dependency.  The cycles that remain are the
+  instant: the input nodes "link motion" and "body motion".  The motion the links' equations of motion
+  determine (frontwheel.motion builds them, an ODE solver integrates them; not part of the instant) and
+  the body's motion fed back from the loads it receives (no equations of motion of the body) are
+  relations §5 states that the instantaneous model does not compute: drawn dotted, in their own
+  colour, and no dependency.  The cycles that remain are the
   algebraic couplings of one instant.
 * What §5 states (``STATED``): each relation is either the model's, a path of drawn dependencies from
   each of its sources to each of its destinations (a group, such as "the equations of motion", standing
@@ -298,9 +299,11 @@ STATED: tuple[Stated, ...] = (
            "motion", _MOTION),
     Stated(("motion",), ("link_motion",), "the equations of motion determine the front wheel system's motion",
            _DETERMINED,
-           not_computed="the model evaluates (34)-(62) at a given state, solving them for the loads; no "
-           "integrator determines the motion from them yet",
-           label="the motion (no integrator yet)"),
+           not_computed="the instantaneous model evaluates (34)-(62) at a given state, solving them for the loads; "
+           "the equations of motion made of them (frontwheel.motion: WheelSystem.rate, M q̈ = f in the wheel system's "
+           "freedoms) and their linear model (WheelSystem.linearise, its modes) determine the motion, in time by an "
+           "ODE solver on WheelSystem.rate (the project has no integrator of its own)",
+           label="the motion: frontwheel.motion (WheelSystem.rate, linearise)"),
     Stated(("motion",), (OUTPUT_ID,), "the links' forces and constraint moments pass through the two arms' axes "
            "to the body", _TO_BODY),
     Stated((OUTPUT_ID,), ("rear",), "and on to the rear wheel system", _TO_BODY,

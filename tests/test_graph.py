@@ -193,13 +193,15 @@ def test_the_bodys_motion_is_fed_back(fig):
 
 
 def test_the_motion_is_marked_not_computed(fig):
-    """The links' equations of motion would determine the front wheel system's motion (§5, 831) by
-    integration in time; the model has no integrator: those edges are not computed, not 'integrated'."""
+    """The links' equations of motion determine the front wheel system's motion (§5, 831) by integration in
+    time, outside the instant the graph draws: those edges are not computed, not 'integrated', and they name
+    what determines the motion (frontwheel.motion's WheelSystem.rate and its linear model)."""
     drawn = mermaid_edges()
     assert not [e for e, (_, label) in drawn.items() if "integrated" in label]
     for b in graph.groups()["motion"]:
         assert drawn[(b, "link_motion")][0] == "-.->", b
-        assert "no integrator" in fig.uncomputed[(b, "link_motion")]
+        assert "WheelSystem.rate" in fig.uncomputed[(b, "link_motion")]
+        assert "linearise" in drawn[(b, "link_motion")][1]
     assert not [e for e, (arrow, _) in drawn.items() if e[1] == "link_motion" and arrow == "-->"]
     assert not [e for e in fig.edges if e[1] == "link_motion"]
     legend = FIG22.read_text(encoding="utf-8").split("```mermaid")[1].split("## Blocks")[0]
