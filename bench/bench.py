@@ -204,6 +204,7 @@ def main() -> int:
     ok &= closure_growth_row()
     ok &= dask_row()
     ok &= loads_row()
+    ok &= motion_row()
     ok &= derive_row()
     ok &= csv_row()
     return 0 if ok else 1
@@ -519,6 +520,93 @@ def loads_row(n=1000, baseline_states=20000) -> bool:
     print(f"  target: >= 50x faster per state than numpy.linalg.solve per state: {ratio:.0f}x "
           f"{'met' if ratio >= 50 else 'MISSED'}")
     return ratio >= 50 and agree <= 1e-9
+
+
+def _symengine(se, e, env, contact, contact_step):
+    """One assignment of a straight-line program (one operation on atoms) as a SymEngine expression of the ones
+    before it (``env``), built by SymEngine's own operations so that they share their parts; max(0, y) is
+    SymEngine's Max and its step a Piecewise."""
+    if e.is_Atom:
+        return env[e] if e in env else se.sympify(e)
+    args = [_symengine(se, a, env, contact, contact_step) for a in e.args]
+    if e.is_Add:
+        return se.Add(*args)
+    if e.is_Mul:
+        return se.Mul(*args)
+    if e.is_Pow:
+        return args[0] ** args[1]
+    if isinstance(e, contact):
+        return se.Max(0, args[0])
+    if isinstance(e, contact_step):
+        return se.Piecewise((1, args[0] > 0), (0, True))
+    return getattr(se, type(e).__name__)(*args)
+
+
+def motion_row(n=10**6, peer_states=20_000) -> bool:
+    """The equations of motion (eom_held, eom_steered: [M | f]; their Jacobians) at n solved states of the Sedan's
+    wheel system with random rates, spins and road inputs: states/s of the generated kernel (one call), against the
+    same straight-line program through sympy.lambdify (its assignments given as lambdify's common subexpressions:
+    what the program is, without expanding it) and through SymEngine's Lambdify (LLVM, cse=True) on the program
+    expanded into SymEngine's shared expressions, each on peer_states of them (the peers keep every assignment of
+    a call alive at once; per state they do not get faster with more).  max(0, y) is SymEngine's Max there.
+    Targets: >= 20x sympy.lambdify, >= 3x SymEngine, for each kernel."""
+    from derive.model.eom import contact, contact_step
+    from frontwheel import geometry, motion
+    from frontwheel.model import Corner
+
+    rng = np.random.default_rng(11)
+    corner = Corner(geometry.example("sedan"))
+    print(f"\nequations of motion, Chrono Sedan: {n:.0e} states (solved closure, random rates, spins, road), one call; "
+          f"the peers on {peer_states} of them")
+    print(f"  {'kernel':22s} {'assignments':>11s} {'frontwheel M st/s':>18s} {'lambdify x':>11s} {'SymEngine x':>12s}")
+    ok = True
+    for steering in motion.STEERING:
+        ws = motion.WheelSystem(corner, steering)
+        nq = ws.n_coordinates
+        z = ws.z_design + rng.uniform(-0.06, 0.06, n)
+        a_k = None if nq == 1 else ws.closure_angles(z)[:, 2] + rng.uniform(-0.01, 0.01, n)
+        x = ws.closure_angles(z, a_k)
+        qd = rng.uniform(-1.0, 1.0, (n, nq))
+        phd = rng.uniform(-80.0, 80.0, n)
+        u = np.stack([rng.uniform(-0.45, -0.40, n), rng.uniform(-1.0, 1.0, n)], axis=-1)
+        base = ws._args(x, qd, phd, u)
+        for name, extra in ((ws._kernel.__name__, ()), (ws._jacobian.__name__, tuple(rng.uniform(-50, 50, (nq + 1, n))))):
+            spec = BY_NAME[name]
+            args = [np.ascontiguousarray(np.broadcast_to(np.asarray(a, float), (n,) + np.shape(a)[1:] if np.ndim(a) and
+                                                          np.shape(a)[0] == n else (n,) + np.shape(a)))
+                    for a in (*base, *extra, *ws._params, ws.u)]
+            kernel = getattr(frontwheel, name)
+            t_ours = best_time(lambda: kernel(*args), repeats=3) / n
+            cols = []
+            for a in args:
+                cols += [a[:peer_states, j] for j in range(3)] if a.ndim == 2 else [a[:peer_states]]
+            lam = sympy.lambdify(spec.symbols, list(spec.outputs), modules="numpy", cse=lambda e: (list(spec.lets), e))
+            t_lam = best_time(lambda: lam(*cols), repeats=2) / peer_states
+            ref = kernel(*[a[:peer_states] for a in args])
+            got = np.array([np.broadcast_to(v, (peer_states,)) for v in lam(*cols)]).T.reshape(ref.shape)
+            agree = float(np.max(np.abs(got - ref)) / np.abs(ref).max())
+            t_se = None
+            try:
+                import symengine as se
+
+                env = {s: se.Symbol(s.name) for s in spec.symbols}
+                for t, e in spec.lets:
+                    env[t] = _symengine(se, e, env, contact, contact_step)
+                outs = [_symengine(se, sympy.sympify(o), env, contact, contact_step) for o in spec.outputs]
+                f = se.Lambdify([se.Symbol(s.name) for s in spec.symbols], outs, cse=True, backend="llvm")
+                stacked = np.column_stack(cols)
+                t_se = best_time(lambda: f(stacked), repeats=2) / peer_states
+                agree = max(agree, float(np.max(np.abs(np.asarray(f(stacked)).reshape(ref.shape) - ref)) /
+                                     np.abs(ref).max()))
+            except ImportError:
+                print("  (symengine not installed: `pip install symengine` to include it)")
+            se_ratio = t_se / t_ours if t_se is not None else float("nan")
+            print(f"  {name:22s} {len(spec.lets):11d} {1 / t_ours / 1e6:18.2f} {t_lam / t_ours:10.1f}x "
+                  f"{se_ratio:11.2f}x   (the three agree to {agree:.0e} of the largest output)")
+            met = t_lam / t_ours >= 20 and t_se is not None and se_ratio >= 3 and agree < 1e-12
+            ok &= met
+    print(f"  target: >= 20x sympy.lambdify and >= 3x SymEngine for each kernel: {'met' if ok else 'MISSED'}")
+    return ok
 
 
 def csv_row(n=10**6, sample=20_000) -> bool:
