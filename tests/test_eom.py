@@ -340,6 +340,10 @@ def test_frontwheel_modes_prints_the_wheel_hop_and_steering_modes(tmp_path, caps
     ws = motion.WheelSystem(geometry.example("sedan"), "compliant")
     m = ws.linearise(ws.static(cli._default_tyre_load(ws))).modes()
     assert float(rows[0][2]) == pytest.approx(m.frequency_hz[0], rel=1e-9)  # (the CSV's 10 digits)
+    # the right wheel system: its mirror image, the same modes
+    right = tmp_path / "right.csv"
+    assert cli.main(["modes", "sedan", "--steering", "compliant", "--side", "right", "--csv", str(right)]) == 0
+    assert right.read_text() == out.read_text()
 
 
 @pytest.mark.parametrize("argv, message", [

@@ -7,8 +7,8 @@ the loads, the tyre's vertical and lateral force), one CSV row per state.
                       [--suspension-location X,Y,Z]] [--jobs N] --csv OUT
     frontwheel loads GEOMETRY [the same options] [--fz A:B:STEP] [--fy A:B:STEP] [--rolling N]
                      [--wheel-weight N] --csv OUT
-    frontwheel modes GEOMETRY [--speed 0] [--steering held|compliant] [--body fixed] [--fz N]
-                     [--wheel-mass KG] [--spring-rate N/M] [--damping NS/M] [--tyre-rate N/M]
+    frontwheel modes GEOMETRY [--speed 0] [--steering held|compliant] [--body fixed] [--side left|right]
+                     [--fz N] [--wheel-mass KG] [--spring-rate N/M] [--damping NS/M] [--tyre-rate N/M]
                      [--tie-rod-rate N/M] [--radius R] --csv OUT
 
 GEOMETRY is a ``.toml`` file (the project's format), a Chrono ``DoubleWishbone`` ``.json`` file, or
@@ -499,7 +499,7 @@ def modes_command(args) -> int:
              "tyre_rate": args.tyre_rate, "tie_rod_rate": args.tie_rod_rate}
     try:
         params = motion.Parameters(**{k: v for k, v in given.items() if v is not None})
-        ws = motion.WheelSystem(corner, args.steering, parameters=params)
+        ws = motion.WheelSystem(corner, args.steering, parameters=params, side=args.side)
         fz = _default_tyre_load(ws) if args.fz is None else args.fz
         if not (math.isfinite(fz) and fz > 0):
             raise UsageError(f"--fz: the tyre load must be a positive number of newtons, not {fz:g}")
@@ -723,6 +723,8 @@ def _modes_options(md):
                     "the upright's rotation about the kingpin a freedom (default held)")
     md.add_argument("--body", choices=("fixed", "model"), default="fixed", help="the body fixed (default; 'model' "
                     "is not built yet)")
+    md.add_argument("--side", choices=("left", "right"), default="left",
+                    help="which wheel system (default left; the right one is its mirror image, with the same modes)")
     md.add_argument("--fz", type=_option_number("--fz"), default=None, metavar="N",
                     help="the static tyre load, N (default: the weight of a quarter of Chrono's Sedan, 312.5 kg sprung "
                     "plus the wheel, times g: 3319 N with the default wheel)")
