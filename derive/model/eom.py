@@ -38,9 +38,10 @@ of the kingpin's and the tie rod's lengths; projected on the mechanism's directi
 rows of J annihilate) they are Lagrange's equation of the travel coordinate, Gᵀ E_x = 0, exactly (the constraints
 are holonomic and x(z_k) has ∂x/∂z_k = G).
 
-The balances and the Lagrangian are written in a few undefined functions of x (the primitives, below) and their
-derivatives, so that they stay small; ``closure_values`` gives the primitives' closure expressions.  Only
-the left corner (u = +1) is built here.
+The balances and the Lagrangian are written in a few functions of x (the primitives, below: a symbol each, and one
+for each of their derivatives), so that they stay small; ``closure_values`` gives the primitives' closure
+expressions.  Only the left corner (u = +1) is built here: the kernels take the side, and the right corner is its
+mirror image.
 """
 from __future__ import annotations
 
